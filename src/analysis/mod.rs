@@ -1,0 +1,3 @@
+//! Post-processing of a run: the stroboscopic (Poincaré) sequence and its period.
+
+pub mod periodicity;

@@ -1,0 +1,28 @@
+//! # rattlelab
+//!
+//! Event-driven dynamics of gear rattle: an unloaded idler gear bouncing inside the backlash of its
+//! driving gear, after *"Optimization on Nonlinear Dynamics of Gear Rattle in Automotive
+//! Transmission System"* (Shock and Vibration, 2019).
+//!
+//! Everything inside the core is SI: metres, kilograms, seconds, newtons, radians and rad/s.
+//! The page and the command line convert to mm, ms and Hz at their edges.
+//!
+//! - [`model`]: the physical parameters of an idler-gear pair and of the driver's excitation.
+//! - [`scenario`]: the JSON scenario format (INTERFACES.md), parsing and validation.
+//! - [`solver`]: the exact event-driven integrator (free flight, impacts, chatter, sticking).
+//! - [`analysis`]: post-processing of a run (stroboscopic sequence, period detection).
+//! - [`error`]: typed errors that name the offending field and its allowed range.
+//! - `chart`: every chart once, generic over plotters' `DrawingBackend`.
+//! - `wasm` (wasm32 only): the JavaScript boundary.
+
+pub mod analysis;
+pub mod chart;
+pub mod error;
+pub mod model;
+pub mod report;
+pub mod scenario;
+pub mod solver;
+
+pub use error::{Error, Result};
+pub use scenario::Scenario;
+pub use solver::{simulate, Simulation};

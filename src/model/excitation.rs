@@ -1,0 +1,80 @@
+//! The driver's angular-velocity fluctuation, paper (8):
+//! `Ω(t) = Σ_k H_k sin(ω_k t + φ_k)` with `ω_k = n_k · 2π / T` and integer orders `n_k ≥ 1`,
+//! so that the excitation is exactly T-periodic.
+
+use crate::error::{finite, non_negative, positive, ParamError};
+use std::f64::consts::TAU;
+
+/// One harmonic of the driver's angular-velocity fluctuation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Harmonic {
+    /// Integer order n_k ≥ 1: the harmonic's angular frequency is n_k · 2π / T.
+    pub order: u32,
+    /// Angular-velocity amplitude H_k, rad/s (≥ 0).
+    pub amplitude: f64,
+    /// Phase φ_k, rad.
+    pub phase: f64,
+}
+
+/// A validated, T-periodic driver excitation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Excitation {
+    /// Base period T, s.
+    pub period: f64,
+    /// The harmonics (possibly empty: no excitation).
+    pub harmonics: Vec<Harmonic>,
+}
+
+impl Excitation {
+    /// Validates and builds an excitation. `period` in s; amplitudes in rad/s; phases in rad.
+    pub fn new(period: f64, harmonics: Vec<Harmonic>) -> Result<Self, ParamError> {
+        positive("excitation.period", period, "s")?;
+        for (k, h) in harmonics.iter().enumerate() {
+            if h.order < 1 {
+                return Err(ParamError::OutOfRange {
+                    field: format!("excitation.harmonics[{k}].order"),
+                    value: f64::from(h.order),
+                    allowed: "a whole number of at least 1".into(),
+                });
+            }
+            non_negative(
+                &format!("excitation.harmonics[{k}].amplitude"),
+                h.amplitude,
+                "rad/s",
+            )?;
+            finite(&format!("excitation.harmonics[{k}].phase"), h.phase)?;
+        }
+        Ok(Self { period, harmonics })
+    }
+
+    /// Angular frequency ω_k = n_k · 2π / T of harmonic `k`, rad/s.
+    pub fn omega(&self, k: usize) -> f64 {
+        f64::from(self.harmonics[k].order) * TAU / self.period
+    }
+
+    /// Sum of the amplitudes Σ H_k, rad/s.
+    pub fn amplitude_sum(&self) -> f64 {
+        self.harmonics.iter().map(|h| h.amplitude).sum()
+    }
+
+    /// The driver's angular velocity Ω(t), rad/s, at time `t` in s.
+    pub fn angular_velocity(&self, t: f64) -> f64 {
+        (0..self.harmonics.len())
+            .map(|k| {
+                let h = &self.harmonics[k];
+                h.amplitude * (self.omega(k) * t + h.phase).sin()
+            })
+            .sum()
+    }
+
+    /// The driver's angular acceleration dΩ/dt, rad/s², at time `t` in s (paper (9)).
+    pub fn angular_acceleration(&self, t: f64) -> f64 {
+        (0..self.harmonics.len())
+            .map(|k| {
+                let h = &self.harmonics[k];
+                let w = self.omega(k);
+                h.amplitude * w * (w * t + h.phase).cos()
+            })
+            .sum()
+    }
+}

@@ -1,0 +1,46 @@
+//! One idler-gear pair (paper section 2, MODEL.md section 1): the driving gear's pitch radius, the
+//! idler's equivalent mass, the backlash, the restitution and the drag, all in SI units.
+
+use crate::error::{in_range, non_negative, positive, ParamError};
+
+/// A validated idler-gear pair. Build it with [`GearPair::new`], which rejects bad values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GearPair {
+    /// Pitch radius of the driving gear R_d (the paper's R_b1), m.
+    pub driver_radius: f64,
+    /// Equivalent mass of the idler on its pitch line, m = I_g / R_i², kg.
+    pub mass: f64,
+    /// Backlash j, the width of the gap the idler tooth moves in, m.
+    pub backlash: f64,
+    /// Coefficient of restitution r, dimensionless, in [0, 1].
+    pub restitution: f64,
+    /// Drag force F on the idler tooth, F = C / R_i, N (always ≥ 0, decelerating the idler).
+    pub drag_force: f64,
+}
+
+impl GearPair {
+    /// Validates and builds a pair. Field names in errors are scenario paths (`pair.mass`).
+    ///
+    /// Units: `driver_radius` m, `mass` kg, `backlash` m, `restitution` dimensionless,
+    /// `drag_force` N.
+    pub fn new(
+        driver_radius: f64,
+        mass: f64,
+        backlash: f64,
+        restitution: f64,
+        drag_force: f64,
+    ) -> Result<Self, ParamError> {
+        Ok(Self {
+            driver_radius: positive("pair.driver_radius", driver_radius, "m")?,
+            mass: positive("pair.mass", mass, "kg")?,
+            backlash: positive("pair.backlash", backlash, "m")?,
+            restitution: in_range("pair.restitution", restitution, 0.0, 1.0, "")?,
+            drag_force: non_negative("pair.drag_force", drag_force, "N")?,
+        })
+    }
+
+    /// Drag deceleration F/m of the idler in free flight, m/s².
+    pub fn drag_deceleration(&self) -> f64 {
+        self.drag_force / self.mass
+    }
+}

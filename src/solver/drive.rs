@@ -1,0 +1,248 @@
+//! The driving tooth's motion on the pitch line and the idler's closed-form free flight relative
+//! to it, evaluated without cancellation.
+//!
+//! With `Ω(t) = Σ H_k sin(ω_k t + φ_k)` the driving tooth moves by
+//! `y(t) = −R_d Σ (H_k/ω_k) cos θ_k`, `ẏ = R_d Σ H_k sin θ_k`, `ÿ = R_d Σ H_k ω_k cos θ_k`
+//! (`θ_k = ω_k t + φ_k`). In free flight `m ẍ = −F`, so the gap `z = x − y` from a segment start
+//! `(τ₀, z₀, ż₀)` is
+//! `z(s) = z₀ + ż₀ s − (F/m) s²/2 − D(s)` with `D(s) = y(τ₀+s) − y(τ₀) − ẏ(τ₀) s`.
+//! `D` is the quantity that cancels; per harmonic it is computed as
+//! `c_k [cos θ₀ · 2 sin²(δ/2) − sin θ₀ (δ − sin δ)]` with `δ = ω_k s`, `c_k = R_d H_k / ω_k`, and a
+//! series for `δ − sin δ` at small `δ`, so that its relative accuracy holds down to `s → 0`.
+
+use crate::scenario::Scenario;
+
+/// One harmonic of the driving tooth's pitch-line motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ToothHarmonic {
+    /// Angular frequency ω_k, rad/s.
+    pub omega: f64,
+    /// Displacement amplitude c_k = R_d H_k / ω_k, m.
+    pub disp: f64,
+    /// Velocity amplitude R_d H_k, m/s.
+    pub vel: f64,
+    /// Acceleration amplitude R_d H_k ω_k, m/s².
+    pub acc: f64,
+    /// Phase φ_k, rad.
+    pub phase: f64,
+}
+
+/// The driving tooth's motion plus the idler's drag deceleration: everything the flight closed
+/// form needs. Times given to its methods are phases τ in `[0, T)` (or any time: the excitation is
+/// T-periodic, and phases keep the arguments small).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Drive {
+    pub(crate) harmonics: Vec<ToothHarmonic>,
+    /// Drag deceleration a = F/m, m/s².
+    pub(crate) drag_acc: f64,
+    /// Base period T, s.
+    pub(crate) period: f64,
+    /// Backlash j, m.
+    pub(crate) backlash: f64,
+    /// Bound on |ÿ|: R_d Σ H_k ω_k, m/s².
+    pub(crate) acc_bound: f64,
+    /// Bound on |y⃛|: R_d Σ H_k ω_k², m/s³.
+    pub(crate) jerk_bound: f64,
+    /// Bound on |y⁗|: R_d Σ H_k ω_k³, m/s⁴.
+    pub(crate) snap_bound: f64,
+}
+
+impl Drive {
+    /// The drive of a validated scenario.
+    pub fn new(s: &Scenario) -> Self {
+        let rd = s.pair.driver_radius;
+        let harmonics: Vec<ToothHarmonic> = s
+            .excitation
+            .harmonics
+            .iter()
+            .enumerate()
+            .filter(|(_, h)| h.amplitude > 0.0)
+            .map(|(k, h)| {
+                let omega = s.excitation.omega(k);
+                ToothHarmonic {
+                    omega,
+                    disp: rd * h.amplitude / omega,
+                    vel: rd * h.amplitude,
+                    acc: rd * h.amplitude * omega,
+                    phase: h.phase,
+                }
+            })
+            .collect();
+        let acc_bound = harmonics.iter().map(|h| h.acc).sum();
+        let jerk_bound = harmonics.iter().map(|h| h.acc * h.omega).sum();
+        let snap_bound = harmonics.iter().map(|h| h.acc * h.omega * h.omega).sum();
+        Self {
+            harmonics,
+            drag_acc: s.pair.drag_deceleration(),
+            period: s.excitation.period,
+            backlash: s.pair.backlash,
+            acc_bound,
+            jerk_bound,
+            snap_bound,
+        }
+    }
+
+    /// Driving tooth displacement y(τ), m.
+    pub fn y(&self, tau: f64) -> f64 {
+        self.harmonics
+            .iter()
+            .map(|h| -h.disp * (h.omega * tau + h.phase).cos())
+            .sum()
+    }
+
+    /// Driving tooth velocity ẏ(τ), m/s.
+    pub fn y_dot(&self, tau: f64) -> f64 {
+        self.harmonics
+            .iter()
+            .map(|h| h.vel * (h.omega * tau + h.phase).sin())
+            .sum()
+    }
+
+    /// Driving tooth acceleration ÿ(τ), m/s².
+    pub fn y_ddot(&self, tau: f64) -> f64 {
+        self.harmonics
+            .iter()
+            .map(|h| h.acc * (h.omega * tau + h.phase).cos())
+            .sum()
+    }
+
+    /// Driving tooth jerk y⃛(τ), m/s³.
+    pub fn y_dddot(&self, tau: f64) -> f64 {
+        self.harmonics
+            .iter()
+            .map(|h| -h.acc * h.omega * (h.omega * tau + h.phase).sin())
+            .sum()
+    }
+
+    /// The release function `h(τ) = ÿ(τ) + F/m`, m/s²: the relative acceleration in free flight is
+    /// `z̈ = −h`, so an idler resting on flank 0 is pressed onto it while `h > 0` and on flank 1
+    /// while `h < 0`.
+    pub fn release_fn(&self, tau: f64) -> f64 {
+        self.y_ddot(tau) + self.drag_acc
+    }
+
+    /// A flight segment starting at phase `tau0` with gap `z0` (m) and rate `zd0` (m/s).
+    pub(crate) fn flight(&self, tau0: f64, z0: f64, zd0: f64) -> Flight<'_> {
+        let mut f = Flight {
+            drive: self,
+            z0,
+            zd0,
+            trig: Vec::with_capacity(self.harmonics.len()),
+        };
+        f.restart(tau0, z0, zd0);
+        f
+    }
+}
+
+/// `δ − sin δ` without cancellation: a series below |δ| = 1, the direct form above.
+#[inline]
+pub(crate) fn delta_minus_sin(d: f64) -> f64 {
+    if d.abs() < 1.0 {
+        let d2 = d * d;
+        // δ³ Σ_{n≥0} (−δ²)ⁿ / (2n+3)!, to n = 8 (the first omitted term is below 1e-19 δ³).
+        const C: [f64; 9] = [
+            1.0 / 6.0,
+            -1.0 / 120.0,
+            1.0 / 5040.0,
+            -1.0 / 362_880.0,
+            1.0 / 39_916_800.0,
+            -1.0 / 6_227_020_800.0,
+            1.0 / 1_307_674_368_000.0,
+            -1.0 / 355_687_428_096_000.0,
+            1.0 / 121_645_100_408_832_000.0,
+        ];
+        let mut p = C[8];
+        for c in C[..8].iter().rev() {
+            p = p * d2 + c;
+        }
+        d * d2 * p
+    } else {
+        d - d.sin()
+    }
+}
+
+/// A free-flight segment in closed form, local time `s` ≥ 0 from its start.
+#[derive(Debug, Clone)]
+pub(crate) struct Flight<'a> {
+    pub drive: &'a Drive,
+    /// Gap at the start, m.
+    pub z0: f64,
+    /// Gap rate at the start, m/s.
+    pub zd0: f64,
+    /// (sin θ₀, cos θ₀) per harmonic.
+    pub trig: Vec<(f64, f64)>,
+}
+
+impl Flight<'_> {
+    /// Re-bases the segment at phase `tau0` with a new start state, reusing its storage.
+    #[inline]
+    pub fn restart(&mut self, tau0: f64, z0: f64, zd0: f64) {
+        self.z0 = z0;
+        self.zd0 = zd0;
+        self.trig.clear();
+        self.trig.extend(
+            self.drive
+                .harmonics
+                .iter()
+                .map(|h| (h.omega * tau0 + h.phase).sin_cos()),
+        );
+    }
+
+    /// Gap z(s) and its rate ż(s) at local time `s` (s).
+    #[inline]
+    pub fn eval(&self, s: f64) -> (f64, f64) {
+        let mut d = 0.0; // y(τ₀+s) − y(τ₀) − ẏ(τ₀)s
+        let mut dv = 0.0; // ẏ(τ₀+s) − ẏ(τ₀)
+        for (h, &(s0, c0)) in self.drive.harmonics.iter().zip(&self.trig) {
+            let delta = h.omega * s;
+            let (sh, ch) = (0.5 * delta).sin_cos();
+            let one_minus_cos = 2.0 * sh * sh;
+            let sin_d = 2.0 * sh * ch;
+            d += h.disp * (c0 * one_minus_cos - s0 * delta_minus_sin(delta));
+            dv += h.vel * (c0 * sin_d - s0 * one_minus_cos);
+        }
+        let a = self.drive.drag_acc;
+        (
+            self.z0 + self.zd0 * s - 0.5 * a * s * s - d,
+            self.zd0 - a * s - dv,
+        )
+    }
+
+    /// Gap rate ż(s) alone, m/s.
+    #[inline]
+    pub fn rate(&self, s: f64) -> f64 {
+        let mut dv = 0.0;
+        for (h, &(s0, c0)) in self.drive.harmonics.iter().zip(&self.trig) {
+            let (sh, ch) = (0.5 * h.omega * s).sin_cos();
+            dv += h.vel * (c0 * 2.0 * sh * ch - s0 * 2.0 * sh * sh);
+        }
+        self.zd0 - self.drive.drag_acc * s - dv
+    }
+
+    /// Relative acceleration z̈(s) = −F/m − ÿ(τ₀+s), m/s².
+    #[inline]
+    pub fn accel(&self, s: f64) -> f64 {
+        let mut acc = 0.0;
+        for (h, &(s0, c0)) in self.drive.harmonics.iter().zip(&self.trig) {
+            let (sd, cd) = (h.omega * s).sin_cos();
+            acc += h.acc * (c0 * cd - s0 * sd);
+        }
+        -self.drive.drag_acc - acc
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn delta_minus_sin_matches_direct_form_away_from_zero_and_series_near_it() {
+        for &d in &[1.0, 0.999_999, 0.5, -0.7, 2.0] {
+            let direct: f64 = d - f64::sin(d);
+            assert!((delta_minus_sin(d) - direct).abs() <= 1e-14 * direct.abs());
+        }
+        // For tiny δ the leading term δ³/6 dominates; the direct form would return 0.
+        let d = 1e-6;
+        assert!((delta_minus_sin(d) / (d * d * d / 6.0) - 1.0).abs() < 1e-12);
+    }
+}

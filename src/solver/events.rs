@@ -1,0 +1,246 @@
+//! Rigorous event location.
+//!
+//! In free flight the relative acceleration `z̈ = −h(τ)` with `h = ÿ + F/m` depends on time only,
+//! not on the state. So the period is split once, per scenario, at the sign changes of `h`
+//! ([`ConvexityTable`]): between two of them the gap `z` is strictly convex or concave, its rate
+//! `ż` is monotone, and each gap (`z` to flank 0, `j − z` to flank 1) has at most one
+//! down-crossing that can be bracketed exactly ([`first_down_crossing`]): the decreasing part of a
+//! convex or concave function is delimited by the unique root of its monotone derivative. No grid
+//! is involved, so neither a grazing contact nor two roots close together can be stepped over:
+//! a gap whose minimum is below zero, by however little, is bracketed and found.
+//!
+//! The sign changes of `h` themselves are found by adaptive subdivision with the rigorous bound
+//! `|h''| ≤ M₂ = R_d Σ H_k ω_k³`: a cell of half-width w around c holds no root when
+//! `|h(c)| > |h'(c)| w + M₂ w²/2`, and at most one when `|h'(c)| > M₂ w`. Cells narrower than
+//! `1e-13 T` that stay inconclusive can only hide a pair of sign changes closer than that, i.e. a
+//! stick or flight of under `1e-13 T`, which is ignored (documented tolerance).
+
+use super::drive::Drive;
+
+/// Relative width (of the period) at which root refinement and subdivision stop.
+pub(crate) const TIME_TOL: f64 = 1e-15;
+
+/// The sign pattern of the release function over one period.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct ConvexityTable {
+    /// Interval boundaries in `[0, T]`: 0, the sign changes of h in increasing order, T.
+    pub bounds: Vec<f64>,
+    /// Sign of z̈ = −h on each interval: +1 convex, −1 concave, 0 when h is identically 0.
+    pub sign: Vec<i8>,
+    /// Whether `bounds[i]` (for 0 < i < len) is a true sign change of h (always true inside;
+    /// `bounds[0]` = 0 is a sign change when h changes sign exactly at the period boundary).
+    pub change_at_start: bool,
+}
+
+impl ConvexityTable {
+    /// Finds the sign changes of `h = ÿ + F/m` over one period.
+    pub fn new(drive: &Drive) -> Self {
+        let t = drive.period;
+        let h = |tau: f64| drive.release_fn(tau);
+        let mut roots = Vec::new();
+        if drive.acc_bound > 0.0 && drive.acc_bound >= drive.drag_acc {
+            let m2 = drive.snap_bound;
+            let min_w = 1e-13 * t;
+            let max_order = drive
+                .harmonics
+                .iter()
+                .map(|h| h.omega * t / std::f64::consts::TAU)
+                .fold(1.0, f64::max);
+            let cells = ((16.0 * max_order) as usize).clamp(64, 4096);
+            let mut stack: Vec<(f64, f64)> = (0..cells)
+                .rev()
+                .map(|i| {
+                    (
+                        t * i as f64 / cells as f64,
+                        t * (i + 1) as f64 / cells as f64,
+                    )
+                })
+                .collect();
+            while let Some((lo, hi)) = stack.pop() {
+                let c = 0.5 * (lo + hi);
+                let w = 0.5 * (hi - lo);
+                let hc = h(c);
+                let dc = drive.y_dddot(c); // h' = y⃛
+                if hc.abs() > dc.abs() * w + 0.5 * m2 * w * w {
+                    continue;
+                }
+                let (hl, hh) = (h(lo), h(hi));
+                if dc.abs() > m2 * w || hi - lo < min_w {
+                    if (hl > 0.0) != (hh > 0.0) {
+                        roots.push(bisect(&h, lo, hi, hl > 0.0, t));
+                    }
+                    continue;
+                }
+                stack.push((c, hi));
+                stack.push((lo, c));
+            }
+        }
+        roots.sort_by(f64::total_cmp);
+        // A touch from above at an exact zero shows as two changes at one point: drop such pairs.
+        let mut cleaned: Vec<f64> = Vec::with_capacity(roots.len());
+        for r in roots {
+            if let Some(&last) = cleaned.last() {
+                if r - last < 1e-13 * t {
+                    cleaned.pop();
+                    continue;
+                }
+            }
+            cleaned.push(r);
+        }
+        let mut bounds = vec![0.0];
+        let mut change_at_start = false;
+        for r in cleaned {
+            if r <= 1e-13 * t || r >= t * (1.0 - 1e-13) {
+                change_at_start = !change_at_start;
+            } else {
+                bounds.push(r);
+            }
+        }
+        bounds.push(t);
+        let sign = bounds
+            .windows(2)
+            .map(|w| {
+                let v = -h(0.5 * (w[0] + w[1]));
+                if v > 0.0 {
+                    1
+                } else if v < 0.0 {
+                    -1
+                } else {
+                    0
+                }
+            })
+            .collect();
+        Self {
+            bounds,
+            sign,
+            change_at_start,
+        }
+    }
+
+    /// Index of the interval containing phase `tau` (an interval is `[bounds[i], bounds[i+1])`).
+    pub fn interval_of(&self, tau: f64) -> usize {
+        let n = self.sign.len();
+        match self.bounds[1..n].binary_search_by(|b| b.total_cmp(&tau)) {
+            Ok(i) => i + 1,
+            Err(i) => i,
+        }
+    }
+
+    /// Number of intervals in one period.
+    pub fn len(&self) -> usize {
+        self.sign.len()
+    }
+}
+
+/// Bisection of a sign change of `f` in `[lo, hi]`; `lo_pos` says whether `f(lo) > 0`.
+fn bisect(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64, lo_pos: bool, scale: f64) -> f64 {
+    while hi - lo > TIME_TOL * scale {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if (f(mid) > 0.0) == lo_pos {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// Root of a decreasing function bracketed by `f(lo) ≥ 0 > f(hi)`, by Newton steps safeguarded by
+/// bisection; `df` is its derivative. Converges to the width `TIME_TOL · scale` or to adjacent
+/// floating-point numbers.
+pub(crate) fn decreasing_root(
+    f: &impl Fn(f64) -> (f64, f64),
+    mut lo: f64,
+    mut hi: f64,
+    scale: f64,
+) -> f64 {
+    let tol = TIME_TOL * scale;
+    let mut x = hi;
+    let (mut fx, mut dx) = f(x);
+    for _ in 0..200 {
+        if fx >= 0.0 {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        if hi - lo <= tol {
+            break;
+        }
+        let newton = if dx < 0.0 { x - fx / dx } else { f64::NAN };
+        let next = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if next == x || next <= lo || next >= hi {
+            break;
+        }
+        x = next;
+        (fx, dx) = f(x);
+        if fx == 0.0 {
+            return x;
+        }
+    }
+    x
+}
+
+/// First down-crossing of a gap `g` on `[0, len]` where `g''` has the constant sign `curv`
+/// (≥ 0 convex, < 0 concave) and `g(0) ≥ 0`. `g` returns `(g, g')`; `dg` returns `(g', g'')`.
+/// Returns the local time of the crossing, or `None` when the gap stays non-negative.
+pub(crate) fn first_down_crossing(
+    g: &impl Fn(f64) -> (f64, f64),
+    dg: &impl Fn(f64) -> (f64, f64),
+    curv: i8,
+    len: f64,
+    scale: f64,
+) -> Option<f64> {
+    let (g0, d0) = g(0.0);
+    if curv >= 0 {
+        // Convex: decreasing only while g' < 0, i.e. up to the root of the increasing g'.
+        if d0 >= 0.0 {
+            return None;
+        }
+        if g0 <= 0.0 {
+            return Some(0.0);
+        }
+        let (_, d_end) = dg(len);
+        let apex = if d_end > 0.0 {
+            let neg = |s: f64| {
+                let (a, b) = dg(s);
+                (-a, -b)
+            };
+            decreasing_root(&neg, 0.0, len, scale)
+        } else {
+            len
+        };
+        let (g_apex, _) = g(apex);
+        if g_apex < 0.0 {
+            Some(decreasing_root(g, 0.0, apex, scale))
+        } else {
+            None
+        }
+    } else {
+        // Concave: increasing while g' > 0, then decreasing to the end.
+        let start = if d0 > 0.0 {
+            let (d_end, _) = dg(len);
+            if d_end >= 0.0 {
+                return None;
+            }
+            decreasing_root(dg, 0.0, len, scale)
+        } else {
+            if g0 <= 0.0 {
+                return Some(0.0);
+            }
+            0.0
+        };
+        let (g_end, _) = g(len);
+        if g_end < 0.0 {
+            Some(decreasing_root(g, start, len, scale))
+        } else {
+            None
+        }
+    }
+}
