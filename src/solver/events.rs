@@ -206,7 +206,7 @@ pub(crate) fn first_down_crossing(
         if g0 <= 0.0 {
             return Some(0.0);
         }
-        let (_, d_end) = dg(len);
+        let (d_end, _) = dg(len);
         let apex = if d_end > 0.0 {
             let neg = |s: f64| {
                 let (a, b) = dg(s);
@@ -242,5 +242,103 @@ pub(crate) fn first_down_crossing(
         } else {
             None
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::Scenario;
+
+    fn drive(harmonics: &str, drag: f64) -> Drive {
+        let json = format!(
+            r#"{{"pair":{{"driver_radius":0.01415,"mass":0.3508,"backlash":0.0003,
+            "restitution":0.65,"drag_force":{drag}}},
+            "excitation":{{"period":0.08,"harmonics":{harmonics}}}}}"#
+        );
+        Drive::new(&Scenario::from_json(&json).unwrap())
+    }
+
+    /// The table's sign must match the sign of −h at every sample away from its bounds, and
+    /// sampled sign changes of h must each lie near a bound.
+    fn check_table(d: &Drive) {
+        let table = ConvexityTable::new(d);
+        let n = 200_000;
+        let t = d.period;
+        for i in 0..n {
+            let tau = t * (i as f64 + 0.5) / n as f64;
+            let iv = table.interval_of(tau);
+            let near = table.bounds.iter().any(|b| (b - tau).abs() < 1e-7 * t);
+            let v = -d.release_fn(tau);
+            if near || v.abs() < 1e-9 {
+                continue;
+            }
+            let expected = if v > 0.0 { 1 } else { -1 };
+            assert_eq!(
+                table.sign[iv], expected,
+                "tau {tau}, bounds {:?}",
+                table.bounds
+            );
+        }
+    }
+
+    #[test]
+    fn convexity_table_matches_a_fine_scan() {
+        check_table(&drive(
+            r#"[{"order":1,"amplitude":6.283185307179586}]"#,
+            0.7,
+        ));
+        check_table(&drive(
+            r#"[{"order":1,"amplitude":6.283185307179586}]"#,
+            0.0,
+        ));
+        for drag in [0.05, 0.15, 0.3, 0.5] {
+            check_table(&drive(
+                r#"[{"order":1,"amplitude":4.0,"phase":0.3},{"order":2,"amplitude":2.5,"phase":1.1},
+                   {"order":5,"amplitude":0.8,"phase":2.0}]"#,
+                drag,
+            ));
+        }
+    }
+
+    /// `g(s) = c (s − p)² + q` with g' and g'' in closed form.
+    #[allow(clippy::type_complexity)] // two closures, named by their use below
+    fn parabola(
+        c: f64,
+        p: f64,
+        q: f64,
+    ) -> (impl Fn(f64) -> (f64, f64), impl Fn(f64) -> (f64, f64)) {
+        (
+            move |s: f64| (c * (s - p) * (s - p) + q, 2.0 * c * (s - p)),
+            move |s: f64| (2.0 * c * (s - p), 2.0 * c),
+        )
+    }
+
+    #[test]
+    fn down_crossings_of_convex_and_concave_gaps_have_the_closed_form_roots() {
+        // Convex, dipping 1e-12 below zero at s = 1: first root 1 − 1e-6.
+        let (g, dg) = parabola(1.0, 1.0, -1e-12);
+        let r = first_down_crossing(&g, &dg, 1, 3.0, 1.0).unwrap();
+        assert!((r - (1.0 - 1e-6)).abs() < 1e-12, "{r}");
+        // Convex, minimum 1e-12 above zero: no root, however close.
+        let (g, dg) = parabola(1.0, 1.0, 1e-12);
+        assert_eq!(first_down_crossing(&g, &dg, 1, 3.0, 1.0), None);
+        // Convex but the minimum lies beyond the interval end and the gap is still positive.
+        let (g, dg) = parabola(1.0, 5.0, -1.0);
+        assert_eq!(first_down_crossing(&g, &dg, 1, 3.0, 1.0), None);
+        // Concave, rising then falling through zero: root at p + √(q/|c|) = 1 + 2.
+        let (g, dg) = parabola(-1.0, 1.0, 4.0);
+        let r = first_down_crossing(&g, &dg, -1, 5.0, 1.0).unwrap();
+        assert!((r - 3.0).abs() < 1e-12, "{r}");
+        // Concave, still rising at the end: no root.
+        let (g, dg) = parabola(-1.0, 10.0, 4.0);
+        assert_eq!(first_down_crossing(&g, &dg, -1, 5.0, 1.0), None);
+    }
+
+    #[test]
+    fn constant_drag_without_excitation_is_one_concave_interval() {
+        let table = ConvexityTable::new(&drive("[]", 0.7));
+        assert_eq!(table.bounds, vec![0.0, 0.08]);
+        assert_eq!(table.sign, vec![-1]);
     }
 }
