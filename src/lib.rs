@@ -15,6 +15,8 @@
 //! - `chart`: every chart once, generic over plotters' `DrawingBackend`.
 //! - `wasm` (wasm32 only): the JavaScript boundary.
 
+#![warn(missing_docs)]
+
 pub mod analysis;
 pub mod chart;
 pub mod error;

@@ -208,26 +208,38 @@ impl Flight<'_> {
         )
     }
 
-    /// Gap rate ż(s) alone, m/s.
-    #[inline]
-    pub fn rate(&self, s: f64) -> f64 {
-        let mut dv = 0.0;
-        for (h, &(s0, c0)) in self.drive.harmonics.iter().zip(&self.trig) {
-            let (sh, ch) = (0.5 * h.omega * s).sin_cos();
-            dv += h.vel * (c0 * 2.0 * sh * ch - s0 * 2.0 * sh * sh);
-        }
-        self.zd0 - self.drive.drag_acc * s - dv
-    }
-
     /// Relative acceleration z̈(s) = −F/m − ÿ(τ₀+s), m/s².
     #[inline]
     pub fn accel(&self, s: f64) -> f64 {
+        self.rate_accel(s).1
+    }
+
+    /// Gap rate ż(s) (m/s) and relative acceleration z̈(s) (m/s²) from one half-angle
+    /// evaluation per harmonic.
+    #[inline]
+    pub fn rate_accel(&self, s: f64) -> (f64, f64) {
+        let mut dv = 0.0;
         let mut acc = 0.0;
         for (h, &(s0, c0)) in self.drive.harmonics.iter().zip(&self.trig) {
-            let (sd, cd) = (h.omega * s).sin_cos();
-            acc += h.acc * (c0 * cd - s0 * sd);
+            let (sh, ch) = (0.5 * h.omega * s).sin_cos();
+            let one_minus_cos = 2.0 * sh * sh;
+            let sin_d = 2.0 * sh * ch;
+            dv += h.vel * (c0 * sin_d - s0 * one_minus_cos);
+            acc += h.acc * (c0 * (1.0 - one_minus_cos) - s0 * sin_d);
         }
-        -self.drive.drag_acc - acc
+        (
+            self.zd0 - self.drive.drag_acc * s - dv,
+            -self.drive.drag_acc - acc,
+        )
+    }
+
+    /// A rigorous lower bound on the distance the gap can close over `[0, len]` towards flank 0
+    /// (`toward = −1`) or flank 1 (`toward = +1`): `max(0, ∓ż₀)·len + M len²/2` with
+    /// `M = F/m + R_d Σ H_k ω_k ≥ |z̈|`. A flank farther away than this cannot be reached.
+    #[inline]
+    pub fn reach(&self, toward: f64, len: f64) -> f64 {
+        let m = self.drive.drag_acc + self.drive.acc_bound;
+        (toward * self.zd0).max(0.0) * len + 0.5 * m * len * len
     }
 }
 

@@ -149,99 +149,107 @@ fn bisect(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64, lo_pos: bool, scale
 }
 
 /// Root of a decreasing function bracketed by `f(lo) ≥ 0 > f(hi)`, by Newton steps safeguarded by
-/// bisection; `df` is its derivative. Converges to the width `TIME_TOL · scale` or to adjacent
-/// floating-point numbers.
+/// bisection, starting from `guess` when it lies inside the bracket (else from `hi`); `f` returns
+/// the function and its derivative. Stops when the Newton step or the bracket is below
+/// `TIME_TOL · scale`.
 pub(crate) fn decreasing_root(
     f: &impl Fn(f64) -> (f64, f64),
     mut lo: f64,
     mut hi: f64,
+    guess: f64,
     scale: f64,
 ) -> f64 {
     let tol = TIME_TOL * scale;
-    let mut x = hi;
-    let (mut fx, mut dx) = f(x);
+    let mut x = if guess > lo && guess < hi { guess } else { hi };
     for _ in 0..200 {
-        if fx >= 0.0 {
+        let (fx, dx) = f(x);
+        if fx == 0.0 {
+            return x;
+        }
+        if fx > 0.0 {
             lo = x;
         } else {
             hi = x;
         }
-        if hi - lo <= tol {
-            break;
-        }
         let newton = if dx < 0.0 { x - fx / dx } else { f64::NAN };
+        if (newton - x).abs() <= tol && newton >= lo && newton <= hi {
+            return newton;
+        }
+        if hi - lo <= tol {
+            return x;
+        }
         let next = if newton > lo && newton < hi {
             newton
         } else {
             0.5 * (lo + hi)
         };
-        if next == x || next <= lo || next >= hi {
-            break;
-        }
-        x = next;
-        (fx, dx) = f(x);
-        if fx == 0.0 {
+        if next == x {
             return x;
         }
+        x = next;
     }
     x
 }
 
+/// First positive root of the local quadratic `g0 + d0 s + c s²/2`, a starting guess for Newton
+/// (NaN when the quadratic has none).
+fn quadratic_guess(g0: f64, d0: f64, c: f64) -> f64 {
+    let disc = d0 * d0 - 2.0 * c * g0;
+    if disc < 0.0 {
+        return f64::NAN;
+    }
+    let den = -d0 + disc.sqrt();
+    if den > 0.0 {
+        2.0 * g0 / den
+    } else {
+        f64::NAN
+    }
+}
+
 /// First down-crossing of a gap `g` on `[0, len]` where `g''` has the constant sign `curv`
-/// (≥ 0 convex, < 0 concave) and `g(0) ≥ 0`. `g` returns `(g, g')`; `dg` returns `(g', g'')`.
-/// Returns the local time of the crossing, or `None` when the gap stays non-negative.
+/// (≥ 0 convex, < 0 concave), starting from `g(0) = g0 ≥ 0` with slope `g'(0) = d0`.
+/// `g` returns `(g, g')`; `dg` returns `(g', g'')`. Returns the local time of the crossing, or
+/// `None` when the gap stays non-negative.
+///
+/// Why this cannot miss a root: a concave gap that is non-negative at 0 is non-negative on an
+/// interval starting at 0 and negative after it, so a crossing exists iff `g(len) < 0`, and it is
+/// the only sign change in `[0, len]`. A convex gap decreases only until the root of its
+/// increasing slope: if `g(len) < 0` the crossing is the only sign change in `[0, len]`;
+/// otherwise the gap dips below zero (however little) iff its minimum — at the unique root of
+/// `g'`, bracketed when `g'(len) > 0` — is negative.
 pub(crate) fn first_down_crossing(
     g: &impl Fn(f64) -> (f64, f64),
     dg: &impl Fn(f64) -> (f64, f64),
+    (g0, d0): (f64, f64),
     curv: i8,
     len: f64,
     scale: f64,
 ) -> Option<f64> {
-    let (g0, d0) = g(0.0);
-    if curv >= 0 {
-        // Convex: decreasing only while g' < 0, i.e. up to the root of the increasing g'.
-        if d0 >= 0.0 {
-            return None;
-        }
-        if g0 <= 0.0 {
-            return Some(0.0);
-        }
-        let (d_end, _) = dg(len);
-        let apex = if d_end > 0.0 {
-            let neg = |s: f64| {
-                let (a, b) = dg(s);
-                (-a, -b)
-            };
-            decreasing_root(&neg, 0.0, len, scale)
-        } else {
-            len
-        };
-        let (g_apex, _) = g(apex);
-        if g_apex < 0.0 {
-            Some(decreasing_root(g, 0.0, apex, scale))
-        } else {
-            None
-        }
+    if g0 <= 0.0 && d0 < 0.0 || g0 < 0.0 && d0 <= 0.0 && curv < 0 {
+        return Some(0.0); // already moving into the flank (rounding at a segment start)
+    }
+    if curv >= 0 && d0 >= 0.0 {
+        return None; // convex and not decreasing: it only moves away
+    }
+    let (g_end, d_end) = g(len);
+    if g_end < 0.0 {
+        let guess = quadratic_guess(g0, d0, dg(0.0).1);
+        return Some(decreasing_root(g, 0.0, len, guess, scale));
+    }
+    if curv < 0 || d_end <= 0.0 {
+        return None;
+    }
+    // Convex, positive at both ends, slope changing sign inside: test the minimum.
+    let neg = |s: f64| {
+        let (a, b) = dg(s);
+        (-a, -b)
+    };
+    let apex = decreasing_root(&neg, 0.0, len, f64::NAN, scale);
+    if g(apex).0 < 0.0 {
+        let guess = quadratic_guess(g0, d0, dg(0.0).1);
+        Some(decreasing_root(g, 0.0, apex, guess, scale))
     } else {
-        // Concave: increasing while g' > 0, then decreasing to the end.
-        let start = if d0 > 0.0 {
-            let (d_end, _) = dg(len);
-            if d_end >= 0.0 {
-                return None;
-            }
-            decreasing_root(dg, 0.0, len, scale)
-        } else {
-            if g0 <= 0.0 {
-                return Some(0.0);
-            }
-            0.0
-        };
-        let (g_end, _) = g(len);
-        if g_end < 0.0 {
-            Some(decreasing_root(g, start, len, scale))
-        } else {
-            None
-        }
+        None
     }
 }
 
@@ -318,21 +326,21 @@ mod tests {
     fn down_crossings_of_convex_and_concave_gaps_have_the_closed_form_roots() {
         // Convex, dipping 1e-12 below zero at s = 1: first root 1 − 1e-6.
         let (g, dg) = parabola(1.0, 1.0, -1e-12);
-        let r = first_down_crossing(&g, &dg, 1, 3.0, 1.0).unwrap();
+        let r = first_down_crossing(&g, &dg, g(0.0), 1, 3.0, 1.0).unwrap();
         assert!((r - (1.0 - 1e-6)).abs() < 1e-12, "{r}");
         // Convex, minimum 1e-12 above zero: no root, however close.
         let (g, dg) = parabola(1.0, 1.0, 1e-12);
-        assert_eq!(first_down_crossing(&g, &dg, 1, 3.0, 1.0), None);
+        assert_eq!(first_down_crossing(&g, &dg, g(0.0), 1, 3.0, 1.0), None);
         // Convex but the minimum lies beyond the interval end and the gap is still positive.
         let (g, dg) = parabola(1.0, 5.0, -1.0);
-        assert_eq!(first_down_crossing(&g, &dg, 1, 3.0, 1.0), None);
+        assert_eq!(first_down_crossing(&g, &dg, g(0.0), 1, 3.0, 1.0), None);
         // Concave, rising then falling through zero: root at p + √(q/|c|) = 1 + 2.
         let (g, dg) = parabola(-1.0, 1.0, 4.0);
-        let r = first_down_crossing(&g, &dg, -1, 5.0, 1.0).unwrap();
+        let r = first_down_crossing(&g, &dg, g(0.0), -1, 5.0, 1.0).unwrap();
         assert!((r - 3.0).abs() < 1e-12, "{r}");
         // Concave, still rising at the end: no root.
-        let (g, dg) = parabola(-1.0, 10.0, 4.0);
-        assert_eq!(first_down_crossing(&g, &dg, -1, 5.0, 1.0), None);
+        let (g, dg) = parabola(-1.0, 10.0, 200.0);
+        assert_eq!(first_down_crossing(&g, &dg, g(0.0), -1, 5.0, 1.0), None);
     }
 
     #[test]

@@ -332,14 +332,26 @@ impl<'a> Solver<'a> {
                     let f = &flight;
                     let scale = period;
                     let g0 = |s: f64| f.eval(s);
-                    let dg0 = |s: f64| (f.rate(s), f.accel(s));
+                    let dg0 = |s: f64| f.rate_accel(s);
                     let g1 = |s: f64| {
                         let (a, b) = f.eval(s);
                         (j - a, -b)
                     };
-                    let dg1 = |s: f64| (-f.rate(s), -f.accel(s));
-                    let hit0 = first_down_crossing(&g0, &dg0, sign, len, scale);
-                    let hit1 = first_down_crossing(&g1, &dg1, -sign, len, scale);
+                    let dg1 = |s: f64| {
+                        let (a, b) = f.rate_accel(s);
+                        (-a, -b)
+                    };
+                    // Skip a flank the gap cannot reach in this interval (rigorous bound).
+                    let hit0 = if z <= f.reach(-1.0, len) {
+                        first_down_crossing(&g0, &dg0, (z, zd), sign, len, scale)
+                    } else {
+                        None
+                    };
+                    let hit1 = if j - z <= f.reach(1.0, len) {
+                        first_down_crossing(&g1, &dg1, (j - z, -zd), -sign, len, scale)
+                    } else {
+                        None
+                    };
                     let hit = match (hit0, hit1) {
                         (Some(a), Some(b)) if b < a => Some((b, 1u8)),
                         (Some(a), _) => Some((a, 0u8)),
