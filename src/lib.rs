@@ -10,6 +10,7 @@
 //! - [`model`]: the physical parameters of an idler-gear pair and of the driver's excitation.
 //! - [`scenario`]: the JSON scenario format (INTERFACES.md), parsing and validation.
 //! - [`solver`]: the exact event-driven integrator (free flight, impacts, chatter, sticking).
+//! - [`noise`]: gearbox rattle noise, paper (11)–(13), over every idler and working speed.
 //! - [`analysis`]: post-processing of a run (stroboscopic sequence, period detection).
 //! - [`error`]: typed errors that name the offending field and its allowed range.
 //! - `chart`: every chart once, generic over plotters' `DrawingBackend`.
@@ -21,6 +22,7 @@ pub mod analysis;
 pub mod chart;
 pub mod error;
 pub mod model;
+pub mod noise;
 pub mod report;
 pub mod scenario;
 pub mod solver;

@@ -233,12 +233,12 @@ impl Flight<'_> {
         )
     }
 
-    /// A rigorous lower bound on the distance the gap can close over `[0, len]` towards flank 0
-    /// (`toward = −1`) or flank 1 (`toward = +1`): `max(0, ∓ż₀)·len + M len²/2` with
-    /// `M = F/m + R_d Σ H_k ω_k ≥ |z̈|`. A flank farther away than this cannot be reached.
+    /// A rigorous upper bound on how far the gap can move over `[0, len]` towards flank 0
+    /// (`toward = −1`) or flank 1 (`toward = +1`), m: `max(0, ∓ż₀)·len + M len²/2` with
+    /// `M = |F/m| + R_d Σ H_k ω_k ≥ |z̈|`. A flank farther away than this cannot be reached.
     #[inline]
     pub fn reach(&self, toward: f64, len: f64) -> f64 {
-        let m = self.drive.drag_acc + self.drive.acc_bound;
+        let m = self.drive.drag_acc.abs() + self.drive.acc_bound;
         (toward * self.zd0).max(0.0) * len + 0.5 * m * len * len
     }
 }

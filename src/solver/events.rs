@@ -38,7 +38,7 @@ impl ConvexityTable {
         let t = drive.period;
         let h = |tau: f64| drive.release_fn(tau);
         let mut roots = Vec::new();
-        if drive.acc_bound > 0.0 && drive.acc_bound >= drive.drag_acc {
+        if drive.acc_bound > 0.0 && drive.acc_bound >= drive.drag_acc.abs() {
             let m2 = drive.snap_bound;
             let min_w = 1e-13 * t;
             let max_order = drive

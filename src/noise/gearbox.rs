@@ -1,0 +1,175 @@
+//! The worst-case rattle noise of a gearbox, paper (11)–(13): in every working speed e each
+//! non-engaged idler is simulated, its level `l_p,i,e` computed from its largest impact-intensity
+//! magnitude over the recorded periods, the levels summed energetically into `l_psum,e`, and
+//! `Y_r = max_e l_psum,e`. Identical idler simulations (an idler on the output shaft sees the same
+//! drive in every speed) are computed once.
+
+use super::{energetic_sum, sound_pressure_level};
+use crate::error::Error;
+use crate::model::gearbox::Gearbox;
+use crate::scenario::Scenario;
+use crate::solver::simulate;
+use serde::Serialize;
+
+/// One rattling idler in one working speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct IdlerNoise {
+    /// Stage of the idler, 1-based.
+    pub stage: usize,
+    /// The stage's name.
+    pub name: String,
+    /// Largest impact-intensity magnitude over the recorded periods, N·s.
+    pub max_abs_intensity: f64,
+    /// Sound pressure level l_p of paper (11), dB.
+    pub level_db: f64,
+    /// Reported impacts per period.
+    pub impacts_per_period: f64,
+    /// Period n of the motion, `None` when not periodic.
+    pub period: Option<u32>,
+}
+
+/// One working speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SpeedNoise {
+    /// Working speed e, 1-based (stage e engaged).
+    pub speed: usize,
+    /// Output over input shaft speed, z_in,e / z_out,e.
+    pub ratio: f64,
+    /// Total level l_psum,e of paper (13), dB.
+    pub total_db: f64,
+    /// The rattling idlers (every stage but e).
+    pub idlers: Vec<IdlerNoise>,
+    /// Stage (1-based) of the loudest idler in this speed.
+    pub dominant_stage: usize,
+}
+
+/// The gearbox result.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GearboxNoise {
+    /// Per working speed.
+    pub speeds: Vec<SpeedNoise>,
+    /// Worst case Y_r of paper (12), dB.
+    pub worst_db: f64,
+    /// The working speed of the worst case, 1-based.
+    pub worst_speed: usize,
+    /// Distinct idler simulations run (after removing identical ones).
+    pub simulations: usize,
+}
+
+/// Evaluates the gearbox: every idler in every speed, with progress `(done, total)` after each
+/// distinct simulation (return `false` to cancel).
+pub fn evaluate_with(
+    g: &Gearbox,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<GearboxNoise, Error> {
+    let n = g.speeds();
+    // Distinct scenarios first.
+    let mut distinct: Vec<Scenario> = Vec::new();
+    let mut index = vec![vec![usize::MAX; n]; n]; // [e][i]
+    for e in 1..=n {
+        for i in (1..=n).filter(|&i| i != e) {
+            let s = g.idler_scenario(i, e);
+            let k = match distinct.iter().position(|d| *d == s) {
+                Some(k) => k,
+                None => {
+                    distinct.push(s);
+                    distinct.len() - 1
+                }
+            };
+            index[e - 1][i - 1] = k;
+        }
+    }
+    let mut results = Vec::with_capacity(distinct.len());
+    for (done, s) in distinct.iter().enumerate() {
+        let sim = simulate(s)?;
+        results.push(sim.summary);
+        if !progress(done + 1, distinct.len()) {
+            return Err(crate::error::SolverError::Cancelled { t: 0.0 }.into());
+        }
+    }
+    let mut speeds = Vec::with_capacity(n);
+    for e in 1..=n {
+        let idlers: Vec<IdlerNoise> = (1..=n)
+            .filter(|&i| i != e)
+            .map(|i| {
+                let sum = &results[index[e - 1][i - 1]];
+                IdlerNoise {
+                    stage: i,
+                    name: g.stages[i - 1].name.clone(),
+                    max_abs_intensity: sum.max_abs_intensity,
+                    level_db: sound_pressure_level(g.k, sum.max_abs_intensity, g.l_basic),
+                    impacts_per_period: sum.impacts_per_period,
+                    period: sum.period,
+                }
+            })
+            .collect();
+        let total_db = energetic_sum(idlers.iter().map(|i| i.level_db));
+        let dominant_stage = idlers
+            .iter()
+            .max_by(|a, b| a.level_db.total_cmp(&b.level_db))
+            .map_or(0, |i| i.stage);
+        speeds.push(SpeedNoise {
+            speed: e,
+            ratio: g.ratio(e),
+            total_db,
+            idlers,
+            dominant_stage,
+        });
+    }
+    let worst = speeds
+        .iter()
+        .max_by(|a, b| a.total_db.total_cmp(&b.total_db))
+        .expect("at least two speeds");
+    Ok(GearboxNoise {
+        worst_db: worst.total_db,
+        worst_speed: worst.speed,
+        simulations: distinct.len(),
+        speeds,
+    })
+}
+
+/// Evaluates the gearbox without progress reporting.
+pub fn evaluate(g: &Gearbox) -> Result<GearboxNoise, Error> {
+    evaluate_with(g, &mut |_, _| true)
+}
+
+/// The worst case for another k from an evaluated gearbox, dB: the impacts do not depend on k.
+pub fn worst_db_for_k(result: &GearboxNoise, k: f64, l_basic: f64) -> f64 {
+    result
+        .speeds
+        .iter()
+        .map(|s| {
+            energetic_sum(
+                s.idlers
+                    .iter()
+                    .map(|i| sound_pressure_level(k, i.max_abs_intensity, l_basic)),
+            )
+        })
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// The k (1/(N·s)) that puts the worst case at `target_db`, by bisection on the monotone
+/// `Y_r(k)`; `None` when the target is below `L_basic + 10 lg(n − 1)` (unreachable with k ≥ 0)
+/// or no idler impacts.
+pub fn calibrate_k(result: &GearboxNoise, l_basic: f64, target_db: f64) -> Option<f64> {
+    if worst_db_for_k(result, 0.0, l_basic) > target_db {
+        return None;
+    }
+    let mut hi = 1.0;
+    while worst_db_for_k(result, hi, l_basic) < target_db {
+        hi *= 2.0;
+        if hi > 1e30 {
+            return None;
+        }
+    }
+    let mut lo = 0.0;
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if worst_db_for_k(result, mid, l_basic) < target_db {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(0.5 * (lo + hi))
+}
