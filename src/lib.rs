@@ -22,6 +22,8 @@ pub mod model;
 pub mod report;
 pub mod scenario;
 pub mod solver;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 
 pub use error::{Error, Result};
 pub use scenario::Scenario;

@@ -1,2 +1,275 @@
 //! wasm tests of the pure JS API, run in Node by wasm-bindgen-test-runner (wasm32 only).
+//!
+//! They call the exported functions of `rattlelab::wasm` directly, as JavaScript would, and read
+//! the results back through `Reflect` and typed arrays. Charts are not drawn here: plotters
+//! measures text through the DOM, which Node lacks (see `browser.rs`).
 #![cfg(target_arch = "wasm32")]
+
+use js_sys::{Array, Float64Array, Reflect};
+use rattlelab::wasm::{
+    error_message, parse_scenario, preset, preset_names, simulate, simulate_series,
+    simulate_series_with_progress, simulate_with_progress, validate_scenario,
+};
+use serde_json::{json, Value};
+use std::cell::RefCell;
+use std::rc::Rc;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use wasm_bindgen_test::*;
+
+fn table1() -> String {
+    preset("table1").unwrap_or_else(|_| panic!("table1 preset"))
+}
+
+/// Table 1 with one field replaced (`path` like `pair.backlash`).
+fn table1_with(path: &str, value: Value) -> String {
+    let mut doc: Value = serde_json::from_str(&table1()).expect("preset is JSON");
+    let (obj, key) = path.split_once('.').expect("dotted path");
+    doc[obj][key] = value;
+    doc.to_string()
+}
+
+fn message(e: JsError) -> String {
+    let v: JsValue = e.into();
+    v.dyn_into::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .unwrap_or_else(|v| format!("not an Error: {v:?}"))
+}
+
+fn ok<T>(r: Result<T, JsError>) -> T {
+    r.unwrap_or_else(|e| panic!("unexpected error: {}", message(e)))
+}
+
+fn get(obj: &JsValue, key: &str) -> JsValue {
+    Reflect::get(obj, &JsValue::from_str(key)).expect("readable property")
+}
+
+fn num(obj: &JsValue, key: &str) -> f64 {
+    get(obj, key)
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} is not a number"))
+}
+
+fn floats(obj: &JsValue, key: &str) -> Vec<f64> {
+    get(obj, key)
+        .dyn_into::<Float64Array>()
+        .unwrap_or_else(|_| panic!("{key} is not a Float64Array"))
+        .to_vec()
+}
+
+#[wasm_bindgen_test]
+fn simulate_table1_reports_signed_impacts_and_a_summary() {
+    let report = ok(simulate(&table1()));
+    let impacts: Array = get(&report, "impacts").dyn_into().expect("impacts array");
+    assert!(impacts.length() > 100, "table1 rattles");
+    let mut flanks = [0u32; 2];
+    let mut max_abs: f64 = 0.0;
+    let mut last_t = f64::NEG_INFINITY;
+    for imp in impacts.iter() {
+        let (flank, intensity, t) = (num(&imp, "flank"), num(&imp, "intensity"), num(&imp, "t"));
+        match flank as u8 {
+            0 => assert!(
+                intensity > 0.0,
+                "flank 0 intensity {intensity} not positive"
+            ),
+            1 => assert!(
+                intensity < 0.0,
+                "flank 1 intensity {intensity} not negative"
+            ),
+            f => panic!("flank {f}"),
+        }
+        flanks[flank as usize] += 1;
+        assert!(
+            t >= 16.0 && t > last_t,
+            "impacts in the recorded window, in order"
+        );
+        last_t = t;
+        max_abs = max_abs.max(intensity.abs());
+    }
+    assert!(
+        flanks[0] > 0 && flanks[1] > 0,
+        "both flanks are hit: {flanks:?}"
+    );
+
+    let summary = get(&report, "summary");
+    let per_period = num(&summary, "impacts_per_period");
+    assert!((per_period - f64::from(impacts.length()) / 100.0).abs() < 1e-12);
+    assert_eq!(num(&summary, "max_abs_intensity"), max_abs);
+    let period = get(&summary, "period");
+    assert!(period.is_null() || period.as_f64().is_some_and(|n| n >= 1.0));
+    assert!(get(&report, "sticks").is_instance_of::<Array>());
+
+    // The boundary adds nothing: the same run natively-in-wasm gives the same impact count.
+    let sim = rattlelab::simulate(&parse_scenario(&table1()).expect("valid")).expect("runs");
+    assert_eq!(sim.impacts.len(), impacts.length() as usize);
+}
+
+#[wasm_bindgen_test]
+fn bad_scenarios_are_errors_naming_the_field() {
+    let cases = [
+        (table1_with("pair.backlash", json!(-1.0)), "pair.backlash"),
+        (
+            table1_with("pair.restitution", json!(2.0)),
+            "pair.restitution",
+        ),
+        (table1_with("pair.colour", json!("red")), "pair"),
+        (
+            table1_with("excitation.period", json!(0.0)),
+            "excitation.period",
+        ),
+        (table1_with("pair.mass", json!(0.35)), "pair.inertia"),
+    ];
+    for (doc, field) in cases {
+        let core = error_message(&parse_scenario(&doc).expect_err("invalid scenario"));
+        assert!(
+            core.starts_with(field),
+            "{core:?} does not start with {field}"
+        );
+        for (name, r) in [
+            ("validateScenario", validate_scenario(&doc).map(|_| ())),
+            ("simulate", simulate(&doc).map(|_| ())),
+            ("simulateSeries", simulate_series(&doc, 3, 100).map(|_| ())),
+        ] {
+            let msg = message(r.expect_err(name));
+            assert_eq!(msg, core, "{name} message");
+        }
+    }
+    let unknown =
+        error_message(&parse_scenario(&table1_with("pair.colour", json!(1))).unwrap_err());
+    assert!(unknown.contains("colour"), "unknown field named: {unknown}");
+    let range =
+        error_message(&parse_scenario(&table1_with("pair.backlash", json!(-1.0))).unwrap_err());
+    assert!(
+        range.contains("greater than 0 m"),
+        "allowed range in SI: {range}"
+    );
+    let syntax = message(simulate("{not json").expect_err("syntax"));
+    assert!(syntax.contains("line 1"), "syntax error located: {syntax}");
+}
+
+#[wasm_bindgen_test]
+fn validate_scenario_returns_the_normalised_document() {
+    let doc = ok(validate_scenario(&table1()));
+    let pair = get(&doc, "pair");
+    let mass = num(&pair, "mass");
+    assert!(
+        (mass - 0.000876 / (0.049975f64 * 0.049975)).abs() < 1e-12,
+        "mass {mass}"
+    );
+    assert_eq!(num(&pair, "drag_force"), 0.7);
+    assert!(get(&pair, "inertia").is_undefined(), "normalised to mass");
+    assert_eq!(num(&get(&doc, "run"), "record_periods"), 100.0);
+}
+
+#[wasm_bindgen_test]
+fn simulate_series_arrays_fit_together_and_stay_inside_the_backlash() {
+    let s = ok(simulate_series(&table1(), 3, 400));
+    let (t, x, y, yj) = (
+        floats(&s, "t"),
+        floats(&s, "x"),
+        floats(&s, "y"),
+        floats(&s, "yPlusBacklash"),
+    );
+    assert!(t.len() >= 3 * 400, "{} samples", t.len());
+    assert!(x.len() == t.len() && y.len() == t.len() && yj.len() == t.len());
+    let j = num(&s, "backlash");
+    assert_eq!(j, 0.0003);
+    for i in 0..t.len() {
+        assert!(
+            x[i] >= y[i] - 1e-12 && x[i] <= y[i] + j + 1e-12,
+            "x outside at {i}"
+        );
+        assert!((yj[i] - y[i] - j).abs() < 1e-15);
+        assert!(i == 0 || t[i] > t[i - 1], "t increasing at {i}");
+    }
+    let (t0, period) = (num(&s, "recordStart"), num(&s, "period"));
+    assert!((t[0] - t0).abs() < 1e-12 && (t[t.len() - 1] - (t0 + 3.0 * period)).abs() < 1e-9);
+
+    let (it, ix, iflank, ii) = (
+        floats(&s, "impactT"),
+        floats(&s, "impactX"),
+        floats(&s, "impactFlank"),
+        floats(&s, "impactIntensity"),
+    );
+    assert!(!it.is_empty());
+    assert!(ix.len() == it.len() && iflank.len() == it.len() && ii.len() == it.len());
+    for k in 0..it.len() {
+        assert!(it[k] >= t[0] && it[k] <= t[t.len() - 1]);
+        match iflank[k] {
+            0.0 => assert!(ii[k] > 0.0),
+            1.0 => assert!(ii[k] < 0.0),
+            f => panic!("flank {f}"),
+        }
+    }
+    let summary = get(&s, "summary");
+    assert!(num(&summary, "impacts_per_period") > 0.0);
+    assert!(num(&s, "impactCount") >= it.len() as f64);
+    assert!(num(&s, "stickCount") >= 0.0);
+    assert_eq!(num(&s, "periodsShown"), 3.0);
+
+    let e = message(simulate_series(&table1(), 0, 400).expect_err("0 periods"));
+    assert!(e.starts_with("periods must be"), "{e}");
+    let e = message(simulate_series(&table1(), 3, 1).expect_err("1 sample"));
+    assert!(e.starts_with("samples per period"), "{e}");
+}
+
+/// The `(done, total)` pairs a progress callback saw.
+type Calls = Rc<RefCell<Vec<(f64, f64)>>>;
+
+/// A JS progress callback type as the tests build it.
+type ProgressClosure = Closure<dyn FnMut(f64, f64) -> JsValue>;
+
+/// A JS `(done, total) => …` callback recording its calls; `answer(done, total)` is returned.
+fn recorder(answer: impl Fn(f64, f64) -> JsValue + 'static) -> (ProgressClosure, Calls) {
+    let calls = Rc::new(RefCell::new(Vec::new()));
+    let seen = calls.clone();
+    let cb = Closure::new(move |done: f64, total: f64| {
+        seen.borrow_mut().push((done, total));
+        answer(done, total)
+    });
+    (cb, calls)
+}
+
+#[wasm_bindgen_test]
+fn progress_is_reported_and_false_cancels() {
+    let (cb, calls) = recorder(|_, _| JsValue::UNDEFINED);
+    let report = ok(simulate_with_progress(
+        &table1(),
+        cb.as_ref().unchecked_ref(),
+    ));
+    assert!(get(&report, "summary").is_object());
+    let calls = calls.borrow();
+    assert!(
+        calls.len() >= 10 && calls.len() <= 102,
+        "{} calls",
+        calls.len()
+    );
+    assert_eq!(*calls.last().expect("called"), (300.0, 300.0));
+    assert!(calls.windows(2).all(|w| w[1].0 > w[0].0));
+
+    let (cb, calls) = recorder(|done, _| JsValue::from_bool(done < 60.0));
+    let e = message(
+        simulate_series_with_progress(&table1(), 3, 100, cb.as_ref().unchecked_ref())
+            .expect_err("cancelled"),
+    );
+    assert!(e.contains("cancelled"), "{e}");
+    assert!(calls.borrow().iter().all(|c| c.0 <= 60.0));
+
+    let thrower = js_sys::Function::new_with_args("done, total", "throw new Error('stop here')");
+    let e = message(simulate_with_progress(&table1(), &thrower).expect_err("threw"));
+    assert_eq!(e, "the progress callback threw: stop here");
+}
+
+#[wasm_bindgen_test]
+fn presets_and_drawing_without_a_document() {
+    assert!(preset_names().iter().any(|n| n == "table1"));
+    let e = message(preset("nope").expect_err("unknown preset"));
+    assert!(e.contains("nope") && e.contains("table1"), "{e}");
+    // Node has no document: drawing must be an error, not a trap.
+    let series = ok(simulate_series(&table1(), 1, 50));
+    let not_a_canvas: web_sys::HtmlCanvasElement = js_sys::Object::new().unchecked_into();
+    let e = message(
+        rattlelab::wasm::draw_time_response_js(not_a_canvas, series).expect_err("no document"),
+    );
+    assert!(e.contains("document"), "{e}");
+}

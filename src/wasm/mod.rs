@@ -1,0 +1,273 @@
+//! The JavaScript boundary (wasm32 only): the one module that imports `wasm_bindgen`, `js_sys`
+//! and `web_sys`. It wraps the core; the core knows nothing of it.
+//!
+//! Scenarios go in as JSON text in SI units (INTERFACES.md). Reports come out as plain objects
+//! (serde-wasm-bindgen, JSON-compatible: `None` is `null`); time series come out as
+//! `Float64Array`s so they cross `postMessage` from a worker by structured clone.
+//!
+//! ## Errors
+//! Every export returns `Result<_, JsError>`, so JavaScript sees a thrown `Error` whose
+//! `message` is the core's message. For a parameter error the message **begins with the scenario
+//! path of the offending field** (`pair.backlash must be greater than 0 m (got -0.001)`,
+//! `pair.inertia: give either pair.mass or pair.inertia, not both`); the path is the text before
+//! the first space or `": "`. No export panics on bad input.
+//!
+//! ## Exports (JavaScript names)
+//! `validateScenario`, `simulate`, `simulateWithProgress`, `simulateSeries`,
+//! `simulateSeriesWithProgress`, `preset`, `presetNames`, `drawTimeResponse`.
+
+mod series;
+
+use crate::chart::{draw_time_response, ChartError, TimeResponse};
+use crate::error::{Error, SolverError};
+use crate::report::SimulationReport;
+use crate::scenario::{self, Scenario};
+use crate::solver::{simulate_with, Options, Simulation};
+use plotters::prelude::IntoDrawingArea;
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+/// How many progress calls a run makes at most (besides the last one).
+const PROGRESS_CALLS: u64 = 100;
+
+/// The message JavaScript sees for a core error: the core's `Display`, prefixed by the field path
+/// when a parameter error's message would not already start with it.
+pub fn error_message(e: &Error) -> String {
+    let text = e.to_string();
+    match e {
+        Error::Param(p) => {
+            let field = p.field();
+            if text.starts_with(field) {
+                text
+            } else {
+                format!("{field}: {text}")
+            }
+        }
+        Error::Solver(_) => text,
+    }
+}
+
+fn js_error(e: &Error) -> JsError {
+    JsError::new(&error_message(e))
+}
+
+fn chart_error(e: &ChartError) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| JsError::new(&format!("cannot convert the result to JavaScript: {e}")))
+}
+
+/// Parses and validates a scenario; the core error names the field.
+pub fn parse_scenario(json: &str) -> Result<Scenario, Error> {
+    Ok(Scenario::from_json(json)?)
+}
+
+/// Runs `s` with dense output, calling `progress(done, total)` (periods) about
+/// [`PROGRESS_CALLS`] times; `progress` returning `false` cancels the run.
+fn run(
+    s: &Scenario,
+    keep_trajectory: bool,
+    progress: &mut dyn FnMut(u64, u64) -> bool,
+) -> Result<Simulation, Error> {
+    let opts = Options {
+        keep_trajectory,
+        keep_transient: false,
+    };
+    let mut every = 0;
+    simulate_with(s, opts, &mut |done, total| {
+        if every == 0 {
+            every = (total / PROGRESS_CALLS).max(1);
+        }
+        if done % every == 0 || done == total {
+            progress(done, total)
+        } else {
+            true
+        }
+    })
+}
+
+/// Adapts a JavaScript `(done, total) => boolean | undefined` callback: `false` cancels, a thrown
+/// exception cancels and is reported in the error message.
+fn js_progress(callback: &js_sys::Function) -> (impl FnMut(u64, u64) -> bool + '_, ThrownSlot) {
+    let thrown = ThrownSlot::default();
+    let slot = thrown.clone();
+    let f = move |done: u64, total: u64| match callback.call2(
+        &JsValue::NULL,
+        &JsValue::from_f64(done as f64),
+        &JsValue::from_f64(total as f64),
+    ) {
+        Ok(v) => v.as_bool() != Some(false),
+        Err(exception) => {
+            slot.set(&exception);
+            false
+        }
+    };
+    (f, thrown)
+}
+
+/// Holds the text of an exception thrown by a progress callback.
+#[derive(Clone, Default)]
+struct ThrownSlot(std::rc::Rc<std::cell::RefCell<Option<String>>>);
+
+impl ThrownSlot {
+    fn set(&self, exception: &JsValue) {
+        let text = exception
+            .dyn_ref::<js_sys::Error>()
+            .map(|e| String::from(e.message()))
+            .or_else(|| exception.as_string())
+            .unwrap_or_else(|| "a non-Error value".into());
+        *self.0.borrow_mut() = Some(text);
+    }
+
+    /// The error to report: the callback's exception if it threw, the core error otherwise.
+    fn error(&self, e: &Error) -> JsError {
+        match (&*self.0.borrow(), e) {
+            (Some(text), Error::Solver(SolverError::Cancelled { .. })) => {
+                JsError::new(&format!("the progress callback threw: {text}"))
+            }
+            _ => js_error(e),
+        }
+    }
+}
+
+/// The scenario in normalised form (`mass` and `drag_force`, every run setting spelled out, SI
+/// units) as a plain object, or an error whose message starts with the bad field's path.
+#[wasm_bindgen(js_name = validateScenario)]
+pub fn validate_scenario(json: &str) -> Result<JsValue, JsError> {
+    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+    to_js(&s.to_file())
+}
+
+/// Runs a scenario: `{ impacts, sticks, summary }` exactly as INTERFACES.md (SI units: s, m, N·s,
+/// m/s; `summary.period` is `null` when not periodic).
+#[wasm_bindgen]
+pub fn simulate(json: &str) -> Result<JsValue, JsError> {
+    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+    let sim = run(&s, false, &mut |_, _| true).map_err(|e| js_error(&e))?;
+    to_js(&SimulationReport::from(&sim))
+}
+
+/// `simulate` with `onProgress(done, total)` called with periods done and in all, about 100
+/// times per run; returning `false` (or throwing) cancels the run with an error.
+#[wasm_bindgen(js_name = simulateWithProgress)]
+pub fn simulate_with_progress(
+    json: &str,
+    on_progress: &js_sys::Function,
+) -> Result<JsValue, JsError> {
+    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+    let (mut progress, thrown) = js_progress(on_progress);
+    let sim = run(&s, false, &mut progress).map_err(|e| thrown.error(&e))?;
+    to_js(&SimulationReport::from(&sim))
+}
+
+/// Runs a scenario and samples the first `periods` recorded periods (clamped to
+/// `run.record_periods`) at `samples_per_period` points each from the exact dense output.
+///
+/// Returns `{ t, x, y, yPlusBacklash, impactT, impactX, impactFlank, impactIntensity }` as
+/// `Float64Array`s (s, m, m, m; s, m, 0/1, N·s; impacts only inside the sampled window) plus
+/// `summary` (INTERFACES.md, over the whole recorded window), `stickCount`, `impactCount`
+/// (whole window), `backlash` (m), `period` (s), `periodsShown` and `recordStart` (s).
+#[wasm_bindgen(js_name = simulateSeries)]
+pub fn simulate_series(
+    json: &str,
+    periods: u32,
+    samples_per_period: u32,
+) -> Result<JsValue, JsError> {
+    series_impl(json, periods, samples_per_period, &mut |_, _| true, None)
+}
+
+/// `simulateSeries` with a progress callback `onProgress(done, total)`, as for
+/// `simulateWithProgress`.
+#[wasm_bindgen(js_name = simulateSeriesWithProgress)]
+pub fn simulate_series_with_progress(
+    json: &str,
+    periods: u32,
+    samples_per_period: u32,
+    on_progress: &js_sys::Function,
+) -> Result<JsValue, JsError> {
+    let (mut progress, thrown) = js_progress(on_progress);
+    series_impl(
+        json,
+        periods,
+        samples_per_period,
+        &mut progress,
+        Some(&thrown),
+    )
+}
+
+fn series_impl(
+    json: &str,
+    periods: u32,
+    samples_per_period: u32,
+    progress: &mut dyn FnMut(u64, u64) -> bool,
+    thrown: Option<&ThrownSlot>,
+) -> Result<JsValue, JsError> {
+    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+    // Check the chart arguments before spending time on the run.
+    if periods == 0 {
+        return Err(chart_error(&ChartError::Periods {
+            periods,
+            max: s.run.record_periods,
+        }));
+    }
+    let sim = run(&s, true, progress).map_err(|e| match thrown {
+        Some(t) => t.error(&e),
+        None => js_error(&e),
+    })?;
+    let data = TimeResponse::from_simulation(&s, &sim, periods, samples_per_period)
+        .map_err(|e| chart_error(&e))?;
+    series::to_object(&s, &sim, &data, periods.min(s.run.record_periods))
+}
+
+/// The scenario document (JSON text, SI units) of a preset by name (`table1`, ...).
+#[wasm_bindgen]
+pub fn preset(name: &str) -> Result<String, JsError> {
+    scenario::preset(name).map(str::to_string).ok_or_else(|| {
+        let known: Vec<&str> = scenario::PRESETS.iter().map(|(n, _)| *n).collect();
+        JsError::new(&format!(
+            "unknown preset `{name}`; known presets: {}",
+            known.join(", ")
+        ))
+    })
+}
+
+/// The names of the shipped presets, as an array of strings.
+#[wasm_bindgen(js_name = presetNames)]
+pub fn preset_names() -> Vec<String> {
+    scenario::PRESETS
+        .iter()
+        .map(|(n, _)| (*n).to_string())
+        .collect()
+}
+
+/// Draws the time-response chart on `canvas` (its full pixel size) from an object returned by
+/// `simulateSeries` (also after a `postMessage` round trip). Must run where a document with a
+/// `<body>` exists (plotters measures text through the DOM): the page's main thread.
+#[wasm_bindgen(js_name = drawTimeResponse)]
+pub fn draw_time_response_js(
+    canvas: web_sys::HtmlCanvasElement,
+    series: JsValue,
+) -> Result<(), JsError> {
+    let has_body = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.body())
+        .is_some();
+    if !has_body {
+        return Err(JsError::new(
+            "drawTimeResponse needs a document with a <body> to measure text: \
+             call it on the page's main thread, not in a worker or Node",
+        ));
+    }
+    let data = series::from_object(&series).map_err(|e| chart_error(&e))?;
+    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| {
+        JsError::new("drawTimeResponse: the canvas has no 2d context (is it used for WebGL?)")
+    })?;
+    let root = backend.into_drawing_area();
+    draw_time_response(&root, &data).map_err(|e| chart_error(&e))?;
+    root.present()
+        .map_err(|e| chart_error(&ChartError::Backend(e.to_string())))
+}
