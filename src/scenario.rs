@@ -356,6 +356,12 @@ impl Scenario {
 /// The presets shipped under `scenarios/`, by name.
 pub const PRESETS: &[(&str, &str)] = &[("table1", include_str!("../scenarios/table1.json"))];
 
+/// The gearbox presets shipped under `scenarios/`, by name.
+pub const GEARBOX_PRESETS: &[(&str, &str)] = &[(
+    "table2-gearbox",
+    include_str!("../scenarios/table2-gearbox.json"),
+)];
+
 /// The scenario document of a preset by name (`table1`, ...), or `None`.
 pub fn preset(name: &str) -> Option<&'static str> {
     PRESETS.iter().find(|(n, _)| *n == name).map(|(_, s)| *s)

@@ -144,3 +144,60 @@ fn a_spent_event_budget_exits_1_with_a_message() {
         .contains("run.max_events"));
     assert!(out.stdout.is_empty());
 }
+
+#[test]
+fn gearbox_prints_totals_per_speed_and_the_worst_case() {
+    let path = format!(
+        "{}/scenarios/table2-gearbox.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = rattlelab(&["gearbox", &path], None);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let speeds = v["speeds"].as_array().unwrap();
+    assert_eq!(speeds.len(), 5);
+    let max = speeds
+        .iter()
+        .map(|s| s["total_db"].as_f64().unwrap())
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert_eq!(v["worst_db"].as_f64().unwrap(), max);
+    assert_eq!(v["l_basic"].as_f64().unwrap(), 70.0);
+
+    let out = rattlelab(&["gearbox", &path, "--csv"], None);
+    let csv = String::from_utf8(out.stdout).unwrap();
+    assert!(csv.starts_with("speed,ratio,total_dB,stage,name,max_abs_intensity_Ns,level_dB"));
+    assert_eq!(csv.lines().count(), 1 + 5 * 4);
+
+    // Calibration reproduces the preset's k to the target.
+    let out = rattlelab(&["gearbox", &path, "--calibrate-k", "80"], None);
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!((v["worst_db"].as_f64().unwrap() - 80.0).abs() < 1e-9);
+    assert_eq!(v["calibration"]["target_db"].as_f64().unwrap(), 80.0);
+
+    let bad = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("\"backlash\": 0.0002", "\"backlash\": 0");
+    let out = rattlelab(&["gearbox", "-"], Some(&bad));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("stages[0].backlash"));
+}
+
+#[test]
+fn an_unreachable_calibration_target_is_explained() {
+    // With k = 0 every idler is at L_basic: 70 + 10 lg 4 = 76.02 dB is the floor for 5 speeds.
+    let path = format!(
+        "{}/scenarios/table2-gearbox.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = rattlelab(&["gearbox", &path, "--calibrate-k", "75"], None);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("76.02 dB with k = 0"));
+}

@@ -5,6 +5,10 @@
 
 use clap::{Parser, Subcommand};
 use rattlelab::error::{Error, ParamError};
+use rattlelab::model::gearbox::Gearbox;
+use rattlelab::noise::gearbox::{
+    calibrate_k as calibrate_k_for, evaluate, worst_db_for_k, GearboxNoise,
+};
 use rattlelab::report::SimulationReport;
 use rattlelab::scenario::{self, Scenario};
 use std::io::Write;
@@ -32,7 +36,19 @@ enum Command {
         #[arg(long)]
         csv: bool,
     },
-    /// Print a preset scenario shipped with the tool (`table1`, ...).
+    /// Rattle noise of a gearbox: every idler in every working speed, the per-speed totals and
+    /// the worst case (paper (11)-(13)), as JSON.
+    Gearbox {
+        /// Gearbox file (JSON, SI units; `-` reads standard input).
+        gearbox: PathBuf,
+        /// Print one row per speed and idler as CSV (units in the header) instead of JSON.
+        #[arg(long)]
+        csv: bool,
+        /// Compute the k that puts the worst-case total at this level (dB) and report with it.
+        #[arg(long, value_name = "DB")]
+        calibrate_k: Option<f64>,
+    },
+    /// Print a preset scenario or gearbox shipped with the tool (`table1`, `table2-gearbox`, ...).
     Preset {
         /// Preset name; `list` prints the names.
         name: String,
@@ -106,24 +122,52 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 serde_json::to_string_pretty(&report).expect("report serialises") + "\n"
             })
         }
-        Command::Preset { name } => {
-            if name == "list" {
-                return Ok(scenario::PRESETS
-                    .iter()
-                    .map(|(n, _)| format!("{n}\n"))
-                    .collect());
+        Command::Gearbox {
+            gearbox,
+            csv,
+            calibrate_k,
+        } => {
+            let mut g = Gearbox::from_json(&read_input(&gearbox)?)?;
+            let mut result = evaluate(&g)?;
+            let mut calibration = None;
+            if let Some(target) = calibrate_k {
+                let k = calibrate_k_for(&result, g.l_basic, target).ok_or_else(|| Failure {
+                    code: 2,
+                    message: format!(
+                        "--calibrate-k {target}: no k ≥ 0 reaches {target} dB (the worst case is \
+                         {:.2} dB with k = 0, or no idler impacts)",
+                        worst_db_for_k(&result, 0.0, g.l_basic)
+                    ),
+                })?;
+                g.k = k;
+                result = evaluate(&g)?;
+                calibration = Some(serde_json::json!({ "k": k, "target_db": target }));
             }
-            scenario::preset(&name)
-                .map(str::to_string)
+            if csv {
+                return Ok(gearbox_csv(&result));
+            }
+            let mut v = serde_json::to_value(&result).expect("result serialises");
+            v["k"] = serde_json::json!(g.k);
+            v["l_basic"] = serde_json::json!(g.l_basic);
+            if let Some(c) = calibration {
+                v["calibration"] = c;
+            }
+            Ok(serde_json::to_string_pretty(&v).expect("serialises") + "\n")
+        }
+        Command::Preset { name } => {
+            let all = scenario::PRESETS.iter().chain(scenario::GEARBOX_PRESETS);
+            if name == "list" {
+                return Ok(all.map(|(n, _)| format!("{n}\n")).collect());
+            }
+            let names: Vec<&str> = all.clone().map(|(n, _)| *n).collect();
+            all.clone()
+                .find(|(n, _)| *n == name)
+                .map(|(_, text)| text.to_string())
                 .ok_or_else(|| Failure {
                     code: 2,
                     message: format!(
                         "unknown preset `{name}`; known presets: {}",
-                        scenario::PRESETS
-                            .iter()
-                            .map(|(n, _)| *n)
-                            .collect::<Vec<_>>()
-                            .join(", ")
+                        names.join(", ")
                     ),
                 })
         }
@@ -143,6 +187,30 @@ fn run(cli: Cli) -> Result<String, Failure> {
             Ok(String::new())
         }
     }
+}
+
+/// One row per working speed and rattling idler.
+fn gearbox_csv(r: &GearboxNoise) -> String {
+    let mut out = String::from(
+        "speed,ratio,total_dB,stage,name,max_abs_intensity_Ns,level_dB,impacts_per_period,period\n",
+    );
+    for s in &r.speeds {
+        for i in &s.idlers {
+            out.push_str(&format!(
+                "{},{},{},{},{},{},{},{},{}\n",
+                s.speed,
+                s.ratio,
+                s.total_db,
+                i.stage,
+                i.name,
+                i.max_abs_intensity,
+                i.level_db,
+                i.impacts_per_period,
+                i.period.map_or(String::new(), |p| p.to_string())
+            ));
+        }
+    }
+    out
 }
 
 fn main() -> ExitCode {

@@ -290,14 +290,20 @@ impl GearboxFile {
                 self.center_distance
                     .map(|a| a * f64::from(z) / f64::from(zf + zi))
             };
-            let rf = st.fixed_radius.or(split(zf)).ok_or_else(|| ParamError::Missing {
-                field: p("fixed_radius"),
-                reason: " (or center_distance)".into(),
-            })?;
-            let ri = st.idler_radius.or(split(zi)).ok_or_else(|| ParamError::Missing {
-                field: p("idler_radius"),
-                reason: " (or center_distance)".into(),
-            })?;
+            let rf = st
+                .fixed_radius
+                .or(split(zf))
+                .ok_or_else(|| ParamError::Missing {
+                    field: p("fixed_radius"),
+                    reason: " (or center_distance)".into(),
+                })?;
+            let ri = st
+                .idler_radius
+                .or(split(zi))
+                .ok_or_else(|| ParamError::Missing {
+                    field: p("idler_radius"),
+                    reason: " (or center_distance)".into(),
+                })?;
             positive(&p("fixed_radius"), rf, "m")?;
             positive(&p("idler_radius"), ri, "m")?;
             let mass = match (st.mass, st.inertia) {
@@ -341,7 +347,10 @@ impl GearboxFile {
                 }
                 for (e, v) in by.iter().enumerate() {
                     match v {
-                        Some(v) => drag_by_speed[e] = finite(&format!("{}[{e}]", p("drag_force_by_speed")), *v)?,
+                        Some(v) => {
+                            drag_by_speed[e] =
+                                finite(&format!("{}[{e}]", p("drag_force_by_speed")), *v)?
+                        }
                         None if e != i => {
                             return Err(ParamError::Missing {
                                 field: format!("{}[{e}]", p("drag_force_by_speed")),
@@ -401,7 +410,9 @@ impl GearboxFile {
             return Err(ParamError::OutOfRange {
                 field: "run.initial".into(),
                 value: f64::NAN,
-                allowed: "not given: every idler starts at rest on the flank its drag presses it onto".into(),
+                allowed:
+                    "not given: every idler starts at rest on the flank its drag presses it onto"
+                        .into(),
             });
         }
         // Run settings through the scenario path (defaults and limits shared); the chatter speed
