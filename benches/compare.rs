@@ -10,7 +10,8 @@
 //!    the same wall clock in the same process; the median of repeated runs.
 //! 2. Accuracy of the fixed-step method: its impact times over the first three periods from rest
 //!    against the solver's, matched one by one, at steps 1e-5 … 1e-8 s. Their differences shrink
-//!    in proportion to the step (first-order convergence towards the solver's times).
+//!    in proportion to the step (first-order convergence towards the solver's times); each
+//!    step size is also timed on those three periods.
 //! 3. Accuracy of the solver itself, independently of any integrator: impacts with a closed
 //!    form. The flight from `(z₀, ż₀)` is `z(t) = z₀ + ż₀t − (F/m)t²/2 − (y(t) − y(0) − ẏ(0)t)`,
 //!    so choosing an impact time `t*`, a flank and `z₀` fixes `ż₀` such that the gap reaches
@@ -173,14 +174,18 @@ fn main() {
     let mut convergence = Vec::new();
     for dt in [1e-5, 1e-6, 1e-7, 1e-8] {
         let run = fixed_step::simulate(&short, dt);
+        let rate = periods_per_second(scenarios::periods(&short), 1, 0.5, || {
+            black_box(fixed_step::simulate(black_box(&short), dt));
+        });
         let e = matching::compare(&reference.impacts, &run.impacts);
         println!(
             "fixed step {dt:.0e} s, first 3 periods: {}/{} impacts matched (it found {}), \
-             max |dt| {:.3e} s, median {:.3e} s",
+             max |dt| {:.3e} s, median {:.3e} s, {rate:.1} periods/s",
             e.matched, e.reference, e.compared, e.max_abs, e.median_abs
         );
         let mut v = errors_json(&e);
         v["dt_s"] = json!(dt);
+        v["periods_per_s"] = json!(rate);
         convergence.push(v);
     }
 

@@ -1,2 +1,82 @@
-//! Criterion benchmarks of the solver (placeholder until the benchmark suite lands).
-fn main() {}
+//! Criterion benchmarks of the event-driven solver: simulated excitation periods per second.
+//!
+//! Two groups, both reporting throughput as periods (`Throughput::Elements`):
+//! - `quick`: the Table 1 preset as shipped (200 transient + 100 recorded periods) and Table 1
+//!   over 10,000 periods (9,999 transient + 1 recorded: the solver alone, no report), few
+//!   samples, for routine use: `cargo bench --bench solver -- quick/` (about ten seconds).
+//! - `full`: the same two with more samples, the preset with dense output kept, and the paper's
+//!   fixed-step method at 1e-6 s over three periods for scale:
+//!   `cargo bench --bench solver -- full/`.
+//!
+//! `scripts/bench.sh` reads the `quick` estimates from `target/criterion/` for BENCHMARKS.md.
+
+#[path = "baseline/mod.rs"]
+mod baseline;
+
+use baseline::{fixed_step, scenarios};
+use criterion::{criterion_group, criterion_main, BenchmarkGroup, Criterion, Throughput};
+use rattlelab::solver::{simulate_with, Options};
+use rattlelab::Scenario;
+use std::hint::black_box;
+use std::time::Duration;
+
+fn bench_simulate(
+    g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    id: &str,
+    s: &Scenario,
+) {
+    g.throughput(Throughput::Elements(scenarios::periods(s)));
+    g.bench_function(id, |b| {
+        b.iter(|| rattlelab::simulate(black_box(s)).expect("the benchmark scenario runs"))
+    });
+}
+
+fn quick(c: &mut Criterion) {
+    let mut g = c.benchmark_group("quick");
+    g.sample_size(20)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(3));
+    bench_simulate(&mut g, "table1_preset", &scenarios::table1());
+    g.sample_size(10);
+    bench_simulate(
+        &mut g,
+        "table1_10k_periods",
+        &scenarios::table1_periods(9_999, 1),
+    );
+    g.finish();
+}
+
+fn full(c: &mut Criterion) {
+    let mut g = c.benchmark_group("full");
+    g.sample_size(50).measurement_time(Duration::from_secs(10));
+    bench_simulate(&mut g, "table1_preset", &scenarios::table1());
+    bench_simulate(
+        &mut g,
+        "table1_10k_periods",
+        &scenarios::table1_periods(9_999, 1),
+    );
+
+    let preset = scenarios::table1();
+    g.throughput(Throughput::Elements(scenarios::periods(&preset)));
+    g.bench_function("table1_preset_dense_output", |b| {
+        let opts = Options {
+            keep_trajectory: true,
+            keep_transient: false,
+        };
+        b.iter(|| {
+            simulate_with(black_box(&preset), opts, &mut |_, _| true)
+                .expect("the benchmark scenario runs")
+        })
+    });
+
+    let short = scenarios::table1_periods(0, 3);
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(scenarios::periods(&short)));
+    g.bench_function("fixed_step_1e-6s_3_periods", |b| {
+        b.iter(|| fixed_step::simulate(black_box(&short), 1e-6))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, quick, full);
+criterion_main!(benches);

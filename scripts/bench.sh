@@ -1,0 +1,173 @@
+#!/usr/bin/env bash
+# Runs the whole benchmark suite and prints one markdown table (the one in BENCHMARKS.md):
+#   1. native: criterion `quick` group (benches/solver.rs), Table 1 preset and 10,000 periods
+#   2. the paper's fixed-step method at 1e-6 s: speed ratio, impact-time errors, convergence,
+#      and the solver against closed-form impact times (benches/compare.rs)
+#   3. scipy solve_ivp (DOP853, rtol 1e-10, atol 1e-13) on Table 1 (benches/scipy_solve_ivp.py)
+#   4. the wasm build in Node (benches/wasm_node.mjs)
+# Results go to target/bench-results/ (*.json, table.md, and the logs of each step).
+#
+# Needs: cargo; python3 (numpy and scipy are installed into target/bench-venv on first use);
+# node; for wasm the wasm32-unknown-unknown target and a matching wasm-bindgen CLI.
+#
+# Environment:
+#   BENCH_WASM_PKG=path   the Node package to time (default pkg/node/rattlelab.js; when it is
+#                         missing, scripts/build-web.sh builds it, or, without that script,
+#                         cargo + wasm-bindgen --target nodejs do)
+#   BENCH_SKIP_WASM=1     skip the wasm step (the table says so)
+#   BENCH_SCIPY_PERIODS=N periods timed with solve_ivp (default 20)
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+out="$root/target/bench-results"
+mkdir -p "$out"
+rm -f "$out"/{compare,scipy,wasm}.json "$out/table.md"
+cp /proc/loadavg "$out/loadavg" 2>/dev/null || echo "? ? ?" > "$out/loadavg"
+step() { printf '==> %s\n' "$*" >&2; }
+
+step "cargo build --release (the CLI: reference impacts for scipy and wasm)"
+cargo build --release >&2
+
+step "criterion quick group (cargo bench --bench solver -- quick/)"
+cargo bench --bench solver -- quick/ 2>&1 | tee "$out/criterion-quick.log" >&2
+
+step "fixed-step baseline and accuracy (cargo bench --bench compare)"
+BENCH_RESULTS_DIR="$out" cargo bench --bench compare 2>&1 | tee "$out/compare.log" >&2
+
+venv="$root/target/bench-venv"
+if ! "$venv/bin/python" -c 'import numpy, scipy' 2>/dev/null; then
+    step "installing numpy and scipy into ${venv#"$root"/}"
+    python3 -m venv "$venv"
+    "$venv/bin/pip" install --quiet numpy scipy >&2
+fi
+step "scipy solve_ivp (benches/scipy_solve_ivp.py)"
+"$venv/bin/python" benches/scipy_solve_ivp.py --periods "${BENCH_SCIPY_PERIODS:-20}" \
+    --cli target/release/rattlelab --out "$out/scipy.json" 2>&1 | tee "$out/scipy.log" >&2
+
+if [[ "${BENCH_SKIP_WASM:-0}" != "1" ]]; then
+    pkg="${BENCH_WASM_PKG:-pkg/node/rattlelab.js}"
+    if [[ ! -f "$pkg" ]]; then
+        if [[ -x scripts/build-web.sh ]]; then
+            step "building the Node package with scripts/build-web.sh"
+            scripts/build-web.sh >&2
+        else
+            step "building the Node package with cargo + wasm-bindgen --target nodejs"
+            cargo build --release --lib --target wasm32-unknown-unknown >&2
+            wasm-bindgen --target nodejs --out-dir "$(dirname "$pkg")" \
+                target/wasm32-unknown-unknown/release/rattlelab.wasm >&2
+        fi
+    fi
+    step "wasm in Node (benches/wasm_node.mjs --pkg $pkg)"
+    node benches/wasm_node.mjs --pkg "$pkg" --cli target/release/rattlelab \
+        --out "$out/wasm.json" 2>&1 | tee "$out/wasm.log" >&2
+fi
+
+step "table"
+python3 - "$out" <<'PY' | tee "$out/table.md"
+import json, os, platform, subprocess, sys
+
+out = sys.argv[1]
+
+def load(name):
+    path = os.path.join(out, name)
+    return json.load(open(path)) if os.path.exists(path) else None
+
+def criterion_rate(group, bench):
+    """Periods per second from criterion's mean time and its throughput (periods)."""
+    base = os.path.join("target", "criterion", group, bench, "new")
+    est = json.load(open(os.path.join(base, "estimates.json")))
+    bench_meta = json.load(open(os.path.join(base, "benchmark.json")))
+    periods = bench_meta["throughput"]["Elements"]
+    return periods / (est["mean"]["point_estimate"] * 1e-9), est["mean"]["point_estimate"] * 1e-6
+
+def sh(cmd):
+    try:
+        return subprocess.run(cmd, shell=True, capture_output=True, text=True).stdout.strip()
+    except OSError:
+        return "?"
+
+def rate(x):
+    return f"{x:,.0f}" if x >= 100 else f"{x:,.1f}"
+
+def ratio(x):
+    return f"{x:,.0f}×" if x >= 10 else f"{x:.2f}×"
+
+def yes(ok):
+    return "**met**" if ok else "**not met**"
+
+cmp_ = load("compare.json")
+sp = load("scipy.json")
+wa = load("wasm.json")
+native, native_ms = criterion_rate("quick", "table1_preset")
+native_long, _ = criterion_rate("quick", "table1_10k_periods")
+fs = cmp_["fixed_step_periods_per_s"]
+conv = {c["dt_s"]: c for c in cmp_["fixed_step_convergence_first_3_periods"]}
+c6 = conv[1e-6]
+cf = cmp_["solver_closed_form"]
+T = cf["period_s"]
+
+rows = []
+rows.append(("Native, Table 1 preset (300 periods), criterion `quick`",
+             f"{rate(native)} periods/s ({native_ms:.2f} ms per run)",
+             "≥ 100,000 periods/s on one core", yes(native >= 1e5)))
+rows.append(("Native, Table 1 over 10,000 periods, criterion `quick`",
+             f"{rate(native_long)} periods/s", "(same target)", yes(native_long >= 1e5)))
+rows.append(("Solver impact times vs closed form "
+             f"({cf['cases']} constructed impacts, {cf['wrong_first_impact']} wrong)",
+             f"max {cf['max_abs_dt_s']:.1e} s = {cf['max_abs_dt_s']/T:.0e} T, "
+             f"median {cf['median_abs_dt_s']:.0e} s", "≈ 1e-12 T (MODEL.md §2)",
+             yes(cf["wrong_first_impact"] == 0 and cf["max_abs_dt_s"] <= 1e-12 * T)))
+rows.append(("Fixed step 1e-6 s (paper), Table 1 preset",
+             f"{rate(fs)} periods/s", "", ""))
+rows.append(("Speed ratio, solver / fixed step 1e-6 s (same process and clock)",
+             f"{ratio(cmp_['speed_ratio'])} (solver {rate(cmp_['ours_periods_per_s'])} periods/s)",
+             "≥ 1000× at equal or better accuracy", yes(cmp_["speed_ratio"] >= 1000)))
+for dt in sorted(conv, reverse=True):
+    c = conv[dt]
+    rows.append((f"Fixed step {dt:.0e} s vs solver, first 3 periods from rest",
+                 f"max \\|Δt\\| {c['max_abs_dt_s']:.2e} s, median {c['median_abs_dt_s']:.2e} s; "
+                 f"{c['matched']}/{c['reference_impacts']} impacts matched ({c['compared_impacts']} found); "
+                 f"{rate(c['periods_per_s'])} periods/s → solver {ratio(cmp_['ours_periods_per_s'] / c['periods_per_s'])} faster",
+                 "first order: Δt ∝ dt", ""))
+w = cmp_["preset_window"]
+rows.append(("Fixed step 1e-6 s vs solver, preset's recorded window (100 periods)",
+             f"{w['matched']}/{w['reference_impacts']} impacts matched ({w['compared_impacts']} found), "
+             f"max \\|Δt\\| {w['max_abs_dt_s']:.2e} s", "", ""))
+if sp:
+    rows.append((f"scipy solve_ivp {sp['method']} (rtol {sp['rtol']:g}, atol {sp['atol']:g}), "
+                 f"{sp['periods']} periods",
+                 f"{rate(sp['periods_per_s'])} periods/s → solver {ratio(native / sp['periods_per_s'])} faster",
+                 "≥ 100× faster than solve_ivp", yes(native / sp["periods_per_s"] >= 100)))
+    rows.append((f"scipy vs solver impact times, first {sp['compare_periods']} periods",
+                 f"max \\|Δt\\| {sp['max_abs_dt_s']:.2e} s, median {sp['median_abs_dt_s']:.2e} s; "
+                 f"{sp['matched']}/{sp['reference_impacts']} matched ({sp['compared_impacts']} found)",
+                 "", ""))
+if wa:
+    r_p = native / wa["preset_periods_per_s"]
+    r_l = native_long / wa["long_periods_per_s"]
+    rows.append((f"wasm in Node {wa['node']}, Table 1 preset via `simulate(json)`",
+                 f"{rate(wa['preset_periods_per_s'])} periods/s (native/wasm {ratio(r_p)})",
+                 "wasm within 2× of native", yes(r_p <= 2)))
+    rows.append(("wasm in Node, Table 1 over 10,000 periods",
+                 f"{rate(wa['long_periods_per_s'])} periods/s (native/wasm {ratio(r_l)})",
+                 "wasm within 2× of native", yes(r_l <= 2)))
+    if "impacts_compared" in wa:
+        rows.append(("wasm vs native impacts, Table 1 preset",
+                     f"{wa['impacts_bit_identical']}/{wa['impacts_compared']} bit-identical, "
+                     f"max \\|Δt\\| {wa['max_abs_dt_vs_native_s']:.1e} s", "", ""))
+else:
+    rows.append(("wasm in Node", "not run", "wasm within 2× of native", "**not measured**"))
+
+cpu = sh("lscpu | sed -n 's/^Model name: *//p'") or platform.processor()
+print(f"Machine: {cpu}, {os.cpu_count()} cores; {sh('rustc --version')}; "
+      f"Python {sp['python'] if sp else '?'}, numpy {sp['numpy'] if sp else '?'}, "
+      f"scipy {sp['scipy'] if sp else '?'}; Node {wa['node'] if wa else '?'}; "
+      f"load average before the run {open(os.path.join(out, 'loadavg')).read().split()[0]}; "
+      f"commit {sh('git rev-parse --short HEAD')}{' (dirty tree)' if sh('git status --porcelain -- src benches Cargo.toml') else ''}.")
+print()
+print("| Measure | Result | Target | |")
+print("|---|---|---|---|")
+for r in rows:
+    print("| " + " | ".join(r) + " |")
+PY
