@@ -209,7 +209,7 @@ pub fn draw_time_response<DB: DrawingBackend>(
         * MM;
     let span = (hi - lo).max(1e-9);
     // Headroom above the traces for the legend.
-    let (y_lo, y_hi) = (lo - 0.06 * span, hi + 0.42 * span);
+    let (y_lo, y_hi) = (lo - 0.06 * span, hi + 0.62 * span);
 
     area.fill(&WHITE).map_err(backend)?;
     let mut chart = ChartBuilder::on(area)
