@@ -313,7 +313,7 @@
     progressBar.value = 0;
     startWorker();
     runButton.disabled = true;
-    setStatus('Cancelled.');
+    setStatus('Cancelled. Restarting the simulation worker…');
   }
 
   function onWorkerMessage(event) {
@@ -321,7 +321,9 @@
     if (msg.type === 'ready') {
       state.workerReady = true;
       if (!state.running) runButton.disabled = !state.valid;
-      if (!state.running && state.valid) setStatus('Ready.');
+      if (!state.running && state.valid) {
+        setStatus(statusLine.textContent.startsWith('Cancelled') ? 'Cancelled. Ready.' : 'Ready.');
+      }
       return;
     }
     if (msg.id !== null && msg.id !== state.runId) return; // a stale run

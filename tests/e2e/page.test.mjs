@@ -181,7 +181,9 @@ for (const target of targets) {
         assert.ok(await page.locator('#cancel').isEnabled());
         await page.waitForTimeout(300);
         await page.click('#cancel');
-        assert.equal(await text(page, '#status'), 'Cancelled.');
+        assert.match(await text(page, '#status'), /^Cancelled\./);
+        assert.equal(await page.locator('#progress').evaluate((p) => p.value), 0);
+        assert.equal(await text(page, '#sum-ipp'), '–', 'the cancelled run reported nothing');
         await page.fill('#transient_periods', '200');
         await page.waitForFunction(() => !document.getElementById('run').disabled, null, { timeout: 20_000 });
         await page.click('#run');
