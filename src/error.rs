@@ -97,6 +97,9 @@ pub enum Error {
     /// The solver could not finish.
     #[error(transparent)]
     Solver(#[from] SolverError),
+    /// A chart could not be drawn.
+    #[error(transparent)]
+    Chart(#[from] crate::chart::ChartError),
 }
 
 /// The crate's result type.

@@ -3,6 +3,11 @@
 //! Exit status: 0 on success, 2 for bad input (a message on stderr names the field and its
 //! allowed range; nothing on stdout), 1 when a valid run cannot finish (event budget).
 
+// The command line is native only (clap, files, processes); on wasm32 this target is empty so
+// that `cargo test --target wasm32-unknown-unknown` can build the crate's other targets.
+#![cfg_attr(target_arch = "wasm32", no_main)]
+#![cfg(not(target_arch = "wasm32"))]
+
 use clap::{Parser, Subcommand};
 use rattlelab::error::{Error, ParamError};
 use rattlelab::model::gearbox::Gearbox;

@@ -357,14 +357,10 @@ pub fn time_response_svg(
 }
 
 /// Maps a chart error onto the crate's error type for [`time_response_svg`]: bad arguments are
-/// parameter errors naming the argument. The in-memory SVG backend cannot fail (it writes to a
-/// `String` and lays text out without fonts), and the data are built here; should either fail
-/// anyway, the message is kept in a [`ParamError::Parse`](crate::error::ParamError::Parse) at path
-/// `chart`, since `crate::Error` has no chart variant.
+/// parameter errors naming the argument; anything else stays a chart error.
 #[cfg(not(target_arch = "wasm32"))]
 fn core_error(e: ChartError) -> crate::Error {
     use crate::error::ParamError;
-    let message = e.to_string();
     match e {
         ChartError::Periods { periods, max } => ParamError::OutOfRange {
             field: "periods".into(),
@@ -381,13 +377,7 @@ fn core_error(e: ChartError) -> crate::Error {
             value: f64::from(value),
             allowed: format!("from {min} to {max} px"),
         },
-        ChartError::Samples { .. }
-        | ChartError::NoTrajectory
-        | ChartError::Data(_)
-        | ChartError::Backend(_) => ParamError::Parse {
-            path: "chart".into(),
-            message,
-        },
+        other => return crate::Error::Chart(other),
     }
     .into()
 }

@@ -239,6 +239,12 @@ pub(crate) fn first_down_crossing(
     if curv < 0 || d_end <= 0.0 {
         return None;
     }
+    // A convex function lies above its tangents at 0 and at `len`; where they meet bounds its
+    // minimum from below. A positive bound excludes a crossing without locating the minimum.
+    let meet = (g_end - d_end * len - g0) / (d0 - d_end);
+    if (0.0..=len).contains(&meet) && g0 + d0 * meet > 0.0 {
+        return None;
+    }
     // Convex, positive at both ends, slope changing sign inside: test the minimum.
     let neg = |s: f64| {
         let (a, b) = dg(s);

@@ -341,16 +341,30 @@ impl<'a> Solver<'a> {
                         let (a, b) = f.rate_accel(s);
                         (-a, -b)
                     };
-                    // Skip a flank the gap cannot reach in this interval (rigorous bound).
-                    let hit0 = if z <= f.reach(-1.0, len) {
-                        first_down_crossing(&g0, &dg0, (z, zd), sign, len, scale)
-                    } else {
-                        None
-                    };
-                    let hit1 = if j - z <= f.reach(1.0, len) {
+                    // Search the flank the gap moves towards first; the other only up to that
+                    // crossing, and only if it is within the rigorous reach of the gap there.
+                    let toward1 = zd > 0.0;
+                    let first = if toward1 {
                         first_down_crossing(&g1, &dg1, (j - z, -zd), -sign, len, scale)
                     } else {
-                        None
+                        first_down_crossing(&g0, &dg0, (z, zd), sign, len, scale)
+                    };
+                    let window = first.unwrap_or(len);
+                    let second = if toward1 {
+                        (z <= f.reach(-1.0, window))
+                            .then(|| first_down_crossing(&g0, &dg0, (z, zd), sign, window, scale))
+                            .flatten()
+                    } else {
+                        (j - z <= f.reach(1.0, window))
+                            .then(|| {
+                                first_down_crossing(&g1, &dg1, (j - z, -zd), -sign, window, scale)
+                            })
+                            .flatten()
+                    };
+                    let (hit0, hit1) = if toward1 {
+                        (second, first)
+                    } else {
+                        (first, second)
                     };
                     let hit = match (hit0, hit1) {
                         (Some(a), Some(b)) if b < a => Some((b, 1u8)),

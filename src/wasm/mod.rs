@@ -43,7 +43,7 @@ pub fn error_message(e: &Error) -> String {
                 format!("{field}: {text}")
             }
         }
-        Error::Solver(_) => text,
+        Error::Solver(_) | Error::Chart(_) => text,
     }
 }
 
