@@ -23,9 +23,9 @@ step() { # step NAME COMMAND...: runs a layer, keeps its log, tallies its test c
   local p f
   p=$(grep -Eo 'test result: [A-Za-z]+\. [0-9]+ passed' "$log" | awk '{s += $4} END {print s + 0}')
   f=$(grep -Eo '[0-9]+ failed;' "$log" | awk '{s += $1} END {print s + 0}')
-  # node --test (TAP): "# pass N" / "# fail M"
-  p=$((p + $(grep -E '^# pass [0-9]+' "$log" | awk '{s += $3} END {print s + 0}')))
-  f=$((f + $(grep -E '^# fail [0-9]+' "$log" | awk '{s += $3} END {print s + 0}')))
+  # node --test: "# pass N" / "# fail M" (TAP) or "ℹ pass N" / "ℹ fail M" (spec reporter)
+  p=$((p + $(grep -E '^(#|ℹ) pass [0-9]+' "$log" | awk '{s += $3} END {print s + 0}')))
+  f=$((f + $(grep -E '^(#|ℹ) fail [0-9]+' "$log" | awk '{s += $3} END {print s + 0}')))
   passed=$((passed + p))
   failed=$((failed + f))
   if [ "$rc" != 0 ]; then

@@ -1,7 +1,7 @@
 //! The event-driven rattle solver (MODEL.md sections 1–2): exact between events.
 //!
 //! Free flight and contact are closed-form ([`drive`]); the only numerical work is locating the
-//! next event, which [`events`] does rigorously (no impact can be missed, grazing ones included).
+//! next event, which `events` does rigorously (no impact can be missed, grazing ones included).
 //! An impact applies Newton's restitution law `ż⁺ = −r ż⁻` and is reported with its signed
 //! intensity `I = m(ẋ⁺ − ẋ⁻)`. A rebound slower than the chatter speed `v_c` that the drive keeps
 //! pressing onto the flank until its accumulation time `t∞ = t + 2v/((1 − r)|z̈|)` is a complete
