@@ -1,6 +1,7 @@
 //! The serialisable run report of INTERFACES.md (`rattlelab simulate` output, the JS API's
 //! result): impacts, sticks and the summary, plus CSV renderings with units in the headers.
 
+use crate::analysis::motion::MotionType;
 use crate::solver::{Impact, Simulation, Stick, Summary};
 use serde::Serialize;
 use std::fmt::Write;
@@ -14,6 +15,9 @@ pub struct SimulationReport {
     pub sticks: Vec<Stick>,
     /// Impacts per period, largest |intensity| (N·s), period n.
     pub summary: Summary,
+    /// Motion type: per-flank impacts per period, sticking, Lyapunov exponent (an extension of
+    /// INTERFACES.md's output).
+    pub motion: MotionType,
 }
 
 impl From<&Simulation> for SimulationReport {
@@ -22,6 +26,7 @@ impl From<&Simulation> for SimulationReport {
             impacts: s.impacts.clone(),
             sticks: s.sticks.clone(),
             summary: s.summary,
+            motion: MotionType::of(s),
         }
     }
 }

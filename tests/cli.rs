@@ -201,3 +201,71 @@ fn an_unreachable_calibration_target_is_explained() {
         .unwrap()
         .contains("76.02 dB with k = 0"));
 }
+
+#[test]
+fn sweep_spectrum_and_map_follow_the_json_in_json_out_pattern() {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    // A short version of the backlash preset (cold, forward).
+    let mut sweep: Value = serde_json::from_str(
+        &std::fs::read_to_string(format!("{dir}/scenarios/sweep-backlash.json")).unwrap(),
+    )
+    .unwrap();
+    sweep["steps"] = serde_json::json!(4);
+    sweep["direction"] = serde_json::json!("both");
+    sweep["scenario"]["run"] = serde_json::json!({"transient_periods": 20, "record_periods": 10});
+    let out = rattlelab(&["sweep", "-"], Some(&sweep.to_string()));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["parameter"], "pair.backlash");
+    assert_eq!(v["unit"], "m");
+    assert_eq!(v["branches"].as_array().unwrap().len(), 2);
+    let p = &v["branches"][0]["points"][0];
+    assert_eq!(
+        p["intensity"].as_array().unwrap().len(),
+        p["x"].as_array().unwrap().len()
+    );
+    assert!(p["motion"]["class"].is_string());
+    let out = rattlelab(&["sweep", "-", "--csv"], Some(&sweep.to_string()));
+    let csv = String::from_utf8(out.stdout).unwrap();
+    assert!(csv.starts_with("direction,value_m,flank,intensity_Ns,x_m,"));
+
+    let table1 = format!("{dir}/scenarios/table1.json");
+    let out = rattlelab(&["spectrum", &table1, "--samples-per-period", "128"], None);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let f0 = v["spectrum"]["peaks"][0]["frequency_hz"].as_f64().unwrap();
+    assert!(
+        (f0 - 12.5).abs() < 1e-9,
+        "period-1 Table 1: fundamental at 12.5 Hz, got {f0}"
+    );
+    assert!(v["normalisation"].as_str().unwrap().contains("2|X_k|/N"));
+    let out = rattlelab(&["spectrum", &table1, "--signal", "speed"], None);
+    assert_eq!(out.status.code(), Some(2));
+
+    let map = serde_json::json!({"scenario": "table1",
+        "x": {"parameter": "backlash", "from": 1e-4, "to": 3e-4, "steps": 2},
+        "y": {"parameter": "amplitude", "from": 2.0, "to": 6.0, "steps": 2},
+        "run": {"transient_periods": 10, "record_periods": 5}});
+    let out = rattlelab(&["map", "-", "--csv"], Some(&map.to_string()));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = String::from_utf8(out.stdout).unwrap();
+    assert!(csv.starts_with("x_m,y_rad_per_s,class,impacts_per_period,period,lyapunov_per_period"));
+    assert_eq!(csv.lines().count(), 5);
+    let mut bad = map.clone();
+    bad["x"]["steps"] = serde_json::json!(0);
+    let out = rattlelab(&["map", "-"], Some(&bad.to_string()));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8(out.stderr).unwrap().contains("x.steps"));
+}

@@ -1,3 +1,11 @@
-//! Post-processing of a run: the stroboscopic (Poincaré) sequence and its period.
+//! Analysis of runs (paper section 3, MODEL.md section 3): the stroboscopic sequence and its
+//! period ([`periodicity`]), the motion type ([`motion`]), amplitude spectra ([`spectrum`]),
+//! phase, Poincaré and impact maps ([`maps`]), bifurcation sweeps and regime maps ([`sweep`]),
+//! and an independent Lyapunov estimate by two trajectories ([`lyapunov`]).
 
+pub mod lyapunov;
+pub mod maps;
+pub mod motion;
 pub mod periodicity;
+pub mod spectrum;
+pub mod sweep;

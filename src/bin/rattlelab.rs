@@ -9,6 +9,11 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use clap::{Parser, Subcommand};
+use rattlelab::analysis::motion::MotionType;
+use rattlelab::analysis::spectrum::{spectrum, Signal};
+use rattlelab::analysis::sweep::{
+    run_map, run_sweep, Direction, MapFile, MapResult, SweepFile, SweepResult,
+};
 use rattlelab::error::{Error, ParamError};
 use rattlelab::model::gearbox::Gearbox;
 use rattlelab::noise::gearbox::{
@@ -16,6 +21,7 @@ use rattlelab::noise::gearbox::{
 };
 use rattlelab::report::SimulationReport;
 use rattlelab::scenario::{self, Scenario};
+use rattlelab::solver::{simulate_with, Options};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -52,6 +58,43 @@ enum Command {
         /// Compute the k that puts the worst-case total at this level (dB) and report with it.
         #[arg(long, value_name = "DB")]
         calibrate_k: Option<f64>,
+    },
+    /// Bifurcation sweep of one parameter: every recorded impact's intensity and displacement,
+    /// and the motion type, per value (JSON, or the impact points as CSV).
+    Sweep {
+        /// Sweep file (JSON; `-` reads standard input).
+        sweep: PathBuf,
+        /// Print one row per recorded impact as CSV instead of JSON.
+        #[arg(long)]
+        csv: bool,
+    },
+    /// Amplitude spectrum of the idler's recorded motion (JSON, or the spectrum as CSV).
+    Spectrum {
+        /// Scenario file (JSON; `-` reads standard input).
+        scenario: PathBuf,
+        /// Signal: displacement (m) or velocity (m/s).
+        #[arg(long, default_value = "displacement")]
+        signal: String,
+        /// Recorded periods analysed (default: all; use a multiple of the motion's period).
+        #[arg(long)]
+        periods: Option<u32>,
+        /// Samples per excitation period.
+        #[arg(long, default_value_t = rattlelab::analysis::spectrum::DEFAULT_SAMPLES_PER_PERIOD)]
+        samples_per_period: u32,
+        /// Number of dominant peaks listed.
+        #[arg(long, default_value_t = 8)]
+        peaks: usize,
+        /// Print frequency and amplitude as CSV instead of JSON.
+        #[arg(long)]
+        csv: bool,
+    },
+    /// Regime map over two parameters: the motion type of every grid cell (JSON or CSV).
+    Map {
+        /// Map file (JSON; `-` reads standard input).
+        map: PathBuf,
+        /// Print one row per cell as CSV instead of JSON.
+        #[arg(long)]
+        csv: bool,
     },
     /// Print a preset scenario or gearbox shipped with the tool (`table1`, `table2-gearbox`, ...).
     Preset {
@@ -159,8 +202,88 @@ fn run(cli: Cli) -> Result<String, Failure> {
             }
             Ok(serde_json::to_string_pretty(&v).expect("serialises") + "\n")
         }
+        Command::Sweep { sweep, csv } => {
+            let file: SweepFile = scenario::parse_file(&read_input(&sweep)?)?;
+            let sw = file.validate()?;
+            let total = sw.values.len();
+            let mut last = std::time::Instant::now();
+            let result = run_sweep(&sw, &mut |done, all| {
+                progress_line(&mut last, done, all, "values");
+                true
+            })?;
+            finish_progress(total);
+            if csv {
+                return Ok(sweep_csv(&result));
+            }
+            let mut v = serde_json::to_value(&result).expect("serialises");
+            if let Some(n) = &sw.notes {
+                v["notes"] = serde_json::json!(n);
+            }
+            Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+        }
+        Command::Spectrum {
+            scenario,
+            signal,
+            periods,
+            samples_per_period,
+            peaks,
+            csv,
+        } => {
+            let signal = match signal.as_str() {
+                "displacement" => Signal::Displacement,
+                "velocity" => Signal::Velocity,
+                other => {
+                    return Err(Failure {
+                        code: 2,
+                        message: format!("--signal must be displacement or velocity (got {other})"),
+                    })
+                }
+            };
+            let s = Scenario::from_json(&read_input(&scenario)?)?;
+            let opts = Options {
+                keep_trajectory: true,
+                keep_transient: false,
+            };
+            let sim = simulate_with(&s, opts, &mut |_, _| true)?;
+            let spec = spectrum(&sim, signal, periods, samples_per_period, peaks)?;
+            if csv {
+                let unit = match signal {
+                    Signal::Displacement => "m",
+                    Signal::Velocity => "m_per_s",
+                };
+                let mut out = format!("frequency_Hz,amplitude_{unit}\n");
+                for (f, a) in spec.frequency_hz.iter().zip(&spec.amplitude) {
+                    out.push_str(&format!("{f},{a}\n"));
+                }
+                return Ok(out);
+            }
+            let v = serde_json::json!({
+                "spectrum": spec,
+                "motion": MotionType::of(&sim),
+                "normalisation": "single-sided amplitude: 2|X_k|/N (|X_N/2|/N at Nyquist), mean removed; a sinusoid of amplitude a shows a line of height a",
+            });
+            Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+        }
+        Command::Map { map, csv } => {
+            let file: MapFile = scenario::parse_file(&read_input(&map)?)?;
+            let m = file.validate()?;
+            let total = m.values.0.len() * m.values.1.len();
+            let mut last = std::time::Instant::now();
+            let result = run_map(&m, &mut |done, all| {
+                progress_line(&mut last, done, all, "cells");
+                true
+            })?;
+            finish_progress(total);
+            if csv {
+                return Ok(map_csv(&result));
+            }
+            Ok(serde_json::to_string(&result).expect("serialises") + "\n")
+        }
         Command::Preset { name } => {
-            let all = scenario::PRESETS.iter().chain(scenario::GEARBOX_PRESETS);
+            let all = scenario::PRESETS
+                .iter()
+                .chain(scenario::GEARBOX_PRESETS)
+                .chain(rattlelab::analysis::sweep::SWEEP_PRESETS);
             if name == "list" {
                 return Ok(all.map(|(n, _)| format!("{n}\n")).collect());
             }
@@ -214,6 +337,85 @@ fn gearbox_csv(r: &GearboxNoise) -> String {
                 i.period.map_or(String::new(), |p| p.to_string())
             ));
         }
+    }
+    out
+}
+
+/// Progress on stderr, at most every half second, only when stderr is a terminal.
+fn progress_line(last: &mut std::time::Instant, done: usize, total: usize, what: &str) {
+    use std::io::IsTerminal;
+    if std::io::stderr().is_terminal() && last.elapsed().as_millis() > 500 {
+        eprint!("\r{done}/{total} {what}");
+        *last = std::time::Instant::now();
+    }
+}
+
+fn finish_progress(total: usize) {
+    use std::io::IsTerminal;
+    if std::io::stderr().is_terminal() && total > 0 {
+        eprint!("\r\x1b[K");
+    }
+}
+
+/// One row per recorded impact of a sweep.
+fn sweep_csv(r: &SweepResult) -> String {
+    let unit = if r.unit.is_empty() { "1" } else { r.unit };
+    let mut out = format!(
+        "direction,value_{unit},flank,intensity_Ns,x_m,impacts_per_period,period,lyapunov_per_period\n"
+    );
+    for b in &r.branches {
+        let dir = match b.direction {
+            Direction::Forward => "forward",
+            _ => "backward",
+        };
+        for p in &b.points {
+            let per = p.motion.period.map_or(String::new(), |n| n.to_string());
+            let ly = p
+                .motion
+                .lyapunov_per_period
+                .map_or("-inf".to_string(), |l| l.to_string());
+            for k in 0..p.intensity.len() {
+                out.push_str(&format!(
+                    "{dir},{},{},{},{},{},{per},{ly}\n",
+                    p.value, p.flank[k], p.intensity[k], p.x[k], p.motion.impacts_per_period
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// One row per regime-map cell.
+fn map_csv(r: &MapResult) -> String {
+    let u = |s: &str| {
+        if s.is_empty() {
+            "1".to_string()
+        } else {
+            s.replace('/', "_per_")
+        }
+    };
+    let mut out = format!(
+        "x_{},y_{},class,impacts_per_period,period,lyapunov_per_period,max_abs_intensity_Ns,threshold_ratio\n",
+        u(r.units.0),
+        u(r.units.1)
+    );
+    for c in &r.cells {
+        let m = &c.motion;
+        out.push_str(&format!(
+            "{},{},{},{},{},{},{},{}\n",
+            c.x,
+            c.y,
+            serde_json::to_value(m.class)
+                .expect("class")
+                .as_str()
+                .unwrap_or(""),
+            m.impacts_per_period,
+            m.period.map_or(String::new(), |n| n.to_string()),
+            m.lyapunov_per_period
+                .map_or("-inf".to_string(), |l| l.to_string()),
+            m.max_abs_intensity,
+            c.threshold_ratio
+        ));
     }
     out
 }

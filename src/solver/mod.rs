@@ -67,6 +67,25 @@ pub struct Summary {
     pub period: Option<u32>,
 }
 
+/// Lyapunov exponents of the stroboscopic map over the recorded window.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Lyapunov {
+    /// The two exponents, largest first, in nepers per excitation period (divide by T for
+    /// per second); `None` when the orbit sticks in the recorded window (superstable: every
+    /// perturbation is annihilated, the exponents are −∞).
+    pub per_period: Option<[f64; 2]>,
+    /// Whether the orbit sticks inside the recorded window.
+    pub superstable: bool,
+}
+
+impl Lyapunov {
+    /// The largest exponent in nepers per second (`None` when superstable), given the period T
+    /// in s.
+    pub fn largest_per_second(&self, period: f64) -> Option<f64> {
+        self.per_period.map(|l| l[0] / period)
+    }
+}
+
 /// Solver statistics (for tests that pin the amount of work, and for benchmarks).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct Stats {
@@ -93,6 +112,8 @@ pub struct Simulation {
     pub summary: Summary,
     /// Dense output over the recorded window (empty unless asked for).
     pub trajectory: Trajectory,
+    /// Lyapunov exponents of the stroboscopic map (saltation matrices at impacts).
+    pub lyapunov: Lyapunov,
     /// Work done.
     pub stats: Stats,
     /// Start of the recorded window, s.
@@ -130,6 +151,85 @@ enum Mode {
     Stuck { flank: u8 },
 }
 
+/// Linearised dynamics of the stroboscopic map, carried along the run: a 2×2 tangent matrix
+/// `M = ∂(z, ż)/∂(z₀, ż₀)`, row-major. Free flight for `s` seconds is the shear
+/// `[[1, s], [0, 1]]` (z̈ depends on time only); an impact with approach speed `u` and relative
+/// acceleration `a` is the saltation matrix `[[−r, 0], [(1 + r)a/u, −r]]` (determinant r²);
+/// sticking annihilates every perturbation (M = 0, superstable). At every period boundary the
+/// columns are re-orthonormalised (Gram–Schmidt) and, inside the recorded window, the logarithms
+/// of their stretches summed: the two Lyapunov exponents of the stroboscopic map.
+struct Tangent {
+    m: [f64; 4],
+    flight: f64,
+    log_sum: [f64; 2],
+    periods: u64,
+    superstable: bool,
+}
+
+impl Tangent {
+    fn new() -> Self {
+        Self {
+            m: [1.0, 0.0, 0.0, 1.0],
+            flight: 0.0,
+            log_sum: [0.0; 2],
+            periods: 0,
+            superstable: false,
+        }
+    }
+
+    fn shear(&mut self) {
+        let s = self.flight;
+        self.m[0] += s * self.m[2];
+        self.m[1] += s * self.m[3];
+        self.flight = 0.0;
+    }
+
+    fn impact(&mut self, r: f64, u: f64, a: f64) {
+        self.shear();
+        let c = (1.0 + r) * a / u;
+        let [m00, m01, m10, m11] = self.m;
+        self.m = [-r * m00, -r * m01, c * m00 - r * m10, c * m01 - r * m11];
+        if !self.m.iter().all(|v| v.is_finite()) {
+            self.m = [0.0; 4]; // an exact graze (u = 0) has no linearisation
+        }
+    }
+
+    fn stick(&mut self, recording: bool) {
+        self.m = [0.0; 4];
+        self.flight = 0.0;
+        if recording {
+            self.superstable = true;
+        }
+    }
+
+    /// At a period boundary; `recorded` says whether the period just completed was recorded.
+    fn boundary(&mut self, recorded: bool) {
+        self.shear();
+        let [a, b, c, d] = self.m;
+        let n1 = a.hypot(c);
+        if n1 == 0.0 || !n1.is_finite() {
+            // Collapsed by a stick (or a graze): start afresh; a stick inside the record window
+            // has already marked the orbit superstable.
+            self.m = [1.0, 0.0, 0.0, 1.0];
+            return;
+        }
+        let (q1a, q1c) = (a / n1, c / n1);
+        let proj = q1a * b + q1c * d;
+        let (vb, vd) = (b - proj * q1a, d - proj * q1c);
+        let n2 = vb.hypot(vd);
+        if recorded {
+            self.log_sum[0] += n1.ln();
+            self.log_sum[1] += n2.ln();
+            self.periods += 1;
+        }
+        if n2 == 0.0 {
+            self.m = [q1a, -q1c, q1c, q1a];
+        } else {
+            self.m = [q1a, vb / n2, q1c, vd / n2];
+        }
+    }
+}
+
 struct Solver<'a> {
     s: &'a Scenario,
     drive: Drive,
@@ -142,6 +242,7 @@ struct Solver<'a> {
     strobe: Vec<StrobePoint>,
     segments: Vec<Segment>,
     stats: Stats,
+    tangent: Tangent,
 }
 
 impl<'a> Solver<'a> {
@@ -162,6 +263,7 @@ impl<'a> Solver<'a> {
             strobe: Vec::new(),
             segments: Vec::new(),
             stats: Stats::default(),
+            tangent: Tangent::new(),
         }
     }
 
@@ -220,6 +322,12 @@ impl<'a> Solver<'a> {
         }
     }
 
+    /// Reaching the start of period `k` (k ≥ 1) in `state` = (z, ż, contact).
+    fn cross_boundary(&mut self, k: u64, z: f64, zd: f64, contact: bool) {
+        self.push_strobe(k, z, zd, contact);
+        self.tangent.boundary(k > self.k_rec);
+    }
+
     fn count_event(&mut self, k: u64, tau: f64) -> Result<(), Error> {
         self.stats.events += 1;
         if self.stats.events > self.s.run.max_events {
@@ -234,6 +342,7 @@ impl<'a> Solver<'a> {
 
     fn stick(&mut self, flank: u8, k: u64, tau: f64, tail_impulse: f64) -> Result<(), Error> {
         self.count_event(k, tau)?;
+        self.tangent.stick(k >= self.k_rec);
         self.sticks.push(Stick {
             flank,
             start: self.time(k, tau),
@@ -272,6 +381,7 @@ impl<'a> Solver<'a> {
                     release: None,
                     tail_impulse: 0.0,
                 });
+                self.tangent.stick(self.k_rec == 0);
                 let z = if flank == 0 { 0.0 } else { j };
                 self.push_strobe(0, z, 0.0, true);
             }
@@ -301,9 +411,10 @@ impl<'a> Solver<'a> {
                             period - start,
                             SegmentKind::Contact { flank },
                         );
+                        self.tangent.stick(kk >= self.k_rec);
                         kk += 1;
                         start = 0.0;
-                        self.push_strobe(kk, zf, 0.0, true);
+                        self.cross_boundary(kk, zf, 0.0, true);
                         if !progress(kk, self.k_end) {
                             return Err(SolverError::Cancelled {
                                 t: self.time(kk, 0.0),
@@ -382,6 +493,7 @@ impl<'a> Solver<'a> {
                                 len,
                                 SegmentKind::Flight { z0: z, z_dot0: zd },
                             );
+                            self.tangent.flight += len;
                             iv += 1;
                             tau = tb;
                             mode = Mode::Flight { z: z1, zd: zd1 };
@@ -389,7 +501,7 @@ impl<'a> Solver<'a> {
                                 iv = 0;
                                 tau = 0.0;
                                 k += 1;
-                                self.push_strobe(k, z1, zd1, false);
+                                self.cross_boundary(k, z1, zd1, false);
                                 if !progress(k, self.k_end) {
                                     return Err(SolverError::Cancelled {
                                         t: self.time(k, 0.0),
@@ -412,6 +524,8 @@ impl<'a> Solver<'a> {
                             self.stats.impacts += 1;
                             // Approach speed into the flank (≤ 0 on flank 0, ≥ 0 on flank 1).
                             let u = if flank == 0 { u.min(0.0) } else { u.max(0.0) };
+                            self.tangent.flight += s_hit;
+                            self.tangent.impact(r, u, a_rel);
                             let v = r * u.abs();
                             let intensity = -m * (1.0 + r) * u;
                             if k >= self.k_rec {
@@ -455,7 +569,8 @@ impl<'a> Solver<'a> {
                                             t_inf -= period;
                                             start = 0.0;
                                             k += 1;
-                                            self.push_strobe(k, zf, 0.0, true);
+                                            self.tangent.stick(k > self.k_rec);
+                                            self.cross_boundary(k, zf, 0.0, true);
                                         }
                                         if k < self.k_end {
                                             self.record_segment(
@@ -512,6 +627,19 @@ impl<'a> Solver<'a> {
             .map(|p| p.z_dot.abs())
             .fold(v_scale, f64::max);
         let period_n = detect_period(&self.strobe, j, v_scale);
+        let tg = &self.tangent;
+        let lyapunov = Lyapunov {
+            superstable: tg.superstable,
+            per_period: (!tg.superstable && tg.periods > 0).then(|| {
+                let n = tg.periods as f64;
+                let (a, b) = (tg.log_sum[0] / n, tg.log_sum[1] / n);
+                if a >= b {
+                    [a, b]
+                } else {
+                    [b, a]
+                }
+            }),
+        };
         Ok(Simulation {
             summary: Summary {
                 impacts_per_period: self.impacts.len() as f64 / f64::from(record_periods),
@@ -525,6 +653,7 @@ impl<'a> Solver<'a> {
                 drive: self.drive,
                 segments: self.segments,
             },
+            lyapunov,
             stats: self.stats,
             record_start,
             record_end: t_end,

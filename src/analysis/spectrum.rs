@@ -1,0 +1,217 @@
+//! Amplitude spectrum of the idler's motion (paper Figs. 7, 10b, 11b; MODEL.md section 3).
+//!
+//! Contract: the signal (idler displacement x in m, or velocity ẋ in m/s) is sampled uniformly
+//! from the solver's exact dense output over a whole number of excitation periods `P·T` (a
+//! period-n motion needs P to be a multiple of n, or its subharmonic lines smear), `N` samples in
+//! all, its mean removed. The FFT (rustfft, forward, unnormalised) gives `X_k`; the single-sided
+//! amplitude is `A_0 = 0` (mean removed), `A_k = 2|X_k|/N` for `0 < k < N/2`, and `|X_{N/2}|/N` at
+//! Nyquist, at the frequency `f_k = k / (P·T)` Hz. So a sinusoid `a sin(2π f t)` with `f` on the
+//! grid shows a line of height `a` (in the signal's unit) at `f`. The velocity jumps at impacts,
+//! so its samples alias energy from high harmonics: sample it densely (the default is 512 samples
+//! per period, 6.4 kHz at T = 80 ms).
+
+use crate::error::{Error, ParamError};
+use crate::solver::Simulation;
+use rustfft::{num_complex::Complex, FftPlanner};
+use serde::{Deserialize, Serialize};
+
+/// Which signal to analyse.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Signal {
+    /// Idler displacement x, m.
+    #[default]
+    Displacement,
+    /// Idler velocity ẋ, m/s.
+    Velocity,
+}
+
+/// A single-sided amplitude spectrum.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Spectrum {
+    /// Frequencies f_k = k / (P T), Hz.
+    pub frequency_hz: Vec<f64>,
+    /// Amplitudes A_k in the signal's unit (m or m/s), normalised so that a sinusoid of
+    /// amplitude a shows a line of height a.
+    pub amplitude: Vec<f64>,
+    /// The largest local maxima, by amplitude (at most `peaks` of them).
+    pub peaks: Vec<Peak>,
+    /// Frequency resolution 1/(P T), Hz.
+    pub resolution_hz: f64,
+    /// Periods analysed P.
+    pub periods: u32,
+    /// Samples per period.
+    pub samples_per_period: u32,
+    /// The signal analysed.
+    pub signal: Signal,
+}
+
+/// One spectral line.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Peak {
+    /// Frequency, Hz.
+    pub frequency_hz: f64,
+    /// Amplitude in the signal's unit.
+    pub amplitude: f64,
+}
+
+/// Default samples per excitation period.
+pub const DEFAULT_SAMPLES_PER_PERIOD: u32 = 512;
+
+/// The spectrum of uniformly sampled data `x` spanning `duration` seconds (the samples are
+/// `x(t0 + i·duration/N)`, i < N); lists the `peaks` largest local maxima.
+pub fn amplitude_spectrum(
+    x: &[f64],
+    duration: f64,
+    peaks: usize,
+) -> (Vec<f64>, Vec<f64>, Vec<Peak>) {
+    let n = x.len();
+    if n < 2 {
+        return (vec![], vec![], vec![]);
+    }
+    let mean = x.iter().sum::<f64>() / n as f64;
+    let mut buf: Vec<Complex<f64>> = x.iter().map(|v| Complex::new(v - mean, 0.0)).collect();
+    FftPlanner::new().plan_fft_forward(n).process(&mut buf);
+    let half = n / 2;
+    let df = 1.0 / duration;
+    let freq: Vec<f64> = (0..=half).map(|k| k as f64 * df).collect();
+    let amp: Vec<f64> = (0..=half)
+        .map(|k| {
+            let a = buf[k].norm() / n as f64;
+            if k == 0 {
+                0.0
+            } else if 2 * k == n {
+                a
+            } else {
+                2.0 * a
+            }
+        })
+        .collect();
+    let mut maxima: Vec<Peak> = (1..amp.len())
+        .filter(|&k| amp[k] > amp[k - 1] && (k + 1 == amp.len() || amp[k] >= amp[k + 1]))
+        .map(|k| Peak {
+            frequency_hz: freq[k],
+            amplitude: amp[k],
+        })
+        .collect();
+    maxima.sort_by(|a, b| b.amplitude.total_cmp(&a.amplitude));
+    maxima.truncate(peaks);
+    (freq, amp, maxima)
+}
+
+/// The spectrum of a run's recorded motion over its first `periods` recorded periods (all of
+/// them when `None`), `samples_per_period` samples per period. The run must keep its trajectory
+/// (`Options::keep_trajectory`).
+pub fn spectrum(
+    sim: &Simulation,
+    signal: Signal,
+    periods: Option<u32>,
+    samples_per_period: u32,
+    peaks: usize,
+) -> Result<Spectrum, Error> {
+    let t_period = sim.trajectory.drive.period;
+    let recorded = ((sim.record_end - sim.record_start) / t_period).round() as u32;
+    let p = periods.unwrap_or(recorded);
+    if p == 0 || p > recorded {
+        return Err(ParamError::OutOfRange {
+            field: "spectrum.periods".into(),
+            value: f64::from(p),
+            allowed: format!("a whole number from 1 to the recorded periods ({recorded})"),
+        }
+        .into());
+    }
+    if !(8..=1 << 16).contains(&samples_per_period) {
+        return Err(ParamError::OutOfRange {
+            field: "spectrum.samples_per_period".into(),
+            value: f64::from(samples_per_period),
+            allowed: "from 8 to 65536".into(),
+        }
+        .into());
+    }
+    if u64::from(p) * u64::from(samples_per_period) > 1 << 24 {
+        return Err(ParamError::OutOfRange {
+            field: "spectrum.samples_per_period".into(),
+            value: f64::from(samples_per_period),
+            allowed: "at most 16 777 216 samples in all (periods × samples per period)".into(),
+        }
+        .into());
+    }
+    if sim.trajectory.segments.is_empty() {
+        return Err(ParamError::Missing {
+            field: "trajectory".into(),
+            reason: " (run with keep_trajectory)".into(),
+        }
+        .into());
+    }
+    let n = (p * samples_per_period) as usize;
+    let duration = f64::from(p) * t_period;
+    let t0 = sim.record_start;
+    let x: Vec<f64> = (0..n)
+        .map(|i| {
+            let t = t0 + duration * i as f64 / n as f64;
+            let st = sim
+                .trajectory
+                .state_at(t)
+                .expect("inside the recorded trajectory");
+            match signal {
+                Signal::Displacement => st.x,
+                Signal::Velocity => st.x_dot,
+            }
+        })
+        .collect();
+    let (frequency_hz, amplitude, peaks) = amplitude_spectrum(&x, duration, peaks);
+    Ok(Spectrum {
+        frequency_hz,
+        amplitude,
+        peaks,
+        resolution_hz: 1.0 / duration,
+        periods: p,
+        samples_per_period,
+        signal,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::TAU;
+
+    #[test]
+    fn a_sinusoid_over_whole_periods_shows_its_amplitude_at_its_frequency() {
+        // 12.5 Hz, amplitude 1.3 mm, plus an offset the mean removal must drop, over 8 periods.
+        let (t, n) = (0.08, 8 * 256);
+        let dur = 8.0 * t;
+        let x: Vec<f64> = (0..n)
+            .map(|i| 0.5 + 1.3e-3 * (TAU * 12.5 * dur * i as f64 / n as f64 + 0.4).sin())
+            .collect();
+        let (f, a, peaks) = amplitude_spectrum(&x, dur, 3);
+        assert_eq!(a[0], 0.0);
+        assert!((peaks[0].frequency_hz - 12.5).abs() < 1e-12);
+        assert!((peaks[0].amplitude - 1.3e-3).abs() < 1e-15);
+        // Nothing else: every other bin is at rounding level.
+        let k = (12.5 * dur).round() as usize;
+        assert!(a.iter().enumerate().all(|(i, v)| i == k || *v < 1e-15));
+        assert!((f[1] - 1.0 / dur).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_period_two_signal_has_a_line_at_half_the_base_frequency() {
+        let (t, n) = (0.08, 10 * 128);
+        let dur = 10.0 * t;
+        let x: Vec<f64> = (0..n)
+            .map(|i| {
+                let s = dur * i as f64 / n as f64;
+                (TAU * 12.5 * s).cos() + 0.25 * (TAU * 6.25 * s).sin()
+            })
+            .collect();
+        let (_, _, peaks) = amplitude_spectrum(&x, dur, 2);
+        assert!(
+            (peaks[0].frequency_hz - 12.5).abs() < 1e-12
+                && (peaks[0].amplitude - 1.0).abs() < 1e-12
+        );
+        assert!(
+            (peaks[1].frequency_hz - 6.25).abs() < 1e-12
+                && (peaks[1].amplitude - 0.25).abs() < 1e-12
+        );
+    }
+}

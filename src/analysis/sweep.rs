@@ -1,0 +1,663 @@
+//! Parameter sweeps: bifurcation diagrams (paper Figs. 4, 5, 8, 9, 12, 13) and two-parameter
+//! regime maps.
+//!
+//! A sweep varies one scalar of a scenario ([`Parameter`]) over `steps` values from `from` to
+//! `to`; for every value it discards the transient, records every impact's intensity I and
+//! displacement X, and classifies the motion ([`MotionType`]). Each value starts cold (at rest on
+//! flank 0, as a scenario does) or continues from the previous value's final state, forward,
+//! backward, or both ways to show hysteresis. A regime map runs a grid of two parameters, cold,
+//! and marks the analytic rattle threshold `max(−ÿ) = F/m` (for one harmonic `R_d H ω = F/m`).
+//! Natively the independent runs are spread over all cores (rayon); in wasm they run in turn and
+//! the page spreads them over Web Workers.
+
+use super::motion::MotionType;
+use crate::error::{Error, ParamError, SolverError};
+use crate::scenario::{parse_file, preset, InitialState, RunFile, Scenario, ScenarioFile};
+use crate::solver::{simulate_with, Options};
+use serde::{Deserialize, Serialize};
+
+/// The sweep presets shipped under `scenarios/` (paper section 3), by name.
+pub const SWEEP_PRESETS: &[(&str, &str)] = &[
+    (
+        "sweep-backlash",
+        include_str!("../../scenarios/sweep-backlash.json"),
+    ),
+    (
+        "sweep-mass",
+        include_str!("../../scenarios/sweep-mass.json"),
+    ),
+    (
+        "sweep-amplitude",
+        include_str!("../../scenarios/sweep-amplitude.json"),
+    ),
+];
+
+/// Largest number of values in a sweep (per direction) or along one axis of a regime map.
+pub const MAX_STEPS: u32 = 10_000;
+/// Largest number of cells in a regime map.
+pub const MAX_CELLS: u64 = 250_000;
+
+/// A sweepable scalar of a scenario.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Parameter {
+    /// `pair.backlash`, m.
+    Backlash,
+    /// `pair.mass`, kg.
+    Mass,
+    /// `pair.drag_force`, N.
+    DragForce,
+    /// `pair.restitution`, –.
+    Restitution,
+    /// `pair.driver_radius`, m.
+    DriverRadius,
+    /// `excitation.period`, s.
+    Period,
+    /// `excitation.harmonics[k].amplitude`, rad/s.
+    Amplitude(usize),
+    /// `excitation.harmonics[k].phase`, rad.
+    Phase(usize),
+}
+
+impl Parameter {
+    /// Parses a name: `backlash`, `mass`, `drag_force`, `restitution`, `driver_radius`,
+    /// `period`, `amplitude` (= harmonic 0), `harmonics[k].amplitude`, `harmonics[k].phase`
+    /// (also with the `pair.` / `excitation.` prefixes).
+    pub fn parse(name: &str, field: &str) -> Result<Self, ParamError> {
+        let n = name
+            .trim_start_matches("pair.")
+            .trim_start_matches("excitation.");
+        fn harmonic(rest: &str) -> Option<(usize, &str)> {
+            let rest = rest.strip_prefix("harmonics[")?;
+            let (k, rest) = rest.split_once("].")?;
+            Some((k.parse().ok()?, rest))
+        }
+        Ok(match n {
+            "backlash" => Parameter::Backlash,
+            "mass" => Parameter::Mass,
+            "drag_force" => Parameter::DragForce,
+            "restitution" => Parameter::Restitution,
+            "driver_radius" => Parameter::DriverRadius,
+            "period" => Parameter::Period,
+            "amplitude" => Parameter::Amplitude(0),
+            "phase" => Parameter::Phase(0),
+            other => match harmonic(other) {
+                Some((k, "amplitude")) => Parameter::Amplitude(k),
+                Some((k, "phase")) => Parameter::Phase(k),
+                _ => {
+                    return Err(ParamError::OutOfRange {
+                        field: field.into(),
+                        value: f64::NAN,
+                        allowed: format!(
+                            "one of backlash, mass, drag_force, restitution, driver_radius, \
+                             period, harmonics[k].amplitude, harmonics[k].phase (got `{name}`)"
+                        ),
+                    })
+                }
+            },
+        })
+    }
+
+    /// The scenario path of the parameter, e.g. `pair.backlash`.
+    pub fn path(&self) -> String {
+        match self {
+            Parameter::Backlash => "pair.backlash".into(),
+            Parameter::Mass => "pair.mass".into(),
+            Parameter::DragForce => "pair.drag_force".into(),
+            Parameter::Restitution => "pair.restitution".into(),
+            Parameter::DriverRadius => "pair.driver_radius".into(),
+            Parameter::Period => "excitation.period".into(),
+            Parameter::Amplitude(k) => format!("excitation.harmonics[{k}].amplitude"),
+            Parameter::Phase(k) => format!("excitation.harmonics[{k}].phase"),
+        }
+    }
+
+    /// The SI unit of the parameter.
+    pub fn unit(&self) -> &'static str {
+        match self {
+            Parameter::Backlash | Parameter::DriverRadius => "m",
+            Parameter::Mass => "kg",
+            Parameter::DragForce => "N",
+            Parameter::Restitution => "",
+            Parameter::Period => "s",
+            Parameter::Amplitude(_) => "rad/s",
+            Parameter::Phase(_) => "rad",
+        }
+    }
+
+    /// The parameter's value in a scenario.
+    pub fn get(&self, s: &Scenario) -> f64 {
+        match *self {
+            Parameter::Backlash => s.pair.backlash,
+            Parameter::Mass => s.pair.mass,
+            Parameter::DragForce => s.pair.drag_force,
+            Parameter::Restitution => s.pair.restitution,
+            Parameter::DriverRadius => s.pair.driver_radius,
+            Parameter::Period => s.excitation.period,
+            Parameter::Amplitude(k) => s
+                .excitation
+                .harmonics
+                .get(k)
+                .map_or(f64::NAN, |h| h.amplitude),
+            Parameter::Phase(k) => s.excitation.harmonics.get(k).map_or(f64::NAN, |h| h.phase),
+        }
+    }
+
+    /// A copy of `s` with the parameter set to `value`, validated (the error names the field).
+    pub fn set(&self, s: &Scenario, value: f64) -> Result<Scenario, ParamError> {
+        let mut f: ScenarioFile = s.to_file();
+        let missing = |k: usize| ParamError::Missing {
+            field: format!("excitation.harmonics[{k}]"),
+            reason: " (the swept harmonic)".into(),
+        };
+        match *self {
+            Parameter::Backlash => f.pair.backlash = value,
+            Parameter::Mass => f.pair.mass = Some(value),
+            Parameter::DragForce => f.pair.drag_force = Some(value),
+            Parameter::Restitution => f.pair.restitution = value,
+            Parameter::DriverRadius => f.pair.driver_radius = value,
+            Parameter::Period => f.excitation.period = value,
+            Parameter::Amplitude(k) => {
+                f.excitation
+                    .harmonics
+                    .get_mut(k)
+                    .ok_or_else(|| missing(k))?
+                    .amplitude = value
+            }
+            Parameter::Phase(k) => {
+                f.excitation
+                    .harmonics
+                    .get_mut(k)
+                    .ok_or_else(|| missing(k))?
+                    .phase = value
+            }
+        }
+        f.validate()
+    }
+}
+
+/// Where a sweep's scenario comes from: inline, or a shipped preset by name.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum BaseScenario {
+    /// A scenario document.
+    Inline(Box<ScenarioFile>),
+    /// A preset name (`table1`, ...).
+    Preset(String),
+}
+
+/// How each value of a sweep starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Start {
+    /// From the scenario's initial state (default: at rest on flank 0).
+    #[default]
+    Cold,
+    /// From the previous value's final state (the backlash scales the gap proportionally).
+    Continuation,
+}
+
+/// Which way(s) to sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Direction {
+    /// From `from` to `to`.
+    #[default]
+    Forward,
+    /// From `to` to `from`.
+    Backward,
+    /// Both, overlaid (hysteresis).
+    Both,
+}
+
+/// A sweep document (`rattlelab sweep SWEEP.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepFile {
+    /// Free text: what the sweep reproduces and what it cannot.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub notes: Option<String>,
+    /// The base scenario (inline, or a preset name).
+    pub scenario: BaseScenario,
+    /// The swept parameter, e.g. `backlash` or `harmonics[0].amplitude`.
+    pub parameter: String,
+    /// First value, in the parameter's SI unit.
+    pub from: f64,
+    /// Last value, in the parameter's SI unit.
+    pub to: f64,
+    /// Number of values (≥ 1; the ends are included when ≥ 2).
+    pub steps: f64,
+    /// Cold starts or continuation (default cold).
+    #[serde(default)]
+    pub start: Start,
+    /// Forward, backward or both (default forward).
+    #[serde(default)]
+    pub direction: Direction,
+    /// Overrides of the base scenario's run settings (transient and recorded periods, ...).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub run: Option<RunFile>,
+}
+
+/// A validated sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sweep {
+    /// The base scenario.
+    pub base: Scenario,
+    /// The swept parameter.
+    pub parameter: Parameter,
+    /// The values of a forward sweep, in order.
+    pub values: Vec<f64>,
+    /// Cold or continuation.
+    pub start: Start,
+    /// Direction(s).
+    pub direction: Direction,
+    /// The document's notes.
+    pub notes: Option<String>,
+}
+
+fn resolve_base(base: &BaseScenario, run: Option<&RunFile>) -> Result<Scenario, ParamError> {
+    let mut file: ScenarioFile = match base {
+        BaseScenario::Inline(f) => (**f).clone(),
+        BaseScenario::Preset(name) => {
+            parse_file(preset(name).ok_or_else(|| ParamError::OutOfRange {
+                field: "scenario".into(),
+                value: f64::NAN,
+                allowed: format!(
+                    "a scenario object or a preset name ({})",
+                    crate::scenario::PRESETS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
+                ),
+            })?)?
+        }
+    };
+    if let Some(r) = run {
+        let o = &mut file.run;
+        o.transient_periods = r.transient_periods.or(o.transient_periods);
+        o.record_periods = r.record_periods.or(o.record_periods);
+        o.chatter_speed = r.chatter_speed.or(o.chatter_speed);
+        o.initial = r.initial.or(o.initial);
+        o.max_events = r.max_events.or(o.max_events);
+    }
+    file.validate()
+}
+
+/// `steps` values from `from` to `to` inclusive, validated against `field`.
+fn linspace(from: f64, to: f64, steps: f64, field: &str) -> Result<Vec<f64>, ParamError> {
+    crate::error::finite(&format!("{field}.from"), from)?;
+    crate::error::finite(&format!("{field}.to"), to)?;
+    if steps.fract() != 0.0 || !(1.0..=f64::from(MAX_STEPS)).contains(&steps) {
+        return Err(ParamError::OutOfRange {
+            field: format!("{field}.steps").trim_start_matches('.').to_string(),
+            value: steps,
+            allowed: format!("a whole number from 1 to {MAX_STEPS}"),
+        });
+    }
+    let n = steps as usize;
+    Ok((0..n)
+        .map(|i| {
+            if n == 1 {
+                from
+            } else {
+                from + (to - from) * i as f64 / (n - 1) as f64
+            }
+        })
+        .collect())
+}
+
+impl SweepFile {
+    /// Validates the document: the base scenario, the parameter, the range (every value must be
+    /// valid for the parameter: the error names the field and the value), the limits.
+    pub fn validate(&self) -> Result<Sweep, ParamError> {
+        let base = resolve_base(&self.scenario, self.run.as_ref())?;
+        let parameter = Parameter::parse(&self.parameter, "parameter")?;
+        let values = linspace(self.from, self.to, self.steps, "")?;
+        for v in [self.from, self.to] {
+            parameter.set(&base, v)?;
+        }
+        Ok(Sweep {
+            base,
+            parameter,
+            values,
+            start: self.start,
+            direction: self.direction,
+            notes: self.notes.clone(),
+        })
+    }
+}
+
+/// One value of a sweep: the impacts recorded and the motion type.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepPoint {
+    /// The parameter value, SI.
+    pub value: f64,
+    /// Impact intensities I of the recorded impacts, N·s.
+    pub intensity: Vec<f64>,
+    /// Idler displacements X at the recorded impacts, m.
+    pub x: Vec<f64>,
+    /// Flank of each recorded impact (0 or 1).
+    pub flank: Vec<u8>,
+    /// The motion type.
+    pub motion: MotionType,
+}
+
+/// One direction of a sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Branch {
+    /// `forward` or `backward`.
+    pub direction: Direction,
+    /// The points, in the order they were computed.
+    pub points: Vec<SweepPoint>,
+}
+
+/// A finished sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepResult {
+    /// Scenario path of the swept parameter.
+    pub parameter: String,
+    /// Its SI unit.
+    pub unit: &'static str,
+    /// Cold or continuation.
+    pub start: Start,
+    /// The branches (one, or forward and backward).
+    pub branches: Vec<Branch>,
+}
+
+fn point(s: &Scenario, value: f64) -> Result<(SweepPoint, Option<InitialState>), Error> {
+    let opts = Options {
+        keep_trajectory: true,
+        keep_transient: false,
+    };
+    let sim = simulate_with(s, opts, &mut |_, _| true)?;
+    let motion = MotionType::of(&sim);
+    let end = sim.strobe.last().map(|p| InitialState {
+        z: p.z.clamp(0.0, s.pair.backlash),
+        z_dot: p.z_dot,
+    });
+    Ok((
+        SweepPoint {
+            value,
+            intensity: sim.impacts.iter().map(|i| i.intensity).collect(),
+            x: sim.impacts.iter().map(|i| i.x).collect(),
+            flank: sim.impacts.iter().map(|i| i.flank).collect(),
+            motion,
+        },
+        end,
+    ))
+}
+
+/// The scenario for `value`, starting from `from` (a previous final state) when continuing.
+fn scenario_at(
+    sw: &Sweep,
+    value: f64,
+    from: Option<(InitialState, f64)>,
+) -> Result<Scenario, Error> {
+    let mut s = sw.parameter.set(&sw.base, value)?;
+    if let Some((mut init, old_backlash)) = from {
+        let j = s.pair.backlash;
+        init.z = (init.z * j / old_backlash).clamp(0.0, j);
+        if init.z == 0.0 {
+            init.z_dot = init.z_dot.max(0.0);
+        }
+        if init.z == j {
+            init.z_dot = init.z_dot.min(0.0);
+        }
+        s.run.initial = Some(init);
+    }
+    Ok(s)
+}
+
+/// Runs one branch in `values` order; `progress(done)` after each value (false cancels).
+fn branch(
+    sw: &Sweep,
+    values: &[f64],
+    direction: Direction,
+    progress: &mut dyn FnMut(usize) -> bool,
+) -> Result<Branch, Error> {
+    let mut points = Vec::with_capacity(values.len());
+    match sw.start {
+        Start::Continuation => {
+            let mut state: Option<(InitialState, f64)> = None;
+            for &v in values {
+                let s = scenario_at(sw, v, state)?;
+                let (p, end) = point(&s, v)?;
+                state = end.map(|e| (e, s.pair.backlash));
+                points.push(p);
+                if !progress(1) {
+                    return Err(SolverError::Cancelled { t: 0.0 }.into());
+                }
+            }
+        }
+        Start::Cold => {
+            #[cfg(not(target_arch = "wasm32"))]
+            {
+                use rayon::prelude::*;
+                // Chunks keep progress reports flowing while all cores work.
+                for chunk in values.chunks(64) {
+                    let res: Result<Vec<_>, Error> = chunk
+                        .par_iter()
+                        .map(|&v| point(&scenario_at(sw, v, None)?, v).map(|(p, _)| p))
+                        .collect();
+                    points.extend(res?);
+                    if !progress(chunk.len()) {
+                        return Err(SolverError::Cancelled { t: 0.0 }.into());
+                    }
+                }
+            }
+            #[cfg(target_arch = "wasm32")]
+            for &v in values {
+                points.push(point(&scenario_at(sw, v, None)?, v)?.0);
+                if !progress(1) {
+                    return Err(SolverError::Cancelled { t: 0.0 }.into());
+                }
+            }
+        }
+    }
+    Ok(Branch { direction, points })
+}
+
+/// Runs a sweep; `progress(done, total)` counts values (false cancels).
+pub fn run_sweep(
+    sw: &Sweep,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<SweepResult, Error> {
+    let n = sw.values.len();
+    let total = if sw.direction == Direction::Both {
+        2 * n
+    } else {
+        n
+    };
+    let mut done = 0;
+    let mut tick = |k: usize| {
+        done += k;
+        progress(done, total)
+    };
+    let backward: Vec<f64> = sw.values.iter().rev().copied().collect();
+    let mut branches = Vec::new();
+    if sw.direction != Direction::Backward {
+        branches.push(branch(sw, &sw.values, Direction::Forward, &mut tick)?);
+    }
+    if sw.direction != Direction::Forward {
+        branches.push(branch(sw, &backward, Direction::Backward, &mut tick)?);
+    }
+    Ok(SweepResult {
+        parameter: sw.parameter.path(),
+        unit: sw.parameter.unit(),
+        start: sw.start,
+        branches,
+    })
+}
+
+/// One axis of a regime map.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxisFile {
+    /// The parameter on this axis.
+    pub parameter: String,
+    /// First value, SI.
+    pub from: f64,
+    /// Last value, SI.
+    pub to: f64,
+    /// Number of values.
+    pub steps: f64,
+}
+
+/// A regime-map document (`rattlelab map MAP.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MapFile {
+    /// Free text.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub notes: Option<String>,
+    /// The base scenario (inline or preset name).
+    pub scenario: BaseScenario,
+    /// Horizontal axis.
+    pub x: AxisFile,
+    /// Vertical axis.
+    pub y: AxisFile,
+    /// Overrides of the run settings.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub run: Option<RunFile>,
+}
+
+/// A validated regime map.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RegimeMap {
+    /// Base scenario.
+    pub base: Scenario,
+    /// Axis parameters (x, y).
+    pub parameters: (Parameter, Parameter),
+    /// Axis values (x, y).
+    pub values: (Vec<f64>, Vec<f64>),
+}
+
+impl MapFile {
+    /// Validates the document.
+    pub fn validate(&self) -> Result<RegimeMap, ParamError> {
+        let base = resolve_base(&self.scenario, self.run.as_ref())?;
+        let px = Parameter::parse(&self.x.parameter, "x.parameter")?;
+        let py = Parameter::parse(&self.y.parameter, "y.parameter")?;
+        if px == py {
+            return Err(ParamError::Conflict {
+                first: "x.parameter".into(),
+                second: "y.parameter (the same parameter)".into(),
+            });
+        }
+        let xs = linspace(self.x.from, self.x.to, self.x.steps, "x")?;
+        let ys = linspace(self.y.from, self.y.to, self.y.steps, "y")?;
+        if (xs.len() * ys.len()) as u64 > MAX_CELLS {
+            return Err(ParamError::OutOfRange {
+                field: "y.steps".into(),
+                value: self.y.steps,
+                allowed: format!("at most {MAX_CELLS} cells in all (x.steps × y.steps)"),
+            });
+        }
+        for (p, v) in [
+            (px, self.x.from),
+            (px, self.x.to),
+            (py, self.y.from),
+            (py, self.y.to),
+        ] {
+            p.set(&base, v)?;
+        }
+        Ok(RegimeMap {
+            base,
+            parameters: (px, py),
+            values: (xs, ys),
+        })
+    }
+}
+
+/// The rattle-threshold ratio `Γ = max_t(−ÿ) / (F/m)` of a scenario: an idler resting on flank 0
+/// never leaves it when Γ ≤ 1 (one harmonic: `Γ = R_d H ω m / F`). Infinite without drag.
+pub fn threshold_ratio(s: &Scenario) -> f64 {
+    let a = s.pair.drag_deceleration();
+    let drive = crate::solver::drive::Drive::new(s);
+    // max of −ÿ over a period on a 4096-point grid: the error of a grid maximum of a smooth
+    // function is below |y⁗|max (T/4096)²/8, about 1e-7 of the maximum for one harmonic.
+    let n = 4096;
+    let t = s.excitation.period;
+    let max = (0..n)
+        .map(|i| -drive.y_ddot(t * i as f64 / n as f64))
+        .fold(f64::NEG_INFINITY, f64::max)
+        .max(0.0);
+    if a == 0.0 {
+        if max > 0.0 {
+            f64::INFINITY
+        } else {
+            0.0
+        }
+    } else {
+        max / a
+    }
+}
+
+/// One cell of a regime map.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Cell {
+    /// x value, SI.
+    pub x: f64,
+    /// y value, SI.
+    pub y: f64,
+    /// Motion type.
+    pub motion: MotionType,
+    /// Rattle-threshold ratio Γ (see [`threshold_ratio`]); the threshold is Γ = 1.
+    pub threshold_ratio: f64,
+}
+
+/// A finished regime map: cells row by row (y outer, x inner).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MapResult {
+    /// Scenario paths of the axes (x, y).
+    pub parameters: (String, String),
+    /// SI units of the axes.
+    pub units: (&'static str, &'static str),
+    /// x values.
+    pub x: Vec<f64>,
+    /// y values.
+    pub y: Vec<f64>,
+    /// Cells, `y.len()` rows of `x.len()`.
+    pub cells: Vec<Cell>,
+}
+
+/// Runs a regime map (cold starts); `progress(done, total)` counts cells (false cancels).
+pub fn run_map(
+    m: &RegimeMap,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<MapResult, Error> {
+    let (px, py) = m.parameters;
+    let (xs, ys) = &m.values;
+    let coords: Vec<(f64, f64)> = ys
+        .iter()
+        .flat_map(|&y| xs.iter().map(move |&x| (x, y)))
+        .collect();
+    let total = coords.len();
+    let cell = |&(x, y): &(f64, f64)| -> Result<Cell, Error> {
+        let s = py.set(&px.set(&m.base, x)?, y)?;
+        let (p, _) = point(&s, x)?;
+        Ok(Cell {
+            x,
+            y,
+            motion: p.motion,
+            threshold_ratio: threshold_ratio(&s),
+        })
+    };
+    let mut cells = Vec::with_capacity(total);
+    for chunk in coords.chunks(64) {
+        #[cfg(not(target_arch = "wasm32"))]
+        let res: Result<Vec<Cell>, Error> = {
+            use rayon::prelude::*;
+            chunk.par_iter().map(cell).collect()
+        };
+        #[cfg(target_arch = "wasm32")]
+        let res: Result<Vec<Cell>, Error> = chunk.iter().map(cell).collect();
+        cells.extend(res?);
+        if !progress(cells.len(), total) {
+            return Err(SolverError::Cancelled { t: 0.0 }.into());
+        }
+    }
+    Ok(MapResult {
+        parameters: (px.path(), py.path()),
+        units: (px.unit(), py.unit()),
+        x: xs.clone(),
+        y: ys.clone(),
+        cells,
+    })
+}
