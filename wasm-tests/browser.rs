@@ -1,10 +1,13 @@
 //! wasm tests that need a document (canvas charts), run in headless Chromium (wasm32 only).
 //!
 //! They draw the Table 1 time response with `drawTimeResponse` on a real `<canvas>` and read the
-//! pixels back, so a chart that silently draws nothing (or one colour) fails.
+//! pixels back, so a chart that silently draws nothing (or one colour) fails; the same for the
+//! gearbox totals chart of the Table 2 preset with `drawGearboxTotals`.
 #![cfg(target_arch = "wasm32")]
 
-use rattlelab::wasm::{draw_time_response_js, preset, simulate_series};
+use rattlelab::wasm::{
+    draw_gearbox_totals_js, draw_time_response_js, gearbox, gearbox_preset, preset, simulate_series,
+};
 use std::collections::HashSet;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -107,5 +110,59 @@ fn a_bad_series_object_is_an_error_naming_the_field() {
     assert!(e.contains("impactT"), "{e}");
     let e = message(draw_time_response_js(canvas.clone(), JsValue::from(3)).expect_err("number"));
     assert!(e.contains("simulateSeries"), "{e}");
+    canvas.remove();
+}
+
+#[wasm_bindgen_test]
+fn draws_the_table2_gearbox_totals_on_a_canvas() {
+    let json = gearbox_preset("table2-gearbox").unwrap_or_else(|e| panic!("{}", message(e)));
+    let result = gearbox(&json).unwrap_or_else(|e| panic!("{}", message(e)));
+    let canvas = canvas();
+    let regions =
+        draw_gearbox_totals_js(canvas.clone(), result).unwrap_or_else(|e| panic!("{}", message(e)));
+
+    let px = pixels(&canvas);
+    let total = (W * H) as usize;
+    let background = px
+        .chunks_exact(4)
+        .filter(|p| p[0] == 255 && p[1] == 255 && p[2] == 255)
+        .count();
+    assert!(background > total / 4, "the chart has a white background");
+    let drawn = total - background;
+    assert!(drawn > total / 10, "only {drawn} of {total} pixels drawn");
+    let colours: HashSet<[u8; 3]> = px.chunks_exact(4).map(|p| [p[0], p[1], p[2]]).collect();
+    assert!(colours.len() > 10, "only {} colours drawn", colours.len());
+    // Every stage's idler bars and the worst case's red outline are there.
+    for stage in 1..=5 {
+        let c = rattlelab::chart::gearbox::stage_colour(stage);
+        assert!(
+            has_colour(&px, (c.0, c.1, c.2), 4),
+            "no bar of stage {stage}"
+        );
+    }
+    let red = rattlelab::chart::gearbox::WORST_LINE;
+    assert!(
+        has_colour(&px, (red.0, red.1, red.2), 6),
+        "no worst-case outline"
+    );
+
+    // The bars' pixel boxes: 5 totals and 20 idlers, inside the canvas.
+    let regions: js_sys::Array = regions.dyn_into().expect("an array of regions");
+    assert_eq!(regions.length(), 25);
+    for r in regions.iter() {
+        let n = |k: &str| {
+            js_sys::Reflect::get(&r, &JsValue::from_str(k))
+                .ok()
+                .and_then(|v| v.as_f64())
+                .unwrap_or(f64::NAN)
+        };
+        assert!(n("x0") >= 0.0 && n("x1") <= f64::from(W) && n("x0") < n("x1"));
+        assert!(n("y0") >= 0.0 && n("y1") <= f64::from(H) && n("y0") < n("y1"));
+    }
+
+    let e = message(
+        draw_gearbox_totals_js(canvas.clone(), JsValue::from(3)).expect_err("not a result"),
+    );
+    assert!(e.contains("gearbox"), "{e}");
     canvas.remove();
 }

@@ -7,8 +7,10 @@
 
 use js_sys::{Array, Float64Array, Reflect};
 use rattlelab::wasm::{
-    error_message, parse_scenario, preset, preset_names, simulate, simulate_series,
-    simulate_series_with_progress, simulate_with_progress, validate_scenario,
+    error_message, gearbox, gearbox_idler_scenario, gearbox_preset, gearbox_preset_names,
+    gearbox_with_progress, parse_gearbox, parse_scenario, preset, preset_names, simulate,
+    simulate_series, simulate_series_with_progress, simulate_with_progress, validate_gearbox,
+    validate_scenario,
 };
 use serde_json::{json, Value};
 use std::cell::RefCell;
@@ -270,6 +272,247 @@ fn presets_and_drawing_without_a_document() {
     let not_a_canvas: web_sys::HtmlCanvasElement = js_sys::Object::new().unchecked_into();
     let e = message(
         rattlelab::wasm::draw_time_response_js(not_a_canvas, series).expect_err("no document"),
+    );
+    assert!(e.contains("document"), "{e}");
+}
+
+// ---------------------------------------------------------------- gearbox
+
+fn table2() -> String {
+    gearbox_preset("table2-gearbox").unwrap_or_else(|e| panic!("{}", message(e)))
+}
+
+/// Table 2 with one field of one stage replaced.
+fn table2_with(stage: usize, key: &str, value: Value) -> String {
+    let mut doc: Value = serde_json::from_str(&table2()).expect("preset is JSON");
+    doc["stages"][stage][key] = value;
+    doc.to_string()
+}
+
+fn array(obj: &JsValue, key: &str) -> Vec<JsValue> {
+    get(obj, key)
+        .dyn_into::<Array>()
+        .unwrap_or_else(|_| panic!("{key} is not an array"))
+        .iter()
+        .collect()
+}
+
+/// Per speed: (total_db, [(stage, max_abs_intensity, level_db)]).
+type Totals = Vec<(f64, Vec<(usize, f64, f64)>)>;
+
+fn totals(result: &JsValue) -> Totals {
+    array(result, "speeds")
+        .iter()
+        .map(|s| {
+            let idlers = array(s, "idlers")
+                .iter()
+                .map(|i| {
+                    (
+                        num(i, "stage") as usize,
+                        num(i, "max_abs_intensity"),
+                        num(i, "level_db"),
+                    )
+                })
+                .collect();
+            (num(s, "total_db"), idlers)
+        })
+        .collect()
+}
+
+#[wasm_bindgen_test]
+fn gearbox_table2_gives_five_speeds_and_the_worst_case() {
+    let result = ok(gearbox(&table2()));
+    let speeds = array(&result, "speeds");
+    assert_eq!(speeds.len(), 5);
+    let t = totals(&result);
+    let max = t.iter().map(|s| s.0).fold(f64::NEG_INFINITY, f64::max);
+    assert_eq!(
+        num(&result, "worst_db"),
+        max,
+        "worst_db is the largest total"
+    );
+    let worst_speed = num(&result, "worst_speed") as usize;
+    assert_eq!(t[worst_speed - 1].0, max);
+    for (e, s) in speeds.iter().enumerate() {
+        assert_eq!(num(s, "speed") as usize, e + 1);
+        let stages: Vec<usize> = t[e].1.iter().map(|i| i.0).collect();
+        assert_eq!(stages.len(), 4, "four idlers rattle in speed {}", e + 1);
+        assert!(
+            !stages.contains(&(e + 1)),
+            "stage {} is engaged in its own speed",
+            e + 1
+        );
+        let loudest = t[e].1.iter().max_by(|a, b| a.2.total_cmp(&b.2)).unwrap().0;
+        assert_eq!(num(s, "dominant_stage") as usize, loudest);
+        for i in &t[e].1 {
+            assert!(i.1 > 0.0 && i.2 >= 70.0, "idler {} rattles: {i:?}", i.0);
+            assert!(t[e].0 > i.2, "the total exceeds each idler's level");
+        }
+        let idler = &array(s, "idlers")[0];
+        assert!(num(idler, "impacts_per_period") > 0.0);
+        assert!(get(idler, "name").as_string().is_some());
+    }
+    // The same as the core natively-in-wasm.
+    let core = rattlelab::noise::gearbox::evaluate(&parse_gearbox(&table2()).expect("valid"))
+        .expect("evaluates");
+    assert_eq!(core.worst_db, num(&result, "worst_db"));
+    assert_eq!(core.simulations as f64, num(&result, "simulations"));
+}
+
+#[wasm_bindgen_test]
+fn bad_gearbox_fields_are_errors_naming_the_stage_and_field() {
+    let cases = [
+        (
+            table2_with(2, "backlash", json!(-0.001)),
+            "stages[2].backlash",
+        ),
+        (
+            table2_with(0, "restitution", json!(1.5)),
+            "stages[0].restitution",
+        ),
+        (
+            table2_with(4, "fixed_teeth", json!(0)),
+            "stages[4].fixed_teeth",
+        ),
+        (table2_with(1, "mass", json!(0)), "stages[1].mass"),
+        (
+            table2_with(3, "drag_force", json!(-1)),
+            "stages[3].drag_force",
+        ),
+        (table2_with(1, "inertia", json!(1e-4)), "stages[1].inertia"),
+        (
+            table2_with(2, "backlash", json!("wide")),
+            "stages[2].backlash",
+        ),
+        (table2_with(2, "colour", json!(1)), "stages[2]"),
+    ];
+    for (doc, field) in cases {
+        let core = error_message(&parse_gearbox(&doc).expect_err("invalid gearbox"));
+        assert!(
+            core.starts_with(field),
+            "{core:?} does not start with {field}"
+        );
+        for (name, r) in [
+            ("validateGearbox", validate_gearbox(&doc).map(|_| ())),
+            ("gearbox", gearbox(&doc).map(|_| ())),
+            (
+                "gearboxIdlerScenario",
+                gearbox_idler_scenario(&doc, 1, 2).map(|_| ()),
+            ),
+        ] {
+            assert_eq!(message(r.expect_err(name)), core, "{name} message");
+        }
+    }
+    let range = message(validate_gearbox(&table2_with(2, "backlash", json!(-0.001))).unwrap_err());
+    assert!(range.contains("greater than 0 m"), "range in SI: {range}");
+}
+
+#[wasm_bindgen_test]
+fn validate_gearbox_fills_in_radii_masses_and_the_excitation() {
+    let doc = ok(validate_gearbox(&table2()));
+    let stages = array(&doc, "stages");
+    assert_eq!(stages.len(), 5);
+    let a = 0.064125;
+    let first = &stages[0];
+    assert_eq!(get(first, "name").as_string().as_deref(), Some("1st"));
+    assert_eq!(
+        get(first, "idler_shaft").as_string().as_deref(),
+        Some("output")
+    );
+    assert!((num(first, "fixed_radius") - a * 11.0 / 47.0).abs() < 1e-15);
+    assert!((num(first, "idler_radius") - a * 36.0 / 47.0).abs() < 1e-15);
+    assert_eq!(num(first, "mass"), 0.1659);
+    assert_eq!(num(first, "backlash"), 0.0002);
+    assert_eq!(num(first, "drag_force"), 0.3318);
+    let by = array(first, "drag_force_by_speed");
+    assert!(by[0].is_null() && by[1].as_f64() == Some(0.3318));
+    assert_eq!(num(&get(&doc, "excitation"), "period"), 0.08);
+    assert_eq!(num(&get(&doc, "noise"), "l_basic"), 70.0);
+    assert!(get(&get(&doc, "run"), "chatter_speed").is_null());
+    let ratios = array(&doc, "ratios");
+    assert!((ratios[0].as_f64().unwrap() - 11.0 / 36.0).abs() < 1e-15);
+    assert!(get(&doc, "notes")
+        .as_string()
+        .is_some_and(|n| n.contains("Table 2")));
+
+    // A stage given as inertia is shown as the normalised mass.
+    let mut raw: Value = serde_json::from_str(&table2()).unwrap();
+    raw["stages"][0].as_object_mut().unwrap().remove("mass");
+    raw["stages"][0]["inertia"] = json!(2e-4);
+    let doc = ok(validate_gearbox(&raw.to_string()));
+    let s0 = &array(&doc, "stages")[0];
+    let ri = num(s0, "idler_radius");
+    assert!((num(s0, "mass") - 2e-4 / (ri * ri)).abs() < 1e-12);
+}
+
+#[wasm_bindgen_test]
+fn the_idler_scenario_simulates_to_the_gearbox_result() {
+    let json = table2();
+    let t = totals(&ok(gearbox(&json)));
+    // An output-shaft idler, and input-shaft idlers in two speeds (their drive differs).
+    for (stage, speed) in [(1usize, 2usize), (3, 5), (5, 1)] {
+        let text = ok(gearbox_idler_scenario(&json, stage as u32, speed as u32));
+        let report = ok(simulate(&text));
+        let got = num(&get(&report, "summary"), "max_abs_intensity");
+        let want = t[speed - 1]
+            .1
+            .iter()
+            .find(|i| i.0 == stage)
+            .expect("idler reported")
+            .1;
+        // Equal up to the last bits: serde_json (without its `float_roundtrip` feature) may
+        // read a printed f64 back one ulp off, and the scenario went through JSON text.
+        assert!(
+            (got - want).abs() <= 1e-9 * want.abs(),
+            "stage {stage} in speed {speed}: {got} vs {want}"
+        );
+        // The page validates it before loading it into the single-pair form.
+        ok(validate_scenario(&text));
+    }
+    for (stage, speed, field) in [
+        (0, 1, "stage"),
+        (6, 1, "stage"),
+        (1, 9, "speed"),
+        (2, 2, "speed"),
+    ] {
+        let e = message(gearbox_idler_scenario(&json, stage, speed).expect_err("bad arguments"));
+        assert!(e.starts_with(field), "{e}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn gearbox_progress_counts_simulations_and_false_cancels() {
+    let (cb, calls) = recorder(|_, _| JsValue::UNDEFINED);
+    let result = ok(gearbox_with_progress(
+        &table2(),
+        cb.as_ref().unchecked_ref(),
+    ));
+    let n = num(&result, "simulations");
+    let calls = calls.borrow();
+    assert_eq!(calls.len() as f64, n, "one call per distinct simulation");
+    assert_eq!(*calls.last().unwrap(), (n, n));
+
+    let (cb, calls) = recorder(|done, _| JsValue::from_bool(done < 3.0));
+    let e = message(
+        gearbox_with_progress(&table2(), cb.as_ref().unchecked_ref()).expect_err("cancelled"),
+    );
+    assert!(e.contains("cancelled"), "{e}");
+    assert_eq!(calls.borrow().len(), 3);
+
+    let thrower = js_sys::Function::new_with_args("done, total", "throw new Error('halt')");
+    let e = message(gearbox_with_progress(&table2(), &thrower).expect_err("threw"));
+    assert_eq!(e, "the progress callback threw: halt");
+}
+
+#[wasm_bindgen_test]
+fn gearbox_presets_and_drawing_without_a_document() {
+    assert_eq!(gearbox_preset_names(), vec!["table2-gearbox".to_string()]);
+    let e = message(gearbox_preset("nope").expect_err("unknown"));
+    assert!(e.contains("nope") && e.contains("table2-gearbox"), "{e}");
+    let result = ok(gearbox(&table2()));
+    let not_a_canvas: web_sys::HtmlCanvasElement = js_sys::Object::new().unchecked_into();
+    let e = message(
+        rattlelab::wasm::draw_gearbox_totals_js(not_a_canvas, result).expect_err("no document"),
     );
     assert!(e.contains("document"), "{e}");
 }

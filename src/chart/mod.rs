@@ -10,8 +10,12 @@
 //!
 //! [`DrawingBackend`]: plotters::prelude::DrawingBackend
 
+pub mod gearbox;
 pub mod time_response;
 
+#[cfg(not(target_arch = "wasm32"))]
+pub use gearbox::gearbox_totals_svg;
+pub use gearbox::{draw_gearbox_totals, BarRegion, GearboxTotals};
 pub use time_response::{draw_time_response, ImpactMarker, TimeResponse};
 #[cfg(not(target_arch = "wasm32"))]
 pub use time_response::{time_response_svg, SVG_SAMPLES_PER_PERIOD};

@@ -14,9 +14,17 @@
 //!
 //! ## Exports (JavaScript names)
 //! `validateScenario`, `simulate`, `simulateWithProgress`, `simulateSeries`,
-//! `simulateSeriesWithProgress`, `preset`, `presetNames`, `drawTimeResponse`.
+//! `simulateSeriesWithProgress`, `preset`, `presetNames`, `drawTimeResponse`; for gearboxes
+//! `validateGearbox`, `gearbox`, `gearboxWithProgress`, `gearboxPresetNames`, `gearboxPreset`,
+//! `gearboxIdlerScenario`, `drawGearboxTotals`.
 
+mod gearbox;
 mod series;
+
+pub use gearbox::{
+    draw_gearbox_totals_js, gearbox, gearbox_idler_scenario, gearbox_preset, gearbox_preset_names,
+    gearbox_with_progress, idler_scenario, parse_gearbox, validate_gearbox,
+};
 
 use crate::chart::{draw_time_response, ChartError, TimeResponse};
 use crate::error::{Error, SolverError};
@@ -244,6 +252,14 @@ pub fn preset_names() -> Vec<String> {
         .collect()
 }
 
+/// Whether a document with a `<body>` exists (plotters needs one to measure text).
+fn has_body() -> bool {
+    web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.body())
+        .is_some()
+}
+
 /// Draws the time-response chart on `canvas` (its full pixel size) from an object returned by
 /// `simulateSeries` (also after a `postMessage` round trip). Must run where a document with a
 /// `<body>` exists (plotters measures text through the DOM): the page's main thread.
@@ -252,11 +268,7 @@ pub fn draw_time_response_js(
     canvas: web_sys::HtmlCanvasElement,
     series: JsValue,
 ) -> Result<(), JsError> {
-    let has_body = web_sys::window()
-        .and_then(|w| w.document())
-        .and_then(|d| d.body())
-        .is_some();
-    if !has_body {
+    if !has_body() {
         return Err(JsError::new(
             "drawTimeResponse needs a document with a <body> to measure text: \
              call it on the page's main thread, not in a worker or Node",

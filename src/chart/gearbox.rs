@@ -1,0 +1,506 @@
+//! The gearbox totals chart: one group of bars per working speed, for an NVH reader at a glance.
+//!
+//! - A wide pale bar behind each group is the speed's total level `l_psum,e` (paper (13), the
+//!   energetic sum of its rattling idlers), labelled with its value in dB.
+//! - Inside it, one narrow bar per stage in a fixed slot and colour (the same in every speed) is
+//!   that idler's own level `l_p,i,e` (paper (11)); the slot of the stage engaged in that speed
+//!   stays empty.
+//! - The speed with the worst total (`Y_r`, paper (12)) is outlined in red and labelled "worst".
+//! - A small dark triangle marks the loudest (dominant) idler of each speed.
+//!
+//! The vertical axis is the level in dB from a rounded floor a few dB under the quietest idler, so
+//! differences of a dB stay visible. The legend sits in a column right of the plot and says all
+//! of this in words. [`draw_gearbox_totals`] returns the pixel box of every bar, so the page can
+//! tell which idler was clicked.
+
+use super::ChartError;
+use crate::noise::gearbox::GearboxNoise;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use serde::Deserialize;
+
+/// One rattling idler's level in one speed, as the chart needs it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct IdlerLevel {
+    /// Stage of the idler, 1-based.
+    pub stage: usize,
+    /// The stage's name (`1st`, …).
+    pub name: String,
+    /// Sound pressure level l_p of paper (11), dB.
+    pub level_db: f64,
+}
+
+/// One working speed, as the chart needs it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct SpeedTotals {
+    /// Working speed e, 1-based (stage e engaged).
+    pub speed: usize,
+    /// Total level l_psum,e of paper (13), dB.
+    pub total_db: f64,
+    /// The rattling idlers of this speed.
+    pub idlers: Vec<IdlerLevel>,
+    /// Stage (1-based) of the loudest idler of this speed.
+    pub dominant_stage: usize,
+}
+
+/// The chart's data: per-speed totals and idler levels (dB) and the worst speed.
+///
+/// It deserialises from the `GearboxNoise` object the JS API returns (extra fields are ignored),
+/// so the page can hand the worker's result straight back to the chart.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct GearboxTotals {
+    /// The working speeds, in order.
+    pub speeds: Vec<SpeedTotals>,
+    /// The working speed (1-based) of the worst total.
+    pub worst_speed: usize,
+}
+
+impl From<&GearboxNoise> for GearboxTotals {
+    fn from(g: &GearboxNoise) -> Self {
+        GearboxTotals {
+            speeds: g
+                .speeds
+                .iter()
+                .map(|s| SpeedTotals {
+                    speed: s.speed,
+                    total_db: s.total_db,
+                    idlers: s
+                        .idlers
+                        .iter()
+                        .map(|i| IdlerLevel {
+                            stage: i.stage,
+                            name: i.name.clone(),
+                            level_db: i.level_db,
+                        })
+                        .collect(),
+                    dominant_stage: s.dominant_stage,
+                })
+                .collect(),
+            worst_speed: g.worst_speed,
+        }
+    }
+}
+
+impl GearboxTotals {
+    /// Checks that the data fit together: at least one speed, finite levels, stages and speeds
+    /// from 1 to the number of speeds, the worst speed among them.
+    pub fn check(&self) -> Result<(), ChartError> {
+        let n = self.speeds.len();
+        let bad = |m: String| Err(ChartError::Data(m));
+        if n == 0 {
+            return bad("at least one working speed is needed".into());
+        }
+        for (k, s) in self.speeds.iter().enumerate() {
+            if s.speed != k + 1 {
+                return bad(format!(
+                    "speeds[{k}].speed must be {} (got {})",
+                    k + 1,
+                    s.speed
+                ));
+            }
+            if !s.total_db.is_finite() {
+                return bad(format!("speeds[{k}].total_db must be finite"));
+            }
+            for (j, i) in s.idlers.iter().enumerate() {
+                if i.stage == 0 || i.stage > n {
+                    return bad(format!(
+                        "speeds[{k}].idlers[{j}].stage must be from 1 to {n} (got {})",
+                        i.stage
+                    ));
+                }
+                if !i.level_db.is_finite() {
+                    return bad(format!("speeds[{k}].idlers[{j}].level_db must be finite"));
+                }
+            }
+        }
+        if self.worst_speed == 0 || self.worst_speed > n {
+            return bad(format!(
+                "worst_speed must be from 1 to {n} (got {})",
+                self.worst_speed
+            ));
+        }
+        Ok(())
+    }
+
+    /// The name of stage `stage` (1-based) as the idler lists give it, else its number.
+    fn stage_name(&self, stage: usize) -> String {
+        self.speeds
+            .iter()
+            .flat_map(|s| &s.idlers)
+            .find(|i| i.stage == stage)
+            .map_or_else(|| stage.to_string(), |i| i.name.clone())
+    }
+}
+
+/// The pixel box of one drawn bar, in the drawing backend's coordinates (canvas pixels on the
+/// page).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct BarRegion {
+    /// Working speed of the bar's group, 1-based.
+    pub speed: usize,
+    /// Stage of the idler bar, 1-based; 0 for the speed's total bar.
+    pub stage: usize,
+    /// Left edge, px.
+    pub x0: i32,
+    /// Top edge, px.
+    pub y0: i32,
+    /// Right edge, px.
+    pub x1: i32,
+    /// Bottom edge, px.
+    pub y1: i32,
+}
+
+/// Colours of the stages' idler bars, by stage (cycled); red is kept for the worst case.
+pub const STAGE_COLOURS: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(23, 190, 207),
+    RGBColor(188, 189, 34),
+];
+/// Fill of a speed's total bar.
+const TOTAL_FILL: RGBColor = RGBColor(222, 227, 234);
+/// Outline of a speed's total bar.
+const TOTAL_LINE: RGBColor = RGBColor(150, 160, 172);
+/// Fill of the worst speed's total bar.
+const WORST_FILL: RGBColor = RGBColor(252, 226, 222);
+/// Outline and label of the worst speed.
+pub const WORST_LINE: RGBColor = RGBColor(200, 40, 40);
+/// Marker of the dominant idler.
+const DOMINANT: RGBColor = RGBColor(30, 30, 30);
+
+/// The colour of stage `stage`'s bars (1-based).
+pub fn stage_colour(stage: usize) -> RGBColor {
+    STAGE_COLOURS[(stage.max(1) - 1) % STAGE_COLOURS.len()]
+}
+
+/// Width of the legend column, px.
+const LEGEND_WIDTH: u32 = 230;
+/// Smallest picture the chart lays out in, px.
+const MIN_SIZE: (u32, u32) = (480, 260);
+/// Largest picture side, px.
+const MAX_SIDE: u32 = 20_000;
+
+/// Draws the gearbox totals on `area` (see the module docs) and returns the pixel box of every
+/// bar: one per speed with `stage` 0 for the total, then one per rattling idler.
+pub fn draw_gearbox_totals<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &GearboxTotals,
+) -> Result<Vec<BarRegion>, ChartError> {
+    data.check()?;
+    let backend = |e: DrawingAreaErrorKind<DB::ErrorType>| ChartError::Backend(e.to_string());
+    let (w, h) = area.dim_in_pixel();
+    for (dimension, value, min) in [("width", w, MIN_SIZE.0), ("height", h, MIN_SIZE.1)] {
+        if value < min || value > MAX_SIDE {
+            return Err(ChartError::Size {
+                dimension,
+                value,
+                min,
+                max: MAX_SIDE,
+            });
+        }
+    }
+    let n = data.speeds.len();
+    let levels = data
+        .speeds
+        .iter()
+        .flat_map(|s| s.idlers.iter().map(|i| i.level_db).chain([s.total_db]));
+    let (lo, hi) = levels.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    // A floor on a 5 dB step at least 3 dB under the quietest bar; headroom for the labels.
+    let y_lo = ((lo - 3.0) / 5.0).floor() * 5.0;
+    let y_hi = hi + 0.14 * (hi - y_lo).max(1.0);
+
+    area.fill(&WHITE).map_err(backend)?;
+    let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH);
+    let mut chart = ChartBuilder::on(&plot)
+        .caption(
+            "Rattle noise per working speed (worst case outlined)",
+            ("sans-serif", 20),
+        )
+        .margin(14)
+        .x_label_area_size(50)
+        .y_label_area_size(64)
+        .build_cartesian_2d(0.5..(n as f64 + 0.5), y_lo..y_hi)
+        .map_err(backend)?;
+    let y_fmt = |v: &f64| format!("{v:.0}");
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .x_labels(0)
+        .y_labels(8)
+        .x_desc("working speed")
+        .y_desc("total sound pressure level (dB)")
+        .y_label_formatter(&y_fmt)
+        .axis_desc_style(("sans-serif", 15))
+        .label_style(("sans-serif", 13))
+        .light_line_style(WHITE)
+        .bold_line_style(RGBColor(218, 218, 218))
+        .draw()
+        .map_err(backend)?;
+
+    let mut regions = Vec::new();
+    let region = |chart: &ChartContext<'_, DB, _>, speed, stage, a: (f64, f64), b: (f64, f64)| {
+        let (x0, y0) = chart.backend_coord(&a);
+        let (x1, y1) = chart.backend_coord(&b);
+        BarRegion {
+            speed,
+            stage,
+            x0: x0.min(x1),
+            y0: y0.min(y1),
+            x1: x0.max(x1),
+            y1: y0.max(y1),
+        }
+    };
+    const GROUP: f64 = 0.84; // width of a speed's total bar, in speeds
+    const SLOTS: f64 = 0.72; // width the idler slots share
+    let slot = SLOTS / n as f64;
+    for (k, s) in data.speeds.iter().enumerate() {
+        let c = (k + 1) as f64;
+        let worst = s.speed == data.worst_speed;
+        let (fill, line) = if worst {
+            (WORST_FILL, WORST_LINE)
+        } else {
+            (TOTAL_FILL, TOTAL_LINE)
+        };
+        let (a, b) = ((c - GROUP / 2.0, y_lo), (c + GROUP / 2.0, s.total_db));
+        chart
+            .draw_series([
+                Rectangle::new([a, b], fill.filled()),
+                Rectangle::new([a, b], line.stroke_width(if worst { 3 } else { 1 })),
+            ])
+            .map_err(backend)?;
+        regions.push(region(&chart, s.speed, 0, a, b));
+        for i in &s.idlers {
+            let x0 = c - SLOTS / 2.0 + (i.stage - 1) as f64 * slot;
+            let (a, b) = ((x0 + 0.12 * slot, y_lo), (x0 + 0.88 * slot, i.level_db));
+            chart
+                .draw_series([Rectangle::new([a, b], stage_colour(i.stage).filled())])
+                .map_err(backend)?;
+            regions.push(region(&chart, s.speed, i.stage, a, b));
+            if i.stage == s.dominant_stage {
+                let mark = (x0 + 0.5 * slot, i.level_db + 0.025 * (y_hi - y_lo));
+                chart
+                    .draw_series([TriangleMarker::new(mark, 6, DOMINANT.filled())])
+                    .map_err(backend)?;
+            }
+        }
+    }
+
+    // Labels in pixels on the plot area: totals above the bars, speed names under the axis.
+    let base = plot.get_base_pixel();
+    let local = |p: (i32, i32)| (p.0 - base.0, p.1 - base.1);
+    for (k, s) in data.speeds.iter().enumerate() {
+        let c = (k + 1) as f64;
+        let worst = s.speed == data.worst_speed;
+        let top = local(chart.backend_coord(&(c, s.total_db)));
+        let text = if worst {
+            format!("worst {:.2} dB", s.total_db)
+        } else {
+            format!("{:.2} dB", s.total_db)
+        };
+        let colour = if worst {
+            WORST_LINE
+        } else {
+            RGBColor(40, 48, 58)
+        };
+        let style = ("sans-serif", 14)
+            .into_font()
+            .color(&colour)
+            .pos(Pos::new(HPos::Center, VPos::Bottom));
+        plot.draw(&Text::new(text, (top.0, top.1 - 4), style))
+            .map_err(backend)?;
+        let foot = local(chart.backend_coord(&(c, y_lo)));
+        let style = ("sans-serif", 14)
+            .into_font()
+            .color(&RGBColor(40, 48, 58))
+            .pos(Pos::new(HPos::Center, VPos::Top));
+        plot.draw(&Text::new(
+            data.stage_name(s.speed),
+            (foot.0, foot.1 + 8),
+            style,
+        ))
+        .map_err(backend)?;
+    }
+
+    draw_legend(&legend, data).map_err(backend)?;
+    Ok(regions)
+}
+
+/// The legend column: what each mark means, in words.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &GearboxTotals,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let ink = RGBColor(40, 48, 58);
+    let text = |s: &str, x: i32, y: i32, size: u32| {
+        Text::new(
+            s.to_string(),
+            (x, y),
+            ("sans-serif", size)
+                .into_font()
+                .color(&ink)
+                .pos(Pos::new(HPos::Left, VPos::Center)),
+        )
+    };
+    let (x, sw) = (8, 18); // left edge and swatch width
+    let tx = x + sw + 8;
+    let mut y = 58;
+    area.draw(&text("Per working speed:", x, y, 13))?;
+    y += 26;
+    area.draw(&Rectangle::new(
+        [(x, y - 8), (x + sw, y + 8)],
+        TOTAL_FILL.filled(),
+    ))?;
+    area.draw(&Rectangle::new([(x, y - 8), (x + sw, y + 8)], TOTAL_LINE))?;
+    area.draw(&text("wide bar: total level,", tx, y - 7, 13))?;
+    area.draw(&text("energetic sum of idlers", tx, y + 8, 13))?;
+    y += 32;
+    area.draw(&Rectangle::new(
+        [(x, y - 8), (x + sw, y + 8)],
+        WORST_FILL.filled(),
+    ))?;
+    area.draw(&Rectangle::new(
+        [(x + 1, y - 7), (x + sw - 1, y + 7)],
+        WORST_LINE.stroke_width(3),
+    ))?;
+    area.draw(&text("worst speed (Y_r)", tx, y, 13))?;
+    y += 28;
+    area.draw(&text("narrow bars: each idler's", x, y, 13))?;
+    y += 16;
+    area.draw(&text("own level l_p (dB):", x, y, 13))?;
+    y += 22;
+    for stage in 1..=data.speeds.len() {
+        area.draw(&Rectangle::new(
+            [(x, y - 7), (x + sw, y + 7)],
+            stage_colour(stage).filled(),
+        ))?;
+        area.draw(&text(
+            &format!("idler {}", data.stage_name(stage)),
+            tx,
+            y,
+            13,
+        ))?;
+        y += 21;
+    }
+    y += 6;
+    area.draw(&TriangleMarker::new((x + sw / 2, y), 6, DOMINANT.filled()))?;
+    area.draw(&text("loudest idler of the speed", tx, y, 13))?;
+    y += 24;
+    area.draw(&text("A gap is the stage engaged", x, y, 13))?;
+    y += 16;
+    area.draw(&text("in that speed (it is silent).", x, y, 13))?;
+    Ok(())
+}
+
+/// The gearbox totals chart of `result` as SVG text, `width` × `height` px.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn gearbox_totals_svg(
+    result: &GearboxNoise,
+    width: u32,
+    height: u32,
+) -> Result<String, ChartError> {
+    let mut svg = String::new();
+    {
+        let root =
+            plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        draw_gearbox_totals(&root, &GearboxTotals::from(result))?;
+        root.present()
+            .map_err(|e| ChartError::Backend(e.to_string()))?;
+    }
+    Ok(svg)
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+    use crate::model::gearbox::Gearbox;
+    use crate::noise::gearbox::evaluate;
+    use crate::scenario::GEARBOX_PRESETS;
+
+    fn table2() -> GearboxNoise {
+        let g = Gearbox::from_json(GEARBOX_PRESETS[0].1).expect("valid preset");
+        evaluate(&g).expect("evaluates")
+    }
+
+    #[test]
+    fn svg_has_bars_labels_and_the_worst_case() {
+        let result = table2();
+        let svg = gearbox_totals_svg(&result, 900, 450).expect("svg renders");
+        assert!(svg.starts_with("<svg"), "not an SVG document");
+        for text in [
+            "total sound pressure level (dB)",
+            "working speed",
+            "worst",
+            "idler 1st",
+            "idler 5th",
+            "energetic sum",
+            "3rd",
+        ] {
+            assert!(svg.contains(text), "missing text {text:?}");
+        }
+        let worst = format!("worst {:.2} dB", result.worst_db);
+        assert!(svg.contains(&worst), "missing {worst:?}");
+        // 5 totals (fill + outline), 20 idler bars, plus the background and legend swatches.
+        assert!(svg.matches("<rect").count() >= 5 * 2 + 20, "too few bars");
+        for stage in 1..=5 {
+            let RGBColor(r, g, b) = stage_colour(stage);
+            let hex = format!("#{r:02X}{g:02X}{b:02X}");
+            assert!(svg.contains(&hex), "no bar of stage {stage} ({hex})");
+        }
+    }
+
+    #[test]
+    fn regions_cover_every_bar_and_totals_are_taller_than_their_idlers() {
+        let result = table2();
+        let data = GearboxTotals::from(&result);
+        let mut svg = String::new();
+        let regions = {
+            let root =
+                plotters_svg::SVGBackend::with_string(&mut svg, (900, 450)).into_drawing_area();
+            draw_gearbox_totals(&root, &data).expect("draws")
+        };
+        assert_eq!(regions.len(), 5 + 20);
+        for s in &result.speeds {
+            let total = regions
+                .iter()
+                .find(|r| r.speed == s.speed && r.stage == 0)
+                .expect("total bar");
+            assert!(total.x1 > total.x0 && total.y1 > total.y0);
+            assert!(
+                !regions
+                    .iter()
+                    .any(|r| r.speed == s.speed && r.stage == s.speed),
+                "engaged stage drawn"
+            );
+            for r in regions.iter().filter(|r| r.speed == s.speed && r.stage > 0) {
+                assert!(r.x0 >= total.x0 && r.x1 <= total.x1, "idler bar inside");
+                assert!(r.y0 >= total.y0, "idler bar not above its total");
+                assert_eq!(r.y1, total.y1, "bars share the floor");
+            }
+        }
+        // Bars stay inside the plot, left of the legend column.
+        assert!(regions
+            .iter()
+            .all(|r| r.x0 >= 0 && r.x1 <= (900 - LEGEND_WIDTH) as i32));
+    }
+
+    #[test]
+    fn bad_data_and_tiny_pictures_are_errors() {
+        let mut data = GearboxTotals::from(&table2());
+        data.worst_speed = 9;
+        assert!(matches!(data.check(), Err(ChartError::Data(_))));
+        data.worst_speed = 1;
+        data.speeds[0].idlers[0].level_db = f64::NAN;
+        assert!(matches!(data.check(), Err(ChartError::Data(_))));
+        data.speeds.clear();
+        assert!(matches!(data.check(), Err(ChartError::Data(_))));
+        let e = gearbox_totals_svg(&table2(), 100, 450).expect_err("too narrow");
+        assert!(e.to_string().starts_with("width must be"), "{e}");
+    }
+}
