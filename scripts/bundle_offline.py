@@ -4,7 +4,8 @@
 Chrome refuses to fetch a .wasm or import ES modules from file://, so everything is inlined:
 the stylesheet, the wasm-bindgen `--target no-modules` glue (kept in
 <script id="rattlelab-bindgen"> so the page can reuse its text for the worker), the .wasm as
-base64 (instantiated with initSync), the worker source (run from a blob: URL) and app.js.
+base64 (instantiated with initSync), the worker source (run from a blob: URL), app.js and
+gearbox.js (the gearbox panel).
 The Content-Security-Policy is replaced by one that allows exactly what the inlined file needs.
 
 Usage: bundle_offline.py --www www --out dist/rattlelab.html   (after wasm-bindgen into www/pkg)
@@ -49,6 +50,7 @@ def main() -> None:
         html = (www / "index.html").read_text(encoding="utf-8")
         css = (www / "style.css").read_text(encoding="utf-8")
         app = (www / "app.js").read_text(encoding="utf-8")
+        gearbox = (www / "gearbox.js").read_text(encoding="utf-8")
         worker = (www / "worker.js").read_text(encoding="utf-8")
         glue = (www / "pkg" / "rattlelab.js").read_text(encoding="utf-8")
         wasm = (www / "pkg" / "rattlelab_bg.wasm").read_bytes()
@@ -90,8 +92,14 @@ def main() -> None:
         f"<script>\n{offline}\n</script>\n  <script>\n{script_text(app)}\n</script>",
         "app script",
     )
+    html = replace_once(
+        html,
+        '<script src="gearbox.js"></script>',
+        f"<script>\n{script_text(gearbox)}\n</script>",
+        "gearbox script",
+    )
 
-    for leftover in ('src="pkg/', 'href="style.css"', 'src="app.js"', 'src="worker.js"'):
+    for leftover in ('src="pkg/', 'href="style.css"', 'src="app.js"', 'src="gearbox.js"', 'src="worker.js"'):
         if leftover in html:
             sys.exit(f"bundle_offline: a reference to an external file is left: {leftover}")
 

@@ -1,4 +1,5 @@
-// rattlelab page: the single-pair panel.
+// rattlelab page: the tabs, the wasm loading and the single-pair panel (the gearbox panel is
+// www/gearbox.js, which gets what it needs from window.rattlelabPage once the module is loaded).
 //
 // Data flow: form (mm, ms) → scenario JSON (SI) → validateScenario on the main thread as the user
 // types → Run posts the JSON to a Web Worker running its own wasm instance → the worker posts
@@ -53,6 +54,18 @@
     lastSeries: null,
   };
 
+  // Handed to www/gearbox.js once the module is compiled: onReady(fn) calls fn(api) with
+  // { newWorker(onMessage), openScenario(text, label), showTab(name), onTab(fn) }.
+  const readyCallbacks = [];
+  let pageApi = null;
+  const tabCallbacks = [];
+  window.rattlelabPage = {
+    onReady(fn) {
+      if (pageApi) fn(pageApi);
+      else readyCallbacks.push(fn);
+    },
+  };
+
   // ---------------------------------------------------------------- loading
 
   function base64ToBytes(b64) {
@@ -72,7 +85,8 @@
     return WebAssembly.compile(await response.arrayBuffer());
   }
 
-  function startWorker() {
+  /** A simulation worker (worker.js, or a blob of the inlined glue and worker offline), sent the module. */
+  function newWorker(onMessage) {
     let worker;
     if (OFFLINE) {
       const glue = $('rattlelab-bindgen').textContent;
@@ -82,15 +96,20 @@
     } else {
       worker = new Worker('worker.js');
     }
+    worker.onmessage = onMessage;
+    worker.postMessage({ type: 'init', module: state.module });
+    return worker;
+  }
+
+  function startWorker() {
+    const worker = newWorker(onWorkerMessage);
     state.worker = worker;
     state.workerReady = false;
-    worker.onmessage = onWorkerMessage;
     worker.onerror = (event) => {
       event.preventDefault();
       finishRun();
       setStatus(`The simulation worker failed: ${event.message || 'unknown error'}`, true);
     };
-    worker.postMessage({ type: 'init', module: state.module });
   }
 
   // ---------------------------------------------------------------- form ↔ scenario
@@ -263,7 +282,14 @@
   }
 
   function loadPreset(name) {
-    const text = wasm_bindgen.preset(name);
+    const select = $('preset');
+    const opened = select.querySelector('option[data-opened]');
+    if (opened && name !== opened.value) opened.remove();
+    loadScenarioText(wasm_bindgen.preset(name));
+  }
+
+  /** Fills the form from scenario JSON text (SI); throws the core's error if it is invalid. */
+  function loadScenarioText(text) {
     const raw = JSON.parse(text);
     const normalised = wasm_bindgen.validateScenario(text);
     const run = raw.run || {};
@@ -272,7 +298,68 @@
       if (run[key] !== undefined) state.extrasRun[key] = run[key];
     }
     fillForm(normalised);
+    clearResults();
     validate();
+  }
+
+  /**
+   * Opens a scenario from elsewhere (the gearbox panel's idlers) in this form: selects an extra
+   * preset entry named `label`, fills the form, clears the last result and shows this tab.
+   */
+  function openScenario(text, label) {
+    if (state.running) cancel();
+    const select = $('preset');
+    let option = select.querySelector('option[data-opened]');
+    if (!option) {
+      option = document.createElement('option');
+      option.dataset.opened = 'true';
+      option.value = 'opened';
+      select.appendChild(option);
+    }
+    option.textContent = label;
+    select.value = 'opened';
+    loadScenarioText(text);
+    showTab('single');
+  }
+
+  function clearResults() {
+    state.lastSeries = null;
+    $('chart-placeholder').hidden = false;
+    for (const id of ['sum-ipp', 'sum-max', 'sum-period', 'sum-sticks']) $(id).textContent = '–';
+    $('summary-note').textContent = '';
+    progressBar.value = 0;
+  }
+
+  // ---------------------------------------------------------------- tabs
+
+  const TABS = { single: 'tab-single', gearbox: 'tab-gearbox' };
+
+  function showTab(name) {
+    for (const [key, id] of Object.entries(TABS)) {
+      const tab = $(id);
+      const on = key === name;
+      tab.setAttribute('aria-selected', String(on));
+      tab.tabIndex = on ? 0 : -1;
+      $(tab.getAttribute('aria-controls')).hidden = !on;
+    }
+    if (name === 'single') drawChart();
+    for (const fn of tabCallbacks) fn(name);
+  }
+
+  function setUpTabs() {
+    const names = Object.keys(TABS);
+    names.forEach((name, k) => {
+      const tab = $(TABS[name]);
+      tab.addEventListener('click', () => showTab(name));
+      tab.addEventListener('keydown', (event) => {
+        const step = event.key === 'ArrowRight' ? 1 : event.key === 'ArrowLeft' ? -1 : 0;
+        if (!step) return;
+        event.preventDefault();
+        const next = names[(k + step + names.length) % names.length];
+        showTab(next);
+        $(TABS[next]).focus();
+      });
+    });
   }
 
   // ---------------------------------------------------------------- running
@@ -390,7 +477,10 @@
       select.appendChild(option);
     }
     select.value = DEFAULT_PRESET;
-    select.addEventListener('change', () => loadPreset(select.value));
+    select.addEventListener('change', () => {
+      if (select.value !== 'opened') loadPreset(select.value);
+    });
+    setUpTabs();
     startWorker();
     loadPreset(DEFAULT_PRESET);
 
@@ -409,6 +499,15 @@
       clearTimeout(resizeTimer);
       resizeTimer = setTimeout(drawChart, 150);
     });
+
+    pageApi = {
+      newWorker,
+      openScenario,
+      showTab,
+      onTab: (fn) => tabCallbacks.push(fn),
+    };
+    for (const fn of readyCallbacks.splice(0)) fn(pageApi);
+    if (location.hash === '#gearbox') showTab('gearbox');
   }
 
   main();

@@ -5,6 +5,9 @@
 //   { type: 'run', id, json, periods, samplesPerPeriod }  → { type: 'progress', id, done, total }*
 //                                                           then { type: 'result', id, series, elapsedMs }
 //                                                           or   { type: 'error', id, message }
+//   { type: 'gearbox', id, json }                         → { type: 'progress', id, done, total }*
+//                                                           then { type: 'gearbox-result', id, result, elapsedMs }
+//                                                           or   { type: 'error', id, message }
 // Cancelling is done by the page terminating this worker.
 // Served over http this file loads pkg/rattlelab.js itself; in the offline bundle the page builds
 // the worker from a blob that already starts with the wasm-bindgen glue.
@@ -30,6 +33,23 @@ self.onmessage = (event) => {
       self.postMessage({ type: 'ready' });
     } catch (e) {
       self.postMessage({ type: 'error', id: null, message: 'cannot start the simulation: ' + errorText(e) });
+    }
+    return;
+  }
+  if ((msg.type === 'run' || msg.type === 'gearbox') && !ready) {
+    self.postMessage({ type: 'error', id: msg.id, message: 'the simulation module is not loaded' });
+    return;
+  }
+  if (msg.type === 'gearbox') {
+    const started = performance.now();
+    try {
+      const result = wasm_bindgen.gearboxWithProgress(msg.json, (done, total) => {
+        self.postMessage({ type: 'progress', id: msg.id, done, total });
+        return true;
+      });
+      self.postMessage({ type: 'gearbox-result', id: msg.id, result, elapsedMs: performance.now() - started });
+    } catch (e) {
+      self.postMessage({ type: 'error', id: msg.id, message: errorText(e) });
     }
     return;
   }

@@ -7,8 +7,11 @@
 //
 // For both targets: the page opens with Table 1, Run completes and draws a non-blank chart with
 // a summary; an invalid backlash is reported next to its field and Run is refused; Cancel stops a
-// long run and a new run works afterwards; no console errors; no requests outside the page's own
-// files.
+// long run and a new run works afterwards; the gearbox panel loads Table 2, runs all five speeds
+// and draws its chart, re-runs to other totals after a backlash edit, reports an invalid cell next
+// to it and refuses to run, and opens a clicked idler (table or chart) in the single-pair panel,
+// where it runs to the intensity the gearbox reported; no console errors; no requests outside the
+// page's own files.
 import { test, before, after, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';
@@ -83,10 +86,10 @@ async function open(target) {
   return { context, page, check, requests };
 }
 
-/** Non-background pixels and distinct colours of the chart canvas. */
-function canvasStats(page) {
-  return page.evaluate(() => {
-    const c = document.getElementById('chart');
+/** Non-background pixels and distinct colours of a chart canvas. */
+function canvasStats(page, id = 'chart') {
+  return page.evaluate((id) => {
+    const c = document.getElementById(id);
     const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
     let drawn = 0;
     const colours = new Set();
@@ -95,7 +98,44 @@ function canvasStats(page) {
       colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
     }
     return { drawn, total: d.length / 4, colours: colours.size };
+  }, id);
+}
+
+/** Opens the gearbox tab and waits for its worker (ready, or done with an earlier run). */
+async function openGearbox(page) {
+  await page.click('#tab-gearbox');
+  assert.equal(await page.locator('#tab-gearbox').getAttribute('aria-selected'), 'true');
+  assert.ok(await page.locator('#panel-gearbox').isVisible(), 'gearbox panel shown');
+  assert.ok(!(await page.locator('#panel-single').isVisible()), 'single-pair panel hidden');
+  await page.waitForFunction(() => /^(Ready\.|Done)/.test(document.getElementById('gb-status').textContent), null, {
+    timeout: 20_000,
   });
+}
+
+/** Runs the gearbox and returns per speed { total, worst, idlers: [{ stage, level, intensity, ipp, dominant }] }. */
+async function runGearbox(page) {
+  await page.click('#gb-run');
+  await page.waitForFunction(() => /^Done/.test(document.getElementById('gb-status').textContent), null, {
+    timeout: 60_000,
+  });
+  return page.evaluate(() =>
+    [...document.querySelectorAll('#gb-results tbody tr')].map((tr) => ({
+      total: parseFloat(tr.querySelector('td.total').textContent),
+      worst: tr.classList.contains('worst'),
+      idlers: [...tr.querySelectorAll('button.idler')].map((b) => {
+        const sub = b.querySelector('.sub').textContent;
+        return {
+          stage: Number(b.dataset.stage),
+          speed: Number(b.dataset.speed),
+          level: parseFloat(b.querySelector('.lvl').textContent.replace('▲', '')),
+          intensity: parseFloat(sub),
+          ipp: Number(/· ([\d.]+)\/period/.exec(sub)[1]),
+          dominant: b.classList.contains('dominant'),
+        };
+      }),
+      engaged: tr.querySelectorAll('td.engaged').length,
+    })),
+  );
 }
 
 const text = (page, sel) => page.locator(sel).textContent();
@@ -191,6 +231,154 @@ for (const target of targets) {
           timeout: 30_000,
         });
         assert.ok(Number(await text(page, '#sum-ipp')) > 1);
+        check();
+      } finally {
+        await context.close();
+      }
+    });
+    test('gearbox: Table 2 runs five speeds, draws the chart, and a backlash edit moves the totals', async () => {
+      const { context, page, check } = await open(target);
+      try {
+        await openGearbox(page);
+        assert.equal(await page.locator('#gb-preset').inputValue(), 'table2-gearbox');
+        assert.match(await text(page, '#gb-notes'), /Table 2/);
+        assert.equal(await page.locator('#gb-stages tr[data-index]').count(), 5);
+        assert.equal(await page.locator('#gb-s0-name').inputValue(), '1st');
+        assert.equal(await page.locator('#gb-s0-idler_shaft').inputValue(), 'output');
+        assert.equal(await page.locator('#gb-s2-idler_shaft').inputValue(), 'input');
+        assert.equal(await page.locator('#gb-s2-fixed_teeth').inputValue(), '36');
+        assert.equal(await page.locator('#gb-s2-mass').inputValue(), '0.2473');
+        assert.equal(await page.locator('#gb-s2-backlash').inputValue(), '0.2');
+        assert.equal(await page.locator('#gb-s2-drag_force').inputValue(), '0.4946');
+        // Derived radii: 64.125 mm split 36 : 29.
+        assert.equal(await text(page, '#gb-s2-radii'), `${(64.125 * 36 / 65).toFixed(2)} / ${(64.125 * 29 / 65).toFixed(2)}`);
+        assert.equal(await page.locator('#gb-period').inputValue(), '80');
+        assert.equal(await page.locator('#gb-l_basic').inputValue(), '70');
+        assert.equal((await canvasStats(page, 'gb-chart')).drawn, 0, 'chart blank before the run');
+
+        const first = await runGearbox(page);
+        assert.equal(first.length, 5, 'five working speeds');
+        const totals = first.map((s) => s.total);
+        const max = Math.max(...totals);
+        first.forEach((s, e) => {
+          assert.equal(s.idlers.length, 4, `four idlers rattle in speed ${e + 1}`);
+          assert.equal(s.engaged, 1, 'one engaged stage');
+          assert.ok(!s.idlers.some((i) => i.stage === e + 1), 'the engaged stage is not listed');
+          assert.equal(s.idlers.filter((i) => i.dominant).length, 1, 'one dominant idler');
+          const loudest = Math.max(...s.idlers.map((i) => i.level));
+          assert.equal(s.idlers.find((i) => i.dominant).level, loudest);
+          for (const i of s.idlers) assert.ok(i.intensity > 0 && i.ipp > 0 && i.level >= 70, JSON.stringify(i));
+          assert.equal(s.worst, s.total === max, `worst marked on speed ${e + 1}`);
+        });
+        assert.equal(first.filter((s) => s.worst).length, 1);
+        assert.match(await text(page, '#gb-status'), /worst \d+\.\d\d dB/);
+        assert.equal(await page.locator('#gb-progress').evaluate((p) => p.value), 1);
+        const stats = await canvasStats(page, 'gb-chart');
+        assert.ok(stats.drawn > stats.total / 10, `chart drawn: ${stats.drawn} of ${stats.total} pixels`);
+        assert.ok(stats.colours > 10, `several colours: ${stats.colours}`);
+        await page.screenshot({ path: path.join(shots, `${target.name}-gearbox-run.png`), fullPage: true });
+        await page.locator('#gb-chart').screenshot({ path: path.join(shots, `${target.name}-gearbox-chart.png`) });
+
+        await page.fill('#gb-s2-backlash', '0.5');
+        assert.ok(await page.locator('#gb-run').isEnabled());
+        const second = await runGearbox(page);
+        assert.equal(second.length, 5);
+        assert.notDeepEqual(second.map((s) => s.total), totals, 'the totals moved');
+        // The 3rd-stage idler changed; the output-shaft idlers did not.
+        assert.notEqual(second[0].idlers.find((i) => i.stage === 3).intensity, first[0].idlers.find((i) => i.stage === 3).intensity);
+        assert.equal(second[2].idlers.find((i) => i.stage === 1).level, first[2].idlers.find((i) => i.stage === 1).level);
+        check();
+      } finally {
+        await context.close();
+      }
+    });
+
+    test('gearbox: an invalid cell is reported next to it in words and Run is refused', async () => {
+      const { context, page, check } = await open(target);
+      try {
+        await openGearbox(page);
+        for (const bad of ['-1', '0']) {
+          await page.fill('#gb-s2-backlash', bad);
+          assert.equal(await text(page, '#gb-s2-error'), 'Stage 3rd: backlash must be greater than 0 mm', `message for ${bad}`);
+          assert.ok(await page.locator('#gb-s2-error').isVisible(), 'message shown under the stage row');
+          assert.equal(await page.locator('#gb-s2-backlash').getAttribute('aria-invalid'), 'true');
+          assert.equal(await page.locator('#gb-s2-backlash').getAttribute('aria-describedby'), 'gb-s2-error');
+          assert.ok(await page.locator('#gb-run').isDisabled(), 'Run disabled');
+          await page.press('#gb-s2-backlash', 'Enter');
+          await page.waitForTimeout(300);
+          assert.equal(await page.locator('#gb-results tbody tr').count(), 0, 'no run happened');
+          assert.match(await text(page, '#gb-status'), /Fix the marked field/);
+        }
+        await page.locator('#gearbox-form').screenshot({ path: path.join(shots, `${target.name}-gearbox-invalid.png`) });
+        await page.fill('#gb-s2-backlash', '');
+        assert.equal(await text(page, '#gb-s2-error'), 'Stage 3rd: backlash: enter a number');
+        await page.fill('#gb-s2-backlash', '0.2');
+        assert.equal(await text(page, '#gb-s2-error'), '');
+        assert.ok(!(await page.locator('#gb-s2-error').isVisible()));
+        await page.fill('#gb-s0-restitution', '2');
+        assert.equal(await text(page, '#gb-s0-error'), 'Stage 1st: restitution must be between 0 and 1');
+        await page.fill('#gb-s0-restitution', '0.65');
+        await page.fill('#gb-s4-fixed_teeth', '12.5');
+        assert.equal(await text(page, '#gb-s4-error'), 'Stage 5th: fixed-gear teeth must be a whole number of at least 1');
+        await page.fill('#gb-s4-fixed_teeth', '31');
+        await page.fill('#gb-period', '0');
+        assert.equal(await text(page, '#gb-period-error'), 'Base period must be greater than 0 ms');
+        await page.fill('#gb-period', '80');
+        assert.ok(await page.locator('#gb-run').isEnabled(), 'Run enabled again');
+        check();
+      } finally {
+        await context.close();
+      }
+    });
+
+    test('gearbox: a clicked idler opens in the single-pair panel and runs to the same intensity', async () => {
+      const { context, page, check } = await open(target);
+      try {
+        await openGearbox(page);
+        const result = await runGearbox(page);
+        const idler = result[4].idlers.find((i) => i.stage === 3); // 3rd-stage idler in 5th speed
+        await page.click('#gb-idler-5-3');
+        assert.equal(await page.locator('#tab-single').getAttribute('aria-selected'), 'true');
+        assert.ok(await page.locator('#panel-single').isVisible(), 'single-pair panel shown');
+        assert.ok(!(await page.locator('#panel-gearbox').isVisible()));
+        const label = await page.locator('#preset option:checked').textContent();
+        assert.equal(label, 'Gearbox: idler 3rd in 5th speed');
+        assert.equal(await page.locator('#backlash').inputValue(), '0.2');
+        assert.equal(await page.locator('#mass').inputValue(), '0.2473');
+        assert.equal(await page.locator('#restitution').inputValue(), '0.65');
+        assert.equal(await page.locator('#drag_force').inputValue(), '0.4946');
+        assert.equal(Number(await page.locator('#driver_radius').inputValue()).toFixed(4), (64.125 * 36 / 65).toFixed(4));
+        // An input-shaft idler sees the input's excitation times the 5th-speed ratio 41/31.
+        const amplitude = Number(await page.locator('#h-amplitude-0').inputValue());
+        assert.ok(Math.abs(amplitude - 2 * Math.PI * 41 / 31) < 1e-9, `amplitude ${amplitude}`);
+        assert.equal(await text(page, '#sum-ipp'), '–', 'the old result is cleared');
+        assert.ok(await page.locator('#run').isEnabled());
+        await page.click('#run');
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('status').textContent), null, {
+          timeout: 30_000,
+        });
+        const max = parseFloat(await text(page, '#sum-max'));
+        assert.equal(max.toPrecision(3), idler.intensity.toPrecision(3), 'same largest intensity as the gearbox');
+        assert.equal(Number(await text(page, '#sum-ipp')), idler.ipp, 'same impacts per period');
+        await page.screenshot({ path: path.join(shots, `${target.name}-gearbox-idler.png`), fullPage: true });
+
+        // The chart's bars open idlers too: the 1st-stage idler's bar in 2nd speed.
+        await openGearbox(page);
+        const box = await page.evaluate(() => {
+          const c = document.getElementById('gb-chart');
+          const r = JSON.parse(c.dataset.regions).find((b) => b.speed === 2 && b.stage === 1);
+          const rect = c.getBoundingClientRect();
+          const k = rect.width / c.width;
+          return { x: ((r.x0 + r.x1) / 2) * k, y: ((r.y0 + r.y1) / 2) * k };
+        });
+        await page.locator('#gb-chart').click({ position: box });
+        assert.ok(await page.locator('#panel-single').isVisible(), 'single-pair panel shown after a chart click');
+        assert.equal(await page.locator('#preset option:checked').textContent(), 'Gearbox: idler 1st in 2nd speed');
+        assert.equal(await page.locator('#mass').inputValue(), '0.1659');
+        // Back to a preset: the extra entry goes away and Table 1 loads as before.
+        await page.selectOption('#preset', 'table1');
+        assert.equal(await page.locator('#backlash').inputValue(), '0.3');
+        assert.equal(await page.locator('#preset option').count(), 1);
         check();
       } finally {
         await context.close();

@@ -1,0 +1,675 @@
+// rattlelab page: the gearbox panel.
+//
+// Data flow: preset (gearboxPreset, JSON in SI) → validateGearbox → the stage table, excitation and
+// noise fields (kg, mm, N, ms, dB) → on every keystroke the form is read back into a gearbox
+// document (SI), merged over the preset's own document (so fields the form does not show, such as
+// center_distance, radii or drag_force_by_speed, are kept), and checked with validateGearbox;
+// a problem is shown next to its cell in words ("Stage 3rd: backlash must be greater than 0 mm")
+// and Run is refused. Run posts the JSON to this panel's own Web Worker (gearboxWithProgress);
+// the result comes back as the GearboxNoise object, drawn with drawGearboxTotals and listed in a
+// table. Clicking an idler (table or chart) loads gearboxIdlerScenario(json, stage, speed) into
+// the single-pair panel (window.rattlelabPage.openScenario) and switches to it.
+'use strict';
+
+(() => {
+  const DEFAULT_PRESET = 'table2-gearbox';
+  const PRESET_LABELS = { 'table2-gearbox': 'Table 2 gearbox (paper, five speeds)' };
+
+  // Stage table columns: document key, words used in messages, display unit, SI unit, factor from
+  // the display unit to SI.
+  const STAGE_COLUMNS = [
+    { key: 'name', words: 'name', kind: 'text' },
+    { key: 'idler_shaft', words: 'idler shaft', kind: 'shaft' },
+    { key: 'fixed_teeth', words: 'fixed-gear teeth', unit: '', si: '', scale: 1, step: '1' },
+    { key: 'idler_teeth', words: 'idler teeth', unit: '', si: '', scale: 1, step: '1' },
+    { key: 'mass', words: 'idler mass', unit: 'kg', si: 'kg', scale: 1, step: 'any' },
+    { key: 'backlash', words: 'backlash', unit: 'mm', si: 'm', scale: 1e-3, step: 'any' },
+    { key: 'restitution', words: 'restitution', unit: '', si: '', scale: 1, step: 'any' },
+    { key: 'drag_force', words: 'drag force', unit: 'N', si: 'N', scale: 1, step: 'any' },
+  ];
+  // Document keys of a stage that the form's cells stand for (the cell is marked for them).
+  const CELL_FOR_KEY = {
+    inertia: 'mass',
+    drag_torque: 'drag_force',
+    drag_force_by_speed: 'drag_force',
+  };
+  const FIELDS = [
+    { id: 'gb-period', path: 'excitation.period', label: 'Base period', unit: 'ms', si: 's', scale: 1e-3 },
+    { id: 'gb-k', path: 'noise.k', label: 'Correction factor k', unit: '', si: '', scale: 1 },
+    { id: 'gb-l_basic', path: 'noise.l_basic', label: 'Basic level L_basic', unit: 'dB', si: 'dB', scale: 1 },
+  ];
+  const HARMONIC_COLUMNS = [
+    { key: 'order', label: 'Order', unit: '', step: '1' },
+    { key: 'amplitude', label: 'Amplitude', unit: 'rad/s', step: 'any' },
+    { key: 'phase', label: 'Phase', unit: 'rad', step: 'any' },
+  ];
+
+  const $ = (id) => document.getElementById(id);
+  const form = $('gearbox-form');
+  const stagesBody = $('gb-stages');
+  const harmonicsBody = $('gb-harmonics');
+  const runButton = $('gb-run');
+  const cancelButton = $('gb-cancel');
+  const progressBar = $('gb-progress');
+  const statusLine = $('gb-status');
+  const canvas = $('gb-chart');
+
+  const state = {
+    api: null, // window.rattlelabPage once ready
+    worker: null,
+    workerReady: false,
+    runId: 0,
+    running: false,
+    valid: false,
+    raw: null, // the preset's own document, the base the form is merged over
+    json: null, // the current valid document (SI JSON text)
+    result: null, // the last GearboxNoise
+    resultJson: null, // the document that result was computed from
+    regions: [], // bar boxes from drawGearboxTotals, canvas px
+    visible: false,
+  };
+
+  const fmt = (v) => String(+Number(v).toPrecision(12));
+  // A value in display units: exact (shortest round trip) when no unit conversion is involved,
+  // else rounded to 12 digits so 0.0002 m shows as 0.2 mm, not 0.19999999999999998.
+  const show = (v, scale) => (scale === 1 ? String(v) : fmt(v / scale));
+  const errorText = (e) => String((e && e.message) || e);
+  const ordinal = (n) => {
+    const s = ['th', 'st', 'nd', 'rd'];
+    const v = n % 100;
+    return `${n}${s[(v - 20) % 10] || s[v] || s[0]}`;
+  };
+
+  // ---------------------------------------------------------------- worker
+
+  function startWorker() {
+    state.workerReady = false;
+    state.worker = state.api.newWorker(onWorkerMessage);
+    state.worker.onerror = (event) => {
+      event.preventDefault();
+      finishRun();
+      setStatus(`The gearbox worker failed: ${event.message || 'unknown error'}`, true);
+    };
+  }
+
+  function onWorkerMessage(event) {
+    const msg = event.data;
+    if (msg.type === 'ready') {
+      state.workerReady = true;
+      if (!state.running) {
+        runButton.disabled = !state.valid;
+        if (state.valid) setStatus(statusLine.textContent.startsWith('Cancelled') ? 'Cancelled. Ready.' : 'Ready.');
+      }
+      return;
+    }
+    if (msg.id !== null && msg.id !== state.runId) return; // a stale run
+    if (msg.type === 'progress') {
+      progressBar.value = msg.total > 0 ? msg.done / msg.total : 0;
+      setStatus(`Running… ${msg.done} of ${msg.total} idler simulations`);
+    } else if (msg.type === 'gearbox-result') {
+      state.resultJson = state.pendingJson;
+      finishRun();
+      progressBar.value = 1;
+      state.result = msg.result;
+      showResults();
+      const r = msg.result;
+      setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms: worst ${r.worst_db.toFixed(2)} dB in ${speedName(r.worst_speed)} speed (${r.simulations} idler simulations).`);
+    } else if (msg.type === 'error') {
+      finishRun();
+      progressBar.value = 0;
+      setStatus(msg.message, true);
+    }
+  }
+
+  // ---------------------------------------------------------------- form ↔ document
+
+  function addStageRow(stage, k) {
+    const tr = document.createElement('tr');
+    tr.dataset.index = String(k);
+    for (const col of STAGE_COLUMNS) {
+      const td = document.createElement('td');
+      let input;
+      if (col.kind === 'shaft') {
+        input = document.createElement('select');
+        for (const shaft of ['input', 'output']) {
+          const o = document.createElement('option');
+          o.value = shaft;
+          o.textContent = shaft;
+          input.appendChild(o);
+        }
+        input.value = stage.idler_shaft;
+      } else {
+        input = document.createElement('input');
+        if (col.kind === 'text') {
+          input.type = 'text';
+          input.value = stage.name;
+          input.size = 5;
+        } else {
+          input.type = 'number';
+          input.step = col.step;
+          input.inputMode = 'decimal';
+          const v = col.key === 'drag_force' ? stageDrag(stage) : stage[col.key];
+          input.value = v === null || v === undefined ? '' : show(v, col.scale);
+        }
+      }
+      input.id = `gb-s${k}-${col.key}`;
+      input.dataset.key = col.key;
+      td.appendChild(input);
+      tr.appendChild(td);
+    }
+    const derived = document.createElement('td');
+    derived.className = 'derived';
+    derived.id = `gb-s${k}-radii`;
+    tr.appendChild(derived);
+    stagesBody.appendChild(tr);
+
+    const errorRow = document.createElement('tr');
+    errorRow.className = 'stage-error-row';
+    errorRow.hidden = true;
+    const pad = document.createElement('td');
+    pad.hidden = true;
+    errorRow.appendChild(pad);
+    const td = document.createElement('td');
+    td.colSpan = STAGE_COLUMNS.length + 1;
+    const p = document.createElement('p');
+    p.className = 'field-error';
+    p.id = `gb-s${k}-error`;
+    p.setAttribute('aria-live', 'polite');
+    td.appendChild(p);
+    errorRow.appendChild(td);
+    stagesBody.appendChild(errorRow);
+    labelStageRow(k);
+  }
+
+  /** The drag the table shows for a normalised stage: its constant drag, or the first per-speed one. */
+  function stageDrag(stage) {
+    if (stage.drag_force !== null && stage.drag_force !== undefined) return stage.drag_force;
+    const by = (stage.drag_force_by_speed || []).find((d) => d !== null);
+    return by === undefined ? 0 : by;
+  }
+
+  function stageName(k) {
+    const input = $(`gb-s${k}-name`);
+    const name = input ? input.value.trim() : '';
+    return name || String(k + 1);
+  }
+
+  function speedName(e) {
+    if (state.result) {
+      for (const s of state.result.speeds) {
+        const i = s.idlers.find((x) => x.stage === e);
+        if (i) return i.name;
+      }
+    }
+    return ordinal(e);
+  }
+
+  function labelStageRow(k) {
+    const name = stageName(k);
+    for (const col of STAGE_COLUMNS) {
+      const input = $(`gb-s${k}-${col.key}`);
+      const unit = col.unit ? ` (${col.unit})` : '';
+      input.setAttribute('aria-label', `Stage ${name} ${col.words}${unit}`);
+    }
+  }
+
+  function addHarmonicRow(h) {
+    const k = harmonicsBody.rows.length;
+    const tr = document.createElement('tr');
+    for (const col of HARMONIC_COLUMNS) {
+      const td = document.createElement('td');
+      const input = document.createElement('input');
+      input.type = 'number';
+      input.step = col.step;
+      input.inputMode = 'decimal';
+      input.dataset.key = col.key;
+      input.value = h ? show(h[col.key] ?? 0, 1) : col.key === 'order' ? String(k + 1) : '0';
+      td.appendChild(input);
+      tr.appendChild(td);
+    }
+    const td = document.createElement('td');
+    const remove = document.createElement('button');
+    remove.type = 'button';
+    remove.className = 'remove';
+    remove.textContent = '×';
+    remove.title = 'Remove this harmonic';
+    remove.setAttribute('aria-label', 'Remove this harmonic');
+    remove.addEventListener('click', () => {
+      tr.remove();
+      renumberHarmonics();
+      validate();
+    });
+    td.appendChild(remove);
+    tr.appendChild(td);
+    harmonicsBody.appendChild(tr);
+    renumberHarmonics();
+  }
+
+  function renumberHarmonics() {
+    const rows = [...harmonicsBody.rows];
+    rows.forEach((tr, k) => {
+      tr.querySelectorAll('input').forEach((input) => {
+        const col = HARMONIC_COLUMNS.find((c) => c.key === input.dataset.key);
+        input.id = `gb-h-${col.key}-${k}`;
+        input.setAttribute('aria-label', `Harmonic ${k + 1} ${col.label.toLowerCase()}${col.unit ? ` (${col.unit})` : ''}`);
+      });
+      tr.querySelector('.remove').disabled = rows.length === 1;
+    });
+  }
+
+  function fillForm(normalised) {
+    stagesBody.replaceChildren();
+    normalised.stages.forEach((stage, k) => addStageRow(stage, k));
+    $('gb-period').value = fmt(normalised.excitation.period / 1e-3);
+    harmonicsBody.replaceChildren();
+    for (const h of normalised.excitation.harmonics) addHarmonicRow(h);
+    if (harmonicsBody.rows.length === 0) addHarmonicRow(null);
+    $('gb-k').value = show(normalised.noise.k, 1);
+    $('gb-l_basic').value = show(normalised.noise.l_basic, 1);
+    $('gb-notes').textContent = normalised.notes || 'This gearbox states no assumptions.';
+    const run = normalised.run;
+    $('gb-run-note').textContent =
+      `Each idler: ${run.transient_periods} transient and ${run.record_periods} recorded periods, ` +
+      'in every speed it rattles in (identical drives are simulated once).';
+  }
+
+  /** Reads the form into a gearbox document (SI) over the preset's own; collects input errors. */
+  function readForm() {
+    const errors = [];
+    const number = (input, message) => {
+      const text = input.value.trim();
+      if (text === '' || !Number.isFinite(Number(text))) {
+        errors.push({ input, message });
+        return 0;
+      }
+      return Number(text);
+    };
+    const doc = JSON.parse(JSON.stringify(state.raw));
+    delete doc.engine;
+    doc.excitation = { period: number($('gb-period'), 'Base period: enter a number') * 1e-3, harmonics: [] };
+    [...harmonicsBody.rows].forEach((tr, k) => {
+      const h = {};
+      tr.querySelectorAll('input').forEach((input) => {
+        const col = HARMONIC_COLUMNS.find((c) => c.key === input.dataset.key);
+        h[col.key] = number(input, `Harmonic ${k + 1} ${col.label.toLowerCase()}: enter a number`);
+      });
+      doc.excitation.harmonics.push(h);
+    });
+    doc.noise = {
+      ...(doc.noise || {}),
+      k: number($('gb-k'), 'Correction factor k: enter a number'),
+      l_basic: number($('gb-l_basic'), 'Basic level L_basic: enter a number'),
+    };
+    doc.stages = doc.stages.map((base, k) => {
+      const st = { ...base };
+      delete st.inertia;
+      delete st.drag_torque;
+      for (const col of STAGE_COLUMNS) {
+        const input = $(`gb-s${k}-${col.key}`);
+        if (col.kind === 'text') {
+          const name = input.value.trim();
+          if (name) st.name = name;
+          else delete st.name;
+        } else if (col.kind === 'shaft') {
+          st.idler_shaft = input.value;
+        } else {
+          st[col.key] = number(input, `Stage ${stageName(k)}: ${col.words}: enter a number`) * col.scale;
+        }
+      }
+      return st;
+    });
+    return { doc, errors };
+  }
+
+  /** The scenario path a core message starts with (see src/wasm/mod.rs). */
+  function pathOf(message) {
+    const m = /^([A-Za-z_]\w*(?:\.[A-Za-z_]\w*|\[\d+\])*)/.exec(message);
+    return m ? m[1] : null;
+  }
+
+  /** The rest of a core message after its path, in the form's unit (m → mm, s → ms), no "(got …)". */
+  function restInUnits(message, path, unit, si, scale) {
+    let rest = message.slice(path.length).replace(/\s*\(got [^)]*\)\s*$/, '');
+    if (si && unit && si !== unit) {
+      rest = rest.replace(new RegExp(`(-?\\d+(?:\\.\\d+)?(?:e[+-]?\\d+)?)\\s*${si}\\b`, 'g'),
+        (_, num) => `${fmt(Number(num) / scale)} ${unit}`);
+    }
+    return rest.trim();
+  }
+
+  function join(label, rest) {
+    return rest.startsWith(':') ? `${label}${rest}` : `${label} ${rest}`;
+  }
+
+  /** Where a core error belongs on the form: { input, box, text } (input may be null). */
+  function placeError(message) {
+    const path = pathOf(message);
+    if (!path) return { input: null, box: $('gb-form-error'), text: message };
+    let m = /^stages\[(\d+)\](?:\.(\w+))?/.exec(path);
+    if (m) {
+      const k = Number(m[1]);
+      const box = $(`gb-s${k}-error`);
+      if (box) {
+        const key = m[2] ? CELL_FOR_KEY[m[2]] || m[2] : null;
+        const col = STAGE_COLUMNS.find((c) => c.key === key);
+        const input = col ? $(`gb-s${k}-${col.key}`) : null;
+        const words = col ? col.words : m[2] ? m[2].replace(/_/g, ' ') : '';
+        const rest = col
+          ? restInUnits(message, path, col.unit, col.si, col.scale)
+          : restInUnits(message, path, 'mm', 'm', 1e-3);
+        const label = words ? `Stage ${stageName(k)}: ${words}` : `Stage ${stageName(k)}`;
+        return { input, box, text: join(label, rest) };
+      }
+    }
+    const f = FIELDS.find((x) => x.path === path);
+    if (f) return { input: $(f.id), box: $(`${f.id}-error`), text: join(f.label, restInUnits(message, path, f.unit, f.si, f.scale)) };
+    m = /^excitation\.harmonics\[(\d+)\]\.(order|amplitude|phase)$/.exec(path);
+    if (m && $(`gb-h-${m[2]}-${m[1]}`)) {
+      const col = HARMONIC_COLUMNS.find((c) => c.key === m[2]);
+      return {
+        input: $(`gb-h-${m[2]}-${m[1]}`),
+        box: $('gb-harmonics-error'),
+        text: join(`Harmonic ${Number(m[1]) + 1} ${col.label.toLowerCase()}`, restInUnits(message, path, '', '', 1)),
+      };
+    }
+    return { input: null, box: $('gb-form-error'), text: message };
+  }
+
+  function clearErrors() {
+    form.querySelectorAll('[aria-invalid="true"]').forEach((el) => {
+      el.removeAttribute('aria-invalid');
+      el.removeAttribute('aria-describedby');
+    });
+    form.querySelectorAll('.field-error, .form-error').forEach((el) => { el.textContent = ''; });
+    stagesBody.querySelectorAll('.stage-error-row').forEach((tr) => { tr.hidden = true; });
+  }
+
+  function showError(input, box, text) {
+    if (input) {
+      input.setAttribute('aria-invalid', 'true');
+      input.setAttribute('aria-describedby', box.id);
+    }
+    const first = !box.textContent;
+    box.textContent = first ? text : `${box.textContent} ${text}`;
+    const row = box.closest('.stage-error-row');
+    if (row) {
+      row.hidden = false;
+      // Start the message under the (first) offending cell.
+      if (first) {
+        const cell = input && input.closest('td');
+        const column = cell ? cell.cellIndex : 0;
+        const [pad, message] = row.cells;
+        pad.colSpan = Math.max(column, 1);
+        pad.hidden = column === 0;
+        message.colSpan = STAGE_COLUMNS.length + 1 - column;
+      }
+    }
+  }
+
+  /** The box a form-level input error goes to. */
+  function boxFor(input) {
+    const m = /^gb-s(\d+)-/.exec(input.id);
+    if (m) return $(`gb-s${m[1]}-error`);
+    if (input.id.startsWith('gb-h-')) return $('gb-harmonics-error');
+    return $(`${input.id}-error`) || $('gb-form-error');
+  }
+
+  function showDerived(normalised) {
+    normalised.stages.forEach((st, k) => {
+      const cell = $(`gb-s${k}-radii`);
+      if (cell) cell.textContent = `${(st.fixed_radius * 1e3).toFixed(2)} / ${(st.idler_radius * 1e3).toFixed(2)}`;
+    });
+  }
+
+  /** Validates the form; shows each problem next to its cell. Returns the SI JSON or null. */
+  function validate() {
+    clearErrors();
+    [...stagesBody.querySelectorAll('tr[data-index]')].forEach((tr) => labelStageRow(Number(tr.dataset.index)));
+    const { doc, errors } = readForm();
+    for (const e of errors) showError(e.input, boxFor(e.input), e.message);
+    let json = null;
+    if (errors.length === 0) {
+      const text = JSON.stringify(doc, null, 2);
+      try {
+        showDerived(wasm_bindgen.validateGearbox(text));
+        json = text;
+      } catch (e) {
+        const placed = placeError(errorText(e));
+        showError(placed.input, placed.box, placed.text);
+      }
+    }
+    if (json === null) {
+      stagesBody.querySelectorAll('td.derived').forEach((td) => { td.textContent = '–'; });
+    }
+    state.valid = json !== null;
+    state.json = json;
+    runButton.disabled = !state.valid || state.running || !state.workerReady;
+    if (!state.running) {
+      setStatus(state.valid ? (state.workerReady ? 'Ready.' : 'Starting the gearbox worker…') : 'Fix the marked field to run.', !state.valid);
+    }
+    return json;
+  }
+
+  function loadPreset(name) {
+    const text = wasm_bindgen.gearboxPreset(name);
+    state.raw = JSON.parse(text);
+    fillForm(wasm_bindgen.validateGearbox(text));
+    clearResults();
+    validate();
+  }
+
+  // ---------------------------------------------------------------- running
+
+  function setStatus(text, isError) {
+    statusLine.textContent = text;
+    statusLine.classList.toggle('error', Boolean(isError));
+  }
+
+  function run() {
+    const json = validate();
+    if (!json || state.running || !state.workerReady) return;
+    state.running = true;
+    state.runId += 1;
+    state.pendingJson = json;
+    runButton.disabled = true;
+    cancelButton.disabled = false;
+    progressBar.value = 0;
+    setStatus('Running…');
+    state.worker.postMessage({ type: 'gearbox', id: state.runId, json });
+  }
+
+  function finishRun() {
+    state.running = false;
+    cancelButton.disabled = true;
+    runButton.disabled = !state.valid || !state.workerReady;
+  }
+
+  function cancel() {
+    if (!state.running) return;
+    state.worker.terminate();
+    state.running = false;
+    cancelButton.disabled = true;
+    progressBar.value = 0;
+    startWorker();
+    runButton.disabled = true;
+    setStatus('Cancelled. Restarting the gearbox worker…');
+  }
+
+  // ---------------------------------------------------------------- results
+
+  function clearResults() {
+    state.result = null;
+    state.resultJson = null;
+    state.regions = [];
+    $('gb-chart-placeholder').hidden = false;
+    $('gb-results').replaceChildren();
+    $('gb-results-note').textContent = '';
+    progressBar.value = 0;
+  }
+
+  function showResults() {
+    renderTable();
+    drawChart();
+  }
+
+  function sizeCanvas() {
+    const width = Math.max(560, Math.round(canvas.clientWidth || canvas.parentElement.clientWidth || 900));
+    const height = Math.round(Math.min(Math.max(width * 0.42, 340), 520));
+    if (canvas.width !== width) canvas.width = width;
+    if (canvas.height !== height) canvas.height = height;
+  }
+
+  function drawChart() {
+    if (!state.result || !state.visible) return;
+    $('gb-chart-placeholder').hidden = true;
+    sizeCanvas();
+    try {
+      state.regions = wasm_bindgen.drawGearboxTotals(canvas, state.result);
+      // The bars' boxes (canvas px), for the chart's click targets and for tests.
+      canvas.dataset.regions = JSON.stringify(state.regions);
+    } catch (e) {
+      state.regions = [];
+      setStatus(`Cannot draw the chart: ${errorText(e)}`, true);
+    }
+  }
+
+  function el(tag, className, text) {
+    const e = document.createElement(tag);
+    if (className) e.className = className;
+    if (text !== undefined) e.textContent = text;
+    return e;
+  }
+
+  function renderTable() {
+    const r = state.result;
+    const table = $('gb-results');
+    table.replaceChildren();
+    const n = r.speeds.length;
+    const thead = el('thead');
+    const head = el('tr');
+    const th = (text, unit) => {
+      const cell = el('th');
+      cell.scope = 'col';
+      cell.append(text);
+      if (unit) cell.append(' ', el('span', 'unit', unit));
+      return cell;
+    };
+    head.append(th('Working speed'), th('Ratio', 'out/in'), th('Total l_psum', 'dB'));
+    for (let stage = 1; stage <= n; stage++) head.append(th(`Idler ${speedName(stage)}`, 'dB · N·s · /period'));
+    thead.append(head);
+    const tbody = el('tbody');
+    for (const s of r.speeds) {
+      const tr = el('tr');
+      const worst = s.speed === r.worst_speed;
+      if (worst) tr.className = 'worst';
+      tr.id = `gb-speed-${s.speed}`;
+      const name = el('th', '', speedName(s.speed));
+      name.scope = 'row';
+      tr.append(name, el('td', 'num', s.ratio.toFixed(3)));
+      const total = el('td', 'num total', `${s.total_db.toFixed(2)} dB`);
+      total.id = `gb-total-${s.speed}`;
+      if (worst) total.append(' ', el('span', 'badge', 'worst case'));
+      tr.append(total);
+      for (let stage = 1; stage <= n; stage++) {
+        const idler = s.idlers.find((i) => i.stage === stage);
+        const td = el('td', 'idler-cell');
+        if (!idler) {
+          td.classList.add('engaged');
+          td.textContent = 'engaged';
+          td.title = `Stage ${speedName(stage)} carries the torque in this speed: its idler is locked and does not rattle`;
+        } else {
+          const dominant = stage === s.dominant_stage;
+          const button = el('button', dominant ? 'idler dominant' : 'idler');
+          button.type = 'button';
+          button.id = `gb-idler-${s.speed}-${stage}`;
+          button.dataset.speed = String(s.speed);
+          button.dataset.stage = String(stage);
+          button.setAttribute('aria-label',
+            `Open idler ${idler.name} in ${speedName(s.speed)} speed in the Single pair tab: ` +
+            `${idler.level_db.toFixed(2)} dB${dominant ? ', loudest in this speed' : ''}`);
+          button.title = 'Open this idler, with the excitation it sees in this speed, in the Single pair tab';
+          const level = el('span', 'lvl', `${dominant ? '▲ ' : ''}${idler.level_db.toFixed(2)} dB`);
+          const sub = el('span', 'sub',
+            `${idler.max_abs_intensity.toPrecision(3)} N·s · ${fmt(idler.impacts_per_period)}/period`);
+          button.append(level, sub);
+          button.addEventListener('click', () => openIdler(idler.stage, s.speed));
+          td.append(button);
+        }
+        tr.append(td);
+      }
+      tbody.append(tr);
+    }
+    table.append(thead, tbody);
+    $('gb-results-note').textContent = `worst ${r.worst_db.toFixed(2)} dB in ${speedName(r.worst_speed)} speed`;
+  }
+
+  function openIdler(stage, speed) {
+    if (!state.resultJson) return;
+    try {
+      const text = wasm_bindgen.gearboxIdlerScenario(state.resultJson, stage, speed);
+      state.api.openScenario(text, `Gearbox: idler ${speedName(stage)} in ${speedName(speed)} speed`);
+    } catch (e) {
+      setStatus(`Cannot open that idler: ${errorText(e)}`, true);
+    }
+  }
+
+  function regionAt(event) {
+    const rect = canvas.getBoundingClientRect();
+    const x = (event.clientX - rect.left) * (canvas.width / rect.width);
+    const y = (event.clientY - rect.top) * (canvas.height / rect.height);
+    return state.regions.find((b) => b.stage > 0 && x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1) || null;
+  }
+
+  // ---------------------------------------------------------------- start
+
+  function init(api) {
+    state.api = api;
+    const select = $('gb-preset');
+    for (const name of wasm_bindgen.gearboxPresetNames()) {
+      const option = document.createElement('option');
+      option.value = name;
+      option.textContent = PRESET_LABELS[name] || name;
+      select.appendChild(option);
+    }
+    select.value = DEFAULT_PRESET;
+    select.addEventListener('change', () => loadPreset(select.value));
+    startWorker();
+    loadPreset(DEFAULT_PRESET);
+
+    form.addEventListener('input', (event) => {
+      if (event.target !== select) validate();
+    });
+    form.addEventListener('change', (event) => {
+      if (event.target.tagName === 'SELECT' && event.target !== select) validate();
+    });
+    form.addEventListener('submit', (event) => {
+      event.preventDefault();
+      run();
+    });
+    cancelButton.addEventListener('click', cancel);
+    $('gb-add-harmonic').addEventListener('click', () => {
+      addHarmonicRow(null);
+      validate();
+    });
+    canvas.addEventListener('click', (event) => {
+      const b = regionAt(event);
+      if (b) openIdler(b.stage, b.speed);
+    });
+    canvas.addEventListener('mousemove', (event) => {
+      const b = regionAt(event);
+      canvas.style.cursor = b ? 'pointer' : '';
+      canvas.title = b ? `Idler ${speedName(b.stage)} in ${speedName(b.speed)} speed: click to open it in the Single pair tab` : '';
+    });
+    api.onTab((name) => {
+      state.visible = name === 'gearbox';
+      drawChart();
+    });
+    let resizeTimer = 0;
+    window.addEventListener('resize', () => {
+      clearTimeout(resizeTimer);
+      resizeTimer = setTimeout(drawChart, 150);
+    });
+  }
+
+  if (window.rattlelabPage) window.rattlelabPage.onReady(init);
+})();
