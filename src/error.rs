@@ -86,6 +86,12 @@ pub enum SolverError {
         /// Simulated time reached, s.
         t: f64,
     },
+    /// The caller cancelled a job of many runs (a gearbox evaluation, a sweep, a regime map).
+    #[error("the {work} was cancelled")]
+    Interrupted {
+        /// What was cancelled, e.g. `sweep`.
+        work: &'static str,
+    },
 }
 
 /// Any error of the core.

@@ -421,7 +421,7 @@ fn branch(
                 state = end.map(|e| (e, s.pair.backlash));
                 points.push(p);
                 if !progress(1) {
-                    return Err(SolverError::Cancelled { t: 0.0 }.into());
+                    return Err(SolverError::Interrupted { work: "sweep" }.into());
                 }
             }
         }
@@ -437,7 +437,7 @@ fn branch(
                         .collect();
                     points.extend(res?);
                     if !progress(chunk.len()) {
-                        return Err(SolverError::Cancelled { t: 0.0 }.into());
+                        return Err(SolverError::Interrupted { work: "sweep" }.into());
                     }
                 }
             }
@@ -445,7 +445,7 @@ fn branch(
             for &v in values {
                 points.push(point(&scenario_at(sw, v, None)?, v)?.0);
                 if !progress(1) {
-                    return Err(SolverError::Cancelled { t: 0.0 }.into());
+                    return Err(SolverError::Interrupted { work: "sweep" }.into());
                 }
             }
         }
@@ -650,7 +650,7 @@ pub fn run_map(
         let res: Result<Vec<Cell>, Error> = chunk.iter().map(cell).collect();
         cells.extend(res?);
         if !progress(cells.len(), total) {
-            return Err(SolverError::Cancelled { t: 0.0 }.into());
+            return Err(SolverError::Interrupted { work: "regime map" }.into());
         }
     }
     Ok(MapResult {

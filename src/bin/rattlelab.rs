@@ -58,6 +58,9 @@ enum Command {
         /// Compute the k that puts the worst-case total at this level (dB) and report with it.
         #[arg(long, value_name = "DB")]
         calibrate_k: Option<f64>,
+        /// Also draw the per-speed totals chart into this SVG file.
+        #[arg(long, value_name = "FILE")]
+        svg: Option<PathBuf>,
     },
     /// Bifurcation sweep of one parameter: every recorded impact's intensity and displacement,
     /// and the motion type, per value (JSON, or the impact points as CSV).
@@ -174,6 +177,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             gearbox,
             csv,
             calibrate_k,
+            svg,
         } => {
             let mut g = Gearbox::from_json(&read_input(&gearbox)?)?;
             let mut result = evaluate(&g)?;
@@ -190,6 +194,14 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 g.k = k;
                 result = evaluate(&g)?;
                 calibration = Some(serde_json::json!({ "k": k, "target_db": target }));
+            }
+            if let Some(path) = svg {
+                let text = rattlelab::chart::gearbox::gearbox_totals_svg(&result, 1000, 560)
+                    .map_err(Error::from)?;
+                std::fs::write(&path, text).map_err(|e| Failure {
+                    code: 1,
+                    message: format!("cannot write {}: {e}", path.display()),
+                })?;
             }
             if csv {
                 return Ok(gearbox_csv(&result));

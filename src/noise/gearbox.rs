@@ -84,7 +84,10 @@ pub fn evaluate_with(
         let sim = simulate(s)?;
         results.push(sim.summary);
         if !progress(done + 1, distinct.len()) {
-            return Err(crate::error::SolverError::Cancelled { t: 0.0 }.into());
+            return Err(crate::error::SolverError::Interrupted {
+                work: "gearbox evaluation",
+            }
+            .into());
         }
     }
     let mut speeds = Vec::with_capacity(n);

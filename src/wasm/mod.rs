@@ -134,9 +134,10 @@ impl ThrownSlot {
     /// The error to report: the callback's exception if it threw, the core error otherwise.
     fn error(&self, e: &Error) -> JsError {
         match (&*self.0.borrow(), e) {
-            (Some(text), Error::Solver(SolverError::Cancelled { .. })) => {
-                JsError::new(&format!("the progress callback threw: {text}"))
-            }
+            (
+                Some(text),
+                Error::Solver(SolverError::Cancelled { .. } | SolverError::Interrupted { .. }),
+            ) => JsError::new(&format!("the progress callback threw: {text}")),
             _ => js_error(e),
         }
     }
