@@ -207,7 +207,8 @@ fn quadratic_guess(g0: f64, d0: f64, c: f64) -> f64 {
 }
 
 /// First down-crossing of a gap `g` on `[0, len]` where `g''` has the constant sign `curv`
-/// (≥ 0 convex, < 0 concave), starting from `g(0) = g0 ≥ 0` with slope `g'(0) = d0`.
+/// (≥ 0 convex, < 0 concave), starting from `g(0) = g0 ≥ 0` with slope `g'(0) = d0` and
+/// curvature `g''(0) = c0` (NaN when the caller does not know it: it is then evaluated).
 /// `g` returns `(g, g')`; `dg` returns `(g', g'')`. Returns the local time of the crossing, or
 /// `None` when the gap stays non-negative.
 ///
@@ -220,7 +221,7 @@ fn quadratic_guess(g0: f64, d0: f64, c: f64) -> f64 {
 pub(crate) fn first_down_crossing(
     g: &impl Fn(f64) -> (f64, f64),
     dg: &impl Fn(f64) -> (f64, f64),
-    (g0, d0): (f64, f64),
+    (g0, d0, c0): (f64, f64, f64),
     curv: i8,
     len: f64,
     scale: f64,
@@ -233,7 +234,7 @@ pub(crate) fn first_down_crossing(
     }
     let (g_end, d_end) = g(len);
     if g_end < 0.0 {
-        let guess = quadratic_guess(g0, d0, dg(0.0).1);
+        let guess = quadratic_guess(g0, d0, if c0.is_nan() { dg(0.0).1 } else { c0 });
         return Some(decreasing_root(g, 0.0, len, guess, scale));
     }
     if curv < 0 || d_end <= 0.0 {
@@ -252,7 +253,7 @@ pub(crate) fn first_down_crossing(
     };
     let apex = decreasing_root(&neg, 0.0, len, f64::NAN, scale);
     if g(apex).0 < 0.0 {
-        let guess = quadratic_guess(g0, d0, dg(0.0).1);
+        let guess = quadratic_guess(g0, d0, if c0.is_nan() { dg(0.0).1 } else { c0 });
         Some(decreasing_root(g, 0.0, apex, guess, scale))
     } else {
         None
@@ -332,21 +333,30 @@ mod tests {
     fn down_crossings_of_convex_and_concave_gaps_have_the_closed_form_roots() {
         // Convex, dipping 1e-12 below zero at s = 1: first root 1 − 1e-6.
         let (g, dg) = parabola(1.0, 1.0, -1e-12);
-        let r = first_down_crossing(&g, &dg, g(0.0), 1, 3.0, 1.0).unwrap();
+        let r = first_down_crossing(&g, &dg, (g(0.0).0, g(0.0).1, f64::NAN), 1, 3.0, 1.0).unwrap();
         assert!((r - (1.0 - 1e-6)).abs() < 1e-12, "{r}");
         // Convex, minimum 1e-12 above zero: no root, however close.
         let (g, dg) = parabola(1.0, 1.0, 1e-12);
-        assert_eq!(first_down_crossing(&g, &dg, g(0.0), 1, 3.0, 1.0), None);
+        assert_eq!(
+            first_down_crossing(&g, &dg, (g(0.0).0, g(0.0).1, f64::NAN), 1, 3.0, 1.0),
+            None
+        );
         // Convex but the minimum lies beyond the interval end and the gap is still positive.
         let (g, dg) = parabola(1.0, 5.0, -1.0);
-        assert_eq!(first_down_crossing(&g, &dg, g(0.0), 1, 3.0, 1.0), None);
+        assert_eq!(
+            first_down_crossing(&g, &dg, (g(0.0).0, g(0.0).1, f64::NAN), 1, 3.0, 1.0),
+            None
+        );
         // Concave, rising then falling through zero: root at p + √(q/|c|) = 1 + 2.
         let (g, dg) = parabola(-1.0, 1.0, 4.0);
-        let r = first_down_crossing(&g, &dg, g(0.0), -1, 5.0, 1.0).unwrap();
+        let r = first_down_crossing(&g, &dg, (g(0.0).0, g(0.0).1, f64::NAN), -1, 5.0, 1.0).unwrap();
         assert!((r - 3.0).abs() < 1e-12, "{r}");
         // Concave, still rising at the end: no root.
         let (g, dg) = parabola(-1.0, 10.0, 200.0);
-        assert_eq!(first_down_crossing(&g, &dg, g(0.0), -1, 5.0, 1.0), None);
+        assert_eq!(
+            first_down_crossing(&g, &dg, (g(0.0).0, g(0.0).1, f64::NAN), -1, 5.0, 1.0),
+            None
+        );
     }
 
     #[test]

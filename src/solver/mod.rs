@@ -390,6 +390,8 @@ impl<'a> Solver<'a> {
         let drive = self.drive.clone();
         let mut flight = drive.flight(0.0, 0.0, 0.0);
         let t_end = self.time(self.k_end, 0.0);
+        // z̈ at the start of the current flight segment when known (after an impact), else NaN.
+        let mut acc0 = f64::NAN;
 
         while k < self.k_end {
             match mode {
@@ -434,6 +436,7 @@ impl<'a> Solver<'a> {
                     tau = tau_r;
                     iv = iv_r;
                     mode = Mode::Flight { z: zf, zd: 0.0 };
+                    acc0 = f64::NAN;
                 }
                 Mode::Flight { z, zd } => {
                     let tb = self.table.bounds[iv + 1];
@@ -456,19 +459,28 @@ impl<'a> Solver<'a> {
                     // crossing, and only if it is within the rigorous reach of the gap there.
                     let toward1 = zd > 0.0;
                     let first = if toward1 {
-                        first_down_crossing(&g1, &dg1, (j - z, -zd), -sign, len, scale)
+                        first_down_crossing(&g1, &dg1, (j - z, -zd, -acc0), -sign, len, scale)
                     } else {
-                        first_down_crossing(&g0, &dg0, (z, zd), sign, len, scale)
+                        first_down_crossing(&g0, &dg0, (z, zd, acc0), sign, len, scale)
                     };
                     let window = first.unwrap_or(len);
                     let second = if toward1 {
                         (z <= f.reach(-1.0, window))
-                            .then(|| first_down_crossing(&g0, &dg0, (z, zd), sign, window, scale))
+                            .then(|| {
+                                first_down_crossing(&g0, &dg0, (z, zd, acc0), sign, window, scale)
+                            })
                             .flatten()
                     } else {
                         (j - z <= f.reach(1.0, window))
                             .then(|| {
-                                first_down_crossing(&g1, &dg1, (j - z, -zd), -sign, window, scale)
+                                first_down_crossing(
+                                    &g1,
+                                    &dg1,
+                                    (j - z, -zd, -acc0),
+                                    -sign,
+                                    window,
+                                    scale,
+                                )
                             })
                             .flatten()
                     };
@@ -494,6 +506,7 @@ impl<'a> Solver<'a> {
                                 SegmentKind::Flight { z0: z, z_dot0: zd },
                             );
                             self.tangent.flight += len;
+                            acc0 = f64::NAN;
                             iv += 1;
                             tau = tb;
                             mode = Mode::Flight { z: z1, zd: zd1 };
@@ -526,6 +539,7 @@ impl<'a> Solver<'a> {
                             let u = if flank == 0 { u.min(0.0) } else { u.max(0.0) };
                             self.tangent.flight += s_hit;
                             self.tangent.impact(r, u, a_rel);
+                            acc0 = a_rel;
                             let v = r * u.abs();
                             let intensity = -m * (1.0 + r) * u;
                             if k >= self.k_rec {
