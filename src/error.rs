@@ -100,6 +100,9 @@ pub enum Error {
     /// A chart could not be drawn.
     #[error(transparent)]
     Chart(#[from] crate::chart::ChartError),
+    /// A surrogate model could not be built or used.
+    #[error(transparent)]
+    Surrogate(#[from] crate::surrogate::SurrogateError),
 }
 
 /// The crate's result type.

@@ -12,6 +12,7 @@
 //! - [`solver`]: the exact event-driven integrator (free flight, impacts, chatter, sticking).
 //! - [`noise`]: gearbox rattle noise, paper (11)–(13), over every idler and working speed.
 //! - [`analysis`]: post-processing of a run (stroboscopic sequence, period detection).
+//! - [`surrogate`]: Latin-hypercube designs and a Kriging (Gaussian-process) surrogate model.
 //! - [`error`]: typed errors that name the offending field and its allowed range.
 //! - `chart`: every chart once, generic over plotters' `DrawingBackend`.
 //! - `wasm` (wasm32 only): the JavaScript boundary.
@@ -26,6 +27,7 @@ pub mod noise;
 pub mod report;
 pub mod scenario;
 pub mod solver;
+pub mod surrogate;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
