@@ -13,6 +13,8 @@
 //! - [`noise`]: gearbox rattle noise, paper (11)–(13), over every idler and working speed.
 //! - [`analysis`]: post-processing of a run (stroboscopic sequence, period detection).
 //! - [`surrogate`]: Latin-hypercube designs and a Kriging (Gaussian-process) surrogate model.
+//! - [`optim`]: differential evolution, simulated annealing, a real-coded GA and the
+//!   surrogate-based loop of the paper's Fig. 16, on one [`optim::Problem`] trait.
 //! - [`error`]: typed errors that name the offending field and its allowed range.
 //! - `chart`: every chart once, generic over plotters' `DrawingBackend`.
 //! - `wasm` (wasm32 only): the JavaScript boundary.
@@ -24,6 +26,7 @@ pub mod chart;
 pub mod error;
 pub mod model;
 pub mod noise;
+pub mod optim;
 pub mod report;
 pub mod scenario;
 pub mod solver;

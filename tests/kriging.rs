@@ -1,6 +1,6 @@
 //! Kriging and designs of experiments against mathematical expectations.
 
-use rattlelab::optim::functions::{branin, BRANIN_MIN};
+use rattlelab::optim::functions::branin;
 use rattlelab::surrogate::{
     maximin_latin_hypercube, scale_to_bounds, Correlation, KrigingParams, Nugget, SurrogateError,
     Trend,
@@ -85,10 +85,12 @@ fn branin_rmse_with_30_points_is_small() {
             .sum::<f64>()
             / test.len() as f64;
         let rmse = mse.sqrt();
-        eprintln!("{corr:?}: RMSE {rmse:.3} = {:.2} % of range", 100.0 * rmse / range);
+        eprintln!(
+            "{corr:?}: RMSE {rmse:.3} = {:.2} % of range",
+            100.0 * rmse / range
+        );
         assert!(rmse < 0.05 * range, "{corr:?}: rmse {rmse}, range {range}");
     }
-    assert!(BRANIN_MIN > 0.0);
 }
 
 #[test]
@@ -183,7 +185,10 @@ fn bad_inputs_are_typed_errors_not_nans() {
     let m = KrigingParams::new().fit(&x, &y).unwrap();
     assert!(matches!(
         m.predict(&[0.1, 0.2]),
-        Err(SurrogateError::Dimension { expected: 1, got: 2 })
+        Err(SurrogateError::Dimension {
+            expected: 1,
+            got: 2
+        })
     ));
     // Duplicated points: the nugget is raised (the matrix is singular without one) and the fit
     // stays finite.

@@ -17,7 +17,7 @@
 //! **Conditioning.** When nalgebra's Cholesky factorisation of `K` fails, or a pivot `L_ii²` is
 //! below `1e-12`, the nugget is multiplied by 10 (starting from `1e-12` when it is 0) up to
 //! [`NUGGET_CAP`]; past it the fit fails with
-//! [`SurrogateError::NotPositiveDefinite`](super::SurrogateError::NotPositiveDefinite). The
+//! [`SurrogateError::NotPositiveDefinite`]. The
 //! nugget actually used is [`Kriging::nugget`]. No NaN reaches the caller: non-finite data are
 //! rejected up front.
 //!
@@ -340,7 +340,10 @@ impl ValidKrigingParams {
         }
         for (i, xi) in x.iter().enumerate() {
             if xi.len() != d {
-                return Err(data(format!("point {i} has {} coordinates, not {d}", xi.len())));
+                return Err(data(format!(
+                    "point {i} has {} coordinates, not {d}",
+                    xi.len()
+                )));
             }
             if xi.iter().any(|v| !v.is_finite()) || !y[i].is_finite() {
                 return Err(data(format!("point {i} or its response is not finite")));
@@ -404,9 +407,7 @@ impl ValidKrigingParams {
         let mut diff2 = Vec::with_capacity(n * (n - 1) / 2 * d);
         for i in 0..n {
             for j in i + 1..n {
-                for k in 0..d {
-                    diff2.push((u[i][k] - u[j][k]).powi(2));
-                }
+                diff2.extend(u[i].iter().zip(&u[j]).map(|(a, b)| (a - b).powi(2)));
             }
         }
         Ok(Prepared {
@@ -471,13 +472,12 @@ impl ValidKrigingParams {
         let l = chol.l();
         let ft = l
             .solve_lower_triangular(&prep.f)
-            .ok_or_else(|| SurrogateError::NotPositiveDefinite { nugget: nu })?;
+            .ok_or(SurrogateError::NotPositiveDefinite { nugget: nu })?;
         let yt = l
             .solve_lower_triangular(&prep.ys)
-            .ok_or_else(|| SurrogateError::NotPositiveDefinite { nugget: nu })?;
+            .ok_or(SurrogateError::NotPositiveDefinite { nugget: nu })?;
         let g = Cholesky::new(ft.transpose() * &ft).ok_or_else(|| SurrogateError::Data {
-            reason: "the trend matrix is rank deficient (points on a lower-dimensional set)"
-                .into(),
+            reason: "the trend matrix is rank deficient (points on a lower-dimensional set)".into(),
         })?;
         let beta = g.solve(&(ft.transpose() * &yt));
         let resid_t = &yt - &ft * &beta;
@@ -512,7 +512,12 @@ impl ValidKrigingParams {
     /// The concentrated log-likelihood and its analytic gradient at
     /// `theta = [ln ℓ_1, …, ln ℓ_d]` (length scales in unit-cube units), followed by `ln ν` when
     /// the nugget is [`Nugget::Estimated`]. Fixed length scales of the settings are ignored here.
-    pub fn log_likelihood(&self, x: &[Vec<f64>], y: &[f64], theta: &[f64]) -> Result<LogLikelihood> {
+    pub fn log_likelihood(
+        &self,
+        x: &[Vec<f64>],
+        y: &[f64],
+        theta: &[f64],
+    ) -> Result<LogLikelihood> {
         let prep = self.prepare(x, y)?;
         let d = prep.d;
         let m = d + usize::from(matches!(self.0.nugget, Nugget::Estimated { .. }));
@@ -830,7 +835,8 @@ fn normal_cdf(z: f64) -> f64 {
     let t = 1.0 / (1.0 + 0.327_591_1 * x);
     let poly = t
         * (0.254_829_592
-            + t * (-0.284_496_736 + t * (1.421_413_741 + t * (-1.453_152_027 + t * 1.061_405_429))));
+            + t * (-0.284_496_736
+                + t * (1.421_413_741 + t * (-1.453_152_027 + t * 1.061_405_429))));
     let erfc = poly * (-x * x).exp();
     if z >= 0.0 {
         1.0 - 0.5 * erfc
@@ -860,6 +866,6 @@ mod tests {
         assert!((v - 2.0 / (2.0 * std::f64::consts::PI).sqrt()).abs() < 1e-6);
         // Far above the incumbent: tiny, positive, finite.
         let far = expected_improvement(100.0, 1.0, 0.0);
-        assert!(far >= 0.0 && far < 1e-100);
+        assert!((0.0..1e-100).contains(&far));
     }
 }

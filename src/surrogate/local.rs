@@ -114,6 +114,7 @@ mod tests {
         let (x, v) = super::nelder_mead(f, &[1.0, 1.0], &[-2.0, 0.0], &[2.0, 2.0], 500, 1e-14);
         assert!((x[0] - 0.3).abs() < 1e-4, "{x:?}");
         assert!(x[1].abs() < 1e-6, "bound x1 >= 0 active: {x:?}");
-        assert!((v - 0.09 - 0.4).abs() < 1e-6);
+        // At (0.3, 0): (0.3 − 0.3)² + 10 (0 + 0.2)² = 0.4.
+        assert!((v - 0.4).abs() < 1e-6, "{v}");
     }
 }

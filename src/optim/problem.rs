@@ -1,0 +1,401 @@
+//! What every optimiser shares: the [`Problem`] trait (box bounds, objective, optional
+//! inequality constraints `G(X) ≤ 0`), Deb's feasibility rules, the stopping criteria, the
+//! convergence [`History`] and the [`TerminationReason`].
+//!
+//! **Constraints (Deb 2000).** A point's violation is `Σ_i max(0, g_i(X))`; it is feasible when
+//! the violation is 0. Of two points, a feasible one beats an infeasible one, two feasible ones
+//! compare by objective and two infeasible ones by violation. A NaN objective counts as `+∞`.
+//! No penalty factor is needed.
+//!
+//! ## References
+//! - K. Deb, *An efficient constraint handling method for genetic algorithms*, Computer Methods
+//!   in Applied Mechanics and Engineering 186 (2000) 311–338, doi:10.1016/S0045-7825(99)00389-8.
+//! - argmin (`argmin-rs/argmin`): problem, state and termination as separate concerns.
+
+use crate::error::{finite, ParamError};
+use serde::Serialize;
+
+/// Box bounds `lower ≤ X ≤ upper`, in the problem's units.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Bounds {
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+}
+
+impl Bounds {
+    /// Checks that both are finite, of equal non-zero length and `lower < upper` coordinate by
+    /// coordinate; errors name `bounds.lower[k]` or `bounds.upper[k]`.
+    pub fn new(lower: Vec<f64>, upper: Vec<f64>) -> Result<Self, ParamError> {
+        if lower.is_empty() || lower.len() != upper.len() {
+            return Err(ParamError::OutOfRange {
+                field: "bounds.upper".into(),
+                value: upper.len() as f64,
+                allowed: format!(
+                    "a list as long as bounds.lower ({} values, at least 1)",
+                    lower.len()
+                ),
+            });
+        }
+        for k in 0..lower.len() {
+            finite(&format!("bounds.lower[{k}]"), lower[k])?;
+            finite(&format!("bounds.upper[{k}]"), upper[k])?;
+            if upper[k] <= lower[k] {
+                return Err(ParamError::OutOfRange {
+                    field: format!("bounds.upper[{k}]"),
+                    value: upper[k],
+                    allowed: format!("greater than bounds.lower[{k}] = {}", lower[k]),
+                });
+            }
+        }
+        Ok(Self { lower, upper })
+    }
+    /// Number of design variables.
+    pub fn dim(&self) -> usize {
+        self.lower.len()
+    }
+    /// Lower bounds.
+    pub fn lower(&self) -> &[f64] {
+        &self.lower
+    }
+    /// Upper bounds.
+    pub fn upper(&self) -> &[f64] {
+        &self.upper
+    }
+    /// Whether `x` lies inside the box (bounds included).
+    pub fn contains(&self, x: &[f64]) -> bool {
+        x.len() == self.dim()
+            && x.iter()
+                .zip(self.lower.iter().zip(&self.upper))
+                .all(|(v, (lo, hi))| lo <= v && v <= hi)
+    }
+    /// Clamps `x` into the box in place.
+    pub fn clamp(&self, x: &mut [f64]) {
+        for (k, v) in x.iter_mut().enumerate() {
+            *v = v.clamp(self.lower[k], self.upper[k]);
+        }
+    }
+}
+
+/// A minimisation problem `min f(X)` subject to `lower ≤ X ≤ upper` and `g_i(X) ≤ 0`.
+pub trait Problem {
+    /// The box bounds.
+    fn bounds(&self) -> &Bounds;
+    /// Number of design variables (the bounds' length).
+    fn dim(&self) -> usize {
+        self.bounds().dim()
+    }
+    /// Objective value at `x` (in the problem's units). An error stops the optimiser and is
+    /// returned to its caller (for example a cancelled simulation); a NaN counts as `+∞`.
+    fn objective(&self, x: &[f64]) -> crate::Result<f64>;
+    /// Inequality constraints `g_i(x) ≤ 0`; empty (the default) for none.
+    fn constraints(&self, _x: &[f64]) -> crate::Result<Vec<f64>> {
+        Ok(Vec::new())
+    }
+}
+
+/// A problem made of closures: `f(x)` and optionally `g(x)` (constraints `g_i ≤ 0`).
+pub struct FnProblem<F, G = fn(&[f64]) -> Vec<f64>> {
+    bounds: Bounds,
+    f: F,
+    g: Option<G>,
+}
+
+impl<F: Fn(&[f64]) -> f64> FnProblem<F> {
+    /// An unconstrained problem.
+    pub fn new(bounds: Bounds, f: F) -> Self {
+        Self { bounds, f, g: None }
+    }
+}
+
+impl<F: Fn(&[f64]) -> f64, G: Fn(&[f64]) -> Vec<f64>> FnProblem<F, G> {
+    /// A problem with constraints `g(x)_i ≤ 0`.
+    pub fn with_constraints(bounds: Bounds, f: F, g: G) -> Self {
+        Self {
+            bounds,
+            f,
+            g: Some(g),
+        }
+    }
+}
+
+impl<F: Fn(&[f64]) -> f64, G: Fn(&[f64]) -> Vec<f64>> Problem for FnProblem<F, G> {
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+    fn objective(&self, x: &[f64]) -> crate::Result<f64> {
+        Ok((self.f)(x))
+    }
+    fn constraints(&self, x: &[f64]) -> crate::Result<Vec<f64>> {
+        Ok(self.g.as_ref().map_or_else(Vec::new, |g| g(x)))
+    }
+}
+
+/// One evaluated design.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Evaluation {
+    /// The design vector, problem units.
+    pub x: Vec<f64>,
+    /// Objective value (`+∞` stands for NaN).
+    pub f: f64,
+    /// Total constraint violation `Σ max(0, g_i)`, 0 when feasible.
+    pub violation: f64,
+}
+
+impl Evaluation {
+    /// Evaluates `problem` at `x`.
+    pub fn of(problem: &(impl Problem + ?Sized), x: Vec<f64>) -> crate::Result<Self> {
+        let f = problem.objective(&x)?;
+        let f = if f.is_nan() { f64::INFINITY } else { f };
+        let violation: f64 = problem
+            .constraints(&x)?
+            .iter()
+            .map(|g| {
+                if g.is_nan() {
+                    f64::INFINITY
+                } else {
+                    g.max(0.0)
+                }
+            })
+            .sum();
+        Ok(Self { x, f, violation })
+    }
+    /// Whether every constraint holds.
+    pub fn feasible(&self) -> bool {
+        self.violation <= 0.0
+    }
+    /// Deb's rules: whether `self` is strictly better than `other`.
+    pub fn better_than(&self, other: &Evaluation) -> bool {
+        deb_better(self.f, self.violation, other.f, other.violation)
+    }
+}
+
+/// Deb's feasibility rules on (objective, violation) pairs: whether `a` is strictly better.
+pub fn deb_better(fa: f64, va: f64, fb: f64, vb: f64) -> bool {
+    match (va <= 0.0, vb <= 0.0) {
+        (true, true) => fa < fb,
+        (true, false) => true,
+        (false, true) => false,
+        (false, false) => va < vb,
+    }
+}
+
+/// Why an optimiser stopped. Stopping is a result, not an error.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum TerminationReason {
+    /// The budget of objective evaluations is spent.
+    MaxEvaluations,
+    /// The iteration (generation, temperature level, infill step) limit is reached.
+    MaxIterations,
+    /// A feasible value at or below the target was found.
+    TargetReached,
+    /// The best value did not improve for the stated number of iterations.
+    Stagnation,
+    /// Surrogate loop: the prediction at the new point agreed with the truth within tolerance.
+    ToleranceReached,
+}
+
+/// Stopping criteria shared by the optimisers.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Stopping {
+    /// Budget of objective evaluations (the initial population included).
+    pub max_evaluations: usize,
+    /// Iteration limit.
+    pub max_iterations: usize,
+    /// Stop when a feasible value `≤ target` is found (none by default).
+    pub target: Option<f64>,
+    /// Stop after this many iterations without an improvement larger than `stagnation_tol`
+    /// (none by default).
+    pub stagnation_iterations: Option<usize>,
+    /// Absolute improvement below which an iteration counts as stagnant.
+    pub stagnation_tol: f64,
+}
+
+impl Default for Stopping {
+    /// 10 000 evaluations, 1 000 iterations, no target, no stagnation test (tolerance 1e-12).
+    fn default() -> Self {
+        Self {
+            max_evaluations: 10_000,
+            max_iterations: 1_000,
+            target: None,
+            stagnation_iterations: None,
+            stagnation_tol: 1e-12,
+        }
+    }
+}
+
+/// Best value after one iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct HistoryPoint {
+    /// Iteration number (0: the initial population or design).
+    pub iteration: usize,
+    /// Objective evaluations so far.
+    pub evaluations: usize,
+    /// Best objective value so far by Deb's rules (an infeasible best when nothing is feasible).
+    pub best_f: f64,
+    /// Constraint violation of that best point.
+    pub best_violation: f64,
+}
+
+/// The convergence history: one point per iteration.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct History {
+    /// The points, in order.
+    pub points: Vec<HistoryPoint>,
+}
+
+impl History {
+    /// Best value against iteration (Fig. 17's axes).
+    pub fn best_by_iteration(&self) -> Vec<(usize, f64)> {
+        self.points
+            .iter()
+            .map(|p| (p.iteration, p.best_f))
+            .collect()
+    }
+    /// Best value against the number of objective evaluations.
+    pub fn best_by_evaluations(&self) -> Vec<(usize, f64)> {
+        self.points
+            .iter()
+            .map(|p| (p.evaluations, p.best_f))
+            .collect()
+    }
+}
+
+/// What an optimiser returns.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OptimResult {
+    /// The best design by Deb's rules.
+    pub best: Evaluation,
+    /// Objective evaluations used.
+    pub evaluations: usize,
+    /// Iterations completed.
+    pub iterations: usize,
+    /// Why it stopped.
+    pub termination: TerminationReason,
+    /// Best value per iteration.
+    pub history: History,
+}
+
+/// Counts evaluations, keeps the best and decides when to stop.
+pub(crate) struct Tracker<'a, P: Problem + ?Sized> {
+    pub problem: &'a P,
+    pub stop: &'a Stopping,
+    pub evaluations: usize,
+    pub best: Option<Evaluation>,
+    pub history: History,
+    last_improvement: usize,
+    last_best: (f64, f64),
+}
+
+impl<'a, P: Problem + ?Sized> Tracker<'a, P> {
+    pub fn new(problem: &'a P, stop: &'a Stopping) -> Self {
+        Self {
+            problem,
+            stop,
+            evaluations: 0,
+            best: None,
+            history: History::default(),
+            last_improvement: 0,
+            last_best: (f64::INFINITY, f64::INFINITY),
+        }
+    }
+    /// Whether the evaluation budget is spent.
+    pub fn exhausted(&self) -> bool {
+        self.evaluations >= self.stop.max_evaluations
+    }
+    /// Evaluates `x` (counted) and updates the best.
+    pub fn eval(&mut self, x: Vec<f64>) -> crate::Result<Evaluation> {
+        let e = Evaluation::of(self.problem, x)?;
+        self.evaluations += 1;
+        if self.best.as_ref().is_none_or(|b| e.better_than(b)) {
+            self.best = Some(e.clone());
+        }
+        Ok(e)
+    }
+    fn target_reached(&self) -> bool {
+        match (self.stop.target, &self.best) {
+            (Some(t), Some(b)) => b.feasible() && b.f <= t,
+            _ => false,
+        }
+    }
+    /// Records the end of `iteration` and says whether to stop, and why.
+    pub fn end_iteration(&mut self, iteration: usize) -> Option<TerminationReason> {
+        let (bf, bv) = self
+            .best
+            .as_ref()
+            .map_or((f64::INFINITY, f64::INFINITY), |b| (b.f, b.violation));
+        self.history.points.push(HistoryPoint {
+            iteration,
+            evaluations: self.evaluations,
+            best_f: bf,
+            best_violation: bv,
+        });
+        // Improvement: becoming feasible, or a drop of more than the tolerance in the violation
+        // (while infeasible) or in the objective (once feasible).
+        let (pf, pv) = self.last_best;
+        let improved = match (pv <= 0.0, bv <= 0.0) {
+            (false, true) => true,
+            (true, true) => pf - bf > self.stop.stagnation_tol,
+            (false, false) => pv - bv > self.stop.stagnation_tol,
+            (true, false) => false,
+        };
+        if improved || iteration == 0 {
+            self.last_improvement = iteration;
+            self.last_best = (bf, bv);
+        }
+        if self.target_reached() {
+            Some(TerminationReason::TargetReached)
+        } else if self.exhausted() {
+            Some(TerminationReason::MaxEvaluations)
+        } else if iteration >= self.stop.max_iterations {
+            Some(TerminationReason::MaxIterations)
+        } else if self
+            .stop
+            .stagnation_iterations
+            .is_some_and(|k| iteration - self.last_improvement >= k)
+        {
+            Some(TerminationReason::Stagnation)
+        } else {
+            None
+        }
+    }
+    pub fn finish(self, iterations: usize, termination: TerminationReason) -> OptimResult {
+        OptimResult {
+            best: self.best.unwrap_or(Evaluation {
+                x: Vec::new(),
+                f: f64::INFINITY,
+                violation: f64::INFINITY,
+            }),
+            evaluations: self.evaluations,
+            iterations,
+            termination,
+            history: self.history,
+        }
+    }
+}
+
+/// Uniform random point in the box.
+pub(crate) fn random_point<R: rand::Rng + ?Sized>(bounds: &Bounds, rng: &mut R) -> Vec<f64> {
+    use rand::RngExt;
+    (0..bounds.dim())
+        .map(|k| {
+            let u: f64 = rng.random_range(0.0..1.0);
+            bounds.lower()[k] + u * (bounds.upper()[k] - bounds.lower()[k])
+        })
+        .collect()
+}
+
+/// Checks the stopping criteria (budgets at least 1, finite target and tolerance).
+pub(crate) fn check_stopping(s: &Stopping, prefix: &str) -> Result<(), ParamError> {
+    if s.max_evaluations == 0 {
+        return Err(ParamError::OutOfRange {
+            field: format!("{prefix}.max_evaluations"),
+            value: 0.0,
+            allowed: "at least 1".into(),
+        });
+    }
+    if let Some(t) = s.target {
+        finite(&format!("{prefix}.target"), t)?;
+    }
+    crate::error::non_negative(&format!("{prefix}.stagnation_tol"), s.stagnation_tol, "")?;
+    Ok(())
+}

@@ -1,0 +1,318 @@
+//! Optimisers against problems with known answers.
+
+use proptest::prelude::*;
+use rattlelab::optim::functions::{TestProblem, BRANIN_MIN};
+use rattlelab::optim::{
+    Bounds, DifferentialEvolution, FnProblem, GeneticAlgorithm, Infill, OptimResult, Problem,
+    SimulatedAnnealing, Stopping, Strategy, SurrogateOptimizer, TerminationReason, Tolerance,
+};
+use rattlelab::Error;
+use std::cell::RefCell;
+
+fn stop(evals: usize, target: Option<f64>) -> Stopping {
+    Stopping {
+        max_evaluations: evals,
+        max_iterations: usize::MAX,
+        target,
+        ..Stopping::default()
+    }
+}
+
+/// Runs the three algorithms with one budget and target.
+fn all_three(
+    p: &impl Problem,
+    evals: usize,
+    target: Option<f64>,
+    seed: u64,
+) -> [(&'static str, OptimResult); 3] {
+    [
+        (
+            "DE",
+            DifferentialEvolution::new()
+                .stopping(stop(evals, target))
+                .seed(seed)
+                .minimize(p)
+                .unwrap(),
+        ),
+        (
+            "SA",
+            SimulatedAnnealing::new()
+                .stopping(stop(evals, target))
+                .seed(seed)
+                .minimize(p)
+                .unwrap(),
+        ),
+        (
+            "GA",
+            GeneticAlgorithm::new()
+                .stopping(stop(evals, target))
+                .seed(seed)
+                .minimize(p)
+                .unwrap(),
+        ),
+    ]
+}
+
+/// Records every point the optimiser asks for.
+struct Recording<P> {
+    inner: P,
+    seen: RefCell<Vec<Vec<f64>>>,
+}
+
+impl<P: Problem> Problem for Recording<P> {
+    fn bounds(&self) -> &Bounds {
+        self.inner.bounds()
+    }
+    fn objective(&self, x: &[f64]) -> rattlelab::Result<f64> {
+        self.seen.borrow_mut().push(x.to_vec());
+        self.inner.objective(x)
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(12))]
+    #[test]
+    fn every_evaluated_point_is_inside_the_bounds(
+        seed in 0u64..1000,
+        lo in prop::collection::vec(-10.0f64..5.0, 3),
+        width in prop::collection::vec(0.01f64..20.0, 3),
+    ) {
+        let hi: Vec<f64> = lo.iter().zip(&width).map(|(l, w)| l + w).collect();
+        let bounds = Bounds::new(lo, hi).unwrap();
+        // Minimum far outside the box, so every algorithm presses against the bounds.
+        let p = Recording {
+            inner: FnProblem::new(bounds.clone(), |x: &[f64]| {
+                x.iter().map(|v| (v - 100.0).powi(2)).sum()
+            }),
+            seen: RefCell::new(Vec::new()),
+        };
+        let strategies = [Strategy::Rand1, Strategy::Best1, Strategy::CurrentToPBest1 { p: 0.1 }];
+        for s in strategies {
+            DifferentialEvolution::new().strategy(s).adaptive(
+                if s == Strategy::Rand1 { None } else { Some(0.1) },
+            ).stopping(stop(300, None)).seed(seed).minimize(&p).unwrap();
+        }
+        SimulatedAnnealing::new().stopping(stop(300, None)).seed(seed).minimize(&p).unwrap();
+        GeneticAlgorithm::new().stopping(stop(300, None)).seed(seed).minimize(&p).unwrap();
+        for x in p.seen.borrow().iter() {
+            prop_assert!(bounds.contains(x), "{x:?} outside {bounds:?}");
+        }
+    }
+}
+
+#[test]
+fn same_seed_same_history_other_seed_other_history() {
+    let p = TestProblem::rastrigin(3);
+    for seed in [1, 2] {
+        let a = all_three(&p, 2000, None, seed);
+        let b = all_three(&p, 2000, None, seed);
+        assert_eq!(a, b);
+    }
+    let a = all_three(&p, 2000, None, 1);
+    let b = all_three(&p, 2000, None, 2);
+    for i in 0..3 {
+        assert_ne!(a[i].1.history, b[i].1.history, "{}", a[i].0);
+    }
+}
+
+#[test]
+fn budgets_are_respected_and_histories_monotone() {
+    let p = TestProblem::rastrigin(4);
+    for (name, r) in all_three(&p, 1234, None, 5) {
+        assert_eq!(r.termination, TerminationReason::MaxEvaluations, "{name}");
+        assert!(r.evaluations <= 1234, "{name}");
+        let h = r.history.best_by_evaluations();
+        assert!(
+            h.windows(2).all(|w| w[1].1 <= w[0].1 && w[1].0 >= w[0].0),
+            "{name}"
+        );
+        assert_eq!(h.last().unwrap().1, r.best.f);
+    }
+}
+
+#[test]
+fn differential_evolution_finds_known_optima() {
+    // DE/rand/1 (the paper's variant, F = 0.7, CR = 0.9) on sphere 5-D, Rosenbrock 2-D and
+    // Branin; JADE (current-to-pbest/1, adaptive) on Rosenbrock 5-D, whose curved valley
+    // DE/rand/1 with CR = 0.9 follows slowly.
+    let de = DifferentialEvolution::new();
+    let r = de
+        .clone()
+        .stopping(stop(30_000, Some(1e-8)))
+        .minimize(&TestProblem::sphere(5))
+        .unwrap();
+    assert!(r.best.f <= 1e-8, "sphere {}", r.best.f);
+    let r = de
+        .clone()
+        .stopping(stop(20_000, Some(1e-8)))
+        .minimize(&TestProblem::rosenbrock(2))
+        .unwrap();
+    assert!(r.best.f <= 1e-8, "rosenbrock 2 {}", r.best.f);
+    assert!((r.best.x[0] - 1.0).abs() < 1e-3 && (r.best.x[1] - 1.0).abs() < 1e-3);
+    let r = DifferentialEvolution::new()
+        .population(50)
+        .strategy(Strategy::CurrentToPBest1 { p: 0.1 })
+        .adaptive(Some(0.1))
+        .f(0.5)
+        .cr(0.5)
+        .stopping(stop(100_000, Some(1e-8)))
+        .minimize(&TestProblem::rosenbrock(5))
+        .unwrap();
+    assert!(r.best.f <= 1e-8, "rosenbrock 5 {}", r.best.f);
+    let r = de
+        .stopping(stop(5_000, Some(BRANIN_MIN + 1e-6)))
+        .minimize(&TestProblem::branin())
+        .unwrap();
+    assert!(r.best.f - BRANIN_MIN <= 1e-6, "branin {}", r.best.f);
+}
+
+#[test]
+fn annealing_and_ga_find_known_optima_to_looser_tolerances() {
+    // SA and GA have no fast final convergence (random steps, mutation noise): the stated
+    // tolerances are 1e-3 on sphere 5-D and Branin, 1e-2 on Rosenbrock 2-D, 1.0 on Rosenbrock
+    // 5-D (well inside its valley floor, starting values in the box are ~1e5), 20 000 evaluations.
+    let cases: [(TestProblem, f64); 4] = [
+        (TestProblem::sphere(5), 1e-3),
+        (TestProblem::rosenbrock(2), 1e-2),
+        (TestProblem::rosenbrock(5), 1.0),
+        (TestProblem::branin(), 1e-3),
+    ];
+    for (p, tol) in &cases {
+        let target = Some(p.optimum + tol);
+        let sa = SimulatedAnnealing::new()
+            .stopping(stop(20_000, target))
+            .seed(3)
+            .minimize(p)
+            .unwrap();
+        let ga = GeneticAlgorithm::new()
+            .stopping(stop(20_000, target))
+            .seed(3)
+            .minimize(p)
+            .unwrap();
+        eprintln!(
+            "optimum {}: SA {} ({} evals), GA {} ({} evals)",
+            p.optimum, sa.best.f, sa.evaluations, ga.best.f, ga.evaluations
+        );
+        assert!(
+            sa.best.f - p.optimum <= *tol,
+            "SA {} vs {}",
+            sa.best.f,
+            p.optimum
+        );
+        assert!(
+            ga.best.f - p.optimum <= *tol,
+            "GA {} vs {}",
+            ga.best.f,
+            p.optimum
+        );
+    }
+}
+
+#[test]
+fn de_rejects_f_and_cr_outside_the_papers_ranges() {
+    let p = TestProblem::sphere(2);
+    for (de, field) in [
+        (DifferentialEvolution::new().f(0.4), "de.f"),
+        (DifferentialEvolution::new().f(1.01), "de.f"),
+        (DifferentialEvolution::new().cr(0.84), "de.cr"),
+        (DifferentialEvolution::new().cr(1.2), "de.cr"),
+        (DifferentialEvolution::new().f(f64::NAN), "de.f"),
+        (DifferentialEvolution::new().population(3), "de.population"),
+    ] {
+        match de.minimize(&p) {
+            Err(Error::Param(e)) => {
+                assert_eq!(e.field(), field);
+                assert!(e.to_string().contains(field));
+            }
+            other => panic!("{field}: {other:?}"),
+        }
+    }
+    // Other strategies have wider ranges.
+    assert!(DifferentialEvolution::new()
+        .strategy(Strategy::Best1)
+        .f(0.4)
+        .cr(0.3)
+        .stopping(stop(100, None))
+        .minimize(&p)
+        .is_ok());
+}
+
+#[test]
+fn constraints_keep_the_best_feasible_point() {
+    // min x₁² + x₂² subject to x₁ + x₂ ≥ 1 on [−2, 2]²: the answer is (½, ½) with f = ½ (the
+    // unconstrained minimum 0 at the origin is infeasible).
+    let p = FnProblem::with_constraints(
+        Bounds::new(vec![-2.0, -2.0], vec![2.0, 2.0]).unwrap(),
+        |x: &[f64]| x[0] * x[0] + x[1] * x[1],
+        |x: &[f64]| vec![1.0 - x[0] - x[1]],
+    );
+    for ((name, r), tol) in all_three(&p, 6000, None, 11)
+        .into_iter()
+        .zip([1e-6, 1e-2, 1e-2])
+    {
+        assert!(r.best.feasible(), "{name}: violation {}", r.best.violation);
+        assert!((r.best.f - 0.5).abs() <= tol, "{name}: {}", r.best.f);
+        assert!(
+            (r.best.x[0] - 0.5).abs() <= 0.1 && (r.best.x[1] - 0.5).abs() <= 0.1,
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn surrogate_loop_finds_the_branin_optimum_within_60_evaluations() {
+    // EGO on Branin: Jones et al. (1998) report reaching 1 % of the optimum in about 30 true
+    // evaluations from a 21-point design; here: 20 points, EI infill, at most 60 evaluations.
+    let r = SurrogateOptimizer::new()
+        .initial_points(Some(20))
+        .max_evaluations(60)
+        .infill(Infill::ExpectedImprovement)
+        .tolerance(Tolerance::Relative(1e-4))
+        .seed(1)
+        .minimize(&TestProblem::branin())
+        .unwrap();
+    eprintln!(
+        "SBO: best {} after {} evaluations, {:?}, initial best {}",
+        r.best.f, r.evaluations, r.termination, r.initial_best.f
+    );
+    assert!(r.evaluations <= 60);
+    assert!(r.best.f <= 1.01 * BRANIN_MIN, "best {}", r.best.f);
+    assert!(r.best.f <= r.initial_best.f);
+    let last = r.steps.last().unwrap();
+    match r.termination {
+        TerminationReason::ToleranceReached => {
+            assert!((last.predicted - last.true_value).abs() <= 1e-4 * last.true_value.abs())
+        }
+        TerminationReason::MaxEvaluations => assert_eq!(r.evaluations, 60),
+        other => panic!("{other:?}"),
+    }
+    // Every step is reported, and the best so far never gets worse.
+    assert_eq!(r.steps.len(), r.evaluations - 20);
+    assert!(r.steps.windows(2).all(|w| w[1].best.f <= w[0].best.f));
+}
+
+#[test]
+fn surrogate_loop_stops_on_tolerance_or_budget_and_is_reproducible() {
+    let p = TestProblem::sphere(2);
+    let base = SurrogateOptimizer::new().initial_points(Some(8)).seed(4);
+    // A tolerance wider than the function's range is met at the first step.
+    let r = base
+        .clone()
+        .max_evaluations(30)
+        .tolerance(Tolerance::Absolute(1e3))
+        .minimize(&p)
+        .unwrap();
+    assert_eq!(r.termination, TerminationReason::ToleranceReached);
+    assert_eq!((r.steps.len(), r.evaluations), (1, 9));
+    // An unreachable tolerance spends the budget.
+    let mean = base
+        .clone()
+        .infill(Infill::Mean)
+        .max_evaluations(14)
+        .tolerance(Tolerance::Absolute(0.0));
+    let r = mean.minimize(&p).unwrap();
+    assert_eq!(r.termination, TerminationReason::MaxEvaluations);
+    assert_eq!((r.steps.len(), r.evaluations), (6, 14));
+    assert!(r.best.f < r.initial_best.f);
+    assert_eq!(r, mean.minimize(&p).unwrap());
+}
