@@ -19,6 +19,7 @@ use rattlelab::model::gearbox::Gearbox;
 use rattlelab::noise::gearbox::{
     calibrate_k as calibrate_k_for, evaluate, worst_db_for_k, GearboxNoise,
 };
+use rattlelab::optim::gearbox::{run_optimization, OptimizeFile};
 use rattlelab::report::SimulationReport;
 use rattlelab::scenario::{self, Scenario};
 use rattlelab::solver::{simulate_with, Options};
@@ -96,6 +97,15 @@ enum Command {
         /// Map file (JSON; `-` reads standard input).
         map: PathBuf,
         /// Print one row per cell as CSV instead of JSON.
+        #[arg(long)]
+        csv: bool,
+    },
+    /// Low-noise design: minimise the gearbox's worst-case noise over chosen variables with DE,
+    /// SA, GA and the Kriging surrogate loop (JSON, or the convergence histories as CSV).
+    Optimize {
+        /// Optimisation file (JSON; `-` reads standard input).
+        optimize: PathBuf,
+        /// Print the convergence histories as CSV instead of JSON.
         #[arg(long)]
         csv: bool,
     },
@@ -291,11 +301,48 @@ fn run(cli: Cli) -> Result<String, Failure> {
             }
             Ok(serde_json::to_string(&result).expect("serialises") + "\n")
         }
+        Command::Optimize { optimize, csv } => {
+            let file: OptimizeFile = scenario::parse_file(&read_input(&optimize)?)?;
+            let opt = file.validate()?;
+            let total = opt.budget * opt.algorithms.len();
+            let mut last = std::time::Instant::now();
+            let budget = opt.budget;
+            let result = run_optimization(&opt, &mut |a, n| {
+                progress_line(&mut last, a * budget + n, total, "evaluations");
+                true
+            })?;
+            finish_progress(total);
+            if csv {
+                let mut out = String::from(
+                    "algorithm,iteration,evaluations,best_worst_case_dB,best_violation\n",
+                );
+                for r in &result.runs {
+                    let name = serde_json::to_value(r.algorithm).expect("name");
+                    for h in &r.history.points {
+                        out.push_str(&format!(
+                            "{},{},{},{},{}\n",
+                            name.as_str().unwrap_or(""),
+                            h.iteration,
+                            h.evaluations,
+                            h.best_f,
+                            h.best_violation
+                        ));
+                    }
+                }
+                return Ok(out);
+            }
+            let mut v = serde_json::to_value(&result).expect("serialises");
+            if let Some(n) = &opt.notes {
+                v["notes"] = serde_json::json!(n);
+            }
+            Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+        }
         Command::Preset { name } => {
             let all = scenario::PRESETS
                 .iter()
                 .chain(scenario::GEARBOX_PRESETS)
-                .chain(rattlelab::analysis::sweep::SWEEP_PRESETS);
+                .chain(rattlelab::analysis::sweep::SWEEP_PRESETS)
+                .chain(rattlelab::optim::gearbox::OPTIMIZE_PRESETS);
             if name == "list" {
                 return Ok(all.map(|(n, _)| format!("{n}\n")).collect());
             }

@@ -1,7 +1,8 @@
 //! Optimisation for the low-noise design (paper section 4.2, MODEL.md section 5): differential
 //! evolution ([`de`]), simulated annealing ([`sa`]) and a real-coded genetic algorithm ([`ga`])
 //! on one [`Problem`] trait with one [`History`] and [`TerminationReason`], the surrogate-based
-//! loop of the paper's Fig. 16 ([`sbo`]) and classical test functions ([`functions`]).
+//! loop of the paper's Fig. 16 ([`sbo`]), classical test functions ([`functions`]) and the gearbox
+//! design problem with the comparison of all four on it ([`gearbox`]).
 //!
 //! Every algorithm takes its random numbers from an injected, seeded generator (a PCG by
 //! default): the same seed gives a bit-identical history, natively and in wasm.
@@ -16,6 +17,7 @@
 pub mod de;
 pub mod functions;
 pub mod ga;
+pub mod gearbox;
 pub mod problem;
 pub mod sa;
 pub mod sbo;
