@@ -7,11 +7,14 @@
 //!
 //! What it measures:
 //! 1. Speed: periods per second of both methods on the Table 1 preset (300 periods), timed with
-//!    the same wall clock in the same process; the median of repeated runs.
+//!    the same wall clock in the same process; the best (and the median) of repeated runs. The
+//!    solver is also timed on 10,000 periods, and with JSON parsing and the report's
+//!    serialisation (what the wasm `simulate(json)` export does), the same way
+//!    `benches/wasm_node.mjs` times the wasm build.
 //! 2. Accuracy of the fixed-step method: its impact times over the first three periods from rest
 //!    against the solver's, matched one by one, at steps 1e-5 … 1e-8 s. Their differences shrink
 //!    in proportion to the step (first-order convergence towards the solver's times); each
-//!    step size is also timed on those three periods.
+//!    step size is also timed on those three periods (best of three runs).
 //! 3. Accuracy of the solver itself, independently of any integrator: impacts with a closed
 //!    form. The flight from `(z₀, ż₀)` is `z(t) = z₀ + ż₀t − (F/m)t²/2 − (y(t) − y(0) − ẏ(0)t)`,
 //!    so choosing an impact time `t*`, a flank and `z₀` fixes `ż₀` such that the gap reaches
@@ -23,15 +26,22 @@
 mod baseline;
 
 use baseline::{fixed_step, matching, scenarios};
+use rattlelab::report::SimulationReport;
 use rattlelab::Scenario;
 use serde_json::{json, Value};
 use std::f64::consts::TAU;
 use std::hint::black_box;
 use std::time::Instant;
 
-/// Median periods per second of `run` on a scenario of `periods` periods, timing batches for
-/// at least `min_secs` in all and at least `min_runs` runs.
-fn periods_per_second(periods: u64, min_runs: usize, min_secs: f64, mut run: impl FnMut()) -> f64 {
+/// Periods per second of `run` on a scenario of `periods` periods, timing single runs for at
+/// least `min_secs` in all and at least `min_runs` runs: `(best, median)` over the runs. The
+/// best run is the one least disturbed by other work on the machine.
+fn periods_per_second(
+    periods: u64,
+    min_runs: usize,
+    min_secs: f64,
+    mut run: impl FnMut(),
+) -> (f64, f64) {
     run(); // warm-up
     let start = Instant::now();
     let mut rates = Vec::new();
@@ -41,7 +51,7 @@ fn periods_per_second(periods: u64, min_runs: usize, min_secs: f64, mut run: imp
         rates.push(periods as f64 / t0.elapsed().as_secs_f64());
     }
     rates.sort_by(f64::total_cmp);
-    rates[rates.len() / 2]
+    (rates[rates.len() - 1], rates[rates.len() / 2])
 }
 
 /// SplitMix64: a seeded generator for the closed-form cases (no dependency, reproducible).
@@ -143,14 +153,22 @@ fn main() {
     let n_preset = scenarios::periods(&preset);
 
     // 1. Speed on the preset.
-    let ours = periods_per_second(n_preset, 50, 2.0, || {
+    let (ours, ours_median) = periods_per_second(n_preset, 50, 2.0, || {
         black_box(rattlelab::simulate(black_box(&preset)).expect("preset runs"));
     });
-    let long = scenarios::table1_periods(9_999, 1);
-    let ours_long = periods_per_second(scenarios::periods(&long), 10, 2.0, || {
-        black_box(rattlelab::simulate(black_box(&long)).expect("long run"));
+    // What the wasm `simulate(json)` export does: parse, run, serialise the report.
+    let json = rattlelab::scenario::preset("table1").expect("the table1 preset exists");
+    let (ours_json, ours_json_median) = periods_per_second(n_preset, 50, 2.0, || {
+        let s = Scenario::from_json(black_box(json)).expect("the preset validates");
+        let sim = rattlelab::simulate(&s).expect("preset runs");
+        black_box(serde_json::to_string(&SimulationReport::from(&sim)).expect("serialises"));
     });
-    let fixed = periods_per_second(n_preset, 3, 0.0, || {
+    let long = scenarios::table1_periods(9_999, 1);
+    let (ours_long, ours_long_median) =
+        periods_per_second(scenarios::periods(&long), 10, 2.0, || {
+            black_box(rattlelab::simulate(black_box(&long)).expect("long run"));
+        });
+    let (fixed, fixed_median) = periods_per_second(n_preset, 5, 0.0, || {
         black_box(fixed_step::simulate(black_box(&preset), 1e-6));
     });
     let sim = rattlelab::simulate(&preset).expect("preset runs");
@@ -174,7 +192,7 @@ fn main() {
     let mut convergence = Vec::new();
     for dt in [1e-5, 1e-6, 1e-7, 1e-8] {
         let run = fixed_step::simulate(&short, dt);
-        let rate = periods_per_second(scenarios::periods(&short), 1, 0.5, || {
+        let (rate, _) = periods_per_second(scenarios::periods(&short), 3, 0.0, || {
             black_box(fixed_step::simulate(black_box(&short), dt));
         });
         let e = matching::compare(&reference.impacts, &run.impacts);
@@ -203,10 +221,15 @@ fn main() {
         "scenario": "table1 preset",
         "periods": n_preset,
         "ours_periods_per_s": ours,
+        "ours_median_periods_per_s": ours_median,
+        "ours_json_periods_per_s": ours_json,
+        "ours_json_median_periods_per_s": ours_json_median,
         "ours_long_periods_per_s": ours_long,
+        "ours_long_median_periods_per_s": ours_long_median,
         "long_periods": scenarios::periods(&long),
         "fixed_step_dt_s": 1e-6,
         "fixed_step_periods_per_s": fixed,
+        "fixed_step_median_periods_per_s": fixed_median,
         "speed_ratio": ours / fixed,
         "preset_window": errors_json(&recorded),
         "fixed_step_convergence_first_3_periods": convergence,

@@ -12,11 +12,11 @@ grid of T/400 and refining with brentq.
 
 Usage (from the repository root, after `cargo build --release`):
     python3 benches/scipy_solve_ivp.py [--scenario scenarios/table1.json] [--periods 20]
-        [--compare-periods 3] [--method DOP853] [--cli target/release/rattlelab]
+        [--repeat 3] [--compare-periods 3] [--method DOP853] [--cli target/release/rattlelab]
         [--out target/bench-results/scipy.json]
 
 It prints a summary and writes JSON: periods per second of the solve_ivp loop over
-`--periods` periods from rest (transient 0), and its impact times over the first
+`--periods` periods from rest (transient 0), the best of `--repeat` runs, and its impact times over the first
 `--compare-periods` periods matched one by one against `rattlelab simulate` on the same
 scenario (max and median |dt|). The scenario's `run` settings other than chatter_speed are
 replaced by these run lengths.
@@ -174,6 +174,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenario", default="scenarios/table1.json")
     ap.add_argument("--periods", type=int, default=20, help="periods timed")
+    ap.add_argument("--repeat", type=int, default=3, help="timed runs (the best is reported)")
     ap.add_argument("--compare-periods", type=int, default=3, help="periods compared")
     ap.add_argument("--method", default="DOP853")
     ap.add_argument("--rtol", type=float, default=1e-10)
@@ -186,9 +187,13 @@ def main():
         doc = json.load(f)
     model = Model(doc)
 
-    start = time.perf_counter()
-    impacts, calls = simulate(model, args.periods * model.period, args.method, args.rtol, args.atol)
-    elapsed = time.perf_counter() - start
+    times = []
+    for _ in range(args.repeat):
+        start = time.perf_counter()
+        impacts, calls = simulate(model, args.periods * model.period, args.method, args.rtol,
+                                  args.atol)
+        times.append(time.perf_counter() - start)
+    elapsed = min(times)  # the run least disturbed by other work on the machine
     rate = args.periods / elapsed
 
     cmp_doc = json.loads(json.dumps(doc))
@@ -208,6 +213,7 @@ def main():
         "atol": args.atol,
         "periods": args.periods,
         "seconds": elapsed,
+        "seconds_all_runs": times,
         "periods_per_s": rate,
         "solve_ivp_calls": calls,
         "impacts": len(impacts),

@@ -1,9 +1,11 @@
 //! Criterion benchmarks of the event-driven solver: simulated excitation periods per second.
 //!
 //! Two groups, both reporting throughput as periods (`Throughput::Elements`):
-//! - `quick`: the Table 1 preset as shipped (200 transient + 100 recorded periods) and Table 1
-//!   over 10,000 periods (9,999 transient + 1 recorded: the solver alone, no report), few
-//!   samples, for routine use: `cargo bench --bench solver -- quick/` (about ten seconds).
+//! - `quick`: the Table 1 preset as shipped (200 transient + 100 recorded periods), the same
+//!   with JSON parsing and the report's serialisation (what the wasm `simulate(json)` export
+//!   does), and Table 1 over 10,000 periods (9,999 transient + 1 recorded: the solver alone),
+//!   few samples, for routine use: `cargo bench --bench solver -- quick/` (about fifteen
+//!   seconds).
 //! - `full`: the same two with more samples, the preset with dense output kept, and the paper's
 //!   fixed-step method at 1e-6 s over three periods for scale:
 //!   `cargo bench --bench solver -- full/`.
@@ -15,6 +17,7 @@ mod baseline;
 
 use baseline::{fixed_step, scenarios};
 use criterion::{criterion_group, criterion_main, BenchmarkGroup, Criterion, Throughput};
+use rattlelab::report::SimulationReport;
 use rattlelab::solver::{simulate_with, Options};
 use rattlelab::Scenario;
 use std::hint::black_box;
@@ -31,12 +34,30 @@ fn bench_simulate(
     });
 }
 
+/// What the wasm `simulate(json)` export does, natively: parse and validate the preset's JSON,
+/// run it, and serialise the INTERFACES.md report (the like-for-like native figure for
+/// `benches/wasm_node.mjs`).
+fn bench_json_round_trip(g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>) {
+    let json = rattlelab::scenario::preset("table1").expect("the table1 preset exists");
+    g.throughput(Throughput::Elements(scenarios::periods(
+        &scenarios::table1(),
+    )));
+    g.bench_function("table1_preset_json_round_trip", |b| {
+        b.iter(|| {
+            let s = Scenario::from_json(black_box(json)).expect("the preset validates");
+            let sim = rattlelab::simulate(&s).expect("the preset runs");
+            serde_json::to_string(&SimulationReport::from(&sim)).expect("the report serialises")
+        })
+    });
+}
+
 fn quick(c: &mut Criterion) {
     let mut g = c.benchmark_group("quick");
     g.sample_size(20)
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(3));
     bench_simulate(&mut g, "table1_preset", &scenarios::table1());
+    bench_json_round_trip(&mut g);
     g.sample_size(10);
     bench_simulate(
         &mut g,

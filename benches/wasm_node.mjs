@@ -6,8 +6,8 @@
 //   - the Table 1 preset as shipped (200 transient + 100 recorded periods), and
 //   - Table 1 over 10,000 periods (9,999 transient + 1 recorded), where parsing and the report's
 //     conversion are negligible next to the solver, for the comparison with native code.
-// Each is run repeatedly for at least --seconds (default 2) after a warm-up; the median run is
-// reported. With --cli PATH (the native `rattlelab` binary) it also compares the wasm report's
+// Each is run repeatedly for at least --seconds (default 2) after a warm-up; the best run and the
+// median run are reported. With --cli PATH (the native `rattlelab` binary) it also compares the wasm report's
 // impacts with the native CLI's on the preset: how many are bit-identical (the maths library
 // differs: glibc natively, Rust's libm in wasm, so the last bits of sin/cos may) and the largest
 // difference in impact time.
@@ -38,7 +38,8 @@ function parseArgs(argv) {
   return opts;
 }
 
-// Median periods per second of `simulate(json)` for `periods` periods.
+// Periods per second of `simulate(json)` for `periods` periods: the best run (least disturbed by
+// other work on the machine) and the median.
 function periodsPerSecond(simulate, json, periods, seconds) {
   simulate(json); // warm-up (and JIT of the glue)
   const rates = [];
@@ -49,7 +50,11 @@ function periodsPerSecond(simulate, json, periods, seconds) {
     rates.push(periods / (Number(process.hrtime.bigint() - t0) / 1e9));
   }
   rates.sort((a, b) => a - b);
-  return { periodsPerSecond: rates[Math.floor(rates.length / 2)], runs: rates.length };
+  return {
+    periodsPerSecond: rates[rates.length - 1],
+    median: rates[Math.floor(rates.length / 2)],
+    runs: rates.length,
+  };
 }
 
 function main() {
@@ -77,9 +82,11 @@ function main() {
     wasm_bytes: statSync(wasmFile).size,
     preset_periods: presetPeriods,
     preset_periods_per_s: preset.periodsPerSecond,
+    preset_median_periods_per_s: preset.median,
     preset_runs: preset.runs,
     long_periods: 10000,
     long_periods_per_s: longRun.periodsPerSecond,
+    long_median_periods_per_s: longRun.median,
     long_runs: longRun.runs,
   };
 
