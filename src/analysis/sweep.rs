@@ -629,16 +629,7 @@ pub fn run_map(
         .flat_map(|&y| xs.iter().map(move |&x| (x, y)))
         .collect();
     let total = coords.len();
-    let cell = |&(x, y): &(f64, f64)| -> Result<Cell, Error> {
-        let s = py.set(&px.set(&m.base, x)?, y)?;
-        let (p, _) = point(&s, x)?;
-        Ok(Cell {
-            x,
-            y,
-            motion: p.motion,
-            threshold_ratio: threshold_ratio(&s),
-        })
-    };
+    let cell = |&(x, y): &(f64, f64)| cell_at(m, x, y);
     let mut cells = Vec::with_capacity(total);
     for chunk in coords.chunks(64) {
         #[cfg(not(target_arch = "wasm32"))]
@@ -660,4 +651,127 @@ pub fn run_map(
         y: ys.clone(),
         cells,
     })
+}
+
+/// The cell of `m` at axis values `(x, y)`, started cold.
+fn cell_at(m: &RegimeMap, x: f64, y: f64) -> Result<Cell, Error> {
+    let (px, py) = m.parameters;
+    let s = py.set(&px.set(&m.base, x)?, y)?;
+    let (p, _) = point(&s, x)?;
+    Ok(Cell {
+        x,
+        y,
+        motion: p.motion,
+        threshold_ratio: threshold_ratio(&s),
+    })
+}
+
+fn index_error(index: usize, len: usize) -> Error {
+    ParamError::OutOfRange {
+        field: "index".into(),
+        value: index as f64,
+        allowed: format!("from 0 to {}", len.saturating_sub(1)),
+    }
+    .into()
+}
+
+/// Value `index` of `sw.values` (forward order), started cold: one point of a cold sweep, as a
+/// page worker computes its share of the indices. Equals the point [`run_sweep`] gives.
+pub fn sweep_point(sw: &Sweep, index: usize) -> Result<SweepPoint, Error> {
+    let v = *sw
+        .values
+        .get(index)
+        .ok_or_else(|| index_error(index, sw.values.len()))?;
+    Ok(point(&scenario_at(sw, v, None)?, v)?.0)
+}
+
+/// One step of a continuation sweep: the point at `value`, started from `from` (the previous
+/// step's final state and the backlash it had, m; `None` starts cold). Returns the point and
+/// the state to continue from. Chaining it over a branch's values gives [`run_sweep`]'s branch.
+pub fn continuation_point(
+    sw: &Sweep,
+    value: f64,
+    from: Option<(InitialState, f64)>,
+) -> Result<(SweepPoint, Option<(InitialState, f64)>), Error> {
+    let s = scenario_at(sw, value, from)?;
+    let (p, end) = point(&s, value)?;
+    Ok((p, end.map(|e| (e, s.pair.backlash))))
+}
+
+/// Cell `index` of a regime map (row-major, y outer), started cold; equals [`run_map`]'s cell.
+pub fn map_cell(m: &RegimeMap, index: usize) -> Result<Cell, Error> {
+    let (xs, ys) = &m.values;
+    let n = xs.len() * ys.len();
+    if index >= n {
+        return Err(index_error(index, n));
+    }
+    cell_at(m, xs[index % xs.len()], ys[index / xs.len()])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn short(text: &str) -> SweepFile {
+        let mut f: SweepFile = parse_file(text).expect("preset parses");
+        f.steps = 4.0;
+        f.run = Some(RunFile {
+            transient_periods: Some(20.0),
+            record_periods: Some(10.0),
+            ..RunFile::default()
+        });
+        f
+    }
+
+    #[test]
+    fn single_points_and_continuation_steps_equal_the_whole_sweep() {
+        let mut f = short(SWEEP_PRESETS[0].1);
+        let sw = f.validate().expect("valid");
+        let whole = run_sweep(&sw, &mut |_, _| true).expect("runs");
+        for (i, p) in whole.branches[0].points.iter().enumerate() {
+            assert_eq!(&sweep_point(&sw, i).expect("point"), p);
+        }
+        assert!(sweep_point(&sw, 4).is_err());
+        f.start = Start::Continuation;
+        let sw = f.validate().expect("valid");
+        let whole = run_sweep(&sw, &mut |_, _| true).expect("runs");
+        let mut state = None;
+        for (v, p) in sw.values.iter().zip(&whole.branches[0].points) {
+            let (q, next) = continuation_point(&sw, *v, state).expect("step");
+            assert_eq!(&q, p);
+            state = next;
+        }
+    }
+
+    #[test]
+    fn single_cells_equal_the_whole_map() {
+        let f = MapFile {
+            notes: None,
+            scenario: BaseScenario::Preset("table1".into()),
+            x: AxisFile {
+                parameter: "backlash".into(),
+                from: 1e-4,
+                to: 3e-4,
+                steps: 3.0,
+            },
+            y: AxisFile {
+                parameter: "drag_force".into(),
+                from: 0.2,
+                to: 0.7,
+                steps: 2.0,
+            },
+            run: Some(RunFile {
+                transient_periods: Some(10.0),
+                record_periods: Some(5.0),
+                ..RunFile::default()
+            }),
+        };
+        let m = f.validate().expect("valid");
+        let whole = run_map(&m, &mut |_, _| true).expect("runs");
+        for (i, c) in whole.cells.iter().enumerate() {
+            assert_eq!(&map_cell(&m, i).expect("cell"), c);
+        }
+        let e = map_cell(&m, 6).expect_err("out of range");
+        assert!(e.to_string().starts_with("index"), "{e}");
+    }
 }

@@ -10,12 +10,23 @@
 //!
 //! [`DrawingBackend`]: plotters::prelude::DrawingBackend
 
+pub mod bifurcation;
 pub mod gearbox;
+pub mod phase;
+pub mod regime;
+pub mod spectrum;
+mod style;
 pub mod time_response;
 
+pub use bifurcation::{
+    axis_display, draw_bifurcation, AxisDisplay, BifurcationData, Colouring, Quantity,
+};
 #[cfg(not(target_arch = "wasm32"))]
 pub use gearbox::gearbox_totals_svg;
 pub use gearbox::{draw_gearbox_totals, BarRegion, GearboxTotals};
+pub use phase::{draw_phase_map, draw_poincare_map, PhaseCoords};
+pub use regime::{draw_regime_map, Metric, RegimeData};
+pub use spectrum::draw_spectrum;
 pub use time_response::{draw_time_response, ImpactMarker, TimeResponse};
 #[cfg(not(target_arch = "wasm32"))]
 pub use time_response::{time_response_svg, SVG_SAMPLES_PER_PERIOD};

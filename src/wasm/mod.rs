@@ -16,10 +16,21 @@
 //! `validateScenario`, `simulate`, `simulateWithProgress`, `simulateSeries`,
 //! `simulateSeriesWithProgress`, `preset`, `presetNames`, `drawTimeResponse`; for gearboxes
 //! `validateGearbox`, `gearbox`, `gearboxWithProgress`, `gearboxPresetNames`, `gearboxPreset`,
-//! `gearboxIdlerScenario`, `drawGearboxTotals`.
+//! `gearboxIdlerScenario`, `drawGearboxTotals`; for analysis `spectrum`, `maps`, `motionType`,
+//! `analyseScenario`, `validateSweep`, `sweepPresetNames`, `sweepPreset`, `sweepPoints`,
+//! `sweepContinuation`, `validateMap`, `mapCells`, `thresholdRatio`, `drawPhaseMap`,
+//! `drawPoincareMap`, `drawSpectrum`, `drawBifurcation`, `drawRegimeMap`.
 
+mod analysis;
 mod gearbox;
 mod series;
+
+pub use analysis::{
+    analyse_scenario, draw_bifurcation_js, draw_phase_map_js, draw_poincare_map_js,
+    draw_regime_map_js, draw_spectrum_js, map_cells, maps, motion_type, spectrum,
+    sweep_continuation, sweep_points, sweep_preset, sweep_preset_names, threshold_ratio_js,
+    validate_map, validate_sweep,
+};
 
 pub use gearbox::{
     draw_gearbox_totals_js, gearbox, gearbox_idler_scenario, gearbox_preset, gearbox_preset_names,

@@ -66,7 +66,7 @@ pub(super) fn to_object(
 }
 
 /// Reads one `Float64Array` property (a plain array of numbers is accepted too).
-fn read(obj: &JsValue, key: &str) -> Result<Vec<f64>, ChartError> {
+pub(super) fn read_floats(obj: &JsValue, key: &str) -> Result<Vec<f64>, ChartError> {
     let v = Reflect::get(obj, &JsValue::from_str(key))
         .map_err(|_| ChartError::Data(format!("cannot read `{key}` of the series object")))?;
     if let Some(a) = v.dyn_ref::<Float64Array>() {
@@ -88,9 +88,9 @@ pub(super) fn from_object(obj: &JsValue) -> Result<TimeResponse, ChartError> {
             "the series must be the object simulateSeries returned".into(),
         ));
     }
-    let impact_t = read(obj, "impactT")?;
-    let impact_x = read(obj, "impactX")?;
-    let impact_flank = read(obj, "impactFlank")?;
+    let impact_t = read_floats(obj, "impactT")?;
+    let impact_x = read_floats(obj, "impactX")?;
+    let impact_flank = read_floats(obj, "impactFlank")?;
     if impact_x.len() != impact_t.len() || impact_flank.len() != impact_t.len() {
         return Err(ChartError::Data(
             "impactT, impactX and impactFlank must have equal lengths".into(),
@@ -114,10 +114,10 @@ pub(super) fn from_object(obj: &JsValue) -> Result<TimeResponse, ChartError> {
         })
         .collect::<Result<Vec<_>, _>>()?;
     let data = TimeResponse {
-        t: read(obj, "t")?,
-        x: read(obj, "x")?,
-        y: read(obj, "y")?,
-        y_plus_backlash: read(obj, "yPlusBacklash")?,
+        t: read_floats(obj, "t")?,
+        x: read_floats(obj, "x")?,
+        y: read_floats(obj, "y")?,
+        y_plus_backlash: read_floats(obj, "yPlusBacklash")?,
         impacts,
     };
     data.check()?;

@@ -1,0 +1,404 @@
+//! The bifurcation diagram (paper Figs. 4, 5, 8, 9, 12, 13): the swept parameter in display units
+//! across, every recorded impact's intensity I (N·s) or displacement X (mm) up; forward and
+//! backward branches overlaid in blue and orange, or the points coloured by motion class, with a
+//! legend. Each impact is a small square, drawn once per pixel (periodic orbits repeat theirs).
+//!
+//! The data deserialise from the `SweepResult` JSON (`branches[].points[]` with `value`,
+//! `intensity`, `x` and `motion.class`), so the page can pass the points its workers computed,
+//! in any order and before the sweep is complete.
+
+use super::style::{self, backend, dots, label, padded, GRID_BOLD, GRID_LIGHT, INK};
+use super::ChartError;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// How a swept parameter is shown: a label in words, the display unit and the factor from SI to
+/// it (`backlash j`, `mm`, 1000).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AxisDisplay {
+    /// Name in words with its symbol.
+    pub label: String,
+    /// Display unit (`–` when dimensionless).
+    pub unit: &'static str,
+    /// Display value = SI value × scale.
+    pub scale: f64,
+}
+
+impl AxisDisplay {
+    /// `label (unit)`.
+    pub fn axis_title(&self) -> String {
+        format!("{} ({})", self.label, self.unit)
+    }
+}
+
+/// The display convention of a scenario path (`pair.backlash`, `excitation.harmonics[0].phase`).
+pub fn axis_display(path: &str) -> AxisDisplay {
+    let d = |label: &str, unit, scale| AxisDisplay {
+        label: label.into(),
+        unit,
+        scale,
+    };
+    let harmonic = path
+        .strip_prefix("excitation.harmonics[")
+        .and_then(|r| r.split_once("]."))
+        .and_then(|(k, what)| Some((k.parse::<usize>().ok()?, what)));
+    match (path, harmonic) {
+        ("pair.backlash", _) => d("backlash j", "mm", 1e3),
+        ("pair.mass", _) => d("idler mass m", "kg", 1.0),
+        ("pair.drag_force", _) => d("drag force F", "N", 1.0),
+        ("pair.restitution", _) => d("restitution r", "–", 1.0),
+        ("pair.driver_radius", _) => d("driver radius R_d", "mm", 1e3),
+        ("excitation.period", _) => d("base period T", "ms", 1e3),
+        (_, Some((k, "amplitude"))) => {
+            d(&format!("amplitude H of harmonic {}", k + 1), "rad/s", 1.0)
+        }
+        (_, Some((k, "phase"))) => d(&format!("phase of harmonic {}", k + 1), "rad", 1.0),
+        _ => d(path, "SI", 1.0),
+    }
+}
+
+/// The motion of a point, as the chart needs it (other fields are ignored).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct PointMotion {
+    /// `no_impact`, `periodic_sticking`, `periodic`, `chaotic` or `aperiodic`.
+    pub class: String,
+}
+
+/// One value of the sweep.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct BifurcationPoint {
+    /// Parameter value, SI.
+    pub value: f64,
+    /// Impact intensities, N·s.
+    pub intensity: Vec<f64>,
+    /// Idler displacements at the impacts, m.
+    pub x: Vec<f64>,
+    /// Motion type.
+    pub motion: PointMotion,
+}
+
+/// One direction.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct BifurcationBranch {
+    /// `forward` or `backward`.
+    pub direction: String,
+    /// The points computed so far, any order.
+    pub points: Vec<BifurcationPoint>,
+}
+
+/// The chart's data.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct BifurcationData {
+    /// Scenario path of the swept parameter.
+    pub parameter: String,
+    /// First and last value of the sweep, SI (fixes the axis while points arrive); when absent,
+    /// the range of the points.
+    #[serde(default)]
+    pub from: Option<f64>,
+    /// See `from`.
+    #[serde(default)]
+    pub to: Option<f64>,
+    /// The branches.
+    pub branches: Vec<BifurcationBranch>,
+}
+
+/// What goes up the vertical axis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// Impact intensity I, N·s.
+    Intensity,
+    /// Idler displacement X at the impacts, mm.
+    Displacement,
+}
+
+/// How points are coloured.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Colouring {
+    /// By branch: forward blue, backward orange.
+    Branch,
+    /// By motion class.
+    Motion,
+}
+
+impl Quantity {
+    /// Parses `intensity` or `displacement`.
+    pub fn parse(s: &str) -> Result<Self, ChartError> {
+        match s {
+            "intensity" => Ok(Quantity::Intensity),
+            "displacement" => Ok(Quantity::Displacement),
+            o => Err(ChartError::Data(format!(
+                "quantity must be `intensity` or `displacement` (got `{o}`)"
+            ))),
+        }
+    }
+}
+
+impl Colouring {
+    /// Parses `branch` or `motion`.
+    pub fn parse(s: &str) -> Result<Self, ChartError> {
+        match s {
+            "branch" => Ok(Colouring::Branch),
+            "motion" => Ok(Colouring::Motion),
+            o => Err(ChartError::Data(format!(
+                "colouring must be `branch` or `motion` (got `{o}`)"
+            ))),
+        }
+    }
+}
+
+/// Forward-branch colour.
+pub const FORWARD: RGBColor = RGBColor(31, 94, 168);
+/// Backward-branch colour.
+pub const BACKWARD: RGBColor = RGBColor(230, 120, 0);
+
+/// The motion classes, their colours and their words.
+pub const CLASSES: [(&str, RGBColor, &str); 5] = [
+    ("periodic", RGBColor(31, 94, 168), "periodic"),
+    (
+        "periodic_sticking",
+        RGBColor(44, 160, 44),
+        "periodic, sticking (superstable)",
+    ),
+    ("chaotic", RGBColor(200, 40, 40), "chaotic (λ > 0)"),
+    ("aperiodic", RGBColor(148, 103, 189), "not periodic, λ ≤ 0"),
+    ("no_impact", RGBColor(150, 150, 150), "no impact"),
+];
+
+fn class_colour(class: &str) -> RGBColor {
+    CLASSES
+        .iter()
+        .find(|c| c.0 == class)
+        .map_or(RGBColor(0, 0, 0), |c| c.1)
+}
+
+/// Draws the diagram.
+pub fn draw_bifurcation<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &BifurcationData,
+    quantity: Quantity,
+    colouring: Colouring,
+) -> Result<(), ChartError> {
+    style::check_size(area.dim_in_pixel(), (400, 260))?;
+    for (b, br) in data.branches.iter().enumerate() {
+        if br.direction != "forward" && br.direction != "backward" {
+            return Err(ChartError::Data(format!(
+                "branches[{b}].direction must be `forward` or `backward`"
+            )));
+        }
+        for (i, p) in br.points.iter().enumerate() {
+            if !p.value.is_finite() || p.intensity.len() != p.x.len() {
+                return Err(ChartError::Data(format!(
+                    "branches[{b}].points[{i}]: value must be finite and intensity and x of equal lengths"
+                )));
+            }
+        }
+    }
+    let axis = axis_display(&data.parameter);
+    let (y_scale, y_desc) = match quantity {
+        Quantity::Intensity => (1.0, "impact intensity I (N·s)"),
+        Quantity::Displacement => (1e3, "idler displacement at impact X (mm)"),
+    };
+    let ys = |p: &BifurcationPoint| -> Vec<f64> {
+        match quantity {
+            Quantity::Intensity => p.intensity.clone(),
+            Quantity::Displacement => p.x.iter().map(|v| v * y_scale).collect(),
+        }
+    };
+    let points = || data.branches.iter().flat_map(|b| b.points.iter());
+    let (x0, x1) = match (data.from, data.to) {
+        (Some(a), Some(b)) if a.is_finite() && b.is_finite() => {
+            padded([a * axis.scale, b * axis.scale], 0.02)
+        }
+        _ => padded(points().map(|p| p.value * axis.scale), 0.02),
+    };
+    let (y0, y1) = padded(points().flat_map(ys), 0.05);
+    let y1 = y1 + 0.16 * (y1 - y0); // legend room
+    let impacts: usize = points().map(|p| p.intensity.len()).sum();
+    let values: usize = points().count();
+
+    area.fill(&WHITE).map_err(backend)?;
+    let what = match quantity {
+        Quantity::Intensity => "impact intensity",
+        Quantity::Displacement => "impact displacement",
+    };
+    let mut chart = ChartBuilder::on(area)
+        .caption(
+            format!("Bifurcation diagram: {what} against {}", axis.label),
+            ("sans-serif", 18),
+        )
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(76)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(backend)?;
+    let fmt = |v: &f64| style::short(*v);
+    chart
+        .configure_mesh()
+        .x_desc(axis.axis_title())
+        .y_desc(y_desc)
+        .x_labels(10)
+        .y_labels(8)
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&fmt)
+        .axis_desc_style(("sans-serif", 15))
+        .label_style(("sans-serif", 13))
+        .light_line_style(GRID_LIGHT)
+        .bold_line_style(GRID_BOLD)
+        .draw()
+        .map_err(backend)?;
+    if y0 < 0.0 && y1 > 0.0 {
+        chart
+            .draw_series([PathElement::new(
+                vec![(x0, 0.0), (x1, 0.0)],
+                RGBColor(170, 170, 170),
+            )])
+            .map_err(backend)?;
+    }
+    for br in &data.branches {
+        let branch_colour = if br.direction == "forward" {
+            FORWARD
+        } else {
+            BACKWARD
+        };
+        for p in &br.points {
+            let colour = match colouring {
+                Colouring::Branch => branch_colour,
+                Colouring::Motion => class_colour(&p.motion.class),
+            };
+            let x = p.value * axis.scale;
+            dots(area, &chart, ys(p).into_iter().map(|y| (x, y)), colour, 2)?;
+        }
+    }
+
+    // Legend, top left inside the plot.
+    let base = area.get_base_pixel();
+    let (lx, ly) = chart.backend_coord(&(x0, y1));
+    let (mut lx, ly) = (lx - base.0 + 10, ly - base.1 + 12);
+    let entries: Vec<(RGBColor, String)> = match colouring {
+        Colouring::Branch => data
+            .branches
+            .iter()
+            .map(|b| {
+                if b.direction == "forward" {
+                    (FORWARD, "forward (increasing)".to_string())
+                } else {
+                    (BACKWARD, "backward (decreasing)".to_string())
+                }
+            })
+            .collect(),
+        Colouring::Motion => CLASSES.iter().map(|c| (c.1, c.2.to_string())).collect(),
+    };
+    for (colour, text) in &entries {
+        area.draw(&Rectangle::new(
+            [(lx, ly - 4), (lx + 8, ly + 4)],
+            colour.filled(),
+        ))
+        .map_err(backend)?;
+        label(area, text, (lx + 13, ly), 13, INK)?;
+        lx += 24 + 7 * text.chars().count() as i32;
+    }
+    let (rx, ry) = chart.backend_coord(&(x0, y1));
+    label(
+        area,
+        &format!("{values} values, {impacts} recorded impacts"),
+        (rx - base.0 + 10, ry - base.1 + 30),
+        12,
+        RGBColor(95, 107, 122),
+    )?;
+    Ok(())
+}
+
+/// The diagram of a finished sweep as SVG text.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn bifurcation_svg(
+    result: &crate::analysis::sweep::SweepResult,
+    quantity: Quantity,
+    colouring: Colouring,
+    width: u32,
+    height: u32,
+) -> Result<String, ChartError> {
+    let data: BifurcationData = serde_json::to_value(result)
+        .and_then(serde_json::from_value)
+        .map_err(|e| ChartError::Data(e.to_string()))?;
+    let mut svg = String::new();
+    {
+        let root =
+            plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        draw_bifurcation(&root, &data, quantity, colouring)?;
+        root.present().map_err(backend)?;
+    }
+    Ok(svg)
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+    use crate::analysis::sweep::{run_sweep, SweepFile, SWEEP_PRESETS};
+    use crate::scenario::{parse_file, RunFile};
+
+    fn sweep(direction: &str) -> crate::analysis::sweep::SweepResult {
+        let mut f: SweepFile = parse_file(SWEEP_PRESETS[0].1).expect("preset");
+        f.steps = 12.0;
+        f.start = crate::analysis::sweep::Start::Continuation;
+        f.direction = serde_json::from_value(serde_json::json!(direction)).expect("direction");
+        f.run = Some(RunFile {
+            transient_periods: Some(20.0),
+            record_periods: Some(10.0),
+            ..RunFile::default()
+        });
+        run_sweep(&f.validate().expect("valid"), &mut |_, _| true).expect("runs")
+    }
+
+    #[test]
+    fn both_branches_show_in_two_colours_with_units_and_legend() {
+        let r = sweep("both");
+        let svg =
+            bifurcation_svg(&r, Quantity::Intensity, Colouring::Branch, 900, 450).expect("draws");
+        for text in [
+            "backlash j (mm)",
+            "impact intensity I (N·s)",
+            "forward",
+            "backward",
+            "24 values",
+        ] {
+            assert!(svg.contains(text), "missing {text:?}");
+        }
+        for c in [FORWARD, BACKWARD] {
+            let hex = format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2);
+            assert!(svg.contains(&hex), "no points in {hex}");
+        }
+        let svg = bifurcation_svg(&r, Quantity::Displacement, Colouring::Motion, 900, 450)
+            .expect("draws");
+        assert!(svg.contains("idler displacement at impact X (mm)"));
+        assert!(svg.contains("chaotic (λ") && svg.contains("superstable"));
+    }
+
+    #[test]
+    fn display_conventions_and_bad_data() {
+        assert_eq!(
+            axis_display("pair.backlash").axis_title(),
+            "backlash j (mm)"
+        );
+        assert_eq!(axis_display("excitation.period").unit, "ms");
+        assert_eq!(
+            axis_display("excitation.harmonics[1].phase").label,
+            "phase of harmonic 2"
+        );
+        assert!(Quantity::parse("I").is_err() && Colouring::parse("x").is_err());
+        let data = BifurcationData {
+            parameter: "pair.mass".into(),
+            from: None,
+            to: None,
+            branches: vec![BifurcationBranch {
+                direction: "sideways".into(),
+                points: vec![],
+            }],
+        };
+        let mut svg = String::new();
+        let root = plotters_svg::SVGBackend::with_string(&mut svg, (600, 400)).into_drawing_area();
+        let e = draw_bifurcation(&root, &data, Quantity::Intensity, Colouring::Branch)
+            .expect_err("bad");
+        assert!(e.to_string().contains("branches[0].direction"), "{e}");
+    }
+}

@@ -1,0 +1,377 @@
+//! The phase map (paper Fig. 14b) and the Poincaré map (Fig. 14c) of a run: the trajectory in the
+//! (gap, gap rate) or (displacement, velocity) plane with the stroboscopic points at t = kT on
+//! it, and side by side the Poincaré section and the impact map (impact phase t mod T against the
+//! approach speed, by flank). Axes in mm, mm/s and ms.
+
+use super::style::{self, backend, dots, label, padded, GRID_BOLD, GRID_LIGHT, INK};
+use super::ChartError;
+use crate::analysis::maps::Maps;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Which plane the phase map shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PhaseCoords {
+    /// Gap z = x − y (mm) and its rate ż (mm/s); the flanks are the lines z = 0 and z = j.
+    Gap,
+    /// Idler displacement x (mm) and velocity ẋ (mm/s).
+    Idler,
+}
+
+impl PhaseCoords {
+    /// Parses `gap` or `idler`.
+    pub fn parse(name: &str) -> Result<Self, ChartError> {
+        match name {
+            "gap" => Ok(PhaseCoords::Gap),
+            "idler" => Ok(PhaseCoords::Idler),
+            other => Err(ChartError::Data(format!(
+                "coords must be `gap` or `idler` (got `{other}`)"
+            ))),
+        }
+    }
+}
+
+const TRACE: RGBColor = RGBColor(31, 94, 168);
+const STROBE: RGBColor = RGBColor(200, 40, 40);
+const FLANK: RGBColor = RGBColor(110, 110, 110);
+const IMPACT0: RGBColor = RGBColor(200, 40, 40);
+const IMPACT1: RGBColor = RGBColor(230, 140, 0);
+const MM: f64 = 1e3;
+
+/// Checks that the maps' series fit together.
+pub fn check_maps(m: &Maps) -> Result<(), ChartError> {
+    let n = m.phase_z.len();
+    if n < 2 {
+        return Err(ChartError::Data(
+            "the phase map needs at least 2 samples".into(),
+        ));
+    }
+    if [m.phase_z_dot.len(), m.phase_x.len(), m.phase_x_dot.len()] != [n; 3] {
+        return Err(ChartError::Data(
+            "phaseZ, phaseZDot, phaseX and phaseXDot must have equal lengths".into(),
+        ));
+    }
+    let k = m.poincare_z.len();
+    if [
+        m.poincare_z_dot.len(),
+        m.poincare_x.len(),
+        m.poincare_x_dot.len(),
+    ] != [k; 3]
+    {
+        return Err(ChartError::Data(
+            "the Poincaré series must have equal lengths".into(),
+        ));
+    }
+    let i = m.impact_phase.len();
+    if [
+        m.impact_relative_speed.len(),
+        m.impact_intensity.len(),
+        m.impact_flank.len(),
+    ] != [i; 3]
+    {
+        return Err(ChartError::Data(
+            "the impact-map series must have equal lengths".into(),
+        ));
+    }
+    Ok(())
+}
+
+fn mesh<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, style::Xy>,
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<(), ChartError> {
+    let fmt = |v: &f64| style::short(*v);
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_labels(8)
+        .y_labels(8)
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&fmt)
+        .axis_desc_style(("sans-serif", 15))
+        .label_style(("sans-serif", 13))
+        .light_line_style(GRID_LIGHT)
+        .bold_line_style(GRID_BOLD)
+        .draw()
+        .map_err(backend)
+}
+
+/// Draws the phase map of `maps` in the plane `coords`: the trajectory as a line, the
+/// stroboscopic points t = kT as red dots and, for the gap plane, the two flanks z = 0 and
+/// z = `backlash` (m) as vertical lines.
+pub fn draw_phase_map<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    maps: &Maps,
+    coords: PhaseCoords,
+    backlash: f64,
+) -> Result<(), ChartError> {
+    check_maps(maps)?;
+    style::check_size(area.dim_in_pixel(), (320, 240))?;
+    let (u, v, pu, pv, x_desc, y_desc, title) = match coords {
+        PhaseCoords::Gap => (
+            &maps.phase_z,
+            &maps.phase_z_dot,
+            &maps.poincare_z,
+            &maps.poincare_z_dot,
+            "gap z = x − y (mm)",
+            "gap rate ż (mm/s)",
+            "Phase map: gap and gap rate",
+        ),
+        PhaseCoords::Idler => (
+            &maps.phase_x,
+            &maps.phase_x_dot,
+            &maps.poincare_x,
+            &maps.poincare_x_dot,
+            "idler displacement x (mm)",
+            "idler velocity ẋ (mm/s)",
+            "Phase map: idler displacement and velocity",
+        ),
+    };
+    let mut xs: Vec<f64> = u.iter().map(|a| a * MM).collect();
+    if coords == PhaseCoords::Gap {
+        xs.extend([0.0, backlash * MM]);
+    }
+    let (x0, x1) = padded(xs, 0.06);
+    let (y0, y1) = padded(v.iter().map(|a| a * MM), 0.08);
+    let y1 = y1 + 0.12 * (y1 - y0); // room for the legend
+    area.fill(&WHITE).map_err(backend)?;
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(backend)?;
+    mesh(&mut chart, x_desc, y_desc)?;
+    if coords == PhaseCoords::Gap {
+        for z in [0.0, backlash * MM] {
+            chart
+                .draw_series([PathElement::new(
+                    vec![(z, y0), (z, y1)],
+                    FLANK.stroke_width(1),
+                )])
+                .map_err(backend)?;
+        }
+    }
+    let line: Vec<(f64, f64)> = u.iter().zip(v).map(|(a, b)| (a * MM, b * MM)).collect();
+    chart
+        .draw_series(LineSeries::new(line, TRACE.stroke_width(1)))
+        .map_err(backend)?;
+    let strobe = pu.iter().zip(pv).map(|(a, b)| (a * MM, b * MM));
+    dots(area, &chart, strobe, STROBE, 7)?;
+    // Legend, top left inside the plot.
+    let (lx, ly) = chart.backend_coord(&(x0, y1));
+    let base = area.get_base_pixel();
+    let (lx, ly) = (lx - base.0 + 10, ly - base.1 + 14);
+    area.draw(&PathElement::new(
+        vec![(lx, ly), (lx + 22, ly)],
+        TRACE.stroke_width(2),
+    ))
+    .map_err(backend)?;
+    label(area, "trajectory (recorded window)", (lx + 28, ly), 13, INK)?;
+    area.draw(&Rectangle::new(
+        [(lx + 8, ly + 15), (lx + 14, ly + 21)],
+        STROBE.filled(),
+    ))
+    .map_err(backend)?;
+    label(
+        area,
+        &format!("state at t = kT ({} periods)", pu.len()),
+        (lx + 28, ly + 18),
+        13,
+        INK,
+    )?;
+    if coords == PhaseCoords::Gap {
+        label(
+            area,
+            "grey lines: flanks z = 0 and z = j",
+            (lx + 28, ly + 36),
+            13,
+            INK,
+        )?;
+    }
+    Ok(())
+}
+
+/// Draws the Poincaré map of `maps`: left the section at t = kT in the gap plane (mm, mm/s),
+/// right the impact map, impact phase t mod T (ms, `period` in s) against the approach speed
+/// ẋ⁻ − ẏ (mm/s), flank 0 red and flank 1 orange.
+pub fn draw_poincare_map<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    maps: &Maps,
+    period: f64,
+) -> Result<(), ChartError> {
+    check_maps(maps)?;
+    style::check_size(area.dim_in_pixel(), (480, 240))?;
+    if !(period.is_finite() && period > 0.0) {
+        return Err(ChartError::Data(format!(
+            "period must be greater than 0 s (got {period})"
+        )));
+    }
+    area.fill(&WHITE).map_err(backend)?;
+    let (w, _) = area.dim_in_pixel();
+    let (left, right) = area.split_horizontally(w * 9 / 20);
+
+    let (x0, x1) = padded(maps.poincare_z.iter().map(|a| a * MM), 0.15);
+    let (y0, y1) = padded(maps.poincare_z_dot.iter().map(|a| a * MM), 0.15);
+    let mut chart = ChartBuilder::on(&left)
+        .caption(
+            format!("Poincaré section t = kT ({} points)", maps.poincare_z.len()),
+            ("sans-serif", 16),
+        )
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(backend)?;
+    mesh(&mut chart, "gap z (mm)", "gap rate ż (mm/s)")?;
+    let pts = maps
+        .poincare_z
+        .iter()
+        .zip(&maps.poincare_z_dot)
+        .map(|(a, b)| (a * MM, b * MM));
+    let distinct = dots(&left, &chart, pts, STROBE, 5)?;
+    let (lx, ly) = chart.backend_coord(&(x0, y1));
+    let base = left.get_base_pixel();
+    label(
+        &left,
+        &format!("{distinct} distinct pixel(s): a period-n orbit shows n"),
+        (lx - base.0 + 8, ly - base.1 + 12),
+        12,
+        INK,
+    )?;
+
+    let t_ms = period * 1e3;
+    let (v0, v1) = padded(maps.impact_relative_speed.iter().map(|a| a * MM), 0.08);
+    let v1 = v1 + 0.1 * (v1 - v0);
+    let mut chart = ChartBuilder::on(&right)
+        .caption(
+            format!("Impact map ({} impacts)", maps.impact_phase.len()),
+            ("sans-serif", 16),
+        )
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(64)
+        .build_cartesian_2d(0.0..t_ms, v0..v1)
+        .map_err(backend)?;
+    mesh(
+        &mut chart,
+        "impact phase t mod T (ms)",
+        "approach speed ẋ⁻ − ẏ (mm/s)",
+    )?;
+    for (flank, colour) in [(0u8, IMPACT0), (1u8, IMPACT1)] {
+        let pts = maps
+            .impact_phase
+            .iter()
+            .zip(&maps.impact_relative_speed)
+            .zip(&maps.impact_flank)
+            .filter(|(_, &f)| f == flank)
+            .map(|((p, s), _)| (p * 1e3, s * MM));
+        dots(&right, &chart, pts, colour, 4)?;
+    }
+    let (lx, ly) = chart.backend_coord(&(0.0, v1));
+    let base = right.get_base_pixel();
+    let (lx, ly) = (lx - base.0 + 10, ly - base.1 + 12);
+    for (k, (colour, text)) in [(IMPACT0, "flank 0 (z = 0)"), (IMPACT1, "flank 1 (z = j)")]
+        .into_iter()
+        .enumerate()
+    {
+        let x = lx + 150 * k as i32;
+        right
+            .draw(&Rectangle::new(
+                [(x, ly - 3), (x + 6, ly + 3)],
+                colour.filled(),
+            ))
+            .map_err(backend)?;
+        label(&right, text, (x + 12, ly), 13, INK)?;
+    }
+    Ok(())
+}
+
+/// The phase map (`gap` plane) and the Poincaré map of a run as two SVG documents.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn phase_svgs(
+    maps: &Maps,
+    backlash: f64,
+    period: f64,
+    (width, height): (u32, u32),
+) -> Result<(String, String), ChartError> {
+    let mut a = String::new();
+    let mut b = String::new();
+    {
+        let root =
+            plotters_svg::SVGBackend::with_string(&mut a, (width, height)).into_drawing_area();
+        draw_phase_map(&root, maps, PhaseCoords::Gap, backlash)?;
+        root.present().map_err(backend)?;
+    }
+    {
+        let root =
+            plotters_svg::SVGBackend::with_string(&mut b, (width, height)).into_drawing_area();
+        draw_poincare_map(&root, maps, period)?;
+        root.present().map_err(backend)?;
+    }
+    Ok((a, b))
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+    use crate::analysis::maps::maps;
+    use crate::scenario::{preset, Scenario};
+    use crate::solver::{simulate_with, Options};
+
+    fn table1_maps() -> (Maps, Scenario) {
+        let s = Scenario::from_json(preset("table1").expect("preset")).expect("valid");
+        let opts = Options {
+            keep_trajectory: true,
+            keep_transient: false,
+        };
+        let sim = simulate_with(&s, opts, &mut |_, _| true).expect("runs");
+        (maps(&sim, 100), s)
+    }
+
+    #[test]
+    fn svgs_have_axes_in_display_units_points_and_legends() {
+        let (m, s) = table1_maps();
+        let (phase, poincare) =
+            phase_svgs(&m, s.pair.backlash, s.excitation.period, (800, 420)).expect("draws");
+        for text in [
+            "gap z = x − y (mm)",
+            "gap rate ż (mm/s)",
+            "state at t = kT",
+            "flanks",
+        ] {
+            assert!(phase.contains(text), "phase map lacks {text:?}");
+        }
+        assert!(phase.contains("<polyline"), "no trajectory line");
+        for text in [
+            "Poincaré section",
+            "impact phase t mod T (ms)",
+            "Impact map",
+            "flank 1",
+        ] {
+            assert!(poincare.contains(text), "Poincaré map lacks {text:?}");
+        }
+        assert!(poincare.matches("<rect").count() > 10, "too few points");
+        // Idler plane too.
+        let mut svg = String::new();
+        {
+            let root =
+                plotters_svg::SVGBackend::with_string(&mut svg, (600, 400)).into_drawing_area();
+            draw_phase_map(&root, &m, PhaseCoords::Idler, s.pair.backlash).expect("draws");
+        }
+        assert!(svg.contains("idler velocity ẋ (mm/s)"));
+    }
+
+    #[test]
+    fn inconsistent_maps_and_bad_arguments_are_errors() {
+        let (mut m, _) = table1_maps();
+        assert!(PhaseCoords::parse("x").is_err());
+        let e = phase_svgs(&m, 3e-4, 0.0, (800, 420)).expect_err("zero period");
+        assert!(e.to_string().contains("period"), "{e}");
+        m.phase_x.pop();
+        assert!(matches!(check_maps(&m), Err(ChartError::Data(_))));
+    }
+}

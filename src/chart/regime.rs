@@ -1,0 +1,495 @@
+//! The regime map: a grid of two swept parameters (display units on both axes), each cell
+//! coloured by a chosen metric of its motion: impacts per period, period n, the largest Lyapunov
+//! exponent (diverging scale around 0, superstable orbits in their own colour) or the largest
+//! impact intensity; a colour bar and swatches on the right; and the analytic rattle threshold
+//! Γ = max(−ÿ)/(F/m) = 1 drawn over it as a contour (marching squares on Γ at the cell centres).
+//!
+//! The data deserialise from the `MapResult` JSON; a cell may be `null` (not computed yet), so
+//! the page can draw a map while its workers fill it.
+
+use super::bifurcation::axis_display;
+use super::style::{self, backend, label, GRID_BOLD, INK};
+use super::ChartError;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use serde::Deserialize;
+
+/// The motion of a cell, as the chart needs it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct CellMotion {
+    /// Motion class (`no_impact`, `periodic_sticking`, `periodic`, `chaotic`, `aperiodic`).
+    pub class: String,
+    /// Impacts per period.
+    pub impacts_per_period: f64,
+    /// Period n, `None` when not periodic.
+    pub period: Option<u32>,
+    /// Largest Lyapunov exponent per period, `None` when superstable (−∞).
+    pub lyapunov_per_period: Option<f64>,
+    /// Largest |I|, N·s.
+    pub max_abs_intensity: f64,
+}
+
+/// One computed cell.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct RegimeCell {
+    /// Motion.
+    pub motion: CellMotion,
+    /// Rattle-threshold ratio Γ.
+    pub threshold_ratio: f64,
+}
+
+/// The chart's data: axis paths and values (SI), cells row-major (y outer), `None` = pending.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct RegimeData {
+    /// Scenario paths of the x and y parameters.
+    pub parameters: (String, String),
+    /// x values, SI.
+    pub x: Vec<f64>,
+    /// y values, SI.
+    pub y: Vec<f64>,
+    /// `y.len() × x.len()` cells.
+    pub cells: Vec<Option<RegimeCell>>,
+}
+
+/// The colouring metric.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Metric {
+    /// Impacts per period (sequential).
+    ImpactsPerPeriod,
+    /// Period n (categorical).
+    Period,
+    /// Largest Lyapunov exponent per period (diverging; superstable separate).
+    Lyapunov,
+    /// Largest |I| (sequential), N·s.
+    Intensity,
+}
+
+impl Metric {
+    /// Parses `impacts`, `period`, `lyapunov` or `intensity`.
+    pub fn parse(s: &str) -> Result<Self, ChartError> {
+        match s {
+            "impacts" => Ok(Metric::ImpactsPerPeriod),
+            "period" => Ok(Metric::Period),
+            "lyapunov" => Ok(Metric::Lyapunov),
+            "intensity" => Ok(Metric::Intensity),
+            o => Err(ChartError::Data(format!(
+                "metric must be `impacts`, `period`, `lyapunov` or `intensity` (got `{o}`)"
+            ))),
+        }
+    }
+}
+
+/// No impact in the recorded window.
+pub const NO_IMPACT: RGBColor = RGBColor(225, 228, 232);
+/// Superstable (sticking) orbits on the Lyapunov map.
+pub const SUPERSTABLE: RGBColor = RGBColor(0, 109, 44);
+/// Not periodic, on the period map.
+pub const NOT_PERIODIC: RGBColor = RGBColor(55, 55, 55);
+/// Threshold contour.
+pub const THRESHOLD: RGBColor = RGBColor(0, 0, 0);
+/// Period-n colours, n = 1, 2, ….
+pub const PERIOD_COLOURS: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(188, 189, 34),
+];
+
+/// Marching squares: segments (in grid-index coordinates) where the bilinear field `f` crosses
+/// `level`; `f[j][i]` is `None` where unknown (those squares are skipped).
+pub fn contour(f: &[Vec<Option<f64>>], level: f64) -> Vec<[(f64, f64); 2]> {
+    let mut out = Vec::new();
+    for j in 0..f.len().saturating_sub(1) {
+        for i in 0..f[j].len().saturating_sub(1) {
+            let c = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
+            let v: Vec<f64> = c
+                .iter()
+                .filter_map(|&(a, b)| f[b].get(a).copied().flatten())
+                .filter(|v| v.is_finite())
+                .collect();
+            if v.len() < 4 {
+                continue;
+            }
+            let mut cuts = Vec::new();
+            for k in 0..4 {
+                let (a, b) = (v[k] - level, v[(k + 1) % 4] - level);
+                if (a < 0.0) != (b < 0.0) {
+                    let t = a / (a - b);
+                    let (p, q) = (c[k], c[(k + 1) % 4]);
+                    cuts.push((
+                        p.0 as f64 + t * (q.0 as f64 - p.0 as f64),
+                        p.1 as f64 + t * (q.1 as f64 - p.1 as f64),
+                    ));
+                }
+            }
+            // 2 crossings: one segment; 4 (a saddle): pair them by the centre's side.
+            match cuts.len() {
+                2 => out.push([cuts[0], cuts[1]]),
+                4 => {
+                    let centre = v.iter().sum::<f64>() / 4.0 - level;
+                    if (centre < 0.0) == (v[0] - level < 0.0) {
+                        out.push([cuts[0], cuts[3]]);
+                        out.push([cuts[1], cuts[2]]);
+                    } else {
+                        out.push([cuts[0], cuts[1]]);
+                        out.push([cuts[2], cuts[3]]);
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    out
+}
+
+fn half_steps(v: &[f64]) -> (f64, f64) {
+    match v {
+        [] => (-1.0, 1.0),
+        [a] => {
+            let h = if *a == 0.0 { 0.5 } else { 0.05 * a.abs() };
+            (a - h, a + h)
+        }
+        _ => {
+            let h = (v[v.len() - 1] - v[0]) / (v.len() - 1) as f64 / 2.0;
+            let (a, b) = (v[0] - h, v[v.len() - 1] + h);
+            (a.min(b), a.max(b))
+        }
+    }
+}
+
+/// Width of the colour-bar column, px.
+const LEGEND_WIDTH: u32 = 210;
+
+/// Draws the regime map coloured by `metric`.
+pub fn draw_regime_map<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &RegimeData,
+    metric: Metric,
+) -> Result<(), ChartError> {
+    style::check_size(area.dim_in_pixel(), (520, 300))?;
+    let (nx, ny) = (data.x.len(), data.y.len());
+    if nx == 0 || ny == 0 || data.cells.len() != nx * ny {
+        return Err(ChartError::Data(format!(
+            "cells must hold x.len() × y.len() = {} entries (got {})",
+            nx * ny,
+            data.cells.len()
+        )));
+    }
+    if data.x.iter().chain(&data.y).any(|v| !v.is_finite()) {
+        return Err(ChartError::Data("x and y must be finite".into()));
+    }
+    let (ax, ay) = (
+        axis_display(&data.parameters.0),
+        axis_display(&data.parameters.1),
+    );
+    let xs: Vec<f64> = data.x.iter().map(|v| v * ax.scale).collect();
+    let ys: Vec<f64> = data.y.iter().map(|v| v * ay.scale).collect();
+    let (x0, x1) = half_steps(&xs);
+    let (y0, y1) = half_steps(&ys);
+    let hx = if nx > 1 {
+        (xs[1] - xs[0]).abs() / 2.0
+    } else {
+        (x1 - x0) / 2.0
+    };
+    let hy = if ny > 1 {
+        (ys[1] - ys[0]).abs() / 2.0
+    } else {
+        (y1 - y0) / 2.0
+    };
+
+    let cells = || data.cells.iter().flatten();
+    let max_of = |f: &dyn Fn(&RegimeCell) -> f64| {
+        cells().map(f).filter(|v| v.is_finite()).fold(0.0, f64::max)
+    };
+    let ipp_max = max_of(&|c| c.motion.impacts_per_period).max(1e-9);
+    let i_max = max_of(&|c| c.motion.max_abs_intensity).max(1e-12);
+    let l_max = max_of(&|c| c.motion.lyapunov_per_period.map_or(0.0, f64::abs)).max(1e-3);
+    let n_max = cells()
+        .filter_map(|c| c.motion.period)
+        .max()
+        .unwrap_or(1)
+        .clamp(1, 8);
+    let colour = |c: &RegimeCell| -> RGBColor {
+        let m = &c.motion;
+        if m.class == "no_impact" {
+            return NO_IMPACT;
+        }
+        match metric {
+            Metric::ImpactsPerPeriod => style::sequential(m.impacts_per_period / ipp_max),
+            Metric::Intensity => style::sequential(m.max_abs_intensity / i_max),
+            Metric::Period => m.period.map_or(NOT_PERIODIC, |n| {
+                PERIOD_COLOURS[(n.clamp(1, 8) - 1) as usize]
+            }),
+            Metric::Lyapunov => m
+                .lyapunov_per_period
+                .map_or(SUPERSTABLE, |l| style::diverging(l / l_max)),
+        }
+    };
+
+    area.fill(&WHITE).map_err(backend)?;
+    let (w, _) = area.dim_in_pixel();
+    let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH);
+    let title = match metric {
+        Metric::ImpactsPerPeriod => "impacts per period",
+        Metric::Period => "period n",
+        Metric::Lyapunov => "largest Lyapunov exponent",
+        Metric::Intensity => "largest impact intensity",
+    };
+    let mut chart = ChartBuilder::on(&plot)
+        .caption(format!("Regime map: {title}"), ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(backend)?;
+    let fmt = |v: &f64| style::short(*v);
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(ax.axis_title())
+        .y_desc(ay.axis_title())
+        .x_labels(8)
+        .y_labels(8)
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&fmt)
+        .axis_desc_style(("sans-serif", 15))
+        .label_style(("sans-serif", 13))
+        .bold_line_style(GRID_BOLD)
+        .draw()
+        .map_err(backend)?;
+    let mut pending = 0;
+    for (k, cell) in data.cells.iter().enumerate() {
+        let (cx, cy) = (xs[k % nx], ys[k / nx]);
+        let rect = [(cx - hx, cy - hy), (cx + hx, cy + hy)];
+        match cell {
+            Some(c) => chart
+                .draw_series([Rectangle::new(rect, colour(c).filled())])
+                .map_err(backend)?,
+            None => {
+                pending += 1;
+                chart
+                    .draw_series([Rectangle::new(rect, RGBColor(246, 247, 249).filled())])
+                    .map_err(backend)?
+            }
+        };
+    }
+    // The threshold Γ = 1 through the cell centres.
+    let field: Vec<Vec<Option<f64>>> = (0..ny)
+        .map(|j| {
+            (0..nx)
+                .map(|i| data.cells[j * nx + i].as_ref().map(|c| c.threshold_ratio))
+                .collect()
+        })
+        .collect();
+    let at = |(i, j): (f64, f64)| {
+        let lerp = |v: &[f64], t: f64| {
+            let k = (t.floor() as usize).min(v.len().saturating_sub(2));
+            if v.len() < 2 {
+                v[0]
+            } else {
+                v[k] + (t - k as f64) * (v[k + 1] - v[k])
+            }
+        };
+        (lerp(&xs, i), lerp(&ys, j))
+    };
+    let segments = contour(&field, 1.0);
+    chart
+        .draw_series(
+            segments
+                .iter()
+                .map(|s| PathElement::new(vec![at(s[0]), at(s[1])], THRESHOLD.stroke_width(3))),
+        )
+        .map_err(backend)?;
+
+    // Legend column.
+    let lx = 10;
+    let mut ly = 50;
+    label(&legend, title, (lx, ly), 14, INK)?;
+    ly += 22;
+    let swatch = |ly: i32, c: RGBColor, text: &str| -> Result<(), ChartError> {
+        legend
+            .draw(&Rectangle::new(
+                [(lx, ly - 7), (lx + 16, ly + 7)],
+                c.filled(),
+            ))
+            .map_err(backend)?;
+        legend
+            .draw(&Rectangle::new([(lx, ly - 7), (lx + 16, ly + 7)], INK))
+            .map_err(backend)?;
+        label(&legend, text, (lx + 24, ly), 13, INK)
+    };
+    match metric {
+        Metric::ImpactsPerPeriod | Metric::Intensity => {
+            let (hi, unit) = match metric {
+                Metric::ImpactsPerPeriod => (ipp_max, "1/period"),
+                _ => (i_max, "N·s"),
+            };
+            label(&legend, &format!("({unit})"), (lx, ly), 13, INK)?;
+            ly += 12;
+            style::colour_bar(
+                &legend,
+                (lx, ly),
+                (22, 170),
+                (0.0, hi),
+                &style::sequential,
+                &style::short,
+            )?;
+            ly += 190;
+        }
+        Metric::Lyapunov => {
+            label(&legend, "(1/period)", (lx, ly), 13, INK)?;
+            ly += 12;
+            style::colour_bar(
+                &legend,
+                (lx, ly),
+                (22, 170),
+                (-l_max, l_max),
+                &|t| style::diverging(2.0 * t - 1.0),
+                &style::short,
+            )?;
+            ly += 190;
+            swatch(ly, SUPERSTABLE, "superstable (−∞)")?;
+            ly += 22;
+        }
+        Metric::Period => {
+            for n in 1..=n_max {
+                swatch(
+                    ly,
+                    PERIOD_COLOURS[(n - 1) as usize],
+                    &format!("period {n}{}", if n == 8 { " or more" } else { "" }),
+                )?;
+                ly += 22;
+            }
+            swatch(ly, NOT_PERIODIC, "not periodic")?;
+            ly += 22;
+        }
+    }
+    swatch(ly, NO_IMPACT, "no impact")?;
+    ly += 30;
+    legend
+        .draw(&PathElement::new(
+            vec![(lx, ly), (lx + 16, ly)],
+            THRESHOLD.stroke_width(3),
+        ))
+        .map_err(backend)?;
+    label(&legend, "rattle threshold Γ = 1", (lx + 24, ly), 13, INK)?;
+    label(
+        &legend,
+        "(analytic: max(−ÿ) = F/m)",
+        (lx + 24, ly + 16),
+        12,
+        INK,
+    )?;
+    if pending > 0 {
+        label(
+            &legend,
+            &format!("{pending} cells pending"),
+            (lx, ly + 40),
+            12,
+            RGBColor(95, 107, 122),
+        )?;
+    }
+    Ok(())
+}
+
+/// The regime map of a finished map run as SVG text.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn regime_svg(
+    result: &crate::analysis::sweep::MapResult,
+    metric: Metric,
+    width: u32,
+    height: u32,
+) -> Result<String, ChartError> {
+    let data: RegimeData = serde_json::to_value(result)
+        .and_then(serde_json::from_value)
+        .map_err(|e| ChartError::Data(e.to_string()))?;
+    let mut svg = String::new();
+    {
+        let root =
+            plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        draw_regime_map(&root, &data, metric)?;
+        root.present().map_err(backend)?;
+    }
+    Ok(svg)
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+    use crate::analysis::sweep::{run_map, AxisFile, BaseScenario, MapFile};
+    use crate::scenario::RunFile;
+
+    #[test]
+    fn marching_squares_finds_a_straight_threshold() {
+        // f = i: the level 1.5 runs between columns 1 and 2.
+        let f: Vec<Vec<Option<f64>>> = (0..3)
+            .map(|_| (0..4).map(|i| Some(i as f64)).collect())
+            .collect();
+        let s = contour(&f, 1.5);
+        assert_eq!(s.len(), 2);
+        assert!(s.iter().flatten().all(|p| (p.0 - 1.5).abs() < 1e-12));
+        let mut g = f.clone();
+        g[0][1] = None;
+        assert_eq!(
+            contour(&g, 1.5).len(),
+            1,
+            "unknown corners skip their square"
+        );
+    }
+
+    #[test]
+    fn map_svg_has_cells_colour_bar_threshold_and_units() {
+        let f = MapFile {
+            notes: None,
+            scenario: BaseScenario::Preset("table1".into()),
+            x: AxisFile {
+                parameter: "drag_force".into(),
+                from: 0.2,
+                to: 2.0,
+                steps: 5.0,
+            },
+            y: AxisFile {
+                parameter: "harmonics[0].amplitude".into(),
+                from: 2.0,
+                to: 8.0,
+                steps: 4.0,
+            },
+            run: Some(RunFile {
+                transient_periods: Some(10.0),
+                record_periods: Some(5.0),
+                ..RunFile::default()
+            }),
+        };
+        let r = run_map(&f.validate().expect("valid"), &mut |_, _| true).expect("runs");
+        assert!(
+            r.cells.iter().any(|c| c.threshold_ratio < 1.0)
+                && r.cells.iter().any(|c| c.threshold_ratio > 1.0)
+        );
+        for (metric, text) in [
+            (Metric::ImpactsPerPeriod, "1/period"),
+            (Metric::Period, "not periodic"),
+            (Metric::Lyapunov, "superstable (−∞)"),
+            (Metric::Intensity, "N·s"),
+        ] {
+            let svg = regime_svg(&r, metric, 900, 480).expect("draws");
+            for t in [
+                text,
+                "drag force F (N)",
+                "amplitude H of harmonic 1 (rad/s)",
+                "rattle threshold Γ = 1",
+            ] {
+                assert!(svg.contains(t), "{metric:?}: missing {t:?}");
+            }
+            assert!(svg.matches("<rect").count() >= 20, "{metric:?}: cells");
+            assert!(
+                svg.contains("stroke=\"#000000\""),
+                "{metric:?}: no threshold contour"
+            );
+        }
+        assert!(Metric::parse("n").is_err());
+    }
+}

@@ -1,0 +1,735 @@
+//! The nonlinear-analysis exports: spectrum, phase/Poincaré/impact maps and motion type of a
+//! scenario; bifurcation sweeps and regime maps split into pieces a page worker computes
+//! (`sweepPoints`, `mapCells`) or run whole with progress (`sweepContinuation`); the sweep
+//! presets; and the charts (phase map, Poincaré map, spectrum, bifurcation diagram, regime map).
+//!
+//! Errors follow the module convention: the message begins with the document path of the field
+//! (`steps must be a whole number from 1 to 10000 (got 20000)`, `pair.backlash …`), or with the
+//! argument's name (`signal`, `start`, `count`, `samplesPerPeriod`).
+
+use super::series::read_floats;
+use super::{chart_error, has_body, js_error, parse_scenario, run, to_js, ThrownSlot};
+use crate::analysis::maps::{maps as run_maps, Maps};
+use crate::analysis::motion::MotionType;
+use crate::analysis::spectrum::{spectrum as run_spectrum, Peak, Signal, Spectrum};
+use crate::analysis::sweep::{
+    continuation_point, map_cell, sweep_point, threshold_ratio, Direction, MapFile, RegimeMap,
+    Start, Sweep, SweepFile, SweepPoint, SWEEP_PRESETS,
+};
+use crate::chart::{
+    axis_display, draw_bifurcation, draw_phase_map, draw_poincare_map, draw_regime_map,
+    draw_spectrum, BifurcationData, ChartError, Colouring, Metric, PhaseCoords, Quantity,
+    RegimeData, TimeResponse,
+};
+use crate::error::{Error, ParamError};
+use crate::scenario::{parse_file, Scenario};
+use crate::solver::Simulation;
+use js_sys::{Float64Array, Object, Reflect};
+use plotters::prelude::IntoDrawingArea;
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+/// Largest number of sweep values or map cells one `sweepPoints` / `mapCells` call computes.
+const MAX_CHUNK: u32 = 10_000;
+/// Largest phase-map density, samples per period.
+const MAX_MAP_SAMPLES: u32 = 10_000;
+/// Largest number of phase-map samples in all.
+const MAX_MAP_TOTAL: u64 = 2_000_000;
+
+fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
+    Reflect::set(obj, &JsValue::from_str(key), value)
+        .map(|_| ())
+        .map_err(|_| JsError::new(&format!("cannot set `{key}` on the result object")))
+}
+
+fn floats(v: &[f64]) -> JsValue {
+    Float64Array::from(v).into()
+}
+
+fn arg_error(field: &str, value: f64, allowed: String) -> JsError {
+    js_error(&Error::Param(ParamError::OutOfRange {
+        field: field.into(),
+        value,
+        allowed,
+    }))
+}
+
+fn parse_signal(signal: &str) -> Result<Signal, JsError> {
+    match signal {
+        "displacement" => Ok(Signal::Displacement),
+        "velocity" => Ok(Signal::Velocity),
+        other => Err(JsError::new(&format!(
+            "signal must be `displacement` or `velocity` (got `{other}`)"
+        ))),
+    }
+}
+
+fn simulate_dense(
+    s: &Scenario,
+    progress: &mut dyn FnMut(u64, u64) -> bool,
+) -> Result<Simulation, Error> {
+    run(s, true, progress)
+}
+
+// ------------------------------------------------------------------ spectrum, maps, motion
+
+fn spectrum_object(spec: &Spectrum) -> Result<JsValue, JsError> {
+    let obj = Object::new();
+    set(&obj, "frequencyHz", &floats(&spec.frequency_hz))?;
+    set(&obj, "amplitude", &floats(&spec.amplitude))?;
+    set(&obj, "peaks", &to_js(&spec.peaks)?)?;
+    set(&obj, "resolutionHz", &JsValue::from_f64(spec.resolution_hz))?;
+    set(&obj, "periods", &JsValue::from_f64(f64::from(spec.periods)))?;
+    set(
+        &obj,
+        "samplesPerPeriod",
+        &JsValue::from_f64(f64::from(spec.samples_per_period)),
+    )?;
+    let (signal, unit) = match spec.signal {
+        Signal::Displacement => ("displacement", "m"),
+        Signal::Velocity => ("velocity", "m/s"),
+    };
+    set(&obj, "signal", &JsValue::from_str(signal))?;
+    set(&obj, "unit", &JsValue::from_str(unit))?;
+    set(
+        &obj,
+        "normalisation",
+        &JsValue::from_str(crate::chart::spectrum::NORMALISATION),
+    )?;
+    Ok(obj.into())
+}
+
+fn spectrum_from(obj: &JsValue) -> Result<Spectrum, ChartError> {
+    let get = |k: &str| Reflect::get(obj, &JsValue::from_str(k)).ok();
+    let num = |k: &str| get(k).and_then(|v| v.as_f64());
+    let signal = match get("signal").and_then(|v| v.as_string()).as_deref() {
+        Some("displacement") => Signal::Displacement,
+        Some("velocity") => Signal::Velocity,
+        _ => {
+            return Err(ChartError::Data(
+                "signal must be `displacement` or `velocity` (pass what spectrum() returned)"
+                    .into(),
+            ))
+        }
+    };
+    let peaks: Vec<Peak> = match get("peaks") {
+        Some(p) if js_sys::Array::is_array(&p) => js_sys::Array::from(&p)
+            .iter()
+            .filter_map(|p| {
+                let f = Reflect::get(&p, &JsValue::from_str("frequency_hz"))
+                    .ok()?
+                    .as_f64()?;
+                let a = Reflect::get(&p, &JsValue::from_str("amplitude"))
+                    .ok()?
+                    .as_f64()?;
+                Some(Peak {
+                    frequency_hz: f,
+                    amplitude: a,
+                })
+            })
+            .collect(),
+        _ => vec![],
+    };
+    Ok(Spectrum {
+        frequency_hz: read_floats(obj, "frequencyHz")?,
+        amplitude: read_floats(obj, "amplitude")?,
+        peaks,
+        resolution_hz: num("resolutionHz").unwrap_or(f64::NAN),
+        periods: num("periods").unwrap_or(1.0) as u32,
+        samples_per_period: num("samplesPerPeriod").unwrap_or(0.0) as u32,
+        signal,
+    })
+}
+
+fn spectrum_of(
+    sim: &Simulation,
+    signal: Signal,
+    periods: Option<u32>,
+    samples_per_period: u32,
+    peaks: u32,
+) -> Result<JsValue, JsError> {
+    let spec = run_spectrum(sim, signal, periods, samples_per_period, peaks as usize)
+        .map_err(|e| js_error(&e))?;
+    spectrum_object(&spec)
+}
+
+/// The amplitude spectrum of a scenario's recorded motion: `signal` `"displacement"` (m) or
+/// `"velocity"` (m/s), over the first `periods` recorded periods (`null`: all), sampled at
+/// `samplesPerPeriod` points per period, listing the `peaks` largest lines. Returns
+/// `{ frequencyHz, amplitude (Float64Array), peaks: [{ frequency_hz, amplitude }], resolutionHz,
+/// periods, samplesPerPeriod, signal, unit, normalisation }`; normalisation: single-sided
+/// amplitude `2|X_k|/N`, mean removed, a sine of amplitude a shows a line of height a.
+#[wasm_bindgen]
+pub fn spectrum(
+    json: &str,
+    signal: &str,
+    periods: Option<u32>,
+    samples_per_period: u32,
+    peaks: u32,
+) -> Result<JsValue, JsError> {
+    let signal = parse_signal(signal)?;
+    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+    let sim = simulate_dense(&s, &mut |_, _| true).map_err(|e| js_error(&e))?;
+    spectrum_of(&sim, signal, periods, samples_per_period, peaks)
+}
+
+fn check_map_samples(s: &Scenario, samples_per_period: u32) -> Result<(), JsError> {
+    let total = u64::from(samples_per_period) * u64::from(s.run.record_periods);
+    if !(2..=MAX_MAP_SAMPLES).contains(&samples_per_period) || total > MAX_MAP_TOTAL {
+        return Err(arg_error(
+            "samplesPerPeriod",
+            f64::from(samples_per_period),
+            format!(
+                "a whole number from 2 to {MAX_MAP_SAMPLES}, at most {MAX_MAP_TOTAL} samples over the recorded periods"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+fn maps_object(s: &Scenario, m: &Maps) -> Result<JsValue, JsError> {
+    let obj = Object::new();
+    for (k, v) in [
+        ("phaseZ", &m.phase_z),
+        ("phaseZDot", &m.phase_z_dot),
+        ("phaseX", &m.phase_x),
+        ("phaseXDot", &m.phase_x_dot),
+        ("poincareZ", &m.poincare_z),
+        ("poincareZDot", &m.poincare_z_dot),
+        ("poincareX", &m.poincare_x),
+        ("poincareXDot", &m.poincare_x_dot),
+        ("impactPhase", &m.impact_phase),
+        ("impactRelativeSpeed", &m.impact_relative_speed),
+        ("impactIntensity", &m.impact_intensity),
+    ] {
+        set(&obj, k, &floats(v))?;
+    }
+    let flank: Vec<f64> = m.impact_flank.iter().map(|&f| f64::from(f)).collect();
+    set(&obj, "impactFlank", &floats(&flank))?;
+    set(&obj, "backlash", &JsValue::from_f64(s.pair.backlash))?;
+    set(&obj, "period", &JsValue::from_f64(s.excitation.period))?;
+    Ok(obj.into())
+}
+
+
+fn maps_from(obj: &JsValue) -> Result<(Maps, f64, f64), ChartError> {
+    if !obj.is_object() {
+        return Err(ChartError::Data(
+            "the maps must be the object maps() returned".into(),
+        ));
+    }
+    let num = |k: &str| {
+        Reflect::get(obj, &JsValue::from_str(k))
+            .ok()
+            .and_then(|v| v.as_f64())
+            .ok_or_else(|| ChartError::Data(format!("`{k}` must be a number (as maps() returns)")))
+    };
+    let flank = read_floats(obj, "impactFlank")?
+        .into_iter()
+        .map(|f| if f == 1.0 { 1 } else { 0 })
+        .collect();
+    let m = Maps {
+        phase_z: read_floats(obj, "phaseZ")?,
+        phase_z_dot: read_floats(obj, "phaseZDot")?,
+        phase_x: read_floats(obj, "phaseX")?,
+        phase_x_dot: read_floats(obj, "phaseXDot")?,
+        poincare_z: read_floats(obj, "poincareZ")?,
+        poincare_z_dot: read_floats(obj, "poincareZDot")?,
+        poincare_x: read_floats(obj, "poincareX")?,
+        poincare_x_dot: read_floats(obj, "poincareXDot")?,
+        impact_phase: read_floats(obj, "impactPhase")?,
+        impact_relative_speed: read_floats(obj, "impactRelativeSpeed")?,
+        impact_intensity: read_floats(obj, "impactIntensity")?,
+        impact_flank: flank,
+    };
+    Ok((m, num("backlash")?, num("period")?))
+}
+
+/// The phase map, Poincaré section and impact map of a scenario's recorded window, all SI
+/// `Float64Array`s: `phaseZ` (m), `phaseZDot` (m/s), `phaseX`, `phaseXDot` at
+/// `samplesPerPeriod` uniform samples per recorded period; `poincareZ`, `poincareZDot`,
+/// `poincareX`, `poincareXDot` at t = kT; `impactPhase` (t mod T, s), `impactRelativeSpeed`
+/// (ẋ⁻ − ẏ, m/s), `impactIntensity` (N·s), `impactFlank` (0/1); plus `backlash` (m) and `period`
+/// (s).
+#[wasm_bindgen]
+pub fn maps(json: &str, samples_per_period: u32) -> Result<JsValue, JsError> {
+    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+    check_map_samples(&s, samples_per_period)?;
+    let sim = simulate_dense(&s, &mut |_, _| true).map_err(|e| js_error(&e))?;
+    maps_object(&s, &run_maps(&sim, samples_per_period as usize))
+}
+
+/// The motion type of a scenario: `{ class, impacts_per_period, impacts_per_period_by_flank,
+/// period, sticks, lyapunov_per_period, lyapunov_per_second, max_abs_intensity }`; `class` is
+/// `no_impact`, `periodic_sticking`, `periodic`, `chaotic` or `aperiodic`; `period` is `null`
+/// when not periodic; the Lyapunov exponents (nepers per period and per second) are `null` for a
+/// superstable (sticking) orbit, whose exponent is −∞.
+#[wasm_bindgen(js_name = motionType)]
+pub fn motion_type(json: &str) -> Result<JsValue, JsError> {
+    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+    let sim = run(&s, false, &mut |_, _| true).map_err(|e| js_error(&e))?;
+    to_js(&MotionType::of(&sim))
+}
+
+/// Everything the single-pair panel shows from one run: `{ series, motion, maps, spectra: {
+/// displacement, velocity } }` — `series` as `simulateSeries(json, periods, samplesPerPeriod)`,
+/// `motion` as `motionType`, `maps` as `maps(json, mapSamplesPerPeriod)`, the spectra as
+/// `spectrum(json, signal, P, spectrumSamplesPerPeriod, 8)` with P the largest multiple of the
+/// motion's period n (1 when not periodic) within the recorded periods, so subharmonic lines
+/// do not smear. `onProgress(done, total)` as for `simulateWithProgress`.
+#[wasm_bindgen(js_name = analyseScenario)]
+pub fn analyse_scenario(
+    json: &str,
+    periods: u32,
+    samples_per_period: u32,
+    map_samples_per_period: u32,
+    spectrum_samples_per_period: u32,
+    on_progress: &js_sys::Function,
+) -> Result<JsValue, JsError> {
+    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+    if periods == 0 {
+        return Err(chart_error(&ChartError::Periods {
+            periods,
+            max: s.run.record_periods,
+        }));
+    }
+    check_map_samples(&s, map_samples_per_period)?;
+    let (mut progress, thrown) = super::js_progress(on_progress);
+    let sim = simulate_dense(&s, &mut progress).map_err(|e| thrown.error(&e))?;
+    let data = TimeResponse::from_simulation(&s, &sim, periods, samples_per_period)
+        .map_err(|e| chart_error(&e))?;
+    let series = super::series::to_object(&s, &sim, &data, periods.min(s.run.record_periods))?;
+    let motion = MotionType::of(&sim);
+    let n = motion.period.unwrap_or(1).max(1);
+    let recorded = s.run.record_periods;
+    let p = if n <= recorded {
+        recorded / n * n
+    } else {
+        recorded
+    };
+    let obj = Object::new();
+    set(&obj, "series", &series)?;
+    set(&obj, "motion", &to_js(&motion)?)?;
+    set(
+        &obj,
+        "maps",
+        &maps_object(&s, &run_maps(&sim, map_samples_per_period as usize))?,
+    )?;
+    let spectra = Object::new();
+    for (k, sig) in [
+        ("displacement", Signal::Displacement),
+        ("velocity", Signal::Velocity),
+    ] {
+        set(
+            &spectra,
+            k,
+            &spectrum_of(&sim, sig, Some(p), spectrum_samples_per_period, 8)?,
+        )?;
+    }
+    set(&obj, "spectra", &spectra.into())?;
+    Ok(obj.into())
+}
+
+// ------------------------------------------------------------------ sweeps and maps
+
+fn parse_sweep(json: &str) -> Result<Sweep, Error> {
+    let f: SweepFile = parse_file(json)?;
+    Ok(f.validate()?)
+}
+
+fn parse_map(json: &str) -> Result<RegimeMap, Error> {
+    let f: MapFile = parse_file(json)?;
+    Ok(f.validate()?)
+}
+
+#[derive(Serialize)]
+struct AxisView {
+    parameter: String,
+    unit: &'static str,
+    display: crate::chart::AxisDisplay,
+    values: Vec<f64>,
+    from: f64,
+    to: f64,
+}
+
+fn axis_view(p: crate::analysis::sweep::Parameter, values: &[f64]) -> AxisView {
+    AxisView {
+        parameter: p.path(),
+        unit: p.unit(),
+        display: axis_display(&p.path()),
+        values: values.to_vec(),
+        from: values.first().copied().unwrap_or(f64::NAN),
+        to: values.last().copied().unwrap_or(f64::NAN),
+    }
+}
+
+#[derive(Serialize)]
+struct SweepView {
+    #[serde(flatten)]
+    axis: AxisView,
+    start: Start,
+    direction: Direction,
+    notes: Option<String>,
+    base: crate::scenario::ScenarioFile,
+    base_value: f64,
+}
+
+/// Validates a sweep document (`{ scenario: object | preset name, parameter, from, to, steps,
+/// start: "cold" | "continuation", direction: "forward" | "backward" | "both", run? }`, SI):
+/// `{ parameter (path), unit (SI), display: { label, unit, scale }, values (SI, forward order),
+/// from, to, start, direction, notes, base (the normalised scenario), base_value }`.
+#[wasm_bindgen(js_name = validateSweep)]
+pub fn validate_sweep(json: &str) -> Result<JsValue, JsError> {
+    let sw = parse_sweep(json).map_err(|e| js_error(&e))?;
+    to_js(&SweepView {
+        axis: axis_view(sw.parameter, &sw.values),
+        start: sw.start,
+        direction: sw.direction,
+        notes: sw.notes.clone(),
+        base: sw.base.to_file(),
+        base_value: sw.parameter.get(&sw.base),
+    })
+}
+
+/// The names of the sweep presets (`sweep-backlash`, `sweep-mass`, `sweep-amplitude`).
+#[wasm_bindgen(js_name = sweepPresetNames)]
+pub fn sweep_preset_names() -> Vec<String> {
+    SWEEP_PRESETS
+        .iter()
+        .map(|(n, _)| (*n).to_string())
+        .collect()
+}
+
+/// The sweep preset's document (JSON text, SI, with its `notes`: what it reproduces of the paper
+/// and what not).
+#[wasm_bindgen(js_name = sweepPreset)]
+pub fn sweep_preset(name: &str) -> Result<String, JsError> {
+    SWEEP_PRESETS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, t)| (*t).to_string())
+        .ok_or_else(|| {
+            let known: Vec<&str> = SWEEP_PRESETS.iter().map(|(n, _)| *n).collect();
+            JsError::new(&format!(
+                "unknown sweep preset `{name}`; known sweep presets: {}",
+                known.join(", ")
+            ))
+        })
+}
+
+#[derive(Serialize)]
+struct IndexedPoint<'a> {
+    index: usize,
+    #[serde(flatten)]
+    point: &'a SweepPoint,
+}
+
+fn check_chunk(start: u32, count: u32, len: usize) -> Result<std::ops::Range<usize>, JsError> {
+    if start as usize >= len {
+        return Err(arg_error(
+            "start",
+            f64::from(start),
+            format!("an index from 0 to {}", len - 1),
+        ));
+    }
+    if count == 0 || count > MAX_CHUNK {
+        return Err(arg_error(
+            "count",
+            f64::from(count),
+            format!("a whole number from 1 to {MAX_CHUNK}"),
+        ));
+    }
+    Ok(start as usize..(start as usize + count as usize).min(len))
+}
+
+/// The cold-start points of a sweep for the value indices `start .. start + count` (clipped to
+/// the sweep; forward order, whatever the document's `start` and `direction`): what one page
+/// worker computes. Returns `[{ index, value (SI), intensity (N·s), x (m), flank (0/1), motion }]`;
+/// the points equal those of the whole sweep however the indices are split.
+#[wasm_bindgen(js_name = sweepPoints)]
+pub fn sweep_points(json: &str, start: u32, count: u32) -> Result<JsValue, JsError> {
+    let sw = parse_sweep(json).map_err(|e| js_error(&e))?;
+    let range = check_chunk(start, count, sw.values.len())?;
+    let mut out = Vec::with_capacity(range.len());
+    for i in range {
+        out.push((i, sweep_point(&sw, i).map_err(|e| js_error(&e))?));
+    }
+    let view: Vec<IndexedPoint> = out
+        .iter()
+        .map(|(index, point)| IndexedPoint {
+            index: *index,
+            point,
+        })
+        .collect();
+    to_js(&view)
+}
+
+/// A continuation sweep, each value started from the previous value's final state, run in turn
+/// for the document's direction(s): `{ parameter, unit, start, branches: [{ direction, points }] }`
+/// (points as `sweepPoints`, `index` into the forward values). `onProgress(done, total, point,
+/// direction)` after every value, with the point just computed; returning `false` (or throwing)
+/// cancels.
+#[wasm_bindgen(js_name = sweepContinuation)]
+pub fn sweep_continuation(json: &str, on_progress: &js_sys::Function) -> Result<JsValue, JsError> {
+    let sw = parse_sweep(json).map_err(|e| js_error(&e))?;
+    let n = sw.values.len();
+    let mut dirs = Vec::new();
+    if sw.direction != Direction::Backward {
+        dirs.push(Direction::Forward);
+    }
+    if sw.direction != Direction::Forward {
+        dirs.push(Direction::Backward);
+    }
+    let total = n * dirs.len();
+    let thrown = ThrownSlot::default();
+    let mut done = 0;
+    let mut branches = Vec::new();
+    #[derive(Serialize)]
+    struct BranchView<'a> {
+        direction: Direction,
+        points: Vec<IndexedPoint<'a>>,
+    }
+    let mut computed: Vec<(Direction, Vec<(usize, SweepPoint)>)> = Vec::new();
+    for dir in dirs {
+        let order: Vec<usize> = if dir == Direction::Forward {
+            (0..n).collect()
+        } else {
+            (0..n).rev().collect()
+        };
+        let mut state = None;
+        let mut points = Vec::with_capacity(n);
+        for i in order {
+            let (p, next) =
+                continuation_point(&sw, sw.values[i], state).map_err(|e| js_error(&e))?;
+            state = next;
+            done += 1;
+            let view = to_js(&IndexedPoint {
+                index: i,
+                point: &p,
+            })?;
+            let dir_name = JsValue::from_str(if dir == Direction::Forward {
+                "forward"
+            } else {
+                "backward"
+            });
+            let args = js_sys::Array::of4(
+                &JsValue::from_f64(done as f64),
+                &JsValue::from_f64(total as f64),
+                &view,
+                &dir_name,
+            );
+            let go = match on_progress.apply(&JsValue::NULL, &args) {
+                Ok(v) => v.as_bool() != Some(false),
+                Err(ex) => {
+                    thrown.set(&ex);
+                    false
+                }
+            };
+            points.push((i, p));
+            if !go {
+                let e = Error::Solver(crate::error::SolverError::Cancelled { t: 0.0 });
+                return Err(thrown.error(&e));
+            }
+        }
+        computed.push((dir, points));
+    }
+    for (dir, points) in &computed {
+        branches.push(BranchView {
+            direction: *dir,
+            points: points
+                .iter()
+                .map(|(index, point)| IndexedPoint {
+                    index: *index,
+                    point,
+                })
+                .collect(),
+        });
+    }
+    #[derive(Serialize)]
+    struct ResultView<'a> {
+        parameter: String,
+        unit: &'static str,
+        start: Start,
+        branches: Vec<BranchView<'a>>,
+    }
+    to_js(&ResultView {
+        parameter: sw.parameter.path(),
+        unit: sw.parameter.unit(),
+        start: sw.start,
+        branches,
+    })
+}
+
+#[derive(Serialize)]
+struct MapView {
+    x: AxisView,
+    y: AxisView,
+    cells: usize,
+    base: crate::scenario::ScenarioFile,
+}
+
+/// Validates a regime-map document (`{ scenario, x: { parameter, from, to, steps }, y: {…}, run? }`,
+/// SI): `{ x, y (each { parameter, unit, display, values, from, to }), cells (count), base }`.
+/// Cells are row-major, y outer: cell k is at `x.values[k % nx]`, `y.values[floor(k / nx)]`.
+#[wasm_bindgen(js_name = validateMap)]
+pub fn validate_map(json: &str) -> Result<JsValue, JsError> {
+    let m = parse_map(json).map_err(|e| js_error(&e))?;
+    to_js(&MapView {
+        x: axis_view(m.parameters.0, &m.values.0),
+        y: axis_view(m.parameters.1, &m.values.1),
+        cells: m.values.0.len() * m.values.1.len(),
+        base: m.base.to_file(),
+    })
+}
+
+#[derive(Serialize)]
+struct CellView {
+    index: usize,
+    x: f64,
+    y: f64,
+    motion: MotionType,
+    threshold_ratio: f64,
+}
+
+/// The cells `start .. start + count` (clipped) of a regime map, cold starts:
+/// `[{ index, x, y (SI), motion, threshold_ratio }]`; `threshold_ratio` is Γ = max(−ÿ)/(F/m),
+/// the analytic rattle threshold is Γ = 1.
+#[wasm_bindgen(js_name = mapCells)]
+pub fn map_cells(json: &str, start: u32, count: u32) -> Result<JsValue, JsError> {
+    let m = parse_map(json).map_err(|e| js_error(&e))?;
+    let range = check_chunk(start, count, m.values.0.len() * m.values.1.len())?;
+    let mut out = Vec::with_capacity(range.len());
+    for i in range {
+        let c = map_cell(&m, i).map_err(|e| js_error(&e))?;
+        out.push(CellView {
+            index: i,
+            x: c.x,
+            y: c.y,
+            motion: c.motion,
+            threshold_ratio: c.threshold_ratio,
+        });
+    }
+    to_js(&out)
+}
+
+/// Γ of a scenario (see `mapCells`).
+#[wasm_bindgen(js_name = thresholdRatio)]
+pub fn threshold_ratio_js(json: &str) -> Result<f64, JsError> {
+    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+    Ok(threshold_ratio(&s))
+}
+
+// ------------------------------------------------------------------ charts
+
+fn canvas_root(
+    canvas: web_sys::HtmlCanvasElement,
+    name: &str,
+) -> Result<
+    plotters::prelude::DrawingArea<plotters_canvas::CanvasBackend, plotters::coord::Shift>,
+    JsError,
+> {
+    if !has_body() {
+        return Err(JsError::new(&format!(
+            "{name} needs a document with a <body> to measure text: \
+             call it on the page's main thread, not in a worker or Node"
+        )));
+    }
+    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| {
+        JsError::new(&format!(
+            "{name}: the canvas has no 2d context (is it used for WebGL?)"
+        ))
+    })?;
+    Ok(backend.into_drawing_area())
+}
+
+fn present(
+    root: &plotters::prelude::DrawingArea<plotters_canvas::CanvasBackend, plotters::coord::Shift>,
+) -> Result<(), JsError> {
+    root.present()
+        .map_err(|e| chart_error(&ChartError::Backend(e.to_string())))
+}
+
+/// Draws the phase map from a `maps` object: `coords` `"gap"` (z, ż) or `"idler"` (x, ẋ), in mm
+/// and mm/s, the stroboscopic points on it. Main thread only.
+#[wasm_bindgen(js_name = drawPhaseMap)]
+pub fn draw_phase_map_js(
+    canvas: web_sys::HtmlCanvasElement,
+    maps: JsValue,
+    coords: &str,
+) -> Result<(), JsError> {
+    let coords = PhaseCoords::parse(coords).map_err(|e| chart_error(&e))?;
+    let (m, backlash, _) = maps_from(&maps).map_err(|e| chart_error(&e))?;
+    let root = canvas_root(canvas, "drawPhaseMap")?;
+    draw_phase_map(&root, &m, coords, backlash).map_err(|e| chart_error(&e))?;
+    present(&root)
+}
+
+/// Draws the Poincaré section (t = kT) and the impact map side by side from a `maps` object.
+#[wasm_bindgen(js_name = drawPoincareMap)]
+pub fn draw_poincare_map_js(
+    canvas: web_sys::HtmlCanvasElement,
+    maps: JsValue,
+) -> Result<(), JsError> {
+    let (m, _, period) = maps_from(&maps).map_err(|e| chart_error(&e))?;
+    let root = canvas_root(canvas, "drawPoincareMap")?;
+    draw_poincare_map(&root, &m, period).map_err(|e| chart_error(&e))?;
+    present(&root)
+}
+
+/// Draws a `spectrum` object (Hz across; mm or mm/s up; peaks labelled; the normalisation
+/// written on the chart) up to `maxHz` (`null`: 16 base frequencies, at most Nyquist).
+#[wasm_bindgen(js_name = drawSpectrum)]
+pub fn draw_spectrum_js(
+    canvas: web_sys::HtmlCanvasElement,
+    spectrum: JsValue,
+    max_hz: Option<f64>,
+) -> Result<(), JsError> {
+    let spec = spectrum_from(&spectrum).map_err(|e| chart_error(&e))?;
+    let root = canvas_root(canvas, "drawSpectrum")?;
+    draw_spectrum(&root, &spec, max_hz).map_err(|e| chart_error(&e))?;
+    present(&root)
+}
+
+/// Draws a bifurcation diagram from `{ parameter (path), from?, to? (SI), branches: [{
+/// direction, points }] }` (points as `sweepPoints` returns them, any order, any subset):
+/// `quantity` `"intensity"` (I, N·s) or `"displacement"` (X, mm); `colouring` `"branch"`
+/// (forward blue, backward orange) or `"motion"` (by motion class, with a legend).
+#[wasm_bindgen(js_name = drawBifurcation)]
+pub fn draw_bifurcation_js(
+    canvas: web_sys::HtmlCanvasElement,
+    data: JsValue,
+    quantity: &str,
+    colouring: &str,
+) -> Result<(), JsError> {
+    let quantity = Quantity::parse(quantity).map_err(|e| chart_error(&e))?;
+    let colouring = Colouring::parse(colouring).map_err(|e| chart_error(&e))?;
+    let data: BifurcationData = serde_wasm_bindgen::from_value(data).map_err(|e| {
+        chart_error(&ChartError::Data(format!(
+            "not bifurcation data ({{ parameter, branches: [{{ direction, points }}] }}): {e}"
+        )))
+    })?;
+    let root = canvas_root(canvas, "drawBifurcation")?;
+    draw_bifurcation(&root, &data, quantity, colouring).map_err(|e| chart_error(&e))?;
+    present(&root)
+}
+
+/// Draws a regime map from `{ parameters: [xPath, yPath], x, y (SI), cells }` (cells row-major, y
+/// outer, as `mapCells` returns them, `null` where not computed yet) coloured by `metric`
+/// (`"impacts"`, `"period"`, `"lyapunov"` or `"intensity"`), with a colour bar and the rattle
+/// threshold Γ = 1.
+#[wasm_bindgen(js_name = drawRegimeMap)]
+pub fn draw_regime_map_js(
+    canvas: web_sys::HtmlCanvasElement,
+    data: JsValue,
+    metric: &str,
+) -> Result<(), JsError> {
+    let metric = Metric::parse(metric).map_err(|e| chart_error(&e))?;
+    let data: RegimeData = serde_wasm_bindgen::from_value(data).map_err(|e| {
+        chart_error(&ChartError::Data(format!(
+            "not regime-map data ({{ parameters, x, y, cells }}): {e}"
+        )))
+    })?;
+    let root = canvas_root(canvas, "drawRegimeMap")?;
+    draw_regime_map(&root, &data, metric).map_err(|e| chart_error(&e))?;
+    present(&root)
+}
