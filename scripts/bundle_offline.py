@@ -4,8 +4,9 @@
 Chrome refuses to fetch a .wasm or import ES modules from file://, so everything is inlined:
 the stylesheet, the wasm-bindgen `--target no-modules` glue (kept in
 <script id="rattlelab-bindgen"> so the page can reuse its text for the worker), the .wasm as
-base64 (instantiated with initSync), the worker source (run from a blob: URL), app.js and
-gearbox.js (the gearbox panel).
+base64 (instantiated with initSync), the worker source (run from a blob: URL), app.js,
+gearbox.js (the gearbox panel) and analysis.js (the Bifurcation and Regime map tabs; their
+worker pools are several blob: workers).
 The Content-Security-Policy is replaced by one that allows exactly what the inlined file needs.
 
 Usage: bundle_offline.py --www www --out dist/rattlelab.html   (after wasm-bindgen into www/pkg)
@@ -51,6 +52,7 @@ def main() -> None:
         css = (www / "style.css").read_text(encoding="utf-8")
         app = (www / "app.js").read_text(encoding="utf-8")
         gearbox = (www / "gearbox.js").read_text(encoding="utf-8")
+        analysis = (www / "analysis.js").read_text(encoding="utf-8")
         worker = (www / "worker.js").read_text(encoding="utf-8")
         glue = (www / "pkg" / "rattlelab.js").read_text(encoding="utf-8")
         wasm = (www / "pkg" / "rattlelab_bg.wasm").read_bytes()
@@ -98,8 +100,14 @@ def main() -> None:
         f"<script>\n{script_text(gearbox)}\n</script>",
         "gearbox script",
     )
+    html = replace_once(
+        html,
+        '<script src="analysis.js"></script>',
+        f"<script>\n{script_text(analysis)}\n</script>",
+        "analysis script",
+    )
 
-    for leftover in ('src="pkg/', 'href="style.css"', 'src="app.js"', 'src="gearbox.js"', 'src="worker.js"'):
+    for leftover in ('src="pkg/', 'href="style.css"', 'src="app.js"', 'src="gearbox.js"', 'src="analysis.js"', 'src="worker.js"'):
         if leftover in html:
             sys.exit(f"bundle_offline: a reference to an external file is left: {leftover}")
 

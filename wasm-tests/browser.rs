@@ -6,6 +6,10 @@
 #![cfg(target_arch = "wasm32")]
 
 use rattlelab::wasm::{
+    draw_bifurcation_js, draw_phase_map_js, draw_poincare_map_js, draw_regime_map_js,
+    draw_spectrum_js, map_cells, maps, spectrum, sweep_continuation, sweep_preset,
+};
+use rattlelab::wasm::{
     draw_gearbox_totals_js, draw_time_response_js, gearbox, gearbox_preset, preset, simulate_series,
 };
 use std::collections::HashSet;
@@ -164,5 +168,135 @@ fn draws_the_table2_gearbox_totals_on_a_canvas() {
         draw_gearbox_totals_js(canvas.clone(), JsValue::from(3)).expect_err("not a result"),
     );
     assert!(e.contains("gearbox"), "{e}");
+    canvas.remove();
+}
+
+/// Drawn (non-white) pixels and distinct colours of a canvas.
+fn stats(canvas: &HtmlCanvasElement) -> (usize, usize) {
+    let px = pixels(canvas);
+    let drawn = px
+        .chunks_exact(4)
+        .filter(|p| !(p[0] == 255 && p[1] == 255 && p[2] == 255))
+        .count();
+    let colours: HashSet<[u8; 3]> = px.chunks_exact(4).map(|p| [p[0], p[1], p[2]]).collect();
+    (drawn, colours.len())
+}
+
+fn assert_drawn(name: &str, canvas: &HtmlCanvasElement, min_fraction: usize) {
+    let (drawn, colours) = stats(canvas);
+    let total = (W * H) as usize;
+    assert!(
+        drawn > total / min_fraction,
+        "{name}: only {drawn} of {total} pixels drawn"
+    );
+    assert!(colours > 10, "{name}: only {colours} colours");
+}
+
+#[wasm_bindgen_test]
+fn draws_the_phase_poincare_and_spectrum_charts() {
+    let json = preset("table1").unwrap_or_else(|e| panic!("{}", message(e)));
+    let m = maps(&json, 100).unwrap_or_else(|e| panic!("{}", message(e)));
+    let canvas = canvas();
+    for coords in ["gap", "idler"] {
+        draw_phase_map_js(canvas.clone(), m.clone(), coords)
+            .unwrap_or_else(|e| panic!("{}", message(e)));
+        assert_drawn(coords, &canvas, 50);
+        assert!(
+            has_colour(&pixels(&canvas), (31, 94, 168), 6),
+            "{coords}: no trajectory"
+        );
+    }
+    draw_poincare_map_js(canvas.clone(), m.clone()).unwrap_or_else(|e| panic!("{}", message(e)));
+    assert_drawn("poincare", &canvas, 50);
+    assert!(
+        has_colour(&pixels(&canvas), (200, 40, 40), 6),
+        "no strobe or flank-0 points"
+    );
+    let spec =
+        spectrum(&json, "displacement", None, 256, 6).unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_spectrum_js(canvas.clone(), spec, None).unwrap_or_else(|e| panic!("{}", message(e)));
+    assert_drawn("spectrum", &canvas, 50);
+    let e = message(draw_phase_map_js(canvas.clone(), m, "polar").expect_err("bad coords"));
+    assert!(e.contains("coords"), "{e}");
+    let e = message(draw_spectrum_js(canvas.clone(), JsValue::from(1), None).expect_err("bad"));
+    assert!(e.contains("signal"), "{e}");
+    canvas.remove();
+}
+
+#[wasm_bindgen_test]
+fn draws_the_bifurcation_diagram_and_the_regime_map() {
+    let mut doc: serde_json::Value = serde_json::from_str(
+        &sweep_preset("sweep-amplitude").unwrap_or_else(|e| panic!("{}", message(e))),
+    )
+    .expect("json");
+    doc["steps"] = serde_json::json!(12);
+    doc["start"] = serde_json::json!("continuation");
+    doc["direction"] = serde_json::json!("both");
+    doc["run"] = serde_json::json!({ "transient_periods": 20, "record_periods": 10 });
+    let noop = Closure::<dyn FnMut(f64, f64) -> JsValue>::new(|_, _| JsValue::TRUE);
+    let result = sweep_continuation(&doc.to_string(), noop.as_ref().unchecked_ref())
+        .unwrap_or_else(|e| panic!("{}", message(e)));
+    let canvas = canvas();
+    for (q, c) in [("intensity", "branch"), ("displacement", "motion")] {
+        draw_bifurcation_js(canvas.clone(), result.clone(), q, c)
+            .unwrap_or_else(|e| panic!("{}", message(e)));
+        assert_drawn(q, &canvas, 100);
+    }
+    draw_bifurcation_js(canvas.clone(), result.clone(), "intensity", "branch")
+        .unwrap_or_else(|e| panic!("{}", message(e)));
+    let px = pixels(&canvas);
+    let (f, b) = (
+        rattlelab::chart::bifurcation::FORWARD,
+        rattlelab::chart::bifurcation::BACKWARD,
+    );
+    assert!(has_colour(&px, (f.0, f.1, f.2), 4), "no forward points");
+    assert!(has_colour(&px, (b.0, b.1, b.2), 4), "no backward points");
+    let e = message(
+        draw_bifurcation_js(canvas.clone(), result, "I", "branch").expect_err("bad quantity"),
+    );
+    assert!(e.contains("quantity"), "{e}");
+
+    let map = serde_json::json!({
+        "scenario": "table1",
+        "x": { "parameter": "drag_force", "from": 0.2, "to": 2.0, "steps": 4 },
+        "y": { "parameter": "harmonics[0].amplitude", "from": 2.0, "to": 8.0, "steps": 3 },
+        "run": { "transient_periods": 10, "record_periods": 5 }
+    })
+    .to_string();
+    let cells = map_cells(&map, 0, 12).unwrap_or_else(|e| panic!("{}", message(e)));
+    let data = js_sys::Object::new();
+    let set = |k: &str, v: &JsValue| {
+        js_sys::Reflect::set(&data, &JsValue::from_str(k), v).expect("set");
+    };
+    let params = js_sys::Array::of2(
+        &"pair.drag_force".into(),
+        &"excitation.harmonics[0].amplitude".into(),
+    );
+    set("parameters", &params.into());
+    let xs: js_sys::Array = [0.2, 0.8, 1.4, 2.0]
+        .iter()
+        .map(|v| JsValue::from_f64(*v))
+        .collect();
+    let ys: js_sys::Array = [2.0, 5.0, 8.0]
+        .iter()
+        .map(|v| JsValue::from_f64(*v))
+        .collect();
+    set("x", &xs.into());
+    set("y", &ys.into());
+    let cells: js_sys::Array = cells.dyn_into().expect("cells");
+    cells.set(5, JsValue::NULL); // a pending cell
+    set("cells", &cells.into());
+    for metric in ["impacts", "period", "lyapunov", "intensity"] {
+        draw_regime_map_js(canvas.clone(), data.clone().into(), metric)
+            .unwrap_or_else(|e| panic!("{metric}: {}", message(e)));
+        assert_drawn(metric, &canvas, 5);
+        assert!(
+            has_colour(&pixels(&canvas), (0, 0, 0), 2),
+            "{metric}: no threshold line"
+        );
+    }
+    let e =
+        message(draw_regime_map_js(canvas.clone(), data.into(), "colour").expect_err("bad metric"));
+    assert!(e.contains("metric"), "{e}");
     canvas.remove();
 }

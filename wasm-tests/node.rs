@@ -7,6 +7,10 @@
 
 use js_sys::{Array, Float64Array, Reflect};
 use rattlelab::wasm::{
+    analyse_scenario, map_cells, maps, motion_type, spectrum, sweep_continuation, sweep_points,
+    sweep_preset, sweep_preset_names, validate_map, validate_sweep,
+};
+use rattlelab::wasm::{
     error_message, gearbox, gearbox_idler_scenario, gearbox_preset, gearbox_preset_names,
     gearbox_with_progress, parse_gearbox, parse_scenario, preset, preset_names, simulate,
     simulate_series, simulate_series_with_progress, simulate_with_progress, validate_gearbox,
@@ -515,4 +519,215 @@ fn gearbox_presets_and_drawing_without_a_document() {
         rattlelab::wasm::draw_gearbox_totals_js(not_a_canvas, result).expect_err("no document"),
     );
     assert!(e.contains("document"), "{e}");
+}
+
+// ------------------------------------------------------------------ analysis exports
+
+fn json_text(v: &JsValue) -> String {
+    String::from(js_sys::JSON::stringify(v).expect("stringify"))
+}
+
+/// A short sweep derived from a preset: `steps` values, few periods.
+fn short_sweep(name: &str, steps: u32, start: &str, direction: &str) -> String {
+    let mut doc: Value = serde_json::from_str(&ok(sweep_preset(name))).expect("preset is JSON");
+    doc["steps"] = json!(steps);
+    doc["start"] = json!(start);
+    doc["direction"] = json!(direction);
+    doc["run"] = json!({ "transient_periods": 20, "record_periods": 10 });
+    doc.to_string()
+}
+
+#[wasm_bindgen_test]
+fn spectrum_of_table1_peaks_at_12_5_hz() {
+    let spec = ok(spectrum(&table1(), "displacement", Some(20), 256, 5));
+    let f = floats(&spec, "frequencyHz");
+    let a = floats(&spec, "amplitude");
+    assert_eq!(f.len(), a.len());
+    assert!((num(&spec, "resolutionHz") - 1.0 / (20.0 * 0.08)).abs() < 1e-12);
+    let peaks: Array = get(&spec, "peaks").dyn_into().expect("peaks array");
+    let first = peaks.get(0);
+    assert!(
+        (num(&first, "frequency_hz") - 12.5).abs() < 1e-9,
+        "first peak"
+    );
+    assert!(
+        num(&first, "amplitude") > 1e-4,
+        "a line of about a millimetre"
+    );
+    assert_eq!(get(&spec, "unit").as_string().as_deref(), Some("m"));
+    let v = ok(spectrum(&table1(), "velocity", None, 64, 3));
+    assert_eq!(get(&v, "unit").as_string().as_deref(), Some("m/s"));
+    assert_eq!(num(&v, "periods"), 100.0);
+    let e = message(spectrum(&table1(), "force", None, 64, 3).expect_err("bad signal"));
+    assert!(e.starts_with("signal "), "{e}");
+    let e = message(spectrum(&table1(), "velocity", Some(0), 64, 3).expect_err("bad periods"));
+    assert!(e.starts_with("spectrum.periods"), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn maps_motion_type_and_the_combined_analysis_fit_together() {
+    let m = ok(maps(&table1(), 50));
+    assert_eq!(floats(&m, "phaseZ").len(), 100 * 50);
+    assert_eq!(floats(&m, "phaseX").len(), floats(&m, "phaseXDot").len());
+    assert!(!floats(&m, "poincareZ").is_empty());
+    let j = num(&m, "backlash");
+    assert!(floats(&m, "phaseZ")
+        .iter()
+        .all(|z| (-1e-12..=j + 1e-12).contains(z)));
+    assert_eq!(
+        floats(&m, "impactPhase").len(),
+        floats(&m, "impactFlank").len()
+    );
+    let e = message(maps(&table1(), 1).expect_err("too few samples"));
+    assert!(e.starts_with("samplesPerPeriod"), "{e}");
+
+    let mo = ok(motion_type(&table1()));
+    assert_eq!(
+        get(&mo, "class").as_string().as_deref(),
+        Some("periodic_sticking")
+    );
+    assert!(
+        get(&mo, "lyapunov_per_period").is_null(),
+        "superstable: null (−∞)"
+    );
+    let by: Array = get(&mo, "impacts_per_period_by_flank")
+        .dyn_into()
+        .expect("array");
+    let sum = by.get(0).as_f64().unwrap_or(0.0) + by.get(1).as_f64().unwrap_or(0.0);
+    assert!((sum - num(&mo, "impacts_per_period")).abs() < 1e-9);
+
+    let noop = Closure::<dyn FnMut(f64, f64) -> JsValue>::new(|_, _| JsValue::TRUE);
+    let all = ok(analyse_scenario(
+        &table1(),
+        3,
+        100,
+        50,
+        128,
+        noop.as_ref().unchecked_ref(),
+    ));
+    for key in ["series", "motion", "maps", "spectra"] {
+        assert!(get(&all, key).is_object(), "{key}");
+    }
+    let d = get(&get(&all, "spectra"), "displacement");
+    assert_eq!(num(&d, "periods"), 100.0, "a multiple of period 1");
+}
+
+#[wasm_bindgen_test]
+fn sweep_points_in_two_chunks_equal_one_chunk() {
+    let doc = short_sweep("sweep-amplitude", 6, "cold", "forward");
+    let one = json_text(&ok(sweep_points(&doc, 0, 6)));
+    let a: Array = ok(sweep_points(&doc, 0, 2)).dyn_into().expect("array");
+    let b: Array = ok(sweep_points(&doc, 2, 10))
+        .dyn_into()
+        .expect("array (clipped)");
+    assert_eq!(b.length(), 4, "clipped to the sweep");
+    let two = json_text(&a.concat(&b).into());
+    assert_eq!(one, two);
+    let first = a.get(0);
+    assert_eq!(num(&first, "index"), 0.0);
+    assert_eq!(num(&first, "value"), 1.0);
+    assert!(get(&get(&first, "motion"), "class").is_string());
+    let e = message(sweep_points(&doc, 6, 1).expect_err("start past the end"));
+    assert!(e.starts_with("start "), "{e}");
+    let e = message(sweep_points(&doc, 0, 0).expect_err("no count"));
+    assert!(e.starts_with("count "), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn sweep_documents_validate_and_errors_name_the_field() {
+    let names = sweep_preset_names();
+    assert_eq!(names, ["sweep-backlash", "sweep-mass", "sweep-amplitude"]);
+    for n in &names {
+        let v = ok(validate_sweep(&ok(sweep_preset(n))));
+        assert!(
+            get(&v, "notes")
+                .as_string()
+                .is_some_and(|t| t.contains("Paper")),
+            "{n} notes"
+        );
+        assert!(Array::from(&get(&v, "values")).length() > 10);
+        assert!(get(&get(&v, "display"), "unit").is_string());
+    }
+    let v = ok(validate_sweep(&ok(sweep_preset("sweep-backlash"))));
+    assert_eq!(
+        get(&v, "parameter").as_string().as_deref(),
+        Some("pair.backlash")
+    );
+    assert_eq!(
+        get(&get(&v, "display"), "unit").as_string().as_deref(),
+        Some("mm")
+    );
+    let mut doc: Value = serde_json::from_str(&ok(sweep_preset("sweep-backlash"))).expect("json");
+    doc["steps"] = json!(20000);
+    let e = message(validate_sweep(&doc.to_string()).expect_err("too many steps"));
+    assert!(e.starts_with("steps "), "{e}");
+    doc["steps"] = json!(10);
+    doc["from"] = json!(-1e-4);
+    let e = message(validate_sweep(&doc.to_string()).expect_err("negative backlash"));
+    assert!(e.starts_with("pair.backlash "), "{e}");
+    doc["from"] = json!(1e-4);
+    doc["parameter"] = json!("colour");
+    let e = message(validate_sweep(&doc.to_string()).expect_err("bad parameter"));
+    assert!(e.starts_with("parameter "), "{e}");
+    let e = message(sweep_preset("sweep-x").expect_err("unknown"));
+    assert!(e.contains("sweep-amplitude"), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn continuation_reports_every_point_and_false_cancels() {
+    let doc = short_sweep("sweep-amplitude", 4, "continuation", "both");
+    let seen: Rc<RefCell<Vec<(f64, f64, String)>>> = Rc::default();
+    let s2 = seen.clone();
+    let cb = Closure::<dyn FnMut(f64, f64, JsValue, JsValue) -> JsValue>::new(
+        move |done: f64, total: f64, point: JsValue, dir: JsValue| {
+            assert!(get(&point, "intensity").is_array());
+            s2.borrow_mut()
+                .push((done, total, dir.as_string().unwrap_or_default()));
+            JsValue::TRUE
+        },
+    );
+    let r = ok(sweep_continuation(&doc, cb.as_ref().unchecked_ref()));
+    let branches: Array = get(&r, "branches").dyn_into().expect("branches");
+    assert_eq!(branches.length(), 2);
+    assert_eq!(
+        get(&branches.get(1), "direction").as_string().as_deref(),
+        Some("backward")
+    );
+    let calls = seen.borrow();
+    assert_eq!(calls.len(), 8);
+    assert_eq!(calls[7].0, 8.0);
+    assert_eq!(calls[0].2, "forward");
+    assert_eq!(calls[4].2, "backward");
+    let stop = Closure::<dyn FnMut(f64, f64) -> JsValue>::new(|done: f64, _| {
+        JsValue::from_bool(done < 2.0)
+    });
+    let e =
+        message(sweep_continuation(&doc, stop.as_ref().unchecked_ref()).expect_err("cancelled"));
+    assert!(e.contains("cancelled"), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn map_cells_split_and_validate() {
+    let doc = json!({
+        "scenario": "table1",
+        "x": { "parameter": "drag_force", "from": 0.2, "to": 1.0, "steps": 3 },
+        "y": { "parameter": "harmonics[0].amplitude", "from": 2.0, "to": 6.0, "steps": 2 },
+        "run": { "transient_periods": 10, "record_periods": 5 }
+    })
+    .to_string();
+    let v = ok(validate_map(&doc));
+    assert_eq!(num(&v, "cells"), 6.0);
+    assert_eq!(
+        get(&get(&v, "x"), "parameter").as_string().as_deref(),
+        Some("pair.drag_force")
+    );
+    let one = json_text(&ok(map_cells(&doc, 0, 6)));
+    let a: Array = ok(map_cells(&doc, 0, 4)).dyn_into().expect("array");
+    let b: Array = ok(map_cells(&doc, 4, 2)).dyn_into().expect("array");
+    assert_eq!(one, json_text(&a.concat(&b).into()));
+    let c = a.get(4 % 4);
+    assert!(num(&c, "threshold_ratio") > 0.0);
+    let bad = doc.replace("\"steps\":3", "\"steps\":0");
+    let e = message(validate_map(&bad).expect_err("no steps"));
+    assert!(e.starts_with("x.steps "), "{e}");
 }

@@ -14,6 +14,8 @@
 (() => {
   const OFFLINE = window.RATTLELAB_OFFLINE || null;
   const SAMPLES_PER_PERIOD = 400;
+  const MAP_SAMPLES_PER_PERIOD = 200; // phase map
+  const SPECTRUM_SAMPLES_PER_PERIOD = 512; // 6.4 kHz at T = 80 ms: the velocity jumps alias less
   const MAX_CHART_PERIODS = 50;
   const DEFAULT_PRESET = 'table1';
 
@@ -52,6 +54,7 @@
     valid: false,
     extrasRun: {}, // run settings of the preset the form does not show (chatter_speed, initial, ...)
     lastSeries: null,
+    lastAnalysis: null, // { motion, maps, spectra } of the last run
   };
 
   // Handed to www/gearbox.js once the module is compiled: onReady(fn) calls fn(api) with
@@ -324,7 +327,13 @@
 
   function clearResults() {
     state.lastSeries = null;
+    state.lastAnalysis = null;
     $('chart-placeholder').hidden = false;
+    document.querySelectorAll('#panel-single [data-placeholder]').forEach((p) => { p.hidden = false; });
+    for (const id of ['mo-class', 'mo-period', 'mo-flanks', 'mo-lyap']) $(id).textContent = '–';
+    $('motion-note').textContent = '';
+    $('peaks').replaceChildren();
+    $('spectrum-note').textContent = '';
     for (const id of ['sum-ipp', 'sum-max', 'sum-period', 'sum-sticks']) $(id).textContent = '–';
     $('summary-note').textContent = '';
     progressBar.value = 0;
@@ -332,7 +341,7 @@
 
   // ---------------------------------------------------------------- tabs
 
-  const TABS = { single: 'tab-single', gearbox: 'tab-gearbox' };
+  const TABS = { single: 'tab-single', gearbox: 'tab-gearbox', bifurcation: 'tab-bif', map: 'tab-map' };
 
   function showTab(name) {
     for (const [key, id] of Object.entries(TABS)) {
@@ -379,11 +388,13 @@
     progressBar.value = 0;
     setStatus('Running…');
     state.worker.postMessage({
-      type: 'run',
+      type: 'analyse',
       id: state.runId,
       json: checked.json,
       periods: Math.min(checked.chartPeriods, MAX_CHART_PERIODS),
       samplesPerPeriod: SAMPLES_PER_PERIOD,
+      mapSamplesPerPeriod: MAP_SAMPLES_PER_PERIOD,
+      spectrumSamplesPerPeriod: SPECTRUM_SAMPLES_PER_PERIOD,
     });
   }
 
@@ -416,11 +427,14 @@
     if (msg.id !== null && msg.id !== state.runId) return; // a stale run
     if (msg.type === 'progress') {
       progressBar.value = msg.total > 0 ? msg.done / msg.total : 0;
-    } else if (msg.type === 'result') {
+    } else if (msg.type === 'analysis') {
       finishRun();
       progressBar.value = 1;
-      state.lastSeries = msg.series;
-      showSummary(msg.series);
+      state.lastSeries = msg.result.series;
+      state.lastAnalysis = msg.result;
+      showSummary(msg.result.series);
+      showMotion(msg.result.motion, msg.result.series.period);
+      showPeaks();
       drawChart();
       setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms.`);
     } else if (msg.type === 'error') {
@@ -439,8 +453,17 @@
     if (canvas.height !== height) canvas.height = height;
   }
 
+  /** Sizes a canvas to its CSS width (px), height = width × ratio within [min, max]. */
+  function fitCanvas(c, ratio, min, max) {
+    const width = Math.max(480, Math.round(c.clientWidth || c.parentElement.clientWidth || 900));
+    const height = Math.round(Math.min(Math.max(width * ratio, min), max));
+    if (c.width !== width) c.width = width;
+    if (c.height !== height) c.height = height;
+  }
+
   function drawChart() {
     if (!state.lastSeries) return;
+    if ($('panel-single').hidden) return;
     $('chart-placeholder').hidden = true;
     sizeCanvas();
     try {
@@ -448,6 +471,67 @@
     } catch (e) {
       setStatus(`Cannot draw the chart: ${String((e && e.message) || e)}`, true);
     }
+    drawAnalysis();
+  }
+
+  /** The phase map, Poincaré map and spectrum of the last run. */
+  function drawAnalysis() {
+    const a = state.lastAnalysis;
+    if (!a) return;
+    document.querySelectorAll('#panel-single [data-placeholder]').forEach((p) => { p.hidden = true; });
+    const draws = [
+      ['phase-chart', 0.47, 300, 520, (c) => wasm_bindgen.drawPhaseMap(c, a.maps, $('phase-coords').value)],
+      ['poincare-chart', 0.42, 280, 460, (c) => wasm_bindgen.drawPoincareMap(c, a.maps)],
+      ['spectrum-chart', 0.42, 280, 460, (c) => wasm_bindgen.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null)],
+    ];
+    for (const [id, ratio, min, max, draw] of draws) {
+      const c = $(id);
+      fitCanvas(c, ratio, min, max);
+      try {
+        draw(c);
+      } catch (e) {
+        setStatus(`Cannot draw the ${id.replace('-chart', '')} chart: ${String((e && e.message) || e)}`, true);
+      }
+    }
+  }
+
+  const CLASS_WORDS = {
+    no_impact: 'no impact',
+    periodic_sticking: 'periodic, sticking (superstable)',
+    periodic: 'periodic',
+    chaotic: 'chaotic',
+    aperiodic: 'not periodic (λ ≤ 0)',
+  };
+
+  function showMotion(m, period) {
+    $('mo-class').textContent = CLASS_WORDS[m.class] || m.class;
+    $('mo-period').textContent = m.period === null ? 'not periodic' : `n = ${m.period}`;
+    const [f0, f1] = m.impacts_per_period_by_flank;
+    $('mo-flanks').textContent = `${f0.toFixed(2)} / ${f1.toFixed(2)}`;
+    $('mo-lyap').textContent = m.lyapunov_per_period === null
+      ? 'superstable (−∞)'
+      : `${m.lyapunov_per_period.toPrecision(3)} /period = ${m.lyapunov_per_second.toPrecision(3)} 1/s`;
+    $('motion-note').textContent = `exponent of the stroboscopic map (T = ${(period * 1e3).toPrecision(4)} ms); a sticking orbit is superstable`;
+  }
+
+  function showPeaks() {
+    const a = state.lastAnalysis;
+    if (!a) return;
+    const spec = a.spectra[$('spectrum-signal').value];
+    const unit = spec.signal === 'velocity' ? 'mm/s' : 'mm';
+    $('peaks-unit').textContent = unit;
+    const base = spec.resolutionHz * spec.periods;
+    const rows = spec.peaks.map((p, k) => {
+      const tr = document.createElement('tr');
+      for (const text of [String(k + 1), p.frequency_hz.toFixed(3), (p.frequency_hz / base).toFixed(2), (p.amplitude * 1e3).toPrecision(4)]) {
+        const td = document.createElement('td');
+        td.textContent = text;
+        tr.appendChild(td);
+      }
+      return tr;
+    });
+    $('peaks').replaceChildren(...rows);
+    $('spectrum-note').textContent = `Dominant lines over P = ${spec.periods} periods (a multiple of the motion's period n), ${spec.samplesPerPeriod} samples per period, resolution ${spec.resolutionHz.toPrecision(3)} Hz. ${spec.normalisation}.`;
   }
 
   function showSummary(series) {
@@ -490,6 +574,11 @@
       run();
     });
     cancelButton.addEventListener('click', cancel);
+    $('phase-coords').addEventListener('change', drawAnalysis);
+    $('spectrum-signal').addEventListener('change', () => {
+      showPeaks();
+      drawAnalysis();
+    });
     $('add-harmonic').addEventListener('click', () => {
       addHarmonicRow(null);
       validate();
@@ -502,12 +591,14 @@
 
     pageApi = {
       newWorker,
+      fitCanvas,
       openScenario,
       showTab,
       onTab: (fn) => tabCallbacks.push(fn),
     };
     for (const fn of readyCallbacks.splice(0)) fn(pageApi);
-    if (location.hash === '#gearbox') showTab('gearbox');
+    const hashTab = { '#gearbox': 'gearbox', '#bifurcation': 'bifurcation', '#map': 'map' }[location.hash];
+    if (hashTab) showTab(hashTab);
   }
 
   main();

@@ -8,6 +8,13 @@
 //   { type: 'gearbox', id, json }                         → { type: 'progress', id, done, total }*
 //                                                           then { type: 'gearbox-result', id, result, elapsedMs }
 //                                                           or   { type: 'error', id, message }
+//   { type: 'analyse', id, json, periods, samplesPerPeriod, mapSamplesPerPeriod,
+//     spectrumSamplesPerPeriod }                          → progress*, then { type: 'analysis', id, result, elapsedMs }
+//   { type: 'sweep-points', id, json, start, count }      → { type: 'points', id, points } (cold points)
+//   { type: 'sweep-continuation', id, json }              → { type: 'point', id, point, direction, done, total }*
+//                                                           then { type: 'branch-done', id }
+//   { type: 'map-cells', id, json, start, count }         → { type: 'cells', id, cells }
+//   errors of any job                                     → { type: 'error', id, message }
 // Cancelling is done by the page terminating this worker.
 // Served over http this file loads pkg/rattlelab.js itself; in the offline bundle the page builds
 // the worker from a blob that already starts with the wasm-bindgen glue.
@@ -18,6 +25,8 @@ if (typeof wasm_bindgen === 'undefined') {
 }
 
 const SERIES_ARRAYS = ['t', 'x', 'y', 'yPlusBacklash', 'impactT', 'impactX', 'impactFlank', 'impactIntensity'];
+const MAPS_ARRAYS = ['phaseZ', 'phaseZDot', 'phaseX', 'phaseXDot', 'poincareZ', 'poincareZDot', 'poincareX',
+  'poincareXDot', 'impactPhase', 'impactRelativeSpeed', 'impactIntensity', 'impactFlank'];
 let ready = false;
 
 function errorText(e) {
@@ -36,7 +45,7 @@ self.onmessage = (event) => {
     }
     return;
   }
-  if ((msg.type === 'run' || msg.type === 'gearbox') && !ready) {
+  if (msg.type !== 'init' && !ready) {
     self.postMessage({ type: 'error', id: msg.id, message: 'the simulation module is not loaded' });
     return;
   }
@@ -48,6 +57,49 @@ self.onmessage = (event) => {
         return true;
       });
       self.postMessage({ type: 'gearbox-result', id: msg.id, result, elapsedMs: performance.now() - started });
+    } catch (e) {
+      self.postMessage({ type: 'error', id: msg.id, message: errorText(e) });
+    }
+    return;
+  }
+  if (msg.type === 'analyse') {
+    const started = performance.now();
+    try {
+      const result = wasm_bindgen.analyseScenario(
+        msg.json, msg.periods, msg.samplesPerPeriod, msg.mapSamplesPerPeriod, msg.spectrumSamplesPerPeriod,
+        (done, total) => {
+          self.postMessage({ type: 'progress', id: msg.id, done, total });
+          return true;
+        },
+      );
+      const transfer = SERIES_ARRAYS.map((k) => result.series[k].buffer)
+        .concat(MAPS_ARRAYS.map((k) => result.maps[k].buffer))
+        .concat(['displacement', 'velocity'].flatMap((s) => [result.spectra[s].frequencyHz.buffer, result.spectra[s].amplitude.buffer]));
+      self.postMessage({ type: 'analysis', id: msg.id, result, elapsedMs: performance.now() - started }, transfer);
+    } catch (e) {
+      self.postMessage({ type: 'error', id: msg.id, message: errorText(e) });
+    }
+    return;
+  }
+  if (msg.type === 'sweep-points' || msg.type === 'map-cells') {
+    try {
+      if (msg.type === 'sweep-points') {
+        self.postMessage({ type: 'points', id: msg.id, points: wasm_bindgen.sweepPoints(msg.json, msg.start, msg.count) });
+      } else {
+        self.postMessage({ type: 'cells', id: msg.id, cells: wasm_bindgen.mapCells(msg.json, msg.start, msg.count) });
+      }
+    } catch (e) {
+      self.postMessage({ type: 'error', id: msg.id, message: errorText(e) });
+    }
+    return;
+  }
+  if (msg.type === 'sweep-continuation') {
+    try {
+      wasm_bindgen.sweepContinuation(msg.json, (done, total, point, direction) => {
+        self.postMessage({ type: 'point', id: msg.id, point, direction, done, total });
+        return true;
+      });
+      self.postMessage({ type: 'branch-done', id: msg.id });
     } catch (e) {
       self.postMessage({ type: 'error', id: msg.id, message: errorText(e) });
     }

@@ -185,10 +185,15 @@ pub(crate) fn colour_bar<DB: DrawingBackend>(
 
 /// Short number text: 3 significant digits, exponent form for very small or large values.
 pub(crate) fn short(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return format!("{v}");
-    }
     let a = v.abs();
+    // Axis ticks at zero come out as rounding noise (6.9e-18): show them as 0.
+    if a < 1e-12 || !v.is_finite() {
+        return if v.is_finite() {
+            "0".into()
+        } else {
+            format!("{v}")
+        };
+    }
     if !(1e-3..1e5).contains(&a) {
         format!("{v:.2e}")
     } else {

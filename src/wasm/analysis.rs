@@ -211,7 +211,6 @@ fn maps_object(s: &Scenario, m: &Maps) -> Result<JsValue, JsError> {
     Ok(obj.into())
 }
 
-
 fn maps_from(obj: &JsValue) -> Result<(Maps, f64, f64), ChartError> {
     if !obj.is_object() {
         return Err(ChartError::Data(
