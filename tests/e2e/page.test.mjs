@@ -11,7 +11,10 @@
 // and draws its chart, re-runs to other totals after a backlash edit, reports an invalid cell next
 // to it and refuses to run, and opens a clicked idler (table or chart) in the single-pair panel,
 // where it runs to the intensity the gearbox reported; no console errors; no requests outside the
-// page's own files.
+// page's own files. The analysis tabs: the single-pair run also draws the phase map, Poincaré map and
+// spectrum (12.5 Hz first) with the motion summary; a short sweep-backlash sweep runs on the worker
+// pool (cold, then continuation both ways), draws, and exports CSV with units and JSON; Cancel
+// stops a 400-value sweep; a 6 × 5 regime map runs and draws in every metric and exports CSV.
 import { test, before, after, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync } from 'node:fs';
@@ -168,7 +171,24 @@ for (const target of targets) {
         const stats = await canvasStats(page);
         assert.ok(stats.drawn > stats.total / 50, `chart drawn: ${stats.drawn} of ${stats.total} pixels`);
         assert.ok(stats.colours > 10, `several colours: ${stats.colours}`);
+        // Analysis of the same run: phase map, Poincaré map, spectrum with its peaks, motion type.
+        for (const id of ['phase-chart', 'poincare-chart', 'spectrum-chart']) {
+          const s = await canvasStats(page, id);
+          assert.ok(s.drawn > s.total / 50 && s.colours > 10, `${id} drawn: ${JSON.stringify(s)}`);
+        }
+        assert.equal(await text(page, '#mo-class'), 'periodic, sticking (superstable)');
+        assert.equal(await text(page, '#mo-period'), 'n = 1');
+        assert.match(await text(page, '#mo-flanks'), /^\d+\.\d\d \/ \d+\.\d\d$/);
+        assert.equal(await text(page, '#mo-lyap'), 'superstable (−∞)');
+        const firstPeak = await page.locator('#peaks tr:first-child td:nth-child(2)').textContent();
+        assert.equal(firstPeak, '12.500', 'the dominant line is the 12.5 Hz excitation');
+        assert.equal(await page.locator('#peaks tr').count(), 8);
+        await page.selectOption('#spectrum-signal', 'velocity');
+        assert.equal(await text(page, '#peaks-unit'), 'mm/s');
+        await page.selectOption('#phase-coords', 'idler');
+        assert.ok((await canvasStats(page, 'phase-chart')).drawn > 0);
         await page.screenshot({ path: path.join(shots, `${target.name}-run.png`), fullPage: true });
+        await page.locator('#spectrum-chart').screenshot({ path: path.join(shots, `${target.name}-spectrum.png`) });
         await page.locator('#chart').screenshot({ path: path.join(shots, `${target.name}-chart.png`) });
         if (target.name === 'served') {
           assert.ok(requests.some((u) => u.endsWith('/worker.js')), 'worker loaded from the server');
@@ -379,6 +399,117 @@ for (const target of targets) {
         await page.selectOption('#preset', 'table1');
         assert.equal(await page.locator('#backlash').inputValue(), '0.3');
         assert.equal(await page.locator('#preset option').count(), 1);
+        check();
+      } finally {
+        await context.close();
+      }
+    });
+
+    test('bifurcation: a short preset-derived sweep runs on workers, draws points, and exports CSV', async () => {
+      const { context, page, check } = await open(target);
+      try {
+        await page.click('#tab-bif');
+        await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.', null, { timeout: 20_000 });
+        assert.equal(await page.locator('#bif-preset').inputValue(), 'sweep-backlash');
+        assert.match(await text(page, '#bif-notes'), /Figs\. 4-5/);
+        assert.equal(await page.locator('#bif-parameter').inputValue(), 'backlash');
+        assert.equal(await page.locator('#bif-from').inputValue(), '0.01', 'from in mm');
+        assert.equal(await page.locator('#bif-to').inputValue(), '0.4');
+        // An invalid step count is named and refuses Run.
+        await page.fill('#bif-steps', '20000');
+        assert.match(await text(page, '#bif-range-error'), /^Values must be a whole number from 1 to 10000/);
+        assert.ok(await page.locator('#bif-run').isDisabled());
+        await page.fill('#bif-steps', '24');
+        await page.fill('#bif-transient', '30');
+        await page.fill('#bif-record', '20');
+        assert.equal((await canvasStats(page, 'bif-chart')).drawn, 0, 'blank before the run');
+        await page.click('#bif-run');
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status').textContent), null, { timeout: 60_000 });
+        assert.match(await text(page, '#bif-status'), /24 values on \d+ workers?/);
+        assert.equal(await page.locator('#bif-progress').evaluate((p) => p.value), 1);
+        let s = await canvasStats(page, 'bif-chart');
+        assert.ok(s.drawn > s.total / 50 && s.colours > 10, `diagram drawn: ${JSON.stringify(s)}`);
+        assert.match(await text(page, '#bif-summary'), /Motion per value/);
+        await page.screenshot({ path: path.join(shots, `${target.name}-bifurcation.png`), fullPage: true });
+
+        const [download] = await Promise.all([page.waitForEvent('download'), page.click('#bif-csv')]);
+        assert.match(download.suggestedFilename(), /^bifurcation-pair_backlash\.csv$/);
+        const csv = await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8'));
+        const [header, ...rows] = csv.trim().split('\n');
+        assert.ok(header.includes('backlash j (mm)') && header.includes('impact intensity I (N·s)') && header.includes('displacement at impact X (mm)'), header);
+        assert.ok(rows.length > 24, `one row per impact: ${rows.length}`);
+        const [json] = await Promise.all([page.waitForEvent('download'), page.click('#bif-json')]);
+        assert.match(json.suggestedFilename(), /\.json$/);
+
+        // Continuation both ways, coloured by motion class.
+        await page.selectOption('#bif-start', 'continuation');
+        await page.selectOption('#bif-direction', 'both');
+        await page.selectOption('#bif-colouring', 'motion');
+        await page.fill('#bif-steps', '12');
+        await page.click('#bif-run');
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status').textContent), null, { timeout: 60_000 });
+        assert.match(await text(page, '#bif-status'), /24 values on 2 workers/);
+        s = await canvasStats(page, 'bif-chart');
+        assert.ok(s.drawn > s.total / 50, 'continuation diagram drawn');
+        await page.locator('#bif-chart').screenshot({ path: path.join(shots, `${target.name}-bifurcation-chart.png`) });
+        check();
+      } finally {
+        await context.close();
+      }
+    });
+
+    test('bifurcation: Cancel stops a long sweep, keeps its points, and a new run works', async () => {
+      const { context, page, check } = await open(target);
+      try {
+        await page.click('#tab-bif');
+        await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.', null, { timeout: 20_000 });
+        await page.fill('#bif-steps', '400');
+        await page.fill('#bif-transient', '2000');
+        await page.click('#bif-run');
+        await page.waitForFunction(() => /^Running/.test(document.getElementById('bif-status').textContent));
+        assert.ok(await page.locator('#bif-cancel').isEnabled());
+        await page.waitForTimeout(800);
+        await page.click('#bif-cancel');
+        await page.waitForFunction(() => /^Cancelled/.test(document.getElementById('bif-status').textContent), null, { timeout: 5_000 });
+        const done = Number(/after (\d+) of 400/.exec(await text(page, '#bif-status'))[1]);
+        assert.ok(done < 400, `stopped early: ${done}`);
+        await page.waitForTimeout(500);
+        assert.match(await text(page, '#bif-status'), /^Cancelled/, 'nothing arrives after cancel');
+        assert.ok(await page.locator('#bif-run').isEnabled());
+        await page.fill('#bif-steps', '6');
+        await page.fill('#bif-transient', '20');
+        await page.click('#bif-run');
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status').textContent), null, { timeout: 60_000 });
+        check();
+      } finally {
+        await context.close();
+      }
+    });
+
+    test('regime map: a small grid runs on workers and draws cells and the threshold', async () => {
+      const { context, page, check } = await open(target);
+      try {
+        await page.click('#tab-map');
+        await page.waitForFunction(() => document.getElementById('map-status').textContent === 'Ready.', null, { timeout: 20_000 });
+        assert.equal(await page.locator('#map-x-parameter').inputValue(), 'drag_force');
+        await page.fill('#map-x-steps', '6');
+        await page.fill('#map-y-steps', '5');
+        await page.fill('#map-transient', '30');
+        await page.fill('#map-record', '10');
+        await page.click('#map-run');
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('map-status').textContent), null, { timeout: 60_000 });
+        assert.match(await text(page, '#map-status'), /30 cells/);
+        for (const metric of ['impacts', 'period', 'lyapunov', 'intensity']) {
+          await page.selectOption('#map-metric', metric);
+          const s = await canvasStats(page, 'map-chart');
+          assert.ok(s.drawn > s.total / 5 && s.colours > 10, `${metric}: ${JSON.stringify(s)}`);
+        }
+        await page.screenshot({ path: path.join(shots, `${target.name}-regime-map.png`), fullPage: true });
+        const [download] = await Promise.all([page.waitForEvent('download'), page.click('#map-csv')]);
+        const csv = await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8'));
+        const lines = csv.trim().split('\n');
+        assert.ok(lines[0].startsWith('x: drag force F (N),y: amplitude H of harmonic 1 (rad/s)'), lines[0]);
+        assert.equal(lines.length, 31);
         check();
       } finally {
         await context.close();
