@@ -21,6 +21,17 @@ pub const MAX_PERIODS: u64 = 10_000_000;
 /// Default chatter speed as a fraction of the driver's pitch-line speed scale `R_d Σ H_k`.
 pub const DEFAULT_CHATTER_FRACTION: f64 = 1e-3;
 
+impl RunFile {
+    /// Lays the settings given in `over` on top of these (a document's `run` overrides).
+    pub fn overlay(&mut self, over: &RunFile) {
+        self.transient_periods = over.transient_periods.or(self.transient_periods);
+        self.record_periods = over.record_periods.or(self.record_periods);
+        self.chatter_speed = over.chatter_speed.or(self.chatter_speed);
+        self.initial = over.initial.or(self.initial);
+        self.max_events = over.max_events.or(self.max_events);
+    }
+}
+
 /// The `pair` object as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields)]

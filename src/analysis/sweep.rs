@@ -269,12 +269,7 @@ fn resolve_base(base: &BaseScenario, run: Option<&RunFile>) -> Result<Scenario, 
         }
     };
     if let Some(r) = run {
-        let o = &mut file.run;
-        o.transient_periods = r.transient_periods.or(o.transient_periods);
-        o.record_periods = r.record_periods.or(o.record_periods);
-        o.chatter_speed = r.chatter_speed.or(o.chatter_speed);
-        o.initial = r.initial.or(o.initial);
-        o.max_events = r.max_events.or(o.max_events);
+        file.run.overlay(r);
     }
     file.validate()
 }

@@ -303,11 +303,7 @@ impl OptimizeFile {
             }
         };
         if let Some(r) = &self.run {
-            let o = &mut gfile.run;
-            o.transient_periods = r.transient_periods.or(o.transient_periods);
-            o.record_periods = r.record_periods.or(o.record_periods);
-            o.chatter_speed = r.chatter_speed.or(o.chatter_speed);
-            o.max_events = r.max_events.or(o.max_events);
+            gfile.run.overlay(r);
         }
         let base = gfile.validate()?;
         if self.variables.is_empty() {
