@@ -198,7 +198,13 @@ impl Flight<'_> {
             let (sh, ch) = (0.5 * delta).sin_cos();
             let one_minus_cos = 2.0 * sh * sh;
             let sin_d = 2.0 * sh * ch;
-            d += h.disp * (c0 * one_minus_cos - s0 * delta_minus_sin(delta));
+            // δ − sin δ: the series below |δ| = 1, else δ − 2 sin(δ/2) cos(δ/2) (no second sin).
+            let dms = if delta.abs() < 1.0 {
+                delta_minus_sin(delta)
+            } else {
+                delta - sin_d
+            };
+            d += h.disp * (c0 * one_minus_cos - s0 * dms);
             dv += h.vel * (c0 * sin_d - s0 * one_minus_cos);
         }
         let a = self.drive.drag_acc;
