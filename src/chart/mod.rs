@@ -12,6 +12,7 @@
 
 pub mod bifurcation;
 pub mod gearbox;
+pub mod optim;
 pub mod phase;
 pub mod regime;
 pub mod spectrum;
@@ -24,6 +25,12 @@ pub use bifurcation::{
 #[cfg(not(target_arch = "wasm32"))]
 pub use gearbox::gearbox_totals_svg;
 pub use gearbox::{draw_gearbox_totals, BarRegion, GearboxTotals};
+#[cfg(not(target_arch = "wasm32"))]
+pub use optim::{convergence_svg, design_totals_svg, kriging_fit_svg};
+pub use optim::{
+    draw_convergence, draw_design_totals, draw_kriging_fit, ConvergenceData, DesignTotals,
+    KrigingFit,
+};
 pub use phase::{draw_phase_map, draw_poincare_map, PhaseCoords};
 pub use regime::{draw_regime_map, Metric, RegimeData};
 pub use spectrum::draw_spectrum;

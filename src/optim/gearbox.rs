@@ -540,86 +540,116 @@ pub struct OptimizationResult {
     pub runs: Vec<AlgorithmRun>,
 }
 
-/// Runs every algorithm of `opt` with its budget; `progress(algorithm index, evaluations)`
-/// after every true evaluation (false cancels).
-pub fn run_optimization(
-    opt: &Optimization,
-    progress: &mut dyn FnMut(usize, usize) -> bool,
-) -> Result<OptimizationResult, Error> {
-    let violation = |x: &[f64]| -> f64 {
-        opt.constraints
-            .iter()
-            .map(|(c, b)| (c.iter().zip(x).map(|(c, x)| c * x).sum::<f64>() - b).max(0.0))
-            .sum()
-    };
+/// The constraint violation `Σ max(0, G_k(x))` of design `x`.
+fn violation_of(opt: &Optimization, x: &[f64]) -> f64 {
+    opt.constraints
+        .iter()
+        .map(|(c, b)| (c.iter().zip(x).map(|(c, x)| c * x).sum::<f64>() - b).max(0.0))
+        .sum()
+}
+
+/// The initial design: the base gearbox's own values of the variables, with its totals.
+pub fn initial_design(opt: &Optimization) -> Result<Design, Error> {
     let x0: Vec<f64> = opt.variables.iter().map(|p| p.get(&opt.base)).collect();
-    let initial = Design::of(x0.clone(), &evaluate(&opt.base)?, violation(&x0));
+    let v = violation_of(opt, &x0);
+    Ok(Design::of(x0, &evaluate(&opt.base)?, v))
+}
+
+/// Runs algorithm `index` of `opt.algorithms` (0-based) alone, with the budget;
+/// `progress(evaluations)` after every true evaluation (false cancels). The same run as the
+/// one [`run_optimization`] makes for that index.
+pub fn run_algorithm(
+    opt: &Optimization,
+    index: usize,
+    progress: &mut dyn FnMut(usize) -> bool,
+) -> Result<AlgorithmRun, Error> {
+    let alg = *opt
+        .algorithms
+        .get(index)
+        .ok_or_else(|| ParamError::OutOfRange {
+            field: "algorithm".into(),
+            value: index as f64,
+            allowed: format!(
+                "an index from 0 to {} of the document's algorithms",
+                opt.algorithms.len().saturating_sub(1)
+            ),
+        })?;
     let d = opt.variables.len();
     let stop = Stopping {
         max_evaluations: opt.budget,
         max_iterations: opt.budget,
         ..Stopping::default()
     };
+    let problem = GearboxDesign::new(opt, progress);
+    let seed = opt.seed;
+    let (best, evaluations, termination, history, steps, init) = match alg {
+        Algorithm::De => {
+            let r = DifferentialEvolution::new()
+                .population((4 * d).clamp(8, 20).min(opt.budget / 4).max(4))
+                .stopping(stop)
+                .seed(seed)
+                .minimize(&problem)?;
+            (r.best, r.evaluations, r.termination, r.history, None, None)
+        }
+        Algorithm::Sa => {
+            let r = SimulatedAnnealing::new()
+                .stopping(stop)
+                .seed(seed)
+                .minimize(&problem)?;
+            (r.best, r.evaluations, r.termination, r.history, None, None)
+        }
+        Algorithm::Ga => {
+            let r = GeneticAlgorithm::new()
+                .population((4 * d).clamp(8, 20).min(opt.budget / 4).max(4))
+                .stopping(stop)
+                .seed(seed)
+                .minimize(&problem)?;
+            (r.best, r.evaluations, r.termination, r.history, None, None)
+        }
+        Algorithm::Sbo => {
+            let (n0, infill, tol) = opt.sbo;
+            let n0 = n0.unwrap_or((10 * d).max(d + 3).min(opt.budget / 2));
+            let r = SurrogateOptimizer::new()
+                .initial_points(Some(n0))
+                .max_evaluations(opt.budget)
+                .infill(infill)
+                .tolerance(Tolerance::Absolute(tol))
+                .seed(seed)
+                .minimize(&problem)?;
+            (
+                r.best,
+                r.evaluations,
+                r.termination,
+                r.history,
+                Some(r.steps),
+                Some(r.initial),
+            )
+        }
+    };
+    let g = problem.gearbox_at(&best.x);
+    let best = Design::of(best.x.clone(), &evaluate(&g)?, best.violation);
+    Ok(AlgorithmRun {
+        algorithm: alg,
+        best,
+        evaluations,
+        termination,
+        history,
+        sbo_steps: steps,
+        sbo_initial: init,
+    })
+}
+
+/// Runs every algorithm of `opt` with its budget; `progress(algorithm index, evaluations)`
+/// after every true evaluation (false cancels).
+pub fn run_optimization(
+    opt: &Optimization,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<OptimizationResult, Error> {
+    let initial = initial_design(opt)?;
     let mut runs = Vec::new();
-    for (a, &alg) in opt.algorithms.iter().enumerate() {
+    for a in 0..opt.algorithms.len() {
         let mut tick = |n: usize| progress(a, n);
-        let problem = GearboxDesign::new(opt, &mut tick);
-        let seed = opt.seed;
-        let (best, evaluations, termination, history, steps, init) = match alg {
-            Algorithm::De => {
-                let r = DifferentialEvolution::new()
-                    .population((4 * d).clamp(8, 20).min(opt.budget / 4).max(4))
-                    .stopping(stop.clone())
-                    .seed(seed)
-                    .minimize(&problem)?;
-                (r.best, r.evaluations, r.termination, r.history, None, None)
-            }
-            Algorithm::Sa => {
-                let r = SimulatedAnnealing::new()
-                    .stopping(stop.clone())
-                    .seed(seed)
-                    .minimize(&problem)?;
-                (r.best, r.evaluations, r.termination, r.history, None, None)
-            }
-            Algorithm::Ga => {
-                let r = GeneticAlgorithm::new()
-                    .population((4 * d).clamp(8, 20).min(opt.budget / 4).max(4))
-                    .stopping(stop.clone())
-                    .seed(seed)
-                    .minimize(&problem)?;
-                (r.best, r.evaluations, r.termination, r.history, None, None)
-            }
-            Algorithm::Sbo => {
-                let (n0, infill, tol) = opt.sbo;
-                let n0 = n0.unwrap_or((10 * d).max(d + 3).min(opt.budget / 2));
-                let r = SurrogateOptimizer::new()
-                    .initial_points(Some(n0))
-                    .max_evaluations(opt.budget)
-                    .infill(infill)
-                    .tolerance(Tolerance::Absolute(tol))
-                    .seed(seed)
-                    .minimize(&problem)?;
-                (
-                    r.best,
-                    r.evaluations,
-                    r.termination,
-                    r.history,
-                    Some(r.steps),
-                    Some(r.initial),
-                )
-            }
-        };
-        let g = problem.gearbox_at(&best.x);
-        let best = Design::of(best.x.clone(), &evaluate(&g)?, best.violation);
-        runs.push(AlgorithmRun {
-            algorithm: alg,
-            best,
-            evaluations,
-            termination,
-            history,
-            sbo_steps: steps,
-            sbo_initial: init,
-        });
+        runs.push(run_algorithm(opt, a, &mut tick)?);
     }
     Ok(OptimizationResult {
         variables: opt.variables.iter().map(|p| p.path()).collect(),

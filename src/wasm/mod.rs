@@ -19,10 +19,13 @@
 //! `gearboxIdlerScenario`, `drawGearboxTotals`; for analysis `spectrum`, `maps`, `motionType`,
 //! `analyseScenario`, `validateSweep`, `sweepPresetNames`, `sweepPreset`, `sweepPoints`,
 //! `sweepContinuation`, `validateMap`, `mapCells`, `thresholdRatio`, `drawPhaseMap`,
-//! `drawPoincareMap`, `drawSpectrum`, `drawBifurcation`, `drawRegimeMap`.
+//! `drawPoincareMap`, `drawSpectrum`, `drawBifurcation`, `drawRegimeMap`; for optimisation
+//! `optimizePresetNames`, `optimizePreset`, `validateOptimization`, `initialDesign`,
+//! `optimizeAlgorithm`, `drawOptimizationConvergence`, `drawKrigingFit`, `drawDesignTotals`.
 
 mod analysis;
 mod gearbox;
+mod optim;
 mod series;
 
 pub use analysis::{
@@ -30,6 +33,12 @@ pub use analysis::{
     draw_regime_map_js, draw_spectrum_js, map_cells, maps, motion_type, spectrum,
     sweep_continuation, sweep_points, sweep_preset, sweep_preset_names, threshold_ratio_js,
     validate_map, validate_sweep,
+};
+
+pub use optim::{
+    draw_convergence_js, draw_design_totals_js, draw_kriging_fit_js, initial_design_js,
+    optimize_algorithm, optimize_preset, optimize_preset_names, parse_optimization,
+    validate_optimization,
 };
 
 pub use gearbox::{

@@ -1,0 +1,629 @@
+//! The optimisation charts (paper section 4.2, Fig. 17):
+//!
+//! - [`draw_convergence`]: best worst-case noise `Y_r` (dB) found so far against true
+//!   evaluations, one colour per algorithm (DE, SA, GA, surrogate loop) with a legend, and the
+//!   initial design's level as a dashed reference line;
+//! - [`draw_kriging_fit`]: at each infill step of the surrogate loop, the Kriging prediction
+//!   (±2σ) against the true `Y_r` (dB), with the line y = x and the leave-one-out RMSE;
+//! - [`draw_design_totals`]: per working speed, the total level of the initial design beside the
+//!   best design's (grouped bars, dB), the worst case of each marked.
+//!
+//! The data deserialise from what the JS API returns (`optimizeAlgorithm`'s runs, `initialDesign`),
+//! so the page hands its results straight to the charts; extra fields are ignored.
+
+use super::style::{self, backend, label, GRID_BOLD, GRID_LIGHT, INK};
+use super::ChartError;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use serde::Deserialize;
+
+/// One point of a convergence history as the chart needs it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct ConvergencePoint {
+    /// True evaluations so far.
+    pub evaluations: f64,
+    /// Best Y_r so far, dB (`null` / non-finite: nothing found yet; skipped).
+    pub best_f: Option<f64>,
+}
+
+/// A convergence history (`{ points }`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct ConvergenceHistory {
+    /// The points, in order.
+    pub points: Vec<ConvergencePoint>,
+}
+
+/// One algorithm's run as the convergence chart needs it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct ConvergenceRun {
+    /// `de`, `sa`, `ga` or `sbo` (any other text is drawn under its own name).
+    pub algorithm: String,
+    /// Its history.
+    pub history: ConvergenceHistory,
+}
+
+/// The convergence chart's data.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct ConvergenceData {
+    /// The initial design's Y_r, dB (the reference line), if known.
+    #[serde(default)]
+    pub initial_db: Option<f64>,
+    /// The runs, each drawn in its algorithm's colour.
+    pub runs: Vec<ConvergenceRun>,
+}
+
+/// One infill step of the surrogate loop as the fit chart needs it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct FitStep {
+    /// Predicted mean, dB.
+    pub predicted: f64,
+    /// Predicted standard deviation, dB.
+    #[serde(default)]
+    pub predicted_std: Option<f64>,
+    /// True Y_r, dB.
+    pub true_value: f64,
+    /// Leave-one-out RMSE of the model that made the prediction, dB.
+    #[serde(default)]
+    pub loo_rmse: Option<f64>,
+}
+
+/// The Kriging fit chart's data: the surrogate run's `sbo_steps`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct KrigingFit {
+    /// The infill steps, in order.
+    pub steps: Vec<FitStep>,
+}
+
+/// The before/after chart's data: per-speed totals (dB) of two designs.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct DesignTotals {
+    /// Totals of the initial design, per working speed, dB.
+    pub initial: Vec<f64>,
+    /// Totals of the best design, per working speed, dB.
+    pub best: Vec<f64>,
+    /// What the best design is (`best: DE`, ...), for the legend.
+    #[serde(default)]
+    pub label: Option<String>,
+}
+
+/// The colour and display name of an algorithm.
+pub fn algorithm_style(algorithm: &str) -> (RGBColor, String) {
+    match algorithm {
+        "de" => (RGBColor(31, 119, 180), "DE".into()),
+        "sa" => (RGBColor(230, 120, 20), "SA".into()),
+        "ga" => (RGBColor(44, 160, 44), "GA".into()),
+        "sbo" => (RGBColor(200, 30, 60), "Kriging loop".into()),
+        other => (RGBColor(120, 80, 160), other.to_string()),
+    }
+}
+
+fn finite(v: f64, what: &str) -> Result<f64, ChartError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(ChartError::Data(format!("{what} must be finite")))
+    }
+}
+
+fn fmt(v: &f64) -> String {
+    style::short(*v)
+}
+
+/// Draws the convergence chart (Fig. 17): best Y_r (dB) against true evaluations.
+pub fn draw_convergence<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &ConvergenceData,
+) -> Result<(), ChartError> {
+    style::check_size(area.dim_in_pixel(), (360, 240))?;
+    if data.runs.is_empty() {
+        return Err(ChartError::Data("at least one run is needed".into()));
+    }
+    let mut series = Vec::new();
+    for (r, run) in data.runs.iter().enumerate() {
+        let mut pts = Vec::new();
+        for (k, p) in run.history.points.iter().enumerate() {
+            finite(
+                p.evaluations,
+                &format!("runs[{r}].history.points[{k}].evaluations"),
+            )?;
+            if let Some(f) = p.best_f.filter(|f| f.is_finite()) {
+                pts.push((p.evaluations, f));
+            }
+        }
+        series.push(pts);
+    }
+    if let Some(v) = data.initial_db {
+        finite(v, "initial_db")?;
+    }
+    let x_max = series.iter().flatten().map(|p| p.0).fold(1.0, f64::max);
+    let (y0, y1) = style::padded(
+        series.iter().flatten().map(|p| p.1).chain(data.initial_db),
+        0.08,
+    );
+    area.fill(&WHITE).map_err(backend)?;
+    let (w, _) = area.dim_in_pixel();
+    let legend_w = 170.min(w as i32 / 3);
+    let (plot, side) = area.split_horizontally(w as i32 - legend_w);
+    let mut chart = ChartBuilder::on(&plot)
+        .caption(
+            "Convergence: best worst-case noise Y_r against true evaluations",
+            ("sans-serif", 17),
+        )
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(64)
+        .build_cartesian_2d(0.0..x_max * 1.02, y0..y1)
+        .map_err(backend)?;
+    chart
+        .configure_mesh()
+        .x_desc("true evaluations of Y_r")
+        .y_desc("best Y_r (dB)")
+        .x_labels(10)
+        .y_labels(8)
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&fmt)
+        .axis_desc_style(("sans-serif", 15))
+        .label_style(("sans-serif", 13))
+        .light_line_style(GRID_LIGHT)
+        .bold_line_style(GRID_BOLD)
+        .draw()
+        .map_err(backend)?;
+    if let Some(v) = data.initial_db {
+        let grey = RGBColor(110, 110, 110);
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(0.0, v), (x_max * 1.02, v)],
+                6,
+                4,
+                grey.stroke_width(2),
+            ))
+            .map_err(backend)?;
+    }
+    for (run, pts) in data.runs.iter().zip(&series) {
+        let (colour, _) = algorithm_style(&run.algorithm);
+        // A staircase: the best so far holds until the next improvement.
+        let mut stairs = Vec::new();
+        for (k, &(x, y)) in pts.iter().enumerate() {
+            if k > 0 {
+                stairs.push((x, pts[k - 1].1));
+            }
+            stairs.push((x, y));
+        }
+        chart
+            .draw_series(LineSeries::new(stairs, colour.stroke_width(3)))
+            .map_err(backend)?;
+        if let Some(&last) = pts.last() {
+            chart
+                .draw_series([Circle::new(last, 5, colour.filled())])
+                .map_err(backend)?;
+        }
+    }
+    // Legend column.
+    let mut y = 60;
+    label(&side, "Algorithms", (6, y), 14, INK)?;
+    y += 22;
+    for (run, pts) in data.runs.iter().zip(&series) {
+        let (colour, name) = algorithm_style(&run.algorithm);
+        side.draw(&Rectangle::new([(6, y - 2), (30, y + 3)], colour.filled()))
+            .map_err(backend)?;
+        let last = pts
+            .last()
+            .map_or_else(|| "–".to_string(), |p| format!("{:.2} dB", p.1));
+        label(&side, &format!("{name}: {last}"), (36, y), 13, INK)?;
+        y += 20;
+    }
+    if let Some(v) = data.initial_db {
+        y += 6;
+        side.draw(&PathElement::new(
+            vec![(6, y), (30, y)],
+            RGBColor(110, 110, 110).stroke_width(2),
+        ))
+        .map_err(backend)?;
+        label(&side, &format!("initial: {v:.2} dB"), (36, y), 13, INK)?;
+    }
+    Ok(())
+}
+
+/// Draws the Kriging fit chart: predicted against true Y_r (dB) at each infill step.
+pub fn draw_kriging_fit<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &KrigingFit,
+) -> Result<(), ChartError> {
+    style::check_size(area.dim_in_pixel(), (300, 240))?;
+    if data.steps.is_empty() {
+        return Err(ChartError::Data(
+            "at least one infill step is needed".into(),
+        ));
+    }
+    for (k, s) in data.steps.iter().enumerate() {
+        finite(s.predicted, &format!("steps[{k}].predicted"))?;
+        finite(s.true_value, &format!("steps[{k}].true_value"))?;
+    }
+    let std = |s: &FitStep| s.predicted_std.filter(|v| v.is_finite()).unwrap_or(0.0);
+    let (lo, hi) = style::padded(
+        data.steps.iter().flat_map(|s| {
+            [
+                s.true_value,
+                s.predicted - 2.0 * std(s),
+                s.predicted + 2.0 * std(s),
+            ]
+        }),
+        0.08,
+    );
+    area.fill(&WHITE).map_err(backend)?;
+    let mut chart = ChartBuilder::on(area)
+        .caption(
+            "Kriging fit: predicted against true Y_r at each infill step",
+            ("sans-serif", 17),
+        )
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(64)
+        .build_cartesian_2d(lo..hi, lo..hi)
+        .map_err(backend)?;
+    chart
+        .configure_mesh()
+        .x_desc("true Y_r (dB)")
+        .y_desc("Kriging prediction (dB)")
+        .x_labels(8)
+        .y_labels(8)
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&fmt)
+        .axis_desc_style(("sans-serif", 15))
+        .label_style(("sans-serif", 13))
+        .light_line_style(GRID_LIGHT)
+        .bold_line_style(GRID_BOLD)
+        .draw()
+        .map_err(backend)?;
+    chart
+        .draw_series(DashedLineSeries::new(
+            [(lo, lo), (hi, hi)],
+            6,
+            4,
+            RGBColor(110, 110, 110).stroke_width(2),
+        ))
+        .map_err(backend)?;
+    let n = data.steps.len();
+    for (k, s) in data.steps.iter().enumerate() {
+        let colour = style::sequential(if n > 1 {
+            k as f64 / (n - 1) as f64 * 0.85
+        } else {
+            0.0
+        });
+        let e = 2.0 * std(s);
+        if e > 0.0 {
+            chart
+                .draw_series([PathElement::new(
+                    vec![
+                        (s.true_value, s.predicted - e),
+                        (s.true_value, s.predicted + e),
+                    ],
+                    colour.mix(0.6).stroke_width(1),
+                )])
+                .map_err(backend)?;
+        }
+        chart
+            .draw_series([Circle::new((s.true_value, s.predicted), 5, colour.filled())])
+            .map_err(backend)?;
+    }
+    let base = area.get_base_pixel();
+    let (lx, ly) = chart.backend_coord(&(lo, hi));
+    let (lx, ly) = (lx - base.0 + 10, ly - base.1 + 12);
+    label(
+        area,
+        "dashed: y = x; bars: ±2σ of the prediction",
+        (lx, ly),
+        12,
+        INK,
+    )?;
+    label(
+        area,
+        "colour: step (dark first, yellow last)",
+        (lx, ly + 16),
+        12,
+        INK,
+    )?;
+    let rmse = data
+        .steps
+        .iter()
+        .rev()
+        .find_map(|s| s.loo_rmse.filter(|v| v.is_finite()));
+    let err = (data
+        .steps
+        .iter()
+        .map(|s| (s.predicted - s.true_value).powi(2))
+        .sum::<f64>()
+        / n as f64)
+        .sqrt();
+    label(
+        area,
+        &format!(
+            "{n} steps; RMS(prediction − truth) {err:.3} dB{}",
+            rmse.map_or(String::new(), |r| format!("; last LOO RMSE {r:.3} dB"))
+        ),
+        (lx, ly + 32),
+        12,
+        INK,
+    )?;
+    Ok(())
+}
+
+/// Draws the before/after chart: per-speed totals of the initial and the best design (dB).
+pub fn draw_design_totals<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &DesignTotals,
+) -> Result<(), ChartError> {
+    style::check_size(area.dim_in_pixel(), (300, 220))?;
+    let n = data.initial.len();
+    if n == 0 || data.best.len() != n {
+        return Err(ChartError::Data(
+            "initial and best must give the same number (at least 1) of speeds".into(),
+        ));
+    }
+    for (k, (a, b)) in data.initial.iter().zip(&data.best).enumerate() {
+        finite(*a, &format!("initial[{k}]"))?;
+        finite(*b, &format!("best[{k}]"))?;
+    }
+    let all = data.initial.iter().chain(&data.best).copied();
+    let lo = all.clone().fold(f64::INFINITY, f64::min);
+    let hi = all.fold(f64::NEG_INFINITY, f64::max);
+    let floor = ((lo - 3.0) / 5.0).floor() * 5.0;
+    let top = hi + 0.12 * (hi - floor).max(1.0);
+    let before = RGBColor(140, 150, 165);
+    let after = RGBColor(30, 140, 90);
+    area.fill(&WHITE).map_err(backend)?;
+    let mut chart = ChartBuilder::on(area)
+        .caption(
+            "Total level per working speed: initial against best design",
+            ("sans-serif", 17),
+        )
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(64)
+        .build_cartesian_2d(0.0..n as f64, floor..top)
+        .map_err(backend)?;
+    let speed_label = |v: &f64| {
+        let k = v - 0.5;
+        if (k - k.round()).abs() < 1e-6 && k >= 0.0 {
+            format!("speed {}", k.round() as usize + 1)
+        } else {
+            String::new()
+        }
+    };
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .x_desc("working speed")
+        .y_desc("total l_psum (dB)")
+        .x_labels(2 * n + 1)
+        .x_label_formatter(&speed_label)
+        .y_labels(8)
+        .y_label_formatter(&fmt)
+        .axis_desc_style(("sans-serif", 15))
+        .label_style(("sans-serif", 13))
+        .light_line_style(GRID_LIGHT)
+        .bold_line_style(GRID_BOLD)
+        .draw()
+        .map_err(backend)?;
+    let worst = |v: &[f64]| {
+        v.iter()
+            .enumerate()
+            .fold(
+                (0, f64::NEG_INFINITY),
+                |a, (i, &x)| if x > a.1 { (i, x) } else { a },
+            )
+            .0
+    };
+    let (wi, wb) = (worst(&data.initial), worst(&data.best));
+    let base = area.get_base_pixel();
+    for k in 0..n {
+        let x = k as f64;
+        for (j, (v, colour, is_worst)) in [
+            (data.initial[k], before, k == wi),
+            (data.best[k], after, k == wb),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let x0 = x + 0.14 + 0.37 * j as f64;
+            let x1 = x0 + 0.34;
+            chart
+                .draw_series([Rectangle::new([(x0, floor), (x1, v)], colour.filled())])
+                .map_err(backend)?;
+            if is_worst {
+                chart
+                    .draw_series([Rectangle::new(
+                        [(x0, floor), (x1, v)],
+                        RGBColor(200, 30, 30).stroke_width(3),
+                    )])
+                    .map_err(backend)?;
+            }
+            let (px, py) = chart.backend_coord(&((x0 + x1) / 2.0, v));
+            let style = ("sans-serif", 12)
+                .into_font()
+                .color(&INK)
+                .pos(Pos::new(HPos::Center, VPos::Bottom));
+            area.draw(&Text::new(
+                format!("{v:.1}"),
+                (px - base.0, py - base.1 - 3),
+                style,
+            ))
+            .map_err(backend)?;
+        }
+    }
+    let (lx, ly) = chart.backend_coord(&(0.0, top));
+    let (lx, ly) = (lx - base.0 + 10, ly - base.1 + 12);
+    area.draw(&Rectangle::new(
+        [(lx, ly - 5), (lx + 14, ly + 5)],
+        before.filled(),
+    ))
+    .map_err(backend)?;
+    label(area, "initial design", (lx + 20, ly), 13, INK)?;
+    area.draw(&Rectangle::new(
+        [(lx + 140, ly - 5), (lx + 154, ly + 5)],
+        after.filled(),
+    ))
+    .map_err(backend)?;
+    let best = data.label.as_deref().unwrap_or("best design");
+    label(area, best, (lx + 160, ly), 13, INK)?;
+    label(
+        area,
+        &format!(
+            "red outline: worst speed (Y_r {:.2} → {:.2} dB, {:+.2} dB)",
+            data.initial[wi],
+            data.best[wb],
+            data.best[wb] - data.initial[wi]
+        ),
+        (lx, ly + 18),
+        12,
+        INK,
+    )?;
+    Ok(())
+}
+
+/// Draws one of the charts into an SVG string.
+#[cfg(not(target_arch = "wasm32"))]
+fn svg_of(
+    width: u32,
+    height: u32,
+    draw: impl FnOnce(&DrawingArea<plotters_svg::SVGBackend<'_>, Shift>) -> Result<(), ChartError>,
+) -> Result<String, ChartError> {
+    let mut svg = String::new();
+    {
+        let root =
+            plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        draw(&root)?;
+        root.present().map_err(backend)?;
+    }
+    Ok(svg)
+}
+
+/// The convergence chart as SVG text.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn convergence_svg(data: &ConvergenceData, w: u32, h: u32) -> Result<String, ChartError> {
+    svg_of(w, h, |a| draw_convergence(a, data))
+}
+
+/// The Kriging fit chart as SVG text.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn kriging_fit_svg(data: &KrigingFit, w: u32, h: u32) -> Result<String, ChartError> {
+    svg_of(w, h, |a| draw_kriging_fit(a, data))
+}
+
+/// The before/after totals chart as SVG text.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn design_totals_svg(data: &DesignTotals, w: u32, h: u32) -> Result<String, ChartError> {
+    svg_of(w, h, |a| draw_design_totals(a, data))
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+
+    fn run(alg: &str, values: &[(f64, f64)]) -> ConvergenceRun {
+        ConvergenceRun {
+            algorithm: alg.into(),
+            history: ConvergenceHistory {
+                points: values
+                    .iter()
+                    .map(|&(e, f)| ConvergencePoint {
+                        evaluations: e,
+                        best_f: Some(f),
+                    })
+                    .collect(),
+            },
+        }
+    }
+
+    #[test]
+    fn convergence_svg_has_every_algorithm_axes_and_the_reference() {
+        let data = ConvergenceData {
+            initial_db: Some(80.0),
+            runs: vec![
+                run("de", &[(8.0, 79.0), (16.0, 78.0), (24.0, 77.5)]),
+                run("sa", &[(1.0, 80.0), (10.0, 78.5), (24.0, 78.0)]),
+                run("ga", &[(8.0, 79.5), (24.0, 77.9)]),
+                run("sbo", &[(10.0, 78.2), (11.0, 77.0), (12.0, 76.8)]),
+            ],
+        };
+        let svg = convergence_svg(&data, 900, 420).expect("draws");
+        for text in [
+            "true evaluations of Y_r",
+            "best Y_r (dB)",
+            "DE: 77.50 dB",
+            "SA: 78.00 dB",
+            "GA: 77.90 dB",
+            "Kriging loop: 76.80 dB",
+            "initial: 80.00 dB",
+        ] {
+            assert!(svg.contains(text), "missing {text:?}");
+        }
+        for colour in ["#1F77B4", "#E67814", "#2CA02C", "#C81E3C"] {
+            assert!(svg.contains(colour), "missing colour {colour}");
+        }
+        assert!(convergence_svg(
+            &ConvergenceData {
+                initial_db: None,
+                runs: vec![]
+            },
+            900,
+            420
+        )
+        .is_err());
+        assert!(matches!(
+            convergence_svg(&data, 100, 100),
+            Err(ChartError::Size { .. })
+        ));
+    }
+
+    #[test]
+    fn kriging_fit_svg_has_axes_the_diagonal_and_rmse() {
+        let data = KrigingFit {
+            steps: (0..6)
+                .map(|k| FitStep {
+                    predicted: 78.0 - k as f64 * 0.3,
+                    predicted_std: Some(0.2),
+                    true_value: 78.1 - k as f64 * 0.28,
+                    loo_rmse: Some(0.5),
+                })
+                .collect(),
+        };
+        let svg = kriging_fit_svg(&data, 600, 420).expect("draws");
+        for text in [
+            "true Y_r (dB)",
+            "Kriging prediction (dB)",
+            "y = x",
+            "LOO RMSE 0.500 dB",
+        ] {
+            assert!(svg.contains(text), "missing {text:?}");
+        }
+        assert!(kriging_fit_svg(&KrigingFit { steps: vec![] }, 600, 420).is_err());
+    }
+
+    #[test]
+    fn design_totals_svg_has_both_designs_and_the_reduction() {
+        let data = DesignTotals {
+            initial: vec![78.0, 80.0, 79.0, 77.0, 76.0],
+            best: vec![76.0, 77.5, 77.0, 76.0, 75.0],
+            label: Some("best: DE".into()),
+        };
+        let svg = design_totals_svg(&data, 700, 400).expect("draws");
+        for text in [
+            "initial design",
+            "best: DE",
+            "speed 1",
+            "speed 5",
+            "80.0",
+            "-2.50 dB",
+        ] {
+            assert!(svg.contains(text), "missing {text:?}");
+        }
+        let bad = DesignTotals {
+            initial: vec![1.0],
+            best: vec![],
+            label: None,
+        };
+        assert!(design_totals_svg(&bad, 700, 400).is_err());
+    }
+}

@@ -1,0 +1,293 @@
+//! The optimisation exports (issue "Low-noise design", paper section 4.2): the optimisation
+//! presets, validating an optimisation document, the initial design, ONE algorithm of a document
+//! (so the page runs DE, SA, GA and the surrogate loop in parallel workers), and the three charts
+//! (convergence, Kriging fit, before/after totals).
+//!
+//! Documents are `OptimizeFile` JSON text in SI units (`src/optim/gearbox.rs`); errors follow the
+//! module convention: the message begins with the document path of the field
+//! (`variables[0].upper must be greater than variables[0].lower (0.1) (got 0.05)`).
+
+use super::{chart_error, has_body, js_error, js_progress, to_js};
+use crate::chart::{
+    draw_convergence, draw_design_totals, draw_kriging_fit, ChartError, ConvergenceData,
+    DesignTotals, KrigingFit,
+};
+use crate::error::Error;
+use crate::optim::gearbox::{
+    initial_design, run_algorithm, GearboxParameter, Optimization, OptimizeFile, OPTIMIZE_PRESETS,
+};
+use crate::optim::sbo::Infill;
+use plotters::prelude::IntoDrawingArea;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+/// Parses and validates an optimisation document; the error names the field.
+pub fn parse_optimization(json: &str) -> Result<Optimization, Error> {
+    let file: OptimizeFile = crate::scenario::parse_file(json)?;
+    Ok(file.validate()?)
+}
+
+/// How the page shows a variable: label, display unit and the factor display → SI.
+#[derive(Serialize)]
+struct Display {
+    label: String,
+    unit: &'static str,
+    scale: f64,
+}
+
+fn display(p: &GearboxParameter, opt: &Optimization) -> Display {
+    let stage = |i: usize| {
+        opt.base.stages.get(i).map_or_else(
+            || format!("stage {}", i + 1),
+            |s| format!("stage {}", s.name),
+        )
+    };
+    match *p {
+        GearboxParameter::Mass(i) => Display {
+            label: format!("{} idler mass", stage(i)),
+            unit: "kg",
+            scale: 1.0,
+        },
+        GearboxParameter::Backlash(i) => Display {
+            label: format!("{} backlash", stage(i)),
+            unit: "mm",
+            scale: 1e-3,
+        },
+        GearboxParameter::DragForce(i) => Display {
+            label: format!("{} drag force", stage(i)),
+            unit: "N",
+            scale: 1.0,
+        },
+        GearboxParameter::Restitution(i) => Display {
+            label: format!("{} restitution", stage(i)),
+            unit: "",
+            scale: 1.0,
+        },
+        GearboxParameter::Amplitude(k) => Display {
+            label: format!("harmonic {} amplitude H", k + 1),
+            unit: "rad/s",
+            scale: 1.0,
+        },
+    }
+}
+
+#[derive(Serialize)]
+struct VariableView {
+    parameter: String,
+    unit: &'static str,
+    lower: f64,
+    upper: f64,
+    /// The base gearbox's own value (the initial design), SI.
+    initial: f64,
+    display: Display,
+}
+
+#[derive(Serialize)]
+struct RunView {
+    transient_periods: u32,
+    record_periods: u32,
+}
+
+#[derive(Serialize)]
+struct SboView {
+    initial_points: Option<usize>,
+    infill: &'static str,
+    tolerance_db: f64,
+}
+
+#[derive(Serialize)]
+struct OptimizationView {
+    notes: Option<String>,
+    variables: Vec<VariableView>,
+    constraints: usize,
+    algorithms: Vec<crate::optim::gearbox::Algorithm>,
+    budget: usize,
+    seed: u64,
+    run: RunView,
+    sbo: SboView,
+    stages: Vec<String>,
+    speeds: usize,
+}
+
+fn view(opt: &Optimization, file: &OptimizeFile) -> OptimizationView {
+    OptimizationView {
+        notes: opt.notes.clone(),
+        variables: opt
+            .variables
+            .iter()
+            .zip(&file.variables)
+            .map(|(p, v)| VariableView {
+                parameter: p.path(),
+                unit: p.unit(),
+                lower: v.lower,
+                upper: v.upper,
+                initial: p.get(&opt.base),
+                display: display(p, opt),
+            })
+            .collect(),
+        constraints: opt.constraints.len(),
+        algorithms: opt.algorithms.clone(),
+        budget: opt.budget,
+        seed: opt.seed,
+        run: RunView {
+            transient_periods: opt.base.run.transient_periods,
+            record_periods: opt.base.run.record_periods,
+        },
+        sbo: SboView {
+            initial_points: opt.sbo.0,
+            infill: match opt.sbo.1 {
+                Infill::ExpectedImprovement => "expected_improvement",
+                Infill::Mean => "mean",
+            },
+            tolerance_db: opt.sbo.2,
+        },
+        stages: opt.base.stages.iter().map(|s| s.name.clone()).collect(),
+        speeds: opt.base.speeds(),
+    }
+}
+
+/// The names of the shipped optimisation presets (`optimize-table2`), as an array of strings.
+#[wasm_bindgen(js_name = optimizePresetNames)]
+pub fn optimize_preset_names() -> Vec<String> {
+    OPTIMIZE_PRESETS
+        .iter()
+        .map(|(n, _)| (*n).to_string())
+        .collect()
+}
+
+/// The optimisation document (JSON text, SI units, with its `notes`) of a preset by name.
+#[wasm_bindgen(js_name = optimizePreset)]
+pub fn optimize_preset(name: &str) -> Result<String, JsError> {
+    OPTIMIZE_PRESETS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, t)| (*t).to_string())
+        .ok_or_else(|| {
+            let known: Vec<&str> = OPTIMIZE_PRESETS.iter().map(|(n, _)| *n).collect();
+            JsError::new(&format!(
+                "unknown optimisation preset `{name}`; known optimisation presets: {}",
+                known.join(", ")
+            ))
+        })
+}
+
+/// The optimisation in normalised form: `{ notes, variables: [{ parameter, unit (SI), lower,
+/// upper, initial (the gearbox's own value), display: { label, unit, scale (display → SI) } }],
+/// constraints (count), algorithms, budget, seed, run: { transient_periods, record_periods },
+/// sbo: { initial_points, infill, tolerance_db }, stages (names), speeds }`. Errors start with
+/// the field's path (`variables[0].upper`, `budget`, `algorithms[1]`, `gearbox`, `stages[2].mass`).
+#[wasm_bindgen(js_name = validateOptimization)]
+pub fn validate_optimization(json: &str) -> Result<JsValue, JsError> {
+    let file: OptimizeFile = crate::scenario::parse_file(json).map_err(|e| js_error(&e.into()))?;
+    let opt = file.validate().map_err(|e| js_error(&e.into()))?;
+    to_js(&view(&opt, &file))
+}
+
+#[derive(Serialize)]
+struct InitialView {
+    variables: Vec<String>,
+    units: Vec<&'static str>,
+    #[serde(flatten)]
+    design: crate::optim::gearbox::Design,
+}
+
+/// The initial design (the gearbox's own values): `{ variables (paths), units (SI), x (SI),
+/// worst_db, totals_db (per speed), violation }`; one gearbox evaluation.
+#[wasm_bindgen(js_name = initialDesign)]
+pub fn initial_design_js(json: &str) -> Result<JsValue, JsError> {
+    let opt = parse_optimization(json).map_err(|e| js_error(&e))?;
+    let design = initial_design(&opt).map_err(|e| js_error(&e))?;
+    to_js(&InitialView {
+        variables: opt.variables.iter().map(|p| p.path()).collect(),
+        units: opt.variables.iter().map(|p| p.unit()).collect(),
+        design,
+    })
+}
+
+/// Runs algorithm `algorithmIndex` (0-based, into the document's `algorithms`) alone with the
+/// document's budget and seed: `{ algorithm, best: { x, worst_db, totals_db, violation },
+/// evaluations, termination, history: { points: [{ iteration, evaluations, best_f,
+/// best_violation }] }, sbo_steps?, sbo_initial? }` (the same run as `rattlelab optimize` makes
+/// for it). `onProgress(evaluations, budget)` after every true evaluation; returning `false` (or
+/// throwing) cancels with an error.
+#[wasm_bindgen(js_name = optimizeAlgorithm)]
+pub fn optimize_algorithm(
+    json: &str,
+    algorithm_index: u32,
+    on_progress: &js_sys::Function,
+) -> Result<JsValue, JsError> {
+    let opt = parse_optimization(json).map_err(|e| js_error(&e))?;
+    let budget = opt.budget as u64;
+    let (mut progress, thrown) = js_progress(on_progress);
+    let run = run_algorithm(&opt, algorithm_index as usize, &mut |n| {
+        progress(n as u64, budget)
+    })
+    .map_err(|e| thrown.error(&e))?;
+    to_js(&run)
+}
+
+fn chart_data<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError> {
+    serde_wasm_bindgen::from_value(value)
+        .map_err(|e| chart_error(&ChartError::Data(format!("not {what}: {e}"))))
+}
+
+fn draw_on(
+    name: &str,
+    canvas: web_sys::HtmlCanvasElement,
+    draw: impl FnOnce(
+        &plotters::drawing::DrawingArea<plotters_canvas::CanvasBackend, plotters::coord::Shift>,
+    ) -> Result<(), ChartError>,
+) -> Result<(), JsError> {
+    if !has_body() {
+        return Err(JsError::new(&format!(
+            "{name} needs a document with a <body> to measure text: \
+             call it on the page's main thread, not in a worker or Node"
+        )));
+    }
+    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| {
+        JsError::new(&format!(
+            "{name}: the canvas has no 2d context (is it used for WebGL?)"
+        ))
+    })?;
+    let root = backend.into_drawing_area();
+    draw(&root).map_err(|e| chart_error(&e))?;
+    root.present()
+        .map_err(|e| chart_error(&ChartError::Backend(e.to_string())))
+}
+
+/// Draws the convergence chart (paper Fig. 17) from `{ initial_db, runs }`, `runs` as
+/// `optimizeAlgorithm` returned them (any subset, any order): best Y_r (dB) against true
+/// evaluations, one colour per algorithm, the initial level dashed. Main thread only.
+#[wasm_bindgen(js_name = drawOptimizationConvergence)]
+pub fn draw_convergence_js(
+    canvas: web_sys::HtmlCanvasElement,
+    data: JsValue,
+) -> Result<(), JsError> {
+    let data: ConvergenceData = chart_data(data, "{ initial_db, runs }")?;
+    draw_on("drawOptimizationConvergence", canvas, |a| {
+        draw_convergence(a, &data)
+    })
+}
+
+/// Draws the Kriging fit chart from `{ steps }` (the surrogate run's `sbo_steps`): predicted
+/// against true Y_r (dB) at each infill step, ±2σ, the line y = x and the LOO RMSE.
+#[wasm_bindgen(js_name = drawKrigingFit)]
+pub fn draw_kriging_fit_js(
+    canvas: web_sys::HtmlCanvasElement,
+    data: JsValue,
+) -> Result<(), JsError> {
+    let data: KrigingFit = chart_data(data, "{ steps } (the surrogate run's sbo_steps)")?;
+    draw_on("drawKrigingFit", canvas, |a| draw_kriging_fit(a, &data))
+}
+
+/// Draws the before/after chart from `{ initial, best, label }` (per-speed totals in dB of the
+/// initial and the best design): grouped bars, the worst speed of each outlined.
+#[wasm_bindgen(js_name = drawDesignTotals)]
+pub fn draw_design_totals_js(
+    canvas: web_sys::HtmlCanvasElement,
+    data: JsValue,
+) -> Result<(), JsError> {
+    let data: DesignTotals = chart_data(data, "{ initial, best, label }")?;
+    draw_on("drawDesignTotals", canvas, |a| draw_design_totals(a, &data))
+}
