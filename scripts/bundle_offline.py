@@ -6,7 +6,8 @@ the stylesheet, the wasm-bindgen `--target no-modules` glue (kept in
 <script id="rattlelab-bindgen"> so the page can reuse its text for the worker), the .wasm as
 base64 (instantiated with initSync), the worker source (run from a blob: URL), app.js,
 gearbox.js (the gearbox panel) and analysis.js (the Bifurcation and Regime map tabs; their
-worker pools are several blob: workers).
+worker pools are several blob: workers) and optim.js (the Optimisation tab, one blob: worker per
+algorithm).
 The Content-Security-Policy is replaced by one that allows exactly what the inlined file needs.
 
 Usage: bundle_offline.py --www www --out dist/rattlelab.html   (after wasm-bindgen into www/pkg)
@@ -53,6 +54,7 @@ def main() -> None:
         app = (www / "app.js").read_text(encoding="utf-8")
         gearbox = (www / "gearbox.js").read_text(encoding="utf-8")
         analysis = (www / "analysis.js").read_text(encoding="utf-8")
+        optim = (www / "optim.js").read_text(encoding="utf-8")
         worker = (www / "worker.js").read_text(encoding="utf-8")
         glue = (www / "pkg" / "rattlelab.js").read_text(encoding="utf-8")
         wasm = (www / "pkg" / "rattlelab_bg.wasm").read_bytes()
@@ -106,8 +108,14 @@ def main() -> None:
         f"<script>\n{script_text(analysis)}\n</script>",
         "analysis script",
     )
+    html = replace_once(
+        html,
+        '<script src="optim.js"></script>',
+        f"<script>\n{script_text(optim)}\n</script>",
+        "optimisation script",
+    )
 
-    for leftover in ('src="pkg/', 'href="style.css"', 'src="app.js"', 'src="gearbox.js"', 'src="analysis.js"', 'src="worker.js"'):
+    for leftover in ('src="pkg/', 'href="style.css"', 'src="app.js"', 'src="gearbox.js"', 'src="analysis.js"', 'src="optim.js"', 'src="worker.js"'):
         if leftover in html:
             sys.exit(f"bundle_offline: a reference to an external file is left: {leftover}")
 

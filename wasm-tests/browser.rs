@@ -300,3 +300,68 @@ fn draws_the_bifurcation_diagram_and_the_regime_map() {
     assert!(e.contains("metric"), "{e}");
     canvas.remove();
 }
+
+// ---------------------------------------------------------------- optimisation charts
+
+fn js(text: &str) -> JsValue {
+    js_sys::JSON::parse(text).expect("JSON")
+}
+
+fn distinct_colours(px: &[u8]) -> usize {
+    px.chunks_exact(4)
+        .map(|p| (p[0] / 16, p[1] / 16, p[2] / 16))
+        .collect::<HashSet<_>>()
+        .len()
+}
+
+#[wasm_bindgen_test]
+fn draws_the_optimisation_charts_in_colour() {
+    use rattlelab::wasm::{draw_convergence_js, draw_design_totals_js, draw_kriging_fit_js};
+    let hist = |alg: &str, v: &[(u32, f64)]| {
+        let pts: Vec<String> = v
+            .iter()
+            .enumerate()
+            .map(|(k, (e, f))| {
+                format!(
+                    r#"{{"iteration":{k},"evaluations":{e},"best_f":{f},"best_violation":0}}"#
+                )
+            })
+            .collect();
+        format!(
+            r#"{{"algorithm":"{alg}","history":{{"points":[{}]}}}}"#,
+            pts.join(",")
+        )
+    };
+    let conv = format!(
+        r#"{{"initial_db":80,"runs":[{},{},{},{}]}}"#,
+        hist("de", &[(4, 79.5), (8, 78.0), (12, 77.5)]),
+        hist("sa", &[(1, 80.0), (6, 78.8), (12, 78.1)]),
+        hist("ga", &[(4, 79.0), (12, 77.8)]),
+        hist("sbo", &[(6, 78.5), (9, 77.2), (12, 76.9)])
+    );
+    let c = canvas();
+    draw_convergence_js(c.clone(), js(&conv)).unwrap_or_else(|e| panic!("{}", message(e)));
+    let px = pixels(&c);
+    for rgb in [(31, 119, 180), (230, 120, 20), (44, 160, 44), (200, 30, 60)] {
+        assert!(has_colour(&px, rgb, 12), "convergence: no {rgb:?}");
+    }
+
+    let fit = r#"{"steps":[
+        {"predicted":78.0,"predicted_std":0.3,"true_value":78.2,"loo_rmse":0.4},
+        {"predicted":77.5,"predicted_std":0.2,"true_value":77.4,"loo_rmse":0.3},
+        {"predicted":77.0,"predicted_std":0.1,"true_value":77.1,"loo_rmse":0.2}]}"#;
+    let c = canvas();
+    draw_kriging_fit_js(c.clone(), js(fit)).unwrap_or_else(|e| panic!("{}", message(e)));
+    let px = pixels(&c);
+    assert!(distinct_colours(&px) >= 5, "kriging fit is nearly blank");
+
+    let totals = r#"{"initial":[78,80,79,77,76],"best":[76,77.5,77,76,75],"label":"best: DE"}"#;
+    let c = canvas();
+    draw_design_totals_js(c.clone(), js(totals)).unwrap_or_else(|e| panic!("{}", message(e)));
+    let px = pixels(&c);
+    assert!(has_colour(&px, (140, 150, 165), 6), "no initial bars");
+    assert!(has_colour(&px, (30, 140, 90), 6), "no best bars");
+
+    let e = message(draw_design_totals_js(canvas(), js(r#"{"initial":[1]}"#)).expect_err("bad"));
+    assert!(e.starts_with("chart data"), "{e}");
+}

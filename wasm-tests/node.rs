@@ -731,3 +731,164 @@ fn map_cells_split_and_validate() {
     let e = message(validate_map(&bad).expect_err("no steps"));
     assert!(e.starts_with("x.steps "), "{e}");
 }
+
+// ---------------------------------------------------------------- optimisation
+
+use rattlelab::wasm::{
+    initial_design_js, optimize_algorithm, optimize_preset, optimize_preset_names,
+    validate_optimization,
+};
+
+/// A small problem: the Table 2 gearbox, 2 mass variables, budget 12, 20 + 10 periods.
+fn small_optimization(extra: Value) -> String {
+    let mut doc = json!({
+        "gearbox": "table2-gearbox",
+        "variables": [
+            { "parameter": "stages[0].mass", "lower": 0.1, "upper": 0.4 },
+            { "parameter": "stages[2].mass", "lower": 0.1, "upper": 0.4 }
+        ],
+        "algorithms": ["de", "sa", "ga", "sbo"],
+        "budget": 12,
+        "seed": 3,
+        "run": { "transient_periods": 20, "record_periods": 10 },
+        "sbo": { "initial_points": 6 }
+    });
+    if let (Some(d), Some(e)) = (doc.as_object_mut(), extra.as_object()) {
+        for (k, v) in e {
+            d.insert(k.clone(), v.clone());
+        }
+    }
+    doc.to_string()
+}
+
+fn no_progress() -> js_sys::Function {
+    js_sys::Function::new_with_args("done, total", "return true")
+}
+
+#[wasm_bindgen_test]
+fn optimisation_presets_validate_with_display_units() {
+    assert_eq!(optimize_preset_names(), vec!["optimize-table2".to_string()]);
+    let text = ok(optimize_preset("optimize-table2"));
+    let v = ok(validate_optimization(&text));
+    let vars: Array = get(&v, "variables").dyn_into().expect("variables");
+    assert_eq!(vars.length(), 10);
+    let first = vars.get(0);
+    assert_eq!(get(&first, "parameter").as_string().unwrap(), "stages[0].mass");
+    assert_eq!(get(&first, "unit").as_string().unwrap(), "kg");
+    let j = vars.get(5);
+    assert_eq!(get(&j, "unit").as_string().unwrap(), "m");
+    let display = get(&j, "display");
+    assert_eq!(get(&display, "unit").as_string().unwrap(), "mm");
+    assert_eq!(num(&display, "scale"), 1e-3);
+    assert_eq!(num(&v, "budget"), 150.0);
+    assert_eq!(num(&get(&v, "run"), "transient_periods"), 100.0);
+    let e = message(optimize_preset("nope").expect_err("unknown"));
+    assert!(e.contains("optimize-table2"), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn optimisation_errors_start_with_the_field_path() {
+    let cases = [
+        (
+            json!({ "variables": [{ "parameter": "stages[0].mass", "lower": 0.3, "upper": 0.2 }] }),
+            "variables[0].upper",
+        ),
+        (
+            json!({ "variables": [{ "parameter": "stages[0].backlash", "lower": -1e-4, "upper": 2e-4 }] }),
+            "variables[0].lower",
+        ),
+        (
+            json!({ "variables": [{ "parameter": "stages[0].size", "lower": 1, "upper": 2 }] }),
+            "variables[0].parameter",
+        ),
+        (json!({ "budget": 3 }), "budget"),
+        (json!({ "seed": 1.5 }), "seed"),
+        (json!({ "algorithms": ["de", "pso"] }), "algorithms[1]"),
+        (json!({ "variables": [] }), "variables"),
+        (json!({ "gearbox": "nope" }), "gearbox"),
+        (json!({ "run": { "record_periods": 0 } }), "run.record_periods"),
+    ];
+    for (extra, path) in cases {
+        let e = message(validate_optimization(&small_optimization(extra.clone())).expect_err("bad"));
+        assert!(
+            e.starts_with(&format!("{path} ")) || e.starts_with(&format!("{path}:")),
+            "{extra}: {e}"
+        );
+        let e = message(
+            optimize_algorithm(&small_optimization(extra.clone()), 0, &no_progress())
+                .expect_err("bad"),
+        );
+        assert!(e.starts_with(path), "{extra}: {e}");
+    }
+    let e = message(validate_optimization("{ not json").expect_err("not JSON"));
+    assert!(!e.is_empty());
+    let e = message(optimize_algorithm(&small_optimization(json!({})), 4, &no_progress()).expect_err("index"));
+    assert!(e.starts_with("algorithm"), "{e}");
+}
+
+fn history(run: &JsValue) -> Vec<(f64, f64)> {
+    let pts: Array = get(&get(run, "history"), "points").dyn_into().expect("points");
+    pts.iter()
+        .map(|p| (num(&p, "evaluations"), get(&p, "best_f").as_f64().unwrap_or(f64::INFINITY)))
+        .collect()
+}
+
+#[wasm_bindgen_test]
+fn each_algorithm_runs_alone_within_bounds_and_is_reproducible() {
+    let json = small_optimization(json!({}));
+    let init = ok(initial_design_js(&json));
+    assert_eq!(floats_of(&init, "x").len(), 2);
+    let initial_db = num(&init, "worst_db");
+    assert!(initial_db.is_finite());
+    for (index, name) in ["de", "sa", "ga", "sbo"].iter().enumerate() {
+        let (cb, calls) = recorder(|_, _| JsValue::UNDEFINED);
+        let run = ok(optimize_algorithm(&json, index as u32, cb.as_ref().unchecked_ref()));
+        assert_eq!(get(&run, "algorithm").as_string().unwrap(), *name);
+        let evaluations = num(&run, "evaluations");
+        assert!(evaluations >= 1.0 && evaluations <= 12.0, "{name}: {evaluations}");
+        assert_eq!(calls.borrow().len() as f64, evaluations, "{name}: one call per evaluation");
+        assert!(calls.borrow().iter().all(|c| c.1 == 12.0));
+        let best = get(&run, "best");
+        let x = floats_of(&best, "x");
+        assert!(x.iter().all(|v| (0.1..=0.4).contains(v)), "{name}: {x:?}");
+        let totals = floats_of(&best, "totals_db");
+        assert_eq!(totals.len(), 5);
+        let worst = totals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        assert!((num(&best, "worst_db") - worst).abs() < 1e-9, "{name}");
+        let h = history(&run);
+        assert!(!h.is_empty());
+        assert!(h.windows(2).all(|w| w[1].1 <= w[0].1 + 1e-12), "{name}: {h:?}");
+        assert!(h.windows(2).all(|w| w[1].0 >= w[0].0), "{name}: {h:?}");
+        assert!((h.last().unwrap().1 - num(&best, "worst_db")).abs() < 1e-6, "{name}");
+        if *name == "sbo" {
+            let steps: Array = get(&run, "sbo_steps").dyn_into().expect("sbo_steps");
+            for s in steps.iter() {
+                assert!(num(&s, "predicted").is_finite() && num(&s, "true_value").is_finite());
+            }
+            assert!(get(&run, "sbo_initial").is_object());
+        } else {
+            assert!(get(&run, "sbo_steps").is_undefined() || get(&run, "sbo_steps").is_null());
+        }
+        // Same seed, same run.
+        let again = ok(optimize_algorithm(&json, index as u32, &no_progress()));
+        assert_eq!(floats_of(&get(&again, "best"), "x"), x, "{name}");
+        assert_eq!(history(&again), h, "{name}");
+    }
+}
+
+fn floats_of(obj: &JsValue, key: &str) -> Vec<f64> {
+    let a: Array = get(obj, key).dyn_into().unwrap_or_else(|_| panic!("{key} array"));
+    a.iter().map(|v| v.as_f64().expect("number")).collect()
+}
+
+#[wasm_bindgen_test]
+fn optimisation_progress_false_or_throw_cancels() {
+    let json = small_optimization(json!({}));
+    let (cb, calls) = recorder(|done, _| JsValue::from_bool(done < 4.0));
+    let e = message(optimize_algorithm(&json, 0, cb.as_ref().unchecked_ref()).expect_err("cancelled"));
+    assert!(e.contains("cancelled"), "{e}");
+    assert_eq!(calls.borrow().len(), 4);
+    let thrower = js_sys::Function::new_with_args("done, total", "throw new Error('stop here')");
+    let e = message(optimize_algorithm(&json, 3, &thrower).expect_err("threw"));
+    assert!(e.contains("stop here"), "{e}");
+}

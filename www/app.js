@@ -341,7 +341,7 @@
 
   // ---------------------------------------------------------------- tabs
 
-  const TABS = { single: 'tab-single', gearbox: 'tab-gearbox', bifurcation: 'tab-bif', map: 'tab-map' };
+  const TABS = { single: 'tab-single', gearbox: 'tab-gearbox', bifurcation: 'tab-bif', map: 'tab-map', optimisation: 'tab-opt' };
 
   function showTab(name) {
     for (const [key, id] of Object.entries(TABS)) {
@@ -597,7 +597,7 @@
       onTab: (fn) => tabCallbacks.push(fn),
     };
     for (const fn of readyCallbacks.splice(0)) fn(pageApi);
-    const hashTab = { '#gearbox': 'gearbox', '#bifurcation': 'bifurcation', '#map': 'map' }[location.hash];
+    const hashTab = { '#gearbox': 'gearbox', '#bifurcation': 'bifurcation', '#map': 'map', '#optimisation': 'optimisation' }[location.hash];
     if (hashTab) showTab(hashTab);
   }
 

@@ -450,6 +450,15 @@
     return json;
   }
 
+  /** Loads a gearbox document (JSON text, SI) into the form, as the Optimisation tab's "open best" does. */
+  function loadDocument(text, label) {
+    state.raw = JSON.parse(text);
+    fillForm(wasm_bindgen.validateGearbox(text));
+    clearResults();
+    validate();
+    if (label) $('gb-notes').textContent = label;
+  }
+
   function loadPreset(name) {
     const text = wasm_bindgen.gearboxPreset(name);
     state.raw = JSON.parse(text);
@@ -660,6 +669,7 @@
       canvas.style.cursor = b ? 'pointer' : '';
       canvas.title = b ? `Idler ${speedName(b.stage)} in ${speedName(b.speed)} speed: click to open it in the Single pair tab` : '';
     });
+    window.rattlelabGearbox = { loadDocument };
     api.onTab((name) => {
       state.visible = name === 'gearbox';
       drawChart();

@@ -14,6 +14,8 @@
 //   { type: 'sweep-continuation', id, json }              → { type: 'point', id, point, direction, done, total }*
 //                                                           then { type: 'branch-done', id }
 //   { type: 'map-cells', id, json, start, count }         → { type: 'cells', id, cells }
+//   { type: 'optimize', id, json, index }                → { type: 'progress', id, done, total }* (true evaluations)
+//                                                           then { type: 'optimize-result', id, run, elapsedMs }
 //   errors of any job                                     → { type: 'error', id, message }
 // Cancelling is done by the page terminating this worker.
 // Served over http this file loads pkg/rattlelab.js itself; in the offline bundle the page builds
@@ -47,6 +49,24 @@ self.onmessage = (event) => {
   }
   if (msg.type !== 'init' && !ready) {
     self.postMessage({ type: 'error', id: msg.id, message: 'the simulation module is not loaded' });
+    return;
+  }
+  if (msg.type === 'optimize') {
+    const started = performance.now();
+    try {
+      let last = 0;
+      const run = wasm_bindgen.optimizeAlgorithm(msg.json, msg.index, (done, total) => {
+        const now = performance.now();
+        if (done === total || now - last > 100) {
+          last = now;
+          self.postMessage({ type: 'progress', id: msg.id, done, total });
+        }
+        return true;
+      });
+      self.postMessage({ type: 'optimize-result', id: msg.id, run, elapsedMs: performance.now() - started });
+    } catch (e) {
+      self.postMessage({ type: 'error', id: msg.id, message: errorText(e) });
+    }
     return;
   }
   if (msg.type === 'gearbox') {

@@ -110,6 +110,13 @@ fn fmt(v: &f64) -> String {
     style::short(*v)
 }
 
+/// A formatter of dB ticks with enough decimals for the axis span (77.25, 77.30, … not 77.3 twice).
+fn db_ticks(lo: f64, hi: f64) -> impl Fn(&f64) -> String {
+    let span = (hi - lo).abs().max(1e-9);
+    let decimals = (1.0 - span.log10().floor()).clamp(0.0, 4.0) as usize;
+    move |v: &f64| format!("{v:.decimals$}")
+}
+
 /// Draws the convergence chart (Fig. 17): best Y_r (dB) against true evaluations.
 pub fn draw_convergence<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -162,7 +169,7 @@ pub fn draw_convergence<DB: DrawingBackend>(
         .x_labels(10)
         .y_labels(8)
         .x_label_formatter(&fmt)
-        .y_label_formatter(&fmt)
+        .y_label_formatter(&db_ticks(y0, y1))
         .axis_desc_style(("sans-serif", 15))
         .label_style(("sans-serif", 13))
         .light_line_style(GRID_LIGHT)
@@ -268,8 +275,8 @@ pub fn draw_kriging_fit<DB: DrawingBackend>(
         .y_desc("Kriging prediction (dB)")
         .x_labels(8)
         .y_labels(8)
-        .x_label_formatter(&fmt)
-        .y_label_formatter(&fmt)
+        .x_label_formatter(&db_ticks(lo, hi))
+        .y_label_formatter(&db_ticks(lo, hi))
         .axis_desc_style(("sans-serif", 15))
         .label_style(("sans-serif", 13))
         .light_line_style(GRID_LIGHT)
@@ -368,8 +375,10 @@ pub fn draw_design_totals<DB: DrawingBackend>(
     let all = data.initial.iter().chain(&data.best).copied();
     let lo = all.clone().fold(f64::INFINITY, f64::min);
     let hi = all.fold(f64::NEG_INFINITY, f64::max);
-    let floor = ((lo - 3.0) / 5.0).floor() * 5.0;
-    let top = hi + 0.12 * (hi - floor).max(1.0);
+    // A floor a little under the quietest total, so dB differences stay visible; room on top for
+    // the legend.
+    let floor = (lo - 1.0 - 0.5 * (hi - lo)).floor();
+    let top = hi + 0.45 * (hi - floor).max(1.0);
     let before = RGBColor(140, 150, 165);
     let after = RGBColor(30, 140, 90);
     area.fill(&WHITE).map_err(backend)?;
@@ -399,7 +408,7 @@ pub fn draw_design_totals<DB: DrawingBackend>(
         .x_labels(2 * n + 1)
         .x_label_formatter(&speed_label)
         .y_labels(8)
-        .y_label_formatter(&fmt)
+        .y_label_formatter(&db_ticks(floor, top))
         .axis_desc_style(("sans-serif", 15))
         .label_style(("sans-serif", 13))
         .light_line_style(GRID_LIGHT)
@@ -440,7 +449,7 @@ pub fn draw_design_totals<DB: DrawingBackend>(
                     .map_err(backend)?;
             }
             let (px, py) = chart.backend_coord(&((x0 + x1) / 2.0, v));
-            let style = ("sans-serif", 12)
+            let style = ("sans-serif", 10)
                 .into_font()
                 .color(&INK)
                 .pos(Pos::new(HPos::Center, VPos::Bottom));

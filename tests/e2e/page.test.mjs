@@ -141,6 +141,28 @@ async function runGearbox(page) {
   );
 }
 
+/** Opens the Optimisation tab and waits for its form. */
+async function openOptimisation(page) {
+  await page.click('#tab-opt');
+  assert.ok(await page.locator('#panel-opt').isVisible(), 'optimisation panel shown');
+  await page.waitForFunction(() => document.getElementById('opt-status').textContent === 'Ready.', null, { timeout: 20_000 });
+}
+
+const rowInput = (parameter, which) => `tr[data-parameter="${parameter}"] input[id^="opt-${which}-"]`;
+
+/** A small problem: masses of stages 1 and 3 only, budget 12, 20 + 10 periods. */
+async function smallProblem(page) {
+  for (const box of await page.locator('#opt-vars input[type="checkbox"]').all()) await box.uncheck();
+  for (const p of ['stages[0].mass', 'stages[2].mass']) {
+    await page.locator(`tr[data-parameter="${p}"] input[type="checkbox"]`).check();
+  }
+  await page.fill('#opt-budget', '12');
+  await page.fill('#opt-transient', '20');
+  await page.fill('#opt-record', '10');
+  for (const a of ['de', 'sa', 'ga', 'sbo']) await page.locator(`#opt-alg-${a}`).check();
+  assert.ok(await page.locator('#opt-run').isEnabled(), 'Run enabled for the small problem');
+}
+
 const text = (page, sel) => page.locator(sel).textContent();
 
 for (const target of targets) {
@@ -480,6 +502,91 @@ for (const target of targets) {
         await page.fill('#bif-transient', '20');
         await page.click('#bif-run');
         await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status').textContent), null, { timeout: 60_000 });
+        check();
+      } finally {
+        await context.close();
+      }
+    });
+
+    test('optimisation: a small problem runs all four algorithms, draws, exports; bad bounds refuse Run', async () => {
+      const { context, page, check } = await open(target);
+      try {
+        await openOptimisation(page);
+        assert.match(await text(page, '#opt-notes'), /Fig/);
+        assert.equal(await page.locator('#opt-vars tr input[type="checkbox"]:checked').count(), 10, 'preset: 10 variables');
+        await smallProblem(page);
+        // An invalid bound: message next to the field, Run refused.
+        await page.fill(rowInput('stages[0].mass', 'upper'), '0.05');
+        const err = await page.locator(`${rowInput('stages[0].mass', 'upper')} + .field-error`).textContent();
+        assert.match(err, /^Upper bound must be greater than the lower bound/, err);
+        assert.equal(await page.locator(rowInput('stages[0].mass', 'upper')).getAttribute('aria-invalid'), 'true');
+        assert.ok(await page.locator('#opt-run').isDisabled(), 'Run refused while invalid');
+        await page.fill(rowInput('stages[2].backlash', 'lower'), '-0.1');
+        await page.locator(`tr[data-parameter="stages[2].backlash"] input[type="checkbox"]`).check();
+        const err2 = await page.locator(`${rowInput('stages[2].backlash', 'lower')} + .field-error`).textContent();
+        assert.ok(err2 === '' || /mm/.test(err2), err2);
+        await page.locator('#opt-form').screenshot({ path: path.join(shots, `${target.name}-optimisation-invalid.png`) });
+        await page.locator(`tr[data-parameter="stages[2].backlash"] input[type="checkbox"]`).uncheck();
+        await page.fill(rowInput('stages[0].mass', 'upper'), '0.4');
+        assert.ok(await page.locator('#opt-run').isEnabled(), 'Run enabled again');
+
+        await page.click('#opt-run');
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('opt-status').textContent), null, { timeout: 90_000 });
+        assert.match(await text(page, '#opt-status'), /4 of 4 algorithms/);
+        const s = await canvasStats(page, 'opt-conv');
+        assert.ok(s.drawn > s.total / 50 && s.colours > 10, `convergence drawn: ${JSON.stringify(s)}`);
+        for (const id of ['opt-totals', 'opt-fit']) {
+          const t = await canvasStats(page, id);
+          assert.ok(t.drawn > t.total / 50 && t.colours > 5, `${id} drawn: ${JSON.stringify(t)}`);
+        }
+        const rows = await page.locator('#opt-results tbody tr').evaluateAll((trs) => trs.map((tr) => tr.dataset.design));
+        assert.deepEqual(rows, ['initial', 'de', 'sa', 'ga', 'sbo']);
+        const header = await page.locator('#opt-results thead th').allTextContents();
+        assert.ok(header.some((h) => /mass kg/.test(h)) && header.some((h) => /Y_r dB/.test(h)) && header.some((h) => /Speed 5 dB/.test(h)), header.join('|'));
+        assert.equal(await page.locator('#opt-results tr.opt-best').count(), 1, 'one best design');
+        await page.screenshot({ path: path.join(shots, `${target.name}-optimisation.png`), fullPage: true });
+        await page.locator('#opt-conv').screenshot({ path: path.join(shots, `${target.name}-optimisation-convergence.png`) });
+
+        const [download] = await Promise.all([page.waitForEvent('download'), page.click('#opt-csv')]);
+        const csv = await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8'));
+        const lines = csv.trim().split('\n');
+        assert.ok(lines[0].includes('(dB)') && lines[0].startsWith('algorithm,iteration,true evaluations'), lines[0]);
+        assert.ok(['de', 'sa', 'ga', 'sbo'].every((a) => lines.some((l) => l.startsWith(`${a},`))), 'every algorithm in the CSV');
+        const [json] = await Promise.all([page.waitForEvent('download'), page.click('#opt-json')]);
+        const out = JSON.parse(await (await json.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8')));
+        assert.equal(out.runs.length, 4);
+        assert.deepEqual(out.units, ['kg', 'kg']);
+
+        // Open the best design in the Gearbox tab.
+        await page.click('#opt-open');
+        assert.equal(await page.locator('#tab-gearbox').getAttribute('aria-selected'), 'true');
+        assert.match(await text(page, '#gb-notes'), /^Best design of the/);
+        check();
+      } finally {
+        await context.close();
+      }
+    });
+
+    test('optimisation: Cancel stops the runs and a new run works', async () => {
+      const { context, page, check } = await open(target);
+      try {
+        await openOptimisation(page);
+        await page.click('#opt-run'); // the default preset: long
+        await page.waitForFunction(() => /^Running/.test(document.getElementById('opt-status').textContent));
+        await page.waitForTimeout(700);
+        await page.click('#opt-cancel');
+        await page.waitForFunction(() => /^Cancelled/.test(document.getElementById('opt-status').textContent), null, { timeout: 5_000 });
+        const texts = await page.locator('#opt-progress .opt-prog-text').allTextContents();
+        assert.ok(texts.some((t) => t === 'cancelled'), texts.join('|'));
+        await page.waitForTimeout(500);
+        assert.match(await text(page, '#opt-status'), /^Cancelled/, 'nothing arrives after cancel');
+        assert.ok(await page.locator('#opt-run').isEnabled());
+        await smallProblem(page);
+        await page.locator('#opt-alg-sa').uncheck();
+        await page.locator('#opt-alg-ga').uncheck();
+        await page.click('#opt-run');
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('opt-status').textContent), null, { timeout: 60_000 });
+        assert.match(await text(page, '#opt-status'), /2 of 2 algorithms/);
         check();
       } finally {
         await context.close();

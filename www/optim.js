@@ -1,0 +1,682 @@
+// rattlelab page: the Optimisation tab (issue "Low-noise design", paper section 4.2, Fig. 17).
+//
+// Data flow: preset (optimizePreset, JSON in SI) → its base gearbox (validateGearbox) gives every
+// candidate variable (per stage mass kg, backlash mm, drag N, restitution –; per harmonic H rad/s)
+// with its initial value → the variables table (a checkbox and lower / upper bounds in display
+// units per candidate), algorithm checkboxes, budget, seed, periods → on every keystroke the form
+// is read back into an optimisation document (SI) merged over the preset's (constraints and sbo
+// settings are kept) and checked with validateOptimization; messages go next to their field in
+// display units and Run is refused while any is shown. Run computes the initial design
+// (initialDesign, main thread, one gearbox evaluation) and starts one worker per selected
+// algorithm (optimizeAlgorithm(json, index)), at most navigator.hardwareConcurrency at a time,
+// the rest queued. As each run arrives the convergence chart, the table, the before/after chart
+// of the best overall and (surrogate loop) the Kriging fit chart are redrawn. Cancel terminates
+// every worker; finished runs stay drawn and exportable.
+'use strict';
+
+(() => {
+  const DEFAULT_PRESET = 'optimize-table2';
+  const PRESET_LABELS = { 'optimize-table2': 'Table 2 gearbox: 5 masses + 5 backlashes (paper Fig. 17)' };
+  const ALGORITHMS = [
+    { key: 'de', name: 'DE' },
+    { key: 'sa', name: 'SA' },
+    { key: 'ga', name: 'GA' },
+    { key: 'sbo', name: 'Kriging loop' },
+  ];
+  const ALG_NAME = Object.fromEntries(ALGORITHMS.map((a) => [a.key, a.name]));
+  // Candidate kinds: document key, words, display unit, SI unit, display → SI factor.
+  const KINDS = [
+    { key: 'mass', words: 'idler mass', unit: 'kg', si: 'kg', scale: 1 },
+    { key: 'backlash', words: 'backlash', unit: 'mm', si: 'm', scale: 1e-3 },
+    { key: 'drag_force', words: 'drag force', unit: 'N', si: 'N', scale: 1 },
+    { key: 'restitution', words: 'restitution', unit: '–', si: '', scale: 1 },
+  ];
+
+  const $ = (id) => document.getElementById(id);
+  const form = $('opt-form');
+  const varsBody = $('opt-vars');
+  const runButton = $('opt-run');
+  const cancelButton = $('opt-cancel');
+  const statusLine = $('opt-status');
+  const errorText = (e) => String((e && e.message) || e);
+  const fmt = (v) => String(+Number(v).toPrecision(12));
+  const show = (v, scale) => fmt(v / scale);
+
+  const state = {
+    api: null,
+    raw: null, // the preset's own document
+    candidates: [], // { parameter, label, unit, si, scale, initial, row, use, lower, upper, error }
+    json: null, // the current valid document (SI JSON text)
+    valid: false,
+    running: false,
+    workers: [],
+    runId: 0,
+    result: null, // { json, doc, view, initial, runs: { key: run }, elapsedMs: { key: ms }, started, order }
+    visible: false,
+  };
+
+  // ---------------------------------------------------------------- form
+
+  function stageNames(g) {
+    return g.stages.map((s) => s.name);
+  }
+
+  function baseGearboxText(doc) {
+    return typeof doc.gearbox === 'string' ? wasm_bindgen.gearboxPreset(doc.gearbox) : JSON.stringify(doc.gearbox);
+  }
+
+  function defaultBounds(kind, v) {
+    if (kind === 'restitution') return [Math.max(0, v * 0.5), Math.min(1, v * 1.5)];
+    if (kind === 'drag_force' || kind === 'amplitude') return [v * 0.5, v * 1.5 || 1];
+    return [v * 0.5, v * 1.5];
+  }
+
+  function buildTable(doc) {
+    const g = wasm_bindgen.validateGearbox(baseGearboxText(doc));
+    const given = new Map(doc.variables.map((v) => [v.parameter.replace(/^amplitude$/, 'excitation.harmonics[0].amplitude'), v]));
+    const names = stageNames(g);
+    state.candidates = [];
+    g.stages.forEach((st, i) => {
+      for (const k of KINDS) {
+        const v = k.key === 'drag_force' ? st.drag_force : st[k.key];
+        if (v === null || v === undefined) continue; // drag differing by speed: not a single variable
+        state.candidates.push({ parameter: `stages[${i}].${k.key}`, label: `Stage ${names[i]}: ${k.words}`, kind: k.key, unit: k.unit, si: k.si, scale: k.scale, initial: v });
+      }
+    });
+    g.excitation.harmonics.forEach((h, k) => {
+      state.candidates.push({ parameter: `excitation.harmonics[${k}].amplitude`, label: `Input excitation: harmonic ${k + 1} (order ${h.order}) amplitude H`, kind: 'amplitude', unit: 'rad/s', si: 'rad/s', scale: 1, initial: h.amplitude });
+    });
+    varsBody.textContent = '';
+    state.candidates.forEach((c, n) => {
+      const v = given.get(c.parameter);
+      const [lo, hi] = v ? [v.lower, v.upper] : defaultBounds(c.kind, c.initial);
+      const tr = document.createElement('tr');
+      tr.dataset.parameter = c.parameter;
+      const use = document.createElement('input');
+      use.type = 'checkbox';
+      use.checked = Boolean(v);
+      use.id = `opt-use-${n}`;
+      use.setAttribute('aria-label', `Optimise ${c.label}`);
+      const cells = [];
+      const td = (child, cls) => {
+        const cell = document.createElement('td');
+        if (cls) cell.className = cls;
+        if (child instanceof Node) cell.append(child); else cell.textContent = child;
+        tr.append(cell);
+        cells.push(cell);
+        return cell;
+      };
+      td(use);
+      const lab = document.createElement('label');
+      lab.htmlFor = use.id;
+      lab.textContent = c.label;
+      td(lab);
+      td(show(c.initial, c.scale), 'num');
+      const bound = (which, value) => {
+        const input = document.createElement('input');
+        input.type = 'number';
+        input.step = 'any';
+        input.inputMode = 'decimal';
+        input.value = show(value, c.scale);
+        input.id = `opt-${which}-${n}`;
+        input.setAttribute('aria-label', `${c.label}: ${which} bound (${c.unit})`);
+        const err = document.createElement('p');
+        err.className = 'field-error';
+        err.id = `${input.id}-error`;
+        err.setAttribute('aria-live', 'polite');
+        const cell = td(input);
+        cell.append(err);
+        return { input, err };
+      };
+      c.lower = bound('lower', lo);
+      c.upper = bound('upper', hi);
+      td(c.unit, 'unit');
+      c.use = use;
+      c.row = tr;
+      varsBody.append(tr);
+    });
+    const gname = typeof doc.gearbox === 'string' ? doc.gearbox : 'inline gearbox';
+    $('opt-gearbox-note').textContent = `of the ${gname} (${g.stages.length} stages)`;
+  }
+
+  function loadPreset(name) {
+    const text = wasm_bindgen.optimizePreset(name);
+    const doc = JSON.parse(text);
+    state.raw = doc;
+    $('opt-notes').textContent = doc.notes || 'This preset states no notes.';
+    buildTable(doc);
+    const view = wasm_bindgen.validateOptimization(text);
+    for (const a of ALGORITHMS) $(`opt-alg-${a.key}`).checked = view.algorithms.includes(a.key);
+    $('opt-budget').value = view.budget;
+    $('opt-seed').value = view.seed;
+    $('opt-transient').value = view.run.transient_periods;
+    $('opt-record').value = view.run.record_periods;
+    validate();
+  }
+
+  const SIMPLE = {
+    budget: 'opt-budget',
+    seed: 'opt-seed',
+    'run.transient_periods': 'opt-transient',
+    'run.record_periods': 'opt-record',
+  };
+
+  function numberOf(input) {
+    const s = input.value.trim();
+    return s === '' ? NaN : Number(s);
+  }
+
+  function selected() {
+    return state.candidates.filter((c) => c.use.checked);
+  }
+
+  function algorithms() {
+    return ALGORITHMS.filter((a) => $(`opt-alg-${a.key}`).checked).map((a) => a.key);
+  }
+
+  /** The document from the form (SI), or throws { input, box, text } for a field the form checks itself. */
+  function readForm() {
+    const doc = JSON.parse(JSON.stringify(state.raw));
+    const vars = selected();
+    const problems = [];
+    doc.variables = vars.map((c) => {
+      const lo = numberOf(c.lower.input);
+      const hi = numberOf(c.upper.input);
+      if (!Number.isFinite(lo)) problems.push({ input: c.lower.input, box: c.lower.err, text: `Enter the lower bound in ${c.unit}` });
+      if (!Number.isFinite(hi)) problems.push({ input: c.upper.input, box: c.upper.err, text: `Enter the upper bound in ${c.unit}` });
+      return { parameter: c.parameter, lower: lo * c.scale, upper: hi * c.scale };
+    });
+    doc.algorithms = algorithms();
+    const whole = (id, words) => {
+      const v = numberOf($(id));
+      if (!Number.isFinite(v)) problems.push({ input: $(id), box: $(`${id}-error`), text: `Enter the ${words}` });
+      return v;
+    };
+    doc.budget = whole('opt-budget', 'number of true evaluations');
+    doc.seed = whole('opt-seed', 'seed');
+    doc.run = Object.assign({}, doc.run || {}, {
+      transient_periods: whole('opt-transient', 'transient periods'),
+      record_periods: whole('opt-record', 'recorded periods'),
+    });
+    return { doc, problems };
+  }
+
+  function clearErrors() {
+    form.querySelectorAll('.field-error, .form-error').forEach((p) => { p.textContent = ''; });
+    form.querySelectorAll('[aria-invalid]').forEach((el) => {
+      el.removeAttribute('aria-invalid');
+      el.removeAttribute('aria-describedby');
+    });
+  }
+
+  function showError(input, box, text) {
+    box.textContent = text;
+    if (input) {
+      input.setAttribute('aria-invalid', 'true');
+      input.setAttribute('aria-describedby', box.id);
+    }
+  }
+
+  function pathOf(message) {
+    const m = /^([\w.[\]]+)(?::| )/.exec(message);
+    return m ? m[1] : '';
+  }
+
+  /** The core's message in the form's words and units. */
+  function human(message, path, c, which) {
+    let rest = message.slice(path.length).replace(/^:\s*/, '').trim();
+    if (c) {
+      if (/greater than variables\[\d+\]\.lower/.test(rest)) return 'Upper bound must be greater than the lower bound';
+      rest = rest.replace(/\(got [^)]*\)/, '').trim();
+      if (c.scale !== 1) rest = rest.replace(/ 0 m\b/, ` 0 ${c.unit}`);
+      return `${which === 'lower' ? 'Lower' : 'Upper'} bound ${rest}`;
+    }
+    return rest.charAt(0).toUpperCase() + rest.slice(1);
+  }
+
+  function placeError(message) {
+    const path = pathOf(message);
+    let m = /^variables\[(\d+)\]\.(lower|upper|parameter)$/.exec(path);
+    if (m) {
+      const c = selected()[Number(m[1])];
+      if (c && m[2] !== 'parameter') {
+        const b = c[m[2]];
+        showError(b.input, b.err, human(message, path, c, m[2]));
+        return;
+      }
+      showError(c ? c.use : null, $('opt-vars-error'), message);
+      return;
+    }
+    if (path === 'variables') {
+      showError(null, $('opt-vars-error'), 'Tick at least one design variable');
+      return;
+    }
+    if (/^algorithms/.test(path)) {
+      showError(null, $('opt-algorithms-error'), human(message, path));
+      return;
+    }
+    const id = SIMPLE[path];
+    if (id) {
+      let text = human(message, path);
+      const words = { budget: 'True evaluations', seed: 'Seed', 'run.transient_periods': 'Transient periods', 'run.record_periods': 'Recorded periods' }[path];
+      text = text.replace(/^Must/, `${words} must`);
+      if (!text.startsWith(words)) text = `${words}: ${text}`;
+      showError($(id), $(`${id}-error`), text);
+      return;
+    }
+    showError(null, $('opt-form-error'), message);
+  }
+
+  function plan() {
+    const algs = algorithms();
+    const cores = Math.max(1, Math.min(16, navigator.hardwareConcurrency || 2));
+    const b = numberOf($('opt-budget'));
+    $('opt-plan').textContent = `${selected().length} variables; ${algs.length} algorithm${algs.length === 1 ? '' : 's'} × ${Number.isFinite(b) ? b : '?'} true evaluations, in ${Math.min(cores, algs.length) || 1} worker${Math.min(cores, algs.length) === 1 ? '' : 's'} at a time (${cores} cores).`;
+  }
+
+  function validate() {
+    clearErrors();
+    let json = null;
+    const { doc, problems } = readForm();
+    if (problems.length) {
+      for (const p of problems) showError(p.input, p.box, p.text);
+    } else if (doc.algorithms.length === 0) {
+      showError(null, $('opt-algorithms-error'), 'Tick at least one algorithm');
+    } else {
+      const text = JSON.stringify(doc);
+      try {
+        wasm_bindgen.validateOptimization(text);
+        json = text;
+      } catch (e) {
+        placeError(errorText(e));
+      }
+    }
+    state.valid = json !== null;
+    state.json = json;
+    runButton.disabled = !state.valid || state.running;
+    plan();
+    if (!state.running) setStatus(state.valid ? 'Ready.' : 'Fix the marked field to run.', !state.valid);
+    return json;
+  }
+
+  function setStatus(text, isError) {
+    statusLine.textContent = text;
+    statusLine.classList.toggle('error', Boolean(isError));
+  }
+
+  // ---------------------------------------------------------------- running
+
+  function progressRows(algs) {
+    const body = $('opt-progress');
+    body.textContent = '';
+    for (const key of algs) {
+      const tr = document.createElement('tr');
+      tr.dataset.algorithm = key;
+      const th = document.createElement('th');
+      th.textContent = ALG_NAME[key];
+      const bar = document.createElement('progress');
+      bar.max = 1;
+      bar.value = 0;
+      bar.id = `opt-progress-${key}`;
+      bar.setAttribute('aria-label', `${ALG_NAME[key]} progress`);
+      const td1 = document.createElement('td');
+      td1.append(bar);
+      const td2 = document.createElement('td');
+      td2.className = 'opt-prog-text';
+      td2.id = `opt-progress-text-${key}`;
+      td2.textContent = 'queued';
+      tr.append(th, td1, td2);
+      body.append(tr);
+    }
+  }
+
+  function setProgress(key, done, total, text) {
+    const bar = $(`opt-progress-${key}`);
+    if (bar && total) {
+      bar.max = total;
+      bar.value = done;
+    }
+    const t = $(`opt-progress-text-${key}`);
+    if (t) t.textContent = text || `${done} / ${total}`;
+  }
+
+  function run() {
+    const json = validate();
+    if (!json || state.running) return;
+    const doc = JSON.parse(json);
+    const view = wasm_bindgen.validateOptimization(json);
+    let initial;
+    try {
+      initial = wasm_bindgen.initialDesign(json);
+    } catch (e) {
+      setStatus(`Cannot evaluate the initial design: ${errorText(e)}`, true);
+      return;
+    }
+    const id = ++state.runId;
+    state.running = true;
+    runButton.disabled = true;
+    cancelButton.disabled = false;
+    state.result = { json, doc, view, initial, runs: {}, elapsedMs: {}, started: performance.now(), order: doc.algorithms.slice(), wallMs: null };
+    progressRows(doc.algorithms);
+    drawAll();
+    const cores = Math.max(1, Math.min(16, navigator.hardwareConcurrency || 2));
+    // The surrogate loop takes longest (its Kriging fits cost more than its evaluations): start it
+    // first so the others fill the remaining cores around it.
+    const queue = doc.algorithms.map((key, index) => ({ key, index }))
+      .sort((a, b) => (b.key === 'sbo') - (a.key === 'sbo'));
+    let active = 0;
+    let finished = 0;
+    setStatus(`Running ${queue.length} algorithm${queue.length === 1 ? '' : 's'}…`);
+    const next = () => {
+      if (id !== state.runId) return;
+      while (active < cores && queue.length) {
+        const job = queue.shift();
+        active++;
+        setProgress(job.key, 0, view.budget, 'starting');
+        const worker = state.api.newWorker((event) => {
+          const msg = event.data;
+          if (id !== state.runId) return;
+          if (msg.type === 'ready') {
+            worker.postMessage({ type: 'optimize', id, json, index: job.index });
+          } else if (msg.type === 'progress') {
+            setProgress(job.key, msg.done, msg.total);
+          } else if (msg.type === 'optimize-result' || msg.type === 'error') {
+            worker.terminate();
+            state.workers = state.workers.filter((w) => w !== worker);
+            active--;
+            finished++;
+            if (msg.type === 'optimize-result') {
+              state.result.runs[job.key] = msg.run;
+              state.result.elapsedMs[job.key] = msg.elapsedMs;
+              setProgress(job.key, msg.run.evaluations, view.budget, `done: ${msg.run.best.worst_db.toFixed(2)} dB, ${msg.run.evaluations} evaluations, ${(msg.elapsedMs / 1000).toFixed(1)} s`);
+              drawAll();
+            } else {
+              setProgress(job.key, 0, view.budget, `error: ${msg.message}`);
+            }
+            if (finished === doc.algorithms.length) finish(id);
+            else next();
+          }
+        });
+        worker.onerror = (event) => {
+          event.preventDefault();
+          setProgress(job.key, 0, view.budget, `worker failed: ${event.message || 'unknown error'}`);
+        };
+        state.workers.push(worker);
+      }
+    };
+    next();
+  }
+
+  function finish(id) {
+    if (id !== state.runId) return;
+    state.running = false;
+    state.result.wallMs = performance.now() - state.result.started;
+    cancelButton.disabled = true;
+    runButton.disabled = !state.valid;
+    const n = Object.keys(state.result.runs).length;
+    setStatus(`Done: ${n} of ${state.result.order.length} algorithms in ${(state.result.wallMs / 1000).toFixed(1)} s wall.`);
+    $('opt-status').dataset.wallMs = String(Math.round(state.result.wallMs));
+  }
+
+  function cancel() {
+    if (!state.running) return;
+    state.runId++;
+    for (const w of state.workers) w.terminate();
+    state.workers = [];
+    state.running = false;
+    cancelButton.disabled = true;
+    runButton.disabled = !state.valid;
+    for (const key of state.result.order) {
+      if (!state.result.runs[key]) setProgress(key, 0, 0, 'cancelled');
+    }
+    const n = Object.keys(state.result.runs).length;
+    setStatus(`Cancelled; ${n} finished run${n === 1 ? '' : 's'} kept.`);
+    drawAll();
+  }
+
+  // ---------------------------------------------------------------- results
+
+  function runsInOrder() {
+    const r = state.result;
+    return r ? r.order.filter((k) => r.runs[k]).map((k) => r.runs[k]) : [];
+  }
+
+  function bestRun() {
+    let best = null;
+    for (const run of runsInOrder()) {
+      const key = [run.best.violation > 0 ? 1 : 0, run.best.worst_db];
+      if (!best || key[0] < best.key[0] || (key[0] === best.key[0] && key[1] < best.key[1])) best = { run, key };
+    }
+    return best && best.run;
+  }
+
+  function drawAll() {
+    const r = state.result;
+    const runs = runsInOrder();
+    const has = runs.length > 0;
+    $('opt-csv').disabled = !has;
+    $('opt-json').disabled = !has;
+    $('opt-open').disabled = !has;
+    renderTable();
+    if (!state.visible) return;
+    const draw = (canvasId, placeholderId, ratio, min, max, ok, fn) => {
+      const c = $(canvasId);
+      $(placeholderId).hidden = ok;
+      if (!ok) {
+        c.getContext('2d').clearRect(0, 0, c.width, c.height);
+        return;
+      }
+      state.api.fitCanvas(c, ratio, min, max);
+      try {
+        fn(c);
+      } catch (e) {
+        setStatus(`Cannot draw the chart: ${errorText(e)}`, true);
+      }
+    };
+    draw('opt-conv', 'opt-conv-placeholder', 0.42, 320, 520, has, (c) => {
+      wasm_bindgen.drawOptimizationConvergence(c, { initial_db: r.initial.worst_db, runs });
+    });
+    const best = bestRun();
+    draw('opt-totals', 'opt-totals-placeholder', 0.62, 300, 460, Boolean(best), (c) => {
+      wasm_bindgen.drawDesignTotals(c, { initial: r.initial.totals_db, best: best.best.totals_db, label: `best: ${ALG_NAME[best.algorithm]}` });
+    });
+    $('opt-totals-note').textContent = best ? `best overall: ${ALG_NAME[best.algorithm]}, ${(best.best.worst_db - r.initial.worst_db).toFixed(2)} dB` : '';
+    const sbo = r && r.runs.sbo;
+    const steps = sbo && sbo.sbo_steps ? sbo.sbo_steps : [];
+    draw('opt-fit', 'opt-fit-placeholder', 0.62, 300, 460, steps.length > 0, (c) => {
+      wasm_bindgen.drawKrigingFit(c, { steps });
+    });
+    const last = steps.length ? steps[steps.length - 1] : null;
+    $('opt-fit-note').textContent = sbo
+      ? `${sbo.sbo_initial ? sbo.sbo_initial.length : 0} initial points + ${steps.length} infill steps${last && Number.isFinite(last.loo_rmse) ? `; LOO RMSE ${last.loo_rmse.toFixed(3)} dB` : ''}`
+      : '';
+  }
+
+  function el(tag, className, text) {
+    const e = document.createElement(tag);
+    if (className) e.className = className;
+    if (text !== undefined) e.textContent = text;
+    return e;
+  }
+
+  const TERMINATION = {
+    MaxEvaluations: 'budget spent',
+    MaxIterations: 'iteration limit',
+    TargetReached: 'target reached',
+    Stagnation: 'stagnation',
+    ToleranceReached: 'prediction within tolerance',
+  };
+  // A design value in display units, 4 significant digits (the table is for reading; JSON has all).
+  const short = (v, scale) => String(+Number(v / scale).toPrecision(4));
+
+  function renderTable() {
+    const table = $('opt-results');
+    table.textContent = '';
+    const r = state.result;
+    if (!r) {
+      $('opt-results-note').textContent = '';
+      return;
+    }
+    const vars = r.view.variables;
+    const speeds = r.initial.totals_db.length;
+    const thead = el('thead');
+    const h = el('tr');
+    h.append(el('th', '', 'Design'));
+    for (const v of vars) {
+      const th = el('th', '', v.display.label + ' ');
+      th.append(el('span', 'unit', v.display.unit || '–'));
+      h.append(th);
+    }
+    const yr = el('th', '', 'Y_r ');
+    yr.append(el('span', 'unit', 'dB'));
+    const red = el('th', '', 'Change ');
+    red.append(el('span', 'unit', 'dB'));
+    h.append(yr, red);
+    for (let e = 1; e <= speeds; e++) {
+      const th = el('th', '', `Speed ${e} `);
+      th.append(el('span', 'unit', 'dB'));
+      h.append(th);
+    }
+    h.append(el('th', '', 'Evaluations'), el('th', '', 'Stopped by'), el('th', '', 'Time'));
+    thead.append(h);
+    const tbody = el('tbody');
+    const best = bestRun();
+    const row = (name, d, run) => {
+      const tr = el('tr', run && run === best ? 'worst opt-best' : '');
+      tr.dataset.design = run ? run.algorithm : 'initial';
+      const th = el('th', '', name);
+      if (run && run === best) th.append(' ', el('span', 'badge best', 'best'));
+      tr.append(th);
+      d.x.forEach((x, k) => tr.append(el('td', 'num', short(x, vars[k].display.scale))));
+      tr.append(el('td', 'num total', d.worst_db.toFixed(2)));
+      tr.append(el('td', 'num', run ? (d.worst_db - r.initial.worst_db).toFixed(2) : '–'));
+      const worst = d.totals_db.indexOf(Math.max(...d.totals_db));
+      d.totals_db.forEach((t, k) => tr.append(el('td', k === worst ? 'num total' : 'num', t.toFixed(2))));
+      tr.append(el('td', 'num', run ? String(run.evaluations) : '1'));
+      tr.append(el('td', '', run ? (TERMINATION[run.termination] || run.termination) + (d.violation > 0 ? ' (infeasible)' : '') : 'the gearbox as given'));
+      tr.append(el('td', 'num', run ? `${(r.elapsedMs[run.algorithm] / 1000).toFixed(1)} s` : ''));
+      tbody.append(tr);
+    };
+    row('Initial', r.initial, null);
+    for (const run of runsInOrder()) row(ALG_NAME[run.algorithm], run.best, run);
+    table.append(thead, tbody);
+    $('opt-results-note').textContent = best
+      ? `best ${ALG_NAME[best.algorithm]}: Y_r ${best.best.worst_db.toFixed(2)} dB, ${(best.best.worst_db - r.initial.worst_db).toFixed(2)} dB against the initial ${r.initial.worst_db.toFixed(2)} dB`
+      : `initial Y_r ${r.initial.worst_db.toFixed(2)} dB`;
+  }
+
+  function download(name, type, text) {
+    const url = URL.createObjectURL(new Blob([text], { type }));
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = name;
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 1000);
+  }
+
+  function exportCsv() {
+    const lines = ['algorithm,iteration,true evaluations (-),best worst-case noise Y_r (dB),best constraint violation (-),initial Y_r (dB)'];
+    const r = state.result;
+    for (const run of runsInOrder()) {
+      for (const p of run.history.points) {
+        lines.push([run.algorithm, p.iteration, p.evaluations, p.best_f === null ? '' : p.best_f, p.best_violation, r.initial.worst_db].join(','));
+      }
+    }
+    download('optimisation-histories.csv', 'text/csv', `${lines.join('\n')}\n`);
+  }
+
+  function exportJson() {
+    const r = state.result;
+    const out = {
+      document: r.doc,
+      variables: r.view.variables.map((v) => v.parameter),
+      units: r.view.variables.map((v) => v.unit),
+      display: r.view.variables.map((v) => v.display),
+      initial: r.initial,
+      runs: runsInOrder(),
+      elapsed_ms: r.elapsedMs,
+      wall_ms: r.wallMs,
+    };
+    download('optimisation-result.json', 'application/json', JSON.stringify(out, null, 1));
+  }
+
+  /** The base gearbox document with the best design's values written in (SI). */
+  function bestGearboxDocument(run) {
+    const r = state.result;
+    const g = JSON.parse(baseGearboxText(r.doc));
+    r.view.variables.forEach((v, k) => {
+      const x = run.best.x[k];
+      let m = /^stages\[(\d+)\]\.(\w+)$/.exec(v.parameter);
+      if (m) {
+        const st = g.stages[Number(m[1])];
+        if (m[2] === 'mass') delete st.inertia;
+        if (m[2] === 'drag_force') { delete st.drag_torque; delete st.drag_force_by_speed; }
+        st[m[2]] = x;
+        return;
+      }
+      m = /^excitation\.harmonics\[(\d+)\]\.amplitude$/.exec(v.parameter);
+      if (m && g.excitation && g.excitation.harmonics) g.excitation.harmonics[Number(m[1])].amplitude = x;
+    });
+    g.notes = `Best design of the ${ALG_NAME[run.algorithm]} run (Optimisation tab): Y_r ${run.best.worst_db.toFixed(2)} dB with ${r.view.run.transient_periods} + ${r.view.run.record_periods} periods per idler; this tab runs the gearbox's own periods, so its totals can differ slightly.`;
+    return JSON.stringify(g);
+  }
+
+  function openBest() {
+    const best = bestRun();
+    if (!best || !window.rattlelabGearbox) return;
+    try {
+      const text = bestGearboxDocument(best);
+      window.rattlelabGearbox.loadDocument(text, JSON.parse(text).notes);
+      state.api.showTab('gearbox');
+    } catch (e) {
+      setStatus(`Cannot open the best design: ${errorText(e)}`, true);
+    }
+  }
+
+  // ---------------------------------------------------------------- start
+
+  function init(api) {
+    state.api = api;
+    const select = $('opt-preset');
+    for (const name of wasm_bindgen.optimizePresetNames()) {
+      const option = document.createElement('option');
+      option.value = name;
+      option.textContent = PRESET_LABELS[name] || name;
+      select.appendChild(option);
+    }
+    select.value = DEFAULT_PRESET;
+    select.addEventListener('change', () => loadPreset(select.value));
+    try {
+      loadPreset(DEFAULT_PRESET);
+    } catch (e) {
+      setStatus(`Cannot load the preset: ${errorText(e)}`, true);
+    }
+    form.addEventListener('input', (event) => {
+      if (event.target !== select) validate();
+    });
+    form.addEventListener('change', (event) => {
+      if (event.target.type === 'checkbox') validate();
+    });
+    form.addEventListener('submit', (event) => {
+      event.preventDefault();
+      run();
+    });
+    cancelButton.addEventListener('click', cancel);
+    $('opt-csv').addEventListener('click', exportCsv);
+    $('opt-json').addEventListener('click', exportJson);
+    $('opt-open').addEventListener('click', openBest);
+    api.onTab((name) => {
+      state.visible = name === 'optimisation';
+      if (state.visible) drawAll();
+    });
+    let resizeTimer = 0;
+    window.addEventListener('resize', () => {
+      clearTimeout(resizeTimer);
+      resizeTimer = setTimeout(() => { if (state.visible) drawAll(); }, 150);
+    });
+  }
+
+  if (window.rattlelabPage) window.rattlelabPage.onReady(init);
+})();
