@@ -322,9 +322,7 @@ fn draws_the_optimisation_charts_in_colour() {
             .iter()
             .enumerate()
             .map(|(k, (e, f))| {
-                format!(
-                    r#"{{"iteration":{k},"evaluations":{e},"best_f":{f},"best_violation":0}}"#
-                )
+                format!(r#"{{"iteration":{k},"evaluations":{e},"best_f":{f},"best_violation":0}}"#)
             })
             .collect();
         format!(

@@ -773,7 +773,10 @@ fn optimisation_presets_validate_with_display_units() {
     let vars: Array = get(&v, "variables").dyn_into().expect("variables");
     assert_eq!(vars.length(), 10);
     let first = vars.get(0);
-    assert_eq!(get(&first, "parameter").as_string().unwrap(), "stages[0].mass");
+    assert_eq!(
+        get(&first, "parameter").as_string().unwrap(),
+        "stages[0].mass"
+    );
     assert_eq!(get(&first, "unit").as_string().unwrap(), "kg");
     let j = vars.get(5);
     assert_eq!(get(&j, "unit").as_string().unwrap(), "m");
@@ -806,10 +809,14 @@ fn optimisation_errors_start_with_the_field_path() {
         (json!({ "algorithms": ["de", "pso"] }), "algorithms[1]"),
         (json!({ "variables": [] }), "variables"),
         (json!({ "gearbox": "nope" }), "gearbox"),
-        (json!({ "run": { "record_periods": 0 } }), "run.record_periods"),
+        (
+            json!({ "run": { "record_periods": 0 } }),
+            "run.record_periods",
+        ),
     ];
     for (extra, path) in cases {
-        let e = message(validate_optimization(&small_optimization(extra.clone())).expect_err("bad"));
+        let e =
+            message(validate_optimization(&small_optimization(extra.clone())).expect_err("bad"));
         assert!(
             e.starts_with(&format!("{path} ")) || e.starts_with(&format!("{path}:")),
             "{extra}: {e}"
@@ -822,14 +829,23 @@ fn optimisation_errors_start_with_the_field_path() {
     }
     let e = message(validate_optimization("{ not json").expect_err("not JSON"));
     assert!(!e.is_empty());
-    let e = message(optimize_algorithm(&small_optimization(json!({})), 4, &no_progress()).expect_err("index"));
+    let e = message(
+        optimize_algorithm(&small_optimization(json!({})), 4, &no_progress()).expect_err("index"),
+    );
     assert!(e.starts_with("algorithm"), "{e}");
 }
 
 fn history(run: &JsValue) -> Vec<(f64, f64)> {
-    let pts: Array = get(&get(run, "history"), "points").dyn_into().expect("points");
+    let pts: Array = get(&get(run, "history"), "points")
+        .dyn_into()
+        .expect("points");
     pts.iter()
-        .map(|p| (num(&p, "evaluations"), get(&p, "best_f").as_f64().unwrap_or(f64::INFINITY)))
+        .map(|p| {
+            (
+                num(&p, "evaluations"),
+                get(&p, "best_f").as_f64().unwrap_or(f64::INFINITY),
+            )
+        })
         .collect()
 }
 
@@ -842,11 +858,19 @@ fn each_algorithm_runs_alone_within_bounds_and_is_reproducible() {
     assert!(initial_db.is_finite());
     for (index, name) in ["de", "sa", "ga", "sbo"].iter().enumerate() {
         let (cb, calls) = recorder(|_, _| JsValue::UNDEFINED);
-        let run = ok(optimize_algorithm(&json, index as u32, cb.as_ref().unchecked_ref()));
+        let run = ok(optimize_algorithm(
+            &json,
+            index as u32,
+            cb.as_ref().unchecked_ref(),
+        ));
         assert_eq!(get(&run, "algorithm").as_string().unwrap(), *name);
         let evaluations = num(&run, "evaluations");
-        assert!(evaluations >= 1.0 && evaluations <= 12.0, "{name}: {evaluations}");
-        assert_eq!(calls.borrow().len() as f64, evaluations, "{name}: one call per evaluation");
+        assert!((1.0..=12.0).contains(&evaluations), "{name}: {evaluations}");
+        assert_eq!(
+            calls.borrow().len() as f64,
+            evaluations,
+            "{name}: one call per evaluation"
+        );
         assert!(calls.borrow().iter().all(|c| c.1 == 12.0));
         let best = get(&run, "best");
         let x = floats_of(&best, "x");
@@ -857,9 +881,15 @@ fn each_algorithm_runs_alone_within_bounds_and_is_reproducible() {
         assert!((num(&best, "worst_db") - worst).abs() < 1e-9, "{name}");
         let h = history(&run);
         assert!(!h.is_empty());
-        assert!(h.windows(2).all(|w| w[1].1 <= w[0].1 + 1e-12), "{name}: {h:?}");
+        assert!(
+            h.windows(2).all(|w| w[1].1 <= w[0].1 + 1e-12),
+            "{name}: {h:?}"
+        );
         assert!(h.windows(2).all(|w| w[1].0 >= w[0].0), "{name}: {h:?}");
-        assert!((h.last().unwrap().1 - num(&best, "worst_db")).abs() < 1e-6, "{name}");
+        assert!(
+            (h.last().unwrap().1 - num(&best, "worst_db")).abs() < 1e-6,
+            "{name}"
+        );
         if *name == "sbo" {
             let steps: Array = get(&run, "sbo_steps").dyn_into().expect("sbo_steps");
             for s in steps.iter() {
@@ -877,7 +907,9 @@ fn each_algorithm_runs_alone_within_bounds_and_is_reproducible() {
 }
 
 fn floats_of(obj: &JsValue, key: &str) -> Vec<f64> {
-    let a: Array = get(obj, key).dyn_into().unwrap_or_else(|_| panic!("{key} array"));
+    let a: Array = get(obj, key)
+        .dyn_into()
+        .unwrap_or_else(|_| panic!("{key} array"));
     a.iter().map(|v| v.as_f64().expect("number")).collect()
 }
 
@@ -885,10 +917,35 @@ fn floats_of(obj: &JsValue, key: &str) -> Vec<f64> {
 fn optimisation_progress_false_or_throw_cancels() {
     let json = small_optimization(json!({}));
     let (cb, calls) = recorder(|done, _| JsValue::from_bool(done < 4.0));
-    let e = message(optimize_algorithm(&json, 0, cb.as_ref().unchecked_ref()).expect_err("cancelled"));
+    let e =
+        message(optimize_algorithm(&json, 0, cb.as_ref().unchecked_ref()).expect_err("cancelled"));
     assert!(e.contains("cancelled"), "{e}");
     assert_eq!(calls.borrow().len(), 4);
     let thrower = js_sys::Function::new_with_args("done, total", "throw new Error('stop here')");
     let e = message(optimize_algorithm(&json, 3, &thrower).expect_err("threw"));
     assert!(e.contains("stop here"), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn a_budget_too_small_for_the_kriging_loop_is_reported_up_front() {
+    let ten: Vec<Value> = (0..5)
+        .flat_map(|i| {
+            [
+                json!({ "parameter": format!("stages[{i}].mass"), "lower": 0.1, "upper": 0.4 }),
+                json!({ "parameter": format!("stages[{i}].backlash"), "lower": 5e-5, "upper": 4e-4 }),
+            ]
+        })
+        .collect();
+    let doc = json!({ "gearbox": "table2-gearbox", "variables": ten, "budget": 12 });
+    let e = message(validate_optimization(&doc.to_string()).expect_err("too small"));
+    assert!(e.starts_with("budget ") && e.contains("26"), "{e}");
+    let doc = json!({ "gearbox": "table2-gearbox", "variables": ten, "budget": 12, "algorithms": ["de"] });
+    ok(validate_optimization(&doc.to_string()));
+    let e = message(
+        validate_optimization(&small_optimization(
+            json!({ "sbo": { "initial_points": 4 } }),
+        ))
+        .expect_err("too few points"),
+    );
+    assert!(e.starts_with("sbo.initial_points "), "{e}");
 }

@@ -667,6 +667,8 @@
     $('opt-csv').addEventListener('click', exportCsv);
     $('opt-json').addEventListener('click', exportJson);
     $('opt-open').addEventListener('click', openBest);
+    // Served, this script can load after the page has already opened the #optimisation tab.
+    state.visible = $('tab-opt').getAttribute('aria-selected') === 'true';
     api.onTab((name) => {
       state.visible = name === 'optimisation';
       if (state.visible) drawAll();

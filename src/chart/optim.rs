@@ -187,8 +187,11 @@ pub fn draw_convergence<DB: DrawingBackend>(
             ))
             .map_err(backend)?;
     }
-    for (run, pts) in data.runs.iter().zip(&series) {
+    let n_runs = data.runs.len() as u32;
+    for (k, (run, pts)) in data.runs.iter().zip(&series).enumerate() {
         let (colour, _) = algorithm_style(&run.algorithm);
+        // Earlier runs wider, so a later run on the same level leaves them visible at its edges.
+        let width = 2 + 2 * (n_runs - 1 - k as u32).min(3);
         // A staircase: the best so far holds until the next improvement.
         let mut stairs = Vec::new();
         for (k, &(x, y)) in pts.iter().enumerate() {
@@ -198,7 +201,7 @@ pub fn draw_convergence<DB: DrawingBackend>(
             stairs.push((x, y));
         }
         chart
-            .draw_series(LineSeries::new(stairs, colour.stroke_width(3)))
+            .draw_series(LineSeries::new(stairs, colour.stroke_width(width)))
             .map_err(backend)?;
         if let Some(&last) = pts.last() {
             chart

@@ -12,7 +12,7 @@ use crate::chart::{
     draw_convergence, draw_design_totals, draw_kriging_fit, ChartError, ConvergenceData,
     DesignTotals, KrigingFit,
 };
-use crate::error::Error;
+use crate::error::{Error, ParamError};
 use crate::optim::gearbox::{
     initial_design, run_algorithm, GearboxParameter, Optimization, OptimizeFile, OPTIMIZE_PRESETS,
 };
@@ -176,12 +176,44 @@ pub fn optimize_preset(name: &str) -> Result<String, JsError> {
 /// upper, initial (the gearbox's own value), display: { label, unit, scale (display → SI) } }],
 /// constraints (count), algorithms, budget, seed, run: { transient_periods, record_periods },
 /// sbo: { initial_points, infill, tolerance_db }, stages (names), speeds }`. Errors start with
-/// the field's path (`variables[0].upper`, `budget`, `algorithms[1]`, `gearbox`, `stages[2].mass`).
+/// the field's path (`variables[0].upper`, `budget`, `algorithms[1]`, `gearbox`, `stages[2].mass`);
+/// with the surrogate loop selected, a budget (or `sbo.initial_points`) too small for its first
+/// d + 3 points is an error here too.
 #[wasm_bindgen(js_name = validateOptimization)]
 pub fn validate_optimization(json: &str) -> Result<JsValue, JsError> {
     let file: OptimizeFile = crate::scenario::parse_file(json).map_err(|e| js_error(&e.into()))?;
     let opt = file.validate().map_err(|e| js_error(&e.into()))?;
+    check_sbo_points(&opt).map_err(|e| js_error(&e.into()))?;
     to_js(&view(&opt, &file))
+}
+
+/// The surrogate loop fits its first Kriging model to at least d + 3 points; the core finds out
+/// only when the loop starts (after the other algorithms' workers have started), so the page is
+/// told up front. Without `sbo.initial_points` it takes min(max(10 d, d + 3), budget / 2).
+fn check_sbo_points(opt: &Optimization) -> Result<(), ParamError> {
+    use crate::optim::gearbox::Algorithm;
+    if !opt.algorithms.contains(&Algorithm::Sbo) {
+        return Ok(());
+    }
+    let d = opt.variables.len();
+    match opt.sbo.0 {
+        Some(n) if n < d + 3 => Err(ParamError::OutOfRange {
+            field: "sbo.initial_points".into(),
+            value: n as f64,
+            allowed: format!("at least d + 3 = {} for d = {d} variables", d + 3),
+        }),
+        None if opt.budget / 2 < d + 3 => Err(ParamError::OutOfRange {
+            field: "budget".into(),
+            value: opt.budget as f64,
+            allowed: format!(
+                "at least {} for the Kriging loop with {d} variables (its first d + 3 = {} \
+                 points take at most half the budget)",
+                2 * (d + 3),
+                d + 3
+            ),
+        }),
+        _ => Ok(()),
+    }
 }
 
 #[derive(Serialize)]

@@ -52,6 +52,8 @@ try {
   for (const r of rows) console.log(`  ${r}`);
   console.log(`page status: ${status}`);
   console.log(`results: ${await page.locator('#opt-results-note').textContent()}`);
+  const shot = process.env.E2E_SCREENSHOTS || path.join(here, 'screenshots');
+  await page.screenshot({ path: path.join(shot, `bench-optimise${useFile ? '-file' : ''}.png`), fullPage: true });
 } finally {
   await browser.close();
   server?.kill();

@@ -514,6 +514,10 @@ for (const target of targets) {
         await openOptimisation(page);
         assert.match(await text(page, '#opt-notes'), /Fig/);
         assert.equal(await page.locator('#opt-vars tr input[type="checkbox"]:checked').count(), 10, 'preset: 10 variables');
+        // Too small a budget for the Kriging loop's first d + 3 points: said under the budget.
+        await page.fill('#opt-budget', '12');
+        assert.match(await text(page, '#opt-budget-error'), /^True evaluations must be at least 26 for the Kriging loop/);
+        assert.ok(await page.locator('#opt-run').isDisabled(), 'Run refused for a budget too small');
         await smallProblem(page);
         // An invalid bound: message next to the field, Run refused.
         await page.fill(rowInput('stages[0].mass', 'upper'), '0.05');
