@@ -169,3 +169,23 @@ fn cancelling_from_progress_stops_with_a_clear_error() {
     let e = run_optimization(&opt, &mut |_, n| n < 5).unwrap_err();
     assert!(e.to_string().contains("optimisation was cancelled"), "{e}");
 }
+
+#[test]
+fn the_optimisation_preset_is_valid_and_covers_masses_and_backlashes_of_every_stage() {
+    let (name, text) = rattlelab::optim::gearbox::OPTIMIZE_PRESETS[0];
+    let opt = parse_file::<OptimizeFile>(text)
+        .unwrap()
+        .validate()
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    assert_eq!(opt.variables.len(), 10);
+    assert_eq!(opt.algorithms.len(), 4);
+    // The initial design lies inside the bounds, so "before" is a point of the search space.
+    for (k, p) in opt.variables.iter().enumerate() {
+        let v = p.get(&opt.base);
+        assert!(
+            v >= opt.bounds.lower()[k] && v <= opt.bounds.upper()[k],
+            "{}: {v}",
+            p.path()
+        );
+    }
+}
