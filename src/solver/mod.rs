@@ -10,6 +10,12 @@
 //! `ÿ + F/m`. Time is kept as (period index, phase) so that its resolution does not decay over
 //! long runs.
 //!
+//! Exactly repeating periods are replayed, not recomputed: the computation of a period depends
+//! only on the relative state at its start and on phases, so when two consecutive period
+//! boundaries are crossed in flight in bit-identical states and the orbit sticks (superstable),
+//! every later period is a copy of the last one, shifted by whole periods — bit for bit what
+//! recomputing it gives ([`simulate_without_replay`] recomputes, and a test compares the two).
+//!
 //! Accuracy: impact times are refined to `1e-15 T` (bracketing Newton); where the approach speed
 //! `u` is not tiny, the time is then accurate to about `1e-12 T`. At a grazing contact the time
 //! is set by the gap's rounding error δz ≈ 1e-19 m: about `√(2 δz / |z̈|)`; for slow chatter
@@ -146,6 +152,19 @@ pub fn simulate_with(
     Solver::new(s, opts).run(progress)
 }
 
+/// Runs a scenario recomputing every period, without the replay of exactly repeating sticking
+/// periods that [`simulate_with`] does. The results are bit-identical (a test checks it); this
+/// exists to verify that, and to benchmark the event search itself.
+pub fn simulate_without_replay(
+    s: &Scenario,
+    opts: Options,
+    progress: &mut dyn FnMut(u64, u64) -> bool,
+) -> Result<Simulation, Error> {
+    let mut solver = Solver::new(s, opts);
+    solver.replay = false;
+    solver.run(progress)
+}
+
 enum Mode {
     Flight { z: f64, zd: f64 },
     Stuck { flank: u8 },
@@ -243,6 +262,10 @@ struct Solver<'a> {
     segments: Vec<Segment>,
     stats: Stats,
     tangent: Tangent,
+    /// Replay exactly periodic sticking periods instead of recomputing them.
+    replay: bool,
+    /// The relative state at the last period boundary crossed in flight, as bits.
+    last_boundary: Option<(u64, u64)>,
 }
 
 impl<'a> Solver<'a> {
@@ -264,6 +287,8 @@ impl<'a> Solver<'a> {
             segments: Vec::new(),
             stats: Stats::default(),
             tangent: Tangent::new(),
+            replay: true,
+            last_boundary: None,
         }
     }
 
@@ -352,6 +377,88 @@ impl<'a> Solver<'a> {
         Ok(())
     }
 
+    /// One period from the relative state `(z, ż)` in flight at phase 0, computed by a sub-run.
+    /// It is called when two consecutive period boundaries were crossed in flight in exactly the
+    /// same state (bit for bit): the computation of a period depends only on that state and on
+    /// phases, so every later period repeats the last one exactly. Only orbits that stick are
+    /// replayed (superstable: their tangent needs no propagation); `None` otherwise.
+    fn periodic_template(&self, z: f64, zd: f64) -> Result<Option<Simulation>, Error> {
+        let mut one = self.s.clone();
+        one.run.transient_periods = 0;
+        one.run.record_periods = 1;
+        one.run.max_events = u64::MAX;
+        one.run.initial = Some(crate::scenario::InitialState { z, z_dot: zd });
+        let opts = Options {
+            keep_trajectory: self.opts.keep_trajectory,
+            keep_transient: true,
+        };
+        let mut sub = Solver::new(&one, opts);
+        sub.replay = false;
+        let t = sub.run(&mut |_, _| true)?;
+        let repeats = t.strobe.last().is_some_and(|e| {
+            !e.contact && e.z.to_bits() == z.to_bits() && e.z_dot.to_bits() == zd.to_bits()
+        });
+        let sticks = !t.sticks.is_empty() && t.sticks.iter().all(|st| st.release.is_some());
+        Ok((repeats && sticks).then_some(t))
+    }
+
+    /// Appends copies of `template` (one period from the boundary state `state`) for the periods
+    /// `from .. k_end`, exactly as recomputing them would produce them.
+    fn replay_periods(
+        &mut self,
+        template: &Simulation,
+        from: u64,
+        state: (f64, f64),
+        progress: &mut dyn FnMut(u64, u64) -> bool,
+    ) -> Result<(), Error> {
+        let ts = template.stats;
+        for m in from..self.k_end {
+            for st in &template.sticks {
+                let (start, release) =
+                    (self.time(m, st.start), st.release.map(|r| self.time(m, r)));
+                self.sticks.push(Stick {
+                    start,
+                    release,
+                    ..*st
+                });
+            }
+            if m >= self.k_rec {
+                for i in &template.impacts {
+                    let t = self.time(m, i.t);
+                    self.impacts.push(Impact { t, ..*i });
+                }
+            }
+            if self.opts.keep_trajectory && (m >= self.k_rec || self.opts.keep_transient) {
+                for seg in &template.trajectory.segments {
+                    self.segments.push(Segment {
+                        period_index: m,
+                        ..*seg
+                    });
+                }
+            }
+            self.stats.events += ts.events;
+            self.stats.impacts += ts.impacts;
+            self.stats.chatters += ts.chatters;
+            self.stats.segments += ts.segments;
+            if self.stats.events > self.s.run.max_events {
+                return Err(SolverError::EventBudgetExceeded {
+                    budget: self.s.run.max_events,
+                    t: self.time(m, 0.0),
+                }
+                .into());
+            }
+            self.tangent.stick(m >= self.k_rec);
+            self.cross_boundary(m + 1, state.0, state.1, false);
+            if !progress(m + 1, self.k_end) {
+                return Err(SolverError::Cancelled {
+                    t: self.time(m + 1, 0.0),
+                }
+                .into());
+            }
+        }
+        Ok(())
+    }
+
     fn run(mut self, progress: &mut dyn FnMut(u64, u64) -> bool) -> Result<Simulation, Error> {
         let pair = self.s.pair;
         let (j, r, m) = (pair.backlash, pair.restitution, pair.mass);
@@ -393,7 +500,7 @@ impl<'a> Solver<'a> {
         // z̈ at the start of the current flight segment when known (after an impact), else NaN.
         let mut acc0 = f64::NAN;
 
-        while k < self.k_end {
+        'run: while k < self.k_end {
             match mode {
                 Mode::Stuck { flank } => {
                     let zf = if flank == 0 { 0.0 } else { j };
@@ -521,6 +628,22 @@ impl<'a> Solver<'a> {
                                     }
                                     .into());
                                 }
+                                let bits = (z1.to_bits(), zd1.to_bits());
+                                if self.replay
+                                    && k < self.k_end
+                                    && z1 > 0.0
+                                    && z1 < j
+                                    && self.last_boundary == Some(bits)
+                                {
+                                    match self.periodic_template(z1, zd1)? {
+                                        Some(t) => {
+                                            self.replay_periods(&t, k, (z1, zd1), progress)?;
+                                            break 'run;
+                                        }
+                                        None => self.replay = false,
+                                    }
+                                }
+                                self.last_boundary = Some(bits);
                             }
                         }
                         Some((s_hit, flank)) => {
