@@ -34,6 +34,25 @@ fn bench_simulate(
     });
 }
 
+/// The event search alone: every period recomputed, no replay of exactly repeating periods.
+fn bench_no_replay(
+    g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    id: &str,
+    s: &Scenario,
+) {
+    g.throughput(Throughput::Elements(scenarios::periods(s)));
+    g.bench_function(id, |b| {
+        b.iter(|| {
+            rattlelab::solver::simulate_without_replay(
+                black_box(s),
+                Options::default(),
+                &mut |_, _| true,
+            )
+            .expect("the benchmark scenario runs")
+        })
+    });
+}
+
 /// What the wasm `simulate(json)` export does, natively: parse and validate the preset's JSON,
 /// run it, and serialise the INTERFACES.md report (the like-for-like native figure for
 /// `benches/wasm_node.mjs`).
@@ -57,6 +76,7 @@ fn quick(c: &mut Criterion) {
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(3));
     bench_simulate(&mut g, "table1_preset", &scenarios::table1());
+    bench_no_replay(&mut g, "table1_preset_no_replay", &scenarios::table1());
     bench_json_round_trip(&mut g);
     g.sample_size(10);
     bench_simulate(
