@@ -257,6 +257,9 @@ for (const target of targets) {
     test('Cancel stops a long run and a new run works afterwards', async () => {
       const { context, page, check } = await open(target);
       try {
+        // A chaotic orbit (drag 0.05 N) is computed period by period — a sticking one like
+        // Table 1's is replayed exactly and would finish before Cancel is pressed.
+        await page.fill('#drag_force', '0.05');
         await page.fill('#transient_periods', '1000000');
         await page.click('#run');
         await page.waitForFunction(() => document.getElementById('status').textContent === 'Running…');
@@ -486,7 +489,7 @@ for (const target of targets) {
         await page.click('#tab-bif');
         await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.', null, { timeout: 20_000 });
         await page.fill('#bif-steps', '400');
-        await page.fill('#bif-transient', '2000');
+        await page.fill('#bif-transient', '20000'); // long enough that replayed sticking values cannot finish it
         await page.click('#bif-run');
         await page.waitForFunction(() => /^Running/.test(document.getElementById('bif-status').textContent));
         assert.ok(await page.locator('#bif-cancel').isEnabled());
