@@ -356,11 +356,9 @@ pub struct SweepResult {
 }
 
 fn point(s: &Scenario, value: f64) -> Result<(SweepPoint, Option<InitialState>), Error> {
-    let opts = Options {
-        keep_trajectory: true,
-        keep_transient: false,
-    };
-    let sim = simulate_with(s, opts, &mut |_, _| true)?;
+    // A sweep point needs the impacts, the strobe points and the motion type, never the dense
+    // output: the segments are not kept.
+    let sim = simulate_with(s, Options::default(), &mut |_, _| true)?;
     let motion = MotionType::of(&sim);
     let end = sim.strobe.last().map(|p| InitialState {
         z: p.z.clamp(0.0, s.pair.backlash),
