@@ -6,8 +6,8 @@ the stylesheet, the wasm-bindgen `--target no-modules` glue (kept in
 <script id="rattlelab-bindgen"> so the page can reuse its text for the worker), the .wasm as
 base64 (instantiated with initSync), the worker source (run from a blob: URL), app.js,
 gearbox.js (the gearbox panel) and analysis.js (the Bifurcation and Regime map tabs; their
-worker pools are several blob: workers) and optim.js (the Optimisation tab, one blob: worker per
-algorithm).
+worker pools are several blob: workers), optim.js (the Optimisation tab, one blob: worker per
+algorithm), state-codec.js and shell.js (links, saved states, exports, read-outs, embed mode).
 The Content-Security-Policy is replaced by one that allows exactly what the inlined file needs.
 
 Usage: bundle_offline.py --www www --out dist/rattlelab.html   (after wasm-bindgen into www/pkg)
@@ -18,6 +18,9 @@ import base64
 import json
 import sys
 from pathlib import Path
+
+# The page's scripts after app.js (which the offline prelude goes before), in load order.
+PAGE_SCRIPTS = ["gearbox.js", "analysis.js", "optim.js", "state-codec.js", "shell.js"]
 
 OFFLINE_CSP = (
     "default-src 'self'; "
@@ -52,9 +55,7 @@ def main() -> None:
         html = (www / "index.html").read_text(encoding="utf-8")
         css = (www / "style.css").read_text(encoding="utf-8")
         app = (www / "app.js").read_text(encoding="utf-8")
-        gearbox = (www / "gearbox.js").read_text(encoding="utf-8")
-        analysis = (www / "analysis.js").read_text(encoding="utf-8")
-        optim = (www / "optim.js").read_text(encoding="utf-8")
+        scripts = {name: (www / name).read_text(encoding="utf-8") for name in PAGE_SCRIPTS}
         worker = (www / "worker.js").read_text(encoding="utf-8")
         glue = (www / "pkg" / "rattlelab.js").read_text(encoding="utf-8")
         wasm = (www / "pkg" / "rattlelab_bg.wasm").read_bytes()
@@ -96,26 +97,17 @@ def main() -> None:
         f"<script>\n{offline}\n</script>\n  <script>\n{script_text(app)}\n</script>",
         "app script",
     )
-    html = replace_once(
-        html,
-        '<script src="gearbox.js"></script>',
-        f"<script>\n{script_text(gearbox)}\n</script>",
-        "gearbox script",
-    )
-    html = replace_once(
-        html,
-        '<script src="analysis.js"></script>',
-        f"<script>\n{script_text(analysis)}\n</script>",
-        "analysis script",
-    )
-    html = replace_once(
-        html,
-        '<script src="optim.js"></script>',
-        f"<script>\n{script_text(optim)}\n</script>",
-        "optimisation script",
-    )
+    # Every other page script, in the order index.html loads them.
+    for name in PAGE_SCRIPTS:
+        html = replace_once(
+            html,
+            f'<script src="{name}"></script>',
+            f"<script>\n{script_text(scripts[name])}\n</script>",
+            f"{name} script",
+        )
 
-    for leftover in ('src="pkg/', 'href="style.css"', 'src="app.js"', 'src="gearbox.js"', 'src="analysis.js"', 'src="optim.js"', 'src="worker.js"'):
+    refs = ['src="pkg/', 'href="style.css"', 'src="app.js"', 'src="worker.js"'] + [f'src="{n}"' for n in PAGE_SCRIPTS]
+    for leftover in refs:
         if leftover in html:
             sys.exit(f"bundle_offline: a reference to an external file is left: {leftover}")
 

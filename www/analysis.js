@@ -89,6 +89,19 @@
   }
   const csvCell = (v) => (v === null || v === undefined ? '' : String(v));
 
+  /** Shows `label` as the selected entry of a preset select (a state from a link or a file). */
+  function selectOpened(select, label) {
+    let o = select.querySelector('option[data-opened]');
+    if (!o) {
+      o = document.createElement('option');
+      o.dataset.opened = 'true';
+      o.value = 'opened';
+      select.appendChild(o);
+    }
+    o.textContent = label;
+    select.value = 'opened';
+  }
+
   /**
    * A pool of simulation workers for one tab. `run(jobs, onMessage)` hands the jobs (messages
    * without id) to free workers, one at a time per worker, and calls onMessage(msg, next) for each
@@ -186,23 +199,7 @@
     }
 
     function loadPreset(name) {
-      const doc = JSON.parse(wasm_bindgen.sweepPreset(name));
-      if (typeof doc.scenario === 'string') doc.scenario = JSON.parse(wasm_bindgen.preset(doc.scenario));
-      st.doc = doc;
-      $('bif-notes').textContent = doc.notes || '';
-      st.params = parameterList(doc.scenario.excitation.harmonics.length);
-      fillParameterSelect($('bif-parameter'), st.params, canonical(doc.parameter));
-      const p = param();
-      $('bif-from').value = fmt(doc.from * p.scale);
-      $('bif-to').value = fmt(doc.to * p.scale);
-      $('bif-steps').value = String(doc.steps);
-      const run = { ...(doc.scenario.run || {}), ...(doc.run || {}) };
-      $('bif-transient').value = String(run.transient_periods ?? 200);
-      $('bif-record').value = String(run.record_periods ?? 100);
-      $('bif-start').value = doc.start || 'cold';
-      $('bif-direction').value = doc.direction || 'forward';
-      units();
-      validate();
+      loadDocument(JSON.parse(wasm_bindgen.sweepPreset(name)));
     }
 
     function units() {
@@ -272,7 +269,7 @@
         $(id).setAttribute('aria-invalid', 'true');
       }
       st.json = json;
-      $('bif-run').disabled = json === null || st.running;
+      $('bif-run').disabled = st.running;
       if (!st.running) setStatus(json ? 'Ready.' : 'Fix the marked field to run.', !json);
       return json;
     }
@@ -281,7 +278,8 @@
       const view = st.view;
       const branches = ['forward', 'backward']
         .filter((d) => st.points[d].size > 0)
-        .map((d) => ({ direction: d, points: [...st.points[d].values()] }));
+        // In index order, so the picture does not depend on which worker finished first.
+        .map((d) => ({ direction: d, points: [...st.points[d].values()].sort((p, q) => p.index - q.index) }));
       return { parameter: view.parameter, from: view.from, to: view.to, branches };
     }
 
@@ -291,7 +289,7 @@
       $('bif-placeholder').hidden = true;
       api.fitCanvas(canvas, 0.46, 340, 640);
       try {
-        wasm_bindgen.drawBifurcation(canvas, chartData(), $('bif-quantity').value, $('bif-colouring').value);
+        api.paint(canvas, (c, r) => wasm_bindgen.drawBifurcation(c, chartData(), $('bif-quantity').value, $('bif-colouring').value, r));
       } catch (e) {
         setStatus(`Cannot draw the diagram: ${errorText(e)}`, true);
       }
@@ -386,7 +384,7 @@
     function finish() {
       st.running = false;
       $('bif-cancel').disabled = true;
-      $('bif-run').disabled = st.json === null;
+      $('bif-run').disabled = false;
       $('bif-csv').disabled = count() === 0;
       $('bif-json').disabled = count() === 0;
     }
@@ -442,6 +440,77 @@
       download(`bifurcation-${v.parameter.replace(/[^\w]+/g, '_')}.json`, 'application/json', JSON.stringify(out, null, 1));
     }
 
+    /** Fills the form from a sweep document (SI; its scenario inline or a preset name). */
+    function loadDocument(input) {
+      const doc = { ...input };
+      if (typeof doc.scenario === 'string') doc.scenario = JSON.parse(wasm_bindgen.preset(doc.scenario));
+      if (!doc.scenario || !doc.scenario.excitation) throw new Error('sweep: "scenario" must be a scenario document or a preset name');
+      wasm_bindgen.validateSweep(JSON.stringify(doc));
+      st.doc = doc;
+      $('bif-notes').textContent = doc.notes || '';
+      st.params = parameterList(doc.scenario.excitation.harmonics.length);
+      fillParameterSelect($('bif-parameter'), st.params, canonical(doc.parameter));
+      const p = param();
+      $('bif-from').value = fmt(doc.from * p.scale);
+      $('bif-to').value = fmt(doc.to * p.scale);
+      $('bif-steps').value = String(doc.steps);
+      const run = { ...(doc.scenario.run || {}), ...(doc.run || {}) };
+      $('bif-transient').value = String(run.transient_periods ?? 200);
+      $('bif-record').value = String(run.record_periods ?? 100);
+      $('bif-start').value = doc.start || 'cold';
+      $('bif-direction').value = doc.direction || 'forward';
+      units();
+      validate();
+    }
+
+    const VIEW = { quantity: ['intensity', 'displacement'], colouring: ['branch', 'motion'] };
+    api.registerPanel('bifurcation', {
+      tab: 'bifurcation',
+      element: 'panel-bif',
+      getState() {
+        const json = validate();
+        return json ? { sweep: JSON.parse(json), view: { quantity: $('bif-quantity').value, colouring: $('bif-colouring').value } } : null;
+      },
+      setState(s, label) {
+        if (!s.sweep || typeof s.sweep !== 'object') throw new Error('bifurcation state: "sweep" must be a sweep document');
+        const view = s.view || {};
+        for (const [key, allowed] of Object.entries(VIEW)) {
+          if (view[key] !== undefined && !allowed.includes(view[key])) throw new Error(`bifurcation state: view.${key} must be one of ${allowed.join(', ')} (got ${JSON.stringify(view[key])})`);
+        }
+        if (st.running) cancel();
+        loadDocument(s.sweep);
+        selectOpened($('bif-preset'), label || 'Shared sweep');
+        if (view.quantity) $('bif-quantity').value = view.quantity;
+        if (view.colouring) $('bif-colouring').value = view.colouring;
+      },
+      run: () => form.requestSubmit(),
+    });
+    api.registerChart('bif-chart', {
+      title: 'bifurcation diagram',
+      file: 'bifurcation',
+      svg: (w, h) => wasm_bindgen.bifurcationSvg(chartData(), $('bif-quantity').value, $('bif-colouring').value, w, h),
+      points() {
+        const v = st.view;
+        if (!v) return [];
+        const disp = $('bif-quantity').value === 'displacement';
+        const pts = [];
+        for (const d of ['forward', 'backward']) {
+          for (const p of st.points[d].values()) {
+            const x = p.value * v.display.scale;
+            const words = `${d}, ${p.motion.class.replace(/_/g, ' ')}${p.motion.period ? `, period ${p.motion.period}` : ''}`;
+            p.intensity.forEach((i, k) => pts.push({ x, y: disp ? p.x[k] * 1e3 : i, text: `${words}, impact ${k + 1} on flank ${p.flank[k]}` }));
+          }
+        }
+        return pts;
+      },
+      zoom(lo, hi) {
+        if (st.running || !(hi > lo)) return;
+        $('bif-from').value = fmt(lo);
+        $('bif-to').value = fmt(hi);
+        if (validate()) form.requestSubmit();
+      },
+    });
+
     const select = $('bif-preset');
     for (const name of wasm_bindgen.sweepPresetNames()) {
       const o = document.createElement('option');
@@ -449,7 +518,11 @@
       o.textContent = { 'sweep-backlash': 'Backlash j (paper Figs. 4–5)', 'sweep-mass': 'Idler mass m (Figs. 8–9)', 'sweep-amplitude': 'Amplitude H (Figs. 12–13)' }[name] || name;
       select.appendChild(o);
     }
-    select.addEventListener('change', () => loadPreset(select.value));
+    select.addEventListener('change', () => {
+      if (select.value === 'opened') return;
+      select.querySelector('option[data-opened]')?.remove();
+      loadPreset(select.value);
+    });
     $('bif-parameter').addEventListener('change', onParameter);
     form.addEventListener('input', (event) => { if (event.target.id !== 'bif-parameter' && event.target.id !== 'bif-preset') validate(); });
     form.addEventListener('submit', (event) => {
@@ -469,20 +542,7 @@
     // pool and drawing, resolving with the wall time in ms.
     window.rattlelabBifurcation = {
       async runDocument(text) {
-        const doc = JSON.parse(text);
-        if (typeof doc.scenario === 'string') doc.scenario = JSON.parse(wasm_bindgen.preset(doc.scenario));
-        st.doc = { ...doc };
-        st.params = parameterList(doc.scenario.excitation.harmonics.length);
-        fillParameterSelect($('bif-parameter'), st.params, canonical(doc.parameter));
-        const p = param();
-        $('bif-from').value = fmt(doc.from * p.scale);
-        $('bif-to').value = fmt(doc.to * p.scale);
-        $('bif-steps').value = String(doc.steps);
-        $('bif-transient').value = String(doc.run.transient_periods);
-        $('bif-record').value = String(doc.run.record_periods);
-        $('bif-start').value = doc.start || 'cold';
-        $('bif-direction').value = doc.direction || 'forward';
-        units();
+        loadDocument(JSON.parse(text));
         const t0 = performance.now();
         await run();
         return { ms: performance.now() - t0, status: $('bif-status').textContent, workers: POOL_SIZE };
@@ -587,7 +647,7 @@
         $('map-error').textContent += `${text}. `;
       }
       st.json = json;
-      $('map-run').disabled = json === null || st.running;
+      $('map-run').disabled = st.running;
       if (!st.running) setStatus(json ? 'Ready.' : 'Fix the marked field to run.', !json);
       return json;
     }
@@ -598,12 +658,7 @@
       $('map-placeholder').hidden = true;
       api.fitCanvas(canvas, 0.5, 360, 680);
       try {
-        wasm_bindgen.drawRegimeMap(canvas, {
-          parameters: [st.view.x.parameter, st.view.y.parameter],
-          x: st.view.x.values,
-          y: st.view.y.values,
-          cells: st.cells,
-        }, $('map-metric').value);
+        api.paint(canvas, (c, r) => wasm_bindgen.drawRegimeMap(c, mapData(), $('map-metric').value, r));
       } catch (e) {
         setStatus(`Cannot draw the map: ${errorText(e)}`, true);
       }
@@ -616,6 +671,7 @@
       const json = validate();
       if (!json || st.running) return;
       st.view = wasm_bindgen.validateMap(json);
+      st.runJson = json;
       const n = st.view.cells;
       st.cells = new Array(n).fill(null);
       st.running = true;
@@ -623,6 +679,7 @@
       $('map-run').disabled = true;
       $('map-cancel').disabled = false;
       $('map-csv').disabled = true;
+      $('map-json').disabled = true;
       $('map-progress').value = 0;
       const workers = Math.min(POOL_SIZE, n);
       const chunk = Math.max(1, Math.min(8, Math.floor(n / (workers * 12))));
@@ -654,8 +711,9 @@
     function finish(done) {
       st.running = false;
       $('map-cancel').disabled = true;
-      $('map-run').disabled = st.json === null;
+      $('map-run').disabled = false;
       $('map-csv').disabled = done === 0;
+      $('map-json').disabled = done === 0;
     }
 
     function exportCsv() {
@@ -675,6 +733,85 @@
       download('regime-map.csv', 'text/csv', `${lines.join('\n')}\n`);
     }
 
+    function mapData() {
+      return { parameters: [st.view.x.parameter, st.view.y.parameter], x: st.view.x.values, y: st.view.y.values, cells: st.cells };
+    }
+
+    /** Fills the form from a map document (SI; its scenario inline or a preset name). */
+    function loadDocument(input) {
+      const doc = { ...input };
+      if (typeof doc.scenario === 'string') doc.scenario = JSON.parse(wasm_bindgen.preset(doc.scenario));
+      if (!doc.scenario || !doc.scenario.excitation) throw new Error('map: "scenario" must be a scenario document or a preset name');
+      if (!doc.x || !doc.y) throw new Error('map: "x" and "y" axes are required');
+      wasm_bindgen.validateMap(JSON.stringify(doc));
+      st.base = doc.scenario;
+      st.params = parameterList(st.base.excitation.harmonics.length);
+      for (const a of ['x', 'y']) {
+        fillParameterSelect($(`map-${a}-parameter`), st.params, canonical(doc[a].parameter));
+        setAxis(a, [doc[a].from, doc[a].to], doc[a].steps);
+      }
+      const run = { ...(doc.scenario.run || {}), ...(doc.run || {}) };
+      $('map-transient').value = String(run.transient_periods ?? 100);
+      $('map-record').value = String(run.record_periods ?? 50);
+      validate();
+    }
+
+    const METRICS = ['impacts', 'period', 'lyapunov', 'intensity'];
+    api.registerPanel('map', {
+      tab: 'map',
+      element: 'panel-map',
+      getState() {
+        const json = validate();
+        return json ? { map: JSON.parse(json), view: { metric: $('map-metric').value } } : null;
+      },
+      setState(s, label) {
+        if (!s.map || typeof s.map !== 'object') throw new Error('regime-map state: "map" must be a map document');
+        const metric = s.view && s.view.metric;
+        if (metric !== undefined && !METRICS.includes(metric)) throw new Error(`regime-map state: view.metric must be one of ${METRICS.join(', ')} (got ${JSON.stringify(metric)})`);
+        if (st.running) {
+          st.cancelled = true;
+          pool.cancel();
+        }
+        loadDocument(s.map);
+        selectOpened($('map-base'), label || 'Shared map');
+        if (metric) $('map-metric').value = metric;
+      },
+      run: () => form.requestSubmit(),
+    });
+    api.registerChart('map-chart', {
+      title: 'regime map',
+      file: 'regime-map',
+      svg: (w, h) => wasm_bindgen.regimeMapSvg(mapData(), $('map-metric').value, w, h),
+      points() {
+        const v = st.view;
+        if (!v) return [];
+        const words = { no_impact: 'no impact', periodic_sticking: 'periodic, sticking', periodic: 'periodic', chaotic: 'chaotic', aperiodic: 'not periodic' };
+        return st.cells.filter(Boolean).map((c) => {
+          const m = c.motion;
+          const lyap = m.lyapunov_per_period === null ? 'superstable' : `λ = ${m.lyapunov_per_period.toPrecision(3)}/period`;
+          return {
+            x: c.x * v.x.display.scale,
+            y: c.y * v.y.display.scale,
+            text: `${words[m.class] || m.class}${m.period ? `, period ${m.period}` : ''}, ${fmt(m.impacts_per_period)} impacts/period, ${lyap}, |I|max = ${Number(m.max_abs_intensity).toPrecision(3)} N·s, Γ = ${Number(c.threshold_ratio).toPrecision(3)}`,
+          };
+        });
+      },
+    });
+
+    /** The map's axes (SI, with their display convention) and every computed cell. */
+    function exportJson() {
+      const v = st.view;
+      const out = {
+        rattlelab: 'regime-map',
+        map: JSON.parse(st.runJson),
+        x: v.x,
+        y: v.y,
+        units: { x: v.x.unit, y: v.y.unit, max_abs_intensity: 'N·s', lyapunov_per_period: '1/period', lyapunov_per_second: '1/s', threshold_ratio: '–' },
+        cells: st.cells.filter(Boolean),
+      };
+      download('regime-map.json', 'application/json', JSON.stringify(out, null, 1));
+    }
+
     const select = $('map-base');
     for (const b of baseList) {
       const o = document.createElement('option');
@@ -683,7 +820,11 @@
       select.appendChild(o);
     }
     select.value = 'sweep:sweep-amplitude';
-    select.addEventListener('change', () => loadBase(select.value, true));
+    select.addEventListener('change', () => {
+      if (select.value === 'opened') return;
+      select.querySelector('option[data-opened]')?.remove();
+      loadBase(select.value, true);
+    });
     for (const a of ['x', 'y']) {
       $(`map-${a}-parameter`).addEventListener('change', () => {
         setAxis(a, null, 0);
@@ -702,6 +843,7 @@
     });
     $('map-metric').addEventListener('change', draw);
     $('map-csv').addEventListener('click', exportCsv);
+    $('map-json').addEventListener('click', exportJson);
     api.onTab((name) => { if (name === 'map') draw(); });
     window.addEventListener('resize', scheduleDraw);
     loadBase(select.value, false);

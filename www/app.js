@@ -60,6 +60,8 @@
   // Handed to www/gearbox.js once the module is compiled: onReady(fn) calls fn(api) with
   // { newWorker(onMessage), openScenario(text, label), showTab(name), onTab(fn) }.
   const readyCallbacks = [];
+  const panels = new Map(); // name → { tab, element, getState, setState, run } (see shell.js)
+  const charts = new Map(); // canvas id → { title, file, svg(w, h), points(frame)?, hit?, zoom? }
   let pageApi = null;
   const tabCallbacks = [];
   window.rattlelabPage = {
@@ -276,7 +278,7 @@
     if (json !== null && chartPeriods > Number(doc.run.record_periods)) {
       $('chart_periods-error').textContent = `Only the ${doc.run.record_periods} recorded periods will be drawn`;
     }
-    runButton.disabled = !state.valid || state.running || !state.workerReady;
+    runButton.disabled = state.running || !state.workerReady;
     if (!state.running) {
       setStatus(state.valid ? (state.workerReady ? 'Ready.' : 'Starting the simulation worker…') : 'Fix the marked field to run.', !state.valid);
     }
@@ -387,6 +389,7 @@
     cancelButton.disabled = false;
     progressBar.value = 0;
     setStatus('Running…');
+    state.pendingJson = checked.json;
     state.worker.postMessage({
       type: 'analyse',
       id: state.runId,
@@ -401,7 +404,7 @@
   function finishRun() {
     state.running = false;
     cancelButton.disabled = true;
-    runButton.disabled = !state.valid || !state.workerReady;
+    runButton.disabled = !state.workerReady;
   }
 
   function cancel() {
@@ -418,7 +421,12 @@
     const msg = event.data;
     if (msg.type === 'ready') {
       state.workerReady = true;
-      if (!state.running) runButton.disabled = !state.valid;
+      if (!state.running) runButton.disabled = false;
+      if (state.runWhenReady) {
+        state.runWhenReady = false;
+        run();
+        return;
+      }
       if (!state.running && state.valid) {
         setStatus(statusLine.textContent.startsWith('Cancelled') ? 'Cancelled. Ready.' : 'Ready.');
       }
@@ -431,6 +439,7 @@
       finishRun();
       progressBar.value = 1;
       state.lastSeries = msg.result.series;
+      state.lastJson = state.pendingJson;
       state.lastAnalysis = msg.result;
       showSummary(msg.result.series);
       showMotion(msg.result.motion, msg.result.series.period);
@@ -446,28 +455,75 @@
 
   // ---------------------------------------------------------------- results
 
-  function sizeCanvas() {
-    const width = Math.max(480, Math.round(canvas.clientWidth || canvas.parentElement.clientWidth || 900));
-    const height = Math.round(Math.min(Math.max(width * 0.5, 320), 560));
-    if (canvas.width !== width) canvas.width = width;
-    if (canvas.height !== height) canvas.height = height;
+  /** Device pixels per CSS pixel for chart canvases (HiDPI screens), clamped to [1, 4]. */
+  function pixelRatio() {
+    const r = Number(window.devicePixelRatio) || 1;
+    return Math.min(4, Math.max(1, r));
   }
 
-  /** Sizes a canvas to its CSS width (px), height = width × ratio within [min, max]. */
-  function fitCanvas(c, ratio, min, max) {
-    const width = Math.max(480, Math.round(c.clientWidth || c.parentElement.clientWidth || 900));
-    const height = Math.round(Math.min(Math.max(width * ratio, min), max));
-    if (c.width !== width) c.width = width;
-    if (c.height !== height) c.height = height;
+  /**
+   * Sizes a canvas to its CSS width (px, at least minWidth), height = width × aspect within
+   * [min, max] CSS px, with a backing store of that size × the device pixel ratio, so charts are
+   * crisp on HiDPI screens (the chart is laid out in CSS px and drawn at device pixels). Returns
+   * the pixel ratio the chart must be drawn with.
+   */
+  function fitCanvas(c, aspect, min, max, minWidth = 480) {
+    const width = Math.max(minWidth, Math.round(c.clientWidth || c.parentElement.clientWidth || 900));
+    const height = Math.round(Math.min(Math.max(width * aspect, min), max));
+    const ratio = pixelRatio();
+    const w = Math.round(width * ratio);
+    const h = Math.round(height * ratio);
+    if (c.width !== w) c.width = w;
+    if (c.height !== h) c.height = h;
+    c.dataset.pixelRatio = String(ratio);
+    return ratio;
   }
+
+  /** The layout size of a canvas's chart in CSS px: its pixel size over its pixel ratio. */
+  function layoutSize(c) {
+    const ratio = Number(c.dataset.pixelRatio) || 1;
+    return [Math.round(c.width / ratio), Math.round(c.height / ratio)];
+  }
+
+  // Plot frames of the last drawing of each canvas (what the draw functions return), for the
+  // read-outs and zoom in shell.js; null until a chart is drawn.
+  const drawnFrames = new WeakMap();
+  const drawnCallbacks = new WeakMap();
+  /** Draws a chart with fn(canvas, pixelRatio) → frames and records them. */
+  function paint(c, fn) {
+    const out = fn(c, Number(c.dataset.pixelRatio) || 1);
+    drawnFrames.set(c, Array.isArray(out) ? out : []);
+    c.dataset.drawn = 'true';
+    c.dataset.frames = JSON.stringify(drawnFrames.get(c)); // for scripts and tests
+    for (const cb of drawnCallbacks.get(c) || []) cb();
+    return out;
+  }
+  function onDrawn(c, cb) {
+    if (!drawnCallbacks.has(c)) drawnCallbacks.set(c, []);
+    drawnCallbacks.get(c).push(cb);
+    if (drawnFrames.has(c)) cb();
+  }
+  const frames = (c) => (drawnFrames.has(c) ? drawnFrames.get(c) : null);
+
+  function downloadBlob(name, blob) {
+    const url = URL.createObjectURL(blob);
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = name;
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 1000);
+  }
+  const download = (name, type, text) => downloadBlob(name, new Blob([text], { type }));
 
   function drawChart() {
     if (!state.lastSeries) return;
     if ($('panel-single').hidden) return;
     $('chart-placeholder').hidden = true;
-    sizeCanvas();
+    fitCanvas(canvas, 0.5, 320, 560);
     try {
-      wasm_bindgen.drawTimeResponse(canvas, state.lastSeries);
+      paint(canvas, (c, r) => wasm_bindgen.drawTimeResponse(c, state.lastSeries, r));
     } catch (e) {
       setStatus(`Cannot draw the chart: ${String((e && e.message) || e)}`, true);
     }
@@ -480,15 +536,15 @@
     if (!a) return;
     document.querySelectorAll('#panel-single [data-placeholder]').forEach((p) => { p.hidden = true; });
     const draws = [
-      ['phase-chart', 0.47, 300, 520, (c) => wasm_bindgen.drawPhaseMap(c, a.maps, $('phase-coords').value)],
-      ['poincare-chart', 0.42, 280, 460, (c) => wasm_bindgen.drawPoincareMap(c, a.maps)],
-      ['spectrum-chart', 0.42, 280, 460, (c) => wasm_bindgen.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null)],
+      ['phase-chart', 0.47, 300, 520, (c, r) => wasm_bindgen.drawPhaseMap(c, a.maps, $('phase-coords').value, r)],
+      ['poincare-chart', 0.42, 280, 460, (c, r) => wasm_bindgen.drawPoincareMap(c, a.maps, r)],
+      ['spectrum-chart', 0.42, 280, 460, (c, r) => wasm_bindgen.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r)],
     ];
     for (const [id, ratio, min, max, draw] of draws) {
       const c = $(id);
       fitCanvas(c, ratio, min, max);
       try {
-        draw(c);
+        paint(c, draw);
       } catch (e) {
         setStatus(`Cannot draw the ${id.replace('-chart', '')} chart: ${String((e && e.message) || e)}`, true);
       }
@@ -543,6 +599,197 @@
     $('summary-note').textContent = `over ${series.impactCount} impacts in the recorded window`;
   }
 
+  // ---------------------------------------------------------------- sharing and exports
+
+  const VIEW_CHOICES = { phaseCoords: ['gap', 'idler'], spectrumSignal: ['displacement', 'velocity'] };
+
+  /** Registers the single-pair panel's state and charts with the page (see shell.js). */
+  function registerSinglePanel(api) {
+    api.registerPanel('single', {
+      tab: 'single',
+      element: 'panel-single',
+      getState() {
+        const checked = validate();
+        if (!checked) return null;
+        return {
+          scenario: JSON.parse(checked.json),
+          view: { chartPeriods: checked.chartPeriods, phaseCoords: $('phase-coords').value, spectrumSignal: $('spectrum-signal').value },
+        };
+      },
+      setState(st, label) {
+        if (!st.scenario || typeof st.scenario !== 'object') throw new Error('single-pair state: "scenario" must be a scenario document');
+        const view = st.view || {};
+        for (const [key, allowed] of Object.entries(VIEW_CHOICES)) {
+          if (view[key] !== undefined && !allowed.includes(view[key])) {
+            throw new Error(`single-pair state: view.${key} must be one of ${allowed.join(', ')} (got ${JSON.stringify(view[key])})`);
+          }
+        }
+        const n = view.chartPeriods;
+        if (n !== undefined && !(Number.isInteger(n) && n >= 1 && n <= MAX_CHART_PERIODS)) {
+          throw new Error(`single-pair state: view.chartPeriods must be a whole number from 1 to ${MAX_CHART_PERIODS} (got ${JSON.stringify(n)})`);
+        }
+        openScenario(JSON.stringify(st.scenario), label || 'Shared scenario');
+        if (n !== undefined) $('chart_periods').value = String(n);
+        if (view.phaseCoords) $('phase-coords').value = view.phaseCoords;
+        if (view.spectrumSignal) $('spectrum-signal').value = view.spectrumSignal;
+        validate();
+      },
+      run() {
+        if (state.workerReady) run();
+        else state.runWhenReady = true;
+      },
+    });
+    const series = () => state.lastSeries;
+    const analysis = () => state.lastAnalysis;
+    api.registerChart('chart', {
+      title: 'time response chart',
+      file: 'time-response',
+      svg: (w, h) => wasm_bindgen.timeResponseSvg(series(), w, h),
+      points: () => timeResponsePoints(series()),
+    });
+    api.registerChart('phase-chart', {
+      title: 'phase map',
+      file: 'phase-map',
+      svg: (w, h) => wasm_bindgen.phaseMapSvg(analysis().maps, $('phase-coords').value, w, h),
+      points: () => phasePoints(analysis(), $('phase-coords').value),
+    });
+    api.registerChart('poincare-chart', {
+      title: 'Poincaré map',
+      file: 'poincare-map',
+      svg: (w, h) => wasm_bindgen.poincareMapSvg(analysis().maps, w, h),
+      points: (k) => poincarePoints(analysis(), k),
+    });
+    api.registerChart('spectrum-chart', {
+      title: 'spectrum',
+      file: 'spectrum',
+      svg: (w, h) => wasm_bindgen.spectrumSvg(analysis().spectra[$('spectrum-signal').value], null, w, h),
+      points: () => spectrumPoints(analysis().spectra[$('spectrum-signal').value]),
+    });
+
+    const need = () => {
+      if (!state.lastSeries) throw new Error('run first');
+    };
+    const csvExport = (id, name, build) => {
+      $(id).addEventListener('click', () => {
+        try {
+          need();
+          api.download(name, 'text/csv', build());
+        } catch (e) {
+          setStatus(`Cannot export: ${String((e && e.message) || e)}`, true);
+        }
+      });
+    };
+    csvExport('single-impacts-csv', 'impacts.csv', () => impactsCsv(state.lastSeries));
+    csvExport('single-series-csv', 'time-series.csv', () => seriesCsv(state.lastSeries));
+    csvExport('single-spectrum-csv', 'spectrum.csv', () => spectrumCsv(state.lastAnalysis.spectra[$('spectrum-signal').value], state.lastSeries.period));
+    $('single-json').addEventListener('click', () => {
+      try {
+        need();
+        api.download('single-pair-result.json', 'application/json', resultJson());
+      } catch (e) {
+        setStatus(`Cannot export: ${String((e && e.message) || e)}`, true);
+      }
+    });
+  }
+
+  const num = (v) => String(+Number(v).toPrecision(12));
+
+  /** Impacts of the periods drawn, one row each, SI converted to ms / mm. */
+  function impactsCsv(s) {
+    const lines = ['time t (ms),flank (0 = lower y / 1 = upper y + j),idler displacement x (mm),impact intensity I (N·s)'];
+    for (let i = 0; i < s.impactT.length; i++) {
+      lines.push([num(s.impactT[i] * 1e3), s.impactFlank[i], num(s.impactX[i] * 1e3), num(s.impactIntensity[i])].join(','));
+    }
+    return `${lines.join('\n')}\n`;
+  }
+
+  /** The sampled time response of the periods drawn. */
+  function seriesCsv(s) {
+    const lines = ['time t (ms),idler displacement x (mm),driver flank y (mm),driver flank y + j (mm)'];
+    for (let i = 0; i < s.t.length; i++) {
+      lines.push([num(s.t[i] * 1e3), num(s.x[i] * 1e3), num(s.y[i] * 1e3), num(s.yPlusBacklash[i] * 1e3)].join(','));
+    }
+    return `${lines.join('\n')}\n`;
+  }
+
+  /** One spectrum: every line with its order of the base frequency 1/T. */
+  function spectrumCsv(spec, period) {
+    const unit = spec.signal === 'velocity' ? 'mm/s' : 'mm';
+    const lines = [`frequency f (Hz),order (× 1/T),amplitude of ${spec.signal} (${unit})`];
+    for (let i = 0; i < spec.frequencyHz.length; i++) {
+      lines.push([num(spec.frequencyHz[i]), num(spec.frequencyHz[i] * period), num(spec.amplitude[i] * 1e3)].join(','));
+    }
+    return `${lines.join('\n')}\n`;
+  }
+
+  /** The whole last result in SI, with the units named. */
+  function resultJson() {
+    const s = state.lastSeries;
+    const a = state.lastAnalysis;
+    const arr = (v) => Array.from(v);
+    const spectrum = (sp) => ({
+      signal: sp.signal, unit: sp.signal === 'velocity' ? 'm/s' : 'm', periods: sp.periods, samplesPerPeriod: sp.samplesPerPeriod,
+      resolutionHz: sp.resolutionHz, normalisation: sp.normalisation, peaks: sp.peaks, frequencyHz: arr(sp.frequencyHz), amplitude: arr(sp.amplitude),
+    });
+    const out = {
+      rattlelab: 'single-pair-result',
+      scenario: JSON.parse(state.lastJson),
+      units: { t: 's', x: 'm', y: 'm', intensity: 'N·s', frequency: 'Hz', lyapunov_per_period: '1/period', lyapunov_per_second: '1/s' },
+      summary: s.summary,
+      motion: a.motion,
+      stickCount: s.stickCount,
+      impactCount: s.impactCount,
+      impactsDrawn: { t: arr(s.impactT), flank: arr(s.impactFlank), x: arr(s.impactX), intensity: arr(s.impactIntensity) },
+      series: { t: arr(s.t), x: arr(s.x), y: arr(s.y), yPlusBacklash: arr(s.yPlusBacklash) },
+      spectra: { displacement: spectrum(a.spectra.displacement), velocity: spectrum(a.spectra.velocity) },
+    };
+    return `${JSON.stringify(out, null, 1)}\n`;
+  }
+
+  // Points for the read-outs, in the units of each chart's frame (see docs/web.md).
+  function timeResponsePoints(s) {
+    if (!s) return [];
+    const pts = [];
+    for (let i = 0; i < s.impactT.length; i++) {
+      pts.push({ x: s.impactT[i] * 1e3, y: s.impactX[i] * 1e3, text: `impact on flank ${s.impactFlank[i]}, I = ${s.impactIntensity[i].toPrecision(3)} N·s` });
+    }
+    const stride = Math.max(1, Math.floor(s.t.length / 600));
+    for (let i = 0; i < s.t.length; i += stride) pts.push({ x: s.t[i] * 1e3, y: s.x[i] * 1e3, text: 'idler' });
+    return pts;
+  }
+
+  function phasePoints(a, coords) {
+    if (!a) return [];
+    const m = a.maps;
+    const [px, pv, sx, sv] = coords === 'idler' ? [m.phaseX, m.phaseXDot, m.poincareX, m.poincareXDot] : [m.phaseZ, m.phaseZDot, m.poincareZ, m.poincareZDot];
+    const pts = [];
+    for (let i = 0; i < sx.length; i++) pts.push({ x: sx[i] * 1e3, y: sv[i] * 1e3, text: `state at t = ${i}T` });
+    const stride = Math.max(1, Math.floor(px.length / 800));
+    for (let i = 0; i < px.length; i += stride) pts.push({ x: px[i] * 1e3, y: pv[i] * 1e3, text: 'trajectory' });
+    return pts;
+  }
+
+  function poincarePoints(a, k) {
+    if (!a) return [];
+    const m = a.maps;
+    const pts = [];
+    if (k === 0) {
+      for (let i = 0; i < m.poincareZ.length; i++) pts.push({ x: m.poincareZ[i] * 1e3, y: m.poincareZDot[i] * 1e3, text: `state at t = ${i}T` });
+    } else {
+      for (let i = 0; i < m.impactPhase.length; i++) {
+        pts.push({ x: m.impactPhase[i] * 1e3, y: m.impactRelativeSpeed[i] * 1e3, text: `impact on flank ${m.impactFlank[i]}` });
+      }
+    }
+    return pts;
+  }
+
+  function spectrumPoints(spec) {
+    if (!spec) return [];
+    const pts = [];
+    for (let i = 0; i < spec.frequencyHz.length; i++) pts.push({ x: spec.frequencyHz[i], y: spec.amplitude[i] * 1e3, text: 'line' });
+    return pts;
+  }
+
   // ---------------------------------------------------------------- start
 
   async function main() {
@@ -592,10 +839,21 @@
     pageApi = {
       newWorker,
       fitCanvas,
+      layoutSize,
+      paint,
+      frames,
+      onDrawn,
+      download,
+      downloadBlob,
       openScenario,
       showTab,
       onTab: (fn) => tabCallbacks.push(fn),
+      registerPanel: (name, spec) => panels.set(name, spec),
+      registerChart: (canvasId, spec) => charts.set(canvasId, spec),
+      panels: () => panels,
+      charts: () => charts,
     };
+    registerSinglePanel(pageApi);
     for (const fn of readyCallbacks.splice(0)) fn(pageApi);
     const hashTab = { '#gearbox': 'gearbox', '#bifurcation': 'bifurcation', '#map': 'map', '#optimisation': 'optimisation' }[location.hash];
     if (hashTab) showTab(hashTab);

@@ -96,8 +96,13 @@
     const msg = event.data;
     if (msg.type === 'ready') {
       state.workerReady = true;
+      if (state.runWhenReady) {
+        state.runWhenReady = false;
+        run();
+        return;
+      }
       if (!state.running) {
-        runButton.disabled = !state.valid;
+        runButton.disabled = false;
         if (state.valid) setStatus(statusLine.textContent.startsWith('Cancelled') ? 'Cancelled. Ready.' : 'Ready.');
       }
       return;
@@ -443,7 +448,7 @@
     }
     state.valid = json !== null;
     state.json = json;
-    runButton.disabled = !state.valid || state.running || !state.workerReady;
+    runButton.disabled = state.running || !state.workerReady;
     if (!state.running) {
       setStatus(state.valid ? (state.workerReady ? 'Ready.' : 'Starting the gearbox worker…') : 'Fix the marked field to run.', !state.valid);
     }
@@ -490,7 +495,7 @@
   function finishRun() {
     state.running = false;
     cancelButton.disabled = true;
-    runButton.disabled = !state.valid || !state.workerReady;
+    runButton.disabled = !state.workerReady;
   }
 
   function cancel() {
@@ -513,28 +518,28 @@
     $('gb-chart-placeholder').hidden = false;
     $('gb-results').replaceChildren();
     $('gb-results-note').textContent = '';
+    $('gb-csv').disabled = true;
+    $('gb-json').disabled = true;
     progressBar.value = 0;
   }
 
   function showResults() {
+    $('gb-csv').disabled = false;
+    $('gb-json').disabled = false;
     renderTable();
     drawChart();
-  }
-
-  function sizeCanvas() {
-    const width = Math.max(560, Math.round(canvas.clientWidth || canvas.parentElement.clientWidth || 900));
-    const height = Math.round(Math.min(Math.max(width * 0.42, 340), 520));
-    if (canvas.width !== width) canvas.width = width;
-    if (canvas.height !== height) canvas.height = height;
   }
 
   function drawChart() {
     if (!state.result || !state.visible) return;
     $('gb-chart-placeholder').hidden = true;
-    sizeCanvas();
+    state.api.fitCanvas(canvas, 0.42, 340, 520, 560);
     try {
-      state.regions = wasm_bindgen.drawGearboxTotals(canvas, state.result);
-      // The bars' boxes (canvas px), for the chart's click targets and for tests.
+      state.api.paint(canvas, (c, ratio) => {
+        state.regions = wasm_bindgen.drawGearboxTotals(c, state.result, ratio);
+        return [];
+      });
+      // The bars' boxes (CSS px of the chart's layout), for the chart's click targets and for tests.
       canvas.dataset.regions = JSON.stringify(state.regions);
     } catch (e) {
       state.regions = [];
@@ -624,9 +629,67 @@
 
   function regionAt(event) {
     const rect = canvas.getBoundingClientRect();
-    const x = (event.clientX - rect.left) * (canvas.width / rect.width);
-    const y = (event.clientY - rect.top) * (canvas.height / rect.height);
+    const [w, h] = state.api.layoutSize(canvas);
+    const x = (event.clientX - rect.left) * (w / rect.width);
+    const y = (event.clientY - rect.top) * (h / rect.height);
     return state.regions.find((b) => b.stage > 0 && x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1) || null;
+  }
+
+  // ---------------------------------------------------------------- sharing and exports
+
+  /** One row per working speed and idler, with units in the header. */
+  function resultCsv() {
+    const r = state.result;
+    const lines = ['working speed,ratio (out/in),total l_psum (dB),worst case (0/1),idler stage,idler name,level l_p (dB),largest |I| (N·s),impacts per period,loudest in this speed (0/1)'];
+    for (const s of r.speeds) {
+      for (const i of s.idlers) {
+        lines.push([s.speed, fmt(s.ratio), fmt(s.total_db), s.speed === r.worst_speed ? 1 : 0, i.stage, i.name, fmt(i.level_db),
+          fmt(i.max_abs_intensity), fmt(i.impacts_per_period), i.stage === s.dominant_stage ? 1 : 0].join(','));
+      }
+    }
+    return `${lines.join('\n')}\n`;
+  }
+
+  function register(api) {
+    api.registerPanel('gearbox', {
+      tab: 'gearbox',
+      element: 'panel-gearbox',
+      getState() {
+        const json = validate();
+        return json ? { gearbox: JSON.parse(json) } : null;
+      },
+      setState(st, label) {
+        if (!st.gearbox || typeof st.gearbox !== 'object') throw new Error('gearbox state: "gearbox" must be a gearbox document');
+        if (state.running) cancel();
+        const text = JSON.stringify(st.gearbox);
+        wasm_bindgen.validateGearbox(text);
+        loadDocument(text, st.gearbox.notes ? `${label}: ${st.gearbox.notes}` : label);
+      },
+      run() {
+        if (state.workerReady) run();
+        else state.runWhenReady = true;
+      },
+    });
+    api.registerChart('gb-chart', {
+      title: 'gearbox noise chart',
+      file: 'gearbox-noise',
+      svg: (w, h) => wasm_bindgen.gearboxTotalsSvg(state.result, w, h),
+      hit(x, y) {
+        const b = state.regions.find((r) => x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1);
+        if (!b || !state.result) return null;
+        const s = state.result.speeds.find((v) => v.speed === b.speed);
+        if (!s) return null;
+        if (b.stage === 0) return `${speedName(b.speed)} speed: total l_psum = ${s.total_db.toFixed(2)} dB`;
+        const i = s.idlers.find((v) => v.stage === b.stage);
+        return i ? `${speedName(b.speed)} speed, idler ${i.name}: l_p = ${i.level_db.toFixed(2)} dB, |I|max = ${i.max_abs_intensity.toPrecision(3)} N·s, ${fmt(i.impacts_per_period)} impacts/period` : null;
+      },
+    });
+    $('gb-csv').addEventListener('click', () => { if (state.result) api.download('gearbox-levels.csv', 'text/csv', resultCsv()); });
+    $('gb-json').addEventListener('click', () => {
+      if (!state.result) return;
+      const out = { rattlelab: 'gearbox-result', gearbox: JSON.parse(state.resultJson), units: { level: 'dB', intensity: 'N·s', ratio: 'out/in' }, result: state.result };
+      api.download('gearbox-result.json', 'application/json', `${JSON.stringify(out, null, 1)}\n`);
+    });
   }
 
   // ---------------------------------------------------------------- start
@@ -670,6 +733,7 @@
       canvas.title = b ? `Idler ${speedName(b.stage)} in ${speedName(b.speed)} speed: click to open it in the Single pair tab` : '';
     });
     window.rattlelabGearbox = { loadDocument };
+    register(api);
     api.onTab((name) => {
       state.visible = name === 'gearbox';
       drawChart();

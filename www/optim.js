@@ -140,12 +140,16 @@
   }
 
   function loadPreset(name) {
-    const text = wasm_bindgen.optimizePreset(name);
+    loadDocument(wasm_bindgen.optimizePreset(name));
+  }
+
+  /** Fills the form from an optimisation document (JSON text, SI); throws the core's error. */
+  function loadDocument(text) {
+    const view = wasm_bindgen.validateOptimization(text);
     const doc = JSON.parse(text);
     state.raw = doc;
     $('opt-notes').textContent = doc.notes || 'This preset states no notes.';
     buildTable(doc);
-    const view = wasm_bindgen.validateOptimization(text);
     for (const a of ALGORITHMS) $(`opt-alg-${a.key}`).checked = view.algorithms.includes(a.key);
     $('opt-budget').value = view.budget;
     $('opt-seed').value = view.seed;
@@ -293,7 +297,7 @@
     }
     state.valid = json !== null;
     state.json = json;
-    runButton.disabled = !state.valid || state.running;
+    runButton.disabled = state.running;
     plan();
     if (!state.running) setStatus(state.valid ? 'Ready.' : 'Fix the marked field to run.', !state.valid);
     return json;
@@ -412,7 +416,7 @@
     state.running = false;
     state.result.wallMs = performance.now() - state.result.started;
     cancelButton.disabled = true;
-    runButton.disabled = !state.valid;
+    runButton.disabled = false;
     const n = Object.keys(state.result.runs).length;
     setStatus(`Done: ${n} of ${state.result.order.length} algorithms in ${(state.result.wallMs / 1000).toFixed(1)} s wall.`);
     $('opt-status').dataset.wallMs = String(Math.round(state.result.wallMs));
@@ -425,7 +429,7 @@
     state.workers = [];
     state.running = false;
     cancelButton.disabled = true;
-    runButton.disabled = !state.valid;
+    runButton.disabled = false;
     for (const key of state.result.order) {
       if (!state.result.runs[key]) setProgress(key, 0, 0, 'cancelled');
     }
@@ -468,24 +472,18 @@
       }
       state.api.fitCanvas(c, ratio, min, max);
       try {
-        fn(c);
+        state.api.paint(c, fn);
       } catch (e) {
         setStatus(`Cannot draw the chart: ${errorText(e)}`, true);
       }
     };
-    draw('opt-conv', 'opt-conv-placeholder', 0.42, 320, 520, has, (c) => {
-      wasm_bindgen.drawOptimizationConvergence(c, { initial_db: r.initial.worst_db, runs });
-    });
+    draw('opt-conv', 'opt-conv-placeholder', 0.42, 320, 520, has, (c, ratio) => wasm_bindgen.drawOptimizationConvergence(c, convergenceData(), ratio));
     const best = bestRun();
-    draw('opt-totals', 'opt-totals-placeholder', 0.62, 300, 460, Boolean(best), (c) => {
-      wasm_bindgen.drawDesignTotals(c, { initial: r.initial.totals_db, best: best.best.totals_db, label: `best: ${ALG_NAME[best.algorithm]}` });
-    });
+    draw('opt-totals', 'opt-totals-placeholder', 0.62, 300, 460, Boolean(best), (c, ratio) => wasm_bindgen.drawDesignTotals(c, totalsData(), ratio));
     $('opt-totals-note').textContent = best ? `best overall: ${ALG_NAME[best.algorithm]}, ${(best.best.worst_db - r.initial.worst_db).toFixed(2)} dB` : '';
     const sbo = r && r.runs.sbo;
     const steps = sbo && sbo.sbo_steps ? sbo.sbo_steps : [];
-    draw('opt-fit', 'opt-fit-placeholder', 0.62, 300, 460, steps.length > 0, (c) => {
-      wasm_bindgen.drawKrigingFit(c, { steps });
-    });
+    draw('opt-fit', 'opt-fit-placeholder', 0.62, 300, 460, steps.length > 0, (c, ratio) => wasm_bindgen.drawKrigingFit(c, { steps }, ratio));
     const last = steps.length ? steps[steps.length - 1] : null;
     $('opt-fit-note').textContent = sbo
       ? `${sbo.sbo_initial ? sbo.sbo_initial.length : 0} initial points + ${steps.length} infill steps${last && Number.isFinite(last.loo_rmse) ? `; LOO RMSE ${last.loo_rmse.toFixed(3)} dB` : ''}`
@@ -635,6 +633,74 @@
     }
   }
 
+  // ---------------------------------------------------------------- sharing and exports
+
+  function convergenceData() {
+    return { initial_db: state.result.initial.worst_db, runs: runsInOrder() };
+  }
+
+  function totalsData() {
+    const best = bestRun();
+    return { initial: state.result.initial.totals_db, best: best.best.totals_db, label: `best: ${ALG_NAME[best.algorithm]}` };
+  }
+
+  function sboSteps() {
+    const sbo = state.result && state.result.runs.sbo;
+    return sbo && sbo.sbo_steps ? sbo.sbo_steps : [];
+  }
+
+  function register(api) {
+    api.registerPanel('optimisation', {
+      tab: 'optimisation',
+      element: 'panel-opt',
+      getState() {
+        const json = validate();
+        return json ? { optimization: JSON.parse(json) } : null;
+      },
+      setState(st, label) {
+        if (!st.optimization || typeof st.optimization !== 'object') throw new Error('optimisation state: "optimization" must be an optimisation document');
+        if (state.running) cancel();
+        loadDocument(JSON.stringify(st.optimization));
+        const select = $('opt-preset');
+        let o = select.querySelector('option[data-opened]');
+        if (!o) {
+          o = document.createElement('option');
+          o.dataset.opened = 'true';
+          o.value = 'opened';
+          select.appendChild(o);
+        }
+        o.textContent = label || 'Shared optimisation';
+        select.value = 'opened';
+      },
+      run: () => form.requestSubmit(),
+    });
+    api.registerChart('opt-conv', {
+      title: 'convergence chart',
+      file: 'optimisation-convergence',
+      svg: (w, h) => wasm_bindgen.optimizationConvergenceSvg(convergenceData(), w, h),
+      points() {
+        const pts = [];
+        for (const run of runsInOrder()) {
+          for (const hp of (run.history && run.history.points) || []) {
+            pts.push({ x: hp.evaluations, y: hp.best_f, text: `${ALG_NAME[run.algorithm] || run.algorithm}, iteration ${hp.iteration}` });
+          }
+        }
+        return pts;
+      },
+    });
+    api.registerChart('opt-totals', {
+      title: 'before/after chart',
+      file: 'optimisation-before-after',
+      svg: (w, h) => wasm_bindgen.designTotalsSvg(totalsData(), w, h),
+    });
+    api.registerChart('opt-fit', {
+      title: 'Kriging fit chart',
+      file: 'kriging-fit',
+      svg: (w, h) => wasm_bindgen.krigingFitSvg({ steps: sboSteps() }, w, h),
+      points: () => sboSteps().map((s) => ({ x: s.true_value, y: s.predicted, text: `infill step ${s.iteration}` })),
+    });
+  }
+
   // ---------------------------------------------------------------- start
 
   function init(api) {
@@ -647,7 +713,11 @@
       select.appendChild(option);
     }
     select.value = DEFAULT_PRESET;
-    select.addEventListener('change', () => loadPreset(select.value));
+    select.addEventListener('change', () => {
+      if (select.value === 'opened') return;
+      select.querySelector('option[data-opened]')?.remove();
+      loadPreset(select.value);
+    });
     try {
       loadPreset(DEFAULT_PRESET);
     } catch (e) {
@@ -678,6 +748,7 @@
       clearTimeout(resizeTimer);
       resizeTimer = setTimeout(() => { if (state.visible) drawAll(); }, 150);
     });
+    register(api);
   }
 
   if (window.rattlelabPage) window.rattlelabPage.onReady(init);

@@ -1,0 +1,488 @@
+// rattlelab page: what every panel shares as a product — shareable state (the URL fragment and a
+// saved JSON file), the paper-figure presets, PNG/SVG export of every chart, hover and keyboard
+// read-outs of the nearest point, zoom on charts that offer it, the embed mode (?embed=<chart>)
+// and moving focus to the first invalid field when a form is submitted.
+//
+// Panels (app.js, gearbox.js, analysis.js, optim.js) register themselves through
+// window.rattlelabPage.onReady(api) with api.registerPanel(name, spec) and
+// api.registerChart(canvasId, spec); this script is loaded last, so its own onReady callback runs
+// after theirs. State documents and their URL encoding: www/state-codec.js.
+'use strict';
+
+(() => {
+  const codec = globalThis.rattlelabStateCodec;
+  const $ = (id) => document.getElementById(id);
+  const errorText = (e) => String((e && e.message) || e);
+  const query = new URLSearchParams(location.search);
+
+  // Embed names → the panel and the chart (canvas id) shown. Each chart's section is the
+  // `.panel` around its canvas; the panel's form stays (its controls).
+  const EMBEDS = {
+    'time-response': { panel: 'single', canvas: 'chart' },
+    phase: { panel: 'single', canvas: 'phase-chart' },
+    poincare: { panel: 'single', canvas: 'poincare-chart' },
+    spectrum: { panel: 'single', canvas: 'spectrum-chart' },
+    gearbox: { panel: 'gearbox', canvas: 'gb-chart' },
+    bifurcation: { panel: 'bifurcation', canvas: 'bif-chart' },
+    map: { panel: 'map', canvas: 'map-chart' },
+    convergence: { panel: 'optimisation', canvas: 'opt-conv' },
+  };
+  const FORMS = { single: 'scenario-form', gearbox: 'gearbox-form', bifurcation: 'bif-form', map: 'map-form', optimisation: 'opt-form' };
+  const AUTO_RUN = new Set(['single', 'gearbox', 'bifurcation', 'map']); // optimisation runs take tens of seconds
+
+  function setShareStatus(text, isError) {
+    const el = $('share-status');
+    el.textContent = text;
+    el.classList.toggle('error', Boolean(isError));
+  }
+
+  const fmtValue = (v) => {
+    if (!Number.isFinite(v)) return String(v);
+    const a = Math.abs(v);
+    return a !== 0 && (a >= 1e5 || a < 1e-3) ? v.toExponential(3) : String(+v.toPrecision(4));
+  };
+
+  // ---------------------------------------------------------------- state
+
+  function start(api) {
+    const panels = api.panels();
+    const charts = api.charts();
+    const embed = query.get('embed');
+
+    /** The state document of `panel` as its form stands, or throws an Error in words. */
+    function currentState(panel) {
+      const spec = panels.get(panel);
+      const state = spec.getState();
+      if (!state) throw new Error('fix the marked fields first: the form is not valid');
+      return codec.make(panel, state);
+    }
+
+    /** Applies a state document: fills the panel's form, shows its tab, runs it when asked. */
+    function applyState(doc, { run = false, label = 'Shared state' } = {}) {
+      codec.check(doc);
+      const spec = panels.get(doc.panel);
+      spec.setState(doc.state, label);
+      api.showTab(spec.tab);
+      if (run) spec.run();
+    }
+
+    /** A raw document (a scenario, sweep, map, gearbox or optimisation file) as a state document. */
+    function wrapRaw(doc) {
+      if (doc && doc.rattlelab) return doc;
+      if (doc && doc.pair && doc.excitation) return codec.make('single', { scenario: doc });
+      if (doc && doc.scenario && doc.parameter !== undefined) return codec.make('bifurcation', { sweep: doc });
+      if (doc && doc.scenario && doc.x && doc.y) return codec.make('map', { map: doc });
+      if (doc && doc.stages) return codec.make('gearbox', { gearbox: doc });
+      if (doc && doc.variables && doc.gearbox !== undefined) return codec.make('optimisation', { optimization: doc });
+      throw new Error('not a rattlelab file: expected a saved page state, or a scenario, sweep, map, gearbox or optimisation document');
+    }
+
+    const visiblePanel = () => [...panels.entries()].find(([, s]) => !$(s.element).hidden)?.[0] || 'single';
+
+    async function linkFor(panel) {
+      const code = await codec.encode(currentState(panel));
+      const base = location.href.replace(/#.*$/, '');
+      return `${base}#state=${code}`;
+    }
+
+    async function copyLink() {
+      try {
+        const link = await linkFor(visiblePanel());
+        history.replaceState(null, '', link);
+        const box = $('share-link');
+        box.value = link;
+        box.hidden = false;
+        box.select();
+        let copied = false;
+        try {
+          if (navigator.clipboard) {
+            await navigator.clipboard.writeText(link);
+            copied = true;
+          }
+        } catch (e) {
+          copied = false;
+        }
+        setShareStatus(copied ? `Link copied (${link.length} characters): opening it reproduces this panel.` : 'Link selected below: copy it with Ctrl+C. Opening it reproduces this panel.');
+      } catch (e) {
+        setShareStatus(`Cannot make a link: ${errorText(e)}`, true);
+      }
+    }
+
+    function saveState() {
+      try {
+        const panel = visiblePanel();
+        const doc = currentState(panel);
+        api.download(`rattlelab-${panel}.json`, 'application/json', `${JSON.stringify(doc, null, 2)}\n`);
+        setShareStatus(`Saved rattlelab-${panel}.json: Load state opens it again.`);
+      } catch (e) {
+        setShareStatus(`Cannot save: ${errorText(e)}`, true);
+      }
+    }
+
+    async function loadFile(file) {
+      try {
+        const doc = wrapRaw(JSON.parse(await file.text()));
+        applyState(doc, { run: AUTO_RUN.has(doc.panel), label: `File: ${file.name}` });
+        setShareStatus(`Opened ${file.name}.`);
+      } catch (e) {
+        setShareStatus(`Cannot open ${file.name}: ${errorText(e)}`, true);
+      }
+    }
+
+    // Paper figures: one click opens the figure's panel with its state and runs it.
+    function figures() {
+      const select = $('figure-preset');
+      let list = [];
+      try {
+        list = typeof wasm_bindgen.figurePresets === 'function' ? wasm_bindgen.figurePresets() : [];
+      } catch (e) {
+        setShareStatus(`Cannot list the paper's figures: ${errorText(e)}`, true);
+      }
+      for (const f of list) {
+        const o = document.createElement('option');
+        o.value = f.id;
+        o.textContent = `${f.figure}: ${f.title}`;
+        select.appendChild(o);
+      }
+      select.disabled = list.length === 0;
+      const open = (id, run) => {
+        const f = list.find((x) => x.id === id);
+        if (!f) throw new Error(`no figure preset "${id}" (valid: ${list.map((x) => x.id).join(', ')})`);
+        applyState(codec.make(f.panel, f.state), { run: run && AUTO_RUN.has(f.panel), label: `${f.figure} (paper)` });
+        const note = $('figure-note');
+        note.hidden = false;
+        note.replaceChildren();
+        const b = document.createElement('strong');
+        b.textContent = `${f.figure}: ${f.title}. `;
+        note.append(b, document.createTextNode(`Assumptions: ${f.assumptions}`));
+        select.value = id;
+      };
+      select.addEventListener('change', () => {
+        if (!select.value) return;
+        try {
+          open(select.value, true);
+          setShareStatus('');
+        } catch (e) {
+          setShareStatus(errorText(e), true);
+        }
+      });
+      return open;
+    }
+    const openFigure = figures();
+
+    // Run from a form → the URL holds that panel's state (replaceState: no history entry per run).
+    for (const [panel, formId] of Object.entries(FORMS)) {
+      const form = $(formId);
+      if (!form || !panels.has(panel)) continue;
+      form.addEventListener('submit', () => {
+        const bad = form.querySelector('[aria-invalid="true"]');
+        if (bad) {
+          bad.focus();
+          return;
+        }
+        if (embed) return;
+        const spec = panels.get(panel);
+        const state = spec.getState();
+        if (!state) {
+          const first = form.querySelector('input, select');
+          if (first && form.querySelector('.field-error:not(:empty), .form-error:not(:empty)')) {
+            const box = form.querySelector('.field-error:not(:empty), .form-error:not(:empty)');
+            const input = box.closest('.field, fieldset, td')?.querySelector('input, select') || first;
+            input.focus();
+          }
+          return;
+        }
+        codec.encode(codec.make(panel, state)).then((code) => {
+          history.replaceState(null, '', `${location.href.replace(/#.*$/, '')}#state=${code}`);
+        }).catch(() => {});
+      });
+    }
+
+    $('copy-link').addEventListener('click', copyLink);
+    $('save-state').addEventListener('click', saveState);
+    $('load-state').addEventListener('click', () => $('load-state-file').click());
+    $('load-state-file').addEventListener('change', (event) => {
+      const file = event.target.files && event.target.files[0];
+      if (file) loadFile(file);
+      event.target.value = '';
+    });
+
+    // ------------------------------------------------------------ charts: export, read-out, zoom
+
+    for (const [canvasId, spec] of charts) setUpChart(api, canvasId, spec);
+
+    // ------------------------------------------------------------ embed mode
+
+    if (embed) {
+      const e = EMBEDS[embed];
+      if (!e) {
+        setShareStatus(`Unknown embed "${embed}": use one of ${Object.keys(EMBEDS).join(', ')}`, true);
+      } else {
+        document.body.classList.add('embed');
+        document.body.prepend($('share-status')); // the header is hidden: keep messages visible
+        const spec = panels.get(e.panel);
+        api.showTab(spec.tab);
+        const canvas = $(e.canvas);
+        const keep = canvas.closest('.panel');
+        const panelEl = $(spec.element);
+        panelEl.querySelectorAll('.panel').forEach((p) => {
+          if (p !== keep && !p.matches('form') && !p.contains(keep)) p.classList.add('embed-hidden');
+        });
+        keep.classList.add('embed-chart');
+        const full = $('embed-open-full');
+        full.href = location.href.replace(/\?[^#]*/, '');
+        if (typeof ResizeObserver === 'function' && window.parent !== window) {
+          new ResizeObserver(() => {
+            window.parent.postMessage({ type: 'rattlelab-embed-size', embed, height: document.documentElement.scrollHeight }, '*');
+          }).observe(document.body);
+        }
+      }
+    }
+
+    // ------------------------------------------------------------ what the address asks for
+
+    (async () => {
+      const code = codec.fromHash(location.hash);
+      const figure = query.get('figure');
+      try {
+        if (code) {
+          const doc = await codec.decode(code);
+          applyState(doc, { run: AUTO_RUN.has(doc.panel) || Boolean(embed), label: 'From the link' });
+          setShareStatus(`Opened the ${doc.panel} state from the link${AUTO_RUN.has(doc.panel) ? '' : ': press Run to compute it'}.`);
+        } else if (figure) {
+          openFigure(figure, true);
+        } else if (embed && EMBEDS[embed]) {
+          panels.get(EMBEDS[embed].panel).run();
+        }
+      } catch (e) {
+        setShareStatus(`Cannot open the link: ${errorText(e)}. The page shows its defaults.`, true);
+      }
+      document.body.dataset.shellReady = 'true';
+    })();
+  }
+
+  /** Export buttons, hover and keyboard read-out, and zoom for one registered chart. */
+  function setUpChart(api, canvasId, spec) {
+    const canvas = $(canvasId);
+    if (!canvas) return;
+    const box = canvas.closest('.chart-box');
+    const panel = canvas.closest('.panel');
+    const heading = panel.querySelector('h2');
+
+    const tools = document.createElement('span');
+    tools.className = 'chart-tools';
+    const button = (label, what, fn) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.className = 'secondary small';
+      b.textContent = label;
+      b.setAttribute('aria-label', `Export the ${spec.title} as ${what}`);
+      b.dataset.export = `${canvasId}-${label.toLowerCase()}`;
+      b.addEventListener('click', fn);
+      tools.append(b);
+      return b;
+    };
+    const status = (text, isError) => {
+      const s = $('share-status');
+      s.textContent = text;
+      s.classList.toggle('error', Boolean(isError));
+    };
+    const drawn = () => api.frames(canvas) !== null;
+    const png = button('PNG', 'PNG', () => {
+      if (!drawn()) return status(`The ${spec.title} is not drawn yet: run first.`, true);
+      canvas.toBlob((blob) => {
+        if (!blob) return status('The browser could not encode the PNG.', true);
+        api.downloadBlob(`${spec.file}.png`, blob);
+      }, 'image/png');
+      return undefined;
+    });
+    const svg = button('SVG', 'SVG', () => {
+      if (!drawn()) return status(`The ${spec.title} is not drawn yet: run first.`, true);
+      try {
+        const [w, h] = api.layoutSize(canvas);
+        api.download(`${spec.file}.svg`, 'image/svg+xml', spec.svg(w, h));
+      } catch (e) {
+        status(`Cannot export the SVG: ${errorText(e)}`, true);
+      }
+      return undefined;
+    });
+    png.disabled = true;
+    svg.disabled = true;
+    api.onDrawn(canvas, () => {
+      png.disabled = false;
+      svg.disabled = false;
+    });
+    const spacer = heading.querySelector('.spacer');
+    if (!spacer) {
+      const s = document.createElement('span');
+      s.className = 'spacer';
+      heading.append(s);
+    }
+    heading.append(tools);
+
+    // Read-out: a line under the chart (announced politely) and a floating label at the point.
+    const readout = document.createElement('p');
+    readout.className = 'readout';
+    readout.id = `${canvasId}-readout`;
+    readout.setAttribute('aria-live', 'polite');
+    box.after(readout);
+    const marker = document.createElement('div');
+    marker.className = 'readout-marker';
+    marker.hidden = true;
+    box.append(marker);
+    canvas.tabIndex = 0;
+    canvas.setAttribute('aria-describedby', readout.id);
+    const hint = spec.zoom
+      ? 'Hover or use ←/→ for the nearest point; drag across the diagram to zoom into that range and recompute it.'
+      : 'Hover or use ←/→ for the nearest point.';
+    readout.textContent = hint;
+
+    const toLayout = (event) => {
+      const rect = canvas.getBoundingClientRect();
+      const [w, h] = api.layoutSize(canvas);
+      return [(event.clientX - rect.left) * (w / rect.width), (event.clientY - rect.top) * (h / rect.height)];
+    };
+    const toCss = (x, y) => {
+      const rect = canvas.getBoundingClientRect();
+      const [w, h] = api.layoutSize(canvas);
+      return [x * (rect.width / w), y * (rect.height / h)];
+    };
+    const axis = (lo, hi, log, p0, p1) => {
+      const f = log ? Math.log10 : (v) => v;
+      const g = log ? (v) => 10 ** v : (v) => v;
+      return {
+        toPx: (v) => p0 + ((f(v) - f(lo)) / (f(hi) - f(lo))) * (p1 - p0),
+        fromPx: (p) => g(f(lo) + ((p - p0) / (p1 - p0)) * (f(hi) - f(lo))),
+      };
+    };
+    const frameAxes = (fr) => ({
+      x: axis(fr.x[0], fr.x[1], fr.xLog, fr.left, fr.left + fr.width),
+      y: axis(fr.y[0], fr.y[1], fr.yLog, fr.top + fr.height, fr.top),
+    });
+    const frameAt = (x, y) => (api.frames(canvas) || []).findIndex((fr) => x >= fr.left && x <= fr.left + fr.width && y >= fr.top && y <= fr.top + fr.height);
+    const describe = (fr, p) => `${p.text ? `${p.text}: ` : ''}${fr.xLabel} = ${fmtValue(p.x)}, ${fr.yLabel} = ${fmtValue(p.y)}`;
+
+    function show(fr, k, p, exact) {
+      const a = frameAxes(fr);
+      const [cx, cy] = toCss(a.x.toPx(p.x), a.y.toPx(p.y));
+      marker.hidden = !exact;
+      marker.style.left = `${cx}px`;
+      marker.style.top = `${cy}px`;
+      readout.textContent = describe(fr, p);
+      canvas.dataset.readout = readout.textContent;
+      canvas.dataset.readoutFrame = String(k);
+    }
+
+    function nearest(k, x, y) {
+      const frames = api.frames(canvas) || [];
+      const fr = frames[k];
+      const points = spec.points ? spec.points(k) : null;
+      if (!fr || !points || points.length === 0) return null;
+      const a = frameAxes(fr);
+      let best = null;
+      for (const p of points) {
+        if (!Number.isFinite(p.x) || !Number.isFinite(p.y)) continue;
+        const d = Math.hypot(a.x.toPx(p.x) - x, a.y.toPx(p.y) - y);
+        if (!best || d < best.d) best = { p, d };
+      }
+      return best;
+    }
+
+    let cursor = null; // { k, i } for the keyboard
+    canvas.addEventListener('mousemove', (event) => {
+      if (drag) return;
+      const [x, y] = toLayout(event);
+      if (spec.hit) {
+        const text = spec.hit(x, y);
+        if (text) {
+          readout.textContent = text;
+          canvas.dataset.readout = text;
+          return;
+        }
+      }
+      const k = frameAt(x, y);
+      if (k < 0) return;
+      const fr = api.frames(canvas)[k];
+      const best = nearest(k, x, y);
+      if (best && best.d <= 30) show(fr, k, best.p, true);
+      else {
+        const a = frameAxes(fr);
+        show(fr, k, { x: a.x.fromPx(x), y: a.y.fromPx(y), text: 'cursor' }, false);
+      }
+    });
+    canvas.addEventListener('mouseleave', () => { marker.hidden = true; });
+    canvas.addEventListener('keydown', (event) => {
+      if (event.key !== 'ArrowRight' && event.key !== 'ArrowLeft' && event.key !== 'Escape') return;
+      const frames = api.frames(canvas) || [];
+      if (event.key === 'Escape') {
+        marker.hidden = true;
+        cursor = null;
+        readout.textContent = hint;
+        return;
+      }
+      const k = cursor ? cursor.k : 0;
+      const points = frames[k] && spec.points ? spec.points(k).filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y)).sort((a, b) => a.x - b.x || a.y - b.y) : [];
+      if (points.length === 0) return;
+      event.preventDefault();
+      const step = event.key === 'ArrowRight' ? 1 : -1;
+      const i = cursor ? (cursor.i + step + points.length) % points.length : step > 0 ? 0 : points.length - 1;
+      cursor = { k, i };
+      show(frames[k], k, points[i], true);
+    });
+
+    // Zoom: drag across a frame; the chart's zoom(from, to) gets the range in its x units.
+    let drag = null;
+    if (spec.zoom) {
+      const band = document.createElement('div');
+      band.className = 'zoom-band';
+      band.hidden = true;
+      box.append(band);
+      canvas.addEventListener('pointerdown', (event) => {
+        if (event.button !== 0) return;
+        const [x, y] = toLayout(event);
+        const k = frameAt(x, y);
+        if (k < 0) return;
+        drag = { k, x0: x };
+        canvas.setPointerCapture(event.pointerId);
+      });
+      canvas.addEventListener('pointermove', (event) => {
+        if (!drag) return;
+        const fr = api.frames(canvas)[drag.k];
+        const [x] = toLayout(event);
+        const x1 = Math.min(Math.max(x, fr.left), fr.left + fr.width);
+        const [a] = toCss(Math.min(drag.x0, x1), 0);
+        const [b] = toCss(Math.max(drag.x0, x1), 0);
+        const [, top] = toCss(0, fr.top);
+        const [, bottom] = toCss(0, fr.top + fr.height);
+        Object.assign(band.style, { left: `${a}px`, width: `${b - a}px`, top: `${top}px`, height: `${bottom - top}px` });
+        band.hidden = false;
+        drag.x1 = x1;
+      });
+      const end = (event) => {
+        if (!drag) return;
+        const d = drag;
+        drag = null;
+        band.hidden = true;
+        if (event.type === 'pointercancel' || d.x1 === undefined || Math.abs(d.x1 - d.x0) < 6) return;
+        const fr = api.frames(canvas)[d.k];
+        const a = frameAxes(fr).x;
+        const lo = a.fromPx(Math.min(d.x0, d.x1));
+        const hi = a.fromPx(Math.max(d.x0, d.x1));
+        readout.textContent = `Zoom: ${fr.xLabel} from ${fmtValue(lo)} to ${fmtValue(hi)}, recomputing.`;
+        spec.zoom(lo, hi);
+      };
+      canvas.addEventListener('pointerup', end);
+      canvas.addEventListener('pointercancel', end);
+    }
+  }
+
+  window.rattlelabPage.onReady((api) => {
+    try {
+      start(api);
+    } catch (e) {
+      const s = $('share-status');
+      s.textContent = `The page's sharing tools failed to start: ${errorText(e)}`;
+      s.classList.add('error');
+    }
+  });
+})();
