@@ -1,0 +1,84 @@
+// rattlelab embed API: put a live rattlelab chart into another page.
+//
+//   import { mount } from './embed.js';
+//   mount(document.getElementById('here'), { panel: 'bifurcation', scenario: sweepDocument });
+//   mount(element, { figure: 'fig4' });                  // a preset of the paper's figures
+//   mount(element, { chart: 'spectrum', scenario: s });  // a chart other than the panel's first
+//
+// mount() adds an <iframe> of the rattlelab page in embed mode (index.html?embed=<chart>, one
+// chart and its controls, no page chrome) next to this module; the state travels in the URL
+// fragment, encoded as the page's own "Copy link" does (www/state-codec.js), so the embedded
+// chart computes exactly what the full page computes for that state. The frame grows to fit its
+// content. Options:
+//   panel     single | gearbox | bifurcation | map | optimisation (default: the figure's, else single)
+//   chart     embed name: time-response, phase, poincare, spectrum (single), gearbox, bifurcation,
+//             map, convergence (default: the panel's main chart)
+//   scenario  the panel's document (object or JSON text, SI units): a scenario (single), gearbox,
+//             sweep (bifurcation), map or optimisation document; or a whole page-state object
+//   view      the panel's view settings (e.g. { quantity: 'displacement' } for a bifurcation)
+//   figure    a paper figure preset id (figurePresets() in the JS API), instead of scenario
+//   page      URL of the rattlelab page (default: index.html beside this module)
+//   height    initial frame height, CSS px (default 640)
+//   title     the frame's accessible title (default: "rattlelab <chart>")
+// Returns a promise of { iframe, src, remove() }. Throws an Error in words for a bad option.
+import './state-codec.js';
+
+const codec = globalThis.rattlelabStateCodec;
+const MAIN_CHART = { single: 'time-response', gearbox: 'gearbox', bifurcation: 'bifurcation', map: 'map', optimisation: 'convergence' };
+const STATE_KEY = { single: 'scenario', gearbox: 'gearbox', bifurcation: 'sweep', map: 'map', optimisation: 'optimization' };
+const CHART_PANEL = {
+  'time-response': 'single', phase: 'single', poincare: 'single', spectrum: 'single',
+  gearbox: 'gearbox', bifurcation: 'bifurcation', map: 'map', convergence: 'optimisation',
+};
+
+export const CHARTS = Object.freeze(Object.keys(CHART_PANEL));
+
+/** Mounts a live rattlelab chart into `element` (see the options above). */
+export async function mount(element, options = {}) {
+  if (!(element instanceof Element)) throw new Error('mount: the first argument must be a DOM element');
+  const { figure, scenario, view, title } = options;
+  const height = options.height ?? 640;
+  if (!(Number.isFinite(height) && height >= 200 && height <= 4000)) throw new Error(`mount: height must be from 200 to 4000 px (got ${height})`);
+  let panel = options.panel;
+  if (panel !== undefined && !codec.PANELS.includes(panel)) throw new Error(`mount: panel must be one of ${codec.PANELS.join(', ')} (got ${JSON.stringify(panel)})`);
+  const chart = options.chart ?? MAIN_CHART[panel || 'single'];
+  if (!CHART_PANEL[chart]) throw new Error(`mount: chart must be one of ${CHARTS.join(', ')} (got ${JSON.stringify(chart)})`);
+  panel = panel || CHART_PANEL[chart];
+  if (CHART_PANEL[chart] !== panel) throw new Error(`mount: the ${chart} chart belongs to the ${CHART_PANEL[chart]} panel, not ${panel}`);
+
+  const page = new URL(options.page ?? 'index.html', import.meta.url);
+  page.search = '';
+  page.hash = '';
+  page.searchParams.set('embed', chart);
+  if (figure !== undefined) {
+    if (scenario !== undefined) throw new Error('mount: give either figure or scenario, not both');
+    page.searchParams.set('figure', String(figure));
+  } else if (scenario !== undefined) {
+    let doc = typeof scenario === 'string' ? JSON.parse(scenario) : scenario;
+    if (!(doc && doc.rattlelab)) doc = codec.make(panel, { [STATE_KEY[panel]]: doc, ...(view ? { view } : {}) });
+    codec.check(doc);
+    if (doc.panel !== panel) throw new Error(`mount: the state is for the ${doc.panel} panel, not ${panel}`);
+    page.hash = `state=${await codec.encode(doc)}`;
+  }
+
+  const iframe = document.createElement('iframe');
+  iframe.src = page.href;
+  iframe.title = title || `rattlelab ${chart.replace('-', ' ')}`;
+  iframe.loading = 'lazy';
+  iframe.style.cssText = `width: 100%; height: ${height}px; border: 1px solid #dde3ea; border-radius: 8px;`;
+  const onMessage = (event) => {
+    if (event.source !== iframe.contentWindow || !event.data || event.data.type !== 'rattlelab-embed-size') return;
+    const h = Number(event.data.height);
+    if (Number.isFinite(h) && h > 0) iframe.style.height = `${Math.min(4000, Math.ceil(h) + 2)}px`;
+  };
+  window.addEventListener('message', onMessage);
+  element.append(iframe);
+  return {
+    iframe,
+    src: page.href,
+    remove() {
+      window.removeEventListener('message', onMessage);
+      iframe.remove();
+    },
+  };
+}
