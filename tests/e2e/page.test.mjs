@@ -6,7 +6,7 @@
 //   E2E_SCREENSHOTS folder for screenshots (default tests/e2e/screenshots)
 //
 // For both targets: the page opens with Table 1, Run completes and draws a non-blank chart with
-// a summary; an invalid backlash is reported next to its field and Run is refused; Cancel stops a
+// a summary; an invalid backlash is reported next to its field and Run is refused (focus moves to it); Cancel stops a
 // long run and a new run works afterwards; the gearbox panel loads Table 2, runs all five speeds
 // and draws its chart, re-runs to other totals after a backlash edit, reports an invalid cell next
 // to it and refuses to run, and opens a clicked idler (table or chart) in the single-pair panel,
@@ -165,6 +165,16 @@ async function smallProblem(page) {
 
 const text = (page, sel) => page.locator(sel).textContent();
 
+/**
+ * Run stays enabled while a field is invalid (keyboard users can reach it); pressing it starts
+ * nothing and moves the focus to the first invalid field, whose message is already shown.
+ */
+async function assertRefused(page, runSel, fieldId) {
+  await page.locator('body').focus();
+  await page.click(runSel);
+  await page.waitForFunction((id) => document.activeElement && document.activeElement.id === id, fieldId, { timeout: 2_000 });
+}
+
 for (const target of targets) {
   describe(`page (${target.name})`, () => {
     test('opens with Table 1, runs, draws the chart and the summary', async () => {
@@ -231,7 +241,7 @@ for (const target of targets) {
           const msg = await text(page, '#backlash-error');
           assert.equal(msg, 'Backlash must be greater than 0 mm', `message for ${bad}`);
           assert.equal(await page.locator('#backlash').getAttribute('aria-invalid'), 'true');
-          assert.ok(await page.locator('#run').isDisabled(), 'Run disabled');
+          await assertRefused(page, '#run', 'backlash');
           // Submitting with Enter must not start a run either.
           await page.press('#backlash', 'Enter');
           await page.waitForTimeout(300);
@@ -348,7 +358,7 @@ for (const target of targets) {
           assert.ok(await page.locator('#gb-s2-error').isVisible(), 'message shown under the stage row');
           assert.equal(await page.locator('#gb-s2-backlash').getAttribute('aria-invalid'), 'true');
           assert.equal(await page.locator('#gb-s2-backlash').getAttribute('aria-describedby'), 'gb-s2-error');
-          assert.ok(await page.locator('#gb-run').isDisabled(), 'Run disabled');
+          await assertRefused(page, '#gb-run', 'gb-s2-backlash');
           await page.press('#gb-s2-backlash', 'Enter');
           await page.waitForTimeout(300);
           assert.equal(await page.locator('#gb-results tbody tr').count(), 0, 'no run happened');
@@ -443,7 +453,7 @@ for (const target of targets) {
         // An invalid step count is named and refuses Run.
         await page.fill('#bif-steps', '20000');
         assert.match(await text(page, '#bif-range-error'), /^Values must be a whole number from 1 to 10000/);
-        assert.ok(await page.locator('#bif-run').isDisabled());
+        await assertRefused(page, '#bif-run', 'bif-steps');
         await page.fill('#bif-steps', '24');
         await page.fill('#bif-transient', '30');
         await page.fill('#bif-record', '20');
@@ -520,14 +530,14 @@ for (const target of targets) {
         // Too small a budget for the Kriging loop's first d + 3 points: said under the budget.
         await page.fill('#opt-budget', '12');
         assert.match(await text(page, '#opt-budget-error'), /^True evaluations must be at least 26 for the Kriging loop/);
-        assert.ok(await page.locator('#opt-run').isDisabled(), 'Run refused for a budget too small');
+        await assertRefused(page, '#opt-run', 'opt-budget');
         await smallProblem(page);
         // An invalid bound: message next to the field, Run refused.
         await page.fill(rowInput('stages[0].mass', 'upper'), '0.05');
         const err = await page.locator(`${rowInput('stages[0].mass', 'upper')} + .field-error`).textContent();
         assert.match(err, /^Upper bound must be greater than the lower bound/, err);
         assert.equal(await page.locator(rowInput('stages[0].mass', 'upper')).getAttribute('aria-invalid'), 'true');
-        assert.ok(await page.locator('#opt-run').isDisabled(), 'Run refused while invalid');
+        await assertRefused(page, '#opt-run', await page.locator(rowInput('stages[0].mass', 'upper')).getAttribute('id'));
         await page.fill(rowInput('stages[2].backlash', 'lower'), '-0.1');
         await page.locator(`tr[data-parameter="stages[2].backlash"] input[type="checkbox"]`).check();
         const err2 = await page.locator(`${rowInput('stages[2].backlash', 'lower')} + .field-error`).textContent();
