@@ -15,6 +15,7 @@
 //! - [`surrogate`]: Latin-hypercube designs and a Kriging (Gaussian-process) surrogate model.
 //! - [`optim`]: differential evolution, simulated annealing, a real-coded GA and the
 //!   surrogate-based loop of the paper's Fig. 16, on one [`optim::Problem`] trait.
+//! - [`figures`]: one page state per figure and table of the paper, with its assumptions.
 //! - [`error`]: typed errors that name the offending field and its allowed range.
 //! - `chart`: every chart once, generic over plotters' `DrawingBackend`.
 //! - `wasm` (wasm32 only): the JavaScript boundary.
@@ -24,6 +25,7 @@
 pub mod analysis;
 pub mod chart;
 pub mod error;
+pub mod figures;
 pub mod model;
 pub mod noise;
 pub mod optim;
