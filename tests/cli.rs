@@ -269,3 +269,75 @@ fn sweep_spectrum_and_map_follow_the_json_in_json_out_pattern() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8(out.stderr).unwrap().contains("x.steps"));
 }
+
+#[test]
+fn figure_presets_list_print_and_feed_the_other_subcommands() {
+    let out = rattlelab(&["figure", "list"], None);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let ids: Vec<&str> = text
+        .lines()
+        .map(|l| l.split_whitespace().next().unwrap())
+        .collect();
+    assert_eq!(ids, rattlelab::figures::FIGURE_IDS);
+    assert!(text
+        .lines()
+        .any(|l| l.starts_with("fig6b") && l.contains("single")));
+
+    let out = rattlelab(&["figure", "list", "--json"], None);
+    let rows: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = rows.as_array().unwrap();
+    assert_eq!(rows.len(), rattlelab::figures::FIGURE_IDS.len());
+    assert_eq!(rows[0]["id"], "table1");
+    assert!(rows
+        .iter()
+        .all(|r| r["panel"].is_string() && r["title"].is_string()));
+
+    let out = rattlelab(&["figure", "fig6b"], None);
+    assert!(out.status.success());
+    let f: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(f["id"], "fig6b");
+    assert_eq!(f["panel"], "single");
+    assert_eq!(f["state"]["scenario"]["pair"]["backlash"], 0.15e-3);
+    // The scenario is a document `simulate` takes, from standard input and from a file.
+    let scenario = f["state"]["scenario"].to_string();
+    let out = rattlelab(&["simulate", "-"], Some(&scenario));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let report: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(report["summary"]["impacts_per_period"].is_f64());
+    let path = std::env::temp_dir().join(format!("rattlelab-fig6b-{}.json", std::process::id()));
+    std::fs::write(&path, &scenario).unwrap();
+    let from_file = rattlelab(&["simulate", path.to_str().unwrap()], None);
+    std::fs::remove_file(&path).unwrap();
+    assert!(from_file.status.success());
+    assert_eq!(from_file.stdout, out.stdout);
+
+    // A bifurcation figure's sweep is a document `sweep` takes (shortened here).
+    let out = rattlelab(&["figure", "fig12"], None);
+    let f: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mut sweep = f["state"]["sweep"].clone();
+    sweep["steps"] = serde_json::json!(2);
+    sweep["run"] = serde_json::json!({"transient_periods": 5, "record_periods": 5});
+    let out = rattlelab(&["sweep", "-"], Some(&sweep.to_string()));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn an_unknown_figure_is_a_clear_error_listing_the_known_ones() {
+    let out = rattlelab(&["figure", "fig15"], None);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("unknown figure `fig15`"), "{err}");
+    for id in rattlelab::figures::FIGURE_IDS {
+        assert!(err.contains(id), "{err} lacks {id}");
+    }
+}

@@ -15,6 +15,7 @@ use rattlelab::analysis::sweep::{
     run_map, run_sweep, Direction, MapFile, MapResult, SweepFile, SweepResult,
 };
 use rattlelab::error::{Error, ParamError};
+use rattlelab::figures::{figure, figures};
 use rattlelab::model::gearbox::Gearbox;
 use rattlelab::noise::gearbox::{
     calibrate_k as calibrate_k_for, evaluate, worst_db_for_k, GearboxNoise,
@@ -113,6 +114,17 @@ enum Command {
     Preset {
         /// Preset name; `list` prints the names.
         name: String,
+    },
+    /// Print a paper figure's preset (Table 1, Figs. 4-14, Fig. 17, Table 2) as JSON: what it
+    /// shows, the page panel, its assumptions and the panel's state (`state.scenario` feeds
+    /// `simulate`, `state.sweep` feeds `sweep`, `state.gearbox` feeds `gearbox`,
+    /// `state.optimization` feeds `optimize`).
+    Figure {
+        /// Figure id (`fig6b`, `table1`, ...); `list` prints id, figure, panel and title.
+        id: String,
+        /// With `list`: print the list as a JSON array instead of text lines.
+        #[arg(long)]
+        json: bool,
     },
     /// Draw the time response (idler between the two flanks, impacts marked) as an SVG file.
     Plot {
@@ -358,6 +370,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
                     ),
                 })
         }
+        Command::Figure { id, json } => figure_command(&id, json),
         Command::Plot {
             scenario,
             output,
@@ -374,6 +387,47 @@ fn run(cli: Cli) -> Result<String, Failure> {
             Ok(String::new())
         }
     }
+}
+
+/// `rattlelab figure list [--json]` and `rattlelab figure ID`.
+fn figure_command(id: &str, json: bool) -> Result<String, Failure> {
+    if id == "list" {
+        let all = figures();
+        if json {
+            let rows: Vec<_> = all
+                .iter()
+                .map(|f| {
+                    serde_json::json!({
+                        "id": f.id, "figure": f.figure, "panel": f.panel, "title": f.title,
+                    })
+                })
+                .collect();
+            return Ok(serde_json::to_string_pretty(&rows).expect("serialises") + "\n");
+        }
+        return Ok(all
+            .iter()
+            .map(|f| {
+                format!(
+                    "{:<7} {:<10} {:<13} {}\n",
+                    f.id,
+                    f.figure,
+                    f.panel.name(),
+                    f.title
+                )
+            })
+            .collect());
+    }
+    if json {
+        return Err(Failure {
+            code: 2,
+            message: "--json goes with `figure list`; `figure ID` always prints JSON".into(),
+        });
+    }
+    let f = figure(id).map_err(|e| Failure {
+        code: 2,
+        message: e.to_string(),
+    })?;
+    Ok(serde_json::to_string_pretty(&f).expect("serialises") + "\n")
 }
 
 /// One row per working speed and rattling idler.
