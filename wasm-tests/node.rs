@@ -949,3 +949,77 @@ fn a_budget_too_small_for_the_kriging_loop_is_reported_up_front() {
     );
     assert!(e.starts_with("sbo.initial_points "), "{e}");
 }
+
+// ---------------------------------------------------------------- paper-figure presets
+
+use rattlelab::wasm::figures::{figure_preset, figure_presets};
+
+/// `v` with every number as a float, so that `0` and `0.0` compare equal.
+fn as_floats(v: Value) -> Value {
+    match v {
+        Value::Number(n) => json!(n.as_f64().expect("finite")),
+        Value::Array(a) => Value::Array(a.into_iter().map(as_floats).collect()),
+        Value::Object(o) => Value::Object(o.into_iter().map(|(k, v)| (k, as_floats(v))).collect()),
+        other => other,
+    }
+}
+
+#[wasm_bindgen_test]
+fn figure_presets_cover_the_paper_and_their_states_validate() {
+    let all: Array = ok(figure_presets()).dyn_into().expect("an array");
+    let ids: Vec<String> = all
+        .iter()
+        .map(|f| get(&f, "id").as_string().expect("id"))
+        .collect();
+    let paper = [
+        "table1", "fig4", "fig5", "fig6a", "fig6b", "fig6c", "fig7a", "fig7b", "fig7c", "fig8",
+        "fig9", "fig10", "fig11", "fig12", "fig13", "fig14", "fig17", "table2",
+    ];
+    assert_eq!(ids, paper);
+    for f in all.iter() {
+        let id = get(&f, "id").as_string().unwrap();
+        for key in ["figure", "title", "panel", "assumptions"] {
+            assert!(get(&f, key).is_string(), "{id}.{key}");
+        }
+        // JSON-compatible: plain objects that stringify to the core's preset (JavaScript has
+        // one number type: 0.0 comes back as 0).
+        let native = serde_json::to_value(rattlelab::figures::figure(&id).unwrap()).unwrap();
+        let from_js: Value = serde_json::from_str(&json_text(&f)).expect("JSON");
+        assert_eq!(as_floats(from_js), as_floats(native), "{id}");
+        let state = get(&f, "state");
+        match get(&f, "panel").as_string().unwrap().as_str() {
+            "single" => {
+                let v = ok(validate_scenario(&json_text(&get(&state, "scenario"))));
+                assert!(num(&get(&v, "pair"), "mass") > 0.0, "{id}");
+                let view = get(&state, "view");
+                let n = num(&view, "chartPeriods");
+                assert!(n.fract() == 0.0 && (1.0..=50.0).contains(&n), "{id}");
+            }
+            "bifurcation" => {
+                let v = ok(validate_sweep(&json_text(&get(&state, "sweep"))));
+                assert!(Array::from(&get(&v, "values")).length() > 10, "{id}");
+            }
+            "gearbox" => {
+                ok(validate_gearbox(&json_text(&get(&state, "gearbox"))));
+            }
+            "optimisation" => {
+                ok(validate_optimization(&json_text(&get(
+                    &state,
+                    "optimization",
+                ))));
+            }
+            other => panic!("{id}: unexpected panel {other}"),
+        }
+    }
+    let one = ok(figure_preset("fig6b"));
+    let backlash = num(
+        &get(&get(&get(&one, "state"), "scenario"), "pair"),
+        "backlash",
+    );
+    assert_eq!(backlash, 0.15e-3);
+    let e = message(figure_preset("fig15").expect_err("unknown"));
+    assert!(
+        e.contains("fig15") && e.contains("fig14") && e.contains("table2"),
+        "{e}"
+    );
+}

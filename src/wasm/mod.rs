@@ -24,6 +24,7 @@
 //! `optimizeAlgorithm`, `drawOptimizationConvergence`, `drawKrigingFit`, `drawDesignTotals`.
 
 mod analysis;
+pub mod figures;
 mod gearbox;
 mod optim;
 mod series;
