@@ -2,7 +2,9 @@
 # Builds the web and Node packages of rattlelab:
 #   www/pkg/          wasm-bindgen --target no-modules (classic script, global `wasm_bindgen`),
 #                     used by www/index.html and www/worker.js when served over http
-#   pkg/node/         wasm-bindgen --target nodejs (CommonJS), for Node scripts and examples
+#   pkg/node/         the npm package `rattlelab`: wasm-bindgen --target nodejs (CommonJS) plus
+#                     package.json (version from Cargo.toml) and the hand-written rattlelab.d.ts
+#                     (packaging/node/); `npm install /path/to/pkg/node` installs it
 #   dist/rattlelab.html  one self-contained file (CSS, JS and the .wasm as base64) that works
 #                     from file:// with no server
 # Idempotent; safe to rerun. Needs: cargo with the wasm32-unknown-unknown target, wasm-bindgen
@@ -40,6 +42,9 @@ step "wasm-bindgen (no-modules → www/pkg, nodejs → pkg/node)"
 rm -rf www/pkg pkg/node
 wasm-bindgen "$wasm_in" --target no-modules --out-dir www/pkg
 wasm-bindgen "$wasm_in" --target nodejs --out-dir pkg/node
+
+step "packaging pkg/node (package.json, typed rattlelab.d.ts)"
+python3 packaging/node/write_package.py --cargo Cargo.toml --out pkg/node
 
 if [[ "${RATTLELAB_WASM_OPT:-1}" != "0" ]]; then
     wasm_opt="$tools/node_modules/.bin/wasm-opt"

@@ -1,0 +1,1127 @@
+/**
+ * TypeScript declarations of the rattlelab JS API (`src/wasm/`), hand-written to replace the
+ * `any` that wasm-bindgen emits for every object result. `scripts/build-web.sh` copies this file
+ * into `pkg/node/` as `rattlelab.d.ts`.
+ *
+ * Field names are exactly those the wasm exports produce (snake_case where they come from the
+ * core's serde structs, camelCase where `src/wasm/` builds the object itself). Every input
+ * document is JSON **text** in SI units (`JSON.stringify` one of the `...Document` interfaces);
+ * every export throws a JS `Error` whose `message` begins with the path of the offending field
+ * (`pair.backlash must be greater than 0 m (got -1)`). `Option` values of the core are `null`,
+ * never `undefined`; a field marked `?` may be absent.
+ *
+ * Keep in step with `src/wasm/*.rs`: `tests/node-package/exports.test.mjs` fails when a function
+ * is exported but not declared here, or declared but not exported.
+ */
+
+// ============================================================================ shared
+
+/**
+ * Progress callback of the long-running exports: `done` out of `total` (periods, idler
+ * simulations or true evaluations, as each export says). Returning `false`, or throwing, cancels
+ * the run: the export then throws `the run was cancelled at t = … s` (or `the progress callback
+ * threw: …`). Any other return value (`undefined`, `true`) goes on.
+ */
+export type ProgressCallback = (done: number, total: number) => boolean | void;
+
+/** A flank of the driving tooth: 0 at z = 0 (the driving flank), 1 at z = backlash. */
+export type Flank = 0 | 1;
+
+/** A canvas to draw on: the page's `HTMLCanvasElement` (declared structurally, so these
+ * declarations compile without TypeScript's `dom` library). */
+export interface CanvasElement {
+  /** Pixel width of the bitmap the chart fills, px. */
+  width: number;
+  /** Pixel height of the bitmap the chart fills, px. */
+  height: number;
+  getContext(contextId: "2d"): unknown;
+}
+
+// ============================================================================ scenario documents
+
+/** One harmonic of the driver's angular-velocity fluctuation, as written. */
+export interface HarmonicDocument {
+  /** Integer order n ≥ 1: ω = n · 2π / period, rad/s. */
+  order: number;
+  /** Angular-velocity amplitude H, rad/s. */
+  amplitude: number;
+  /** Phase φ, rad (default 0). */
+  phase?: number;
+}
+
+/** The driver's excitation, as written. */
+export interface ExcitationDocument {
+  /** Base period T, s. */
+  period: number;
+  /** The harmonics (at least one). */
+  harmonics: HarmonicDocument[];
+}
+
+/** `run.initial`: the relative state at t = 0. */
+export interface InitialState {
+  /** Gap z = x − y in [0, backlash], m. */
+  z: number;
+  /** Gap rate ż, m/s. */
+  z_dot: number;
+}
+
+/** Run settings, as written (all optional). */
+export interface RunDocument {
+  /** Periods simulated and discarded before recording (default 200). */
+  transient_periods?: number;
+  /** Periods recorded (default 100, at least 1). */
+  record_periods?: number;
+  /** Chatter speed v_c, m/s (default 1e-3 · driver_radius · Σ amplitude). */
+  chatter_speed?: number;
+  /** Relative state at t = 0 (default: resting on flank 0). */
+  initial?: InitialState;
+  /** Event budget over the whole run: impacts, stick starts and releases (default 2 000 000). */
+  max_events?: number;
+}
+
+/**
+ * The idler-gear pair, as written. Give `mass` or `inertia` with `idler_radius`, and
+ * `drag_force` or `drag_torque` with `idler_radius`; both forms of one quantity is an error.
+ */
+export interface PairDocument {
+  /** Pitch radius of the driving gear R_d, m. */
+  driver_radius: number;
+  /** Equivalent mass of the idler on its pitch line, kg. */
+  mass?: number;
+  /** Moment of inertia of the idler I_g, kg·m² (with `idler_radius`). */
+  inertia?: number;
+  /** Pitch radius of the idler R_i, m (needed by `inertia` and `drag_torque`). */
+  idler_radius?: number;
+  /** Backlash j, m. */
+  backlash: number;
+  /** Coefficient of restitution r in [0, 1]. */
+  restitution: number;
+  /** Drag force F on the idler tooth, N. */
+  drag_force?: number;
+  /** Drag torque C on the idler, N·m (with `idler_radius`). */
+  drag_torque?: number;
+}
+
+/** A scenario document (INTERFACES.md): one idler-gear pair, its excitation, the run settings. */
+export interface ScenarioDocument {
+  pair: PairDocument;
+  excitation: ExcitationDocument;
+  run?: RunDocument;
+}
+
+/** The normalised scenario `validateScenario` returns: mass and drag force, every run setting
+ * spelled out, SI units. */
+export interface NormalisedScenario {
+  pair: {
+    /** Pitch radius of the driving gear R_d, m. */
+    driver_radius: number;
+    /** Equivalent mass, kg (also when the document gave an inertia). */
+    mass: number;
+    /** Backlash j, m. */
+    backlash: number;
+    /** Coefficient of restitution r, –. */
+    restitution: number;
+    /** Drag force F, N (also when the document gave a torque). */
+    drag_force: number;
+  };
+  excitation: {
+    /** Base period T, s. */
+    period: number;
+    harmonics: Array<{
+      /** Integer order n ≥ 1. */
+      order: number;
+      /** Angular-velocity amplitude H, rad/s. */
+      amplitude: number;
+      /** Phase φ, rad. */
+      phase: number;
+    }>;
+  };
+  run: {
+    transient_periods: number;
+    record_periods: number;
+    /** Chatter speed v_c, m/s (the default filled in). */
+    chatter_speed: number;
+    /** Absent when the idler starts resting on flank 0. */
+    initial?: InitialState;
+    max_events: number;
+  };
+}
+
+// ============================================================================ simulation results
+
+/** One impact of the idler on a flank. */
+export interface Impact {
+  /** Time from the start of the run (transient included), s. */
+  t: number;
+  /** Flank hit. */
+  flank: Flank;
+  /** Impact intensity I = m(ẋ⁺ − ẋ⁻), N·s: positive on flank 0, negative on flank 1. */
+  intensity: number;
+  /** Idler displacement x at the impact, m. */
+  x: number;
+  /** Approach speed ẋ⁻ − ẏ, m/s: negative on flank 0, positive on flank 1. */
+  relative_speed: number;
+}
+
+/** One sticking interval. */
+export interface Stick {
+  /** Flank the idler rests on. */
+  flank: Flank;
+  /** Start, s: the chatter's accumulation time, the plastic impact, or the start of the run. */
+  start: number;
+  /** Release, s; `null` when still stuck at the end of the run. */
+  release: number | null;
+  /** Summed impulse of the unresolved chatter tail, N·s, signed like intensities. */
+  tail_impulse: number;
+}
+
+/** The motion summary of INTERFACES.md, over the recorded window. */
+export interface Summary {
+  /** Reported impacts in the recorded window divided by the recorded periods. */
+  impacts_per_period: number;
+  /** Largest |I| over the recorded impacts, N·s (0 without impacts). */
+  max_abs_intensity: number;
+  /** Period n of the stroboscopic sequence (t = kT) when periodic, else `null`. */
+  period: number | null;
+}
+
+/** What kind of motion a run settled into. */
+export type MotionClass = "no_impact" | "periodic_sticking" | "periodic" | "chaotic" | "aperiodic";
+
+/** The motion type of one run (`motionType`, and inside every sweep point and map cell). */
+export interface MotionType {
+  class: MotionClass;
+  /** Reported impacts per period, both flanks. */
+  impacts_per_period: number;
+  /** Reported impacts per period on flank 0 and on flank 1. */
+  impacts_per_period_by_flank: [number, number];
+  /** Period n, `null` when not periodic. */
+  period: number | null;
+  /** Whether the idler sticks in the recorded window (the orbit is then superstable). */
+  sticks: boolean;
+  /** Largest Lyapunov exponent of the stroboscopic map, nepers per period; `null` when
+   * superstable (−∞). */
+  lyapunov_per_period: number | null;
+  /** The same in nepers per second, 1/s; `null` when superstable. */
+  lyapunov_per_second: number | null;
+  /** Largest impact-intensity magnitude |I|, N·s. */
+  max_abs_intensity: number;
+}
+
+/** `simulate`'s result: INTERFACES.md's `{ impacts, sticks, summary }` plus the motion type. */
+export interface SimulationReport {
+  /** Every impact in the recorded window, in time order. */
+  impacts: Impact[];
+  /** Every sticking interval that overlaps the recorded window. */
+  sticks: Stick[];
+  summary: Summary;
+  /** The motion type (an extension of INTERFACES.md's output). */
+  motion: MotionType;
+}
+
+/** `simulateSeries`' result: dense samples of the first recorded periods as `Float64Array`s
+ * (they survive `postMessage`), and counts over the whole recorded window. */
+export interface TimeSeries {
+  /** Sample times, s (impact times inserted among the uniform samples). */
+  t: Float64Array;
+  /** Idler displacement x, m. */
+  x: Float64Array;
+  /** Driving flank position y, m. */
+  y: Float64Array;
+  /** The other flank, y + backlash, m. */
+  yPlusBacklash: Float64Array;
+  /** Times of the impacts inside the sampled window, s. */
+  impactT: Float64Array;
+  /** Idler displacement at those impacts, m. */
+  impactX: Float64Array;
+  /** Flank of those impacts, 0 or 1. */
+  impactFlank: Float64Array;
+  /** Intensity I of those impacts, N·s. */
+  impactIntensity: Float64Array;
+  /** The summary over the whole recorded window. */
+  summary: Summary;
+  /** Sticking intervals in the whole recorded window. */
+  stickCount: number;
+  /** Impacts in the whole recorded window. */
+  impactCount: number;
+  /** Backlash j, m. */
+  backlash: number;
+  /** Base period T, s. */
+  period: number;
+  /** Periods sampled (the request clamped to `run.record_periods`). */
+  periodsShown: number;
+  /** Start of the recorded window, s. */
+  recordStart: number;
+}
+
+// ============================================================================ analysis results
+
+/** The analysed signal of a spectrum. */
+export type Signal = "displacement" | "velocity";
+
+/** One spectral line. */
+export interface SpectrumPeak {
+  /** Frequency, Hz. */
+  frequency_hz: number;
+  /** Amplitude in the signal's unit (m or m/s). */
+  amplitude: number;
+}
+
+/** `spectrum`'s result: single-sided amplitude spectrum 2|X_k|/N, mean removed (a sine of
+ * amplitude a shows a line of height a). */
+export interface Spectrum {
+  /** Frequencies f_k = k / (P T), Hz. */
+  frequencyHz: Float64Array;
+  /** Amplitudes A_k, m (displacement) or m/s (velocity). */
+  amplitude: Float64Array;
+  /** The largest local maxima, largest first. */
+  peaks: SpectrumPeak[];
+  /** Frequency resolution 1/(P T), Hz. */
+  resolutionHz: number;
+  /** Periods analysed P. */
+  periods: number;
+  /** Samples per period. */
+  samplesPerPeriod: number;
+  signal: Signal;
+  /** Unit of `amplitude`. */
+  unit: "m" | "m/s";
+  /** The normalisation in words (as written on the chart). */
+  normalisation: string;
+}
+
+/** `maps`' result: phase map, Poincaré section and impact map of the recorded window, SI. */
+export interface Maps {
+  /** Gap z at uniform samples over the recorded window, m. */
+  phaseZ: Float64Array;
+  /** Gap rate ż at the same samples, m/s. */
+  phaseZDot: Float64Array;
+  /** Idler displacement x at the same samples, m. */
+  phaseX: Float64Array;
+  /** Idler velocity ẋ at the same samples, m/s. */
+  phaseXDot: Float64Array;
+  /** Gap z at t = kT, m. */
+  poincareZ: Float64Array;
+  /** Gap rate ż at t = kT, m/s. */
+  poincareZDot: Float64Array;
+  /** Idler displacement x at t = kT, m. */
+  poincareX: Float64Array;
+  /** Idler velocity ẋ at t = kT, m/s. */
+  poincareXDot: Float64Array;
+  /** Impact phase t mod T, s. */
+  impactPhase: Float64Array;
+  /** Approach speed ẋ⁻ − ẏ at each impact, m/s. */
+  impactRelativeSpeed: Float64Array;
+  /** Impact intensity I, N·s. */
+  impactIntensity: Float64Array;
+  /** Flank of each impact, 0 or 1. */
+  impactFlank: Float64Array;
+  /** Backlash j, m. */
+  backlash: number;
+  /** Base period T, s. */
+  period: number;
+}
+
+/** `analyseScenario`'s result: everything the single-pair panel shows, from one run. */
+export interface AnalysisResult {
+  series: TimeSeries;
+  motion: MotionType;
+  maps: Maps;
+  /** Both spectra over the largest multiple of the period n within the recorded periods, 8
+   * peaks each. */
+  spectra: { displacement: Spectrum; velocity: Spectrum };
+}
+
+// ============================================================================ sweeps and regime maps
+
+/** How each value of a sweep starts: from the scenario's initial state, or from the previous
+ * value's final state. */
+export type SweepStart = "cold" | "continuation";
+
+/** Which way(s) a sweep runs. */
+export type SweepDirection = "forward" | "backward" | "both";
+
+/**
+ * A parameter path a sweep or map can vary: `pair.backlash` (m), `pair.mass` (kg),
+ * `pair.drag_force` (N), `pair.restitution` (–), `pair.driver_radius` (m), `excitation.period`
+ * (s), `excitation.harmonics[k].amplitude` (rad/s), `excitation.harmonics[k].phase` (rad); the
+ * documents also accept the short names (`backlash`, `harmonics[0].amplitude`, …).
+ */
+export type ParameterPath = string;
+
+/** A sweep document (`rattlelab sweep`), SI. */
+export interface SweepDocument {
+  /** Free text: what the sweep reproduces and what not. */
+  notes?: string;
+  /** The base scenario, inline or a preset name (`table1`). */
+  scenario: ScenarioDocument | string;
+  parameter: ParameterPath;
+  /** First value, in the parameter's SI unit. */
+  from: number;
+  /** Last value, in the parameter's SI unit. */
+  to: number;
+  /** Number of values (1 – 10 000; the ends are included when ≥ 2). */
+  steps: number;
+  /** Default `"cold"`. */
+  start?: SweepStart;
+  /** Default `"forward"`. */
+  direction?: SweepDirection;
+  /** Overrides of the base scenario's run settings. */
+  run?: RunDocument;
+}
+
+/** How a parameter is shown: display value = SI value × `scale`. */
+export interface AxisDisplay {
+  /** Name in words with its symbol (`backlash j`). */
+  label: string;
+  /** Display unit (`mm`, `ms`, `–` when dimensionless). */
+  unit: string;
+  /** Factor SI → display. */
+  scale: number;
+}
+
+/** One validated axis of a sweep or regime map. */
+export interface SweepAxis {
+  /** Scenario path of the parameter (`pair.backlash`). */
+  parameter: ParameterPath;
+  /** Its SI unit (`m`, `kg`, `N`, `s`, `rad/s`, `rad`; an empty string when dimensionless). */
+  unit: string;
+  display: AxisDisplay;
+  /** The values, SI, forward order. */
+  values: number[];
+  /** First value, SI. */
+  from: number;
+  /** Last value, SI. */
+  to: number;
+}
+
+/** `validateSweep`'s result. */
+export interface SweepValidation extends SweepAxis {
+  start: SweepStart;
+  direction: SweepDirection;
+  notes: string | null;
+  /** The base scenario, normalised. */
+  base: NormalisedScenario;
+  /** The parameter's value in the base scenario, SI. */
+  base_value: number;
+}
+
+/** One value of a sweep (`sweepPoints`, `sweepContinuation`). */
+export interface SweepPoint {
+  /** Index into the forward values. */
+  index: number;
+  /** The parameter value, SI. */
+  value: number;
+  /** Impact intensity I of every recorded impact, N·s. */
+  intensity: number[];
+  /** Idler displacement X at every recorded impact, m. */
+  x: number[];
+  /** Flank of every recorded impact. */
+  flank: Flank[];
+  motion: MotionType;
+}
+
+/** One direction of a continuation sweep. */
+export interface SweepBranch {
+  direction: "forward" | "backward";
+  /** The points in the order they were computed. */
+  points: SweepPoint[];
+}
+
+/** `sweepContinuation`'s result. */
+export interface ContinuationResult {
+  /** Scenario path of the swept parameter. */
+  parameter: ParameterPath;
+  /** Its SI unit. */
+  unit: string;
+  start: SweepStart;
+  branches: SweepBranch[];
+}
+
+/** `sweepContinuation`'s callback: after every value, with the point just computed. */
+export type SweepProgressCallback = (
+  done: number,
+  total: number,
+  point: SweepPoint,
+  direction: "forward" | "backward",
+) => boolean | void;
+
+/** One axis of a regime-map document. */
+export interface MapAxisDocument {
+  parameter: ParameterPath;
+  /** First value, SI. */
+  from: number;
+  /** Last value, SI. */
+  to: number;
+  /** Number of values. */
+  steps: number;
+}
+
+/** A regime-map document (`rattlelab map`), SI. */
+export interface MapDocument {
+  notes?: string;
+  /** The base scenario, inline or a preset name. */
+  scenario: ScenarioDocument | string;
+  /** Horizontal axis. */
+  x: MapAxisDocument;
+  /** Vertical axis. */
+  y: MapAxisDocument;
+  run?: RunDocument;
+}
+
+/** `validateMap`'s result. Cell k is at `x.values[k % nx]`, `y.values[floor(k / nx)]`. */
+export interface MapValidation {
+  x: SweepAxis;
+  y: SweepAxis;
+  /** Number of cells, nx · ny. */
+  cells: number;
+  base: NormalisedScenario;
+}
+
+/** One cell of a regime map (`mapCells`), cold start. */
+export interface MapCell {
+  /** Row-major index, y outer. */
+  index: number;
+  /** x parameter value, SI. */
+  x: number;
+  /** y parameter value, SI. */
+  y: number;
+  motion: MotionType;
+  /** Rattle-threshold ratio Γ = max(−ÿ)/(F/m), –; the idler can leave flank 0 only when Γ > 1
+   * (`Infinity` without drag). */
+  threshold_ratio: number;
+}
+
+// ============================================================================ gearbox
+
+/** The shaft an idler turns on. */
+export type Shaft = "input" | "output";
+
+/** One stage of a gearbox document, as written (stage e is engaged in working speed e). */
+export interface StageDocument {
+  /** Name shown in results (default `"1"`, `"2"`, … by position). */
+  name?: string;
+  idler_shaft: Shaft;
+  /** Teeth of the fixed gear. */
+  fixed_teeth: number;
+  /** Teeth of the idler. */
+  idler_teeth: number;
+  /** Pitch radius of the fixed gear, m (default: the centre distance split in the teeth ratio). */
+  fixed_radius?: number;
+  /** Pitch radius of the idler, m (default: as `fixed_radius`). */
+  idler_radius?: number;
+  /** Equivalent mass of the idler on its pitch line, kg (or `inertia`). */
+  mass?: number;
+  /** Idler inertia, kg·m² (m = I / R_i²). */
+  inertia?: number;
+  /** Backlash, m. */
+  backlash: number;
+  /** Coefficient of restitution in [0, 1]. */
+  restitution: number;
+  /** Constant drag force, N (or `drag_torque`). */
+  drag_force?: number;
+  /** Constant drag torque, N·m (F = C / R_i). */
+  drag_torque?: number;
+  /** Signed drag force per working speed, N (the stage's own entry is ignored, may be `null`). */
+  drag_force_by_speed?: Array<number | null>;
+}
+
+/** A four-stroke engine as the input-shaft excitation: base period one cycle T = 120 / rpm, s. */
+export interface EngineDocument {
+  /** Engine speed, rpm. */
+  rpm: number;
+  cylinders: number;
+  /** Engine orders (multiples of 0.5); default the firing order alone. */
+  orders?: Array<{ order: number; /** rad/s */ amplitude: number; /** rad */ phase?: number }>;
+  /** Amplitude of the firing order when `orders` is not given, rad/s. */
+  firing_amplitude?: number;
+}
+
+/** A gearbox document (`rattlelab gearbox`), SI. */
+export interface GearboxDocument {
+  /** Free text (the preset's assumptions). */
+  notes?: string;
+  /** Centre distance between input and output shaft, m (default for the pitch radii). */
+  center_distance?: number;
+  stages: StageDocument[];
+  /** Input-shaft angular-velocity fluctuation (or `engine`). */
+  excitation?: ExcitationDocument;
+  engine?: EngineDocument;
+  noise: {
+    /** Correction factor k of paper (11), 1/(N·s). */
+    k: number;
+    /** Basic sound pressure level L_basic, dB. */
+    l_basic: number;
+  };
+  /** Run settings of every idler simulation (`initial` not allowed). */
+  run?: Omit<RunDocument, "initial">;
+}
+
+/** One validated stage (`validateGearbox`), SI, derived values filled in. */
+export interface GearboxStage {
+  name: string;
+  idler_shaft: Shaft;
+  fixed_teeth: number;
+  idler_teeth: number;
+  /** Pitch radius of the fixed gear, m. */
+  fixed_radius: number;
+  /** Pitch radius of the idler, m. */
+  idler_radius: number;
+  /** Equivalent mass, kg. */
+  mass: number;
+  /** Backlash, m. */
+  backlash: number;
+  /** Restitution, –. */
+  restitution: number;
+  /** Drag force, N, when the same in every speed the idler rattles in; else `null`. */
+  drag_force: number | null;
+  /** Drag force in each working speed, N; `null` in the stage's own (engaged) speed. */
+  drag_force_by_speed: Array<number | null>;
+}
+
+/** `validateGearbox`'s result: the normalised gearbox, SI. */
+export interface GearboxValidation {
+  notes: string | null;
+  stages: GearboxStage[];
+  /** The input-shaft excitation (also when the document gave an `engine`). */
+  excitation: NormalisedScenario["excitation"];
+  noise: {
+    /** 1/(N·s) */
+    k: number;
+    /** dB */
+    l_basic: number;
+  };
+  run: {
+    transient_periods: number;
+    record_periods: number;
+    /** m/s; `null`: each idler takes its own default. */
+    chatter_speed: number | null;
+    max_events: number;
+  };
+  /** Output over input shaft speed per working speed, z_in,e / z_out,e. */
+  ratios: number[];
+}
+
+/** One rattling idler in one working speed. */
+export interface IdlerNoise {
+  /** Stage of the idler, 1-based. */
+  stage: number;
+  /** The stage's name. */
+  name: string;
+  /** Largest impact-intensity magnitude over the recorded periods, N·s. */
+  max_abs_intensity: number;
+  /** Sound pressure level l_p of paper (11), dB. */
+  level_db: number;
+  /** Reported impacts per period. */
+  impacts_per_period: number;
+  /** Period n, `null` when not periodic. */
+  period: number | null;
+}
+
+/** One working speed. */
+export interface SpeedNoise {
+  /** Working speed e, 1-based (stage e engaged). */
+  speed: number;
+  /** Output over input shaft speed, z_in,e / z_out,e. */
+  ratio: number;
+  /** Total level l_psum,e of paper (13) (energetic sum), dB. */
+  total_db: number;
+  /** The rattling idlers: every stage but the engaged one. */
+  idlers: IdlerNoise[];
+  /** Stage (1-based) of the loudest idler. */
+  dominant_stage: number;
+}
+
+/** `gearbox`'s result (`GearboxNoise`). */
+export interface GearboxNoise {
+  speeds: SpeedNoise[];
+  /** Worst case Y_r = max over speeds of the total, paper (12), dB. */
+  worst_db: number;
+  /** The working speed of the worst case, 1-based. */
+  worst_speed: number;
+  /** Distinct idler simulations run. */
+  simulations: number;
+}
+
+/** A bar's pixel box on the totals chart, in canvas pixels (for mapping a click to an idler). */
+export interface BarBox {
+  /** Working speed of the bar's group, 1-based. */
+  speed: number;
+  /** Stage of the idler bar, 1-based; 0 for the speed's total bar. */
+  stage: number;
+  /** Left edge, px. */
+  x0: number;
+  /** Top edge, px. */
+  y0: number;
+  /** Right edge, px. */
+  x1: number;
+  /** Bottom edge, px. */
+  y1: number;
+}
+
+// ============================================================================ optimisation
+
+/** The algorithms compared: differential evolution, simulated annealing, genetic algorithm,
+ * Kriging surrogate loop. */
+export type Algorithm = "de" | "sa" | "ga" | "sbo";
+
+/** Why an optimiser stopped (a result, not an error). */
+export type TerminationReason =
+  | "MaxEvaluations"
+  | "MaxIterations"
+  | "TargetReached"
+  | "Stagnation"
+  | "ToleranceReached";
+
+/** An optimisation document (`rattlelab optimize`), SI. */
+export interface OptimizeDocument {
+  notes?: string;
+  /** The gearbox, inline or a gearbox preset name; its values are the initial design. */
+  gearbox: GearboxDocument | string;
+  /** Design variables: `stages[i].mass` (kg), `stages[i].backlash` (m), `stages[i].drag_force`
+   * (N), `stages[i].restitution` (–), `excitation.harmonics[k].amplitude` (rad/s). */
+  variables: Array<{ parameter: string; /** lower bound, SI */ lower: number; /** upper bound, SI */ upper: number }>;
+  /** Linear constraints Σ coefficient · parameter ≤ at_most (default none). */
+  constraints?: Array<{ terms: Array<{ parameter: string; coefficient: number }>; at_most: number }>;
+  /** Default all four. */
+  algorithms?: Algorithm[];
+  /** True evaluations of Y_r per algorithm (default 150). */
+  budget?: number;
+  /** Seed of every algorithm's generator (default 1). */
+  seed?: number;
+  /** Overrides of the gearbox's run settings. */
+  run?: Omit<RunDocument, "initial">;
+  sbo?: {
+    /** Initial Latin-hypercube points (default max(10 d, d + 3), at most half the budget). */
+    initial_points?: number;
+    /** Default `"expected_improvement"`. */
+    infill?: "expected_improvement" | "mean";
+    /** Stop when |prediction − truth| at the new point is at most this, dB (default 0.01). */
+    tolerance_db?: number;
+  };
+}
+
+/** `validateOptimization`'s result. */
+export interface OptimizationValidation {
+  notes: string | null;
+  variables: Array<{
+    /** Parameter path (`stages[0].mass`). */
+    parameter: string;
+    /** SI unit. */
+    unit: string;
+    /** Lower bound, SI. */
+    lower: number;
+    /** Upper bound, SI. */
+    upper: number;
+    /** The base gearbox's own value (the initial design), SI. */
+    initial: number;
+    /** How the page shows it: display value = SI value / `scale` (`scale` is display → SI). */
+    display: { label: string; unit: string; scale: number };
+  }>;
+  /** Number of linear constraints. */
+  constraints: number;
+  algorithms: Algorithm[];
+  budget: number;
+  seed: number;
+  run: { transient_periods: number; record_periods: number };
+  sbo: {
+    /** `null`: the default. */
+    initial_points: number | null;
+    infill: "expected_improvement" | "mean";
+    /** dB */
+    tolerance_db: number;
+  };
+  /** Stage names of the base gearbox. */
+  stages: string[];
+  /** Number of working speeds. */
+  speeds: number;
+}
+
+/** A design with its gearbox result. */
+export interface Design {
+  /** The design vector X, SI, in the order of the variables. */
+  x: number[];
+  /** Worst case Y_r, dB. */
+  worst_db: number;
+  /** Per working speed totals l_psum,e, dB. */
+  totals_db: number[];
+  /** Constraint violation Σ max(0, G_k), 0 when feasible. */
+  violation: number;
+}
+
+/** `initialDesign`'s result: the gearbox's own values of the variables, evaluated. */
+export interface InitialDesign extends Design {
+  /** Parameter paths of the variables. */
+  variables: string[];
+  /** Their SI units. */
+  units: string[];
+}
+
+/** One evaluated design. */
+export interface Evaluation {
+  /** Design vector, SI. */
+  x: number[];
+  /** Objective Y_r, dB (`Infinity` stands for NaN). */
+  f: number;
+  /** Constraint violation, 0 when feasible. */
+  violation: number;
+}
+
+/** Best value after one iteration. */
+export interface HistoryPoint {
+  /** Iteration (0: the initial population or design). */
+  iteration: number;
+  /** True evaluations so far. */
+  evaluations: number;
+  /** Best Y_r so far by Deb's rules, dB. */
+  best_f: number;
+  /** Constraint violation of that best. */
+  best_violation: number;
+}
+
+/** One infill step of the surrogate loop. */
+export interface SboStep {
+  /** Step number, from 1. */
+  iteration: number;
+  /** True evaluations so far, this one included. */
+  evaluations: number;
+  /** The proposal X_new, SI. */
+  x: number[];
+  /** Kriging mean at X_new, dB. */
+  predicted: number;
+  /** Kriging standard deviation at X_new, dB. */
+  predicted_std: number;
+  /** True Y_r at X_new, dB. */
+  true_value: number;
+  /** Constraint violation at X_new. */
+  violation: number;
+  /** Best true design so far. */
+  best: Evaluation;
+  /** Leave-one-out RMSE of the model that made the proposal, dB. */
+  loo_rmse: number;
+}
+
+/** `optimizeAlgorithm`'s result: one algorithm's run. */
+export interface AlgorithmRun {
+  algorithm: Algorithm;
+  /** The best design found, re-evaluated with its per-speed totals. */
+  best: Design;
+  /** True evaluations used. */
+  evaluations: number;
+  termination: TerminationReason;
+  /** Best Y_r against iterations and evaluations. */
+  history: { points: HistoryPoint[] };
+  /** The surrogate loop's steps, `sbo` only. */
+  sbo_steps?: SboStep[];
+  /** The surrogate loop's initial design with its true responses, `sbo` only. */
+  sbo_initial?: Evaluation[];
+}
+
+// ============================================================================ chart inputs
+
+/** `drawBifurcation`'s data: points as `sweepPoints` returns them (any subset, any order). */
+export interface BifurcationData {
+  /** Scenario path of the swept parameter. */
+  parameter: ParameterPath;
+  /** First value of the sweep, SI (fixes the axis while points arrive). */
+  from?: number | null;
+  /** Last value of the sweep, SI. */
+  to?: number | null;
+  branches: Array<{
+    direction: "forward" | "backward";
+    points: Array<Pick<SweepPoint, "value" | "intensity" | "x"> & { motion: Pick<MotionType, "class"> }>;
+  }>;
+}
+
+/** `drawRegimeMap`'s data: cells row-major (y outer) as `mapCells` returns them, `null` where
+ * not computed yet. */
+export interface RegimeMapData {
+  /** Scenario paths of the x and y parameters. */
+  parameters: [ParameterPath, ParameterPath];
+  /** x values, SI. */
+  x: number[];
+  /** y values, SI. */
+  y: number[];
+  cells: Array<Pick<MapCell, "motion" | "threshold_ratio"> | null>;
+}
+
+/** `drawGearboxTotals`' data: a `gearbox` result (extra fields are ignored). */
+export interface GearboxTotalsData {
+  speeds: Array<
+    Pick<SpeedNoise, "speed" | "total_db" | "dominant_stage"> & {
+      idlers: Array<Pick<IdlerNoise, "stage" | "name" | "level_db">>;
+    }
+  >;
+  worst_speed: number;
+}
+
+/** `drawOptimizationConvergence`' data. */
+export interface ConvergenceData {
+  /** The initial design's Y_r, dB (the dashed reference line), if known. */
+  initial_db?: number | null;
+  /** Runs as `optimizeAlgorithm` returned them. */
+  runs: Array<{
+    /** `de`, `sa`, `ga`, `sbo`; any other text is drawn under its own name. */
+    algorithm: string;
+    history: { points: Array<{ evaluations: number; /** dB */ best_f: number | null }> };
+  }>;
+}
+
+/** `drawKrigingFit`'s data: the surrogate run's `sbo_steps`. */
+export interface KrigingFitData {
+  steps: Array<
+    Pick<SboStep, "predicted" | "true_value"> & { predicted_std?: number | null; loo_rmse?: number | null }
+  >;
+}
+
+/** `drawDesignTotals`' data: per-speed totals of two designs, dB. */
+export interface DesignTotalsData {
+  /** Totals of the initial design per working speed, dB. */
+  initial: number[];
+  /** Totals of the best design per working speed, dB. */
+  best: number[];
+  /** What the best design is (`best: DE`), for the legend. */
+  label?: string | null;
+}
+
+// ============================================================================ functions: one pair
+
+/** Parses and validates a scenario (JSON text, SI); throws naming the field. */
+export function validateScenario(json: string): NormalisedScenario;
+/** Runs a scenario: impacts, sticks, summary and motion type of the recorded window. */
+export function simulate(json: string): SimulationReport;
+/** `simulate` with progress in periods (about 100 calls); `false` or a throw cancels. */
+export function simulateWithProgress(json: string, onProgress: ProgressCallback): SimulationReport;
+/**
+ * Runs a scenario and samples the first `periods` recorded periods (clamped to
+ * `run.record_periods`, at least 1) at `samplesPerPeriod` points each from the exact dense
+ * output.
+ */
+export function simulateSeries(json: string, periods: number, samplesPerPeriod: number): TimeSeries;
+/** `simulateSeries` with progress in periods. */
+export function simulateSeriesWithProgress(
+  json: string,
+  periods: number,
+  samplesPerPeriod: number,
+  onProgress: ProgressCallback,
+): TimeSeries;
+/** The scenario document (JSON text, SI) of a preset (`table1`, …); throws for an unknown name. */
+export function preset(name: string): string;
+/** The names of the shipped scenario presets. */
+export function presetNames(): string[];
+
+// ============================================================================ functions: analysis
+
+/**
+ * The amplitude spectrum of the recorded motion: over the first `periods` recorded periods
+ * (`null`: all), `samplesPerPeriod` samples per period, the `peaks` largest lines listed.
+ */
+export function spectrum(
+  json: string,
+  signal: Signal,
+  periods: number | null | undefined,
+  samplesPerPeriod: number,
+  peaks: number,
+): Spectrum;
+/** Phase map, Poincaré section and impact map; `samplesPerPeriod` 2 – 10 000 (at most 2 000 000
+ * samples over the recorded periods). */
+export function maps(json: string, samplesPerPeriod: number): Maps;
+/** The motion type of a scenario. */
+export function motionType(json: string): MotionType;
+/** One run for the single-pair panel: series, motion, maps and both spectra. */
+export function analyseScenario(
+  json: string,
+  periods: number,
+  samplesPerPeriod: number,
+  mapSamplesPerPeriod: number,
+  spectrumSamplesPerPeriod: number,
+  onProgress: ProgressCallback,
+): AnalysisResult;
+/** Validates a sweep document (`SweepDocument` as JSON text). */
+export function validateSweep(json: string): SweepValidation;
+/** The names of the sweep presets (`sweep-backlash`, `sweep-mass`, `sweep-amplitude`). */
+export function sweepPresetNames(): string[];
+/** A sweep preset's document (JSON text, SI, with its `notes`). */
+export function sweepPreset(name: string): string;
+/** Cold-start points of value indices `start .. start + count` (clipped; `count` 1 – 10 000). */
+export function sweepPoints(json: string, start: number, count: number): SweepPoint[];
+/** The whole continuation sweep in the document's direction(s), with a callback per value. */
+export function sweepContinuation(json: string, onProgress: SweepProgressCallback): ContinuationResult;
+/** Validates a regime-map document (`MapDocument` as JSON text). */
+export function validateMap(json: string): MapValidation;
+/** Cells `start .. start + count` of a regime map (clipped; row-major, y outer). */
+export function mapCells(json: string, start: number, count: number): MapCell[];
+/** Γ = max(−ÿ)/(F/m) of a scenario, – (rattle threshold at Γ = 1; `Infinity` without drag). */
+export function thresholdRatio(json: string): number;
+
+// ============================================================================ functions: gearbox
+
+/** Validates a gearbox document (`GearboxDocument` as JSON text); errors name `stages[i].field`. */
+export function validateGearbox(json: string): GearboxValidation;
+/** Evaluates a gearbox's rattle noise, paper (11)–(13). */
+export function gearbox(json: string): GearboxNoise;
+/** `gearbox` with progress after each distinct idler simulation. */
+export function gearboxWithProgress(json: string, onProgress: ProgressCallback): GearboxNoise;
+/** The names of the gearbox presets (`table2-gearbox`). */
+export function gearboxPresetNames(): string[];
+/** A gearbox preset's document (JSON text, SI, with its `notes`). */
+export function gearboxPreset(name: string): string;
+/** The scenario JSON text (SI) of stage `stage`'s idler rattling in working speed `speed` (both
+ * 1-based, `speed ≠ stage`): `simulate` of it gives that idler's gearbox result. */
+export function gearboxIdlerScenario(json: string, stage: number, speed: number): string;
+
+// ============================================================================ functions: optimisation
+
+/** The names of the optimisation presets (`optimize-table2`). */
+export function optimizePresetNames(): string[];
+/** An optimisation preset's document (JSON text, SI, with its `notes`). */
+export function optimizePreset(name: string): string;
+/** Validates an optimisation document (`OptimizeDocument` as JSON text). */
+export function validateOptimization(json: string): OptimizationValidation;
+/** The initial design (the gearbox's own values), one gearbox evaluation. */
+export function initialDesign(json: string): InitialDesign;
+/** Runs algorithm `algorithmIndex` (0-based into the document's `algorithms`) alone, with the
+ * document's budget and seed; progress in true evaluations out of the budget. */
+export function optimizeAlgorithm(json: string, algorithmIndex: number, onProgress: ProgressCallback): AlgorithmRun;
+
+// ============================================================================ page only: canvas charts
+//
+// Every draw… function draws on a canvas at its pixel size. Page only: plotters measures text
+// through the DOM, so each one THROWS in Node and in a worker ("… needs a document with a
+// <body> …"). They are in the package because the page and Node share one build. Their optional
+// `pixelRatio` and `PlotFrame[]` result are part of the pending API below.
+
+/** Draws the time response x(t) between the flanks y(t) and y(t) + j, impacts marked. Throws
+ * without a document. */
+export function drawTimeResponse(canvas: CanvasElement, series: TimeSeries, pixelRatio?: number): PlotFrame[];
+/** Draws the gearbox totals chart; returns the bars' boxes, canvas px (`stage` 0 = a speed's
+ * total). Throws without a document. */
+export function drawGearboxTotals(canvas: CanvasElement, result: GearboxTotalsData, pixelRatio?: number): BarBox[];
+/** Draws the phase map in mm and mm/s: `"gap"` (z, ż) or `"idler"` (x, ẋ). Throws without a
+ * document. */
+export function drawPhaseMap(canvas: CanvasElement, maps: Maps, coords: "gap" | "idler", pixelRatio?: number): PlotFrame[];
+/** Draws the Poincaré section (t = kT) and the impact map side by side. Throws without a
+ * document. */
+export function drawPoincareMap(canvas: CanvasElement, maps: Maps, pixelRatio?: number): PlotFrame[];
+/** Draws a spectrum up to `maxHz`, Hz (`null`: 16 base frequencies, at most Nyquist). Throws
+ * without a document. */
+export function drawSpectrum(
+  canvas: CanvasElement,
+  spectrum: Spectrum,
+  maxHz?: number | null,
+  pixelRatio?: number,
+): PlotFrame[];
+/** Draws a bifurcation diagram: I (N·s) or X (mm) against the swept value, coloured by branch
+ * or motion class. Throws without a document. */
+export function drawBifurcation(
+  canvas: CanvasElement,
+  data: BifurcationData,
+  quantity: BifurcationQuantity,
+  colouring: BifurcationColouring,
+  pixelRatio?: number,
+): PlotFrame[];
+/** Draws a regime map coloured by `metric`, with the rattle threshold Γ = 1. Throws without a
+ * document. */
+export function drawRegimeMap(canvas: CanvasElement, data: RegimeMapData, metric: RegimeMetric, pixelRatio?: number): PlotFrame[];
+/** Draws the convergence chart (paper Fig. 17): best Y_r (dB) against true evaluations. Throws
+ * without a document. */
+export function drawOptimizationConvergence(canvas: CanvasElement, data: ConvergenceData, pixelRatio?: number): PlotFrame[];
+/** Draws the Kriging fit: predicted ± 2σ against true Y_r (dB) at each infill step. Throws
+ * without a document. */
+export function drawKrigingFit(canvas: CanvasElement, data: KrigingFitData, pixelRatio?: number): PlotFrame[];
+/** Draws the before/after per-speed totals (dB) of two designs. Throws without a document. */
+export function drawDesignTotals(canvas: CanvasElement, data: DesignTotalsData, pixelRatio?: number): PlotFrame[];
+
+/** What goes up a bifurcation diagram: impact intensity I (N·s) or displacement X (mm). */
+export type BifurcationQuantity = "intensity" | "displacement";
+/** How bifurcation points are coloured: forward blue / backward orange, or by motion class. */
+export type BifurcationColouring = "branch" | "motion";
+/** What colours a regime map's cells: impacts per period, period n, largest Lyapunov exponent
+ * (1/period), largest |I| (N·s). */
+export type RegimeMetric = "impacts" | "period" | "lyapunov" | "intensity";
+
+// ============================================================================ PENDING API
+//
+// Declared ahead of the wasm exports being added in parallel work (chart frames and pixel ratio,
+// SVG charts, figure presets). `tests/node-package/exports.test.mjs` tolerates exactly these
+// names as not yet exported (its PENDING_EXPORTS list) and the draw… functions' extra
+// `pixelRatio` parameter (its PENDING_PIXEL_RATIO list); delete those lists once merged.
+
+/** Where one plot area of a drawn chart sits on the canvas and what its axes span, so the page
+ * can map a pointer position to data values. */
+export interface PlotFrame {
+  /** Left edge of the plot area, px. */
+  left: number;
+  /** Top edge of the plot area, px. */
+  top: number;
+  /** Width of the plot area, px. */
+  width: number;
+  /** Height of the plot area, px. */
+  height: number;
+  /** The horizontal axis' range as drawn, [left end, right end], in the unit `xLabel` names. */
+  x: [number, number];
+  /** The vertical axis' range as drawn, [bottom end, top end], in the unit `yLabel` names. */
+  y: [number, number];
+  /** Whether the horizontal axis is logarithmic. */
+  xLog: boolean;
+  /** Whether the vertical axis is logarithmic. */
+  yLog: boolean;
+  /** Horizontal axis title with its unit. */
+  xLabel: string;
+  /** Vertical axis title with its unit. */
+  yLabel: string;
+  /** Category names of a categorical horizontal axis (bar charts), else absent or `null`. */
+  xCategories?: string[] | null;
+}
+
+/** The same chart as `drawTimeResponse`, as SVG text `width` × `height` px. Page only: throws
+ * without a document (text is measured through the DOM). */
+export function timeResponseSvg(series: TimeSeries, width: number, height: number): string;
+/** The same chart as `drawPhaseMap`, as SVG text. Throws without a document. */
+export function phaseMapSvg(maps: Maps, coords: "gap" | "idler", width: number, height: number): string;
+/** The same chart as `drawPoincareMap`, as SVG text. Throws without a document. */
+export function poincareMapSvg(maps: Maps, width: number, height: number): string;
+/** The same chart as `drawSpectrum`, as SVG text (`maxHz` in Hz, `null`: 16 base frequencies).
+ * Throws without a document. */
+export function spectrumSvg(spectrum: Spectrum, maxHz: number | null | undefined, width: number, height: number): string;
+/** The same chart as `drawBifurcation`, as SVG text. Throws without a document. */
+export function bifurcationSvg(
+  data: BifurcationData,
+  quantity: BifurcationQuantity,
+  colouring: BifurcationColouring,
+  width: number,
+  height: number,
+): string;
+/** The same chart as `drawRegimeMap`, as SVG text. Throws without a document. */
+export function regimeMapSvg(data: RegimeMapData, metric: RegimeMetric, width: number, height: number): string;
+/** The same chart as `drawGearboxTotals`, as SVG text. Throws without a document. */
+export function gearboxTotalsSvg(result: GearboxTotalsData, width: number, height: number): string;
+/** The same chart as `drawOptimizationConvergence`, as SVG text. Throws without a document. */
+export function optimizationConvergenceSvg(data: ConvergenceData, width: number, height: number): string;
+/** The same chart as `drawKrigingFit`, as SVG text. Throws without a document. */
+export function krigingFitSvg(data: KrigingFitData, width: number, height: number): string;
+/** The same chart as `drawDesignTotals`, as SVG text. Throws without a document. */
+export function designTotalsSvg(data: DesignTotalsData, width: number, height: number): string;
+
+/** The page panel a figure preset opens in. */
+export type FigurePanel = "single" | "bifurcation" | "map" | "gearbox" | "optimisation";
+
+/** A preset that reproduces one figure of the paper. */
+export interface FigurePreset {
+  /** Identifier, for `figurePreset(id)`. */
+  id: string;
+  /** The paper's figure it reproduces (`Fig. 6`). */
+  figure: string;
+  /** Title in words. */
+  title: string;
+  /** The panel it opens in. */
+  panel: FigurePanel;
+  /** What is assumed where the paper is vague, in words. */
+  assumptions: string;
+  /** The panel's state (its document and settings), as the page stores it. */
+  state: unknown;
+}
+
+/** Every figure preset. */
+export function figurePresets(): FigurePreset[];
+/** One figure preset by `id`; throws for an unknown id. */
+export function figurePreset(id: string): FigurePreset;
