@@ -1,24 +1,24 @@
-// Runs a rattlelab scenario in Node through the wasm build (pkg/node, CommonJS).
+// Runs a rattlelab scenario in Node through the `rattlelab` package (pkg/node, CommonJS), which
+// examples/package.json depends on as file:../pkg/node.
 //
-//   bash scripts/build-web.sh            # once: builds pkg/node
-//   node examples/node-simulate.mjs      # the Table 1 preset
+//   bash scripts/build-web.sh                 # once: builds pkg/node
+//   (cd examples && npm ci)                   # once: links node_modules/rattlelab → ../pkg/node
+//   node examples/node-simulate.mjs           # the Table 1 preset
 //   node examples/node-simulate.mjs scenarios/table1.json
 //
 // Prints the summary, the first impacts and the typed arrays of simulateSeries. All values SI
 // (s, m, N·s) unless a label says otherwise. Exit status 2 for a bad scenario (the message names
 // the field), 1 for any other failure.
-import { createRequire } from 'node:module';
 import { readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import path from 'node:path';
 
-const require = createRequire(import.meta.url);
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 let rattlelab;
 try {
-  rattlelab = require(path.join(root, 'pkg', 'node', 'rattlelab.js'));
+  // The package is CommonJS: its default export is its module.exports.
+  ({ default: rattlelab } = await import('rattlelab'));
 } catch (e) {
-  console.error(`cannot load pkg/node/rattlelab.js (${e.message}); run: bash scripts/build-web.sh`);
+  console.error(
+    `cannot load the rattlelab package (${e.message}); run: bash scripts/build-web.sh && (cd examples && npm ci)`,
+  );
   process.exit(1);
 }
 

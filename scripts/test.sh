@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Runs every check and test layer of rattlelab and ends with one line "N passed, M failed".
 #   format and lints (native and wasm32), docs, native unit + integration + CLI tests,
-#   the wasm build, wasm tests in Node, wasm tests in headless Chromium, the Node example,
+#   the wasm build, wasm tests in Node, wasm tests in headless Chromium, the Node package
+#   (npm pack and install, declarations against exports, tsc --strict, the Node examples),
 #   and the end-to-end page tests (served page and offline file) in headless Chromium.
 # Installs what it needs first (scripts/setup.sh --browser). Any failure exits non-zero.
 set -uo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/.." || exit 1
 export CARGO_TERM_COLOR=never
 log_dir=target/test-logs
 mkdir -p "$log_dir"
@@ -48,7 +49,7 @@ step native-tests cargo test
 step wasm-build bash scripts/build-web.sh
 step wasm-node-tests cargo test --target wasm32-unknown-unknown --test wasm_node
 step wasm-browser-tests cargo test --target wasm32-unknown-unknown --test wasm_browser
-step node-example node examples/node-simulate.mjs
+step node-package bash tests/node-package/run.sh
 step e2e-page bash tests/e2e/run.sh
 
 echo

@@ -1,0 +1,206 @@
+// The declared result types match what the exports really return: every function that runs in
+// Node is called on the shipped presets (shortened where a run would be long) and its result is
+// walked against the return type TypeScript's checker reads from pkg/node/rattlelab.d.ts. Every
+// field the object has must be declared (so a misspelt or undeclared field fails), every
+// required declared field must be there, `null` only where the type allows it, numbers,
+// strings, booleans, string and number literals, arrays, tuples and Float64Arrays as declared.
+// The draw… functions, declared as page-only, must throw without a document.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { createRequire } from 'node:module';
+import path from 'node:path';
+import { examples, pkgDir } from './common.mjs';
+
+const require = createRequire(import.meta.url);
+const ts = require(path.join(examples, 'node_modules', 'typescript'));
+const r = require(path.join(pkgDir, 'rattlelab.js'));
+
+const dtsPath = path.join(pkgDir, 'rattlelab.d.ts');
+const program = ts.createProgram([dtsPath], {
+  strict: true,
+  noEmit: true,
+  target: ts.ScriptTarget.ES2022,
+  lib: ['lib.es2022.d.ts'],
+  types: [],
+});
+const checker = program.getTypeChecker();
+const source = program.getSourceFile(dtsPath);
+const returnTypes = new Map();
+for (const st of source.statements) {
+  if (ts.isFunctionDeclaration(st) && st.name) {
+    returnTypes.set(st.name.text, checker.getSignatureFromDeclaration(st).getReturnType());
+  }
+}
+
+const F = ts.TypeFlags;
+const name = (t) => checker.typeToString(t);
+
+/** Checks `value` against type `t`; `where` is the path for messages. */
+function conform(value, t, where) {
+  if (t.flags & (F.Unknown | F.Any)) return;
+  if (t.isUnion()) {
+    const members = t.types;
+    if (value === null) {
+      assert.ok(members.some((m) => m.flags & F.Null), `${where} is null, declared ${name(t)}`);
+      return;
+    }
+    const failures = [];
+    for (const m of members.filter((m) => !(m.flags & (F.Null | F.Undefined)))) {
+      try {
+        conform(value, m, where);
+        return;
+      } catch (e) {
+        failures.push(e.message);
+      }
+    }
+    assert.fail(`${where} = ${JSON.stringify(value)?.slice(0, 80)} fits no member of ${name(t)}: ${failures.join('; ')}`);
+  }
+  assert.notEqual(value, null, `${where} is null, declared ${name(t)}`);
+  assert.notEqual(value, undefined, `${where} is undefined, declared ${name(t)}`);
+  if (t.flags & F.NumberLiteral) return assert.equal(value, t.value, `${where}`);
+  if (t.flags & F.StringLiteral) return assert.equal(value, t.value, `${where}`);
+  if (t.flags & F.BooleanLiteral) return assert.equal(value, name(t) === 'true', `${where}`);
+  if (t.flags & F.Number) return assert.equal(typeof value, 'number', `${where} declared number`);
+  if (t.flags & F.String) return assert.equal(typeof value, 'string', `${where} declared string`);
+  if (t.flags & F.Boolean) return assert.equal(typeof value, 'boolean', `${where} declared boolean`);
+  if (t.symbol?.name === 'Float64Array') {
+    return assert.ok(value instanceof Float64Array, `${where} declared Float64Array, is ${value?.constructor?.name}`);
+  }
+  if (checker.isTupleType(t)) {
+    const elements = checker.getTypeArguments(t);
+    assert.ok(Array.isArray(value) && value.length === elements.length, `${where} declared ${name(t)}`);
+    elements.forEach((e, k) => conform(value[k], e, `${where}[${k}]`));
+    return;
+  }
+  if (checker.isArrayType(t)) {
+    assert.ok(Array.isArray(value), `${where} declared ${name(t)}, is ${typeof value}`);
+    const [element] = checker.getTypeArguments(t);
+    const sample = value.length > 6 ? [...value.slice(0, 5), value.at(-1)] : value;
+    sample.forEach((v, k) => conform(v, element, `${where}[${k}]`));
+    return;
+  }
+  assert.equal(typeof value, 'object', `${where} declared ${name(t)}`);
+  const props = checker.getPropertiesOfType(t);
+  assert.ok(props.length > 0, `${where}: cannot check against ${name(t)}`);
+  const declared = new Set(props.map((p) => p.name));
+  const extra = Object.keys(value).filter((k) => !declared.has(k));
+  assert.deepEqual(extra, [], `${where} has fields ${name(t)} does not declare: ${extra.join(', ')}`);
+  for (const p of props) {
+    const optional = (p.flags & ts.SymbolFlags.Optional) !== 0;
+    if (!(p.name in value)) {
+      assert.ok(optional, `${where}.${p.name} (declared in ${name(t)}) is missing`);
+      continue;
+    }
+    conform(value[p.name], checker.getTypeOfSymbolAtLocation(p, source), `${where}.${p.name}`);
+  }
+}
+
+function check(fn, args) {
+  const t = returnTypes.get(fn);
+  assert.ok(t, `${fn} is not declared`);
+  const value = r[fn](...args);
+  conform(value, t, `${fn}()`);
+  return value;
+}
+
+// Inputs: the presets, shortened so the whole file runs in a few seconds.
+const table1 = r.preset('table1');
+const table2 = r.gearboxPreset('table2-gearbox');
+const sweepDoc = { ...JSON.parse(r.sweepPreset('sweep-backlash')), steps: 3, run: { transient_periods: 40, record_periods: 20 } };
+const sweep = JSON.stringify(sweepDoc);
+const sweepBoth = JSON.stringify({ ...sweepDoc, start: 'continuation', direction: 'both' });
+const map = JSON.stringify({
+  scenario: 'table1',
+  x: { parameter: 'pair.drag_force', from: 0.05, to: 1, steps: 2 },
+  y: { parameter: 'excitation.harmonics[0].amplitude', from: 1, to: 10, steps: 2 },
+  run: { transient_periods: 40, record_periods: 20 },
+});
+const optDoc = JSON.parse(r.optimizePreset('optimize-table2'));
+const opt = JSON.stringify({
+  ...optDoc,
+  variables: optDoc.variables.filter((v) => ['stages[0].mass', 'stages[0].backlash'].includes(v.parameter)),
+  budget: 12,
+  run: { transient_periods: 20, record_periods: 10 },
+});
+const go = () => true;
+
+test('results of the single-pair exports match their declared types', () => {
+  check('validateScenario', [table1]);
+  check('simulate', [table1]);
+  check('simulateWithProgress', [table1, go]);
+  check('simulateSeries', [table1, 2, 50]);
+  check('simulateSeriesWithProgress', [table1, 2, 50, go]);
+  check('preset', ['table1']);
+  check('presetNames', []);
+});
+
+test('results of the analysis exports match their declared types', () => {
+  check('spectrum', [table1, 'displacement', null, 64, 4]);
+  check('spectrum', [table1, 'velocity', 10, 64, 4]);
+  check('maps', [table1, 8]);
+  check('motionType', [table1]);
+  check('analyseScenario', [table1, 2, 50, 8, 64, go]);
+  check('thresholdRatio', [table1]);
+  check('sweepPresetNames', []);
+  check('sweepPreset', ['sweep-mass']);
+  check('validateSweep', [sweep]);
+  check('sweepPoints', [sweep, 0, 3]);
+  let calls = 0;
+  check('sweepContinuation', [sweepBoth, (done, total, point, direction) => {
+    calls += 1;
+    assert.equal(typeof done, 'number');
+    assert.equal(total, 6);
+    conform(point, checker.getTypeArguments(returnTypes.get('sweepPoints'))[0], 'onProgress point');
+    assert.ok(direction === 'forward' || direction === 'backward');
+  }]);
+  assert.equal(calls, 6);
+  check('validateMap', [map]);
+  check('mapCells', [map, 0, 4]);
+});
+
+test('results of the gearbox exports match their declared types', () => {
+  check('gearboxPresetNames', []);
+  check('gearboxPreset', ['table2-gearbox']);
+  check('validateGearbox', [table2]);
+  check('gearbox', [table2]);
+  check('gearboxWithProgress', [table2, go]);
+  check('gearboxIdlerScenario', [table2, 1, 2]);
+});
+
+test('results of the optimisation exports match their declared types', () => {
+  check('optimizePresetNames', []);
+  check('optimizePreset', ['optimize-table2']);
+  const v = check('validateOptimization', [opt]);
+  check('initialDesign', [opt]);
+  const sbo = check('optimizeAlgorithm', [opt, v.algorithms.indexOf('sbo'), go]);
+  assert.ok(Array.isArray(sbo.sbo_steps) && Array.isArray(sbo.sbo_initial), 'the surrogate run reports its steps');
+  const de = check('optimizeAlgorithm', [opt, v.algorithms.indexOf('de'), go]);
+  assert.ok(!('sbo_steps' in de));
+});
+
+test('the page-only draw… functions throw without a document', () => {
+  const series = r.simulateSeries(table1, 1, 20);
+  const maps = r.maps(table1, 8);
+  const spectrum = r.spectrum(table1, 'displacement', null, 64, 4);
+  const points = r.sweepPoints(sweep, 0, 3);
+  const cells = r.mapCells(map, 0, 4);
+  const box = r.gearbox(table2);
+  const canvas = { width: 300, height: 200, getContext: () => null };
+  const calls = {
+    drawTimeResponse: [series],
+    drawGearboxTotals: [box],
+    drawPhaseMap: [maps, 'gap'],
+    drawPoincareMap: [maps],
+    drawSpectrum: [spectrum, null],
+    drawBifurcation: [{ parameter: 'pair.backlash', branches: [{ direction: 'forward', points }] }, 'intensity', 'branch'],
+    drawRegimeMap: [{ parameters: ['pair.drag_force', 'excitation.harmonics[0].amplitude'], x: [0.05, 1], y: [1, 10], cells }, 'impacts'],
+    drawOptimizationConvergence: [{ initial_db: 77, runs: [] }],
+    drawKrigingFit: [{ steps: [] }],
+    drawDesignTotals: [{ initial: [77, 76], best: [75, 74], label: 'best: DE' }],
+  };
+  const drawn = [...returnTypes.keys()].filter((f) => f.startsWith('draw'));
+  assert.deepEqual(drawn.sort(), Object.keys(calls).sort(), 'a draw… function without a case here');
+  for (const [fn, args] of Object.entries(calls)) {
+    assert.throws(() => r[fn](canvas, ...args), /needs a document/, fn);
+  }
+});
