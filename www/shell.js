@@ -44,6 +44,22 @@
 
   // ---------------------------------------------------------------- state
 
+  /**
+   * Runs fn (a panel's getState, which validates its form) without letting the validation's
+   * "Ready." replace what the panel's status lines say ("Done in 1.2 s: …").
+   */
+  function keepStatus(spec, fn) {
+    const lines = [...document.querySelectorAll(`#${spec.element} .status`)].map((el) => [el, el.textContent, el.className]);
+    try {
+      return fn();
+    } finally {
+      for (const [el, text, cls] of lines) {
+        el.textContent = text;
+        el.className = cls;
+      }
+    }
+  }
+
   function start(api) {
     const panels = api.panels();
     const charts = api.charts();
@@ -52,7 +68,7 @@
     /** The state document of `panel` as its form stands, or throws an Error in words. */
     function currentState(panel) {
       const spec = panels.get(panel);
-      const state = spec.getState();
+      const state = keepStatus(spec, () => spec.getState());
       if (!state) throw new Error('fix the marked fields first: the form is not valid');
       return codec.make(panel, state);
     }
@@ -182,14 +198,13 @@
         }
         if (embed) return;
         const spec = panels.get(panel);
-        const state = spec.getState();
+        const state = keepStatus(spec, () => spec.getState());
         if (!state) {
-          const first = form.querySelector('input, select');
-          if (first && form.querySelector('.field-error:not(:empty), .form-error:not(:empty)')) {
-            const box = form.querySelector('.field-error:not(:empty), .form-error:not(:empty)');
-            const input = box.closest('.field, fieldset, td')?.querySelector('input, select') || first;
-            input.focus();
-          }
+          // An error the form shows without marking a field (e.g. "tick at least one algorithm"):
+          // focus the first control of the fieldset that holds the message.
+          const box = form.querySelector('.field-error:not(:empty), .form-error:not(:empty)');
+          const input = box && box.closest('.field, fieldset, td')?.querySelector('input, select, button');
+          if (input) input.focus();
           return;
         }
         codec.encode(codec.make(panel, state)).then((code) => {
