@@ -8,7 +8,7 @@
 //! in any order and before the sweep is complete.
 
 use super::style::{self, backend, dots, label, padded, GRID_BOLD, GRID_LIGHT, INK};
-use super::ChartError;
+use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -173,12 +173,23 @@ fn class_colour(class: &str) -> RGBColor {
 }
 
 /// Draws the diagram.
+///
+/// Returns one [`PlotFrame`], in pixels of `area`:
+/// - `x`: the swept parameter in its **display unit** ([`axis_display`] of `data.parameter`:
+///   display value = SI value × `scale`, e.g. backlash in mm, period in ms), absolute values,
+///   from `from` to `to` (or the points' range when either is absent) widened by 2 % of the span
+///   on each side;
+/// - `y`: impact intensity I in **N·s** ([`Quantity::Intensity`]) or idler displacement at the
+///   impact X in **mm** in the fixed frame ([`Quantity::Displacement`], `x` × 1000), the points'
+///   range widened by 5 % below and 5 % + 16 % of the span above (legend room).
+///
+/// A point of value `v` (SI) and impact value `i` is drawn at `(v · scale, i)` in these units.
 pub fn draw_bifurcation<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &BifurcationData,
     quantity: Quantity,
     colouring: Colouring,
-) -> Result<(), ChartError> {
+) -> Result<Vec<PlotFrame>, ChartError> {
     style::check_size(area.dim_in_pixel(), (400, 260))?;
     for (b, br) in data.branches.iter().enumerate() {
         if br.direction != "forward" && br.direction != "backward" {
@@ -233,6 +244,7 @@ pub fn draw_bifurcation<DB: DrawingBackend>(
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(backend)?;
     let fmt = |v: &f64| style::short(*v);
+    let frame = PlotFrame::of(area, &chart, axis.axis_title(), y_desc);
     chart
         .configure_mesh()
         .x_desc(axis.axis_title())
@@ -306,7 +318,7 @@ pub fn draw_bifurcation<DB: DrawingBackend>(
         12,
         RGBColor(95, 107, 122),
     )?;
-    Ok(())
+    Ok(vec![frame])
 }
 
 /// The diagram of a finished sweep as SVG text.
@@ -372,6 +384,79 @@ mod tests {
             .expect("draws");
         assert!(svg.contains("idler displacement at impact X (mm)"));
         assert!(svg.contains("chaotic (λ") && svg.contains("superstable"));
+    }
+
+    #[test]
+    fn the_frame_holds_every_point_in_display_units_where_plotters_drew_it() {
+        use crate::chart::testing::{check_frame, elements, hex, near, num};
+        // Backlash 0.1 … 0.5 mm, a few impacts per value on both branches.
+        let point = |value: f64, k: usize| BifurcationPoint {
+            value,
+            intensity: (0..=k)
+                .map(|i| 0.002 * (i as f64 + 1.0) * value * 1e3)
+                .collect(),
+            x: (0..=k).map(|i| 1e-5 * i as f64).collect(),
+            motion: PointMotion {
+                class: "periodic".into(),
+            },
+        };
+        let values: Vec<f64> = (0..9).map(|i| 1e-4 + 5e-5 * f64::from(i)).collect();
+        let data = BifurcationData {
+            parameter: "pair.backlash".into(),
+            from: Some(1e-4),
+            to: Some(5e-4),
+            branches: vec![
+                BifurcationBranch {
+                    direction: "forward".into(),
+                    points: values.iter().map(|&v| point(v, 1)).collect(),
+                },
+                BifurcationBranch {
+                    direction: "backward".into(),
+                    points: values.iter().rev().map(|&v| point(v, 2)).collect(),
+                },
+            ],
+        };
+        let (w, h) = (800, 420);
+        for quantity in [Quantity::Intensity, Quantity::Displacement] {
+            let mut svg = String::new();
+            let frames = {
+                let root =
+                    plotters_svg::SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+                draw_bifurcation(&root, &data, quantity, Colouring::Branch).expect("draws")
+            };
+            assert_eq!(frames.len(), 1);
+            let f = &frames[0];
+            check_frame(f, (w, h));
+            assert_eq!(f.x_label, "backlash j (mm)");
+            assert!(svg.contains(&f.x_label) && svg.contains(&f.y_label));
+            // The swept range in mm (SI × 1000) lies inside the axis.
+            assert!(f.x.0 < 0.1 && f.x.1 > 0.5 && f.x.1 < 0.6, "{f:?}");
+            let shown = |p: &BifurcationPoint| -> Vec<(f64, f64)> {
+                let ys: Vec<f64> = match quantity {
+                    Quantity::Intensity => p.intensity.clone(),
+                    Quantity::Displacement => p.x.iter().map(|v| v * 1e3).collect(),
+                };
+                ys.into_iter().map(|y| (p.value * 1e3, y)).collect()
+            };
+            // Forward points are drawn as 2-px squares (x, y the pixel's top-left, 1 px wide).
+            let squares: Vec<(f64, f64)> = elements(&svg, "rect")
+                .iter()
+                .filter(|e| e.get("fill") == Some(&hex(FORWARD)) && num(e, "width") == 1.0)
+                .map(|e| (num(e, "x") + 1.0, num(e, "y") + 1.0))
+                .collect();
+            assert!(!squares.is_empty());
+            for p in data.branches.iter().flat_map(|b| &b.points) {
+                for d in shown(p) {
+                    assert!(f.contains(d), "{quantity:?}: {d:?} outside {f:?}");
+                }
+            }
+            for d in data.branches[0].points.iter().flat_map(shown) {
+                assert!(
+                    squares.iter().any(|&p| near(f, d, p)),
+                    "{quantity:?}: no square where the frame puts {d:?}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -13,7 +13,7 @@
 //! of this in words. [`draw_gearbox_totals`] returns the pixel box of every bar, so the page can
 //! tell which idler was clicked.
 
-use super::ChartError;
+use super::{ChartError, PlotFrame};
 use crate::noise::gearbox::GearboxNoise;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -133,8 +133,8 @@ impl GearboxTotals {
     }
 }
 
-/// The pixel box of one drawn bar, in the drawing backend's coordinates (canvas pixels on the
-/// page).
+/// The pixel box of one drawn bar, in the drawing backend's coordinates as plotters sees them
+/// (logical pixels when drawn through [`Scaled`](super::Scaled): CSS pixels on the page).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct BarRegion {
     /// Working speed of the bar's group, 1-based.
@@ -149,6 +149,16 @@ pub struct BarRegion {
     pub x1: i32,
     /// Bottom edge, px.
     pub y1: i32,
+}
+
+/// What [`draw_gearbox_totals`] drew: the bars' boxes and the plotting frame.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct GearboxChart {
+    /// The pixel box of every bar: one per speed with `stage` 0 for the total, then one per
+    /// rattling idler.
+    pub bars: Vec<BarRegion>,
+    /// The plot's frame (see [`draw_gearbox_totals`]).
+    pub frames: Vec<PlotFrame>,
 }
 
 /// Colours of the stages' idler bars, by stage (cycled); red is kept for the worst case.
@@ -186,11 +196,18 @@ const MIN_SIZE: (u32, u32) = (480, 260);
 const MAX_SIDE: u32 = 20_000;
 
 /// Draws the gearbox totals on `area` (see the module docs) and returns the pixel box of every
-/// bar: one per speed with `stage` 0 for the total, then one per rattling idler.
+/// bar (one per speed with `stage` 0 for the total, then one per rattling idler) and the plot's
+/// frame, both in pixels of `area`.
+///
+/// The frame's `x` is categorical: working speed e (1-based) is centred at x = e, the axis runs
+/// from 0.5 to n + 0.5 for n speeds, and `x_categories[e − 1]` is the name written under speed e
+/// (the engaged stage's name, `1st`, …). Its `y` is the sound pressure level in **dB** (absolute,
+/// as `total_db` and `level_db`), from a floor on a 5 dB step at least 3 dB under the quietest
+/// bar to 14 % of the span over the loudest (label room).
 pub fn draw_gearbox_totals<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &GearboxTotals,
-) -> Result<Vec<BarRegion>, ChartError> {
+) -> Result<GearboxChart, ChartError> {
     data.check()?;
     let backend = |e: DrawingAreaErrorKind<DB::ErrorType>| ChartError::Backend(e.to_string());
     let (w, h) = area.dim_in_pixel();
@@ -229,13 +246,20 @@ pub fn draw_gearbox_totals<DB: DrawingBackend>(
         .build_cartesian_2d(0.5..(n as f64 + 0.5), y_lo..y_hi)
         .map_err(backend)?;
     let y_fmt = |v: &f64| format!("{v:.0}");
+    let (x_desc, y_desc) = ("working speed", "total sound pressure level (dB)");
+    let frame = PlotFrame::of(area, &chart, x_desc, y_desc).with_categories(
+        data.speeds
+            .iter()
+            .map(|s| data.stage_name(s.speed))
+            .collect(),
+    );
     chart
         .configure_mesh()
         .disable_x_mesh()
         .x_labels(0)
         .y_labels(8)
-        .x_desc("working speed")
-        .y_desc("total sound pressure level (dB)")
+        .x_desc(x_desc)
+        .y_desc(y_desc)
         .y_label_formatter(&y_fmt)
         .axis_desc_style(("sans-serif", 15))
         .label_style(("sans-serif", 13))
@@ -329,7 +353,10 @@ pub fn draw_gearbox_totals<DB: DrawingBackend>(
     }
 
     draw_legend(&legend, data).map_err(backend)?;
-    Ok(regions)
+    Ok(GearboxChart {
+        bars: regions,
+        frames: vec![frame],
+    })
 }
 
 /// The legend column: what each mark means, in words.
@@ -463,7 +490,7 @@ mod tests {
         let regions = {
             let root =
                 plotters_svg::SVGBackend::with_string(&mut svg, (900, 450)).into_drawing_area();
-            draw_gearbox_totals(&root, &data).expect("draws")
+            draw_gearbox_totals(&root, &data).expect("draws").bars
         };
         assert_eq!(regions.len(), 5 + 20);
         for s in &result.speeds {

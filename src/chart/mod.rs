@@ -8,23 +8,34 @@
 //! On wasm32 plotters measures text through the DOM, so charts can only be drawn where a document
 //! exists (the page, browser tests), not in Node.
 //!
+//! Every `draw_*` function returns the [`PlotFrame`] of each plotting area it drew (where the axes
+//! lie in the picture and which data range, in display units, they span), so the page can map a
+//! mouse position back to data; each function's docs say how its data map onto its frames.
+//! [`Scaled`] draws a chart laid out in logical pixels onto a backend with more physical pixels
+//! (HiDPI canvases); the frames are then in logical pixels.
+//!
 //! [`DrawingBackend`]: plotters::prelude::DrawingBackend
 
 pub mod bifurcation;
+mod frame;
 pub mod gearbox;
 pub mod optim;
 pub mod phase;
 pub mod regime;
+pub mod scaled;
 pub mod spectrum;
 mod style;
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod testing;
 pub mod time_response;
 
 pub use bifurcation::{
     axis_display, draw_bifurcation, AxisDisplay, BifurcationData, Colouring, Quantity,
 };
+pub use frame::PlotFrame;
 #[cfg(not(target_arch = "wasm32"))]
 pub use gearbox::gearbox_totals_svg;
-pub use gearbox::{draw_gearbox_totals, BarRegion, GearboxTotals};
+pub use gearbox::{draw_gearbox_totals, BarRegion, GearboxChart, GearboxTotals};
 #[cfg(not(target_arch = "wasm32"))]
 pub use optim::{convergence_svg, design_totals_svg, kriging_fit_svg};
 pub use optim::{
@@ -33,6 +44,7 @@ pub use optim::{
 };
 pub use phase::{draw_phase_map, draw_poincare_map, PhaseCoords};
 pub use regime::{draw_regime_map, Metric, RegimeData};
+pub use scaled::Scaled;
 pub use spectrum::draw_spectrum;
 pub use time_response::{draw_time_response, ImpactMarker, TimeResponse};
 #[cfg(not(target_arch = "wasm32"))]

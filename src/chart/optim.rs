@@ -12,7 +12,7 @@
 //! so the page hands its results straight to the charts; extra fields are ignored.
 
 use super::style::{self, backend, label, GRID_BOLD, GRID_LIGHT, INK};
-use super::ChartError;
+use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -118,10 +118,15 @@ fn db_ticks(lo: f64, hi: f64) -> impl Fn(&f64) -> String {
 }
 
 /// Draws the convergence chart (Fig. 17): best Y_r (dB) against true evaluations.
+///
+/// Returns one [`PlotFrame`] (the plot, without the legend column), in pixels of `area`: `x` the
+/// number of **true evaluations** (a count, from 0 to 1.02 × the largest `evaluations`, at least
+/// 1.02), `y` the best worst-case level Y_r in **dB** (absolute, as `best_f`), the range of every
+/// drawn value and `initial_db` widened by 8 % on each side.
 pub fn draw_convergence<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &ConvergenceData,
-) -> Result<(), ChartError> {
+) -> Result<Vec<PlotFrame>, ChartError> {
     style::check_size(area.dim_in_pixel(), (360, 240))?;
     if data.runs.is_empty() {
         return Err(ChartError::Data("at least one run is needed".into()));
@@ -162,10 +167,12 @@ pub fn draw_convergence<DB: DrawingBackend>(
         .y_label_area_size(64)
         .build_cartesian_2d(0.0..x_max * 1.02, y0..y1)
         .map_err(backend)?;
+    let (x_desc, y_desc) = ("true evaluations of Y_r", "best Y_r (dB)");
+    let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     chart
         .configure_mesh()
-        .x_desc("true evaluations of Y_r")
-        .y_desc("best Y_r (dB)")
+        .x_desc(x_desc)
+        .y_desc(y_desc)
         .x_labels(10)
         .y_labels(8)
         .x_label_formatter(&fmt)
@@ -232,14 +239,18 @@ pub fn draw_convergence<DB: DrawingBackend>(
         .map_err(backend)?;
         label(&side, &format!("initial: {v:.2} dB"), (36, y), 13, INK)?;
     }
-    Ok(())
+    Ok(vec![frame])
 }
 
 /// Draws the Kriging fit chart: predicted against true Y_r (dB) at each infill step.
+///
+/// Returns one [`PlotFrame`], in pixels of `area`: `x` the true Y_r in **dB** (`true_value`),
+/// `y` the Kriging prediction in **dB** (`predicted`), both absolute and over the same range (the
+/// true values and the predictions ± 2σ, widened by 8 % on each side), so y = x is the diagonal.
 pub fn draw_kriging_fit<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &KrigingFit,
-) -> Result<(), ChartError> {
+) -> Result<Vec<PlotFrame>, ChartError> {
     style::check_size(area.dim_in_pixel(), (300, 240))?;
     if data.steps.is_empty() {
         return Err(ChartError::Data(
@@ -272,10 +283,12 @@ pub fn draw_kriging_fit<DB: DrawingBackend>(
         .y_label_area_size(64)
         .build_cartesian_2d(lo..hi, lo..hi)
         .map_err(backend)?;
+    let (x_desc, y_desc) = ("true Y_r (dB)", "Kriging prediction (dB)");
+    let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     chart
         .configure_mesh()
-        .x_desc("true Y_r (dB)")
-        .y_desc("Kriging prediction (dB)")
+        .x_desc(x_desc)
+        .y_desc(y_desc)
         .x_labels(8)
         .y_labels(8)
         .x_label_formatter(&db_ticks(lo, hi))
@@ -356,14 +369,21 @@ pub fn draw_kriging_fit<DB: DrawingBackend>(
         12,
         INK,
     )?;
-    Ok(())
+    Ok(vec![frame])
 }
 
 /// Draws the before/after chart: per-speed totals of the initial and the best design (dB).
+///
+/// Returns one [`PlotFrame`], in pixels of `area`. Its `x` is categorical: working speed k + 1
+/// (`initial[k]`, `best[k]`, k 0-based) occupies x from k to k + 1 and is centred at x = k + 0.5
+/// (the initial design's bar from k + 0.14 to k + 0.48, the best design's from k + 0.51 to
+/// k + 0.85); the axis runs from 0 to n and `x_categories[k]` is `speed k+1` as written under
+/// it. Its `y` is the total level l_psum in **dB** (absolute), from a floor a little under the
+/// quietest total to room for the legend over the loudest.
 pub fn draw_design_totals<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &DesignTotals,
-) -> Result<(), ChartError> {
+) -> Result<Vec<PlotFrame>, ChartError> {
     style::check_size(area.dim_in_pixel(), (300, 220))?;
     let n = data.initial.len();
     if n == 0 || data.best.len() != n {
@@ -403,11 +423,14 @@ pub fn draw_design_totals<DB: DrawingBackend>(
             String::new()
         }
     };
+    let (x_desc, y_desc) = ("working speed", "total l_psum (dB)");
+    let frame = PlotFrame::of(area, &chart, x_desc, y_desc)
+        .with_categories((0..n).map(|k| format!("speed {}", k + 1)).collect());
     chart
         .configure_mesh()
         .disable_x_mesh()
-        .x_desc("working speed")
-        .y_desc("total l_psum (dB)")
+        .x_desc(x_desc)
+        .y_desc(y_desc)
         .x_labels(2 * n + 1)
         .x_label_formatter(&speed_label)
         .y_labels(8)
@@ -491,15 +514,15 @@ pub fn draw_design_totals<DB: DrawingBackend>(
         12,
         INK,
     )?;
-    Ok(())
+    Ok(vec![frame])
 }
 
 /// Draws one of the charts into an SVG string.
 #[cfg(not(target_arch = "wasm32"))]
-fn svg_of(
+fn svg_of<T>(
     width: u32,
     height: u32,
-    draw: impl FnOnce(&DrawingArea<plotters_svg::SVGBackend<'_>, Shift>) -> Result<(), ChartError>,
+    draw: impl FnOnce(&DrawingArea<plotters_svg::SVGBackend<'_>, Shift>) -> Result<T, ChartError>,
 ) -> Result<String, ChartError> {
     let mut svg = String::new();
     {

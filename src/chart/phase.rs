@@ -4,7 +4,7 @@
 //! approach speed, by flank). Axes in mm, mm/s and ms.
 
 use super::style::{self, backend, dots, label, padded, GRID_BOLD, GRID_LIGHT, INK};
-use super::ChartError;
+use super::{ChartError, PlotFrame};
 use crate::analysis::maps::Maps;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -101,12 +101,21 @@ fn mesh<DB: DrawingBackend>(
 /// Draws the phase map of `maps` in the plane `coords`: the trajectory as a line, the
 /// stroboscopic points t = kT as red dots and, for the gap plane, the two flanks z = 0 and
 /// z = `backlash` (m) as vertical lines.
+///
+/// Returns one [`PlotFrame`], in pixels of `area`:
+/// - [`PhaseCoords::Gap`]: `x` the gap z = x − y in **mm** (0 at flank 0, the backlash j at
+///   flank 1; `phase_z` × 1000), `y` the gap rate ż in **mm/s** (`phase_z_dot` × 1000);
+/// - [`PhaseCoords::Idler`]: `x` the idler displacement x in **mm** in the fixed frame
+///   (`phase_x` × 1000), `y` its velocity ẋ in **mm/s** (`phase_x_dot` × 1000).
+///
+/// `x` spans the trajectory (and, for the gap, both flanks) widened by 6 % on each side; `y` the
+/// trajectory's rates widened by 8 % below and 8 % + 12 % above (legend room).
 pub fn draw_phase_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     maps: &Maps,
     coords: PhaseCoords,
     backlash: f64,
-) -> Result<(), ChartError> {
+) -> Result<Vec<PlotFrame>, ChartError> {
     check_maps(maps)?;
     style::check_size(area.dim_in_pixel(), (320, 240))?;
     let (u, v, pu, pv, x_desc, y_desc, title) = match coords {
@@ -144,6 +153,7 @@ pub fn draw_phase_map<DB: DrawingBackend>(
         .y_label_area_size(64)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(backend)?;
+    let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     mesh(&mut chart, x_desc, y_desc)?;
     if coords == PhaseCoords::Gap {
         for z in [0.0, backlash * MM] {
@@ -192,17 +202,26 @@ pub fn draw_phase_map<DB: DrawingBackend>(
             INK,
         )?;
     }
-    Ok(())
+    Ok(vec![frame])
 }
 
 /// Draws the Poincaré map of `maps`: left the section at t = kT in the gap plane (mm, mm/s),
 /// right the impact map, impact phase t mod T (ms, `period` in s) against the approach speed
 /// ẋ⁻ − ẏ (mm/s), flank 0 red and flank 1 orange.
+///
+/// Returns two [`PlotFrame`]s, in pixels of `area` (both plots share its origin):
+/// 1. the Poincaré section (left): `x` the gap z in **mm** (`poincare_z` × 1000, 0 at flank 0),
+///    `y` the gap rate ż in **mm/s** (`poincare_z_dot` × 1000), the points' ranges widened by
+///    15 % on each side;
+/// 2. the impact map (right): `x` the impact phase t mod T in **ms** from 0 to the period T
+///    (`impact_phase` × 1000, the phase measured from the start of the excitation period, t = kT),
+///    `y` the approach speed ẋ⁻ − ẏ in **mm/s** (`impact_relative_speed` × 1000), widened by 8 %
+///    below and 8 % + 10 % above (legend room).
 pub fn draw_poincare_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     maps: &Maps,
     period: f64,
-) -> Result<(), ChartError> {
+) -> Result<Vec<PlotFrame>, ChartError> {
     check_maps(maps)?;
     style::check_size(area.dim_in_pixel(), (480, 240))?;
     if !(period.is_finite() && period > 0.0) {
@@ -226,7 +245,9 @@ pub fn draw_poincare_map<DB: DrawingBackend>(
         .y_label_area_size(64)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(backend)?;
-    mesh(&mut chart, "gap z (mm)", "gap rate ż (mm/s)")?;
+    let (x_desc, y_desc) = ("gap z (mm)", "gap rate ż (mm/s)");
+    let section = PlotFrame::of(area, &chart, x_desc, y_desc);
+    mesh(&mut chart, x_desc, y_desc)?;
     let pts = maps
         .poincare_z
         .iter()
@@ -256,11 +277,9 @@ pub fn draw_poincare_map<DB: DrawingBackend>(
         .y_label_area_size(64)
         .build_cartesian_2d(0.0..t_ms, v0..v1)
         .map_err(backend)?;
-    mesh(
-        &mut chart,
-        "impact phase t mod T (ms)",
-        "approach speed ẋ⁻ − ẏ (mm/s)",
-    )?;
+    let (x_desc, y_desc) = ("impact phase t mod T (ms)", "approach speed ẋ⁻ − ẏ (mm/s)");
+    let impact_map = PlotFrame::of(area, &chart, x_desc, y_desc);
+    mesh(&mut chart, x_desc, y_desc)?;
     for (flank, colour) in [(0u8, IMPACT0), (1u8, IMPACT1)] {
         let pts = maps
             .impact_phase
@@ -287,7 +306,7 @@ pub fn draw_poincare_map<DB: DrawingBackend>(
             .map_err(backend)?;
         label(&right, text, (x + 12, ly), 13, INK)?;
     }
-    Ok(())
+    Ok(vec![section, impact_map])
 }
 
 /// The phase map (`gap` plane) and the Poincaré map of a run as two SVG documents.

@@ -9,7 +9,7 @@
 
 use super::bifurcation::axis_display;
 use super::style::{self, backend, label, GRID_BOLD, INK};
-use super::ChartError;
+use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::Deserialize;
@@ -165,11 +165,19 @@ fn half_steps(v: &[f64]) -> (f64, f64) {
 const LEGEND_WIDTH: u32 = 210;
 
 /// Draws the regime map coloured by `metric`.
+///
+/// Returns one [`PlotFrame`] (the grid, without the legend column), in pixels of `area`:
+/// `x` and `y` are the two parameters in their **display units** ([`axis_display`] of
+/// `data.parameters.0` / `.1`: display value = SI value × `scale`, e.g. drag force in N, backlash
+/// in mm), absolute values. The frame spans the cells' outer edges: half a grid step h beyond the
+/// smallest and largest values (`x = (min − h, max + h)` in display units; for a single value
+/// ±5 % of it, ±0.5 at 0). Cell `k` (`data.cells[k]`) is the rectangle centred
+/// on (`x[k mod nx]`, `y[k div nx]`) × scale, one grid step wide and high.
 pub fn draw_regime_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &RegimeData,
     metric: Metric,
-) -> Result<(), ChartError> {
+) -> Result<Vec<PlotFrame>, ChartError> {
     style::check_size(area.dim_in_pixel(), (520, 300))?;
     let (nx, ny) = (data.x.len(), data.y.len());
     if nx == 0 || ny == 0 || data.cells.len() != nx * ny {
@@ -247,6 +255,7 @@ pub fn draw_regime_map<DB: DrawingBackend>(
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(backend)?;
     let fmt = |v: &f64| style::short(*v);
+    let frame = PlotFrame::of(area, &chart, ax.axis_title(), ay.axis_title());
     chart
         .configure_mesh()
         .disable_mesh()
@@ -393,7 +402,7 @@ pub fn draw_regime_map<DB: DrawingBackend>(
             RGBColor(95, 107, 122),
         )?;
     }
-    Ok(())
+    Ok(vec![frame])
 }
 
 /// The regime map of a finished map run as SVG text.

@@ -3,7 +3,7 @@
 //! and labelled in Hz, and the normalisation written on the chart.
 
 use super::style::{self, backend, label, GRID_BOLD, GRID_LIGHT, INK};
-use super::ChartError;
+use super::{ChartError, PlotFrame};
 use crate::analysis::spectrum::{Signal, Spectrum};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -34,11 +34,18 @@ pub fn check_spectrum(s: &Spectrum) -> Result<(), ChartError> {
 }
 
 /// Draws `spec` up to `max_hz` (default: 16 × the base frequency, at most Nyquist).
+///
+/// Returns one [`PlotFrame`], in pixels of `area`:
+/// - `x`: frequency in **Hz** from 0 to the shown maximum (`max_hz` when given, finite and
+///   positive, else 16 × the base frequency; at most the spectrum's last frequency, Nyquist);
+///   a line of `frequency_hz` f is drawn at x = f;
+/// - `y`: single-sided amplitude in **mm** (displacement) or **mm/s** (velocity), i.e.
+///   `amplitude` × 1000, from 0 to 1.28 × the largest shown line (1 when all are 0).
 pub fn draw_spectrum<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     spec: &Spectrum,
     max_hz: Option<f64>,
-) -> Result<(), ChartError> {
+) -> Result<Vec<PlotFrame>, ChartError> {
     check_spectrum(spec)?;
     style::check_size(area.dim_in_pixel(), (360, 240))?;
     let nyquist = *spec.frequency_hz.last().unwrap_or(&1.0);
@@ -73,10 +80,12 @@ pub fn draw_spectrum<DB: DrawingBackend>(
         .build_cartesian_2d(0.0..f_max, 0.0..y1)
         .map_err(backend)?;
     let fmt = |v: &f64| style::short(*v);
+    let (x_desc, y_desc) = ("frequency (Hz)", format!("amplitude ({unit})"));
+    let frame = PlotFrame::of(area, &chart, x_desc, y_desc.as_str());
     chart
         .configure_mesh()
-        .x_desc("frequency (Hz)")
-        .y_desc(format!("amplitude ({unit})"))
+        .x_desc(x_desc)
+        .y_desc(y_desc)
         .x_labels(10)
         .y_labels(7)
         .x_label_formatter(&fmt)
@@ -129,7 +138,7 @@ pub fn draw_spectrum<DB: DrawingBackend>(
         12,
         INK,
     )?;
-    Ok(())
+    Ok(vec![frame])
 }
 
 /// The spectrum chart as SVG text.
@@ -179,6 +188,72 @@ mod tests {
                 svg.matches("<polyline").count() + svg.matches("<line").count() > 10,
                 "no stems"
             );
+        }
+    }
+
+    #[test]
+    fn the_frame_holds_every_stem_in_hz_and_mm_where_plotters_drew_it() {
+        use crate::analysis::spectrum::Peak;
+        use crate::chart::testing::{check_frame, elements, hex, near, points};
+        // Lines every 2.5 Hz up to Nyquist 400 Hz; base frequency 12.5 Hz (P = 5 periods).
+        let frequency_hz: Vec<f64> = (0..=160).map(|k| 2.5 * f64::from(k)).collect();
+        let amplitude: Vec<f64> = (0..=160)
+            .map(|k| {
+                if k % 5 == 0 {
+                    1e-5 / (1.0 + f64::from(k))
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let spec = Spectrum {
+            frequency_hz: frequency_hz.clone(),
+            amplitude: amplitude.clone(),
+            peaks: vec![Peak {
+                frequency_hz: 12.5,
+                amplitude: amplitude[5],
+            }],
+            resolution_hz: 2.5,
+            periods: 5,
+            samples_per_period: 64,
+            signal: Signal::Velocity,
+        };
+        let (w, h) = (800, 400);
+        for (max_hz, f_max) in [
+            (None, 16.0 * 12.5),
+            (Some(100.0), 100.0),
+            (Some(1e4), 400.0),
+        ] {
+            let mut svg = String::new();
+            let frames = {
+                let root =
+                    plotters_svg::SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+                draw_spectrum(&root, &spec, max_hz).expect("draws")
+            };
+            let f = &frames[0];
+            check_frame(f, (w, h));
+            assert_eq!(f.x, (0.0, f_max), "{max_hz:?}");
+            assert_eq!(f.y.0, 0.0);
+            assert_eq!(f.y_label, "amplitude (mm/s)");
+            let stems: Vec<Vec<(f64, f64)>> = elements(&svg, "polyline")
+                .iter()
+                .filter(|e| e.get("stroke") == Some(&hex(STEM)))
+                .map(points)
+                .collect();
+            let shown: Vec<(f64, f64)> = frequency_hz
+                .iter()
+                .zip(&amplitude)
+                .filter(|(f, a)| **f <= f_max && **a > 0.0)
+                .map(|(f, a)| (*f, a * 1e3))
+                .collect();
+            assert_eq!(stems.len(), shown.len(), "{max_hz:?}");
+            for (stem, &(hz, a)) in stems.iter().zip(&shown) {
+                assert!(f.contains((hz, a)));
+                assert!(
+                    near(f, (hz, 0.0), stem[0]) && near(f, (hz, a), stem[1]),
+                    "{hz} Hz"
+                );
+            }
         }
     }
 

@@ -5,7 +5,7 @@
 //! time is inserted into the samples, so the drawn trace touches the flank exactly where the
 //! idler hits it.
 
-use super::ChartError;
+use super::{ChartError, PlotFrame};
 use crate::scenario::Scenario;
 use crate::solver::Simulation;
 use plotters::coord::Shift;
@@ -184,10 +184,19 @@ const IMPACT1: RGBColor = RGBColor(230, 140, 0);
 
 /// Draws the time response on `area`: time in ms on the horizontal axis, displacements in mm on
 /// the vertical one, a legend, impacts on flank 0 as circles and on flank 1 as triangles.
+///
+/// Returns one [`PlotFrame`], in pixels of `area`:
+/// - `x`: time in **ms from the start of the run** (t = 0 where the simulation starts, transient
+///   included), i.e. [`TimeResponse::t`] × 1000, not from the window's start: the axis runs from
+///   the first to the last sample, `x = (t[0] · 1000, t[last] · 1000)`, without padding (on the
+///   page `t[0]` is the series' `recordStart`);
+/// - `y`: displacement in **mm** in the fixed frame of x(t) and y(t) (the same values as
+///   [`TimeResponse::x`], `y`, `y_plus_backlash` × 1000), from 6 % of the traces' span under the
+///   lowest value to 62 % over the highest (headroom for the legend).
 pub fn draw_time_response<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &TimeResponse,
-) -> Result<(), ChartError> {
+) -> Result<Vec<PlotFrame>, ChartError> {
     data.check()?;
     let backend = |e: DrawingAreaErrorKind<DB::ErrorType>| ChartError::Backend(e.to_string());
     const MS: f64 = 1e3;
@@ -225,10 +234,12 @@ pub fn draw_time_response<DB: DrawingBackend>(
 
     let x_fmt = |v: &f64| format!("{v:.0}");
     let y_fmt = |v: &f64| format!("{v:.2}");
+    let (x_desc, y_desc) = ("t (ms)", "displacement (mm)");
+    let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     chart
         .configure_mesh()
-        .x_desc("t (ms)")
-        .y_desc("displacement (mm)")
+        .x_desc(x_desc)
+        .y_desc(y_desc)
         .x_label_formatter(&x_fmt)
         .y_label_formatter(&y_fmt)
         .axis_desc_style(("sans-serif", 15))
@@ -293,7 +304,7 @@ pub fn draw_time_response<DB: DrawingBackend>(
         .label_font(("sans-serif", 13))
         .draw()
         .map_err(backend)?;
-    Ok(())
+    Ok(vec![frame])
 }
 
 /// Samples per period of the SVG chart of [`time_response_svg`].
@@ -469,6 +480,71 @@ mod tests {
             TimeResponse::from_simulation(&s, &plain, 3, 100),
             Err(ChartError::NoTrajectory)
         );
+    }
+
+    #[test]
+    fn the_frame_holds_every_drawn_point_where_plotters_drew_it() {
+        use crate::chart::testing::{check_frame, elements, hex, near, num, points};
+        let s = table1();
+        let data = TimeResponse::from_simulation(&s, &run(&s), 3, 200).expect("data");
+        let (w, h) = (900, 450);
+        let mut svg = String::new();
+        let frames = {
+            let root = plotters_svg::SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+            draw_time_response(&root, &data).expect("draws")
+        };
+        assert_eq!(frames.len(), 1);
+        let f = &frames[0];
+        check_frame(f, (w, h));
+        assert_eq!(
+            (f.x_label.as_str(), f.y_label.as_str()),
+            ("t (ms)", "displacement (mm)")
+        );
+        assert!(svg.contains(&f.x_label) && svg.contains(&f.y_label));
+        // The time axis is absolute ms from the run's start: the window starts after the
+        // transient, not at 0, and ends `periods` periods later.
+        let (t0, t1) = (data.t[0] * 1e3, data.t[data.t.len() - 1] * 1e3);
+        assert!(t0 > 0.0, "the recorded window starts after the transient");
+        assert!(
+            (f.x.0 - t0).abs() < 1e-9 && (f.x.1 - t1).abs() < 1e-9,
+            "{f:?}"
+        );
+        assert!((f.x.1 - f.x.0 - 3.0 * s.excitation.period * 1e3).abs() < 1e-6);
+        for k in 0..data.t.len() {
+            for v in [data.x[k], data.y[k], data.y_plus_backlash[k]] {
+                assert!(f.contains((data.t[k] * 1e3, v * 1e3)), "sample {k} outside");
+            }
+        }
+        // The idler trace: every sample where the frame's mapping puts it.
+        let idler = elements(&svg, "polyline")
+            .into_iter()
+            .find(|e| e.get("stroke") == Some(&hex(IDLER)) && points(e).len() > 100)
+            .expect("idler trace");
+        let drawn = points(&idler);
+        assert_eq!(drawn.len(), data.t.len());
+        for (k, &p) in drawn.iter().enumerate() {
+            assert!(
+                near(f, (data.t[k] * 1e3, data.x[k] * 1e3), p),
+                "sample {k} at {p:?}"
+            );
+        }
+        // Impact markers on flank 0 (circles) too.
+        let marks: Vec<(f64, f64)> = elements(&svg, "circle")
+            .iter()
+            .filter(|e| e.get("fill") == Some(&hex(IMPACT0)))
+            .map(|e| (num(e, "cx"), num(e, "cy")))
+            .collect();
+        let flank0: Vec<&ImpactMarker> = data.impacts.iter().filter(|m| m.flank == 0).collect();
+        assert!(!flank0.is_empty());
+        // The legend adds one marker of its own, outside the data.
+        assert_eq!(marks.len(), flank0.len() + 1);
+        for m in flank0 {
+            assert!(
+                marks.iter().any(|&p| near(f, (m.t * 1e3, m.x * 1e3), p)),
+                "impact at {} s not drawn where the frame says",
+                m.t
+            );
+        }
     }
 
     #[test]

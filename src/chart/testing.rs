@@ -1,0 +1,88 @@
+//! Test helpers for the charts: reading numbers back out of plotters' SVG text, and the checks
+//! every chart's [`PlotFrame`] must pass.
+
+use super::PlotFrame;
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::CoordTranslate;
+use plotters::prelude::Cartesian2d;
+use std::collections::HashMap;
+
+/// The attributes of every `<name …>` element of `svg`, in document order.
+pub(crate) fn elements(svg: &str, name: &str) -> Vec<HashMap<String, String>> {
+    let open = format!("<{name} ");
+    svg.split(open.as_str())
+        .skip(1)
+        .map(|rest| {
+            let head = rest.split('>').next().unwrap_or("");
+            let mut attrs = HashMap::new();
+            for part in head.split("\" ") {
+                if let Some((k, v)) = part.trim().split_once("=\"") {
+                    attrs.insert(k.to_string(), v.trim_end_matches(['"', '/']).to_string());
+                }
+            }
+            attrs
+        })
+        .collect()
+}
+
+/// A numeric attribute.
+pub(crate) fn num(attrs: &HashMap<String, String>, key: &str) -> f64 {
+    attrs
+        .get(key)
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("no numeric {key} in {attrs:?}"))
+}
+
+/// The `points` of a `<polyline>` or `<polygon>`.
+pub(crate) fn points(attrs: &HashMap<String, String>) -> Vec<(f64, f64)> {
+    attrs
+        .get("points")
+        .map(|p| {
+            p.split_whitespace()
+                .filter_map(|xy| xy.split_once(','))
+                .map(|(x, y)| (x.parse().expect("x"), y.parse().expect("y")))
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+/// `#RRGGBB` as plotters writes colours.
+pub(crate) fn hex(c: plotters::style::RGBColor) -> String {
+    format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
+}
+
+/// Checks what holds for every frame of a chart drawn on a `w` × `h` picture: a non-empty box
+/// inside the picture, ordered finite ranges, and plotters' own mapping of the coordinate spec a
+/// chart builder makes for that box (first to last pixel, y reversed) putting the data corners
+/// on the frame's pixel corners.
+pub(crate) fn check_frame(f: &PlotFrame, (w, h): (u32, u32)) {
+    assert!(f.width > 0.0 && f.height > 0.0, "empty frame {f:?}");
+    assert!(f.left >= 0.0 && f.top >= 0.0, "frame starts outside: {f:?}");
+    assert!(
+        f.left + f.width < f64::from(w) && f.top + f.height < f64::from(h),
+        "frame ends outside the {w} × {h} picture: {f:?}"
+    );
+    assert!(
+        f.x.0 < f.x.1 && f.y.0 < f.y.1,
+        "ranges not increasing: {f:?}"
+    );
+    assert!([f.x.0, f.x.1, f.y.0, f.y.1].iter().all(|v| v.is_finite()));
+    assert!(!f.x_label.is_empty() && !f.y_label.is_empty());
+    let (l, t) = (f.left as i32, f.top as i32);
+    let (r, b) = (l + f.width as i32, t + f.height as i32);
+    let spec: Cartesian2d<RangedCoordf64, RangedCoordf64> =
+        Cartesian2d::new(f.x.0..f.x.1, f.y.0..f.y.1, (l..r, b..t));
+    assert_eq!(spec.translate(&(f.x.0, f.y.1)), (l, t), "top-left corner");
+    assert_eq!(
+        spec.translate(&(f.x.1, f.y.0)),
+        (r, b),
+        "bottom-right corner"
+    );
+}
+
+/// Whether the drawn pixel `got` is where the frame puts `data`: plotters rounds down, so within
+/// 1 px of the exact position (and a little for the half-pixel of a centred mark).
+pub(crate) fn near(f: &PlotFrame, data: (f64, f64), got: (f64, f64)) -> bool {
+    let (ex, ey) = f.to_pixel(data);
+    (got.0 - ex).abs() <= 1.01 && (got.1 - ey).abs() <= 1.01
+}
