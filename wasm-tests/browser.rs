@@ -74,7 +74,8 @@ fn draws_the_table1_time_response_on_a_canvas() {
     let json = preset("table1").unwrap_or_else(|e| panic!("{}", message(e)));
     let series = simulate_series(&json, 3, 400).unwrap_or_else(|e| panic!("{}", message(e)));
     let canvas = canvas();
-    draw_time_response_js(canvas.clone(), series).unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_time_response_js(canvas.clone(), series, None)
+        .unwrap_or_else(|e| panic!("{}", message(e)));
 
     let px = pixels(&canvas);
     assert_eq!(px.len(), (W * H * 4) as usize);
@@ -108,11 +109,12 @@ fn draws_the_table1_time_response_on_a_canvas() {
 fn a_bad_series_object_is_an_error_naming_the_field() {
     let canvas = canvas();
     let e = message(
-        draw_time_response_js(canvas.clone(), js_sys::Object::new().into())
+        draw_time_response_js(canvas.clone(), js_sys::Object::new().into(), None)
             .expect_err("empty object"),
     );
     assert!(e.contains("impactT"), "{e}");
-    let e = message(draw_time_response_js(canvas.clone(), JsValue::from(3)).expect_err("number"));
+    let e =
+        message(draw_time_response_js(canvas.clone(), JsValue::from(3), None).expect_err("number"));
     assert!(e.contains("simulateSeries"), "{e}");
     canvas.remove();
 }
@@ -122,8 +124,8 @@ fn draws_the_table2_gearbox_totals_on_a_canvas() {
     let json = gearbox_preset("table2-gearbox").unwrap_or_else(|e| panic!("{}", message(e)));
     let result = gearbox(&json).unwrap_or_else(|e| panic!("{}", message(e)));
     let canvas = canvas();
-    let regions =
-        draw_gearbox_totals_js(canvas.clone(), result).unwrap_or_else(|e| panic!("{}", message(e)));
+    let regions = draw_gearbox_totals_js(canvas.clone(), result, None)
+        .unwrap_or_else(|e| panic!("{}", message(e)));
 
     let px = pixels(&canvas);
     let total = (W * H) as usize;
@@ -165,7 +167,7 @@ fn draws_the_table2_gearbox_totals_on_a_canvas() {
     }
 
     let e = message(
-        draw_gearbox_totals_js(canvas.clone(), JsValue::from(3)).expect_err("not a result"),
+        draw_gearbox_totals_js(canvas.clone(), JsValue::from(3), None).expect_err("not a result"),
     );
     assert!(e.contains("gearbox"), "{e}");
     canvas.remove();
@@ -198,7 +200,7 @@ fn draws_the_phase_poincare_and_spectrum_charts() {
     let m = maps(&json, 100).unwrap_or_else(|e| panic!("{}", message(e)));
     let canvas = canvas();
     for coords in ["gap", "idler"] {
-        draw_phase_map_js(canvas.clone(), m.clone(), coords)
+        draw_phase_map_js(canvas.clone(), m.clone(), coords, None)
             .unwrap_or_else(|e| panic!("{}", message(e)));
         assert_drawn(coords, &canvas, 50);
         assert!(
@@ -206,7 +208,8 @@ fn draws_the_phase_poincare_and_spectrum_charts() {
             "{coords}: no trajectory"
         );
     }
-    draw_poincare_map_js(canvas.clone(), m.clone()).unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_poincare_map_js(canvas.clone(), m.clone(), None)
+        .unwrap_or_else(|e| panic!("{}", message(e)));
     assert_drawn("poincare", &canvas, 50);
     assert!(
         has_colour(&pixels(&canvas), (200, 40, 40), 6),
@@ -214,11 +217,12 @@ fn draws_the_phase_poincare_and_spectrum_charts() {
     );
     let spec =
         spectrum(&json, "displacement", None, 256, 6).unwrap_or_else(|e| panic!("{}", message(e)));
-    draw_spectrum_js(canvas.clone(), spec, None).unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_spectrum_js(canvas.clone(), spec, None, None).unwrap_or_else(|e| panic!("{}", message(e)));
     assert_drawn("spectrum", &canvas, 50);
-    let e = message(draw_phase_map_js(canvas.clone(), m, "polar").expect_err("bad coords"));
+    let e = message(draw_phase_map_js(canvas.clone(), m, "polar", None).expect_err("bad coords"));
     assert!(e.contains("coords"), "{e}");
-    let e = message(draw_spectrum_js(canvas.clone(), JsValue::from(1), None).expect_err("bad"));
+    let e =
+        message(draw_spectrum_js(canvas.clone(), JsValue::from(1), None, None).expect_err("bad"));
     assert!(e.contains("signal"), "{e}");
     canvas.remove();
 }
@@ -238,11 +242,11 @@ fn draws_the_bifurcation_diagram_and_the_regime_map() {
         .unwrap_or_else(|e| panic!("{}", message(e)));
     let canvas = canvas();
     for (q, c) in [("intensity", "branch"), ("displacement", "motion")] {
-        draw_bifurcation_js(canvas.clone(), result.clone(), q, c)
+        draw_bifurcation_js(canvas.clone(), result.clone(), q, c, None)
             .unwrap_or_else(|e| panic!("{}", message(e)));
         assert_drawn(q, &canvas, 100);
     }
-    draw_bifurcation_js(canvas.clone(), result.clone(), "intensity", "branch")
+    draw_bifurcation_js(canvas.clone(), result.clone(), "intensity", "branch", None)
         .unwrap_or_else(|e| panic!("{}", message(e)));
     let px = pixels(&canvas);
     let (f, b) = (
@@ -252,7 +256,7 @@ fn draws_the_bifurcation_diagram_and_the_regime_map() {
     assert!(has_colour(&px, (f.0, f.1, f.2), 4), "no forward points");
     assert!(has_colour(&px, (b.0, b.1, b.2), 4), "no backward points");
     let e = message(
-        draw_bifurcation_js(canvas.clone(), result, "I", "branch").expect_err("bad quantity"),
+        draw_bifurcation_js(canvas.clone(), result, "I", "branch", None).expect_err("bad quantity"),
     );
     assert!(e.contains("quantity"), "{e}");
 
@@ -287,7 +291,7 @@ fn draws_the_bifurcation_diagram_and_the_regime_map() {
     cells.set(5, JsValue::NULL); // a pending cell
     set("cells", &cells.into());
     for metric in ["impacts", "period", "lyapunov", "intensity"] {
-        draw_regime_map_js(canvas.clone(), data.clone().into(), metric)
+        draw_regime_map_js(canvas.clone(), data.clone().into(), metric, None)
             .unwrap_or_else(|e| panic!("{metric}: {}", message(e)));
         assert_drawn(metric, &canvas, 5);
         assert!(
@@ -295,8 +299,9 @@ fn draws_the_bifurcation_diagram_and_the_regime_map() {
             "{metric}: no threshold line"
         );
     }
-    let e =
-        message(draw_regime_map_js(canvas.clone(), data.into(), "colour").expect_err("bad metric"));
+    let e = message(
+        draw_regime_map_js(canvas.clone(), data.into(), "colour", None).expect_err("bad metric"),
+    );
     assert!(e.contains("metric"), "{e}");
     canvas.remove();
 }
@@ -338,7 +343,7 @@ fn draws_the_optimisation_charts_in_colour() {
         hist("sbo", &[(6, 78.5), (9, 77.2), (12, 76.9)])
     );
     let c = canvas();
-    draw_convergence_js(c.clone(), js(&conv)).unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_convergence_js(c.clone(), js(&conv), None).unwrap_or_else(|e| panic!("{}", message(e)));
     let px = pixels(&c);
     for rgb in [(31, 119, 180), (230, 120, 20), (44, 160, 44), (200, 30, 60)] {
         assert!(has_colour(&px, rgb, 12), "convergence: no {rgb:?}");
@@ -349,17 +354,336 @@ fn draws_the_optimisation_charts_in_colour() {
         {"predicted":77.5,"predicted_std":0.2,"true_value":77.4,"loo_rmse":0.3},
         {"predicted":77.0,"predicted_std":0.1,"true_value":77.1,"loo_rmse":0.2}]}"#;
     let c = canvas();
-    draw_kriging_fit_js(c.clone(), js(fit)).unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_kriging_fit_js(c.clone(), js(fit), None).unwrap_or_else(|e| panic!("{}", message(e)));
     let px = pixels(&c);
     assert!(distinct_colours(&px) >= 5, "kriging fit is nearly blank");
 
     let totals = r#"{"initial":[78,80,79,77,76],"best":[76,77.5,77,76,75],"label":"best: DE"}"#;
     let c = canvas();
-    draw_design_totals_js(c.clone(), js(totals)).unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_design_totals_js(c.clone(), js(totals), None).unwrap_or_else(|e| panic!("{}", message(e)));
     let px = pixels(&c);
     assert!(has_colour(&px, (140, 150, 165), 6), "no initial bars");
     assert!(has_colour(&px, (30, 140, 90), 6), "no best bars");
 
-    let e = message(draw_design_totals_js(canvas(), js(r#"{"initial":[1]}"#)).expect_err("bad"));
+    let e =
+        message(draw_design_totals_js(canvas(), js(r#"{"initial":[1]}"#), None).expect_err("bad"));
     assert!(e.starts_with("chart data"), "{e}");
+}
+
+// ---------------------------------------------------------------- frames, pixel ratio, SVG
+
+use rattlelab::wasm::{
+    bifurcation_svg_js, convergence_svg_js, design_totals_svg_js, draw_convergence_js,
+    draw_design_totals_js, draw_kriging_fit_js, gearbox_totals_svg_js, kriging_fit_svg_js,
+    phase_map_svg_js, poincare_map_svg_js, regime_map_svg_js, spectrum_svg_js,
+    time_response_svg_js,
+};
+
+/// A canvas of `w` × `h` pixels attached to the page.
+fn sized_canvas(w: u32, h: u32) -> HtmlCanvasElement {
+    let c = canvas();
+    c.set_width(w);
+    c.set_height(h);
+    c
+}
+
+/// The data of every chart, built once per test.
+struct Fixtures {
+    series: JsValue,
+    maps: JsValue,
+    spectrum: JsValue,
+    bifurcation: JsValue,
+    regime: JsValue,
+    gearbox: JsValue,
+    convergence: JsValue,
+    kriging: JsValue,
+    design: JsValue,
+}
+
+fn fixtures() -> Fixtures {
+    let json = preset("table1").unwrap_or_else(|e| panic!("{}", message(e)));
+    let ok = |r: Result<JsValue, JsError>| r.unwrap_or_else(|e| panic!("{}", message(e)));
+    let point = |v: f64, i: f64| {
+        format!(
+            r#"{{"value":{v},"intensity":[{i},{}],"x":[0.0,0.0001],"motion":{{"class":"periodic"}}}}"#,
+            2.0 * i
+        )
+    };
+    let bifurcation = format!(
+        r#"{{"parameter":"pair.backlash","from":0.0001,"to":0.0005,"branches":[
+            {{"direction":"forward","points":[{},{},{}]}},
+            {{"direction":"backward","points":[{},{}]}}]}}"#,
+        point(1e-4, 0.002),
+        point(3e-4, 0.004),
+        point(5e-4, 0.003),
+        point(4e-4, 0.005),
+        point(2e-4, 0.001)
+    );
+    let cell = |k: usize| {
+        format!(
+            r#"{{"motion":{{"class":"periodic","impacts_per_period":{k},"period":1,
+                "lyapunov_per_period":-0.5,"max_abs_intensity":0.00{k}}},"threshold_ratio":{}}}"#,
+            0.5 + 0.25 * k as f64
+        )
+    };
+    let cells: Vec<String> = (0..6).map(cell).collect();
+    let regime = format!(
+        r#"{{"parameters":["pair.drag_force","excitation.harmonics[0].amplitude"],
+            "x":[0.2,1.1,2.0],"y":[2.0,8.0],"cells":[{}]}}"#,
+        cells.join(",")
+    );
+    let idler = |stage: usize, name: &str, db: f64| {
+        format!(r#"{{"stage":{stage},"name":"{name}","level_db":{db}}}"#)
+    };
+    let gearbox = format!(
+        r#"{{"speeds":[
+            {{"speed":1,"total_db":72.5,"idlers":[{},{}],"dominant_stage":2}},
+            {{"speed":2,"total_db":74.0,"idlers":[{},{}],"dominant_stage":3}},
+            {{"speed":3,"total_db":71.0,"idlers":[{},{}],"dominant_stage":1}}],
+            "worst_speed":2}}"#,
+        idler(2, "2nd", 70.0),
+        idler(3, "3rd", 68.0),
+        idler(1, "1st", 69.0),
+        idler(3, "3rd", 72.0),
+        idler(1, "1st", 70.5),
+        idler(2, "2nd", 66.0)
+    );
+    Fixtures {
+        series: ok(simulate_series(&json, 2, 200)),
+        maps: ok(maps(&json, 100)),
+        spectrum: ok(spectrum(&json, "displacement", None, 256, 6)),
+        bifurcation: js(&bifurcation),
+        regime: js(&regime),
+        gearbox: js(&gearbox),
+        convergence: js(r#"{"initial_db":80,"runs":[
+            {"algorithm":"de","history":{"points":[{"evaluations":4,"best_f":79.5},{"evaluations":12,"best_f":77.5}]}},
+            {"algorithm":"sbo","history":{"points":[{"evaluations":6,"best_f":78.5},{"evaluations":12,"best_f":76.9}]}}]}"#),
+        kriging: js(r#"{"steps":[
+            {"predicted":78.0,"predicted_std":0.3,"true_value":78.2,"loo_rmse":0.4},
+            {"predicted":77.5,"predicted_std":0.2,"true_value":77.4,"loo_rmse":0.3}]}"#),
+        design: js(r#"{"initial":[78,80,79],"best":[76,77.5,77],"label":"best: DE"}"#),
+    }
+}
+
+/// The charts, by their JS draw names.
+const CHARTS: [&str; 10] = [
+    "drawTimeResponse",
+    "drawPhaseMap",
+    "drawPoincareMap",
+    "drawSpectrum",
+    "drawBifurcation",
+    "drawRegimeMap",
+    "drawGearboxTotals",
+    "drawOptimizationConvergence",
+    "drawKrigingFit",
+    "drawDesignTotals",
+];
+
+/// Calls the draw export `name` as JavaScript would, with `pixel_ratio` as its last argument.
+fn draw(
+    f: &Fixtures,
+    name: &str,
+    c: &HtmlCanvasElement,
+    pixel_ratio: Option<f64>,
+) -> Result<JsValue, JsError> {
+    let c = c.clone();
+    let r = pixel_ratio;
+    match name {
+        "drawTimeResponse" => draw_time_response_js(c, f.series.clone(), r),
+        "drawPhaseMap" => draw_phase_map_js(c, f.maps.clone(), "gap", r),
+        "drawPoincareMap" => draw_poincare_map_js(c, f.maps.clone(), r),
+        "drawSpectrum" => draw_spectrum_js(c, f.spectrum.clone(), None, r),
+        "drawBifurcation" => {
+            draw_bifurcation_js(c, f.bifurcation.clone(), "intensity", "branch", r)
+        }
+        "drawRegimeMap" => draw_regime_map_js(c, f.regime.clone(), "impacts", r),
+        "drawGearboxTotals" => draw_gearbox_totals_js(c, f.gearbox.clone(), r),
+        "drawOptimizationConvergence" => draw_convergence_js(c, f.convergence.clone(), r),
+        "drawKrigingFit" => draw_kriging_fit_js(c, f.kriging.clone(), r),
+        "drawDesignTotals" => draw_design_totals_js(c, f.design.clone(), r),
+        other => panic!("no chart {other}"),
+    }
+}
+
+/// The SVG twin of the draw export `name`, and the axis unit texts its chart must show.
+fn svg(f: &Fixtures, name: &str, w: u32, h: u32) -> (Result<String, JsError>, [&'static str; 2]) {
+    match name {
+        "drawTimeResponse" => (
+            time_response_svg_js(f.series.clone(), w, h),
+            ["t (ms)", "displacement (mm)"],
+        ),
+        "drawPhaseMap" => (
+            phase_map_svg_js(f.maps.clone(), "gap", w, h),
+            ["gap z = x − y (mm)", "gap rate ż (mm/s)"],
+        ),
+        "drawPoincareMap" => (
+            poincare_map_svg_js(f.maps.clone(), w, h),
+            ["gap z (mm)", "impact phase t mod T (ms)"],
+        ),
+        "drawSpectrum" => (
+            spectrum_svg_js(f.spectrum.clone(), None, w, h),
+            ["frequency (Hz)", "amplitude (mm)"],
+        ),
+        "drawBifurcation" => (
+            bifurcation_svg_js(f.bifurcation.clone(), "intensity", "branch", w, h),
+            ["backlash j (mm)", "impact intensity I (N·s)"],
+        ),
+        "drawRegimeMap" => (
+            regime_map_svg_js(f.regime.clone(), "impacts", w, h),
+            ["drag force F (N)", "amplitude H of harmonic 1 (rad/s)"],
+        ),
+        "drawGearboxTotals" => (
+            gearbox_totals_svg_js(f.gearbox.clone(), w, h),
+            ["working speed", "total sound pressure level (dB)"],
+        ),
+        "drawOptimizationConvergence" => (
+            convergence_svg_js(f.convergence.clone(), w, h),
+            ["true evaluations of Y_r", "best Y_r (dB)"],
+        ),
+        "drawKrigingFit" => (
+            kriging_fit_svg_js(f.kriging.clone(), w, h),
+            ["true Y_r (dB)", "Kriging prediction (dB)"],
+        ),
+        "drawDesignTotals" => (
+            design_totals_svg_js(f.design.clone(), w, h),
+            ["working speed", "total l_psum (dB)"],
+        ),
+        other => panic!("no chart {other}"),
+    }
+}
+
+/// A returned JS value as JSON.
+fn json(v: &JsValue) -> serde_json::Value {
+    let text: String = js_sys::JSON::stringify(v).expect("stringify").into();
+    serde_json::from_str(&text).expect("JSON")
+}
+
+#[wasm_bindgen_test]
+fn every_chart_exports_svg_of_the_asked_size_with_its_axis_units() {
+    let f = fixtures();
+    let (w, h) = (720, 380);
+    for name in CHARTS {
+        let (doc, units) = svg(&f, name, w, h);
+        let doc = doc.unwrap_or_else(|e| panic!("{name}: {}", message(e)));
+        assert!(doc.starts_with("<svg"), "{name}: not an SVG document");
+        let head = doc.split('>').next().unwrap_or("");
+        assert!(
+            head.contains(&format!("width=\"{w}\"")) && head.contains(&format!("height=\"{h}\"")),
+            "{name}: {head}"
+        );
+        for unit in units {
+            assert!(doc.contains(unit), "{name}: no axis text {unit:?}");
+        }
+        // The frames the canvas draw returns name the same axes as drawn.
+        if name != "drawGearboxTotals" {
+            let frames = json(&draw(&f, name, &sized_canvas(w, h), None).expect("draws"));
+            for frame in frames.as_array().expect("frames") {
+                for key in ["xLabel", "yLabel"] {
+                    let label = frame[key].as_str().expect("label");
+                    assert!(doc.contains(label), "{name}: {key} {label:?} not drawn");
+                }
+            }
+        }
+    }
+    // The SVG exports check their arguments as the draw exports do.
+    let e = message(time_response_svg_js(JsValue::from(3), w, h).expect_err("bad series"));
+    assert!(e.contains("simulateSeries"), "{e}");
+    let e = message(
+        bifurcation_svg_js(f.bifurcation.clone(), "I", "branch", w, h).expect_err("quantity"),
+    );
+    assert!(e.contains("quantity"), "{e}");
+    let e = message(regime_map_svg_js(f.regime.clone(), "colour", w, h).expect_err("metric"));
+    assert!(e.contains("metric"), "{e}");
+    let e = message(time_response_svg_js(f.series.clone(), 0, h).expect_err("no width"));
+    assert!(e.starts_with("width must be"), "{e}");
+    let e = message(regime_map_svg_js(f.regime.clone(), "period", w, 100).expect_err("too low"));
+    assert!(e.starts_with("height must be"), "{e}");
+}
+
+/// A frame's box as numbers: left, top, width, height.
+fn frame_box(frame: &serde_json::Value) -> [f64; 4] {
+    ["left", "top", "width", "height"].map(|k| frame[k].as_f64().expect("number"))
+}
+
+#[wasm_bindgen_test]
+fn pixel_ratio_two_lays_out_in_css_pixels_like_ratio_one() {
+    let f = fixtures();
+    let (w, h) = (800u32, 420u32);
+    for name in CHARTS {
+        let one = sized_canvas(w, h);
+        let two = sized_canvas(2 * w, 2 * h);
+        let a = json(&draw(&f, name, &one, None).unwrap_or_else(|e| panic!("{}", message(e))));
+        let b = json(&draw(&f, name, &two, Some(2.0)).unwrap_or_else(|e| panic!("{}", message(e))));
+        let (a, b) = (a.as_array().expect("array"), b.as_array().expect("array"));
+        assert!(
+            !a.is_empty() && a.len() == b.len(),
+            "{name}: {a:?} vs {b:?}"
+        );
+        for (p, q) in a.iter().zip(b) {
+            if name == "drawGearboxTotals" {
+                // Bar boxes in CSS px, inside the CSS size, as at ratio 1 within a pixel.
+                assert_eq!((&p["speed"], &p["stage"]), (&q["speed"], &q["stage"]));
+                for k in ["x0", "y0", "x1", "y1"] {
+                    let (u, v) = (p[k].as_f64().expect("px"), q[k].as_f64().expect("px"));
+                    assert!((u - v).abs() <= 1.0, "{name}: {k} {u} vs {v}");
+                }
+                assert!(q["x1"].as_f64() <= Some(f64::from(w)));
+                assert!(q["y1"].as_f64() <= Some(f64::from(h)));
+                continue;
+            }
+            let (pb, qb) = (frame_box(p), frame_box(q));
+            for (u, v) in pb.iter().zip(&qb) {
+                assert!((u - v).abs() <= 1.0, "{name}: {pb:?} vs {qb:?}");
+            }
+            assert!(qb[0] >= 0.0 && qb[1] >= 0.0 && qb[2] > 0.0 && qb[3] > 0.0);
+            assert!(
+                qb[0] + qb[2] <= f64::from(w) && qb[1] + qb[3] <= f64::from(h),
+                "{name}: {qb:?} outside {w} × {h}"
+            );
+            // The same data ranges and labels: only the pixels changed.
+            for k in ["x", "y", "xLabel", "yLabel", "xCategories"] {
+                assert_eq!(p[k], q[k], "{name}: {k}");
+            }
+        }
+        // The chart covers the whole 2W × 2H canvas, not only its top-left W × H.
+        let ctx: CanvasRenderingContext2d = two
+            .get_context("2d")
+            .ok()
+            .flatten()
+            .expect("2d")
+            .dyn_into()
+            .expect("context");
+        let px = ctx
+            .get_image_data(f64::from(w), f64::from(h), f64::from(w), f64::from(h))
+            .expect("image data")
+            .data()
+            .0;
+        let drawn = px
+            .chunks_exact(4)
+            .filter(|p| !(p[0] == 255 && p[1] == 255 && p[2] == 255))
+            .count();
+        assert!(drawn > 200, "{name}: the bottom-right quarter is blank");
+        one.remove();
+        two.remove();
+    }
+}
+
+#[wasm_bindgen_test]
+fn a_pixel_ratio_of_zero_nan_or_out_of_range_is_an_error_naming_it() {
+    let f = fixtures();
+    let c = sized_canvas(800, 420);
+    for name in CHARTS {
+        for bad in [0.0, f64::NAN, f64::INFINITY, -2.0, 0.25, 9.0] {
+            let e = message(draw(&f, name, &c, Some(bad)).expect_err("bad pixel ratio"));
+            assert!(e.starts_with("pixelRatio must be"), "{name}, {bad}: {e}");
+        }
+        // Allowed ratios draw, on a canvas of the CSS size 800 × 420 times the ratio.
+        for good in [0.5, 1.25, 3.0] {
+            let scaled = sized_canvas((800.0 * good) as u32, (420.0 * good) as u32);
+            draw(&f, name, &scaled, Some(good))
+                .unwrap_or_else(|e| panic!("{name} at {good}: {}", message(e)));
+            scaled.remove();
+        }
+    }
+    c.remove();
 }

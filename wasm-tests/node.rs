@@ -275,9 +275,14 @@ fn presets_and_drawing_without_a_document() {
     let series = ok(simulate_series(&table1(), 1, 50));
     let not_a_canvas: web_sys::HtmlCanvasElement = js_sys::Object::new().unchecked_into();
     let e = message(
-        rattlelab::wasm::draw_time_response_js(not_a_canvas, series).expect_err("no document"),
+        rattlelab::wasm::draw_time_response_js(not_a_canvas, series.clone(), None)
+            .expect_err("no document"),
     );
     assert!(e.contains("document"), "{e}");
+    // The SVG export measures text through the DOM too: the same error, naming the export.
+    let e =
+        message(rattlelab::wasm::time_response_svg_js(series, 800, 400).expect_err("no document"));
+    assert!(e.starts_with("timeResponseSvg needs a document"), "{e}");
 }
 
 // ---------------------------------------------------------------- gearbox
@@ -516,9 +521,13 @@ fn gearbox_presets_and_drawing_without_a_document() {
     let result = ok(gearbox(&table2()));
     let not_a_canvas: web_sys::HtmlCanvasElement = js_sys::Object::new().unchecked_into();
     let e = message(
-        rattlelab::wasm::draw_gearbox_totals_js(not_a_canvas, result).expect_err("no document"),
+        rattlelab::wasm::draw_gearbox_totals_js(not_a_canvas, result.clone(), None)
+            .expect_err("no document"),
     );
     assert!(e.contains("document"), "{e}");
+    let e =
+        message(rattlelab::wasm::gearbox_totals_svg_js(result, 800, 400).expect_err("no document"));
+    assert!(e.starts_with("gearboxTotalsSvg needs a document"), "{e}");
 }
 
 // ------------------------------------------------------------------ analysis exports

@@ -46,6 +46,8 @@ pub use phase::{draw_phase_map, draw_poincare_map, PhaseCoords};
 pub use regime::{draw_regime_map, Metric, RegimeData};
 pub use scaled::Scaled;
 pub use spectrum::draw_spectrum;
+#[cfg(target_arch = "wasm32")]
+pub(crate) use style::check_size;
 pub use time_response::{draw_time_response, ImpactMarker, TimeResponse};
 #[cfg(not(target_arch = "wasm32"))]
 pub use time_response::{time_response_svg, SVG_SAMPLES_PER_PERIOD};

@@ -3,16 +3,16 @@
 //!
 //! [`Scaled`] tells plotters the logical size of the inner backend (its physical size divided by
 //! the ratio) and multiplies every primitive on its way to the inner backend: coordinates, stroke
-//! widths, circle radii and font sizes. Text is measured by the inner backend at the scaled font
-//! size and the result divided back, so the layout uses the metrics of the text as it is really
-//! drawn. With a ratio of 1 every call reaches the inner backend unchanged.
+//! widths, circle radii and font sizes. Text is measured by the inner backend with the scaled
+//! text style (whose box is the original style's box times the ratio, see `ScaledText`) and the
+//! result divided back, so the layout in logical pixels is the same at every ratio (within a
+//! pixel of rounding). With a ratio of 1 every call reaches the inner backend unchanged.
 //!
 //! On the page, a canvas whose pixel size is its CSS size × `devicePixelRatio` drawn through
 //! `Scaled::new(canvas, devicePixelRatio)` gets the same layout as a canvas of the CSS size, with
 //! sharp lines and text.
 
 use plotters::prelude::DrawingBackend;
-use plotters::style::{FontDesc, FontError};
 use plotters_backend::{
     text_anchor, BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingErrorKind,
     FontFamily, FontStyle, FontTransform,
@@ -108,28 +108,8 @@ struct ScaledText<'a, S> {
     ratio: f64,
 }
 
-/// Why a scaled text could not be measured or drawn.
-#[derive(Debug)]
-pub enum ScaledFontError<E> {
-    /// Measuring the text at the scaled size failed.
-    Layout(FontError),
-    /// The original style failed to draw the text.
-    Inner(E),
-}
-
-impl<E: std::fmt::Display> std::fmt::Display for ScaledFontError<E> {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            ScaledFontError::Layout(e) => write!(f, "measuring scaled text: {e}"),
-            ScaledFontError::Inner(e) => write!(f, "{e}"),
-        }
-    }
-}
-
-impl<E: std::error::Error> std::error::Error for ScaledFontError<E> {}
-
 impl<S: BackendTextStyle> BackendTextStyle for ScaledText<'_, S> {
-    type FontError = ScaledFontError<S::FontError>;
+    type FontError = S::FontError;
 
     fn color(&self) -> BackendColor {
         self.inner.color()
@@ -155,12 +135,17 @@ impl<S: BackendTextStyle> BackendTextStyle for ScaledText<'_, S> {
         self.inner.family()
     }
 
-    /// The text's box in the same font at the scaled size (as plotters' own text style measures
-    /// it: through the DOM on wasm32, by estimate natively).
+    /// The text's box as the original style measures it, times the ratio.
+    ///
+    /// Not a new measurement at the scaled size: on wasm32 plotters measures text in a DOM span
+    /// that wraps at the viewport's width, and a caption at twice its size can exceed a
+    /// viewport its original size fits, measure as two lines and push the plot down. Scaling the
+    /// original box keeps the layout at any ratio the layout at ratio 1 (within rounding).
     fn layout_box(&self, text: &str) -> Result<((i32, i32), (i32, i32)), Self::FontError> {
-        FontDesc::new(self.family(), self.size(), self.style())
+        let scale = |v: i32| (f64::from(v) * self.ratio).round() as i32;
+        self.inner
             .layout_box(text)
-            .map_err(ScaledFontError::Layout)
+            .map(|((x0, y0), (x1, y1))| ((scale(x0), scale(y0)), (scale(x1), scale(y1))))
     }
 
     /// Rasterises at the original size and draws every glyph pixel as a block of ratio × ratio
@@ -174,20 +159,18 @@ impl<S: BackendTextStyle> BackendTextStyle for ScaledText<'_, S> {
     ) -> Result<Result<(), E>, Self::FontError> {
         let r = self.ratio;
         let block = r.ceil().max(1.0) as i32;
-        self.inner
-            .draw(text, (0, 0), |x, y, colour| {
-                let (px, py) = (
-                    (f64::from(x) * r).round() as i32,
-                    (f64::from(y) * r).round() as i32,
-                );
-                for dy in 0..block {
-                    for dx in 0..block {
-                        draw(x0 + px + dx, y0 + py + dy, colour)?;
-                    }
+        self.inner.draw(text, (0, 0), |x, y, colour| {
+            let (px, py) = (
+                (f64::from(x) * r).round() as i32,
+                (f64::from(y) * r).round() as i32,
+            );
+            for dy in 0..block {
+                for dx in 0..block {
+                    draw(x0 + px + dx, y0 + py + dy, colour)?;
                 }
-                Ok(())
-            })
-            .map_err(ScaledFontError::Inner)
+            }
+            Ok(())
+        })
     }
 }
 
@@ -286,8 +269,8 @@ impl<DB: DrawingBackend> DrawingBackend for Scaled<DB> {
         self.inner.draw_text(text, &style, pos)
     }
 
-    /// The inner backend's measurement of the text at the scaled font size, divided back to
-    /// logical pixels (rounded).
+    /// The inner backend's measurement of the text in the scaled style, divided back to logical
+    /// pixels (rounded).
     fn estimate_text_size<TStyle: BackendTextStyle>(
         &self,
         text: &str,
@@ -620,29 +603,23 @@ mod tests {
                 "text tick (150, 75) 19.5",
             ]
         );
-        // Text is measured at the scaled size (here by plotters' estimate, 19.5 px) and divided
-        // back: not the same as measuring at 13 px.
-        let at = |size: f64| {
-            FontDesc::new(FontFamily::SansSerif, size, FontStyle::Normal)
-                .layout_box("a label of some length")
-                .map(|((x0, y0), (x1, y1))| (x1 - x0, y1 - y0))
-                .expect("layout")
+        // Text is measured through the inner backend with the scaled style, whose box is the
+        // original box times 1.5, and divided back: the logical size of the original text.
+        let label = "a label of some length";
+        let ((x0, y0), (x1, y1)) = font.layout_box(label).expect("layout");
+        let (w, h) = ((x1 - x0) as u32, (y1 - y0) as u32);
+        let to_physical_and_back = |v: u32| {
+            let physical = (f64::from(v) * 1.5).round();
+            (physical / 1.5).round() as u32
         };
-        let (w, h) = at(19.5);
-        let (lw, lh) = b
-            .estimate_text_size("a label of some length", &font)
-            .unwrap();
-        assert_eq!(
-            (lw, lh),
-            (
-                (f64::from(w) / 1.5).round() as u32,
-                (f64::from(h) / 1.5).round() as u32
-            )
-        );
-        let (w13, _) = at(13.0);
+        let measured = b.estimate_text_size(label, &font).unwrap();
+        assert!(w > 50 && h > 5, "a measurable text");
+        assert_eq!(measured, (to_physical_and_back(w), to_physical_and_back(h)));
+        // What the inner backend saw was 1.5 times as large (its default measures the box).
+        let inner = b.inner().estimate_text_size(label, &b.text(&font)).unwrap();
         assert!(
-            (f64::from(lw) - f64::from(w13)).abs() <= 1.0,
-            "about the logical width"
+            (f64::from(inner.0) - 1.5 * f64::from(w)).abs() <= 2.0,
+            "{inner:?}"
         );
     }
 }

@@ -7,8 +7,9 @@
 //! (`steps must be a whole number from 1 to 10000 (got 20000)`, `pair.backlash …`), or with the
 //! argument's name (`signal`, `start`, `count`, `samplesPerPeriod`).
 
+use super::draw::{on_canvas, to_svg, Chart};
 use super::series::read_floats;
-use super::{chart_error, has_body, js_error, parse_scenario, run, to_js, ThrownSlot};
+use super::{chart_error, js_error, parse_scenario, run, to_js, ThrownSlot};
 use crate::analysis::maps::{maps as run_maps, Maps};
 use crate::analysis::motion::MotionType;
 use crate::analysis::spectrum::{spectrum as run_spectrum, Peak, Signal, Spectrum};
@@ -18,14 +19,14 @@ use crate::analysis::sweep::{
 };
 use crate::chart::{
     axis_display, draw_bifurcation, draw_phase_map, draw_poincare_map, draw_regime_map,
-    draw_spectrum, BifurcationData, ChartError, Colouring, Metric, PhaseCoords, Quantity,
-    RegimeData, TimeResponse,
+    draw_spectrum, BifurcationData, ChartError, Colouring, Metric, PhaseCoords, PlotFrame,
+    Quantity, RegimeData, TimeResponse,
 };
 use crate::error::{Error, ParamError};
 use crate::scenario::{parse_file, Scenario};
 use crate::solver::Simulation;
 use js_sys::{Float64Array, Object, Reflect};
-use plotters::prelude::IntoDrawingArea;
+use plotters::prelude::DrawingBackend;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -620,86 +621,168 @@ pub fn threshold_ratio_js(json: &str) -> Result<f64, JsError> {
 
 // ------------------------------------------------------------------ charts
 
-fn canvas_root(
-    canvas: web_sys::HtmlCanvasElement,
-    name: &str,
-) -> Result<
-    plotters::prelude::DrawingArea<plotters_canvas::CanvasBackend, plotters::coord::Shift>,
-    JsError,
-> {
-    if !has_body() {
-        return Err(JsError::new(&format!(
-            "{name} needs a document with a <body> to measure text: \
-             call it on the page's main thread, not in a worker or Node"
-        )));
-    }
-    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| {
-        JsError::new(&format!(
-            "{name}: the canvas has no 2d context (is it used for WebGL?)"
-        ))
-    })?;
-    Ok(backend.into_drawing_area())
+/// The plotters drawing area type of [`Chart::draw`].
+type Area<DB> = plotters::prelude::DrawingArea<DB, plotters::coord::Shift>;
+
+/// The phase map of a `maps` object in a plane.
+struct PhaseChart {
+    maps: Maps,
+    coords: PhaseCoords,
+    backlash: f64,
 }
 
-fn present(
-    root: &plotters::prelude::DrawingArea<plotters_canvas::CanvasBackend, plotters::coord::Shift>,
-) -> Result<(), JsError> {
-    root.present()
-        .map_err(|e| chart_error(&ChartError::Backend(e.to_string())))
+impl Chart for PhaseChart {
+    type Drawn = Vec<PlotFrame>;
+    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_phase_map(area, &self.maps, self.coords, self.backlash)
+    }
+}
+
+fn phase_chart(maps: &JsValue, coords: &str) -> Result<PhaseChart, JsError> {
+    let coords = PhaseCoords::parse(coords).map_err(|e| chart_error(&e))?;
+    let (maps, backlash, _) = maps_from(maps).map_err(|e| chart_error(&e))?;
+    Ok(PhaseChart {
+        maps,
+        coords,
+        backlash,
+    })
 }
 
 /// Draws the phase map from a `maps` object: `coords` `"gap"` (z, ż) or `"idler"` (x, ẋ), in mm
-/// and mm/s, the stroboscopic points on it. Main thread only.
+/// and mm/s, the stroboscopic points on it. `pixelRatio` as for `drawTimeResponse`. Returns one
+/// frame (CSS px): x the gap z (mm, 0 at flank 0) or the idler displacement x (mm), y the gap
+/// rate ż or the velocity ẋ (mm/s). Main thread only.
 #[wasm_bindgen(js_name = drawPhaseMap)]
 pub fn draw_phase_map_js(
     canvas: web_sys::HtmlCanvasElement,
     maps: JsValue,
     coords: &str,
-) -> Result<(), JsError> {
-    let coords = PhaseCoords::parse(coords).map_err(|e| chart_error(&e))?;
-    let (m, backlash, _) = maps_from(&maps).map_err(|e| chart_error(&e))?;
-    let root = canvas_root(canvas, "drawPhaseMap")?;
-    draw_phase_map(&root, &m, coords, backlash).map_err(|e| chart_error(&e))?;
-    present(&root)
+    pixel_ratio: Option<f64>,
+) -> Result<JsValue, JsError> {
+    let chart = phase_chart(&maps, coords)?;
+    to_js(&on_canvas("drawPhaseMap", canvas, pixel_ratio, &chart)?)
+}
+
+/// The phase map as an SVG document (text) of `width` × `height` px; arguments and errors as
+/// `drawPhaseMap`.
+#[wasm_bindgen(js_name = phaseMapSvg)]
+pub fn phase_map_svg_js(
+    maps: JsValue,
+    coords: &str,
+    width: u32,
+    height: u32,
+) -> Result<String, JsError> {
+    to_svg("phaseMapSvg", width, height, &phase_chart(&maps, coords)?)
+}
+
+/// The Poincaré section and impact map of a `maps` object.
+struct PoincareChart {
+    maps: Maps,
+    period: f64,
+}
+
+impl Chart for PoincareChart {
+    type Drawn = Vec<PlotFrame>;
+    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_poincare_map(area, &self.maps, self.period)
+    }
+}
+
+fn poincare_chart(maps: &JsValue) -> Result<PoincareChart, JsError> {
+    let (maps, _, period) = maps_from(maps).map_err(|e| chart_error(&e))?;
+    Ok(PoincareChart { maps, period })
 }
 
 /// Draws the Poincaré section (t = kT) and the impact map side by side from a `maps` object.
+/// `pixelRatio` as for `drawTimeResponse`. Returns two frames (CSS px): the section (x gap z in
+/// mm, y gap rate ż in mm/s), then the impact map (x impact phase t mod T in ms from 0 to T, y
+/// approach speed ẋ⁻ − ẏ in mm/s).
 #[wasm_bindgen(js_name = drawPoincareMap)]
 pub fn draw_poincare_map_js(
     canvas: web_sys::HtmlCanvasElement,
     maps: JsValue,
-) -> Result<(), JsError> {
-    let (m, _, period) = maps_from(&maps).map_err(|e| chart_error(&e))?;
-    let root = canvas_root(canvas, "drawPoincareMap")?;
-    draw_poincare_map(&root, &m, period).map_err(|e| chart_error(&e))?;
-    present(&root)
+    pixel_ratio: Option<f64>,
+) -> Result<JsValue, JsError> {
+    let chart = poincare_chart(&maps)?;
+    to_js(&on_canvas("drawPoincareMap", canvas, pixel_ratio, &chart)?)
+}
+
+/// The Poincaré map as an SVG document (text) of `width` × `height` px; arguments and errors as
+/// `drawPoincareMap`.
+#[wasm_bindgen(js_name = poincareMapSvg)]
+pub fn poincare_map_svg_js(maps: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+    to_svg("poincareMapSvg", width, height, &poincare_chart(&maps)?)
+}
+
+/// The amplitude spectrum of a `spectrum` object up to a frequency.
+struct SpectrumChart {
+    spectrum: Spectrum,
+    max_hz: Option<f64>,
+}
+
+impl Chart for SpectrumChart {
+    type Drawn = Vec<PlotFrame>;
+    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_spectrum(area, &self.spectrum, self.max_hz)
+    }
+}
+
+fn spectrum_chart(spectrum: &JsValue, max_hz: Option<f64>) -> Result<SpectrumChart, JsError> {
+    let spectrum = spectrum_from(spectrum).map_err(|e| chart_error(&e))?;
+    Ok(SpectrumChart { spectrum, max_hz })
 }
 
 /// Draws a `spectrum` object (Hz across; mm or mm/s up; peaks labelled; the normalisation
 /// written on the chart) up to `maxHz` (`null`: 16 base frequencies, at most Nyquist).
+/// `pixelRatio` as for `drawTimeResponse`. Returns one frame (CSS px): x frequency in Hz from 0
+/// to the shown maximum, y amplitude in mm or mm/s from 0.
 #[wasm_bindgen(js_name = drawSpectrum)]
 pub fn draw_spectrum_js(
     canvas: web_sys::HtmlCanvasElement,
     spectrum: JsValue,
     max_hz: Option<f64>,
-) -> Result<(), JsError> {
-    let spec = spectrum_from(&spectrum).map_err(|e| chart_error(&e))?;
-    let root = canvas_root(canvas, "drawSpectrum")?;
-    draw_spectrum(&root, &spec, max_hz).map_err(|e| chart_error(&e))?;
-    present(&root)
+    pixel_ratio: Option<f64>,
+) -> Result<JsValue, JsError> {
+    let chart = spectrum_chart(&spectrum, max_hz)?;
+    to_js(&on_canvas("drawSpectrum", canvas, pixel_ratio, &chart)?)
 }
 
-/// Draws a bifurcation diagram from `{ parameter (path), from?, to? (SI), branches: [{
-/// direction, points }] }` (points as `sweepPoints` returns them, any order, any subset):
-/// `quantity` `"intensity"` (I, N·s) or `"displacement"` (X, mm); `colouring` `"branch"`
-/// (forward blue, backward orange) or `"motion"` (by motion class, with a legend).
-#[wasm_bindgen(js_name = drawBifurcation)]
-pub fn draw_bifurcation_js(
-    canvas: web_sys::HtmlCanvasElement,
+/// The spectrum chart as an SVG document (text) of `width` × `height` px; arguments and errors
+/// as `drawSpectrum`.
+#[wasm_bindgen(js_name = spectrumSvg)]
+pub fn spectrum_svg_js(
+    spectrum: JsValue,
+    max_hz: Option<f64>,
+    width: u32,
+    height: u32,
+) -> Result<String, JsError> {
+    to_svg(
+        "spectrumSvg",
+        width,
+        height,
+        &spectrum_chart(&spectrum, max_hz)?,
+    )
+}
+
+/// A bifurcation diagram with its quantity and colouring.
+struct BifurcationChart {
+    data: BifurcationData,
+    quantity: Quantity,
+    colouring: Colouring,
+}
+
+impl Chart for BifurcationChart {
+    type Drawn = Vec<PlotFrame>;
+    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_bifurcation(area, &self.data, self.quantity, self.colouring)
+    }
+}
+
+fn bifurcation_chart(
     data: JsValue,
     quantity: &str,
     colouring: &str,
-) -> Result<(), JsError> {
+) -> Result<BifurcationChart, JsError> {
     let quantity = Quantity::parse(quantity).map_err(|e| chart_error(&e))?;
     let colouring = Colouring::parse(colouring).map_err(|e| chart_error(&e))?;
     let data: BifurcationData = serde_wasm_bindgen::from_value(data).map_err(|e| {
@@ -707,28 +790,93 @@ pub fn draw_bifurcation_js(
             "not bifurcation data ({{ parameter, branches: [{{ direction, points }}] }}): {e}"
         )))
     })?;
-    let root = canvas_root(canvas, "drawBifurcation")?;
-    draw_bifurcation(&root, &data, quantity, colouring).map_err(|e| chart_error(&e))?;
-    present(&root)
+    Ok(BifurcationChart {
+        data,
+        quantity,
+        colouring,
+    })
 }
 
-/// Draws a regime map from `{ parameters: [xPath, yPath], x, y (SI), cells }` (cells row-major, y
-/// outer, as `mapCells` returns them, `null` where not computed yet) coloured by `metric`
-/// (`"impacts"`, `"period"`, `"lyapunov"` or `"intensity"`), with a colour bar and the rattle
-/// threshold Γ = 1.
-#[wasm_bindgen(js_name = drawRegimeMap)]
-pub fn draw_regime_map_js(
+/// Draws a bifurcation diagram from `{ parameter (path), from?, to? (SI), branches: [{
+/// direction, points }] }` (points as `sweepPoints` returns them, any order, any subset):
+/// `quantity` `"intensity"` (I, N·s) or `"displacement"` (X, mm); `colouring` `"branch"`
+/// (forward blue, backward orange) or `"motion"` (by motion class, with a legend). `pixelRatio`
+/// as for `drawTimeResponse`. Returns one frame (CSS px): x the swept parameter in its display
+/// unit (SI × `display.scale` of `validateSweep`, e.g. backlash in mm), y I in N·s or X in mm.
+#[wasm_bindgen(js_name = drawBifurcation)]
+pub fn draw_bifurcation_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
-    metric: &str,
-) -> Result<(), JsError> {
+    quantity: &str,
+    colouring: &str,
+    pixel_ratio: Option<f64>,
+) -> Result<JsValue, JsError> {
+    let chart = bifurcation_chart(data, quantity, colouring)?;
+    to_js(&on_canvas("drawBifurcation", canvas, pixel_ratio, &chart)?)
+}
+
+/// The bifurcation diagram as an SVG document (text) of `width` × `height` px; arguments and
+/// errors as `drawBifurcation`.
+#[wasm_bindgen(js_name = bifurcationSvg)]
+pub fn bifurcation_svg_js(
+    data: JsValue,
+    quantity: &str,
+    colouring: &str,
+    width: u32,
+    height: u32,
+) -> Result<String, JsError> {
+    let chart = bifurcation_chart(data, quantity, colouring)?;
+    to_svg("bifurcationSvg", width, height, &chart)
+}
+
+/// A regime map with its colouring metric.
+struct RegimeChart {
+    data: RegimeData,
+    metric: Metric,
+}
+
+impl Chart for RegimeChart {
+    type Drawn = Vec<PlotFrame>;
+    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_regime_map(area, &self.data, self.metric)
+    }
+}
+
+fn regime_chart(data: JsValue, metric: &str) -> Result<RegimeChart, JsError> {
     let metric = Metric::parse(metric).map_err(|e| chart_error(&e))?;
     let data: RegimeData = serde_wasm_bindgen::from_value(data).map_err(|e| {
         chart_error(&ChartError::Data(format!(
             "not regime-map data ({{ parameters, x, y, cells }}): {e}"
         )))
     })?;
-    let root = canvas_root(canvas, "drawRegimeMap")?;
-    draw_regime_map(&root, &data, metric).map_err(|e| chart_error(&e))?;
-    present(&root)
+    Ok(RegimeChart { data, metric })
+}
+
+/// Draws a regime map from `{ parameters: [xPath, yPath], x, y (SI), cells }` (cells row-major, y
+/// outer, as `mapCells` returns them, `null` where not computed yet) coloured by `metric`
+/// (`"impacts"`, `"period"`, `"lyapunov"` or `"intensity"`), with a colour bar and the rattle
+/// threshold Γ = 1. `pixelRatio` as for `drawTimeResponse`. Returns one frame (CSS px, the grid
+/// without the legend column): x and y the parameters in their display units, spanning the
+/// cells' outer edges (half a grid step beyond the first and last values).
+#[wasm_bindgen(js_name = drawRegimeMap)]
+pub fn draw_regime_map_js(
+    canvas: web_sys::HtmlCanvasElement,
+    data: JsValue,
+    metric: &str,
+    pixel_ratio: Option<f64>,
+) -> Result<JsValue, JsError> {
+    let chart = regime_chart(data, metric)?;
+    to_js(&on_canvas("drawRegimeMap", canvas, pixel_ratio, &chart)?)
+}
+
+/// The regime map as an SVG document (text) of `width` × `height` px; arguments and errors as
+/// `drawRegimeMap`.
+#[wasm_bindgen(js_name = regimeMapSvg)]
+pub fn regime_map_svg_js(
+    data: JsValue,
+    metric: &str,
+    width: u32,
+    height: u32,
+) -> Result<String, JsError> {
+    to_svg("regimeMapSvg", width, height, &regime_chart(data, metric)?)
 }

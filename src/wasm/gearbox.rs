@@ -5,13 +5,15 @@
 //! errors follow the module convention: the message begins with the document path of the field
 //! (`stages[2].backlash must be greater than 0 m (got -0.001)`).
 
-use super::{chart_error, has_body, js_error, js_progress, to_js};
-use crate::chart::{draw_gearbox_totals, ChartError, GearboxTotals};
+use super::draw::{on_canvas, to_svg, Chart};
+use super::{chart_error, js_error, js_progress, to_js};
+use crate::chart::{draw_gearbox_totals, ChartError, GearboxChart, GearboxTotals};
 use crate::error::{Error, ParamError};
 use crate::model::gearbox::{Gearbox, Shaft};
 use crate::noise::gearbox::{evaluate_with, GearboxNoise};
 use crate::scenario::{self, Scenario};
-use plotters::prelude::IntoDrawingArea;
+use plotters::coord::Shift;
+use plotters::prelude::{DrawingArea, DrawingBackend};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -274,33 +276,48 @@ pub fn gearbox_idler_scenario(json: &str, stage: u32, speed: u32) -> Result<Stri
     Ok(scenario_text(&s))
 }
 
-/// Draws the gearbox totals chart (per-speed total levels as bars, each idler's level inside, the
-/// worst case outlined, the loudest idler marked) on `canvas` at its pixel size, from the object
-/// `gearbox` returned (also after a `postMessage` round trip). Returns the bars' pixel boxes
-/// `[{ speed, stage, x0, y0, x1, y1 }]` in canvas pixels, `stage` 0 for a speed's total, so a
-/// click can be mapped to an idler. Needs a document (the page's main thread).
-#[wasm_bindgen(js_name = drawGearboxTotals)]
-pub fn draw_gearbox_totals_js(
-    canvas: web_sys::HtmlCanvasElement,
-    result: JsValue,
-) -> Result<JsValue, JsError> {
-    if !has_body() {
-        return Err(JsError::new(
-            "drawGearboxTotals needs a document with a <body> to measure text: \
-             call it on the page's main thread, not in a worker or Node",
-        ));
+/// The totals chart of a `gearbox` result.
+struct TotalsChart(GearboxTotals);
+
+impl Chart for TotalsChart {
+    type Drawn = GearboxChart;
+    fn draw<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+    ) -> Result<GearboxChart, ChartError> {
+        draw_gearbox_totals(area, &self.0)
     }
+}
+
+fn totals_chart(result: JsValue) -> Result<TotalsChart, JsError> {
     let data: GearboxTotals = serde_wasm_bindgen::from_value(result).map_err(|e| {
         chart_error(&ChartError::Data(format!(
             "not a gearbox result (pass what gearbox() returned): {e}"
         )))
     })?;
-    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| {
-        JsError::new("drawGearboxTotals: the canvas has no 2d context (is it used for WebGL?)")
-    })?;
-    let root = backend.into_drawing_area();
-    let regions = draw_gearbox_totals(&root, &data).map_err(|e| chart_error(&e))?;
-    root.present()
-        .map_err(|e| chart_error(&ChartError::Backend(e.to_string())))?;
-    to_js(&regions)
+    Ok(TotalsChart(data))
+}
+
+/// Draws the gearbox totals chart (per-speed total levels as bars, each idler's level inside, the
+/// worst case outlined, the loudest idler marked) on `canvas` from the object `gearbox` returned
+/// (also after a `postMessage` round trip). `pixelRatio` (optional, default 1, from 0.5 to 8) as
+/// for `drawTimeResponse`: the chart is laid out at the canvas size divided by it. Returns the
+/// bars' boxes `[{ speed, stage, x0, y0, x1, y1 }]` in CSS px (canvas px at pixel ratio 1),
+/// `stage` 0 for a speed's total, so a click can be mapped to an idler. Needs a document (the
+/// page's main thread).
+#[wasm_bindgen(js_name = drawGearboxTotals)]
+pub fn draw_gearbox_totals_js(
+    canvas: web_sys::HtmlCanvasElement,
+    result: JsValue,
+    pixel_ratio: Option<f64>,
+) -> Result<JsValue, JsError> {
+    let chart = totals_chart(result)?;
+    to_js(&on_canvas("drawGearboxTotals", canvas, pixel_ratio, &chart)?.bars)
+}
+
+/// The gearbox totals chart of a `gearbox` result as an SVG document (text) of `width` ×
+/// `height` px; arguments and errors as `drawGearboxTotals`.
+#[wasm_bindgen(js_name = gearboxTotalsSvg)]
+pub fn gearbox_totals_svg_js(result: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+    to_svg("gearboxTotalsSvg", width, height, &totals_chart(result)?)
 }

@@ -21,37 +21,50 @@
 //! `sweepContinuation`, `validateMap`, `mapCells`, `thresholdRatio`, `drawPhaseMap`,
 //! `drawPoincareMap`, `drawSpectrum`, `drawBifurcation`, `drawRegimeMap`; for optimisation
 //! `optimizePresetNames`, `optimizePreset`, `validateOptimization`, `initialDesign`,
-//! `optimizeAlgorithm`, `drawOptimizationConvergence`, `drawKrigingFit`, `drawDesignTotals`.
+//! `optimizeAlgorithm`, `drawOptimizationConvergence`, `drawKrigingFit`, `drawDesignTotals`;
+//! and each chart as an SVG document, `timeResponseSvg`, `phaseMapSvg`, `poincareMapSvg`,
+//! `spectrumSvg`, `bifurcationSvg`, `regimeMapSvg`, `gearboxTotalsSvg`,
+//! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`.
+//!
+//! ## Charts
+//! Every `draw…` export takes an optional last argument `pixelRatio` (canvas px per CSS px,
+//! default 1, from 0.5 to 8): the chart is laid out at the canvas size divided by it and drawn
+//! through [`Scaled`](crate::chart::Scaled), sharp on HiDPI screens. Each returns its plotting
+//! frames ([`PlotFrame`], camelCase) in CSS px, except `drawGearboxTotals`, which returns its bar
+//! boxes in CSS px. The `…Svg` exports take the draw export's data arguments followed by `width`
+//! and `height` (px) and return the SVG document as text; like the draw exports they need a
+//! document (plotters measures text through the DOM on wasm32).
 
 mod analysis;
+mod draw;
 mod gearbox;
 mod optim;
 mod series;
 
 pub use analysis::{
-    analyse_scenario, draw_bifurcation_js, draw_phase_map_js, draw_poincare_map_js,
-    draw_regime_map_js, draw_spectrum_js, map_cells, maps, motion_type, spectrum,
+    analyse_scenario, bifurcation_svg_js, draw_bifurcation_js, draw_phase_map_js,
+    draw_poincare_map_js, draw_regime_map_js, draw_spectrum_js, map_cells, maps, motion_type,
+    phase_map_svg_js, poincare_map_svg_js, regime_map_svg_js, spectrum, spectrum_svg_js,
     sweep_continuation, sweep_points, sweep_preset, sweep_preset_names, threshold_ratio_js,
     validate_map, validate_sweep,
 };
 
 pub use optim::{
-    draw_convergence_js, draw_design_totals_js, draw_kriging_fit_js, initial_design_js,
-    optimize_algorithm, optimize_preset, optimize_preset_names, parse_optimization,
-    validate_optimization,
+    convergence_svg_js, design_totals_svg_js, draw_convergence_js, draw_design_totals_js,
+    draw_kriging_fit_js, initial_design_js, kriging_fit_svg_js, optimize_algorithm,
+    optimize_preset, optimize_preset_names, parse_optimization, validate_optimization,
 };
 
 pub use gearbox::{
     draw_gearbox_totals_js, gearbox, gearbox_idler_scenario, gearbox_preset, gearbox_preset_names,
-    gearbox_with_progress, idler_scenario, parse_gearbox, validate_gearbox,
+    gearbox_totals_svg_js, gearbox_with_progress, idler_scenario, parse_gearbox, validate_gearbox,
 };
 
-use crate::chart::{draw_time_response, ChartError, TimeResponse};
+use crate::chart::{draw_time_response, ChartError, PlotFrame, TimeResponse};
 use crate::error::{Error, SolverError};
 use crate::report::SimulationReport;
 use crate::scenario::{self, Scenario};
 use crate::solver::{simulate_with, Options, Simulation};
-use plotters::prelude::IntoDrawingArea;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -281,26 +294,59 @@ fn has_body() -> bool {
         .is_some()
 }
 
-/// Draws the time-response chart on `canvas` (its full pixel size) from an object returned by
-/// `simulateSeries` (also after a `postMessage` round trip). Must run where a document with a
-/// `<body>` exists (plotters measures text through the DOM): the page's main thread.
+/// The time-response chart of a `simulateSeries` object.
+struct TimeResponseChart(TimeResponse);
+
+impl draw::Chart for TimeResponseChart {
+    type Drawn = Vec<PlotFrame>;
+    fn draw<DB: plotters::prelude::DrawingBackend>(
+        &self,
+        area: &plotters::prelude::DrawingArea<DB, plotters::coord::Shift>,
+    ) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_time_response(area, &self.0)
+    }
+}
+
+fn time_response_chart(series: &JsValue) -> Result<TimeResponseChart, JsError> {
+    series::from_object(series)
+        .map(TimeResponseChart)
+        .map_err(|e| chart_error(&e))
+}
+
+/// Draws the time-response chart on `canvas` from an object returned by `simulateSeries` (also
+/// after a `postMessage` round trip). `pixelRatio` (optional, default 1, from 0.5 to 8) is canvas
+/// pixels per CSS pixel: the chart is laid out at `canvas.width / pixelRatio` ×
+/// `canvas.height / pixelRatio` CSS px and drawn sharp at the canvas's full pixel size.
+///
+/// Returns the plotting frames `[{ left, top, width, height, x: [lo, hi], y: [lo, hi], xLog,
+/// yLog, xLabel, yLabel, xCategories }]` in CSS px (`chart::PlotFrame`): one frame, x time in ms
+/// from the start of the run (so the window starts at `recordStart` × 1000, not 0), y
+/// displacement in mm. Must run where a document with a `<body>` exists (plotters measures text
+/// through the DOM): the page's main thread.
 #[wasm_bindgen(js_name = drawTimeResponse)]
 pub fn draw_time_response_js(
     canvas: web_sys::HtmlCanvasElement,
     series: JsValue,
-) -> Result<(), JsError> {
-    if !has_body() {
-        return Err(JsError::new(
-            "drawTimeResponse needs a document with a <body> to measure text: \
-             call it on the page's main thread, not in a worker or Node",
-        ));
-    }
-    let data = series::from_object(&series).map_err(|e| chart_error(&e))?;
-    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| {
-        JsError::new("drawTimeResponse: the canvas has no 2d context (is it used for WebGL?)")
-    })?;
-    let root = backend.into_drawing_area();
-    draw_time_response(&root, &data).map_err(|e| chart_error(&e))?;
-    root.present()
-        .map_err(|e| chart_error(&ChartError::Backend(e.to_string())))
+    pixel_ratio: Option<f64>,
+) -> Result<JsValue, JsError> {
+    let chart = time_response_chart(&series)?;
+    to_js(&draw::on_canvas(
+        "drawTimeResponse",
+        canvas,
+        pixel_ratio,
+        &chart,
+    )?)
+}
+
+/// The time-response chart of a `simulateSeries` object as an SVG document (text) of `width` ×
+/// `height` px, laid out as `drawTimeResponse` lays it out on a canvas of that CSS size. Same
+/// errors as `drawTimeResponse`, plus `width` / `height` out of 1 to 20 000 px; needs a document.
+#[wasm_bindgen(js_name = timeResponseSvg)]
+pub fn time_response_svg_js(series: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+    draw::to_svg(
+        "timeResponseSvg",
+        width,
+        height,
+        &time_response_chart(&series)?,
+    )
 }

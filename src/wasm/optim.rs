@@ -7,17 +7,18 @@
 //! module convention: the message begins with the document path of the field
 //! (`variables[0].upper must be greater than variables[0].lower (0.1) (got 0.05)`).
 
-use super::{chart_error, has_body, js_error, js_progress, to_js};
+use super::draw::{on_canvas, to_svg, Chart};
+use super::{chart_error, js_error, js_progress, to_js};
 use crate::chart::{
     draw_convergence, draw_design_totals, draw_kriging_fit, ChartError, ConvergenceData,
-    DesignTotals, KrigingFit,
+    DesignTotals, KrigingFit, PlotFrame,
 };
 use crate::error::{Error, ParamError};
 use crate::optim::gearbox::{
     initial_design, run_algorithm, GearboxParameter, Optimization, OptimizeFile, OPTIMIZE_PRESETS,
 };
 use crate::optim::sbo::Infill;
-use plotters::prelude::IntoDrawingArea;
+use plotters::prelude::DrawingBackend;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -264,62 +265,111 @@ fn chart_data<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsEr
         .map_err(|e| chart_error(&ChartError::Data(format!("not {what}: {e}"))))
 }
 
-fn draw_on(
-    name: &str,
-    canvas: web_sys::HtmlCanvasElement,
-    draw: impl FnOnce(
-        &plotters::drawing::DrawingArea<plotters_canvas::CanvasBackend, plotters::coord::Shift>,
-    ) -> Result<(), ChartError>,
-) -> Result<(), JsError> {
-    if !has_body() {
-        return Err(JsError::new(&format!(
-            "{name} needs a document with a <body> to measure text: \
-             call it on the page's main thread, not in a worker or Node"
-        )));
+/// The convergence chart of `{ initial_db, runs }`.
+struct ConvergenceChart(ConvergenceData);
+/// The Kriging fit chart of `{ steps }`.
+struct KrigingChart(KrigingFit);
+/// The before/after chart of `{ initial, best, label }`.
+struct DesignChart(DesignTotals);
+
+impl Chart for ConvergenceChart {
+    type Drawn = Vec<PlotFrame>;
+    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_convergence(area, &self.0)
     }
-    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| {
-        JsError::new(&format!(
-            "{name}: the canvas has no 2d context (is it used for WebGL?)"
-        ))
-    })?;
-    let root = backend.into_drawing_area();
-    draw(&root).map_err(|e| chart_error(&e))?;
-    root.present()
-        .map_err(|e| chart_error(&ChartError::Backend(e.to_string())))
+}
+
+impl Chart for KrigingChart {
+    type Drawn = Vec<PlotFrame>;
+    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_kriging_fit(area, &self.0)
+    }
+}
+
+impl Chart for DesignChart {
+    type Drawn = Vec<PlotFrame>;
+    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_design_totals(area, &self.0)
+    }
+}
+
+/// The plotters drawing area type of [`Chart::draw`].
+type Area<DB> = plotters::prelude::DrawingArea<DB, plotters::coord::Shift>;
+
+fn convergence_chart(data: JsValue) -> Result<ConvergenceChart, JsError> {
+    chart_data(data, "{ initial_db, runs }").map(ConvergenceChart)
+}
+
+fn kriging_chart(data: JsValue) -> Result<KrigingChart, JsError> {
+    chart_data(data, "{ steps } (the surrogate run's sbo_steps)").map(KrigingChart)
+}
+
+fn design_chart(data: JsValue) -> Result<DesignChart, JsError> {
+    chart_data(data, "{ initial, best, label }").map(DesignChart)
 }
 
 /// Draws the convergence chart (paper Fig. 17) from `{ initial_db, runs }`, `runs` as
 /// `optimizeAlgorithm` returned them (any subset, any order): best Y_r (dB) against true
-/// evaluations, one colour per algorithm, the initial level dashed. Main thread only.
+/// evaluations, one colour per algorithm, the initial level dashed. `pixelRatio` as for
+/// `drawTimeResponse`. Returns one frame (CSS px, the plot without the legend column): x true
+/// evaluations (a count from 0), y best Y_r in dB. Main thread only.
 #[wasm_bindgen(js_name = drawOptimizationConvergence)]
 pub fn draw_convergence_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
-) -> Result<(), JsError> {
-    let data: ConvergenceData = chart_data(data, "{ initial_db, runs }")?;
-    draw_on("drawOptimizationConvergence", canvas, |a| {
-        draw_convergence(a, &data)
-    })
+    pixel_ratio: Option<f64>,
+) -> Result<JsValue, JsError> {
+    let chart = convergence_chart(data)?;
+    let name = "drawOptimizationConvergence";
+    to_js(&on_canvas(name, canvas, pixel_ratio, &chart)?)
+}
+
+/// The convergence chart as an SVG document (text) of `width` × `height` px; arguments and
+/// errors as `drawOptimizationConvergence`.
+#[wasm_bindgen(js_name = optimizationConvergenceSvg)]
+pub fn convergence_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+    let chart = convergence_chart(data)?;
+    to_svg("optimizationConvergenceSvg", width, height, &chart)
 }
 
 /// Draws the Kriging fit chart from `{ steps }` (the surrogate run's `sbo_steps`): predicted
-/// against true Y_r (dB) at each infill step, ±2σ, the line y = x and the LOO RMSE.
+/// against true Y_r (dB) at each infill step, ±2σ, the line y = x and the LOO RMSE. `pixelRatio`
+/// as for `drawTimeResponse`. Returns one frame (CSS px): x true Y_r in dB, y the prediction in
+/// dB, over the same range.
 #[wasm_bindgen(js_name = drawKrigingFit)]
 pub fn draw_kriging_fit_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
-) -> Result<(), JsError> {
-    let data: KrigingFit = chart_data(data, "{ steps } (the surrogate run's sbo_steps)")?;
-    draw_on("drawKrigingFit", canvas, |a| draw_kriging_fit(a, &data))
+    pixel_ratio: Option<f64>,
+) -> Result<JsValue, JsError> {
+    let chart = kriging_chart(data)?;
+    to_js(&on_canvas("drawKrigingFit", canvas, pixel_ratio, &chart)?)
+}
+
+/// The Kriging fit chart as an SVG document (text) of `width` × `height` px; arguments and
+/// errors as `drawKrigingFit`.
+#[wasm_bindgen(js_name = krigingFitSvg)]
+pub fn kriging_fit_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+    to_svg("krigingFitSvg", width, height, &kriging_chart(data)?)
 }
 
 /// Draws the before/after chart from `{ initial, best, label }` (per-speed totals in dB of the
-/// initial and the best design): grouped bars, the worst speed of each outlined.
+/// initial and the best design): grouped bars, the worst speed of each outlined. `pixelRatio` as
+/// for `drawTimeResponse`. Returns one frame (CSS px): x categorical, speed k + 1 centred at
+/// x = k + 0.5 (`xCategories[k]` = `speed k+1`), y total level in dB.
 #[wasm_bindgen(js_name = drawDesignTotals)]
 pub fn draw_design_totals_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
-) -> Result<(), JsError> {
-    let data: DesignTotals = chart_data(data, "{ initial, best, label }")?;
-    draw_on("drawDesignTotals", canvas, |a| draw_design_totals(a, &data))
+    pixel_ratio: Option<f64>,
+) -> Result<JsValue, JsError> {
+    let chart = design_chart(data)?;
+    to_js(&on_canvas("drawDesignTotals", canvas, pixel_ratio, &chart)?)
+}
+
+/// The before/after chart as an SVG document (text) of `width` × `height` px; arguments and
+/// errors as `drawDesignTotals`.
+#[wasm_bindgen(js_name = designTotalsSvg)]
+pub fn design_totals_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+    to_svg("designTotalsSvg", width, height, &design_chart(data)?)
 }

@@ -1,0 +1,100 @@
+//! Drawing a chart for JavaScript: on a canvas at a pixel ratio (through [`Scaled`]), or as an SVG
+//! document. A chart's data and options are parsed once into a [`Chart`] value that draws on
+//! either backend, so each `draw…` export and its `…Svg` twin share their argument checks and
+//! their errors.
+//!
+//! Both need a document: on wasm32 plotters measures text through the DOM.
+
+use super::chart_error;
+use crate::chart::{check_size, ChartError, Scaled};
+use crate::error::{Error, ParamError};
+use plotters::coord::Shift;
+use plotters::prelude::{DrawingArea, DrawingBackend, IntoDrawingArea};
+use wasm_bindgen::prelude::*;
+
+/// Smallest and largest pixel ratio accepted (physical px per CSS px).
+const PIXEL_RATIO: (f64, f64) = (0.5, 8.0);
+
+/// A chart with its data and options, ready to draw on any plotters backend.
+pub(super) trait Chart {
+    /// What drawing returns: the plotting frames, or for the gearbox totals its bars and frames.
+    type Drawn;
+
+    /// Draws the chart on `area` (logical pixels).
+    fn draw<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+    ) -> Result<Self::Drawn, ChartError>;
+}
+
+/// The pixel ratio argument: 1 when absent, else a finite number from 0.5 to 8.
+fn pixel_ratio(ratio: Option<f64>) -> Result<f64, JsError> {
+    let r = ratio.unwrap_or(1.0);
+    if r.is_finite() && (PIXEL_RATIO.0..=PIXEL_RATIO.1).contains(&r) {
+        return Ok(r);
+    }
+    Err(super::js_error(&Error::Param(ParamError::OutOfRange {
+        field: "pixelRatio".into(),
+        value: r,
+        allowed: format!(
+            "a finite number from {} to {} (canvas px per CSS px)",
+            PIXEL_RATIO.0, PIXEL_RATIO.1
+        ),
+    })))
+}
+
+/// The error of every chart export called where there is no document (a worker, Node).
+pub(super) fn needs_document(name: &str) -> Result<(), JsError> {
+    if super::has_body() {
+        Ok(())
+    } else {
+        Err(JsError::new(&format!(
+            "{name} needs a document with a <body> to measure text: \
+             call it on the page's main thread, not in a worker or Node"
+        )))
+    }
+}
+
+/// Draws `chart` on `canvas`, whose pixel size is its CSS size × `pixel_ratio` (default 1): the
+/// chart is laid out on the canvas size divided by the ratio (CSS px) and drawn through
+/// [`Scaled`], so what it returns is in CSS px. `name` is the export's JS name, for messages.
+pub(super) fn on_canvas<C: Chart>(
+    name: &str,
+    canvas: web_sys::HtmlCanvasElement,
+    pixel_ratio: Option<f64>,
+    chart: &C,
+) -> Result<C::Drawn, JsError> {
+    let ratio = self::pixel_ratio(pixel_ratio)?;
+    needs_document(name)?;
+    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| {
+        JsError::new(&format!(
+            "{name}: the canvas has no 2d context (is it used for WebGL?)"
+        ))
+    })?;
+    let root = Scaled::new(backend, ratio).into_drawing_area();
+    let drawn = chart.draw(&root).map_err(|e| chart_error(&e))?;
+    root.present()
+        .map_err(|e| chart_error(&ChartError::Backend(e.to_string())))?;
+    Ok(drawn)
+}
+
+/// `chart` as an SVG document of `width` × `height` px (each from 1 to 20 000, and at least the
+/// chart's own minimum). `name` is the export's JS name, for messages.
+pub(super) fn to_svg<C: Chart>(
+    name: &str,
+    width: u32,
+    height: u32,
+    chart: &C,
+) -> Result<String, JsError> {
+    needs_document(name)?;
+    check_size((width, height), (1, 1)).map_err(|e| chart_error(&e))?;
+    let mut svg = String::new();
+    {
+        let root =
+            plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        chart.draw(&root).map_err(|e| chart_error(&e))?;
+        root.present()
+            .map_err(|e| chart_error(&ChartError::Backend(e.to_string())))?;
+    }
+    Ok(svg)
+}
