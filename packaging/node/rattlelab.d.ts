@@ -993,7 +993,7 @@ export function optimizeAlgorithm(json: string, algorithmIndex: number, onProgre
 /** Draws the time response x(t) between the flanks y(t) and y(t) + j, impacts marked. Throws
  * without a document. */
 export function drawTimeResponse(canvas: CanvasElement, series: TimeSeries, pixelRatio?: number): PlotFrame[];
-/** Draws the gearbox totals chart; returns the bars' boxes, canvas px (`stage` 0 = a speed's
+/** Draws the gearbox totals chart; returns the bars' boxes in CSS px of the layout (canvas px ÷ pixelRatio) (`stage` 0 = a speed's
  * total). Throws without a document. */
 export function drawGearboxTotals(canvas: CanvasElement, result: GearboxTotalsData, pixelRatio?: number): BarBox[];
 /** Draws the phase map in mm and mm/s: `"gap"` (z, ż) or `"idler"` (x, ẋ). Throws without a
@@ -1039,12 +1039,7 @@ export type BifurcationColouring = "branch" | "motion";
  * (1/period), largest |I| (N·s). */
 export type RegimeMetric = "impacts" | "period" | "lyapunov" | "intensity";
 
-// ============================================================================ PENDING API
-//
-// Declared ahead of the wasm exports being added in parallel work (chart frames and pixel ratio,
-// SVG charts, figure presets). `tests/node-package/exports.test.mjs` tolerates exactly these
-// names as not yet exported (its PENDING_EXPORTS list) and the draw… functions' extra
-// `pixelRatio` parameter (its PENDING_PIXEL_RATIO list); delete those lists once merged.
+// ============================================================================ chart geometry, SVG, figures
 
 /** Where one plot area of a drawn chart sits on the canvas and what its axes span, so the page
  * can map a pointer position to data values. */

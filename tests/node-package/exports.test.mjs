@@ -12,38 +12,6 @@ import { examples, pkgDir } from './common.mjs';
 const require = createRequire(import.meta.url);
 const ts = require(path.join(examples, 'node_modules', 'typescript'));
 
-// PENDING (delete once merged): functions declared in rattlelab.d.ts ahead of the parallel work
-// that adds them to the wasm API (SVG charts, figure presets). Only these may be declared but not
-// exported; an allow-listed name that is exported passes as well.
-const PENDING_EXPORTS = new Set([
-  'timeResponseSvg',
-  'phaseMapSvg',
-  'poincareMapSvg',
-  'spectrumSvg',
-  'bifurcationSvg',
-  'regimeMapSvg',
-  'gearboxTotalsSvg',
-  'optimizationConvergenceSvg',
-  'krigingFitSvg',
-  'designTotalsSvg',
-  'figurePresets',
-  'figurePreset',
-]);
-// PENDING (delete once merged): the draw… functions gain an optional last `pixelRatio` in the
-// same parallel work; until then their JS functions take one parameter fewer than declared.
-const PENDING_PIXEL_RATIO = new Set([
-  'drawTimeResponse',
-  'drawGearboxTotals',
-  'drawPhaseMap',
-  'drawPoincareMap',
-  'drawSpectrum',
-  'drawBifurcation',
-  'drawRegimeMap',
-  'drawOptimizationConvergence',
-  'drawKrigingFit',
-  'drawDesignTotals',
-]);
-
 const dtsPath = path.join(pkgDir, 'rattlelab.d.ts');
 const source = ts.createSourceFile(dtsPath, readFileSync(dtsPath, 'utf8'), ts.ScriptTarget.Latest, true);
 
@@ -77,23 +45,16 @@ test('every exported function is declared in rattlelab.d.ts', () => {
   assert.deepEqual(undeclared, [], `exported but not declared: ${undeclared.join(', ')}`);
 });
 
-test('every declared function is exported (the PENDING_EXPORTS names excepted)', () => {
-  const missing = [...declared.keys()].filter((f) => !exported.has(f) && !PENDING_EXPORTS.has(f));
+test('every declared function is exported', () => {
+  const missing = [...declared.keys()].filter((f) => !exported.has(f));
   assert.deepEqual(missing, [], `declared but not exported: ${missing.join(', ')}`);
-  for (const f of PENDING_EXPORTS) assert.ok(declared.has(f), `allow-listed ${f} is not declared`);
 });
 
 test('declared parameters match each JS function’s arity', () => {
   for (const [name, fn] of exported) {
     const params = declared.get(name);
     if (!params) continue; // reported above
-    let expected = params.length;
-    if (PENDING_PIXEL_RATIO.has(name) && fn.length === params.length - 1) {
-      assert.equal(params.at(-1).name, 'pixelRatio');
-      assert.ok(params.at(-1).optional);
-      expected -= 1;
-    }
-    assert.equal(fn.length, expected, `${name} takes ${fn.length} parameters, declared ${params.map((p) => p.name).join(', ')}`);
+    assert.equal(fn.length, params.length, `${name} takes ${fn.length} parameters, declared ${params.map((p) => p.name).join(', ')}`);
   }
 });
 
