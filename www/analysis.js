@@ -89,19 +89,6 @@
   }
   const csvCell = (v) => (v === null || v === undefined ? '' : String(v));
 
-  /** Shows `label` as the selected entry of a preset select (a state from a link or a file). */
-  function selectOpened(select, label) {
-    let o = select.querySelector('option[data-opened]');
-    if (!o) {
-      o = document.createElement('option');
-      o.dataset.opened = 'true';
-      o.value = 'opened';
-      select.appendChild(o);
-    }
-    o.textContent = label;
-    select.value = 'opened';
-  }
-
   /**
    * A pool of simulation workers for one tab. `run(jobs, onMessage)` hands the jobs (messages
    * without id) to free workers, one at a time per worker, and calls onMessage(msg, next) for each
@@ -479,7 +466,7 @@
         }
         if (st.running) cancel();
         loadDocument(s.sweep);
-        selectOpened($('bif-preset'), label || 'Shared sweep');
+        api.selectOpened($('bif-preset'), label || 'Shared sweep');
         if (view.quantity) $('bif-quantity').value = view.quantity;
         if (view.colouring) $('bif-colouring').value = view.colouring;
       },
@@ -773,7 +760,7 @@
           pool.cancel();
         }
         loadDocument(s.map);
-        selectOpened($('map-base'), label || 'Shared map');
+        api.selectOpened($('map-base'), label || 'Shared map');
         if (metric) $('map-metric').value = metric;
       },
       run: () => form.requestSubmit(),

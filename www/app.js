@@ -313,7 +313,17 @@
    */
   function openScenario(text, label) {
     if (state.running) cancel();
-    const select = $('preset');
+    selectOpened($('preset'), label);
+    loadScenarioText(text);
+    showTab('single');
+  }
+
+  /**
+   * Shows `label` as the selected entry of a preset select: a document opened from elsewhere (a
+   * gearbox idler, a link, a file) rather than one of the presets. The entry goes when a preset is
+   * chosen again.
+   */
+  function selectOpened(select, label) {
     let option = select.querySelector('option[data-opened]');
     if (!option) {
       option = document.createElement('option');
@@ -323,8 +333,6 @@
     }
     option.textContent = label;
     select.value = 'opened';
-    loadScenarioText(text);
-    showTab('single');
   }
 
   function clearResults() {
@@ -846,6 +854,7 @@
       download,
       downloadBlob,
       openScenario,
+      selectOpened,
       showTab,
       onTab: (fn) => tabCallbacks.push(fn),
       registerPanel: (name, spec) => panels.set(name, spec),

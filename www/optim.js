@@ -661,16 +661,7 @@
         if (!st.optimization || typeof st.optimization !== 'object') throw new Error('optimisation state: "optimization" must be an optimisation document');
         if (state.running) cancel();
         loadDocument(JSON.stringify(st.optimization));
-        const select = $('opt-preset');
-        let o = select.querySelector('option[data-opened]');
-        if (!o) {
-          o = document.createElement('option');
-          o.dataset.opened = 'true';
-          o.value = 'opened';
-          select.appendChild(o);
-        }
-        o.textContent = label || 'Shared optimisation';
-        select.value = 'opened';
+        api.selectOpened($('opt-preset'), label || 'Shared optimisation');
       },
       run: () => form.requestSubmit(),
     });

@@ -125,6 +125,36 @@ async function pixelOf(page, id, k, x, y) {
   return [box.x + px * (box.width / w), box.y + py * (box.height / h)];
 }
 
+if (targets.length === 2) {
+  test('a link made on the served page opens in the offline file to the same numbers and picture', async () => {
+    const [served, file] = targets;
+    const a = await open(served);
+    let code;
+    let csv;
+    let digest;
+    try {
+      await shortSweep(a.page);
+      code = codeOf(await a.page.evaluate(() => location.href));
+      csv = (await downloadOf(a.page, '#bif-csv')).bytes.toString('utf8');
+      digest = await canvasDigest(a.page, 'bif-chart');
+      a.check();
+    } finally {
+      await a.context.close();
+    }
+    const b = await open(file, `${file.url}#state=${code}`);
+    try {
+      await waitDone(b.page, 'bif-status');
+      assert.equal((await downloadOf(b.page, '#bif-csv')).bytes.toString('utf8'), csv, 'same numbers offline');
+      assert.deepEqual(await canvasDigest(b.page, 'bif-chart'), digest, 'same picture offline');
+      b.check();
+    } finally {
+      await b.context.close();
+    }
+  });
+}
+
+const codeOf = (url) => /#state=([A-Za-z0-9_-]+)/.exec(url)[1];
+
 for (const target of targets) {
   describe(`product (${target.name})`, () => {
     test('a bifurcation link reopens in a fresh context to the same numbers and the same picture', async () => {
@@ -269,6 +299,14 @@ for (const target of targets) {
         assert.equal(json.units.intensity, 'N·s');
         assert.equal(json.impactsDrawn.t.length, rows.length);
         await page.screenshot({ path: path.join(shots, `${target.name}-product-single-hidpi.png`) });
+        // A narrower window redraws the chart at its new width, still at the pixel ratio.
+        await page.setViewportSize({ width: 1000, height: 900 });
+        await page.waitForFunction((w) => document.getElementById('chart').width !== w, size.width, { timeout: 5_000 });
+        const resized = await page.evaluate(() => {
+          const c = document.getElementById('chart');
+          return { width: c.width, css: c.getBoundingClientRect().width };
+        });
+        assert.ok(resized.width < size.width && Math.abs(resized.width - 2 * resized.css) <= 2, `resized to ${resized.width} px for ${resized.css} CSS px`);
         check();
       } finally {
         await context.close();
@@ -334,7 +372,9 @@ for (const target of targets) {
         assert.ok(Math.abs(from - lo) <= 2 * px && Math.abs(to - hi) <= 2 * px, `zoomed to ${from}–${to} mm, asked ${lo}–${hi}`);
         assert.equal(await page.locator('#bif-steps').inputValue(), '20', 'the same number of values over the narrower range');
         const fr2 = (await frames(page, 'bif-chart'))[0];
-        assert.ok(fr2.x[0] >= lo - 2 * px && fr2.x[1] <= hi + 2 * px + 0.1 * (hi - lo), 'the diagram now spans the zoomed range');
+        // The diagram pads its range by a few per cent on each side.
+        const pad = 0.05 * (hi - lo);
+        assert.ok(fr2.x[0] >= lo - pad && fr2.x[0] <= lo && fr2.x[1] <= hi + pad && fr2.x[1] >= hi, `the diagram now spans the zoomed range (${fr2.x})`);
         check();
       } finally {
         await context.close();
@@ -377,9 +417,13 @@ for (const target of targets) {
           assert.equal(await page.locator(`#${tabOf[kinds[id]]}`).getAttribute('aria-selected'), 'true', `${id} opens its tab`);
           assert.match(await text(page, '#figure-note'), /Assumptions: ./, `${id} states its assumptions`);
           // Cancel whatever started, so the next figure starts clean.
-          for (const c of ['#cancel', '#gb-cancel', '#bif-cancel', '#map-cancel', '#opt-cancel']) {
-            if (await page.locator(c).isEnabled()) await page.click(c);
-          }
+          // (in one step: a run may finish between a check and a click)
+          await page.evaluate(() => {
+            for (const id of ['cancel', 'gb-cancel', 'bif-cancel', 'map-cancel', 'opt-cancel']) {
+              const b = document.getElementById(id);
+              if (!b.disabled) b.click();
+            }
+          });
         }
         await page.selectOption('#figure-preset', 'fig14');
         await waitDone(page, 'status');
@@ -409,7 +453,7 @@ for (const target of targets) {
         await first.page.fill('#map-record', '20');
         await first.page.click('#map-run');
         await waitDone(first.page, 'map-status');
-        code = /#state=([A-Za-z0-9_-]+)/.exec(await first.page.evaluate(() => location.href))[1];
+        code = codeOf(await first.page.evaluate(() => location.href));
         first.check();
       } finally {
         await first.context.close();
