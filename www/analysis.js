@@ -77,16 +77,6 @@
     return m ? m[1] : '';
   };
 
-  function download(name, type, text) {
-    const url = URL.createObjectURL(new Blob([text], { type }));
-    const a = document.createElement('a');
-    a.href = url;
-    a.download = name;
-    document.body.appendChild(a);
-    a.click();
-    a.remove();
-    setTimeout(() => URL.revokeObjectURL(url), 1000);
-  }
   const csvCell = (v) => (v === null || v === undefined ? '' : String(v));
 
   /**
@@ -408,7 +398,7 @@
           });
         }
       }
-      download(`bifurcation-${v.parameter.replace(/[^\w]+/g, '_')}.csv`, 'text/csv', `${lines.join('\n')}\n`);
+      api.download(`bifurcation-${v.parameter.replace(/[^\w]+/g, '_')}.csv`, 'text/csv', `${lines.join('\n')}\n`);
     }
 
     function exportJson() {
@@ -424,7 +414,7 @@
         units: { value: v.unit, intensity: 'N·s', x: 'm', lyapunov_per_period: '1/period', lyapunov_per_second: '1/s' },
         branches: ['forward', 'backward'].filter((d) => st.points[d].size).map((d) => ({ direction: d, points: sorted(d) })),
       };
-      download(`bifurcation-${v.parameter.replace(/[^\w]+/g, '_')}.json`, 'application/json', JSON.stringify(out, null, 1));
+      api.download(`bifurcation-${v.parameter.replace(/[^\w]+/g, '_')}.json`, 'application/json', JSON.stringify(out, null, 1));
     }
 
     /** Fills the form from a sweep document (SI; its scenario inline or a preset name). */
@@ -717,7 +707,7 @@
           m.lyapunov_per_period === null ? '-inf' : m.lyapunov_per_period, m.lyapunov_per_second === null ? '-inf' : m.lyapunov_per_second,
           m.max_abs_intensity, c.threshold_ratio].map(csvCell).join(','));
       }
-      download('regime-map.csv', 'text/csv', `${lines.join('\n')}\n`);
+      api.download('regime-map.csv', 'text/csv', `${lines.join('\n')}\n`);
     }
 
     function mapData() {
@@ -796,7 +786,7 @@
         units: { x: v.x.unit, y: v.y.unit, max_abs_intensity: 'N·s', lyapunov_per_period: '1/period', lyapunov_per_second: '1/s', threshold_ratio: '–' },
         cells: st.cells.filter(Boolean),
       };
-      download('regime-map.json', 'application/json', JSON.stringify(out, null, 1));
+      api.download('regime-map.json', 'application/json', JSON.stringify(out, null, 1));
     }
 
     const select = $('map-base');

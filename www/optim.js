@@ -563,17 +563,6 @@
       : `initial Y_r ${r.initial.worst_db.toFixed(2)} dB`;
   }
 
-  function download(name, type, text) {
-    const url = URL.createObjectURL(new Blob([text], { type }));
-    const a = document.createElement('a');
-    a.href = url;
-    a.download = name;
-    document.body.appendChild(a);
-    a.click();
-    a.remove();
-    setTimeout(() => URL.revokeObjectURL(url), 1000);
-  }
-
   function exportCsv() {
     const lines = ['algorithm,iteration,true evaluations (-),best worst-case noise Y_r (dB),best constraint violation (-),initial Y_r (dB)'];
     const r = state.result;
@@ -582,7 +571,7 @@
         lines.push([run.algorithm, p.iteration, p.evaluations, p.best_f === null ? '' : p.best_f, p.best_violation, r.initial.worst_db].join(','));
       }
     }
-    download('optimisation-histories.csv', 'text/csv', `${lines.join('\n')}\n`);
+    state.api.download('optimisation-histories.csv', 'text/csv', `${lines.join('\n')}\n`);
   }
 
   function exportJson() {
@@ -597,7 +586,7 @@
       elapsed_ms: r.elapsedMs,
       wall_ms: r.wallMs,
     };
-    download('optimisation-result.json', 'application/json', JSON.stringify(out, null, 1));
+    state.api.download('optimisation-result.json', 'application/json', JSON.stringify(out, null, 1));
   }
 
   /** The base gearbox document with the best design's values written in (SI). */

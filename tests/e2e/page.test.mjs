@@ -15,79 +15,16 @@
 // spectrum (12.5 Hz first) with the motion summary; a short sweep-backlash sweep runs on the worker
 // pool (cold, then continuation both ways), draws, and exports CSV with units and JSON; Cancel
 // stops a 400-value sweep; a 6 × 5 regime map runs and draws in every metric and exports CSV.
-import { test, before, after, describe } from 'node:test';
+import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { openPage, shots, targets } from './common.mjs';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const shots = process.env.E2E_SCREENSHOTS || path.join(here, 'screenshots');
-mkdirSync(shots, { recursive: true });
-
-const targets = [];
-if (process.env.E2E_SERVED_URL) {
-  const origin = new URL(process.env.E2E_SERVED_URL).origin;
-  targets.push({
-    name: 'served',
-    url: process.env.E2E_SERVED_URL,
-    allowed: (u) => u.startsWith(`${origin}/`),
+/** Opens the page and waits for the single-pair panel to be ready. */
+const open = (target) =>
+  openPage(target, target.url, {
+    ready: (page) => page.waitForFunction(() => document.getElementById('status').textContent === 'Ready.', null, { timeout: 20_000 }),
   });
-}
-if (process.env.E2E_FILE_URL) {
-  targets.push({
-    name: 'file',
-    url: process.env.E2E_FILE_URL,
-    allowed: (u) => u.startsWith('file://') || u.startsWith('blob:') || u.startsWith('data:'),
-  });
-}
-if (targets.length === 0) throw new Error('set E2E_SERVED_URL and/or E2E_FILE_URL (see run.sh)');
-
-let browser;
-before(async () => {
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    headless: true,
-    args: [
-      '--no-sandbox',
-      '--disable-gpu',
-      '--disable-quic',
-      '--no-first-run',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-    ],
-  });
-});
-after(async () => {
-  await browser?.close();
-});
-
-/** Opens the page and records console errors and every request. */
-async function open(target) {
-  const context = await browser.newContext({ viewport: { width: 1300, height: 900 } });
-  const page = await context.newPage();
-  const problems = [];
-  const requests = [];
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console: ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-  context.on('request', (req) => requests.push(req.url()));
-  // Workers' script URLs (blob: in the offline file), checked like requests.
-  page.on('worker', (w) => requests.push(w.url()));
-  await page.goto(target.url);
-  await page.waitForFunction(() => document.getElementById('status').textContent === 'Ready.', null, {
-    timeout: 20_000,
-  });
-  const check = () => {
-    assert.deepEqual(problems, [], 'no console errors');
-    const foreign = requests.filter((u) => !target.allowed(u));
-    assert.deepEqual(foreign, [], 'no requests outside the page itself');
-  };
-  return { context, page, check, requests };
-}
 
 /** Non-background pixels and distinct colours of a chart canvas. */
 function canvasStats(page, id = 'chart') {

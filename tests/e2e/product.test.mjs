@@ -11,62 +11,19 @@
 // documentation example (served only: Chromium imports no ES modules from file://) mounts three
 // live charts. Every test fails on a console error or a request outside the page's own files.
 // Screenshots go to E2E_SCREENSHOTS for a reviewer.
-import { test, before, after, describe } from 'node:test';
+import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { openPage, shots, targets } from './common.mjs';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const shots = process.env.E2E_SCREENSHOTS || path.join(here, 'screenshots');
-mkdirSync(shots, { recursive: true });
-
-const targets = [];
-if (process.env.E2E_SERVED_URL) {
-  const origin = new URL(process.env.E2E_SERVED_URL).origin;
-  targets.push({ name: 'served', url: process.env.E2E_SERVED_URL, allowed: (u) => u.startsWith(`${origin}/`) || u.startsWith('blob:') });
-}
-if (process.env.E2E_FILE_URL) {
-  targets.push({ name: 'file', url: process.env.E2E_FILE_URL, allowed: (u) => u.startsWith('file://') || u.startsWith('blob:') || u.startsWith('data:') });
-}
-if (targets.length === 0) throw new Error('set E2E_SERVED_URL and/or E2E_FILE_URL (see run.sh)');
-
-let browser;
-before(async () => {
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+/** The page at `url` (default the target's), once its sharing tools have applied the address. */
+const open = (target, url = target.url, { scale = 1, waitReady = true } = {}) =>
+  openPage(target, url, {
+    scale,
+    ready: waitReady ? (page) => page.waitForFunction(() => document.body.dataset.shellReady === 'true', null, { timeout: 20_000 }) : null,
   });
-});
-after(async () => {
-  await browser?.close();
-});
-
-/** A new context and page at `url`, recording console errors and every request. */
-async function open(target, url = target.url, { scale = 1, waitReady = true } = {}) {
-  const context = await browser.newContext({ viewport: { width: 1300, height: 900 }, deviceScaleFactor: scale, acceptDownloads: true });
-  const page = await context.newPage();
-  const problems = [];
-  const requests = [];
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') problems.push(`console: ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-  context.on('request', (req) => requests.push(req.url()));
-  page.on('worker', (w) => requests.push(w.url()));
-  await page.goto(url);
-  if (waitReady) {
-    await page.waitForFunction(() => document.body.dataset.shellReady === 'true', null, { timeout: 20_000 });
-  }
-  const check = () => {
-    assert.deepEqual(problems, [], 'no console errors');
-    assert.deepEqual(requests.filter((u) => !target.allowed(u)), [], 'no requests outside the page itself');
-  };
-  return { context, page, check, problems };
-}
 
 const text = (page, sel) => page.locator(sel).textContent();
 const waitDone = (page, id, timeout = 60_000) =>
