@@ -77,6 +77,15 @@
     return m ? m[1] : '';
   };
 
+  /** A copy of a sweep or map document with its scenario inline (a preset name is looked up). */
+  function withScenario(input, what) {
+    if (!input || typeof input !== 'object') throw new Error(`${what}: the document must be an object`);
+    const doc = { ...input };
+    if (typeof doc.scenario === 'string') doc.scenario = JSON.parse(wasm_bindgen.preset(doc.scenario));
+    if (!doc.scenario || !doc.scenario.excitation) throw new Error(`${what}: "scenario" must be a scenario document or a preset name`);
+    return doc;
+  }
+
   const csvCell = (v) => (v === null || v === undefined ? '' : String(v));
 
   /**
@@ -158,6 +167,7 @@
     const canvas = $('bif-chart');
     const pool = makePool(api);
     const st = {
+      token: 0, // the current run's number
       doc: null, // the preset document (its scenario is the base)
       params: [],
       json: null,
@@ -215,7 +225,7 @@
         steps: num('bif-steps', 'Values'),
         start: $('bif-start').value,
         direction: $('bif-direction').value,
-        run: { transient_periods: num('bif-transient', 'Transient periods'), record_periods: num('bif-record', 'Recorded periods') },
+        run: { ...(st.doc.run || {}), transient_periods: num('bif-transient', 'Transient periods'), record_periods: num('bif-record', 'Recorded periods') },
       };
       if (st.doc.notes) doc.notes = st.doc.notes;
       let json = null;
@@ -282,6 +292,7 @@
     async function run() {
       const json = validate();
       if (!json || st.running) return;
+      const token = ++st.token; // a run superseded by a new state ends silently
       const doc = JSON.parse(json);
       st.view = wasm_bindgen.validateSweep(json);
       st.points = { forward: new Map(), backward: new Map() };
@@ -323,6 +334,7 @@
       };
       try {
         await pool.run(jobs, workers, (msg) => {
+          if (token !== st.token) return;
           if (msg.type === 'points') {
             for (const p of msg.points) st.points[st.coldDir].set(p.index, p);
             progress();
@@ -331,6 +343,7 @@
             progress();
           }
         });
+        if (token !== st.token) return;
         const s = ((performance.now() - st.started) / 1000).toFixed(1);
         $('bif-progress').value = 1;
         finish();
@@ -338,6 +351,7 @@
         setStatus(`Done in ${s} s: ${total} values on ${workers} worker${workers > 1 ? 's' : ''}.`);
         summary();
       } catch (e) {
+        if (token !== st.token) return;
         finish();
         draw();
         if (st.cancelled) {
@@ -419,9 +433,7 @@
 
     /** Fills the form from a sweep document (SI; its scenario inline or a preset name). */
     function loadDocument(input) {
-      const doc = { ...input };
-      if (typeof doc.scenario === 'string') doc.scenario = JSON.parse(wasm_bindgen.preset(doc.scenario));
-      if (!doc.scenario || !doc.scenario.excitation) throw new Error('sweep: "scenario" must be a scenario document or a preset name');
+      const doc = withScenario(input, 'sweep');
       wasm_bindgen.validateSweep(JSON.stringify(doc));
       st.doc = doc;
       $('bif-notes').textContent = doc.notes || '';
@@ -454,8 +466,15 @@
         for (const [key, allowed] of Object.entries(VIEW)) {
           if (view[key] !== undefined && !allowed.includes(view[key])) throw new Error(`bifurcation state: view.${key} must be one of ${allowed.join(', ')} (got ${JSON.stringify(view[key])})`);
         }
-        if (st.running) cancel();
-        loadDocument(s.sweep);
+        const doc = withScenario(s.sweep, 'sweep');
+        wasm_bindgen.validateSweep(JSON.stringify(doc)); // before anything changes: a bad document changes nothing
+        if (st.running) {
+          st.token++;
+          st.cancelled = true;
+          pool.cancel();
+          finish();
+        }
+        loadDocument(doc);
         api.selectOpened($('bif-preset'), label || 'Shared sweep');
         if (view.quantity) $('bif-quantity').value = view.quantity;
         if (view.colouring) $('bif-colouring').value = view.colouring;
@@ -480,11 +499,20 @@
         }
         return pts;
       },
+      /** Recomputes [lo, hi] (display units, clamped to the last run's range); returns what it did, in words. */
       zoom(lo, hi) {
-        if (st.running || !(hi > lo)) return;
-        $('bif-from').value = fmt(lo);
-        $('bif-to').value = fmt(hi);
-        if (validate()) form.requestSubmit();
+        const v = st.view;
+        if (st.running) return 'A sweep is running: zoom once it is done (or cancel it).';
+        if (!v) return 'Run a sweep first.';
+        const [a, b] = [v.from, v.to].map((x) => x * v.display.scale).sort((x, y) => x - y);
+        const from = Math.max(lo, a);
+        const to = Math.min(hi, b);
+        if (!(to > from)) return 'That range is outside the swept values.';
+        $('bif-from').value = fmt(from);
+        $('bif-to').value = fmt(to);
+        if (!validate()) return 'That range cannot be swept: see the message under the form.';
+        form.requestSubmit();
+        return `Zoom: ${v.display.label} from ${fmt(from)} to ${fmt(to)} ${v.display.unit}, recomputing with ${$('bif-steps').value} values.`;
       },
     });
 
@@ -533,7 +561,7 @@
     const form = $('map-form');
     const canvas = $('map-chart');
     const pool = makePool(api);
-    const st = { base: null, params: [], json: null, view: null, cells: [], running: false, cancelled: false, drawTimer: 0 };
+    const st = { token: 0, base: null, baseRun: null, params: [], json: null, view: null, cells: [], running: false, cancelled: false, drawTimer: 0 };
     const axisParam = (a) => st.params.find((p) => p.name === $(`map-${a}-parameter`).value);
 
     function setStatus(text, isError) {
@@ -553,6 +581,7 @@
 
     function loadBase(value, keepAxes) {
       st.base = baseList.find((b) => b.value === value).doc();
+      st.baseRun = null;
       st.params = parameterList(st.base.excitation.harmonics.length);
       const xv = keepAxes ? $('map-x-parameter').value : 'drag_force';
       const yv = keepAxes ? $('map-y-parameter').value : 'harmonics[0].amplitude';
@@ -598,7 +627,7 @@
         scenario: st.base,
         x: axis('x'),
         y: axis('y'),
-        run: { transient_periods: num('map-transient', 'Transient periods'), record_periods: num('map-record', 'Recorded periods') },
+        run: { ...(st.baseRun || {}), transient_periods: num('map-transient', 'Transient periods'), record_periods: num('map-record', 'Recorded periods') },
       };
       let json = null;
       if (problems.length === 0) {
@@ -647,6 +676,7 @@
     async function run() {
       const json = validate();
       if (!json || st.running) return;
+      const token = ++st.token; // a run superseded by a new state ends silently
       st.view = wasm_bindgen.validateMap(json);
       st.runJson = json;
       const n = st.view.cells;
@@ -667,18 +697,20 @@
       setStatus(`Running… 0 of ${n} cells on ${workers} workers`);
       try {
         await pool.run(jobs, workers, (msg) => {
-          if (msg.type !== 'cells') return;
+          if (token !== st.token || msg.type !== 'cells') return;
           for (const c of msg.cells) st.cells[c.index] = c;
           done += msg.cells.length;
           $('map-progress').value = done / n;
           setStatus(`Running… ${done} of ${n} cells on ${workers} workers`);
           scheduleDraw();
         });
+        if (token !== st.token) return;
         finish(done);
         $('map-progress').value = 1;
         draw();
         setStatus(`Done in ${((performance.now() - t0) / 1000).toFixed(1)} s: ${n} cells on ${workers} workers.`);
       } catch (e) {
+        if (token !== st.token) return;
         finish(done);
         draw();
         setStatus(st.cancelled ? `Cancelled after ${done} of ${n} cells.` : errorText(e), !st.cancelled);
@@ -716,12 +748,11 @@
 
     /** Fills the form from a map document (SI; its scenario inline or a preset name). */
     function loadDocument(input) {
-      const doc = { ...input };
-      if (typeof doc.scenario === 'string') doc.scenario = JSON.parse(wasm_bindgen.preset(doc.scenario));
-      if (!doc.scenario || !doc.scenario.excitation) throw new Error('map: "scenario" must be a scenario document or a preset name');
+      const doc = withScenario(input, 'map');
       if (!doc.x || !doc.y) throw new Error('map: "x" and "y" axes are required');
       wasm_bindgen.validateMap(JSON.stringify(doc));
       st.base = doc.scenario;
+      st.baseRun = doc.run || null;
       st.params = parameterList(st.base.excitation.harmonics.length);
       for (const a of ['x', 'y']) {
         fillParameterSelect($(`map-${a}-parameter`), st.params, canonical(doc[a].parameter));
@@ -745,11 +776,15 @@
         if (!s.map || typeof s.map !== 'object') throw new Error('regime-map state: "map" must be a map document');
         const metric = s.view && s.view.metric;
         if (metric !== undefined && !METRICS.includes(metric)) throw new Error(`regime-map state: view.metric must be one of ${METRICS.join(', ')} (got ${JSON.stringify(metric)})`);
+        const doc = withScenario(s.map, 'map');
+        wasm_bindgen.validateMap(JSON.stringify(doc)); // before anything changes: a bad document changes nothing
         if (st.running) {
+          st.token++;
           st.cancelled = true;
           pool.cancel();
+          finish(0);
         }
-        loadDocument(s.map);
+        loadDocument(doc);
         api.selectOpened($('map-base'), label || 'Shared map');
         if (metric) $('map-metric').value = metric;
       },

@@ -347,6 +347,7 @@
     for (const id of ['sum-ipp', 'sum-max', 'sum-period', 'sum-sticks']) $(id).textContent = '–';
     $('summary-note').textContent = '';
     progressBar.value = 0;
+    for (const id of ['chart', 'phase-chart', 'poincare-chart', 'spectrum-chart']) unpaint($(id));
   }
 
   // ---------------------------------------------------------------- tabs
@@ -511,6 +512,18 @@
     drawnCallbacks.get(c).push(cb);
     if (drawnFrames.has(c)) cb();
   }
+  /** Forgets a canvas's chart (its result is gone): exports and read-outs are off until it is drawn again. */
+  const clearedCallbacks = new WeakMap();
+  function unpaint(c) {
+    drawnFrames.delete(c);
+    delete c.dataset.drawn;
+    delete c.dataset.frames;
+    for (const cb of clearedCallbacks.get(c) || []) cb();
+  }
+  function onCleared(c, cb) {
+    if (!clearedCallbacks.has(c)) clearedCallbacks.set(c, []);
+    clearedCallbacks.get(c).push(cb);
+  }
   const frames = (c) => (drawnFrames.has(c) ? drawnFrames.get(c) : null);
 
   function downloadBlob(name, blob) {
@@ -636,7 +649,9 @@
         if (n !== undefined && !(Number.isInteger(n) && n >= 1 && n <= MAX_CHART_PERIODS)) {
           throw new Error(`single-pair state: view.chartPeriods must be a whole number from 1 to ${MAX_CHART_PERIODS} (got ${JSON.stringify(n)})`);
         }
-        openScenario(JSON.stringify(st.scenario), label || 'Shared scenario');
+        const text = JSON.stringify(st.scenario);
+        wasm_bindgen.validateScenario(text); // before anything changes: a bad document changes nothing
+        openScenario(text, label || 'Shared scenario');
         if (n !== undefined) $('chart_periods').value = String(n);
         if (view.phaseCoords) $('phase-coords').value = view.phaseCoords;
         if (view.spectrumSignal) $('spectrum-signal').value = view.spectrumSignal;
@@ -665,6 +680,7 @@
       title: 'Poincaré map',
       file: 'poincare-map',
       svg: (w, h) => wasm_bindgen.poincareMapSvg(analysis().maps, w, h),
+      twoPlots: true,
       points: (k) => poincarePoints(analysis(), k),
     });
     api.registerChart('spectrum-chart', {
@@ -849,8 +865,10 @@
       fitCanvas,
       layoutSize,
       paint,
+      unpaint,
       frames,
       onDrawn,
+      onCleared,
       download,
       downloadBlob,
       openScenario,

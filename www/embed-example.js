@@ -18,7 +18,7 @@ const status = document.getElementById('embed-status');
 Promise.all([
   mount(document.getElementById('embed-time'), { figure: 'fig6b', chart: 'time-response', height: 560 }),
   mount(document.getElementById('embed-bifurcation'), { panel: 'bifurcation', scenario: sweep, view: { quantity: 'intensity', colouring: 'motion' } }),
-  mount(document.getElementById('embed-gearbox'), { figure: 'table2', chart: 'gearbox' }),
+  mount(document.getElementById('embed-gearbox'), { figure: 'table2' }), // "auto": the figure's panel's main chart
 ]).then((mounted) => {
   document.body.dataset.mounted = String(mounted.length);
 }).catch((e) => {

@@ -10,9 +10,11 @@
 // fragment, encoded as the page's own "Copy link" does (www/state-codec.js), so the embedded
 // chart computes exactly what the full page computes for that state. The frame grows to fit its
 // content. Options:
-//   panel     single | gearbox | bifurcation | map | optimisation (default: the figure's, else single)
+//   panel     single | gearbox | bifurcation | map | optimisation (default: the figure's or the
+//             page state's panel, else single)
 //   chart     embed name: time-response, phase, poincare, spectrum (single), gearbox, bifurcation,
-//             map, convergence (default: the panel's main chart)
+//             map, convergence (default: the panel's main chart; for a figure, "auto": the page
+//             shows the main chart of the figure's panel)
 //   scenario  the panel's document (object or JSON text, SI units): a scenario (single), gearbox,
 //             sweep (bifurcation), map or optimisation document; or a whole page-state object
 //   view      the panel's view settings (e.g. { quantity: 'displacement' } for a bifurcation)
@@ -41,10 +43,20 @@ export async function mount(element, options = {}) {
   if (!(Number.isFinite(height) && height >= 200 && height <= 4000)) throw new Error(`mount: height must be from 200 to 4000 px (got ${height})`);
   let panel = options.panel;
   if (panel !== undefined && !codec.PANELS.includes(panel)) throw new Error(`mount: panel must be one of ${codec.PANELS.join(', ')} (got ${JSON.stringify(panel)})`);
-  const chart = options.chart ?? MAIN_CHART[panel || 'single'];
-  if (!CHART_PANEL[chart]) throw new Error(`mount: chart must be one of ${CHARTS.join(', ')} (got ${JSON.stringify(chart)})`);
+  let doc = null;
+  if (figure === undefined && scenario !== undefined) {
+    doc = typeof scenario === 'string' ? JSON.parse(scenario) : scenario;
+    if (doc && doc.rattlelab) {
+      codec.check(doc);
+      if (panel !== undefined && doc.panel !== panel) throw new Error(`mount: the state is for the ${doc.panel} panel, not ${panel}`);
+      panel = doc.panel;
+    }
+  }
+  if (options.chart !== undefined && !CHART_PANEL[options.chart]) throw new Error(`mount: chart must be one of ${CHARTS.join(', ')} (got ${JSON.stringify(options.chart)})`);
+  // A figure's panel is known to the page, not here: "auto" lets the page show its main chart.
+  const chart = options.chart ?? (panel ? MAIN_CHART[panel] : figure !== undefined ? 'auto' : MAIN_CHART.single);
   panel = panel || CHART_PANEL[chart];
-  if (CHART_PANEL[chart] !== panel) throw new Error(`mount: the ${chart} chart belongs to the ${CHART_PANEL[chart]} panel, not ${panel}`);
+  if (chart !== 'auto' && CHART_PANEL[chart] !== panel) throw new Error(`mount: the ${chart} chart belongs to the ${CHART_PANEL[chart]} panel, not ${panel}`);
 
   const page = new URL(options.page ?? 'index.html', import.meta.url);
   page.search = '';
@@ -54,16 +66,13 @@ export async function mount(element, options = {}) {
     if (scenario !== undefined) throw new Error('mount: give either figure or scenario, not both');
     page.searchParams.set('figure', String(figure));
   } else if (scenario !== undefined) {
-    let doc = typeof scenario === 'string' ? JSON.parse(scenario) : scenario;
     if (!(doc && doc.rattlelab)) doc = codec.make(panel, { [STATE_KEY[panel]]: doc, ...(view ? { view } : {}) });
-    codec.check(doc);
-    if (doc.panel !== panel) throw new Error(`mount: the state is for the ${doc.panel} panel, not ${panel}`);
     page.hash = `state=${await codec.encode(doc)}`;
   }
 
   const iframe = document.createElement('iframe');
   iframe.src = page.href;
-  iframe.title = title || `rattlelab ${chart.replace('-', ' ')}`;
+  iframe.title = title || (figure !== undefined ? `rattlelab: paper figure ${figure}` : `rattlelab ${chart.replace('-', ' ')}`);
   iframe.loading = 'lazy';
   iframe.style.cssText = `width: 100%; height: ${height}px; border: 1px solid #dde3ea; border-radius: 8px;`;
   const onMessage = (event) => {

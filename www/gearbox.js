@@ -520,6 +520,7 @@
     $('gb-results-note').textContent = '';
     $('gb-csv').disabled = true;
     $('gb-json').disabled = true;
+    state.api.unpaint(canvas);
     progressBar.value = 0;
   }
 
@@ -660,9 +661,9 @@
       },
       setState(st, label) {
         if (!st.gearbox || typeof st.gearbox !== 'object') throw new Error('gearbox state: "gearbox" must be a gearbox document');
-        if (state.running) cancel();
         const text = JSON.stringify(st.gearbox);
-        wasm_bindgen.validateGearbox(text);
+        wasm_bindgen.validateGearbox(text); // before anything changes: a bad document changes nothing
+        if (state.running) cancel();
         loadDocument(text, st.gearbox.notes ? `${label}: ${st.gearbox.notes}` : label);
       },
       run() {
@@ -676,14 +677,20 @@
       svg: (w, h) => wasm_bindgen.gearboxTotalsSvg(state.result, w, h),
       hit(x, y) {
         const b = state.regions.find((r) => x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1);
-        if (!b || !state.result) return null;
-        const s = state.result.speeds.find((v) => v.speed === b.speed);
-        if (!s) return null;
-        if (b.stage === 0) return `${speedName(b.speed)} speed: total l_psum = ${s.total_db.toFixed(2)} dB`;
-        const i = s.idlers.find((v) => v.stage === b.stage);
-        return i ? `${speedName(b.speed)} speed, idler ${i.name}: l_p = ${i.level_db.toFixed(2)} dB, |I|max = ${i.max_abs_intensity.toPrecision(3)} N·s, ${fmt(i.impacts_per_period)} impacts/period` : null;
+        return b ? barText(b) : null;
       },
+      // For the keyboard: every bar, speed by speed, at its box's centre (layout px).
+      items: () => state.regions.map((b) => ({ x: (b.x0 + b.x1) / 2, y: (b.y0 + b.y1) / 2, text: barText(b) })).filter((i) => i.text),
     });
+    /** A bar's values in words (stage 0: the speed's total). */
+    function barText(b) {
+      if (!state.result) return null;
+      const s = state.result.speeds.find((v) => v.speed === b.speed);
+      if (!s) return null;
+      if (b.stage === 0) return `${speedName(b.speed)} speed: total l_psum = ${s.total_db.toFixed(2)} dB`;
+      const i = s.idlers.find((v) => v.stage === b.stage);
+      return i ? `${speedName(b.speed)} speed, idler ${i.name}: l_p = ${i.level_db.toFixed(2)} dB, |I|max = ${i.max_abs_intensity.toPrecision(3)} N·s, ${fmt(i.impacts_per_period)} impacts/period` : null;
+    }
     $('gb-csv').addEventListener('click', () => { if (state.result) api.download('gearbox-levels.csv', 'text/csv', resultCsv()); });
     $('gb-json').addEventListener('click', () => {
       if (!state.result) return;

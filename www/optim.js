@@ -468,6 +468,7 @@
       $(placeholderId).hidden = ok;
       if (!ok) {
         c.getContext('2d').clearRect(0, 0, c.width, c.height);
+        state.api.unpaint(c);
         return;
       }
       state.api.fitCanvas(c, ratio, min, max);
@@ -648,8 +649,15 @@
       },
       setState(st, label) {
         if (!st.optimization || typeof st.optimization !== 'object') throw new Error('optimisation state: "optimization" must be an optimisation document');
+        const text = JSON.stringify(st.optimization);
+        wasm_bindgen.validateOptimization(text); // before anything changes: a bad document changes nothing
         if (state.running) cancel();
-        loadDocument(JSON.stringify(st.optimization));
+        loadDocument(text);
+        // The last result belongs to another document.
+        state.result = null;
+        for (const id of ['opt-progress', 'opt-results']) $(id).replaceChildren();
+        $('opt-results-note').textContent = '';
+        drawAll();
         api.selectOpened($('opt-preset'), label || 'Shared optimisation');
       },
       run: () => form.requestSubmit(),

@@ -74,10 +74,14 @@
     }
 
     /** Applies a state document: fills the panel's form, shows its tab, runs it when asked. */
-    function applyState(doc, { run = false, label = 'Shared state' } = {}) {
+    function applyState(doc, { run = false, label = 'Shared state', figure = false } = {}) {
       codec.check(doc);
       const spec = panels.get(doc.panel);
       spec.setState(doc.state, label);
+      if (!figure) {
+        $('figure-note').hidden = true;
+        $('figure-preset').value = '';
+      }
       api.showTab(spec.tab);
       if (run) spec.run();
     }
@@ -164,7 +168,7 @@
       const open = (id, run) => {
         const f = list.find((x) => x.id === id);
         if (!f) throw new Error(`no figure preset "${id}" (valid: ${list.map((x) => x.id).join(', ')})`);
-        applyState(codec.make(f.panel, f.state), { run: run && AUTO_RUN.has(f.panel), label: `${f.figure} (paper)` });
+        applyState(codec.make(f.panel, f.state), { run: run && AUTO_RUN.has(f.panel), label: `${f.figure} (paper)`, figure: true });
         const note = $('figure-note');
         note.hidden = false;
         note.replaceChildren();
@@ -173,7 +177,10 @@
         note.append(b, document.createTextNode(`Assumptions: ${f.assumptions}`));
         select.value = id;
       };
-      select.addEventListener('change', () => {
+      // A mouse pick opens at once; from the keyboard the arrows only move through the list (each
+      // would start a run) and Enter opens the figure shown.
+      let byKeyboard = false;
+      const openSelected = () => {
         if (!select.value) return;
         try {
           open(select.value, true);
@@ -181,8 +188,25 @@
         } catch (e) {
           setShareStatus(errorText(e), true);
         }
+      };
+      select.addEventListener('keydown', (event) => {
+        if (event.key === 'Enter') {
+          event.preventDefault();
+          byKeyboard = false;
+          openSelected();
+        } else if (event.key.startsWith('Arrow') || event.key === 'Home' || event.key === 'End' || event.key.length === 1) {
+          byKeyboard = true;
+        }
       });
-      return open;
+      select.addEventListener('pointerdown', () => { byKeyboard = false; });
+      select.addEventListener('change', () => {
+        if (byKeyboard) {
+          setShareStatus('Press Enter to open this figure.');
+          return;
+        }
+        openSelected();
+      });
+      return (id, run) => open(id, run) || list.find((x) => x.id === id);
     }
     const openFigure = figures();
 
@@ -228,30 +252,37 @@
 
     // ------------------------------------------------------------ embed mode
 
-    if (embed) {
-      const e = EMBEDS[embed];
-      if (!e) {
-        setShareStatus(`Unknown embed "${embed}": use one of ${Object.keys(EMBEDS).join(', ')}`, true);
-      } else {
-        document.body.classList.add('embed');
-        document.body.prepend($('share-status')); // the header is hidden: keep messages visible
-        const spec = panels.get(e.panel);
-        api.showTab(spec.tab);
-        const canvas = $(e.canvas);
-        const keep = canvas.closest('.panel');
-        const panelEl = $(spec.element);
-        panelEl.querySelectorAll('.panel').forEach((p) => {
-          if (p !== keep && !p.matches('form') && !p.contains(keep)) p.classList.add('embed-hidden');
-        });
-        keep.classList.add('embed-chart');
-        const full = $('embed-open-full');
-        full.href = location.href.replace(/\?[^#]*/, '');
-        if (typeof ResizeObserver === 'function' && window.parent !== window) {
-          new ResizeObserver(() => {
-            window.parent.postMessage({ type: 'rattlelab-embed-size', embed, height: document.documentElement.scrollHeight }, '*');
-          }).observe(document.body);
-        }
+    /** Shows only the chart `name` (an EMBEDS key) and its panel's controls, no page chrome. */
+    function enterEmbed(name) {
+      const e = EMBEDS[name];
+      document.body.classList.add('embed');
+      // The header is hidden: keep its messages and a figure's assumptions visible.
+      document.body.prepend($('share-status'), $('figure-note'));
+      const spec = panels.get(e.panel);
+      api.showTab(spec.tab);
+      const keep = $(e.canvas).closest('.panel');
+      $(spec.element).querySelectorAll('.panel').forEach((p) => {
+        if (p !== keep && !p.matches('form') && !p.contains(keep)) p.classList.add('embed-hidden');
+      });
+      keep.classList.add('embed-chart');
+      const full = new URL(location.href);
+      full.searchParams.delete('embed');
+      $('embed-open-full').href = full.href;
+      if (typeof ResizeObserver === 'function' && window.parent !== window) {
+        new ResizeObserver(() => {
+          window.parent.postMessage({ type: 'rattlelab-embed-size', embed: name, height: document.documentElement.scrollHeight }, '*');
+        }).observe(document.body);
       }
+    }
+    const MAIN_CHART = { single: 'time-response', gearbox: 'gearbox', bifurcation: 'bifurcation', map: 'map', optimisation: 'convergence' };
+    /** The embed name to show for a state of `panel`: the one asked for, or that panel's main chart. */
+    function embedFor(panel) {
+      if (embed === 'auto' || !EMBEDS[embed]) return MAIN_CHART[panel];
+      if (EMBEDS[embed].panel !== panel) {
+        setShareStatus(`The ${embed} chart does not show a ${panel} state: showing the ${MAIN_CHART[panel]} chart instead.`, true);
+        return MAIN_CHART[panel];
+      }
+      return embed;
     }
 
     // ------------------------------------------------------------ what the address asks for
@@ -259,15 +290,22 @@
     (async () => {
       const code = codec.fromHash(location.hash);
       const figure = query.get('figure');
+      if (embed && embed !== 'auto' && !EMBEDS[embed]) {
+        setShareStatus(`Unknown embed "${embed}": use one of auto, ${Object.keys(EMBEDS).join(', ')}`, true);
+      }
       try {
         if (code) {
           const doc = await codec.decode(code);
+          if (embed) enterEmbed(embedFor(doc.panel));
           applyState(doc, { run: AUTO_RUN.has(doc.panel) || Boolean(embed), label: 'From the link' });
-          setShareStatus(`Opened the ${doc.panel} state from the link${AUTO_RUN.has(doc.panel) ? '' : ': press Run to compute it'}.`);
+          setShareStatus(`Opened the ${doc.panel} state from the link${AUTO_RUN.has(doc.panel) || embed ? '' : ': press Run to compute it'}.`);
         } else if (figure) {
+          if (embed) enterEmbed(embedFor(wasm_bindgen.figurePreset(figure).panel));
           openFigure(figure, true);
-        } else if (embed && EMBEDS[embed]) {
-          panels.get(EMBEDS[embed].panel).run();
+        } else if (embed) {
+          const name = EMBEDS[embed] ? embed : 'time-response';
+          enterEmbed(name);
+          panels.get(EMBEDS[name].panel).run();
         }
       } catch (e) {
         setShareStatus(`Cannot open the link: ${errorText(e)}. The page shows its defaults.`, true);
@@ -327,6 +365,14 @@
       png.disabled = false;
       svg.disabled = false;
     });
+    api.onCleared(canvas, () => {
+      png.disabled = true;
+      svg.disabled = true;
+      marker.hidden = true;
+      cursor = null;
+      readout.textContent = hint;
+      delete canvas.dataset.readout;
+    });
     const spacer = heading.querySelector('.spacer');
     if (!spacer) {
       const s = document.createElement('span');
@@ -347,9 +393,9 @@
     box.append(marker);
     canvas.tabIndex = 0;
     canvas.setAttribute('aria-describedby', readout.id);
-    const hint = spec.zoom
-      ? 'Hover or use ←/→ for the nearest point; drag across the diagram to zoom into that range and recompute it.'
-      : 'Hover or use ←/→ for the nearest point.';
+    const hint = spec.items
+      ? 'Hover a bar, or focus the chart and use ←/→, for its values.'
+      : `Hover or use ←/→ for the nearest point${spec.twoPlots ? ' (↑/↓ switch plots)' : ''}${spec.zoom ? '; drag across the diagram to zoom into that range and recompute it' : ''}.`;
     readout.textContent = hint;
 
     const toLayout = (event) => {
@@ -375,6 +421,14 @@
       y: axis(fr.y[0], fr.y[1], fr.yLog, fr.top + fr.height, fr.top),
     });
     const frameAt = (x, y) => (api.frames(canvas) || []).findIndex((fr) => x >= fr.left && x <= fr.left + fr.width && y >= fr.top && y <= fr.top + fr.height);
+    const inFrame = (fr, p) => Number.isFinite(p.x) && Number.isFinite(p.y)
+      && p.x >= Math.min(...fr.x) && p.x <= Math.max(...fr.x) && p.y >= Math.min(...fr.y) && p.y <= Math.max(...fr.y);
+    /** The points of frame k that are drawn inside it, in x order. */
+    const framePoints = (k) => {
+      const fr = (api.frames(canvas) || [])[k];
+      if (!fr || !spec.points) return [];
+      return spec.points(k).filter((p) => inFrame(fr, p)).sort((a, b) => a.x - b.x || a.y - b.y);
+    };
     const describe = (fr, p) => `${p.text ? `${p.text}: ` : ''}${fr.xLabel} = ${fmtValue(p.x)}, ${fr.yLabel} = ${fmtValue(p.y)}`;
 
     function show(fr, k, p, exact) {
@@ -391,12 +445,11 @@
     function nearest(k, x, y) {
       const frames = api.frames(canvas) || [];
       const fr = frames[k];
-      const points = spec.points ? spec.points(k) : null;
-      if (!fr || !points || points.length === 0) return null;
+      const points = framePoints(k);
+      if (!fr || points.length === 0) return null;
       const a = frameAxes(fr);
       let best = null;
       for (const p of points) {
-        if (!Number.isFinite(p.x) || !Number.isFinite(p.y)) continue;
         const d = Math.hypot(a.x.toPx(p.x) - x, a.y.toPx(p.y) - y);
         if (!best || d < best.d) best = { p, d };
       }
@@ -427,7 +480,7 @@
     });
     canvas.addEventListener('mouseleave', () => { marker.hidden = true; });
     canvas.addEventListener('keydown', (event) => {
-      if (event.key !== 'ArrowRight' && event.key !== 'ArrowLeft' && event.key !== 'Escape') return;
+      if (!['ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown', 'Escape'].includes(event.key)) return;
       const frames = api.frames(canvas) || [];
       if (event.key === 'Escape') {
         marker.hidden = true;
@@ -435,12 +488,36 @@
         readout.textContent = hint;
         return;
       }
-      const k = cursor ? cursor.k : 0;
-      const points = frames[k] && spec.points ? spec.points(k).filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y)).sort((a, b) => a.x - b.x || a.y - b.y) : [];
-      if (points.length === 0) return;
       event.preventDefault();
-      const step = event.key === 'ArrowRight' ? 1 : -1;
-      const i = cursor ? (cursor.i + step + points.length) % points.length : step > 0 ? 0 : points.length - 1;
+      if (spec.items) {
+        // Bar charts: step through the bars (their centres in layout px).
+        const items = spec.items();
+        if (items.length === 0) return;
+        const step = event.key === 'ArrowRight' || event.key === 'ArrowDown' ? 1 : -1;
+        const i = cursor ? (cursor.i + step + items.length) % items.length : step > 0 ? 0 : items.length - 1;
+        cursor = { k: 0, i };
+        const [cx, cy] = toCss(items[i].x, items[i].y);
+        Object.assign(marker.style, { left: `${cx}px`, top: `${cy}px` });
+        marker.hidden = false;
+        readout.textContent = items[i].text;
+        canvas.dataset.readout = items[i].text;
+        return;
+      }
+      let k = cursor ? cursor.k : 0;
+      if (event.key === 'ArrowUp' || event.key === 'ArrowDown') {
+        // Charts with several plots (the Poincaré section and the impact map): switch plots.
+        if (frames.length < 2) return;
+        k = (k + (event.key === 'ArrowDown' ? 1 : -1) + frames.length) % frames.length;
+        cursor = null;
+      }
+      const points = framePoints(k);
+      if (points.length === 0) {
+        readout.textContent = `No points in plot ${k + 1} of ${frames.length}.`;
+        cursor = { k, i: -1 };
+        return;
+      }
+      const step = event.key === 'ArrowLeft' ? -1 : 1;
+      const i = cursor && cursor.i >= 0 ? (cursor.i + step + points.length) % points.length : step > 0 ? 0 : points.length - 1;
       cursor = { k, i };
       show(frames[k], k, points[i], true);
     });
@@ -483,8 +560,7 @@
         const a = frameAxes(fr).x;
         const lo = a.fromPx(Math.min(d.x0, d.x1));
         const hi = a.fromPx(Math.max(d.x0, d.x1));
-        readout.textContent = `Zoom: ${fr.xLabel} from ${fmtValue(lo)} to ${fmtValue(hi)}, recomputing.`;
-        spec.zoom(lo, hi);
+        readout.textContent = spec.zoom(lo, hi);
       };
       canvas.addEventListener('pointerup', end);
       canvas.addEventListener('pointercancel', end);

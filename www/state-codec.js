@@ -53,7 +53,11 @@
   async function encode(doc) {
     const bytes = new TextEncoder().encode(JSON.stringify(check(doc)));
     if (typeof CompressionStream === 'function') {
-      return `z${toBase64Url(await pipe(bytes, new CompressionStream('deflate-raw')))}`;
+      try {
+        return `z${toBase64Url(await pipe(bytes, new CompressionStream('deflate-raw')))}`;
+      } catch (e) {
+        // A browser without the deflate-raw format: the uncompressed form below.
+      }
     }
     return `j${toBase64Url(bytes)}`;
   }

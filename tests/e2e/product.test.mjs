@@ -255,6 +255,13 @@ for (const target of targets) {
         const json = JSON.parse((await downloadOf(page, '#single-json')).bytes.toString('utf8'));
         assert.equal(json.units.intensity, 'N·s');
         assert.equal(json.impactsDrawn.t.length, rows.length);
+        // Another preset clears the result: its chart can no longer be exported.
+        await page.fill('#backlash', '0.25');
+        assert.ok(await page.locator('[data-export="chart-png"]').isEnabled(), 'an edit keeps the last result exportable');
+        const presets = await page.locator('#preset option').evaluateAll((os) => os.map((o) => o.value));
+        await page.selectOption('#preset', presets.find((v) => v !== 'table1'));
+        assert.ok(await page.locator('[data-export="chart-png"]').isDisabled(), 'PNG off once the result is gone');
+        assert.ok(await page.locator('[data-export="chart-svg"]').isDisabled(), 'SVG off once the result is gone');
         await page.screenshot({ path: path.join(shots, `${target.name}-product-single-hidpi.png`) });
         // A narrower window redraws the chart at its new width, still at the pixel ratio.
         await page.setViewportSize({ width: 1000, height: 900 });
@@ -299,6 +306,14 @@ for (const target of targets) {
         const second = await text(page, '#chart-readout');
         assert.notEqual(first, second, 'the arrow keys move between points');
         assert.ok(first.includes(fr[0].xLabel), first);
+        // The Poincaré chart has two plots: ↓ moves to the impact map, → reads its first impact.
+        await page.focus('#poincare-chart');
+        await page.keyboard.press('ArrowDown');
+        await page.keyboard.press('ArrowRight');
+        assert.match(await text(page, '#poincare-chart-readout'), /^impact on flank [01]: /);
+        await page.keyboard.press('ArrowUp');
+        await page.keyboard.press('ArrowRight');
+        assert.match(await text(page, '#poincare-chart-readout'), /^state at t = \d+T: /);
         check();
       } finally {
         await context.close();
@@ -388,6 +403,11 @@ for (const target of targets) {
         await page.screenshot({ path: path.join(shots, `${target.name}-product-fig14.png`), fullPage: true });
         await page.selectOption('#figure-preset', 'table2');
         await waitDone(page, 'gb-status');
+        assert.ok(await page.locator('#figure-note').isVisible());
+        // The bars from the keyboard: → reads a bar's level (a speed's total or an idler's).
+        await page.focus('#gb-chart');
+        await page.keyboard.press('ArrowRight');
+        assert.match(await text(page, '#gb-chart-readout'), /^\w+ speed(: total l_psum = \d+\.\d\d dB|, idler \w+: l_p = \d+\.\d\d dB, .+)$/);
         await page.screenshot({ path: path.join(shots, `${target.name}-product-table2.png`), fullPage: true });
         await page.selectOption('#figure-preset', 'fig17');
         assert.match(await text(page, '#opt-status'), /^Ready/, 'optimisation waits for Run (it takes tens of seconds)');
@@ -441,8 +461,10 @@ for (const target of targets) {
           assert.equal(frames.length, 3, 'three iframes');
           const charts = { 'time-response': 'chart', bifurcation: 'bif-chart', gearbox: 'gb-chart' };
           for (const f of frames) {
-            const embed = new URL(f.url()).searchParams.get('embed');
-            const id = charts[embed];
+            const params = new URL(f.url()).searchParams;
+            const embed = params.get('embed');
+            // "auto": the main chart of the figure's panel (Table 2: the gearbox chart).
+            const id = embed === 'auto' ? { table2: 'gb-chart' }[params.get('figure')] : charts[embed];
             assert.ok(id, `an expected chart (${embed})`);
             await f.waitForFunction((id) => document.getElementById(id).dataset.drawn === 'true', id, { timeout: 60_000 });
             const drawn = await f.evaluate((id) => {
