@@ -255,13 +255,6 @@ for (const target of targets) {
         const json = JSON.parse((await downloadOf(page, '#single-json')).bytes.toString('utf8'));
         assert.equal(json.units.intensity, 'N·s');
         assert.equal(json.impactsDrawn.t.length, rows.length);
-        // Another preset clears the result: its chart can no longer be exported.
-        await page.fill('#backlash', '0.25');
-        assert.ok(await page.locator('[data-export="chart-png"]').isEnabled(), 'an edit keeps the last result exportable');
-        const presets = await page.locator('#preset option').evaluateAll((os) => os.map((o) => o.value));
-        await page.selectOption('#preset', presets.find((v) => v !== 'table1'));
-        assert.ok(await page.locator('[data-export="chart-png"]').isDisabled(), 'PNG off once the result is gone');
-        assert.ok(await page.locator('[data-export="chart-svg"]').isDisabled(), 'SVG off once the result is gone');
         await page.screenshot({ path: path.join(shots, `${target.name}-product-single-hidpi.png`) });
         // A narrower window redraws the chart at its new width, still at the pixel ratio.
         await page.setViewportSize({ width: 1000, height: 900 });
@@ -271,6 +264,18 @@ for (const target of targets) {
           return { width: c.width, css: c.getBoundingClientRect().width };
         });
         assert.ok(resized.width < size.width && Math.abs(resized.width - 2 * resized.css) <= 2, `resized to ${resized.width} px for ${resized.css} CSS px`);
+        // Choosing the preset again clears the result: its chart can no longer be exported.
+        await page.fill('#backlash', '0.25');
+        assert.ok(await page.locator('[data-export="chart-png"]').isEnabled(), 'an edit keeps the last result exportable');
+        // (choosing the preset again reloads it: the user's way back to the preset's values)
+        await page.evaluate(() => {
+          const select = document.getElementById('preset');
+          select.value = 'table1';
+          select.dispatchEvent(new Event('change'));
+        });
+        assert.equal(await page.locator('#backlash').inputValue(), '0.3', 'the preset is back');
+        assert.ok(await page.locator('[data-export="chart-png"]').isDisabled(), 'PNG off once the result is gone');
+        assert.ok(await page.locator('[data-export="chart-svg"]').isDisabled(), 'SVG off once the result is gone');
         check();
       } finally {
         await context.close();
