@@ -121,6 +121,18 @@
 
   const fmt = (v) => String(+Number(v).toPrecision(12));
 
+  /**
+   * Shows an SI value in a field in display units (rounded to 12 digits, so 0.0003 m reads
+   * 0.3 mm) and remembers the exact value: until the field is edited, the form reads back the
+   * exact number (2π stays 2π, a mass derived from an inertia keeps every digit), so a preset, a
+   * link or a file runs exactly what it says.
+   */
+  function setExact(input, si, scale) {
+    input.value = fmt(si / scale);
+    input.dataset.exact = String(si);
+    input.dataset.shown = input.value;
+  }
+
   function addHarmonicRow(h) {
     const k = harmonicsBody.rows.length;
     const tr = document.createElement('tr');
@@ -132,7 +144,8 @@
       input.inputMode = 'decimal';
       input.dataset.key = col.key;
       input.setAttribute('aria-label', `Harmonic ${k + 1} ${col.label.toLowerCase()}${col.unit ? ` (${col.unit})` : ''}`);
-      input.value = h ? fmt(h[col.key] ?? 0) : col.key === 'order' ? String(k + 1) : '0';
+      if (h) setExact(input, h[col.key] ?? 0, 1);
+      else input.value = col.key === 'order' ? String(k + 1) : '0';
       td.appendChild(input);
       tr.appendChild(td);
     }
@@ -170,7 +183,12 @@
     for (const f of FIELDS) {
       const [group, key] = f.path.split('.');
       const v = doc[group] && doc[group][key];
-      $(f.id).value = v === undefined || v === null ? '' : fmt(v / f.scale);
+      if (v === undefined || v === null) {
+        $(f.id).value = '';
+        delete $(f.id).dataset.exact;
+      } else {
+        setExact($(f.id), v, f.scale);
+      }
     }
     harmonicsBody.replaceChildren();
     for (const h of doc.excitation.harmonics) addHarmonicRow(h);
@@ -188,16 +206,21 @@
       }
       return Number(text);
     };
+    /** The field's SI value: the exact one it was filled with, unless the user changed it. */
+    const si = (input, label, scale) => {
+      const v = number(input, label);
+      return input.dataset.exact !== undefined && input.value === input.dataset.shown ? Number(input.dataset.exact) : v * scale;
+    };
     const doc = { pair: {}, excitation: { harmonics: [] }, run: { ...state.extrasRun } };
     for (const f of FIELDS) {
       const [group, key] = f.path.split('.');
-      doc[group][key] = number($(f.id), f.label) * f.scale;
+      doc[group][key] = si($(f.id), f.label, f.scale);
     }
     [...harmonicsBody.rows].forEach((tr, k) => {
       const h = {};
       tr.querySelectorAll('input').forEach((input) => {
         const col = HARMONIC_COLUMNS.find((c) => c.key === input.dataset.key);
-        h[col.key] = number(input, `Harmonic ${k + 1} ${col.label.toLowerCase()}`);
+        h[col.key] = si(input, `Harmonic ${k + 1} ${col.label.toLowerCase()}`, 1);
       });
       doc.excitation.harmonics.push(h);
     });

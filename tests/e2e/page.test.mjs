@@ -123,6 +123,19 @@ for (const target of targets) {
         assert.equal(await page.locator('#period').inputValue(), '80');
         assert.equal(await page.locator('#restitution').inputValue(), '0.65');
         assert.equal(await page.locator('#h-order-0').inputValue(), '1');
+        // The form shows rounded values but runs the preset's exact ones: H = 2π, not 6.28318530718,
+        // and the mass normalised from the inertia with all its digits.
+        const { doc, preset } = await page.evaluate(() => ({
+          doc: JSON.parse(document.getElementById('scenario-json').textContent),
+          preset: wasm_bindgen.validateScenario(wasm_bindgen.preset('table1')),
+        }));
+        assert.equal(doc.excitation.harmonics[0].amplitude, 2 * Math.PI);
+        assert.equal(doc.pair.mass, preset.pair.mass);
+        assert.equal(doc.pair.backlash, preset.pair.backlash);
+        // An edit is taken as typed.
+        await page.fill('#h-amplitude-0', '6.2');
+        assert.equal(JSON.parse(await text(page, '#scenario-json')).excitation.harmonics[0].amplitude, 6.2);
+        await page.fill('#h-amplitude-0', String(+(2 * Math.PI).toPrecision(12)));
         assert.ok(await page.locator('#run').isEnabled(), 'Run enabled for a valid scenario');
         assert.equal((await canvasStats(page)).drawn, 0, 'chart blank before the run');
 
