@@ -1100,6 +1100,39 @@ export function designTotalsSvg(data: DesignTotalsData, width: number, height: n
 /** The page panel a figure preset opens in. */
 export type FigurePanel = "single" | "bifurcation" | "map" | "gearbox" | "optimisation";
 
+/** A single-pair panel's state: the scenario (SI) and what the page shows of it. */
+export interface SinglePanelState {
+  scenario: ScenarioDocument;
+  view: {
+    /** Periods drawn in the time response, 1–50. */
+    chartPeriods: number;
+    /** Phase-map plane: gap (z, ż) or idler (x, ẋ). */
+    phaseCoords: "gap" | "idler";
+    /** Spectrum of the displacement (mm) or the velocity (mm/s). */
+    spectrumSignal: "displacement" | "velocity";
+  };
+}
+/** A bifurcation panel's state: the sweep (SI) and how it is drawn. */
+export interface BifurcationPanelState {
+  sweep: SweepDocument;
+  view: { quantity: BifurcationQuantity; colouring: BifurcationColouring };
+}
+/** A regime-map panel's state. */
+export interface MapPanelState {
+  map: MapDocument;
+  view: { metric: RegimeMetric };
+}
+/** A gearbox panel's state. */
+export interface GearboxPanelState {
+  gearbox: GearboxDocument;
+}
+/** An optimisation panel's state. */
+export interface OptimisationPanelState {
+  optimization: OptimizeDocument;
+}
+/** The state of one page panel, as the page keeps it in a link or a saved file (docs/web.md). */
+export type PanelState = SinglePanelState | BifurcationPanelState | MapPanelState | GearboxPanelState | OptimisationPanelState;
+
 /** A preset that reproduces one figure of the paper. */
 export interface FigurePreset {
   /** Identifier, for `figurePreset(id)`. */
@@ -1112,8 +1145,9 @@ export interface FigurePreset {
   panel: FigurePanel;
   /** What is assumed where the paper is vague, in words. */
   assumptions: string;
-  /** The panel's state (its document and settings), as the page stores it. */
-  state: unknown;
+  /** The panel's state (its document and settings), as the page stores it: the variant of
+   * `PanelState` that `panel` names. */
+  state: PanelState;
 }
 
 /** Every figure preset. */

@@ -168,6 +168,12 @@ test('results of the gearbox exports match their declared types', () => {
 });
 
 test('results of the optimisation exports match their declared types', () => {
+  // Every paper-figure preset: its state must be the PanelState variant its panel names.
+  const figures = check('figurePresets', []);
+  const stateKey = { single: 'scenario', bifurcation: 'sweep', map: 'map', gearbox: 'gearbox', optimisation: 'optimization' };
+  for (const f of figures) assert.ok(stateKey[f.panel] in f.state, `${f.id}: a ${f.panel} state holds "${stateKey[f.panel]}"`);
+  check('figurePreset', ['fig14']);
+  assert.throws(() => r.figurePreset('fig99'), /fig14/, 'an unknown id names the valid ones');
   check('optimizePresetNames', []);
   check('optimizePreset', ['optimize-table2']);
   const v = check('validateOptimization', [opt]);
