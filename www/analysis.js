@@ -463,9 +463,7 @@
       setState(s, label) {
         if (!s.sweep || typeof s.sweep !== 'object') throw new Error('bifurcation state: "sweep" must be a sweep document');
         const view = s.view || {};
-        for (const [key, allowed] of Object.entries(VIEW)) {
-          if (view[key] !== undefined && !allowed.includes(view[key])) throw new Error(`bifurcation state: view.${key} must be one of ${allowed.join(', ')} (got ${JSON.stringify(view[key])})`);
-        }
+        api.checkView('bifurcation', view, VIEW);
         const doc = withScenario(s.sweep, 'sweep');
         wasm_bindgen.validateSweep(JSON.stringify(doc)); // before anything changes: a bad document changes nothing
         if (st.running) {
@@ -775,7 +773,7 @@
       setState(s, label) {
         if (!s.map || typeof s.map !== 'object') throw new Error('regime-map state: "map" must be a map document');
         const metric = s.view && s.view.metric;
-        if (metric !== undefined && !METRICS.includes(metric)) throw new Error(`regime-map state: view.metric must be one of ${METRICS.join(', ')} (got ${JSON.stringify(metric)})`);
+        api.checkView('regime-map', s.view || {}, { metric: METRICS });
         const doc = withScenario(s.map, 'map');
         wasm_bindgen.validateMap(JSON.stringify(doc)); // before anything changes: a bad document changes nothing
         if (st.running) {

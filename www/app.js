@@ -645,6 +645,15 @@
 
   // ---------------------------------------------------------------- sharing and exports
 
+  /** Throws, in words, for a view setting of a panel state outside its choices ({ key: [values] }). */
+  function checkView(what, view, choices) {
+    for (const [key, allowed] of Object.entries(choices)) {
+      if (view[key] !== undefined && !allowed.includes(view[key])) {
+        throw new Error(`${what} state: view.${key} must be one of ${allowed.join(', ')} (got ${JSON.stringify(view[key])})`);
+      }
+    }
+  }
+
   const VIEW_CHOICES = { phaseCoords: ['gap', 'idler'], spectrumSignal: ['displacement', 'velocity'] };
 
   /** Registers the single-pair panel's state and charts with the page (see shell.js). */
@@ -663,11 +672,7 @@
       setState(st, label) {
         if (!st.scenario || typeof st.scenario !== 'object') throw new Error('single-pair state: "scenario" must be a scenario document');
         const view = st.view || {};
-        for (const [key, allowed] of Object.entries(VIEW_CHOICES)) {
-          if (view[key] !== undefined && !allowed.includes(view[key])) {
-            throw new Error(`single-pair state: view.${key} must be one of ${allowed.join(', ')} (got ${JSON.stringify(view[key])})`);
-          }
-        }
+        checkView('single-pair', view, VIEW_CHOICES);
         const n = view.chartPeriods;
         if (n !== undefined && !(Number.isInteger(n) && n >= 1 && n <= MAX_CHART_PERIODS)) {
           throw new Error(`single-pair state: view.chartPeriods must be a whole number from 1 to ${MAX_CHART_PERIODS} (got ${JSON.stringify(n)})`);
@@ -713,39 +718,26 @@
       points: () => spectrumPoints(analysis().spectra[$('spectrum-signal').value]),
     });
 
-    const need = () => {
-      if (!state.lastSeries) throw new Error('run first');
-    };
-    const csvExport = (id, name, build) => {
+    const exportResult = (id, name, type, build) => {
       $(id).addEventListener('click', () => {
-        try {
-          need();
-          api.download(name, 'text/csv', build());
-        } catch (e) {
-          setStatus(`Cannot export: ${String((e && e.message) || e)}`, true);
+        if (!state.lastSeries) {
+          setStatus('Cannot export: run first', true);
+          return;
         }
+        api.download(name, type, build());
       });
     };
-    csvExport('single-impacts-csv', 'impacts.csv', () => impactsCsv(state.lastSeries));
-    csvExport('single-series-csv', 'time-series.csv', () => seriesCsv(state.lastSeries));
-    csvExport('single-spectrum-csv', 'spectrum.csv', () => spectrumCsv(state.lastAnalysis.spectra[$('spectrum-signal').value], state.lastSeries.period));
-    $('single-json').addEventListener('click', () => {
-      try {
-        need();
-        api.download('single-pair-result.json', 'application/json', resultJson());
-      } catch (e) {
-        setStatus(`Cannot export: ${String((e && e.message) || e)}`, true);
-      }
-    });
+    exportResult('single-impacts-csv', 'impacts.csv', 'text/csv', () => impactsCsv(state.lastSeries));
+    exportResult('single-series-csv', 'time-series.csv', 'text/csv', () => seriesCsv(state.lastSeries));
+    exportResult('single-spectrum-csv', 'spectrum.csv', 'text/csv', () => spectrumCsv(state.lastAnalysis.spectra[$('spectrum-signal').value], state.lastSeries.period));
+    exportResult('single-json', 'single-pair-result.json', 'application/json', resultJson);
   }
-
-  const num = (v) => String(+Number(v).toPrecision(12));
 
   /** Impacts of the periods drawn, one row each, SI converted to ms / mm. */
   function impactsCsv(s) {
     const lines = ['time t (ms),flank (0 = lower y / 1 = upper y + j),idler displacement x (mm),impact intensity I (N·s)'];
     for (let i = 0; i < s.impactT.length; i++) {
-      lines.push([num(s.impactT[i] * 1e3), s.impactFlank[i], num(s.impactX[i] * 1e3), num(s.impactIntensity[i])].join(','));
+      lines.push([fmt(s.impactT[i] * 1e3), s.impactFlank[i], fmt(s.impactX[i] * 1e3), fmt(s.impactIntensity[i])].join(','));
     }
     return `${lines.join('\n')}\n`;
   }
@@ -754,7 +746,7 @@
   function seriesCsv(s) {
     const lines = ['time t (ms),idler displacement x (mm),driver flank y (mm),driver flank y + j (mm)'];
     for (let i = 0; i < s.t.length; i++) {
-      lines.push([num(s.t[i] * 1e3), num(s.x[i] * 1e3), num(s.y[i] * 1e3), num(s.yPlusBacklash[i] * 1e3)].join(','));
+      lines.push([fmt(s.t[i] * 1e3), fmt(s.x[i] * 1e3), fmt(s.y[i] * 1e3), fmt(s.yPlusBacklash[i] * 1e3)].join(','));
     }
     return `${lines.join('\n')}\n`;
   }
@@ -764,7 +756,7 @@
     const unit = spec.signal === 'velocity' ? 'mm/s' : 'mm';
     const lines = [`frequency f (Hz),order (× 1/T),amplitude of ${spec.signal} (${unit})`];
     for (let i = 0; i < spec.frequencyHz.length; i++) {
-      lines.push([num(spec.frequencyHz[i]), num(spec.frequencyHz[i] * period), num(spec.amplitude[i] * 1e3)].join(','));
+      lines.push([fmt(spec.frequencyHz[i]), fmt(spec.frequencyHz[i] * period), fmt(spec.amplitude[i] * 1e3)].join(','));
     }
     return `${lines.join('\n')}\n`;
   }
@@ -896,6 +888,7 @@
       downloadBlob,
       openScenario,
       selectOpened,
+      checkView,
       showTab,
       onTab: (fn) => tabCallbacks.push(fn),
       registerPanel: (name, spec) => panels.set(name, spec),
