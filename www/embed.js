@@ -26,13 +26,7 @@
 import './state-codec.js';
 
 const codec = globalThis.rattlelabStateCodec;
-const MAIN_CHART = { single: 'time-response', gearbox: 'gearbox', bifurcation: 'bifurcation', map: 'map', optimisation: 'convergence' };
-const STATE_KEY = { single: 'scenario', gearbox: 'gearbox', bifurcation: 'sweep', map: 'map', optimisation: 'optimization' };
-const CHART_PANEL = {
-  'time-response': 'single', phase: 'single', poincare: 'single', spectrum: 'single',
-  gearbox: 'gearbox', bifurcation: 'bifurcation', map: 'map', convergence: 'optimisation',
-};
-
+const { MAIN_CHART, STATE_KEY, CHART_PANEL } = codec;
 export const CHARTS = Object.freeze(Object.keys(CHART_PANEL));
 
 /** Mounts a live rattlelab chart into `element` (see the options above). */

@@ -15,18 +15,19 @@
   const errorText = (e) => String((e && e.message) || e);
   const query = new URLSearchParams(location.search);
 
-  // Embed names → the panel and the chart (canvas id) shown. Each chart's section is the
+  // Embed names → the canvas shown (its panel: codec.CHART_PANEL). Each chart's section is the
   // `.panel` around its canvas; the panel's form stays (its controls).
-  const EMBEDS = {
-    'time-response': { panel: 'single', canvas: 'chart' },
-    phase: { panel: 'single', canvas: 'phase-chart' },
-    poincare: { panel: 'single', canvas: 'poincare-chart' },
-    spectrum: { panel: 'single', canvas: 'spectrum-chart' },
-    gearbox: { panel: 'gearbox', canvas: 'gb-chart' },
-    bifurcation: { panel: 'bifurcation', canvas: 'bif-chart' },
-    map: { panel: 'map', canvas: 'map-chart' },
-    convergence: { panel: 'optimisation', canvas: 'opt-conv' },
+  const EMBED_CANVAS = {
+    'time-response': 'chart',
+    phase: 'phase-chart',
+    poincare: 'poincare-chart',
+    spectrum: 'spectrum-chart',
+    gearbox: 'gb-chart',
+    bifurcation: 'bif-chart',
+    map: 'map-chart',
+    convergence: 'opt-conv',
   };
+  const { CHART_PANEL, MAIN_CHART } = codec;
   const FORMS = { single: 'scenario-form', gearbox: 'gearbox-form', bifurcation: 'bif-form', map: 'map-form', optimisation: 'opt-form' };
   const AUTO_RUN = new Set(['single', 'gearbox', 'bifurcation', 'map']); // optimisation runs take tens of seconds
 
@@ -89,25 +90,24 @@
     /** A raw document (a scenario, sweep, map, gearbox or optimisation file) as a state document. */
     function wrapRaw(doc) {
       if (doc && doc.rattlelab) return doc;
-      if (doc && doc.pair && doc.excitation) return codec.make('single', { scenario: doc });
-      if (doc && doc.scenario && doc.parameter !== undefined) return codec.make('bifurcation', { sweep: doc });
-      if (doc && doc.scenario && doc.x && doc.y) return codec.make('map', { map: doc });
-      if (doc && doc.stages) return codec.make('gearbox', { gearbox: doc });
-      if (doc && doc.variables && doc.gearbox !== undefined) return codec.make('optimisation', { optimization: doc });
+      const panel = !doc ? null
+        : doc.pair && doc.excitation ? 'single'
+          : doc.scenario && doc.parameter !== undefined ? 'bifurcation'
+            : doc.scenario && doc.x && doc.y ? 'map'
+              : doc.stages ? 'gearbox'
+                : doc.variables && doc.gearbox !== undefined ? 'optimisation' : null;
+      if (panel) return codec.make(panel, { [codec.STATE_KEY[panel]]: doc });
       throw new Error('not a rattlelab file: expected a saved page state, or a scenario, sweep, map, gearbox or optimisation document');
     }
 
     const visiblePanel = () => [...panels.entries()].find(([, s]) => !$(s.element).hidden)?.[0] || 'single';
 
-    async function linkFor(panel) {
-      const code = await codec.encode(currentState(panel));
-      const base = location.href.replace(/#.*$/, '');
-      return `${base}#state=${code}`;
-    }
+    /** This page's address with `doc` as its state. */
+    const linkTo = async (doc) => `${location.href.replace(/#.*$/, '')}#state=${await codec.encode(doc)}`;
 
     async function copyLink() {
       try {
-        const link = await linkFor(visiblePanel());
+        const link = await linkTo(currentState(visiblePanel()));
         history.replaceState(null, '', link);
         const box = $('share-link');
         box.value = link;
@@ -206,7 +206,7 @@
         }
         openSelected();
       });
-      return (id, run) => open(id, run) || list.find((x) => x.id === id);
+      return open;
     }
     const openFigure = figures();
 
@@ -231,9 +231,7 @@
           if (input) input.focus();
           return;
         }
-        codec.encode(codec.make(panel, state)).then((code) => {
-          history.replaceState(null, '', `${location.href.replace(/#.*$/, '')}#state=${code}`);
-        }).catch(() => {});
+        linkTo(codec.make(panel, state)).then((link) => history.replaceState(null, '', link)).catch(() => {});
       });
     }
 
@@ -252,15 +250,14 @@
 
     // ------------------------------------------------------------ embed mode
 
-    /** Shows only the chart `name` (an EMBEDS key) and its panel's controls, no page chrome. */
+    /** Shows only the chart `name` (an embed name) and its panel's controls, no page chrome. */
     function enterEmbed(name) {
-      const e = EMBEDS[name];
       document.body.classList.add('embed');
       // The header is hidden: keep its messages and a figure's assumptions visible.
       document.body.prepend($('share-status'), $('figure-note'));
-      const spec = panels.get(e.panel);
+      const spec = panels.get(CHART_PANEL[name]);
       api.showTab(spec.tab);
-      const keep = $(e.canvas).closest('.panel');
+      const keep = $(EMBED_CANVAS[name]).closest('.panel');
       $(spec.element).querySelectorAll('.panel').forEach((p) => {
         if (p !== keep && !p.matches('form') && !p.contains(keep)) p.classList.add('embed-hidden');
       });
@@ -274,11 +271,10 @@
         }).observe(document.body);
       }
     }
-    const MAIN_CHART = { single: 'time-response', gearbox: 'gearbox', bifurcation: 'bifurcation', map: 'map', optimisation: 'convergence' };
     /** The embed name to show for a state of `panel`: the one asked for, or that panel's main chart. */
     function embedFor(panel) {
-      if (embed === 'auto' || !EMBEDS[embed]) return MAIN_CHART[panel];
-      if (EMBEDS[embed].panel !== panel) {
+      if (embed === 'auto' || !CHART_PANEL[embed]) return MAIN_CHART[panel];
+      if (CHART_PANEL[embed] !== panel) {
         setShareStatus(`The ${embed} chart does not show a ${panel} state: showing the ${MAIN_CHART[panel]} chart instead.`, true);
         return MAIN_CHART[panel];
       }
@@ -290,8 +286,8 @@
     (async () => {
       const code = codec.fromHash(location.hash);
       const figure = query.get('figure');
-      if (embed && embed !== 'auto' && !EMBEDS[embed]) {
-        setShareStatus(`Unknown embed "${embed}": use one of auto, ${Object.keys(EMBEDS).join(', ')}`, true);
+      if (embed && embed !== 'auto' && !CHART_PANEL[embed]) {
+        setShareStatus(`Unknown embed "${embed}": use one of auto, ${Object.keys(CHART_PANEL).join(', ')}`, true);
       }
       try {
         if (code) {
@@ -303,9 +299,9 @@
           if (embed) enterEmbed(embedFor(wasm_bindgen.figurePreset(figure).panel));
           openFigure(figure, true);
         } else if (embed) {
-          const name = EMBEDS[embed] ? embed : 'time-response';
+          const name = CHART_PANEL[embed] ? embed : MAIN_CHART.single;
           enterEmbed(name);
-          panels.get(EMBEDS[name].panel).run();
+          panels.get(CHART_PANEL[name]).run();
         }
       } catch (e) {
         setShareStatus(`Cannot open the link: ${errorText(e)}. The page shows its defaults.`, true);
@@ -335,27 +331,22 @@
       tools.append(b);
       return b;
     };
-    const status = (text, isError) => {
-      const s = $('share-status');
-      s.textContent = text;
-      s.classList.toggle('error', Boolean(isError));
-    };
     const drawn = () => api.frames(canvas) !== null;
     const png = button('PNG', 'PNG', () => {
-      if (!drawn()) return status(`The ${spec.title} is not drawn yet: run first.`, true);
+      if (!drawn()) return setShareStatus(`The ${spec.title} is not drawn yet: run first.`, true);
       canvas.toBlob((blob) => {
-        if (!blob) return status('The browser could not encode the PNG.', true);
+        if (!blob) return setShareStatus('The browser could not encode the PNG.', true);
         api.downloadBlob(`${spec.file}.png`, blob);
       }, 'image/png');
       return undefined;
     });
     const svg = button('SVG', 'SVG', () => {
-      if (!drawn()) return status(`The ${spec.title} is not drawn yet: run first.`, true);
+      if (!drawn()) return setShareStatus(`The ${spec.title} is not drawn yet: run first.`, true);
       try {
         const [w, h] = api.layoutSize(canvas);
         api.download(`${spec.file}.svg`, 'image/svg+xml', spec.svg(w, h));
       } catch (e) {
-        status(`Cannot export the SVG: ${errorText(e)}`, true);
+        setShareStatus(`Cannot export the SVG: ${errorText(e)}`, true);
       }
       return undefined;
     });
@@ -370,6 +361,7 @@
       svg.disabled = true;
       marker.hidden = true;
       cursor = null;
+      pointsCache = new Map();
       readout.textContent = hint;
       delete canvas.dataset.readout;
     });
@@ -423,22 +415,37 @@
     const frameAt = (x, y) => (api.frames(canvas) || []).findIndex((fr) => x >= fr.left && x <= fr.left + fr.width && y >= fr.top && y <= fr.top + fr.height);
     const inFrame = (fr, p) => Number.isFinite(p.x) && Number.isFinite(p.y)
       && p.x >= Math.min(...fr.x) && p.x <= Math.max(...fr.x) && p.y >= Math.min(...fr.y) && p.y <= Math.max(...fr.y);
-    /** The points of frame k that are drawn inside it, in x order. */
+    // The points of each frame that are drawn inside it, in x order: built once per drawing (a
+    // diagram has thousands), not on every mouse move.
+    let pointsCache = new Map();
     const framePoints = (k) => {
-      const fr = (api.frames(canvas) || [])[k];
-      if (!fr || !spec.points) return [];
-      return spec.points(k).filter((p) => inFrame(fr, p)).sort((a, b) => a.x - b.x || a.y - b.y);
+      if (!pointsCache.has(k)) {
+        const fr = (api.frames(canvas) || [])[k];
+        const pts = fr && spec.points ? spec.points(k).filter((p) => inFrame(fr, p)).sort((a, b) => a.x - b.x || a.y - b.y) : [];
+        pointsCache.set(k, pts);
+      }
+      return pointsCache.get(k);
+    };
+    api.onDrawn(canvas, () => { pointsCache = new Map(); });
+    /** The read-out line (and, for scripts, the canvas's data-readout) says `text`. */
+    const say = (text) => {
+      readout.textContent = text;
+      canvas.dataset.readout = text;
+    };
+    /** The keyboard's next index among n items, `step` ±1 from the cursor (or from an end). */
+    const stepIndex = (n, step) => (cursor && cursor.i >= 0 ? (cursor.i + step + n) % n : step > 0 ? 0 : n - 1);
+    const placeMarker = (cx, cy) => {
+      marker.style.left = `${cx}px`;
+      marker.style.top = `${cy}px`;
+      marker.hidden = false;
     };
     const describe = (fr, p) => `${p.text ? `${p.text}: ` : ''}${fr.xLabel} = ${fmtValue(p.x)}, ${fr.yLabel} = ${fmtValue(p.y)}`;
 
     function show(fr, k, p, exact) {
       const a = frameAxes(fr);
-      const [cx, cy] = toCss(a.x.toPx(p.x), a.y.toPx(p.y));
+      placeMarker(...toCss(a.x.toPx(p.x), a.y.toPx(p.y)));
       marker.hidden = !exact;
-      marker.style.left = `${cx}px`;
-      marker.style.top = `${cy}px`;
-      readout.textContent = describe(fr, p);
-      canvas.dataset.readout = readout.textContent;
+      say(describe(fr, p));
       canvas.dataset.readoutFrame = String(k);
     }
 
@@ -463,8 +470,7 @@
       if (spec.hit) {
         const text = spec.hit(x, y);
         if (text) {
-          readout.textContent = text;
-          canvas.dataset.readout = text;
+          say(text);
           return;
         }
       }
@@ -493,14 +499,10 @@
         // Bar charts: step through the bars (their centres in layout px).
         const items = spec.items();
         if (items.length === 0) return;
-        const step = event.key === 'ArrowRight' || event.key === 'ArrowDown' ? 1 : -1;
-        const i = cursor ? (cursor.i + step + items.length) % items.length : step > 0 ? 0 : items.length - 1;
+        const i = stepIndex(items.length, event.key === 'ArrowRight' || event.key === 'ArrowDown' ? 1 : -1);
         cursor = { k: 0, i };
-        const [cx, cy] = toCss(items[i].x, items[i].y);
-        Object.assign(marker.style, { left: `${cx}px`, top: `${cy}px` });
-        marker.hidden = false;
-        readout.textContent = items[i].text;
-        canvas.dataset.readout = items[i].text;
+        placeMarker(...toCss(items[i].x, items[i].y));
+        say(items[i].text);
         return;
       }
       let k = cursor ? cursor.k : 0;
@@ -516,8 +518,7 @@
         cursor = { k, i: -1 };
         return;
       }
-      const step = event.key === 'ArrowLeft' ? -1 : 1;
-      const i = cursor && cursor.i >= 0 ? (cursor.i + step + points.length) % points.length : step > 0 ? 0 : points.length - 1;
+      const i = stepIndex(points.length, event.key === 'ArrowLeft' ? -1 : 1);
       cursor = { k, i };
       show(frames[k], k, points[i], true);
     });

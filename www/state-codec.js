@@ -1,5 +1,6 @@
 // rattlelab page: the encoding of a panel's state in a URL fragment and in a saved file.
 //
+// Also the names both share: each panel's document key, the embeddable charts and their panels.
 // A state document is `{ rattlelab: "page-state", version: 1, panel, state }`: `panel` one of
 // single, gearbox, bifurcation, map, optimisation; `state` that panel's documents (SI) and view
 // settings (see docs/web.md, "Shareable state"). In a URL it is the fragment `#state=<code>`,
@@ -11,6 +12,15 @@
 
 (() => {
   const PANELS = ['single', 'gearbox', 'bifurcation', 'map', 'optimisation'];
+  /** The key of each panel's document in its state. */
+  const STATE_KEY = { single: 'scenario', gearbox: 'gearbox', bifurcation: 'sweep', map: 'map', optimisation: 'optimization' };
+  /** Embed names (?embed=…) → the panel whose chart each shows. */
+  const CHART_PANEL = {
+    'time-response': 'single', phase: 'single', poincare: 'single', spectrum: 'single',
+    gearbox: 'gearbox', bifurcation: 'bifurcation', map: 'map', convergence: 'optimisation',
+  };
+  /** Each panel's main chart, shown by ?embed=auto. */
+  const MAIN_CHART = { single: 'time-response', gearbox: 'gearbox', bifurcation: 'bifurcation', map: 'map', optimisation: 'convergence' };
   const KIND = 'page-state';
   const VERSION = 1;
 
@@ -91,5 +101,5 @@
     return m ? m[1] : null;
   }
 
-  globalThis.rattlelabStateCodec = { PANELS, KIND, VERSION, check, make, encode, decode, fromHash };
+  globalThis.rattlelabStateCodec = { PANELS, STATE_KEY, CHART_PANEL, MAIN_CHART, KIND, VERSION, check, make, encode, decode, fromHash };
 })();
