@@ -56,11 +56,14 @@ fn repo(path: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(path)
 }
 
-/// A shorter optimisation: the same document with a budget of 24 true evaluations per
-/// algorithm, so that the case runs in seconds in a debug build.
+/// A shorter optimisation: the same document (algorithms, variables, seed) with a budget of 32
+/// true evaluations per algorithm (the smallest that gives the GA an even population of 8 and
+/// the Kriging loop its d + 3 = 13 first points) and 20 transient and 10 recorded periods per
+/// idler, so that the case runs in seconds in a debug build.
 fn short_optimisation(doc: &Value) -> String {
     let mut doc = doc.clone();
-    doc["budget"] = Value::from(24);
+    doc["budget"] = Value::from(32);
+    doc["run"] = serde_json::json!({ "transient_periods": 20, "record_periods": 10 });
     doc.to_string()
 }
 
@@ -87,7 +90,7 @@ fn cases() -> Vec<(String, Vec<u8>)> {
         run(&["spectrum", table1, "--signal", "velocity"], None),
     ));
     let svg = std::env::temp_dir().join(format!("rattlelab-golden-{}.svg", std::process::id()));
-    run(&["plot", table1, svg.to_str().unwrap()], None);
+    run(&["plot", table1, "-o", svg.to_str().unwrap()], None);
     out.push(("table1-plot-svg".into(), std::fs::read(&svg).unwrap()));
     for sweep in ["sweep-amplitude", "sweep-backlash", "sweep-mass"] {
         let p = repo(&format!("scenarios/{sweep}.json"));
@@ -104,10 +107,7 @@ fn cases() -> Vec<(String, Vec<u8>)> {
         "table2-gearbox-calibrated".into(),
         run(&["gearbox", gearbox, "--calibrate-k", "80"], None),
     ));
-    run(
-        &["gearbox", gearbox, "--svg", svg.to_str().unwrap()],
-        None,
-    );
+    run(&["gearbox", gearbox, "--svg", svg.to_str().unwrap()], None);
     out.push(("table2-gearbox-svg".into(), std::fs::read(&svg).unwrap()));
     let _ = std::fs::remove_file(&svg);
     let opt: Value = serde_json::from_str(
@@ -115,7 +115,10 @@ fn cases() -> Vec<(String, Vec<u8>)> {
     )
     .unwrap();
     let short = short_optimisation(&opt);
-    out.push(("optimize-table2".into(), run(&["optimize", "-"], Some(&short))));
+    out.push((
+        "optimize-table2".into(),
+        run(&["optimize", "-"], Some(&short)),
+    ));
     out.push((
         "optimize-table2-csv".into(),
         run(&["optimize", "-", "--csv"], Some(&short)),
@@ -134,7 +137,10 @@ fn cases() -> Vec<(String, Vec<u8>)> {
         out.push((format!("figure-{id}"), preset.clone()));
         let preset: Value = serde_json::from_slice(&preset).unwrap();
         let state = &preset["state"];
-        if let Some(s) = state.get("scenario").filter(|_| state.get("sweep").is_none()) {
+        if let Some(s) = state
+            .get("scenario")
+            .filter(|_| state.get("sweep").is_none())
+        {
             let s = s.to_string();
             out.push((
                 format!("figure-{id}-simulate"),
@@ -206,7 +212,10 @@ fn every_preset_prints_the_recorded_bytes() {
             }
         }
     }
-    let missing: Vec<&String> = recorded.keys().filter(|k| !actual.contains_key(*k)).collect();
+    let missing: Vec<&String> = recorded
+        .keys()
+        .filter(|k| !actual.contains_key(*k))
+        .collect();
     assert!(
         differ.is_empty() && missing.is_empty(),
         "outputs differ from the recorded ones: {differ:?} (written to {}); cases gone: {missing:?}",
