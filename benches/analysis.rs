@@ -9,7 +9,7 @@
 //! - Issue "Gearbox": one evaluation of Y_r for the Table 2 preset (`scenarios/table2-gearbox.json`,
 //!   5 speeds, 200 + 100 periods per idler) with `noise::gearbox::evaluate`, on one core (it runs
 //!   its distinct idler simulations in turn). Target: < 20 ms. Also timed by criterion
-//!   (`cargo bench --bench analysis -- gearbox/`).
+//!   (`cargo bench -p rattlelab-bench --bench analysis -- gearbox/`).
 //!
 //! Each workload: one warm-up, then single runs until at least `min_runs` runs and `min_secs`
 //! seconds; the best run (least disturbed by other work on the shared machine) and the median
@@ -149,7 +149,8 @@ fn timing() {
         },
     });
     let dir = std::env::var("BENCH_RESULTS_DIR").unwrap_or_else(|_| {
-        concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench-results").to_string()
+        // The workspace root's target/ (this crate lives in benches/).
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../target/bench-results").to_string()
     });
     std::fs::create_dir_all(&dir).expect("results directory can be created");
     let path = format!("{dir}/analysis.json");

@@ -1,9 +1,9 @@
 //! Speed and impact-time accuracy of the event-driven solver against the paper's fixed-step
 //! method (`baseline/fixed_step.rs`), plus an independent check of the solver's own impact times.
 //!
-//! `cargo bench --bench compare` prints a summary and writes the numbers as JSON to
-//! `target/bench-results/compare.json` (or to the path in `BENCH_RESULTS_DIR`/compare.json),
-//! which `scripts/bench.sh` turns into the BENCHMARKS.md table.
+//! `cargo bench -p rattlelab-bench --bench compare` prints a summary and writes the numbers as
+//! JSON to `target/bench-results/compare.json` (or to the path in
+//! `BENCH_RESULTS_DIR`/compare.json), which `scripts/bench.sh` turns into the BENCHMARKS.md table.
 //!
 //! What it measures:
 //! 1. Speed: periods per second of both methods on the Table 1 preset (300 periods), timed with
@@ -236,7 +236,8 @@ fn main() {
         "solver_closed_form": closed,
     });
     let dir = std::env::var("BENCH_RESULTS_DIR").unwrap_or_else(|_| {
-        concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench-results").to_string()
+        // The workspace root's target/ (this crate lives in benches/).
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../target/bench-results").to_string()
     });
     std::fs::create_dir_all(&dir).expect("results directory can be created");
     let path = format!("{dir}/compare.json");

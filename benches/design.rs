@@ -40,7 +40,8 @@ const SEEDS: u64 = 10;
 
 fn results_dir() -> String {
     let dir = std::env::var("BENCH_RESULTS_DIR").unwrap_or_else(|_| {
-        concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench-results").to_string()
+        // The workspace root's target/ (this crate lives in benches/).
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../target/bench-results").to_string()
     });
     std::fs::create_dir_all(&dir).expect("results directory can be created");
     dir

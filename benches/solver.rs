@@ -4,11 +4,11 @@
 //! - `quick`: the Table 1 preset as shipped (200 transient + 100 recorded periods), the same
 //!   with JSON parsing and the report's serialisation (what the wasm `simulate(json)` export
 //!   does), and Table 1 over 10,000 periods (9,999 transient + 1 recorded: the solver alone),
-//!   few samples, for routine use: `cargo bench --bench solver -- quick/` (about fifteen
-//!   seconds).
+//!   few samples, for routine use: `cargo bench -p rattlelab-bench --bench solver -- quick/`
+//!   (about fifteen seconds).
 //! - `full`: the same two with more samples, the preset with dense output kept, and the paper's
 //!   fixed-step method at 1e-6 s over three periods for scale:
-//!   `cargo bench --bench solver -- full/`.
+//!   `cargo bench -p rattlelab-bench --bench solver -- full/`.
 //!
 //! `scripts/bench.sh` reads the `quick` estimates from `target/criterion/` for BENCHMARKS.md.
 

@@ -12,6 +12,9 @@
 #   6. low-noise design: DE against scipy's differential_evolution, DE/SA/GA/the Kriging loop on
 #      the gearbox, Kriging against egobox-gp and scikit-learn (benches/design.rs,
 #      benches/scipy_de.py, benches/sklearn_gp.py)
+# The criterion benches are the workspace member `rattlelab-bench` (benches/Cargo.toml), apart
+# from the root package so that the test path never compiles their dependencies; this script
+# lints that crate (clippy -D warnings) before it runs any of them.
 # Results go to target/bench-results/ (*.json, table.md, and the logs of each step).
 # `scripts/bench.sh --table-only` prints the table again from the last results.
 #
@@ -65,6 +68,11 @@ ensure_venv() {
     fi
 }
 
+if [[ "${1:-}" != "--table-only" ]]; then
+    step "lint the bench crate (cargo clippy -p rattlelab-bench --all-targets -- -D warnings)"
+    cargo clippy -p rattlelab-bench --all-targets -- -D warnings >&2
+fi
+
 if [[ "${1:-}" != "--table-only" && -z "$only" ]]; then
 rm -f "$out"/{compare,scipy,wasm}.json "$out/table.md"
 cp /proc/loadavg "$out/loadavg" 2>/dev/null || echo "? ? ?" > "$out/loadavg"
@@ -72,11 +80,11 @@ cp /proc/loadavg "$out/loadavg" 2>/dev/null || echo "? ? ?" > "$out/loadavg"
 step "cargo build --release (the CLI: reference impacts for scipy and wasm)"
 cargo build --release >&2
 
-step "criterion quick group (cargo bench --bench solver -- quick/)"
-cargo bench --bench solver -- quick/ 2>&1 | tee "$out/criterion-quick.log" >&2
+step "criterion quick group (cargo bench -p rattlelab-bench --bench solver -- quick/)"
+cargo bench -p rattlelab-bench --bench solver -- quick/ 2>&1 | tee "$out/criterion-quick.log" >&2
 
-step "fixed-step baseline and accuracy (cargo bench --bench compare)"
-BENCH_RESULTS_DIR="$out" cargo bench --bench compare 2>&1 | tee "$out/compare.log" >&2
+step "fixed-step baseline and accuracy (cargo bench -p rattlelab-bench --bench compare)"
+BENCH_RESULTS_DIR="$out" cargo bench -p rattlelab-bench --bench compare 2>&1 | tee "$out/compare.log" >&2
 
 ensure_venv
 step "scipy solve_ivp (benches/scipy_solve_ivp.py)"
@@ -100,8 +108,8 @@ fi
 if [[ "${1:-}" != "--table-only" && ( -z "$only" || "$only" == "analysis" ) ]]; then
 rm -f "$out"/{analysis,wasm-analysis,page}.json "$out/page-e2e.log"
 cp /proc/loadavg "$out/loadavg-analysis" 2>/dev/null || echo "? ? ?" > "$out/loadavg-analysis"
-step "bifurcation diagrams and the gearbox (cargo bench --bench analysis)"
-BENCH_RESULTS_DIR="$out" cargo bench --bench analysis 2>&1 | tee "$out/analysis.log" >&2
+step "bifurcation diagrams and the gearbox (cargo bench -p rattlelab-bench --bench analysis)"
+BENCH_RESULTS_DIR="$out" cargo bench -p rattlelab-bench --bench analysis 2>&1 | tee "$out/analysis.log" >&2
 if [[ "${BENCH_SKIP_WASM:-0}" != "1" ]]; then
     pkg="${BENCH_WASM_PKG:-}"
     if [[ -z "$pkg" ]]; then
@@ -125,8 +133,8 @@ if [[ "${1:-}" != "--table-only" && ( -z "$only" || "$only" == "design" ) ]]; th
 rm -f "$out"/{design-de,design-gearbox,design-kriging,kriging-data,scipy-de,sklearn-gp}.json
 cp /proc/loadavg "$out/loadavg-design" 2>/dev/null || echo "? ? ?" > "$out/loadavg-design"
 ensure_venv
-step "low-noise design (cargo bench --bench design)"
-BENCH_RESULTS_DIR="$out" cargo bench --bench design 2>&1 | tee "$out/design.log" >&2
+step "low-noise design (cargo bench -p rattlelab-bench --bench design)"
+BENCH_RESULTS_DIR="$out" cargo bench -p rattlelab-bench --bench design 2>&1 | tee "$out/design.log" >&2
 step "scipy differential_evolution (benches/scipy_de.py)"
 "$venv/bin/python" benches/scipy_de.py --out "$out/scipy-de.json" 2>&1 | tee "$out/scipy-de.log" >&2
 step "scikit-learn GaussianProcessRegressor (benches/sklearn_gp.py)"
