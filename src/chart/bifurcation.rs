@@ -7,7 +7,7 @@
 //! `intensity`, `x` and `motion.class`), so the page can pass the points its workers computed,
 //! in any order and before the sweep is complete.
 
-use super::style::{self, backend, dots, label, padded, GRID_BOLD, GRID_LIGHT, INK};
+use super::style::{self, backend, dots, label, padded, Layout, INK};
 use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -132,6 +132,22 @@ impl Quantity {
             ))),
         }
     }
+
+    /// The vertical axis's description with its unit.
+    fn axis_title(self) -> &'static str {
+        match self {
+            Quantity::Intensity => "impact intensity I (N·s)",
+            Quantity::Displacement => "idler displacement at impact X (mm)",
+        }
+    }
+
+    /// The point's impact values in the vertical axis's unit (N·s or mm).
+    fn values(self, p: &BifurcationPoint) -> Vec<f64> {
+        match self {
+            Quantity::Intensity => p.intensity.clone(),
+            Quantity::Displacement => p.x.iter().map(|v| v * 1e3).collect(),
+        }
+    }
 }
 
 impl Colouring {
@@ -191,78 +207,23 @@ pub fn draw_bifurcation<DB: DrawingBackend>(
     colouring: Colouring,
 ) -> Result<Vec<PlotFrame>, ChartError> {
     style::check_size(area.dim_in_pixel(), (400, 260))?;
-    for (b, br) in data.branches.iter().enumerate() {
-        if br.direction != "forward" && br.direction != "backward" {
-            return Err(ChartError::Data(format!(
-                "branches[{b}].direction must be `forward` or `backward`"
-            )));
-        }
-        for (i, p) in br.points.iter().enumerate() {
-            if !p.value.is_finite() || p.intensity.len() != p.x.len() {
-                return Err(ChartError::Data(format!(
-                    "branches[{b}].points[{i}]: value must be finite and intensity and x of equal lengths"
-                )));
-            }
-        }
-    }
+    check_branches(data)?;
     let axis = axis_display(&data.parameter);
-    let (y_scale, y_desc) = match quantity {
-        Quantity::Intensity => (1.0, "impact intensity I (N·s)"),
-        Quantity::Displacement => (1e3, "idler displacement at impact X (mm)"),
-    };
-    let ys = |p: &BifurcationPoint| -> Vec<f64> {
-        match quantity {
-            Quantity::Intensity => p.intensity.clone(),
-            Quantity::Displacement => p.x.iter().map(|v| v * y_scale).collect(),
-        }
-    };
-    let points = || data.branches.iter().flat_map(|b| b.points.iter());
-    let (x0, x1) = match (data.from, data.to) {
-        (Some(a), Some(b)) if a.is_finite() && b.is_finite() => {
-            padded([a * axis.scale, b * axis.scale], 0.02)
-        }
-        _ => padded(points().map(|p| p.value * axis.scale), 0.02),
-    };
-    let (y0, y1) = padded(points().flat_map(ys), 0.05);
-    let y1 = y1 + 0.16 * (y1 - y0); // legend room
-    let impacts: usize = points().map(|p| p.intensity.len()).sum();
-    let values: usize = points().count();
-
+    let (x, y) = ranges(data, &axis, quantity);
     area.fill(&WHITE).map_err(backend)?;
     let what = match quantity {
         Quantity::Intensity => "impact intensity",
         Quantity::Displacement => "impact displacement",
     };
-    let mut chart = ChartBuilder::on(area)
-        .caption(
-            format!("Bifurcation diagram: {what} against {}", axis.label),
-            ("sans-serif", 18),
-        )
-        .margin(12)
-        .x_label_area_size(44)
-        .y_label_area_size(76)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(backend)?;
-    let fmt = |v: &f64| style::short(*v);
-    let frame = PlotFrame::of(area, &chart, axis.axis_title(), y_desc);
-    chart
-        .configure_mesh()
-        .x_desc(axis.axis_title())
-        .y_desc(y_desc)
-        .x_labels(10)
-        .y_labels(8)
-        .x_label_formatter(&fmt)
-        .y_label_formatter(&fmt)
-        .axis_desc_style(("sans-serif", 15))
-        .label_style(("sans-serif", 13))
-        .light_line_style(GRID_LIGHT)
-        .bold_line_style(GRID_BOLD)
-        .draw()
-        .map_err(backend)?;
-    if y0 < 0.0 && y1 > 0.0 {
+    let caption = format!("Bifurcation diagram: {what} against {}", axis.label);
+    let mut chart = Layout::analysis(18, 76).build(area, caption, x.0..x.1, y.0..y.1)?;
+    let (x_desc, y_desc) = (axis.axis_title(), quantity.axis_title());
+    let frame = PlotFrame::of(area, &chart, x_desc.as_str(), y_desc);
+    style::short_axes(&mut chart, &x_desc, y_desc, (10, 8))?;
+    if y.0 < 0.0 && y.1 > 0.0 {
         chart
             .draw_series([PathElement::new(
-                vec![(x0, 0.0), (x1, 0.0)],
+                vec![(x.0, 0.0), (x.1, 0.0)],
                 RGBColor(170, 170, 170),
             )])
             .map_err(backend)?;
@@ -278,15 +239,65 @@ pub fn draw_bifurcation<DB: DrawingBackend>(
                 Colouring::Branch => branch_colour,
                 Colouring::Motion => class_colour(&p.motion.class),
             };
-            let x = p.value * axis.scale;
-            dots(area, &chart, ys(p).into_iter().map(|y| (x, y)), colour, 2)?;
+            let v = p.value * axis.scale;
+            let marks = quantity.values(p).into_iter().map(|i| (v, i));
+            dots(area, &chart, marks, colour, 2)?;
         }
     }
+    draw_legend(
+        area,
+        style::pixel(area, &chart, (x.0, y.1)),
+        data,
+        colouring,
+    )?;
+    Ok(vec![frame])
+}
 
-    // Legend, top left inside the plot.
-    let base = area.get_base_pixel();
-    let (lx, ly) = chart.backend_coord(&(x0, y1));
-    let (mut lx, ly) = (lx - base.0 + 10, ly - base.1 + 12);
+/// Checks the branches' directions and that every point has a finite value and as many
+/// displacements as intensities.
+fn check_branches(data: &BifurcationData) -> Result<(), ChartError> {
+    for (b, br) in data.branches.iter().enumerate() {
+        if br.direction != "forward" && br.direction != "backward" {
+            return Err(ChartError::Data(format!(
+                "branches[{b}].direction must be `forward` or `backward`"
+            )));
+        }
+        for (i, p) in br.points.iter().enumerate() {
+            if !p.value.is_finite() || p.intensity.len() != p.x.len() {
+                return Err(ChartError::Data(format!(
+                    "branches[{b}].points[{i}]: value must be finite and intensity and x of equal lengths"
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The axes' ranges in display units, `(x0, x1)` and `(y0, y1)` (see [`draw_bifurcation`]).
+fn ranges(
+    data: &BifurcationData,
+    axis: &AxisDisplay,
+    quantity: Quantity,
+) -> ((f64, f64), (f64, f64)) {
+    let points = || data.branches.iter().flat_map(|b| b.points.iter());
+    let x = match (data.from, data.to) {
+        (Some(a), Some(b)) if a.is_finite() && b.is_finite() => {
+            padded([a * axis.scale, b * axis.scale], 0.02)
+        }
+        _ => padded(points().map(|p| p.value * axis.scale), 0.02),
+    };
+    let (y0, y1) = padded(points().flat_map(|p| quantity.values(p)), 0.05);
+    (x, (y0, y1 + 0.16 * (y1 - y0))) // legend room
+}
+
+/// The legend, from `(lx, ly)` (the plot's top-left corner, pixels of `area`): a swatch per
+/// branch or motion class in a row, and under it the number of values and impacts.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    (lx, ly): (i32, i32),
+    data: &BifurcationData,
+    colouring: Colouring,
+) -> Result<(), ChartError> {
     let entries: Vec<(RGBColor, String)> = match colouring {
         Colouring::Branch => data
             .branches
@@ -301,24 +312,22 @@ pub fn draw_bifurcation<DB: DrawingBackend>(
             .collect(),
         Colouring::Motion => CLASSES.iter().map(|c| (c.1, c.2.to_string())).collect(),
     };
+    let (mut x, y) = (lx + 10, ly + 12);
     for (colour, text) in &entries {
-        area.draw(&Rectangle::new(
-            [(lx, ly - 4), (lx + 8, ly + 4)],
-            colour.filled(),
-        ))
-        .map_err(backend)?;
-        label(area, text, (lx + 13, ly), 13, INK)?;
-        lx += 24 + 7 * text.chars().count() as i32;
+        style::filled_box(area, (x, y - 4), (x + 8, y + 4), *colour)?;
+        label(area, text, (x + 13, y), 13, INK)?;
+        x += 24 + 7 * text.chars().count() as i32;
     }
-    let (rx, ry) = chart.backend_coord(&(x0, y1));
+    let points = || data.branches.iter().flat_map(|b| b.points.iter());
+    let impacts: usize = points().map(|p| p.intensity.len()).sum();
+    let values: usize = points().count();
     label(
         area,
         &format!("{values} values, {impacts} recorded impacts"),
-        (rx - base.0 + 10, ry - base.1 + 30),
+        (lx + 10, ly + 30),
         12,
         RGBColor(95, 107, 122),
-    )?;
-    Ok(vec![frame])
+    )
 }
 
 /// The diagram of a finished sweep as SVG text.
@@ -333,14 +342,9 @@ pub fn bifurcation_svg(
     let data: BifurcationData = serde_json::to_value(result)
         .and_then(serde_json::from_value)
         .map_err(|e| ChartError::Data(e.to_string()))?;
-    let mut svg = String::new();
-    {
-        let root =
-            plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        draw_bifurcation(&root, &data, quantity, colouring)?;
-        root.present().map_err(backend)?;
-    }
-    Ok(svg)
+    style::svg_of(width, height, |root| {
+        draw_bifurcation(root, &data, quantity, colouring)
+    })
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]

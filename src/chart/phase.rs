@@ -3,7 +3,7 @@
 //! it, and side by side the Poincaré section and the impact map (impact phase t mod T against the
 //! approach speed, by flank). Axes in mm, mm/s and ms.
 
-use super::style::{self, backend, dots, label, padded, GRID_BOLD, GRID_LIGHT, INK};
+use super::style::{self, backend, dots, label, padded, Layout, INK};
 use super::{ChartError, PlotFrame};
 use crate::analysis::maps::Maps;
 use plotters::coord::Shift;
@@ -76,28 +76,6 @@ pub fn check_maps(m: &Maps) -> Result<(), ChartError> {
     Ok(())
 }
 
-fn mesh<DB: DrawingBackend>(
-    chart: &mut ChartContext<'_, DB, style::Xy>,
-    x_desc: &str,
-    y_desc: &str,
-) -> Result<(), ChartError> {
-    let fmt = |v: &f64| style::short(*v);
-    chart
-        .configure_mesh()
-        .x_desc(x_desc)
-        .y_desc(y_desc)
-        .x_labels(8)
-        .y_labels(8)
-        .x_label_formatter(&fmt)
-        .y_label_formatter(&fmt)
-        .axis_desc_style(("sans-serif", 15))
-        .label_style(("sans-serif", 13))
-        .light_line_style(GRID_LIGHT)
-        .bold_line_style(GRID_BOLD)
-        .draw()
-        .map_err(backend)
-}
-
 /// Draws the phase map of `maps` in the plane `coords`: the trajectory as a line, the
 /// stroboscopic points t = kT as red dots and, for the gap plane, the two flanks z = 0 and
 /// z = `backlash` (m) as vertical lines.
@@ -118,43 +96,18 @@ pub fn draw_phase_map<DB: DrawingBackend>(
 ) -> Result<Vec<PlotFrame>, ChartError> {
     check_maps(maps)?;
     style::check_size(area.dim_in_pixel(), (320, 240))?;
-    let (u, v, pu, pv, x_desc, y_desc, title) = match coords {
-        PhaseCoords::Gap => (
-            &maps.phase_z,
-            &maps.phase_z_dot,
-            &maps.poincare_z,
-            &maps.poincare_z_dot,
-            "gap z = x − y (mm)",
-            "gap rate ż (mm/s)",
-            "Phase map: gap and gap rate",
-        ),
-        PhaseCoords::Idler => (
-            &maps.phase_x,
-            &maps.phase_x_dot,
-            &maps.poincare_x,
-            &maps.poincare_x_dot,
-            "idler displacement x (mm)",
-            "idler velocity ẋ (mm/s)",
-            "Phase map: idler displacement and velocity",
-        ),
-    };
-    let mut xs: Vec<f64> = u.iter().map(|a| a * MM).collect();
+    let p = Plane::of(maps, coords);
+    let mut xs: Vec<f64> = p.u.iter().map(|a| a * MM).collect();
     if coords == PhaseCoords::Gap {
         xs.extend([0.0, backlash * MM]);
     }
     let (x0, x1) = padded(xs, 0.06);
-    let (y0, y1) = padded(v.iter().map(|a| a * MM), 0.08);
+    let (y0, y1) = padded(p.v.iter().map(|a| a * MM), 0.08);
     let y1 = y1 + 0.12 * (y1 - y0); // room for the legend
     area.fill(&WHITE).map_err(backend)?;
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", 18))
-        .margin(12)
-        .x_label_area_size(44)
-        .y_label_area_size(64)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(backend)?;
-    let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
-    mesh(&mut chart, x_desc, y_desc)?;
+    let mut chart = Layout::analysis(18, 64).build(area, p.title, x0..x1, y0..y1)?;
+    let frame = PlotFrame::of(area, &chart, p.x_desc, p.y_desc);
+    style::short_axes(&mut chart, p.x_desc, p.y_desc, (8, 8))?;
     if coords == PhaseCoords::Gap {
         for z in [0.0, backlash * MM] {
             chart
@@ -165,30 +118,79 @@ pub fn draw_phase_map<DB: DrawingBackend>(
                 .map_err(backend)?;
         }
     }
-    let line: Vec<(f64, f64)> = u.iter().zip(v).map(|(a, b)| (a * MM, b * MM)).collect();
+    let line: Vec<(f64, f64)> = p.u.iter().zip(p.v).map(|(a, b)| (a * MM, b * MM)).collect();
     chart
         .draw_series(LineSeries::new(line, TRACE.stroke_width(1)))
         .map_err(backend)?;
-    let strobe = pu.iter().zip(pv).map(|(a, b)| (a * MM, b * MM));
+    let strobe = p.pu.iter().zip(p.pv).map(|(a, b)| (a * MM, b * MM));
     dots(area, &chart, strobe, STROBE, 7)?;
-    // Legend, top left inside the plot.
-    let (lx, ly) = chart.backend_coord(&(x0, y1));
-    let base = area.get_base_pixel();
-    let (lx, ly) = (lx - base.0 + 10, ly - base.1 + 14);
+    let (lx, ly) = style::pixel(area, &chart, (x0, y1));
+    phase_legend(area, (lx + 10, ly + 14), coords, p.pu.len())?;
+    Ok(vec![frame])
+}
+
+/// The series and words of one plane of the phase map.
+struct Plane<'m> {
+    /// Horizontal values of the trajectory, m.
+    u: &'m [f64],
+    /// Vertical values of the trajectory, m/s.
+    v: &'m [f64],
+    /// Horizontal values of the stroboscopic points, m.
+    pu: &'m [f64],
+    /// Vertical values of the stroboscopic points, m/s.
+    pv: &'m [f64],
+    /// Horizontal axis description with its unit.
+    x_desc: &'static str,
+    /// Vertical axis description with its unit.
+    y_desc: &'static str,
+    /// The chart's caption.
+    title: &'static str,
+}
+
+impl<'m> Plane<'m> {
+    /// The plane `coords` of `maps`.
+    fn of(maps: &'m Maps, coords: PhaseCoords) -> Self {
+        match coords {
+            PhaseCoords::Gap => Plane {
+                u: &maps.phase_z,
+                v: &maps.phase_z_dot,
+                pu: &maps.poincare_z,
+                pv: &maps.poincare_z_dot,
+                x_desc: "gap z = x − y (mm)",
+                y_desc: "gap rate ż (mm/s)",
+                title: "Phase map: gap and gap rate",
+            },
+            PhaseCoords::Idler => Plane {
+                u: &maps.phase_x,
+                v: &maps.phase_x_dot,
+                pu: &maps.poincare_x,
+                pv: &maps.poincare_x_dot,
+                x_desc: "idler displacement x (mm)",
+                y_desc: "idler velocity ẋ (mm/s)",
+                title: "Phase map: idler displacement and velocity",
+            },
+        }
+    }
+}
+
+/// The phase map's legend from `(lx, ly)` (pixels of `area`): the trajectory, the `periods`
+/// stroboscopic points and, for the gap plane, the flanks.
+fn phase_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    (lx, ly): (i32, i32),
+    coords: PhaseCoords,
+    periods: usize,
+) -> Result<(), ChartError> {
     area.draw(&PathElement::new(
         vec![(lx, ly), (lx + 22, ly)],
         TRACE.stroke_width(2),
     ))
     .map_err(backend)?;
     label(area, "trajectory (recorded window)", (lx + 28, ly), 13, INK)?;
-    area.draw(&Rectangle::new(
-        [(lx + 8, ly + 15), (lx + 14, ly + 21)],
-        STROBE.filled(),
-    ))
-    .map_err(backend)?;
+    style::filled_box(area, (lx + 8, ly + 15), (lx + 14, ly + 21), STROBE)?;
     label(
         area,
-        &format!("state at t = kT ({} periods)", pu.len()),
+        &format!("state at t = kT ({periods} periods)"),
         (lx + 28, ly + 18),
         13,
         INK,
@@ -202,7 +204,7 @@ pub fn draw_phase_map<DB: DrawingBackend>(
             INK,
         )?;
     }
-    Ok(vec![frame])
+    Ok(())
 }
 
 /// Draws the Poincaré map of `maps`: left the section at t = kT in the gap plane (mm, mm/s),
@@ -232,54 +234,58 @@ pub fn draw_poincare_map<DB: DrawingBackend>(
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
     let (left, right) = area.split_horizontally(w * 9 / 20);
+    let section = draw_section(area, &left, maps)?;
+    let impact_map = draw_impact_map(area, &right, maps, period)?;
+    Ok(vec![section, impact_map])
+}
 
+/// The Poincaré section on `left` (part of `area`), with the number of distinct pixels drawn;
+/// returns its frame in pixels of `area`.
+fn draw_section<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    left: &DrawingArea<DB, Shift>,
+    maps: &Maps,
+) -> Result<PlotFrame, ChartError> {
     let (x0, x1) = padded(maps.poincare_z.iter().map(|a| a * MM), 0.15);
     let (y0, y1) = padded(maps.poincare_z_dot.iter().map(|a| a * MM), 0.15);
-    let mut chart = ChartBuilder::on(&left)
-        .caption(
-            format!("Poincaré section t = kT ({} points)", maps.poincare_z.len()),
-            ("sans-serif", 16),
-        )
-        .margin(12)
-        .x_label_area_size(44)
-        .y_label_area_size(64)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(backend)?;
+    let caption = format!("Poincaré section t = kT ({} points)", maps.poincare_z.len());
+    let mut chart = Layout::analysis(16, 64).build(left, caption, x0..x1, y0..y1)?;
     let (x_desc, y_desc) = ("gap z (mm)", "gap rate ż (mm/s)");
     let section = PlotFrame::of(area, &chart, x_desc, y_desc);
-    mesh(&mut chart, x_desc, y_desc)?;
+    style::short_axes(&mut chart, x_desc, y_desc, (8, 8))?;
     let pts = maps
         .poincare_z
         .iter()
         .zip(&maps.poincare_z_dot)
         .map(|(a, b)| (a * MM, b * MM));
-    let distinct = dots(&left, &chart, pts, STROBE, 5)?;
-    let (lx, ly) = chart.backend_coord(&(x0, y1));
-    let base = left.get_base_pixel();
+    let distinct = dots(left, &chart, pts, STROBE, 5)?;
+    let (lx, ly) = style::pixel(left, &chart, (x0, y1));
     label(
-        &left,
+        left,
         &format!("{distinct} distinct pixel(s): a period-n orbit shows n"),
-        (lx - base.0 + 8, ly - base.1 + 12),
+        (lx + 8, ly + 12),
         12,
         INK,
     )?;
+    Ok(section)
+}
 
+/// The impact map on `right` (part of `area`) over one `period` (s), with its flank legend;
+/// returns its frame in pixels of `area`.
+fn draw_impact_map<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    right: &DrawingArea<DB, Shift>,
+    maps: &Maps,
+    period: f64,
+) -> Result<PlotFrame, ChartError> {
     let t_ms = period * 1e3;
     let (v0, v1) = padded(maps.impact_relative_speed.iter().map(|a| a * MM), 0.08);
     let v1 = v1 + 0.1 * (v1 - v0);
-    let mut chart = ChartBuilder::on(&right)
-        .caption(
-            format!("Impact map ({} impacts)", maps.impact_phase.len()),
-            ("sans-serif", 16),
-        )
-        .margin(12)
-        .x_label_area_size(44)
-        .y_label_area_size(64)
-        .build_cartesian_2d(0.0..t_ms, v0..v1)
-        .map_err(backend)?;
+    let caption = format!("Impact map ({} impacts)", maps.impact_phase.len());
+    let mut chart = Layout::analysis(16, 64).build(right, caption, 0.0..t_ms, v0..v1)?;
     let (x_desc, y_desc) = ("impact phase t mod T (ms)", "approach speed ẋ⁻ − ẏ (mm/s)");
     let impact_map = PlotFrame::of(area, &chart, x_desc, y_desc);
-    mesh(&mut chart, x_desc, y_desc)?;
+    style::short_axes(&mut chart, x_desc, y_desc, (8, 8))?;
     for (flank, colour) in [(0u8, IMPACT0), (1u8, IMPACT1)] {
         let pts = maps
             .impact_phase
@@ -288,25 +294,19 @@ pub fn draw_poincare_map<DB: DrawingBackend>(
             .zip(&maps.impact_flank)
             .filter(|(_, &f)| f == flank)
             .map(|((p, s), _)| (p * 1e3, s * MM));
-        dots(&right, &chart, pts, colour, 4)?;
+        dots(right, &chart, pts, colour, 4)?;
     }
-    let (lx, ly) = chart.backend_coord(&(0.0, v1));
-    let base = right.get_base_pixel();
-    let (lx, ly) = (lx - base.0 + 10, ly - base.1 + 12);
+    let (lx, ly) = style::pixel(right, &chart, (0.0, v1));
+    let (lx, ly) = (lx + 10, ly + 12);
     for (k, (colour, text)) in [(IMPACT0, "flank 0 (z = 0)"), (IMPACT1, "flank 1 (z = j)")]
         .into_iter()
         .enumerate()
     {
         let x = lx + 150 * k as i32;
-        right
-            .draw(&Rectangle::new(
-                [(x, ly - 3), (x + 6, ly + 3)],
-                colour.filled(),
-            ))
-            .map_err(backend)?;
-        label(&right, text, (x + 12, ly), 13, INK)?;
+        style::filled_box(right, (x, ly - 3), (x + 6, ly + 3), colour)?;
+        label(right, text, (x + 12, ly), 13, INK)?;
     }
-    Ok(vec![section, impact_map])
+    Ok(impact_map)
 }
 
 /// The phase map (`gap` plane) and the Poincaré map of a run as two SVG documents.
@@ -317,21 +317,11 @@ pub fn phase_svgs(
     period: f64,
     (width, height): (u32, u32),
 ) -> Result<(String, String), ChartError> {
-    let mut a = String::new();
-    let mut b = String::new();
-    {
-        let root =
-            plotters_svg::SVGBackend::with_string(&mut a, (width, height)).into_drawing_area();
-        draw_phase_map(&root, maps, PhaseCoords::Gap, backlash)?;
-        root.present().map_err(backend)?;
-    }
-    {
-        let root =
-            plotters_svg::SVGBackend::with_string(&mut b, (width, height)).into_drawing_area();
-        draw_poincare_map(&root, maps, period)?;
-        root.present().map_err(backend)?;
-    }
-    Ok((a, b))
+    let phase = style::svg_of(width, height, |root| {
+        draw_phase_map(root, maps, PhaseCoords::Gap, backlash)
+    })?;
+    let poincare = style::svg_of(width, height, |root| draw_poincare_map(root, maps, period))?;
+    Ok((phase, poincare))
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]

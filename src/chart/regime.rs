@@ -8,7 +8,7 @@
 //! the page can draw a map while its workers fill it.
 
 use super::bifurcation::axis_display;
-use super::style::{self, backend, label, GRID_BOLD, INK};
+use super::style::{self, backend, label, Layout, Xy, INK};
 use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -194,107 +194,84 @@ pub fn draw_regime_map<DB: DrawingBackend>(
         axis_display(&data.parameters.0),
         axis_display(&data.parameters.1),
     );
-    let xs: Vec<f64> = data.x.iter().map(|v| v * ax.scale).collect();
-    let ys: Vec<f64> = data.y.iter().map(|v| v * ay.scale).collect();
-    let (x0, x1) = half_steps(&xs);
-    let (y0, y1) = half_steps(&ys);
-    let hx = if nx > 1 {
-        (xs[1] - xs[0]).abs() / 2.0
-    } else {
-        (x1 - x0) / 2.0
-    };
-    let hy = if ny > 1 {
-        (ys[1] - ys[0]).abs() / 2.0
-    } else {
-        (y1 - y0) / 2.0
-    };
-
-    let cells = || data.cells.iter().flatten();
-    let max_of = |f: &dyn Fn(&RegimeCell) -> f64| {
-        cells().map(f).filter(|v| v.is_finite()).fold(0.0, f64::max)
-    };
-    let ipp_max = max_of(&|c| c.motion.impacts_per_period).max(1e-9);
-    let i_max = max_of(&|c| c.motion.max_abs_intensity).max(1e-12);
-    let l_max = max_of(&|c| c.motion.lyapunov_per_period.map_or(0.0, f64::abs)).max(1e-3);
-    let n_max = cells()
-        .filter_map(|c| c.motion.period)
-        .max()
-        .unwrap_or(1)
-        .clamp(1, 8);
-    let colour = |c: &RegimeCell| -> RGBColor {
-        let m = &c.motion;
-        if m.class == "no_impact" {
-            return NO_IMPACT;
-        }
-        match metric {
-            Metric::ImpactsPerPeriod => style::sequential(m.impacts_per_period / ipp_max),
-            Metric::Intensity => style::sequential(m.max_abs_intensity / i_max),
-            Metric::Period => m.period.map_or(NOT_PERIODIC, |n| {
-                PERIOD_COLOURS[(n.clamp(1, 8) - 1) as usize]
-            }),
-            Metric::Lyapunov => m
-                .lyapunov_per_period
-                .map_or(SUPERSTABLE, |l| style::diverging(l / l_max)),
-        }
-    };
+    let grid = Grid::of(data, ax.scale, ay.scale);
+    let scale = Scale::of(data);
 
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
     let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH);
-    let title = match metric {
-        Metric::ImpactsPerPeriod => "impacts per period",
-        Metric::Period => "period n",
-        Metric::Lyapunov => "largest Lyapunov exponent",
-        Metric::Intensity => "largest impact intensity",
-    };
-    let mut chart = ChartBuilder::on(&plot)
-        .caption(format!("Regime map: {title}"), ("sans-serif", 18))
-        .margin(12)
-        .x_label_area_size(44)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(backend)?;
+    let caption = format!("Regime map: {}", title(metric));
+    let (x, y) = (grid.x_range, grid.y_range);
+    let mut chart = Layout::analysis(18, 70).build(&plot, caption, x.0..x.1, y.0..y.1)?;
     let fmt = |v: &f64| style::short(*v);
-    let frame = PlotFrame::of(area, &chart, ax.axis_title(), ay.axis_title());
-    chart
-        .configure_mesh()
+    let (x_desc, y_desc) = (ax.axis_title(), ay.axis_title());
+    let frame = PlotFrame::of(area, &chart, x_desc.as_str(), y_desc.as_str());
+    style::axes(&mut chart, &x_desc, &y_desc)
         .disable_mesh()
-        .x_desc(ax.axis_title())
-        .y_desc(ay.axis_title())
         .x_labels(8)
         .y_labels(8)
         .x_label_formatter(&fmt)
         .y_label_formatter(&fmt)
-        .axis_desc_style(("sans-serif", 15))
-        .label_style(("sans-serif", 13))
-        .bold_line_style(GRID_BOLD)
         .draw()
         .map_err(backend)?;
-    let mut pending = 0;
-    for (k, cell) in data.cells.iter().enumerate() {
-        let (cx, cy) = (xs[k % nx], ys[k / nx]);
-        let rect = [(cx - hx, cy - hy), (cx + hx, cy + hy)];
-        match cell {
-            Some(c) => chart
-                .draw_series([Rectangle::new(rect, colour(c).filled())])
-                .map_err(backend)?,
-            None => {
-                pending += 1;
-                chart
-                    .draw_series([Rectangle::new(rect, RGBColor(246, 247, 249).filled())])
-                    .map_err(backend)?
+    let pending = draw_cells(&mut chart, data, &grid, &|c| scale.colour(metric, c))?;
+    draw_threshold(&mut chart, data, &grid)?;
+    draw_legend(&legend, metric, &scale, pending)?;
+    Ok(vec![frame])
+}
+
+/// The chart's title for `metric`.
+fn title(metric: Metric) -> &'static str {
+    match metric {
+        Metric::ImpactsPerPeriod => "impacts per period",
+        Metric::Period => "period n",
+        Metric::Lyapunov => "largest Lyapunov exponent",
+        Metric::Intensity => "largest impact intensity",
+    }
+}
+
+/// The grid in display units: the parameter values, the axes' ranges over the cells' outer
+/// edges and the cells' half widths.
+struct Grid {
+    /// x values in display units.
+    xs: Vec<f64>,
+    /// y values in display units.
+    ys: Vec<f64>,
+    /// The horizontal axis's range.
+    x_range: (f64, f64),
+    /// The vertical axis's range.
+    y_range: (f64, f64),
+    /// Half the width of a cell.
+    hx: f64,
+    /// Half the height of a cell.
+    hy: f64,
+}
+
+impl Grid {
+    /// The grid of `data` with display value = SI value × `x_scale` (`y_scale`).
+    fn of(data: &RegimeData, x_scale: f64, y_scale: f64) -> Self {
+        let xs: Vec<f64> = data.x.iter().map(|v| v * x_scale).collect();
+        let ys: Vec<f64> = data.y.iter().map(|v| v * y_scale).collect();
+        let (x_range, y_range) = (half_steps(&xs), half_steps(&ys));
+        let half = |v: &[f64], (lo, hi): (f64, f64)| {
+            if v.len() > 1 {
+                (v[1] - v[0]).abs() / 2.0
+            } else {
+                (hi - lo) / 2.0
             }
         };
+        Grid {
+            hx: half(&xs, x_range),
+            hy: half(&ys, y_range),
+            xs,
+            ys,
+            x_range,
+            y_range,
+        }
     }
-    // The threshold Γ = 1 through the cell centres.
-    let field: Vec<Vec<Option<f64>>> = (0..ny)
-        .map(|j| {
-            (0..nx)
-                .map(|i| data.cells[j * nx + i].as_ref().map(|c| c.threshold_ratio))
-                .collect()
-        })
-        .collect();
-    let at = |(i, j): (f64, f64)| {
+
+    /// The display coordinates of a point in grid-index coordinates (linear between values).
+    fn at(&self, (i, j): (f64, f64)) -> (f64, f64) {
         let lerp = |v: &[f64], t: f64| {
             let k = (t.floor() as usize).min(v.len().saturating_sub(2));
             if v.len() < 2 {
@@ -303,106 +280,209 @@ pub fn draw_regime_map<DB: DrawingBackend>(
                 v[k] + (t - k as f64) * (v[k + 1] - v[k])
             }
         };
-        (lerp(&xs, i), lerp(&ys, j))
-    };
-    let segments = contour(&field, 1.0);
-    chart
-        .draw_series(
-            segments
-                .iter()
-                .map(|s| PathElement::new(vec![at(s[0]), at(s[1])], THRESHOLD.stroke_width(3))),
-        )
-        .map_err(backend)?;
+        (lerp(&self.xs, i), lerp(&self.ys, j))
+    }
+}
 
-    // Legend column.
-    let lx = 10;
-    let mut ly = 50;
-    label(&legend, title, (lx, ly), 14, INK)?;
-    ly += 22;
-    let swatch = |ly: i32, c: RGBColor, text: &str| -> Result<(), ChartError> {
-        legend
-            .draw(&Rectangle::new(
-                [(lx, ly - 7), (lx + 16, ly + 7)],
-                c.filled(),
-            ))
-            .map_err(backend)?;
-        legend
-            .draw(&Rectangle::new([(lx, ly - 7), (lx + 16, ly + 7)], INK))
-            .map_err(backend)?;
-        label(&legend, text, (lx + 24, ly), 13, INK)
-    };
-    match metric {
-        Metric::ImpactsPerPeriod | Metric::Intensity => {
-            let (hi, unit) = match metric {
-                Metric::ImpactsPerPeriod => (ipp_max, "1/period"),
-                _ => (i_max, "N·s"),
-            };
-            label(&legend, &format!("({unit})"), (lx, ly), 13, INK)?;
-            ly += 12;
-            style::colour_bar(
-                &legend,
-                (lx, ly),
-                (22, 170),
-                (0.0, hi),
-                &style::sequential,
-                &style::short,
-            )?;
-            ly += 190;
-        }
-        Metric::Lyapunov => {
-            label(&legend, "(1/period)", (lx, ly), 13, INK)?;
-            ly += 12;
-            style::colour_bar(
-                &legend,
-                (lx, ly),
-                (22, 170),
-                (-l_max, l_max),
-                &|t| style::diverging(2.0 * t - 1.0),
-                &style::short,
-            )?;
-            ly += 190;
-            swatch(ly, SUPERSTABLE, "superstable (−∞)")?;
-            ly += 22;
-        }
-        Metric::Period => {
-            for n in 1..=n_max {
-                swatch(
-                    ly,
-                    PERIOD_COLOURS[(n - 1) as usize],
-                    &format!("period {n}{}", if n == 8 { " or more" } else { "" }),
-                )?;
-                ly += 22;
-            }
-            swatch(ly, NOT_PERIODIC, "not periodic")?;
-            ly += 22;
+/// The largest values of the colour scales over the computed cells.
+struct Scale {
+    /// Largest impacts per period.
+    ipp_max: f64,
+    /// Largest |I|, N·s.
+    i_max: f64,
+    /// Largest |λ| per period.
+    l_max: f64,
+    /// Largest period n, 1 to 8.
+    n_max: u32,
+}
+
+impl Scale {
+    /// The scales of `data`'s computed cells.
+    fn of(data: &RegimeData) -> Self {
+        let cells = || data.cells.iter().flatten();
+        let max_of = |f: &dyn Fn(&RegimeCell) -> f64| {
+            cells().map(f).filter(|v| v.is_finite()).fold(0.0, f64::max)
+        };
+        Scale {
+            ipp_max: max_of(&|c| c.motion.impacts_per_period).max(1e-9),
+            i_max: max_of(&|c| c.motion.max_abs_intensity).max(1e-12),
+            l_max: max_of(&|c| c.motion.lyapunov_per_period.map_or(0.0, f64::abs)).max(1e-3),
+            n_max: cells()
+                .filter_map(|c| c.motion.period)
+                .max()
+                .unwrap_or(1)
+                .clamp(1, 8),
         }
     }
-    swatch(ly, NO_IMPACT, "no impact")?;
+
+    /// The colour of cell `c` on the map of `metric`.
+    fn colour(&self, metric: Metric, c: &RegimeCell) -> RGBColor {
+        let m = &c.motion;
+        if m.class == "no_impact" {
+            return NO_IMPACT;
+        }
+        match metric {
+            Metric::ImpactsPerPeriod => style::sequential(m.impacts_per_period / self.ipp_max),
+            Metric::Intensity => style::sequential(m.max_abs_intensity / self.i_max),
+            Metric::Period => m.period.map_or(NOT_PERIODIC, |n| {
+                PERIOD_COLOURS[(n.clamp(1, 8) - 1) as usize]
+            }),
+            Metric::Lyapunov => m
+                .lyapunov_per_period
+                .map_or(SUPERSTABLE, |l| style::diverging(l / self.l_max)),
+        }
+    }
+}
+
+/// Draws every cell, a pending one in pale grey; returns the number pending.
+fn draw_cells<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Xy>,
+    data: &RegimeData,
+    grid: &Grid,
+    colour: &dyn Fn(&RegimeCell) -> RGBColor,
+) -> Result<usize, ChartError> {
+    let nx = grid.xs.len();
+    let mut pending = 0;
+    for (k, cell) in data.cells.iter().enumerate() {
+        let (cx, cy) = (grid.xs[k % nx], grid.ys[k / nx]);
+        let rect = [(cx - grid.hx, cy - grid.hy), (cx + grid.hx, cy + grid.hy)];
+        let fill = match cell {
+            Some(c) => colour(c),
+            None => {
+                pending += 1;
+                RGBColor(246, 247, 249)
+            }
+        };
+        chart
+            .draw_series([Rectangle::new(rect, fill.filled())])
+            .map_err(backend)?;
+    }
+    Ok(pending)
+}
+
+/// Draws the threshold Γ = 1 through the cell centres.
+fn draw_threshold<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Xy>,
+    data: &RegimeData,
+    grid: &Grid,
+) -> Result<(), ChartError> {
+    let nx = grid.xs.len();
+    let field: Vec<Vec<Option<f64>>> = (0..grid.ys.len())
+        .map(|j| {
+            (0..nx)
+                .map(|i| data.cells[j * nx + i].as_ref().map(|c| c.threshold_ratio))
+                .collect()
+        })
+        .collect();
+    let segments = contour(&field, 1.0);
+    chart
+        .draw_series(segments.iter().map(|s| {
+            PathElement::new(
+                vec![grid.at(s[0]), grid.at(s[1])],
+                THRESHOLD.stroke_width(3),
+            )
+        }))
+        .map_err(backend)?;
+    Ok(())
+}
+
+/// Left edge of the legend's marks, px from the legend column's left edge.
+const LX: i32 = 10;
+
+/// A legend swatch at height `ly`: a box of colour `c` outlined in ink, then `text`.
+fn swatch<DB: DrawingBackend>(
+    legend: &DrawingArea<DB, Shift>,
+    ly: i32,
+    c: RGBColor,
+    text: &str,
+) -> Result<(), ChartError> {
+    style::filled_box(legend, (LX, ly - 7), (LX + 16, ly + 7), c)?;
+    legend
+        .draw(&Rectangle::new([(LX, ly - 7), (LX + 16, ly + 7)], INK))
+        .map_err(backend)?;
+    label(legend, text, (LX + 24, ly), 13, INK)
+}
+
+/// The legend column: the metric's colour bar or swatches, no impact, the threshold and the
+/// number of cells pending.
+fn draw_legend<DB: DrawingBackend>(
+    legend: &DrawingArea<DB, Shift>,
+    metric: Metric,
+    scale: &Scale,
+    pending: usize,
+) -> Result<(), ChartError> {
+    let mut ly = 50;
+    label(legend, title(metric), (LX, ly), 14, INK)?;
+    ly = draw_key(legend, ly + 22, metric, scale)?;
+    swatch(legend, ly, NO_IMPACT, "no impact")?;
     ly += 30;
     legend
         .draw(&PathElement::new(
-            vec![(lx, ly), (lx + 16, ly)],
+            vec![(LX, ly), (LX + 16, ly)],
             THRESHOLD.stroke_width(3),
         ))
         .map_err(backend)?;
-    label(&legend, "rattle threshold Γ = 1", (lx + 24, ly), 13, INK)?;
+    label(legend, "rattle threshold Γ = 1", (LX + 24, ly), 13, INK)?;
     label(
-        &legend,
+        legend,
         "(analytic: max(−ÿ) = F/m)",
-        (lx + 24, ly + 16),
+        (LX + 24, ly + 16),
         12,
         INK,
     )?;
     if pending > 0 {
         label(
-            &legend,
+            legend,
             &format!("{pending} cells pending"),
-            (lx, ly + 40),
+            (LX, ly + 40),
             12,
             RGBColor(95, 107, 122),
         )?;
     }
-    Ok(vec![frame])
+    Ok(())
+}
+
+/// The key of `metric`'s colours from height `ly`: a colour bar with its unit, or one swatch
+/// per period; returns the height of the next legend line.
+fn draw_key<DB: DrawingBackend>(
+    legend: &DrawingArea<DB, Shift>,
+    mut ly: i32,
+    metric: Metric,
+    scale: &Scale,
+) -> Result<i32, ChartError> {
+    let bar = |ly: i32, range, colour: &dyn Fn(f64) -> RGBColor| {
+        style::colour_bar(legend, (LX, ly), (22, 170), range, colour, &style::short)
+    };
+    match metric {
+        Metric::ImpactsPerPeriod | Metric::Intensity => {
+            let (hi, unit) = match metric {
+                Metric::ImpactsPerPeriod => (scale.ipp_max, "1/period"),
+                _ => (scale.i_max, "N·s"),
+            };
+            label(legend, &format!("({unit})"), (LX, ly), 13, INK)?;
+            bar(ly + 12, (0.0, hi), &style::sequential)?;
+            ly += 12 + 190;
+        }
+        Metric::Lyapunov => {
+            label(legend, "(1/period)", (LX, ly), 13, INK)?;
+            let l = scale.l_max;
+            bar(ly + 12, (-l, l), &|t| style::diverging(2.0 * t - 1.0))?;
+            ly += 12 + 190;
+            swatch(legend, ly, SUPERSTABLE, "superstable (−∞)")?;
+            ly += 22;
+        }
+        Metric::Period => {
+            for n in 1..=scale.n_max {
+                let more = if n == 8 { " or more" } else { "" };
+                let c = PERIOD_COLOURS[(n - 1) as usize];
+                swatch(legend, ly, c, &format!("period {n}{more}"))?;
+                ly += 22;
+            }
+            swatch(legend, ly, NOT_PERIODIC, "not periodic")?;
+            ly += 22;
+        }
+    }
+    Ok(ly)
 }
 
 /// The regime map of a finished map run as SVG text.
@@ -416,14 +496,7 @@ pub fn regime_svg(
     let data: RegimeData = serde_json::to_value(result)
         .and_then(serde_json::from_value)
         .map_err(|e| ChartError::Data(e.to_string()))?;
-    let mut svg = String::new();
-    {
-        let root =
-            plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        draw_regime_map(&root, &data, metric)?;
-        root.present().map_err(backend)?;
-    }
-    Ok(svg)
+    style::svg_of(width, height, |root| draw_regime_map(root, &data, metric))
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]

@@ -2,12 +2,12 @@
 //! amplitude of the idler displacement (mm) or velocity (mm/s) as stems, the largest lines marked
 //! and labelled in Hz, and the normalisation written on the chart.
 
-use super::style::{self, backend, label, GRID_BOLD, GRID_LIGHT, INK};
+use super::style::{self, backend, label, Layout, INK};
 use super::{ChartError, PlotFrame};
 use crate::analysis::spectrum::{Signal, Spectrum};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::text_anchor::{HPos, VPos};
 
 const STEM: RGBColor = RGBColor(31, 94, 168);
 const PEAK: RGBColor = RGBColor(200, 40, 40);
@@ -54,48 +54,26 @@ pub fn draw_spectrum<DB: DrawingBackend>(
         .filter(|f| f.is_finite() && *f > 0.0)
         .unwrap_or(16.0 * base_hz)
         .min(nyquist);
-    let (scale, unit, what) = match spec.signal {
-        Signal::Displacement => (1e3, "mm", "idler displacement x"),
-        Signal::Velocity => (1e3, "mm/s", "idler velocity ẋ"),
+    let (unit, what) = match spec.signal {
+        Signal::Displacement => ("mm", "idler displacement x"),
+        Signal::Velocity => ("mm/s", "idler velocity ẋ"),
     };
     let shown: Vec<(f64, f64)> = spec
         .frequency_hz
         .iter()
         .zip(&spec.amplitude)
         .filter(|(f, _)| **f <= f_max)
-        .map(|(f, a)| (*f, a * scale))
+        .map(|(f, a)| (*f, a * SCALE))
         .collect();
     let a_max = shown.iter().map(|p| p.1).fold(0.0, f64::max);
     let y1 = if a_max > 0.0 { a_max * 1.28 } else { 1.0 };
 
     area.fill(&WHITE).map_err(backend)?;
-    let mut chart = ChartBuilder::on(area)
-        .caption(
-            format!("Amplitude spectrum of the {what}"),
-            ("sans-serif", 18),
-        )
-        .margin(12)
-        .x_label_area_size(44)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..f_max, 0.0..y1)
-        .map_err(backend)?;
-    let fmt = |v: &f64| style::short(*v);
+    let caption = format!("Amplitude spectrum of the {what}");
+    let mut chart = Layout::analysis(18, 70).build(area, caption, 0.0..f_max, 0.0..y1)?;
     let (x_desc, y_desc) = ("frequency (Hz)", format!("amplitude ({unit})"));
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc.as_str());
-    chart
-        .configure_mesh()
-        .x_desc(x_desc)
-        .y_desc(y_desc)
-        .x_labels(10)
-        .y_labels(7)
-        .x_label_formatter(&fmt)
-        .y_label_formatter(&fmt)
-        .axis_desc_style(("sans-serif", 15))
-        .label_style(("sans-serif", 13))
-        .light_line_style(GRID_LIGHT)
-        .bold_line_style(GRID_BOLD)
-        .draw()
-        .map_err(backend)?;
+    style::short_axes(&mut chart, x_desc, &y_desc, (10, 7))?;
     chart
         .draw_series(
             shown
@@ -104,26 +82,38 @@ pub fn draw_spectrum<DB: DrawingBackend>(
                 .map(|&(f, a)| PathElement::new(vec![(f, 0.0), (f, a)], STEM.stroke_width(2))),
         )
         .map_err(backend)?;
-    let base = area.get_base_pixel();
     for p in spec.peaks.iter().filter(|p| p.frequency_hz <= f_max) {
-        let a = p.amplitude * scale;
+        let a = p.amplitude * SCALE;
         chart
             .draw_series([Circle::new((p.frequency_hz, a), 4, PEAK.filled())])
             .map_err(backend)?;
-        let (x, y) = chart.backend_coord(&(p.frequency_hz, a));
-        let style = ("sans-serif", 12)
-            .into_font()
-            .color(&PEAK)
-            .pos(Pos::new(HPos::Center, VPos::Bottom));
-        area.draw(&Text::new(
-            format!("{} Hz", style::short(p.frequency_hz)),
-            (x - base.0, y - base.1 - 6),
-            style,
-        ))
-        .map_err(backend)?;
+        let (x, y) = style::pixel(area, &chart, (p.frequency_hz, a));
+        let hz = format!("{} Hz", style::short(p.frequency_hz));
+        style::text(
+            area,
+            &hz,
+            (x, y - 6),
+            12,
+            PEAK,
+            (HPos::Center, VPos::Bottom),
+        )?;
     }
-    let (lx, ly) = chart.backend_coord(&(0.0, y1));
-    let (lx, ly) = (lx - base.0 + 10, ly - base.1 + 12);
+    let (lx, ly) = style::pixel(area, &chart, (0.0, y1));
+    notes(area, (lx + 10, ly + 12), spec, base_hz)?;
+    Ok(vec![frame])
+}
+
+/// Display units (mm, mm/s) per SI unit (m, m/s) of the amplitude.
+const SCALE: f64 = 1e3;
+
+/// The normalisation and the sampling, written from `(lx, ly)` (pixels of `area`); `base_hz`
+/// is the base frequency, Hz.
+fn notes<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    (lx, ly): (i32, i32),
+    spec: &Spectrum,
+    base_hz: f64,
+) -> Result<(), ChartError> {
     label(area, NORMALISATION, (lx, ly), 12, INK)?;
     label(
         area,
@@ -137,21 +127,13 @@ pub fn draw_spectrum<DB: DrawingBackend>(
         (lx, ly + 16),
         12,
         INK,
-    )?;
-    Ok(vec![frame])
+    )
 }
 
 /// The spectrum chart as SVG text.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn spectrum_svg(spec: &Spectrum, width: u32, height: u32) -> Result<String, ChartError> {
-    let mut svg = String::new();
-    {
-        let root =
-            plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        draw_spectrum(&root, spec, None)?;
-        root.present().map_err(backend)?;
-    }
-    Ok(svg)
+    style::svg_of(width, height, |root| draw_spectrum(root, spec, None))
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]

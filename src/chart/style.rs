@@ -1,12 +1,15 @@
-//! Pieces shared by the analysis charts: size limits, ink colours, colour scales, axis ranges,
-//! point clouds drawn once per pixel, and a colour bar.
+//! Pieces shared by the charts: size limits, ink colours, colour scales, axis ranges, the plot
+//! layout and the axes' common look, pixels of data points, text and swatches, point clouds drawn
+//! once per pixel, a colour bar, and drawing a chart into SVG text.
 
 use super::ChartError;
+use plotters::chart::MeshStyle;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::collections::HashSet;
+use std::ops::Range;
 
 /// The coordinate system of the analysis charts.
 pub(crate) type Xy = Cartesian2d<RangedCoordf64, RangedCoordf64>;
@@ -136,6 +139,116 @@ pub(crate) fn dots<DB: DrawingBackend>(
     Ok(seen.len())
 }
 
+/// How a plot sits in its drawing area, px: the caption's font size, the margin on every side
+/// and the sizes of the tick-label areas under and left of the plot.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Layout {
+    /// Font size of the caption, px.
+    pub caption_px: u32,
+    /// Margin on every side of the chart, px.
+    pub margin: u32,
+    /// Height of the label area under the plot, px.
+    pub x_label_px: u32,
+    /// Width of the label area left of the plot, px.
+    pub y_label_px: u32,
+}
+
+impl Layout {
+    /// The analysis charts' layout: a 12 px margin and 44 px of labels under the plot, with a
+    /// caption of `caption_px` and `y_label_px` of labels left of the plot.
+    pub(crate) const fn analysis(caption_px: u32, y_label_px: u32) -> Self {
+        Layout {
+            caption_px,
+            margin: 12,
+            x_label_px: 44,
+            y_label_px,
+        }
+    }
+
+    /// Builds a chart captioned `caption` on `area` over the data ranges `x` × `y` (display
+    /// units); plotters draws the caption now.
+    pub(crate) fn build<'a, DB: DrawingBackend>(
+        self,
+        area: &'a DrawingArea<DB, Shift>,
+        caption: impl AsRef<str>,
+        x: Range<f64>,
+        y: Range<f64>,
+    ) -> Result<ChartContext<'a, DB, Xy>, ChartError> {
+        ChartBuilder::on(area)
+            .caption(caption, ("sans-serif", self.caption_px))
+            .margin(self.margin)
+            .x_label_area_size(self.x_label_px)
+            .y_label_area_size(self.y_label_px)
+            .build_cartesian_2d(x, y)
+            .map_err(backend)
+    }
+}
+
+/// The axes of `chart` in the charts' common look, not drawn yet: descriptions `x_desc` and
+/// `y_desc` in 15 px, tick labels in 13 px, light and bold grid lines in [`GRID_LIGHT`] and
+/// [`GRID_BOLD`]. The caller sets the ticks (and any other difference) and draws them.
+pub(crate) fn axes<'a, 'b, DB: DrawingBackend>(
+    chart: &'b mut ChartContext<'a, DB, Xy>,
+    x_desc: &str,
+    y_desc: &str,
+) -> MeshStyle<'a, 'b, RangedCoordf64, RangedCoordf64, DB> {
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc(x_desc)
+        .y_desc(y_desc)
+        .axis_desc_style(("sans-serif", 15))
+        .label_style(("sans-serif", 13))
+        .light_line_style(GRID_LIGHT)
+        .bold_line_style(GRID_BOLD);
+    mesh
+}
+
+/// Draws the [`axes`] of `chart` with `ticks` (x, y) labelled tick lines written as [`short`]
+/// numbers.
+pub(crate) fn short_axes<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Xy>,
+    x_desc: &str,
+    y_desc: &str,
+    (x_ticks, y_ticks): (usize, usize),
+) -> Result<(), ChartError> {
+    let fmt = |v: &f64| short(*v);
+    axes(chart, x_desc, y_desc)
+        .x_labels(x_ticks)
+        .y_labels(y_ticks)
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&fmt)
+        .draw()
+        .map_err(backend)
+}
+
+/// The pixel where `chart` draws the data point `p` (display units), in pixels of `area` (the
+/// drawing area to draw text or legend marks on).
+pub(crate) fn pixel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &ChartContext<'_, DB, Xy>,
+    p: (f64, f64),
+) -> (i32, i32) {
+    let base = area.get_base_pixel();
+    let (x, y) = chart.backend_coord(&p);
+    (x - base.0, y - base.1)
+}
+
+/// Text of `size` px in `colour` anchored at `(x, y)` by `(horizontal, vertical)`.
+pub(crate) fn text<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    (x, y): (i32, i32),
+    size: u32,
+    colour: RGBColor,
+    (h, v): (HPos, VPos),
+) -> Result<(), ChartError> {
+    let style = ("sans-serif", size)
+        .into_font()
+        .color(&colour)
+        .pos(Pos::new(h, v));
+    area.draw(&Text::new(text.to_string(), (x, y), style))
+        .map_err(backend)
+}
+
 /// Left-aligned text of `size` px at `(x, y)` (vertically centred) in `colour`.
 pub(crate) fn label<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -144,11 +257,17 @@ pub(crate) fn label<DB: DrawingBackend>(
     size: u32,
     colour: RGBColor,
 ) -> Result<(), ChartError> {
-    let style = ("sans-serif", size)
-        .into_font()
-        .color(&colour)
-        .pos(Pos::new(HPos::Left, VPos::Center));
-    area.draw(&Text::new(text.to_string(), (x, y), style))
+    self::text(area, text, (x, y), size, colour, (HPos::Left, VPos::Center))
+}
+
+/// A box filled with `colour` between the pixel corners `a` and `b` of `area` (a legend swatch).
+pub(crate) fn filled_box<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    a: (i32, i32),
+    b: (i32, i32),
+    colour: RGBColor,
+) -> Result<(), ChartError> {
+    area.draw(&Rectangle::new([a, b], colour.filled()))
         .map_err(backend)
 }
 
@@ -200,4 +319,21 @@ pub(crate) fn short(v: f64) -> String {
         let digits = (2 - a.log10().floor() as i32).max(0) as usize;
         format!("{v:.digits$}")
     }
+}
+
+/// Draws a chart with `draw` on an SVG picture of `width` × `height` px and returns its text.
+#[cfg(not(target_arch = "wasm32"))]
+pub(crate) fn svg_of<T>(
+    width: u32,
+    height: u32,
+    draw: impl FnOnce(&DrawingArea<plotters_svg::SVGBackend<'_>, Shift>) -> Result<T, ChartError>,
+) -> Result<String, ChartError> {
+    let mut svg = String::new();
+    {
+        let root =
+            plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        draw(&root)?;
+        root.present().map_err(backend)?;
+    }
+    Ok(svg)
 }
