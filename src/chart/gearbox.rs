@@ -13,11 +13,12 @@
 //! of this in words. [`draw_gearbox_totals`] returns the pixel box of every bar, so the page can
 //! tell which idler was clicked.
 
+use super::style::{self, backend, label, Layout, Xy, INK};
 use super::{ChartError, PlotFrame};
 use crate::noise::gearbox::GearboxNoise;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::text_anchor::{HPos, VPos};
 use serde::Deserialize;
 
 /// One rattling idler's level in one speed, as the chart needs it.
@@ -192,8 +193,6 @@ pub fn stage_colour(stage: usize) -> RGBColor {
 const LEGEND_WIDTH: u32 = 230;
 /// Smallest picture the chart lays out in, px.
 const MIN_SIZE: (u32, u32) = (480, 260);
-/// Largest picture side, px.
-const MAX_SIDE: u32 = 20_000;
 
 /// Draws the gearbox totals on `area` (see the module docs) and returns the pixel box of every
 /// bar (one per speed with `stage` 0 for the total, then one per rattling idler) and the plot's
@@ -209,42 +208,14 @@ pub fn draw_gearbox_totals<DB: DrawingBackend>(
     data: &GearboxTotals,
 ) -> Result<GearboxChart, ChartError> {
     data.check()?;
-    let backend = |e: DrawingAreaErrorKind<DB::ErrorType>| ChartError::Backend(e.to_string());
-    let (w, h) = area.dim_in_pixel();
-    for (dimension, value, min) in [("width", w, MIN_SIZE.0), ("height", h, MIN_SIZE.1)] {
-        if value < min || value > MAX_SIDE {
-            return Err(ChartError::Size {
-                dimension,
-                value,
-                min,
-                max: MAX_SIDE,
-            });
-        }
-    }
+    style::check_size(area.dim_in_pixel(), MIN_SIZE)?;
     let n = data.speeds.len();
-    let levels = data
-        .speeds
-        .iter()
-        .flat_map(|s| s.idlers.iter().map(|i| i.level_db).chain([s.total_db]));
-    let (lo, hi) = levels.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-        (a.min(v), b.max(v))
-    });
-    // A floor on a 5 dB step at least 3 dB under the quietest bar; headroom for the labels.
-    let y_lo = ((lo - 3.0) / 5.0).floor() * 5.0;
-    let y_hi = hi + 0.14 * (hi - y_lo).max(1.0);
-
+    let (y_lo, y_hi) = level_range(data);
     area.fill(&WHITE).map_err(backend)?;
+    let (w, _) = area.dim_in_pixel();
     let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH);
-    let mut chart = ChartBuilder::on(&plot)
-        .caption(
-            "Rattle noise per working speed (worst case outlined)",
-            ("sans-serif", 20),
-        )
-        .margin(14)
-        .x_label_area_size(50)
-        .y_label_area_size(64)
-        .build_cartesian_2d(0.5..(n as f64 + 0.5), y_lo..y_hi)
-        .map_err(backend)?;
+    let caption = "Rattle noise per working speed (worst case outlined)";
+    let mut chart = LAYOUT.build(&plot, caption, 0.5..(n as f64 + 0.5), y_lo..y_hi)?;
     let y_fmt = |v: &f64| format!("{v:.0}");
     let (x_desc, y_desc) = ("working speed", "total sound pressure level (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc).with_categories(
@@ -253,37 +224,79 @@ pub fn draw_gearbox_totals<DB: DrawingBackend>(
             .map(|s| data.stage_name(s.speed))
             .collect(),
     );
-    chart
-        .configure_mesh()
+    style::axes(&mut chart, x_desc, y_desc)
         .disable_x_mesh()
         .x_labels(0)
         .y_labels(8)
-        .x_desc(x_desc)
-        .y_desc(y_desc)
         .y_label_formatter(&y_fmt)
-        .axis_desc_style(("sans-serif", 15))
-        .label_style(("sans-serif", 13))
         .light_line_style(WHITE)
         .bold_line_style(RGBColor(218, 218, 218))
         .draw()
         .map_err(backend)?;
+    let bars = draw_bars(&mut chart, data, (y_lo, y_hi))?;
+    draw_bar_labels(&plot, &chart, data, y_lo)?;
+    draw_legend(&legend, data)?;
+    Ok(GearboxChart {
+        bars,
+        frames: vec![frame],
+    })
+}
 
+/// How the plot sits left of the legend column, px.
+const LAYOUT: Layout = Layout {
+    caption_px: 20,
+    margin: 14,
+    x_label_px: 50,
+    y_label_px: 64,
+};
+
+/// The level axis's range, dB: a floor on a 5 dB step at least 3 dB under the quietest bar,
+/// and 14 % of the span of headroom over the loudest for the labels.
+fn level_range(data: &GearboxTotals) -> (f64, f64) {
+    let levels = data
+        .speeds
+        .iter()
+        .flat_map(|s| s.idlers.iter().map(|i| i.level_db).chain([s.total_db]));
+    let (lo, hi) = levels.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    let y_lo = ((lo - 3.0) / 5.0).floor() * 5.0;
+    (y_lo, hi + 0.14 * (hi - y_lo).max(1.0))
+}
+
+/// The backend pixel box of the bar between the data corners `a` and `b`.
+fn region<DB: DrawingBackend>(
+    chart: &ChartContext<'_, DB, Xy>,
+    (speed, stage): (usize, usize),
+    a: (f64, f64),
+    b: (f64, f64),
+) -> BarRegion {
+    let (x0, y0) = chart.backend_coord(&a);
+    let (x1, y1) = chart.backend_coord(&b);
+    BarRegion {
+        speed,
+        stage,
+        x0: x0.min(x1),
+        y0: y0.min(y1),
+        x1: x0.max(x1),
+        y1: y0.max(y1),
+    }
+}
+
+/// Width of a speed's total bar, in speeds.
+const GROUP: f64 = 0.84;
+/// Width the idler slots of a speed share, in speeds.
+const SLOTS: f64 = 0.72;
+
+/// Draws every speed's total bar and its idlers' bars from the floor of `(y_lo, y_hi)` (dB),
+/// the dominant idler marked; returns the bars' pixel boxes.
+fn draw_bars<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Xy>,
+    data: &GearboxTotals,
+    (y_lo, y_hi): (f64, f64),
+) -> Result<Vec<BarRegion>, ChartError> {
     let mut regions = Vec::new();
-    let region = |chart: &ChartContext<'_, DB, _>, speed, stage, a: (f64, f64), b: (f64, f64)| {
-        let (x0, y0) = chart.backend_coord(&a);
-        let (x1, y1) = chart.backend_coord(&b);
-        BarRegion {
-            speed,
-            stage,
-            x0: x0.min(x1),
-            y0: y0.min(y1),
-            x1: x0.max(x1),
-            y1: y0.max(y1),
-        }
-    };
-    const GROUP: f64 = 0.84; // width of a speed's total bar, in speeds
-    const SLOTS: f64 = 0.72; // width the idler slots share
-    let slot = SLOTS / n as f64;
+    let slot = SLOTS / data.speeds.len() as f64;
     for (k, s) in data.speeds.iter().enumerate() {
         let c = (k + 1) as f64;
         let worst = s.speed == data.worst_speed;
@@ -299,14 +312,14 @@ pub fn draw_gearbox_totals<DB: DrawingBackend>(
                 Rectangle::new([a, b], line.stroke_width(if worst { 3 } else { 1 })),
             ])
             .map_err(backend)?;
-        regions.push(region(&chart, s.speed, 0, a, b));
+        regions.push(region(chart, (s.speed, 0), a, b));
         for i in &s.idlers {
             let x0 = c - SLOTS / 2.0 + (i.stage - 1) as f64 * slot;
             let (a, b) = ((x0 + 0.12 * slot, y_lo), (x0 + 0.88 * slot, i.level_db));
             chart
                 .draw_series([Rectangle::new([a, b], stage_colour(i.stage).filled())])
                 .map_err(backend)?;
-            regions.push(region(&chart, s.speed, i.stage, a, b));
+            regions.push(region(chart, (s.speed, i.stage), a, b));
             if i.stage == s.dominant_stage {
                 let mark = (x0 + 0.5 * slot, i.level_db + 0.025 * (y_hi - y_lo));
                 chart
@@ -315,114 +328,75 @@ pub fn draw_gearbox_totals<DB: DrawingBackend>(
             }
         }
     }
+    Ok(regions)
+}
 
-    // Labels in pixels on the plot area: totals above the bars, speed names under the axis.
-    let base = plot.get_base_pixel();
-    let local = |p: (i32, i32)| (p.0 - base.0, p.1 - base.1);
+/// Labels in pixels on the plot area: each speed's total above its bar (the worst in red), and
+/// its name under the axis at the floor `y_lo` (dB).
+fn draw_bar_labels<DB: DrawingBackend>(
+    plot: &DrawingArea<DB, Shift>,
+    chart: &ChartContext<'_, DB, Xy>,
+    data: &GearboxTotals,
+    y_lo: f64,
+) -> Result<(), ChartError> {
     for (k, s) in data.speeds.iter().enumerate() {
         let c = (k + 1) as f64;
         let worst = s.speed == data.worst_speed;
-        let top = local(chart.backend_coord(&(c, s.total_db)));
-        let text = if worst {
-            format!("worst {:.2} dB", s.total_db)
+        let top = style::pixel(plot, chart, (c, s.total_db));
+        let (text, colour) = if worst {
+            (format!("worst {:.2} dB", s.total_db), WORST_LINE)
         } else {
-            format!("{:.2} dB", s.total_db)
+            (format!("{:.2} dB", s.total_db), INK)
         };
-        let colour = if worst {
-            WORST_LINE
-        } else {
-            RGBColor(40, 48, 58)
-        };
-        let style = ("sans-serif", 14)
-            .into_font()
-            .color(&colour)
-            .pos(Pos::new(HPos::Center, VPos::Bottom));
-        plot.draw(&Text::new(text, (top.0, top.1 - 4), style))
-            .map_err(backend)?;
-        let foot = local(chart.backend_coord(&(c, y_lo)));
-        let style = ("sans-serif", 14)
-            .into_font()
-            .color(&RGBColor(40, 48, 58))
-            .pos(Pos::new(HPos::Center, VPos::Top));
-        plot.draw(&Text::new(
-            data.stage_name(s.speed),
-            (foot.0, foot.1 + 8),
-            style,
-        ))
-        .map_err(backend)?;
+        let over = (HPos::Center, VPos::Bottom);
+        style::text(plot, &text, (top.0, top.1 - 4), 14, colour, over)?;
+        let foot = style::pixel(plot, chart, (c, y_lo));
+        let name = data.stage_name(s.speed);
+        let under = (HPos::Center, VPos::Top);
+        style::text(plot, &name, (foot.0, foot.1 + 8), 14, INK, under)?;
     }
-
-    draw_legend(&legend, data).map_err(backend)?;
-    Ok(GearboxChart {
-        bars: regions,
-        frames: vec![frame],
-    })
+    Ok(())
 }
 
 /// The legend column: what each mark means, in words.
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &GearboxTotals,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let ink = RGBColor(40, 48, 58);
-    let text = |s: &str, x: i32, y: i32, size: u32| {
-        Text::new(
-            s.to_string(),
-            (x, y),
-            ("sans-serif", size)
-                .into_font()
-                .color(&ink)
-                .pos(Pos::new(HPos::Left, VPos::Center)),
-        )
-    };
+) -> Result<(), ChartError> {
     let (x, sw) = (8, 18); // left edge and swatch width
     let tx = x + sw + 8;
+    let outline = |a, b, style: ShapeStyle| area.draw(&Rectangle::new([a, b], style));
     let mut y = 58;
-    area.draw(&text("Per working speed:", x, y, 13))?;
+    label(area, "Per working speed:", (x, y), 13, INK)?;
     y += 26;
-    area.draw(&Rectangle::new(
-        [(x, y - 8), (x + sw, y + 8)],
-        TOTAL_FILL.filled(),
-    ))?;
-    area.draw(&Rectangle::new([(x, y - 8), (x + sw, y + 8)], TOTAL_LINE))?;
-    area.draw(&text("wide bar: total level,", tx, y - 7, 13))?;
-    area.draw(&text("energetic sum of idlers", tx, y + 8, 13))?;
+    style::filled_box(area, (x, y - 8), (x + sw, y + 8), TOTAL_FILL)?;
+    outline((x, y - 8), (x + sw, y + 8), TOTAL_LINE.into()).map_err(backend)?;
+    label(area, "wide bar: total level,", (tx, y - 7), 13, INK)?;
+    label(area, "energetic sum of idlers", (tx, y + 8), 13, INK)?;
     y += 32;
-    area.draw(&Rectangle::new(
-        [(x, y - 8), (x + sw, y + 8)],
-        WORST_FILL.filled(),
-    ))?;
-    area.draw(&Rectangle::new(
-        [(x + 1, y - 7), (x + sw - 1, y + 7)],
-        WORST_LINE.stroke_width(3),
-    ))?;
-    area.draw(&text("worst speed (Y_r)", tx, y, 13))?;
+    style::filled_box(area, (x, y - 8), (x + sw, y + 8), WORST_FILL)?;
+    let worst = WORST_LINE.stroke_width(3);
+    outline((x + 1, y - 7), (x + sw - 1, y + 7), worst).map_err(backend)?;
+    label(area, "worst speed (Y_r)", (tx, y), 13, INK)?;
     y += 28;
-    area.draw(&text("narrow bars: each idler's", x, y, 13))?;
+    label(area, "narrow bars: each idler's", (x, y), 13, INK)?;
     y += 16;
-    area.draw(&text("own level l_p (dB):", x, y, 13))?;
+    label(area, "own level l_p (dB):", (x, y), 13, INK)?;
     y += 22;
     for stage in 1..=data.speeds.len() {
-        area.draw(&Rectangle::new(
-            [(x, y - 7), (x + sw, y + 7)],
-            stage_colour(stage).filled(),
-        ))?;
-        area.draw(&text(
-            &format!("idler {}", data.stage_name(stage)),
-            tx,
-            y,
-            13,
-        ))?;
+        style::filled_box(area, (x, y - 7), (x + sw, y + 7), stage_colour(stage))?;
+        let name = format!("idler {}", data.stage_name(stage));
+        label(area, &name, (tx, y), 13, INK)?;
         y += 21;
     }
     y += 6;
-    area.draw(&TriangleMarker::new((x + sw / 2, y), 6, DOMINANT.filled()))?;
-    area.draw(&text("loudest idler of the speed", tx, y, 13))?;
+    area.draw(&TriangleMarker::new((x + sw / 2, y), 6, DOMINANT.filled()))
+        .map_err(backend)?;
+    label(area, "loudest idler of the speed", (tx, y), 13, INK)?;
     y += 24;
-    area.draw(&text("A gap is the stage engaged", x, y, 13))?;
+    label(area, "A gap is the stage engaged", (x, y), 13, INK)?;
     y += 16;
-    area.draw(&text("in that speed (it is silent).", x, y, 13))?;
-    Ok(())
+    label(area, "in that speed (it is silent).", (x, y), 13, INK)
 }
 
 /// The gearbox totals chart of `result` as SVG text, `width` × `height` px.
@@ -432,15 +406,9 @@ pub fn gearbox_totals_svg(
     width: u32,
     height: u32,
 ) -> Result<String, ChartError> {
-    let mut svg = String::new();
-    {
-        let root =
-            plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        draw_gearbox_totals(&root, &GearboxTotals::from(result))?;
-        root.present()
-            .map_err(|e| ChartError::Backend(e.to_string()))?;
-    }
-    Ok(svg)
+    style::svg_of(width, height, |root| {
+        draw_gearbox_totals(root, &GearboxTotals::from(result))
+    })
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]

@@ -11,11 +11,11 @@
 //! The data deserialise from what the JS API returns (`optimizeAlgorithm`'s runs, `initialDesign`),
 //! so the page hands its results straight to the charts; extra fields are ignored.
 
-use super::style::{self, backend, label, GRID_BOLD, GRID_LIGHT, INK};
+use super::style::{self, backend, label, Layout, Xy, INK};
 use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::text_anchor::{HPos, VPos};
 use serde::Deserialize;
 
 /// One point of a convergence history as the chart needs it.
@@ -131,6 +131,51 @@ pub fn draw_convergence<DB: DrawingBackend>(
     if data.runs.is_empty() {
         return Err(ChartError::Data("at least one run is needed".into()));
     }
+    let series = convergence_series(data)?;
+    if let Some(v) = data.initial_db {
+        finite(v, "initial_db")?;
+    }
+    let x_max = series.iter().flatten().map(|p| p.0).fold(1.0, f64::max);
+    let (y0, y1) = style::padded(
+        series.iter().flatten().map(|p| p.1).chain(data.initial_db),
+        0.08,
+    );
+    area.fill(&WHITE).map_err(backend)?;
+    let (w, _) = area.dim_in_pixel();
+    let legend_w = 170.min(w as i32 / 3);
+    let (plot, side) = area.split_horizontally(w as i32 - legend_w);
+    let caption = "Convergence: best worst-case noise Y_r against true evaluations";
+    let mut chart = Layout::analysis(17, 64).build(&plot, caption, 0.0..x_max * 1.02, y0..y1)?;
+    let (x_desc, y_desc) = ("true evaluations of Y_r", "best Y_r (dB)");
+    let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
+    style::axes(&mut chart, x_desc, y_desc)
+        .x_labels(10)
+        .y_labels(8)
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&db_ticks(y0, y1))
+        .draw()
+        .map_err(backend)?;
+    if let Some(v) = data.initial_db {
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(0.0, v), (x_max * 1.02, v)],
+                6,
+                4,
+                REFERENCE.stroke_width(2),
+            ))
+            .map_err(backend)?;
+    }
+    draw_runs(&mut chart, data, &series)?;
+    convergence_legend(&side, data, &series)?;
+    Ok(vec![frame])
+}
+
+/// Grey of the reference lines (the initial design's level, y = x).
+const REFERENCE: RGBColor = RGBColor(110, 110, 110);
+
+/// Each run's drawable points `(evaluations, best Y_r in dB)`, those with nothing found yet
+/// left out; an error names a non-finite evaluation count.
+fn convergence_series(data: &ConvergenceData) -> Result<Vec<Vec<(f64, f64)>>, ChartError> {
     let mut series = Vec::new();
     for (r, run) in data.runs.iter().enumerate() {
         let mut pts = Vec::new();
@@ -145,57 +190,18 @@ pub fn draw_convergence<DB: DrawingBackend>(
         }
         series.push(pts);
     }
-    if let Some(v) = data.initial_db {
-        finite(v, "initial_db")?;
-    }
-    let x_max = series.iter().flatten().map(|p| p.0).fold(1.0, f64::max);
-    let (y0, y1) = style::padded(
-        series.iter().flatten().map(|p| p.1).chain(data.initial_db),
-        0.08,
-    );
-    area.fill(&WHITE).map_err(backend)?;
-    let (w, _) = area.dim_in_pixel();
-    let legend_w = 170.min(w as i32 / 3);
-    let (plot, side) = area.split_horizontally(w as i32 - legend_w);
-    let mut chart = ChartBuilder::on(&plot)
-        .caption(
-            "Convergence: best worst-case noise Y_r against true evaluations",
-            ("sans-serif", 17),
-        )
-        .margin(12)
-        .x_label_area_size(44)
-        .y_label_area_size(64)
-        .build_cartesian_2d(0.0..x_max * 1.02, y0..y1)
-        .map_err(backend)?;
-    let (x_desc, y_desc) = ("true evaluations of Y_r", "best Y_r (dB)");
-    let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
-    chart
-        .configure_mesh()
-        .x_desc(x_desc)
-        .y_desc(y_desc)
-        .x_labels(10)
-        .y_labels(8)
-        .x_label_formatter(&fmt)
-        .y_label_formatter(&db_ticks(y0, y1))
-        .axis_desc_style(("sans-serif", 15))
-        .label_style(("sans-serif", 13))
-        .light_line_style(GRID_LIGHT)
-        .bold_line_style(GRID_BOLD)
-        .draw()
-        .map_err(backend)?;
-    if let Some(v) = data.initial_db {
-        let grey = RGBColor(110, 110, 110);
-        chart
-            .draw_series(DashedLineSeries::new(
-                [(0.0, v), (x_max * 1.02, v)],
-                6,
-                4,
-                grey.stroke_width(2),
-            ))
-            .map_err(backend)?;
-    }
+    Ok(series)
+}
+
+/// Draws each run's best-so-far staircase in its algorithm's colour, earlier runs wider, and a
+/// dot at its last point.
+fn draw_runs<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Xy>,
+    data: &ConvergenceData,
+    series: &[Vec<(f64, f64)>],
+) -> Result<(), ChartError> {
     let n_runs = data.runs.len() as u32;
-    for (k, (run, pts)) in data.runs.iter().zip(&series).enumerate() {
+    for (k, (run, pts)) in data.runs.iter().zip(series).enumerate() {
         let (colour, _) = algorithm_style(&run.algorithm);
         // Earlier runs wider, so a later run on the same level leaves them visible at its edges.
         let width = 2 + 2 * (n_runs - 1 - k as u32).min(3);
@@ -216,30 +222,37 @@ pub fn draw_convergence<DB: DrawingBackend>(
                 .map_err(backend)?;
         }
     }
-    // Legend column.
+    Ok(())
+}
+
+/// The legend column `side`: each algorithm with its last best level, and the initial design's.
+fn convergence_legend<DB: DrawingBackend>(
+    side: &DrawingArea<DB, Shift>,
+    data: &ConvergenceData,
+    series: &[Vec<(f64, f64)>],
+) -> Result<(), ChartError> {
     let mut y = 60;
-    label(&side, "Algorithms", (6, y), 14, INK)?;
+    label(side, "Algorithms", (6, y), 14, INK)?;
     y += 22;
-    for (run, pts) in data.runs.iter().zip(&series) {
+    for (run, pts) in data.runs.iter().zip(series) {
         let (colour, name) = algorithm_style(&run.algorithm);
-        side.draw(&Rectangle::new([(6, y - 2), (30, y + 3)], colour.filled()))
-            .map_err(backend)?;
+        style::filled_box(side, (6, y - 2), (30, y + 3), colour)?;
         let last = pts
             .last()
             .map_or_else(|| "–".to_string(), |p| format!("{:.2} dB", p.1));
-        label(&side, &format!("{name}: {last}"), (36, y), 13, INK)?;
+        label(side, &format!("{name}: {last}"), (36, y), 13, INK)?;
         y += 20;
     }
     if let Some(v) = data.initial_db {
         y += 6;
         side.draw(&PathElement::new(
             vec![(6, y), (30, y)],
-            RGBColor(110, 110, 110).stroke_width(2),
+            REFERENCE.stroke_width(2),
         ))
         .map_err(backend)?;
-        label(&side, &format!("initial: {v:.2} dB"), (36, y), 13, INK)?;
+        label(side, &format!("initial: {v:.2} dB"), (36, y), 13, INK)?;
     }
-    Ok(vec![frame])
+    Ok(())
 }
 
 /// Draws the Kriging fit chart: predicted against true Y_r (dB) at each infill step.
@@ -261,42 +274,26 @@ pub fn draw_kriging_fit<DB: DrawingBackend>(
         finite(s.predicted, &format!("steps[{k}].predicted"))?;
         finite(s.true_value, &format!("steps[{k}].true_value"))?;
     }
-    let std = |s: &FitStep| s.predicted_std.filter(|v| v.is_finite()).unwrap_or(0.0);
     let (lo, hi) = style::padded(
         data.steps.iter().flat_map(|s| {
             [
                 s.true_value,
-                s.predicted - 2.0 * std(s),
-                s.predicted + 2.0 * std(s),
+                s.predicted - 2.0 * sigma(s),
+                s.predicted + 2.0 * sigma(s),
             ]
         }),
         0.08,
     );
     area.fill(&WHITE).map_err(backend)?;
-    let mut chart = ChartBuilder::on(area)
-        .caption(
-            "Kriging fit: predicted against true Y_r at each infill step",
-            ("sans-serif", 17),
-        )
-        .margin(12)
-        .x_label_area_size(44)
-        .y_label_area_size(64)
-        .build_cartesian_2d(lo..hi, lo..hi)
-        .map_err(backend)?;
+    let caption = "Kriging fit: predicted against true Y_r at each infill step";
+    let mut chart = Layout::analysis(17, 64).build(area, caption, lo..hi, lo..hi)?;
     let (x_desc, y_desc) = ("true Y_r (dB)", "Kriging prediction (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
-    chart
-        .configure_mesh()
-        .x_desc(x_desc)
-        .y_desc(y_desc)
+    style::axes(&mut chart, x_desc, y_desc)
         .x_labels(8)
         .y_labels(8)
         .x_label_formatter(&db_ticks(lo, hi))
         .y_label_formatter(&db_ticks(lo, hi))
-        .axis_desc_style(("sans-serif", 15))
-        .label_style(("sans-serif", 13))
-        .light_line_style(GRID_LIGHT)
-        .bold_line_style(GRID_BOLD)
         .draw()
         .map_err(backend)?;
     chart
@@ -304,9 +301,26 @@ pub fn draw_kriging_fit<DB: DrawingBackend>(
             [(lo, lo), (hi, hi)],
             6,
             4,
-            RGBColor(110, 110, 110).stroke_width(2),
+            REFERENCE.stroke_width(2),
         ))
         .map_err(backend)?;
+    draw_fit_steps(&mut chart, data)?;
+    let (lx, ly) = style::pixel(area, &chart, (lo, hi));
+    fit_notes(area, (lx + 10, ly + 12), data)?;
+    Ok(vec![frame])
+}
+
+/// The prediction's standard deviation of a step, dB (0 when unknown).
+fn sigma(s: &FitStep) -> f64 {
+    s.predicted_std.filter(|v| v.is_finite()).unwrap_or(0.0)
+}
+
+/// Draws each step as a dot at (truth, prediction) with its ±2σ bar, coloured dark (first) to
+/// yellow (last).
+fn draw_fit_steps<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Xy>,
+    data: &KrigingFit,
+) -> Result<(), ChartError> {
     let n = data.steps.len();
     for (k, s) in data.steps.iter().enumerate() {
         let colour = style::sequential(if n > 1 {
@@ -314,7 +328,7 @@ pub fn draw_kriging_fit<DB: DrawingBackend>(
         } else {
             0.0
         });
-        let e = 2.0 * std(s);
+        let e = 2.0 * sigma(s);
         if e > 0.0 {
             chart
                 .draw_series([PathElement::new(
@@ -330,9 +344,16 @@ pub fn draw_kriging_fit<DB: DrawingBackend>(
             .draw_series([Circle::new((s.true_value, s.predicted), 5, colour.filled())])
             .map_err(backend)?;
     }
-    let base = area.get_base_pixel();
-    let (lx, ly) = chart.backend_coord(&(lo, hi));
-    let (lx, ly) = (lx - base.0 + 10, ly - base.1 + 12);
+    Ok(())
+}
+
+/// The fit chart's notes from `(lx, ly)` (pixels of `area`): what the marks mean, the RMS error
+/// of the predictions and the last leave-one-out RMSE.
+fn fit_notes<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    (lx, ly): (i32, i32),
+    data: &KrigingFit,
+) -> Result<(), ChartError> {
     label(
         area,
         "dashed: y = x; bars: ±2σ of the prediction",
@@ -347,6 +368,7 @@ pub fn draw_kriging_fit<DB: DrawingBackend>(
         12,
         INK,
     )?;
+    let n = data.steps.len();
     let rmse = data
         .steps
         .iter()
@@ -368,8 +390,7 @@ pub fn draw_kriging_fit<DB: DrawingBackend>(
         (lx, ly + 32),
         12,
         INK,
-    )?;
-    Ok(vec![frame])
+    )
 }
 
 /// Draws the before/after chart: per-speed totals of the initial and the best design (dB).
@@ -402,19 +423,9 @@ pub fn draw_design_totals<DB: DrawingBackend>(
     // the legend.
     let floor = (lo - 1.0 - 0.5 * (hi - lo)).floor();
     let top = hi + 0.45 * (hi - floor).max(1.0);
-    let before = RGBColor(140, 150, 165);
-    let after = RGBColor(30, 140, 90);
     area.fill(&WHITE).map_err(backend)?;
-    let mut chart = ChartBuilder::on(area)
-        .caption(
-            "Total level per working speed: initial against best design",
-            ("sans-serif", 17),
-        )
-        .margin(12)
-        .x_label_area_size(44)
-        .y_label_area_size(64)
-        .build_cartesian_2d(0.0..n as f64, floor..top)
-        .map_err(backend)?;
+    let caption = "Total level per working speed: initial against best design";
+    let mut chart = Layout::analysis(17, 64).build(area, caption, 0.0..n as f64, floor..top)?;
     let speed_label = |v: &f64| {
         let k = v - 0.5;
         if (k - k.round()).abs() < 1e-6 && k >= 0.0 {
@@ -426,37 +437,51 @@ pub fn draw_design_totals<DB: DrawingBackend>(
     let (x_desc, y_desc) = ("working speed", "total l_psum (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc)
         .with_categories((0..n).map(|k| format!("speed {}", k + 1)).collect());
-    chart
-        .configure_mesh()
+    style::axes(&mut chart, x_desc, y_desc)
         .disable_x_mesh()
-        .x_desc(x_desc)
-        .y_desc(y_desc)
         .x_labels(2 * n + 1)
         .x_label_formatter(&speed_label)
         .y_labels(8)
         .y_label_formatter(&db_ticks(floor, top))
-        .axis_desc_style(("sans-serif", 15))
-        .label_style(("sans-serif", 13))
-        .light_line_style(GRID_LIGHT)
-        .bold_line_style(GRID_BOLD)
         .draw()
         .map_err(backend)?;
-    let worst = |v: &[f64]| {
-        v.iter()
-            .enumerate()
-            .fold(
-                (0, f64::NEG_INFINITY),
-                |a, (i, &x)| if x > a.1 { (i, x) } else { a },
-            )
-            .0
-    };
-    let (wi, wb) = (worst(&data.initial), worst(&data.best));
-    let base = area.get_base_pixel();
-    for k in 0..n {
+    let worst = (loudest(&data.initial), loudest(&data.best));
+    draw_design_bars(area, &mut chart, data, floor, worst)?;
+    let (lx, ly) = style::pixel(area, &chart, (0.0, top));
+    design_legend(area, (lx + 10, ly + 12), data, worst)?;
+    Ok(vec![frame])
+}
+
+/// Bar colour of the initial design.
+const BEFORE: RGBColor = RGBColor(140, 150, 165);
+/// Bar colour of the best design.
+const AFTER: RGBColor = RGBColor(30, 140, 90);
+
+/// The index of the largest value (the first of equals).
+fn loudest(v: &[f64]) -> usize {
+    v.iter()
+        .enumerate()
+        .fold(
+            (0, f64::NEG_INFINITY),
+            |a, (i, &x)| if x > a.1 { (i, x) } else { a },
+        )
+        .0
+}
+
+/// Draws both designs' bars per speed from `floor` (dB), each labelled with its level, the
+/// worst speed of each design (`worst`: initial, best) outlined in red.
+fn draw_design_bars<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &mut ChartContext<'_, DB, Xy>,
+    data: &DesignTotals,
+    floor: f64,
+    (wi, wb): (usize, usize),
+) -> Result<(), ChartError> {
+    for k in 0..data.initial.len() {
         let x = k as f64;
         for (j, (v, colour, is_worst)) in [
-            (data.initial[k], before, k == wi),
-            (data.best[k], after, k == wb),
+            (data.initial[k], BEFORE, k == wi),
+            (data.best[k], AFTER, k == wb),
         ]
         .into_iter()
         .enumerate()
@@ -474,32 +499,32 @@ pub fn draw_design_totals<DB: DrawingBackend>(
                     )])
                     .map_err(backend)?;
             }
-            let (px, py) = chart.backend_coord(&((x0 + x1) / 2.0, v));
-            let style = ("sans-serif", 10)
-                .into_font()
-                .color(&INK)
-                .pos(Pos::new(HPos::Center, VPos::Bottom));
-            area.draw(&Text::new(
-                format!("{v:.1}"),
-                (px - base.0, py - base.1 - 3),
-                style,
-            ))
-            .map_err(backend)?;
+            let (px, py) = style::pixel(area, chart, ((x0 + x1) / 2.0, v));
+            let level = format!("{v:.1}");
+            style::text(
+                area,
+                &level,
+                (px, py - 3),
+                10,
+                INK,
+                (HPos::Center, VPos::Bottom),
+            )?;
         }
     }
-    let (lx, ly) = chart.backend_coord(&(0.0, top));
-    let (lx, ly) = (lx - base.0 + 10, ly - base.1 + 12);
-    area.draw(&Rectangle::new(
-        [(lx, ly - 5), (lx + 14, ly + 5)],
-        before.filled(),
-    ))
-    .map_err(backend)?;
+    Ok(())
+}
+
+/// The before/after legend from `(lx, ly)` (pixels of `area`): both designs' swatches and the
+/// change of the worst case (`worst`: the initial and the best design's worst speed).
+fn design_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    (lx, ly): (i32, i32),
+    data: &DesignTotals,
+    (wi, wb): (usize, usize),
+) -> Result<(), ChartError> {
+    style::filled_box(area, (lx, ly - 5), (lx + 14, ly + 5), BEFORE)?;
     label(area, "initial design", (lx + 20, ly), 13, INK)?;
-    area.draw(&Rectangle::new(
-        [(lx + 140, ly - 5), (lx + 154, ly + 5)],
-        after.filled(),
-    ))
-    .map_err(backend)?;
+    style::filled_box(area, (lx + 140, ly - 5), (lx + 154, ly + 5), AFTER)?;
     let best = data.label.as_deref().unwrap_or("best design");
     label(area, best, (lx + 160, ly), 13, INK)?;
     label(
@@ -513,43 +538,25 @@ pub fn draw_design_totals<DB: DrawingBackend>(
         (lx, ly + 18),
         12,
         INK,
-    )?;
-    Ok(vec![frame])
-}
-
-/// Draws one of the charts into an SVG string.
-#[cfg(not(target_arch = "wasm32"))]
-fn svg_of<T>(
-    width: u32,
-    height: u32,
-    draw: impl FnOnce(&DrawingArea<plotters_svg::SVGBackend<'_>, Shift>) -> Result<T, ChartError>,
-) -> Result<String, ChartError> {
-    let mut svg = String::new();
-    {
-        let root =
-            plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        draw(&root)?;
-        root.present().map_err(backend)?;
-    }
-    Ok(svg)
+    )
 }
 
 /// The convergence chart as SVG text.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn convergence_svg(data: &ConvergenceData, w: u32, h: u32) -> Result<String, ChartError> {
-    svg_of(w, h, |a| draw_convergence(a, data))
+    style::svg_of(w, h, |a| draw_convergence(a, data))
 }
 
 /// The Kriging fit chart as SVG text.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn kriging_fit_svg(data: &KrigingFit, w: u32, h: u32) -> Result<String, ChartError> {
-    svg_of(w, h, |a| draw_kriging_fit(a, data))
+    style::svg_of(w, h, |a| draw_kriging_fit(a, data))
 }
 
 /// The before/after totals chart as SVG text.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn design_totals_svg(data: &DesignTotals, w: u32, h: u32) -> Result<String, ChartError> {
-    svg_of(w, h, |a| draw_design_totals(a, data))
+    style::svg_of(w, h, |a| draw_design_totals(a, data))
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]

@@ -5,6 +5,7 @@
 //! time is inserted into the samples, so the drawn trace touches the flank exactly where the
 //! idler hits it.
 
+use super::style::{self, backend, Layout, Xy};
 use super::{ChartError, PlotFrame};
 use crate::scenario::Scenario;
 use crate::solver::Simulation;
@@ -198,12 +199,54 @@ pub fn draw_time_response<DB: DrawingBackend>(
     data: &TimeResponse,
 ) -> Result<Vec<PlotFrame>, ChartError> {
     data.check()?;
-    let backend = |e: DrawingAreaErrorKind<DB::ErrorType>| ChartError::Backend(e.to_string());
-    const MS: f64 = 1e3;
-    const MM: f64 = 1e3;
-
     let t0 = data.t[0] * MS;
     let t1 = data.t[data.t.len() - 1] * MS;
+    let (y_lo, y_hi) = displacement_range(data);
+
+    area.fill(&WHITE).map_err(backend)?;
+    let caption = "Time response: idler between the driver's flanks";
+    let mut chart = LAYOUT.build(area, caption, t0..t1, y_lo..y_hi)?;
+    let x_fmt = |v: &f64| format!("{v:.0}");
+    let y_fmt = |v: &f64| format!("{v:.2}");
+    let (x_desc, y_desc) = ("t (ms)", "displacement (mm)");
+    let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
+    // Plotters' default of 11 labelled ticks on each axis.
+    style::axes(&mut chart, x_desc, y_desc)
+        .x_labels(11)
+        .y_labels(11)
+        .x_label_formatter(&x_fmt)
+        .y_label_formatter(&y_fmt)
+        .draw()
+        .map_err(backend)?;
+    draw_traces(&mut chart, data)?;
+    draw_impacts(&mut chart, data)?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.92))
+        .border_style(RGBColor(190, 190, 190))
+        .label_font(("sans-serif", 13))
+        .draw()
+        .map_err(backend)?;
+    Ok(vec![frame])
+}
+
+/// Milliseconds per second, for the time axis.
+const MS: f64 = 1e3;
+/// Millimetres per metre, for the displacement axis.
+const MM: f64 = 1e3;
+
+/// How the plot sits in the picture, px.
+const LAYOUT: Layout = Layout {
+    caption_px: 20,
+    margin: 14,
+    x_label_px: 46,
+    y_label_px: 64,
+};
+
+/// The displacement axis's range, mm: 6 % of the traces' span under the lowest value to 62 %
+/// over the highest (headroom for the legend).
+fn displacement_range(data: &TimeResponse) -> (f64, f64) {
     let lo = data
         .y
         .iter()
@@ -217,38 +260,14 @@ pub fn draw_time_response<DB: DrawingBackend>(
         .fold(f64::NEG_INFINITY, |a, &v| a.max(v))
         * MM;
     let span = (hi - lo).max(1e-9);
-    // Headroom above the traces for the legend.
-    let (y_lo, y_hi) = (lo - 0.06 * span, hi + 0.62 * span);
+    (lo - 0.06 * span, hi + 0.62 * span)
+}
 
-    area.fill(&WHITE).map_err(backend)?;
-    let mut chart = ChartBuilder::on(area)
-        .caption(
-            "Time response: idler between the driver's flanks",
-            ("sans-serif", 20),
-        )
-        .margin(14)
-        .x_label_area_size(46)
-        .y_label_area_size(64)
-        .build_cartesian_2d(t0..t1, y_lo..y_hi)
-        .map_err(backend)?;
-
-    let x_fmt = |v: &f64| format!("{v:.0}");
-    let y_fmt = |v: &f64| format!("{v:.2}");
-    let (x_desc, y_desc) = ("t (ms)", "displacement (mm)");
-    let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
-    chart
-        .configure_mesh()
-        .x_desc(x_desc)
-        .y_desc(y_desc)
-        .x_label_formatter(&x_fmt)
-        .y_label_formatter(&y_fmt)
-        .axis_desc_style(("sans-serif", 15))
-        .label_style(("sans-serif", 13))
-        .light_line_style(RGBColor(238, 238, 238))
-        .bold_line_style(RGBColor(215, 215, 215))
-        .draw()
-        .map_err(backend)?;
-
+/// Draws the flanks y and y + j and the idler x as lines, each with its legend entry.
+fn draw_traces<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Xy>,
+    data: &TimeResponse,
+) -> Result<(), ChartError> {
     let pts = |v: &[f64]| -> Vec<(f64, f64)> {
         data.t
             .iter()
@@ -256,29 +275,28 @@ pub fn draw_time_response<DB: DrawingBackend>(
             .map(|(&t, &y)| (t * MS, y * MM))
             .collect()
     };
-    let legend_line = |c: RGBColor, w: u32| {
-        move |(x, y): (i32, i32)| PathElement::new(vec![(x, y), (x + 22, y)], c.stroke_width(w))
-    };
+    for (values, colour, name) in [
+        (&data.y, FLANK0, "flank 0: y"),
+        (&data.y_plus_backlash, FLANK1, "flank 1: y + j"),
+        (&data.x, IDLER, "idler: x"),
+    ] {
+        chart
+            .draw_series(LineSeries::new(pts(values), colour.stroke_width(2)))
+            .map_err(backend)?
+            .label(name)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 22, y)], colour.stroke_width(2))
+            });
+    }
+    Ok(())
+}
 
-    chart
-        .draw_series(LineSeries::new(pts(&data.y), FLANK0.stroke_width(2)))
-        .map_err(backend)?
-        .label("flank 0: y")
-        .legend(legend_line(FLANK0, 2));
-    chart
-        .draw_series(LineSeries::new(
-            pts(&data.y_plus_backlash),
-            FLANK1.stroke_width(2),
-        ))
-        .map_err(backend)?
-        .label("flank 1: y + j")
-        .legend(legend_line(FLANK1, 2));
-    chart
-        .draw_series(LineSeries::new(pts(&data.x), IDLER.stroke_width(2)))
-        .map_err(backend)?
-        .label("idler: x")
-        .legend(legend_line(IDLER, 2));
-
+/// Draws the impacts, on flank 0 as circles and on flank 1 as triangles, each with its legend
+/// entry.
+fn draw_impacts<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Xy>,
+    data: &TimeResponse,
+) -> Result<(), ChartError> {
     let marks = |flank: u8| {
         data.impacts
             .iter()
@@ -295,16 +313,7 @@ pub fn draw_time_response<DB: DrawingBackend>(
         .map_err(backend)?
         .label("impact on flank 1")
         .legend(|(x, y)| TriangleMarker::new((x + 11, y), 6, IMPACT1.filled()));
-
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.92))
-        .border_style(RGBColor(190, 190, 190))
-        .label_font(("sans-serif", 13))
-        .draw()
-        .map_err(backend)?;
-    Ok(vec![frame])
+    Ok(())
 }
 
 /// Samples per period of the SVG chart of [`time_response_svg`].
@@ -356,15 +365,7 @@ pub fn time_response_svg(
     let sim = simulate_with(s, opts, &mut |_, _| true)?;
     let data = TimeResponse::from_simulation(s, &sim, periods, SVG_SAMPLES_PER_PERIOD)
         .map_err(core_error)?;
-    let mut svg = String::new();
-    {
-        let root =
-            plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        draw_time_response(&root, &data).map_err(core_error)?;
-        root.present()
-            .map_err(|e| core_error(ChartError::Backend(e.to_string())))?;
-    }
-    Ok(svg)
+    style::svg_of(width, height, |root| draw_time_response(root, &data)).map_err(core_error)
 }
 
 /// Maps a chart error onto the crate's error type for [`time_response_svg`]: bad arguments are
