@@ -17,9 +17,9 @@ pub(crate) type Xy = Cartesian2d<RangedCoordf64, RangedCoordf64>;
 /// Text and outline colour.
 pub(crate) const INK: RGBColor = RGBColor(40, 48, 58);
 /// Light grid lines.
-pub(crate) const GRID_LIGHT: RGBColor = RGBColor(238, 238, 238);
+const GRID_LIGHT: RGBColor = RGBColor(238, 238, 238);
 /// Bold grid lines.
-pub(crate) const GRID_BOLD: RGBColor = RGBColor(215, 215, 215);
+const GRID_BOLD: RGBColor = RGBColor(215, 215, 215);
 /// Largest picture side, px.
 const MAX_SIDE: u32 = 20_000;
 
