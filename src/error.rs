@@ -4,7 +4,146 @@
 //! `pair.backlash` or `excitation.harmonics[1].order`) and states the allowed range in the
 //! field's SI unit, so that the command line, Node and the page can show it as it is.
 
+use serde::Serialize;
+use std::fmt;
 use thiserror::Error as ThisError;
+
+/// What a field allows: the words shown in messages (SI units) and, where the rule is a numeric
+/// range, the same rule as data (bounds, inclusiveness, whole numbers, the SI unit), so that a
+/// caller such as the page can restate it in its own display units without reading the words.
+///
+/// Built from words alone (`"de, sa, ga or sbo".into()`) it carries no numeric bound; the
+/// constructors ([`Allowed::greater_than`], [`Allowed::at_least`], [`Allowed::between`],
+/// [`Allowed::whole`], ...) fill in both, and the `with_*` methods add data to words.
+/// (Boxed, so that errors stay small on the happy path's `Result`s.)
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(transparent)]
+pub struct Allowed(Box<Rule>);
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct Rule {
+    text: String,
+    lower: Option<f64>,
+    lower_inclusive: bool,
+    upper: Option<f64>,
+    upper_inclusive: bool,
+    integer: bool,
+    unit: &'static str,
+    relative_to: Option<String>,
+}
+
+fn words(s: String) -> String {
+    s.trim_end().to_string()
+}
+
+impl Allowed {
+    /// A rule stated in words only, with no numeric bound.
+    pub fn words(text: impl Into<String>) -> Self {
+        Self(Box::new(Rule {
+            text: text.into(),
+            lower: None,
+            lower_inclusive: false,
+            upper: None,
+            upper_inclusive: false,
+            integer: false,
+            unit: "",
+            relative_to: None,
+        }))
+    }
+    /// `> bound`, in `unit` (SI; `""` when dimensionless): "greater than 0 m".
+    pub fn greater_than(bound: f64, unit: &'static str) -> Self {
+        Self::words(words(format!("greater than {bound} {unit}"))).with_lower(bound, false, unit)
+    }
+    /// `>= bound`, in `unit`: "at least 0 N".
+    pub fn at_least(bound: f64, unit: &'static str) -> Self {
+        Self::words(words(format!("at least {bound} {unit}"))).with_lower(bound, true, unit)
+    }
+    /// `lo <= value <= hi`, in `unit`: "between 0 and 1".
+    pub fn between(lo: f64, hi: f64, unit: &'static str) -> Self {
+        Self::words(words(format!("between {lo} and {hi} {unit}")))
+            .with_lower(lo, true, unit)
+            .with_upper(hi, true, unit)
+    }
+    /// A whole number in `[lo, hi]`: "a whole number from 1 to 100".
+    pub fn whole(lo: f64, hi: f64) -> Self {
+        Self::words(format!("a whole number from {lo} to {hi}"))
+            .with_lower(lo, true, "")
+            .with_upper(hi, true, "")
+            .whole_number()
+    }
+    /// A whole number of at least `lo`: "a whole number of at least 1".
+    pub fn whole_at_least(lo: f64) -> Self {
+        Self::words(format!("a whole number of at least {lo}"))
+            .with_lower(lo, true, "")
+            .whole_number()
+    }
+    /// Adds a lower bound (SI, in `unit`) to the rule.
+    pub fn with_lower(mut self, bound: f64, inclusive: bool, unit: &'static str) -> Self {
+        self.0.lower = Some(bound);
+        self.0.lower_inclusive = inclusive;
+        self.0.unit = unit;
+        self
+    }
+    /// Adds an upper bound (SI, in `unit`) to the rule.
+    pub fn with_upper(mut self, bound: f64, inclusive: bool, unit: &'static str) -> Self {
+        self.0.upper = Some(bound);
+        self.0.upper_inclusive = inclusive;
+        self.0.unit = unit;
+        self
+    }
+    /// Marks the rule as requiring a whole number.
+    pub fn whole_number(mut self) -> Self {
+        self.0.integer = true;
+        self
+    }
+    /// Says that the bound is the value of another field (its document path).
+    pub fn relative_to(mut self, path: impl Into<String>) -> Self {
+        self.0.relative_to = Some(path.into());
+        self
+    }
+    /// The rule in words, SI units (as in the error message).
+    pub fn text(&self) -> &str {
+        &self.0.text
+    }
+    /// The lower bound (SI) and whether the value may equal it, if the rule has one.
+    pub fn lower(&self) -> Option<(f64, bool)> {
+        self.0.lower.map(|b| (b, self.0.lower_inclusive))
+    }
+    /// The upper bound (SI) and whether the value may equal it, if the rule has one.
+    pub fn upper(&self) -> Option<(f64, bool)> {
+        self.0.upper.map(|b| (b, self.0.upper_inclusive))
+    }
+    /// Whether a whole number is required.
+    pub fn integer(&self) -> bool {
+        self.0.integer
+    }
+    /// The SI unit of the value and the bounds (`""` when dimensionless).
+    pub fn unit(&self) -> &'static str {
+        self.0.unit
+    }
+    /// The document path of the field whose value is the bound, if any.
+    pub fn relative_to_field(&self) -> Option<&str> {
+        self.0.relative_to.as_deref()
+    }
+}
+
+impl fmt::Display for Allowed {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0.text)
+    }
+}
+
+impl From<String> for Allowed {
+    fn from(text: String) -> Self {
+        Self::words(text)
+    }
+}
+
+impl From<&str> for Allowed {
+    fn from(text: &str) -> Self {
+        Self::words(text)
+    }
+}
 
 /// A rejected input value: which field, what was wrong, what is allowed.
 #[derive(Debug, Clone, PartialEq, ThisError)]
@@ -24,8 +163,8 @@ pub enum ParamError {
         field: String,
         /// The rejected value.
         value: f64,
-        /// The allowed range in words and SI units, e.g. `greater than 0 m`.
-        allowed: String,
+        /// The allowed range: in words and SI units (`greater than 0 m`), and as data.
+        allowed: Allowed,
     },
     /// Two forms of one quantity were both given (e.g. `pair.mass` and `pair.inertia`).
     #[error("give either {first} or {second}, not both")]
@@ -94,6 +233,81 @@ pub enum SolverError {
     },
 }
 
+/// Why a chart could not be built or drawn.
+#[derive(Debug, Clone, PartialEq, ThisError)]
+pub enum ChartError {
+    /// The number of periods to draw is out of range.
+    #[error("periods must be a whole number from 1 to {max} (got {periods})")]
+    Periods {
+        /// Periods asked for.
+        periods: u32,
+        /// Largest number allowed.
+        max: u32,
+    },
+    /// The sampling density is out of range.
+    #[error("samples per period must be a whole number from {min} to {max} (got {samples})")]
+    Samples {
+        /// Samples per period asked for.
+        samples: u32,
+        /// Smallest number allowed.
+        min: u32,
+        /// Largest number allowed.
+        max: u32,
+    },
+    /// The picture is too small or too large to lay a chart out.
+    #[error("{dimension} must be from {min} to {max} px (got {value})")]
+    Size {
+        /// `width` or `height`.
+        dimension: &'static str,
+        /// The value asked for, px.
+        value: u32,
+        /// Smallest value allowed, px.
+        min: u32,
+        /// Largest value allowed, px.
+        max: u32,
+    },
+    /// The run kept no dense output over the window to draw.
+    #[error("the run has no recorded trajectory to draw (simulate with keep_trajectory)")]
+    NoTrajectory,
+    /// The series handed to a chart do not fit together.
+    #[error("chart data: {0}")]
+    Data(String),
+    /// The drawing backend failed (canvas gone, context unavailable, ...).
+    #[error("drawing failed: {0}")]
+    Backend(String),
+}
+
+/// Why a surrogate could not be built or evaluated.
+#[derive(Debug, Clone, PartialEq, ThisError)]
+pub enum SurrogateError {
+    /// A setting of the model is out of range (the error names the field, e.g. `kriging.nugget`).
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    /// The training data are unusable (wrong shapes, too few points, non-finite values).
+    #[error("kriging training data: {reason}")]
+    Data {
+        /// What is wrong, in words.
+        reason: String,
+    },
+    /// A point has the wrong number of coordinates.
+    #[error("point has {got} coordinates, the model has {expected}")]
+    Dimension {
+        /// The model's input dimension.
+        expected: usize,
+        /// The point's number of coordinates.
+        got: usize,
+    },
+    /// The correlation matrix stayed not positive definite even with the largest nugget allowed.
+    #[error(
+        "the correlation matrix is not positive definite even with a nugget of {nugget} \
+         (the cap); points may be duplicated or length scales too long"
+    )]
+    NotPositiveDefinite {
+        /// The last nugget tried (relative to the process variance).
+        nugget: f64,
+    },
+}
+
 /// Any error of the core.
 #[derive(Debug, Clone, PartialEq, ThisError)]
 pub enum Error {
@@ -105,10 +319,10 @@ pub enum Error {
     Solver(#[from] SolverError),
     /// A chart could not be drawn.
     #[error(transparent)]
-    Chart(#[from] crate::chart::ChartError),
+    Chart(#[from] ChartError),
     /// A surrogate model could not be built or used.
     #[error(transparent)]
-    Surrogate(#[from] crate::surrogate::SurrogateError),
+    Surrogate(#[from] SurrogateError),
 }
 
 /// The crate's result type.
@@ -130,7 +344,7 @@ pub(crate) fn finite(field: &str, value: f64) -> std::result::Result<f64, ParamE
 pub(crate) fn positive(
     field: &str,
     value: f64,
-    unit: &str,
+    unit: &'static str,
 ) -> std::result::Result<f64, ParamError> {
     finite(field, value)?;
     if value > 0.0 {
@@ -139,7 +353,7 @@ pub(crate) fn positive(
         Err(ParamError::OutOfRange {
             field: field.to_string(),
             value,
-            allowed: format!("greater than 0 {unit}").trim_end().to_string(),
+            allowed: Allowed::greater_than(0.0, unit),
         })
     }
 }
@@ -148,7 +362,7 @@ pub(crate) fn positive(
 pub(crate) fn non_negative(
     field: &str,
     value: f64,
-    unit: &str,
+    unit: &'static str,
 ) -> std::result::Result<f64, ParamError> {
     finite(field, value)?;
     if value >= 0.0 {
@@ -157,7 +371,7 @@ pub(crate) fn non_negative(
         Err(ParamError::OutOfRange {
             field: field.to_string(),
             value,
-            allowed: format!("at least 0 {unit}").trim_end().to_string(),
+            allowed: Allowed::at_least(0.0, unit),
         })
     }
 }
@@ -168,7 +382,7 @@ pub(crate) fn in_range(
     value: f64,
     lo: f64,
     hi: f64,
-    unit: &str,
+    unit: &'static str,
 ) -> std::result::Result<f64, ParamError> {
     finite(field, value)?;
     if (lo..=hi).contains(&value) {
@@ -177,9 +391,246 @@ pub(crate) fn in_range(
         Err(ParamError::OutOfRange {
             field: field.to_string(),
             value,
-            allowed: format!("between {lo} and {hi} {unit}")
-                .trim_end()
-                .to_string(),
+            allowed: Allowed::between(lo, hi, unit),
         })
+    }
+}
+
+/// An error as data, for callers that restate it in their own words and units (the page, through
+/// the wasm boundary): which kind, which field (document path), the rejected value, and the
+/// allowed range with its SI unit. `message` is the error's `Display` text, SI units.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ErrorDetail {
+    /// `not_finite`, `out_of_range`, `conflict`, `missing`, `parse`, `event_budget`,
+    /// `cancelled`, `interrupted`, `chart` or `surrogate`.
+    pub kind: &'static str,
+    /// The message in words, SI units (the error's `Display`).
+    pub message: String,
+    /// Document path of the offending field (`pair.backlash`, `stages[2].mass`; `.` for the whole
+    /// document), or `None` when no field is at fault.
+    pub path: Option<String>,
+    /// The rejected value in SI units, when it is a finite number.
+    pub value: Option<f64>,
+    /// The SI unit of `value` and the bounds (`""` when dimensionless or unknown).
+    pub unit: &'static str,
+    /// The allowed range in words, SI units.
+    pub allowed: Option<String>,
+    /// Numeric lower bound, SI.
+    pub lower: Option<f64>,
+    /// Whether the value may equal `lower`.
+    pub lower_inclusive: bool,
+    /// Numeric upper bound, SI.
+    pub upper: Option<f64>,
+    /// Whether the value may equal `upper`.
+    pub upper_inclusive: bool,
+    /// Whether a whole number is required.
+    pub integer: bool,
+    /// The path of the field whose value is the bound, if the bound is another field.
+    pub relative_to: Option<String>,
+    /// `conflict`: the other field's path; `missing`: why the field is required.
+    pub other: Option<String>,
+}
+
+impl ErrorDetail {
+    fn new(kind: &'static str, message: String) -> Self {
+        Self {
+            kind,
+            message,
+            path: None,
+            value: None,
+            unit: "",
+            allowed: None,
+            lower: None,
+            lower_inclusive: false,
+            upper: None,
+            upper_inclusive: false,
+            integer: false,
+            relative_to: None,
+            other: None,
+        }
+    }
+    fn at(mut self, path: impl Into<String>, value: Option<f64>) -> Self {
+        self.path = Some(path.into());
+        self.value = value.filter(|v| v.is_finite());
+        self
+    }
+    fn allowing(mut self, a: &Allowed) -> Self {
+        let a = &a.0;
+        self.allowed = Some(a.text.clone());
+        self.lower = a.lower;
+        self.lower_inclusive = a.lower_inclusive;
+        self.upper = a.upper;
+        self.upper_inclusive = a.upper_inclusive;
+        self.integer = a.integer;
+        self.unit = a.unit;
+        self.relative_to = a.relative_to.clone();
+        self
+    }
+}
+
+impl ParamError {
+    /// This error as data (see [`ErrorDetail`]).
+    pub fn detail(&self) -> ErrorDetail {
+        let d = |kind| ErrorDetail::new(kind, self.to_string());
+        match self {
+            ParamError::NotFinite { field, value } => d("not_finite").at(field, Some(*value)),
+            ParamError::OutOfRange {
+                field,
+                value,
+                allowed,
+            } => d("out_of_range").at(field, Some(*value)).allowing(allowed),
+            ParamError::Conflict { first, second } => {
+                let mut e = d("conflict").at(second, None);
+                e.other = Some(first.clone());
+                e
+            }
+            ParamError::Missing { field, reason } => {
+                let mut e = d("missing").at(field, None);
+                e.other = Some(reason.trim_start().to_string()).filter(|r| !r.is_empty());
+                e
+            }
+            ParamError::Parse { path, .. } => d("parse").at(path, None),
+        }
+    }
+}
+
+impl ChartError {
+    /// This error as data (see [`ErrorDetail`]); the paths are the drawing arguments' names.
+    pub fn detail(&self) -> ErrorDetail {
+        let d = ErrorDetail::new("chart", self.to_string());
+        let range = |path: &str, v: u32, lo: u32, hi: u32, unit| {
+            d.clone().at(path, Some(f64::from(v))).allowing(
+                &Allowed::words("")
+                    .with_lower(f64::from(lo), true, unit)
+                    .with_upper(f64::from(hi), true, unit)
+                    .whole_number(),
+            )
+        };
+        match self {
+            ChartError::Periods { periods, max } => range("periods", *periods, 1, *max, ""),
+            ChartError::Samples { samples, min, max } => {
+                range("samples_per_period", *samples, *min, *max, "")
+            }
+            ChartError::Size {
+                dimension,
+                value,
+                min,
+                max,
+            } => range(dimension, *value, *min, *max, "px"),
+            _ => d.clone(),
+        }
+        .without_empty_words()
+    }
+}
+
+impl ErrorDetail {
+    fn without_empty_words(mut self) -> Self {
+        if self.allowed.as_deref() == Some("") {
+            self.allowed = None;
+        }
+        self
+    }
+}
+
+impl Error {
+    /// This error as data (see [`ErrorDetail`]).
+    pub fn detail(&self) -> ErrorDetail {
+        match self {
+            Error::Param(p) => p.detail(),
+            Error::Chart(c) => c.detail(),
+            Error::Surrogate(SurrogateError::Param(p)) => p.detail(),
+            Error::Surrogate(s) => ErrorDetail::new("surrogate", s.to_string()),
+            Error::Solver(s) => {
+                let kind = match s {
+                    SolverError::EventBudgetExceeded { .. } => "event_budget",
+                    SolverError::Cancelled { .. } => "cancelled",
+                    SolverError::Interrupted { .. } => "interrupted",
+                };
+                let e = ErrorDetail::new(kind, s.to_string());
+                match s {
+                    SolverError::EventBudgetExceeded { budget, .. } => e
+                        .at("run.max_events", Some(*budget as f64))
+                        .allowing(&Allowed::words("").whole_number())
+                        .without_empty_words(),
+                    _ => e,
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn range_checks_keep_their_words_and_carry_the_bound_as_data() {
+        let e = positive("pair.backlash", -1e-4, "m").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "pair.backlash must be greater than 0 m (got -0.0001)"
+        );
+        let d = e.detail();
+        assert_eq!(d.kind, "out_of_range");
+        assert_eq!(d.path.as_deref(), Some("pair.backlash"));
+        assert_eq!(d.value, Some(-1e-4));
+        assert_eq!(
+            (d.lower, d.lower_inclusive, d.upper),
+            (Some(0.0), false, None)
+        );
+        assert_eq!(d.unit, "m");
+        let e = in_range("pair.restitution", 1.5, 0.0, 1.0, "").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "pair.restitution must be between 0 and 1 (got 1.5)"
+        );
+        let d = e.detail();
+        assert_eq!((d.lower, d.upper), (Some(0.0), Some(1.0)));
+        assert!(d.lower_inclusive && d.upper_inclusive && !d.integer);
+        let e = non_negative("pair.drag_force", -2.0, "N").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "pair.drag_force must be at least 0 N (got -2)"
+        );
+        assert_eq!(e.detail().lower, Some(0.0));
+        assert!(e.detail().lower_inclusive);
+    }
+
+    #[test]
+    fn a_rejected_infinity_is_not_a_value_in_the_detail() {
+        let d = finite("pair.mass", f64::INFINITY).unwrap_err().detail();
+        assert_eq!(d.kind, "not_finite");
+        assert_eq!(d.path.as_deref(), Some("pair.mass"));
+        assert_eq!(d.value, None);
+    }
+
+    #[test]
+    fn conflicts_name_both_fields() {
+        let e = ParamError::Conflict {
+            first: "pair.mass".into(),
+            second: "pair.inertia".into(),
+        };
+        let d = e.detail();
+        assert_eq!(d.path.as_deref(), Some("pair.inertia"));
+        assert_eq!(d.other.as_deref(), Some("pair.mass"));
+        assert_eq!(d.message, "give either pair.mass or pair.inertia, not both");
+    }
+
+    #[test]
+    fn whole_number_rules_say_so_as_data() {
+        let a = Allowed::whole(1.0, 100.0);
+        assert_eq!(a.to_string(), "a whole number from 1 to 100");
+        assert!(a.integer());
+        assert_eq!(a.lower(), Some((1.0, true)));
+        assert_eq!(a.upper(), Some((100.0, true)));
+        let c = ChartError::Size {
+            dimension: "width",
+            value: 10,
+            min: 200,
+            max: 4000,
+        }
+        .detail();
+        assert_eq!((c.path.as_deref(), c.unit), (Some("width"), "px"));
+        assert_eq!((c.lower, c.upper), (Some(200.0), Some(4000.0)));
     }
 }

@@ -160,7 +160,7 @@ fn whole(field: &str, value: f64, min: f64, max: f64) -> Result<f64, ParamError>
         return Err(ParamError::OutOfRange {
             field: field.into(),
             value,
-            allowed: format!("a whole number from {min} to {max}"),
+            allowed: crate::error::Allowed::whole(min, max),
         });
     }
     Ok(value)
@@ -253,10 +253,12 @@ impl ScenarioFile {
             return Err(ParamError::OutOfRange {
                 field: "run.record_periods".into(),
                 value: record,
-                allowed: format!(
+                allowed: crate::error::Allowed::words(format!(
                     "at most {} together with run.transient_periods",
                     MAX_PERIODS
-                ),
+                ))
+                .with_upper(MAX_PERIODS as f64 - transient, true, "")
+                .whole_number(),
             });
         }
         let default_vc = DEFAULT_CHATTER_FRACTION * pair.driver_radius * excitation.amplitude_sum();

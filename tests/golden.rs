@@ -104,10 +104,7 @@ fn cases() -> Vec<(String, Vec<u8>)> {
         "table2-gearbox-calibrated".into(),
         run(&["gearbox", gearbox, "--calibrate-k", "80"], None),
     ));
-    run(
-        &["gearbox", gearbox, "--svg", svg.to_str().unwrap()],
-        None,
-    );
+    run(&["gearbox", gearbox, "--svg", svg.to_str().unwrap()], None);
     out.push(("table2-gearbox-svg".into(), std::fs::read(&svg).unwrap()));
     let _ = std::fs::remove_file(&svg);
     let opt: Value = serde_json::from_str(
@@ -115,7 +112,10 @@ fn cases() -> Vec<(String, Vec<u8>)> {
     )
     .unwrap();
     let short = short_optimisation(&opt);
-    out.push(("optimize-table2".into(), run(&["optimize", "-"], Some(&short))));
+    out.push((
+        "optimize-table2".into(),
+        run(&["optimize", "-"], Some(&short)),
+    ));
     out.push((
         "optimize-table2-csv".into(),
         run(&["optimize", "-", "--csv"], Some(&short)),
@@ -134,7 +134,10 @@ fn cases() -> Vec<(String, Vec<u8>)> {
         out.push((format!("figure-{id}"), preset.clone()));
         let preset: Value = serde_json::from_slice(&preset).unwrap();
         let state = &preset["state"];
-        if let Some(s) = state.get("scenario").filter(|_| state.get("sweep").is_none()) {
+        if let Some(s) = state
+            .get("scenario")
+            .filter(|_| state.get("sweep").is_none())
+        {
             let s = s.to_string();
             out.push((
                 format!("figure-{id}-simulate"),
@@ -206,7 +209,10 @@ fn every_preset_prints_the_recorded_bytes() {
             }
         }
     }
-    let missing: Vec<&String> = recorded.keys().filter(|k| !actual.contains_key(*k)).collect();
+    let missing: Vec<&String> = recorded
+        .keys()
+        .filter(|k| !actual.contains_key(*k))
+        .collect();
     assert!(
         differ.is_empty() && missing.is_empty(),
         "outputs differ from the recorded ones: {differ:?} (written to {}); cases gone: {missing:?}",

@@ -116,7 +116,13 @@ pub fn spectrum(
         return Err(ParamError::OutOfRange {
             field: "spectrum.periods".into(),
             value: f64::from(p),
-            allowed: format!("a whole number from 1 to the recorded periods ({recorded})"),
+            allowed: crate::error::Allowed::words(format!(
+                "a whole number from 1 to the recorded periods ({recorded})"
+            ))
+            .with_lower(1.0, true, "")
+            .with_upper(f64::from(recorded), true, "")
+            .whole_number()
+            .relative_to("run.record_periods"),
         }
         .into());
     }

@@ -90,7 +90,8 @@ impl Parameter {
                         allowed: format!(
                             "one of backlash, mass, drag_force, restitution, driver_radius, \
                              period, harmonics[k].amplitude, harmonics[k].phase (got `{name}`)"
-                        ),
+                        )
+                        .into(),
                     })
                 }
             },
@@ -257,16 +258,21 @@ pub struct Sweep {
 fn resolve_base(base: &BaseScenario, run: Option<&RunFile>) -> Result<Scenario, ParamError> {
     let mut file: ScenarioFile = match base {
         BaseScenario::Inline(f) => (**f).clone(),
-        BaseScenario::Preset(name) => {
-            parse_file(preset(name).ok_or_else(|| ParamError::OutOfRange {
+        BaseScenario::Preset(name) => parse_file(preset(name).ok_or_else(|| {
+            ParamError::OutOfRange {
                 field: "scenario".into(),
                 value: f64::NAN,
                 allowed: format!(
                     "a scenario object or a preset name ({})",
-                    crate::scenario::PRESETS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
-                ),
-            })?)?
-        }
+                    crate::scenario::PRESETS
+                        .iter()
+                        .map(|(n, _)| *n)
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+                .into(),
+            }
+        })?)?,
     };
     if let Some(r) = run {
         file.run.overlay(r);
@@ -282,7 +288,7 @@ fn linspace(from: f64, to: f64, steps: f64, field: &str) -> Result<Vec<f64>, Par
         return Err(ParamError::OutOfRange {
             field: format!("{field}.steps").trim_start_matches('.').to_string(),
             value: steps,
-            allowed: format!("a whole number from 1 to {MAX_STEPS}"),
+            allowed: crate::error::Allowed::whole(1.0, MAX_STEPS as f64),
         });
     }
     let n = steps as usize;
@@ -539,7 +545,11 @@ impl MapFile {
             return Err(ParamError::OutOfRange {
                 field: "y.steps".into(),
                 value: self.y.steps,
-                allowed: format!("at most {MAX_CELLS} cells in all (x.steps × y.steps)"),
+                allowed: crate::error::Allowed::words(format!(
+                    "at most {MAX_CELLS} cells in all (x.steps × y.steps)"
+                ))
+                .with_upper(MAX_CELLS as f64, true, "")
+                .whole_number(),
             });
         }
         for (p, v) in [
@@ -663,7 +673,10 @@ fn index_error(index: usize, len: usize) -> Error {
     ParamError::OutOfRange {
         field: "index".into(),
         value: index as f64,
-        allowed: format!("from 0 to {}", len.saturating_sub(1)),
+        allowed: crate::error::Allowed::words(format!("from 0 to {}", len.saturating_sub(1)))
+            .with_lower(0.0, true, "")
+            .with_upper(len.saturating_sub(1) as f64, true, "")
+            .whole_number(),
     }
     .into()
 }

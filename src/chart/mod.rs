@@ -52,48 +52,4 @@ pub use time_response::{draw_time_response, ImpactMarker, TimeResponse};
 #[cfg(not(target_arch = "wasm32"))]
 pub use time_response::{time_response_svg, SVG_SAMPLES_PER_PERIOD};
 
-use thiserror::Error as ThisError;
-
-/// Why a chart could not be built or drawn.
-#[derive(Debug, Clone, PartialEq, ThisError)]
-pub enum ChartError {
-    /// The number of periods to draw is out of range.
-    #[error("periods must be a whole number from 1 to {max} (got {periods})")]
-    Periods {
-        /// Periods asked for.
-        periods: u32,
-        /// Largest number allowed.
-        max: u32,
-    },
-    /// The sampling density is out of range.
-    #[error("samples per period must be a whole number from {min} to {max} (got {samples})")]
-    Samples {
-        /// Samples per period asked for.
-        samples: u32,
-        /// Smallest number allowed.
-        min: u32,
-        /// Largest number allowed.
-        max: u32,
-    },
-    /// The picture is too small or too large to lay a chart out.
-    #[error("{dimension} must be from {min} to {max} px (got {value})")]
-    Size {
-        /// `width` or `height`.
-        dimension: &'static str,
-        /// The value asked for, px.
-        value: u32,
-        /// Smallest value allowed, px.
-        min: u32,
-        /// Largest value allowed, px.
-        max: u32,
-    },
-    /// The run kept no dense output over the window to draw.
-    #[error("the run has no recorded trajectory to draw (simulate with keep_trajectory)")]
-    NoTrajectory,
-    /// The series handed to a chart do not fit together.
-    #[error("chart data: {0}")]
-    Data(String),
-    /// The drawing backend failed (canvas gone, context unavailable, ...).
-    #[error("drawing failed: {0}")]
-    Backend(String),
-}
+pub use crate::error::ChartError;

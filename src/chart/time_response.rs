@@ -376,7 +376,7 @@ fn core_error(e: ChartError) -> crate::Error {
         ChartError::Periods { periods, max } => ParamError::OutOfRange {
             field: "periods".into(),
             value: f64::from(periods),
-            allowed: format!("a whole number from 1 to {max}"),
+            allowed: crate::error::Allowed::whole(1.0, f64::from(max)),
         },
         ChartError::Size {
             dimension,
@@ -386,7 +386,10 @@ fn core_error(e: ChartError) -> crate::Error {
         } => ParamError::OutOfRange {
             field: dimension.into(),
             value: f64::from(value),
-            allowed: format!("from {min} to {max} px"),
+            allowed: crate::error::Allowed::words(format!("from {min} to {max} px"))
+                .with_lower(f64::from(min), true, "px")
+                .with_upper(f64::from(max), true, "px")
+                .whole_number(),
         },
         other => return crate::Error::Chart(other),
     }

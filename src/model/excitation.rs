@@ -34,7 +34,7 @@ impl Excitation {
                 return Err(ParamError::OutOfRange {
                     field: format!("excitation.harmonics[{k}].order"),
                     value: f64::from(h.order),
-                    allowed: "a whole number of at least 1".into(),
+                    allowed: crate::error::Allowed::whole_at_least(1.0),
                 });
             }
             non_negative(

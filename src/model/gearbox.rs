@@ -195,7 +195,7 @@ fn whole(field: &str, v: f64, min: f64) -> Result<u32, ParamError> {
         return Err(ParamError::OutOfRange {
             field: field.into(),
             value: v,
-            allowed: format!("a whole number of at least {min}"),
+            allowed: crate::error::Allowed::whole_at_least(min),
         });
     }
     Ok(v as u32)
@@ -342,7 +342,7 @@ impl GearboxFile {
                     return Err(ParamError::OutOfRange {
                         field: p("drag_force_by_speed"),
                         value: by.len() as f64,
-                        allowed: format!("one entry per working speed ({n})"),
+                        allowed: format!("one entry per working speed ({n})").into(),
                     });
                 }
                 for (e, v) in by.iter().enumerate() {

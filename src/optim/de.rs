@@ -168,7 +168,9 @@ impl DifferentialEvolution {
             return Err(ParamError::OutOfRange {
                 field: "de.population".into(),
                 value: self.population as f64,
-                allowed: "at least 4".into(),
+                allowed: crate::error::Allowed::words("at least 4")
+                    .with_lower(4.0, true, "")
+                    .whole_number(),
             });
         }
         if self.strategy == Strategy::Rand1 && !self.adaptive {

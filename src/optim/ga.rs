@@ -100,14 +100,22 @@ impl GeneticAlgorithm {
             return Err(ParamError::OutOfRange {
                 field: "ga.population".into(),
                 value: self.population as f64,
-                allowed: "an even number, at least 4".into(),
+                allowed: crate::error::Allowed::words("an even number, at least 4")
+                    .with_lower(4.0, true, "")
+                    .whole_number(),
             });
         }
         if self.elites >= self.population {
             return Err(ParamError::OutOfRange {
                 field: "ga.elites".into(),
                 value: self.elites as f64,
-                allowed: format!("less than ga.population = {}", self.population),
+                allowed: crate::error::Allowed::words(format!(
+                    "less than ga.population = {}",
+                    self.population
+                ))
+                .with_upper(self.population as f64, false, "")
+                .whole_number()
+                .relative_to("ga.population"),
             });
         }
         in_range(

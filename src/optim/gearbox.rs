@@ -54,7 +54,8 @@ impl GearboxParameter {
             allowed: format!(
                 "stages[i].mass, stages[i].backlash, stages[i].drag_force, stages[i].restitution \
                  or excitation.harmonics[k].amplitude (got `{name}`)"
-            ),
+            )
+            .into(),
         };
         if name == "amplitude" {
             return Ok(Self::Amplitude(0));
@@ -149,9 +150,11 @@ impl GearboxParameter {
                 field: field.into(),
                 value: v,
                 allowed: match self {
-                    Self::Mass(_) | Self::Backlash(_) => format!("greater than 0 {}", self.unit()),
-                    Self::Restitution(_) => "between 0 and 1".into(),
-                    _ => format!("at least 0 {}", self.unit()),
+                    Self::Mass(_) | Self::Backlash(_) => {
+                        crate::error::Allowed::greater_than(0.0, self.unit())
+                    }
+                    Self::Restitution(_) => crate::error::Allowed::between(0.0, 1.0, ""),
+                    _ => crate::error::Allowed::at_least(0.0, self.unit()),
                 },
             })
         }
@@ -328,7 +331,12 @@ impl OptimizeFile {
                 return Err(ParamError::OutOfRange {
                     field: format!("variables[{i}].upper"),
                     value: v.upper,
-                    allowed: format!("greater than variables[{i}].lower ({})", v.lower),
+                    allowed: crate::error::Allowed::words(format!(
+                        "greater than variables[{i}].lower ({})",
+                        v.lower
+                    ))
+                    .with_lower(v.lower, false, p.unit())
+                    .relative_to(format!("variables[{i}].lower")),
                 });
             }
             variables.push(p);
@@ -370,7 +378,7 @@ impl OptimizeFile {
                     _ => Err(ParamError::OutOfRange {
                         field: format!("algorithms[{i}]"),
                         value: f64::NAN,
-                        allowed: format!("de, sa, ga or sbo (got `{a}`)"),
+                        allowed: format!("de, sa, ga or sbo (got `{a}`)").into(),
                     }),
                 })
                 .collect::<Result<_, _>>()?,
@@ -380,7 +388,7 @@ impl OptimizeFile {
                 Err(ParamError::OutOfRange {
                     field: field.into(),
                     value: v,
-                    allowed: format!("a whole number from {lo} to {hi}"),
+                    allowed: crate::error::Allowed::whole(lo, hi),
                 })
             } else {
                 Ok(v)
@@ -399,7 +407,7 @@ impl OptimizeFile {
                 return Err(ParamError::OutOfRange {
                     field: "sbo.infill".into(),
                     value: f64::NAN,
-                    allowed: format!("expected_improvement or mean (got `{other}`)"),
+                    allowed: format!("expected_improvement or mean (got `{other}`)").into(),
                 })
             }
         };
@@ -568,7 +576,8 @@ pub fn run_algorithm(
             allowed: format!(
                 "an index from 0 to {} of the document's algorithms",
                 opt.algorithms.len().saturating_sub(1)
-            ),
+            )
+            .into(),
         })?;
     let d = opt.variables.len();
     let stop = Stopping {

@@ -33,7 +33,8 @@ impl Bounds {
                 allowed: format!(
                     "a list as long as bounds.lower ({} values, at least 1)",
                     lower.len()
-                ),
+                )
+                .into(),
             });
         }
         for k in 0..lower.len() {
@@ -43,7 +44,12 @@ impl Bounds {
                 return Err(ParamError::OutOfRange {
                     field: format!("bounds.upper[{k}]"),
                     value: upper[k],
-                    allowed: format!("greater than bounds.lower[{k}] = {}", lower[k]),
+                    allowed: crate::error::Allowed::words(format!(
+                        "greater than bounds.lower[{k}] = {}",
+                        lower[k]
+                    ))
+                    .with_lower(lower[k], false, "")
+                    .relative_to(format!("bounds.lower[{k}]")),
                 });
             }
         }
@@ -390,7 +396,9 @@ pub(crate) fn check_stopping(s: &Stopping, prefix: &str) -> Result<(), ParamErro
         return Err(ParamError::OutOfRange {
             field: format!("{prefix}.max_evaluations"),
             value: 0.0,
-            allowed: "at least 1".into(),
+            allowed: crate::error::Allowed::words("at least 1")
+                .with_lower(1.0, true, "")
+                .whole_number(),
         });
     }
     if let Some(t) = s.target {

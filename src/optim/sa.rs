@@ -98,7 +98,9 @@ impl SimulatedAnnealing {
                 return Err(ParamError::OutOfRange {
                     field: field.into(),
                     value: 0.0,
-                    allowed: "at least 1".into(),
+                    allowed: crate::error::Allowed::words("at least 1")
+                        .with_lower(1.0, true, "")
+                        .whole_number(),
                 });
             }
         }

@@ -200,7 +200,9 @@ impl SurrogateOptimizer {
             return Err(ParamError::OutOfRange {
                 field: "sbo.initial_points".into(),
                 value: n0 as f64,
-                allowed: format!("at least d + 3 = {}", d + 3),
+                allowed: crate::error::Allowed::words(format!("at least d + 3 = {}", d + 3))
+                    .with_lower((d + 3) as f64, true, "")
+                    .whole_number(),
             }
             .into());
         }
@@ -208,7 +210,12 @@ impl SurrogateOptimizer {
             return Err(ParamError::OutOfRange {
                 field: "sbo.max_evaluations".into(),
                 value: self.max_evaluations as f64,
-                allowed: format!("at least sbo.initial_points = {n0}"),
+                allowed: crate::error::Allowed::words(format!(
+                    "at least sbo.initial_points = {n0}"
+                ))
+                .with_lower(n0 as f64, true, "")
+                .whole_number()
+                .relative_to("sbo.initial_points"),
             }
             .into());
         }

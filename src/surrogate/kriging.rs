@@ -239,7 +239,9 @@ impl KrigingParams {
             return Err(ParamError::OutOfRange {
                 field: "kriging.length_scale_bounds.upper".into(),
                 value: hi,
-                allowed: format!("greater than the lower bound {lo}"),
+                allowed: crate::error::Allowed::words(format!("greater than the lower bound {lo}"))
+                    .with_lower(lo, false, "")
+                    .relative_to("kriging.length_scale_bounds.lower"),
             }
             .into());
         }
@@ -261,7 +263,12 @@ impl KrigingParams {
                     return Err(ParamError::OutOfRange {
                         field: format!("kriging.input_bounds.upper[{k}]"),
                         value: hi[k],
-                        allowed: format!("greater than the lower bound {}", lo[k]),
+                        allowed: crate::error::Allowed::words(format!(
+                            "greater than the lower bound {}",
+                            lo[k]
+                        ))
+                        .with_lower(lo[k], false, "")
+                        .relative_to(format!("kriging.input_bounds.lower[{k}]")),
                     }
                     .into());
                 }

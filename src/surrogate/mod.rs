@@ -22,39 +22,7 @@ pub use kriging::{
     ValidKrigingParams,
 };
 
-use crate::error::ParamError;
-use thiserror::Error as ThisError;
-
-/// Why a surrogate could not be built or evaluated.
-#[derive(Debug, Clone, PartialEq, ThisError)]
-pub enum SurrogateError {
-    /// A setting of the model is out of range (the error names the field, e.g. `kriging.nugget`).
-    #[error(transparent)]
-    Param(#[from] ParamError),
-    /// The training data are unusable (wrong shapes, too few points, non-finite values).
-    #[error("kriging training data: {reason}")]
-    Data {
-        /// What is wrong, in words.
-        reason: String,
-    },
-    /// A point has the wrong number of coordinates.
-    #[error("point has {got} coordinates, the model has {expected}")]
-    Dimension {
-        /// The model's input dimension.
-        expected: usize,
-        /// The point's number of coordinates.
-        got: usize,
-    },
-    /// The correlation matrix stayed not positive definite even with the largest nugget allowed.
-    #[error(
-        "the correlation matrix is not positive definite even with a nugget of {nugget} \
-         (the cap); points may be duplicated or length scales too long"
-    )]
-    NotPositiveDefinite {
-        /// The last nugget tried (relative to the process variance).
-        nugget: f64,
-    },
-}
+pub use crate::error::SurrogateError;
 
 /// Result of the surrogate module.
 pub type Result<T> = std::result::Result<T, SurrogateError>;

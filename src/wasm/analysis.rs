@@ -51,7 +51,7 @@ fn arg_error(field: &str, value: f64, allowed: String) -> JsError {
     js_error(&Error::Param(ParamError::OutOfRange {
         field: field.into(),
         value,
-        allowed,
+        allowed: allowed.into(),
     }))
 }
 

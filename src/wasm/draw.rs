@@ -39,7 +39,8 @@ fn pixel_ratio(ratio: Option<f64>) -> Result<f64, JsError> {
         allowed: format!(
             "a finite number from {} to {} (canvas px per CSS px)",
             PIXEL_RATIO.0, PIXEL_RATIO.1
-        ),
+        )
+        .into(),
     })))
 }
 

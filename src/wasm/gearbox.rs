@@ -235,7 +235,7 @@ pub fn idler_scenario(json: &str, stage: u32, speed: u32) -> Result<Scenario, Er
             Err(ParamError::OutOfRange {
                 field: field.into(),
                 value: f64::from(v),
-                allowed,
+                allowed: allowed.into(),
             })
         }
     };
@@ -245,7 +245,7 @@ pub fn idler_scenario(json: &str, stage: u32, speed: u32) -> Result<Scenario, Er
         return Err(ParamError::OutOfRange {
             field: "speed".into(),
             value: f64::from(speed),
-            allowed: format!("a speed other than {stage}: stage {stage} is engaged in it"),
+            allowed: format!("a speed other than {stage}: stage {stage} is engaged in it").into(),
         }
         .into());
     }

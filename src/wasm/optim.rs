@@ -201,7 +201,7 @@ fn check_sbo_points(opt: &Optimization) -> Result<(), ParamError> {
         Some(n) if n < d + 3 => Err(ParamError::OutOfRange {
             field: "sbo.initial_points".into(),
             value: n as f64,
-            allowed: format!("at least d + 3 = {} for d = {d} variables", d + 3),
+            allowed: format!("at least d + 3 = {} for d = {d} variables", d + 3).into(),
         }),
         None if opt.budget / 2 < d + 3 => Err(ParamError::OutOfRange {
             field: "budget".into(),
@@ -211,7 +211,8 @@ fn check_sbo_points(opt: &Optimization) -> Result<(), ParamError> {
                  points take at most half the budget)",
                 2 * (d + 3),
                 d + 3
-            ),
+            )
+            .into(),
         }),
         _ => Ok(()),
     }
