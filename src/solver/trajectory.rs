@@ -5,8 +5,11 @@
 //! than `run.chatter_speed`) is shown as resting on the flank from the last reported impact; the
 //! true motion stays within about `v_c² / (2 |z̈|)` of the flank there (nanometres for the
 //! defaults).
+//!
+//! [`DenseOutput`] is the consumer of the event stream that keeps the segments.
 
 use super::drive::Drive;
+use super::stepper::Event;
 use serde::Serialize;
 
 /// What the idler does during a segment.
@@ -119,5 +122,37 @@ impl Trajectory {
         (0..n)
             .filter_map(|i| self.state_at(t0 + (t1 - t0) * i as f64 / n as f64))
             .collect()
+    }
+}
+
+/// Observer: the segments of positive duration from period `from` on, for dense output.
+pub(crate) struct DenseOutput {
+    from: u64,
+    segments: Vec<Segment>,
+}
+
+impl DenseOutput {
+    /// Keeps the segments that start in period `from` or later.
+    pub fn new(from: u64) -> Self {
+        Self {
+            from,
+            segments: Vec::new(),
+        }
+    }
+
+    pub fn observe(&mut self, e: &Event) {
+        if let Event::Segment(s) = e {
+            if s.period_index >= self.from && s.duration > 0.0 {
+                self.segments.push(*s);
+            }
+        }
+    }
+
+    /// The kept motion, evaluated with `drive`.
+    pub fn finish(self, drive: Drive) -> Trajectory {
+        Trajectory {
+            drive,
+            segments: self.segments,
+        }
     }
 }
