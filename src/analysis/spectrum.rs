@@ -99,16 +99,13 @@ pub fn amplitude_spectrum(
     (freq, amp, maxima)
 }
 
-/// The spectrum of a run's recorded motion over its first `periods` recorded periods (all of
-/// them when `None`), `samples_per_period` samples per period. The run must keep its trajectory
-/// (`Options::keep_trajectory`).
-pub fn spectrum(
+/// The number of recorded periods to analyse (`periods`, or all of them), after checking it,
+/// the sampling and the run's dense output.
+fn checked_periods(
     sim: &Simulation,
-    signal: Signal,
     periods: Option<u32>,
     samples_per_period: u32,
-    peaks: usize,
-) -> Result<Spectrum, Error> {
+) -> Result<u32, Error> {
     let t_period = sim.trajectory.drive.period;
     let recorded = ((sim.record_end - sim.record_start) / t_period).round() as u32;
     let p = periods.unwrap_or(recorded);
@@ -143,6 +140,21 @@ pub fn spectrum(
         }
         .into());
     }
+    Ok(p)
+}
+
+/// The spectrum of a run's recorded motion over its first `periods` recorded periods (all of
+/// them when `None`), `samples_per_period` samples per period. The run must keep its trajectory
+/// (`Options::keep_trajectory`).
+pub fn spectrum(
+    sim: &Simulation,
+    signal: Signal,
+    periods: Option<u32>,
+    samples_per_period: u32,
+    peaks: usize,
+) -> Result<Spectrum, Error> {
+    let t_period = sim.trajectory.drive.period;
+    let p = checked_periods(sim, periods, samples_per_period)?;
     let n = (p * samples_per_period) as usize;
     let duration = f64::from(p) * t_period;
     let t0 = sim.record_start;

@@ -37,59 +37,9 @@ impl ConvexityTable {
     pub fn new(drive: &Drive) -> Self {
         let t = drive.period;
         let h = |tau: f64| drive.release_fn(tau);
-        let mut roots = Vec::new();
-        if drive.acc_bound > 0.0 && drive.acc_bound >= drive.drag_acc.abs() {
-            let m2 = drive.snap_bound;
-            let min_w = 1e-13 * t;
-            let max_order = drive
-                .harmonics
-                .iter()
-                .map(|h| h.omega * t / std::f64::consts::TAU)
-                .fold(1.0, f64::max);
-            let cells = ((16.0 * max_order) as usize).clamp(64, 4096);
-            let mut stack: Vec<(f64, f64)> = (0..cells)
-                .rev()
-                .map(|i| {
-                    (
-                        t * i as f64 / cells as f64,
-                        t * (i + 1) as f64 / cells as f64,
-                    )
-                })
-                .collect();
-            while let Some((lo, hi)) = stack.pop() {
-                let c = 0.5 * (lo + hi);
-                let w = 0.5 * (hi - lo);
-                let hc = h(c);
-                let dc = drive.y_dddot(c); // h' = y⃛
-                if hc.abs() > dc.abs() * w + 0.5 * m2 * w * w {
-                    continue;
-                }
-                let (hl, hh) = (h(lo), h(hi));
-                if dc.abs() > m2 * w || hi - lo < min_w {
-                    if (hl > 0.0) != (hh > 0.0) {
-                        roots.push(bisect(&h, lo, hi, hl > 0.0, t));
-                    }
-                    continue;
-                }
-                stack.push((c, hi));
-                stack.push((lo, c));
-            }
-        }
-        roots.sort_by(f64::total_cmp);
-        // A touch from above at an exact zero shows as two changes at one point: drop such pairs.
-        let mut cleaned: Vec<f64> = Vec::with_capacity(roots.len());
-        for r in roots {
-            if let Some(&last) = cleaned.last() {
-                if r - last < 1e-13 * t {
-                    cleaned.pop();
-                    continue;
-                }
-            }
-            cleaned.push(r);
-        }
         let mut bounds = vec![0.0];
         let mut change_at_start = false;
-        for r in cleaned {
+        for r in drop_touches(sign_changes(drive), t) {
             if r <= 1e-13 * t || r >= t * (1.0 - 1e-13) {
                 change_at_start = !change_at_start;
             } else {
@@ -130,6 +80,70 @@ impl ConvexityTable {
     pub fn len(&self) -> usize {
         self.sign.len()
     }
+}
+
+/// The sign changes of `h = ÿ + F/m` in `[0, T]`, unsorted, by adaptive subdivision with the
+/// rigorous bound `|h''| ≤ M₂` (see the module docs); none when `|ÿ|` cannot reach `F/m`.
+fn sign_changes(drive: &Drive) -> Vec<f64> {
+    let t = drive.period;
+    let h = |tau: f64| drive.release_fn(tau);
+    let mut roots = Vec::new();
+    if !(drive.acc_bound > 0.0 && drive.acc_bound >= drive.drag_acc.abs()) {
+        return roots;
+    }
+    let m2 = drive.snap_bound;
+    let min_w = 1e-13 * t;
+    let max_order = drive
+        .harmonics
+        .iter()
+        .map(|h| h.omega * t / std::f64::consts::TAU)
+        .fold(1.0, f64::max);
+    let cells = ((16.0 * max_order) as usize).clamp(64, 4096);
+    let mut stack: Vec<(f64, f64)> = (0..cells)
+        .rev()
+        .map(|i| {
+            (
+                t * i as f64 / cells as f64,
+                t * (i + 1) as f64 / cells as f64,
+            )
+        })
+        .collect();
+    while let Some((lo, hi)) = stack.pop() {
+        let c = 0.5 * (lo + hi);
+        let w = 0.5 * (hi - lo);
+        let hc = h(c);
+        let dc = drive.y_dddot(c); // h' = y⃛
+        if hc.abs() > dc.abs() * w + 0.5 * m2 * w * w {
+            continue;
+        }
+        let (hl, hh) = (h(lo), h(hi));
+        if dc.abs() > m2 * w || hi - lo < min_w {
+            if (hl > 0.0) != (hh > 0.0) {
+                roots.push(bisect(&h, lo, hi, hl > 0.0, t));
+            }
+            continue;
+        }
+        stack.push((c, hi));
+        stack.push((lo, c));
+    }
+    roots
+}
+
+/// The roots sorted, without the pairs closer than `1e-13 T` (a touch from above at an exact
+/// zero shows as two changes at one point).
+fn drop_touches(mut roots: Vec<f64>, t: f64) -> Vec<f64> {
+    roots.sort_by(f64::total_cmp);
+    let mut cleaned: Vec<f64> = Vec::with_capacity(roots.len());
+    for r in roots {
+        if let Some(&last) = cleaned.last() {
+            if r - last < 1e-13 * t {
+                cleaned.pop();
+                continue;
+            }
+        }
+        cleaned.push(r);
+    }
+    cleaned
 }
 
 /// Bisection of a sign change of `f` in `[lo, hi]`; `lo_pos` says whether `f(lo) > 0`.

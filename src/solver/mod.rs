@@ -20,6 +20,47 @@
 //! `u` is not tiny, the time is then accurate to about `1e-12 T`. At a grazing contact the time
 //! is set by the gap's rounding error δz ≈ 1e-19 m: about `√(2 δz / |z̈|)`; for slow chatter
 //! impacts `δz / |u|`.
+//!
+//! # The event stream
+//!
+//! The core is a stepper ([`Stepper`], in [`stepper`]): [`Stepper::step`] advances the state to
+//! the next [`Event`] and reports it, and the stepper is also an iterator of events that ends
+//! after the terminal one. Everything a run produces is computed by consumers (observers) of that
+//! stream, each fed every event in order: the impact and stick record (`record`), the motion
+//! summary's impact figures (`record`), the stroboscopic sequence and its period ([`period`]),
+//! the Lyapunov tangent (`tangent`), the dense output ([`trajectory`]) and the replay's template
+//! (`replay`). `run` wires them into a [`Simulation`] and calls `progress` at every period
+//! boundary after the start. Later analyses can consume the stream the same way.
+//!
+//! Times are (period index k, phase τ in s), `t = k·T + τ`; gaps z in m (0 ≤ z ≤ backlash),
+//! rates ż in m/s, accelerations in m/s², impulses and intensities in N·s, durations in s.
+//! The events, in the order they come:
+//! - [`Event::PeriodBoundary`] `{ period, z, z_dot, contact }`: the state at `t = kT`. The stream
+//!   opens with k = 0 (the initial state); then every boundary k = 1 … n (n the run's periods)
+//!   comes exactly once, after the segments that end there.
+//! - [`Event::Segment`]: a closed-form piece traversed (free flight from `(z0, z_dot0)`, or
+//!   resting on a flank), `period_index`, `phase` and `duration` in s. Segments are contiguous
+//!   and tile the run; flight segments also end at the sign changes of `ÿ + F/m`.
+//! - [`Event::Impact`] `{ period, phase, flank, relative_speed, relative_acceleration, intensity,
+//!   x }`: after the flight segment that ends on the flank; the rebound `ż⁺ = −r ż⁻` is the start
+//!   of the next flight segment, unless a stick or a chatter follows at once.
+//! - [`Event::Chatter`] `{ period, phase, flank, duration, tail_impulse }`: right after the impact
+//!   whose rebound chatters out; the contact segments and boundaries up to `t∞ = t + duration`
+//!   follow, then the stick start at `t∞`.
+//! - [`Event::StickStart`] `{ period, phase, flank, tail_impulse }`: at the start of the run
+//!   (right after the first boundary), after a plastic impact, or at a chatter's `t∞` (at the end
+//!   of the run when `t∞` lies beyond it). Contact segments and boundaries follow until the
+//!   release or the end.
+//! - [`Event::Release`] `{ period, phase, flank }`: the drive stops pressing the idler onto the
+//!   flank; a flight segment from the flank with ż = 0 follows.
+//! - [`Event::End`] `{ period: n }` after the last boundary (or the stick start at the end), or
+//!   [`Event::BudgetSpent`] `{ period, phase, budget }` when one more impact, stick start or
+//!   release would exceed `run.max_events` (in replayed periods the budget is checked after each
+//!   period and an excess reported at its start): terminal, repeated by further steps.
+//!
+//! Impacts, stick starts (not the one at the start of the run) and releases are the events that
+//! [`Stats::events`] counts and the budget limits. Replayed periods report exactly the events that
+//! recomputing them would.
 
 pub mod drive;
 pub(crate) mod events;
@@ -122,8 +163,19 @@ impl Stats {
             }
             Event::Chatter { .. } => self.chatters += 1,
             Event::StickStart { .. } | Event::Release { .. } => self.events += 1,
-            Event::PeriodBoundary { .. } | Event::End { .. } | Event::BudgetSpent { .. } => {}
+            Event::PeriodBoundary { .. }
+            | Event::Repeat { .. }
+            | Event::End { .. }
+            | Event::BudgetSpent { .. } => {}
         }
+    }
+
+    /// Adds the work counted in `other`.
+    fn add(&mut self, other: &Stats) {
+        self.events += other.events;
+        self.impacts += other.impacts;
+        self.chatters += other.chatters;
+        self.segments += other.segments;
     }
 }
 

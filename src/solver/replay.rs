@@ -1,19 +1,19 @@
-//! Replay of exactly repeating periods: a consumer of the stream that records one period, and
-//! the stepper mode that reports copies of it.
+//! Replay of exactly repeating periods: a consumer of a sub-run's stream that records one
+//! period (the template), and the stepper mode that reports its repeats.
 //!
 //! The computation of a period depends only on the relative state at its start and on phases.
 //! So when two period boundaries crossed in flight in a row (no other flight boundary between
-//! them) have bit-identical states, a one-period sub-run from that state (the template) is
-//! what the next period computes. If the template ends in the same state, in flight, and the
-//! orbit sticks in it (superstable: the tangent is annihilated every period), every later
-//! period is a copy of it, shifted by whole periods. The stepper then reports the template's
-//! events moved to each later period instead of recomputing them: bit for bit the same events
-//! ([`crate::solver::simulate_without_replay`] recomputes, and a test compares the two).
-//!
-//! One difference is kept from the first version of the replay: the event budget is checked
-//! once per replayed period, after its events, and an excess is reported at the period's start.
+//! them) have bit-identical states, a one-period sub-run from that state is what the next
+//! period computes. If it ends in the same state, in flight, and the orbit sticks in it
+//! (superstable: the tangent is annihilated every period), every later period is a copy of it,
+//! shifted by whole periods. The stepper then reports one [`Event::Repeat`] per later period
+//! instead of recomputing it: its events are the template's moved to that period, bit for bit
+//! the events that recomputing gives ([`crate::solver::simulate_without_replay`] recomputes, and
+//! tests compare the two). The event budget is checked after each repeated period; an excess is
+//! reported at the period's start.
 
 use super::stepper::{Event, Mode, Stepper};
+use super::Stats;
 
 /// Replay bookkeeping of a stepper.
 #[derive(Debug, Clone)]
@@ -25,7 +25,9 @@ pub(super) struct Replay {
     /// The relative state at the last period boundary crossed in flight, as bits.
     last_boundary: Option<(u64, u64)>,
     /// The events of the template period, in period 0, without its boundaries.
-    template: Vec<Event>,
+    pub template: Vec<Event>,
+    /// The work one template period counts.
+    stats: Stats,
 }
 
 impl Replay {
@@ -35,6 +37,7 @@ impl Replay {
             check: false,
             last_boundary: None,
             template: Vec::new(),
+            stats: Stats::default(),
         }
     }
 
@@ -103,8 +106,12 @@ impl Stepper {
         .with_replay(false);
         match template(sub, z, zd) {
             Some(events) => {
+                self.replay.stats = Stats::default();
+                for e in &events {
+                    self.replay.stats.count(e);
+                }
                 self.replay.template = events;
-                self.mode = Mode::Replay { next: 0, z, zd };
+                self.mode = Mode::Replay { z, zd };
                 true
             }
             None => {
@@ -114,24 +121,11 @@ impl Stepper {
         }
     }
 
-    /// Reports the template's next event moved to the current period, or, after its last one,
-    /// the boundary to the next period (in the repeating state `(z, zd)`).
-    pub(super) fn advance_replay(&mut self, next: usize, z: f64, zd: f64) {
-        if let Some(&e) = self.replay.template.get(next) {
-            let mut e = e.in_period(self.k);
-            if let Event::Impact { x, .. } = &mut e {
-                if self.k < self.record_from {
-                    *x = None;
-                }
-            }
-            self.emit(e);
-            self.mode = Mode::Replay {
-                next: next + 1,
-                z,
-                zd,
-            };
-            return;
-        }
+    /// Reports the current period as a repeat of the template, then the boundary to the next
+    /// period (in the repeating state `(z, zd)`).
+    pub(super) fn advance_replay(&mut self, z: f64, zd: f64) {
+        self.queue.push_back(Event::Repeat { period: self.k });
+        self.stats.add(&self.replay.stats);
         if self.stats.events > self.max_events {
             let (period, budget) = (self.k, self.max_events);
             self.finish(Event::BudgetSpent {
@@ -148,6 +142,5 @@ impl Stepper {
             z_dot: zd,
             contact: false,
         });
-        self.mode = Mode::Replay { next: 0, z, zd };
     }
 }

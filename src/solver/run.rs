@@ -2,18 +2,17 @@
 //! [`Simulation`], with progress reporting and cancellation at every period boundary.
 
 use super::period::Strobe;
-use super::record::{ImpactSummary, Record};
+use super::record::{summary, Record};
 use super::stepper::{Event, Stepper};
 use super::tangent::Tangent;
 use super::trajectory::{DenseOutput, Trajectory};
-use super::{Options, Simulation, Summary};
+use super::{Options, Simulation};
 use crate::error::{Error, SolverError};
 use crate::scenario::Scenario;
 
 /// The observers of a run.
 struct Observers {
     record: Record,
-    summary: ImpactSummary,
     strobe: Strobe,
     tangent: Tangent,
     /// `None` unless dense output was asked for.
@@ -27,8 +26,7 @@ impl Observers {
         let k_rec = u64::from(s.run.transient_periods);
         let keep_from = if opts.keep_transient { 0 } else { k_rec };
         Self {
-            record: Record::new(stepper.period(), k_rec),
-            summary: ImpactSummary::new(k_rec),
+            record: Record::new(stepper.drive(), k_rec),
             strobe: Strobe::new(stepper.drive(), k_rec, stepper.periods()),
             tangent: Tangent::new(s.pair.restitution, k_rec),
             dense: opts.keep_trajectory.then(|| DenseOutput::new(keep_from)),
@@ -37,9 +35,17 @@ impl Observers {
         }
     }
 
-    fn observe(&mut self, e: &Event) {
-        self.record.observe(e);
-        self.summary.observe(e);
+    /// Feeds `e` to every observer; the stepper gives the drive and the replay template.
+    fn observe(&mut self, e: &Event, st: &Stepper) {
+        if let Event::Repeat { period } = *e {
+            self.record.repeat(st.template(), period, st.drive());
+            self.tangent.repeat(period);
+            if let Some(d) = &mut self.dense {
+                d.repeat(st.template(), period);
+            }
+            return;
+        }
+        self.record.observe(e, st.drive());
         self.strobe.observe(e);
         self.tangent.observe(e);
         if let Some(d) = &mut self.dense {
@@ -54,7 +60,6 @@ impl Observers {
         let drive = stepper.into_drive();
         let (impacts, sticks) = self.record.finish(record_start, record_end);
         let (strobe, period) = self.strobe.finish();
-        let (impacts_per_period, max_abs_intensity) = self.summary.finish(self.record_periods);
         let trajectory = match self.dense {
             Some(d) => d.finish(drive),
             None => Trajectory {
@@ -63,14 +68,10 @@ impl Observers {
             },
         };
         Simulation {
+            summary: summary(&impacts, self.record_periods, period),
             impacts,
             sticks,
             strobe,
-            summary: Summary {
-                impacts_per_period,
-                max_abs_intensity,
-                period,
-            },
             trajectory,
             lyapunov: self.tangent.finish(),
             stats,
@@ -92,7 +93,7 @@ pub(super) fn run(
     let mut obs = Observers::new(s, &stepper, opts);
     loop {
         let e = stepper.step();
-        obs.observe(&e);
+        obs.observe(&e, &stepper);
         match e {
             Event::PeriodBoundary { period, .. }
                 if period > 0 && !progress(period, stepper.periods()) =>

@@ -15,6 +15,9 @@ use super::Stats;
 use crate::scenario::Scenario;
 use std::collections::VecDeque;
 
+#[cfg(test)]
+mod tests;
+
 /// One thing that happens in a run. Times are given as (period index k, phase τ in s): the time
 /// from the start of the run is `t = k·T + τ` ([`Stepper::time`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,9 +52,6 @@ pub enum Event {
         relative_acceleration: f64,
         /// Impact intensity `I = m(ẋ⁺ − ẋ⁻) = −m(1 + r)ż⁻`, N·s.
         intensity: f64,
-        /// Idler displacement x at the impact, m: evaluated for impacts inside the recorded
-        /// window (`k ≥ run.transient_periods`), `None` before it (not computed, to save work).
-        x: Option<f64>,
     },
     /// The rebound of the impact just reported is a complete chatter: slower than the chatter
     /// speed and pressed back onto the flank until the rebounds accumulate. The solver jumps to
@@ -93,6 +93,13 @@ pub enum Event {
         /// The flank left, 0 or 1.
         flank: u8,
     },
+    /// Period k repeats the replay template exactly: its events are those of
+    /// [`Stepper::template`] moved to period k ([`Event::in_period`]), reported as this one
+    /// event instead (see [`Stepper::with_replay`]). The boundary ending the period follows.
+    Repeat {
+        /// Period index k.
+        period: u64,
+    },
     /// The run reached its last period boundary (`t = k·T`); terminal.
     End {
         /// Number of periods run, k.
@@ -115,8 +122,9 @@ impl Event {
         matches!(self, Event::End { .. } | Event::BudgetSpent { .. })
     }
 
-    /// The same event moved to period `k` (same phase): how replayed periods are reported.
-    pub(crate) fn in_period(self, k: u64) -> Event {
+    /// The same event moved to period `k` (same phase): a template event as it happens in a
+    /// repeated period k.
+    pub fn in_period(self, k: u64) -> Event {
         let mut e = self;
         match &mut e {
             Event::Segment(s) => s.period_index = k,
@@ -125,6 +133,7 @@ impl Event {
             | Event::Chatter { period, .. }
             | Event::StickStart { period, .. }
             | Event::Release { period, .. }
+            | Event::Repeat { period }
             | Event::End { period }
             | Event::BudgetSpent { period, .. } => *period = k,
         }
@@ -147,9 +156,8 @@ pub(super) enum Mode {
         t_inf: f64,
         tail_impulse: f64,
     },
-    /// Replaying the template period; `next` is the index of its next event, `(z, zd)` the
-    /// state at every period boundary.
-    Replay { next: usize, z: f64, zd: f64 },
+    /// Repeating the template period; `(z, zd)` is the state at every period boundary.
+    Replay { z: f64, zd: f64 },
     /// Finished with this terminal event (repeated by further steps).
     Done(Event),
 }
@@ -180,8 +188,6 @@ pub struct Stepper {
     /// Backlash j (m), restitution r, idler mass m (kg), chatter speed v_c (m/s).
     pub(super) pair: (f64, f64, f64, f64),
     pub(super) max_events: u64,
-    /// First recorded period (impact positions are evaluated from there on).
-    pub(super) record_from: u64,
     /// Periods in the run: the last boundary is at `k_end·T`.
     pub(super) k_end: u64,
     pub(super) k: u64,
@@ -210,12 +216,11 @@ impl Stepper {
         let initial = s.run.initial.map(|i| (i.z, i.z_dot));
         let mut st = Self::from_parts(drive, table, pair, k_end, initial);
         st.max_events = s.run.max_events;
-        st.record_from = k_rec;
         st
     }
 
     /// A stepper over `k_end` periods from `initial` = (z, ż) (`None`: resting on flank 0),
-    /// without event budget, recording from the start.
+    /// without event budget.
     pub(super) fn from_parts(
         drive: Drive,
         table: ConvexityTable,
@@ -228,7 +233,6 @@ impl Stepper {
             table,
             pair,
             max_events: u64::MAX,
-            record_from: 0,
             k_end,
             k: 0,
             tau: 0.0,
@@ -273,11 +277,19 @@ impl Stepper {
         self.mode = self.stuck(flank);
     }
 
-    /// Turns the replay of exactly repeating sticking periods on or off (on by default). The
-    /// events are the same either way, bit for bit; replay only saves the work of recomputing.
+    /// Turns the replay of exactly repeating sticking periods on or off (on by default). With
+    /// replay, once the orbit is known to repeat exactly, each later period is reported as one
+    /// [`Event::Repeat`]; expanded with [`Stepper::template`], the events are bit for bit those
+    /// reported without replay. Replay only saves the work of recomputing them.
     pub fn with_replay(mut self, on: bool) -> Self {
         self.replay.enabled = on;
         self
+    }
+
+    /// The events of one repeated period, at period index 0 and without its boundaries, in
+    /// order (empty until the first [`Event::Repeat`]).
+    pub fn template(&self) -> &[Event] {
+        &self.replay.template
     }
 
     /// Advances to the next event and reports it. After a terminal event
@@ -358,7 +370,7 @@ impl Stepper {
             _ if self.k >= self.k_end => self.finish(Event::End { period: self.k_end }),
             Mode::Flight { z, zd } => self.advance_flight(z, zd),
             Mode::Stuck { flank, k, iv } => self.advance_stuck(flank, k, iv),
-            Mode::Replay { next, z, zd } => self.advance_replay(next, z, zd),
+            Mode::Replay { z, zd } => self.advance_replay(z, zd),
         }
     }
 
@@ -569,8 +581,6 @@ impl Stepper {
         let u = if flank == 0 { u.min(0.0) } else { u.max(0.0) };
         self.acc0 = a;
         let v = r * u.abs();
-        let zf = self.flank_z(flank);
-        let x = (self.k >= self.record_from).then(|| self.drive.y(tau_e) + zf);
         self.emit(Event::Impact {
             period: self.k,
             phase: tau_e,
@@ -578,8 +588,8 @@ impl Stepper {
             relative_speed: u,
             relative_acceleration: a,
             intensity: -m * (1.0 + r) * u,
-            x,
         });
+        let zf = self.flank_z(flank);
         let dir = if flank == 0 { 1.0 } else { -1.0 };
         self.tau = tau_e;
         self.mode = Mode::Flight { z: zf, zd: dir * v };

@@ -65,6 +65,13 @@ impl Tangent {
         }
     }
 
+    /// Period `k` repeats the replay template (see [`Event::Repeat`]). A template always
+    /// sticks, which annihilates the tangent whatever else it does; so does this, without
+    /// going through the template's events (the result is the same, bit for bit).
+    pub fn repeat(&mut self, k: u64) {
+        self.stick(k >= self.k_rec);
+    }
+
     fn shear(&mut self) {
         let s = self.flight;
         self.m[0] += s * self.m[2];

@@ -148,6 +148,22 @@ impl DenseOutput {
         }
     }
 
+    /// Period `k` repeats `template` (see [`Event::Repeat`]).
+    pub fn repeat(&mut self, template: &[Event], k: u64) {
+        if k >= self.from {
+            for e in template {
+                if let Event::Segment(s) = e {
+                    if s.duration > 0.0 {
+                        self.segments.push(Segment {
+                            period_index: k,
+                            ..*s
+                        });
+                    }
+                }
+            }
+        }
+    }
+
     /// The kept motion, evaluated with `drive`.
     pub fn finish(self, drive: Drive) -> Trajectory {
         Trajectory {
