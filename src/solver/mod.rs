@@ -26,11 +26,12 @@
 //! The core is a stepper ([`Stepper`], in [`stepper`]): [`Stepper::step`] advances the state to
 //! the next [`Event`] and reports it, and the stepper is also an iterator of events that ends
 //! after the terminal one. Everything a run produces is computed by consumers (observers) of that
-//! stream, each fed every event in order: the impact and stick record (`record`), the motion
-//! summary's impact figures (`record`), the stroboscopic sequence and its period ([`period`]),
-//! the Lyapunov tangent (`tangent`), the dense output ([`trajectory`]) and the replay's template
-//! (`replay`). `run` wires them into a [`Simulation`] and calls `progress` at every period
-//! boundary after the start. Later analyses can consume the stream the same way.
+//! stream, each fed every event in order: the impact and stick record and the summary computed
+//! from it (`record`), the stroboscopic sequence and its period ([`period`]), the Lyapunov
+//! tangent (`tangent`), the dense output ([`trajectory`]), and the replay, which records a
+//! template period from a sub-run's stream (`replay`). `run` wires them into a [`Simulation`]
+//! and calls `progress` at every period boundary after the start. Later analyses can consume
+//! the stream the same way.
 //!
 //! Times are (period index k, phase τ in s), `t = k·T + τ`; gaps z in m (0 ≤ z ≤ backlash),
 //! rates ż in m/s, accelerations in m/s², impulses and intensities in N·s, durations in s.
@@ -41,9 +42,9 @@
 //! - [`Event::Segment`]: a closed-form piece traversed (free flight from `(z0, z_dot0)`, or
 //!   resting on a flank), `period_index`, `phase` and `duration` in s. Segments are contiguous
 //!   and tile the run; flight segments also end at the sign changes of `ÿ + F/m`.
-//! - [`Event::Impact`] `{ period, phase, flank, relative_speed, relative_acceleration, intensity,
-//!   x }`: after the flight segment that ends on the flank; the rebound `ż⁺ = −r ż⁻` is the start
-//!   of the next flight segment, unless a stick or a chatter follows at once.
+//! - [`Event::Impact`] `{ period, phase, flank, relative_speed, relative_acceleration, intensity
+//!   }`: after the flight segment that ends on the flank; the rebound `ż⁺ = −r ż⁻` starts the
+//!   next flight segment, unless a stick or a chatter follows at once.
 //! - [`Event::Chatter`] `{ period, phase, flank, duration, tail_impulse }`: right after the impact
 //!   whose rebound chatters out; the contact segments and boundaries up to `t∞ = t + duration`
 //!   follow, then the stick start at `t∞`.
@@ -53,14 +54,17 @@
 //!   release or the end.
 //! - [`Event::Release`] `{ period, phase, flank }`: the drive stops pressing the idler onto the
 //!   flank; a flight segment from the flank with ż = 0 follows.
+//! - [`Event::Repeat`] `{ period }`: with replay, once the orbit repeats exactly, each later
+//!   period comes as this one event, followed by its end boundary; its events are
+//!   [`Stepper::template`] moved to the period ([`Event::in_period`]), bit for bit those that
+//!   recomputing gives.
 //! - [`Event::End`] `{ period: n }` after the last boundary (or the stick start at the end), or
 //!   [`Event::BudgetSpent`] `{ period, phase, budget }` when one more impact, stick start or
-//!   release would exceed `run.max_events` (in replayed periods the budget is checked after each
+//!   release would exceed `run.max_events` (for repeated periods the budget is checked after each
 //!   period and an excess reported at its start): terminal, repeated by further steps.
 //!
 //! Impacts, stick starts (not the one at the start of the run) and releases are the events that
-//! [`Stats::events`] counts and the budget limits. Replayed periods report exactly the events that
-//! recomputing them would.
+//! [`Stats::events`] counts and the budget limits.
 
 pub mod drive;
 pub(crate) mod events;

@@ -124,7 +124,7 @@ impl Stepper {
     /// Reports the current period as a repeat of the template, then the boundary to the next
     /// period (in the repeating state `(z, zd)`).
     pub(super) fn advance_replay(&mut self, z: f64, zd: f64) {
-        self.queue.push_back(Event::Repeat { period: self.k });
+        self.queue.push(Event::Repeat { period: self.k });
         self.stats.add(&self.replay.stats);
         if self.stats.events > self.max_events {
             let (period, budget) = (self.k, self.max_events);

@@ -4,8 +4,8 @@
 //!
 //! Each call to [`Stepper::step`] returns one event. Internally one advance traverses one
 //! convexity interval in flight (a flight segment, then possibly an impact and what it starts),
-//! one period of resting on a flank, or one replayed event; the few events an advance produces
-//! wait in a short queue.
+//! one period of resting on a flank or of a chatter's jump, or one repeated period; the few
+//! events an advance produces wait in a short queue.
 
 use super::drive::{Drive, Flight};
 use super::events::{first_down_crossing, ConvexityTable};
@@ -13,7 +13,6 @@ use super::replay::Replay;
 use super::trajectory::{Segment, SegmentKind};
 use super::Stats;
 use crate::scenario::Scenario;
-use std::collections::VecDeque;
 
 #[cfg(test)]
 mod tests;
@@ -198,7 +197,9 @@ pub struct Stepper {
     acc0: f64,
     trig: Vec<(f64, f64)>,
     pub(super) stats: Stats,
-    pub(super) queue: VecDeque<Event>,
+    /// Events of the last advance; those from `next` on are still to be reported.
+    pub(super) queue: Vec<Event>,
+    next: usize,
     pub(super) replay: Replay,
     exhausted: bool,
 }
@@ -241,7 +242,8 @@ impl Stepper {
             acc0: f64::NAN,
             trig: Vec::new(),
             stats: Stats::default(),
-            queue: VecDeque::new(),
+            queue: Vec::new(),
+            next: 0,
             replay: Replay::new(),
             exhausted: false,
         };
@@ -263,12 +265,11 @@ impl Stepper {
         let Some(flank) = flank else {
             let (z, zd) = initial.unwrap_or((0.0, 0.0));
             self.mode = Mode::Flight { z, zd };
-            self.queue.push_back(boundary(0, z, zd, false));
+            self.queue.push(boundary(0, z, zd, false));
             return;
         };
-        self.queue
-            .push_back(boundary(0, self.flank_z(flank), 0.0, true));
-        self.queue.push_back(Event::StickStart {
+        self.queue.push(boundary(0, self.flank_z(flank), 0.0, true));
+        self.queue.push(Event::StickStart {
             period: 0,
             phase: 0.0,
             flank,
@@ -294,11 +295,15 @@ impl Stepper {
 
     /// Advances to the next event and reports it. After a terminal event
     /// ([`Event::is_terminal`]) every further step reports that event again.
+    #[inline]
     pub fn step(&mut self) -> Event {
         loop {
-            if let Some(e) = self.queue.pop_front() {
+            if let Some(&e) = self.queue.get(self.next) {
+                self.next += 1;
                 return e;
             }
+            self.queue.clear();
+            self.next = 0;
             self.advance();
         }
     }
@@ -336,12 +341,12 @@ impl Stepper {
     /// Reports `e`, counting it in the statistics.
     pub(super) fn emit(&mut self, e: Event) {
         self.stats.count(&e);
-        self.queue.push_back(e);
+        self.queue.push(e);
     }
 
     /// Ends the stream with the terminal event `e`.
     pub(super) fn finish(&mut self, e: Event) {
-        self.queue.push_back(e);
+        self.queue.push(e);
         self.mode = Mode::Done(e);
     }
 
@@ -359,9 +364,12 @@ impl Stepper {
         false
     }
 
+    /// Moves on by one flight interval, one period of rest, or one repeated period, queueing
+    /// the events on the way (not inlined: `step` stays small).
+    #[inline(never)]
     fn advance(&mut self) {
         match self.mode {
-            Mode::Done(e) => self.queue.push_back(e),
+            Mode::Done(e) => self.queue.push(e),
             Mode::Chatter {
                 flank,
                 t_inf,
