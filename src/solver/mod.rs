@@ -221,7 +221,7 @@ pub fn simulate(s: &Scenario) -> Result<Simulation, Error> {
 }
 
 /// Runs a scenario. `progress(done, total)` is called at every period boundary with the number
-/// of periods done and in all; returning `false` cancels the run ([`SolverError::Cancelled`]).
+/// of periods done and in all; returning `false` cancels the run ([`crate::error::SolverError::Cancelled`]).
 pub fn simulate_with(
     s: &Scenario,
     opts: Options,

@@ -7,7 +7,7 @@
 //! repetitions are seen). The state at a period boundary determines the rest of the motion, so a
 //! repeating stroboscopic state is a repeating motion.
 //!
-//! [`Strobe`] is the consumer of the event stream that collects the sequence over the recorded
+//! `Strobe` is the consumer of the event stream that collects the sequence over the recorded
 //! window and detects its period at the end of the run.
 
 use super::drive::Drive;

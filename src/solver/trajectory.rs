@@ -6,7 +6,7 @@
 //! true motion stays within about `v_c² / (2 |z̈|)` of the flank there (nanometres for the
 //! defaults).
 //!
-//! [`DenseOutput`] is the consumer of the event stream that keeps the segments.
+//! `DenseOutput` is the consumer of the event stream that keeps the segments.
 
 use super::drive::Drive;
 use super::stepper::Event;
