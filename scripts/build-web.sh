@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Builds the web and Node packages of rattlelab:
-#   www/pkg/          wasm-bindgen --target no-modules (classic script, global `wasm_bindgen`),
-#                     used by www/index.html and www/worker.js when served over http
+#   www/pkg/          wasm-bindgen --target web (an ES module), imported by the page's modules
+#                     (www/lib/wasm.js) and its module worker (www/worker.js) when served over http
 #   pkg/node/         the npm package `rattlelab`: wasm-bindgen --target nodejs (CommonJS) plus
 #                     package.json (version from Cargo.toml) and the hand-written rattlelab.d.ts
 #                     (packaging/node/); `npm install /path/to/pkg/node` installs it
-#   dist/rattlelab.html  one self-contained file (CSS, JS and the .wasm as base64) that works
-#                     from file:// with no server
+#   dist/rattlelab.html  one self-contained file (CSS, the page's modules and the worker bundled
+#                     by esbuild, the .wasm as base64) that works from file:// with no server
 # Idempotent; safe to rerun. Needs: cargo with the wasm32-unknown-unknown target, wasm-bindgen
-# (same version as the crate in Cargo.lock), python3; npm only for the optional wasm-opt step.
+# (same version as the crate in Cargo.lock), python3, npm (esbuild for the offline file, and the
+# optional wasm-opt step; both installed once under target/tools).
 #
 # Environment:
 #   RATTLELAB_WASM_OPT=0   skip wasm-opt (default 1: install npm binaryen@132 under
@@ -23,6 +24,8 @@ target_dir="${CARGO_TARGET_DIR:-$root/target}"
 wasm_in="$target_dir/wasm32-unknown-unknown/release/rattlelab.wasm"
 binaryen_version="132.0.0"
 tools="$target_dir/tools/binaryen-$binaryen_version"
+esbuild_version="0.25.12"
+esbuild_tools="$target_dir/tools/esbuild-$esbuild_version"
 
 step() { printf '==> %s\n' "$*" >&2; }
 
@@ -38,9 +41,9 @@ fi
 step "cargo build --release --lib --target wasm32-unknown-unknown"
 cargo build --release --lib --target wasm32-unknown-unknown
 
-step "wasm-bindgen (no-modules → www/pkg, nodejs → pkg/node)"
+step "wasm-bindgen (web → www/pkg, nodejs → pkg/node)"
 rm -rf www/pkg pkg/node
-wasm-bindgen "$wasm_in" --target no-modules --out-dir www/pkg
+wasm-bindgen "$wasm_in" --target web --out-dir www/pkg
 wasm-bindgen "$wasm_in" --target nodejs --out-dir pkg/node
 
 step "packaging pkg/node (package.json, typed rattlelab.d.ts)"
@@ -66,8 +69,15 @@ if [[ "${RATTLELAB_WASM_OPT:-1}" != "0" ]]; then
     fi
 fi
 
-step "bundling dist/rattlelab.html"
+esbuild="$esbuild_tools/node_modules/.bin/esbuild"
+if [[ ! -x "$esbuild" ]]; then
+    step "installing npm esbuild@$esbuild_version under ${esbuild_tools#"$root"/} (bundles the offline file)"
+    mkdir -p "$esbuild_tools"
+    npm install --silent --no-audit --no-fund --prefix "$esbuild_tools" "esbuild@$esbuild_version" >&2
+fi
+
+step "bundling dist/rattlelab.html (esbuild: the page's ES modules and the worker)"
 mkdir -p dist
-python3 scripts/bundle_offline.py --www www --out dist/rattlelab.html
+python3 scripts/bundle_offline.py --esbuild "$esbuild" --www www --out dist/rattlelab.html
 
 ls -l www/pkg/rattlelab_bg.wasm pkg/node/rattlelab_bg.wasm dist/rattlelab.html >&2

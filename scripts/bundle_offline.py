@@ -1,26 +1,26 @@
 #!/usr/bin/env python3
 """Bundle the rattlelab page into one self-contained HTML file that works from file://.
 
-Chrome refuses to fetch a .wasm or import ES modules from file://, so everything is inlined:
-the stylesheet, the wasm-bindgen `--target no-modules` glue (kept in
-<script id="rattlelab-bindgen"> so the page can reuse its text for the worker), the .wasm as
-base64 (instantiated with initSync), the worker source (run from a blob: URL), app.js,
-gearbox.js (the gearbox panel) and analysis.js (the Bifurcation and Regime map tabs; their
-worker pools are several blob: workers), optim.js (the Optimisation tab, one blob: worker per
-algorithm), state-codec.js and shell.js (links, saved states, exports, read-outs, embed mode).
-The Content-Security-Policy is replaced by one that allows exactly what the inlined file needs.
+Chrome refuses to fetch a .wasm or import ES modules from file://, so everything is inlined, in
+one bundling step: esbuild (npm, pinned by scripts/build-web.sh) bundles the page's ES-module
+graph from www/main.js, and the worker's from www/worker.js (the wasm-bindgen `--target web`
+glue included), each into one classic script (`--format=iife`). The page's script goes into the
+HTML in place of `<script type="module" src="main.js">`, after a prelude that defines
+`globalThis.RATTLELAB_OFFLINE = { workerSource, wasmBase64 }`: the worker's bundled source (every
+worker is started from a blob: URL of it) and the .wasm as base64 (compiled with
+WebAssembly.compile; www/lib/wasm.js reads it). The stylesheet and the favicon are inlined too,
+and the Content-Security-Policy is replaced by one that allows exactly what the inlined file needs.
 
-Usage: bundle_offline.py --www www --out dist/rattlelab.html   (after wasm-bindgen into www/pkg)
+Usage: bundle_offline.py --esbuild PATH --www www --out dist/rattlelab.html
+       (after wasm-bindgen into www/pkg)
 """
 
 import argparse
 import base64
 import json
+import subprocess
 import sys
 from pathlib import Path
-
-# The page's scripts after app.js (which the offline prelude goes before), in load order.
-PAGE_SCRIPTS = ["gearbox.js", "analysis.js", "optim.js", "state-codec.js", "shell.js"]
 
 OFFLINE_CSP = (
     "default-src 'self'; "
@@ -44,8 +44,29 @@ def replace_once(html: str, old: str, new: str, what: str) -> str:
     return html.replace(old, new)
 
 
+def bundle(esbuild: str, entry: Path) -> str:
+    """The ES-module graph from `entry` as one classic script (esbuild, IIFE)."""
+    cmd = [
+        esbuild, str(entry), "--bundle", "--format=iife", "--target=es2020", "--charset=utf8",
+        "--log-level=warning",
+        # import.meta.url is only read on the served page (fetching the .wasm, starting module
+        # workers); offline those branches never run.
+        "--log-override:empty-import-meta=silent",
+    ]
+    try:
+        out = subprocess.run(cmd, check=True, capture_output=True, text=True, encoding="utf-8")
+    except FileNotFoundError:
+        sys.exit(f"bundle_offline: esbuild not found at {esbuild} (scripts/build-web.sh installs it)")
+    except subprocess.CalledProcessError as e:
+        sys.exit(f"bundle_offline: esbuild failed on {entry}:\n{e.stderr}")
+    if out.stderr.strip():
+        print(out.stderr, file=sys.stderr, end="")
+    return out.stdout
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--esbuild", required=True, help="the esbuild executable")
     parser.add_argument("--www", type=Path, default=Path("www"), help="the page's folder")
     parser.add_argument("--out", type=Path, default=Path("dist/rattlelab.html"))
     args = parser.parse_args()
@@ -54,14 +75,14 @@ def main() -> None:
     try:
         html = (www / "index.html").read_text(encoding="utf-8")
         css = (www / "style.css").read_text(encoding="utf-8")
-        app = (www / "app.js").read_text(encoding="utf-8")
-        scripts = {name: (www / name).read_text(encoding="utf-8") for name in PAGE_SCRIPTS}
-        worker = (www / "worker.js").read_text(encoding="utf-8")
-        glue = (www / "pkg" / "rattlelab.js").read_text(encoding="utf-8")
         wasm = (www / "pkg" / "rattlelab_bg.wasm").read_bytes()
+        (www / "pkg" / "rattlelab.js").stat()
         icon = (www / "favicon.svg").read_bytes()
     except FileNotFoundError as e:
         sys.exit(f"bundle_offline: {e.filename} is missing (run wasm-bindgen into {www}/pkg first)")
+
+    page = bundle(args.esbuild, www / "main.js")
+    worker = bundle(args.esbuild, www / "worker.js")
 
     start = html.find('<meta http-equiv="Content-Security-Policy"')
     end = html.find(">", start)
@@ -79,35 +100,20 @@ def main() -> None:
     html = replace_once(
         html, '<link rel="stylesheet" href="style.css">', f"<style>\n{css}</style>", "stylesheet link"
     )
-    html = replace_once(
-        html,
-        '<script id="rattlelab-bindgen" src="pkg/rattlelab.js"></script>',
-        f'<script id="rattlelab-bindgen">\n{script_text(glue)}\n</script>',
-        "wasm-bindgen script",
-    )
     offline = (
-        "window.RATTLELAB_OFFLINE = {\n"
-        f"  workerSource: {script_text(json.dumps(worker))},\n"
+        "globalThis.RATTLELAB_OFFLINE = {\n"
+        f"  workerSource: {json.dumps(worker)},\n"
         f'  wasmBase64: "{base64.b64encode(wasm).decode("ascii")}"\n'
         "};"
     )
     html = replace_once(
         html,
-        '<script src="app.js"></script>',
-        f"<script>\n{offline}\n</script>\n  <script>\n{script_text(app)}\n</script>",
-        "app script",
+        '<script type="module" src="main.js"></script>',
+        f"<script>\n{script_text(offline)}\n</script>\n  <script>\n{script_text(page)}\n</script>",
+        "page module script",
     )
-    # Every other page script, in the order index.html loads them.
-    for name in PAGE_SCRIPTS:
-        html = replace_once(
-            html,
-            f'<script src="{name}"></script>',
-            f"<script>\n{script_text(scripts[name])}\n</script>",
-            f"{name} script",
-        )
 
-    refs = ['src="pkg/', 'href="style.css"', 'src="app.js"', 'src="worker.js"'] + [f'src="{n}"' for n in PAGE_SCRIPTS]
-    for leftover in refs:
+    for leftover in ['src="pkg/', 'href="style.css"', 'src="main.js"', 'type="module"']:
         if leftover in html:
             sys.exit(f"bundle_offline: a reference to an external file is left: {leftover}")
 

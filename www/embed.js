@@ -1,3 +1,4 @@
+// @ts-check
 // rattlelab embed API: put a live rattlelab chart into another page.
 //
 //   import { mount } from './embed.js';
@@ -7,7 +8,7 @@
 //
 // mount() adds an <iframe> of the rattlelab page in embed mode (index.html?embed=<chart>, one
 // chart and its controls, no page chrome) next to this module; the state travels in the URL
-// fragment, encoded as the page's own "Copy link" does (www/state-codec.js), so the embedded
+// fragment, encoded as the page's own "Copy link" does (www/state-codec.js; the panels, charts and state keys come from www/panels.js), so the embedded
 // chart computes exactly what the full page computes for that state. The frame grows to fit its
 // content. Options:
 //   panel     single | gearbox | bifurcation | map | optimisation (default: the figure's or the
@@ -23,20 +24,23 @@
 //   height    initial frame height, CSS px (default 640)
 //   title     the frame's accessible title (default: "rattlelab <chart>")
 // Returns a promise of { iframe, src, remove() }. Throws an Error in words for a bad option.
-import './state-codec.js';
+import * as codec from './state-codec.js';
+import { MAIN_CHART, STATE_KEY, CHART_PANEL, PANEL_NAMES } from './panels.js';
 
-const codec = globalThis.rattlelabStateCodec;
-const { MAIN_CHART, STATE_KEY, CHART_PANEL } = codec;
 export const CHARTS = Object.freeze(Object.keys(CHART_PANEL));
 
 /** Mounts a live rattlelab chart into `element` (see the options above). */
+/**
+ * @param {Element} element
+ * @param {{ panel?: string, chart?: string, scenario?: any, view?: object, figure?: string, page?: string, height?: number, title?: string }} [options]
+ */
 export async function mount(element, options = {}) {
   if (!(element instanceof Element)) throw new Error('mount: the first argument must be a DOM element');
   const { figure, scenario, view, title } = options;
   const height = options.height ?? 640;
   if (!(Number.isFinite(height) && height >= 200 && height <= 4000)) throw new Error(`mount: height must be from 200 to 4000 px (got ${height})`);
   let panel = options.panel;
-  if (panel !== undefined && !codec.PANELS.includes(panel)) throw new Error(`mount: panel must be one of ${codec.PANELS.join(', ')} (got ${JSON.stringify(panel)})`);
+  if (panel !== undefined && !PANEL_NAMES.includes(panel)) throw new Error(`mount: panel must be one of ${PANEL_NAMES.join(', ')} (got ${JSON.stringify(panel)})`);
   let doc = null;
   if (figure === undefined && scenario !== undefined) {
     doc = typeof scenario === 'string' ? JSON.parse(scenario) : scenario;

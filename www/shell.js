@@ -1,580 +1,696 @@
-// rattlelab page: what every panel shares as a product — shareable state (the URL fragment and a
-// saved JSON file), the paper-figure presets, PNG/SVG export of every chart, hover and keyboard
-// read-outs of the nearest point, zoom on charts that offer it, the embed mode (?embed=<chart>)
-// and moving focus to the first invalid field when a form is submitted.
-//
-// Panels (app.js, gearbox.js, analysis.js, optim.js) register themselves through
-// window.rattlelabPage.onReady(api) with api.registerPanel(name, spec) and
-// api.registerChart(canvasId, spec); this script is loaded last, so its own onReady callback runs
-// after theirs. State documents and their URL encoding: www/state-codec.js.
-'use strict';
+// @ts-check
+// rattlelab page shell: what every panel shares as a product. It builds the tabs and each
+// panel's <main> from the panel declaration (www/panels.js) and the panels' markup, and once the
+// panels run it adds shareable state (the URL fragment and a saved JSON file), the paper-figure
+// presets, PNG/SVG export of every chart, hover and keyboard read-outs of the nearest point, zoom
+// on charts that offer it, the embed mode (?embed=<chart>) and moving focus to the first invalid
+// field when a form is submitted. State documents and their URL encoding: www/state-codec.js.
+import { PANELS, panelNamed, CHART_PANEL, MAIN_CHART, EMBED_CANVAS } from './panels.js';
+import * as codec from './state-codec.js';
+import { wasm } from './lib/wasm.js';
+import { $, download, downloadBlob } from './lib/dom.js';
+import { setStatus } from './lib/status.js';
+import { frames as framesOf, layoutSize, onDrawn, onCleared } from './lib/charts.js';
+import { fmtValue } from './lib/format.js';
+import { errorText } from './lib/messages.js';
 
-(() => {
-  const codec = globalThis.rattlelabStateCodec;
-  const $ = (id) => document.getElementById(id);
-  const errorText = (e) => String((e && e.message) || e);
-  const query = new URLSearchParams(location.search);
+/** @typedef {import('./panels.js').PanelDecl} PanelDecl */
 
-  // Embed names → the canvas shown (its panel: codec.CHART_PANEL). Each chart's section is the
-  // `.panel` around its canvas; the panel's form stays (its controls).
-  const EMBED_CANVAS = {
-    'time-response': 'chart',
-    phase: 'phase-chart',
-    poincare: 'poincare-chart',
-    spectrum: 'spectrum-chart',
-    gearbox: 'gb-chart',
-    bifurcation: 'bif-chart',
-    map: 'map-chart',
-    convergence: 'opt-conv',
+/**
+ * What a panel's code (www/panels/<name>.js, `init(ctx)`) gives the shell.
+ * @typedef {object} PanelRuntime
+ * @property {() => any} getState        the panel's state (its document and view) as its form stands, or null when invalid
+ * @property {(state: any, label: string) => void} setState  fills the panel from a state (already checked against the declaration); throws, changing nothing, for a document the core rejects
+ * @property {() => void} run            runs the panel as its form stands (when its workers are ready)
+ * @property {(text: string, label: string) => void} [open]  opens a document (JSON text) sent from another panel
+ * @property {Record<string, ChartSpec>} charts  by canvas id: every chart the declaration lists
+ */
+
+/**
+ * A chart's export, read-out and zoom hooks.
+ * @typedef {object} ChartSpec
+ * @property {string} title
+ * @property {string} file                          download name without extension
+ * @property {(w: number, h: number) => string} svg
+ * @property {(k: number) => { x: number, y: number, text: string }[]} [points]  points of plot k, in its frame's units
+ * @property {boolean} [twoPlots]
+ * @property {(x: number, y: number) => string | null} [hit]   words for a layout-px position (bars)
+ * @property {() => { x: number, y: number, text: string }[]} [items]  keyboard stops, layout px
+ * @property {(lo: number, hi: number) => string} [zoom]         recompute a range; says what it did
+ */
+
+/**
+ * What a panel's init gets.
+ * @typedef {object} PanelContext
+ * @property {PanelDecl} decl
+ * @property {(name: string) => void} showTab
+ * @property {(fn: (name: string) => void) => void} onTab   called with the panel shown, on every tab change
+ * @property {(panel: string, text: string, label: string) => void} open  opens a document in another panel and shows it
+ */
+
+const query = new URLSearchParams(location.search);
+/** @type {((name: string) => void)[]} */
+const tabCallbacks = [];
+/** @type {Map<string, PanelRuntime>} */
+let runtimes = new Map();
+
+const autoRun = (/** @type {string} */ panel) => Boolean(panelNamed(panel)?.autoRun);
+const setShareStatus = (/** @type {string} */ text, isError = false) => setStatus($('share-status'), text, isError);
+
+// ---------------------------------------------------------------- tabs and panel elements
+
+/** Builds the tab buttons and one <main> per declared panel (its markup inside), the first shown. */
+export async function mountPanels() {
+  const nav = $('tabs');
+  const foot = document.querySelector('footer.foot');
+  for (const [k, p] of PANELS.entries()) {
+    const tab = document.createElement('button');
+    tab.type = 'button';
+    tab.setAttribute('role', 'tab');
+    tab.id = `tab-${p.id}`;
+    tab.className = 'tab';
+    tab.setAttribute('aria-controls', `panel-${p.id}`);
+    tab.setAttribute('aria-selected', String(k === 0));
+    if (k > 0) tab.tabIndex = -1;
+    tab.textContent = p.label;
+    nav.append(tab);
+    const { markup } = await import(`./panels/${p.name}-markup.js`);
+    const main = document.createElement('main');
+    main.className = `${p.layout} tab-panel`;
+    main.id = `panel-${p.id}`;
+    main.setAttribute('role', 'tabpanel');
+    main.setAttribute('aria-labelledby', tab.id);
+    main.hidden = k > 0;
+    main.innerHTML = markup;
+    document.body.insertBefore(main, foot);
+  }
+  PANELS.forEach((p, k) => {
+    const tab = $(`tab-${p.id}`);
+    tab.addEventListener('click', () => showTab(p.name));
+    tab.addEventListener('keydown', (/** @type {KeyboardEvent} */ event) => {
+      const step = event.key === 'ArrowRight' ? 1 : event.key === 'ArrowLeft' ? -1 : 0;
+      if (!step) return;
+      event.preventDefault();
+      const next = PANELS[(k + step + PANELS.length) % PANELS.length];
+      showTab(next.name);
+      $(`tab-${next.id}`).focus();
+    });
+  });
+}
+
+/** Shows the tab of panel `name` and hides the others; tells the panels. */
+export function showTab(/** @type {string} */ name) {
+  for (const p of PANELS) {
+    const tab = $(`tab-${p.id}`);
+    const on = p.name === name;
+    tab.setAttribute('aria-selected', String(on));
+    tab.tabIndex = on ? 0 : -1;
+    $(`panel-${p.id}`).hidden = !on;
+  }
+  for (const fn of tabCallbacks) fn(name);
+}
+
+/** The context a panel's init gets (see PanelContext). */
+export function panelContext(/** @type {PanelDecl} */ decl) {
+  /** @type {PanelContext} */
+  const ctx = {
+    decl,
+    showTab,
+    onTab: (fn) => { tabCallbacks.push(fn); },
+    open(panel, text, label) {
+      const target = runtimes.get(panel);
+      if (!target || !target.open) throw new Error(`the ${panel} panel cannot open documents`);
+      target.open(text, label);
+      showTab(panel);
+    },
   };
-  const { CHART_PANEL, MAIN_CHART } = codec;
-  const FORMS = { single: 'scenario-form', gearbox: 'gearbox-form', bifurcation: 'bif-form', map: 'map-form', optimisation: 'opt-form' };
-  const AUTO_RUN = new Set(['single', 'gearbox', 'bifurcation', 'map']); // optimisation runs take tens of seconds
+  return ctx;
+}
 
-  function setShareStatus(text, isError) {
-    const el = $('share-status');
-    el.textContent = text;
-    el.classList.toggle('error', Boolean(isError));
+/** Records the running panels (for panelContext's open). */
+function setRuntimes(/** @type {Map<string, PanelRuntime>} */ map) {
+  runtimes = map;
+}
+
+/** The panel the address's `#<hash>` names (`#gearbox`), if any. */
+export const hashTab = () => PANELS.find((p) => p.hash && location.hash === `#${p.hash}`)?.name ?? null;
+
+// ---------------------------------------------------------------- state
+
+/** Throws, in words, for a state whose document or view settings do not fit the panel's declaration. */
+export function checkState(/** @type {PanelDecl} */ decl, /** @type {any} */ st) {
+  const docu = st[decl.stateKey];
+  if (!docu || typeof docu !== 'object') throw new Error(`${decl.stateWords} state: "${decl.stateKey}" must be ${decl.documentWords}`);
+  const view = st.view || {};
+  for (const [key, allowed] of Object.entries(decl.view)) {
+    if (view[key] !== undefined && !allowed.includes(view[key])) {
+      throw new Error(`${decl.stateWords} state: view.${key} must be one of ${allowed.join(', ')} (got ${JSON.stringify(view[key])})`);
+    }
+  }
+}
+
+/**
+ * Runs fn (a panel's getState, which validates its form) without letting the validation's
+ * "Ready." replace what the panel's status lines say ("Done in 1.2 s: …").
+ * @template T
+ * @param {string} panel
+ * @param {() => T} fn
+ * @returns {T}
+ */
+function keepStatus(panel, fn) {
+  const decl = /** @type {PanelDecl} */ (panelNamed(panel));
+  /** @type {[Element, string | null, string][]} */
+  const lines = [...document.querySelectorAll(`#panel-${decl.id} .status`)].map((el) => [el, el.textContent, el.className]);
+  try {
+    return fn();
+  } finally {
+    for (const [el, text, cls] of lines) {
+      el.textContent = text;
+      el.className = cls;
+    }
+  }
+}
+
+/**
+ * Starts the shell once every panel is running: shareable state, figures, chart tools, embed mode,
+ * and what the address asks for.
+ * @param {Map<string, PanelRuntime>} panels  the panels' runtimes by name
+ */
+export function startShell(panels) {
+  setRuntimes(panels);
+  /** @type {Map<string, ChartSpec>} */
+  const charts = new Map();
+  for (const decl of PANELS) {
+    const runtime = panels.get(decl.name);
+    if (!runtime) continue;
+    for (const c of decl.charts) {
+      const spec = runtime.charts[c.canvas];
+      if (!spec) throw new Error(`panel ${decl.name} declares the chart ${c.canvas} but its runtime does not describe it`);
+      charts.set(c.canvas, spec);
+    }
+  }
+  const embed = query.get('embed');
+
+  /** The state document of `panel` as its form stands, or throws an Error in words. */
+  function currentState(panel) {
+    const spec = /** @type {PanelRuntime} */ (panels.get(panel));
+    const state = keepStatus(panel, () => spec.getState());
+    if (!state) throw new Error('fix the marked fields first: the form is not valid');
+    return codec.make(panel, state);
   }
 
-  const fmtValue = (v) => {
-    if (!Number.isFinite(v)) return String(v);
-    const a = Math.abs(v);
-    return a !== 0 && (a >= 1e5 || a < 1e-3) ? v.toExponential(3) : String(+v.toPrecision(4));
-  };
+  /** Applies a state document: fills the panel's form, shows its tab, runs it when asked. */
+  function applyState(doc, { run = false, label = 'Shared state', figure = false } = {}) {
+    codec.check(doc);
+    const spec = /** @type {PanelRuntime} */ (panels.get(doc.panel));
+    checkState(/** @type {PanelDecl} */ (panelNamed(doc.panel)), doc.state);
+    spec.setState(doc.state, label);
+    if (!figure) {
+      $('figure-note').hidden = true;
+      $('figure-preset').value = '';
+    }
+    showTab(doc.panel);
+    if (run) spec.run();
+  }
 
-  // ---------------------------------------------------------------- state
+  /** A raw document (a scenario, sweep, map, gearbox or optimisation file) as a state document. */
+  function wrapRaw(doc) {
+    if (doc && doc.rattlelab) return doc;
+    const decl = doc && typeof doc === 'object' ? PANELS.find((p) => p.recognise(doc)) : undefined;
+    if (decl) return codec.make(decl.name, { [decl.stateKey]: doc });
+    throw new Error('not a rattlelab file: expected a saved page state, or a scenario, sweep, map, gearbox or optimisation document');
+  }
 
-  /**
-   * Runs fn (a panel's getState, which validates its form) without letting the validation's
-   * "Ready." replace what the panel's status lines say ("Done in 1.2 s: …").
-   */
-  function keepStatus(spec, fn) {
-    const lines = [...document.querySelectorAll(`#${spec.element} .status`)].map((el) => [el, el.textContent, el.className]);
+  const visiblePanel = () => PANELS.find((p) => panels.has(p.name) && !$(`panel-${p.id}`).hidden)?.name || PANELS[0].name;
+
+  /** This page's address with `doc` as its state. */
+  const linkTo = async (doc) => `${location.href.replace(/#.*$/, '')}#state=${await codec.encode(doc)}`;
+
+  async function copyLink() {
     try {
-      return fn();
-    } finally {
-      for (const [el, text, cls] of lines) {
-        el.textContent = text;
-        el.className = cls;
+      const link = await linkTo(currentState(visiblePanel()));
+      history.replaceState(null, '', link);
+      const box = $('share-link');
+      box.value = link;
+      box.hidden = false;
+      box.select();
+      let copied = false;
+      try {
+        if (navigator.clipboard) {
+          await navigator.clipboard.writeText(link);
+          copied = true;
+        }
+      } catch (e) {
+        copied = false;
       }
+      setShareStatus(copied ? `Link copied (${link.length} characters): opening it reproduces this panel.` : 'Link selected below: copy it with Ctrl+C. Opening it reproduces this panel.');
+    } catch (e) {
+      setShareStatus(`Cannot make a link: ${errorText(e)}`, true);
     }
   }
 
-  function start(api) {
-    const panels = api.panels();
-    const charts = api.charts();
-    const embed = query.get('embed');
-
-    /** The state document of `panel` as its form stands, or throws an Error in words. */
-    function currentState(panel) {
-      const spec = panels.get(panel);
-      const state = keepStatus(spec, () => spec.getState());
-      if (!state) throw new Error('fix the marked fields first: the form is not valid');
-      return codec.make(panel, state);
+  function saveState() {
+    try {
+      const panel = visiblePanel();
+      const doc = currentState(panel);
+      download(`rattlelab-${panel}.json`, 'application/json', `${JSON.stringify(doc, null, 2)}\n`);
+      setShareStatus(`Saved rattlelab-${panel}.json: Load state opens it again.`);
+    } catch (e) {
+      setShareStatus(`Cannot save: ${errorText(e)}`, true);
     }
-
-    /** Applies a state document: fills the panel's form, shows its tab, runs it when asked. */
-    function applyState(doc, { run = false, label = 'Shared state', figure = false } = {}) {
-      codec.check(doc);
-      const spec = panels.get(doc.panel);
-      spec.setState(doc.state, label);
-      if (!figure) {
-        $('figure-note').hidden = true;
-        $('figure-preset').value = '';
-      }
-      api.showTab(spec.tab);
-      if (run) spec.run();
-    }
-
-    /** A raw document (a scenario, sweep, map, gearbox or optimisation file) as a state document. */
-    function wrapRaw(doc) {
-      if (doc && doc.rattlelab) return doc;
-      const panel = !doc ? null
-        : doc.pair && doc.excitation ? 'single'
-          : doc.scenario && doc.parameter !== undefined ? 'bifurcation'
-            : doc.scenario && doc.x && doc.y ? 'map'
-              : doc.stages ? 'gearbox'
-                : doc.variables && doc.gearbox !== undefined ? 'optimisation' : null;
-      if (panel) return codec.make(panel, { [codec.STATE_KEY[panel]]: doc });
-      throw new Error('not a rattlelab file: expected a saved page state, or a scenario, sweep, map, gearbox or optimisation document');
-    }
-
-    const visiblePanel = () => [...panels.entries()].find(([, s]) => !$(s.element).hidden)?.[0] || 'single';
-
-    /** This page's address with `doc` as its state. */
-    const linkTo = async (doc) => `${location.href.replace(/#.*$/, '')}#state=${await codec.encode(doc)}`;
-
-    async function copyLink() {
-      try {
-        const link = await linkTo(currentState(visiblePanel()));
-        history.replaceState(null, '', link);
-        const box = $('share-link');
-        box.value = link;
-        box.hidden = false;
-        box.select();
-        let copied = false;
-        try {
-          if (navigator.clipboard) {
-            await navigator.clipboard.writeText(link);
-            copied = true;
-          }
-        } catch (e) {
-          copied = false;
-        }
-        setShareStatus(copied ? `Link copied (${link.length} characters): opening it reproduces this panel.` : 'Link selected below: copy it with Ctrl+C. Opening it reproduces this panel.');
-      } catch (e) {
-        setShareStatus(`Cannot make a link: ${errorText(e)}`, true);
-      }
-    }
-
-    function saveState() {
-      try {
-        const panel = visiblePanel();
-        const doc = currentState(panel);
-        api.download(`rattlelab-${panel}.json`, 'application/json', `${JSON.stringify(doc, null, 2)}\n`);
-        setShareStatus(`Saved rattlelab-${panel}.json: Load state opens it again.`);
-      } catch (e) {
-        setShareStatus(`Cannot save: ${errorText(e)}`, true);
-      }
-    }
-
-    async function loadFile(file) {
-      try {
-        const doc = wrapRaw(JSON.parse(await file.text()));
-        applyState(doc, { run: AUTO_RUN.has(doc.panel), label: `File: ${file.name}` });
-        setShareStatus(`Opened ${file.name}.`);
-      } catch (e) {
-        setShareStatus(`Cannot open ${file.name}: ${errorText(e)}`, true);
-      }
-    }
-
-    // Paper figures: one click opens the figure's panel with its state and runs it.
-    function figures() {
-      const select = $('figure-preset');
-      let list = [];
-      try {
-        list = typeof wasm_bindgen.figurePresets === 'function' ? wasm_bindgen.figurePresets() : [];
-      } catch (e) {
-        setShareStatus(`Cannot list the paper's figures: ${errorText(e)}`, true);
-      }
-      for (const f of list) {
-        const o = document.createElement('option');
-        o.value = f.id;
-        o.textContent = `${f.figure}: ${f.title}`;
-        select.appendChild(o);
-      }
-      select.disabled = list.length === 0;
-      const open = (id, run) => {
-        const f = list.find((x) => x.id === id);
-        if (!f) throw new Error(`no figure preset "${id}" (valid: ${list.map((x) => x.id).join(', ')})`);
-        applyState(codec.make(f.panel, f.state), { run: run && AUTO_RUN.has(f.panel), label: `${f.figure} (paper)`, figure: true });
-        const note = $('figure-note');
-        note.hidden = false;
-        note.replaceChildren();
-        const b = document.createElement('strong');
-        b.textContent = `${f.figure}: ${f.title}. `;
-        note.append(b, document.createTextNode(`Assumptions: ${f.assumptions}`));
-        select.value = id;
-      };
-      // A mouse pick opens at once; from the keyboard the arrows only move through the list (each
-      // would start a run) and Enter opens the figure shown.
-      let byKeyboard = false;
-      const openSelected = () => {
-        if (!select.value) return;
-        try {
-          open(select.value, true);
-          setShareStatus('');
-        } catch (e) {
-          setShareStatus(errorText(e), true);
-        }
-      };
-      select.addEventListener('keydown', (event) => {
-        if (event.key === 'Enter') {
-          event.preventDefault();
-          byKeyboard = false;
-          openSelected();
-        } else if (event.key.startsWith('Arrow') || event.key === 'Home' || event.key === 'End' || event.key.length === 1) {
-          byKeyboard = true;
-        }
-      });
-      select.addEventListener('pointerdown', () => { byKeyboard = false; });
-      select.addEventListener('change', () => {
-        if (byKeyboard) {
-          setShareStatus('Press Enter to open this figure.');
-          return;
-        }
-        openSelected();
-      });
-      return open;
-    }
-    const openFigure = figures();
-
-    // Run from a form → the URL holds that panel's state (replaceState: no history entry per run).
-    for (const [panel, formId] of Object.entries(FORMS)) {
-      const form = $(formId);
-      if (!form || !panels.has(panel)) continue;
-      form.addEventListener('submit', () => {
-        const bad = form.querySelector('[aria-invalid="true"]');
-        if (bad) {
-          bad.focus();
-          return;
-        }
-        if (embed) return;
-        const spec = panels.get(panel);
-        const state = keepStatus(spec, () => spec.getState());
-        if (!state) {
-          // An error the form shows without marking a field (e.g. "tick at least one algorithm"):
-          // focus the first control of the fieldset that holds the message.
-          const box = form.querySelector('.field-error:not(:empty), .form-error:not(:empty)');
-          const input = box && box.closest('.field, fieldset, td')?.querySelector('input, select, button');
-          if (input) input.focus();
-          return;
-        }
-        linkTo(codec.make(panel, state)).then((link) => history.replaceState(null, '', link)).catch(() => {});
-      });
-    }
-
-    $('copy-link').addEventListener('click', copyLink);
-    $('save-state').addEventListener('click', saveState);
-    $('load-state').addEventListener('click', () => $('load-state-file').click());
-    $('load-state-file').addEventListener('change', (event) => {
-      const file = event.target.files && event.target.files[0];
-      if (file) loadFile(file);
-      event.target.value = '';
-    });
-
-    // ------------------------------------------------------------ charts: export, read-out, zoom
-
-    for (const [canvasId, spec] of charts) setUpChart(api, canvasId, spec);
-
-    // ------------------------------------------------------------ embed mode
-
-    /** Shows only the chart `name` (an embed name) and its panel's controls, no page chrome. */
-    function enterEmbed(name) {
-      document.body.classList.add('embed');
-      // The header is hidden: keep its messages and a figure's assumptions visible.
-      document.body.prepend($('share-status'), $('figure-note'));
-      const spec = panels.get(CHART_PANEL[name]);
-      api.showTab(spec.tab);
-      const keep = $(EMBED_CANVAS[name]).closest('.panel');
-      $(spec.element).querySelectorAll('.panel').forEach((p) => {
-        if (p !== keep && !p.matches('form') && !p.contains(keep)) p.classList.add('embed-hidden');
-      });
-      keep.classList.add('embed-chart');
-      const full = new URL(location.href);
-      full.searchParams.delete('embed');
-      $('embed-open-full').href = full.href;
-      if (typeof ResizeObserver === 'function' && window.parent !== window) {
-        new ResizeObserver(() => {
-          window.parent.postMessage({ type: 'rattlelab-embed-size', embed: name, height: document.documentElement.scrollHeight }, '*');
-        }).observe(document.body);
-      }
-    }
-    /** The embed name to show for a state of `panel`: the one asked for, or that panel's main chart. */
-    function embedFor(panel) {
-      if (embed === 'auto' || !CHART_PANEL[embed]) return MAIN_CHART[panel];
-      if (CHART_PANEL[embed] !== panel) {
-        setShareStatus(`The ${embed} chart does not show a ${panel} state: showing the ${MAIN_CHART[panel]} chart instead.`, true);
-        return MAIN_CHART[panel];
-      }
-      return embed;
-    }
-
-    // ------------------------------------------------------------ what the address asks for
-
-    (async () => {
-      const code = codec.fromHash(location.hash);
-      const figure = query.get('figure');
-      if (embed && embed !== 'auto' && !CHART_PANEL[embed]) {
-        setShareStatus(`Unknown embed "${embed}": use one of auto, ${Object.keys(CHART_PANEL).join(', ')}`, true);
-      }
-      try {
-        if (code) {
-          const doc = await codec.decode(code);
-          if (embed) enterEmbed(embedFor(doc.panel));
-          applyState(doc, { run: AUTO_RUN.has(doc.panel) || Boolean(embed), label: 'From the link' });
-          setShareStatus(`Opened the ${doc.panel} state from the link${AUTO_RUN.has(doc.panel) || embed ? '' : ': press Run to compute it'}.`);
-        } else if (figure) {
-          if (embed) enterEmbed(embedFor(wasm_bindgen.figurePreset(figure).panel));
-          openFigure(figure, true);
-        } else if (embed) {
-          const name = CHART_PANEL[embed] ? embed : MAIN_CHART.single;
-          enterEmbed(name);
-          panels.get(CHART_PANEL[name]).run();
-        }
-      } catch (e) {
-        setShareStatus(`Cannot open the link: ${errorText(e)}. The page shows its defaults.`, true);
-      }
-      document.body.dataset.shellReady = 'true';
-    })();
   }
 
-  /** Export buttons, hover and keyboard read-out, and zoom for one registered chart. */
-  function setUpChart(api, canvasId, spec) {
-    const canvas = $(canvasId);
-    if (!canvas) return;
-    const box = canvas.closest('.chart-box');
-    const panel = canvas.closest('.panel');
-    const heading = panel.querySelector('h2');
+  async function loadFile(file) {
+    try {
+      const doc = wrapRaw(JSON.parse(await file.text()));
+      applyState(doc, { run: autoRun(doc.panel), label: `File: ${file.name}` });
+      setShareStatus(`Opened ${file.name}.`);
+    } catch (e) {
+      setShareStatus(`Cannot open ${file.name}: ${errorText(e)}`, true);
+    }
+  }
 
-    const tools = document.createElement('span');
-    tools.className = 'chart-tools';
-    const button = (label, what, fn) => {
-      const b = document.createElement('button');
-      b.type = 'button';
-      b.className = 'secondary small';
-      b.textContent = label;
-      b.setAttribute('aria-label', `Export the ${spec.title} as ${what}`);
-      b.dataset.export = `${canvasId}-${label.toLowerCase()}`;
-      b.addEventListener('click', fn);
-      tools.append(b);
-      return b;
+  // Paper figures: one click opens the figure's panel with its state and runs it.
+  function figures() {
+    const select = $('figure-preset');
+    let list = [];
+    try {
+      list = typeof wasm.figurePresets === 'function' ? wasm.figurePresets() : [];
+    } catch (e) {
+      setShareStatus(`Cannot list the paper's figures: ${errorText(e)}`, true);
+    }
+    for (const f of list) {
+      const o = document.createElement('option');
+      o.value = f.id;
+      o.textContent = `${f.figure}: ${f.title}`;
+      select.appendChild(o);
+    }
+    select.disabled = list.length === 0;
+    const open = (id, run) => {
+      const f = list.find((x) => x.id === id);
+      if (!f) throw new Error(`no figure preset "${id}" (valid: ${list.map((x) => x.id).join(', ')})`);
+      applyState(codec.make(f.panel, f.state), { run: run && autoRun(f.panel), label: `${f.figure} (paper)`, figure: true });
+      const note = $('figure-note');
+      note.hidden = false;
+      note.replaceChildren();
+      const b = document.createElement('strong');
+      b.textContent = `${f.figure}: ${f.title}. `;
+      note.append(b, document.createTextNode(`Assumptions: ${f.assumptions}`));
+      select.value = id;
     };
-    const drawn = () => api.frames(canvas) !== null;
-    const png = button('PNG', 'PNG', () => {
-      if (!drawn()) return setShareStatus(`The ${spec.title} is not drawn yet: run first.`, true);
-      canvas.toBlob((blob) => {
-        if (!blob) return setShareStatus('The browser could not encode the PNG.', true);
-        api.downloadBlob(`${spec.file}.png`, blob);
-      }, 'image/png');
-      return undefined;
-    });
-    const svg = button('SVG', 'SVG', () => {
-      if (!drawn()) return setShareStatus(`The ${spec.title} is not drawn yet: run first.`, true);
+    // A mouse pick opens at once; from the keyboard the arrows only move through the list (each
+    // would start a run) and Enter opens the figure shown.
+    let byKeyboard = false;
+    const openSelected = () => {
+      if (!select.value) return;
       try {
-        const [w, h] = api.layoutSize(canvas);
-        api.download(`${spec.file}.svg`, 'image/svg+xml', spec.svg(w, h));
+        open(select.value, true);
+        setShareStatus('');
       } catch (e) {
-        setShareStatus(`Cannot export the SVG: ${errorText(e)}`, true);
+        setShareStatus(errorText(e), true);
       }
-      return undefined;
+    };
+    select.addEventListener('keydown', (event) => {
+      if (event.key === 'Enter') {
+        event.preventDefault();
+        byKeyboard = false;
+        openSelected();
+      } else if (event.key.startsWith('Arrow') || event.key === 'Home' || event.key === 'End' || event.key.length === 1) {
+        byKeyboard = true;
+      }
     });
+    select.addEventListener('pointerdown', () => { byKeyboard = false; });
+    select.addEventListener('change', () => {
+      if (byKeyboard) {
+        setShareStatus('Press Enter to open this figure.');
+        return;
+      }
+      openSelected();
+    });
+    return open;
+  }
+  const openFigure = figures();
+
+  // Run from a form → the URL holds that panel's state (replaceState: no history entry per run).
+  for (const { name: panel, form: formId } of PANELS) {
+    const form = $(formId);
+    if (!form || !panels.has(panel)) continue;
+    form.addEventListener('submit', () => {
+      const bad = form.querySelector('[aria-invalid="true"]');
+      if (bad) {
+        bad.focus();
+        return;
+      }
+      if (embed) return;
+      const spec = /** @type {PanelRuntime} */ (panels.get(panel));
+      const state = keepStatus(panel, () => spec.getState());
+      if (!state) {
+        // An error the form shows without marking a field (e.g. "tick at least one algorithm"):
+        // focus the first control of the fieldset that holds the message.
+        const box = form.querySelector('.field-error:not(:empty), .form-error:not(:empty)');
+        const input = box && box.closest('.field, fieldset, td')?.querySelector('input, select, button');
+        if (input) input.focus();
+        return;
+      }
+      linkTo(codec.make(panel, state)).then((link) => history.replaceState(null, '', link)).catch(() => {});
+    });
+  }
+
+  $('copy-link').addEventListener('click', copyLink);
+  $('save-state').addEventListener('click', saveState);
+  $('load-state').addEventListener('click', () => $('load-state-file').click());
+  $('load-state-file').addEventListener('change', (event) => {
+    const file = event.target.files && event.target.files[0];
+    if (file) loadFile(file);
+    event.target.value = '';
+  });
+
+  // ------------------------------------------------------------ charts: export, read-out, zoom
+
+  for (const [canvasId, spec] of charts) setUpChart(canvasId, spec);
+
+  // ------------------------------------------------------------ embed mode
+
+  /** Shows only the chart `name` (an embed name) and its panel's controls, no page chrome. */
+  function enterEmbed(name) {
+    document.body.classList.add('embed');
+    // The header is hidden: keep its messages and a figure's assumptions visible.
+    document.body.prepend($('share-status'), $('figure-note'));
+    const decl = /** @type {PanelDecl} */ (panelNamed(CHART_PANEL[name]));
+    showTab(decl.name);
+    const keep = $(EMBED_CANVAS[name]).closest('.panel');
+    $(`panel-${decl.id}`).querySelectorAll('.panel').forEach((/** @type {HTMLElement} */ p) => {
+      if (p !== keep && !p.matches('form') && !p.contains(keep)) p.classList.add('embed-hidden');
+    });
+    keep.classList.add('embed-chart');
+    const full = new URL(location.href);
+    full.searchParams.delete('embed');
+    $('embed-open-full').href = full.href;
+    if (typeof ResizeObserver === 'function' && window.parent !== window) {
+      new ResizeObserver(() => {
+        window.parent.postMessage({ type: 'rattlelab-embed-size', embed: name, height: document.documentElement.scrollHeight }, '*');
+      }).observe(document.body);
+    }
+  }
+  /** The embed name to show for a state of `panel`: the one asked for, or that panel's main chart. */
+  function embedFor(panel) {
+    if (embed === 'auto' || !CHART_PANEL[embed]) return MAIN_CHART[panel];
+    if (CHART_PANEL[embed] !== panel) {
+      setShareStatus(`The ${embed} chart does not show a ${panel} state: showing the ${MAIN_CHART[panel]} chart instead.`, true);
+      return MAIN_CHART[panel];
+    }
+    return embed;
+  }
+
+  // ------------------------------------------------------------ what the address asks for
+
+  (async () => {
+    const code = codec.fromHash(location.hash);
+    const figure = query.get('figure');
+    if (embed && embed !== 'auto' && !CHART_PANEL[embed]) {
+      setShareStatus(`Unknown embed "${embed}": use one of auto, ${Object.keys(CHART_PANEL).join(', ')}`, true);
+    }
+    try {
+      if (code) {
+        const doc = await codec.decode(code);
+        if (embed) enterEmbed(embedFor(doc.panel));
+        applyState(doc, { run: autoRun(doc.panel) || Boolean(embed), label: 'From the link' });
+        setShareStatus(`Opened the ${doc.panel} state from the link${autoRun(doc.panel) || embed ? '' : ': press Run to compute it'}.`);
+      } else if (figure) {
+        if (embed) enterEmbed(embedFor(wasm.figurePreset(figure).panel));
+        openFigure(figure, true);
+      } else if (embed) {
+        const name = CHART_PANEL[embed] ? embed : MAIN_CHART.single;
+        enterEmbed(name);
+        /** @type {PanelRuntime} */ (panels.get(CHART_PANEL[name])).run();
+      }
+    } catch (e) {
+      setShareStatus(`Cannot open the link: ${errorText(e)}. The page shows its defaults.`, true);
+    }
+    document.body.dataset.shellReady = 'true';
+  })();
+}
+
+
+/** Export buttons, hover and keyboard read-out, and zoom for one registered chart. */
+/**
+ * @param {string} canvasId
+ * @param {ChartSpec} spec
+ */
+function setUpChart(canvasId, spec) {
+  const canvas = $(canvasId);
+  if (!canvas) return;
+  const box = canvas.closest('.chart-box');
+  const panel = canvas.closest('.panel');
+  const heading = panel.querySelector('h2');
+
+  const tools = document.createElement('span');
+  tools.className = 'chart-tools';
+  const button = (label, what, fn) => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'secondary small';
+    b.textContent = label;
+    b.setAttribute('aria-label', `Export the ${spec.title} as ${what}`);
+    b.dataset.export = `${canvasId}-${label.toLowerCase()}`;
+    b.addEventListener('click', fn);
+    tools.append(b);
+    return b;
+  };
+  const drawn = () => framesOf(canvas) !== null;
+  const png = button('PNG', 'PNG', () => {
+    if (!drawn()) return setShareStatus(`The ${spec.title} is not drawn yet: run first.`, true);
+    canvas.toBlob((blob) => {
+      if (!blob) return setShareStatus('The browser could not encode the PNG.', true);
+      downloadBlob(`${spec.file}.png`, blob);
+    }, 'image/png');
+    return undefined;
+  });
+  const svg = button('SVG', 'SVG', () => {
+    if (!drawn()) return setShareStatus(`The ${spec.title} is not drawn yet: run first.`, true);
+    try {
+      const [w, h] = layoutSize(canvas);
+      download(`${spec.file}.svg`, 'image/svg+xml', spec.svg(w, h));
+    } catch (e) {
+      setShareStatus(`Cannot export the SVG: ${errorText(e)}`, true);
+    }
+    return undefined;
+  });
+  png.disabled = true;
+  svg.disabled = true;
+  onDrawn(canvas, () => {
+    png.disabled = false;
+    svg.disabled = false;
+  });
+  onCleared(canvas, () => {
     png.disabled = true;
     svg.disabled = true;
-    api.onDrawn(canvas, () => {
-      png.disabled = false;
-      svg.disabled = false;
-    });
-    api.onCleared(canvas, () => {
-      png.disabled = true;
-      svg.disabled = true;
-      marker.hidden = true;
-      cursor = null;
-      pointsCache = new Map();
-      readout.textContent = hint;
-      delete canvas.dataset.readout;
-    });
-    const spacer = heading.querySelector('.spacer');
-    if (!spacer) {
-      const s = document.createElement('span');
-      s.className = 'spacer';
-      heading.append(s);
-    }
-    heading.append(tools);
-
-    // Read-out: a line under the chart (announced politely) and a floating label at the point.
-    const readout = document.createElement('p');
-    readout.className = 'readout';
-    readout.id = `${canvasId}-readout`;
-    readout.setAttribute('aria-live', 'polite');
-    box.after(readout);
-    const marker = document.createElement('div');
-    marker.className = 'readout-marker';
     marker.hidden = true;
-    box.append(marker);
-    canvas.tabIndex = 0;
-    canvas.setAttribute('aria-describedby', readout.id);
-    const hint = spec.items
-      ? 'Hover a bar, or focus the chart and use ←/→, for its values.'
-      : `Hover or use ←/→ for the nearest point${spec.twoPlots ? ' (↑/↓ switch plots)' : ''}${spec.zoom ? '; drag across the diagram to zoom into that range and recompute it' : ''}.`;
+    cursor = null;
+    pointsCache = new Map();
     readout.textContent = hint;
+    delete canvas.dataset.readout;
+  });
+  const spacer = heading.querySelector('.spacer');
+  if (!spacer) {
+    const s = document.createElement('span');
+    s.className = 'spacer';
+    heading.append(s);
+  }
+  heading.append(tools);
 
-    const toLayout = (event) => {
-      const rect = canvas.getBoundingClientRect();
-      const [w, h] = api.layoutSize(canvas);
-      return [(event.clientX - rect.left) * (w / rect.width), (event.clientY - rect.top) * (h / rect.height)];
-    };
-    const toCss = (x, y) => {
-      const rect = canvas.getBoundingClientRect();
-      const [w, h] = api.layoutSize(canvas);
-      return [x * (rect.width / w), y * (rect.height / h)];
-    };
-    const axis = (lo, hi, log, p0, p1) => {
-      const f = log ? Math.log10 : (v) => v;
-      const g = log ? (v) => 10 ** v : (v) => v;
-      return {
-        toPx: (v) => p0 + ((f(v) - f(lo)) / (f(hi) - f(lo))) * (p1 - p0),
-        fromPx: (p) => g(f(lo) + ((p - p0) / (p1 - p0)) * (f(hi) - f(lo))),
-      };
-    };
-    const frameAxes = (fr) => ({
-      x: axis(fr.x[0], fr.x[1], fr.xLog, fr.left, fr.left + fr.width),
-      y: axis(fr.y[0], fr.y[1], fr.yLog, fr.top + fr.height, fr.top),
-    });
-    const frameAt = (x, y) => (api.frames(canvas) || []).findIndex((fr) => x >= fr.left && x <= fr.left + fr.width && y >= fr.top && y <= fr.top + fr.height);
-    const inFrame = (fr, p) => Number.isFinite(p.x) && Number.isFinite(p.y)
-      && p.x >= Math.min(...fr.x) && p.x <= Math.max(...fr.x) && p.y >= Math.min(...fr.y) && p.y <= Math.max(...fr.y);
-    // The points of each frame that are drawn inside it, in x order: built once per drawing (a
-    // diagram has thousands), not on every mouse move.
-    let pointsCache = new Map();
-    const framePoints = (k) => {
-      if (!pointsCache.has(k)) {
-        const fr = (api.frames(canvas) || [])[k];
-        const pts = fr && spec.points ? spec.points(k).filter((p) => inFrame(fr, p)).sort((a, b) => a.x - b.x || a.y - b.y) : [];
-        pointsCache.set(k, pts);
-      }
-      return pointsCache.get(k);
-    };
-    api.onDrawn(canvas, () => { pointsCache = new Map(); });
-    /** The read-out line (and, for scripts, the canvas's data-readout) says `text`. */
-    const say = (text) => {
-      readout.textContent = text;
-      canvas.dataset.readout = text;
-    };
-    /** The keyboard's next index among n items, `step` ±1 from the cursor (or from an end). */
-    const stepIndex = (n, step) => (cursor && cursor.i >= 0 ? (cursor.i + step + n) % n : step > 0 ? 0 : n - 1);
-    const placeMarker = (cx, cy) => {
-      marker.style.left = `${cx}px`;
-      marker.style.top = `${cy}px`;
-      marker.hidden = false;
-    };
-    const describe = (fr, p) => `${p.text ? `${p.text}: ` : ''}${fr.xLabel} = ${fmtValue(p.x)}, ${fr.yLabel} = ${fmtValue(p.y)}`;
+  // Read-out: a line under the chart (announced politely) and a floating label at the point.
+  const readout = document.createElement('p');
+  readout.className = 'readout';
+  readout.id = `${canvasId}-readout`;
+  readout.setAttribute('aria-live', 'polite');
+  box.after(readout);
+  const marker = document.createElement('div');
+  marker.className = 'readout-marker';
+  marker.hidden = true;
+  box.append(marker);
+  canvas.tabIndex = 0;
+  canvas.setAttribute('aria-describedby', readout.id);
+  const hint = spec.items
+    ? 'Hover a bar, or focus the chart and use ←/→, for its values.'
+    : `Hover or use ←/→ for the nearest point${spec.twoPlots ? ' (↑/↓ switch plots)' : ''}${spec.zoom ? '; drag across the diagram to zoom into that range and recompute it' : ''}.`;
+  readout.textContent = hint;
 
-    function show(fr, k, p, exact) {
-      const a = frameAxes(fr);
-      placeMarker(...toCss(a.x.toPx(p.x), a.y.toPx(p.y)));
-      marker.hidden = !exact;
-      say(describe(fr, p));
-      canvas.dataset.readoutFrame = String(k);
+  const toLayout = (event) => {
+    const rect = canvas.getBoundingClientRect();
+    const [w, h] = layoutSize(canvas);
+    return [(event.clientX - rect.left) * (w / rect.width), (event.clientY - rect.top) * (h / rect.height)];
+  };
+  const toCss = (x, y) => {
+    const rect = canvas.getBoundingClientRect();
+    const [w, h] = layoutSize(canvas);
+    return [x * (rect.width / w), y * (rect.height / h)];
+  };
+  const axis = (lo, hi, log, p0, p1) => {
+    const f = log ? Math.log10 : (v) => v;
+    const g = log ? (v) => 10 ** v : (v) => v;
+    return {
+      toPx: (v) => p0 + ((f(v) - f(lo)) / (f(hi) - f(lo))) * (p1 - p0),
+      fromPx: (p) => g(f(lo) + ((p - p0) / (p1 - p0)) * (f(hi) - f(lo))),
+    };
+  };
+  const frameAxes = (fr) => ({
+    x: axis(fr.x[0], fr.x[1], fr.xLog, fr.left, fr.left + fr.width),
+    y: axis(fr.y[0], fr.y[1], fr.yLog, fr.top + fr.height, fr.top),
+  });
+  const frameAt = (x, y) => (framesOf(canvas) || []).findIndex((fr) => x >= fr.left && x <= fr.left + fr.width && y >= fr.top && y <= fr.top + fr.height);
+  const inFrame = (fr, p) => Number.isFinite(p.x) && Number.isFinite(p.y)
+    && p.x >= Math.min(...fr.x) && p.x <= Math.max(...fr.x) && p.y >= Math.min(...fr.y) && p.y <= Math.max(...fr.y);
+  // The points of each frame that are drawn inside it, in x order: built once per drawing (a
+  // diagram has thousands), not on every mouse move.
+  let pointsCache = new Map();
+  const framePoints = (k) => {
+    if (!pointsCache.has(k)) {
+      const fr = (framesOf(canvas) || [])[k];
+      const pts = fr && spec.points ? spec.points(k).filter((p) => inFrame(fr, p)).sort((a, b) => a.x - b.x || a.y - b.y) : [];
+      pointsCache.set(k, pts);
     }
+    return pointsCache.get(k);
+  };
+  onDrawn(canvas, () => { pointsCache = new Map(); });
+  /** The read-out line (and, for scripts, the canvas's data-readout) says `text`. */
+  const say = (text) => {
+    readout.textContent = text;
+    canvas.dataset.readout = text;
+  };
+  /** The keyboard's next index among n items, `step` ±1 from the cursor (or from an end). */
+  const stepIndex = (n, step) => (cursor && cursor.i >= 0 ? (cursor.i + step + n) % n : step > 0 ? 0 : n - 1);
+  const placeMarker = (cx, cy) => {
+    marker.style.left = `${cx}px`;
+    marker.style.top = `${cy}px`;
+    marker.hidden = false;
+  };
+  const describe = (fr, p) => `${p.text ? `${p.text}: ` : ''}${fr.xLabel} = ${fmtValue(p.x)}, ${fr.yLabel} = ${fmtValue(p.y)}`;
 
-    function nearest(k, x, y) {
-      const frames = api.frames(canvas) || [];
-      const fr = frames[k];
-      const points = framePoints(k);
-      if (!fr || points.length === 0) return null;
-      const a = frameAxes(fr);
-      let best = null;
-      for (const p of points) {
-        const d = Math.hypot(a.x.toPx(p.x) - x, a.y.toPx(p.y) - y);
-        if (!best || d < best.d) best = { p, d };
-      }
-      return best;
-    }
-
-    let cursor = null; // { k, i } for the keyboard
-    canvas.addEventListener('mousemove', (event) => {
-      if (drag) return;
-      const [x, y] = toLayout(event);
-      if (spec.hit) {
-        const text = spec.hit(x, y);
-        if (text) {
-          say(text);
-          return;
-        }
-      }
-      const k = frameAt(x, y);
-      if (k < 0) return;
-      const fr = api.frames(canvas)[k];
-      const best = nearest(k, x, y);
-      if (best && best.d <= 30) show(fr, k, best.p, true);
-      else {
-        const a = frameAxes(fr);
-        show(fr, k, { x: a.x.fromPx(x), y: a.y.fromPx(y), text: 'cursor' }, false);
-      }
-    });
-    canvas.addEventListener('mouseleave', () => { marker.hidden = true; });
-    canvas.addEventListener('keydown', (event) => {
-      if (!['ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown', 'Escape'].includes(event.key)) return;
-      const frames = api.frames(canvas) || [];
-      if (event.key === 'Escape') {
-        marker.hidden = true;
-        cursor = null;
-        readout.textContent = hint;
-        return;
-      }
-      event.preventDefault();
-      if (spec.items) {
-        // Bar charts: step through the bars (their centres in layout px).
-        const items = spec.items();
-        if (items.length === 0) return;
-        const i = stepIndex(items.length, event.key === 'ArrowRight' || event.key === 'ArrowDown' ? 1 : -1);
-        cursor = { k: 0, i };
-        placeMarker(...toCss(items[i].x, items[i].y));
-        say(items[i].text);
-        return;
-      }
-      let k = cursor ? cursor.k : 0;
-      if (event.key === 'ArrowUp' || event.key === 'ArrowDown') {
-        // Charts with several plots (the Poincaré section and the impact map): switch plots.
-        if (frames.length < 2) return;
-        k = (k + (event.key === 'ArrowDown' ? 1 : -1) + frames.length) % frames.length;
-        cursor = null;
-      }
-      const points = framePoints(k);
-      if (points.length === 0) {
-        readout.textContent = `No points in plot ${k + 1} of ${frames.length}.`;
-        cursor = { k, i: -1 };
-        return;
-      }
-      const i = stepIndex(points.length, event.key === 'ArrowLeft' ? -1 : 1);
-      cursor = { k, i };
-      show(frames[k], k, points[i], true);
-    });
-
-    // Zoom: drag across a frame; the chart's zoom(from, to) gets the range in its x units.
-    let drag = null;
-    if (spec.zoom) {
-      const band = document.createElement('div');
-      band.className = 'zoom-band';
-      band.hidden = true;
-      box.append(band);
-      canvas.addEventListener('pointerdown', (event) => {
-        if (event.button !== 0) return;
-        const [x, y] = toLayout(event);
-        const k = frameAt(x, y);
-        if (k < 0) return;
-        drag = { k, x0: x };
-        canvas.setPointerCapture(event.pointerId);
-      });
-      canvas.addEventListener('pointermove', (event) => {
-        if (!drag) return;
-        const fr = api.frames(canvas)[drag.k];
-        const [x] = toLayout(event);
-        const x1 = Math.min(Math.max(x, fr.left), fr.left + fr.width);
-        const [a] = toCss(Math.min(drag.x0, x1), 0);
-        const [b] = toCss(Math.max(drag.x0, x1), 0);
-        const [, top] = toCss(0, fr.top);
-        const [, bottom] = toCss(0, fr.top + fr.height);
-        Object.assign(band.style, { left: `${a}px`, width: `${b - a}px`, top: `${top}px`, height: `${bottom - top}px` });
-        band.hidden = false;
-        drag.x1 = x1;
-      });
-      const end = (event) => {
-        if (!drag) return;
-        const d = drag;
-        drag = null;
-        band.hidden = true;
-        if (event.type === 'pointercancel' || d.x1 === undefined || Math.abs(d.x1 - d.x0) < 6) return;
-        const fr = api.frames(canvas)[d.k];
-        const a = frameAxes(fr).x;
-        const lo = a.fromPx(Math.min(d.x0, d.x1));
-        const hi = a.fromPx(Math.max(d.x0, d.x1));
-        readout.textContent = spec.zoom(lo, hi);
-      };
-      canvas.addEventListener('pointerup', end);
-      canvas.addEventListener('pointercancel', end);
-    }
+  function show(fr, k, p, exact) {
+    const a = frameAxes(fr);
+    placeMarker(...toCss(a.x.toPx(p.x), a.y.toPx(p.y)));
+    marker.hidden = !exact;
+    say(describe(fr, p));
+    canvas.dataset.readoutFrame = String(k);
   }
 
-  window.rattlelabPage.onReady((api) => {
-    try {
-      start(api);
-    } catch (e) {
-      const s = $('share-status');
-      s.textContent = `The page's sharing tools failed to start: ${errorText(e)}`;
-      s.classList.add('error');
+  function nearest(k, x, y) {
+    const frames = framesOf(canvas) || [];
+    const fr = frames[k];
+    const points = framePoints(k);
+    if (!fr || points.length === 0) return null;
+    const a = frameAxes(fr);
+    let best = null;
+    for (const p of points) {
+      const d = Math.hypot(a.x.toPx(p.x) - x, a.y.toPx(p.y) - y);
+      if (!best || d < best.d) best = { p, d };
+    }
+    return best;
+  }
+
+  let cursor = null; // { k, i } for the keyboard
+  canvas.addEventListener('mousemove', (event) => {
+    if (drag) return;
+    const [x, y] = toLayout(event);
+    if (spec.hit) {
+      const text = spec.hit(x, y);
+      if (text) {
+        say(text);
+        return;
+      }
+    }
+    const k = frameAt(x, y);
+    if (k < 0) return;
+    const fr = framesOf(canvas)[k];
+    const best = nearest(k, x, y);
+    if (best && best.d <= 30) show(fr, k, best.p, true);
+    else {
+      const a = frameAxes(fr);
+      show(fr, k, { x: a.x.fromPx(x), y: a.y.fromPx(y), text: 'cursor' }, false);
     }
   });
-})();
+  canvas.addEventListener('mouseleave', () => { marker.hidden = true; });
+  canvas.addEventListener('keydown', (event) => {
+    if (!['ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown', 'Escape'].includes(event.key)) return;
+    const frames = framesOf(canvas) || [];
+    if (event.key === 'Escape') {
+      marker.hidden = true;
+      cursor = null;
+      readout.textContent = hint;
+      return;
+    }
+    event.preventDefault();
+    if (spec.items) {
+      // Bar charts: step through the bars (their centres in layout px).
+      const items = spec.items();
+      if (items.length === 0) return;
+      const i = stepIndex(items.length, event.key === 'ArrowRight' || event.key === 'ArrowDown' ? 1 : -1);
+      cursor = { k: 0, i };
+      placeMarker(...toCss(items[i].x, items[i].y));
+      say(items[i].text);
+      return;
+    }
+    let k = cursor ? cursor.k : 0;
+    if (event.key === 'ArrowUp' || event.key === 'ArrowDown') {
+      // Charts with several plots (the Poincaré section and the impact map): switch plots.
+      if (frames.length < 2) return;
+      k = (k + (event.key === 'ArrowDown' ? 1 : -1) + frames.length) % frames.length;
+      cursor = null;
+    }
+    const points = framePoints(k);
+    if (points.length === 0) {
+      readout.textContent = `No points in plot ${k + 1} of ${frames.length}.`;
+      cursor = { k, i: -1 };
+      return;
+    }
+    const i = stepIndex(points.length, event.key === 'ArrowLeft' ? -1 : 1);
+    cursor = { k, i };
+    show(frames[k], k, points[i], true);
+  });
+
+  // Zoom: drag across a frame; the chart's zoom(from, to) gets the range in its x units.
+  let drag = null;
+  if (spec.zoom) {
+    const band = document.createElement('div');
+    band.className = 'zoom-band';
+    band.hidden = true;
+    box.append(band);
+    canvas.addEventListener('pointerdown', (event) => {
+      if (event.button !== 0) return;
+      const [x, y] = toLayout(event);
+      const k = frameAt(x, y);
+      if (k < 0) return;
+      drag = { k, x0: x };
+      canvas.setPointerCapture(event.pointerId);
+    });
+    canvas.addEventListener('pointermove', (event) => {
+      if (!drag) return;
+      const fr = framesOf(canvas)[drag.k];
+      const [x] = toLayout(event);
+      const x1 = Math.min(Math.max(x, fr.left), fr.left + fr.width);
+      const [a] = toCss(Math.min(drag.x0, x1), 0);
+      const [b] = toCss(Math.max(drag.x0, x1), 0);
+      const [, top] = toCss(0, fr.top);
+      const [, bottom] = toCss(0, fr.top + fr.height);
+      Object.assign(band.style, { left: `${a}px`, width: `${b - a}px`, top: `${top}px`, height: `${bottom - top}px` });
+      band.hidden = false;
+      drag.x1 = x1;
+    });
+    const end = (event) => {
+      if (!drag) return;
+      const d = drag;
+      drag = null;
+      band.hidden = true;
+      if (event.type === 'pointercancel' || d.x1 === undefined || Math.abs(d.x1 - d.x0) < 6) return;
+      const fr = framesOf(canvas)[d.k];
+      const a = frameAxes(fr).x;
+      const lo = a.fromPx(Math.min(d.x0, d.x1));
+      const hi = a.fromPx(Math.max(d.x0, d.x1));
+      readout.textContent = spec.zoom(lo, hi);
+    };
+    canvas.addEventListener('pointerup', end);
+    canvas.addEventListener('pointercancel', end);
+  }
+}
+

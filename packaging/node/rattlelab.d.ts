@@ -883,6 +883,53 @@ export interface DesignTotalsData {
   label?: string | null;
 }
 
+// ============================================================================ structured errors
+// ---- begin ErrorDetail (the structured errors contract; also used by www/lib/messages.js) ----
+
+/** What kind of failure an {@link ErrorDetail} describes. */
+export type ErrorKind =
+  | "not_finite" | "out_of_range" | "conflict" | "missing" | "parse"
+  | "event_budget" | "cancelled" | "interrupted" | "chart" | "surrogate" | "other";
+
+/**
+ * The `detail` of an Error thrown by any export: the core error as data, built from the error
+ * itself (never from its message). Values and bounds are in SI, in `unit`.
+ */
+export interface ErrorDetail {
+  kind: ErrorKind;
+  /** The same as the Error's `message`. */
+  message: string;
+  /** Document field path (`pair.backlash`, `stages[2].mass`, `variables[0].upper`); `.` = the whole document; null when no field. */
+  path: string | null;
+  /** The rejected value, SI (null when not numeric). */
+  value: number | null;
+  /** SI unit of value and bounds (`m`, `kg`, `s`, `N`, `N·m`, `kg·m²`, `rad`, `rad/s`, `m/s`, `dB`, `Hz`, `px`), "" when dimensionless. */
+  unit: string;
+  /** The allowed range in words, SI, as in the message (`greater than 0 m`). */
+  allowed: string | null;
+  /** Numeric lower bound, SI, when there is one. */
+  lower: number | null;
+  /** The value may equal `lower`. */
+  lower_inclusive: boolean;
+  /** Numeric upper bound, SI, when there is one. */
+  upper: number | null;
+  /** The value may equal `upper`. */
+  upper_inclusive: boolean;
+  /** A whole number is required. */
+  integer: boolean;
+  /** The bound is another field's value (its path, e.g. `variables[0].lower`). */
+  relative_to: string | null;
+  /** Kind `conflict`: the other field's path; `missing`: why it is required. */
+  other: string | null;
+}
+
+/** The Error every export throws. */
+export interface RattlelabError extends Error {
+  detail: ErrorDetail;
+}
+
+// ---- end ErrorDetail ----
+
 // ============================================================================ functions: one pair
 
 /** Parses and validates a scenario (JSON text, SI); throws naming the field. */

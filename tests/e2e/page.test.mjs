@@ -127,7 +127,7 @@ for (const target of targets) {
         // and the mass normalised from the inertia with all its digits.
         const { doc, preset } = await page.evaluate(() => ({
           doc: JSON.parse(document.getElementById('scenario-json').textContent),
-          preset: wasm_bindgen.validateScenario(wasm_bindgen.preset('table1')),
+          preset: rattlelabWasm.validateScenario(rattlelabWasm.preset('table1')),
         }));
         assert.equal(doc.excitation.harmonics[0].amplitude, 2 * Math.PI);
         assert.equal(doc.pair.mass, preset.pair.mass);

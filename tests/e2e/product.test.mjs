@@ -387,7 +387,7 @@ for (const target of targets) {
         for (const id of ['table1', 'fig4', 'fig5', 'fig6a', 'fig6b', 'fig6c', 'fig7a', 'fig7b', 'fig7c', 'fig8', 'fig9', 'fig10', 'fig11', 'fig12', 'fig13', 'fig14', 'fig17', 'table2']) {
           assert.ok(options.includes(id), `figure ${id} offered`);
         }
-        const kinds = await page.evaluate(() => Object.fromEntries(wasm_bindgen.figurePresets().map((f) => [f.id, f.panel])));
+        const kinds = await page.evaluate(() => Object.fromEntries(rattlelabWasm.figurePresets().map((f) => [f.id, f.panel])));
         const tabOf = { single: 'tab-single', bifurcation: 'tab-bif', gearbox: 'tab-gearbox', optimisation: 'tab-opt', map: 'tab-map' };
         for (const id of options) {
           await page.selectOption('#figure-preset', id);

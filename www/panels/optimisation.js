@@ -1,57 +1,61 @@
-// rattlelab page: the Optimisation tab (issue "Low-noise design", paper section 4.2, Fig. 17).
+// @ts-check
+// The Optimisation panel (paper section 4.2, Fig. 17).
 //
 // Data flow: preset (optimizePreset, JSON in SI) → its base gearbox (validateGearbox) gives every
 // candidate variable (per stage mass kg, backlash mm, drag N, restitution –; per harmonic H rad/s)
 // with its initial value → the variables table (a checkbox and lower / upper bounds in display
 // units per candidate), algorithm checkboxes, budget, seed, periods → on every keystroke the form
 // is read back into an optimisation document (SI) merged over the preset's (constraints and sbo
-// settings are kept) and checked with validateOptimization; messages go next to their field in
-// display units and Run is refused while any is shown. Run computes the initial design
-// (initialDesign, main thread, one gearbox evaluation) and starts one worker per selected
-// algorithm (optimizeAlgorithm(json, index)), at most navigator.hardwareConcurrency at a time,
-// the rest queued. As each run arrives the convergence chart, the table, the before/after chart
-// of the best overall and (surrogate loop) the Kriging fit chart are redrawn. Cancel terminates
-// every worker; finished runs stay drawn and exportable.
-'use strict';
+// settings are kept) and checked with validateOptimization; messages (from the error's detail) go
+// next to their field in display units and Run is refused while any is shown. Run computes the
+// initial design (initialDesign, main thread, one gearbox evaluation) and runs one job
+// `optimisation.algorithm` per selected algorithm on a pool of at most
+// navigator.hardwareConcurrency workers, the rest queued. As each run arrives the convergence
+// chart, the table, the before/after chart of the best overall and (surrogate loop) the Kriging
+// fit chart are redrawn. Cancel terminates the pool; finished runs stay drawn and exportable.
+import { wasm } from '../lib/wasm.js';
+import { $, el, download, fillOptions, selectOpened } from '../lib/dom.js';
+import { fmt } from '../lib/format.js';
+import { field, toSI, fromSI } from '../lib/units.js';
+import { describe, errorText } from '../lib/messages.js';
+import { statusLine } from '../lib/status.js';
+import { createPool, Cancelled } from '../lib/jobs.js';
+import { fitCanvas, paint, unpaint } from '../lib/charts.js';
+import { csvText } from '../lib/csv.js';
 
-(() => {
-  const DEFAULT_PRESET = 'optimize-table2';
-  const PRESET_LABELS = { 'optimize-table2': 'Table 2 gearbox: 5 masses + 5 backlashes (paper Fig. 17)' };
-  const ALGORITHMS = [
-    { key: 'de', name: 'DE' },
-    { key: 'sa', name: 'SA' },
-    { key: 'ga', name: 'GA' },
-    { key: 'sbo', name: 'Kriging loop' },
-  ];
-  const ALG_NAME = Object.fromEntries(ALGORITHMS.map((a) => [a.key, a.name]));
-  // Candidate kinds: document key, words, display unit, SI unit, display → SI factor.
-  const KINDS = [
-    { key: 'mass', words: 'idler mass', unit: 'kg', si: 'kg', scale: 1 },
-    { key: 'backlash', words: 'backlash', unit: 'mm', si: 'm', scale: 1e-3 },
-    { key: 'drag_force', words: 'drag force', unit: 'N', si: 'N', scale: 1 },
-    { key: 'restitution', words: 'restitution', unit: '–', si: '', scale: 1 },
-  ];
+const DEFAULT_PRESET = 'optimize-table2';
+const PRESET_LABELS = { 'optimize-table2': 'Table 2 gearbox: 5 masses + 5 backlashes (paper Fig. 17)' };
+const ALGORITHMS = [
+  { key: 'de', name: 'DE' },
+  { key: 'sa', name: 'SA' },
+  { key: 'ga', name: 'GA' },
+  { key: 'sbo', name: 'Kriging loop' },
+];
+const ALG_NAME = Object.fromEntries(ALGORITHMS.map((a) => [a.key, a.name]));
+// Candidate kinds of a stage: document key; words, display unit and factor from the unit table.
+const KINDS = ['mass', 'backlash', 'drag_force', 'restitution'].map((key) => {
+  const f = /** @type {import('../lib/units.js').Field} */ (field(`stages[0].${key}`));
+  return { key, words: f.label, unit: f.unit || '–', factor: f.factor };
+});
 
-  const $ = (id) => document.getElementById(id);
+/** @param {import('../shell.js').PanelContext} ctx @returns {import('../shell.js').PanelRuntime} */
+export function init(ctx) {
+  const pool = createPool();
   const form = $('opt-form');
   const varsBody = $('opt-vars');
   const runButton = $('opt-run');
   const cancelButton = $('opt-cancel');
-  const statusLine = $('opt-status');
-  const errorText = (e) => String((e && e.message) || e);
-  const fmt = (v) => String(+Number(v).toPrecision(12));
-  const show = (v, scale) => fmt(v / scale);
+  const setStatus = statusLine($('opt-status'));
+  const show = (/** @type {number} */ v, /** @type {number} */ factor) => fmt(fromSI(v, factor));
 
   const state = {
-    api: null,
-    raw: null, // the preset's own document
-    candidates: [], // { parameter, label, unit, si, scale, initial, row, use, lower, upper, error }
-    json: null, // the current valid document (SI JSON text)
+    /** @type {any} */ raw: null, // the preset's own document
+    /** @type {any[]} */ candidates: [], // { parameter, label, unit, factor, initial, row, use, lower, upper }
+    /** @type {string | null} */ json: null, // the current valid document (SI JSON text)
     valid: false,
     running: false,
-    workers: [],
     runId: 0,
-    result: null, // { json, doc, view, initial, runs: { key: run }, elapsedMs: { key: ms }, started, order }
+    /** @type {any} */ result: null, // { json, doc, view, initial, runs: { key: run }, elapsedMs: { key: ms }, started, order }
     visible: false,
   };
 
@@ -62,7 +66,7 @@
   }
 
   function baseGearboxText(doc) {
-    return typeof doc.gearbox === 'string' ? wasm_bindgen.gearboxPreset(doc.gearbox) : JSON.stringify(doc.gearbox);
+    return typeof doc.gearbox === 'string' ? wasm.gearboxPreset(doc.gearbox) : JSON.stringify(doc.gearbox);
   }
 
   function defaultBounds(kind, v) {
@@ -72,7 +76,7 @@
   }
 
   function buildTable(doc) {
-    const g = wasm_bindgen.validateGearbox(baseGearboxText(doc));
+    const g = wasm.validateGearbox(baseGearboxText(doc));
     const given = new Map(doc.variables.map((v) => [v.parameter.replace(/^amplitude$/, 'excitation.harmonics[0].amplitude'), v]));
     const names = stageNames(g);
     state.candidates = [];
@@ -80,11 +84,11 @@
       for (const k of KINDS) {
         const v = k.key === 'drag_force' ? st.drag_force : st[k.key];
         if (v === null || v === undefined) continue; // drag differing by speed: not a single variable
-        state.candidates.push({ parameter: `stages[${i}].${k.key}`, label: `Stage ${names[i]}: ${k.words}`, kind: k.key, unit: k.unit, si: k.si, scale: k.scale, initial: v });
+        state.candidates.push({ parameter: `stages[${i}].${k.key}`, label: `Stage ${names[i]}: ${k.words}`, kind: k.key, unit: k.unit, factor: k.factor, initial: v });
       }
     });
     g.excitation.harmonics.forEach((h, k) => {
-      state.candidates.push({ parameter: `excitation.harmonics[${k}].amplitude`, label: `Input excitation: harmonic ${k + 1} (order ${h.order}) amplitude H`, kind: 'amplitude', unit: 'rad/s', si: 'rad/s', scale: 1, initial: h.amplitude });
+      state.candidates.push({ parameter: `excitation.harmonics[${k}].amplitude`, label: `Input excitation: harmonic ${k + 1} (order ${h.order}) amplitude H`, kind: 'amplitude', unit: 'rad/s', factor: 1, initial: h.amplitude });
     });
     varsBody.textContent = '';
     state.candidates.forEach((c, n) => {
@@ -111,13 +115,13 @@
       lab.htmlFor = use.id;
       lab.textContent = c.label;
       td(lab);
-      td(show(c.initial, c.scale), 'num');
+      td(show(c.initial, c.factor), 'num');
       const bound = (which, value) => {
         const input = document.createElement('input');
         input.type = 'number';
         input.step = 'any';
         input.inputMode = 'decimal';
-        input.value = show(value, c.scale);
+        input.value = show(value, c.factor);
         input.id = `opt-${which}-${n}`;
         input.setAttribute('aria-label', `${c.label}: ${which} bound (${c.unit})`);
         const err = document.createElement('p');
@@ -140,12 +144,12 @@
   }
 
   function loadPreset(name) {
-    loadDocument(wasm_bindgen.optimizePreset(name));
+    loadDocument(wasm.optimizePreset(name));
   }
 
   /** Fills the form from an optimisation document (JSON text, SI); throws the core's error. */
   function loadDocument(text) {
-    const view = wasm_bindgen.validateOptimization(text);
+    const view = wasm.validateOptimization(text);
     const doc = JSON.parse(text);
     state.raw = doc;
     $('opt-notes').textContent = doc.notes || 'This preset states no notes.';
@@ -188,7 +192,7 @@
       const hi = numberOf(c.upper.input);
       if (!Number.isFinite(lo)) problems.push({ input: c.lower.input, box: c.lower.err, text: `Enter the lower bound in ${c.unit}` });
       if (!Number.isFinite(hi)) problems.push({ input: c.upper.input, box: c.upper.err, text: `Enter the upper bound in ${c.unit}` });
-      return { parameter: c.parameter, lower: lo * c.scale, upper: hi * c.scale };
+      return { parameter: c.parameter, lower: toSI(lo, c.factor), upper: toSI(hi, c.factor) };
     });
     doc.algorithms = algorithms();
     const whole = (id, words) => {
@@ -221,34 +225,21 @@
     }
   }
 
-  function pathOf(message) {
-    const m = /^([\w.[\]]+)(?::| )/.exec(message);
-    return m ? m[1] : '';
-  }
-
-  /** The core's message in the form's words and units. */
-  function human(message, path, c, which) {
-    let rest = message.slice(path.length).replace(/^:\s*/, '').trim();
-    if (c) {
-      if (/greater than variables\[\d+\]\.lower/.test(rest)) return 'Upper bound must be greater than the lower bound';
-      rest = rest.replace(/\(got [^)]*\)/, '').trim();
-      if (c.scale !== 1) rest = rest.replace(/ 0 m\b/, ` 0 ${c.unit}`);
-      return `${which === 'lower' ? 'Lower' : 'Upper'} bound ${rest}`;
-    }
-    return rest.charAt(0).toUpperCase() + rest.slice(1);
-  }
-
-  function placeError(message) {
-    const path = pathOf(message);
-    let m = /^variables\[(\d+)\]\.(lower|upper|parameter)$/.exec(path);
+  /** Shows a core error next to the field it names (from the error's detail). */
+  function placeError(/** @type {unknown} */ e) {
+    // A gearbox field is named as its row is; every other path by the unit table.
+    const labelOf = (/** @type {string} */ p) => state.candidates.find((c) => c.parameter === p)?.label ?? null;
+    const d = describe(e, { labelOf });
+    const path = d.path || '';
+    const m = /^variables\[(\d+)\]\.(lower|upper|parameter)$/.exec(path);
     if (m) {
       const c = selected()[Number(m[1])];
       if (c && m[2] !== 'parameter') {
         const b = c[m[2]];
-        showError(b.input, b.err, human(message, path, c, m[2]));
+        showError(b.input, b.err, d.text);
         return;
       }
-      showError(c ? c.use : null, $('opt-vars-error'), message);
+      showError(c ? c.use : null, $('opt-vars-error'), d.text);
       return;
     }
     if (path === 'variables') {
@@ -256,19 +247,15 @@
       return;
     }
     if (/^algorithms/.test(path)) {
-      showError(null, $('opt-algorithms-error'), human(message, path));
+      showError(null, $('opt-algorithms-error'), d.text);
       return;
     }
-    const id = SIMPLE[path];
+    const id = /** @type {Record<string, string>} */ (SIMPLE)[path];
     if (id) {
-      let text = human(message, path);
-      const words = { budget: 'True evaluations', seed: 'Seed', 'run.transient_periods': 'Transient periods', 'run.record_periods': 'Recorded periods' }[path];
-      text = text.replace(/^Must/, `${words} must`);
-      if (!text.startsWith(words)) text = `${words}: ${text}`;
-      showError($(id), $(`${id}-error`), text);
+      showError($(id), $(`${id}-error`), d.text);
       return;
     }
-    showError(null, $('opt-form-error'), message);
+    showError(null, $('opt-form-error'), d.text);
   }
 
   function plan() {
@@ -289,10 +276,10 @@
     } else {
       const text = JSON.stringify(doc);
       try {
-        wasm_bindgen.validateOptimization(text);
+        wasm.validateOptimization(text);
         json = text;
       } catch (e) {
-        placeError(errorText(e));
+        placeError(e);
       }
     }
     state.valid = json !== null;
@@ -301,11 +288,6 @@
     plan();
     if (!state.running) setStatus(state.valid ? 'Ready.' : 'Fix the marked field to run.', !state.valid);
     return json;
-  }
-
-  function setStatus(text, isError) {
-    statusLine.textContent = text;
-    statusLine.classList.toggle('error', Boolean(isError));
   }
 
   // ---------------------------------------------------------------- running
@@ -348,10 +330,10 @@
     const json = validate();
     if (!json || state.running) return;
     const doc = JSON.parse(json);
-    const view = wasm_bindgen.validateOptimization(json);
+    const view = wasm.validateOptimization(json);
     let initial;
     try {
-      initial = wasm_bindgen.initialDesign(json);
+      initial = wasm.initialDesign(json);
     } catch (e) {
       setStatus(`Cannot evaluate the initial design: ${errorText(e)}`, true);
       return;
@@ -366,49 +348,41 @@
     const cores = Math.max(1, Math.min(16, navigator.hardwareConcurrency || 2));
     // The surrogate loop takes longest (its Kriging fits cost more than its evaluations): start it
     // first so the others fill the remaining cores around it.
-    const queue = doc.algorithms.map((key, index) => ({ key, index }))
-      .sort((a, b) => (b.key === 'sbo') - (a.key === 'sbo'));
-    let active = 0;
-    let finished = 0;
+    const queue = doc.algorithms.map((/** @type {string} */ key, /** @type {number} */ index) => ({ key, index }))
+      .sort((/** @type {any} */ a, /** @type {any} */ b) => Number(b.key === 'sbo') - Number(a.key === 'sbo'));
     setStatus(`Running ${queue.length} algorithm${queue.length === 1 ? '' : 's'}…`);
-    const next = () => {
-      if (id !== state.runId) return;
-      while (active < cores && queue.length) {
-        const job = queue.shift();
-        active++;
-        setProgress(job.key, 0, view.budget, 'starting');
-        const worker = state.api.newWorker((event) => {
-          const msg = event.data;
-          if (id !== state.runId) return;
-          if (msg.type === 'ready') {
-            worker.postMessage({ type: 'optimize', id, json, index: job.index });
-          } else if (msg.type === 'progress') {
-            setProgress(job.key, msg.done, msg.total);
-          } else if (msg.type === 'optimize-result' || msg.type === 'error') {
-            worker.terminate();
-            state.workers = state.workers.filter((w) => w !== worker);
-            active--;
-            finished++;
-            if (msg.type === 'optimize-result') {
-              state.result.runs[job.key] = msg.run;
-              state.result.elapsedMs[job.key] = msg.elapsedMs;
-              setProgress(job.key, msg.run.evaluations, view.budget, `done: ${msg.run.best.worst_db.toFixed(2)} dB, ${msg.run.evaluations} evaluations, ${(msg.elapsedMs / 1000).toFixed(1)} s`);
-              drawAll();
-            } else {
-              setProgress(job.key, 0, view.budget, `error: ${msg.message}`);
-            }
-            if (finished === doc.algorithms.length) finish(id);
-            else next();
+    for (const job of queue.slice(0, cores)) setProgress(job.key, 0, view.budget, 'starting');
+    const started = new Set(queue.slice(0, cores).map((j) => j.key));
+    pool.run(queue.map((job) => ({ type: 'optimisation.algorithm', json, index: job.index })), {
+      size: Math.min(cores, queue.length),
+      keepGoing: true,
+      onReply(msg, k) {
+        if (id !== state.runId) return;
+        const key = queue[k].key;
+        if (msg.type === 'progress') {
+          setProgress(key, msg.done, msg.total);
+        } else if (msg.type === 'optimize-result') {
+          state.result.runs[key] = msg.run;
+          state.result.elapsedMs[key] = msg.elapsedMs;
+          setProgress(key, msg.run.evaluations, view.budget, `done: ${msg.run.best.worst_db.toFixed(2)} dB, ${msg.run.evaluations} evaluations, ${(msg.elapsedMs / 1000).toFixed(1)} s`);
+          drawAll();
+        } else if (msg.type === 'error') {
+          setProgress(key, 0, view.budget, `error: ${describe(msg.error).text}`);
+        }
+        if (msg.type === 'optimize-result' || msg.type === 'error') {
+          // the next queued algorithm starts on the freed worker
+          const next = queue.find((j) => !started.has(j.key));
+          if (next) {
+            started.add(next.key);
+            setProgress(next.key, 0, view.budget, 'starting');
           }
-        });
-        worker.onerror = (event) => {
-          event.preventDefault();
-          setProgress(job.key, 0, view.budget, `worker failed: ${event.message || 'unknown error'}`);
-        };
-        state.workers.push(worker);
-      }
-    };
-    next();
+        }
+      },
+    }).then(() => finish(id), (e) => {
+      if (e instanceof Cancelled || id !== state.runId) return;
+      finish(id);
+      setStatus(describe(e).text, true);
+    });
   }
 
   function finish(id) {
@@ -425,8 +399,7 @@
   function cancel() {
     if (!state.running) return;
     state.runId++;
-    for (const w of state.workers) w.terminate();
-    state.workers = [];
+    pool.cancel();
     state.running = false;
     cancelButton.disabled = true;
     runButton.disabled = false;
@@ -468,34 +441,27 @@
       $(placeholderId).hidden = ok;
       if (!ok) {
         c.getContext('2d').clearRect(0, 0, c.width, c.height);
-        state.api.unpaint(c);
+        unpaint(c);
         return;
       }
-      state.api.fitCanvas(c, ratio, min, max);
+      fitCanvas(c, ratio, min, max);
       try {
-        state.api.paint(c, fn);
+        paint(c, fn);
       } catch (e) {
         setStatus(`Cannot draw the chart: ${errorText(e)}`, true);
       }
     };
-    draw('opt-conv', 'opt-conv-placeholder', 0.42, 320, 520, has, (c, ratio) => wasm_bindgen.drawOptimizationConvergence(c, convergenceData(), ratio));
+    draw('opt-conv', 'opt-conv-placeholder', 0.42, 320, 520, has, (c, ratio) => wasm.drawOptimizationConvergence(c, convergenceData(), ratio));
     const best = bestRun();
-    draw('opt-totals', 'opt-totals-placeholder', 0.62, 300, 460, Boolean(best), (c, ratio) => wasm_bindgen.drawDesignTotals(c, totalsData(), ratio));
+    draw('opt-totals', 'opt-totals-placeholder', 0.62, 300, 460, Boolean(best), (c, ratio) => wasm.drawDesignTotals(c, totalsData(), ratio));
     $('opt-totals-note').textContent = best ? `best overall: ${ALG_NAME[best.algorithm]}, ${(best.best.worst_db - r.initial.worst_db).toFixed(2)} dB` : '';
     const sbo = r && r.runs.sbo;
     const steps = sbo && sbo.sbo_steps ? sbo.sbo_steps : [];
-    draw('opt-fit', 'opt-fit-placeholder', 0.62, 300, 460, steps.length > 0, (c, ratio) => wasm_bindgen.drawKrigingFit(c, { steps }, ratio));
+    draw('opt-fit', 'opt-fit-placeholder', 0.62, 300, 460, steps.length > 0, (c, ratio) => wasm.drawKrigingFit(c, { steps }, ratio));
     const last = steps.length ? steps[steps.length - 1] : null;
     $('opt-fit-note').textContent = sbo
       ? `${sbo.sbo_initial ? sbo.sbo_initial.length : 0} initial points + ${steps.length} infill steps${last && Number.isFinite(last.loo_rmse) ? `; LOO RMSE ${last.loo_rmse.toFixed(3)} dB` : ''}`
       : '';
-  }
-
-  function el(tag, className, text) {
-    const e = document.createElement(tag);
-    if (className) e.className = className;
-    if (text !== undefined) e.textContent = text;
-    return e;
   }
 
   const TERMINATION = {
@@ -565,14 +531,14 @@
   }
 
   function exportCsv() {
-    const lines = ['algorithm,iteration,true evaluations (-),best worst-case noise Y_r (dB),best constraint violation (-),initial Y_r (dB)'];
     const r = state.result;
+    const rows = [];
     for (const run of runsInOrder()) {
       for (const p of run.history.points) {
-        lines.push([run.algorithm, p.iteration, p.evaluations, p.best_f === null ? '' : p.best_f, p.best_violation, r.initial.worst_db].join(','));
+        rows.push([run.algorithm, p.iteration, p.evaluations, p.best_f === null ? '' : p.best_f, p.best_violation, r.initial.worst_db]);
       }
     }
-    state.api.download('optimisation-histories.csv', 'text/csv', `${lines.join('\n')}\n`);
+    download('optimisation-histories.csv', 'text/csv', csvText(['algorithm', 'iteration', 'true evaluations (-)', 'best worst-case noise Y_r (dB)', 'best constraint violation (-)', 'initial Y_r (dB)'], rows));
   }
 
   function exportJson() {
@@ -587,7 +553,7 @@
       elapsed_ms: r.elapsedMs,
       wall_ms: r.wallMs,
     };
-    state.api.download('optimisation-result.json', 'application/json', JSON.stringify(out, null, 1));
+    download('optimisation-result.json', 'application/json', JSON.stringify(out, null, 1));
   }
 
   /** The base gearbox document with the best design's values written in (SI). */
@@ -613,11 +579,10 @@
 
   function openBest() {
     const best = bestRun();
-    if (!best || !window.rattlelabGearbox) return;
+    if (!best) return;
     try {
       const text = bestGearboxDocument(best);
-      window.rattlelabGearbox.loadDocument(text, JSON.parse(text).notes);
-      state.api.showTab('gearbox');
+      ctx.open('gearbox', text, JSON.parse(text).notes);
     } catch (e) {
       setStatus(`Cannot open the best design: ${errorText(e)}`, true);
     }
@@ -639,18 +604,15 @@
     return sbo && sbo.sbo_steps ? sbo.sbo_steps : [];
   }
 
-  function register(api) {
-    api.registerPanel('optimisation', {
-      tab: 'optimisation',
-      element: 'panel-opt',
+  /** @type {import('../shell.js').PanelRuntime} */
+  const runtime = {
       getState() {
         const json = validate();
         return json ? { optimization: JSON.parse(json) } : null;
       },
       setState(st, label) {
-        if (!st.optimization || typeof st.optimization !== 'object') throw new Error('optimisation state: "optimization" must be an optimisation document');
-        const text = JSON.stringify(st.optimization);
-        wasm_bindgen.validateOptimization(text); // before anything changes: a bad document changes nothing
+          const text = JSON.stringify(st.optimization);
+        wasm.validateOptimization(text); // before anything changes: a bad document changes nothing
         if (state.running) cancel();
         loadDocument(text);
         // The last result belongs to another document.
@@ -658,14 +620,16 @@
         for (const id of ['opt-progress', 'opt-results']) $(id).replaceChildren();
         $('opt-results-note').textContent = '';
         drawAll();
-        api.selectOpened($('opt-preset'), label || 'Shared optimisation');
+        selectOpened($('opt-preset'), label || 'Shared optimisation');
       },
       run: () => form.requestSubmit(),
-    });
-    api.registerChart('opt-conv', {
+    charts: {},
+  };
+
+  runtime.charts['opt-conv'] = {
       title: 'convergence chart',
       file: 'optimisation-convergence',
-      svg: (w, h) => wasm_bindgen.optimizationConvergenceSvg(convergenceData(), w, h),
+      svg: (w, h) => wasm.optimizationConvergenceSvg(convergenceData(), w, h),
       points() {
         const pts = [];
         for (const run of runsInOrder()) {
@@ -675,31 +639,23 @@
         }
         return pts;
       },
-    });
-    api.registerChart('opt-totals', {
+    };
+    runtime.charts['opt-totals'] = {
       title: 'before/after chart',
       file: 'optimisation-before-after',
-      svg: (w, h) => wasm_bindgen.designTotalsSvg(totalsData(), w, h),
-    });
-    api.registerChart('opt-fit', {
+      svg: (w, h) => wasm.designTotalsSvg(totalsData(), w, h),
+    };
+    runtime.charts['opt-fit'] = {
       title: 'Kriging fit chart',
       file: 'kriging-fit',
-      svg: (w, h) => wasm_bindgen.krigingFitSvg({ steps: sboSteps() }, w, h),
+      svg: (w, h) => wasm.krigingFitSvg({ steps: sboSteps() }, w, h),
       points: () => sboSteps().map((s) => ({ x: s.true_value, y: s.predicted, text: `infill step ${s.iteration}` })),
-    });
-  }
+    };
 
   // ---------------------------------------------------------------- start
 
-  function init(api) {
-    state.api = api;
     const select = $('opt-preset');
-    for (const name of wasm_bindgen.optimizePresetNames()) {
-      const option = document.createElement('option');
-      option.value = name;
-      option.textContent = PRESET_LABELS[name] || name;
-      select.appendChild(option);
-    }
+    fillOptions(select, wasm.optimizePresetNames().map((name) => ({ value: name, label: /** @type {Record<string, string>} */ (PRESET_LABELS)[name] || name })));
     select.value = DEFAULT_PRESET;
     select.addEventListener('change', () => {
       if (select.value === 'opened') return;
@@ -727,7 +683,7 @@
     $('opt-open').addEventListener('click', openBest);
     // Served, this script can load after the page has already opened the #optimisation tab.
     state.visible = $('tab-opt').getAttribute('aria-selected') === 'true';
-    api.onTab((name) => {
+    ctx.onTab((name) => {
       state.visible = name === 'optimisation';
       if (state.visible) drawAll();
     });
@@ -736,8 +692,5 @@
       clearTimeout(resizeTimer);
       resizeTimer = setTimeout(() => { if (state.visible) drawAll(); }, 150);
     });
-    register(api);
-  }
-
-  if (window.rattlelabPage) window.rattlelabPage.onReady(init);
-})();
+    return runtime;
+}

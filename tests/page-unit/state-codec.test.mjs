@@ -1,10 +1,7 @@
 // Unit tests of www/state-codec.js (the page-state envelope and its URL code), in Node.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { createRequire } from 'node:module';
-
-createRequire(import.meta.url)('../../www/state-codec.js');
-const codec = globalThis.rattlelabStateCodec;
+import * as codec from '../../www/state-codec.js';
 
 const sweep = {
   scenario: { pair: { driver_radius: 0.01415, mass: 0.3508, backlash: 0.0003, restitution: 0.65, drag_force: 0.1 },

@@ -1,0 +1,190 @@
+// @ts-check
+// The page's ONE panel declaration. Everything the shell, the state codec, the embed API and the
+// worker know about a panel comes from here:
+//   - the tabs (label, ids, the `#hash` that opens it) and the panel's <main> element,
+//   - its state in a link or a saved file (the document key, the view settings and their choices),
+//   - which raw documents it opens (`recognise`) and whether a link or file runs it at once,
+//   - its charts (canvas id, embed name, which is the main one),
+//   - its worker jobs (request type → the replies the worker sends, the last one final).
+// The panel's own code is www/panels/<name>.js (init(ctx) → PanelRuntime), its markup
+// www/panels/<name>-markup.js and, when it has worker jobs, their handlers
+// www/panels/<name>-jobs.js. Adding a panel = one entry here plus those files (docs/web.md).
+//
+// This module is pure data (no DOM, no wasm): www/embed.js, the worker and Node tests import it.
+
+/**
+ * @typedef {object} ChartDecl
+ * @property {string} canvas      the canvas element's id
+ * @property {string} [embed]     its name in `?embed=<name>` and embed.js (absent: not embeddable)
+ * @property {boolean} [main]     the panel's main chart (`?embed=auto`, embed.js's default)
+ *
+ * @typedef {object} JobDecl
+ * @property {string} doc          what the job does (the wasm export it runs)
+ * @property {string[]} fields     the request's fields besides `type`, `id` and `job`
+ * @property {string[]} replies    reply types the worker sends for it, in order; the last is final
+ *                                 (an `error` reply is final too)
+ *
+ * @typedef {object} PanelDecl
+ * @property {string} name          the panel's name in page states (`panel`) and in code
+ * @property {string} label         the tab's label
+ * @property {string} id            short id: tab `tab-<id>`, element `panel-<id>`
+ * @property {string} layout        CSS class of the panel's <main> (layout | an | gb)
+ * @property {string} form          id of the panel's form (a submit runs it; the shell writes the link)
+ * @property {string|null} hash     `#<hash>` in the address opens this tab (null: the default tab)
+ * @property {string} stateKey      the key of the panel's document in its state
+ * @property {string} stateWords    how messages name the panel's state ("single-pair state")
+ * @property {string} documentWords how messages name its document ("a scenario document")
+ * @property {Record<string, string[]>} view  view settings of its state and their allowed values
+ * @property {boolean} autoRun      a link or a file opening this panel runs it at once
+ * @property {(doc: any) => boolean} recognise  whether a bare document (a file) is this panel's
+ * @property {ChartDecl[]} charts
+ * @property {Record<string, JobDecl>} jobs  worker jobs this panel sends (type → declaration)
+ */
+
+/** @type {PanelDecl[]} in tab order */
+export const PANELS = [
+  {
+    name: 'single',
+    label: 'Single pair',
+    id: 'single',
+    layout: 'layout',
+    form: 'scenario-form',
+    hash: null,
+    stateKey: 'scenario',
+    stateWords: 'single-pair',
+    documentWords: 'a scenario document',
+    view: { phaseCoords: ['gap', 'idler'], spectrumSignal: ['displacement', 'velocity'] },
+    autoRun: true,
+    recognise: (doc) => Boolean(doc.pair && doc.excitation),
+    charts: [
+      { canvas: 'chart', embed: 'time-response', main: true },
+      { canvas: 'phase-chart', embed: 'phase' },
+      { canvas: 'poincare-chart', embed: 'poincare' },
+      { canvas: 'spectrum-chart', embed: 'spectrum' },
+    ],
+    jobs: {
+      'single.analyse': {
+        doc: 'analyseScenario: one run with the series, maps, spectra and motion type',
+        fields: ['json', 'periods', 'samplesPerPeriod', 'mapSamplesPerPeriod', 'spectrumSamplesPerPeriod'],
+        replies: ['progress', 'analysis'],
+      },
+    },
+  },
+  {
+    name: 'gearbox',
+    label: 'Gearbox',
+    id: 'gearbox',
+    layout: 'gb',
+    form: 'gearbox-form',
+    hash: 'gearbox',
+    stateKey: 'gearbox',
+    stateWords: 'gearbox',
+    documentWords: 'a gearbox document',
+    view: {},
+    autoRun: true,
+    recognise: (doc) => Boolean(doc.stages),
+    charts: [{ canvas: 'gb-chart', embed: 'gearbox', main: true }],
+    jobs: {
+      'gearbox.run': {
+        doc: 'gearboxWithProgress: every idler in every working speed',
+        fields: ['json'],
+        replies: ['progress', 'gearbox-result'],
+      },
+    },
+  },
+  {
+    name: 'bifurcation',
+    label: 'Bifurcation',
+    id: 'bif',
+    layout: 'an',
+    form: 'bif-form',
+    hash: 'bifurcation',
+    stateKey: 'sweep',
+    stateWords: 'bifurcation',
+    documentWords: 'a sweep document',
+    view: { quantity: ['intensity', 'displacement'], colouring: ['branch', 'motion'] },
+    autoRun: true,
+    recognise: (doc) => Boolean(doc.scenario && doc.parameter !== undefined),
+    charts: [{ canvas: 'bif-chart', embed: 'bifurcation', main: true }],
+    jobs: {
+      'bifurcation.points': {
+        doc: 'sweepPoints: cold points of value indices start .. start + count',
+        fields: ['json', 'start', 'count'],
+        replies: ['points'],
+      },
+      'bifurcation.continuation': {
+        doc: 'sweepContinuation: one direction of a continuation sweep, point by point',
+        fields: ['json'],
+        replies: ['point', 'branch-done'],
+      },
+    },
+  },
+  {
+    name: 'map',
+    label: 'Regime map',
+    id: 'map',
+    layout: 'an',
+    form: 'map-form',
+    hash: 'map',
+    stateKey: 'map',
+    stateWords: 'regime-map',
+    documentWords: 'a map document',
+    view: { metric: ['impacts', 'period', 'lyapunov', 'intensity'] },
+    autoRun: true,
+    recognise: (doc) => Boolean(doc.scenario && doc.x && doc.y),
+    charts: [{ canvas: 'map-chart', embed: 'map', main: true }],
+    jobs: {
+      'map.cells': {
+        doc: 'mapCells: cells start .. start + count of the grid (row-major)',
+        fields: ['json', 'start', 'count'],
+        replies: ['cells'],
+      },
+    },
+  },
+  {
+    name: 'optimisation',
+    label: 'Optimisation',
+    id: 'opt',
+    layout: 'gb',
+    form: 'opt-form',
+    hash: 'optimisation',
+    stateKey: 'optimization',
+    stateWords: 'optimisation',
+    documentWords: 'an optimisation document',
+    view: {},
+    autoRun: false, // a run takes tens of seconds: a link or a file waits for Run
+    recognise: (doc) => Boolean(doc.variables && doc.gearbox !== undefined),
+    charts: [
+      { canvas: 'opt-conv', embed: 'convergence', main: true },
+      { canvas: 'opt-totals' },
+      { canvas: 'opt-fit' },
+    ],
+    jobs: {
+      'optimisation.algorithm': {
+        doc: 'optimizeAlgorithm: one algorithm of the document (progress in true evaluations)',
+        fields: ['json', 'index'],
+        replies: ['progress', 'optimize-result'],
+      },
+    },
+  },
+];
+
+// ---------------------------------------------------------------- derived tables
+
+/** Panel names in tab order. */
+export const PANEL_NAMES = PANELS.map((p) => p.name);
+
+/** The declaration of a panel by name (undefined for an unknown name). */
+export const panelNamed = (/** @type {string} */ name) => PANELS.find((p) => p.name === name);
+
+/** Each panel's document key in its state: { single: 'scenario', ... }. */
+export const STATE_KEY = Object.fromEntries(PANELS.map((p) => [p.name, p.stateKey]));
+
+/** Embed names → the panel whose chart each is. */
+export const CHART_PANEL = Object.fromEntries(PANELS.flatMap((p) => p.charts.filter((c) => c.embed).map((c) => [c.embed, p.name])));
+
+/** Embed names → canvas ids. */
+export const EMBED_CANVAS = Object.fromEntries(PANELS.flatMap((p) => p.charts.filter((c) => c.embed).map((c) => [c.embed, c.canvas])));
+
+/** Each panel's main chart (embed name), shown by `?embed=auto`. */
+export const MAIN_CHART = Object.fromEntries(PANELS.map((p) => [p.name, /** @type {string} */ ((p.charts.find((c) => c.main) || p.charts[0]).embed)]));

@@ -1,0 +1,410 @@
+// @ts-check
+// The Bifurcation panel.
+//
+// Data flow: a sweep preset (sweepPreset, JSON in SI) or the form (display units: mm, ms, kg, N,
+// rad/s) → a sweep document in SI → validateSweep on every keystroke (a message names its field,
+// from the error's detail; Run is refused while anything is invalid) → Run spreads the work over
+// a pool of workers, navigator.hardwareConcurrency of them: a cold sweep hands out small chunks
+// of value indices (job `bifurcation.points`) to whichever worker is free; a continuation sweep
+// runs one worker per direction (job `bifurcation.continuation`, which reports each point as it
+// is computed). Points are kept by index and drawn progressively with drawBifurcation (about 4
+// times a second); Cancel terminates every worker of the pool. Exports: the points as CSV (units
+// in the header) and JSON.
+import { wasm } from '../lib/wasm.js';
+import { $, download, selectOpened } from '../lib/dom.js';
+import { fmt as fmt12 } from '../lib/format.js';
+import { describe, errorText } from '../lib/messages.js';
+import { statusLine } from '../lib/status.js';
+import { createPool } from '../lib/jobs.js';
+import { fitCanvas, paint } from '../lib/charts.js';
+import { csvText } from '../lib/csv.js';
+import { parameterList, canonical, defaultRange, fillParameterSelect, withScenario, POOL_SIZE } from '../lib/sweep.js';
+
+const fmt = (/** @type {number} */ v) => fmt12(v, 10);
+const REDRAW_MS = 250;
+
+/** @param {import('../shell.js').PanelContext} ctx @returns {import('../shell.js').PanelRuntime} */
+export function init(ctx) {
+  const form = $('bif-form');
+  const canvas = $('bif-chart');
+  const pool = createPool();
+  const st = {
+    token: 0, // the current run's number
+    doc: null, // the preset document (its scenario is the base)
+    params: [],
+    json: null,
+    view: null, // validateSweep of the last run's document
+    points: { forward: new Map(), backward: new Map() },
+    running: false,
+    cancelled: false,
+    drawTimer: 0,
+    started: 0,
+  };
+  const param = () => st.params.find((p) => p.name === $('bif-parameter').value);
+
+  const setStatus = statusLine($('bif-status'));
+
+  function loadPreset(name) {
+    loadDocument(JSON.parse(wasm.sweepPreset(name)));
+  }
+
+  function units() {
+    const p = param();
+    form.querySelectorAll('[data-unit="bif"]').forEach((el) => { el.textContent = p.unit; });
+  }
+
+  function onParameter() {
+    const p = param();
+    const [a, b] = defaultRange(st.doc.scenario, p);
+    $('bif-from').value = fmt(a * p.scale);
+    $('bif-to').value = fmt(b * p.scale);
+    units();
+    validate();
+  }
+
+  /** The sweep document (SI) the form describes, or null with the problems shown. */
+  function validate() {
+    for (const id of ['bif-range-error', 'bif-run-error', 'bif-error']) $(id).textContent = '';
+    form.querySelectorAll('[aria-invalid]').forEach((el) => el.removeAttribute('aria-invalid'));
+    const p = param();
+    const problems = [];
+    const num = (id, label) => {
+      const t = $(id).value.trim();
+      if (t === '' || !Number.isFinite(Number(t))) {
+        problems.push([id, `${label}: enter a number`]);
+        return 0;
+      }
+      return Number(t);
+    };
+    const doc = {
+      scenario: st.doc.scenario,
+      parameter: p.name,
+      from: num('bif-from', 'From') / p.scale,
+      to: num('bif-to', 'To') / p.scale,
+      steps: num('bif-steps', 'Values'),
+      start: $('bif-start').value,
+      direction: $('bif-direction').value,
+      run: { ...(st.doc.run || {}), transient_periods: num('bif-transient', 'Transient periods'), record_periods: num('bif-record', 'Recorded periods') },
+    };
+    if (st.doc.notes) doc.notes = st.doc.notes;
+    let json = null;
+    if (problems.length === 0) {
+      const text = JSON.stringify(doc);
+      try {
+        const view = wasm.validateSweep(text);
+        json = text;
+        const per = doc.run.transient_periods + doc.run.record_periods;
+        const dirs = doc.start === 'continuation' && doc.direction === 'both' ? 2 : 1;
+        const workers = doc.start === 'cold' ? Math.min(POOL_SIZE, view.values.length) : dirs;
+        $('bif-plan').textContent = `${view.values.length * dirs} simulations of ${per} periods (${doc.run.transient_periods} transient + ${doc.run.record_periods} recorded) on ${workers} worker${workers > 1 ? 's' : ''}` +
+          (doc.start === 'cold' && doc.direction !== 'forward' ? '; cold starts do not depend on the direction, so each value runs once' : '') + '.';
+      } catch (e) {
+        // An out-of-range swept value names the scenario path: said as the parameter's.
+        const d = describe(e, { labelOf: (path) => (path === p.path ? `${p.label} (from or to)` : null) });
+        /** @type {Record<string, string>} */
+        const inputs = { steps: 'bif-steps', from: 'bif-from', to: 'bif-to', [p.path]: 'bif-from', 'run.transient_periods': 'bif-transient', 'run.record_periods': 'bif-record' };
+        const id = d.path ? inputs[d.path] : undefined;
+        if (id) problems.push([id, d.text]);
+        else $('bif-error').textContent = d.text;
+      }
+    }
+    for (const [id, text] of problems) {
+      const box = id === 'bif-transient' || id === 'bif-record' ? $('bif-run-error') : $('bif-range-error');
+      box.textContent = box.textContent ? `${box.textContent} ${text}.` : `${text}.`;
+      $(id).setAttribute('aria-invalid', 'true');
+    }
+    st.json = json;
+    $('bif-run').disabled = st.running;
+    if (!st.running) setStatus(json ? 'Ready.' : 'Fix the marked field to run.', !json);
+    return json;
+  }
+
+  function chartData() {
+    const view = st.view;
+    const branches = ['forward', 'backward']
+      .filter((d) => st.points[d].size > 0)
+      // In index order, so the picture does not depend on which worker finished first.
+      .map((d) => ({ direction: d, points: [...st.points[d].values()].sort((p, q) => p.index - q.index) }));
+    return { parameter: view.parameter, from: view.from, to: view.to, branches };
+  }
+
+  function draw() {
+    st.drawTimer = 0;
+    if (!st.view || $('panel-bif').hidden) return;
+    $('bif-placeholder').hidden = true;
+    fitCanvas(canvas, 0.46, 340, 640);
+    try {
+      paint(canvas, (c, r) => wasm.drawBifurcation(c, chartData(), $('bif-quantity').value, $('bif-colouring').value, r));
+    } catch (e) {
+      setStatus(`Cannot draw the diagram: ${errorText(e)}`, true);
+    }
+  }
+  const scheduleDraw = () => {
+    if (!st.drawTimer) st.drawTimer = setTimeout(draw, REDRAW_MS);
+  };
+
+  function count() {
+    return st.points.forward.size + st.points.backward.size;
+  }
+
+  async function run() {
+    const json = validate();
+    if (!json || st.running) return;
+    const token = ++st.token; // a run superseded by a new state ends silently
+    const doc = JSON.parse(json);
+    st.view = wasm.validateSweep(json);
+    st.points = { forward: new Map(), backward: new Map() };
+    st.running = true;
+    st.cancelled = false;
+    $('bif-run').disabled = true;
+    $('bif-cancel').disabled = false;
+    $('bif-csv').disabled = true;
+    $('bif-json').disabled = true;
+    $('bif-progress').value = 0;
+    const n = st.view.values.length;
+    st.started = performance.now();
+    let total;
+    let workers;
+    let jobs;
+    if (doc.start === 'cold') {
+      // One branch: cold starts give the same point whichever way the sweep goes.
+      const dir = doc.direction === 'backward' ? 'backward' : 'forward';
+      workers = Math.min(POOL_SIZE, n);
+      const chunk = Math.max(1, Math.min(8, Math.floor(n / (workers * 12))));
+      jobs = [];
+      const order = [...Array(Math.ceil(n / chunk)).keys()].map((k) => k * chunk);
+      if (dir === 'backward') order.reverse();
+      for (const start of order) jobs.push({ type: 'bifurcation.points', json, start, count: Math.min(chunk, n - start) });
+      total = n;
+      st.coldDir = dir;
+    } else {
+      const dirs = doc.direction === 'both' ? ['forward', 'backward'] : [doc.direction];
+      jobs = dirs.map((d) => ({ type: 'bifurcation.continuation', json: JSON.stringify({ ...doc, direction: d }) }));
+      workers = dirs.length;
+      total = n * dirs.length;
+    }
+    setStatus(`Running… 0 of ${total} values on ${workers} worker${workers > 1 ? 's' : ''}`);
+    const progress = () => {
+      const done = count();
+      $('bif-progress').value = done / total;
+      setStatus(`Running… ${done} of ${total} values on ${workers} worker${workers > 1 ? 's' : ''}`);
+      scheduleDraw();
+    };
+    try {
+      await pool.run(jobs, { size: workers, onReply: (msg) => {
+        if (token !== st.token) return;
+        if (msg.type === 'points') {
+          for (const p of msg.points) st.points[st.coldDir].set(p.index, p);
+          progress();
+        } else if (msg.type === 'point') {
+          st.points[msg.direction].set(msg.point.index, msg.point);
+          progress();
+        }
+      } });
+      if (token !== st.token) return;
+      const s = ((performance.now() - st.started) / 1000).toFixed(1);
+      $('bif-progress').value = 1;
+      finish();
+      draw();
+      setStatus(`Done in ${s} s: ${total} values on ${workers} worker${workers > 1 ? 's' : ''}.`);
+      summary();
+    } catch (e) {
+      if (token !== st.token) return;
+      finish();
+      draw();
+      if (st.cancelled) {
+        setStatus(`Cancelled after ${count()} of ${total} values; the computed points stay drawn and can be exported.`);
+      } else {
+        setStatus(describe(e).text, true);
+      }
+      summary();
+    }
+  }
+
+  function summary() {
+    const classes = {};
+    for (const d of ['forward', 'backward']) for (const p of st.points[d].values()) classes[p.motion.class] = (classes[p.motion.class] || 0) + 1;
+    const words = { periodic: 'periodic', periodic_sticking: 'periodic and sticking', chaotic: 'chaotic', aperiodic: 'not periodic (λ ≤ 0)', no_impact: 'no impact' };
+    $('bif-summary').textContent = Object.keys(classes).length
+      ? `Motion per value: ${Object.entries(classes).map(([k, v]) => `${v} ${words[k] || k}`).join(', ')}. Each dot is one recorded impact.`
+      : '';
+  }
+
+  function finish() {
+    st.running = false;
+    $('bif-cancel').disabled = true;
+    $('bif-run').disabled = false;
+    $('bif-csv').disabled = count() === 0;
+    $('bif-json').disabled = count() === 0;
+  }
+
+  function cancel() {
+    if (!st.running) return;
+    st.cancelled = true;
+    pool.cancel();
+  }
+
+  function sorted(d) {
+    const pts = [...st.points[d].values()].sort((a, b) => a.index - b.index);
+    return d === 'backward' ? pts.reverse() : pts;
+  }
+
+  function exportCsv() {
+    const v = st.view;
+    const head = [
+      'direction', 'index', `${v.display.label} (${v.display.unit})`, 'impact', 'flank (0/1)',
+      'impact intensity I (N·s)', 'displacement at impact X (mm)', 'motion class', 'period n',
+      'impacts per period', 'largest Lyapunov exponent (1/period)', 'largest Lyapunov exponent (1/s)',
+      'largest |I| (N·s)',
+    ];
+    const rows = [];
+    for (const d of ['forward', 'backward']) {
+      for (const p of sorted(d)) {
+        const m = p.motion;
+        const tail = [m.class, m.period, m.impacts_per_period, m.lyapunov_per_period === null ? '-inf' : m.lyapunov_per_period,
+          m.lyapunov_per_second === null ? '-inf' : m.lyapunov_per_second, m.max_abs_intensity];
+        const value = fmt(p.value * v.display.scale);
+        if (p.intensity.length === 0) rows.push([d, p.index, value, '', '', '', '', ...tail]);
+        p.intensity.forEach((i, k) => {
+          rows.push([d, p.index, value, k + 1, p.flank[k], i, p.x[k] * 1e3, ...tail]);
+        });
+      }
+    }
+    download(`bifurcation-${v.parameter.replace(/[^\w]+/g, '_')}.csv`, 'text/csv', csvText(head, rows));
+  }
+
+  function exportJson() {
+    const v = st.view;
+    const out = {
+      parameter: v.parameter,
+      unit: v.unit,
+      display: v.display,
+      start: v.start,
+      direction: v.direction,
+      notes: v.notes,
+      base: v.base,
+      units: { value: v.unit, intensity: 'N·s', x: 'm', lyapunov_per_period: '1/period', lyapunov_per_second: '1/s' },
+      branches: ['forward', 'backward'].filter((d) => st.points[d].size).map((d) => ({ direction: d, points: sorted(d) })),
+    };
+    download(`bifurcation-${v.parameter.replace(/[^\w]+/g, '_')}.json`, 'application/json', JSON.stringify(out, null, 1));
+  }
+
+  /** Fills the form from a sweep document (SI; its scenario inline or a preset name). */
+  function loadDocument(input) {
+    const doc = withScenario(input, 'sweep');
+    wasm.validateSweep(JSON.stringify(doc));
+    st.doc = doc;
+    $('bif-notes').textContent = doc.notes || '';
+    st.params = parameterList(doc.scenario.excitation.harmonics.length);
+    fillParameterSelect($('bif-parameter'), st.params, canonical(doc.parameter));
+    const p = param();
+    $('bif-from').value = fmt(doc.from * p.scale);
+    $('bif-to').value = fmt(doc.to * p.scale);
+    $('bif-steps').value = String(doc.steps);
+    const run = { ...(doc.scenario.run || {}), ...(doc.run || {}) };
+    $('bif-transient').value = String(run.transient_periods ?? 200);
+    $('bif-record').value = String(run.record_periods ?? 100);
+    $('bif-start').value = doc.start || 'cold';
+    $('bif-direction').value = doc.direction || 'forward';
+    units();
+    validate();
+  }
+
+  /** @type {import('../shell.js').PanelRuntime} */
+  const runtime = {
+    getState() {
+      const json = validate();
+      return json ? { sweep: JSON.parse(json), view: { quantity: $('bif-quantity').value, colouring: $('bif-colouring').value } } : null;
+    },
+    setState(s, label) {
+      const view = s.view || {};
+      const doc = withScenario(s.sweep, 'sweep');
+      wasm.validateSweep(JSON.stringify(doc)); // before anything changes: a bad document changes nothing
+      if (st.running) {
+        st.token++;
+        st.cancelled = true;
+        pool.cancel();
+        finish();
+      }
+      loadDocument(doc);
+      selectOpened($('bif-preset'), label || 'Shared sweep');
+      if (view.quantity) $('bif-quantity').value = view.quantity;
+      if (view.colouring) $('bif-colouring').value = view.colouring;
+    },
+    run: () => form.requestSubmit(),
+    charts: {},
+  };
+  runtime.charts['bif-chart'] = {
+    title: 'bifurcation diagram',
+    file: 'bifurcation',
+    svg: (w, h) => wasm.bifurcationSvg(chartData(), $('bif-quantity').value, $('bif-colouring').value, w, h),
+    points() {
+      const v = st.view;
+      if (!v) return [];
+      const disp = $('bif-quantity').value === 'displacement';
+      const pts = [];
+      for (const d of ['forward', 'backward']) {
+        for (const p of st.points[d].values()) {
+          const x = p.value * v.display.scale;
+          const words = `${d}, ${p.motion.class.replace(/_/g, ' ')}${p.motion.period ? `, period ${p.motion.period}` : ''}`;
+          p.intensity.forEach((i, k) => pts.push({ x, y: disp ? p.x[k] * 1e3 : i, text: `${words}, impact ${k + 1} on flank ${p.flank[k]}` }));
+        }
+      }
+      return pts;
+    },
+    /** Recomputes [lo, hi] (display units, clamped to the last run's range); returns what it did, in words. */
+    zoom(lo, hi) {
+      const v = st.view;
+      if (st.running) return 'A sweep is running: zoom once it is done (or cancel it).';
+      if (!v) return 'Run a sweep first.';
+      const [a, b] = [v.from, v.to].map((x) => x * v.display.scale).sort((x, y) => x - y);
+      const from = Math.max(lo, a);
+      const to = Math.min(hi, b);
+      if (!(to > from)) return 'That range is outside the swept values.';
+      $('bif-from').value = fmt(from);
+      $('bif-to').value = fmt(to);
+      if (!validate()) return 'That range cannot be swept: see the message under the form.';
+      form.requestSubmit();
+      return `Zoom: ${v.display.label} from ${fmt(from)} to ${fmt(to)} ${v.display.unit}, recomputing with ${$('bif-steps').value} values.`;
+    },
+  };
+
+  const select = $('bif-preset');
+  for (const name of wasm.sweepPresetNames()) {
+    const o = document.createElement('option');
+    o.value = name;
+    o.textContent = { 'sweep-backlash': 'Backlash j (paper Figs. 4–5)', 'sweep-mass': 'Idler mass m (Figs. 8–9)', 'sweep-amplitude': 'Amplitude H (Figs. 12–13)' }[name] || name;
+    select.appendChild(o);
+  }
+  select.addEventListener('change', () => {
+    if (select.value === 'opened') return;
+    select.querySelector('option[data-opened]')?.remove();
+    loadPreset(select.value);
+  });
+  $('bif-parameter').addEventListener('change', onParameter);
+  form.addEventListener('input', (event) => { if (event.target.id !== 'bif-parameter' && event.target.id !== 'bif-preset') validate(); });
+  form.addEventListener('submit', (event) => {
+    event.preventDefault();
+    run();
+  });
+  $('bif-cancel').addEventListener('click', cancel);
+  $('bif-quantity').addEventListener('change', draw);
+  $('bif-colouring').addEventListener('change', draw);
+  $('bif-csv').addEventListener('click', exportCsv);
+  $('bif-json').addEventListener('click', exportJson);
+  ctx.onTab((name) => { if (name === 'bifurcation') draw(); });
+  window.addEventListener('resize', scheduleDraw);
+  loadPreset(select.value);
+
+  // For scripts (tests/e2e/bench-bifurcation.mjs): runs a sweep document through the same
+  // pool and drawing, resolving with the wall time in ms.
+  window.rattlelabBifurcation = {
+    async runDocument(text) {
+      loadDocument(JSON.parse(text));
+      const t0 = performance.now();
+      await run();
+      return { ms: performance.now() - t0, status: $('bif-status').textContent, workers: POOL_SIZE };
+    },
+  };
+  return runtime;
+}

@@ -1,0 +1,122 @@
+// @ts-check
+// The optimisation panel's markup: the shell puts it inside <main id="panel-opt" class="gb tab-panel">.
+export const markup = `
+<form id="opt-form" class="panel gb-form" novalidate autocomplete="off">
+  <div class="gb-head">
+    <div class="field preset-field">
+      <label for="opt-preset">Optimisation preset</label>
+      <select id="opt-preset" aria-label="Optimisation preset"></select>
+    </div>
+    <div class="gb-notes-box">
+      <h2>What this preset does</h2>
+      <p class="gb-notes" id="opt-notes"></p>
+    </div>
+  </div>
+
+  <fieldset>
+    <legend>Design variables X <span class="muted" id="opt-gearbox-note"></span></legend>
+    <p class="hint">Tick the parameters to optimise and give their bounds in the units shown. The objective is the worst-case noise Y<sub>r</sub> = max over working speeds of the total level l<sub>psum</sub> (dB), paper (12); unticked parameters keep the gearbox's own values (the initial design).</p>
+    <div class="table-scroll">
+      <table class="stages opt-vars" aria-label="Design variables">
+        <thead>
+          <tr>
+            <th scope="col">Use</th>
+            <th scope="col">Parameter</th>
+            <th scope="col">Initial</th>
+            <th scope="col">Lower bound</th>
+            <th scope="col">Upper bound</th>
+            <th scope="col">Unit</th>
+          </tr>
+        </thead>
+        <tbody id="opt-vars"></tbody>
+      </table>
+    </div>
+    <p class="field-error" id="opt-vars-error" aria-live="polite"></p>
+  </fieldset>
+
+  <div class="gb-row">
+    <fieldset id="opt-algorithms">
+      <legend>Algorithms</legend>
+      <label class="check"><input type="checkbox" id="opt-alg-de" value="de" checked> Differential evolution (DE)</label>
+      <label class="check"><input type="checkbox" id="opt-alg-sa" value="sa" checked> Simulated annealing (SA)</label>
+      <label class="check"><input type="checkbox" id="opt-alg-ga" value="ga" checked> Genetic algorithm (GA)</label>
+      <label class="check"><input type="checkbox" id="opt-alg-sbo" value="sbo" checked> Kriging surrogate loop</label>
+      <p class="field-error" id="opt-algorithms-error" aria-live="polite"></p>
+      <p class="hint">Each algorithm runs in its own worker, in parallel over the cores (at most one per core; the rest wait).</p>
+    </fieldset>
+
+    <fieldset>
+      <legend>Budget and evaluation</legend>
+      <div class="field">
+        <label for="opt-budget">True evaluations per algorithm <span class="unit">–</span></label>
+        <input id="opt-budget" type="number" step="1" inputmode="numeric">
+        <p class="field-error" id="opt-budget-error" aria-live="polite"></p>
+      </div>
+      <div class="field">
+        <label for="opt-seed">Seed <span class="unit">–</span></label>
+        <input id="opt-seed" type="number" step="1" inputmode="numeric">
+        <p class="field-error" id="opt-seed-error" aria-live="polite"></p>
+      </div>
+      <div class="field">
+        <label for="opt-transient">Transient periods per idler run <span class="unit">–</span></label>
+        <input id="opt-transient" type="number" step="1" inputmode="numeric">
+        <p class="field-error" id="opt-transient-error" aria-live="polite"></p>
+      </div>
+      <div class="field">
+        <label for="opt-record">Recorded periods per idler run <span class="unit">–</span></label>
+        <input id="opt-record" type="number" step="1" inputmode="numeric">
+        <p class="field-error" id="opt-record-error" aria-live="polite"></p>
+      </div>
+    </fieldset>
+
+    <fieldset>
+      <legend>Run</legend>
+      <p class="hint" id="opt-plan"></p>
+      <p class="form-error" id="opt-form-error" aria-live="polite"></p>
+      <div class="actions">
+        <button type="submit" id="opt-run" class="primary" disabled>Run optimisation</button>
+        <button type="button" id="opt-cancel" class="secondary" disabled>Cancel</button>
+      </div>
+      <table class="opt-progress" aria-label="Progress per algorithm"><tbody id="opt-progress"></tbody></table>
+      <p class="status" id="opt-status" aria-live="polite">Loading…</p>
+    </fieldset>
+  </div>
+</form>
+
+<section class="panel">
+  <h2>Convergence <span class="muted">paper Fig. 17: best Y<sub>r</sub> found against true evaluations</span></h2>
+  <div class="chart-box">
+    <canvas id="opt-conv" class="chart" width="900" height="400" aria-label="Line chart: best worst-case noise against true evaluations, one line per algorithm, the initial design dashed"></canvas>
+    <p class="chart-placeholder" id="opt-conv-placeholder"><span>Press <strong>Run optimisation</strong>; each algorithm's history appears as it finishes.</span></p>
+  </div>
+  <div class="actions">
+    <button type="button" id="opt-csv" class="secondary" disabled>Export histories (CSV)</button>
+    <button type="button" id="opt-json" class="secondary" disabled>Export result (JSON)</button>
+    <button type="button" id="opt-open" class="secondary" disabled>Open best in Gearbox tab</button>
+  </div>
+</section>
+
+<section class="panel">
+  <h2>Best designs against the initial one <span class="muted" id="opt-results-note"></span></h2>
+  <div class="table-scroll">
+    <table class="gb-results" id="opt-results" aria-label="Best design of each algorithm against the initial design"></table>
+  </div>
+</section>
+
+<div class="gb-row opt-charts">
+  <section class="panel">
+    <h2>Before / after <span class="muted" id="opt-totals-note"></span></h2>
+    <div class="chart-box">
+      <canvas id="opt-totals" class="chart" width="600" height="380" aria-label="Grouped bars: total level per working speed, initial and best design"></canvas>
+      <p class="chart-placeholder" id="opt-totals-placeholder"><span>The best design's per-speed totals appear here.</span></p>
+    </div>
+  </section>
+  <section class="panel">
+    <h2>Kriging fit <span class="muted" id="opt-fit-note"></span></h2>
+    <div class="chart-box">
+      <canvas id="opt-fit" class="chart" width="600" height="380" aria-label="Scatter: Kriging prediction against the true worst-case noise at each infill step"></canvas>
+      <p class="chart-placeholder" id="opt-fit-placeholder"><span>With the Kriging surrogate loop selected, its predictions against the truth appear here.</span></p>
+    </div>
+  </section>
+</div>
+`;

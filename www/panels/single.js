@@ -1,0 +1,577 @@
+// @ts-check
+// The single-pair panel.
+//
+// Data flow: form (mm, ms) → scenario JSON (SI) → validateScenario on the main thread as the user
+// types (a problem is shown next to its field in words and display units, from the error's
+// detail) → Run sends the JSON to this panel's worker (job `single.analyse`, www/panels.js) → the
+// worker posts progress and the series, maps and spectra (Float64Arrays) back → the charts are
+// drawn here (plotters measures text through the DOM, so charts are drawn on the main thread).
+import { wasm } from '../lib/wasm.js';
+import { $ } from '../lib/dom.js';
+import { fmt } from '../lib/format.js';
+import { field, toSI, fromSI } from '../lib/units.js';
+import { describe, errorText } from '../lib/messages.js';
+import { statusLine } from '../lib/status.js';
+import { createPool, Cancelled } from '../lib/jobs.js';
+import { harmonicsTable } from '../lib/harmonics.js';
+import { fitCanvas, paint, unpaint } from '../lib/charts.js';
+import { csvText } from '../lib/csv.js';
+import { selectOpened, fillOptions, download } from '../lib/dom.js';
+
+const SAMPLES_PER_PERIOD = 400;
+const MAP_SAMPLES_PER_PERIOD = 200; // phase map
+const SPECTRUM_SAMPLES_PER_PERIOD = 512; // 6.4 kHz at T = 80 ms: the velocity jumps alias less
+const MAX_CHART_PERIODS = 50;
+const DEFAULT_PRESET = 'table1';
+
+/** The form's fields: input id → scenario path (label and units from the unit table). */
+const FIELD_IDS = {
+  driver_radius: 'pair.driver_radius',
+  mass: 'pair.mass',
+  backlash: 'pair.backlash',
+  restitution: 'pair.restitution',
+  drag_force: 'pair.drag_force',
+  period: 'excitation.period',
+  transient_periods: 'run.transient_periods',
+  record_periods: 'run.record_periods',
+};
+const FIELDS = Object.entries(FIELD_IDS).map(([id, path]) => ({ id, ...(/** @type {import('../lib/units.js').Field} */ (field(path))) }));
+
+const CLASS_WORDS = {
+  no_impact: 'no impact',
+  periodic_sticking: 'periodic, sticking (superstable)',
+  periodic: 'periodic',
+  chaotic: 'chaotic',
+  aperiodic: 'not periodic (λ ≤ 0)',
+};
+
+/**
+ * Shows an SI value in a field in display units (rounded to 12 digits, so 0.0003 m reads
+ * 0.3 mm) and remembers the exact value: until the field is edited, the form reads back the
+ * exact number (2π stays 2π, a mass derived from an inertia keeps every digit), so a preset, a
+ * link or a file runs exactly what it says.
+ * @param {HTMLInputElement} input
+ * @param {number} si
+ * @param {number} factor  display = SI × factor
+ */
+function setExact(input, si, factor) {
+  input.value = fmt(fromSI(si, factor));
+  input.dataset.exact = String(si);
+  input.dataset.shown = input.value;
+}
+
+/** @param {import('../shell.js').PanelContext} ctx @returns {import('../shell.js').PanelRuntime} */
+export function init(ctx) {
+  const form = $('scenario-form');
+  const runButton = $('run');
+  const cancelButton = $('cancel');
+  const progressBar = $('progress');
+  const statusEl = $('status');
+  const setStatus = statusLine(statusEl);
+  const canvas = $('chart');
+
+  const state = {
+    running: false,
+    valid: false,
+    runWhenReady: false,
+    /** run settings of the preset the form does not show (chatter_speed, initial, ...) */
+    extrasRun: /** @type {Record<string, unknown>} */ ({}),
+    /** @type {any} */ lastSeries: null,
+    /** @type {any} */ lastAnalysis: null, // { motion, maps, spectra } of the last run
+    /** @type {string | null} */ lastJson: null,
+  };
+
+  const pool = createPool({ warm: 1, onReady });
+  const harmonics = harmonicsTable({ body: $('harmonics'), idPrefix: 'h-', onChange: () => validate(), setValue: (input, v) => setExact(input, v, 1) });
+
+  // ---------------------------------------------------------------- form ↔ scenario
+
+  function fillForm(/** @type {any} */ doc) {
+    for (const f of FIELDS) {
+      const [group, key] = f.path.split('.');
+      const v = doc[group] && doc[group][key];
+      if (v === undefined || v === null) {
+        $(f.id).value = '';
+        delete $(f.id).dataset.exact;
+      } else {
+        setExact($(f.id), v, f.factor);
+      }
+    }
+    harmonics.fill(doc.excitation.harmonics);
+  }
+
+  /** Reads the form into an SI scenario document; empty or non-numeric inputs are errors here. */
+  function readForm() {
+    /** @type {{ input: HTMLInputElement, message: string }[]} */
+    const errors = [];
+    const number = (/** @type {HTMLInputElement} */ input, /** @type {string} */ label) => {
+      const text = input.value.trim();
+      if (text === '' || !Number.isFinite(Number(text))) {
+        errors.push({ input, message: `${label}: enter a number` });
+        return 0;
+      }
+      return Number(text);
+    };
+    /** The field's SI value: the exact one it was filled with, unless the user changed it. */
+    const si = (/** @type {HTMLInputElement} */ input, /** @type {string} */ label, /** @type {number} */ factor) => {
+      const v = number(input, label);
+      return input.dataset.exact !== undefined && input.value === input.dataset.shown ? Number(input.dataset.exact) : toSI(v, factor);
+    };
+    /** @type {any} */
+    const doc = { pair: {}, excitation: { harmonics: [] }, run: { ...state.extrasRun } };
+    for (const f of FIELDS) {
+      const [group, key] = f.path.split('.');
+      doc[group][key] = si($(f.id), f.label, f.factor);
+    }
+    doc.excitation.harmonics = harmonics.values((input, label) => si(input, label, 1));
+    const chartPeriods = $('chart_periods');
+    const n = number(chartPeriods, 'Periods drawn');
+    if (chartPeriods.value.trim() !== '' && (!Number.isInteger(n) || n < 1 || n > MAX_CHART_PERIODS)) {
+      errors.push({ input: chartPeriods, message: `Periods drawn must be a whole number from 1 to ${MAX_CHART_PERIODS}` });
+    }
+    return { doc, chartPeriods: n, errors };
+  }
+
+  /** The form input of a scenario path such as `excitation.harmonics[0].order`, or null. */
+  function inputForPath(/** @type {string} */ path) {
+    const f = FIELDS.find((x) => x.path === path);
+    if (f) return $(f.id);
+    const m = /^excitation\.harmonics\[(\d+)\]\.(order|amplitude|phase)$/.exec(path);
+    return m ? harmonics.input(Number(m[1]), m[2]) : null;
+  }
+
+  function clearErrors() {
+    form.querySelectorAll('[aria-invalid="true"]').forEach((/** @type {Element} */ el) => el.removeAttribute('aria-invalid'));
+    form.querySelectorAll('.field-error, .form-error').forEach((/** @type {Element} */ el) => { el.textContent = ''; });
+  }
+
+  function showError(/** @type {HTMLInputElement} */ input, /** @type {string} */ message) {
+    input.setAttribute('aria-invalid', 'true');
+    const box = $(`${input.id}-error`) || (input.id.startsWith('h-') ? $('harmonics-error') : $('form-error'));
+    box.textContent = message;
+    input.setAttribute('aria-describedby', box.id);
+  }
+
+  /** Validates the form; shows each problem next to its field. Returns the SI JSON or null. */
+  function validate() {
+    clearErrors();
+    const { doc, chartPeriods, errors } = readForm();
+    for (const e of errors) showError(e.input, e.message);
+    let json = null;
+    if (errors.length === 0) {
+      const text = JSON.stringify(doc, null, 2);
+      try {
+        wasm.validateScenario(text);
+        json = text;
+      } catch (e) {
+        const d = describe(e);
+        const input = d.path && inputForPath(d.path);
+        if (input) showError(input, d.text);
+        else $('form-error').textContent = d.text;
+      }
+    }
+    state.valid = json !== null;
+    if (json !== null && chartPeriods > Number(doc.run.record_periods)) {
+      $('chart_periods-error').textContent = `Only the ${doc.run.record_periods} recorded periods will be drawn`;
+    }
+    runButton.disabled = state.running || !pool.ready;
+    if (!state.running) {
+      setStatus(state.valid ? (pool.ready ? 'Ready.' : 'Starting the simulation worker…') : 'Fix the marked field to run.', !state.valid);
+    }
+    $('scenario-json').textContent = json || JSON.stringify(doc, null, 2);
+    return json === null ? null : { json, chartPeriods };
+  }
+
+  function loadPreset(/** @type {string} */ name) {
+    const select = $('preset');
+    const opened = select.querySelector('option[data-opened]');
+    if (opened && name !== opened.value) opened.remove();
+    loadScenarioText(wasm.preset(name));
+  }
+
+  /** Fills the form from scenario JSON text (SI); throws the core's error if it is invalid. */
+  function loadScenarioText(/** @type {string} */ text) {
+    const raw = JSON.parse(text);
+    const normalised = wasm.validateScenario(text);
+    const run = raw.run || {};
+    state.extrasRun = {};
+    for (const key of ['chatter_speed', 'initial', 'max_events']) {
+      if (run[key] !== undefined) state.extrasRun[key] = run[key];
+    }
+    fillForm(normalised);
+    clearResults();
+    validate();
+  }
+
+  /**
+   * Opens a scenario from elsewhere (a gearbox idler, a link, a file) in this form: selects an
+   * extra preset entry named `label`, fills the form and clears the last result.
+   */
+  function openScenario(/** @type {string} */ text, /** @type {string} */ label) {
+    if (state.running) cancel();
+    selectOpened($('preset'), label);
+    loadScenarioText(text);
+  }
+
+  function clearResults() {
+    state.lastSeries = null;
+    state.lastAnalysis = null;
+    $('chart-placeholder').hidden = false;
+    document.querySelectorAll('#panel-single [data-placeholder]').forEach((p) => { /** @type {HTMLElement} */ (p).hidden = false; });
+    for (const id of ['mo-class', 'mo-period', 'mo-flanks', 'mo-lyap']) $(id).textContent = '–';
+    $('motion-note').textContent = '';
+    $('peaks').replaceChildren();
+    $('spectrum-note').textContent = '';
+    for (const id of ['sum-ipp', 'sum-max', 'sum-period', 'sum-sticks']) $(id).textContent = '–';
+    $('summary-note').textContent = '';
+    progressBar.value = 0;
+    for (const id of ['chart', 'phase-chart', 'poincare-chart', 'spectrum-chart']) unpaint($(id));
+  }
+
+  // ---------------------------------------------------------------- running
+
+  function onReady() {
+    if (!state.running) runButton.disabled = false;
+    if (state.runWhenReady) {
+      state.runWhenReady = false;
+      run();
+      return;
+    }
+    if (!state.running && state.valid) {
+      setStatus(statusEl.textContent.startsWith('Cancelled') ? 'Cancelled. Ready.' : 'Ready.');
+    }
+  }
+
+  function run() {
+    const checked = validate();
+    if (!checked || state.running || !pool.ready) return;
+    state.running = true;
+    runButton.disabled = true;
+    cancelButton.disabled = false;
+    progressBar.value = 0;
+    setStatus('Running…');
+    const json = checked.json;
+    const job = {
+      type: 'single.analyse',
+      json,
+      periods: Math.min(checked.chartPeriods, MAX_CHART_PERIODS),
+      samplesPerPeriod: SAMPLES_PER_PERIOD,
+      mapSamplesPerPeriod: MAP_SAMPLES_PER_PERIOD,
+      spectrumSamplesPerPeriod: SPECTRUM_SAMPLES_PER_PERIOD,
+    };
+    pool.run([job], {
+      onReply(msg) {
+        if (msg.type === 'progress') {
+          progressBar.value = msg.total > 0 ? msg.done / msg.total : 0;
+        } else if (msg.type === 'analysis') {
+          finishRun();
+          progressBar.value = 1;
+          state.lastSeries = msg.result.series;
+          state.lastJson = json;
+          state.lastAnalysis = msg.result;
+          showSummary(msg.result.series);
+          showMotion(msg.result.motion, msg.result.series.period);
+          showPeaks();
+          drawChart();
+          setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms.`);
+        }
+      },
+    }).catch((e) => {
+      if (e instanceof Cancelled) return;
+      finishRun();
+      progressBar.value = 0;
+      setStatus(describe(e).text, true);
+    });
+  }
+
+  function finishRun() {
+    state.running = false;
+    cancelButton.disabled = true;
+    runButton.disabled = !pool.ready;
+  }
+
+  function cancel() {
+    if (!state.running) return;
+    pool.cancel();
+    finishRun();
+    progressBar.value = 0;
+    runButton.disabled = true;
+    setStatus('Cancelled. Restarting the simulation worker…');
+  }
+
+  // ---------------------------------------------------------------- results
+
+  function drawChart() {
+    if (!state.lastSeries) return;
+    if ($('panel-single').hidden) return;
+    $('chart-placeholder').hidden = true;
+    fitCanvas(canvas, 0.5, 320, 560);
+    try {
+      paint(canvas, (c, r) => wasm.drawTimeResponse(c, state.lastSeries, r));
+    } catch (e) {
+      setStatus(`Cannot draw the chart: ${errorText(e)}`, true);
+    }
+    drawAnalysis();
+  }
+
+  /** The phase map, Poincaré map and spectrum of the last run. */
+  function drawAnalysis() {
+    const a = state.lastAnalysis;
+    if (!a) return;
+    document.querySelectorAll('#panel-single [data-placeholder]').forEach((p) => { /** @type {HTMLElement} */ (p).hidden = true; });
+    /** @type {[string, number, number, number, (c: HTMLCanvasElement, r: number) => unknown][]} */
+    const draws = [
+      ['phase-chart', 0.47, 300, 520, (c, r) => wasm.drawPhaseMap(c, a.maps, $('phase-coords').value, r)],
+      ['poincare-chart', 0.42, 280, 460, (c, r) => wasm.drawPoincareMap(c, a.maps, r)],
+      ['spectrum-chart', 0.42, 280, 460, (c, r) => wasm.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r)],
+    ];
+    for (const [id, ratio, min, max, draw] of draws) {
+      const c = $(id);
+      fitCanvas(c, ratio, min, max);
+      try {
+        paint(c, draw);
+      } catch (e) {
+        setStatus(`Cannot draw the ${id.replace('-chart', '')} chart: ${errorText(e)}`, true);
+      }
+    }
+  }
+
+  function showMotion(/** @type {any} */ m, /** @type {number} */ period) {
+    $('mo-class').textContent = /** @type {Record<string, string>} */ (CLASS_WORDS)[m.class] || m.class;
+    $('mo-period').textContent = m.period === null ? 'not periodic' : `n = ${m.period}`;
+    const [f0, f1] = m.impacts_per_period_by_flank;
+    $('mo-flanks').textContent = `${f0.toFixed(2)} / ${f1.toFixed(2)}`;
+    $('mo-lyap').textContent = m.lyapunov_per_period === null
+      ? 'superstable (−∞)'
+      : `${m.lyapunov_per_period.toPrecision(3)} /period = ${m.lyapunov_per_second.toPrecision(3)} 1/s`;
+    $('motion-note').textContent = `exponent of the stroboscopic map (T = ${(period * 1e3).toPrecision(4)} ms); a sticking orbit is superstable`;
+  }
+
+  function showPeaks() {
+    const a = state.lastAnalysis;
+    if (!a) return;
+    const spec = a.spectra[$('spectrum-signal').value];
+    const unit = spec.signal === 'velocity' ? 'mm/s' : 'mm';
+    $('peaks-unit').textContent = unit;
+    const base = spec.resolutionHz * spec.periods;
+    const rows = spec.peaks.map((/** @type {any} */ p, /** @type {number} */ k) => {
+      const tr = document.createElement('tr');
+      for (const text of [String(k + 1), p.frequency_hz.toFixed(3), (p.frequency_hz / base).toFixed(2), (p.amplitude * 1e3).toPrecision(4)]) {
+        const td = document.createElement('td');
+        td.textContent = text;
+        tr.appendChild(td);
+      }
+      return tr;
+    });
+    $('peaks').replaceChildren(...rows);
+    $('spectrum-note').textContent = `Dominant lines over P = ${spec.periods} periods (a multiple of the motion's period n), ${spec.samplesPerPeriod} samples per period, resolution ${spec.resolutionHz.toPrecision(3)} Hz. ${spec.normalisation}.`;
+  }
+
+  function showSummary(/** @type {any} */ series) {
+    const s = series.summary;
+    $('sum-ipp').textContent = s.impacts_per_period.toFixed(2);
+    $('sum-max').textContent = s.max_abs_intensity > 0 ? `${s.max_abs_intensity.toPrecision(4)} N·s` : 'no impacts';
+    $('sum-period').textContent = s.period === null ? 'not periodic' : s.period === 1 ? 'period 1 (periodic)' : `period ${s.period}`;
+    $('sum-sticks').textContent = String(series.stickCount);
+    $('summary-note').textContent = `over ${series.impactCount} impacts in the recorded window`;
+  }
+
+  // ---------------------------------------------------------------- exports
+
+  const exportResult = (/** @type {string} */ id, /** @type {string} */ name, /** @type {string} */ type, /** @type {() => string} */ build) => {
+    $(id).addEventListener('click', () => {
+      if (!state.lastSeries) {
+        setStatus('Cannot export: run first', true);
+        return;
+      }
+      download(name, type, build());
+    });
+  };
+  exportResult('single-impacts-csv', 'impacts.csv', 'text/csv', () => impactsCsv(state.lastSeries));
+  exportResult('single-series-csv', 'time-series.csv', 'text/csv', () => seriesCsv(state.lastSeries));
+  exportResult('single-spectrum-csv', 'spectrum.csv', 'text/csv', () => spectrumCsv(state.lastAnalysis.spectra[$('spectrum-signal').value], state.lastSeries.period));
+  exportResult('single-json', 'single-pair-result.json', 'application/json', resultJson);
+
+  /** The whole last result in SI, with the units named. */
+  function resultJson() {
+    const s = state.lastSeries;
+    const a = state.lastAnalysis;
+    const arr = (/** @type {ArrayLike<number>} */ v) => Array.from(v);
+    const spectrum = (/** @type {any} */ sp) => ({
+      signal: sp.signal, unit: sp.signal === 'velocity' ? 'm/s' : 'm', periods: sp.periods, samplesPerPeriod: sp.samplesPerPeriod,
+      resolutionHz: sp.resolutionHz, normalisation: sp.normalisation, peaks: sp.peaks, frequencyHz: arr(sp.frequencyHz), amplitude: arr(sp.amplitude),
+    });
+    const out = {
+      rattlelab: 'single-pair-result',
+      scenario: JSON.parse(/** @type {string} */ (state.lastJson)),
+      units: { t: 's', x: 'm', y: 'm', intensity: 'N·s', frequency: 'Hz', lyapunov_per_period: '1/period', lyapunov_per_second: '1/s' },
+      summary: s.summary,
+      motion: a.motion,
+      stickCount: s.stickCount,
+      impactCount: s.impactCount,
+      impactsDrawn: { t: arr(s.impactT), flank: arr(s.impactFlank), x: arr(s.impactX), intensity: arr(s.impactIntensity) },
+      series: { t: arr(s.t), x: arr(s.x), y: arr(s.y), yPlusBacklash: arr(s.yPlusBacklash) },
+      spectra: { displacement: spectrum(a.spectra.displacement), velocity: spectrum(a.spectra.velocity) },
+    };
+    return `${JSON.stringify(out, null, 1)}\n`;
+  }
+
+  // ---------------------------------------------------------------- start
+
+  const select = $('preset');
+  fillOptions(select, wasm.presetNames().map((name) => ({ value: name, label: name === 'table1' ? 'Table 1 (paper)' : name })));
+  select.value = DEFAULT_PRESET;
+  select.addEventListener('change', () => {
+    if (select.value !== 'opened') loadPreset(select.value);
+  });
+  loadPreset(DEFAULT_PRESET);
+
+  form.addEventListener('input', () => validate());
+  form.addEventListener('submit', (/** @type {Event} */ event) => {
+    event.preventDefault();
+    run();
+  });
+  cancelButton.addEventListener('click', cancel);
+  $('phase-coords').addEventListener('change', drawAnalysis);
+  $('spectrum-signal').addEventListener('change', () => {
+    showPeaks();
+    drawAnalysis();
+  });
+  $('add-harmonic').addEventListener('click', () => {
+    harmonics.add(null);
+    validate();
+  });
+  let resizeTimer = 0;
+  window.addEventListener('resize', () => {
+    clearTimeout(resizeTimer);
+    resizeTimer = window.setTimeout(drawChart, 150);
+  });
+  ctx.onTab((name) => { if (name === 'single') drawChart(); });
+
+  const series = () => state.lastSeries;
+  const analysis = () => state.lastAnalysis;
+  return {
+    getState() {
+      const checked = validate();
+      if (!checked) return null;
+      return {
+        scenario: JSON.parse(checked.json),
+        view: { chartPeriods: checked.chartPeriods, phaseCoords: $('phase-coords').value, spectrumSignal: $('spectrum-signal').value },
+      };
+    },
+    setState(st, label) {
+      const view = st.view || {};
+      const n = view.chartPeriods;
+      if (n !== undefined && !(Number.isInteger(n) && n >= 1 && n <= MAX_CHART_PERIODS)) {
+        throw new Error(`single-pair state: view.chartPeriods must be a whole number from 1 to ${MAX_CHART_PERIODS} (got ${JSON.stringify(n)})`);
+      }
+      const text = JSON.stringify(st.scenario);
+      wasm.validateScenario(text); // before anything changes: a bad document changes nothing
+      openScenario(text, label || 'Shared scenario');
+      if (n !== undefined) $('chart_periods').value = String(n);
+      if (view.phaseCoords) $('phase-coords').value = view.phaseCoords;
+      if (view.spectrumSignal) $('spectrum-signal').value = view.spectrumSignal;
+      validate();
+    },
+    run() {
+      if (pool.ready) run();
+      else state.runWhenReady = true;
+    },
+    open: openScenario,
+    charts: {
+      chart: {
+        title: 'time response chart',
+        file: 'time-response',
+        svg: (w, h) => wasm.timeResponseSvg(series(), w, h),
+        points: () => timeResponsePoints(series()),
+      },
+      'phase-chart': {
+        title: 'phase map',
+        file: 'phase-map',
+        svg: (w, h) => wasm.phaseMapSvg(analysis().maps, $('phase-coords').value, w, h),
+        points: () => phasePoints(analysis(), $('phase-coords').value),
+      },
+      'poincare-chart': {
+        title: 'Poincaré map',
+        file: 'poincare-map',
+        svg: (w, h) => wasm.poincareMapSvg(analysis().maps, w, h),
+        twoPlots: true,
+        points: (k) => poincarePoints(analysis(), k),
+      },
+      'spectrum-chart': {
+        title: 'spectrum',
+        file: 'spectrum',
+        svg: (w, h) => wasm.spectrumSvg(analysis().spectra[$('spectrum-signal').value], null, w, h),
+        points: () => spectrumPoints(analysis().spectra[$('spectrum-signal').value]),
+      },
+    },
+  };
+}
+
+// ---------------------------------------------------------------- exports and read-out points (pure)
+
+/** Impacts of the periods drawn, one row each, SI converted to ms / mm. */
+export function impactsCsv(/** @type {any} */ s) {
+  const rows = [];
+  for (let i = 0; i < s.impactT.length; i++) rows.push([fmt(s.impactT[i] * 1e3), s.impactFlank[i], fmt(s.impactX[i] * 1e3), fmt(s.impactIntensity[i])]);
+  return csvText(['time t (ms)', 'flank (0 = lower y / 1 = upper y + j)', 'idler displacement x (mm)', 'impact intensity I (N·s)'], rows);
+}
+
+/** The sampled time response of the periods drawn. */
+export function seriesCsv(/** @type {any} */ s) {
+  const rows = [];
+  for (let i = 0; i < s.t.length; i++) rows.push([fmt(s.t[i] * 1e3), fmt(s.x[i] * 1e3), fmt(s.y[i] * 1e3), fmt(s.yPlusBacklash[i] * 1e3)]);
+  return csvText(['time t (ms)', 'idler displacement x (mm)', 'driver flank y (mm)', 'driver flank y + j (mm)'], rows);
+}
+
+/** One spectrum: every line with its order of the base frequency 1/T. */
+export function spectrumCsv(/** @type {any} */ spec, /** @type {number} */ period) {
+  const unit = spec.signal === 'velocity' ? 'mm/s' : 'mm';
+  const rows = [];
+  for (let i = 0; i < spec.frequencyHz.length; i++) rows.push([fmt(spec.frequencyHz[i]), fmt(spec.frequencyHz[i] * period), fmt(spec.amplitude[i] * 1e3)]);
+  return csvText(['frequency f (Hz)', 'order (× 1/T)', `amplitude of ${spec.signal} (${unit})`], rows);
+}
+
+// Points for the read-outs, in the units of each chart's frame (see docs/web.md).
+function timeResponsePoints(/** @type {any} */ s) {
+  if (!s) return [];
+  const pts = [];
+  for (let i = 0; i < s.impactT.length; i++) {
+    pts.push({ x: s.impactT[i] * 1e3, y: s.impactX[i] * 1e3, text: `impact on flank ${s.impactFlank[i]}, I = ${s.impactIntensity[i].toPrecision(3)} N·s` });
+  }
+  const stride = Math.max(1, Math.floor(s.t.length / 600));
+  for (let i = 0; i < s.t.length; i += stride) pts.push({ x: s.t[i] * 1e3, y: s.x[i] * 1e3, text: 'idler' });
+  return pts;
+}
+
+function phasePoints(/** @type {any} */ a, /** @type {string} */ coords) {
+  if (!a) return [];
+  const m = a.maps;
+  const [px, pv, sx, sv] = coords === 'idler' ? [m.phaseX, m.phaseXDot, m.poincareX, m.poincareXDot] : [m.phaseZ, m.phaseZDot, m.poincareZ, m.poincareZDot];
+  const pts = [];
+  for (let i = 0; i < sx.length; i++) pts.push({ x: sx[i] * 1e3, y: sv[i] * 1e3, text: `state at t = ${i}T` });
+  const stride = Math.max(1, Math.floor(px.length / 800));
+  for (let i = 0; i < px.length; i += stride) pts.push({ x: px[i] * 1e3, y: pv[i] * 1e3, text: 'trajectory' });
+  return pts;
+}
+
+function poincarePoints(/** @type {any} */ a, /** @type {number} */ k) {
+  if (!a) return [];
+  const m = a.maps;
+  const pts = [];
+  if (k === 0) {
+    for (let i = 0; i < m.poincareZ.length; i++) pts.push({ x: m.poincareZ[i] * 1e3, y: m.poincareZDot[i] * 1e3, text: `state at t = ${i}T` });
+  } else {
+    for (let i = 0; i < m.impactPhase.length; i++) {
+      pts.push({ x: m.impactPhase[i] * 1e3, y: m.impactRelativeSpeed[i] * 1e3, text: `impact on flank ${m.impactFlank[i]}` });
+    }
+  }
+  return pts;
+}
+
+function spectrumPoints(/** @type {any} */ spec) {
+  if (!spec) return [];
+  const pts = [];
+  for (let i = 0; i < spec.frequencyHz.length; i++) pts.push({ x: spec.frequencyHz[i], y: spec.amplitude[i] * 1e3, text: 'line' });
+  return pts;
+}
