@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every check and test layer of rattlelab and ends with one line "N passed, M failed".
 #   format and lints (native and wasm32), docs, native unit + integration + CLI tests,
-#   the wasm build, wasm tests in Node, wasm tests in headless Chromium, the Node package
+#   the wasm build, the page's type check (tsc --checkJs) and unit tests (Node), wasm tests in Node, wasm tests in headless Chromium, the Node package
 #   (npm pack and install, declarations against exports, tsc --strict, the Node examples),
 #   and the end-to-end page tests (served page and offline file) in headless Chromium.
 # Installs what it needs first (scripts/setup.sh --browser). Any failure exits non-zero.
@@ -47,6 +47,8 @@ step clippy-wasm32 cargo clippy --target wasm32-unknown-unknown --lib --test was
 step docs env RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --lib --quiet
 step native-tests cargo test
 step wasm-build bash scripts/build-web.sh
+step page-types bash tests/page-unit/run.sh types
+step page-unit bash tests/page-unit/run.sh unit
 step wasm-node-tests cargo test --target wasm32-unknown-unknown --test wasm_node
 step wasm-browser-tests cargo test --target wasm32-unknown-unknown --test wasm_browser
 step node-package bash tests/node-package/run.sh

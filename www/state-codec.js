@@ -29,9 +29,9 @@ function fromBase64Url(/** @type {string} */ text) {
   return bytes;
 }
 
-/** @param {Uint8Array} bytes @param {TransformStream<Uint8Array, Uint8Array>} stream */
+/** @param {Uint8Array} bytes @param {CompressionStream | DecompressionStream} stream */
 async function pipe(bytes, stream) {
-  const out = new Blob([bytes]).stream().pipeThrough(stream);
+  const out = new Blob([/** @type {BlobPart} */ (bytes)]).stream().pipeThrough(stream);
   return new Uint8Array(await new Response(out).arrayBuffer());
 }
 

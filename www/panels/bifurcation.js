@@ -119,9 +119,10 @@ export function init(ctx) {
     return json;
   }
 
+  /** @returns {import('../../packaging/node/rattlelab').BifurcationData} */
   function chartData() {
     const view = st.view;
-    const branches = ['forward', 'backward']
+    const branches = (/** @type {('forward' | 'backward')[]} */ (['forward', 'backward']))
       .filter((d) => st.points[d].size > 0)
       // In index order, so the picture does not depend on which worker finished first.
       .map((d) => ({ direction: d, points: [...st.points[d].values()].sort((p, q) => p.index - q.index) }));
@@ -398,7 +399,7 @@ export function init(ctx) {
 
   // For scripts (tests/e2e/bench-bifurcation.mjs): runs a sweep document through the same
   // pool and drawing, resolving with the wall time in ms.
-  window.rattlelabBifurcation = {
+  /** @type {any} */ (window).rattlelabBifurcation = {
     async runDocument(text) {
       loadDocument(JSON.parse(text));
       const t0 = performance.now();

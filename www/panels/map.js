@@ -203,8 +203,9 @@ export function init(ctx) {
     download('regime-map.csv', 'text/csv', csvText(head, rows));
   }
 
+  /** @returns {import('../../packaging/node/rattlelab').RegimeMapData} */
   function mapData() {
-    return { parameters: [st.view.x.parameter, st.view.y.parameter], x: st.view.x.values, y: st.view.y.values, cells: st.cells };
+    return { parameters: /** @type {[string, string]} */ ([st.view.x.parameter, st.view.y.parameter]), x: st.view.x.values, y: st.view.y.values, cells: st.cells };
   }
 
   /** Fills the form from a map document (SI; its scenario inline or a preset name). */

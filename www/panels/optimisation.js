@@ -154,7 +154,7 @@ export function init(ctx) {
     state.raw = doc;
     $('opt-notes').textContent = doc.notes || 'This preset states no notes.';
     buildTable(doc);
-    for (const a of ALGORITHMS) $(`opt-alg-${a.key}`).checked = view.algorithms.includes(a.key);
+    for (const a of ALGORITHMS) $(`opt-alg-${a.key}`).checked = view.algorithms.includes(/** @type {any} */ (a.key));
     $('opt-budget').value = view.budget;
     $('opt-seed').value = view.seed;
     $('opt-transient').value = view.run.transient_periods;
