@@ -39,6 +39,8 @@
  * @property {(doc: any) => boolean} recognise  whether a bare document (a file) is this panel's
  * @property {ChartDecl[]} charts
  * @property {Record<string, JobDecl>} jobs  worker jobs this panel sends (type → declaration)
+ * @property {import('./lib/units.js').FieldEntry[]} [fields]  field paths of its documents the unit
+ *                                  table (www/lib/units.js) does not name yet: label and SI unit
  */
 
 /** @type {PanelDecl[]} in tab order */

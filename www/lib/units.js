@@ -8,6 +8,8 @@
 // Paths are those of the documents (docs/web.md): a scenario's `pair.backlash`, a gearbox's
 // `stages[2].mass`, a sweep's `steps`, a map's `x.from`, an optimisation's `variables[0].upper`.
 
+import { PANELS } from '../panels.js';
+
 /** @typedef {{ unit: string, factor: number }} Display */
 
 /** @type {Record<string, Display>} */
@@ -74,7 +76,8 @@ export const FIELDS = [
   { path: 'seed', label: 'Seed', si: '' },
 ];
 
-const BY_PATTERN = new Map(FIELDS.map((f) => [f.path, f]));
+// A panel may declare the fields of its own documents (www/panels.js, `fields`): they join the table.
+const BY_PATTERN = new Map([...FIELDS, ...PANELS.flatMap((p) => p.fields || [])].map((f) => [f.path, f]));
 
 /**
  * @typedef {object} Field

@@ -131,7 +131,7 @@ export function init(ctx) {
 
   function draw() {
     st.drawTimer = 0;
-    if (!st.view || $('panel-bif').hidden) return;
+    if (!st.view || $(`panel-${ctx.decl.id}`).hidden) return;
     $('bif-placeholder').hidden = true;
     fitCanvas(canvas, 0.46, 340, 640);
     try {
@@ -393,7 +393,7 @@ export function init(ctx) {
   $('bif-colouring').addEventListener('change', draw);
   $('bif-csv').addEventListener('click', exportCsv);
   $('bif-json').addEventListener('click', exportJson);
-  ctx.onTab((name) => { if (name === 'bifurcation') draw(); });
+  ctx.onTab((name) => { if (name === ctx.decl.name) draw(); });
   window.addEventListener('resize', scheduleDraw);
   loadPreset(select.value);
 

@@ -602,7 +602,7 @@ export function init(ctx) {
     download('gearbox-result.json', 'application/json', `${JSON.stringify(out, null, 1)}\n`);
   });
   ctx.onTab((name) => {
-    state.visible = name === 'gearbox';
+    state.visible = name === ctx.decl.name;
     drawChart();
   });
   let resizeTimer = 0;

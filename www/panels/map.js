@@ -121,7 +121,7 @@ export function init(ctx) {
 
   function draw() {
     st.drawTimer = 0;
-    if (!st.view || $('panel-map').hidden) return;
+    if (!st.view || $(`panel-${ctx.decl.id}`).hidden) return;
     $('map-placeholder').hidden = true;
     fitCanvas(canvas, 0.5, 360, 680);
     try {
@@ -315,7 +315,7 @@ export function init(ctx) {
   $('map-metric').addEventListener('change', draw);
   $('map-csv').addEventListener('click', exportCsv);
   $('map-json').addEventListener('click', exportJson);
-  ctx.onTab((name) => { if (name === 'map') draw(); });
+  ctx.onTab((name) => { if (name === ctx.decl.name) draw(); });
   window.addEventListener('resize', scheduleDraw);
   loadBase(select.value, false);
   return runtime;

@@ -682,9 +682,9 @@ export function init(ctx) {
     $('opt-json').addEventListener('click', exportJson);
     $('opt-open').addEventListener('click', openBest);
     // Served, this script can load after the page has already opened the #optimisation tab.
-    state.visible = $('tab-opt').getAttribute('aria-selected') === 'true';
+    state.visible = $(`tab-${ctx.decl.id}`).getAttribute('aria-selected') === 'true';
     ctx.onTab((name) => {
-      state.visible = name === 'optimisation';
+      state.visible = name === ctx.decl.name;
       if (state.visible) drawAll();
     });
     let resizeTimer = 0;

@@ -217,7 +217,7 @@ export function init(ctx) {
     state.lastSeries = null;
     state.lastAnalysis = null;
     $('chart-placeholder').hidden = false;
-    document.querySelectorAll('#panel-single [data-placeholder]').forEach((p) => { /** @type {HTMLElement} */ (p).hidden = false; });
+    document.querySelectorAll(`#panel-${ctx.decl.id} [data-placeholder]`).forEach((p) => { /** @type {HTMLElement} */ (p).hidden = false; });
     for (const id of ['mo-class', 'mo-period', 'mo-flanks', 'mo-lyap']) $(id).textContent = '–';
     $('motion-note').textContent = '';
     $('peaks').replaceChildren();
@@ -303,7 +303,7 @@ export function init(ctx) {
 
   function drawChart() {
     if (!state.lastSeries) return;
-    if ($('panel-single').hidden) return;
+    if ($(`panel-${ctx.decl.id}`).hidden) return;
     $('chart-placeholder').hidden = true;
     fitCanvas(canvas, 0.5, 320, 560);
     try {
@@ -318,7 +318,7 @@ export function init(ctx) {
   function drawAnalysis() {
     const a = state.lastAnalysis;
     if (!a) return;
-    document.querySelectorAll('#panel-single [data-placeholder]').forEach((p) => { /** @type {HTMLElement} */ (p).hidden = true; });
+    document.querySelectorAll(`#panel-${ctx.decl.id} [data-placeholder]`).forEach((p) => { /** @type {HTMLElement} */ (p).hidden = true; });
     /** @type {[string, number, number, number, (c: HTMLCanvasElement, r: number) => unknown][]} */
     const draws = [
       ['phase-chart', 0.47, 300, 520, (c, r) => wasm.drawPhaseMap(c, a.maps, $('phase-coords').value, r)],
@@ -446,7 +446,7 @@ export function init(ctx) {
     clearTimeout(resizeTimer);
     resizeTimer = window.setTimeout(drawChart, 150);
   });
-  ctx.onTab((name) => { if (name === 'single') drawChart(); });
+  ctx.onTab((name) => { if (name === ctx.decl.name) drawChart(); });
 
   const series = () => state.lastSeries;
   const analysis = () => state.lastAnalysis;
