@@ -1,3 +1,4 @@
+// @ts-check
 // The documentation example (embed-example.html): three live charts mounted with embed.js.
 import { mount } from './embed.js';
 

@@ -17,9 +17,12 @@ function panelStatus(/** @type {string} */ id, /** @type {string} */ text) {
   document.querySelectorAll(`#panel-${id} .status`).forEach((el) => setStatus(/** @type {HTMLElement} */ (el), text, true));
 }
 
+// The panels' elements exist from the start (before the load event); their code runs once the
+// wasm core is loaded.
+mountPanels();
+$('boot-note').remove();
+
 async function main() {
-  await mountPanels();
-  $('boot-note').remove();
   try {
     await loadWasm();
   } catch (e) {

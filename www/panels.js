@@ -7,10 +7,17 @@
 //   - its charts (canvas id, embed name, which is the main one),
 //   - its worker jobs (request type → the replies the worker sends, the last one final).
 // The panel's own code is www/panels/<name>.js (init(ctx) → PanelRuntime), its markup
-// www/panels/<name>-markup.js and, when it has worker jobs, their handlers
+// www/panels/<name>-markup.js (imported here) and, when it has worker jobs, their handlers
 // www/panels/<name>-jobs.js. Adding a panel = one entry here plus those files (docs/web.md).
 //
 // This module is pure data (no DOM, no wasm): www/embed.js, the worker and Node tests import it.
+// The markup is imported statically so that the shell can build every panel before the page's
+// load event (scripts and tests look up the panels' elements from then on).
+import { markup as singleMarkup } from './panels/single-markup.js';
+import { markup as gearboxMarkup } from './panels/gearbox-markup.js';
+import { markup as bifurcationMarkup } from './panels/bifurcation-markup.js';
+import { markup as mapMarkup } from './panels/map-markup.js';
+import { markup as optimisationMarkup } from './panels/optimisation-markup.js';
 
 /**
  * @typedef {object} ChartDecl
@@ -29,6 +36,7 @@
  * @property {string} label         the tab's label
  * @property {string} id            short id: tab `tab-<id>`, element `panel-<id>`
  * @property {string} layout        CSS class of the panel's <main> (layout | an | gb)
+ * @property {string} markup        the panel's markup (www/panels/<name>-markup.js), put inside its <main>
  * @property {string} form          id of the panel's form (a submit runs it; the shell writes the link)
  * @property {string|null} hash     `#<hash>` in the address opens this tab (null: the default tab)
  * @property {string} stateKey      the key of the panel's document in its state
@@ -50,6 +58,7 @@ export const PANELS = [
     label: 'Single pair',
     id: 'single',
     layout: 'layout',
+    markup: singleMarkup,
     form: 'scenario-form',
     hash: null,
     stateKey: 'scenario',
@@ -77,6 +86,7 @@ export const PANELS = [
     label: 'Gearbox',
     id: 'gearbox',
     layout: 'gb',
+    markup: gearboxMarkup,
     form: 'gearbox-form',
     hash: 'gearbox',
     stateKey: 'gearbox',
@@ -99,6 +109,7 @@ export const PANELS = [
     label: 'Bifurcation',
     id: 'bif',
     layout: 'an',
+    markup: bifurcationMarkup,
     form: 'bif-form',
     hash: 'bifurcation',
     stateKey: 'sweep',
@@ -126,6 +137,7 @@ export const PANELS = [
     label: 'Regime map',
     id: 'map',
     layout: 'an',
+    markup: mapMarkup,
     form: 'map-form',
     hash: 'map',
     stateKey: 'map',
@@ -148,6 +160,7 @@ export const PANELS = [
     label: 'Optimisation',
     id: 'opt',
     layout: 'gb',
+    markup: optimisationMarkup,
     form: 'opt-form',
     hash: 'optimisation',
     stateKey: 'optimization',

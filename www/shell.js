@@ -60,7 +60,7 @@ const setShareStatus = (/** @type {string} */ text, isError = false) => setStatu
 // ---------------------------------------------------------------- tabs and panel elements
 
 /** Builds the tab buttons and one <main> per declared panel (its markup inside), the first shown. */
-export async function mountPanels() {
+export function mountPanels() {
   const nav = $('tabs');
   const foot = document.querySelector('footer.foot');
   for (const [k, p] of PANELS.entries()) {
@@ -74,14 +74,13 @@ export async function mountPanels() {
     if (k > 0) tab.tabIndex = -1;
     tab.textContent = p.label;
     nav.append(tab);
-    const { markup } = await import(`./panels/${p.name}-markup.js`);
     const main = document.createElement('main');
     main.className = `${p.layout} tab-panel`;
     main.id = `panel-${p.id}`;
     main.setAttribute('role', 'tabpanel');
     main.setAttribute('aria-labelledby', tab.id);
     main.hidden = k > 0;
-    main.innerHTML = markup;
+    main.innerHTML = p.markup;
     document.body.insertBefore(main, foot);
   }
   PANELS.forEach((p, k) => {

@@ -471,7 +471,8 @@ for (const target of targets) {
             // "auto": the main chart of the figure's panel (Table 2: the gearbox chart).
             const id = embed === 'auto' ? { table2: 'gb-chart' }[params.get('figure')] : charts[embed];
             assert.ok(id, `an expected chart (${embed})`);
-            await f.waitForFunction((id) => document.getElementById(id).dataset.drawn === 'true', id, { timeout: 60_000 });
+            // (the panels' elements are built by the page's modules: wait for them too)
+            await f.waitForFunction((id) => document.getElementById(id)?.dataset.drawn === 'true', id, { timeout: 60_000 });
             const drawn = await f.evaluate((id) => {
               const c = document.getElementById(id);
               const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;

@@ -50,6 +50,7 @@ test('each panel\'s files exist: code with init(ctx), markup with its form, stat
     assert.match(code, /^\/\/ @ts-check/, `${p.name}.js is type-checked`);
     assert.match(code, /export function init\(ctx\)/, `${p.name}.js exports init(ctx)`);
     const { markup } = await import(`../../www/panels/${p.name}-markup.js`);
+    assert.equal(p.markup, markup, `${p.name}: the declaration holds its markup file's`);
     assert.ok(markup.includes(`id="${p.form}"`), `${p.name}: the markup holds form #${p.form}`);
     assert.match(markup, /class="status"/, `${p.name}: a status line`);
     for (const c of p.charts) assert.ok(markup.includes(`id="${c.canvas}"`), `${p.name}: canvas #${c.canvas} in the markup`);
