@@ -146,6 +146,12 @@ export function createPool(options = {}) {
         done();
       });
     },
+    /** Terminates every worker of an idle pool (their memory is freed); the next run starts new ones. */
+    close() {
+      if (current) return;
+      for (const w of workers) w.worker.terminate();
+      workers = [];
+    },
     /** Terminates every worker (a run rejects with Cancelled) and starts the warm ones again. */
     cancel() {
       const c = current;

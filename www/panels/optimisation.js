@@ -378,7 +378,10 @@ export function init(ctx) {
           }
         }
       },
-    }).then(() => finish(id), (e) => {
+    }).then(() => {
+      pool.close(); // each algorithm's worker goes once its run is in
+      finish(id);
+    }, (e) => {
       if (e instanceof Cancelled || id !== state.runId) return;
       finish(id);
       setStatus(describe(e).text, true);
