@@ -15,11 +15,12 @@ const sweep = {
   run: { transient_periods: 100, record_periods: 50 },
 };
 
-const status = document.getElementById('embed-status');
+const byId = (/** @type {string} */ id) => /** @type {HTMLElement} */ (document.getElementById(id));
+const status = byId('embed-status');
 Promise.all([
-  mount(document.getElementById('embed-time'), { figure: 'fig6b', chart: 'time-response', height: 560 }),
-  mount(document.getElementById('embed-bifurcation'), { panel: 'bifurcation', scenario: sweep, view: { quantity: 'intensity', colouring: 'motion' } }),
-  mount(document.getElementById('embed-gearbox'), { figure: 'table2' }), // "auto": the figure's panel's main chart
+  mount(byId('embed-time'), { figure: 'fig6b', chart: 'time-response', height: 560 }),
+  mount(byId('embed-bifurcation'), { panel: 'bifurcation', scenario: sweep, view: { quantity: 'intensity', colouring: 'motion' } }),
+  mount(byId('embed-gearbox'), { figure: 'table2' }), // "auto": the figure's panel's main chart
 ]).then((mounted) => {
   document.body.dataset.mounted = String(mounted.length);
 }).catch((e) => {

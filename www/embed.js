@@ -64,7 +64,8 @@ export async function mount(element, options = {}) {
     if (scenario !== undefined) throw new Error('mount: give either figure or scenario, not both');
     page.searchParams.set('figure', String(figure));
   } else if (scenario !== undefined) {
-    if (!(doc && doc.rattlelab)) doc = codec.make(panel, { [STATE_KEY[panel]]: doc, ...(view ? { view } : {}) });
+    const p = /** @type {string} */ (panel);
+    if (!(doc && doc.rattlelab)) doc = codec.make(p, { [STATE_KEY[p]]: doc, ...(view ? { view } : {}) });
     page.hash = `state=${await codec.encode(doc)}`;
   }
 
@@ -73,7 +74,7 @@ export async function mount(element, options = {}) {
   iframe.title = title || (figure !== undefined ? `rattlelab: paper figure ${figure}` : `rattlelab ${chart.replace('-', ' ')}`);
   iframe.loading = 'lazy';
   iframe.style.cssText = `width: 100%; height: ${height}px; border: 1px solid #dde3ea; border-radius: 8px;`;
-  const onMessage = (event) => {
+  const onMessage = (/** @type {MessageEvent} */ event) => {
     if (event.source !== iframe.contentWindow || !event.data || event.data.type !== 'rattlelab-embed-size') return;
     const h = Number(event.data.height);
     if (Number.isFinite(h) && h > 0) iframe.style.height = `${Math.min(4000, Math.ceil(h) + 2)}px`;

@@ -15,6 +15,8 @@ import { fmtValue } from './lib/format.js';
 import { errorText } from './lib/messages.js';
 
 /** @typedef {import('./panels.js').PanelDecl} PanelDecl */
+/** @typedef {import('./lib/charts.js').PlotFrame} PlotFrame */
+/** @typedef {{ x: number, y: number, text: string }} Point */
 
 /**
  * What a panel's code (www/panels/<name>.js, `init(ctx)`) gives the shell.
@@ -191,7 +193,7 @@ export function startShell(panels) {
   const embed = query.get('embed');
 
   /** The state document of `panel` as its form stands, or throws an Error in words. */
-  function currentState(panel) {
+  function currentState(/** @type {string} */ panel) {
     const spec = /** @type {PanelRuntime} */ (panels.get(panel));
     const state = keepStatus(panel, () => spec.getState());
     if (!state) throw new Error('fix the marked fields first: the form is not valid');
@@ -199,6 +201,7 @@ export function startShell(panels) {
   }
 
   /** Applies a state document: fills the panel's form, shows its tab, runs it when asked. */
+  /** @param {any} doc @param {{ run?: boolean, label?: string, figure?: boolean }} [options] */
   function applyState(doc, { run = false, label = 'Shared state', figure = false } = {}) {
     codec.check(doc);
     const spec = /** @type {PanelRuntime} */ (panels.get(doc.panel));
@@ -213,7 +216,7 @@ export function startShell(panels) {
   }
 
   /** A raw document (a scenario, sweep, map, gearbox or optimisation file) as a state document. */
-  function wrapRaw(doc) {
+  function wrapRaw(/** @type {any} */ doc) {
     if (doc && doc.rattlelab) return doc;
     const decl = doc && typeof doc === 'object' ? PANELS.find((p) => p.recognise(doc)) : undefined;
     if (decl) return codec.make(decl.name, { [decl.stateKey]: doc });
@@ -223,7 +226,7 @@ export function startShell(panels) {
   const visiblePanel = () => PANELS.find((p) => panels.has(p.name) && !$(`panel-${p.id}`).hidden)?.name || PANELS[0].name;
 
   /** This page's address with `doc` as its state. */
-  const linkTo = async (doc) => `${location.href.replace(/#.*$/, '')}#state=${await codec.encode(doc)}`;
+  const linkTo = async (/** @type {codec.PageState} */ doc) => `${location.href.replace(/#.*$/, '')}#state=${await codec.encode(doc)}`;
 
   async function copyLink() {
     try {
@@ -259,7 +262,7 @@ export function startShell(panels) {
     }
   }
 
-  async function loadFile(file) {
+  async function loadFile(/** @type {File} */ file) {
     try {
       const doc = wrapRaw(JSON.parse(await file.text()));
       applyState(doc, { run: autoRun(doc.panel), label: `File: ${file.name}` });
@@ -272,6 +275,7 @@ export function startShell(panels) {
   // Paper figures: one click opens the figure's panel with its state and runs it.
   function figures() {
     const select = $('figure-preset');
+    /** @type {import('../packaging/node/rattlelab').FigurePreset[]} */
     let list = [];
     try {
       list = typeof wasm.figurePresets === 'function' ? wasm.figurePresets() : [];
@@ -285,7 +289,7 @@ export function startShell(panels) {
       select.appendChild(o);
     }
     select.disabled = list.length === 0;
-    const open = (id, run) => {
+    const open = (/** @type {string} */ id, /** @type {boolean} */ run) => {
       const f = list.find((x) => x.id === id);
       if (!f) throw new Error(`no figure preset "${id}" (valid: ${list.map((x) => x.id).join(', ')})`);
       applyState(codec.make(f.panel, f.state), { run: run && autoRun(f.panel), label: `${f.figure} (paper)`, figure: true });
@@ -309,7 +313,7 @@ export function startShell(panels) {
         setShareStatus(errorText(e), true);
       }
     };
-    select.addEventListener('keydown', (event) => {
+    select.addEventListener('keydown', (/** @type {KeyboardEvent} */ event) => {
       if (event.key === 'Enter') {
         event.preventDefault();
         byKeyboard = false;
@@ -358,7 +362,7 @@ export function startShell(panels) {
   $('copy-link').addEventListener('click', copyLink);
   $('save-state').addEventListener('click', saveState);
   $('load-state').addEventListener('click', () => $('load-state-file').click());
-  $('load-state-file').addEventListener('change', (event) => {
+  $('load-state-file').addEventListener('change', (/** @type {any} */ event) => {
     const file = event.target.files && event.target.files[0];
     if (file) loadFile(file);
     event.target.value = '';
@@ -371,7 +375,7 @@ export function startShell(panels) {
   // ------------------------------------------------------------ embed mode
 
   /** Shows only the chart `name` (an embed name) and its panel's controls, no page chrome. */
-  function enterEmbed(name) {
+  function enterEmbed(/** @type {string} */ name) {
     document.body.classList.add('embed');
     // The header is hidden: keep its messages and a figure's assumptions visible.
     document.body.prepend($('share-status'), $('figure-note'));
@@ -392,8 +396,8 @@ export function startShell(panels) {
     }
   }
   /** The embed name to show for a state of `panel`: the one asked for, or that panel's main chart. */
-  function embedFor(panel) {
-    if (embed === 'auto' || !CHART_PANEL[embed]) return MAIN_CHART[panel];
+  function embedFor(/** @type {string} */ panel) {
+    if (embed === null || embed === 'auto' || !CHART_PANEL[embed]) return MAIN_CHART[panel];
     if (CHART_PANEL[embed] !== panel) {
       setShareStatus(`The ${embed} chart does not show a ${panel} state: showing the ${MAIN_CHART[panel]} chart instead.`, true);
       return MAIN_CHART[panel];
@@ -445,7 +449,7 @@ function setUpChart(canvasId, spec) {
 
   const tools = document.createElement('span');
   tools.className = 'chart-tools';
-  const button = (label, what, fn) => {
+  const button = (/** @type {string} */ label, /** @type {string} */ what, /** @type {() => void} */ fn) => {
     const b = document.createElement('button');
     b.type = 'button';
     b.className = 'secondary small';
@@ -459,7 +463,7 @@ function setUpChart(canvasId, spec) {
   const drawn = () => framesOf(canvas) !== null;
   const png = button('PNG', 'PNG', () => {
     if (!drawn()) return setShareStatus(`The ${spec.title} is not drawn yet: run first.`, true);
-    canvas.toBlob((blob) => {
+    canvas.toBlob((/** @type {Blob | null} */ blob) => {
       if (!blob) return setShareStatus('The browser could not encode the PNG.', true);
       downloadBlob(`${spec.file}.png`, blob);
     }, 'image/png');
@@ -515,57 +519,61 @@ function setUpChart(canvasId, spec) {
     : `Hover or use ←/→ for the nearest point${spec.twoPlots ? ' (↑/↓ switch plots)' : ''}${spec.zoom ? '; drag across the diagram to zoom into that range and recompute it' : ''}.`;
   readout.textContent = hint;
 
-  const toLayout = (event) => {
+  const toLayout = (/** @type {MouseEvent} */ event) => {
     const rect = canvas.getBoundingClientRect();
     const [w, h] = layoutSize(canvas);
     return [(event.clientX - rect.left) * (w / rect.width), (event.clientY - rect.top) * (h / rect.height)];
   };
-  const toCss = (x, y) => {
+  /** @returns {[number, number]} */
+  const toCss = (/** @type {number} */ x, /** @type {number} */ y) => {
     const rect = canvas.getBoundingClientRect();
     const [w, h] = layoutSize(canvas);
     return [x * (rect.width / w), y * (rect.height / h)];
   };
-  const axis = (lo, hi, log, p0, p1) => {
-    const f = log ? Math.log10 : (v) => v;
-    const g = log ? (v) => 10 ** v : (v) => v;
+  /** An axis from data [lo, hi] (log or linear) to pixels [p0, p1], and back. */
+  const axis = (/** @type {number} */ lo, /** @type {number} */ hi, /** @type {boolean} */ log, /** @type {number} */ p0, /** @type {number} */ p1) => {
+    const f = log ? Math.log10 : (/** @type {number} */ v) => v;
+    const g = log ? (/** @type {number} */ v) => 10 ** v : (/** @type {number} */ v) => v;
     return {
-      toPx: (v) => p0 + ((f(v) - f(lo)) / (f(hi) - f(lo))) * (p1 - p0),
-      fromPx: (p) => g(f(lo) + ((p - p0) / (p1 - p0)) * (f(hi) - f(lo))),
+      toPx: (/** @type {number} */ v) => p0 + ((f(v) - f(lo)) / (f(hi) - f(lo))) * (p1 - p0),
+      fromPx: (/** @type {number} */ p) => g(f(lo) + ((p - p0) / (p1 - p0)) * (f(hi) - f(lo))),
     };
   };
-  const frameAxes = (fr) => ({
+  const frameAxes = (/** @type {PlotFrame} */ fr) => ({
     x: axis(fr.x[0], fr.x[1], fr.xLog, fr.left, fr.left + fr.width),
     y: axis(fr.y[0], fr.y[1], fr.yLog, fr.top + fr.height, fr.top),
   });
-  const frameAt = (x, y) => (framesOf(canvas) || []).findIndex((fr) => x >= fr.left && x <= fr.left + fr.width && y >= fr.top && y <= fr.top + fr.height);
-  const inFrame = (fr, p) => Number.isFinite(p.x) && Number.isFinite(p.y)
+  const frameAt = (/** @type {number} */ x, /** @type {number} */ y) => (framesOf(canvas) || []).findIndex((fr) => x >= fr.left && x <= fr.left + fr.width && y >= fr.top && y <= fr.top + fr.height);
+  const inFrame = (/** @type {PlotFrame} */ fr, /** @type {Point} */ p) => Number.isFinite(p.x) && Number.isFinite(p.y)
     && p.x >= Math.min(...fr.x) && p.x <= Math.max(...fr.x) && p.y >= Math.min(...fr.y) && p.y <= Math.max(...fr.y);
   // The points of each frame that are drawn inside it, in x order: built once per drawing (a
   // diagram has thousands), not on every mouse move.
+  /** @type {Map<number, Point[]>} */
   let pointsCache = new Map();
-  const framePoints = (k) => {
+  const framePoints = (/** @type {number} */ k) => {
     if (!pointsCache.has(k)) {
       const fr = (framesOf(canvas) || [])[k];
       const pts = fr && spec.points ? spec.points(k).filter((p) => inFrame(fr, p)).sort((a, b) => a.x - b.x || a.y - b.y) : [];
       pointsCache.set(k, pts);
     }
-    return pointsCache.get(k);
+    return /** @type {Point[]} */ (pointsCache.get(k));
   };
   onDrawn(canvas, () => { pointsCache = new Map(); });
   /** The read-out line (and, for scripts, the canvas's data-readout) says `text`. */
-  const say = (text) => {
+  const say = (/** @type {string} */ text) => {
     readout.textContent = text;
     canvas.dataset.readout = text;
   };
   /** The keyboard's next index among n items, `step` ±1 from the cursor (or from an end). */
-  const stepIndex = (n, step) => (cursor && cursor.i >= 0 ? (cursor.i + step + n) % n : step > 0 ? 0 : n - 1);
-  const placeMarker = (cx, cy) => {
+  const stepIndex = (/** @type {number} */ n, /** @type {number} */ step) => (cursor && cursor.i >= 0 ? (cursor.i + step + n) % n : step > 0 ? 0 : n - 1);
+  const placeMarker = (/** @type {number} */ cx, /** @type {number} */ cy) => {
     marker.style.left = `${cx}px`;
     marker.style.top = `${cy}px`;
     marker.hidden = false;
   };
-  const describe = (fr, p) => `${p.text ? `${p.text}: ` : ''}${fr.xLabel} = ${fmtValue(p.x)}, ${fr.yLabel} = ${fmtValue(p.y)}`;
+  const describe = (/** @type {PlotFrame} */ fr, /** @type {Point} */ p) => `${p.text ? `${p.text}: ` : ''}${fr.xLabel} = ${fmtValue(p.x)}, ${fr.yLabel} = ${fmtValue(p.y)}`;
 
+  /** @param {PlotFrame} fr @param {number} k @param {Point} p @param {boolean} exact */
   function show(fr, k, p, exact) {
     const a = frameAxes(fr);
     placeMarker(...toCss(a.x.toPx(p.x), a.y.toPx(p.y)));
@@ -574,12 +582,14 @@ function setUpChart(canvasId, spec) {
     canvas.dataset.readoutFrame = String(k);
   }
 
+  /** @param {number} k @param {number} x @param {number} y @returns {{ p: Point, d: number } | null} */
   function nearest(k, x, y) {
     const frames = framesOf(canvas) || [];
     const fr = frames[k];
     const points = framePoints(k);
     if (!fr || points.length === 0) return null;
     const a = frameAxes(fr);
+    /** @type {{ p: Point, d: number } | null} */
     let best = null;
     for (const p of points) {
       const d = Math.hypot(a.x.toPx(p.x) - x, a.y.toPx(p.y) - y);
@@ -588,8 +598,9 @@ function setUpChart(canvasId, spec) {
     return best;
   }
 
-  let cursor = null; // { k, i } for the keyboard
-  canvas.addEventListener('mousemove', (event) => {
+  /** @type {{ k: number, i: number } | null} */
+  let cursor = null; // for the keyboard
+  canvas.addEventListener('mousemove', (/** @type {MouseEvent} */ event) => {
     if (drag) return;
     const [x, y] = toLayout(event);
     if (spec.hit) {
@@ -601,7 +612,7 @@ function setUpChart(canvasId, spec) {
     }
     const k = frameAt(x, y);
     if (k < 0) return;
-    const fr = framesOf(canvas)[k];
+    const fr = /** @type {PlotFrame[]} */ (framesOf(canvas))[k];
     const best = nearest(k, x, y);
     if (best && best.d <= 30) show(fr, k, best.p, true);
     else {
@@ -610,7 +621,7 @@ function setUpChart(canvasId, spec) {
     }
   });
   canvas.addEventListener('mouseleave', () => { marker.hidden = true; });
-  canvas.addEventListener('keydown', (event) => {
+  canvas.addEventListener('keydown', (/** @type {KeyboardEvent} */ event) => {
     if (!['ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown', 'Escape'].includes(event.key)) return;
     const frames = framesOf(canvas) || [];
     if (event.key === 'Escape') {
@@ -649,13 +660,15 @@ function setUpChart(canvasId, spec) {
   });
 
   // Zoom: drag across a frame; the chart's zoom(from, to) gets the range in its x units.
+  /** @type {{ k: number, x0: number, x1?: number } | null} */
   let drag = null;
-  if (spec.zoom) {
+  const zoom = spec.zoom;
+  if (zoom) {
     const band = document.createElement('div');
     band.className = 'zoom-band';
     band.hidden = true;
     box.append(band);
-    canvas.addEventListener('pointerdown', (event) => {
+    canvas.addEventListener('pointerdown', (/** @type {PointerEvent} */ event) => {
       if (event.button !== 0) return;
       const [x, y] = toLayout(event);
       const k = frameAt(x, y);
@@ -663,9 +676,9 @@ function setUpChart(canvasId, spec) {
       drag = { k, x0: x };
       canvas.setPointerCapture(event.pointerId);
     });
-    canvas.addEventListener('pointermove', (event) => {
+    canvas.addEventListener('pointermove', (/** @type {PointerEvent} */ event) => {
       if (!drag) return;
-      const fr = framesOf(canvas)[drag.k];
+      const fr = /** @type {PlotFrame[]} */ (framesOf(canvas))[drag.k];
       const [x] = toLayout(event);
       const x1 = Math.min(Math.max(x, fr.left), fr.left + fr.width);
       const [a] = toCss(Math.min(drag.x0, x1), 0);
@@ -676,17 +689,17 @@ function setUpChart(canvasId, spec) {
       band.hidden = false;
       drag.x1 = x1;
     });
-    const end = (event) => {
+    const end = (/** @type {PointerEvent} */ event) => {
       if (!drag) return;
       const d = drag;
       drag = null;
       band.hidden = true;
       if (event.type === 'pointercancel' || d.x1 === undefined || Math.abs(d.x1 - d.x0) < 6) return;
-      const fr = framesOf(canvas)[d.k];
+      const fr = /** @type {PlotFrame[]} */ (framesOf(canvas))[d.k];
       const a = frameAxes(fr).x;
       const lo = a.fromPx(Math.min(d.x0, d.x1));
       const hi = a.fromPx(Math.max(d.x0, d.x1));
-      readout.textContent = spec.zoom(lo, hi);
+      readout.textContent = zoom(lo, hi);
     };
     canvas.addEventListener('pointerup', end);
     canvas.addEventListener('pointercancel', end);
