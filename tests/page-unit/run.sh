@@ -2,7 +2,7 @@
 # Checks of the page's own code (www/), in Node:
 #   run.sh types   tsc --noEmit --checkJs of every www module (`// @ts-check` in each) against the
 #                  hand-written declarations of the wasm exports (packaging/node/rattlelab.d.ts),
-#                  strict (tsconfig.json) but for the panels tsconfig.loose.json lists;
+#                  in strict mode (tsconfig.json);
 #                  needs www/pkg (bash scripts/build-web.sh) for the glue's module
 #   run.sh unit    node --test of the pure page logic: state codec, units, messages from error
 #                  details, CSV, the harmonics table, the panel declaration and worker protocol
@@ -24,8 +24,7 @@ if [[ "$what" == types || "$what" == all ]]; then
     if [[ ! -f node_modules/.package-lock.json || package-lock.json -nt node_modules/.package-lock.json ]]; then
         npm ci --no-audit --no-fund --prefer-offline
     fi
-    node_modules/.bin/tsc -p tsconfig.json        # strict: every module but those below
-    node_modules/.bin/tsc -p tsconfig.loose.json  # the panels not yet annotated for strict mode
+    node_modules/.bin/tsc -p tsconfig.json
     echo "page-types: tsc --checkJs found no error in www/"
 fi
 if [[ "$what" == unit || "$what" == all ]]; then

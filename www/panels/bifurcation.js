@@ -20,6 +20,8 @@ import { fitCanvas, paint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { parameterList, canonical, defaultRange, fillParameterSelect, withScenario, POOL_SIZE } from '../lib/sweep.js';
 
+/** @typedef {import('../lib/sweep.js').SweepParameter} SweepParameter */
+
 const fmt = (/** @type {number} */ v) => fmt12(v, 10);
 const REDRAW_MS = 250;
 
@@ -28,6 +30,12 @@ export function init(ctx) {
   const form = $('bif-form');
   const canvas = $('bif-chart');
   const pool = createPool();
+  /**
+   * @type {{ token: number, doc: any, params: SweepParameter[], json: string | null,
+   *   view: import('../../packaging/node/rattlelab').SweepValidation | null,
+   *   points: Record<string, Map<number, any>>, running: boolean, cancelled: boolean,
+   *   drawTimer: number, started: number, coldDir?: string }}
+   */
   const st = {
     token: 0, // the current run's number
     doc: null, // the preset document (its scenario is the base)
@@ -40,17 +48,18 @@ export function init(ctx) {
     drawTimer: 0,
     started: 0,
   };
-  const param = () => st.params.find((p) => p.name === $('bif-parameter').value);
+  /** The parameter selected (the select lists st.params only). */
+  const param = () => /** @type {SweepParameter} */ (st.params.find((p) => p.name === $('bif-parameter').value));
 
   const setStatus = statusLine($('bif-status'));
 
-  function loadPreset(name) {
+  function loadPreset(/** @type {string} */ name) {
     loadDocument(JSON.parse(wasm.sweepPreset(name)));
   }
 
   function units() {
     const p = param();
-    form.querySelectorAll('[data-unit="bif"]').forEach((el) => { el.textContent = p.unit; });
+    form.querySelectorAll('[data-unit="bif"]').forEach((/** @type {Element} */ el) => { el.textContent = p.unit; });
   }
 
   function onParameter() {
@@ -65,10 +74,10 @@ export function init(ctx) {
   /** The sweep document (SI) the form describes, or null with the problems shown. */
   function validate() {
     for (const id of ['bif-range-error', 'bif-run-error', 'bif-error']) $(id).textContent = '';
-    form.querySelectorAll('[aria-invalid]').forEach((el) => el.removeAttribute('aria-invalid'));
+    form.querySelectorAll('[aria-invalid]').forEach((/** @type {Element} */ el) => el.removeAttribute('aria-invalid'));
     const p = param();
     const problems = [];
-    const num = (id, label) => {
+    const num = (/** @type {string} */ id, /** @type {string} */ label) => {
       const t = $(id).value.trim();
       if (t === '' || !Number.isFinite(Number(t))) {
         problems.push([id, `${label}: enter a number`]);
@@ -86,7 +95,7 @@ export function init(ctx) {
       direction: $('bif-direction').value,
       run: { ...(st.doc.run || {}), transient_periods: num('bif-transient', 'Transient periods'), record_periods: num('bif-record', 'Recorded periods') },
     };
-    if (st.doc.notes) doc.notes = st.doc.notes;
+    if (st.doc.notes) /** @type {any} */ (doc).notes = st.doc.notes;
     let json = null;
     if (problems.length === 0) {
       const text = JSON.stringify(doc);
@@ -121,7 +130,7 @@ export function init(ctx) {
 
   /** @returns {import('../../packaging/node/rattlelab').BifurcationData} */
   function chartData() {
-    const view = st.view;
+    const view = /** @type {import('../../packaging/node/rattlelab').SweepValidation} */ (st.view);
     const branches = (/** @type {('forward' | 'backward')[]} */ (['forward', 'backward']))
       .filter((d) => st.points[d].size > 0)
       // In index order, so the picture does not depend on which worker finished first.
@@ -195,7 +204,7 @@ export function init(ctx) {
       await pool.run(jobs, { size: workers, onReply: (msg) => {
         if (token !== st.token) return;
         if (msg.type === 'points') {
-          for (const p of msg.points) st.points[st.coldDir].set(p.index, p);
+          for (const p of msg.points) st.points[/** @type {string} */ (st.coldDir)].set(p.index, p);
           progress();
         } else if (msg.type === 'point') {
           st.points[msg.direction].set(msg.point.index, msg.point);
@@ -223,8 +232,10 @@ export function init(ctx) {
   }
 
   function summary() {
+    /** @type {Record<string, number>} */
     const classes = {};
     for (const d of ['forward', 'backward']) for (const p of st.points[d].values()) classes[p.motion.class] = (classes[p.motion.class] || 0) + 1;
+    /** @type {Record<string, string>} */
     const words = { periodic: 'periodic', periodic_sticking: 'periodic and sticking', chaotic: 'chaotic', aperiodic: 'not periodic (λ ≤ 0)', no_impact: 'no impact' };
     $('bif-summary').textContent = Object.keys(classes).length
       ? `Motion per value: ${Object.entries(classes).map(([k, v]) => `${v} ${words[k] || k}`).join(', ')}. Each dot is one recorded impact.`
@@ -245,13 +256,13 @@ export function init(ctx) {
     pool.cancel();
   }
 
-  function sorted(d) {
+  function sorted(/** @type {string} */ d) {
     const pts = [...st.points[d].values()].sort((a, b) => a.index - b.index);
     return d === 'backward' ? pts.reverse() : pts;
   }
 
   function exportCsv() {
-    const v = st.view;
+    const v = /** @type {import('../../packaging/node/rattlelab').SweepValidation} */ (st.view);
     const head = [
       'direction', 'index', `${v.display.label} (${v.display.unit})`, 'impact', 'flank (0/1)',
       'impact intensity I (N·s)', 'displacement at impact X (mm)', 'motion class', 'period n',
@@ -266,7 +277,7 @@ export function init(ctx) {
           m.lyapunov_per_second === null ? '-inf' : m.lyapunov_per_second, m.max_abs_intensity];
         const value = fmt(p.value * v.display.scale);
         if (p.intensity.length === 0) rows.push([d, p.index, value, '', '', '', '', ...tail]);
-        p.intensity.forEach((i, k) => {
+        p.intensity.forEach((/** @type {number} */ i, /** @type {number} */ k) => {
           rows.push([d, p.index, value, k + 1, p.flank[k], i, p.x[k] * 1e3, ...tail]);
         });
       }
@@ -275,7 +286,7 @@ export function init(ctx) {
   }
 
   function exportJson() {
-    const v = st.view;
+    const v = /** @type {import('../../packaging/node/rattlelab').SweepValidation} */ (st.view);
     const out = {
       parameter: v.parameter,
       unit: v.unit,
@@ -291,7 +302,7 @@ export function init(ctx) {
   }
 
   /** Fills the form from a sweep document (SI; its scenario inline or a preset name). */
-  function loadDocument(input) {
+  function loadDocument(/** @type {any} */ input) {
     const doc = withScenario(input, 'sweep');
     wasm.validateSweep(JSON.stringify(doc));
     st.doc = doc;
@@ -340,22 +351,23 @@ export function init(ctx) {
     file: 'bifurcation',
     svg: (w, h) => wasm.bifurcationSvg(chartData(), $('bif-quantity').value, $('bif-colouring').value, w, h),
     points() {
-      const v = st.view;
+      const v = /** @type {import('../../packaging/node/rattlelab').SweepValidation} */ (st.view);
       if (!v) return [];
       const disp = $('bif-quantity').value === 'displacement';
+      /** @type {{ x: number, y: number, text: string }[]} */
       const pts = [];
       for (const d of ['forward', 'backward']) {
         for (const p of st.points[d].values()) {
           const x = p.value * v.display.scale;
           const words = `${d}, ${p.motion.class.replace(/_/g, ' ')}${p.motion.period ? `, period ${p.motion.period}` : ''}`;
-          p.intensity.forEach((i, k) => pts.push({ x, y: disp ? p.x[k] * 1e3 : i, text: `${words}, impact ${k + 1} on flank ${p.flank[k]}` }));
+          p.intensity.forEach((/** @type {number} */ i, /** @type {number} */ k) => pts.push({ x, y: disp ? p.x[k] * 1e3 : i, text: `${words}, impact ${k + 1} on flank ${p.flank[k]}` }));
         }
       }
       return pts;
     },
     /** Recomputes [lo, hi] (display units, clamped to the last run's range); returns what it did, in words. */
     zoom(lo, hi) {
-      const v = st.view;
+      const v = /** @type {import('../../packaging/node/rattlelab').SweepValidation} */ (st.view);
       if (st.running) return 'A sweep is running: zoom once it is done (or cancel it).';
       if (!v) return 'Run a sweep first.';
       const [a, b] = [v.from, v.to].map((x) => x * v.display.scale).sort((x, y) => x - y);
@@ -383,8 +395,8 @@ export function init(ctx) {
     loadPreset(select.value);
   });
   $('bif-parameter').addEventListener('change', onParameter);
-  form.addEventListener('input', (event) => { if (event.target.id !== 'bif-parameter' && event.target.id !== 'bif-preset') validate(); });
-  form.addEventListener('submit', (event) => {
+  form.addEventListener('input', (/** @type {any} */ event) => { if (event.target.id !== 'bif-parameter' && event.target.id !== 'bif-preset') validate(); });
+  form.addEventListener('submit', (/** @type {any} */ event) => {
     event.preventDefault();
     run();
   });
@@ -400,7 +412,7 @@ export function init(ctx) {
   // For scripts (tests/e2e/bench-bifurcation.mjs): runs a sweep document through the same
   // pool and drawing, resolving with the wall time in ms.
   /** @type {any} */ (window).rattlelabBifurcation = {
-    async runDocument(text) {
+    async runDocument(/** @type {string} */ text) {
       loadDocument(JSON.parse(text));
       const t0 = performance.now();
       await run();

@@ -39,6 +39,7 @@ const STAGE_COLUMNS = [
   return { ...c, words: f.label, unit: f.unit, factor: f.factor };
 });
 // Document keys of a stage that the form's cells stand for (the cell is marked for them).
+/** @type {Record<string, string>} */
 const CELL_FOR_KEY = {
   inertia: 'mass',
   drag_torque: 'drag_force',
@@ -97,7 +98,7 @@ export function init(ctx) {
 
   // ---------------------------------------------------------------- form ↔ document
 
-  function addStageRow(stage, k) {
+  function addStageRow(/** @type {any} */ stage, /** @type {number} */ k) {
     const tr = document.createElement('tr');
     tr.dataset.index = String(k);
     for (const col of STAGE_COLUMNS) {
@@ -120,7 +121,7 @@ export function init(ctx) {
           input.size = 5;
         } else {
           input.type = 'number';
-          input.step = col.step;
+          input.step = col.step || 'any';
           input.inputMode = 'decimal';
           const v = col.key === 'drag_force' ? stageDrag(stage) : stage[col.key];
           input.value = v === null || v === undefined ? '' : show(v, col.factor);
@@ -156,29 +157,29 @@ export function init(ctx) {
   }
 
   /** The drag the table shows for a normalised stage: its constant drag, or the first per-speed one. */
-  function stageDrag(stage) {
+  function stageDrag(/** @type {any} */ stage) {
     if (stage.drag_force !== null && stage.drag_force !== undefined) return stage.drag_force;
-    const by = (stage.drag_force_by_speed || []).find((d) => d !== null);
+    const by = (stage.drag_force_by_speed || []).find((/** @type {number | null} */ d) => d !== null);
     return by === undefined ? 0 : by;
   }
 
-  function stageName(k) {
+  function stageName(/** @type {number} */ k) {
     const input = $(`gb-s${k}-name`);
     const name = input ? input.value.trim() : '';
     return name || String(k + 1);
   }
 
-  function speedName(e) {
+  function speedName(/** @type {number} */ e) {
     if (state.result) {
       for (const s of state.result.speeds) {
-        const i = s.idlers.find((x) => x.stage === e);
+        const i = s.idlers.find((/** @type {any} */ x) => x.stage === e);
         if (i) return i.name;
       }
     }
     return ordinal(e);
   }
 
-  function labelStageRow(k) {
+  function labelStageRow(/** @type {number} */ k) {
     const name = stageName(k);
     for (const col of STAGE_COLUMNS) {
       const input = $(`gb-s${k}-${col.key}`);
@@ -187,9 +188,9 @@ export function init(ctx) {
     }
   }
 
-  function fillForm(normalised) {
+  function fillForm(/** @type {import("../../packaging/node/rattlelab").GearboxValidation} */ normalised) {
     stagesBody.replaceChildren();
-    normalised.stages.forEach((stage, k) => addStageRow(stage, k));
+    normalised.stages.forEach((/** @type {any} */ stage, /** @type {number} */ k) => addStageRow(stage, k));
     $('gb-period').value = fmt(fromSI(normalised.excitation.period, 1e3));
     harmonics.fill(normalised.excitation.harmonics);
     $('gb-k').value = show(normalised.noise.k, 1);
@@ -203,8 +204,9 @@ export function init(ctx) {
 
   /** Reads the form into a gearbox document (SI) over the preset's own; collects input errors. */
   function readForm() {
+    /** @type {{ input: HTMLInputElement, message: string }[]} */
     const errors = [];
-    const number = (input, message) => {
+    const number = (/** @type {HTMLInputElement} */ input, /** @type {string} */ message) => {
       const text = input.value.trim();
       if (text === '' || !Number.isFinite(Number(text))) {
         errors.push({ input, message });
@@ -223,7 +225,7 @@ export function init(ctx) {
       k: number($('gb-k'), 'Correction factor k: enter a number'),
       l_basic: number($('gb-l_basic'), 'Basic level L_basic: enter a number'),
     };
-    doc.stages = doc.stages.map((base, k) => {
+    doc.stages = doc.stages.map((/** @type {any} */ base, /** @type {number} */ k) => {
       const st = { ...base };
       delete st.inertia;
       delete st.drag_torque;
@@ -278,22 +280,22 @@ export function init(ctx) {
   }
 
   function clearErrors() {
-    form.querySelectorAll('[aria-invalid="true"]').forEach((el) => {
+    form.querySelectorAll('[aria-invalid="true"]').forEach((/** @type {Element} */ el) => {
       el.removeAttribute('aria-invalid');
       el.removeAttribute('aria-describedby');
     });
-    form.querySelectorAll('.field-error, .form-error').forEach((el) => { el.textContent = ''; });
-    stagesBody.querySelectorAll('.stage-error-row').forEach((tr) => { tr.hidden = true; });
+    form.querySelectorAll('.field-error, .form-error').forEach((/** @type {Element} */ el) => { el.textContent = ''; });
+    stagesBody.querySelectorAll('.stage-error-row').forEach((/** @type {HTMLTableRowElement} */ tr) => { tr.hidden = true; });
   }
 
-  function showError(input, box, text) {
+  function showError(/** @type {HTMLInputElement} */ input, /** @type {HTMLElement} */ box, /** @type {string} */ text) {
     if (input) {
       input.setAttribute('aria-invalid', 'true');
       input.setAttribute('aria-describedby', box.id);
     }
     const first = !box.textContent;
     box.textContent = first ? text : `${box.textContent} ${text}`;
-    const row = box.closest('.stage-error-row');
+    const row = /** @type {HTMLTableRowElement | null} */ (box.closest('.stage-error-row'));
     if (row) {
       row.hidden = false;
       // Start the message under the (first) offending cell.
@@ -309,15 +311,15 @@ export function init(ctx) {
   }
 
   /** The box a form-level input error goes to. */
-  function boxFor(input) {
+  function boxFor(/** @type {HTMLInputElement} */ input) {
     const m = /^gb-s(\d+)-/.exec(input.id);
     if (m) return $(`gb-s${m[1]}-error`);
     if (input.id.startsWith('gb-h-')) return $('gb-harmonics-error');
     return $(`${input.id}-error`) || $('gb-form-error');
   }
 
-  function showDerived(normalised) {
-    normalised.stages.forEach((st, k) => {
+  function showDerived(/** @type {import("../../packaging/node/rattlelab").GearboxValidation} */ normalised) {
+    normalised.stages.forEach((/** @type {import("../../packaging/node/rattlelab").GearboxStage} */ st, /** @type {number} */ k) => {
       const cell = $(`gb-s${k}-radii`);
       if (cell) cell.textContent = `${(st.fixed_radius * 1e3).toFixed(2)} / ${(st.idler_radius * 1e3).toFixed(2)}`;
     });
@@ -341,7 +343,7 @@ export function init(ctx) {
       }
     }
     if (json === null) {
-      stagesBody.querySelectorAll('td.derived').forEach((td) => { td.textContent = '–'; });
+      stagesBody.querySelectorAll('td.derived').forEach((/** @type {HTMLTableCellElement} */ td) => { td.textContent = '–'; });
     }
     state.valid = json !== null;
     state.json = json;
@@ -353,7 +355,7 @@ export function init(ctx) {
   }
 
   /** Loads a gearbox document (JSON text, SI) into the form, as the Optimisation tab's "open best" does. */
-  function loadDocument(text, label) {
+  function loadDocument(/** @type {string} */ text, /** @type {string} */ label) {
     state.raw = JSON.parse(text);
     fillForm(wasm.validateGearbox(text));
     clearResults();
@@ -361,7 +363,7 @@ export function init(ctx) {
     if (label) $('gb-notes').textContent = label;
   }
 
-  function loadPreset(name) {
+  function loadPreset(/** @type {string} */ name) {
     const text = wasm.gearboxPreset(name);
     state.raw = JSON.parse(text);
     fillForm(wasm.validateGearbox(text));
@@ -464,7 +466,7 @@ export function init(ctx) {
     const n = r.speeds.length;
     const thead = el('thead');
     const head = el('tr');
-    const th = (text, unit) => {
+    const th = (/** @type {string} */ text, /** @type {string} */ unit = '') => {
       const cell = el('th');
       cell.scope = 'col';
       cell.append(text);
@@ -488,7 +490,7 @@ export function init(ctx) {
       if (worst) total.append(' ', el('span', 'badge', 'worst case'));
       tr.append(total);
       for (let stage = 1; stage <= n; stage++) {
-        const idler = s.idlers.find((i) => i.stage === stage);
+        const idler = s.idlers.find((/** @type {any} */ i) => i.stage === stage);
         const td = el('td', 'idler-cell');
         if (!idler) {
           td.classList.add('engaged');
@@ -520,7 +522,7 @@ export function init(ctx) {
     $('gb-results-note').textContent = `worst ${r.worst_db.toFixed(2)} dB in ${speedName(r.worst_speed)} speed`;
   }
 
-  function openIdler(stage, speed) {
+  function openIdler(/** @type {any} */ stage, /** @type {number} */ speed) {
     if (!state.resultJson) return;
     try {
       const text = wasm.gearboxIdlerScenario(state.resultJson, stage, speed);
@@ -530,7 +532,7 @@ export function init(ctx) {
     }
   }
 
-  function regionAt(event) {
+  function regionAt(/** @type {MouseEvent} */ event) {
     const rect = canvas.getBoundingClientRect();
     const [w, h] = layoutSize(canvas);
     const x = (event.clientX - rect.left) * (w / rect.width);

@@ -16,6 +16,8 @@ import { fitCanvas, paint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { parameterList, canonical, defaultRange, fillParameterSelect, withScenario, POOL_SIZE } from '../lib/sweep.js';
 
+/** @typedef {import('../lib/sweep.js').SweepParameter} SweepParameter */
+
 const fmt = (/** @type {number} */ v) => fmt12(v, 10);
 const REDRAW_MS = 250;
 
@@ -24,8 +26,14 @@ export function init(ctx) {
   const form = $('map-form');
   const canvas = $('map-chart');
   const pool = createPool();
+  /**
+   * @type {{ token: number, base: any, baseRun: any, params: SweepParameter[], json: string | null,
+   *   view: import('../../packaging/node/rattlelab').MapValidation | null, cells: any[],
+   *   running: boolean, cancelled: boolean, drawTimer: number, runJson?: string }}
+   */
   const st = { token: 0, base: null, baseRun: null, params: [], json: null, view: null, cells: [], running: false, cancelled: false, drawTimer: 0 };
-  const axisParam = (a) => st.params.find((p) => p.name === $(`map-${a}-parameter`).value);
+  /** The parameter selected for axis `a` (the selects list st.params only). */
+  const axisParam = (/** @type {string} */ a) => /** @type {SweepParameter} */ (st.params.find((p) => p.name === $(`map-${a}-parameter`).value));
 
   const setStatus = statusLine($('map-status'));
 
@@ -39,8 +47,8 @@ export function init(ctx) {
   }
   const baseList = bases();
 
-  function loadBase(value, keepAxes) {
-    st.base = baseList.find((b) => b.value === value).doc();
+  function loadBase(/** @type {string} */ value, /** @type {boolean} */ keepAxes) {
+    st.base = /** @type {{ doc: () => any }} */ (baseList.find((b) => b.value === value)).doc();
     st.baseRun = null;
     st.params = parameterList(st.base.excitation.harmonics.length);
     const xv = keepAxes ? $('map-x-parameter').value : 'drag_force';
@@ -56,21 +64,21 @@ export function init(ctx) {
     validate();
   }
 
-  function setAxis(a, range, steps) {
+  function setAxis(/** @type {string} */ a, /** @type {number[] | null} */ range, /** @type {number} */ steps) {
     const p = axisParam(a);
     const [lo, hi] = range || defaultRange(st.base, p);
     $(`map-${a}-from`).value = fmt(lo * p.scale);
     $(`map-${a}-to`).value = fmt(hi * p.scale);
     if (steps) $(`map-${a}-steps`).value = String(steps);
-    form.querySelectorAll(`[data-unit="map-${a}"]`).forEach((el) => { el.textContent = p.unit; });
+    form.querySelectorAll(`[data-unit="map-${a}"]`).forEach((/** @type {Element} */ el) => { el.textContent = p.unit; });
   }
 
   function validate() {
     $('map-error').textContent = '';
-    form.querySelectorAll('[aria-invalid]').forEach((el) => el.removeAttribute('aria-invalid'));
-    for (const a of ['x', 'y']) form.querySelectorAll(`[data-unit="map-${a}"]`).forEach((el) => { el.textContent = axisParam(a).unit; });
+    form.querySelectorAll('[aria-invalid]').forEach((/** @type {Element} */ el) => el.removeAttribute('aria-invalid'));
+    for (const a of ['x', 'y']) form.querySelectorAll(`[data-unit="map-${a}"]`).forEach((/** @type {Element} */ el) => { el.textContent = axisParam(a).unit; });
     const problems = [];
-    const num = (id, label) => {
+    const num = (/** @type {string} */ id, /** @type {string} */ label) => {
       const t = $(id).value.trim();
       if (t === '' || !Number.isFinite(Number(t))) {
         problems.push([id, `${label}: enter a number`]);
@@ -78,7 +86,7 @@ export function init(ctx) {
       }
       return Number(t);
     };
-    const axis = (a) => {
+    const axis = (/** @type {string} */ a) => {
       const p = axisParam(a);
       const A = a.toUpperCase();
       return { parameter: p.name, from: num(`map-${a}-from`, `${A} from`) / p.scale, to: num(`map-${a}-to`, `${A} to`) / p.scale, steps: num(`map-${a}-steps`, `${A} values`) };
@@ -178,7 +186,7 @@ export function init(ctx) {
     }
   }
 
-  function finish(done) {
+  function finish(/** @type {number} */ done) {
     st.running = false;
     $('map-cancel').disabled = true;
     $('map-run').disabled = false;
@@ -187,7 +195,7 @@ export function init(ctx) {
   }
 
   function exportCsv() {
-    const v = st.view;
+    const v = /** @type {import('../../packaging/node/rattlelab').MapValidation} */ (st.view);
     const head = [`x: ${v.x.display.label} (${v.x.display.unit})`, `y: ${v.y.display.label} (${v.y.display.unit})`, 'motion class', 'period n',
       'impacts per period', 'impacts per period flank 0', 'impacts per period flank 1', 'largest Lyapunov exponent (1/period)',
       'largest Lyapunov exponent (1/s)', 'largest |I| (N·s)', 'threshold ratio Γ (–)'];
@@ -205,11 +213,12 @@ export function init(ctx) {
 
   /** @returns {import('../../packaging/node/rattlelab').RegimeMapData} */
   function mapData() {
-    return { parameters: /** @type {[string, string]} */ ([st.view.x.parameter, st.view.y.parameter]), x: st.view.x.values, y: st.view.y.values, cells: st.cells };
+    const v = /** @type {import('../../packaging/node/rattlelab').MapValidation} */ (st.view);
+    return { parameters: /** @type {[string, string]} */ ([v.x.parameter, v.y.parameter]), x: v.x.values, y: v.y.values, cells: st.cells };
   }
 
   /** Fills the form from a map document (SI; its scenario inline or a preset name). */
-  function loadDocument(input) {
+  function loadDocument(/** @type {any} */ input) {
     const doc = withScenario(input, 'map');
     if (!doc.x || !doc.y) throw new Error('map: "x" and "y" axes are required');
     wasm.validateMap(JSON.stringify(doc));
@@ -254,8 +263,9 @@ export function init(ctx) {
     file: 'regime-map',
     svg: (w, h) => wasm.regimeMapSvg(mapData(), $('map-metric').value, w, h),
     points() {
-      const v = st.view;
+      const v = /** @type {import('../../packaging/node/rattlelab').MapValidation} */ (st.view);
       if (!v) return [];
+      /** @type {Record<string, string>} */
       const words = { no_impact: 'no impact', periodic_sticking: 'periodic, sticking', periodic: 'periodic', chaotic: 'chaotic', aperiodic: 'not periodic' };
       return st.cells.filter(Boolean).map((c) => {
         const m = c.motion;
@@ -271,10 +281,10 @@ export function init(ctx) {
 
   /** The map's axes (SI, with their display convention) and every computed cell. */
   function exportJson() {
-    const v = st.view;
+    const v = /** @type {import('../../packaging/node/rattlelab').MapValidation} */ (st.view);
     const out = {
       rattlelab: 'regime-map',
-      map: JSON.parse(st.runJson),
+      map: JSON.parse(/** @type {string} */ (st.runJson)),
       x: v.x,
       y: v.y,
       units: { x: v.x.unit, y: v.y.unit, max_abs_intensity: 'N·s', lyapunov_per_period: '1/period', lyapunov_per_second: '1/s', threshold_ratio: '–' },
@@ -302,8 +312,8 @@ export function init(ctx) {
       validate();
     });
   }
-  form.addEventListener('input', (event) => { if (!/parameter|base/.test(event.target.id)) validate(); });
-  form.addEventListener('submit', (event) => {
+  form.addEventListener('input', (/** @type {any} */ event) => { if (!/parameter|base/.test(event.target.id)) validate(); });
+  form.addEventListener('submit', (/** @type {any} */ event) => {
     event.preventDefault();
     run();
   });

@@ -61,28 +61,28 @@ export function init(ctx) {
 
   // ---------------------------------------------------------------- form
 
-  function stageNames(g) {
-    return g.stages.map((s) => s.name);
+  function stageNames(/** @type {import("../../packaging/node/rattlelab").GearboxValidation} */ g) {
+    return g.stages.map((/** @type {any} */ s) => s.name);
   }
 
-  function baseGearboxText(doc) {
+  function baseGearboxText(/** @type {any} */ doc) {
     return typeof doc.gearbox === 'string' ? wasm.gearboxPreset(doc.gearbox) : JSON.stringify(doc.gearbox);
   }
 
-  function defaultBounds(kind, v) {
+  function defaultBounds(/** @type {string} */ kind, /** @type {number} */ v) {
     if (kind === 'restitution') return [Math.max(0, v * 0.5), Math.min(1, v * 1.5)];
     if (kind === 'drag_force' || kind === 'amplitude') return [v * 0.5, v * 1.5 || 1];
     return [v * 0.5, v * 1.5];
   }
 
-  function buildTable(doc) {
+  function buildTable(/** @type {any} */ doc) {
     const g = wasm.validateGearbox(baseGearboxText(doc));
-    const given = new Map(doc.variables.map((v) => [v.parameter.replace(/^amplitude$/, 'excitation.harmonics[0].amplitude'), v]));
+    const given = new Map(doc.variables.map((/** @type {any} */ v) => [v.parameter.replace(/^amplitude$/, 'excitation.harmonics[0].amplitude'), v]));
     const names = stageNames(g);
     state.candidates = [];
     g.stages.forEach((st, i) => {
       for (const k of KINDS) {
-        const v = k.key === 'drag_force' ? st.drag_force : st[k.key];
+        const v = k.key === 'drag_force' ? st.drag_force : /** @type {any} */ (st)[k.key];
         if (v === null || v === undefined) continue; // drag differing by speed: not a single variable
         state.candidates.push({ parameter: `stages[${i}].${k.key}`, label: `Stage ${names[i]}: ${k.words}`, kind: k.key, unit: k.unit, factor: k.factor, initial: v });
       }
@@ -102,7 +102,7 @@ export function init(ctx) {
       use.id = `opt-use-${n}`;
       use.setAttribute('aria-label', `Optimise ${c.label}`);
       const cells = [];
-      const td = (child, cls) => {
+      const td = (/** @type {Node | string} */ child, /** @type {string} */ cls = '') => {
         const cell = document.createElement('td');
         if (cls) cell.className = cls;
         if (child instanceof Node) cell.append(child); else cell.textContent = child;
@@ -116,7 +116,7 @@ export function init(ctx) {
       lab.textContent = c.label;
       td(lab);
       td(show(c.initial, c.factor), 'num');
-      const bound = (which, value) => {
+      const bound = (/** @type {'lower' | 'upper'} */ which, /** @type {number} */ value) => {
         const input = document.createElement('input');
         input.type = 'number';
         input.step = 'any';
@@ -143,12 +143,12 @@ export function init(ctx) {
     $('opt-gearbox-note').textContent = `of the ${gname} (${g.stages.length} stages)`;
   }
 
-  function loadPreset(name) {
+  function loadPreset(/** @type {string} */ name) {
     loadDocument(wasm.optimizePreset(name));
   }
 
   /** Fills the form from an optimisation document (JSON text, SI); throws the core's error. */
-  function loadDocument(text) {
+  function loadDocument(/** @type {string} */ text) {
     const view = wasm.validateOptimization(text);
     const doc = JSON.parse(text);
     state.raw = doc;
@@ -169,7 +169,7 @@ export function init(ctx) {
     'run.record_periods': 'opt-record',
   };
 
-  function numberOf(input) {
+  function numberOf(/** @type {HTMLInputElement} */ input) {
     const s = input.value.trim();
     return s === '' ? NaN : Number(s);
   }
@@ -186,6 +186,7 @@ export function init(ctx) {
   function readForm() {
     const doc = JSON.parse(JSON.stringify(state.raw));
     const vars = selected();
+    /** @type {{ input: HTMLInputElement | null, box: HTMLElement, text: string }[]} */
     const problems = [];
     doc.variables = vars.map((c) => {
       const lo = numberOf(c.lower.input);
@@ -195,7 +196,7 @@ export function init(ctx) {
       return { parameter: c.parameter, lower: toSI(lo, c.factor), upper: toSI(hi, c.factor) };
     });
     doc.algorithms = algorithms();
-    const whole = (id, words) => {
+    const whole = (/** @type {string} */ id, /** @type {string} */ words) => {
       const v = numberOf($(id));
       if (!Number.isFinite(v)) problems.push({ input: $(id), box: $(`${id}-error`), text: `Enter the ${words}` });
       return v;
@@ -210,14 +211,14 @@ export function init(ctx) {
   }
 
   function clearErrors() {
-    form.querySelectorAll('.field-error, .form-error').forEach((p) => { p.textContent = ''; });
-    form.querySelectorAll('[aria-invalid]').forEach((el) => {
+    form.querySelectorAll('.field-error, .form-error').forEach((/** @type {Element} */ p) => { p.textContent = ''; });
+    form.querySelectorAll('[aria-invalid]').forEach((/** @type {Element} */ el) => {
       el.removeAttribute('aria-invalid');
       el.removeAttribute('aria-describedby');
     });
   }
 
-  function showError(input, box, text) {
+  function showError(/** @type {HTMLInputElement | null} */ input, /** @type {HTMLElement} */ box, /** @type {string} */ text) {
     box.textContent = text;
     if (input) {
       input.setAttribute('aria-invalid', 'true');
@@ -292,7 +293,7 @@ export function init(ctx) {
 
   // ---------------------------------------------------------------- running
 
-  function progressRows(algs) {
+  function progressRows(/** @type {string[]} */ algs) {
     const body = $('opt-progress');
     body.textContent = '';
     for (const key of algs) {
@@ -316,7 +317,7 @@ export function init(ctx) {
     }
   }
 
-  function setProgress(key, done, total, text) {
+  function setProgress(/** @type {string} */ key, /** @type {number} */ done, /** @type {number} */ total, /** @type {string | undefined} */ text = undefined) {
     const bar = $(`opt-progress-${key}`);
     if (bar && total) {
       bar.max = total;
@@ -352,8 +353,8 @@ export function init(ctx) {
       .sort((/** @type {any} */ a, /** @type {any} */ b) => Number(b.key === 'sbo') - Number(a.key === 'sbo'));
     setStatus(`Running ${queue.length} algorithm${queue.length === 1 ? '' : 's'}…`);
     for (const job of queue.slice(0, cores)) setProgress(job.key, 0, view.budget, 'starting');
-    const started = new Set(queue.slice(0, cores).map((j) => j.key));
-    pool.run(queue.map((job) => ({ type: 'optimisation.algorithm', json, index: job.index })), {
+    const started = new Set(queue.slice(0, cores).map((/** @type {{ key: string, index: number }} */ j) => j.key));
+    pool.run(queue.map((/** @type {{ key: string, index: number }} */ job) => ({ type: 'optimisation.algorithm', json, index: job.index })), {
       size: Math.min(cores, queue.length),
       keepGoing: true,
       onReply(msg, k) {
@@ -371,7 +372,7 @@ export function init(ctx) {
         }
         if (msg.type === 'optimize-result' || msg.type === 'error') {
           // the next queued algorithm starts on the freed worker
-          const next = queue.find((j) => !started.has(j.key));
+          const next = queue.find((/** @type {{ key: string, index: number }} */ j) => !started.has(j.key));
           if (next) {
             started.add(next.key);
             setProgress(next.key, 0, view.budget, 'starting');
@@ -388,7 +389,7 @@ export function init(ctx) {
     });
   }
 
-  function finish(id) {
+  function finish(/** @type {number} */ id) {
     if (id !== state.runId) return;
     state.running = false;
     state.result.wallMs = performance.now() - state.result.started;
@@ -418,7 +419,7 @@ export function init(ctx) {
 
   function runsInOrder() {
     const r = state.result;
-    return r ? r.order.filter((k) => r.runs[k]).map((k) => r.runs[k]) : [];
+    return r ? r.order.filter((/** @type {any} */ k) => r.runs[k]).map((/** @type {any} */ k) => r.runs[k]) : [];
   }
 
   function bestRun() {
@@ -439,7 +440,7 @@ export function init(ctx) {
     $('opt-open').disabled = !has;
     renderTable();
     if (!state.visible) return;
-    const draw = (canvasId, placeholderId, ratio, min, max, ok, fn) => {
+    const draw = (/** @type {string} */ canvasId, /** @type {string} */ placeholderId, /** @type {number} */ ratio, /** @type {number} */ min, /** @type {number} */ max, /** @type {boolean} */ ok, /** @type {(c: HTMLCanvasElement, ratio: number) => unknown} */ fn) => {
       const c = $(canvasId);
       $(placeholderId).hidden = ok;
       if (!ok) {
@@ -454,19 +455,20 @@ export function init(ctx) {
         setStatus(`Cannot draw the chart: ${errorText(e)}`, true);
       }
     };
-    draw('opt-conv', 'opt-conv-placeholder', 0.42, 320, 520, has, (c, ratio) => wasm.drawOptimizationConvergence(c, convergenceData(), ratio));
+    draw('opt-conv', 'opt-conv-placeholder', 0.42, 320, 520, has, (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio) => wasm.drawOptimizationConvergence(c, convergenceData(), ratio));
     const best = bestRun();
-    draw('opt-totals', 'opt-totals-placeholder', 0.62, 300, 460, Boolean(best), (c, ratio) => wasm.drawDesignTotals(c, totalsData(), ratio));
+    draw('opt-totals', 'opt-totals-placeholder', 0.62, 300, 460, Boolean(best), (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio) => wasm.drawDesignTotals(c, totalsData(), ratio));
     $('opt-totals-note').textContent = best ? `best overall: ${ALG_NAME[best.algorithm]}, ${(best.best.worst_db - r.initial.worst_db).toFixed(2)} dB` : '';
     const sbo = r && r.runs.sbo;
     const steps = sbo && sbo.sbo_steps ? sbo.sbo_steps : [];
-    draw('opt-fit', 'opt-fit-placeholder', 0.62, 300, 460, steps.length > 0, (c, ratio) => wasm.drawKrigingFit(c, { steps }, ratio));
+    draw('opt-fit', 'opt-fit-placeholder', 0.62, 300, 460, steps.length > 0, (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio) => wasm.drawKrigingFit(c, { steps }, ratio));
     const last = steps.length ? steps[steps.length - 1] : null;
     $('opt-fit-note').textContent = sbo
       ? `${sbo.sbo_initial ? sbo.sbo_initial.length : 0} initial points + ${steps.length} infill steps${last && Number.isFinite(last.loo_rmse) ? `; LOO RMSE ${last.loo_rmse.toFixed(3)} dB` : ''}`
       : '';
   }
 
+  /** @type {Record<string, string>} */
   const TERMINATION = {
     MaxEvaluations: 'budget spent',
     MaxIterations: 'iteration limit',
@@ -475,7 +477,7 @@ export function init(ctx) {
     ToleranceReached: 'prediction within tolerance',
   };
   // A design value in display units, 4 significant digits (the table is for reading; JSON has all).
-  const short = (v, scale) => String(+Number(v / scale).toPrecision(4));
+  const short = (/** @type {any} */ v, /** @type {number} */ scale) => String(+Number(v / scale).toPrecision(4));
 
   function renderTable() {
     const table = $('opt-results');
@@ -509,17 +511,17 @@ export function init(ctx) {
     thead.append(h);
     const tbody = el('tbody');
     const best = bestRun();
-    const row = (name, d, run) => {
+    const row = (/** @type {string} */ name, /** @type {any} */ d, /** @type {any} */ run) => {
       const tr = el('tr', run && run === best ? 'worst opt-best' : '');
       tr.dataset.design = run ? run.algorithm : 'initial';
       const th = el('th', '', name);
       if (run && run === best) th.append(' ', el('span', 'badge best', 'best'));
       tr.append(th);
-      d.x.forEach((x, k) => tr.append(el('td', 'num', short(x, vars[k].display.scale))));
+      d.x.forEach((/** @type {number} */ x, /** @type {any} */ k) => tr.append(el('td', 'num', short(x, vars[k].display.scale))));
       tr.append(el('td', 'num total', d.worst_db.toFixed(2)));
       tr.append(el('td', 'num', run ? (d.worst_db - r.initial.worst_db).toFixed(2) : '–'));
       const worst = d.totals_db.indexOf(Math.max(...d.totals_db));
-      d.totals_db.forEach((t, k) => tr.append(el('td', k === worst ? 'num total' : 'num', t.toFixed(2))));
+      d.totals_db.forEach((/** @type {number} */ t, /** @type {any} */ k) => tr.append(el('td', k === worst ? 'num total' : 'num', t.toFixed(2))));
       tr.append(el('td', 'num', run ? String(run.evaluations) : '1'));
       tr.append(el('td', '', run ? (TERMINATION[run.termination] || run.termination) + (d.violation > 0 ? ' (infeasible)' : '') : 'the gearbox as given'));
       tr.append(el('td', 'num', run ? `${(r.elapsedMs[run.algorithm] / 1000).toFixed(1)} s` : ''));
@@ -548,9 +550,9 @@ export function init(ctx) {
     const r = state.result;
     const out = {
       document: r.doc,
-      variables: r.view.variables.map((v) => v.parameter),
-      units: r.view.variables.map((v) => v.unit),
-      display: r.view.variables.map((v) => v.display),
+      variables: r.view.variables.map((/** @type {any} */ v) => v.parameter),
+      units: r.view.variables.map((/** @type {any} */ v) => v.unit),
+      display: r.view.variables.map((/** @type {any} */ v) => v.display),
       initial: r.initial,
       runs: runsInOrder(),
       elapsed_ms: r.elapsedMs,
@@ -560,10 +562,10 @@ export function init(ctx) {
   }
 
   /** The base gearbox document with the best design's values written in (SI). */
-  function bestGearboxDocument(run) {
+  function bestGearboxDocument(/** @type {any} */ run) {
     const r = state.result;
     const g = JSON.parse(baseGearboxText(r.doc));
-    r.view.variables.forEach((v, k) => {
+    r.view.variables.forEach((/** @type {any} */ v, /** @type {any} */ k) => {
       const x = run.best.x[k];
       let m = /^stages\[(\d+)\]\.(\w+)$/.exec(v.parameter);
       if (m) {
@@ -652,7 +654,7 @@ export function init(ctx) {
       title: 'Kriging fit chart',
       file: 'kriging-fit',
       svg: (w, h) => wasm.krigingFitSvg({ steps: sboSteps() }, w, h),
-      points: () => sboSteps().map((s) => ({ x: s.true_value, y: s.predicted, text: `infill step ${s.iteration}` })),
+      points: () => sboSteps().map((/** @type {any} */ s) => ({ x: s.true_value, y: s.predicted, text: `infill step ${s.iteration}` })),
     };
 
   // ---------------------------------------------------------------- start
@@ -670,13 +672,13 @@ export function init(ctx) {
     } catch (e) {
       setStatus(`Cannot load the preset: ${errorText(e)}`, true);
     }
-    form.addEventListener('input', (event) => {
+    form.addEventListener('input', (/** @type {any} */ event) => {
       if (event.target !== select) validate();
     });
-    form.addEventListener('change', (event) => {
+    form.addEventListener('change', (/** @type {any} */ event) => {
       if (event.target.type === 'checkbox') validate();
     });
-    form.addEventListener('submit', (event) => {
+    form.addEventListener('submit', (/** @type {any} */ event) => {
       event.preventDefault();
       run();
     });
