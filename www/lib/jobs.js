@@ -90,6 +90,8 @@ export function createPool(options = {}) {
      */
     run(jobs, opts = {}) {
       if (current) return Promise.reject(new Error('the job runner is busy'));
+      const unknown = jobs.find((j) => !JOBS[/** @type {{ type: string }} */ (j).type]);
+      if (unknown) return Promise.reject(new Error(`no job ${/** @type {{ type: string }} */ (unknown).type} in the panel declaration`));
       const id = ++runId;
       const size = Math.max(1, opts.size || warm || 1);
       ensure(size);
@@ -103,7 +105,6 @@ export function createPool(options = {}) {
           if (!slot.ready || slot.busy || next >= jobs.length) return;
           const job = next++;
           const request = /** @type {{ type: string }} */ (jobs[job]);
-          if (!JOBS[request.type]) throw new Error(`no job ${request.type} in the panel declaration`);
           slot.busy = true;
           open++;
           jobOf.set(slot, { job, type: request.type });
