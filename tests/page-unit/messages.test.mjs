@@ -90,3 +90,15 @@ test('a thrown value without detail is shown by its message as it is', () => {
   assert.equal(errorDetail({ detail: 'not an object' }), null);
   assert.equal(errorDetail(null), null);
 });
+
+test('fields a serializer left out (undefined, not null) are no bounds', () => {
+  const e = new Error('pair.backlash must be greater than 0 m (got -0.0001)');
+  e.detail = { kind: 'out_of_range', message: e.message, path: 'pair.backlash', value: -1e-4, unit: 'm', allowed: 'greater than 0 m', lower: 0, lower_inclusive: false };
+  assert.equal(describe(e).text, 'Backlash must be greater than 0 mm');
+  const r = new Error('pair.restitution must be between 0 and 1 (got 2)');
+  r.detail = { kind: 'out_of_range', message: r.message, path: 'pair.restitution', value: 2, unit: '', allowed: 'between 0 and 1', lower: 0, lower_inclusive: true, upper: 1, upper_inclusive: true };
+  assert.equal(describe(r).text, 'Restitution must be between 0 and 1');
+  const m = new Error('…');
+  m.detail = { kind: 'missing', message: '…', path: 'pair.mass' };
+  assert.equal(describe(m).text, 'Idler mass is required');
+});

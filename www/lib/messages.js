@@ -27,11 +27,13 @@ const tableLabel = (/** @type {string} */ path) => field(path)?.label ?? path;
  * @param {(path: string) => string} refOf   how to name another field's value ("the lower bound")
  */
 export function ruleWords(d, refOf) {
-  const { unit, factor } = displayOf(d.unit);
+  const { unit, factor } = displayOf(d.unit || '');
   const u = unit ? ` ${unit}` : '';
   const v = (/** @type {number} */ x) => fmt(x * factor);
-  const lo = d.lower;
-  const hi = d.upper;
+  // A bound is a finite number; null and undefined (a serializer may leave out a None) are none.
+  const bound = (/** @type {unknown} */ x) => (typeof x === 'number' && Number.isFinite(x) ? x : null);
+  const lo = bound(d.lower);
+  const hi = bound(d.upper);
   if (d.relative_to) {
     const ref = refOf(d.relative_to);
     if (lo !== null || hi === null) return `${d.lower_inclusive ? 'at least' : 'greater than'} ${ref}`;
