@@ -387,7 +387,7 @@ for (const target of targets) {
         for (const id of ['table1', 'fig4', 'fig5', 'fig6a', 'fig6b', 'fig6c', 'fig7a', 'fig7b', 'fig7c', 'fig8', 'fig9', 'fig10', 'fig11', 'fig12', 'fig13', 'fig14', 'fig17', 'table2']) {
           assert.ok(options.includes(id), `figure ${id} offered`);
         }
-        const kinds = await page.evaluate(() => Object.fromEntries(wasm_bindgen.figurePresets().map((f) => [f.id, f.panel])));
+        const kinds = await page.evaluate(() => Object.fromEntries(rattlelabWasm.figurePresets().map((f) => [f.id, f.panel])));
         const tabOf = { single: 'tab-single', bifurcation: 'tab-bif', gearbox: 'tab-gearbox', optimisation: 'tab-opt', map: 'tab-map' };
         for (const id of options) {
           await page.selectOption('#figure-preset', id);
@@ -471,7 +471,8 @@ for (const target of targets) {
             // "auto": the main chart of the figure's panel (Table 2: the gearbox chart).
             const id = embed === 'auto' ? { table2: 'gb-chart' }[params.get('figure')] : charts[embed];
             assert.ok(id, `an expected chart (${embed})`);
-            await f.waitForFunction((id) => document.getElementById(id).dataset.drawn === 'true', id, { timeout: 60_000 });
+            // (the panels' elements are built by the page's modules: wait for them too)
+            await f.waitForFunction((id) => document.getElementById(id)?.dataset.drawn === 'true', id, { timeout: 60_000 });
             const drawn = await f.evaluate((id) => {
               const c = document.getElementById(id);
               const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
