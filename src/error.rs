@@ -402,7 +402,8 @@ pub(crate) fn in_range(
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ErrorDetail {
     /// `not_finite`, `out_of_range`, `conflict`, `missing`, `parse`, `event_budget`,
-    /// `cancelled`, `interrupted`, `chart` or `surrogate`.
+    /// `cancelled`, `interrupted`, `chart`, `surrogate`, or `other` for an error of a caller's
+    /// own boundary (an unknown preset name, a result that cannot be converted).
     pub kind: &'static str,
     /// The message in words, SI units (the error's `Display`).
     pub message: String,
@@ -432,6 +433,11 @@ pub struct ErrorDetail {
 }
 
 impl ErrorDetail {
+    /// An error that is not the core's (kind `other`): only its message, no field and no rule.
+    pub fn other(message: impl Into<String>) -> Self {
+        Self::new("other", message.into())
+    }
+
     fn new(kind: &'static str, message: String) -> Self {
         Self {
             kind,

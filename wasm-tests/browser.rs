@@ -5,6 +5,7 @@
 //! gearbox totals chart of the Table 2 preset with `drawGearboxTotals`.
 #![cfg(target_arch = "wasm32")]
 
+use rattlelab::wasm::WasmError;
 use rattlelab::wasm::{
     draw_bifurcation_js, draw_phase_map_js, draw_poincare_map_js, draw_regime_map_js,
     draw_spectrum_js, map_cells, maps, spectrum, sweep_continuation, sweep_preset,
@@ -23,7 +24,7 @@ wasm_bindgen_test_configure!(run_in_browser);
 const W: u32 = 900;
 const H: u32 = 450;
 
-fn message(e: JsError) -> String {
+fn message(e: WasmError) -> String {
     let v: JsValue = e.into();
     v.dyn_into::<js_sys::Error>()
         .map(|e| String::from(e.message()))
@@ -402,7 +403,7 @@ struct Fixtures {
 
 fn fixtures() -> Fixtures {
     let json = preset("table1").unwrap_or_else(|e| panic!("{}", message(e)));
-    let ok = |r: Result<JsValue, JsError>| r.unwrap_or_else(|e| panic!("{}", message(e)));
+    let ok = |r: Result<JsValue, WasmError>| r.unwrap_or_else(|e| panic!("{}", message(e)));
     let point = |v: f64, i: f64| {
         format!(
             r#"{{"value":{v},"intensity":[{i},{}],"x":[0.0,0.0001],"motion":{{"class":"periodic"}}}}"#,
@@ -485,7 +486,7 @@ fn draw(
     name: &str,
     c: &HtmlCanvasElement,
     pixel_ratio: Option<f64>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let c = c.clone();
     let r = pixel_ratio;
     match name {
@@ -506,7 +507,7 @@ fn draw(
 }
 
 /// The SVG twin of the draw export `name`, and the axis unit texts its chart must show.
-fn svg(f: &Fixtures, name: &str, w: u32, h: u32) -> (Result<String, JsError>, [&'static str; 2]) {
+fn svg(f: &Fixtures, name: &str, w: u32, h: u32) -> (Result<String, WasmError>, [&'static str; 2]) {
     match name {
         "drawTimeResponse" => (
             time_response_svg_js(f.series.clone(), w, h),

@@ -6,6 +6,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use js_sys::{Array, Float64Array, Reflect};
+use rattlelab::wasm::WasmError;
 use rattlelab::wasm::{
     analyse_scenario, map_cells, maps, motion_type, spectrum, sweep_continuation, sweep_points,
     sweep_preset, sweep_preset_names, validate_map, validate_sweep,
@@ -35,14 +36,14 @@ fn table1_with(path: &str, value: Value) -> String {
     doc.to_string()
 }
 
-fn message(e: JsError) -> String {
+fn message(e: WasmError) -> String {
     let v: JsValue = e.into();
     v.dyn_into::<js_sys::Error>()
         .map(|e| String::from(e.message()))
         .unwrap_or_else(|v| format!("not an Error: {v:?}"))
 }
 
-fn ok<T>(r: Result<T, JsError>) -> T {
+fn ok<T>(r: Result<T, WasmError>) -> T {
     r.unwrap_or_else(|e| panic!("unexpected error: {}", message(e)))
 }
 
@@ -151,6 +152,130 @@ fn bad_scenarios_are_errors_naming_the_field() {
     );
     let syntax = message(simulate("{not json").expect_err("syntax"));
     assert!(syntax.contains("line 1"), "syntax error located: {syntax}");
+}
+
+/// The thrown value of a failed export: it is a JS `Error`, and its `detail` object.
+fn thrown(e: WasmError) -> (js_sys::Error, JsValue) {
+    let v: JsValue = e.into();
+    let error: js_sys::Error = v.dyn_into().expect("an export throws an Error");
+    let detail = get(&error, "detail");
+    assert!(detail.is_object(), "the Error carries a detail object");
+    (error, detail)
+}
+
+fn text(obj: &JsValue, key: &str) -> Option<String> {
+    get(obj, key).as_string()
+}
+
+fn flag(obj: &JsValue, key: &str) -> bool {
+    get(obj, key)
+        .as_bool()
+        .unwrap_or_else(|| panic!("{key} is not a boolean"))
+}
+
+#[wasm_bindgen_test]
+fn a_rejected_field_is_thrown_with_its_rule_as_data() {
+    // The contract's example: a negative backlash breaks "backlash > 0 m".
+    let doc = table1_with("pair.backlash", json!(-1e-4));
+    for (name, r) in [
+        ("validateScenario", validate_scenario(&doc).map(|_| ())),
+        ("simulate", simulate(&doc).map(|_| ())),
+    ] {
+        let (error, d) = thrown(r.expect_err(name));
+        assert_eq!(text(&d, "kind").as_deref(), Some("out_of_range"), "{name}");
+        assert_eq!(text(&d, "path").as_deref(), Some("pair.backlash"));
+        assert_eq!(num(&d, "value"), -1e-4);
+        assert_eq!(num(&d, "lower"), 0.0);
+        assert!(!flag(&d, "lower_inclusive"), "backlash 0 is not allowed");
+        assert!(get(&d, "upper").is_null(), "no upper bound");
+        assert!(!flag(&d, "integer"));
+        assert_eq!(text(&d, "unit").as_deref(), Some("m"));
+        assert_eq!(
+            text(&d, "allowed").as_deref(),
+            Some("greater than 0 m"),
+            "the words of the message"
+        );
+        assert_eq!(text(&d, "message"), Some(String::from(error.message())));
+        assert!(get(&d, "relative_to").is_null() && get(&d, "other").is_null());
+    }
+    // A restitution outside [0, 1]: both bounds, both inclusive, dimensionless.
+    let (_, d) =
+        thrown(validate_scenario(&table1_with("pair.restitution", json!(1.5))).expect_err("e > 1"));
+    assert_eq!((num(&d, "lower"), num(&d, "upper")), (0.0, 1.0));
+    assert!(flag(&d, "lower_inclusive") && flag(&d, "upper_inclusive"));
+    assert_eq!(text(&d, "unit").as_deref(), Some(""));
+}
+
+#[wasm_bindgen_test]
+fn conflicts_parse_errors_and_boundary_errors_carry_their_kind() {
+    // Mass and inertia are two forms of one quantity: the detail names both fields.
+    let (error, d) =
+        thrown(validate_scenario(&table1_with("pair.mass", json!(0.35))).expect_err("both"));
+    assert_eq!(text(&d, "kind").as_deref(), Some("conflict"));
+    assert_eq!(text(&d, "path").as_deref(), Some("pair.inertia"));
+    assert_eq!(text(&d, "other").as_deref(), Some("pair.mass"));
+    assert!(get(&d, "value").is_null() && get(&d, "lower").is_null());
+    assert_eq!(text(&d, "message"), Some(String::from(error.message())));
+    assert!(String::from(error.message()).starts_with("pair.inertia"));
+
+    // An unknown field is a parse error located at that field.
+    let (error, d) =
+        thrown(validate_scenario(&table1_with("pair.colour", json!("red"))).expect_err("field"));
+    assert_eq!(text(&d, "kind").as_deref(), Some("parse"));
+    assert_eq!(text(&d, "path").as_deref(), Some("pair.colour"));
+    assert!(String::from(error.message()).contains("colour"));
+    // A syntax error is a parse error of the whole document or of where it broke.
+    let (_, d) = thrown(simulate("{not json").expect_err("syntax"));
+    assert_eq!(text(&d, "kind").as_deref(), Some("parse"));
+    assert!(text(&d, "path").is_some(), "a parse error has a path");
+
+    // An unknown preset is not a core error: kind other, no field.
+    let (error, d) = thrown(preset("nope").expect_err("unknown preset"));
+    assert_eq!(text(&d, "kind").as_deref(), Some("other"));
+    assert!(get(&d, "path").is_null());
+    assert!(String::from(error.message()).contains("table1"));
+}
+
+#[wasm_bindgen_test]
+fn argument_ranges_of_the_exports_are_data_too() {
+    // Table 2 has 5 stages, so 5 working speeds: stage and speed are whole numbers in 1..=5.
+    let json = table2();
+    let (_, d) = thrown(gearbox_idler_scenario(&json, 6, 1).expect_err("stage 6"));
+    assert_eq!(text(&d, "path").as_deref(), Some("stage"));
+    assert_eq!((num(&d, "lower"), num(&d, "upper")), (1.0, 5.0));
+    assert!(flag(&d, "integer") && flag(&d, "lower_inclusive") && flag(&d, "upper_inclusive"));
+    // An idler does not rattle in its own stage's speed: the rule refers to `stage`.
+    let (_, d) = thrown(gearbox_idler_scenario(&json, 2, 2).expect_err("own speed"));
+    assert_eq!(text(&d, "path").as_deref(), Some("speed"));
+    assert_eq!(text(&d, "relative_to").as_deref(), Some("stage"));
+    // A variable's upper bound must exceed its lower bound: relative to that field, in kg.
+    let doc = small_optimization(json!({
+        "variables": [{ "parameter": "stages[0].mass", "lower": 0.3, "upper": 0.2 }]
+    }));
+    let (_, d) = thrown(validate_optimization(&doc).expect_err("upper < lower"));
+    assert_eq!(text(&d, "path").as_deref(), Some("variables[0].upper"));
+    assert_eq!(num(&d, "value"), 0.2);
+    assert_eq!(num(&d, "lower"), 0.3);
+    assert!(!flag(&d, "lower_inclusive"));
+    assert_eq!(text(&d, "unit").as_deref(), Some("kg"));
+    assert_eq!(
+        text(&d, "relative_to").as_deref(),
+        Some("variables[0].lower")
+    );
+    // The Kriging loop needs d + 3 = 5 initial points for 2 variables: a whole number >= 5.
+    let doc = small_optimization(json!({ "sbo": { "initial_points": 4 } }));
+    let (_, d) = thrown(validate_optimization(&doc).expect_err("too few points"));
+    assert_eq!(text(&d, "path").as_deref(), Some("sbo.initial_points"));
+    assert_eq!(num(&d, "lower"), 5.0);
+    assert!(flag(&d, "integer") && flag(&d, "lower_inclusive"));
+}
+
+#[wasm_bindgen_test]
+fn a_cancelled_run_throws_kind_cancelled() {
+    let cb = js_sys::Function::new_with_args("done, total", "return false");
+    let (error, d) = thrown(simulate_with_progress(&table1(), &cb).expect_err("cancelled"));
+    assert_eq!(text(&d, "kind").as_deref(), Some("cancelled"));
+    assert!(String::from(error.message()).contains("cancelled"));
 }
 
 #[wasm_bindgen_test]

@@ -6,9 +6,11 @@
  * Field names are exactly those the wasm exports produce (snake_case where they come from the
  * core's serde structs, camelCase where `src/wasm/` builds the object itself). Every input
  * document is JSON **text** in SI units (`JSON.stringify` one of the `...Document` interfaces);
- * every export throws a JS `Error` whose `message` begins with the path of the offending field
- * (`pair.backlash must be greater than 0 m (got -1)`). `Option` values of the core are `null`,
- * never `undefined`; a field marked `?` may be absent.
+ * every export that fails throws a JS `Error` whose `message` begins with the path of the
+ * offending field (`pair.backlash must be greater than 0 m (got -1)`) and whose `detail` is an
+ * `ErrorDetail`: the same error as data (path, value, SI unit, bounds), so that a caller can
+ * restate it in its own units without parsing the message. `Option` values of the core are
+ * `null`, never `undefined`; a field marked `?` may be absent.
  *
  * Keep in step with `src/wasm/*.rs`: `tests/node-package/exports.test.mjs` fails when a function
  * is exported but not declared here, or declared but not exported.
@@ -23,6 +25,29 @@
  * threw: …`). Any other return value (`undefined`, `true`) goes on.
  */
 export type ProgressCallback = (done: number, total: number) => boolean | void;
+
+/**
+ * The `detail` property of every `Error` an export throws: the core error as data, SI units
+ * (`src/error.rs`, `ErrorDetail`). `message` is the `Error`'s own `message`.
+ */
+export interface ErrorDetail {
+  kind: 'not_finite' | 'out_of_range' | 'conflict' | 'missing' | 'parse'
+      | 'event_budget' | 'cancelled' | 'interrupted' | 'chart' | 'surrogate' | 'other';
+  message: string;            // same as Error.message
+  path: string | null;        // document field path: "pair.backlash", "stages[2].mass",
+                              // "excitation.harmonics[1].order", "variables[0].upper"; "." = whole document
+  value: number | null;       // the rejected value, SI (null when not numeric)
+  unit: string;               // SI unit of value and bounds: "m", "kg", "s", "N", "N·m", "kg·m²",
+                              // "rad", "rad/s", "m/s", "dB", "Hz", "px", "" when dimensionless
+  allowed: string | null;     // the allowed range in words, SI, as in the message ("greater than 0 m")
+  lower: number | null;       // numeric lower bound, SI, when there is one
+  lower_inclusive: boolean;   // value may equal lower
+  upper: number | null;       // numeric upper bound, SI
+  upper_inclusive: boolean;
+  integer: boolean;           // a whole number is required
+  relative_to: string | null; // the bound is another field's value, e.g. "variables[0].lower"
+  other: string | null;       // kind 'conflict': the other field path; 'missing': why
+}
 
 /** A flank of the driving tooth: 0 at z = 0 (the driving flank), 1 at z = backlash. */
 export type Flank = 0 | 1;
@@ -885,26 +910,42 @@ export interface DesignTotalsData {
 
 // ============================================================================ functions: one pair
 
-/** Parses and validates a scenario (JSON text, SI); throws naming the field. */
+/**
+ * Parses and validates a scenario (JSON text, SI); throws naming the field.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function validateScenario(json: string): NormalisedScenario;
-/** Runs a scenario: impacts, sticks, summary and motion type of the recorded window. */
+/**
+ * Runs a scenario: impacts, sticks, summary and motion type of the recorded window.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function simulate(json: string): SimulationReport;
-/** `simulate` with progress in periods (about 100 calls); `false` or a throw cancels. */
+/**
+ * `simulate` with progress in periods (about 100 calls); `false` or a throw cancels.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function simulateWithProgress(json: string, onProgress: ProgressCallback): SimulationReport;
 /**
  * Runs a scenario and samples the first `periods` recorded periods (clamped to
  * `run.record_periods`, at least 1) at `samplesPerPeriod` points each from the exact dense
  * output.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function simulateSeries(json: string, periods: number, samplesPerPeriod: number): TimeSeries;
-/** `simulateSeries` with progress in periods. */
+/**
+ * `simulateSeries` with progress in periods.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function simulateSeriesWithProgress(
   json: string,
   periods: number,
   samplesPerPeriod: number,
   onProgress: ProgressCallback,
 ): TimeSeries;
-/** The scenario document (JSON text, SI) of a preset (`table1`, …); throws for an unknown name. */
+/**
+ * The scenario document (JSON text, SI) of a preset (`table1`, …); throws for an unknown name.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function preset(name: string): string;
 /** The names of the shipped scenario presets. */
 export function presetNames(): string[];
@@ -914,6 +955,7 @@ export function presetNames(): string[];
 /**
  * The amplitude spectrum of the recorded motion: over the first `periods` recorded periods
  * (`null`: all), `samplesPerPeriod` samples per period, the `peaks` largest lines listed.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function spectrum(
   json: string,
@@ -923,11 +965,19 @@ export function spectrum(
   peaks: number,
 ): Spectrum;
 /** Phase map, Poincaré section and impact map; `samplesPerPeriod` 2 – 10 000 (at most 2 000 000
- * samples over the recorded periods). */
+ * samples over the recorded periods).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function maps(json: string, samplesPerPeriod: number): Maps;
-/** The motion type of a scenario. */
+/**
+ * The motion type of a scenario.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function motionType(json: string): MotionType;
-/** One run for the single-pair panel: series, motion, maps and both spectra. */
+/**
+ * One run for the single-pair panel: series, motion, maps and both spectra.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function analyseScenario(
   json: string,
   periods: number,
@@ -936,51 +986,97 @@ export function analyseScenario(
   spectrumSamplesPerPeriod: number,
   onProgress: ProgressCallback,
 ): AnalysisResult;
-/** Validates a sweep document (`SweepDocument` as JSON text). */
+/**
+ * Validates a sweep document (`SweepDocument` as JSON text).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function validateSweep(json: string): SweepValidation;
 /** The names of the sweep presets (`sweep-backlash`, `sweep-mass`, `sweep-amplitude`). */
 export function sweepPresetNames(): string[];
-/** A sweep preset's document (JSON text, SI, with its `notes`). */
+/**
+ * A sweep preset's document (JSON text, SI, with its `notes`).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function sweepPreset(name: string): string;
-/** Cold-start points of value indices `start .. start + count` (clipped; `count` 1 – 10 000). */
+/**
+ * Cold-start points of value indices `start .. start + count` (clipped; `count` 1 – 10 000).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function sweepPoints(json: string, start: number, count: number): SweepPoint[];
-/** The whole continuation sweep in the document's direction(s), with a callback per value. */
+/**
+ * The whole continuation sweep in the document's direction(s), with a callback per value.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function sweepContinuation(json: string, onProgress: SweepProgressCallback): ContinuationResult;
-/** Validates a regime-map document (`MapDocument` as JSON text). */
+/**
+ * Validates a regime-map document (`MapDocument` as JSON text).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function validateMap(json: string): MapValidation;
-/** Cells `start .. start + count` of a regime map (clipped; row-major, y outer). */
+/**
+ * Cells `start .. start + count` of a regime map (clipped; row-major, y outer).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function mapCells(json: string, start: number, count: number): MapCell[];
-/** Γ = max(−ÿ)/(F/m) of a scenario, – (rattle threshold at Γ = 1; `Infinity` without drag). */
+/**
+ * Γ = max(−ÿ)/(F/m) of a scenario, – (rattle threshold at Γ = 1; `Infinity` without drag).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function thresholdRatio(json: string): number;
 
 // ============================================================================ functions: gearbox
 
-/** Validates a gearbox document (`GearboxDocument` as JSON text); errors name `stages[i].field`. */
+/**
+ * Validates a gearbox document (`GearboxDocument` as JSON text); errors name `stages[i].field`.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function validateGearbox(json: string): GearboxValidation;
-/** Evaluates a gearbox's rattle noise, paper (11)–(13). */
+/**
+ * Evaluates a gearbox's rattle noise, paper (11)–(13).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function gearbox(json: string): GearboxNoise;
-/** `gearbox` with progress after each distinct idler simulation. */
+/**
+ * `gearbox` with progress after each distinct idler simulation.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function gearboxWithProgress(json: string, onProgress: ProgressCallback): GearboxNoise;
 /** The names of the gearbox presets (`table2-gearbox`). */
 export function gearboxPresetNames(): string[];
-/** A gearbox preset's document (JSON text, SI, with its `notes`). */
+/**
+ * A gearbox preset's document (JSON text, SI, with its `notes`).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function gearboxPreset(name: string): string;
 /** The scenario JSON text (SI) of stage `stage`'s idler rattling in working speed `speed` (both
- * 1-based, `speed ≠ stage`): `simulate` of it gives that idler's gearbox result. */
+ * 1-based, `speed ≠ stage`): `simulate` of it gives that idler's gearbox result.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function gearboxIdlerScenario(json: string, stage: number, speed: number): string;
 
 // ============================================================================ functions: optimisation
 
 /** The names of the optimisation presets (`optimize-table2`). */
 export function optimizePresetNames(): string[];
-/** An optimisation preset's document (JSON text, SI, with its `notes`). */
+/**
+ * An optimisation preset's document (JSON text, SI, with its `notes`).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function optimizePreset(name: string): string;
-/** Validates an optimisation document (`OptimizeDocument` as JSON text). */
+/**
+ * Validates an optimisation document (`OptimizeDocument` as JSON text).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function validateOptimization(json: string): OptimizationValidation;
-/** The initial design (the gearbox's own values), one gearbox evaluation. */
+/**
+ * The initial design (the gearbox's own values), one gearbox evaluation.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function initialDesign(json: string): InitialDesign;
 /** Runs algorithm `algorithmIndex` (0-based into the document's `algorithms`) alone, with the
- * document's budget and seed; progress in true evaluations out of the budget. */
+ * document's budget and seed; progress in true evaluations out of the budget.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function optimizeAlgorithm(json: string, algorithmIndex: number, onProgress: ProgressCallback): AlgorithmRun;
 
 // ============================================================================ page only: canvas charts
@@ -991,19 +1087,29 @@ export function optimizeAlgorithm(json: string, algorithmIndex: number, onProgre
 // `pixelRatio` and `PlotFrame[]` result are part of the pending API below.
 
 /** Draws the time response x(t) between the flanks y(t) and y(t) + j, impacts marked. Throws
- * without a document. */
+ * without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function drawTimeResponse(canvas: CanvasElement, series: TimeSeries, pixelRatio?: number): PlotFrame[];
 /** Draws the gearbox totals chart; returns the bars' boxes in CSS px of the layout (canvas px ÷ pixelRatio) (`stage` 0 = a speed's
- * total). Throws without a document. */
+ * total). Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function drawGearboxTotals(canvas: CanvasElement, result: GearboxTotalsData, pixelRatio?: number): BarBox[];
 /** Draws the phase map in mm and mm/s: `"gap"` (z, ż) or `"idler"` (x, ẋ). Throws without a
- * document. */
+ * document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function drawPhaseMap(canvas: CanvasElement, maps: Maps, coords: "gap" | "idler", pixelRatio?: number): PlotFrame[];
 /** Draws the Poincaré section (t = kT) and the impact map side by side. Throws without a
- * document. */
+ * document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function drawPoincareMap(canvas: CanvasElement, maps: Maps, pixelRatio?: number): PlotFrame[];
 /** Draws a spectrum up to `maxHz`, Hz (`null`: 16 base frequencies, at most Nyquist). Throws
- * without a document. */
+ * without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function drawSpectrum(
   canvas: CanvasElement,
   spectrum: Spectrum,
@@ -1011,7 +1117,9 @@ export function drawSpectrum(
   pixelRatio?: number,
 ): PlotFrame[];
 /** Draws a bifurcation diagram: I (N·s) or X (mm) against the swept value, coloured by branch
- * or motion class. Throws without a document. */
+ * or motion class. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function drawBifurcation(
   canvas: CanvasElement,
   data: BifurcationData,
@@ -1020,15 +1128,24 @@ export function drawBifurcation(
   pixelRatio?: number,
 ): PlotFrame[];
 /** Draws a regime map coloured by `metric`, with the rattle threshold Γ = 1. Throws without a
- * document. */
+ * document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function drawRegimeMap(canvas: CanvasElement, data: RegimeMapData, metric: RegimeMetric, pixelRatio?: number): PlotFrame[];
 /** Draws the convergence chart (paper Fig. 17): best Y_r (dB) against true evaluations. Throws
- * without a document. */
+ * without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function drawOptimizationConvergence(canvas: CanvasElement, data: ConvergenceData, pixelRatio?: number): PlotFrame[];
 /** Draws the Kriging fit: predicted ± 2σ against true Y_r (dB) at each infill step. Throws
- * without a document. */
+ * without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function drawKrigingFit(canvas: CanvasElement, data: KrigingFitData, pixelRatio?: number): PlotFrame[];
-/** Draws the before/after per-speed totals (dB) of two designs. Throws without a document. */
+/**
+ * Draws the before/after per-speed totals (dB) of two designs. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function drawDesignTotals(canvas: CanvasElement, data: DesignTotalsData, pixelRatio?: number): PlotFrame[];
 
 /** What goes up a bifurcation diagram: impact intensity I (N·s) or displacement X (mm). */
@@ -1069,16 +1186,29 @@ export interface PlotFrame {
 }
 
 /** The same chart as `drawTimeResponse`, as SVG text `width` × `height` px. Page only: throws
- * without a document (text is measured through the DOM). */
+ * without a document (text is measured through the DOM).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function timeResponseSvg(series: TimeSeries, width: number, height: number): string;
-/** The same chart as `drawPhaseMap`, as SVG text. Throws without a document. */
+/**
+ * The same chart as `drawPhaseMap`, as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function phaseMapSvg(maps: Maps, coords: "gap" | "idler", width: number, height: number): string;
-/** The same chart as `drawPoincareMap`, as SVG text. Throws without a document. */
+/**
+ * The same chart as `drawPoincareMap`, as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function poincareMapSvg(maps: Maps, width: number, height: number): string;
 /** The same chart as `drawSpectrum`, as SVG text (`maxHz` in Hz, `null`: 16 base frequencies).
- * Throws without a document. */
+ * Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function spectrumSvg(spectrum: Spectrum, maxHz: number | null | undefined, width: number, height: number): string;
-/** The same chart as `drawBifurcation`, as SVG text. Throws without a document. */
+/**
+ * The same chart as `drawBifurcation`, as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function bifurcationSvg(
   data: BifurcationData,
   quantity: BifurcationQuantity,
@@ -1086,15 +1216,30 @@ export function bifurcationSvg(
   width: number,
   height: number,
 ): string;
-/** The same chart as `drawRegimeMap`, as SVG text. Throws without a document. */
+/**
+ * The same chart as `drawRegimeMap`, as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function regimeMapSvg(data: RegimeMapData, metric: RegimeMetric, width: number, height: number): string;
-/** The same chart as `drawGearboxTotals`, as SVG text. Throws without a document. */
+/**
+ * The same chart as `drawGearboxTotals`, as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function gearboxTotalsSvg(result: GearboxTotalsData, width: number, height: number): string;
-/** The same chart as `drawOptimizationConvergence`, as SVG text. Throws without a document. */
+/**
+ * The same chart as `drawOptimizationConvergence`, as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function optimizationConvergenceSvg(data: ConvergenceData, width: number, height: number): string;
-/** The same chart as `drawKrigingFit`, as SVG text. Throws without a document. */
+/**
+ * The same chart as `drawKrigingFit`, as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function krigingFitSvg(data: KrigingFitData, width: number, height: number): string;
-/** The same chart as `drawDesignTotals`, as SVG text. Throws without a document. */
+/**
+ * The same chart as `drawDesignTotals`, as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function designTotalsSvg(data: DesignTotalsData, width: number, height: number): string;
 
 /** The page panel a figure preset opens in. */
@@ -1150,7 +1295,13 @@ export interface FigurePreset {
   state: PanelState;
 }
 
-/** Every figure preset. */
+/**
+ * Every figure preset.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function figurePresets(): FigurePreset[];
-/** One figure preset by `id`; throws for an unknown id. */
+/**
+ * One figure preset by `id`; throws for an unknown id.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
 export function figurePreset(id: string): FigurePreset;

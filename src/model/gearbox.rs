@@ -195,7 +195,7 @@ fn whole(field: &str, v: f64, min: f64) -> Result<u32, ParamError> {
         return Err(ParamError::OutOfRange {
             field: field.into(),
             value: v,
-            allowed: crate::error::Allowed::whole_at_least(min),
+            allowed: crate::error::Allowed::whole_at_least(min).with_upper(1e6, true, ""),
         });
     }
     Ok(v as u32)
@@ -234,7 +234,10 @@ impl EngineFile {
                 return Err(ParamError::OutOfRange {
                     field: f,
                     value: o.order,
-                    allowed: "a positive multiple of 0.5 (per crankshaft revolution)".into(),
+                    allowed: crate::error::Allowed::words(
+                        "a positive multiple of 0.5 (per crankshaft revolution)",
+                    )
+                    .with_lower(0.5, true, ""),
                 });
             }
             harmonics.push(Harmonic {
@@ -275,7 +278,9 @@ impl GearboxFile {
             return Err(ParamError::OutOfRange {
                 field: "stages".into(),
                 value: n as f64,
-                allowed: "at least 2 stages".into(),
+                allowed: crate::error::Allowed::words("at least 2 stages")
+                    .with_lower(2.0, true, "")
+                    .whole_number(),
             });
         }
         if let Some(a) = self.center_distance {
@@ -342,7 +347,12 @@ impl GearboxFile {
                     return Err(ParamError::OutOfRange {
                         field: p("drag_force_by_speed"),
                         value: by.len() as f64,
-                        allowed: format!("one entry per working speed ({n})").into(),
+                        allowed: crate::error::Allowed::words(format!(
+                            "one entry per working speed ({n})"
+                        ))
+                        .with_lower(n as f64, true, "")
+                        .with_upper(n as f64, true, "")
+                        .whole_number(),
                     });
                 }
                 for (e, v) in by.iter().enumerate() {

@@ -573,11 +573,13 @@ pub fn run_algorithm(
         .ok_or_else(|| ParamError::OutOfRange {
             field: "algorithm".into(),
             value: index as f64,
-            allowed: format!(
+            allowed: crate::error::Allowed::words(format!(
                 "an index from 0 to {} of the document's algorithms",
                 opt.algorithms.len().saturating_sub(1)
-            )
-            .into(),
+            ))
+            .with_lower(0.0, true, "")
+            .with_upper(opt.algorithms.len().saturating_sub(1) as f64, true, "")
+            .whole_number(),
         })?;
     let d = opt.variables.len();
     let stop = Stopping {

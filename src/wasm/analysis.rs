@@ -9,7 +9,7 @@
 
 use super::draw::{on_canvas, to_svg, Chart};
 use super::series::read_floats;
-use super::{chart_error, js_error, parse_scenario, run, to_js, ThrownSlot};
+use super::{parse_scenario, run, to_js, ThrownSlot, WasmError};
 use crate::analysis::maps::{maps as run_maps, Maps};
 use crate::analysis::motion::MotionType;
 use crate::analysis::spectrum::{spectrum as run_spectrum, Peak, Signal, Spectrum};
@@ -22,7 +22,7 @@ use crate::chart::{
     draw_spectrum, BifurcationData, ChartError, Colouring, Metric, PhaseCoords, PlotFrame,
     Quantity, RegimeData, TimeResponse,
 };
-use crate::error::{Error, ParamError};
+use crate::error::{Allowed, Error, ParamError};
 use crate::scenario::{parse_file, Scenario};
 use crate::solver::Simulation;
 use js_sys::{Float64Array, Object, Reflect};
@@ -37,29 +37,30 @@ const MAX_MAP_SAMPLES: u32 = 10_000;
 /// Largest number of phase-map samples in all.
 const MAX_MAP_TOTAL: u64 = 2_000_000;
 
-fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
+fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), WasmError> {
     Reflect::set(obj, &JsValue::from_str(key), value)
         .map(|_| ())
-        .map_err(|_| JsError::new(&format!("cannot set `{key}` on the result object")))
+        .map_err(|_| WasmError::other(format!("cannot set `{key}` on the result object")))
 }
 
 fn floats(v: &[f64]) -> JsValue {
     Float64Array::from(v).into()
 }
 
-fn arg_error(field: &str, value: f64, allowed: String) -> JsError {
-    js_error(&Error::Param(ParamError::OutOfRange {
+fn arg_error(field: &str, value: f64, allowed: Allowed) -> WasmError {
+    ParamError::OutOfRange {
         field: field.into(),
         value,
-        allowed: allowed.into(),
-    }))
+        allowed,
+    }
+    .into()
 }
 
-fn parse_signal(signal: &str) -> Result<Signal, JsError> {
+fn parse_signal(signal: &str) -> Result<Signal, WasmError> {
     match signal {
         "displacement" => Ok(Signal::Displacement),
         "velocity" => Ok(Signal::Velocity),
-        other => Err(JsError::new(&format!(
+        other => Err(WasmError::other(format!(
             "signal must be `displacement` or `velocity` (got `{other}`)"
         ))),
     }
@@ -74,7 +75,7 @@ fn simulate_dense(
 
 // ------------------------------------------------------------------ spectrum, maps, motion
 
-fn spectrum_object(spec: &Spectrum) -> Result<JsValue, JsError> {
+fn spectrum_object(spec: &Spectrum) -> Result<JsValue, WasmError> {
     let obj = Object::new();
     set(&obj, "frequencyHz", &floats(&spec.frequency_hz))?;
     set(&obj, "amplitude", &floats(&spec.amplitude))?;
@@ -148,9 +149,8 @@ fn spectrum_of(
     periods: Option<u32>,
     samples_per_period: u32,
     peaks: u32,
-) -> Result<JsValue, JsError> {
-    let spec = run_spectrum(sim, signal, periods, samples_per_period, peaks as usize)
-        .map_err(|e| js_error(&e))?;
+) -> Result<JsValue, WasmError> {
+    let spec = run_spectrum(sim, signal, periods, samples_per_period, peaks as usize)?;
     spectrum_object(&spec)
 }
 
@@ -167,28 +167,35 @@ pub fn spectrum(
     periods: Option<u32>,
     samples_per_period: u32,
     peaks: u32,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let signal = parse_signal(signal)?;
-    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
-    let sim = simulate_dense(&s, &mut |_, _| true).map_err(|e| js_error(&e))?;
+    let s = parse_scenario(json)?;
+    let sim = simulate_dense(&s, &mut |_, _| true)?;
     spectrum_of(&sim, signal, periods, samples_per_period, peaks)
 }
 
-fn check_map_samples(s: &Scenario, samples_per_period: u32) -> Result<(), JsError> {
+fn check_map_samples(s: &Scenario, samples_per_period: u32) -> Result<(), WasmError> {
     let total = u64::from(samples_per_period) * u64::from(s.run.record_periods);
     if !(2..=MAX_MAP_SAMPLES).contains(&samples_per_period) || total > MAX_MAP_TOTAL {
         return Err(arg_error(
             "samplesPerPeriod",
             f64::from(samples_per_period),
-            format!(
+            Allowed::words(format!(
                 "a whole number from 2 to {MAX_MAP_SAMPLES}, at most {MAX_MAP_TOTAL} samples over the recorded periods"
-            ),
+            ))
+            .with_lower(2.0, true, "")
+            .with_upper(
+                f64::from(MAX_MAP_SAMPLES).min((MAX_MAP_TOTAL / u64::from(s.run.record_periods).max(1)) as f64),
+                true,
+                "",
+            )
+            .whole_number(),
         ));
     }
     Ok(())
 }
 
-fn maps_object(s: &Scenario, m: &Maps) -> Result<JsValue, JsError> {
+fn maps_object(s: &Scenario, m: &Maps) -> Result<JsValue, WasmError> {
     let obj = Object::new();
     for (k, v) in [
         ("phaseZ", &m.phase_z),
@@ -252,10 +259,10 @@ fn maps_from(obj: &JsValue) -> Result<(Maps, f64, f64), ChartError> {
 /// (ẋ⁻ − ẏ, m/s), `impactIntensity` (N·s), `impactFlank` (0/1); plus `backlash` (m) and `period`
 /// (s).
 #[wasm_bindgen]
-pub fn maps(json: &str, samples_per_period: u32) -> Result<JsValue, JsError> {
-    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+pub fn maps(json: &str, samples_per_period: u32) -> Result<JsValue, WasmError> {
+    let s = parse_scenario(json)?;
     check_map_samples(&s, samples_per_period)?;
-    let sim = simulate_dense(&s, &mut |_, _| true).map_err(|e| js_error(&e))?;
+    let sim = simulate_dense(&s, &mut |_, _| true)?;
     maps_object(&s, &run_maps(&sim, samples_per_period as usize))
 }
 
@@ -265,9 +272,9 @@ pub fn maps(json: &str, samples_per_period: u32) -> Result<JsValue, JsError> {
 /// when not periodic; the Lyapunov exponents (nepers per period and per second) are `null` for a
 /// superstable (sticking) orbit, whose exponent is −∞.
 #[wasm_bindgen(js_name = motionType)]
-pub fn motion_type(json: &str) -> Result<JsValue, JsError> {
-    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
-    let sim = run(&s, false, &mut |_, _| true).map_err(|e| js_error(&e))?;
+pub fn motion_type(json: &str) -> Result<JsValue, WasmError> {
+    let s = parse_scenario(json)?;
+    let sim = run(&s, false, &mut |_, _| true)?;
     to_js(&MotionType::of(&sim))
 }
 
@@ -285,19 +292,19 @@ pub fn analyse_scenario(
     map_samples_per_period: u32,
     spectrum_samples_per_period: u32,
     on_progress: &js_sys::Function,
-) -> Result<JsValue, JsError> {
-    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+) -> Result<JsValue, WasmError> {
+    let s = parse_scenario(json)?;
     if periods == 0 {
-        return Err(chart_error(&ChartError::Periods {
+        return Err(ChartError::Periods {
             periods,
             max: s.run.record_periods,
-        }));
+        }
+        .into());
     }
     check_map_samples(&s, map_samples_per_period)?;
     let (mut progress, thrown) = super::js_progress(on_progress);
-    let sim = simulate_dense(&s, &mut progress).map_err(|e| thrown.error(&e))?;
-    let data = TimeResponse::from_simulation(&s, &sim, periods, samples_per_period)
-        .map_err(|e| chart_error(&e))?;
+    let sim = simulate_dense(&s, &mut progress).map_err(|e| thrown.error(e))?;
+    let data = TimeResponse::from_simulation(&s, &sim, periods, samples_per_period)?;
     let series = super::series::to_object(&s, &sim, &data, periods.min(s.run.record_periods))?;
     let motion = MotionType::of(&sim);
     let n = motion.period.unwrap_or(1).max(1);
@@ -379,8 +386,8 @@ struct SweepView {
 /// `{ parameter (path), unit (SI), display: { label, unit, scale }, values (SI, forward order),
 /// from, to, start, direction, notes, base (the normalised scenario), base_value }`.
 #[wasm_bindgen(js_name = validateSweep)]
-pub fn validate_sweep(json: &str) -> Result<JsValue, JsError> {
-    let sw = parse_sweep(json).map_err(|e| js_error(&e))?;
+pub fn validate_sweep(json: &str) -> Result<JsValue, WasmError> {
+    let sw = parse_sweep(json)?;
     to_js(&SweepView {
         axis: axis_view(sw.parameter, &sw.values),
         start: sw.start,
@@ -403,14 +410,14 @@ pub fn sweep_preset_names() -> Vec<String> {
 /// The sweep preset's document (JSON text, SI, with its `notes`: what it reproduces of the paper
 /// and what not).
 #[wasm_bindgen(js_name = sweepPreset)]
-pub fn sweep_preset(name: &str) -> Result<String, JsError> {
+pub fn sweep_preset(name: &str) -> Result<String, WasmError> {
     SWEEP_PRESETS
         .iter()
         .find(|(n, _)| *n == name)
         .map(|(_, t)| (*t).to_string())
         .ok_or_else(|| {
             let known: Vec<&str> = SWEEP_PRESETS.iter().map(|(n, _)| *n).collect();
-            JsError::new(&format!(
+            WasmError::other(format!(
                 "unknown sweep preset `{name}`; known sweep presets: {}",
                 known.join(", ")
             ))
@@ -424,19 +431,22 @@ struct IndexedPoint<'a> {
     point: &'a SweepPoint,
 }
 
-fn check_chunk(start: u32, count: u32, len: usize) -> Result<std::ops::Range<usize>, JsError> {
+fn check_chunk(start: u32, count: u32, len: usize) -> Result<std::ops::Range<usize>, WasmError> {
     if start as usize >= len {
         return Err(arg_error(
             "start",
             f64::from(start),
-            format!("an index from 0 to {}", len - 1),
+            Allowed::words(format!("an index from 0 to {}", len - 1))
+                .with_lower(0.0, true, "")
+                .with_upper((len - 1) as f64, true, "")
+                .whole_number(),
         ));
     }
     if count == 0 || count > MAX_CHUNK {
         return Err(arg_error(
             "count",
             f64::from(count),
-            format!("a whole number from 1 to {MAX_CHUNK}"),
+            Allowed::whole(1.0, f64::from(MAX_CHUNK)),
         ));
     }
     Ok(start as usize..(start as usize + count as usize).min(len))
@@ -447,12 +457,12 @@ fn check_chunk(start: u32, count: u32, len: usize) -> Result<std::ops::Range<usi
 /// worker computes. Returns `[{ index, value (SI), intensity (N·s), x (m), flank (0/1), motion }]`;
 /// the points equal those of the whole sweep however the indices are split.
 #[wasm_bindgen(js_name = sweepPoints)]
-pub fn sweep_points(json: &str, start: u32, count: u32) -> Result<JsValue, JsError> {
-    let sw = parse_sweep(json).map_err(|e| js_error(&e))?;
+pub fn sweep_points(json: &str, start: u32, count: u32) -> Result<JsValue, WasmError> {
+    let sw = parse_sweep(json)?;
     let range = check_chunk(start, count, sw.values.len())?;
     let mut out = Vec::with_capacity(range.len());
     for i in range {
-        out.push((i, sweep_point(&sw, i).map_err(|e| js_error(&e))?));
+        out.push((i, sweep_point(&sw, i)?));
     }
     let view: Vec<IndexedPoint> = out
         .iter()
@@ -470,8 +480,11 @@ pub fn sweep_points(json: &str, start: u32, count: u32) -> Result<JsValue, JsErr
 /// direction)` after every value, with the point just computed; returning `false` (or throwing)
 /// cancels.
 #[wasm_bindgen(js_name = sweepContinuation)]
-pub fn sweep_continuation(json: &str, on_progress: &js_sys::Function) -> Result<JsValue, JsError> {
-    let sw = parse_sweep(json).map_err(|e| js_error(&e))?;
+pub fn sweep_continuation(
+    json: &str,
+    on_progress: &js_sys::Function,
+) -> Result<JsValue, WasmError> {
+    let sw = parse_sweep(json)?;
     let n = sw.values.len();
     let mut dirs = Vec::new();
     if sw.direction != Direction::Backward {
@@ -499,8 +512,7 @@ pub fn sweep_continuation(json: &str, on_progress: &js_sys::Function) -> Result<
         let mut state = None;
         let mut points = Vec::with_capacity(n);
         for i in order {
-            let (p, next) =
-                continuation_point(&sw, sw.values[i], state).map_err(|e| js_error(&e))?;
+            let (p, next) = continuation_point(&sw, sw.values[i], state)?;
             state = next;
             done += 1;
             let view = to_js(&IndexedPoint {
@@ -528,7 +540,7 @@ pub fn sweep_continuation(json: &str, on_progress: &js_sys::Function) -> Result<
             points.push((i, p));
             if !go {
                 let e = Error::Solver(crate::error::SolverError::Cancelled { t: 0.0 });
-                return Err(thrown.error(&e));
+                return Err(thrown.error(e));
             }
         }
         computed.push((dir, points));
@@ -572,8 +584,8 @@ struct MapView {
 /// SI): `{ x, y (each { parameter, unit, display, values, from, to }), cells (count), base }`.
 /// Cells are row-major, y outer: cell k is at `x.values[k % nx]`, `y.values[floor(k / nx)]`.
 #[wasm_bindgen(js_name = validateMap)]
-pub fn validate_map(json: &str) -> Result<JsValue, JsError> {
-    let m = parse_map(json).map_err(|e| js_error(&e))?;
+pub fn validate_map(json: &str) -> Result<JsValue, WasmError> {
+    let m = parse_map(json)?;
     to_js(&MapView {
         x: axis_view(m.parameters.0, &m.values.0),
         y: axis_view(m.parameters.1, &m.values.1),
@@ -595,12 +607,12 @@ struct CellView {
 /// `[{ index, x, y (SI), motion, threshold_ratio }]`; `threshold_ratio` is Γ = max(−ÿ)/(F/m),
 /// the analytic rattle threshold is Γ = 1.
 #[wasm_bindgen(js_name = mapCells)]
-pub fn map_cells(json: &str, start: u32, count: u32) -> Result<JsValue, JsError> {
-    let m = parse_map(json).map_err(|e| js_error(&e))?;
+pub fn map_cells(json: &str, start: u32, count: u32) -> Result<JsValue, WasmError> {
+    let m = parse_map(json)?;
     let range = check_chunk(start, count, m.values.0.len() * m.values.1.len())?;
     let mut out = Vec::with_capacity(range.len());
     for i in range {
-        let c = map_cell(&m, i).map_err(|e| js_error(&e))?;
+        let c = map_cell(&m, i)?;
         out.push(CellView {
             index: i,
             x: c.x,
@@ -614,8 +626,8 @@ pub fn map_cells(json: &str, start: u32, count: u32) -> Result<JsValue, JsError>
 
 /// Γ of a scenario (see `mapCells`).
 #[wasm_bindgen(js_name = thresholdRatio)]
-pub fn threshold_ratio_js(json: &str) -> Result<f64, JsError> {
-    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+pub fn threshold_ratio_js(json: &str) -> Result<f64, WasmError> {
+    let s = parse_scenario(json)?;
     Ok(threshold_ratio(&s))
 }
 
@@ -638,9 +650,9 @@ impl Chart for PhaseChart {
     }
 }
 
-fn phase_chart(maps: &JsValue, coords: &str) -> Result<PhaseChart, JsError> {
-    let coords = PhaseCoords::parse(coords).map_err(|e| chart_error(&e))?;
-    let (maps, backlash, _) = maps_from(maps).map_err(|e| chart_error(&e))?;
+fn phase_chart(maps: &JsValue, coords: &str) -> Result<PhaseChart, WasmError> {
+    let coords = PhaseCoords::parse(coords)?;
+    let (maps, backlash, _) = maps_from(maps)?;
     Ok(PhaseChart {
         maps,
         coords,
@@ -658,7 +670,7 @@ pub fn draw_phase_map_js(
     maps: JsValue,
     coords: &str,
     pixel_ratio: Option<f64>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let chart = phase_chart(&maps, coords)?;
     to_js(&on_canvas("drawPhaseMap", canvas, pixel_ratio, &chart)?)
 }
@@ -671,7 +683,7 @@ pub fn phase_map_svg_js(
     coords: &str,
     width: u32,
     height: u32,
-) -> Result<String, JsError> {
+) -> Result<String, WasmError> {
     to_svg("phaseMapSvg", width, height, &phase_chart(&maps, coords)?)
 }
 
@@ -688,8 +700,8 @@ impl Chart for PoincareChart {
     }
 }
 
-fn poincare_chart(maps: &JsValue) -> Result<PoincareChart, JsError> {
-    let (maps, _, period) = maps_from(maps).map_err(|e| chart_error(&e))?;
+fn poincare_chart(maps: &JsValue) -> Result<PoincareChart, WasmError> {
+    let (maps, _, period) = maps_from(maps)?;
     Ok(PoincareChart { maps, period })
 }
 
@@ -702,7 +714,7 @@ pub fn draw_poincare_map_js(
     canvas: web_sys::HtmlCanvasElement,
     maps: JsValue,
     pixel_ratio: Option<f64>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let chart = poincare_chart(&maps)?;
     to_js(&on_canvas("drawPoincareMap", canvas, pixel_ratio, &chart)?)
 }
@@ -710,7 +722,7 @@ pub fn draw_poincare_map_js(
 /// The Poincaré map as an SVG document (text) of `width` × `height` px; arguments and errors as
 /// `drawPoincareMap`.
 #[wasm_bindgen(js_name = poincareMapSvg)]
-pub fn poincare_map_svg_js(maps: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+pub fn poincare_map_svg_js(maps: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
     to_svg("poincareMapSvg", width, height, &poincare_chart(&maps)?)
 }
 
@@ -727,8 +739,8 @@ impl Chart for SpectrumChart {
     }
 }
 
-fn spectrum_chart(spectrum: &JsValue, max_hz: Option<f64>) -> Result<SpectrumChart, JsError> {
-    let spectrum = spectrum_from(spectrum).map_err(|e| chart_error(&e))?;
+fn spectrum_chart(spectrum: &JsValue, max_hz: Option<f64>) -> Result<SpectrumChart, WasmError> {
+    let spectrum = spectrum_from(spectrum)?;
     Ok(SpectrumChart { spectrum, max_hz })
 }
 
@@ -742,7 +754,7 @@ pub fn draw_spectrum_js(
     spectrum: JsValue,
     max_hz: Option<f64>,
     pixel_ratio: Option<f64>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let chart = spectrum_chart(&spectrum, max_hz)?;
     to_js(&on_canvas("drawSpectrum", canvas, pixel_ratio, &chart)?)
 }
@@ -755,7 +767,7 @@ pub fn spectrum_svg_js(
     max_hz: Option<f64>,
     width: u32,
     height: u32,
-) -> Result<String, JsError> {
+) -> Result<String, WasmError> {
     to_svg(
         "spectrumSvg",
         width,
@@ -782,11 +794,11 @@ fn bifurcation_chart(
     data: JsValue,
     quantity: &str,
     colouring: &str,
-) -> Result<BifurcationChart, JsError> {
-    let quantity = Quantity::parse(quantity).map_err(|e| chart_error(&e))?;
-    let colouring = Colouring::parse(colouring).map_err(|e| chart_error(&e))?;
+) -> Result<BifurcationChart, WasmError> {
+    let quantity = Quantity::parse(quantity)?;
+    let colouring = Colouring::parse(colouring)?;
     let data: BifurcationData = serde_wasm_bindgen::from_value(data).map_err(|e| {
-        chart_error(&ChartError::Data(format!(
+        WasmError::from(ChartError::Data(format!(
             "not bifurcation data ({{ parameter, branches: [{{ direction, points }}] }}): {e}"
         )))
     })?;
@@ -810,7 +822,7 @@ pub fn draw_bifurcation_js(
     quantity: &str,
     colouring: &str,
     pixel_ratio: Option<f64>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let chart = bifurcation_chart(data, quantity, colouring)?;
     to_js(&on_canvas("drawBifurcation", canvas, pixel_ratio, &chart)?)
 }
@@ -824,7 +836,7 @@ pub fn bifurcation_svg_js(
     colouring: &str,
     width: u32,
     height: u32,
-) -> Result<String, JsError> {
+) -> Result<String, WasmError> {
     let chart = bifurcation_chart(data, quantity, colouring)?;
     to_svg("bifurcationSvg", width, height, &chart)
 }
@@ -842,10 +854,10 @@ impl Chart for RegimeChart {
     }
 }
 
-fn regime_chart(data: JsValue, metric: &str) -> Result<RegimeChart, JsError> {
-    let metric = Metric::parse(metric).map_err(|e| chart_error(&e))?;
+fn regime_chart(data: JsValue, metric: &str) -> Result<RegimeChart, WasmError> {
+    let metric = Metric::parse(metric)?;
     let data: RegimeData = serde_wasm_bindgen::from_value(data).map_err(|e| {
-        chart_error(&ChartError::Data(format!(
+        WasmError::from(ChartError::Data(format!(
             "not regime-map data ({{ parameters, x, y, cells }}): {e}"
         )))
     })?;
@@ -864,7 +876,7 @@ pub fn draw_regime_map_js(
     data: JsValue,
     metric: &str,
     pixel_ratio: Option<f64>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let chart = regime_chart(data, metric)?;
     to_js(&on_canvas("drawRegimeMap", canvas, pixel_ratio, &chart)?)
 }
@@ -877,6 +889,6 @@ pub fn regime_map_svg_js(
     metric: &str,
     width: u32,
     height: u32,
-) -> Result<String, JsError> {
+) -> Result<String, WasmError> {
     to_svg("regimeMapSvg", width, height, &regime_chart(data, metric)?)
 }

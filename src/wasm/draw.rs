@@ -5,12 +5,11 @@
 //!
 //! Both need a document: on wasm32 plotters measures text through the DOM.
 
-use super::chart_error;
+use super::WasmError;
 use crate::chart::{check_size, ChartError, Scaled};
-use crate::error::{Error, ParamError};
+use crate::error::{Allowed, ParamError};
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingBackend, IntoDrawingArea};
-use wasm_bindgen::prelude::*;
 
 /// Smallest and largest pixel ratio accepted (physical px per CSS px).
 const PIXEL_RATIO: (f64, f64) = (0.5, 8.0);
@@ -28,28 +27,30 @@ pub(super) trait Chart {
 }
 
 /// The pixel ratio argument: 1 when absent, else a finite number from 0.5 to 8.
-fn pixel_ratio(ratio: Option<f64>) -> Result<f64, JsError> {
+fn pixel_ratio(ratio: Option<f64>) -> Result<f64, WasmError> {
     let r = ratio.unwrap_or(1.0);
     if r.is_finite() && (PIXEL_RATIO.0..=PIXEL_RATIO.1).contains(&r) {
         return Ok(r);
     }
-    Err(super::js_error(&Error::Param(ParamError::OutOfRange {
+    Err(ParamError::OutOfRange {
         field: "pixelRatio".into(),
         value: r,
-        allowed: format!(
+        allowed: Allowed::words(format!(
             "a finite number from {} to {} (canvas px per CSS px)",
             PIXEL_RATIO.0, PIXEL_RATIO.1
-        )
-        .into(),
-    })))
+        ))
+        .with_lower(PIXEL_RATIO.0, true, "")
+        .with_upper(PIXEL_RATIO.1, true, ""),
+    }
+    .into())
 }
 
 /// The error of every chart export called where there is no document (a worker, Node).
-pub(super) fn needs_document(name: &str) -> Result<(), JsError> {
+pub(super) fn needs_document(name: &str) -> Result<(), WasmError> {
     if super::has_body() {
         Ok(())
     } else {
-        Err(JsError::new(&format!(
+        Err(WasmError::other(format!(
             "{name} needs a document with a <body> to measure text: \
              call it on the page's main thread, not in a worker or Node"
         )))
@@ -64,18 +65,18 @@ pub(super) fn on_canvas<C: Chart>(
     canvas: web_sys::HtmlCanvasElement,
     pixel_ratio: Option<f64>,
     chart: &C,
-) -> Result<C::Drawn, JsError> {
+) -> Result<C::Drawn, WasmError> {
     let ratio = self::pixel_ratio(pixel_ratio)?;
     needs_document(name)?;
     let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| {
-        JsError::new(&format!(
+        WasmError::other(format!(
             "{name}: the canvas has no 2d context (is it used for WebGL?)"
         ))
     })?;
     let root = Scaled::new(backend, ratio).into_drawing_area();
-    let drawn = chart.draw(&root).map_err(|e| chart_error(&e))?;
+    let drawn = chart.draw(&root)?;
     root.present()
-        .map_err(|e| chart_error(&ChartError::Backend(e.to_string())))?;
+        .map_err(|e| ChartError::Backend(e.to_string()))?;
     Ok(drawn)
 }
 
@@ -86,16 +87,16 @@ pub(super) fn to_svg<C: Chart>(
     width: u32,
     height: u32,
     chart: &C,
-) -> Result<String, JsError> {
+) -> Result<String, WasmError> {
     needs_document(name)?;
-    check_size((width, height), (1, 1)).map_err(|e| chart_error(&e))?;
+    check_size((width, height), (1, 1))?;
     let mut svg = String::new();
     {
         let root =
             plotters_svg::SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        chart.draw(&root).map_err(|e| chart_error(&e))?;
+        chart.draw(&root)?;
         root.present()
-            .map_err(|e| chart_error(&ChartError::Backend(e.to_string())))?;
+            .map_err(|e| ChartError::Backend(e.to_string()))?;
     }
     Ok(svg)
 }

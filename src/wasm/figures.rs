@@ -9,14 +9,14 @@
 //! `{ scenario, view: { chartPeriods, phaseCoords, spectrumSignal } }` for a single pair, whose
 //! `scenario` passes `validateScenario` once stringified, and whose sweeps pass `validateSweep`.
 
-use super::to_js;
+use super::{to_js, WasmError};
 use crate::figures::{figure, figures};
 use wasm_bindgen::prelude::*;
 
 /// Every figure preset, in the paper's order, as an array of
 /// `{ id, figure, title, panel, assumptions, state }` objects.
 #[wasm_bindgen(js_name = figurePresets)]
-pub fn figure_presets() -> Result<JsValue, JsError> {
+pub fn figure_presets() -> Result<JsValue, WasmError> {
     to_js(&figures())
 }
 
@@ -24,7 +24,7 @@ pub fn figure_presets() -> Result<JsValue, JsError> {
 /// `{ id, figure, title, panel, assumptions, state }` object; an unknown id is an error whose
 /// message lists the known ids.
 #[wasm_bindgen(js_name = figurePreset)]
-pub fn figure_preset(id: &str) -> Result<JsValue, JsError> {
-    let f = figure(id).map_err(|e| JsError::new(&e.to_string()))?;
+pub fn figure_preset(id: &str) -> Result<JsValue, WasmError> {
+    let f = figure(id).map_err(|e| WasmError::other(e.to_string()))?;
     to_js(&f)
 }

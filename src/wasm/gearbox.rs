@@ -6,9 +6,9 @@
 //! (`stages[2].backlash must be greater than 0 m (got -0.001)`).
 
 use super::draw::{on_canvas, to_svg, Chart};
-use super::{chart_error, js_error, js_progress, to_js};
+use super::{js_progress, to_js, WasmError};
 use crate::chart::{draw_gearbox_totals, ChartError, GearboxChart, GearboxTotals};
-use crate::error::{Error, ParamError};
+use crate::error::{Allowed, Error, ParamError};
 use crate::model::gearbox::{Gearbox, Shaft};
 use crate::noise::gearbox::{evaluate_with, GearboxNoise};
 use crate::scenario::{self, Scenario};
@@ -165,8 +165,8 @@ fn view(g: &Gearbox) -> GearboxView<'_> {
 /// and `ratios` (z_in,e / z_out,e per speed). Errors start with the field's path,
 /// `stages[i].field`.
 #[wasm_bindgen(js_name = validateGearbox)]
-pub fn validate_gearbox(json: &str) -> Result<JsValue, JsError> {
-    let g = parse_gearbox(json).map_err(|e| js_error(&e))?;
+pub fn validate_gearbox(json: &str) -> Result<JsValue, WasmError> {
+    let g = parse_gearbox(json)?;
     to_js(&view(&g))
 }
 
@@ -175,9 +175,9 @@ pub fn validate_gearbox(json: &str) -> Result<JsValue, JsError> {
 /// level_db, impacts_per_period, period }], dominant_stage }], worst_db, worst_speed,
 /// simulations }` (levels in dB, stages and speeds 1-based, `period` `null` when not periodic).
 #[wasm_bindgen]
-pub fn gearbox(json: &str) -> Result<JsValue, JsError> {
-    let g = parse_gearbox(json).map_err(|e| js_error(&e))?;
-    let result = evaluate_with(&g, &mut |_, _| true).map_err(|e| js_error(&e))?;
+pub fn gearbox(json: &str) -> Result<JsValue, WasmError> {
+    let g = parse_gearbox(json)?;
+    let result = evaluate_with(&g, &mut |_, _| true)?;
     to_js(&result)
 }
 
@@ -187,12 +187,12 @@ pub fn gearbox(json: &str) -> Result<JsValue, JsError> {
 pub fn gearbox_with_progress(
     json: &str,
     on_progress: &js_sys::Function,
-) -> Result<JsValue, JsError> {
-    let g = parse_gearbox(json).map_err(|e| js_error(&e))?;
+) -> Result<JsValue, WasmError> {
+    let g = parse_gearbox(json)?;
     let (mut progress, thrown) = js_progress(on_progress);
     let result: GearboxNoise =
         evaluate_with(&g, &mut |done, total| progress(done as u64, total as u64))
-            .map_err(|e| thrown.error(&e))?;
+            .map_err(|e| thrown.error(e))?;
     to_js(&result)
 }
 
@@ -207,14 +207,14 @@ pub fn gearbox_preset_names() -> Vec<String> {
 
 /// The gearbox document (JSON text, SI units, with its `notes`) of a gearbox preset by name.
 #[wasm_bindgen(js_name = gearboxPreset)]
-pub fn gearbox_preset(name: &str) -> Result<String, JsError> {
+pub fn gearbox_preset(name: &str) -> Result<String, WasmError> {
     scenario::GEARBOX_PRESETS
         .iter()
         .find(|(n, _)| *n == name)
         .map(|(_, text)| (*text).to_string())
         .ok_or_else(|| {
             let known: Vec<&str> = scenario::GEARBOX_PRESETS.iter().map(|(n, _)| *n).collect();
-            JsError::new(&format!(
+            WasmError::other(format!(
                 "unknown gearbox preset `{name}`; known gearbox presets: {}",
                 known.join(", ")
             ))
@@ -228,14 +228,17 @@ pub fn gearbox_preset(name: &str) -> Result<String, JsError> {
 pub fn idler_scenario(json: &str, stage: u32, speed: u32) -> Result<Scenario, Error> {
     let g = parse_gearbox(json)?;
     let n = g.speeds();
-    let check = |field: &str, v: u32, allowed: String| {
+    let check = |field: &str, v: u32, words: String| {
         if v >= 1 && (v as usize) <= n {
             Ok(v as usize)
         } else {
             Err(ParamError::OutOfRange {
                 field: field.into(),
                 value: f64::from(v),
-                allowed: allowed.into(),
+                allowed: Allowed::words(words)
+                    .with_lower(1.0, true, "")
+                    .with_upper(n as f64, true, "")
+                    .whole_number(),
             })
         }
     };
@@ -245,7 +248,13 @@ pub fn idler_scenario(json: &str, stage: u32, speed: u32) -> Result<Scenario, Er
         return Err(ParamError::OutOfRange {
             field: "speed".into(),
             value: f64::from(speed),
-            allowed: format!("a speed other than {stage}: stage {stage} is engaged in it").into(),
+            allowed: Allowed::words(format!(
+                "a speed other than {stage}: stage {stage} is engaged in it"
+            ))
+            .with_lower(1.0, true, "")
+            .with_upper(n as f64, true, "")
+            .whole_number()
+            .relative_to("stage"),
         }
         .into());
     }
@@ -271,8 +280,8 @@ fn scenario_text(s: &Scenario) -> String {
 /// `gearboxIdlerScenario(json, stage, speed)`: the scenario JSON text of [`idler_scenario`], for
 /// `simulate` or the single-pair form. Errors name `stage` or `speed`, or the gearbox's field.
 #[wasm_bindgen(js_name = gearboxIdlerScenario)]
-pub fn gearbox_idler_scenario(json: &str, stage: u32, speed: u32) -> Result<String, JsError> {
-    let s = idler_scenario(json, stage, speed).map_err(|e| js_error(&e))?;
+pub fn gearbox_idler_scenario(json: &str, stage: u32, speed: u32) -> Result<String, WasmError> {
+    let s = idler_scenario(json, stage, speed)?;
     Ok(scenario_text(&s))
 }
 
@@ -289,9 +298,9 @@ impl Chart for TotalsChart {
     }
 }
 
-fn totals_chart(result: JsValue) -> Result<TotalsChart, JsError> {
+fn totals_chart(result: JsValue) -> Result<TotalsChart, WasmError> {
     let data: GearboxTotals = serde_wasm_bindgen::from_value(result).map_err(|e| {
-        chart_error(&ChartError::Data(format!(
+        WasmError::from(ChartError::Data(format!(
             "not a gearbox result (pass what gearbox() returned): {e}"
         )))
     })?;
@@ -310,7 +319,7 @@ pub fn draw_gearbox_totals_js(
     canvas: web_sys::HtmlCanvasElement,
     result: JsValue,
     pixel_ratio: Option<f64>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let chart = totals_chart(result)?;
     to_js(&on_canvas("drawGearboxTotals", canvas, pixel_ratio, &chart)?.bars)
 }
@@ -318,6 +327,10 @@ pub fn draw_gearbox_totals_js(
 /// The gearbox totals chart of a `gearbox` result as an SVG document (text) of `width` ×
 /// `height` px; arguments and errors as `drawGearboxTotals`.
 #[wasm_bindgen(js_name = gearboxTotalsSvg)]
-pub fn gearbox_totals_svg_js(result: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+pub fn gearbox_totals_svg_js(
+    result: JsValue,
+    width: u32,
+    height: u32,
+) -> Result<String, WasmError> {
     to_svg("gearboxTotalsSvg", width, height, &totals_chart(result)?)
 }

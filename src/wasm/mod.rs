@@ -6,11 +6,22 @@
 //! `Float64Array`s so they cross `postMessage` from a worker by structured clone.
 //!
 //! ## Errors
-//! Every export returns `Result<_, JsError>`, so JavaScript sees a thrown `Error` whose
-//! `message` is the core's message. For a parameter error the message **begins with the scenario
-//! path of the offending field** (`pair.backlash must be greater than 0 m (got -0.001)`,
-//! `pair.inertia: give either pair.mass or pair.inertia, not both`); the path is the text before
-//! the first space or `": "`. No export panics on bad input.
+//! Every export that fails throws a JavaScript `Error` whose `message` is the core's message in
+//! SI units and which carries a `detail` property: the core error as data
+//! ([`ErrorDetail`](crate::error::ErrorDetail): `kind`, `path`, `value`, `unit`, `allowed`,
+//! `lower`/`upper` with their inclusiveness, `integer`, `relative_to`, `other`; `null` where
+//! absent), so that the page restates it in its own units without reading the words. For a
+//! parameter error the message **begins with the document path of the offending field**
+//! (`pair.backlash must be greater than 0 m (got -0.001)`,
+//! `pair.inertia: give either pair.mass or pair.inertia, not both`), which is also
+//! `detail.path`. Errors of the boundary itself (an unknown preset name, a callback that threw)
+//! have `detail.kind` `other`. No export panics on bad input.
+//!
+//! The exports return `Result<_, WasmError>` rather than wasm-bindgen's `JsError`: a `JsError`
+//! can only be made from a message (there is no way to build one from a `JsValue` carrying a
+//! `detail`), and its blanket `From<E: std::error::Error>` would let `?` on a core error throw an
+//! `Error` without `detail`. [`WasmError`] converts only from the core's error types, all through
+//! [`WasmError::from_detail`], the one place a thrown `Error` is made.
 //!
 //! ## Exports (JavaScript names)
 //! `validateScenario`, `simulate`, `simulateWithProgress`, `simulateSeries`,
@@ -62,7 +73,7 @@ pub use gearbox::{
 };
 
 use crate::chart::{draw_time_response, ChartError, PlotFrame, TimeResponse};
-use crate::error::{Error, SolverError};
+use crate::error::{Error, ErrorDetail, ParamError, SolverError};
 use crate::report::SimulationReport;
 use crate::scenario::{self, Scenario};
 use crate::solver::{simulate_with, Options, Simulation};
@@ -89,18 +100,66 @@ pub fn error_message(e: &Error) -> String {
     }
 }
 
-fn js_error(e: &Error) -> JsError {
-    JsError::new(&error_message(e))
+/// What every export throws: a JavaScript `Error` whose `message` is the error's message (SI
+/// units) and whose `detail` is its [`ErrorDetail`] as a plain object (see the module docs).
+#[derive(Debug, Clone)]
+pub struct WasmError(JsValue);
+
+impl WasmError {
+    /// The one conversion to a thrown value: a JS `Error` with `message` = `detail.message` and
+    /// the `detail` property.
+    pub fn from_detail(detail: &ErrorDetail) -> Self {
+        let error = js_sys::Error::new(&detail.message);
+        let serializer = serde_wasm_bindgen::Serializer::json_compatible();
+        if let Ok(data) = detail.serialize(&serializer) {
+            // Setting a property on a fresh Error object cannot fail.
+            let _ = js_sys::Reflect::set(&error, &JsValue::from_str("detail"), &data);
+        }
+        Self(error.into())
+    }
+
+    /// An error of the boundary itself (kind `other`): an unknown name, a failed conversion.
+    pub fn other(message: impl Into<String>) -> Self {
+        Self::from_detail(&ErrorDetail::other(message))
+    }
 }
 
-fn chart_error(e: &ChartError) -> JsError {
-    JsError::new(&e.to_string())
+impl From<Error> for WasmError {
+    fn from(e: Error) -> Self {
+        let mut detail = e.detail();
+        detail.message = error_message(&e);
+        Self::from_detail(&detail)
+    }
 }
 
-fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
+impl From<ParamError> for WasmError {
+    fn from(e: ParamError) -> Self {
+        Error::from(e).into()
+    }
+}
+
+impl From<ChartError> for WasmError {
+    fn from(e: ChartError) -> Self {
+        Error::from(e).into()
+    }
+}
+
+impl From<SolverError> for WasmError {
+    fn from(e: SolverError) -> Self {
+        Error::from(e).into()
+    }
+}
+
+impl From<WasmError> for JsValue {
+    fn from(e: WasmError) -> Self {
+        e.0
+    }
+}
+
+fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, WasmError> {
     value
         .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .map_err(|e| JsError::new(&format!("cannot convert the result to JavaScript: {e}")))
+        .map_err(|e| WasmError::other(format!("cannot convert the result to JavaScript: {e}")))
 }
 
 /// Parses and validates a scenario; the core error names the field.
@@ -166,13 +225,13 @@ impl ThrownSlot {
     }
 
     /// The error to report: the callback's exception if it threw, the core error otherwise.
-    fn error(&self, e: &Error) -> JsError {
-        match (&*self.0.borrow(), e) {
+    fn error(&self, e: Error) -> WasmError {
+        match (&*self.0.borrow(), &e) {
             (
                 Some(text),
                 Error::Solver(SolverError::Cancelled { .. } | SolverError::Interrupted { .. }),
-            ) => JsError::new(&format!("the progress callback threw: {text}")),
-            _ => js_error(e),
+            ) => WasmError::other(format!("the progress callback threw: {text}")),
+            _ => e.into(),
         }
     }
 }
@@ -180,17 +239,17 @@ impl ThrownSlot {
 /// The scenario in normalised form (`mass` and `drag_force`, every run setting spelled out, SI
 /// units) as a plain object, or an error whose message starts with the bad field's path.
 #[wasm_bindgen(js_name = validateScenario)]
-pub fn validate_scenario(json: &str) -> Result<JsValue, JsError> {
-    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+pub fn validate_scenario(json: &str) -> Result<JsValue, WasmError> {
+    let s = parse_scenario(json)?;
     to_js(&s.to_file())
 }
 
 /// Runs a scenario: `{ impacts, sticks, summary }` exactly as INTERFACES.md (SI units: s, m, N·s,
 /// m/s; `summary.period` is `null` when not periodic).
 #[wasm_bindgen]
-pub fn simulate(json: &str) -> Result<JsValue, JsError> {
-    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
-    let sim = run(&s, false, &mut |_, _| true).map_err(|e| js_error(&e))?;
+pub fn simulate(json: &str) -> Result<JsValue, WasmError> {
+    let s = parse_scenario(json)?;
+    let sim = run(&s, false, &mut |_, _| true)?;
     to_js(&SimulationReport::from(&sim))
 }
 
@@ -200,10 +259,10 @@ pub fn simulate(json: &str) -> Result<JsValue, JsError> {
 pub fn simulate_with_progress(
     json: &str,
     on_progress: &js_sys::Function,
-) -> Result<JsValue, JsError> {
-    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+) -> Result<JsValue, WasmError> {
+    let s = parse_scenario(json)?;
     let (mut progress, thrown) = js_progress(on_progress);
-    let sim = run(&s, false, &mut progress).map_err(|e| thrown.error(&e))?;
+    let sim = run(&s, false, &mut progress).map_err(|e| thrown.error(e))?;
     to_js(&SimulationReport::from(&sim))
 }
 
@@ -219,7 +278,7 @@ pub fn simulate_series(
     json: &str,
     periods: u32,
     samples_per_period: u32,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     series_impl(json, periods, samples_per_period, &mut |_, _| true, None)
 }
 
@@ -231,7 +290,7 @@ pub fn simulate_series_with_progress(
     periods: u32,
     samples_per_period: u32,
     on_progress: &js_sys::Function,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let (mut progress, thrown) = js_progress(on_progress);
     series_impl(
         json,
@@ -248,30 +307,30 @@ fn series_impl(
     samples_per_period: u32,
     progress: &mut dyn FnMut(u64, u64) -> bool,
     thrown: Option<&ThrownSlot>,
-) -> Result<JsValue, JsError> {
-    let s = parse_scenario(json).map_err(|e| js_error(&e))?;
+) -> Result<JsValue, WasmError> {
+    let s = parse_scenario(json)?;
     // Check the chart arguments before spending time on the run.
     if periods == 0 {
-        return Err(chart_error(&ChartError::Periods {
+        return Err(ChartError::Periods {
             periods,
             max: s.run.record_periods,
-        }));
+        }
+        .into());
     }
     let sim = run(&s, true, progress).map_err(|e| match thrown {
-        Some(t) => t.error(&e),
-        None => js_error(&e),
+        Some(t) => t.error(e),
+        None => e.into(),
     })?;
-    let data = TimeResponse::from_simulation(&s, &sim, periods, samples_per_period)
-        .map_err(|e| chart_error(&e))?;
+    let data = TimeResponse::from_simulation(&s, &sim, periods, samples_per_period)?;
     series::to_object(&s, &sim, &data, periods.min(s.run.record_periods))
 }
 
 /// The scenario document (JSON text, SI units) of a preset by name (`table1`, ...).
 #[wasm_bindgen]
-pub fn preset(name: &str) -> Result<String, JsError> {
+pub fn preset(name: &str) -> Result<String, WasmError> {
     scenario::preset(name).map(str::to_string).ok_or_else(|| {
         let known: Vec<&str> = scenario::PRESETS.iter().map(|(n, _)| *n).collect();
-        JsError::new(&format!(
+        WasmError::other(format!(
             "unknown preset `{name}`; known presets: {}",
             known.join(", ")
         ))
@@ -308,10 +367,10 @@ impl draw::Chart for TimeResponseChart {
     }
 }
 
-fn time_response_chart(series: &JsValue) -> Result<TimeResponseChart, JsError> {
+fn time_response_chart(series: &JsValue) -> Result<TimeResponseChart, WasmError> {
     series::from_object(series)
         .map(TimeResponseChart)
-        .map_err(|e| chart_error(&e))
+        .map_err(WasmError::from)
 }
 
 /// Draws the time-response chart on `canvas` from an object returned by `simulateSeries` (also
@@ -329,7 +388,7 @@ pub fn draw_time_response_js(
     canvas: web_sys::HtmlCanvasElement,
     series: JsValue,
     pixel_ratio: Option<f64>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let chart = time_response_chart(&series)?;
     to_js(&draw::on_canvas(
         "drawTimeResponse",
@@ -343,7 +402,7 @@ pub fn draw_time_response_js(
 /// `height` px, laid out as `drawTimeResponse` lays it out on a canvas of that CSS size. Same
 /// errors as `drawTimeResponse`, plus `width` / `height` out of 1 to 20 000 px; needs a document.
 #[wasm_bindgen(js_name = timeResponseSvg)]
-pub fn time_response_svg_js(series: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+pub fn time_response_svg_js(series: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
     draw::to_svg(
         "timeResponseSvg",
         width,

@@ -8,12 +8,12 @@
 //! (`variables[0].upper must be greater than variables[0].lower (0.1) (got 0.05)`).
 
 use super::draw::{on_canvas, to_svg, Chart};
-use super::{chart_error, js_error, js_progress, to_js};
+use super::{js_progress, to_js, WasmError};
 use crate::chart::{
     draw_convergence, draw_design_totals, draw_kriging_fit, ChartError, ConvergenceData,
     DesignTotals, KrigingFit, PlotFrame,
 };
-use crate::error::{Error, ParamError};
+use crate::error::{Allowed, Error, ParamError};
 use crate::optim::gearbox::{
     initial_design, run_algorithm, GearboxParameter, Optimization, OptimizeFile, OPTIMIZE_PRESETS,
 };
@@ -159,14 +159,14 @@ pub fn optimize_preset_names() -> Vec<String> {
 
 /// The optimisation document (JSON text, SI units, with its `notes`) of a preset by name.
 #[wasm_bindgen(js_name = optimizePreset)]
-pub fn optimize_preset(name: &str) -> Result<String, JsError> {
+pub fn optimize_preset(name: &str) -> Result<String, WasmError> {
     OPTIMIZE_PRESETS
         .iter()
         .find(|(n, _)| *n == name)
         .map(|(_, t)| (*t).to_string())
         .ok_or_else(|| {
             let known: Vec<&str> = OPTIMIZE_PRESETS.iter().map(|(n, _)| *n).collect();
-            JsError::new(&format!(
+            WasmError::other(format!(
                 "unknown optimisation preset `{name}`; known optimisation presets: {}",
                 known.join(", ")
             ))
@@ -181,10 +181,10 @@ pub fn optimize_preset(name: &str) -> Result<String, JsError> {
 /// with the surrogate loop selected, a budget (or `sbo.initial_points`) too small for its first
 /// d + 3 points is an error here too.
 #[wasm_bindgen(js_name = validateOptimization)]
-pub fn validate_optimization(json: &str) -> Result<JsValue, JsError> {
-    let file: OptimizeFile = crate::scenario::parse_file(json).map_err(|e| js_error(&e.into()))?;
-    let opt = file.validate().map_err(|e| js_error(&e.into()))?;
-    check_sbo_points(&opt).map_err(|e| js_error(&e.into()))?;
+pub fn validate_optimization(json: &str) -> Result<JsValue, WasmError> {
+    let file: OptimizeFile = crate::scenario::parse_file(json)?;
+    let opt = file.validate()?;
+    check_sbo_points(&opt)?;
     to_js(&view(&opt, &file))
 }
 
@@ -201,18 +201,21 @@ fn check_sbo_points(opt: &Optimization) -> Result<(), ParamError> {
         Some(n) if n < d + 3 => Err(ParamError::OutOfRange {
             field: "sbo.initial_points".into(),
             value: n as f64,
-            allowed: format!("at least d + 3 = {} for d = {d} variables", d + 3).into(),
+            allowed: Allowed::words(format!("at least d + 3 = {} for d = {d} variables", d + 3))
+                .with_lower((d + 3) as f64, true, "")
+                .whole_number(),
         }),
         None if opt.budget / 2 < d + 3 => Err(ParamError::OutOfRange {
             field: "budget".into(),
             value: opt.budget as f64,
-            allowed: format!(
+            allowed: Allowed::words(format!(
                 "at least {} for the Kriging loop with {d} variables (its first d + 3 = {} \
                  points take at most half the budget)",
                 2 * (d + 3),
                 d + 3
-            )
-            .into(),
+            ))
+            .with_lower((2 * (d + 3)) as f64, true, "")
+            .whole_number(),
         }),
         _ => Ok(()),
     }
@@ -229,9 +232,9 @@ struct InitialView {
 /// The initial design (the gearbox's own values): `{ variables (paths), units (SI), x (SI),
 /// worst_db, totals_db (per speed), violation }`; one gearbox evaluation.
 #[wasm_bindgen(js_name = initialDesign)]
-pub fn initial_design_js(json: &str) -> Result<JsValue, JsError> {
-    let opt = parse_optimization(json).map_err(|e| js_error(&e))?;
-    let design = initial_design(&opt).map_err(|e| js_error(&e))?;
+pub fn initial_design_js(json: &str) -> Result<JsValue, WasmError> {
+    let opt = parse_optimization(json)?;
+    let design = initial_design(&opt)?;
     to_js(&InitialView {
         variables: opt.variables.iter().map(|p| p.path()).collect(),
         units: opt.variables.iter().map(|p| p.unit()).collect(),
@@ -250,20 +253,20 @@ pub fn optimize_algorithm(
     json: &str,
     algorithm_index: u32,
     on_progress: &js_sys::Function,
-) -> Result<JsValue, JsError> {
-    let opt = parse_optimization(json).map_err(|e| js_error(&e))?;
+) -> Result<JsValue, WasmError> {
+    let opt = parse_optimization(json)?;
     let budget = opt.budget as u64;
     let (mut progress, thrown) = js_progress(on_progress);
     let run = run_algorithm(&opt, algorithm_index as usize, &mut |n| {
         progress(n as u64, budget)
     })
-    .map_err(|e| thrown.error(&e))?;
+    .map_err(|e| thrown.error(e))?;
     to_js(&run)
 }
 
-fn chart_data<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, JsError> {
+fn chart_data<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, WasmError> {
     serde_wasm_bindgen::from_value(value)
-        .map_err(|e| chart_error(&ChartError::Data(format!("not {what}: {e}"))))
+        .map_err(|e| WasmError::from(ChartError::Data(format!("not {what}: {e}"))))
 }
 
 /// The convergence chart of `{ initial_db, runs }`.
@@ -297,15 +300,15 @@ impl Chart for DesignChart {
 /// The plotters drawing area type of [`Chart::draw`].
 type Area<DB> = plotters::prelude::DrawingArea<DB, plotters::coord::Shift>;
 
-fn convergence_chart(data: JsValue) -> Result<ConvergenceChart, JsError> {
+fn convergence_chart(data: JsValue) -> Result<ConvergenceChart, WasmError> {
     chart_data(data, "{ initial_db, runs }").map(ConvergenceChart)
 }
 
-fn kriging_chart(data: JsValue) -> Result<KrigingChart, JsError> {
+fn kriging_chart(data: JsValue) -> Result<KrigingChart, WasmError> {
     chart_data(data, "{ steps } (the surrogate run's sbo_steps)").map(KrigingChart)
 }
 
-fn design_chart(data: JsValue) -> Result<DesignChart, JsError> {
+fn design_chart(data: JsValue) -> Result<DesignChart, WasmError> {
     chart_data(data, "{ initial, best, label }").map(DesignChart)
 }
 
@@ -319,7 +322,7 @@ pub fn draw_convergence_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
     pixel_ratio: Option<f64>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let chart = convergence_chart(data)?;
     let name = "drawOptimizationConvergence";
     to_js(&on_canvas(name, canvas, pixel_ratio, &chart)?)
@@ -328,7 +331,7 @@ pub fn draw_convergence_js(
 /// The convergence chart as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawOptimizationConvergence`.
 #[wasm_bindgen(js_name = optimizationConvergenceSvg)]
-pub fn convergence_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+pub fn convergence_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
     let chart = convergence_chart(data)?;
     to_svg("optimizationConvergenceSvg", width, height, &chart)
 }
@@ -342,7 +345,7 @@ pub fn draw_kriging_fit_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
     pixel_ratio: Option<f64>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let chart = kriging_chart(data)?;
     to_js(&on_canvas("drawKrigingFit", canvas, pixel_ratio, &chart)?)
 }
@@ -350,7 +353,7 @@ pub fn draw_kriging_fit_js(
 /// The Kriging fit chart as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawKrigingFit`.
 #[wasm_bindgen(js_name = krigingFitSvg)]
-pub fn kriging_fit_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+pub fn kriging_fit_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
     to_svg("krigingFitSvg", width, height, &kriging_chart(data)?)
 }
 
@@ -363,7 +366,7 @@ pub fn draw_design_totals_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
     pixel_ratio: Option<f64>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let chart = design_chart(data)?;
     to_js(&on_canvas("drawDesignTotals", canvas, pixel_ratio, &chart)?)
 }
@@ -371,6 +374,6 @@ pub fn draw_design_totals_js(
 /// The before/after chart as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawDesignTotals`.
 #[wasm_bindgen(js_name = designTotalsSvg)]
-pub fn design_totals_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+pub fn design_totals_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
     to_svg("designTotalsSvg", width, height, &design_chart(data)?)
 }

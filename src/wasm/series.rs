@@ -1,16 +1,17 @@
 //! The `simulateSeries` object: a [`TimeResponse`] and the run's summary as a plain JavaScript
 //! object of `Float64Array`s, and back (for `drawTimeResponse`, after a worker's `postMessage`).
 
+use super::WasmError;
 use crate::chart::{ChartError, ImpactMarker, TimeResponse};
 use crate::scenario::Scenario;
 use crate::solver::Simulation;
 use js_sys::{Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
-fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
+fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), WasmError> {
     Reflect::set(obj, &JsValue::from_str(key), value)
         .map(|_| ())
-        .map_err(|_| JsError::new(&format!("cannot set `{key}` on the series object")))
+        .map_err(|_| WasmError::other(format!("cannot set `{key}` on the series object")))
 }
 
 fn array(v: &[f64]) -> JsValue {
@@ -23,7 +24,7 @@ pub(super) fn to_object(
     sim: &Simulation,
     data: &TimeResponse,
     periods_shown: u32,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, WasmError> {
     let obj = Object::new();
     set(&obj, "t", &array(&data.t))?;
     set(&obj, "x", &array(&data.x))?;
