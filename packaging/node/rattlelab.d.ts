@@ -26,29 +26,6 @@
  */
 export type ProgressCallback = (done: number, total: number) => boolean | void;
 
-/**
- * The `detail` property of every `Error` an export throws: the core error as data, SI units
- * (`src/error.rs`, `ErrorDetail`). `message` is the `Error`'s own `message`.
- */
-export interface ErrorDetail {
-  kind: 'not_finite' | 'out_of_range' | 'conflict' | 'missing' | 'parse'
-      | 'event_budget' | 'cancelled' | 'interrupted' | 'chart' | 'surrogate' | 'other';
-  message: string;            // same as Error.message
-  path: string | null;        // document field path: "pair.backlash", "stages[2].mass",
-                              // "excitation.harmonics[1].order", "variables[0].upper"; "." = whole document
-  value: number | null;       // the rejected value, SI (null when not numeric)
-  unit: string;               // SI unit of value and bounds: "m", "kg", "s", "N", "N·m", "kg·m²",
-                              // "rad", "rad/s", "m/s", "dB", "Hz", "px", "" when dimensionless
-  allowed: string | null;     // the allowed range in words, SI, as in the message ("greater than 0 m")
-  lower: number | null;       // numeric lower bound, SI, when there is one
-  lower_inclusive: boolean;   // value may equal lower
-  upper: number | null;       // numeric upper bound, SI
-  upper_inclusive: boolean;
-  integer: boolean;           // a whole number is required
-  relative_to: string | null; // the bound is another field's value, e.g. "variables[0].lower"
-  other: string | null;       // kind 'conflict': the other field path; 'missing': why
-}
-
 /** A flank of the driving tooth: 0 at z = 0 (the driving flank), 1 at z = backlash. */
 export type Flank = 0 | 1;
 
