@@ -201,9 +201,8 @@ fn gearbox_part() {
 
         // The same configuration as run_optimization (src/optim/gearbox.rs), through the
         // recording wrapper.
-        let mut tick = |_: usize| true;
         let problem = Recording {
-            inner: GearboxDesign::new(&opt, &mut tick),
+            inner: GearboxDesign::new(&opt),
             values: RefCell::new(Vec::new()),
         };
         let d = opt.variables.len();

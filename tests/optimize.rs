@@ -72,8 +72,7 @@ fn bad_documents_name_the_field() {
 #[test]
 fn the_objective_is_the_worst_case_of_the_gearbox_at_the_design() {
     let opt = validate(&doc(json!({}))).unwrap();
-    let mut quiet = |_n: usize| true;
-    let p = GearboxDesign::new(&opt, &mut quiet);
+    let p = GearboxDesign::new(&opt);
     let x = [0.2, 0.3];
     let g = p.gearbox_at(&x);
     assert_eq!(g.stages[3].mass, 0.2);

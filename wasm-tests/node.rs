@@ -923,12 +923,17 @@ fn floats_of(obj: &JsValue, key: &str) -> Vec<f64> {
 }
 
 #[wasm_bindgen_test]
-fn optimisation_progress_false_or_throw_cancels() {
+fn optimisation_progress_false_cancels_with_the_partial_run_and_throw_fails() {
     let json = small_optimization(json!({}));
     let (cb, calls) = recorder(|done, _| JsValue::from_bool(done < 4.0));
-    let e =
-        message(optimize_algorithm(&json, 0, cb.as_ref().unchecked_ref()).expect_err("cancelled"));
-    assert!(e.contains("cancelled"), "{e}");
+    // A cancel is a result: the run so far, its 4 evaluations and their history.
+    let run = ok(optimize_algorithm(&json, 0, cb.as_ref().unchecked_ref()));
+    assert_eq!(
+        get(&run, "termination").as_string().as_deref(),
+        Some("Cancelled")
+    );
+    assert_eq!(num(&run, "evaluations"), 4.0);
+    assert_eq!(history(&run).last().map(|p| p.0), Some(4.0));
     assert_eq!(calls.borrow().len(), 4);
     let thrower = js_sys::Function::new_with_args("done, total", "throw new Error('stop here')");
     let e = message(optimize_algorithm(&json, 3, &thrower).expect_err("threw"));

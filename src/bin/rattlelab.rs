@@ -20,7 +20,7 @@ use rattlelab::model::gearbox::Gearbox;
 use rattlelab::noise::gearbox::{
     calibrate_k as calibrate_k_for, evaluate, worst_db_for_k, GearboxNoise,
 };
-use rattlelab::optim::gearbox::{run_optimization, OptimizeFile};
+use rattlelab::optim::gearbox::{run_comparison, OptimizeFile};
 use rattlelab::report::SimulationReport;
 use rattlelab::scenario::{self, Scenario};
 use rattlelab::solver::{simulate_with, Options};
@@ -319,7 +319,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             let total = opt.budget * opt.algorithms.len();
             let mut last = std::time::Instant::now();
             let budget = opt.budget;
-            let result = run_optimization(&opt, &mut |a, n| {
+            let result = run_comparison(&opt, &mut |a, n| {
                 progress_line(&mut last, a * budget + n, total, "evaluations");
                 true
             })?;

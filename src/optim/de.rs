@@ -26,9 +26,10 @@
 //! - K. Deb, Comput. Methods Appl. Mech. Eng. 186 (2000) 311–338,
 //!   doi:10.1016/S0045-7825(99)00389-8 (constraints).
 
+use super::executor::{Context, Executor, Solver};
 use super::problem::{
     check_stopping, random_point, Bounds, Evaluation, OptimResult, Problem, Stopping,
-    TerminationReason, Tracker,
+    TerminationReason,
 };
 use crate::error::{in_range, ParamError};
 use rand::{Rng, RngExt, SeedableRng};
@@ -201,131 +202,181 @@ impl DifferentialEvolution {
         problem: &(impl Problem + ?Sized),
         rng: &mut R,
     ) -> crate::Result<OptimResult> {
+        Ok(self.executor(problem, rng)?.run()?.result)
+    }
+
+    /// The validated settings as an [`Executor`] of `problem` drawing from `rng`, to add
+    /// observers (progress, cancel, logs) before [`Executor::run`]; stops by
+    /// [`DifferentialEvolution::stopping`].
+    pub fn executor<'a, P: Problem + ?Sized, R: Rng + ?Sized>(
+        &'a self,
+        problem: &'a P,
+        rng: &'a mut R,
+    ) -> Result<Executor<'a, P, DeSolver<'a, R>>, ParamError> {
         self.check()?;
-        let bounds: &Bounds = problem.bounds();
-        let (d, np) = (bounds.dim(), self.population);
-        let mut tr = Tracker::new(problem, &self.stopping);
-        let mut pop: Vec<Evaluation> = Vec::with_capacity(np);
-        for _ in 0..np {
-            if tr.exhausted() {
+        let solver = DeSolver {
+            de: self,
+            rng,
+            pop: Vec::new(),
+            archive: Vec::new(),
+            mu: (self.f, self.cr),
+        };
+        Ok(Executor::new(problem, solver, self.stopping.clone()))
+    }
+}
+
+/// A differential-evolution run in progress: the population, the archive (current-to-pbest)
+/// and JADE's μ_F and μ_CR. One iteration is one generation.
+pub struct DeSolver<'a, R: ?Sized> {
+    de: &'a DifferentialEvolution,
+    rng: &'a mut R,
+    pop: Vec<Evaluation>,
+    archive: Vec<Vec<f64>>,
+    mu: (f64, f64),
+}
+
+impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for DeSolver<'_, R> {
+    /// The paper's (17): `population` uniform points in the bounds.
+    fn init(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<()> {
+        for _ in 0..self.de.population {
+            if ctx.exhausted() {
                 break;
             }
-            let x = random_point(bounds, rng);
-            pop.push(tr.eval(x)?);
-        }
-        if let Some(reason) = tr.end_iteration(0) {
-            return Ok(tr.finish(0, reason));
-        }
-        let (mut mu_f, mut mu_cr) = (self.f, self.cr);
-        let mut archive: Vec<Vec<f64>> = Vec::new();
-        let mut gen = 0;
-        loop {
-            gen += 1;
-            let best_idx = best_index(&pop);
-            let mut order: Vec<usize> = (0..np).collect();
-            if let Strategy::CurrentToPBest1 { .. } = self.strategy {
-                order.sort_by(|&a, &b| rank(&pop[a], &pop[b]));
+            let x = random_point(ctx.bounds(), self.rng);
+            match ctx.evaluate(x)? {
+                Some(e) => self.pop.push(e),
+                None => break,
             }
-            let mut next = pop.clone();
-            let (mut s_f, mut s_cr) = (Vec::new(), Vec::new());
-            let mut stopped_mid = false;
-            for i in 0..np {
-                if tr.exhausted() {
-                    stopped_mid = true;
-                    break;
+        }
+        Ok(())
+    }
+
+    /// One generation: a trial per member (mutation, crossover, greedy selection); cut short,
+    /// it reports `MaxEvaluations`.
+    fn next_iter(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<Option<TerminationReason>> {
+        let np = self.de.population;
+        let best_idx = best_index(&self.pop);
+        let mut order: Vec<usize> = (0..np).collect();
+        if let Strategy::CurrentToPBest1 { .. } = self.de.strategy {
+            order.sort_by(|&a, &b| rank(&self.pop[a], &self.pop[b]));
+        }
+        let mut next = self.pop.clone();
+        let (mut s_f, mut s_cr) = (Vec::new(), Vec::new());
+        let mut stopped_mid = false;
+        for i in 0..np {
+            if ctx.exhausted() {
+                stopped_mid = true;
+                break;
+            }
+            let (fi, cri) = if self.de.adaptive {
+                (
+                    sample_f(self.mu.0, self.rng),
+                    sample_cr(self.mu.1, self.rng),
+                )
+            } else {
+                (self.de.f, self.de.cr)
+            };
+            let v = self.mutant(i, fi, best_idx, &order, ctx.bounds());
+            let u = self.crossover(i, &v, cri);
+            let Some(trial) = ctx.evaluate(u)? else {
+                stopped_mid = true;
+                break;
+            };
+            if !self.pop[i].better_than(&trial) {
+                if trial.better_than(&self.pop[i]) {
+                    s_f.push(fi);
+                    s_cr.push(cri);
+                    if matches!(self.de.strategy, Strategy::CurrentToPBest1 { .. }) {
+                        self.archive.push(self.pop[i].x.clone());
+                    }
                 }
-                let (fi, cri) = if self.adaptive {
-                    (sample_f(mu_f, rng), sample_cr(mu_cr, rng))
-                } else {
-                    (self.f, self.cr)
+                next[i] = trial;
+            }
+        }
+        self.end_generation(&s_f, &s_cr);
+        self.pop = next;
+        Ok(stopped_mid.then_some(TerminationReason::MaxEvaluations))
+    }
+}
+
+impl<R: Rng + ?Sized> DeSolver<'_, R> {
+    /// The mutant `V_i` (18) of the strategy, brought inside the bounds.
+    fn mutant(&mut self, i: usize, fi: f64, best: usize, order: &[usize], b: &Bounds) -> Vec<f64> {
+        let (pop, np, d) = (&self.pop, self.de.population, b.dim());
+        let xi = &pop[i].x;
+        let mut v = vec![0.0; d];
+        match self.de.strategy {
+            Strategy::Rand1 => {
+                let [r1, r2, r3] = distinct::<3, _>(np, i, self.rng);
+                for (k, vk) in v.iter_mut().enumerate() {
+                    *vk = pop[r1].x[k] + fi * (pop[r2].x[k] - pop[r3].x[k]);
+                }
+            }
+            Strategy::Best1 => {
+                let [r1, r2] = distinct::<2, _>(np, i, self.rng);
+                for (k, vk) in v.iter_mut().enumerate() {
+                    *vk = pop[best].x[k] + fi * (pop[r1].x[k] - pop[r2].x[k]);
+                }
+            }
+            Strategy::CurrentToPBest1 { p } => {
+                let top = ((p * np as f64).ceil() as usize).clamp(1, np);
+                let pb = order[self.rng.random_range(0..top)];
+                let [r1] = distinct::<1, _>(np, i, self.rng);
+                // r2 from population ∪ archive, distinct from i and r1.
+                let r2 = loop {
+                    let r = self.rng.random_range(0..np + self.archive.len());
+                    if r != i && r != r1 {
+                        break r;
+                    }
                 };
-                let xi = &pop[i].x;
-                let mut v = vec![0.0; d];
-                match self.strategy {
-                    Strategy::Rand1 => {
-                        let [r1, r2, r3] = distinct::<3, _>(np, i, rng);
-                        for (k, vk) in v.iter_mut().enumerate() {
-                            *vk = pop[r1].x[k] + fi * (pop[r2].x[k] - pop[r3].x[k]);
-                        }
-                    }
-                    Strategy::Best1 => {
-                        let [r1, r2] = distinct::<2, _>(np, i, rng);
-                        for (k, vk) in v.iter_mut().enumerate() {
-                            *vk = pop[best_idx].x[k] + fi * (pop[r1].x[k] - pop[r2].x[k]);
-                        }
-                    }
-                    Strategy::CurrentToPBest1 { p } => {
-                        let top = ((p * np as f64).ceil() as usize).clamp(1, np);
-                        let pb = order[rng.random_range(0..top)];
-                        let [r1] = distinct::<1, _>(np, i, rng);
-                        // r2 from population ∪ archive, distinct from i and r1.
-                        let r2 = loop {
-                            let r = rng.random_range(0..np + archive.len());
-                            if r != i && r != r1 {
-                                break r;
-                            }
-                        };
-                        let x2: &[f64] = if r2 < np {
-                            &pop[r2].x
-                        } else {
-                            &archive[r2 - np]
-                        };
-                        for k in 0..d {
-                            v[k] =
-                                xi[k] + fi * (pop[pb].x[k] - xi[k]) + fi * (pop[r1].x[k] - x2[k]);
-                        }
-                    }
-                }
+                let x2: &[f64] = if r2 < np {
+                    &pop[r2].x
+                } else {
+                    &self.archive[r2 - np]
+                };
                 for k in 0..d {
-                    v[k] = self.bound_handling.apply(
-                        v[k],
-                        xi[k],
-                        bounds.lower()[k],
-                        bounds.upper()[k],
-                    );
-                }
-                let j_rand = rng.random_range(0..d);
-                let u: Vec<f64> = (0..d)
-                    .map(|k| {
-                        let c: f64 = rng.random_range(0.0..1.0);
-                        if k == j_rand || c <= cri {
-                            v[k]
-                        } else {
-                            xi[k]
-                        }
-                    })
-                    .collect();
-                let trial = tr.eval(u)?;
-                if !pop[i].better_than(&trial) {
-                    if trial.better_than(&pop[i]) {
-                        s_f.push(fi);
-                        s_cr.push(cri);
-                        if matches!(self.strategy, Strategy::CurrentToPBest1 { .. }) {
-                            archive.push(pop[i].x.clone());
-                        }
-                    }
-                    next[i] = trial;
+                    v[k] = xi[k] + fi * (pop[pb].x[k] - xi[k]) + fi * (pop[r1].x[k] - x2[k]);
                 }
             }
-            while archive.len() > np {
-                let r = rng.random_range(0..archive.len());
-                archive.swap_remove(r);
-            }
-            if self.adaptive && !s_f.is_empty() {
-                let c = self.jade_c;
-                let mean_cr = s_cr.iter().sum::<f64>() / s_cr.len() as f64;
-                let lehmer = s_f.iter().map(|f| f * f).sum::<f64>() / s_f.iter().sum::<f64>();
-                mu_cr = (1.0 - c) * mu_cr + c * mean_cr;
-                mu_f = (1.0 - c) * mu_f + c * lehmer;
-            }
-            pop = next;
-            let reason = tr.end_iteration(gen);
-            if stopped_mid {
-                return Ok(tr.finish(gen, TerminationReason::MaxEvaluations));
-            }
-            if let Some(reason) = reason {
-                return Ok(tr.finish(gen, reason));
-            }
+        }
+        for k in 0..d {
+            v[k] = self
+                .de
+                .bound_handling
+                .apply(v[k], xi[k], b.lower()[k], b.upper()[k]);
+        }
+        v
+    }
+
+    /// Binomial crossover (19) between the mutant and the target `X_i`.
+    fn crossover(&mut self, i: usize, v: &[f64], cri: f64) -> Vec<f64> {
+        let xi = &self.pop[i].x;
+        let d = v.len();
+        let j_rand = self.rng.random_range(0..d);
+        (0..d)
+            .map(|k| {
+                let c: f64 = self.rng.random_range(0.0..1.0);
+                if k == j_rand || c <= cri {
+                    v[k]
+                } else {
+                    xi[k]
+                }
+            })
+            .collect()
+    }
+
+    /// Trims the archive to the population size and adapts μ_F and μ_CR (JADE).
+    fn end_generation(&mut self, s_f: &[f64], s_cr: &[f64]) {
+        while self.archive.len() > self.de.population {
+            let r = self.rng.random_range(0..self.archive.len());
+            self.archive.swap_remove(r);
+        }
+        if self.de.adaptive && !s_f.is_empty() {
+            let c = self.de.jade_c;
+            let mean_cr = s_cr.iter().sum::<f64>() / s_cr.len() as f64;
+            let lehmer = s_f.iter().map(|f| f * f).sum::<f64>() / s_f.iter().sum::<f64>();
+            self.mu.1 = (1.0 - c) * self.mu.1 + c * mean_cr;
+            self.mu.0 = (1.0 - c) * self.mu.0 + c * lehmer;
         }
     }
 }

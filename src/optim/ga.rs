@@ -13,8 +13,10 @@
 //! - K. Deb, M. Goyal, *A combined genetic adaptive search (GeneAS) for engineering design*,
 //!   Computer Science and Informatics 26 (1996) 30–45 (polynomial mutation).
 
+use super::executor::{Context, Executor, Solver};
 use super::problem::{
-    check_stopping, random_point, Evaluation, OptimResult, Problem, Stopping, Tracker,
+    check_stopping, random_point, Bounds, Evaluation, OptimResult, Problem, Stopping,
+    TerminationReason,
 };
 use crate::error::{in_range, ParamError};
 use rand::{Rng, RngExt, SeedableRng};
@@ -143,84 +145,112 @@ impl GeneticAlgorithm {
         problem: &(impl Problem + ?Sized),
         rng: &mut R,
     ) -> crate::Result<OptimResult> {
+        Ok(self.executor(problem, rng)?.run()?.result)
+    }
+    /// The validated settings as an [`Executor`] of `problem` drawing from `rng`, to add
+    /// observers before [`Executor::run`]; stops by [`GeneticAlgorithm::stopping`].
+    pub fn executor<'a, P: Problem + ?Sized, R: Rng + ?Sized>(
+        &'a self,
+        problem: &'a P,
+        rng: &'a mut R,
+    ) -> Result<Executor<'a, P, GaSolver<'a, R>>, ParamError> {
         self.check()?;
-        let b = problem.bounds();
-        let (d, n) = (b.dim(), self.population);
-        let pm = self.mutation_probability.unwrap_or(1.0 / d as f64);
-        let mut tr = Tracker::new(problem, &self.stopping);
-        let mut pop: Vec<Evaluation> = Vec::with_capacity(n);
-        for _ in 0..n {
-            if tr.exhausted() {
+        let solver = GaSolver {
+            ga: self,
+            rng,
+            pop: Vec::new(),
+        };
+        Ok(Executor::new(problem, solver, self.stopping.clone()))
+    }
+}
+
+/// A genetic-algorithm run in progress: the population. One iteration is one generation.
+pub struct GaSolver<'a, R: ?Sized> {
+    ga: &'a GeneticAlgorithm,
+    rng: &'a mut R,
+    pop: Vec<Evaluation>,
+}
+
+impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for GaSolver<'_, R> {
+    /// `population` uniform points in the bounds.
+    fn init(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<()> {
+        for _ in 0..self.ga.population {
+            if ctx.exhausted() {
                 break;
             }
-            let x = random_point(b, rng);
-            pop.push(tr.eval(x)?);
+            let x = random_point(ctx.bounds(), self.rng);
+            match ctx.evaluate(x)? {
+                Some(e) => self.pop.push(e),
+                None => break,
+            }
         }
-        if let Some(reason) = tr.end_iteration(0) {
-            return Ok(tr.finish(0, reason));
-        }
-        let mut gen = 0;
-        loop {
-            gen += 1;
-            let np = pop.len();
-            let mut children: Vec<Evaluation> = Vec::with_capacity(n);
-            let mut out_of_budget = false;
-            while children.len() < n {
-                let p1 = tournament(&pop, np, rng);
-                let p2 = tournament(&pop, np, rng);
-                let (mut c1, mut c2) = (pop[p1].x.clone(), pop[p2].x.clone());
-                let cx: f64 = rng.random_range(0.0..1.0);
-                if cx <= self.crossover_probability {
-                    for k in 0..d {
-                        let (a, bb) =
-                            sbx(c1[k], c2[k], b.lower()[k], b.upper()[k], self.eta_c, rng);
-                        c1[k] = a;
-                        c2[k] = bb;
-                    }
-                }
-                for c in [&mut c1, &mut c2] {
-                    for (k, ck) in c.iter_mut().enumerate() {
-                        let m: f64 = rng.random_range(0.0..1.0);
-                        if m < pm {
-                            *ck = poly_mutation(*ck, b.lower()[k], b.upper()[k], self.eta_m, rng);
-                        }
-                    }
-                }
-                for c in [c1, c2] {
-                    if children.len() < n {
-                        if tr.exhausted() {
+        Ok(())
+    }
+
+    /// One generation of `population` children, then elitism; cut short, it reports
+    /// `MaxEvaluations`.
+    fn next_iter(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<Option<TerminationReason>> {
+        let n = self.ga.population;
+        let mut children: Vec<Evaluation> = Vec::with_capacity(n);
+        let mut out_of_budget = false;
+        while children.len() < n && !out_of_budget {
+            let (c1, c2) = self.offspring(ctx.bounds());
+            for c in [c1, c2] {
+                if children.len() < n {
+                    match ctx.evaluate(c)? {
+                        Some(e) => children.push(e),
+                        None => {
                             out_of_budget = true;
                             break;
                         }
-                        children.push(tr.eval(c)?);
                     }
                 }
-                if out_of_budget {
-                    break;
-                }
-            }
-            // Elitism: the best parents replace the worst children.
-            let mut parents = pop.clone();
-            parents.sort_by(rank);
-            children.sort_by(rank);
-            let keep = self.elites.min(parents.len());
-            let mut next: Vec<Evaluation> = parents.into_iter().take(keep).collect();
-            next.extend(children.into_iter().take(n.saturating_sub(keep)));
-            if next.len() < n {
-                // Out of budget mid-generation: fill with the old population's next best.
-                let mut old = pop.clone();
-                old.sort_by(rank);
-                next.extend(old.into_iter().skip(keep).take(n - next.len()));
-            }
-            pop = next;
-            let reason = tr.end_iteration(gen);
-            if out_of_budget {
-                return Ok(tr.finish(gen, super::TerminationReason::MaxEvaluations));
-            }
-            if let Some(reason) = reason {
-                return Ok(tr.finish(gen, reason));
             }
         }
+        // Elitism: the best parents replace the worst children.
+        let mut parents = self.pop.clone();
+        parents.sort_by(rank);
+        children.sort_by(rank);
+        let keep = self.ga.elites.min(parents.len());
+        let mut next: Vec<Evaluation> = parents.into_iter().take(keep).collect();
+        next.extend(children.into_iter().take(n.saturating_sub(keep)));
+        if next.len() < n {
+            // Out of budget mid-generation: fill with the old population's next best.
+            let mut old = self.pop.clone();
+            old.sort_by(rank);
+            next.extend(old.into_iter().skip(keep).take(n - next.len()));
+        }
+        self.pop = next;
+        Ok(out_of_budget.then_some(TerminationReason::MaxEvaluations))
+    }
+}
+
+impl<R: Rng + ?Sized> GaSolver<'_, R> {
+    /// Two children: tournament selection, SBX with probability `crossover_probability`, then
+    /// polynomial mutation of each gene with probability `mutation_probability`.
+    fn offspring(&mut self, b: &Bounds) -> (Vec<f64>, Vec<f64>) {
+        let (ga, d, np) = (self.ga, b.dim(), self.pop.len());
+        let pm = ga.mutation_probability.unwrap_or(1.0 / d as f64);
+        let p1 = tournament(&self.pop, np, self.rng);
+        let p2 = tournament(&self.pop, np, self.rng);
+        let (mut c1, mut c2) = (self.pop[p1].x.clone(), self.pop[p2].x.clone());
+        let cx: f64 = self.rng.random_range(0.0..1.0);
+        if cx <= ga.crossover_probability {
+            for k in 0..d {
+                let (a, bb) = sbx(c1[k], c2[k], b.lower()[k], b.upper()[k], ga.eta_c, self.rng);
+                c1[k] = a;
+                c2[k] = bb;
+            }
+        }
+        for c in [&mut c1, &mut c2] {
+            for (k, ck) in c.iter_mut().enumerate() {
+                let m: f64 = self.rng.random_range(0.0..1.0);
+                if m < pm {
+                    *ck = poly_mutation(*ck, b.lower()[k], b.upper()[k], ga.eta_m, self.rng);
+                }
+            }
+        }
+        (c1, c2)
     }
 }
 

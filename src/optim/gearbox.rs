@@ -6,16 +6,20 @@
 //! on it with one budget of true evaluations each (paper Fig. 17).
 
 use super::de::DifferentialEvolution;
+use super::executor::Progress;
 use super::ga::GeneticAlgorithm;
-use super::problem::{Bounds, Evaluation, History, Problem, Stopping, TerminationReason};
+use super::problem::{
+    Bounds, Evaluation, History, OptimResult, Problem, Stopping, TerminationReason,
+};
 use super::sa::SimulatedAnnealing;
-use super::sbo::{Infill, SboStep, SurrogateOptimizer, Tolerance};
+use super::sbo::{Infill, SboResult, SboStep, SurrogateOptimizer, Tolerance};
 use crate::error::{Error, ParamError, SolverError};
 use crate::model::gearbox::{Gearbox, GearboxFile};
 use crate::noise::gearbox::{evaluate, GearboxNoise};
 use crate::scenario::{parse_file, RunFile, GEARBOX_PRESETS};
+use rand::SeedableRng;
+use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
-use std::cell::{Cell, RefCell};
 
 /// The optimisation presets shipped under `scenarios/`, by name.
 pub const OPTIMIZE_PRESETS: &[(&str, &str)] = &[(
@@ -433,19 +437,12 @@ impl OptimizeFile {
 /// The gearbox design problem: `Y_r(X)` (dB) with the linear constraints.
 pub struct GearboxDesign<'a> {
     opt: &'a Optimization,
-    evaluations: Cell<usize>,
-    progress: RefCell<&'a mut dyn FnMut(usize) -> bool>,
 }
 
 impl<'a> GearboxDesign<'a> {
-    /// The problem of an optimisation; `progress(evaluations)` is called after every true
-    /// evaluation (false cancels).
-    pub fn new(opt: &'a Optimization, progress: &'a mut dyn FnMut(usize) -> bool) -> Self {
-        Self {
-            opt,
-            evaluations: Cell::new(0),
-            progress: RefCell::new(progress),
-        }
+    /// The problem of an optimisation (progress and cancel go to the run's executor).
+    pub fn new(opt: &'a Optimization) -> Self {
+        Self { opt }
     }
 
     /// The gearbox at design `x`.
@@ -464,16 +461,7 @@ impl Problem for GearboxDesign<'_> {
     }
 
     fn objective(&self, x: &[f64]) -> crate::Result<f64> {
-        let r = evaluate(&self.gearbox_at(x))?;
-        let n = self.evaluations.get() + 1;
-        self.evaluations.set(n);
-        if !(self.progress.borrow_mut())(n) {
-            return Err(SolverError::Interrupted {
-                work: "optimisation",
-            }
-            .into());
-        }
-        Ok(r.worst_db)
+        Ok(evaluate(&self.gearbox_at(x))?.worst_db)
     }
 
     fn constraints(&self, x: &[f64]) -> crate::Result<Vec<f64>> {
@@ -560,8 +548,9 @@ pub fn initial_design(opt: &Optimization) -> Result<Design, Error> {
 }
 
 /// Runs algorithm `index` of `opt.algorithms` (0-based) alone, with the budget;
-/// `progress(evaluations)` after every true evaluation (false cancels). The same run as the
-/// one [`run_optimization`] makes for that index.
+/// `progress(evaluations)` after every true evaluation (false cancels: the run ends with
+/// [`TerminationReason::Cancelled`], its history and best design so far). The same run as
+/// the one [`run_comparison`] makes for that index.
 pub fn run_algorithm(
     opt: &Optimization,
     index: usize,
@@ -585,68 +574,64 @@ pub fn run_algorithm(
         max_iterations: opt.budget,
         ..Stopping::default()
     };
-    let problem = GearboxDesign::new(opt, progress);
-    let seed = opt.seed;
-    let (best, evaluations, termination, history, steps, init) = match alg {
+    let problem = GearboxDesign::new(opt);
+    let mut rng = Pcg64Mcg::seed_from_u64(opt.seed);
+    let mut watch = Progress(progress);
+    let pop = (4 * d).clamp(8, 20).min(opt.budget / 4).max(4);
+    let (r, steps, init) = match alg {
         Algorithm::De => {
-            let r = DifferentialEvolution::new()
-                .population((4 * d).clamp(8, 20).min(opt.budget / 4).max(4))
-                .stopping(stop)
-                .seed(seed)
-                .minimize(&problem)?;
-            (r.best, r.evaluations, r.termination, r.history, None, None)
+            let de = DifferentialEvolution::new().population(pop).stopping(stop);
+            let r = de.executor(&problem, &mut rng)?.observe(&mut watch).run()?;
+            (r.result, None, None)
         }
         Algorithm::Sa => {
-            let r = SimulatedAnnealing::new()
-                .stopping(stop)
-                .seed(seed)
-                .minimize(&problem)?;
-            (r.best, r.evaluations, r.termination, r.history, None, None)
+            let sa = SimulatedAnnealing::new().stopping(stop);
+            let r = sa.executor(&problem, &mut rng)?.observe(&mut watch).run()?;
+            (r.result, None, None)
         }
         Algorithm::Ga => {
-            let r = GeneticAlgorithm::new()
-                .population((4 * d).clamp(8, 20).min(opt.budget / 4).max(4))
-                .stopping(stop)
-                .seed(seed)
-                .minimize(&problem)?;
-            (r.best, r.evaluations, r.termination, r.history, None, None)
+            let ga = GeneticAlgorithm::new().population(pop).stopping(stop);
+            let r = ga.executor(&problem, &mut rng)?.observe(&mut watch).run()?;
+            (r.result, None, None)
         }
         Algorithm::Sbo => {
             let (n0, infill, tol) = opt.sbo;
             let n0 = n0.unwrap_or((10 * d).max(d + 3).min(opt.budget / 2));
-            let r = SurrogateOptimizer::new()
+            let sbo = SurrogateOptimizer::new()
                 .initial_points(Some(n0))
                 .max_evaluations(opt.budget)
                 .infill(infill)
                 .tolerance(Tolerance::Absolute(tol))
-                .seed(seed)
-                .minimize(&problem)?;
-            (
-                r.best,
-                r.evaluations,
-                r.termination,
-                r.history,
-                Some(r.steps),
-                Some(r.initial),
-            )
+                .seed(opt.seed);
+            let r = SboResult::from(sbo.executor(&problem)?.observe(&mut watch).run()?);
+            let result = OptimResult {
+                best: r.best,
+                evaluations: r.evaluations,
+                iterations: r.history.points.last().map_or(0, |p| p.iteration),
+                termination: r.termination,
+                history: r.history,
+            };
+            (result, Some(r.steps), Some(r.initial))
         }
     };
-    let g = problem.gearbox_at(&best.x);
-    let best = Design::of(best.x.clone(), &evaluate(&g)?, best.violation);
+    let g = problem.gearbox_at(&r.best.x);
+    let best = Design::of(r.best.x.clone(), &evaluate(&g)?, r.best.violation);
     Ok(AlgorithmRun {
         algorithm: alg,
         best,
-        evaluations,
-        termination,
-        history,
+        evaluations: r.evaluations,
+        termination: r.termination,
+        history: r.history,
         sbo_steps: steps,
         sbo_initial: init,
     })
 }
 
 /// Runs every algorithm of `opt` with its budget; `progress(algorithm index, evaluations)`
-/// after every true evaluation (false cancels).
-pub fn run_optimization(
+/// after every true evaluation (false cancels). A cancel ends the comparison with the
+/// cancelled run last (termination `Cancelled`, its history and best so far); the later
+/// algorithms do not run.
+pub fn run_comparison(
     opt: &Optimization,
     progress: &mut dyn FnMut(usize, usize) -> bool,
 ) -> Result<OptimizationResult, Error> {
@@ -654,7 +639,12 @@ pub fn run_optimization(
     let mut runs = Vec::new();
     for a in 0..opt.algorithms.len() {
         let mut tick = |n: usize| progress(a, n);
-        runs.push(run_algorithm(opt, a, &mut tick)?);
+        let run = run_algorithm(opt, a, &mut tick)?;
+        let cancelled = run.termination == TerminationReason::Cancelled;
+        runs.push(run);
+        if cancelled {
+            break;
+        }
     }
     Ok(OptimizationResult {
         variables: opt.variables.iter().map(|p| p.path()).collect(),
@@ -662,4 +652,23 @@ pub fn run_optimization(
         initial,
         runs,
     })
+}
+
+/// [`run_comparison`] for callers that treat a cancel as a failure: a cancelled comparison is
+/// the error "the optimisation was cancelled" ([`SolverError::Interrupted`]).
+pub fn run_optimization(
+    opt: &Optimization,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<OptimizationResult, Error> {
+    let r = run_comparison(opt, progress)?;
+    if r.runs
+        .last()
+        .is_some_and(|run| run.termination == TerminationReason::Cancelled)
+    {
+        return Err(SolverError::Interrupted {
+            work: "optimisation",
+        }
+        .into());
+    }
+    Ok(r)
 }

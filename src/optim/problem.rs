@@ -1,6 +1,7 @@
 //! What every optimiser shares: the [`Problem`] trait (box bounds, objective, optional
 //! inequality constraints `G(X) ≤ 0`), Deb's feasibility rules, the stopping criteria, the
-//! convergence [`History`] and the [`TerminationReason`].
+//! convergence [`History`] and the [`TerminationReason`]. The loop that uses them is
+//! [`super::executor`].
 //!
 //! **Constraints (Deb 2000).** A point's violation is `Σ_i max(0, g_i(X))`; it is feasible when
 //! the violation is 0. Of two points, a feasible one beats an infeasible one, two feasible ones
@@ -91,7 +92,8 @@ pub trait Problem {
         self.bounds().dim()
     }
     /// Objective value at `x` (in the problem's units). An error stops the optimiser and is
-    /// returned to its caller (for example a cancelled simulation); a NaN counts as `+∞`.
+    /// returned to its caller (for example a failed simulation); a NaN counts as `+∞`. A cancel
+    /// is not an error: it goes through an [`super::executor::Observer`].
     fn objective(&self, x: &[f64]) -> crate::Result<f64>;
     /// Inequality constraints `g_i(x) ≤ 0`; empty (the default) for none.
     fn constraints(&self, _x: &[f64]) -> crate::Result<Vec<f64>> {
@@ -198,6 +200,9 @@ pub enum TerminationReason {
     Stagnation,
     /// Surrogate loop: the prediction at the new point agreed with the truth within tolerance.
     ToleranceReached,
+    /// An observer (a progress callback) asked to stop. The result keeps the history and the
+    /// best point of every evaluation made before the cancel.
+    Cancelled,
 }
 
 /// Stopping criteria shared by the optimisers.
@@ -279,104 +284,6 @@ pub struct OptimResult {
     pub termination: TerminationReason,
     /// Best value per iteration.
     pub history: History,
-}
-
-/// Counts evaluations, keeps the best and decides when to stop.
-pub(crate) struct Tracker<'a, P: Problem + ?Sized> {
-    pub problem: &'a P,
-    pub stop: &'a Stopping,
-    pub evaluations: usize,
-    pub best: Option<Evaluation>,
-    pub history: History,
-    last_improvement: usize,
-    last_best: (f64, f64),
-}
-
-impl<'a, P: Problem + ?Sized> Tracker<'a, P> {
-    pub fn new(problem: &'a P, stop: &'a Stopping) -> Self {
-        Self {
-            problem,
-            stop,
-            evaluations: 0,
-            best: None,
-            history: History::default(),
-            last_improvement: 0,
-            last_best: (f64::INFINITY, f64::INFINITY),
-        }
-    }
-    /// Whether the evaluation budget is spent.
-    pub fn exhausted(&self) -> bool {
-        self.evaluations >= self.stop.max_evaluations
-    }
-    /// Evaluates `x` (counted) and updates the best.
-    pub fn eval(&mut self, x: Vec<f64>) -> crate::Result<Evaluation> {
-        let e = Evaluation::of(self.problem, x)?;
-        self.evaluations += 1;
-        if self.best.as_ref().is_none_or(|b| e.better_than(b)) {
-            self.best = Some(e.clone());
-        }
-        Ok(e)
-    }
-    fn target_reached(&self) -> bool {
-        match (self.stop.target, &self.best) {
-            (Some(t), Some(b)) => b.feasible() && b.f <= t,
-            _ => false,
-        }
-    }
-    /// Records the end of `iteration` and says whether to stop, and why.
-    pub fn end_iteration(&mut self, iteration: usize) -> Option<TerminationReason> {
-        let (bf, bv) = self
-            .best
-            .as_ref()
-            .map_or((f64::INFINITY, f64::INFINITY), |b| (b.f, b.violation));
-        self.history.points.push(HistoryPoint {
-            iteration,
-            evaluations: self.evaluations,
-            best_f: bf,
-            best_violation: bv,
-        });
-        // Improvement: becoming feasible, or a drop of more than the tolerance in the violation
-        // (while infeasible) or in the objective (once feasible).
-        let (pf, pv) = self.last_best;
-        let improved = match (pv <= 0.0, bv <= 0.0) {
-            (false, true) => true,
-            (true, true) => pf - bf > self.stop.stagnation_tol,
-            (false, false) => pv - bv > self.stop.stagnation_tol,
-            (true, false) => false,
-        };
-        if improved || iteration == 0 {
-            self.last_improvement = iteration;
-            self.last_best = (bf, bv);
-        }
-        if self.target_reached() {
-            Some(TerminationReason::TargetReached)
-        } else if self.exhausted() {
-            Some(TerminationReason::MaxEvaluations)
-        } else if iteration >= self.stop.max_iterations {
-            Some(TerminationReason::MaxIterations)
-        } else if self
-            .stop
-            .stagnation_iterations
-            .is_some_and(|k| iteration - self.last_improvement >= k)
-        {
-            Some(TerminationReason::Stagnation)
-        } else {
-            None
-        }
-    }
-    pub fn finish(self, iterations: usize, termination: TerminationReason) -> OptimResult {
-        OptimResult {
-            best: self.best.unwrap_or(Evaluation {
-                x: Vec::new(),
-                f: f64::INFINITY,
-                violation: f64::INFINITY,
-            }),
-            evaluations: self.evaluations,
-            iterations,
-            termination,
-            history: self.history,
-        }
-    }
 }
 
 /// Uniform random point in the box.

@@ -20,7 +20,10 @@
 //!   doi:10.1145/29380.29864 (step adaptation).
 
 use super::de::BoundHandling;
-use super::problem::{check_stopping, random_point, OptimResult, Problem, Stopping, Tracker};
+use super::executor::{Context, Executor, Solver};
+use super::problem::{
+    check_stopping, random_point, Evaluation, OptimResult, Problem, Stopping, TerminationReason,
+};
 use crate::error::{in_range, ParamError};
 use rand::{Rng, RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
@@ -117,17 +120,51 @@ impl SimulatedAnnealing {
         problem: &(impl Problem + ?Sized),
         rng: &mut R,
     ) -> crate::Result<OptimResult> {
+        Ok(self.executor(problem, rng)?.run()?.result)
+    }
+    /// The validated settings as an [`Executor`] of `problem` drawing from `rng`, to add
+    /// observers before [`Executor::run`]; stops by [`SimulatedAnnealing::stopping`].
+    pub fn executor<'a, P: Problem + ?Sized, R: Rng + ?Sized>(
+        &'a self,
+        problem: &'a P,
+        rng: &'a mut R,
+    ) -> Result<Executor<'a, P, SaSolver<'a, R>>, ParamError> {
         self.check()?;
-        let b = problem.bounds();
-        let d = b.dim();
-        let mut tr = Tracker::new(problem, &self.stopping);
+        let solver = SaSolver {
+            sa: self,
+            rng,
+            current: None,
+            temp: 1.0,
+            step: self.initial_step,
+        };
+        Ok(Executor::new(problem, solver, self.stopping.clone()))
+    }
+}
+
+/// An annealing run in progress: the current point, the temperature and the step. One
+/// iteration is one temperature level.
+pub struct SaSolver<'a, R: ?Sized> {
+    sa: &'a SimulatedAnnealing,
+    rng: &'a mut R,
+    current: Option<Evaluation>,
+    temp: f64,
+    step: f64,
+}
+
+impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for SaSolver<'_, R> {
+    /// `initial_samples` uniform points: the initial temperature (their objective's standard
+    /// deviation, 1 when it is 0 or undefined) and the start (the best of them).
+    fn init(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<()> {
         let mut samples = Vec::new();
-        for _ in 0..self.initial_samples {
-            if tr.exhausted() {
+        for _ in 0..self.sa.initial_samples {
+            if ctx.exhausted() {
                 break;
             }
-            let x = random_point(b, rng);
-            samples.push(tr.eval(x)?);
+            let x = random_point(ctx.bounds(), self.rng);
+            match ctx.evaluate(x)? {
+                Some(e) => samples.push(e),
+                None => break,
+            }
         }
         let fin: Vec<f64> = samples
             .iter()
@@ -143,61 +180,66 @@ impl SimulatedAnnealing {
         if !(temp.is_finite() && temp > 0.0) {
             temp = 1.0;
         }
-        let mut current = tr.best.clone().expect("at least one evaluation");
+        self.temp = temp;
+        self.current = ctx.best().cloned();
+        Ok(())
+    }
+
+    /// One level of `moves_per_level` moves, then step adaptation and cooling.
+    fn next_iter(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<Option<TerminationReason>> {
+        let Some(mut current) = self.current.take() else {
+            return Ok(None);
+        };
+        let b = ctx.bounds().clone();
+        let d = b.dim();
         let range: Vec<f64> = (0..d).map(|k| b.upper()[k] - b.lower()[k]).collect();
-        let mut step = self.initial_step;
-        if let Some(reason) = tr.end_iteration(0) {
-            return Ok(tr.finish(0, reason));
-        }
-        let mut level = 0;
-        loop {
-            level += 1;
-            let mut accepted = 0usize;
-            let mut moves = 0usize;
-            for _ in 0..self.moves_per_level {
-                if tr.exhausted() {
-                    break;
-                }
-                let x: Vec<f64> = (0..d)
-                    .map(|k| {
-                        let v = current.x[k] + step * range[k] * gauss(rng);
-                        BoundHandling::Reflect.apply(v, current.x[k], b.lower()[k], b.upper()[k])
-                    })
-                    .collect();
-                let cand = tr.eval(x)?;
-                moves += 1;
-                let accept = match (current.feasible(), cand.feasible()) {
-                    (false, true) => true,
-                    (true, false) => false,
-                    (true, true) => metropolis(cand.f - current.f, temp, rng),
-                    (false, false) => metropolis(cand.violation - current.violation, temp, rng),
-                };
-                if accept {
-                    accepted += 1;
-                    current = cand;
-                }
+        let (mut accepted, mut moves) = (0usize, 0usize);
+        for _ in 0..self.sa.moves_per_level {
+            if ctx.exhausted() {
+                break;
             }
-            let ratio = if moves > 0 {
-                accepted as f64 / moves as f64
-            } else {
-                0.0
+            let x: Vec<f64> = (0..d)
+                .map(|k| {
+                    let v = current.x[k] + self.step * range[k] * gauss(self.rng);
+                    BoundHandling::Reflect.apply(v, current.x[k], b.lower()[k], b.upper()[k])
+                })
+                .collect();
+            let Some(cand) = ctx.evaluate(x)? else {
+                break;
             };
-            if ratio > 0.5 {
-                step = (step * 1.5).min(0.5);
-            } else if ratio < 0.2 {
-                step = (step / 1.5).max(1e-9);
-            }
-            temp *= self.cooling;
-            // Return to the best point every 10 levels (the walk may have drifted away while hot).
-            if level % 10 == 0 {
-                if let Some(b) = &tr.best {
-                    current = b.clone();
+            moves += 1;
+            let accept = match (current.feasible(), cand.feasible()) {
+                (false, true) => true,
+                (true, false) => false,
+                (true, true) => metropolis(cand.f - current.f, self.temp, self.rng),
+                (false, false) => {
+                    metropolis(cand.violation - current.violation, self.temp, self.rng)
                 }
-            }
-            if let Some(reason) = tr.end_iteration(level) {
-                return Ok(tr.finish(level, reason));
+            };
+            if accept {
+                accepted += 1;
+                current = cand;
             }
         }
+        let ratio = if moves > 0 {
+            accepted as f64 / moves as f64
+        } else {
+            0.0
+        };
+        if ratio > 0.5 {
+            self.step = (self.step * 1.5).min(0.5);
+        } else if ratio < 0.2 {
+            self.step = (self.step / 1.5).max(1e-9);
+        }
+        self.temp *= self.sa.cooling;
+        // Return to the best point every 10 levels (the walk may have drifted away while hot).
+        if ctx.state().iteration() % 10 == 0 {
+            if let Some(best) = ctx.best() {
+                current = best.clone();
+            }
+        }
+        self.current = Some(current);
+        Ok(None)
     }
 }
 

@@ -14,7 +14,8 @@
 //! `|ŷ(X_new) − y(X_new)| ≤ tol` ([`Tolerance::Absolute`], objective units) or
 //! `≤ tol · |y(X_new)|` ([`Tolerance::Relative`]), reported as
 //! [`TerminationReason::ToleranceReached`], or when `max_evaluations` true evaluations (the
-//! initial design included) are spent ([`TerminationReason::MaxEvaluations`]). Every step is
+//! initial design included) are spent ([`TerminationReason::MaxEvaluations`]), or when an
+//! observer of its [`Executor`] cancels ([`TerminationReason::Cancelled`]). Every step is
 //! reported ([`SboStep`]). Seeds of the design, of each fit and of each inner DE run derive from
 //! one seed, so the same seed gives a bit-identical result.
 //!
@@ -25,9 +26,8 @@
 //!   Wiley (2008), doi:10.1002/9780470770801.
 
 use super::de::DifferentialEvolution;
-use super::problem::{
-    Bounds, Evaluation, History, HistoryPoint, Problem, Stopping, TerminationReason,
-};
+use super::executor::{Context, Executor, Outcome, Solver};
+use super::problem::{Bounds, Evaluation, History, Problem, Stopping, TerminationReason};
 use crate::error::ParamError;
 use crate::surrogate::{doe, Kriging, KrigingParams, SurrogateError};
 use serde::Serialize;
@@ -193,8 +193,34 @@ impl SurrogateOptimizer {
 
     /// Runs the loop on `problem`.
     pub fn minimize(&self, problem: &(impl Problem + ?Sized)) -> crate::Result<SboResult> {
-        let bounds = problem.bounds();
-        let d = bounds.dim();
+        Ok(self.executor(problem)?.run()?.into())
+    }
+
+    /// The validated settings as an [`Executor`] of `problem`, to add observers before
+    /// [`Executor::run`] (`SboResult::from` its outcome); the budget is
+    /// [`SurrogateOptimizer::max_evaluations`] true evaluations, with no iteration limit.
+    pub fn executor<'a, P: Problem + ?Sized>(
+        &'a self,
+        problem: &'a P,
+    ) -> crate::Result<Executor<'a, P, SboSolver<'a>>> {
+        let n0 = self.check(problem.bounds().dim())?;
+        let stopping = Stopping {
+            max_evaluations: self.max_evaluations,
+            max_iterations: usize::MAX,
+            ..Stopping::default()
+        };
+        let solver = SboSolver {
+            sbo: self,
+            initial_points: n0,
+            initial: Vec::new(),
+            data: Vec::with_capacity(self.max_evaluations),
+            steps: Vec::new(),
+        };
+        Ok(Executor::new(problem, solver, stopping))
+    }
+
+    /// Validates the settings for `d` variables; returns the size of the initial design.
+    fn check(&self, d: usize) -> crate::Result<usize> {
         let n0 = self.initial_points.unwrap_or((10 * d).max(d + 3));
         if n0 < d + 3 {
             return Err(ParamError::OutOfRange {
@@ -226,75 +252,7 @@ impl SurrogateOptimizer {
         }
         self.kriging.check()?;
         self.inner_for(d, 0).check()?;
-
-        let unit = doe::maximin_latin_hypercube(n0, d, 1, 50 * n0, self.seed);
-        let design = doe::scale_to_bounds(&unit, bounds.lower(), bounds.upper());
-        let mut data: Vec<Evaluation> = Vec::with_capacity(self.max_evaluations);
-        for x in design {
-            data.push(Evaluation::of(problem, x)?);
-        }
-        let initial = data.clone();
-        let mut best = best_of(&data);
-        let initial_best = best.clone();
-        let mut history = History::default();
-        history.points.push(HistoryPoint {
-            iteration: 0,
-            evaluations: data.len(),
-            best_f: best.f,
-            best_violation: best.violation,
-        });
-        let mut steps = Vec::new();
-        let mut iteration = 0;
-        let termination = loop {
-            if data.len() >= self.max_evaluations {
-                break TerminationReason::MaxEvaluations;
-            }
-            iteration += 1;
-            let model = self.fit(&data, bounds, iteration)?;
-            let y_best = best.f;
-            let sp = SurrogateProblem {
-                problem,
-                model: &model,
-                infill: self.infill,
-                y_best,
-            };
-            let proposal = self.inner_for(d, iteration).minimize(&sp)?.best.x;
-            let pred = model.predict(&proposal)?;
-            let truth = Evaluation::of(problem, proposal.clone())?;
-            if truth.better_than(&best) {
-                best = truth.clone();
-            }
-            data.push(truth.clone());
-            history.points.push(HistoryPoint {
-                iteration,
-                evaluations: data.len(),
-                best_f: best.f,
-                best_violation: best.violation,
-            });
-            steps.push(SboStep {
-                iteration,
-                evaluations: data.len(),
-                x: proposal,
-                predicted: pred.mean,
-                predicted_std: pred.std_dev(),
-                true_value: truth.f,
-                violation: truth.violation,
-                best: best.clone(),
-                loo_rmse: model.loo_rmse(),
-            });
-            if truth.f.is_finite() && self.tolerance.met(pred.mean, truth.f) {
-                break TerminationReason::ToleranceReached;
-            }
-        };
-        Ok(SboResult {
-            initial,
-            initial_best,
-            steps,
-            best,
-            evaluations: data.len(),
-            termination,
-            history,
-        })
+        Ok(n0)
     }
 
     fn fit(
@@ -317,14 +275,91 @@ impl SurrogateOptimizer {
     }
 }
 
-fn best_of(data: &[Evaluation]) -> Evaluation {
-    let mut b = data[0].clone();
+/// A surrogate loop in progress: every true evaluation so far and the infill steps. One
+/// iteration is one infill step.
+pub struct SboSolver<'a> {
+    sbo: &'a SurrogateOptimizer,
+    initial_points: usize,
+    initial: Vec<Evaluation>,
+    data: Vec<Evaluation>,
+    steps: Vec<SboStep>,
+}
+
+impl<P: Problem + ?Sized> Solver<P> for SboSolver<'_> {
+    /// The maximin Latin-hypercube design with its true responses.
+    fn init(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<()> {
+        let (n0, d) = (self.initial_points, ctx.bounds().dim());
+        let unit = doe::maximin_latin_hypercube(n0, d, 1, 50 * n0, self.sbo.seed);
+        let design = doe::scale_to_bounds(&unit, ctx.bounds().lower(), ctx.bounds().upper());
+        for x in design {
+            match ctx.evaluate(x)? {
+                Some(e) => self.data.push(e),
+                None => break,
+            }
+        }
+        self.initial = self.data.clone();
+        Ok(())
+    }
+
+    /// Fit, propose by the inner DE on the surrogate, evaluate the proposal; reports
+    /// `ToleranceReached` when prediction and truth agree.
+    fn next_iter(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<Option<TerminationReason>> {
+        let iteration = ctx.state().iteration();
+        let model = self.sbo.fit(&self.data, ctx.bounds(), iteration)?;
+        let y_best = ctx.best().map_or(f64::INFINITY, |b| b.f);
+        let sp = SurrogateProblem {
+            problem: ctx.problem(),
+            model: &model,
+            infill: self.sbo.infill,
+            y_best,
+        };
+        let d = ctx.bounds().dim();
+        let proposal = self.sbo.inner_for(d, iteration).minimize(&sp)?.best.x;
+        let pred = model.predict(&proposal)?;
+        let Some(truth) = ctx.evaluate(proposal.clone())? else {
+            return Ok(None);
+        };
+        self.data.push(truth.clone());
+        self.steps.push(SboStep {
+            iteration,
+            evaluations: self.data.len(),
+            x: proposal,
+            predicted: pred.mean,
+            predicted_std: pred.std_dev(),
+            true_value: truth.f,
+            violation: truth.violation,
+            best: ctx.best().cloned().unwrap_or_else(|| truth.clone()),
+            loo_rmse: model.loo_rmse(),
+        });
+        let met = truth.f.is_finite() && self.sbo.tolerance.met(pred.mean, truth.f);
+        Ok(met.then_some(TerminationReason::ToleranceReached))
+    }
+}
+
+impl From<Outcome<SboSolver<'_>>> for SboResult {
+    fn from(o: Outcome<SboSolver<'_>>) -> Self {
+        let s = o.solver;
+        let initial_best = best_of(&s.initial).unwrap_or_else(|| o.result.best.clone());
+        SboResult {
+            initial: s.initial,
+            initial_best,
+            steps: s.steps,
+            best: o.result.best,
+            evaluations: o.result.evaluations,
+            termination: o.result.termination,
+            history: o.result.history,
+        }
+    }
+}
+
+fn best_of(data: &[Evaluation]) -> Option<Evaluation> {
+    let mut b = data.first()?.clone();
     for e in &data[1..] {
         if e.better_than(&b) {
             b = e.clone();
         }
     }
-    b
+    Some(b)
 }
 
 /// The surrogate as a problem for the inner DE: same bounds and constraints as the truth.

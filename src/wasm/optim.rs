@@ -13,7 +13,7 @@ use crate::chart::{
     draw_convergence, draw_design_totals, draw_kriging_fit, ChartError, ConvergenceData,
     DesignTotals, KrigingFit, PlotFrame,
 };
-use crate::error::{Error, ParamError};
+use crate::error::{Error, ParamError, SolverError};
 use crate::optim::gearbox::{
     initial_design, run_algorithm, GearboxParameter, Optimization, OptimizeFile, OPTIMIZE_PRESETS,
 };
@@ -243,8 +243,9 @@ pub fn initial_design_js(json: &str) -> Result<JsValue, JsError> {
 /// document's budget and seed: `{ algorithm, best: { x, worst_db, totals_db, violation },
 /// evaluations, termination, history: { points: [{ iteration, evaluations, best_f,
 /// best_violation }] }, sbo_steps?, sbo_initial? }` (the same run as `rattlelab optimize` makes
-/// for it). `onProgress(evaluations, budget)` after every true evaluation; returning `false` (or
-/// throwing) cancels with an error.
+/// for it). `onProgress(evaluations, budget)` after every true evaluation; returning `false`
+/// cancels: the run comes back with `termination: "Cancelled"`, its history and best design
+/// so far. A throwing `onProgress` is an error ("the progress callback threw: …").
 #[wasm_bindgen(js_name = optimizeAlgorithm)]
 pub fn optimize_algorithm(
     json: &str,
@@ -258,6 +259,12 @@ pub fn optimize_algorithm(
         progress(n as u64, budget)
     })
     .map_err(|e| thrown.error(&e))?;
+    if thrown.0.borrow().is_some() {
+        let cancel = SolverError::Interrupted {
+            work: "optimisation",
+        };
+        return Err(thrown.error(&cancel.into()));
+    }
     to_js(&run)
 }
 
