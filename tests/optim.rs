@@ -1,13 +1,17 @@
 //! Optimisers against problems with known answers.
 
 use proptest::prelude::*;
+use rand::SeedableRng;
+use rand_pcg::Pcg64Mcg;
 use rattlelab::optim::functions::{TestProblem, BRANIN_MIN};
 use rattlelab::optim::{
-    Bounds, DifferentialEvolution, FnProblem, GeneticAlgorithm, Infill, OptimResult, Problem,
-    SimulatedAnnealing, Stopping, Strategy, SurrogateOptimizer, TerminationReason, Tolerance,
+    Bounds, DifferentialEvolution, Evaluation, EvaluationLog, FnProblem, GeneticAlgorithm, Infill,
+    Observer, OptimResult, Problem, Progress, SboResult, SimulatedAnnealing, State, Stopping,
+    Strategy, SurrogateOptimizer, TerminationReason, Tolerance,
 };
 use rattlelab::Error;
 use std::cell::RefCell;
+use std::ops::ControlFlow;
 
 fn stop(evals: usize, target: Option<f64>) -> Stopping {
     Stopping {
@@ -315,4 +319,212 @@ fn surrogate_loop_stops_on_tolerance_or_budget_and_is_reproducible() {
     assert_eq!((r.steps.len(), r.evaluations), (6, 14));
     assert!(r.best.f < r.initial_best.f);
     assert_eq!(r, mean.minimize(&p).unwrap());
+}
+
+// ---------------------------------------------------------------- the executor
+
+/// Best of `log` by Deb's rules, the first of equals (as the executor keeps it).
+fn best_of(log: &[Evaluation]) -> &Evaluation {
+    log.iter()
+        .skip(1)
+        .fold(&log[0], |b, e| if e.better_than(b) { e } else { b })
+}
+
+/// Runs `alg` ("de", "sa", "ga", "sbo") on `p` with `budget`, no target, no iteration limit
+/// and the observers, through the algorithm's executor (seed 3; populations of 8; the
+/// surrogate loop starts from d + 3 points and never meets its tolerance 0 but by chance).
+fn run_with(
+    alg: &str,
+    p: &impl Problem,
+    budget: usize,
+    observers: &mut [&mut dyn Observer],
+) -> OptimResult {
+    let s = stop(budget, None);
+    let mut rng = Pcg64Mcg::seed_from_u64(3);
+    macro_rules! observed {
+        ($ex:expr) => {{
+            let mut ex = $ex;
+            for o in observers.iter_mut() {
+                ex = ex.observe(&mut **o);
+            }
+            ex.run().unwrap()
+        }};
+    }
+    let (de, sa, ga) = (
+        DifferentialEvolution::new()
+            .population(8)
+            .stopping(s.clone()),
+        SimulatedAnnealing::new().stopping(s.clone()),
+        GeneticAlgorithm::new().population(8).stopping(s),
+    );
+    let sbo = SurrogateOptimizer::new()
+        .initial_points(Some(p.dim() + 3))
+        .max_evaluations(budget)
+        .tolerance(Tolerance::Absolute(0.0))
+        .seed(3);
+    match alg {
+        "de" => observed!(de.executor(p, &mut rng).unwrap()).result,
+        "sa" => observed!(sa.executor(p, &mut rng).unwrap()).result,
+        "ga" => observed!(ga.executor(p, &mut rng).unwrap()).result,
+        _ => {
+            let r = SboResult::from(observed!(sbo.executor(p).unwrap()));
+            OptimResult {
+                best: r.best,
+                evaluations: r.evaluations,
+                iterations: r.history.points.last().unwrap().iteration,
+                termination: r.termination,
+                history: r.history,
+            }
+        }
+    }
+}
+
+const ALGORITHMS: [&str; 4] = ["de", "sa", "ga", "sbo"];
+
+#[test]
+fn a_cancel_after_k_evaluations_keeps_those_k_and_their_best() {
+    let p = TestProblem::rastrigin(2);
+    for alg in ALGORITHMS {
+        for k in [1, 3, 8, 13] {
+            let mut log = EvaluationLog::default();
+            let mut cancel = Progress(|n: usize| n < k);
+            let r = run_with(alg, &p, 16, &mut [&mut log, &mut cancel]);
+            assert_eq!(r.termination, TerminationReason::Cancelled, "{alg} k={k}");
+            assert_eq!(r.evaluations, k, "{alg} k={k}");
+            assert_eq!(log.evaluations.len(), k, "{alg} k={k}");
+            assert_eq!(&r.best, best_of(&log.evaluations), "{alg} k={k}");
+            let last = r.history.points.last().unwrap();
+            assert_eq!(
+                (last.evaluations, last.best_f),
+                (k, r.best.f),
+                "{alg} k={k}"
+            );
+            // The cancel changes nothing before it: the first k evaluations of an uncancelled
+            // run are the same points with the same values.
+            let mut full = EvaluationLog::default();
+            run_with(alg, &p, 16, &mut [&mut full]);
+            assert_eq!(log.evaluations[..], full.evaluations[..k], "{alg} k={k}");
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(10))]
+    #[test]
+    fn no_algorithm_exceeds_its_budget(budget in 5usize..25, dim in 2usize..4) {
+        for alg in ALGORITHMS {
+            let p = Recording { inner: TestProblem::sphere(dim), seen: RefCell::new(Vec::new()) };
+            if alg == "sbo" && budget < dim + 3 {
+                continue;
+            }
+            let r = run_with(alg, &p, budget, &mut []);
+            let calls = p.seen.borrow().len();
+            prop_assert!(calls <= budget, "{alg}: {calls} > {budget}");
+            prop_assert_eq!(calls, r.evaluations, "{}", alg);
+            // No target and no iteration limit: only the budget (or, for the surrogate loop,
+            // an exact prediction) ends the run, and the budget is then spent exactly.
+            match r.termination {
+                TerminationReason::MaxEvaluations => prop_assert_eq!(calls, budget, "{}", alg),
+                TerminationReason::ToleranceReached => prop_assert!(alg == "sbo"),
+                other => prop_assert!(false, "{alg}: {other:?}"),
+            }
+        }
+    }
+}
+
+#[test]
+fn termination_reasons_for_budget_target_and_cancel() {
+    let p = TestProblem::sphere(2);
+    // Budget: 30 evaluations, no other criterion.
+    for alg in ALGORITHMS {
+        let r = run_with(alg, &p, 30, &mut []);
+        assert_eq!(r.termination, TerminationReason::MaxEvaluations, "{alg}");
+        assert_eq!(r.evaluations, 30, "{alg}");
+    }
+    // Target: sphere ≤ 2 · 5.12² = 52.43 everywhere on the box, so a target of 60 is met by
+    // the first evaluated point and the run stops at the end of iteration 0 (the starting
+    // population of 8, or SA's 10 initial samples).
+    let de = DifferentialEvolution::new()
+        .population(8)
+        .stopping(stop(1000, Some(60.0)))
+        .minimize(&p)
+        .unwrap();
+    let sa = SimulatedAnnealing::new()
+        .stopping(stop(1000, Some(60.0)))
+        .minimize(&p)
+        .unwrap();
+    let ga = GeneticAlgorithm::new()
+        .population(8)
+        .stopping(stop(1000, Some(60.0)))
+        .minimize(&p)
+        .unwrap();
+    for (name, r, n) in [("DE", de, 8), ("SA", sa, 10), ("GA", ga, 8)] {
+        assert_eq!(r.termination, TerminationReason::TargetReached, "{name}");
+        assert_eq!((r.iterations, r.evaluations), (0, n), "{name}");
+    }
+    // Cancel from the iteration hook: after iteration 2, with the budget far from spent.
+    struct StopAfter(usize);
+    impl Observer for StopAfter {
+        fn on_iteration(&mut self, state: &State) -> ControlFlow<()> {
+            if state.iteration() >= self.0 {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        }
+    }
+    for alg in ALGORITHMS {
+        let r = run_with(alg, &p, 1000, &mut [&mut StopAfter(2)]);
+        assert_eq!(r.termination, TerminationReason::Cancelled, "{alg}");
+        assert_eq!(r.iterations, 2, "{alg}");
+        assert_eq!(r.history.points.len(), 3, "{alg}");
+        assert!(r.evaluations < 1000, "{alg}");
+    }
+}
+
+#[test]
+fn observers_see_every_evaluation_once_in_order() {
+    /// Records the count the state reports at each evaluation, and each iteration seen.
+    #[derive(Default)]
+    struct Counts {
+        at_evaluation: Vec<usize>,
+        iterations: Vec<(usize, usize)>,
+    }
+    impl Observer for Counts {
+        fn on_evaluation(&mut self, state: &State, e: &Evaluation) -> ControlFlow<()> {
+            // The state already counts `e`: the best so far is `e` or not worse than it.
+            assert!(state.best().is_some_and(|b| b == e || !e.better_than(b)));
+            self.at_evaluation.push(state.evaluations());
+            ControlFlow::Continue(())
+        }
+        fn on_iteration(&mut self, state: &State) -> ControlFlow<()> {
+            self.iterations
+                .push((state.iteration(), state.evaluations()));
+            ControlFlow::Continue(())
+        }
+    }
+    for alg in ALGORITHMS {
+        let p = Recording {
+            inner: TestProblem::branin(),
+            seen: RefCell::new(Vec::new()),
+        };
+        let (mut log, mut counts) = (EvaluationLog::default(), Counts::default());
+        let r = run_with(alg, &p, 37, &mut [&mut log, &mut counts]);
+        let seen = p.seen.borrow();
+        let logged: Vec<&Vec<f64>> = log.evaluations.iter().map(|e| &e.x).collect();
+        assert_eq!(logged, seen.iter().collect::<Vec<_>>(), "{alg}");
+        assert_eq!(
+            counts.at_evaluation,
+            (1..=r.evaluations).collect::<Vec<_>>(),
+            "{alg}"
+        );
+        let from_history: Vec<(usize, usize)> = r
+            .history
+            .points
+            .iter()
+            .map(|h| (h.iteration, h.evaluations))
+            .collect();
+        assert_eq!(counts.iterations, from_history, "{alg}");
+        assert_eq!(&r.best, best_of(&log.evaluations), "{alg}");
+    }
 }
