@@ -263,7 +263,7 @@ impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for DeSolver<'_, R> {
         let mut next = self.pop.clone();
         let (mut s_f, mut s_cr) = (Vec::new(), Vec::new());
         let mut stopped_mid = false;
-        for i in 0..np {
+        for (i, slot) in next.iter_mut().enumerate() {
             if ctx.exhausted() {
                 stopped_mid = true;
                 break;
@@ -290,7 +290,7 @@ impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for DeSolver<'_, R> {
                         self.archive.push(self.pop[i].x.clone());
                     }
                 }
-                next[i] = trial;
+                *slot = trial;
             }
         }
         self.end_generation(&s_f, &s_cr);
