@@ -670,7 +670,9 @@ export type TerminationReason =
   | "MaxIterations"
   | "TargetReached"
   | "Stagnation"
-  | "ToleranceReached";
+  | "ToleranceReached"
+  /** The progress callback returned `false`: the run so far (history, best, evaluations). */
+  | "Cancelled";
 
 /** An optimisation document (`rattlelab optimize`), SI. */
 export interface OptimizeDocument {
@@ -980,7 +982,9 @@ export function validateOptimization(json: string): OptimizationValidation;
 /** The initial design (the gearbox's own values), one gearbox evaluation. */
 export function initialDesign(json: string): InitialDesign;
 /** Runs algorithm `algorithmIndex` (0-based into the document's `algorithms`) alone, with the
- * document's budget and seed; progress in true evaluations out of the budget. */
+ * document's budget and seed; progress in true evaluations out of the budget. `onProgress`
+ * returning `false` cancels: the run returns with `termination: "Cancelled"` and its partial
+ * history; a throwing `onProgress` is an error. */
 export function optimizeAlgorithm(json: string, algorithmIndex: number, onProgress: ProgressCallback): AlgorithmRun;
 
 // ============================================================================ page only: canvas charts
