@@ -188,3 +188,27 @@ fn the_optimisation_preset_is_valid_and_covers_masses_and_backlashes_of_every_st
         );
     }
 }
+
+#[test]
+fn a_cancelled_comparison_keeps_the_finished_runs_and_the_partial_one() {
+    use rattlelab::optim::gearbox::{run_algorithm, run_comparison};
+    use rattlelab::optim::TerminationReason;
+    let opt = validate(&doc(json!({"algorithms": ["sa", "de", "ga"]}))).unwrap();
+    // Cancel after the 5th true evaluation of the second algorithm (DE).
+    let r = run_comparison(&opt, &mut |a, n| a < 1 || n < 5).unwrap();
+    assert_eq!(
+        r.runs.len(),
+        2,
+        "the algorithms after the cancelled one do not run"
+    );
+    let sa = run_algorithm(&opt, 0, &mut |_| true).unwrap();
+    assert_eq!(r.runs[0], sa);
+    let de = &r.runs[1];
+    assert_eq!(de.termination, TerminationReason::Cancelled);
+    assert_eq!(de.evaluations, 5);
+    let last = de.history.points.last().unwrap();
+    assert_eq!((last.evaluations, last.best_f), (5, de.best.worst_db));
+    assert!(de.best.x.iter().all(|m| (0.1..=0.4).contains(m)));
+    // The same cancel through run_algorithm alone gives the same partial run.
+    assert_eq!(&run_algorithm(&opt, 1, &mut |n| n < 5).unwrap(), de);
+}

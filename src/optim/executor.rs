@@ -28,8 +28,9 @@
 //! - argmin (`argmin-rs/argmin`, `crates/argmin/src/core/`): solver, executor, state,
 //!   observers and termination as separate concerns.
 
-use super::problem::TerminationReason;
-use super::problem::{Bounds, Evaluation, History, HistoryPoint, OptimResult, Problem, Stopping};
+use super::problem::{
+    Bounds, Evaluation, History, HistoryPoint, OptimResult, Problem, Stopping, TerminationReason,
+};
 use std::ops::ControlFlow;
 
 /// An optimisation algorithm as the [`Executor`] drives it: one call to start, one call per
