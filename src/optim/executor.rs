@@ -234,12 +234,14 @@ impl<'a, P: Problem + ?Sized, S: Solver<P>> Executor<'a, P, S> {
     pub fn run(mut self) -> crate::Result<Outcome<S>> {
         self.solver.init(&mut self.ctx)?;
         let mut reason = self.end_iteration(None);
-        while reason.is_none() {
+        let termination = loop {
+            if let Some(r) = reason {
+                break r;
+            }
             self.ctx.state.iteration += 1;
             let own = self.solver.next_iter(&mut self.ctx)?;
             reason = self.end_iteration(own);
-        }
-        let termination = reason.expect("the loop ends with a reason");
+        };
         let s = self.ctx.state;
         let result = OptimResult {
             best: s.best.unwrap_or(Evaluation {
