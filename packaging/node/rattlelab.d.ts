@@ -672,7 +672,9 @@ export type TerminationReason =
   | "MaxIterations"
   | "TargetReached"
   | "Stagnation"
-  | "ToleranceReached";
+  | "ToleranceReached"
+  /** The progress callback returned `false`: the run so far (history, best, evaluations). */
+  | "Cancelled";
 
 /** An optimisation document (`rattlelab optimize`), SI. */
 export interface OptimizeDocument {
@@ -1098,7 +1100,9 @@ export function validateOptimization(json: string): OptimizationValidation;
  */
 export function initialDesign(json: string): InitialDesign;
 /** Runs algorithm `algorithmIndex` (0-based into the document's `algorithms`) alone, with the
- * document's budget and seed; progress in true evaluations out of the budget.
+ * document's budget and seed; progress in true evaluations out of the budget. `onProgress`
+ * returning `false` cancels: the run returns with `termination: "Cancelled"` and its partial
+ * history; a throwing `onProgress` is an error.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function optimizeAlgorithm(json: string, algorithmIndex: number, onProgress: ProgressCallback): AlgorithmRun;
