@@ -7,8 +7,10 @@
 //! Everything inside the core is SI: metres, kilograms, seconds, newtons, radians and rad/s.
 //! The page and the command line convert to mm, ms and Hz at their edges.
 //!
-//! - [`model`]: the physical parameters of an idler-gear pair and of the driver's excitation.
-//! - [`scenario`]: the JSON scenario format (INTERFACES.md), parsing and validation.
+//! - [`model`]: the validated physical model: an idler-gear pair, the driver's excitation, a
+//!   gearbox and the single-pair scenario the solver takes.
+//! - [`doc`]: every document format (scenario, gearbox, sweep, map, optimisation), validated once,
+//!   and the one presets registry; [`scenario`] re-exports the scenario format by its old path.
 //! - [`solver`]: the exact event-driven integrator (free flight, impacts, chatter, sticking).
 //! - [`noise`]: gearbox rattle noise, paper (11)–(13), over every idler and working speed.
 //! - [`analysis`]: post-processing of a run (stroboscopic sequence, period detection).
@@ -24,6 +26,7 @@
 
 pub mod analysis;
 pub mod chart;
+pub mod doc;
 pub mod error;
 pub mod figures;
 pub mod model;

@@ -80,7 +80,7 @@ fn the_objective_is_the_worst_case_of_the_gearbox_at_the_design() {
     assert_eq!(g.stages[4].mass, 0.3);
     assert_eq!(p.objective(&x).unwrap(), evaluate(&g).unwrap().worst_db);
     // The base gearbox's own values are the initial design.
-    let base: Gearbox = parse_file::<rattlelab::model::gearbox::GearboxFile>(GEARBOX_PRESETS[0].1)
+    let base: Gearbox = parse_file::<rattlelab::doc::gearbox::GearboxFile>(GEARBOX_PRESETS[0].1)
         .unwrap()
         .validate()
         .unwrap();

@@ -10,18 +10,15 @@ use super::ga::GeneticAlgorithm;
 use super::problem::{Bounds, Evaluation, History, Problem, Stopping, TerminationReason};
 use super::sa::SimulatedAnnealing;
 use super::sbo::{Infill, SboStep, SurrogateOptimizer, Tolerance};
+use crate::doc::gearbox::GearboxFile;
 use crate::error::{Error, ParamError, SolverError};
-use crate::model::gearbox::{Gearbox, GearboxFile};
+use crate::model::gearbox::Gearbox;
 use crate::noise::gearbox::{evaluate, GearboxNoise};
 use crate::scenario::{parse_file, RunFile, GEARBOX_PRESETS};
 use serde::{Deserialize, Serialize};
 use std::cell::{Cell, RefCell};
 
-/// The optimisation presets shipped under `scenarios/`, by name.
-pub const OPTIMIZE_PRESETS: &[(&str, &str)] = &[(
-    "optimize-table2",
-    include_str!("../../scenarios/optimize-table2.json"),
-)];
+pub use crate::doc::presets::OPTIMIZE_PRESETS;
 
 /// A design variable of a gearbox.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -1,0 +1,363 @@
+//! The scenario document of docs/formats.md: one idler-gear pair, its excitation and the run
+//! settings, as JSON with SI units. [`ScenarioFile`] is the document as written (optional fields,
+//! both forms of mass and drag); validating it gives the model's [`Scenario`], the type the
+//! solver takes.
+//!
+//! Rules: unknown fields are errors that name the field; missing optional fields take the
+//! documented defaults; giving both forms of one quantity (`mass` and `inertia`, `drag_force` and
+//! `drag_torque`) is an error.
+
+use super::parse_file;
+use crate::error::{finite, in_range, non_negative, positive, ParamError};
+use crate::model::{Excitation, GearPair, Harmonic};
+use serde::{Deserialize, Serialize};
+
+pub use crate::model::scenario::{InitialState, RunSettings, Scenario, DEFAULT_CHATTER_FRACTION};
+
+/// Default number of transient periods discarded before recording.
+pub const DEFAULT_TRANSIENT_PERIODS: u32 = 200;
+/// Default number of recorded periods.
+pub const DEFAULT_RECORD_PERIODS: u32 = 100;
+/// Default event budget of a run (impacts, stick starts and releases).
+pub const DEFAULT_MAX_EVENTS: u64 = 2_000_000;
+/// Largest number of periods (transient + recorded) a run may ask for.
+pub const MAX_PERIODS: u64 = 10_000_000;
+
+impl RunFile {
+    /// Lays the settings given in `over` on top of these (a document's `run` overrides).
+    pub fn overlay(&mut self, over: &RunFile) {
+        self.transient_periods = over.transient_periods.or(self.transient_periods);
+        self.record_periods = over.record_periods.or(self.record_periods);
+        self.chatter_speed = over.chatter_speed.or(self.chatter_speed);
+        self.initial = over.initial.or(self.initial);
+        self.max_events = over.max_events.or(self.max_events);
+    }
+}
+
+/// The `pair` object as written.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct PairFile {
+    /// Pitch radius of the driving gear R_d, m.
+    pub driver_radius: f64,
+    /// Equivalent mass of the idler, kg (or give `inertia` with `idler_radius`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass: Option<f64>,
+    /// Moment of inertia of the idler I_g, kg·m² (with `idler_radius`; alternative to `mass`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia: Option<f64>,
+    /// Pitch radius of the idler R_i, m (needed by `inertia` and `drag_torque`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub idler_radius: Option<f64>,
+    /// Backlash j, m.
+    pub backlash: f64,
+    /// Coefficient of restitution r in [0, 1].
+    pub restitution: f64,
+    /// Drag force F on the idler tooth, N (or give `drag_torque` with `idler_radius`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drag_force: Option<f64>,
+    /// Drag torque C on the idler, N·m (with `idler_radius`; alternative to `drag_force`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drag_torque: Option<f64>,
+}
+
+/// One harmonic as written.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HarmonicFile {
+    /// Integer order n ≥ 1 (ω = order · 2π / period). Read as a number so that 1.5 or 0 get a
+    /// message naming the field rather than a type error.
+    pub order: f64,
+    /// Angular-velocity amplitude H, rad/s.
+    pub amplitude: f64,
+    /// Phase φ, rad (default 0).
+    #[serde(default)]
+    pub phase: f64,
+}
+
+/// The `excitation` object as written.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExcitationFile {
+    /// Base period T, s.
+    pub period: f64,
+    /// The harmonics of the driver's angular-velocity fluctuation.
+    pub harmonics: Vec<HarmonicFile>,
+}
+
+/// The `run` object as written.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct RunFile {
+    /// Periods discarded before recording (default 200).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub transient_periods: Option<f64>,
+    /// Periods recorded (default 100, at least 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub record_periods: Option<f64>,
+    /// Chatter speed v_c, m/s (default `1e-3 · driver_radius · Σ amplitude`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub chatter_speed: Option<f64>,
+    /// Initial relative state (default: resting on flank 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub initial: Option<InitialState>,
+    /// Event budget (default 2 000 000).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_events: Option<f64>,
+}
+
+/// A scenario document as written (INTERFACES.md).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// The idler-gear pair.
+    pub pair: PairFile,
+    /// The driver's excitation.
+    pub excitation: ExcitationFile,
+    /// Run settings (all optional).
+    #[serde(default)]
+    pub run: RunFile,
+}
+
+fn whole(field: &str, value: f64, min: f64, max: f64) -> Result<f64, ParamError> {
+    finite(field, value)?;
+    if value.fract() != 0.0 || value < min || value > max {
+        return Err(ParamError::OutOfRange {
+            field: field.into(),
+            value,
+            allowed: crate::error::Allowed::whole(min, max),
+        });
+    }
+    Ok(value)
+}
+
+/// Resolves one quantity that may be given directly or as `other / idler_radius`.
+fn either_form(
+    direct: (&str, Option<f64>),
+    scaled: (&str, Option<f64>),
+    idler_radius: Option<f64>,
+    power: i32,
+) -> Result<Option<f64>, ParamError> {
+    match (direct.1, scaled.1) {
+        (Some(_), Some(_)) => Err(ParamError::Conflict {
+            first: format!("pair.{}", direct.0),
+            second: format!("pair.{}", scaled.0),
+        }),
+        (Some(v), None) => Ok(Some(v)),
+        (None, Some(v)) => {
+            let r = idler_radius.ok_or_else(|| ParamError::Missing {
+                field: "pair.idler_radius".into(),
+                reason: format!(" with pair.{}", scaled.0),
+            })?;
+            positive("pair.idler_radius", r, "m")?;
+            Ok(Some(v / r.powi(power)))
+        }
+        (None, None) => Ok(None),
+    }
+}
+
+impl PairFile {
+    /// Validates the `pair` object into a [`GearPair`]: resolves `inertia` and `drag_torque`
+    /// through `idler_radius`, then the pair's own rules ([`GearPair::new`]).
+    pub fn validate(&self) -> Result<GearPair, ParamError> {
+        let p = self;
+        if let Some(i) = p.inertia {
+            positive("pair.inertia", i, "kg·m²")?;
+        }
+        if let Some(c) = p.drag_torque {
+            non_negative("pair.drag_torque", c, "N·m")?;
+        }
+        let mass = either_form(("mass", p.mass), ("inertia", p.inertia), p.idler_radius, 2)?
+            .ok_or_else(|| ParamError::Missing {
+                field: "pair.mass".into(),
+                reason: " (or pair.inertia with pair.idler_radius)".into(),
+            })?;
+        let drag = either_form(
+            ("drag_force", p.drag_force),
+            ("drag_torque", p.drag_torque),
+            p.idler_radius,
+            1,
+        )?
+        .unwrap_or(0.0);
+        if let Some(r) = p.idler_radius {
+            positive("pair.idler_radius", r, "m")?;
+        }
+        GearPair::new(p.driver_radius, mass, p.backlash, p.restitution, drag)
+    }
+}
+
+impl ExcitationFile {
+    /// Validates the `excitation` object (paths `excitation.…`): whole orders, then the
+    /// excitation's own rules ([`Excitation::new`]).
+    pub fn validate(&self) -> Result<Excitation, ParamError> {
+        let mut harmonics = Vec::with_capacity(self.harmonics.len());
+        for (k, h) in self.harmonics.iter().enumerate() {
+            let order = whole(
+                &format!("excitation.harmonics[{k}].order"),
+                h.order,
+                1.0,
+                1.0e6,
+            )?;
+            harmonics.push(Harmonic {
+                order: order as u32,
+                amplitude: h.amplitude,
+                phase: h.phase,
+            });
+        }
+        Excitation::new(self.period, harmonics)
+    }
+}
+
+impl RunFile {
+    /// Validates the `run` object (paths `run.…`) with its defaults; `backlash` (m) bounds
+    /// `run.initial.z` and `default_chatter_speed` (m/s) is used when `chatter_speed` is absent.
+    pub fn validate(
+        &self,
+        backlash: f64,
+        default_chatter_speed: f64,
+    ) -> Result<RunSettings, ParamError> {
+        let r = self;
+        let (transient, record) = r.periods()?;
+        let chatter_speed = non_negative(
+            "run.chatter_speed",
+            r.chatter_speed.unwrap_or(default_chatter_speed),
+            "m/s",
+        )?;
+        let max_events = whole(
+            "run.max_events",
+            r.max_events.unwrap_or(DEFAULT_MAX_EVENTS as f64),
+            1.0,
+            1.0e12,
+        )? as u64;
+        if let Some(init) = r.initial {
+            check_initial(init, backlash)?;
+        }
+        Ok(RunSettings {
+            transient_periods: transient as u32,
+            record_periods: record as u32,
+            chatter_speed,
+            initial: r.initial,
+            max_events,
+        })
+    }
+
+    /// The transient and recorded periods with their defaults and limits.
+    fn periods(&self) -> Result<(f64, f64), ParamError> {
+        let transient = whole(
+            "run.transient_periods",
+            self.transient_periods
+                .unwrap_or(f64::from(DEFAULT_TRANSIENT_PERIODS)),
+            0.0,
+            MAX_PERIODS as f64,
+        )?;
+        let record = whole(
+            "run.record_periods",
+            self.record_periods
+                .unwrap_or(f64::from(DEFAULT_RECORD_PERIODS)),
+            1.0,
+            MAX_PERIODS as f64,
+        )?;
+        if transient + record > MAX_PERIODS as f64 {
+            return Err(ParamError::OutOfRange {
+                field: "run.record_periods".into(),
+                value: record,
+                allowed: crate::error::Allowed::words(format!(
+                    "at most {} together with run.transient_periods",
+                    MAX_PERIODS
+                ))
+                .with_upper(MAX_PERIODS as f64 - transient, true, "")
+                .whole_number(),
+            });
+        }
+        Ok((transient, record))
+    }
+}
+
+/// `run.initial` must lie in the gap and, on a flank, not move into the tooth.
+fn check_initial(init: InitialState, backlash: f64) -> Result<(), ParamError> {
+    in_range("run.initial.z", init.z, 0.0, backlash, "m")?;
+    finite("run.initial.z_dot", init.z_dot)?;
+    if init.z == 0.0 && init.z_dot < 0.0 {
+        return Err(ParamError::OutOfRange {
+            field: "run.initial.z_dot".into(),
+            value: init.z_dot,
+            allowed: crate::error::Allowed::words(
+                "at least 0 m/s when run.initial.z is 0 (resting on flank 0)",
+            )
+            .with_lower(0.0, true, "m/s"),
+        });
+    }
+    if init.z == backlash && init.z_dot > 0.0 {
+        return Err(ParamError::OutOfRange {
+            field: "run.initial.z_dot".into(),
+            value: init.z_dot,
+            allowed: crate::error::Allowed::words(
+                "at most 0 m/s when run.initial.z equals the backlash (flank 1)",
+            )
+            .with_upper(0.0, true, "m/s"),
+        });
+    }
+    Ok(())
+}
+
+impl ScenarioFile {
+    /// Validates the document into a [`Scenario`]; errors name the field and its range.
+    pub fn validate(&self) -> Result<Scenario, ParamError> {
+        let pair = self.pair.validate()?;
+        let excitation = self.excitation.validate()?;
+        let default_vc = DEFAULT_CHATTER_FRACTION * pair.driver_radius * excitation.amplitude_sum();
+        let run = self.run.validate(pair.backlash, default_vc)?;
+        Ok(Scenario {
+            pair,
+            excitation,
+            run,
+        })
+    }
+}
+
+impl Scenario {
+    /// Parses and validates a scenario from JSON text.
+    pub fn from_json(json: &str) -> Result<Self, ParamError> {
+        parse_file::<ScenarioFile>(json)?.validate()
+    }
+
+    /// The scenario as a document in its normalised form (mass and drag force, every run setting
+    /// spelled out), which validates back to the same scenario.
+    pub fn to_file(&self) -> ScenarioFile {
+        ScenarioFile {
+            pair: PairFile {
+                driver_radius: self.pair.driver_radius,
+                mass: Some(self.pair.mass),
+                backlash: self.pair.backlash,
+                restitution: self.pair.restitution,
+                drag_force: Some(self.pair.drag_force),
+                ..PairFile::default()
+            },
+            excitation: ExcitationFile {
+                period: self.excitation.period,
+                harmonics: self
+                    .excitation
+                    .harmonics
+                    .iter()
+                    .map(|h| HarmonicFile {
+                        order: f64::from(h.order),
+                        amplitude: h.amplitude,
+                        phase: h.phase,
+                    })
+                    .collect(),
+            },
+            run: RunFile {
+                transient_periods: Some(f64::from(self.run.transient_periods)),
+                record_periods: Some(f64::from(self.run.record_periods)),
+                chatter_speed: Some(self.run.chatter_speed),
+                initial: self.run.initial,
+                max_events: Some(self.run.max_events as f64),
+            },
+        }
+    }
+
+    /// The normalised document as pretty JSON text.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(&self.to_file()).expect("a scenario always serialises")
+    }
+}
