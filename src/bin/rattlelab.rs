@@ -17,12 +17,12 @@ use rattlelab::analysis::sweep::{
 use rattlelab::error::{Error, ParamError};
 use rattlelab::figures::{figure, figures};
 use rattlelab::model::gearbox::Gearbox;
+use rattlelab::model::Scenario;
 use rattlelab::noise::gearbox::{
     calibrate_k as calibrate_k_for, evaluate, worst_db_for_k, GearboxNoise,
 };
 use rattlelab::optim::gearbox::{run_optimization, OptimizeFile};
 use rattlelab::report::SimulationReport;
-use rattlelab::scenario::{self, Scenario};
 use rattlelab::solver::{simulate_with, Options};
 use std::io::Write;
 use std::path::PathBuf;
@@ -185,76 +185,14 @@ fn read_input(path: &PathBuf) -> Result<String, Failure> {
 
 fn run(cli: Cli) -> Result<String, Failure> {
     match cli.command {
-        Command::Simulate { scenario, csv } => {
-            let s = Scenario::from_json(&read_input(&scenario)?)?;
-            let sim = rattlelab::simulate(&s)?;
-            let report = SimulationReport::from(&sim);
-            Ok(if csv {
-                report.impacts_csv()
-            } else {
-                serde_json::to_string_pretty(&report).expect("report serialises") + "\n"
-            })
-        }
+        Command::Simulate { scenario, csv } => simulate_command(&scenario, csv),
         Command::Gearbox {
             gearbox,
             csv,
             calibrate_k,
             svg,
-        } => {
-            let mut g = Gearbox::from_json(&read_input(&gearbox)?)?;
-            let mut result = evaluate(&g)?;
-            let mut calibration = None;
-            if let Some(target) = calibrate_k {
-                let k = calibrate_k_for(&result, g.l_basic, target).ok_or_else(|| Failure {
-                    code: 2,
-                    message: format!(
-                        "--calibrate-k {target}: no k ≥ 0 reaches {target} dB (the worst case is \
-                         {:.2} dB with k = 0, or no idler impacts)",
-                        worst_db_for_k(&result, 0.0, g.l_basic)
-                    ),
-                })?;
-                g.k = k;
-                result = evaluate(&g)?;
-                calibration = Some(serde_json::json!({ "k": k, "target_db": target }));
-            }
-            if let Some(path) = svg {
-                let text = rattlelab::chart::gearbox::gearbox_totals_svg(&result, 1000, 560)
-                    .map_err(Error::from)?;
-                std::fs::write(&path, text).map_err(|e| Failure {
-                    code: 1,
-                    message: format!("cannot write {}: {e}", path.display()),
-                })?;
-            }
-            if csv {
-                return Ok(gearbox_csv(&result));
-            }
-            let mut v = serde_json::to_value(&result).expect("result serialises");
-            v["k"] = serde_json::json!(g.k);
-            v["l_basic"] = serde_json::json!(g.l_basic);
-            if let Some(c) = calibration {
-                v["calibration"] = c;
-            }
-            Ok(serde_json::to_string_pretty(&v).expect("serialises") + "\n")
-        }
-        Command::Sweep { sweep, csv } => {
-            let file: SweepFile = scenario::parse_file(&read_input(&sweep)?)?;
-            let sw = file.validate()?;
-            let total = sw.values.len();
-            let mut last = std::time::Instant::now();
-            let result = run_sweep(&sw, &mut |done, all| {
-                progress_line(&mut last, done, all, "values");
-                true
-            })?;
-            finish_progress(total);
-            if csv {
-                return Ok(sweep_csv(&result));
-            }
-            let mut v = serde_json::to_value(&result).expect("serialises");
-            if let Some(n) = &sw.notes {
-                v["notes"] = serde_json::json!(n);
-            }
-            Ok(serde_json::to_string(&v).expect("serialises") + "\n")
-        }
+        } => gearbox_command(&gearbox, csv, calibrate_k, svg),
+        Command::Sweep { sweep, csv } => sweep_command(&sweep, csv),
         Command::Spectrum {
             scenario,
             signal,
@@ -262,114 +200,10 @@ fn run(cli: Cli) -> Result<String, Failure> {
             samples_per_period,
             peaks,
             csv,
-        } => {
-            let signal = match signal.as_str() {
-                "displacement" => Signal::Displacement,
-                "velocity" => Signal::Velocity,
-                other => {
-                    return Err(Failure {
-                        code: 2,
-                        message: format!("--signal must be displacement or velocity (got {other})"),
-                    })
-                }
-            };
-            let s = Scenario::from_json(&read_input(&scenario)?)?;
-            let opts = Options {
-                keep_trajectory: true,
-                keep_transient: false,
-            };
-            let sim = simulate_with(&s, opts, &mut |_, _| true)?;
-            let spec = spectrum(&sim, signal, periods, samples_per_period, peaks)?;
-            if csv {
-                let unit = match signal {
-                    Signal::Displacement => "m",
-                    Signal::Velocity => "m_per_s",
-                };
-                let mut out = format!("frequency_Hz,amplitude_{unit}\n");
-                for (f, a) in spec.frequency_hz.iter().zip(&spec.amplitude) {
-                    out.push_str(&format!("{f},{a}\n"));
-                }
-                return Ok(out);
-            }
-            let v = serde_json::json!({
-                "spectrum": spec,
-                "motion": MotionType::of(&sim),
-                "normalisation": "single-sided amplitude: 2|X_k|/N (|X_N/2|/N at Nyquist), mean removed; a sinusoid of amplitude a shows a line of height a",
-            });
-            Ok(serde_json::to_string(&v).expect("serialises") + "\n")
-        }
-        Command::Map { map, csv } => {
-            let file: MapFile = scenario::parse_file(&read_input(&map)?)?;
-            let m = file.validate()?;
-            let total = m.values.0.len() * m.values.1.len();
-            let mut last = std::time::Instant::now();
-            let result = run_map(&m, &mut |done, all| {
-                progress_line(&mut last, done, all, "cells");
-                true
-            })?;
-            finish_progress(total);
-            if csv {
-                return Ok(map_csv(&result));
-            }
-            Ok(serde_json::to_string(&result).expect("serialises") + "\n")
-        }
-        Command::Optimize { optimize, csv } => {
-            let file: OptimizeFile = scenario::parse_file(&read_input(&optimize)?)?;
-            let opt = file.validate()?;
-            let total = opt.budget * opt.algorithms.len();
-            let mut last = std::time::Instant::now();
-            let budget = opt.budget;
-            let result = run_optimization(&opt, &mut |a, n| {
-                progress_line(&mut last, a * budget + n, total, "evaluations");
-                true
-            })?;
-            finish_progress(total);
-            if csv {
-                let mut out = String::from(
-                    "algorithm,iteration,evaluations,best_worst_case_dB,best_violation\n",
-                );
-                for r in &result.runs {
-                    let name = serde_json::to_value(r.algorithm).expect("name");
-                    for h in &r.history.points {
-                        out.push_str(&format!(
-                            "{},{},{},{},{}\n",
-                            name.as_str().unwrap_or(""),
-                            h.iteration,
-                            h.evaluations,
-                            h.best_f,
-                            h.best_violation
-                        ));
-                    }
-                }
-                return Ok(out);
-            }
-            let mut v = serde_json::to_value(&result).expect("serialises");
-            if let Some(n) = &opt.notes {
-                v["notes"] = serde_json::json!(n);
-            }
-            Ok(serde_json::to_string(&v).expect("serialises") + "\n")
-        }
-        Command::Preset { name } => {
-            let all = scenario::PRESETS
-                .iter()
-                .chain(scenario::GEARBOX_PRESETS)
-                .chain(rattlelab::analysis::sweep::SWEEP_PRESETS)
-                .chain(rattlelab::optim::gearbox::OPTIMIZE_PRESETS);
-            if name == "list" {
-                return Ok(all.map(|(n, _)| format!("{n}\n")).collect());
-            }
-            let names: Vec<&str> = all.clone().map(|(n, _)| *n).collect();
-            all.clone()
-                .find(|(n, _)| *n == name)
-                .map(|(_, text)| text.to_string())
-                .ok_or_else(|| Failure {
-                    code: 2,
-                    message: format!(
-                        "unknown preset `{name}`; known presets: {}",
-                        names.join(", ")
-                    ),
-                })
-        }
+        } => spectrum_command(&scenario, &signal, periods, samples_per_period, peaks, csv),
+        Command::Map { map, csv } => map_command(&map, csv),
+        Command::Optimize { optimize, csv } => optimize_command(&optimize, csv),
+        Command::Preset { name } => preset_command(&name),
         Command::Figure { id, json } => figure_command(&id, json),
         Command::Plot {
             scenario,
@@ -377,16 +211,224 @@ fn run(cli: Cli) -> Result<String, Failure> {
             periods,
             width,
             height,
-        } => {
-            let s = Scenario::from_json(&read_input(&scenario)?)?;
-            let svg = rattlelab::chart::time_response_svg(&s, periods, width, height)?;
-            std::fs::write(&output, svg).map_err(|e| Failure {
-                code: 1,
-                message: format!("cannot write {}: {e}", output.display()),
-            })?;
-            Ok(String::new())
-        }
+        } => plot_command(&scenario, &output, periods, width, height),
     }
+}
+
+/// Run one scenario: the report as JSON, or its impacts as CSV.
+fn simulate_command(scenario: &PathBuf, csv: bool) -> Result<String, Failure> {
+    let s = Scenario::from_json(&read_input(scenario)?)?;
+    let sim = rattlelab::simulate(&s)?;
+    let report = SimulationReport::from(&sim);
+    Ok(if csv {
+        report.impacts_csv()
+    } else {
+        serde_json::to_string_pretty(&report).expect("report serialises") + "\n"
+    })
+}
+
+/// Evaluate a gearbox (optionally calibrating k and writing the totals chart).
+fn gearbox_command(
+    gearbox: &PathBuf,
+    csv: bool,
+    calibrate_k: Option<f64>,
+    svg: Option<PathBuf>,
+) -> Result<String, Failure> {
+    let mut g = Gearbox::from_json(&read_input(gearbox)?)?;
+    let mut result = evaluate(&g)?;
+    let mut calibration = None;
+    if let Some(target) = calibrate_k {
+        let k = calibrate_k_for(&result, g.l_basic, target).ok_or_else(|| Failure {
+            code: 2,
+            message: format!(
+                "--calibrate-k {target}: no k ≥ 0 reaches {target} dB (the worst case is \
+                 {:.2} dB with k = 0, or no idler impacts)",
+                worst_db_for_k(&result, 0.0, g.l_basic)
+            ),
+        })?;
+        g.k = k;
+        result = evaluate(&g)?;
+        calibration = Some(serde_json::json!({ "k": k, "target_db": target }));
+    }
+    if let Some(path) = svg {
+        let text = rattlelab::chart::gearbox::gearbox_totals_svg(&result, 1000, 560)
+            .map_err(Error::from)?;
+        std::fs::write(&path, text).map_err(|e| Failure {
+            code: 1,
+            message: format!("cannot write {}: {e}", path.display()),
+        })?;
+    }
+    if csv {
+        return Ok(gearbox_csv(&result));
+    }
+    let mut v = serde_json::to_value(&result).expect("result serialises");
+    v["k"] = serde_json::json!(g.k);
+    v["l_basic"] = serde_json::json!(g.l_basic);
+    if let Some(c) = calibration {
+        v["calibration"] = c;
+    }
+    Ok(serde_json::to_string_pretty(&v).expect("serialises") + "\n")
+}
+
+/// Run a sweep document, with progress on stderr.
+fn sweep_command(sweep: &PathBuf, csv: bool) -> Result<String, Failure> {
+    let file: SweepFile = rattlelab::doc::parse_file(&read_input(sweep)?)?;
+    let sw = file.validate()?;
+    let total = sw.values.len();
+    let mut last = std::time::Instant::now();
+    let result = run_sweep(&sw, &mut |done, all| {
+        progress_line(&mut last, done, all, "values");
+        true
+    })?;
+    finish_progress(total);
+    if csv {
+        return Ok(sweep_csv(&result));
+    }
+    let mut v = serde_json::to_value(&result).expect("serialises");
+    if let Some(n) = &sw.notes {
+        v["notes"] = serde_json::json!(n);
+    }
+    Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+}
+
+/// The amplitude spectrum of a scenario's recorded motion.
+fn spectrum_command(
+    scenario: &PathBuf,
+    signal: &str,
+    periods: Option<u32>,
+    samples_per_period: u32,
+    peaks: usize,
+    csv: bool,
+) -> Result<String, Failure> {
+    let signal = match signal {
+        "displacement" => Signal::Displacement,
+        "velocity" => Signal::Velocity,
+        other => {
+            return Err(Failure {
+                code: 2,
+                message: format!("--signal must be displacement or velocity (got {other})"),
+            })
+        }
+    };
+    let s = Scenario::from_json(&read_input(scenario)?)?;
+    let opts = Options {
+        keep_trajectory: true,
+        keep_transient: false,
+    };
+    let sim = simulate_with(&s, opts, &mut |_, _| true)?;
+    let spec = spectrum(&sim, signal, periods, samples_per_period, peaks)?;
+    if csv {
+        let unit = match signal {
+            Signal::Displacement => "m",
+            Signal::Velocity => "m_per_s",
+        };
+        let mut out = format!("frequency_Hz,amplitude_{unit}\n");
+        for (f, a) in spec.frequency_hz.iter().zip(&spec.amplitude) {
+            out.push_str(&format!("{f},{a}\n"));
+        }
+        return Ok(out);
+    }
+    let v = serde_json::json!({
+        "spectrum": spec,
+        "motion": MotionType::of(&sim),
+        "normalisation": "single-sided amplitude: 2|X_k|/N (|X_N/2|/N at Nyquist), mean removed; a sinusoid of amplitude a shows a line of height a",
+    });
+    Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+}
+
+/// Run a regime-map document, with progress on stderr.
+fn map_command(map: &PathBuf, csv: bool) -> Result<String, Failure> {
+    let file: MapFile = rattlelab::doc::parse_file(&read_input(map)?)?;
+    let m = file.validate()?;
+    let total = m.values.0.len() * m.values.1.len();
+    let mut last = std::time::Instant::now();
+    let result = run_map(&m, &mut |done, all| {
+        progress_line(&mut last, done, all, "cells");
+        true
+    })?;
+    finish_progress(total);
+    if csv {
+        return Ok(map_csv(&result));
+    }
+    Ok(serde_json::to_string(&result).expect("serialises") + "\n")
+}
+
+/// Run an optimisation document's algorithms, with progress on stderr.
+fn optimize_command(optimize: &PathBuf, csv: bool) -> Result<String, Failure> {
+    let file: OptimizeFile = rattlelab::doc::parse_file(&read_input(optimize)?)?;
+    let opt = file.validate()?;
+    let total = opt.budget * opt.algorithms.len();
+    let mut last = std::time::Instant::now();
+    let budget = opt.budget;
+    let result = run_optimization(&opt, &mut |a, n| {
+        progress_line(&mut last, a * budget + n, total, "evaluations");
+        true
+    })?;
+    finish_progress(total);
+    if csv {
+        let mut out =
+            String::from("algorithm,iteration,evaluations,best_worst_case_dB,best_violation\n");
+        for r in &result.runs {
+            let name = serde_json::to_value(r.algorithm).expect("name");
+            for h in &r.history.points {
+                out.push_str(&format!(
+                    "{},{},{},{},{}\n",
+                    name.as_str().unwrap_or(""),
+                    h.iteration,
+                    h.evaluations,
+                    h.best_f,
+                    h.best_violation
+                ));
+            }
+        }
+        return Ok(out);
+    }
+    let mut v = serde_json::to_value(&result).expect("serialises");
+    if let Some(n) = &opt.notes {
+        v["notes"] = serde_json::json!(n);
+    }
+    Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+}
+
+/// `rattlelab preset list` and `rattlelab preset NAME`.
+fn preset_command(name: &str) -> Result<String, Failure> {
+    use rattlelab::doc::presets::{GEARBOX_PRESETS, OPTIMIZE_PRESETS, PRESETS, SWEEP_PRESETS};
+    let all = PRESETS
+        .iter()
+        .chain(GEARBOX_PRESETS)
+        .chain(SWEEP_PRESETS)
+        .chain(OPTIMIZE_PRESETS);
+    if name == "list" {
+        return Ok(all.map(|(n, _)| format!("{n}\n")).collect());
+    }
+    let names: Vec<&str> = all.clone().map(|(n, _)| *n).collect();
+    all.clone()
+        .find(|(n, _)| *n == name)
+        .map(|(_, text)| text.to_string())
+        .ok_or_else(|| Failure {
+            code: 2,
+            message: format!(
+                "unknown preset `{name}`; known presets: {}",
+                names.join(", ")
+            ),
+        })
+}
+
+/// Write the time-response chart of a scenario as SVG.
+fn plot_command(
+    scenario: &PathBuf,
+    output: &PathBuf,
+    periods: u32,
+    width: u32,
+    height: u32,
+) -> Result<String, Failure> {
+    let s = Scenario::from_json(&read_input(scenario)?)?;
+    let svg = rattlelab::chart::time_response_svg(&s, periods, width, height)?;
+    std::fs::write(output, svg).map_err(|e| Failure {
+        code: 1,
+        message: format!("cannot write {}: {e}", output.display()),
+    })?;
+    Ok(String::new())
 }
 
 /// `rattlelab figure list [--json]` and `rattlelab figure ID`.
