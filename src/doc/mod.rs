@@ -7,12 +7,15 @@
 //! - [`scenario`]: one idler-gear pair ([`scenario::ScenarioFile`] → [`crate::model::Scenario`]).
 //! - [`gearbox`]: a layshaft gearbox ([`gearbox::GearboxFile`] → [`crate::model::gearbox::Gearbox`]).
 //! - [`sweep`]: parameter sweeps and regime maps ([`sweep::SweepFile`], [`sweep::MapFile`]).
+//! - [`optimize`]: a low-noise design problem ([`optimize::OptimizeFile`]) and the gearbox's
+//!   design-variable paths ([`optimize::GearboxParameter`]).
 //! - [`presets`]: the documents shipped under `scenarios/`.
 //!
 //! Layers: `error` ← `model` ← `doc` ← (solver, analysis, noise, optim, …). The formats are
 //! described field by field in docs/formats.md.
 
 pub mod gearbox;
+pub mod optimize;
 pub mod presets;
 pub mod scenario;
 pub mod sweep;

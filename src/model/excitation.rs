@@ -37,11 +37,7 @@ impl Excitation {
                     allowed: crate::error::Allowed::whole_at_least(1.0),
                 });
             }
-            non_negative(
-                &format!("excitation.harmonics[{k}].amplitude"),
-                h.amplitude,
-                "rad/s",
-            )?;
+            check_amplitude(&format!("excitation.harmonics[{k}].amplitude"), h.amplitude)?;
             finite(&format!("excitation.harmonics[{k}].phase"), h.phase)?;
         }
         Ok(Self { period, harmonics })
@@ -77,4 +73,10 @@ impl Excitation {
             })
             .sum()
     }
+}
+
+/// A harmonic's angular-velocity amplitude H: finite and >= 0 rad/s (the rule of
+/// [`Excitation::new`], also used for a design variable's bounds).
+pub(crate) fn check_amplitude(field: &str, v: f64) -> Result<f64, ParamError> {
+    non_negative(field, v, "rad/s")
 }

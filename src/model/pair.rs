@@ -31,11 +31,11 @@ impl GearPair {
         drag_force: f64,
     ) -> Result<Self, ParamError> {
         Ok(Self {
-            driver_radius: positive("pair.driver_radius", driver_radius, "m")?,
-            mass: positive("pair.mass", mass, "kg")?,
-            backlash: positive("pair.backlash", backlash, "m")?,
-            restitution: in_range("pair.restitution", restitution, 0.0, 1.0, "")?,
-            drag_force: non_negative("pair.drag_force", drag_force, "N")?,
+            driver_radius: check_driver_radius("pair.driver_radius", driver_radius)?,
+            mass: check_mass("pair.mass", mass)?,
+            backlash: check_backlash("pair.backlash", backlash)?,
+            restitution: check_restitution("pair.restitution", restitution)?,
+            drag_force: check_drag_force("pair.drag_force", drag_force)?,
         })
     }
 
@@ -43,4 +43,33 @@ impl GearPair {
     pub fn drag_deceleration(&self) -> f64 {
         self.drag_force / self.mass
     }
+}
+
+// The pair's rules, each written once: used by [`GearPair::new`] (and so by every document that
+// holds a pair or a gearbox stage) and by the optimiser's check of a design variable's bounds.
+// `field` names the value in the error.
+
+/// Driver pitch radius R_d: finite and > 0 m.
+pub(crate) fn check_driver_radius(field: &str, v: f64) -> Result<f64, ParamError> {
+    positive(field, v, "m")
+}
+
+/// Equivalent mass m: finite and > 0 kg.
+pub(crate) fn check_mass(field: &str, v: f64) -> Result<f64, ParamError> {
+    positive(field, v, "kg")
+}
+
+/// Backlash j: finite and > 0 m.
+pub(crate) fn check_backlash(field: &str, v: f64) -> Result<f64, ParamError> {
+    positive(field, v, "m")
+}
+
+/// Coefficient of restitution r: in [0, 1].
+pub(crate) fn check_restitution(field: &str, v: f64) -> Result<f64, ParamError> {
+    in_range(field, v, 0.0, 1.0, "")
+}
+
+/// Drag force F: finite and >= 0 N.
+pub(crate) fn check_drag_force(field: &str, v: f64) -> Result<f64, ParamError> {
+    non_negative(field, v, "N")
 }

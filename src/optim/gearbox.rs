@@ -11,240 +11,19 @@ use super::problem::{Bounds, Evaluation, History, Problem, Stopping, Termination
 use super::sa::SimulatedAnnealing;
 use super::sbo::{Infill, SboStep, SurrogateOptimizer, Tolerance};
 use crate::doc::gearbox::GearboxFile;
+use crate::doc::parse_file;
+use crate::doc::presets::{lookup, GEARBOX_PRESETS};
 use crate::error::{Error, ParamError, SolverError};
 use crate::model::gearbox::Gearbox;
 use crate::noise::gearbox::{evaluate, GearboxNoise};
-use crate::scenario::{parse_file, RunFile, GEARBOX_PRESETS};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use std::cell::{Cell, RefCell};
 
 pub use crate::doc::presets::OPTIMIZE_PRESETS;
 
-/// A design variable of a gearbox.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum GearboxParameter {
-    /// `stages[i].mass`, kg.
-    Mass(usize),
-    /// `stages[i].backlash`, m.
-    Backlash(usize),
-    /// `stages[i].drag_force` (every working speed), N.
-    DragForce(usize),
-    /// `stages[i].restitution`, –.
-    Restitution(usize),
-    /// `excitation.harmonics[k].amplitude` (H of the input shaft), rad/s.
-    Amplitude(usize),
-}
-
-impl GearboxParameter {
-    /// Parses `stages[i].mass|backlash|drag_force|restitution` or
-    /// `excitation.harmonics[k].amplitude` (also `amplitude` for harmonic 0); `field` names the
-    /// document field in errors.
-    pub fn parse(name: &str, field: &str) -> Result<Self, ParamError> {
-        fn indexed<'a>(s: &'a str, prefix: &str) -> Option<(usize, &'a str)> {
-            let rest = s.strip_prefix(prefix)?;
-            let (i, rest) = rest.split_once("].")?;
-            Some((i.parse().ok()?, rest))
-        }
-        let bad = || ParamError::OutOfRange {
-            field: field.into(),
-            value: f64::NAN,
-            allowed: format!(
-                "stages[i].mass, stages[i].backlash, stages[i].drag_force, stages[i].restitution \
-                 or excitation.harmonics[k].amplitude (got `{name}`)"
-            )
-            .into(),
-        };
-        if name == "amplitude" {
-            return Ok(Self::Amplitude(0));
-        }
-        if let Some((i, what)) = indexed(name, "stages[") {
-            return Ok(match what {
-                "mass" => Self::Mass(i),
-                "backlash" => Self::Backlash(i),
-                "drag_force" => Self::DragForce(i),
-                "restitution" => Self::Restitution(i),
-                _ => return Err(bad()),
-            });
-        }
-        let h = name.trim_start_matches("excitation.");
-        match indexed(h, "harmonics[") {
-            Some((k, "amplitude")) => Ok(Self::Amplitude(k)),
-            _ => Err(bad()),
-        }
-    }
-
-    /// The document path, e.g. `stages[2].backlash`.
-    pub fn path(&self) -> String {
-        match self {
-            Self::Mass(i) => format!("stages[{i}].mass"),
-            Self::Backlash(i) => format!("stages[{i}].backlash"),
-            Self::DragForce(i) => format!("stages[{i}].drag_force"),
-            Self::Restitution(i) => format!("stages[{i}].restitution"),
-            Self::Amplitude(k) => format!("excitation.harmonics[{k}].amplitude"),
-        }
-    }
-
-    /// The SI unit.
-    pub fn unit(&self) -> &'static str {
-        match self {
-            Self::Mass(_) => "kg",
-            Self::Backlash(_) => "m",
-            Self::DragForce(_) => "N",
-            Self::Restitution(_) => "",
-            Self::Amplitude(_) => "rad/s",
-        }
-    }
-
-    /// The value in a gearbox (NaN when the stage or harmonic does not exist).
-    pub fn get(&self, g: &Gearbox) -> f64 {
-        match *self {
-            Self::Mass(i) => g.stages.get(i).map_or(f64::NAN, |s| s.mass),
-            Self::Backlash(i) => g.stages.get(i).map_or(f64::NAN, |s| s.backlash),
-            Self::DragForce(i) => g.stages.get(i).map_or(f64::NAN, |s| s.drag_by_speed[0]),
-            Self::Restitution(i) => g.stages.get(i).map_or(f64::NAN, |s| s.restitution),
-            Self::Amplitude(k) => g
-                .excitation
-                .harmonics
-                .get(k)
-                .map_or(f64::NAN, |h| h.amplitude),
-        }
-    }
-
-    /// Sets the value in a gearbox (the value is assumed valid: bounds are checked up front).
-    pub fn set(&self, g: &mut Gearbox, v: f64) {
-        match *self {
-            Self::Mass(i) => g.stages[i].mass = v,
-            Self::Backlash(i) => g.stages[i].backlash = v,
-            Self::DragForce(i) => g.stages[i].drag_by_speed.iter_mut().for_each(|d| *d = v),
-            Self::Restitution(i) => g.stages[i].restitution = v,
-            Self::Amplitude(k) => g.excitation.harmonics[k].amplitude = v,
-        }
-    }
-
-    /// Checks that `v` is a valid value of this parameter in `g` (the error names `field`).
-    fn check(&self, g: &Gearbox, v: f64, field: &str) -> Result<(), ParamError> {
-        let exists = match *self {
-            Self::Amplitude(k) => k < g.excitation.harmonics.len(),
-            Self::Mass(i) | Self::Backlash(i) | Self::DragForce(i) | Self::Restitution(i) => {
-                i < g.stages.len()
-            }
-        };
-        if !exists {
-            return Err(ParamError::Missing {
-                field: self.path(),
-                reason: format!(" (named by {field})"),
-            });
-        }
-        let ok = match self {
-            Self::Mass(_) | Self::Backlash(_) => v > 0.0,
-            Self::DragForce(_) | Self::Amplitude(_) => v >= 0.0,
-            Self::Restitution(_) => (0.0..=1.0).contains(&v),
-        } && v.is_finite();
-        if ok {
-            Ok(())
-        } else {
-            Err(ParamError::OutOfRange {
-                field: field.into(),
-                value: v,
-                allowed: match self {
-                    Self::Mass(_) | Self::Backlash(_) => {
-                        crate::error::Allowed::greater_than(0.0, self.unit())
-                    }
-                    Self::Restitution(_) => crate::error::Allowed::between(0.0, 1.0, ""),
-                    _ => crate::error::Allowed::at_least(0.0, self.unit()),
-                },
-            })
-        }
-    }
-}
-
-/// Where the gearbox comes from: inline, or a preset name.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum BaseGearbox {
-    /// A gearbox document.
-    Inline(Box<GearboxFile>),
-    /// A gearbox preset name (`table2-gearbox`).
-    Preset(String),
-}
-
-/// One design variable as written.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct VariableFile {
-    /// The parameter, e.g. `stages[0].mass`.
-    pub parameter: String,
-    /// Lower bound LB, SI.
-    pub lower: f64,
-    /// Upper bound UB, SI.
-    pub upper: f64,
-}
-
-/// One term `coefficient × parameter` of a linear constraint.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TermFile {
-    /// A design variable's parameter (it must be one of `variables`).
-    pub parameter: String,
-    /// Its coefficient (in the constraint's unit per the parameter's SI unit).
-    pub coefficient: f64,
-}
-
-/// A linear inequality `Σ coefficient × parameter ≤ at_most`: G(X) = Σ c X − b ≤ 0.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ConstraintFile {
-    /// The terms.
-    pub terms: Vec<TermFile>,
-    /// The bound b.
-    pub at_most: f64,
-}
-
-/// Settings of the surrogate-based loop as written.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-pub struct SboFile {
-    /// Initial Latin-hypercube points (default max(10 d, d + 3), capped at half the budget).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub initial_points: Option<f64>,
-    /// `expected_improvement` (default) or `mean`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub infill: Option<String>,
-    /// Stop when |prediction − truth| at the new point is at most this, dB (default 0.01).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub tolerance_db: Option<f64>,
-}
-
-/// An optimisation document (`rattlelab optimize OPT.json`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct OptimizeFile {
-    /// Free text.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub notes: Option<String>,
-    /// The gearbox (inline or a preset name); its current values are the initial design.
-    pub gearbox: BaseGearbox,
-    /// The design variables X with their bounds.
-    pub variables: Vec<VariableFile>,
-    /// Linear inequality constraints (default none).
-    #[serde(default)]
-    pub constraints: Vec<ConstraintFile>,
-    /// Algorithms to run: any of `de`, `sa`, `ga`, `sbo` (default all four).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub algorithms: Option<Vec<String>>,
-    /// True evaluations of Y_r allowed to each algorithm (default 150).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub budget: Option<f64>,
-    /// Seed of every algorithm's generator (default 1).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub seed: Option<f64>,
-    /// Overrides of the gearbox's run settings (fewer periods make each evaluation cheaper).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub run: Option<RunFile>,
-    /// Surrogate-loop settings.
-    #[serde(default)]
-    pub sbo: SboFile,
-}
+pub use crate::doc::optimize::{
+    BaseGearbox, ConstraintFile, GearboxParameter, OptimizeFile, SboFile, TermFile, VariableFile,
+};
 
 /// The algorithms compared.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -286,26 +65,46 @@ pub struct Optimization {
 impl OptimizeFile {
     /// Validates the document; errors name the field (`variables[1].upper`, ...).
     pub fn validate(&self) -> Result<Optimization, ParamError> {
+        let base = self.base_gearbox()?;
+        let (variables, bounds) = self.variables(&base)?;
+        let constraints = self.constraints(&variables)?;
+        let algorithms = self.algorithms()?;
+        let budget = whole("budget", self.budget.unwrap_or(150.0), 10.0, 100_000.0)? as usize;
+        let seed = whole("seed", self.seed.unwrap_or(1.0), 0.0, 9.0e15)? as u64;
+        Ok(Optimization {
+            base,
+            variables,
+            bounds,
+            constraints,
+            algorithms,
+            budget,
+            seed,
+            sbo: self.sbo_settings(budget)?,
+            notes: self.notes.clone(),
+        })
+    }
+
+    /// The base gearbox (inline or a preset), with the document's run overrides, validated.
+    fn base_gearbox(&self) -> Result<Gearbox, ParamError> {
         let mut gfile: GearboxFile = match &self.gearbox {
             BaseGearbox::Inline(g) => (**g).clone(),
             BaseGearbox::Preset(name) => {
-                let text = GEARBOX_PRESETS
-                    .iter()
-                    .find(|(n, _)| n == name)
-                    .map(|(_, t)| *t)
-                    .ok_or_else(|| ParamError::OutOfRange {
-                        field: "gearbox".into(),
-                        value: f64::NAN,
-                        allowed: "a gearbox object or a gearbox preset name (table2-gearbox)"
-                            .into(),
-                    })?;
+                let text = lookup(GEARBOX_PRESETS, name).ok_or_else(|| ParamError::OutOfRange {
+                    field: "gearbox".into(),
+                    value: f64::NAN,
+                    allowed: "a gearbox object or a gearbox preset name (table2-gearbox)".into(),
+                })?;
                 parse_file(text)?
             }
         };
         if let Some(r) = &self.run {
             gfile.run.overlay(r);
         }
-        let base = gfile.validate()?;
+        gfile.validate()
+    }
+
+    /// The design variables (distinct, existing in `base`, bounds valid and ordered).
+    fn variables(&self, base: &Gearbox) -> Result<(Vec<GearboxParameter>, Bounds), ParamError> {
         if self.variables.is_empty() {
             return Err(ParamError::Missing {
                 field: "variables".into(),
@@ -322,8 +121,8 @@ impl OptimizeFile {
                     second: format!("an earlier variable ({})", p.path()),
                 });
             }
-            p.check(&base, v.lower, &format!("variables[{i}].lower"))?;
-            p.check(&base, v.upper, &format!("variables[{i}].upper"))?;
+            p.check(base, v.lower, &format!("variables[{i}].lower"))?;
+            p.check(base, v.upper, &format!("variables[{i}].upper"))?;
             if v.lower >= v.upper {
                 return Err(ParamError::OutOfRange {
                     field: format!("variables[{i}].upper"),
@@ -340,7 +139,14 @@ impl OptimizeFile {
             lower.push(v.lower);
             upper.push(v.upper);
         }
-        let bounds = Bounds::new(lower, upper)?;
+        Ok((variables, Bounds::new(lower, upper)?))
+    }
+
+    /// The linear constraints as a coefficient per variable and the bound.
+    fn constraints(
+        &self,
+        variables: &[GearboxParameter],
+    ) -> Result<Vec<(Vec<f64>, f64)>, ParamError> {
         let mut constraints = Vec::new();
         for (c, con) in self.constraints.iter().enumerate() {
             crate::error::finite(&format!("constraints[{c}].at_most"), con.at_most)?;
@@ -362,37 +168,37 @@ impl OptimizeFile {
             }
             constraints.push((coef, con.at_most));
         }
-        let algorithms = match &self.algorithms {
-            None => vec![Algorithm::De, Algorithm::Sa, Algorithm::Ga, Algorithm::Sbo],
-            Some(list) => list
-                .iter()
-                .enumerate()
-                .map(|(i, a)| match a.as_str() {
-                    "de" => Ok(Algorithm::De),
-                    "sa" => Ok(Algorithm::Sa),
-                    "ga" => Ok(Algorithm::Ga),
-                    "sbo" => Ok(Algorithm::Sbo),
-                    _ => Err(ParamError::OutOfRange {
-                        field: format!("algorithms[{i}]"),
-                        value: f64::NAN,
-                        allowed: format!("de, sa, ga or sbo (got `{a}`)").into(),
-                    }),
-                })
-                .collect::<Result<_, _>>()?,
+        Ok(constraints)
+    }
+
+    /// The algorithms to run (default all four, in the order DE, SA, GA, SBO).
+    fn algorithms(&self) -> Result<Vec<Algorithm>, ParamError> {
+        let Some(list) = &self.algorithms else {
+            return Ok(vec![
+                Algorithm::De,
+                Algorithm::Sa,
+                Algorithm::Ga,
+                Algorithm::Sbo,
+            ]);
         };
-        let whole = |field: &str, v: f64, lo: f64, hi: f64| -> Result<f64, ParamError> {
-            if v.fract() != 0.0 || !(lo..=hi).contains(&v) {
-                Err(ParamError::OutOfRange {
-                    field: field.into(),
-                    value: v,
-                    allowed: crate::error::Allowed::whole(lo, hi),
-                })
-            } else {
-                Ok(v)
-            }
-        };
-        let budget = whole("budget", self.budget.unwrap_or(150.0), 10.0, 100_000.0)? as usize;
-        let seed = whole("seed", self.seed.unwrap_or(1.0), 0.0, 9.0e15)? as u64;
+        list.iter()
+            .enumerate()
+            .map(|(i, a)| match a.as_str() {
+                "de" => Ok(Algorithm::De),
+                "sa" => Ok(Algorithm::Sa),
+                "ga" => Ok(Algorithm::Ga),
+                "sbo" => Ok(Algorithm::Sbo),
+                _ => Err(ParamError::OutOfRange {
+                    field: format!("algorithms[{i}]"),
+                    value: f64::NAN,
+                    allowed: format!("de, sa, ga or sbo (got `{a}`)").into(),
+                }),
+            })
+            .collect()
+    }
+
+    /// The surrogate loop's initial points, infill and tolerance (dB) for a `budget`.
+    fn sbo_settings(&self, budget: usize) -> Result<(Option<usize>, Infill, f64), ParamError> {
         let initial = match self.sbo.initial_points {
             Some(n) => Some(whole("sbo.initial_points", n, 3.0, (budget - 1) as f64)? as usize),
             None => None,
@@ -413,17 +219,20 @@ impl OptimizeFile {
             self.sbo.tolerance_db.unwrap_or(0.01),
             "dB",
         )?;
-        Ok(Optimization {
-            base,
-            variables,
-            bounds,
-            constraints,
-            algorithms,
-            budget,
-            seed,
-            sbo: (initial, infill, tol),
-            notes: self.notes.clone(),
+        Ok((initial, infill, tol))
+    }
+}
+
+/// A whole number in `[lo, hi]`; the error names `field`.
+fn whole(field: &str, v: f64, lo: f64, hi: f64) -> Result<f64, ParamError> {
+    if v.fract() != 0.0 || !(lo..=hi).contains(&v) {
+        Err(ParamError::OutOfRange {
+            field: field.into(),
+            value: v,
+            allowed: crate::error::Allowed::whole(lo, hi),
         })
+    } else {
+        Ok(v)
     }
 }
 
