@@ -75,8 +75,9 @@ fn table2() -> Gearbox {
 
 /// Times one sweep on one core and on all cores; checks that both give the same points.
 fn time_sweep(name: &str, sw: &Sweep) -> Value {
-    let n = sw.values.len();
-    let periods = u64::from(sw.base.run.transient_periods) + u64::from(sw.base.run.record_periods);
+    let n = sw.values().len();
+    let periods =
+        u64::from(sw.base().run().transient_periods) + u64::from(sw.base().run().record_periods);
     let sequential = || -> Vec<_> {
         (0..n)
             .map(|i| sweep_point(sw, i).expect("the sweep point runs"))
@@ -127,7 +128,7 @@ fn timing() {
     let (best, median, runs) = seconds(10, 3.0, || {
         black_box(evaluate(black_box(&g)).expect("the gearbox evaluates"));
     });
-    let periods = u64::from(g.run.transient_periods) + u64::from(g.run.record_periods);
+    let periods = u64::from(g.run().transient_periods) + u64::from(g.run().record_periods);
     println!(
         "gearbox table2: Y_r {:.2} dB, {} distinct idler runs × {periods} periods: {:.2} ms \
          (median {:.2}, {runs} runs)",

@@ -72,17 +72,17 @@ impl SplitMix {
 /// `cases` accepted cases, and how many were tried.
 fn closed_form_check(cases: usize) -> Value {
     let base = scenarios::table1();
-    let rd = base.pair.driver_radius;
-    let period = base.excitation.period;
-    let h = &base.excitation.harmonics[0];
+    let rd = base.pair().driver_radius();
+    let period = base.excitation().period();
+    let h = &base.excitation().harmonics()[0];
     let omega = f64::from(h.order) * TAU / period;
     assert_eq!(
-        base.excitation.harmonics.len(),
+        base.excitation().harmonics().len(),
         1,
         "the closed-form cases assume Table 1's single harmonic"
     );
-    let j = base.pair.backlash;
-    let a = base.pair.drag_force / base.pair.mass;
+    let j = base.pair().backlash();
+    let a = base.pair().drag_force() / base.pair().mass();
     let y = |t: f64| -rd * h.amplitude / omega * (omega * t + h.phase).cos();
     let yd = |t: f64| rd * h.amplitude * (omega * t + h.phase).sin();
     let bound = a + rd * h.amplitude * omega; // |z̈| ≤ F/m + R_d H ω

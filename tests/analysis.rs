@@ -158,7 +158,7 @@ fn continuation_sweeps_are_reproducible_and_agree_both_ways_where_the_motion_is_
                      "steps": 10, "start": "continuation", "direction": "both",
                      "run": {"transient_periods": 100, "record_periods": 20}});
     let sw = sweep(doc).validate().unwrap();
-    assert_eq!(sw.start, Start::Continuation);
+    assert_eq!(sw.start(), Start::Continuation);
     let a = run_sweep(&sw, &mut |_, _| true).unwrap();
     let b = run_sweep(&sw, &mut |_, _| true).unwrap();
     assert_eq!(a, b);
@@ -183,8 +183,9 @@ fn sweep_points_are_the_recorded_impacts_of_a_single_run() {
     let r = run_sweep(&sweep(doc).validate().unwrap(), &mut |_, _| true).unwrap();
     let p = &r.branches[0].points[1];
     assert!((p.value - 0.4).abs() < 1e-15);
-    let mut s = base.clone();
-    s.pair.mass = 0.4;
+    let s = rattlelab::analysis::sweep::Parameter::Mass
+        .set(&base, 0.4)
+        .unwrap();
     let sim = rattlelab::simulate(&s).unwrap();
     assert_eq!(
         p.intensity,
@@ -258,7 +259,7 @@ fn the_sweep_presets_are_valid_and_name_what_they_reproduce() {
     for (name, text) in rattlelab::analysis::sweep::SWEEP_PRESETS {
         let f: SweepFile = parse_file(text).unwrap();
         let sw = f.validate().unwrap_or_else(|e| panic!("{name}: {e}"));
-        let notes = sw.notes.unwrap();
+        let notes = sw.notes().unwrap();
         assert!(
             notes.contains("Reproduces") && notes.contains("Differs"),
             "{name}"

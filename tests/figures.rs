@@ -117,7 +117,7 @@ fn every_state_validates_with_the_parsers_the_page_uses() {
                 );
                 let n = view["chartPeriods"].as_u64().expect("a whole number");
                 assert!((1..=u64::from(MAX_CHART_PERIODS)).contains(&n), "{}", f.id);
-                assert!(n <= u64::from(sc.run.record_periods), "{}", f.id);
+                assert!(n <= u64::from(sc.run().record_periods), "{}", f.id);
                 PhaseCoords::parse(view["phaseCoords"].as_str().unwrap()).unwrap();
                 let _: Signal = serde_json::from_value(view["spectrumSignal"].clone())
                     .unwrap_or_else(|e| panic!("{}: {e}", f.id));
@@ -230,7 +230,7 @@ fn amplitude_at(spec: &Spectrum, f: f64) -> f64 {
 /// a line at 1/(2T).
 fn assert_period_one_spectrum(sim: &Simulation, id: &str) {
     let spec = spectrum(sim, Signal::Displacement, None, 256, 8).unwrap();
-    let base = 1.0 / scenario(id).excitation.period;
+    let base = 1.0 / scenario(id).excitation().period();
     assert!(
         amplitude_at(&spec, base / 2.0) < 1e-9 * spec.peaks[0].amplitude,
         "{id}: a line at half the base frequency"
@@ -253,7 +253,7 @@ fn the_backlash_figures_show_what_the_backlash_notes_claim() {
         .map(|id| {
             let sim = run(id);
             let m = MotionType::of(&sim);
-            let j = scenario(id).pair.backlash;
+            let j = scenario(id).pair().backlash();
             if j < 0.17e-3 {
                 assert_eq!(m.class, MotionClass::PeriodicSticking, "{id}");
                 assert_eq!(m.period, Some(1), "{id}");
@@ -302,7 +302,7 @@ fn fig14_is_chaotic_with_a_scattered_poincare_section() {
     assert!(m.lyapunov_per_period.is_some_and(|l| l > 0.0), "{m:?}");
     // A period-n orbit has n distinct points on the section; the detector looks up to n = 32.
     // Points are told apart on a grid of 1e-6 of the backlash, the periodicity test's tolerance.
-    let j = scenario("fig14").pair.backlash;
+    let j = scenario("fig14").pair().backlash();
     let distinct: BTreeSet<i64> = sim
         .strobe
         .iter()

@@ -116,7 +116,7 @@ fn the_worst_case_is_the_loudest_speed_and_levels_follow_paper_11() {
     assert_eq!(r.speeds[r.worst_speed - 1].total_db, max);
     for s in &r.speeds {
         for i in &s.idlers {
-            let expected = 10.0 * (g.k * i.max_abs_intensity + 1e7).log10();
+            let expected = 10.0 * (g.k() * i.max_abs_intensity + 1e7).log10();
             assert!((i.level_db - expected).abs() < 1e-12);
         }
         let loudest = s
@@ -215,10 +215,10 @@ fn the_engine_builds_the_cycle_harmonics() {
     v.as_object_mut().unwrap().remove("excitation");
     v["engine"] = json!({"rpm": 1500, "cylinders": 4, "firing_amplitude": 3.0});
     let g = gearbox(&v);
-    assert!((g.excitation.period - 0.08).abs() < 1e-15);
-    assert_eq!(g.excitation.harmonics.len(), 1);
-    assert_eq!(g.excitation.harmonics[0].order, 4);
-    assert!((g.excitation.omega(0) / std::f64::consts::TAU - 50.0).abs() < 1e-9);
+    assert!((g.excitation().period() - 0.08).abs() < 1e-15);
+    assert_eq!(g.excitation().harmonics().len(), 1);
+    assert_eq!(g.excitation().harmonics()[0].order, 4);
+    assert!((g.excitation().omega(0) / std::f64::consts::TAU - 50.0).abs() < 1e-9);
     v["engine"] =
         json!({"rpm": 1500, "cylinders": 4, "orders": [{"order": 0.75, "amplitude": 1.0}]});
     assert_eq!(
@@ -233,8 +233,8 @@ fn signed_drag_per_speed_starts_the_idler_on_the_flank_it_presses() {
     v["stages"][0]["drag_force_by_speed"] = json!([null, -0.3318, 0.3318, 0.3318, 0.3318]);
     let g = gearbox(&v);
     let s = g.idler_scenario(1, 2);
-    assert_eq!(s.pair.drag_force, -0.3318);
-    assert_eq!(s.run.initial.map(|i| i.z), Some(0.0002));
+    assert_eq!(s.pair().drag_force(), -0.3318);
+    assert_eq!(s.run().initial.map(|i| i.z), Some(0.0002));
     let r = evaluate(&g).unwrap();
     let forward = r.speeds[1].idlers.iter().find(|i| i.stage == 1).unwrap();
     assert!(forward.max_abs_intensity > 0.0);

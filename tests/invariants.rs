@@ -55,15 +55,15 @@ proptest! {
             Err(e) => return Err(TestCaseError::fail(format!("unexpected error {e}"))),
         };
         prop_assert!(sim.stats.events <= 200_000);
-        let j = s.pair.backlash;
-        let t_end = 6.0 * s.excitation.period;
+        let j = s.pair().backlash();
+        let t_end = 6.0 * s.excitation().period();
         let tol = 1e-12 * j.max(1e-4);
         for st in sim.trajectory.sample_uniform(0.0, t_end, 3000) {
             prop_assert!(st.z >= -tol && st.z <= j + tol, "z = {} of j = {} at t = {}", st.z, j, st.t);
             prop_assert!((st.y - naive_y(&s, st.t)).abs() < 1e-12);
         }
         for w in sim.trajectory.segments.windows(2) {
-            let t_b = w[1].period_index as f64 * s.excitation.period + w[1].phase;
+            let t_b = w[1].period_index as f64 * s.excitation().period() + w[1].phase;
             let a = sim.trajectory.state_at(t_b - 1e-14).unwrap();
             let b = sim.trajectory.state_at(t_b).unwrap();
             prop_assert!((a.z - b.z).abs() < 1e-12, "z jumps at {}", t_b);

@@ -76,15 +76,15 @@ fn the_objective_is_the_worst_case_of_the_gearbox_at_the_design() {
     let p = GearboxDesign::new(&opt, &mut quiet);
     let x = [0.2, 0.3];
     let g = p.gearbox_at(&x);
-    assert_eq!(g.stages[3].mass, 0.2);
-    assert_eq!(g.stages[4].mass, 0.3);
+    assert_eq!(g.stages()[3].mass(), 0.2);
+    assert_eq!(g.stages()[4].mass(), 0.3);
     assert_eq!(p.objective(&x).unwrap(), evaluate(&g).unwrap().worst_db);
     // The base gearbox's own values are the initial design.
     let base: Gearbox = parse_file::<rattlelab::doc::gearbox::GearboxFile>(GEARBOX_PRESETS[0].1)
         .unwrap()
         .validate()
         .unwrap();
-    assert_eq!(opt.base.stages[3].mass, base.stages[3].mass);
+    assert_eq!(opt.base.stages()[3].mass(), base.stages()[3].mass());
 }
 
 #[test]
@@ -102,8 +102,8 @@ fn every_optimiser_stays_in_bounds_within_budget_and_finds_lighter_idlers_quiete
     assert!(calls <= 4 * 24);
     let corner = |m: f64| {
         let mut g = opt.base.clone();
-        g.stages[3].mass = m;
-        g.stages[4].mass = m;
+        rattlelab::optim::gearbox::GearboxParameter::Mass(3).set(&mut g, m);
+        rattlelab::optim::gearbox::GearboxParameter::Mass(4).set(&mut g, m);
         evaluate(&g).unwrap().worst_db
     };
     // Physics: the intensity I = m(1 + r)(ẏ − ẋ⁻) grows with the mass at the same drag force.

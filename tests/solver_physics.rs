@@ -146,7 +146,7 @@ fn restitution_sets_the_rebound_speed_and_the_intensity() {
             assert!((imp.intensity + 0.3508 * (1.0 + r) * imp.relative_speed).abs() < 1e-15);
             if r == 0.0 {
                 // A plastic impact on a pressed flank sticks at once, with no tail.
-                let h = naive_y_ddot(&s, imp.t) + s.pair.drag_deceleration();
+                let h = naive_y_ddot(&s, imp.t) + s.pair().drag_deceleration();
                 let pressed = if imp.flank == 0 { h > 1e-9 } else { h < -1e-9 };
                 if pressed {
                     let st = sim
@@ -197,7 +197,11 @@ fn chatter_accumulates_into_sticking_with_the_model_tail_impulse() {
     // Table 1 sticks every period (MODEL.md section 1).
     let s = table1_with(json!({"run": {"transient_periods": 20, "record_periods": 20}}));
     let sim = simulate(&s).unwrap();
-    let (m, r, vc) = (s.pair.mass, s.pair.restitution, s.run.chatter_speed);
+    let (m, r, vc) = (
+        s.pair().mass(),
+        s.pair().restitution(),
+        s.run().chatter_speed,
+    );
     let chatter_sticks: Vec<_> = sim
         .sticks
         .iter()
@@ -222,7 +226,7 @@ fn chatter_accumulates_into_sticking_with_the_model_tail_impulse() {
         let tail = sign * m * (1.0 + r) * v / (1.0 - r);
         assert!((st.tail_impulse - tail).abs() <= 1e-12 * tail.abs());
         // Accumulation time for constant relative acceleration z̈ = −F/m − ÿ.
-        let a_rel = (s.pair.drag_deceleration() + naive_y_ddot(&s, last.t)).abs();
+        let a_rel = (s.pair().drag_deceleration() + naive_y_ddot(&s, last.t)).abs();
         let t_inf = last.t + 2.0 * v / ((1.0 - r) * a_rel);
         assert!((st.start - t_inf).abs() < 1e-12, "{} vs {t_inf}", st.start);
     }
@@ -262,7 +266,7 @@ fn the_chatter_impulse_does_not_depend_on_the_chatter_speed() {
 fn release_happens_where_the_drive_stops_pressing() {
     let s = table1_with(json!({"run": {"record_periods": 20}}));
     let sim = simulate(&s).unwrap();
-    let a = s.pair.drag_deceleration();
+    let a = s.pair().drag_deceleration();
     let h = |t: f64| naive_y_ddot(&s, t) + a;
     let mut n = 0;
     for st in &sim.sticks {
@@ -286,15 +290,15 @@ fn release_happens_where_the_drive_stops_pressing() {
 /// Brute force: sample every flight segment's closed form (an independent, direct formula) on a
 /// grid much finer than any event and check that the idler never crossed a flank.
 fn assert_no_missed_impact(s: &Scenario, sim: &Simulation, samples_per_segment: usize) {
-    let j = s.pair.backlash;
-    let a = s.pair.drag_deceleration();
+    let j = s.pair().backlash();
+    let a = s.pair().drag_deceleration();
     let tol = 1e-13;
     let mut checked = 0;
     for seg in &sim.trajectory.segments {
         let SegmentKind::Flight { z0, z_dot0 } = seg.kind else {
             continue;
         };
-        let t0 = seg.period_index as f64 * s.excitation.period + seg.phase;
+        let t0 = seg.period_index as f64 * s.excitation().period() + seg.phase;
         let x0 = naive_y(s, t0) + z0;
         let v0 = naive_y_dot(s, t0) + z_dot0;
         for i in 1..samples_per_segment {
@@ -416,7 +420,7 @@ fn a_reported_period_n_repeats_the_impact_sequence_every_n_periods() {
 fn dense_output_is_continuous_and_inside_the_backlash() {
     let s = table1_with(json!({"pair": {"drag_force": 0.2}, "run": {"record_periods": 10}}));
     let sim = run_dense(&s);
-    let j = s.pair.backlash;
+    let j = s.pair().backlash();
     let segs = &sim.trajectory.segments;
     for w in segs.windows(2) {
         let t_b = w[1].period_index as f64 * T + w[1].phase;

@@ -36,10 +36,10 @@ fn rejects(path: &[&str], value: Value, field: &str, words: &str) {
 fn the_table1_preset_is_valid_and_derives_the_mass_from_the_inertia() {
     let s = Scenario::from_json(preset("table1").unwrap()).unwrap();
     // m = I_g / R_i² (paper (3)): 876 kg·mm² / (49.975 mm)².
-    assert!((s.pair.mass - 876e-6 / 0.049975f64.powi(2)).abs() < 1e-12);
-    assert_eq!(s.pair.drag_force, 0.7);
+    assert!((s.pair().mass() - 876e-6 / 0.049975f64.powi(2)).abs() < 1e-12);
+    assert_eq!(s.pair().drag_force(), 0.7);
     // Default chatter speed 1e-3 · R_d · Σ H.
-    assert!((s.run.chatter_speed - 1e-3 * 0.01415 * std::f64::consts::TAU).abs() < 1e-18);
+    assert!((s.run().chatter_speed - 1e-3 * 0.01415 * std::f64::consts::TAU).abs() < 1e-18);
     // The normalised document reads back to the same scenario.
     assert_eq!(Scenario::from_json(&s.to_json()).unwrap(), s);
 }
@@ -154,7 +154,7 @@ fn drag_torque_converts_through_the_idler_radius() {
     doc["pair"].as_object_mut().unwrap().remove("drag_force");
     doc["pair"]["drag_torque"] = json!(0.035);
     let s = Scenario::from_json(&doc.to_string()).unwrap();
-    assert!((s.pair.drag_force - 0.035 / 0.049975).abs() < 1e-12); // F = C / R_i, paper (3)
+    assert!((s.pair().drag_force() - 0.035 / 0.049975).abs() < 1e-12); // F = C / R_i, paper (3)
 }
 
 #[test]

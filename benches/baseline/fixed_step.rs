@@ -51,11 +51,11 @@ pub struct FixedStepRun {
 /// Runs `s` (transient + recorded periods, from the scenario's initial state or resting on
 /// flank 0) with the fixed step `dt` (s).
 pub fn simulate(s: &Scenario, dt: f64) -> FixedStepRun {
-    let rd = s.pair.driver_radius;
-    let period = s.excitation.period;
+    let rd = s.pair().driver_radius();
+    let period = s.excitation().period();
     let teeth: Vec<Tooth> = s
-        .excitation
-        .harmonics
+        .excitation()
+        .harmonics()
         .iter()
         .map(|h| {
             let omega = f64::from(h.order) * TAU / period;
@@ -79,13 +79,13 @@ pub fn simulate(s: &Scenario, dt: f64) -> FixedStepRun {
         }
         (y, yd, ydd)
     };
-    let j = s.pair.backlash;
-    let r = s.pair.restitution;
-    let m = s.pair.mass;
-    let a = s.pair.drag_force / m;
-    let vc = s.run.chatter_speed;
-    let t_rec = f64::from(s.run.transient_periods) * period;
-    let t_end = t_rec + f64::from(s.run.record_periods) * period;
+    let j = s.pair().backlash();
+    let r = s.pair().restitution();
+    let m = s.pair().mass();
+    let a = s.pair().drag_force() / m;
+    let vc = s.run().chatter_speed;
+    let t_rec = f64::from(s.run().transient_periods) * period;
+    let t_end = t_rec + f64::from(s.run().record_periods) * period;
     let n_steps = (t_end / dt).round() as u64;
     // Flank 0 is pressed while ÿ + F/m > 0, flank 1 while it is < 0.
     let pressed = |flank: u8, ydd: f64| {
@@ -97,10 +97,10 @@ pub fn simulate(s: &Scenario, dt: f64) -> FixedStepRun {
     };
 
     let (y0, yd0, ydd0) = tooth(0.0);
-    let (z0, zd0) = s.run.initial.map_or((0.0, 0.0), |i| (i.z, i.z_dot));
+    let (z0, zd0) = s.run().initial.map_or((0.0, 0.0), |i| (i.z, i.z_dot));
     let mut x = y0 + z0;
     let mut v = yd0 + zd0;
-    let mut stuck: Option<u8> = match s.run.initial {
+    let mut stuck: Option<u8> = match s.run().initial {
         None if pressed(0, ydd0) => Some(0),
         Some(i) if i.z == 0.0 && i.z_dot == 0.0 && pressed(0, ydd0) => Some(0),
         Some(i) if i.z == j && i.z_dot == 0.0 && pressed(1, ydd0) => Some(1),

@@ -40,5 +40,5 @@ pub fn with_run(run: Value) -> Scenario {
 
 /// Total periods a scenario simulates (transient + recorded).
 pub fn periods(s: &Scenario) -> u64 {
-    u64::from(s.run.transient_periods) + u64::from(s.run.record_periods)
+    u64::from(s.run().transient_periods) + u64::from(s.run().record_periods)
 }

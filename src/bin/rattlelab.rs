@@ -238,15 +238,15 @@ fn gearbox_command(
     let mut result = evaluate(&g)?;
     let mut calibration = None;
     if let Some(target) = calibrate_k {
-        let k = calibrate_k_for(&result, g.l_basic, target).ok_or_else(|| Failure {
+        let k = calibrate_k_for(&result, g.l_basic(), target).ok_or_else(|| Failure {
             code: 2,
             message: format!(
                 "--calibrate-k {target}: no k ≥ 0 reaches {target} dB (the worst case is \
                  {:.2} dB with k = 0, or no idler impacts)",
-                worst_db_for_k(&result, 0.0, g.l_basic)
+                worst_db_for_k(&result, 0.0, g.l_basic())
             ),
         })?;
-        g.k = k;
+        g = g.with_k(k)?;
         result = evaluate(&g)?;
         calibration = Some(serde_json::json!({ "k": k, "target_db": target }));
     }
@@ -262,8 +262,8 @@ fn gearbox_command(
         return Ok(gearbox_csv(&result));
     }
     let mut v = serde_json::to_value(&result).expect("result serialises");
-    v["k"] = serde_json::json!(g.k);
-    v["l_basic"] = serde_json::json!(g.l_basic);
+    v["k"] = serde_json::json!(g.k());
+    v["l_basic"] = serde_json::json!(g.l_basic());
     if let Some(c) = calibration {
         v["calibration"] = c;
     }
@@ -274,7 +274,7 @@ fn gearbox_command(
 fn sweep_command(sweep: &PathBuf, csv: bool) -> Result<String, Failure> {
     let file: SweepFile = rattlelab::doc::parse_file(&read_input(sweep)?)?;
     let sw = file.validate()?;
-    let total = sw.values.len();
+    let total = sw.values().len();
     let mut last = std::time::Instant::now();
     let result = run_sweep(&sw, &mut |done, all| {
         progress_line(&mut last, done, all, "values");
@@ -285,7 +285,7 @@ fn sweep_command(sweep: &PathBuf, csv: bool) -> Result<String, Failure> {
         return Ok(sweep_csv(&result));
     }
     let mut v = serde_json::to_value(&result).expect("serialises");
-    if let Some(n) = &sw.notes {
+    if let Some(n) = &sw.notes() {
         v["notes"] = serde_json::json!(n);
     }
     Ok(serde_json::to_string(&v).expect("serialises") + "\n")
@@ -340,7 +340,7 @@ fn spectrum_command(
 fn map_command(map: &PathBuf, csv: bool) -> Result<String, Failure> {
     let file: MapFile = rattlelab::doc::parse_file(&read_input(map)?)?;
     let m = file.validate()?;
-    let total = m.values.0.len() * m.values.1.len();
+    let total = m.values().0.len() * m.values().1.len();
     let mut last = std::time::Instant::now();
     let result = run_map(&m, &mut |done, all| {
         progress_line(&mut last, done, all, "cells");

@@ -222,17 +222,49 @@ pub struct SweepFile {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sweep {
     /// The base scenario.
-    pub base: Scenario,
+    pub(crate) base: Scenario,
     /// The swept parameter.
-    pub parameter: Parameter,
+    pub(crate) parameter: Parameter,
     /// The values of a forward sweep, in order.
-    pub values: Vec<f64>,
+    pub(crate) values: Vec<f64>,
     /// Cold or continuation.
-    pub start: Start,
+    pub(crate) start: Start,
     /// Direction(s).
-    pub direction: Direction,
+    pub(crate) direction: Direction,
     /// The document's notes.
-    pub notes: Option<String>,
+    pub(crate) notes: Option<String>,
+}
+
+impl Sweep {
+    /// The base scenario.
+    pub fn base(&self) -> &Scenario {
+        &self.base
+    }
+
+    /// The swept parameter.
+    pub fn parameter(&self) -> Parameter {
+        self.parameter
+    }
+
+    /// The values of a forward sweep, in order.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// Cold or continuation.
+    pub fn start(&self) -> Start {
+        self.start
+    }
+
+    /// Direction(s).
+    pub fn direction(&self) -> Direction {
+        self.direction
+    }
+
+    /// The document's notes.
+    pub fn notes(&self) -> Option<&str> {
+        self.notes.as_deref()
+    }
 }
 
 fn resolve_base(base: &BaseScenario, run: Option<&RunFile>) -> Result<Scenario, ParamError> {
@@ -340,11 +372,28 @@ pub struct MapFile {
 #[derive(Debug, Clone, PartialEq)]
 pub struct RegimeMap {
     /// Base scenario.
-    pub base: Scenario,
+    pub(crate) base: Scenario,
     /// Axis parameters (x, y).
-    pub parameters: (Parameter, Parameter),
+    pub(crate) parameters: (Parameter, Parameter),
     /// Axis values (x, y).
-    pub values: (Vec<f64>, Vec<f64>),
+    pub(crate) values: (Vec<f64>, Vec<f64>),
+}
+
+impl RegimeMap {
+    /// Base scenario.
+    pub fn base(&self) -> &Scenario {
+        &self.base
+    }
+
+    /// Axis parameters (x, y).
+    pub fn parameters(&self) -> (Parameter, Parameter) {
+        self.parameters
+    }
+
+    /// Axis values (x, y).
+    pub fn values(&self) -> &(Vec<f64>, Vec<f64>) {
+        &self.values
+    }
 }
 
 impl MapFile {

@@ -20,9 +20,21 @@ pub struct Harmonic {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Excitation {
     /// Base period T, s.
-    pub period: f64,
+    pub(crate) period: f64,
     /// The harmonics (possibly empty: no excitation).
-    pub harmonics: Vec<Harmonic>,
+    pub(crate) harmonics: Vec<Harmonic>,
+}
+
+impl Excitation {
+    /// Base period T, s.
+    pub fn period(&self) -> f64 {
+        self.period
+    }
+
+    /// The harmonics (possibly empty: no excitation).
+    pub fn harmonics(&self) -> &[Harmonic] {
+        &self.harmonics
+    }
 }
 
 impl Excitation {

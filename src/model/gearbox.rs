@@ -28,25 +28,77 @@ pub enum Shaft {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Stage {
     /// Name shown in results.
-    pub name: String,
+    pub(crate) name: String,
     /// Shaft of the idler.
-    pub idler_shaft: Shaft,
+    pub(crate) idler_shaft: Shaft,
     /// Teeth of the fixed gear.
-    pub fixed_teeth: u32,
+    pub(crate) fixed_teeth: u32,
     /// Teeth of the idler.
-    pub idler_teeth: u32,
+    pub(crate) idler_teeth: u32,
     /// Pitch radius of the fixed gear, m.
-    pub fixed_radius: f64,
+    pub(crate) fixed_radius: f64,
     /// Pitch radius of the idler, m.
-    pub idler_radius: f64,
+    pub(crate) idler_radius: f64,
     /// Equivalent mass of the idler, kg.
-    pub mass: f64,
+    pub(crate) mass: f64,
     /// Backlash, m.
-    pub backlash: f64,
+    pub(crate) backlash: f64,
     /// Restitution, –.
-    pub restitution: f64,
+    pub(crate) restitution: f64,
     /// Drag force in each working speed, N (signed; index e − 1).
-    pub drag_by_speed: Vec<f64>,
+    pub(crate) drag_by_speed: Vec<f64>,
+}
+
+impl Stage {
+    /// Name shown in results.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Shaft of the idler.
+    pub fn idler_shaft(&self) -> Shaft {
+        self.idler_shaft
+    }
+
+    /// Teeth of the fixed gear.
+    pub fn fixed_teeth(&self) -> u32 {
+        self.fixed_teeth
+    }
+
+    /// Teeth of the idler.
+    pub fn idler_teeth(&self) -> u32 {
+        self.idler_teeth
+    }
+
+    /// Pitch radius of the fixed gear, m.
+    pub fn fixed_radius(&self) -> f64 {
+        self.fixed_radius
+    }
+
+    /// Pitch radius of the idler, m.
+    pub fn idler_radius(&self) -> f64 {
+        self.idler_radius
+    }
+
+    /// Equivalent mass of the idler, kg.
+    pub fn mass(&self) -> f64 {
+        self.mass
+    }
+
+    /// Backlash, m.
+    pub fn backlash(&self) -> f64 {
+        self.backlash
+    }
+
+    /// Restitution, –.
+    pub fn restitution(&self) -> f64 {
+        self.restitution
+    }
+
+    /// Drag force in each working speed, N (signed; index e − 1).
+    pub fn drag_by_speed(&self) -> &[f64] {
+        &self.drag_by_speed
+    }
 }
 
 impl Stage {
@@ -63,17 +115,56 @@ impl Stage {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Gearbox {
     /// The stages; stage e (1-based) is engaged in working speed e.
-    pub stages: Vec<Stage>,
+    pub(crate) stages: Vec<Stage>,
     /// Input-shaft excitation Ω_in.
-    pub excitation: Excitation,
+    pub(crate) excitation: Excitation,
     /// Noise correction factor k, 1/(N·s).
-    pub k: f64,
+    pub(crate) k: f64,
     /// Basic level L_basic, dB.
-    pub l_basic: f64,
+    pub(crate) l_basic: f64,
     /// Run settings of every idler simulation.
-    pub run: RunSettings,
+    pub(crate) run: RunSettings,
     /// The document's notes.
-    pub notes: Option<String>,
+    pub(crate) notes: Option<String>,
+}
+
+impl Gearbox {
+    /// This gearbox with the noise correction factor k set to `k`, 1/(N·s) (finite, >= 0; the
+    /// error names `noise.k`), e.g. after calibrating k to a measured level.
+    pub fn with_k(mut self, k: f64) -> Result<Self, crate::error::ParamError> {
+        self.k = crate::error::non_negative("noise.k", k, "per N·s")?;
+        Ok(self)
+    }
+
+    /// The stages; stage e (1-based) is engaged in working speed e.
+    pub fn stages(&self) -> &[Stage] {
+        &self.stages
+    }
+
+    /// Input-shaft excitation Ω_in.
+    pub fn excitation(&self) -> &Excitation {
+        &self.excitation
+    }
+
+    /// Noise correction factor k, 1/(N·s).
+    pub fn k(&self) -> f64 {
+        self.k
+    }
+
+    /// Basic level L_basic, dB.
+    pub fn l_basic(&self) -> f64 {
+        self.l_basic
+    }
+
+    /// Run settings of every idler simulation.
+    pub fn run(&self) -> &RunSettings {
+        &self.run
+    }
+
+    /// The document's notes.
+    pub fn notes(&self) -> Option<&str> {
+        self.notes.as_deref()
+    }
 }
 
 impl Gearbox {

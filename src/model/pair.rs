@@ -7,15 +7,42 @@ use crate::error::{in_range, non_negative, positive, ParamError};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GearPair {
     /// Pitch radius of the driving gear R_d (the paper's R_b1), m.
-    pub driver_radius: f64,
+    pub(crate) driver_radius: f64,
     /// Equivalent mass of the idler on its pitch line, m = I_g / R_i², kg.
-    pub mass: f64,
+    pub(crate) mass: f64,
     /// Backlash j, the width of the gap the idler tooth moves in, m.
-    pub backlash: f64,
+    pub(crate) backlash: f64,
     /// Coefficient of restitution r, dimensionless, in [0, 1].
-    pub restitution: f64,
+    pub(crate) restitution: f64,
     /// Drag force F on the idler tooth, F = C / R_i, N (always ≥ 0, decelerating the idler).
-    pub drag_force: f64,
+    pub(crate) drag_force: f64,
+}
+
+impl GearPair {
+    /// Pitch radius of the driving gear R_d (the paper's R_b1), m.
+    pub fn driver_radius(&self) -> f64 {
+        self.driver_radius
+    }
+
+    /// Equivalent mass of the idler on its pitch line, m = I_g / R_i², kg.
+    pub fn mass(&self) -> f64 {
+        self.mass
+    }
+
+    /// Backlash j, the width of the gap the idler tooth moves in, m.
+    pub fn backlash(&self) -> f64 {
+        self.backlash
+    }
+
+    /// Coefficient of restitution r, dimensionless, in [0, 1].
+    pub fn restitution(&self) -> f64 {
+        self.restitution
+    }
+
+    /// Drag force F on the idler tooth, F = C / R_i, N (always ≥ 0, decelerating the idler).
+    pub fn drag_force(&self) -> f64 {
+        self.drag_force
+    }
 }
 
 impl GearPair {

@@ -38,9 +38,26 @@ pub struct RunSettings {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
     /// The idler-gear pair.
-    pub pair: GearPair,
+    pub(crate) pair: GearPair,
     /// The driver's excitation.
-    pub excitation: Excitation,
+    pub(crate) excitation: Excitation,
     /// Run settings.
-    pub run: RunSettings,
+    pub(crate) run: RunSettings,
+}
+
+impl Scenario {
+    /// The idler-gear pair.
+    pub fn pair(&self) -> &GearPair {
+        &self.pair
+    }
+
+    /// The driver's excitation.
+    pub fn excitation(&self) -> &Excitation {
+        &self.excitation
+    }
+
+    /// Run settings.
+    pub fn run(&self) -> &RunSettings {
+        &self.run
+    }
 }

@@ -40,13 +40,13 @@ pub fn merge(base: &mut Value, over: &Value) {
 
 /// Driver tooth displacement y(t), m, from the direct formula `−R_d Σ (H/ω) cos(ωt + φ)`.
 pub fn naive_y(s: &Scenario, t: f64) -> f64 {
-    let rd = s.pair.driver_radius;
-    s.excitation
-        .harmonics
+    let rd = s.pair().driver_radius();
+    s.excitation()
+        .harmonics()
         .iter()
         .enumerate()
         .map(|(k, h)| {
-            let w = s.excitation.omega(k);
+            let w = s.excitation().omega(k);
             -rd * h.amplitude / w * (w * t + h.phase).cos()
         })
         .sum()
@@ -54,10 +54,10 @@ pub fn naive_y(s: &Scenario, t: f64) -> f64 {
 
 /// Driver tooth velocity ẏ(t), m/s, direct formula.
 pub fn naive_y_dot(s: &Scenario, t: f64) -> f64 {
-    s.pair.driver_radius * s.excitation.angular_velocity(t)
+    s.pair().driver_radius() * s.excitation().angular_velocity(t)
 }
 
 /// Driver tooth acceleration ÿ(t), m/s², direct formula.
 pub fn naive_y_ddot(s: &Scenario, t: f64) -> f64 {
-    s.pair.driver_radius * s.excitation.angular_acceleration(t)
+    s.pair().driver_radius() * s.excitation().angular_acceleration(t)
 }
