@@ -206,19 +206,19 @@ fn gearbox_part() {
             inner: GearboxDesign::new(&opt, &mut tick),
             values: RefCell::new(Vec::new()),
         };
-        let d = opt.variables.len();
+        let d = opt.variables().len();
         let stop = Stopping {
-            max_evaluations: opt.budget,
-            max_iterations: opt.budget,
+            max_evaluations: opt.budget(),
+            max_iterations: opt.budget(),
             ..Stopping::default()
         };
-        let pop = (4 * d).clamp(8, 20).min(opt.budget / 4).max(4);
+        let pop = (4 * d).clamp(8, 20).min(opt.budget() / 4).max(4);
         let best_x = match run.algorithm {
             Algorithm::De => {
                 DifferentialEvolution::new()
                     .population(pop)
                     .stopping(stop)
-                    .seed(opt.seed)
+                    .seed(opt.seed())
                     .minimize(&problem)
                     .expect("DE runs")
                     .best
@@ -227,7 +227,7 @@ fn gearbox_part() {
             Algorithm::Sa => {
                 SimulatedAnnealing::new()
                     .stopping(stop)
-                    .seed(opt.seed)
+                    .seed(opt.seed())
                     .minimize(&problem)
                     .expect("SA runs")
                     .best
@@ -237,21 +237,21 @@ fn gearbox_part() {
                 GeneticAlgorithm::new()
                     .population(pop)
                     .stopping(stop)
-                    .seed(opt.seed)
+                    .seed(opt.seed())
                     .minimize(&problem)
                     .expect("GA runs")
                     .best
                     .x
             }
             Algorithm::Sbo => {
-                let (n0, infill, tol) = opt.sbo;
-                let n0 = n0.unwrap_or((10 * d).max(d + 3).min(opt.budget / 2));
+                let (n0, infill, tol) = opt.sbo();
+                let n0 = n0.unwrap_or((10 * d).max(d + 3).min(opt.budget() / 2));
                 SurrogateOptimizer::new()
                     .initial_points(Some(n0))
-                    .max_evaluations(opt.budget)
+                    .max_evaluations(opt.budget())
                     .infill(infill)
                     .tolerance(Tolerance::Absolute(tol))
-                    .seed(opt.seed)
+                    .seed(opt.seed())
                     .minimize(&problem)
                     .expect("the surrogate loop runs")
                     .best

@@ -7,7 +7,7 @@
 //! the paper's figure changes (the backlash for Figs. 6–7, the idler mass for Figs. 10–11, the
 //! amplitude H for Fig. 14); a bifurcation figure is a sweep preset as it is; Table 2 and Fig. 17
 //! are the gearbox and optimisation presets. Every document is SI and is accepted by the same
-//! parsers the page, the CLI and the JS API use ([`crate::scenario::Scenario::from_json`],
+//! parsers the page, the CLI and the JS API use ([`crate::model::Scenario::from_json`],
 //! [`crate::analysis::sweep::SweepFile`], [`crate::model::gearbox::Gearbox::from_json`],
 //! [`crate::optim::gearbox::OptimizeFile`]).
 //!
@@ -25,9 +25,7 @@
 //! numerics differ from the paper's, and what to look at. They never state a simulation result
 //! as a number; the claims the notes make are checked by `tests/figures.rs`.
 
-use crate::analysis::sweep::SWEEP_PRESETS;
-use crate::optim::gearbox::OPTIMIZE_PRESETS;
-use crate::scenario::{GEARBOX_PRESETS, PRESETS};
+use crate::doc::presets;
 use serde::Serialize;
 use serde_json::{json, Value};
 
@@ -103,14 +101,7 @@ higher than the paper's.";
 
 /// The text of a shipped preset by name, from any of the preset lists.
 fn preset_text(name: &str) -> &'static str {
-    PRESETS
-        .iter()
-        .chain(GEARBOX_PRESETS)
-        .chain(SWEEP_PRESETS)
-        .chain(OPTIMIZE_PRESETS)
-        .find(|(n, _)| *n == name)
-        .map(|(_, t)| *t)
-        .unwrap_or_else(|| panic!("no shipped preset `{name}`"))
+    presets::find(name).unwrap_or_else(|| panic!("no shipped preset `{name}`"))
 }
 
 /// A shipped preset as a JSON value (the presets are compiled in and tested to parse).

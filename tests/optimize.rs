@@ -84,7 +84,7 @@ fn the_objective_is_the_worst_case_of_the_gearbox_at_the_design() {
         .unwrap()
         .validate()
         .unwrap();
-    assert_eq!(opt.base.stages()[3].mass(), base.stages()[3].mass());
+    assert_eq!(opt.base().stages()[3].mass(), base.stages()[3].mass());
 }
 
 #[test]
@@ -101,7 +101,7 @@ fn every_optimiser_stays_in_bounds_within_budget_and_finds_lighter_idlers_quiete
     assert_eq!(r.units, vec!["kg", "kg"]);
     assert!(calls <= 4 * 24);
     let corner = |m: f64| {
-        let mut g = opt.base.clone();
+        let mut g = opt.base().clone();
         rattlelab::optim::gearbox::GearboxParameter::Mass(3).set(&mut g, m);
         rattlelab::optim::gearbox::GearboxParameter::Mass(4).set(&mut g, m);
         evaluate(&g).unwrap().worst_db
@@ -177,13 +177,13 @@ fn the_optimisation_preset_is_valid_and_covers_masses_and_backlashes_of_every_st
         .unwrap()
         .validate()
         .unwrap_or_else(|e| panic!("{name}: {e}"));
-    assert_eq!(opt.variables.len(), 10);
-    assert_eq!(opt.algorithms.len(), 4);
+    assert_eq!(opt.variables().len(), 10);
+    assert_eq!(opt.algorithms().len(), 4);
     // The initial design lies inside the bounds, so "before" is a point of the search space.
-    for (k, p) in opt.variables.iter().enumerate() {
-        let v = p.get(&opt.base);
+    for (k, p) in opt.variables().iter().enumerate() {
+        let v = p.get(opt.base());
         assert!(
-            v >= opt.bounds.lower()[k] && v <= opt.bounds.upper()[k],
+            v >= opt.bounds().lower()[k] && v <= opt.bounds().upper()[k],
             "{}: {v}",
             p.path()
         );

@@ -357,9 +357,9 @@ fn map_command(map: &PathBuf, csv: bool) -> Result<String, Failure> {
 fn optimize_command(optimize: &PathBuf, csv: bool) -> Result<String, Failure> {
     let file: OptimizeFile = rattlelab::doc::parse_file(&read_input(optimize)?)?;
     let opt = file.validate()?;
-    let total = opt.budget * opt.algorithms.len();
+    let total = opt.budget() * opt.algorithms().len();
     let mut last = std::time::Instant::now();
-    let budget = opt.budget;
+    let budget = opt.budget();
     let result = run_optimization(&opt, &mut |a, n| {
         progress_line(&mut last, a * budget + n, total, "evaluations");
         true
@@ -384,7 +384,7 @@ fn optimize_command(optimize: &PathBuf, csv: bool) -> Result<String, Failure> {
         return Ok(out);
     }
     let mut v = serde_json::to_value(&result).expect("serialises");
-    if let Some(n) = &opt.notes {
+    if let Some(n) = &opt.notes() {
         v["notes"] = serde_json::json!(n);
     }
     Ok(serde_json::to_string(&v).expect("serialises") + "\n")

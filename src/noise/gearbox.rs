@@ -7,7 +7,7 @@
 use super::{energetic_sum, sound_pressure_level};
 use crate::error::Error;
 use crate::model::gearbox::Gearbox;
-use crate::scenario::Scenario;
+use crate::model::Scenario;
 use crate::solver::simulate;
 use serde::Serialize;
 

@@ -43,23 +43,70 @@ pub enum Algorithm {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Optimization {
     /// The base gearbox (the initial design).
-    pub base: Gearbox,
+    pub(crate) base: Gearbox,
     /// The variables.
-    pub variables: Vec<GearboxParameter>,
+    pub(crate) variables: Vec<GearboxParameter>,
     /// Their bounds.
-    pub bounds: Bounds,
+    pub(crate) bounds: Bounds,
     /// Linear constraints: coefficient per variable, and the bound.
-    pub constraints: Vec<(Vec<f64>, f64)>,
+    pub(crate) constraints: Vec<(Vec<f64>, f64)>,
     /// The algorithms, in order.
-    pub algorithms: Vec<Algorithm>,
+    pub(crate) algorithms: Vec<Algorithm>,
     /// True evaluations per algorithm.
-    pub budget: usize,
+    pub(crate) budget: usize,
     /// Seed.
-    pub seed: u64,
+    pub(crate) seed: u64,
     /// Surrogate settings: initial points, infill, tolerance (dB).
-    pub sbo: (Option<usize>, Infill, f64),
+    pub(crate) sbo: (Option<usize>, Infill, f64),
     /// The document's notes.
-    pub notes: Option<String>,
+    pub(crate) notes: Option<String>,
+}
+
+impl Optimization {
+    /// The base gearbox (the initial design).
+    pub fn base(&self) -> &Gearbox {
+        &self.base
+    }
+
+    /// The variables.
+    pub fn variables(&self) -> &[GearboxParameter] {
+        &self.variables
+    }
+
+    /// Their bounds.
+    pub fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+
+    /// Linear constraints: coefficient per variable, and the bound.
+    pub fn constraints(&self) -> &[(Vec<f64>, f64)] {
+        &self.constraints
+    }
+
+    /// The algorithms, in order.
+    pub fn algorithms(&self) -> &[Algorithm] {
+        &self.algorithms
+    }
+
+    /// True evaluations per algorithm.
+    pub fn budget(&self) -> usize {
+        self.budget
+    }
+
+    /// Seed.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// Surrogate settings: initial points, infill, tolerance (dB).
+    pub fn sbo(&self) -> (Option<usize>, Infill, f64) {
+        self.sbo
+    }
+
+    /// The document's notes.
+    pub fn notes(&self) -> Option<&str> {
+        self.notes.as_deref()
+    }
 }
 
 impl OptimizeFile {

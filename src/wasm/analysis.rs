@@ -22,8 +22,9 @@ use crate::chart::{
     draw_spectrum, BifurcationData, ChartError, Colouring, Metric, PhaseCoords, PlotFrame,
     Quantity, RegimeData, TimeResponse,
 };
+use crate::doc::parse_file;
 use crate::error::{Allowed, Error, ParamError};
-use crate::scenario::{parse_file, Scenario};
+use crate::model::Scenario;
 use crate::solver::Simulation;
 use js_sys::{Float64Array, Object, Reflect};
 use plotters::prelude::DrawingBackend;
@@ -377,7 +378,7 @@ struct SweepView {
     start: Start,
     direction: Direction,
     notes: Option<String>,
-    base: crate::scenario::ScenarioFile,
+    base: crate::doc::scenario::ScenarioFile,
     base_value: f64,
 }
 
@@ -577,7 +578,7 @@ struct MapView {
     x: AxisView,
     y: AxisView,
     cells: usize,
-    base: crate::scenario::ScenarioFile,
+    base: crate::doc::scenario::ScenarioFile,
 }
 
 /// Validates a regime-map document (`{ scenario, x: { parameter, from, to, steps }, y: {…}, run? }`,

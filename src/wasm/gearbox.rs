@@ -1,17 +1,18 @@
 //! The gearbox exports: validate a gearbox document, evaluate its rattle noise (with progress and
 //! cancel), the gearbox presets, one idler's single-pair scenario, and the totals chart.
 //!
-//! Gearbox documents are JSON text in SI units (`GearboxFile`, see `src/model/gearbox.rs`);
+//! Gearbox documents are JSON text in SI units (`GearboxFile`, see `src/doc/gearbox.rs`);
 //! errors follow the module convention: the message begins with the document path of the field
 //! (`stages[2].backlash must be greater than 0 m (got -0.001)`).
 
 use super::draw::{on_canvas, to_svg, Chart};
 use super::{js_progress, to_js, WasmError};
 use crate::chart::{draw_gearbox_totals, ChartError, GearboxChart, GearboxTotals};
+use crate::doc::presets::{lookup, GEARBOX_PRESETS};
 use crate::error::{Allowed, Error, ParamError};
 use crate::model::gearbox::{Gearbox, Shaft};
+use crate::model::Scenario;
 use crate::noise::gearbox::{evaluate_with, GearboxNoise};
-use crate::scenario::{self, Scenario};
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingBackend};
 use serde::Serialize;
@@ -199,7 +200,7 @@ pub fn gearbox_with_progress(
 /// The names of the shipped gearbox presets (`table2-gearbox`, ...), as an array of strings.
 #[wasm_bindgen(js_name = gearboxPresetNames)]
 pub fn gearbox_preset_names() -> Vec<String> {
-    scenario::GEARBOX_PRESETS
+    GEARBOX_PRESETS
         .iter()
         .map(|(n, _)| (*n).to_string())
         .collect()
@@ -208,12 +209,10 @@ pub fn gearbox_preset_names() -> Vec<String> {
 /// The gearbox document (JSON text, SI units, with its `notes`) of a gearbox preset by name.
 #[wasm_bindgen(js_name = gearboxPreset)]
 pub fn gearbox_preset(name: &str) -> Result<String, WasmError> {
-    scenario::GEARBOX_PRESETS
-        .iter()
-        .find(|(n, _)| *n == name)
-        .map(|(_, text)| (*text).to_string())
+    lookup(GEARBOX_PRESETS, name)
+        .map(str::to_string)
         .ok_or_else(|| {
-            let known: Vec<&str> = scenario::GEARBOX_PRESETS.iter().map(|(n, _)| *n).collect();
+            let known: Vec<&str> = GEARBOX_PRESETS.iter().map(|(n, _)| *n).collect();
             WasmError::other(format!(
                 "unknown gearbox preset `{name}`; known gearbox presets: {}",
                 known.join(", ")

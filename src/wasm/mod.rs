@@ -73,9 +73,10 @@ pub use gearbox::{
 };
 
 use crate::chart::{draw_time_response, ChartError, PlotFrame, TimeResponse};
+use crate::doc::presets::{self, PRESETS};
 use crate::error::{Error, ErrorDetail, ParamError, SolverError};
+use crate::model::Scenario;
 use crate::report::SimulationReport;
-use crate::scenario::{self, Scenario};
 use crate::solver::{simulate_with, Options, Simulation};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -328,8 +329,8 @@ fn series_impl(
 /// The scenario document (JSON text, SI units) of a preset by name (`table1`, ...).
 #[wasm_bindgen]
 pub fn preset(name: &str) -> Result<String, WasmError> {
-    scenario::preset(name).map(str::to_string).ok_or_else(|| {
-        let known: Vec<&str> = scenario::PRESETS.iter().map(|(n, _)| *n).collect();
+    presets::preset(name).map(str::to_string).ok_or_else(|| {
+        let known: Vec<&str> = PRESETS.iter().map(|(n, _)| *n).collect();
         WasmError::other(format!(
             "unknown preset `{name}`; known presets: {}",
             known.join(", ")
@@ -340,10 +341,7 @@ pub fn preset(name: &str) -> Result<String, WasmError> {
 /// The names of the shipped presets, as an array of strings.
 #[wasm_bindgen(js_name = presetNames)]
 pub fn preset_names() -> Vec<String> {
-    scenario::PRESETS
-        .iter()
-        .map(|(n, _)| (*n).to_string())
-        .collect()
+    PRESETS.iter().map(|(n, _)| (*n).to_string()).collect()
 }
 
 /// Whether a document with a `<body>` exists (plotters needs one to measure text).

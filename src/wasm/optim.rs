@@ -3,7 +3,7 @@
 //! (so the page runs DE, SA, GA and the surrogate loop in parallel workers), and the three charts
 //! (convergence, Kriging fit, before/after totals).
 //!
-//! Documents are `OptimizeFile` JSON text in SI units (`src/optim/gearbox.rs`); errors follow the
+//! Documents are `OptimizeFile` JSON text in SI units (`src/doc/optimize.rs`); errors follow the
 //! module convention: the message begins with the document path of the field
 //! (`variables[0].upper must be greater than variables[0].lower (0.1) (got 0.05)`).
 
@@ -25,7 +25,7 @@ use wasm_bindgen::prelude::*;
 
 /// Parses and validates an optimisation document; the error names the field.
 pub fn parse_optimization(json: &str) -> Result<Optimization, Error> {
-    let file: OptimizeFile = crate::scenario::parse_file(json)?;
+    let file: OptimizeFile = crate::doc::parse_file(json)?;
     Ok(file.validate()?)
 }
 
@@ -182,7 +182,7 @@ pub fn optimize_preset(name: &str) -> Result<String, WasmError> {
 /// d + 3 points is an error here too.
 #[wasm_bindgen(js_name = validateOptimization)]
 pub fn validate_optimization(json: &str) -> Result<JsValue, WasmError> {
-    let file: OptimizeFile = crate::scenario::parse_file(json)?;
+    let file: OptimizeFile = crate::doc::parse_file(json)?;
     let opt = file.validate()?;
     check_sbo_points(&opt)?;
     to_js(&view(&opt, &file))

@@ -3,7 +3,7 @@
 
 use super::WasmError;
 use crate::chart::{ChartError, ImpactMarker, TimeResponse};
-use crate::scenario::Scenario;
+use crate::model::Scenario;
 use crate::solver::Simulation;
 use js_sys::{Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
