@@ -183,9 +183,10 @@ fn sweep_points_are_the_recorded_impacts_of_a_single_run() {
     let r = run_sweep(&sweep(doc).validate().unwrap(), &mut |_, _| true).unwrap();
     let p = &r.branches[0].points[1];
     assert!((p.value - 0.4).abs() < 1e-15);
-    let s = rattlelab::analysis::sweep::Parameter::Mass
-        .set(&base, 0.4)
-        .unwrap();
+    let s =
+        rattlelab::doc::parameter::Parameter::Pair(rattlelab::doc::parameter::PairQuantity::Mass)
+            .set(&base, 0.4)
+            .unwrap();
     let sim = rattlelab::simulate(&s).unwrap();
     assert_eq!(
         p.intensity,

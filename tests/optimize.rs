@@ -2,6 +2,7 @@
 //! 4.2): validation, the objective's consistency with the gearbox evaluation, physics of the
 //! optimum's direction (lighter idlers hit more softly), constraints, reproducibility.
 
+use rattlelab::doc::parameter::{PairQuantity, Parameter};
 use rattlelab::model::gearbox::Gearbox;
 use rattlelab::noise::gearbox::evaluate;
 use rattlelab::optim::gearbox::{run_optimization, Algorithm, GearboxDesign, OptimizeFile};
@@ -102,8 +103,8 @@ fn every_optimiser_stays_in_bounds_within_budget_and_finds_lighter_idlers_quiete
     assert!(calls <= 4 * 24);
     let corner = |m: f64| {
         let mut g = opt.base().clone();
-        rattlelab::optim::gearbox::GearboxParameter::Mass(3).set(&mut g, m);
-        rattlelab::optim::gearbox::GearboxParameter::Mass(4).set(&mut g, m);
+        Parameter::Stage(3, PairQuantity::Mass).set_gearbox(&mut g, m);
+        Parameter::Stage(4, PairQuantity::Mass).set_gearbox(&mut g, m);
         evaluate(&g).unwrap().worst_db
     };
     // Physics: the intensity I = m(1 + r)(ẏ − ẋ⁻) grows with the mass at the same drag force.
@@ -181,7 +182,7 @@ fn the_optimisation_preset_is_valid_and_covers_masses_and_backlashes_of_every_st
     assert_eq!(opt.algorithms().len(), 4);
     // The initial design lies inside the bounds, so "before" is a point of the search space.
     for (k, p) in opt.variables().iter().enumerate() {
-        let v = p.get(opt.base());
+        let v = p.get_gearbox(opt.base());
         assert!(
             v >= opt.bounds().lower()[k] && v <= opt.bounds().upper()[k],
             "{}: {v}",

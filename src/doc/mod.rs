@@ -8,7 +8,8 @@
 //! - [`gearbox`]: a layshaft gearbox ([`gearbox::GearboxFile`] → [`crate::model::gearbox::Gearbox`]).
 //! - [`sweep`]: parameter sweeps and regime maps ([`sweep::SweepFile`], [`sweep::MapFile`]).
 //! - [`optimize`]: a low-noise design problem ([`optimize::OptimizeFile`]) and the gearbox's
-//!   design-variable paths ([`optimize::GearboxParameter`]).
+//!   its design variables ([`parameter::Parameter`]).
+//! - [`parameter`]: the one path type of the scalars a sweep, a map or an optimisation varies.
 //! - [`presets`]: the documents shipped under `scenarios/`.
 //!
 //! Layers: `error` ← `model` ← `doc` ← (solver, analysis, noise, optim, …). The formats are
@@ -16,6 +17,7 @@
 
 pub mod gearbox;
 pub mod optimize;
+pub mod parameter;
 pub mod presets;
 pub mod scenario;
 pub mod sweep;

@@ -22,7 +22,7 @@ use std::cell::{Cell, RefCell};
 pub use crate::doc::presets::OPTIMIZE_PRESETS;
 
 pub use crate::doc::optimize::{
-    BaseGearbox, ConstraintFile, GearboxParameter, OptimizeFile, SboFile, TermFile, VariableFile,
+    BaseGearbox, ConstraintFile, OptimizeFile, Parameter, SboFile, TermFile, VariableFile,
 };
 
 /// The algorithms compared.
@@ -45,7 +45,7 @@ pub struct Optimization {
     /// The base gearbox (the initial design).
     pub(crate) base: Gearbox,
     /// The variables.
-    pub(crate) variables: Vec<GearboxParameter>,
+    pub(crate) variables: Vec<Parameter>,
     /// Their bounds.
     pub(crate) bounds: Bounds,
     /// Linear constraints: coefficient per variable, and the bound.
@@ -69,7 +69,7 @@ impl Optimization {
     }
 
     /// The variables.
-    pub fn variables(&self) -> &[GearboxParameter] {
+    pub fn variables(&self) -> &[Parameter] {
         &self.variables
     }
 
@@ -151,7 +151,7 @@ impl OptimizeFile {
     }
 
     /// The design variables (distinct, existing in `base`, bounds valid and ordered).
-    fn variables(&self, base: &Gearbox) -> Result<(Vec<GearboxParameter>, Bounds), ParamError> {
+    fn variables(&self, base: &Gearbox) -> Result<(Vec<Parameter>, Bounds), ParamError> {
         if self.variables.is_empty() {
             return Err(ParamError::Missing {
                 field: "variables".into(),
@@ -161,7 +161,7 @@ impl OptimizeFile {
         let mut variables = Vec::new();
         let (mut lower, mut upper) = (Vec::new(), Vec::new());
         for (i, v) in self.variables.iter().enumerate() {
-            let p = GearboxParameter::parse(&v.parameter, &format!("variables[{i}].parameter"))?;
+            let p = Parameter::parse_gearbox(&v.parameter, &format!("variables[{i}].parameter"))?;
             if variables.contains(&p) {
                 return Err(ParamError::Conflict {
                     first: format!("variables[{i}].parameter"),
@@ -190,17 +190,14 @@ impl OptimizeFile {
     }
 
     /// The linear constraints as a coefficient per variable and the bound.
-    fn constraints(
-        &self,
-        variables: &[GearboxParameter],
-    ) -> Result<Vec<(Vec<f64>, f64)>, ParamError> {
+    fn constraints(&self, variables: &[Parameter]) -> Result<Vec<(Vec<f64>, f64)>, ParamError> {
         let mut constraints = Vec::new();
         for (c, con) in self.constraints.iter().enumerate() {
             crate::error::finite(&format!("constraints[{c}].at_most"), con.at_most)?;
             let mut coef = vec![0.0; variables.len()];
             for (t, term) in con.terms.iter().enumerate() {
                 let f = format!("constraints[{c}].terms[{t}].parameter");
-                let p = GearboxParameter::parse(&term.parameter, &f)?;
+                let p = Parameter::parse_gearbox(&term.parameter, &f)?;
                 let k = variables.iter().position(|v| *v == p).ok_or_else(|| {
                     ParamError::OutOfRange {
                         field: f.clone(),
@@ -305,7 +302,7 @@ impl<'a> GearboxDesign<'a> {
     pub fn gearbox_at(&self, x: &[f64]) -> Gearbox {
         let mut g = self.opt.base.clone();
         for (p, &v) in self.opt.variables.iter().zip(x) {
-            p.set(&mut g, v);
+            p.set_gearbox(&mut g, v);
         }
         g
     }
@@ -407,7 +404,11 @@ fn violation_of(opt: &Optimization, x: &[f64]) -> f64 {
 
 /// The initial design: the base gearbox's own values of the variables, with its totals.
 pub fn initial_design(opt: &Optimization) -> Result<Design, Error> {
-    let x0: Vec<f64> = opt.variables.iter().map(|p| p.get(&opt.base)).collect();
+    let x0: Vec<f64> = opt
+        .variables
+        .iter()
+        .map(|p| p.get_gearbox(&opt.base))
+        .collect();
     let v = violation_of(opt, &x0);
     Ok(Design::of(x0, &evaluate(&opt.base)?, v))
 }

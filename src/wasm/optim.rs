@@ -13,9 +13,10 @@ use crate::chart::{
     draw_convergence, draw_design_totals, draw_kriging_fit, ChartError, ConvergenceData,
     DesignTotals, KrigingFit, PlotFrame,
 };
+use crate::doc::parameter::{PairQuantity, Parameter};
 use crate::error::{Allowed, Error, ParamError};
 use crate::optim::gearbox::{
-    initial_design, run_algorithm, GearboxParameter, Optimization, OptimizeFile, OPTIMIZE_PRESETS,
+    initial_design, run_algorithm, Optimization, OptimizeFile, OPTIMIZE_PRESETS,
 };
 use crate::optim::sbo::Infill;
 use plotters::prelude::DrawingBackend;
@@ -37,7 +38,8 @@ struct Display {
     scale: f64,
 }
 
-fn display(p: &GearboxParameter, opt: &Optimization) -> Display {
+fn display(p: &Parameter, opt: &Optimization) -> Display {
+    use PairQuantity::*;
     let stage = |i: usize| {
         opt.base.stages.get(i).map_or_else(
             || format!("stage {}", i + 1),
@@ -45,29 +47,35 @@ fn display(p: &GearboxParameter, opt: &Optimization) -> Display {
         )
     };
     match *p {
-        GearboxParameter::Mass(i) => Display {
+        Parameter::Stage(i, Mass) => Display {
             label: format!("{} idler mass", stage(i)),
             unit: "kg",
             scale: 1.0,
         },
-        GearboxParameter::Backlash(i) => Display {
+        Parameter::Stage(i, Backlash) => Display {
             label: format!("{} backlash", stage(i)),
             unit: "mm",
             scale: 1e-3,
         },
-        GearboxParameter::DragForce(i) => Display {
+        Parameter::Stage(i, DragForce) => Display {
             label: format!("{} drag force", stage(i)),
             unit: "N",
             scale: 1.0,
         },
-        GearboxParameter::Restitution(i) => Display {
+        Parameter::Stage(i, Restitution) => Display {
             label: format!("{} restitution", stage(i)),
             unit: "",
             scale: 1.0,
         },
-        GearboxParameter::Amplitude(k) => Display {
+        Parameter::Amplitude(k) => Display {
             label: format!("harmonic {} amplitude H", k + 1),
             unit: "rad/s",
+            scale: 1.0,
+        },
+        // Not a gearbox design variable (Parameter::parse_gearbox never gives one): its path, SI.
+        _ => Display {
+            label: p.path(),
+            unit: p.unit(),
             scale: 1.0,
         },
     }
@@ -123,7 +131,7 @@ fn view(opt: &Optimization, file: &OptimizeFile) -> OptimizationView {
                 unit: p.unit(),
                 lower: v.lower,
                 upper: v.upper,
-                initial: p.get(&opt.base),
+                initial: p.get_gearbox(&opt.base),
                 display: display(p, opt),
             })
             .collect(),
