@@ -127,7 +127,7 @@ export interface PairDocument {
   drag_torque?: number;
 }
 
-/** A scenario document (INTERFACES.md): one idler-gear pair, its excitation, the run settings. */
+/** A scenario document (docs/formats.md): one idler-gear pair, its excitation, the run settings. */
 export interface ScenarioDocument {
   pair: PairDocument;
   excitation: ExcitationDocument;
@@ -200,7 +200,7 @@ export interface Stick {
   tail_impulse: number;
 }
 
-/** The motion summary of INTERFACES.md, over the recorded window. */
+/** The motion summary of docs/formats.md, over the recorded window. */
 export interface Summary {
   /** Reported impacts in the recorded window divided by the recorded periods. */
   impacts_per_period: number;
@@ -233,14 +233,14 @@ export interface MotionType {
   max_abs_intensity: number;
 }
 
-/** `simulate`'s result: INTERFACES.md's `{ impacts, sticks, summary }` plus the motion type. */
+/** `simulate`'s result: docs/formats.md's `{ impacts, sticks, summary }` plus the motion type. */
 export interface SimulationReport {
   /** Every impact in the recorded window, in time order. */
   impacts: Impact[];
   /** Every sticking interval that overlaps the recorded window. */
   sticks: Stick[];
   summary: Summary;
-  /** The motion type (an extension of INTERFACES.md's output). */
+  /** The motion type (an extension of the summary in docs/formats.md). */
   motion: MotionType;
 }
 

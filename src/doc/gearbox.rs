@@ -332,7 +332,7 @@ impl GearboxFile {
             .map(|(i, st)| st.validate(i, n, self.center_distance))
             .collect::<Result<Vec<_>, _>>()?;
         let excitation = self.excitation()?;
-        let k = non_negative("noise.k", self.noise.k, "per N·s")?;
+        let k = crate::model::gearbox::check_k("noise.k", self.noise.k)?;
         let l_basic = finite("noise.l_basic", self.noise.l_basic)?;
         Ok(Gearbox {
             stages,

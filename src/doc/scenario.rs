@@ -106,7 +106,7 @@ pub struct RunFile {
     pub max_events: Option<f64>,
 }
 
-/// A scenario document as written (INTERFACES.md).
+/// A scenario document as written (docs/formats.md).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioFile {

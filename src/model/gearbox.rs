@@ -132,7 +132,7 @@ impl Gearbox {
     /// This gearbox with the noise correction factor k set to `k`, 1/(N·s) (finite, >= 0; the
     /// error names `noise.k`), e.g. after calibrating k to a measured level.
     pub fn with_k(mut self, k: f64) -> Result<Self, crate::error::ParamError> {
-        self.k = crate::error::non_negative("noise.k", k, "per N·s")?;
+        self.k = check_k("noise.k", k)?;
         Ok(self)
     }
 
@@ -227,4 +227,10 @@ impl Gearbox {
             run,
         }
     }
+}
+
+/// The noise correction factor k of paper (11): finite and >= 0 (1/(N·s)); the rule of a
+/// gearbox document's `noise.k` and of [`Gearbox::with_k`].
+pub(crate) fn check_k(field: &str, k: f64) -> Result<f64, crate::error::ParamError> {
+    crate::error::non_negative(field, k, "per N·s")
 }

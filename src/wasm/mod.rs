@@ -1,7 +1,7 @@
 //! The JavaScript boundary (wasm32 only): the one module that imports `wasm_bindgen`, `js_sys`
 //! and `web_sys`. It wraps the core; the core knows nothing of it.
 //!
-//! Scenarios go in as JSON text in SI units (INTERFACES.md). Reports come out as plain objects
+//! Scenarios go in as JSON text in SI units (docs/formats.md). Reports come out as plain objects
 //! (serde-wasm-bindgen, JSON-compatible: `None` is `null`); time series come out as
 //! `Float64Array`s so they cross `postMessage` from a worker by structured clone.
 //!
@@ -245,7 +245,7 @@ pub fn validate_scenario(json: &str) -> Result<JsValue, WasmError> {
     to_js(&s.to_file())
 }
 
-/// Runs a scenario: `{ impacts, sticks, summary }` exactly as INTERFACES.md (SI units: s, m, N·s,
+/// Runs a scenario: `{ impacts, sticks, summary }` exactly as docs/formats.md (SI units: s, m, N·s,
 /// m/s; `summary.period` is `null` when not periodic).
 #[wasm_bindgen]
 pub fn simulate(json: &str) -> Result<JsValue, WasmError> {
@@ -272,7 +272,7 @@ pub fn simulate_with_progress(
 ///
 /// Returns `{ t, x, y, yPlusBacklash, impactT, impactX, impactFlank, impactIntensity }` as
 /// `Float64Array`s (s, m, m, m; s, m, 0/1, N·s; impacts only inside the sampled window) plus
-/// `summary` (INTERFACES.md, over the whole recorded window), `stickCount`, `impactCount`
+/// `summary` (docs/formats.md, over the whole recorded window), `stickCount`, `impactCount`
 /// (whole window), `backlash` (m), `period` (s), `periodsShown` and `recordStart` (s).
 #[wasm_bindgen(js_name = simulateSeries)]
 pub fn simulate_series(
