@@ -296,3 +296,75 @@ impl Parameter {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::doc::presets::{lookup, GEARBOX_PRESETS};
+    use PairQuantity::*;
+
+    fn table2() -> Gearbox {
+        Gearbox::from_json(lookup(GEARBOX_PRESETS, "table2-gearbox").unwrap()).unwrap()
+    }
+
+    #[test]
+    fn every_path_reads_back_as_its_parameter() {
+        let scenario = [
+            Parameter::Pair(Backlash),
+            Parameter::Pair(Mass),
+            Parameter::Pair(DragForce),
+            Parameter::Pair(Restitution),
+            Parameter::Pair(DriverRadius),
+            Parameter::Period,
+            Parameter::Amplitude(2),
+            Parameter::Phase(1),
+        ];
+        for p in scenario {
+            assert_eq!(
+                Parameter::parse(&p.path(), "parameter"),
+                Ok(p),
+                "{}",
+                p.path()
+            );
+        }
+        for q in [Backlash, Mass, DragForce, Restitution] {
+            let p = Parameter::Stage(3, q);
+            assert_eq!(p.path(), format!("stages[3].{}", q.name()));
+            assert_eq!(Parameter::parse_gearbox(&p.path(), "v"), Ok(p));
+            // A stage quantity has the unit of the same quantity of a pair.
+            assert_eq!(p.unit(), Parameter::Pair(q).unit());
+        }
+        let h = Parameter::Amplitude(0);
+        assert_eq!(Parameter::parse_gearbox(&h.path(), "v"), Ok(h));
+        assert!(Parameter::parse_gearbox("pair.mass", "v").is_err());
+    }
+
+    #[test]
+    fn a_variable_bound_obeys_the_same_rule_as_the_stage_field() {
+        // The gearbox document rejects a stage backlash of -0.1 mm with the pair's rule; a
+        // design variable's bound of -0.1 mm on that backlash is rejected by the same rule.
+        let mut doc: serde_json::Value =
+            serde_json::from_str(lookup(GEARBOX_PRESETS, "table2-gearbox").unwrap()).unwrap();
+        doc["stages"][1]["backlash"] = serde_json::json!(-1e-4);
+        let from_doc = Gearbox::from_json(&doc.to_string()).unwrap_err();
+        let from_bound = Parameter::Stage(1, Backlash)
+            .check(&table2(), -1e-4, "stages[1].backlash")
+            .unwrap_err();
+        assert_eq!(from_doc, from_bound);
+        assert_eq!(from_doc.detail().lower, Some(0.0));
+        assert_eq!(from_doc.detail().unit, "m");
+        // A stage the gearbox does not have is named as missing.
+        let e = Parameter::Stage(9, Mass).check(&table2(), 0.2, "variables[0].lower");
+        assert!(matches!(e, Err(ParamError::Missing { field, .. }) if field == "stages[9].mass"));
+    }
+
+    #[test]
+    fn setting_a_scenario_parameter_validates_the_result() {
+        let s = Scenario::from_json(crate::doc::presets::preset("table1").unwrap()).unwrap();
+        let t = Parameter::Pair(Backlash).set(&s, 2e-4).unwrap();
+        assert_eq!(Parameter::Pair(Backlash).get(&t), 2e-4);
+        let e = Parameter::Pair(Backlash).set(&s, -2e-4).unwrap_err();
+        assert_eq!(e.field(), "pair.backlash");
+        assert!(Parameter::Stage(0, Mass).set(&s, 0.2).is_err());
+    }
+}
