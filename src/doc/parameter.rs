@@ -254,7 +254,8 @@ impl Parameter {
     }
 
     /// Sets the value in a gearbox, SI. The value is assumed valid (an optimisation checks its
-    /// bounds up front with [`Parameter::check`]); a parameter the gearbox lacks is ignored.
+    /// bounds up front, by the model's rule for the quantity); a parameter the gearbox lacks is
+    /// ignored.
     pub fn set_gearbox(&self, g: &mut Gearbox, v: f64) {
         match *self {
             Self::Stage(i, q) => {

@@ -8,7 +8,7 @@
 //! ## Errors
 //! Every export that fails throws a JavaScript `Error` whose `message` is the core's message in
 //! SI units and which carries a `detail` property: the core error as data
-//! ([`ErrorDetail`](crate::error::ErrorDetail): `kind`, `path`, `value`, `unit`, `allowed`,
+//! ([`ErrorDetail`]: `kind`, `path`, `value`, `unit`, `allowed`,
 //! `lower`/`upper` with their inclusiveness, `integer`, `relative_to`, `other`; `null` where
 //! absent), so that the page restates it in its own units without reading the words. For a
 //! parameter error the message **begins with the document path of the offending field**
