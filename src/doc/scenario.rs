@@ -303,19 +303,28 @@ fn check_initial(init: InitialState, backlash: f64) -> Result<(), ParamError> {
 impl ScenarioFile {
     /// Validates the document into a [`Scenario`]; errors name the field and its range.
     pub fn validate(&self) -> Result<Scenario, ParamError> {
-        let pair = self.pair.validate()?;
-        let excitation = self.excitation.validate()?;
+        Scenario::new(
+            self.pair.validate()?,
+            self.excitation.validate()?,
+            &self.run,
+        )
+    }
+}
+
+impl Scenario {
+    /// Builds a scenario from a validated pair and excitation and the run settings as written
+    /// (defaults filled in and checked as in a document; the errors name `run.…`). The same
+    /// scenario as a document with these values gives.
+    pub fn new(pair: GearPair, excitation: Excitation, run: &RunFile) -> Result<Self, ParamError> {
         let default_vc = DEFAULT_CHATTER_FRACTION * pair.driver_radius * excitation.amplitude_sum();
-        let run = self.run.validate(pair.backlash, default_vc)?;
+        let run = run.validate(pair.backlash, default_vc)?;
         Ok(Scenario {
             pair,
             excitation,
             run,
         })
     }
-}
 
-impl Scenario {
     /// Parses and validates a scenario from JSON text.
     pub fn from_json(json: &str) -> Result<Self, ParamError> {
         parse_file::<ScenarioFile>(json)?.validate()
@@ -359,5 +368,27 @@ impl Scenario {
     /// The normalised document as pretty JSON text.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(&self.to_file()).expect("a scenario always serialises")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_constructor_and_the_document_give_the_same_scenario() {
+        let file: ScenarioFile =
+            parse_file(crate::doc::presets::preset("table1").unwrap()).unwrap();
+        let s = file.validate().unwrap();
+        let pair = *s.pair();
+        let built = Scenario::new(pair, s.excitation().clone(), &file.run).unwrap();
+        assert_eq!(built, s);
+        // The run rules are the document's: zero recorded periods is rejected by its path.
+        let bad = RunFile {
+            record_periods: Some(0.0),
+            ..RunFile::default()
+        };
+        let e = Scenario::new(pair, s.excitation().clone(), &bad).unwrap_err();
+        assert_eq!(e.field(), "run.record_periods");
     }
 }
