@@ -2,6 +2,7 @@
 //! 4.2): validation, the objective's consistency with the gearbox evaluation, physics of the
 //! optimum's direction (lighter idlers hit more softly), constraints, reproducibility.
 
+use rattlelab::doc::parameter::{PairQuantity, Parameter};
 use rattlelab::model::gearbox::Gearbox;
 use rattlelab::noise::gearbox::evaluate;
 use rattlelab::optim::gearbox::{run_optimization, Algorithm, GearboxDesign, OptimizeFile};
@@ -75,15 +76,15 @@ fn the_objective_is_the_worst_case_of_the_gearbox_at_the_design() {
     let p = GearboxDesign::new(&opt);
     let x = [0.2, 0.3];
     let g = p.gearbox_at(&x);
-    assert_eq!(g.stages[3].mass, 0.2);
-    assert_eq!(g.stages[4].mass, 0.3);
+    assert_eq!(g.stages()[3].mass(), 0.2);
+    assert_eq!(g.stages()[4].mass(), 0.3);
     assert_eq!(p.objective(&x).unwrap(), evaluate(&g).unwrap().worst_db);
     // The base gearbox's own values are the initial design.
-    let base: Gearbox = parse_file::<rattlelab::model::gearbox::GearboxFile>(GEARBOX_PRESETS[0].1)
+    let base: Gearbox = parse_file::<rattlelab::doc::gearbox::GearboxFile>(GEARBOX_PRESETS[0].1)
         .unwrap()
         .validate()
         .unwrap();
-    assert_eq!(opt.base.stages[3].mass, base.stages[3].mass);
+    assert_eq!(opt.base().stages()[3].mass(), base.stages()[3].mass());
 }
 
 #[test]
@@ -100,9 +101,9 @@ fn every_optimiser_stays_in_bounds_within_budget_and_finds_lighter_idlers_quiete
     assert_eq!(r.units, vec!["kg", "kg"]);
     assert!(calls <= 4 * 24);
     let corner = |m: f64| {
-        let mut g = opt.base.clone();
-        g.stages[3].mass = m;
-        g.stages[4].mass = m;
+        let mut g = opt.base().clone();
+        Parameter::Stage(3, PairQuantity::Mass).set_gearbox(&mut g, m);
+        Parameter::Stage(4, PairQuantity::Mass).set_gearbox(&mut g, m);
         evaluate(&g).unwrap().worst_db
     };
     // Physics: the intensity I = m(1 + r)(ẏ − ẋ⁻) grows with the mass at the same drag force.
@@ -176,13 +177,13 @@ fn the_optimisation_preset_is_valid_and_covers_masses_and_backlashes_of_every_st
         .unwrap()
         .validate()
         .unwrap_or_else(|e| panic!("{name}: {e}"));
-    assert_eq!(opt.variables.len(), 10);
-    assert_eq!(opt.algorithms.len(), 4);
+    assert_eq!(opt.variables().len(), 10);
+    assert_eq!(opt.algorithms().len(), 4);
     // The initial design lies inside the bounds, so "before" is a point of the search space.
-    for (k, p) in opt.variables.iter().enumerate() {
-        let v = p.get(&opt.base);
+    for (k, p) in opt.variables().iter().enumerate() {
+        let v = p.get_gearbox(opt.base());
         assert!(
-            v >= opt.bounds.lower()[k] && v <= opt.bounds.upper()[k],
+            v >= opt.bounds().lower()[k] && v <= opt.bounds().upper()[k],
             "{}: {v}",
             p.path()
         );

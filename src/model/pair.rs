@@ -7,15 +7,42 @@ use crate::error::{in_range, non_negative, positive, ParamError};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GearPair {
     /// Pitch radius of the driving gear R_d (the paper's R_b1), m.
-    pub driver_radius: f64,
+    pub(crate) driver_radius: f64,
     /// Equivalent mass of the idler on its pitch line, m = I_g / R_i², kg.
-    pub mass: f64,
+    pub(crate) mass: f64,
     /// Backlash j, the width of the gap the idler tooth moves in, m.
-    pub backlash: f64,
+    pub(crate) backlash: f64,
     /// Coefficient of restitution r, dimensionless, in [0, 1].
-    pub restitution: f64,
+    pub(crate) restitution: f64,
     /// Drag force F on the idler tooth, F = C / R_i, N (always ≥ 0, decelerating the idler).
-    pub drag_force: f64,
+    pub(crate) drag_force: f64,
+}
+
+impl GearPair {
+    /// Pitch radius of the driving gear R_d (the paper's R_b1), m.
+    pub fn driver_radius(&self) -> f64 {
+        self.driver_radius
+    }
+
+    /// Equivalent mass of the idler on its pitch line, m = I_g / R_i², kg.
+    pub fn mass(&self) -> f64 {
+        self.mass
+    }
+
+    /// Backlash j, the width of the gap the idler tooth moves in, m.
+    pub fn backlash(&self) -> f64 {
+        self.backlash
+    }
+
+    /// Coefficient of restitution r, dimensionless, in [0, 1].
+    pub fn restitution(&self) -> f64 {
+        self.restitution
+    }
+
+    /// Drag force F on the idler tooth, F = C / R_i, N (always ≥ 0, decelerating the idler).
+    pub fn drag_force(&self) -> f64 {
+        self.drag_force
+    }
 }
 
 impl GearPair {
@@ -31,11 +58,11 @@ impl GearPair {
         drag_force: f64,
     ) -> Result<Self, ParamError> {
         Ok(Self {
-            driver_radius: positive("pair.driver_radius", driver_radius, "m")?,
-            mass: positive("pair.mass", mass, "kg")?,
-            backlash: positive("pair.backlash", backlash, "m")?,
-            restitution: in_range("pair.restitution", restitution, 0.0, 1.0, "")?,
-            drag_force: non_negative("pair.drag_force", drag_force, "N")?,
+            driver_radius: check_driver_radius("pair.driver_radius", driver_radius)?,
+            mass: check_mass("pair.mass", mass)?,
+            backlash: check_backlash("pair.backlash", backlash)?,
+            restitution: check_restitution("pair.restitution", restitution)?,
+            drag_force: check_drag_force("pair.drag_force", drag_force)?,
         })
     }
 
@@ -43,4 +70,33 @@ impl GearPair {
     pub fn drag_deceleration(&self) -> f64 {
         self.drag_force / self.mass
     }
+}
+
+// The pair's rules, each written once: used by [`GearPair::new`] (and so by every document that
+// holds a pair or a gearbox stage) and by the optimiser's check of a design variable's bounds.
+// `field` names the value in the error.
+
+/// Driver pitch radius R_d: finite and > 0 m.
+pub(crate) fn check_driver_radius(field: &str, v: f64) -> Result<f64, ParamError> {
+    positive(field, v, "m")
+}
+
+/// Equivalent mass m: finite and > 0 kg.
+pub(crate) fn check_mass(field: &str, v: f64) -> Result<f64, ParamError> {
+    positive(field, v, "kg")
+}
+
+/// Backlash j: finite and > 0 m.
+pub(crate) fn check_backlash(field: &str, v: f64) -> Result<f64, ParamError> {
+    positive(field, v, "m")
+}
+
+/// Coefficient of restitution r: in [0, 1].
+pub(crate) fn check_restitution(field: &str, v: f64) -> Result<f64, ParamError> {
+    in_range(field, v, 0.0, 1.0, "")
+}
+
+/// Drag force F: finite and >= 0 N.
+pub(crate) fn check_drag_force(field: &str, v: f64) -> Result<f64, ParamError> {
+    non_negative(field, v, "N")
 }

@@ -1,14 +1,14 @@
 //! The JavaScript boundary (wasm32 only): the one module that imports `wasm_bindgen`, `js_sys`
 //! and `web_sys`. It wraps the core; the core knows nothing of it.
 //!
-//! Scenarios go in as JSON text in SI units (INTERFACES.md). Reports come out as plain objects
+//! Scenarios go in as JSON text in SI units (docs/formats.md). Reports come out as plain objects
 //! (serde-wasm-bindgen, JSON-compatible: `None` is `null`); time series come out as
 //! `Float64Array`s so they cross `postMessage` from a worker by structured clone.
 //!
 //! ## Errors
 //! Every export that fails throws a JavaScript `Error` whose `message` is the core's message in
 //! SI units and which carries a `detail` property: the core error as data
-//! ([`ErrorDetail`](crate::error::ErrorDetail): `kind`, `path`, `value`, `unit`, `allowed`,
+//! ([`ErrorDetail`]: `kind`, `path`, `value`, `unit`, `allowed`,
 //! `lower`/`upper` with their inclusiveness, `integer`, `relative_to`, `other`; `null` where
 //! absent), so that the page restates it in its own units without reading the words. For a
 //! parameter error the message **begins with the document path of the offending field**
@@ -73,9 +73,10 @@ pub use gearbox::{
 };
 
 use crate::chart::{draw_time_response, ChartError, PlotFrame, TimeResponse};
+use crate::doc::presets::{self, PRESETS};
 use crate::error::{Error, ErrorDetail, ParamError, SolverError};
+use crate::model::Scenario;
 use crate::report::SimulationReport;
-use crate::scenario::{self, Scenario};
 use crate::solver::{simulate_with, Options, Simulation};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -244,7 +245,7 @@ pub fn validate_scenario(json: &str) -> Result<JsValue, WasmError> {
     to_js(&s.to_file())
 }
 
-/// Runs a scenario: `{ impacts, sticks, summary }` exactly as INTERFACES.md (SI units: s, m, N·s,
+/// Runs a scenario: `{ impacts, sticks, summary }` exactly as docs/formats.md (SI units: s, m, N·s,
 /// m/s; `summary.period` is `null` when not periodic).
 #[wasm_bindgen]
 pub fn simulate(json: &str) -> Result<JsValue, WasmError> {
@@ -271,7 +272,7 @@ pub fn simulate_with_progress(
 ///
 /// Returns `{ t, x, y, yPlusBacklash, impactT, impactX, impactFlank, impactIntensity }` as
 /// `Float64Array`s (s, m, m, m; s, m, 0/1, N·s; impacts only inside the sampled window) plus
-/// `summary` (INTERFACES.md, over the whole recorded window), `stickCount`, `impactCount`
+/// `summary` (docs/formats.md, over the whole recorded window), `stickCount`, `impactCount`
 /// (whole window), `backlash` (m), `period` (s), `periodsShown` and `recordStart` (s).
 #[wasm_bindgen(js_name = simulateSeries)]
 pub fn simulate_series(
@@ -328,8 +329,8 @@ fn series_impl(
 /// The scenario document (JSON text, SI units) of a preset by name (`table1`, ...).
 #[wasm_bindgen]
 pub fn preset(name: &str) -> Result<String, WasmError> {
-    scenario::preset(name).map(str::to_string).ok_or_else(|| {
-        let known: Vec<&str> = scenario::PRESETS.iter().map(|(n, _)| *n).collect();
+    presets::preset(name).map(str::to_string).ok_or_else(|| {
+        let known: Vec<&str> = PRESETS.iter().map(|(n, _)| *n).collect();
         WasmError::other(format!(
             "unknown preset `{name}`; known presets: {}",
             known.join(", ")
@@ -340,10 +341,7 @@ pub fn preset(name: &str) -> Result<String, WasmError> {
 /// The names of the shipped presets, as an array of strings.
 #[wasm_bindgen(js_name = presetNames)]
 pub fn preset_names() -> Vec<String> {
-    scenario::PRESETS
-        .iter()
-        .map(|(n, _)| (*n).to_string())
-        .collect()
+    PRESETS.iter().map(|(n, _)| (*n).to_string()).collect()
 }
 
 /// Whether a document with a `<body>` exists (plotters needs one to measure text).

@@ -1,0 +1,100 @@
+//! The optimisation document (paper section 4.2): a base gearbox (inline or a preset), design
+//! variables with bounds, linear constraints, the algorithms, the budget, the seed and the
+//! surrogate-loop settings, JSON in SI units. [`OptimizeFile`] is the document as written and
+//! its variables are [`Parameter`]s (`stages[i].mass`, …), the one path type of every document.
+//! Its validation into `crate::optim::gearbox::Optimization` is written next to that type
+//! (it holds the optimiser's own bounds and infill types); a variable's bounds are checked by the
+//! model's rule for its quantity.
+
+use super::gearbox::GearboxFile;
+pub use super::parameter::Parameter;
+use super::scenario::RunFile;
+use serde::{Deserialize, Serialize};
+
+/// Where the gearbox comes from: inline, or a preset name.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum BaseGearbox {
+    /// A gearbox document.
+    Inline(Box<GearboxFile>),
+    /// A gearbox preset name (`table2-gearbox`).
+    Preset(String),
+}
+
+/// One design variable as written.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VariableFile {
+    /// The parameter, e.g. `stages[0].mass`.
+    pub parameter: String,
+    /// Lower bound LB, SI.
+    pub lower: f64,
+    /// Upper bound UB, SI.
+    pub upper: f64,
+}
+
+/// One term `coefficient × parameter` of a linear constraint.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TermFile {
+    /// A design variable's parameter (it must be one of `variables`).
+    pub parameter: String,
+    /// Its coefficient (in the constraint's unit per the parameter's SI unit).
+    pub coefficient: f64,
+}
+
+/// A linear inequality `Σ coefficient × parameter ≤ at_most`: G(X) = Σ c X − b ≤ 0.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConstraintFile {
+    /// The terms.
+    pub terms: Vec<TermFile>,
+    /// The bound b.
+    pub at_most: f64,
+}
+
+/// Settings of the surrogate-based loop as written.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct SboFile {
+    /// Initial Latin-hypercube points (default max(10 d, d + 3), capped at half the budget).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub initial_points: Option<f64>,
+    /// `expected_improvement` (default) or `mean`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub infill: Option<String>,
+    /// Stop when |prediction − truth| at the new point is at most this, dB (default 0.01).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tolerance_db: Option<f64>,
+}
+
+/// An optimisation document (`rattlelab optimize OPT.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OptimizeFile {
+    /// Free text.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub notes: Option<String>,
+    /// The gearbox (inline or a preset name); its current values are the initial design.
+    pub gearbox: BaseGearbox,
+    /// The design variables X with their bounds.
+    pub variables: Vec<VariableFile>,
+    /// Linear inequality constraints (default none).
+    #[serde(default)]
+    pub constraints: Vec<ConstraintFile>,
+    /// Algorithms to run: any of `de`, `sa`, `ga`, `sbo` (default all four).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub algorithms: Option<Vec<String>>,
+    /// True evaluations of Y_r allowed to each algorithm (default 150).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub budget: Option<f64>,
+    /// Seed of every algorithm's generator (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<f64>,
+    /// Overrides of the gearbox's run settings (fewer periods make each evaluation cheaper).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub run: Option<RunFile>,
+    /// Surrogate-loop settings.
+    #[serde(default)]
+    pub sbo: SboFile,
+}
