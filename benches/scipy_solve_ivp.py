@@ -5,7 +5,7 @@
 z = x - y with z'' = -F/m - y''(t) and two terminal events, z = 0 (flank 0) and z = j (flank 1),
 both on down-crossings of the gap to the flank. At each event the integration stops, Newton's
 restitution law z'+ = -r z'- is applied, and solve_ivp is restarted. Chatter and sticking follow
-the same rule and chatter speed as rattlelab (MODEL.md section 1): a rebound slower than
+the same rule and chatter speed as rattlelab (docs/model.md section 1): a rebound slower than
 `run.chatter_speed` while the drive presses the idler onto the flank starts sticking; the idler
 is released at the next sign change of the release function y'' + F/m, located by scanning a
 grid of T/400 and refining with brentq.

@@ -54,7 +54,7 @@ fn bench_no_replay(
 }
 
 /// What the wasm `simulate(json)` export does, natively: parse and validate the preset's JSON,
-/// run it, and serialise the INTERFACES.md report (the like-for-like native figure for
+/// run it, and serialise the report of docs/formats.md (the like-for-like native figure for
 /// `benches/wasm_node.mjs`).
 fn bench_json_round_trip(g: &mut BenchmarkGroup<'_, criterion::measurement::WallTime>) {
     let json = rattlelab::scenario::preset("table1").expect("the table1 preset exists");

@@ -91,7 +91,7 @@ function main() {
   };
 
   if (opts.cli) {
-    // Bit-identical impacts natively and in wasm (MODEL.md section 2: deterministic).
+    // Bit-identical impacts natively and in wasm (docs/model.md section 2: deterministic).
     const dir = mkdtempSync(join(tmpdir(), 'rattlelab-bench-'));
     try {
       const file = join(dir, 'table1.json');

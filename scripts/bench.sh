@@ -211,7 +211,7 @@ rows.append(("Native, criterion `quick`: preset / JSON round trip / 10,000 perio
 rows.append(("Solver impact times vs closed form "
              f"({cf['cases']} constructed impacts, {cf['wrong_first_impact']} wrong)",
              f"max {cf['max_abs_dt_s']:.1e} s = {cf['max_abs_dt_s']/T:.0e} T, "
-             f"median {cf['median_abs_dt_s']:.0e} s", "≈ 1e-12 T (MODEL.md §2)",
+             f"median {cf['median_abs_dt_s']:.0e} s", "≈ 1e-12 T (docs/model.md §2)",
              yes(cf["wrong_first_impact"] == 0 and cf["max_abs_dt_s"] <= 1e-12 * T)))
 rows.append(("Fixed step 1e-6 s (paper), Table 1 preset",
              f"{rate(fs)} periods/s (median {rate(cmp_['fixed_step_median_periods_per_s'])})", "", ""))

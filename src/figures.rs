@@ -253,7 +253,7 @@ fn table1() -> FigurePreset {
         "The `table1` preset: the paper's first-speed pair (Table 1) as printed, the idler given \
          by its inertia and pitch radius (m = I_g / R_i² = {mass:.4} kg). The paper gives no drag \
          for section 3: the preset assumes F = {drag} N, a drag deceleration F/m of {decel:.1} \
-         m/s² (MODEL.md section 1; the paper's section-4 value of 14.5 N is far above the rattle \
+         m/s² (docs/model.md section 1; the paper's section-4 value of 14.5 N is far above the rattle \
          threshold of this excitation). With this drag the idler sticks once per period, so the \
          motion is period-1; the section-3 sweep presets choose lighter drags for that reason. \
          {NUMERICS} Look at: the time response (the idler x between the flanks y and y + j), the \

@@ -1,4 +1,4 @@
-//! The serialisable run report of INTERFACES.md (`rattlelab simulate` output, the JS API's
+//! The serialisable run report of docs/formats.md (`rattlelab simulate` output, the JS API's
 //! result): impacts, sticks and the summary, plus CSV renderings with units in the headers.
 
 use crate::analysis::motion::MotionType;
@@ -6,7 +6,7 @@ use crate::solver::{Impact, Simulation, Stick, Summary};
 use serde::Serialize;
 use std::fmt::Write;
 
-/// `{ impacts, sticks, summary }` exactly as INTERFACES.md names the fields.
+/// `{ impacts, sticks, summary }` exactly as docs/formats.md names the fields.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SimulationReport {
     /// Every impact in the recorded window, in time order.
@@ -16,7 +16,7 @@ pub struct SimulationReport {
     /// Impacts per period, largest |intensity| (N·s), period n.
     pub summary: Summary,
     /// Motion type: per-flank impacts per period, sticking, Lyapunov exponent (an extension of
-    /// INTERFACES.md's output).
+    /// the documented output).
     pub motion: MotionType,
 }
 

@@ -1,4 +1,4 @@
-//! Analysis checks (MODEL.md section 3): spectra from the mathematics of periodic signals,
+//! Analysis checks (docs/model.md section 3): spectra from the mathematics of periodic signals,
 //! Lyapunov exponents from their definitions (sign by motion type, the phase-volume identity,
 //! agreement of two independent methods), sweeps and regime maps against the rattle threshold.
 

@@ -1,4 +1,4 @@
-//! The `rattlelab` command line as a user scripts it (INTERFACES.md): JSON out on success,
+//! The `rattlelab` command line as a user scripts it (docs/formats.md): JSON out on success,
 //! a message naming the field on stderr and exit status 2 on bad input.
 
 use serde_json::Value;

@@ -317,7 +317,7 @@ fn fig14_is_chaotic_with_a_scattered_poincare_section() {
 
 #[test]
 fn table1_sticks_once_per_period_and_table2_meets_its_calibration() {
-    // README / MODEL.md: with Table 1's assumed 0.7 N drag the idler sticks once per period.
+    // docs/model.md: with Table 1's assumed 0.7 N drag the idler sticks once per period.
     let sim = run("table1");
     let m = MotionType::of(&sim);
     assert_eq!(m.class, MotionClass::PeriodicSticking);

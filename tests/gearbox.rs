@@ -1,4 +1,4 @@
-//! Gearbox rattle noise (paper (11)–(13), MODEL.md section 4): expectations from the level
+//! Gearbox rattle noise (paper (11)–(13), docs/model.md section 4): expectations from the level
 //! formulas, the kinematics of the two shafts, and the paper's published worst case.
 
 use rattlelab::model::gearbox::Gearbox;

@@ -1,5 +1,5 @@
 //! Physics checks of the event-driven solver. Every expectation comes from the model's closed
-//! forms, thresholds and invariants (MODEL.md sections 1–2), never from the solver's own output.
+//! forms, thresholds and invariants (docs/model.md sections 1–2), never from the solver's own output.
 
 mod common;
 
@@ -194,7 +194,7 @@ fn a_grazing_parabola_is_an_impact_when_it_reaches_the_flank_by_1e_14_m() {
 
 #[test]
 fn chatter_accumulates_into_sticking_with_the_model_tail_impulse() {
-    // Table 1 sticks every period (MODEL.md section 1).
+    // Table 1 sticks every period (docs/model.md section 1).
     let s = table1_with(json!({"run": {"transient_periods": 20, "record_periods": 20}}));
     let sim = simulate(&s).unwrap();
     let (m, r, vc) = (

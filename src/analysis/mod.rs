@@ -1,4 +1,4 @@
-//! Analysis of runs (paper section 3, MODEL.md section 3): the stroboscopic sequence and its
+//! Analysis of runs (paper section 3, docs/model.md section 3): the stroboscopic sequence and its
 //! period ([`periodicity`]), the motion type ([`motion`]), amplitude spectra ([`spectrum`]),
 //! phase, Poincaré and impact maps ([`maps`]), bifurcation sweeps and regime maps ([`sweep`]),
 //! and an independent Lyapunov estimate by two trajectories ([`lyapunov`]).

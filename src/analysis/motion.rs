@@ -1,4 +1,4 @@
-//! The motion type of a run (MODEL.md section 3): impacts per period on each flank, the period n
+//! The motion type of a run (docs/model.md section 3): impacts per period on each flank, the period n
 //! of the stroboscopic sequence, whether the orbit sticks (superstable), and the Lyapunov
 //! exponents of the stroboscopic map — so that chaos is told apart from a long period by a
 //! number, not by eye.

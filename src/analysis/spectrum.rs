@@ -1,4 +1,4 @@
-//! Amplitude spectrum of the idler's motion (paper Figs. 7, 10b, 11b; MODEL.md section 3).
+//! Amplitude spectrum of the idler's motion (paper Figs. 7, 10b, 11b; docs/model.md section 3).
 //!
 //! Contract: the signal (idler displacement x in m, or velocity ẋ in m/s) is sampled uniformly
 //! from the solver's exact dense output over a whole number of excitation periods `P·T` (a

@@ -1,4 +1,4 @@
-//! A layshaft gearbox (paper section 4.1, Table 2; MODEL.md section 4): stages of a fixed gear and
+//! A layshaft gearbox (paper section 4.1, Table 2; docs/model.md section 4): stages of a fixed gear and
 //! an idler gear on the input or the output shaft, one input-shaft excitation, the noise
 //! constants. [`Gearbox`] is the validated model; its document, `GearboxFile`, is in
 //! [`crate::doc::gearbox`].

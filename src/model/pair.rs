@@ -1,4 +1,4 @@
-//! One idler-gear pair (paper section 2, MODEL.md section 1): the driving gear's pitch radius, the
+//! One idler-gear pair (paper section 2, docs/model.md section 1): the driving gear's pitch radius, the
 //! idler's equivalent mass, the backlash, the restitution and the drag, all in SI units.
 
 use crate::error::{in_range, non_negative, positive, ParamError};

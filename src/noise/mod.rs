@@ -1,4 +1,4 @@
-//! Rattle noise (paper section 4.1, MODEL.md section 4): the sound pressure level of one idler
+//! Rattle noise (paper section 4.1, docs/model.md section 4): the sound pressure level of one idler
 //! from its largest impact intensity, paper (11), the energetic sum over the rattling idlers of a
 //! working speed, paper (13), and the worst case over the working speeds, paper (12).
 //!

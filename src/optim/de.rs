@@ -1,4 +1,4 @@
-//! Differential evolution, as the paper's (16)–(20) with the corrections of MODEL.md section 5.
+//! Differential evolution, as the paper's (16)–(20) with the corrections of docs/model.md section 5.
 //!
 //! - Initialisation (17): `x_ij(0) = x_j^L + rand(0,1) (x_j^U − x_j^L)`, inside the bounds.
 //! - Mutation (18), DE/rand/1: `V_i = X_r1 + F (X_r2 − X_r3)` with r1, r2, r3 distinct from each

@@ -1,4 +1,4 @@
-//! The gearbox design problem (paper section 4.2, MODEL.md section 5): minimise the worst-case
+//! The gearbox design problem (paper section 4.2, docs/model.md section 5): minimise the worst-case
 //! rattle noise `Y_r` over a chosen subset of the gearbox's scalar parameters (masses,
 //! backlashes, drags, restitutions of any stage, the excitation's amplitudes), each within
 //! bounds, optionally under linear inequality constraints `Σ c_i X_i ≤ b`; and the comparison of

@@ -1,4 +1,4 @@
-//! Optimisation for the low-noise design (paper section 4.2, MODEL.md section 5): differential
+//! Optimisation for the low-noise design (paper section 4.2, docs/model.md section 5): differential
 //! evolution ([`de`]), simulated annealing ([`sa`]) and a real-coded genetic algorithm ([`ga`])
 //! on one [`Problem`] trait with one [`History`] and [`TerminationReason`], the surrogate-based
 //! loop of the paper's Fig. 16 ([`sbo`]), classical test functions ([`functions`]) and the gearbox

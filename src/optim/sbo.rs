@@ -1,4 +1,4 @@
-//! The surrogate-based optimisation loop of the paper's Fig. 16 (MODEL.md section 5).
+//! The surrogate-based optimisation loop of the paper's Fig. 16 (docs/model.md section 5).
 //!
 //! 1. A maximin Latin-hypercube design of `initial_points` points in the bounds; the true
 //!    responses there.

@@ -1,4 +1,4 @@
-//! The event-driven rattle solver (MODEL.md sections 1–2): exact between events.
+//! The event-driven rattle solver (docs/model.md sections 1–2): exact between events.
 //!
 //! Free flight and contact are closed-form ([`drive`]); the only numerical work is locating the
 //! next event, which `events` does rigorously (no impact can be missed, grazing ones included).
@@ -112,7 +112,7 @@ pub struct Stick {
     pub tail_impulse: f64,
 }
 
-/// The motion summary of INTERFACES.md.
+/// The motion summary of docs/formats.md.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Summary {
     /// Reported impacts in the recorded window divided by the recorded periods.

@@ -2,7 +2,7 @@
 //! Kriging (Gaussian-process) model ([`kriging`]) with prediction variance, expected improvement
 //! and leave-one-out cross-validation.
 //!
-//! The contract is MODEL.md section 5: inputs scaled to the unit cube, outputs standardised,
+//! The contract is docs/model.md section 5: inputs scaled to the unit cube, outputs standardised,
 //! hyperparameters by maximum likelihood, Cholesky through nalgebra, and an ill-conditioned
 //! correlation matrix answered by a larger nugget or a typed error, never by a NaN.
 //!
