@@ -42,3 +42,8 @@ pub mod wasm;
 pub use error::{Error, Result};
 pub use scenario::Scenario;
 pub use solver::{simulate, Simulation};
+
+/// The README's Rust examples, compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
