@@ -468,13 +468,15 @@ export function init(ctx) {
       : '';
   }
 
-  /** @type {Record<string, string>} */
+  // Typed by the declarations' union, so tsc fails when the core gains a reason this table lacks.
+  /** @type {Record<import('../../packaging/node/rattlelab').TerminationReason, string>} */
   const TERMINATION = {
     MaxEvaluations: 'budget spent',
     MaxIterations: 'iteration limit',
     TargetReached: 'target reached',
     Stagnation: 'stagnation',
     ToleranceReached: 'prediction within tolerance',
+    Cancelled: 'cancelled (the run so far)',
   };
   // A design value in display units, 4 significant digits (the table is for reading; JSON has all).
   const short = (/** @type {any} */ v, /** @type {number} */ scale) => String(+Number(v / scale).toPrecision(4));
@@ -523,7 +525,7 @@ export function init(ctx) {
       const worst = d.totals_db.indexOf(Math.max(...d.totals_db));
       d.totals_db.forEach((/** @type {number} */ t, /** @type {any} */ k) => tr.append(el('td', k === worst ? 'num total' : 'num', t.toFixed(2))));
       tr.append(el('td', 'num', run ? String(run.evaluations) : '1'));
-      tr.append(el('td', '', run ? (TERMINATION[run.termination] || run.termination) + (d.violation > 0 ? ' (infeasible)' : '') : 'the gearbox as given'));
+      tr.append(el('td', '', run ? (TERMINATION[/** @type {import('../../packaging/node/rattlelab').TerminationReason} */ (run.termination)] || run.termination) + (d.violation > 0 ? ' (infeasible)' : '') : 'the gearbox as given'));
       tr.append(el('td', 'num', run ? `${(r.elapsedMs[run.algorithm] / 1000).toFixed(1)} s` : ''));
       tbody.append(tr);
     };
