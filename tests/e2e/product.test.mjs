@@ -462,8 +462,11 @@ for (const target of targets) {
         const { context, page, check } = await open(target, url, { waitReady: false });
         try {
           await page.waitForFunction(() => document.body.dataset.mounted === '3', null, { timeout: 20_000 });
-          const frames = page.frames().filter((f) => f !== page.mainFrame());
-          assert.equal(frames.length, 3, 'three iframes');
+          // The frames exist once mounted, but each navigates to its embed URL on its own time.
+          const embedded = () => page.frames().filter((f) => f !== page.mainFrame() && f.url().includes('embed='));
+          for (let i = 0; i < 200 && embedded().length < 3; i++) await page.waitForTimeout(100);
+          const frames = embedded();
+          assert.equal(frames.length, 3, 'three iframes, each at its embed URL');
           const charts = { 'time-response': 'chart', bifurcation: 'bif-chart', gearbox: 'gb-chart' };
           for (const f of frames) {
             const params = new URL(f.url()).searchParams;
