@@ -28,8 +28,7 @@
 
 use super::executor::{Context, Executor, Solver};
 use super::problem::{
-    check_stopping, random_point, Bounds, Evaluation, OptimResult, Problem, Stopping,
-    TerminationReason,
+    check_stopping, Bounds, Evaluation, OptimResult, Problem, Stopping, TerminationReason,
 };
 use crate::error::{in_range, ParamError};
 use rand::{Rng, RngExt, SeedableRng};
@@ -238,16 +237,7 @@ pub struct DeSolver<'a, R: ?Sized> {
 impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for DeSolver<'_, R> {
     /// The paper's (17): `population` uniform points in the bounds.
     fn init(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<()> {
-        for _ in 0..self.de.population {
-            if ctx.exhausted() {
-                break;
-            }
-            let x = random_point(ctx.bounds(), self.rng);
-            match ctx.evaluate(x)? {
-                Some(e) => self.pop.push(e),
-                None => break,
-            }
-        }
+        self.pop = ctx.evaluate_random(self.de.population, self.rng)?;
         Ok(())
     }
 

@@ -151,6 +151,27 @@ impl<P: Problem + ?Sized> Context<'_, P> {
     pub fn exhausted(&self) -> bool {
         self.state.cancelled || self.state.evaluations >= self.state.max_evaluations
     }
+    /// Evaluates up to `n` points drawn uniformly in the bounds, one draw per evaluation, and
+    /// stops (drawing no further point) once the context is exhausted: the initial population
+    /// of DE and the GA, and SA's temperature samples.
+    pub fn evaluate_random<R: rand::Rng + ?Sized>(
+        &mut self,
+        n: usize,
+        rng: &mut R,
+    ) -> crate::Result<Vec<Evaluation>> {
+        let mut out = Vec::with_capacity(n);
+        for _ in 0..n {
+            if self.exhausted() {
+                break;
+            }
+            let x = super::problem::random_point(self.bounds(), rng);
+            match self.evaluate(x)? {
+                Some(e) => out.push(e),
+                None => break,
+            }
+        }
+        Ok(out)
+    }
     /// Evaluates `x` (counted), updates the best and tells the observers; `None`, without
     /// evaluating, when [`Context::exhausted`].
     pub fn evaluate(&mut self, x: Vec<f64>) -> crate::Result<Option<Evaluation>> {

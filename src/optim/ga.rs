@@ -15,8 +15,7 @@
 
 use super::executor::{Context, Executor, Solver};
 use super::problem::{
-    check_stopping, random_point, Bounds, Evaluation, OptimResult, Problem, Stopping,
-    TerminationReason,
+    check_stopping, Bounds, Evaluation, OptimResult, Problem, Stopping, TerminationReason,
 };
 use crate::error::{in_range, ParamError};
 use rand::{Rng, RngExt, SeedableRng};
@@ -174,16 +173,7 @@ pub struct GaSolver<'a, R: ?Sized> {
 impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for GaSolver<'_, R> {
     /// `population` uniform points in the bounds.
     fn init(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<()> {
-        for _ in 0..self.ga.population {
-            if ctx.exhausted() {
-                break;
-            }
-            let x = random_point(ctx.bounds(), self.rng);
-            match ctx.evaluate(x)? {
-                Some(e) => self.pop.push(e),
-                None => break,
-            }
-        }
+        self.pop = ctx.evaluate_random(self.ga.population, self.rng)?;
         Ok(())
     }
 

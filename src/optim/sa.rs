@@ -22,7 +22,7 @@
 use super::de::BoundHandling;
 use super::executor::{Context, Executor, Solver};
 use super::problem::{
-    check_stopping, random_point, Evaluation, OptimResult, Problem, Stopping, TerminationReason,
+    check_stopping, Evaluation, OptimResult, Problem, Stopping, TerminationReason,
 };
 use crate::error::{in_range, ParamError};
 use rand::{Rng, RngExt, SeedableRng};
@@ -155,17 +155,7 @@ impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for SaSolver<'_, R> {
     /// `initial_samples` uniform points: the initial temperature (their objective's standard
     /// deviation, 1 when it is 0 or undefined) and the start (the best of them).
     fn init(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<()> {
-        let mut samples = Vec::new();
-        for _ in 0..self.sa.initial_samples {
-            if ctx.exhausted() {
-                break;
-            }
-            let x = random_point(ctx.bounds(), self.rng);
-            match ctx.evaluate(x)? {
-                Some(e) => samples.push(e),
-                None => break,
-            }
-        }
+        let samples = ctx.evaluate_random(self.sa.initial_samples, self.rng)?;
         let fin: Vec<f64> = samples
             .iter()
             .filter(|e| e.f.is_finite())
