@@ -1,5 +1,6 @@
 // @ts-check
 // The gearbox panel's markup: the shell puts it inside <main id="panel-gearbox" class="gb tab-panel">.
+import { excitationMarkup } from './excitation-markup.js';
 export const markup = `
 <form id="gearbox-form" class="panel gb-form" novalidate autocomplete="off">
   <div class="gb-head">
@@ -37,27 +38,7 @@ export const markup = `
   </fieldset>
 
   <div class="gb-row">
-    <fieldset>
-      <legend>Input-shaft excitation</legend>
-      <div class="field" data-path="excitation.period">
-        <label for="gb-period">Base period <span class="unit">ms</span></label>
-        <input id="gb-period" type="number" step="any" inputmode="decimal">
-        <p class="field-error" id="gb-period-error" aria-live="polite"></p>
-      </div>
-      <table class="harmonics" aria-label="Harmonics of the input shaft's angular velocity">
-        <thead>
-          <tr>
-            <th scope="col">Order <span class="unit">–</span></th>
-            <th scope="col">Amplitude <span class="unit">rad/s</span></th>
-            <th scope="col">Phase <span class="unit">rad</span></th>
-            <th scope="col"><span class="sr-only">Remove</span></th>
-          </tr>
-        </thead>
-        <tbody id="gb-harmonics"></tbody>
-      </table>
-      <p class="field-error" id="gb-harmonics-error" aria-live="polite"></p>
-      <button type="button" id="gb-add-harmonic" class="secondary">Add harmonic</button>
-    </fieldset>
+    ${excitationMarkup({ prefix: 'gb-', legend: 'Input-shaft excitation', tableLabel: "Harmonics of the input shaft's angular velocity" })}
 
     <fieldset>
       <legend>Noise constants, paper (11)</legend>

@@ -413,8 +413,7 @@ export function init(ctx) {
   function cancel() {
     if (!state.running) return;
     pool.cancel();
-    state.running = false;
-    cancelButton.disabled = true;
+    finishRun();
     progressBar.value = 0;
     runButton.disabled = true;
     setStatus('Cancelled. Restarting the gearbox worker…');

@@ -1,5 +1,6 @@
 // @ts-check
 // The single panel's markup: the shell puts it inside <main id="panel-single" class="layout tab-panel">.
+import { excitationMarkup } from './excitation-markup.js';
 export const markup = `
 <form id="scenario-form" class="panel" novalidate autocomplete="off">
   <div class="field preset-field">
@@ -35,27 +36,7 @@ export const markup = `
     </div>
   </fieldset>
 
-  <fieldset>
-    <legend>Excitation</legend>
-    <div class="field" data-path="excitation.period">
-      <label for="period">Base period <span class="unit">ms</span></label>
-      <input id="period" type="number" step="any" inputmode="decimal">
-      <p class="field-error" id="period-error" aria-live="polite"></p>
-    </div>
-    <table class="harmonics" aria-label="Harmonics of the driver's angular velocity">
-      <thead>
-        <tr>
-          <th scope="col">Order <span class="unit">–</span></th>
-          <th scope="col">Amplitude <span class="unit">rad/s</span></th>
-          <th scope="col">Phase <span class="unit">rad</span></th>
-          <th scope="col"><span class="sr-only">Remove</span></th>
-        </tr>
-      </thead>
-      <tbody id="harmonics"></tbody>
-    </table>
-    <p class="field-error" id="harmonics-error" aria-live="polite"></p>
-    <button type="button" id="add-harmonic" class="secondary">Add harmonic</button>
-  </fieldset>
+  ${excitationMarkup({ prefix: '', legend: 'Excitation', tableLabel: "Harmonics of the driver's angular velocity" })}
 
   <fieldset>
     <legend>Run</legend>
