@@ -376,6 +376,26 @@ pub(crate) fn non_negative(
     }
 }
 
+/// Checks that `value` is finite and a whole number in `[lo, hi]` ("a whole number from lo to
+/// hi"); the documents' counts (periods, steps, budgets, teeth) go through here.
+pub(crate) fn whole(
+    field: &str,
+    value: f64,
+    lo: f64,
+    hi: f64,
+) -> std::result::Result<f64, ParamError> {
+    finite(field, value)?;
+    if value.fract() == 0.0 && (lo..=hi).contains(&value) {
+        Ok(value)
+    } else {
+        Err(ParamError::OutOfRange {
+            field: field.to_string(),
+            value,
+            allowed: Allowed::whole(lo, hi),
+        })
+    }
+}
+
 /// Checks that `value` is finite and inside `[lo, hi]`.
 pub(crate) fn in_range(
     field: &str,

@@ -8,7 +8,7 @@
 //! `drag_torque`) is an error.
 
 use super::parse_file;
-use crate::error::{finite, in_range, non_negative, positive, ParamError};
+use crate::error::{finite, in_range, non_negative, positive, whole, ParamError};
 use crate::model::{Excitation, GearPair, Harmonic};
 use serde::{Deserialize, Serialize};
 
@@ -117,18 +117,6 @@ pub struct ScenarioFile {
     /// Run settings (all optional).
     #[serde(default)]
     pub run: RunFile,
-}
-
-fn whole(field: &str, value: f64, min: f64, max: f64) -> Result<f64, ParamError> {
-    finite(field, value)?;
-    if value.fract() != 0.0 || value < min || value > max {
-        return Err(ParamError::OutOfRange {
-            field: field.into(),
-            value,
-            allowed: crate::error::Allowed::whole(min, max),
-        });
-    }
-    Ok(value)
 }
 
 /// Resolves one quantity that may be given directly or as `other / idler_radius`.

@@ -158,13 +158,13 @@ fn resolve_base(base: &BaseScenario, run: Option<&RunFile>) -> Result<Scenario, 
 fn linspace(from: f64, to: f64, steps: f64, field: &str) -> Result<Vec<f64>, ParamError> {
     crate::error::finite(&format!("{field}.from"), from)?;
     crate::error::finite(&format!("{field}.to"), to)?;
-    if steps.fract() != 0.0 || !(1.0..=f64::from(MAX_STEPS)).contains(&steps) {
-        return Err(ParamError::OutOfRange {
-            field: format!("{field}.steps").trim_start_matches('.').to_string(),
-            value: steps,
-            allowed: crate::error::Allowed::whole(1.0, MAX_STEPS as f64),
-        });
-    }
+    let steps_field = format!("{field}.steps");
+    let steps = crate::error::whole(
+        steps_field.trim_start_matches('.'),
+        steps,
+        1.0,
+        f64::from(MAX_STEPS),
+    )?;
     let n = steps as usize;
     Ok((0..n)
         .map(|i| {

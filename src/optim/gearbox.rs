@@ -16,7 +16,7 @@ use super::sbo::{Infill, SboResult, SboStep, SurrogateOptimizer, Tolerance};
 use crate::doc::gearbox::GearboxFile;
 use crate::doc::parse_file;
 use crate::doc::presets::{lookup, GEARBOX_PRESETS};
-use crate::error::{Error, ParamError, SolverError};
+use crate::error::{whole, Error, ParamError, SolverError};
 use crate::model::gearbox::Gearbox;
 use crate::noise::gearbox::{evaluate, GearboxNoise};
 use rand::SeedableRng;
@@ -268,19 +268,6 @@ impl OptimizeFile {
             "dB",
         )?;
         Ok((initial, infill, tol))
-    }
-}
-
-/// A whole number in `[lo, hi]`; the error names `field`.
-fn whole(field: &str, v: f64, lo: f64, hi: f64) -> Result<f64, ParamError> {
-    if v.fract() != 0.0 || !(lo..=hi).contains(&v) {
-        Err(ParamError::OutOfRange {
-            field: field.into(),
-            value: v,
-            allowed: crate::error::Allowed::whole(lo, hi),
-        })
-    } else {
-        Ok(v)
     }
 }
 
