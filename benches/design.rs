@@ -10,10 +10,10 @@
 //!   below it (counted in the objective, as benches/scipy_de.py counts SciPy's).
 //! - `gearbox` (design-gearbox.json): `scenarios/optimize-table2.json` (10 variables, 150 true
 //!   evaluations of Y_r, seed 1) with DE, SA, GA and the Kriging loop exactly as
-//!   `run_optimization` configures them: the total time of each `run_optimization` (one
+//!   `run_comparison` configures them: the total time of each `run_comparison` (one
 //!   algorithm at a time), and the best Y_r after 25, 50, 100 and 150 true evaluations, from a
 //!   second run of the same configuration through a problem wrapper that records every true
-//!   value (checked to end at `run_optimization`'s best).
+//!   value (checked to end at `run_comparison`'s best).
 //! - `kriging` (design-kriging.json, and kriging-data.json for benches/sklearn_gp.py): our
 //!   Kriging (`KrigingParams::new()`, defaults) against egobox-gp (`Kriging::params()`,
 //!   defaults: constant mean, squared exponential) on Branin (30 points), Hartmann-6 (60) and
@@ -24,7 +24,7 @@
 use linfa::dataset::Dataset;
 use linfa::traits::Fit;
 use rattlelab::optim::functions::{branin, hartmann6, rastrigin, rosenbrock};
-use rattlelab::optim::gearbox::{run_optimization, Algorithm, GearboxDesign, OptimizeFile};
+use rattlelab::optim::gearbox::{run_comparison, Algorithm, GearboxDesign, OptimizeFile};
 use rattlelab::optim::{
     Bounds, DifferentialEvolution, FnProblem, GeneticAlgorithm, Problem, SimulatedAnnealing,
     Stopping, Strategy, SurrogateOptimizer, Tolerance,
@@ -195,12 +195,12 @@ fn gearbox_part() {
         file.algorithms = Some(vec![alg.to_string()]);
         let opt = file.validate().expect("the document validates");
         let t0 = Instant::now();
-        let r = run_optimization(&opt, &mut |_, _| true).expect("the optimisation runs");
+        let r = run_comparison(&opt, &mut |_, _| true).expect("the optimisation runs");
         let total_s = t0.elapsed().as_secs_f64();
         initial_db = r.initial.worst_db;
-        let run = &r.runs[0];
+        let run = r.runs[0].run().expect("the algorithm does not fail");
 
-        // The same configuration as run_optimization (src/optim/gearbox.rs), through the
+        // The same configuration as run_comparison (src/optim/settings.rs), through the
         // recording wrapper.
         let problem = Recording {
             inner: GearboxDesign::new(&opt),
@@ -260,7 +260,7 @@ fn gearbox_part() {
         };
         assert_eq!(
             best_x, run.best.x,
-            "{alg}: the recorded run reproduces run_optimization"
+            "{alg}: the recorded run reproduces run_comparison"
         );
         let values = problem.values.into_inner();
         let best_after: Vec<Value> = checkpoints

@@ -365,10 +365,18 @@ fn optimize_command(optimize: &PathBuf, csv: bool) -> Result<String, Failure> {
         true
     })?;
     finish_progress(total);
+    for f in result.runs.iter().filter_map(|r| r.failure()) {
+        let name = serde_json::to_value(f.algorithm).expect("name");
+        eprintln!(
+            "rattlelab: {} failed: {}",
+            name.as_str().unwrap_or(""),
+            f.error.message
+        );
+    }
     if csv {
         let mut out =
             String::from("algorithm,iteration,evaluations,best_worst_case_dB,best_violation\n");
-        for r in &result.runs {
+        for r in result.runs.iter().filter_map(|r| r.run()) {
             let name = serde_json::to_value(r.algorithm).expect("name");
             for h in &r.history.points {
                 out.push_str(&format!(

@@ -5,22 +5,15 @@
 //! differential evolution, simulated annealing, a genetic algorithm and the surrogate-based loop
 //! on it with one budget of true evaluations each (paper Fig. 17).
 
-use super::de::DifferentialEvolution;
-use super::executor::Progress;
-use super::ga::GeneticAlgorithm;
-use super::problem::{
-    Bounds, Evaluation, History, OptimResult, Problem, Stopping, TerminationReason,
-};
-use super::sa::SimulatedAnnealing;
-use super::sbo::{Infill, SboResult, SboStep, SurrogateOptimizer, Tolerance};
+use super::problem::{Bounds, Evaluation, History, Problem, TerminationReason};
+use super::sbo::{Infill, SboStep};
+use super::settings::AlgorithmSettings;
 use crate::doc::gearbox::GearboxFile;
 use crate::doc::parse_file;
 use crate::doc::presets::{lookup, GEARBOX_PRESETS};
-use crate::error::{whole, Error, ParamError, SolverError};
+use crate::error::{whole, Allowed, Error, ErrorDetail, ParamError};
 use crate::model::gearbox::Gearbox;
 use crate::noise::gearbox::{evaluate, GearboxNoise};
-use rand::SeedableRng;
-use rand_pcg::Pcg64Mcg;
 use serde::Serialize;
 
 pub use crate::doc::presets::OPTIMIZE_PRESETS;
@@ -41,6 +34,122 @@ pub enum Algorithm {
     Ga,
     /// Kriging surrogate + DE (paper Fig. 16).
     Sbo,
+}
+
+/// Smallest budget of true evaluations per algorithm.
+pub const MIN_BUDGET: usize = 10;
+
+/// Largest budget of true evaluations per algorithm.
+pub const MAX_BUDGET: usize = 100_000;
+
+/// Largest budget of the Kriging loop (`sbo`), true evaluations. Each infill step refits the
+/// Kriging model to every point so far (a Cholesky factorisation of an n × n matrix, about n³/6
+/// operations, for each of hundreds of likelihood evaluations), so the loop's own work grows as
+/// the fourth power of its budget: 300 points take minutes, where the 150 of the preset take
+/// seconds.
+pub const MAX_SBO_BUDGET: usize = 300;
+
+/// Work limit of an optimisation, in idler periods: the work estimate `budget × algorithms ×
+/// n (n − 1) × (run.transient_periods + run.record_periods)` (every true evaluation simulates
+/// each of the n − 1 rattling idlers in each of the n working speeds of an n-stage gearbox, an
+/// upper bound since identical idler runs are computed once) may not exceed it. At about 10 µs
+/// per idler period natively, 10⁸ idler periods is about a quarter of an hour; the preset
+/// (150 × 4 × 20 × 150) is 1.8 × 10⁶.
+pub const MAX_OPTIMIZATION_WORK: u64 = 100_000_000;
+
+/// The budgets an optimisation accepts, given its gearbox, its variables and its algorithms,
+/// and why (docs/formats.md, "Optimisation").
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BudgetLimits {
+    /// Smallest budget, true evaluations per algorithm.
+    pub lower: usize,
+    /// Largest budget, true evaluations per algorithm (below `lower` when none fits).
+    pub upper: usize,
+    /// Idler periods simulated per true evaluation of every algorithm together (the work
+    /// estimate is this times the budget).
+    pub work_per_evaluation: u64,
+    /// The work limit, idler periods ([`MAX_OPTIMIZATION_WORK`]).
+    pub work_limit: u64,
+    /// The reasons for `lower` and `upper` beyond 10 … 100 000, in words.
+    pub reasons: Vec<String>,
+}
+
+impl BudgetLimits {
+    /// The limits for `base`, `d` variables, `algorithms` and the surrogate's
+    /// `sbo.initial_points` (if given).
+    pub fn of(
+        base: &Gearbox,
+        d: usize,
+        algorithms: &[Algorithm],
+        initial_points: Option<usize>,
+    ) -> Self {
+        let (mut lower, mut upper, mut reasons) = (MIN_BUDGET, MAX_BUDGET, Vec::new());
+        if algorithms.contains(&Algorithm::Sbo) {
+            if initial_points.is_none() && 2 * (d + 3) > lower {
+                lower = 2 * (d + 3);
+                reasons.push(format!(
+                    "the Kriging loop's first d + 3 = {} points take at most half the budget",
+                    d + 3
+                ));
+            }
+            upper = MAX_SBO_BUDGET;
+            reasons.push(format!(
+                "the Kriging loop (sbo) takes at most {MAX_SBO_BUDGET}: it refits its model to \
+                 every point at each step"
+            ));
+        }
+        let n = base.speeds() as u64;
+        let periods = u64::from(base.run.transient_periods) + u64::from(base.run.record_periods);
+        let per = (algorithms.len() as u64)
+            .saturating_mul(n * n.saturating_sub(1))
+            .saturating_mul(periods)
+            .max(1);
+        let work_upper = usize::try_from(MAX_OPTIMIZATION_WORK / per).unwrap_or(usize::MAX);
+        if work_upper < upper {
+            upper = work_upper;
+            reasons.push(format!(
+                "the work limit of {MAX_OPTIMIZATION_WORK} idler periods: budget × {} \
+                 algorithm(s) × {} idler runs × {periods} periods",
+                algorithms.len(),
+                n * n.saturating_sub(1)
+            ));
+        }
+        Self {
+            lower,
+            upper,
+            work_per_evaluation: per,
+            work_limit: MAX_OPTIMIZATION_WORK,
+            reasons,
+        }
+    }
+
+    /// Checks `budget`; the error names `budget`, the range and its reasons.
+    pub fn check(&self, budget: usize) -> Result<(), ParamError> {
+        if (self.lower..=self.upper).contains(&budget) {
+            return Ok(());
+        }
+        let why = self.reasons.join("; ");
+        let words = if self.lower <= self.upper {
+            format!(
+                "a whole number from {} to {} ({why})",
+                self.lower, self.upper
+            )
+        } else {
+            format!(
+                "a whole number from {} to {}, and no budget is ({why}): choose fewer \
+                 variables, algorithms or run periods",
+                self.lower, self.upper
+            )
+        };
+        Err(ParamError::OutOfRange {
+            field: "budget".into(),
+            value: budget as f64,
+            allowed: Allowed::words(words)
+                .with_lower(self.lower as f64, true, "")
+                .with_upper(self.upper as f64, true, "")
+                .whole_number(),
+        })
+    }
 }
 
 /// A validated optimisation.
@@ -111,6 +220,27 @@ impl Optimization {
     pub fn notes(&self) -> Option<&str> {
         self.notes.as_deref()
     }
+
+    /// The budgets this optimisation's gearbox, variables and algorithms accept.
+    pub fn budget_limits(&self) -> BudgetLimits {
+        BudgetLimits::of(
+            &self.base,
+            self.variables.len(),
+            &self.algorithms,
+            self.sbo.0,
+        )
+    }
+
+    /// The work estimate, idler periods: the budget times
+    /// [`BudgetLimits::work_per_evaluation`] (at most [`MAX_OPTIMIZATION_WORK`]).
+    pub fn work_estimate(&self) -> u64 {
+        (self.budget as u64).saturating_mul(self.budget_limits().work_per_evaluation)
+    }
+
+    /// The settings every algorithm runs with ([`AlgorithmSettings::derive`]).
+    pub fn settings(&self) -> AlgorithmSettings {
+        AlgorithmSettings::derive(self.budget, self.variables.len(), self.seed, self.sbo)
+    }
 }
 
 impl OptimizeFile {
@@ -120,8 +250,16 @@ impl OptimizeFile {
         let (variables, bounds) = self.variables(&base)?;
         let constraints = self.constraints(&variables)?;
         let algorithms = self.algorithms()?;
-        let budget = whole("budget", self.budget.unwrap_or(150.0), 10.0, 100_000.0)? as usize;
+        let budget = whole(
+            "budget",
+            self.budget.unwrap_or(150.0),
+            MIN_BUDGET as f64,
+            MAX_BUDGET as f64,
+        )? as usize;
         let seed = whole("seed", self.seed.unwrap_or(1.0), 0.0, 9.0e15)? as u64;
+        let sbo = self.sbo_settings(budget, variables.len())?;
+        let limits = BudgetLimits::of(&base, variables.len(), &algorithms, sbo.0);
+        limits.check(budget)?;
         Ok(Optimization {
             base,
             variables,
@@ -130,7 +268,7 @@ impl OptimizeFile {
             algorithms,
             budget,
             seed,
-            sbo: self.sbo_settings(budget)?,
+            sbo,
             notes: self.notes.clone(),
         })
     }
@@ -245,10 +383,32 @@ impl OptimizeFile {
             .collect()
     }
 
-    /// The surrogate loop's initial points, infill and tolerance (dB) for a `budget`.
-    fn sbo_settings(&self, budget: usize) -> Result<(Option<usize>, Infill, f64), ParamError> {
+    /// The surrogate loop's initial points (d + 3 … budget − 1 for `d` variables), infill and
+    /// tolerance (dB) for a `budget`.
+    fn sbo_settings(
+        &self,
+        budget: usize,
+        d: usize,
+    ) -> Result<(Option<usize>, Infill, f64), ParamError> {
         let initial = match self.sbo.initial_points {
-            Some(n) => Some(whole("sbo.initial_points", n, 3.0, (budget - 1) as f64)? as usize),
+            Some(n) => {
+                let (lo, hi) = ((d + 3) as f64, (budget - 1) as f64);
+                if n.fract() != 0.0 || !(lo..=hi).contains(&n) {
+                    crate::error::finite("sbo.initial_points", n)?;
+                    return Err(ParamError::OutOfRange {
+                        field: "sbo.initial_points".into(),
+                        value: n,
+                        allowed: Allowed::words(format!(
+                            "a whole number from d + 3 = {lo} (d = {d} variables) to budget − 1 \
+                             = {hi}"
+                        ))
+                        .with_lower(lo, true, "")
+                        .with_upper(hi, true, "")
+                        .whole_number(),
+                    });
+                }
+                Some(n as usize)
+            }
             None => None,
         };
         let infill = match self.sbo.infill.as_deref() {
@@ -335,7 +495,7 @@ impl Design {
     }
 }
 
-/// One algorithm's run.
+/// One algorithm's run that ended by a stopping criterion or a cancel.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AlgorithmRun {
     /// The algorithm.
@@ -356,6 +516,66 @@ pub struct AlgorithmRun {
     pub sbo_initial: Option<Vec<Evaluation>>,
 }
 
+/// One algorithm's run that failed: an evaluation failed (an idler run spent its event budget,
+/// a Kriging fit failed, ...), so it has no best design.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FailedRun {
+    /// The algorithm.
+    pub algorithm: Algorithm,
+    /// True evaluations made before the failure.
+    pub evaluations: usize,
+    /// The error as data: kind, message, the field it names (`run.max_events`, ...).
+    pub error: ErrorDetail,
+}
+
+/// How an algorithm's run ended: its `status` in the output (`"done"`, `"cancelled"` or
+/// `"failed"`), with the run or the error.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum AlgorithmResult {
+    /// It stopped by one of its criteria (budget, iterations, tolerance, ...).
+    Done(AlgorithmRun),
+    /// A progress callback cancelled it: the run so far (termination `Cancelled`).
+    Cancelled(AlgorithmRun),
+    /// It failed: the error, and no best design.
+    Failed(FailedRun),
+}
+
+impl AlgorithmResult {
+    /// The algorithm.
+    pub fn algorithm(&self) -> Algorithm {
+        match self {
+            AlgorithmResult::Done(r) | AlgorithmResult::Cancelled(r) => r.algorithm,
+            AlgorithmResult::Failed(f) => f.algorithm,
+        }
+    }
+    /// The run, unless it failed.
+    pub fn run(&self) -> Option<&AlgorithmRun> {
+        match self {
+            AlgorithmResult::Done(r) | AlgorithmResult::Cancelled(r) => Some(r),
+            AlgorithmResult::Failed(_) => None,
+        }
+    }
+    /// The failure, if it failed.
+    pub fn failure(&self) -> Option<&FailedRun> {
+        match self {
+            AlgorithmResult::Failed(f) => Some(f),
+            _ => None,
+        }
+    }
+    /// Whether a progress callback cancelled it.
+    pub fn cancelled(&self) -> bool {
+        matches!(self, AlgorithmResult::Cancelled(_))
+    }
+    /// True evaluations made.
+    pub fn evaluations(&self) -> usize {
+        match self {
+            AlgorithmResult::Done(r) | AlgorithmResult::Cancelled(r) => r.evaluations,
+            AlgorithmResult::Failed(f) => f.evaluations,
+        }
+    }
+}
+
 /// The comparison's result: the initial design and every algorithm's best.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct OptimizationResult {
@@ -365,8 +585,8 @@ pub struct OptimizationResult {
     pub units: Vec<&'static str>,
     /// The gearbox's own values (the initial design) and its totals.
     pub initial: Design,
-    /// Every algorithm's run, in the order asked.
-    pub runs: Vec<AlgorithmRun>,
+    /// Every algorithm's result, in the order asked: done, cancelled or failed.
+    pub runs: Vec<AlgorithmResult>,
 }
 
 /// The constraint violation `Σ max(0, G_k(x))` of design `x`.
@@ -388,75 +608,58 @@ pub fn initial_design(opt: &Optimization) -> Result<Design, Error> {
     Ok(Design::of(x0, &evaluate(&opt.base)?, v))
 }
 
-/// Runs algorithm `index` of `opt.algorithms` (0-based) alone, with the budget;
-/// `progress(evaluations)` after every true evaluation (false cancels: the run ends with
-/// [`TerminationReason::Cancelled`], its history and best design so far). The same run as
-/// the one [`run_comparison`] makes for that index.
+/// Runs algorithm `index` of `opt.algorithms` (0-based) alone, with the budget and the
+/// settings of [`Optimization::settings`]; `progress(evaluations)` after every true evaluation
+/// (false cancels: the result is [`AlgorithmResult::Cancelled`] with its history and best design
+/// so far). A failed evaluation gives [`AlgorithmResult::Failed`] with the error; only an index
+/// outside the document's algorithms is an error. The same run as the one [`run_comparison`]
+/// makes for that index.
 pub fn run_algorithm(
     opt: &Optimization,
     index: usize,
     progress: &mut dyn FnMut(usize) -> bool,
-) -> Result<AlgorithmRun, Error> {
+) -> Result<AlgorithmResult, ParamError> {
     let alg = *opt
         .algorithms
         .get(index)
         .ok_or_else(|| ParamError::OutOfRange {
             field: "algorithm".into(),
             value: index as f64,
-            allowed: crate::error::Allowed::words(format!(
-                "an index from 0 to {} of the document's algorithms",
+            allowed: Allowed::words(format!(
+                "a whole number from 0 to {} (an index of the document's algorithms)",
                 opt.algorithms.len().saturating_sub(1)
             ))
             .with_lower(0.0, true, "")
             .with_upper(opt.algorithms.len().saturating_sub(1) as f64, true, "")
             .whole_number(),
         })?;
-    let d = opt.variables.len();
-    let stop = Stopping {
-        max_evaluations: opt.budget,
-        max_iterations: opt.budget,
-        ..Stopping::default()
+    let mut made = 0;
+    let mut tick = |n: usize| {
+        made = n;
+        progress(n)
     };
+    Ok(match try_run(opt, alg, &mut tick) {
+        Ok(run) if run.termination == TerminationReason::Cancelled => {
+            AlgorithmResult::Cancelled(run)
+        }
+        Ok(run) => AlgorithmResult::Done(run),
+        Err(e) => AlgorithmResult::Failed(FailedRun {
+            algorithm: alg,
+            evaluations: made,
+            error: e.detail(),
+        }),
+    })
+}
+
+/// One algorithm's run on the gearbox design problem, its best design re-evaluated.
+fn try_run(
+    opt: &Optimization,
+    alg: Algorithm,
+    progress: &mut dyn FnMut(usize) -> bool,
+) -> Result<AlgorithmRun, Error> {
     let problem = GearboxDesign::new(opt);
-    let mut rng = Pcg64Mcg::seed_from_u64(opt.seed);
-    let mut watch = Progress(progress);
-    let pop = (4 * d).clamp(8, 20).min(opt.budget / 4).max(4);
-    let (r, steps, init) = match alg {
-        Algorithm::De => {
-            let de = DifferentialEvolution::new().population(pop).stopping(stop);
-            let r = de.executor(&problem, &mut rng)?.observe(&mut watch).run()?;
-            (r.result, None, None)
-        }
-        Algorithm::Sa => {
-            let sa = SimulatedAnnealing::new().stopping(stop);
-            let r = sa.executor(&problem, &mut rng)?.observe(&mut watch).run()?;
-            (r.result, None, None)
-        }
-        Algorithm::Ga => {
-            let ga = GeneticAlgorithm::new().population(pop).stopping(stop);
-            let r = ga.executor(&problem, &mut rng)?.observe(&mut watch).run()?;
-            (r.result, None, None)
-        }
-        Algorithm::Sbo => {
-            let (n0, infill, tol) = opt.sbo;
-            let n0 = n0.unwrap_or((10 * d).max(d + 3).min(opt.budget / 2));
-            let sbo = SurrogateOptimizer::new()
-                .initial_points(Some(n0))
-                .max_evaluations(opt.budget)
-                .infill(infill)
-                .tolerance(Tolerance::Absolute(tol))
-                .seed(opt.seed);
-            let r = SboResult::from(sbo.executor(&problem)?.observe(&mut watch).run()?);
-            let result = OptimResult {
-                best: r.best,
-                evaluations: r.evaluations,
-                iterations: r.history.points.last().map_or(0, |p| p.iteration),
-                termination: r.termination,
-                history: r.history,
-            };
-            (result, Some(r.steps), Some(r.initial))
-        }
-    };
+    let run = opt.settings().run(alg, &problem, progress)?;
+    let r = run.result;
     let g = problem.gearbox_at(&r.best.x);
     let best = Design::of(r.best.x.clone(), &evaluate(&g)?, r.best.violation);
     Ok(AlgorithmRun {
@@ -465,15 +668,16 @@ pub fn run_algorithm(
         evaluations: r.evaluations,
         termination: r.termination,
         history: r.history,
-        sbo_steps: steps,
-        sbo_initial: init,
+        sbo_steps: run.sbo_steps,
+        sbo_initial: run.sbo_initial,
     })
 }
 
 /// Runs every algorithm of `opt` with its budget; `progress(algorithm index, evaluations)`
-/// after every true evaluation (false cancels). A cancel ends the comparison with the
-/// cancelled run last (termination `Cancelled`, its history and best so far); the later
-/// algorithms do not run.
+/// after every true evaluation (false cancels). A failed algorithm is reported as
+/// [`AlgorithmResult::Failed`] and the next one runs. A cancel ends the comparison with the
+/// cancelled run last ([`AlgorithmResult::Cancelled`], its history and best so far); the later
+/// algorithms do not run. Only a failure of the initial design's evaluation is an error.
 pub fn run_comparison(
     opt: &Optimization,
     progress: &mut dyn FnMut(usize, usize) -> bool,
@@ -483,7 +687,7 @@ pub fn run_comparison(
     for a in 0..opt.algorithms.len() {
         let mut tick = |n: usize| progress(a, n);
         let run = run_algorithm(opt, a, &mut tick)?;
-        let cancelled = run.termination == TerminationReason::Cancelled;
+        let cancelled = run.cancelled();
         runs.push(run);
         if cancelled {
             break;
@@ -495,23 +699,4 @@ pub fn run_comparison(
         initial,
         runs,
     })
-}
-
-/// [`run_comparison`] for callers that treat a cancel as a failure: a cancelled comparison is
-/// the error "the optimisation was cancelled" ([`SolverError::Interrupted`]).
-pub fn run_optimization(
-    opt: &Optimization,
-    progress: &mut dyn FnMut(usize, usize) -> bool,
-) -> Result<OptimizationResult, Error> {
-    let r = run_comparison(opt, progress)?;
-    if r.runs
-        .last()
-        .is_some_and(|run| run.termination == TerminationReason::Cancelled)
-    {
-        return Err(SolverError::Interrupted {
-            work: "optimisation",
-        }
-        .into());
-    }
-    Ok(r)
 }

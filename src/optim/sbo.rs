@@ -219,16 +219,23 @@ impl SurrogateOptimizer {
         Ok(Executor::new(problem, solver, stopping))
     }
 
-    /// Validates the settings for `d` variables; returns the size of the initial design.
-    fn check(&self, d: usize) -> crate::Result<usize> {
+    /// Validates the settings for `d` variables (errors name `sbo.initial_points`,
+    /// `sbo.max_evaluations`, `sbo.tolerance`, `kriging.*`, `de.*`); returns the size of the
+    /// initial design.
+    pub fn check(&self, d: usize) -> crate::Result<usize> {
         let n0 = self.initial_points.unwrap_or((10 * d).max(d + 3));
         if n0 < d + 3 {
+            let hi = self.max_evaluations.max(d + 3);
             return Err(ParamError::OutOfRange {
                 field: "sbo.initial_points".into(),
                 value: n0 as f64,
-                allowed: crate::error::Allowed::words(format!("at least d + 3 = {}", d + 3))
-                    .with_lower((d + 3) as f64, true, "")
-                    .whole_number(),
+                allowed: crate::error::Allowed::words(format!(
+                    "a whole number from d + 3 = {} to sbo.max_evaluations = {hi}",
+                    d + 3
+                ))
+                .with_lower((d + 3) as f64, true, "")
+                .with_upper(hi as f64, true, "")
+                .whole_number(),
             }
             .into());
         }

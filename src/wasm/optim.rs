@@ -14,7 +14,7 @@ use crate::chart::{
     DesignTotals, KrigingFit, PlotFrame,
 };
 use crate::doc::parameter::{PairQuantity, Parameter};
-use crate::error::{Allowed, Error, ParamError, SolverError};
+use crate::error::{Error, SolverError};
 use crate::optim::gearbox::{
     initial_design, run_algorithm, Optimization, OptimizeFile, OPTIMIZE_PRESETS,
 };
@@ -117,6 +117,8 @@ struct OptimizationView {
     sbo: SboView,
     stages: Vec<String>,
     speeds: usize,
+    limits: crate::optim::gearbox::BudgetLimits,
+    work: u64,
 }
 
 fn view(opt: &Optimization, file: &OptimizeFile) -> OptimizationView {
@@ -153,6 +155,8 @@ fn view(opt: &Optimization, file: &OptimizeFile) -> OptimizationView {
         },
         stages: opt.base.stages.iter().map(|s| s.name.clone()).collect(),
         speeds: opt.base.speeds(),
+        limits: opt.budget_limits(),
+        work: opt.work_estimate(),
     }
 }
 
@@ -184,49 +188,18 @@ pub fn optimize_preset(name: &str) -> Result<String, WasmError> {
 /// The optimisation in normalised form: `{ notes, variables: [{ parameter, unit (SI), lower,
 /// upper, initial (the gearbox's own value), display: { label, unit, scale (display → SI) } }],
 /// constraints (count), algorithms, budget, seed, run: { transient_periods, record_periods },
-/// sbo: { initial_points, infill, tolerance_db }, stages (names), speeds }`. Errors start with
+/// sbo: { initial_points, infill, tolerance_db }, stages (names), speeds, limits, work }`. Errors start with
 /// the field's path (`variables[0].upper`, `budget`, `algorithms[1]`, `gearbox`, `stages[2].mass`);
-/// with the surrogate loop selected, a budget (or `sbo.initial_points`) too small for its first
-/// d + 3 points is an error here too.
+/// a budget outside `limits` (the Kriging loop's d + 3 first points and its largest budget, the
+/// work limit) is an error naming `budget`. `limits`: `{ lower, upper` (the budgets accepted with
+/// these variables, algorithms and periods), `work_per_evaluation` (idler periods per true
+/// evaluation of every algorithm), `work_limit` (idler periods), `reasons` (words) `}`, and
+/// `work` the estimate of this budget, idler periods.
 #[wasm_bindgen(js_name = validateOptimization)]
 pub fn validate_optimization(json: &str) -> Result<JsValue, WasmError> {
     let file: OptimizeFile = crate::doc::parse_file(json)?;
     let opt = file.validate()?;
-    check_sbo_points(&opt)?;
     to_js(&view(&opt, &file))
-}
-
-/// The surrogate loop fits its first Kriging model to at least d + 3 points; the core finds out
-/// only when the loop starts (after the other algorithms' workers have started), so the page is
-/// told up front. Without `sbo.initial_points` it takes min(max(10 d, d + 3), budget / 2).
-fn check_sbo_points(opt: &Optimization) -> Result<(), ParamError> {
-    use crate::optim::gearbox::Algorithm;
-    if !opt.algorithms.contains(&Algorithm::Sbo) {
-        return Ok(());
-    }
-    let d = opt.variables.len();
-    match opt.sbo.0 {
-        Some(n) if n < d + 3 => Err(ParamError::OutOfRange {
-            field: "sbo.initial_points".into(),
-            value: n as f64,
-            allowed: Allowed::words(format!("at least d + 3 = {} for d = {d} variables", d + 3))
-                .with_lower((d + 3) as f64, true, "")
-                .whole_number(),
-        }),
-        None if opt.budget / 2 < d + 3 => Err(ParamError::OutOfRange {
-            field: "budget".into(),
-            value: opt.budget as f64,
-            allowed: Allowed::words(format!(
-                "at least {} for the Kriging loop with {d} variables (its first d + 3 = {} \
-                 points take at most half the budget)",
-                2 * (d + 3),
-                d + 3
-            ))
-            .with_lower((2 * (d + 3)) as f64, true, "")
-            .whole_number(),
-        }),
-        _ => Ok(()),
-    }
 }
 
 #[derive(Serialize)]
@@ -251,12 +224,16 @@ pub fn initial_design_js(json: &str) -> Result<JsValue, WasmError> {
 }
 
 /// Runs algorithm `algorithmIndex` (0-based, into the document's `algorithms`) alone with the
-/// document's budget and seed: `{ algorithm, best: { x, worst_db, totals_db, violation },
-/// evaluations, termination, history: { points: [{ iteration, evaluations, best_f,
-/// best_violation }] }, sbo_steps?, sbo_initial? }` (the same run as `rattlelab optimize` makes
-/// for it). `onProgress(evaluations, budget)` after every true evaluation; returning `false`
-/// cancels: the run comes back with `termination: "Cancelled"`, its history and best design
-/// so far. A throwing `onProgress` is an error ("the progress callback threw: …").
+/// document's budget and seed, and returns its result with its `status` (the same run as
+/// `rattlelab optimize` makes for it): `{ status: "done" | "cancelled", algorithm, best: { x,
+/// worst_db, totals_db, violation }, evaluations, termination, history: { points: [{ iteration,
+/// evaluations, best_f, best_violation }] }, sbo_steps?, sbo_initial? }`, or, when the run
+/// failed (an idler run spent its event budget, a Kriging fit failed), `{ status: "failed",
+/// algorithm, evaluations, error }` with `error` the error's detail (`kind`, `message`, `path`,
+/// ...). `onProgress(evaluations, budget)` after every true evaluation; returning `false`
+/// cancels: the run comes back with `status: "cancelled"` (`termination: "Cancelled"`), its
+/// history and best design so far. A bad document or index, or a throwing `onProgress` ("the
+/// progress callback threw: …"), throws.
 #[wasm_bindgen(js_name = optimizeAlgorithm)]
 pub fn optimize_algorithm(
     json: &str,
@@ -269,7 +246,7 @@ pub fn optimize_algorithm(
     let run = run_algorithm(&opt, algorithm_index as usize, &mut |n| {
         progress(n as u64, budget)
     })
-    .map_err(|e| thrown.error(e))?;
+    .map_err(|e| thrown.error(e.into()))?;
     if thrown.0.borrow().is_some() {
         let cancel = SolverError::Interrupted {
             work: "optimisation",
