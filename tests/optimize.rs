@@ -451,3 +451,15 @@ fn work_beyond_the_limit_is_refused_naming_the_budget_and_its_largest_value() {
         "{e}"
     );
 }
+
+#[test]
+fn the_convergence_chart_lists_a_failed_algorithm_as_failed() {
+    let r = run_comparison(&validate(&failing_doc()).unwrap(), &mut |_, _| true).unwrap();
+    let data = json!({ "initial_db": r.initial.worst_db, "runs": r.runs });
+    let data: rattlelab::chart::ConvergenceData = serde_json::from_value(data).unwrap();
+    let svg = rattlelab::chart::convergence_svg(&data, 800, 400).unwrap();
+    assert!(
+        svg.contains("DE: failed") && svg.contains("GA: failed"),
+        "{svg}"
+    );
+}

@@ -1057,6 +1057,10 @@ fn optimisation_progress_false_cancels_with_the_partial_run_and_throw_fails() {
         get(&run, "termination").as_string().as_deref(),
         Some("Cancelled")
     );
+    assert_eq!(
+        get(&run, "status").as_string().as_deref(),
+        Some("cancelled")
+    );
     assert_eq!(num(&run, "evaluations"), 4.0);
     assert_eq!(history(&run).last().map(|p| p.0), Some(4.0));
     assert_eq!(calls.borrow().len(), 4);

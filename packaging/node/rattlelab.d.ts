@@ -738,6 +738,26 @@ export interface OptimizationValidation {
   stages: string[];
   /** Number of working speeds. */
   speeds: number;
+  /** The budgets these variables, algorithms and periods accept (docs/formats.md, "Optimisation"). */
+  limits: BudgetLimits;
+  /** The work estimate of this budget: `budget × limits.work_per_evaluation`, idler periods. */
+  work: number;
+}
+
+/** The budgets an optimisation accepts, and why. */
+export interface BudgetLimits {
+  /** Smallest budget, true evaluations per algorithm. */
+  lower: number;
+  /** Largest budget, true evaluations per algorithm (below `lower` when none fits). */
+  upper: number;
+  /** Idler periods per true evaluation of every algorithm together. */
+  work_per_evaluation: number;
+  /** The work limit, idler periods (10⁸). */
+  work_limit: number;
+  /** Why `lower` is above 10, in words (null: it is not). */
+  lower_reason: string | null;
+  /** Why `upper` is below 100 000, in words (null: it is not). */
+  upper_reason: string | null;
 }
 
 /** A design with its gearbox result. */
@@ -804,8 +824,10 @@ export interface SboStep {
   loo_rmse: number;
 }
 
-/** `optimizeAlgorithm`'s result: one algorithm's run. */
+/** One algorithm's run that stopped by a criterion (`done`) or was cancelled (`cancelled`,
+ * termination `Cancelled`, the run so far). */
 export interface AlgorithmRun {
+  status: "done" | "cancelled";
   algorithm: Algorithm;
   /** The best design found, re-evaluated with its per-speed totals. */
   best: Design;
@@ -819,6 +841,20 @@ export interface AlgorithmRun {
   /** The surrogate loop's initial design with its true responses, `sbo` only. */
   sbo_initial?: Evaluation[];
 }
+
+/** One algorithm's run that failed (an idler run spent its event budget, a Kriging fit failed):
+ * no best design. */
+export interface FailedRun {
+  status: "failed";
+  algorithm: Algorithm;
+  /** True evaluations made before the failure. */
+  evaluations: number;
+  /** The error as data (its `message`, the field it names, ...). */
+  error: ErrorDetail;
+}
+
+/** `optimizeAlgorithm`'s result: one algorithm's run, by its `status`. */
+export type AlgorithmResult = AlgorithmRun | FailedRun;
 
 // ============================================================================ chart inputs
 
@@ -862,11 +898,15 @@ export interface GearboxTotalsData {
 export interface ConvergenceData {
   /** The initial design's Y_r, dB (the dashed reference line), if known. */
   initial_db?: number | null;
-  /** Runs as `optimizeAlgorithm` returned them. */
+  /** Runs as `optimizeAlgorithm` returned them; a failed one (no history) is listed in the
+   * legend as failed. */
   runs: Array<{
     /** `de`, `sa`, `ga`, `sbo`; any other text is drawn under its own name. */
     algorithm: string;
-    history: { points: Array<{ evaluations: number; /** dB */ best_f: number | null }> };
+    /** `done`, `cancelled` or `failed`. */
+    status?: string | null;
+    /** Absent for a failed run. */
+    history?: { points: Array<{ evaluations: number; /** dB */ best_f: number | null }> };
   }>;
 }
 
@@ -1101,11 +1141,12 @@ export function validateOptimization(json: string): OptimizationValidation;
 export function initialDesign(json: string): InitialDesign;
 /** Runs algorithm `algorithmIndex` (0-based into the document's `algorithms`) alone, with the
  * document's budget and seed; progress in true evaluations out of the budget. `onProgress`
- * returning `false` cancels: the run returns with `termination: "Cancelled"` and its partial
- * history; a throwing `onProgress` is an error.
+ * returning `false` cancels: the run returns with `status: "cancelled"` (`termination:
+ * "Cancelled"`) and its partial history. A run whose evaluation failed returns with `status:
+ * "failed"` and the `error`; a bad document or index, or a throwing `onProgress`, throws.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function optimizeAlgorithm(json: string, algorithmIndex: number, onProgress: ProgressCallback): AlgorithmRun;
+export function optimizeAlgorithm(json: string, algorithmIndex: number, onProgress: ProgressCallback): AlgorithmResult;
 
 // ============================================================================ page only: canvas charts
 //

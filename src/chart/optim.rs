@@ -28,7 +28,7 @@ pub struct ConvergencePoint {
 }
 
 /// A convergence history (`{ points }`).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
 pub struct ConvergenceHistory {
     /// The points, in order.
     pub points: Vec<ConvergencePoint>,
@@ -39,7 +39,12 @@ pub struct ConvergenceHistory {
 pub struct ConvergenceRun {
     /// `de`, `sa`, `ga` or `sbo` (any other text is drawn under its own name).
     pub algorithm: String,
-    /// Its history.
+    /// Its status (`done`, `cancelled`, `failed`); a failed run has no history and its legend
+    /// entry says "failed".
+    #[serde(default)]
+    pub status: Option<String>,
+    /// Its history (none for a failed run).
+    #[serde(default)]
     pub history: ConvergenceHistory,
 }
 
@@ -237,9 +242,11 @@ fn convergence_legend<DB: DrawingBackend>(
     for (run, pts) in data.runs.iter().zip(series) {
         let (colour, name) = algorithm_style(&run.algorithm);
         style::filled_box(side, (6, y - 2), (30, y + 3), colour)?;
-        let last = pts
-            .last()
-            .map_or_else(|| "–".to_string(), |p| format!("{:.2} dB", p.1));
+        let last = match pts.last() {
+            _ if run.status.as_deref() == Some("failed") => "failed".to_string(),
+            Some(p) => format!("{:.2} dB", p.1),
+            None => "–".to_string(),
+        };
         label(side, &format!("{name}: {last}"), (36, y), 13, INK)?;
         y += 20;
     }
@@ -566,6 +573,7 @@ mod tests {
     fn run(alg: &str, values: &[(f64, f64)]) -> ConvergenceRun {
         ConvergenceRun {
             algorithm: alg.into(),
+            status: None,
             history: ConvergenceHistory {
                 points: values
                     .iter()

@@ -168,9 +168,7 @@ impl DifferentialEvolution {
             return Err(ParamError::OutOfRange {
                 field: "de.population".into(),
                 value: self.population as f64,
-                allowed: crate::error::Allowed::words("at least 4")
-                    .with_lower(4.0, true, "")
-                    .whole_number(),
+                allowed: crate::error::Allowed::whole_at_least(4.0),
             });
         }
         if self.strategy == Strategy::Rand1 && !self.adaptive {

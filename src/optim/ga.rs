@@ -101,7 +101,7 @@ impl GeneticAlgorithm {
             return Err(ParamError::OutOfRange {
                 field: "ga.population".into(),
                 value: self.population as f64,
-                allowed: crate::error::Allowed::words("an even number, at least 4")
+                allowed: crate::error::Allowed::words("an even whole number of at least 4")
                     .with_lower(4.0, true, "")
                     .whole_number(),
             });

@@ -4,6 +4,12 @@
 //! bounds, optionally under linear inequality constraints `Σ c_i X_i ≤ b`; and the comparison of
 //! differential evolution, simulated annealing, a genetic algorithm and the surrogate-based loop
 //! on it with one budget of true evaluations each (paper Fig. 17).
+//!
+//! The budget is checked against limits that depend on the document ([`BudgetLimits`]: the
+//! Kriging loop's smallest and largest budgets, the work limit [`MAX_OPTIMIZATION_WORK`]), so that
+//! the settings derived from it ([`super::settings`]) are valid for every accepted document. Each
+//! algorithm of a comparison ends as an [`AlgorithmResult`]: done, cancelled (the run so far) or
+//! failed (its error); a failure does not stop the others.
 
 use super::problem::{Bounds, Evaluation, History, Problem, TerminationReason};
 use super::sbo::{Infill, SboStep};
@@ -70,8 +76,10 @@ pub struct BudgetLimits {
     pub work_per_evaluation: u64,
     /// The work limit, idler periods ([`MAX_OPTIMIZATION_WORK`]).
     pub work_limit: u64,
-    /// The reasons for `lower` and `upper` beyond 10 … 100 000, in words.
-    pub reasons: Vec<String>,
+    /// Why `lower` is above 10, in words (`None`: it is not).
+    pub lower_reason: Option<String>,
+    /// Why `upper` is below 100 000, in words (`None`: it is not).
+    pub upper_reason: Option<String>,
 }
 
 impl BudgetLimits {
@@ -83,35 +91,35 @@ impl BudgetLimits {
         algorithms: &[Algorithm],
         initial_points: Option<usize>,
     ) -> Self {
-        let (mut lower, mut upper, mut reasons) = (MIN_BUDGET, MAX_BUDGET, Vec::new());
+        let (mut lower, mut upper) = (MIN_BUDGET, MAX_BUDGET);
+        let (mut lower_reason, mut upper_reason) = (None, None);
         if algorithms.contains(&Algorithm::Sbo) {
             if initial_points.is_none() && 2 * (d + 3) > lower {
                 lower = 2 * (d + 3);
-                reasons.push(format!(
+                lower_reason = Some(format!(
                     "the Kriging loop's first d + 3 = {} points take at most half the budget",
                     d + 3
                 ));
             }
             upper = MAX_SBO_BUDGET;
-            reasons.push(format!(
-                "the Kriging loop (sbo) takes at most {MAX_SBO_BUDGET}: it refits its model to \
-                 every point at each step"
-            ));
+            upper_reason = Some(
+                "the Kriging loop refits its model to every point so far at each step".to_string(),
+            );
         }
         let n = base.speeds() as u64;
+        let runs = n * n.saturating_sub(1);
         let periods = u64::from(base.run.transient_periods) + u64::from(base.run.record_periods);
         let per = (algorithms.len() as u64)
-            .saturating_mul(n * n.saturating_sub(1))
+            .saturating_mul(runs)
             .saturating_mul(periods)
             .max(1);
         let work_upper = usize::try_from(MAX_OPTIMIZATION_WORK / per).unwrap_or(usize::MAX);
         if work_upper < upper {
             upper = work_upper;
-            reasons.push(format!(
-                "the work limit of {MAX_OPTIMIZATION_WORK} idler periods: budget × {} \
-                 algorithm(s) × {} idler runs × {periods} periods",
-                algorithms.len(),
-                n * n.saturating_sub(1)
+            upper_reason = Some(format!(
+                "the work limit of {MAX_OPTIMIZATION_WORK} idler periods, budget × {} \
+                 algorithm(s) × {runs} idler runs × {periods} periods",
+                algorithms.len()
             ));
         }
         Self {
@@ -119,34 +127,44 @@ impl BudgetLimits {
             upper,
             work_per_evaluation: per,
             work_limit: MAX_OPTIMIZATION_WORK,
-            reasons,
+            lower_reason,
+            upper_reason,
         }
     }
 
-    /// Checks `budget`; the error names `budget`, the range and its reasons.
+    /// Checks `budget`; the error names `budget`, the range and the reason for the bound it
+    /// crosses.
     pub fn check(&self, budget: usize) -> Result<(), ParamError> {
         if (self.lower..=self.upper).contains(&budget) {
             return Ok(());
         }
-        let why = self.reasons.join("; ");
-        let words = if self.lower <= self.upper {
-            format!(
-                "a whole number from {} to {} ({why})",
-                self.lower, self.upper
-            )
+        let (lo, hi) = (self.lower, self.upper);
+        let below = self
+            .lower_reason
+            .as_ref()
+            .map(|r| format!("at least {lo}: {r}"));
+        let above = self
+            .upper_reason
+            .as_ref()
+            .map(|r| format!("at most {hi}: {r}"));
+        let why = if lo > hi {
+            [below, above]
+                .into_iter()
+                .flatten()
+                .collect::<Vec<_>>()
+                .join("; ")
+                + "; no budget is both: choose fewer variables, algorithms or run periods"
+        } else if budget < lo {
+            below.unwrap_or_default()
         } else {
-            format!(
-                "a whole number from {} to {}, and no budget is ({why}): choose fewer \
-                 variables, algorithms or run periods",
-                self.lower, self.upper
-            )
+            above.unwrap_or_default()
         };
         Err(ParamError::OutOfRange {
             field: "budget".into(),
             value: budget as f64,
-            allowed: Allowed::words(words)
-                .with_lower(self.lower as f64, true, "")
-                .with_upper(self.upper as f64, true, "")
+            allowed: Allowed::words(format!("a whole number from {lo} to {hi} ({why})"))
+                .with_lower(lo as f64, true, "")
+                .with_upper(hi as f64, true, "")
                 .whole_number(),
         })
     }

@@ -303,9 +303,7 @@ pub(crate) fn check_stopping(s: &Stopping, prefix: &str) -> Result<(), ParamErro
         return Err(ParamError::OutOfRange {
             field: format!("{prefix}.max_evaluations"),
             value: 0.0,
-            allowed: crate::error::Allowed::words("at least 1")
-                .with_lower(1.0, true, "")
-                .whole_number(),
+            allowed: crate::error::Allowed::whole_at_least(1.0),
         });
     }
     if let Some(t) = s.target {

@@ -101,9 +101,7 @@ impl SimulatedAnnealing {
                 return Err(ParamError::OutOfRange {
                     field: field.into(),
                     value: 0.0,
-                    allowed: crate::error::Allowed::words("at least 1")
-                        .with_lower(1.0, true, "")
-                        .whole_number(),
+                    allowed: crate::error::Allowed::whole_at_least(1.0),
                 });
             }
         }

@@ -244,7 +244,7 @@ impl SurrogateOptimizer {
                 field: "sbo.max_evaluations".into(),
                 value: self.max_evaluations as f64,
                 allowed: crate::error::Allowed::words(format!(
-                    "at least sbo.initial_points = {n0}"
+                    "a whole number of at least sbo.initial_points = {n0}"
                 ))
                 .with_lower(n0 as f64, true, "")
                 .whole_number()

@@ -188,13 +188,14 @@ pub fn optimize_preset(name: &str) -> Result<String, WasmError> {
 /// The optimisation in normalised form: `{ notes, variables: [{ parameter, unit (SI), lower,
 /// upper, initial (the gearbox's own value), display: { label, unit, scale (display → SI) } }],
 /// constraints (count), algorithms, budget, seed, run: { transient_periods, record_periods },
-/// sbo: { initial_points, infill, tolerance_db }, stages (names), speeds, limits, work }`. Errors start with
-/// the field's path (`variables[0].upper`, `budget`, `algorithms[1]`, `gearbox`, `stages[2].mass`);
-/// a budget outside `limits` (the Kriging loop's d + 3 first points and its largest budget, the
-/// work limit) is an error naming `budget`. `limits`: `{ lower, upper` (the budgets accepted with
-/// these variables, algorithms and periods), `work_per_evaluation` (idler periods per true
-/// evaluation of every algorithm), `work_limit` (idler periods), `reasons` (words) `}`, and
-/// `work` the estimate of this budget, idler periods.
+/// sbo: { initial_points, infill, tolerance_db }, stages (names), speeds, limits, work }`.
+/// Errors start with the field's path (`variables[0].upper`, `budget`, `algorithms[1]`,
+/// `gearbox`, `stages[2].mass`); a budget outside `limits` (the Kriging loop's d + 3 first
+/// points and its largest budget, the work limit) is an error naming `budget`. `limits`:
+/// `{ lower, upper` (the budgets accepted with these variables, algorithms and periods),
+/// `work_per_evaluation` (idler periods per true evaluation of every algorithm), `work_limit`
+/// (idler periods), `lower_reason`, `upper_reason` (words, or null) `}`, and `work` the
+/// estimate of this budget, idler periods.
 #[wasm_bindgen(js_name = validateOptimization)]
 pub fn validate_optimization(json: &str) -> Result<JsValue, WasmError> {
     let file: OptimizeFile = crate::doc::parse_file(json)?;

@@ -479,7 +479,7 @@ for (const target of targets) {
         assert.equal(await page.locator('#opt-vars tr input[type="checkbox"]:checked').count(), 10, 'preset: 10 variables');
         // Too small a budget for the Kriging loop's first d + 3 points: said under the budget.
         await page.fill('#opt-budget', '12');
-        assert.match(await text(page, '#opt-budget-error'), /^True evaluations must be at least 26 for the Kriging loop/);
+        assert.match(await text(page, '#opt-budget-error'), /^True evaluations must be a whole number from 26 to 300 \(at least 26: the Kriging loop/);
         await assertRefused(page, '#opt-run', 'opt-budget');
         await smallProblem(page);
         // An invalid bound: message next to the field, Run refused.

@@ -182,6 +182,16 @@ test('results of the optimisation exports match their declared types', () => {
   assert.ok(Array.isArray(sbo.sbo_steps) && Array.isArray(sbo.sbo_initial), 'the surrogate run reports its steps');
   const de = check('optimizeAlgorithm', [opt, v.algorithms.indexOf('de'), go]);
   assert.ok(!('sbo_steps' in de));
+  assert.equal(de.status, 'done');
+  // Designs whose idler runs spend their event budget: the run comes back failed, with the error.
+  const failing = JSON.stringify({
+    gearbox: 'table2-gearbox',
+    variables: [{ parameter: 'stages[3].backlash', lower: 1e-8, upper: 2e-8 }, { parameter: 'stages[3].restitution', lower: 0.97, upper: 0.99 }],
+    algorithms: ['ga'], budget: 10, run: { transient_periods: 30, record_periods: 10, max_events: 3000 },
+  });
+  const failed = check('optimizeAlgorithm', [failing, 0, go]);
+  assert.equal(failed.status, 'failed');
+  assert.equal(failed.error.path, 'run.max_events');
 });
 
 test('the page-only draw… functions throw without a document', () => {

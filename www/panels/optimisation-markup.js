@@ -89,6 +89,7 @@ export const markup = `
     <canvas id="opt-conv" class="chart" width="900" height="400" aria-label="Line chart: best worst-case noise against true evaluations, one line per algorithm, the initial design dashed"></canvas>
     <p class="chart-placeholder" id="opt-conv-placeholder"><span>Press <strong>Run optimisation</strong>; each algorithm's history appears as it finishes.</span></p>
   </div>
+  <p class="status error" id="opt-conv-failures" aria-live="polite"></p>
   <div class="actions">
     <button type="button" id="opt-csv" class="secondary" disabled>Export histories (CSV)</button>
     <button type="button" id="opt-json" class="secondary" disabled>Export result (JSON)</button>

@@ -12,16 +12,20 @@
 // `optimisation.algorithm` per selected algorithm on a pool of at most
 // navigator.hardwareConcurrency workers, the rest queued. As each run arrives the convergence
 // chart, the table, the before/after chart of the best overall and (surrogate loop) the Kriging
-// fit chart are redrawn. Cancel terminates the pool; finished runs stay drawn and exportable.
+// fit chart are redrawn. A run that comes back `failed` (or a job that throws) is reported by
+// name with its error in its progress row, under the convergence chart, in the chart's legend and
+// in the status line ("GA failed: …", "Done: 3 of 4 algorithms (1 failed)"). Cancel terminates
+// the pool; finished runs stay drawn and exportable.
 import { wasm } from '../lib/wasm.js';
 import { $, el, download, fillOptions, selectOpened } from '../lib/dom.js';
 import { fmt } from '../lib/format.js';
 import { field, toSI, fromSI } from '../lib/units.js';
-import { describe, errorText } from '../lib/messages.js';
+import { describe, errorDetail, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool, Cancelled } from '../lib/jobs.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
+import { finishedStatus, cancelledStatus, failureText } from './optimisation-status.js';
 
 const DEFAULT_PRESET = 'optimize-table2';
 const PRESET_LABELS = { 'optimize-table2': 'Table 2 gearbox: 5 masses + 5 backlashes (paper Fig. 17)' };
@@ -55,7 +59,7 @@ export function init(ctx) {
     valid: false,
     running: false,
     runId: 0,
-    /** @type {any} */ result: null, // { json, doc, view, initial, runs: { key: run }, elapsedMs: { key: ms }, started, order }
+    /** @type {any} */ result: null, // { json, doc, view, initial, runs: { key: run }, failures: { key: words }, elapsedMs: { key: ms }, started, order }
     visible: false,
   };
 
@@ -259,16 +263,23 @@ export function init(ctx) {
     showError(null, $('opt-form-error'), d.text);
   }
 
-  function plan() {
+  /** The plan of the run and, for a valid document, its limits (`view`: validateOptimization's). */
+  function plan(/** @type {import('../../packaging/node/rattlelab').OptimizationValidation | null} */ view) {
     const algs = algorithms();
     const cores = Math.max(1, Math.min(16, navigator.hardwareConcurrency || 2));
     const b = numberOf($('opt-budget'));
-    $('opt-plan').textContent = `${selected().length} variables; ${algs.length} algorithm${algs.length === 1 ? '' : 's'} × ${Number.isFinite(b) ? b : '?'} true evaluations, in ${Math.min(cores, algs.length) || 1} worker${Math.min(cores, algs.length) === 1 ? '' : 's'} at a time (${cores} cores).`;
+    let text = `${selected().length} variables; ${algs.length} algorithm${algs.length === 1 ? '' : 's'} × ${Number.isFinite(b) ? b : '?'} true evaluations, in ${Math.min(cores, algs.length) || 1} worker${Math.min(cores, algs.length) === 1 ? '' : 's'} at a time (${cores} cores).`;
+    if (view) {
+      const l = view.limits;
+      text += ` Budget allowed here: ${l.lower} – ${l.upper} true evaluations; work ${view.work.toLocaleString('en')} of at most ${l.work_limit.toLocaleString('en')} idler periods.`;
+    }
+    $('opt-plan').textContent = text;
   }
 
   function validate() {
     clearErrors();
     let json = null;
+    let view = null;
     const { doc, problems } = readForm();
     if (problems.length) {
       for (const p of problems) showError(p.input, p.box, p.text);
@@ -277,7 +288,7 @@ export function init(ctx) {
     } else {
       const text = JSON.stringify(doc);
       try {
-        wasm.validateOptimization(text);
+        view = wasm.validateOptimization(text);
         json = text;
       } catch (e) {
         placeError(e);
@@ -286,7 +297,7 @@ export function init(ctx) {
     state.valid = json !== null;
     state.json = json;
     runButton.disabled = state.running;
-    plan();
+    plan(view);
     if (!state.running) setStatus(state.valid ? 'Ready.' : 'Fix the marked field to run.', !state.valid);
     return json;
   }
@@ -343,7 +354,7 @@ export function init(ctx) {
     state.running = true;
     runButton.disabled = true;
     cancelButton.disabled = false;
-    state.result = { json, doc, view, initial, runs: {}, elapsedMs: {}, started: performance.now(), order: doc.algorithms.slice(), wallMs: null };
+    state.result = { json, doc, view, initial, runs: {}, failures: {}, elapsedMs: {}, started: performance.now(), order: doc.algorithms.slice(), wallMs: null };
     progressRows(doc.algorithms);
     drawAll();
     const cores = Math.max(1, Math.min(16, navigator.hardwareConcurrency || 2));
@@ -362,13 +373,25 @@ export function init(ctx) {
         const key = queue[k].key;
         if (msg.type === 'progress') {
           setProgress(key, msg.done, msg.total);
+        } else if (msg.type === 'optimize-result' && msg.run.status === 'failed') {
+          const words = describe({ detail: msg.run.error }).text;
+          state.result.runs[key] = msg.run;
+          state.result.failures[key] = words;
+          state.result.elapsedMs[key] = msg.elapsedMs;
+          setProgress(key, msg.run.evaluations, view.budget, `failed: ${words}`);
+          drawAll();
         } else if (msg.type === 'optimize-result') {
           state.result.runs[key] = msg.run;
           state.result.elapsedMs[key] = msg.elapsedMs;
           setProgress(key, msg.run.evaluations, view.budget, `done: ${msg.run.best.worst_db.toFixed(2)} dB, ${msg.run.evaluations} evaluations, ${(msg.elapsedMs / 1000).toFixed(1)} s`);
           drawAll();
         } else if (msg.type === 'error') {
-          setProgress(key, 0, view.budget, `error: ${describe(msg.error).text}`);
+          // A job that threw (the worker's own failure): a failed run of that algorithm too.
+          const words = describe(msg.error).text;
+          state.result.runs[key] = { status: 'failed', algorithm: key, evaluations: 0, error: errorDetail(msg.error) || { kind: 'other', message: words } };
+          state.result.failures[key] = words;
+          setProgress(key, 0, view.budget, `failed: ${words}`);
+          drawAll();
         }
         if (msg.type === 'optimize-result' || msg.type === 'error') {
           // the next queued algorithm starts on the freed worker
@@ -395,8 +418,8 @@ export function init(ctx) {
     state.result.wallMs = performance.now() - state.result.started;
     cancelButton.disabled = true;
     runButton.disabled = false;
-    const n = Object.keys(state.result.runs).length;
-    setStatus(`Done: ${n} of ${state.result.order.length} algorithms in ${(state.result.wallMs / 1000).toFixed(1)} s wall.`);
+    const done = finishedStatus(outcomes(), state.result.wallMs);
+    setStatus(done.text, done.error);
     $('opt-status').dataset.wallMs = String(Math.round(state.result.wallMs));
   }
 
@@ -410,16 +433,34 @@ export function init(ctx) {
     for (const key of state.result.order) {
       if (!state.result.runs[key]) setProgress(key, 0, 0, 'cancelled');
     }
-    const n = Object.keys(state.result.runs).length;
-    setStatus(`Cancelled; ${n} finished run${n === 1 ? '' : 's'} kept.`);
+    const st = cancelledStatus(outcomes());
+    setStatus(st.text, st.error);
     drawAll();
   }
 
   // ---------------------------------------------------------------- results
 
-  function runsInOrder() {
+  /** Every algorithm's result that came back (done, cancelled or failed), in the document's order. */
+  function resultsInOrder() {
     const r = state.result;
     return r ? r.order.filter((/** @type {any} */ k) => r.runs[k]).map((/** @type {any} */ k) => r.runs[k]) : [];
+  }
+
+  /** The runs that did not fail (each with its best design), in the document's order. */
+  function runsInOrder() {
+    return resultsInOrder().filter((/** @type {any} */ run) => run.status !== 'failed');
+  }
+
+  /** How every algorithm of the last run ended, in order (optimisation-status.js).
+   * @returns {import('./optimisation-status.js').Outcome[]} */
+  function outcomes() {
+    const r = state.result;
+    if (!r) return [];
+    return r.order.map((/** @type {string} */ k) => {
+      const name = ALG_NAME[k] || k;
+      const run = r.runs[k];
+      return { name, status: run ? run.status : null, error: r.failures[k] };
+    });
   }
 
   function bestRun() {
@@ -435,9 +476,11 @@ export function init(ctx) {
     const r = state.result;
     const runs = runsInOrder();
     const has = runs.length > 0;
+    const failed = resultsInOrder().filter((/** @type {any} */ run) => run.status === 'failed');
     $('opt-csv').disabled = !has;
-    $('opt-json').disabled = !has;
+    $('opt-json').disabled = !has && failed.length === 0;
     $('opt-open').disabled = !has;
+    $('opt-conv-failures').textContent = outcomes().filter((o) => o.status === 'failed').map(failureText).join('; ');
     renderTable();
     if (!state.visible) return;
     const draw = (/** @type {string} */ canvasId, /** @type {string} */ placeholderId, /** @type {number} */ ratio, /** @type {number} */ min, /** @type {number} */ max, /** @type {boolean} */ ok, /** @type {(c: HTMLCanvasElement, ratio: number) => unknown} */ fn) => {
@@ -455,11 +498,11 @@ export function init(ctx) {
         setStatus(`Cannot draw the chart: ${errorText(e)}`, true);
       }
     };
-    draw('opt-conv', 'opt-conv-placeholder', 0.42, 320, 520, has, (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio) => wasm.drawOptimizationConvergence(c, convergenceData(), ratio));
+    draw('opt-conv', 'opt-conv-placeholder', 0.42, 320, 520, has || failed.length > 0, (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio) => wasm.drawOptimizationConvergence(c, convergenceData(), ratio));
     const best = bestRun();
     draw('opt-totals', 'opt-totals-placeholder', 0.62, 300, 460, Boolean(best), (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio) => wasm.drawDesignTotals(c, totalsData(), ratio));
     $('opt-totals-note').textContent = best ? `best overall: ${ALG_NAME[best.algorithm]}, ${(best.best.worst_db - r.initial.worst_db).toFixed(2)} dB` : '';
-    const sbo = r && r.runs.sbo;
+    const sbo = r && r.runs.sbo && r.runs.sbo.status !== 'failed' ? r.runs.sbo : null;
     const steps = sbo && sbo.sbo_steps ? sbo.sbo_steps : [];
     draw('opt-fit', 'opt-fit-placeholder', 0.62, 300, 460, steps.length > 0, (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio) => wasm.drawKrigingFit(c, { steps }, ratio));
     const last = steps.length ? steps[steps.length - 1] : null;
@@ -556,7 +599,8 @@ export function init(ctx) {
       units: r.view.variables.map((/** @type {any} */ v) => v.unit),
       display: r.view.variables.map((/** @type {any} */ v) => v.display),
       initial: r.initial,
-      runs: runsInOrder(),
+      // Every algorithm that ended, in order: done and cancelled runs, and failed ones with their error.
+      runs: resultsInOrder(),
       elapsed_ms: r.elapsedMs,
       wall_ms: r.wallMs,
     };
@@ -598,7 +642,8 @@ export function init(ctx) {
   // ---------------------------------------------------------------- sharing and exports
 
   function convergenceData() {
-    return { initial_db: state.result.initial.worst_db, runs: runsInOrder() };
+    // The failed algorithms too, without a history: the chart's legend names them as failed.
+    return { initial_db: state.result.initial.worst_db, runs: resultsInOrder() };
   }
 
   function totalsData() {
