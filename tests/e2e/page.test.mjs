@@ -560,6 +560,38 @@ for (const target of targets) {
       }
     });
 
+    test('optimisation: an algorithm whose runs fail is reported as failed, by name, not dropped', async () => {
+      // Stage 4's backlash of 10–20 nm with restitution near 1 spends the 3000-event budget of
+      // every idler run, while the gearbox's own design (0.2 mm, r = 0.65) does not.
+      const optimization = {
+        gearbox: 'table2-gearbox',
+        variables: [{ parameter: 'stages[3].backlash', lower: 1e-8, upper: 2e-8 }, { parameter: 'stages[3].restitution', lower: 0.97, upper: 0.99 }],
+        algorithms: ['ga'], budget: 10, run: { transient_periods: 30, record_periods: 10, max_events: 3000 },
+      };
+      const envelope = { rattlelab: 'page-state', version: 1, panel: 'optimisation', state: { optimization } };
+      const code = `j${Buffer.from(JSON.stringify(envelope)).toString('base64url')}`;
+      const { context, page, check } = await openPage(target, `${target.url}#state=${code}`, {
+        ready: (p) => p.waitForFunction(() => document.getElementById('opt-status').textContent === 'Ready.', null, { timeout: 20_000 }),
+      });
+      try {
+        await page.click('#opt-run');
+        await page.waitForFunction(() => /failed/.test(document.getElementById('opt-status').textContent), null, { timeout: 60_000 });
+        const status = await text(page, '#opt-status');
+        assert.match(status, /^GA failed: the event budget of 3000 events \(run\.max_events\) was spent/, status);
+        assert.doesNotMatch(status, /Done: 0 of 1/);
+        assert.match(await text(page, '#opt-progress-text-ga'), /^failed: the event budget/);
+        assert.match(await text(page, '#opt-conv-failures'), /^GA failed: /);
+        const [json] = await Promise.all([page.waitForEvent('download'), page.click('#opt-json')]);
+        const out = JSON.parse(await (await json.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8')));
+        assert.equal(out.runs.length, 1);
+        assert.equal(out.runs[0].status, 'failed');
+        assert.equal(out.runs[0].error.path, 'run.max_events');
+        check();
+      } finally {
+        await context.close();
+      }
+    });
+
     test('regime map: a small grid runs on workers and draws cells and the threshold', async () => {
       const { context, page, check } = await open(target);
       try {
