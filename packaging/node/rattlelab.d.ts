@@ -980,7 +980,8 @@ export function presetNames(): string[];
 
 /**
  * The amplitude spectrum of the recorded motion: over the first `periods` recorded periods
- * (`null`: all), `samplesPerPeriod` samples per period, the `peaks` largest lines listed.
+ * (`null`: the largest multiple of the motion's period within them, all when not periodic),
+ * `samplesPerPeriod` samples per period, the `peaks` largest lines listed.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function spectrum(

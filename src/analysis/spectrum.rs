@@ -2,8 +2,9 @@
 //!
 //! Contract: the signal (idler displacement x in m, or velocity ẋ in m/s) is sampled uniformly
 //! from the solver's exact dense output over a whole number of excitation periods `P·T` (a
-//! period-n motion needs P to be a multiple of n, or its subharmonic lines smear), `N` samples in
-//! all, its mean removed. The FFT (rustfft, forward, unnormalised) gives `X_k`; the single-sided
+//! period-n motion needs P to be a multiple of n, or its subharmonic lines smear: by default P is
+//! [`whole_motion_periods`], the largest multiple of n within the recorded periods), `N` samples
+//! in all, its mean removed. The FFT (rustfft, forward, unnormalised) gives `X_k`; the single-sided
 //! amplitude is `A_0 = 0` (mean removed), `A_k = 2|X_k|/N` for `0 < k < N/2`, and `|X_{N/2}|/N` at
 //! Nyquist, at the frequency `f_k = k / (P·T)` Hz. So a sinusoid `a sin(2π f t)` with `f` on the
 //! grid shows a line of height `a` (in the signal's unit) at `f`. The velocity jumps at impacts,
@@ -57,6 +58,12 @@ pub struct Peak {
 
 /// Default samples per excitation period.
 pub const DEFAULT_SAMPLES_PER_PERIOD: u32 = 512;
+/// Fewest samples per excitation period.
+pub const MIN_SAMPLES_PER_PERIOD: u32 = 8;
+/// Most samples per excitation period.
+pub const MAX_SAMPLES_PER_PERIOD: u32 = 1 << 16;
+/// Most samples in all (periods × samples per period): 16 777 216.
+pub const MAX_SAMPLES: u64 = 1 << 24;
 
 /// The spectrum of uniformly sampled data `x` spanning `duration` seconds (the samples are
 /// `x(t0 + i·duration/N)`, i < N); lists the `peaks` largest local maxima.
@@ -99,16 +106,30 @@ pub fn amplitude_spectrum(
     (freq, amp, maxima)
 }
 
-/// The number of recorded periods to analyse (`periods`, or all of them), after checking it,
-/// the sampling and the run's dense output.
+/// The periods a spectrum analyses by default (docs/model.md section 3, Spectrum): the largest
+/// whole multiple of the motion's period `n` (in excitation periods, `motion_period`) that is at
+/// most `recorded`, so that every line of a period-n motion falls on one frequency bin; all
+/// `recorded` periods when the motion is not periodic (`None`: chaotic, aperiodic) or when n
+/// exceeds them. Never 0 when `recorded` is not.
+pub fn whole_motion_periods(recorded: u32, motion_period: Option<u32>) -> u32 {
+    match motion_period {
+        Some(n) if n >= 1 && n <= recorded => recorded / n * n,
+        _ => recorded,
+    }
+}
+
+/// The number of recorded periods to analyse (`periods`, or [`whole_motion_periods`] of the run),
+/// after checking it, the sampling and the run's dense output.
 fn checked_periods(
     sim: &Simulation,
     periods: Option<u32>,
     samples_per_period: u32,
 ) -> Result<u32, Error> {
     let t_period = sim.trajectory.drive.period;
-    let recorded = ((sim.record_end - sim.record_start) / t_period).round() as u32;
-    let p = periods.unwrap_or(recorded);
+    let recorded = ((sim.record_end - sim.record_start) / t_period).round();
+    // A run records at most 10 000 000 periods; the cast saturates anyway.
+    let recorded = recorded as u32;
+    let p = periods.unwrap_or_else(|| whole_motion_periods(recorded, sim.summary.period));
     if p == 0 || p > recorded {
         return Err(ParamError::OutOfRange {
             field: "spectrum.periods".into(),
@@ -123,7 +144,7 @@ fn checked_periods(
         }
         .into());
     }
-    if !(8..=1 << 16).contains(&samples_per_period) {
+    if !(MIN_SAMPLES_PER_PERIOD..=MAX_SAMPLES_PER_PERIOD).contains(&samples_per_period) {
         return Err(ParamError::OutOfRange {
             field: "spectrum.samples_per_period".into(),
             value: f64::from(samples_per_period),
@@ -131,7 +152,7 @@ fn checked_periods(
         }
         .into());
     }
-    if u64::from(p) * u64::from(samples_per_period) > 1 << 24 {
+    if u64::from(p) * u64::from(samples_per_period) > MAX_SAMPLES {
         return Err(ParamError::OutOfRange {
             field: "spectrum.samples_per_period".into(),
             value: f64::from(samples_per_period),
@@ -149,9 +170,10 @@ fn checked_periods(
     Ok(p)
 }
 
-/// The spectrum of a run's recorded motion over its first `periods` recorded periods (all of
-/// them when `None`), `samples_per_period` samples per period. The run must keep its trajectory
-/// (`Options::keep_trajectory`).
+/// The spectrum of a run's recorded motion over its first `periods` recorded periods (when
+/// `None`, [`whole_motion_periods`]: the largest multiple of the motion's period within the
+/// recorded periods, all of them for chaotic motion), `samples_per_period` samples per period.
+/// The run must keep its trajectory (`Options::keep_trajectory`).
 pub fn spectrum(
     sim: &Simulation,
     signal: Signal,
@@ -164,19 +186,22 @@ pub fn spectrum(
     let n = (p * samples_per_period) as usize;
     let duration = f64::from(p) * t_period;
     let t0 = sim.record_start;
-    let x: Vec<f64> = (0..n)
+    let x = (0..n)
         .map(|i| {
             let t = t0 + duration * i as f64 / n as f64;
             let st = sim
                 .trajectory
                 .state_at(t)
-                .expect("inside the recorded trajectory");
-            match signal {
+                .ok_or_else(|| ParamError::Missing {
+                    field: "trajectory".into(),
+                    reason: format!(" at t = {t} s (no recorded segment holds it)"),
+                })?;
+            Ok(match signal {
                 Signal::Displacement => st.x,
                 Signal::Velocity => st.x_dot,
-            }
+            })
         })
-        .collect();
+        .collect::<Result<Vec<f64>, ParamError>>()?;
     let (frequency_hz, amplitude, peaks) = amplitude_spectrum(&x, duration, peaks);
     Ok(Spectrum {
         frequency_hz,
@@ -231,5 +256,85 @@ mod tests {
             (peaks[1].frequency_hz - 6.25).abs() < 1e-12
                 && (peaks[1].amplitude - 0.25).abs() < 1e-12
         );
+    }
+
+    #[test]
+    fn the_default_window_is_the_largest_whole_multiple_of_the_motion_period() {
+        assert_eq!(whole_motion_periods(99, Some(2)), 98);
+        assert_eq!(whole_motion_periods(100, Some(3)), 99);
+        assert_eq!(whole_motion_periods(7, Some(1)), 7);
+        // Chaotic or aperiodic: every recorded period.
+        assert_eq!(whole_motion_periods(99, None), 99);
+        // n beyond the recorded periods cannot be honoured: all of them.
+        assert_eq!(whole_motion_periods(5, Some(8)), 5);
+        assert_eq!(whole_motion_periods(5, Some(0)), 5);
+    }
+
+    /// The H-sweep pair of the paper's section 3.3 (j = 0.25 mm, m = 0.35 kg, F = 0.1 N,
+    /// H = 3.5 rad/s, T = 80 ms): period-2 rattle.
+    fn period_two_run(record: u32) -> Simulation {
+        let text = format!(
+            r#"{{"pair": {{"driver_radius": 0.01415, "mass": 0.35, "backlash": 0.00025,
+                "restitution": 0.65, "drag_force": 0.1}},
+              "excitation": {{"period": 0.08,
+                "harmonics": [{{"order": 1, "amplitude": 3.5, "phase": 0.0}}]}},
+              "run": {{"transient_periods": 200, "record_periods": {record}}}}}"#
+        );
+        let s = crate::model::Scenario::from_json(&text).expect("valid scenario");
+        let opts = crate::solver::Options {
+            keep_trajectory: true,
+            keep_transient: false,
+        };
+        crate::solver::simulate_with(&s, opts, &mut |_, _| true).expect("the run finishes")
+    }
+
+    #[test]
+    fn a_period_two_orbit_over_99_periods_is_analysed_over_98_and_its_half_line_takes_one_bin() {
+        let sim = period_two_run(99);
+        assert_eq!(sim.summary.period, Some(2), "the fixture must be period-2");
+        let spec = spectrum(&sim, Signal::Displacement, None, 256, 8).expect("spectrum");
+        assert_eq!(spec.periods, 98);
+        let t = 0.08;
+        // Bin spacing 1/(P T): f/2 = 1/(2T) sits at bin P/2 = 49 exactly.
+        assert!((spec.resolution_hz - 1.0 / (98.0 * t)).abs() < 1e-12);
+        let k = 49;
+        assert!((spec.frequency_hz[k] - 1.0 / (2.0 * t)).abs() < 1e-9);
+        // A 2T-periodic signal over whole 2T windows has nothing between multiples of 1/(2T):
+        // the neighbouring bins are at rounding level, the line holds its whole amplitude.
+        let line = spec.amplitude[k];
+        assert!(line > 1e-3 * spec.peaks[0].amplitude, "6.25 Hz line {line}");
+        for j in [k - 1, k + 1] {
+            assert!(
+                spec.amplitude[j] < 1e-9 * line,
+                "bin {j}: {}",
+                spec.amplitude[j]
+            );
+        }
+        // Over all 99 periods the line falls half-way between bins 49 and 50 (6.25 Hz × 7.92 s
+        // = 49.5) and smears: both bins carry a large part of it, neither the whole.
+        let all = spectrum(&sim, Signal::Displacement, Some(99), 256, 8).expect("spectrum");
+        let (a, b) = (all.amplitude[49], all.amplitude[50]);
+        assert!(
+            a > 0.2 * line && b > 0.2 * line && a.max(b) < 0.9 * line,
+            "{a} {b} vs {line}"
+        );
+    }
+
+    #[test]
+    fn a_sample_on_a_period_boundary_of_a_long_run_is_inside_the_trajectory() {
+        // Table 1 over 656 recorded periods once panicked ("inside the recorded trajectory"): a
+        // sample exactly at t = 804 T rounded past the end of the segment that ends there.
+        let text = crate::doc::presets::preset("table1").expect("table1 preset");
+        let mut doc: serde_json::Value = serde_json::from_str(text).expect("JSON");
+        doc["run"]["record_periods"] = 656.into();
+        let s = crate::model::Scenario::from_json(&doc.to_string()).expect("valid scenario");
+        let opts = crate::solver::Options {
+            keep_trajectory: true,
+            keep_transient: false,
+        };
+        let sim = crate::solver::simulate_with(&s, opts, &mut |_, _| true).expect("run");
+        let spec = spectrum(&sim, Signal::Displacement, None, 512, 8).expect("spectrum");
+        assert_eq!(spec.periods, 656, "period-1 motion: every recorded period");
+        assert_eq!(spec.amplitude.len(), 656 * 512 / 2 + 1);
     }
 }

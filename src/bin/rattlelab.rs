@@ -80,7 +80,8 @@ enum Command {
         /// Signal: displacement (m) or velocity (m/s).
         #[arg(long, default_value = "displacement")]
         signal: String,
-        /// Recorded periods analysed (default: all; use a multiple of the motion's period).
+        /// Recorded periods analysed (default: the largest multiple of the motion's period
+        /// within the recorded periods; all of them when not periodic).
         #[arg(long)]
         periods: Option<u32>,
         /// Samples per excitation period.

@@ -95,7 +95,10 @@ impl Trajectory {
             .partition_point(|s| self.abs(s.period_index, s.phase) <= t);
         let seg = self.segments.get(idx.checked_sub(1)?)?;
         let local = t - self.abs(seg.period_index, seg.phase);
-        if local > seg.duration * (1.0 + 1e-12) + 1e-15 * self.drive.period {
+        // A time at a period boundary rounds differently from the segment's `k·T + phase`: allow
+        // the rounding of an absolute time (a few ulp of |t|) past the segment's end.
+        let rounding = 4.0 * f64::EPSILON * t.abs();
+        if local > seg.duration * (1.0 + 1e-12) + 1e-15 * self.drive.period + rounding {
             return None;
         }
         let d = &self.drive;

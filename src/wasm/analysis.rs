@@ -37,6 +37,39 @@ const MAX_CHUNK: u32 = 10_000;
 const MAX_MAP_SAMPLES: u32 = 10_000;
 /// Largest number of phase-map samples in all.
 const MAX_MAP_TOTAL: u64 = 2_000_000;
+use crate::analysis::spectrum::{
+    MAX_SAMPLES as MAX_SPECTRUM_SAMPLES, MAX_SAMPLES_PER_PERIOD as MAX_SPECTRUM_SAMPLES_PER_PERIOD,
+    MIN_SAMPLES_PER_PERIOD as MIN_SPECTRUM_SAMPLES_PER_PERIOD,
+};
+use crate::chart::time_response::{MAX_SAMPLES_PER_PERIOD as MAX_SERIES_SPP, MAX_TOTAL_SAMPLES};
+
+/// Checks the time-response sampling of `analyseScenario` before the run: `samplesPerPeriod`
+/// from 2 to 100 000, and `periods` (already clamped to the recorded periods) × it at most
+/// 2 000 000; the error names the argument.
+fn check_series_samples(periods: u32, samples_per_period: u32) -> Result<(), WasmError> {
+    if !(2..=MAX_SERIES_SPP).contains(&samples_per_period) {
+        return Err(arg_error(
+            "samplesPerPeriod",
+            f64::from(samples_per_period),
+            Allowed::whole(2.0, f64::from(MAX_SERIES_SPP)),
+        ));
+    }
+    if u64::from(periods) * u64::from(samples_per_period) > MAX_TOTAL_SAMPLES {
+        let max = MAX_TOTAL_SAMPLES / u64::from(samples_per_period);
+        return Err(arg_error(
+            "periods",
+            f64::from(periods),
+            Allowed::words(format!(
+                "at most {max} periods drawn at {samples_per_period} samples per period \
+                 ({MAX_TOTAL_SAMPLES} samples in all)"
+            ))
+            .with_lower(1.0, true, "")
+            .with_upper(max as f64, true, "")
+            .whole_number(),
+        ));
+    }
+    Ok(())
+}
 
 fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), WasmError> {
     Reflect::set(obj, &JsValue::from_str(key), value)
@@ -156,7 +189,8 @@ fn spectrum_of(
 }
 
 /// The amplitude spectrum of a scenario's recorded motion: `signal` `"displacement"` (m) or
-/// `"velocity"` (m/s), over the first `periods` recorded periods (`null`: all), sampled at
+/// `"velocity"` (m/s), over the first `periods` recorded periods (`null`: the largest multiple
+/// of the motion's period within them, all of them when not periodic), sampled at
 /// `samplesPerPeriod` points per period, listing the `peaks` largest lines. Returns
 /// `{ frequencyHz, amplitude (Float64Array), peaks: [{ frequency_hz, amplitude }], resolutionHz,
 /// periods, samplesPerPeriod, signal, unit, normalisation }`; normalisation: single-sided
@@ -175,22 +209,69 @@ pub fn spectrum(
     spectrum_of(&sim, signal, periods, samples_per_period, peaks)
 }
 
-fn check_map_samples(s: &Scenario, samples_per_period: u32) -> Result<(), WasmError> {
-    let total = u64::from(samples_per_period) * u64::from(s.run.record_periods);
-    if !(2..=MAX_MAP_SAMPLES).contains(&samples_per_period) || total > MAX_MAP_TOTAL {
+/// Checks a phase-map density `samples_per_period` (argument `arg`) against the run: 2 to
+/// [`MAX_MAP_SAMPLES`] per period and [`MAX_MAP_TOTAL`] over the recorded periods. When even the
+/// density is within its range but the recorded periods are too many for it, the error names
+/// `run.record_periods` (the field the user sets) with the largest count that fits.
+fn check_map_samples(s: &Scenario, samples_per_period: u32, arg: &str) -> Result<(), WasmError> {
+    if !(2..=MAX_MAP_SAMPLES).contains(&samples_per_period) {
         return Err(arg_error(
-            "samplesPerPeriod",
+            arg,
             f64::from(samples_per_period),
-            Allowed::words(format!(
-                "a whole number from 2 to {MAX_MAP_SAMPLES}, at most {MAX_MAP_TOTAL} samples over the recorded periods"
-            ))
-            .with_lower(2.0, true, "")
-            .with_upper(
-                f64::from(MAX_MAP_SAMPLES).min((MAX_MAP_TOTAL / u64::from(s.run.record_periods).max(1)) as f64),
-                true,
-                "",
-            )
+            Allowed::whole(2.0, f64::from(MAX_MAP_SAMPLES)),
+        ));
+    }
+    let total = u64::from(samples_per_period) * u64::from(s.run.record_periods);
+    if total > MAX_MAP_TOTAL {
+        let max = MAX_MAP_TOTAL / u64::from(samples_per_period);
+        return Err(record_periods_error(
+            s,
+            max,
+            format!(
+                "the phase map samples {samples_per_period} points per period, at most \
+                 {MAX_MAP_TOTAL} in all"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// `run.record_periods` is more than `max` for a derived sampling (`why`).
+fn record_periods_error(s: &Scenario, max: u64, why: String) -> WasmError {
+    arg_error(
+        "run.record_periods",
+        f64::from(s.run.record_periods),
+        Allowed::words(format!("at most {max} here: {why}"))
+            .with_lower(1.0, true, "")
+            .with_upper(max as f64, true, "")
             .whole_number(),
+    )
+}
+
+/// Checks that the spectra of `analyseScenario` fit: at most [`MAX_SPECTRUM_SAMPLES`] samples
+/// over the recorded periods (the spectrum takes at most all of them).
+fn check_spectrum_samples(s: &Scenario, samples_per_period: u32) -> Result<(), WasmError> {
+    if !(MIN_SPECTRUM_SAMPLES_PER_PERIOD..=MAX_SPECTRUM_SAMPLES_PER_PERIOD)
+        .contains(&samples_per_period)
+    {
+        return Err(arg_error(
+            "spectrumSamplesPerPeriod",
+            f64::from(samples_per_period),
+            Allowed::whole(
+                f64::from(MIN_SPECTRUM_SAMPLES_PER_PERIOD),
+                f64::from(MAX_SPECTRUM_SAMPLES_PER_PERIOD),
+            ),
+        ));
+    }
+    if u64::from(samples_per_period) * u64::from(s.run.record_periods) > MAX_SPECTRUM_SAMPLES {
+        let max = MAX_SPECTRUM_SAMPLES / u64::from(samples_per_period);
+        return Err(record_periods_error(
+            s,
+            max,
+            format!(
+                "the spectrum samples {samples_per_period} points per period, at most \
+                 {MAX_SPECTRUM_SAMPLES} in all"
+            ),
         ));
     }
     Ok(())
@@ -262,7 +343,7 @@ fn maps_from(obj: &JsValue) -> Result<(Maps, f64, f64), ChartError> {
 #[wasm_bindgen]
 pub fn maps(json: &str, samples_per_period: u32) -> Result<JsValue, WasmError> {
     let s = parse_scenario(json)?;
-    check_map_samples(&s, samples_per_period)?;
+    check_map_samples(&s, samples_per_period, "samplesPerPeriod")?;
     let sim = simulate_dense(&s, &mut |_, _| true)?;
     maps_object(&s, &run_maps(&sim, samples_per_period as usize))
 }
@@ -282,9 +363,12 @@ pub fn motion_type(json: &str) -> Result<JsValue, WasmError> {
 /// Everything the single-pair panel shows from one run: `{ series, motion, maps, spectra: {
 /// displacement, velocity } }` — `series` as `simulateSeries(json, periods, samplesPerPeriod)`,
 /// `motion` as `motionType`, `maps` as `maps(json, mapSamplesPerPeriod)`, the spectra as
-/// `spectrum(json, signal, P, spectrumSamplesPerPeriod, 8)` with P the largest multiple of the
-/// motion's period n (1 when not periodic) within the recorded periods, so subharmonic lines
-/// do not smear. `onProgress(done, total)` as for `simulateWithProgress`.
+/// `spectrum(json, signal, null, spectrumSamplesPerPeriod, 8)`: over the largest multiple of the
+/// motion's period n within the recorded periods (all of them when not periodic), so subharmonic
+/// lines do not smear. `onProgress(done, total)` as for `simulateWithProgress`. The samplings
+/// are checked before the run; where the recorded periods are too many for the map's or the
+/// spectra's total (at most 10 000 periods at 200 map samples per period), the error names
+/// `run.record_periods` with the largest count that fits.
 #[wasm_bindgen(js_name = analyseScenario)]
 pub fn analyse_scenario(
     json: &str,
@@ -302,19 +386,14 @@ pub fn analyse_scenario(
         }
         .into());
     }
-    check_map_samples(&s, map_samples_per_period)?;
+    check_series_samples(periods.min(s.run.record_periods), samples_per_period)?;
+    check_map_samples(&s, map_samples_per_period, "mapSamplesPerPeriod")?;
+    check_spectrum_samples(&s, spectrum_samples_per_period)?;
     let (mut progress, thrown) = super::js_progress(on_progress);
     let sim = simulate_dense(&s, &mut progress).map_err(|e| thrown.error(e))?;
     let data = TimeResponse::from_simulation(&s, &sim, periods, samples_per_period)?;
     let series = super::series::to_object(&s, &sim, &data, periods.min(s.run.record_periods))?;
     let motion = MotionType::of(&sim);
-    let n = motion.period.unwrap_or(1).max(1);
-    let recorded = s.run.record_periods;
-    let p = if n <= recorded {
-        recorded / n * n
-    } else {
-        recorded
-    };
     let obj = Object::new();
     set(&obj, "series", &series)?;
     set(&obj, "motion", &to_js(&motion)?)?;
@@ -331,7 +410,7 @@ pub fn analyse_scenario(
         set(
             &spectra,
             k,
-            &spectrum_of(&sim, sig, Some(p), spectrum_samples_per_period, 8)?,
+            &spectrum_of(&sim, sig, None, spectrum_samples_per_period, 8)?,
         )?;
     }
     set(&obj, "spectra", &spectra.into())?;

@@ -81,6 +81,26 @@ use crate::solver::{simulate_with, Options, Simulation};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+/// Installs [`panic_hook`] when the module is instantiated (browser, worker and Node alike);
+/// `private`: not a JS export.
+#[wasm_bindgen(start, private)]
+pub fn start() {
+    std::panic::set_hook(Box::new(panic_hook));
+}
+
+/// The boundary's last line of defence: no export panics on any input (each checks its
+/// arguments and returns an `Error`), but should a bug panic all the same, the panic surfaces
+/// in JavaScript as a thrown `Error` whose message is `rattlelab: internal error (a bug, please
+/// report it): ` followed by the panic's location and message, instead of the bare trap
+/// `RuntimeError: unreachable`. (The exception unwinds the wasm stack without running
+/// destructors, and the runtime still counts the panic, so a second panic in the same instance
+/// traps: reload the module after an internal error.)
+pub fn panic_hook(info: &std::panic::PanicHookInfo<'_>) {
+    wasm_bindgen::throw_str(&format!(
+        "rattlelab: internal error (a bug, please report it): {info}"
+    ));
+}
+
 /// How many progress calls a run makes at most (besides the last one).
 const PROGRESS_CALLS: u64 = 100;
 

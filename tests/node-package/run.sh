@@ -27,4 +27,5 @@ if [[ ! -f node_modules/.package-lock.json || package-lock.json -nt node_modules
 fi
 
 cd "$here"
-node --test --test-reporter=spec package.test.mjs exports.test.mjs shapes.test.mjs typescript.test.mjs example.test.mjs
+node --test --test-reporter=spec package.test.mjs exports.test.mjs shapes.test.mjs typescript.test.mjs example.test.mjs \
+    long-runs.test.mjs
