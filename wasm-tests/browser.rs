@@ -368,7 +368,7 @@ fn draws_the_optimisation_charts_in_colour() {
 
     let e =
         message(draw_design_totals_js(canvas(), js(r#"{"initial":[1]}"#), None).expect_err("bad"));
-    assert!(e.starts_with("chart data"), "{e}");
+    assert!(e.starts_with("data: "), "{e}");
 }
 
 // ---------------------------------------------------------------- frames, pixel ratio, SVG
@@ -687,4 +687,96 @@ fn a_pixel_ratio_of_zero_nan_or_out_of_range_is_an_error_naming_it() {
         }
     }
     c.remove();
+}
+
+/// The JS-facing exports (`rattlelab::wasm::edge`, what the page calls), given what JavaScript
+/// can pass: each wrong argument is an `Error` whose message begins with the argument's name, in
+/// the browser as in Node (tests/node-package/edge.test.mjs runs every export; here a
+/// representative set, with a real canvas so that the draw exports check their arguments).
+#[wasm_bindgen_test]
+fn the_js_exports_name_every_wrong_argument_in_the_browser() {
+    use rattlelab::wasm::edge;
+    let table1 = JsValue::from_str(&preset("table1").expect("table1"));
+    let series = edge::simulate_series(table1.clone(), 1.into(), 20.into()).expect("series");
+    let c: JsValue = canvas().into();
+    let huge_floats: JsValue = js_sys::Float64Array::new_with_length(10_000_000).into();
+    let huge_text: JsValue = js_sys::JsString::from(" ").repeat(50 * 1024 * 1024).into();
+    let with_huge_t = js_sys::Object::assign(&js_sys::Object::new(), series.unchecked_ref());
+    js_sys::Reflect::set(&with_huge_t, &"t".into(), &huge_floats).expect("set t");
+    let cases: Vec<(&str, Result<JsValue, WasmError>)> = vec![
+        ("json", edge::simulate(JsValue::UNDEFINED)),
+        ("json", edge::simulate(3.into())),
+        ("json", edge::validate_scenario(huge_text.clone())),
+        (
+            "periods",
+            edge::simulate_series(table1.clone(), 2.5.into(), 20.into()),
+        ),
+        (
+            "periods",
+            edge::simulate_series(table1.clone(), f64::NAN.into(), 20.into()),
+        ),
+        (
+            "samplesPerPeriod",
+            edge::simulate_series(table1.clone(), 1.into(), "20".into()),
+        ),
+        (
+            "periods",
+            edge::spectrum(
+                table1.clone(),
+                "displacement".into(),
+                (-1).into(),
+                64.into(),
+                4.into(),
+            ),
+        ),
+        (
+            "onProgress",
+            edge::simulate_with_progress(table1.clone(), 5.into()),
+        ),
+        (
+            "canvas",
+            edge::draw_time_response(3.into(), series.clone(), JsValue::NULL),
+        ),
+        (
+            "canvas",
+            edge::draw_time_response(js_sys::Object::new().into(), series.clone(), JsValue::NULL),
+        ),
+        (
+            "series",
+            edge::draw_time_response(c.clone(), huge_floats.clone(), JsValue::NULL),
+        ),
+        (
+            "series.t",
+            edge::draw_time_response(c.clone(), with_huge_t.into(), JsValue::NULL),
+        ),
+        (
+            "pixelRatio",
+            edge::draw_time_response(c.clone(), series.clone(), "2".into()),
+        ),
+        (
+            "pixelRatio",
+            edge::draw_time_response(c.clone(), series.clone(), f64::NAN.into()),
+        ),
+        (
+            "coords",
+            edge::draw_phase_map(c.clone(), series.clone(), JsValue::UNDEFINED, JsValue::NULL),
+        ),
+        (
+            "maxHz",
+            edge::draw_spectrum(c.clone(), series.clone(), (-5).into(), JsValue::NULL),
+        ),
+        (
+            "data",
+            edge::draw_regime_map(c.clone(), JsValue::NULL, "impacts".into(), JsValue::NULL),
+        ),
+    ];
+    for (arg, result) in cases {
+        let e = message(result.expect_err(arg));
+        assert!(e.starts_with(arg), "expected an error naming {arg}: {e}");
+    }
+    let svg = edge::time_response_svg(series.clone(), 300.into(), f64::INFINITY.into());
+    let e = message(svg.expect_err("height"));
+    assert!(e.starts_with("height"), "{e}");
+    // Nothing of it hurt the instance: the valid call still draws.
+    edge::draw_time_response(c, series, JsValue::NULL).expect("draws");
 }

@@ -1162,3 +1162,32 @@ fn figure_presets_cover_the_paper_and_their_states_validate() {
         "{e}"
     );
 }
+
+/// The boundary's panic hook: a panic (a bug: no export panics on any input) reaches JavaScript
+/// as a thrown `Error` carrying the panic's message and location, not as the bare trap
+/// `RuntimeError: unreachable`. (Run last in its own right: after a panic the runtime counts one,
+/// so a second panic in this instance would trap.)
+#[wasm_bindgen_test]
+fn zz_a_panic_reaches_javascript_as_an_error_with_its_message() {
+    std::panic::set_hook(Box::new(rattlelab::wasm::panic_hook));
+    let f = Closure::<dyn Fn()>::new(|| panic!("a deliberate panic at the edge"));
+    let thrown = f
+        .as_ref()
+        .unchecked_ref::<js_sys::Function>()
+        .call0(&JsValue::NULL)
+        .expect_err("the panic is thrown to the caller");
+    let e = thrown
+        .dyn_into::<js_sys::Error>()
+        .expect("an Error, not a trap");
+    assert!(
+        e.dyn_ref::<js_sys::WebAssembly::RuntimeError>().is_none(),
+        "a trap"
+    );
+    let text = String::from(e.message());
+    assert!(
+        text.starts_with("rattlelab: internal error")
+            && text.contains("a deliberate panic at the edge"),
+        "{text}"
+    );
+    assert!(text.contains("node.rs"), "the location is named: {text}");
+}

@@ -7,7 +7,7 @@
 //! (`steps must be a whole number from 1 to 10000 (got 20000)`, `pair.backlash …`), or with the
 //! argument's name (`signal`, `start`, `count`, `samplesPerPeriod`).
 
-use super::draw::{on_canvas, to_svg, Chart};
+use super::draw::{named, on_canvas, to_svg, Chart};
 use super::series::read_floats;
 use super::{parse_scenario, run, to_js, ThrownSlot, WasmError};
 use crate::analysis::maps::{maps as run_maps, Maps};
@@ -138,15 +138,24 @@ fn spectrum_object(spec: &Spectrum) -> Result<JsValue, WasmError> {
 fn spectrum_from(obj: &JsValue) -> Result<Spectrum, ChartError> {
     let get = |k: &str| Reflect::get(obj, &JsValue::from_str(k)).ok();
     let num = |k: &str| get(k).and_then(|v| v.as_f64());
+    // A count read back (absent: `default`): a whole number that fits a u32, not a saturating cast.
+    let count = |k: &str, default: f64| {
+        let v = num(k).unwrap_or(default);
+        if v.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&v) {
+            Ok(v as u32)
+        } else {
+            Err(ChartError::Data(format!(
+                "spectrum.{k} must be a whole number (as spectrum() returns it; got {v})"
+            )))
+        }
+    };
     let signal = match get("signal").and_then(|v| v.as_string()).as_deref() {
         Some("displacement") => Signal::Displacement,
         Some("velocity") => Signal::Velocity,
-        _ => {
-            return Err(ChartError::Data(
-                "signal must be `displacement` or `velocity` (pass what spectrum() returned)"
-                    .into(),
-            ))
-        }
+        _ => return Err(ChartError::Data(
+            "spectrum.signal must be `displacement` or `velocity` (pass what spectrum() returned)"
+                .into(),
+        )),
     };
     let peaks: Vec<Peak> = match get("peaks") {
         Some(p) if js_sys::Array::is_array(&p) => js_sys::Array::from(&p)
@@ -167,12 +176,12 @@ fn spectrum_from(obj: &JsValue) -> Result<Spectrum, ChartError> {
         _ => vec![],
     };
     Ok(Spectrum {
-        frequency_hz: read_floats(obj, "frequencyHz")?,
-        amplitude: read_floats(obj, "amplitude")?,
+        frequency_hz: read_floats(obj, "spectrum", "frequencyHz")?,
+        amplitude: read_floats(obj, "spectrum", "amplitude")?,
         peaks,
         resolution_hz: num("resolutionHz").unwrap_or(f64::NAN),
-        periods: num("periods").unwrap_or(1.0) as u32,
-        samples_per_period: num("samplesPerPeriod").unwrap_or(0.0) as u32,
+        periods: count("periods", 1.0)?,
+        samples_per_period: count("samplesPerPeriod", 0.0)?,
         signal,
     })
 }
@@ -195,7 +204,6 @@ fn spectrum_of(
 /// `{ frequencyHz, amplitude (Float64Array), peaks: [{ frequency_hz, amplitude }], resolutionHz,
 /// periods, samplesPerPeriod, signal, unit, normalisation }`; normalisation: single-sided
 /// amplitude `2|X_k|/N`, mean removed, a sine of amplitude a shows a line of height a.
-#[wasm_bindgen]
 pub fn spectrum(
     json: &str,
     signal: &str,
@@ -311,24 +319,26 @@ fn maps_from(obj: &JsValue) -> Result<(Maps, f64, f64), ChartError> {
         Reflect::get(obj, &JsValue::from_str(k))
             .ok()
             .and_then(|v| v.as_f64())
-            .ok_or_else(|| ChartError::Data(format!("`{k}` must be a number (as maps() returns)")))
+            .ok_or_else(|| {
+                ChartError::Data(format!("maps.{k} must be a number (as maps() returns)"))
+            })
     };
-    let flank = read_floats(obj, "impactFlank")?
+    let flank = read_floats(obj, "maps", "impactFlank")?
         .into_iter()
         .map(|f| if f == 1.0 { 1 } else { 0 })
         .collect();
     let m = Maps {
-        phase_z: read_floats(obj, "phaseZ")?,
-        phase_z_dot: read_floats(obj, "phaseZDot")?,
-        phase_x: read_floats(obj, "phaseX")?,
-        phase_x_dot: read_floats(obj, "phaseXDot")?,
-        poincare_z: read_floats(obj, "poincareZ")?,
-        poincare_z_dot: read_floats(obj, "poincareZDot")?,
-        poincare_x: read_floats(obj, "poincareX")?,
-        poincare_x_dot: read_floats(obj, "poincareXDot")?,
-        impact_phase: read_floats(obj, "impactPhase")?,
-        impact_relative_speed: read_floats(obj, "impactRelativeSpeed")?,
-        impact_intensity: read_floats(obj, "impactIntensity")?,
+        phase_z: read_floats(obj, "maps", "phaseZ")?,
+        phase_z_dot: read_floats(obj, "maps", "phaseZDot")?,
+        phase_x: read_floats(obj, "maps", "phaseX")?,
+        phase_x_dot: read_floats(obj, "maps", "phaseXDot")?,
+        poincare_z: read_floats(obj, "maps", "poincareZ")?,
+        poincare_z_dot: read_floats(obj, "maps", "poincareZDot")?,
+        poincare_x: read_floats(obj, "maps", "poincareX")?,
+        poincare_x_dot: read_floats(obj, "maps", "poincareXDot")?,
+        impact_phase: read_floats(obj, "maps", "impactPhase")?,
+        impact_relative_speed: read_floats(obj, "maps", "impactRelativeSpeed")?,
+        impact_intensity: read_floats(obj, "maps", "impactIntensity")?,
         impact_flank: flank,
     };
     Ok((m, num("backlash")?, num("period")?))
@@ -340,7 +350,6 @@ fn maps_from(obj: &JsValue) -> Result<(Maps, f64, f64), ChartError> {
 /// `poincareX`, `poincareXDot` at t = kT; `impactPhase` (t mod T, s), `impactRelativeSpeed`
 /// (ẋ⁻ − ẏ, m/s), `impactIntensity` (N·s), `impactFlank` (0/1); plus `backlash` (m) and `period`
 /// (s).
-#[wasm_bindgen]
 pub fn maps(json: &str, samples_per_period: u32) -> Result<JsValue, WasmError> {
     let s = parse_scenario(json)?;
     check_map_samples(&s, samples_per_period, "samplesPerPeriod")?;
@@ -353,7 +362,6 @@ pub fn maps(json: &str, samples_per_period: u32) -> Result<JsValue, WasmError> {
 /// `no_impact`, `periodic_sticking`, `periodic`, `chaotic` or `aperiodic`; `period` is `null`
 /// when not periodic; the Lyapunov exponents (nepers per period and per second) are `null` for a
 /// superstable (sticking) orbit, whose exponent is −∞.
-#[wasm_bindgen(js_name = motionType)]
 pub fn motion_type(json: &str) -> Result<JsValue, WasmError> {
     let s = parse_scenario(json)?;
     let sim = run(&s, false, &mut |_, _| true)?;
@@ -369,7 +377,6 @@ pub fn motion_type(json: &str) -> Result<JsValue, WasmError> {
 /// are checked before the run; where the recorded periods are too many for the map's or the
 /// spectra's total (at most 10 000 periods at 200 map samples per period), the error names
 /// `run.record_periods` with the largest count that fits.
-#[wasm_bindgen(js_name = analyseScenario)]
 pub fn analyse_scenario(
     json: &str,
     periods: u32,
@@ -465,7 +472,6 @@ struct SweepView {
 /// start: "cold" | "continuation", direction: "forward" | "backward" | "both", run? }`, SI):
 /// `{ parameter (path), unit (SI), display: { label, unit, scale }, values (SI, forward order),
 /// from, to, start, direction, notes, base (the normalised scenario), base_value }`.
-#[wasm_bindgen(js_name = validateSweep)]
 pub fn validate_sweep(json: &str) -> Result<JsValue, WasmError> {
     let sw = parse_sweep(json)?;
     to_js(&SweepView {
@@ -489,7 +495,6 @@ pub fn sweep_preset_names() -> Vec<String> {
 
 /// The sweep preset's document (JSON text, SI, with its `notes`: what it reproduces of the paper
 /// and what not).
-#[wasm_bindgen(js_name = sweepPreset)]
 pub fn sweep_preset(name: &str) -> Result<String, WasmError> {
     SWEEP_PRESETS
         .iter()
@@ -513,12 +518,13 @@ struct IndexedPoint<'a> {
 
 fn check_chunk(start: u32, count: u32, len: usize) -> Result<std::ops::Range<usize>, WasmError> {
     if start as usize >= len {
+        let last = len.saturating_sub(1);
         return Err(arg_error(
             "start",
             f64::from(start),
-            Allowed::words(format!("an index from 0 to {}", len - 1))
+            Allowed::words(format!("an index from 0 to {last}"))
                 .with_lower(0.0, true, "")
-                .with_upper((len - 1) as f64, true, "")
+                .with_upper(last as f64, true, "")
                 .whole_number(),
         ));
     }
@@ -536,7 +542,6 @@ fn check_chunk(start: u32, count: u32, len: usize) -> Result<std::ops::Range<usi
 /// the sweep; forward order, whatever the document's `start` and `direction`): what one page
 /// worker computes. Returns `[{ index, value (SI), intensity (N·s), x (m), flank (0/1), motion }]`;
 /// the points equal those of the whole sweep however the indices are split.
-#[wasm_bindgen(js_name = sweepPoints)]
 pub fn sweep_points(json: &str, start: u32, count: u32) -> Result<JsValue, WasmError> {
     let sw = parse_sweep(json)?;
     let range = check_chunk(start, count, sw.values.len())?;
@@ -559,7 +564,6 @@ pub fn sweep_points(json: &str, start: u32, count: u32) -> Result<JsValue, WasmE
 /// (points as `sweepPoints`, `index` into the forward values). `onProgress(done, total, point,
 /// direction)` after every value, with the point just computed; returning `false` (or throwing)
 /// cancels.
-#[wasm_bindgen(js_name = sweepContinuation)]
 pub fn sweep_continuation(
     json: &str,
     on_progress: &js_sys::Function,
@@ -663,7 +667,6 @@ struct MapView {
 /// Validates a regime-map document (`{ scenario, x: { parameter, from, to, steps }, y: {…}, run? }`,
 /// SI): `{ x, y (each { parameter, unit, display, values, from, to }), cells (count), base }`.
 /// Cells are row-major, y outer: cell k is at `x.values[k % nx]`, `y.values[floor(k / nx)]`.
-#[wasm_bindgen(js_name = validateMap)]
 pub fn validate_map(json: &str) -> Result<JsValue, WasmError> {
     let m = parse_map(json)?;
     to_js(&MapView {
@@ -686,7 +689,6 @@ struct CellView {
 /// The cells `start .. start + count` (clipped) of a regime map, cold starts:
 /// `[{ index, x, y (SI), motion, threshold_ratio }]`; `threshold_ratio` is Γ = max(−ÿ)/(F/m),
 /// the analytic rattle threshold is Γ = 1.
-#[wasm_bindgen(js_name = mapCells)]
 pub fn map_cells(json: &str, start: u32, count: u32) -> Result<JsValue, WasmError> {
     let m = parse_map(json)?;
     let range = check_chunk(start, count, m.values.0.len() * m.values.1.len())?;
@@ -705,7 +707,6 @@ pub fn map_cells(json: &str, start: u32, count: u32) -> Result<JsValue, WasmErro
 }
 
 /// Γ of a scenario (see `mapCells`).
-#[wasm_bindgen(js_name = thresholdRatio)]
 pub fn threshold_ratio_js(json: &str) -> Result<f64, WasmError> {
     let s = parse_scenario(json)?;
     Ok(threshold_ratio(&s))
@@ -732,7 +733,7 @@ impl Chart for PhaseChart {
 
 fn phase_chart(maps: &JsValue, coords: &str) -> Result<PhaseChart, WasmError> {
     let coords = PhaseCoords::parse(coords)?;
-    let (maps, backlash, _) = maps_from(maps)?;
+    let (maps, backlash, _) = maps_from(maps).map_err(|e| named(e, "maps"))?;
     Ok(PhaseChart {
         maps,
         coords,
@@ -744,7 +745,6 @@ fn phase_chart(maps: &JsValue, coords: &str) -> Result<PhaseChart, WasmError> {
 /// and mm/s, the stroboscopic points on it. `pixelRatio` as for `drawTimeResponse`. Returns one
 /// frame (CSS px): x the gap z (mm, 0 at flank 0) or the idler displacement x (mm), y the gap
 /// rate ż or the velocity ẋ (mm/s). Main thread only.
-#[wasm_bindgen(js_name = drawPhaseMap)]
 pub fn draw_phase_map_js(
     canvas: web_sys::HtmlCanvasElement,
     maps: JsValue,
@@ -757,7 +757,6 @@ pub fn draw_phase_map_js(
 
 /// The phase map as an SVG document (text) of `width` × `height` px; arguments and errors as
 /// `drawPhaseMap`.
-#[wasm_bindgen(js_name = phaseMapSvg)]
 pub fn phase_map_svg_js(
     maps: JsValue,
     coords: &str,
@@ -781,7 +780,7 @@ impl Chart for PoincareChart {
 }
 
 fn poincare_chart(maps: &JsValue) -> Result<PoincareChart, WasmError> {
-    let (maps, _, period) = maps_from(maps)?;
+    let (maps, _, period) = maps_from(maps).map_err(|e| named(e, "maps"))?;
     Ok(PoincareChart { maps, period })
 }
 
@@ -789,7 +788,6 @@ fn poincare_chart(maps: &JsValue) -> Result<PoincareChart, WasmError> {
 /// `pixelRatio` as for `drawTimeResponse`. Returns two frames (CSS px): the section (x gap z in
 /// mm, y gap rate ż in mm/s), then the impact map (x impact phase t mod T in ms from 0 to T, y
 /// approach speed ẋ⁻ − ẏ in mm/s).
-#[wasm_bindgen(js_name = drawPoincareMap)]
 pub fn draw_poincare_map_js(
     canvas: web_sys::HtmlCanvasElement,
     maps: JsValue,
@@ -801,7 +799,6 @@ pub fn draw_poincare_map_js(
 
 /// The Poincaré map as an SVG document (text) of `width` × `height` px; arguments and errors as
 /// `drawPoincareMap`.
-#[wasm_bindgen(js_name = poincareMapSvg)]
 pub fn poincare_map_svg_js(maps: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
     to_svg("poincareMapSvg", width, height, &poincare_chart(&maps)?)
 }
@@ -820,7 +817,7 @@ impl Chart for SpectrumChart {
 }
 
 fn spectrum_chart(spectrum: &JsValue, max_hz: Option<f64>) -> Result<SpectrumChart, WasmError> {
-    let spectrum = spectrum_from(spectrum)?;
+    let spectrum = spectrum_from(spectrum).map_err(|e| named(e, "spectrum"))?;
     Ok(SpectrumChart { spectrum, max_hz })
 }
 
@@ -828,7 +825,6 @@ fn spectrum_chart(spectrum: &JsValue, max_hz: Option<f64>) -> Result<SpectrumCha
 /// written on the chart) up to `maxHz` (`null`: 16 base frequencies, at most Nyquist).
 /// `pixelRatio` as for `drawTimeResponse`. Returns one frame (CSS px): x frequency in Hz from 0
 /// to the shown maximum, y amplitude in mm or mm/s from 0.
-#[wasm_bindgen(js_name = drawSpectrum)]
 pub fn draw_spectrum_js(
     canvas: web_sys::HtmlCanvasElement,
     spectrum: JsValue,
@@ -841,7 +837,6 @@ pub fn draw_spectrum_js(
 
 /// The spectrum chart as an SVG document (text) of `width` × `height` px; arguments and errors
 /// as `drawSpectrum`.
-#[wasm_bindgen(js_name = spectrumSvg)]
 pub fn spectrum_svg_js(
     spectrum: JsValue,
     max_hz: Option<f64>,
@@ -878,9 +873,12 @@ fn bifurcation_chart(
     let quantity = Quantity::parse(quantity)?;
     let colouring = Colouring::parse(colouring)?;
     let data: BifurcationData = serde_wasm_bindgen::from_value(data).map_err(|e| {
-        WasmError::from(ChartError::Data(format!(
-            "not bifurcation data ({{ parameter, branches: [{{ direction, points }}] }}): {e}"
-        )))
+        named(
+            ChartError::Data(format!(
+                "not bifurcation data ({{ parameter, branches: [{{ direction, points }}] }}): {e}"
+            )),
+            "data",
+        )
     })?;
     Ok(BifurcationChart {
         data,
@@ -895,7 +893,6 @@ fn bifurcation_chart(
 /// (forward blue, backward orange) or `"motion"` (by motion class, with a legend). `pixelRatio`
 /// as for `drawTimeResponse`. Returns one frame (CSS px): x the swept parameter in its display
 /// unit (SI × `display.scale` of `validateSweep`, e.g. backlash in mm), y I in N·s or X in mm.
-#[wasm_bindgen(js_name = drawBifurcation)]
 pub fn draw_bifurcation_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
@@ -909,7 +906,6 @@ pub fn draw_bifurcation_js(
 
 /// The bifurcation diagram as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawBifurcation`.
-#[wasm_bindgen(js_name = bifurcationSvg)]
 pub fn bifurcation_svg_js(
     data: JsValue,
     quantity: &str,
@@ -937,9 +933,12 @@ impl Chart for RegimeChart {
 fn regime_chart(data: JsValue, metric: &str) -> Result<RegimeChart, WasmError> {
     let metric = Metric::parse(metric)?;
     let data: RegimeData = serde_wasm_bindgen::from_value(data).map_err(|e| {
-        WasmError::from(ChartError::Data(format!(
-            "not regime-map data ({{ parameters, x, y, cells }}): {e}"
-        )))
+        named(
+            ChartError::Data(format!(
+                "not regime-map data ({{ parameters, x, y, cells }}): {e}"
+            )),
+            "data",
+        )
     })?;
     Ok(RegimeChart { data, metric })
 }
@@ -950,7 +949,6 @@ fn regime_chart(data: JsValue, metric: &str) -> Result<RegimeChart, WasmError> {
 /// threshold Γ = 1. `pixelRatio` as for `drawTimeResponse`. Returns one frame (CSS px, the grid
 /// without the legend column): x and y the parameters in their display units, spanning the
 /// cells' outer edges (half a grid step beyond the first and last values).
-#[wasm_bindgen(js_name = drawRegimeMap)]
 pub fn draw_regime_map_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
@@ -963,7 +961,6 @@ pub fn draw_regime_map_js(
 
 /// The regime map as an SVG document (text) of `width` × `height` px; arguments and errors as
 /// `drawRegimeMap`.
-#[wasm_bindgen(js_name = regimeMapSvg)]
 pub fn regime_map_svg_js(
     data: JsValue,
     metric: &str,

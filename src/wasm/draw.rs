@@ -45,6 +45,24 @@ fn pixel_ratio(ratio: Option<f64>) -> Result<f64, WasmError> {
     .into())
 }
 
+/// A chart-data error about the data argument `arg` (`series`, `data`, …) as a parameter error at
+/// that argument, so that its message begins with the argument's name: `series.t: must be …`
+/// for a message about `series.t`, `data: not bifurcation data …` otherwise.
+pub(super) fn named(e: ChartError, arg: &str) -> WasmError {
+    let ChartError::Data(m) = e else {
+        return e.into();
+    };
+    let (path, message) = if let Some(rest) = m.strip_prefix(&format!("{arg}: ")) {
+        (arg.to_string(), rest.to_string())
+    } else if m.starts_with(&format!("{arg}.")) {
+        let (p, rest) = m.split_once(' ').unwrap_or((&m, ""));
+        (p.to_string(), rest.to_string())
+    } else {
+        (arg.to_string(), m)
+    };
+    ParamError::Parse { path, message }.into()
+}
+
 /// The error of every chart export called where there is no document (a worker, Node).
 pub(super) fn needs_document(name: &str) -> Result<(), WasmError> {
     if super::has_body() {

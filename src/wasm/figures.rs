@@ -23,7 +23,6 @@ pub fn figure_presets() -> Result<JsValue, WasmError> {
 /// The figure preset `id` (`table1`, `fig4`, …, `fig17`, `table2`) as one
 /// `{ id, figure, title, panel, assumptions, state }` object; an unknown id is an error whose
 /// message lists the known ids.
-#[wasm_bindgen(js_name = figurePreset)]
 pub fn figure_preset(id: &str) -> Result<JsValue, WasmError> {
     let f = figure(id).map_err(|e| WasmError::other(e.to_string()))?;
     to_js(&f)

@@ -165,7 +165,6 @@ fn view(g: &Gearbox) -> GearboxView<'_> {
 /// (`k` 1/(N·s), `l_basic` dB), `run` (`chatter_speed` m/s or `null`: each idler's own default)
 /// and `ratios` (z_in,e / z_out,e per speed). Errors start with the field's path,
 /// `stages[i].field`.
-#[wasm_bindgen(js_name = validateGearbox)]
 pub fn validate_gearbox(json: &str) -> Result<JsValue, WasmError> {
     let g = parse_gearbox(json)?;
     to_js(&view(&g))
@@ -175,7 +174,6 @@ pub fn validate_gearbox(json: &str) -> Result<JsValue, WasmError> {
 /// `{ speeds: [{ speed, ratio, total_db, idlers: [{ stage, name, max_abs_intensity (N·s),
 /// level_db, impacts_per_period, period }], dominant_stage }], worst_db, worst_speed,
 /// simulations }` (levels in dB, stages and speeds 1-based, `period` `null` when not periodic).
-#[wasm_bindgen]
 pub fn gearbox(json: &str) -> Result<JsValue, WasmError> {
     let g = parse_gearbox(json)?;
     let result = evaluate_with(&g, &mut |_, _| true)?;
@@ -184,7 +182,6 @@ pub fn gearbox(json: &str) -> Result<JsValue, WasmError> {
 
 /// `gearbox` with `onProgress(done, total)` called after each distinct idler simulation
 /// (`total` of them); returning `false` (or throwing) cancels the evaluation with an error.
-#[wasm_bindgen(js_name = gearboxWithProgress)]
 pub fn gearbox_with_progress(
     json: &str,
     on_progress: &js_sys::Function,
@@ -207,7 +204,6 @@ pub fn gearbox_preset_names() -> Vec<String> {
 }
 
 /// The gearbox document (JSON text, SI units, with its `notes`) of a gearbox preset by name.
-#[wasm_bindgen(js_name = gearboxPreset)]
 pub fn gearbox_preset(name: &str) -> Result<String, WasmError> {
     lookup(GEARBOX_PRESETS, name)
         .map(str::to_string)
@@ -278,7 +274,6 @@ fn scenario_text(s: &Scenario) -> String {
 
 /// `gearboxIdlerScenario(json, stage, speed)`: the scenario JSON text of [`idler_scenario`], for
 /// `simulate` or the single-pair form. Errors name `stage` or `speed`, or the gearbox's field.
-#[wasm_bindgen(js_name = gearboxIdlerScenario)]
 pub fn gearbox_idler_scenario(json: &str, stage: u32, speed: u32) -> Result<String, WasmError> {
     let s = idler_scenario(json, stage, speed)?;
     Ok(scenario_text(&s))
@@ -299,9 +294,12 @@ impl Chart for TotalsChart {
 
 fn totals_chart(result: JsValue) -> Result<TotalsChart, WasmError> {
     let data: GearboxTotals = serde_wasm_bindgen::from_value(result).map_err(|e| {
-        WasmError::from(ChartError::Data(format!(
-            "not a gearbox result (pass what gearbox() returned): {e}"
-        )))
+        super::draw::named(
+            ChartError::Data(format!(
+                "not a gearbox result (pass what gearbox() returned): {e}"
+            )),
+            "result",
+        )
     })?;
     Ok(TotalsChart(data))
 }
@@ -313,7 +311,6 @@ fn totals_chart(result: JsValue) -> Result<TotalsChart, WasmError> {
 /// bars' boxes `[{ speed, stage, x0, y0, x1, y1 }]` in CSS px (canvas px at pixel ratio 1),
 /// `stage` 0 for a speed's total, so a click can be mapped to an idler. Needs a document (the
 /// page's main thread).
-#[wasm_bindgen(js_name = drawGearboxTotals)]
 pub fn draw_gearbox_totals_js(
     canvas: web_sys::HtmlCanvasElement,
     result: JsValue,
@@ -325,7 +322,6 @@ pub fn draw_gearbox_totals_js(
 
 /// The gearbox totals chart of a `gearbox` result as an SVG document (text) of `width` ×
 /// `height` px; arguments and errors as `drawGearboxTotals`.
-#[wasm_bindgen(js_name = gearboxTotalsSvg)]
 pub fn gearbox_totals_svg_js(
     result: JsValue,
     width: u32,

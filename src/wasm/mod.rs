@@ -17,6 +17,20 @@
 //! `detail.path`. Errors of the boundary itself (an unknown preset name, a callback that threw)
 //! have `detail.kind` `other`. No export panics on bad input.
 //!
+//! ## Arguments
+//! Every export that takes arguments is defined in [`edge`]: it receives each argument as a
+//! `JsValue` and checks it by its JavaScript name ([`args`]: the type, whole numbers where counts
+//! are taken, finite numbers, `null` / `undefined` only where optional, at most 16 Mi characters
+//! of document text and 256 of a name, at most 2^23 + 1 elements in one array of a data argument
+//! and 2^25 in all), before any work. A failed check throws an `Error` whose message begins with
+//! the argument's name (`json: must be a string (scenario JSON text) (got undefined)`,
+//! `periods must be a whole number from 1 to 4294967295 (got 2.5)`, `onProgress: must be a
+//! function (got a number)`), also `detail.path`; the draw exports first check that a document
+//! exists. The typed Rust functions the exports call (same names in this module and its
+//! siblings) are the Rust API; messages longer than 2000 characters are cut.
+//!
+//! A panic would be a bug; [`panic_hook`] turns one into a thrown `Error` with its message.
+//!
 //! The exports return `Result<_, WasmError>` rather than wasm-bindgen's `JsError`: a `JsError`
 //! can only be made from a message (there is no way to build one from a `JsValue` carrying a
 //! `detail`), and its blanket `From<E: std::error::Error>` would let `?` on a core error throw an
@@ -47,7 +61,9 @@
 //! document (plotters measures text through the DOM on wasm32).
 
 mod analysis;
+pub mod args;
 mod draw;
+pub mod edge;
 pub mod figures;
 mod gearbox;
 mod optim;
@@ -130,7 +146,7 @@ impl WasmError {
     /// The one conversion to a thrown value: a JS `Error` with `message` = `detail.message` and
     /// the `detail` property.
     pub fn from_detail(detail: &ErrorDetail) -> Self {
-        let error = js_sys::Error::new(&detail.message);
+        let error = js_sys::Error::new(&shortened(&detail.message));
         let serializer = serde_wasm_bindgen::Serializer::json_compatible();
         if let Ok(data) = detail.serialize(&serializer) {
             // Setting a property on a fresh Error object cannot fail.
@@ -142,6 +158,17 @@ impl WasmError {
     /// An error of the boundary itself (kind `other`): an unknown name, a failed conversion.
     pub fn other(message: impl Into<String>) -> Self {
         Self::from_detail(&ErrorDetail::other(message))
+    }
+}
+
+/// Longest message thrown, characters: a message quoting a huge input (an unknown 10 MB key)
+/// is cut there and ends with `…`.
+const MAX_MESSAGE: usize = 2000;
+
+fn shortened(message: &str) -> std::borrow::Cow<'_, str> {
+    match message.char_indices().nth(MAX_MESSAGE) {
+        Some((cut, _)) => format!("{}…", &message[..cut]).into(),
+        None => message.into(),
     }
 }
 
@@ -259,7 +286,6 @@ impl ThrownSlot {
 
 /// The scenario in normalised form (`mass` and `drag_force`, every run setting spelled out, SI
 /// units) as a plain object, or an error whose message starts with the bad field's path.
-#[wasm_bindgen(js_name = validateScenario)]
 pub fn validate_scenario(json: &str) -> Result<JsValue, WasmError> {
     let s = parse_scenario(json)?;
     to_js(&s.to_file())
@@ -267,7 +293,6 @@ pub fn validate_scenario(json: &str) -> Result<JsValue, WasmError> {
 
 /// Runs a scenario: `{ impacts, sticks, summary }` exactly as docs/formats.md (SI units: s, m, N·s,
 /// m/s; `summary.period` is `null` when not periodic).
-#[wasm_bindgen]
 pub fn simulate(json: &str) -> Result<JsValue, WasmError> {
     let s = parse_scenario(json)?;
     let sim = run(&s, false, &mut |_, _| true)?;
@@ -276,7 +301,6 @@ pub fn simulate(json: &str) -> Result<JsValue, WasmError> {
 
 /// `simulate` with `onProgress(done, total)` called with periods done and in all, about 100
 /// times per run; returning `false` (or throwing) cancels the run with an error.
-#[wasm_bindgen(js_name = simulateWithProgress)]
 pub fn simulate_with_progress(
     json: &str,
     on_progress: &js_sys::Function,
@@ -294,7 +318,6 @@ pub fn simulate_with_progress(
 /// `Float64Array`s (s, m, m, m; s, m, 0/1, N·s; impacts only inside the sampled window) plus
 /// `summary` (docs/formats.md, over the whole recorded window), `stickCount`, `impactCount`
 /// (whole window), `backlash` (m), `period` (s), `periodsShown` and `recordStart` (s).
-#[wasm_bindgen(js_name = simulateSeries)]
 pub fn simulate_series(
     json: &str,
     periods: u32,
@@ -305,7 +328,6 @@ pub fn simulate_series(
 
 /// `simulateSeries` with a progress callback `onProgress(done, total)`, as for
 /// `simulateWithProgress`.
-#[wasm_bindgen(js_name = simulateSeriesWithProgress)]
 pub fn simulate_series_with_progress(
     json: &str,
     periods: u32,
@@ -347,7 +369,6 @@ fn series_impl(
 }
 
 /// The scenario document (JSON text, SI units) of a preset by name (`table1`, ...).
-#[wasm_bindgen]
 pub fn preset(name: &str) -> Result<String, WasmError> {
     presets::preset(name).map(str::to_string).ok_or_else(|| {
         let known: Vec<&str> = PRESETS.iter().map(|(n, _)| *n).collect();
@@ -388,7 +409,7 @@ impl draw::Chart for TimeResponseChart {
 fn time_response_chart(series: &JsValue) -> Result<TimeResponseChart, WasmError> {
     series::from_object(series)
         .map(TimeResponseChart)
-        .map_err(WasmError::from)
+        .map_err(|e| draw::named(e, "series"))
 }
 
 /// Draws the time-response chart on `canvas` from an object returned by `simulateSeries` (also
@@ -401,7 +422,6 @@ fn time_response_chart(series: &JsValue) -> Result<TimeResponseChart, WasmError>
 /// from the start of the run (so the window starts at `recordStart` × 1000, not 0), y
 /// displacement in mm. Must run where a document with a `<body>` exists (plotters measures text
 /// through the DOM): the page's main thread.
-#[wasm_bindgen(js_name = drawTimeResponse)]
 pub fn draw_time_response_js(
     canvas: web_sys::HtmlCanvasElement,
     series: JsValue,
@@ -419,7 +439,6 @@ pub fn draw_time_response_js(
 /// The time-response chart of a `simulateSeries` object as an SVG document (text) of `width` ×
 /// `height` px, laid out as `drawTimeResponse` lays it out on a canvas of that CSS size. Same
 /// errors as `drawTimeResponse`, plus `width` / `height` out of 1 to 20 000 px; needs a document.
-#[wasm_bindgen(js_name = timeResponseSvg)]
 pub fn time_response_svg_js(series: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
     draw::to_svg(
         "timeResponseSvg",

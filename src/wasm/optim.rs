@@ -166,7 +166,6 @@ pub fn optimize_preset_names() -> Vec<String> {
 }
 
 /// The optimisation document (JSON text, SI units, with its `notes`) of a preset by name.
-#[wasm_bindgen(js_name = optimizePreset)]
 pub fn optimize_preset(name: &str) -> Result<String, WasmError> {
     OPTIMIZE_PRESETS
         .iter()
@@ -188,7 +187,6 @@ pub fn optimize_preset(name: &str) -> Result<String, WasmError> {
 /// the field's path (`variables[0].upper`, `budget`, `algorithms[1]`, `gearbox`, `stages[2].mass`);
 /// with the surrogate loop selected, a budget (or `sbo.initial_points`) too small for its first
 /// d + 3 points is an error here too.
-#[wasm_bindgen(js_name = validateOptimization)]
 pub fn validate_optimization(json: &str) -> Result<JsValue, WasmError> {
     let file: OptimizeFile = crate::doc::parse_file(json)?;
     let opt = file.validate()?;
@@ -239,7 +237,6 @@ struct InitialView {
 
 /// The initial design (the gearbox's own values): `{ variables (paths), units (SI), x (SI),
 /// worst_db, totals_db (per speed), violation }`; one gearbox evaluation.
-#[wasm_bindgen(js_name = initialDesign)]
 pub fn initial_design_js(json: &str) -> Result<JsValue, WasmError> {
     let opt = parse_optimization(json)?;
     let design = initial_design(&opt)?;
@@ -257,13 +254,27 @@ pub fn initial_design_js(json: &str) -> Result<JsValue, WasmError> {
 /// for it). `onProgress(evaluations, budget)` after every true evaluation; returning `false`
 /// cancels: the run comes back with `termination: "Cancelled"`, its history and best design
 /// so far. A throwing `onProgress` is an error ("the progress callback threw: …").
-#[wasm_bindgen(js_name = optimizeAlgorithm)]
 pub fn optimize_algorithm(
     json: &str,
     algorithm_index: u32,
     on_progress: &js_sys::Function,
 ) -> Result<JsValue, WasmError> {
     let opt = parse_optimization(json)?;
+    let count = opt.algorithms.len();
+    if algorithm_index as usize >= count {
+        return Err(ParamError::OutOfRange {
+            field: "algorithmIndex".into(),
+            value: f64::from(algorithm_index),
+            allowed: Allowed::words(format!(
+                "an index from 0 to {} into the document's algorithms",
+                count.saturating_sub(1)
+            ))
+            .with_lower(0.0, true, "")
+            .with_upper(count.saturating_sub(1) as f64, true, "")
+            .whole_number(),
+        }
+        .into());
+    }
     let budget = opt.budget as u64;
     let (mut progress, thrown) = js_progress(on_progress);
     let run = run_algorithm(&opt, algorithm_index as usize, &mut |n| {
@@ -281,7 +292,7 @@ pub fn optimize_algorithm(
 
 fn chart_data<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, WasmError> {
     serde_wasm_bindgen::from_value(value)
-        .map_err(|e| WasmError::from(ChartError::Data(format!("not {what}: {e}"))))
+        .map_err(|e| super::draw::named(ChartError::Data(format!("not {what}: {e}")), "data"))
 }
 
 /// The convergence chart of `{ initial_db, runs }`.
@@ -332,7 +343,6 @@ fn design_chart(data: JsValue) -> Result<DesignChart, WasmError> {
 /// evaluations, one colour per algorithm, the initial level dashed. `pixelRatio` as for
 /// `drawTimeResponse`. Returns one frame (CSS px, the plot without the legend column): x true
 /// evaluations (a count from 0), y best Y_r in dB. Main thread only.
-#[wasm_bindgen(js_name = drawOptimizationConvergence)]
 pub fn draw_convergence_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
@@ -345,7 +355,6 @@ pub fn draw_convergence_js(
 
 /// The convergence chart as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawOptimizationConvergence`.
-#[wasm_bindgen(js_name = optimizationConvergenceSvg)]
 pub fn convergence_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
     let chart = convergence_chart(data)?;
     to_svg("optimizationConvergenceSvg", width, height, &chart)
@@ -355,7 +364,6 @@ pub fn convergence_svg_js(data: JsValue, width: u32, height: u32) -> Result<Stri
 /// against true Y_r (dB) at each infill step, ±2σ, the line y = x and the LOO RMSE. `pixelRatio`
 /// as for `drawTimeResponse`. Returns one frame (CSS px): x true Y_r in dB, y the prediction in
 /// dB, over the same range.
-#[wasm_bindgen(js_name = drawKrigingFit)]
 pub fn draw_kriging_fit_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
@@ -367,7 +375,6 @@ pub fn draw_kriging_fit_js(
 
 /// The Kriging fit chart as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawKrigingFit`.
-#[wasm_bindgen(js_name = krigingFitSvg)]
 pub fn kriging_fit_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
     to_svg("krigingFitSvg", width, height, &kriging_chart(data)?)
 }
@@ -376,7 +383,6 @@ pub fn kriging_fit_svg_js(data: JsValue, width: u32, height: u32) -> Result<Stri
 /// initial and the best design): grouped bars, the worst speed of each outlined. `pixelRatio` as
 /// for `drawTimeResponse`. Returns one frame (CSS px): x categorical, speed k + 1 centred at
 /// x = k + 0.5 (`xCategories[k]` = `speed k+1`), y total level in dB.
-#[wasm_bindgen(js_name = drawDesignTotals)]
 pub fn draw_design_totals_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
@@ -388,7 +394,6 @@ pub fn draw_design_totals_js(
 
 /// The before/after chart as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawDesignTotals`.
-#[wasm_bindgen(js_name = designTotalsSvg)]
 pub fn design_totals_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
     to_svg("designTotalsSvg", width, height, &design_chart(data)?)
 }

@@ -66,10 +66,12 @@ pub(super) fn to_object(
     Ok(obj.into())
 }
 
-/// Reads one `Float64Array` property (a plain array of numbers is accepted too).
-pub(super) fn read_floats(obj: &JsValue, key: &str) -> Result<Vec<f64>, ChartError> {
+/// Reads the property `key` of the data argument `owner` (its JS name, for messages: `series`,
+/// `maps`, `spectrum`) as numbers: a `Float64Array` or a plain array (non-numbers read as NaN,
+/// which the charts refuse).
+pub(super) fn read_floats(obj: &JsValue, owner: &str, key: &str) -> Result<Vec<f64>, ChartError> {
     let v = Reflect::get(obj, &JsValue::from_str(key))
-        .map_err(|_| ChartError::Data(format!("cannot read `{key}` of the series object")))?;
+        .map_err(|_| ChartError::Data(format!("cannot read {owner}.{key}")))?;
     if let Some(a) = v.dyn_ref::<Float64Array>() {
         return Ok(a.to_vec());
     }
@@ -77,7 +79,7 @@ pub(super) fn read_floats(obj: &JsValue, key: &str) -> Result<Vec<f64>, ChartErr
         return Ok(Float64Array::new(&v).to_vec());
     }
     Err(ChartError::Data(format!(
-        "`{key}` must be a Float64Array (as simulateSeries returns)"
+        "{owner}.{key} must be a Float64Array or an array of numbers"
     )))
 }
 
@@ -89,12 +91,12 @@ pub(super) fn from_object(obj: &JsValue) -> Result<TimeResponse, ChartError> {
             "the series must be the object simulateSeries returned".into(),
         ));
     }
-    let impact_t = read_floats(obj, "impactT")?;
-    let impact_x = read_floats(obj, "impactX")?;
-    let impact_flank = read_floats(obj, "impactFlank")?;
+    let impact_t = read_floats(obj, "series", "impactT")?;
+    let impact_x = read_floats(obj, "series", "impactX")?;
+    let impact_flank = read_floats(obj, "series", "impactFlank")?;
     if impact_x.len() != impact_t.len() || impact_flank.len() != impact_t.len() {
         return Err(ChartError::Data(
-            "impactT, impactX and impactFlank must have equal lengths".into(),
+            "series: impactT, impactX and impactFlank must have equal lengths".into(),
         ));
     }
     let impacts = impact_t
@@ -107,7 +109,7 @@ pub(super) fn from_object(obj: &JsValue) -> Result<TimeResponse, ChartError> {
                 1.0 => 1,
                 _ => {
                     return Err(ChartError::Data(format!(
-                        "impactFlank must be 0 or 1 (got {f})"
+                        "series.impactFlank must be 0 or 1 (got {f})"
                     )))
                 }
             };
@@ -115,10 +117,10 @@ pub(super) fn from_object(obj: &JsValue) -> Result<TimeResponse, ChartError> {
         })
         .collect::<Result<Vec<_>, _>>()?;
     let data = TimeResponse {
-        t: read_floats(obj, "t")?,
-        x: read_floats(obj, "x")?,
-        y: read_floats(obj, "y")?,
-        y_plus_backlash: read_floats(obj, "yPlusBacklash")?,
+        t: read_floats(obj, "series", "t")?,
+        x: read_floats(obj, "series", "x")?,
+        y: read_floats(obj, "series", "y")?,
+        y_plus_backlash: read_floats(obj, "series", "yPlusBacklash")?,
         impacts,
     };
     data.check()?;

@@ -1,0 +1,212 @@
+//! The JavaScript arguments of the exports, checked by name before any work: JavaScript passes
+//! anything (a number for a string, `undefined`, NaN, a 50 MB string, an array of ten million
+//! numbers, an object that refers to itself), and wasm-bindgen's own conversions would coerce
+//! silently (`+undefined` is NaN, NaN becomes 0, −1 becomes 4 294 967 295) or fail with a
+//! `TypeError` that names nothing. Every check here fails with a [`WasmError`] whose message
+//! begins with the argument's JavaScript name (`json`, `periods`, `onProgress`, `canvas`,
+//! `series`, …), as its `detail.path`.
+//!
+//! Limits: a document (`json`) at most [`MAX_TEXT`] UTF-16 units, a name or choice at most
+//! [`MAX_NAME`]; a data argument (what an export returned, for a chart) at most
+//! [`MAX_ARRAY`] elements in any one array and [`MAX_ELEMENTS`] array elements and object
+//! properties in all, nested at most [`MAX_DEPTH`] deep.
+
+use super::WasmError;
+use crate::error::{whole as whole_in, Allowed, ParamError};
+use js_sys::{Array, JsString, Object};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+/// Longest document text, UTF-16 units (16 Mi; the shipped documents are a few kB).
+pub const MAX_TEXT: u32 = 1 << 24;
+/// Longest name or choice (`preset`, `signal`, `coords`, …), UTF-16 units.
+pub const MAX_NAME: u32 = 256;
+/// Most elements in one array of a data argument: 2^23 + 1, the bins of the largest spectrum.
+pub const MAX_ARRAY: u32 = (1 << 23) + 1;
+/// Most array elements and object properties in all in one data argument (2^25).
+pub const MAX_ELEMENTS: u64 = 1 << 25;
+/// Deepest nesting of a data argument (objects and arrays).
+pub const MAX_DEPTH: usize = 16;
+
+/// What a value is, in words, for messages: `undefined`, `null`, `an array`, `a number`, …
+fn kind(v: &JsValue) -> String {
+    if v.is_undefined() {
+        "undefined".into()
+    } else if v.is_null() {
+        "null".into()
+    } else if Array::is_array(v) {
+        "an array".into()
+    } else {
+        let t = v.js_typeof().as_string().unwrap_or_default();
+        match t.as_str() {
+            "object" => "an object".into(),
+            "undefined" => "undefined".into(),
+            _ => format!("a {t}"),
+        }
+    }
+}
+
+/// `name` has the wrong JavaScript type: `expected` says what it must be.
+fn wrong_type(name: &str, expected: &str, v: &JsValue) -> WasmError {
+    ParamError::Parse {
+        path: name.into(),
+        message: format!("must be {expected} (got {})", kind(v)),
+    }
+    .into()
+}
+
+fn too_long(name: &str, what: &str, len: f64, max: f64) -> WasmError {
+    ParamError::OutOfRange {
+        field: name.into(),
+        value: len,
+        allowed: Allowed::words(format!("at most {max} {what} long"))
+            .with_upper(max, true, "")
+            .whole_number(),
+    }
+    .into()
+}
+
+fn string(v: &JsValue, name: &str, expected: &str, max: u32) -> Result<String, WasmError> {
+    let s = v
+        .dyn_ref::<JsString>()
+        .ok_or_else(|| wrong_type(name, expected, v))?;
+    let len = s.length();
+    if len > max {
+        return Err(too_long(name, "characters", f64::from(len), f64::from(max)));
+    }
+    Ok(String::from(s))
+}
+
+/// A document: a string of at most [`MAX_TEXT`] UTF-16 units (`what` names the document, e.g.
+/// `scenario JSON text`).
+pub fn text(v: &JsValue, name: &str, what: &str) -> Result<String, WasmError> {
+    string(v, name, &format!("a string ({what})"), MAX_TEXT)
+}
+
+/// A name or a choice: a string of at most [`MAX_NAME`] UTF-16 units.
+pub fn name(v: &JsValue, name: &str) -> Result<String, WasmError> {
+    string(v, name, "a string", MAX_NAME)
+}
+
+/// A number (`typeof` `number`), any value including NaN; see [`whole`] and [`finite`].
+fn number(v: &JsValue, name: &str, expected: &str) -> Result<f64, WasmError> {
+    v.as_f64().ok_or_else(|| wrong_type(name, expected, v))
+}
+
+/// A whole number from `lo` to `hi` (a JS number: not a string, not NaN, no fraction).
+pub fn whole(v: &JsValue, name: &str, lo: u32, hi: u32) -> Result<u32, WasmError> {
+    let x = number(v, name, "a whole number")?;
+    let x = whole_in(name, x, f64::from(lo), f64::from(hi))?;
+    // In [lo, hi] ⊂ [0, u32::MAX] and whole: exact.
+    Ok(x as u32)
+}
+
+/// [`whole`], or `None` for `null` / `undefined`.
+pub fn optional_whole(v: &JsValue, name: &str, lo: u32, hi: u32) -> Result<Option<u32>, WasmError> {
+    if v.is_null() || v.is_undefined() {
+        return Ok(None);
+    }
+    whole(v, name, lo, hi).map(Some)
+}
+
+/// A finite number, or `None` for `null` / `undefined`.
+pub fn optional_finite(v: &JsValue, name: &str) -> Result<Option<f64>, WasmError> {
+    if v.is_null() || v.is_undefined() {
+        return Ok(None);
+    }
+    let x = number(v, name, "a number")?;
+    Ok(Some(crate::error::finite(name, x)?))
+}
+
+/// A function (a progress callback).
+pub fn function(v: &JsValue, name: &str) -> Result<js_sys::Function, WasmError> {
+    v.dyn_ref::<js_sys::Function>()
+        .cloned()
+        .ok_or_else(|| wrong_type(name, "a function", v))
+}
+
+/// A `<canvas>` element.
+pub fn canvas(v: &JsValue, name: &str) -> Result<web_sys::HtmlCanvasElement, WasmError> {
+    v.dyn_ref::<web_sys::HtmlCanvasElement>()
+        .cloned()
+        .ok_or_else(|| wrong_type(name, "an HTMLCanvasElement", v))
+}
+
+/// A data argument (an object an export returned, maybe after `postMessage`): an object (not an
+/// array, not `null`) within the size limits of the module docs, checked before it is read.
+pub fn data(v: &JsValue, name: &str, what: &str) -> Result<JsValue, WasmError> {
+    if !v.is_object() || Array::is_array(v) || v.is_function() {
+        return Err(wrong_type(name, &format!("an object ({what})"), v));
+    }
+    check_size(v, name)?;
+    Ok(v.clone())
+}
+
+/// Walks `v` (objects, arrays, typed arrays) and fails on the first array longer than
+/// [`MAX_ARRAY`], more than [`MAX_ELEMENTS`] in all or nesting deeper than [`MAX_DEPTH`] (so a
+/// cycle fails too); the error names the path (`data.branches[0].points`).
+fn check_size(v: &JsValue, name: &str) -> Result<(), WasmError> {
+    let mut stack: Vec<(JsValue, String, usize)> = vec![(v.clone(), name.to_string(), 0)];
+    let mut seen: u64 = 0;
+    while let Some((value, path, depth)) = stack.pop() {
+        if depth > MAX_DEPTH {
+            return Err(ParamError::Parse {
+                path,
+                message: format!("nested more than {MAX_DEPTH} deep (or refers to itself)"),
+            }
+            .into());
+        }
+        let len = if let Some(a) = value.dyn_ref::<js_sys::Float64Array>() {
+            // Numbers only: nothing inside to walk.
+            check_len(&path, a.length())?;
+            seen += u64::from(a.length());
+            continue;
+        } else if Array::is_array(&value) {
+            let a: &Array = value.unchecked_ref();
+            check_len(&path, a.length())?;
+            for (i, e) in a.iter().enumerate() {
+                if e.is_object() {
+                    stack.push((e, format!("{path}[{i}]"), depth + 1));
+                }
+            }
+            a.length()
+        } else if value.is_object() && !value.is_function() {
+            let entries = Object::entries(value.unchecked_ref::<Object>());
+            check_len(&path, entries.length())?;
+            for entry in entries.iter() {
+                let pair: Array = entry.unchecked_into();
+                let e = pair.get(1);
+                if e.is_object() {
+                    let key = pair.get(0).as_string().unwrap_or_default();
+                    let key: String = key.chars().take(40).collect();
+                    stack.push((e, format!("{path}.{key}"), depth + 1));
+                }
+            }
+            entries.length()
+        } else {
+            0
+        };
+        seen += u64::from(len);
+        if seen > MAX_ELEMENTS {
+            return Err(too_long(
+                name,
+                "array elements and properties in all",
+                seen as f64,
+                MAX_ELEMENTS as f64,
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn check_len(path: &str, len: u32) -> Result<(), WasmError> {
+    if len > MAX_ARRAY {
+        return Err(too_long(
+            path,
+            "elements",
+            f64::from(len),
+            f64::from(MAX_ARRAY),
+        ));
+    }
+    Ok(())
+}

@@ -1,0 +1,571 @@
+//! The exports themselves, as JavaScript sees them: every export that takes arguments is defined
+//! here, takes each argument as a `JsValue`, checks it by its JavaScript name ([`super::args`])
+//! and calls the typed Rust function of the same meaning in the sibling modules (documented
+//! there; the Rust tests call those). So a wrong type, `undefined`, NaN, a fraction, a negative
+//! count, a 50 MB string or an array of ten million numbers is an `Error` whose message begins
+//! with the argument's name, never a silent coercion or a panic. The exports without arguments
+//! (`presetNames`, `figurePresets`, …) stay where they are.
+
+use super::args::{canvas, data, function, name, optional_finite, optional_whole, text, whole};
+use super::{analysis, gearbox as gb, optim, WasmError};
+use wasm_bindgen::prelude::*;
+
+/// Largest count argument (periods, samples, indices, sizes): the callee checks its own range.
+const ANY: u32 = u32::MAX;
+const SCENARIO: &str = "scenario JSON text";
+const SWEEP: &str = "sweep JSON text";
+const MAP: &str = "regime-map JSON text";
+const GEARBOX: &str = "gearbox JSON text";
+const OPTIMIZATION: &str = "optimisation JSON text";
+
+fn scenario(json: &JsValue) -> Result<String, WasmError> {
+    text(json, "json", SCENARIO)
+}
+
+fn progress(on_progress: &JsValue) -> Result<js_sys::Function, WasmError> {
+    function(on_progress, "onProgress")
+}
+
+fn size(width: &JsValue, height: &JsValue) -> Result<(u32, u32), WasmError> {
+    Ok((
+        whole(width, "width", 0, ANY)?,
+        whole(height, "height", 0, ANY)?,
+    ))
+}
+
+/// The pixel ratio argument (`pixelRatio`, optional): the draw module checks its range.
+fn ratio(pixel_ratio: &JsValue) -> Result<Option<f64>, WasmError> {
+    optional_finite(pixel_ratio, "pixelRatio")
+}
+
+/// The frequency limit of a spectrum chart (`maxHz`, optional): greater than 0 Hz.
+fn max_hz(v: &JsValue) -> Result<Option<f64>, WasmError> {
+    optional_finite(v, "maxHz")?
+        .map(|f| crate::error::positive("maxHz", f, "Hz").map_err(WasmError::from))
+        .transpose()
+}
+
+// ------------------------------------------------------------------ single pair
+
+/// JS `validateScenario(json)`: [`super::validate_scenario`].
+#[wasm_bindgen(js_name = validateScenario)]
+pub fn validate_scenario(json: JsValue) -> Result<JsValue, WasmError> {
+    super::validate_scenario(&scenario(&json)?)
+}
+
+/// JS `simulate(json)`: [`super::simulate`].
+#[wasm_bindgen]
+pub fn simulate(json: JsValue) -> Result<JsValue, WasmError> {
+    super::simulate(&scenario(&json)?)
+}
+
+/// JS `simulateWithProgress(json, onProgress)`: [`super::simulate_with_progress`].
+#[wasm_bindgen(js_name = simulateWithProgress)]
+pub fn simulate_with_progress(json: JsValue, on_progress: JsValue) -> Result<JsValue, WasmError> {
+    let json = scenario(&json)?;
+    super::simulate_with_progress(&json, &progress(&on_progress)?)
+}
+
+/// JS `simulateSeries(json, periods, samplesPerPeriod)`: [`super::simulate_series`].
+#[wasm_bindgen(js_name = simulateSeries)]
+pub fn simulate_series(
+    json: JsValue,
+    periods: JsValue,
+    samples_per_period: JsValue,
+) -> Result<JsValue, WasmError> {
+    let json = scenario(&json)?;
+    let periods = whole(&periods, "periods", 1, ANY)?;
+    let samples = whole(&samples_per_period, "samplesPerPeriod", 0, ANY)?;
+    super::simulate_series(&json, periods, samples)
+}
+
+/// JS `simulateSeriesWithProgress(json, periods, samplesPerPeriod, onProgress)`:
+/// [`super::simulate_series_with_progress`].
+#[wasm_bindgen(js_name = simulateSeriesWithProgress)]
+pub fn simulate_series_with_progress(
+    json: JsValue,
+    periods: JsValue,
+    samples_per_period: JsValue,
+    on_progress: JsValue,
+) -> Result<JsValue, WasmError> {
+    let json = scenario(&json)?;
+    let periods = whole(&periods, "periods", 1, ANY)?;
+    let samples = whole(&samples_per_period, "samplesPerPeriod", 0, ANY)?;
+    let f = progress(&on_progress)?;
+    super::simulate_series_with_progress(&json, periods, samples, &f)
+}
+
+/// JS `preset(name)`: [`super::preset`].
+#[wasm_bindgen]
+pub fn preset(name_: JsValue) -> Result<String, WasmError> {
+    super::preset(&name(&name_, "name")?)
+}
+
+/// JS `drawTimeResponse(canvas, series, pixelRatio?)`: [`super::draw_time_response_js`].
+#[wasm_bindgen(js_name = drawTimeResponse)]
+pub fn draw_time_response(
+    canvas_: JsValue,
+    series: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawTimeResponse")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let series = data(&series, "series", "as simulateSeries returns it")?;
+    super::draw_time_response_js(c, series, ratio(&pixel_ratio)?)
+}
+
+/// JS `timeResponseSvg(series, width, height)`: [`super::time_response_svg_js`].
+#[wasm_bindgen(js_name = timeResponseSvg)]
+pub fn time_response_svg(
+    series: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let series = data(&series, "series", "as simulateSeries returns it")?;
+    let (w, h) = size(&width, &height)?;
+    super::time_response_svg_js(series, w, h)
+}
+
+// ------------------------------------------------------------------ analysis
+
+/// JS `spectrum(json, signal, periods, samplesPerPeriod, peaks)`: [`analysis::spectrum`].
+#[wasm_bindgen]
+pub fn spectrum(
+    json: JsValue,
+    signal: JsValue,
+    periods: JsValue,
+    samples_per_period: JsValue,
+    peaks: JsValue,
+) -> Result<JsValue, WasmError> {
+    let json = scenario(&json)?;
+    let signal = name(&signal, "signal")?;
+    let periods = optional_whole(&periods, "periods", 1, ANY)?;
+    let samples = whole(&samples_per_period, "samplesPerPeriod", 0, ANY)?;
+    let peaks = whole(&peaks, "peaks", 0, ANY)?;
+    analysis::spectrum(&json, &signal, periods, samples, peaks)
+}
+
+/// JS `maps(json, samplesPerPeriod)`: [`analysis::maps`].
+#[wasm_bindgen]
+pub fn maps(json: JsValue, samples_per_period: JsValue) -> Result<JsValue, WasmError> {
+    let json = scenario(&json)?;
+    let samples = whole(&samples_per_period, "samplesPerPeriod", 0, ANY)?;
+    analysis::maps(&json, samples)
+}
+
+/// JS `motionType(json)`: [`analysis::motion_type`].
+#[wasm_bindgen(js_name = motionType)]
+pub fn motion_type(json: JsValue) -> Result<JsValue, WasmError> {
+    analysis::motion_type(&scenario(&json)?)
+}
+
+/// JS `analyseScenario(json, periods, samplesPerPeriod, mapSamplesPerPeriod,
+/// spectrumSamplesPerPeriod, onProgress)`: [`analysis::analyse_scenario`].
+#[wasm_bindgen(js_name = analyseScenario)]
+pub fn analyse_scenario(
+    json: JsValue,
+    periods: JsValue,
+    samples_per_period: JsValue,
+    map_samples_per_period: JsValue,
+    spectrum_samples_per_period: JsValue,
+    on_progress: JsValue,
+) -> Result<JsValue, WasmError> {
+    let json = scenario(&json)?;
+    let periods = whole(&periods, "periods", 1, ANY)?;
+    let samples = whole(&samples_per_period, "samplesPerPeriod", 0, ANY)?;
+    let map = whole(&map_samples_per_period, "mapSamplesPerPeriod", 0, ANY)?;
+    let spec = whole(
+        &spectrum_samples_per_period,
+        "spectrumSamplesPerPeriod",
+        0,
+        ANY,
+    )?;
+    let f = progress(&on_progress)?;
+    analysis::analyse_scenario(&json, periods, samples, map, spec, &f)
+}
+
+/// JS `validateSweep(json)`: [`analysis::validate_sweep`].
+#[wasm_bindgen(js_name = validateSweep)]
+pub fn validate_sweep(json: JsValue) -> Result<JsValue, WasmError> {
+    analysis::validate_sweep(&text(&json, "json", SWEEP)?)
+}
+
+/// JS `sweepPreset(name)`: [`analysis::sweep_preset`].
+#[wasm_bindgen(js_name = sweepPreset)]
+pub fn sweep_preset(name_: JsValue) -> Result<String, WasmError> {
+    analysis::sweep_preset(&name(&name_, "name")?)
+}
+
+/// JS `sweepPoints(json, start, count)`: [`analysis::sweep_points`].
+#[wasm_bindgen(js_name = sweepPoints)]
+pub fn sweep_points(json: JsValue, start: JsValue, count: JsValue) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", SWEEP)?;
+    let start = whole(&start, "start", 0, ANY)?;
+    let count = whole(&count, "count", 0, ANY)?;
+    analysis::sweep_points(&json, start, count)
+}
+
+/// JS `sweepContinuation(json, onProgress)`: [`analysis::sweep_continuation`].
+#[wasm_bindgen(js_name = sweepContinuation)]
+pub fn sweep_continuation(json: JsValue, on_progress: JsValue) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", SWEEP)?;
+    analysis::sweep_continuation(&json, &progress(&on_progress)?)
+}
+
+/// JS `validateMap(json)`: [`analysis::validate_map`].
+#[wasm_bindgen(js_name = validateMap)]
+pub fn validate_map(json: JsValue) -> Result<JsValue, WasmError> {
+    analysis::validate_map(&text(&json, "json", MAP)?)
+}
+
+/// JS `mapCells(json, start, count)`: [`analysis::map_cells`].
+#[wasm_bindgen(js_name = mapCells)]
+pub fn map_cells(json: JsValue, start: JsValue, count: JsValue) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", MAP)?;
+    let start = whole(&start, "start", 0, ANY)?;
+    let count = whole(&count, "count", 0, ANY)?;
+    analysis::map_cells(&json, start, count)
+}
+
+/// JS `thresholdRatio(json)`: [`analysis::threshold_ratio_js`].
+#[wasm_bindgen(js_name = thresholdRatio)]
+pub fn threshold_ratio(json: JsValue) -> Result<f64, WasmError> {
+    analysis::threshold_ratio_js(&scenario(&json)?)
+}
+
+const MAPS: &str = "as maps returns it";
+const SPECTRUM: &str = "as spectrum returns it";
+const BIFURCATION: &str = "{ parameter, branches }";
+const REGIME: &str = "{ parameters, x, y, cells }";
+
+/// JS `drawPhaseMap(canvas, maps, coords, pixelRatio?)`: [`analysis::draw_phase_map_js`].
+#[wasm_bindgen(js_name = drawPhaseMap)]
+pub fn draw_phase_map(
+    canvas_: JsValue,
+    maps: JsValue,
+    coords: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawPhaseMap")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let maps = data(&maps, "maps", MAPS)?;
+    let coords = name(&coords, "coords")?;
+    analysis::draw_phase_map_js(c, maps, &coords, ratio(&pixel_ratio)?)
+}
+
+/// JS `phaseMapSvg(maps, coords, width, height)`: [`analysis::phase_map_svg_js`].
+#[wasm_bindgen(js_name = phaseMapSvg)]
+pub fn phase_map_svg(
+    maps: JsValue,
+    coords: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let maps = data(&maps, "maps", MAPS)?;
+    let coords = name(&coords, "coords")?;
+    let (w, h) = size(&width, &height)?;
+    analysis::phase_map_svg_js(maps, &coords, w, h)
+}
+
+/// JS `drawPoincareMap(canvas, maps, pixelRatio?)`: [`analysis::draw_poincare_map_js`].
+#[wasm_bindgen(js_name = drawPoincareMap)]
+pub fn draw_poincare_map(
+    canvas_: JsValue,
+    maps: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawPoincareMap")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let maps = data(&maps, "maps", MAPS)?;
+    analysis::draw_poincare_map_js(c, maps, ratio(&pixel_ratio)?)
+}
+
+/// JS `poincareMapSvg(maps, width, height)`: [`analysis::poincare_map_svg_js`].
+#[wasm_bindgen(js_name = poincareMapSvg)]
+pub fn poincare_map_svg(
+    maps: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let maps = data(&maps, "maps", MAPS)?;
+    let (w, h) = size(&width, &height)?;
+    analysis::poincare_map_svg_js(maps, w, h)
+}
+
+/// JS `drawSpectrum(canvas, spectrum, maxHz, pixelRatio?)`: [`analysis::draw_spectrum_js`].
+#[wasm_bindgen(js_name = drawSpectrum)]
+pub fn draw_spectrum(
+    canvas_: JsValue,
+    spectrum: JsValue,
+    max_hz_: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawSpectrum")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let spectrum = data(&spectrum, "spectrum", SPECTRUM)?;
+    analysis::draw_spectrum_js(c, spectrum, max_hz(&max_hz_)?, ratio(&pixel_ratio)?)
+}
+
+/// JS `spectrumSvg(spectrum, maxHz, width, height)`: [`analysis::spectrum_svg_js`].
+#[wasm_bindgen(js_name = spectrumSvg)]
+pub fn spectrum_svg(
+    spectrum: JsValue,
+    max_hz_: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let spectrum = data(&spectrum, "spectrum", SPECTRUM)?;
+    let max = max_hz(&max_hz_)?;
+    let (w, h) = size(&width, &height)?;
+    analysis::spectrum_svg_js(spectrum, max, w, h)
+}
+
+/// JS `drawBifurcation(canvas, data, quantity, colouring, pixelRatio?)`:
+/// [`analysis::draw_bifurcation_js`].
+#[wasm_bindgen(js_name = drawBifurcation)]
+pub fn draw_bifurcation(
+    canvas_: JsValue,
+    data_: JsValue,
+    quantity: JsValue,
+    colouring: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawBifurcation")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", BIFURCATION)?;
+    let q = name(&quantity, "quantity")?;
+    let col = name(&colouring, "colouring")?;
+    analysis::draw_bifurcation_js(c, d, &q, &col, ratio(&pixel_ratio)?)
+}
+
+/// JS `bifurcationSvg(data, quantity, colouring, width, height)`:
+/// [`analysis::bifurcation_svg_js`].
+#[wasm_bindgen(js_name = bifurcationSvg)]
+pub fn bifurcation_svg(
+    data_: JsValue,
+    quantity: JsValue,
+    colouring: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", BIFURCATION)?;
+    let q = name(&quantity, "quantity")?;
+    let col = name(&colouring, "colouring")?;
+    let (w, h) = size(&width, &height)?;
+    analysis::bifurcation_svg_js(d, &q, &col, w, h)
+}
+
+/// JS `drawRegimeMap(canvas, data, metric, pixelRatio?)`: [`analysis::draw_regime_map_js`].
+#[wasm_bindgen(js_name = drawRegimeMap)]
+pub fn draw_regime_map(
+    canvas_: JsValue,
+    data_: JsValue,
+    metric: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawRegimeMap")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", REGIME)?;
+    let m = name(&metric, "metric")?;
+    analysis::draw_regime_map_js(c, d, &m, ratio(&pixel_ratio)?)
+}
+
+/// JS `regimeMapSvg(data, metric, width, height)`: [`analysis::regime_map_svg_js`].
+#[wasm_bindgen(js_name = regimeMapSvg)]
+pub fn regime_map_svg(
+    data_: JsValue,
+    metric: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", REGIME)?;
+    let m = name(&metric, "metric")?;
+    let (w, h) = size(&width, &height)?;
+    analysis::regime_map_svg_js(d, &m, w, h)
+}
+
+// ------------------------------------------------------------------ figures
+
+/// JS `figurePreset(id)`: [`super::figures::figure_preset`].
+#[wasm_bindgen(js_name = figurePreset)]
+pub fn figure_preset(id: JsValue) -> Result<JsValue, WasmError> {
+    super::figures::figure_preset(&name(&id, "id")?)
+}
+
+// ------------------------------------------------------------------ gearbox
+
+/// JS `validateGearbox(json)`: [`gb::validate_gearbox`].
+#[wasm_bindgen(js_name = validateGearbox)]
+pub fn validate_gearbox(json: JsValue) -> Result<JsValue, WasmError> {
+    gb::validate_gearbox(&text(&json, "json", GEARBOX)?)
+}
+
+/// JS `gearbox(json)`: [`gb::gearbox`].
+#[wasm_bindgen]
+pub fn gearbox(json: JsValue) -> Result<JsValue, WasmError> {
+    gb::gearbox(&text(&json, "json", GEARBOX)?)
+}
+
+/// JS `gearboxWithProgress(json, onProgress)`: [`gb::gearbox_with_progress`].
+#[wasm_bindgen(js_name = gearboxWithProgress)]
+pub fn gearbox_with_progress(json: JsValue, on_progress: JsValue) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", GEARBOX)?;
+    gb::gearbox_with_progress(&json, &progress(&on_progress)?)
+}
+
+/// JS `gearboxPreset(name)`: [`gb::gearbox_preset`].
+#[wasm_bindgen(js_name = gearboxPreset)]
+pub fn gearbox_preset(name_: JsValue) -> Result<String, WasmError> {
+    gb::gearbox_preset(&name(&name_, "name")?)
+}
+
+/// JS `gearboxIdlerScenario(json, stage, speed)`: [`gb::gearbox_idler_scenario`].
+#[wasm_bindgen(js_name = gearboxIdlerScenario)]
+pub fn gearbox_idler_scenario(
+    json: JsValue,
+    stage: JsValue,
+    speed: JsValue,
+) -> Result<String, WasmError> {
+    let json = text(&json, "json", GEARBOX)?;
+    let stage = whole(&stage, "stage", 0, ANY)?;
+    let speed = whole(&speed, "speed", 0, ANY)?;
+    gb::gearbox_idler_scenario(&json, stage, speed)
+}
+
+const TOTALS: &str = "as gearbox returns it";
+
+/// JS `drawGearboxTotals(canvas, result, pixelRatio?)`: [`gb::draw_gearbox_totals_js`].
+#[wasm_bindgen(js_name = drawGearboxTotals)]
+pub fn draw_gearbox_totals(
+    canvas_: JsValue,
+    result: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawGearboxTotals")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let r = data(&result, "result", TOTALS)?;
+    gb::draw_gearbox_totals_js(c, r, ratio(&pixel_ratio)?)
+}
+
+/// JS `gearboxTotalsSvg(result, width, height)`: [`gb::gearbox_totals_svg_js`].
+#[wasm_bindgen(js_name = gearboxTotalsSvg)]
+pub fn gearbox_totals_svg(
+    result: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let r = data(&result, "result", TOTALS)?;
+    let (w, h) = size(&width, &height)?;
+    gb::gearbox_totals_svg_js(r, w, h)
+}
+
+// ------------------------------------------------------------------ optimisation
+
+/// JS `optimizePreset(name)`: [`optim::optimize_preset`].
+#[wasm_bindgen(js_name = optimizePreset)]
+pub fn optimize_preset(name_: JsValue) -> Result<String, WasmError> {
+    optim::optimize_preset(&name(&name_, "name")?)
+}
+
+/// JS `validateOptimization(json)`: [`optim::validate_optimization`].
+#[wasm_bindgen(js_name = validateOptimization)]
+pub fn validate_optimization(json: JsValue) -> Result<JsValue, WasmError> {
+    optim::validate_optimization(&text(&json, "json", OPTIMIZATION)?)
+}
+
+/// JS `initialDesign(json)`: [`optim::initial_design_js`].
+#[wasm_bindgen(js_name = initialDesign)]
+pub fn initial_design(json: JsValue) -> Result<JsValue, WasmError> {
+    optim::initial_design_js(&text(&json, "json", OPTIMIZATION)?)
+}
+
+/// JS `optimizeAlgorithm(json, algorithmIndex, onProgress)`: [`optim::optimize_algorithm`].
+#[wasm_bindgen(js_name = optimizeAlgorithm)]
+pub fn optimize_algorithm(
+    json: JsValue,
+    algorithm_index: JsValue,
+    on_progress: JsValue,
+) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", OPTIMIZATION)?;
+    let index = whole(&algorithm_index, "algorithmIndex", 0, ANY)?;
+    optim::optimize_algorithm(&json, index, &progress(&on_progress)?)
+}
+
+const CONVERGENCE: &str = "{ initial_db, runs }";
+const KRIGING: &str = "{ steps }";
+const DESIGN: &str = "{ initial, best, label }";
+
+/// JS `drawOptimizationConvergence(canvas, data, pixelRatio?)`: [`optim::draw_convergence_js`].
+#[wasm_bindgen(js_name = drawOptimizationConvergence)]
+pub fn draw_optimization_convergence(
+    canvas_: JsValue,
+    data_: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawOptimizationConvergence")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", CONVERGENCE)?;
+    optim::draw_convergence_js(c, d, ratio(&pixel_ratio)?)
+}
+
+/// JS `optimizationConvergenceSvg(data, width, height)`: [`optim::convergence_svg_js`].
+#[wasm_bindgen(js_name = optimizationConvergenceSvg)]
+pub fn optimization_convergence_svg(
+    data_: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", CONVERGENCE)?;
+    let (w, h) = size(&width, &height)?;
+    optim::convergence_svg_js(d, w, h)
+}
+
+/// JS `drawKrigingFit(canvas, data, pixelRatio?)`: [`optim::draw_kriging_fit_js`].
+#[wasm_bindgen(js_name = drawKrigingFit)]
+pub fn draw_kriging_fit(
+    canvas_: JsValue,
+    data_: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawKrigingFit")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", KRIGING)?;
+    optim::draw_kriging_fit_js(c, d, ratio(&pixel_ratio)?)
+}
+
+/// JS `krigingFitSvg(data, width, height)`: [`optim::kriging_fit_svg_js`].
+#[wasm_bindgen(js_name = krigingFitSvg)]
+pub fn kriging_fit_svg(
+    data_: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", KRIGING)?;
+    let (w, h) = size(&width, &height)?;
+    optim::kriging_fit_svg_js(d, w, h)
+}
+
+/// JS `drawDesignTotals(canvas, data, pixelRatio?)`: [`optim::draw_design_totals_js`].
+#[wasm_bindgen(js_name = drawDesignTotals)]
+pub fn draw_design_totals(
+    canvas_: JsValue,
+    data_: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawDesignTotals")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", DESIGN)?;
+    optim::draw_design_totals_js(c, d, ratio(&pixel_ratio)?)
+}
+
+/// JS `designTotalsSvg(data, width, height)`: [`optim::design_totals_svg_js`].
+#[wasm_bindgen(js_name = designTotalsSvg)]
+pub fn design_totals_svg(
+    data_: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", DESIGN)?;
+    let (w, h) = size(&width, &height)?;
+    optim::design_totals_svg_js(d, w, h)
+}
