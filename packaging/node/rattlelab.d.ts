@@ -903,7 +903,7 @@ export interface ErrorDetail {
   kind: ErrorKind;
   /** The same as the Error's `message`. */
   message: string;
-  /** Document field path (`pair.backlash`, `stages[2].mass`, `variables[0].upper`); `.` = the whole document; null when no field. */
+  /** Document field path (`pair.backlash`, `stages[2].mass`, `variables[0].upper`), or a bad argument's name (`json`, `periods`, `onProgress`, `series.t`); `.` = the whole document; null when no field. */
   path: string | null;
   /** The rejected value, SI (null when not numeric). */
   value: number | null;

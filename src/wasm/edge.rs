@@ -22,15 +22,24 @@ fn scenario(json: &JsValue) -> Result<String, WasmError> {
     text(json, "json", SCENARIO)
 }
 
+/// The time-response density `samplesPerPeriod`: 2 to 100 000 (the total is checked after).
+fn series_samples(v: &JsValue) -> Result<u32, WasmError> {
+    let max = crate::chart::time_response::MAX_SAMPLES_PER_PERIOD;
+    whole(v, "samplesPerPeriod", 2, max)
+}
+
 fn progress(on_progress: &JsValue) -> Result<js_sys::Function, WasmError> {
     function(on_progress, "onProgress")
 }
 
+/// An SVG size, each side from 1 to 20 000 px (a chart's own minimum is checked when drawing).
 fn size(width: &JsValue, height: &JsValue) -> Result<(u32, u32), WasmError> {
-    Ok((
+    let size = (
         whole(width, "width", 0, ANY)?,
         whole(height, "height", 0, ANY)?,
-    ))
+    );
+    crate::chart::check_size(size, (1, 1))?;
+    Ok(size)
 }
 
 /// The pixel ratio argument (`pixelRatio`, optional): the draw module checks its range.
@@ -75,7 +84,7 @@ pub fn simulate_series(
 ) -> Result<JsValue, WasmError> {
     let json = scenario(&json)?;
     let periods = whole(&periods, "periods", 1, ANY)?;
-    let samples = whole(&samples_per_period, "samplesPerPeriod", 0, ANY)?;
+    let samples = series_samples(&samples_per_period)?;
     super::simulate_series(&json, periods, samples)
 }
 
@@ -90,7 +99,7 @@ pub fn simulate_series_with_progress(
 ) -> Result<JsValue, WasmError> {
     let json = scenario(&json)?;
     let periods = whole(&periods, "periods", 1, ANY)?;
-    let samples = whole(&samples_per_period, "samplesPerPeriod", 0, ANY)?;
+    let samples = series_samples(&samples_per_period)?;
     let f = progress(&on_progress)?;
     super::simulate_series_with_progress(&json, periods, samples, &f)
 }
@@ -140,7 +149,12 @@ pub fn spectrum(
     let json = scenario(&json)?;
     let signal = name(&signal, "signal")?;
     let periods = optional_whole(&periods, "periods", 1, ANY)?;
-    let samples = whole(&samples_per_period, "samplesPerPeriod", 0, ANY)?;
+    let samples = whole(
+        &samples_per_period,
+        "samplesPerPeriod",
+        crate::analysis::spectrum::MIN_SAMPLES_PER_PERIOD,
+        crate::analysis::spectrum::MAX_SAMPLES_PER_PERIOD,
+    )?;
     let peaks = whole(&peaks, "peaks", 0, ANY)?;
     analysis::spectrum(&json, &signal, periods, samples, peaks)
 }

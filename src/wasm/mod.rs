@@ -146,7 +146,9 @@ impl WasmError {
     /// The one conversion to a thrown value: a JS `Error` with `message` = `detail.message` and
     /// the `detail` property.
     pub fn from_detail(detail: &ErrorDetail) -> Self {
-        let error = js_sys::Error::new(&shortened(&detail.message));
+        let mut detail = detail.clone();
+        detail.message = shortened(&detail.message).into_owned();
+        let error = js_sys::Error::new(&detail.message);
         let serializer = serde_wasm_bindgen::Serializer::json_compatible();
         if let Ok(data) = detail.serialize(&serializer) {
             // Setting a property on a fresh Error object cannot fail.

@@ -228,10 +228,31 @@ test('a data argument holding an array longer than any export returns is refused
   assert.match(c.message, /^data\.branches\[0\]/);
 });
 
+test('a count of the right type but out of range is named by its argument', () => {
+  // 2 to 100 000 time-response samples per period; 8 to 65 536 spectrum samples per period.
+  for (const [f, args, arg] of [
+    ['simulateSeries', [table1, 1, 1], 'samplesPerPeriod'],
+    ['simulateSeries', [table1, 0, 20], 'periods'],
+    ['spectrum', [table1, 'displacement', null, 4, 4], 'samplesPerPeriod'],
+    ['spectrum', [table1, 'displacement', null, 70_000, 4], 'samplesPerPeriod'],
+    ['maps', [table1, 1], 'samplesPerPeriod'],
+    ['sweepPoints', [sweep, 3, 1], 'start'],
+    ['mapCells', [map, 0, 0], 'count'],
+    ['gearboxIdlerScenario', [gearbox, 1, 1], 'speed'],
+    ['optimizeAlgorithm', [opt, 9, go], 'algorithmIndex'],
+    ['timeResponseSvg', [series, 0, 200], 'width'],
+  ]) {
+    const e = thrown(f, args, `${f}(${arg} out of range)`);
+    assert.ok(e.message.startsWith(arg), `${f}: "${e.message}" does not begin with ${arg}`);
+    assert.equal(e.detail.path, arg);
+  }
+});
+
 test('messages quoting a huge input are cut', () => {
   const key = 'k'.repeat(1_000_000);
   const e = thrown('simulate', [JSON.stringify({ [key]: 1 })], 'an unknown 1 MB key');
   assert.ok(e.message.length <= 2001, `${e.message.length} characters`);
+  assert.equal(e.detail.message, e.message);
 });
 
 test('after all of it the instance still simulates', () => {
