@@ -13,7 +13,7 @@
 
 use super::WasmError;
 use crate::error::{whole as whole_in, Allowed, ParamError};
-use js_sys::{Array, JsString, Object};
+use js_sys::{Array, JsString};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
@@ -171,18 +171,30 @@ fn check_size(v: &JsValue, name: &str) -> Result<(), WasmError> {
             }
             a.length()
         } else if value.is_object() && !value.is_function() {
-            let entries = Object::entries(value.unchecked_ref::<Object>());
-            check_len(&path, entries.length())?;
-            for entry in entries.iter() {
-                let pair: Array = entry.unchecked_into();
-                let e = pair.get(1);
+            // Reflect (not Object.entries), so that a throwing getter or Proxy trap is an error
+            // naming the path rather than an exception passing through.
+            let unreadable = |path: &str| -> WasmError {
+                ParamError::Parse {
+                    path: path.to_string(),
+                    message: "cannot be read (a getter or proxy threw)".into(),
+                }
+                .into()
+            };
+            let keys = js_sys::Reflect::own_keys(&value).map_err(|_| unreadable(&path))?;
+            check_len(&path, keys.length())?;
+            for key in keys.iter() {
+                let e = js_sys::Reflect::get(&value, &key).map_err(|_| unreadable(&path))?;
                 if e.is_object() {
-                    let key = pair.get(0).as_string().unwrap_or_default();
-                    let key: String = key.chars().take(40).collect();
+                    let key: String = key
+                        .as_string()
+                        .unwrap_or_default()
+                        .chars()
+                        .take(40)
+                        .collect();
                     stack.push((e, format!("{path}.{key}"), depth + 1));
                 }
             }
-            entries.length()
+            keys.length()
         } else {
             0
         };

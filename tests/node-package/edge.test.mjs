@@ -248,6 +248,16 @@ test('a count of the right type but out of range is named by its argument', () =
   }
 });
 
+test('a data argument whose getter or proxy throws is an Error naming it', () => {
+  const getter = { ...series };
+  Object.defineProperty(getter, 'x', { enumerable: true, get() { throw new Error('no'); } });
+  const e = thrown('timeResponseSvg', [getter, 300, 200], 'a throwing getter');
+  assert.match(e.message, /^series: cannot be read/);
+  const proxy = new Proxy({}, { ownKeys() { throw new Error('no'); } });
+  const p = thrown('poincareMapSvg', [proxy, 300, 200], 'a throwing proxy');
+  assert.match(p.message, /^maps: cannot be read/);
+});
+
 test('messages quoting a huge input are cut', () => {
   const key = 'k'.repeat(1_000_000);
   const e = thrown('simulate', [JSON.stringify({ [key]: 1 })], 'an unknown 1 MB key');
