@@ -943,7 +943,7 @@ export interface ErrorDetail {
   kind: ErrorKind;
   /** The same as the Error's `message`. */
   message: string;
-  /** Document field path (`pair.backlash`, `stages[2].mass`, `variables[0].upper`); `.` = the whole document; null when no field. */
+  /** Document field path (`pair.backlash`, `stages[2].mass`, `variables[0].upper`), or a bad argument's name (`json`, `periods`, `onProgress`, `series.t`); `.` = the whole document; null when no field. */
   path: string | null;
   /** The rejected value, SI (null when not numeric). */
   value: number | null;
@@ -1020,7 +1020,8 @@ export function presetNames(): string[];
 
 /**
  * The amplitude spectrum of the recorded motion: over the first `periods` recorded periods
- * (`null`: all), `samplesPerPeriod` samples per period, the `peaks` largest lines listed.
+ * (`null`: the largest multiple of the motion's period within them, all when not periodic),
+ * `samplesPerPeriod` samples per period, the `peaks` largest lines listed.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function spectrum(
