@@ -9,9 +9,11 @@
 //                                                                 that panel through its job runner
 //   worker → panel      { type: <reply>, id, job, ... }           the job's replies, in order, the
 //                                                                 last one final
-//   worker → panel      { type: 'error', id, job, error: { message, detail } }   final; `detail`
-//                                                                 is the core's structured error
-//                                                                 (docs/web.md), or null
+//   worker → panel      { type: 'error', id, job, error: { message, detail, trap? } }   final;
+//                                                                 `detail` is the core's structured
+//                                                                 error (docs/web.md), or null;
+//                                                                 `trap`: the core trapped (the
+//                                                                 runner replaces that worker)
 // `id` numbers a run of the job runner (a stale run's replies are dropped), `job` is the index of
 // the job within that run. Cancelling is done by terminating the worker.
 import { PANELS } from './panels.js';
@@ -48,18 +50,22 @@ export function isFinal(/** @type {{ type: string }} */ msg, /** @type {string} 
 
 /**
  * An Error thrown in the worker, in a form that survives postMessage (structured clone keeps an
- * Error's message but not its own properties such as `detail`).
+ * Error's message but not its own properties such as `detail`). `trap` says the core itself
+ * stopped (a WebAssembly.RuntimeError such as "unreachable"): its memory may be left half-changed,
+ * so the job runner replaces that worker.
  * @param {unknown} e
- * @returns {{ message: string, detail: any }}
+ * @returns {{ message: string, detail: any, trap?: boolean }}
  */
 export function errorToMessage(e) {
   const err = /** @type {any} */ (e);
-  return { message: String((err && err.message) || err), detail: err && typeof err.detail === 'object' ? err.detail : null };
+  const trap = typeof WebAssembly !== 'undefined' && e instanceof WebAssembly.RuntimeError;
+  return { message: String((err && err.message) || err), detail: err && typeof err.detail === 'object' ? err.detail : null, ...(trap ? { trap } : {}) };
 }
 
-/** The Error a worker's `error` reply stands for, with its `detail` when it had one. */
-export function errorFromMessage(/** @type {{ message: string, detail: any }} */ m) {
-  const e = /** @type {Error & { detail?: any }} */ (new Error(m.message));
+/** The Error a worker's `error` reply stands for, with its `detail` (and `trap`) when it had one. */
+export function errorFromMessage(/** @type {{ message: string, detail: any, trap?: boolean }} */ m) {
+  const e = /** @type {Error & { detail?: any, trap?: boolean }} */ (new Error(m.message));
   if (m.detail) e.detail = m.detail;
+  if (m.trap) e.trap = true;
   return e;
 }

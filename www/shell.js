@@ -48,6 +48,10 @@ import { errorText } from './lib/messages.js';
  * @property {(name: string) => void} showTab
  * @property {(fn: (name: string) => void) => void} onTab   called with the panel shown, on every tab change
  * @property {(panel: string, text: string, label: string) => void} open  opens a document in another panel and shows it
+ * @property {(state: any) => void} shown  the panel shows a new result, computed from `state` (its
+ *   document and view): the address takes that state, and Copy link / Save state fall back to it
+ *   while the form is invalid. A failed or cancelled run calls nothing, so both keep the last result's.
+ *   `shown(null)`: the panel's result is gone (another document was opened).
  */
 
 const query = new URLSearchParams(location.search);
@@ -55,6 +59,10 @@ const query = new URLSearchParams(location.search);
 const tabCallbacks = [];
 /** @type {Map<string, PanelRuntime>} */
 let runtimes = new Map();
+/** The state of the result each panel shows (by panel name), as it told `shown`. */
+const resultStates = new Map();
+/** Writes a panel's result state into the address (set by startShell; off in embed mode). */
+let writeAddress = (/** @type {string} */ _panel, /** @type {any} */ _state) => {};
 
 const autoRun = (/** @type {string} */ panel) => Boolean(panelNamed(panel)?.autoRun);
 const setShareStatus = (/** @type {string} */ text, isError = false) => setStatus($('share-status'), text, isError);
@@ -124,6 +132,14 @@ export function panelContext(/** @type {PanelDecl} */ decl) {
       target.open(text, label);
       showTab(panel);
     },
+    shown(state) {
+      if (state === null) {
+        resultStates.delete(decl.name);
+        return;
+      }
+      resultStates.set(decl.name, state);
+      writeAddress(decl.name, state);
+    },
   };
   return ctx;
 }
@@ -192,13 +208,20 @@ export function startShell(panels) {
   }
   const embed = query.get('embed');
 
-  /** The state document of `panel` as its form stands, or throws an Error in words. */
+  /**
+   * The state document of `panel` as its form stands; while the form is invalid, the state of the
+   * result it shows (`ofResult` true); else throws an Error in words.
+   * @returns {{ doc: codec.PageState, ofResult: boolean }}
+   */
   function currentState(/** @type {string} */ panel) {
     const spec = /** @type {PanelRuntime} */ (panels.get(panel));
     const state = keepStatus(panel, () => spec.getState());
-    if (!state) throw new Error('fix the marked fields first: the form is not valid');
-    return codec.make(panel, state);
+    if (state) return { doc: codec.make(panel, state), ofResult: false };
+    const shown = resultStates.get(panel);
+    if (shown) return { doc: codec.make(panel, shown), ofResult: true };
+    throw new Error('fix the marked fields first: the form is not valid');
   }
+  const ofResultWords = ' It holds the result shown: the form has an invalid field.';
 
   /** Applies a state document: fills the panel's form, shows its tab, runs it when asked. */
   /** @param {any} doc @param {{ run?: boolean, label?: string, figure?: boolean }} [options] */
@@ -230,7 +253,8 @@ export function startShell(panels) {
 
   async function copyLink() {
     try {
-      const link = await linkTo(currentState(visiblePanel()));
+      const { doc, ofResult } = currentState(visiblePanel());
+      const link = await linkTo(doc);
       history.replaceState(null, '', link);
       const box = $('share-link');
       box.value = link;
@@ -245,7 +269,7 @@ export function startShell(panels) {
       } catch (e) {
         copied = false;
       }
-      setShareStatus(copied ? `Link copied (${link.length} characters): opening it reproduces this panel.` : 'Link selected below: copy it with Ctrl+C. Opening it reproduces this panel.');
+      setShareStatus((copied ? `Link copied (${link.length} characters): opening it reproduces this panel.` : 'Link selected below: copy it with Ctrl+C. Opening it reproduces this panel.') + (ofResult ? ofResultWords : ''));
     } catch (e) {
       setShareStatus(`Cannot make a link: ${errorText(e)}`, true);
     }
@@ -254,9 +278,9 @@ export function startShell(panels) {
   function saveState() {
     try {
       const panel = visiblePanel();
-      const doc = currentState(panel);
+      const { doc, ofResult } = currentState(panel);
       download(`rattlelab-${panel}.json`, 'application/json', `${JSON.stringify(doc, null, 2)}\n`);
-      setShareStatus(`Saved rattlelab-${panel}.json: Load state opens it again.`);
+      setShareStatus(`Saved rattlelab-${panel}.json: Load state opens it again.${ofResult ? ofResultWords : ''}`);
     } catch (e) {
       setShareStatus(`Cannot save: ${errorText(e)}`, true);
     }
@@ -334,7 +358,14 @@ export function startShell(panels) {
   }
   const openFigure = figures();
 
-  // Run from a form → the URL holds that panel's state (replaceState: no history entry per run).
+  // A new result → the address holds the state it was computed from (replaceState: no history
+  // entry per run). A run that fails or is cancelled leaves the address at the last result.
+  if (!embed) {
+    writeAddress = (panel, state) => {
+      linkTo(codec.make(panel, state)).then((link) => history.replaceState(null, '', link)).catch(() => {});
+    };
+  }
+  // Run from a form with an invalid field → the focus goes to it.
   for (const { name: panel, form: formId } of PANELS) {
     const form = $(formId);
     if (!form || !panels.has(panel)) continue;
@@ -344,7 +375,6 @@ export function startShell(panels) {
         bad.focus();
         return;
       }
-      if (embed) return;
       const spec = /** @type {PanelRuntime} */ (panels.get(panel));
       const state = keepStatus(panel, () => spec.getState());
       if (!state) {
@@ -353,9 +383,7 @@ export function startShell(panels) {
         const box = form.querySelector('.field-error:not(:empty), .form-error:not(:empty)');
         const input = box && box.closest('.field, fieldset, td')?.querySelector('input, select, button');
         if (input) input.focus();
-        return;
       }
-      linkTo(codec.make(panel, state)).then((link) => history.replaceState(null, '', link)).catch(() => {});
     });
   }
 

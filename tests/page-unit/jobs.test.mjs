@@ -21,6 +21,8 @@ class FakeWorker {
     const base = { id: msg.id, job: msg.job };
     if (msg.type === 'map.cells') {
       if (msg.json === 'bad') return reply({ ...base, type: 'error', error: { message: 'x.steps must be …', detail: { kind: 'out_of_range', path: 'x.steps' } } });
+      // The core trapped (a WebAssembly.RuntimeError): the worker says so with `trap`.
+      if (msg.json === 'trap') return reply({ ...base, type: 'error', error: { message: 'unreachable', detail: null, trap: true } });
       return reply({ ...base, type: 'cells', cells: Array.from({ length: msg.count }, (_, k) => ({ index: msg.start + k })) });
     }
     if (msg.type === 'gearbox.run') {
@@ -75,6 +77,34 @@ test('keepGoing: an error ends only its job, and is handed to onReply', async ()
   const got = [];
   await pool.run([cells(0, 1, 'bad'), cells(1, 1)], { size: 1, keepGoing: true, onReply: (msg, job) => got.push([job, msg.type, msg.error?.detail?.path]) });
   assert.deepEqual(got, [[0, 'error', 'x.steps'], [1, 'cells', undefined]]);
+});
+
+test('a trapped core: the run rejects, that worker is replaced and never used again', async () => {
+  made.length = 0;
+  let ready = 0;
+  const pool = createPool({ warm: 1, onReady: () => { ready++; } });
+  await new Promise((r) => setTimeout(r, 10));
+  await assert.rejects(pool.run([cells(0, 1, 'trap')]), (e) => e.message === 'unreachable' && e.trap === true && !e.detail);
+  assert.ok(made[0].terminated, 'the trapped worker is terminated');
+  assert.equal(made.length, 2, 'a fresh worker in its place');
+  assert.equal(pool.size, 1, 'the pool keeps its size');
+  await new Promise((r) => setTimeout(r, 10));
+  assert.equal(ready, 2, 'the fresh worker is ready');
+  const got = [];
+  await pool.run([cells(0, 1)], { onReply: (m) => got.push(m.type) });
+  assert.deepEqual(got, ['cells']);
+  assert.ok(made[0].sent.filter((m) => m.type === 'map.cells').length === 1, 'the trapped worker got no job after its trap');
+});
+
+test('keepGoing with a trap: the job fails, the fresh worker takes the remaining jobs', async () => {
+  made.length = 0;
+  const pool = createPool();
+  const got = [];
+  await pool.run([cells(0, 1, 'trap'), cells(1, 1), cells(2, 1)], { size: 1, keepGoing: true, onReply: (msg, job) => got.push([job, msg.type]) });
+  assert.deepEqual(got, [[0, 'error'], [1, 'cells'], [2, 'cells']]);
+  assert.equal(made.length, 2);
+  assert.ok(made[0].terminated);
+  assert.equal(made[1].sent.filter((m) => m.type === 'map.cells').length, 2, 'the fresh worker ran the rest');
 });
 
 test('cancel rejects the run with Cancelled, terminates the workers and starts the warm ones again', async () => {

@@ -67,3 +67,20 @@ export function fillOptions(/** @type {HTMLSelectElement} */ select, /** @type {
     select.appendChild(option);
   }
 }
+
+/**
+ * The words of a form's refusal to run: its first marked field (`aria-invalid`) by its label —
+ * the `<label for>`'s text without its unit, else the field's aria-label — as in
+ * "Fix the marked field to run: Recorded periods.".
+ * @param {HTMLElement} form
+ * @param {(input: HTMLElement) => string | null} [labelOf]  a panel's own label for an input, tried first
+ */
+export function refusalWords(form, labelOf) {
+  const bad = /** @type {HTMLElement | null} */ (form.querySelector('[aria-invalid="true"]'));
+  let words = bad && labelOf ? labelOf(bad) : null;
+  if (bad && !words) {
+    const label = form.querySelector(`label[for="${bad.id}"]`);
+    words = label ? (label.firstChild?.textContent || '').trim() : bad.getAttribute('aria-label');
+  }
+  return words ? `Fix the marked field to run: ${words}.` : 'Fix the marked field to run.';
+}

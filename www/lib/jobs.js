@@ -69,6 +69,16 @@ export function createPool(options = {}) {
     while (workers.length < n) spawn();
   }
 
+  /** Terminates a worker whose core trapped and starts a fresh one in its place. */
+  function replace(/** @type {{ worker: Worker, ready: boolean, busy: boolean }} */ slot) {
+    slot.worker.terminate();
+    const k = workers.indexOf(slot);
+    const fresh = spawn(); // pushed at the end: move it into the trapped worker's place
+    workers.pop();
+    if (k >= 0) workers[k] = fresh;
+    return fresh;
+  }
+
   const pool = {
     /** Whether the warm workers are started and ready. */
     get ready() {
@@ -124,6 +134,14 @@ export function createPool(options = {}) {
             if (msg.id !== id) return; // a stale run
             const j = jobOf.get(slot);
             if (!j) return;
+            // A trapped core may have left its memory half-changed: that worker is not used again.
+            const trapped = msg.type === 'error' && msg.error && msg.error.trap;
+            let next = slot;
+            if (trapped) {
+              next = replace(slot);
+              const k = slots.indexOf(slot);
+              if (k >= 0) slots[k] = next;
+            }
             if (msg.type === 'error' && !opts.keepGoing) {
               this.fail(errorFromMessage(msg.error));
               return;
@@ -133,7 +151,7 @@ export function createPool(options = {}) {
               slot.busy = false;
               jobOf.delete(slot);
               open--;
-              give(slot);
+              give(next); // a fresh worker takes its next job once it is ready
               done();
             }
           },

@@ -150,3 +150,77 @@ export function overLimitText(e, labels, what = 'this run') {
   const names = labels.length === 0 ? 'the periods' : labels.length === 1 ? labels[0] : `${labels.slice(0, -1).join(', ')} or ${labels[labels.length - 1]}`;
   return `${what.charAt(0).toUpperCase() + what.slice(1)} needs ${percentWords(e)} % of the work limit: lower ${names}.`;
 }
+
+/**
+ * A run's estimate from the core, or null when it has no `estimateWork` export or cannot estimate
+ * this document (the form's validation names the problem then).
+ * @param {unknown} wasm  the wasm exports
+ * @param {string} json   the document (SI JSON text)
+ * @returns {WorkEstimate | null}
+ */
+export function estimateOf(wasm, json) {
+  const f = wasm && /** @type {any} */ (wasm).estimateWork;
+  if (typeof f !== 'function') return null;
+  try {
+    const e = f(json);
+    return isEstimate(e) ? e : null;
+  } catch (err) {
+    return null;
+  }
+}
+
+// ---------------------------------------------------------------- on the page
+
+/**
+ * Writes the hint of each field under its input (a `<p class="hint limit-hint">` after it, tied
+ * with aria-describedby), and removes the hints of fields that have none now.
+ * @param {Map<string, string>} hints      path → words
+ * @param {{ path: string, input: HTMLElement | null }[]} fields
+ */
+export function showFieldHints(hints, fields) {
+  for (const { path, input } of fields) {
+    if (!input || !input.id) continue;
+    const id = `${input.id}-limit`;
+    let p = /** @type {HTMLElement | null} */ (document.getElementById(id));
+    const words = hints.get(path);
+    if (!words) {
+      if (p) p.remove();
+      continue;
+    }
+    if (!p) {
+      p = document.createElement('p');
+      p.className = 'hint limit-hint';
+      p.id = id;
+      input.insertAdjacentElement('afterend', p);
+    }
+    p.textContent = words;
+  }
+}
+
+/** Writes the line next to Run; `over` marks it as refusing the run. */
+export function showWorkLine(/** @type {HTMLElement | null} */ el, /** @type {string} */ text, over = false) {
+  if (!el) return;
+  el.textContent = text;
+  el.hidden = text === '';
+  el.classList.toggle('over', over);
+}
+
+/**
+ * The work check a form runs on every change: the estimate of `json`, its line next to Run
+ * (`lineEl`), and the refusal in words when it is over the limit (null when it fits or there is
+ * no estimate). `json` null (an invalid form) clears the line.
+ * @param {unknown} wasm
+ * @param {string | null} json
+ * @param {{ lineEl: HTMLElement | null, what?: string, transient?: number, labels: string[] }} options
+ * @returns {string | null}
+ */
+export function checkWork(wasm, json, options) {
+  if (json === null) {
+    showWorkLine(options.lineEl, '');
+    return null;
+  }
+  const estimate = estimateOf(wasm, json);
+  const line = workLine(estimate, { what: options.what, transient: options.transient });
+  showWorkLine(options.lineEl, line.text, !line.fits);
+  return estimate && !line.fits ? overLimitText(estimate, options.labels, options.what) : null;
+}

@@ -44,6 +44,7 @@ export const markup = `
       <legend>Run</legend>
       <p class="hint" id="bif-plan"></p>
       <p class="form-error" id="bif-error" aria-live="polite"></p>
+      <p class="hint work-limit" id="bif-limits" aria-live="polite" hidden></p>
       <div class="actions">
         <button type="submit" id="bif-run" class="primary" disabled>Run sweep</button>
         <button type="button" id="bif-cancel" class="secondary" disabled>Cancel</button>

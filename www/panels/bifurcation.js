@@ -11,13 +11,14 @@
 // times a second); Cancel terminates every worker of the pool. Exports: the points as CSV (units
 // in the header) and JSON.
 import { wasm } from '../lib/wasm.js';
-import { $, download, selectOpened } from '../lib/dom.js';
+import { $, download, selectOpened, refusalWords } from '../lib/dom.js';
 import { fmt as fmt12 } from '../lib/format.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
 import { fitCanvas, paint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
+import { checkWork } from '../lib/limits.js';
 import { parameterList, canonical, defaultRange, fillParameterSelect, withScenario, POOL_SIZE } from '../lib/sweep.js';
 
 /** @typedef {import('../lib/sweep.js').SweepParameter} SweepParameter */
@@ -74,6 +75,7 @@ export function init(ctx) {
   /** The sweep document (SI) the form describes, or null with the problems shown. */
   function validate() {
     for (const id of ['bif-range-error', 'bif-run-error', 'bif-error']) $(id).textContent = '';
+    checkWork(wasm, null, { lineEl: $('bif-limits'), labels: [] });
     form.querySelectorAll('[aria-invalid]').forEach((/** @type {Element} */ el) => el.removeAttribute('aria-invalid'));
     const p = param();
     const problems = [];
@@ -105,6 +107,12 @@ export function init(ctx) {
         const per = doc.run.transient_periods + doc.run.record_periods;
         const dirs = doc.start === 'continuation' && doc.direction === 'both' ? 2 : 1;
         const workers = doc.start === 'cold' ? Math.min(POOL_SIZE, view.values.length) : dirs;
+        // The work limit, before Run: each value's simulation against it.
+        const over = checkWork(wasm, text, { lineEl: $('bif-limits'), what: 'each simulation', transient: doc.run.transient_periods, labels: ['Recorded periods', 'Transient periods'] });
+        if (over) {
+          json = null;
+          problems.push(['bif-record', over.replace(/\.$/, '')]);
+        }
         $('bif-plan').textContent = `${view.values.length * dirs} simulations of ${per} periods (${doc.run.transient_periods} transient + ${doc.run.record_periods} recorded) on ${workers} worker${workers > 1 ? 's' : ''}` +
           (doc.start === 'cold' && doc.direction !== 'forward' ? '; cold starts do not depend on the direction, so each value runs once' : '') + '.';
       } catch (e) {
@@ -124,7 +132,7 @@ export function init(ctx) {
     }
     st.json = json;
     $('bif-run').disabled = st.running;
-    if (!st.running) setStatus(json ? 'Ready.' : 'Fix the marked field to run.', !json);
+    if (!st.running) setStatus(json ? 'Ready.' : refusalWords(form), !json);
     return json;
   }
 
@@ -162,6 +170,9 @@ export function init(ctx) {
     if (!json || st.running) return;
     const token = ++st.token; // a run superseded by a new state ends silently
     const doc = JSON.parse(json);
+    // What is shown now stays the result until this run completes: a failed or cancelled run
+    // brings it back (its own points are drawn as they come, and kept only when nothing was shown).
+    const previous = st.view && count() > 0 ? { view: st.view, points: st.points, coldDir: st.coldDir } : null;
     st.view = wasm.validateSweep(json);
     st.points = { forward: new Map(), backward: new Map() };
     st.running = true;
@@ -218,14 +229,21 @@ export function init(ctx) {
       draw();
       setStatus(`Done in ${s} s: ${total} values on ${workers} worker${workers > 1 ? 's' : ''}.`);
       summary();
+      ctx.shown({ sweep: doc, view: { quantity: $('bif-quantity').value, colouring: $('bif-colouring').value } });
     } catch (e) {
       if (token !== st.token) return;
+      const got = count();
+      if (previous) Object.assign(st, previous);
       finish();
       draw();
+      const kept = previous ? 'the previous result is shown again' : 'the computed points stay drawn and can be exported';
       if (st.cancelled) {
-        setStatus(`Cancelled after ${count()} of ${total} values; the computed points stay drawn and can be exported.`);
+        setStatus(`Cancelled after ${got} of ${total} values; ${kept}.`);
       } else {
-        setStatus(describe(e).text, true);
+        const p = param();
+        const d = describe(e, { labelOf: (path) => (path === p.path ? `${p.label} (from or to)` : null) });
+        const what = /** @type {any} */ (e).trap ? `The simulation core failed (${d.text}); its worker was restarted` : d.text;
+        setStatus(`${what.replace(/[.\s]+$/, '')}; ${kept}.`, true);
       }
       summary();
     }

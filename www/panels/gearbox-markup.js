@@ -59,6 +59,7 @@ export const markup = `
       <legend>Run</legend>
       <p class="hint" id="gb-run-note"></p>
       <p class="form-error" id="gb-form-error" aria-live="polite"></p>
+      <p class="hint work-limit" id="gb-limits" aria-live="polite" hidden></p>
       <div class="actions">
         <button type="submit" id="gb-run" class="primary" disabled>Run gearbox</button>
         <button type="button" id="gb-cancel" class="secondary" disabled>Cancel</button>

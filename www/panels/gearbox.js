@@ -11,7 +11,7 @@
 // drawGearboxTotals and listed in a table. Clicking an idler (table or chart) opens
 // gearboxIdlerScenario(json, stage, speed) in the single-pair panel.
 import { wasm } from '../lib/wasm.js';
-import { $, el, download, fillOptions } from '../lib/dom.js';
+import { $, el, download, fillOptions, refusalWords } from '../lib/dom.js';
 import { fmt, ordinal } from '../lib/format.js';
 import { field, toSI, fromSI } from '../lib/units.js';
 import { describe, errorText } from '../lib/messages.js';
@@ -20,6 +20,7 @@ import { createPool, Cancelled } from '../lib/jobs.js';
 import { harmonicsTable } from '../lib/harmonics.js';
 import { fitCanvas, paint, unpaint, layoutSize } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
+import { checkWork } from '../lib/limits.js';
 
 const DEFAULT_PRESET = 'table2-gearbox';
 const PRESET_LABELS = { 'table2-gearbox': 'Table 2 gearbox (paper, five speeds)' };
@@ -92,7 +93,8 @@ export function init(ctx) {
     }
     if (!state.running) {
       runButton.disabled = false;
-      if (state.valid) setStatus(statusEl.textContent.startsWith('Cancelled') ? 'Cancelled. Ready.' : 'Ready.');
+      // A fresh worker after a cancel or a trap: a failure's message stays until the form changes.
+      if (state.valid && !statusEl.classList.contains('error')) setStatus(statusEl.textContent.startsWith('Cancelled') ? 'Cancelled. Ready.' : 'Ready.');
     }
   }
 
@@ -342,6 +344,12 @@ export function init(ctx) {
         showError(placed.input, placed.box, placed.text);
       }
     }
+    // The work limit, before Run: each idler's simulation against it.
+    const over = checkWork(wasm, json, { lineEl: $('gb-limits'), what: 'the longest idler simulation', labels: [] });
+    if (over) {
+      showError(/** @type {any} */ (null), $('gb-form-error'), over);
+      json = null;
+    }
     if (json === null) {
       stagesBody.querySelectorAll('td.derived').forEach((/** @type {HTMLTableCellElement} */ td) => { td.textContent = '–'; });
     }
@@ -349,10 +357,13 @@ export function init(ctx) {
     state.json = json;
     runButton.disabled = state.running || !pool.ready;
     if (!state.running) {
-      setStatus(state.valid ? (pool.ready ? 'Ready.' : 'Starting the gearbox worker…') : 'Fix the marked field to run.', !state.valid);
+      setStatus(state.valid ? (pool.ready ? 'Ready.' : 'Starting the gearbox worker…') : refusal(), !state.valid);
     }
     return json;
   }
+
+  /** The status while the form is invalid: the first marked field by its label. */
+  const refusal = () => refusalWords(form, (input) => FIELDS.find((x) => x.id === input.id)?.label ?? null);
 
   /** Loads a gearbox document (JSON text, SI) into the form, as the Optimisation tab's "open best" does. */
   function loadDocument(/** @type {string} */ text, /** @type {string} */ label) {
@@ -394,13 +405,15 @@ export function init(ctx) {
           showResults();
           const r = msg.result;
           setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms: worst ${r.worst_db.toFixed(2)} dB in ${speedName(r.worst_speed)} speed (${r.simulations} idler simulations).`);
+          ctx.shown({ gearbox: JSON.parse(json) });
         }
       },
     }).catch((e) => {
       if (e instanceof Cancelled) return;
       finishRun();
       progressBar.value = 0;
-      setStatus(describe(e).text, true);
+      const text = (/** @type {any} */ (e).trap ? `The simulation core failed (${describe(e).text}); its worker was restarted` : placeError(e).text).replace(/[.\s]+$/, '');
+      setStatus(state.result ? `${text}. The last result stays shown.` : `${text}.`, true);
     });
   }
 
@@ -422,6 +435,7 @@ export function init(ctx) {
   // ---------------------------------------------------------------- results
 
   function clearResults() {
+    ctx.shown(null);
     state.result = null;
     state.resultJson = null;
     state.regions = [];

@@ -37,6 +37,7 @@ export const markup = `
       <legend>Run</legend>
       <p class="hint" id="map-plan"></p>
       <p class="form-error" id="map-error" aria-live="polite"></p>
+      <p class="hint work-limit" id="map-limits" aria-live="polite" hidden></p>
       <div class="actions">
         <button type="submit" id="map-run" class="primary" disabled>Run map</button>
         <button type="button" id="map-cancel" class="secondary" disabled>Cancel</button>

@@ -7,13 +7,14 @@
 // are drawn as they arrive with drawRegimeMap; Cancel terminates the pool. Exports: the cells as
 // CSV (units in the header) and JSON.
 import { wasm } from '../lib/wasm.js';
-import { $, download, selectOpened } from '../lib/dom.js';
+import { $, download, selectOpened, refusalWords } from '../lib/dom.js';
 import { fmt as fmt12 } from '../lib/format.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
 import { fitCanvas, paint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
+import { checkWork } from '../lib/limits.js';
 import { parameterList, canonical, defaultRange, fillParameterSelect, withScenario, POOL_SIZE } from '../lib/sweep.js';
 
 /** @typedef {import('../lib/sweep.js').SweepParameter} SweepParameter */
@@ -75,6 +76,7 @@ export function init(ctx) {
 
   function validate() {
     $('map-error').textContent = '';
+    checkWork(wasm, null, { lineEl: $('map-limits'), labels: [] });
     form.querySelectorAll('[aria-invalid]').forEach((/** @type {Element} */ el) => el.removeAttribute('aria-invalid'));
     for (const a of ['x', 'y']) form.querySelectorAll(`[data-unit="map-${a}"]`).forEach((/** @type {Element} */ el) => { el.textContent = axisParam(a).unit; });
     const problems = [];
@@ -103,6 +105,12 @@ export function init(ctx) {
       try {
         const view = wasm.validateMap(text);
         json = text;
+        // The work limit, before Run: each cell's simulation against it.
+        const over = checkWork(wasm, text, { lineEl: $('map-limits'), what: 'each simulation', transient: doc.run.transient_periods, labels: ['Recorded periods', 'Transient periods'] });
+        if (over) {
+          json = null;
+          problems.push(['map-record', over.replace(/\.$/, '')]);
+        }
         $('map-plan').textContent = `${view.cells} cells (${view.x.values.length} × ${view.y.values.length}) of ${doc.run.transient_periods + doc.run.record_periods} periods each, on ${Math.min(POOL_SIZE, view.cells)} workers.`;
       } catch (e) {
         // An axis field (`x.steps`) is named by the unit table; an out-of-range value of a swept
@@ -112,8 +120,11 @@ export function init(ctx) {
         const path = d.path || '';
         const m = /^([xy])\.(from|to|steps|parameter)$/.exec(path);
         const a = axisOf(path);
+        /** @type {Record<string, string>} */
+        const runInputs = { 'run.transient_periods': 'map-transient', 'run.record_periods': 'map-record' };
         if (m) problems.push([`map-${m[1]}-${m[2]}`, d.text]);
         else if (a) problems.push([`map-${a}-from`, d.text]);
+        else if (runInputs[path]) problems.push([runInputs[path], d.text]);
         else $('map-error').textContent = d.text;
       }
     }
@@ -123,7 +134,10 @@ export function init(ctx) {
     }
     st.json = json;
     $('map-run').disabled = st.running;
-    if (!st.running) setStatus(json ? 'Ready.' : 'Fix the marked field to run.', !json);
+    if (!st.running) setStatus(json ? 'Ready.' : refusalWords(form, (input) => {
+      const axis = /^map-([xy])-(from|to|steps)$/.exec(input.id);
+      return axis ? `${axis[1].toUpperCase()} ${axis[2] === 'steps' ? 'values' : axis[2]}` : null;
+    }), !json);
     return json;
   }
 
@@ -146,6 +160,9 @@ export function init(ctx) {
     const json = validate();
     if (!json || st.running) return;
     const token = ++st.token; // a run superseded by a new state ends silently
+    // What is shown now stays the result until this run completes: a failed or cancelled run
+    // brings it back (its own cells are drawn as they come, and kept only when nothing was shown).
+    const previous = st.view && st.cells.some(Boolean) ? { view: st.view, cells: st.cells, runJson: st.runJson } : null;
     st.view = wasm.validateMap(json);
     st.runJson = json;
     const n = st.view.cells;
@@ -178,11 +195,20 @@ export function init(ctx) {
       $('map-progress').value = 1;
       draw();
       setStatus(`Done in ${((performance.now() - t0) / 1000).toFixed(1)} s: ${n} cells on ${workers} workers.`);
+      ctx.shown({ map: JSON.parse(json), view: { metric: $('map-metric').value } });
     } catch (e) {
       if (token !== st.token) return;
-      finish(done);
+      if (previous) Object.assign(st, previous);
+      finish(previous ? 1 : done);
       draw();
-      setStatus(st.cancelled ? `Cancelled after ${done} of ${n} cells.` : describe(e).text, !st.cancelled);
+      const kept = previous ? 'the previous result is shown again' : done > 0 ? 'the computed cells stay drawn and can be exported' : '';
+      if (st.cancelled) {
+        setStatus(`Cancelled after ${done} of ${n} cells${kept ? `; ${kept}` : ''}.`);
+      } else {
+        const d = describe(e);
+        const what = (/** @type {any} */ (e).trap ? `The simulation core failed (${d.text}); its worker was restarted` : d.text).replace(/[.\s]+$/, '');
+        setStatus(`${what}${kept ? `; ${kept}` : ''}.`, true);
+      }
     }
   }
 

@@ -73,6 +73,7 @@ export const markup = `
       <legend>Run</legend>
       <p class="hint" id="opt-plan"></p>
       <p class="form-error" id="opt-form-error" aria-live="polite"></p>
+      <p class="hint work-limit" id="opt-limits" aria-live="polite" hidden></p>
       <div class="actions">
         <button type="submit" id="opt-run" class="primary" disabled>Run optimisation</button>
         <button type="button" id="opt-cancel" class="secondary" disabled>Cancel</button>

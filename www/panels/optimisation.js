@@ -14,7 +14,7 @@
 // chart, the table, the before/after chart of the best overall and (surrogate loop) the Kriging
 // fit chart are redrawn. Cancel terminates the pool; finished runs stay drawn and exportable.
 import { wasm } from '../lib/wasm.js';
-import { $, el, download, fillOptions, selectOpened } from '../lib/dom.js';
+import { $, el, download, fillOptions, selectOpened, refusalWords } from '../lib/dom.js';
 import { fmt } from '../lib/format.js';
 import { field, toSI, fromSI } from '../lib/units.js';
 import { describe, errorText } from '../lib/messages.js';
@@ -22,6 +22,7 @@ import { statusLine } from '../lib/status.js';
 import { createPool, Cancelled } from '../lib/jobs.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
+import { checkWork } from '../lib/limits.js';
 
 const DEFAULT_PRESET = 'optimize-table2';
 const PRESET_LABELS = { 'optimize-table2': 'Table 2 gearbox: 5 masses + 5 backlashes (paper Fig. 17)' };
@@ -56,6 +57,7 @@ export function init(ctx) {
     running: false,
     runId: 0,
     /** @type {any} */ result: null, // { json, doc, view, initial, runs: { key: run }, elapsedMs: { key: ms }, started, order }
+    /** @type {any} */ previous: null, // the result shown before this run: back if the run brings none
     visible: false,
   };
 
@@ -283,11 +285,17 @@ export function init(ctx) {
         placeError(e);
       }
     }
+    // The work limit, before Run: each idler simulation against it.
+    const over = checkWork(wasm, json, { lineEl: $('opt-limits'), what: 'each idler simulation', transient: Number($('opt-transient').value), labels: ['Recorded periods per idler run', 'Transient periods per idler run'] });
+    if (over) {
+      showError($('opt-record'), $('opt-record-error'), over);
+      json = null;
+    }
     state.valid = json !== null;
     state.json = json;
     runButton.disabled = state.running;
     plan();
-    if (!state.running) setStatus(state.valid ? 'Ready.' : 'Fix the marked field to run.', !state.valid);
+    if (!state.running) setStatus(state.valid ? 'Ready.' : refusalWords(form), !state.valid);
     return json;
   }
 
@@ -343,6 +351,7 @@ export function init(ctx) {
     state.running = true;
     runButton.disabled = true;
     cancelButton.disabled = false;
+    state.previous = runsInOrder().length ? state.result : null;
     state.result = { json, doc, view, initial, runs: {}, elapsedMs: {}, started: performance.now(), order: doc.algorithms.slice(), wallMs: null };
     progressRows(doc.algorithms);
     drawAll();
@@ -382,11 +391,23 @@ export function init(ctx) {
     }).then(() => {
       pool.close(); // each algorithm's worker goes once its run is in
       finish(id);
+      if (id !== state.runId) return;
+      if (runsInOrder().length) ctx.shown({ optimization: doc });
+      else if (restorePrevious()) setStatus(`${$('opt-status').textContent} The previous result is shown again.`, true);
     }, (e) => {
       if (e instanceof Cancelled || id !== state.runId) return;
       finish(id);
-      setStatus(describe(e).text, true);
+      setStatus(`${describe(e).text}${restorePrevious() ? '; the previous result is shown again.' : ''}`, true);
     });
+  }
+
+  /** A run that brought no result (failed or cancelled): the result shown before it is back. */
+  function restorePrevious() {
+    if (!state.previous) return false;
+    state.result = state.previous;
+    state.previous = null;
+    drawAll();
+    return true;
   }
 
   function finish(/** @type {number} */ id) {
@@ -411,7 +432,8 @@ export function init(ctx) {
       if (!state.result.runs[key]) setProgress(key, 0, 0, 'cancelled');
     }
     const n = Object.keys(state.result.runs).length;
-    setStatus(`Cancelled; ${n} finished run${n === 1 ? '' : 's'} kept.`);
+    if (restorePrevious()) setStatus('Cancelled; the previous result is shown again.');
+    else setStatus(`Cancelled; ${n} finished run${n === 1 ? '' : 's'} kept.`);
     drawAll();
   }
 
@@ -624,6 +646,8 @@ export function init(ctx) {
         loadDocument(text);
         // The last result belongs to another document.
         state.result = null;
+        state.previous = null;
+        ctx.shown(null);
         for (const id of ['opt-progress', 'opt-results']) $(id).replaceChildren();
         $('opt-results-note').textContent = '';
         drawAll();

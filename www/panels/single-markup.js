@@ -60,6 +60,7 @@ export const markup = `
   </fieldset>
 
   <p class="form-error" id="form-error" aria-live="polite"></p>
+  <p class="hint work-limit" id="limits" aria-live="polite" hidden></p>
   <div class="actions">
     <button type="submit" id="run" class="primary" disabled>Run</button>
     <button type="button" id="cancel" class="secondary" disabled>Cancel</button>

@@ -16,7 +16,8 @@ import { createPool, Cancelled } from '../lib/jobs.js';
 import { harmonicsTable } from '../lib/harmonics.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
-import { selectOpened, fillOptions, download } from '../lib/dom.js';
+import { selectOpened, fillOptions, download, refusalWords } from '../lib/dom.js';
+import { readLimits, fieldHints, checkWork, showFieldHints } from '../lib/limits.js';
 
 const SAMPLES_PER_PERIOD = 400;
 const MAP_SAMPLES_PER_PERIOD = 200; // phase map
@@ -36,6 +37,13 @@ const FIELD_IDS = {
   record_periods: 'run.record_periods',
 };
 const FIELDS = Object.entries(FIELD_IDS).map(([id, path]) => ({ id, ...(/** @type {import('../lib/units.js').Field} */ (field(path))) }));
+/** The labels of the fields that set a run's work (its periods), as a refusal names them. */
+const WORK_LABELS = ['run.record_periods', 'run.transient_periods'].map((p) => /** @type {import('../lib/units.js').Field} */ (field(p)).label);
+/**
+ * The analysis settings the page derives (samples per period of the charts, the spectrum's
+ * periods) are bounded over the recorded periods: their errors are the Recorded periods field's.
+ */
+const DERIVED_ARGS = ['samplesPerPeriod', 'mapSamplesPerPeriod', 'spectrumSamplesPerPeriod', 'spectrum.periods'];
 
 const CLASS_WORDS = {
   no_impact: 'no impact',
@@ -82,6 +90,7 @@ export function init(ctx) {
   };
 
   const pool = createPool({ warm: 1, onReady });
+  const limits = readLimits(wasm);
   const harmonics = harmonicsTable({ body: $('harmonics'), idPrefix: 'h-', onChange: () => validate(), setValue: (input, v) => setExact(input, v, 1) });
 
   // ---------------------------------------------------------------- form ↔ scenario
@@ -170,16 +179,35 @@ export function init(ctx) {
         else $('form-error').textContent = d.text;
       }
     }
+    showLimits(doc);
+    // The work limit, before Run: an estimate over it refuses the run at the Recorded periods field.
+    const over = checkWork(wasm, json, { lineEl: $('limits'), transient: Number(doc.run.transient_periods), labels: WORK_LABELS });
+    if (over) {
+      showError($('record_periods'), over);
+      json = null;
+    }
     state.valid = json !== null;
     if (json !== null && chartPeriods > Number(doc.run.record_periods)) {
       $('chart_periods-error').textContent = `Only the ${doc.run.record_periods} recorded periods will be drawn`;
     }
     runButton.disabled = state.running || !pool.ready;
     if (!state.running) {
-      setStatus(state.valid ? (pool.ready ? 'Ready.' : 'Starting the simulation worker…') : 'Fix the marked field to run.', !state.valid);
+      setStatus(state.valid ? (pool.ready ? 'Ready.' : 'Starting the simulation worker…') : refusal(), !state.valid);
     }
     $('scenario-json').textContent = json || JSON.stringify(doc, null, 2);
     return json === null ? null : { json, chartPeriods };
+  }
+
+  /** The status while the form is invalid: the first marked field by its label. */
+  const refusal = () => refusalWords(form, (input) => FIELDS.find((x) => x.id === input.id)?.label ?? null);
+
+  /** The core's limits as hints under the fields they bound (none when the core states none). */
+  function showLimits(/** @type {any} */ doc) {
+    const fields = FIELDS.map((f) => ({ path: f.path, input: $(f.id) }));
+    (doc.excitation.harmonics || []).forEach((/** @type {any} */ _h, /** @type {number} */ k) => {
+      for (const key of ['order', 'amplitude', 'phase']) fields.push({ path: `excitation.harmonics[${k}].${key}`, input: harmonics.input(k, key) });
+    });
+    showFieldHints(fieldHints(limits, fields.map((f) => f.path)), fields);
   }
 
   function loadPreset(/** @type {string} */ name) {
@@ -214,6 +242,7 @@ export function init(ctx) {
   }
 
   function clearResults() {
+    ctx.shown(null);
     state.lastSeries = null;
     state.lastAnalysis = null;
     $('chart-placeholder').hidden = false;
@@ -237,7 +266,8 @@ export function init(ctx) {
       run();
       return;
     }
-    if (!state.running && state.valid) {
+    // A fresh worker after a cancel or a trap: a failure's message stays until the form changes.
+    if (!state.running && state.valid && !statusEl.classList.contains('error')) {
       setStatus(statusEl.textContent.startsWith('Cancelled') ? 'Cancelled. Ready.' : 'Ready.');
     }
   }
@@ -274,14 +304,32 @@ export function init(ctx) {
           showPeaks();
           drawChart();
           setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms.`);
+          ctx.shown({ scenario: JSON.parse(json), view: viewState(checked.chartPeriods) });
         }
       },
     }).catch((e) => {
       if (e instanceof Cancelled) return;
       finishRun();
       progressBar.value = 0;
-      setStatus(describe(e).text, true);
+      setStatus(failureWords(e), true);
     });
+  }
+
+  /** A failed run in words: the field named by its label; the last result, if any, stays. */
+  function failureWords(/** @type {unknown} */ e) {
+    const d = describe(e);
+    let text = d.text;
+    if (d.path && DERIVED_ARGS.includes(d.path)) {
+      text = `Recorded periods: too many for the analysis charts, which sample every recorded period (the core allows ${d.detail && d.detail.allowed ? d.detail.allowed : 'fewer'}); lower Recorded periods`;
+    } else if (/** @type {any} */ (e).trap) {
+      text = `The simulation core failed (${d.text}); its worker was restarted`;
+    }
+    text = text.replace(/[.\s]+$/, '');
+    return state.lastSeries ? `${text}. The last result stays shown.` : `${text}.`;
+  }
+
+  function viewState(/** @type {number} */ chartPeriods) {
+    return { chartPeriods, phaseCoords: $('phase-coords').value, spectrumSignal: $('spectrum-signal').value };
   }
 
   function finishRun() {
@@ -456,7 +504,7 @@ export function init(ctx) {
       if (!checked) return null;
       return {
         scenario: JSON.parse(checked.json),
-        view: { chartPeriods: checked.chartPeriods, phaseCoords: $('phase-coords').value, spectrumSignal: $('spectrum-signal').value },
+        view: viewState(checked.chartPeriods),
       };
     },
     setState(st, label) {

@@ -1,0 +1,268 @@
+// End-to-end test of what a failed run leaves behind, on every panel, for the served page and the
+// offline file (run through tests/e2e/run.sh): after one successful run, each of a bad field value,
+// a value over the core's limit and a Cancel in the middle of a long run leaves the result as it
+// was — the chart's pixels, the result table or summary, an export's bytes (CSV, and SVG on the
+// single pair), the address (the link of the result shown) and Save state (which, while the form
+// is invalid, saves the result's state) — and the status line names what went wrong, by the
+// field's label. Screenshots of each panel after its failed runs go to E2E_SCREENSHOTS.
+import { test, describe } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { openPage, shots, targets } from './common.mjs';
+
+const open = (target) =>
+  openPage(target, target.url, {
+    ready: (page) => page.waitForFunction(() => document.body.dataset.shellReady === 'true', null, { timeout: 20_000 }),
+  });
+
+const text = (page, sel) => page.locator(sel).textContent();
+const statusOf = (page, id) => page.evaluate((id) => {
+  const el = document.getElementById(id);
+  return { text: el.textContent, error: el.classList.contains('error') };
+}, id);
+const waitStatus = (page, id, re, timeout = 60_000) =>
+  page.waitForFunction(([id, src]) => new RegExp(src).test(document.getElementById(id).textContent), [id, re.source], { timeout });
+
+/** The bytes of a download triggered by clicking `sel`, as text. */
+async function downloadOf(page, sel) {
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click(sel)]);
+  const file = path.join(os.tmpdir(), `rattlelab-e2e-${process.pid}-${Date.now()}-${download.suggestedFilename()}`);
+  await download.saveAs(file);
+  return readFileSync(file, 'utf8');
+}
+
+/** A hash of a canvas's pixels, with its size and count of non-white pixels. */
+function canvasDigest(page, id) {
+  return page.evaluate((id) => {
+    const c = document.getElementById(id);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let h = 2166136261;
+    let drawn = 0;
+    for (let i = 0; i < d.length; i++) {
+      h = Math.imul(h ^ d[i], 16777619) >>> 0;
+      if (i % 4 === 0 && d[i + 3] !== 0 && !(d[i] === 255 && d[i + 1] === 255 && d[i + 2] === 255)) drawn++;
+    }
+    return { hash: h, drawn, width: c.width, height: c.height, exportable: c.dataset.drawn === 'true' };
+  }, id);
+}
+
+/**
+ * What a panel's result is made of, as the user sees and exports it: every chart's pixels, the
+ * summary or table text, the exports' bytes and the address.
+ */
+async function snapshot(page, p) {
+  const out = { href: await page.evaluate(() => location.href) };
+  for (const c of p.charts) out[`chart ${c}`] = await canvasDigest(page, c);
+  for (const t of p.texts) out[`text ${t}`] = await text(page, t);
+  for (const e of p.exports) out[`export ${e}`] = await downloadOf(page, e);
+  return out;
+}
+
+/** Asserts the result is the one of `before`, naming the step. */
+async function assertKept(page, p, before, step) {
+  const now = await snapshot(page, p);
+  for (const key of Object.keys(before)) assert.deepEqual(now[key], before[key], `${p.name}, after ${step}: ${key} unchanged`);
+  assert.ok(before[`chart ${p.charts[0]}`].drawn > 1000 && before[`chart ${p.charts[0]}`].exportable, `${p.name}: the result was drawn`);
+}
+
+/** Presses Run on a form with an invalid field: nothing starts, the focus goes to that field. */
+async function refuse(page, p, fieldId) {
+  await page.locator('body').focus();
+  await page.click(p.run);
+  await page.waitForFunction((id) => document.activeElement && document.activeElement.id === id, fieldId, { timeout: 2_000 }).catch(async (e) => {
+    throw new Error(`${p.name}: the focus is on #${await page.evaluate(() => document.activeElement && document.activeElement.id)}, not #${fieldId} (${e.message})`);
+  });
+  assert.ok(await page.locator(p.cancel).isDisabled(), `${p.name}: no run started`);
+}
+
+/** Starts a long run, waits until it is under way, and cancels it. */
+async function cancelMidRun(page, p) {
+  await page.click(p.run);
+  await waitStatus(page, p.status, /^Running/);
+  await page.waitForTimeout(p.cancelAfterMs);
+  assert.ok(await page.locator(p.cancel).isEnabled(), `${p.name}: still running when Cancel is pressed`);
+  await page.click(p.cancel);
+  await waitStatus(page, p.status, /^Cancelled/, 10_000);
+  await page.waitForTimeout(400); // nothing more arrives after a cancel
+  assert.match(await text(page, `#${p.status}`), /^Cancelled/);
+}
+
+/** Waits until the panel can run again (its worker restarted after a cancel). */
+const runnable = (page, p) => page.waitForFunction((sel) => !document.querySelector(sel).disabled, p.run, { timeout: 20_000 });
+
+/** Fills the fields { id: value } and returns their values before. */
+async function fill(page, fields) {
+  const old = {};
+  for (const [id, v] of Object.entries(fields)) {
+    old[id] = await page.locator(`#${id}`).inputValue();
+    await page.fill(`#${id}`, v);
+  }
+  return old;
+}
+
+// One entry per panel: how to reach it and make a short successful run, what its result is made
+// of, and its failing runs (a bad value, a value over the core's limit, and a long run to cancel).
+const PANELS = [
+  {
+    name: 'single pair',
+    tab: '#tab-single',
+    run: '#run',
+    cancel: '#cancel',
+    status: 'status',
+    charts: ['chart', 'spectrum-chart'],
+    texts: ['#summary', '#motion', '#peaks'],
+    exports: ['#single-impacts-csv', '[data-export="chart-svg"]'],
+    async setup(page) {
+      await page.waitForFunction(() => document.getElementById('status').textContent === 'Ready.', null, { timeout: 20_000 });
+    },
+    bad: { fields: { backlash: '-0.1' }, focus: 'backlash', message: ['#backlash-error', /^Backlash must be greater than 0 mm$/], status: /Backlash/ },
+    over: { fields: { record_periods: '1000000000' }, focus: 'record_periods', message: ['#record_periods-error', /^Recorded periods must be/], status: /Recorded periods/ },
+    // Passes the scenario's checks, but not the analysis charts' limit on samples: the run fails
+    // in the worker (or, with a work estimate, is refused before Run), naming Recorded periods.
+    failing: { fields: { record_periods: '20000' }, status: /Recorded periods/ },
+    // A chaotic orbit (drag 0.05 N) is computed period by period: long enough to cancel.
+    long: { fields: { drag_force: '0.05', transient_periods: '100000' } },
+    cancelAfterMs: 300,
+  },
+  {
+    name: 'gearbox',
+    tab: '#tab-gearbox',
+    run: '#gb-run',
+    cancel: '#gb-cancel',
+    status: 'gb-status',
+    charts: ['gb-chart'],
+    texts: ['#gb-results', '#gb-results-note'],
+    exports: ['#gb-csv'],
+    async setup(page) {
+      await page.waitForFunction(() => /^Ready\./.test(document.getElementById('gb-status').textContent), null, { timeout: 20_000 });
+    },
+    bad: { fields: { 'gb-s2-backlash': '-1' }, focus: 'gb-s2-backlash', message: ['#gb-s2-error', /backlash must be greater than 0 mm/], status: /backlash/ },
+    over: { fields: { 'gb-h-order-0': '10000000' }, focus: 'gb-h-order-0', message: ['#gb-harmonics-error', /^Harmonic 1 order must be/], status: /Harmonic 1 order|order/ },
+    // Order 100 makes each idler's drive 100 times as busy: long enough to cancel.
+    long: { fields: { 'gb-h-order-0': '100' } },
+    cancelAfterMs: 300,
+  },
+  {
+    name: 'bifurcation',
+    tab: '#tab-bif',
+    run: '#bif-run',
+    cancel: '#bif-cancel',
+    status: 'bif-status',
+    charts: ['bif-chart'],
+    texts: ['#bif-summary'],
+    exports: ['#bif-csv'],
+    async setup(page) {
+      await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.', null, { timeout: 20_000 });
+      await fill(page, { 'bif-steps': '8', 'bif-transient': '40', 'bif-record': '20' });
+    },
+    bad: { fields: { 'bif-steps': '0' }, focus: 'bif-steps', message: ['#bif-range-error', /^Values must be/], status: /Values/ },
+    over: { fields: { 'bif-record': '1000000000' }, focus: 'bif-record', message: ['#bif-run-error', /^Recorded periods must be/], status: /Recorded periods/ },
+    long: { fields: { 'bif-steps': '400', 'bif-transient': '20000' } },
+    cancelAfterMs: 800,
+  },
+  {
+    name: 'regime map',
+    tab: '#tab-map',
+    run: '#map-run',
+    cancel: '#map-cancel',
+    status: 'map-status',
+    charts: ['map-chart'],
+    texts: [],
+    exports: ['#map-csv'],
+    async setup(page) {
+      await page.waitForFunction(() => document.getElementById('map-status').textContent === 'Ready.', null, { timeout: 20_000 });
+      await fill(page, { 'map-x-steps': '4', 'map-y-steps': '3', 'map-transient': '30', 'map-record': '10' });
+    },
+    bad: { fields: { 'map-x-steps': '0' }, focus: 'map-x-steps', message: ['#map-error', /X values must be/], status: /X values/ },
+    over: { fields: { 'map-record': '1000000000' }, focus: 'map-record', message: ['#map-error', /Recorded periods must be/], status: /Recorded periods/ },
+    long: { fields: { 'map-x-steps': '40', 'map-y-steps': '40', 'map-transient': '5000' } },
+    cancelAfterMs: 800,
+  },
+  {
+    name: 'optimisation',
+    tab: '#tab-opt',
+    run: '#opt-run',
+    cancel: '#opt-cancel',
+    status: 'opt-status',
+    charts: ['opt-conv', 'opt-totals'],
+    texts: ['#opt-results'],
+    exports: ['#opt-csv'],
+    async setup(page) {
+      await page.waitForFunction(() => document.getElementById('opt-status').textContent === 'Ready.', null, { timeout: 20_000 });
+      for (const box of await page.locator('#opt-vars input[type="checkbox"]').all()) await box.uncheck();
+      for (const p of ['stages[0].mass', 'stages[2].mass']) await page.locator(`tr[data-parameter="${p}"] input[type="checkbox"]`).check();
+      for (const a of ['de', 'sa', 'ga', 'sbo']) await page.locator(`#opt-alg-${a}`)[a === 'de' || a === 'sa' ? 'check' : 'uncheck']();
+      await fill(page, { 'opt-budget': '12', 'opt-transient': '20', 'opt-record': '10' });
+    },
+    bad: { fields: { 'opt-budget': '5' }, focus: 'opt-budget', message: ['#opt-budget-error', /^True evaluations must be/], status: /True evaluations/ },
+    over: { fields: { 'opt-record': '1000000000' }, focus: 'opt-record', message: ['#opt-record-error', /^Recorded periods per idler run must be|^Recorded periods/], status: /Recorded periods/ },
+    long: { fields: { 'opt-budget': '5000', 'opt-transient': '200', 'opt-record': '100' } },
+    cancelAfterMs: 700,
+  },
+];
+
+for (const target of targets) {
+  describe(`failed runs keep the result (${target.name})`, () => {
+    for (const p of PANELS) {
+      test(`${p.name}: a bad value, a value over the limit and a cancel leave the result, its exports and its link`, async () => {
+        const { context, page, check } = await open(target);
+        try {
+          await page.click(p.tab);
+          await p.setup(page);
+          await page.click(p.run);
+          await waitStatus(page, p.status, /^Done/);
+          await page.waitForFunction(() => location.hash.startsWith('#state='), null, { timeout: 5_000 });
+          const before = await snapshot(page, p);
+          assert.match(before.href, /#state=/, 'the result\'s state is in the address');
+          const saved = await downloadOf(page, '#save-state');
+
+          for (const kind of ['bad', 'over']) {
+            const step = p[kind];
+            const old = await fill(page, step.fields);
+            assert.match(await text(page, step.message[0]), step.message[1], `${p.name}: the ${kind} value is named next to its field before Run`);
+            await refuse(page, p, step.focus);
+            const st = await statusOf(page, p.status);
+            assert.ok(st.error, `${p.name}: the status is an error`);
+            assert.match(st.text, step.status, `${p.name}: the status names the field (${st.text})`);
+            await assertKept(page, p, before, `a ${kind} value`);
+            // The form is invalid: Save state saves the result shown, as it was saved before.
+            assert.equal(await downloadOf(page, '#save-state'), saved, `${p.name}: Save state after a ${kind} value`);
+            assert.match(await text(page, '#share-status'), /the result shown/);
+            if (kind === 'bad') await page.screenshot({ path: path.join(shots, `${target.name}-failure-${p.name.replace(' ', '-')}-bad.png`), fullPage: true });
+            await fill(page, old);
+          }
+
+          if (p.failing) {
+            const old = await fill(page, p.failing.fields);
+            await page.click(p.run);
+            await page.waitForFunction((id) => document.getElementById(id).classList.contains('error'), p.status, { timeout: 30_000 });
+            assert.match(await text(page, `#${p.status}`), p.failing.status);
+            await assertKept(page, p, before, 'a run the core refuses');
+            await page.screenshot({ path: path.join(shots, `${target.name}-failure-${p.name.replace(' ', '-')}-refused.png`), fullPage: true });
+            await fill(page, old);
+            await runnable(page, p);
+          }
+
+          const old = await fill(page, p.long.fields);
+          await runnable(page, p);
+          await cancelMidRun(page, p);
+          await assertKept(page, p, before, 'a cancel');
+          await page.screenshot({ path: path.join(shots, `${target.name}-failure-${p.name.replace(' ', '-')}-cancelled.png`), fullPage: true });
+          await fill(page, old);
+
+          // And the next run works, to the same result.
+          await runnable(page, p);
+          await page.click(p.run);
+          await waitStatus(page, p.status, /^Done/);
+          const again = await snapshot(page, p);
+          for (const c of p.charts) assert.equal(again[`chart ${c}`].hash, before[`chart ${c}`].hash, `${p.name}: the same run draws the same ${c}`);
+          check();
+        } finally {
+          await context.close();
+        }
+      });
+    }
+  });
+}
