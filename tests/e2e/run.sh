@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end test of the page: serves www/ on a free 127.0.0.1 port and runs page.test.mjs against
+# End-to-end test of the page: serves www/ on a free 127.0.0.1 port and runs every *.test.mjs here against
 # it and against the offline file dist/rattlelab.html, in the system Chromium.
 # Needs: a prior `bash scripts/build-web.sh`, node ≥ 20, npm (first run only: npm ci), python3.
 # Environment: CHROMIUM (default /usr/bin/chromium); E2E_TESTS (default: every *.test.mjs here, e.g.
@@ -45,4 +45,4 @@ E2E_SERVED_URL="http://127.0.0.1:$port/" \
 E2E_FILE_URL="file://$root/dist/rattlelab.html" \
 E2E_SCREENSHOTS="$here/screenshots" \
 CHROMIUM="${CHROMIUM:-/usr/bin/chromium}" \
-    node --test --test-concurrency=1 --test-reporter=spec ${E2E_TESTS:-page.test.mjs product.test.mjs}
+    node --test --test-concurrency=1 --test-reporter=spec ${E2E_TESTS:-page.test.mjs product.test.mjs failure.test.mjs}
