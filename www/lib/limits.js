@@ -1,20 +1,22 @@
 // @ts-check
 // Work limits before Run. The core states its limits (`workLimits()`: one entry per limit, the
-// document field it bounds, its value and unit and the words for it) and estimates a run's work
-// (`estimateWork(json)`: segments per period × periods against the limit). This module turns those
-// two shapes into what a form shows: a hint next to each bounded field ("Up to 10000 recorded
-// periods"), a line next to Run ("This run: 12 % of the work limit") and, when the estimate is
-// over the limit, the message that refuses Run, naming the field by its label. Every number shown
-// comes from the core's answer; nothing here is a limit of its own.
+// document field it bounds, its value and unit and what it bounds in words) and estimates a
+// run's work (`estimateWork(json)`: the work against its limit). This module turns those two
+// shapes into what a form shows: a hint next to each bounded field ("At most 10,000,000 periods
+// (periods of one run, transient and recorded together)"), a line next to Run ("Up to 9800
+// recorded periods (after 200 transient); this run: 3 % of the work limit.") and, when the
+// estimate is over the limit, the message that refuses Run, naming the field by its label. Every
+// number shown comes from the core's answer; nothing here is a limit of its own.
 
 /**
  * One limit as `workLimits()` lists it.
  * @typedef {object} WorkLimit
- * @property {string} key     the limit's name (`work`, `record_periods`, …)
- * @property {string} field   the document field it bounds (`run.record_periods`), '' for the whole run
+ * @property {string} key     the limit's name (`max_work`, `max_periods`, `min_period`, …)
+ * @property {string} field   what it bounds: a document path (`run.record_periods`, `excitation.harmonics[k].order`),
+ *   a list (`steps, x.steps, y.steps`), a sum or product of paths, a JS argument or CLI option
  * @property {number} value   the limit, in `unit`
  * @property {string} unit    its unit in words (`periods`, `segments`)
- * @property {string} text    the limit in words, as the core states it
+ * @property {string} text    what is bounded and why, in words
  */
 
 /**
@@ -22,9 +24,11 @@
  * @typedef {object} WorkEstimate
  * @property {number} segments_per_period  event-search segments per excitation period
  * @property {number} periods              transient + recorded periods
- * @property {number} work                 segments_per_period × periods
+ * @property {number} work                 the estimate (harmonic evaluations: (search cells + segments per period × periods) × harmonics)
  * @property {number} limit                the largest work accepted
  * @property {boolean} fits                whether work ≤ limit
+ * @property {number} [harmonics]          harmonics evaluated per segment (when the core says)
+ * @property {number} [search_cells]       cells of the one-off sign-change search (when the core says)
  */
 
 /**
@@ -51,39 +55,93 @@ function isLimit(/** @type {any} */ l) {
 }
 
 /**
- * Whether a limit's field is the document path `path`: the same path, the path with any index in
- * place of `[]` (`stages[].mass` bounds `stages[2].mass`), or its last part (`record_periods`
- * bounds `run.record_periods`).
+ * The parts of a limit's `field`: one path (`run.record_periods`), a list (`steps, x.steps,
+ * y.steps`: each bounded alike), a sum (`run.transient_periods + run.record_periods`: bounded
+ * together) or a product (`x.steps × y.steps`); `[k]` stands for any index. Command-line options
+ * (`--periods`) are no form's fields and are left out.
+ * @param {string} field
+ * @returns {{ parts: string[], product: boolean }}
  */
-export function limitAppliesTo(/** @type {string} */ field, /** @type {string} */ path) {
-  if (!field) return false;
-  if (field === path) return true;
-  const generic = path.replace(/\[\d+\]/g, '[]');
-  return field === generic || generic.endsWith(`.${field}`);
+export function limitParts(field) {
+  const product = /\s[×*]\s/.test(field);
+  const parts = field.split(/\s*,\s*|\s+[+×*]\s+/)
+    .map((p) => p.trim().replace(/\[[a-z]\]/g, '[]'))
+    .filter((p) => p !== '' && !p.startsWith('--'));
+  return { parts, product };
 }
 
-/** The words of a limit: the core's text, else "at most <value> <unit>". */
-export const limitWords = (/** @type {WorkLimit} */ l) => (l.text && l.text.trim()) || `at most ${l.value} ${l.unit}`.trim();
+/** Whether one part of a limit's field names the document path `path` (`[]` = any index; a bare name its last part). */
+export function partNames(/** @type {string} */ part, /** @type {string} */ path) {
+  const generic = path.replace(/\[\d+\]/g, '[]');
+  return part === path || part === generic || (!part.includes('.') && generic.endsWith(`.${part}`)) || (!part.includes('.') && generic === part);
+}
+
+/**
+ * Whether a limit bounds the form field `path`, on a form whose fields are `paths`: a list or
+ * sum naming it; a product only when every factor is a field of the form (`x.steps × y.steps`
+ * on the map, not `samplesPerPeriod × record_periods`, whose other factor the form does not show).
+ */
+export function limitAppliesTo(/** @type {string} */ field, /** @type {string} */ path, /** @type {string[]} */ paths = [path]) {
+  if (!field) return false;
+  const { parts, product } = limitParts(field);
+  if (!parts.some((p) => partNames(p, path))) return false;
+  return !product || parts.every((p) => paths.some((q) => partNames(p, q)));
+}
+
+/** Whether a limit is a work limit (the line next to Run states it), not a field's range. */
+export const isWorkLimit = (/** @type {WorkLimit} */ l) => /(^|_)work$/.test(l.key);
+
+/** A number for a hint: whole numbers with thousands separators, others to 6 digits. */
+const num = (/** @type {number} */ v) => (Number.isInteger(v) ? v.toLocaleString('en-US') : String(+v.toPrecision(6)));
+
+/**
+ * The words of a limit in the form's units: "At most 1,000,000 (largest harmonic order: …)";
+ * `min_…` keys are lower bounds; a value in s (or m, m/s) is shown in ms (mm, mm/s).
+ * @param {WorkLimit} l
+ * @param {(si: string) => { unit: string, factor: number }} [display]  SI unit → display unit and factor
+ */
+export function limitWords(l, display = (u) => ({ unit: u, factor: 1 })) {
+  const d = display(l.unit || '');
+  const value = l.value * d.factor;
+  const head = `${/^min_/.test(l.key) ? 'At least' : 'At most'} ${num(value)}${d.unit ? ` ${d.unit}` : ''}`;
+  const text = (l.text || '').trim();
+  return text ? `${head} (${text})` : head;
+}
 
 /**
  * The hint of each field: path → the words of every limit that bounds it, joined with "; ".
+ * Work limits are left to the line next to Run.
  * @param {WorkLimit[] | null} limits
  * @param {string[]} paths  the document paths of the form's fields
+ * @param {(si: string) => { unit: string, factor: number }} [display]
  * @returns {Map<string, string>}
  */
-export function fieldHints(limits, paths) {
+export function fieldHints(limits, paths, display) {
   /** @type {Map<string, string>} */
   const out = new Map();
   if (!limits) return out;
   for (const path of paths) {
-    const words = limits.filter((l) => limitAppliesTo(l.field, path)).map(limitWords);
+    const words = limits.filter((l) => !isWorkLimit(l) && limitAppliesTo(l.field, path, paths)).map((l) => limitWords(l, display));
     if (words.length) out.set(path, words.join('; '));
   }
   return out;
 }
 
-/** The limits that bound no one field (the whole run's work). */
-export const runLimits = (/** @type {WorkLimit[] | null} */ limits) => (limits || []).filter((l) => !l.field);
+/** The work limits (the whole run's or job's work). */
+export const runLimits = (/** @type {WorkLimit[] | null} */ limits) => (limits || []).filter(isWorkLimit);
+
+/**
+ * A limit on a product of a form field and a setting the page chooses (`samplesPerPeriod ×
+ * record_periods`, with the page's 200 samples per period): the largest value of the field,
+ * floor(limit / per), or null when the core states no such limit.
+ * @param {WorkLimit[] | null} limits
+ * @param {string} key  the limit's key (`max_map_samples`)
+ * @param {number} per  the page's factor
+ */
+export function derivedBound(limits, key, per) {
+  const l = (limits || []).find((x) => x.key === key);
+  return l && per > 0 ? Math.floor(l.value / per) : null;
+}
 
 /** Whether a value has the shape of a {@link WorkEstimate}. */
 export function isEstimate(/** @type {any} */ e) {
@@ -108,13 +166,20 @@ export function percentWords(e) {
 }
 
 /**
- * The most periods (transient and recorded together) the work limit allows at this run's
- * segments per period, or null when the estimate does not say.
+ * The most periods (transient and recorded together) the work limit allows, or null when the
+ * estimate does not say. The work of a run is (search cells + segments per period × periods) ×
+ * harmonics (docs/formats.md, "Limits"), so the periods allowed are
+ * floor((limit / harmonics − search cells) / segments per period); an estimate without
+ * `harmonics` and `search_cells` is taken as work = segments per period × periods only when it
+ * says so itself (work equal to that product), else the page claims nothing.
  * @param {WorkEstimate} e
  */
 export function periodsAllowed(e) {
   if (!(e.segments_per_period > 0) || !Number.isFinite(e.limit)) return null;
-  return Math.floor(e.limit / e.segments_per_period);
+  if (typeof e.harmonics === 'number' && typeof e.search_cells === 'number' && e.harmonics > 0) {
+    return Math.max(0, Math.floor((Math.floor(e.limit / e.harmonics) - e.search_cells) / e.segments_per_period));
+  }
+  return e.work === e.segments_per_period * e.periods ? Math.floor(e.limit / e.segments_per_period) : null;
 }
 
 /**
@@ -172,15 +237,17 @@ export function estimateOf(wasm, json) {
 // ---------------------------------------------------------------- on the page
 
 /**
- * Writes the hint of each field under its input (a `<p class="hint limit-hint">` after it, tied
- * with aria-describedby), and removes the hints of fields that have none now.
+ * Writes the hint of each field under its input (a `<p class="hint limit-hint">` after it), and
+ * removes the hints of fields that have none now. A field in a table row gives `host` (the
+ * table), `id` and `label`: its hint goes once under the table, named ("Order: At most …").
  * @param {Map<string, string>} hints      path → words
- * @param {{ path: string, input: HTMLElement | null }[]} fields
+ * @param {{ path: string, input: HTMLElement | null, host?: HTMLElement | null, id?: string, label?: string }[]} fields
  */
 export function showFieldHints(hints, fields) {
-  for (const { path, input } of fields) {
-    if (!input || !input.id) continue;
-    const id = `${input.id}-limit`;
+  for (const { path, input, host, id: given, label } of fields) {
+    const anchor = host || input;
+    const id = given || (input && input.id ? `${input.id}-limit` : '');
+    if (!anchor || !id) continue;
     let p = /** @type {HTMLElement | null} */ (document.getElementById(id));
     const words = hints.get(path);
     if (!words) {
@@ -191,9 +258,9 @@ export function showFieldHints(hints, fields) {
       p = document.createElement('p');
       p.className = 'hint limit-hint';
       p.id = id;
-      input.insertAdjacentElement('afterend', p);
+      anchor.insertAdjacentElement('afterend', p);
     }
-    p.textContent = words;
+    p.textContent = label ? `${label}: ${words}` : words;
   }
 }
 

@@ -18,13 +18,20 @@ import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
 import { fitCanvas, paint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
-import { checkWork } from '../lib/limits.js';
+import { checkWork, readLimits, fieldHints, showFieldHints } from '../lib/limits.js';
+import { displayOf } from '../lib/units.js';
 import { parameterList, canonical, defaultRange, fillParameterSelect, withScenario, POOL_SIZE } from '../lib/sweep.js';
 
 /** @typedef {import('../lib/sweep.js').SweepParameter} SweepParameter */
 
 const fmt = (/** @type {number} */ v) => fmt12(v, 10);
 const REDRAW_MS = 250;
+
+/** The core's limits as hints under the form's fields: [path, input id] pairs. */
+function hintFields(/** @type {[string, string][]} */ pairs) {
+  const fields = pairs.map(([path, id]) => ({ path, input: $(id) }));
+  showFieldHints(fieldHints(readLimits(wasm), fields.map((f) => f.path), displayOf), fields);
+}
 
 /** @param {import('../shell.js').PanelContext} ctx @returns {import('../shell.js').PanelRuntime} */
 export function init(ctx) {
@@ -426,6 +433,7 @@ export function init(ctx) {
   ctx.onTab((name) => { if (name === ctx.decl.name) draw(); });
   window.addEventListener('resize', scheduleDraw);
   loadPreset(select.value);
+  hintFields([['steps', 'bif-steps'], ['run.transient_periods', 'bif-transient'], ['run.record_periods', 'bif-record']]);
 
   // For scripts (tests/e2e/bench-bifurcation.mjs): runs a sweep document through the same
   // pool and drawing, resolving with the wall time in ms.

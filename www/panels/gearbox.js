@@ -13,14 +13,14 @@
 import { wasm } from '../lib/wasm.js';
 import { $, el, download, fillOptions, refusalWords } from '../lib/dom.js';
 import { fmt, ordinal } from '../lib/format.js';
-import { field, toSI, fromSI } from '../lib/units.js';
+import { field, toSI, fromSI, displayOf } from '../lib/units.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool, Cancelled } from '../lib/jobs.js';
 import { harmonicsTable } from '../lib/harmonics.js';
 import { fitCanvas, paint, unpaint, layoutSize } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
-import { checkWork } from '../lib/limits.js';
+import { checkWork, readLimits, fieldHints, showFieldHints } from '../lib/limits.js';
 
 const DEFAULT_PRESET = 'table2-gearbox';
 const PRESET_LABELS = { 'table2-gearbox': 'Table 2 gearbox (paper, five speeds)' };
@@ -83,6 +83,7 @@ export function init(ctx) {
   // ---------------------------------------------------------------- worker
 
   const pool = createPool({ warm: 1, onReady });
+  const limits = readLimits(wasm);
   const harmonics = harmonicsTable({ body: $('gb-harmonics'), idPrefix: 'gb-h-', onChange: () => validate(), setValue: (input, v) => { input.value = show(v, 1); } });
 
   function onReady() {
@@ -344,6 +345,12 @@ export function init(ctx) {
         showError(placed.input, placed.box, placed.text);
       }
     }
+    // The core's limits as hints under the fields they bound .
+    /** @type {Parameters<typeof showFieldHints>[1]} */
+    const hinted = FIELDS.map((f) => ({ path: f.path, input: $(f.id) }));
+    // The harmonics' limits once under their table (the first row stands for every row).
+    hinted.push({ path: 'excitation.harmonics[0].order', input: null, host: $('gb-harmonics').closest('table'), id: 'gb-harmonics-limit', label: 'Harmonic order' });
+    showFieldHints(fieldHints(limits, hinted.map((f) => f.path), displayOf), hinted);
     // The work limit, before Run: each idler's simulation against it.
     const over = checkWork(wasm, json, { lineEl: $('gb-limits'), what: 'the longest idler simulation', labels: [] });
     if (over) {

@@ -14,13 +14,20 @@ import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
 import { fitCanvas, paint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
-import { checkWork } from '../lib/limits.js';
+import { checkWork, readLimits, fieldHints, showFieldHints } from '../lib/limits.js';
+import { displayOf } from '../lib/units.js';
 import { parameterList, canonical, defaultRange, fillParameterSelect, withScenario, POOL_SIZE } from '../lib/sweep.js';
 
 /** @typedef {import('../lib/sweep.js').SweepParameter} SweepParameter */
 
 const fmt = (/** @type {number} */ v) => fmt12(v, 10);
 const REDRAW_MS = 250;
+
+/** The core's limits as hints under the form's fields: [path, input id] pairs. */
+function hintFields(/** @type {[string, string][]} */ pairs) {
+  const fields = pairs.map(([path, id]) => ({ path, input: $(id) }));
+  showFieldHints(fieldHints(readLimits(wasm), fields.map((f) => f.path), displayOf), fields);
+}
 
 /** @param {import('../shell.js').PanelContext} ctx @returns {import('../shell.js').PanelRuntime} */
 export function init(ctx) {
@@ -354,5 +361,6 @@ export function init(ctx) {
   ctx.onTab((name) => { if (name === ctx.decl.name) draw(); });
   window.addEventListener('resize', scheduleDraw);
   loadBase(select.value, false);
+  hintFields([['x.steps', 'map-x-steps'], ['y.steps', 'map-y-steps'], ['run.transient_periods', 'map-transient'], ['run.record_periods', 'map-record']]);
   return runtime;
 }

@@ -22,7 +22,7 @@ import { statusLine } from '../lib/status.js';
 import { createPool, Cancelled } from '../lib/jobs.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
-import { checkWork } from '../lib/limits.js';
+import { checkWork, readLimits, fieldHints, showFieldHints } from '../lib/limits.js';
 
 const DEFAULT_PRESET = 'optimize-table2';
 const PRESET_LABELS = { 'optimize-table2': 'Table 2 gearbox: 5 masses + 5 backlashes (paper Fig. 17)' };
@@ -709,6 +709,9 @@ export function init(ctx) {
       run();
     });
     cancelButton.addEventListener('click', cancel);
+    // The core's limits as hints under the fields they bound.
+    const hinted = Object.entries(SIMPLE).map(([path, id]) => ({ path, input: $(id) }));
+    showFieldHints(fieldHints(readLimits(wasm), hinted.map((f) => f.path)), hinted);
     $('opt-csv').addEventListener('click', exportCsv);
     $('opt-json').addEventListener('click', exportJson);
     $('opt-open').addEventListener('click', openBest);

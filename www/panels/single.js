@@ -9,7 +9,7 @@
 import { wasm } from '../lib/wasm.js';
 import { $ } from '../lib/dom.js';
 import { fmt } from '../lib/format.js';
-import { field, toSI, fromSI } from '../lib/units.js';
+import { field, toSI, fromSI, displayOf } from '../lib/units.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool, Cancelled } from '../lib/jobs.js';
@@ -17,7 +17,7 @@ import { harmonicsTable } from '../lib/harmonics.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { selectOpened, fillOptions, download, refusalWords } from '../lib/dom.js';
-import { readLimits, fieldHints, checkWork, showFieldHints } from '../lib/limits.js';
+import { readLimits, fieldHints, checkWork, showFieldHints, derivedBound } from '../lib/limits.js';
 
 const SAMPLES_PER_PERIOD = 400;
 const MAP_SAMPLES_PER_PERIOD = 200; // phase map
@@ -44,6 +44,15 @@ const WORK_LABELS = ['run.record_periods', 'run.transient_periods'].map((p) => /
  * periods) are bounded over the recorded periods: their errors are the Recorded periods field's.
  */
 const DERIVED_ARGS = ['samplesPerPeriod', 'mapSamplesPerPeriod', 'spectrumSamplesPerPeriod', 'spectrum.periods'];
+/**
+ * The core's limits on a form field times a setting of this page (`workLimits()` keys): the
+ * field may be at most floor(limit / per). Said in the form's words under the field and checked
+ * before Run (issue: Recorded periods above the phase map's samples trapped the run).
+ */
+const DERIVED_LIMITS = [
+  { key: 'max_map_samples', id: 'record_periods', label: 'Recorded periods', per: MAP_SAMPLES_PER_PERIOD, why: `the phase map samples every recorded period ${MAP_SAMPLES_PER_PERIOD} times` },
+  { key: 'max_chart_samples', id: 'chart_periods', label: 'Periods drawn', per: SAMPLES_PER_PERIOD, why: `the time response samples every period drawn ${SAMPLES_PER_PERIOD} times` },
+];
 
 const CLASS_WORDS = {
   no_impact: 'no impact',
@@ -179,7 +188,16 @@ export function init(ctx) {
         else $('form-error').textContent = d.text;
       }
     }
-    showLimits(doc);
+    showLimits();
+    // The limits the analysis charts put on the form's fields, before Run.
+    for (const l of DERIVED_LIMITS) {
+      const bound = derivedBound(limits, l.key, l.per);
+      const input = $(l.id);
+      if (json !== null && bound !== null && Number(input.value) > bound) {
+        showError(input, `${l.label} must be at most ${bound.toLocaleString('en-US')} (${l.why})`);
+        json = null;
+      }
+    }
     // The work limit, before Run: an estimate over it refuses the run at the Recorded periods field.
     const over = checkWork(wasm, json, { lineEl: $('limits'), transient: Number(doc.run.transient_periods), labels: WORK_LABELS });
     if (over) {
@@ -202,13 +220,23 @@ export function init(ctx) {
   const refusal = () => refusalWords(form, (input) => FIELDS.find((x) => x.id === input.id)?.label ?? null);
 
   /** The core's limits as hints under the fields they bound (none when the core states none). */
-  function showLimits(/** @type {any} */ doc) {
+  function showLimits() {
+    /** @type {Parameters<typeof showFieldHints>[1]} */
     const fields = FIELDS.map((f) => ({ path: f.path, input: $(f.id) }));
-    (doc.excitation.harmonics || []).forEach((/** @type {any} */ _h, /** @type {number} */ k) => {
-      for (const key of ['order', 'amplitude', 'phase']) fields.push({ path: `excitation.harmonics[${k}].${key}`, input: harmonics.input(k, key) });
-    });
-    showFieldHints(fieldHints(limits, fields.map((f) => f.path)), fields);
+    // The harmonics' limits once under their table (the first row stands for every row).
+    fields.push({ path: 'excitation.harmonics[0].order', input: null, host: $('harmonics').closest('table'), id: 'harmonics-limit', label: 'Harmonic order' });
+    const hints = fieldHints(limits, fields.map((f) => f.path), displayOf);
+    fields.push({ path: 'view.chartPeriods', input: $('chart_periods') });
+    for (const l of DERIVED_LIMITS) {
+      const bound = derivedBound(limits, l.key, l.per);
+      if (bound === null) continue;
+      const path = l.id === 'record_periods' ? 'run.record_periods' : 'view.chartPeriods';
+      const words = `At most ${bound.toLocaleString('en-US')} for the charts (${l.why})`;
+      hints.set(path, hints.has(path) ? `${hints.get(path)}; ${words}` : words);
+    }
+    showFieldHints(hints, fields);
   }
+
 
   function loadPreset(/** @type {string} */ name) {
     const select = $('preset');
