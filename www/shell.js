@@ -360,9 +360,16 @@ export function startShell(panels) {
 
   // A new result → the address holds the state it was computed from (replaceState: no history
   // entry per run). A run that fails or is cancelled leaves the address at the last result.
+  // The link is encoded when Run is pressed (encoding is asynchronous), so the result's arrival
+  // writes it at once: when a panel says "Done", the address holds it.
+  /** @type {Map<string, { key: string, link: string }>} */
+  const prepared = new Map();
   if (!embed) {
     writeAddress = (panel, state) => {
-      linkTo(codec.make(panel, state)).then((link) => history.replaceState(null, '', link)).catch(() => {});
+      const doc = codec.make(panel, state);
+      const ready = prepared.get(panel);
+      if (ready && ready.key === JSON.stringify(doc)) history.replaceState(null, '', ready.link);
+      else linkTo(doc).then((link) => history.replaceState(null, '', link)).catch(() => {});
     };
   }
   // Run from a form with an invalid field → the focus goes to it.
@@ -383,7 +390,11 @@ export function startShell(panels) {
         const box = form.querySelector('.field-error:not(:empty), .form-error:not(:empty)');
         const input = box && box.closest('.field, fieldset, td')?.querySelector('input, select, button');
         if (input) input.focus();
+        return;
       }
+      if (embed) return;
+      const doc = codec.make(panel, state);
+      linkTo(doc).then((link) => prepared.set(panel, { key: JSON.stringify(doc), link })).catch(() => {});
     });
   }
 

@@ -234,9 +234,9 @@ export function init(ctx) {
       $('bif-progress').value = 1;
       finish();
       draw();
+      ctx.shown({ sweep: doc, view: { quantity: $('bif-quantity').value, colouring: $('bif-colouring').value } });
       setStatus(`Done in ${s} s: ${total} values on ${workers} worker${workers > 1 ? 's' : ''}.`);
       summary();
-      ctx.shown({ sweep: doc, view: { quantity: $('bif-quantity').value, colouring: $('bif-colouring').value } });
     } catch (e) {
       if (token !== st.token) return;
       const got = count();

@@ -411,8 +411,8 @@ export function init(ctx) {
           state.result = msg.result;
           showResults();
           const r = msg.result;
-          setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms: worst ${r.worst_db.toFixed(2)} dB in ${speedName(r.worst_speed)} speed (${r.simulations} idler simulations).`);
           ctx.shown({ gearbox: JSON.parse(json) });
+          setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms: worst ${r.worst_db.toFixed(2)} dB in ${speedName(r.worst_speed)} speed (${r.simulations} idler simulations).`);
         }
       },
     }).catch((e) => {

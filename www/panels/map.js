@@ -201,8 +201,8 @@ export function init(ctx) {
       finish(done);
       $('map-progress').value = 1;
       draw();
-      setStatus(`Done in ${((performance.now() - t0) / 1000).toFixed(1)} s: ${n} cells on ${workers} workers.`);
       ctx.shown({ map: JSON.parse(json), view: { metric: $('map-metric').value } });
+      setStatus(`Done in ${((performance.now() - t0) / 1000).toFixed(1)} s: ${n} cells on ${workers} workers.`);
     } catch (e) {
       if (token !== st.token) return;
       if (previous) Object.assign(st, previous);

@@ -331,8 +331,8 @@ export function init(ctx) {
           showMotion(msg.result.motion, msg.result.series.period);
           showPeaks();
           drawChart();
-          setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms.`);
           ctx.shown({ scenario: JSON.parse(json), view: viewState(checked.chartPeriods) });
+          setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms.`);
         }
       },
     }).catch((e) => {
