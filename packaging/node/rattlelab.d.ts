@@ -1333,3 +1333,49 @@ export function figurePresets(): FigurePreset[];
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function figurePreset(id: string): FigurePreset;
+
+// ============================================================================ work limits
+
+/** One documented limit (docs/formats.md, "Limits"). */
+export interface WorkLimit {
+  /** Stable identifier, e.g. `max_periods`. */
+  key: string;
+  /** The document path, option or argument it bounds, e.g. `run.record_periods`. */
+  field: string;
+  /** The bound, in `unit`. */
+  value: number;
+  /** Unit of `value`: `s`, `periods`, `events`, `evaluations`; `""` for a plain count. */
+  unit: string;
+  /** What is bounded and why, in words. */
+  text: string;
+}
+
+/** A scenario's work estimate against the one-run limit, in harmonic evaluations:
+ * `work = (search_cells + segments_per_period × periods) × harmonics`. */
+export interface WorkEstimate {
+  /** Search segments per period, max(1, 2 × the largest harmonic order). */
+  segments_per_period: number;
+  /** Periods of the run, transient and recorded. */
+  periods: number;
+  /** Harmonics evaluated per segment (at least 1). */
+  harmonics: number;
+  /** Cells of the one-off sign-change search. */
+  search_cells: number;
+  /** The estimate, harmonic evaluations. */
+  work: number;
+  /** The one-run limit, harmonic evaluations. */
+  limit: number;
+  /** Whether the run fits (`work ≤ limit`); a scenario that does not is refused by `simulate`. */
+  fits: boolean;
+}
+
+/**
+ * Every documented limit (periods, events, orders, periods' length, work, steps, cells, samples).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function workLimits(): WorkLimit[];
+/**
+ * The work estimate of a scenario document; `fits: false` when it is over the work limit.
+ * @throws {Error} with `detail: ErrorDetail` when the document is invalid for another reason.
+ */
+export function estimateWork(json: string): WorkEstimate;

@@ -5,6 +5,7 @@
 //! fields of a stage are checked by [`GearPair::new`], the excitation and run settings as in a
 //! scenario, so each rule is written once.
 
+use super::limits;
 use super::parse_file;
 use super::scenario::{ExcitationFile, RunFile};
 use crate::error::{finite, non_negative, positive, ParamError};
@@ -334,12 +335,14 @@ impl GearboxFile {
         let excitation = self.excitation()?;
         let k = crate::model::gearbox::check_k("noise.k", self.noise.k)?;
         let l_basic = finite("noise.l_basic", self.noise.l_basic)?;
+        let run = self.run_settings()?;
+        check_work(&excitation, &run, n)?;
         Ok(Gearbox {
             stages,
             excitation,
             k,
             l_basic,
-            run: self.run_settings()?,
+            run,
             notes: self.notes.clone(),
         })
     }
@@ -379,6 +382,40 @@ impl GearboxFile {
         }
         Ok(run)
     }
+}
+
+/// Checks the work of every idler run (each within the one-run limit) and of the whole
+/// evaluation, at most `n (n − 1)` idler runs (within the job limit): the error names
+/// `run.record_periods`, or `stages` when even one recorded period is too much.
+fn check_work(excitation: &Excitation, run: &RunSettings, n: usize) -> Result<(), ParamError> {
+    let per_run = limits::check_run_of(excitation, run)?;
+    let runs = (n * (n - 1)) as u64;
+    if limits::job_work(per_run, runs) <= limits::MAX_JOB_WORK {
+        return Ok(());
+    }
+    let transient = u64::from(run.transient_periods);
+    let periods = limits::Work::periods_within(&per_run, limits::MAX_JOB_WORK / runs);
+    if periods > transient {
+        let upper = periods - transient;
+        return Err(limits::job_error(
+            "run.record_periods",
+            f64::from(run.record_periods),
+            upper,
+            per_run,
+            runs,
+        ));
+    }
+    let max_runs = limits::max_runs(per_run);
+    let stages = (2..=n as u64)
+        .take_while(|m| m * (m - 1) <= max_runs)
+        .last();
+    Err(limits::job_error(
+        "stages",
+        n as f64,
+        stages.unwrap_or(0),
+        per_run,
+        runs,
+    ))
 }
 
 impl Gearbox {

@@ -11,11 +11,13 @@
 //!   its design variables ([`parameter::Parameter`]).
 //! - [`parameter`]: the one path type of the scalars a sweep, a map or an optimisation varies.
 //! - [`presets`]: the documents shipped under `scenarios/`.
+//! - [`limits`]: every documented limit, and the work estimate checked before a run.
 //!
 //! Layers: `error` ← `model` ← `doc` ← (solver, analysis, noise, optim, …). The formats are
 //! described field by field in docs/formats.md.
 
 pub mod gearbox;
+pub mod limits;
 pub mod optimize;
 pub mod parameter;
 pub mod presets;

@@ -22,6 +22,8 @@ pub const DEFAULT_RECORD_PERIODS: u32 = 100;
 pub const DEFAULT_MAX_EVENTS: u64 = 2_000_000;
 /// Largest number of periods (transient + recorded) a run may ask for.
 pub const MAX_PERIODS: u64 = 10_000_000;
+/// Largest event budget a document may set, events.
+pub const MAX_EVENTS: f64 = 1.0e12;
 
 impl RunFile {
     /// Lays the settings given in `over` on top of these (a document's `run` overrides).
@@ -184,7 +186,7 @@ impl ExcitationFile {
                 &format!("excitation.harmonics[{k}].order"),
                 h.order,
                 1.0,
-                1.0e6,
+                f64::from(crate::model::excitation::MAX_ORDER),
             )?;
             harmonics.push(Harmonic {
                 order: order as u32,
@@ -215,7 +217,7 @@ impl RunFile {
             "run.max_events",
             r.max_events.unwrap_or(DEFAULT_MAX_EVENTS as f64),
             1.0,
-            1.0e12,
+            MAX_EVENTS,
         )? as u64;
         if let Some(init) = r.initial {
             check_initial(init, backlash)?;
@@ -306,11 +308,13 @@ impl Scenario {
     pub fn new(pair: GearPair, excitation: Excitation, run: &RunFile) -> Result<Self, ParamError> {
         let default_vc = DEFAULT_CHATTER_FRACTION * pair.driver_radius * excitation.amplitude_sum();
         let run = run.validate(pair.backlash, default_vc)?;
-        Ok(Scenario {
+        let s = Scenario {
             pair,
             excitation,
             run,
-        })
+        };
+        super::limits::check_run(&s)?;
+        Ok(s)
     }
 
     /// Parses and validates a scenario from JSON text.

@@ -5,6 +5,7 @@
 //! runs. Every value of the range must be valid for the parameter, checked by the scenario's own
 //! rules.
 
+use super::limits;
 pub use super::parameter::Parameter;
 use super::parse_file;
 use super::presets::preset;
@@ -187,6 +188,17 @@ impl SweepFile {
         for v in [self.from, self.to] {
             parameter.set(&base, v)?;
         }
+        let per_run = limits::Work::of_scenario(&base);
+        let directions = if self.direction == Direction::Both {
+            2
+        } else {
+            1
+        };
+        let runs = values.len() as u64 * directions;
+        if limits::job_work(per_run, runs) > limits::MAX_JOB_WORK {
+            let upper = limits::max_runs(per_run) / directions;
+            return Err(limits::job_error("steps", self.steps, upper, per_run, runs));
+        }
         Ok(Sweep {
             base,
             parameter,
@@ -282,6 +294,18 @@ impl MapFile {
                 .with_upper(MAX_CELLS as f64, true, "")
                 .whole_number(),
             });
+        }
+        let per_run = limits::Work::of_scenario(&base);
+        let runs = (xs.len() * ys.len()) as u64;
+        if limits::job_work(per_run, runs) > limits::MAX_JOB_WORK {
+            let upper = limits::max_runs(per_run) / xs.len() as u64;
+            return Err(limits::job_error(
+                "y.steps",
+                self.y.steps,
+                upper,
+                per_run,
+                runs,
+            ));
         }
         for (p, v) in [
             (px, self.x.from),

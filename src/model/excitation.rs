@@ -2,8 +2,19 @@
 //! `Ω(t) = Σ_k H_k sin(ω_k t + φ_k)` with `ω_k = n_k · 2π / T` and integer orders `n_k ≥ 1`,
 //! so that the excitation is exactly T-periodic.
 
-use crate::error::{finite, non_negative, positive, ParamError};
+use crate::error::{finite, in_range, non_negative, whole, ParamError};
 use std::f64::consts::TAU;
+
+/// Largest harmonic order n_k of an excitation. The solver resolves time to about `1e-15 T`, so a
+/// harmonic of order n is resolved to about `1e-15 n` of its own period: `1e-10` at this bound.
+pub const MAX_ORDER: u32 = 100_000;
+/// Shortest base period T, s: a base frequency of 1 MHz, far above any drivetrain excitation
+/// (firing orders reach about 1 kHz, gear mesh about 10 kHz); with [`MAX_ORDER`] it keeps
+/// `ω ≤ 6.3e11 rad/s`, so the drive's derivative bounds `R_d Σ H ω³` stay finite.
+pub const MIN_PERIOD: f64 = 1e-6;
+/// Longest base period T, s (about 11.6 days): with `crate::doc::scenario::MAX_PERIODS` periods the run's time stays
+/// far inside the range of f64, and the tooth displacement `R_d H T / (2π n)` stays finite.
+pub const MAX_PERIOD: f64 = 1e6;
 
 /// One harmonic of the driver's angular-velocity fluctuation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,15 +51,14 @@ impl Excitation {
 impl Excitation {
     /// Validates and builds an excitation. `period` in s; amplitudes in rad/s; phases in rad.
     pub fn new(period: f64, harmonics: Vec<Harmonic>) -> Result<Self, ParamError> {
-        positive("excitation.period", period, "s")?;
+        in_range("excitation.period", period, MIN_PERIOD, MAX_PERIOD, "s")?;
         for (k, h) in harmonics.iter().enumerate() {
-            if h.order < 1 {
-                return Err(ParamError::OutOfRange {
-                    field: format!("excitation.harmonics[{k}].order"),
-                    value: f64::from(h.order),
-                    allowed: crate::error::Allowed::whole_at_least(1.0),
-                });
-            }
+            whole(
+                &format!("excitation.harmonics[{k}].order"),
+                f64::from(h.order),
+                1.0,
+                f64::from(MAX_ORDER),
+            )?;
             check_amplitude(&format!("excitation.harmonics[{k}].amplitude"), h.amplitude)?;
             finite(&format!("excitation.harmonics[{k}].phase"), h.phase)?;
         }

@@ -121,6 +121,7 @@ impl OptimizeFile {
         let constraints = self.constraints(&variables)?;
         let algorithms = self.algorithms()?;
         let budget = whole("budget", self.budget.unwrap_or(150.0), 10.0, 100_000.0)? as usize;
+        crate::doc::limits::check_optimization(&base, budget, algorithms.len())?;
         let seed = whole("seed", self.seed.unwrap_or(1.0), 0.0, 9.0e15)? as u64;
         Ok(Optimization {
             base,

@@ -33,6 +33,7 @@
 //! `drawPoincareMap`, `drawSpectrum`, `drawBifurcation`, `drawRegimeMap`; for optimisation
 //! `optimizePresetNames`, `optimizePreset`, `validateOptimization`, `initialDesign`,
 //! `optimizeAlgorithm`, `drawOptimizationConvergence`, `drawKrigingFit`, `drawDesignTotals`;
+//! for the work limits `workLimits`, `estimateWork`;
 //! and each chart as an SVG document, `timeResponseSvg`, `phaseMapSvg`, `poincareMapSvg`,
 //! `spectrumSvg`, `bifurcationSvg`, `regimeMapSvg`, `gearboxTotalsSvg`,
 //! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`.
@@ -50,6 +51,7 @@ mod analysis;
 mod draw;
 pub mod figures;
 mod gearbox;
+mod limits;
 mod optim;
 mod series;
 
@@ -66,6 +68,8 @@ pub use optim::{
     draw_kriging_fit_js, initial_design_js, kriging_fit_svg_js, optimize_algorithm,
     optimize_preset, optimize_preset_names, parse_optimization, validate_optimization,
 };
+
+pub use limits::{estimate_work, work_limits};
 
 pub use gearbox::{
     draw_gearbox_totals_js, gearbox, gearbox_idler_scenario, gearbox_preset, gearbox_preset_names,
