@@ -1,10 +1,13 @@
 // End-to-end test of what a failed run leaves behind, on every panel, for the served page and the
-// offline file (run through tests/e2e/run.sh): after one successful run, each of a bad field value,
-// a value over the core's limit and a Cancel in the middle of a long run leaves the result as it
-// was — the chart's pixels, the result table or summary, an export's bytes (CSV, and SVG on the
-// single pair), the address (the link of the result shown) and Save state (which, while the form
-// is invalid, saves the result's state) — and the status line names what went wrong, by the
-// field's label. Screenshots of each panel after its failed runs go to E2E_SCREENSHOTS.
+// offline file (run through tests/e2e/run.sh): after one successful run (the work limit's line is
+// shown next to Run before it), each of a bad field value, a value over the core's range, a run
+// over the work limit (one run's, or a sweep's, map's or optimisation's job limit), on the single
+// pair more recorded periods than the phase map samples, and a Cancel in the middle of a long run
+// leaves the result as it was — the charts' pixels, the summary or table, an export's bytes (CSV,
+// and SVG on the single pair), the address (the link of the result shown) and Save state (which,
+// while the form is invalid, saves the result's state) — and the field and the status line name
+// what went wrong by the field's label, before Run. The same run afterwards draws the same pixels.
+// Screenshots of each panel after its failed runs go to E2E_SCREENSHOTS.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -54,7 +57,7 @@ function canvasDigest(page, id) {
  */
 async function snapshot(page, p) {
   const out = { href: await page.evaluate(() => location.href) };
-  for (const c of p.charts) out[`chart ${c}`] = await canvasDigest(page, c);
+  for (const c of p.canvases) out[`chart ${c}`] = await canvasDigest(page, c);
   for (const t of p.texts) out[`text ${t}`] = await text(page, t);
   for (const e of p.exports) out[`export ${e}`] = await downloadOf(page, e);
   return out;
@@ -64,7 +67,7 @@ async function snapshot(page, p) {
 async function assertKept(page, p, before, step) {
   const now = await snapshot(page, p);
   for (const key of Object.keys(before)) assert.deepEqual(now[key], before[key], `${p.name}, after ${step}: ${key} unchanged`);
-  assert.ok(before[`chart ${p.charts[0]}`].drawn > 1000 && before[`chart ${p.charts[0]}`].exportable, `${p.name}: the result was drawn`);
+  assert.ok(before[`chart ${p.canvases[0]}`].drawn > 1000 && before[`chart ${p.canvases[0]}`].exportable, `${p.name}: the result was drawn`);
 }
 
 /** Presses Run on a form with an invalid field: nothing starts, the focus goes to that field. */
@@ -107,11 +110,12 @@ async function fill(page, fields) {
 const PANELS = [
   {
     name: 'single pair',
+    limits: '#limits',
     tab: '#tab-single',
     run: '#run',
     cancel: '#cancel',
     status: 'status',
-    charts: ['chart', 'spectrum-chart'],
+    canvases: ['chart', 'spectrum-chart'],
     texts: ['#summary', '#motion', '#peaks'],
     exports: ['#single-impacts-csv', '[data-export="chart-svg"]'],
     async setup(page) {
@@ -119,20 +123,24 @@ const PANELS = [
     },
     bad: { fields: { backlash: '-0.1' }, focus: 'backlash', message: ['#backlash-error', /^Backlash must be greater than 0 mm$/], status: /Backlash/ },
     over: { fields: { record_periods: '1000000000' }, focus: 'record_periods', message: ['#record_periods-error', /^Recorded periods must be/], status: /Recorded periods/ },
-    // Passes the scenario's checks, but not the analysis charts' limit on samples: the run fails
-    // in the worker (or, with a work estimate, is refused before Run), naming Recorded periods.
-    failing: { fields: { record_periods: '20000' }, status: /Recorded periods/ },
+    // Order 1000 makes 2000 search segments a period: 100,000 recorded periods are over the work
+    // limit, and the core says how many fit.
+    work: { fields: { 'h-order-0': '1000', record_periods: '100000' }, focus: 'record_periods', message: ['#record_periods-error', /^Recorded periods must be at most \d+ with these harmonics/], status: /Recorded periods/ },
+    // Within the scenario's limits, but more than the phase map's samples (it samples every
+    // recorded period 200 times): refused before Run in the form's words (it used to trap).
+    charts: { fields: { record_periods: '20000' }, focus: 'record_periods', message: ['#record_periods-error', /^Recorded periods must be at most [\d,]+ \(the phase map samples every recorded period 200 times\)$/], status: /Recorded periods/ },
     // A chaotic orbit (drag 0.05 N) is computed period by period: long enough to cancel.
     long: { fields: { drag_force: '0.05', transient_periods: '100000' } },
     cancelAfterMs: 300,
   },
   {
     name: 'gearbox',
+    limits: '#gb-limits',
     tab: '#tab-gearbox',
     run: '#gb-run',
     cancel: '#gb-cancel',
     status: 'gb-status',
-    charts: ['gb-chart'],
+    canvases: ['gb-chart'],
     texts: ['#gb-results', '#gb-results-note'],
     exports: ['#gb-csv'],
     async setup(page) {
@@ -140,17 +148,20 @@ const PANELS = [
     },
     bad: { fields: { 'gb-s2-backlash': '-1' }, focus: 'gb-s2-backlash', message: ['#gb-s2-error', /backlash must be greater than 0 mm/], status: /backlash/ },
     over: { fields: { 'gb-h-order-0': '10000000' }, focus: 'gb-h-order-0', message: ['#gb-harmonics-error', /^Harmonic 1 order must be/], status: /Harmonic 1 order|order/ },
+    // The largest order allowed, with the gearbox's own 200 + 100 periods: over the work limit.
+    work: { fields: { 'gb-h-order-0': '100000' }, focus: 'gb-h-order-0', message: ['#gb-harmonics-error', /^Harmonic 1 order: each idler run is over the work limit/], status: /order/ },
     // Order 100 makes each idler's drive 100 times as busy: long enough to cancel.
     long: { fields: { 'gb-h-order-0': '100' } },
     cancelAfterMs: 300,
   },
   {
     name: 'bifurcation',
+    limits: '#bif-limits',
     tab: '#tab-bif',
     run: '#bif-run',
     cancel: '#bif-cancel',
     status: 'bif-status',
-    charts: ['bif-chart'],
+    canvases: ['bif-chart'],
     texts: ['#bif-summary'],
     exports: ['#bif-csv'],
     async setup(page) {
@@ -159,16 +170,19 @@ const PANELS = [
     },
     bad: { fields: { 'bif-steps': '0' }, focus: 'bif-steps', message: ['#bif-range-error', /^Values must be/], status: /Values/ },
     over: { fields: { 'bif-record': '1000000000' }, focus: 'bif-record', message: ['#bif-run-error', /^Recorded periods must be/], status: /Recorded periods/ },
+    // 10,000 values of a million periods each: over the job limit, the core says how many values fit.
+    work: { fields: { 'bif-steps': '10000', 'bif-transient': '1000000' }, focus: 'bif-steps', message: ['#bif-range-error', /^Values must be at most \d+ for this scenario/], status: /Values/ },
     long: { fields: { 'bif-steps': '400', 'bif-transient': '20000' } },
     cancelAfterMs: 800,
   },
   {
     name: 'regime map',
+    limits: '#map-limits',
     tab: '#tab-map',
     run: '#map-run',
     cancel: '#map-cancel',
     status: 'map-status',
-    charts: ['map-chart'],
+    canvases: ['map-chart'],
     texts: [],
     exports: ['#map-csv'],
     async setup(page) {
@@ -177,16 +191,18 @@ const PANELS = [
     },
     bad: { fields: { 'map-x-steps': '0' }, focus: 'map-x-steps', message: ['#map-error', /X values must be/], status: /X values/ },
     over: { fields: { 'map-record': '1000000000' }, focus: 'map-record', message: ['#map-error', /Recorded periods must be/], status: /Recorded periods/ },
+    work: { fields: { 'map-x-steps': '100', 'map-y-steps': '100', 'map-transient': '1000000' }, focus: 'map-y-steps', message: ['#map-error', /Y values must be at most \d+ for this scenario/], status: /Y values/ },
     long: { fields: { 'map-x-steps': '40', 'map-y-steps': '40', 'map-transient': '5000' } },
     cancelAfterMs: 800,
   },
   {
     name: 'optimisation',
+    limits: '#opt-limits',
     tab: '#tab-opt',
     run: '#opt-run',
     cancel: '#opt-cancel',
     status: 'opt-status',
-    charts: ['opt-conv', 'opt-totals'],
+    canvases: ['opt-conv', 'opt-totals'],
     texts: ['#opt-results'],
     exports: ['#opt-csv'],
     async setup(page) {
@@ -198,6 +214,7 @@ const PANELS = [
     },
     bad: { fields: { 'opt-budget': '5' }, focus: 'opt-budget', message: ['#opt-budget-error', /^True evaluations must be/], status: /True evaluations/ },
     over: { fields: { 'opt-record': '1000000000' }, focus: 'opt-record', message: ['#opt-record-error', /^Recorded periods per idler run must be|^Recorded periods/], status: /Recorded periods/ },
+    work: { fields: { 'opt-budget': '100000', 'opt-transient': '10000' }, focus: 'opt-budget', message: ['#opt-budget-error', /^True evaluations must be at most \d+ for this scenario/], status: /True evaluations/ },
     long: { fields: { 'opt-budget': '5000', 'opt-transient': '200', 'opt-record': '100' } },
     cancelAfterMs: 700,
   },
@@ -215,11 +232,14 @@ for (const target of targets) {
           await waitStatus(page, p.status, /^Done/);
           await page.waitForFunction(() => location.hash.startsWith('#state='), null, { timeout: 5_000 });
           const before = await snapshot(page, p);
+          // The work limit is shown next to Run before any run, from the core's estimate.
+          assert.match(await text(page, p.limits), /of the work limit/, `${p.name}: the work line`);
           assert.match(before.href, /#state=/, 'the result\'s state is in the address');
           const saved = await downloadOf(page, '#save-state');
 
-          for (const kind of ['bad', 'over']) {
+          for (const kind of ['bad', 'over', 'work', 'charts']) {
             const step = p[kind];
+            if (!step) continue;
             const old = await fill(page, step.fields);
             assert.match(await text(page, step.message[0]), step.message[1], `${p.name}: the ${kind} value is named next to its field before Run`);
             await refuse(page, p, step.focus);
@@ -230,19 +250,8 @@ for (const target of targets) {
             // The form is invalid: Save state saves the result shown, as it was saved before.
             assert.equal(await downloadOf(page, '#save-state'), saved, `${p.name}: Save state after a ${kind} value`);
             assert.match(await text(page, '#share-status'), /the result shown/);
-            if (kind === 'bad') await page.screenshot({ path: path.join(shots, `${target.name}-failure-${p.name.replace(' ', '-')}-bad.png`), fullPage: true });
+            if (kind !== 'over') await page.screenshot({ path: path.join(shots, `${target.name}-failure-${p.name.replace(' ', '-')}-${kind}.png`), fullPage: true });
             await fill(page, old);
-          }
-
-          if (p.failing) {
-            const old = await fill(page, p.failing.fields);
-            await page.click(p.run);
-            await page.waitForFunction((id) => document.getElementById(id).classList.contains('error'), p.status, { timeout: 30_000 });
-            assert.match(await text(page, `#${p.status}`), p.failing.status);
-            await assertKept(page, p, before, 'a run the core refuses');
-            await page.screenshot({ path: path.join(shots, `${target.name}-failure-${p.name.replace(' ', '-')}-refused.png`), fullPage: true });
-            await fill(page, old);
-            await runnable(page, p);
           }
 
           const old = await fill(page, p.long.fields);
@@ -257,7 +266,7 @@ for (const target of targets) {
           await page.click(p.run);
           await waitStatus(page, p.status, /^Done/);
           const again = await snapshot(page, p);
-          for (const c of p.charts) assert.equal(again[`chart ${c}`].hash, before[`chart ${c}`].hash, `${p.name}: the same run draws the same ${c}`);
+          for (const c of p.canvases) assert.equal(again[`chart ${c}`].hash, before[`chart ${c}`].hash, `${p.name}: the same run draws the same ${c}`);
           check();
         } finally {
           await context.close();

@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   readLimits, limitParts, limitAppliesTo, fieldHints, runLimits, workLine, overLimitText, percentWords, periodsAllowed,
-  limitWords, derivedBound, estimateOf,
+  limitWords, derivedBound, estimateOf, jobEstimate, jobLimit, baseScenarioJson, idlerScenarioJson,
 } from '../../www/lib/limits.js';
 
 // Entries of each kind of `field` the core lists: a run-wide work limit, a sum of two paths, an
@@ -133,4 +133,33 @@ test('estimateOf: the core\'s estimate, or null without the export, for a docume
   assert.equal(estimateOf({}, '{}'), null);
   assert.equal(estimateOf({ estimateWork: () => { throw new Error('pair.backlash must be …'); } }, '{}'), null);
   assert.equal(estimateOf({ estimateWork: () => ({ work: 1 }) }, '{}'), null);
+});
+
+test('a job of many runs: runs × one run\'s work against the job limit (max_job_work)', () => {
+  assert.equal(jobLimit(LIMITS), 1e9);
+  assert.equal(jobLimit(null), null);
+  const e = estimate(2, 300, 3e7); // 664 evaluations a run
+  const job = jobEstimate(e, { runs: 1000, limit: 1e9, what: 'the sweep' });
+  assert.equal(job.work, 664000);
+  assert.ok(job.fits);
+  assert.ok(!jobEstimate(e, { runs: 2e6, limit: 1e9, what: 'the sweep' }).fits, '1.328e9 > 1e9');
+  assert.equal(jobEstimate(e, { runs: 10, limit: null, what: 'x' }), null, 'no job limit listed: no job share');
+  const line = workLine(e, { what: 'each simulation', job: { runs: 2e6, limit: 1e9, what: 'the sweep' } });
+  assert.equal(line.fits, false, 'a job over its limit refuses even when each run fits');
+  assert.match(line.text, /each simulation: < 0.01 % of the work limit; the sweep \(2,000,000 simulations\): 133 % of the job limit\.$/);
+});
+
+test('the scenario of a sweep or map: its base scenario with the document\'s run over the scenario\'s own', () => {
+  const doc = { scenario: { pair: { mass: 1 }, run: { transient_periods: 200, record_periods: 100, max_events: 5 } }, run: { record_periods: 20 }, steps: 4 };
+  assert.deepEqual(JSON.parse(baseScenarioJson(doc)), { pair: { mass: 1 }, run: { transient_periods: 200, record_periods: 20, max_events: 5 } });
+  assert.equal(baseScenarioJson({ scenario: 'table1' }), null, 'a preset name is not inline');
+});
+
+test('the scenario of a gearbox idler, with an optimisation\'s run over the gearbox\'s', () => {
+  const calls = [];
+  const wasm = { gearboxIdlerScenario: (json, stage, speed) => { calls.push([JSON.parse(json), stage, speed]); return '{"scenario":1}'; } };
+  assert.equal(idlerScenarioJson(wasm, JSON.stringify({ stages: [], run: { transient_periods: 200, record_periods: 100 } }), { record_periods: 10 }), '{"scenario":1}');
+  assert.deepEqual(calls[0], [{ stages: [], run: { transient_periods: 200, record_periods: 10 } }, 1, 2]);
+  assert.equal(idlerScenarioJson({ gearboxIdlerScenario: () => { throw new Error('stages[0].mass …'); } }, '{}'), null);
+  assert.equal(idlerScenarioJson({}, '{}'), null);
 });

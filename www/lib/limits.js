@@ -186,13 +186,15 @@ export function periodsAllowed(e) {
  * The line next to Run: how many periods the limit allows and this run's share of it, e.g.
  * "Up to 9800 recorded periods (after 200 transient); this run: 3 % of the work limit."
  * @param {WorkEstimate | null} e   the estimate, or null when there is none
- * @param {{ what?: string, transient?: number }} [options]  what the estimate is of ("this run",
- *   "each simulation"); the transient periods, to say the recorded periods allowed
+ * @param {{ what?: string, transient?: number, job?: Job | null }} [options]  what the estimate is
+ *   of ("this run", "each simulation"); the transient periods, to say the recorded periods
+ *   allowed; the job of many such runs, to say its share of the job limit
  * @returns {{ text: string, fits: boolean }}
  */
 export function workLine(e, options = {}) {
   if (!e || !isEstimate(e)) return { text: '', fits: true };
   const what = options.what || 'this run';
+  const job = options.job && jobEstimate(e, options.job);
   const all = periodsAllowed(e);
   const t = options.transient;
   let head = '';
@@ -201,7 +203,35 @@ export function workLine(e, options = {}) {
   } else if (all !== null) {
     head = `Up to ${all} periods in all; `;
   }
-  return { text: `${head}${what}: ${percentWords(e)} % of the work limit.`, fits: e.fits };
+  const tail = job ? `; ${options.job?.what} (${options.job?.runs.toLocaleString('en-US')} simulations): ${percentWords(job)} % of the job limit` : '';
+  return { text: `${head}${what}: ${percentWords(e)} % of the work limit${tail}.`, fits: e.fits && (!job || job.fits) };
+}
+
+/**
+ * A job of many runs of one run's work (a sweep's values, a map's cells, a gearbox's idler runs):
+ * `runs` of them against the job limit `limit` (`max_job_work` of `workLimits()`), `what` its name.
+ * @typedef {{ runs: number, limit: number | null, what: string }} Job
+ */
+
+/** A job's work as an estimate: runs × the run's work against the job limit (null without one). */
+export function jobEstimate(/** @type {WorkEstimate} */ e, /** @type {Job} */ job) {
+  if (!(typeof job.limit === 'number' && job.limit > 0) || !(job.runs >= 1)) return null;
+  const work = e.work * job.runs;
+  return { segments_per_period: e.segments_per_period, periods: e.periods, work, limit: job.limit, fits: work <= job.limit };
+}
+
+/** The job limit (`max_job_work`) of the core's list, or null. */
+export const jobLimit = (/** @type {WorkLimit[] | null} */ limits) => (limits || []).find((l) => l.key === 'max_job_work')?.value ?? null;
+
+/**
+ * The scenario a sweep or map document runs at each value (its base scenario with the document's
+ * `run` over the scenario's own), as JSON text for `estimateWork`; null when it has none inline.
+ * @param {any} doc
+ */
+export function baseScenarioJson(doc) {
+  const sc = doc && doc.scenario;
+  if (!sc || typeof sc !== 'object') return null;
+  return JSON.stringify({ ...sc, run: { ...(sc.run || {}), ...(doc.run || {}) } });
 }
 
 /**
@@ -210,10 +240,11 @@ export function workLine(e, options = {}) {
  * @param {WorkEstimate} e
  * @param {string[]} labels  the labels of the fields that set the work ("Transient periods", "Recorded periods")
  * @param {string} [what]
+ * @param {string} [limitName]  "work limit" (one run) or "job limit" (many)
  */
-export function overLimitText(e, labels, what = 'this run') {
+export function overLimitText(e, labels, what = 'this run', limitName = 'work limit') {
   const names = labels.length === 0 ? 'the periods' : labels.length === 1 ? labels[0] : `${labels.slice(0, -1).join(', ')} or ${labels[labels.length - 1]}`;
-  return `${what.charAt(0).toUpperCase() + what.slice(1)} needs ${percentWords(e)} % of the work limit: lower ${names}.`;
+  return `${what.charAt(0).toUpperCase() + what.slice(1)} needs ${percentWords(e)} % of the ${limitName}: lower ${names}.`;
 }
 
 /**
@@ -273,12 +304,13 @@ export function showWorkLine(/** @type {HTMLElement | null} */ el, /** @type {st
 }
 
 /**
- * The work check a form runs on every change: the estimate of `json`, its line next to Run
- * (`lineEl`), and the refusal in words when it is over the limit (null when it fits or there is
- * no estimate). `json` null (an invalid form) clears the line.
+ * The work check a form runs on every change: the estimate of `json` (a scenario: the panel's,
+ * or the one its sweep, map or gearbox runs many times), its line next to Run (`lineEl`) with the
+ * job's share when `job` is given, and the refusal in words when either is over its limit (null
+ * when both fit or there is no estimate). `json` null (an invalid form) clears the line.
  * @param {unknown} wasm
  * @param {string | null} json
- * @param {{ lineEl: HTMLElement | null, what?: string, transient?: number, labels: string[] }} options
+ * @param {{ lineEl: HTMLElement | null, what?: string, transient?: number, labels: string[], job?: Job | null, jobLabels?: string[] }} options
  * @returns {string | null}
  */
 export function checkWork(wasm, json, options) {
@@ -287,7 +319,31 @@ export function checkWork(wasm, json, options) {
     return null;
   }
   const estimate = estimateOf(wasm, json);
-  const line = workLine(estimate, { what: options.what, transient: options.transient });
+  const line = workLine(estimate, { what: options.what, transient: options.transient, job: options.job });
   showWorkLine(options.lineEl, line.text, !line.fits);
-  return estimate && !line.fits ? overLimitText(estimate, options.labels, options.what) : null;
+  if (!estimate || line.fits) return null;
+  if (!estimate.fits) return overLimitText(estimate, options.labels, options.what);
+  const job = options.job ? jobEstimate(estimate, options.job) : null;
+  return job ? overLimitText(job, options.jobLabels || options.labels, options.job?.what, 'job limit') : null;
+}
+
+/**
+ * The scenario one idler of a gearbox document runs (JSON text, SI; the first stage's idler in the
+ * second speed), with the document's `run` and, when given, `run` over it (an optimisation's
+ * periods per idler run): every idler runs the gearbox's harmonics over the same periods, so its
+ * estimate is every idler run's. Null when the core cannot make it (an invalid document).
+ * @param {unknown} wasm
+ * @param {string} gearboxJson
+ * @param {object} [run]
+ */
+export function idlerScenarioJson(wasm, gearboxJson, run) {
+  const f = wasm && /** @type {any} */ (wasm).gearboxIdlerScenario;
+  if (typeof f !== 'function') return null;
+  try {
+    const g = JSON.parse(gearboxJson);
+    if (run) g.run = { ...(g.run || {}), ...run };
+    return String(f(JSON.stringify(g), 1, 2));
+  } catch (e) {
+    return null;
+  }
 }

@@ -18,7 +18,7 @@ import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
 import { fitCanvas, paint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
-import { checkWork, readLimits, fieldHints, showFieldHints } from '../lib/limits.js';
+import { checkWork, readLimits, fieldHints, showFieldHints, baseScenarioJson, jobLimit } from '../lib/limits.js';
 import { displayOf } from '../lib/units.js';
 import { parameterList, canonical, defaultRange, fillParameterSelect, withScenario, POOL_SIZE } from '../lib/sweep.js';
 
@@ -26,11 +26,13 @@ import { parameterList, canonical, defaultRange, fillParameterSelect, withScenar
 
 const fmt = (/** @type {number} */ v) => fmt12(v, 10);
 const REDRAW_MS = 250;
+/** The core's documented limits (null when it lists none). */
+const LIMITS = readLimits(wasm);
 
 /** The core's limits as hints under the form's fields: [path, input id] pairs. */
 function hintFields(/** @type {[string, string][]} */ pairs) {
   const fields = pairs.map(([path, id]) => ({ path, input: $(id) }));
-  showFieldHints(fieldHints(readLimits(wasm), fields.map((f) => f.path), displayOf), fields);
+  showFieldHints(fieldHints(LIMITS, fields.map((f) => f.path), displayOf), fields);
 }
 
 /** @param {import('../shell.js').PanelContext} ctx @returns {import('../shell.js').PanelRuntime} */
@@ -115,7 +117,11 @@ export function init(ctx) {
         const dirs = doc.start === 'continuation' && doc.direction === 'both' ? 2 : 1;
         const workers = doc.start === 'cold' ? Math.min(POOL_SIZE, view.values.length) : dirs;
         // The work limit, before Run: each value's simulation against it.
-        const over = checkWork(wasm, text, { lineEl: $('bif-limits'), what: 'each simulation', transient: doc.run.transient_periods, labels: ['Recorded periods', 'Transient periods'] });
+        const over = checkWork(wasm, baseScenarioJson(doc), {
+          lineEl: $('bif-limits'), what: 'each simulation', transient: doc.run.transient_periods, labels: ['Recorded periods', 'Transient periods'],
+          job: { runs: view.values.length * (doc.direction === 'both' ? 2 : 1), limit: jobLimit(LIMITS), what: 'the sweep' },
+          jobLabels: ['Values', 'Recorded periods', 'Transient periods'],
+        });
         if (over) {
           json = null;
           problems.push(['bif-record', over.replace(/\.$/, '')]);

@@ -20,7 +20,7 @@ import { createPool, Cancelled } from '../lib/jobs.js';
 import { harmonicsTable } from '../lib/harmonics.js';
 import { fitCanvas, paint, unpaint, layoutSize } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
-import { checkWork, readLimits, fieldHints, showFieldHints } from '../lib/limits.js';
+import { checkWork, readLimits, fieldHints, showFieldHints, idlerScenarioJson, jobLimit } from '../lib/limits.js';
 
 const DEFAULT_PRESET = 'table2-gearbox';
 const PRESET_LABELS = { 'table2-gearbox': 'Table 2 gearbox (paper, five speeds)' };
@@ -276,6 +276,14 @@ export function init(ctx) {
     }
     const f = FIELDS.find((x) => x.path === path);
     if (f) return { input: $(f.id), box: $(`${f.id}-error`), text: d.text };
+    // The idler runs' periods are the document's (this form does not show them): over the work
+    // limit, the field to change here is the largest harmonic order.
+    if (/^run\.(transient|record)_periods$/.test(path)) {
+      const orders = harmonics.values((input) => Number(input.value)).map((h) => h.order);
+      const k = orders.indexOf(Math.max(...orders));
+      const order = harmonics.input(k, 'order');
+      if (order) return { input: order, box: $('gb-harmonics-error'), text: `Harmonic ${k + 1} order: each idler run is over the work limit with it (${d.text.charAt(0).toLowerCase()}${d.text.slice(1)}; this form does not set the periods): lower the order` };
+    }
     m = /^excitation\.harmonics\[(\d+)\]\.(order|amplitude|phase)$/.exec(path);
     const input = m && harmonics.input(Number(m[1]), m[2]);
     if (input) return { input, box: $('gb-harmonics-error'), text: d.text };
@@ -352,7 +360,11 @@ export function init(ctx) {
     hinted.push({ path: 'excitation.harmonics[0].order', input: null, host: $('gb-harmonics').closest('table'), id: 'gb-harmonics-limit', label: 'Harmonic order' });
     showFieldHints(fieldHints(limits, hinted.map((f) => f.path), displayOf), hinted);
     // The work limit, before Run: each idler's simulation against it.
-    const over = checkWork(wasm, json, { lineEl: $('gb-limits'), what: 'the longest idler simulation', labels: [] });
+    const n = doc.stages.length;
+    const over = checkWork(wasm, json && idlerScenarioJson(wasm, json), {
+      lineEl: $('gb-limits'), what: 'each idler simulation', transient: undefined, labels: [],
+      job: { runs: n * (n - 1), limit: jobLimit(limits), what: 'the gearbox' },
+    });
     if (over) {
       showError(/** @type {any} */ (null), $('gb-form-error'), over);
       json = null;

@@ -14,7 +14,7 @@ import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
 import { fitCanvas, paint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
-import { checkWork, readLimits, fieldHints, showFieldHints } from '../lib/limits.js';
+import { checkWork, readLimits, fieldHints, showFieldHints, baseScenarioJson, jobLimit } from '../lib/limits.js';
 import { displayOf } from '../lib/units.js';
 import { parameterList, canonical, defaultRange, fillParameterSelect, withScenario, POOL_SIZE } from '../lib/sweep.js';
 
@@ -22,11 +22,13 @@ import { parameterList, canonical, defaultRange, fillParameterSelect, withScenar
 
 const fmt = (/** @type {number} */ v) => fmt12(v, 10);
 const REDRAW_MS = 250;
+/** The core's documented limits (null when it lists none). */
+const LIMITS = readLimits(wasm);
 
 /** The core's limits as hints under the form's fields: [path, input id] pairs. */
 function hintFields(/** @type {[string, string][]} */ pairs) {
   const fields = pairs.map(([path, id]) => ({ path, input: $(id) }));
-  showFieldHints(fieldHints(readLimits(wasm), fields.map((f) => f.path), displayOf), fields);
+  showFieldHints(fieldHints(LIMITS, fields.map((f) => f.path), displayOf), fields);
 }
 
 /** @param {import('../shell.js').PanelContext} ctx @returns {import('../shell.js').PanelRuntime} */
@@ -113,7 +115,11 @@ export function init(ctx) {
         const view = wasm.validateMap(text);
         json = text;
         // The work limit, before Run: each cell's simulation against it.
-        const over = checkWork(wasm, text, { lineEl: $('map-limits'), what: 'each simulation', transient: doc.run.transient_periods, labels: ['Recorded periods', 'Transient periods'] });
+        const over = checkWork(wasm, baseScenarioJson(doc), {
+          lineEl: $('map-limits'), what: 'each simulation', transient: doc.run.transient_periods, labels: ['Recorded periods', 'Transient periods'],
+          job: { runs: view.cells, limit: jobLimit(LIMITS), what: 'the map' },
+          jobLabels: ['Y values', 'X values', 'Recorded periods', 'Transient periods'],
+        });
         if (over) {
           json = null;
           problems.push(['map-record', over.replace(/\.$/, '')]);

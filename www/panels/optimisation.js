@@ -22,7 +22,7 @@ import { statusLine } from '../lib/status.js';
 import { createPool, Cancelled } from '../lib/jobs.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
-import { checkWork, readLimits, fieldHints, showFieldHints } from '../lib/limits.js';
+import { checkWork, readLimits, fieldHints, showFieldHints, idlerScenarioJson, jobLimit } from '../lib/limits.js';
 
 const DEFAULT_PRESET = 'optimize-table2';
 const PRESET_LABELS = { 'optimize-table2': 'Table 2 gearbox: 5 masses + 5 backlashes (paper Fig. 17)' };
@@ -286,7 +286,13 @@ export function init(ctx) {
       }
     }
     // The work limit, before Run: each idler simulation against it.
-    const over = checkWork(wasm, json, { lineEl: $('opt-limits'), what: 'each idler simulation', transient: Number($('opt-transient').value), labels: ['Recorded periods per idler run', 'Transient periods per idler run'] });
+    const n = new Set(state.candidates.map((c) => /^stages\[(\d+)\]/.exec(c.parameter)?.[1]).filter(Boolean)).size; // stages
+    const over = checkWork(wasm, json && idlerScenarioJson(wasm, baseGearboxText(doc), doc.run), {
+      lineEl: $('opt-limits'), what: 'each idler simulation', transient: Number(doc.run.transient_periods),
+      labels: ['Recorded periods per idler run', 'Transient periods per idler run'],
+      job: { runs: n * (n - 1) * (Number(doc.budget) * doc.algorithms.length + 1), limit: jobLimit(readLimits(wasm)), what: 'the optimisation' },
+      jobLabels: ['True evaluations per algorithm', 'Recorded periods per idler run'],
+    });
     if (over) {
       showError($('opt-record'), $('opt-record-error'), over);
       json = null;
