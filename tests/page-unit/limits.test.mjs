@@ -72,6 +72,8 @@ test('field hints: the bound in the form\'s units and what it bounds; work limit
   assert.equal(hints.get('run.record_periods'), 'At most 10,000,000 periods (periods of one run, transient and recorded together)');
   assert.equal(hints.get('excitation.harmonics[0].order'), 'At most 1,000,000 (largest harmonic order)');
   assert.equal(hints.get('excitation.period'), 'At least 0.001 ms (shortest base period)', '1e-6 s shown in ms, a lower bound');
+  const both = fieldHints([...LIMITS, { key: 'max_period', field: 'excitation.period', value: 1e6, unit: 's', text: 'longest base period' }], ['excitation.period'], display);
+  assert.equal(both.get('excitation.period'), 'From 0.001 to 1,000,000,000 ms', 'a lower and an upper bound read as one range');
   assert.ok(!hints.has('pair.backlash'));
   assert.ok(!hints.has('budget'), 'the job work limit is not a field hint');
   assert.deepEqual(runLimits(LIMITS).map((l) => l.key), ['max_work', 'max_job_work']);
@@ -112,12 +114,15 @@ test('periods allowed invert the work formula: floor((limit / harmonics − sear
 
 test('the line next to Run says the recorded periods left after the transient and the share', () => {
   const e = estimate(100, 300, 1e6, { cells: 0 });
-  assert.deepEqual(workLine(e, { transient: 200 }), { text: 'Up to 9800 recorded periods (after 200 transient); this run: 3 % of the work limit.', fits: true });
-  assert.equal(workLine(e, { what: 'each simulation' }).text, 'Up to 10000 periods in all; each simulation: 3 % of the work limit.');
+  assert.deepEqual(workLine(e, { transient: 200 }), { text: 'Up to 9,800 recorded periods (after 200 transient); this run: 3 % of the work limit.', fits: true });
+  assert.equal(workLine(e, { what: 'each simulation' }).text, 'Up to 10,000 periods in all; each simulation: 3 % of the work limit.');
   const over = estimate(100, 20000, 1e6, { cells: 0 });
   assert.equal(workLine(over, { transient: 20000 }).fits, false);
-  assert.match(workLine(over, { transient: 20000 }).text, /^At most 10000 periods in all, transient included; this run: 200 %/);
+  assert.match(workLine(over, { transient: 20000 }).text, /^At most 10,000 periods in all, transient included; this run: 200 %/);
   assert.deepEqual(workLine(null), { text: '', fits: true });
+  assert.equal(workLine(estimate(2, 300, 3e7), { transient: 200 }).text, 'Up to 14,999,768 recorded periods (after 200 transient); this run: < 0.01 % of the work limit.');
+  assert.equal(workLine(estimate(2, 300, 3e7), { transient: 200, maxPeriods: 1e7 }).text, 'Up to 9,999,800 recorded periods (after 200 transient); this run: < 0.01 % of the work limit.',
+    'the periods a run may have at most cap what the work allows');
 });
 
 test('the refusal names the fields by their labels', () => {

@@ -40,13 +40,19 @@
 export function readLimits(wasm) {
   const f = wasm && /** @type {any} */ (wasm).workLimits;
   if (typeof f !== 'function') return null;
+  if (listed.has(f)) return listed.get(f) ?? null;
+  let list = null;
   try {
-    const list = f();
-    return Array.isArray(list) ? list.filter(isLimit) : null;
+    const got = f();
+    list = Array.isArray(got) ? got.filter(isLimit) : null;
   } catch (e) {
-    return null;
+    list = null;
   }
+  listed.set(f, list);
+  return list;
 }
+/** The list of each `workLimits` export, read once (the limits are constants of the core). */
+const listed = new WeakMap();
 
 /** Whether a value has the shape of a {@link WorkLimit}. */
 function isLimit(/** @type {any} */ l) {
@@ -116,12 +122,22 @@ export function limitWords(l, display = (u) => ({ unit: u, factor: 1 })) {
  * @param {(si: string) => { unit: string, factor: number }} [display]
  * @returns {Map<string, string>}
  */
-export function fieldHints(limits, paths, display) {
+export function fieldHints(limits, paths, display = (u) => ({ unit: u, factor: 1 })) {
   /** @type {Map<string, string>} */
   const out = new Map();
   if (!limits) return out;
   for (const path of paths) {
-    const words = limits.filter((l) => !isWorkLimit(l) && limitAppliesTo(l.field, path, paths)).map((l) => limitWords(l, display));
+    const own = limits.filter((l) => !isWorkLimit(l) && limitAppliesTo(l.field, path, paths));
+    // A lower and an upper bound of one field read as one range ("From 0.001 to 1,000,000,000 ms").
+    const lo = own.find((l) => /^min_/.test(l.key));
+    const hi = lo && own.find((l) => /^max_/.test(l.key) && l.unit === lo.unit && l.field === lo.field);
+    const words = own.filter((l) => l !== lo && l !== hi).map((l) => limitWords(l, display));
+    if (lo && hi) {
+      const d = display(lo.unit || '');
+      words.unshift(`From ${num(lo.value * d.factor)} to ${num(hi.value * d.factor)}${d.unit ? ` ${d.unit}` : ''}`);
+    } else if (lo) {
+      words.unshift(limitWords(lo, display));
+    }
     if (words.length) out.set(path, words.join('; '));
   }
   return out;
@@ -186,22 +202,25 @@ export function periodsAllowed(e) {
  * The line next to Run: how many periods the limit allows and this run's share of it, e.g.
  * "Up to 9800 recorded periods (after 200 transient); this run: 3 % of the work limit."
  * @param {WorkEstimate | null} e   the estimate, or null when there is none
- * @param {{ what?: string, transient?: number, job?: Job | null }} [options]  what the estimate is
- *   of ("this run", "each simulation"); the transient periods, to say the recorded periods
- *   allowed; the job of many such runs, to say its share of the job limit
+ * @param {{ what?: string, transient?: number, job?: Job | null, maxPeriods?: number | null }} [options]
+ *   what the estimate is of ("this run", "each simulation"); the transient periods, to say the
+ *   recorded periods allowed; the job of many such runs, to say its share of the job limit; the
+ *   periods a run may have at most whatever its work (`max_periods`), which caps the periods allowed
  * @returns {{ text: string, fits: boolean }}
  */
 export function workLine(e, options = {}) {
   if (!e || !isEstimate(e)) return { text: '', fits: true };
   const what = options.what || 'this run';
   const job = options.job && jobEstimate(e, options.job);
-  const all = periodsAllowed(e);
+  const byWork = periodsAllowed(e);
+  const cap = options.maxPeriods;
+  const all = byWork !== null && typeof cap === 'number' && cap >= 0 ? Math.min(byWork, cap) : byWork;
   const t = options.transient;
   let head = '';
   if (all !== null && typeof t === 'number' && Number.isFinite(t)) {
-    head = all > t ? `Up to ${all - t} recorded periods (after ${t} transient); ` : `At most ${all} periods in all, transient included; `;
+    head = all > t ? `Up to ${num(all - t)} recorded periods (after ${num(t)} transient); ` : `At most ${num(all)} periods in all, transient included; `;
   } else if (all !== null) {
-    head = `Up to ${all} periods in all; `;
+    head = `Up to ${num(all)} periods in all; `;
   }
   const tail = job ? `; ${options.job?.what} (${options.job?.runs.toLocaleString('en-US')} simulations): ${percentWords(job)} % of the job limit` : '';
   return { text: `${head}${what}: ${percentWords(e)} % of the work limit${tail}.`, fits: e.fits && (!job || job.fits) };
@@ -319,7 +338,8 @@ export function checkWork(wasm, json, options) {
     return null;
   }
   const estimate = estimateOf(wasm, json);
-  const line = workLine(estimate, { what: options.what, transient: options.transient, job: options.job });
+  const maxPeriods = (readLimits(wasm) || []).find((l) => l.key === 'max_periods')?.value ?? null;
+  const line = workLine(estimate, { what: options.what, transient: options.transient, job: options.job, maxPeriods });
   showWorkLine(options.lineEl, line.text, !line.fits);
   if (!estimate || line.fits) return null;
   if (!estimate.fits) return overLimitText(estimate, options.labels, options.what);

@@ -51,7 +51,6 @@ const DERIVED_ARGS = ['samplesPerPeriod', 'mapSamplesPerPeriod', 'spectrumSample
  */
 const DERIVED_LIMITS = [
   { key: 'max_map_samples', id: 'record_periods', label: 'Recorded periods', per: MAP_SAMPLES_PER_PERIOD, why: `the phase map samples every recorded period ${MAP_SAMPLES_PER_PERIOD} times` },
-  { key: 'max_chart_samples', id: 'chart_periods', label: 'Periods drawn', per: SAMPLES_PER_PERIOD, why: `the time response samples every period drawn ${SAMPLES_PER_PERIOD} times` },
 ];
 
 const CLASS_WORDS = {
@@ -226,11 +225,10 @@ export function init(ctx) {
     // The harmonics' limits once under their table (the first row stands for every row).
     fields.push({ path: 'excitation.harmonics[0].order', input: null, host: $('harmonics').closest('table'), id: 'harmonics-limit', label: 'Harmonic order' });
     const hints = fieldHints(limits, fields.map((f) => f.path), displayOf);
-    fields.push({ path: 'view.chartPeriods', input: $('chart_periods') });
     for (const l of DERIVED_LIMITS) {
       const bound = derivedBound(limits, l.key, l.per);
       if (bound === null) continue;
-      const path = l.id === 'record_periods' ? 'run.record_periods' : 'view.chartPeriods';
+      const path = 'run.record_periods';
       const words = `At most ${bound.toLocaleString('en-US')} for the charts (${l.why})`;
       hints.set(path, hints.has(path) ? `${hints.get(path)}; ${words}` : words);
     }
