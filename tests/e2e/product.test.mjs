@@ -70,6 +70,7 @@ async function shortSweep(page) {
 /** Clicks a point of a chart given in its frame's data units. */
 async function pixelOf(page, id, k, x, y) {
   const fr = (await frames(page, id))[k];
+  await page.locator(`#${id}`).scrollIntoViewIfNeeded(); // a click on Run may have scrolled it away
   const box = await page.locator(`#${id}`).boundingBox();
   const [w, h] = await page.evaluate((id) => {
     const c = document.getElementById(id);

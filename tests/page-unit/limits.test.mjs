@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   readLimits, limitParts, limitAppliesTo, fieldHints, runLimits, workLine, overLimitText, percentWords, periodsAllowed,
-  limitWords, derivedBound, estimateOf, jobEstimate, jobLimit, baseScenarioJson, idlerScenarioJson,
+  derivedBound, estimateOf, jobEstimate, jobLimit, baseScenarioJson, idlerScenarioJson,
 } from '../../www/lib/limits.js';
 
 // Entries of each kind of `field` the core lists: a run-wide work limit, a sum of two paths, an
@@ -66,18 +66,21 @@ test('which fields a limit bounds', () => {
   assert.ok(!limitAppliesTo('', 'run.record_periods'));
 });
 
-test('field hints: the bound in the form\'s units and what it bounds; work limits go to the Run line', () => {
+test('field hints: the allowed range in one line in the form\'s units; every bound and why in the title', () => {
   const paths = ['run.record_periods', 'excitation.harmonics[0].order', 'excitation.period', 'pair.backlash', 'budget'];
   const hints = fieldHints(LIMITS, paths, display);
-  assert.equal(hints.get('run.record_periods'), 'At most 10,000,000 periods (periods of one run, transient and recorded together)');
-  assert.equal(hints.get('excitation.harmonics[0].order'), 'At most 1,000,000 (largest harmonic order)');
-  assert.equal(hints.get('excitation.period'), 'At least 0.001 ms (shortest base period)', '1e-6 s shown in ms, a lower bound');
-  const both = fieldHints([...LIMITS, { key: 'max_period', field: 'excitation.period', value: 1e6, unit: 's', text: 'longest base period' }], ['excitation.period'], display);
-  assert.equal(both.get('excitation.period'), 'From 0.001 to 1,000,000,000 ms', 'a lower and an upper bound read as one range');
+  assert.deepEqual(hints.get('run.record_periods'), { text: 'Up to 10,000,000 periods', title: 'at most 10,000,000 periods: periods of one run, transient and recorded together' });
+  assert.equal(hints.get('excitation.harmonics[0].order').text, 'Up to 1,000,000');
+  assert.deepEqual(hints.get('excitation.period'), { text: 'At least 0.001 ms', title: 'at least 0.001 ms: shortest base period' }, '1e-6 s shown in ms, a lower bound');
   assert.ok(!hints.has('pair.backlash'));
   assert.ok(!hints.has('budget'), 'the job work limit is not a field hint');
   assert.deepEqual(runLimits(LIMITS).map((l) => l.key), ['max_work', 'max_job_work']);
-  assert.equal(limitWords({ key: 'k', field: 'f', value: 5, unit: 'periods', text: ' ' }), 'At most 5 periods');
+  const both = fieldHints([...LIMITS, { key: 'max_period', field: 'excitation.period', value: 1e6, unit: 's', text: 'longest base period' }], ['excitation.period'], display);
+  assert.equal(both.get('excitation.period').text, 'From 0.001 to 1,000,000,000 ms', 'a lower and an upper bound read as one range');
+  // A bound of the page's own (the charts' samples) is the tighter one: it is the one shown.
+  const charts = fieldHints(LIMITS, ['run.record_periods'], display, [{ path: 'run.record_periods', value: 10000, unit: 'periods', why: 'for the charts' }]);
+  assert.equal(charts.get('run.record_periods').text, 'Up to 10,000 periods');
+  assert.match(charts.get('run.record_periods').title, /at most 10,000,000 periods: .*; at most 10,000 periods: for the charts$/);
 });
 
 test('a limit on a field times a page setting bounds the field at floor(limit / setting)', () => {
@@ -112,16 +115,16 @@ test('periods allowed invert the work formula: floor((limit / harmonics − sear
   assert.equal(periodsAllowed({ segments_per_period: 10, periods: 5, work: 57, limit: 1000, fits: true }), null);
 });
 
-test('the line next to Run says the recorded periods left after the transient and the share', () => {
+test('the line next to Run says the recorded periods left after the transient, and the share', () => {
   const e = estimate(100, 300, 1e6, { cells: 0 });
-  assert.deepEqual(workLine(e, { transient: 200 }), { text: 'Up to 9,800 recorded periods (after 200 transient); this run: 3 % of the work limit.', fits: true });
+  assert.deepEqual(workLine(e, { transient: 200 }), { text: 'Up to 9,800 recorded periods; this run: 3 % of the work limit.', fits: true });
   assert.equal(workLine(e, { what: 'each simulation' }).text, 'Up to 10,000 periods in all; each simulation: 3 % of the work limit.');
   const over = estimate(100, 20000, 1e6, { cells: 0 });
   assert.equal(workLine(over, { transient: 20000 }).fits, false);
   assert.match(workLine(over, { transient: 20000 }).text, /^At most 10,000 periods in all, transient included; this run: 200 %/);
   assert.deepEqual(workLine(null), { text: '', fits: true });
-  assert.equal(workLine(estimate(2, 300, 3e7), { transient: 200 }).text, 'Up to 14,999,768 recorded periods (after 200 transient); this run: < 0.01 % of the work limit.');
-  assert.equal(workLine(estimate(2, 300, 3e7), { transient: 200, maxPeriods: 1e7 }).text, 'Up to 9,999,800 recorded periods (after 200 transient); this run: < 0.01 % of the work limit.',
+  assert.equal(workLine(estimate(2, 300, 3e7), { transient: 200 }).text, 'Up to 14,999,768 recorded periods; this run: < 0.01 % of the work limit.');
+  assert.equal(workLine(estimate(2, 300, 3e7), { transient: 200, maxPeriods: 1e7 }).text, 'Up to 9,999,800 recorded periods; this run: < 0.01 % of the work limit.',
     'the periods a run may have at most cap what the work allows');
 });
 

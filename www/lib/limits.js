@@ -2,9 +2,9 @@
 // Work limits before Run. The core states its limits (`workLimits()`: one entry per limit, the
 // document field it bounds, its value and unit and what it bounds in words) and estimates a
 // run's work (`estimateWork(json)`: the work against its limit). This module turns those two
-// shapes into what a form shows: a hint next to each bounded field ("At most 10,000,000 periods
-// (periods of one run, transient and recorded together)"), a line next to Run ("Up to 9800
-// recorded periods (after 200 transient); this run: 3 % of the work limit.") and, when the
+// shapes into what a form shows: a hint next to each bounded field ("Up to 10,000,000 periods",
+// what it bounds and why in its tooltip), a line next to Run ("Up to 9,800 recorded periods;
+// this run: 3 % of the work limit.") and, when the
 // estimate is over the limit, the message that refuses Run, naming the field by its label. Every
 // number shown comes from the core's answer; nothing here is a limit of its own.
 
@@ -101,44 +101,42 @@ export const isWorkLimit = (/** @type {WorkLimit} */ l) => /(^|_)work$/.test(l.k
 const num = (/** @type {number} */ v) => (Number.isInteger(v) ? v.toLocaleString('en-US') : String(+v.toPrecision(6)));
 
 /**
- * The words of a limit in the form's units: "At most 1,000,000 (largest harmonic order: …)";
- * `min_…` keys are lower bounds; a value in s (or m, m/s) is shown in ms (mm, mm/s).
- * @param {WorkLimit} l
- * @param {(si: string) => { unit: string, factor: number }} [display]  SI unit → display unit and factor
+ * A field's hint: `text`, the allowed range in one short line ("Up to 10,000 periods",
+ * "From 0.001 to 1,000,000,000 ms"; the tightest bound when several apply), and `title`, every
+ * bound with what it bounds and why, for a tooltip.
+ * @typedef {{ text: string, title: string }} Hint
  */
-export function limitWords(l, display = (u) => ({ unit: u, factor: 1 })) {
-  const d = display(l.unit || '');
-  const value = l.value * d.factor;
-  const head = `${/^min_/.test(l.key) ? 'At least' : 'At most'} ${num(value)}${d.unit ? ` ${d.unit}` : ''}`;
-  const text = (l.text || '').trim();
-  return text ? `${head} (${text})` : head;
-}
 
 /**
- * The hint of each field: path → the words of every limit that bounds it, joined with "; ".
- * Work limits are left to the line next to Run.
+ * The hint of each field, path → {@link Hint}, from the core's limits that bound it (work limits
+ * are left to the line next to Run) and the page's own derived bounds (`extra`: a field's upper
+ * bound with its reason, e.g. the single pair's charts).
  * @param {WorkLimit[] | null} limits
  * @param {string[]} paths  the document paths of the form's fields
  * @param {(si: string) => { unit: string, factor: number }} [display]
- * @returns {Map<string, string>}
+ * @param {{ path: string, value: number, unit: string, why: string }[]} [extra]
+ * @returns {Map<string, Hint>}
  */
-export function fieldHints(limits, paths, display = (u) => ({ unit: u, factor: 1 })) {
-  /** @type {Map<string, string>} */
+export function fieldHints(limits, paths, display = (u) => ({ unit: u, factor: 1 }), extra = []) {
+  /** @type {Map<string, Hint>} */
   const out = new Map();
-  if (!limits) return out;
   for (const path of paths) {
-    const own = limits.filter((l) => !isWorkLimit(l) && limitAppliesTo(l.field, path, paths));
-    // A lower and an upper bound of one field read as one range ("From 0.001 to 1,000,000,000 ms").
-    const lo = own.find((l) => /^min_/.test(l.key));
-    const hi = lo && own.find((l) => /^max_/.test(l.key) && l.unit === lo.unit && l.field === lo.field);
-    const words = own.filter((l) => l !== lo && l !== hi).map((l) => limitWords(l, display));
-    if (lo && hi) {
-      const d = display(lo.unit || '');
-      words.unshift(`From ${num(lo.value * d.factor)} to ${num(hi.value * d.factor)}${d.unit ? ` ${d.unit}` : ''}`);
-    } else if (lo) {
-      words.unshift(limitWords(lo, display));
-    }
-    if (words.length) out.set(path, words.join('; '));
+    /** @type {{ lower: boolean, value: number, unit: string, why: string }[]} */
+    const bounds = (limits || []).filter((l) => !isWorkLimit(l) && limitAppliesTo(l.field, path, paths)).map((l) => {
+      const d = display(l.unit || '');
+      return { lower: /^min_/.test(l.key), value: l.value * d.factor, unit: d.unit, why: (l.text || '').trim() };
+    });
+    for (const x of extra) if (x.path === path) bounds.push({ lower: false, value: x.value, unit: x.unit, why: x.why });
+    if (bounds.length === 0) continue;
+    const pick = (/** @type {boolean} */ lower) => bounds.filter((b) => b.lower === lower)
+      .reduce((/** @type {typeof bounds[number] | null} */ best, b) => (!best || (lower ? b.value > best.value : b.value < best.value) ? b : best), null);
+    const lo = pick(true);
+    const hi = pick(false);
+    const u = (/** @type {{ unit: string }} */ b) => (b.unit ? ` ${b.unit}` : '');
+    const text = lo && hi && lo.unit === hi.unit ? `From ${num(lo.value)} to ${num(hi.value)}${u(hi)}`
+      : hi ? `Up to ${num(hi.value)}${u(hi)}` : `At least ${num(/** @type {any} */ (lo).value)}${u(/** @type {any} */ (lo))}`;
+    const title = bounds.map((b) => `${b.lower ? 'at least' : 'at most'} ${num(b.value)}${u(b)}${b.why ? `: ${b.why}` : ''}`).join('; ');
+    out.set(path, { text, title });
   }
   return out;
 }
@@ -200,7 +198,7 @@ export function periodsAllowed(e) {
 
 /**
  * The line next to Run: how many periods the limit allows and this run's share of it, e.g.
- * "Up to 9800 recorded periods (after 200 transient); this run: 3 % of the work limit."
+ * "Up to 9,800 recorded periods; this run: 3 % of the work limit." (with 200 transient periods)
  * @param {WorkEstimate | null} e   the estimate, or null when there is none
  * @param {{ what?: string, transient?: number, job?: Job | null, maxPeriods?: number | null }} [options]
  *   what the estimate is of ("this run", "each simulation"); the transient periods, to say the
@@ -218,7 +216,7 @@ export function workLine(e, options = {}) {
   const t = options.transient;
   let head = '';
   if (all !== null && typeof t === 'number' && Number.isFinite(t)) {
-    head = all > t ? `Up to ${num(all - t)} recorded periods (after ${num(t)} transient); ` : `At most ${num(all)} periods in all, transient included; `;
+    head = all > t ? `Up to ${num(all - t)} recorded periods; ` : `At most ${num(all)} periods in all, transient included; `;
   } else if (all !== null) {
     head = `Up to ${num(all)} periods in all; `;
   }
@@ -289,8 +287,8 @@ export function estimateOf(wasm, json) {
 /**
  * Writes the hint of each field under its input (a `<p class="hint limit-hint">` after it), and
  * removes the hints of fields that have none now. A field in a table row gives `host` (the
- * table), `id` and `label`: its hint goes once under the table, named ("Order: At most …").
- * @param {Map<string, string>} hints      path → words
+ * table), `id` and `label`: its hint goes once under the table, named ("Harmonic order: Up to …").
+ * @param {Map<string, Hint>} hints      path → hint
  * @param {{ path: string, input: HTMLElement | null, host?: HTMLElement | null, id?: string, label?: string }[]} fields
  */
 export function showFieldHints(hints, fields) {
@@ -299,8 +297,8 @@ export function showFieldHints(hints, fields) {
     const id = given || (input && input.id ? `${input.id}-limit` : '');
     if (!anchor || !id) continue;
     let p = /** @type {HTMLElement | null} */ (document.getElementById(id));
-    const words = hints.get(path);
-    if (!words) {
+    const hint = hints.get(path);
+    if (!hint) {
       if (p) p.remove();
       continue;
     }
@@ -310,7 +308,8 @@ export function showFieldHints(hints, fields) {
       p.id = id;
       anchor.insertAdjacentElement('afterend', p);
     }
-    p.textContent = label ? `${label}: ${words}` : words;
+    p.textContent = label ? `${label}: ${hint.text}` : hint.text;
+    p.title = hint.title;
   }
 }
 

@@ -224,14 +224,12 @@ export function init(ctx) {
     const fields = FIELDS.map((f) => ({ path: f.path, input: $(f.id) }));
     // The harmonics' limits once under their table (the first row stands for every row).
     fields.push({ path: 'excitation.harmonics[0].order', input: null, host: $('harmonics').closest('table'), id: 'harmonics-limit', label: 'Harmonic order' });
-    const hints = fieldHints(limits, fields.map((f) => f.path), displayOf);
-    for (const l of DERIVED_LIMITS) {
+    // The charts' bound on Recorded periods is the page's words for a core limit on samples.
+    const extra = DERIVED_LIMITS.flatMap((l) => {
       const bound = derivedBound(limits, l.key, l.per);
-      if (bound === null) continue;
-      const path = 'run.record_periods';
-      const words = `At most ${bound.toLocaleString('en-US')} for the charts (${l.why})`;
-      hints.set(path, hints.has(path) ? `${hints.get(path)}; ${words}` : words);
-    }
+      return bound === null ? [] : [{ path: 'run.record_periods', value: bound, unit: 'periods', why: `for the charts: ${l.why}` }];
+    });
+    const hints = fieldHints(limits, fields.map((f) => f.path), displayOf, extra);
     showFieldHints(hints, fields);
   }
 
