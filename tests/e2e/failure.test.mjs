@@ -130,7 +130,7 @@ const PANELS = [
     // recorded period 200 times): refused before Run in the form's words (it used to trap).
     charts: { fields: { record_periods: '20000' }, focus: 'record_periods', message: ['#record_periods-error', /^Recorded periods must be at most [\d,]+ \(the phase map samples every recorded period 200 times\)$/], status: /Recorded periods/ },
     // A chaotic orbit (drag 0.05 N) is computed period by period: long enough to cancel.
-    long: { fields: { drag_force: '0.05', transient_periods: '100000' } },
+    long: { fields: { drag_force: '0.05', transient_periods: '1000000' } },
     cancelAfterMs: 300,
   },
   {
