@@ -274,6 +274,7 @@ impl OptimizeFile {
             MIN_BUDGET as f64,
             MAX_BUDGET as f64,
         )? as usize;
+        crate::doc::limits::check_optimization(&base, budget, algorithms.len())?;
         let seed = whole("seed", self.seed.unwrap_or(1.0), 0.0, 9.0e15)? as u64;
         let sbo = self.sbo_settings(budget, variables.len())?;
         let limits = BudgetLimits::of(&base, variables.len(), &algorithms, sbo.0);

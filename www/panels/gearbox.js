@@ -11,15 +11,16 @@
 // drawGearboxTotals and listed in a table. Clicking an idler (table or chart) opens
 // gearboxIdlerScenario(json, stage, speed) in the single-pair panel.
 import { wasm } from '../lib/wasm.js';
-import { $, el, download, fillOptions } from '../lib/dom.js';
+import { $, el, download, fillOptions, refusalWords } from '../lib/dom.js';
 import { fmt, ordinal } from '../lib/format.js';
-import { field, toSI, fromSI } from '../lib/units.js';
+import { field, toSI, fromSI, displayOf } from '../lib/units.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool, Cancelled } from '../lib/jobs.js';
 import { harmonicsTable } from '../lib/harmonics.js';
 import { fitCanvas, paint, unpaint, layoutSize } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
+import { checkWork, readLimits, fieldHints, showFieldHints, idlerScenarioJson, jobLimit } from '../lib/limits.js';
 
 const DEFAULT_PRESET = 'table2-gearbox';
 const PRESET_LABELS = { 'table2-gearbox': 'Table 2 gearbox (paper, five speeds)' };
@@ -82,6 +83,7 @@ export function init(ctx) {
   // ---------------------------------------------------------------- worker
 
   const pool = createPool({ warm: 1, onReady });
+  const limits = readLimits(wasm);
   const harmonics = harmonicsTable({ body: $('gb-harmonics'), idPrefix: 'gb-h-', onChange: () => validate(), setValue: (input, v) => { input.value = show(v, 1); } });
 
   function onReady() {
@@ -92,7 +94,8 @@ export function init(ctx) {
     }
     if (!state.running) {
       runButton.disabled = false;
-      if (state.valid) setStatus(statusEl.textContent.startsWith('Cancelled') ? 'Cancelled. Ready.' : 'Ready.');
+      // A fresh worker after a cancel or a trap: a failure's message stays until the form changes.
+      if (state.valid && !statusEl.classList.contains('error')) setStatus(statusEl.textContent.startsWith('Cancelled') ? 'Cancelled. Ready.' : 'Ready.');
     }
   }
 
@@ -273,6 +276,14 @@ export function init(ctx) {
     }
     const f = FIELDS.find((x) => x.path === path);
     if (f) return { input: $(f.id), box: $(`${f.id}-error`), text: d.text };
+    // The idler runs' periods are the document's (this form does not show them): over the work
+    // limit, the field to change here is the largest harmonic order.
+    if (/^run\.(transient|record)_periods$/.test(path)) {
+      const orders = harmonics.values((input) => Number(input.value)).map((h) => h.order);
+      const k = orders.indexOf(Math.max(...orders));
+      const order = harmonics.input(k, 'order');
+      if (order) return { input: order, box: $('gb-harmonics-error'), text: `Harmonic ${k + 1} order: each idler run is over the work limit with it (${d.text.charAt(0).toLowerCase()}${d.text.slice(1)}; this form does not set the periods): lower the order` };
+    }
     m = /^excitation\.harmonics\[(\d+)\]\.(order|amplitude|phase)$/.exec(path);
     const input = m && harmonics.input(Number(m[1]), m[2]);
     if (input) return { input, box: $('gb-harmonics-error'), text: d.text };
@@ -342,6 +353,22 @@ export function init(ctx) {
         showError(placed.input, placed.box, placed.text);
       }
     }
+    // The core's limits as hints under the fields they bound .
+    /** @type {Parameters<typeof showFieldHints>[1]} */
+    const hinted = FIELDS.map((f) => ({ path: f.path, input: $(f.id) }));
+    // The harmonics' limits once under their table (the first row stands for every row).
+    hinted.push({ path: 'excitation.harmonics[0].order', input: null, host: $('gb-harmonics').closest('table'), id: 'gb-harmonics-limit', label: 'Harmonic order' });
+    showFieldHints(fieldHints(limits, hinted.map((f) => f.path), displayOf), hinted);
+    // The work limit, before Run: each idler's simulation against it.
+    const n = doc.stages.length;
+    const over = checkWork(wasm, json && idlerScenarioJson(wasm, json), {
+      lineEl: $('gb-limits'), what: 'each idler simulation', transient: undefined, labels: [],
+      job: { runs: n * (n - 1), limit: jobLimit(limits), what: 'the gearbox' },
+    });
+    if (over) {
+      showError(/** @type {any} */ (null), $('gb-form-error'), over);
+      json = null;
+    }
     if (json === null) {
       stagesBody.querySelectorAll('td.derived').forEach((/** @type {HTMLTableCellElement} */ td) => { td.textContent = '–'; });
     }
@@ -349,10 +376,13 @@ export function init(ctx) {
     state.json = json;
     runButton.disabled = state.running || !pool.ready;
     if (!state.running) {
-      setStatus(state.valid ? (pool.ready ? 'Ready.' : 'Starting the gearbox worker…') : 'Fix the marked field to run.', !state.valid);
+      setStatus(state.valid ? (pool.ready ? 'Ready.' : 'Starting the gearbox worker…') : refusal(), !state.valid);
     }
     return json;
   }
+
+  /** The status while the form is invalid: the first marked field by its label. */
+  const refusal = () => refusalWords(form, (input) => FIELDS.find((x) => x.id === input.id)?.label ?? null);
 
   /** Loads a gearbox document (JSON text, SI) into the form, as the Optimisation tab's "open best" does. */
   function loadDocument(/** @type {string} */ text, /** @type {string} */ label) {
@@ -393,6 +423,7 @@ export function init(ctx) {
           state.result = msg.result;
           showResults();
           const r = msg.result;
+          ctx.shown({ gearbox: JSON.parse(json) });
           setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms: worst ${r.worst_db.toFixed(2)} dB in ${speedName(r.worst_speed)} speed (${r.simulations} idler simulations).`);
         }
       },
@@ -400,7 +431,8 @@ export function init(ctx) {
       if (e instanceof Cancelled) return;
       finishRun();
       progressBar.value = 0;
-      setStatus(describe(e).text, true);
+      const text = (/** @type {any} */ (e).trap ? `The simulation core failed (${describe(e).text}); its worker was restarted` : placeError(e).text).replace(/[.\s]+$/, '');
+      setStatus(state.result ? `${text}. The last result stays shown.` : `${text}.`, true);
     });
   }
 
@@ -422,6 +454,7 @@ export function init(ctx) {
   // ---------------------------------------------------------------- results
 
   function clearResults() {
+    ctx.shown(null);
     state.result = null;
     state.resultJson = null;
     state.regions = [];

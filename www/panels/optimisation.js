@@ -17,7 +17,7 @@
 // in the status line ("GA failed: …", "Done: 3 of 4 algorithms (1 failed)"). Cancel terminates
 // the pool; finished runs stay drawn and exportable.
 import { wasm } from '../lib/wasm.js';
-import { $, el, download, fillOptions, selectOpened } from '../lib/dom.js';
+import { $, el, download, fillOptions, selectOpened, refusalWords } from '../lib/dom.js';
 import { fmt } from '../lib/format.js';
 import { field, toSI, fromSI } from '../lib/units.js';
 import { describe, errorDetail, errorText } from '../lib/messages.js';
@@ -26,6 +26,7 @@ import { createPool, Cancelled } from '../lib/jobs.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { finishedStatus, cancelledStatus, failureText } from './optimisation-status.js';
+import { checkWork, readLimits, fieldHints, showFieldHints, idlerScenarioJson, jobLimit } from '../lib/limits.js';
 
 const DEFAULT_PRESET = 'optimize-table2';
 const PRESET_LABELS = { 'optimize-table2': 'Table 2 gearbox: 5 masses + 5 backlashes (paper Fig. 17)' };
@@ -60,6 +61,7 @@ export function init(ctx) {
     running: false,
     runId: 0,
     /** @type {any} */ result: null, // { json, doc, view, initial, runs: { key: run }, failures: { key: words }, elapsedMs: { key: ms }, started, order }
+    /** @type {any} */ previous: null, // the result shown before this run: back if the run brings none
     visible: false,
   };
 
@@ -294,11 +296,23 @@ export function init(ctx) {
         placeError(e);
       }
     }
+    // The work limit, before Run: each idler simulation against it.
+    const n = new Set(state.candidates.map((c) => /^stages\[(\d+)\]/.exec(c.parameter)?.[1]).filter(Boolean)).size; // stages
+    const over = checkWork(wasm, json && idlerScenarioJson(wasm, baseGearboxText(doc), doc.run), {
+      lineEl: $('opt-limits'), what: 'each idler simulation', transient: Number(doc.run.transient_periods),
+      labels: ['Recorded periods per idler run', 'Transient periods per idler run'],
+      job: { runs: n * (n - 1) * (Number(doc.budget) * doc.algorithms.length + 1), limit: jobLimit(readLimits(wasm)), what: 'the optimisation' },
+      jobLabels: ['True evaluations per algorithm', 'Recorded periods per idler run'],
+    });
+    if (over) {
+      showError($('opt-record'), $('opt-record-error'), over);
+      json = null;
+    }
     state.valid = json !== null;
     state.json = json;
     runButton.disabled = state.running;
     plan(view);
-    if (!state.running) setStatus(state.valid ? 'Ready.' : 'Fix the marked field to run.', !state.valid);
+    if (!state.running) setStatus(state.valid ? 'Ready.' : refusalWords(form), !state.valid);
     return json;
   }
 
@@ -354,6 +368,7 @@ export function init(ctx) {
     state.running = true;
     runButton.disabled = true;
     cancelButton.disabled = false;
+    state.previous = runsInOrder().length ? state.result : null;
     state.result = { json, doc, view, initial, runs: {}, failures: {}, elapsedMs: {}, started: performance.now(), order: doc.algorithms.slice(), wallMs: null };
     progressRows(doc.algorithms);
     drawAll();
@@ -405,11 +420,23 @@ export function init(ctx) {
     }).then(() => {
       pool.close(); // each algorithm's worker goes once its run is in
       finish(id);
+      if (id !== state.runId) return;
+      if (runsInOrder().length) ctx.shown({ optimization: doc });
+      else if (restorePrevious()) setStatus(`${$('opt-status').textContent} The previous result is shown again.`, true);
     }, (e) => {
       if (e instanceof Cancelled || id !== state.runId) return;
       finish(id);
-      setStatus(describe(e).text, true);
+      setStatus(`${describe(e).text}${restorePrevious() ? '; the previous result is shown again.' : ''}`, true);
     });
+  }
+
+  /** A run that brought no result (failed or cancelled): the result shown before it is back. */
+  function restorePrevious() {
+    if (!state.previous) return false;
+    state.result = state.previous;
+    state.previous = null;
+    drawAll();
+    return true;
   }
 
   function finish(/** @type {number} */ id) {
@@ -433,8 +460,11 @@ export function init(ctx) {
     for (const key of state.result.order) {
       if (!state.result.runs[key]) setProgress(key, 0, 0, 'cancelled');
     }
-    const st = cancelledStatus(outcomes());
-    setStatus(st.text, st.error);
+    if (restorePrevious()) setStatus('Cancelled; the previous result is shown again.');
+    else {
+      const st = cancelledStatus(outcomes());
+      setStatus(st.text, st.error);
+    }
     drawAll();
   }
 
@@ -669,6 +699,8 @@ export function init(ctx) {
         loadDocument(text);
         // The last result belongs to another document.
         state.result = null;
+        state.previous = null;
+        ctx.shown(null);
         for (const id of ['opt-progress', 'opt-results']) $(id).replaceChildren();
         $('opt-results-note').textContent = '';
         drawAll();
@@ -730,6 +762,9 @@ export function init(ctx) {
       run();
     });
     cancelButton.addEventListener('click', cancel);
+    // The core's limits as hints under the fields they bound.
+    const hinted = Object.entries(SIMPLE).map(([path, id]) => ({ path, input: $(id) }));
+    showFieldHints(fieldHints(readLimits(wasm), hinted.map((f) => f.path)), hinted);
     $('opt-csv').addEventListener('click', exportCsv);
     $('opt-json').addEventListener('click', exportJson);
     $('opt-open').addEventListener('click', openBest);

@@ -9,14 +9,15 @@
 import { wasm } from '../lib/wasm.js';
 import { $ } from '../lib/dom.js';
 import { fmt } from '../lib/format.js';
-import { field, toSI, fromSI } from '../lib/units.js';
+import { field, toSI, fromSI, displayOf } from '../lib/units.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool, Cancelled } from '../lib/jobs.js';
 import { harmonicsTable } from '../lib/harmonics.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
-import { selectOpened, fillOptions, download } from '../lib/dom.js';
+import { selectOpened, fillOptions, download, refusalWords } from '../lib/dom.js';
+import { readLimits, fieldHints, checkWork, showFieldHints, derivedBound } from '../lib/limits.js';
 
 const SAMPLES_PER_PERIOD = 400;
 const MAP_SAMPLES_PER_PERIOD = 200; // phase map
@@ -36,6 +37,21 @@ const FIELD_IDS = {
   record_periods: 'run.record_periods',
 };
 const FIELDS = Object.entries(FIELD_IDS).map(([id, path]) => ({ id, ...(/** @type {import('../lib/units.js').Field} */ (field(path))) }));
+/** The labels of the fields that set a run's work (its periods), as a refusal names them. */
+const WORK_LABELS = ['run.record_periods', 'run.transient_periods'].map((p) => /** @type {import('../lib/units.js').Field} */ (field(p)).label);
+/**
+ * The analysis settings the page derives (samples per period of the charts, the spectrum's
+ * periods) are bounded over the recorded periods: their errors are the Recorded periods field's.
+ */
+const DERIVED_ARGS = ['samplesPerPeriod', 'mapSamplesPerPeriod', 'spectrumSamplesPerPeriod', 'spectrum.periods'];
+/**
+ * The core's limits on a form field times a setting of this page (`workLimits()` keys): the
+ * field may be at most floor(limit / per). Said in the form's words under the field and checked
+ * before Run (issue: Recorded periods above the phase map's samples trapped the run).
+ */
+const DERIVED_LIMITS = [
+  { key: 'max_map_samples', id: 'record_periods', label: 'Recorded periods', per: MAP_SAMPLES_PER_PERIOD, why: `the phase map samples every recorded period ${MAP_SAMPLES_PER_PERIOD} times` },
+];
 
 const CLASS_WORDS = {
   no_impact: 'no impact',
@@ -82,6 +98,7 @@ export function init(ctx) {
   };
 
   const pool = createPool({ warm: 1, onReady });
+  const limits = readLimits(wasm);
   const harmonics = harmonicsTable({ body: $('harmonics'), idPrefix: 'h-', onChange: () => validate(), setValue: (input, v) => setExact(input, v, 1) });
 
   // ---------------------------------------------------------------- form ↔ scenario
@@ -170,17 +187,52 @@ export function init(ctx) {
         else $('form-error').textContent = d.text;
       }
     }
+    showLimits();
+    // The limits the analysis charts put on the form's fields, before Run.
+    for (const l of DERIVED_LIMITS) {
+      const bound = derivedBound(limits, l.key, l.per);
+      const input = $(l.id);
+      if (json !== null && bound !== null && Number(input.value) > bound) {
+        showError(input, `${l.label} must be at most ${bound.toLocaleString('en-US')} (${l.why})`);
+        json = null;
+      }
+    }
+    // The work limit, before Run: an estimate over it refuses the run at the Recorded periods field.
+    const over = checkWork(wasm, json, { lineEl: $('limits'), transient: Number(doc.run.transient_periods), labels: WORK_LABELS });
+    if (over) {
+      showError($('record_periods'), over);
+      json = null;
+    }
     state.valid = json !== null;
     if (json !== null && chartPeriods > Number(doc.run.record_periods)) {
       $('chart_periods-error').textContent = `Only the ${doc.run.record_periods} recorded periods will be drawn`;
     }
     runButton.disabled = state.running || !pool.ready;
     if (!state.running) {
-      setStatus(state.valid ? (pool.ready ? 'Ready.' : 'Starting the simulation worker…') : 'Fix the marked field to run.', !state.valid);
+      setStatus(state.valid ? (pool.ready ? 'Ready.' : 'Starting the simulation worker…') : refusal(), !state.valid);
     }
     $('scenario-json').textContent = json || JSON.stringify(doc, null, 2);
     return json === null ? null : { json, chartPeriods };
   }
+
+  /** The status while the form is invalid: the first marked field by its label. */
+  const refusal = () => refusalWords(form, (input) => FIELDS.find((x) => x.id === input.id)?.label ?? null);
+
+  /** The core's limits as hints under the fields they bound (none when the core states none). */
+  function showLimits() {
+    /** @type {Parameters<typeof showFieldHints>[1]} */
+    const fields = FIELDS.map((f) => ({ path: f.path, input: $(f.id) }));
+    // The harmonics' limits once under their table (the first row stands for every row).
+    fields.push({ path: 'excitation.harmonics[0].order', input: null, host: $('harmonics').closest('table'), id: 'harmonics-limit', label: 'Harmonic order' });
+    // The charts' bound on Recorded periods is the page's words for a core limit on samples.
+    const extra = DERIVED_LIMITS.flatMap((l) => {
+      const bound = derivedBound(limits, l.key, l.per);
+      return bound === null ? [] : [{ path: 'run.record_periods', value: bound, unit: 'periods', why: `for the charts: ${l.why}` }];
+    });
+    const hints = fieldHints(limits, fields.map((f) => f.path), displayOf, extra);
+    showFieldHints(hints, fields);
+  }
+
 
   function loadPreset(/** @type {string} */ name) {
     const select = $('preset');
@@ -214,6 +266,7 @@ export function init(ctx) {
   }
 
   function clearResults() {
+    ctx.shown(null);
     state.lastSeries = null;
     state.lastAnalysis = null;
     $('chart-placeholder').hidden = false;
@@ -237,7 +290,8 @@ export function init(ctx) {
       run();
       return;
     }
-    if (!state.running && state.valid) {
+    // A fresh worker after a cancel or a trap: a failure's message stays until the form changes.
+    if (!state.running && state.valid && !statusEl.classList.contains('error')) {
       setStatus(statusEl.textContent.startsWith('Cancelled') ? 'Cancelled. Ready.' : 'Ready.');
     }
   }
@@ -273,6 +327,7 @@ export function init(ctx) {
           showMotion(msg.result.motion, msg.result.series.period);
           showPeaks();
           drawChart();
+          ctx.shown({ scenario: JSON.parse(json), view: viewState(checked.chartPeriods) });
           setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms.`);
         }
       },
@@ -280,8 +335,25 @@ export function init(ctx) {
       if (e instanceof Cancelled) return;
       finishRun();
       progressBar.value = 0;
-      setStatus(describe(e).text, true);
+      setStatus(failureWords(e), true);
     });
+  }
+
+  /** A failed run in words: the field named by its label; the last result, if any, stays. */
+  function failureWords(/** @type {unknown} */ e) {
+    const d = describe(e);
+    let text = d.text;
+    if (d.path && DERIVED_ARGS.includes(d.path)) {
+      text = `Recorded periods: too many for the analysis charts, which sample every recorded period (the core allows ${d.detail && d.detail.allowed ? d.detail.allowed : 'fewer'}); lower Recorded periods`;
+    } else if (/** @type {any} */ (e).trap) {
+      text = `The simulation core failed (${d.text}); its worker was restarted`;
+    }
+    text = text.replace(/[.\s]+$/, '');
+    return state.lastSeries ? `${text}. The last result stays shown.` : `${text}.`;
+  }
+
+  function viewState(/** @type {number} */ chartPeriods) {
+    return { chartPeriods, phaseCoords: $('phase-coords').value, spectrumSignal: $('spectrum-signal').value };
   }
 
   function finishRun() {
@@ -456,7 +528,7 @@ export function init(ctx) {
       if (!checked) return null;
       return {
         scenario: JSON.parse(checked.json),
-        view: { chartPeriods: checked.chartPeriods, phaseCoords: $('phase-coords').value, spectrumSignal: $('spectrum-signal').value },
+        view: viewState(checked.chartPeriods),
       };
     },
     setState(st, label) {
