@@ -137,8 +137,11 @@ pub fn simulate(s: &Scenario, dt: f64) -> FixedStepRun {
         x = y + zf;
         v = yd - r * u;
         if t >= t_rec {
+            let k = (t / period).floor();
             impacts.push(Impact {
                 t,
+                period: k as u64,
+                phase: t - k * period,
                 flank,
                 intensity: -m * (1.0 + r) * u,
                 x,

@@ -23,7 +23,8 @@ pub struct Maps {
     pub poincare_x: Vec<f64>,
     /// Poincaré section: idler velocity ẋ (m/s).
     pub poincare_x_dot: Vec<f64>,
-    /// Impact map: impact phase t mod T (s).
+    /// Impact map: impact phase in `[0, T)` (s), the solver's (period, phase) time
+    /// ([`crate::solver::Impact::phase`]), not `t mod T` of the absolute time.
     pub impact_phase: Vec<f64>,
     /// Impact map: approach speed ẋ⁻ − ẏ (m/s).
     pub impact_relative_speed: Vec<f64>,
@@ -62,7 +63,7 @@ pub fn maps(sim: &Simulation, samples_per_period: usize) -> Maps {
         poincare_z_dot: strobe.iter().map(|s| s.1).collect(),
         poincare_x: strobe.iter().map(|s| s.2).collect(),
         poincare_x_dot: strobe.iter().map(|s| s.3).collect(),
-        impact_phase: sim.impacts.iter().map(|i| i.t.rem_euclid(t_p)).collect(),
+        impact_phase: sim.impacts.iter().map(|i| i.phase).collect(),
         impact_relative_speed: sim.impacts.iter().map(|i| i.relative_speed).collect(),
         impact_intensity: sim.impacts.iter().map(|i| i.intensity).collect(),
         impact_flank: sim.impacts.iter().map(|i| i.flank).collect(),

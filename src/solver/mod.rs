@@ -78,7 +78,7 @@ pub mod trajectory;
 
 use crate::error::Error;
 use crate::scenario::Scenario;
-pub use period::StrobePoint;
+pub use period::{StrobePoint, AT_BOUNDARY};
 use serde::Serialize;
 pub use stepper::{Event, Stepper};
 pub use trajectory::{Segment, SegmentKind, State, Trajectory};
@@ -86,8 +86,18 @@ pub use trajectory::{Segment, SegmentKind, State, Trajectory};
 /// One impact of the idler on a flank.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Impact {
-    /// Time from the start of the run, s.
+    /// Time from the start of the run, s: `period · T + phase`.
     pub t: f64,
+    /// Index of the excitation period the impact belongs to (the solver's time representation;
+    /// not serialised).
+    #[serde(skip)]
+    pub period: u64,
+    /// Phase of the impact in its period, s, in `[0, T)`: the solver's own phase, so its
+    /// resolution does not decay over long runs (impact maps use it, never `t mod T`). An
+    /// impact within [`period::AT_BOUNDARY`]` · T` before a period boundary belongs to the
+    /// period that starts there, at phase 0 (and `t` is that boundary's time). Not serialised.
+    #[serde(skip)]
+    pub phase: f64,
     /// Flank hit: 0 (z = 0, the driving flank) or 1 (z = backlash).
     pub flank: u8,
     /// Impact intensity I = m(ẋ⁺ − ẋ⁻), N·s: positive on flank 0, negative on flank 1.

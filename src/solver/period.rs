@@ -7,17 +7,30 @@
 //! repetitions are seen). The state at a period boundary determines the rest of the motion, so a
 //! repeating stroboscopic state is a repeating motion.
 //!
+//! **A strobe at an impact samples the post-impact state**, the state the stroboscopic map
+//! continues from. An impact within [`AT_BOUNDARY`]` · T` of a boundary kT (the solver's time
+//! accuracy) is an impact at kT: one just before it is already behind the boundary's state; for
+//! one just after it (or exactly at it: the stream reports the boundary first, with the
+//! approaching state), the strobe takes the rebound `(flank, −r ż⁻)`, or rest on the flank when a
+//! chatter or stick starts there. At the run's last boundary, which no later event follows, the
+//! flight from it is searched for such an impact. So a period-1 orbit whose impacts sit on the
+//! strobe times is period 1, whichever side of kT rounding puts each impact.
+//!
 //! `Strobe` is the consumer of the event stream that collects the sequence over the recorded
 //! window and detects its period at the end of the run.
 
 use super::drive::Drive;
-use super::stepper::Event;
+use super::stepper::{Event, Stepper};
 use serde::Serialize;
 
 /// Largest period n the detector looks for.
 pub const MAX_PERIOD: usize = 32;
 /// Tolerance of the period test, relative to the backlash and the driver's velocity amplitude.
 pub const PERIOD_TOL: f64 = 1e-6;
+/// An impact within `AT_BOUNDARY · T` of a period boundary (either side) is at the boundary: the
+/// strobe there samples its post-impact state, and it belongs to the period that starts there
+/// (see [`crate::solver::Impact::phase`]). It is the solver's impact-time accuracy.
+pub const AT_BOUNDARY: f64 = 1e-12;
 
 /// The relative state at one period boundary.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -49,53 +62,166 @@ pub fn detect_period(seq: &[StrobePoint], backlash: f64, velocity_scale: f64) ->
 }
 
 /// Observer: the stroboscopic sequence of the recorded window (the state at every period
-/// boundary `k_rec ≤ k ≤ k_end`) and its velocity scale.
+/// boundary `k_rec ≤ k ≤ k_end`, post-impact at an impact there).
 pub(crate) struct Strobe {
     period: f64,
     k_rec: u64,
     k_end: u64,
     backlash: f64,
-    /// max(R_d Σ H_k, the largest |ż| of the sequence so far), m/s.
+    restitution: f64,
+    /// R_d Σ H_k, m/s.
     velocity_scale: f64,
     points: Vec<StrobePoint>,
+    /// Period index of the last point, while events at its boundary can still change it.
+    open: Option<u64>,
 }
 
 impl Strobe {
-    /// For a run over periods `k_end` of which the first `k_rec` are transient.
-    pub fn new(drive: &Drive, k_rec: u64, k_end: u64) -> Self {
+    /// For a run over periods `k_end` of which the first `k_rec` are transient, with
+    /// restitution `restitution`.
+    pub fn new(drive: &Drive, restitution: f64, k_rec: u64, k_end: u64) -> Self {
         Self {
             period: drive.period,
             k_rec,
             k_end,
             backlash: drive.backlash,
+            restitution,
             velocity_scale: drive.harmonics.iter().map(|h| h.vel).sum(),
             points: Vec::new(),
+            open: None,
         }
     }
 
     pub fn observe(&mut self, e: &Event) {
-        if let Event::PeriodBoundary {
-            period: k,
-            z,
-            z_dot,
-            contact,
-        } = *e
-        {
-            if k >= self.k_rec && k <= self.k_end {
-                self.points.push(StrobePoint {
-                    t: k as f64 * self.period + 0.0,
-                    z,
-                    z_dot,
-                    contact,
-                });
-                self.velocity_scale = self.velocity_scale.max(z_dot.abs());
+        match *e {
+            Event::PeriodBoundary {
+                period: k,
+                z,
+                z_dot,
+                contact,
+            } => {
+                self.open = None;
+                if k >= self.k_rec && k <= self.k_end {
+                    self.points.push(StrobePoint {
+                        t: k as f64 * self.period + 0.0,
+                        z,
+                        z_dot,
+                        contact,
+                    });
+                    self.open = Some(k);
+                }
+            }
+            Event::Impact {
+                period,
+                phase,
+                flank,
+                relative_speed,
+                ..
+            } if self.at_open_boundary(period, phase) => {
+                let z = if flank == 0 { 0.0 } else { self.backlash };
+                self.set_last(z, -self.restitution * relative_speed, false);
+            }
+            Event::Chatter {
+                period,
+                phase,
+                flank,
+                ..
+            }
+            | Event::StickStart {
+                period,
+                phase,
+                flank,
+                ..
+            } if self.at_open_boundary(period, phase) => {
+                let z = if flank == 0 { 0.0 } else { self.backlash };
+                self.set_last(z, 0.0, true);
+            }
+            _ => {}
+        }
+    }
+
+    /// Whether an event at `(period, phase)` happens at the boundary of the last point.
+    fn at_open_boundary(&self, period: u64, phase: f64) -> bool {
+        self.open == Some(period) && phase <= AT_BOUNDARY * self.period
+    }
+
+    fn set_last(&mut self, z: f64, z_dot: f64, contact: bool) {
+        if let Some(p) = self.points.last_mut() {
+            *p = StrobePoint {
+                z,
+                z_dot,
+                contact,
+                ..*p
+            };
+        }
+    }
+
+    /// Period `k` repeats `template` (see [`Event::Repeat`]): its events at the boundary.
+    pub fn repeat(&mut self, template: &[Event], k: u64) {
+        let w = AT_BOUNDARY * self.period;
+        for e in template {
+            let phase = match *e {
+                Event::Segment(s) => s.phase,
+                Event::Impact { phase, .. }
+                | Event::Chatter { phase, .. }
+                | Event::StickStart { phase, .. }
+                | Event::Release { phase, .. } => phase,
+                _ => 0.0,
+            };
+            if phase > w {
+                break; // the template is in time order: nothing later is at the boundary
+            }
+            self.observe(&e.in_period(k));
+        }
+    }
+
+    /// At the run's last boundary (in flight, not followed by any event of the run): the
+    /// impacts within `AT_BOUNDARY · T` after it, from a search of the flight that continues.
+    fn look_past_end(&mut self, st: &Stepper) {
+        let Some(&last) = self.points.last() else {
+            return;
+        };
+        if self.open != Some(self.k_end) || last.contact {
+            return;
+        }
+        let d = st.drive();
+        let w = AT_BOUNDARY * self.period;
+        let reach = last.z_dot.abs() * w + 0.5 * (d.acc_bound + d.drag_acc.abs()) * w * w;
+        if last.z > reach && self.backlash - last.z > reach {
+            return; // no flank within reach before the tolerance is over
+        }
+        let sub = Stepper::from_parts(
+            d.clone(),
+            st.table.clone(),
+            st.pair,
+            1,
+            Some((last.z, last.z_dot)),
+        )
+        .with_replay(false);
+        for e in sub.take(64) {
+            match e {
+                Event::PeriodBoundary { period: 0, .. } => {}
+                Event::Segment(s) if s.phase <= w => {}
+                Event::Impact { phase, .. }
+                | Event::Chatter { phase, .. }
+                | Event::StickStart { phase, .. }
+                    if phase <= w =>
+                {
+                    self.observe(&e.in_period(self.k_end));
+                }
+                _ => break,
             }
         }
     }
 
-    /// The sequence and its period n (`None` when not periodic).
-    pub fn finish(self) -> (Vec<StrobePoint>, Option<u32>) {
-        let n = detect_period(&self.points, self.backlash, self.velocity_scale);
+    /// The sequence and its period n (`None` when not periodic), at the end of `st`'s run.
+    pub fn finish(mut self, st: &Stepper) -> (Vec<StrobePoint>, Option<u32>) {
+        self.look_past_end(st);
+        let v_s = self
+            .points
+            .iter()
+            .fold(self.velocity_scale, |v, p| v.max(p.z_dot.abs()));
+        let n = detect_period(&self.points, self.backlash, v_s);
         (self.points, n)
     }
 }

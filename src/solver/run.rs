@@ -26,8 +26,13 @@ impl Observers {
         let k_rec = u64::from(s.run.transient_periods);
         let keep_from = if opts.keep_transient { 0 } else { k_rec };
         Self {
-            record: Record::new(stepper.drive(), k_rec),
-            strobe: Strobe::new(stepper.drive(), k_rec, stepper.periods()),
+            record: Record::new(stepper.drive(), k_rec, stepper.periods()),
+            strobe: Strobe::new(
+                stepper.drive(),
+                s.pair.restitution,
+                k_rec,
+                stepper.periods(),
+            ),
             tangent: Tangent::new(s.pair.restitution, k_rec),
             dense: opts.keep_trajectory.then(|| DenseOutput::new(keep_from)),
             k_rec,
@@ -39,6 +44,7 @@ impl Observers {
     fn observe(&mut self, e: &Event, st: &Stepper) {
         if let Event::Repeat { period } = *e {
             self.record.repeat(st.template(), period, st.drive());
+            self.strobe.repeat(st.template(), period);
             self.tangent.repeat(period);
             if let Some(d) = &mut self.dense {
                 d.repeat(st.template(), period);
@@ -57,9 +63,9 @@ impl Observers {
         let record_start = stepper.time(self.k_rec, 0.0);
         let record_end = stepper.time(stepper.periods(), 0.0);
         let stats = stepper.stats();
+        let (strobe, period) = self.strobe.finish(&stepper);
         let drive = stepper.into_drive();
-        let (impacts, sticks) = self.record.finish(record_start, record_end);
-        let (strobe, period) = self.strobe.finish();
+        let (impacts, sticks) = self.record.finish(record_end);
         let trajectory = match self.dense {
             Some(d) => d.finish(drive),
             None => Trajectory {
