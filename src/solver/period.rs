@@ -214,6 +214,12 @@ impl Strobe {
         }
     }
 
+    /// The capacity of the sequence held.
+    #[cfg(test)]
+    pub fn held(&self) -> usize {
+        self.points.capacity()
+    }
+
     /// The sequence and its period n (`None` when not periodic), at the end of `st`'s run.
     pub fn finish(mut self, st: &Stepper) -> (Vec<StrobePoint>, Option<u32>) {
         self.look_past_end(st);
@@ -229,6 +235,82 @@ impl Strobe {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scenario::{preset, Scenario};
+
+    fn boundary(period: u64, z: f64, z_dot: f64, contact: bool) -> Event {
+        Event::PeriodBoundary {
+            period,
+            z,
+            z_dot,
+            contact,
+        }
+    }
+
+    fn impact(period: u64, phase: f64, u: f64) -> Event {
+        Event::Impact {
+            period,
+            phase,
+            flank: 0,
+            relative_speed: u,
+            relative_acceleration: -1.0,
+            intensity: 0.0,
+        }
+    }
+
+    /// A strobe observer for Table 1 (r = 0.65) over periods 0 … 4.
+    fn strobe() -> (Strobe, f64) {
+        let d = Drive::new(&Scenario::from_json(preset("table1").unwrap()).unwrap());
+        let t = d.period;
+        (Strobe::new(&d, 0.65, 0, 4), t)
+    }
+
+    #[test]
+    fn an_impact_at_a_boundary_replaces_the_approach_by_the_rebound() {
+        let (mut st, t) = strobe();
+        // Reaching flank 0 exactly at t = T: the boundary comes first, with the approach speed.
+        st.observe(&boundary(1, 0.0, -0.2, false));
+        st.observe(&impact(1, 0.0, -0.2));
+        let p = st.points[0];
+        assert_eq!((p.z, p.z_dot, p.contact), (0.0, 0.65 * 0.2, false));
+        // An impact later in the period is not at the boundary.
+        st.observe(&boundary(2, 1e-3, -0.2, false));
+        st.observe(&impact(2, 1e-3 / 0.2, -0.2));
+        assert_eq!(st.points[1].z_dot, -0.2);
+        // Within AT_BOUNDARY·T after it, it is; a chatter there leaves the idler on the flank.
+        st.observe(&boundary(3, 1e-16, -0.2, false));
+        st.observe(&impact(3, 0.5 * AT_BOUNDARY * t, -1e-6));
+        st.observe(&Event::Chatter {
+            period: 3,
+            phase: 0.5 * AT_BOUNDARY * t,
+            flank: 0,
+            duration: 1e-6,
+            tail_impulse: 1e-9,
+        });
+        let p = st.points[2];
+        assert_eq!((p.z, p.z_dot, p.contact), (0.0, 0.0, true));
+    }
+
+    #[test]
+    fn a_repeated_period_applies_the_templates_impact_at_its_boundary() {
+        let (mut st, _) = strobe();
+        let template = [
+            Event::Segment(crate::solver::Segment {
+                period_index: 0,
+                phase: 0.0,
+                duration: 0.0,
+                kind: crate::solver::SegmentKind::Flight {
+                    z0: 0.0,
+                    z_dot0: -0.2,
+                },
+            }),
+            impact(0, 0.0, -0.2),
+            impact(0, 0.01, -0.3),
+        ];
+        st.observe(&boundary(2, 0.0, -0.2, false));
+        st.repeat(&template, 2);
+        // The rebound of the impact at the boundary, not of the later one.
+        assert_eq!(st.points[0].z_dot, 0.65 * 0.2);
+    }
 
     fn seq(values: &[f64]) -> Vec<StrobePoint> {
         values

@@ -150,6 +150,12 @@ impl Record {
         self.template = Some((impacts, sticks));
     }
 
+    /// What is held: the impacts' capacity and the number of sticks kept.
+    #[cfg(test)]
+    pub fn held(&self) -> (usize, usize) {
+        (self.impacts.capacity(), self.sticks.len())
+    }
+
     /// The impacts, and the sticks overlapping the window `(record_start, record_end)` (s).
     pub fn finish(self, record_end: f64) -> (Vec<Impact>, Vec<Stick>) {
         let record_start = self.record_start;

@@ -120,3 +120,59 @@ pub(super) fn run(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::preset;
+
+    /// Table 1 (one stick per period) over `transient` + 5 periods, stepped by hand: at every
+    /// boundary of the transient the observers hold no impact, no strobe point, no segment and
+    /// at most one stick; the finished run holds no more than its window reports (plus at most
+    /// the one stick before the window, dropped by `finish`).
+    fn check_transient_holds_nothing(transient: u32, replay: bool) -> Simulation {
+        let mut s = Scenario::from_json(preset("table1").unwrap()).unwrap();
+        s.run.transient_periods = transient;
+        s.run.record_periods = 5;
+        let opts = Options {
+            keep_trajectory: true,
+            keep_transient: false,
+        };
+        let mut stepper = Stepper::new(&s).with_replay(replay);
+        let mut obs = Observers::new(&s, &stepper, opts);
+        let k_rec = u64::from(transient);
+        loop {
+            let e = stepper.step();
+            obs.observe(&e, &stepper);
+            if let Event::PeriodBoundary { period, .. } = e {
+                if period < k_rec {
+                    let (impacts, sticks) = obs.record.held();
+                    assert_eq!(impacts, 0, "period {period}");
+                    assert!(sticks <= 1, "period {period}: {sticks} sticks held");
+                    assert_eq!(obs.strobe.held(), 0, "period {period}");
+                    assert_eq!(obs.dense.as_ref().map_or(0, DenseOutput::held), 0);
+                }
+            }
+            if e.is_terminal() {
+                break;
+            }
+        }
+        let (_, held_sticks) = obs.record.held();
+        let sim = obs.finish(stepper);
+        assert!(held_sticks <= sim.sticks.len() + 1);
+        assert_eq!(sim.strobe.len(), 6);
+        sim
+    }
+
+    #[test]
+    fn a_long_transient_holds_nothing_but_the_recorded_window() {
+        for replay in [true, false] {
+            let short = check_transient_holds_nothing(20, replay);
+            let long = check_transient_holds_nothing(3000, replay);
+            // The same periodic orbit reports the same window, whatever the transient.
+            assert_eq!(short.sticks.len(), long.sticks.len());
+            assert_eq!(short.impacts.len(), long.impacts.len());
+            assert_eq!(short.summary.period, Some(1));
+        }
+    }
+}

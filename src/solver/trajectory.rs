@@ -164,6 +164,12 @@ impl DenseOutput {
         }
     }
 
+    /// The capacity of the segments held.
+    #[cfg(test)]
+    pub fn held(&self) -> usize {
+        self.segments.capacity()
+    }
+
     /// The kept motion, evaluated with `drive`.
     pub fn finish(self, drive: Drive) -> Trajectory {
         Trajectory {
