@@ -38,7 +38,10 @@
 //! The events, in the order they come:
 //! - [`Event::PeriodBoundary`] `{ period, z, z_dot, contact }`: the state at `t = kT`. The stream
 //!   opens with k = 0 (the initial state); then every boundary k = 1 … n (n the run's periods)
-//!   comes exactly once, after the segments that end there.
+//!   comes exactly once, after the segments that end there. When a flight reaches a flank
+//!   exactly at kT, the boundary carries the approaching state and the impact follows at phase
+//!   0; the stroboscopic sequence ([`period`]) takes the post-impact state of an impact within
+//!   [`AT_BOUNDARY`]` · T` of kT, and the record puts such an impact in period k.
 //! - [`Event::Segment`]: a closed-form piece traversed (free flight from `(z0, z_dot0)`, or
 //!   resting on a flank), `period_index`, `phase` and `duration` in s. Segments are contiguous
 //!   and tile the run; flight segments also end at the sign changes of `ÿ + F/m`.
