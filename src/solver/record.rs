@@ -68,22 +68,22 @@ impl Record {
                 intensity,
                 ..
             } => {
-                // The displacement at the computed phase; the time in the period it belongs to.
-                let zf = if flank == 0 { 0.0 } else { self.backlash };
-                let x = drive.y(phase) + zf;
-                let (period, phase) = if phase >= self.snap_from {
+                // The time in the period the impact belongs to; the displacement at the phase
+                // computed.
+                let (k, tau) = if phase >= self.snap_from {
                     (period + 1, 0.0)
                 } else {
                     (period, phase)
                 };
-                if self.in_window(period) {
+                if self.in_window(k) {
+                    let zf = if flank == 0 { 0.0 } else { self.backlash };
                     self.impacts.push(Impact {
-                        t: self.time(period, phase),
-                        period,
-                        phase,
+                        t: self.time(k, tau),
+                        period: k,
+                        phase: tau,
                         flank,
                         intensity,
-                        x,
+                        x: drive.y(phase) + zf,
                         relative_speed,
                     });
                 }
