@@ -156,8 +156,10 @@ pub enum ParamError {
         /// The rejected value.
         value: f64,
     },
-    /// The value is finite but outside its allowed range.
-    #[error("{field} must be {allowed} (got {value})")]
+    /// The value is outside its allowed range. A value that is not a number (NaN: a name, not a
+    /// number, was rejected, and `allowed` says which names are known and which one was given)
+    /// is left out of the message.
+    #[error("{field} must be {allowed}{got}", got = Got(*.value))]
     OutOfRange {
         /// Scenario path of the field.
         field: String,
@@ -201,6 +203,19 @@ impl ParamError {
             | ParamError::Missing { field, .. } => field,
             ParamError::Conflict { second, .. } => second,
             ParamError::Parse { path, .. } => path,
+        }
+    }
+}
+
+/// The ` (got value)` part of a message, empty when the value is NaN (no number was given).
+struct Got(f64);
+
+impl fmt::Display for Got {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.0.is_nan() {
+            Ok(())
+        } else {
+            write!(f, " (got {})", self.0)
         }
     }
 }

@@ -112,7 +112,7 @@ export interface ScenarioDocument {
 }
 
 /** The normalised scenario `validateScenario` returns: mass and drag force, every run setting
- * spelled out, SI units. */
+ * spelled out except a defaulted chatter speed, SI units. */
 export interface NormalisedScenario {
   pair: {
     /** Pitch radius of the driving gear R_d, m. */
@@ -141,8 +141,9 @@ export interface NormalisedScenario {
   run: {
     transient_periods: number;
     record_periods: number;
-    /** Chatter speed v_c, m/s (the default filled in). */
-    chatter_speed: number;
+    /** Chatter speed v_c, m/s; absent when the document left it to its default
+     * (1e-3 · R_d · Σ H_k, recomputed wherever a sweep, map or gearbox derives a new pair). */
+    chatter_speed?: number;
     /** Absent when the idler starts resting on flank 0. */
     initial?: InitialState;
     max_events: number;

@@ -19,7 +19,7 @@ use rattlelab::figures::{figure, figures};
 use rattlelab::model::gearbox::Gearbox;
 use rattlelab::model::Scenario;
 use rattlelab::noise::gearbox::{
-    calibrate_k as calibrate_k_for, evaluate, worst_db_for_k, GearboxNoise,
+    calibrate_k as calibrate_k_for, evaluate_with, worst_db_for_k, GearboxNoise,
 };
 use rattlelab::optim::gearbox::{run_comparison, OptimizeFile};
 use rattlelab::report::SimulationReport;
@@ -218,7 +218,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
 /// Run one scenario: the report as JSON, or its impacts as CSV.
 fn simulate_command(scenario: &PathBuf, csv: bool) -> Result<String, Failure> {
     let s = Scenario::from_json(&read_input(scenario)?)?;
-    let sim = rattlelab::simulate(&s)?;
+    let sim = simulate_with_progress(&s, Options::default())?;
     let report = SimulationReport::from(&sim);
     Ok(if csv {
         report.impacts_csv()
@@ -235,7 +235,7 @@ fn gearbox_command(
     svg: Option<PathBuf>,
 ) -> Result<String, Failure> {
     let mut g = Gearbox::from_json(&read_input(gearbox)?)?;
-    let mut result = evaluate(&g)?;
+    let mut result = evaluate_with_progress(&g)?;
     let mut calibration = None;
     if let Some(target) = calibrate_k {
         let k = calibrate_k_for(&result, g.l_basic(), target).ok_or_else(|| Failure {
@@ -247,7 +247,7 @@ fn gearbox_command(
             ),
         })?;
         g = g.with_k(k)?;
-        result = evaluate(&g)?;
+        result = evaluate_with_progress(&g)?;
         calibration = Some(serde_json::json!({ "k": k, "target_db": target }));
     }
     if let Some(path) = svg {
@@ -315,7 +315,7 @@ fn spectrum_command(
         keep_trajectory: true,
         keep_transient: false,
     };
-    let sim = simulate_with(&s, opts, &mut |_, _| true)?;
+    let sim = simulate_with_progress(&s, opts)?;
     let spec = spectrum(&sim, signal, periods, samples_per_period, peaks)?;
     if csv {
         let unit = match signal {
@@ -496,10 +496,37 @@ fn gearbox_csv(r: &GearboxNoise) -> String {
     out
 }
 
+/// Runs one scenario with its progress (periods) on stderr.
+fn simulate_with_progress(s: &Scenario, opts: Options) -> Result<rattlelab::Simulation, Failure> {
+    let mut last = std::time::Instant::now();
+    let mut all = 0;
+    let sim = simulate_with(s, opts, &mut |done, total| {
+        all = total as usize;
+        progress_line(&mut last, done as usize, all, "periods");
+        true
+    })?;
+    finish_progress(all);
+    Ok(sim)
+}
+
+/// Evaluates a gearbox with its progress (distinct idler runs) on stderr.
+fn evaluate_with_progress(g: &Gearbox) -> Result<GearboxNoise, Failure> {
+    let mut last = std::time::Instant::now();
+    let mut all = 0;
+    let result = evaluate_with(g, &mut |done, total| {
+        all = total;
+        progress_line(&mut last, done, total, "idler runs");
+        true
+    })?;
+    finish_progress(all);
+    Ok(result)
+}
+
 /// Progress on stderr, at most every half second, only when stderr is a terminal.
 fn progress_line(last: &mut std::time::Instant, done: usize, total: usize, what: &str) {
     use std::io::IsTerminal;
-    if std::io::stderr().is_terminal() && last.elapsed().as_millis() > 500 {
+    // The clock first: a run reports every period, and the terminal test is a system call.
+    if last.elapsed().as_millis() > 500 && std::io::stderr().is_terminal() {
         eprint!("\r{done}/{total} {what}");
         *last = std::time::Instant::now();
     }

@@ -122,16 +122,9 @@ pub struct GearboxFile {
     pub run: RunFile,
 }
 
+/// A whole number from `min` to 1 000 000 (teeth, cylinders): "a whole number from 1 to 1000000".
 fn whole(field: &str, v: f64, min: f64) -> Result<u32, ParamError> {
-    finite(field, v)?;
-    if v.fract() != 0.0 || v < min || v > 1e6 {
-        return Err(ParamError::OutOfRange {
-            field: field.into(),
-            value: v,
-            allowed: crate::error::Allowed::whole_at_least(min).with_upper(1e6, true, ""),
-        });
-    }
-    Ok(v as u32)
+    crate::error::whole(field, v, min, 1e6).map(|v| v as u32)
 }
 
 impl EngineFile {
@@ -179,7 +172,47 @@ impl EngineFile {
                 phase: o.phase,
             });
         }
-        Excitation::new(120.0 / rpm, harmonics).map_err(|e| rename(e, "excitation", "engine"))
+        Excitation::new(120.0 / rpm, harmonics).map_err(|e| engine_error(e, rpm, &orders))
+    }
+}
+
+/// An excitation error in the engine's own terms: the period is `engine.rpm` (T = 120 / rpm),
+/// harmonic i is `engine.orders[i]` (order per revolution = harmonic / 2).
+fn engine_error(e: ParamError, rpm: f64, orders: &[EngineOrderFile]) -> ParamError {
+    use crate::model::excitation::{MAX_ORDER, MAX_PERIOD, MIN_PERIOD};
+    let field = e.field().to_string();
+    if field == "excitation.period" {
+        let (lo, hi) = (120.0 / MAX_PERIOD, 120.0 / MIN_PERIOD);
+        return ParamError::OutOfRange {
+            field: "engine.rpm".into(),
+            value: rpm,
+            allowed: crate::error::Allowed::between(lo, hi, "rpm"),
+        };
+    }
+    let order = |i: usize| orders.get(i).map_or(f64::NAN, |o| o.order);
+    match field
+        .strip_prefix("excitation.harmonics[")
+        .and_then(|r| r.split_once("]."))
+    {
+        Some((i, "order")) => {
+            let i: usize = i.parse().unwrap_or(0);
+            let hi = f64::from(MAX_ORDER) / 2.0;
+            ParamError::OutOfRange {
+                field: format!("engine.orders[{i}].order"),
+                value: order(i),
+                allowed: crate::error::Allowed::words(format!(
+                    "a multiple of 0.5 from 0.5 to {hi} (per crankshaft revolution)"
+                ))
+                .with_lower(0.5, true, "")
+                .with_upper(hi, true, ""),
+            }
+        }
+        Some((i, rest)) => rename(
+            e,
+            &format!("excitation.harmonics[{i}].{rest}"),
+            &format!("engine.orders[{i}].{rest}"),
+        ),
+        None => rename(e, "excitation", "engine"),
     }
 }
 
@@ -336,15 +369,29 @@ impl GearboxFile {
         let k = crate::model::gearbox::check_k("noise.k", self.noise.k)?;
         let l_basic = finite("noise.l_basic", self.noise.l_basic)?;
         let run = self.run_settings()?;
+        for (i, st) in stages.iter().enumerate() {
+            let r = st.restitution;
+            let what = format!("stages[{i}].restitution = {r}");
+            let moves = excitation.amplitude_sum() > 0.0;
+            super::scenario::check_chatter_speed(&run, r > 0.0 && r < 1.0 && moves, &what)?;
+        }
         check_work(&excitation, &run, n)?;
-        Ok(Gearbox {
+        let g = Gearbox {
             stages,
             excitation,
             k,
             l_basic,
             run,
             notes: self.notes.clone(),
-        })
+        };
+        for e in 1..=n {
+            for i in (1..=n).filter(|&i| i != e) {
+                let s = g.idler_scenario(i, e);
+                limits::check_drive(s.pair(), s.excitation())
+                    .map_err(|err| rename(err, "pair.", &format!("stages[{}].", i - 1)))?;
+            }
+        }
+        Ok(g)
     }
 
     /// The input-shaft excitation: `excitation` (validated as a scenario's) or `engine`.

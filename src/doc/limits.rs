@@ -20,10 +20,13 @@
 //! gearbox, optimisation) costs the per-run estimate times its number of runs and must stay
 //! within [`MAX_JOB_WORK`].
 
+use super::scenario::{DEFAULT_MAX_EVENTS, MAX_EVENTS, MAX_PERIODS};
+use super::sweep::{MAX_CELLS, MAX_STEPS};
+use crate::chart::time_response::{MAX_SAMPLES_PER_PERIOD, MAX_TOTAL_SAMPLES};
 use crate::error::{Allowed, ParamError};
 pub use crate::model::excitation::{MAX_ORDER, MAX_PERIOD, MIN_PERIOD};
 use crate::model::gearbox::Gearbox;
-use crate::model::{Excitation, RunSettings, Scenario};
+use crate::model::{Excitation, GearPair, RunSettings, Scenario};
 use serde::Serialize;
 
 /// Largest work estimate of one run, harmonic evaluations (see the module docs): about 6 s on one
@@ -55,146 +58,156 @@ pub struct Limit {
     pub text: &'static str,
 }
 
-/// Every documented limit, in the order of docs/formats.md, "Limits".
-pub fn limits() -> Vec<Limit> {
-    use super::scenario::{DEFAULT_MAX_EVENTS, MAX_EVENTS, MAX_PERIODS};
-    use super::sweep::{MAX_CELLS, MAX_STEPS};
-    use crate::chart::time_response::{MAX_SAMPLES_PER_PERIOD, MAX_TOTAL_SAMPLES};
-    let l = |key, field, value: f64, unit, text| Limit {
+/// One entry of [`LIMITS`].
+const fn l(
+    key: &'static str,
+    field: &'static str,
+    value: f64,
+    unit: &'static str,
+    text: &'static str,
+) -> Limit {
+    Limit {
         key,
         field,
         value,
         unit,
         text,
-    };
-    vec![
-        l(
-            "max_work",
-            "run",
-            MAX_WORK as f64,
-            "evaluations",
-            "work of one run: (search cells + segments per period × periods) × harmonics",
-        ),
-        l(
-            "max_job_work",
-            "steps, cells, stages, budget",
-            MAX_JOB_WORK as f64,
-            "evaluations",
-            "work of a sweep, map, gearbox or optimisation: the work of one run × the runs",
-        ),
-        l(
-            "max_periods",
-            "run.transient_periods + run.record_periods",
-            MAX_PERIODS as f64,
-            "periods",
-            "periods of one run, transient and recorded together",
-        ),
-        l(
-            "default_max_events",
-            "run.max_events",
-            DEFAULT_MAX_EVENTS as f64,
-            "events",
-            "default event budget of a run (impacts, stick starts, releases)",
-        ),
-        l(
-            "max_events",
-            "run.max_events",
-            MAX_EVENTS,
-            "events",
-            "largest event budget a document may set",
-        ),
-        l(
-            "max_order",
-            "excitation.harmonics[k].order",
-            f64::from(MAX_ORDER),
-            "",
-            "largest harmonic order: time is resolved to about 1e-15 of the base period",
-        ),
-        l(
-            "min_period",
-            "excitation.period",
-            MIN_PERIOD,
-            "s",
-            "shortest base period (1 MHz): keeps the drive's derivative bounds finite",
-        ),
-        l(
-            "max_period",
-            "excitation.period",
-            MAX_PERIOD,
-            "s",
-            "longest base period: keeps the run's time and the tooth displacement finite",
-        ),
-        l(
-            "max_steps",
-            "steps, x.steps, y.steps",
-            f64::from(MAX_STEPS),
-            "",
-            "values of a sweep per direction, or along one axis of a map",
-        ),
-        l(
-            "max_cells",
-            "x.steps × y.steps",
-            MAX_CELLS as f64,
-            "",
-            "cells of a regime map",
-        ),
-        l(
-            "max_budget",
-            "budget",
-            100_000.0,
-            "evaluations",
-            "true evaluations of an optimisation per algorithm",
-        ),
-        l(
-            "max_spectrum_samples_per_period",
-            "--samples-per-period",
-            65_536.0,
-            "",
-            "samples per period of a spectrum",
-        ),
-        l(
-            "max_spectrum_samples",
-            "--samples-per-period × --periods",
-            16_777_216.0,
-            "",
-            "samples of a spectrum in all",
-        ),
-        l(
-            "max_chart_samples_per_period",
-            "samplesPerPeriod",
-            f64::from(MAX_SAMPLES_PER_PERIOD),
-            "",
-            "samples per period of a time-response chart",
-        ),
-        l(
-            "max_chart_samples",
-            "periods × samplesPerPeriod",
-            MAX_TOTAL_SAMPLES as f64,
-            "",
-            "samples of a time-response chart in all",
-        ),
-        l(
-            "max_chunk",
-            "count",
-            10_000.0,
-            "",
-            "sweep values or map cells one sweepPoints / mapCells call computes (JS API)",
-        ),
-        l(
-            "max_map_samples_per_period",
-            "samplesPerPeriod",
-            10_000.0,
-            "",
-            "samples per period of the phase map (JS API maps, analyseScenario)",
-        ),
-        l(
-            "max_map_samples",
-            "samplesPerPeriod × record_periods",
-            2_000_000.0,
-            "",
-            "phase-map samples in all (JS API maps, analyseScenario)",
-        ),
-    ]
+    }
+}
+
+/// Every documented limit, in the order of docs/formats.md, "Limits".
+const LIMITS: &[Limit] = &[
+    l(
+        "max_work",
+        "run",
+        MAX_WORK as f64,
+        "evaluations",
+        "work of one run: (search cells + segments per period × periods) × harmonics",
+    ),
+    l(
+        "max_job_work",
+        "steps, cells, stages, budget",
+        MAX_JOB_WORK as f64,
+        "evaluations",
+        "work of a sweep, map, gearbox or optimisation: the work of one run × the runs",
+    ),
+    l(
+        "max_periods",
+        "run.transient_periods + run.record_periods",
+        MAX_PERIODS as f64,
+        "periods",
+        "periods of one run, transient and recorded together",
+    ),
+    l(
+        "default_max_events",
+        "run.max_events",
+        DEFAULT_MAX_EVENTS as f64,
+        "events",
+        "default event budget of a run (impacts, stick starts, releases)",
+    ),
+    l(
+        "max_events",
+        "run.max_events",
+        MAX_EVENTS,
+        "events",
+        "largest event budget a document may set",
+    ),
+    l(
+        "max_order",
+        "excitation.harmonics[k].order",
+        MAX_ORDER as f64,
+        "",
+        "largest harmonic order: time is resolved to about 1e-15 of the base period",
+    ),
+    l(
+        "min_period",
+        "excitation.period",
+        MIN_PERIOD,
+        "s",
+        "shortest base period (1 MHz): keeps the drive's derivative bounds finite",
+    ),
+    l(
+        "max_period",
+        "excitation.period",
+        MAX_PERIOD,
+        "s",
+        "longest base period: keeps the run's time and the tooth displacement finite",
+    ),
+    l(
+        "max_steps",
+        "steps, x.steps, y.steps",
+        MAX_STEPS as f64,
+        "",
+        "values of a sweep per direction, or along one axis of a map",
+    ),
+    l(
+        "max_cells",
+        "x.steps × y.steps",
+        MAX_CELLS as f64,
+        "",
+        "cells of a regime map",
+    ),
+    l(
+        "max_budget",
+        "budget",
+        100_000.0,
+        "evaluations",
+        "true evaluations of an optimisation per algorithm",
+    ),
+    l(
+        "max_spectrum_samples_per_period",
+        "--samples-per-period",
+        65_536.0,
+        "",
+        "samples per period of a spectrum",
+    ),
+    l(
+        "max_spectrum_samples",
+        "--samples-per-period × --periods",
+        16_777_216.0,
+        "",
+        "samples of a spectrum in all",
+    ),
+    l(
+        "max_chart_samples_per_period",
+        "samplesPerPeriod",
+        MAX_SAMPLES_PER_PERIOD as f64,
+        "",
+        "samples per period of a time-response chart",
+    ),
+    l(
+        "max_chart_samples",
+        "periods × samplesPerPeriod",
+        MAX_TOTAL_SAMPLES as f64,
+        "",
+        "samples of a time-response chart in all",
+    ),
+    l(
+        "max_chunk",
+        "count",
+        10_000.0,
+        "",
+        "sweep values or map cells one sweepPoints / mapCells call computes (JS API)",
+    ),
+    l(
+        "max_map_samples_per_period",
+        "samplesPerPeriod",
+        10_000.0,
+        "",
+        "samples per period of the phase map (JS API maps, analyseScenario)",
+    ),
+    l(
+        "max_map_samples",
+        "samplesPerPeriod × record_periods",
+        2_000_000.0,
+        "",
+        "phase-map samples in all (JS API maps, analyseScenario)",
+    ),
+];
+
+/// Every documented limit, in the order of docs/formats.md, "Limits".
+pub fn limits() -> Vec<Limit> {
+    LIMITS.to_vec()
 }
 
 /// The work estimate of one run (see the module docs).
@@ -305,6 +318,60 @@ pub(crate) fn check_run_of(e: &Excitation, r: &RunSettings) -> Result<Work, Para
         return Err(over("run.transient_periods", transient, fit - 1));
     }
     Err(order_error(e))
+}
+
+/// Checks that the drive's amplitudes and derivative bounds are finite numbers: per harmonic the
+/// tooth's displacement `R_d H_k / ω_k`, velocity `R_d H_k` and `R_d H_k ω_k^p` for p = 1, 2, 3,
+/// summed over the harmonics, and the drag deceleration `F/m`. The event search steps by these
+/// bounds; an infinite one would make it bisect without end. The error names the harmonic's
+/// amplitude (or `pair.drag_force`) with the largest value that keeps them finite.
+pub(crate) fn check_drive(pair: &GearPair, e: &Excitation) -> Result<(), ParamError> {
+    let rd = pair.driver_radius();
+    let n = e.harmonics().len().max(1) as f64;
+    // The largest of the per-harmonic scales H multiplies: R_d max(1/ω, 1, ω, ω², ω³).
+    let scale = |k: usize| {
+        let w = e.omega(k);
+        rd * [1.0 / w, 1.0, w, w * w, w * w * w]
+            .into_iter()
+            .fold(0.0, f64::max)
+    };
+    let total: f64 = (0..e.harmonics().len())
+        .map(|k| e.harmonics()[k].amplitude * scale(k))
+        .sum();
+    if !total.is_finite() {
+        let k = (0..e.harmonics().len())
+            .max_by(|&a, &b| {
+                let term = |k: usize| e.harmonics()[k].amplitude * scale(k);
+                term(a).total_cmp(&term(b))
+            })
+            .unwrap_or(0);
+        let upper = f64::MAX / (n * scale(k));
+        return Err(ParamError::OutOfRange {
+            field: format!("excitation.harmonics[{k}].amplitude"),
+            value: e.harmonics()[k].amplitude,
+            allowed: Allowed::words(format!(
+                "at most {upper:e} rad/s with pair.driver_radius = {rd} m and this order and \
+                 period, so that the drive's bounds R_d Σ H_k ω_k^p (p ≤ 3) stay finite"
+            ))
+            .with_lower(0.0, true, "rad/s")
+            .with_upper(upper, true, "rad/s"),
+        });
+    }
+    if !pair.drag_deceleration().is_finite() {
+        let upper = f64::MAX * pair.mass();
+        return Err(ParamError::OutOfRange {
+            field: "pair.drag_force".into(),
+            value: pair.drag_force(),
+            allowed: Allowed::words(format!(
+                "at most {upper:e} N with pair.mass = {} kg, so that the drag deceleration F/m \
+                 stays finite",
+                pair.mass()
+            ))
+            .with_lower(0.0, true, "N")
+            .with_upper(upper, true, "N"),
+        });
+    }
+    Ok(())
 }
 
 /// The error for an excitation whose orders alone exceed the work limit with one period.

@@ -291,6 +291,11 @@ impl Parameter {
                 reason: format!(" (named by {field})"),
             });
         }
+        if let Self::Stage(_, PairQuantity::Restitution) = *self {
+            // The design ranges over restitutions strictly between its bounds.
+            let what = format!("{} varied by {field}", self.path());
+            crate::doc::scenario::check_chatter_speed(&g.run, true, &what)?;
+        }
         match *self {
             Self::Stage(_, q) => q.check(field, v).map(|_| ()),
             _ => crate::model::excitation::check_amplitude(field, v).map(|_| ()),

@@ -226,6 +226,7 @@ impl RunFile {
             transient_periods: transient as u32,
             record_periods: record as u32,
             chatter_speed,
+            chatter_speed_given: r.chatter_speed.is_some(),
             initial: r.initial,
             max_events,
         })
@@ -261,6 +262,39 @@ impl RunFile {
         }
         Ok((transient, record))
     }
+}
+
+/// A chatter speed of 0 is refused where the restitution r is strictly between 0 and 1: the
+/// rebounds on a flank the drive presses form an infinite geometric sequence (each `r` times the
+/// last) that ends only at a positive chatter speed, so such a run could never finish. (With
+/// r = 0 the first rebound is 0 and sticks; with r = 1 the rebounds do not shrink.)
+/// `chattering` says whether the restitution is (or may be) strictly between 0 and 1 and the idler
+/// can move (an idler at rest without excitation never leaves its flank), and `what` names the
+/// restitution in the message (`pair.restitution = 0.65`). A defaulted chatter speed is 0 only
+/// without excitation amplitude; the message then says so.
+pub(crate) fn check_chatter_speed(
+    run: &RunSettings,
+    chattering: bool,
+    what: &str,
+) -> Result<(), ParamError> {
+    if run.chatter_speed == 0.0 && chattering {
+        return Err(ParamError::OutOfRange {
+            field: "run.chatter_speed".into(),
+            value: 0.0,
+            allowed: crate::error::Allowed::words(format!(
+                "greater than 0 m/s{default} with {what}: with a restitution between 0 and 1 \
+                 the rebounds on a pressed flank form an infinite geometric sequence, which ends \
+                 only at a positive chatter speed",
+                default = if run.chatter_speed_given {
+                    ""
+                } else {
+                    " (its default, 1e-3 · R_d · Σ H_k, is 0 without excitation amplitude)"
+                }
+            ))
+            .with_lower(0.0, false, "m/s"),
+        });
+    }
+    Ok(())
 }
 
 /// `run.initial` must lie in the gap and, on a flank, not move into the tooth.
@@ -306,8 +340,14 @@ impl Scenario {
     /// (defaults filled in and checked as in a document; the errors name `run.…`). The same
     /// scenario as a document with these values gives.
     pub fn new(pair: GearPair, excitation: Excitation, run: &RunFile) -> Result<Self, ParamError> {
+        super::limits::check_drive(&pair, &excitation)?;
         let default_vc = DEFAULT_CHATTER_FRACTION * pair.driver_radius * excitation.amplitude_sum();
         let run = run.validate(pair.backlash, default_vc)?;
+        let r = pair.restitution;
+        // An idler at rest without excitation never leaves its flank: nothing can chatter.
+        let moves = excitation.amplitude_sum() > 0.0 || run.initial.is_some();
+        let chattering = r > 0.0 && r < 1.0 && moves;
+        check_chatter_speed(&run, chattering, &format!("pair.restitution = {r}"))?;
         let s = Scenario {
             pair,
             excitation,
@@ -323,7 +363,8 @@ impl Scenario {
     }
 
     /// The scenario as a document in its normalised form (mass and drag force, every run setting
-    /// spelled out), which validates back to the same scenario.
+    /// spelled out except a defaulted chatter speed, which stays absent so that it stays a
+    /// default), which validates back to the same scenario.
     pub fn to_file(&self) -> ScenarioFile {
         ScenarioFile {
             pair: PairFile {
@@ -350,7 +391,7 @@ impl Scenario {
             run: RunFile {
                 transient_periods: Some(f64::from(self.run.transient_periods)),
                 record_periods: Some(f64::from(self.run.record_periods)),
-                chatter_speed: Some(self.run.chatter_speed),
+                chatter_speed: (self.run.chatter_speed_given).then_some(self.run.chatter_speed),
                 initial: self.run.initial,
                 max_events: Some(self.run.max_events as f64),
             },

@@ -180,12 +180,13 @@ fn linspace(from: f64, to: f64, steps: f64, field: &str) -> Result<Vec<f64>, Par
 
 impl SweepFile {
     /// Validates the document: the base scenario, the parameter, the range (every value must be
-    /// valid for the parameter: the error names the field and the value), the limits.
+    /// valid for the parameter: the error names the field and the value), the limits (steps, and
+    /// the work of all the runs).
     pub fn validate(&self) -> Result<Sweep, ParamError> {
         let base = resolve_base(&self.scenario, self.run.as_ref())?;
         let parameter = Parameter::parse(&self.parameter, "parameter")?;
         let values = linspace(self.from, self.to, self.steps, "")?;
-        for v in [self.from, self.to] {
+        for &v in &values {
             parameter.set(&base, v)?;
         }
         let per_run = limits::Work::of_scenario(&base);
@@ -307,12 +308,7 @@ impl MapFile {
                 runs,
             ));
         }
-        for (p, v) in [
-            (px, self.x.from),
-            (px, self.x.to),
-            (py, self.y.from),
-            (py, self.y.to),
-        ] {
+        for (p, v) in (xs.iter().map(|&x| (px, x))).chain(ys.iter().map(|&y| (py, y))) {
             p.set(&base, v)?;
         }
         Ok(RegimeMap {

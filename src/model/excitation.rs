@@ -2,7 +2,7 @@
 //! `Ω(t) = Σ_k H_k sin(ω_k t + φ_k)` with `ω_k = n_k · 2π / T` and integer orders `n_k ≥ 1`,
 //! so that the excitation is exactly T-periodic.
 
-use crate::error::{finite, in_range, non_negative, whole, ParamError};
+use crate::error::{finite, non_negative, positive, whole, ParamError};
 use std::f64::consts::TAU;
 
 /// Largest harmonic order n_k of an excitation. The solver resolves time to about `1e-15 T`, so a
@@ -51,7 +51,7 @@ impl Excitation {
 impl Excitation {
     /// Validates and builds an excitation. `period` in s; amplitudes in rad/s; phases in rad.
     pub fn new(period: f64, harmonics: Vec<Harmonic>) -> Result<Self, ParamError> {
-        in_range("excitation.period", period, MIN_PERIOD, MAX_PERIOD, "s")?;
+        check_period("excitation.period", period)?;
         for (k, h) in harmonics.iter().enumerate() {
             whole(
                 &format!("excitation.harmonics[{k}].order"),
@@ -95,6 +95,24 @@ impl Excitation {
             })
             .sum()
     }
+}
+
+/// A base period T: finite, > 0 s, and from [`MIN_PERIOD`] to [`MAX_PERIOD`] ("between 1e-6 and
+/// 1e6 s"; a value ≤ 0 keeps the message "greater than 0 s").
+pub(crate) fn check_period(field: &str, v: f64) -> Result<f64, ParamError> {
+    positive(field, v, "s")?;
+    if (MIN_PERIOD..=MAX_PERIOD).contains(&v) {
+        return Ok(v);
+    }
+    Err(ParamError::OutOfRange {
+        field: field.into(),
+        value: v,
+        allowed: crate::error::Allowed::words(format!(
+            "between {MIN_PERIOD:e} and {MAX_PERIOD:e} s"
+        ))
+        .with_lower(MIN_PERIOD, true, "s")
+        .with_upper(MAX_PERIOD, true, "s"),
+    })
 }
 
 /// A harmonic's angular-velocity amplitude H: finite and >= 0 rad/s (the rule of

@@ -205,7 +205,7 @@ impl Gearbox {
         };
         let drag = st.drag_by_speed[e - 1];
         let mut run = self.run;
-        if run.chatter_speed.is_nan() {
+        if !run.chatter_speed_given {
             run.chatter_speed =
                 DEFAULT_CHATTER_FRACTION * st.fixed_radius * excitation.amplitude_sum();
         }
