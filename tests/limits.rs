@@ -274,3 +274,59 @@ fn messages_name_a_rejected_name_once_and_whole_numbers_by_their_range() {
     );
     assert_eq!((e.detail().lower, e.detail().upper), (Some(1.0), Some(1e6)));
 }
+
+#[test]
+fn when_no_period_count_alone_makes_room_the_limit_names_both_or_the_order() {
+    let work = |v: &Value| {
+        let h = v["excitation"]["harmonics"].as_array().unwrap().len() as u64;
+        let n = u64::from(MAX_ORDER);
+        let periods = v["run"]["transient_periods"].as_u64().unwrap()
+            + v["run"]["record_periods"].as_u64().unwrap();
+        (4096 + 2 * n * periods) * h
+    };
+    // Ten harmonics of the largest order: 2e6 evaluations a period, so at most 14 periods fit,
+    // fewer than either the 200 transient or the 100 recorded periods.
+    let mut v = table1();
+    let h = json!({ "order": MAX_ORDER, "amplitude": 1e-6 });
+    v["excitation"]["harmonics"] = json!(vec![h.clone(); 10]);
+    v["run"] = json!({ "transient_periods": 200, "record_periods": 100 });
+    let e = scenario(&v).unwrap_err();
+    assert_eq!(e.field(), "run.record_periods");
+    assert!(
+        e.to_string()
+            .contains("together with run.transient_periods"),
+        "{e}"
+    );
+    let fit = e.detail().upper.unwrap() as u64;
+    v["run"] = json!({ "transient_periods": fit - 1, "record_periods": 1 });
+    assert!(work(&v) <= MAX_WORK && scenario(&v).is_ok());
+    v["run"] = json!({ "transient_periods": fit, "record_periods": 1 });
+    assert!(work(&v) > MAX_WORK && scenario(&v).is_err());
+    // 200 such harmonics do not fit even one period: the order is named, with the most that fits.
+    v["excitation"]["harmonics"] = json!(vec![h; 200]);
+    v["run"] = json!({ "transient_periods": 0, "record_periods": 1 });
+    let e = scenario(&v).unwrap_err();
+    assert!(e.field().ends_with("].order"), "{e}");
+    let upper = e.detail().upper.unwrap() as u64;
+    assert!((4096 + 2 * upper) * 200 <= MAX_WORK && (4096 + 2 * (upper + 1)) * 200 > MAX_WORK);
+}
+
+#[test]
+fn an_engine_excitation_is_refused_in_the_engine_s_own_fields() {
+    let mut g = doc(lookup(GEARBOX_PRESETS, "table2-gearbox").unwrap());
+    g.as_object_mut().unwrap().remove("excitation");
+    // T = 120 / rpm: 1e-9 rpm is a period of 1.2e11 s, beyond the longest period.
+    g["engine"] = json!({ "rpm": 1e-9, "cylinders": 4, "firing_amplitude": 1.0 });
+    let e = Gearbox::from_json(&g.to_string()).unwrap_err();
+    assert_eq!(e.field(), "engine.rpm");
+    let d = e.detail();
+    let (lo, hi) = (d.lower.unwrap(), d.upper.unwrap());
+    assert!((120.0 / hi - rattlelab::doc::limits::MIN_PERIOD).abs() < 1e-18);
+    assert!((120.0 / lo - rattlelab::doc::limits::MAX_PERIOD).abs() < 1e-6);
+    // Engine order o is harmonic 2o of the cycle, so orders stop at MAX_ORDER / 2.
+    g["engine"] = json!({ "rpm": 1500, "cylinders": 4,
+                          "orders": [{ "order": f64::from(MAX_ORDER), "amplitude": 1.0 }] });
+    let e = Gearbox::from_json(&g.to_string()).unwrap_err();
+    assert_eq!(e.field(), "engine.orders[0].order");
+    assert_eq!(e.detail().upper, Some(f64::from(MAX_ORDER) / 2.0));
+}

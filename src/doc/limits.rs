@@ -6,7 +6,9 @@
 //! them. Most of the constants live next to the code they bound (`run` periods and budget in
 //! [`crate::doc::scenario`], sweep steps and map cells in [`crate::doc::sweep`], chart samples in
 //! `crate::chart::time_response`, the page's chunk and phase-map limits in `src/wasm/analysis.rs`);
-//! the list reads them from there where they are public.
+//! the list reads them from there where they are public, and repeats the values of the private
+//! ones (the wasm module's, the spectrum's and the optimisation budget's), which a change there
+//! must follow here.
 //!
 //! **Work.** A run's cost is the event search over its periods. In free flight the relative
 //! acceleration `z̈ = −(ÿ + F/m)` changes sign at most `2 n_max` times a period (a trigonometric
@@ -29,9 +31,9 @@ use crate::model::gearbox::Gearbox;
 use crate::model::{Excitation, GearPair, RunSettings, Scenario};
 use serde::Serialize;
 
-/// Largest work estimate of one run, harmonic evaluations (see the module docs): about 6 s on one
-/// loaded core of the reference machine (docs/formats.md, "Limits"); Table 1 at the 10 000 000
-/// periods `MAX_PERIODS` allows needs 2.0e7.
+/// Largest work estimate of one run, harmonic evaluations (see the module docs): at most about
+/// 3 s of CPU on the reference machine (measured in docs/formats.md, "Limits"); the Table 1 pair
+/// over the 10 000 000 periods `MAX_PERIODS` allows needs 2.0e7.
 pub const MAX_WORK: u64 = 30_000_000;
 /// Largest work estimate of a job of many runs (a sweep, a map, a gearbox evaluation, an
 /// optimisation), harmonic evaluations: a few minutes at the measured rate, spread over the cores
@@ -294,9 +296,9 @@ pub(crate) fn check_run_of(e: &Excitation, r: &RunSettings) -> Result<Work, Para
         return Ok(w);
     }
     let fit = w.periods_within(MAX_WORK);
-    let words = |n: u64| {
+    let words = |n: u64, together: &str| {
         format!(
-            "at most {n} with these harmonics (the work limit of {MAX_WORK} harmonic \
+            "at most {n}{together} with these harmonics (the work limit of {MAX_WORK} harmonic \
              evaluations: (search cells {} + {} segments a period × periods) × {} harmonics)",
             w.search_cells, w.segments_per_period, w.harmonics
         )
@@ -304,7 +306,7 @@ pub(crate) fn check_run_of(e: &Excitation, r: &RunSettings) -> Result<Work, Para
     let over = |field: &str, value: u64, upper: u64| ParamError::OutOfRange {
         field: field.into(),
         value: value as f64,
-        allowed: Allowed::words(words(upper))
+        allowed: Allowed::words(words(upper, ""))
             .with_upper(upper as f64, true, "")
             .whole_number(),
     };
@@ -315,7 +317,14 @@ pub(crate) fn check_run_of(e: &Excitation, r: &RunSettings) -> Result<Work, Para
         return Err(over("run.record_periods", record, fit - transient));
     }
     if fit >= 1 {
-        return Err(over("run.transient_periods", transient, fit - 1));
+        // Neither alone can make room: the two together may have at most `fit` periods.
+        return Err(ParamError::OutOfRange {
+            field: "run.record_periods".into(),
+            value: record as f64,
+            allowed: Allowed::words(words(fit, " together with run.transient_periods"))
+                .with_upper(fit as f64, true, "")
+                .whole_number(),
+        });
     }
     Err(order_error(e))
 }

@@ -10,10 +10,12 @@ use std::f64::consts::TAU;
 pub const MAX_ORDER: u32 = 100_000;
 /// Shortest base period T, s: a base frequency of 1 MHz, far above any drivetrain excitation
 /// (firing orders reach about 1 kHz, gear mesh about 10 kHz); with [`MAX_ORDER`] it keeps
-/// `ω ≤ 6.3e11 rad/s`, so the drive's derivative bounds `R_d Σ H ω³` stay finite.
+/// `ω ≤ 6.3e11 rad/s`, so that the drive's derivative bounds `R_d Σ H ω³` stay finite for any
+/// sensible amplitude (the document layer checks that they do, `crate::doc::limits`).
 pub const MIN_PERIOD: f64 = 1e-6;
-/// Longest base period T, s (about 11.6 days): with `crate::doc::scenario::MAX_PERIODS` periods the run's time stays
-/// far inside the range of f64, and the tooth displacement `R_d H T / (2π n)` stays finite.
+/// Longest base period T, s (about 11.6 days): over the most periods a run may have
+/// (`crate::doc::scenario::MAX_PERIODS`) its time stays far inside the range of f64, and the
+/// tooth displacement `R_d H T / (2π n)` stays finite.
 pub const MAX_PERIOD: f64 = 1e6;
 
 /// One harmonic of the driver's angular-velocity fluctuation.
