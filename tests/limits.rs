@@ -330,3 +330,103 @@ fn an_engine_excitation_is_refused_in_the_engine_s_own_fields() {
     assert_eq!(e.field(), "engine.orders[0].order");
     assert_eq!(e.detail().upper, Some(f64::from(MAX_ORDER) / 2.0));
 }
+
+/// Runs the CLI's `simulate` on `doc`, returning (status, stdout, stderr).
+fn cli_simulate(doc: &Value) -> (Option<i32>, String, String) {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rattlelab"))
+        .args(["simulate", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    let mut stdin = child.stdin.take().unwrap();
+    stdin.write_all(doc.to_string().as_bytes()).unwrap();
+    drop(stdin);
+    let out = child.wait_with_output().unwrap();
+    let text = |b: Vec<u8>| String::from_utf8(b).unwrap();
+    (out.status.code(), text(out.stdout), text(out.stderr))
+}
+
+#[test]
+fn the_command_line_refuses_the_inputs_that_hung_as_bad_input() {
+    let cases = [
+        (
+            &["excitation", "period"][..],
+            json!(1e-300),
+            "excitation.period",
+        ),
+        (
+            &["excitation", "harmonics", "0", "order"][..],
+            json!(1_000_000),
+            "order",
+        ),
+        (
+            &["run", "chatter_speed"][..],
+            json!(0.0),
+            "run.chatter_speed",
+        ),
+    ];
+    for (path, value, field) in cases {
+        let mut v = table1();
+        let mut node = &mut v;
+        for key in &path[..path.len() - 1] {
+            node = match key.parse::<usize>() {
+                Ok(i) => &mut node[i],
+                Err(_) => &mut node[*key],
+            };
+        }
+        node[path[path.len() - 1]] = value;
+        let (status, stdout, stderr) = cli_simulate(&v);
+        assert_eq!(status, Some(2), "{field}: {stderr}");
+        assert!(stdout.is_empty(), "{field}");
+        assert!(
+            stderr.starts_with("rattlelab: ") && stderr.contains(field),
+            "{stderr}"
+        );
+    }
+}
+
+#[test]
+fn the_list_repeats_the_limits_that_live_above_the_document_layer_as_they_are() {
+    use rattlelab::chart::time_response::{MAX_SAMPLES_PER_PERIOD, MAX_TOTAL_SAMPLES};
+    let all = limits();
+    let get = |k: &str| all.iter().find(|l| l.key == k).unwrap().value;
+    assert_eq!(
+        get("max_chart_samples_per_period"),
+        f64::from(MAX_SAMPLES_PER_PERIOD)
+    );
+    assert_eq!(get("max_chart_samples"), MAX_TOTAL_SAMPLES as f64);
+    assert_eq!(
+        get("max_steps"),
+        f64::from(rattlelab::doc::sweep::MAX_STEPS)
+    );
+    assert_eq!(get("max_cells"), rattlelab::doc::sweep::MAX_CELLS as f64);
+    // The spectrum's own bounds, read from its errors.
+    let s = scenario(&table1()).unwrap();
+    let sim = rattlelab::solver::simulate_with(
+        &s,
+        rattlelab::solver::Options {
+            keep_trajectory: true,
+            keep_transient: false,
+        },
+        &mut |_, _| true,
+    )
+    .unwrap();
+    let signal = rattlelab::analysis::spectrum::Signal::Displacement;
+    let per_period = get("max_spectrum_samples_per_period") as u32;
+    assert!(rattlelab::analysis::spectrum::spectrum(&sim, signal, Some(1), per_period, 1).is_ok());
+    let e = rattlelab::analysis::spectrum::spectrum(&sim, signal, Some(1), per_period + 1, 1);
+    assert!(e.is_err());
+    // An optimisation's budget stops at the listed value.
+    let mut opt = doc(lookup(OPTIMIZE_PRESETS, "optimize-table2").unwrap());
+    opt["budget"] = json!(get("max_budget") + 1.0);
+    let f: OptimizeFile = serde_json::from_value(opt).unwrap();
+    let e = f.validate().unwrap_err();
+    assert_eq!(
+        (e.field(), e.detail().upper),
+        ("budget", Some(get("max_budget")))
+    );
+}

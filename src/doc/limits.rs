@@ -6,9 +6,9 @@
 //! them. Most of the constants live next to the code they bound (`run` periods and budget in
 //! [`crate::doc::scenario`], sweep steps and map cells in [`crate::doc::sweep`], chart samples in
 //! `crate::chart::time_response`, the page's chunk and phase-map limits in `src/wasm/analysis.rs`);
-//! the list reads them from there where they are public, and repeats the values of the private
-//! ones (the wasm module's, the spectrum's and the optimisation budget's), which a change there
-//! must follow here.
+//! the list reads them from there where the layers allow (the document layer sits below the
+//! charts, the analyses, the optimisers and the wasm module), and repeats the values of the
+//! others, which a change there must follow here (`tests/limits.rs` compares the public ones).
 //!
 //! **Work.** A run's cost is the event search over its periods. In free flight the relative
 //! acceleration `z̈ = −(ÿ + F/m)` changes sign at most `2 n_max` times a period (a trigonometric
@@ -24,7 +24,6 @@
 
 use super::scenario::{DEFAULT_MAX_EVENTS, MAX_EVENTS, MAX_PERIODS};
 use super::sweep::{MAX_CELLS, MAX_STEPS};
-use crate::chart::time_response::{MAX_SAMPLES_PER_PERIOD, MAX_TOTAL_SAMPLES};
 use crate::error::{Allowed, ParamError};
 pub use crate::model::excitation::{MAX_ORDER, MAX_PERIOD, MIN_PERIOD};
 use crate::model::gearbox::Gearbox;
@@ -173,14 +172,14 @@ const LIMITS: &[Limit] = &[
     l(
         "max_chart_samples_per_period",
         "samplesPerPeriod",
-        MAX_SAMPLES_PER_PERIOD as f64,
+        100_000.0,
         "",
         "samples per period of a time-response chart",
     ),
     l(
         "max_chart_samples",
         "periods × samplesPerPeriod",
-        MAX_TOTAL_SAMPLES as f64,
+        2_000_000.0,
         "",
         "samples of a time-response chart in all",
     ),
