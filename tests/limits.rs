@@ -430,3 +430,23 @@ fn the_list_repeats_the_limits_that_live_above_the_document_layer_as_they_are() 
         ("budget", Some(get("max_budget")))
     );
 }
+
+#[test]
+fn too_many_harmonics_or_stages_are_named_as_counts() {
+    // Even one period of order 1 costs (64 cells + 2 segments) per harmonic.
+    let mut v = table1_with_order(1, 1);
+    let h = json!({ "order": 1, "amplitude": 1e-3 });
+    let most = MAX_WORK / 66;
+    v["excitation"]["harmonics"] = json!(vec![h; most as usize + 1]);
+    let e = scenario(&v).unwrap_err();
+    assert_eq!(e.field(), "excitation.harmonics");
+    assert_eq!(e.detail().upper, Some(most as f64));
+    assert!(66 * most <= MAX_WORK && 66 * (most + 1) > MAX_WORK);
+    // A gearbox of 65 copies of a stage: over the stage limit, named as a count.
+    let mut g = doc(lookup(GEARBOX_PRESETS, "table2-gearbox").unwrap());
+    let stage = g["stages"][0].clone();
+    g["stages"] = json!(vec![stage; 65]);
+    let e = Gearbox::from_json(&g.to_string()).unwrap_err();
+    assert_eq!(e.field(), "stages");
+    assert_eq!(e.detail().upper, Some(64.0));
+}

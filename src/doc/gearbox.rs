@@ -13,6 +13,10 @@ use crate::model::gearbox::{Gearbox, Shaft, Stage};
 use crate::model::{Excitation, GearPair, Harmonic, RunSettings};
 use serde::{Deserialize, Serialize};
 
+/// Most stages a gearbox may have: a layshaft gearbox has a handful of speeds, and one
+/// evaluation runs every idler in every speed, n (n − 1) runs for n stages (4032 at this bound).
+pub const MAX_STAGES: usize = 64;
+
 /// One stage as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -350,12 +354,13 @@ impl GearboxFile {
     /// Validates the document; errors name the stage and the field (`stages[2].backlash`).
     pub fn validate(&self) -> Result<Gearbox, ParamError> {
         let n = self.stages.len();
-        if n < 2 {
+        if !(2..=MAX_STAGES).contains(&n) {
             return Err(ParamError::OutOfRange {
                 field: "stages".into(),
                 value: n as f64,
-                allowed: crate::error::Allowed::words("at least 2 stages")
+                allowed: crate::error::Allowed::words(format!("from 2 to {MAX_STAGES} stages"))
                     .with_lower(2.0, true, "")
+                    .with_upper(MAX_STAGES as f64, true, "")
                     .whole_number(),
             });
         }
@@ -436,7 +441,8 @@ impl GearboxFile {
 /// `run.record_periods`, or `stages` when even one recorded period is too much.
 fn check_work(excitation: &Excitation, run: &RunSettings, n: usize) -> Result<(), ParamError> {
     let per_run = limits::check_run_of(excitation, run)?;
-    let runs = (n * (n - 1)) as u64;
+    let n64 = n as u64;
+    let runs = n64 * (n64 - 1);
     if limits::job_work(per_run, runs) <= limits::MAX_JOB_WORK {
         return Ok(());
     }

@@ -135,6 +135,13 @@ const LIMITS: &[Limit] = &[
         "longest base period: keeps the run's time and the tooth displacement finite",
     ),
     l(
+        "max_stages",
+        "stages",
+        super::gearbox::MAX_STAGES as f64,
+        "",
+        "stages of a gearbox: an evaluation runs n (n − 1) idlers",
+    ),
+    l(
         "max_steps",
         "steps, x.steps, y.steps",
         MAX_STEPS as f64,
@@ -388,7 +395,27 @@ fn order_error(e: &Excitation) -> ParamError {
         .max_by_key(|(_, h)| h.order)
         .expect("a work estimate over the limit has harmonics");
     let harmonics = e.harmonics().len() as u64;
-    let upper = (MAX_WORK / harmonics).saturating_sub(SEARCH_CELLS.1) / 2;
+    let per_harmonic = MAX_WORK / harmonics;
+    // The largest order whose one period fits: cells(n) + 2 n evaluations a harmonic.
+    let fits = |n: u64| search_cells(n) + 2 * n <= per_harmonic;
+    let upper = if per_harmonic >= SEARCH_CELLS.1 + 2 * 256 {
+        (per_harmonic - SEARCH_CELLS.1) / 2 // cells are capped from order 256 on
+    } else {
+        (1..256).take_while(|&n| fits(n)).last().unwrap_or(0)
+    };
+    if upper == 0 {
+        let most = MAX_WORK / (SEARCH_CELLS.0 + 2);
+        return ParamError::OutOfRange {
+            field: "excitation.harmonics".into(),
+            value: harmonics as f64,
+            allowed: Allowed::words(format!(
+                "at most {most} harmonics (the work limit of {MAX_WORK} harmonic evaluations \
+                 for one period of order 1)"
+            ))
+            .with_upper(most as f64, true, "")
+            .whole_number(),
+        };
+    }
     ParamError::OutOfRange {
         field: format!("excitation.harmonics[{k}].order"),
         value: f64::from(h.order),
