@@ -31,9 +31,9 @@ pub struct RunSettings {
     /// Whether the document set `chatter_speed`. When it did not, `chatter_speed` is the default
     /// `DEFAULT_CHATTER_FRACTION · R_d · Σ H_k` of this pair and excitation: a default that is
     /// recomputed wherever a new pair is derived (each value of a sweep, each cell of a map, each
-    /// idler of a gearbox, each design of an optimisation), and that
-    /// [`Scenario::to_file`](crate::doc::scenario::ScenarioFile) writes as absent. (A gearbox's
-    /// shared run settings hold NaN as the value then: each idler has its own.)
+    /// idler of a gearbox, each design of an optimisation), and that `Scenario::to_file` (the
+    /// document layer's normalised form) writes as absent. (A gearbox's shared run settings hold
+    /// NaN as the value then: each idler has its own.)
     pub chatter_speed_given: bool,
     /// Initial relative state; `None` means resting on flank 0.
     pub initial: Option<InitialState>,
