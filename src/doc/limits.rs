@@ -6,7 +6,9 @@
 //! them. Most of the constants live next to the code they bound (`run` periods and budget in
 //! [`crate::doc::scenario`], sweep steps and map cells in [`crate::doc::sweep`], chart samples in
 //! `crate::chart::time_response`, the page's chunk and phase-map limits in `src/wasm/analysis.rs`);
-//! the list reads them from there where they are public.
+//! the list reads them from there where the layers allow (the document layer sits below the
+//! charts, the analyses, the optimisers and the wasm module), and repeats the values of the
+//! others, which a change there must follow here (`tests/limits.rs` compares the public ones).
 //!
 //! **Work.** A run's cost is the event search over its periods. In free flight the relative
 //! acceleration `z̈ = −(ÿ + F/m)` changes sign at most `2 n_max` times a period (a trigonometric
@@ -20,15 +22,17 @@
 //! gearbox, optimisation) costs the per-run estimate times its number of runs and must stay
 //! within [`MAX_JOB_WORK`].
 
+use super::scenario::{DEFAULT_MAX_EVENTS, MAX_EVENTS, MAX_PERIODS};
+use super::sweep::{MAX_CELLS, MAX_STEPS};
 use crate::error::{Allowed, ParamError};
 pub use crate::model::excitation::{MAX_ORDER, MAX_PERIOD, MIN_PERIOD};
 use crate::model::gearbox::Gearbox;
-use crate::model::{Excitation, RunSettings, Scenario};
+use crate::model::{Excitation, GearPair, RunSettings, Scenario};
 use serde::Serialize;
 
-/// Largest work estimate of one run, harmonic evaluations (see the module docs): about 6 s on one
-/// loaded core of the reference machine (docs/formats.md, "Limits"); Table 1 at the 10 000 000
-/// periods `MAX_PERIODS` allows needs 2.0e7.
+/// Largest work estimate of one run, harmonic evaluations (see the module docs): at most about
+/// 3 s of CPU on the reference machine (measured in docs/formats.md, "Limits"); the Table 1 pair
+/// over the 10 000 000 periods `MAX_PERIODS` allows needs 2.0e7.
 pub const MAX_WORK: u64 = 30_000_000;
 /// Largest work estimate of a job of many runs (a sweep, a map, a gearbox evaluation, an
 /// optimisation), harmonic evaluations: a few minutes at the measured rate, spread over the cores
@@ -55,146 +59,163 @@ pub struct Limit {
     pub text: &'static str,
 }
 
-/// Every documented limit, in the order of docs/formats.md, "Limits".
-pub fn limits() -> Vec<Limit> {
-    use super::scenario::{DEFAULT_MAX_EVENTS, MAX_EVENTS, MAX_PERIODS};
-    use super::sweep::{MAX_CELLS, MAX_STEPS};
-    use crate::chart::time_response::{MAX_SAMPLES_PER_PERIOD, MAX_TOTAL_SAMPLES};
-    let l = |key, field, value: f64, unit, text| Limit {
+/// One entry of [`LIMITS`].
+const fn l(
+    key: &'static str,
+    field: &'static str,
+    value: f64,
+    unit: &'static str,
+    text: &'static str,
+) -> Limit {
+    Limit {
         key,
         field,
         value,
         unit,
         text,
-    };
-    vec![
-        l(
-            "max_work",
-            "run",
-            MAX_WORK as f64,
-            "evaluations",
-            "work of one run: (search cells + segments per period × periods) × harmonics",
-        ),
-        l(
-            "max_job_work",
-            "steps, cells, stages, budget",
-            MAX_JOB_WORK as f64,
-            "evaluations",
-            "work of a sweep, map, gearbox or optimisation: the work of one run × the runs",
-        ),
-        l(
-            "max_periods",
-            "run.transient_periods + run.record_periods",
-            MAX_PERIODS as f64,
-            "periods",
-            "periods of one run, transient and recorded together",
-        ),
-        l(
-            "default_max_events",
-            "run.max_events",
-            DEFAULT_MAX_EVENTS as f64,
-            "events",
-            "default event budget of a run (impacts, stick starts, releases)",
-        ),
-        l(
-            "max_events",
-            "run.max_events",
-            MAX_EVENTS,
-            "events",
-            "largest event budget a document may set",
-        ),
-        l(
-            "max_order",
-            "excitation.harmonics[k].order",
-            f64::from(MAX_ORDER),
-            "",
-            "largest harmonic order: time is resolved to about 1e-15 of the base period",
-        ),
-        l(
-            "min_period",
-            "excitation.period",
-            MIN_PERIOD,
-            "s",
-            "shortest base period (1 MHz): keeps the drive's derivative bounds finite",
-        ),
-        l(
-            "max_period",
-            "excitation.period",
-            MAX_PERIOD,
-            "s",
-            "longest base period: keeps the run's time and the tooth displacement finite",
-        ),
-        l(
-            "max_steps",
-            "steps, x.steps, y.steps",
-            f64::from(MAX_STEPS),
-            "",
-            "values of a sweep per direction, or along one axis of a map",
-        ),
-        l(
-            "max_cells",
-            "x.steps × y.steps",
-            MAX_CELLS as f64,
-            "",
-            "cells of a regime map",
-        ),
-        l(
-            "max_budget",
-            "budget",
-            100_000.0,
-            "evaluations",
-            "true evaluations of an optimisation per algorithm",
-        ),
-        l(
-            "max_spectrum_samples_per_period",
-            "--samples-per-period",
-            65_536.0,
-            "",
-            "samples per period of a spectrum",
-        ),
-        l(
-            "max_spectrum_samples",
-            "--samples-per-period × --periods",
-            16_777_216.0,
-            "",
-            "samples of a spectrum in all",
-        ),
-        l(
-            "max_chart_samples_per_period",
-            "samplesPerPeriod",
-            f64::from(MAX_SAMPLES_PER_PERIOD),
-            "",
-            "samples per period of a time-response chart",
-        ),
-        l(
-            "max_chart_samples",
-            "periods × samplesPerPeriod",
-            MAX_TOTAL_SAMPLES as f64,
-            "",
-            "samples of a time-response chart in all",
-        ),
-        l(
-            "max_chunk",
-            "count",
-            10_000.0,
-            "",
-            "sweep values or map cells one sweepPoints / mapCells call computes (JS API)",
-        ),
-        l(
-            "max_map_samples_per_period",
-            "samplesPerPeriod",
-            10_000.0,
-            "",
-            "samples per period of the phase map (JS API maps, analyseScenario)",
-        ),
-        l(
-            "max_map_samples",
-            "samplesPerPeriod × record_periods",
-            2_000_000.0,
-            "",
-            "phase-map samples in all (JS API maps, analyseScenario)",
-        ),
-    ]
+    }
+}
+
+/// Every documented limit, in the order of docs/formats.md, "Limits".
+const LIMITS: &[Limit] = &[
+    l(
+        "max_work",
+        "run",
+        MAX_WORK as f64,
+        "evaluations",
+        "work of one run: (search cells + segments per period × periods) × harmonics",
+    ),
+    l(
+        "max_job_work",
+        "steps, cells, stages, budget",
+        MAX_JOB_WORK as f64,
+        "evaluations",
+        "work of a sweep, map, gearbox or optimisation: the work of one run × the runs",
+    ),
+    l(
+        "max_periods",
+        "run.transient_periods + run.record_periods",
+        MAX_PERIODS as f64,
+        "periods",
+        "periods of one run, transient and recorded together",
+    ),
+    l(
+        "default_max_events",
+        "run.max_events",
+        DEFAULT_MAX_EVENTS as f64,
+        "events",
+        "default event budget of a run (impacts, stick starts, releases)",
+    ),
+    l(
+        "max_events",
+        "run.max_events",
+        MAX_EVENTS,
+        "events",
+        "largest event budget a document may set",
+    ),
+    l(
+        "max_order",
+        "excitation.harmonics[k].order",
+        MAX_ORDER as f64,
+        "",
+        "largest harmonic order: time is resolved to about 1e-15 of the base period",
+    ),
+    l(
+        "min_period",
+        "excitation.period",
+        MIN_PERIOD,
+        "s",
+        "shortest base period (1 MHz): keeps the drive's derivative bounds finite",
+    ),
+    l(
+        "max_period",
+        "excitation.period",
+        MAX_PERIOD,
+        "s",
+        "longest base period: keeps the run's time and the tooth displacement finite",
+    ),
+    l(
+        "max_stages",
+        "stages",
+        super::gearbox::MAX_STAGES as f64,
+        "",
+        "stages of a gearbox: an evaluation runs n (n − 1) idlers",
+    ),
+    l(
+        "max_steps",
+        "steps, x.steps, y.steps",
+        MAX_STEPS as f64,
+        "",
+        "values of a sweep per direction, or along one axis of a map",
+    ),
+    l(
+        "max_cells",
+        "x.steps × y.steps",
+        MAX_CELLS as f64,
+        "",
+        "cells of a regime map",
+    ),
+    l(
+        "max_budget",
+        "budget",
+        100_000.0,
+        "evaluations",
+        "true evaluations of an optimisation per algorithm",
+    ),
+    l(
+        "max_spectrum_samples_per_period",
+        "--samples-per-period",
+        65_536.0,
+        "",
+        "samples per period of a spectrum",
+    ),
+    l(
+        "max_spectrum_samples",
+        "--samples-per-period × --periods",
+        16_777_216.0,
+        "",
+        "samples of a spectrum in all",
+    ),
+    l(
+        "max_chart_samples_per_period",
+        "samplesPerPeriod",
+        100_000.0,
+        "",
+        "samples per period of a time-response chart",
+    ),
+    l(
+        "max_chart_samples",
+        "periods × samplesPerPeriod",
+        2_000_000.0,
+        "",
+        "samples of a time-response chart in all",
+    ),
+    l(
+        "max_chunk",
+        "count",
+        10_000.0,
+        "",
+        "sweep values or map cells one sweepPoints / mapCells call computes (JS API)",
+    ),
+    l(
+        "max_map_samples_per_period",
+        "samplesPerPeriod",
+        10_000.0,
+        "",
+        "samples per period of the phase map (JS API maps, analyseScenario)",
+    ),
+    l(
+        "max_map_samples",
+        "samplesPerPeriod × record_periods",
+        2_000_000.0,
+        "",
+        "phase-map samples in all (JS API maps, analyseScenario)",
+    ),
+];
+
+/// Every documented limit, in the order of docs/formats.md, "Limits".
+pub fn limits() -> Vec<Limit> {
+    LIMITS.to_vec()
 }
 
 /// The work estimate of one run (see the module docs).
@@ -281,9 +302,9 @@ pub(crate) fn check_run_of(e: &Excitation, r: &RunSettings) -> Result<Work, Para
         return Ok(w);
     }
     let fit = w.periods_within(MAX_WORK);
-    let words = |n: u64| {
+    let words = |n: u64, together: &str| {
         format!(
-            "at most {n} with these harmonics (the work limit of {MAX_WORK} harmonic \
+            "at most {n}{together} with these harmonics (the work limit of {MAX_WORK} harmonic \
              evaluations: (search cells {} + {} segments a period × periods) × {} harmonics)",
             w.search_cells, w.segments_per_period, w.harmonics
         )
@@ -291,7 +312,7 @@ pub(crate) fn check_run_of(e: &Excitation, r: &RunSettings) -> Result<Work, Para
     let over = |field: &str, value: u64, upper: u64| ParamError::OutOfRange {
         field: field.into(),
         value: value as f64,
-        allowed: Allowed::words(words(upper))
+        allowed: Allowed::words(words(upper, ""))
             .with_upper(upper as f64, true, "")
             .whole_number(),
     };
@@ -302,9 +323,70 @@ pub(crate) fn check_run_of(e: &Excitation, r: &RunSettings) -> Result<Work, Para
         return Err(over("run.record_periods", record, fit - transient));
     }
     if fit >= 1 {
-        return Err(over("run.transient_periods", transient, fit - 1));
+        // Neither alone can make room: the two together may have at most `fit` periods.
+        return Err(ParamError::OutOfRange {
+            field: "run.record_periods".into(),
+            value: record as f64,
+            allowed: Allowed::words(words(fit, " together with run.transient_periods"))
+                .with_upper(fit as f64, true, "")
+                .whole_number(),
+        });
     }
     Err(order_error(e))
+}
+
+/// Checks that the drive's amplitudes and derivative bounds are finite numbers: per harmonic the
+/// tooth's displacement `R_d H_k / ω_k`, velocity `R_d H_k` and `R_d H_k ω_k^p` for p = 1, 2, 3,
+/// summed over the harmonics, and the drag deceleration `F/m`. The event search steps by these
+/// bounds; an infinite one would make it bisect without end. The error names the harmonic's
+/// amplitude (or `pair.drag_force`) with the largest value that keeps them finite.
+pub(crate) fn check_drive(pair: &GearPair, e: &Excitation) -> Result<(), ParamError> {
+    let rd = pair.driver_radius();
+    let n = e.harmonics().len().max(1) as f64;
+    // The largest of the per-harmonic scales H multiplies: R_d max(1/ω, 1, ω, ω², ω³).
+    let scale = |k: usize| {
+        let w = e.omega(k);
+        rd * [1.0 / w, 1.0, w, w * w, w * w * w]
+            .into_iter()
+            .fold(0.0, f64::max)
+    };
+    let total: f64 = (0..e.harmonics().len())
+        .map(|k| e.harmonics()[k].amplitude * scale(k))
+        .sum();
+    if !total.is_finite() {
+        let k = (0..e.harmonics().len())
+            .max_by(|&a, &b| {
+                let term = |k: usize| e.harmonics()[k].amplitude * scale(k);
+                term(a).total_cmp(&term(b))
+            })
+            .unwrap_or(0);
+        let upper = f64::MAX / (n * scale(k));
+        return Err(ParamError::OutOfRange {
+            field: format!("excitation.harmonics[{k}].amplitude"),
+            value: e.harmonics()[k].amplitude,
+            allowed: Allowed::words(format!(
+                "at most {upper:e} rad/s with pair.driver_radius = {rd} m and this order and \
+                 period, so that the drive's bounds R_d Σ H_k ω_k^p (p ≤ 3) stay finite"
+            ))
+            .with_lower(0.0, true, "rad/s")
+            .with_upper(upper, true, "rad/s"),
+        });
+    }
+    if !pair.drag_deceleration().is_finite() {
+        let upper = f64::MAX * pair.mass();
+        return Err(ParamError::OutOfRange {
+            field: "pair.drag_force".into(),
+            value: pair.drag_force(),
+            allowed: Allowed::words(format!(
+                "at most {upper:e} N with pair.mass = {} kg, so that the drag deceleration F/m \
+                 stays finite",
+                pair.mass()
+            ))
+            .with_lower(0.0, true, "N")
+            .with_upper(upper, true, "N"),
+        });
+    }
+    Ok(())
 }
 
 /// The error for an excitation whose orders alone exceed the work limit with one period.
@@ -313,7 +395,27 @@ fn order_error(e: &Excitation) -> ParamError {
         .max_by_key(|(_, h)| h.order)
         .expect("a work estimate over the limit has harmonics");
     let harmonics = e.harmonics().len() as u64;
-    let upper = (MAX_WORK / harmonics).saturating_sub(SEARCH_CELLS.1) / 2;
+    let per_harmonic = MAX_WORK / harmonics;
+    // The largest order whose one period fits: cells(n) + 2 n evaluations a harmonic.
+    let fits = |n: u64| search_cells(n) + 2 * n <= per_harmonic;
+    let upper = if per_harmonic >= SEARCH_CELLS.1 + 2 * 256 {
+        (per_harmonic - SEARCH_CELLS.1) / 2 // cells are capped from order 256 on
+    } else {
+        (1..256).take_while(|&n| fits(n)).last().unwrap_or(0)
+    };
+    if upper == 0 {
+        let most = MAX_WORK / (SEARCH_CELLS.0 + 2);
+        return ParamError::OutOfRange {
+            field: "excitation.harmonics".into(),
+            value: harmonics as f64,
+            allowed: Allowed::words(format!(
+                "at most {most} harmonics (the work limit of {MAX_WORK} harmonic evaluations \
+                 for one period of order 1)"
+            ))
+            .with_upper(most as f64, true, "")
+            .whole_number(),
+        };
+    }
     ParamError::OutOfRange {
         field: format!("excitation.harmonics[{k}].order"),
         value: f64::from(h.order),
