@@ -7,7 +7,7 @@
 //! (`presetNames`, `figurePresets`, …) stay where they are.
 
 use super::args::{canvas, data, function, name, optional_finite, optional_whole, text, whole};
-use super::{analysis, gearbox as gb, optim, WasmError};
+use super::{analysis, gearbox as gb, limits, optim, WasmError};
 use wasm_bindgen::prelude::*;
 
 /// Largest count argument (periods, samples, indices, sizes): the callee checks its own range.
@@ -60,6 +60,12 @@ fn max_hz(v: &JsValue) -> Result<Option<f64>, WasmError> {
 #[wasm_bindgen(js_name = validateScenario)]
 pub fn validate_scenario(json: JsValue) -> Result<JsValue, WasmError> {
     super::validate_scenario(&scenario(&json)?)
+}
+
+/// JS `estimateWork(json)`: [`limits::estimate_work`].
+#[wasm_bindgen(js_name = estimateWork)]
+pub fn estimate_work(json: JsValue) -> Result<JsValue, WasmError> {
+    limits::estimate_work(&scenario(&json)?)
 }
 
 /// JS `simulate(json)`: [`super::simulate`].

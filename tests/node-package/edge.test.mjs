@@ -56,6 +56,8 @@ const exportsTable = {
   simulateSeriesWithProgress: { json: text(table1), periods: whole(1), samplesPerPeriod: whole(20), onProgress: fn },
   preset: { name: name('table1') },
   presetNames: {},
+  workLimits: {},
+  estimateWork: { json: text(table1) },
   drawTimeResponse: { canvas: cv, series: data(series), pixelRatio: optNumber(1) },
   timeResponseSvg: { series: data(series), width: whole(300), height: whole(200) },
   spectrum: { json: text(table1), signal: name('displacement'), periods: optWhole(null), samplesPerPeriod: whole(64), peaks: whole(4) },
