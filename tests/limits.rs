@@ -429,6 +429,10 @@ fn the_list_repeats_the_limits_that_live_above_the_document_layer_as_they_are() 
         (e.field(), e.detail().upper),
         ("budget", Some(get("max_budget")))
     );
+    // The Kriging loop's budget and the optimisation's work limit are the optimiser's own.
+    use rattlelab::optim::gearbox::{MAX_OPTIMIZATION_WORK, MAX_SBO_BUDGET};
+    assert_eq!(get("max_sbo_budget"), MAX_SBO_BUDGET as f64);
+    assert_eq!(get("max_optimization_work"), MAX_OPTIMIZATION_WORK as f64);
 }
 
 #[test]

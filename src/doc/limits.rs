@@ -163,6 +163,21 @@ const LIMITS: &[Limit] = &[
         "true evaluations of an optimisation per algorithm",
     ),
     l(
+        "max_sbo_budget",
+        "budget",
+        300.0,
+        "evaluations",
+        "true evaluations of the Kriging loop (sbo): each infill step refits the model to every \
+         point so far, so its own work grows as the fourth power of the budget",
+    ),
+    l(
+        "max_optimization_work",
+        "budget",
+        100_000_000.0,
+        "idler periods",
+        "budget × algorithms × n (n − 1) × (transient + recorded periods) of an optimisation",
+    ),
+    l(
         "max_spectrum_samples_per_period",
         "--samples-per-period",
         65_536.0,
