@@ -183,18 +183,14 @@ pub fn run_sweep(
 }
 
 /// The rattle-threshold ratio `Γ = max_t(−ÿ) / (F/m)` of a scenario: an idler resting on flank 0
-/// never leaves it when Γ ≤ 1 (one harmonic: `Γ = R_d H ω m / F`). Infinite without drag.
+/// never leaves it when Γ ≤ 1 (one harmonic: `Γ = R_d H ω m / F`). Infinite without drag (0
+/// without excitation). The maximum is bounded rigorously, to `1e-14 · R_d Σ H_k ω_k`, with the
+/// event search's derivative bound (docs/model.md, "Rattle threshold"); NaN only when the drive's
+/// amplitudes are not finite numbers.
 pub fn threshold_ratio(s: &Scenario) -> f64 {
     let a = s.pair.drag_deceleration();
     let drive = crate::solver::drive::Drive::new(s);
-    // max of −ÿ over a period on a 4096-point grid: the error of a grid maximum of a smooth
-    // function is below |y⁗|max (T/4096)²/8, about 1e-7 of the maximum for one harmonic.
-    let n = 4096;
-    let t = s.excitation.period;
-    let max = (0..n)
-        .map(|i| -drive.y_ddot(t * i as f64 / n as f64))
-        .fold(f64::NEG_INFINITY, f64::max)
-        .max(0.0);
+    let max = crate::solver::events::max_deceleration(&drive).max(0.0);
     if a == 0.0 {
         if max > 0.0 {
             f64::INFINITY

@@ -114,6 +114,44 @@ impl Drive {
             .sum()
     }
 
+    /// For a cell of half-width `w` (s) around phase `tau`: `(h(τ), w·h'(τ), w²·M₂)`, m/s² each,
+    /// with `M₂ = R_d Σ H_k ω_k³ ≥ max|h''|`. Every term is an acceleration amplitude times a
+    /// power of the dimensionless `ω_k w`, so neither overflows nor underflows where `R_d H_k ω_k`
+    /// and `F/m` are finite, however small or large the period and the orders are (`ω_k³` alone
+    /// overflows for T below about 1e-100 s and underflows for T above about 1e100 s).
+    pub(crate) fn release_cell(&self, tau: f64, w: f64) -> (f64, f64, f64) {
+        let (acc, dw, m2w2) = self.acc_cell(tau, w);
+        (acc + self.drag_acc, dw, m2w2)
+    }
+
+    /// For a cell of half-width `w` (s) around phase `tau`: `(ÿ(τ), w·y⃛(τ), w²·M₂)`, m/s² each,
+    /// `M₂ = R_d Σ H_k ω_k³ ≥ max|y⁗|`, in the scaled form of [`Drive::release_cell`].
+    pub(crate) fn acc_cell(&self, tau: f64, w: f64) -> (f64, f64, f64) {
+        let mut dw = 0.0;
+        let mut m2w2 = 0.0;
+        for h in &self.harmonics {
+            let ow = h.omega * w;
+            dw -= h.acc * ow * (h.omega * tau + h.phase).sin();
+            m2w2 += h.acc * ow * ow;
+        }
+        (self.y_ddot(tau), dw, m2w2)
+    }
+
+    /// Whether every amplitude the closed forms use (displacement, velocity and acceleration of
+    /// each harmonic, the drag deceleration F/m and their sums) is a finite number, so that the
+    /// event search's bounds are finite and its work bounded.
+    pub(crate) fn scales_finite(&self) -> bool {
+        let sum: f64 = self
+            .harmonics
+            .iter()
+            .map(|h| h.disp.abs() + h.vel.abs() + h.acc.abs())
+            .sum();
+        sum.is_finite()
+            && self.drag_acc.is_finite()
+            && (self.acc_bound + self.drag_acc.abs()).is_finite()
+            && self.harmonics.iter().all(|h| h.omega.is_finite())
+    }
+
     /// The release function `h(τ) = ÿ(τ) + F/m`, m/s²: the relative acceleration in free flight is
     /// `z̈ = −h`, so an idler resting on flank 0 is pressed onto it while `h > 0` and on flank 1
     /// while `h < 0`.
@@ -245,7 +283,13 @@ impl Flight<'_> {
     #[inline]
     pub fn reach(&self, toward: f64, len: f64) -> f64 {
         let m = self.drive.drag_acc.abs() + self.drive.acc_bound;
-        (toward * self.zd0).max(0.0) * len + 0.5 * m * len * len
+        let reach = (toward * self.zd0).max(0.0) * len + 0.5 * m * len * len;
+        // An infinite bound times a zero length is NaN: then nothing is excluded.
+        if reach.is_nan() {
+            f64::INFINITY
+        } else {
+            reach
+        }
     }
 }
 

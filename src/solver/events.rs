@@ -49,17 +49,9 @@ impl ConvexityTable {
         bounds.push(t);
         let sign = bounds
             .windows(2)
-            .map(|w| {
-                let v = -h(0.5 * (w[0] + w[1]));
-                if v > 0.0 {
-                    1
-                } else if v < 0.0 {
-                    -1
-                } else {
-                    0
-                }
-            })
+            .map(|w| interval_sign(&h, w[0], w[1]))
             .collect();
+        let (bounds, sign) = resolve_plateaus(bounds, sign);
         Self {
             bounds,
             sign,
@@ -84,14 +76,22 @@ impl ConvexityTable {
 
 /// The sign changes of `h = ÿ + F/m` in `[0, T]`, unsorted, by adaptive subdivision with the
 /// rigorous bound `|h''| ≤ M₂` (see the module docs); none when `|ÿ|` cannot reach `F/m`.
+///
+/// The tests are evaluated in the scaled form of [`Drive::release_cell`] (`|h(c)|` against
+/// `w|h'(c)| + M₂w²/2`, and `w|h'(c)|` against `M₂w²`), so the bounds stay finite and positive for
+/// any period and order: a cell is split only where the bounds leave it inconclusive, and the
+/// work is proportional to the number of sign changes, about `2 · max order` per period (see
+/// [`search_segments_per_period`]). A drive whose amplitudes are not finite numbers has no
+/// rigorous bound at all; it gets no sign change here (callers refuse such a drive first,
+/// [`Drive::scales_finite`]).
 fn sign_changes(drive: &Drive) -> Vec<f64> {
     let t = drive.period;
     let h = |tau: f64| drive.release_fn(tau);
     let mut roots = Vec::new();
-    if !(drive.acc_bound > 0.0 && drive.acc_bound >= drive.drag_acc.abs()) {
+    if !(drive.acc_bound > 0.0 && drive.acc_bound >= drive.drag_acc.abs() && drive.scales_finite())
+    {
         return roots;
     }
-    let m2 = drive.snap_bound;
     let min_w = 1e-13 * t;
     let max_order = drive
         .harmonics
@@ -111,13 +111,14 @@ fn sign_changes(drive: &Drive) -> Vec<f64> {
     while let Some((lo, hi)) = stack.pop() {
         let c = 0.5 * (lo + hi);
         let w = 0.5 * (hi - lo);
-        let hc = h(c);
-        let dc = drive.y_dddot(c); // h' = y⃛
-        if hc.abs() > dc.abs() * w + 0.5 * m2 * w * w {
+        let (hc, dw, m2w2) = drive.release_cell(c, w);
+        if hc.abs() > dw.abs() + 0.5 * m2w2 {
             continue;
         }
         let (hl, hh) = (h(lo), h(hi));
-        if dc.abs() > m2 * w || hi - lo < min_w {
+        // A cell that can no longer be halved (c equals an end) is as narrow as the phase's
+        // resolution: treat it like one at the width tolerance.
+        if dw.abs() > m2w2 || hi - lo < min_w || c <= lo || c >= hi {
             if (hl > 0.0) != (hh > 0.0) {
                 roots.push(bisect(&h, lo, hi, hl > 0.0, t));
             }
@@ -127,6 +128,132 @@ fn sign_changes(drive: &Drive) -> Vec<f64> {
         stack.push((lo, c));
     }
     roots
+}
+
+/// Relative tolerance of [`max_deceleration`], of `R_d Σ H_k ω_k`.
+pub(crate) const MAX_DECELERATION_TOL: f64 = 1e-14;
+
+/// The largest deceleration of the driving tooth over a period, `max_τ(−ÿ(τ))` in m/s², by
+/// branch and bound with the event search's rigorous bound `|y⁗| ≤ M₂ = R_d Σ H_k ω_k³`
+/// ([`Drive::release_cell`]): a cell of half-width w around c cannot exceed
+/// `−ÿ(c) + w|y⃛(c)| + M₂w²/2`, and cells whose bound is not above the best value found by more
+/// than [`MAX_DECELERATION_TOL`]` · R_d Σ H_k ω_k` are dropped, the others halved. The result is
+/// a value −ÿ takes (so it never exceeds the maximum) and lies within that tolerance of the
+/// maximum whatever the orders, as long as the cells at the width limit `1e-13 T` meet it
+/// (orders up to about 1e6); beyond, within `M₂ (1e-13 T)²/2`. 0 without excitation; NaN when
+/// the drive's amplitudes are not finite ([`Drive::scales_finite`]).
+pub(crate) fn max_deceleration(drive: &Drive) -> f64 {
+    if !drive.scales_finite() {
+        return f64::NAN;
+    }
+    if drive.harmonics.is_empty() {
+        return 0.0;
+    }
+    let t = drive.period;
+    let tol = MAX_DECELERATION_TOL * drive.acc_bound;
+    // A first value from a uniform grid of 4096 points (a lower bound on the maximum).
+    let mut best = (0..4096)
+        .map(|i| -drive.y_ddot(t * f64::from(i) / 4096.0))
+        .fold(f64::NEG_INFINITY, f64::max);
+    let max_order = drive
+        .harmonics
+        .iter()
+        .map(|h| h.omega * t / std::f64::consts::TAU)
+        .fold(1.0, f64::max);
+    let cells = ((16.0 * max_order) as usize).clamp(64, 4096);
+    let mut stack: Vec<(f64, f64)> = (0..cells)
+        .rev()
+        .map(|i| {
+            (
+                t * i as f64 / cells as f64,
+                t * (i + 1) as f64 / cells as f64,
+            )
+        })
+        .collect();
+    while let Some((lo, hi)) = stack.pop() {
+        let c = 0.5 * (lo + hi);
+        let w = 0.5 * (hi - lo);
+        let (acc, dw, m2w2) = drive.acc_cell(c, w);
+        best = best.max(-acc);
+        if -acc + dw.abs() + 0.5 * m2w2 <= best + tol || hi - lo < 1e-13 * t || c <= lo || c >= hi {
+            continue;
+        }
+        stack.push((c, hi));
+        stack.push((lo, c));
+    }
+    best
+}
+
+/// The event search's cost per excitation period for an excitation, in flight segments: an upper
+/// bound on the convexity intervals of one period, `2 · n_max + 1` with `n_max` the largest order
+/// of a harmonic with a nonzero amplitude (`h = ÿ + F/m` is a trigonometric polynomial of degree
+/// `n_max`, so it has at most `2 n_max` sign changes a period; 1 without excitation). Each
+/// interval is one advance of the stepper (one closed-form flight search, whose cost is
+/// proportional to the number of harmonics), besides the impacts, sticks and releases, which
+/// `run.max_events` bounds. The convexity table is built once per run, at a cost of the same
+/// order. A document-level work estimate multiplies this by the periods of the run (and by the
+/// number of harmonics for the cost of one evaluation).
+pub fn search_segments_per_period(excitation: &crate::model::excitation::Excitation) -> f64 {
+    let n_max = excitation
+        .harmonics()
+        .iter()
+        .filter(|h| h.amplitude > 0.0)
+        .map(|h| f64::from(h.order))
+        .fold(0.0, f64::max);
+    2.0 * n_max + 1.0
+}
+
+/// The sign of `z̈ = −h` on an interval between sign changes of `h`: at its midpoint, or, where
+/// `h` rounds to exactly 0 there (a tangential touch), at the first of 30 more points spread over
+/// the interval where it does not; 0 when it is 0 at all of them (a rounding plateau, or h ≡ 0).
+fn interval_sign(h: &impl Fn(f64) -> f64, lo: f64, hi: f64) -> i8 {
+    let v = (0..31)
+        .map(|i| {
+            // 1/2, then 1/4, 3/4, then 1/8, 3/8, ...: the dyadic points of the interval.
+            let level = (i + 1_u32).ilog2();
+            let num = 2 * (i + 1 - (1 << level)) + 1;
+            -h(lo + (hi - lo) * f64::from(num) / f64::from(2_u32 << level))
+        })
+        .find(|&v| v != 0.0)
+        .unwrap_or(0.0);
+    if v > 0.0 {
+        1
+    } else if v < 0.0 {
+        -1
+    } else {
+        0
+    }
+}
+
+/// The graze tolerance of the release function: a sign change of `h` is a change between
+/// computed values that are strictly positive and strictly negative. Where `h` rounds to exactly
+/// 0 over an interval (the plateau of width up to about `1e-8 T` around a tangential touch, at a
+/// rattle threshold Γ = 1 exactly), the bisection of the `h > 0` predicate reports the plateau's
+/// two edges as sign changes, and the interval between them has the sign 0. Such an interval
+/// takes the sign of its neighbour before it (cyclically): when both neighbours have that sign it
+/// was a touch without a sign change, and the three intervals merge; otherwise it was a crossing
+/// through the plateau, placed at the plateau's end. Tables without a 0 interval or equal neighbours are unchanged,
+/// and one that is 0 throughout (`h ≡ 0`) stays so. Neighbours of equal sign are merged.
+fn resolve_plateaus(bounds: Vec<f64>, sign: Vec<i8>) -> (Vec<f64>, Vec<i8>) {
+    let n = sign.len();
+    let resolved: Vec<i8> = (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|d| sign[(i + n - d) % n])
+                .find(|&v| v != 0)
+                .unwrap_or(0)
+        })
+        .collect();
+    let mut out_bounds = vec![bounds[0]];
+    let mut out_sign = vec![resolved[0]];
+    for i in 1..n {
+        if resolved[i] != resolved[i - 1] {
+            out_bounds.push(bounds[i]);
+            out_sign.push(resolved[i]);
+        }
+    }
+    out_bounds.push(bounds[n]);
+    (out_bounds, out_sign)
 }
 
 /// The roots sorted, without the pairs closer than `1e-13 T` (a touch from above at an exact
@@ -371,6 +498,145 @@ mod tests {
             first_down_crossing(&g, &dg, (g(0.0).0, g(0.0).1, f64::NAN), -1, 5.0, 1.0),
             None
         );
+    }
+
+    /// A one-harmonic drive `h = A cos(ωτ + φ) + a`: sign changes at `cos θ = −a/A`.
+    fn one_harmonic(period: f64, order: u32, amplitude: f64, drag: f64, phase: f64) -> Drive {
+        let json = format!(
+            r#"{{"pair":{{"driver_radius":0.01415,"mass":0.3508,"backlash":0.0003,
+            "restitution":0.65,"drag_force":{drag:e}}},
+            "excitation":{{"period":{period:e},"harmonics":[{{"order":{order},
+            "amplitude":{amplitude:e},"phase":{phase:e}}}]}}}}"#
+        );
+        Drive::new(&Scenario::from_json(&json).unwrap())
+    }
+
+    /// The table of a one-harmonic drive has the closed-form sign changes
+    /// `θ = ±arccos(−a/A) (mod 2π)`, `2n` of them, whatever the scale of the period.
+    fn check_closed_form_changes(d: &Drive, order: u32) {
+        let table = ConvexityTable::new(d);
+        let h = &d.harmonics[0];
+        let alpha = (-d.drag_acc / h.acc).acos();
+        let t = d.period;
+        let mut expected: Vec<f64> = (0..order)
+            .flat_map(|k| {
+                let base = std::f64::consts::TAU * f64::from(k);
+                [
+                    base + alpha - h.phase,
+                    base + std::f64::consts::TAU - alpha - h.phase,
+                ]
+            })
+            .map(|theta| (theta / h.omega).rem_euclid(t) / t)
+            .collect();
+        expected.sort_by(f64::total_cmp);
+        let found: Vec<f64> = table.bounds[1..table.len()].iter().map(|b| b / t).collect();
+        assert_eq!(found.len(), expected.len(), "T = {t}: {found:?}");
+        for (f, e) in found.iter().zip(&expected) {
+            assert!((f - e).abs() < 1e-9, "T = {t}: {f} against {e}");
+        }
+    }
+
+    #[test]
+    fn sign_changes_are_found_for_any_scale_of_the_period() {
+        // ω³ overflows for T = 1e-300 s (the old bound was infinite and every cell was split to
+        // the width tolerance) and underflows for T = 1e300 s (the old bound was 0: no rigour).
+        for period in [1e-300, 1e-100, 0.08, 1e100, 1e300] {
+            let omega = std::f64::consts::TAU / period;
+            // Drag at 0.3 of the drive's acceleration amplitude, so that h changes sign.
+            let amp = 6.0;
+            let drag = 0.3 * 0.01415 * amp * omega * 0.3508;
+            if !(drag > 0.0 && drag.is_finite()) {
+                continue;
+            }
+            let d = one_harmonic(period, 1, amp, drag, 0.4);
+            assert!(d.scales_finite(), "{period}");
+            check_closed_form_changes(&d, 1);
+        }
+    }
+
+    #[test]
+    fn a_high_order_has_its_two_sign_changes_per_cycle() {
+        // 20 000 cycles a period: 40 000 sign changes, found without splitting every cell to
+        // the width tolerance; the count is the bound `search_segments_per_period` states.
+        let d = one_harmonic(0.08, 20_000, 0.01, 0.7 * 0.3, 1.0);
+        check_closed_form_changes(&d, 20_000);
+        let ex = crate::model::excitation::Excitation::new(
+            0.08,
+            vec![crate::model::excitation::Harmonic {
+                order: 20_000,
+                amplitude: 0.01,
+                phase: 1.0,
+            }],
+        )
+        .unwrap();
+        assert_eq!(search_segments_per_period(&ex), 40_001.0);
+        assert!(ConvexityTable::new(&d).len() as f64 <= search_segments_per_period(&ex));
+    }
+
+    #[test]
+    fn a_rounding_plateau_at_a_tangential_touch_is_no_sign_change() {
+        // h = A cos θ + A touches 0 at θ = π, where A cos θ rounds to −A over a width of about
+        // 1e-8 rad: no sign change, one concave interval (pressed onto flank 0 throughout).
+        let mut d = one_harmonic(0.08, 1, std::f64::consts::TAU, 0.7, 0.0);
+        d.drag_acc = d.harmonics[0].acc;
+        let table = ConvexityTable::new(&d);
+        assert_eq!(table.sign, vec![-1], "{:?}", table.bounds);
+        // The same touch from below on flank 1 (negative drag): one convex interval.
+        d.drag_acc = -d.harmonics[0].acc;
+        d.harmonics[0].phase = std::f64::consts::PI;
+        let table = ConvexityTable::new(&d);
+        assert_eq!(table.sign, vec![1], "{:?}", table.bounds);
+        // Merging keeps a crossing through a plateau as one change.
+        let (b, s) = resolve_plateaus(vec![0.0, 1.0, 1.5, 3.0], vec![-1, 0, 1]);
+        assert_eq!((b, s), (vec![0.0, 1.5, 3.0], vec![-1, 1]));
+    }
+
+    #[test]
+    fn the_largest_deceleration_has_the_closed_form_maxima() {
+        // One harmonic: max(−ÿ) = R_d H ω, whatever the order and the phase. Order 4096 with
+        // phase π/2 puts every point of a 4096-point grid on a zero of ÿ.
+        for (order, phase) in [
+            (1, 0.0),
+            (1, 0.7),
+            (4096, std::f64::consts::FRAC_PI_2),
+            (37, 2.0),
+        ] {
+            let d = one_harmonic(0.08, order, 6.0, 0.7, phase);
+            let exact = d.harmonics[0].acc;
+            let max = max_deceleration(&d);
+            assert!(
+                max <= exact && max >= exact * (1.0 - 2e-14),
+                "{order}: {max} vs {exact}"
+            );
+        }
+        // Two harmonics, ÿ = A cos θ + B cos 2θ: with c = cos θ, −ÿ = −2Bc² − Ac + B, largest at
+        // c = −A/(4B) when A ≤ 4B: B + A²/(8B).
+        for (h1, h2) in [(6.0, 3.0), (2.0, 3.0), (6.0, 1.0)] {
+            let json = format!(
+                r#"{{"pair":{{"driver_radius":0.01415,"mass":0.3508,"backlash":0.0003,
+                "restitution":0.65,"drag_force":0.7}},
+                "excitation":{{"period":0.08,"harmonics":[{{"order":1,"amplitude":{h1:e}}},
+                {{"order":2,"amplitude":{h2:e}}}]}}}}"#
+            );
+            let sc = Scenario::from_json(&json).unwrap();
+            let d = Drive::new(&sc);
+            let (a, b) = (d.harmonics[0].acc, d.harmonics[1].acc);
+            assert!(a <= 4.0 * b);
+            let exact = b + a * a / (8.0 * b);
+            let max = max_deceleration(&d);
+            assert!((max / exact - 1.0).abs() < 1e-13, "{max} vs {exact}");
+            let gamma = crate::analysis::sweep::threshold_ratio(&sc);
+            assert!((gamma / (exact / d.drag_acc) - 1.0).abs() < 1e-13);
+        }
+        // The issue's case: order 4096, phase π/2: Γ = R_d H ω m / F, not a grid's near-zero.
+        let d = one_harmonic(0.08, 4096, 0.0044, 0.7, std::f64::consts::FRAC_PI_2);
+        let json = r#"{"pair":{"driver_radius":0.01415,"mass":0.3508,"backlash":0.0003,
+            "restitution":0.65,"drag_force":0.7},"excitation":{"period":0.08,"harmonics":
+            [{"order":4096,"amplitude":0.0044,"phase":1.5707963267948966}]}}"#;
+        let gamma = crate::analysis::sweep::threshold_ratio(&Scenario::from_json(json).unwrap());
+        let exact = 0.01415 * 0.0044 * 4096.0 * std::f64::consts::TAU / 0.08 * 0.3508 / 0.7;
+        assert!((gamma / exact - 1.0).abs() < 1e-12, "{gamma} vs {exact}");
+        assert!(d.scales_finite());
     }
 
     #[test]

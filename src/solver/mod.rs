@@ -78,6 +78,7 @@ pub mod trajectory;
 
 use crate::error::Error;
 use crate::scenario::Scenario;
+pub use events::search_segments_per_period;
 pub use period::StrobePoint;
 use serde::Serialize;
 pub use stepper::{Event, Stepper};

@@ -403,3 +403,70 @@ fn a_finished_stepper_repeats_its_terminal_event_and_the_iterator_ends() {
     assert_eq!(st.step(), Event::End { period: 3 });
     assert_eq!(st.step(), Event::End { period: 3 });
 }
+
+/// A one-harmonic pair with m = 1 kg (so that F/m = F exactly) and drag `F = A / gamma`, where
+/// `A = R_d H ω` is computed as the drive computes it: the threshold ratio is Γ = A m / F.
+fn at_threshold(gamma: f64, periods: u32) -> (Scenario, f64) {
+    let (rd, h, t) = (0.01415, std::f64::consts::TAU, 0.08);
+    let acc = rd * h * (std::f64::consts::TAU / t);
+    let f = if gamma == 1.0 { acc } else { acc / gamma };
+    let s = scenario(json!({"pair": {"mass": 1.0, "drag_force": f},
+        "run": {"record_periods": periods}}));
+    (s, acc)
+}
+
+#[test]
+fn the_rattle_threshold_is_exact_on_both_sides() {
+    // Γ = 1 exactly: h = A cos θ + A ≥ 0 touches 0 at θ = π, where it rounds to 0 over a
+    // plateau. The drive never decelerates faster than the drag: no release, no impact.
+    let (s, acc) = at_threshold(1.0, 20);
+    assert_eq!(Drive::new(&s).drag_acc, acc);
+    for gamma in [1.0, 1.0 - 1e-6, 1.0 - 1e-12] {
+        let (s, _) = at_threshold(gamma, 20);
+        for e in stream(&s, true) {
+            assert!(
+                !matches!(e, Event::Impact { .. } | Event::Release { .. }),
+                "Γ = {gamma}: {e:?}"
+            );
+        }
+    }
+    // Just below by one rounding step of F: still nothing.
+    let (s, acc) = at_threshold(1.0, 5);
+    let mut just_below = s.clone();
+    just_below.pair = crate::model::GearPair::new(
+        s.pair.driver_radius,
+        1.0,
+        s.pair.backlash,
+        s.pair.restitution,
+        f64::from_bits(acc.to_bits() + 1),
+    )
+    .unwrap();
+    assert!(stream(&just_below, true)
+        .iter()
+        .all(|e| !matches!(e, Event::Impact { .. })));
+    // Γ = 1 + 1e-6: the idler leaves the flank where −ÿ first exceeds F/m,
+    // at θ = π − arccos(1/Γ), every period, and impacts.
+    let gamma = 1.0 + 1e-6;
+    let (s, _) = at_threshold(gamma, 20);
+    let omega = std::f64::consts::TAU / 0.08;
+    let theta_r = std::f64::consts::PI - (1.0 / gamma).acos();
+    let events = stream(&s, true);
+    let releases: Vec<f64> = events
+        .iter()
+        .filter_map(|e| match *e {
+            Event::Release {
+                phase, flank: 0, ..
+            } => Some(phase),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(releases.len(), 20);
+    for tau in releases {
+        assert!((omega * tau - theta_r).abs() < 1e-9, "{tau}");
+    }
+    let impacts = events
+        .iter()
+        .filter(|e| matches!(e, Event::Impact { .. }))
+        .count();
+    assert!(impacts >= 20, "{impacts}");
+}
