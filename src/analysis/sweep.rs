@@ -326,6 +326,30 @@ pub fn map_cell(m: &RegimeMap, index: usize) -> Result<Cell, Error> {
 
 #[cfg(test)]
 mod tests {
+    use super::threshold_ratio;
+    use crate::scenario::Scenario;
+
+    #[test]
+    fn the_threshold_ratio_is_exact_for_high_orders_and_two_harmonics() {
+        // One harmonic: Γ = R_d H ω m / F. Order 4096 at phase π/2 puts every point of a
+        // 4096-point grid on a zero of ÿ (a grid gave Γ ≈ 1e-10).
+        let one = r#"{"pair":{"driver_radius":0.01415,"mass":0.3508,"backlash":0.0003,
+            "restitution":0.65,"drag_force":0.7},"excitation":{"period":0.08,"harmonics":
+            [{"order":4096,"amplitude":0.0044,"phase":1.5707963267948966}]}}"#;
+        let gamma = threshold_ratio(&Scenario::from_json(one).unwrap());
+        let exact = 0.01415 * 0.0044 * 4096.0 * std::f64::consts::TAU / 0.08 * 0.3508 / 0.7;
+        assert!((gamma / exact - 1.0).abs() < 1e-12, "{gamma} vs {exact}");
+        // ÿ = A cos θ + B cos 2θ with A = B: −ÿ = −2Bc² − Ac + B (c = cos θ) is largest at
+        // c = −1/4, B + A²/(8B) = 9A/8.
+        let two = r#"{"pair":{"driver_radius":0.01415,"mass":0.3508,"backlash":0.0003,
+            "restitution":0.65,"drag_force":0.7},"excitation":{"period":0.08,"harmonics":
+            [{"order":1,"amplitude":4.0},{"order":2,"amplitude":2.0}]}}"#;
+        let gamma = threshold_ratio(&Scenario::from_json(two).unwrap());
+        let a = 0.01415 * 4.0 * std::f64::consts::TAU / 0.08;
+        let exact = 9.0 * a / 8.0 * 0.3508 / 0.7;
+        assert!((gamma / exact - 1.0).abs() < 1e-12, "{gamma} vs {exact}");
+    }
+
     use super::*;
     use crate::doc::parse_file;
     use crate::doc::scenario::RunFile;

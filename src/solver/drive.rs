@@ -10,6 +10,7 @@
 //! `c_k [cos θ₀ · 2 sin²(δ/2) − sin θ₀ (δ − sin δ)]` with `δ = ω_k s`, `c_k = R_d H_k / ω_k`, and a
 //! series for `δ − sin δ` at small `δ`, so that its relative accuracy holds down to `s → 0`.
 
+use crate::error::{Allowed, ParamError};
 use crate::scenario::Scenario;
 
 /// One harmonic of the driving tooth's pitch-line motion.
@@ -170,6 +171,55 @@ impl Drive {
         f.restart(tau0, z0, zd0);
         f
     }
+}
+
+/// Refuses a scenario whose drive has amplitudes beyond the range of f64 (see
+/// [`Drive::scales_finite`]): no rigorous event search exists for it. The error names the field
+/// to change: `pair.drag_force` when `F/m` overflows, `excitation.period` when a harmonic's
+/// angular frequency `n_k 2π / T` does, else the first harmonic's `amplitude` whose displacement
+/// `R_d H/ω` (m), velocity `R_d H` (m/s) or acceleration amplitude `R_d H ω` (m/s²) does.
+pub(crate) fn check_scales(s: &Scenario, drive: &Drive) -> Result<(), ParamError> {
+    if drive.scales_finite() {
+        return Ok(());
+    }
+    let words = |what: &str| Allowed::words(format!("such that {what} is a finite number"));
+    if !drive.drag_acc.is_finite() {
+        return Err(ParamError::OutOfRange {
+            field: "pair.drag_force".into(),
+            value: s.pair.drag_force,
+            allowed: words("the drag deceleration F/m (m/s²)"),
+        });
+    }
+    let ex = &s.excitation;
+    if let Some(k) = (0..ex.harmonics.len()).find(|&k| !ex.omega(k).is_finite()) {
+        return Err(ParamError::OutOfRange {
+            field: "excitation.period".into(),
+            value: ex.period,
+            allowed: words(&format!(
+                "the angular frequency of harmonic {k}, n·2π/T (rad/s),"
+            )),
+        });
+    }
+    let k = drive
+        .harmonics
+        .iter()
+        .position(|h| !(h.disp.abs() + h.vel.abs() + h.acc.abs()).is_finite())
+        .map_or(0, |i| {
+            // Back from the drive's (nonzero) harmonics to the document's index.
+            ex.harmonics
+                .iter()
+                .enumerate()
+                .filter(|(_, h)| h.amplitude > 0.0)
+                .nth(i)
+                .map_or(0, |(k, _)| k)
+        });
+    Err(ParamError::OutOfRange {
+        field: format!("excitation.harmonics[{k}].amplitude"),
+        value: ex.harmonics.get(k).map_or(f64::NAN, |h| h.amplitude),
+        allowed: words(
+            "the tooth's acceleration amplitude R_d·H·ω (m/s²), summed over the harmonics,",
+        ),
+    })
 }
 
 /// `δ − sin δ` without cancellation: a series below |δ| = 1, the direct form above.

@@ -625,18 +625,7 @@ mod tests {
             let exact = b + a * a / (8.0 * b);
             let max = max_deceleration(&d);
             assert!((max / exact - 1.0).abs() < 1e-13, "{max} vs {exact}");
-            let gamma = crate::analysis::sweep::threshold_ratio(&sc);
-            assert!((gamma / (exact / d.drag_acc) - 1.0).abs() < 1e-13);
         }
-        // The issue's case: order 4096, phase π/2: Γ = R_d H ω m / F, not a grid's near-zero.
-        let d = one_harmonic(0.08, 4096, 0.0044, 0.7, std::f64::consts::FRAC_PI_2);
-        let json = r#"{"pair":{"driver_radius":0.01415,"mass":0.3508,"backlash":0.0003,
-            "restitution":0.65,"drag_force":0.7},"excitation":{"period":0.08,"harmonics":
-            [{"order":4096,"amplitude":0.0044,"phase":1.5707963267948966}]}}"#;
-        let gamma = crate::analysis::sweep::threshold_ratio(&Scenario::from_json(json).unwrap());
-        let exact = 0.01415 * 0.0044 * 4096.0 * std::f64::consts::TAU / 0.08 * 0.3508 / 0.7;
-        assert!((gamma / exact - 1.0).abs() < 1e-12, "{gamma} vs {exact}");
-        assert!(d.scales_finite());
     }
 
     #[test]

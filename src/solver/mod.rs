@@ -133,6 +133,11 @@ pub struct Lyapunov {
     pub per_period: Option<[f64; 2]>,
     /// Whether the orbit sticks inside the recorded window.
     pub superstable: bool,
+    /// Recorded periods left out of the average because the stroboscopic map has no
+    /// linearisation there: an impact in the period grazed exactly (approach speed 0, so the
+    /// saltation term `(1 + r) a / u` is unbounded), or the tangent's entries overflowed. The
+    /// exponents are the average over the other periods (`None` when no period is left).
+    pub graze_periods: u64,
 }
 
 impl Lyapunov {

@@ -90,6 +90,7 @@ pub(super) fn run(
     progress: &mut dyn FnMut(u64, u64) -> bool,
 ) -> Result<Simulation, Error> {
     let mut stepper = Stepper::new(s).with_replay(replay);
+    super::drive::check_scales(s, stepper.drive())?;
     let mut obs = Observers::new(s, &stepper, opts);
     loop {
         let e = stepper.step();

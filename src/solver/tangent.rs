@@ -7,6 +7,11 @@
 //! r²); sticking annihilates every perturbation (M = 0, superstable). At every period boundary
 //! the columns are re-orthonormalised (Gram–Schmidt) and, inside the recorded window, the
 //! logarithms of their stretches summed: the two Lyapunov exponents of the stroboscopic map.
+//!
+//! An exact graze (an impact with approach speed 0) has no saltation matrix: the map is not
+//! differentiable there. Such a period (or one whose tangent overflows) is left out of the
+//! average, counted in [`Lyapunov::graze_periods`], and the tangent starts afresh at the next
+//! boundary.
 
 use super::stepper::Event;
 use super::trajectory::{Segment, SegmentKind};
@@ -20,6 +25,10 @@ pub(crate) struct Tangent {
     log_sum: [f64; 2],
     periods: u64,
     superstable: bool,
+    /// Whether the tangent of the current period is undefined (an exact graze, or overflow).
+    grazed: bool,
+    /// Recorded periods left out because of that.
+    graze_periods: u64,
     restitution: f64,
     /// First recorded period.
     k_rec: u64,
@@ -34,6 +43,8 @@ impl Tangent {
             log_sum: [0.0; 2],
             periods: 0,
             superstable: false,
+            grazed: false,
+            graze_periods: 0,
             restitution,
             k_rec,
         }
@@ -86,13 +97,17 @@ impl Tangent {
         let [m00, m01, m10, m11] = self.m;
         self.m = [-r * m00, -r * m01, c * m00 - r * m10, c * m01 - r * m11];
         if !self.m.iter().all(|v| v.is_finite()) {
-            self.m = [0.0; 4]; // an exact graze (u = 0) has no linearisation
+            // An exact graze (u = 0) has no linearisation; the period is reported, not averaged.
+            self.m = [0.0; 4];
+            self.grazed = true;
         }
     }
 
     fn stick(&mut self, recording: bool) {
         self.m = [0.0; 4];
         self.flight = 0.0;
+        // Sticking annihilates every perturbation, a graze before it included.
+        self.grazed = false;
         if recording {
             self.superstable = true;
         }
@@ -103,9 +118,18 @@ impl Tangent {
         self.shear();
         let [a, b, c, d] = self.m;
         let n1 = a.hypot(c);
-        if n1 == 0.0 || !n1.is_finite() {
-            // Collapsed by a stick (or a graze): start afresh; a stick inside the record window
-            // has already marked the orbit superstable.
+        if self.grazed || !self.m.iter().all(|v| v.is_finite()) {
+            // No linearisation in this period: counted, left out, and start afresh.
+            if recorded {
+                self.graze_periods += 1;
+            }
+            self.grazed = false;
+            self.m = [1.0, 0.0, 0.0, 1.0];
+            return;
+        }
+        if n1 == 0.0 {
+            // Collapsed by a stick: start afresh; a stick inside the record window has already
+            // marked the orbit superstable.
             self.m = [1.0, 0.0, 0.0, 1.0];
             return;
         }
@@ -129,6 +153,7 @@ impl Tangent {
     pub fn finish(&self) -> Lyapunov {
         Lyapunov {
             superstable: self.superstable,
+            graze_periods: self.graze_periods,
             per_period: (!self.superstable && self.periods > 0).then(|| {
                 let n = self.periods as f64;
                 let (a, b) = (self.log_sum[0] / n, self.log_sum[1] / n);
@@ -139,5 +164,87 @@ impl Tangent {
                 }
             }),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn flight(period: u64, duration: f64) -> Event {
+        Event::Segment(Segment {
+            period_index: period,
+            phase: 0.0,
+            duration,
+            kind: SegmentKind::Flight {
+                z0: 1e-4,
+                z_dot0: 0.0,
+            },
+        })
+    }
+
+    fn impact(period: u64, u: f64, a: f64) -> Event {
+        Event::Impact {
+            period,
+            phase: 0.05,
+            flank: 0,
+            relative_speed: u,
+            relative_acceleration: a,
+            intensity: 0.0,
+        }
+    }
+
+    fn boundary(period: u64) -> Event {
+        Event::PeriodBoundary {
+            period,
+            z: 1e-4,
+            z_dot: 0.0,
+            contact: false,
+        }
+    }
+
+    /// Periods of flight `s`, one impact `(u, a)`, flight `s`: with a = 0 the saltation matrix
+    /// is −r·I and the period's map is `−r [[1, 2s], [0, 1]]`.
+    fn feed(t: &mut Tangent, periods: &[(f64, f64)], s: f64) {
+        t.observe(&boundary(0));
+        for (k, &(u, a)) in periods.iter().enumerate() {
+            let k = k as u64;
+            t.observe(&flight(k, s));
+            t.observe(&impact(k, u, a));
+            t.observe(&flight(k, s));
+            t.observe(&boundary(k + 1));
+        }
+    }
+
+    #[test]
+    fn an_exact_graze_is_reported_and_left_out_of_the_average() {
+        let r = 0.5;
+        // Every period: −r times a shear; its exponents sum to 2 ln r per period.
+        let mut plain = Tangent::new(r, 0);
+        feed(&mut plain, &[(-0.1, 0.0); 6], 0.01);
+        let l = plain.finish();
+        assert_eq!(l.graze_periods, 0);
+        let [l1, l2] = l.per_period.unwrap();
+        assert!((l1 + l2 - 2.0 * r.ln()).abs() < 1e-12, "{l1} {l2}");
+        // The same with an exact graze (u = 0, a ≠ 0) in the third period: that period is
+        // counted and excluded; the other five still sum to 2 ln r each.
+        let mut grazed = Tangent::new(r, 0);
+        let mut periods = [(-0.1, 0.0); 6];
+        periods[2] = (0.0, 3.0);
+        feed(&mut grazed, &periods, 0.01);
+        let g = grazed.finish();
+        assert_eq!(g.graze_periods, 1);
+        assert!(!g.superstable);
+        let [g1, g2] = g.per_period.unwrap();
+        assert!((g1 + g2 - 2.0 * r.ln()).abs() < 1e-12, "{g1} {g2}");
+        // A graze before the recorded window is not counted.
+        let mut early = Tangent::new(r, 3);
+        feed(&mut early, &periods, 0.01);
+        assert_eq!(early.finish().graze_periods, 0);
+        // Only grazes: no exponent, and every period reported.
+        let mut only = Tangent::new(r, 0);
+        feed(&mut only, &[(0.0, 3.0); 4], 0.01);
+        let o = only.finish();
+        assert_eq!((o.graze_periods, o.per_period), (4, None));
     }
 }

@@ -470,3 +470,35 @@ fn the_rattle_threshold_is_exact_on_both_sides() {
         .count();
     assert!(impacts >= 20, "{impacts}");
 }
+
+#[test]
+fn a_drive_beyond_the_range_of_f64_is_refused_naming_the_field() {
+    // F/m = 1e300 N / 1e-300 kg overflows; 2π/T overflows for T = 1e-308 s; R_d H ω overflows
+    // for H = 1e300 rad/s with R_d = 1e10 m. Each is refused before any event search, and a
+    // period of 1e-300 s, whose ω³ alone overflows, is not refused.
+    let cases = [
+        (
+            json!({"pair": {"mass": 1e-300, "drag_force": 1e300}}),
+            "pair.drag_force",
+        ),
+        (
+            json!({"excitation": {"period": 1e-308}}),
+            "excitation.period",
+        ),
+        (
+            json!({"pair": {"driver_radius": 1e10},
+                   "excitation": {"harmonics": [{"order": 1, "amplitude": 0.0},
+                                                {"order": 1, "amplitude": 1e300}]}}),
+            "excitation.harmonics[1].amplitude",
+        ),
+    ];
+    for (over, field) in cases {
+        let e = crate::solver::simulate(&scenario(over)).unwrap_err();
+        match e {
+            crate::error::Error::Param(p) => assert_eq!(p.field(), field, "{p}"),
+            other => panic!("{field}: {other}"),
+        }
+    }
+    let s = scenario(json!({"excitation": {"period": 1e-300}}));
+    assert!(crate::solver::simulate(&s).is_ok());
+}
