@@ -180,7 +180,7 @@ impl Drive {
 /// `R_d H/ω` (m), velocity `R_d H` (m/s) or acceleration amplitude `R_d H ω` (m/s²) does.
 pub(crate) fn check_scales(s: &Scenario, drive: &Drive) -> Result<(), ParamError> {
     if drive.scales_finite() {
-        return Ok(());
+        return check_resolution(drive);
     }
     let words = |what: &str| Allowed::words(format!("such that {what} is a finite number"));
     if !drive.drag_acc.is_finite() {
@@ -219,6 +219,31 @@ pub(crate) fn check_scales(s: &Scenario, drive: &Drive) -> Result<(), ParamError
         allowed: words(
             "the tooth's acceleration amplitude R_d·H·ω (m/s²), summed over the harmonics,",
         ),
+    })
+}
+
+/// Refuses a period so long that the solver's time resolution, `1e-15 T`
+/// ([`super::events::TIME_TOL`]), exceeds `1e-6` of the time `√(2j/M)` in which the largest
+/// relative acceleration `M = |F/m| + R_d Σ H_k ω_k` moves the gap across the backlash: event
+/// times would then not resolve the motion (at T = 1e300 s a rebound lasting 0.01 s is placed
+/// 1e285 s later). The limit, `T ≤ 1e9 √(2j/M)`, is about 8e6 s for Table 1's pair; no limit
+/// without acceleration.
+fn check_resolution(drive: &Drive) -> Result<(), ParamError> {
+    let m = drive.drag_acc.abs() + drive.acc_bound;
+    let traverse = (2.0 * drive.backlash / m).sqrt();
+    let limit = 1e-6 * traverse / super::events::TIME_TOL;
+    if drive.period <= limit || !limit.is_finite() {
+        return Ok(());
+    }
+    Err(ParamError::OutOfRange {
+        field: "excitation.period".into(),
+        value: drive.period,
+        allowed: Allowed::words(format!(
+            "at most {limit:.3e} s for this backlash and these accelerations (the solver \
+             resolves time to 1e-15 of the period, which must stay below 1e-6 of the \
+             {traverse:.3e} s the gap takes to cross the backlash)"
+        ))
+        .with_upper(limit, true, "s"),
     })
 }
 

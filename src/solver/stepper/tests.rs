@@ -501,4 +501,20 @@ fn a_drive_beyond_the_range_of_f64_is_refused_naming_the_field() {
     }
     let s = scenario(json!({"excitation": {"period": 1e-300}}));
     assert!(crate::solver::simulate(&s).is_ok());
+    // T = 1e300 s: time resolved to 1e-15 T = 1e285 s cannot resolve a gap crossed in
+    // √(2j/M) ≈ 0.017 s (M ≈ F/m = 2 m/s²): refused, with the limit 1e9 · √(2j/M).
+    let s = scenario(json!({"excitation": {"period": 1e300}}));
+    match crate::solver::simulate(&s).unwrap_err() {
+        crate::error::Error::Param(crate::error::ParamError::OutOfRange {
+            field, allowed, ..
+        }) => {
+            assert_eq!(field, "excitation.period");
+            let m =
+                0.7 / 0.3508 + 0.01415 * std::f64::consts::TAU * (std::f64::consts::TAU / 1e300);
+            let limit = 1e9 * (2.0 * 0.0003 / m).sqrt();
+            let (upper, _) = allowed.upper().unwrap();
+            assert!((upper / limit - 1.0).abs() < 1e-12, "{upper} vs {limit}");
+        }
+        other => panic!("{other}"),
+    }
 }
