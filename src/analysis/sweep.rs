@@ -183,18 +183,14 @@ pub fn run_sweep(
 }
 
 /// The rattle-threshold ratio `Γ = max_t(−ÿ) / (F/m)` of a scenario: an idler resting on flank 0
-/// never leaves it when Γ ≤ 1 (one harmonic: `Γ = R_d H ω m / F`). Infinite without drag.
+/// never leaves it when Γ ≤ 1 (one harmonic: `Γ = R_d H ω m / F`). Infinite without drag (0
+/// without excitation). The maximum is bounded rigorously, to `1e-14 · R_d Σ H_k ω_k`, with the
+/// event search's derivative bound (docs/model.md, "Rattle threshold"); NaN only when the drive's
+/// amplitudes are not finite numbers.
 pub fn threshold_ratio(s: &Scenario) -> f64 {
     let a = s.pair.drag_deceleration();
     let drive = crate::solver::drive::Drive::new(s);
-    // max of −ÿ over a period on a 4096-point grid: the error of a grid maximum of a smooth
-    // function is below |y⁗|max (T/4096)²/8, about 1e-7 of the maximum for one harmonic.
-    let n = 4096;
-    let t = s.excitation.period;
-    let max = (0..n)
-        .map(|i| -drive.y_ddot(t * i as f64 / n as f64))
-        .fold(f64::NEG_INFINITY, f64::max)
-        .max(0.0);
+    let max = crate::solver::events::max_deceleration(&drive).max(0.0);
     if a == 0.0 {
         if max > 0.0 {
             f64::INFINITY
@@ -330,6 +326,30 @@ pub fn map_cell(m: &RegimeMap, index: usize) -> Result<Cell, Error> {
 
 #[cfg(test)]
 mod tests {
+    use super::threshold_ratio;
+    use crate::scenario::Scenario;
+
+    #[test]
+    fn the_threshold_ratio_is_exact_for_high_orders_and_two_harmonics() {
+        // One harmonic: Γ = R_d H ω m / F. Order 4096 at phase π/2 puts every point of a
+        // 4096-point grid on a zero of ÿ (a grid gave Γ ≈ 1e-10).
+        let one = r#"{"pair":{"driver_radius":0.01415,"mass":0.3508,"backlash":0.0003,
+            "restitution":0.65,"drag_force":0.7},"excitation":{"period":0.08,"harmonics":
+            [{"order":4096,"amplitude":0.0044,"phase":1.5707963267948966}]}}"#;
+        let gamma = threshold_ratio(&Scenario::from_json(one).unwrap());
+        let exact = 0.01415 * 0.0044 * 4096.0 * std::f64::consts::TAU / 0.08 * 0.3508 / 0.7;
+        assert!((gamma / exact - 1.0).abs() < 1e-12, "{gamma} vs {exact}");
+        // ÿ = A cos θ + B cos 2θ with A = B: −ÿ = −2Bc² − Ac + B (c = cos θ) is largest at
+        // c = −1/4, B + A²/(8B) = 9A/8.
+        let two = r#"{"pair":{"driver_radius":0.01415,"mass":0.3508,"backlash":0.0003,
+            "restitution":0.65,"drag_force":0.7},"excitation":{"period":0.08,"harmonics":
+            [{"order":1,"amplitude":4.0},{"order":2,"amplitude":2.0}]}}"#;
+        let gamma = threshold_ratio(&Scenario::from_json(two).unwrap());
+        let a = 0.01415 * 4.0 * std::f64::consts::TAU / 0.08;
+        let exact = 9.0 * a / 8.0 * 0.3508 / 0.7;
+        assert!((gamma / exact - 1.0).abs() < 1e-12, "{gamma} vs {exact}");
+    }
+
     use super::*;
     use crate::doc::parse_file;
     use crate::doc::scenario::RunFile;

@@ -10,6 +10,7 @@
 //! `c_k [cos θ₀ · 2 sin²(δ/2) − sin θ₀ (δ − sin δ)]` with `δ = ω_k s`, `c_k = R_d H_k / ω_k`, and a
 //! series for `δ − sin δ` at small `δ`, so that its relative accuracy holds down to `s → 0`.
 
+use crate::error::{Allowed, ParamError};
 use crate::scenario::Scenario;
 
 /// One harmonic of the driving tooth's pitch-line motion.
@@ -114,6 +115,44 @@ impl Drive {
             .sum()
     }
 
+    /// For a cell of half-width `w` (s) around phase `tau`: `(h(τ), w·h'(τ), w²·M₂)`, m/s² each,
+    /// with `M₂ = R_d Σ H_k ω_k³ ≥ max|h''|`. Every term is an acceleration amplitude times a
+    /// power of the dimensionless `ω_k w`, so neither overflows nor underflows where `R_d H_k ω_k`
+    /// and `F/m` are finite, however small or large the period and the orders are (`ω_k³` alone
+    /// overflows for T below about 1e-100 s and underflows for T above about 1e100 s).
+    pub(crate) fn release_cell(&self, tau: f64, w: f64) -> (f64, f64, f64) {
+        let (acc, dw, m2w2) = self.acc_cell(tau, w);
+        (acc + self.drag_acc, dw, m2w2)
+    }
+
+    /// For a cell of half-width `w` (s) around phase `tau`: `(ÿ(τ), w·y⃛(τ), w²·M₂)`, m/s² each,
+    /// `M₂ = R_d Σ H_k ω_k³ ≥ max|y⁗|`, in the scaled form of [`Drive::release_cell`].
+    pub(crate) fn acc_cell(&self, tau: f64, w: f64) -> (f64, f64, f64) {
+        let mut dw = 0.0;
+        let mut m2w2 = 0.0;
+        for h in &self.harmonics {
+            let ow = h.omega * w;
+            dw -= h.acc * ow * (h.omega * tau + h.phase).sin();
+            m2w2 += h.acc * ow * ow;
+        }
+        (self.y_ddot(tau), dw, m2w2)
+    }
+
+    /// Whether every amplitude the closed forms use (displacement, velocity and acceleration of
+    /// each harmonic, the drag deceleration F/m and their sums) is a finite number, so that the
+    /// event search's bounds are finite and its work bounded.
+    pub(crate) fn scales_finite(&self) -> bool {
+        let sum: f64 = self
+            .harmonics
+            .iter()
+            .map(|h| h.disp.abs() + h.vel.abs() + h.acc.abs())
+            .sum();
+        sum.is_finite()
+            && self.drag_acc.is_finite()
+            && (self.acc_bound + self.drag_acc.abs()).is_finite()
+            && self.harmonics.iter().all(|h| h.omega.is_finite())
+    }
+
     /// The release function `h(τ) = ÿ(τ) + F/m`, m/s²: the relative acceleration in free flight is
     /// `z̈ = −h`, so an idler resting on flank 0 is pressed onto it while `h > 0` and on flank 1
     /// while `h < 0`.
@@ -132,6 +171,80 @@ impl Drive {
         f.restart(tau0, z0, zd0);
         f
     }
+}
+
+/// Refuses a scenario whose drive has amplitudes beyond the range of f64 (see
+/// [`Drive::scales_finite`]): no rigorous event search exists for it. The error names the field
+/// to change: `pair.drag_force` when `F/m` overflows, `excitation.period` when a harmonic's
+/// angular frequency `n_k 2π / T` does, else the first harmonic's `amplitude` whose displacement
+/// `R_d H/ω` (m), velocity `R_d H` (m/s) or acceleration amplitude `R_d H ω` (m/s²) does.
+pub(crate) fn check_scales(s: &Scenario, drive: &Drive) -> Result<(), ParamError> {
+    if drive.scales_finite() {
+        return check_resolution(drive);
+    }
+    let words = |what: &str| Allowed::words(format!("such that {what} is a finite number"));
+    if !drive.drag_acc.is_finite() {
+        return Err(ParamError::OutOfRange {
+            field: "pair.drag_force".into(),
+            value: s.pair.drag_force,
+            allowed: words("the drag deceleration F/m (m/s²)"),
+        });
+    }
+    let ex = &s.excitation;
+    if let Some(k) = (0..ex.harmonics.len()).find(|&k| !ex.omega(k).is_finite()) {
+        return Err(ParamError::OutOfRange {
+            field: "excitation.period".into(),
+            value: ex.period,
+            allowed: words(&format!(
+                "the angular frequency of harmonic {k}, n·2π/T (rad/s),"
+            )),
+        });
+    }
+    let k = drive
+        .harmonics
+        .iter()
+        .position(|h| !(h.disp.abs() + h.vel.abs() + h.acc.abs()).is_finite())
+        .map_or(0, |i| {
+            // Back from the drive's (nonzero) harmonics to the document's index.
+            ex.harmonics
+                .iter()
+                .enumerate()
+                .filter(|(_, h)| h.amplitude > 0.0)
+                .nth(i)
+                .map_or(0, |(k, _)| k)
+        });
+    Err(ParamError::OutOfRange {
+        field: format!("excitation.harmonics[{k}].amplitude"),
+        value: ex.harmonics.get(k).map_or(f64::NAN, |h| h.amplitude),
+        allowed: words(
+            "the tooth's acceleration amplitude R_d·H·ω (m/s²), summed over the harmonics,",
+        ),
+    })
+}
+
+/// Refuses a period so long that the solver's time resolution, `1e-15 T`
+/// ([`super::events::TIME_TOL`]), exceeds `1e-6` of the time `√(2j/M)` in which the largest
+/// relative acceleration `M = |F/m| + R_d Σ H_k ω_k` moves the gap across the backlash: event
+/// times would then not resolve the motion (at T = 1e300 s a rebound lasting 0.01 s is placed
+/// 1e285 s later). The limit, `T ≤ 1e9 √(2j/M)`, is about 8e6 s for Table 1's pair; no limit
+/// without acceleration.
+fn check_resolution(drive: &Drive) -> Result<(), ParamError> {
+    let m = drive.drag_acc.abs() + drive.acc_bound;
+    let traverse = (2.0 * drive.backlash / m).sqrt();
+    let limit = 1e-6 * traverse / super::events::TIME_TOL;
+    if drive.period <= limit || !limit.is_finite() {
+        return Ok(());
+    }
+    Err(ParamError::OutOfRange {
+        field: "excitation.period".into(),
+        value: drive.period,
+        allowed: Allowed::words(format!(
+            "at most {limit:.3e} s for this backlash and these accelerations (the solver \
+             resolves time to 1e-15 of the period, which must stay below 1e-6 of the \
+             {traverse:.3e} s the gap takes to cross the backlash)"
+        ))
+        .with_upper(limit, true, "s"),
+    })
 }
 
 /// `δ − sin δ` without cancellation: a series below |δ| = 1, the direct form above.
@@ -245,7 +358,13 @@ impl Flight<'_> {
     #[inline]
     pub fn reach(&self, toward: f64, len: f64) -> f64 {
         let m = self.drive.drag_acc.abs() + self.drive.acc_bound;
-        (toward * self.zd0).max(0.0) * len + 0.5 * m * len * len
+        let reach = (toward * self.zd0).max(0.0) * len + 0.5 * m * len * len;
+        // An infinite bound times a zero length is NaN: then nothing is excluded.
+        if reach.is_nan() {
+            f64::INFINITY
+        } else {
+            reach
+        }
     }
 }
 

@@ -403,3 +403,118 @@ fn a_finished_stepper_repeats_its_terminal_event_and_the_iterator_ends() {
     assert_eq!(st.step(), Event::End { period: 3 });
     assert_eq!(st.step(), Event::End { period: 3 });
 }
+
+/// A one-harmonic pair with m = 1 kg (so that F/m = F exactly) and drag `F = A / gamma`, where
+/// `A = R_d H ω` is computed as the drive computes it: the threshold ratio is Γ = A m / F.
+fn at_threshold(gamma: f64, periods: u32) -> (Scenario, f64) {
+    let (rd, h, t) = (0.01415, std::f64::consts::TAU, 0.08);
+    let acc = rd * h * (std::f64::consts::TAU / t);
+    let f = if gamma == 1.0 { acc } else { acc / gamma };
+    let s = scenario(json!({"pair": {"mass": 1.0, "drag_force": f},
+        "run": {"record_periods": periods}}));
+    (s, acc)
+}
+
+#[test]
+fn the_rattle_threshold_is_exact_on_both_sides() {
+    // Γ = 1 exactly: h = A cos θ + A ≥ 0 touches 0 at θ = π, where it rounds to 0 over a
+    // plateau. The drive never decelerates faster than the drag: no release, no impact.
+    let (s, acc) = at_threshold(1.0, 20);
+    assert_eq!(Drive::new(&s).drag_acc, acc);
+    for gamma in [1.0, 1.0 - 1e-6, 1.0 - 1e-12] {
+        let (s, _) = at_threshold(gamma, 20);
+        for e in stream(&s, true) {
+            assert!(
+                !matches!(e, Event::Impact { .. } | Event::Release { .. }),
+                "Γ = {gamma}: {e:?}"
+            );
+        }
+    }
+    // Just below by one rounding step of F: still nothing.
+    let (s, acc) = at_threshold(1.0, 5);
+    let mut just_below = s.clone();
+    just_below.pair = crate::model::GearPair::new(
+        s.pair.driver_radius,
+        1.0,
+        s.pair.backlash,
+        s.pair.restitution,
+        f64::from_bits(acc.to_bits() + 1),
+    )
+    .unwrap();
+    assert!(stream(&just_below, true)
+        .iter()
+        .all(|e| !matches!(e, Event::Impact { .. })));
+    // Γ = 1 + 1e-6: the idler leaves the flank where −ÿ first exceeds F/m,
+    // at θ = π − arccos(1/Γ), every period, and impacts.
+    let gamma = 1.0 + 1e-6;
+    let (s, _) = at_threshold(gamma, 20);
+    let omega = std::f64::consts::TAU / 0.08;
+    let theta_r = std::f64::consts::PI - (1.0 / gamma).acos();
+    let events = stream(&s, true);
+    let releases: Vec<f64> = events
+        .iter()
+        .filter_map(|e| match *e {
+            Event::Release {
+                phase, flank: 0, ..
+            } => Some(phase),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(releases.len(), 20);
+    for tau in releases {
+        assert!((omega * tau - theta_r).abs() < 1e-9, "{tau}");
+    }
+    let impacts = events
+        .iter()
+        .filter(|e| matches!(e, Event::Impact { .. }))
+        .count();
+    assert!(impacts >= 20, "{impacts}");
+}
+
+#[test]
+fn a_drive_beyond_the_range_of_f64_is_refused_naming_the_field() {
+    // F/m = 1e300 N / 1e-300 kg overflows; 2π/T overflows for T = 1e-308 s; R_d H ω overflows
+    // for H = 1e300 rad/s with R_d = 1e10 m. Each is refused before any event search, and a
+    // period of 1e-300 s, whose ω³ alone overflows, is not refused.
+    let cases = [
+        (
+            json!({"pair": {"mass": 1e-300, "drag_force": 1e300}}),
+            "pair.drag_force",
+        ),
+        (
+            json!({"excitation": {"period": 1e-308}}),
+            "excitation.period",
+        ),
+        (
+            json!({"pair": {"driver_radius": 1e10},
+                   "excitation": {"harmonics": [{"order": 1, "amplitude": 0.0},
+                                                {"order": 1, "amplitude": 1e300}]}}),
+            "excitation.harmonics[1].amplitude",
+        ),
+    ];
+    for (over, field) in cases {
+        let e = crate::solver::simulate(&scenario(over)).unwrap_err();
+        match e {
+            crate::error::Error::Param(p) => assert_eq!(p.field(), field, "{p}"),
+            other => panic!("{field}: {other}"),
+        }
+    }
+    let s = scenario(json!({"excitation": {"period": 1e-300}}));
+    assert!(crate::solver::simulate(&s).is_ok());
+    // T = 1e300 s: time resolved to 1e-15 T = 1e285 s cannot resolve a gap crossed in
+    // √(2j/M) ≈ 0.017 s (M ≈ F/m = 2 m/s²): refused, with the limit 1e9 · √(2j/M).
+    let s = scenario(json!({"excitation": {"period": 1e300}}));
+    match crate::solver::simulate(&s).unwrap_err() {
+        crate::error::Error::Param(crate::error::ParamError::OutOfRange {
+            field, allowed, ..
+        }) => {
+            assert_eq!(field, "excitation.period");
+            let m =
+                0.7 / 0.3508 + 0.01415 * std::f64::consts::TAU * (std::f64::consts::TAU / 1e300);
+            let limit = 1e9 * (2.0 * 0.0003 / m).sqrt();
+            let (upper, _) = allowed.upper().unwrap();
+            assert!((upper / limit - 1.0).abs() < 1e-12, "{upper} vs {limit}");
+        }
+        other => panic!("{other}"),
+    }
+}
