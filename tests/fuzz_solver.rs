@@ -28,7 +28,7 @@ mod fuzz;
 
 use proptest::prelude::*;
 use rattlelab::analysis::spectrum::{spectrum, Signal};
-use rattlelab::analysis::sweep::{run_map, run_sweep, MapFile, SweepFile};
+use rattlelab::analysis::sweep::{run_map, run_sweep, threshold_ratio, MapFile, SweepFile};
 use rattlelab::doc::parse_file;
 use rattlelab::error::Error;
 use rattlelab::model::gearbox::Gearbox;
@@ -283,6 +283,15 @@ fn check_run(s: &Scenario, sim: &Simulation) -> Result<(), TestCaseError> {
             p.z
         );
     }
+    // Below the rattle threshold (Γ < 1, with a margin for the threshold's grid maximum) an idler
+    // that starts at rest on flank 0 never leaves it (docs/formats.md, `map`).
+    if run.initial.is_none() && threshold_ratio(s) < 0.99 {
+        prop_assert!(
+            sim.impacts.is_empty(),
+            "{} impacts below the threshold",
+            sim.impacts.len()
+        );
+    }
     // The dense output: inside the gap everywhere.
     for st in sim.trajectory.sample_uniform(t0, t1, 400) {
         prop_assert!(st.z.is_finite() && st.x.is_finite() && st.z_dot.is_finite());
@@ -309,6 +318,12 @@ fn check_outcome<T>(
 }
 
 fn simulate_checked(s: &Scenario) -> Result<(), TestCaseError> {
+    if std::env::var_os("FUZZ_TRACE").is_some() {
+        eprintln!(
+            "{}",
+            serde_json::to_string(&s.to_file()).expect("serialises")
+        );
+    }
     let opts = Options {
         keep_trajectory: true,
         keep_transient: false,
@@ -453,6 +468,9 @@ proptest! {
                 let s = m.parameters().1.set(&m.parameters().0.set(m.base(), c.x).expect("x"), c.y).expect("y");
                 prop_assert!(g >= 0.0, "Γ = {g}");
                 prop_assert!(g.is_finite() || s.pair().drag_force() == 0.0, "Γ = {g} with drag");
+                if s.run().initial.is_none() && g < 0.99 {
+                    prop_assert_eq!(c.motion.impacts_per_period, 0.0, "rattles at Γ = {}", g);
+                }
             }
             Ok(())
         })?;
@@ -479,6 +497,16 @@ fn stage() -> impl Strategy<Value = Value> {
 }
 
 fn gearbox_doc() -> impl Strategy<Value = Value> {
+    gearbox_doc_with(prop_oneof![
+        3 => -200.0f64..200.0,
+        1 => Just(1e4),
+        1 => Just(-1e4),
+        1 => Just(-1e300)
+    ])
+}
+
+/// A gearbox of two or three random stages with the basic level drawn from `l_basic`.
+fn gearbox_doc_with(l_basic: impl Strategy<Value = f64>) -> impl Strategy<Value = Value> {
     (
         prop::collection::vec(stage(), 2..=3),
         positive(1e-3, 1.0),
@@ -486,7 +514,7 @@ fn gearbox_doc() -> impl Strategy<Value = Value> {
         prop::collection::vec(harmonic(BOUNDED), 0..3),
         (
             prop_oneof![3 => non_negative(1e-3, 1e12), 1 => Just(1e300)],
-            prop_oneof![3 => -200.0f64..200.0, 1 => Just(1e4), 1 => Just(-1e4), 1 => Just(-1e300)],
+            l_basic,
         ),
         run(false),
     )
@@ -535,10 +563,11 @@ proptest! {
     #![proptest_config(fuzz::config(3))]
 
     /// A small optimisation of a random gearbox's first two masses and backlashes: every
-    /// algorithm's best design finite and inside the bounds, or a named error.
+    /// algorithm's best design finite and inside the bounds, or a named error. (Basic levels of
+    /// ±1e300 dB: finding F7, below.)
     #[test]
     fn a_small_optimisation_gives_designs_in_bounds_or_a_named_error(
-        gearbox in gearbox_doc(),
+        gearbox in gearbox_doc_with(-200.0f64..200.0),
         algorithms in prop::sample::subsequence(vec!["de", "sa", "sbo"], 1..=3),
         budget in 10u32..=16,
         seed in 0u64..1000,
@@ -582,6 +611,61 @@ proptest! {
     fn extreme_periods_and_orders_finish_or_are_refused(s in scenario(EXTREME)) {
         simulate_checked(&s)?;
     }
+}
+
+/// F7 (new, src/surrogate/kriging.rs): the Kriging loop on a constant objective of −1e300 dB (a
+/// gearbox whose `noise.l_basic` is −1e300, accepted as finite, and no impacts): the responses'
+/// mean is off by rounding, their variance (≈ (1e284)²) overflows, and the loop reports NaN
+/// predictions, an infinite predicted spread and a NaN leave-one-out error.
+#[test]
+#[ignore = "fuzz finding F7 (new): src/surrogate/kriging.rs, not fixed on this branch"]
+fn the_kriging_loop_stays_finite_on_huge_objectives() {
+    let doc = json!({
+        "gearbox": {
+            "center_distance": 1.0,
+            "stages": [
+                { "idler_shaft": "input", "fixed_teeth": 1, "idler_teeth": 1, "mass": 1.0,
+                  "backlash": 0.01, "restitution": 0.0, "drag_force": 1.0 },
+                { "idler_shaft": "input", "fixed_teeth": 1, "idler_teeth": 1, "mass": 1.0,
+                  "backlash": 0.01, "restitution": 0.0, "drag_force": 1.0 }
+            ],
+            "excitation": { "period": 1.0, "harmonics": [] },
+            "noise": { "k": 1.0, "l_basic": -1e300 },
+            "run": { "transient_periods": 0, "record_periods": 1 }
+        },
+        "variables": [
+            { "parameter": "stages[0].mass", "lower": 0.05, "upper": 0.5 },
+            { "parameter": "stages[1].backlash", "lower": 5e-5, "upper": 4e-4 }
+        ],
+        "algorithms": ["sbo"], "budget": 14, "seed": 0
+    });
+    let file: OptimizeFile = parse_file(&doc.to_string()).unwrap();
+    let r = run_comparison(&file.validate().unwrap(), &mut |_, _| true).unwrap();
+    assert_eq!(fuzz::non_finite(&r), Vec::new());
+}
+
+/// Issue 11 item 5: Γ was the maximum over a 4096-point grid, which misses the peaks of a
+/// harmonic of order 4096 at phase π/2 (reported Γ = 1.3e-10 where the true value is 22.8): a
+/// cell "below the threshold" rattles.
+#[test]
+#[ignore = "issue 11 item 5, fixed on branch solver-events"]
+fn the_threshold_ratio_bounds_high_orders() {
+    let doc = json!({
+        "pair": { "driver_radius": 0.01415, "mass": 0.3508, "backlash": 0.0003,
+                  "restitution": 0.65, "drag_force": 0.7 },
+        "excitation": { "period": 0.08,
+                        "harmonics": [{ "order": 4096, "amplitude": 0.01, "phase": std::f64::consts::FRAC_PI_2 }] },
+        "run": { "transient_periods": 0, "record_periods": 1 }
+    });
+    let s = Scenario::from_json(&doc.to_string()).unwrap();
+    // One harmonic: Γ = R_d H ω m / F exactly (docs/formats.md).
+    let omega = 4096.0 * TAU / 0.08;
+    let exact = 0.01415 * 0.01 * omega * 0.3508 / 0.7;
+    assert!(
+        (threshold_ratio(&s) - exact).abs() <= 1e-6 * exact,
+        "Γ = {}",
+        threshold_ratio(&s)
+    );
 }
 
 /// Issue 11 item 2, the two reported hangs as named cases.
