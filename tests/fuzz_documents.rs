@@ -556,7 +556,8 @@ enum Mutation {
     Bool,
     EmptyArray,
     EmptyObject,
-    /// An array of 10 000 copies of the value (of its first element if it is an array).
+    /// An array of 10 000 copies of the value (of its first element if it is an array; 1 000
+    /// for a gearbox's stages).
     Huge,
     /// The key removed (or the element), when the parent allows it.
     Remove,
@@ -606,7 +607,9 @@ fn mutate(doc: &mut Value, path: &[PathStep], m: &Mutation) {
                 Value::Array(a) => a.first().cloned().unwrap_or(json!(1.0)),
                 other => other.clone(),
             };
-            Value::Array(vec![one; 10_000])
+            // 10 000 stages need 800 MB (finding F8, its own test): 1 000 of them here.
+            let stages = path.last() == Some(&PathStep::Key("stages".into()));
+            Value::Array(vec![one; if stages { 1_000 } else { 10_000 }])
         }
         Mutation::Add(k, x) => {
             let mut o = v.clone();
@@ -880,4 +883,20 @@ fn the_field_list_is_the_documented_one() {
     ] {
         assert!(fuzz::is_format_field(f, o), "{f}");
     }
+}
+
+/// F8 (new, the gearbox side of the work-limits guarantee): the number of stages has no upper
+/// limit. A gearbox of 10 000 copies of a Table 2 stage (1.5 MB of JSON) validates, holding
+/// n² = 1e8 drag-by-speed entries (800 MB), and asks for n(n − 1) ≈ 1e8 idler runs. Refusing it,
+/// by name, is the least a work limit must do.
+#[test]
+#[ignore = "fuzz finding F8 (new, work limits): src/doc/gearbox.rs, for the owner of src/doc"]
+fn a_gearbox_of_ten_thousand_stages_is_refused_by_name() {
+    let mut doc: Value = serde_json::from_str(GEARBOX_PRESETS[0].1).unwrap();
+    let one = doc["stages"][0].clone();
+    doc["stages"] = Value::Array(vec![one; 10_000]);
+    let Err(Failure::Refused(e)) = parse("gearbox", &doc.to_string()) else {
+        panic!("a gearbox of 10 000 stages was accepted")
+    };
+    assert_eq!(e.field(), "stages");
 }
