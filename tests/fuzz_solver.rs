@@ -194,6 +194,18 @@ fn naive_y(s: &Scenario, t: f64) -> f64 {
         .sum()
 }
 
+/// Rounding bound of [`naive_y`] at `t`, m: its argument ωt + φ is rounded to about 1e-16 of
+/// its size, which moves each term by its amplitude times that.
+fn naive_y_error(s: &Scenario, t: f64) -> f64 {
+    let ex = s.excitation();
+    (0..ex.harmonics().len())
+        .map(|k| {
+            let (h, w) = (&ex.harmonics()[k], ex.omega(k));
+            s.pair().driver_radius() * h.amplitude / w * 1e-15 * (w * t.abs() + h.phase.abs() + 8.0)
+        })
+        .sum()
+}
+
 fn check_run(s: &Scenario, sim: &Simulation) -> Result<(), TestCaseError> {
     let report = SimulationReport::from(sim);
     let bad = fuzz::non_finite(&report);
@@ -249,10 +261,10 @@ fn check_run(s: &Scenario, sim: &Simulation) -> Result<(), TestCaseError> {
         // At an impact the idler is on the flank: X = y + flank·j.
         let gap = i.x - naive_y(s, i.t);
         let want = f64::from(i.flank) * j;
-        let tol = z_tolerance(s) + 1e-12 * (i.x.abs() + (i.t / t_period) * j);
+        let tol = z_tolerance(s) + naive_y_error(s, i.t) + 1e-12 * i.x.abs() + 1e-6 * j;
         prop_assert!(
-            (gap - want).abs() <= tol + 1e-6 * j,
-            "X − y = {gap}, flank {}",
+            (gap - want).abs() <= tol,
+            "X − y = {gap}, flank {}, tolerance {tol}",
             i.flank
         );
     }
@@ -290,6 +302,24 @@ fn check_run(s: &Scenario, sim: &Simulation) -> Result<(), TestCaseError> {
             sim.impacts.is_empty(),
             "{} impacts below the threshold",
             sim.impacts.len()
+        );
+    }
+    // The whole run's counts hold the window's.
+    prop_assert!(sim.stats.impacts >= sim.impacts.len() as u64);
+    // The dense output: contiguous segments, in time order, of finite non-negative durations.
+    for w in sim.trajectory.segments.windows(2) {
+        let start = |g: &rattlelab::solver::Segment| g.period_index as f64 * t_period + g.phase;
+        let (a, b) = (start(&w[0]), start(&w[1]));
+        prop_assert!(
+            w[0].duration >= 0.0 && w[0].duration.is_finite(),
+            "{:?}",
+            w[0]
+        );
+        prop_assert!(b >= a, "segment at {b} s after one at {a} s");
+        let gap = (a + w[0].duration - b).abs();
+        prop_assert!(
+            gap <= 1e-9 * t_period + 1e-15 * b.abs(),
+            "segments {gap} s apart at {b} s"
         );
     }
     // The dense output: inside the gap everywhere.
