@@ -196,6 +196,8 @@ fn known_finding(violation: &str) -> Option<&'static str> {
         Some("F4: engine errors named by the excitation's paths")
     } else if has("an idler scenario does not read back") && has(".order\"") {
         Some("F5: engine orders beyond the harmonic order limit")
+    } else if has("an idler scenario holds non-finite numbers") {
+        Some("F9: input-shaft amplitudes that overflow in an idler's drive")
     } else {
         None
     }
@@ -830,6 +832,17 @@ fn engine_orders_obey_the_harmonic_order_limit() {
         panic!("accepted")
     };
     assert_eq!(e.field(), "engine.orders[0].order");
+}
+
+/// F9 (new): a gearbox checks its input-shaft amplitudes as finite, but an idler on the input
+/// shaft sees them times the engaged ratio (and its default chatter speed is 1e-3 R_d Σ H), so an
+/// amplitude of 1.8e308 rad/s validates and gives an idler scenario with an infinite amplitude.
+#[test]
+#[ignore = "fuzz finding F9 (new): src/doc/gearbox.rs / src/model/gearbox.rs, for the owner of src/doc"]
+fn an_idler_drive_never_overflows() {
+    let mut doc: Value = serde_json::from_str(GEARBOX_PRESETS[0].1).unwrap();
+    doc["excitation"]["harmonics"][0]["amplitude"] = json!(f64::MAX);
+    assert_eq!(violation("gearbox", &doc.to_string()), None);
 }
 
 /// Issue 11 item 11: an unknown sweep parameter's message said "(got `pair.colour`) (got NaN)".

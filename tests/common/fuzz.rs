@@ -206,12 +206,18 @@ pub fn check_named(e: &ParamError, fields: &BTreeSet<String>) -> Result<(), Stri
         ParamError::Conflict { first, second } => {
             is_format_field(first, fields) || is_format_field(second, fields)
         }
-        ParamError::Parse { path, .. } => {
+        ParamError::Parse { path, message } => {
+            // An unknown key is named as written (it may hold a dot): its parent must exist.
+            let last_dot = || path.rsplit_once('.').map(|(p, _)| p);
+            let parent = match unknown_key(message) {
+                Some(k) if path == k => None,
+                Some(k) => path.strip_suffix(&format!(".{k}")).or_else(last_dot),
+                None => last_dot(),
+            };
             !path.starts_with('[')
-                && (is_format_field(path, fields)
-                    || path
-                        .rsplit_once('.')
-                        .is_none_or(|(parent, _)| is_format_field(parent, fields)))
+                && (is_syntax_error(message)
+                    || is_format_field(path, fields)
+                    || parent.is_none_or(|p| is_format_field(p, fields)))
         }
         _ => is_format_field(path, fields),
     };
@@ -222,6 +228,26 @@ pub fn check_named(e: &ParamError, fields: &BTreeSet<String>) -> Result<(), Stri
             "`{msg}` names `{path}`, which is not a field of the format"
         ))
     }
+}
+
+/// The key of an ``unknown field `key` `` message.
+fn unknown_key(message: &str) -> Option<&str> {
+    let rest = message.strip_prefix("unknown field `")?;
+    rest.split_once('`').map(|(k, _)| k)
+}
+
+/// A JSON syntax error (not a wrong type or an unknown field): it names where it is by the path
+/// of the text read so far and by its line and column, whatever keys that path holds.
+fn is_syntax_error(message: &str) -> bool {
+    const SEMANTIC: [&str; 6] = [
+        "invalid type",
+        "invalid value",
+        "unknown field",
+        "unknown variant",
+        "missing field",
+        "data did not match",
+    ];
+    message.contains(" at line ") && !SEMANTIC.iter().any(|s| message.contains(s))
 }
 
 /// Checks a crate error: a parameter error as [`check_named`]; a spent event budget names
