@@ -21,7 +21,9 @@
 //! own generator, ignored until that item's branch is merged. No test measures time.
 //!
 //! Deterministic: a fixed seed and no persistence files (`tests/common/fuzz.rs`);
-//! `PROPTEST_CASES=N` runs a longer campaign, `PROPTEST_RNG_SEED=S` another sequence.
+//! `PROPTEST_CASES=N` runs a longer campaign, `PROPTEST_RNG_SEED=S` another sequence, and
+//! `FUZZ_TRACE=1` prints every scenario before it runs (the last one printed is the one that
+//! hangs, e.g. with `-- --ignored extreme`).
 
 #[path = "common/fuzz.rs"]
 mod fuzz;
