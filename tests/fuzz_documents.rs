@@ -750,7 +750,6 @@ proptest! {
 /// hit exactly (`from + (to − from)·1` with `to` = 5e-324 and `from` = 1e-5 gives 0, an invalid
 /// backlash).
 #[test]
-#[ignore = "fuzz finding F1 (new): src/doc/sweep.rs linspace, for the owner of src/doc"]
 fn a_sweep_between_valid_ends_has_only_valid_values() {
     let mut doc: Value = serde_json::from_str(SWEEP_PRESETS[0].1).unwrap();
     doc["parameter"] = json!("phase");
@@ -770,7 +769,7 @@ fn a_sweep_between_valid_ends_has_only_valid_values() {
 /// scenario written as nested arrays is accepted (docs/formats.md knows only objects), and its
 /// errors name array indices (`[0][0]: invalid type …`) instead of fields.
 #[test]
-#[ignore = "fuzz finding F2 (new): src/doc/mod.rs parse_file, for the owner of src/doc"]
+#[ignore = "fuzz finding F2, open: serde reads a struct from a JSON array; see docs/formats.md"]
 fn a_document_written_as_arrays_is_refused() {
     let doc = json!([
         [0.01415, 0.35, null, null, 0.0003, 0.65, 0.7, null],
@@ -793,7 +792,6 @@ fn a_document_written_as_arrays_is_refused() {
 /// giving `engine.period` (for a tiny `engine.rpm`) and `engine.harmonics[k].amplitude` (for
 /// `engine.orders[k].amplitude`), which are not fields of the gearbox format.
 #[test]
-#[ignore = "fuzz finding F4 (new): src/doc/gearbox.rs EngineFile, for the owner of src/doc"]
 fn engine_errors_name_the_engine_fields() {
     let engine = |e: Value| {
         let mut doc: Value = serde_json::from_str(GEARBOX_PRESETS[0].1).unwrap();
@@ -820,7 +818,6 @@ fn engine_errors_name_the_engine_fields() {
 /// runs) harmonic orders up to 4.3e9 where a scenario stops at 1 000 000, and its idler
 /// scenarios do not validate as scenarios.
 #[test]
-#[ignore = "fuzz finding F5 (new, gearbox side of issue 11 item 2): src/doc/gearbox.rs, for the owner of src/doc"]
 fn engine_orders_obey_the_harmonic_order_limit() {
     let mut doc: Value = serde_json::from_str(GEARBOX_PRESETS[0].1).unwrap();
     doc.as_object_mut().unwrap().remove("excitation");
@@ -838,7 +835,6 @@ fn engine_orders_obey_the_harmonic_order_limit() {
 /// shaft sees them times the engaged ratio (and its default chatter speed is 1e-3 R_d Σ H), so an
 /// amplitude of 1.8e308 rad/s validates and gives an idler scenario with an infinite amplitude.
 #[test]
-#[ignore = "fuzz finding F9 (new): src/doc/gearbox.rs / src/model/gearbox.rs, for the owner of src/doc"]
 fn an_idler_drive_never_overflows() {
     let mut doc: Value = serde_json::from_str(GEARBOX_PRESETS[0].1).unwrap();
     doc["excitation"]["harmonics"][0]["amplitude"] = json!(f64::MAX);
@@ -847,7 +843,6 @@ fn an_idler_drive_never_overflows() {
 
 /// Issue 11 item 11: an unknown sweep parameter's message said "(got `pair.colour`) (got NaN)".
 #[test]
-#[ignore = "issue 11 item 11, fixed on branch doc-limits"]
 fn an_unknown_parameter_is_named_without_a_nan() {
     let mut doc: Value = serde_json::from_str(SWEEP_PRESETS[0].1).unwrap();
     doc["parameter"] = json!("pair.colour");
@@ -903,7 +898,6 @@ fn the_field_list_is_the_documented_one() {
 /// n² = 1e8 drag-by-speed entries (800 MB), and asks for n(n − 1) ≈ 1e8 idler runs. Refusing it,
 /// by name, is the least a work limit must do.
 #[test]
-#[ignore = "fuzz finding F8 (new, work limits): src/doc/gearbox.rs, for the owner of src/doc"]
 fn a_gearbox_of_ten_thousand_stages_is_refused_by_name() {
     let mut doc: Value = serde_json::from_str(GEARBOX_PRESETS[0].1).unwrap();
     let one = doc["stages"][0].clone();

@@ -91,6 +91,13 @@ const EXTREME: Ranges = Ranges {
     max_order: 1_000_000,
 };
 
+/// The edges of the accepted ranges (docs/formats.md "Limits": period 1e-6 … 1e6 s, order ≤
+/// 100 000): these mostly validate, so they run.
+const EDGE: Ranges = Ranges {
+    period: (1e-6, 1e6),
+    max_order: 100_000,
+};
+
 fn harmonic(r: Ranges) -> impl Strategy<Value = Value> {
     (
         prop_oneof![3 => 1u32..=8, 1 => 1..=r.max_order, 1 => Just(r.max_order)],
@@ -115,7 +122,8 @@ fn pair() -> impl Strategy<Value = Value> {
         })
 }
 
-/// Bounded run settings: few periods, a small event budget, any chatter speed (0 included),
+/// Bounded run settings: few periods, a small event budget, any chatter speed (0 included, with
+/// r = 0 then: see `scenario_doc`),
 /// an optional initial state anywhere in the gap (`frac` of the backlash, a rate of either sign
 /// where allowed).
 fn run(initial: bool) -> impl Strategy<Value = Value> {
@@ -146,7 +154,22 @@ fn scenario_doc(r: Ranges) -> impl Strategy<Value = Value> {
         prop::collection::vec(harmonic(r), 0..4),
         run(true),
     )
-        .prop_map(|(pair, period, harmonics, mut run)| {
+        .prop_map(|(mut pair, period, harmonics, mut run)| {
+            // A chatter speed of 0 is accepted only where the rebounds end by themselves
+            // (restitution 0 or 1; docs/model.md): keep the case, with r = 0.
+            // The default is 1e-3 · R_d · Σ H_k: 0 too without excitation amplitude.
+            let r = pair["restitution"].as_f64().expect("restitution");
+            let sum_h: f64 = harmonics
+                .iter()
+                .map(|h| h["amplitude"].as_f64().expect("H"))
+                .sum();
+            let vc = run.get("chatter_speed").map_or_else(
+                || 1e-3 * pair["driver_radius"].as_f64().expect("R_d") * sum_h,
+                |v| v.as_f64().expect("v_c"),
+            );
+            if vc == 0.0 && r > 0.0 && r < 1.0 {
+                pair["restitution"] = json!(0.0);
+            }
             if let Some(init) = run.get("initial").cloned() {
                 let j = pair["backlash"].as_f64().expect("backlash");
                 let frac = init["frac"].as_f64().expect("frac");
@@ -623,8 +646,11 @@ proptest! {
             let bad = fuzz::non_finite(r);
             prop_assert!(bad.is_empty(), "non-finite optimisation output {bad:?}");
             for run in &r.runs {
-                prop_assert!(opt.bounds().contains(&run.best.x), "{:?}", run.best.x);
-                prop_assert!(run.evaluations <= opt.budget());
+                prop_assert!(run.evaluations() <= opt.budget());
+                // A failed algorithm is reported with its error; a finished one stays in bounds.
+                if let Some(done) = run.run() {
+                    prop_assert!(opt.bounds().contains(&done.best.x), "{:?}", done.best.x);
+                }
             }
             Ok(())
         })?;
@@ -632,25 +658,35 @@ proptest! {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Extreme periods and orders (issue 11 item 2): a run must finish or be refused by name. Ignored
-// until the branch that bounds the work is merged (a case here can run for minutes today).
+// Extreme periods and orders (issue 11 item 2): a run must finish or be refused by name (the
+// period and order limits, and the work limit, of docs/formats.md "Limits").
 
 proptest! {
     #![proptest_config(fuzz::config(32))]
 
     #[test]
-    #[ignore = "issue 11 item 2, fixed on branch solver-events / doc-limits"]
-    fn extreme_periods_and_orders_finish_or_are_refused(s in scenario(EXTREME)) {
-        simulate_checked(&s)?;
+    fn extreme_periods_and_orders_finish_or_are_refused(d in scenario_doc(EXTREME)) {
+        match Scenario::from_json(&d.to_string()) {
+            Ok(s) => simulate_checked(&s)?,
+            Err(e) => fuzz::check_named(&e, fields("scenario")).map_err(TestCaseError::fail)?,
+        }
+    }
+
+    #[test]
+    fn the_edges_of_the_accepted_ranges_finish_or_are_refused(d in scenario_doc(EDGE)) {
+        match Scenario::from_json(&d.to_string()) {
+            Ok(s) => simulate_checked(&s)?,
+            Err(e) => fuzz::check_named(&e, fields("scenario")).map_err(TestCaseError::fail)?,
+        }
     }
 }
 
-/// F7 (new, src/surrogate/kriging.rs): the Kriging loop on a constant objective of −1e300 dB (a
-/// gearbox whose `noise.l_basic` is −1e300, accepted as finite, and no impacts): the responses'
-/// mean is off by rounding, their variance (≈ (1e284)²) overflows, and the loop reports NaN
-/// predictions, an infinite predicted spread and a NaN leave-one-out error.
+/// F7: the Kriging loop on a constant objective of −1e300 dB (a gearbox whose `noise.l_basic`
+/// was −1e300, then accepted as finite, and no impacts) reported NaN predictions: the responses'
+/// variance (≈ (1e284)²) overflows. `noise.l_basic` is now bounded to ±200 dB, the range of sound
+/// pressure levels in air, so that document is refused by name, and the loop stays finite on a
+/// constant objective at the lowest accepted level.
 #[test]
-#[ignore = "fuzz finding F7 (new): src/surrogate/kriging.rs, not fixed on this branch"]
 fn the_kriging_loop_stays_finite_on_huge_objectives() {
     let doc = json!({
         "gearbox": {
@@ -672,6 +708,11 @@ fn the_kriging_loop_stays_finite_on_huge_objectives() {
         "algorithms": ["sbo"], "budget": 14, "seed": 0
     });
     let file: OptimizeFile = parse_file(&doc.to_string()).unwrap();
+    let e = file.validate().unwrap_err();
+    assert_eq!(e.field(), "noise.l_basic", "{e}");
+    let mut doc = doc;
+    doc["gearbox"]["noise"]["l_basic"] = json!(-200.0);
+    let file: OptimizeFile = parse_file(&doc.to_string()).unwrap();
     let r = run_comparison(&file.validate().unwrap(), &mut |_, _| true).unwrap();
     assert_eq!(fuzz::non_finite(&r), Vec::new());
 }
@@ -680,7 +721,6 @@ fn the_kriging_loop_stays_finite_on_huge_objectives() {
 /// harmonic of order 4096 at phase π/2 (reported Γ = 1.3e-10 where the true value is 22.8): a
 /// cell "below the threshold" rattles.
 #[test]
-#[ignore = "issue 11 item 5, fixed on branch solver-events"]
 fn the_threshold_ratio_bounds_high_orders() {
     let doc = json!({
         "pair": { "driver_radius": 0.01415, "mass": 0.3508, "backlash": 0.0003,
@@ -702,7 +742,6 @@ fn the_threshold_ratio_bounds_high_orders() {
 
 /// Issue 11 item 2, the two reported hangs as named cases.
 #[test]
-#[ignore = "issue 11 item 2, fixed on branch solver-events / doc-limits"]
 fn the_reported_hangs_finish_or_are_refused() {
     for (period, order) in [(1e-300, 1), (0.08, 1_000_000)] {
         let doc = json!({
@@ -722,9 +761,11 @@ fn the_reported_hangs_finish_or_are_refused() {
 /// F6 (new, fixed here): a basic level L_basic beyond about 3080 dB overflowed 10^(0.1 L_basic)
 /// and every level and total came out +∞ (−∞ below about −3240 dB). Without impacts every total
 /// is the documented floor L_basic + 10 lg(n − 1), n the number of stages.
+/// Since then L_basic is bounded to ±200 dB: beyond is refused by name, and at the bounds every
+/// total is that floor.
 #[test]
 fn a_huge_basic_level_gives_the_documented_floor() {
-    for l_basic in [1e4, -1e4, 1e300, -1e300] {
+    for l_basic in [1e4, -1e4, 1e300, -1e300, 200.0, -200.0_f64] {
         let doc = json!({
             "center_distance": 0.064125,
             "stages": [
@@ -739,7 +780,12 @@ fn a_huge_basic_level_gives_the_documented_floor() {
             "noise": { "k": 1.5e8, "l_basic": l_basic },
             "run": { "transient_periods": 0, "record_periods": 2 }
         });
-        let r = evaluate(&Gearbox::from_json(&doc.to_string()).unwrap()).unwrap();
+        let g = Gearbox::from_json(&doc.to_string());
+        if l_basic.abs() > 200.0 {
+            assert_eq!(g.unwrap_err().field(), "noise.l_basic");
+            continue;
+        }
+        let r = evaluate(&g.unwrap()).unwrap();
         let floor = l_basic + 10.0 * 2f64.log10();
         for sp in &r.speeds {
             assert!(

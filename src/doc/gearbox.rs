@@ -372,7 +372,10 @@ impl GearboxFile {
             .collect::<Result<Vec<_>, _>>()?;
         let excitation = self.excitation()?;
         let k = crate::model::gearbox::check_k("noise.k", self.noise.k)?;
-        let l_basic = finite("noise.l_basic", self.noise.l_basic)?;
+        // Sound pressure levels in air lie far inside ±200 dB (about 194 dB is the largest an
+        // undistorted wave can have); beyond, a level no longer means a sound.
+        let l_basic =
+            crate::error::in_range("noise.l_basic", self.noise.l_basic, -200.0, 200.0, "dB")?;
         let run = self.run_settings()?;
         for (i, st) in stages.iter().enumerate() {
             let r = st.restitution;
