@@ -207,6 +207,8 @@ export interface MotionType {
   lyapunov_per_period: number | null;
   /** The same in nepers per second, 1/s; `null` when superstable. */
   lyapunov_per_second: number | null;
+  /** Recorded periods left out of the Lyapunov average (an exact graze there); absent when 0. */
+  lyapunov_graze_periods?: number;
   /** Largest impact-intensity magnitude |I|, N·s. */
   max_abs_intensity: number;
 }

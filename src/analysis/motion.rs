@@ -41,8 +41,16 @@ pub struct MotionType {
     pub lyapunov_per_period: Option<f64>,
     /// The same in nepers per second.
     pub lyapunov_per_second: Option<f64>,
+    /// Recorded periods left out of the Lyapunov average because an impact grazed exactly there
+    /// (approach speed 0: the map has no linearisation); written only when not 0.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub lyapunov_graze_periods: u64,
     /// Largest impact-intensity magnitude, N·s.
     pub max_abs_intensity: f64,
+}
+
+fn is_zero(n: &u64) -> bool {
+    *n == 0
 }
 
 impl MotionType {
@@ -78,6 +86,7 @@ impl MotionType {
             sticks,
             lyapunov_per_period: lyap,
             lyapunov_per_second: lyap.map(|l| l / sim.trajectory.drive.period),
+            lyapunov_graze_periods: sim.lyapunov.graze_periods,
             max_abs_intensity: sim.summary.max_abs_intensity,
         }
     }
