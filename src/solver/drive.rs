@@ -51,22 +51,38 @@ pub struct Drive {
 impl Drive {
     /// The drive of a validated scenario.
     pub fn new(s: &Scenario) -> Self {
-        let rd = s.pair.driver_radius;
-        let harmonics: Vec<ToothHarmonic> = s
-            .excitation
-            .harmonics
+        let harmonics: Vec<(f64, f64, f64)> = (s.excitation.harmonics.iter().enumerate())
+            .map(|(k, h)| (s.excitation.omega(k), h.amplitude, h.phase))
+            .collect();
+        Self::from_parts(
+            s.pair.driver_radius,
+            s.excitation.period,
+            &harmonics,
+            s.pair.drag_deceleration(),
+            s.pair.backlash,
+        )
+    }
+
+    /// The drive from its parts: driver radius R_d (m), base period T (s), the harmonics as
+    /// `(ω_k rad/s, H_k rad/s, φ_k rad)` (those of zero amplitude are dropped), the drag
+    /// deceleration F/m (m/s²) and the backlash (m). No validation: [`Drive::new`] takes a
+    /// validated scenario; the tests build drives beyond the document's limits with this.
+    pub(crate) fn from_parts(
+        rd: f64,
+        period: f64,
+        harmonics: &[(f64, f64, f64)],
+        drag_acc: f64,
+        backlash: f64,
+    ) -> Self {
+        let harmonics: Vec<ToothHarmonic> = harmonics
             .iter()
-            .enumerate()
-            .filter(|(_, h)| h.amplitude > 0.0)
-            .map(|(k, h)| {
-                let omega = s.excitation.omega(k);
-                ToothHarmonic {
-                    omega,
-                    disp: rd * h.amplitude / omega,
-                    vel: rd * h.amplitude,
-                    acc: rd * h.amplitude * omega,
-                    phase: h.phase,
-                }
+            .filter(|(_, amplitude, _)| *amplitude > 0.0)
+            .map(|&(omega, amplitude, phase)| ToothHarmonic {
+                omega,
+                disp: rd * amplitude / omega,
+                vel: rd * amplitude,
+                acc: rd * amplitude * omega,
+                phase,
             })
             .collect();
         let acc_bound = harmonics.iter().map(|h| h.acc).sum();
@@ -74,9 +90,9 @@ impl Drive {
         let snap_bound = harmonics.iter().map(|h| h.acc * h.omega * h.omega).sum();
         Self {
             harmonics,
-            drag_acc: s.pair.drag_deceleration(),
-            period: s.excitation.period,
-            backlash: s.pair.backlash,
+            drag_acc,
+            period,
+            backlash,
             acc_bound,
             jerk_bound,
             snap_bound,

@@ -93,21 +93,7 @@ fn sign_changes(drive: &Drive) -> Vec<f64> {
         return roots;
     }
     let min_w = 1e-13 * t;
-    let max_order = drive
-        .harmonics
-        .iter()
-        .map(|h| h.omega * t / std::f64::consts::TAU)
-        .fold(1.0, f64::max);
-    let cells = ((16.0 * max_order) as usize).clamp(64, 4096);
-    let mut stack: Vec<(f64, f64)> = (0..cells)
-        .rev()
-        .map(|i| {
-            (
-                t * i as f64 / cells as f64,
-                t * (i + 1) as f64 / cells as f64,
-            )
-        })
-        .collect();
+    let mut stack = initial_cells(drive);
     while let Some((lo, hi)) = stack.pop() {
         let c = 0.5 * (lo + hi);
         let w = 0.5 * (hi - lo);
@@ -128,6 +114,27 @@ fn sign_changes(drive: &Drive) -> Vec<f64> {
         stack.push((lo, c));
     }
     roots
+}
+
+/// The cells a branch-and-bound search over one period starts from, last first (a stack):
+/// `clamp(16 n_max, 64, 4096)` equal cells of the period, n_max the largest harmonic order.
+fn initial_cells(drive: &Drive) -> Vec<(f64, f64)> {
+    let t = drive.period;
+    let max_order = drive
+        .harmonics
+        .iter()
+        .map(|h| h.omega * t / std::f64::consts::TAU)
+        .fold(1.0, f64::max);
+    let cells = ((16.0 * max_order) as usize).clamp(64, 4096);
+    (0..cells)
+        .rev()
+        .map(|i| {
+            (
+                t * i as f64 / cells as f64,
+                t * (i + 1) as f64 / cells as f64,
+            )
+        })
+        .collect()
 }
 
 /// Relative tolerance of [`max_deceleration`], of `R_d Σ H_k ω_k`.
@@ -155,21 +162,7 @@ pub(crate) fn max_deceleration(drive: &Drive) -> f64 {
     let mut best = (0..4096)
         .map(|i| -drive.y_ddot(t * f64::from(i) / 4096.0))
         .fold(f64::NEG_INFINITY, f64::max);
-    let max_order = drive
-        .harmonics
-        .iter()
-        .map(|h| h.omega * t / std::f64::consts::TAU)
-        .fold(1.0, f64::max);
-    let cells = ((16.0 * max_order) as usize).clamp(64, 4096);
-    let mut stack: Vec<(f64, f64)> = (0..cells)
-        .rev()
-        .map(|i| {
-            (
-                t * i as f64 / cells as f64,
-                t * (i + 1) as f64 / cells as f64,
-            )
-        })
-        .collect();
+    let mut stack = initial_cells(drive);
     while let Some((lo, hi)) = stack.pop() {
         let c = 0.5 * (lo + hi);
         let w = 0.5 * (hi - lo);
@@ -501,14 +494,17 @@ mod tests {
     }
 
     /// A one-harmonic drive `h = A cos(ωτ + φ) + a`: sign changes at `cos θ = −a/A`.
+    /// The Table 1 pair (R_d = 14.15 mm, m = 0.3508 kg, j = 0.3 mm) driven by one harmonic, drag
+    /// in N; built directly, so beyond the document's limits too.
     fn one_harmonic(period: f64, order: u32, amplitude: f64, drag: f64, phase: f64) -> Drive {
-        let json = format!(
-            r#"{{"pair":{{"driver_radius":0.01415,"mass":0.3508,"backlash":0.0003,
-            "restitution":0.65,"drag_force":{drag:e}}},
-            "excitation":{{"period":{period:e},"harmonics":[{{"order":{order},
-            "amplitude":{amplitude:e},"phase":{phase:e}}}]}}}}"#
-        );
-        Drive::new(&Scenario::from_json(&json).unwrap())
+        let omega = f64::from(order) * std::f64::consts::TAU / period;
+        Drive::from_parts(
+            0.01415,
+            period,
+            &[(omega, amplitude, phase)],
+            drag / 0.3508,
+            0.0003,
+        )
     }
 
     /// The table of a one-harmonic drive has the closed-form sign changes
@@ -540,7 +536,9 @@ mod tests {
     fn sign_changes_are_found_for_any_scale_of_the_period() {
         // ω³ overflows for T = 1e-300 s (the old bound was infinite and every cell was split to
         // the width tolerance) and underflows for T = 1e300 s (the old bound was 0: no rigour).
-        for period in [1e-300, 1e-100, 0.08, 1e100, 1e300] {
+        // Periods outside 1e-6 … 1e6 s are refused by the document (docs/formats.md "Limits"),
+        // so the drive is built directly there: the search must stay rigorous for any drive.
+        for period in [1e-300, 1e-100, 1e-6, 0.08, 1e6, 1e100, 1e300] {
             let omega = std::f64::consts::TAU / period;
             // Drag at 0.3 of the drive's acceleration amplitude, so that h changes sign.
             let amp = 6.0;

@@ -324,7 +324,7 @@ for (const target of targets) {
         assert.equal(await text(page, '#gb-s0-error'), 'Stage 1st: restitution must be between 0 and 1');
         await page.fill('#gb-s0-restitution', '0.65');
         await page.fill('#gb-s4-fixed_teeth', '12.5');
-        assert.equal(await text(page, '#gb-s4-error'), 'Stage 5th: fixed-gear teeth must be a whole number of at least 1');
+        assert.equal(await text(page, '#gb-s4-error'), 'Stage 5th: fixed-gear teeth must be a whole number from 1 to 1000000');
         await page.fill('#gb-s4-fixed_teeth', '31');
         await page.fill('#gb-period', '0');
         // The core's documented range of the base period, 1e-6 s to 1e6 s, in ms.

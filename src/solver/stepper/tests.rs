@@ -474,8 +474,9 @@ fn the_rattle_threshold_is_exact_on_both_sides() {
 #[test]
 fn a_drive_beyond_the_range_of_f64_is_refused_naming_the_field() {
     // F/m = 1e300 N / 1e-300 kg overflows; 2π/T overflows for T = 1e-308 s; R_d H ω overflows
-    // for H = 1e300 rad/s with R_d = 1e10 m. Each is refused before any event search, and a
-    // period of 1e-300 s, whose ω³ alone overflows, is not refused.
+    // for H = 1e300 rad/s with R_d = 1e10 m; ω³ alone overflows for T = 1e-300 s. Each is
+    // refused naming the field, by the document's limits (docs/formats.md "Limits") or, for a
+    // scenario that passes them, by the solver before any event search.
     let cases = [
         (
             json!({"pair": {"mass": 1e-300, "drag_force": 1e300}}),
@@ -486,6 +487,14 @@ fn a_drive_beyond_the_range_of_f64_is_refused_naming_the_field() {
             "excitation.period",
         ),
         (
+            json!({"excitation": {"period": 1e-300}}),
+            "excitation.period",
+        ),
+        (
+            json!({"excitation": {"period": 1e300}}),
+            "excitation.period",
+        ),
+        (
             json!({"pair": {"driver_radius": 1e10},
                    "excitation": {"harmonics": [{"order": 1, "amplitude": 0.0},
                                                 {"order": 1, "amplitude": 1e300}]}}),
@@ -493,24 +502,33 @@ fn a_drive_beyond_the_range_of_f64_is_refused_naming_the_field() {
         ),
     ];
     for (over, field) in cases {
-        let e = crate::solver::simulate(&scenario(over)).unwrap_err();
+        let mut doc = json!({
+            "pair": {"driver_radius": 0.01415, "mass": 0.3508, "backlash": 0.0003,
+                     "restitution": 0.65, "drag_force": 0.7},
+            "excitation": {"period": 0.08,
+                "harmonics": [{"order": 1, "amplitude": std::f64::consts::TAU, "phase": 0.0}]},
+            "run": {"transient_periods": 0, "record_periods": 30}
+        });
+        merge(&mut doc, &over);
+        let e = match Scenario::from_json(&doc.to_string()) {
+            Err(p) => crate::error::Error::Param(p),
+            Ok(s) => crate::solver::simulate(&s).unwrap_err(),
+        };
         match e {
             crate::error::Error::Param(p) => assert_eq!(p.field(), field, "{p}"),
             other => panic!("{field}: {other}"),
         }
     }
-    let s = scenario(json!({"excitation": {"period": 1e-300}}));
-    assert!(crate::solver::simulate(&s).is_ok());
-    // T = 1e300 s: time resolved to 1e-15 T = 1e285 s cannot resolve a gap crossed in
-    // √(2j/M) ≈ 0.017 s (M ≈ F/m = 2 m/s²): refused, with the limit 1e9 · √(2j/M).
-    let s = scenario(json!({"excitation": {"period": 1e300}}));
+    // A period inside the document's range whose time resolution 1e-15 T cannot resolve a gap
+    // crossed in √(2j/M) (M = F/m + R_d H ω ≈ 700 m/s² for m = 1 g): the solver refuses it,
+    // with the limit 1e9 · √(2j/M) ≈ 9.3e5 s < T = 1e6 s.
+    let s = scenario(json!({"pair": {"mass": 0.001}, "excitation": {"period": 1e6}}));
     match crate::solver::simulate(&s).unwrap_err() {
         crate::error::Error::Param(crate::error::ParamError::OutOfRange {
             field, allowed, ..
         }) => {
             assert_eq!(field, "excitation.period");
-            let m =
-                0.7 / 0.3508 + 0.01415 * std::f64::consts::TAU * (std::f64::consts::TAU / 1e300);
+            let m = 0.7 / 0.001 + 0.01415 * std::f64::consts::TAU * (std::f64::consts::TAU / 1e6);
             let limit = 1e9 * (2.0 * 0.0003 / m).sqrt();
             let (upper, _) = allowed.upper().unwrap();
             assert!((upper / limit - 1.0).abs() < 1e-12, "{upper} vs {limit}");
