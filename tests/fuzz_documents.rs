@@ -169,38 +169,16 @@ fn violation(kind: &str, text: &str) -> Option<String> {
     }
 }
 
-/// Parse `text` as `kind` and assert the contract. A violation that is a recorded finding not
-/// fixed on this branch (see [`known_finding`]) passes, unless `FUZZ_STRICT` is set.
+/// Parse `text` as `kind` and assert the contract. (Every finding of the first campaigns,
+/// F1–F9, is fixed and has its regression test at the end of this file.)
 fn assert_contract(kind: &str, text: &str) -> Result<(), TestCaseError> {
     let Some(m) = violation(kind, text) else {
         return Ok(());
     };
-    if known_finding(&m).is_some() && std::env::var_os("FUZZ_STRICT").is_none() {
-        return Ok(());
-    }
     Err(TestCaseError::fail(format!(
         "{kind}: {m}\ninput: {}",
         clip(text)
     )))
-}
-
-/// The findings of this fuzzing (in /work/fuzz-findings.md and the regression tests at the end
-/// of this file) that are not fixed on this branch, recognised by what the contract check said.
-fn known_finding(violation: &str) -> Option<&'static str> {
-    let has = |p: &str| violation.contains(p);
-    if has("validated, but its") {
-        Some("F1: sweep and map values between valid ends")
-    } else if has("names `[") {
-        Some("F2: a document given as an array")
-    } else if has("names `engine.period`") || has("names `engine.harmonics[") {
-        Some("F4: engine errors named by the excitation's paths")
-    } else if has("an idler scenario does not read back") && has(".order\"") {
-        Some("F5: engine orders beyond the harmonic order limit")
-    } else if has("an idler scenario holds non-finite numbers") {
-        Some("F9: input-shaft amplitudes that overflow in an idler's drive")
-    } else {
-        None
-    }
 }
 
 /// The largest char boundary of `text` at or below `i`.
@@ -765,11 +743,10 @@ fn a_sweep_between_valid_ends_has_only_valid_values() {
     assert_eq!(violation("sweep", &doc.to_string()), None);
 }
 
-/// F2 (new): serde's derived structs also read a JSON array as the fields in order, so a
-/// scenario written as nested arrays is accepted (docs/formats.md knows only objects), and its
-/// errors name array indices (`[0][0]: invalid type …`) instead of fields.
+/// F2: serde's derived structs also read a JSON array as the fields in order, so a scenario
+/// written as nested arrays was accepted (docs/formats.md knows only objects), and its errors
+/// named array indices (`[0][0]: invalid type …`) instead of fields. Now refused, by path.
 #[test]
-#[ignore = "fuzz finding F2, open: serde reads a struct from a JSON array; see docs/formats.md"]
 fn a_document_written_as_arrays_is_refused() {
     let doc = json!([
         [0.01415, 0.35, null, null, 0.0003, 0.65, 0.7, null],

@@ -27,14 +27,83 @@ pub mod sweep;
 use crate::error::ParamError;
 
 /// Reads a JSON document as `T` (any `…File` type); a syntax error, a wrong type or an unknown field
-/// is a [`ParamError::Parse`] naming where it is.
-pub fn parse_file<T: serde::de::DeserializeOwned>(json: &str) -> Result<T, ParamError> {
+/// is a [`ParamError::Parse`] naming where it is. Objects must be written as JSON objects: serde's
+/// derived readers would also take an array of the field values in order, which the formats do
+/// not allow, so an array where the document has an object is refused naming its path.
+pub fn parse_file<T: serde::de::DeserializeOwned + serde::Serialize>(
+    json: &str,
+) -> Result<T, ParamError> {
+    // A document is an object: an array at the top (even one too deep to read) is refused first.
+    if json.trim_start().starts_with('[') {
+        return Err(ParamError::Parse {
+            path: ".".into(),
+            message: "expected a JSON object of named fields, got an array (an object is never \
+                      written as the list of its field values)"
+                .into(),
+        });
+    }
+    let written: Option<serde_json::Value> = serde_json::from_str(json).ok();
     let de = &mut serde_json::Deserializer::from_str(json);
-    serde_path_to_error::deserialize(de).map_err(|e| {
+    let file: T = serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
         ParamError::Parse {
             path,
             message: e.into_inner().to_string(),
         }
-    })
+    })?;
+    if let (Some(written), Ok(read)) = (written, serde_json::to_value(&file)) {
+        check_objects(&written, &read, &mut String::new())?;
+    }
+    Ok(file)
+}
+
+fn array_for_object(path: &str, v: &serde_json::Value) -> ParamError {
+    let n = v.as_array().map_or(0, Vec::len);
+    ParamError::Parse {
+        path: path.to_string(),
+        message: format!(
+            "expected a JSON object of named fields, got an array of {n} values (an object is \
+             never written as the list of its field values)"
+        ),
+    }
+}
+
+/// Walks the document as written beside the same document as read back: an array where the
+/// read document has an object was an object written as its fields' values.
+fn check_objects(
+    written: &serde_json::Value,
+    read: &serde_json::Value,
+    path: &mut String,
+) -> Result<(), ParamError> {
+    use serde_json::Value::{Array, Object};
+    match (written, read) {
+        (Array(_), Object(_)) => {
+            let at = if path.is_empty() { "." } else { path.as_str() };
+            Err(array_for_object(at, written))
+        }
+        (Array(w), Array(r)) => {
+            for (i, (w, r)) in w.iter().zip(r).enumerate() {
+                let len = path.len();
+                path.push_str(&format!("[{i}]"));
+                check_objects(w, r, path)?;
+                path.truncate(len);
+            }
+            Ok(())
+        }
+        (Object(w), Object(r)) => {
+            for (key, w) in w {
+                if let Some(r) = r.get(key) {
+                    let len = path.len();
+                    if !path.is_empty() {
+                        path.push('.');
+                    }
+                    path.push_str(key);
+                    check_objects(w, r, path)?;
+                    path.truncate(len);
+                }
+            }
+            Ok(())
+        }
+        _ => Ok(()),
+    }
 }
