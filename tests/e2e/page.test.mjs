@@ -327,7 +327,9 @@ for (const target of targets) {
         assert.equal(await text(page, '#gb-s4-error'), 'Stage 5th: fixed-gear teeth must be a whole number from 1 to 1000000');
         await page.fill('#gb-s4-fixed_teeth', '31');
         await page.fill('#gb-period', '0');
-        // The core's documented range of the base period, 1e-6 s to 1e6 s, in ms.
+        // A period of 0 is not a period: the core's first rule (its range, 1e-6 s to 1e6 s, is in the hint).
+        assert.equal(await text(page, '#gb-period-error'), 'Base period must be greater than 0 ms');
+        await page.fill('#gb-period', '1e10');
         assert.equal(await text(page, '#gb-period-error'), 'Base period must be between 0.001 and 1000000000 ms');
         await page.fill('#gb-period', '80');
         assert.ok(await page.locator('#gb-run').isEnabled(), 'Run enabled again');
