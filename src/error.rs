@@ -149,7 +149,7 @@ impl From<&str> for Allowed {
 #[derive(Debug, Clone, PartialEq, ThisError)]
 pub enum ParamError {
     /// The value is NaN or infinite.
-    #[error("{field} must be a finite number (got {value})")]
+    #[error("{field} must be a finite number (got {})", Num(*value))]
     NotFinite {
         /// Scenario path of the field, e.g. `pair.mass`.
         field: String,
@@ -215,7 +215,22 @@ impl fmt::Display for Got {
         if self.0.is_nan() {
             Ok(())
         } else {
-            write!(f, " (got {})", self.0)
+            write!(f, " (got {})", Num(self.0))
+        }
+    }
+}
+
+/// A number in a message: as Rust prints it (shortest round-trip digits) from 1e-5 to 1e16, in
+/// exponent form (`1e-300`) beyond, where the plain form would print hundreds of digits.
+pub(crate) struct Num(pub(crate) f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-5..1e16).contains(&a) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
         }
     }
 }
@@ -603,6 +618,22 @@ impl Error {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn extreme_values_print_in_exponent_form_and_ordinary_ones_as_before() {
+        let tiny = positive("pair.backlash", -1e-300, "m")
+            .unwrap_err()
+            .to_string();
+        assert_eq!(tiny, "pair.backlash must be greater than 0 m (got -1e-300)");
+        let huge = finite("pair.mass", f64::MAX).map(|_| ()).ok();
+        assert_eq!(huge, Some(()));
+        let big = positive("pair.mass", -1e300, "kg").unwrap_err().to_string();
+        assert!(big.ends_with("(got -1e300)"), "{big}");
+        // Shortest round-trip digits inside 1e-5 … 1e16, as Rust prints them.
+        for v in [0.0003, 0.65, 1500.0, 123456789.0] {
+            assert_eq!(Num(v).to_string(), v.to_string());
+        }
+    }
 
     #[test]
     fn range_checks_keep_their_words_and_carry_the_bound_as_data() {

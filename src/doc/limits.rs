@@ -395,7 +395,7 @@ pub(crate) fn check_drive(pair: &GearPair, e: &Excitation) -> Result<(), ParamEr
             allowed: Allowed::words(format!(
                 "at most {upper:e} N with pair.mass = {} kg, so that the drag deceleration F/m \
                  stays finite",
-                pair.mass()
+                crate::error::Num(pair.mass())
             ))
             .with_lower(0.0, true, "N")
             .with_upper(upper, true, "N"),
