@@ -28,9 +28,10 @@ const statusOf = (page, id) => page.evaluate((id) => {
 const waitStatus = (page, id, re, timeout = 60_000) =>
   page.waitForFunction(([id, src]) => new RegExp(src).test(document.getElementById(id).textContent), [id, re.source], { timeout });
 
-/** The bytes of a download triggered by clicking `sel`, as text. */
+/** The bytes of a download triggered by clicking `sel`, as text (an SVG export is drawn on the
+ * main thread: on a loaded 2-core machine it has taken over playwright's default 30 s). */
 async function downloadOf(page, sel) {
-  const [download] = await Promise.all([page.waitForEvent('download'), page.click(sel)]);
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 120_000 }), page.click(sel)]);
   const file = path.join(os.tmpdir(), `rattlelab-e2e-${process.pid}-${Date.now()}-${download.suggestedFilename()}`);
   await download.saveAs(file);
   return readFileSync(file, 'utf8');
