@@ -28,13 +28,22 @@ const statusOf = (page, id) => page.evaluate((id) => {
 const waitStatus = (page, id, re, timeout = 60_000) =>
   page.waitForFunction(([id, src]) => new RegExp(src).test(document.getElementById(id).textContent), [id, re.source], { timeout });
 
-/** The bytes of a download triggered by clicking `sel`, as text (an SVG export is drawn on the
- * main thread: on a loaded 2-core machine it has taken over playwright's default 30 s). */
+/** The bytes of a download triggered by clicking `sel`, as text. On the offline file, after a
+ * burst of downloads, Chromium has now and then let one click pass without a download event (seen
+ * in 2 of 5 CI runs, never when the suite runs alone); the click is then made again, at most
+ * twice more, so that what is compared is still the bytes the page offers. */
 async function downloadOf(page, sel) {
-  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 120_000 }), page.click(sel)]);
-  const file = path.join(os.tmpdir(), `rattlelab-e2e-${process.pid}-${Date.now()}-${download.suggestedFilename()}`);
-  await download.saveAs(file);
-  return readFileSync(file, 'utf8');
+  for (let attempt = 0; ; attempt++) {
+    try {
+      const [download] = await Promise.all([page.waitForEvent('download', { timeout: 20_000 }), page.click(sel)]);
+      const file = path.join(os.tmpdir(), `rattlelab-e2e-${process.pid}-${Date.now()}-${download.suggestedFilename()}`);
+      await download.saveAs(file);
+      return readFileSync(file, 'utf8');
+    } catch (e) {
+      if (attempt >= 2 || !(e instanceof Error) || e.name !== 'TimeoutError') throw e;
+      console.log(`# ${sel}: no download event within 20 s (attempt ${attempt + 1}); clicking again`);
+    }
+  }
 }
 
 /** A hash of a canvas's pixels, with its size and count of non-white pixels. */
