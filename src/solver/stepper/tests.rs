@@ -5,8 +5,8 @@ use super::*;
 use serde_json::{json, Value};
 
 /// The Table 1 pair and excitation (m = 0.3508 kg, F = 0.7 N, R_d = 14.15 mm, T = 0.08 s,
-/// j = 0.3 mm, r = 0.65) with `over` merged in.
-fn scenario(over: Value) -> Scenario {
+/// j = 0.3 mm, r = 0.65) as a document, with `over` merged in.
+fn document(over: &Value) -> Value {
     let mut base = json!({
         "pair": {"driver_radius": 0.01415, "mass": 0.3508, "backlash": 0.0003,
                  "restitution": 0.65, "drag_force": 0.7},
@@ -14,8 +14,13 @@ fn scenario(over: Value) -> Scenario {
             "harmonics": [{"order": 1, "amplitude": std::f64::consts::TAU, "phase": 0.0}]},
         "run": {"transient_periods": 0, "record_periods": 30}
     });
-    merge(&mut base, &over);
-    Scenario::from_json(&base.to_string()).expect("valid test scenario")
+    merge(&mut base, over);
+    base
+}
+
+/// [`document`] validated.
+fn scenario(over: Value) -> Scenario {
+    Scenario::from_json(&document(&over).to_string()).expect("valid test scenario")
 }
 
 fn merge(base: &mut Value, over: &Value) {
@@ -502,15 +507,7 @@ fn a_drive_beyond_the_range_of_f64_is_refused_naming_the_field() {
         ),
     ];
     for (over, field) in cases {
-        let mut doc = json!({
-            "pair": {"driver_radius": 0.01415, "mass": 0.3508, "backlash": 0.0003,
-                     "restitution": 0.65, "drag_force": 0.7},
-            "excitation": {"period": 0.08,
-                "harmonics": [{"order": 1, "amplitude": std::f64::consts::TAU, "phase": 0.0}]},
-            "run": {"transient_periods": 0, "record_periods": 30}
-        });
-        merge(&mut doc, &over);
-        let e = match Scenario::from_json(&doc.to_string()) {
+        let e = match Scenario::from_json(&document(&over).to_string()) {
             Err(p) => crate::error::Error::Param(p),
             Ok(s) => crate::solver::simulate(&s).unwrap_err(),
         };
