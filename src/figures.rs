@@ -279,9 +279,10 @@ fn table2() -> FigurePreset {
     let assumptions = format!(
         "The `table2-gearbox` preset. Its notes: {notes} Look at: the per-speed totals and the \
          worst case. The paper's initial totals are 75.49, 74.55, 77.41, 74.94 and 75.91 dB \
-         (worst in 3rd speed); k is calibrated so that the worst case is 77.41 dB, so the worst \
-         level agrees by construction, while which speed is worst and how the others spread is \
-         the model's prediction (drag, k and L_basic are not published).",
+         (worst in 3rd speed); k and L_basic are fitted to all five (least squares in dB, \
+         residuals in the notes), so the level agrees on average by construction, while which \
+         speed is worst and how the speeds spread is the model's prediction (drag, k and \
+         L_basic are not published). Each speed's floor (L_basic + 10 lg 4) is shown with it.",
         notes = notes_of(&gearbox),
     );
     FigurePreset {

@@ -165,11 +165,20 @@ fn gearbox_prints_totals_per_speed_and_the_worst_case() {
         .map(|s| s["total_db"].as_f64().unwrap())
         .fold(f64::NEG_INFINITY, f64::max);
     assert_eq!(v["worst_db"].as_f64().unwrap(), max);
-    assert_eq!(v["l_basic"].as_f64().unwrap(), 70.0);
+    let doc: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(v["l_basic"], doc["noise"]["l_basic"]);
+    // Every speed reports its floor: L_basic + 10 lg(4 rattling idlers), below its total.
+    let floor = doc["noise"]["l_basic"].as_f64().unwrap() + 10.0 * 4f64.log10();
+    for s in speeds {
+        assert!((s["floor_db"].as_f64().unwrap() - floor).abs() < 1e-12);
+        assert!(s["total_db"].as_f64().unwrap() > floor);
+    }
 
     let out = rattlelab(&["gearbox", &path, "--csv"], None);
     let csv = String::from_utf8(out.stdout).unwrap();
-    assert!(csv.starts_with("speed,ratio,total_dB,stage,name,max_abs_intensity_Ns,level_dB"));
+    assert!(
+        csv.starts_with("speed,ratio,total_dB,floor_dB,stage,name,max_abs_intensity_Ns,level_dB")
+    );
     assert_eq!(csv.lines().count(), 1 + 5 * 4);
 
     // Calibration reproduces the preset's k to the target.
@@ -190,16 +199,19 @@ fn gearbox_prints_totals_per_speed_and_the_worst_case() {
 
 #[test]
 fn an_unreachable_calibration_target_is_explained() {
-    // With k = 0 every idler is at L_basic: 70 + 10 lg 4 = 76.02 dB is the floor for 5 speeds.
+    // With k = 0 every idler is at L_basic: L_basic + 10 lg 4 is the floor for 5 speeds.
     let path = format!(
         "{}/scenarios/table2-gearbox.json",
         env!("CARGO_MANIFEST_DIR")
     );
-    let out = rattlelab(&["gearbox", &path, "--calibrate-k", "75"], None);
+    let doc: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let floor = doc["noise"]["l_basic"].as_f64().unwrap() + 10.0 * 4f64.log10();
+    let below = format!("{}", floor - 1.0);
+    let out = rattlelab(&["gearbox", &path, "--calibrate-k", &below], None);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8(out.stderr)
         .unwrap()
-        .contains("76.02 dB with k = 0"));
+        .contains(&format!("{floor:.2} dB with k = 0")));
 }
 
 #[test]

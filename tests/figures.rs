@@ -323,8 +323,14 @@ fn table1_sticks_once_per_period_and_table2_meets_its_calibration() {
     assert_eq!(m.class, MotionClass::PeriodicSticking);
     assert_eq!(m.period, Some(1));
     assert_period_one_spectrum(&sim, "table1");
-    // Notes of table2-gearbox: k puts the worst-case total at the paper's initial 77.41 dB.
+    // Notes of table2-gearbox: k and L_basic are the least-squares fit to the paper's five
+    // initial totals, so its residuals have zero mean (L_basic free) and the fit is a fixed point.
     let g = Gearbox::from_json(&fig("table2").state["gearbox"].to_string()).unwrap();
     let r = evaluate(&g).unwrap();
-    assert!((r.worst_db - 77.41).abs() < 0.005, "{} dB", r.worst_db);
+    let paper = [75.49, 74.55, 77.41, 74.94, 75.91];
+    let mean = (r.speeds.iter().zip(paper))
+        .map(|(s, t)| s.total_db - t)
+        .sum::<f64>()
+        / 5.0;
+    assert!(mean.abs() < 1e-9, "mean residual {mean} dB");
 }

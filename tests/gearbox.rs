@@ -21,14 +21,16 @@ fn without_impacts_every_level_is_l_basic_and_every_total_adds_10_lg_n_minus_1()
     for st in v["stages"].as_array_mut().unwrap() {
         st["drag_force"] = json!(50.0); // far above every idler's rattle threshold
     }
-    let r = evaluate(&gearbox(&v)).unwrap();
+    let g = gearbox(&v);
+    let r = evaluate(&g).unwrap();
     let n = 5.0f64;
     for s in &r.speeds {
         for i in &s.idlers {
             assert_eq!(i.max_abs_intensity, 0.0);
-            assert_eq!(i.level_db, 70.0);
+            assert_eq!(i.level_db, g.l_basic());
         }
-        assert!((s.total_db - (70.0 + 10.0 * (n - 1.0).log10())).abs() < 1e-12);
+        assert!((s.total_db - (g.l_basic() + 10.0 * (n - 1.0).log10())).abs() < 1e-12);
+        assert_eq!(s.total_db, s.floor_db);
     }
 }
 
@@ -116,7 +118,8 @@ fn the_worst_case_is_the_loudest_speed_and_levels_follow_paper_11() {
     assert_eq!(r.speeds[r.worst_speed - 1].total_db, max);
     for s in &r.speeds {
         for i in &s.idlers {
-            let expected = 10.0 * (g.k() * i.max_abs_intensity + 1e7).log10();
+            let base = 10f64.powf(0.1 * g.l_basic());
+            let expected = 10.0 * (g.k() * i.max_abs_intensity + base).log10();
             assert!((i.level_db - expected).abs() < 1e-12);
         }
         let loudest = s
@@ -134,13 +137,16 @@ fn the_worst_case_is_the_loudest_speed_and_levels_follow_paper_11() {
 }
 
 #[test]
-fn the_table2_k_is_the_calibration_to_the_papers_initial_77_41_db() {
-    let r = evaluate(&gearbox(&table2())).unwrap();
-    assert!(
-        (r.worst_db - 77.41).abs() < 0.005,
-        "worst case {} dB",
-        r.worst_db
-    );
+fn the_table2_noise_constants_are_the_fit_to_the_papers_initial_totals() {
+    let g = gearbox(&table2());
+    let r = evaluate(&g).unwrap();
+    let paper = [75.49, 74.55, 77.41, 74.94, 75.91];
+    let fit = rattlelab::noise::fit::fit_noise(&r, &paper, "targets").unwrap();
+    assert!((fit.k / g.k() - 1.0).abs() < 1e-9, "{} vs {}", fit.k, g.k());
+    assert!((fit.l_basic - g.l_basic()).abs() < 1e-9);
+    for (s, t) in r.speeds.iter().zip(&fit.totals_db) {
+        assert!((s.total_db - t).abs() < 1e-9);
+    }
     // Every idler rattles in the preset.
     assert!(r
         .speeds

@@ -18,8 +18,9 @@ use rattlelab::error::{Error, ParamError};
 use rattlelab::figures::{figure, figures};
 use rattlelab::model::gearbox::Gearbox;
 use rattlelab::model::Scenario;
+use rattlelab::noise::fit::{fit_noise, NoiseFit};
 use rattlelab::noise::gearbox::{
-    calibrate_k as calibrate_k_for, evaluate_with, worst_db_for_k, GearboxNoise,
+    calibrate_k as calibrate_k_for, evaluate_with, with_constants, worst_db_for_k, GearboxNoise,
 };
 use rattlelab::optim::gearbox::{run_comparison, OptimizeFile};
 use rattlelab::report::SimulationReport;
@@ -57,9 +58,19 @@ enum Command {
         /// Print one row per speed and idler as CSV (units in the header) instead of JSON.
         #[arg(long)]
         csv: bool,
-        /// Compute the k that puts the worst-case total at this level (dB) and report with it.
-        #[arg(long, value_name = "DB")]
+        /// Compute the k that puts the worst-case total at this level (dB), L_basic as given,
+        /// and report with it.
+        #[arg(long, value_name = "DB", conflicts_with = "fit_noise")]
         calibrate_k: Option<f64>,
+        /// Fit k and L_basic together (least squares in dB) to these target totals, one per
+        /// working speed (dB, comma-separated), and report the result with the fitted constants.
+        #[arg(
+            long,
+            value_name = "DB,DB,...",
+            value_delimiter = ',',
+            allow_negative_numbers = true
+        )]
+        fit_noise: Option<Vec<f64>>,
         /// Also draw the per-speed totals chart into this SVG file.
         #[arg(long, value_name = "FILE")]
         svg: Option<PathBuf>,
@@ -191,8 +202,9 @@ fn run(cli: Cli) -> Result<String, Failure> {
             gearbox,
             csv,
             calibrate_k,
+            fit_noise,
             svg,
-        } => gearbox_command(&gearbox, csv, calibrate_k, svg),
+        } => gearbox_command(&gearbox, csv, calibrate_k, fit_noise.as_deref(), svg),
         Command::Sweep { sweep, csv } => sweep_command(&sweep, csv),
         Command::Spectrum {
             scenario,
@@ -228,16 +240,25 @@ fn simulate_command(scenario: &PathBuf, csv: bool) -> Result<String, Failure> {
     })
 }
 
-/// Evaluate a gearbox (optionally calibrating k and writing the totals chart).
+/// Evaluate a gearbox (optionally calibrating k, or fitting k and L_basic, and writing the
+/// totals chart).
 fn gearbox_command(
     gearbox: &PathBuf,
     csv: bool,
     calibrate_k: Option<f64>,
+    fit_targets: Option<&[f64]>,
     svg: Option<PathBuf>,
 ) -> Result<String, Failure> {
     let mut g = Gearbox::from_json(&read_input(gearbox)?)?;
     let mut result = evaluate_with_progress(&g)?;
     let mut calibration = None;
+    let mut fit = None;
+    if let Some(targets) = fit_targets {
+        let f = fit_noise(&result, targets, "--fit-noise")?;
+        g = g.with_noise(f.k, f.l_basic)?;
+        result = with_constants(&result, g.k(), g.l_basic());
+        fit = Some(f);
+    }
     if let Some(target) = calibrate_k {
         let k = calibrate_k_for(&result, g.l_basic(), target).ok_or_else(|| Failure {
             code: 2,
@@ -248,7 +269,7 @@ fn gearbox_command(
             ),
         })?;
         g = g.with_k(k)?;
-        result = evaluate_with_progress(&g)?;
+        result = with_constants(&result, g.k(), g.l_basic());
         calibration = Some(serde_json::json!({ "k": k, "target_db": target }));
     }
     if let Some(path) = svg {
@@ -260,13 +281,16 @@ fn gearbox_command(
         })?;
     }
     if csv {
-        return Ok(gearbox_csv(&result));
+        return Ok(gearbox_csv(&result, fit.as_ref()));
     }
     let mut v = serde_json::to_value(&result).expect("result serialises");
     v["k"] = serde_json::json!(g.k());
     v["l_basic"] = serde_json::json!(g.l_basic());
     if let Some(c) = calibration {
         v["calibration"] = c;
+    }
+    if let Some(f) = fit {
+        v["noise_fit"] = serde_json::to_value(f).expect("fit serialises");
     }
     Ok(serde_json::to_string_pretty(&v).expect("serialises") + "\n")
 }
@@ -482,17 +506,25 @@ fn figure_command(id: &str, json: bool) -> Result<String, Failure> {
 }
 
 /// One row per working speed and rattling idler.
-fn gearbox_csv(r: &GearboxNoise) -> String {
+/// One row per speed and idler; with a noise fit, each row also carries its speed's target and
+/// residual and the fitted constants with the RMS (the same in every row).
+fn gearbox_csv(r: &GearboxNoise, fit: Option<&NoiseFit>) -> String {
     let mut out = String::from(
-        "speed,ratio,total_dB,stage,name,max_abs_intensity_Ns,level_dB,impacts_per_period,period\n",
+        "speed,ratio,total_dB,floor_dB,stage,name,max_abs_intensity_Ns,level_dB,\
+         impacts_per_period,period",
     );
-    for s in &r.speeds {
+    if fit.is_some() {
+        out.push_str(",target_dB,residual_dB,k_per_Ns,l_basic_dB,rms_dB");
+    }
+    out.push('\n');
+    for (e, s) in r.speeds.iter().enumerate() {
         for i in &s.idlers {
             out.push_str(&format!(
-                "{},{},{},{},{},{},{},{},{}\n",
+                "{},{},{},{},{},{},{},{},{},{}",
                 s.speed,
                 s.ratio,
                 s.total_db,
+                s.floor_db,
                 i.stage,
                 i.name,
                 i.max_abs_intensity,
@@ -500,6 +532,13 @@ fn gearbox_csv(r: &GearboxNoise) -> String {
                 i.impacts_per_period,
                 i.period.map_or(String::new(), |p| p.to_string())
             ));
+            if let Some(f) = fit {
+                out.push_str(&format!(
+                    ",{},{},{},{},{}",
+                    f.targets_db[e], f.residuals_db[e], f.k, f.l_basic, f.rms_db
+                ));
+            }
+            out.push('\n');
         }
     }
     out

@@ -9,7 +9,7 @@ use super::limits;
 use super::parse_file;
 use super::scenario::{ExcitationFile, RunFile};
 use crate::error::{finite, non_negative, positive, ParamError};
-use crate::model::gearbox::{Gearbox, Shaft, Stage};
+use crate::model::gearbox::{DragLaw, Gearbox, Shaft, Stage};
 use crate::model::{Excitation, GearPair, Harmonic, RunSettings};
 use serde::{Deserialize, Serialize};
 
@@ -58,6 +58,10 @@ pub struct StageFile {
     /// (it rests on flank 0 at the start); negative drag drags it forward (flank 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub drag_force_by_speed: Option<Vec<Option<f64>>>,
+    /// How this stage's drag follows a change of its mass (`"force"`, `"torque"`,
+    /// `"deceleration"`); default: the document's `drag_law`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drag_law: Option<DragLaw>,
 }
 
 /// One engine order of the input-shaft excitation.
@@ -119,6 +123,10 @@ pub struct GearboxFile {
     /// The excitation built from the engine (alternative to `excitation`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub engine: Option<EngineFile>,
+    /// How every stage's drag follows a change of its mass: `"force"` (default: F stays),
+    /// `"torque"` (F·R_i stays) or `"deceleration"` (F/m stays); a stage may override it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drag_law: Option<DragLaw>,
     /// Noise constants.
     pub noise: NoiseFile,
     /// Run settings of every idler simulation (as in a scenario; `initial` is not allowed).
@@ -248,6 +256,7 @@ impl StageFile {
         i: usize,
         n: usize,
         center_distance: Option<f64>,
+        drag_law: DragLaw,
     ) -> Result<Stage, ParamError> {
         let st = self;
         let p = |f: &str| format!("stages[{i}].{f}");
@@ -279,6 +288,7 @@ impl StageFile {
             backlash: pair.backlash,
             restitution: pair.restitution,
             drag_by_speed,
+            drag_law: st.drag_law.unwrap_or(drag_law),
         })
     }
 
@@ -368,14 +378,18 @@ impl GearboxFile {
             positive("center_distance", a, "m")?;
         }
         let stages = (self.stages.iter().enumerate())
-            .map(|(i, st)| st.validate(i, n, self.center_distance))
+            .map(|(i, st)| {
+                st.validate(
+                    i,
+                    n,
+                    self.center_distance,
+                    self.drag_law.unwrap_or_default(),
+                )
+            })
             .collect::<Result<Vec<_>, _>>()?;
         let excitation = self.excitation()?;
         let k = crate::model::gearbox::check_k("noise.k", self.noise.k)?;
-        // Sound pressure levels in air lie far inside ±200 dB (about 194 dB is the largest an
-        // undistorted wave can have); beyond, a level no longer means a sound.
-        let l_basic =
-            crate::error::in_range("noise.l_basic", self.noise.l_basic, -200.0, 200.0, "dB")?;
+        let l_basic = crate::model::gearbox::check_l_basic("noise.l_basic", self.noise.l_basic)?;
         let run = self.run_settings()?;
         for (i, st) in stages.iter().enumerate() {
             let r = st.restitution;

@@ -255,13 +255,14 @@ impl Parameter {
 
     /// Sets the value in a gearbox, SI. The value is assumed valid (an optimisation checks its
     /// bounds up front, by the model's rule for the quantity); a parameter the gearbox lacks is
-    /// ignored.
+    /// ignored. A stage's mass is set with its drag law ([`crate::model::gearbox::Stage::set_mass`]):
+    /// under `"deceleration"` the stage's drag forces scale with the mass.
     pub fn set_gearbox(&self, g: &mut Gearbox, v: f64) {
         match *self {
             Self::Stage(i, q) => {
                 let Some(s) = g.stages.get_mut(i) else { return };
                 match q {
-                    PairQuantity::Mass => s.mass = v,
+                    PairQuantity::Mass => s.set_mass(v),
                     PairQuantity::Backlash => s.backlash = v,
                     PairQuantity::DragForce => s.drag_by_speed.iter_mut().for_each(|d| *d = v),
                     PairQuantity::Restitution => s.restitution = v,

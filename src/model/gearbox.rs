@@ -24,6 +24,33 @@ pub enum Shaft {
     Output,
 }
 
+/// How a stage's drag follows a change of its idler's mass through a parameter path
+/// (`stages[i].mass`: an optimisation, a sweep, a sensitivity study). docs/model.md section 4.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DragLaw {
+    /// The drag force F (N) stays: the paper's constant drag (the default).
+    #[default]
+    Force,
+    /// The drag torque C = F·R_i (N·m) stays. It differs from `Force` only when the idler radius
+    /// changes, which no parameter path does, so under a mass change it keeps F as `Force` does.
+    Torque,
+    /// The drag deceleration F/m (m/s²) stays: F = a·m with a = F/m at the values before the
+    /// change, in every working speed (`drag_force_by_speed` entries scale the same way).
+    Deceleration,
+}
+
+impl DragLaw {
+    /// The document name: `force`, `torque` or `deceleration`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Force => "force",
+            Self::Torque => "torque",
+            Self::Deceleration => "deceleration",
+        }
+    }
+}
+
 /// A validated stage.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Stage {
@@ -47,6 +74,8 @@ pub struct Stage {
     pub(crate) restitution: f64,
     /// Drag force in each working speed, N (signed; index e − 1).
     pub(crate) drag_by_speed: Vec<f64>,
+    /// How the drag follows a change of the mass.
+    pub(crate) drag_law: DragLaw,
 }
 
 impl Stage {
@@ -99,6 +128,22 @@ impl Stage {
     pub fn drag_by_speed(&self) -> &[f64] {
         &self.drag_by_speed
     }
+
+    /// How the drag follows a change of the mass.
+    pub fn drag_law(&self) -> DragLaw {
+        self.drag_law
+    }
+
+    /// Sets the idler's equivalent mass to `mass` (kg, assumed valid: > 0 and finite) and its
+    /// drag by the stage's [`DragLaw`]: under `Deceleration` every speed's drag force is scaled
+    /// by `mass / old mass` (F/m stays), under `Force` and `Torque` it stays.
+    pub fn set_mass(&mut self, mass: f64) {
+        if self.drag_law == DragLaw::Deceleration {
+            let scale = mass / self.mass;
+            self.drag_by_speed.iter_mut().for_each(|d| *d *= scale);
+        }
+        self.mass = mass;
+    }
 }
 
 impl Stage {
@@ -133,6 +178,15 @@ impl Gearbox {
     /// error names `noise.k`), e.g. after calibrating k to a measured level.
     pub fn with_k(mut self, k: f64) -> Result<Self, crate::error::ParamError> {
         self.k = check_k("noise.k", k)?;
+        Ok(self)
+    }
+
+    /// This gearbox with both noise constants set: k in 1/(N·s) (finite, >= 0) and L_basic in dB
+    /// (from −200 to 200), by the document's rules (errors name `noise.k`, `noise.l_basic`),
+    /// e.g. after fitting them to target totals.
+    pub fn with_noise(mut self, k: f64, l_basic: f64) -> Result<Self, crate::error::ParamError> {
+        self.k = check_k("noise.k", k)?;
+        self.l_basic = check_l_basic("noise.l_basic", l_basic)?;
         Ok(self)
     }
 
@@ -233,4 +287,17 @@ impl Gearbox {
 /// gearbox document's `noise.k` and of [`Gearbox::with_k`].
 pub(crate) fn check_k(field: &str, k: f64) -> Result<f64, crate::error::ParamError> {
     crate::error::non_negative(field, k, "per N·s")
+}
+
+/// Lowest basic level L_basic a gearbox may have, dB (see [`MAX_L_BASIC`]).
+pub const MIN_L_BASIC: f64 = -200.0;
+/// Highest basic level L_basic a gearbox may have, dB. Sound pressure levels in air lie far
+/// inside ±200 dB (about 194 dB is the largest an undistorted wave can have); beyond, a level no
+/// longer means a sound.
+pub const MAX_L_BASIC: f64 = 200.0;
+
+/// The basic level L_basic of paper (11): from −200 to 200 dB; the rule of a gearbox document's
+/// `noise.l_basic` and of [`Gearbox::with_noise`].
+pub(crate) fn check_l_basic(field: &str, l: f64) -> Result<f64, crate::error::ParamError> {
+    crate::error::in_range(field, l, MIN_L_BASIC, MAX_L_BASIC, "dB")
 }

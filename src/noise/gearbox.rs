@@ -37,6 +37,9 @@ pub struct SpeedNoise {
     pub ratio: f64,
     /// Total level l_psum,e of paper (13), dB.
     pub total_db: f64,
+    /// The noise floor of this speed, dB: the total with no idler impacting,
+    /// `L_basic + 10 lg(number of rattling idlers)`; no design can total less.
+    pub floor_db: f64,
     /// The rattling idlers (every stage but e).
     pub idlers: Vec<IdlerNoise>,
     /// Stage (1-based) of the loudest idler in this speed.
@@ -106,29 +109,63 @@ pub fn evaluate_with(
                 }
             })
             .collect();
-        let total_db = energetic_sum(idlers.iter().map(|i| i.level_db));
-        let dominant_stage = idlers
-            .iter()
-            .max_by(|a, b| a.level_db.total_cmp(&b.level_db))
-            .map_or(0, |i| i.stage);
-        speeds.push(SpeedNoise {
-            speed: e,
-            ratio: g.ratio(e),
-            total_db,
-            idlers,
-            dominant_stage,
-        });
+        speeds.push(speed_noise(e, g.ratio(e), idlers, g.l_basic));
     }
-    let worst = speeds
+    Ok(with_worst(speeds, distinct.len()))
+}
+
+/// Working speed `e` from its idlers (levels already computed at `l_basic`, dB).
+fn speed_noise(e: usize, ratio: f64, idlers: Vec<IdlerNoise>, l_basic: f64) -> SpeedNoise {
+    let total_db = energetic_sum(idlers.iter().map(|i| i.level_db));
+    let dominant_stage = idlers
+        .iter()
+        .max_by(|a, b| a.level_db.total_cmp(&b.level_db))
+        .map_or(0, |i| i.stage);
+    SpeedNoise {
+        speed: e,
+        ratio,
+        total_db,
+        floor_db: floor_db(l_basic, idlers.len()),
+        idlers,
+        dominant_stage,
+    }
+}
+
+/// The noise floor of `rattling` idlers at basic level `l_basic`, dB:
+/// `L_basic + 10 lg(rattling)`, the total when none impacts.
+pub fn floor_db(l_basic: f64, rattling: usize) -> f64 {
+    l_basic + 10.0 * (rattling as f64).log10()
+}
+
+fn with_worst(speeds: Vec<SpeedNoise>, simulations: usize) -> GearboxNoise {
+    let (worst_db, worst_speed) = speeds
         .iter()
         .max_by(|a, b| a.total_db.total_cmp(&b.total_db))
-        .expect("at least two speeds");
-    Ok(GearboxNoise {
-        worst_db: worst.total_db,
-        worst_speed: worst.speed,
-        simulations: distinct.len(),
+        .map_or((f64::NEG_INFINITY, 0), |w| (w.total_db, w.speed));
+    GearboxNoise {
+        worst_db,
+        worst_speed,
+        simulations,
         speeds,
-    })
+    }
+}
+
+/// The result of an evaluated gearbox for other noise constants, k in 1/(N·s) and L_basic in
+/// dB: every level, total, floor and the worst case recomputed from the same impacts, which do
+/// not depend on k or L_basic (identical to evaluating the gearbox with those constants).
+pub fn with_constants(result: &GearboxNoise, k: f64, l_basic: f64) -> GearboxNoise {
+    let speeds = (result.speeds.iter())
+        .map(|s| {
+            let idlers = (s.idlers.iter())
+                .map(|i| IdlerNoise {
+                    level_db: sound_pressure_level(k, i.max_abs_intensity, l_basic),
+                    ..i.clone()
+                })
+                .collect();
+            speed_noise(s.speed, s.ratio, idlers, l_basic)
+        })
+        .collect();
+    with_worst(speeds, result.simulations)
 }
 
 /// Evaluates the gearbox without progress reporting.

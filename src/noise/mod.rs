@@ -2,8 +2,10 @@
 //! from its largest impact intensity, paper (11), the energetic sum over the rattling idlers of a
 //! working speed, paper (13), and the worst case over the working speeds, paper (12).
 //!
-//! [`gearbox`] evaluates all of it for a layshaft gearbox.
+//! [`gearbox`] evaluates all of it for a layshaft gearbox; [`fit`] fits k and L_basic to target
+//! per-speed totals.
 
+pub mod fit;
 pub mod gearbox;
 
 /// Sound pressure level of one idler, paper (11): `l_p = 10 lg(k I + 10^(0.1 L_basic))`, dB.
