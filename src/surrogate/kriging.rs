@@ -36,7 +36,8 @@
 //!   (1983) 687–699, doi:10.1007/BF01033232 (closed-form leave-one-out).
 //! - egobox (`relf/egobox`, `crates/gp`): the `Params` → `ValidParams` → `fit` shape.
 
-use super::local::nelder_mead;
+pub use super::ei::{expected_improvement, log_expected_improvement};
+use super::local::lbfgs_box;
 use super::{doe, Result, SurrogateError};
 use crate::error::{in_range, positive, ParamError};
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
@@ -137,6 +138,7 @@ pub struct KrigingParams {
     length_scale_bounds: (f64, f64),
     length_scales: Option<Vec<f64>>,
     input_bounds: Option<(Vec<f64>, Vec<f64>)>,
+    warm_start: Option<(Vec<f64>, f64)>,
     seed: u64,
 }
 
@@ -148,7 +150,7 @@ impl Default for KrigingParams {
 
 impl KrigingParams {
     /// Defaults: constant trend, squared-exponential correlation, fixed nugget 1e-10, 4 starts of
-    /// at most `100 (m + 1)` likelihood evaluations each (m free hyperparameters), length scales
+    /// at most `20 (m + 1)` likelihood evaluations each (m free hyperparameters), length scales
     /// in `[0.01, 5]` (unit-cube units), inputs scaled by the data's bounding box, seed 0.
     pub fn new() -> Self {
         Self {
@@ -160,6 +162,7 @@ impl KrigingParams {
             length_scale_bounds: (0.01, 5.0),
             length_scales: None,
             input_bounds: None,
+            warm_start: None,
             seed: 0,
         }
     }
@@ -178,14 +181,15 @@ impl KrigingParams {
         self.nugget = nugget;
         self
     }
-    /// Number of starts of the likelihood search (≥ 1): the first at ℓ = 0.5 in every
-    /// coordinate, the others a seeded Latin hypercube in the log-box. Defaults to 4.
+    /// Number of starts of the likelihood search (≥ 1): the first at the warm start
+    /// ([`KrigingParams::warm_start`]) or at ℓ = 0.5 in every coordinate (and the middle of the
+    /// ln ν box), the others a seeded Latin hypercube in the log-box. Defaults to 4.
     pub fn n_starts(mut self, n: usize) -> Self {
         self.n_starts = n;
         self
     }
-    /// Likelihood evaluations per local search (0: `100 (m + 1)`, m free hyperparameters).
-    /// Defaults to 0.
+    /// Likelihood-and-gradient evaluations per local search (0: `20 (m + 1)`, m free
+    /// hyperparameters). Defaults to 0.
     pub fn max_local_evals(mut self, n: usize) -> Self {
         self.max_local_evals = n;
         self
@@ -205,6 +209,14 @@ impl KrigingParams {
     /// Scales inputs by `[lower, upper]` (input units) instead of the data's bounding box.
     pub fn input_bounds(mut self, lower: Vec<f64>, upper: Vec<f64>) -> Self {
         self.input_bounds = Some((lower, upper));
+        self
+    }
+    /// Starts the likelihood search at these hyperparameters (length scales in unit-cube units,
+    /// one per input, and the nugget; e.g. a previous fit's [`Kriging::length_scales`] and
+    /// [`Kriging::nugget`]), clamped into the search box. Length scales of the wrong count are
+    /// ignored. Defaults to none.
+    pub fn warm_start(mut self, length_scales: Vec<f64>, nugget: f64) -> Self {
+        self.warm_start = Some((length_scales, nugget));
         self
     }
     /// Seed of the multistart design. Defaults to 0.
@@ -249,6 +261,12 @@ impl KrigingParams {
             for (k, &l) in ls.iter().enumerate() {
                 positive(&format!("kriging.length_scales[{k}]"), l, "")?;
             }
+        }
+        if let Some((ls, nu)) = &self.warm_start {
+            for (k, &l) in ls.iter().enumerate() {
+                positive(&format!("kriging.warm_start.length_scales[{k}]"), l, "")?;
+            }
+            crate::error::non_negative("kriging.warm_start.nugget", *nu, "")?;
         }
         if let Some((lo, hi)) = &self.input_bounds {
             if lo.len() != hi.len() {
@@ -452,7 +470,16 @@ impl ValidKrigingParams {
         (r, h2s)
     }
 
-    fn factor(&self, prep: &Prepared, ls: &[f64], nugget: f64) -> Result<(Factor, Vec<f64>)> {
+    /// Factorises `K = R + ν I`. With `escalate`, a failing factorisation raises ν by 10×
+    /// (from 1e-12 when 0) up to [`NUGGET_CAP`]; without it (the likelihood search, where every
+    /// candidate is compared at the same nugget) it fails at once.
+    fn factor(
+        &self,
+        prep: &Prepared,
+        ls: &[f64],
+        nugget: f64,
+        escalate: bool,
+    ) -> Result<(Factor, Vec<f64>)> {
         let n = prep.n;
         let (r, h2s) = self.correlation_matrix(prep, ls);
         let mut nu = nugget;
@@ -467,7 +494,7 @@ impl ValidKrigingParams {
                     break c;
                 }
             }
-            if nu >= NUGGET_CAP {
+            if !escalate || nu >= NUGGET_CAP {
                 return Err(SurrogateError::NotPositiveDefinite { nugget: nu });
             }
             nu = if nu <= 0.0 {
@@ -516,6 +543,46 @@ impl ValidKrigingParams {
         (ls, nugget)
     }
 
+    /// The likelihood and its gradient in the full θ (see [`ValidKrigingParams::log_likelihood`]).
+    fn value_and_gradient(
+        &self,
+        prep: &Prepared,
+        theta: &[f64],
+        escalate: bool,
+    ) -> Result<LogLikelihood> {
+        let d = prep.d;
+        let m = theta.len();
+        let (ls, nugget) = self.split_theta(d, theta);
+        let (fac, h2s) = self.factor(prep, &ls, nugget, escalate)?;
+        let kinv = fac.chol.inverse();
+        let a = &fac.alpha;
+        let n = prep.n;
+        let mut grad = vec![0.0; m];
+        // Only off-diagonal entries of K depend on the length scales.
+        let mut idx = 0;
+        let inv2: Vec<f64> = ls.iter().map(|l| 1.0 / (l * l)).collect();
+        for i in 0..n {
+            for j in i + 1..n {
+                let g = self.0.correlation.dlog(h2s[idx]);
+                // Symmetric pair contributes twice: ½ · 2 = 1.
+                let w = (a[i] * a[j] / fac.sigma2 - kinv[(i, j)]) * g;
+                let dd = &prep.diff2[idx * d..(idx + 1) * d];
+                for k in 0..d {
+                    grad[k] += w * dd[k] * inv2[k];
+                }
+                idx += 1;
+            }
+        }
+        if m > d {
+            grad[d] = 0.5 * fac.nugget * (a.norm_squared() / fac.sigma2 - kinv.trace());
+        }
+        Ok(LogLikelihood {
+            value: fac.loglik,
+            gradient: grad,
+            nugget: fac.nugget,
+        })
+    }
+
     /// The concentrated log-likelihood and its analytic gradient at
     /// `theta = [ln ℓ_1, …, ln ℓ_d]` (length scales in unit-cube units), followed by `ln ν` when
     /// the nugget is [`Nugget::Estimated`]. Fixed length scales of the settings are ignored here.
@@ -539,34 +606,79 @@ impl ValidKrigingParams {
                 reason: "hyperparameters must be finite".into(),
             });
         }
-        let (ls, nugget) = self.split_theta(d, theta);
-        let (fac, h2s) = self.factor(&prep, &ls, nugget)?;
-        let kinv = fac.chol.inverse();
-        let a = &fac.alpha;
-        let n = prep.n;
-        let mut grad = vec![0.0; m];
-        // Only off-diagonal entries of K depend on the length scales.
-        let mut idx = 0;
-        for i in 0..n {
-            for j in i + 1..n {
-                let g = self.0.correlation.dlog(h2s[idx]);
-                // Symmetric pair contributes twice.
-                let w = 2.0 * (a[i] * a[j] / fac.sigma2 - kinv[(i, j)]) * g;
-                let dd = &prep.diff2[idx * d..(idx + 1) * d];
+        self.value_and_gradient(&prep, theta, true)
+    }
+
+    /// The starts of the likelihood search in the free θ: the warm start (or ℓ = 0.5 and the
+    /// middle of the ln ν box), then `n_starts − 1` seeded Latin-hypercube points of the box.
+    fn starts(&self, d: usize, lo: &[f64], hi: &[f64]) -> Vec<Vec<f64>> {
+        let p = &self.0;
+        let m = lo.len();
+        let mut first: Vec<f64> = (0..m).map(|k| 0.5f64.ln().clamp(lo[k], hi[k])).collect();
+        let nugget_free = matches!(p.nugget, Nugget::Estimated { .. });
+        if nugget_free {
+            first[m - 1] = 0.5 * (lo[m - 1] + hi[m - 1]);
+        }
+        if let Some((ls, nu)) = &p.warm_start {
+            if p.length_scales.is_none() && ls.len() == d {
                 for k in 0..d {
-                    grad[k] += 0.5 * w * dd[k] / (ls[k] * ls[k]);
+                    first[k] = ls[k].ln().clamp(lo[k], hi[k]);
                 }
-                idx += 1;
+            }
+            if nugget_free {
+                first[m - 1] = nu.max(1e-300).ln().clamp(lo[m - 1], hi[m - 1]);
             }
         }
-        if m > d {
-            grad[d] = 0.5 * fac.nugget * (a.norm_squared() / fac.sigma2 - kinv.trace());
+        let mut starts = vec![first];
+        if p.n_starts > 1 {
+            for s in doe::latin_hypercube(p.n_starts - 1, m, p.seed) {
+                starts.push((0..m).map(|k| lo[k] + s[k] * (hi[k] - lo[k])).collect());
+            }
         }
-        Ok(LogLikelihood {
-            value: fac.loglik,
-            gradient: grad,
-            nugget: fac.nugget,
-        })
+        starts
+    }
+
+    /// Maximises the likelihood over the free hyperparameters in `[lo, hi]` from every start,
+    /// every candidate factorised at the same nugget (no escalation); `None` when no candidate
+    /// factorises.
+    fn search(
+        &self,
+        prep: &Prepared,
+        full: &dyn Fn(&[f64]) -> Vec<f64>,
+        lo: &[f64],
+        hi: &[f64],
+    ) -> Option<Vec<f64>> {
+        let p = &self.0;
+        let d = prep.d;
+        let m = lo.len();
+        let fixed_ls = p.length_scales.is_some();
+        let evals = if p.max_local_evals == 0 {
+            20 * (m + 1)
+        } else {
+            p.max_local_evals
+        };
+        let fg = |free: &[f64]| -> (f64, Vec<f64>) {
+            match self.value_and_gradient(prep, &full(free), false) {
+                Ok(ll) => {
+                    // Free components of the full gradient, negated (the search minimises).
+                    let g: Vec<f64> = if fixed_ls {
+                        ll.gradient[d..].iter().map(|v| -v).collect()
+                    } else {
+                        ll.gradient.iter().map(|v| -v).collect()
+                    };
+                    (-ll.value, g)
+                }
+                Err(_) => (f64::INFINITY, vec![0.0; m]),
+            }
+        };
+        let mut best: Option<(Vec<f64>, f64)> = None;
+        for s in self.starts(d, lo, hi) {
+            let r = lbfgs_box(fg, &s, lo, hi, evals, 1e-5, 1e-10);
+            if r.value.is_finite() && best.as_ref().is_none_or(|(_, bv)| r.value < *bv) {
+                best = Some((r.x, r.value));
+            }
+        }
+        best.map(|(x, _)| x)
     }
 
     /// Fits the model to points `x` (n rows of d inputs, input units) and responses `y`.
@@ -574,89 +686,78 @@ impl ValidKrigingParams {
         let prep = self.prepare(x, y)?;
         let p = &self.0;
         let d = prep.d;
-        let estimated_nugget = match p.nugget {
-            Nugget::Estimated { lower, upper } => Some((lower.ln(), upper.ln())),
-            Nugget::Fixed(_) => None,
-        };
         let (llo, lhi) = (p.length_scale_bounds.0.ln(), p.length_scale_bounds.1.ln());
-        // Free hyperparameters and their box.
-        let mut lo = Vec::new();
-        let mut hi = Vec::new();
-        if p.length_scales.is_none() {
-            lo.extend(std::iter::repeat_n(llo, d));
-            hi.extend(std::iter::repeat_n(lhi, d));
-        }
-        if let Some((a, b)) = estimated_nugget {
-            lo.push(a);
-            hi.push(b);
-        }
-        let full = |free: &[f64]| -> Vec<f64> {
-            let mut t = match &p.length_scales {
-                Some(ls) => ls.iter().map(|l| l.ln()).collect(),
-                None => free[..d].to_vec(),
-            };
-            if estimated_nugget.is_some() {
-                t.push(free[free.len() - 1]);
-            }
-            t
+        // The nugget every candidate is compared at (fixed), or the lower end of its box
+        // (estimated); raised 10× while no candidate factorises.
+        let mut floor = match p.nugget {
+            Nugget::Fixed(v) => v,
+            Nugget::Estimated { lower, .. } => lower,
         };
-        let m = lo.len();
-        let theta = if m == 0 {
-            full(&[])
-        } else {
-            let nll = |free: &[f64]| -> f64 {
-                let (ls, nu) = self.split_theta(d, &full(free));
-                match self.factor(&prep, &ls, nu) {
-                    Ok((f, _)) => -f.loglik,
-                    Err(_) => f64::INFINITY,
-                }
+        loop {
+            let settings = match p.nugget {
+                Nugget::Fixed(_) => Nugget::Fixed(floor),
+                Nugget::Estimated { upper, .. } => Nugget::Estimated {
+                    lower: floor,
+                    upper: upper.max(floor),
+                },
             };
-            let evals = if p.max_local_evals == 0 {
-                100 * (m + 1)
+            let at = ValidKrigingParams(KrigingParams {
+                nugget: settings,
+                ..p.clone()
+            });
+            let (mut lo, mut hi) = (Vec::new(), Vec::new());
+            if p.length_scales.is_none() {
+                lo.extend(std::iter::repeat_n(llo, d));
+                hi.extend(std::iter::repeat_n(lhi, d));
+            }
+            if let Nugget::Estimated { lower, upper } = settings {
+                lo.push(lower.ln());
+                hi.push(upper.ln());
+            }
+            let full = |free: &[f64]| -> Vec<f64> {
+                let mut t: Vec<f64> = match &p.length_scales {
+                    Some(ls) => ls.iter().map(|l| l.ln()).collect(),
+                    None => free[..d].to_vec(),
+                };
+                if matches!(settings, Nugget::Estimated { .. }) {
+                    t.push(free[free.len() - 1]);
+                }
+                t
+            };
+            let theta = if lo.is_empty() {
+                Some(full(&[]))
             } else {
-                p.max_local_evals
+                at.search(&prep, &full, &lo, &hi)
             };
-            let mut starts = Vec::with_capacity(p.n_starts);
-            let mut first: Vec<f64> = vec![0.5f64.ln().clamp(llo, lhi); m];
-            if let Some((a, b)) = estimated_nugget {
-                first[m - 1] = (0.5 * (a + b)).clamp(a, b);
-            }
-            starts.push(first);
-            if p.n_starts > 1 {
-                let design = doe::latin_hypercube(p.n_starts - 1, m, p.seed);
-                for s in design {
-                    starts.push((0..m).map(|k| lo[k] + s[k] * (hi[k] - lo[k])).collect());
+            match theta {
+                Some(theta) => {
+                    let (ls, nu) = at.split_theta(d, &theta);
+                    let (fac, _) = at.factor(&prep, &ls, nu, true)?;
+                    return Ok(Kriging {
+                        trend: p.trend,
+                        correlation: p.correlation,
+                        length_scales: ls,
+                        prep_u: prep.u,
+                        lower: prep.lower,
+                        range: prep.range,
+                        y_mean: prep.y_mean,
+                        y_std: prep.y_std,
+                        f: prep.f,
+                        fac,
+                    });
+                }
+                None if floor >= NUGGET_CAP => {
+                    return Err(SurrogateError::NotPositiveDefinite { nugget: floor })
+                }
+                None => {
+                    floor = if floor <= 0.0 {
+                        1e-12
+                    } else {
+                        (floor * 10.0).min(NUGGET_CAP)
+                    };
                 }
             }
-            let mut best: Option<(Vec<f64>, f64)> = None;
-            for s in &starts {
-                let (x, v) = nelder_mead(nll, s, &lo, &hi, evals, 1e-8);
-                if best.as_ref().is_none_or(|(_, bv)| v < *bv) {
-                    best = Some((x, v));
-                }
-            }
-            let (x, v) = best.unwrap_or_else(|| (starts[0].clone(), f64::INFINITY));
-            if !v.is_finite() {
-                // Every start failed: report the factorisation error of the first start.
-                let (ls, nu) = self.split_theta(d, &full(&starts[0]));
-                self.factor(&prep, &ls, nu)?;
-            }
-            full(&x)
-        };
-        let (ls, nu) = self.split_theta(d, &theta);
-        let (fac, _) = self.factor(&prep, &ls, nu)?;
-        Ok(Kriging {
-            trend: p.trend,
-            correlation: p.correlation,
-            length_scales: ls,
-            prep_u: prep.u.clone(),
-            lower: prep.lower.clone(),
-            range: prep.range.clone(),
-            y_mean: prep.y_mean,
-            y_std: prep.y_std,
-            f: prep.f.clone(),
-            fac,
-        })
+        }
     }
 }
 
@@ -785,10 +886,18 @@ impl Kriging {
 
     /// Expected improvement below `y_best` (output units) at `x`:
     /// `E[max(y_best − Y(x), 0)] = (y_best − μ) Φ(z) + s φ(z)`, `z = (y_best − μ)/s`;
-    /// `max(y_best − μ, 0)` where the standard deviation s is 0. Always `≥ 0`.
+    /// `max(y_best − μ, 0)` where the standard deviation s is 0. Always `≥ 0`; evaluated through
+    /// its logarithm ([`super::ei`]), accurate far from the incumbent.
     pub fn expected_improvement(&self, x: &[f64], y_best: f64) -> Result<f64> {
         let p = self.predict(x)?;
         Ok(expected_improvement(p.mean, p.std_dev(), y_best))
+    }
+
+    /// `ln` of [`Kriging::expected_improvement`], finite wherever the predicted standard
+    /// deviation is positive (see [`log_expected_improvement`]).
+    pub fn log_expected_improvement(&self, x: &[f64], y_best: f64) -> Result<f64> {
+        let p = self.predict(x)?;
+        Ok(log_expected_improvement(p.mean, p.std_dev(), y_best))
     }
 
     /// Leave-one-out residuals `e_i = y_i − ŷ_{−i}(x_i)` (output units) at the fitted
@@ -814,65 +923,58 @@ impl Kriging {
     }
 }
 
-/// Expected improvement of a normal prediction (mean `mean`, standard deviation `std_dev`) below
-/// `y_best`, all in output units. Always `≥ 0` and finite for finite inputs.
-pub fn expected_improvement(mean: f64, std_dev: f64, y_best: f64) -> f64 {
-    let imp = y_best - mean;
-    if std_dev <= 0.0 || !std_dev.is_finite() {
-        return imp.max(0.0);
-    }
-    let z = imp / std_dev;
-    let v = if z < -6.0 {
-        // z Φ(z) + φ(z) = φ(z)/z² (1 − 3/z² + 15/z⁴ − …): avoids the cancellation.
-        let z2 = z * z;
-        normal_pdf(z) / z2 * (1.0 - 3.0 / z2 + 15.0 / (z2 * z2))
-    } else {
-        z * normal_cdf(z) + normal_pdf(z)
-    };
-    (std_dev * v).max(0.0)
-}
-
-fn normal_pdf(z: f64) -> f64 {
-    (-0.5 * z * z).exp() / (2.0 * std::f64::consts::PI).sqrt()
-}
-
-/// Φ(z) through erfc (Abramowitz & Stegun 7.1.26, absolute error below 1.5e-7 in erf).
-fn normal_cdf(z: f64) -> f64 {
-    let x = z.abs() / std::f64::consts::SQRT_2;
-    let t = 1.0 / (1.0 + 0.327_591_1 * x);
-    let poly = t
-        * (0.254_829_592
-            + t * (-0.284_496_736
-                + t * (1.421_413_741 + t * (-1.453_152_027 + t * 1.061_405_429))));
-    let erfc = poly * (-x * x).exp();
-    if z >= 0.0 {
-        1.0 - 0.5 * erfc
-    } else {
-        0.5 * erfc
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn normal_cdf_matches_known_values() {
-        assert!((normal_cdf(0.0) - 0.5).abs() < 1e-7);
-        assert!((normal_cdf(1.0) - 0.841_344_746).abs() < 2e-7);
-        assert!((normal_cdf(-1.959_963_985) - 0.025).abs() < 2e-7);
+    fn matern_and_gaussian_values_at_known_distances() {
+        // Closed forms at h = 1 and h = 2 (Rasmussen & Williams eq. 4.17): values to 17 digits
+        // from mpmath, e.g. (1 + √3) e^{−√3} for Matérn 3/2 at h = 1.
+        let cases = [
+            (
+                Correlation::SquaredExponential,
+                1.0,
+                0.606_530_659_712_633_4,
+            ),
+            (
+                Correlation::SquaredExponential,
+                2.0,
+                0.135_335_283_236_612_7,
+            ),
+            (Correlation::Matern32, 1.0, 0.483_357_724_596_507_65),
+            (Correlation::Matern32, 2.0, 0.139_731_350_192_314_67),
+            (Correlation::Matern52, 1.0, 0.523_994_108_831_820_3),
+            (Correlation::Matern52, 2.0, 0.138_660_219_138_504_28),
+        ];
+        for (c, h, r) in cases {
+            assert!(
+                (c.value(h * h) - r).abs() < 1e-15,
+                "{c:?} h = {h}: {}",
+                c.value(h * h)
+            );
+            assert_eq!(c.value(0.0), 1.0, "{c:?}: ρ(0) = 1");
+        }
     }
 
     #[test]
-    fn expected_improvement_limits() {
-        // Zero spread: the plain improvement.
-        assert_eq!(expected_improvement(1.0, 0.0, 3.0), 2.0);
-        assert_eq!(expected_improvement(3.0, 0.0, 1.0), 0.0);
-        // At the incumbent: s φ(0) = s / √(2π).
-        let v = expected_improvement(1.0, 2.0, 1.0);
-        assert!((v - 2.0 / (2.0 * std::f64::consts::PI).sqrt()).abs() < 1e-6);
-        // Far above the incumbent: tiny, positive, finite.
-        let far = expected_improvement(100.0, 1.0, 0.0);
-        assert!((0.0..1e-100).contains(&far));
+    fn dlog_is_the_derivative_in_the_log_length_scale() {
+        // ρ(h²(ℓ)) with h² = Δ²/ℓ²: ∂ρ/∂ln ℓ = g(h) Δ²/ℓ², checked by central differences.
+        for c in [
+            Correlation::SquaredExponential,
+            Correlation::Matern32,
+            Correlation::Matern52,
+        ] {
+            for (delta, l) in [(0.3f64, 0.5f64), (1.0, 0.4), (0.05, 2.0)] {
+                let rho = |t: f64| c.value(delta * delta / (t.exp() * t.exp()));
+                let t = l.ln();
+                let fd = (rho(t + 1e-6) - rho(t - 1e-6)) / 2e-6;
+                let an = c.dlog(delta * delta / (l * l)) * delta * delta / (l * l);
+                assert!(
+                    (an - fd).abs() < 1e-8,
+                    "{c:?} Δ={delta} ℓ={l}: {an} vs {fd}"
+                );
+            }
+        }
     }
 }

@@ -13,6 +13,7 @@
 //!   Values of Input Variables*, Technometrics 21 (1979) 239–245, doi:10.2307/1268522.
 
 pub mod doe;
+pub mod ei;
 pub mod kriging;
 mod local;
 
