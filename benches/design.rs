@@ -27,7 +27,7 @@ use rattlelab::optim::functions::{branin, hartmann6, rastrigin, rosenbrock};
 use rattlelab::optim::gearbox::{run_comparison, Algorithm, GearboxDesign, OptimizeFile};
 use rattlelab::optim::{
     Bounds, DifferentialEvolution, FnProblem, GeneticAlgorithm, Problem, SimulatedAnnealing,
-    Stopping, Strategy, SurrogateOptimizer, Tolerance,
+    Stopping, Strategy,
 };
 use rattlelab::surrogate::{latin_hypercube, scale_to_bounds, KrigingParams};
 use serde_json::{json, Value};
@@ -244,14 +244,8 @@ fn gearbox_part() {
                     .x
             }
             Algorithm::Sbo => {
-                let (n0, infill, tol) = opt.sbo();
-                let n0 = n0.unwrap_or((10 * d).max(d + 3).min(opt.budget() / 2));
-                SurrogateOptimizer::new()
-                    .initial_points(Some(n0))
-                    .max_evaluations(opt.budget())
-                    .infill(infill)
-                    .tolerance(Tolerance::Absolute(tol))
-                    .seed(opt.seed())
+                opt.settings()
+                    .sbo
                     .minimize(&problem)
                     .expect("the surrogate loop runs")
                     .best

@@ -7,8 +7,9 @@ use rattlelab::optim::functions::{TestProblem, BRANIN_MIN};
 use rattlelab::optim::{
     Bounds, DifferentialEvolution, Evaluation, EvaluationLog, FnProblem, GeneticAlgorithm, Infill,
     Observer, OptimResult, Problem, Progress, SboResult, SimulatedAnnealing, State, Stopping,
-    Strategy, SurrogateOptimizer, TerminationReason, Tolerance,
+    Strategy, SurrogateOptimizer, TerminationReason,
 };
+use rattlelab::surrogate::{KrigingParams, Trend};
 use rattlelab::Error;
 use std::cell::RefCell;
 use std::ops::ControlFlow;
@@ -267,25 +268,31 @@ fn constraints_keep_the_best_feasible_point() {
 fn surrogate_loop_finds_the_branin_optimum_within_60_evaluations() {
     // EGO on Branin: Jones et al. (1998) report reaching 1 % of the optimum in about 30 true
     // evaluations from a 21-point design; here: 20 points, EI infill, at most 60 evaluations.
+    // The 1 % target is 0.004 in a range of about 300 over the box: a stopping fraction above
+    // 0.004/300 ≈ 1.3e-5 may stop the loop before it is reachable, so the fraction is 1e-5.
+    // Matérn 5/2: the Gaussian correlation is overconfident here (its predicted standard
+    // deviations are below its leave-one-out errors), so its EI vanishes too early.
     let r = SurrogateOptimizer::new()
         .initial_points(Some(20))
         .max_evaluations(60)
         .infill(Infill::ExpectedImprovement)
-        .tolerance(Tolerance::Relative(1e-4))
+        .stop_ei_fraction(1e-5)
+        .kriging(KrigingParams::new().correlation(rattlelab::surrogate::Correlation::Matern52))
         .seed(1)
         .minimize(&TestProblem::branin())
         .unwrap();
     eprintln!(
-        "SBO: best {} after {} evaluations, {:?}, initial best {}",
-        r.best.f, r.evaluations, r.termination, r.initial_best.f
+        "SBO: best {} after {} evaluations, {:?}, initial best {}, last fit {:?}",
+        r.best.f, r.evaluations, r.termination, r.initial_best.f, r.fit
     );
     assert!(r.evaluations <= 60);
     assert!(r.best.f <= 1.01 * BRANIN_MIN, "best {}", r.best.f);
     assert!(r.best.f <= r.initial_best.f);
-    let last = r.steps.last().unwrap();
+    let fit = r.fit.as_ref().unwrap();
     match r.termination {
+        // The rule: the largest EI found is at most 1e-5 of the observed range.
         TerminationReason::ToleranceReached => {
-            assert!((last.predicted - last.true_value).abs() <= 1e-4 * last.true_value.abs())
+            assert!(fit.expected_improvement <= fit.threshold, "{fit:?}")
         }
         TerminationReason::MaxEvaluations => assert_eq!(r.evaluations, 60),
         other => panic!("{other:?}"),
@@ -293,32 +300,106 @@ fn surrogate_loop_finds_the_branin_optimum_within_60_evaluations() {
     // Every step is reported, and the best so far never gets worse.
     assert_eq!(r.steps.len(), r.evaluations - 20);
     assert!(r.steps.windows(2).all(|w| w[1].best.f <= w[0].best.f));
+    // The fitted hyperparameters are reported, inside the search box [0.01, 5].
+    for s in &r.steps {
+        assert_eq!(s.length_scales.len(), 2);
+        assert!(s.length_scales.iter().all(|l| (0.01..=5.0).contains(l)));
+        assert!(s.nugget >= 1e-10 && s.loo_rmse.is_finite() && s.expected_improvement >= 0.0);
+    }
 }
 
 #[test]
-fn surrogate_loop_stops_on_tolerance_or_budget_and_is_reproducible() {
+fn surrogate_loop_stops_where_expected_improvement_provably_vanishes() {
+    // y = 3 + 2 x₀ + x₁ on [0, 1]² with a linear trend: the generalised least squares fit is
+    // exact, σ̂² = 0 up to rounding, so EI(x) = max(y* − y(x), 0); once the corner (0, 0)
+    // (y = 3) is the incumbent, EI vanishes everywhere and the rule must stop the loop long
+    // before its budget, with the remaining gap y* − 3 at most the threshold.
+    let bounds = Bounds::new(vec![0.0, 0.0], vec![1.0, 1.0]).unwrap();
+    let p = FnProblem::new(bounds, |x: &[f64]| 3.0 + 2.0 * x[0] + x[1]);
+    let sbo = SurrogateOptimizer::new()
+        .initial_points(Some(5))
+        .max_evaluations(40)
+        .kriging(KrigingParams::new().trend(Trend::Linear))
+        .seed(2);
+    let r = sbo.minimize(&p).unwrap();
+    assert_eq!(r.termination, TerminationReason::ToleranceReached, "{r:?}");
+    assert!(r.evaluations < 15, "{} evaluations", r.evaluations);
+    let fit = r.fit.as_ref().unwrap();
+    assert!(fit.expected_improvement <= fit.threshold, "{fit:?}");
+    // Threshold = 1e-4 × observed range (≤ 3, the range of y over the box).
+    assert!(fit.threshold > 0.0 && fit.threshold <= 3e-4, "{fit:?}");
+    assert!(r.best.f - 3.0 <= fit.threshold + 1e-9, "best {}", r.best.f);
+    // Same seed, same result.
+    assert_eq!(r, sbo.minimize(&p).unwrap());
+}
+
+#[test]
+fn surrogate_loop_without_the_ei_rule_spends_its_budget_and_is_reproducible() {
     let p = TestProblem::sphere(2);
-    let base = SurrogateOptimizer::new().initial_points(Some(8)).seed(4);
-    // A tolerance wider than the function's range is met at the first step.
-    let r = base
-        .clone()
+    for infill in [Infill::ExpectedImprovement, Infill::Mean] {
+        let sbo = SurrogateOptimizer::new()
+            .initial_points(Some(8))
+            .seed(4)
+            .infill(infill)
+            .max_evaluations(14)
+            .stop_ei_fraction(0.0);
+        let r = sbo.minimize(&p).unwrap();
+        assert_eq!(r.termination, TerminationReason::MaxEvaluations);
+        assert_eq!((r.steps.len(), r.evaluations), (6, 14));
+        assert!(r.best.f < r.initial_best.f);
+        assert_eq!(r, sbo.minimize(&p).unwrap());
+    }
+    // The fraction is checked: 0 … 1.
+    let e = SurrogateOptimizer::new()
+        .stop_ei_fraction(1.5)
+        .check(2)
+        .unwrap_err();
+    assert!(e.to_string().contains("sbo.stop_ei_fraction"), "{e}");
+}
+
+#[test]
+fn expected_improvement_is_over_the_best_feasible_value() {
+    // f = (x₀ − 0.2)² + (x₁ − 0.2)² with x₀ + x₁ ≥ 0.6: the unconstrained minimum (f = 0) is
+    // infeasible, the constrained one is (0.3, 0.3) with f = 0.02. At every step the reported
+    // EI is EI(μ, s; y*) with y* the best *feasible* value evaluated before it, never an
+    // infeasible one.
+    let bounds = Bounds::new(vec![0.0, 0.0], vec![1.0, 1.0]).unwrap();
+    let p = FnProblem::with_constraints(
+        bounds,
+        |x: &[f64]| (x[0] - 0.2).powi(2) + (x[1] - 0.2).powi(2),
+        |x: &[f64]| vec![0.6 - x[0] - x[1]],
+    );
+    let r = SurrogateOptimizer::new()
+        .initial_points(Some(10))
         .max_evaluations(30)
-        .tolerance(Tolerance::Absolute(1e3))
+        .stop_ei_fraction(0.0)
+        .seed(5)
         .minimize(&p)
         .unwrap();
-    assert_eq!(r.termination, TerminationReason::ToleranceReached);
-    assert_eq!((r.steps.len(), r.evaluations), (1, 9));
-    // An unreachable tolerance spends the budget.
-    let mean = base
-        .clone()
-        .infill(Infill::Mean)
-        .max_evaluations(14)
-        .tolerance(Tolerance::Absolute(0.0));
-    let r = mean.minimize(&p).unwrap();
-    assert_eq!(r.termination, TerminationReason::MaxEvaluations);
-    assert_eq!((r.steps.len(), r.evaluations), (6, 14));
-    assert!(r.best.f < r.initial_best.f);
-    assert_eq!(r, mean.minimize(&p).unwrap());
+    let mut data: Vec<Evaluation> = r.initial.clone();
+    assert!(data.iter().any(|e| e.violation > 0.0 && e.f < 0.02) || !r.steps.is_empty());
+    for s in &r.steps {
+        let y_star = data
+            .iter()
+            .filter(|e| e.violation <= 0.0)
+            .map(|e| e.f)
+            .fold(f64::INFINITY, f64::min);
+        let ei =
+            rattlelab::surrogate::ei::expected_improvement(s.predicted, s.predicted_std, y_star);
+        let want = if y_star.is_finite() { ei } else { 0.0 };
+        assert_eq!(s.expected_improvement, want, "step {}", s.iteration);
+        data.push(Evaluation {
+            x: s.x.clone(),
+            f: s.true_value,
+            violation: s.violation,
+        });
+    }
+    assert!(r.best.feasible(), "{:?}", r.best);
+    assert!(
+        r.best.f >= 0.02 - 1e-9 && r.best.f <= 0.021,
+        "best {:?}",
+        r.best
+    );
 }
 
 // ---------------------------------------------------------------- the executor
@@ -332,7 +413,7 @@ fn best_of(log: &[Evaluation]) -> &Evaluation {
 
 /// Runs `alg` ("de", "sa", "ga", "sbo") on `p` with `budget`, no target, no iteration limit
 /// and the observers, through the algorithm's executor (seed 3; populations of 8; the
-/// surrogate loop starts from d + 3 points and never meets its tolerance 0 but by chance).
+/// surrogate loop starts from d + 3 points, its expected-improvement rule off).
 fn run_with(
     alg: &str,
     p: &impl Problem,
@@ -360,7 +441,7 @@ fn run_with(
     let sbo = SurrogateOptimizer::new()
         .initial_points(Some(p.dim() + 3))
         .max_evaluations(budget)
-        .tolerance(Tolerance::Absolute(0.0))
+        .stop_ei_fraction(0.0)
         .seed(3);
     match alg {
         "de" => observed!(de.executor(p, &mut rng).unwrap()).result,
@@ -421,11 +502,10 @@ proptest! {
             let calls = p.seen.borrow().len();
             prop_assert!(calls <= budget, "{alg}: {calls} > {budget}");
             prop_assert_eq!(calls, r.evaluations, "{}", alg);
-            // No target and no iteration limit: only the budget (or, for the surrogate loop,
-            // an exact prediction) ends the run, and the budget is then spent exactly.
+            // No target, no iteration limit, the surrogate's EI rule off: only the budget ends
+            // the run, and the budget is then spent exactly.
             match r.termination {
                 TerminationReason::MaxEvaluations => prop_assert_eq!(calls, budget, "{}", alg),
-                TerminationReason::ToleranceReached => prop_assert!(alg == "sbo"),
                 other => prop_assert!(false, "{alg}: {other:?}"),
             }
         }

@@ -63,9 +63,32 @@ pub struct SboFile {
     /// `expected_improvement` (default) or `mean`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub infill: Option<String>,
-    /// Stop when |prediction − truth| at the new point is at most this, dB (default 0.01).
+    /// Deprecated and ignored (it was: stop when |prediction − truth| at the new point is at
+    /// most this, dB); accepted so that older documents still load. The loop stops on
+    /// `stop_ei_fraction`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tolerance_db: Option<f64>,
+    /// Stop when the largest expected improvement is at most this fraction of the observed
+    /// range of Y_r, `0 … 1` (default 1e-3; 0: only the budget stops the loop).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stop_ei_fraction: Option<f64>,
+    /// Kriging correlation: `gaussian` (default), `matern52` or `matern32`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub correlation: Option<String>,
+    /// Kriging nugget relative to the process variance: a number `0 … 1e-3` (fixed; default
+    /// 1e-10) or `"estimated"` (maximum likelihood in `[1e-10, 0.1]`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub nugget: Option<NuggetFile>,
+}
+
+/// `sbo.nugget` as written: a fixed value, or the word `estimated`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum NuggetFile {
+    /// A fixed nugget.
+    Fixed(f64),
+    /// `estimated` (any other word is rejected at validation).
+    Word(String),
 }
 
 /// An optimisation document (`rattlelab optimize OPT.json`).

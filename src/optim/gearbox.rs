@@ -189,6 +189,8 @@ pub struct Optimization {
     pub(crate) seed: u64,
     /// Surrogate settings: initial points, infill, tolerance (dB).
     pub(crate) sbo: (Option<usize>, Infill, f64),
+    /// Surrogate model settings: stopping fraction, correlation, nugget.
+    pub(crate) sbo_options: crate::optim::sbo::SboOptions,
     /// The document's notes.
     pub(crate) notes: Option<String>,
 }
@@ -257,7 +259,10 @@ impl Optimization {
 
     /// The settings every algorithm runs with ([`AlgorithmSettings::derive`]).
     pub fn settings(&self) -> AlgorithmSettings {
-        AlgorithmSettings::derive(self.budget, self.variables.len(), self.seed, self.sbo)
+        let mut s =
+            AlgorithmSettings::derive(self.budget, self.variables.len(), self.seed, self.sbo);
+        s.sbo = s.sbo.options(&self.sbo_options);
+        s
     }
 }
 
@@ -277,6 +282,7 @@ impl OptimizeFile {
         crate::doc::limits::check_optimization(&base, budget, algorithms.len())?;
         let seed = whole("seed", self.seed.unwrap_or(1.0), 0.0, 9.0e15)? as u64;
         let sbo = self.sbo_settings(budget, variables.len())?;
+        let sbo_options = crate::optim::sbo::SboOptions::from_file(&self.sbo)?;
         let limits = BudgetLimits::of(&base, variables.len(), &algorithms, sbo.0);
         limits.check(budget)?;
         Ok(Optimization {
@@ -288,6 +294,7 @@ impl OptimizeFile {
             budget,
             seed,
             sbo,
+            sbo_options,
             notes: self.notes.clone(),
         })
     }

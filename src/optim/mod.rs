@@ -22,7 +22,7 @@
 //! 3. ending an iteration appends a [`HistoryPoint`] (iteration, evaluations, best so far),
 //!    tells the observers and picks the [`TerminationReason`], the first that holds of:
 //!    `Cancelled`; the solver's own reason (`MaxEvaluations` when the budget cut a generation
-//!    short, `ToleranceReached` when the surrogate's prediction met the truth);
+//!    short, `ToleranceReached` when the surrogate loop's expected improvement fell below its threshold);
 //!    `TargetReached`; `MaxEvaluations`; `MaxIterations`; `Stagnation` ([`Stopping`]).
 //!
 //! **What a cancel returns.** An observer returning `ControlFlow::Break` (a [`Progress`]
@@ -59,4 +59,6 @@ pub use problem::{
     Stopping, TerminationReason,
 };
 pub use sa::{SaSolver, SimulatedAnnealing};
-pub use sbo::{Infill, SboResult, SboSolver, SboStep, SurrogateOptimizer, Tolerance};
+pub use sbo::{
+    Infill, SboFit, SboOptions, SboResult, SboSolver, SboStep, SurrogateOptimizer, Tolerance,
+};

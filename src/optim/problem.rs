@@ -198,7 +198,7 @@ pub enum TerminationReason {
     TargetReached,
     /// The best value did not improve for the stated number of iterations.
     Stagnation,
-    /// Surrogate loop: the prediction at the new point agreed with the truth within tolerance.
+    /// Surrogate loop: the largest expected improvement fell to its stopping threshold.
     ToleranceReached,
     /// An observer (a progress callback) asked to stop. The result keeps the history and the
     /// best point of every evaluation made before the cancel.

@@ -6,18 +6,31 @@
 //!    problem's bounds).
 //! 3. Differential evolution on the surrogate, within the bounds and the problem's constraints
 //!    (which are taken to be cheap): minimising the predicted mean ([`Infill::Mean`], the paper)
-//!    or maximising the expected improvement over the best feasible true value
-//!    ([`Infill::ExpectedImprovement`], EGO).
+//!    or maximising the expected improvement (through `ln EI`, accurate far from the incumbent)
+//!    over the best *feasible* true value ([`Infill::ExpectedImprovement`], EGO).
 //! 4. The true objective at the proposal `X_new`; the point is added and the model refitted.
 //!
-//! The loop stops when the prediction at `X_new` agrees with the truth,
-//! `|ŷ(X_new) − y(X_new)| ≤ tol` ([`Tolerance::Absolute`], objective units) or
-//! `≤ tol · |y(X_new)|` ([`Tolerance::Relative`]), reported as
-//! [`TerminationReason::ToleranceReached`], or when `max_evaluations` true evaluations (the
-//! initial design included) are spent ([`TerminationReason::MaxEvaluations`]), or when an
-//! observer of its [`Executor`] cancels ([`TerminationReason::Cancelled`]). Every step is
-//! reported ([`SboStep`]). Seeds of the design, of each fit and of each inner DE run derive from
+//! **Data and incumbent.** The model is fitted to every evaluation with a finite objective
+//! (feasible or not: the objective is defined there); a failed design (objective `+∞`) is left
+//! out. The incumbent `y*` of the expected improvement is the best finite objective among the
+//! *feasible* evaluations, so an infeasible or failed design never becomes it. While no
+//! evaluation is feasible, the infill is the predicted mean (within the cheap constraints).
+//!
+//! **Stopping rule.** With expected-improvement infill, the loop stops before evaluating
+//! `X_new` when the largest expected improvement the inner search found is at most
+//! `stop_ei_fraction` × the observed range `max y − min y` of the fitted values:
+//! `EI(X_new) ≤ f_EI (y_max − y_min)`, i.e. the model expects no gain worth a true evaluation
+//! ([`TerminationReason::ToleranceReached`]); `f_EI = 0` switches the rule off. Otherwise it
+//! stops when `max_evaluations` true evaluations (the initial design included) are spent
+//! ([`TerminationReason::MaxEvaluations`]), or when an observer of its [`Executor`] cancels
+//! ([`TerminationReason::Cancelled`]). With [`Infill::Mean`] only the budget (or a cancel) stops
+//! it. Every step is reported ([`SboStep`], with the fitted hyperparameters and the model's
+//! leave-one-out error). Seeds of the design, of each fit and of each inner DE run derive from
 //! one seed, so the same seed gives a bit-identical result.
+//!
+//! **Refits.** The first fit searches the likelihood from the Kriging settings' `n_starts`
+//! starts; every later fit starts from the previous fit's hyperparameters alone (one local
+//! search), and every [`FULL_FIT_EVERY`]-th step again from all starts (warm start first).
 //!
 //! ## References
 //! - D. R. Jones, M. Schonlau, W. J. Welch, J. Global Optimization 13 (1998) 455–492,
@@ -28,8 +41,11 @@
 use super::de::DifferentialEvolution;
 use super::executor::{Context, Executor, Outcome, Solver};
 use super::problem::{Bounds, Evaluation, History, Problem, Stopping, TerminationReason};
+use crate::doc::optimize::NuggetFile;
+use crate::doc::optimize::SboFile;
 use crate::error::ParamError;
-use crate::surrogate::{doe, Kriging, KrigingParams, SurrogateError};
+use crate::surrogate::kriging::NUGGET_CAP;
+use crate::surrogate::{doe, Correlation, Kriging, KrigingParams, Nugget, SurrogateError};
 use serde::Serialize;
 
 /// What the inner optimiser minimises on the surrogate.
@@ -41,24 +57,105 @@ pub enum Infill {
     ExpectedImprovement,
 }
 
-/// Agreement between prediction and truth at the new point that ends the loop.
+/// Every this many infill steps the refit searches the likelihood from all starts again.
+pub const FULL_FIT_EVERY: usize = 10;
+
+/// The former stopping test "prediction and truth agree within a tolerance". **Deprecated and
+/// ignored**: it stopped by luck (its tolerance was below the model's leave-one-out error); the
+/// loop stops on expected improvement ([`SurrogateOptimizer::stop_ei_fraction`]). Kept so that
+/// callers and documents that set it still work.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub enum Tolerance {
-    /// `|ŷ − y| ≤ value`, objective units.
+    /// `|ŷ − y| ≤ value`, objective units (ignored).
     Absolute(f64),
-    /// `|ŷ − y| ≤ value · |y|`.
+    /// `|ŷ − y| ≤ value · |y|` (ignored).
     Relative(f64),
 }
 
-impl Tolerance {
-    fn met(self, predicted: f64, truth: f64) -> bool {
-        let e = (predicted - truth).abs();
-        match self {
-            Tolerance::Absolute(t) => e <= t,
-            Tolerance::Relative(t) => e <= t * truth.abs(),
+/// The document's model settings of the loop (`sbo.stop_ei_fraction`, `sbo.correlation`,
+/// `sbo.nugget`; docs/formats.md), validated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SboOptions {
+    /// The stopping fraction of the expected improvement (see [`SurrogateOptimizer::stop_ei_fraction`]).
+    pub stop_ei_fraction: f64,
+    /// The Kriging correlation.
+    pub correlation: Correlation,
+    /// The Kriging nugget.
+    pub nugget: Nugget,
+}
+
+impl Default for SboOptions {
+    /// The loop's defaults: fraction [`DEFAULT_STOP_EI_FRACTION`], Gaussian correlation, fixed
+    /// nugget 1e-10.
+    fn default() -> Self {
+        Self {
+            stop_ei_fraction: DEFAULT_STOP_EI_FRACTION,
+            correlation: Correlation::SquaredExponential,
+            nugget: Nugget::Fixed(1e-10),
         }
     }
 }
+
+impl SboOptions {
+    /// Reads and checks the fields of an optimisation document's `sbo` object; errors name
+    /// `sbo.stop_ei_fraction`, `sbo.correlation` or `sbo.nugget`.
+    pub fn from_file(file: &SboFile) -> Result<Self, ParamError> {
+        let d = Self::default();
+        let stop_ei_fraction = match file.stop_ei_fraction {
+            Some(v) => crate::error::in_range("sbo.stop_ei_fraction", v, 0.0, 1.0, "")?,
+            None => d.stop_ei_fraction,
+        };
+        let correlation = match file.correlation.as_deref() {
+            None | Some("gaussian") => Correlation::SquaredExponential,
+            Some("matern52") => Correlation::Matern52,
+            Some("matern32") => Correlation::Matern32,
+            Some(other) => {
+                return Err(ParamError::OutOfRange {
+                    field: "sbo.correlation".into(),
+                    value: f64::NAN,
+                    allowed: format!("gaussian, matern52 or matern32 (got `{other}`)").into(),
+                })
+            }
+        };
+        let nugget = match &file.nugget {
+            None => d.nugget,
+            Some(NuggetFile::Fixed(v)) => Nugget::Fixed(crate::error::in_range(
+                "sbo.nugget",
+                *v,
+                0.0,
+                NUGGET_CAP,
+                "",
+            )?),
+            Some(NuggetFile::Word(w)) if w == "estimated" => Nugget::Estimated {
+                lower: ESTIMATED_NUGGET.0,
+                upper: ESTIMATED_NUGGET.1,
+            },
+            Some(NuggetFile::Word(w)) => {
+                return Err(ParamError::OutOfRange {
+                    field: "sbo.nugget".into(),
+                    value: f64::NAN,
+                    allowed: format!(
+                        "a number from 0 to {NUGGET_CAP} (fixed) or \"estimated\" (got `{w}`)"
+                    )
+                    .into(),
+                })
+            }
+        };
+        Ok(Self {
+            stop_ei_fraction,
+            correlation,
+            nugget,
+        })
+    }
+}
+
+/// The range of an estimated nugget (`sbo.nugget: "estimated"`), relative to the process
+/// variance: from noise-free to a noise of 10 % of the variance.
+pub const ESTIMATED_NUGGET: (f64, f64) = (1e-10, 0.1);
+
+/// The default [`SurrogateOptimizer::stop_ei_fraction`]: stop when the largest expected
+/// improvement is at most 0.01 % of the observed range of the objective.
+pub const DEFAULT_STOP_EI_FRACTION: f64 = 1e-4;
 
 /// One infill step.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -81,6 +178,33 @@ pub struct SboStep {
     pub best: Evaluation,
     /// Leave-one-out RMSE of the model that made the proposal, objective units.
     pub loo_rmse: f64,
+    /// Fitted length scales of that model, one per variable, as fractions of the variable's
+    /// range (bounds).
+    pub length_scales: Vec<f64>,
+    /// Its nugget, relative to the process variance.
+    pub nugget: f64,
+    /// Expected improvement at X_new over the incumbent (objective units; for
+    /// expected-improvement infill the largest the inner search found), 0 without a feasible
+    /// incumbent.
+    pub expected_improvement: f64,
+}
+
+/// The last model of a loop and, when the expected-improvement rule stopped it, the proposal
+/// it did not evaluate.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SboFit {
+    /// Fitted length scales, fractions of each variable's range.
+    pub length_scales: Vec<f64>,
+    /// Nugget, relative to the process variance.
+    pub nugget: f64,
+    /// Leave-one-out RMSE, objective units.
+    pub loo_rmse: f64,
+    /// Concentrated log-likelihood of the standardised data.
+    pub log_likelihood: f64,
+    /// Largest expected improvement found at the last step, objective units.
+    pub expected_improvement: f64,
+    /// The stopping threshold `stop_ei_fraction × (y_max − y_min)`, objective units.
+    pub threshold: f64,
 }
 
 /// What the loop returns.
@@ -100,6 +224,8 @@ pub struct SboResult {
     pub termination: TerminationReason,
     /// Best true value against step (0: the initial design) and against true evaluations.
     pub history: History,
+    /// The last fitted model (absent when no step was made).
+    pub fit: Option<SboFit>,
 }
 
 /// Settings of the surrogate-based loop (builder).
@@ -109,6 +235,7 @@ pub struct SurrogateOptimizer {
     max_evaluations: usize,
     infill: Infill,
     tolerance: Tolerance,
+    stop_ei_fraction: f64,
     kriging: KrigingParams,
     inner: DifferentialEvolution,
     seed: u64,
@@ -122,14 +249,15 @@ impl Default for SurrogateOptimizer {
 
 impl SurrogateOptimizer {
     /// Defaults: `max(10 d, d + 3)` initial points, 50 true evaluations, expected-improvement
-    /// infill, relative tolerance 1e-3, [`KrigingParams::new`], inner DE/rand/1 with population
-    /// `max(20, 5 d)`, F = 0.7, CR = 0.9 and 60 generations, seed 0.
+    /// infill, stop fraction [`DEFAULT_STOP_EI_FRACTION`], [`KrigingParams::new`], inner
+    /// DE/rand/1 with population `max(20, 5 d)`, F = 0.7, CR = 0.9 and 60 generations, seed 0.
     pub fn new() -> Self {
         Self {
             initial_points: None,
             max_evaluations: 50,
             infill: Infill::ExpectedImprovement,
             tolerance: Tolerance::Relative(1e-3),
+            stop_ei_fraction: DEFAULT_STOP_EI_FRACTION,
             kriging: KrigingParams::new(),
             inner: DifferentialEvolution::new(),
             seed: 0,
@@ -150,9 +278,23 @@ impl SurrogateOptimizer {
         self.infill = infill;
         self
     }
-    /// Convergence tolerance. Defaults to `Tolerance::Relative(1e-3)`.
+    /// **Deprecated, ignored** (see [`Tolerance`]); kept for compatibility.
     pub fn tolerance(mut self, t: Tolerance) -> Self {
         self.tolerance = t;
+        self
+    }
+    /// The stopping fraction `f_EI ∈ [0, 1]`: with expected-improvement infill the loop stops
+    /// when the largest expected improvement is at most `f_EI (y_max − y_min)` (module docs);
+    /// 0 switches the rule off. Defaults to [`DEFAULT_STOP_EI_FRACTION`].
+    pub fn stop_ei_fraction(mut self, f: f64) -> Self {
+        self.stop_ei_fraction = f;
+        self
+    }
+    /// Applies a document's model settings: the stopping fraction, and the correlation and
+    /// nugget of the Kriging settings.
+    pub fn options(mut self, o: &SboOptions) -> Self {
+        self.stop_ei_fraction = o.stop_ei_fraction;
+        self.kriging = self.kriging.correlation(o.correlation).nugget(o.nugget);
         self
     }
     /// Kriging settings (their input bounds and seed are set by the loop).
@@ -215,6 +357,7 @@ impl SurrogateOptimizer {
             initial: Vec::new(),
             data: Vec::with_capacity(self.max_evaluations),
             steps: Vec::new(),
+            fit: None,
         };
         Ok(Executor::new(problem, solver, stopping))
     }
@@ -257,27 +400,37 @@ impl SurrogateOptimizer {
                 crate::error::non_negative("sbo.tolerance", t, "")?;
             }
         }
+        crate::error::in_range("sbo.stop_ei_fraction", self.stop_ei_fraction, 0.0, 1.0, "")?;
         self.kriging.check()?;
         self.inner_for(d, 0).check()?;
         Ok(n0)
     }
 
+    /// Fits the model to the finite evaluations; a refit (`warm`: the previous fit's length
+    /// scales and nugget) between full fits makes one local search from there.
     fn fit(
         &self,
         data: &[Evaluation],
         bounds: &Bounds,
         iteration: usize,
+        warm: Option<(Vec<f64>, f64)>,
     ) -> crate::Result<Kriging> {
         let (x, y): (Vec<Vec<f64>>, Vec<f64>) = data
             .iter()
             .filter(|e| e.f.is_finite())
             .map(|e| (e.x.clone(), e.f))
             .unzip();
-        let params = self
+        let mut params = self
             .kriging
             .clone()
             .input_bounds(bounds.lower().to_vec(), bounds.upper().to_vec())
             .seed(self.seed.wrapping_add(iteration as u64));
+        if let Some((ls, nu)) = warm {
+            params = params.warm_start(ls, nu);
+            if iteration % FULL_FIT_EVERY != 1 {
+                params = params.n_starts(1);
+            }
+        }
         params.fit(&x, &y).map_err(|e: SurrogateError| e.into())
     }
 }
@@ -290,6 +443,7 @@ pub struct SboSolver<'a> {
     initial: Vec<Evaluation>,
     data: Vec<Evaluation>,
     steps: Vec<SboStep>,
+    fit: Option<SboFit>,
 }
 
 impl<P: Problem + ?Sized> Solver<P> for SboSolver<'_> {
@@ -308,21 +462,64 @@ impl<P: Problem + ?Sized> Solver<P> for SboSolver<'_> {
         Ok(())
     }
 
-    /// Fit, propose by the inner DE on the surrogate, evaluate the proposal; reports
-    /// `ToleranceReached` when prediction and truth agree.
+    /// Fit, propose by the inner DE on the surrogate, and either stop (the expected-improvement
+    /// rule: `ToleranceReached`) or evaluate the proposal.
     fn next_iter(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<Option<TerminationReason>> {
         let iteration = ctx.state().iteration();
-        let model = self.sbo.fit(&self.data, ctx.bounds(), iteration)?;
-        let y_best = ctx.best().map_or(f64::INFINITY, |b| b.f);
+        let warm = self
+            .fit
+            .as_ref()
+            .map(|f| (f.length_scales.clone(), f.nugget));
+        let model = self.sbo.fit(&self.data, ctx.bounds(), iteration, warm)?;
+        // The incumbent: the best finite objective among the feasible evaluations.
+        let y_best = self
+            .data
+            .iter()
+            .filter(|e| e.feasible() && e.f.is_finite())
+            .map(|e| e.f)
+            .fold(f64::INFINITY, f64::min);
+        let infill = if y_best.is_finite() {
+            self.sbo.infill
+        } else {
+            Infill::Mean
+        };
         let sp = SurrogateProblem {
             problem: ctx.problem(),
             model: &model,
-            infill: self.sbo.infill,
+            infill,
             y_best,
         };
         let d = ctx.bounds().dim();
         let proposal = self.sbo.inner_for(d, iteration).minimize(&sp)?.best.x;
         let pred = model.predict(&proposal)?;
+        let ei = if y_best.is_finite() {
+            crate::surrogate::ei::expected_improvement(pred.mean, pred.std_dev(), y_best)
+        } else {
+            0.0
+        };
+        let (lo, hi) = self
+            .data
+            .iter()
+            .filter(|e| e.f.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), e| {
+                (a.min(e.f), b.max(e.f))
+            });
+        let threshold = self.sbo.stop_ei_fraction * (hi - lo);
+        let loo_rmse = model.loo_rmse();
+        self.fit = Some(SboFit {
+            length_scales: model.length_scales().to_vec(),
+            nugget: model.nugget(),
+            loo_rmse,
+            log_likelihood: model.log_likelihood(),
+            expected_improvement: ei,
+            threshold,
+        });
+        if infill == Infill::ExpectedImprovement
+            && self.sbo.stop_ei_fraction > 0.0
+            && ei <= threshold
+        {
+            return Ok(Some(TerminationReason::ToleranceReached));
+        }
         let Some(truth) = ctx.evaluate(proposal.clone())? else {
             return Ok(None);
         };
@@ -336,10 +533,12 @@ impl<P: Problem + ?Sized> Solver<P> for SboSolver<'_> {
             true_value: truth.f,
             violation: truth.violation,
             best: ctx.best().cloned().unwrap_or_else(|| truth.clone()),
-            loo_rmse: model.loo_rmse(),
+            loo_rmse,
+            length_scales: model.length_scales().to_vec(),
+            nugget: model.nugget(),
+            expected_improvement: ei,
         });
-        let met = truth.f.is_finite() && self.sbo.tolerance.met(pred.mean, truth.f);
-        Ok(met.then_some(TerminationReason::ToleranceReached))
+        Ok(None)
     }
 }
 
@@ -355,6 +554,7 @@ impl From<Outcome<SboSolver<'_>>> for SboResult {
             evaluations: o.result.evaluations,
             termination: o.result.termination,
             history: o.result.history,
+            fit: s.fit,
         }
     }
 }
@@ -384,7 +584,8 @@ impl<P: Problem + ?Sized> Problem for SurrogateProblem<'_, P> {
     fn objective(&self, x: &[f64]) -> crate::Result<f64> {
         Ok(match self.infill {
             Infill::Mean => self.model.predict_mean(x)?,
-            Infill::ExpectedImprovement => -self.model.expected_improvement(x, self.y_best)?,
+            // −ln EI: the same maximiser, and no plateau of zeros far from the incumbent.
+            Infill::ExpectedImprovement => -self.model.log_expected_improvement(x, self.y_best)?,
         })
     }
     fn constraints(&self, x: &[f64]) -> crate::Result<Vec<f64>> {

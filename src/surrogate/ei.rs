@@ -97,6 +97,8 @@ pub fn log_expected_improvement(mean: f64, std_dev: f64, y_best: f64) -> f64 {
 }
 
 #[cfg(test)]
+// Reference values are written with the digits mpmath printed.
+#[allow(clippy::excessive_precision)]
 mod tests {
     use super::*;
 

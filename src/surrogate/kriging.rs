@@ -924,6 +924,8 @@ impl Kriging {
 }
 
 #[cfg(test)]
+// Reference values are written with the digits mpmath printed.
+#[allow(clippy::excessive_precision)]
 mod tests {
     use super::*;
 

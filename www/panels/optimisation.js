@@ -548,7 +548,7 @@ export function init(ctx) {
     MaxIterations: 'iteration limit',
     TargetReached: 'target reached',
     Stagnation: 'stagnation',
-    ToleranceReached: 'prediction within tolerance',
+    ToleranceReached: 'expected improvement below threshold',
     Cancelled: 'cancelled (the run so far)',
   };
   // A design value in display units, 4 significant digits (the table is for reading; JSON has all).
