@@ -2,8 +2,8 @@
 
 use rattlelab::optim::functions::branin;
 use rattlelab::surrogate::{
-    maximin_latin_hypercube, scale_to_bounds, Correlation, KrigingParams, Nugget, SurrogateError,
-    Trend,
+    latin_hypercube, maximin_latin_hypercube, scale_to_bounds, Correlation, KrigingParams, Nugget,
+    SurrogateError, Trend,
 };
 
 fn branin_data(n: usize, seed: u64) -> (Vec<Vec<f64>>, Vec<f64>) {
@@ -225,4 +225,77 @@ fn estimated_nugget_follows_the_noise() {
     assert!(m.nugget() > 1e-4, "nugget {}", m.nugget());
     let e = m.expected_improvement(&[0.5], 0.0).unwrap();
     assert!(e >= 0.0 && e.is_finite());
+}
+
+#[test]
+fn the_fit_is_a_likelihood_maximum_in_its_box() {
+    // The fitted θ maximises L over the box ln ℓ ∈ [ln 0.01, ln 5]: no point of a 300-point
+    // Latin hypercube of the box beats it, and at θ the projected gradient vanishes (a free
+    // component is ~0; a component on a bound points out of the box).
+    let (x, y) = branin_data(20, 11);
+    for corr in [
+        Correlation::SquaredExponential,
+        Correlation::Matern52,
+        Correlation::Matern32,
+    ] {
+        let params = KrigingParams::new()
+            .correlation(corr)
+            .nugget(Nugget::Fixed(1e-8));
+        let m = params.fit(&x, &y).unwrap();
+        let checked = params.check().unwrap();
+        let theta: Vec<f64> = m.length_scales().iter().map(|l| l.ln()).collect();
+        let at = checked.log_likelihood(&x, &y, &theta).unwrap();
+        let (lo, hi) = (0.01f64.ln(), 5f64.ln());
+        for s in latin_hypercube(300, 2, 3) {
+            let t: Vec<f64> = s.iter().map(|u| lo + u * (hi - lo)).collect();
+            if let Ok(l) = checked.log_likelihood(&x, &y, &t) {
+                assert!(
+                    l.value <= at.value + 1e-9,
+                    "{corr:?}: {t:?} gives {} > {}",
+                    l.value,
+                    at.value
+                );
+            }
+        }
+        for k in 0..2 {
+            let g = at.gradient[k];
+            let on_lower = theta[k] <= lo + 1e-12;
+            let on_upper = theta[k] >= hi - 1e-12;
+            let ok = if on_lower {
+                g <= 1e-3
+            } else if on_upper {
+                g >= -1e-3
+            } else {
+                g.abs() <= 1e-3 * (1.0 + at.value.abs())
+            };
+            assert!(
+                ok,
+                "{corr:?} k={k}: θ {theta:?}, gradient {:?}",
+                at.gradient
+            );
+        }
+    }
+}
+
+#[test]
+fn a_warm_started_single_search_refinds_the_optimum() {
+    // Starting one local search at a converged fit's own hyperparameters reproduces its
+    // likelihood (the refit of the surrogate loop between full searches).
+    let (x, y) = branin_data(25, 13);
+    let cold = KrigingParams::new()
+        .correlation(Correlation::Matern52)
+        .fit(&x, &y)
+        .unwrap();
+    let warm = KrigingParams::new()
+        .correlation(Correlation::Matern52)
+        .n_starts(1)
+        .warm_start(cold.length_scales().to_vec(), cold.nugget())
+        .fit(&x, &y)
+        .unwrap();
+    assert!(
+        warm.log_likelihood() >= cold.log_likelihood() - 1e-8,
+        "{} vs {}",
+        warm.log_likelihood(),
+        cold.log_likelihood()
+    );
 }
