@@ -72,7 +72,7 @@ pub struct SboFile {
     /// range of Y_r, `0 … 1` (default 1e-3; 0: only the budget stops the loop).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stop_ei_fraction: Option<f64>,
-    /// Kriging correlation: `gaussian` (default), `matern52` or `matern32`.
+    /// Kriging correlation: `gaussian`, `matern52` (default) or `matern32`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub correlation: Option<String>,
     /// Kriging nugget relative to the process variance: a number `0 … 1e-3` (fixed; default

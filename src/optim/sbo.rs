@@ -85,12 +85,13 @@ pub struct SboOptions {
 }
 
 impl Default for SboOptions {
-    /// The loop's defaults: fraction [`DEFAULT_STOP_EI_FRACTION`], Gaussian correlation, fixed
+    /// The loop's defaults: fraction [`DEFAULT_STOP_EI_FRACTION`], Matérn 5/2 correlation
+    /// (the Gaussian one is overconfident, which makes EI vanish early: docs/model.md), fixed
     /// nugget 1e-10.
     fn default() -> Self {
         Self {
             stop_ei_fraction: DEFAULT_STOP_EI_FRACTION,
-            correlation: Correlation::SquaredExponential,
+            correlation: Correlation::Matern52,
             nugget: Nugget::Fixed(1e-10),
         }
     }
@@ -106,7 +107,8 @@ impl SboOptions {
             None => d.stop_ei_fraction,
         };
         let correlation = match file.correlation.as_deref() {
-            None | Some("gaussian") => Correlation::SquaredExponential,
+            None => d.correlation,
+            Some("gaussian") => Correlation::SquaredExponential,
             Some("matern52") => Correlation::Matern52,
             Some("matern32") => Correlation::Matern32,
             Some(other) => {
@@ -249,7 +251,8 @@ impl Default for SurrogateOptimizer {
 
 impl SurrogateOptimizer {
     /// Defaults: `max(10 d, d + 3)` initial points, 50 true evaluations, expected-improvement
-    /// infill, stop fraction [`DEFAULT_STOP_EI_FRACTION`], [`KrigingParams::new`], inner
+    /// infill, stop fraction [`DEFAULT_STOP_EI_FRACTION`], [`KrigingParams::new`] with the
+    /// Matérn 5/2 correlation, inner
     /// DE/rand/1 with population `max(20, 5 d)`, F = 0.7, CR = 0.9 and 60 generations, seed 0.
     pub fn new() -> Self {
         Self {
@@ -258,7 +261,7 @@ impl SurrogateOptimizer {
             infill: Infill::ExpectedImprovement,
             tolerance: Tolerance::Relative(1e-3),
             stop_ei_fraction: DEFAULT_STOP_EI_FRACTION,
-            kriging: KrigingParams::new(),
+            kriging: KrigingParams::new().correlation(Correlation::Matern52),
             inner: DifferentialEvolution::new(),
             seed: 0,
         }
