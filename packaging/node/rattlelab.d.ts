@@ -702,8 +702,14 @@ export interface OptimizeDocument {
     initial_points?: number;
     /** Default `"expected_improvement"`. */
     infill?: "expected_improvement" | "mean";
-    /** Stop when |prediction − truth| at the new point is at most this, dB (default 0.01). */
+    /** Deprecated and ignored (was: stop when |prediction − truth| at the new point is at most this, dB). */
     tolerance_db?: number;
+    /** Stop when the largest expected improvement is at most this fraction of the observed range of Y_r, 0 … 1 (default 1e-4; 0: budget only). */
+    stop_ei_fraction?: number;
+    /** Kriging correlation (default `"matern52"`). */
+    correlation?: "gaussian" | "matern52" | "matern32";
+    /** Kriging nugget relative to the process variance: fixed (0 … 1e-3, default 1e-10) or `"estimated"`. */
+    nugget?: number | "estimated";
   };
 }
 
@@ -825,6 +831,12 @@ export interface SboStep {
   best: Evaluation;
   /** Leave-one-out RMSE of the model that made the proposal, dB. */
   loo_rmse: number;
+  /** That model's length scales, fractions of each variable's range, one per variable. */
+  length_scales: number[];
+  /** That model's nugget, relative to the process variance. */
+  nugget: number;
+  /** Expected improvement at X_new over the best feasible Y_r so far, dB (0 while none is feasible). */
+  expected_improvement: number;
 }
 
 /** One algorithm's run that stopped by a criterion (`done`) or was cancelled (`cancelled`,
