@@ -149,6 +149,14 @@ pub struct SaSolver<'a, R: ?Sized> {
     step: f64,
 }
 
+impl<R: ?Sized> SaSolver<'_, R> {
+    /// The temperature the next level would run at (after a run: the last level's times the
+    /// cooling factor), in objective units.
+    pub fn temperature(&self) -> f64 {
+        self.temp
+    }
+}
+
 impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for SaSolver<'_, R> {
     /// `initial_samples` uniform points: the initial temperature (their objective's standard
     /// deviation, 1 when it is 0 or undefined) and the start (the best of them).
