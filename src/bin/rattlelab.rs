@@ -21,7 +21,9 @@ use rattlelab::model::Scenario;
 use rattlelab::noise::gearbox::{
     calibrate_k as calibrate_k_for, evaluate_with, worst_db_for_k, GearboxNoise,
 };
-use rattlelab::optim::gearbox::{run_comparison, OptimizeFile};
+use rattlelab::optim::gearbox::OptimizeFile;
+use rattlelab::optim::settings::INITIAL_POINTS;
+use rattlelab::optim::stats::{bands_csv, run_seeds, SeedRun};
 use rattlelab::report::SimulationReport;
 use rattlelab::solver::{simulate_with, Options};
 use std::io::Write;
@@ -107,9 +109,16 @@ enum Command {
     Optimize {
         /// Optimisation file (JSON; `-` reads standard input).
         optimize: PathBuf,
-        /// Print the convergence histories as CSV instead of JSON.
+        /// Print the convergence histories of every seed as CSV instead of JSON.
         #[arg(long)]
         csv: bool,
+        /// Print the statistics over the seeds (median and quartiles of the best so far per
+        /// algorithm, then of the final best) as CSV instead of JSON.
+        #[arg(long, conflicts_with = "csv")]
+        bands_csv: bool,
+        /// Seeds of the comparison (`seed, seed + 1, …`); overrides the document's `seeds`.
+        #[arg(long)]
+        seeds: Option<f64>,
     },
     /// Print a preset scenario or gearbox shipped with the tool (`table1`, `table2-gearbox`, ...).
     Preset {
@@ -203,7 +212,12 @@ fn run(cli: Cli) -> Result<String, Failure> {
             csv,
         } => spectrum_command(&scenario, &signal, periods, samples_per_period, peaks, csv),
         Command::Map { map, csv } => map_command(&map, csv),
-        Command::Optimize { optimize, csv } => optimize_command(&optimize, csv),
+        Command::Optimize {
+            optimize,
+            csv,
+            bands_csv,
+            seeds,
+        } => optimize_command(&optimize, seeds, (csv, bands_csv)),
         Command::Preset { name } => preset_command(&name),
         Command::Figure { id, json } => figure_command(&id, json),
         Command::Plot {
@@ -354,49 +368,96 @@ fn map_command(map: &PathBuf, csv: bool) -> Result<String, Failure> {
     Ok(serde_json::to_string(&result).expect("serialises") + "\n")
 }
 
-/// Run an optimisation document's algorithms, with progress on stderr.
-fn optimize_command(optimize: &PathBuf, csv: bool) -> Result<String, Failure> {
-    let file: OptimizeFile = rattlelab::doc::parse_file(&read_input(optimize)?)?;
-    let opt = file.validate()?;
-    let total = opt.budget() * opt.algorithms().len();
-    let mut last = std::time::Instant::now();
-    let budget = opt.budget();
-    let result = run_comparison(&opt, &mut |a, n| {
-        progress_line(&mut last, a * budget + n, total, "evaluations");
-        true
-    })?;
-    finish_progress(total);
-    for f in result.runs.iter().filter_map(|r| r.failure()) {
-        let name = serde_json::to_value(f.algorithm).expect("name");
-        eprintln!(
-            "rattlelab: {} failed: {}",
-            name.as_str().unwrap_or(""),
-            f.error.message
-        );
+/// Run an optimisation document's algorithms over its seeds, with progress on stderr (and a
+/// line per finished seed when there are several); `csv`: (histories, bands).
+fn optimize_command(
+    optimize: &PathBuf,
+    seeds: Option<f64>,
+    csv: (bool, bool),
+) -> Result<String, Failure> {
+    let mut file: OptimizeFile = rattlelab::doc::parse_file(&read_input(optimize)?)?;
+    if seeds.is_some() {
+        file.seeds = seeds;
     }
-    if csv {
-        let mut out =
-            String::from("algorithm,iteration,evaluations,best_worst_case_dB,best_violation\n");
-        for r in result.runs.iter().filter_map(|r| r.run()) {
-            let name = serde_json::to_value(r.algorithm).expect("name");
-            for h in &r.history.points {
+    let opt = file.validate()?;
+    let (budget, algs, n_seeds) = (opt.budget(), opt.algorithms().len(), opt.seeds());
+    let total = budget * algs * n_seeds;
+    let mut last = std::time::Instant::now();
+    let result = run_seeds(
+        &opt,
+        &mut |k, a, n| {
+            progress_line(&mut last, (k * algs + a) * budget + n, total, "evaluations");
+            true
+        },
+        &mut |k, runs| {
+            if n_seeds > 1 {
+                finish_progress(total);
+                let seed = opt.seed() + k as u64;
+                eprintln!(
+                    "rattlelab: seed {seed} ({}/{n_seeds}): {}",
+                    k + 1,
+                    seed_line(runs)
+                );
+            }
+        },
+    )?;
+    finish_progress(total);
+    for r in result.runs.iter().filter(|r| r.status == "failed") {
+        let why = r.failure.as_deref().unwrap_or("");
+        eprintln!("rattlelab: {} failed: {why} (seed {})", r.algorithm, r.seed);
+    }
+    if csv.1 {
+        return Ok(bands_csv(&result.statistics));
+    }
+    if csv.0 {
+        let mut out = String::from(
+            "seed,algorithm,iteration,evaluations,best_worst_case_dB,best_violation\n",
+        );
+        for r in &result.runs {
+            for (i, h) in r.history.points.iter().enumerate() {
+                let cell = |v: Option<f64>| v.map_or_else(String::new, |v| v.to_string());
                 out.push_str(&format!(
-                    "{},{},{},{},{}\n",
-                    name.as_str().unwrap_or(""),
-                    h.iteration,
+                    "{},{},{i},{},{},{}\n",
+                    r.seed,
+                    r.algorithm,
                     h.evaluations,
-                    h.best_f,
-                    h.best_violation
+                    cell(h.best_f),
+                    cell(h.best_violation)
                 ));
             }
         }
         return Ok(out);
     }
-    let mut v = serde_json::to_value(&result).expect("serialises");
+    let mut v = serde_json::to_value(&result.first).expect("serialises");
     if let Some(n) = &opt.notes() {
         v["notes"] = serde_json::json!(n);
     }
+    v["initial_points"] = serde_json::json!(INITIAL_POINTS);
+    v["seeds"] = serde_json::json!(n_seeds);
+    v["seed_runs"] = serde_json::json!(result
+        .runs
+        .iter()
+        .map(|r| serde_json::json!({
+            "seed": r.seed,
+            "algorithm": r.algorithm,
+            "status": r.status,
+            "evaluations": r.evaluations,
+            "best_db": r.best.as_ref().map(|b| b.worst_db),
+        }))
+        .collect::<Vec<_>>());
+    v["statistics"] = serde_json::to_value(&result.statistics).expect("serialises");
     Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+}
+
+/// One seed's final best per algorithm, in words.
+fn seed_line(runs: &[SeedRun]) -> String {
+    runs.iter()
+        .map(|r| match &r.best {
+            Some(b) if r.status == "done" => format!("{} {:.2} dB", r.algorithm, b.worst_db),
+            _ => format!("{} {}", r.algorithm, r.status),
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// `rattlelab preset list` and `rattlelab preset NAME`.

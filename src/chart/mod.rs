@@ -37,10 +37,10 @@ pub use frame::PlotFrame;
 pub use gearbox::gearbox_totals_svg;
 pub use gearbox::{draw_gearbox_totals, BarRegion, GearboxChart, GearboxTotals};
 #[cfg(not(target_arch = "wasm32"))]
-pub use optim::{convergence_svg, design_totals_svg, kriging_fit_svg};
+pub use optim::{convergence_svg, design_totals_svg, kriging_fit_svg, statistics_svg};
 pub use optim::{
-    draw_convergence, draw_design_totals, draw_kriging_fit, ConvergenceData, DesignTotals,
-    KrigingFit,
+    draw_convergence, draw_design_totals, draw_kriging_fit, draw_statistics, ConvergenceData,
+    DesignTotals, KrigingFit, StatisticsData,
 };
 pub use phase::{draw_phase_map, draw_poincare_map, PhaseCoords};
 pub use regime::{draw_regime_map, Metric, RegimeData};

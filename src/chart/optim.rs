@@ -6,7 +6,13 @@
 //! - [`draw_kriging_fit`]: at each infill step of the surrogate loop, the Kriging prediction
 //!   (±2σ) against the true `Y_r` (dB), with the line y = x and the leave-one-out RMSE;
 //! - [`draw_design_totals`]: per working speed, the total level of the initial design beside the
-//!   best design's (grouped bars, dB), the worst case of each marked.
+//!   best design's (grouped bars, dB), the worst case of each marked;
+//! - [`draw_statistics`] (Fig. 17 over seeds): per algorithm, the median best Y_r so far (dB)
+//!   against true evaluations with its interquartile band (Q1 to Q3 over the seeds), one colour
+//!   and one line style per algorithm, and the initial design's level dashed.
+//!
+//! Colours are the Okabe–Ito palette (distinguishable with the common colour-vision
+//! deficiencies), and every algorithm also has its own line pattern, so the chart reads in grey.
 //!
 //! The data deserialise from what the JS API returns (`optimizeAlgorithm`'s runs, `initialDesign`),
 //! so the page hands its results straight to the charts; extra fields are ignored.
@@ -92,14 +98,26 @@ pub struct DesignTotals {
     pub label: Option<String>,
 }
 
-/// The colour and display name of an algorithm.
+/// The colour (Okabe–Ito) and display name of an algorithm.
 pub fn algorithm_style(algorithm: &str) -> (RGBColor, String) {
     match algorithm {
-        "de" => (RGBColor(31, 119, 180), "DE".into()),
-        "sa" => (RGBColor(230, 120, 20), "SA".into()),
-        "ga" => (RGBColor(44, 160, 44), "GA".into()),
-        "sbo" => (RGBColor(200, 30, 60), "Kriging loop".into()),
-        other => (RGBColor(120, 80, 160), other.to_string()),
+        "de" => (RGBColor(0, 114, 178), "DE".into()),
+        "sa" => (RGBColor(230, 159, 0), "SA".into()),
+        "ga" => (RGBColor(0, 158, 115), "GA".into()),
+        "sbo" => (RGBColor(213, 94, 0), "Kriging loop".into()),
+        other => (RGBColor(204, 121, 167), other.to_string()),
+    }
+}
+
+/// An algorithm's line pattern as (dash, gap) in px (`None`: solid): DE solid, SA long dashes,
+/// GA dots, the Kriging loop dash-gap 10-3.
+pub fn algorithm_dash(algorithm: &str) -> Option<(u32, u32)> {
+    match algorithm {
+        "de" => None,
+        "sa" => Some((10, 5)),
+        "ga" => Some((2, 4)),
+        "sbo" => Some((10, 3)),
+        _ => Some((5, 5)),
     }
 }
 
@@ -548,6 +566,213 @@ fn design_legend<DB: DrawingBackend>(
     )
 }
 
+/// Median and quartiles as the statistics chart reads them (`null`: undefined).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
+pub struct BandQuartiles {
+    /// First quartile, dB.
+    #[serde(default)]
+    pub q1: Option<f64>,
+    /// Median, dB.
+    #[serde(default)]
+    pub median: Option<f64>,
+    /// Third quartile, dB.
+    #[serde(default)]
+    pub q3: Option<f64>,
+}
+
+/// One algorithm's band: its median and quartiles at each evaluation count.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct AlgorithmBand {
+    /// `de`, `sa`, `ga` or `sbo`.
+    pub algorithm: String,
+    /// Seeds that finished (the sample size).
+    pub runs: usize,
+    /// Quartiles of the final best, dB.
+    #[serde(rename = "final", default)]
+    pub final_best: BandQuartiles,
+    /// Median best so far per evaluation count, dB.
+    pub median: Vec<Option<f64>>,
+    /// First quartile per evaluation count, dB.
+    pub q1: Vec<Option<f64>>,
+    /// Third quartile per evaluation count, dB.
+    pub q3: Vec<Option<f64>>,
+}
+
+/// The statistics chart's data: the `statistics` of `rattlelab optimize` or of the JS API's
+/// `optimizationStatistics`, plus the initial design's level.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct StatisticsData {
+    /// The initial design's Y_r, dB (the reference line), if known.
+    #[serde(default)]
+    pub initial_db: Option<f64>,
+    /// The common grid of evaluation counts.
+    pub evaluations: Vec<f64>,
+    /// One band per algorithm.
+    pub algorithms: Vec<AlgorithmBand>,
+}
+
+/// A band's drawable parts: the median points and the (x, q1, q3) points, both without nulls.
+type BandPoints = (Vec<(f64, f64)>, Vec<(f64, f64, f64)>);
+
+/// Each algorithm's drawable points; an error names a list of the wrong length.
+fn band_points(data: &StatisticsData) -> Result<Vec<BandPoints>, ChartError> {
+    let n = data.evaluations.len();
+    for (k, x) in data.evaluations.iter().enumerate() {
+        finite(*x, &format!("evaluations[{k}]"))?;
+    }
+    data.algorithms
+        .iter()
+        .enumerate()
+        .map(|(a, b)| {
+            if b.median.len() != n || b.q1.len() != n || b.q3.len() != n {
+                return Err(ChartError::Data(format!(
+                    "algorithms[{a}].median, q1 and q3 must have one value per evaluation count \
+                     ({n})"
+                )));
+            }
+            let ok = |v: Option<f64>| v.filter(|v| v.is_finite());
+            let x = &data.evaluations;
+            let med = (0..n)
+                .filter_map(|k| ok(b.median[k]).map(|m| (x[k], m)))
+                .collect();
+            let band = (0..n)
+                .filter_map(|k| Some((x[k], ok(b.q1[k])?, ok(b.q3[k])?)))
+                .collect();
+            Ok((med, band))
+        })
+        .collect()
+}
+
+/// Draws the statistics chart (Fig. 17 over seeds): per algorithm the median best Y_r so far
+/// against true evaluations, its interquartile band shaded, each algorithm in its colour and
+/// line pattern ([`algorithm_style`], [`algorithm_dash`]), and the legend with each final
+/// median [Q1, Q3] and the number of seeds.
+///
+/// Returns one [`PlotFrame`] (the plot, without the legend column), in pixels of `area`: `x` the
+/// number of **true evaluations** (a count, from 0 to 1.02 × the last count), `y` the best
+/// worst-case level Y_r in **dB** over every drawn median, quartile and `initial_db`, widened by
+/// 8 % on each side.
+pub fn draw_statistics<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &StatisticsData,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    style::check_size(area.dim_in_pixel(), (360, 240))?;
+    if data.algorithms.is_empty() || data.evaluations.is_empty() {
+        return Err(ChartError::Data(
+            "at least one algorithm and one evaluation count are needed".into(),
+        ));
+    }
+    let parts = band_points(data)?;
+    if let Some(v) = data.initial_db {
+        finite(v, "initial_db")?;
+    }
+    let x_max = data.evaluations.iter().copied().fold(1.0, f64::max) * 1.02;
+    let values = parts.iter().flat_map(|(m, b)| {
+        m.iter()
+            .map(|p| p.1)
+            .chain(b.iter().flat_map(|p| [p.1, p.2]))
+    });
+    let (y0, y1) = style::padded(values.chain(data.initial_db), 0.08);
+    area.fill(&WHITE).map_err(backend)?;
+    let (w, _) = area.dim_in_pixel();
+    let legend_w = 230.min(w as i32 * 2 / 5);
+    let (plot, side) = area.split_horizontally(w as i32 - legend_w);
+    let caption = "Median best Y_r over seeds, interquartile band shaded";
+    let mut chart = Layout::analysis(17, 64).build(&plot, caption, 0.0..x_max, y0..y1)?;
+    let (x_desc, y_desc) = ("true evaluations of Y_r", "best Y_r so far (dB)");
+    let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
+    style::axes(&mut chart, x_desc, y_desc)
+        .x_labels(10)
+        .y_labels(8)
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&db_ticks(y0, y1))
+        .draw()
+        .map_err(backend)?;
+    if let Some(v) = data.initial_db {
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(0.0, v), (x_max, v)],
+                6,
+                4,
+                REFERENCE.stroke_width(2),
+            ))
+            .map_err(backend)?;
+    }
+    for (b, (_, band)) in data.algorithms.iter().zip(&parts) {
+        let (colour, _) = algorithm_style(&b.algorithm);
+        let mut poly: Vec<(f64, f64)> = band.iter().map(|p| (p.0, p.1)).collect();
+        poly.extend(band.iter().rev().map(|p| (p.0, p.2)));
+        if poly.len() >= 3 {
+            chart
+                .draw_series([Polygon::new(poly, colour.mix(0.18).filled())])
+                .map_err(backend)?;
+        }
+    }
+    for (b, (med, _)) in data.algorithms.iter().zip(&parts) {
+        let (colour, _) = algorithm_style(&b.algorithm);
+        let stroke = colour.stroke_width(3);
+        let pts = med.iter().copied();
+        match algorithm_dash(&b.algorithm) {
+            None => chart.draw_series(LineSeries::new(pts, stroke)).map(|_| ()),
+            Some((d, g)) => chart
+                .draw_series(DashedLineSeries::new(pts, d, g, stroke))
+                .map(|_| ()),
+        }
+        .map_err(backend)?;
+    }
+    statistics_legend(&side, data)?;
+    Ok(vec![frame])
+}
+
+/// The legend column of the statistics chart.
+fn statistics_legend<DB: DrawingBackend>(
+    side: &DrawingArea<DB, Shift>,
+    data: &StatisticsData,
+) -> Result<(), ChartError> {
+    let mut y = 60;
+    label(side, "Final best, median [Q1, Q3]", (6, y), 13, INK)?;
+    y += 22;
+    let q = |v: Option<f64>| v.map_or_else(|| "–".to_string(), |v| format!("{v:.2}"));
+    for b in &data.algorithms {
+        let (colour, name) = algorithm_style(&b.algorithm);
+        let line = [(6, y), (30, y)];
+        let stroke = colour.stroke_width(3);
+        match algorithm_dash(&b.algorithm) {
+            None => side.draw(&PathElement::new(line.to_vec(), stroke)),
+            Some((d, g)) => side.draw(&plotters::element::DashedPathElement::new(
+                line, d, g, stroke,
+            )),
+        }
+        .map_err(backend)?;
+        let f = b.final_best;
+        let text = format!("{name}: {} [{}, {}] dB", q(f.median), q(f.q1), q(f.q3));
+        label(side, &text, (36, y), 12, INK)?;
+        label(
+            side,
+            &format!("n = {} seeds", b.runs),
+            (36, y + 15),
+            11,
+            INK,
+        )?;
+        y += 36;
+    }
+    if let Some(v) = data.initial_db {
+        side.draw(&PathElement::new(
+            vec![(6, y), (30, y)],
+            REFERENCE.stroke_width(2),
+        ))
+        .map_err(backend)?;
+        label(side, &format!("initial: {v:.2} dB"), (36, y), 12, INK)?;
+    }
+    Ok(())
+}
+
+/// The statistics chart as SVG text.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn statistics_svg(data: &StatisticsData, w: u32, h: u32) -> Result<String, ChartError> {
+    style::svg_of(w, h, |a| draw_statistics(a, data))
+}
+
 /// The convergence chart as SVG text.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn convergence_svg(data: &ConvergenceData, w: u32, h: u32) -> Result<String, ChartError> {
@@ -609,7 +834,7 @@ mod tests {
         ] {
             assert!(svg.contains(text), "missing {text:?}");
         }
-        for colour in ["#1F77B4", "#E67814", "#2CA02C", "#C81E3C"] {
+        for colour in ["#0072B2", "#E69F00", "#009E73", "#D55E00"] {
             assert!(svg.contains(colour), "missing colour {colour}");
         }
         assert!(convergence_svg(
@@ -675,5 +900,55 @@ mod tests {
             label: None,
         };
         assert!(design_totals_svg(&bad, 700, 400).is_err());
+    }
+
+    #[test]
+    fn statistics_svg_has_axes_units_each_band_and_the_final_quartiles() {
+        let n = 5;
+        let band = |alg: &str, base: f64| AlgorithmBand {
+            algorithm: alg.into(),
+            runs: 10,
+            final_best: BandQuartiles {
+                q1: Some(base - 0.2),
+                median: Some(base),
+                q3: Some(base + 0.3),
+            },
+            median: (0..n).map(|k| Some(base + 1.0 - 0.25 * k as f64)).collect(),
+            q1: (0..n).map(|k| Some(base + 0.8 - 0.25 * k as f64)).collect(),
+            q3: (0..n).map(|k| Some(base + 1.3 - 0.25 * k as f64)).collect(),
+        };
+        let mut data = StatisticsData {
+            initial_db: Some(80.0),
+            evaluations: (1..=n).map(|k| 30.0 * k as f64).collect(),
+            algorithms: vec![
+                band("de", 76.5),
+                band("sa", 76.9),
+                band("ga", 76.6),
+                band("sbo", 76.3),
+            ],
+        };
+        // One value undefined: the band has a gap, not an error.
+        data.algorithms[1].q3[0] = None;
+        let svg = statistics_svg(&data, 900, 420).expect("draws");
+        for text in [
+            "true evaluations of Y_r",
+            "best Y_r so far (dB)",
+            "DE: 76.50 [76.30, 76.80] dB",
+            "Kriging loop: 76.30 [76.10, 76.60] dB",
+            "n = 10 seeds",
+            "initial: 80.00 dB",
+        ] {
+            assert!(svg.contains(text), "missing {text:?}");
+        }
+        for colour in ["#0072B2", "#E69F00", "#009E73", "#D55E00"] {
+            assert!(svg.contains(colour), "missing colour {colour}");
+        }
+        // Four shaded bands (polygons) under the four medians.
+        assert_eq!(svg.matches("<polygon").count(), 4, "{svg}");
+        data.algorithms[0].q1.pop();
+        assert!(matches!(
+            statistics_svg(&data, 900, 420),
+            Err(ChartError::Data(_))
+        ));
     }
 }

@@ -175,7 +175,16 @@ const LIMITS: &[Limit] = &[
         "budget",
         100_000_000.0,
         "idler periods",
-        "budget × algorithms × n (n − 1) × (transient + recorded periods) of an optimisation",
+        "budget × algorithms × seeds × n (n − 1) × (transient + recorded periods) of an \
+         optimisation",
+    ),
+    l(
+        "max_seeds",
+        "seeds",
+        1000.0,
+        "",
+        "seeds of an optimisation's comparison (each runs every algorithm with the full budget; \
+         the work limits count them)",
     ),
     l(
         "max_spectrum_samples_per_period",
@@ -494,6 +503,31 @@ pub fn check_optimization(g: &Gearbox, budget: usize, algorithms: usize) -> Resu
     let upper =
         (max_runs(per_run) / per_evaluation.max(1)).saturating_sub(1) / algorithms.max(1) as u64;
     Err(job_error("budget", budget as f64, upper, per_run, runs))
+}
+
+/// Checks an optimisation of `seeds` seeds, each of `algorithms` algorithms of `budget` true
+/// evaluations (and the initial design once), against [`MAX_JOB_WORK`], as
+/// [`check_optimization`] does for one seed. The error names `seeds`.
+pub fn check_optimization_seeds(
+    g: &Gearbox,
+    budget: usize,
+    algorithms: usize,
+    seeds: usize,
+) -> Result<(), ParamError> {
+    let n = g.stages().len() as u64;
+    let per_run = Work::of(
+        g.excitation(),
+        u64::from(g.run().transient_periods) + u64::from(g.run().record_periods),
+    );
+    let per_evaluation = n * n.saturating_sub(1);
+    let per_seed = (budget as u64).saturating_mul(algorithms as u64);
+    let evaluations = per_seed.saturating_mul(seeds as u64) + 1;
+    let runs = per_evaluation.saturating_mul(evaluations);
+    if job_work(per_run, runs) <= MAX_JOB_WORK {
+        return Ok(());
+    }
+    let upper = (max_runs(per_run) / per_evaluation.max(1)).saturating_sub(1) / per_seed.max(1);
+    Err(job_error("seeds", seeds as f64, upper, per_run, runs))
 }
 
 /// A work estimate against its limit, as the page and the JS API show it.

@@ -91,6 +91,10 @@ pub struct OptimizeFile {
     /// Seed of every algorithm's generator (default 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seed: Option<f64>,
+    /// Seeds of the comparison: every algorithm runs with `seed, seed + 1, …, seed + seeds − 1`
+    /// and the result reports median and quartiles over them (default 1, whole, 1 … 1000).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seeds: Option<f64>,
     /// Overrides of the gearbox's run settings (fewer periods make each evaluation cheaper).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub run: Option<RunFile>,

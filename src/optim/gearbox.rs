@@ -187,6 +187,8 @@ pub struct Optimization {
     pub(crate) budget: usize,
     /// Seed.
     pub(crate) seed: u64,
+    /// Seeds of the comparison (`seed, seed + 1, …`).
+    pub(crate) seeds: usize,
     /// Surrogate settings: initial points, infill, tolerance (dB).
     pub(crate) sbo: (Option<usize>, Infill, f64),
     /// The document's notes.
@@ -229,6 +231,20 @@ impl Optimization {
         self.seed
     }
 
+    /// Seeds of the comparison, at least 1 ([`super::stats`]).
+    pub fn seeds(&self) -> usize {
+        self.seeds
+    }
+
+    /// The same optimisation with seed `seed` and one seed.
+    pub fn with_seed(&self, seed: u64) -> Self {
+        Self {
+            seed,
+            seeds: 1,
+            ..self.clone()
+        }
+    }
+
     /// Surrogate settings: initial points, infill, tolerance (dB).
     pub fn sbo(&self) -> (Option<usize>, Infill, f64) {
         self.sbo
@@ -249,10 +265,12 @@ impl Optimization {
         )
     }
 
-    /// The work estimate, idler periods: the budget times
+    /// The work estimate, idler periods: the seeds times the budget times
     /// [`BudgetLimits::work_per_evaluation`] (at most [`MAX_OPTIMIZATION_WORK`]).
     pub fn work_estimate(&self) -> u64 {
-        (self.budget as u64).saturating_mul(self.budget_limits().work_per_evaluation)
+        (self.budget as u64)
+            .saturating_mul(self.budget_limits().work_per_evaluation)
+            .saturating_mul(self.seeds as u64)
     }
 
     /// The settings every algorithm runs with ([`AlgorithmSettings::derive`]).
@@ -279,6 +297,8 @@ impl OptimizeFile {
         let sbo = self.sbo_settings(budget, variables.len())?;
         let limits = BudgetLimits::of(&base, variables.len(), &algorithms, sbo.0);
         limits.check(budget)?;
+        let seeds =
+            super::stats::validate_seeds(self.seeds, &base, budget, algorithms.len(), &limits)?;
         Ok(Optimization {
             base,
             variables,
@@ -287,6 +307,7 @@ impl OptimizeFile {
             algorithms,
             budget,
             seed,
+            seeds,
             sbo,
             notes: self.notes.clone(),
         })

@@ -3,7 +3,8 @@
 //! on one [`Problem`] trait with one [`History`] and [`TerminationReason`], the surrogate-based
 //! loop of the paper's Fig. 16 ([`sbo`]), classical test functions ([`functions`]) and the gearbox
 //! design problem with the comparison of all four on it ([`gearbox`]), each algorithm's settings
-//! there derived from the budget ([`settings`]).
+//! there derived from the budget ([`settings`]), and the statistics of that comparison over seeds
+//! ([`stats`]).
 //!
 //! Every algorithm takes its random numbers from an injected, seeded generator (a PCG by
 //! default): the same seed gives a bit-identical history, natively and in wasm.
@@ -50,6 +51,7 @@ pub mod problem;
 pub mod sa;
 pub mod sbo;
 pub mod settings;
+pub mod stats;
 
 pub use de::{BoundHandling, DeSolver, DifferentialEvolution, Strategy};
 pub use executor::{Context, EvaluationLog, Executor, Observer, Outcome, Progress, Solver, State};
