@@ -300,12 +300,17 @@ fn fig17() -> FigurePreset {
         "The `optimize-table2` preset on the `table2-gearbox` preset (its drag, k and L_basic; \
          the paper's section-4 drag of 14.5 N is far above the rattle threshold of this \
          excitation and is not used). Its notes: {notes} The paper plots fitness against \
-         iterations for SA, GA and DE; here every algorithm, and also the Kriging loop of Fig. \
-         16, gets the same budget of true evaluations and the same seed, and the chart plots the \
-         best worst-case level Y_r against true evaluations. Look at: the convergence chart, \
+         iterations for SA, GA and DE from one run each; here every algorithm, and also the \
+         Kriging loop of Fig. 16, gets the same budget of true evaluations with settings derived \
+         from it (SA cools to its final temperature at the end of the budget, DE and the GA get \
+         at least 14 generations), and with `seeds` of 2 or more each algorithm runs with the \
+         seeds seed, seed + 1, … (within a seed DE, SA and the GA share their first points: \
+         common random numbers). The convergence chart plots the first seed's best worst-case \
+         level Y_r against true evaluations; the statistics chart the median over the seeds with \
+         its interquartile band, which is how a ranking is judged (at least 10 seeds). Look at: \
          which algorithm ends lowest and how fast each gets there (the paper reports GA stalling \
-         after 110 iterations and DE converging after 65), and the before/after totals per \
-         speed.",
+         after 110 iterations and DE converging after 65), the table of median [Q1, Q3] and the \
+         pairwise wins, and the before/after totals per speed.",
         notes = notes_of(&opt),
     );
     FigurePreset {

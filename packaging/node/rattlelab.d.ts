@@ -695,6 +695,8 @@ export interface OptimizeDocument {
   budget?: number;
   /** Seed of every algorithm's generator (default 1). */
   seed?: number;
+  /** Seeds of the comparison: `seed, seed + 1, …` (default 1, whole, 1 … 1000). */
+  seeds?: number;
   /** Overrides of the gearbox's run settings. */
   run?: Omit<RunDocument, "initial">;
   sbo?: {
@@ -729,6 +731,8 @@ export interface OptimizationValidation {
   algorithms: Algorithm[];
   budget: number;
   seed: number;
+  /** Seeds of the comparison (`seed, seed + 1, …`). */
+  seeds: number;
   run: { transient_periods: number; record_periods: number };
   sbo: {
     /** `null`: the default. */
@@ -896,6 +900,53 @@ export interface GearboxTotalsData {
   >;
   worst_speed: number;
 }
+
+/** Median and quartiles, dB (`null`: undefined, Hyndman–Fan type 7). */
+export interface Quartiles {
+  q1: number | null;
+  median: number | null;
+  q3: number | null;
+}
+
+/** `optimizationStatistics`' data: `optimizeAlgorithm` results, each with its `seed`. */
+export interface StatisticsInput {
+  /** True evaluations per algorithm (the grid ends there). */
+  budget: number;
+  /** Order of the output (default: order of appearance). */
+  algorithms?: Algorithm[];
+  runs: Array<AlgorithmResult & { seed: number }>;
+}
+
+/** `optimizationStatistics`' result (as `rattlelab optimize`'s `statistics`). */
+export interface OptimizationStatistics {
+  budget: number;
+  seeds: number[];
+  /** The quantile definition, in words. */
+  quantiles: string;
+  /** The common grid of evaluation counts s, 2 s, …, budget (s = ⌈budget / 50⌉). */
+  evaluations: number[];
+  algorithms: Array<{
+    algorithm: Algorithm;
+    /** Seeds that finished (`done`). */
+    runs: number;
+    /** Seeds cancelled or failed. */
+    left_out: number;
+    /** Of the final best Y_r, dB. */
+    final: Quartiles;
+    /** Best Y_r so far at each count of `evaluations`, dB. */
+    median: Array<number | null>;
+    q1: Array<number | null>;
+    q3: Array<number | null>;
+  }>;
+  /** Every two algorithms compared seed by seed on the final best. */
+  pairs: Array<{ a: Algorithm; b: Algorithm; a_better: number; b_better: number; ties: number; seeds: number }>;
+}
+
+/** `drawOptimizationStatistics`' data: `optimizationStatistics`' result, with the initial level. */
+export type StatisticsChartData = Pick<OptimizationStatistics, "evaluations" | "algorithms"> & {
+  /** The initial design's Y_r, dB (the dashed reference line), if known. */
+  initial_db?: number | null;
+};
 
 /** `drawOptimizationConvergence`' data. */
 export interface ConvergenceData {
@@ -1151,6 +1202,13 @@ export function initialDesign(json: string): InitialDesign;
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function optimizeAlgorithm(json: string, algorithmIndex: number, onProgress: ProgressCallback): AlgorithmResult;
+/**
+ * The statistics over seeds of `optimizeAlgorithm` runs (each with its `seed` added): median
+ * and quartiles of the best Y_r so far on a common grid of evaluation counts and of the final
+ * best, per algorithm, and pairwise wins. Only `done` runs count.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function optimizationStatistics(data: StatisticsInput): OptimizationStatistics;
 
 // ============================================================================ page only: canvas charts
 //
@@ -1210,6 +1268,11 @@ export function drawRegimeMap(canvas: CanvasElement, data: RegimeMapData, metric
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function drawOptimizationConvergence(canvas: CanvasElement, data: ConvergenceData, pixelRatio?: number): PlotFrame[];
+/** Draws Fig. 17 over seeds: per algorithm the median best Y_r (dB) against true evaluations
+ * with its interquartile band. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function drawOptimizationStatistics(canvas: CanvasElement, data: StatisticsChartData, pixelRatio?: number): PlotFrame[];
 /** Draws the Kriging fit: predicted ± 2σ against true Y_r (dB) at each infill step. Throws
  * without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
@@ -1304,6 +1367,11 @@ export function gearboxTotalsSvg(result: GearboxTotalsData, width: number, heigh
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function optimizationConvergenceSvg(data: ConvergenceData, width: number, height: number): string;
+/**
+ * The same chart as `drawOptimizationStatistics`, as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function optimizationStatisticsSvg(data: StatisticsChartData, width: number, height: number): string;
 /**
  * The same chart as `drawKrigingFit`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).

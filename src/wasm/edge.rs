@@ -511,6 +511,39 @@ pub fn optimize_algorithm(
     optim::optimize_algorithm(&json, index, &progress(&on_progress)?)
 }
 
+/// JS `optimizationStatistics(data)`: [`optim::optimization_statistics`].
+#[wasm_bindgen(js_name = optimizationStatistics)]
+pub fn optimization_statistics(data_: JsValue) -> Result<JsValue, WasmError> {
+    optim::optimization_statistics(data(&data_, "data", STATISTICS_IN)?)
+}
+
+/// JS `drawOptimizationStatistics(canvas, data, pixelRatio?)`: [`optim::draw_statistics_js`].
+#[wasm_bindgen(js_name = drawOptimizationStatistics)]
+pub fn draw_optimization_statistics(
+    canvas_: JsValue,
+    data_: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawOptimizationStatistics")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", STATISTICS)?;
+    optim::draw_statistics_js(c, d, ratio(&pixel_ratio)?)
+}
+
+/// JS `optimizationStatisticsSvg(data, width, height)`: [`optim::statistics_svg_js`].
+#[wasm_bindgen(js_name = optimizationStatisticsSvg)]
+pub fn optimization_statistics_svg(
+    data_: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", STATISTICS)?;
+    let (w, h) = size(&width, &height)?;
+    optim::statistics_svg_js(d, w, h)
+}
+
+const STATISTICS_IN: &str = "{ budget, algorithms?, runs }";
+const STATISTICS: &str = "{ initial_db, evaluations, algorithms }";
 const CONVERGENCE: &str = "{ initial_db, runs }";
 const KRIGING: &str = "{ steps }";
 const DESIGN: &str = "{ initial, best, label }";

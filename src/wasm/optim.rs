@@ -1,7 +1,9 @@
 //! The optimisation exports (issue "Low-noise design", paper section 4.2): the optimisation
 //! presets, validating an optimisation document, the initial design, ONE algorithm of a document
-//! (so the page runs DE, SA, GA and the surrogate loop in parallel workers), and the three charts
-//! (convergence, Kriging fit, before/after totals).
+//! with one seed (so the page runs every seed of every algorithm as its own job over the worker
+//! pool), the statistics over seeds of the runs so far (`src/optim/stats.rs`), and the four
+//! charts (convergence, median and interquartile band over seeds, Kriging fit, before/after
+//! totals).
 //!
 //! Documents are `OptimizeFile` JSON text in SI units (`src/doc/optimize.rs`); errors follow the
 //! module convention: the message begins with the document path of the field
@@ -10,8 +12,8 @@
 use super::draw::{on_canvas, to_svg, Chart};
 use super::{js_progress, to_js, WasmError};
 use crate::chart::{
-    draw_convergence, draw_design_totals, draw_kriging_fit, ChartError, ConvergenceData,
-    DesignTotals, KrigingFit, PlotFrame,
+    draw_convergence, draw_design_totals, draw_kriging_fit, draw_statistics, ChartError,
+    ConvergenceData, DesignTotals, KrigingFit, PlotFrame, StatisticsData,
 };
 use crate::doc::parameter::{PairQuantity, Parameter};
 use crate::error::{Allowed, Error, ParamError, SolverError};
@@ -19,6 +21,7 @@ use crate::optim::gearbox::{
     initial_design, run_algorithm, Optimization, OptimizeFile, OPTIMIZE_PRESETS,
 };
 use crate::optim::sbo::Infill;
+use crate::optim::stats::{statistics, SeedRun};
 use plotters::prelude::DrawingBackend;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -113,6 +116,7 @@ struct OptimizationView {
     algorithms: Vec<crate::optim::gearbox::Algorithm>,
     budget: usize,
     seed: u64,
+    seeds: usize,
     run: RunView,
     sbo: SboView,
     stages: Vec<String>,
@@ -141,6 +145,7 @@ fn view(opt: &Optimization, file: &OptimizeFile) -> OptimizationView {
         algorithms: opt.algorithms.clone(),
         budget: opt.budget,
         seed: opt.seed,
+        seeds: opt.seeds,
         run: RunView {
             transient_periods: opt.base.run.transient_periods,
             record_periods: opt.base.run.record_periods,
@@ -186,7 +191,7 @@ pub fn optimize_preset(name: &str) -> Result<String, WasmError> {
 
 /// The optimisation in normalised form: `{ notes, variables: [{ parameter, unit (SI), lower,
 /// upper, initial (the gearbox's own value), display: { label, unit, scale (display → SI) } }],
-/// constraints (count), algorithms, budget, seed, run: { transient_periods, record_periods },
+/// constraints (count), algorithms, budget, seed, seeds, run: { transient_periods, record_periods },
 /// sbo: { initial_points, infill, tolerance_db }, stages (names), speeds, limits, work }`.
 /// Errors start with the field's path (`variables[0].upper`, `budget`, `algorithms[1]`,
 /// `gearbox`, `stages[2].mass`); a budget outside `limits` (the Kriging loop's d + 3 first
@@ -194,7 +199,7 @@ pub fn optimize_preset(name: &str) -> Result<String, WasmError> {
 /// `{ lower, upper` (the budgets accepted with these variables, algorithms and periods),
 /// `work_per_evaluation` (idler periods per true evaluation of every algorithm), `work_limit`
 /// (idler periods), `lower_reason`, `upper_reason` (words, or null) `}`, and `work` the
-/// estimate of this budget, idler periods.
+/// estimate of this budget and all the seeds, idler periods.
 pub fn validate_optimization(json: &str) -> Result<JsValue, WasmError> {
     let file: OptimizeFile = crate::doc::parse_file(json)?;
     let opt = file.validate()?;
@@ -268,6 +273,29 @@ pub fn optimize_algorithm(
     to_js(&run)
 }
 
+/// The statistics' input: `{ budget, algorithms?, runs }`.
+#[derive(serde::Deserialize)]
+struct StatisticsInput {
+    budget: f64,
+    #[serde(default)]
+    algorithms: Vec<String>,
+    runs: Vec<SeedRun>,
+}
+
+/// The statistics over seeds of `{ budget, algorithms?, runs }`: `runs` are
+/// `optimizeAlgorithm` results each with its `seed` added (any order; cancelled and failed runs
+/// are counted in `left_out` only), `algorithms` the order of the output (default: order of
+/// appearance). Returns `{ budget, seeds, quantiles, evaluations (the common grid), algorithms:
+/// [{ algorithm, runs, left_out, final: { q1, median, q3 }, median, q1, q3 }], pairs: [{ a, b,
+/// a_better, b_better, ties, seeds }] }` in dB, `null` where a quantile is undefined (the same
+/// as `rattlelab optimize`'s `statistics`). Errors name `data.budget` or the run's field.
+pub fn optimization_statistics(data: JsValue) -> Result<JsValue, WasmError> {
+    let input: StatisticsInput = chart_data(data, "{ budget, algorithms?, runs }")?;
+    let max = crate::optim::gearbox::MAX_BUDGET as f64;
+    let budget = crate::error::whole("data.budget", input.budget, 1.0, max)? as usize;
+    to_js(&statistics(budget, &input.algorithms, &input.runs))
+}
+
 fn chart_data<T: DeserializeOwned>(value: JsValue, what: &str) -> Result<T, WasmError> {
     serde_wasm_bindgen::from_value(value)
         .map_err(|e| super::draw::named(ChartError::Data(format!("not {what}: {e}")), "data"))
@@ -279,6 +307,45 @@ struct ConvergenceChart(ConvergenceData);
 struct KrigingChart(KrigingFit);
 /// The before/after chart of `{ initial, best, label }`.
 struct DesignChart(DesignTotals);
+/// The median and band chart of `{ initial_db, evaluations, algorithms }`.
+struct StatisticsChart(StatisticsData);
+
+impl Chart for StatisticsChart {
+    type Drawn = Vec<PlotFrame>;
+    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_statistics(area, &self.0)
+    }
+}
+
+fn statistics_chart(data: JsValue) -> Result<StatisticsChart, WasmError> {
+    chart_data(
+        data,
+        "{ initial_db, evaluations, algorithms } (optimizationStatistics)",
+    )
+    .map(StatisticsChart)
+}
+
+/// Draws Fig. 17 over seeds from `optimizationStatistics`'s result with `initial_db` added: per
+/// algorithm the median best Y_r so far (dB) against true evaluations with its interquartile
+/// band, its own colour and line pattern, and a legend of each final median [Q1, Q3] and seed
+/// count. `pixelRatio` as for `drawTimeResponse`. Returns one frame (CSS px, the plot without
+/// the legend column): x true evaluations (a count from 0), y best Y_r in dB. Main thread only.
+pub fn draw_statistics_js(
+    canvas: web_sys::HtmlCanvasElement,
+    data: JsValue,
+    pixel_ratio: Option<f64>,
+) -> Result<JsValue, WasmError> {
+    let chart = statistics_chart(data)?;
+    let name = "drawOptimizationStatistics";
+    to_js(&on_canvas(name, canvas, pixel_ratio, &chart)?)
+}
+
+/// The statistics chart as an SVG document (text) of `width` × `height` px; arguments and
+/// errors as `drawOptimizationStatistics`.
+pub fn statistics_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
+    let chart = statistics_chart(data)?;
+    to_svg("optimizationStatisticsSvg", width, height, &chart)
+}
 
 impl Chart for ConvergenceChart {
     type Drawn = Vec<PlotFrame>;

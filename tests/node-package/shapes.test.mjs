@@ -183,6 +183,15 @@ test('results of the optimisation exports match their declared types', () => {
   const de = check('optimizeAlgorithm', [opt, v.algorithms.indexOf('de'), go]);
   assert.ok(!('sbo_steps' in de));
   assert.equal(de.status, 'done');
+  // Statistics over two seeds: with n = 2, type-7 quantiles put the median halfway between the
+  // two final bests and the quartiles a quarter of the way in from each.
+  const de2 = r.optimizeAlgorithm(JSON.stringify({ ...JSON.parse(opt), seed: 2 }), v.algorithms.indexOf('de'), go);
+  const st = check('optimizationStatistics', [{ budget: 12, algorithms: ['de'], runs: [{ ...de, seed: 1 }, { ...de2, seed: 2 }] }]);
+  const [lo, hi] = [de.best.worst_db, de2.best.worst_db].sort((x, y) => x - y);
+  const fin = st.algorithms[0].final;
+  assert.ok(Math.abs(fin.median - (lo + hi) / 2) < 1e-12 && Math.abs(fin.q1 - (lo + (hi - lo) / 4)) < 1e-12, JSON.stringify(fin));
+  assert.deepEqual(st.seeds, [1, 2]);
+  assert.equal(st.evaluations.at(-1), 12);
   // Designs whose idler runs spend their event budget: the run comes back failed, with the error.
   const failing = JSON.stringify({
     gearbox: 'table2-gearbox',

@@ -42,7 +42,7 @@ export const markup = `
       <label class="check"><input type="checkbox" id="opt-alg-ga" value="ga" checked> Genetic algorithm (GA)</label>
       <label class="check"><input type="checkbox" id="opt-alg-sbo" value="sbo" checked> Kriging surrogate loop</label>
       <p class="field-error" id="opt-algorithms-error" aria-live="polite"></p>
-      <p class="hint">Each algorithm runs in its own worker, in parallel over the cores (at most one per core; the rest wait).</p>
+      <p class="hint">Every seed of every algorithm is its own job on the worker pool (at most one worker per core; the rest wait), the first seed's jobs first.</p>
     </fieldset>
 
     <fieldset>
@@ -56,6 +56,12 @@ export const markup = `
         <label for="opt-seed">Seed <span class="unit">–</span></label>
         <input id="opt-seed" type="number" step="1" inputmode="numeric">
         <p class="field-error" id="opt-seed-error" aria-live="polite"></p>
+      </div>
+      <div class="field">
+        <label for="opt-seeds">Seeds <span class="unit">–</span></label>
+        <input id="opt-seeds" type="number" step="1" min="1" inputmode="numeric">
+        <p class="field-error" id="opt-seeds-error" aria-live="polite"></p>
+        <p class="hint">Each algorithm runs with the seeds seed, seed + 1, …; with 2 or more, the comparison is the median and interquartile range over them (at least 10 for a fair ranking).</p>
       </div>
       <div class="field">
         <label for="opt-transient">Transient periods per idler run <span class="unit">–</span></label>
@@ -95,6 +101,23 @@ export const markup = `
     <button type="button" id="opt-csv" class="secondary" disabled>Export histories (CSV)</button>
     <button type="button" id="opt-json" class="secondary" disabled>Export result (JSON)</button>
     <button type="button" id="opt-open" class="secondary" disabled>Open best in Gearbox tab</button>
+  </div>
+</section>
+
+<section class="panel" id="opt-stats-panel">
+  <h2>Statistics over seeds <span class="muted">Fig. 17 as median best Y<sub>r</sub> with its interquartile band</span></h2>
+  <p class="hint" id="opt-stats-note">With 2 or more seeds, the median and interquartile range over the finished seeds appear here and grow as seeds finish. DE, SA and the GA share their first points within a seed (common random numbers).</p>
+  <div class="chart-box">
+    <canvas id="opt-stats" class="chart" width="900" height="400" aria-label="Line chart: median best worst-case noise over seeds against true evaluations, one line and shaded interquartile band per algorithm"></canvas>
+    <p class="chart-placeholder" id="opt-stats-placeholder"><span>Set <strong>Seeds</strong> to 2 or more and run; the band appears once two seeds of an algorithm have finished.</span></p>
+  </div>
+  <div class="table-scroll">
+    <table class="gb-results" id="opt-stats-table" aria-label="Final best Y_r per algorithm over seeds: median and quartiles"></table>
+  </div>
+  <p class="hint" id="opt-stats-pairs" aria-live="polite"></p>
+  <div class="actions">
+    <button type="button" id="opt-stats-csv" class="secondary" disabled>Export statistics (CSV)</button>
+    <button type="button" id="opt-stats-json" class="secondary" disabled>Export statistics (JSON)</button>
   </div>
 </section>
 

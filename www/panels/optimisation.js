@@ -4,18 +4,21 @@
 // Data flow: preset (optimizePreset, JSON in SI) → its base gearbox (validateGearbox) gives every
 // candidate variable (per stage mass kg, backlash mm, drag N, restitution –; per harmonic H rad/s)
 // with its initial value → the variables table (a checkbox and lower / upper bounds in display
-// units per candidate), algorithm checkboxes, budget, seed, periods → on every keystroke the form
+// units per candidate), algorithm checkboxes, budget, seed, seeds, periods → on every keystroke the form
 // is read back into an optimisation document (SI) merged over the preset's (constraints and sbo
 // settings are kept) and checked with validateOptimization; messages (from the error's detail) go
 // next to their field in display units and Run is refused while any is shown. Run computes the
 // initial design (initialDesign, main thread, one gearbox evaluation) and runs one job
-// `optimisation.algorithm` per selected algorithm on a pool of at most
-// navigator.hardwareConcurrency workers, the rest queued. As each run arrives the convergence
-// chart, the table, the before/after chart of the best overall and (surrogate loop) the Kriging
-// fit chart are redrawn. A run that comes back `failed` (or a job that throws) is reported by
+// `optimisation.algorithm` per seed and selected algorithm (the document with `seed` = seed + k
+// and one seed) on a pool of at most navigator.hardwareConcurrency workers, the first seed's jobs
+// first, the rest queued. As each run of the first seed arrives the convergence chart, the table,
+// the before/after chart of the best overall and (surrogate loop) the Kriging fit chart are
+// redrawn: the first complete comparison. With 2 or more seeds every finished run (its seed
+// added) goes into optimizationStatistics, and the median / interquartile band chart, the table
+// of median [Q1, Q3] per algorithm and the pairwise wins are redrawn as seeds finish. A run that comes back `failed` (or a job that throws) is reported by
 // name with its error in its progress row, under the convergence chart, in the chart's legend and
 // in the status line ("GA failed: …", "Done: 3 of 4 algorithms (1 failed)"). Cancel terminates
-// the pool; finished runs stay drawn and exportable.
+// the pool; finished runs and seeds stay drawn and exportable.
 import { wasm } from '../lib/wasm.js';
 import { $, el, download, fillOptions, selectOpened, refusalWords } from '../lib/dom.js';
 import { fmt } from '../lib/format.js';
@@ -163,6 +166,7 @@ export function init(ctx) {
     for (const a of ALGORITHMS) $(`opt-alg-${a.key}`).checked = view.algorithms.includes(/** @type {any} */ (a.key));
     $('opt-budget').value = view.budget;
     $('opt-seed').value = view.seed;
+    $('opt-seeds').value = view.seeds;
     $('opt-transient').value = view.run.transient_periods;
     $('opt-record').value = view.run.record_periods;
     validate();
@@ -171,6 +175,7 @@ export function init(ctx) {
   const SIMPLE = {
     budget: 'opt-budget',
     seed: 'opt-seed',
+    seeds: 'opt-seeds',
     'run.transient_periods': 'opt-transient',
     'run.record_periods': 'opt-record',
   };
@@ -209,6 +214,7 @@ export function init(ctx) {
     };
     doc.budget = whole('opt-budget', 'number of true evaluations');
     doc.seed = whole('opt-seed', 'seed');
+    doc.seeds = whole('opt-seeds', 'number of seeds');
     doc.run = Object.assign({}, doc.run || {}, {
       transient_periods: whole('opt-transient', 'transient periods'),
       record_periods: whole('opt-record', 'recorded periods'),
@@ -270,7 +276,10 @@ export function init(ctx) {
     const algs = algorithms();
     const cores = Math.max(1, Math.min(16, navigator.hardwareConcurrency || 2));
     const b = numberOf($('opt-budget'));
-    let text = `${selected().length} variables; ${algs.length} algorithm${algs.length === 1 ? '' : 's'} × ${Number.isFinite(b) ? b : '?'} true evaluations, in ${Math.min(cores, algs.length) || 1} worker${Math.min(cores, algs.length) === 1 ? '' : 's'} at a time (${cores} cores).`;
+    const seeds = numberOf($('opt-seeds'));
+    const jobs = algs.length * (Number.isFinite(seeds) ? seeds : 1);
+    const workers = Math.min(cores, jobs) || 1;
+    let text = `${selected().length} variables; ${algs.length} algorithm${algs.length === 1 ? '' : 's'} × ${Number.isFinite(b) ? b : '?'} true evaluations × ${Number.isFinite(seeds) ? seeds : '?'} seed${seeds === 1 ? '' : 's'}: ${jobs} jobs, ${workers} worker${workers === 1 ? '' : 's'} at a time (${cores} cores).`;
     if (view) {
       const l = view.limits;
       text += ` Budget allowed here: ${l.lower} – ${l.upper} true evaluations; work ${view.work.toLocaleString('en')} of at most ${l.work_limit.toLocaleString('en')} idler periods.`;
@@ -301,7 +310,7 @@ export function init(ctx) {
     const over = checkWork(wasm, json && idlerScenarioJson(wasm, baseGearboxText(doc), doc.run), {
       lineEl: $('opt-limits'), what: 'each idler simulation', transient: Number(doc.run.transient_periods),
       labels: ['Recorded periods per idler run', 'Transient periods per idler run'],
-      job: { runs: n * (n - 1) * (Number(doc.budget) * doc.algorithms.length + 1), limit: jobLimit(readLimits(wasm)), what: 'the optimisation' },
+      job: { runs: n * (n - 1) * (Number(doc.budget) * doc.algorithms.length * (Number(doc.seeds) || 1) + 1), limit: jobLimit(readLimits(wasm)), what: 'the optimisation' },
       jobLabels: ['True evaluations per algorithm', 'Recorded periods per idler run'],
     });
     if (over) {
@@ -369,56 +378,98 @@ export function init(ctx) {
     runButton.disabled = true;
     cancelButton.disabled = false;
     state.previous = runsInOrder().length ? state.result : null;
-    state.result = { json, doc, view, initial, runs: {}, failures: {}, elapsedMs: {}, started: performance.now(), order: doc.algorithms.slice(), wallMs: null };
+    const seeds = view.seeds;
+    state.result = {
+      json, doc, view, initial, runs: {}, failures: {}, elapsedMs: {}, started: performance.now(), order: doc.algorithms.slice(), wallMs: null,
+      seeds, seedRuns: [], statistics: null, firstComparisonMs: null,
+    };
     progressRows(doc.algorithms);
     drawAll();
     const cores = Math.max(1, Math.min(16, navigator.hardwareConcurrency || 2));
-    // The surrogate loop takes longest (its Kriging fits cost more than its evaluations): start it
-    // first so the others fill the remaining cores around it.
-    const queue = doc.algorithms.map((/** @type {string} */ key, /** @type {number} */ index) => ({ key, index }))
+    // Seed by seed, so the first complete comparison comes first; within a seed the surrogate loop
+    // takes longest (its Kriging fits cost more than its evaluations): start it first so the
+    // others fill the remaining cores around it.
+    const algs = doc.algorithms.map((/** @type {string} */ key, /** @type {number} */ index) => ({ key, index }))
       .sort((/** @type {any} */ a, /** @type {any} */ b) => Number(b.key === 'sbo') - Number(a.key === 'sbo'));
-    setStatus(`Running ${queue.length} algorithm${queue.length === 1 ? '' : 's'}…`);
-    for (const job of queue.slice(0, cores)) setProgress(job.key, 0, view.budget, 'starting');
-    const started = new Set(queue.slice(0, cores).map((/** @type {{ key: string, index: number }} */ j) => j.key));
-    pool.run(queue.map((/** @type {{ key: string, index: number }} */ job) => ({ type: 'optimisation.algorithm', json, index: job.index })), {
-      size: Math.min(cores, queue.length),
+    /** @type {{ key: string, index: number, k: number }[]} */
+    const queue = [];
+    for (let k = 0; k < seeds; k++) for (const a of algs) queue.push({ ...a, k });
+    const jsonOf = (/** @type {number} */ k) => JSON.stringify({ ...doc, seed: view.seed + k, seeds: 1 });
+    const done = new Array(queue.length).fill(0);
+    const finished = new Array(queue.length).fill(false);
+    /** Progress of algorithm `key` over all its seeds: evaluations and finished seeds. */
+    const tally = (/** @type {string} */ key) => {
+      let evals = 0;
+      let seedsDone = 0;
+      queue.forEach((j, n) => {
+        if (j.key !== key) return;
+        evals += finished[n] ? view.budget : done[n];
+        if (finished[n]) seedsDone++;
+      });
+      return { evals, seedsDone };
+    };
+    const seedWords = (/** @type {string} */ key) => {
+      const t = tally(key);
+      return `${t.seedsDone} / ${seeds} seeds`;
+    };
+    setStatus(`Running ${queue.length} job${queue.length === 1 ? '' : 's'} (${algs.length} algorithm${algs.length === 1 ? '' : 's'} × ${seeds} seed${seeds === 1 ? '' : 's'})…`);
+    const size = Math.min(cores, queue.length);
+    for (const job of queue.slice(0, size)) if (job.k === 0) setProgress(job.key, 0, view.budget * seeds, 'starting');
+    const started = new Set(queue.slice(0, size).map((_, n) => n));
+    pool.run(queue.map((job) => ({ type: 'optimisation.algorithm', json: jsonOf(job.k), index: job.index })), {
+      size,
       keepGoing: true,
-      onReply(msg, k) {
+      onReply(msg, n) {
         if (id !== state.runId) return;
-        const key = queue[k].key;
+        const { key, k } = queue[n];
+        const r = state.result;
+        const total = view.budget * seeds;
+        const first = k === 0;
         if (msg.type === 'progress') {
-          setProgress(key, msg.done, msg.total);
-        } else if (msg.type === 'optimize-result' && msg.run.status === 'failed') {
-          const words = describe({ detail: msg.run.error }).text;
-          state.result.runs[key] = msg.run;
-          state.result.failures[key] = words;
-          state.result.elapsedMs[key] = msg.elapsedMs;
-          setProgress(key, msg.run.evaluations, view.budget, `failed: ${words}`);
-          drawAll();
-        } else if (msg.type === 'optimize-result') {
-          state.result.runs[key] = msg.run;
-          state.result.elapsedMs[key] = msg.elapsedMs;
-          setProgress(key, msg.run.evaluations, view.budget, `done: ${msg.run.best.worst_db.toFixed(2)} dB, ${msg.run.evaluations} evaluations, ${(msg.elapsedMs / 1000).toFixed(1)} s`);
-          drawAll();
-        } else if (msg.type === 'error') {
+          done[n] = msg.done;
+          const t = tally(key);
+          setProgress(key, t.evals, total, seeds === 1 ? undefined : `${t.evals} / ${total}; ${seedWords(key)}`);
+          return;
+        }
+        finished[n] = true;
+        /** @type {any} */
+        let result;
+        if (msg.type === 'error') {
           // A job that threw (the worker's own failure): a failed run of that algorithm too.
           const words = describe(msg.error).text;
-          state.result.runs[key] = { status: 'failed', algorithm: key, evaluations: 0, error: errorDetail(msg.error) || { kind: 'other', message: words } };
-          state.result.failures[key] = words;
-          setProgress(key, 0, view.budget, `failed: ${words}`);
-          drawAll();
+          result = { status: 'failed', algorithm: key, evaluations: 0, error: errorDetail(msg.error) || { kind: 'other', message: words } };
+          if (first) r.failures[key] = words;
+        } else if (msg.type === 'optimize-result') {
+          result = msg.run;
+          if (first && result.status === 'failed') r.failures[key] = describe({ detail: result.error }).text;
+        } else {
+          return;
         }
-        if (msg.type === 'optimize-result' || msg.type === 'error') {
-          // the next queued algorithm starts on the freed worker
-          const next = queue.find((/** @type {{ key: string, index: number }} */ j) => !started.has(j.key));
-          if (next) {
-            started.add(next.key);
-            setProgress(next.key, 0, view.budget, 'starting');
-          }
+        if (first) {
+          r.runs[key] = result;
+          r.elapsedMs[key] = msg.elapsedMs || 0;
+        }
+        r.seedRuns.push({ ...result, seed: view.seed + k });
+        const t = tally(key);
+        const last = result.status === 'failed'
+          ? `failed: ${first ? r.failures[key] : describe({ detail: result.error }).text}`
+          : `done: ${result.best.worst_db.toFixed(2)} dB, ${result.evaluations} evaluations, ${((msg.elapsedMs || 0) / 1000).toFixed(1)} s`;
+        setProgress(key, t.evals, total, seeds === 1 ? last : `${seedWords(key)}; seed ${view.seed + k} ${last}`);
+        if (r.firstComparisonMs === null && r.order.every((/** @type {string} */ a) => r.runs[a])) {
+          r.firstComparisonMs = performance.now() - r.started;
+          $('opt-status').dataset.firstComparisonMs = String(Math.round(r.firstComparisonMs));
+        }
+        updateStatistics();
+        drawAll();
+        // the next queued job starts on the freed worker
+        const next = queue.findIndex((_, m) => !started.has(m));
+        if (next >= 0) {
+          started.add(next);
+          if (tally(queue[next].key).evals === 0) setProgress(queue[next].key, 0, total, 'starting');
         }
       },
     }).then(() => {
-      pool.close(); // each algorithm's worker goes once its run is in
+      pool.close(); // each job's worker goes once its run is in
       finish(id);
       if (id !== state.runId) return;
       if (runsInOrder().length) ctx.shown({ optimization: doc });
@@ -428,6 +479,29 @@ export function init(ctx) {
       finish(id);
       setStatus(`${describe(e).text}${restorePrevious() ? '; the previous result is shown again.' : ''}`, true);
     });
+  }
+
+  /** The statistics over the seeds finished so far (2 or more seeds asked), or null. */
+  function updateStatistics() {
+    const r = state.result;
+    if (!r || r.seeds < 2 || r.seedRuns.length === 0) {
+      if (r) r.statistics = null;
+      return;
+    }
+    try {
+      r.statistics = wasm.optimizationStatistics({ budget: r.view.budget, algorithms: r.order, runs: r.seedRuns });
+    } catch (e) {
+      r.statistics = null;
+      setStatus(`Cannot compute the statistics: ${errorText(e)}`, true);
+    }
+  }
+
+  /** "Done: … " plus how many seed runs finished, for 2 or more seeds. */
+  function seedsWords() {
+    const r = state.result;
+    if (!r || r.seeds < 2) return '';
+    const ok = r.seedRuns.filter((/** @type {any} */ x) => x.status === 'done').length;
+    return ` ${ok} of ${r.seeds * r.order.length} seed runs finished (${r.order.length} algorithms × ${r.seeds} seeds).`;
   }
 
   /** A run that brought no result (failed or cancelled): the result shown before it is back. */
@@ -446,7 +520,7 @@ export function init(ctx) {
     cancelButton.disabled = true;
     runButton.disabled = false;
     const done = finishedStatus(outcomes(), state.result.wallMs);
-    setStatus(done.text, done.error);
+    setStatus(done.text + seedsWords(), done.error);
     $('opt-status').dataset.wallMs = String(Math.round(state.result.wallMs));
   }
 
@@ -460,10 +534,11 @@ export function init(ctx) {
     for (const key of state.result.order) {
       if (!state.result.runs[key]) setProgress(key, 0, 0, 'cancelled');
     }
-    if (restorePrevious()) setStatus('Cancelled; the previous result is shown again.');
+    if (state.result.seedRuns.length === 0 && restorePrevious()) setStatus('Cancelled; the previous result is shown again.');
     else {
+      state.previous = null;
       const st = cancelledStatus(outcomes());
-      setStatus(st.text, st.error);
+      setStatus(st.text + seedsWords(), st.error);
     }
     drawAll();
   }
@@ -512,6 +587,7 @@ export function init(ctx) {
     $('opt-open').disabled = !has;
     $('opt-conv-failures').textContent = outcomes().filter((o) => o.status === 'failed').map(failureText).join('; ');
     renderTable();
+    renderStatistics();
     if (!state.visible) return;
     const draw = (/** @type {string} */ canvasId, /** @type {string} */ placeholderId, /** @type {number} */ ratio, /** @type {number} */ min, /** @type {number} */ max, /** @type {boolean} */ ok, /** @type {(c: HTMLCanvasElement, ratio: number) => unknown} */ fn) => {
       const c = $(canvasId);
@@ -539,6 +615,76 @@ export function init(ctx) {
     $('opt-fit-note').textContent = sbo
       ? `${sbo.sbo_initial ? sbo.sbo_initial.length : 0} initial points + ${steps.length} infill steps${last && Number.isFinite(last.loo_rmse) ? `; LOO RMSE ${last.loo_rmse.toFixed(3)} dB` : ''}`
       : '';
+    const st = r && r.statistics;
+    draw('opt-stats', 'opt-stats-placeholder', 0.42, 320, 520, Boolean(st && st.algorithms.some((/** @type {any} */ a) => a.runs >= 2)), (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio) => wasm.drawOptimizationStatistics(c, statisticsChartData(), ratio));
+  }
+
+  /** The table of median [Q1, Q3] of the final best per algorithm, and the pairwise wins. */
+  function renderStatistics() {
+    const table = $('opt-stats-table');
+    table.textContent = '';
+    const r = state.result;
+    const st = r && r.statistics;
+    $('opt-stats-csv').disabled = !st;
+    $('opt-stats-json').disabled = !st;
+    if (!st) {
+      $('opt-stats-pairs').textContent = '';
+      return;
+    }
+    const head = el('tr');
+    const unitTh = (/** @type {string} */ words, /** @type {string} */ unit) => {
+      const th = el('th', '', `${words} `);
+      th.append(el('span', 'unit', unit));
+      return th;
+    };
+    head.append(el('th', '', 'Algorithm'), el('th', '', 'Seeds finished'), unitTh('Median final Y_r', 'dB'), unitTh('Q1', 'dB'), unitTh('Q3', 'dB'), unitTh('Median change', 'dB'));
+    const thead = el('thead');
+    thead.append(head);
+    const tbody = el('tbody');
+    const q = (/** @type {number | null} */ v) => (v === null || v === undefined ? '–' : v.toFixed(2));
+    for (const a of st.algorithms) {
+      const tr = el('tr');
+      tr.dataset.algorithm = a.algorithm;
+      tr.append(el('th', '', ALG_NAME[a.algorithm] || a.algorithm));
+      tr.append(el('td', 'num', `${a.runs}${a.left_out ? ` (+${a.left_out} left out)` : ''}`));
+      tr.append(el('td', 'num total', q(a.final.median)), el('td', 'num', q(a.final.q1)), el('td', 'num', q(a.final.q3)));
+      tr.append(el('td', 'num', a.final.median === null ? '–' : (a.final.median - r.initial.worst_db).toFixed(2)));
+      tbody.append(tr);
+    }
+    table.append(thead, tbody);
+    const name = (/** @type {string} */ k) => ALG_NAME[k] || k;
+    $('opt-stats-pairs').textContent = st.pairs.filter((/** @type {any} */ p) => p.seeds > 0)
+      .map((/** @type {any} */ p) => `${name(p.a)} lower than ${name(p.b)} in ${p.a_better} of ${p.seeds} seeds, ${name(p.b)} lower in ${p.b_better}${p.ties ? `, ${p.ties} equal` : ''}`)
+      .join('; ') + (st.pairs.length ? '.' : '');
+  }
+
+  function statisticsChartData() {
+    const st = state.result.statistics;
+    return { initial_db: state.result.initial.worst_db, evaluations: st.evaluations, algorithms: st.algorithms };
+  }
+
+  function exportStatisticsCsv() {
+    const st = state.result.statistics;
+    const rows = [];
+    for (const a of st.algorithms) {
+      st.evaluations.forEach((/** @type {number} */ n, /** @type {number} */ k) => rows.push([a.algorithm, n, a.runs, a.median[k] ?? '', a.q1[k] ?? '', a.q3[k] ?? '']));
+    }
+    for (const a of st.algorithms) rows.push([a.algorithm, 'final', a.runs, a.final.median ?? '', a.final.q1 ?? '', a.final.q3 ?? '']);
+    download('optimisation-statistics.csv', 'text/csv', csvText(['algorithm', 'true evaluations (-)', 'seeds (-)', 'median best Y_r (dB)', 'Q1 best Y_r (dB)', 'Q3 best Y_r (dB)'], rows));
+  }
+
+  function exportStatisticsJson() {
+    const r = state.result;
+    const out = {
+      document: r.doc,
+      initial_points: 'shared: within a seed DE, SA and the GA draw their first points from one generator seeded alike (common random numbers); the Kriging loop draws its Latin hypercube apart',
+      initial: r.initial,
+      statistics: r.statistics,
+      seed_runs: r.seedRuns.map((/** @type {any} */ x) => ({ seed: x.seed, algorithm: x.algorithm, status: x.status, evaluations: x.evaluations, best_db: x.best ? x.best.worst_db : null })),
+      first_comparison_ms: r.firstComparisonMs,
+      wall_ms: r.wallMs,
+    };
+    download('optimisation-statistics.json', 'application/json', JSON.stringify(out, null, 1));
   }
 
   // Typed by the declarations' union, so tsc fails when the core gains a reason this table lacks.
@@ -724,6 +870,11 @@ export function init(ctx) {
         return pts;
       },
     };
+    runtime.charts['opt-stats'] = {
+      title: 'statistics chart',
+      file: 'optimisation-statistics',
+      svg: (w, h) => wasm.optimizationStatisticsSvg(statisticsChartData(), w, h),
+    };
     runtime.charts['opt-totals'] = {
       title: 'before/after chart',
       file: 'optimisation-before-after',
@@ -768,6 +919,8 @@ export function init(ctx) {
     $('opt-csv').addEventListener('click', exportCsv);
     $('opt-json').addEventListener('click', exportJson);
     $('opt-open').addEventListener('click', openBest);
+    $('opt-stats-csv').addEventListener('click', exportStatisticsCsv);
+    $('opt-stats-json').addEventListener('click', exportStatisticsJson);
     // Served, this script can load after the page has already opened the #optimisation tab.
     state.visible = $(`tab-${ctx.decl.id}`).getAttribute('aria-selected') === 'true';
     ctx.onTab((name) => {
