@@ -220,6 +220,7 @@ test('the page-only draw… functions throw without a document', () => {
     drawBifurcation: [{ parameter: 'pair.backlash', branches: [{ direction: 'forward', points }] }, 'intensity', 'branch'],
     drawRegimeMap: [{ parameters: ['pair.drag_force', 'excitation.harmonics[0].amplitude'], x: [0.05, 1], y: [1, 10], cells }, 'impacts'],
     drawOptimizationConvergence: [{ initial_db: 77, runs: [] }],
+    drawOptimizationStatistics: [{ initial_db: 77, evaluations: [10], algorithms: [] }],
     drawKrigingFit: [{ steps: [] }],
     drawDesignTotals: [{ initial: [77, 76], best: [75, 74], label: 'best: DE' }],
   };
