@@ -528,7 +528,13 @@ export interface StageDocument {
   drag_torque?: number;
   /** Signed drag force per working speed, N (the stage's own entry is ignored, may be `null`). */
   drag_force_by_speed?: Array<number | null>;
+  /** How this stage's drag follows a change of its mass (default: the document's `drag_law`). */
+  drag_law?: DragLaw;
 }
+
+/** How drag follows a mass set through `stages[i].mass`: the force F stays (default), the torque
+ * F·R_i stays, or the deceleration F/m stays. */
+export type DragLaw = "force" | "torque" | "deceleration";
 
 /** A four-stroke engine as the input-shaft excitation: base period one cycle T = 120 / rpm, s. */
 export interface EngineDocument {
@@ -551,6 +557,8 @@ export interface GearboxDocument {
   /** Input-shaft angular-velocity fluctuation (or `engine`). */
   excitation?: ExcitationDocument;
   engine?: EngineDocument;
+  /** How every stage's drag follows a change of its mass (default `"force"`). */
+  drag_law?: DragLaw;
   noise: {
     /** Correction factor k of paper (11), 1/(N·s). */
     k: number;
@@ -630,6 +638,8 @@ export interface SpeedNoise {
   ratio: number;
   /** Total level l_psum,e of paper (13) (energetic sum), dB. */
   total_db: number;
+  /** Noise floor L_basic + 10 lg(number of rattling idlers), dB: the total with no impact. */
+  floor_db: number;
   /** The rattling idlers: every stage but the engaged one. */
   idlers: IdlerNoise[];
   /** Stage (1-based) of the loudest idler. */
@@ -645,6 +655,31 @@ export interface GearboxNoise {
   worst_speed: number;
   /** Distinct idler simulations run. */
   simulations: number;
+}
+
+/** The least-squares fit of k and L_basic to target per-speed totals (`fitGearboxNoise`). */
+export interface NoiseFit {
+  /** Fitted correction factor k, 1/(N·s), ≥ 0. */
+  k: number;
+  /** Fitted basic level L_basic, dB. */
+  l_basic: number;
+  /** The targets, dB, per working speed. */
+  targets_db: number[];
+  /** The totals with the fitted constants, dB, per working speed. */
+  totals_db: number[];
+  /** Total minus target, dB, per working speed. */
+  residuals_db: number[];
+  /** Root mean square of the residuals, dB. */
+  rms_db: number;
+}
+
+/** `fitGearboxNoise`'s result: the gearbox result with the fitted constants, and the fit. */
+export interface FittedGearboxNoise extends GearboxNoise {
+  /** The fitted k, 1/(N·s). */
+  k: number;
+  /** The fitted L_basic, dB. */
+  l_basic: number;
+  noise_fit: NoiseFit;
 }
 
 /** A bar's pixel box on the totals chart, in canvas pixels (for mapping a click to an idler). */
@@ -1123,6 +1158,13 @@ export function gearboxPreset(name: string): string;
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function gearboxIdlerScenario(json: string, stage: number, speed: number): string;
+/**
+ * Fits k and L_basic together (least squares in dB) to `targets` (dB, one per working speed) at
+ * the impacts of `result` (what `gearbox` returned; nothing is simulated again): that result with
+ * the fitted constants, plus `k`, `l_basic` and `noise_fit`. Errors name `result` or `targets`.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function fitGearboxNoise(result: GearboxNoise, targets: number[] | Float64Array): FittedGearboxNoise;
 
 // ============================================================================ functions: optimisation
 

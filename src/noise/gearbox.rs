@@ -9,10 +9,10 @@ use crate::error::Error;
 use crate::model::gearbox::Gearbox;
 use crate::model::Scenario;
 use crate::solver::simulate;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// One rattling idler in one working speed.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct IdlerNoise {
     /// Stage of the idler, 1-based.
     pub stage: usize,
@@ -29,7 +29,7 @@ pub struct IdlerNoise {
 }
 
 /// One working speed.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SpeedNoise {
     /// Working speed e, 1-based (stage e engaged).
     pub speed: usize,
@@ -47,7 +47,7 @@ pub struct SpeedNoise {
 }
 
 /// The gearbox result.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct GearboxNoise {
     /// Per working speed.
     pub speeds: Vec<SpeedNoise>,

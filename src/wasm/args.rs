@@ -132,6 +132,33 @@ pub fn canvas(v: &JsValue, name: &str) -> Result<web_sys::HtmlCanvasElement, Was
         .ok_or_else(|| wrong_type(name, "an HTMLCanvasElement", v))
 }
 
+/// A list of at most `max` numbers (an array or a `Float64Array`), each a number (its range is
+/// the callee's concern); the error names `name`, or `name[i]` for an element that is not a
+/// number.
+pub fn numbers(v: &JsValue, name: &str, max: u32) -> Result<Vec<f64>, WasmError> {
+    let long = |len: u32| too_long(name, "elements", f64::from(len), f64::from(max));
+    if let Some(a) = v.dyn_ref::<js_sys::Float64Array>() {
+        return if a.length() > max {
+            Err(long(a.length()))
+        } else {
+            Ok(a.to_vec())
+        };
+    }
+    if !Array::is_array(v) {
+        return Err(wrong_type(name, "an array of numbers", v));
+    }
+    let a: &Array = v.unchecked_ref();
+    if a.length() > max {
+        return Err(long(a.length()));
+    }
+    (a.iter().enumerate())
+        .map(|(i, e)| {
+            e.as_f64()
+                .ok_or_else(|| wrong_type(&format!("{name}[{i}]"), "a number", &e))
+        })
+        .collect()
+}
+
 /// A data argument (an object an export returned, maybe after `postMessage`): an object (not an
 /// array, not `null`) within the size limits of the module docs, checked before it is read.
 pub fn data(v: &JsValue, name: &str, what: &str) -> Result<JsValue, WasmError> {

@@ -6,7 +6,9 @@
 //! with the argument's name, never a silent coercion or a panic. The exports without arguments
 //! (`presetNames`, `figurePresets`, …) stay where they are.
 
-use super::args::{canvas, data, function, name, optional_finite, optional_whole, text, whole};
+use super::args::{
+    canvas, data, function, name, numbers, optional_finite, optional_whole, text, whole,
+};
 use super::{analysis, gearbox as gb, limits, optim, WasmError};
 use wasm_bindgen::prelude::*;
 
@@ -453,6 +455,15 @@ pub fn gearbox_idler_scenario(
 }
 
 const TOTALS: &str = "as gearbox returns it";
+
+/// JS `fitGearboxNoise(result, targets)`: [`gb::fit_gearbox_noise`]; `targets` an array (or
+/// `Float64Array`) of at most `MAX_STAGES` numbers.
+#[wasm_bindgen(js_name = fitGearboxNoise)]
+pub fn fit_gearbox_noise(result: JsValue, targets: JsValue) -> Result<JsValue, WasmError> {
+    let r = data(&result, "result", TOTALS)?;
+    let t = numbers(&targets, "targets", crate::doc::gearbox::MAX_STAGES as u32)?;
+    gb::fit_gearbox_noise(r, &t)
+}
 
 /// JS `drawGearboxTotals(canvas, result, pixelRatio?)`: [`gb::draw_gearbox_totals_js`].
 #[wasm_bindgen(js_name = drawGearboxTotals)]

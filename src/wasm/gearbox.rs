@@ -12,7 +12,8 @@ use crate::doc::presets::{lookup, GEARBOX_PRESETS};
 use crate::error::{Allowed, Error, ParamError};
 use crate::model::gearbox::{Gearbox, Shaft};
 use crate::model::Scenario;
-use crate::noise::gearbox::{evaluate_with, GearboxNoise};
+use crate::noise::fit::{fit_noise, NoiseFit};
+use crate::noise::gearbox::{evaluate_with, with_constants, GearboxNoise};
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingBackend};
 use serde::Serialize;
@@ -192,6 +193,41 @@ pub fn gearbox_with_progress(
         evaluate_with(&g, &mut |done, total| progress(done as u64, total as u64))
             .map_err(|e| thrown.error(e))?;
     to_js(&result)
+}
+
+/// A gearbox result with fitted noise constants: the result's fields, the constants used and the fit.
+#[derive(Serialize)]
+struct FittedView {
+    #[serde(flatten)]
+    result: GearboxNoise,
+    /// The fitted k, 1/(N·s).
+    k: f64,
+    /// The fitted L_basic, dB.
+    l_basic: f64,
+    noise_fit: NoiseFit,
+}
+
+/// Fits k and L_basic together (least squares in dB) to `targets` (dB, one per working speed)
+/// at the impacts of `result`, the object `gearbox` returned (also after a `postMessage` round
+/// trip; its impacts do not depend on k or L_basic, so nothing is simulated again). Returns that
+/// result recomputed with the fitted constants, plus `k`, `l_basic` and `noise_fit: { k, l_basic,
+/// targets_db, totals_db, residuals_db, rms_db }` (docs/formats.md, `gearbox --fit-noise`).
+/// Errors name `result` (not a gearbox result) or `targets` (`targets[i]`: wrong count, not
+/// finite, beyond ±200 dB).
+pub fn fit_gearbox_noise(result: JsValue, targets: &[f64]) -> Result<JsValue, WasmError> {
+    let r: GearboxNoise = serde_wasm_bindgen::from_value(result).map_err(|e| {
+        WasmError::from(ParamError::Parse {
+            path: "result".into(),
+            message: format!("not a gearbox result (pass what gearbox() returned): {e}"),
+        })
+    })?;
+    let fit = fit_noise(&r, targets, "targets")?;
+    to_js(&FittedView {
+        result: with_constants(&r, fit.k, fit.l_basic),
+        k: fit.k,
+        l_basic: fit.l_basic,
+        noise_fit: fit,
+    })
 }
 
 /// The names of the shipped gearbox presets (`table2-gearbox`, ...), as an array of strings.

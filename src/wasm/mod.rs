@@ -41,7 +41,7 @@
 //! `validateScenario`, `simulate`, `simulateWithProgress`, `simulateSeries`,
 //! `simulateSeriesWithProgress`, `preset`, `presetNames`, `drawTimeResponse`; for gearboxes
 //! `validateGearbox`, `gearbox`, `gearboxWithProgress`, `gearboxPresetNames`, `gearboxPreset`,
-//! `gearboxIdlerScenario`, `drawGearboxTotals`; for analysis `spectrum`, `maps`, `motionType`,
+//! `gearboxIdlerScenario`, `fitGearboxNoise`, `drawGearboxTotals`; for analysis `spectrum`, `maps`, `motionType`,
 //! `analyseScenario`, `validateSweep`, `sweepPresetNames`, `sweepPreset`, `sweepPoints`,
 //! `sweepContinuation`, `validateMap`, `mapCells`, `thresholdRatio`, `drawPhaseMap`,
 //! `drawPoincareMap`, `drawSpectrum`, `drawBifurcation`, `drawRegimeMap`; for optimisation

@@ -258,7 +258,7 @@ for (const target of targets) {
         // Derived radii: 64.125 mm split 36 : 29.
         assert.equal(await text(page, '#gb-s2-radii'), `${(64.125 * 36 / 65).toFixed(2)} / ${(64.125 * 29 / 65).toFixed(2)}`);
         assert.equal(await page.locator('#gb-period').inputValue(), '80');
-        assert.equal(await page.locator('#gb-l_basic').inputValue(), '70');
+        assert.equal(await page.locator('#gb-l_basic').inputValue(), '63.09539524182583'); // the preset's fitted L_basic
         assert.equal((await canvasStats(page, 'gb-chart')).drawn, 0, 'chart blank before the run');
 
         const first = await runGearbox(page);
@@ -272,12 +272,19 @@ for (const target of targets) {
           assert.equal(s.idlers.filter((i) => i.dominant).length, 1, 'one dominant idler');
           const loudest = Math.max(...s.idlers.map((i) => i.level));
           assert.equal(s.idlers.find((i) => i.dominant).level, loudest);
-          for (const i of s.idlers) assert.ok(i.intensity > 0 && i.ipp > 0 && i.level >= 70, JSON.stringify(i));
+          for (const i of s.idlers) assert.ok(i.intensity > 0 && i.ipp > 0 && i.level >= 63.09, JSON.stringify(i)); // above L_basic
           assert.equal(s.worst, s.total === max, `worst marked on speed ${e + 1}`);
         });
         assert.equal(first.filter((s) => s.worst).length, 1);
         assert.match(await text(page, '#gb-status'), /worst \d+\.\d\d dB/);
         assert.equal(await page.locator('#gb-progress').evaluate((p) => p.value), 1);
+        // The floor, L_basic + 10 lg 4, in every speed; the fit to the paper's totals (the
+        // default targets) gives back the preset's own constants, which were fitted to them.
+        assert.equal(await text(page, '#gb-floor-1'), `${(63.09539524182583 + 10 * Math.log10(4)).toFixed(2)} dB`);
+        assert.equal(await page.locator('#gb-fit-targets').inputValue(), '75.49, 74.55, 77.41, 74.94, 75.91');
+        await page.click('#gb-fit');
+        assert.match(await text(page, '#gb-fit-constants'), /L_basic = 63\.10 dB/);
+        assert.equal(await page.locator('#gb-fit-table tbody tr, .gb-fit-table tbody tr').count(), 5);
         const stats = await canvasStats(page, 'gb-chart');
         assert.ok(stats.drawn > stats.total / 10, `chart drawn: ${stats.drawn} of ${stats.total} pixels`);
         assert.ok(stats.colours > 10, `several colours: ${stats.colours}`);

@@ -34,6 +34,7 @@ const spectrum = r.spectrum(table1, 'displacement', null, 64, 4);
 const bifurcation = { parameter: 'pair.backlash', branches: [{ direction: 'forward', points: [] }] };
 const regime = { parameters: ['pair.drag_force', 'excitation.harmonics[0].amplitude'], x: [0.05, 1], y: [1, 10], cells: [null, null, null, null] };
 const totals = { speeds: [], worst_db: 70, worst_speed: 1, simulations: 0 };
+const evaluated = r.gearbox(short(gearbox, { transient_periods: 5, record_periods: 4 }));
 const canvas = { width: 300, height: 200, getContext: () => null };
 const go = () => true;
 
@@ -46,6 +47,7 @@ const optNumber = (v) => ({ kind: 'optNumber', v });
 const fn = { kind: 'fn', v: go };
 const cv = { kind: 'canvas', v: canvas };
 const data = (v) => ({ kind: 'data', v });
+const numbers = (v) => ({ kind: 'numbers', v });
 
 /** Every export: argument names (as rattlelab.d.ts spells them) → a valid value of each. */
 const exportsTable = {
@@ -95,6 +97,7 @@ const exportsTable = {
   gearboxIdlerScenario: { json: text(gearbox), stage: whole(1), speed: whole(2) },
   drawGearboxTotals: { canvas: cv, result: data(totals), pixelRatio: optNumber(1) },
   gearboxTotalsSvg: { result: data(totals), width: whole(300), height: whole(200) },
+  fitGearboxNoise: { result: data(evaluated), targets: numbers([75.49, 74.55, 77.41, 74.94, 75.91]) },
   optimizePresetNames: {},
   optimizePreset: { name: name('optimize-table2') },
   validateOptimization: { json: text(opt) },
@@ -153,6 +156,7 @@ function valid(kind, value) {
     case 'whole':
     case 'canvas':
     case 'data':
+    case 'numbers': // also [] and long arrays: one target per speed, each finite
       return false;
     default:
       throw new Error(`unknown kind ${kind}`);

@@ -165,6 +165,8 @@ test('results of the gearbox exports match their declared types', () => {
   check('gearbox', [table2]);
   check('gearboxWithProgress', [table2, go]);
   check('gearboxIdlerScenario', [table2, 1, 2]);
+  const fitted = check('fitGearboxNoise', [r.gearbox(table2), [75.49, 74.55, 77.41, 74.94, 75.91]]);
+  assert.equal(fitted.noise_fit.residuals_db.length, 5);
 });
 
 test('results of the optimisation exports match their declared types', () => {

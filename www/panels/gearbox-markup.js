@@ -89,4 +89,19 @@ export const markup = `
     <table class="gb-results" id="gb-results" aria-label="Gearbox results per working speed"></table>
   </div>
 </section>
+
+<section class="panel gb-fit" aria-labelledby="gb-fit-title">
+  <h2 id="gb-fit-title">Fit k and L<sub>basic</sub> to totals</h2>
+  <p class="hint">The paper publishes neither constant. Both are fitted together, least squares in dB, to one target total per working speed, at the impacts of the last run (the impacts do not depend on k or L<sub>basic</sub>). Default: the paper's five initial totals. Every speed's floor, L<sub>basic</sub> + 10 lg(rattling idlers), is the total with no impact: no design goes below it.</p>
+  <div class="field">
+    <label for="gb-fit-targets">Target totals per speed <span class="unit">dB</span></label>
+    <input id="gb-fit-targets" type="text" inputmode="decimal" spellcheck="false">
+    <p class="field-error" id="gb-fit-error" aria-live="polite"></p>
+  </div>
+  <div class="actions">
+    <button type="button" id="gb-fit" class="secondary" disabled>Fit k and L<sub>basic</sub></button>
+    <button type="button" id="gb-fit-apply" class="secondary" disabled>Use the fitted constants</button>
+  </div>
+  <div id="gb-fit-result" aria-live="polite"></div>
+</section>
 `;

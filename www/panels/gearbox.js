@@ -21,6 +21,7 @@ import { harmonicsTable } from '../lib/harmonics.js';
 import { fitCanvas, paint, unpaint, layoutSize } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { checkWork, readLimits, fieldHints, showFieldHints, idlerScenarioJson, jobLimit } from '../lib/limits.js';
+import { noiseFit } from './gearbox-fit.js';
 
 const DEFAULT_PRESET = 'table2-gearbox';
 const PRESET_LABELS = { 'table2-gearbox': 'Table 2 gearbox (paper, five speeds)' };
@@ -75,6 +76,16 @@ export function init(ctx) {
     /** @type {any[]} */ regions: [], // bar boxes from drawGearboxTotals, canvas px
     visible: false,
   };
+
+  const fit = noiseFit({
+    result: () => state.result,
+    speedName,
+    apply(k, lBasic) {
+      $('gb-k').value = String(k);
+      $('gb-l_basic').value = String(lBasic);
+      validate();
+    },
+  });
 
   // A value in display units: exact (shortest round trip) when no unit conversion is involved,
   // else rounded to 12 digits so 0.0002 m shows as 0.2 mm, not 0.19999999999999998.
@@ -456,6 +467,7 @@ export function init(ctx) {
   function clearResults() {
     ctx.shown(null);
     state.result = null;
+    fit.reset();
     state.resultJson = null;
     state.regions = [];
     $('gb-chart-placeholder').hidden = false;
@@ -468,6 +480,7 @@ export function init(ctx) {
   }
 
   function showResults() {
+    fit.reset();
     $('gb-csv').disabled = false;
     $('gb-json').disabled = false;
     renderTable();
@@ -505,7 +518,7 @@ export function init(ctx) {
       if (unit) cell.append(' ', el('span', 'unit', unit));
       return cell;
     };
-    head.append(th('Working speed'), th('Ratio', 'out/in'), th('Total l_psum', 'dB'));
+    head.append(th('Working speed'), th('Ratio', 'out/in'), th('Total l_psum', 'dB'), th('Floor', 'dB'));
     for (let stage = 1; stage <= n; stage++) head.append(th(`Idler ${speedName(stage)}`, 'dB · N·s · /period'));
     thead.append(head);
     const tbody = el('tbody');
@@ -520,7 +533,10 @@ export function init(ctx) {
       const total = el('td', 'num total', `${s.total_db.toFixed(2)} dB`);
       total.id = `gb-total-${s.speed}`;
       if (worst) total.append(' ', el('span', 'badge', 'worst case'));
-      tr.append(total);
+      const floor = el('td', 'num floor', `${s.floor_db.toFixed(2)} dB`);
+      floor.id = `gb-floor-${s.speed}`;
+      floor.title = 'L_basic + 10 lg(rattling idlers): the total with no idler impacting';
+      tr.append(total, floor);
       for (let stage = 1; stage <= n; stage++) {
         const idler = s.idlers.find((/** @type {any} */ i) => i.stage === stage);
         const td = el('td', 'idler-cell');
