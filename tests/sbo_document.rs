@@ -80,4 +80,12 @@ fn the_loop_reports_its_fitted_model_per_step() {
     }
     let v = serde_json::to_value(run).unwrap();
     assert!(v["sbo_steps"][0]["length_scales"].is_array(), "{v}");
+    // The last model and the threshold: fraction 0, so the threshold is 0.
+    assert_eq!(v["sbo_fit"]["threshold"], 0.0, "{v}");
+    assert!(
+        v["sbo_fit"]["loo_rmse"]
+            .as_f64()
+            .is_some_and(f64::is_finite),
+        "{v}"
+    );
 }

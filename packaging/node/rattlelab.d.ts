@@ -855,6 +855,15 @@ export interface AlgorithmRun {
   sbo_steps?: SboStep[];
   /** The surrogate loop's initial design with its true responses, `sbo` only. */
   sbo_initial?: Evaluation[];
+  /** The surrogate loop's last model, for `sbo` only: length scales (fractions of each variable's range), nugget, LOO RMSE (dB), log-likelihood, the last step's largest expected improvement and the stopping threshold (dB). */
+  sbo_fit?: {
+    length_scales: number[];
+    nugget: number;
+    loo_rmse: number;
+    log_likelihood: number;
+    expected_improvement: number;
+    threshold: number;
+  };
 }
 
 /** One algorithm's run that failed (an idler run spent its event budget, a Kriging fit failed):

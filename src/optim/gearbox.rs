@@ -540,6 +540,10 @@ pub struct AlgorithmRun {
     /// The surrogate loop's initial design with its true responses, for `sbo` only.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sbo_initial: Option<Vec<Evaluation>>,
+    /// The surrogate loop's last model (length scales, nugget, LOO, largest EI, threshold), for
+    /// `sbo` only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sbo_fit: Option<crate::optim::sbo::SboFit>,
 }
 
 /// One algorithm's run that failed: an evaluation failed (an idler run spent its event budget,
@@ -696,6 +700,7 @@ fn try_run(
         history: r.history,
         sbo_steps: run.sbo_steps,
         sbo_initial: run.sbo_initial,
+        sbo_fit: run.sbo_fit,
     })
 }
 

@@ -50,6 +50,8 @@ pub struct SettingsRun {
     pub sbo_steps: Option<Vec<SboStep>>,
     /// The Kriging loop's initial design with its true responses (`None` for the others).
     pub sbo_initial: Option<Vec<Evaluation>>,
+    /// The surrogate loop's last model and stopping threshold, for `sbo` only.
+    pub sbo_fit: Option<crate::optim::sbo::SboFit>,
 }
 
 /// DE's population for `budget` true evaluations and `d` variables (at least 4).
@@ -126,6 +128,7 @@ impl AlgorithmSettings {
             result,
             sbo_steps: None,
             sbo_initial: None,
+            sbo_fit: None,
         };
         Ok(match algorithm {
             Algorithm::De => {
@@ -153,6 +156,7 @@ impl AlgorithmSettings {
                     result,
                     sbo_steps: Some(r.steps),
                     sbo_initial: Some(r.initial),
+                    sbo_fit: r.fit,
                 }
             }
         })
