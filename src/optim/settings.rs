@@ -69,6 +69,8 @@ pub struct SettingsRun {
     pub sbo_steps: Option<Vec<SboStep>>,
     /// The Kriging loop's initial design with its true responses (`None` for the others).
     pub sbo_initial: Option<Vec<Evaluation>>,
+    /// The surrogate loop's last model and stopping threshold, for `sbo` only.
+    pub sbo_fit: Option<crate::optim::sbo::SboFit>,
 }
 
 /// Generations DE and the GA are given at least, after the initial population, when
@@ -206,6 +208,7 @@ impl AlgorithmSettings {
             result,
             sbo_steps: None,
             sbo_initial: None,
+            sbo_fit: None,
         };
         Ok(match algorithm {
             Algorithm::De => {
@@ -233,6 +236,7 @@ impl AlgorithmSettings {
                     result,
                     sbo_steps: Some(r.steps),
                     sbo_initial: Some(r.initial),
+                    sbo_fit: r.fit,
                 }
             }
         })
