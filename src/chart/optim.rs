@@ -644,7 +644,8 @@ fn band_points(data: &StatisticsData) -> Result<Vec<BandPoints>, ChartError> {
 }
 
 /// Draws the statistics chart (Fig. 17 over seeds): per algorithm the median best Y_r so far
-/// against true evaluations, its interquartile band shaded, each algorithm in its colour and
+/// against true evaluations as a staircase (held between grid counts), its interquartile band
+/// shaded, each algorithm in its colour and
 /// line pattern ([`algorithm_style`], [`algorithm_dash`]), and the legend with each final
 /// median [Q1, Q3] and the number of seeds.
 ///
@@ -700,8 +701,10 @@ pub fn draw_statistics<DB: DrawingBackend>(
     }
     for (b, (_, band)) in data.algorithms.iter().zip(&parts) {
         let (colour, _) = algorithm_style(&b.algorithm);
-        let mut poly: Vec<(f64, f64)> = band.iter().map(|p| (p.0, p.1)).collect();
-        poly.extend(band.iter().rev().map(|p| (p.0, p.2)));
+        let lower = stairs(band.iter().map(|p| (p.0, p.1)));
+        let upper = stairs(band.iter().map(|p| (p.0, p.2)));
+        let mut poly = lower;
+        poly.extend(upper.into_iter().rev());
         if poly.len() >= 3 {
             chart
                 .draw_series([Polygon::new(poly, colour.mix(0.18).filled())])
@@ -711,7 +714,7 @@ pub fn draw_statistics<DB: DrawingBackend>(
     for (b, (med, _)) in data.algorithms.iter().zip(&parts) {
         let (colour, _) = algorithm_style(&b.algorithm);
         let stroke = colour.stroke_width(3);
-        let pts = med.iter().copied();
+        let pts = stairs(med.iter().copied());
         match algorithm_dash(&b.algorithm) {
             None => chart.draw_series(LineSeries::new(pts, stroke)).map(|_| ()),
             Some((d, g)) => chart
@@ -722,6 +725,19 @@ pub fn draw_statistics<DB: DrawingBackend>(
     }
     statistics_legend(&side, data)?;
     Ok(vec![frame])
+}
+
+/// A staircase through `pts`: each value holds until the next count (the best so far is held
+/// between iterations).
+fn stairs(pts: impl Iterator<Item = (f64, f64)>) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for (x, y) in pts {
+        if let Some(&(_, prev)) = out.last() {
+            out.push((x, prev));
+        }
+        out.push((x, y));
+    }
+    out
 }
 
 /// The legend column of the statistics chart.
