@@ -375,9 +375,9 @@ fn draws_the_optimisation_charts_in_colour() {
 
 use rattlelab::wasm::{
     bifurcation_svg_js, convergence_svg_js, design_totals_svg_js, draw_convergence_js,
-    draw_design_totals_js, draw_kriging_fit_js, gearbox_totals_svg_js, kriging_fit_svg_js,
-    phase_map_svg_js, poincare_map_svg_js, regime_map_svg_js, spectrum_svg_js,
-    time_response_svg_js,
+    draw_design_totals_js, draw_kriging_fit_js, draw_statistics_js, gearbox_totals_svg_js,
+    kriging_fit_svg_js, phase_map_svg_js, poincare_map_svg_js, regime_map_svg_js, spectrum_svg_js,
+    statistics_svg_js, time_response_svg_js,
 };
 
 /// A canvas of `w` × `h` pixels attached to the page.
@@ -397,6 +397,7 @@ struct Fixtures {
     regime: JsValue,
     gearbox: JsValue,
     convergence: JsValue,
+    statistics: JsValue,
     kriging: JsValue,
     design: JsValue,
 }
@@ -463,11 +464,14 @@ fn fixtures() -> Fixtures {
             {"predicted":78.0,"predicted_std":0.3,"true_value":78.2,"loo_rmse":0.4},
             {"predicted":77.5,"predicted_std":0.2,"true_value":77.4,"loo_rmse":0.3}]}"#),
         design: js(r#"{"initial":[78,80,79],"best":[76,77.5,77],"label":"best: DE"}"#),
+        statistics: js(r#"{"initial_db":80,"evaluations":[6,12],"algorithms":[
+            {"algorithm":"de","runs":3,"final":{"q1":77.2,"median":77.5,"q3":77.9},
+             "median":[79.0,77.5],"q1":[78.6,77.2],"q3":[79.4,77.9]}]}"#),
     }
 }
 
 /// The charts, by their JS draw names.
-const CHARTS: [&str; 10] = [
+const CHARTS: [&str; 11] = [
     "drawTimeResponse",
     "drawPhaseMap",
     "drawPoincareMap",
@@ -476,6 +480,7 @@ const CHARTS: [&str; 10] = [
     "drawRegimeMap",
     "drawGearboxTotals",
     "drawOptimizationConvergence",
+    "drawOptimizationStatistics",
     "drawKrigingFit",
     "drawDesignTotals",
 ];
@@ -500,6 +505,7 @@ fn draw(
         "drawRegimeMap" => draw_regime_map_js(c, f.regime.clone(), "impacts", r),
         "drawGearboxTotals" => draw_gearbox_totals_js(c, f.gearbox.clone(), r),
         "drawOptimizationConvergence" => draw_convergence_js(c, f.convergence.clone(), r),
+        "drawOptimizationStatistics" => draw_statistics_js(c, f.statistics.clone(), r),
         "drawKrigingFit" => draw_kriging_fit_js(c, f.kriging.clone(), r),
         "drawDesignTotals" => draw_design_totals_js(c, f.design.clone(), r),
         other => panic!("no chart {other}"),
@@ -540,6 +546,10 @@ fn svg(f: &Fixtures, name: &str, w: u32, h: u32) -> (Result<String, WasmError>, 
         "drawOptimizationConvergence" => (
             convergence_svg_js(f.convergence.clone(), w, h),
             ["true evaluations of Y_r", "best Y_r (dB)"],
+        ),
+        "drawOptimizationStatistics" => (
+            statistics_svg_js(f.statistics.clone(), w, h),
+            ["true evaluations of Y_r", "best Y_r so far (dB)"],
         ),
         "drawKrigingFit" => (
             kriging_fit_svg_js(f.kriging.clone(), w, h),

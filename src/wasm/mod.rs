@@ -81,8 +81,9 @@ pub use analysis::{
 
 pub use optim::{
     convergence_svg_js, design_totals_svg_js, draw_convergence_js, draw_design_totals_js,
-    draw_kriging_fit_js, initial_design_js, kriging_fit_svg_js, optimize_algorithm,
-    optimize_preset, optimize_preset_names, parse_optimization, validate_optimization,
+    draw_kriging_fit_js, draw_statistics_js, initial_design_js, kriging_fit_svg_js,
+    optimization_statistics, optimize_algorithm, optimize_preset, optimize_preset_names,
+    parse_optimization, statistics_svg_js, validate_optimization,
 };
 
 pub use limits::{estimate_work, work_limits};
