@@ -171,6 +171,7 @@ export const PANELS = [
     recognise: (doc) => Boolean(doc.variables && doc.gearbox !== undefined),
     charts: [
       { canvas: 'opt-conv', embed: 'convergence', main: true },
+      { canvas: 'opt-stats' },
       { canvas: 'opt-totals' },
       { canvas: 'opt-fit' },
     ],

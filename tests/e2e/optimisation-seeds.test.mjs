@@ -76,6 +76,9 @@ for (const target of targets) {
         assert.ok(await page.locator('#opt-stats-placeholder').isHidden(), 'band chart shown');
         assert.ok((await drawn(page, 'opt-stats')) > 1000, 'band chart drawn');
         await page.locator('#opt-stats-panel').screenshot({ path: path.join(shots, `${target.name}-optimisation-seeds.png`) });
+        // The chart's own SVG export: axes with units and the legend of final medians.
+        const svg = await downloaded(page, '[data-export="opt-stats-svg"]');
+        assert.ok(svg.includes('best Y_r so far (dB)') && svg.includes('true evaluations of Y_r') && svg.includes('n = 3 seeds'), 'statistics SVG');
         const csv = (await downloaded(page, '#opt-stats-csv')).trim().split('\n');
         assert.ok(csv[0].startsWith('algorithm,true evaluations (-),seeds (-),median best Y_r (dB)'), csv[0]);
         // 12 grid counts and a final row per algorithm.
