@@ -685,7 +685,7 @@ pub fn draw_statistics<DB: DrawingBackend>(
     style::axes(&mut chart, x_desc, y_desc)
         .x_labels(10)
         .y_labels(8)
-        .x_label_formatter(&fmt)
+        .x_label_formatter(&|v: &f64| format!("{v:.0}"))
         .y_label_formatter(&db_ticks(y0, y1))
         .draw()
         .map_err(backend)?;

@@ -874,6 +874,18 @@ export function init(ctx) {
       title: 'statistics chart',
       file: 'optimisation-statistics',
       svg: (w, h) => wasm.optimizationStatisticsSvg(statisticsChartData(), w, h),
+      points() {
+        const st = state.result && state.result.statistics;
+        /** @type {{ x: number, y: number, text: string }[]} */
+        const pts = [];
+        const q = (/** @type {number | null} */ v) => (v === null ? '–' : v.toFixed(2));
+        for (const a of (st && st.algorithms) || []) {
+          st.evaluations.forEach((/** @type {number} */ n, /** @type {number} */ k) => {
+            if (a.median[k] !== null) pts.push({ x: n, y: a.median[k], text: `${ALG_NAME[a.algorithm] || a.algorithm} after ${n} evaluations: median ${q(a.median[k])} dB [${q(a.q1[k])}, ${q(a.q3[k])}], ${a.runs} seeds` });
+          });
+        }
+        return pts;
+      },
     };
     runtime.charts['opt-totals'] = {
       title: 'before/after chart',
