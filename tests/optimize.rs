@@ -186,13 +186,14 @@ fn cancelling_from_progress_keeps_the_run_so_far() {
 }
 
 #[test]
-fn the_optimisation_preset_is_valid_and_covers_masses_and_backlashes_of_every_stage() {
+fn the_optimisation_preset_is_valid_and_covers_masses_backlashes_and_h() {
     let (name, text) = rattlelab::optim::gearbox::OPTIMIZE_PRESETS[0];
     let opt = parse_file::<OptimizeFile>(text)
         .unwrap()
         .validate()
         .unwrap_or_else(|e| panic!("{name}: {e}"));
-    assert_eq!(opt.variables().len(), 10);
+    // X = [m; j; H] as in the paper: five masses, five backlashes, the excitation amplitude.
+    assert_eq!(opt.variables().len(), 11);
     assert_eq!(opt.algorithms().len(), 4);
     // The initial design lies inside the bounds, so "before" is a point of the search space.
     for (k, p) in opt.variables().iter().enumerate() {
@@ -345,8 +346,9 @@ fn the_genetic_algorithm_runs_at_the_budgets_that_gave_an_odd_population() {
     }
 }
 
-/// Designs whose idler runs cannot finish: stage 4's backlash 10–20 nm with restitution near 1
-/// spends the 3000-event budget, while the gearbox's own design (0.2 mm, r = 0.65) does not.
+/// Designs of which many cannot be evaluated: stage 4's backlash 10–20 nm with restitution near
+/// 1 spends the 3000-event budget at most of them, while the gearbox's own design (0.2 mm,
+/// r = 0.65) does not.
 fn failing_doc() -> Value {
     json!({
         "gearbox": "table2-gearbox",
@@ -360,9 +362,47 @@ fn failing_doc() -> Value {
     })
 }
 
+/// The same with restitution 0.99–0.995 and a 2000-event budget: every design in the box fails
+/// (the gearbox's own design still does not).
+fn all_failing_doc() -> Value {
+    let mut d = failing_doc();
+    d["variables"][1] =
+        json!({"parameter": "stages[3].restitution", "lower": 0.99, "upper": 0.995});
+    d["run"]["max_events"] = json!(2000);
+    d
+}
+
 #[test]
-fn a_failed_algorithm_is_reported_with_its_error_and_the_next_one_runs() {
-    let r = run_comparison(&validate(&failing_doc()).unwrap(), &mut |_, _| true).unwrap();
+fn a_design_that_fails_is_scored_infeasible_and_recorded_and_the_run_goes_on() {
+    let opt = validate(&failing_doc()).unwrap();
+    let r = run_comparison(&opt, &mut |_, _| true).unwrap();
+    assert_eq!(r.runs.len(), 2, "both algorithms are reported");
+    for (run, alg) in r.runs.iter().zip([Algorithm::De, Algorithm::Ga]) {
+        let done = run
+            .run()
+            .unwrap_or_else(|| panic!("{alg:?} finished: {run:?}"));
+        assert_eq!(done.algorithm, alg);
+        assert_eq!(
+            done.evaluations, 10,
+            "the failures used the budget, not ended it"
+        );
+        assert!(done.failed_evaluations > 0, "{alg:?}: some designs fail");
+        assert!(done.failed_evaluations < done.evaluations);
+        assert_eq!(done.failures.len(), done.failed_evaluations);
+        for f in &done.failures {
+            assert_eq!(f.error.kind, "event_budget");
+            assert_eq!(f.error.path.as_deref(), Some("run.max_events"));
+            assert!(opt.bounds().contains(&f.design));
+            assert_ne!(f.design, done.best.x, "a failed design is never the best");
+        }
+        assert!(done.best.worst_db.is_finite());
+        assert_eq!(done.best.violation, 0.0);
+    }
+}
+
+#[test]
+fn an_algorithm_whose_every_design_fails_is_reported_with_its_error_and_the_next_one_runs() {
+    let r = run_comparison(&validate(&all_failing_doc()).unwrap(), &mut |_, _| true).unwrap();
     assert_eq!(r.runs.len(), 2, "both algorithms are reported");
     for (run, alg) in r.runs.iter().zip([Algorithm::De, Algorithm::Ga]) {
         let f = run
@@ -371,7 +411,8 @@ fn a_failed_algorithm_is_reported_with_its_error_and_the_next_one_runs() {
         assert_eq!(f.algorithm, alg);
         assert_eq!(f.error.kind, "event_budget");
         assert_eq!(f.error.path.as_deref(), Some("run.max_events"));
-        assert!(f.evaluations <= 10);
+        assert_eq!(f.evaluations, 10);
+        assert_eq!(f.failed_evaluations, 10);
         let v = serde_json::to_value(run).unwrap();
         assert_eq!(v["status"], "failed");
         assert!(v["error"]["message"]
@@ -382,39 +423,48 @@ fn a_failed_algorithm_is_reported_with_its_error_and_the_next_one_runs() {
 }
 
 #[test]
-fn the_cli_reports_a_failed_algorithm_in_its_output_and_on_stderr() {
-    let path =
-        std::env::temp_dir().join(format!("rattlelab-optim-fail-{}.json", std::process::id()));
-    std::fs::write(&path, failing_doc().to_string()).unwrap();
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_rattlelab"))
-        .arg("optimize")
-        .arg(&path)
-        .output()
-        .unwrap();
-    std::fs::remove_file(&path).ok();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
-    let runs = v["runs"].as_array().unwrap();
-    assert_eq!(runs.len(), 2);
-    for (run, alg) in runs.iter().zip(["de", "ga"]) {
-        assert_eq!(run["algorithm"], alg);
-        assert_eq!(run["status"], "failed");
-        assert_eq!(run["error"]["path"], "run.max_events");
+fn the_cli_reports_failed_designs_and_a_failed_algorithm_in_its_output_and_on_stderr() {
+    for (doc, status) in [(failing_doc(), "done"), (all_failing_doc(), "failed")] {
+        let path = std::env::temp_dir().join(format!(
+            "rattlelab-optim-fail-{status}-{}.json",
+            std::process::id()
+        ));
+        std::fs::write(&path, doc.to_string()).unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_rattlelab"))
+            .arg("optimize")
+            .arg(&path)
+            .output()
+            .unwrap();
+        std::fs::remove_file(&path).ok();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{stderr}");
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        let runs = v["runs"].as_array().unwrap();
+        assert_eq!(runs.len(), 2);
+        for (run, alg) in runs.iter().zip(["de", "ga"]) {
+            assert_eq!(run["algorithm"], alg);
+            assert_eq!(run["status"], status);
+            let failures = run["failures"].as_array().unwrap();
+            assert!(!failures.is_empty());
+            assert_eq!(run["failed_evaluations"], json!(failures.len()));
+            assert_eq!(failures[0]["error"]["path"], "run.max_events");
+            if status == "failed" {
+                assert_eq!(run["error"]["path"], "run.max_events");
+                assert!(
+                    stderr.contains(&format!("rattlelab: {alg} failed: the event budget")),
+                    "{stderr}"
+                );
+            } else {
+                assert!(
+                    stderr.contains(&format!(
+                        "rattlelab: {alg}: {} of 10 designs failed",
+                        failures.len()
+                    )),
+                    "{stderr}"
+                );
+            }
+        }
     }
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        stderr.contains("rattlelab: de failed: the event budget"),
-        "{stderr}"
-    );
-    assert!(
-        stderr.contains("rattlelab: ga failed: the event budget"),
-        "{stderr}"
-    );
 }
 
 #[test]
@@ -454,7 +504,7 @@ fn work_beyond_the_limit_is_refused_naming_the_budget_and_its_largest_value() {
 
 #[test]
 fn the_convergence_chart_lists_a_failed_algorithm_as_failed() {
-    let r = run_comparison(&validate(&failing_doc()).unwrap(), &mut |_, _| true).unwrap();
+    let r = run_comparison(&validate(&all_failing_doc()).unwrap(), &mut |_, _| true).unwrap();
     let data = json!({ "initial_db": r.initial.worst_db, "runs": r.runs });
     let data: rattlelab::chart::ConvergenceData = serde_json::from_value(data).unwrap();
     let svg = rattlelab::chart::convergence_svg(&data, 800, 400).unwrap();

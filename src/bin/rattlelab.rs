@@ -366,6 +366,17 @@ fn optimize_command(optimize: &PathBuf, csv: bool) -> Result<String, Failure> {
         true
     })?;
     finish_progress(total);
+    for r in result.runs.iter().filter_map(|r| r.run()) {
+        if r.failed_evaluations > 0 {
+            let name = serde_json::to_value(r.algorithm).expect("name");
+            eprintln!(
+                "rattlelab: {}: {} of {} designs failed, scored infeasible (see failures)",
+                name.as_str().unwrap_or(""),
+                r.failed_evaluations,
+                r.evaluations
+            );
+        }
+    }
     for f in result.runs.iter().filter_map(|r| r.failure()) {
         let name = serde_json::to_value(f.algorithm).expect("name");
         eprintln!(

@@ -175,7 +175,8 @@ const LIMITS: &[Limit] = &[
         "budget",
         100_000_000.0,
         "idler periods",
-        "budget × algorithms × n (n − 1) × (transient + recorded periods) of an optimisation",
+        "budget × algorithms × envelope cases × n (n − 1) × (transient + recorded periods) of an \
+         optimisation",
     ),
     l(
         "max_spectrum_samples_per_period",
@@ -477,22 +478,32 @@ pub(crate) fn job_error(
 }
 
 /// Checks an optimisation of `algorithms` algorithms of `budget` true evaluations each (and the
-/// initial design) of gearbox `g` against [`MAX_JOB_WORK`]: an evaluation runs every idler in
-/// every speed, at most `n (n − 1)` runs. The error names `budget`.
-pub fn check_optimization(g: &Gearbox, budget: usize, algorithms: usize) -> Result<(), ParamError> {
+/// initial design and `references` reference designs) of gearbox `g` against [`MAX_JOB_WORK`]:
+/// an evaluation runs every idler in every speed in each of `cases` envelope cases (1 without
+/// an envelope), at most `cases × n (n − 1)` runs. The error names `budget`.
+pub fn check_optimization(
+    g: &Gearbox,
+    budget: usize,
+    algorithms: usize,
+    cases: usize,
+    references: usize,
+) -> Result<(), ParamError> {
     let n = g.stages().len() as u64;
     let per_run = Work::of(
         g.excitation(),
         u64::from(g.run().transient_periods) + u64::from(g.run().record_periods),
     );
-    let per_evaluation = n * n.saturating_sub(1);
-    let evaluations = (budget as u64).saturating_mul(algorithms as u64) + 1;
+    let per_evaluation = (n * n.saturating_sub(1)).saturating_mul(cases.max(1) as u64);
+    let others = 1 + references as u64;
+    let evaluations = (budget as u64)
+        .saturating_mul(algorithms as u64)
+        .saturating_add(others);
     let runs = per_evaluation.saturating_mul(evaluations);
     if job_work(per_run, runs) <= MAX_JOB_WORK {
         return Ok(());
     }
-    let upper =
-        (max_runs(per_run) / per_evaluation.max(1)).saturating_sub(1) / algorithms.max(1) as u64;
+    let upper = (max_runs(per_run) / per_evaluation.max(1)).saturating_sub(others)
+        / algorithms.max(1) as u64;
     Err(job_error("budget", budget as f64, upper, per_run, runs))
 }
 

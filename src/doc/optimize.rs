@@ -1,5 +1,5 @@
 //! The optimisation document (paper section 4.2): a base gearbox (inline or a preset), design
-//! variables with bounds, linear constraints, the algorithms, the budget, the seed and the
+//! variables with bounds, linear constraints, an operating envelope, reference designs, the algorithms, the budget, the seed and the
 //! surrogate-loop settings, JSON in SI units. [`OptimizeFile`] is the document as written and
 //! its variables are [`Parameter`]s (`stages[i].mass`, …), the one path type of every document.
 //! Its validation into `crate::optim::gearbox::Optimization` is written next to that type
@@ -47,10 +47,39 @@ pub struct TermFile {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ConstraintFile {
+    /// A name for the results (`synchroniser inertia`, ...); default `constraints[i]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
     /// The terms.
     pub terms: Vec<TermFile>,
     /// The bound b.
     pub at_most: f64,
+}
+
+/// One operating case of the envelope: the same gearbox with every excitation amplitude and
+/// every drag force scaled (cold oil: more drag; a harder engine: more excitation).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    /// The case's name, shown in the results (`cold oil, full load`).
+    pub name: String,
+    /// Factor on every harmonic amplitude of the input-shaft excitation, – (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub excitation_scale: Option<f64>,
+    /// Factor on every stage's drag force in every speed, – (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drag_scale: Option<f64>,
+}
+
+/// A named design evaluated beside the optimisers' best (the paper's optimum, a production
+/// design): values of design variables, SI; a variable it leaves out keeps the gearbox's value.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceFile {
+    /// The design's name.
+    pub name: String,
+    /// Value per design variable's parameter path (`stages[0].mass`), SI.
+    pub values: std::collections::BTreeMap<String, f64>,
 }
 
 /// Settings of the surrogate-based loop as written.
@@ -82,6 +111,13 @@ pub struct OptimizeFile {
     /// Linear inequality constraints (default none).
     #[serde(default)]
     pub constraints: Vec<ConstraintFile>,
+    /// Operating cases; Y_r is the worst total over the speeds and the cases (default none:
+    /// the gearbox as written is the only case).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub envelope: Vec<CaseFile>,
+    /// Named designs evaluated beside the best (default none).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub reference: Vec<ReferenceFile>,
     /// Algorithms to run: any of `de`, `sa`, `ga`, `sbo` (default all four).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub algorithms: Option<Vec<String>>,

@@ -6,10 +6,16 @@
 pub const PRESETS: &[(&str, &str)] = &[("table1", include_str!("../../scenarios/table1.json"))];
 
 /// The gearbox presets, by name.
-pub const GEARBOX_PRESETS: &[(&str, &str)] = &[(
-    "table2-gearbox",
-    include_str!("../../scenarios/table2-gearbox.json"),
-)];
+pub const GEARBOX_PRESETS: &[(&str, &str)] = &[
+    (
+        "table2-gearbox",
+        include_str!("../../scenarios/table2-gearbox.json"),
+    ),
+    (
+        "table2-paper-optimum",
+        include_str!("../../scenarios/table2-paper-optimum.json"),
+    ),
+];
 
 /// The sweep presets (paper section 3), by name.
 pub const SWEEP_PRESETS: &[(&str, &str)] = &[

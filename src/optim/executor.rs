@@ -250,7 +250,8 @@ impl<'a, P: Problem + ?Sized, S: Solver<P>> Executor<'a, P, S> {
         self
     }
 
-    /// Runs to the end. An error of the problem (a failed evaluation) or of the solver ends
+    /// Runs to the end. An error of the problem that it does not tolerate
+    /// ([`Problem::tolerates`]; a tolerated one scores its design as failed) or of the solver ends
     /// the run with that error; every stop, a cancel included, is a [`TerminationReason`].
     pub fn run(mut self) -> crate::Result<Outcome<S>> {
         self.solver.init(&mut self.ctx)?;

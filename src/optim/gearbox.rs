@@ -1,9 +1,15 @@
 //! The gearbox design problem (paper section 4.2, docs/model.md section 5): minimise the worst-case
 //! rattle noise `Y_r` over a chosen subset of the gearbox's scalar parameters (masses,
 //! backlashes, drags, restitutions of any stage, the excitation's amplitudes), each within
-//! bounds, optionally under linear inequality constraints `Σ c_i X_i ≤ b`; and the comparison of
+//! bounds, optionally under linear inequality constraints `Σ c_i X_i ≤ b`, as the worst case over
+//! an operating envelope (cases of scaled excitation and drag); and the comparison of
 //! differential evolution, simulated annealing, a genetic algorithm and the surrogate-based loop
-//! on it with one budget of true evaluations each (paper Fig. 17).
+//! on it with one budget of true evaluations each (paper Fig. 17), beside named reference designs.
+//!
+//! Every reported [`Design`] carries its per-case totals, the case that sets Y_r and its
+//! [`ActiveSet`] (the bounds it sits on, every constraint's slack). A design whose simulation
+//! fails (an idler run spends its event budget) is scored as failed (infeasible, below every
+//! evaluated point) and recorded in its run's `failures`; the algorithm goes on.
 //!
 //! The budget is checked against limits that depend on the document ([`BudgetLimits`]: the
 //! Kriging loop's smallest and largest budgets, the work limit [`MAX_OPTIMIZATION_WORK`]), so that
@@ -11,21 +17,25 @@
 //! algorithm of a comparison ends as an [`AlgorithmResult`]: done, cancelled (the run so far) or
 //! failed (its error); a failure does not stop the others.
 
-use super::problem::{Bounds, Evaluation, History, Problem, TerminationReason};
+use super::problem::{
+    active_set, ActiveSet, Bounds, Evaluation, History, Problem, TerminationReason,
+};
 use super::sbo::{Infill, SboStep};
 use super::settings::AlgorithmSettings;
 use crate::doc::gearbox::GearboxFile;
 use crate::doc::parse_file;
 use crate::doc::presets::{lookup, GEARBOX_PRESETS};
-use crate::error::{whole, Allowed, Error, ErrorDetail, ParamError};
+use crate::error::{whole, Allowed, Error, ErrorDetail, ParamError, SolverError};
 use crate::model::gearbox::Gearbox;
 use crate::noise::gearbox::{evaluate, GearboxNoise};
 use serde::Serialize;
+use std::cell::RefCell;
 
 pub use crate::doc::presets::OPTIMIZE_PRESETS;
 
 pub use crate::doc::optimize::{
-    BaseGearbox, ConstraintFile, OptimizeFile, Parameter, SboFile, TermFile, VariableFile,
+    BaseGearbox, CaseFile, ConstraintFile, OptimizeFile, Parameter, ReferenceFile, SboFile,
+    TermFile, VariableFile,
 };
 
 /// The algorithms compared.
@@ -56,11 +66,11 @@ pub const MAX_BUDGET: usize = 100_000;
 pub const MAX_SBO_BUDGET: usize = 300;
 
 /// Work limit of an optimisation, in idler periods: the work estimate `budget × algorithms ×
-/// n (n − 1) × (run.transient_periods + run.record_periods)` (every true evaluation simulates
-/// each of the n − 1 rattling idlers in each of the n working speeds of an n-stage gearbox, an
-/// upper bound since identical idler runs are computed once) may not exceed it. At about 10 µs
-/// per idler period natively, 10⁸ idler periods is about a quarter of an hour; the preset
-/// (150 × 4 × 20 × 150) is 1.8 × 10⁶.
+/// cases × n (n − 1) × (run.transient_periods + run.record_periods)` (every true evaluation
+/// simulates each of the n − 1 rattling idlers in each of the n working speeds of an n-stage
+/// gearbox, in each of the envelope's cases (1 without an envelope), an upper bound since
+/// identical idler runs are computed once) may not exceed it. At about 10 µs per idler period
+/// natively, 10⁸ idler periods is about a quarter of an hour.
 pub const MAX_OPTIMIZATION_WORK: u64 = 100_000_000;
 
 /// The budgets an optimisation accepts, given its gearbox, its variables and its algorithms,
@@ -83,13 +93,14 @@ pub struct BudgetLimits {
 }
 
 impl BudgetLimits {
-    /// The limits for `base`, `d` variables, `algorithms` and the surrogate's
-    /// `sbo.initial_points` (if given).
+    /// The limits for `base`, `d` variables, `algorithms`, the surrogate's
+    /// `sbo.initial_points` (if given) and `cases` envelope cases (1 without an envelope).
     pub fn of(
         base: &Gearbox,
         d: usize,
         algorithms: &[Algorithm],
         initial_points: Option<usize>,
+        cases: usize,
     ) -> Self {
         let (mut lower, mut upper) = (MIN_BUDGET, MAX_BUDGET);
         let (mut lower_reason, mut upper_reason) = (None, None);
@@ -107,7 +118,7 @@ impl BudgetLimits {
             );
         }
         let n = base.speeds() as u64;
-        let runs = n * n.saturating_sub(1);
+        let runs = (n * n.saturating_sub(1)).saturating_mul(cases.max(1) as u64);
         let periods = u64::from(base.run.transient_periods) + u64::from(base.run.record_periods);
         let per = (algorithms.len() as u64)
             .saturating_mul(runs)
@@ -118,7 +129,8 @@ impl BudgetLimits {
             upper = work_upper;
             upper_reason = Some(format!(
                 "the work limit of {MAX_OPTIMIZATION_WORK} idler periods, budget × {} \
-                 algorithm(s) × {runs} idler runs × {periods} periods",
+                 algorithm(s) × {runs} idler runs (speeds × idlers × envelope cases) × {periods} \
+                 periods",
                 algorithms.len()
             ));
         }
@@ -181,6 +193,12 @@ pub struct Optimization {
     pub(crate) bounds: Bounds,
     /// Linear constraints: coefficient per variable, and the bound.
     pub(crate) constraints: Vec<(Vec<f64>, f64)>,
+    /// The constraints' names (`constraints[i]` unless named).
+    pub(crate) constraint_names: Vec<String>,
+    /// The operating envelope (empty: the gearbox as written is the only case).
+    pub(crate) envelope: Vec<Case>,
+    /// Named reference designs: name and design vector X.
+    pub(crate) references: Vec<(String, Vec<f64>)>,
     /// The algorithms, in order.
     pub(crate) algorithms: Vec<Algorithm>,
     /// True evaluations per algorithm.
@@ -212,6 +230,33 @@ impl Optimization {
     /// Linear constraints: coefficient per variable, and the bound.
     pub fn constraints(&self) -> &[(Vec<f64>, f64)] {
         &self.constraints
+    }
+
+    /// The constraints' names, in order.
+    pub fn constraint_names(&self) -> &[String] {
+        &self.constraint_names
+    }
+
+    /// The operating envelope (empty: the gearbox as written is the only case).
+    pub fn envelope(&self) -> &[Case] {
+        &self.envelope
+    }
+
+    /// Named reference designs: name and design vector X (SI, in the order of the variables).
+    pub fn references(&self) -> &[(String, Vec<f64>)] {
+        &self.references
+    }
+
+    /// The active bounds and every constraint's slack at design `x`.
+    pub fn active_at(&self, x: &[f64]) -> ActiveSet {
+        let names: Vec<String> = self.variables.iter().map(|p| p.path()).collect();
+        active_set(
+            &self.bounds,
+            &names,
+            &self.constraints,
+            &self.constraint_names,
+            x,
+        )
     }
 
     /// The algorithms, in order.
@@ -246,6 +291,7 @@ impl Optimization {
             self.variables.len(),
             &self.algorithms,
             self.sbo.0,
+            self.envelope.len(),
         )
     }
 
@@ -267,6 +313,15 @@ impl OptimizeFile {
         let base = self.base_gearbox()?;
         let (variables, bounds) = self.variables(&base)?;
         let constraints = self.constraints(&variables)?;
+        let constraint_names = (self.constraints.iter().enumerate())
+            .map(|(i, c)| {
+                c.name
+                    .clone()
+                    .unwrap_or_else(|| format!("constraints[{i}]"))
+            })
+            .collect();
+        let envelope = self.envelope()?;
+        let references = self.references(&base, &variables)?;
         let algorithms = self.algorithms()?;
         let budget = whole(
             "budget",
@@ -274,16 +329,25 @@ impl OptimizeFile {
             MIN_BUDGET as f64,
             MAX_BUDGET as f64,
         )? as usize;
-        crate::doc::limits::check_optimization(&base, budget, algorithms.len())?;
+        crate::doc::limits::check_optimization(
+            &base,
+            budget,
+            algorithms.len(),
+            envelope.len().max(1),
+            references.len(),
+        )?;
         let seed = whole("seed", self.seed.unwrap_or(1.0), 0.0, 9.0e15)? as u64;
         let sbo = self.sbo_settings(budget, variables.len())?;
-        let limits = BudgetLimits::of(&base, variables.len(), &algorithms, sbo.0);
+        let limits = BudgetLimits::of(&base, variables.len(), &algorithms, sbo.0, envelope.len());
         limits.check(budget)?;
         Ok(Optimization {
             base,
             variables,
             bounds,
             constraints,
+            constraint_names,
+            envelope,
+            references,
             algorithms,
             budget,
             seed,
@@ -376,6 +440,71 @@ impl OptimizeFile {
         Ok(constraints)
     }
 
+    /// The envelope's cases: names distinct and not empty, scales 0 … 10.
+    fn envelope(&self) -> Result<Vec<Case>, ParamError> {
+        let mut cases: Vec<Case> = Vec::new();
+        for (i, c) in self.envelope.iter().enumerate() {
+            if c.name.trim().is_empty() {
+                return Err(ParamError::Missing {
+                    field: format!("envelope[{i}].name"),
+                    reason: " (a case needs a name for the results)".into(),
+                });
+            }
+            if let Some(j) = cases.iter().position(|k| k.name == c.name) {
+                return Err(ParamError::Conflict {
+                    first: format!("envelope[{j}].name"),
+                    second: format!("envelope[{i}].name"),
+                });
+            }
+            let scale = |what: &str, v: Option<f64>| {
+                let f = format!("envelope[{i}].{what}");
+                crate::error::in_range(&f, v.unwrap_or(1.0), 0.0, MAX_CASE_SCALE, "")
+            };
+            cases.push(Case {
+                name: c.name.clone(),
+                excitation_scale: scale("excitation_scale", c.excitation_scale)?,
+                drag_scale: scale("drag_scale", c.drag_scale)?,
+            });
+        }
+        Ok(cases)
+    }
+
+    /// The reference designs: each value names a design variable and obeys the model's rule
+    /// for its quantity (it may lie outside the variable's bounds); the others keep the
+    /// gearbox's values.
+    fn references(
+        &self,
+        base: &Gearbox,
+        variables: &[Parameter],
+    ) -> Result<Vec<(String, Vec<f64>)>, ParamError> {
+        let x0: Vec<f64> = variables.iter().map(|p| p.get_gearbox(base)).collect();
+        let mut out: Vec<(String, Vec<f64>)> = Vec::new();
+        for (r, rf) in self.reference.iter().enumerate() {
+            if let Some(j) = out.iter().position(|(n, _)| *n == rf.name) {
+                return Err(ParamError::Conflict {
+                    first: format!("reference[{j}].name"),
+                    second: format!("reference[{r}].name"),
+                });
+            }
+            let mut x = x0.clone();
+            for (path, &v) in &rf.values {
+                let f = format!("reference[{r}].values.{path}");
+                let p = Parameter::parse_gearbox(path, &f)?;
+                let k = variables.iter().position(|q| *q == p).ok_or_else(|| {
+                    ParamError::OutOfRange {
+                        field: f.clone(),
+                        value: v,
+                        allowed: "a value of one of the design variables".into(),
+                    }
+                })?;
+                p.check(base, v, &f)?;
+                x[k] = v;
+            }
+            out.push((rf.name.clone(), x));
+        }
+        Ok(out)
+    }
+
     /// The algorithms to run (default all four, in the order DE, SA, GA, SBO).
     fn algorithms(&self) -> Result<Vec<Algorithm>, ParamError> {
         let Some(list) = &self.algorithms else {
@@ -450,15 +579,84 @@ impl OptimizeFile {
     }
 }
 
-/// The gearbox design problem: `Y_r(X)` (dB) with the linear constraints.
+/// Largest factor of an envelope case on the excitation or the drag: a case is the same
+/// gearbox in another operating state (oil temperature, load), not another gearbox.
+pub const MAX_CASE_SCALE: f64 = 10.0;
+
+/// One validated operating case of the envelope.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Case {
+    /// The case's name.
+    pub name: String,
+    /// Factor on every harmonic amplitude of the input-shaft excitation, –.
+    pub excitation_scale: f64,
+    /// Factor on every stage's drag force in every speed, –.
+    pub drag_scale: f64,
+}
+
+impl Case {
+    /// Gearbox `g` in this case: every harmonic amplitude and every drag force scaled.
+    pub fn apply(&self, g: &Gearbox) -> Gearbox {
+        let mut g = g.clone();
+        for h in &mut g.excitation.harmonics {
+            h.amplitude *= self.excitation_scale;
+        }
+        for st in &mut g.stages {
+            st.drag_by_speed
+                .iter_mut()
+                .for_each(|d| *d *= self.drag_scale);
+        }
+        g
+    }
+}
+
+/// The gearbox evaluated in every case of `opt`'s envelope (once, as written, without one).
+pub fn evaluate_envelope<'o>(
+    opt: &'o Optimization,
+    g: &Gearbox,
+) -> Result<Vec<(Option<&'o Case>, GearboxNoise)>, Error> {
+    if opt.envelope.is_empty() {
+        return Ok(vec![(None, evaluate(g)?)]);
+    }
+    opt.envelope
+        .iter()
+        .map(|c| Ok((Some(c), evaluate(&c.apply(g))?)))
+        .collect()
+}
+
+/// Whether an error of one design's evaluation is local to that design (scored as failed):
+/// an idler run that spent its event budget, or a run the model refuses at that design.
+fn local_to_design(e: &Error) -> bool {
+    matches!(
+        e,
+        Error::Solver(SolverError::EventBudgetExceeded { .. }) | Error::Param(_)
+    )
+}
+
+/// A design whose evaluation failed: it is scored as failed (infeasible) and the run goes on.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DesignFailure {
+    /// The design vector X, SI.
+    pub design: Vec<f64>,
+    /// Why, as data (kind, message, the field it names: `run.max_events`, ...).
+    pub error: ErrorDetail,
+}
+
+/// The gearbox design problem: `Y_r(X)` (dB), the worst total over the speeds and the
+/// envelope's cases, with the linear constraints. It records every design whose evaluation
+/// failed ([`GearboxDesign::failures`]).
 pub struct GearboxDesign<'a> {
     opt: &'a Optimization,
+    failures: RefCell<Vec<DesignFailure>>,
 }
 
 impl<'a> GearboxDesign<'a> {
     /// The problem of an optimisation (progress and cancel go to the run's executor).
     pub fn new(opt: &'a Optimization) -> Self {
-        Self { opt }
+        Self {
+            opt,
+            failures: RefCell::new(Vec::new()),
+        }
     }
 
     /// The gearbox at design `x`.
@@ -469,6 +667,11 @@ impl<'a> GearboxDesign<'a> {
         }
         g
     }
+
+    /// The designs whose evaluation failed so far, in order.
+    pub fn failures(&self) -> Vec<DesignFailure> {
+        self.failures.borrow().clone()
+    }
 }
 
 impl Problem for GearboxDesign<'_> {
@@ -477,7 +680,25 @@ impl Problem for GearboxDesign<'_> {
     }
 
     fn objective(&self, x: &[f64]) -> crate::Result<f64> {
-        Ok(evaluate(&self.gearbox_at(x))?.worst_db)
+        match evaluate_envelope(self.opt, &self.gearbox_at(x)) {
+            Ok(cases) => Ok(cases
+                .iter()
+                .map(|(_, r)| r.worst_db)
+                .fold(f64::NEG_INFINITY, f64::max)),
+            Err(e) => {
+                if local_to_design(&e) {
+                    self.failures.borrow_mut().push(DesignFailure {
+                        design: x.to_vec(),
+                        error: e.detail(),
+                    });
+                }
+                Err(e)
+            }
+        }
+    }
+
+    fn tolerates(&self, error: &Error) -> bool {
+        local_to_design(error)
     }
 
     fn constraints(&self, x: &[f64]) -> crate::Result<Vec<f64>> {
@@ -490,28 +711,95 @@ impl Problem for GearboxDesign<'_> {
     }
 }
 
+/// One envelope case's result at a design.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CaseTotals {
+    /// The case's name.
+    pub name: String,
+    /// Its factor on the excitation amplitudes, –.
+    pub excitation_scale: f64,
+    /// Its factor on the drag forces, –.
+    pub drag_scale: f64,
+    /// The worst total over the speeds in this case, dB.
+    pub worst_db: f64,
+    /// The working speed of that total, 1-based.
+    pub worst_speed: usize,
+    /// Per working speed totals in this case, dB.
+    pub totals_db: Vec<f64>,
+}
+
 /// A design with its gearbox result.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Design {
     /// The design vector X, SI, in the order of the variables.
     pub x: Vec<f64>,
-    /// The worst case Y_r, dB.
+    /// The worst case Y_r over the speeds and the envelope's cases, dB.
     pub worst_db: f64,
-    /// Per working speed totals, dB.
+    /// Per working speed totals of the case that sets Y_r, dB.
     pub totals_db: Vec<f64>,
     /// Constraint violation (0 when feasible).
     pub violation: f64,
+    /// Per envelope case, in the document's order (absent without an envelope).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub cases: Vec<CaseTotals>,
+    /// The name of the case that sets Y_r (absent without an envelope).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub worst_case: Option<String>,
+    /// The bounds the design sits on and every constraint's slack there.
+    pub active: ActiveSet,
 }
 
 impl Design {
-    fn of(x: Vec<f64>, r: &GearboxNoise, violation: f64) -> Self {
-        Self {
+    /// Evaluates design `x` of `opt` in every envelope case.
+    pub fn evaluate(opt: &Optimization, x: Vec<f64>) -> Result<Self, Error> {
+        let g = GearboxDesign::new(opt).gearbox_at(&x);
+        let results = evaluate_envelope(opt, &g)?;
+        let worst = (0..results.len())
+            .reduce(|a, b| {
+                if results[b].1.worst_db > results[a].1.worst_db {
+                    b
+                } else {
+                    a
+                }
+            })
+            .unwrap_or(0);
+        let totals = |r: &GearboxNoise| r.speeds.iter().map(|s| s.total_db).collect::<Vec<_>>();
+        let cases = results
+            .iter()
+            .filter_map(|(c, r)| {
+                c.map(|c| CaseTotals {
+                    name: c.name.clone(),
+                    excitation_scale: c.excitation_scale,
+                    drag_scale: c.drag_scale,
+                    worst_db: r.worst_db,
+                    worst_speed: r.worst_speed,
+                    totals_db: totals(r),
+                })
+            })
+            .collect();
+        Ok(Self {
+            worst_db: results[worst].1.worst_db,
+            totals_db: totals(&results[worst].1),
+            violation: violation_of(opt, &x),
+            cases,
+            worst_case: results[worst].0.map(|c| c.name.clone()),
+            active: opt.active_at(&x),
             x,
-            worst_db: r.worst_db,
-            totals_db: r.speeds.iter().map(|s| s.total_db).collect(),
-            violation,
-        }
+        })
     }
+}
+
+/// A named reference design, evaluated beside the optimisers' best.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReferenceDesign {
+    /// The design's name.
+    pub name: String,
+    /// Its result; absent when its evaluation failed.
+    #[serde(flatten)]
+    pub design: Option<Design>,
+    /// Why its evaluation failed (absent when it did not).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<ErrorDetail>,
 }
 
 /// One algorithm's run that ended by a stopping criterion or a cancel.
@@ -519,10 +807,15 @@ impl Design {
 pub struct AlgorithmRun {
     /// The algorithm.
     pub algorithm: Algorithm,
-    /// The best design found, re-evaluated with its per-speed totals.
+    /// The best design found, re-evaluated with its per-speed and per-case totals and its
+    /// active set.
     pub best: Design,
     /// True evaluations used.
     pub evaluations: usize,
+    /// How many of them failed (scored as failed designs, the run went on).
+    pub failed_evaluations: usize,
+    /// The designs whose evaluation failed, with why.
+    pub failures: Vec<DesignFailure>,
     /// Why it stopped.
     pub termination: TerminationReason,
     /// Best Y_r (dB) against iterations and evaluations.
@@ -535,14 +828,19 @@ pub struct AlgorithmRun {
     pub sbo_initial: Option<Vec<Evaluation>>,
 }
 
-/// One algorithm's run that failed: an evaluation failed (an idler run spent its event budget,
-/// a Kriging fit failed, ...), so it has no best design.
+/// One algorithm's run that failed: every design it evaluated failed (an idler run spent its
+/// event budget at each), or the algorithm itself failed (a Kriging fit), so it has no best
+/// design.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FailedRun {
     /// The algorithm.
     pub algorithm: Algorithm,
     /// True evaluations made before the failure.
     pub evaluations: usize,
+    /// How many of them failed.
+    pub failed_evaluations: usize,
+    /// The designs whose evaluation failed, with why.
+    pub failures: Vec<DesignFailure>,
     /// The error as data: kind, message, the field it names (`run.max_events`, ...).
     pub error: ErrorDetail,
 }
@@ -604,6 +902,8 @@ pub struct OptimizationResult {
     pub units: Vec<&'static str>,
     /// The gearbox's own values (the initial design) and its totals.
     pub initial: Design,
+    /// The document's reference designs, evaluated the same way, in order.
+    pub references: Vec<ReferenceDesign>,
     /// Every algorithm's result, in the order asked: done, cancelled or failed.
     pub runs: Vec<AlgorithmResult>,
 }
@@ -623,8 +923,27 @@ pub fn initial_design(opt: &Optimization) -> Result<Design, Error> {
         .iter()
         .map(|p| p.get_gearbox(&opt.base))
         .collect();
-    let v = violation_of(opt, &x0);
-    Ok(Design::of(x0, &evaluate(&opt.base)?, v))
+    Design::evaluate(opt, x0)
+}
+
+/// The document's reference designs, each evaluated like the best (a failed evaluation gives
+/// its error, not an error of the comparison).
+pub fn reference_designs(opt: &Optimization) -> Vec<ReferenceDesign> {
+    opt.references
+        .iter()
+        .map(|(name, x)| match Design::evaluate(opt, x.clone()) {
+            Ok(d) => ReferenceDesign {
+                name: name.clone(),
+                design: Some(d),
+                error: None,
+            },
+            Err(e) => ReferenceDesign {
+                name: name.clone(),
+                design: None,
+                error: Some(e.detail()),
+            },
+        })
+        .collect()
 }
 
 /// Runs algorithm `index` of `opt.algorithms` (0-based) alone, with the budget and the
@@ -657,7 +976,10 @@ pub fn run_algorithm(
         made = n;
         progress(n)
     };
-    Ok(match try_run(opt, alg, &mut tick) {
+    let problem = GearboxDesign::new(opt);
+    let result = try_run(opt, &problem, alg, &mut tick);
+    let failures = problem.failures();
+    Ok(match result {
         Ok(run) if run.termination == TerminationReason::Cancelled => {
             AlgorithmResult::Cancelled(run)
         }
@@ -665,26 +987,31 @@ pub fn run_algorithm(
         Err(e) => AlgorithmResult::Failed(FailedRun {
             algorithm: alg,
             evaluations: made,
+            failed_evaluations: failures.len(),
+            failures,
             error: e.detail(),
         }),
     })
 }
 
-/// One algorithm's run on the gearbox design problem, its best design re-evaluated.
+/// One algorithm's run on the gearbox design problem, its best design re-evaluated (an error
+/// when every design failed: the best is then a failed one, and its error is the answer).
 fn try_run(
     opt: &Optimization,
+    problem: &GearboxDesign<'_>,
     alg: Algorithm,
     progress: &mut dyn FnMut(usize) -> bool,
 ) -> Result<AlgorithmRun, Error> {
-    let problem = GearboxDesign::new(opt);
-    let run = opt.settings().run(alg, &problem, progress)?;
+    let run = opt.settings().run(alg, problem, progress)?;
     let r = run.result;
-    let g = problem.gearbox_at(&r.best.x);
-    let best = Design::of(r.best.x.clone(), &evaluate(&g)?, r.best.violation);
+    let best = Design::evaluate(opt, r.best.x.clone())?;
+    let failures = problem.failures();
     Ok(AlgorithmRun {
         algorithm: alg,
         best,
         evaluations: r.evaluations,
+        failed_evaluations: failures.len(),
+        failures,
         termination: r.termination,
         history: r.history,
         sbo_steps: run.sbo_steps,
@@ -702,6 +1029,7 @@ pub fn run_comparison(
     progress: &mut dyn FnMut(usize, usize) -> bool,
 ) -> Result<OptimizationResult, Error> {
     let initial = initial_design(opt)?;
+    let references = reference_designs(opt);
     let mut runs = Vec::new();
     for a in 0..opt.algorithms.len() {
         let mut tick = |n: usize| progress(a, n);
@@ -716,6 +1044,7 @@ pub fn run_comparison(
         variables: opt.variables.iter().map(|p| p.path()).collect(),
         units: opt.variables.iter().map(|p| p.unit()).collect(),
         initial,
+        references,
         runs,
     })
 }

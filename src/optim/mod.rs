@@ -28,8 +28,9 @@
 //! **What a cancel returns.** An observer returning `ControlFlow::Break` (a [`Progress`]
 //! callback returning `false`) after evaluation `k` ends the run with
 //! [`TerminationReason::Cancelled`] as a *result*: `evaluations` is `k`, the best point is the
-//! best of those `k` evaluations and the history ends with a point at `k` evaluations. Only a
-//! failed evaluation (an error of the [`Problem`]) is an error.
+//! best of those `k` evaluations and the history ends with a point at `k` evaluations. Only an
+//! error of the [`Problem`] that it does not tolerate ([`Problem::tolerates`]) is an error; a
+//! tolerated one scores its design as failed ([`Evaluation::failed`]) and the run goes on.
 //!
 //! Each algorithm's `minimize` runs its executor with no observer; its `executor` method gives
 //! the executor to add observers first.

@@ -8,6 +8,12 @@
 //! compare by objective and two infeasible ones by violation. A NaN objective counts as `+∞`.
 //! No penalty factor is needed.
 //!
+//! **Failed designs.** A problem may declare some of its objective's errors *local to a design*
+//! ([`Problem::tolerates`]: for the gearbox, a simulation that spends its event budget at that
+//! design). Such a design is scored as failed ([`Evaluation::failed`]: objective and violation
+//! `+∞`), so Deb's rules rank it below every evaluated point, and the run goes on; any other
+//! error ends the run.
+//!
 //! ## References
 //! - K. Deb, *An efficient constraint handling method for genetic algorithms*, Computer Methods
 //!   in Applied Mechanics and Engineering 186 (2000) 311–338, doi:10.1016/S0045-7825(99)00389-8.
@@ -95,6 +101,12 @@ pub trait Problem {
     /// returned to its caller (for example a failed simulation); a NaN counts as `+∞`. A cancel
     /// is not an error: it goes through an [`super::executor::Observer`].
     fn objective(&self, x: &[f64]) -> crate::Result<f64>;
+    /// Whether `error` of [`Problem::objective`] is local to the design it was raised at, so
+    /// that design is scored as failed ([`Evaluation::failed`]) and the run continues. The
+    /// default, `false`, ends the run with every error.
+    fn tolerates(&self, _error: &crate::Error) -> bool {
+        false
+    }
     /// Inequality constraints `g_i(x) ≤ 0`; empty (the default) for none.
     fn constraints(&self, _x: &[f64]) -> crate::Result<Vec<f64>> {
         Ok(Vec::new())
@@ -152,7 +164,11 @@ pub struct Evaluation {
 impl Evaluation {
     /// Evaluates `problem` at `x`.
     pub fn of(problem: &(impl Problem + ?Sized), x: Vec<f64>) -> crate::Result<Self> {
-        let f = problem.objective(&x)?;
+        let f = match problem.objective(&x) {
+            Ok(f) => f,
+            Err(e) if problem.tolerates(&e) => return Ok(Self::failed(x)),
+            Err(e) => return Err(e),
+        };
         let f = if f.is_nan() { f64::INFINITY } else { f };
         let violation: f64 = problem
             .constraints(&x)?
@@ -166,6 +182,19 @@ impl Evaluation {
             })
             .sum();
         Ok(Self { x, f, violation })
+    }
+    /// A design whose objective could not be evaluated ([`Problem::tolerates`]): objective and
+    /// violation `+∞`, below every evaluated point by Deb's rules.
+    pub fn failed(x: Vec<f64>) -> Self {
+        Self {
+            x,
+            f: f64::INFINITY,
+            violation: f64::INFINITY,
+        }
+    }
+    /// Whether this design failed to evaluate ([`Evaluation::failed`]).
+    pub fn is_failure(&self) -> bool {
+        self.f == f64::INFINITY && self.violation == f64::INFINITY
     }
     /// Whether every constraint holds.
     pub fn feasible(&self) -> bool {
@@ -311,4 +340,105 @@ pub(crate) fn check_stopping(s: &Stopping, prefix: &str) -> Result<(), ParamErro
     }
     crate::error::non_negative(&format!("{prefix}.stagnation_tol"), s.stagnation_tol, "")?;
     Ok(())
+}
+
+/// Fraction of a variable's range (or of a constraint's range over the box) within which a
+/// bound or a constraint counts as active: 10⁻³.
+pub const ACTIVE_TOLERANCE: f64 = 1e-3;
+
+/// Which bound of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Side {
+    /// The lower bound LB.
+    Lower,
+    /// The upper bound UB.
+    Upper,
+}
+
+/// A variable at one of its bounds.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ActiveBound {
+    /// The variable's name (a parameter path for the gearbox).
+    pub parameter: String,
+    /// Which bound.
+    pub bound: Side,
+    /// The bound's value, the problem's units.
+    pub value: f64,
+}
+
+/// A linear constraint `Σ c_k x_k ≤ b` at a design, with its slack.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ConstraintSlack {
+    /// The constraint's name.
+    pub name: String,
+    /// `Σ c_k x_k` at the design.
+    pub value: f64,
+    /// The bound b.
+    pub at_most: f64,
+    /// `b − Σ c_k x_k`: positive inside, negative when violated.
+    pub slack: f64,
+    /// Whether the slack is within [`ACTIVE_TOLERANCE`] of the constraint's range over the box
+    /// (`Σ |c_k| (UB_k − LB_k)`), or negative.
+    pub active: bool,
+}
+
+/// The bounds a design sits on and the slack of every linear constraint there: when the best
+/// design has active bounds, the bounds, not the physics, decide the answer.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct ActiveSet {
+    /// The variables within [`ACTIVE_TOLERANCE`] × (UB − LB) of a bound.
+    pub bounds: Vec<ActiveBound>,
+    /// Every linear constraint, in order, with its slack.
+    pub constraints: Vec<ConstraintSlack>,
+}
+
+/// The active set of design `x` in `bounds` under the linear constraints `(c, b)` (each
+/// `Σ c_k x_k ≤ b`), `names` naming the variables and `constraint_names` the constraints.
+pub fn active_set(
+    bounds: &Bounds,
+    names: &[String],
+    constraints: &[(Vec<f64>, f64)],
+    constraint_names: &[String],
+    x: &[f64],
+) -> ActiveSet {
+    let mut out = ActiveSet::default();
+    for (k, &v) in x.iter().enumerate().take(bounds.dim()) {
+        let (lo, hi) = (bounds.lower()[k], bounds.upper()[k]);
+        let tol = ACTIVE_TOLERANCE * (hi - lo);
+        let side = if v - lo <= tol {
+            Some((Side::Lower, lo))
+        } else if hi - v <= tol {
+            Some((Side::Upper, hi))
+        } else {
+            None
+        };
+        if let Some((bound, value)) = side {
+            out.bounds.push(ActiveBound {
+                parameter: names.get(k).cloned().unwrap_or_else(|| format!("x[{k}]")),
+                bound,
+                value,
+            });
+        }
+    }
+    for (i, (c, b)) in constraints.iter().enumerate() {
+        let value: f64 = c.iter().zip(x).map(|(c, x)| c * x).sum();
+        let range: f64 = c
+            .iter()
+            .zip(bounds.lower().iter().zip(bounds.upper()))
+            .map(|(c, (lo, hi))| c.abs() * (hi - lo))
+            .sum();
+        let slack = b - value;
+        out.constraints.push(ConstraintSlack {
+            name: constraint_names
+                .get(i)
+                .cloned()
+                .unwrap_or_else(|| format!("constraints[{i}]")),
+            value,
+            at_most: *b,
+            slack,
+            active: slack <= ACTIVE_TOLERANCE * range,
+        });
+    }
+    out
 }
