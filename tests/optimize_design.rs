@@ -139,15 +139,22 @@ fn bad_envelopes_and_references_name_the_field() {
         ),
         (json!({"envelope": [{"name": " "}]}), "envelope[0].name"),
         (
-            json!({"reference": [{"name": "r", "values": {"stages[0].mass": 0.2}}]}),
-            "reference[0].values.stages[0].mass",
+            json!({"reference": [{"name": "r", "values": [{"parameter": "stages[0].mass", "value": 0.2}]}]}),
+            "reference[0].values[0].parameter",
         ),
         (
-            json!({"reference": [{"name": "r", "values": {"stages[3].mass": -0.2}}]}),
-            "reference[0].values.stages[3].mass",
+            json!({"reference": [{"name": "r", "values": [{"parameter": "stages[3].mass", "value": -0.2}]}]}),
+            "reference[0].values[0].value",
         ),
         (
-            json!({"reference": [{"name": "r", "values": {}}, {"name": "r", "values": {}}]}),
+            json!({"reference": [{"name": "r", "values": [
+                {"parameter": "stages[3].mass", "value": 0.2},
+                {"parameter": "stages[3].mass", "value": 0.3}
+            ]}]}),
+            "reference[0].values[1].parameter",
+        ),
+        (
+            json!({"reference": [{"name": "r", "values": []}, {"name": "r", "values": []}]}),
             "reference[1].name",
         ),
     ];

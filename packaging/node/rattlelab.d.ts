@@ -688,7 +688,11 @@ export interface OptimizeDocument {
    * (N), `stages[i].restitution` (–), `excitation.harmonics[k].amplitude` (rad/s). */
   variables: Array<{ parameter: string; /** lower bound, SI */ lower: number; /** upper bound, SI */ upper: number }>;
   /** Linear constraints Σ coefficient · parameter ≤ at_most (default none). */
-  constraints?: Array<{ terms: Array<{ parameter: string; coefficient: number }>; at_most: number }>;
+  constraints?: Array<{ /** name in the results */ name?: string; terms: Array<{ parameter: string; coefficient: number }>; at_most: number }>;
+  /** Operating cases: Y_r is the worst total over the speeds and the cases (default none). */
+  envelope?: Array<{ name: string; /** factor on the excitation amplitudes, 0 … 10 (default 1) */ excitation_scale?: number; /** factor on the drag forces, 0 … 10 (default 1) */ drag_scale?: number }>;
+  /** Named designs evaluated beside the best: values of design variables by path, SI. */
+  reference?: Array<{ name: string; values: Array<{ parameter: string; /** SI */ value: number }> }>;
   /** Default all four. */
   algorithms?: Algorithm[];
   /** True evaluations of Y_r per algorithm (default 150). */
@@ -763,16 +767,56 @@ export interface BudgetLimits {
   upper_reason: string | null;
 }
 
+/** One envelope case's result at a design. */
+export interface CaseTotals {
+  name: string;
+  /** Factor on the excitation amplitudes, –. */
+  excitation_scale: number;
+  /** Factor on the drag forces, –. */
+  drag_scale: number;
+  /** Worst total over the speeds in this case, dB. */
+  worst_db: number;
+  /** Its working speed, 1-based. */
+  worst_speed: number;
+  /** Per working speed totals in this case, dB. */
+  totals_db: number[];
+}
+
+/** The bounds a design sits on and every linear constraint's slack there. */
+export interface ActiveSet {
+  /** Variables within 10⁻³ of their range from a bound. */
+  bounds: Array<{ parameter: string; bound: "lower" | "upper"; /** the bound, SI */ value: number }>;
+  /** Every constraint: Σ c X, the bound b, the slack b − Σ c X, whether active. */
+  constraints: Array<{ name: string; value: number; at_most: number; slack: number; active: boolean }>;
+}
+
 /** A design with its gearbox result. */
 export interface Design {
   /** The design vector X, SI, in the order of the variables. */
   x: number[];
-  /** Worst case Y_r, dB. */
+  /** Worst case Y_r over the speeds and the envelope's cases, dB. */
   worst_db: number;
-  /** Per working speed totals l_psum,e, dB. */
+  /** Per working speed totals l_psum,e of the case that sets Y_r, dB. */
   totals_db: number[];
   /** Constraint violation Σ max(0, G_k), 0 when feasible. */
   violation: number;
+  /** Per envelope case (only with an envelope). */
+  cases?: CaseTotals[];
+  /** The case that sets Y_r (only with an envelope). */
+  worst_case?: string;
+  /** Active bounds and constraint slacks at this design. */
+  active: ActiveSet;
+}
+
+/** A reference design evaluated beside the best: the design, or the error of its evaluation. */
+export type ReferenceDesign = ({ name: string } & Design) | { name: string; error: ErrorDetail };
+
+/** A design whose simulation failed (scored as failed; the run went on). */
+export interface DesignFailure {
+  /** The design vector X, SI. */
+  design: number[];
+  /** Why, as data. */
+  error: ErrorDetail;
 }
 
 /** `initialDesign`'s result: the gearbox's own values of the variables, evaluated. */
@@ -781,6 +825,8 @@ export interface InitialDesign extends Design {
   variables: string[];
   /** Their SI units. */
   units: string[];
+  /** The document's reference designs, evaluated the same way. */
+  references: ReferenceDesign[];
 }
 
 /** One evaluated design. */
@@ -836,6 +882,10 @@ export interface AlgorithmRun {
   best: Design;
   /** True evaluations used. */
   evaluations: number;
+  /** How many of them failed (scored as failed designs). */
+  failed_evaluations: number;
+  /** The designs whose simulation failed, with why. */
+  failures: DesignFailure[];
   termination: TerminationReason;
   /** Best Y_r against iterations and evaluations. */
   history: { points: HistoryPoint[] };
@@ -852,6 +902,10 @@ export interface FailedRun {
   algorithm: Algorithm;
   /** True evaluations made before the failure. */
   evaluations: number;
+  /** How many of them failed. */
+  failed_evaluations: number;
+  /** The designs whose simulation failed, with why. */
+  failures: DesignFailure[];
   /** The error as data (its `message`, the field it names, ...). */
   error: ErrorDetail;
 }

@@ -78,8 +78,18 @@ pub struct CaseFile {
 pub struct ReferenceFile {
     /// The design's name.
     pub name: String,
-    /// Value per design variable's parameter path (`stages[0].mass`), SI.
-    pub values: std::collections::BTreeMap<String, f64>,
+    /// Values of design variables, each at most once.
+    pub values: Vec<ReferenceValue>,
+}
+
+/// One design variable's value in a reference design.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceValue {
+    /// A design variable's parameter (`stages[0].mass`).
+    pub parameter: String,
+    /// Its value, SI.
+    pub value: f64,
 }
 
 /// Settings of the surrogate-based loop as written.

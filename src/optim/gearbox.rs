@@ -34,8 +34,8 @@ use std::cell::RefCell;
 pub use crate::doc::presets::OPTIMIZE_PRESETS;
 
 pub use crate::doc::optimize::{
-    BaseGearbox, CaseFile, ConstraintFile, OptimizeFile, Parameter, ReferenceFile, SboFile,
-    TermFile, VariableFile,
+    BaseGearbox, CaseFile, ConstraintFile, OptimizeFile, Parameter, ReferenceFile, ReferenceValue,
+    SboFile, TermFile, VariableFile,
 };
 
 /// The algorithms compared.
@@ -487,18 +487,26 @@ impl OptimizeFile {
                 });
             }
             let mut x = x0.clone();
-            for (path, &v) in &rf.values {
-                let f = format!("reference[{r}].values.{path}");
-                let p = Parameter::parse_gearbox(path, &f)?;
+            let mut set: Vec<usize> = Vec::new();
+            for (t, rv) in rf.values.iter().enumerate() {
+                let f = format!("reference[{r}].values[{t}].parameter");
+                let p = Parameter::parse_gearbox(&rv.parameter, &f)?;
                 let k = variables.iter().position(|q| *q == p).ok_or_else(|| {
                     ParamError::OutOfRange {
                         field: f.clone(),
-                        value: v,
-                        allowed: "a value of one of the design variables".into(),
+                        value: f64::NAN,
+                        allowed: "one of the design variables".into(),
                     }
                 })?;
-                p.check(base, v, &f)?;
-                x[k] = v;
+                if set.contains(&k) {
+                    return Err(ParamError::Conflict {
+                        first: format!("an earlier value of reference[{r}] ({})", p.path()),
+                        second: f,
+                    });
+                }
+                set.push(k);
+                p.check(base, rv.value, &format!("reference[{r}].values[{t}].value"))?;
+                x[k] = rv.value;
             }
             out.push((rf.name.clone(), x));
         }

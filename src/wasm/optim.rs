@@ -207,10 +207,12 @@ struct InitialView {
     units: Vec<&'static str>,
     #[serde(flatten)]
     design: crate::optim::gearbox::Design,
+    references: Vec<crate::optim::gearbox::ReferenceDesign>,
 }
 
 /// The initial design (the gearbox's own values): `{ variables (paths), units (SI), x (SI),
-/// worst_db, totals_db (per speed), violation }`; one gearbox evaluation.
+/// worst_db, totals_db (per speed), violation, cases, worst_case, active, references }`; one
+/// gearbox evaluation per envelope case, for it and for each reference design.
 pub fn initial_design_js(json: &str) -> Result<JsValue, WasmError> {
     let opt = parse_optimization(json)?;
     let design = initial_design(&opt)?;
@@ -218,6 +220,7 @@ pub fn initial_design_js(json: &str) -> Result<JsValue, WasmError> {
         variables: opt.variables.iter().map(|p| p.path()).collect(),
         units: opt.variables.iter().map(|p| p.unit()).collect(),
         design,
+        references: crate::optim::gearbox::reference_designs(&opt),
     })
 }
 

@@ -183,13 +183,18 @@ test('results of the optimisation exports match their declared types', () => {
   const de = check('optimizeAlgorithm', [opt, v.algorithms.indexOf('de'), go]);
   assert.ok(!('sbo_steps' in de));
   assert.equal(de.status, 'done');
-  // Designs whose idler runs spend their event budget: the run comes back failed, with the error.
-  const failing = JSON.stringify({
+  // Designs whose idler runs spend their event budget: most fail, are listed, and the run goes on;
+  // when every design fails the run comes back failed, with the error.
+  const failingDoc = (/** @type {number} */ lo, /** @type {number} */ hi, /** @type {number} */ events) => JSON.stringify({
     gearbox: 'table2-gearbox',
-    variables: [{ parameter: 'stages[3].backlash', lower: 1e-8, upper: 2e-8 }, { parameter: 'stages[3].restitution', lower: 0.97, upper: 0.99 }],
-    algorithms: ['ga'], budget: 10, run: { transient_periods: 30, record_periods: 10, max_events: 3000 },
+    variables: [{ parameter: 'stages[3].backlash', lower: 1e-8, upper: 2e-8 }, { parameter: 'stages[3].restitution', lower: lo, upper: hi }],
+    algorithms: ['ga'], budget: 10, run: { transient_periods: 30, record_periods: 10, max_events: events },
   });
-  const failed = check('optimizeAlgorithm', [failing, 0, go]);
+  const some = check('optimizeAlgorithm', [failingDoc(0.97, 0.99, 3000), 0, go]);
+  assert.equal(some.status, 'done');
+  assert.ok(some.failed_evaluations > 0 && some.failures.length === some.failed_evaluations);
+  assert.equal(some.failures[0].error.path, 'run.max_events');
+  const failed = check('optimizeAlgorithm', [failingDoc(0.99, 0.995, 2000), 0, go]);
   assert.equal(failed.status, 'failed');
   assert.equal(failed.error.path, 'run.max_events');
 });

@@ -103,6 +103,10 @@ export const markup = `
   <div class="table-scroll">
     <table class="gb-results" id="opt-results" aria-label="Best design of each algorithm against the initial design"></table>
   </div>
+  <h3>Operating cases, active bounds and constraints, reference designs</h3>
+  <div class="table-scroll">
+    <table class="gb-results" id="opt-design" aria-label="Each design's worst case over the operating envelope, the bounds it sits on, the constraints' slack and the failed evaluations"></table>
+  </div>
 </section>
 
 <div class="gb-row opt-charts">

@@ -26,6 +26,7 @@ import { createPool, Cancelled } from '../lib/jobs.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { finishedStatus, cancelledStatus, failureText } from './optimisation-status.js';
+import { renderDesigns } from './optimisation-design.js';
 import { checkWork, readLimits, fieldHints, showFieldHints, idlerScenarioJson, jobLimit } from '../lib/limits.js';
 
 const DEFAULT_PRESET = 'optimize-table2';
@@ -560,6 +561,7 @@ export function init(ctx) {
     const r = state.result;
     if (!r) {
       $('opt-results-note').textContent = '';
+      $('opt-design').textContent = '';
       return;
     }
     const vars = r.view.variables;
@@ -605,6 +607,7 @@ export function init(ctx) {
     row('Initial', r.initial, null);
     for (const run of runsInOrder()) row(ALG_NAME[run.algorithm], run.best, run);
     table.append(thead, tbody);
+    renderDesigns(/** @type {HTMLTableElement} */ ($('opt-design')), r.initial, runsInOrder().map((/** @type {any} */ run) => ({ name: ALG_NAME[run.algorithm], run })));
     $('opt-results-note').textContent = best
       ? `best ${ALG_NAME[best.algorithm]}: Y_r ${best.best.worst_db.toFixed(2)} dB, ${(best.best.worst_db - r.initial.worst_db).toFixed(2)} dB against the initial ${r.initial.worst_db.toFixed(2)} dB`
       : `initial Y_r ${r.initial.worst_db.toFixed(2)} dB`;
