@@ -426,6 +426,18 @@ fn optimize_command(
         },
     )?;
     finish_progress(total);
+    for r in result.first.runs.iter().filter_map(|r| r.run()) {
+        if r.failed_evaluations > 0 {
+            let name = serde_json::to_value(r.algorithm).expect("name");
+            eprintln!(
+                "rattlelab: {}: {} of {} designs failed, scored infeasible (see failures; seed {})",
+                name.as_str().unwrap_or(""),
+                r.failed_evaluations,
+                r.evaluations,
+                opt.seed()
+            );
+        }
+    }
     for r in result.runs.iter().filter(|r| r.status == "failed") {
         let why = r.failure.as_deref().unwrap_or("");
         eprintln!("rattlelab: {} failed: {why} (seed {})", r.algorithm, r.seed);

@@ -364,6 +364,7 @@ pub fn validate_seeds(
     base: &Gearbox,
     budget: usize,
     algorithms: usize,
+    cases_and_references: (usize, usize),
     limits: &BudgetLimits,
 ) -> Result<usize, ParamError> {
     let n = whole("seeds", seeds.unwrap_or(1.0), 1.0, MAX_SEEDS as f64)? as usize;
@@ -385,7 +386,13 @@ pub fn validate_seeds(
             .whole_number(),
         });
     }
-    crate::doc::limits::check_optimization_seeds(base, budget, algorithms, n)?;
+    crate::doc::limits::check_optimization_seeds(
+        base,
+        budget,
+        algorithms,
+        cases_and_references,
+        n,
+    )?;
     Ok(n)
 }
 
@@ -442,6 +449,7 @@ pub fn run_seeds(
             variables: opt.variables().iter().map(|p| p.path()).collect(),
             units: opt.variables().iter().map(|p| p.unit()).collect(),
             initial,
+            references: super::gearbox::reference_designs(opt),
             runs: first,
         },
         runs,
