@@ -15,6 +15,7 @@
 pub mod doe;
 pub mod kriging;
 mod local;
+pub mod sobol;
 
 pub use doe::{latin_hypercube, maximin_latin_hypercube, min_distance, scale_to_bounds};
 pub use kriging::{
