@@ -105,8 +105,8 @@ fn an_additive_linear_function_has_equal_first_order_and_total_indices() {
         },
     );
     assert!((r.variance - sum).abs() < 0.05 * sum);
-    for i in 0..4 {
-        let truth = var[i] / sum;
+    for (i, v) in var.iter().enumerate() {
+        let truth = v / sum;
         assert!((r.first_order[i].value - truth).abs() < 0.03, "S{i}");
         assert!((r.total[i].value - truth).abs() < 0.03, "ST{i}");
     }
@@ -130,6 +130,25 @@ fn an_input_the_function_ignores_has_a_zero_total_index_exactly() {
     );
     assert_eq!(r.total[2].value, 0.0);
     assert_eq!((r.total[2].low, r.total[2].high), (0.0, 0.0));
+}
+
+#[test]
+fn a_constant_offset_changes_no_index() {
+    // The indices are ratios of variances, which a constant added to f leaves alone; Y_r is
+    // such a case (77 dB with a spread of tenths of a dB). The estimates at the same seed may
+    // differ only by rounding.
+    let s = SobolSettings {
+        samples: 4096,
+        bootstrap: 0,
+        seed: 4,
+        level: 0.95,
+    };
+    let a = run(ishigami, &[-PI; 3], &[PI; 3], s);
+    let b = run(|x| 1.0e3 + ishigami(x), &[-PI; 3], &[PI; 3], s);
+    for i in 0..3 {
+        assert!((a.first_order[i].value - b.first_order[i].value).abs() < 1e-9);
+        assert!((a.total[i].value - b.total[i].value).abs() < 1e-9);
+    }
 }
 
 #[test]

@@ -111,6 +111,28 @@ enum Command {
         #[arg(long)]
         csv: bool,
     },
+    /// Global sensitivity and tolerances of the worst-case noise Y_r over an optimisation
+    /// document's variables: Sobol first-order and total indices with 95 % bootstrap intervals
+    /// on a Kriging model of true evaluations, and Y_r's spread under manufacturing scatter at
+    /// the initial and a best design (JSON, or the indices as CSV).
+    Sensitivity {
+        /// Optimisation file (JSON with an optional `sensitivity` object; `-` reads stdin).
+        optimize: PathBuf,
+        /// The best design to study, SI, one value per variable in order (`x1,x2,…`).
+        #[arg(
+            long,
+            value_name = "X1,X2,...",
+            value_delimiter = ',',
+            allow_negative_numbers = true
+        )]
+        design: Option<Vec<f64>>,
+        /// Study the best feasible design of this `rattlelab optimize` result (JSON file).
+        #[arg(long, value_name = "FILE", conflicts_with = "design")]
+        result: Option<PathBuf>,
+        /// Print the indices as CSV instead of JSON.
+        #[arg(long)]
+        csv: bool,
+    },
     /// Print a preset scenario or gearbox shipped with the tool (`table1`, `table2-gearbox`, ...).
     Preset {
         /// Preset name; `list` prints the names.
@@ -204,6 +226,12 @@ fn run(cli: Cli) -> Result<String, Failure> {
         } => spectrum_command(&scenario, &signal, periods, samples_per_period, peaks, csv),
         Command::Map { map, csv } => map_command(&map, csv),
         Command::Optimize { optimize, csv } => optimize_command(&optimize, csv),
+        Command::Sensitivity {
+            optimize,
+            design,
+            result,
+            csv,
+        } => sensitivity_command(&optimize, design, result, csv),
         Command::Preset { name } => preset_command(&name),
         Command::Figure { id, json } => figure_command(&id, json),
         Command::Plot {
@@ -397,6 +425,35 @@ fn optimize_command(optimize: &PathBuf, csv: bool) -> Result<String, Failure> {
         v["notes"] = serde_json::json!(n);
     }
     Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+}
+
+/// Sobol indices and tolerance studies of an optimisation document (progress on stderr).
+fn sensitivity_command(
+    optimize: &PathBuf,
+    design: Option<Vec<f64>>,
+    result: Option<PathBuf>,
+    csv: bool,
+) -> Result<String, Failure> {
+    use rattlelab::optim::sensitivity::{best_of_result, SensitivityStudy};
+    let mut study = SensitivityStudy::from_json(&read_input(optimize)?)?;
+    if let Some(x) = design {
+        study = study.with_design(&x, "--design", "--design")?;
+    } else if let Some(path) = result {
+        let x = best_of_result(&read_input(&path)?)?;
+        study = study.with_design(&x, "result", "result")?;
+    }
+    let mut last = std::time::Instant::now();
+    let r = study.run(&mut |phase, done, total| {
+        let what = serde_json::to_value(phase).expect("phase");
+        progress_line(&mut last, done, total, what.as_str().unwrap_or(""));
+        true
+    })?;
+    finish_progress(1);
+    Ok(if csv {
+        r.to_csv()
+    } else {
+        serde_json::to_string_pretty(&r).expect("serialises") + "\n"
+    })
 }
 
 /// `rattlelab preset list` and `rattlelab preset NAME`.

@@ -22,6 +22,7 @@ pub mod optimize;
 pub mod parameter;
 pub mod presets;
 pub mod scenario;
+pub mod sensitivity;
 pub mod sweep;
 
 use crate::error::ParamError;

@@ -97,4 +97,8 @@ pub struct OptimizeFile {
     /// Surrogate-loop settings.
     #[serde(default)]
     pub sbo: SboFile,
+    /// Global sensitivity and tolerance settings (`rattlelab sensitivity`; not used by
+    /// `optimize`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensitivity: Option<super::sensitivity::SensitivityFile>,
 }

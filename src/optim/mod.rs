@@ -49,6 +49,7 @@ pub mod gearbox;
 pub mod problem;
 pub mod sa;
 pub mod sbo;
+pub mod sensitivity;
 pub mod settings;
 
 pub use de::{BoundHandling, DeSolver, DifferentialEvolution, Strategy};

@@ -243,7 +243,7 @@ fn estimate(v: &Values, rows: &[usize]) -> (f64, f64, Vec<f64>, Vec<f64>) {
     for col in &v.fab {
         let (mut vi, mut vti) = (0.0, 0.0);
         for &j in rows {
-            vi += v.fb[j] * (col[j] - v.fa[j]);
+            vi += (v.fb[j] - mean) * (col[j] - v.fa[j]);
             vti += (v.fa[j] - col[j]).powi(2);
         }
         s1.push(vi / n / variance);
