@@ -23,6 +23,7 @@ pub mod optim;
 pub mod phase;
 pub mod regime;
 pub mod scaled;
+pub mod sensitivity;
 pub mod spectrum;
 mod style;
 #[cfg(all(test, not(target_arch = "wasm32")))]

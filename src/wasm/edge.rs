@@ -7,7 +7,7 @@
 //! (`presetNames`, `figurePresets`, …) stay where they are.
 
 use super::args::{canvas, data, function, name, optional_finite, optional_whole, text, whole};
-use super::{analysis, gearbox as gb, limits, optim, WasmError};
+use super::{analysis, gearbox as gb, limits, optim, sensitivity as sens, WasmError};
 use wasm_bindgen::prelude::*;
 
 /// Largest count argument (periods, samples, indices, sizes): the callee checks its own range.
@@ -588,4 +588,46 @@ pub fn design_totals_svg(
     let d = data(&data_, "data", DESIGN)?;
     let (w, h) = size(&width, &height)?;
     optim::design_totals_svg_js(d, w, h)
+}
+
+// ------------------------------------------------------------------ sensitivity
+
+const SENSITIVITY: &str = "{ variables, first_order, total }";
+
+/// JS `validateSensitivity(json)`: [`sens::validate_sensitivity`].
+#[wasm_bindgen(js_name = validateSensitivity)]
+pub fn validate_sensitivity(json: JsValue) -> Result<JsValue, WasmError> {
+    sens::validate_sensitivity(&text(&json, "json", OPTIMIZATION)?)
+}
+
+/// JS `sensitivity(json, onProgress)`: [`sens::sensitivity`].
+#[wasm_bindgen]
+pub fn sensitivity(json: JsValue, on_progress: JsValue) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", OPTIMIZATION)?;
+    sens::sensitivity(&json, &progress(&on_progress)?)
+}
+
+/// JS `drawSensitivity(canvas, data, pixelRatio?)`: [`sens::draw_sensitivity_js`].
+#[wasm_bindgen(js_name = drawSensitivity)]
+pub fn draw_sensitivity(
+    canvas_: JsValue,
+    data_: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawSensitivity")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", SENSITIVITY)?;
+    sens::draw_sensitivity_js(c, d, ratio(&pixel_ratio)?)
+}
+
+/// JS `sensitivitySvg(data, width, height)`: [`sens::sensitivity_svg_js`].
+#[wasm_bindgen(js_name = sensitivitySvg)]
+pub fn sensitivity_svg(
+    data_: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", SENSITIVITY)?;
+    let (w, h) = size(&width, &height)?;
+    sens::sensitivity_svg_js(d, w, h)
 }

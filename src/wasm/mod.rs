@@ -69,6 +69,7 @@ pub mod figures;
 mod gearbox;
 mod limits;
 mod optim;
+mod sensitivity;
 mod series;
 
 pub use analysis::{
