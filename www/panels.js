@@ -173,12 +173,18 @@ export const PANELS = [
       { canvas: 'opt-conv', embed: 'convergence', main: true },
       { canvas: 'opt-totals' },
       { canvas: 'opt-fit' },
+      { canvas: 'opt-sens' },
     ],
     jobs: {
       'optimisation.algorithm': {
         doc: 'optimizeAlgorithm: one algorithm of the document (progress in true evaluations)',
         fields: ['json', 'index'],
         replies: ['progress', 'optimize-result'],
+      },
+      'optimisation.sensitivity': {
+        doc: 'sensitivity: Sobol indices and tolerance studies of the document (progress in steps)',
+        fields: ['json'],
+        replies: ['progress', 'sensitivity-result'],
       },
     },
   },

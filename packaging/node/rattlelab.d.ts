@@ -704,7 +704,8 @@ export interface OptimizeDocument {
     infill?: "expected_improvement" | "mean";
     /** Stop when |prediction − truth| at the new point is at most this, dB (default 0.01). */
     tolerance_db?: number;
-  };
+  };  /** Global sensitivity and tolerances (`sensitivity`, `rattlelab sensitivity`). */
+  sensitivity?: SensitivityDocument;
 }
 
 /** `validateOptimization`'s result. */
@@ -1424,3 +1425,149 @@ export function workLimits(): WorkLimit[];
  * @throws {Error} with `detail: ErrorDetail` when the document is invalid for another reason.
  */
 export function estimateWork(json: string): WorkEstimate;
+
+// ============================================================================ sensitivity
+
+/** The `sensitivity` object of an optimisation document; every field optional. */
+export interface SensitivityDocument {
+  /** True evaluations on a maximin Latin hypercube for the Kriging model (default 10 d, d + 3 … 300). */
+  points?: number;
+  /** Sobol base sample N (default 4096, 64 … 65 536); the surrogate is evaluated N (d + 2) times. */
+  samples?: number;
+  /** Bootstrap resamples of the 95 % intervals (default 500, 0 … 5000). */
+  bootstrap?: number;
+  /** Seed (default the document's `seed`). */
+  seed?: number;
+  /** Half-widths of the manufacturing scatter, SI (default ±2.5 % of each variable's range). */
+  tolerances?: Array<{ parameter: string; plus_minus: number }>;
+  /** `uniform` (default: nominal ± plus_minus) or `normal` (σ = plus_minus / 3). */
+  distribution?: "uniform" | "normal";
+  /** Surrogate samples of each tolerance study (default 4000). */
+  tolerance_samples?: number;
+  /** True evaluations confirming each tolerance study (default 8, 0 … 100). */
+  confirm?: number;
+  /** The best design to study, SI, one value per variable (default the best point of the design of experiments). */
+  design?: number[];
+}
+
+/** `validateSensitivity`'s result: the settings with their defaults. */
+export interface SensitivityValidation {
+  variables: string[];
+  points: number;
+  samples: number;
+  bootstrap: number;
+  seed: number;
+  /** Half-width per variable, SI (0: held at nominal). */
+  plus_minus: number[];
+  distribution: "uniform" | "normal";
+  tolerance_samples: number;
+  confirm: number;
+  design: number[] | null;
+  /** True gearbox evaluations of the study. */
+  true_evaluations: number;
+  /** Surrogate evaluations of the Sobol estimate, N (d + 2). */
+  surrogate_evaluations: number;
+  /** The `total` that `sensitivity`'s progress counts to. */
+  progress_steps: number;
+  /** Idler periods of the true evaluations. */
+  work: number;
+  /** Their limit, idler periods. */
+  work_limit: number;
+}
+
+/** A Sobol index (dimensionless) with its bootstrap interval. */
+export interface SobolInterval {
+  value: number;
+  low: number;
+  high: number;
+}
+
+/** The spread of Y_r over manufactured designs, dB. */
+export interface YrSpread {
+  samples: number;
+  /** dB */ mean: number;
+  /** dB */ std: number;
+  /** 5th percentile, dB */ p05: number;
+  /** 95th percentile, dB */ p95: number;
+}
+
+/** One tolerance study. */
+export interface ToleranceStudy {
+  name: "initial" | "best";
+  /** `document`, `sensitivity.design`, `--design`, `result` or `design of experiments`. */
+  source: string;
+  /** Nominal design, SI. */
+  x: number[];
+  /** True Y_r at the nominal, dB. */
+  nominal_true_db: number;
+  /** Surrogate Y_r at the nominal, dB. */
+  nominal_predicted_db: number;
+  surrogate: YrSpread;
+  /** Fraction of samples clipped to a bound. */
+  clipped_fraction: number;
+  /** True evaluations beside the surrogate's predictions, dB. */
+  confirm: Array<{ x: number[]; true_db: number | null; predicted_db: number; error?: string }>;
+  confirm_true: YrSpread | null;
+  /** RMS of true − predicted, dB. */
+  confirm_rmse: number | null;
+}
+
+/** `sensitivity`'s result (the same as `rattlelab sensitivity`). */
+export interface SensitivityResult {
+  variables: string[];
+  units: string[];
+  output: string;
+  first_order: SobolInterval[];
+  total: SobolInterval[];
+  level: number;
+  samples: number;
+  bootstrap: number;
+  seed: number;
+  /** Mean of Y_r over the box on the surrogate, dB. */
+  mean_db: number;
+  /** Standard deviation of Y_r over the box on the surrogate, dB. */
+  std_db: number;
+  surrogate: {
+    points: number;
+    failed_points: number;
+    /** dB */ loo_rmse: number;
+    /** dB */ data_std: number;
+    length_scales: number[];
+    nugget: number;
+  };
+  tolerances: {
+    distribution: "uniform" | "normal";
+    plus_minus: number[];
+    designs: ToleranceStudy[];
+  };
+  note: string;
+}
+
+/** The sensitivity chart's data: a `SensitivityResult` or its `{ variables, first_order, total }`. */
+export interface SensitivityChartData {
+  variables: string[];
+  first_order: SobolInterval[];
+  total: SobolInterval[];
+  level?: number;
+}
+
+/**
+ * The `sensitivity` object of an optimisation document with its defaults and work.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function validateSensitivity(json: string): SensitivityValidation;
+/**
+ * Sobol indices of Y_r on a Kriging model of true evaluations, and tolerance studies; progress
+ * in steps out of `validateSensitivity`'s `progress_steps`; `onProgress` returning `false` cancels
+ * (throws "the sensitivity analysis was cancelled").
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function sensitivity(json: string, onProgress: ProgressCallback): SensitivityResult;
+/** Draws the sensitivity chart (S_i and ST_i with whiskers). Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function drawSensitivity(canvas: CanvasElement, data: SensitivityChartData, pixelRatio?: number): PlotFrame[];
+/** The sensitivity chart as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function sensitivitySvg(data: SensitivityChartData, width: number, height: number): string;

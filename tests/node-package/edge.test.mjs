@@ -36,6 +36,13 @@ const regime = { parameters: ['pair.drag_force', 'excitation.harmonics[0].amplit
 const totals = { speeds: [], worst_db: 70, worst_speed: 1, simulations: 0 };
 const canvas = { width: 300, height: 200, getContext: () => null };
 const go = () => true;
+const sens = JSON.stringify({
+  ...JSON.parse(opt),
+  variables: JSON.parse(opt).variables.slice(0, 2),
+  run: { transient_periods: 5, record_periods: 4 },
+  sensitivity: { points: 5, samples: 64, bootstrap: 0, tolerance_samples: 100, confirm: 0 },
+});
+const sensChart = { variables: ['stages[0].mass'], first_order: [{ value: 0.5, low: 0.4, high: 0.6 }], total: [{ value: 0.6, low: 0.5, high: 0.7 }] };
 
 // Argument kinds: what a valid value is decides which bad values apply.
 const text = (v) => ({ kind: 'text', v });
@@ -105,7 +112,10 @@ const exportsTable = {
   drawKrigingFit: { canvas: cv, data: data({ steps: [] }), pixelRatio: optNumber(1) },
   krigingFitSvg: { data: data({ steps: [] }), width: whole(300), height: whole(200) },
   drawDesignTotals: { canvas: cv, data: data({ initial: [77, 76], best: [75, 74], label: 'best' }), pixelRatio: optNumber(1) },
-  designTotalsSvg: { data: data({ initial: [77, 76], best: [75, 74], label: 'best' }), width: whole(300), height: whole(200) },
+  designTotalsSvg: { data: data({ initial: [77, 76], best: [75, 74], label: 'best' }), width: whole(300), height: whole(200) },  validateSensitivity: { json: text(opt) },
+  sensitivity: { json: text(sens), onProgress: fn },
+  drawSensitivity: { canvas: cv, data: data(sensChart), pixelRatio: optNumber(1) },
+  sensitivitySvg: { data: data(sensChart), width: whole(300), height: whole(200) },
 };
 
 // ------------------------------------------------------------------ bad values

@@ -194,6 +194,17 @@ test('results of the optimisation exports match their declared types', () => {
   assert.equal(failed.error.path, 'run.max_events');
 });
 
+test('results of the sensitivity exports match their declared types', () => {
+  const doc = JSON.stringify({ ...JSON.parse(opt), sensitivity: { points: 8, samples: 64, bootstrap: 10, tolerance_samples: 100, confirm: 2 } });
+  const v = check('validateSensitivity', [doc]);
+  let last = 0;
+  const s = check('sensitivity', [doc, (done, total) => { assert.equal(total, v.progress_steps); last = done; return true; }]);
+  assert.equal(last, v.progress_steps, 'progress ends at progress_steps');
+  assert.equal(s.first_order.length, 2);
+  assert.equal(s.tolerances.designs[1].confirm.length, 2);
+  assert.throws(() => r.sensitivity(doc, () => false), /sensitivity analysis was cancelled/);
+});
+
 test('the page-only draw… functions throw without a document', () => {
   const series = r.simulateSeries(table1, 1, 20);
   const maps = r.maps(table1, 8);
@@ -213,6 +224,7 @@ test('the page-only draw… functions throw without a document', () => {
     drawOptimizationConvergence: [{ initial_db: 77, runs: [] }],
     drawKrigingFit: [{ steps: [] }],
     drawDesignTotals: [{ initial: [77, 76], best: [75, 74], label: 'best: DE' }],
+    drawSensitivity: [{ variables: ['stages[0].mass'], first_order: [{ value: 0.5, low: 0.4, high: 0.6 }], total: [{ value: 0.6, low: 0.5, high: 0.7 }] }],
   };
   const drawn = [...returnTypes.keys()].filter((f) => f.startsWith('draw'));
   assert.deepEqual(drawn.sort(), Object.keys(calls).sort(), 'a draw… function without a case here');

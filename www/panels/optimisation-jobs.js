@@ -1,8 +1,10 @@
 // @ts-check
 // The Optimisation panel's worker job (declared in www/panels.js, run by www/worker.js).
+import { handlers as sensitivity } from './sensitivity-jobs.js';
 
 /** @type {Record<string, import('../worker.js').JobHandler>} */
 export const handlers = {
+  ...sensitivity,
   'optimisation.algorithm'(wasm, msg, post) {
     const started = performance.now();
     let last = 0;

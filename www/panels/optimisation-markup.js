@@ -1,5 +1,7 @@
 // @ts-check
 // The optimisation panel's markup: the shell puts it inside <main id="panel-opt" class="gb tab-panel">.
+import { markup as sensitivityMarkup } from './sensitivity-markup.js';
+
 export const markup = `
 <form id="opt-form" class="panel gb-form" novalidate autocomplete="off">
   <div class="gb-head">
@@ -121,4 +123,5 @@ export const markup = `
     </div>
   </section>
 </div>
+${sensitivityMarkup}
 `;

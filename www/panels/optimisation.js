@@ -26,6 +26,7 @@ import { createPool, Cancelled } from '../lib/jobs.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { finishedStatus, cancelledStatus, failureText } from './optimisation-status.js';
+import { mountSensitivity } from './sensitivity.js';
 import { checkWork, readLimits, fieldHints, showFieldHints, idlerScenarioJson, jobLimit } from '../lib/limits.js';
 
 const DEFAULT_PRESET = 'optimize-table2';
@@ -735,6 +736,10 @@ export function init(ctx) {
       svg: (w, h) => wasm.krigingFitSvg({ steps: sboSteps() }, w, h),
       points: () => sboSteps().map((/** @type {any} */ s) => ({ x: s.true_value, y: s.predicted, text: `infill step ${s.iteration}` })),
     };
+
+    // The sensitivity section (www/panels/sensitivity.js) on this tab's document and best design.
+    const sens = mountSensitivity(ctx, { documentJson: () => (state.valid ? state.json : null), bestDesign: () => { const b = bestRun(); return b ? { x: b.best.x, label: ALG_NAME[b.algorithm] } : null; }, visible: () => state.visible });
+    runtime.charts['opt-sens'] = sens.chart;
 
   // ---------------------------------------------------------------- start
 
