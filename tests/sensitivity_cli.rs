@@ -175,6 +175,28 @@ fn a_given_design_and_tolerances_are_studied_as_written() {
 }
 
 #[test]
+fn the_true_model_check_reports_its_own_indices() {
+    let d = doc(small());
+    let r = run_json(&d, &["--true-model", "64"]);
+    let t = &r["true_model"];
+    assert_eq!(t["samples"], 64);
+    // N (d + 2) true evaluations for d = 3 variables.
+    assert_eq!(t["evaluations"], 64 * 5);
+    assert_eq!(t["first_order"].as_array().unwrap().len(), 3);
+    for iv in t["total"].as_array().unwrap() {
+        assert!(iv["value"].as_f64().unwrap() >= 0.0);
+    }
+    // The spread of Y_r over the box is the same quantity on both models: positive on each.
+    assert!(t["std_db"].as_f64().unwrap() > 0.0 && r["std_db"].as_f64().unwrap() > 0.0);
+    let out = rattlelab(
+        &["sensitivity", "-", "--true-model", "10"],
+        Some(&d.to_string()),
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--true-model"));
+}
+
+#[test]
 fn bad_input_names_the_field_and_exits_2() {
     let cases = [
         (doc(json!({"samples": 10})), vec![], "sensitivity.samples"),

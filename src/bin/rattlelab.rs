@@ -129,6 +129,10 @@ enum Command {
         /// Study the best feasible design of this `rattlelab optimize` result (JSON file).
         #[arg(long, value_name = "FILE", conflicts_with = "design")]
         result: Option<PathBuf>,
+        /// Also estimate the indices directly on the true model with this base sample N
+        /// (N (d + 2) true evaluations), reported as `true_model`: a check of the surrogate's.
+        #[arg(long, value_name = "N")]
+        true_model: Option<f64>,
         /// Print the indices as CSV instead of JSON.
         #[arg(long)]
         csv: bool,
@@ -230,8 +234,9 @@ fn run(cli: Cli) -> Result<String, Failure> {
             optimize,
             design,
             result,
+            true_model,
             csv,
-        } => sensitivity_command(&optimize, design, result, csv),
+        } => sensitivity_command(&optimize, design, result, true_model, csv),
         Command::Preset { name } => preset_command(&name),
         Command::Figure { id, json } => figure_command(&id, json),
         Command::Plot {
@@ -432,6 +437,7 @@ fn sensitivity_command(
     optimize: &PathBuf,
     design: Option<Vec<f64>>,
     result: Option<PathBuf>,
+    true_model: Option<f64>,
     csv: bool,
 ) -> Result<String, Failure> {
     use rattlelab::optim::sensitivity::{best_of_result, SensitivityStudy};
@@ -449,11 +455,24 @@ fn sensitivity_command(
         true
     })?;
     finish_progress(1);
-    Ok(if csv {
-        r.to_csv()
-    } else {
-        serde_json::to_string_pretty(&r).expect("serialises") + "\n"
-    })
+    let check = match true_model {
+        Some(n) => Some(
+            study.true_model_indices(n, "--true-model", &mut |done, total| {
+                progress_line(&mut last, done, total, "true-model evaluations");
+                true
+            })?,
+        ),
+        None => None,
+    };
+    finish_progress(1);
+    if csv {
+        return Ok(r.to_csv());
+    }
+    let mut v = serde_json::to_value(&r).expect("serialises");
+    if let Some(c) = check {
+        v["true_model"] = serde_json::to_value(c).expect("serialises");
+    }
+    Ok(serde_json::to_string_pretty(&v).expect("serialises") + "\n")
 }
 
 /// `rattlelab preset list` and `rattlelab preset NAME`.

@@ -544,6 +544,89 @@ impl SensitivityStudy {
     }
 }
 
+/// Sobol indices estimated directly on the true model (`rattlelab sensitivity --true-model N`):
+/// the check of the surrogate's indices, at N (d + 2) true evaluations.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TrueModelIndices {
+    /// Sobol base sample N.
+    pub samples: usize,
+    /// True evaluations made, N (d + 2).
+    pub evaluations: usize,
+    /// First-order indices with 95 % bootstrap intervals.
+    pub first_order: Vec<Interval>,
+    /// Total indices with 95 % bootstrap intervals.
+    pub total: Vec<Interval>,
+    /// Mean of Y_r over the box, dB.
+    pub mean_db: f64,
+    /// Standard deviation of Y_r over the box, dB.
+    pub std_db: f64,
+}
+
+impl SensitivityStudy {
+    /// The Sobol indices on the true model with base sample `samples` (the study's seed and
+    /// bootstrap), to check the surrogate's. `samples` is a whole number in
+    /// [`crate::doc::sensitivity::SAMPLES`] and its `samples × (d + 2)` true evaluations stay
+    /// within [`MAX_SENSITIVITY_WORK`]; errors name `field`. A failed true evaluation is an error.
+    /// `progress(done, total)` after every true evaluation (false cancels).
+    pub fn true_model_indices(
+        &self,
+        samples: f64,
+        field: &str,
+        progress: &mut dyn FnMut(usize, usize) -> bool,
+    ) -> Result<TrueModelIndices, Error> {
+        let d = self.opt.variables().len();
+        let per = self.per_evaluation();
+        let by_work = (MAX_SENSITIVITY_WORK / per / (d as u64 + 2)) as f64;
+        let hi = (crate::doc::sensitivity::SAMPLES.1 as f64).min(by_work);
+        let lo = crate::doc::sensitivity::SAMPLES.0 as f64;
+        let n = crate::error::whole(field, samples, lo, hi.max(lo))? as usize;
+        if (n as f64) > hi {
+            return Err(ParamError::OutOfRange {
+                field: field.into(),
+                value: samples,
+                allowed: Allowed::words(format!(
+                    "no sample fits the work limit here ({per} idler periods per evaluation)"
+                )),
+            }
+            .into());
+        }
+        let problem = GearboxDesign::new(&self.opt);
+        let b = self.opt.bounds();
+        let mut failure = None;
+        let settings = SobolSettings {
+            samples: n,
+            bootstrap: self.settings.bootstrap,
+            seed: self.settings.seed,
+            level: 0.95,
+        };
+        let r = sobol_indices(
+            |x| match problem.objective(x) {
+                Ok(v) => v,
+                Err(e) => {
+                    failure.get_or_insert(e);
+                    f64::NAN
+                }
+            },
+            b.lower(),
+            b.upper(),
+            &settings,
+            progress,
+        );
+        if let Some(e) = failure {
+            return Err(e);
+        }
+        let r = r?;
+        Ok(TrueModelIndices {
+            samples: n,
+            evaluations: r.evaluations,
+            first_order: r.first_order,
+            total: r.total,
+            mean_db: r.mean,
+            std_db: r.variance.sqrt(),
+        })
+    }
+}
+
 impl SensitivityResult {
     /// One row per variable: `variable,unit,S1,S1_low,S1_high,ST,ST_low,ST_high`.
     pub fn to_csv(&self) -> String {

@@ -194,10 +194,11 @@ export function mountSensitivity(ctx, hooks) {
   function summary(/** @type {any} */ r) {
     const sum = (/** @type {RegExp} */ re, /** @type {'first_order' | 'total'} */ key) =>
       r.variables.reduce((/** @type {number} */ a, /** @type {string} */ v, /** @type {number} */ i) => a + (re.test(v) ? r[key][i].value : 0), 0);
-    const masses = sum(/\.mass$/, 'first_order');
-    const backlashes = sum(/\.backlash$/, 'first_order');
     const parts = [`Y_r over the box: mean ${db(r.mean_db)} dB, std ${r.std_db.toFixed(3)} dB on the model (${r.surrogate.points} true points, leave-one-out RMSE ${r.surrogate.loo_rmse.toFixed(3)} dB).`];
-    if (masses > 0 || backlashes > 0) parts.push(`Σ S_i: masses ${f3(masses)}, backlashes ${f3(backlashes)}.`);
+    const kinds = [['masses', /\.mass$/], ['backlashes', /\.backlash$/], ['drag forces', /\.drag_force$/], ['restitutions', /\.restitution$/], ['amplitudes', /\.amplitude$/]]
+      .filter(([, re]) => r.variables.some((/** @type {string} */ v) => /** @type {RegExp} */ (re).test(v)))
+      .map(([words, re]) => `${words} ${f3(sum(/** @type {RegExp} */ (re), 'first_order'))}`);
+    if (kinds.length > 1) parts.push(`Σ S_i by kind: ${kinds.join(', ')}.`);
     $('sens-summary').textContent = parts.join(' ');
   }
 
@@ -269,6 +270,10 @@ export function mountSensitivity(ctx, hooks) {
       title: 'sensitivity chart',
       file: 'sensitivity-indices',
       svg: (/** @type {number} */ w, /** @type {number} */ h) => wasm.sensitivitySvg(chartData(), w, h),
+      points: () => (state.result ? state.result.variables.flatMap((/** @type {string} */ v, /** @type {number} */ i) => [
+        { x: i + 0.31, y: state.result.first_order[i].value, text: `${shortName(v)} (${v}): S_i ${f3(state.result.first_order[i].value)}` },
+        { x: i + 0.68, y: state.result.total[i].value, text: `${shortName(v)} (${v}): ST_i ${f3(state.result.total[i].value)}` },
+      ]) : []),
     },
   };
 }
