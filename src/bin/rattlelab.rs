@@ -131,6 +131,32 @@ enum Command {
         #[arg(long)]
         seeds: Option<f64>,
     },
+    /// Global sensitivity and tolerances of the worst-case noise Y_r over an optimisation
+    /// document's variables: Sobol first-order and total indices with 95 % bootstrap intervals
+    /// on a Kriging model of true evaluations, and Y_r's spread under manufacturing scatter at
+    /// the initial and a best design (JSON, or the indices as CSV).
+    Sensitivity {
+        /// Optimisation file (JSON with an optional `sensitivity` object; `-` reads stdin).
+        optimize: PathBuf,
+        /// The best design to study, SI, one value per variable in order (`x1,x2,…`).
+        #[arg(
+            long,
+            value_name = "X1,X2,...",
+            value_delimiter = ',',
+            allow_negative_numbers = true
+        )]
+        design: Option<Vec<f64>>,
+        /// Study the best feasible design of this `rattlelab optimize` result (JSON file).
+        #[arg(long, value_name = "FILE", conflicts_with = "design")]
+        result: Option<PathBuf>,
+        /// Also estimate the indices directly on the true model with this base sample N
+        /// (N (d + 2) true evaluations), reported as `true_model`: a check of the surrogate's.
+        #[arg(long, value_name = "N")]
+        true_model: Option<f64>,
+        /// Print the indices as CSV instead of JSON.
+        #[arg(long)]
+        csv: bool,
+    },
     /// Print a preset scenario or gearbox shipped with the tool (`table1`, `table2-gearbox`, ...).
     Preset {
         /// Preset name; `list` prints the names.
@@ -230,6 +256,13 @@ fn run(cli: Cli) -> Result<String, Failure> {
             bands_csv,
             seeds,
         } => optimize_command(&optimize, seeds, (csv, bands_csv)),
+        Command::Sensitivity {
+            optimize,
+            design,
+            result,
+            true_model,
+            csv,
+        } => sensitivity_command(&optimize, design, result, true_model, csv),
         Command::Preset { name } => preset_command(&name),
         Command::Figure { id, json } => figure_command(&id, json),
         Command::Plot {
@@ -494,6 +527,49 @@ fn seed_line(runs: &[SeedRun]) -> String {
         })
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+/// Sobol indices and tolerance studies of an optimisation document (progress on stderr).
+fn sensitivity_command(
+    optimize: &PathBuf,
+    design: Option<Vec<f64>>,
+    result: Option<PathBuf>,
+    true_model: Option<f64>,
+    csv: bool,
+) -> Result<String, Failure> {
+    use rattlelab::optim::sensitivity::{best_of_result, SensitivityStudy};
+    let mut study = SensitivityStudy::from_json(&read_input(optimize)?)?;
+    if let Some(x) = design {
+        study = study.with_design(&x, "--design", "--design")?;
+    } else if let Some(path) = result {
+        let x = best_of_result(&read_input(&path)?)?;
+        study = study.with_design(&x, "result", "result")?;
+    }
+    let mut last = std::time::Instant::now();
+    let r = study.run(&mut |phase, done, total| {
+        let what = serde_json::to_value(phase).expect("phase");
+        progress_line(&mut last, done, total, what.as_str().unwrap_or(""));
+        true
+    })?;
+    finish_progress(1);
+    let check = match true_model {
+        Some(n) => Some(
+            study.true_model_indices(n, "--true-model", &mut |done, total| {
+                progress_line(&mut last, done, total, "true-model evaluations");
+                true
+            })?,
+        ),
+        None => None,
+    };
+    finish_progress(1);
+    if csv {
+        return Ok(r.to_csv());
+    }
+    let mut v = serde_json::to_value(&r).expect("serialises");
+    if let Some(c) = check {
+        v["true_model"] = serde_json::to_value(c).expect("serialises");
+    }
+    Ok(serde_json::to_string_pretty(&v).expect("serialises") + "\n")
 }
 
 /// `rattlelab preset list` and `rattlelab preset NAME`.

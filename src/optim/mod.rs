@@ -51,6 +51,7 @@ pub mod gearbox;
 pub mod problem;
 pub mod sa;
 pub mod sbo;
+pub mod sensitivity;
 pub mod settings;
 pub mod stats;
 
