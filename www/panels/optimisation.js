@@ -185,8 +185,13 @@ export function init(ctx) {
     return s === '' ? NaN : Number(s);
   }
 
+  /** The ticked candidates, those of the loaded document first in its own order (so the page's
+   * document is the preset's, and a seed gives the same run as `rattlelab optimize`), then the
+   * others in table order. */
   function selected() {
-    return state.candidates.filter((c) => c.use.checked);
+    const order = new Map((state.raw ? state.raw.variables : []).map((/** @type {any} */ v, /** @type {number} */ i) => [v.parameter.replace(/^amplitude$/, 'excitation.harmonics[0].amplitude'), i]));
+    const rank = (/** @type {any} */ c) => (order.has(c.parameter) ? order.get(c.parameter) : order.size);
+    return state.candidates.filter((c) => c.use.checked).sort((a, b) => rank(a) - rank(b));
   }
 
   function algorithms() {
