@@ -747,7 +747,12 @@ impl ValidKrigingParams {
                     });
                 }
                 None if floor >= NUGGET_CAP => {
-                    return Err(SurrogateError::NotPositiveDefinite { nugget: floor })
+                    // No candidate factorises even at the cap: the first start's own error
+                    // (a rank-deficient trend, ...), else the matrix's.
+                    let s0 = at.starts(d, &lo, &hi).swap_remove(0);
+                    let (ls, nu) = at.split_theta(d, &full(&s0));
+                    at.factor(&prep, &ls, nu, true)?;
+                    return Err(SurrogateError::NotPositiveDefinite { nugget: floor });
                 }
                 None => {
                     floor = if floor <= 0.0 {
