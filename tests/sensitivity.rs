@@ -1,7 +1,9 @@
 //! The Sobol estimator (src/surrogate/sobol.rs) against analytic indices: the Ishigami function
 //! and an additive linear function, and the coverage of its bootstrap intervals over seeds.
 
-use rattlelab::surrogate::sobol::{sobol_indices, SobolIndices, SobolSettings};
+use rattlelab::surrogate::sobol::{
+    sobol_group_indices, sobol_indices, SobolIndices, SobolSettings,
+};
 use std::f64::consts::PI;
 
 const A: f64 = 7.0;
@@ -130,6 +132,56 @@ fn an_input_the_function_ignores_has_a_zero_total_index_exactly() {
     );
     assert_eq!(r.total[2].value, 0.0);
     assert_eq!((r.total[2].low, r.total[2].high), (0.0, 0.0));
+}
+
+#[test]
+fn group_indices_follow_the_partial_variances() {
+    // Ishigami's group {x1, x3}: S_13 = (V1 + V3 + V13) / V = ST_1 (x3 adds only through x1), and
+    // ST_13 = 1 − S_2 (the rest is x2's, which has no interaction). The group {x2} alone is
+    // the single index of x2, bit for bit.
+    let (s1, st) = ishigami_truth();
+    let settings = SobolSettings {
+        samples: 16384,
+        bootstrap: 50,
+        seed: 8,
+        level: 0.95,
+    };
+    let groups = vec![vec![0, 2], vec![1]];
+    let g = sobol_group_indices(
+        ishigami,
+        &[-PI; 3],
+        &[PI; 3],
+        &groups,
+        &settings,
+        &mut |_, _| true,
+    )
+    .expect("estimate");
+    assert_eq!(g.evaluations, 16384 * 4);
+    assert!(
+        (g.first_order[0].value - st[0]).abs() < 0.03,
+        "{:?}",
+        g.first_order[0]
+    );
+    assert!(
+        (g.total[0].value - (1.0 - s1[1])).abs() < 0.03,
+        "{:?}",
+        g.total[0]
+    );
+    let single = run(ishigami, &[-PI; 3], &[PI; 3], settings);
+    assert!((g.first_order[1].value - s1[1]).abs() < 0.03);
+    // The same A and B: the group of x2 alone and x2's own index differ only by the bootstrap's
+    // draws, not in the estimate.
+    assert_eq!(g.first_order[1].value, single.first_order[1].value);
+    assert_eq!(g.total[1].value, single.total[1].value);
+    assert!(sobol_group_indices(
+        ishigami,
+        &[-PI; 3],
+        &[PI; 3],
+        &[vec![3]],
+        &settings,
+        &mut |_, _| true
+    )
+    .is_err());
 }
 
 #[test]

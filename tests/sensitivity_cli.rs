@@ -78,6 +78,21 @@ fn the_output_follows_its_contract_and_the_true_model() {
     for t in r["total"].as_array().unwrap() {
         assert!(t["value"].as_f64().unwrap() >= 0.0 && t["low"].as_f64().unwrap() >= 0.0);
     }
+    // Two kinds of variable (two masses, one backlash): one group each, with its members.
+    let groups = r["groups"].as_array().unwrap();
+    assert_eq!(groups.len(), 2);
+    assert_eq!(groups[0]["kind"], "mass");
+    assert_eq!(
+        groups[0]["variables"],
+        json!(["stages[3].mass", "stages[4].mass"])
+    );
+    assert_eq!(groups[1]["variables"], json!(["stages[4].backlash"]));
+    // The group of the lone backlash is that variable's own index (same samples).
+    assert_eq!(
+        groups[1]["first_order"]["value"],
+        r["first_order"][2]["value"]
+    );
+    assert_eq!(groups[1]["total"]["value"], r["total"][2]["value"]);
     assert_eq!(r["surrogate"]["points"], 16);
     assert!(r["surrogate"]["loo_rmse"].as_f64().unwrap() >= 0.0);
     let designs = r["tolerances"]["designs"].as_array().unwrap();

@@ -1465,7 +1465,7 @@ export interface SensitivityValidation {
   design: number[] | null;
   /** True gearbox evaluations of the study. */
   true_evaluations: number;
-  /** Surrogate evaluations of the Sobol estimate, N (d + 2). */
+  /** Surrogate evaluations of the Sobol estimate, N (d + g + 2), g the kinds of variables when more than one. */
   surrogate_evaluations: number;
   /** The `total` that `sensitivity`'s progress counts to. */
   progress_steps: number;
@@ -1519,6 +1519,8 @@ export interface SensitivityResult {
   output: string;
   first_order: SobolInterval[];
   total: SobolInterval[];
+  /** Group indices per kind of variable (`mass`, `backlash`, …), empty when all are of one kind. */
+  groups: Array<{ kind: string; variables: string[]; first_order: SobolInterval; total: SobolInterval }>;
   level: number;
   samples: number;
   bootstrap: number;

@@ -20,7 +20,8 @@ pub const MAX_BOOTSTRAP: usize = 5_000;
 pub const TOLERANCE_SAMPLES: (usize, usize) = (100, 100_000);
 /// Largest number of confirming true evaluations per design.
 pub const MAX_CONFIRM: usize = 100;
-/// Largest surrogate work: Sobol evaluations N (d + 2) plus tolerance samples 2 M, times the
+/// Largest surrogate work: Sobol evaluations N (d + g + 2) (g the kinds of variables, when
+/// more than one) plus tolerance samples 2 M, times the
 /// training points (each prediction sums over them), about a second natively.
 pub const MAX_PREDICTION_WORK: u64 = 400_000_000;
 /// Default tolerance of a variable without an entry in `tolerances`, as a fraction of its range
@@ -174,18 +175,20 @@ impl SensitivityFile {
             }
         };
         let plus_minus = self.tolerances(variables, lower, upper)?;
-        let work = ((samples * (d + 2) + 2 * tolerance_samples) as u64) * points as u64;
+        let factors = d + kind_groups(variables).len();
+        let work = ((samples * (factors + 2) + 2 * tolerance_samples) as u64) * points as u64;
         if work > MAX_PREDICTION_WORK {
             let most = (MAX_PREDICTION_WORK / points as u64)
                 .saturating_sub(2 * tolerance_samples as u64)
-                / (d as u64 + 2);
+                / (factors as u64 + 2);
             return Err(ParamError::OutOfRange {
                 field: "sensitivity.samples".into(),
                 value: samples as f64,
                 allowed: Allowed::words(format!(
-                    "at most {most} here: (samples × (d + 2) + 2 × tolerance_samples) × points \
-                     must stay within {MAX_PREDICTION_WORK} surrogate terms (d = {d}, points = \
-                     {points})"
+                    "at most {most} here: (samples × (d + g + 2) + 2 × tolerance_samples) × \
+                     points must stay within {MAX_PREDICTION_WORK} surrogate terms (d = {d} \
+                     variables, g = {} kinds, points = {points})",
+                    factors - d
                 ))
                 .with_upper(most as f64, true, "")
                 .whole_number(),
@@ -268,6 +271,25 @@ impl SensitivityFile {
         }
         Ok(pm)
     }
+}
+
+/// The kinds of the design variables, with the variables of each (indices), in order of first
+/// appearance: `mass`, `backlash`, `drag_force`, `restitution`, `amplitude` (the last segment of
+/// the path). Empty when all the variables are of one kind (no groups to compare).
+pub fn kind_groups(variables: &[Parameter]) -> Vec<(String, Vec<usize>)> {
+    let mut groups: Vec<(String, Vec<usize>)> = Vec::new();
+    for (i, p) in variables.iter().enumerate() {
+        let path = p.path();
+        let kind = path.rsplit('.').next().unwrap_or(&path).to_string();
+        match groups.iter_mut().find(|(k, _)| *k == kind) {
+            Some((_, members)) => members.push(i),
+            None => groups.push((kind, vec![i])),
+        }
+    }
+    if groups.len() < 2 {
+        groups.clear();
+    }
+    groups
 }
 
 /// Checks a design vector `x` (one value per variable, SI, within its bounds); errors name

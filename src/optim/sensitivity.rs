@@ -18,9 +18,11 @@
 
 use super::gearbox::{GearboxDesign, Optimization, OptimizeFile};
 use super::problem::Problem;
-use crate::doc::sensitivity::{check_design, Distribution, Sensitivity};
+use crate::doc::sensitivity::{check_design, kind_groups, Distribution, Sensitivity};
 use crate::error::{Allowed, Error, ParamError};
-use crate::surrogate::sobol::{quantile, sobol_indices, Interval, SobolSettings};
+use crate::surrogate::sobol::{
+    quantile, sobol_group_indices, sobol_indices, Interval, SobolSettings,
+};
 use crate::surrogate::{doe, Kriging, KrigingParams, Nugget};
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
@@ -133,6 +135,20 @@ pub struct Tolerances {
     pub designs: Vec<ToleranceStudy>,
 }
 
+/// The indices of one kind of design variable taken together.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GroupIndices {
+    /// `mass`, `backlash`, `drag_force`, `restitution` or `amplitude`.
+    pub kind: String,
+    /// The variables of that kind (paths).
+    pub variables: Vec<String>,
+    /// Closed first-order index S_G: the kind's variables alone and their interactions among
+    /// themselves.
+    pub first_order: Interval,
+    /// Total index ST_G.
+    pub total: Interval,
+}
+
 /// The result of `rattlelab sensitivity`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SensitivityResult {
@@ -146,6 +162,8 @@ pub struct SensitivityResult {
     pub first_order: Vec<Interval>,
     /// Total indices ST_i with 95 % bootstrap intervals.
     pub total: Vec<Interval>,
+    /// Group indices per kind of variable (empty when all are of one kind).
+    pub groups: Vec<GroupIndices>,
     /// Confidence level of the intervals.
     pub level: f64,
     /// Sobol base sample N.
@@ -230,6 +248,13 @@ impl SensitivityStudy {
     /// confirming samples.
     pub fn true_evaluations(&self) -> usize {
         self.settings.points + 2 + 2 * self.settings.confirm
+    }
+
+    /// Surrogate evaluations of the Sobol estimate: N (d + g + 2), g the kinds of variables
+    /// (0 when all are of one kind).
+    pub fn surrogate_evaluations(&self) -> usize {
+        let v = self.opt.variables();
+        self.settings.samples * (v.len() + kind_groups(v).len() + 2)
     }
 
     /// Idler periods per true evaluation.
@@ -471,7 +496,7 @@ impl Run<'_, '_> {
 impl SensitivityStudy {
     /// Runs the study. `progress(phase, done, total)` after every true evaluation (`Design`,
     /// `Tolerances`; total [`SensitivityStudy::true_evaluations`]) and every 1024 surrogate
-    /// evaluations of the Sobol estimate (`Sobol`; total N (d + 2)); false cancels
+    /// evaluations of the Sobol estimate (`Sobol`; total [`SensitivityStudy::surrogate_evaluations`]); false cancels
     /// (`SolverError::Interrupted`). A failed point of the design of experiments is left out of
     /// the fit and counted; a failed confirming evaluation is reported with its error.
     pub fn run(
@@ -493,12 +518,16 @@ impl SensitivityStudy {
             seed: s.seed,
             level: 0.95,
         };
-        let indices = {
+        let kinds = kind_groups(self.opt.variables());
+        let mut sets: Vec<Vec<usize>> = (0..b.dim()).map(|i| vec![i]).collect();
+        sets.extend(kinds.iter().map(|(_, members)| members.clone()));
+        let mut indices = {
             let progress = &mut *run.progress;
-            sobol_indices(
+            sobol_group_indices(
                 |x| model.predict_mean(x).unwrap_or(f64::NAN),
                 b.lower(),
                 b.upper(),
+                &sets,
                 &sobol,
                 &mut |done, total| {
                     let report = done % 1024 == 0 || done == total;
@@ -506,6 +535,19 @@ impl SensitivityStudy {
                 },
             )?
         };
+        let paths: Vec<String> = self.opt.variables().iter().map(|p| p.path()).collect();
+        let groups = kinds
+            .into_iter()
+            .enumerate()
+            .map(|(k, (kind, members))| GroupIndices {
+                kind,
+                variables: members.iter().map(|&i| paths[i].clone()).collect(),
+                first_order: indices.first_order[b.dim() + k],
+                total: indices.total[b.dim() + k],
+            })
+            .collect();
+        indices.first_order.truncate(b.dim());
+        indices.total.truncate(b.dim());
         let x0: Vec<f64> = self
             .opt
             .variables()
@@ -522,11 +564,12 @@ impl SensitivityStudy {
             s.seed.wrapping_add(2),
         )?;
         Ok(SensitivityResult {
-            variables: self.opt.variables().iter().map(|p| p.path()).collect(),
+            variables: paths,
             units: self.opt.variables().iter().map(|p| p.unit()).collect(),
             output: "Y_r (dB)",
             first_order: indices.first_order,
             total: indices.total,
+            groups,
             level: sobol.level,
             samples: s.samples,
             bootstrap: s.bootstrap,

@@ -81,15 +81,15 @@ pub struct Interval {
 /// Sobol indices of every input, in input order, with the output's mean and variance.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SobolIndices {
-    /// First-order indices S_i (Saltelli 2010), dimensionless.
+    /// First-order indices S_i (Saltelli 2010), dimensionless, per input (or group).
     pub first_order: Vec<Interval>,
-    /// Total-effect indices ST_i (Jansen 1999), dimensionless.
+    /// Total-effect indices ST_i (Jansen 1999), dimensionless, per input (or group).
     pub total: Vec<Interval>,
     /// Mean of f over the `2N` rows of A and B, output units.
     pub mean: f64,
     /// Variance V of f over the `2N` rows of A and B, squared output units.
     pub variance: f64,
-    /// Function evaluations made, `N (d + 2)`.
+    /// Function evaluations made, `N (d + 2)` (`N (groups + 2)` for groups).
     pub evaluations: usize,
 }
 
@@ -149,14 +149,42 @@ fn check_box(lower: &[f64], upper: &[f64], s: &SobolSettings) -> Result<(), Para
 /// every function evaluation (false cancels: `SolverError::Interrupted`). A non-finite value of
 /// `f`, or a constant f (`V = 0`, no share to give), is an error naming it.
 pub fn sobol_indices(
-    mut f: impl FnMut(&[f64]) -> f64,
+    f: impl FnMut(&[f64]) -> f64,
     lower: &[f64],
     upper: &[f64],
     settings: &SobolSettings,
     progress: &mut dyn FnMut(usize, usize) -> bool,
 ) -> Result<SobolIndices, Error> {
+    let singletons: Vec<Vec<usize>> = (0..lower.len()).map(|i| vec![i]).collect();
+    sobol_group_indices(f, lower, upper, &singletons, settings, progress)
+}
+
+/// The indices of groups of inputs: for a group G, `S_G = Var(E[f | X_G]) / V` (the closed
+/// first-order index: G's inputs alone and their interactions among themselves) and
+/// `ST_G = E[Var(f | X_~G)] / V`, by the same estimators with the columns of G taken from B
+/// together (`N (groups + 2)` evaluations). Index k of the result is group k; the group of one
+/// input is [`sobol_indices`]' index of it, bit for bit. Each group is a non-empty list of
+/// input indices below `lower.len()`.
+pub fn sobol_group_indices(
+    mut f: impl FnMut(&[f64]) -> f64,
+    lower: &[f64],
+    upper: &[f64],
+    groups: &[Vec<usize>],
+    settings: &SobolSettings,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<SobolIndices, Error> {
     check_box(lower, upper, settings)?;
-    let (n, d) = (settings.samples, lower.len());
+    for (g, group) in groups.iter().enumerate() {
+        if group.is_empty() || group.iter().any(|&i| i >= lower.len()) {
+            return Err(ParamError::OutOfRange {
+                field: format!("groups[{g}]"),
+                value: group.len() as f64,
+                allowed: format!("a non-empty list of input indices below {}", lower.len()).into(),
+            }
+            .into());
+        }
+    }
+    let (n, d) = (settings.samples, groups.len());
     let mut rng = Pcg64Mcg::seed_from_u64(settings.seed);
     let a = uniform_rows(&mut rng, n, lower, upper);
     let b = uniform_rows(&mut rng, n, lower, upper);
@@ -183,11 +211,13 @@ pub fn sobol_indices(
     let fa = a.iter().map(|x| eval(x)).collect::<Result<Vec<_>, _>>()?;
     let fb = b.iter().map(|x| eval(x)).collect::<Result<Vec<_>, _>>()?;
     let mut fab = Vec::with_capacity(d);
-    for i in 0..d {
+    for group in groups {
         let mut col = Vec::with_capacity(n);
         for (ra, rb) in a.iter().zip(&b) {
             let mut x = ra.clone();
-            x[i] = rb[i];
+            for &i in group {
+                x[i] = rb[i];
+            }
             col.push(eval(&x)?);
         }
         fab.push(col);

@@ -37,7 +37,7 @@ struct SensitivityView {
 }
 
 fn sobol_evaluations(study: &SensitivityStudy) -> usize {
-    study.settings().samples * (study.optimization().variables().len() + 2)
+    study.surrogate_evaluations()
 }
 
 fn progress_steps(study: &SensitivityStudy) -> usize {
@@ -77,7 +77,8 @@ pub fn validate_sensitivity(json: &str) -> Result<JsValue, WasmError> {
 }
 
 /// Runs the study of an optimisation document: the same result as `rattlelab sensitivity`
-/// (`{ variables, units, output, first_order: [{ value, low, high }], total, level, samples,
+/// (`{ variables, units, output, first_order: [{ value, low, high }], total, groups: [{ kind,
+/// variables, first_order, total }], level, samples,
 /// bootstrap, seed, mean_db, std_db, surrogate: { points, failed_points, loo_rmse, data_std,
 /// length_scales, nugget }, tolerances: { distribution, plus_minus, designs: [...] }, note }`).
 /// `onProgress(done, total)` after every true evaluation and every 1024 surrogate evaluations

@@ -192,13 +192,11 @@ export function mountSensitivity(ctx, hooks) {
   }
 
   function summary(/** @type {any} */ r) {
-    const sum = (/** @type {RegExp} */ re, /** @type {'first_order' | 'total'} */ key) =>
-      r.variables.reduce((/** @type {number} */ a, /** @type {string} */ v, /** @type {number} */ i) => a + (re.test(v) ? r[key][i].value : 0), 0);
     const parts = [`Y_r over the box: mean ${db(r.mean_db)} dB, std ${r.std_db.toFixed(3)} dB on the model (${r.surrogate.points} true points, leave-one-out RMSE ${r.surrogate.loo_rmse.toFixed(3)} dB).`];
-    const kinds = [['masses', /\.mass$/], ['backlashes', /\.backlash$/], ['drag forces', /\.drag_force$/], ['restitutions', /\.restitution$/], ['amplitudes', /\.amplitude$/]]
-      .filter(([, re]) => r.variables.some((/** @type {string} */ v) => /** @type {RegExp} */ (re).test(v)))
-      .map(([words, re]) => `${words} ${f3(sum(/** @type {RegExp} */ (re), 'first_order'))}`);
-    if (kinds.length > 1) parts.push(`Σ S_i by kind: ${kinds.join(', ')}.`);
+    /** @type {Record<string, string>} */
+    const words = { mass: 'masses', backlash: 'backlashes', drag_force: 'drag forces', restitution: 'restitutions', amplitude: 'amplitudes' };
+    const kinds = r.groups.map((/** @type {any} */ g) => `${words[g.kind] || g.kind} S ${f3(g.first_order.value)} (${f3(g.first_order.low)} … ${f3(g.first_order.high)}), ST ${f3(g.total.value)}`);
+    if (kinds.length) parts.push(`Each kind taken together: ${kinds.join('; ')}.`);
     $('sens-summary').textContent = parts.join(' ');
   }
 
