@@ -119,6 +119,9 @@ const optDoc = JSON.parse(r.optimizePreset('optimize-table2'));
 const opt = JSON.stringify({
   ...optDoc,
   variables: optDoc.variables.filter((v) => ['stages[0].mass', 'stages[0].backlash'].includes(v.parameter)),
+  // The preset's constraint and reference designs name the other variables too.
+  constraints: [],
+  reference: [{ name: 'paper optimum', values: [{ parameter: 'stages[0].mass', value: 0.2 }, { parameter: 'stages[0].backlash', value: 1e-4 }] }],
   budget: 12,
   run: { transient_periods: 20, record_periods: 10 },
 });
