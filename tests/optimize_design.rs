@@ -235,10 +235,18 @@ fn the_paper_optimum_preset_is_table2_with_the_papers_masses_and_backlashes() {
     for i in 0..5 {
         assert_eq!(opt["stages"][i]["mass"], json!(m[i]));
         assert_eq!(opt["stages"][i]["backlash"], json!(j[i]));
+        // The preset's drag law is a constant deceleration: the drag force follows the mass
+        // (F = (F₀ / m₀) m, computed as the model's set_mass does).
+        let (f0, m0) = (
+            base["stages"][i]["drag_force"].as_f64().unwrap(),
+            base["stages"][i]["mass"].as_f64().unwrap(),
+        );
+        assert_eq!(opt["stages"][i]["drag_force"], json!(f0 * (m[i] / m0)));
         for v in [&mut base, &mut opt] {
             let s = v["stages"][i].as_object_mut().unwrap();
             s.remove("mass");
             s.remove("backlash");
+            s.remove("drag_force");
         }
     }
     for v in [&mut base, &mut opt] {
