@@ -59,10 +59,12 @@ fn repo(path: &str) -> PathBuf {
 /// A shorter optimisation: the same document (algorithms, variables, seed) with a budget of 32
 /// true evaluations per algorithm (the smallest that gives the GA an even population of 8 and
 /// the Kriging loop its d + 3 = 13 first points) and 20 transient and 10 recorded periods per
-/// idler, so that the case runs in seconds in a debug build.
+/// idler, and 2 seeds (the statistics over seeds at their smallest), so that the case runs in
+/// seconds in a debug build.
 fn short_optimisation(doc: &Value) -> String {
     let mut doc = doc.clone();
     doc["budget"] = Value::from(32);
+    doc["seeds"] = Value::from(2);
     doc["run"] = serde_json::json!({ "transient_periods": 20, "record_periods": 10 });
     doc.to_string()
 }
