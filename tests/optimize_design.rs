@@ -40,12 +40,21 @@ fn envelope_doc() -> Value {
 }
 
 /// The Table 2 gearbox document with the design's masses, every drag force times `drag` and
-/// every harmonic amplitude times `excitation`, and the short runs of [`envelope_doc`]: the
+/// every harmonic amplitude times `excitation` (the drag forces of the changed masses first
+/// follow them, as the preset's drag law says), and the short runs of [`envelope_doc`]: the
 /// envelope case written out by hand.
 fn case_by_hand(masses: [f64; 2], excitation: f64, drag: f64) -> Gearbox {
     let mut g = preset("table2-gearbox");
-    g["stages"][3]["mass"] = json!(masses[0]);
-    g["stages"][4]["mass"] = json!(masses[1]);
+    assert_eq!(g["drag_law"], json!("deceleration"));
+    for (i, m) in [(3, masses[0]), (4, masses[1])] {
+        // The preset's drag law: the drag force follows the mass (F = F₀ (m / m₀)).
+        let (f0, m0) = (
+            g["stages"][i]["drag_force"].as_f64().unwrap(),
+            g["stages"][i]["mass"].as_f64().unwrap(),
+        );
+        g["stages"][i]["mass"] = json!(m);
+        g["stages"][i]["drag_force"] = json!(f0 * (m / m0));
+    }
     for st in g["stages"].as_array_mut().unwrap() {
         let f = st["drag_force"].as_f64().unwrap();
         st["drag_force"] = json!(f * drag);
@@ -310,7 +319,7 @@ fn the_optimisation_preset_has_h_an_envelope_a_named_constraint_and_the_paper_op
         .unwrap();
     let paths: Vec<String> = opt.variables().iter().map(|p| p.path()).collect();
     assert!(paths.contains(&"excitation.harmonics[0].amplitude".to_string()));
-    assert_eq!(opt.envelope().len(), 4);
+    assert_eq!(opt.envelope().len(), 2);
     assert_eq!(opt.constraint_names(), ["synchroniser inertia"]);
     // The synchronisers were sized for the initial design: its inertia is within the limit.
     let x0: Vec<f64> = opt
@@ -330,4 +339,19 @@ fn the_optimisation_preset_has_h_an_envelope_a_named_constraint_and_the_paper_op
         }
     }
     assert!(opt.references().iter().any(|(n, _)| n == "paper optimum"));
+}
+
+#[test]
+fn the_result_reports_the_noise_floor_and_no_design_lies_below_it() {
+    // Five stages: four idlers rattle in each speed, all silent gives L_basic + 10 lg 4 (eq. 13
+    // with I = 0 in eq. 11); a total can only be louder, so every design's Y_r is at least that.
+    let d = envelope_doc();
+    let opt = validate(&d).unwrap();
+    let r = rattlelab::optim::gearbox::run_comparison(&opt, &mut |_, _| true).unwrap();
+    let l_basic = preset("table2-gearbox")["noise"]["l_basic"].as_f64().unwrap();
+    assert!((r.floor_db - (l_basic + 10.0 * 4f64.log10())).abs() < 1e-12);
+    assert!(r.initial.worst_db >= r.floor_db);
+    for run in r.runs.iter().filter_map(|a| a.run()) {
+        assert!(run.best.worst_db >= r.floor_db, "{} < floor", run.best.worst_db);
+    }
 }

@@ -874,6 +874,8 @@ export interface InitialDesign extends Design {
   units: string[];
   /** The document's reference designs, evaluated the same way. */
   references: ReferenceDesign[];
+  /** The noise floor under every design, dB: L_basic + 10 lg(n − 1) for n stages. */
+  floor_db: number;
 }
 
 /** One evaluated design. */

@@ -952,6 +952,17 @@ pub struct OptimizationResult {
     pub references: Vec<ReferenceDesign>,
     /// Every algorithm's result, in the order asked: done, cancelled or failed.
     pub runs: Vec<AlgorithmResult>,
+    /// The noise floor under every design, dB: `L_basic + 10 lg(n − 1)`, the total of a speed
+    /// whose n − 1 rattling idlers never impact, so no design's Y_r can be lower.
+    pub floor_db: f64,
+}
+
+/// The noise floor of an optimisation's gearbox, dB ([`OptimizationResult::floor_db`]).
+pub fn floor_of(opt: &Optimization) -> f64 {
+    crate::noise::gearbox::floor_db(
+        opt.base.l_basic(),
+        opt.base.stages().len().saturating_sub(1),
+    )
 }
 
 /// The constraint violation `Σ max(0, G_k(x))` of design `x`.
@@ -1093,5 +1104,6 @@ pub fn run_comparison(
         initial,
         references,
         runs,
+        floor_db: floor_of(opt),
     })
 }

@@ -451,6 +451,7 @@ pub fn run_seeds(
             initial,
             references: super::gearbox::reference_designs(opt),
             runs: first,
+            floor_db: super::gearbox::floor_of(opt),
         },
         runs,
         statistics,

@@ -213,10 +213,13 @@ struct InitialView {
     #[serde(flatten)]
     design: crate::optim::gearbox::Design,
     references: Vec<crate::optim::gearbox::ReferenceDesign>,
+    /// The noise floor under every design, dB.
+    floor_db: f64,
 }
 
 /// The initial design (the gearbox's own values): `{ variables (paths), units (SI), x (SI),
-/// worst_db, totals_db (per speed), violation, cases, worst_case, active, references }`; one
+/// worst_db, totals_db (per speed), violation, cases, worst_case, active, references, floor_db
+/// (dB: L_basic + 10 lg(n − 1), below every design's Y_r) }`; one
 /// gearbox evaluation per envelope case, for it and for each reference design.
 pub fn initial_design_js(json: &str) -> Result<JsValue, WasmError> {
     let opt = parse_optimization(json)?;
@@ -226,6 +229,7 @@ pub fn initial_design_js(json: &str) -> Result<JsValue, WasmError> {
         units: opt.variables.iter().map(|p| p.unit()).collect(),
         design,
         references: crate::optim::gearbox::reference_designs(&opt),
+        floor_db: crate::optim::gearbox::floor_of(&opt),
     })
 }
 

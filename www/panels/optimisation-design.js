@@ -68,5 +68,8 @@ export function renderDesigns(table, initial, runs) {
     tr.append(el('td', 'num', run ? `${run.failed_evaluations} of ${run.evaluations}` : '–'));
     tbody.append(tr);
   }
-  table.append(thead, tbody);
+  const caption = el('caption', '', typeof initial.floor_db === 'number'
+    ? `Noise floor ${initial.floor_db.toFixed(2)} dB (L_basic + 10 lg of the rattling idlers per speed): no design's Y_r can be lower.`
+    : '');
+  table.append(caption, thead, tbody);
 }
