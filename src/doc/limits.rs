@@ -533,9 +533,7 @@ pub fn check_optimization_seeds(
     let per_evaluation = (n * n.saturating_sub(1)).saturating_mul(cases.max(1) as u64);
     let others = 1 + references as u64;
     let per_seed = (budget as u64).saturating_mul(algorithms as u64);
-    let evaluations = per_seed
-        .saturating_mul(seeds as u64)
-        .saturating_add(others);
+    let evaluations = per_seed.saturating_mul(seeds as u64).saturating_add(others);
     let runs = per_evaluation.saturating_mul(evaluations);
     if job_work(per_run, runs) <= MAX_JOB_WORK {
         return Ok(());
