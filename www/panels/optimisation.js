@@ -200,6 +200,37 @@ export function init(ctx) {
     return ALGORITHMS.filter((a) => $(`opt-alg-${a.key}`).checked).map((a) => a.key);
   }
 
+  /**
+   * Keeps the preset's constraints and reference designs meaningful when variables are unticked:
+   * an unticked variable keeps its gearbox value x₀, so each constraint's term c·x becomes the
+   * constant c·x₀, moved into its bound (at_most − c·x₀; a constraint left without terms is
+   * dropped), and a reference design's value for it is dropped (the reference then keeps x₀ too,
+   * as every design does).
+   * @param {any} doc the document being read (changed in place)
+   * @param {Set<string>} ticked the parameters of the ticked variables
+   */
+  function foldUnticked(doc, ticked) {
+    const initial = new Map(state.candidates.map((c) => [c.parameter, c.initial]));
+    if (Array.isArray(doc.constraints)) {
+      doc.constraints = doc.constraints
+        .map((/** @type {any} */ c) => {
+          let atMost = c.at_most;
+          const terms = c.terms.filter((/** @type {any} */ t) => {
+            if (ticked.has(t.parameter) || !initial.has(t.parameter)) return true;
+            atMost -= t.coefficient * /** @type {number} */ (initial.get(t.parameter));
+            return false;
+          });
+          return { ...c, terms, at_most: atMost };
+        })
+        .filter((/** @type {any} */ c) => c.terms.length > 0);
+    }
+    if (Array.isArray(doc.reference)) {
+      doc.reference = doc.reference
+        .map((/** @type {any} */ r) => ({ ...r, values: r.values.filter((/** @type {any} */ v) => ticked.has(v.parameter)) }))
+        .filter((/** @type {any} */ r) => r.values.length > 0);
+    }
+  }
+
   /** The document from the form (SI), or throws { input, box, text } for a field the form checks itself. */
   function readForm() {
     const doc = JSON.parse(JSON.stringify(state.raw));
@@ -213,6 +244,7 @@ export function init(ctx) {
       if (!Number.isFinite(hi)) problems.push({ input: c.upper.input, box: c.upper.err, text: `Enter the upper bound in ${c.unit}` });
       return { parameter: c.parameter, lower: toSI(lo, c.factor), upper: toSI(hi, c.factor) };
     });
+    foldUnticked(doc, new Set(vars.map((c) => c.parameter)));
     doc.algorithms = algorithms();
     const whole = (/** @type {string} */ id, /** @type {string} */ words) => {
       const v = numberOf($(id));
