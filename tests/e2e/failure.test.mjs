@@ -225,7 +225,9 @@ const PANELS = [
     bad: { fields: { 'opt-budget': '5' }, focus: 'opt-budget', message: ['#opt-budget-error', /^True evaluations must be/], status: /True evaluations/ },
     over: { fields: { 'opt-record': '1000000000' }, focus: 'opt-record', message: ['#opt-record-error', /^Recorded periods per idler run must be|^Recorded periods/], status: /Recorded periods/ },
     work: { fields: { 'opt-budget': '100000', 'opt-transient': '10000' }, focus: 'opt-budget', message: ['#opt-budget-error', /^True evaluations must be at most \d+ for this scenario/], status: /True evaluations/ },
-    long: { fields: { 'opt-budget': '5000', 'opt-transient': '200', 'opt-record': '100' } },
+    // One seed and 2000 evaluations: the preset's 10 seeds and two operating cases would put a
+    // larger run over the optimisation's work limit, and Run would be refused.
+    long: { fields: { 'opt-budget': '2000', 'opt-transient': '200', 'opt-record': '100', 'opt-seeds': '1' } },
     cancelAfterMs: 700,
   },
 ];
