@@ -348,10 +348,16 @@ fn the_result_reports_the_noise_floor_and_no_design_lies_below_it() {
     let d = envelope_doc();
     let opt = validate(&d).unwrap();
     let r = rattlelab::optim::gearbox::run_comparison(&opt, &mut |_, _| true).unwrap();
-    let l_basic = preset("table2-gearbox")["noise"]["l_basic"].as_f64().unwrap();
+    let l_basic = preset("table2-gearbox")["noise"]["l_basic"]
+        .as_f64()
+        .unwrap();
     assert!((r.floor_db - (l_basic + 10.0 * 4f64.log10())).abs() < 1e-12);
     assert!(r.initial.worst_db >= r.floor_db);
     for run in r.runs.iter().filter_map(|a| a.run()) {
-        assert!(run.best.worst_db >= r.floor_db, "{} < floor", run.best.worst_db);
+        assert!(
+            run.best.worst_db >= r.floor_db,
+            "{} < floor",
+            run.best.worst_db
+        );
     }
 }

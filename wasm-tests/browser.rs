@@ -346,7 +346,8 @@ fn draws_the_optimisation_charts_in_colour() {
     let c = canvas();
     draw_convergence_js(c.clone(), js(&conv), None).unwrap_or_else(|e| panic!("{}", message(e)));
     let px = pixels(&c);
-    for rgb in [(31, 119, 180), (230, 120, 20), (44, 160, 44), (200, 30, 60)] {
+    // The Okabe–Ito colours of DE, SA, the GA and the Kriging loop (src/chart/optim.rs).
+    for rgb in [(0, 114, 178), (230, 159, 0), (0, 158, 115), (213, 94, 0)] {
         assert!(has_colour(&px, rgb, 12), "convergence: no {rgb:?}");
     }
 

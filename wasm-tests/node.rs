@@ -455,6 +455,8 @@ fn totals(result: &JsValue) -> Totals {
 
 #[wasm_bindgen_test]
 fn gearbox_table2_gives_five_speeds_and_the_worst_case() {
+    let raw: Value = serde_json::from_str(&table2()).unwrap();
+    let l_basic = raw["noise"]["l_basic"].as_f64().unwrap();
     let result = ok(gearbox(&table2()));
     let speeds = array(&result, "speeds");
     assert_eq!(speeds.len(), 5);
@@ -479,7 +481,8 @@ fn gearbox_table2_gives_five_speeds_and_the_worst_case() {
         let loudest = t[e].1.iter().max_by(|a, b| a.2.total_cmp(&b.2)).unwrap().0;
         assert_eq!(num(s, "dominant_stage") as usize, loudest);
         for i in &t[e].1 {
-            assert!(i.1 > 0.0 && i.2 >= 70.0, "idler {} rattles: {i:?}", i.0);
+            // A level is at least L_basic (eq. 11 with k I ≥ 0).
+            assert!(i.1 > 0.0 && i.2 >= l_basic, "idler {} rattles: {i:?}", i.0);
             assert!(t[e].0 > i.2, "the total exceeds each idler's level");
         }
         let idler = &array(s, "idlers")[0];
@@ -561,7 +564,11 @@ fn validate_gearbox_fills_in_radii_masses_and_the_excitation() {
     let by = array(first, "drag_force_by_speed");
     assert!(by[0].is_null() && by[1].as_f64() == Some(0.3318));
     assert_eq!(num(&get(&doc, "excitation"), "period"), 0.08);
-    assert_eq!(num(&get(&doc, "noise"), "l_basic"), 70.0);
+    let written: Value = serde_json::from_str(&table2()).unwrap();
+    assert_eq!(
+        num(&get(&doc, "noise"), "l_basic"),
+        written["noise"]["l_basic"].as_f64().unwrap()
+    );
     assert!(get(&get(&doc, "run"), "chatter_speed").is_null());
     let ratios = array(&doc, "ratios");
     assert!((ratios[0].as_f64().unwrap() - 11.0 / 36.0).abs() < 1e-15);
@@ -640,7 +647,13 @@ fn gearbox_progress_counts_simulations_and_false_cancels() {
 
 #[wasm_bindgen_test]
 fn gearbox_presets_and_drawing_without_a_document() {
-    assert_eq!(gearbox_preset_names(), vec!["table2-gearbox".to_string()]);
+    assert_eq!(
+        gearbox_preset_names(),
+        vec![
+            "table2-gearbox".to_string(),
+            "table2-paper-optimum".to_string()
+        ]
+    );
     let e = message(gearbox_preset("nope").expect_err("unknown"));
     assert!(e.contains("nope") && e.contains("table2-gearbox"), "{e}");
     let result = ok(gearbox(&table2()));
@@ -905,7 +918,11 @@ fn optimisation_presets_validate_with_display_units() {
     let text = ok(optimize_preset("optimize-table2"));
     let v = ok(validate_optimization(&text));
     let vars: Array = get(&v, "variables").dyn_into().expect("variables");
-    assert_eq!(vars.length(), 10);
+    assert_eq!(
+        vars.length(),
+        11,
+        "X = [m; j; H]: five masses, five backlashes, H"
+    );
     let first = vars.get(0);
     assert_eq!(
         get(&first, "parameter").as_string().unwrap(),

@@ -486,10 +486,10 @@ for (const target of targets) {
       try {
         await openOptimisation(page);
         assert.match(await text(page, '#opt-notes'), /Fig/);
-        assert.equal(await page.locator('#opt-vars tr input[type="checkbox"]:checked').count(), 10, 'preset: 10 variables');
+        assert.equal(await page.locator('#opt-vars tr input[type="checkbox"]:checked').count(), 11, 'preset: 11 variables (X = [m; j; H])');
         // Too small a budget for the Kriging loop's first d + 3 points: said under the budget.
         await page.fill('#opt-budget', '12');
-        assert.match(await text(page, '#opt-budget-error'), /^True evaluations must be a whole number from 26 to 300 \(at least 26: the Kriging loop/);
+        assert.match(await text(page, '#opt-budget-error'), /^True evaluations must be a whole number from 28 to 300 \(at least 28: the Kriging loop/);
         await assertRefused(page, '#opt-run', 'opt-budget');
         await smallProblem(page);
         // An invalid bound: message next to the field, Run refused.
@@ -571,12 +571,14 @@ for (const target of targets) {
     });
 
     test('optimisation: an algorithm whose runs fail is reported as failed, by name, not dropped', async () => {
-      // Stage 4's backlash of 10–20 nm with restitution near 1 spends the 3000-event budget of
-      // every idler run, while the gearbox's own design (0.2 mm, r = 0.65) does not.
+      // Stage 4's backlash of 10–20 nm with restitution of 0.99–0.995 spends the 2000-event budget
+      // of an idler run at every design in the box, while the gearbox's own design (0.2 mm,
+      // r = 0.65) does not: every design fails (a design that fails alone is scored infeasible and
+      // the run goes on), so the algorithm fails.
       const optimization = {
         gearbox: 'table2-gearbox',
-        variables: [{ parameter: 'stages[3].backlash', lower: 1e-8, upper: 2e-8 }, { parameter: 'stages[3].restitution', lower: 0.97, upper: 0.99 }],
-        algorithms: ['ga'], budget: 10, run: { transient_periods: 30, record_periods: 10, max_events: 3000 },
+        variables: [{ parameter: 'stages[3].backlash', lower: 1e-8, upper: 2e-8 }, { parameter: 'stages[3].restitution', lower: 0.99, upper: 0.995 }],
+        algorithms: ['ga'], budget: 10, run: { transient_periods: 30, record_periods: 10, max_events: 2000 },
       };
       const envelope = { rattlelab: 'page-state', version: 1, panel: 'optimisation', state: { optimization } };
       const code = `j${Buffer.from(JSON.stringify(envelope)).toString('base64url')}`;
@@ -587,7 +589,7 @@ for (const target of targets) {
         await page.click('#opt-run');
         await page.waitForFunction(() => /failed/.test(document.getElementById('opt-status').textContent), null, { timeout: 60_000 });
         const status = await text(page, '#opt-status');
-        assert.match(status, /^GA failed: the event budget of 3000 events \(run\.max_events\) was spent/, status);
+        assert.match(status, /^GA failed: the event budget of 2000 events \(run\.max_events\) was spent/, status);
         assert.doesNotMatch(status, /Done: 0 of 1/);
         assert.match(await text(page, '#opt-progress-text-ga'), /^failed: the event budget/);
         assert.match(await text(page, '#opt-conv-failures'), /^GA failed: /);
