@@ -936,6 +936,14 @@ fn optimisation_presets_validate_with_display_units() {
     assert_eq!(num(&display, "scale"), 1e-3);
     assert_eq!(num(&v, "budget"), 150.0);
     assert_eq!(num(&get(&v, "run"), "transient_periods"), 100.0);
+    // The preset leaves the Kriging loop's settings to their documented defaults.
+    let sbo = get(&v, "sbo");
+    assert_eq!(
+        get(&sbo, "correlation").as_string().as_deref(),
+        Some("matern52")
+    );
+    assert_eq!(num(&sbo, "stop_ei_fraction"), 1e-4);
+    assert_eq!(num(&sbo, "nugget"), 1e-10);
     let e = message(optimize_preset("nope").expect_err("unknown"));
     assert!(e.contains("optimize-table2"), "{e}");
 }

@@ -785,8 +785,14 @@ export interface OptimizationValidation {
     /** `null`: the default. */
     initial_points: number | null;
     infill: "expected_improvement" | "mean";
-    /** dB */
+    /** dB; deprecated and ignored by the loop. */
     tolerance_db: number;
+    /** The loop stops when the largest expected improvement is at most this fraction of the observed range of Y_r. */
+    stop_ei_fraction: number;
+    /** The Kriging correlation. */
+    correlation: "gaussian" | "matern52" | "matern32";
+    /** The relative nugget when fixed, or `"estimated"`. */
+    nugget: number | "estimated";
   };
   /** Stage names of the base gearbox. */
   stages: string[];

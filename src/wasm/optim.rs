@@ -105,7 +105,14 @@ struct RunView {
 struct SboView {
     initial_points: Option<usize>,
     infill: &'static str,
+    /// Deprecated and ignored by the loop (kept as the document gave it), dB.
     tolerance_db: f64,
+    /// The stopping fraction of the largest expected improvement over the observed range.
+    stop_ei_fraction: f64,
+    /// `gaussian`, `matern52` or `matern32`.
+    correlation: &'static str,
+    /// The relative nugget when fixed, or `"estimated"`.
+    nugget: serde_json::Value,
 }
 
 #[derive(Serialize)]
@@ -157,6 +164,18 @@ fn view(opt: &Optimization, file: &OptimizeFile) -> OptimizationView {
                 Infill::Mean => "mean",
             },
             tolerance_db: opt.sbo.2,
+            stop_ei_fraction: opt.sbo_options.stop_ei_fraction,
+            correlation: match opt.sbo_options.correlation {
+                crate::surrogate::kriging::Correlation::SquaredExponential => "gaussian",
+                crate::surrogate::kriging::Correlation::Matern52 => "matern52",
+                crate::surrogate::kriging::Correlation::Matern32 => "matern32",
+            },
+            nugget: match opt.sbo_options.nugget {
+                crate::surrogate::kriging::Nugget::Fixed(v) => serde_json::json!(v),
+                crate::surrogate::kriging::Nugget::Estimated { .. } => {
+                    serde_json::json!("estimated")
+                }
+            },
         },
         stages: opt.base.stages.iter().map(|s| s.name.clone()).collect(),
         speeds: opt.base.speeds(),
@@ -192,7 +211,8 @@ pub fn optimize_preset(name: &str) -> Result<String, WasmError> {
 /// The optimisation in normalised form: `{ notes, variables: [{ parameter, unit (SI), lower,
 /// upper, initial (the gearbox's own value), display: { label, unit, scale (display → SI) } }],
 /// constraints (count), algorithms, budget, seed, seeds, run: { transient_periods, record_periods },
-/// sbo: { initial_points, infill, tolerance_db }, stages (names), speeds, limits, work }`.
+/// sbo: { initial_points, infill, tolerance_db (deprecated, ignored), stop_ei_fraction,
+/// correlation, nugget }, stages (names), speeds, limits, work }`.
 /// Errors start with the field's path (`variables[0].upper`, `budget`, `algorithms[1]`,
 /// `gearbox`, `stages[2].mass`); a budget outside `limits` (the Kriging loop's d + 3 first
 /// points and its largest budget, the work limit) is an error naming `budget`. `limits`:

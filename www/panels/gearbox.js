@@ -24,7 +24,10 @@ import { checkWork, readLimits, fieldHints, showFieldHints, idlerScenarioJson, j
 import { noiseFit } from './gearbox-fit.js';
 
 const DEFAULT_PRESET = 'table2-gearbox';
-const PRESET_LABELS = { 'table2-gearbox': 'Table 2 gearbox (paper, five speeds)' };
+const PRESET_LABELS = {
+  'table2-gearbox': 'Table 2 gearbox (paper, five speeds)',
+  'table2-paper-optimum': 'Table 2 gearbox at the paper\'s optimum (section 4.2)',
+};
 
 // Stage table columns: document key, kind, input step; words and units from the unit table.
 const STAGE_COLUMNS = [
