@@ -485,6 +485,19 @@ pub(crate) fn job_error(
     }
 }
 
+/// The work of one idler run of gearbox `g`, the idler runs of one evaluation in `cases`
+/// envelope cases (at most `cases × n (n − 1)`), and the evaluations made once per comparison
+/// (the initial design and `references` reference designs).
+fn optimization_work(g: &Gearbox, cases: usize, references: usize) -> (Work, u64, u64) {
+    let n = g.stages().len() as u64;
+    let per_run = Work::of(
+        g.excitation(),
+        u64::from(g.run().transient_periods) + u64::from(g.run().record_periods),
+    );
+    let per_evaluation = (n * n.saturating_sub(1)).saturating_mul(cases.max(1) as u64);
+    (per_run, per_evaluation, 1 + references as u64)
+}
+
 /// Checks an optimisation of `algorithms` algorithms of `budget` true evaluations each (and the
 /// initial design and `references` reference designs) of gearbox `g` against [`MAX_JOB_WORK`]:
 /// an evaluation runs every idler in every speed in each of `cases` envelope cases (1 without
@@ -496,13 +509,7 @@ pub fn check_optimization(
     cases: usize,
     references: usize,
 ) -> Result<(), ParamError> {
-    let n = g.stages().len() as u64;
-    let per_run = Work::of(
-        g.excitation(),
-        u64::from(g.run().transient_periods) + u64::from(g.run().record_periods),
-    );
-    let per_evaluation = (n * n.saturating_sub(1)).saturating_mul(cases.max(1) as u64);
-    let others = 1 + references as u64;
+    let (per_run, per_evaluation, others) = optimization_work(g, cases, references);
     let evaluations = (budget as u64)
         .saturating_mul(algorithms as u64)
         .saturating_add(others);
@@ -525,13 +532,7 @@ pub fn check_optimization_seeds(
     (cases, references): (usize, usize),
     seeds: usize,
 ) -> Result<(), ParamError> {
-    let n = g.stages().len() as u64;
-    let per_run = Work::of(
-        g.excitation(),
-        u64::from(g.run().transient_periods) + u64::from(g.run().record_periods),
-    );
-    let per_evaluation = (n * n.saturating_sub(1)).saturating_mul(cases.max(1) as u64);
-    let others = 1 + references as u64;
+    let (per_run, per_evaluation, others) = optimization_work(g, cases, references);
     let per_seed = (budget as u64).saturating_mul(algorithms as u64);
     let evaluations = per_seed.saturating_mul(seeds as u64).saturating_add(others);
     let runs = per_evaluation.saturating_mul(evaluations);
