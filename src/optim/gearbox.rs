@@ -957,6 +957,21 @@ pub struct OptimizationResult {
     pub floor_db: f64,
 }
 
+impl OptimizationResult {
+    /// The result of `opt`'s comparison from its initial design and its algorithms' `runs`:
+    /// the variables and units, the reference designs (evaluated here) and the noise floor.
+    pub fn of(opt: &Optimization, initial: Design, runs: Vec<AlgorithmResult>) -> Self {
+        Self {
+            variables: opt.variables.iter().map(|p| p.path()).collect(),
+            units: opt.variables.iter().map(|p| p.unit()).collect(),
+            initial,
+            references: reference_designs(opt),
+            runs,
+            floor_db: floor_of(opt),
+        }
+    }
+}
+
 /// The noise floor of an optimisation's gearbox, dB ([`OptimizationResult::floor_db`]).
 pub fn floor_of(opt: &Optimization) -> f64 {
     crate::noise::gearbox::floor_db(
@@ -1087,7 +1102,6 @@ pub fn run_comparison(
     progress: &mut dyn FnMut(usize, usize) -> bool,
 ) -> Result<OptimizationResult, Error> {
     let initial = initial_design(opt)?;
-    let references = reference_designs(opt);
     let mut runs = Vec::new();
     for a in 0..opt.algorithms.len() {
         let mut tick = |n: usize| progress(a, n);
@@ -1098,12 +1112,5 @@ pub fn run_comparison(
             break;
         }
     }
-    Ok(OptimizationResult {
-        variables: opt.variables.iter().map(|p| p.path()).collect(),
-        units: opt.variables.iter().map(|p| p.unit()).collect(),
-        initial,
-        references,
-        runs,
-        floor_db: floor_of(opt),
-    })
+    Ok(OptimizationResult::of(opt, initial, runs))
 }

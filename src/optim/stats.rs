@@ -445,14 +445,7 @@ pub fn run_seeds(
         .collect();
     let statistics = statistics(opt.budget(), &order, &runs);
     Ok(SeedsResult {
-        first: OptimizationResult {
-            variables: opt.variables().iter().map(|p| p.path()).collect(),
-            units: opt.variables().iter().map(|p| p.unit()).collect(),
-            initial,
-            references: super::gearbox::reference_designs(opt),
-            runs: first,
-            floor_db: super::gearbox::floor_of(opt),
-        },
+        first: OptimizationResult::of(opt, initial, first),
         runs,
         statistics,
     })
