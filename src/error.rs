@@ -338,6 +338,37 @@ pub enum SurrogateError {
     },
 }
 
+/// Why a periodic orbit could not be found or continued (docs/model.md section 3, "Periodic
+/// orbits and continuation").
+#[derive(Debug, Clone, PartialEq, ThisError)]
+pub enum OrbitError {
+    /// Newton's method on the stroboscopic map did not converge.
+    #[error(
+        "no period-{period} orbit found: Newton's method stopped after {iterations} iterations \
+         with a scaled residual of {residual} (tolerance {tolerance}); try another start \
+         (run.initial) or a longer transient"
+    )]
+    NotConverged {
+        /// The orbit's period n, in excitation periods.
+        period: u32,
+        /// Iterations made.
+        iterations: u32,
+        /// Last scaled residual ‖P^n(s) − s‖ (z over the backlash, ż over R_d Σ H_k).
+        residual: f64,
+        /// The tolerance asked for, scaled like the residual.
+        tolerance: f64,
+    },
+    /// The stroboscopic map has no derivative at this state: an impact grazes exactly (approach
+    /// speed 0), so Newton's method cannot use it.
+    #[error("the period-{period} map is not differentiable at t = {t} s: an impact grazes (approach speed 0)")]
+    NotDifferentiable {
+        /// The orbit's period n.
+        period: u32,
+        /// Time of the grazing impact from the strobe, s.
+        t: f64,
+    },
+}
+
 /// Any error of the core.
 #[derive(Debug, Clone, PartialEq, ThisError)]
 pub enum Error {
@@ -353,6 +384,9 @@ pub enum Error {
     /// A surrogate model could not be built or used.
     #[error(transparent)]
     Surrogate(#[from] SurrogateError),
+    /// A periodic orbit could not be found or continued.
+    #[error(transparent)]
+    Orbit(#[from] OrbitError),
 }
 
 /// The crate's result type.
@@ -596,6 +630,13 @@ impl Error {
             Error::Chart(c) => c.detail(),
             Error::Surrogate(SurrogateError::Param(p)) => p.detail(),
             Error::Surrogate(s) => ErrorDetail::new("surrogate", s.to_string()),
+            Error::Orbit(o) => ErrorDetail::new(
+                match o {
+                    OrbitError::NotConverged { .. } => "orbit_not_converged",
+                    OrbitError::NotDifferentiable { .. } => "orbit_not_differentiable",
+                },
+                o.to_string(),
+            ),
             Error::Solver(s) => {
                 let kind = match s {
                     SolverError::EventBudgetExceeded { .. } => "event_budget",

@@ -14,6 +14,8 @@
 //! - [`solver`]: the exact event-driven integrator (free flight, impacts, chatter, sticking).
 //! - [`noise`]: gearbox rattle noise, paper (11)–(13), over every idler and working speed.
 //! - [`analysis`]: post-processing of a run (stroboscopic sequence, period detection).
+//! - [`orbit`]: periodic orbits (Newton shooting, Floquet multipliers), their continuation and
+//!   bifurcations, and basins of attraction.
 //! - [`surrogate`]: Latin-hypercube designs and a Kriging (Gaussian-process) surrogate model.
 //! - [`optim`]: differential evolution, simulated annealing, a real-coded GA and the
 //!   surrogate-based loop of the paper's Fig. 16, on one [`optim::Problem`] trait.
@@ -31,6 +33,7 @@ pub mod error;
 pub mod figures;
 pub mod model;
 pub mod noise;
+pub mod orbit;
 pub mod optim;
 pub mod report;
 pub mod scenario;

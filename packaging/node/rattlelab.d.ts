@@ -1107,7 +1107,8 @@ export interface DesignTotalsData {
 /** What kind of failure an {@link ErrorDetail} describes. */
 export type ErrorKind =
   | "not_finite" | "out_of_range" | "conflict" | "missing" | "parse"
-  | "event_budget" | "cancelled" | "interrupted" | "chart" | "surrogate" | "other";
+  | "event_budget" | "cancelled" | "interrupted" | "chart" | "surrogate"
+  | "orbit_not_converged" | "orbit_not_differentiable" | "other";
 
 /**
  * The `detail` of an Error thrown by any export: the core error as data, built from the error
