@@ -16,6 +16,11 @@
 
 use serde::Serialize;
 
+pub mod floquet;
+pub mod shoot;
+
+pub use shoot::{map, shoot, MapImage, ShootOptions};
+
 // Submodules (each added by the change that writes it): `shoot` (Newton shooting and the map
 // `P^n` with its Jacobian), `floquet` (multipliers), `continuation` (pseudo-arclength and
 // bifurcations), `basins` (basins of attraction).
