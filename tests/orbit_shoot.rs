@@ -4,8 +4,10 @@
 //! orbit with impacts on both flanks whose multipliers must match the Lyapunov exponents of a
 //! long simulation; the Jacobian against central finite differences of the map.
 
+use rattlelab::error::{Error, OrbitError};
 use rattlelab::model::InitialState;
-use rattlelab::orbit::map;
+use rattlelab::orbit::{floquet, map, shoot, Orbit, ShootOptions};
+use rattlelab::scenario::preset;
 use rattlelab::Scenario;
 use std::f64::consts::PI;
 
@@ -18,6 +20,11 @@ const T: f64 = 0.08;
 /// The bouncing ball: restitution `r`, one harmonic of amplitude giving Γ = R_d H ω m / F,
 /// phase 0, and a backlash 100× the period-`n` orbit's flight height (flank 1 out of reach).
 fn ball(r: f64, gamma: f64, n: u32) -> Scenario {
+    ball_from(r, gamma, n, "")
+}
+
+/// [`ball`] with more `run` settings (`extra`: JSON members after a comma).
+fn ball_from(r: f64, gamma: f64, n: u32, extra: &str) -> Scenario {
     let omega = 2.0 * PI / T;
     let h = gamma * G / (RD * omega);
     let amp = gamma * G / (omega * omega);
@@ -27,7 +34,7 @@ fn ball(r: f64, gamma: f64, n: u32) -> Scenario {
         r#"{{"pair": {{"driver_radius": {RD}, "mass": {MASS}, "backlash": {j},
              "restitution": {r}, "drag_force": {f}}},
             "excitation": {{"period": {T}, "harmonics": [{{"order": 1, "amplitude": {h}}}]}},
-            "run": {{"transient_periods": 300, "record_periods": 50}}}}"#,
+            "run": {{"transient_periods": 300, "record_periods": 50{extra}}}}}"#,
         j = 100.0 * height,
         f = G * MASS,
     );
@@ -83,5 +90,143 @@ fn the_map_fixes_the_closed_form_bouncing_ball_orbit() {
             "{i}"
         );
         assert!(!img.sticks && !img.grazed && !img.contact);
+    }
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+/// Shoots the bouncing ball's period-n orbit from its closed form moved by `off` (scaled by
+/// the orbit's |z| and |ż|), and checks it against the closed form.
+fn check_ball(r: f64, n: u32, stable: bool, off: f64) -> Orbit {
+    let (gamma, psi) = ball_setting(r, n, 0.3, stable);
+    let s = ball(r, gamma, n);
+    let exact = ball_orbit(gamma, n, psi);
+    let guess = InitialState {
+        z: exact.z * (1.0 + off),
+        z_dot: exact.z_dot * (1.0 - off),
+    };
+    let o = shoot(&s, n, Some(guess), &ShootOptions::default()).unwrap();
+    let what = format!("r {r} n {n} stable {stable}: {o:?}");
+    assert!(o.residual <= 1e-12, "{what}");
+    assert!(
+        rel(o.z, exact.z) < 1e-9 && rel(o.z_dot, exact.z_dot) < 1e-9,
+        "{what}"
+    );
+    assert_eq!(o.impacts.len(), 1, "{what}");
+    assert!((o.impacts_per_period - 1.0 / f64::from(n)).abs() < 1e-15);
+    let imp = o.impacts[0];
+    // At the phase ψ₀, t = ψ₀/ω from the strobe; intensity m g nT; approach −g nT/(1 + r).
+    assert!(rel(imp.t, psi * T / (2.0 * PI)) < 1e-9, "{what}");
+    assert!(
+        rel(imp.intensity, MASS * G * f64::from(n) * T) < 1e-9,
+        "{what}"
+    );
+    assert!(rel(imp.relative_speed, -G * f64::from(n) * T / (1.0 + r)) < 1e-9);
+    assert_eq!(imp.flank, 0);
+    // Multipliers: product r², sum 1 + r² + (1 + r)² Γ cos ψ₀.
+    let [m0, m1] = o.multipliers;
+    let (sum, prod) = (m0[0] + m1[0], m0[0] * m1[0] - m0[1] * m1[1]);
+    let trace = 1.0 + r * r + (1.0 + r) * (1.0 + r) * gamma * psi.cos();
+    assert!(rel(prod, r * r) < 1e-9, "{what}");
+    assert!(rel(sum, trace) < 1e-9, "{sum} vs {trace}: {what}");
+    assert_eq!(o.stable, stable, "{what}");
+    assert!(!o.sticks && !o.contact);
+    o
+}
+
+#[test]
+fn shooting_finds_the_bouncing_balls_stable_period_n_orbits() {
+    for r in [0.3, 0.5, 0.8] {
+        for n in [1, 2] {
+            let o = check_ball(r, n, true, 0.01);
+            // cos ψ₀ < 0 with the trace inside (−(1 + r²), 1 + r²): a complex pair of modulus
+            // r, or two real ones of product r², both inside the unit circle.
+            assert!(o.multipliers.iter().all(|m| m[0].hypot(m[1]) < 1.0));
+        }
+    }
+}
+
+#[test]
+fn shooting_finds_the_unstable_orbit_that_simulation_leaves() {
+    for r in [0.3, 0.5, 0.8] {
+        for n in [1, 2] {
+            let o = check_ball(r, n, false, 0.01);
+            // cos ψ₀ > 0: a saddle, the trace above 1 + r², one real multiplier above 1.
+            assert!(
+                o.multipliers[0][1] == 0.0 && o.multipliers[0][0] > 1.0,
+                "{o:?}"
+            );
+            assert!(o.multipliers[1][0].abs() < 1.0);
+        }
+    }
+    // A simulation started a hair (1e-9 of the state) off the saddle leaves it.
+    let (r, n) = (0.5, 1);
+    let (gamma, psi) = ball_setting(r, n, 0.3, false);
+    let s = ball(r, gamma, n);
+    let o = shoot(
+        &s,
+        n,
+        Some(ball_orbit(gamma, n, psi)),
+        &ShootOptions::default(),
+    )
+    .unwrap();
+    let extra = format!(
+        r#", "initial": {{"z": {}, "z_dot": {}}}"#,
+        o.z * (1.0 + 1e-9),
+        o.z_dot
+    );
+    let s = ball_from(r, gamma, n, &extra);
+    let sim = rattlelab::simulate(&s).unwrap();
+    let last = sim.strobe.last().unwrap();
+    assert!(
+        rel(last.z, o.z) > 1e-3 || rel(last.z_dot, o.z_dot) > 1e-3,
+        "{last:?}"
+    );
+}
+
+/// The scaled residuals e_0, e_1, … of the Newton iterates (from `NotConverged` after k
+/// iterations), until convergence.
+fn residuals(s: &Scenario, n: u32, guess: InitialState) -> Vec<f64> {
+    let mut out = Vec::new();
+    for k in 0..40 {
+        let opts = ShootOptions {
+            max_iterations: k,
+            ..ShootOptions::default()
+        };
+        match shoot(s, n, Some(guess), &opts) {
+            Err(Error::Orbit(OrbitError::NotConverged { residual, .. })) => out.push(residual),
+            Ok(o) => {
+                out.push(o.residual);
+                return out;
+            }
+            Err(e) => panic!("{e}"),
+        }
+    }
+    out
+}
+
+#[test]
+fn newton_converges_quadratically() {
+    for (r, n, stable) in [(0.5, 1, true), (0.3, 2, false)] {
+        let (gamma, psi) = ball_setting(r, n, 0.3, stable);
+        let s = ball(r, gamma, n);
+        let exact = ball_orbit(gamma, n, psi);
+        let guess = InitialState {
+            z: exact.z * 1.05,
+            z_dot: exact.z_dot * 0.95,
+        };
+        let e = residuals(&s, n, guess);
+        assert!(*e.last().unwrap() <= 1e-12, "{e:?}");
+        assert!(e.len() <= 8, "{e:?}");
+        // Quadratic once close (e_k < 1e-3): e_{k+1} ≤ C e_k² (C = 100: a linear rate ρ would
+        // need ρ ≤ 100 e_k, 3e-6 at e_k = 3e-8), down to the map's rounding
+        // floor (1e-14 scaled); seen over at least two steps.
+        let close: Vec<_> = e.windows(2).filter(|w| w[0] < 1e-3).collect();
+        assert!(close.len() >= 2, "{e:?}");
+        for w in close {
+            assert!(w[1] <= 100.0 * w[0] * w[0] + 1e-14, "{e:?}");
+        }
     }
 }
