@@ -6,7 +6,7 @@
 
 use rattlelab::error::{Error, OrbitError};
 use rattlelab::model::InitialState;
-use rattlelab::orbit::{floquet, map, shoot, Orbit, ShootOptions};
+use rattlelab::orbit::{map, shoot, Orbit, ShootOptions};
 use rattlelab::scenario::preset;
 use rattlelab::Scenario;
 use std::f64::consts::PI;
@@ -25,6 +25,11 @@ fn ball(r: f64, gamma: f64, n: u32) -> Scenario {
 
 /// [`ball`] with more `run` settings (`extra`: JSON members after a comma).
 fn ball_from(r: f64, gamma: f64, n: u32, extra: &str) -> Scenario {
+    ball_at(r, gamma, n, 0.0, extra)
+}
+
+/// [`ball_from`] with the harmonic's phase φ (rad).
+fn ball_at(r: f64, gamma: f64, n: u32, phi: f64, extra: &str) -> Scenario {
     let omega = 2.0 * PI / T;
     let h = gamma * G / (RD * omega);
     let amp = gamma * G / (omega * omega);
@@ -33,7 +38,7 @@ fn ball_from(r: f64, gamma: f64, n: u32, extra: &str) -> Scenario {
     let json = format!(
         r#"{{"pair": {{"driver_radius": {RD}, "mass": {MASS}, "backlash": {j},
              "restitution": {r}, "drag_force": {f}}},
-            "excitation": {{"period": {T}, "harmonics": [{{"order": 1, "amplitude": {h}}}]}},
+            "excitation": {{"period": {T}, "harmonics": [{{"order": 1, "amplitude": {h}, "phase": {phi}}}]}},
             "run": {{"transient_periods": 300, "record_periods": 50{extra}}}}}"#,
         j = 100.0 * height,
         f = G * MASS,
@@ -228,5 +233,213 @@ fn newton_converges_quadratically() {
         for w in close {
             assert!(w[1] <= 100.0 * w[0] * w[0] + 1e-14, "{e:?}");
         }
+    }
+}
+
+/// Table 1 with the drag lowered to 0.1 N: a period-1 orbit with eight impacts a period, three
+/// of them on flank 1, and no sticking.
+fn both_flanks() -> Scenario {
+    let json = r#"{"pair": {"driver_radius": 0.01415, "inertia": 0.000876,
+        "idler_radius": 0.049975, "backlash": 0.0003, "restitution": 0.65, "drag_force": 0.1},
+        "excitation": {"period": 0.08, "harmonics": [{"order": 1, "amplitude": 6.283185307179586}]},
+        "run": {"transient_periods": 2000, "record_periods": 2000}}"#;
+    Scenario::from_json(json).unwrap()
+}
+
+/// Central differences of the map in the scaled state (steps `h·j`, `h·v_s`) against its
+/// Jacobian, entry by entry relative to the Jacobian's scaled norm.
+fn check_jacobian(s: &Scenario, n: u32, x: InitialState, h: f64, tol: f64) {
+    let j = s.pair().backlash();
+    let v = s.pair().driver_radius()
+        * s.excitation()
+            .harmonics()
+            .iter()
+            .map(|h| h.amplitude)
+            .sum::<f64>();
+    let img = map(s, n, x).unwrap();
+    let d = [j, v];
+    let mut fd = [0.0; 4];
+    for col in 0..2 {
+        let at = |sign: f64| {
+            let mut y = x;
+            if col == 0 {
+                y.z += sign * h * j;
+            } else {
+                y.z_dot += sign * h * v;
+            }
+            let m = map(s, n, y).unwrap();
+            assert_eq!(
+                m.impacts.len(),
+                img.impacts.len(),
+                "the step changes the impacts"
+            );
+            [m.z, m.z_dot]
+        };
+        let (p, q) = (at(1.0), at(-1.0));
+        for row in 0..2 {
+            // Scaled: ∂(row/d_row)/∂(col/d_col).
+            fd[2 * row + col] = (p[row] - q[row]) / (2.0 * h * d[col]) * d[col] / d[row];
+        }
+    }
+    let exact: Vec<f64> = (0..4)
+        .map(|k| img.jacobian[k] * d[k % 2] / d[k / 2])
+        .collect();
+    let norm = exact.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    for k in 0..4 {
+        assert!(
+            (fd[k] - exact[k]).abs() <= tol * norm,
+            "{k}: fd {fd:?} exact {exact:?}"
+        );
+    }
+}
+
+#[test]
+fn the_jacobian_matches_central_differences_of_the_map() {
+    // The ball's period-2 orbit (one impact) and a state near it.
+    let (gamma, psi) = ball_setting(0.5, 2, 0.3, true);
+    let x = ball_orbit(gamma, 2, psi);
+    check_jacobian(&ball(0.5, gamma, 2), 2, x, 1e-6, 1e-6);
+    // Eight impacts a period on both flanks: the periodic orbit, and its period-2 map from a
+    // state off it.
+    let s = both_flanks();
+    let o = shoot(&s, 1, None, &ShootOptions::default()).unwrap();
+    let x = InitialState {
+        z: o.z,
+        z_dot: o.z_dot,
+    };
+    check_jacobian(&s, 1, x, 1e-7, 1e-5);
+    let off = InitialState {
+        z: o.z + 1e-3 * s.pair().backlash(),
+        z_dot: o.z_dot,
+    };
+    check_jacobian(&s, 2, off, 1e-7, 1e-5);
+}
+
+#[test]
+fn multipliers_of_an_orbit_on_both_flanks_match_the_lyapunov_exponents_of_a_simulation() {
+    let s = both_flanks();
+    let o = shoot(&s, 1, None, &ShootOptions::default()).unwrap();
+    assert!(o.residual <= 1e-12 && !o.sticks, "{o:?}");
+    let on = |f: u8| o.impacts.iter().filter(|i| i.flank == f).count();
+    assert!(on(0) >= 1 && on(1) >= 1, "{o:?}");
+    // Phase volume: each impact multiplies it by r², free flight preserves it.
+    let [m0, m1] = o.multipliers;
+    let det = m0[0] * m1[0] - m0[1] * m1[1];
+    let r: f64 = 0.65;
+    assert!(rel(det, r.powi(2 * o.impacts.len() as i32)) < 1e-9, "{det}");
+    // The simulation's exponents (Gram–Schmidt over 2000 periods) are ln|μ| of the period-1
+    // orbit it settles on.
+    let sim = rattlelab::simulate(&s).unwrap();
+    assert_eq!(sim.summary.period, Some(1));
+    let l = sim.lyapunov.per_period.unwrap();
+    let mu = [m0[0].hypot(m0[1]).ln(), m1[0].hypot(m1[1]).ln()];
+    for k in 0..2 {
+        assert!((l[k] - mu[k]).abs() < 1e-2 * mu[k].abs(), "{l:?} vs {mu:?}");
+    }
+    assert!(o.stable);
+    assert_eq!(sim.summary.impacts_per_period, o.impacts_per_period);
+}
+
+#[test]
+fn a_sticking_orbit_is_superstable_and_found_in_one_step() {
+    let s = Scenario::from_json(preset("table1").unwrap()).unwrap();
+    let o = shoot(&s, 1, None, &ShootOptions::default()).unwrap();
+    assert!(o.sticks && o.stable, "{o:?}");
+    assert_eq!(o.multipliers, [[0.0; 2]; 2]);
+    assert_eq!(o.jacobian, [0.0; 4]);
+    assert!(o.residual <= 1e-12);
+    // DP = 0, so J = −I and one Newton step lands on P(s): from a state that sticks within
+    // the period the next iterate is the fixed point.
+    let guess = InitialState {
+        z: 0.1 * s.pair().backlash(),
+        z_dot: 0.0,
+    };
+    let first = map(&s, 1, guess).unwrap();
+    assert!(first.sticks && first.jacobian == [0.0; 4]);
+    let o = shoot(&s, 1, Some(guess), &ShootOptions::default()).unwrap();
+    assert!(o.iterations <= 1 && o.residual == 0.0, "{o:?}");
+    assert_eq!((o.z, o.z_dot), (first.z, first.z_dot));
+}
+
+#[test]
+fn bad_periods_states_and_hopeless_starts_are_typed_errors() {
+    let s = Scenario::from_json(preset("table1").unwrap()).unwrap();
+    let j = s.pair().backlash();
+    let field = |e: Error| e.detail().path.clone().unwrap_or_default();
+    let at = |z: f64, z_dot: f64| InitialState { z, z_dot };
+    assert_eq!(field(map(&s, 0, at(0.0, 0.0)).unwrap_err()), "period");
+    assert_eq!(
+        field(map(&s, 1, at(2.0 * j, 0.0)).unwrap_err()),
+        "initial.z"
+    );
+    assert_eq!(
+        field(map(&s, 1, at(0.0, -0.1)).unwrap_err()),
+        "initial.z_dot"
+    );
+    assert_eq!(field(map(&s, 1, at(j, 0.1)).unwrap_err()), "initial.z_dot");
+    assert_eq!(
+        field(map(&s, 1, at(f64::NAN, 0.0)).unwrap_err()),
+        "initial.z"
+    );
+    let bad = ShootOptions {
+        tolerance: 0.0,
+        ..ShootOptions::default()
+    };
+    assert_eq!(field(shoot(&s, 1, None, &bad).unwrap_err()), "tolerance");
+    // Out of iterations: NotConverged with the residual reached.
+    let (gamma, psi) = ball_setting(0.5, 1, 0.3, true);
+    let x = ball_orbit(gamma, 1, psi);
+    let far = InitialState {
+        z: x.z * 1.3,
+        z_dot: x.z_dot,
+    };
+    let one = ShootOptions {
+        max_iterations: 1,
+        ..ShootOptions::default()
+    };
+    match shoot(&ball(0.5, gamma, 1), 1, Some(far), &one) {
+        Err(Error::Orbit(OrbitError::NotConverged {
+            iterations,
+            residual,
+            ..
+        })) => assert!(iterations == 1 && residual > 1e-12),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn an_impact_on_the_strobe_is_sampled_after_it_and_linearised_there() {
+    // The harmonic's phase ψ₀ puts the impact of the period-n orbit on t = 0 (and nT): the
+    // strobe state is the rebound (0, −r u⁻) with u⁻ = −g nT/(1 + r), and the map from it ends
+    // on the next impact at nT, which the strobe convention samples after the impact.
+    for (r, n) in [(0.5, 1), (0.8, 2)] {
+        let (gamma, psi) = ball_setting(r, n, 0.3, true);
+        let s = ball_at(r, gamma, n, psi, "");
+        let nt = f64::from(n) * T;
+        let rebound = r * G * nt / (1.0 + r);
+        let x = InitialState {
+            z: 0.0,
+            z_dot: rebound,
+        };
+        let img = map(&s, n, x).unwrap();
+        let j = s.pair().backlash();
+        assert!(
+            img.z <= 1e-12 * j && rel(img.z_dot, rebound) < 1e-9,
+            "{img:?}"
+        );
+        assert_eq!(img.impacts.len(), 1);
+        assert_eq!(img.impacts[0].t, 0.0);
+        // The Jacobian includes that impact's saltation: the closed-form trace and r².
+        let [a, b, c, d] = img.jacobian;
+        let trace = 1.0 + r * r + (1.0 + r) * (1.0 + r) * gamma * psi.cos();
+        assert!(rel(a + d, trace) < 1e-9, "{img:?}");
+        assert!(rel(a * d - b * c, r * r) < 1e-9, "{img:?}");
+        // From a slower take-off the impact comes before nT; Newton lands on the orbit.
+        let below = InitialState {
+            z: 0.0,
+            z_dot: rebound * (1.0 - 1e-4),
+        };
+        let o = shoot(&s, n, Some(below), &ShootOptions::default()).unwrap();
+        assert!(o.z <= 1e-12 * j && rel(o.z_dot, rebound) < 1e-9, "{o:?}");
     }
 }

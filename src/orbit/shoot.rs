@@ -506,9 +506,11 @@ impl Scale {
     }
 }
 
-/// Damped Newton step from `x` along `step` (m, m/s): the largest fraction that keeps
-/// `0 ≤ z ≤ j`, then halved until the scaled ‖G‖₂ falls below `res2`; a state that lands on a
-/// flank does not move into it. `None` when no fraction lowers the residual.
+/// Damped Newton step from `x` along `step` (m, m/s): the fraction λ = 1, ½, ¼, … of the step,
+/// projected into `0 ≤ z ≤ j` (a state that lands on a flank does not move into it), until the
+/// scaled ‖G‖₂ falls below `res2`. Projecting rather than shortening the step to the flank
+/// lets an iterate on a flank move along it (an orbit whose impact is on the strobe has its
+/// fixed point on the flank). `None` when no fraction lowers the residual.
 fn line_search(
     s: &Scenario,
     period: u32,
@@ -519,12 +521,6 @@ fn line_search(
 ) -> Result<Option<(InitialState, MapImage, Residual)>, Error> {
     let j = scale.j;
     let mut lambda: f64 = 1.0;
-    let to = x.z + step[0];
-    if to < 0.0 {
-        lambda = x.z / -step[0];
-    } else if to > j {
-        lambda = (j - x.z) / step[0];
-    }
     for _ in 0..30 {
         let cand = damped(x, step, lambda, j);
         match map(s, period, cand) {
