@@ -328,14 +328,23 @@ fn multipliers_of_an_orbit_on_both_flanks_match_the_lyapunov_exponents_of_a_simu
     let r: f64 = 0.65;
     assert!(rel(det, r.powi(2 * o.impacts.len() as i32)) < 1e-9, "{det}");
     // The simulation's exponents (Gram–Schmidt over 2000 periods) are ln|μ| of the period-1
-    // orbit it settles on.
+    // orbit it settles on (real, distinct multipliers: the average converges geometrically).
     let sim = rattlelab::simulate(&s).unwrap();
     assert_eq!(sim.summary.period, Some(1));
     let l = sim.lyapunov.per_period.unwrap();
     let mu = [m0[0].hypot(m0[1]).ln(), m1[0].hypot(m1[1]).ln()];
     for k in 0..2 {
-        assert!((l[k] - mu[k]).abs() < 1e-2 * mu[k].abs(), "{l:?} vs {mu:?}");
+        assert!((l[k] - mu[k]).abs() < 1e-9 * mu[k].abs(), "{l:?} vs {mu:?}");
     }
+    // Newton finds the same orbit from a start moved by 1% of the backlash.
+    let guess = InitialState {
+        z: o.z + 0.01 * s.pair().backlash(),
+        z_dot: o.z_dot * 1.01,
+    };
+    let p = shoot(&s, 1, Some(guess), &ShootOptions::default()).unwrap();
+    let j = s.pair().backlash();
+    assert!((p.z - o.z).abs() < 1e-11 * j && rel(p.z_dot, o.z_dot) < 1e-9, "{p:?}");
+    assert!(p.iterations >= 2 && p.impacts.len() == o.impacts.len());
     assert!(o.stable);
     assert_eq!(sim.summary.impacts_per_period, o.impacts_per_period);
 }
