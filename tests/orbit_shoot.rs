@@ -343,7 +343,10 @@ fn multipliers_of_an_orbit_on_both_flanks_match_the_lyapunov_exponents_of_a_simu
     };
     let p = shoot(&s, 1, Some(guess), &ShootOptions::default()).unwrap();
     let j = s.pair().backlash();
-    assert!((p.z - o.z).abs() < 1e-11 * j && rel(p.z_dot, o.z_dot) < 1e-9, "{p:?}");
+    assert!(
+        (p.z - o.z).abs() < 1e-11 * j && rel(p.z_dot, o.z_dot) < 1e-9,
+        "{p:?}"
+    );
     assert!(p.iterations >= 2 && p.impacts.len() == o.impacts.len());
     assert!(o.stable);
     assert_eq!(sim.summary.impacts_per_period, o.impacts_per_period);
