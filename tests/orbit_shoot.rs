@@ -455,3 +455,61 @@ fn an_impact_on_the_strobe_is_sampled_after_it_and_linearised_there() {
         assert!(o.z <= 1e-12 * j && rel(o.z_dot, rebound) < 1e-9, "{o:?}");
     }
 }
+
+#[test]
+fn the_period_one_orbit_flips_at_the_closed_form_period_doubling_onto_a_period_two_orbit() {
+    let (r, n) = (0.5, 1);
+    let g1 = PI * (1.0 - r) / (1.0 + r);
+    let k = 2.0 * (1.0 + r * r) / ((1.0 + r) * (1.0 + r));
+    let g_pd = g1.hypot(k);
+    // The stable branch's multiplier passes through −1 at Γ_PD: above −1 below it, under −1
+    // above it; the other multiplier is r²/μ₁.
+    let mut branch = Vec::new();
+    for gamma in [g_pd * (1.0 - 1e-6), g_pd * (1.0 + 1e-6), g_pd * 1.01] {
+        let psi = PI - (g1 / gamma).asin();
+        let s = ball(r, gamma, n);
+        let o = shoot(
+            &s,
+            n,
+            Some(ball_orbit(gamma, n, psi)),
+            &ShootOptions::default(),
+        )
+        .unwrap();
+        assert_eq!(o.multipliers[0][1], 0.0, "{o:?}");
+        branch.push((o.multipliers[0][0], o.stable, s, o));
+    }
+    assert!(branch[0].0 > -1.0 && branch[0].1);
+    assert!(branch[1].0 < -1.0 && !branch[1].1);
+    assert!((branch[0].0 + 1.0).abs() < 1e-5 && (branch[1].0 + 1.0).abs() < 1e-5);
+    // Past it a run started near the flip-unstable orbit settles on the period-2 orbit, which
+    // shooting with n = 2 converges on: stable, one impact a period, not a fixed point of P.
+    let (_, _, s, o) = &branch[2];
+    let extra = format!(
+        r#", "initial": {{"z": {}, "z_dot": {}}}"#,
+        o.z * (1.0 + 1e-6),
+        o.z_dot
+    );
+    let gamma = g_pd * 1.01;
+    let sim = rattlelab::simulate(&ball_from(r, gamma, 1, &extra)).unwrap();
+    assert_eq!(sim.summary.period, Some(2));
+    let last = sim.strobe.last().unwrap();
+    let guess = InitialState {
+        z: last.z,
+        z_dot: last.z_dot,
+    };
+    let two = shoot(s, 2, Some(guess), &ShootOptions::default()).unwrap();
+    assert!(two.stable && two.impacts.len() == 2, "{two:?}");
+    let once = map(
+        s,
+        1,
+        InitialState {
+            z: two.z,
+            z_dot: two.z_dot,
+        },
+    )
+    .unwrap();
+    assert!(rel(once.z_dot, two.z_dot) > 1e-4, "{once:?} {two:?}");
+    // Its two multipliers multiply to r⁴ (two impacts).
+    let [m0, m1] = two.multipliers;
+    assert!(rel(m0[0] * m1[0] - m0[1] * m1[1], r.powi(4)) < 1e-9);
+}
