@@ -11,7 +11,7 @@
 //! grid of initial states by the attractor each reaches.
 //!
 //! Units: gaps z in m, rates ż in m/s, times in s, intensities in N·s; a parameter's value is in
-//! the SI unit of its path ([`crate::doc::Parameter::unit`]). Residuals and tolerances are in the
+//! the SI unit of its path ([`crate::doc::parameter::Parameter::unit`]). Residuals and tolerances are in the
 //! scaled state: z over the backlash j, ż over the driver's pitch-line speed `v_s = R_d Σ H_k`.
 
 use serde::Serialize;
