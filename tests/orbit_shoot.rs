@@ -513,3 +513,67 @@ fn the_period_one_orbit_flips_at_the_closed_form_period_doubling_onto_a_period_t
     let [m0, m1] = two.multipliers;
     assert!(rel(m0[0] * m1[0] - m0[1] * m1[1], r.powi(4)) < 1e-9);
 }
+
+/// The bouncing ball's gap z(t) over its flight from the impact at t_i − nT, closed form:
+/// ballistic x from the table's position with take-off speed g nT/2, minus the table's y.
+fn ball_gap(gamma: f64, n: u32, psi0: f64, t: f64) -> f64 {
+    let omega = 2.0 * PI / T;
+    let amp = gamma * G / (omega * omega);
+    let y = |t: f64| -amp * (omega * t).cos();
+    let nt = f64::from(n) * T;
+    let t0 = psi0 / omega - nt;
+    let tau = t - t0;
+    y(t0) + G * nt / 2.0 * tau - G * tau * tau / 2.0 - y(t)
+}
+
+#[test]
+fn the_flank_clearance_is_the_nearest_flight_extremum_of_the_closed_form() {
+    for (r, n) in [(0.5, 1), (0.3, 2), (0.8, 2)] {
+        let (gamma, psi) = ball_setting(r, n, 0.3, true);
+        let s = ball(r, gamma, n);
+        let j = s.pair().backlash();
+        let o = shoot(
+            &s,
+            n,
+            Some(ball_orbit(gamma, n, psi)),
+            &ShootOptions::default(),
+        )
+        .unwrap();
+        // Every interior extremum of z over the flight: bracketed on a fine grid, refined by
+        // golden-section search; a maximum's distance from flank 1, a minimum's from flank 0.
+        let nt = f64::from(n) * T;
+        let t0 = psi * T / (2.0 * PI) - nt;
+        let z = |t: f64| ball_gap(gamma, n, psi, t);
+        let steps = 20_000;
+        let at = |k: usize| t0 + nt * k as f64 / steps as f64;
+        let mut clearance = f64::INFINITY;
+        for k in 1..steps {
+            let (a, b, c) = (z(at(k - 1)), z(at(k)), z(at(k + 1)));
+            let max = b > a && b >= c;
+            if !(max || (b < a && b <= c)) {
+                continue;
+            }
+            let sign = if max { 1.0 } else { -1.0 };
+            let (mut lo, mut hi) = (at(k - 1), at(k + 1));
+            let phi = 0.5 * (5f64.sqrt() - 1.0);
+            for _ in 0..100 {
+                let (x1, x2) = (hi - phi * (hi - lo), lo + phi * (hi - lo));
+                if sign * z(x1) > sign * z(x2) {
+                    hi = x2;
+                } else {
+                    lo = x1;
+                }
+            }
+            let ze = z(0.5 * (lo + hi));
+            clearance = clearance.min(if max { j - ze } else { ze });
+        }
+        assert!(clearance.is_finite());
+        assert!(
+            rel(o.flank_clearance, clearance) < 1e-9,
+            "{} vs {clearance}",
+            o.flank_clearance
+        );
+        // And the approach speed g nT/(1 + r).
+        assert!(rel(o.min_approach_speed, G * nt / (1.0 + r)) < 1e-9);
+    }
+}
