@@ -16,6 +16,7 @@
 //! Layers: `error` ← `model` ← `doc` ← (solver, analysis, noise, optim, …). The formats are
 //! described field by field in docs/formats.md.
 
+pub mod continuation;
 pub mod gearbox;
 pub mod limits;
 pub mod optimize;

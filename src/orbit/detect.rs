@@ -1,0 +1,236 @@
+//! Bifurcations along a continued branch: the test functions, their location between two
+//! points of a branch, and the switch onto the period-2n branch at a period doubling
+//! (docs/model.md section 3, "Bifurcations").
+//!
+//! Smooth test functions of the multipliers (`tr`, `det` of `DP^n`):
+//! period doubling `1 + tr + det` (a multiplier at −1), fold `1 − tr + det` (at +1; also the
+//! λ-component of the tangent, which changes sign where the branch turns), Neimark–Sacker
+//! `det − 1` while the pair is complex (`tr² < 4 det`). A sign change between two points is
+//! located on the chord between them: points of the branch on hyperplanes orthogonal to the
+//! chord, the chord's fraction found by regula falsi (Illinois). Non-smooth events, grazing (the
+//! orbit's flank sequence changes, or the map grazes) and the onset of sticking, are located by
+//! bisection on the same chord, keeping the last point on the side the branch came from.
+
+use super::continuation::{dot, norm, BifurcationKind, Engine, Eval, Pt, TOLERANCE};
+
+/// A located bifurcation: its kind and the branch point there.
+#[derive(Debug, Clone)]
+pub(crate) struct Event {
+    pub(crate) kind: BifurcationKind,
+    pub(crate) pt: Pt,
+}
+
+/// Eigenvalues of a real 2×2 matrix (row-major) as `[re, im]`, largest modulus first.
+pub(crate) fn multipliers(j: [f64; 4]) -> [[f64; 2]; 2] {
+    let (t, d) = (j[0] + j[3], j[0] * j[3] - j[1] * j[2]);
+    let disc = 0.25 * t * t - d;
+    if disc >= 0.0 {
+        let big = 0.5 * t + (0.5 * t).signum() * disc.sqrt();
+        let small = if big == 0.0 { 0.0 } else { d / big };
+        [[big, 0.0], [small, 0.0]]
+    } else {
+        let im = (-disc).sqrt();
+        [[0.5 * t, im], [0.5 * t, -im]]
+    }
+}
+
+fn trace_det(p: &Pt) -> (f64, f64) {
+    let j = p.eval.jacobian;
+    (j[0] + j[3], j[0] * j[3] - j[1] * j[2])
+}
+
+fn period_doubling(p: &Pt) -> f64 {
+    let (t, d) = trace_det(p);
+    1.0 + t + d
+}
+
+fn fold(p: &Pt) -> f64 {
+    let (t, d) = trace_det(p);
+    1.0 - t + d
+}
+
+fn neimark_sacker(p: &Pt) -> f64 {
+    trace_det(p).1 - 1.0
+}
+
+fn complex(p: &Pt) -> bool {
+    let (t, d) = trace_det(p);
+    t * t < 4.0 * d
+}
+
+fn turn(p: &Pt) -> f64 {
+    p.tangent[2]
+}
+
+fn changes(f: fn(&Pt) -> f64, a: &Pt, b: &Pt) -> bool {
+    let (fa, fb) = (f(a), f(b));
+    fa.is_finite() && fb.is_finite() && ((fa < 0.0 && fb >= 0.0) || (fa > 0.0 && fb <= 0.0))
+}
+
+/// The impact signature of an evaluation: the flank sequence and whether the map grazed.
+fn signature(e: &Eval) -> (Vec<u8>, bool) {
+    (e.impacts.iter().map(|i| i.flank).collect(), e.grazed)
+}
+
+/// The bifurcations between the consecutive branch points `a` and `b`, located.
+pub(crate) fn scan(e: &mut Engine, a: &Pt, b: &Pt, n: u32) -> Vec<Event> {
+    let mut out = Vec::new();
+    let mut push = |kind, pt: Option<Pt>| {
+        if let Some(pt) = pt {
+            out.push(Event { kind, pt });
+        }
+    };
+    if a.eval.sticks != b.eval.sticks {
+        let sticks = a.eval.sticks;
+        let pt = bisect(e, a, b, n, &|p: &Pt| p.eval.sticks == sticks);
+        push(BifurcationKind::Sticking, pt);
+        return out;
+    }
+    let sig = signature(&a.eval);
+    if sig != signature(&b.eval) {
+        // The Jacobian jumps here: the smooth tests are not read across a grazing.
+        let pt = bisect(e, a, b, n, &|p: &Pt| signature(&p.eval) == sig);
+        push(BifurcationKind::Grazing, pt);
+        return out;
+    }
+    if changes(period_doubling, a, b) {
+        push(
+            BifurcationKind::PeriodDoubling,
+            locate(e, a, b, n, period_doubling),
+        );
+    }
+    if changes(fold, a, b) {
+        push(BifurcationKind::Fold, locate(e, a, b, n, fold));
+    } else if changes(turn, a, b) {
+        push(BifurcationKind::Fold, locate(e, a, b, n, turn));
+    }
+    if changes(neimark_sacker, a, b) && complex(a) && complex(b) {
+        push(
+            BifurcationKind::NeimarkSacker,
+            locate(e, a, b, n, neimark_sacker),
+        );
+    }
+    out
+}
+
+/// The point of the branch on the hyperplane orthogonal to the chord `a → b` at fraction `s`.
+fn on_chord(e: &mut Engine, a: &Pt, b: &Pt, s: f64, n: u32) -> Option<Pt> {
+    let c = [b.u[0] - a.u[0], b.u[1] - a.u[1], b.u[2] - a.u[2]];
+    let l = norm(c);
+    let d = c.map(|x| x / l);
+    let pred = [a.u[0] + s * c[0], a.u[1] + s * c[1], a.u[2] + s * c[2]];
+    let mut p = e.correct(pred, d, n).ok()?;
+    if dot(p.tangent, a.tangent) < 0.0 {
+        p.tangent = p.tangent.map(|x| -x);
+    }
+    Some(p)
+}
+
+/// Smallest chord length (scaled unknowns) the location resolves.
+const RESOLUTION: f64 = 1e-14;
+
+/// The root of the test function `f` between `a` and `b` (opposite signs) by the Illinois
+/// variant of regula falsi on the chord's fraction.
+fn locate(e: &mut Engine, a: &Pt, b: &Pt, n: u32, f: fn(&Pt) -> f64) -> Option<Pt> {
+    let l = norm([b.u[0] - a.u[0], b.u[1] - a.u[1], b.u[2] - a.u[2]]);
+    let (mut s0, mut f0, mut s1, mut f1) = (0.0, f(a), 1.0, f(b));
+    let mut best = if f0.abs() < f1.abs() { a } else { b }.clone();
+    let mut side = 0;
+    let mut last = f64::NAN;
+    for _ in 0..100 {
+        let mut s = (s0 * f1 - s1 * f0) / (f1 - f0);
+        if !(s > s0 && s < s1) {
+            s = 0.5 * (s0 + s1);
+        }
+        let p = on_chord(e, a, b, s, n)?;
+        let fp = f(&p);
+        best = p;
+        if fp == 0.0 || (s - last).abs() * l < RESOLUTION || (s1 - s0) * l < RESOLUTION {
+            break;
+        }
+        last = s;
+        if (fp < 0.0) == (f0 < 0.0) {
+            (s0, f0) = (s, fp);
+            if side == -1 {
+                f1 /= 2.0;
+            }
+            side = -1;
+        } else {
+            (s1, f1) = (s, fp);
+            if side == 1 {
+                f0 /= 2.0;
+            }
+            side = 1;
+        }
+    }
+    Some(best)
+}
+
+/// Bisection on the chord `a → b` for where `same` stops holding (it holds at `a`, not at `b`;
+/// a corrector that fails counts as not holding); the last point where it holds.
+fn bisect(e: &mut Engine, a: &Pt, b: &Pt, n: u32, same: &dyn Fn(&Pt) -> bool) -> Option<Pt> {
+    let l = norm([b.u[0] - a.u[0], b.u[1] - a.u[1], b.u[2] - a.u[2]]);
+    let (mut lo, mut hi) = (0.0, 1.0);
+    let mut good = a.clone();
+    for _ in 0..64 {
+        if (hi - lo) * l < RESOLUTION {
+            break;
+        }
+        let s = 0.5 * (lo + hi);
+        match on_chord(e, a, b, s, n) {
+            Some(p) if same(&p) => {
+                lo = s;
+                good = p;
+            }
+            _ => hi = s,
+        }
+    }
+    Some(good)
+}
+
+/// The first point of the period-2n branch from a located period doubling `pd` of the period-n
+/// branch: displaced from `pd` along the eigenvector of the multiplier −1 (scaled state) and
+/// corrected on `P^{2n}` with that displacement held; it must not be a period-n point. Its
+/// tangent points away from `pd`.
+pub(crate) fn switch(e: &mut Engine, pd: &Pt, n: u32) -> Result<Pt, String> {
+    let j = pd.eval.jacobian;
+    let (v1, v2) = ([-j[1], j[0] + 1.0], [j[3] + 1.0, -j[2]]);
+    let v = if v1[0].hypot(v1[1]) >= v2[0].hypot(v2[1]) {
+        v1
+    } else {
+        v2
+    };
+    let l = v[0].hypot(v[1]);
+    if !(l > 0.0 && l.is_finite()) {
+        return Err("no eigenvector of the multiplier −1".into());
+    }
+    let v = [v[0] / l, v[1] / l];
+    let mut eps = e.set.steps.initial;
+    let mut why = String::from("the corrector did not converge");
+    for _ in 0..8 {
+        for sign in [1.0, -1.0] {
+            let d = [sign * v[0], sign * v[1], 0.0];
+            let pred = [pd.u[0] + eps * d[0], pd.u[1] + eps * d[1], pd.u[2]];
+            let Ok(mut p) = e.correct(pred, d, 2 * n) else {
+                continue;
+            };
+            let single = match e.eval(p.u, n) {
+                Ok(im) => (im.image[0] - p.u[0])
+                    .abs()
+                    .max((im.image[1] - p.u[1]).abs()),
+                Err(_) => f64::INFINITY,
+            };
+            if single <= 1e3 * TOLERANCE {
+                why = "the corrector fell back onto the period-n orbit".into();
+                continue;
+            }
+            let w = [p.u[0] - pd.u[0], p.u[1] - pd.u[1], p.u[2] - pd.u[2]];
+            if dot(p.tangent, w) < 0.0 {
+                p.tangent = p.tangent.map(|x| -x);
+            }
+            return Ok(p);
+        }
+        eps /= 2.0;
+    }
+    Err(why)
+}
