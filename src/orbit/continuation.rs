@@ -560,6 +560,84 @@ fn end_point(e: &mut Engine, a: &Pt, b: &Pt, mu: f64, n: u32) -> Result<Pt, Erro
     Ok(p)
 }
 
+/// The scenario's stroboscopic map at a parameter value, in the state scaled by the backlash
+/// `j₀` and the pitch-line speed `v₀ = R_d Σ H_k` of the scenario at `from`.
+struct ScenarioMap<'a> {
+    c: &'a Continuation,
+    scale: [f64; 2],
+}
+
+impl ScenarioMap<'_> {
+    fn new(c: &Continuation) -> Result<ScenarioMap<'_>, Error> {
+        let s = c.parameter().set(c.base(), c.from())?;
+        let j = s.pair().backlash();
+        let v = s.pair().driver_radius() * s.excitation().amplitude_sum();
+        let v = if v > 0.0 && v.is_finite() {
+            v
+        } else {
+            j / s.excitation().period()
+        };
+        Ok(ScenarioMap { c, scale: [j, v] })
+    }
+}
+
+impl Problem for ScenarioMap<'_> {
+    fn eval(&self, lambda: f64, s: [f64; 2], n: u32) -> Result<Eval, Error> {
+        let sc = self.c.parameter().set(self.c.base(), lambda)?;
+        let j = sc.pair().backlash();
+        let [mut z, mut z_dot] = self.unscale(s);
+        // Rounding of the corrector on a flank state (a sticking orbit's strobe) is not a step
+        // into the flank.
+        let (tz, tv) = (1e-9 * j, 1e-9 * self.scale[1]);
+        if z < 0.0 && z >= -tz {
+            z = 0.0;
+        }
+        if z > j && z <= j + tz {
+            z = j;
+        }
+        if (z == 0.0 && z_dot < 0.0 && z_dot >= -tv) || (z == j && z_dot > 0.0 && z_dot <= tv) {
+            z_dot = 0.0;
+        }
+        let m = super::map(&sc, n, crate::model::InitialState { z, z_dot })?;
+        let [a, b] = self.scale;
+        let jm = m.jacobian;
+        Ok(Eval {
+            image: [m.z / a, m.z_dot / b],
+            jacobian: [jm[0], jm[1] * b / a, jm[2] * a / b, jm[3]],
+            impacts: m.impacts,
+            sticks: m.sticks,
+            grazed: m.grazed,
+        })
+    }
+
+    fn unscale(&self, s: [f64; 2]) -> [f64; 2] {
+        [s[0] * self.scale[0], s[1] * self.scale[1]]
+    }
+}
+
+/// Runs a validated continuation (`rattlelab continue`): the first orbit by Newton shooting at
+/// `from` (from the document's `initial`, or from the end of a simulation of the scenario
+/// there), then the branches; `progress` after every point (false cancels:
+/// [`SolverError::Interrupted`] with work `continuation`).
+pub fn run(
+    c: &Continuation,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<ContinuationResult, Error> {
+    let p = ScenarioMap::new(c)?;
+    let at_from = c.parameter().set(c.base(), c.from())?;
+    let orbit = super::shoot(
+        &at_from,
+        c.period(),
+        c.initial(),
+        &super::ShootOptions::default(),
+    )?;
+    let guess = [orbit.z / p.scale[0], orbit.z_dot / p.scale[1]];
+    let mut r = run_problem(&p, settings(c), guess, progress)?;
+    r.parameter = c.parameter().path();
+    r.unit = c.parameter().unit().into();
+    Ok(r)
+}
+
 /// The engine's settings of a validated document.
 pub fn settings(c: &Continuation) -> Settings {
     Settings {

@@ -22,16 +22,7 @@ pub(crate) struct Event {
 
 /// Eigenvalues of a real 2×2 matrix (row-major) as `[re, im]`, largest modulus first.
 pub(crate) fn multipliers(j: [f64; 4]) -> [[f64; 2]; 2] {
-    let (t, d) = (j[0] + j[3], j[0] * j[3] - j[1] * j[2]);
-    let disc = 0.25 * t * t - d;
-    if disc >= 0.0 {
-        let big = 0.5 * t + (0.5 * t).signum() * disc.sqrt();
-        let small = if big == 0.0 { 0.0 } else { d / big };
-        [[big, 0.0], [small, 0.0]]
-    } else {
-        let im = (-disc).sqrt();
-        [[0.5 * t, im], [0.5 * t, -im]]
-    }
+    super::floquet::multipliers(j)
 }
 
 fn trace_det(p: &Pt) -> (f64, f64) {
