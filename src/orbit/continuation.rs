@@ -470,6 +470,7 @@ fn trace(
     let mut h = steps.initial;
     let mut points = vec![branch_point(e, &pt, n)];
     let mut events = Vec::new();
+    let mut located = false;
     if !tick(1, pt.u[2]) {
         return Err(SolverError::Interrupted {
             work: "continuation",
@@ -482,6 +483,22 @@ fn trace(
         }
         let next = step(e, &pt, n, h);
         let Some(mut b) = next else {
+            if !located {
+                let t = pt.tangent;
+                let pred = [pt.u[0] + h * t[0], pt.u[1] + h * t[1], pt.u[2] + h * t[2]];
+                if let Some(ev) = detect::at_failure(e, &pt, pred, n) {
+                    // Continue from the boundary, once: the branch may go on beyond it.
+                    located = true;
+                    pt = ev.pt.clone();
+                    events.push(ev);
+                    points.push(branch_point(e, &pt, n));
+                    h = steps.initial.min(h);
+                    if !tick(1, pt.u[2]) {
+                        return Err(interrupted());
+                    }
+                    continue;
+                }
+            }
             if h <= steps.min {
                 break format!(
                     "the corrector failed at the smallest step near value {}",
@@ -510,12 +527,10 @@ fn trace(
             h = (h * 1.5).min(steps.max);
         }
         pt = b;
+        located = false;
         points.push(branch_point(e, &pt, n));
         if !tick(1, pt.u[2]) {
-            return Err(SolverError::Interrupted {
-                work: "continuation",
-            }
-            .into());
+            return Err(interrupted());
         }
         if end {
             break if pt.u[2] >= 1.0 {
@@ -530,6 +545,13 @@ fn trace(
         events,
         termination,
     })
+}
+
+fn interrupted() -> Error {
+    SolverError::Interrupted {
+        work: "continuation",
+    }
+    .into()
 }
 
 /// One predictor–corrector step of length `h` from `a`; None when the corrector fails, jumps

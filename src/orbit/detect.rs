@@ -59,7 +59,7 @@ fn changes(f: fn(&Pt) -> f64, a: &Pt, b: &Pt) -> bool {
 }
 
 /// The impact signature of an evaluation: the flank sequence and whether the map grazed.
-fn signature(e: &Eval) -> (Vec<u8>, bool) {
+pub(crate) fn signature(e: &Eval) -> (Vec<u8>, bool) {
     (e.impacts.iter().map(|i| i.flank).collect(), e.grazed)
 }
 
@@ -102,6 +102,32 @@ pub(crate) fn scan(e: &mut Engine, a: &Pt, b: &Pt, n: u32) -> Vec<Event> {
         );
     }
     out
+}
+
+/// After a failed step from `a` to the predicted `pred`: when the map at `pred` already has
+/// another impact signature or sticks otherwise than at `a`, the corrector probably failed
+/// because the orbit ends there (a grazing beyond which no orbit of the kind continues, or a
+/// sticking onset); the boundary is then located by bisection on the chord `a → pred` and
+/// returned (None when the map at `pred` looks like `a`, or the boundary is not on the chord).
+pub(crate) fn at_failure(e: &mut Engine, a: &Pt, pred: [f64; 3], n: u32) -> Option<Event> {
+    let ev = e.eval(pred, n).ok()?;
+    let (kind, sig, sticks) = (signature(&a.eval), signature(&ev), a.eval.sticks);
+    let kind_of = if ev.sticks != sticks {
+        BifurcationKind::Sticking
+    } else if sig != kind {
+        BifurcationKind::Grazing
+    } else {
+        return None;
+    };
+    let b = Pt {
+        u: pred,
+        eval: ev,
+        tangent: a.tangent,
+        iterations: 0,
+    };
+    let same = |p: &Pt| p.eval.sticks == sticks && signature(&p.eval) == kind;
+    let (pt, hi) = bisect_to(e, a, &b, n, &same);
+    (hi < 1.0).then_some(Event { kind: kind_of, pt })
 }
 
 /// The point of the branch on the hyperplane orthogonal to the chord `a → b` at fraction `s`.
@@ -160,6 +186,11 @@ fn locate(e: &mut Engine, a: &Pt, b: &Pt, n: u32, f: fn(&Pt) -> f64) -> Option<P
 /// Bisection on the chord `a → b` for where `same` stops holding (it holds at `a`, not at `b`;
 /// a corrector that fails counts as not holding); the last point where it holds.
 fn bisect(e: &mut Engine, a: &Pt, b: &Pt, n: u32, same: &dyn Fn(&Pt) -> bool) -> Option<Pt> {
+    Some(bisect_to(e, a, b, n, same).0)
+}
+
+/// [`bisect`], with the upper end of the final bracket (1 when every point tried held).
+fn bisect_to(e: &mut Engine, a: &Pt, b: &Pt, n: u32, same: &dyn Fn(&Pt) -> bool) -> (Pt, f64) {
     let l = norm([b.u[0] - a.u[0], b.u[1] - a.u[1], b.u[2] - a.u[2]]);
     let (mut lo, mut hi) = (0.0, 1.0);
     let mut good = a.clone();
@@ -176,7 +207,7 @@ fn bisect(e: &mut Engine, a: &Pt, b: &Pt, n: u32, same: &dyn Fn(&Pt) -> bool) ->
             _ => hi = s,
         }
     }
-    Some(good)
+    (good, hi)
 }
 
 /// The first point of the period-2n branch from a located period doubling `pd` of the period-n
