@@ -298,3 +298,94 @@ fn the_parameter_is_set_through_the_scenario_rules_with_a_recomputed_chatter_spe
     // Defaulted: 1e-3 · R_d · H at the new amplitude.
     assert!((s.run().chatter_speed - 1e-3 * RD * 4.0).abs() < 1e-18);
 }
+
+fn cli(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_rattlelab"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+#[test]
+fn the_preset_locates_the_closed_form_fold_and_doubling_and_the_cli_prints_the_shape() {
+    let path = format!(
+        "{}/scenarios/continue-bouncing-ball.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = cli(&["continue", &path]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["parameter"], "excitation.harmonics[0].amplitude");
+    assert_eq!(v["unit"], "rad/s");
+    assert!(v["termination"].is_string() && v["notes"].is_string());
+    let b = &v["branches"][0];
+    assert_eq!(b["period"], 1);
+    let p = &b["points"][0];
+    for k in [
+        "value",
+        "z",
+        "z_dot",
+        "impacts_per_period",
+        "stable",
+        "sticks",
+    ] {
+        assert!(!p[k].is_null(), "{k}");
+    }
+    assert_eq!(p["multipliers"].as_array().unwrap().len(), 2);
+    assert_eq!(p["multipliers"][0].as_array().unwrap().len(), 2);
+    assert!(p["intensities"].is_array() && p["x"].is_array());
+    // The preset's r = 0.5 closed forms.
+    let r = 0.5;
+    let kinds: Vec<(String, f64)> = v["bifurcations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|f| f["period"] == 1)
+        .map(|f| {
+            (
+                f["kind"].as_str().unwrap().to_string(),
+                f["value"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    let get = |k: &str| kinds.iter().find(|(n, _)| n == k).unwrap().1;
+    assert!((get("fold") / amplitude(fold_gamma(r, 1)) - 1.0).abs() < 1e-8);
+    assert!((get("period_doubling") / amplitude(pd_gamma(r, 1)) - 1.0).abs() < 1e-8);
+    assert!(v["branches"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|b| b["period"] == 2));
+    // CSV: a header and one row per point.
+    let csv = cli(&["continue", "--csv", &path]);
+    let text = String::from_utf8(csv.stdout).unwrap();
+    let points: usize = v["branches"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|b| b["points"].as_array().unwrap().len())
+        .sum();
+    assert!(text.starts_with("branch,period,value_rad_per_s,"));
+    assert_eq!(text.lines().count(), points + 1);
+}
+
+#[test]
+fn the_cli_refuses_bad_documents_with_exit_status_2() {
+    let dir = std::env::temp_dir().join(format!("rattlelab-continue-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.json");
+    let doc = json!({ "scenario": "table1", "parameter": "backlash", "from": 3e-4,
+                      "to": 2e-4, "period": 0 });
+    std::fs::write(&bad, doc.to_string()).unwrap();
+    let out = cli(&["continue", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("period"));
+    assert!(out.stdout.is_empty());
+    let out = cli(&["continue", dir.join("missing.json").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

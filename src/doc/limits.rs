@@ -156,6 +156,21 @@ const LIMITS: &[Limit] = &[
         "cells of a regime map",
     ),
     l(
+        "max_continuation_points",
+        "max_points",
+        super::continuation::MAX_POINTS as f64,
+        "",
+        "points of all branches of a continuation together (the job limit also bounds them: \
+         each point counts 40 map evaluations of the largest branch period)",
+    ),
+    l(
+        "max_continuation_period",
+        "period",
+        super::continuation::MAX_PERIOD as f64,
+        "periods",
+        "period n of a continued orbit (switches at period doublings stop at max(16, n))",
+    ),
+    l(
         "max_budget",
         "budget",
         100_000.0,

@@ -33,6 +33,12 @@ pub const SWEEP_PRESETS: &[(&str, &str)] = &[
     ),
 ];
 
+/// The continuation presets (`rattlelab continue`), by name.
+pub const CONTINUATION_PRESETS: &[(&str, &str)] = &[(
+    "continue-bouncing-ball",
+    include_str!("../../scenarios/continue-bouncing-ball.json"),
+)];
+
 /// The optimisation presets, by name.
 pub const OPTIMIZE_PRESETS: &[(&str, &str)] = &[(
     "optimize-table2",
@@ -51,9 +57,15 @@ pub fn lookup(list: &[(&str, &'static str)], name: &str) -> Option<&'static str>
 
 /// The document of a shipped preset of any kind by name, or `None`.
 pub fn find(name: &str) -> Option<&'static str> {
-    [PRESETS, GEARBOX_PRESETS, SWEEP_PRESETS, OPTIMIZE_PRESETS]
-        .into_iter()
-        .find_map(|list| lookup(list, name))
+    [
+        PRESETS,
+        GEARBOX_PRESETS,
+        SWEEP_PRESETS,
+        OPTIMIZE_PRESETS,
+        CONTINUATION_PRESETS,
+    ]
+    .into_iter()
+    .find_map(|list| lookup(list, name))
 }
 
 /// The names of the presets in `list`, in order.
