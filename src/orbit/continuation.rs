@@ -223,10 +223,11 @@ fn solve3(mut a: [[f64; 3]; 3], mut b: [f64; 3]) -> Option<[f64; 3]> {
         }
         a.swap(c, p);
         b.swap(c, p);
+        let pivot = a[c];
         for r in c + 1..3 {
-            let f = a[r][c] / a[c][c];
-            for k in c..3 {
-                a[r][k] -= f * a[c][k];
+            let f = a[r][c] / pivot[c];
+            for (x, p) in a[r].iter_mut().zip(pivot).skip(c) {
+                *x -= f * p;
             }
             b[r] -= f * b[c];
         }
@@ -677,8 +678,11 @@ pub fn settings(c: &Continuation) -> Settings {
 mod tests {
     use super::*;
 
+    /// A map of the plane at a parameter value: the image and the exact Jacobian.
+    type PlaneMap = fn(f64, [f64; 2]) -> ([f64; 2], [f64; 4]);
+
     /// An analytic map with its exact Jacobian, iterated n times.
-    struct Analytic(fn(f64, [f64; 2]) -> ([f64; 2], [f64; 4]));
+    struct Analytic(PlaneMap);
 
     impl Problem for Analytic {
         fn eval(&self, lambda: f64, s: [f64; 2], n: u32) -> Result<Eval, Error> {
@@ -742,7 +746,7 @@ mod tests {
     }
 
     fn run(
-        f: fn(f64, [f64; 2]) -> ([f64; 2], [f64; 4]),
+        f: PlaneMap,
         set: Settings,
         g: [f64; 2],
     ) -> ContinuationResult {
