@@ -745,11 +745,7 @@ mod tests {
         }
     }
 
-    fn run(
-        f: PlaneMap,
-        set: Settings,
-        g: [f64; 2],
-    ) -> ContinuationResult {
+    fn run(f: PlaneMap, set: Settings, g: [f64; 2]) -> ContinuationResult {
         run_problem(&Analytic(f), set, g, &mut |_| true).unwrap()
     }
 
