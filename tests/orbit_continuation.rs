@@ -279,6 +279,17 @@ fn bad_documents_name_the_field() {
     assert_eq!(with("to", json!(3.3)), "to");
     assert_eq!(with("to", json!(-1.0)), "excitation.harmonics[0].amplitude");
     assert_eq!(with("max_points", json!(0)), "max_points");
+    let limit = rattlelab::doc::limits::limits()
+        .into_iter()
+        .find(|l| l.key == "max_continuation_points")
+        .unwrap();
+    assert_eq!(with("max_points", json!(limit.value + 1.0)), "max_points");
+    assert!(document({
+        let mut d = base();
+        d["max_points"] = json!(limit.value);
+        d
+    })
+    .is_ok());
     assert_eq!(
         with("initial", json!({ "z": 0.06, "z_dot": 0.0 })),
         "initial.z"

@@ -141,6 +141,11 @@ pub struct Eval {
     pub sticks: bool,
     /// An exact graze on the way (the Jacobian is undefined).
     pub grazed: bool,
+    /// Smallest distance of an interior flight extremum from the flank it turns towards,
+    /// scaled like z (infinite without one).
+    pub flank_clearance: f64,
+    /// Smallest |approach speed| of the impacts, scaled like ż (infinite without impacts).
+    pub min_approach_speed: f64,
 }
 
 /// A map whose fixed points are continued: `P^n(s; λ)` with its state Jacobian.
@@ -630,6 +635,8 @@ impl Problem for ScenarioMap<'_> {
             impacts: m.impacts,
             sticks: m.sticks,
             grazed: m.grazed,
+            flank_clearance: m.flank_clearance / a,
+            min_approach_speed: m.min_approach_speed / b,
         })
     }
 
@@ -703,6 +710,8 @@ mod tests {
                 impacts: Vec::new(),
                 sticks: false,
                 grazed: false,
+                flank_clearance: f64::INFINITY,
+                min_approach_speed: f64::INFINITY,
             })
         }
         fn unscale(&self, s: [f64; 2]) -> [f64; 2] {

@@ -58,6 +58,18 @@ fn changes(f: fn(&Pt) -> f64, a: &Pt, b: &Pt) -> bool {
     fa.is_finite() && fb.is_finite() && ((fa < 0.0 && fb >= 0.0) || (fa > 0.0 && fb <= 0.0))
 }
 
+/// Scaled flank clearance or approach speed below which a located change of the impact
+/// signature is a grazing: at the located boundary a grazing leaves a clearance of the order of
+/// the location's resolution, or an impact whose approach speed is of its square root.
+const GRAZE: f64 = 1e-6;
+
+/// Whether the orbit at the boundary of a signature change grazes (a flight extremum on a flank,
+/// or an impact at approach speed 0). A change without either is the count of a chatter
+/// sequence changing, its last impact crossing the chatter speed: not a bifurcation.
+fn grazes(p: &Pt) -> bool {
+    p.eval.grazed || p.eval.flank_clearance <= GRAZE || p.eval.min_approach_speed <= GRAZE
+}
+
 /// The impact signature of an evaluation: the flank sequence and whether the map grazed.
 pub(crate) fn signature(e: &Eval) -> (Vec<u8>, bool) {
     (e.impacts.iter().map(|i| i.flank).collect(), e.grazed)
@@ -81,7 +93,7 @@ pub(crate) fn scan(e: &mut Engine, a: &Pt, b: &Pt, n: u32) -> Vec<Event> {
     if sig != signature(&b.eval) {
         // The Jacobian jumps here: the smooth tests are not read across a grazing.
         let pt = bisect(e, a, b, n, &|p: &Pt| signature(&p.eval) == sig);
-        push(BifurcationKind::Grazing, pt);
+        push(BifurcationKind::Grazing, pt.filter(grazes));
         return out;
     }
     if changes(period_doubling, a, b) {
@@ -127,7 +139,8 @@ pub(crate) fn at_failure(e: &mut Engine, a: &Pt, pred: [f64; 3], n: u32) -> Opti
     };
     let same = |p: &Pt| p.eval.sticks == sticks && signature(&p.eval) == kind;
     let (pt, hi) = bisect_to(e, a, &b, n, &same);
-    (hi < 1.0).then_some(Event { kind: kind_of, pt })
+    let real = kind_of == BifurcationKind::Sticking || grazes(&pt);
+    (hi < 1.0 && real).then_some(Event { kind: kind_of, pt })
 }
 
 /// The point of the branch on the hyperplane orthogonal to the chord `a → b` at fraction `s`.
