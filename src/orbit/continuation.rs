@@ -154,6 +154,16 @@ pub trait Problem {
     fn eval(&self, lambda: f64, s: [f64; 2], n: u32) -> Result<Eval, Error>;
     /// The SI state (z in m, ż in m/s) of a scaled one.
     fn unscale(&self, s: [f64; 2]) -> [f64; 2];
+    /// For a strobe state `s` on a flank just after (or just before) an impact, the state just
+    /// before (after) it: the same orbit seen on the other side of an impact that crosses the
+    /// strobe (None when `s` is not such a state, or the map has no impacts).
+    fn across_impact(&self, _lambda: f64, _s: [f64; 2]) -> Option<[f64; 2]> {
+        None
+    }
+    /// The scaled gap `[0, j(λ)/j₀]` the first state component must stay in (None: unbounded).
+    fn gap(&self, _lambda: f64) -> Option<f64> {
+        None
+    }
 }
 
 /// Settings of the engine (the validated document's, or a test's).
@@ -178,7 +188,7 @@ pub struct Settings {
 /// Scaled Newton tolerance of the corrector: ‖P^n(s) − s‖∞.
 pub(crate) const TOLERANCE: f64 = 1e-12;
 /// Newton iterations of one corrector.
-const MAX_ITERATIONS: u32 = 10;
+const MAX_ITERATIONS: u32 = 16;
 /// Relative step of the central difference in μ.
 const DMU: f64 = 1e-6;
 
@@ -302,9 +312,21 @@ impl<'a> Engine<'a> {
                 break;
             }
             let g = dot(d, [u[0] - pred[0], u[1] - pred[1], u[2] - pred[2]]);
-            let Some(du) = solve3([row0, row1, d], [-r[0], -r[1], -g]) else {
+            let Some(mut du) = solve3([row0, row1, d], [-r[0], -r[1], -g]) else {
                 break;
             };
+            // Damped so that the gap stays inside the backlash (half way to a flank at most).
+            if let Some(top) = self.p.gap(self.lambda(u[2] + du[2])) {
+                let z = u[0] + du[0];
+                let a = if z < 0.0 && u[0] > 0.0 {
+                    0.5 * u[0] / -du[0]
+                } else if z > top && u[0] < top {
+                    0.5 * (top - u[0]) / du[0]
+                } else {
+                    1.0
+                };
+                du = du.map(|x| a * x);
+            }
             for i in 0..3 {
                 u[i] += du[i];
             }
@@ -477,6 +499,8 @@ fn trace(
     let mut points = vec![branch_point(e, &pt, n)];
     let mut events = Vec::new();
     let mut located = false;
+    let mut crossed = false;
+    let mut last_mu = pt.u[2] - pt.tangent[2];
     if !tick(1, pt.u[2]) {
         return Err(SolverError::Interrupted {
             work: "continuation",
@@ -499,6 +523,20 @@ fn trace(
                     events.push(ev);
                     points.push(branch_point(e, &pt, n));
                     h = steps.initial.min(h);
+                    if !tick(1, pt.u[2]) {
+                        return Err(interrupted());
+                    }
+                    continue;
+                }
+            }
+            if h <= steps.min && !crossed {
+                let dir = if pt.u[2] >= last_mu { 1.0 } else { -1.0 };
+                if let Some(b) = detect::across_strobe(e, &pt, n, dir) {
+                    // The same orbit, its impact now on the other side of the strobe.
+                    crossed = true;
+                    pt = b;
+                    points.push(branch_point(e, &pt, n));
+                    h = steps.initial;
                     if !tick(1, pt.u[2]) {
                         return Err(interrupted());
                     }
@@ -528,12 +566,23 @@ fn trace(
                 }
             };
         }
+        if n > e.set.period && detect::is_period(e, &b, n / 2) {
+            // A switched branch that reaches the orbit it doubled from (through a non-smooth
+            // point: a stick maps every state to one) is no longer a period-2n branch.
+            break format!(
+                "merged into the period-{} orbit near value {}",
+                n / 2,
+                e.lambda(b.u[2])
+            );
+        }
         events.extend(detect::scan(e, &pt, &b, n));
         if b.iterations <= 3 {
             h = (h * 1.5).min(steps.max);
         }
+        last_mu = pt.u[2];
         pt = b;
         located = false;
+        crossed = false;
         points.push(branch_point(e, &pt, n));
         if !tick(1, pt.u[2]) {
             return Err(interrupted());
@@ -642,6 +691,31 @@ impl Problem for ScenarioMap<'_> {
 
     fn unscale(&self, s: [f64; 2]) -> [f64; 2] {
         [s[0] * self.scale[0], s[1] * self.scale[1]]
+    }
+
+    fn gap(&self, lambda: f64) -> Option<f64> {
+        let sc = self.c.parameter().set(self.c.base(), lambda).ok()?;
+        Some(sc.pair().backlash() / self.scale[0])
+    }
+
+    fn across_impact(&self, lambda: f64, s: [f64; 2]) -> Option<[f64; 2]> {
+        let sc = self.c.parameter().set(self.c.base(), lambda).ok()?;
+        let (j, r) = (sc.pair().backlash(), sc.pair().restitution());
+        let [z, z_dot] = self.unscale(s);
+        let near = 1e-4 * j;
+        // Flank 0: after an impact ż > 0, before it ż < 0 (flank 1: the other way round).
+        let (on_flank, away) = if z <= near {
+            (true, z_dot > 0.0)
+        } else if j - z <= near {
+            (true, z_dot < 0.0)
+        } else {
+            (false, false)
+        };
+        if !on_flank || r == 0.0 || z_dot == 0.0 {
+            return None;
+        }
+        let other = if away { -z_dot / r } else { -r * z_dot };
+        Some([s[0], other / self.scale[1]])
     }
 }
 

@@ -105,7 +105,10 @@ pub(crate) fn scan(e: &mut Engine, a: &Pt, b: &Pt, n: u32) -> Vec<Event> {
     if changes(fold, a, b) {
         push(BifurcationKind::Fold, locate(e, a, b, n, fold));
     } else if changes(turn, a, b) {
-        push(BifurcationKind::Fold, locate(e, a, b, n, turn));
+        // A smooth branch turns where a multiplier is +1; a turn elsewhere is a jump of the map
+        // (an impact crossing the strobe), not a fold.
+        let pt = locate(e, a, b, n, turn).filter(|p| fold(p).abs() <= 1e-6);
+        push(BifurcationKind::Fold, pt);
     }
     if changes(neimark_sacker, a, b) && complex(a) && complex(b) {
         push(
@@ -141,6 +144,31 @@ pub(crate) fn at_failure(e: &mut Engine, a: &Pt, pred: [f64; 3], n: u32) -> Opti
     let (pt, hi) = bisect_to(e, a, &b, n, &same);
     let real = kind_of == BifurcationKind::Sticking || grazes(&pt);
     (hi < 1.0 && real).then_some(Event { kind: kind_of, pt })
+}
+
+/// Where the corrector fails because one of the orbit's impacts reaches the strobe (`a`'s state
+/// lies on a flank, just after or just before an impact), the strobe state jumps between the
+/// states after and before that impact while the orbit itself goes on. The orbit a little
+/// beyond, in the branch's direction of travel (μ by 1e-5 to 1e-2), is found by the corrector at
+/// fixed μ from the state on the other side of the impact; its tangent keeps the direction
+/// `dir` (the sign of the branch's last move in μ: the tangent at `a` is not trusted, its
+/// difference in μ straddling the jump).
+pub(crate) fn across_strobe(e: &mut Engine, a: &Pt, n: u32, dir: f64) -> Option<Pt> {
+    let guess = e.p.across_impact(e.lambda(a.u[2]), [a.u[0], a.u[1]])?;
+    // Far enough (10 δμ) that the tangent's difference in μ does not straddle the jump.
+    for k in 0..4 {
+        let mu = a.u[2] + dir * 10f64.powi(k - 5);
+        if !(0.0..=1.0).contains(&mu) {
+            return None;
+        }
+        if let Ok(mut p) = e.correct([guess[0], guess[1], mu], [0.0, 0.0, 1.0], n) {
+            if p.tangent[2] * dir < 0.0 {
+                p.tangent = p.tangent.map(|x| -x);
+            }
+            return Some(p);
+        }
+    }
+    None
 }
 
 /// The point of the branch on the hyperplane orthogonal to the chord `a → b` at fraction `s`.
@@ -223,6 +251,16 @@ fn bisect_to(e: &mut Engine, a: &Pt, b: &Pt, n: u32, same: &dyn Fn(&Pt) -> bool)
     (good, hi)
 }
 
+/// Whether the point is a fixed point of `P^m` (scaled residual at most 1e-9).
+pub(crate) fn is_period(e: &mut Engine, p: &Pt, m: u32) -> bool {
+    e.eval(p.u, m).is_ok_and(|im| {
+        (im.image[0] - p.u[0])
+            .abs()
+            .max((im.image[1] - p.u[1]).abs())
+            <= 1e3 * TOLERANCE
+    })
+}
+
 /// The first point of the period-2n branch from a located period doubling `pd` of the period-n
 /// branch: displaced from `pd` along the eigenvector of the multiplier −1 (scaled state) and
 /// corrected on `P^{2n}` with that displacement held; it must not be a period-n point. Its
@@ -249,13 +287,7 @@ pub(crate) fn switch(e: &mut Engine, pd: &Pt, n: u32) -> Result<Pt, String> {
             let Ok(mut p) = e.correct(pred, d, 2 * n) else {
                 continue;
             };
-            let single = match e.eval(p.u, n) {
-                Ok(im) => (im.image[0] - p.u[0])
-                    .abs()
-                    .max((im.image[1] - p.u[1]).abs()),
-                Err(_) => f64::INFINITY,
-            };
-            if single <= 1e3 * TOLERANCE {
+            if is_period(e, &p, n) {
                 why = "the corrector fell back onto the period-n orbit".into();
                 continue;
             }
