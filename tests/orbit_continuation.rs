@@ -400,3 +400,59 @@ fn the_cli_refuses_bad_documents_with_exit_status_2() {
     assert_eq!(out.status.code(), Some(2));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The strobe state of the period-1 orbit when the harmonic has phase φ: the impact at
+/// `t_i = (ψ₀ − φ)/ω` taken in `[0, T)`.
+fn orbit_state_with_phase(r: f64, h: f64, phase: f64) -> InitialState {
+    let psi = impact_phase(r, 1, h);
+    let ti = (psi - phase).rem_euclid(2.0 * PI) / W;
+    let y = |t: f64| -(RD * h / W) * (W * t + phase).cos();
+    let v = |t: f64| RD * h * (W * t + phase).sin();
+    let tau = T - ti;
+    let x = y(ti) + 0.5 * G * T * tau - 0.5 * G * tau * tau;
+    InitialState {
+        z: x - y(0.0),
+        z_dot: 0.5 * G * T - G * tau - v(0.0),
+    }
+}
+
+#[test]
+fn a_branch_goes_on_where_its_impact_crosses_the_strobe() {
+    // With the harmonic's phase at the impact phase of H_c, the impact reaches the strobe at
+    // H_c, between the start and the period doubling: the strobe state jumps there from just
+    // after the impact to just before it, and the branch must go on to the doubling.
+    let r = 0.5;
+    let (h1, hpd) = (amplitude(fold_gamma(r, 1)), amplitude(pd_gamma(r, 1)));
+    let from = 0.5 * (h1 + hpd);
+    let hc = 0.5 * (from + hpd);
+    let phase = impact_phase(r, 1, hc);
+    let s = orbit_state_with_phase(r, from, phase);
+    let mut sc = scenario(r, 0.05, from);
+    sc["excitation"]["harmonics"][0]["phase"] = json!(phase);
+    let c = document(json!({
+        "scenario": sc, "parameter": "harmonics[0].amplitude", "from": from,
+        "to": 1.1 * hpd, "initial": { "z": s.z, "z_dot": s.z_dot }, "switch_branches": false
+    }))
+    .unwrap();
+    let res = run(&c, &mut |_| true).unwrap();
+    let b = &res.branches[0];
+    assert_eq!(b.termination, "reached to", "{:?}", res.bifurcations);
+    let pd = located(&res, BifurcationKind::PeriodDoubling);
+    assert_eq!(pd.len(), 1, "{:?}", res.bifurcations);
+    assert!((pd[0] / hpd - 1.0).abs() < 1e-8, "{} {hpd}", pd[0]);
+    // Before H_c the strobe follows the impact (the orbit is in flight up from flank 0), after
+    // it the strobe precedes it (in flight down to flank 0); the orbit is the one of the closed
+    // form on both sides.
+    for p in &b.points {
+        let expect = orbit_state_with_phase(r, p.value, phase);
+        if (p.value / hc - 1.0).abs() > 1e-3 {
+            assert_eq!(p.z_dot > 0.0, p.value < hc, "{p:?}");
+            assert!(
+                (p.z - expect.z).abs() < 1e-9 && (p.z_dot - expect.z_dot).abs() < 1e-8,
+                "{p:?} {expect:?}"
+            );
+        }
+    }
+    assert!(b.points.iter().any(|p| p.value > hc) && b.points.iter().any(|p| p.value < hc));
+    assert!(located(&res, BifurcationKind::Fold).is_empty());
+}
