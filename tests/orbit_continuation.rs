@@ -456,3 +456,52 @@ fn a_branch_goes_on_where_its_impact_crosses_the_strobe() {
     assert!(b.points.iter().any(|p| p.value > hc) && b.points.iter().any(|p| p.value < hc));
     assert!(located(&res, BifurcationKind::Fold).is_empty());
 }
+
+#[test]
+fn every_continuation_preset_changes_stability_only_at_a_located_bifurcation() {
+    use rattlelab::doc::presets::CONTINUATION_PRESETS;
+    for (name, text) in CONTINUATION_PRESETS {
+        let c = parse_file::<ContinuationFile>(text)
+            .unwrap()
+            .validate()
+            .unwrap();
+        let res = run(&c, &mut |_| true).unwrap();
+        for f in &res.bifurcations {
+            let m = f.multipliers;
+            match f.kind {
+                BifurcationKind::PeriodDoubling => assert!(
+                    (m[0][0] + 1.0).abs() < 1e-6 || (m[1][0] + 1.0).abs() < 1e-6,
+                    "{name}: {f:?}"
+                ),
+                BifurcationKind::Fold => assert!(
+                    (m[0][0] - 1.0).abs() < 1e-6 || (m[1][0] - 1.0).abs() < 1e-6,
+                    "{name}: {f:?}"
+                ),
+                _ => {}
+            }
+            let b = &res.branches[f.branch];
+            assert_eq!(b.period, f.period);
+        }
+        for (i, b) in res.branches.iter().enumerate() {
+            for w in b.points.windows(2) {
+                if w[0].stable != w[1].stable {
+                    let (lo, hi) = (w[0].value.min(w[1].value), w[0].value.max(w[1].value));
+                    // A fold lies beyond both points in λ (the branch turns there).
+                    let near = |f: &&rattlelab::orbit::continuation::Bifurcation| {
+                        let slack = 1e-9 * hi.abs()
+                            + if f.kind == BifurcationKind::Fold {
+                                10.0 * (hi - lo)
+                            } else {
+                                0.0
+                            };
+                        f.branch == i && f.value >= lo - slack && f.value <= hi + slack
+                    };
+                    assert!(
+                        res.bifurcations.iter().any(|f| near(&f)),
+                        "{name}: branch {i} changes stability between {lo} and {hi} without a bifurcation"
+                    );
+                }
+            }
+        }
+    }
+}

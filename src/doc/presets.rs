@@ -34,10 +34,16 @@ pub const SWEEP_PRESETS: &[(&str, &str)] = &[
 ];
 
 /// The continuation presets (`rattlelab continue`), by name.
-pub const CONTINUATION_PRESETS: &[(&str, &str)] = &[(
-    "continue-bouncing-ball",
-    include_str!("../../scenarios/continue-bouncing-ball.json"),
-)];
+pub const CONTINUATION_PRESETS: &[(&str, &str)] = &[
+    (
+        "continue-bouncing-ball",
+        include_str!("../../scenarios/continue-bouncing-ball.json"),
+    ),
+    (
+        "continue-backlash",
+        include_str!("../../scenarios/continue-backlash.json"),
+    ),
+];
 
 /// The optimisation presets, by name.
 pub const OPTIMIZE_PRESETS: &[(&str, &str)] = &[(

@@ -192,6 +192,12 @@ const MAX_ITERATIONS: u32 = 16;
 /// Relative step of the central difference in μ.
 const DMU: f64 = 1e-6;
 
+/// A branch whose last [`STALL_POINTS`] steps each moved less than `STALL · step.min` (scaled
+/// arclength) has stalled (a very unstable orbit whose corrector keeps the steps tiny) and ends.
+const STALL: f64 = 100.0;
+/// See [`STALL`].
+const STALL_POINTS: u32 = 25;
+
 /// A converged point: the unknowns, the map there, and the tangent.
 #[derive(Debug, Clone)]
 pub(crate) struct Pt {
@@ -500,6 +506,7 @@ fn trace(
     let mut events = Vec::new();
     let mut located = false;
     let mut crossed = false;
+    let mut slow = 0;
     let mut last_mu = pt.u[2] - pt.tangent[2];
     if !tick(1, pt.u[2]) {
         return Err(SolverError::Interrupted {
@@ -520,7 +527,7 @@ fn trace(
                     // Continue from the boundary, once: the branch may go on beyond it.
                     located = true;
                     pt = ev.pt.clone();
-                    events.push(ev);
+                    add_event(&mut events, ev);
                     points.push(branch_point(e, &pt, n));
                     h = steps.initial.min(h);
                     if !tick(1, pt.u[2]) {
@@ -575,17 +582,28 @@ fn trace(
                 e.lambda(b.u[2])
             );
         }
-        events.extend(detect::scan(e, &pt, &b, n));
+        for ev in detect::scan(e, &pt, &b, n) {
+            add_event(&mut events, ev);
+        }
         if b.iterations <= 3 {
             h = (h * 1.5).min(steps.max);
         }
         last_mu = pt.u[2];
+        let moved = norm([b.u[0] - pt.u[0], b.u[1] - pt.u[1], b.u[2] - pt.u[2]]);
+        slow = if moved < STALL * steps.min {
+            slow + 1
+        } else {
+            0
+        };
         pt = b;
         located = false;
         crossed = false;
         points.push(branch_point(e, &pt, n));
         if !tick(1, pt.u[2]) {
             return Err(interrupted());
+        }
+        if slow >= STALL_POINTS {
+            break format!("stalled near value {}", e.lambda(pt.u[2]));
         }
         if end {
             break if pt.u[2] >= 1.0 {
@@ -600,6 +618,17 @@ fn trace(
         events,
         termination,
     })
+}
+
+/// Adds a located event unless the branch already has one of the same kind within 1e-12 of it in
+/// μ (a boundary met again by a later step).
+fn add_event(events: &mut Vec<Event>, ev: Event) {
+    let twin = events
+        .iter()
+        .any(|o| o.kind == ev.kind && (o.pt.u[2] - ev.pt.u[2]).abs() <= 1e-12);
+    if !twin {
+        events.push(ev);
+    }
 }
 
 fn interrupted() -> Error {
