@@ -509,10 +509,7 @@ fn trace(
     let mut slow = 0;
     let mut last_mu = pt.u[2] - pt.tangent[2];
     if !tick(1, pt.u[2]) {
-        return Err(SolverError::Interrupted {
-            work: "continuation",
-        }
-        .into());
+        return Err(interrupted());
     }
     let termination = loop {
         if points.len() as u32 >= budget {
@@ -520,43 +517,29 @@ fn trace(
         }
         let next = step(e, &pt, n, h);
         let Some(mut b) = next else {
-            if !located {
-                let t = pt.tangent;
-                let pred = [pt.u[0] + h * t[0], pt.u[1] + h * t[1], pt.u[2] + h * t[2]];
-                if let Some(ev) = detect::at_failure(e, &pt, pred, n) {
-                    // Continue from the boundary, once: the branch may go on beyond it.
-                    located = true;
-                    pt = ev.pt.clone();
-                    add_event(&mut events, ev);
+            let dir = if pt.u[2] >= last_mu { 1.0 } else { -1.0 };
+            match after_failure(e, &pt, n, h, (&mut located, &mut crossed), dir) {
+                Failed::Halve => h = (h / 2.0).max(steps.min),
+                Failed::End(why) => break why,
+                Failed::Jump(jump) => {
+                    let (p, ev) = *jump;
+                    pt = p;
+                    // After a located boundary the step stays small; across the strobe it
+                    // starts afresh.
+                    h = if ev.is_some() {
+                        steps.initial.min(h)
+                    } else {
+                        steps.initial
+                    };
+                    if let Some(ev) = ev {
+                        add_event(&mut events, ev);
+                    }
                     points.push(branch_point(e, &pt, n));
-                    h = steps.initial.min(h);
                     if !tick(1, pt.u[2]) {
                         return Err(interrupted());
                     }
-                    continue;
                 }
             }
-            if h <= steps.min && !crossed {
-                let dir = if pt.u[2] >= last_mu { 1.0 } else { -1.0 };
-                if let Some(b) = detect::across_strobe(e, &pt, n, dir) {
-                    // The same orbit, its impact now on the other side of the strobe.
-                    crossed = true;
-                    pt = b;
-                    points.push(branch_point(e, &pt, n));
-                    h = steps.initial;
-                    if !tick(1, pt.u[2]) {
-                        return Err(interrupted());
-                    }
-                    continue;
-                }
-            }
-            if h <= steps.min {
-                break format!(
-                    "the corrector failed at the smallest step near value {}",
-                    e.lambda(pt.u[2])
-                );
-            }
-            h = (h / 2.0).max(steps.min);
             continue;
         };
         let end = b.u[2] > 1.0 || b.u[2] < 0.0;
@@ -618,6 +601,55 @@ fn trace(
         events,
         termination,
     })
+}
+
+/// What to do after a failed step.
+enum Failed {
+    /// Try again with half the step.
+    Halve,
+    /// Go on from this point (a located boundary, or the orbit across the strobe).
+    Jump(Box<(Pt, Option<Event>)>),
+    /// End the branch, for this reason.
+    End(String),
+}
+
+/// After a failed step of length `h` from `pt`: locate a grazing or sticking boundary on the way
+/// (once per accepted point), or, at the smallest step, cross an impact that reached the strobe
+/// (once), or halve, or end. `flags` are (boundary located, strobe crossed) since the last
+/// accepted step; `dir` the sign of the branch's last move in μ.
+fn after_failure(
+    e: &mut Engine,
+    pt: &Pt,
+    n: u32,
+    h: f64,
+    flags: (&mut bool, &mut bool),
+    dir: f64,
+) -> Failed {
+    let (located, crossed) = flags;
+    let min = e.set.steps.min;
+    if !*located {
+        let t = pt.tangent;
+        let pred = [pt.u[0] + h * t[0], pt.u[1] + h * t[1], pt.u[2] + h * t[2]];
+        if let Some(ev) = detect::at_failure(e, pt, pred, n) {
+            // Continue from the boundary, once: the branch may go on beyond it.
+            *located = true;
+            return Failed::Jump(Box::new((ev.pt.clone(), Some(ev))));
+        }
+    }
+    if h <= min && !*crossed {
+        if let Some(b) = detect::across_strobe(e, pt, n, dir) {
+            // The same orbit, its impact now on the other side of the strobe.
+            *crossed = true;
+            return Failed::Jump(Box::new((b, None)));
+        }
+    }
+    if h <= min {
+        return Failed::End(format!(
+            "the corrector failed at the smallest step near value {}",
+            e.lambda(pt.u[2])
+        ));
+    }
+    Failed::Halve
 }
 
 /// Adds a located event unless the branch already has one of the same kind within 1e-12 of it in
