@@ -16,6 +16,8 @@
 
 use serde::Serialize;
 
+pub mod continuation;
+pub mod detect;
 pub mod floquet;
 pub mod shoot;
 
