@@ -6,7 +6,13 @@
 //! The data deserialise from the `SweepResult` JSON (`branches[].points[]` with `value`,
 //! `intensity`, `x` and `motion.class`), so the page can pass the points its workers computed,
 //! in any order and before the sweep is complete.
+//!
+//! Continued branches of periodic orbits (a continuation result, in `continuation`) are drawn
+//! over the points: one line per impact index of the orbit, as long as its impact count stays
+//! the same, solid where the orbit is stable and dashed where it is not, each bifurcation marked
+//! (a shape and colour per kind) and labelled with its kind and value.
 
+use super::overlay::{self, Continued, ContinuedPoint};
 use super::style::{self, backend, dots, label, padded, Layout, INK};
 use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
@@ -101,6 +107,10 @@ pub struct BifurcationData {
     pub to: Option<f64>,
     /// The branches.
     pub branches: Vec<BifurcationBranch>,
+    /// Continued branches of periodic orbits drawn over the points (a continuation result over
+    /// the same parameter), if any.
+    #[serde(default)]
+    pub continuation: Option<Continued>,
 }
 
 /// What goes up the vertical axis.
@@ -145,6 +155,14 @@ impl Quantity {
     fn values(self, p: &BifurcationPoint) -> Vec<f64> {
         match self {
             Quantity::Intensity => p.intensity.clone(),
+            Quantity::Displacement => p.x.iter().map(|v| v * 1e3).collect(),
+        }
+    }
+
+    /// A continued orbit's impact values in the vertical axis's unit (N·s or mm).
+    fn orbit_values(self, p: &ContinuedPoint) -> Vec<f64> {
+        match self {
+            Quantity::Intensity => p.intensities.clone(),
             Quantity::Displacement => p.x.iter().map(|v| v * 1e3).collect(),
         }
     }
@@ -199,7 +217,10 @@ fn class_colour(class: &str) -> RGBColor {
 ///   impact X in **mm** in the fixed frame ([`Quantity::Displacement`], `x` × 1000), the points'
 ///   range widened by 5 % below and 5 % + 16 % of the span above (legend room).
 ///
-/// A point of value `v` (SI) and impact value `i` is drawn at `(v · scale, i)` in these units.
+/// A point of value `v` (SI) and impact value `i` is drawn at `(v · scale, i)` in these units;
+/// so are the continued orbits' impacts (`intensities`, or `x` × 1000), and each bifurcation's
+/// marker sits on its branch at `(value · scale, y)` with `y` interpolated between the branch
+/// points around it (one marker per impact of the orbit there). The ranges include them.
 pub fn draw_bifurcation<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &BifurcationData,
@@ -208,6 +229,9 @@ pub fn draw_bifurcation<DB: DrawingBackend>(
 ) -> Result<Vec<PlotFrame>, ChartError> {
     style::check_size(area.dim_in_pixel(), (400, 260))?;
     check_branches(data)?;
+    if let Some(c) = &data.continuation {
+        c.check()?;
+    }
     let axis = axis_display(&data.parameter);
     let (x, y) = ranges(data, &axis, quantity);
     area.fill(&WHITE).map_err(backend)?;
@@ -243,6 +267,9 @@ pub fn draw_bifurcation<DB: DrawingBackend>(
             let marks = quantity.values(p).into_iter().map(|i| (v, i));
             dots(area, &chart, marks, colour, 2)?;
         }
+    }
+    if let Some(c) = &data.continuation {
+        draw_continued(area, &chart, c, axis.scale, quantity)?;
     }
     draw_legend(
         area,
@@ -280,14 +307,63 @@ fn ranges(
     quantity: Quantity,
 ) -> ((f64, f64), (f64, f64)) {
     let points = || data.branches.iter().flat_map(|b| b.points.iter());
+    let orbits = || {
+        data.continuation
+            .iter()
+            .flat_map(|c| c.branches.iter().flat_map(|b| b.points.iter()))
+    };
     let x = match (data.from, data.to) {
         (Some(a), Some(b)) if a.is_finite() && b.is_finite() => {
             padded([a * axis.scale, b * axis.scale], 0.02)
         }
-        _ => padded(points().map(|p| p.value * axis.scale), 0.02),
+        _ => padded(
+            points()
+                .map(|p| p.value)
+                .chain(orbits().map(|p| p.value))
+                .map(|v| v * axis.scale),
+            0.02,
+        ),
     };
-    let (y0, y1) = padded(points().flat_map(|p| quantity.values(p)), 0.05);
-    (x, (y0, y1 + 0.16 * (y1 - y0))) // legend room
+    let ys = points()
+        .flat_map(|p| quantity.values(p))
+        .chain(orbits().flat_map(|p| quantity.orbit_values(p)));
+    let (y0, y1) = padded(ys, 0.05);
+    // Legend room: one more row of legend with continued branches.
+    let room = if data.continuation.is_some() {
+        0.3
+    } else {
+        0.16
+    };
+    (x, (y0, y1 + room * (y1 - y0)))
+}
+
+/// The continued branches over the diagram: lines, then each bifurcation's markers and label.
+fn draw_continued<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &ChartContext<'_, DB, style::Xy>,
+    c: &Continued,
+    scale: f64,
+    quantity: Quantity,
+) -> Result<(), ChartError> {
+    let values = |p: &ContinuedPoint| quantity.orbit_values(p);
+    overlay::draw_lines(area, chart, c, scale, &values)?;
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    for b in &c.bifurcations {
+        let x = b.value * scale;
+        let ys: Vec<f64> = overlay::bifurcation_ys(c, b, &values)
+            .into_iter()
+            .filter(|y| x >= xr.start && x <= xr.end && *y >= yr.start && *y <= yr.end)
+            .collect();
+        for &y in &ys {
+            overlay::marker(area, &b.kind, style::pixel(area, chart, (x, y)), 5)?;
+        }
+        if let Some(top) = ys.iter().copied().reduce(f64::max) {
+            let (px, py) = style::pixel(area, chart, (x, top));
+            let text = overlay::bifurcation_label(b, scale);
+            label(area, &text, (px + 8, py - 10), 12, INK)?;
+        }
+    }
+    Ok(())
 }
 
 /// The legend, from `(lx, ly)` (the plot's top-left corner, pixels of `area`): a swatch per
@@ -321,13 +397,52 @@ fn draw_legend<DB: DrawingBackend>(
     let points = || data.branches.iter().flat_map(|b| b.points.iter());
     let impacts: usize = points().map(|p| p.intensity.len()).sum();
     let values: usize = points().count();
+    let mut counts = format!("{values} values, {impacts} recorded impacts");
+    if let Some(c) = &data.continuation {
+        continued_legend(area, (lx + 10, ly + 30), c)?;
+        let orbits: usize = c.branches.iter().map(|b| b.points.len()).sum();
+        counts.push_str(&format!(
+            "; {} continued branches, {orbits} orbits, {} bifurcations",
+            c.branches.len(),
+            c.bifurcations.len()
+        ));
+        return label(
+            area,
+            &counts,
+            (lx + 10, ly + 48),
+            12,
+            RGBColor(95, 107, 122),
+        );
+    }
     label(
         area,
-        &format!("{values} values, {impacts} recorded impacts"),
+        &counts,
         (lx + 10, ly + 30),
         12,
         RGBColor(95, 107, 122),
     )
+}
+
+/// The legend row of the continued branches from `(x, y)`: the two line styles, then a marker
+/// per bifurcation kind found.
+fn continued_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    (mut x, y): (i32, i32),
+    c: &Continued,
+) -> Result<(), ChartError> {
+    for (stable, text) in [(true, "stable orbit"), (false, "unstable orbit")] {
+        overlay::segment(area, (x, y), (x + 22, y), stable)?;
+        label(area, text, (x + 27, y), 13, INK)?;
+        x += 40 + 7 * text.chars().count() as i32;
+    }
+    for k in overlay::KINDS.iter() {
+        if c.bifurcations.iter().any(|b| b.kind == k.0) {
+            overlay::marker(area, k.0, (x + 5, y), 5)?;
+            label(area, k.2, (x + 14, y), 13, INK)?;
+            x += 28 + 7 * k.2.chars().count() as i32;
+        }
+    }
+    Ok(())
 }
 
 /// The diagram of a finished sweep as SVG text.
@@ -419,6 +534,7 @@ mod tests {
                     points: values.iter().rev().map(|&v| point(v, 2)).collect(),
                 },
             ],
+            continuation: None,
         };
         let (w, h) = (800, 420);
         for quantity in [Quantity::Intensity, Quantity::Displacement] {
@@ -483,11 +599,219 @@ mod tests {
                 direction: "sideways".into(),
                 points: vec![],
             }],
+            continuation: None,
         };
         let mut svg = String::new();
         let root = plotters_svg::SVGBackend::with_string(&mut svg, (600, 400)).into_drawing_area();
         let e = draw_bifurcation(&root, &data, Quantity::Intensity, Colouring::Branch)
             .expect_err("bad");
         assert!(e.to_string().contains("branches[0].direction"), "{e}");
+    }
+
+    /// A period-1 branch over backlash 1 … 2 mm: stable up to 1.5 mm, unstable after, one impact
+    /// up to 1.8 mm and two after; a fold at 1.5 mm and a period doubling at 1.7 mm.
+    fn continued() -> Continued {
+        let point = |k: u32| {
+            let value = 1e-3 + 1e-4 * f64::from(k);
+            let n = if k <= 8 { 1 } else { 2 };
+            ContinuedPoint {
+                value,
+                stable: k <= 5,
+                intensities: (0..n)
+                    .map(|i| 0.01 + 0.02 * value * 1e3 + 0.005 * f64::from(i))
+                    .collect(),
+                x: (0..n)
+                    .map(|i| 1e-4 * (1.0 + f64::from(i)) * value * 1e3)
+                    .collect(),
+                multipliers: None,
+            }
+        };
+        let bif = |kind: &str, value: f64| overlay::ContinuedBifurcation {
+            kind: kind.into(),
+            value,
+            period: 1,
+            branch: 0,
+            multipliers: None,
+        };
+        Continued {
+            branches: vec![overlay::ContinuedBranch {
+                period: 1,
+                points: (0..=10).map(point).collect(),
+            }],
+            bifurcations: vec![bif("fold", 1.5e-3), bif("period_doubling", 1.7e-3)],
+        }
+    }
+
+    #[test]
+    fn continued_branches_are_solid_where_stable_dashed_where_not_and_every_bifurcation_is_marked()
+    {
+        use crate::chart::testing::{check_frame, elements, hex, near, points};
+        let c = continued();
+        let data = BifurcationData {
+            parameter: "pair.backlash".into(),
+            from: Some(1e-3),
+            to: Some(2e-3),
+            branches: vec![],
+            continuation: Some(c.clone()),
+        };
+        let (w, h) = (900, 480);
+        let mut svg = String::new();
+        let frames = {
+            let root = plotters_svg::SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+            draw_bifurcation(&root, &data, Quantity::Intensity, Colouring::Branch).expect("draws")
+        };
+        let f = &frames[0];
+        check_frame(f, (w, h));
+        let lines = |colour| -> Vec<Vec<(f64, f64)>> {
+            elements(&svg, "polyline")
+                .iter()
+                .filter(|e| {
+                    e.get("stroke") == Some(&hex(colour))
+                        && e.get("stroke-width").map(String::as_str) == Some("2")
+                })
+                .map(points)
+                .collect()
+        };
+        // Inside the plot only (the legend's samples lie above the data).
+        let in_plot = |l: &Vec<(f64, f64)>| {
+            l.iter().all(|&(x, y)| {
+                x >= f.left - 1.0
+                    && x <= f.left + f.width + 1.0
+                    && y >= f.top
+                    && y <= f.top + f.height + 1.0
+            }) && l.iter().any(|&(_, y)| y > f.top + 0.3 * f.height)
+        };
+        let solid: Vec<_> = lines(overlay::STABLE).into_iter().filter(in_plot).collect();
+        let dashes: Vec<_> = lines(overlay::UNSTABLE)
+            .into_iter()
+            .filter(in_plot)
+            .collect();
+        let pts = &c.branches[0].points;
+        let mut want_solid = 0;
+        let mut unstable_segments = Vec::new();
+        for pair in pts.windows(2) {
+            let (a, b) = (&pair[0], &pair[1]);
+            if a.intensities.len() != b.intensities.len() {
+                continue; // the impact count changes: no line joins them
+            }
+            for k in 0..a.intensities.len() {
+                let (p, q) = (
+                    (a.value * 1e3, a.intensities[k]),
+                    (b.value * 1e3, b.intensities[k]),
+                );
+                if a.stable && b.stable {
+                    want_solid += 1;
+                    assert!(
+                        solid
+                            .iter()
+                            .any(|l| l.len() == 2 && near(f, p, l[0]) && near(f, q, l[1])),
+                        "no solid line from {p:?} to {q:?}"
+                    );
+                } else {
+                    unstable_segments.push((f.to_pixel(p), f.to_pixel(q)));
+                }
+            }
+        }
+        assert_eq!(
+            solid.len(),
+            want_solid,
+            "one solid line per stable segment, no other"
+        );
+        assert!(!unstable_segments.is_empty() && dashes.len() > unstable_segments.len());
+        // Every dash lies on an unstable segment and is at most a dash long.
+        let on = |p: (f64, f64), (a, b): ((f64, f64), (f64, f64))| {
+            let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+            let t = (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
+            (a.0 + t * dx - p.0).hypot(a.1 + t * dy - p.1) <= 1.5
+        };
+        for d in &dashes {
+            let len = (d[1].0 - d[0].0).hypot(d[1].1 - d[0].1);
+            assert!(len <= overlay::DASH.0 + 1.5, "dash of {len} px");
+            assert!(
+                d.iter()
+                    .all(|&p| unstable_segments.iter().any(|&s| on(p, s))),
+                "a dash off the unstable segments: {d:?}"
+            );
+        }
+        // Each unstable segment carries dashes.
+        for s in &unstable_segments {
+            assert!(dashes.iter().any(|d| on(d[0], *s)), "no dash on {s:?}");
+        }
+    }
+
+    #[test]
+    fn every_bifurcation_is_marked_on_its_branch_and_labelled() {
+        use crate::chart::testing::{elements, hex, near};
+        let data = BifurcationData {
+            parameter: "pair.backlash".into(),
+            from: Some(1e-3),
+            to: Some(2e-3),
+            branches: vec![],
+            continuation: Some(continued()),
+        };
+        let mut svg = String::new();
+        let frames = {
+            let root =
+                plotters_svg::SVGBackend::with_string(&mut svg, (900, 480)).into_drawing_area();
+            draw_bifurcation(&root, &data, Quantity::Intensity, Colouring::Branch).expect("draws")
+        };
+        let f = &frames[0];
+        // One marker per bifurcation in the plot plus one per kind in the legend, labelled with
+        // the value in mm.
+        let pd = elements(&svg, "circle")
+            .into_iter()
+            .filter(|e| e.get("fill") == Some(&hex(overlay::KINDS[0].3)))
+            .count();
+        let fold = elements(&svg, "polygon")
+            .into_iter()
+            .filter(|e| e.get("fill") == Some(&hex(overlay::KINDS[1].3)))
+            .count();
+        assert_eq!((pd, fold), (2, 2), "PD and fold markers: plot + legend");
+        for text in [
+            "fold 1.50",
+            "PD 1.70",
+            "stable orbit",
+            "unstable orbit",
+            "fold (μ = +1)",
+            "period doubling (μ = −1)",
+            "1 continued branches",
+        ] {
+            assert!(svg.contains(text), "missing {text:?}");
+        }
+        // Where the PD sits: on the line between the points at 1.6 and 1.8 mm.
+        let y = 0.01 + 0.02 * 1.7;
+        let circle = elements(&svg, "circle")
+            .into_iter()
+            .find(|e| {
+                e.get("fill") == Some(&hex(overlay::KINDS[0].3))
+                    && crate::chart::testing::num(e, "cy") > f.top + 0.3 * f.height
+            })
+            .expect("PD marker in the plot");
+        let got = (
+            crate::chart::testing::num(&circle, "cx"),
+            crate::chart::testing::num(&circle, "cy"),
+        );
+        assert!(near(f, (1.7, y), got), "PD marker at {got:?}");
+    }
+
+    #[test]
+    fn bad_continued_data_is_named() {
+        let mut c = continued();
+        c.bifurcations[0].kind = "hopf".into();
+        let data = BifurcationData {
+            parameter: "pair.backlash".into(),
+            from: None,
+            to: None,
+            branches: vec![],
+            continuation: Some(c),
+        };
+        let mut svg = String::new();
+        let root = plotters_svg::SVGBackend::with_string(&mut svg, (600, 400)).into_drawing_area();
+        let e = draw_bifurcation(&root, &data, Quantity::Intensity, Colouring::Branch)
+            .expect_err("bad");
+        assert!(
+            e.to_string().contains("continuation.bifurcations[0].kind"),
+            "{e}"
+        );
     }
 }

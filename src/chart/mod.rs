@@ -16,10 +16,13 @@
 //!
 //! [`DrawingBackend`]: plotters::prelude::DrawingBackend
 
+pub mod basins;
 pub mod bifurcation;
 mod frame;
 pub mod gearbox;
+pub mod multipliers;
 pub mod optim;
+pub mod overlay;
 pub mod phase;
 pub mod regime;
 pub mod scaled;
