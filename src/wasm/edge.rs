@@ -9,7 +9,7 @@
 use super::args::{
     canvas, data, function, name, numbers, optional_finite, optional_whole, text, whole,
 };
-use super::{analysis, gearbox as gb, limits, optim, sensitivity as sens, WasmError};
+use super::{analysis, gearbox as gb, limits, optim, orbit, sensitivity as sens, WasmError};
 use wasm_bindgen::prelude::*;
 
 /// Largest count argument (periods, samples, indices, sizes): the callee checks its own range.
@@ -674,4 +674,55 @@ pub fn sensitivity_svg(
     let d = data(&data_, "data", SENSITIVITY)?;
     let (w, h) = size(&width, &height)?;
     sens::sensitivity_svg_js(d, w, h)
+}
+
+// ------------------------------------------------------------------ periodic orbits
+
+const CONTINUED: &str = "{ parameter, branches, bifurcations }";
+const BASINS: &str = "{ z, z_dot, cells, attractors }";
+
+/// JS `drawMultipliers(canvas, data, pixelRatio?)`: [`orbit::draw_multipliers_js`].
+#[wasm_bindgen(js_name = drawMultipliers)]
+pub fn draw_multipliers(
+    canvas_: JsValue,
+    data_: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawMultipliers")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", CONTINUED)?;
+    orbit::draw_multipliers_js(c, d, ratio(&pixel_ratio)?)
+}
+
+/// JS `multipliersSvg(data, width, height)`: [`orbit::multipliers_svg_js`].
+#[wasm_bindgen(js_name = multipliersSvg)]
+pub fn multipliers_svg(
+    data_: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", CONTINUED)?;
+    let (w, h) = size(&width, &height)?;
+    orbit::multipliers_svg_js(d, w, h)
+}
+
+/// JS `drawBasins(canvas, data, pixelRatio?)`: [`orbit::draw_basins_js`].
+#[wasm_bindgen(js_name = drawBasins)]
+pub fn draw_basins(
+    canvas_: JsValue,
+    data_: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawBasins")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", BASINS)?;
+    orbit::draw_basins_js(c, d, ratio(&pixel_ratio)?)
+}
+
+/// JS `basinsSvg(data, width, height)`: [`orbit::basins_svg_js`].
+#[wasm_bindgen(js_name = basinsSvg)]
+pub fn basins_svg(data_: JsValue, width: JsValue, height: JsValue) -> Result<String, WasmError> {
+    let d = data(&data_, "data", BASINS)?;
+    let (w, h) = size(&width, &height)?;
+    orbit::basins_svg_js(d, w, h)
 }

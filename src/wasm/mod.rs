@@ -47,10 +47,12 @@
 //! `drawPoincareMap`, `drawSpectrum`, `drawBifurcation`, `drawRegimeMap`; for optimisation
 //! `optimizePresetNames`, `optimizePreset`, `validateOptimization`, `initialDesign`,
 //! `optimizeAlgorithm`, `drawOptimizationConvergence`, `drawKrigingFit`, `drawDesignTotals`;
-//! for the work limits `workLimits`, `estimateWork`;
+//! for the work limits `workLimits`, `estimateWork`; for periodic orbits `drawMultipliers`,
+//! `drawBasins`;
 //! and each chart as an SVG document, `timeResponseSvg`, `phaseMapSvg`, `poincareMapSvg`,
 //! `spectrumSvg`, `bifurcationSvg`, `regimeMapSvg`, `gearboxTotalsSvg`,
-//! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`.
+//! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`, `multipliersSvg`,
+//! `basinsSvg`.
 //!
 //! ## Charts
 //! Every `draw…` export takes an optional last argument `pixelRatio` (canvas px per CSS px,
@@ -69,6 +71,7 @@ pub mod figures;
 mod gearbox;
 mod limits;
 mod optim;
+mod orbit;
 mod sensitivity;
 mod series;
 
@@ -139,7 +142,7 @@ pub fn error_message(e: &Error) -> String {
                 format!("{field}: {text}")
             }
         }
-        Error::Solver(_) | Error::Chart(_) | Error::Surrogate(_) => text,
+        Error::Solver(_) | Error::Chart(_) | Error::Surrogate(_) | Error::Orbit(_) => text,
     }
 }
 

@@ -74,4 +74,89 @@ export const markup = `
   </div>
   <p class="hint" id="bif-summary"></p>
 </section>
+<section class="panel" id="bif-orbits">
+  <h2>Periodic orbits: continued branches
+    <span class="spacer"></span>
+    <button type="button" id="bif-cont-csv" class="secondary small" disabled>Export CSV</button>
+    <button type="button" id="bif-cont-json" class="secondary small" disabled>Export JSON</button>
+  </h2>
+  <form id="bif-cont-form" class="an-row" novalidate autocomplete="off">
+    <fieldset>
+      <legend>Continue branches</legend>
+      <p class="hint">Follows the period-n orbit of the diagram's scenario from <em>From</em> to <em>To</em> of the swept parameter (pseudo-arclength, both stable and unstable orbits) and draws it over the diagram: stable solid, unstable dashed, bifurcations marked.</p>
+      <div class="row2">
+        <div class="field"><label for="bif-cont-period">Period n <span class="unit">–</span></label><input id="bif-cont-period" type="number" step="1" min="1" value="1"></div>
+        <div class="field"><label for="bif-cont-preset">Continuation preset</label>
+          <select id="bif-cont-preset" class="wide" aria-label="Continuation preset"><option value="">(the diagram's sweep)</option></select></div>
+      </div>
+      <p class="field-error" id="bif-cont-error" aria-live="polite"></p>
+      <div class="actions">
+        <button type="submit" id="bif-cont-run" class="primary" disabled>Continue branches</button>
+        <button type="button" id="bif-cont-cancel" class="secondary" disabled>Cancel</button>
+      </div>
+      <progress id="bif-cont-progress" max="1" value="0" aria-label="Continuation progress"></progress>
+      <p class="status" id="bif-cont-status" aria-live="polite"></p>
+    </fieldset>
+    <fieldset>
+      <legend>Bifurcations found</legend>
+      <table class="gb-results orbit-list" id="bif-cont-list" aria-label="Bifurcations found">
+        <thead><tr><th scope="col">kind</th><th scope="col">value</th><th scope="col">period n</th><th scope="col">multipliers μ₁, μ₂</th></tr></thead>
+        <tbody></tbody>
+      </table>
+      <p class="hint" id="bif-cont-summary"></p>
+    </fieldset>
+  </form>
+</section>
+<section class="panel">
+  <h2>Floquet multipliers along the branches</h2>
+  <div class="chart-box">
+    <canvas id="bif-mult-chart" class="chart" width="900" height="460" aria-label="Floquet multipliers in the complex plane"></canvas>
+    <p class="chart-placeholder" id="bif-mult-placeholder"><span>Press <strong>Continue branches</strong>: the multipliers of every orbit appear here.</span></p>
+  </div>
+</section>
+<section class="panel" id="bif-basins">
+  <h2>Basins of attraction
+    <span class="spacer"></span>
+    <button type="button" id="bif-basins-csv" class="secondary small" disabled>Export CSV</button>
+    <button type="button" id="bif-basins-json" class="secondary small" disabled>Export JSON</button>
+  </h2>
+  <form id="bif-basins-form" class="an-row" novalidate autocomplete="off">
+    <fieldset>
+      <legend>Initial states</legend>
+      <div class="field"><label for="bif-basins-preset">Basins preset</label>
+        <select id="bif-basins-preset" class="wide" aria-label="Basins preset"><option value="">(the diagram's scenario)</option></select></div>
+      <div class="field"><label for="bif-basins-value">Parameter value <span class="unit" data-unit="bif">mm</span></label><input id="bif-basins-value" type="number" step="any"></div>
+      <div class="row3">
+        <div class="field"><label for="bif-basins-z-from">z₀ from <span class="unit">mm</span></label><input id="bif-basins-z-from" type="number" step="any"></div>
+        <div class="field"><label for="bif-basins-z-to">z₀ to <span class="unit">mm</span></label><input id="bif-basins-z-to" type="number" step="any"></div>
+        <div class="field"><label for="bif-basins-z-steps">z₀ steps <span class="unit">–</span></label><input id="bif-basins-z-steps" type="number" step="1" min="1"></div>
+      </div>
+      <div class="row3">
+        <div class="field"><label for="bif-basins-v-from">ż₀ from <span class="unit">mm/s</span></label><input id="bif-basins-v-from" type="number" step="any"></div>
+        <div class="field"><label for="bif-basins-v-to">ż₀ to <span class="unit">mm/s</span></label><input id="bif-basins-v-to" type="number" step="any"></div>
+        <div class="field"><label for="bif-basins-v-steps">ż₀ steps <span class="unit">–</span></label><input id="bif-basins-v-steps" type="number" step="1" min="1"></div>
+      </div>
+      <p class="field-error" id="bif-basins-error" aria-live="polite"></p>
+    </fieldset>
+    <fieldset>
+      <legend>Run</legend>
+      <div class="row2">
+        <div class="field"><label for="bif-basins-transient">Transient periods <span class="unit">–</span></label><input id="bif-basins-transient" type="number" step="1" min="0"></div>
+        <div class="field"><label for="bif-basins-max-period">Largest period n <span class="unit">–</span></label><input id="bif-basins-max-period" type="number" step="1" min="1"></div>
+      </div>
+      <p class="hint" id="bif-basins-plan"></p>
+      <div class="actions">
+        <button type="submit" id="bif-basins-run" class="primary" disabled>Run basins</button>
+        <button type="button" id="bif-basins-cancel" class="secondary" disabled>Cancel</button>
+      </div>
+      <progress id="bif-basins-progress" max="1" value="0" aria-label="Basins progress"></progress>
+      <p class="status" id="bif-basins-status" aria-live="polite"></p>
+    </fieldset>
+  </form>
+  <div class="chart-box">
+    <canvas id="bif-basins-chart" class="chart" width="900" height="460" aria-label="Basins of attraction"></canvas>
+    <p class="chart-placeholder" id="bif-basins-placeholder"><span>Press <strong>Run basins</strong>: rows of initial states appear as the workers compute them.</span></p>
+  </div>
+  <p class="hint" id="bif-basins-summary"></p>
+</section>
 `;
