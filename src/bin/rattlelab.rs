@@ -25,6 +25,7 @@ use rattlelab::noise::gearbox::{
 use rattlelab::optim::gearbox::OptimizeFile;
 use rattlelab::optim::settings::INITIAL_POINTS;
 use rattlelab::optim::stats::{bands_csv, run_seeds, SeedRun};
+use rattlelab::orbit::basins::BasinsFile;
 use rattlelab::report::SimulationReport;
 use rattlelab::solver::{simulate_with, Options};
 use std::io::Write;
@@ -112,6 +113,15 @@ enum Command {
         /// Map file (JSON; `-` reads standard input).
         map: PathBuf,
         /// Print one row per cell as CSV instead of JSON.
+        #[arg(long)]
+        csv: bool,
+    },
+    /// Basins of attraction: a grid of initial states (z₀, ż₀), each run for a transient and
+    /// classified by the attractor (strobe cycle) it reaches (JSON, or one row per cell as CSV).
+    Basins {
+        /// Basins file (JSON; `-` reads standard input).
+        basins: PathBuf,
+        /// Print one row per cell (z₀, ż₀, attractor index) as CSV instead of JSON.
         #[arg(long)]
         csv: bool,
     },
@@ -250,6 +260,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             csv,
         } => spectrum_command(&scenario, &signal, periods, samples_per_period, peaks, csv),
         Command::Map { map, csv } => map_command(&map, csv),
+        Command::Basins { basins, csv } => basins_command(&basins, csv),
         Command::Optimize {
             optimize,
             csv,
@@ -423,6 +434,32 @@ fn map_command(map: &PathBuf, csv: bool) -> Result<String, Failure> {
         return Ok(map_csv(&result));
     }
     Ok(serde_json::to_string(&result).expect("serialises") + "\n")
+}
+
+/// Run a basins document, with progress on stderr.
+fn basins_command(path: &PathBuf, csv: bool) -> Result<String, Failure> {
+    let file: BasinsFile = rattlelab::doc::parse_file(&read_input(path)?)?;
+    let b = file.validate()?;
+    let mut last = std::time::Instant::now();
+    let result = rattlelab::orbit::basins::run(&b, &mut |done, all| {
+        progress_line(&mut last, done, all, "cells");
+        true
+    })?;
+    finish_progress(b.cells());
+    if csv {
+        let mut out = String::from("z_m,z_dot_m_per_s,attractor\n");
+        let nz = result.z.len();
+        for (i, a) in result.cells.iter().enumerate() {
+            let (z, v) = (result.z[i % nz], result.z_dot[i / nz]);
+            out.push_str(&format!("{z},{v},{a}\n"));
+        }
+        return Ok(out);
+    }
+    let mut v = serde_json::to_value(&result).expect("serialises");
+    if let Some(n) = b.notes() {
+        v["notes"] = serde_json::json!(n);
+    }
+    Ok(serde_json::to_string(&v).expect("serialises") + "\n")
 }
 
 /// Run an optimisation document's algorithms over its seeds, with progress on stderr (and a

@@ -7,6 +7,7 @@
 //! - [`scenario`]: one idler-gear pair ([`scenario::ScenarioFile`] → [`crate::model::Scenario`]).
 //! - [`gearbox`]: a layshaft gearbox ([`gearbox::GearboxFile`] → [`crate::model::gearbox::Gearbox`]).
 //! - [`sweep`]: parameter sweeps and regime maps ([`sweep::SweepFile`], [`sweep::MapFile`]).
+//! - [`basins`]: basins of attraction over a grid of initial states ([`basins::BasinsFile`]).
 //! - [`optimize`]: a low-noise design problem ([`optimize::OptimizeFile`]) and the gearbox's
 //!   its design variables ([`parameter::Parameter`]).
 //! - [`parameter`]: the one path type of the scalars a sweep, a map or an optimisation varies.
@@ -16,6 +17,7 @@
 //! Layers: `error` ← `model` ← `doc` ← (solver, analysis, noise, optim, …). The formats are
 //! described field by field in docs/formats.md.
 
+pub mod basins;
 pub mod gearbox;
 pub mod limits;
 pub mod optimize;

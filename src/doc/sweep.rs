@@ -130,7 +130,10 @@ impl Sweep {
     }
 }
 
-fn resolve_base(base: &BaseScenario, run: Option<&RunFile>) -> Result<Scenario, ParamError> {
+pub(crate) fn resolve_base(
+    base: &BaseScenario,
+    run: Option<&RunFile>,
+) -> Result<Scenario, ParamError> {
     let mut file: ScenarioFile = match base {
         BaseScenario::Inline(f) => (**f).clone(),
         BaseScenario::Preset(name) => parse_file(preset(name).ok_or_else(|| {

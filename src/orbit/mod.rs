@@ -16,6 +16,8 @@
 
 use serde::Serialize;
 
+pub mod basins;
+
 // Submodules (each added by the change that writes it): `shoot` (Newton shooting and the map
 // `P^n` with its Jacobian), `floquet` (multipliers), `continuation` (pseudo-arclength and
 // bifurcations), `basins` (basins of attraction).
