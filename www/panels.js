@@ -118,7 +118,18 @@ export const PANELS = [
     view: { quantity: ['intensity', 'displacement'], colouring: ['branch', 'motion'] },
     autoRun: true,
     recognise: (doc) => Boolean(doc.scenario && doc.parameter !== undefined),
-    charts: [{ canvas: 'bif-chart', embed: 'bifurcation', main: true }],
+    charts: [{ canvas: 'bif-chart', embed: 'bifurcation', main: true }, { canvas: 'bif-mult-chart' }, { canvas: 'bif-basins-chart' }],
+    fields: [
+      { path: 'period', label: 'Period n', si: '' },
+      { path: 'z.from', label: 'z₀ from', si: 'm' },
+      { path: 'z.to', label: 'z₀ to', si: 'm' },
+      { path: 'z.steps', label: 'z₀ steps', si: '' },
+      { path: 'z_dot.from', label: 'ż₀ from', si: 'm/s' },
+      { path: 'z_dot.to', label: 'ż₀ to', si: 'm/s' },
+      { path: 'z_dot.steps', label: 'ż₀ steps', si: '' },
+      { path: 'transient', label: 'Transient periods', si: '' },
+      { path: 'max_period', label: 'Largest period n', si: '' },
+    ],
     jobs: {
       'bifurcation.points': {
         doc: 'sweepPoints: cold points of value indices start .. start + count',
@@ -129,6 +140,16 @@ export const PANELS = [
         doc: 'sweepContinuation: one direction of a continuation sweep, point by point',
         fields: ['json'],
         replies: ['point', 'branch-done'],
+      },
+      'bifurcation.continue': {
+        doc: 'continueOrbits: the period-n orbit continued over the parameter range, bifurcations located',
+        fields: ['json'],
+        replies: ['progress', 'continued'],
+      },
+      'bifurcation.basins': {
+        doc: 'basinsRows: rows fromRow .. toRow of a basins grid, each initial state classified',
+        fields: ['json', 'fromRow', 'toRow'],
+        replies: ['progress', 'basins-rows'],
       },
     },
   },

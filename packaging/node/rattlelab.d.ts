@@ -997,6 +997,9 @@ export interface BifurcationData {
     direction: "forward" | "backward";
     points: Array<Pick<SweepPoint, "value" | "intensity" | "x"> & { motion: Pick<MotionType, "class"> }>;
   }>;
+  /** Continued branches of periodic orbits over the same parameter, drawn over the points
+   * (stable solid, unstable dashed, bifurcations marked). */
+  continuation?: ContinuedChartData | null;
 }
 
 /** `drawRegimeMap`'s data: cells row-major (y outer) as `mapCells` returns them, `null` where
@@ -1768,3 +1771,162 @@ export function drawSensitivity(canvas: CanvasElement, data: SensitivityChartDat
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function sensitivitySvg(data: SensitivityChartData, width: number, height: number): string;
+
+// ============================================================================ periodic orbits
+
+/** A bifurcation's kind (docs/model.md section 3). */
+export type BifurcationKind = "period_doubling" | "fold" | "neimark_sacker" | "grazing" | "sticking";
+
+/** A multiplier as `[re, im]`, dimensionless. */
+export type Multiplier = [number, number];
+
+/** What the orbit charts read of a continuation result (`drawBifurcation`'s `continuation`,
+ * `drawMultipliers`). */
+export interface ContinuedChartData {
+  branches: Array<{
+    period: number;
+    points: Array<{ value: number; stable: boolean; intensities?: number[]; x?: number[]; multipliers?: [Multiplier, Multiplier] }>;
+  }>;
+  bifurcations?: Array<{ kind: BifurcationKind; value: number; period: number; branch: number; multipliers?: [Multiplier, Multiplier] }>;
+}
+
+/** `drawMultipliers`' data: a continuation result. */
+export interface MultipliersChartData extends ContinuedChartData {
+  /** Scenario path of the continued parameter. */
+  parameter: ParameterPath;
+}
+
+/** A basins document (`rattlelab basins`), SI. */
+export interface BasinsDocument {
+  notes?: string;
+  /** The base scenario, inline or a preset name. */
+  scenario: ScenarioDocument | string;
+  /** The gap axis z₀, m (default 0 to the backlash, 41 values). */
+  z?: { from?: number; to?: number; steps?: number };
+  /** The gap-rate axis ż₀, m/s (default ± R_d Σ H_k, 41 values). */
+  z_dot?: { from?: number; to?: number; steps?: number };
+  /** Periods run before the classification (default 200). */
+  transient?: number;
+  /** Periods recorded for it (default 2 × max_period). */
+  record?: number;
+  /** Largest period of the detector (default 8, at most 32). */
+  max_period?: number;
+  run?: RunDocument;
+}
+
+/** `validateBasins`' result: the grid with its defaults. */
+export interface BasinsValidation {
+  /** z₀ values, m (the columns). */
+  z: number[];
+  /** ż₀ values, m/s (the rows). */
+  z_dot: number[];
+  rows: number;
+  cells: number;
+  transient: number;
+  record: number;
+  max_period: number;
+  notes: string | null;
+}
+
+/** `basinsRows`' result: the cells of rows `from_row .. to_row` packed in typed arrays. */
+export interface BasinsChunk {
+  from_row: number;
+  to_row: number;
+  /** Period n per cell, 0 when not periodic. */
+  period: Uint32Array;
+  impacts_per_period: Float64Array;
+  /** 1 when the cell sticks. */
+  sticks: Uint8Array;
+  /** Cell k's strobe cycle is `cycle_offsets[k] .. cycle_offsets[k + 1]` of `z`, `z_dot`, `contact`. */
+  cycle_offsets: Uint32Array;
+  /** Gap at the cycle's strobes, m. */
+  z: Float64Array;
+  /** Gap rate at the cycle's strobes, m/s. */
+  z_dot: Float64Array;
+  contact: Uint8Array;
+  /** Cell k's impacts are `impact_offsets[k] .. impact_offsets[k + 1]` of `intensities`. */
+  impact_offsets: Uint32Array;
+  /** N·s. */
+  intensities: Float64Array;
+}
+
+/** One attractor of a basins grid. */
+export interface BasinAttractor {
+  index: number;
+  period: number;
+  impacts_per_period: number;
+  sticks: boolean;
+  /** Gap at the cycle's strobes, m. */
+  z: number[];
+  /** Gap rate there, m/s. */
+  z_dot: number[];
+  contact: boolean[];
+  /** N·s. */
+  intensities: number[];
+  /** Cells that reach it. */
+  cells: number;
+  first_cell: number;
+  kind: "no_impact" | "sticking" | "impacting";
+}
+
+/** `mergeBasins`' result. */
+export interface BasinsResult {
+  /** z₀ values, m. */
+  z: number[];
+  /** ż₀ values, m/s. */
+  z_dot: number[];
+  /** Attractor index per cell, row-major with one row per ż₀ value; `null` where no chunk held the row. */
+  cells: Array<number | null>;
+  attractors: BasinAttractor[];
+  /** The index of the cells that are not periodic within `max_period`. */
+  not_periodic_index: number;
+  not_periodic_cells: number;
+  transient: number;
+  record: number;
+  max_period: number;
+  /** Cells of rows no chunk held. */
+  pending_cells: number;
+  complete: boolean;
+}
+
+/** `drawBasins`' data: a `BasinsResult` (or its `{ z, z_dot, cells, attractors }`). */
+export interface BasinsChartData {
+  z: number[];
+  z_dot: number[];
+  cells: Array<number | null>;
+  attractors: Array<Pick<BasinAttractor, "index" | "period" | "impacts_per_period" | "sticks"> & { kind?: string }>;
+}
+
+/**
+ * The basins document's grid with its defaults.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function validateBasins(json: string): BasinsValidation;
+/**
+ * Rows `fromRow .. toRow` (exclusive) of a basins grid, each cell run and classified;
+ * `onProgress(done, total)` counts cells, `false` cancels.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function basinsRows(json: string, fromRow: number, toRow: number, onProgress: ProgressCallback): BasinsChunk;
+/**
+ * Assembles chunks (any order, each row at most once) into the grid's result, exact for any
+ * split; missing rows are `null` cells.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function mergeBasins(json: string, chunks: BasinsChunk[]): BasinsResult;
+/** Draws the Floquet multipliers of a continuation result in the complex plane. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function drawMultipliers(canvas: CanvasElement, data: MultipliersChartData, pixelRatio?: number): PlotFrame[];
+/** The multipliers chart as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function multipliersSvg(data: MultipliersChartData, width: number, height: number): string;
+/** Draws the basins of attraction (z₀ in mm across, ż₀ in mm/s up). Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function drawBasins(canvas: CanvasElement, data: BasinsChartData, pixelRatio?: number): PlotFrame[];
+/** The basins chart as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function basinsSvg(data: BasinsChartData, width: number, height: number): string;

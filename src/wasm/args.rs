@@ -169,6 +169,28 @@ pub fn data(v: &JsValue, name: &str, what: &str) -> Result<JsValue, WasmError> {
     Ok(v.clone())
 }
 
+/// A list argument (objects an export returned, maybe after `postMessage`): an array within
+/// the size limits of the module docs, checked before it is read; `what` says what its elements
+/// are.
+pub fn list(v: &JsValue, name: &str, what: &str) -> Result<Vec<JsValue>, WasmError> {
+    if !Array::is_array(v) {
+        return Err(wrong_type(name, &format!("an array ({what})"), v));
+    }
+    check_size(v, name)?;
+    Ok(v.unchecked_ref::<Array>().iter().collect())
+}
+
+/// The length of a typed array of numbers (nothing inside to walk), or `None`.
+fn typed_len(v: &JsValue) -> Option<u32> {
+    if let Some(a) = v.dyn_ref::<js_sys::Float64Array>() {
+        Some(a.length())
+    } else if let Some(a) = v.dyn_ref::<js_sys::Uint32Array>() {
+        Some(a.length())
+    } else {
+        v.dyn_ref::<js_sys::Uint8Array>().map(|a| a.length())
+    }
+}
+
 /// Walks `v` (objects, arrays, typed arrays) and fails on the first array longer than
 /// [`MAX_ARRAY`], more than [`MAX_ELEMENTS`] in all or nesting deeper than [`MAX_DEPTH`] (so a
 /// cycle fails too); the error names the path (`data.branches[0].points`).
@@ -183,10 +205,10 @@ fn check_size(v: &JsValue, name: &str) -> Result<(), WasmError> {
             }
             .into());
         }
-        let len = if let Some(a) = value.dyn_ref::<js_sys::Float64Array>() {
+        let len = if let Some(n) = typed_len(&value) {
             // Numbers only: nothing inside to walk.
-            check_len(&path, a.length())?;
-            seen += u64::from(a.length());
+            check_len(&path, n)?;
+            seen += u64::from(n);
             continue;
         } else if Array::is_array(&value) {
             let a: &Array = value.unchecked_ref();

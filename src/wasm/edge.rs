@@ -7,7 +7,7 @@
 //! (`presetNames`, `figurePresets`, …) stay where they are.
 
 use super::args::{
-    canvas, data, function, name, numbers, optional_finite, optional_whole, text, whole,
+    canvas, data, function, list, name, numbers, optional_finite, optional_whole, text, whole,
 };
 use super::{analysis, gearbox as gb, limits, optim, orbit, sensitivity as sens, WasmError};
 use wasm_bindgen::prelude::*;
@@ -679,6 +679,35 @@ pub fn sensitivity_svg(
 // ------------------------------------------------------------------ periodic orbits
 
 const CONTINUED: &str = "{ parameter, branches, bifurcations }";
+const BASINS_DOC: &str = "basins JSON text";
+
+/// JS `validateBasins(json)`: [`orbit::validate_basins`].
+#[wasm_bindgen(js_name = validateBasins)]
+pub fn validate_basins(json: JsValue) -> Result<JsValue, WasmError> {
+    orbit::validate_basins(&text(&json, "json", BASINS_DOC)?)
+}
+
+/// JS `basinsRows(json, fromRow, toRow, onProgress)`: [`orbit::basins_rows`].
+#[wasm_bindgen(js_name = basinsRows)]
+pub fn basins_rows(
+    json: JsValue,
+    from_row: JsValue,
+    to_row: JsValue,
+    on_progress: JsValue,
+) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", BASINS_DOC)?;
+    let from = whole(&from_row, "fromRow", 0, ANY)?;
+    let to = whole(&to_row, "toRow", 0, ANY)?;
+    orbit::basins_rows(&json, from, to, &progress(&on_progress)?)
+}
+
+/// JS `mergeBasins(json, chunks)`: [`orbit::merge_basins`].
+#[wasm_bindgen(js_name = mergeBasins)]
+pub fn merge_basins(json: JsValue, chunks: JsValue) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", BASINS_DOC)?;
+    let chunks = list(&chunks, "chunks", "chunks as basinsRows returns them")?;
+    orbit::merge_basins(&json, &chunks)
+}
 const BASINS: &str = "{ z, z_dot, cells, attractors }";
 
 /// JS `drawMultipliers(canvas, data, pixelRatio?)`: [`orbit::draw_multipliers_js`].

@@ -1,15 +1,27 @@
 //! The periodic-orbit exports (docs/model.md section 3, "Periodic orbits and continuation"):
-//! the charts of continued branches (multipliers) and of basins of attraction, on a canvas or as
-//! SVG. The exports themselves are in `edge.rs`.
+//! basins of attraction computed by row ranges (one per page worker) and merged exactly, and the
+//! charts of continued branches (multipliers) and of basins, on a canvas or as SVG. The exports
+//! themselves are in `edge.rs`.
+//!
+//! A basins chunk crosses `postMessage` as typed arrays: per cell its period (`Uint32Array`, 0
+//! when not periodic), impacts per period (`Float64Array`), sticking (`Uint8Array`), and its
+//! strobe cycle and impacts packed with offsets (`cycle_offsets[k] .. cycle_offsets[k + 1]` in
+//! `z`, `z_dot`, `contact`; `impact_offsets` into `intensities`).
 
 use super::draw::{named, on_canvas, to_svg, Chart};
-use super::{to_js, WasmError};
+use super::{js_progress, to_js, WasmError};
 use crate::chart::basins::{draw_basins, BasinsData};
+use crate::doc::parse_file;
+use crate::error::{Error, ParamError};
+use crate::orbit::basins::{self, Basins, BasinsChunk, BasinsFile, CellOutcome};
+use js_sys::{Float64Array, Reflect, Uint32Array, Uint8Array};
+use serde::Serialize;
 use crate::chart::multipliers::{draw_multipliers, MultipliersData};
 use crate::chart::{ChartError, PlotFrame};
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingBackend};
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 
 /// The multipliers chart of a continuation result.
 struct MultipliersChart(MultipliersData);
@@ -102,4 +114,235 @@ pub fn draw_basins_js(
 /// `drawBasins`.
 pub fn basins_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
     to_svg("basinsSvg", width, height, &basins_chart(data)?)
+}
+
+fn parse_basins(json: &str) -> Result<Basins, Error> {
+    let f: BasinsFile = parse_file(json)?;
+    Ok(f.validate()?)
+}
+
+#[derive(Serialize)]
+struct BasinsView<'a> {
+    z: &'a [f64],
+    z_dot: &'a [f64],
+    rows: usize,
+    cells: usize,
+    transient: u32,
+    record: u32,
+    max_period: u32,
+    notes: Option<&'a str>,
+}
+
+/// The basins document's grid with its defaults filled in: `{ z (m), z_dot (m/s), rows (z_dot
+/// values), cells, transient, record, max_period, notes }`. Errors name the field (`z.steps`,
+/// `z_dot.from`, …).
+pub fn validate_basins(json: &str) -> Result<JsValue, WasmError> {
+    let b = parse_basins(json)?;
+    to_js(&BasinsView {
+        z: b.z(),
+        z_dot: b.z_dot(),
+        rows: b.rows(),
+        cells: b.cells(),
+        transient: b.transient(),
+        record: b.record(),
+        max_period: b.max_period(),
+        notes: b.notes(),
+    })
+}
+
+/// Rows `fromRow .. toRow` (ż₀ indices, `toRow` exclusive) of a basins document, each cell run
+/// and classified by its strobe cycle: `{ from_row, to_row, period: Uint32Array (0 = not
+/// periodic), impacts_per_period: Float64Array, sticks: Uint8Array (0/1), cycle_offsets:
+/// Uint32Array (cells + 1), z: Float64Array (m), z_dot: Float64Array (m/s), contact: Uint8Array,
+/// impact_offsets: Uint32Array (cells + 1), intensities: Float64Array (N·s) }` (the module docs).
+/// `onProgress(done, total)` counts the range's cells; returning `false` (or throwing) cancels.
+pub fn basins_rows(
+    json: &str,
+    from_row: u32,
+    to_row: u32,
+    on_progress: &js_sys::Function,
+) -> Result<JsValue, WasmError> {
+    let b = parse_basins(json)?;
+    let (mut progress, thrown) = js_progress(on_progress);
+    let chunk = basins::rows(&b, from_row, to_row, &mut |done, total| {
+        progress(done as u64, total as u64)
+    })
+    .map_err(|e| thrown.error(e))?;
+    pack(&chunk)
+}
+
+/// Sets `key` of `obj` to `value` (a fresh object: cannot fail).
+fn set(obj: &js_sys::Object, key: &str, value: &JsValue) {
+    let _ = Reflect::set(obj, &JsValue::from_str(key), value);
+}
+
+fn pack(chunk: &BasinsChunk) -> Result<JsValue, WasmError> {
+    let (mut period, mut ipp, mut sticks) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut cyc, mut z, mut v, mut contact) = (vec![0u32], Vec::new(), Vec::new(), Vec::new());
+    let (mut imp, mut intensities) = (vec![0u32], Vec::new());
+    for c in &chunk.cells {
+        period.push(c.period.unwrap_or(0));
+        ipp.push(c.impacts_per_period);
+        sticks.push(u8::from(c.sticks));
+        z.extend_from_slice(&c.z);
+        v.extend_from_slice(&c.z_dot);
+        contact.extend(c.contact.iter().map(|&b| u8::from(b)));
+        cyc.push(z.len() as u32);
+        intensities.extend_from_slice(&c.intensities);
+        imp.push(intensities.len() as u32);
+    }
+    let o = js_sys::Object::new();
+    set(&o, "from_row", &JsValue::from(chunk.from_row));
+    set(&o, "to_row", &JsValue::from(chunk.to_row));
+    set(&o, "period", &Uint32Array::from(&period[..]).into());
+    set(&o, "impacts_per_period", &Float64Array::from(&ipp[..]).into());
+    set(&o, "sticks", &Uint8Array::from(&sticks[..]).into());
+    set(&o, "cycle_offsets", &Uint32Array::from(&cyc[..]).into());
+    set(&o, "z", &Float64Array::from(&z[..]).into());
+    set(&o, "z_dot", &Float64Array::from(&v[..]).into());
+    set(&o, "contact", &Uint8Array::from(&contact[..]).into());
+    set(&o, "impact_offsets", &Uint32Array::from(&imp[..]).into());
+    set(&o, "intensities", &Float64Array::from(&intensities[..]).into());
+    Ok(o.into())
+}
+
+/// A chunk's field `key`, a typed array of type `T`; the error names `chunks[i].key`.
+fn field<T: JsCast>(chunk: &JsValue, i: usize, key: &str, what: &str) -> Result<T, WasmError> {
+    let path = format!("chunks[{i}].{key}");
+    Reflect::get(chunk, &JsValue::from_str(key))
+        .ok()
+        .and_then(|v| v.dyn_into::<T>().ok())
+        .ok_or_else(|| {
+            ParamError::Parse {
+                path,
+                message: format!("must be a {what} (as basinsRows returns it)"),
+            }
+            .into()
+        })
+}
+
+fn bad_chunk(i: usize, message: &str) -> WasmError {
+    ParamError::Parse {
+        path: format!("chunks[{i}]"),
+        message: message.into(),
+    }
+    .into()
+}
+
+/// One chunk as `basinsRows` made it, back into the core's form (lengths checked).
+fn unpack(chunk: &JsValue, i: usize, nz: usize) -> Result<BasinsChunk, WasmError> {
+    let row = |key: &str| -> Result<u32, WasmError> {
+        Reflect::get(chunk, &JsValue::from_str(key))
+            .ok()
+            .and_then(|v| v.as_f64())
+            .filter(|x| x.fract() == 0.0 && *x >= 0.0 && *x <= f64::from(u32::MAX))
+            .map(|x| x as u32)
+            .ok_or_else(|| bad_chunk(i, &format!("{key} must be a whole number")))
+    };
+    let (from_row, to_row) = (row("from_row")?, row("to_row")?);
+    let period = field::<Uint32Array>(chunk, i, "period", "Uint32Array")?.to_vec();
+    let ipp = field::<Float64Array>(chunk, i, "impacts_per_period", "Float64Array")?.to_vec();
+    let sticks = field::<Uint8Array>(chunk, i, "sticks", "Uint8Array")?.to_vec();
+    let cyc = field::<Uint32Array>(chunk, i, "cycle_offsets", "Uint32Array")?.to_vec();
+    let z = field::<Float64Array>(chunk, i, "z", "Float64Array")?.to_vec();
+    let v = field::<Float64Array>(chunk, i, "z_dot", "Float64Array")?.to_vec();
+    let contact = field::<Uint8Array>(chunk, i, "contact", "Uint8Array")?.to_vec();
+    let imp = field::<Uint32Array>(chunk, i, "impact_offsets", "Uint32Array")?.to_vec();
+    let intensities = field::<Float64Array>(chunk, i, "intensities", "Float64Array")?.to_vec();
+    let n = (to_row.saturating_sub(from_row) as usize) * nz;
+    let ordered = |o: &[u32], len: usize| {
+        o.len() == n + 1 && o[0] == 0 && o[n] as usize == len && o.windows(2).all(|w| w[0] <= w[1])
+    };
+    let lengths = [period.len(), ipp.len(), sticks.len()].iter().all(|&l| l == n)
+        && z.len() == v.len()
+        && z.len() == contact.len()
+        && ordered(&cyc, z.len())
+        && ordered(&imp, intensities.len());
+    if to_row <= from_row || !lengths {
+        return Err(bad_chunk(
+            i,
+            "its arrays do not hold (to_row − from_row) × z.len() cells as basinsRows made them",
+        ));
+    }
+    let cells = (0..n)
+        .map(|k| {
+            let (a, b) = (cyc[k] as usize, cyc[k + 1] as usize);
+            let (p, q) = (imp[k] as usize, imp[k + 1] as usize);
+            CellOutcome {
+                period: (period[k] > 0).then_some(period[k]),
+                z: z[a..b].to_vec(),
+                z_dot: v[a..b].to_vec(),
+                contact: contact[a..b].iter().map(|&c| c != 0).collect(),
+                impacts_per_period: ipp[k],
+                sticks: sticks[k] != 0,
+                intensities: intensities[p..q].to_vec(),
+            }
+        })
+        .collect();
+    Ok(BasinsChunk {
+        from_row,
+        to_row,
+        cells,
+    })
+}
+
+/// Assembles chunks of a basins document (as `basinsRows` returns them, any order, each row at
+/// most once) into the result `rattlelab basins` gives (`{ z, z_dot, cells, attractors, 
+/// not_periodic_index, not_periodic_cells, transient, record, max_period }`), exact for any
+/// split, plus `pending_cells` and `complete`. Rows no chunk holds (a cancelled run) are `null`
+/// in `cells`; the attractors are those of the cells computed (a cell that is not periodic does
+/// not change them), so a partial grid shows what it has.
+pub fn merge_basins(json: &str, chunks: &[JsValue]) -> Result<JsValue, WasmError> {
+    let b = parse_basins(json)?;
+    let nz = b.z().len();
+    let mut list = chunks
+        .iter()
+        .enumerate()
+        .map(|(i, c)| unpack(c, i, nz))
+        .collect::<Result<Vec<_>, _>>()?;
+    let rows = b.rows() as u32;
+    let mut covered = vec![false; rows as usize];
+    for (i, c) in list.iter().enumerate() {
+        if c.to_row > rows {
+            return Err(bad_chunk(i, "its rows are not rows of the document's grid"));
+        }
+        for r in c.from_row..c.to_row {
+            if std::mem::replace(&mut covered[r as usize], true) {
+                return Err(bad_chunk(i, "holds a row another chunk holds"));
+            }
+        }
+    }
+    // Missing rows: cells that are not periodic, which change no attractor; shown as null.
+    let blank = CellOutcome {
+        period: None,
+        z: vec![],
+        z_dot: vec![],
+        contact: vec![],
+        impacts_per_period: 0.0,
+        sticks: false,
+        intensities: vec![],
+    };
+    let mut pending = 0usize;
+    for r in (0..rows).filter(|&r| !covered[r as usize]) {
+        pending += nz;
+        list.push(BasinsChunk {
+            from_row: r,
+            to_row: r + 1,
+            cells: vec![blank.clone(); nz],
+        });
+    }
+    let result = basins::merge(&b, &list)?;
+    let mut value = serde_json::to_value(&result)
+        .map_err(|e| WasmError::other(format!("cannot convert the basins result: {e}")))?;
+    let cells: Vec<Option<u32>> = result
+        .cells
+        .iter()
+        .enumerate()
+        .map(|(k, &c)| covered[k / nz].then_some(c))
+        .collect();
+    value["cells"] = serde_json::json!(cells);
+    value["not_periodic_cells"] = serde_json::json!(result.not_periodic_cells as usize - pending);
+    value["pending_cells"] = serde_json::json!(pending);
+    value["complete"] = serde_json::json!(pending == 0);
+    to_js(&value)
 }

@@ -43,6 +43,10 @@ const sens = JSON.stringify({
   run: { transient_periods: 5, record_periods: 4 },
   sensitivity: { points: 5, samples: 64, bootstrap: 0, tolerance_samples: 100, confirm: 0 },
 });
+const basinsDoc = JSON.stringify({ scenario: 'table1', z: { steps: 2 }, z_dot: { steps: 2 }, transient: 5, max_period: 2 });
+const basinsChunk = r.basinsRows(basinsDoc, 0, 1, go);
+const continued = { parameter: 'pair.backlash', branches: [], bifurcations: [] };
+const basinsChart = { z: [0, 1e-4], z_dot: [0], cells: [null, null], attractors: [] };
 const sensChart = { variables: ['stages[0].mass'], first_order: [{ value: 0.5, low: 0.4, high: 0.6 }], total: [{ value: 0.6, low: 0.5, high: 0.7 }] };
 
 // Argument kinds: what a valid value is decides which bad values apply.
@@ -55,6 +59,7 @@ const fn = { kind: 'fn', v: go };
 const cv = { kind: 'canvas', v: canvas };
 const data = (v) => ({ kind: 'data', v });
 const numbers = (v) => ({ kind: 'numbers', v });
+const list = (v) => ({ kind: 'list', v });
 
 /** Every export: argument names (as rattlelab.d.ts spells them) → a valid value of each. */
 const exportsTable = {
@@ -122,6 +127,13 @@ const exportsTable = {
   sensitivity: { json: text(sens), onProgress: fn },
   drawSensitivity: { canvas: cv, data: data(sensChart), pixelRatio: optNumber(1) },
   sensitivitySvg: { data: data(sensChart), width: whole(300), height: whole(200) },
+  validateBasins: { json: text(basinsDoc) },
+  basinsRows: { json: text(basinsDoc), fromRow: whole(0), toRow: whole(1), onProgress: fn },
+  mergeBasins: { json: text(basinsDoc), chunks: list([basinsChunk]) },
+  drawMultipliers: { canvas: cv, data: data(continued), pixelRatio: optNumber(1) },
+  multipliersSvg: { data: data(continued), width: whole(300), height: whole(200) },
+  drawBasins: { canvas: cv, data: data(basinsChart), pixelRatio: optNumber(1) },
+  basinsSvg: { data: data(basinsChart), width: whole(300), height: whole(200) },
 };
 
 // ------------------------------------------------------------------ bad values
@@ -166,6 +178,8 @@ function valid(kind, value) {
       return value === null || value === undefined || (Number.isFinite(value) && value > 0);
     case 'fn':
       return typeof value === 'function';
+    case 'list': // an empty list merges to a grid of pending cells
+      return Array.isArray(value) && value.length <= 2 ** 23 + 1;
     case 'whole':
     case 'canvas':
     case 'data':

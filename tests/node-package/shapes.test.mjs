@@ -63,8 +63,9 @@ function conform(value, t, where) {
   if (t.flags & F.Number) return assert.equal(typeof value, 'number', `${where} declared number`);
   if (t.flags & F.String) return assert.equal(typeof value, 'string', `${where} declared string`);
   if (t.flags & F.Boolean) return assert.equal(typeof value, 'boolean', `${where} declared boolean`);
-  if (t.symbol?.name === 'Float64Array') {
-    return assert.ok(value instanceof Float64Array, `${where} declared Float64Array, is ${value?.constructor?.name}`);
+  if (['Float64Array', 'Uint32Array', 'Uint8Array'].includes(t.symbol?.name)) {
+    const kind = t.symbol.name;
+    return assert.ok(value instanceof globalThis[kind], `${where} declared ${kind}, is ${value?.constructor?.name}`);
   }
   if (checker.isTupleType(t)) {
     const elements = checker.getTypeArguments(t);
@@ -224,6 +225,18 @@ test('results of the sensitivity exports match their declared types', () => {
   assert.throws(() => r.sensitivity(doc, () => false), /sensitivity analysis was cancelled/);
 });
 
+test('results of the basins exports match their declared types', () => {
+  const doc = JSON.stringify({ scenario: 'table1', z: { steps: 3 }, z_dot: { steps: 2 }, transient: 20, max_period: 2 });
+  const v = check('validateBasins', [doc]);
+  assert.equal(v.rows, 2);
+  const a = check('basinsRows', [doc, 0, 1, go]);
+  const b = check('basinsRows', [doc, 1, 2, go]);
+  const whole = check('mergeBasins', [doc, [b, a]]);
+  assert.equal(whole.complete, true);
+  const part = check('mergeBasins', [doc, [a]]);
+  assert.equal(part.pending_cells, 3);
+});
+
 test('the page-only draw… functions throw without a document', () => {
   const series = r.simulateSeries(table1, 1, 20);
   const maps = r.maps(table1, 8);
@@ -244,6 +257,8 @@ test('the page-only draw… functions throw without a document', () => {
     drawOptimizationStatistics: [{ initial_db: 77, evaluations: [10], algorithms: [] }],
     drawKrigingFit: [{ steps: [] }],
     drawDesignTotals: [{ initial: [77, 76], best: [75, 74], label: 'best: DE' }],
+    drawMultipliers: [{ parameter: 'pair.backlash', branches: [], bifurcations: [] }],
+    drawBasins: [{ z: [0], z_dot: [0], cells: [null], attractors: [] }],
     drawSensitivity: [{ variables: ['stages[0].mass'], first_order: [{ value: 0.5, low: 0.4, high: 0.6 }], total: [{ value: 0.6, low: 0.5, high: 0.7 }] }],
   };
   const drawn = [...returnTypes.keys()].filter((f) => f.startsWith('draw'));

@@ -13,4 +13,19 @@ export const handlers = {
     });
     post({ type: 'branch-done' });
   },
+  'bifurcation.continue'(wasm, msg, post) {
+    const result = wasm.continueOrbits(msg.json, (progress) => {
+      post({ type: 'progress', ...progress });
+      return true;
+    });
+    post({ type: 'continued', result });
+  },
+  'bifurcation.basins'(wasm, msg, post) {
+    const chunk = wasm.basinsRows(msg.json, msg.fromRow, msg.toRow, (done, total) => {
+      post({ type: 'progress', done, total });
+      return true;
+    });
+    const buffers = [chunk.period, chunk.impacts_per_period, chunk.sticks, chunk.cycle_offsets, chunk.z, chunk.z_dot, chunk.contact, chunk.impact_offsets, chunk.intensities].map((a) => a.buffer);
+    post({ type: 'basins-rows', chunk }, buffers);
+  },
 };

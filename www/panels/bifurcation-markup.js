@@ -123,8 +123,7 @@ export const markup = `
   <form id="bif-basins-form" class="an-row" novalidate autocomplete="off">
     <fieldset>
       <legend>Initial states</legend>
-      <div class="field"><label for="bif-basins-preset">Basins preset</label>
-        <select id="bif-basins-preset" class="wide" aria-label="Basins preset"><option value="">(the diagram's scenario)</option></select></div>
+      <p class="hint">A grid of initial states (z₀, ż₀) of the diagram's scenario at one value of its parameter, each cell coloured by the attractor it settles on.</p>
       <div class="field"><label for="bif-basins-value">Parameter value <span class="unit" data-unit="bif">mm</span></label><input id="bif-basins-value" type="number" step="any"></div>
       <div class="row3">
         <div class="field"><label for="bif-basins-z-from">z₀ from <span class="unit">mm</span></label><input id="bif-basins-z-from" type="number" step="any"></div>
