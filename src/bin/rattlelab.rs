@@ -87,6 +87,16 @@ enum Command {
         #[arg(long)]
         csv: bool,
     },
+    /// Pseudo-arclength continuation of a periodic orbit through one parameter: the branches
+    /// (stable and unstable), their Floquet multipliers and the bifurcations located on them
+    /// (JSON, or one row per branch point as CSV).
+    Continue {
+        /// Continuation file (JSON; `-` reads standard input).
+        continuation: PathBuf,
+        /// Print one row per branch point as CSV instead of JSON.
+        #[arg(long)]
+        csv: bool,
+    },
     /// Amplitude spectrum of the idler's recorded motion (JSON, or the spectrum as CSV).
     Spectrum {
         /// Scenario file (JSON; `-` reads standard input).
@@ -251,6 +261,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             svg,
         } => gearbox_command(&gearbox, csv, calibrate_k, fit_noise.as_deref(), svg),
         Command::Sweep { sweep, csv } => sweep_command(&sweep, csv),
+        Command::Continue { continuation, csv } => continue_command(&continuation, csv),
         Command::Spectrum {
             scenario,
             signal,
@@ -372,6 +383,60 @@ fn sweep_command(sweep: &PathBuf, csv: bool) -> Result<String, Failure> {
         v["notes"] = serde_json::json!(n);
     }
     Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+}
+
+/// Run a continuation document, with progress on stderr.
+fn continue_command(path: &PathBuf, csv: bool) -> Result<String, Failure> {
+    use rattlelab::orbit::continuation::{run, ContinuationFile};
+    let file: ContinuationFile = rattlelab::doc::parse_file(&read_input(path)?)?;
+    let c = file.validate()?;
+    let total = c.max_points() as usize;
+    let mut last = std::time::Instant::now();
+    let result = run(&c, &mut |p| {
+        progress_line(&mut last, p.points as usize, total, "points (at most)");
+        true
+    })?;
+    finish_progress(total);
+    if csv {
+        return Ok(continuation_csv(&result));
+    }
+    let mut v = serde_json::to_value(&result).expect("serialises");
+    if let Some(n) = c.notes() {
+        v["notes"] = serde_json::json!(n);
+    }
+    Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+}
+
+/// One row per branch point of a continuation.
+fn continuation_csv(r: &rattlelab::orbit::continuation::ContinuationResult) -> String {
+    let unit = if r.unit.is_empty() {
+        "1".to_string()
+    } else {
+        r.unit.replace('/', "_per_")
+    };
+    let mut out = format!(
+        "branch,period,value_{unit},z_m,z_dot_m_per_s,impacts_per_period,mu1_re,mu1_im,mu2_re,mu2_im,stable,sticks\n"
+    );
+    for (i, b) in r.branches.iter().enumerate() {
+        for p in &b.points {
+            let m = p.multipliers;
+            out.push_str(&format!(
+                "{i},{},{},{},{},{},{},{},{},{},{},{}\n",
+                b.period,
+                p.value,
+                p.z,
+                p.z_dot,
+                p.impacts_per_period,
+                m[0][0],
+                m[0][1],
+                m[1][0],
+                m[1][1],
+                p.stable,
+                p.sticks
+            ));
+        }
+    }
+    out
 }
 
 /// The amplitude spectrum of a scenario's recorded motion.

@@ -18,6 +18,7 @@
 //! described field by field in docs/formats.md.
 
 pub mod basins;
+pub mod continuation;
 pub mod gearbox;
 pub mod limits;
 pub mod optimize;
