@@ -121,6 +121,8 @@ export const PANELS = [
     charts: [{ canvas: 'bif-chart', embed: 'bifurcation', main: true }, { canvas: 'bif-mult-chart' }, { canvas: 'bif-basins-chart' }],
     fields: [
       { path: 'period', label: 'Period n', si: '' },
+      { path: 'initial.z', label: 'Starting guess z', si: 'm' },
+      { path: 'initial.z_dot', label: 'Starting guess ż', si: 'm/s' },
       { path: 'z.from', label: 'z₀ from', si: 'm' },
       { path: 'z.to', label: 'z₀ to', si: 'm' },
       { path: 'z.steps', label: 'z₀ steps', si: '' },

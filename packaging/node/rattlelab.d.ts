@@ -1780,6 +1780,120 @@ export type BifurcationKind = "period_doubling" | "fold" | "neimark_sacker" | "g
 /** A multiplier as `[re, im]`, dimensionless. */
 export type Multiplier = [number, number];
 
+/** A continuation document (`rattlelab continue`), SI. */
+export interface ContinuationDocument {
+  notes?: string;
+  /** The base scenario, inline or a preset name. */
+  scenario: ScenarioDocument | string;
+  parameter: ParameterPath;
+  /** Start value (the branch starts from the orbit there), the parameter's SI unit. */
+  from: number;
+  /** End value. */
+  to: number;
+  /** Period n of the orbit (default 1). */
+  period?: number;
+  /** Starting guess of the shooting at `from` (default: a simulation's final strobe state). */
+  initial?: { z: number; z_dot: number };
+  /** Step controls as fractions of |to − from|. */
+  step?: { initial?: number; min?: number; max?: number };
+  max_points?: number;
+  /** Switch onto the period-2n branch at a period doubling (default true). */
+  switch_branches?: boolean;
+  run?: RunDocument;
+}
+
+/** `validateContinuation`'s result. */
+export interface ContinuationValidation {
+  parameter: ParameterPath;
+  /** The parameter's SI unit. */
+  unit: string;
+  display: AxisDisplay;
+  from: number;
+  to: number;
+  period: number;
+  max_points: number;
+  switch_branches: boolean;
+  /** Initial, smallest and largest step, fractions of |to − from|. */
+  step: [number, number, number];
+  notes: string | null;
+  base: NormalisedScenario;
+}
+
+/** One periodic orbit on a continued branch. */
+export interface OrbitBranchPoint {
+  /** The parameter's value, SI. */
+  value: number;
+  /** Gap at the strobe, m. */
+  z: number;
+  /** Gap rate at the strobe, m/s. */
+  z_dot: number;
+  impacts_per_period: number;
+  /** Floquet multipliers, largest modulus first. */
+  multipliers: [Multiplier, Multiplier];
+  stable: boolean;
+  sticks: boolean;
+  /** Intensities of the orbit's impacts over nT, N·s. */
+  intensities: number[];
+  /** The idler's displacement at those impacts, m. */
+  x: number[];
+}
+
+/** A continued branch. */
+export interface OrbitBranch {
+  period: number;
+  /** How it started (`start at from = …`, `switched at period_doubling, value …`). */
+  origin: string;
+  points: OrbitBranchPoint[];
+  /** Why it ended. */
+  termination: string;
+}
+
+/** A located bifurcation. */
+export interface OrbitBifurcation {
+  kind: BifurcationKind;
+  /** The parameter's value there, SI. */
+  value: number;
+  period: number;
+  /** Index of its branch in `branches`. */
+  branch: number;
+  z: number;
+  z_dot: number;
+  multipliers: [Multiplier, Multiplier];
+}
+
+/** `continueOrbits`' result (what `rattlelab continue` prints). */
+export interface OrbitContinuationResult {
+  parameter: ParameterPath;
+  unit: string;
+  branches: OrbitBranch[];
+  bifurcations: OrbitBifurcation[];
+  termination: string;
+  /** Map evaluations. */
+  evaluations: number;
+  warnings: string[];
+}
+
+/** `continueOrbits`' progress, after every point. */
+export interface OrbitContinuationProgress {
+  points: number;
+  /** A rough fraction of the work done, 0 to 1. */
+  fraction: number;
+  branches: number;
+}
+
+/**
+ * The continuation document with its defaults.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function validateContinuation(json: string): ContinuationValidation;
+/**
+ * Continues the document's period-n orbit over its range (pseudo-arclength), locating
+ * bifurcations and switching branches at period doublings; `onProgress` returning `false`
+ * cancels (throws).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function continueOrbits(json: string, onProgress: (progress: OrbitContinuationProgress) => boolean | void): OrbitContinuationResult;
+
 /** What the orbit charts read of a continuation result (`drawBifurcation`'s `continuation`,
  * `drawMultipliers`). */
 export interface ContinuedChartData {

@@ -680,6 +680,20 @@ pub fn sensitivity_svg(
 
 const CONTINUED: &str = "{ parameter, branches, bifurcations }";
 const BASINS_DOC: &str = "basins JSON text";
+const CONTINUATION_DOC: &str = "continuation JSON text";
+
+/// JS `validateContinuation(json)`: [`orbit::validate_continuation`].
+#[wasm_bindgen(js_name = validateContinuation)]
+pub fn validate_continuation(json: JsValue) -> Result<JsValue, WasmError> {
+    orbit::validate_continuation(&text(&json, "json", CONTINUATION_DOC)?)
+}
+
+/// JS `continueOrbits(json, onProgress)`: [`orbit::continue_orbits`].
+#[wasm_bindgen(js_name = continueOrbits)]
+pub fn continue_orbits(json: JsValue, on_progress: JsValue) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", CONTINUATION_DOC)?;
+    orbit::continue_orbits(&json, &progress(&on_progress)?)
+}
 
 /// JS `validateBasins(json)`: [`orbit::validate_basins`].
 #[wasm_bindgen(js_name = validateBasins)]

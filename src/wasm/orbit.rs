@@ -9,19 +9,90 @@
 //! `z`, `z_dot`, `contact`; `impact_offsets` into `intensities`).
 
 use super::draw::{named, on_canvas, to_svg, Chart};
-use super::{js_progress, to_js, WasmError};
+use super::{js_progress, to_js, ThrownSlot, WasmError};
+use crate::chart::axis_display;
 use crate::chart::basins::{draw_basins, BasinsData};
+use crate::chart::multipliers::{draw_multipliers, MultipliersData};
+use crate::chart::{ChartError, PlotFrame};
+use crate::doc::continuation::Continuation;
 use crate::doc::parse_file;
 use crate::error::{Error, ParamError};
 use crate::orbit::basins::{self, Basins, BasinsChunk, BasinsFile, CellOutcome};
+use crate::orbit::continuation::{self, ContinuationFile, Progress};
 use js_sys::{Float64Array, Reflect, Uint32Array, Uint8Array};
-use serde::Serialize;
-use crate::chart::multipliers::{draw_multipliers, MultipliersData};
-use crate::chart::{ChartError, PlotFrame};
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingBackend};
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
+
+fn parse_continuation(json: &str) -> Result<Continuation, Error> {
+    let f: ContinuationFile = parse_file(json)?;
+    Ok(f.validate()?)
+}
+
+#[derive(Serialize)]
+struct ContinuationView {
+    parameter: String,
+    unit: &'static str,
+    display: crate::chart::AxisDisplay,
+    from: f64,
+    to: f64,
+    period: u32,
+    max_points: u32,
+    switch_branches: bool,
+    step: [f64; 3],
+    notes: Option<String>,
+    base: crate::doc::scenario::ScenarioFile,
+}
+
+/// Validates a continuation document (`{ scenario, parameter, from, to, period?, initial?,
+/// step?, max_points?, switch_branches?, run? }`, SI): `{ parameter (path), unit (SI), display:
+/// { label, unit, scale }, from, to, period, max_points, switch_branches, step: [initial, min,
+/// max] (fractions of |to − from|), notes, base (the normalised scenario) }`. Errors name the
+/// field.
+pub fn validate_continuation(json: &str) -> Result<JsValue, WasmError> {
+    let c = parse_continuation(json)?;
+    let p = c.parameter();
+    let steps = c.steps();
+    to_js(&ContinuationView {
+        parameter: p.path(),
+        unit: p.unit(),
+        display: axis_display(&p.path()),
+        from: c.from(),
+        to: c.to(),
+        period: c.period(),
+        max_points: c.max_points(),
+        switch_branches: c.switch_branches(),
+        step: [steps.initial, steps.min, steps.max],
+        notes: c.notes().map(str::to_string),
+        base: c.base().to_file(),
+    })
+}
+
+/// Continues the document's period-n orbit from `from` to `to` (the result `rattlelab continue`
+/// prints: `{ parameter, unit, branches: [{ period, origin, points: [{ value, z, z_dot,
+/// impacts_per_period, multipliers, stable, sticks, intensities, x }], termination }],
+/// bifurcations: [{ kind, value, period, branch, z, z_dot, multipliers }], termination,
+/// evaluations, warnings }`, SI). `onProgress({ points, fraction, branches })` after every
+/// point; returning `false` (or throwing) cancels with an error.
+pub fn continue_orbits(json: &str, on_progress: &js_sys::Function) -> Result<JsValue, WasmError> {
+    let c = parse_continuation(json)?;
+    let thrown = ThrownSlot::default();
+    let serializer = serde_wasm_bindgen::Serializer::json_compatible();
+    let result = continuation::run(&c, &mut |p: Progress| {
+        let arg = p.serialize(&serializer).unwrap_or(JsValue::NULL);
+        match on_progress.call1(&JsValue::NULL, &arg) {
+            Ok(v) => v.as_bool() != Some(false),
+            Err(exception) => {
+                thrown.set(&exception);
+                false
+            }
+        }
+    })
+    .map_err(|e| thrown.error(e))?;
+    to_js(&result)
+}
 
 /// The multipliers chart of a continuation result.
 struct MultipliersChart(MultipliersData);
@@ -195,14 +266,22 @@ fn pack(chunk: &BasinsChunk) -> Result<JsValue, WasmError> {
     set(&o, "from_row", &JsValue::from(chunk.from_row));
     set(&o, "to_row", &JsValue::from(chunk.to_row));
     set(&o, "period", &Uint32Array::from(&period[..]).into());
-    set(&o, "impacts_per_period", &Float64Array::from(&ipp[..]).into());
+    set(
+        &o,
+        "impacts_per_period",
+        &Float64Array::from(&ipp[..]).into(),
+    );
     set(&o, "sticks", &Uint8Array::from(&sticks[..]).into());
     set(&o, "cycle_offsets", &Uint32Array::from(&cyc[..]).into());
     set(&o, "z", &Float64Array::from(&z[..]).into());
     set(&o, "z_dot", &Float64Array::from(&v[..]).into());
     set(&o, "contact", &Uint8Array::from(&contact[..]).into());
     set(&o, "impact_offsets", &Uint32Array::from(&imp[..]).into());
-    set(&o, "intensities", &Float64Array::from(&intensities[..]).into());
+    set(
+        &o,
+        "intensities",
+        &Float64Array::from(&intensities[..]).into(),
+    );
     Ok(o.into())
 }
 
@@ -253,7 +332,9 @@ fn unpack(chunk: &JsValue, i: usize, nz: usize) -> Result<BasinsChunk, WasmError
     let ordered = |o: &[u32], len: usize| {
         o.len() == n + 1 && o[0] == 0 && o[n] as usize == len && o.windows(2).all(|w| w[0] <= w[1])
     };
-    let lengths = [period.len(), ipp.len(), sticks.len()].iter().all(|&l| l == n)
+    let lengths = [period.len(), ipp.len(), sticks.len()]
+        .iter()
+        .all(|&l| l == n)
         && z.len() == v.len()
         && z.len() == contact.len()
         && ordered(&cyc, z.len())
@@ -287,7 +368,7 @@ fn unpack(chunk: &JsValue, i: usize, nz: usize) -> Result<BasinsChunk, WasmError
 }
 
 /// Assembles chunks of a basins document (as `basinsRows` returns them, any order, each row at
-/// most once) into the result `rattlelab basins` gives (`{ z, z_dot, cells, attractors, 
+/// most once) into the result `rattlelab basins` gives (`{ z, z_dot, cells, attractors,
 /// not_periodic_index, not_periodic_cells, transient, record, max_period }`), exact for any
 /// split, plus `pending_cells` and `complete`. Rows no chunk holds (a cancelled run) are `null`
 /// in `cells`; the attractors are those of the cells computed (a cell that is not periodic does

@@ -1,8 +1,8 @@
 // @ts-check
 // The pure logic of the Bifurcation tab's periodic orbits (www/panels/orbits.js): the
-// continuation and basins documents a sweep's form gives, how a basins grid is split into row
-// chunks for the worker pool, the chart data of partial results, and the CSV exports. No DOM, no
-// wasm: the page-unit tests import it (tests/page-unit/orbits.test.mjs).
+// continuation and basins documents a sweep's form gives, the merge of the continuations from a
+// start value both ways, how a basins grid is split into row chunks for the worker pool, and the
+// CSV exports. No DOM, no wasm: the page-unit tests import it (tests/page-unit/orbits.test.mjs).
 
 /** Bifurcation kinds in words, as the list and the CSV show them. */
 export const KIND_WORDS = {
@@ -14,17 +14,47 @@ export const KIND_WORDS = {
 };
 
 /**
- * The continuation document of a sweep document (SI): the sweep's scenario, parameter and range
- * (the branch starts at the scenario with the parameter at `from`), its `run` settings (the
- * starting guess's simulation), and the period n.
+ * The continuation documents of a sweep document (SI) from `start` (SI, within the sweep's
+ * range): one towards the sweep's `to` and, when `start` is not at `from`, one towards its
+ * `from`; each with the sweep's scenario, parameter, `run` settings (the starting guess's
+ * simulation) and the period n. A start at `from` (or at `to`) gives one document over the
+ * whole range.
+ * `initial` (SI, optional) is the shooting's starting guess at `start`.
  * @param {any} sweep   a sweep document with its scenario inline
  * @param {number} period
+ * @param {number} start
+ * @param {{ z: number, z_dot: number } | null} [initial]
  */
-export function continuationDocument(sweep, period) {
+export function continuationDocuments(sweep, period, start, initial = null) {
+  const one = (/** @type {number} */ from, /** @type {number} */ to) => {
+    /** @type {any} */
+    const doc = { scenario: sweep.scenario, parameter: sweep.parameter, from, to, period };
+    if (initial) doc.initial = initial;
+    if (sweep.run) doc.run = sweep.run;
+    return doc;
+  };
+  if (start === sweep.from || start === sweep.to) return [one(start, start === sweep.from ? sweep.to : sweep.from)];
+  return [one(start, sweep.to), one(start, sweep.from)];
+}
+
+/**
+ * One continuation result of several runs (same parameter): the branches in order, each
+ * bifurcation's `branch` index moved to the merged list, the terminations joined.
+ * @param {any[]} results
+ */
+export function mergeContinuations(results) {
   /** @type {any} */
-  const doc = { scenario: sweep.scenario, parameter: sweep.parameter, from: sweep.from, to: sweep.to, period };
-  if (sweep.run) doc.run = sweep.run;
-  return doc;
+  const out = { parameter: results[0].parameter, unit: results[0].unit, branches: [], bifurcations: [], termination: '', evaluations: 0, warnings: [] };
+  for (const r of results) {
+    const offset = out.branches.length;
+    out.branches.push(...r.branches);
+    out.bifurcations.push(...r.bifurcations.map((/** @type {any} */ b) => ({ ...b, branch: b.branch + offset })));
+    out.evaluations += r.evaluations;
+    out.warnings.push(...r.warnings);
+  }
+  out.bifurcations.sort((/** @type {any} */ a, /** @type {any} */ b) => a.value - b.value);
+  out.termination = results.map((r) => r.termination).join('; ');
+  return out;
 }
 
 /**
@@ -53,26 +83,6 @@ export function rowChunks(rows, workers) {
   const out = [];
   for (let r = 0; r < rows; r += size) out.push([r, Math.min(rows, r + size)]);
   return out;
-}
-
-/**
- * The basins chart's data from the chunks computed so far: `z` and `z_dot` (SI) of the whole
- * grid, the cells of every chunk in place (attractor indices of `merged`, null where no chunk
- * has come), and the attractors. `merged` is what mergeBasins made of the chunks so far (its
- * cells in the order of `chunks` sorted by first row).
- * @param {{ z: number[], z_dot: number[] }} grid
- * @param {{ from_row: number, to_row: number }[]} chunks
- * @param {{ cells: ArrayLike<number>, attractors: any[] }} merged
- */
-export function partialBasins(grid, chunks, merged) {
-  const nz = grid.z.length;
-  /** @type {(number | null)[]} */
-  const cells = new Array(nz * grid.z_dot.length).fill(null);
-  let k = 0;
-  for (const c of [...chunks].sort((a, b) => a.from_row - b.from_row)) {
-    for (let i = c.from_row * nz; i < c.to_row * nz; i++) cells[i] = merged.cells[k++];
-  }
-  return { z: grid.z, z_dot: grid.z_dot, cells, attractors: merged.attractors };
 }
 
 /**

@@ -83,12 +83,16 @@ export const markup = `
   <form id="bif-cont-form" class="an-row" novalidate autocomplete="off">
     <fieldset>
       <legend>Continue branches</legend>
-      <p class="hint">Follows the period-n orbit of the diagram's scenario from <em>From</em> to <em>To</em> of the swept parameter (pseudo-arclength, both stable and unstable orbits) and draws it over the diagram: stable solid, unstable dashed, bifurcations marked.</p>
+      <p class="hint">Follows the period-n orbit of the diagram's scenario over the swept parameter's range, from the start value towards <em>From</em> and towards <em>To</em> (pseudo-arclength: stable and unstable orbits, round folds), and draws it over the diagram: stable solid, unstable dashed, bifurcations marked.</p>
       <div class="row2">
         <div class="field"><label for="bif-cont-period">Period n <span class="unit">–</span></label><input id="bif-cont-period" type="number" step="1" min="1" value="1"></div>
-        <div class="field"><label for="bif-cont-preset">Continuation preset</label>
-          <select id="bif-cont-preset" class="wide" aria-label="Continuation preset"><option value="">(the diagram's sweep)</option></select></div>
+        <div class="field"><label for="bif-cont-start">Start at <span class="unit" data-unit="bif">mm</span></label><input id="bif-cont-start" type="number" step="any"></div>
       </div>
+      <div class="row2">
+        <div class="field"><label for="bif-cont-z">Starting guess z <span class="unit">mm</span></label><input id="bif-cont-z" type="number" step="any" placeholder="simulate"></div>
+        <div class="field"><label for="bif-cont-zdot">Starting guess ż <span class="unit">mm/s</span></label><input id="bif-cont-zdot" type="number" step="any" placeholder="simulate"></div>
+      </div>
+      <p class="hint">The guess is the gap and its rate at the strobe t = 0 of the orbit at the start value; left blank, the shooting starts from the state a simulation of the scenario there settles to (an orbit that attracts).</p>
       <p class="field-error" id="bif-cont-error" aria-live="polite"></p>
       <div class="actions">
         <button type="submit" id="bif-cont-run" class="primary" disabled>Continue branches</button>

@@ -9,7 +9,9 @@
 // runs one worker per direction (job `bifurcation.continuation`, which reports each point as it
 // is computed). Points are kept by index and drawn progressively with drawBifurcation (about 4
 // times a second); Cancel terminates every worker of the pool. Exports: the points as CSV (units
-// in the header) and JSON.
+// in the header) and JSON. Below it, the periodic orbits of the same scenario and range
+// (www/panels/orbits.js): continued branches drawn over the diagram, bifurcations, multipliers
+// and basins of attraction.
 import { wasm } from '../lib/wasm.js';
 import { $, download, selectOpened, refusalWords } from '../lib/dom.js';
 import { fmt as fmt12 } from '../lib/format.js';
@@ -21,6 +23,7 @@ import { csvText } from '../lib/csv.js';
 import { checkWork, readLimits, fieldHints, showFieldHints, baseScenarioJson, jobLimit } from '../lib/limits.js';
 import { displayOf } from '../lib/units.js';
 import { parameterList, canonical, defaultRange, fillParameterSelect, withScenario, POOL_SIZE } from '../lib/sweep.js';
+import { mountOrbits } from './orbits.js';
 
 /** @typedef {import('../lib/sweep.js').SweepParameter} SweepParameter */
 
@@ -40,11 +43,13 @@ export function init(ctx) {
   const form = $('bif-form');
   const canvas = $('bif-chart');
   const pool = createPool();
+  /** @type {ReturnType<typeof mountOrbits> | null} */
+  let orbits = null; // the periodic-orbit section, mounted below
   /**
    * @type {{ token: number, doc: any, params: SweepParameter[], json: string | null,
    *   view: import('../../packaging/node/rattlelab').SweepValidation | null,
    *   points: Record<string, Map<number, any>>, running: boolean, cancelled: boolean,
-   *   drawTimer: number, started: number, coldDir?: string }}
+   *   drawTimer: number, started: number, coldDir?: string, overlay: any }}
    */
   const st = {
     token: 0, // the current run's number
@@ -57,6 +62,7 @@ export function init(ctx) {
     cancelled: false,
     drawTimer: 0,
     started: 0,
+    overlay: null, // continued branches drawn over the diagram (www/panels/orbits.js)
   };
   /** The parameter selected (the select lists st.params only). */
   const param = () => /** @type {SweepParameter} */ (st.params.find((p) => p.name === $('bif-parameter').value));
@@ -146,22 +152,26 @@ export function init(ctx) {
     st.json = json;
     $('bif-run').disabled = st.running;
     if (!st.running) setStatus(json ? 'Ready.' : refusalWords(form), !json);
+    if (orbits) orbits.revalidate();
     return json;
   }
 
   /** @returns {import('../../packaging/node/rattlelab').BifurcationData} */
   function chartData() {
-    const view = /** @type {import('../../packaging/node/rattlelab').SweepValidation} */ (st.view);
-    const branches = (/** @type {('forward' | 'backward')[]} */ (['forward', 'backward']))
+    const view = st.view;
+    const branches = view ? (/** @type {('forward' | 'backward')[]} */ (['forward', 'backward']))
       .filter((d) => st.points[d].size > 0)
       // In index order, so the picture does not depend on which worker finished first.
-      .map((d) => ({ direction: d, points: [...st.points[d].values()].sort((p, q) => p.index - q.index) }));
-    return { parameter: view.parameter, from: view.from, to: view.to, branches };
+      .map((d) => ({ direction: d, points: [...st.points[d].values()].sort((p, q) => p.index - q.index) })) : [];
+    const o = st.overlay;
+    const axis = view ? { parameter: view.parameter, from: view.from, to: view.to } : { parameter: o.parameter, from: o.from, to: o.to };
+    // Continued branches of the same parameter are drawn over the points.
+    return { ...axis, branches, continuation: o && o.parameter === axis.parameter ? o : null };
   }
 
   function draw() {
     st.drawTimer = 0;
-    if (!st.view || $(`panel-${ctx.decl.id}`).hidden) return;
+    if ((!st.view && !st.overlay) || $(`panel-${ctx.decl.id}`).hidden) return;
     $('bif-placeholder').hidden = true;
     fitCanvas(canvas, 0.46, 340, 640);
     try {
@@ -240,7 +250,7 @@ export function init(ctx) {
       $('bif-progress').value = 1;
       finish();
       draw();
-      ctx.shown({ sweep: doc, view: { quantity: $('bif-quantity').value, colouring: $('bif-colouring').value } });
+      ctx.shown({ sweep: doc, view: { quantity: $('bif-quantity').value, colouring: $('bif-colouring').value }, ...orbits?.getState() });
       setStatus(`Done in ${s} s: ${total} values on ${workers} worker${workers > 1 ? 's' : ''}.`);
       summary();
     } catch (e) {
@@ -351,13 +361,16 @@ export function init(ctx) {
     $('bif-direction').value = doc.direction || 'forward';
     units();
     validate();
+    // Another scenario: the orbits shown are not its own.
+    st.overlay = null;
+    orbits?.setState({});
   }
 
   /** @type {import('../shell.js').PanelRuntime} */
   const runtime = {
     getState() {
       const json = validate();
-      return json ? { sweep: JSON.parse(json), view: { quantity: $('bif-quantity').value, colouring: $('bif-colouring').value } } : null;
+      return json ? { sweep: JSON.parse(json), view: { quantity: $('bif-quantity').value, colouring: $('bif-colouring').value }, ...orbits?.getState() } : null;
     },
     setState(s, label) {
       const view = s.view || {};
@@ -373,6 +386,7 @@ export function init(ctx) {
       selectOpened($('bif-preset'), label || 'Shared sweep');
       if (view.quantity) $('bif-quantity').value = view.quantity;
       if (view.colouring) $('bif-colouring').value = view.colouring;
+      orbits?.setState(s);
     },
     run: () => form.requestSubmit(),
     charts: {},
@@ -413,6 +427,24 @@ export function init(ctx) {
     },
   };
 
+  orbits = mountOrbits({
+    sweep() {
+      const json = st.json;
+      if (!json) return null;
+      return { doc: JSON.parse(json), param: param() };
+    },
+    overlay(c) {
+      st.overlay = c;
+      draw();
+    },
+    shown() {
+      const state = runtime.getState();
+      if (state) ctx.shown(state);
+    },
+    visible: () => !$(`panel-${ctx.decl.id}`).hidden,
+  });
+  Object.assign(runtime.charts, orbits.charts);
+
   const select = $('bif-preset');
   for (const name of wasm.sweepPresetNames()) {
     const o = document.createElement('option');
@@ -436,8 +468,15 @@ export function init(ctx) {
   $('bif-colouring').addEventListener('change', draw);
   $('bif-csv').addEventListener('click', exportCsv);
   $('bif-json').addEventListener('click', exportJson);
-  ctx.onTab((name) => { if (name === ctx.decl.name) draw(); });
-  window.addEventListener('resize', scheduleDraw);
+  ctx.onTab((name) => {
+    if (name !== ctx.decl.name) return;
+    draw();
+    orbits?.redraw();
+  });
+  window.addEventListener('resize', () => {
+    scheduleDraw();
+    setTimeout(() => orbits?.redraw(), REDRAW_MS);
+  });
   loadPreset(select.value);
   hintFields([['steps', 'bif-steps'], ['run.transient_periods', 'bif-transient'], ['run.record_periods', 'bif-record']]);
 
@@ -450,6 +489,8 @@ export function init(ctx) {
       await run();
       return { ms: performance.now() - t0, status: $('bif-status').textContent, workers: POOL_SIZE };
     },
+    continueBranches: () => orbits?.runContinuation(),
+    runBasins: () => orbits?.runBasins(),
   };
   return runtime;
 }

@@ -20,7 +20,7 @@ import { createPool } from '../lib/jobs.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { POOL_SIZE } from '../lib/sweep.js';
-import { KIND_WORDS, continuationDocument, withValue, rowChunks, basinsCsv, continuationCsv } from '../lib/orbits.js';
+import { KIND_WORDS, continuationDocuments, mergeContinuations, withValue, rowChunks, basinsCsv, continuationCsv } from '../lib/orbits.js';
 
 /** @typedef {import('../lib/sweep.js').SweepParameter} SweepParameter */
 /** @typedef {import('../shell.js').ChartSpec} ChartSpec */
@@ -33,7 +33,6 @@ const REDRAW_MS = 250;
  * @typedef {object} OrbitsHost
  * @property {() => ({ doc: any, param: SweepParameter } | null)} sweep  the sweep document as the form stands (SI, scenario inline) and its parameter; null while the form is invalid
  * @property {(c: any | null) => void} overlay   draws a continuation result over the diagram (null: none)
- * @property {(doc: any) => void} loadSweep   fills the diagram's form from a sweep document (SI)
  * @property {() => void} shown   the section shows a new result: the panel's state changed
  * @property {() => boolean} visible   whether the tab is shown
  */
@@ -61,31 +60,58 @@ export function mountOrbits(host) {
 
   // ---------------------------------------------------------------- continuation
 
-  /** The continuation document (SI) the forms describe, or null with the problem shown. */
+  /**
+   * The continuation documents (SI) the forms describe, towards `to` and towards `from` from the
+   * start value, or null with the problem shown.
+   * @returns {{ docs: any[], param: SweepParameter, period: number, start: number, initial: { z: number, z_dot: number } | null, from: number, to: number } | null}
+   */
   function contDocument() {
     $('bif-cont-error').textContent = '';
-    $('bif-cont-period').removeAttribute('aria-invalid');
+    for (const id of ['bif-cont-period', 'bif-cont-start', 'bif-cont-z', 'bif-cont-zdot']) $(id).removeAttribute('aria-invalid');
     const sweep = host.sweep();
     if (!sweep) {
       $('bif-cont-error').textContent = 'Correct the diagram\'s form above first: the branch is continued over its parameter and range.';
       $('bif-cont-run').disabled = true;
       return null;
     }
-    const t = $('bif-cont-period').value.trim();
-    const period = t === '' ? NaN : Number(t);
-    const doc = continuationDocument(sweep.doc, period);
-    try {
-      if (!Number.isFinite(period)) throw new Error('Period n: enter a whole number');
-      wasm.validateContinuation(JSON.stringify(doc));
-    } catch (e) {
-      const d = describe(e, { labelOf: (path) => (path === sweep.param.path ? `${sweep.param.label} (from or to)` : null) });
-      if (!d.path || d.path === 'period') $('bif-cont-period').setAttribute('aria-invalid', 'true');
-      $('bif-cont-error').textContent = `${d.text.replace(/\.$/, '')}.`;
+    const p = sweep.param;
+    const number = (/** @type {string} */ id) => {
+      const t = $(id).value.trim();
+      return t === '' ? NaN : Number(t);
+    };
+    const period = number('bif-cont-period');
+    const start = number('bif-cont-start') / p.scale;
+    const [lo, hi] = [sweep.doc.from, sweep.doc.to].sort((a, b) => a - b);
+    const fail = (/** @type {string} */ id, /** @type {string} */ text) => {
+      $(id).setAttribute('aria-invalid', 'true');
+      $('bif-cont-error').textContent = `${text.replace(/\.$/, '')}.`;
       $('bif-cont-run').disabled = true;
       return null;
+    };
+    if (!Number.isFinite(period)) return fail('bif-cont-period', 'Period n: enter a whole number');
+    if (!Number.isFinite(start)) return fail('bif-cont-start', 'Start at: enter a number');
+    // Compared in display units, as typed: the range's ends in SI may differ in the last digit.
+    const shown = start * p.scale;
+    if (shown < lo * p.scale * (1 - 1e-12) - 1e-300 || shown > hi * p.scale * (1 + 1e-12) + 1e-300) {
+      return fail('bif-cont-start', `Start at must be between ${fmt(lo * p.scale)} and ${fmt(hi * p.scale)} ${p.unit} (the diagram's range)`);
+    }
+    const near = (/** @type {number} */ v) => Math.abs(v - start) <= 1e-12 * Math.max(Math.abs(v), Math.abs(start));
+    const s0 = near(sweep.doc.from) ? sweep.doc.from : near(sweep.doc.to) ? sweep.doc.to : start;
+    const [gz, gv] = [number('bif-cont-z'), number('bif-cont-zdot')];
+    const blank = (/** @type {string} */ id) => $(id).value.trim() === '';
+    if (blank('bif-cont-z') !== blank('bif-cont-zdot')) return fail(blank('bif-cont-z') ? 'bif-cont-z' : 'bif-cont-zdot', 'Starting guess: give both z and ż, or neither');
+    if (!blank('bif-cont-z') && !(Number.isFinite(gz) && Number.isFinite(gv))) return fail('bif-cont-z', 'Starting guess: enter numbers');
+    const initial = blank('bif-cont-z') ? null : { z: gz / 1e3, z_dot: gv / 1e3 };
+    const docs = continuationDocuments(sweep.doc, period, s0, initial);
+    try {
+      for (const doc of docs) wasm.validateContinuation(JSON.stringify(doc));
+    } catch (e) {
+      const d = describe(e, { labelOf: (path) => (path === p.path ? `${p.label} (from or to)` : null) });
+      const id = d.path === 'initial.z' ? 'bif-cont-z' : d.path === 'initial.z_dot' ? 'bif-cont-zdot' : !d.path || d.path === 'period' ? 'bif-cont-period' : 'bif-cont-start';
+      return fail(id, d.text);
     }
     $('bif-cont-run').disabled = st.contRunning;
-    return { doc, param: sweep.param };
+    return { docs, param: p, period, start: s0, initial, from: sweep.doc.from, to: sweep.doc.to };
   }
 
   function drawMultipliers() {
@@ -150,29 +176,36 @@ export function mountOrbits(host) {
     const made = contDocument();
     if (!made || st.contRunning) return;
     const token = ++st.contToken;
-    const json = JSON.stringify(made.doc);
     st.contRunning = true;
     st.contCancelled = false;
     $('bif-cont-run').disabled = true;
     $('bif-cont-cancel').disabled = false;
     $('bif-cont-progress').value = 0;
     const t0 = performance.now();
-    contStatus('Continuing… 0 orbits');
-    /** @type {any} */
-    let result = null;
+    const n = made.docs.length;
+    const directions = n === 2 ? ' both ways from the start value' : '';
+    contStatus(`Continuing${directions}… 0 orbits`);
+    /** @type {any[]} */
+    const results = [];
+    const fractions = made.docs.map(() => 0);
+    const points = made.docs.map(() => 0);
     try {
-      await contPool.run([{ type: 'bifurcation.continue', json }], { size: 1, onReply: (msg) => {
+      const jobs = made.docs.map((doc) => ({ type: 'bifurcation.continue', json: JSON.stringify(doc) }));
+      await contPool.run(jobs, { size: n, onReply: (msg, job) => {
         if (token !== st.contToken) return;
         if (msg.type === 'progress') {
-          $('bif-cont-progress').value = Math.max(0, Math.min(1, msg.fraction));
-          contStatus(`Continuing… ${msg.points} orbits on ${msg.branches} branch${msg.branches === 1 ? '' : 'es'}`);
+          fractions[job] = Math.max(0, Math.min(1, msg.fraction));
+          points[job] = msg.points;
+          $('bif-cont-progress').value = fractions.reduce((a, b) => a + b, 0) / n;
+          contStatus(`Continuing${directions}… ${points.reduce((a, b) => a + b, 0)} orbits`);
         } else if (msg.type === 'continued') {
-          result = msg.result;
+          results[job] = msg.result;
         }
       } });
       if (token !== st.contToken) return;
+      const result = mergeContinuations(results);
       st.cont = result;
-      st.contDoc = made.doc;
+      st.contDoc = { from: made.from, to: made.to, period: made.period, start: made.start, documents: made.docs };
       st.display = { label: made.param.label, unit: made.param.unit, scale: made.param.scale };
       $('bif-cont-progress').value = 1;
       contDone();
@@ -205,7 +238,7 @@ export function mountOrbits(host) {
   }
 
   function exportContJson() {
-    const out = { document: st.contDoc, units: { value: st.cont.unit, z: 'm', z_dot: 'm/s', intensities: 'N·s', x: 'm', multipliers: '–' }, ...st.cont };
+    const out = { documents: st.contDoc.documents, start: st.contDoc.start, units: { value: st.cont.unit, z: 'm', z_dot: 'm/s', intensities: 'N·s', x: 'm', multipliers: '–' }, ...st.cont };
     download(`continuation-${st.cont.parameter.replace(/[^\w]+/g, '_')}.json`, 'application/json', JSON.stringify(out, null, 1));
   }
 
@@ -371,6 +404,7 @@ export function mountOrbits(host) {
     const s = sweep.doc.scenario;
     const p = sweep.param;
     $('bif-basins-value').value = fmt(((sweep.doc.from + sweep.doc.to) / 2) * p.scale);
+    $('bif-cont-start').value = fmt(sweep.doc.from * p.scale);
     const vs = s.pair.driver_radius * s.excitation.harmonics.reduce((/** @type {number} */ a, /** @type {any} */ h) => a + Math.abs(h.amplitude), 0);
     $('bif-basins-z-from').value = '0';
     $('bif-basins-z-to').value = fmt(s.pair.backlash * 1e3);
@@ -382,23 +416,7 @@ export function mountOrbits(host) {
     $('bif-basins-max-period').value = '8';
   }
 
-  for (const name of wasm.continuationPresetNames()) {
-    const o = document.createElement('option');
-    o.value = name;
-    o.textContent = name;
-    $('bif-cont-preset').append(o);
-  }
-  $('bif-cont-preset').addEventListener('change', () => {
-    const name = $('bif-cont-preset').value;
-    if (!name) return;
-    const c = JSON.parse(wasm.continuationPreset(name));
-    const scenario = typeof c.scenario === 'string' ? JSON.parse(wasm.preset(c.scenario)) : c.scenario;
-    host.loadSweep({ notes: c.notes, scenario, parameter: c.parameter, from: c.from, to: c.to, steps: 40, start: 'cold', direction: 'forward', run: c.run });
-    $('bif-cont-period').value = String(c.period ?? 1);
-    proposeBasins();
-    contDocument();
-  });
-  $('bif-cont-form').addEventListener('input', (/** @type {any} */ e) => { if (e.target.id !== 'bif-cont-preset') contDocument(); });
+  $('bif-cont-form').addEventListener('input', () => contDocument());
   $('bif-cont-form').addEventListener('submit', (/** @type {Event} */ e) => {
     e.preventDefault();
     runContinuation();
@@ -438,7 +456,7 @@ export function mountOrbits(host) {
       const b = basinsDocument();
       /** @type {any} */
       const out = {};
-      if (c) out.continuation = { period: c.doc.period };
+      if (c) out.continuation = { period: c.period, start: c.start, ...(c.initial ? { initial: c.initial } : {}) };
       if (b) out.basins = { value: Number($('bif-basins-value').value) / (/** @type {any} */ (host.sweep())).param.scale, z: b.doc.z, z_dot: b.doc.z_dot, transient: b.doc.transient, max_period: b.doc.max_period };
       return out;
     },
@@ -456,9 +474,13 @@ export function mountOrbits(host) {
       $('bif-basins-placeholder').hidden = false;
       basinsSummary();
       proposeBasins();
-      if (s.continuation && s.continuation.period !== undefined) $('bif-cont-period').value = String(s.continuation.period);
-      const b = s.basins;
       const sweep = host.sweep();
+      const c = s.continuation || {};
+      if (c.period !== undefined) $('bif-cont-period').value = String(c.period);
+      if (typeof c.start === 'number' && sweep) $('bif-cont-start').value = fmt(c.start * sweep.param.scale);
+      $('bif-cont-z').value = c.initial ? fmt(c.initial.z * 1e3) : '';
+      $('bif-cont-zdot').value = c.initial ? fmt(c.initial.z_dot * 1e3) : '';
+      const b = s.basins;
       if (b && sweep) {
         if (typeof b.value === 'number') $('bif-basins-value').value = fmt(b.value * sweep.param.scale);
         const axis = (/** @type {string} */ key, /** @type {string} */ id) => {
