@@ -45,6 +45,7 @@ const sens = JSON.stringify({
 });
 const basinsDoc = JSON.stringify({ scenario: 'table1', z: { steps: 2 }, z_dot: { steps: 2 }, transient: 5, max_period: 2 });
 const basinsChunk = r.basinsRows(basinsDoc, 0, 1, go);
+const contDoc = JSON.stringify({ scenario: 'table1', parameter: 'pair.backlash', from: 1e-4, to: 2e-4 });
 const continued = { parameter: 'pair.backlash', branches: [], bifurcations: [] };
 const basinsChart = { z: [0, 1e-4], z_dot: [0], cells: [null, null], attractors: [] };
 const sensChart = { variables: ['stages[0].mass'], first_order: [{ value: 0.5, low: 0.4, high: 0.6 }], total: [{ value: 0.6, low: 0.5, high: 0.7 }] };
@@ -127,6 +128,8 @@ const exportsTable = {
   sensitivity: { json: text(sens), onProgress: fn },
   drawSensitivity: { canvas: cv, data: data(sensChart), pixelRatio: optNumber(1) },
   sensitivitySvg: { data: data(sensChart), width: whole(300), height: whole(200) },
+  validateContinuation: { json: text(contDoc) },
+  continueOrbits: { json: text(contDoc), onProgress: fn },
   validateBasins: { json: text(basinsDoc) },
   basinsRows: { json: text(basinsDoc), fromRow: whole(0), toRow: whole(1), onProgress: fn },
   mergeBasins: { json: text(basinsDoc), chunks: list([basinsChunk]) },

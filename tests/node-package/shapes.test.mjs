@@ -225,6 +225,26 @@ test('results of the sensitivity exports match their declared types', () => {
   assert.throws(() => r.sensitivity(doc, () => false), /sensitivity analysis was cancelled/);
 });
 
+test('results of the continuation exports match their declared types', () => {
+  // The bouncing ball (backlash too large for flank 1) from its closed-form period-1 orbit at
+  // Γ = 1.1, through its period doubling.
+  const [rd, m, f, per, e] = [0.01415, 0.35, 0.7, 0.08, 0.65];
+  const w = (2 * Math.PI) / per;
+  const g = f / m;
+  const h = (1.1 * g) / (rd * w);
+  const psi = Math.PI - Math.asin((Math.PI * (1 - e)) / ((1 + e) * 1.1));
+  const tau = per - psi / w;
+  const x = -(rd * h / w) * Math.cos(psi) + 0.5 * g * per * tau - 0.5 * g * tau * tau;
+  const doc = JSON.stringify({
+    scenario: { pair: { driver_radius: rd, mass: m, backlash: 0.008, restitution: e, drag_force: f }, excitation: { period: per, harmonics: [{ order: 1, amplitude: h, phase: 0 }] } },
+    parameter: 'harmonics[0].amplitude', from: h, to: 1.3 * h, initial: { z: x + rd * h / w, z_dot: 0.5 * g * per - g * tau },
+  });
+  const v = check('validateContinuation', [doc]);
+  assert.equal(v.period, 1);
+  const res = check('continueOrbits', [doc, () => true]);
+  assert.ok(res.bifurcations.some((b) => b.kind === 'period_doubling'));
+});
+
 test('results of the basins exports match their declared types', () => {
   const doc = JSON.stringify({ scenario: 'table1', z: { steps: 3 }, z_dot: { steps: 2 }, transient: 20, max_period: 2 });
   const v = check('validateBasins', [doc]);
