@@ -348,6 +348,9 @@ fn draw_continued<DB: DrawingBackend>(
     let values = |p: &ContinuedPoint| quantity.orbit_values(p);
     overlay::draw_lines(area, chart, c, scale, &values)?;
     let (xr, yr) = (chart.x_range(), chart.y_range());
+    // Labels that would overlap one already written are left out (the markers stay; the page
+    // lists every bifurcation with its value).
+    let mut written: Vec<(i32, i32, i32)> = Vec::new();
     for b in &c.bifurcations {
         let x = b.value * scale;
         let ys: Vec<f64> = overlay::bifurcation_ys(c, b, &values)
@@ -360,7 +363,14 @@ fn draw_continued<DB: DrawingBackend>(
         if let Some(top) = ys.iter().copied().reduce(f64::max) {
             let (px, py) = style::pixel(area, chart, (x, top));
             let text = overlay::bifurcation_label(b, scale);
-            label(area, &text, (px + 8, py - 10), 12, INK)?;
+            let (lx, ly, w) = (px + 8, py - 10, 7 * text.chars().count() as i32);
+            let clear = written
+                .iter()
+                .all(|&(x0, y0, w0)| lx >= x0 + w0 || lx + w <= x0 || (ly - y0).abs() >= 14);
+            if clear {
+                label(area, &text, (lx, ly), 12, INK)?;
+                written.push((lx, ly, w));
+            }
         }
     }
     Ok(())

@@ -124,11 +124,24 @@ pub fn draw_multipliers<DB: DrawingBackend>(
         );
         label(&plot, &text, (qx + 8, qy - 12), 12, INK)?;
     }
-    let (bw, bh) = bar.dim_in_pixel();
-    label(&bar, &axis.axis_title(), (4, 30), 12, INK)?;
-    let top = 48;
+    let (_, bh) = bar.dim_in_pixel();
+    // The colour bar's title in lines of at most 20 characters, its unit last.
+    let mut lines: Vec<String> = Vec::new();
+    for word in axis.label.split(' ') {
+        match lines.last_mut() {
+            Some(l) if l.chars().count() + 1 + word.chars().count() <= 20 => {
+                l.push(' ');
+                l.push_str(word);
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    lines.push(format!("({})", axis.unit));
+    for (k, line) in lines.iter().enumerate() {
+        label(&bar, line, (4, 24 + 15 * k as i32), 12, INK)?;
+    }
+    let top = 24 + 15 * lines.len() as i32;
     let height = (bh as i32 - top - 70).max(40);
-    let _ = bw;
     style::colour_bar(
         &bar,
         (8, top),
@@ -369,8 +382,10 @@ mod tests {
             pd.iter().any(|&p| near(f, (-1.0, 0.0), p)),
             "PD marker at −1: {pd:?}"
         );
+        // The colour bar's title: the parameter, then its unit.
         for text in [
-            "drag force F (N)",
+            "drag force F",
+            "(N)",
             "|μ| = 1 (stable inside)",
             "period doubling (μ = −1)",
         ] {

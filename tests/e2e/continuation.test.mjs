@@ -112,7 +112,7 @@ for (const target of targets) {
 
         const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#bif-cont-csv')]);
         const lines = (await readAll(csv)).trim().split('\n');
-        assert.equal(lines[0], 'branch,period n,point,amplitude H of harmonic 1 (rad/s),z (mm),z_dot (mm/s),impacts per period,stable,sticks,mu1 re,mu1 im,mu2 re,mu2 im,|mu1|,impact intensities I (N·s),displacements at impact X (mm)');
+        assert.equal(lines[0], 'branch,period n,point,Harmonic 1 amplitude H (rad/s),z (mm),z_dot (mm/s),impacts per period,stable,sticks,mu1 re,mu1 im,mu2 re,mu2 im,|mu1|,impact intensities I (N·s),displacements at impact X (mm)');
         assert.ok(lines.length > 20);
         const [json] = await Promise.all([page.waitForEvent('download'), page.click('#bif-cont-json')]);
         const out = JSON.parse(await readAll(json));

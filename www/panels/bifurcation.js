@@ -75,7 +75,8 @@ export function init(ctx) {
 
   function units() {
     const p = param();
-    form.querySelectorAll('[data-unit="bif"]').forEach((/** @type {Element} */ el) => { el.textContent = p.unit; });
+    // The diagram's form and the periodic-orbit forms under it (start value, basins value).
+    $(`panel-${ctx.decl.id}`).querySelectorAll('[data-unit="bif"]').forEach((/** @type {Element} */ el) => { el.textContent = p.unit; });
   }
 
   function onParameter() {
