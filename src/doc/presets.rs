@@ -39,6 +39,12 @@ pub const OPTIMIZE_PRESETS: &[(&str, &str)] = &[(
     include_str!("../../scenarios/optimize-table2.json"),
 )];
 
+/// The basins-of-attraction presets, by name.
+pub const BASINS_PRESETS: &[(&str, &str)] = &[(
+    "basins-bouncing-ball",
+    include_str!("../../scenarios/basins-bouncing-ball.json"),
+)];
+
 /// The scenario document of a scenario preset by name (`table1`, ...), or `None`.
 pub fn preset(name: &str) -> Option<&'static str> {
     lookup(PRESETS, name)
@@ -51,9 +57,15 @@ pub fn lookup(list: &[(&str, &'static str)], name: &str) -> Option<&'static str>
 
 /// The document of a shipped preset of any kind by name, or `None`.
 pub fn find(name: &str) -> Option<&'static str> {
-    [PRESETS, GEARBOX_PRESETS, SWEEP_PRESETS, OPTIMIZE_PRESETS]
-        .into_iter()
-        .find_map(|list| lookup(list, name))
+    [
+        PRESETS,
+        GEARBOX_PRESETS,
+        SWEEP_PRESETS,
+        OPTIMIZE_PRESETS,
+        BASINS_PRESETS,
+    ]
+    .into_iter()
+    .find_map(|list| lookup(list, name))
 }
 
 /// The names of the presets in `list`, in order.

@@ -30,6 +30,7 @@ use serde::{Deserialize, Serialize};
 use std::cmp::Ordering;
 
 pub use crate::doc::basins::{Basins, BasinsFile, GridAxisFile};
+pub use crate::doc::presets::BASINS_PRESETS;
 
 /// What one cell reaches: its strobe cycle, or not periodic.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
