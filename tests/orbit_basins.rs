@@ -179,7 +179,7 @@ fn every_cell_run_on_its_own_for_a_longer_transient_stays_on_its_attractor() {
     for i in (0..res.cells.len()).step_by(13) {
         let (z0, mut v0) = (res.z[i % nz], res.z_dot[i / nz]);
         if (z0 == 0.0 && v0 < 0.0) || (z0 == j && v0 > 0.0) {
-            v0 = -r * v0; // the document's rule: a start into a flank is its rebound
+            v0 *= -r; // the document's rule: a start into a flank is its rebound
         }
         let mut sc = d["scenario"].clone();
         sc["run"] = json!({

@@ -21,8 +21,8 @@ use serde::{Deserialize, Serialize};
 
 /// Largest number of cells of a basins grid (`z.steps × z_dot.steps`), as for a regime map.
 pub const MAX_CELLS: u64 = 250_000;
-/// Largest number of values along one axis of the grid.
-pub const MAX_STEPS: u32 = 10_000;
+/// Largest number of values along one axis of the grid: a sweep's.
+pub use super::sweep::MAX_STEPS;
 /// Largest period the detector looks for: the bound of the stroboscopic sequence's period
 /// detector (`crate::solver::period::MAX_PERIOD`, repeated here below the solver's layer; a
 /// test of `crate::orbit::basins` compares them).

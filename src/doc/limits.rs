@@ -143,10 +143,10 @@ const LIMITS: &[Limit] = &[
     ),
     l(
         "max_steps",
-        "steps, x.steps, y.steps",
+        "steps, x.steps, y.steps, z.steps, z_dot.steps",
         MAX_STEPS as f64,
         "",
-        "values of a sweep per direction, or along one axis of a map",
+        "values of a sweep per direction, or along one axis of a map or a basins grid",
     ),
     l(
         "max_cells",
@@ -154,6 +154,20 @@ const LIMITS: &[Limit] = &[
         MAX_CELLS as f64,
         "",
         "cells of a regime map",
+    ),
+    l(
+        "max_basins_cells",
+        "z.steps × z_dot.steps",
+        super::basins::MAX_CELLS as f64,
+        "",
+        "cells of a basins grid",
+    ),
+    l(
+        "max_basins_period",
+        "max_period",
+        super::basins::MAX_PERIOD as f64,
+        "periods",
+        "largest period the basins' period detector looks for (the detector's own bound)",
     ),
     l(
         "max_budget",
