@@ -170,6 +170,21 @@ const LIMITS: &[Limit] = &[
         "largest period the basins' period detector looks for (the detector's own bound)",
     ),
     l(
+        "max_continuation_points",
+        "max_points",
+        super::continuation::MAX_POINTS as f64,
+        "",
+        "points of all branches of a continuation together (the job limit also bounds them: \
+         each point counts 40 map evaluations of the largest branch period)",
+    ),
+    l(
+        "max_continuation_period",
+        "period",
+        super::continuation::MAX_PERIOD as f64,
+        "periods",
+        "period n of a continued orbit (switches at period doublings stop at max(16, n))",
+    ),
+    l(
         "max_budget",
         "budget",
         100_000.0,

@@ -33,6 +33,12 @@ pub const SWEEP_PRESETS: &[(&str, &str)] = &[
     ),
 ];
 
+/// The continuation presets (`rattlelab continue`), by name.
+pub const CONTINUATION_PRESETS: &[(&str, &str)] = &[(
+    "continue-bouncing-ball",
+    include_str!("../../scenarios/continue-bouncing-ball.json"),
+)];
+
 /// The optimisation presets, by name.
 pub const OPTIMIZE_PRESETS: &[(&str, &str)] = &[(
     "optimize-table2",
@@ -63,6 +69,7 @@ pub fn find(name: &str) -> Option<&'static str> {
         SWEEP_PRESETS,
         OPTIMIZE_PRESETS,
         BASINS_PRESETS,
+        CONTINUATION_PRESETS,
     ]
     .into_iter()
     .find_map(|list| lookup(list, name))
