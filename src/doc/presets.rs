@@ -33,10 +33,22 @@ pub const SWEEP_PRESETS: &[(&str, &str)] = &[
     ),
 ];
 
+/// The continuation presets (`rattlelab continue`), by name.
+pub const CONTINUATION_PRESETS: &[(&str, &str)] = &[(
+    "continue-bouncing-ball",
+    include_str!("../../scenarios/continue-bouncing-ball.json"),
+)];
+
 /// The optimisation presets, by name.
 pub const OPTIMIZE_PRESETS: &[(&str, &str)] = &[(
     "optimize-table2",
     include_str!("../../scenarios/optimize-table2.json"),
+)];
+
+/// The basins-of-attraction presets, by name.
+pub const BASINS_PRESETS: &[(&str, &str)] = &[(
+    "basins-bouncing-ball",
+    include_str!("../../scenarios/basins-bouncing-ball.json"),
 )];
 
 /// The scenario document of a scenario preset by name (`table1`, ...), or `None`.
@@ -51,9 +63,16 @@ pub fn lookup(list: &[(&str, &'static str)], name: &str) -> Option<&'static str>
 
 /// The document of a shipped preset of any kind by name, or `None`.
 pub fn find(name: &str) -> Option<&'static str> {
-    [PRESETS, GEARBOX_PRESETS, SWEEP_PRESETS, OPTIMIZE_PRESETS]
-        .into_iter()
-        .find_map(|list| lookup(list, name))
+    [
+        PRESETS,
+        GEARBOX_PRESETS,
+        SWEEP_PRESETS,
+        OPTIMIZE_PRESETS,
+        BASINS_PRESETS,
+        CONTINUATION_PRESETS,
+    ]
+    .into_iter()
+    .find_map(|list| lookup(list, name))
 }
 
 /// The names of the presets in `list`, in order.
