@@ -1881,6 +1881,20 @@ export interface OrbitContinuationProgress {
   branches: number;
 }
 
+/** The names of the continuation presets (`continue-bouncing-ball`). */
+export function continuationPresetNames(): string[];
+/**
+ * The continuation preset's JSON text (SI, with its `notes`).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function continuationPreset(name: string): string;
+/** The names of the basins presets (`basins-bouncing-ball`). */
+export function basinsPresetNames(): string[];
+/**
+ * The basins preset's JSON text (SI, with its `notes`).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function basinsPreset(name: string): string;
 /**
  * The continuation document with its defaults.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).

@@ -682,6 +682,18 @@ const CONTINUED: &str = "{ parameter, branches, bifurcations }";
 const BASINS_DOC: &str = "basins JSON text";
 const CONTINUATION_DOC: &str = "continuation JSON text";
 
+/// JS `continuationPreset(name)`: [`orbit::continuation_preset`].
+#[wasm_bindgen(js_name = continuationPreset)]
+pub fn continuation_preset(name_: JsValue) -> Result<String, WasmError> {
+    orbit::continuation_preset(&name(&name_, "name")?)
+}
+
+/// JS `basinsPreset(name)`: [`orbit::basins_preset`].
+#[wasm_bindgen(js_name = basinsPreset)]
+pub fn basins_preset(name_: JsValue) -> Result<String, WasmError> {
+    orbit::basins_preset(&name(&name_, "name")?)
+}
+
 /// JS `validateContinuation(json)`: [`orbit::validate_continuation`].
 #[wasm_bindgen(js_name = validateContinuation)]
 pub fn validate_continuation(json: JsValue) -> Result<JsValue, WasmError> {

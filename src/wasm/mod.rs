@@ -47,8 +47,10 @@
 //! `drawPoincareMap`, `drawSpectrum`, `drawBifurcation`, `drawRegimeMap`; for optimisation
 //! `optimizePresetNames`, `optimizePreset`, `validateOptimization`, `initialDesign`,
 //! `optimizeAlgorithm`, `drawOptimizationConvergence`, `drawKrigingFit`, `drawDesignTotals`;
-//! for the work limits `workLimits`, `estimateWork`; for periodic orbits `drawMultipliers`,
-//! `drawBasins`;
+//! for the work limits `workLimits`, `estimateWork`; for periodic orbits
+//! `continuationPresetNames`, `continuationPreset`, `validateContinuation`, `continueOrbits`,
+//! `basinsPresetNames`, `basinsPreset`, `validateBasins`, `basinsRows`, `mergeBasins`,
+//! `drawMultipliers`, `drawBasins`;
 //! and each chart as an SVG document, `timeResponseSvg`, `phaseMapSvg`, `poincareMapSvg`,
 //! `spectrumSvg`, `bifurcationSvg`, `regimeMapSvg`, `gearboxTotalsSvg`,
 //! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`, `multipliersSvg`,

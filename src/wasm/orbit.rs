@@ -16,6 +16,7 @@ use crate::chart::multipliers::{draw_multipliers, MultipliersData};
 use crate::chart::{ChartError, PlotFrame};
 use crate::doc::continuation::Continuation;
 use crate::doc::parse_file;
+use crate::doc::presets::{BASINS_PRESETS, CONTINUATION_PRESETS};
 use crate::error::{Error, ParamError};
 use crate::orbit::basins::{self, Basins, BasinsChunk, BasinsFile, CellOutcome};
 use crate::orbit::continuation::{self, ContinuationFile, Progress};
@@ -25,6 +26,50 @@ use plotters::prelude::{DrawingArea, DrawingBackend};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
+
+/// A preset of `list` by name, or an error listing the known ones (`what`: `continuation`).
+fn preset_of(
+    list: &[(&'static str, &'static str)],
+    name: &str,
+    what: &str,
+) -> Result<String, WasmError> {
+    crate::doc::presets::lookup(list, name)
+        .map(str::to_string)
+        .ok_or_else(|| {
+            let known = crate::doc::presets::names(list).join(", ");
+            WasmError::other(format!(
+                "unknown {what} preset `{name}`; known {what} presets: {known}"
+            ))
+        })
+}
+
+/// The names of the continuation presets (`continue-bouncing-ball`).
+#[wasm_bindgen(js_name = continuationPresetNames)]
+pub fn continuation_preset_names() -> Vec<String> {
+    crate::doc::presets::names(CONTINUATION_PRESETS)
+        .into_iter()
+        .map(String::from)
+        .collect()
+}
+
+/// The continuation preset's document (JSON text, SI, with its `notes`).
+pub fn continuation_preset(name: &str) -> Result<String, WasmError> {
+    preset_of(CONTINUATION_PRESETS, name, "continuation")
+}
+
+/// The names of the basins presets (`basins-bouncing-ball`).
+#[wasm_bindgen(js_name = basinsPresetNames)]
+pub fn basins_preset_names() -> Vec<String> {
+    crate::doc::presets::names(BASINS_PRESETS)
+        .into_iter()
+        .map(String::from)
+        .collect()
+}
+
+/// The basins preset's document (JSON text, SI, with its `notes`).
+pub fn basins_preset(name: &str) -> Result<String, WasmError> {
+    preset_of(BASINS_PRESETS, name, "basins")
+}
 
 fn parse_continuation(json: &str) -> Result<Continuation, Error> {
     let f: ContinuationFile = parse_file(json)?;

@@ -11,6 +11,8 @@
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 import { targets, openPage, shots } from './common.mjs';
 
 const RD = 0.01415;
@@ -149,6 +151,44 @@ for (const target of targets) {
         assert.ok(await page.locator('#bif-basins-csv').isEnabled(), 'the partial grid can be exported');
         await page.locator('#bif-basins').screenshot({ path: path.join(shots, `${target.name}-basins-cancelled.png`) });
         await page.screenshot({ path: path.join(shots, `${target.name}-continuation-page.png`), fullPage: true });
+        check();
+      } finally {
+        await context.close();
+      }
+    });
+
+    test('the continue-bouncing-ball preset lists its fold and period doubling at the closed forms', async () => {
+      // Its own scenario: the closed forms from its numbers.
+      const file = path.join(path.dirname(fileURLToPath(import.meta.url)), '..', '..', 'scenarios', 'continue-bouncing-ball.json');
+      const c = JSON.parse(readFileSync(file, 'utf8'));
+      const { pair, excitation } = c.scenario;
+      const e = pair.restitution;
+      const w = (2 * Math.PI * excitation.harmonics[0].order) / excitation.period;
+      const h = (gamma) => (gamma * pair.drag_force) / (pair.driver_radius * w * pair.mass);
+      const g1 = (Math.PI * (1 - e)) / (1 + e);
+      const [h1, hpd] = [h(g1), h(Math.hypot(g1, (2 * (1 + e * e)) / (1 + e) ** 2))];
+      const { context, page, check } = await openPage(target, `${target.url}#bifurcation`, {
+        ready: (p) => p.waitForFunction(() => document.body.dataset.shellReady === 'true', null, { timeout: 20_000 }),
+      });
+      try {
+        await page.selectOption('#bif-cont-preset', 'continue-bouncing-ball');
+        assert.match(await text(page, '#bif-cont-notes'), /bouncing-ball limit/);
+        assert.equal(await page.inputValue('#bif-from'), String(Math.min(c.from, c.to)));
+        await page.click('#bif-cont-run');
+        await waitStatus(page, 'bif-cont-status', /^Done/);
+        const rows = await page.locator('#bif-cont-list tbody tr').evaluateAll((trs) => trs.map((tr) => ({ kind: tr.dataset.kind, value: Number(tr.dataset.value), period: tr.cells[2].textContent })));
+        const fold = rows.filter((r) => r.kind === 'fold');
+        const pd = rows.filter((r) => r.kind === 'period_doubling' && r.period === '1');
+        assert.equal(fold.length, 1, JSON.stringify(rows));
+        assert.equal(pd.length, 1, JSON.stringify(rows));
+        assert.ok(Math.abs(fold[0].value / h1 - 1) < 1e-8, `fold at ${fold[0].value}, closed form ${h1}`);
+        assert.ok(Math.abs(pd[0].value / hpd - 1) < 1e-8, `PD at ${pd[0].value}, closed form ${hpd}`);
+        // The brute-force diagram under the branches.
+        await page.click('#bif-run');
+        await waitStatus(page, 'bif-status', /^Done/);
+        const d = await chartStats(page, 'bif-chart');
+        assert.ok(d.drawn > 0.03 * d.total, 'diagram drawn');
+        await page.locator('#panel-bif').screenshot({ path: path.join(shots, `${target.name}-continuation-preset.png`) });
         check();
       } finally {
         await context.close();

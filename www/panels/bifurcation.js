@@ -438,6 +438,10 @@ export function init(ctx) {
       st.overlay = c;
       draw();
     },
+    loadSweep(doc, label) {
+      loadDocument(doc);
+      selectOpened($('bif-preset'), label);
+    },
     shown() {
       const state = runtime.getState();
       if (state) ctx.shown(state);

@@ -33,6 +33,7 @@ const REDRAW_MS = 250;
  * @typedef {object} OrbitsHost
  * @property {() => ({ doc: any, param: SweepParameter } | null)} sweep  the sweep document as the form stands (SI, scenario inline) and its parameter; null while the form is invalid
  * @property {(c: any | null) => void} overlay   draws a continuation result over the diagram (null: none)
+ * @property {(doc: any, label: string) => void} loadSweep   fills the diagram's form from a sweep document (SI) under a preset label
  * @property {() => void} shown   the section shows a new result: the panel's state changed
  * @property {() => boolean} visible   whether the tab is shown
  */
@@ -416,7 +417,34 @@ export function mountOrbits(host) {
     $('bif-basins-max-period').value = '8';
   }
 
-  $('bif-cont-form').addEventListener('input', () => contDocument());
+  for (const name of wasm.continuationPresetNames()) {
+    const o = document.createElement('option');
+    o.value = name;
+    o.textContent = name === 'continue-bouncing-ball' ? 'Bouncing ball: fold and period doubling (continue-bouncing-ball)' : name;
+    $('bif-cont-preset').append(o);
+  }
+  /** Opens a continuation preset: its scenario, parameter and range in the diagram's form, its start, guess and period here. */
+  function openPreset(/** @type {string} */ name) {
+    const c = JSON.parse(wasm.continuationPreset(name));
+    const scenario = typeof c.scenario === 'string' ? JSON.parse(wasm.preset(c.scenario)) : c.scenario;
+    const [from, to] = [c.from, c.to].sort((a, b) => a - b);
+    const run = { transient_periods: 60, record_periods: 20, ...(c.run || {}) };
+    host.loadSweep({ notes: c.notes, scenario, parameter: c.parameter, from, to, steps: 40, start: 'cold', direction: 'forward', run }, `Continuation: ${name}`);
+    const p = /** @type {any} */ (host.sweep()).param;
+    $('bif-cont-period').value = String(c.period ?? 1);
+    $('bif-cont-start').value = fmt(c.from * p.scale);
+    $('bif-cont-z').value = c.initial ? fmt(c.initial.z * 1e3) : '';
+    $('bif-cont-zdot').value = c.initial ? fmt(c.initial.z_dot * 1e3) : '';
+    $('bif-cont-preset').value = name;
+    $('bif-cont-notes').textContent = c.notes || '';
+    contDocument();
+  }
+  $('bif-cont-preset').addEventListener('change', () => {
+    if ($('bif-cont-preset').value) openPreset($('bif-cont-preset').value);
+  });
+  $('bif-cont-form').addEventListener('input', (/** @type {any} */ e) => {
+    if (e.target.id !== 'bif-cont-preset') contDocument();
+  });
   $('bif-cont-form').addEventListener('submit', (/** @type {Event} */ e) => {
     e.preventDefault();
     runContinuation();
@@ -494,6 +522,8 @@ export function mountOrbits(host) {
         if (typeof b.transient === 'number') $('bif-basins-transient').value = String(b.transient);
         if (typeof b.max_period === 'number') $('bif-basins-max-period').value = String(b.max_period);
       }
+      $('bif-cont-preset').value = '';
+      $('bif-cont-notes').textContent = '';
       $('bif-cont-cancel').disabled = true;
       $('bif-basins-cancel').disabled = true;
       contStatus('');
@@ -511,6 +541,7 @@ export function mountOrbits(host) {
       contDocument();
       basinsDocument();
     },
+    openPreset,
     /** For scripts: runs the continuation / the basins as the forms stand. */
     runContinuation,
     runBasins,
