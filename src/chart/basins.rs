@@ -118,8 +118,9 @@ impl BasinAttractor {
         } else {
             format!("{ipp:.2}")
         };
+        let noun = if impacts == "1" { "impact" } else { "impacts" };
         let stick = if self.sticks { ", sticking" } else { "" };
-        format!("period {n}, {impacts} impacts/period{stick}")
+        format!("period {n}, {impacts} {noun}/period{stick}")
     }
 }
 
@@ -344,8 +345,8 @@ mod tests {
             );
         }
         for text in [
-            "A0: period 1, 1 impacts/period, sticking",
-            "A1: period 1, 1 impacts/period",
+            "A0: period 1, 1 impact/period, sticking",
+            "A1: period 1, 1 impact/period",
             "not periodic",
             "not computed yet",
             "50.0 % of the cells",

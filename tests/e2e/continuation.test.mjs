@@ -172,7 +172,7 @@ for (const target of targets) {
       });
       try {
         await page.selectOption('#bif-cont-preset', 'continue-bouncing-ball');
-        assert.match(await text(page, '#bif-cont-notes'), /bouncing-ball limit/);
+        assert.match(await text(page, '#bif-notes'), /bouncing-ball limit/, 'the preset\'s notes in the diagram\'s notes box');
         assert.equal(await page.inputValue('#bif-from'), String(Math.min(c.from, c.to)));
         await page.click('#bif-cont-run');
         await waitStatus(page, 'bif-cont-status', /^Done/);

@@ -86,7 +86,6 @@ export const markup = `
       <p class="hint">Follows the period-n orbit of the diagram's scenario over the swept parameter's range, from the start value towards <em>From</em> and towards <em>To</em> (pseudo-arclength: stable and unstable orbits, round folds), and draws it over the diagram: stable solid, unstable dashed, bifurcations marked.</p>
       <div class="field"><label for="bif-cont-preset">Continuation preset</label>
         <select id="bif-cont-preset" class="wide" aria-label="Continuation preset"><option value="">(the diagram's sweep as it stands)</option></select></div>
-      <p class="hint" id="bif-cont-notes"></p>
       <div class="row2">
         <div class="field"><label for="bif-cont-period">Period n <span class="unit">–</span></label><input id="bif-cont-period" type="number" step="1" min="1" value="1"></div>
         <div class="field"><label for="bif-cont-start">Start at <span class="unit" data-unit="bif">mm</span></label><input id="bif-cont-start" type="number" step="any"></div>

@@ -314,7 +314,7 @@ export function mountOrbits(host) {
       $('bif-basins-summary').textContent = '';
       return;
     }
-    const words = b.attractors.map((/** @type {any} */ a) => `A${a.index}: period ${a.period}, ${fmt12(a.impacts_per_period, 4)} impacts/period${a.sticks ? ', sticking' : ''} (${a.cells} cells)`);
+    const words = b.attractors.map((/** @type {any} */ a) => `A${a.index}: period ${a.period}, ${fmt12(a.impacts_per_period, 4)} impact${a.impacts_per_period === 1 ? '' : 's'}/period${a.sticks ? ', sticking' : ''} (${a.cells} cells)`);
     if (b.not_periodic_cells) words.push(`not periodic within n ≤ ${b.max_period}: ${b.not_periodic_cells} cells`);
     if (b.pending_cells) words.push(`not computed: ${b.pending_cells} cells`);
     $('bif-basins-summary').textContent = `${b.attractors.length} attractor${b.attractors.length === 1 ? '' : 's'}: ${words.join('; ')}.`;
@@ -436,7 +436,6 @@ export function mountOrbits(host) {
     $('bif-cont-z').value = c.initial ? fmt(c.initial.z * 1e3) : '';
     $('bif-cont-zdot').value = c.initial ? fmt(c.initial.z_dot * 1e3) : '';
     $('bif-cont-preset').value = name;
-    $('bif-cont-notes').textContent = c.notes || '';
     contDocument();
   }
   $('bif-cont-preset').addEventListener('change', () => {
@@ -472,8 +471,36 @@ export function mountOrbits(host) {
 
   /** @type {Record<string, ChartSpec>} */
   const charts = {
-    'bif-mult-chart': { title: 'multipliers chart', file: 'multipliers', svg: (w, h) => wasm.multipliersSvg(st.cont, w, h) },
-    'bif-basins-chart': { title: 'basins chart', file: 'basins', svg: (w, h) => wasm.basinsSvg(st.basins, w, h) },
+    'bif-mult-chart': {
+      title: 'multipliers chart',
+      file: 'multipliers',
+      svg: (w, h) => wasm.multipliersSvg(st.cont, w, h),
+      points() {
+        const d = st.display;
+        if (!st.cont || !d) return [];
+        return st.cont.branches.flatMap((/** @type {any} */ b) => b.points.flatMap((/** @type {any} */ p) => p.multipliers.map((/** @type {number[]} */ m, /** @type {number} */ k) => ({
+          x: m[0],
+          y: m[1],
+          text: `μ${k + 1} = ${fmt12(m[0], 4)}${m[1] ? ` ${m[1] < 0 ? '−' : '+'} ${fmt12(Math.abs(m[1]), 4)}i` : ''} (|μ| ${fmt12(Math.hypot(m[0], m[1]), 4)}), period ${b.period}, ${d.label} ${fmt12(p.value * d.scale, 6)} ${d.unit}, ${p.stable ? 'stable' : 'unstable'}`,
+        }))));
+      },
+    },
+    'bif-basins-chart': {
+      title: 'basins chart',
+      file: 'basins',
+      svg: (w, h) => wasm.basinsSvg(st.basins, w, h),
+      points() {
+        const b = st.basins;
+        if (!b) return [];
+        const nz = b.z.length;
+        const byIndex = new Map(b.attractors.map((/** @type {any} */ a) => [a.index, a]));
+        return b.cells.map((/** @type {number | null} */ c, /** @type {number} */ k) => {
+          const a = c === null ? null : byIndex.get(c);
+          const what = c === null ? 'not computed yet' : a ? `A${a.index}: period ${a.period}${a.sticks ? ', sticking' : ''}` : 'not periodic';
+          return { x: b.z[k % nz] * 1e3, y: b.z_dot[Math.floor(k / nz)] * 1e3, text: `z₀ ${fmt12(b.z[k % nz] * 1e3, 4)} mm, ż₀ ${fmt12(b.z_dot[Math.floor(k / nz)] * 1e3, 4)} mm/s: ${what}` };
+        });
+      },
+    },
   };
 
   return {
@@ -523,7 +550,6 @@ export function mountOrbits(host) {
         if (typeof b.max_period === 'number') $('bif-basins-max-period').value = String(b.max_period);
       }
       $('bif-cont-preset').value = '';
-      $('bif-cont-notes').textContent = '';
       $('bif-cont-cancel').disabled = true;
       $('bif-basins-cancel').disabled = true;
       contStatus('');
