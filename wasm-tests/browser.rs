@@ -6,6 +6,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use rattlelab::wasm::WasmError;
+use rattlelab::wasm::{basins_svg_js, draw_basins_js, draw_multipliers_js, multipliers_svg_js};
 use rattlelab::wasm::{
     draw_bifurcation_js, draw_phase_map_js, draw_poincare_map_js, draw_regime_map_js,
     draw_spectrum_js, map_cells, maps, spectrum, sweep_continuation, sweep_preset,
@@ -401,6 +402,8 @@ struct Fixtures {
     statistics: JsValue,
     kriging: JsValue,
     design: JsValue,
+    continued: JsValue,
+    basins: JsValue,
 }
 
 fn fixtures() -> Fixtures {
@@ -465,6 +468,18 @@ fn fixtures() -> Fixtures {
             {"predicted":78.0,"predicted_std":0.3,"true_value":78.2,"loo_rmse":0.4},
             {"predicted":77.5,"predicted_std":0.2,"true_value":77.4,"loo_rmse":0.3}]}"#),
         design: js(r#"{"initial":[78,80,79],"best":[76,77.5,77],"label":"best: DE"}"#),
+        continued: js(
+            r#"{"parameter":"excitation.harmonics[0].amplitude","branches":[{"period":1,"points":[
+            {"value":3.0,"stable":true,"multipliers":[[-0.1,0.49],[-0.1,-0.49]],"intensities":[0.08],"x":[0.0001]},
+            {"value":3.5,"stable":true,"multipliers":[[-0.6,0.0],[-0.41,0.0]],"intensities":[0.08],"x":[0.0002]},
+            {"value":4.0,"stable":false,"multipliers":[[-1.4,0.0],[-0.18,0.0]],"intensities":[0.08],"x":[0.0003]}]}],
+            "bifurcations":[{"kind":"period_doubling","value":3.888,"period":1,"branch":0,"multipliers":[[-1.0,0.0],[-0.25,0.0]]}]}"#,
+        ),
+        basins: js(
+            r#"{"z":[0.0,0.001,0.002],"z_dot":[-0.05,0.05],"cells":[0,1,1,0,null,2],
+            "attractors":[{"index":0,"period":1,"impacts_per_period":14,"sticks":true},
+                          {"index":1,"period":1,"impacts_per_period":1,"sticks":false}]}"#,
+        ),
         statistics: js(r#"{"initial_db":80,"evaluations":[6,12],"algorithms":[
             {"algorithm":"de","runs":3,"final":{"q1":77.2,"median":77.5,"q3":77.9},
              "median":[79.0,77.5],"q1":[78.6,77.2],"q3":[79.4,77.9]}]}"#),
@@ -472,7 +487,7 @@ fn fixtures() -> Fixtures {
 }
 
 /// The charts, by their JS draw names.
-const CHARTS: [&str; 11] = [
+const CHARTS: [&str; 13] = [
     "drawTimeResponse",
     "drawPhaseMap",
     "drawPoincareMap",
@@ -484,6 +499,8 @@ const CHARTS: [&str; 11] = [
     "drawOptimizationStatistics",
     "drawKrigingFit",
     "drawDesignTotals",
+    "drawMultipliers",
+    "drawBasins",
 ];
 
 /// Calls the draw export `name` as JavaScript would, with `pixel_ratio` as its last argument.
@@ -509,6 +526,8 @@ fn draw(
         "drawOptimizationStatistics" => draw_statistics_js(c, f.statistics.clone(), r),
         "drawKrigingFit" => draw_kriging_fit_js(c, f.kriging.clone(), r),
         "drawDesignTotals" => draw_design_totals_js(c, f.design.clone(), r),
+        "drawMultipliers" => draw_multipliers_js(c, f.continued.clone(), r),
+        "drawBasins" => draw_basins_js(c, f.basins.clone(), r),
         other => panic!("no chart {other}"),
     }
 }
@@ -559,6 +578,14 @@ fn svg(f: &Fixtures, name: &str, w: u32, h: u32) -> (Result<String, WasmError>, 
         "drawDesignTotals" => (
             design_totals_svg_js(f.design.clone(), w, h),
             ["working speed", "total l_psum (dB)"],
+        ),
+        "drawMultipliers" => (
+            multipliers_svg_js(f.continued.clone(), w, h),
+            ["Re μ (–)", "Im μ (–)"],
+        ),
+        "drawBasins" => (
+            basins_svg_js(f.basins.clone(), w, h),
+            ["initial gap z₀ (mm)", "initial gap rate ż₀ (mm/s)"],
         ),
         other => panic!("no chart {other}"),
     }

@@ -94,6 +94,12 @@ pub use optim::{
 
 pub use limits::{estimate_work, work_limits};
 
+pub use orbit::{
+    basins_preset, basins_rows, basins_svg_js, continuation_preset, continue_orbits,
+    draw_basins_js, draw_multipliers_js, merge_basins, multipliers_svg_js, validate_basins,
+    validate_continuation,
+};
+
 pub use gearbox::{
     draw_gearbox_totals_js, gearbox, gearbox_idler_scenario, gearbox_preset, gearbox_preset_names,
     gearbox_totals_svg_js, gearbox_with_progress, idler_scenario, parse_gearbox, validate_gearbox,
