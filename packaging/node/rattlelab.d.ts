@@ -997,6 +997,9 @@ export interface BifurcationData {
     direction: "forward" | "backward";
     points: Array<Pick<SweepPoint, "value" | "intensity" | "x"> & { motion: Pick<MotionType, "class"> }>;
   }>;
+  /** Continued branches of periodic orbits over the same parameter, drawn over the points
+   * (stable solid, unstable dashed, bifurcations marked). */
+  continuation?: ContinuedChartData | null;
 }
 
 /** `drawRegimeMap`'s data: cells row-major (y outer) as `mapCells` returns them, `null` where
@@ -1768,3 +1771,290 @@ export function drawSensitivity(canvas: CanvasElement, data: SensitivityChartDat
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function sensitivitySvg(data: SensitivityChartData, width: number, height: number): string;
+
+// ============================================================================ periodic orbits
+
+/** A bifurcation's kind (docs/model.md section 3). */
+export type BifurcationKind = "period_doubling" | "fold" | "neimark_sacker" | "grazing" | "sticking";
+
+/** A multiplier as `[re, im]`, dimensionless. */
+export type Multiplier = [number, number];
+
+/** A continuation document (`rattlelab continue`), SI. */
+export interface ContinuationDocument {
+  notes?: string;
+  /** The base scenario, inline or a preset name. */
+  scenario: ScenarioDocument | string;
+  parameter: ParameterPath;
+  /** Start value (the branch starts from the orbit there), the parameter's SI unit. */
+  from: number;
+  /** End value. */
+  to: number;
+  /** Period n of the orbit (default 1). */
+  period?: number;
+  /** Starting guess of the shooting at `from` (default: a simulation's final strobe state). */
+  initial?: { z: number; z_dot: number };
+  /** Step controls as fractions of |to − from|. */
+  step?: { initial?: number; min?: number; max?: number };
+  max_points?: number;
+  /** Switch onto the period-2n branch at a period doubling (default true). */
+  switch_branches?: boolean;
+  run?: RunDocument;
+}
+
+/** `validateContinuation`'s result. */
+export interface ContinuationValidation {
+  parameter: ParameterPath;
+  /** The parameter's SI unit. */
+  unit: string;
+  display: AxisDisplay;
+  from: number;
+  to: number;
+  period: number;
+  max_points: number;
+  switch_branches: boolean;
+  /** Initial, smallest and largest step, fractions of |to − from|. */
+  step: [number, number, number];
+  notes: string | null;
+  base: NormalisedScenario;
+}
+
+/** One periodic orbit on a continued branch. */
+export interface OrbitBranchPoint {
+  /** The parameter's value, SI. */
+  value: number;
+  /** Gap at the strobe, m. */
+  z: number;
+  /** Gap rate at the strobe, m/s. */
+  z_dot: number;
+  impacts_per_period: number;
+  /** Floquet multipliers, largest modulus first. */
+  multipliers: [Multiplier, Multiplier];
+  stable: boolean;
+  sticks: boolean;
+  /** Intensities of the orbit's impacts over nT, N·s. */
+  intensities: number[];
+  /** The idler's displacement at those impacts, m. */
+  x: number[];
+}
+
+/** A continued branch. */
+export interface OrbitBranch {
+  period: number;
+  /** How it started (`start at from = …`, `switched at period_doubling, value …`). */
+  origin: string;
+  points: OrbitBranchPoint[];
+  /** Why it ended. */
+  termination: string;
+}
+
+/** A located bifurcation. */
+export interface OrbitBifurcation {
+  kind: BifurcationKind;
+  /** The parameter's value there, SI. */
+  value: number;
+  period: number;
+  /** Index of its branch in `branches`. */
+  branch: number;
+  z: number;
+  z_dot: number;
+  multipliers: [Multiplier, Multiplier];
+}
+
+/** `continueOrbits`' result (what `rattlelab continue` prints). */
+export interface OrbitContinuationResult {
+  parameter: ParameterPath;
+  unit: string;
+  branches: OrbitBranch[];
+  bifurcations: OrbitBifurcation[];
+  termination: string;
+  /** Map evaluations. */
+  evaluations: number;
+  warnings: string[];
+}
+
+/** `continueOrbits`' progress, after every point. */
+export interface OrbitContinuationProgress {
+  points: number;
+  /** A rough fraction of the work done, 0 to 1. */
+  fraction: number;
+  branches: number;
+}
+
+/** The names of the continuation presets (`continue-bouncing-ball`). */
+export function continuationPresetNames(): string[];
+/**
+ * The continuation preset's JSON text (SI, with its `notes`).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function continuationPreset(name: string): string;
+/** The names of the basins presets (`basins-bouncing-ball`). */
+export function basinsPresetNames(): string[];
+/**
+ * The basins preset's JSON text (SI, with its `notes`).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function basinsPreset(name: string): string;
+/**
+ * The continuation document with its defaults.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function validateContinuation(json: string): ContinuationValidation;
+/**
+ * Continues the document's period-n orbit over its range (pseudo-arclength), locating
+ * bifurcations and switching branches at period doublings; `onProgress` returning `false`
+ * cancels (throws).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function continueOrbits(json: string, onProgress: (progress: OrbitContinuationProgress) => boolean | void): OrbitContinuationResult;
+
+/** What the orbit charts read of a continuation result (`drawBifurcation`'s `continuation`,
+ * `drawMultipliers`). */
+export interface ContinuedChartData {
+  branches: Array<{
+    period: number;
+    points: Array<{ value: number; stable: boolean; intensities?: number[]; x?: number[]; multipliers?: [Multiplier, Multiplier] }>;
+  }>;
+  bifurcations?: Array<{ kind: BifurcationKind; value: number; period: number; branch: number; multipliers?: [Multiplier, Multiplier] }>;
+}
+
+/** `drawMultipliers`' data: a continuation result. */
+export interface MultipliersChartData extends ContinuedChartData {
+  /** Scenario path of the continued parameter. */
+  parameter: ParameterPath;
+}
+
+/** A basins document (`rattlelab basins`), SI. */
+export interface BasinsDocument {
+  notes?: string;
+  /** The base scenario, inline or a preset name. */
+  scenario: ScenarioDocument | string;
+  /** The gap axis z₀, m (default 0 to the backlash, 41 values). */
+  z?: { from?: number; to?: number; steps?: number };
+  /** The gap-rate axis ż₀, m/s (default ± R_d Σ H_k, 41 values). */
+  z_dot?: { from?: number; to?: number; steps?: number };
+  /** Periods run before the classification (default 200). */
+  transient?: number;
+  /** Periods recorded for it (default 2 × max_period). */
+  record?: number;
+  /** Largest period of the detector (default 8, at most 32). */
+  max_period?: number;
+  run?: RunDocument;
+}
+
+/** `validateBasins`' result: the grid with its defaults. */
+export interface BasinsValidation {
+  /** z₀ values, m (the columns). */
+  z: number[];
+  /** ż₀ values, m/s (the rows). */
+  z_dot: number[];
+  rows: number;
+  cells: number;
+  transient: number;
+  record: number;
+  max_period: number;
+  notes: string | null;
+}
+
+/** `basinsRows`' result: the cells of rows `from_row .. to_row` packed in typed arrays. */
+export interface BasinsChunk {
+  from_row: number;
+  to_row: number;
+  /** Period n per cell, 0 when not periodic. */
+  period: Uint32Array;
+  impacts_per_period: Float64Array;
+  /** 1 when the cell sticks. */
+  sticks: Uint8Array;
+  /** Cell k's strobe cycle is `cycle_offsets[k] .. cycle_offsets[k + 1]` of `z`, `z_dot`, `contact`. */
+  cycle_offsets: Uint32Array;
+  /** Gap at the cycle's strobes, m. */
+  z: Float64Array;
+  /** Gap rate at the cycle's strobes, m/s. */
+  z_dot: Float64Array;
+  contact: Uint8Array;
+  /** Cell k's impacts are `impact_offsets[k] .. impact_offsets[k + 1]` of `intensities`. */
+  impact_offsets: Uint32Array;
+  /** N·s. */
+  intensities: Float64Array;
+}
+
+/** One attractor of a basins grid. */
+export interface BasinAttractor {
+  index: number;
+  period: number;
+  impacts_per_period: number;
+  sticks: boolean;
+  /** Gap at the cycle's strobes, m. */
+  z: number[];
+  /** Gap rate there, m/s. */
+  z_dot: number[];
+  contact: boolean[];
+  /** N·s. */
+  intensities: number[];
+  /** Cells that reach it. */
+  cells: number;
+  first_cell: number;
+  kind: "no_impact" | "sticking" | "impacting";
+}
+
+/** `mergeBasins`' result. */
+export interface BasinsResult {
+  /** z₀ values, m. */
+  z: number[];
+  /** ż₀ values, m/s. */
+  z_dot: number[];
+  /** Attractor index per cell, row-major with one row per ż₀ value; `null` where no chunk held the row. */
+  cells: Array<number | null>;
+  attractors: BasinAttractor[];
+  /** The index of the cells that are not periodic within `max_period`. */
+  not_periodic_index: number;
+  not_periodic_cells: number;
+  transient: number;
+  record: number;
+  max_period: number;
+  /** Cells of rows no chunk held. */
+  pending_cells: number;
+  complete: boolean;
+}
+
+/** `drawBasins`' data: a `BasinsResult` (or its `{ z, z_dot, cells, attractors }`). */
+export interface BasinsChartData {
+  z: number[];
+  z_dot: number[];
+  cells: Array<number | null>;
+  attractors: Array<Pick<BasinAttractor, "index" | "period" | "impacts_per_period" | "sticks"> & { kind?: string }>;
+}
+
+/**
+ * The basins document's grid with its defaults.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function validateBasins(json: string): BasinsValidation;
+/**
+ * Rows `fromRow .. toRow` (exclusive) of a basins grid, each cell run and classified;
+ * `onProgress(done, total)` counts cells, `false` cancels.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function basinsRows(json: string, fromRow: number, toRow: number, onProgress: ProgressCallback): BasinsChunk;
+/**
+ * Assembles chunks (any order, each row at most once) into the grid's result, exact for any
+ * split; missing rows are `null` cells.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function mergeBasins(json: string, chunks: BasinsChunk[]): BasinsResult;
+/** Draws the Floquet multipliers of a continuation result in the complex plane. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function drawMultipliers(canvas: CanvasElement, data: MultipliersChartData, pixelRatio?: number): PlotFrame[];
+/** The multipliers chart as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function multipliersSvg(data: MultipliersChartData, width: number, height: number): string;
+/** Draws the basins of attraction (z₀ in mm across, ż₀ in mm/s up). Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function drawBasins(canvas: CanvasElement, data: BasinsChartData, pixelRatio?: number): PlotFrame[];
+/** The basins chart as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function basinsSvg(data: BasinsChartData, width: number, height: number): string;

@@ -51,6 +51,12 @@ pub const OPTIMIZE_PRESETS: &[(&str, &str)] = &[(
     include_str!("../../scenarios/optimize-table2.json"),
 )];
 
+/// The basins-of-attraction presets, by name.
+pub const BASINS_PRESETS: &[(&str, &str)] = &[(
+    "basins-bouncing-ball",
+    include_str!("../../scenarios/basins-bouncing-ball.json"),
+)];
+
 /// The scenario document of a scenario preset by name (`table1`, ...), or `None`.
 pub fn preset(name: &str) -> Option<&'static str> {
     lookup(PRESETS, name)
@@ -68,6 +74,7 @@ pub fn find(name: &str) -> Option<&'static str> {
         GEARBOX_PRESETS,
         SWEEP_PRESETS,
         OPTIMIZE_PRESETS,
+        BASINS_PRESETS,
         CONTINUATION_PRESETS,
     ]
     .into_iter()

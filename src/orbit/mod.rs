@@ -16,6 +16,7 @@
 
 use serde::Serialize;
 
+pub mod basins;
 pub mod continuation;
 pub mod detect;
 pub mod floquet;

@@ -7,9 +7,9 @@
 //! (`presetNames`, `figurePresets`, …) stay where they are.
 
 use super::args::{
-    canvas, data, function, name, numbers, optional_finite, optional_whole, text, whole,
+    canvas, data, function, list, name, numbers, optional_finite, optional_whole, text, whole,
 };
-use super::{analysis, gearbox as gb, limits, optim, sensitivity as sens, WasmError};
+use super::{analysis, gearbox as gb, limits, optim, orbit, sensitivity as sens, WasmError};
 use wasm_bindgen::prelude::*;
 
 /// Largest count argument (periods, samples, indices, sizes): the callee checks its own range.
@@ -674,4 +674,110 @@ pub fn sensitivity_svg(
     let d = data(&data_, "data", SENSITIVITY)?;
     let (w, h) = size(&width, &height)?;
     sens::sensitivity_svg_js(d, w, h)
+}
+
+// ------------------------------------------------------------------ periodic orbits
+
+const CONTINUED: &str = "{ parameter, branches, bifurcations }";
+const BASINS_DOC: &str = "basins JSON text";
+const CONTINUATION_DOC: &str = "continuation JSON text";
+
+/// JS `continuationPreset(name)`: [`orbit::continuation_preset`].
+#[wasm_bindgen(js_name = continuationPreset)]
+pub fn continuation_preset(name_: JsValue) -> Result<String, WasmError> {
+    orbit::continuation_preset(&name(&name_, "name")?)
+}
+
+/// JS `basinsPreset(name)`: [`orbit::basins_preset`].
+#[wasm_bindgen(js_name = basinsPreset)]
+pub fn basins_preset(name_: JsValue) -> Result<String, WasmError> {
+    orbit::basins_preset(&name(&name_, "name")?)
+}
+
+/// JS `validateContinuation(json)`: [`orbit::validate_continuation`].
+#[wasm_bindgen(js_name = validateContinuation)]
+pub fn validate_continuation(json: JsValue) -> Result<JsValue, WasmError> {
+    orbit::validate_continuation(&text(&json, "json", CONTINUATION_DOC)?)
+}
+
+/// JS `continueOrbits(json, onProgress)`: [`orbit::continue_orbits`].
+#[wasm_bindgen(js_name = continueOrbits)]
+pub fn continue_orbits(json: JsValue, on_progress: JsValue) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", CONTINUATION_DOC)?;
+    orbit::continue_orbits(&json, &progress(&on_progress)?)
+}
+
+/// JS `validateBasins(json)`: [`orbit::validate_basins`].
+#[wasm_bindgen(js_name = validateBasins)]
+pub fn validate_basins(json: JsValue) -> Result<JsValue, WasmError> {
+    orbit::validate_basins(&text(&json, "json", BASINS_DOC)?)
+}
+
+/// JS `basinsRows(json, fromRow, toRow, onProgress)`: [`orbit::basins_rows`].
+#[wasm_bindgen(js_name = basinsRows)]
+pub fn basins_rows(
+    json: JsValue,
+    from_row: JsValue,
+    to_row: JsValue,
+    on_progress: JsValue,
+) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", BASINS_DOC)?;
+    let from = whole(&from_row, "fromRow", 0, ANY)?;
+    let to = whole(&to_row, "toRow", 0, ANY)?;
+    orbit::basins_rows(&json, from, to, &progress(&on_progress)?)
+}
+
+/// JS `mergeBasins(json, chunks)`: [`orbit::merge_basins`].
+#[wasm_bindgen(js_name = mergeBasins)]
+pub fn merge_basins(json: JsValue, chunks: JsValue) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", BASINS_DOC)?;
+    let chunks = list(&chunks, "chunks", "chunks as basinsRows returns them")?;
+    orbit::merge_basins(&json, &chunks)
+}
+const BASINS: &str = "{ z, z_dot, cells, attractors }";
+
+/// JS `drawMultipliers(canvas, data, pixelRatio?)`: [`orbit::draw_multipliers_js`].
+#[wasm_bindgen(js_name = drawMultipliers)]
+pub fn draw_multipliers(
+    canvas_: JsValue,
+    data_: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawMultipliers")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", CONTINUED)?;
+    orbit::draw_multipliers_js(c, d, ratio(&pixel_ratio)?)
+}
+
+/// JS `multipliersSvg(data, width, height)`: [`orbit::multipliers_svg_js`].
+#[wasm_bindgen(js_name = multipliersSvg)]
+pub fn multipliers_svg(
+    data_: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", CONTINUED)?;
+    let (w, h) = size(&width, &height)?;
+    orbit::multipliers_svg_js(d, w, h)
+}
+
+/// JS `drawBasins(canvas, data, pixelRatio?)`: [`orbit::draw_basins_js`].
+#[wasm_bindgen(js_name = drawBasins)]
+pub fn draw_basins(
+    canvas_: JsValue,
+    data_: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawBasins")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", BASINS)?;
+    orbit::draw_basins_js(c, d, ratio(&pixel_ratio)?)
+}
+
+/// JS `basinsSvg(data, width, height)`: [`orbit::basins_svg_js`].
+#[wasm_bindgen(js_name = basinsSvg)]
+pub fn basins_svg(data_: JsValue, width: JsValue, height: JsValue) -> Result<String, WasmError> {
+    let d = data(&data_, "data", BASINS)?;
+    let (w, h) = size(&width, &height)?;
+    orbit::basins_svg_js(d, w, h)
 }

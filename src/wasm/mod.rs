@@ -47,10 +47,14 @@
 //! `drawPoincareMap`, `drawSpectrum`, `drawBifurcation`, `drawRegimeMap`; for optimisation
 //! `optimizePresetNames`, `optimizePreset`, `validateOptimization`, `initialDesign`,
 //! `optimizeAlgorithm`, `drawOptimizationConvergence`, `drawKrigingFit`, `drawDesignTotals`;
-//! for the work limits `workLimits`, `estimateWork`;
+//! for the work limits `workLimits`, `estimateWork`; for periodic orbits
+//! `continuationPresetNames`, `continuationPreset`, `validateContinuation`, `continueOrbits`,
+//! `basinsPresetNames`, `basinsPreset`, `validateBasins`, `basinsRows`, `mergeBasins`,
+//! `drawMultipliers`, `drawBasins`;
 //! and each chart as an SVG document, `timeResponseSvg`, `phaseMapSvg`, `poincareMapSvg`,
 //! `spectrumSvg`, `bifurcationSvg`, `regimeMapSvg`, `gearboxTotalsSvg`,
-//! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`.
+//! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`, `multipliersSvg`,
+//! `basinsSvg`.
 //!
 //! ## Charts
 //! Every `draw…` export takes an optional last argument `pixelRatio` (canvas px per CSS px,
@@ -69,6 +73,7 @@ pub mod figures;
 mod gearbox;
 mod limits;
 mod optim;
+mod orbit;
 mod sensitivity;
 mod series;
 
@@ -88,6 +93,12 @@ pub use optim::{
 };
 
 pub use limits::{estimate_work, work_limits};
+
+pub use orbit::{
+    basins_preset, basins_rows, basins_svg_js, continuation_preset, continue_orbits,
+    draw_basins_js, draw_multipliers_js, merge_basins, multipliers_svg_js, validate_basins,
+    validate_continuation,
+};
 
 pub use gearbox::{
     draw_gearbox_totals_js, gearbox, gearbox_idler_scenario, gearbox_preset, gearbox_preset_names,

@@ -63,8 +63,9 @@ function conform(value, t, where) {
   if (t.flags & F.Number) return assert.equal(typeof value, 'number', `${where} declared number`);
   if (t.flags & F.String) return assert.equal(typeof value, 'string', `${where} declared string`);
   if (t.flags & F.Boolean) return assert.equal(typeof value, 'boolean', `${where} declared boolean`);
-  if (t.symbol?.name === 'Float64Array') {
-    return assert.ok(value instanceof Float64Array, `${where} declared Float64Array, is ${value?.constructor?.name}`);
+  if (['Float64Array', 'Uint32Array', 'Uint8Array'].includes(t.symbol?.name)) {
+    const kind = t.symbol.name;
+    return assert.ok(value instanceof globalThis[kind], `${where} declared ${kind}, is ${value?.constructor?.name}`);
   }
   if (checker.isTupleType(t)) {
     const elements = checker.getTypeArguments(t);
@@ -224,6 +225,38 @@ test('results of the sensitivity exports match their declared types', () => {
   assert.throws(() => r.sensitivity(doc, () => false), /sensitivity analysis was cancelled/);
 });
 
+test('results of the continuation exports match their declared types', () => {
+  // The bouncing ball (backlash too large for flank 1) from its closed-form period-1 orbit at
+  // Γ = 1.1, through its period doubling.
+  const [rd, m, f, per, e] = [0.01415, 0.35, 0.7, 0.08, 0.65];
+  const w = (2 * Math.PI) / per;
+  const g = f / m;
+  const h = (1.1 * g) / (rd * w);
+  const psi = Math.PI - Math.asin((Math.PI * (1 - e)) / ((1 + e) * 1.1));
+  const tau = per - psi / w;
+  const x = -(rd * h / w) * Math.cos(psi) + 0.5 * g * per * tau - 0.5 * g * tau * tau;
+  const doc = JSON.stringify({
+    scenario: { pair: { driver_radius: rd, mass: m, backlash: 0.008, restitution: e, drag_force: f }, excitation: { period: per, harmonics: [{ order: 1, amplitude: h, phase: 0 }] } },
+    parameter: 'harmonics[0].amplitude', from: h, to: 1.3 * h, initial: { z: x + rd * h / w, z_dot: 0.5 * g * per - g * tau },
+  });
+  const v = check('validateContinuation', [doc]);
+  assert.equal(v.period, 1);
+  const res = check('continueOrbits', [doc, () => true]);
+  assert.ok(res.bifurcations.some((b) => b.kind === 'period_doubling'));
+});
+
+test('results of the basins exports match their declared types', () => {
+  const doc = JSON.stringify({ scenario: 'table1', z: { steps: 3 }, z_dot: { steps: 2 }, transient: 20, max_period: 2 });
+  const v = check('validateBasins', [doc]);
+  assert.equal(v.rows, 2);
+  const a = check('basinsRows', [doc, 0, 1, go]);
+  const b = check('basinsRows', [doc, 1, 2, go]);
+  const whole = check('mergeBasins', [doc, [b, a]]);
+  assert.equal(whole.complete, true);
+  const part = check('mergeBasins', [doc, [a]]);
+  assert.equal(part.pending_cells, 3);
+});
+
 test('the page-only draw… functions throw without a document', () => {
   const series = r.simulateSeries(table1, 1, 20);
   const maps = r.maps(table1, 8);
@@ -244,6 +277,8 @@ test('the page-only draw… functions throw without a document', () => {
     drawOptimizationStatistics: [{ initial_db: 77, evaluations: [10], algorithms: [] }],
     drawKrigingFit: [{ steps: [] }],
     drawDesignTotals: [{ initial: [77, 76], best: [75, 74], label: 'best: DE' }],
+    drawMultipliers: [{ parameter: 'pair.backlash', branches: [], bifurcations: [] }],
+    drawBasins: [{ z: [0], z_dot: [0], cells: [null], attractors: [] }],
     drawSensitivity: [{ variables: ['stages[0].mass'], first_order: [{ value: 0.5, low: 0.4, high: 0.6 }], total: [{ value: 0.6, low: 0.5, high: 0.7 }] }],
   };
   const drawn = [...returnTypes.keys()].filter((f) => f.startsWith('draw'));
