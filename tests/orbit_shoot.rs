@@ -130,6 +130,9 @@ fn check_ball(r: f64, n: u32, stable: bool, off: f64) -> Orbit {
     );
     assert!(rel(imp.relative_speed, -G * f64::from(n) * T / (1.0 + r)) < 1e-9);
     assert_eq!(imp.flank, 0);
+    // The idler's displacement there is the table's: x = y(t_i) = −A cos ψ₀, A = Γ g/ω².
+    let amp = gamma * G * (T / (2.0 * PI)).powi(2);
+    assert!(rel(imp.x, -amp * psi.cos()) < 1e-9, "{what}");
     // Multipliers: product r², sum 1 + r² + (1 + r)² Γ cos ψ₀.
     let [m0, m1] = o.multipliers;
     let (sum, prod) = (m0[0] + m1[0], m0[0] * m1[0] - m0[1] * m1[1]);
