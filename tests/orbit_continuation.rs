@@ -297,6 +297,15 @@ fn bad_documents_name_the_field() {
     assert_eq!(with("step", json!({ "min": 0.1, "max": 0.01 })), "step.min");
     assert_eq!(with("step", json!({ "initial": 2.0 })), "step.initial");
     assert_eq!(with("step", json!({ "size": 0.1 })), "step.size");
+    // A drive of order 100 000 costs 200 000 search segments a period: 500 points of up to
+    // period 16 are over the job limit, which names max_points with the most that fit.
+    let mut d = base();
+    d["scenario"]["excitation"]["harmonics"][0]["order"] = json!(100_000);
+    d["run"] = json!({ "transient_periods": 0, "record_periods": 1 });
+    let e = document(d).unwrap_err();
+    assert_eq!(e.field(), "max_points", "{e}");
+    let upper = e.detail().upper.unwrap();
+    assert!(upper >= 1.0 && upper < 500.0, "{upper}");
 }
 
 #[test]

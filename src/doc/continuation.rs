@@ -29,10 +29,11 @@ pub const DEFAULT_STEP_INITIAL: f64 = 0.01;
 pub const DEFAULT_STEP_MIN: f64 = 1e-7;
 /// Default largest step, fraction of |to − from|.
 pub const DEFAULT_STEP_MAX: f64 = 0.05;
-/// Map evaluations a point may cost in the work estimate: a predictor (3 evaluations for the
-/// tangent), a corrector of up to 8 Newton iterations of 3 evaluations, and a share of the
-/// location of bifurcations.
-pub const EVALUATIONS_PER_POINT: u64 = 40;
+/// Map evaluations a point counts in the work estimate: a predictor–corrector step costs 3 per
+/// Newton iteration, and failed steps, the location of bifurcations and the switches add to it
+/// (measured: 14 a point on `continue-bouncing-ball`, 97 on `continue-backlash`, whose very
+/// unstable period-4 branch keeps its steps small).
+pub const EVALUATIONS_PER_POINT: u64 = 100;
 
 /// The `step` object: arclength steps as fractions of |to − from|.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

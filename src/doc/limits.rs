@@ -161,7 +161,7 @@ const LIMITS: &[Limit] = &[
         super::continuation::MAX_POINTS as f64,
         "",
         "points of all branches of a continuation together (the job limit also bounds them: \
-         each point counts 40 map evaluations of the largest branch period)",
+         each point counts 100 map evaluations of the largest branch period)",
     ),
     l(
         "max_continuation_period",
