@@ -305,7 +305,7 @@ fn bad_documents_name_the_field() {
     let e = document(d).unwrap_err();
     assert_eq!(e.field(), "max_points", "{e}");
     let upper = e.detail().upper.unwrap();
-    assert!(upper >= 1.0 && upper < 500.0, "{upper}");
+    assert!((1.0..500.0).contains(&upper), "{upper}");
 }
 
 #[test]
