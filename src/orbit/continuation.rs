@@ -985,4 +985,57 @@ mod tests {
             })
         );
     }
+    /// `x ↦ x/2 + λ`, `y ↦ y/2` (fixed point x = 2λ) with made-up orbit features: a flight
+    /// extremum at distance `2 − x` from a flank becomes an impact of approach speed `x − 2` at
+    /// x = 2 (a grazing at λ = 1); a second one of approach
+    /// speed 1, at x = 2.5, only changes the count (like a chatter impact crossing the chatter
+    /// speed, not a bifurcation); the orbit sticks from x = 3 (λ = 1.5).
+    struct Featured;
+
+    impl Problem for Featured {
+        fn eval(&self, lambda: f64, s: [f64; 2], n: u32) -> Result<Eval, Error> {
+            let x = s[0] / 2.0 + lambda;
+            let impact = |speed: f64| OrbitImpact {
+                t: 0.0,
+                flank: 0,
+                intensity: 1.0,
+                x: 0.0,
+                relative_speed: -speed,
+            };
+            let mut impacts = Vec::new();
+            if x > 2.0 {
+                impacts.push(impact(x - 2.0));
+            }
+            if x > 2.5 {
+                impacts.push(impact(1.0));
+            }
+            let speeds = impacts.iter().map(|i| -i.relative_speed);
+            assert_eq!(n, 1);
+            Ok(Eval {
+                image: [x, s[1] / 2.0],
+                jacobian: [0.5, 0.0, 0.0, 0.5],
+                min_approach_speed: speeds.fold(f64::INFINITY, f64::min),
+                impacts,
+                sticks: x > 3.0,
+                grazed: false,
+                // The flight's extremum that becomes the impact nears the flank.
+                flank_clearance: if x <= 2.0 { 2.0 - x } else { f64::INFINITY },
+            })
+        }
+        fn unscale(&self, s: [f64; 2]) -> [f64; 2] {
+            s
+        }
+    }
+
+    #[test]
+    fn grazing_and_sticking_are_located_by_bisection_and_a_count_change_is_not_reported() {
+        let r = run_problem(&Featured, settings(0.5, 2.0), [1.0, 0.0], &mut |_| true).unwrap();
+        let kinds: Vec<_> = r.bifurcations.iter().map(|b| (b.kind, b.value)).collect();
+        assert_eq!(kinds.len(), 2, "{kinds:?}");
+        assert_eq!(kinds[0].0, BifurcationKind::Grazing);
+        assert!((kinds[0].1 - 1.0).abs() < 1e-10, "{kinds:?}");
+        assert_eq!(kinds[1].0, BifurcationKind::Sticking);
+        assert!((kinds[1].1 - 1.5).abs() < 1e-10, "{kinds:?}");
+        assert_eq!(r.branches[0].termination, "reached to");
+    }
 }
