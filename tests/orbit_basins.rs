@@ -147,6 +147,15 @@ fn the_preset_holds_the_bouncing_orbit_beside_the_sticking_one_as_the_theory_say
 }
 
 #[test]
+fn the_shipped_preset_validates_within_its_limits() {
+    let b = basins(&preset());
+    assert_eq!((b.z().len(), b.z_dot().len()), (41, 41));
+    assert_eq!((b.transient(), b.record(), b.max_period()), (200, 16, 8));
+    // Flank 1 lies far above the bouncing orbit (its strobe gap, 2.18 mm, is near its apex).
+    assert!(b.base().pair().backlash() >= 3.0 * closed_form_strobe(b.base()).0);
+}
+
+#[test]
 fn the_sticking_orbit_is_superstable_every_cell_of_its_basin_reaches_the_same_bits() {
     let b = basins(&grid(11, preset_h()));
     let res = whole(&b);
