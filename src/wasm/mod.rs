@@ -139,7 +139,7 @@ pub fn error_message(e: &Error) -> String {
                 format!("{field}: {text}")
             }
         }
-        Error::Solver(_) | Error::Chart(_) | Error::Surrogate(_) => text,
+        Error::Solver(_) | Error::Chart(_) | Error::Surrogate(_) | Error::Orbit(_) => text,
     }
 }
 
