@@ -141,6 +141,11 @@ pub struct Eval {
     pub sticks: bool,
     /// An exact graze on the way (the Jacobian is undefined).
     pub grazed: bool,
+    /// Smallest distance of an interior flight extremum from the flank it turns towards,
+    /// scaled like z (infinite without one).
+    pub flank_clearance: f64,
+    /// Smallest |approach speed| of the impacts, scaled like ż (infinite without impacts).
+    pub min_approach_speed: f64,
 }
 
 /// A map whose fixed points are continued: `P^n(s; λ)` with its state Jacobian.
@@ -149,6 +154,16 @@ pub trait Problem {
     fn eval(&self, lambda: f64, s: [f64; 2], n: u32) -> Result<Eval, Error>;
     /// The SI state (z in m, ż in m/s) of a scaled one.
     fn unscale(&self, s: [f64; 2]) -> [f64; 2];
+    /// For a strobe state `s` on a flank just after (or just before) an impact, the state just
+    /// before (after) it: the same orbit seen on the other side of an impact that crosses the
+    /// strobe (None when `s` is not such a state, or the map has no impacts).
+    fn across_impact(&self, _lambda: f64, _s: [f64; 2]) -> Option<[f64; 2]> {
+        None
+    }
+    /// The scaled gap `[0, j(λ)/j₀]` the first state component must stay in (None: unbounded).
+    fn gap(&self, _lambda: f64) -> Option<f64> {
+        None
+    }
 }
 
 /// Settings of the engine (the validated document's, or a test's).
@@ -173,9 +188,15 @@ pub struct Settings {
 /// Scaled Newton tolerance of the corrector: ‖P^n(s) − s‖∞.
 pub(crate) const TOLERANCE: f64 = 1e-12;
 /// Newton iterations of one corrector.
-const MAX_ITERATIONS: u32 = 10;
+const MAX_ITERATIONS: u32 = 16;
 /// Relative step of the central difference in μ.
 const DMU: f64 = 1e-6;
+
+/// A branch whose last [`STALL_POINTS`] steps each moved less than `STALL · step.min` (scaled
+/// arclength) has stalled (a very unstable orbit whose corrector keeps the steps tiny) and ends.
+const STALL: f64 = 100.0;
+/// See [`STALL`].
+const STALL_POINTS: u32 = 25;
 
 /// A converged point: the unknowns, the map there, and the tangent.
 #[derive(Debug, Clone)]
@@ -297,9 +318,21 @@ impl<'a> Engine<'a> {
                 break;
             }
             let g = dot(d, [u[0] - pred[0], u[1] - pred[1], u[2] - pred[2]]);
-            let Some(du) = solve3([row0, row1, d], [-r[0], -r[1], -g]) else {
+            let Some(mut du) = solve3([row0, row1, d], [-r[0], -r[1], -g]) else {
                 break;
             };
+            // Damped so that the gap stays inside the backlash (half way to a flank at most).
+            if let Some(top) = self.p.gap(self.lambda(u[2] + du[2])) {
+                let z = u[0] + du[0];
+                let a = if z < 0.0 && u[0] > 0.0 {
+                    0.5 * u[0] / -du[0]
+                } else if z > top && u[0] < top {
+                    0.5 * (top - u[0]) / du[0]
+                } else {
+                    1.0
+                };
+                du = du.map(|x| a * x);
+            }
             for i in 0..3 {
                 u[i] += du[i];
             }
@@ -472,11 +505,11 @@ fn trace(
     let mut points = vec![branch_point(e, &pt, n)];
     let mut events = Vec::new();
     let mut located = false;
+    let mut crossed = false;
+    let mut slow = 0;
+    let mut last_mu = pt.u[2] - pt.tangent[2];
     if !tick(1, pt.u[2]) {
-        return Err(SolverError::Interrupted {
-            work: "continuation",
-        }
-        .into());
+        return Err(interrupted());
     }
     let termination = loop {
         if points.len() as u32 >= budget {
@@ -484,29 +517,29 @@ fn trace(
         }
         let next = step(e, &pt, n, h);
         let Some(mut b) = next else {
-            if !located {
-                let t = pt.tangent;
-                let pred = [pt.u[0] + h * t[0], pt.u[1] + h * t[1], pt.u[2] + h * t[2]];
-                if let Some(ev) = detect::at_failure(e, &pt, pred, n) {
-                    // Continue from the boundary, once: the branch may go on beyond it.
-                    located = true;
-                    pt = ev.pt.clone();
-                    events.push(ev);
+            let dir = if pt.u[2] >= last_mu { 1.0 } else { -1.0 };
+            match after_failure(e, &pt, n, h, (&mut located, &mut crossed), dir) {
+                Failed::Halve => h = (h / 2.0).max(steps.min),
+                Failed::End(why) => break why,
+                Failed::Jump(jump) => {
+                    let (p, ev) = *jump;
+                    pt = p;
+                    // After a located boundary the step stays small; across the strobe it
+                    // starts afresh.
+                    h = if ev.is_some() {
+                        steps.initial.min(h)
+                    } else {
+                        steps.initial
+                    };
+                    if let Some(ev) = ev {
+                        add_event(&mut events, ev);
+                    }
                     points.push(branch_point(e, &pt, n));
-                    h = steps.initial.min(h);
                     if !tick(1, pt.u[2]) {
                         return Err(interrupted());
                     }
-                    continue;
                 }
             }
-            if h <= steps.min {
-                break format!(
-                    "the corrector failed at the smallest step near value {}",
-                    e.lambda(pt.u[2])
-                );
-            }
-            h = (h / 2.0).max(steps.min);
             continue;
         };
         let end = b.u[2] > 1.0 || b.u[2] < 0.0;
@@ -523,15 +556,37 @@ fn trace(
                 }
             };
         }
-        events.extend(detect::scan(e, &pt, &b, n));
+        if n > e.set.period && detect::is_period(e, &b, n / 2) {
+            // A switched branch that reaches the orbit it doubled from (through a non-smooth
+            // point: a stick maps every state to one) is no longer a period-2n branch.
+            break format!(
+                "merged into the period-{} orbit near value {}",
+                n / 2,
+                e.lambda(b.u[2])
+            );
+        }
+        for ev in detect::scan(e, &pt, &b, n) {
+            add_event(&mut events, ev);
+        }
         if b.iterations <= 3 {
             h = (h * 1.5).min(steps.max);
         }
+        last_mu = pt.u[2];
+        let moved = norm([b.u[0] - pt.u[0], b.u[1] - pt.u[1], b.u[2] - pt.u[2]]);
+        slow = if moved < STALL * steps.min {
+            slow + 1
+        } else {
+            0
+        };
         pt = b;
         located = false;
+        crossed = false;
         points.push(branch_point(e, &pt, n));
         if !tick(1, pt.u[2]) {
             return Err(interrupted());
+        }
+        if slow >= STALL_POINTS {
+            break format!("stalled near value {}", e.lambda(pt.u[2]));
         }
         if end {
             break if pt.u[2] >= 1.0 {
@@ -546,6 +601,66 @@ fn trace(
         events,
         termination,
     })
+}
+
+/// What to do after a failed step.
+enum Failed {
+    /// Try again with half the step.
+    Halve,
+    /// Go on from this point (a located boundary, or the orbit across the strobe).
+    Jump(Box<(Pt, Option<Event>)>),
+    /// End the branch, for this reason.
+    End(String),
+}
+
+/// After a failed step of length `h` from `pt`: locate a grazing or sticking boundary on the way
+/// (once per accepted point), or, at the smallest step, cross an impact that reached the strobe
+/// (once), or halve, or end. `flags` are (boundary located, strobe crossed) since the last
+/// accepted step; `dir` the sign of the branch's last move in μ.
+fn after_failure(
+    e: &mut Engine,
+    pt: &Pt,
+    n: u32,
+    h: f64,
+    flags: (&mut bool, &mut bool),
+    dir: f64,
+) -> Failed {
+    let (located, crossed) = flags;
+    let min = e.set.steps.min;
+    if !*located {
+        let t = pt.tangent;
+        let pred = [pt.u[0] + h * t[0], pt.u[1] + h * t[1], pt.u[2] + h * t[2]];
+        if let Some(ev) = detect::at_failure(e, pt, pred, n) {
+            // Continue from the boundary, once: the branch may go on beyond it.
+            *located = true;
+            return Failed::Jump(Box::new((ev.pt.clone(), Some(ev))));
+        }
+    }
+    if h <= min && !*crossed {
+        if let Some(b) = detect::across_strobe(e, pt, n, dir) {
+            // The same orbit, its impact now on the other side of the strobe.
+            *crossed = true;
+            return Failed::Jump(Box::new((b, None)));
+        }
+    }
+    if h <= min {
+        return Failed::End(format!(
+            "the corrector failed at the smallest step near value {}",
+            e.lambda(pt.u[2])
+        ));
+    }
+    Failed::Halve
+}
+
+/// Adds a located event unless the branch already has one of the same kind within 1e-12 of it in
+/// μ (a boundary met again by a later step).
+fn add_event(events: &mut Vec<Event>, ev: Event) {
+    let twin = events
+        .iter()
+        .any(|o| o.kind == ev.kind && (o.pt.u[2] - ev.pt.u[2]).abs() <= 1e-12);
+    if !twin {
+        events.push(ev);
+    }
 }
 
 fn interrupted() -> Error {
@@ -630,11 +745,38 @@ impl Problem for ScenarioMap<'_> {
             impacts: m.impacts,
             sticks: m.sticks,
             grazed: m.grazed,
+            flank_clearance: m.flank_clearance / a,
+            min_approach_speed: m.min_approach_speed / b,
         })
     }
 
     fn unscale(&self, s: [f64; 2]) -> [f64; 2] {
         [s[0] * self.scale[0], s[1] * self.scale[1]]
+    }
+
+    fn gap(&self, lambda: f64) -> Option<f64> {
+        let sc = self.c.parameter().set(self.c.base(), lambda).ok()?;
+        Some(sc.pair().backlash() / self.scale[0])
+    }
+
+    fn across_impact(&self, lambda: f64, s: [f64; 2]) -> Option<[f64; 2]> {
+        let sc = self.c.parameter().set(self.c.base(), lambda).ok()?;
+        let (j, r) = (sc.pair().backlash(), sc.pair().restitution());
+        let [z, z_dot] = self.unscale(s);
+        let near = 1e-4 * j;
+        // Flank 0: after an impact ż > 0, before it ż < 0 (flank 1: the other way round).
+        let (on_flank, away) = if z <= near {
+            (true, z_dot > 0.0)
+        } else if j - z <= near {
+            (true, z_dot < 0.0)
+        } else {
+            (false, false)
+        };
+        if !on_flank || r == 0.0 || z_dot == 0.0 {
+            return None;
+        }
+        let other = if away { -z_dot / r } else { -r * z_dot };
+        Some([s[0], other / self.scale[1]])
     }
 }
 
@@ -703,6 +845,8 @@ mod tests {
                 impacts: Vec::new(),
                 sticks: false,
                 grazed: false,
+                flank_clearance: f64::INFINITY,
+                min_approach_speed: f64::INFINITY,
             })
         }
         fn unscale(&self, s: [f64; 2]) -> [f64; 2] {
@@ -840,5 +984,58 @@ mod tests {
                 work: "continuation"
             })
         );
+    }
+    /// `x ↦ x/2 + λ`, `y ↦ y/2` (fixed point x = 2λ) with made-up orbit features: a flight
+    /// extremum at distance `2 − x` from a flank becomes an impact of approach speed `x − 2` at
+    /// x = 2 (a grazing at λ = 1); a second one of approach
+    /// speed 1, at x = 2.5, only changes the count (like a chatter impact crossing the chatter
+    /// speed, not a bifurcation); the orbit sticks from x = 3 (λ = 1.5).
+    struct Featured;
+
+    impl Problem for Featured {
+        fn eval(&self, lambda: f64, s: [f64; 2], n: u32) -> Result<Eval, Error> {
+            let x = s[0] / 2.0 + lambda;
+            let impact = |speed: f64| OrbitImpact {
+                t: 0.0,
+                flank: 0,
+                intensity: 1.0,
+                x: 0.0,
+                relative_speed: -speed,
+            };
+            let mut impacts = Vec::new();
+            if x > 2.0 {
+                impacts.push(impact(x - 2.0));
+            }
+            if x > 2.5 {
+                impacts.push(impact(1.0));
+            }
+            let speeds = impacts.iter().map(|i| -i.relative_speed);
+            assert_eq!(n, 1);
+            Ok(Eval {
+                image: [x, s[1] / 2.0],
+                jacobian: [0.5, 0.0, 0.0, 0.5],
+                min_approach_speed: speeds.fold(f64::INFINITY, f64::min),
+                impacts,
+                sticks: x > 3.0,
+                grazed: false,
+                // The flight's extremum that becomes the impact nears the flank.
+                flank_clearance: if x <= 2.0 { 2.0 - x } else { f64::INFINITY },
+            })
+        }
+        fn unscale(&self, s: [f64; 2]) -> [f64; 2] {
+            s
+        }
+    }
+
+    #[test]
+    fn grazing_and_sticking_are_located_by_bisection_and_a_count_change_is_not_reported() {
+        let r = run_problem(&Featured, settings(0.5, 2.0), [1.0, 0.0], &mut |_| true).unwrap();
+        let kinds: Vec<_> = r.bifurcations.iter().map(|b| (b.kind, b.value)).collect();
+        assert_eq!(kinds.len(), 2, "{kinds:?}");
+        assert_eq!(kinds[0].0, BifurcationKind::Grazing);
+        assert!((kinds[0].1 - 1.0).abs() < 1e-10, "{kinds:?}");
+        assert_eq!(kinds[1].0, BifurcationKind::Sticking);
+        assert!((kinds[1].1 - 1.5).abs() < 1e-10, "{kinds:?}");
+        assert_eq!(r.branches[0].termination, "reached to");
     }
 }
