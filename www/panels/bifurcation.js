@@ -443,8 +443,8 @@ export function init(ctx) {
       selectOpened($('bif-preset'), label);
     },
     shown() {
-      const state = runtime.getState();
-      if (state) ctx.shown(state);
+      // The form as last validated (validating again would overwrite the diagram's status line).
+      if (st.json) ctx.shown({ sweep: JSON.parse(st.json), view: { quantity: $('bif-quantity').value, colouring: $('bif-colouring').value }, ...orbits?.getState() });
     },
     visible: () => !$(`panel-${ctx.decl.id}`).hidden,
   });
