@@ -890,7 +890,9 @@ fn bifurcation_chart(
 /// Draws a bifurcation diagram from `{ parameter (path), from?, to? (SI), branches: [{
 /// direction, points }] }` (points as `sweepPoints` returns them, any order, any subset):
 /// `quantity` `"intensity"` (I, N·s) or `"displacement"` (X, mm); `colouring` `"branch"`
-/// (forward blue, backward orange) or `"motion"` (by motion class, with a legend). `pixelRatio`
+/// (forward blue, backward orange) or `"motion"` (by motion class, with a legend); an optional
+/// `continuation` (a `continueOrbits` result of the same parameter) is drawn over the points
+/// (stable solid, unstable dashed, bifurcations marked). `pixelRatio`
 /// as for `drawTimeResponse`. Returns one frame (CSS px): x the swept parameter in its display
 /// unit (SI × `display.scale` of `validateSweep`, e.g. backlash in mm), y I in N·s or X in mm.
 pub fn draw_bifurcation_js(
