@@ -130,6 +130,9 @@ fn check_ball(r: f64, n: u32, stable: bool, off: f64) -> Orbit {
     );
     assert!(rel(imp.relative_speed, -G * f64::from(n) * T / (1.0 + r)) < 1e-9);
     assert_eq!(imp.flank, 0);
+    // The idler's displacement there is the table's: x = y(t_i) = −A cos ψ₀, A = Γ g/ω².
+    let amp = gamma * G * (T / (2.0 * PI)).powi(2);
+    assert!(rel(imp.x, -amp * psi.cos()) < 1e-9, "{what}");
     // Multipliers: product r², sum 1 + r² + (1 + r)² Γ cos ψ₀.
     let [m0, m1] = o.multipliers;
     let (sum, prod) = (m0[0] + m1[0], m0[0] * m1[0] - m0[1] * m1[1]);
@@ -453,5 +456,127 @@ fn an_impact_on_the_strobe_is_sampled_after_it_and_linearised_there() {
         };
         let o = shoot(&s, n, Some(below), &ShootOptions::default()).unwrap();
         assert!(o.z <= 1e-12 * j && rel(o.z_dot, rebound) < 1e-9, "{o:?}");
+    }
+}
+
+#[test]
+fn the_period_one_orbit_flips_at_the_closed_form_period_doubling_onto_a_period_two_orbit() {
+    let (r, n) = (0.5, 1);
+    let g1 = PI * (1.0 - r) / (1.0 + r);
+    let k = 2.0 * (1.0 + r * r) / ((1.0 + r) * (1.0 + r));
+    let g_pd = g1.hypot(k);
+    // The stable branch's multiplier passes through −1 at Γ_PD: above −1 below it, under −1
+    // above it; the other multiplier is r²/μ₁.
+    let mut branch = Vec::new();
+    for gamma in [g_pd * (1.0 - 1e-6), g_pd * (1.0 + 1e-6), g_pd * 1.01] {
+        let psi = PI - (g1 / gamma).asin();
+        let s = ball(r, gamma, n);
+        let o = shoot(
+            &s,
+            n,
+            Some(ball_orbit(gamma, n, psi)),
+            &ShootOptions::default(),
+        )
+        .unwrap();
+        assert_eq!(o.multipliers[0][1], 0.0, "{o:?}");
+        branch.push((o.multipliers[0][0], o.stable, s, o));
+    }
+    assert!(branch[0].0 > -1.0 && branch[0].1);
+    assert!(branch[1].0 < -1.0 && !branch[1].1);
+    assert!((branch[0].0 + 1.0).abs() < 1e-5 && (branch[1].0 + 1.0).abs() < 1e-5);
+    // Past it a run started near the flip-unstable orbit settles on the period-2 orbit, which
+    // shooting with n = 2 converges on: stable, one impact a period, not a fixed point of P.
+    let (_, _, s, o) = &branch[2];
+    let extra = format!(
+        r#", "initial": {{"z": {}, "z_dot": {}}}"#,
+        o.z * (1.0 + 1e-6),
+        o.z_dot
+    );
+    let gamma = g_pd * 1.01;
+    let sim = rattlelab::simulate(&ball_from(r, gamma, 1, &extra)).unwrap();
+    assert_eq!(sim.summary.period, Some(2));
+    let last = sim.strobe.last().unwrap();
+    let guess = InitialState {
+        z: last.z,
+        z_dot: last.z_dot,
+    };
+    let two = shoot(s, 2, Some(guess), &ShootOptions::default()).unwrap();
+    assert!(two.stable && two.impacts.len() == 2, "{two:?}");
+    let once = map(
+        s,
+        1,
+        InitialState {
+            z: two.z,
+            z_dot: two.z_dot,
+        },
+    )
+    .unwrap();
+    assert!(rel(once.z_dot, two.z_dot) > 1e-4, "{once:?} {two:?}");
+    // Its two multipliers multiply to r⁴ (two impacts).
+    let [m0, m1] = two.multipliers;
+    assert!(rel(m0[0] * m1[0] - m0[1] * m1[1], r.powi(4)) < 1e-9);
+}
+
+/// The bouncing ball's gap z(t) over its flight from the impact at t_i − nT, closed form:
+/// ballistic x from the table's position with take-off speed g nT/2, minus the table's y.
+fn ball_gap(gamma: f64, n: u32, psi0: f64, t: f64) -> f64 {
+    let omega = 2.0 * PI / T;
+    let amp = gamma * G / (omega * omega);
+    let y = |t: f64| -amp * (omega * t).cos();
+    let nt = f64::from(n) * T;
+    let t0 = psi0 / omega - nt;
+    let tau = t - t0;
+    y(t0) + G * nt / 2.0 * tau - G * tau * tau / 2.0 - y(t)
+}
+
+#[test]
+fn the_flank_clearance_is_the_nearest_flight_extremum_of_the_closed_form() {
+    for (r, n) in [(0.5, 1), (0.3, 2), (0.8, 2)] {
+        let (gamma, psi) = ball_setting(r, n, 0.3, true);
+        let s = ball(r, gamma, n);
+        let j = s.pair().backlash();
+        let o = shoot(
+            &s,
+            n,
+            Some(ball_orbit(gamma, n, psi)),
+            &ShootOptions::default(),
+        )
+        .unwrap();
+        // Every interior extremum of z over the flight: bracketed on a fine grid, refined by
+        // golden-section search; a maximum's distance from flank 1, a minimum's from flank 0.
+        let nt = f64::from(n) * T;
+        let t0 = psi * T / (2.0 * PI) - nt;
+        let z = |t: f64| ball_gap(gamma, n, psi, t);
+        let steps = 20_000;
+        let at = |k: usize| t0 + nt * k as f64 / steps as f64;
+        let mut clearance = f64::INFINITY;
+        for k in 1..steps {
+            let (a, b, c) = (z(at(k - 1)), z(at(k)), z(at(k + 1)));
+            let max = b > a && b >= c;
+            if !(max || (b < a && b <= c)) {
+                continue;
+            }
+            let sign = if max { 1.0 } else { -1.0 };
+            let (mut lo, mut hi) = (at(k - 1), at(k + 1));
+            let phi = 0.5 * (5f64.sqrt() - 1.0);
+            for _ in 0..100 {
+                let (x1, x2) = (hi - phi * (hi - lo), lo + phi * (hi - lo));
+                if sign * z(x1) > sign * z(x2) {
+                    hi = x2;
+                } else {
+                    lo = x1;
+                }
+            }
+            let ze = z(0.5 * (lo + hi));
+            clearance = clearance.min(if max { j - ze } else { ze });
+        }
+        assert!(clearance.is_finite());
+        assert!(
+            rel(o.flank_clearance, clearance) < 1e-9,
+            "{} vs {clearance}",
+            o.flank_clearance
+        );
+        // And the approach speed g nT/(1 + r).
+        assert!(rel(o.min_approach_speed, G * nt / (1.0 + r)) < 1e-9);
     }
 }
