@@ -55,7 +55,7 @@ fn extent(data: &MultipliersData) -> f64 {
 /// Returns one [`PlotFrame`], in pixels of `area`: `x` the real part and `y` the imaginary
 /// part of a multiplier μ (dimensionless), both over the same range `[−R, R]` widened on the
 /// longer side of the plotting area so that one unit spans as many pixels across as up (R from
-/// [`extent`]: 1.15, or 1.05 × the largest |re| or |im|, at most [`MAX_EXTENT`]). A multiplier
+/// `extent`: 1.15, or 1.05 × the largest |re| or |im|, at most [`MAX_EXTENT`]). A multiplier
 /// `[re, im]` is drawn at `(re, im)`; the colour of a branch point's dots is the sequential
 /// scale at `(value − min) / (max − min)` over the points' values; the colour bar shows the
 /// values in the parameter's display unit.
