@@ -1,7 +1,8 @@
 //! Analysis of runs (paper section 3, docs/model.md section 3): the stroboscopic sequence and its
 //! period ([`periodicity`]), the motion type ([`motion`]), amplitude spectra ([`spectrum`]),
 //! phase, Poincaré and impact maps ([`maps`]), bifurcation sweeps and regime maps ([`sweep`]),
-//! and an independent Lyapunov estimate by two trajectories ([`lyapunov`]).
+//! an independent Lyapunov estimate by two trajectories ([`lyapunov`]), and the harmonics of a
+//! measured speed trace ([`trace`]).
 
 pub mod lyapunov;
 pub mod maps;
@@ -9,3 +10,4 @@ pub mod motion;
 pub mod periodicity;
 pub mod spectrum;
 pub mod sweep;
+pub mod trace;

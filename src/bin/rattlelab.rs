@@ -157,6 +157,31 @@ enum Command {
         #[arg(long)]
         csv: bool,
     },
+    /// Harmonics of a measured input-shaft speed trace (CSV: t_s and omega_rad_per_s or
+    /// angle_rad), in the scenario's convention Ω(t) = Σ H_k sin(2πk t / T + φ_k), with the
+    /// reconstruction residual, as JSON (`harmonics` pastes into `excitation.harmonics`).
+    Excitation {
+        /// Trace file (CSV with a header; `-` reads standard input).
+        trace: PathBuf,
+        /// Base period T, s.
+        #[arg(long, value_name = "S", required_unless_present = "rpm")]
+        period: Option<f64>,
+        /// Engine speed, rpm: T is one engine cycle, 60 · (strokes / 2) / rpm s.
+        #[arg(long, value_name = "N", conflicts_with = "period")]
+        rpm: Option<f64>,
+        /// Strokes of the engine (2 or 4; with --rpm; default 4).
+        #[arg(long, value_name = "N", requires = "rpm")]
+        strokes: Option<f64>,
+        /// Keep harmonics of at least this fraction of the largest amplitude (0 to 1).
+        #[arg(long, value_name = "X", default_value_t = rattlelab::doc::trace::DEFAULT_THRESHOLD)]
+        threshold: f64,
+        /// Keep harmonics of at least this amplitude too, rad/s.
+        #[arg(long, value_name = "A", default_value_t = 0.0)]
+        min_amplitude: f64,
+        /// Largest order analysed.
+        #[arg(long, value_name = "K", default_value_t = rattlelab::doc::trace::DEFAULT_MAX_ORDER as f64)]
+        max_order: f64,
+    },
     /// Print a preset scenario or gearbox shipped with the tool (`table1`, `table2-gearbox`, ...).
     Preset {
         /// Preset name; `list` prints the names.
@@ -263,6 +288,25 @@ fn run(cli: Cli) -> Result<String, Failure> {
             true_model,
             csv,
         } => sensitivity_command(&optimize, design, result, true_model, csv),
+        Command::Excitation {
+            trace,
+            period,
+            rpm,
+            strokes,
+            threshold,
+            min_amplitude,
+            max_order,
+        } => {
+            let settings = rattlelab::doc::trace::TraceSettings {
+                period,
+                rpm,
+                strokes,
+                threshold: Some(threshold),
+                min_amplitude: Some(min_amplitude),
+                max_order: Some(max_order),
+            };
+            excitation_command(&trace, &settings)
+        }
         Command::Preset { name } => preset_command(&name),
         Command::Figure { id, json } => figure_command(&id, json),
         Command::Plot {
@@ -285,6 +329,25 @@ fn simulate_command(scenario: &PathBuf, csv: bool) -> Result<String, Failure> {
     } else {
         serde_json::to_string_pretty(&report).expect("report serialises") + "\n"
     })
+}
+
+/// The harmonics of a measured trace, as JSON.
+fn excitation_command(
+    trace: &PathBuf,
+    settings: &rattlelab::doc::trace::TraceSettings,
+) -> Result<String, Failure> {
+    let names = [
+        "period",
+        "rpm",
+        "strokes",
+        "threshold",
+        "min-amplitude",
+        "max-order",
+    ];
+    let opts = settings.validate("--", names)?;
+    let csv = read_input(trace)?;
+    let (_, result, _) = rattlelab::analysis::trace::harmonics_from_csv(&csv, &opts)?;
+    Ok(serde_json::to_string_pretty(&result).expect("serialises") + "\n")
 }
 
 /// Evaluate a gearbox (optionally calibrating k, or fitting k and L_basic, and writing the

@@ -12,6 +12,7 @@
 //! - [`parameter`]: the one path type of the scalars a sweep, a map or an optimisation varies.
 //! - [`presets`]: the documents shipped under `scenarios/`.
 //! - [`limits`]: every documented limit, and the work estimate checked before a run.
+//! - [`trace`]: a measured speed trace (CSV) and the settings of its harmonic analysis.
 //!
 //! Layers: `error` ← `model` ← `doc` ← (solver, analysis, noise, optim, …). The formats are
 //! described field by field in docs/formats.md.
@@ -24,6 +25,7 @@ pub mod presets;
 pub mod scenario;
 pub mod sensitivity;
 pub mod sweep;
+pub mod trace;
 
 use crate::error::ParamError;
 
