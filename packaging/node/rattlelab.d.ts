@@ -1768,3 +1768,72 @@ export function drawSensitivity(canvas: CanvasElement, data: SensitivityChartDat
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function sensitivitySvg(data: SensitivityChartData, width: number, height: number): string;
+
+// ------------------------------------------------------------------ measured traces
+
+/** The options of `harmonicsFromTrace`: the base period given (`period`, s) or from an engine
+ * speed (`rpm`; one engine cycle, T = 60 · (strokes / 2) / rpm s, `strokes` 2 or 4, default 4);
+ * harmonics kept when their amplitude is at least `threshold` (0 to 1, default 0.01) of the
+ * largest and at least `minAmplitude` (rad/s, default 0); orders 1 to `maxOrder` (default 32). */
+export interface TraceOptions {
+  period?: number | null;
+  rpm?: number | null;
+  strokes?: number | null;
+  threshold?: number | null;
+  minAmplitude?: number | null;
+  maxOrder?: number | null;
+}
+
+/** One harmonic of a trace, as a scenario's `excitation.harmonics[k]`: Ω = H sin(2πk t / T + φ). */
+export interface TraceHarmonic {
+  order: number;
+  /** rad/s */
+  amplitude: number;
+  /** rad, in (−π, π], relative to t = 0 of the trace. */
+  phase: number;
+}
+
+/** `harmonicsFromTrace`'s result: `rattlelab excitation`'s JSON and the series to plot. */
+export interface TraceHarmonics {
+  /** Base period T, s. */
+  period: number;
+  /** Mean angular velocity over the whole periods analysed, rad/s (not part of the excitation). */
+  mean_rad_per_s: number;
+  /** The kept harmonics, by order: paste into `excitation.harmonics` with `excitation.period`. */
+  harmonics: TraceHarmonic[];
+  /** RMS of trace − reconstruction over the trace's samples, rad/s. */
+  residual_rms: number;
+  /** `residual_rms` over the samples' RMS about the mean. */
+  residual_fraction: number;
+  /** Whole periods analysed (from the first sample). */
+  periods_used: number;
+  /** Samples of the trace. */
+  samples: number;
+  /** Largest order analysed (`maxOrder`, or less when the samples cannot resolve it). */
+  max_order: number;
+  /** Which column was read. */
+  input: "omega" | "angle";
+  /** Sample times, s. */
+  t: Float64Array;
+  /** The trace's angular velocity at `t`, rad/s (an angle trace's spline slope). */
+  omega: Float64Array;
+  /** Mean + kept harmonics at `t`, rad/s. */
+  reconstruction: Float64Array;
+}
+
+/**
+ * The harmonics of a measured input-shaft trace (CSV with a header: `t_s` and `omega_rad_per_s`
+ * or `angle_rad`, other columns ignored; unevenly sampled allowed). A CSV error's message begins
+ * with its line and column (`line 12, column omega_rad_per_s …`, also `detail.path`).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function harmonicsFromTrace(csvText: string, options: TraceOptions): TraceHarmonics;
+/** Draws a `harmonicsFromTrace` result: the trace and its reconstruction against time (ms,
+ * rad/s). Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function drawTrace(canvas: CanvasElement, trace: TraceHarmonics, pixelRatio?: number): PlotFrame[];
+/** The trace chart as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function traceSvg(trace: TraceHarmonics, width: number, height: number): string;

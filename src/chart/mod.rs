@@ -29,6 +29,7 @@ mod style;
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod testing;
 pub mod time_response;
+pub mod trace;
 
 pub use bifurcation::{
     axis_display, draw_bifurcation, AxisDisplay, BifurcationData, Colouring, Quantity,
@@ -52,5 +53,9 @@ pub(crate) use style::check_size;
 pub use time_response::{draw_time_response, ImpactMarker, TimeResponse};
 #[cfg(not(target_arch = "wasm32"))]
 pub use time_response::{time_response_svg, SVG_SAMPLES_PER_PERIOD};
+
+#[cfg(not(target_arch = "wasm32"))]
+pub use trace::trace_fit_svg;
+pub use trace::{draw_trace_fit, TraceFit};
 
 pub use crate::error::ChartError;

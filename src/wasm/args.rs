@@ -249,3 +249,50 @@ fn check_len(path: &str, len: u32) -> Result<(), WasmError> {
     }
     Ok(())
 }
+
+/// Most properties an options object may have (more than any export knows).
+const MAX_OPTIONS: u32 = 64;
+
+/// An options object (a plain object, not an array, `null` or a function) whose own properties
+/// are all among `keys`, each a finite number, `null` or `undefined` (absent): the values in
+/// `keys`' order. An unknown property is an error naming it (`options.colour`), so that a typo
+/// is not silently ignored; a non-number one names it too (`options.period`).
+pub fn options(v: &JsValue, name: &str, keys: &[&str]) -> Result<Vec<Option<f64>>, WasmError> {
+    let expected = format!("an object of options ({})", keys.join(", "));
+    if !v.is_object() || Array::is_array(v) || v.is_function() || js_sys::ArrayBuffer::is_view(v) {
+        return Err(wrong_type(name, &expected, v));
+    }
+    let unreadable = || -> WasmError {
+        ParamError::Parse {
+            path: name.to_string(),
+            message: "cannot be read (a getter or proxy threw)".into(),
+        }
+        .into()
+    };
+    let own = js_sys::Reflect::own_keys(v).map_err(|_| unreadable())?;
+    if own.length() > MAX_OPTIONS {
+        return Err(too_long(
+            name,
+            "properties",
+            f64::from(own.length()),
+            f64::from(MAX_OPTIONS),
+        ));
+    }
+    for key in own.iter() {
+        let k: String = key.as_string().unwrap_or_default();
+        if !keys.contains(&k.as_str()) {
+            let shown: String = k.chars().take(40).collect();
+            return Err(ParamError::Parse {
+                path: format!("{name}.{shown}"),
+                message: format!("is not an option (the options are {})", keys.join(", ")),
+            }
+            .into());
+        }
+    }
+    keys.iter()
+        .map(|k| {
+            let e = js_sys::Reflect::get(v, &JsValue::from_str(k)).map_err(|_| unreadable())?;
+            optional_finite(&e, &format!("{name}.{k}"))
+        })
+        .collect()
+}

@@ -7,9 +7,9 @@
 //! (`presetNames`, `figurePresets`, …) stay where they are.
 
 use super::args::{
-    canvas, data, function, name, numbers, optional_finite, optional_whole, text, whole,
+    canvas, data, function, name, numbers, optional_finite, optional_whole, options, text, whole,
 };
-use super::{analysis, gearbox as gb, limits, optim, sensitivity as sens, WasmError};
+use super::{analysis, gearbox as gb, limits, optim, sensitivity as sens, trace, WasmError};
 use wasm_bindgen::prelude::*;
 
 /// Largest count argument (periods, samples, indices, sizes): the callee checks its own range.
@@ -674,4 +674,46 @@ pub fn sensitivity_svg(
     let d = data(&data_, "data", SENSITIVITY)?;
     let (w, h) = size(&width, &height)?;
     sens::sensitivity_svg_js(d, w, h)
+}
+
+// ------------------------------------------------------------------ measured traces
+
+/// JS `harmonicsFromTrace(csvText, options)`: [`trace::harmonics_from_trace`]; `options` is
+/// `{ period } | { rpm, strokes? }` with `threshold?`, `minAmplitude?`, `maxOrder?`.
+#[wasm_bindgen(js_name = harmonicsFromTrace)]
+pub fn harmonics_from_trace(csv_text: JsValue, options_: JsValue) -> Result<JsValue, WasmError> {
+    let csv = text(&csv_text, "csvText", "trace CSV text")?;
+    let o = options(&options_, "options", &trace::OPTION_NAMES)?;
+    let settings = crate::doc::trace::TraceSettings {
+        period: o[0],
+        rpm: o[1],
+        strokes: o[2],
+        threshold: o[3],
+        min_amplitude: o[4],
+        max_order: o[5],
+    };
+    trace::harmonics_from_trace(&csv, &settings)
+}
+
+const TRACE: &str = "the result of harmonicsFromTrace";
+
+/// JS `drawTrace(canvas, trace, pixelRatio?)`: [`trace::draw_trace_js`].
+#[wasm_bindgen(js_name = drawTrace)]
+pub fn draw_trace(
+    canvas_: JsValue,
+    trace_: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawTrace")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&trace_, "trace", TRACE)?;
+    trace::draw_trace_js(c, d, ratio(&pixel_ratio)?)
+}
+
+/// JS `traceSvg(trace, width, height)`: [`trace::trace_svg_js`].
+#[wasm_bindgen(js_name = traceSvg)]
+pub fn trace_svg(trace_: JsValue, width: JsValue, height: JsValue) -> Result<String, WasmError> {
+    let d = data(&trace_, "trace", TRACE)?;
+    let (w, h) = size(&width, &height)?;
+    trace::trace_svg_js(d, w, h)
 }

@@ -47,10 +47,11 @@
 //! `drawPoincareMap`, `drawSpectrum`, `drawBifurcation`, `drawRegimeMap`; for optimisation
 //! `optimizePresetNames`, `optimizePreset`, `validateOptimization`, `initialDesign`,
 //! `optimizeAlgorithm`, `drawOptimizationConvergence`, `drawKrigingFit`, `drawDesignTotals`;
-//! for the work limits `workLimits`, `estimateWork`;
+//! for the work limits `workLimits`, `estimateWork`; for measured traces `harmonicsFromTrace`,
+//! `drawTrace`;
 //! and each chart as an SVG document, `timeResponseSvg`, `phaseMapSvg`, `poincareMapSvg`,
 //! `spectrumSvg`, `bifurcationSvg`, `regimeMapSvg`, `gearboxTotalsSvg`,
-//! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`.
+//! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`, `traceSvg`.
 //!
 //! ## Charts
 //! Every `draw…` export takes an optional last argument `pixelRatio` (canvas px per CSS px,
@@ -71,6 +72,7 @@ mod limits;
 mod optim;
 mod sensitivity;
 mod series;
+mod trace;
 
 pub use analysis::{
     analyse_scenario, bifurcation_svg_js, draw_bifurcation_js, draw_phase_map_js,
@@ -139,7 +141,7 @@ pub fn error_message(e: &Error) -> String {
                 format!("{field}: {text}")
             }
         }
-        Error::Solver(_) | Error::Chart(_) | Error::Surrogate(_) => text,
+        Error::Solver(_) | Error::Chart(_) | Error::Surrogate(_) | Error::Orbit(_) => text,
     }
 }
 

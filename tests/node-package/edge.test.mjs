@@ -43,6 +43,8 @@ const sens = JSON.stringify({
   run: { transient_periods: 5, record_periods: 4 },
   sensitivity: { points: 5, samples: 64, bootstrap: 0, tolerance_samples: 100, confirm: 0 },
 });
+const traceCsv = 't_s,omega_rad_per_s\n' + Array.from({ length: 100 }, (_, i) => `${i * 1e-3},${100 + Math.sin(i / 5)}`).join('\n');
+const traceResult = r.harmonicsFromTrace(traceCsv, { period: 0.05 });
 const sensChart = { variables: ['stages[0].mass'], first_order: [{ value: 0.5, low: 0.4, high: 0.6 }], total: [{ value: 0.6, low: 0.5, high: 0.7 }] };
 
 // Argument kinds: what a valid value is decides which bad values apply.
@@ -122,6 +124,9 @@ const exportsTable = {
   sensitivity: { json: text(sens), onProgress: fn },
   drawSensitivity: { canvas: cv, data: data(sensChart), pixelRatio: optNumber(1) },
   sensitivitySvg: { data: data(sensChart), width: whole(300), height: whole(200) },
+  harmonicsFromTrace: { csvText: text(traceCsv), options: data({ period: 0.05 }) },
+  drawTrace: { canvas: cv, trace: data(traceResult), pixelRatio: optNumber(1) },
+  traceSvg: { trace: data(traceResult), width: whole(300), height: whole(200) },
 };
 
 // ------------------------------------------------------------------ bad values
