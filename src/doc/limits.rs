@@ -235,6 +235,14 @@ const LIMITS: &[Limit] = &[
         "",
         "phase-map samples in all (JS API maps, analyseScenario)",
     ),
+    l(
+        "max_trace_samples",
+        "trace CSV rows",
+        super::trace::MAX_TRACE_SAMPLES as f64,
+        "",
+        "samples of a measured trace (rattlelab excitation, harmonicsFromTrace): the analysis \
+         resamples it onto about twice as many points",
+    ),
 ];
 
 /// Every documented limit, in the order of docs/formats.md, "Limits".

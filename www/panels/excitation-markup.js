@@ -6,10 +6,11 @@
  * The markup of an excitation fieldset: its legend, the base period field (ms) and the harmonics
  * table with its error line and "Add harmonic" button. Element ids start with `prefix`
  * (`${prefix}period`, `${prefix}harmonics`, `${prefix}add-harmonic`, …), so one page holds
- * several excitation forms.
- * @param {{ prefix: string, legend: string, tableLabel: string }} o
+ * several excitation forms. With `traceImport`, a mount point `${prefix}trace-import` after the
+ * table, where www/panels/trace.js builds the "From a measured trace" import.
+ * @param {{ prefix: string, legend: string, tableLabel: string, traceImport?: boolean }} o
  */
-export function excitationMarkup({ prefix, legend, tableLabel }) {
+export function excitationMarkup({ prefix, legend, tableLabel, traceImport = false }) {
   return `<fieldset>
       <legend>${legend}</legend>
       <div class="field" data-path="excitation.period">
@@ -30,5 +31,6 @@ export function excitationMarkup({ prefix, legend, tableLabel }) {
       </table>
       <p class="field-error" id="${prefix}harmonics-error" aria-live="polite"></p>
       <button type="button" id="${prefix}add-harmonic" class="secondary">Add harmonic</button>
+      ${traceImport ? `<div id="${prefix}trace-import"></div>` : ''}
     </fieldset>`;
 }

@@ -36,7 +36,7 @@ export const markup = `
     </div>
   </fieldset>
 
-  ${excitationMarkup({ prefix: '', legend: 'Excitation', tableLabel: "Harmonics of the driver's angular velocity" })}
+  ${excitationMarkup({ prefix: '', legend: 'Excitation', tableLabel: "Harmonics of the driver's angular velocity", traceImport: true })}
 
   <fieldset>
     <legend>Run</legend>

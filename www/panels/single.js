@@ -18,6 +18,7 @@ import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { selectOpened, fillOptions, download, refusalWords } from '../lib/dom.js';
 import { readLimits, fieldHints, checkWork, showFieldHints, derivedBound } from '../lib/limits.js';
+import { initTraceImport } from './trace.js';
 
 const SAMPLES_PER_PERIOD = 400;
 const MAP_SAMPLES_PER_PERIOD = 200; // phase map
@@ -513,6 +514,12 @@ export function init(ctx) {
     harmonics.add(null);
     validate();
   });
+  // "From a measured trace": its period and harmonics replace the excitation's.
+  initTraceImport({ mount: $('trace-import'), onUse: (period, list) => {
+    setExact($('period'), period, /** @type {any} */ (FIELDS.find((f) => f.id === 'period')).factor);
+    harmonics.fill(list);
+    validate();
+  } });
   let resizeTimer = 0;
   window.addEventListener('resize', () => {
     clearTimeout(resizeTimer);
