@@ -56,12 +56,13 @@ pub fn draw_trace_fit<DB: DrawingBackend>(
     d: &TraceFit,
 ) -> Result<Vec<PlotFrame>, ChartError> {
     check_trace_fit(d)?;
-    style::check_size(area.dim_in_pixel(), (360, 240))?;
+    // Small enough for the form column it is drawn in on the page.
+    style::check_size(area.dim_in_pixel(), (280, 200))?;
     let n = d.t.len();
     let (x0, x1) = (d.t[0] * 1e3, d.t[n - 1] * 1e3);
     let (y0, y1) = style::padded(d.omega.iter().chain(&d.reconstruction).copied(), 0.08);
     area.fill(&WHITE).map_err(backend)?;
-    let caption = "Measured speed and its harmonic reconstruction";
+    let caption = "Trace and reconstruction";
     let mut chart = Layout::analysis(18, 70).build(area, caption, x0..x1, y0..y1)?;
     let (x_desc, y_desc) = ("time (ms)", "angular velocity (rad/s)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
@@ -79,7 +80,7 @@ pub fn draw_trace_fit<DB: DrawingBackend>(
     };
     for (values, colour, name, width) in [
         (&d.omega, TRACE, "measured", 3),
-        (&d.reconstruction, FIT, "reconstruction", 1),
+        (&d.reconstruction, FIT, "reconstruction", 2),
     ] {
         chart
             .draw_series(LineSeries::new(pts(values), colour.stroke_width(width)))

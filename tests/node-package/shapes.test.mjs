@@ -224,6 +224,18 @@ test('results of the sensitivity exports match their declared types', () => {
   assert.throws(() => r.sensitivity(doc, () => false), /sensitivity analysis was cancelled/);
 });
 
+test('the result of harmonicsFromTrace matches its declared type', () => {
+  // 2.5 sin(2π·3 t / T + 0.7) about 100 rad/s, T = 50 ms, 2000 samples over 2.3 periods.
+  const t = Array.from({ length: 2000 }, (_, i) => (i * 0.115) / 2000);
+  const csv = `t_s,omega_rad_per_s\n${t.map((x) => `${x},${100 + 2.5 * Math.sin((2 * Math.PI * 3 * x) / 0.05 + 0.7)}`).join('\n')}`;
+  const res = check('harmonicsFromTrace', [csv, { period: 0.05, maxOrder: 8 }]);
+  assert.equal(res.periods_used, 2);
+  assert.deepEqual(res.harmonics.map((h) => h.order), [3]);
+  assert.ok(Math.abs(res.harmonics[0].amplitude - 2.5) < 1e-6 && Math.abs(res.harmonics[0].phase - 0.7) < 1e-6);
+  assert.equal(res.t.length, 2000);
+  assert.equal(res.reconstruction.length, 2000);
+});
+
 test('the page-only draw… functions throw without a document', () => {
   const series = r.simulateSeries(table1, 1, 20);
   const maps = r.maps(table1, 8);
@@ -245,6 +257,7 @@ test('the page-only draw… functions throw without a document', () => {
     drawKrigingFit: [{ steps: [] }],
     drawDesignTotals: [{ initial: [77, 76], best: [75, 74], label: 'best: DE' }],
     drawSensitivity: [{ variables: ['stages[0].mass'], first_order: [{ value: 0.5, low: 0.4, high: 0.6 }], total: [{ value: 0.6, low: 0.5, high: 0.7 }] }],
+    drawTrace: [{ t: [0, 1], omega: [1, 2], reconstruction: [1, 2] }],
   };
   const drawn = [...returnTypes.keys()].filter((f) => f.startsWith('draw'));
   assert.deepEqual(drawn.sort(), Object.keys(calls).sort(), 'a draw… function without a case here');

@@ -184,7 +184,7 @@ export function initTraceImport({ mount, onUse }) {
     body.replaceChildren();
     for (const h of r.harmonics) {
       const tr = document.createElement('tr');
-      for (const v of [String(h.order), fmtValue(h.amplitude), fmtValue(h.phase)]) {
+      for (const v of [String(h.order), fmt(h.amplitude, 6), fmt(h.phase, 6)]) {
         const td = document.createElement('td');
         td.textContent = v;
         tr.appendChild(td);
@@ -202,7 +202,7 @@ export function initTraceImport({ mount, onUse }) {
 
   function draw(/** @type {TraceHarmonics} */ r) {
     const canvas = q('trace-chart');
-    fitCanvas(canvas, 0.45, 260, 420, 360);
+    fitCanvas(canvas, 0.75, 220, 420, 280);
     try {
       paint(canvas, (c, ratio) => wasm.drawTrace(c, r, ratio));
     } catch (e) {
