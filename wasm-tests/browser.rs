@@ -13,6 +13,7 @@ use rattlelab::wasm::{
 use rattlelab::wasm::{
     draw_gearbox_totals_js, draw_time_response_js, gearbox, gearbox_preset, preset, simulate_series,
 };
+use rattlelab::wasm::{draw_trace_js, harmonics_from_trace};
 use std::collections::HashSet;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -790,4 +791,66 @@ fn the_js_exports_name_every_wrong_argument_in_the_browser() {
     assert!(e.starts_with("height"), "{e}");
     // Nothing of it hurt the instance: the valid call still draws.
     edge::draw_time_response(c, series, JsValue::NULL).expect("draws");
+}
+
+/// (order, amplitude rad/s, phase rad) of the synthetic trace.
+const TRACE_HARMONICS: [(u32, f64, f64); 3] = [(1, 4.0, 0.9), (2, 1.5, -2.4), (7, 0.6, 1.3)];
+
+/// A speed trace about 120 rad/s with `TRACE_HARMONICS`, T = 50 ms, 350 samples a period each
+/// moved by up to ±40 % of the spacing (a seeded LCG), over 6.45 periods from t = 3 ms.
+fn trace_csv() -> String {
+    let (period, n) = (0.05, (6.45 * 350.0) as usize);
+    let dt = 6.45 * period / n as f64;
+    let mut s: u64 = 42;
+    let mut out = String::from("t_s,omega_rad_per_s\n");
+    for i in 0..n {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let u = (s >> 11) as f64 / (1u64 << 53) as f64;
+        let t = 0.003 + (i as f64 + 0.8 * (u - 0.5)) * dt;
+        let w: f64 = TRACE_HARMONICS
+            .iter()
+            .map(|&(k, a, p)| a * (std::f64::consts::TAU * f64::from(k) / period * t + p).sin())
+            .sum();
+        out.push_str(&format!("{t},{}\n", 120.0 + w));
+    }
+    out
+}
+
+fn get(v: &JsValue, key: &str) -> JsValue {
+    js_sys::Reflect::get(v, &JsValue::from_str(key)).expect("a property")
+}
+
+#[wasm_bindgen_test]
+fn harmonics_from_trace_recovers_a_synthetic_trace_and_draws_it() {
+    let settings = rattlelab::doc::trace::TraceSettings {
+        period: Some(0.05),
+        ..Default::default()
+    };
+    let r =
+        harmonics_from_trace(&trace_csv(), &settings).unwrap_or_else(|e| panic!("{}", message(e)));
+    assert_eq!(get(&r, "periods_used").as_f64(), Some(6.0));
+    let list: js_sys::Array = get(&r, "harmonics").dyn_into().expect("an array");
+    assert_eq!(list.length() as usize, TRACE_HARMONICS.len());
+    for (i, &(k, a, p)) in TRACE_HARMONICS.iter().enumerate() {
+        let h = list.get(i as u32);
+        assert_eq!(get(&h, "order").as_f64(), Some(f64::from(k)));
+        let amp = get(&h, "amplitude").as_f64().unwrap();
+        let phase = get(&h, "phase").as_f64().unwrap();
+        assert!(((amp - a) / a).abs() < 1e-3, "order {k}: {amp} vs {a}");
+        assert!((phase - p).abs() < 1e-3, "order {k}: {phase} vs {p}");
+    }
+    let c = canvas();
+    draw_trace_js(c.clone(), r, None).unwrap_or_else(|e| panic!("{}", message(e)));
+    let px = pixels(&c);
+    assert!(
+        has_colour(&px, (31, 94, 168), 10),
+        "the reconstruction is drawn"
+    );
+    assert!(has_colour(&px, (120, 120, 120), 6), "the trace is drawn");
+    // A bad row: the message begins with its line and column.
+    let bad = trace_csv().replacen("\n0.00", "\nx", 1);
+    let e = message(harmonics_from_trace(&bad, &settings).unwrap_err());
+    assert!(e.starts_with("line 2, column t_s"), "{e}");
 }

@@ -91,6 +91,8 @@ pub use optim::{
 
 pub use limits::{estimate_work, work_limits};
 
+pub use trace::{draw_trace_js, harmonics_from_trace, trace_svg_js};
+
 pub use gearbox::{
     draw_gearbox_totals_js, gearbox, gearbox_idler_scenario, gearbox_preset, gearbox_preset_names,
     gearbox_totals_svg_js, gearbox_with_progress, idler_scenario, parse_gearbox, validate_gearbox,

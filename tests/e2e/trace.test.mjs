@@ -37,6 +37,14 @@ const csv = (column, f) => `t_s,${column}\n${times().map((t) => `${t},${f(t)}`).
 
 const wrap = (d) => ((d + 3 * Math.PI) % (2 * Math.PI)) - Math.PI;
 
+/** Pastes `text` into the trace's text box (as a paste does: the value, then an input event; a
+ * typed fill of 60 kB is slow). */
+const paste = (page, text) => page.evaluate((text) => {
+  const box = document.getElementById('trace-text');
+  box.value = text;
+  box.dispatchEvent(new Event('input', { bubbles: true }));
+}, text);
+
 async function tableRows(page) {
   return page.$$eval('#trace-table tbody tr', (rows) => rows.map((r) => [...r.cells].map((c) => Number(c.textContent))));
 }
@@ -83,7 +91,7 @@ for (const target of targets) {
         assert.ok(colours.fit > 200 && colours.trace > 200, `trace and reconstruction drawn: ${JSON.stringify(colours)}`);
 
         // Its angle, pasted.
-        await page.fill('#trace-text', csv('angle_rad', angle));
+        await paste(page, csv('angle_rad', angle));
         await page.click('#trace-analyse');
         await page.waitForFunction(() => /angle \(differentiated\)/.test(document.getElementById('trace-summary').textContent));
         assertRecovered(await tableRows(page), 'angle');
@@ -109,7 +117,7 @@ for (const target of targets) {
         // A bad row: its line and column, and no result.
         const lines = csv('omega_rad_per_s', omega).split('\n');
         lines[4] = `${lines[4].split(',')[0]},NaN`;
-        await page.fill('#trace-text', lines.join('\n'));
+        await paste(page, lines.join('\n'));
         await page.click('#trace-analyse');
         assert.match(await page.textContent('#trace-error'), /^Line 5, column omega_rad_per_s must be a finite number/);
         assert.equal(await page.locator('#trace-result').isHidden(), true);
