@@ -406,3 +406,46 @@ fn the_cli_prints_the_harmonics_and_exits_2_on_bad_input() {
     assert_eq!(e.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&e.stderr).contains("--period"));
 }
+
+#[test]
+fn the_spline_reproduces_a_cubic_and_a_hand_built_trace_is_checked() {
+    use rattlelab::analysis::trace::{trace_harmonics, Spline};
+    use rattlelab::doc::trace::{Trace, TraceColumn};
+    // Not-a-knot ends reproduce any cubic exactly, on uneven knots, value and slope.
+    let x = [0.0, 0.3, 0.35, 0.9, 1.4, 1.45, 2.2];
+    let p = |t: f64| 2.0 - 1.5 * t + 0.7 * t * t - 0.4 * t * t * t;
+    let dp = |t: f64| -1.5 + 1.4 * t - 1.2 * t * t;
+    let s = Spline::new(&x, x.iter().map(|&t| p(t)).collect()).unwrap();
+    let mut hint = 0;
+    for k in 0..=44 {
+        let t = 0.05 * f64::from(k);
+        let (v, d) = s.eval(t, &mut hint);
+        assert!(
+            (v - p(t)).abs() < 1e-12 && (d - dp(t)).abs() < 1e-11,
+            "t = {t}"
+        );
+    }
+    assert!(Spline::new(&x[..3], vec![1.0, 2.0, 3.0]).is_none());
+    assert!(Spline::new(&[0.0, 1.0, 1.0, 2.0], vec![0.0; 4]).is_none());
+    // A trace built by hand is checked, not trusted.
+    let short = Trace {
+        t: vec![0.0, 0.1],
+        values: vec![1.0, 2.0],
+        column: TraceColumn::Omega,
+        lines: vec![2, 3],
+    };
+    assert_eq!(
+        trace_harmonics(&short, &with_period(4.0, 0.01))
+            .unwrap_err()
+            .field(),
+        "trace"
+    );
+    let mut uneven = short.clone();
+    uneven.t = vec![0.0, 0.1, 0.2, 0.3, 0.4];
+    assert_eq!(
+        trace_harmonics(&uneven, &with_period(4.0, 0.01))
+            .unwrap_err()
+            .field(),
+        "trace"
+    );
+}

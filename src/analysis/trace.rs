@@ -19,7 +19,9 @@
 //! 5. The residual is the RMS over every original sample of `Ω_i − (mean + Σ_kept …)`, and its
 //!    fraction of the samples' RMS about that mean.
 
-use crate::doc::trace::{Trace, TraceColumn, TraceOptions, MIN_SAMPLES_PER_PERIOD};
+use crate::doc::trace::{
+    Trace, TraceColumn, TraceOptions, MIN_SAMPLES_PER_PERIOD, MIN_TRACE_SAMPLES,
+};
 use crate::error::{Allowed, ParamError};
 use rustfft::{num_complex::Complex, FftPlanner};
 use serde::Serialize;
@@ -59,7 +61,8 @@ pub struct TraceHarmonics {
     pub input: TraceColumn,
 }
 
-/// A not-a-knot cubic spline through `(x_i, y_i)`, x strictly increasing, at least 4 points.
+/// A not-a-knot cubic spline through `(x_i, y_i)`, x strictly increasing, at least 4 points
+/// ([`Spline::new`] returns `None` otherwise).
 pub struct Spline<'a> {
     x: &'a [f64],
     y: Vec<f64>,
@@ -88,8 +91,16 @@ fn tridiagonal(a: &[f64], b: &[f64], c: &[f64], d: &mut [f64]) {
 impl<'a> Spline<'a> {
     /// The spline through the points. The not-a-knot ends (the third derivative continuous at
     /// the second and the last-but-one knot) reproduce cubics exactly: the error is O(h⁴) in
-    /// value and O(h³) in slope everywhere, ends included.
-    pub fn new(x: &'a [f64], y: Vec<f64>) -> Self {
+    /// value and O(h³) in slope everywhere, ends included. `None` unless `x` and `y` have equal
+    /// lengths of at least 4, `x` strictly increasing and both finite.
+    pub fn new(x: &'a [f64], y: Vec<f64>) -> Option<Self> {
+        let ok = x.len() >= 4
+            && y.len() == x.len()
+            && x.iter().chain(&y).all(|v| v.is_finite())
+            && x.windows(2).all(|w| w[1] > w[0]);
+        if !ok {
+            return None;
+        }
         let n = x.len() - 1; // intervals, ≥ 3
         let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
         let s: Vec<f64> = (0..n).map(|i| (y[i + 1] - y[i]) / h[i]).collect();
@@ -117,7 +128,7 @@ impl<'a> Spline<'a> {
         m[1..n].copy_from_slice(&d);
         m[0] = m[1] * (1.0 + h[0] / h[1]) - m[2] * h[0] / h[1];
         m[n] = m[n - 1] * (1.0 + hl / hp) - m[n - 2] * hl / hp;
-        Self { x, y, m }
+        Some(Self { x, y, m })
     }
 
     /// The interval holding `t` (clamped to the ends), found from `hint` forward.
@@ -159,25 +170,26 @@ struct Velocity<'a> {
 }
 
 impl<'a> Velocity<'a> {
-    fn new(trace: &'a Trace) -> Self {
+    /// `None` only for a trace [`check_trace`] refuses.
+    fn new(trace: &'a Trace) -> Option<Self> {
         let (t, v) = (&trace.t, &trace.values);
         let n = t.len() - 1;
         match trace.column {
-            TraceColumn::Omega => Self {
-                spline: Spline::new(t, v.clone()),
+            TraceColumn::Omega => Some(Self {
+                spline: Spline::new(t, v.clone())?,
                 slope: 0.0,
                 angle: false,
-            },
+            }),
             TraceColumn::Angle => {
                 let slope = (v[n] - v[0]) / (t[n] - t[0]);
                 let y = (0..=n)
                     .map(|i| v[i] - v[0] - slope * (t[i] - t[0]))
                     .collect();
-                Self {
-                    spline: Spline::new(t, y),
+                Some(Self {
+                    spline: Spline::new(t, y)?,
                     slope,
                     angle: true,
-                }
+                })
             }
         }
     }
@@ -192,12 +204,37 @@ impl<'a> Velocity<'a> {
     }
 }
 
+/// Checks a trace built by hand as [`crate::doc::trace::parse_trace`] would have: one line per
+/// sample, equal lengths, at least [`MIN_TRACE_SAMPLES`], finite values, strictly increasing
+/// times (the error's field is `trace`).
+fn check_trace(trace: &Trace) -> Result<(), ParamError> {
+    let n = trace.t.len();
+    let bad = |message: &str| ParamError::Parse {
+        path: "trace".into(),
+        message: message.into(),
+    };
+    if trace.values.len() != n || trace.lines.len() != n {
+        return Err(bad("t, values and lines must have equal lengths"));
+    }
+    if n < MIN_TRACE_SAMPLES {
+        return Err(bad("a trace needs at least 4 samples"));
+    }
+    if trace.t.iter().chain(&trace.values).any(|v| !v.is_finite()) {
+        return Err(bad("times and values must be finite"));
+    }
+    if trace.t.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(bad("times must increase"));
+    }
+    Ok(())
+}
+
 /// The harmonics of `trace` with `opts` (see the module docs); the trace's angular velocity at
 /// its samples, rad/s, comes along (for an angle trace, the spline's slope there).
 pub fn trace_harmonics(
     trace: &Trace,
     opts: &TraceOptions,
 ) -> Result<(TraceHarmonics, Vec<f64>), ParamError> {
+    check_trace(trace)?;
     let n = trace.t.len();
     let t = &trace.t;
     let period = opts.period;
@@ -234,7 +271,10 @@ pub fn trace_harmonics(
     let p = periods as usize;
     let m = (2.0 * per_period).ceil() as usize;
     let big_n = p * m;
-    let omega = Velocity::new(trace);
+    let omega = Velocity::new(trace).ok_or_else(|| ParamError::Parse {
+        path: "trace".into(),
+        message: "the samples cannot be interpolated".into(),
+    })?;
     let mut hint = 0;
     let step = periods * period / big_n as f64;
     let mut buf: Vec<Complex<f64>> = (0..big_n)
