@@ -50,11 +50,11 @@
 //! for the work limits `workLimits`, `estimateWork`; for periodic orbits
 //! `continuationPresetNames`, `continuationPreset`, `validateContinuation`, `continueOrbits`,
 //! `basinsPresetNames`, `basinsPreset`, `validateBasins`, `basinsRows`, `mergeBasins`,
-//! `drawMultipliers`, `drawBasins`;
+//! `drawMultipliers`, `drawBasins`; for measured traces `harmonicsFromTrace`, `drawTrace`;
 //! and each chart as an SVG document, `timeResponseSvg`, `phaseMapSvg`, `poincareMapSvg`,
 //! `spectrumSvg`, `bifurcationSvg`, `regimeMapSvg`, `gearboxTotalsSvg`,
 //! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`, `multipliersSvg`,
-//! `basinsSvg`.
+//! `basinsSvg`, `traceSvg`.
 //!
 //! ## Charts
 //! Every `draw…` export takes an optional last argument `pixelRatio` (canvas px per CSS px,
@@ -76,6 +76,7 @@ mod optim;
 mod orbit;
 mod sensitivity;
 mod series;
+mod trace;
 
 pub use analysis::{
     analyse_scenario, bifurcation_svg_js, draw_bifurcation_js, draw_phase_map_js,
@@ -99,6 +100,7 @@ pub use orbit::{
     draw_basins_js, draw_multipliers_js, merge_basins, multipliers_svg_js, validate_basins,
     validate_continuation,
 };
+pub use trace::{draw_trace_js, harmonics_from_trace, trace_svg_js};
 
 pub use gearbox::{
     draw_gearbox_totals_js, gearbox, gearbox_idler_scenario, gearbox_preset, gearbox_preset_names,

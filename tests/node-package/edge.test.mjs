@@ -48,6 +48,8 @@ const basinsChunk = r.basinsRows(basinsDoc, 0, 1, go);
 const contDoc = JSON.stringify({ scenario: 'table1', parameter: 'pair.backlash', from: 1e-4, to: 2e-4 });
 const continued = { parameter: 'pair.backlash', branches: [], bifurcations: [] };
 const basinsChart = { z: [0, 1e-4], z_dot: [0], cells: [null, null], attractors: [] };
+const traceCsv = 't_s,omega_rad_per_s\n' + Array.from({ length: 100 }, (_, i) => `${i * 1e-3},${100 + Math.sin(i / 5)}`).join('\n');
+const traceResult = r.harmonicsFromTrace(traceCsv, { period: 0.05 });
 const sensChart = { variables: ['stages[0].mass'], first_order: [{ value: 0.5, low: 0.4, high: 0.6 }], total: [{ value: 0.6, low: 0.5, high: 0.7 }] };
 
 // Argument kinds: what a valid value is decides which bad values apply.
@@ -141,6 +143,9 @@ const exportsTable = {
   multipliersSvg: { data: data(continued), width: whole(300), height: whole(200) },
   drawBasins: { canvas: cv, data: data(basinsChart), pixelRatio: optNumber(1) },
   basinsSvg: { data: data(basinsChart), width: whole(300), height: whole(200) },
+  harmonicsFromTrace: { csvText: text(traceCsv), options: data({ period: 0.05 }) },
+  drawTrace: { canvas: cv, trace: data(traceResult), pixelRatio: optNumber(1) },
+  traceSvg: { trace: data(traceResult), width: whole(300), height: whole(200) },
 };
 
 // ------------------------------------------------------------------ bad values
