@@ -740,13 +740,15 @@ fn sensitivity_command(
 /// `rattlelab preset list` and `rattlelab preset NAME`.
 fn preset_command(name: &str) -> Result<String, Failure> {
     use rattlelab::doc::presets::{
-        BASINS_PRESETS, GEARBOX_PRESETS, OPTIMIZE_PRESETS, PRESETS, SWEEP_PRESETS,
+        BASINS_PRESETS, CONTINUATION_PRESETS, GEARBOX_PRESETS, OPTIMIZE_PRESETS, PRESETS,
+        SWEEP_PRESETS,
     };
     let all = PRESETS
         .iter()
         .chain(GEARBOX_PRESETS)
         .chain(SWEEP_PRESETS)
         .chain(OPTIMIZE_PRESETS)
+        .chain(CONTINUATION_PRESETS)
         .chain(BASINS_PRESETS);
     if name == "list" {
         return Ok(all.map(|(n, _)| format!("{n}\n")).collect());
