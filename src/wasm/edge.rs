@@ -783,6 +783,8 @@ pub fn basins_svg(data_: JsValue, width: JsValue, height: JsValue) -> Result<Str
     let d = data(&data_, "data", BASINS)?;
     let (w, h) = size(&width, &height)?;
     orbit::basins_svg_js(d, w, h)
+}
+
 // ------------------------------------------------------------------ measured traces
 
 /// JS `harmonicsFromTrace(csvText, options)`: [`trace::harmonics_from_trace`]; `options` is

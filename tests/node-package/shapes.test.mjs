@@ -255,6 +255,8 @@ test('results of the basins exports match their declared types', () => {
   assert.equal(whole.complete, true);
   const part = check('mergeBasins', [doc, [a]]);
   assert.equal(part.pending_cells, 3);
+});
+
 test('the result of harmonicsFromTrace matches its declared type', () => {
   // 2.5 sin(2π·3 t / T + 0.7) about 100 rad/s, T = 50 ms, 2000 samples over 2.3 periods.
   const t = Array.from({ length: 2000 }, (_, i) => (i * 0.115) / 2000);
