@@ -161,7 +161,7 @@ fn main() {
     let (ours_json, ours_json_median) = periods_per_second(n_preset, 50, 2.0, || {
         let s = Scenario::from_json(black_box(json)).expect("the preset validates");
         let sim = rattlelab::simulate(&s).expect("preset runs");
-        black_box(serde_json::to_string(&SimulationReport::from(&sim)).expect("serialises"));
+        black_box(serde_json::to_string(&SimulationReport::of(&sim, &s)).expect("serialises"));
     });
     let long = scenarios::table1_periods(9_999, 1);
     let (ours_long, ours_long_median) =

@@ -65,7 +65,7 @@ fn bench_json_round_trip(g: &mut BenchmarkGroup<'_, criterion::measurement::Wall
         b.iter(|| {
             let s = Scenario::from_json(black_box(json)).expect("the preset validates");
             let sim = rattlelab::simulate(&s).expect("the preset runs");
-            serde_json::to_string(&SimulationReport::from(&sim)).expect("the report serialises")
+            serde_json::to_string(&SimulationReport::of(&sim, &s)).expect("the report serialises")
         })
     });
 }

@@ -1,7 +1,10 @@
 //! The serialisable run report of docs/formats.md (`rattlelab simulate` output, the JS API's
-//! result): impacts, sticks and the summary, plus CSV renderings with units in the headers.
+//! result): impacts, sticks, the summary, the motion type and the rattle metrics, plus CSV
+//! renderings with units in the headers.
 
+use crate::analysis::metrics::Metrics;
 use crate::analysis::motion::MotionType;
+use crate::model::Scenario;
 use crate::solver::{Impact, Simulation, Stick, Summary};
 use serde::Serialize;
 use std::fmt::Write;
@@ -18,20 +21,23 @@ pub struct SimulationReport {
     /// Motion type: per-flank impacts per period, sticking, Lyapunov exponent (an extension of
     /// the documented output).
     pub motion: MotionType,
-}
-
-impl From<&Simulation> for SimulationReport {
-    fn from(s: &Simulation) -> Self {
-        Self {
-            impacts: s.impacts.clone(),
-            sticks: s.sticks.clone(),
-            summary: s.summary,
-            motion: MotionType::of(s),
-        }
-    }
+    /// Rattle metrics: impact rate (Hz), RMS and largest |I| (N·s), dissipated power (W).
+    pub metrics: Metrics,
 }
 
 impl SimulationReport {
+    /// The report of `sim`, a run of scenario `s` (whose mass, restitution and recorded time the
+    /// metrics need).
+    pub fn of(sim: &Simulation, s: &Scenario) -> Self {
+        Self {
+            impacts: sim.impacts.clone(),
+            sticks: sim.sticks.clone(),
+            summary: sim.summary,
+            motion: MotionType::of(sim),
+            metrics: Metrics::of(sim, s),
+        }
+    }
+
     /// The impacts as CSV: `t_s,flank,intensity_Ns,x_m,relative_speed_m_per_s`.
     pub fn impacts_csv(&self) -> String {
         let mut out = String::from("t_s,flank,intensity_Ns,x_m,relative_speed_m_per_s\n");

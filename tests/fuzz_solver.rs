@@ -232,7 +232,7 @@ fn naive_y_error(s: &Scenario, t: f64) -> f64 {
 }
 
 fn check_run(s: &Scenario, sim: &Simulation) -> Result<(), TestCaseError> {
-    let report = SimulationReport::from(sim);
+    let report = SimulationReport::of(sim, s);
     let bad = fuzz::non_finite(&report);
     prop_assert!(bad.is_empty(), "non-finite output {bad:?}");
     let bad = fuzz::non_finite(&sim.strobe);

@@ -279,7 +279,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
 fn simulate_command(scenario: &PathBuf, csv: bool) -> Result<String, Failure> {
     let s = Scenario::from_json(&read_input(scenario)?)?;
     let sim = simulate_with_progress(&s, Options::default())?;
-    let report = SimulationReport::from(&sim);
+    let report = SimulationReport::of(&sim, &s);
     Ok(if csv {
         report.impacts_csv()
     } else {
@@ -660,7 +660,7 @@ fn figure_command(id: &str, json: bool) -> Result<String, Failure> {
 fn gearbox_csv(r: &GearboxNoise, fit: Option<&NoiseFit>) -> String {
     let mut out = String::from(
         "speed,ratio,total_dB,floor_dB,stage,name,max_abs_intensity_Ns,level_dB,\
-         impacts_per_period,period",
+         impacts_per_period,period,impact_rate_Hz,rms_intensity_Ns,dissipated_power_W",
     );
     if fit.is_some() {
         out.push_str(",target_dB,residual_dB,k_per_Ns,l_basic_dB,rms_dB");
@@ -669,7 +669,7 @@ fn gearbox_csv(r: &GearboxNoise, fit: Option<&NoiseFit>) -> String {
     for (e, s) in r.speeds.iter().enumerate() {
         for i in &s.idlers {
             out.push_str(&format!(
-                "{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 s.speed,
                 s.ratio,
                 s.total_db,
@@ -679,7 +679,10 @@ fn gearbox_csv(r: &GearboxNoise, fit: Option<&NoiseFit>) -> String {
                 i.max_abs_intensity,
                 i.level_db,
                 i.impacts_per_period,
-                i.period.map_or(String::new(), |p| p.to_string())
+                i.period.map_or(String::new(), |p| p.to_string()),
+                i.metrics.impact_rate_hz,
+                i.metrics.rms_intensity_ns,
+                i.metrics.dissipated_power_w
             ));
             if let Some(f) = fit {
                 out.push_str(&format!(

@@ -5,6 +5,7 @@
 //! drive in every speed) are computed once.
 
 use super::{energetic_sum, sound_pressure_level};
+use crate::analysis::metrics::Metrics;
 use crate::error::Error;
 use crate::model::gearbox::Gearbox;
 use crate::model::Scenario;
@@ -26,6 +27,11 @@ pub struct IdlerNoise {
     pub impacts_per_period: f64,
     /// Period n of the motion, `None` when not periodic.
     pub period: Option<u32>,
+    /// The idler run's rattle metrics (impact rate Hz, RMS and largest |I| N·s, dissipated
+    /// power W), with `spl_db` = `level_db`, paper (11). Absent in a result written before the
+    /// metrics existed (read back as zeros).
+    #[serde(default)]
+    pub metrics: Metrics,
 }
 
 /// One working speed.
@@ -85,7 +91,7 @@ pub fn evaluate_with(
     let mut results = Vec::with_capacity(distinct.len());
     for (done, s) in distinct.iter().enumerate() {
         let sim = simulate(s)?;
-        results.push(sim.summary);
+        results.push((sim.summary, Metrics::of(&sim, s)));
         if !progress(done + 1, distinct.len()) {
             return Err(crate::error::SolverError::Interrupted {
                 work: "gearbox evaluation",
@@ -98,14 +104,16 @@ pub fn evaluate_with(
         let idlers: Vec<IdlerNoise> = (1..=n)
             .filter(|&i| i != e)
             .map(|i| {
-                let sum = &results[index[e - 1][i - 1]];
+                let (sum, metrics) = &results[index[e - 1][i - 1]];
+                let level_db = sound_pressure_level(g.k, sum.max_abs_intensity, g.l_basic);
                 IdlerNoise {
                     stage: i,
                     name: g.stages[i - 1].name.clone(),
                     max_abs_intensity: sum.max_abs_intensity,
-                    level_db: sound_pressure_level(g.k, sum.max_abs_intensity, g.l_basic),
+                    level_db,
                     impacts_per_period: sum.impacts_per_period,
                     period: sum.period,
+                    metrics: metrics.with_spl(level_db),
                 }
             })
             .collect();
@@ -157,9 +165,13 @@ pub fn with_constants(result: &GearboxNoise, k: f64, l_basic: f64) -> GearboxNoi
     let speeds = (result.speeds.iter())
         .map(|s| {
             let idlers = (s.idlers.iter())
-                .map(|i| IdlerNoise {
-                    level_db: sound_pressure_level(k, i.max_abs_intensity, l_basic),
-                    ..i.clone()
+                .map(|i| {
+                    let level_db = sound_pressure_level(k, i.max_abs_intensity, l_basic);
+                    IdlerNoise {
+                        level_db,
+                        metrics: i.metrics.with_spl(level_db),
+                        ..i.clone()
+                    }
                 })
                 .collect();
             speed_noise(s.speed, s.ratio, idlers, l_basic)

@@ -304,7 +304,7 @@ pub fn validate_scenario(json: &str) -> Result<JsValue, WasmError> {
 pub fn simulate(json: &str) -> Result<JsValue, WasmError> {
     let s = parse_scenario(json)?;
     let sim = run(&s, false, &mut |_, _| true)?;
-    to_js(&SimulationReport::from(&sim))
+    to_js(&SimulationReport::of(&sim, &s))
 }
 
 /// `simulate` with `onProgress(done, total)` called with periods done and in all, about 100
@@ -316,7 +316,7 @@ pub fn simulate_with_progress(
     let s = parse_scenario(json)?;
     let (mut progress, thrown) = js_progress(on_progress);
     let sim = run(&s, false, &mut progress).map_err(|e| thrown.error(e))?;
-    to_js(&SimulationReport::from(&sim))
+    to_js(&SimulationReport::of(&sim, &s))
 }
 
 /// Runs a scenario and samples the first `periods` recorded periods (clamped to
