@@ -5,12 +5,14 @@
 //! fields of a stage are checked by [`GearPair::new`], the excitation and run settings as in a
 //! scenario, so each rule is written once.
 
+use super::engine::rename;
+pub use super::engine::{EngineFile, EngineOrderFile};
 use super::limits;
 use super::parse_file;
 use super::scenario::{ExcitationFile, RunFile};
 use crate::error::{finite, non_negative, positive, ParamError};
 use crate::model::gearbox::{DragLaw, Gearbox, Shaft, Stage};
-use crate::model::{Excitation, GearPair, Harmonic, RunSettings};
+use crate::model::{Excitation, GearPair, RunSettings};
 use serde::{Deserialize, Serialize};
 
 /// Most stages a gearbox may have: a layshaft gearbox has a handful of speeds, and one
@@ -64,37 +66,6 @@ pub struct StageFile {
     pub drag_law: Option<DragLaw>,
 }
 
-/// One engine order of the input-shaft excitation.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct EngineOrderFile {
-    /// Engine order per crankshaft revolution (a multiple of 0.5: the four-stroke cycle of two
-    /// revolutions is the base period).
-    pub order: f64,
-    /// Angular-velocity amplitude, rad/s.
-    pub amplitude: f64,
-    /// Phase, rad (default 0).
-    #[serde(default)]
-    pub phase: f64,
-}
-
-/// The input-shaft excitation built from the engine: a four-stroke engine at `rpm`, base period
-/// one cycle `T = 120 / rpm` s, so engine order `o` is harmonic `2o` of the cycle.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct EngineFile {
-    /// Engine speed, rpm.
-    pub rpm: f64,
-    /// Number of cylinders (the firing order per revolution is `cylinders / 2`).
-    pub cylinders: f64,
-    /// The engine orders. Default: the firing order alone with `firing_amplitude`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub orders: Option<Vec<EngineOrderFile>>,
-    /// Amplitude of the firing order when `orders` is not given, rad/s.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub firing_amplitude: Option<f64>,
-}
-
 /// The noise constants of paper (11).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -137,115 +108,6 @@ pub struct GearboxFile {
 /// A whole number from `min` to 1 000 000 (teeth, cylinders): "a whole number from 1 to 1000000".
 fn whole(field: &str, v: f64, min: f64) -> Result<u32, ParamError> {
     crate::error::whole(field, v, min, 1e6).map(|v| v as u32)
-}
-
-impl EngineFile {
-    fn excitation(&self) -> Result<Excitation, ParamError> {
-        let rpm = positive("engine.rpm", self.rpm, "rpm")?;
-        let cyl = whole("engine.cylinders", self.cylinders, 1.0)?;
-        let orders = match (&self.orders, self.firing_amplitude) {
-            (Some(_), Some(_)) => {
-                return Err(ParamError::Conflict {
-                    first: "engine.orders".into(),
-                    second: "engine.firing_amplitude".into(),
-                })
-            }
-            (Some(o), None) => o.clone(),
-            (None, Some(a)) => vec![EngineOrderFile {
-                order: f64::from(cyl) / 2.0,
-                amplitude: a,
-                phase: 0.0,
-            }],
-            (None, None) => {
-                return Err(ParamError::Missing {
-                    field: "engine.orders".into(),
-                    reason: " (or engine.firing_amplitude)".into(),
-                })
-            }
-        };
-        let mut harmonics = Vec::new();
-        for (i, o) in orders.iter().enumerate() {
-            let f = format!("engine.orders[{i}].order");
-            finite(&f, o.order)?;
-            let n = 2.0 * o.order;
-            if n.fract() != 0.0 || n < 1.0 {
-                return Err(ParamError::OutOfRange {
-                    field: f,
-                    value: o.order,
-                    allowed: crate::error::Allowed::words(
-                        "a positive multiple of 0.5 (per crankshaft revolution)",
-                    )
-                    .with_lower(0.5, true, ""),
-                });
-            }
-            harmonics.push(Harmonic {
-                order: n as u32,
-                amplitude: o.amplitude,
-                phase: o.phase,
-            });
-        }
-        Excitation::new(120.0 / rpm, harmonics).map_err(|e| engine_error(e, rpm, &orders))
-    }
-}
-
-/// An excitation error in the engine's own terms: the period is `engine.rpm` (T = 120 / rpm),
-/// harmonic i is `engine.orders[i]` (order per revolution = harmonic / 2).
-fn engine_error(e: ParamError, rpm: f64, orders: &[EngineOrderFile]) -> ParamError {
-    use crate::model::excitation::{MAX_ORDER, MAX_PERIOD, MIN_PERIOD};
-    let field = e.field().to_string();
-    if field == "excitation.period" {
-        let (lo, hi) = (120.0 / MAX_PERIOD, 120.0 / MIN_PERIOD);
-        return ParamError::OutOfRange {
-            field: "engine.rpm".into(),
-            value: rpm,
-            allowed: crate::error::Allowed::between(lo, hi, "rpm"),
-        };
-    }
-    let order = |i: usize| orders.get(i).map_or(f64::NAN, |o| o.order);
-    match field
-        .strip_prefix("excitation.harmonics[")
-        .and_then(|r| r.split_once("]."))
-    {
-        Some((i, "order")) => {
-            let i: usize = i.parse().unwrap_or(0);
-            let hi = f64::from(MAX_ORDER) / 2.0;
-            ParamError::OutOfRange {
-                field: format!("engine.orders[{i}].order"),
-                value: order(i),
-                allowed: crate::error::Allowed::words(format!(
-                    "a multiple of 0.5 from 0.5 to {hi} (per crankshaft revolution)"
-                ))
-                .with_lower(0.5, true, "")
-                .with_upper(hi, true, ""),
-            }
-        }
-        Some((i, rest)) => rename(
-            e,
-            &format!("excitation.harmonics[{i}].{rest}"),
-            &format!("engine.orders[{i}].{rest}"),
-        ),
-        None => rename(e, "excitation", "engine"),
-    }
-}
-
-fn rename(e: ParamError, from: &str, to: &str) -> ParamError {
-    let fix = |s: String| s.replacen(from, to, 1);
-    match e {
-        ParamError::NotFinite { field, value } => ParamError::NotFinite {
-            field: fix(field),
-            value,
-        },
-        ParamError::OutOfRange {
-            field,
-            value,
-            allowed,
-        } => ParamError::OutOfRange {
-            field: fix(field),
-            value,
-            allowed,
-        },
-        other => other,
-    }
 }
 
 impl StageFile {
@@ -424,7 +286,7 @@ impl GearboxFile {
                 second: "engine".into(),
             }),
             (Some(x), None) => x.validate(),
-            (None, Some(e)) => e.excitation(),
+            (None, Some(e)) => e.excitation("engine"),
             (None, None) => Err(ParamError::Missing {
                 field: "excitation".into(),
                 reason: " (or engine)".into(),

@@ -5,6 +5,7 @@
 //! model's validating constructors, and reused by every document that holds the quantity.
 //!
 //! - [`scenario`]: one idler-gear pair ([`scenario::ScenarioFile`] → [`crate::model::Scenario`]).
+//! - [`engine`]: the engine-order form of an excitation, shared by scenarios and gearboxes.
 //! - [`gearbox`]: a layshaft gearbox ([`gearbox::GearboxFile`] → [`crate::model::gearbox::Gearbox`]).
 //! - [`sweep`]: parameter sweeps and regime maps ([`sweep::SweepFile`], [`sweep::MapFile`]).
 //! - [`optimize`]: a low-noise design problem ([`optimize::OptimizeFile`]) and the gearbox's
@@ -16,6 +17,7 @@
 //! Layers: `error` ← `model` ← `doc` ← (solver, analysis, noise, optim, …). The formats are
 //! described field by field in docs/formats.md.
 
+pub mod engine;
 pub mod gearbox;
 pub mod limits;
 pub mod optimize;

@@ -214,18 +214,16 @@ impl Parameter {
                     reason: " (a gearbox field, not a scenario's)".into(),
                 })
             }
-            Self::Period => f.excitation.period = value,
+            Self::Period => f.excitation.period = Some(value),
             Self::Amplitude(k) => {
-                f.excitation
-                    .harmonics
-                    .get_mut(k)
+                (f.excitation.harmonics.iter_mut().flatten())
+                    .nth(k)
                     .ok_or_else(|| missing(k))?
                     .amplitude = value
             }
             Self::Phase(k) => {
-                f.excitation
-                    .harmonics
-                    .get_mut(k)
+                (f.excitation.harmonics.iter_mut().flatten())
+                    .nth(k)
                     .ok_or_else(|| missing(k))?
                     .phase = value
             }

@@ -7,8 +7,9 @@
 //! documented defaults; giving both forms of one quantity (`mass` and `inertia`, `drag_force` and
 //! `drag_torque`) is an error.
 
+pub use super::engine::EngineFile;
 use super::parse_file;
-use crate::error::{finite, in_range, non_negative, positive, whole, ParamError};
+use crate::error::{finite, in_range, non_negative, positive, whole, Allowed, ParamError};
 use crate::model::{Excitation, GearPair, Harmonic};
 use serde::{Deserialize, Serialize};
 
@@ -77,15 +78,26 @@ pub struct HarmonicFile {
     pub phase: f64,
 }
 
-/// The `excitation` object as written.
+/// The `excitation` object as written: `period` and `harmonics`, or `engine` (the engine-order
+/// form, [`EngineFile`]), or both when they agree (the normalised form keeps both).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ExcitationFile {
-    /// Base period T, s.
-    pub period: f64,
-    /// The harmonics of the driver's angular-velocity fluctuation.
-    pub harmonics: Vec<HarmonicFile>,
+    /// Base period T, s (required without `engine`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub period: Option<f64>,
+    /// The harmonics of the driver's angular-velocity fluctuation (required without `engine`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub harmonics: Option<Vec<HarmonicFile>>,
+    /// The engine-order form; the excitation is the one it gives, and a `period` or `harmonics`
+    /// given beside it must agree with that (to 1e-9 relative).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub engine: Option<EngineFile>,
 }
+
+/// Relative tolerance within which a `period` or harmonic given beside `excitation.engine` agrees
+/// with what the engine gives (a document's printed digits; the normalised form agrees exactly).
+pub const ENGINE_AGREEMENT: f64 = 1e-9;
 
 /// The `run` object as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
@@ -177,25 +189,93 @@ impl PairFile {
 }
 
 impl ExcitationFile {
-    /// Validates the `excitation` object (paths `excitation.…`): whole orders, then the
-    /// excitation's own rules ([`Excitation::new`]).
+    /// Validates the `excitation` object (paths `excitation.…`): the engine's excitation when
+    /// `engine` is given (and the `period` and `harmonics` beside it must agree with it), else
+    /// whole orders, then the excitation's own rules ([`Excitation::new`]).
     pub fn validate(&self) -> Result<Excitation, ParamError> {
-        let mut harmonics = Vec::with_capacity(self.harmonics.len());
-        for (k, h) in self.harmonics.iter().enumerate() {
-            let order = whole(
-                &format!("excitation.harmonics[{k}].order"),
-                h.order,
-                1.0,
-                f64::from(crate::model::excitation::MAX_ORDER),
-            )?;
-            harmonics.push(Harmonic {
-                order: order as u32,
-                amplitude: h.amplitude,
-                phase: h.phase,
-            });
-        }
-        Excitation::new(self.period, harmonics)
+        let Some(engine) = &self.engine else {
+            let period = self.period.ok_or_else(|| ParamError::Missing {
+                field: "excitation.period".into(),
+                reason: " (or excitation.engine)".into(),
+            })?;
+            let harmonics = self
+                .harmonics
+                .as_deref()
+                .ok_or_else(|| ParamError::Missing {
+                    field: "excitation.harmonics".into(),
+                    reason: " (or excitation.engine)".into(),
+                })?;
+            return harmonics_excitation(period, harmonics);
+        };
+        let x = engine.excitation("excitation.engine")?;
+        self.check_agreement(&x)?;
+        Ok(x)
     }
+
+    /// A `period` or `harmonics` given beside `engine` must be what the engine gives, `x`
+    /// (orders equal, the rest within [`ENGINE_AGREEMENT`]); the error names the field that
+    /// differs and what the engine gives.
+    fn check_agreement(&self, x: &Excitation) -> Result<(), ParamError> {
+        let close = |a: f64, b: f64| (a - b).abs() <= ENGINE_AGREEMENT * a.abs().max(b.abs());
+        let differ = |field: String, value: f64, expected: f64| ParamError::OutOfRange {
+            field,
+            value,
+            allowed: Allowed::words(format!(
+                "{expected}, as excitation.engine gives (give excitation.engine alone, or a \
+                 period and harmonics that agree with it)"
+            ))
+            .with_lower(expected, true, "")
+            .with_upper(expected, true, ""),
+        };
+        if let Some(p) = self.period {
+            if !close(p, x.period()) {
+                return Err(differ("excitation.period".into(), p, x.period()));
+            }
+        }
+        let Some(hs) = &self.harmonics else {
+            return Ok(());
+        };
+        let n = x.harmonics().len();
+        if hs.len() != n {
+            return Err(differ(
+                "excitation.harmonics".into(),
+                hs.len() as f64,
+                n as f64,
+            ));
+        }
+        for (k, (h, e)) in hs.iter().zip(x.harmonics()).enumerate() {
+            let at = |f: &str| format!("excitation.harmonics[{k}].{f}");
+            if h.order != f64::from(e.order) {
+                return Err(differ(at("order"), h.order, f64::from(e.order)));
+            }
+            if !close(h.amplitude, e.amplitude) {
+                return Err(differ(at("amplitude"), h.amplitude, e.amplitude));
+            }
+            if !close(h.phase, e.phase) {
+                return Err(differ(at("phase"), h.phase, e.phase));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The excitation of a `period` (s) and `harmonics` as written (paths `excitation.…`).
+fn harmonics_excitation(period: f64, harmonics: &[HarmonicFile]) -> Result<Excitation, ParamError> {
+    let mut out = Vec::with_capacity(harmonics.len());
+    for (k, h) in harmonics.iter().enumerate() {
+        let order = whole(
+            &format!("excitation.harmonics[{k}].order"),
+            h.order,
+            1.0,
+            f64::from(crate::model::excitation::MAX_ORDER),
+        )?;
+        out.push(Harmonic {
+            order: order as u32,
+            amplitude: h.amplitude,
+            phase: h.phase,
+        });
+    }
+    Excitation::new(period, out)
 }
 
 impl RunFile {
@@ -333,6 +413,16 @@ impl ScenarioFile {
             &self.run,
         )
     }
+
+    /// The document in normalised form ([`Scenario::to_file`] of the validated scenario) with an
+    /// engine form kept beside the period and harmonics it gives (`strokes` spelled out), so
+    /// that it validates back to the same scenario and still says where its harmonics came from.
+    /// (A scenario derived from it, a sweep's value or a gearbox idler, has the harmonics only.)
+    pub fn normalised(&self) -> Result<ScenarioFile, ParamError> {
+        let mut f = self.validate()?.to_file();
+        f.excitation.engine = self.excitation.engine.as_ref().map(EngineFile::normalised);
+        Ok(f)
+    }
 }
 
 impl Scenario {
@@ -376,17 +466,17 @@ impl Scenario {
                 ..PairFile::default()
             },
             excitation: ExcitationFile {
-                period: self.excitation.period,
-                harmonics: self
-                    .excitation
-                    .harmonics
-                    .iter()
-                    .map(|h| HarmonicFile {
-                        order: f64::from(h.order),
-                        amplitude: h.amplitude,
-                        phase: h.phase,
-                    })
-                    .collect(),
+                period: Some(self.excitation.period),
+                harmonics: Some(
+                    (self.excitation.harmonics.iter())
+                        .map(|h| HarmonicFile {
+                            order: f64::from(h.order),
+                            amplitude: h.amplitude,
+                            phase: h.phase,
+                        })
+                        .collect(),
+                ),
+                engine: None,
             },
             run: RunFile {
                 transient_periods: Some(f64::from(self.run.transient_periods)),

@@ -139,7 +139,7 @@ pub fn error_message(e: &Error) -> String {
                 format!("{field}: {text}")
             }
         }
-        Error::Solver(_) | Error::Chart(_) | Error::Surrogate(_) => text,
+        Error::Solver(_) | Error::Chart(_) | Error::Surrogate(_) | Error::Orbit(_) => text,
     }
 }
 
@@ -292,11 +292,12 @@ impl ThrownSlot {
     }
 }
 
-/// The scenario in normalised form (`mass` and `drag_force`, every run setting spelled out, SI
-/// units) as a plain object, or an error whose message starts with the bad field's path.
+/// The scenario in normalised form (`mass` and `drag_force`, every run setting spelled out, an
+/// `excitation.engine` kept beside the period and harmonics it gives, SI units) as a plain
+/// object, or an error whose message starts with the bad field's path.
 pub fn validate_scenario(json: &str) -> Result<JsValue, WasmError> {
-    let s = parse_scenario(json)?;
-    to_js(&s.to_file())
+    let file = crate::doc::parse_file::<crate::doc::scenario::ScenarioFile>(json)?;
+    to_js(&file.normalised()?)
 }
 
 /// Runs a scenario: `{ impacts, sticks, summary }` exactly as docs/formats.md (SI units: s, m, N·s,
