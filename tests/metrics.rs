@@ -69,6 +69,10 @@ fn the_bouncing_ball_dissipates_its_closed_form_power() {
         );
         assert!(rel(mt.max_abs_intensity_ns, f * t) < 1e-9, "max {mt:?}");
         assert_eq!(mt.tail_power_w, 0.0, "no chatter on the bouncing orbit");
+        assert!(
+            mt.tail_power_w.is_sign_positive(),
+            "+0 W, not −0, in the output"
+        );
         assert_eq!(mt.spl_db, None, "no noise constants in a scenario");
     }
 }

@@ -51,12 +51,15 @@ export interface HarmonicDocument {
   phase?: number;
 }
 
-/** The driver's excitation, as written. */
+/** The driver's excitation, as written: `period` and `harmonics`, or `engine` (the harmonics it
+ * gives win; a `period` or `harmonics` beside it must agree with them to 1e-9 relative). */
 export interface ExcitationDocument {
-  /** Base period T, s. */
-  period: number;
-  /** The harmonics (at least one). */
-  harmonics: HarmonicDocument[];
+  /** Base period T, s (required without `engine`). */
+  period?: number;
+  /** The harmonics (required without `engine`). */
+  harmonics?: HarmonicDocument[];
+  /** The engine-order form of the excitation. */
+  engine?: EngineDocument;
 }
 
 /** `run.initial`: the relative state at t = 0. */
@@ -137,6 +140,9 @@ export interface NormalisedScenario {
       /** Phase φ, rad. */
       phase: number;
     }>;
+    /** The engine form the document gave (`strokes` spelled out), kept beside the harmonics it
+     * gives; absent otherwise. */
+    engine?: EngineDocument;
   };
   run: {
     transient_periods: number;
@@ -213,7 +219,24 @@ export interface MotionType {
   max_abs_intensity: number;
 }
 
-/** `simulate`'s result: docs/formats.md's `{ impacts, sticks, summary }` plus the motion type. */
+/** The rattle metrics of one run over its recorded window (docs/model.md, "Rattle metrics"). */
+export interface Metrics {
+  /** Reported impacts per second of recorded time, Hz. */
+  impact_rate_hz: number;
+  /** RMS of the reported impacts' intensities, N·s (0 without impacts). */
+  rms_intensity_ns: number;
+  /** Largest |I| of the reported impacts, N·s. */
+  max_abs_intensity_ns: number;
+  /** Dissipated impact power (1/Δt) Σ ½ m (1 − r²) u², W, the chatter tails (½ m v² each) included. */
+  dissipated_power_w: number;
+  /** The chatter tails' part of `dissipated_power_w`, W. */
+  tail_power_w: number;
+  /** Sound pressure level of paper (11), dB: only where noise constants are given (gearbox idlers). */
+  spl_db?: number;
+}
+
+/** `simulate`'s result: docs/formats.md's `{ impacts, sticks, summary }` plus the motion type
+ * and the rattle metrics. */
 export interface SimulationReport {
   /** Every impact in the recorded window, in time order. */
   impacts: Impact[];
@@ -222,6 +245,8 @@ export interface SimulationReport {
   summary: Summary;
   /** The motion type (an extension of the summary in docs/formats.md). */
   motion: MotionType;
+  /** Impact rate, RMS and largest intensity, dissipated power. */
+  metrics: Metrics;
 }
 
 /** `simulateSeries`' result: dense samples of the first recorded periods as `Float64Array`s
@@ -330,6 +355,8 @@ export interface Maps {
 export interface AnalysisResult {
   series: TimeSeries;
   motion: MotionType;
+  /** As `simulate`'s `metrics`. */
+  metrics: Metrics;
   maps: Maps;
   /** Both spectra over the largest multiple of the period n within the recorded periods, 8
    * peaks each. */
@@ -536,13 +563,31 @@ export interface StageDocument {
  * F·R_i stays, or the deceleration F/m stays. */
 export type DragLaw = "force" | "torque" | "deceleration";
 
-/** A four-stroke engine as the input-shaft excitation: base period one cycle T = 120 / rpm, s. */
+/** One engine order: give `amplitude` (rad/s) or `amplitude_percent` (% of the mean speed
+ * 2π · rpm / 60 rad/s). */
+export interface EngineOrderDocument {
+  /** Engine order per crankshaft revolution: a multiple of 0.5 (four strokes) or whole (two). */
+  order: number;
+  /** Angular-velocity amplitude, rad/s. */
+  amplitude?: number;
+  /** Amplitude in % of the mean angular speed. */
+  amplitude_percent?: number;
+  /** Phase, rad (default 0). */
+  phase?: number;
+}
+
+/** An engine as the excitation (a gearbox's `engine`, a scenario's `excitation.engine`): base period
+ * one cycle of strokes / 2 revolutions, T = 60 · (strokes / 2) / rpm s; engine order o is harmonic
+ * o · strokes / 2. */
 export interface EngineDocument {
   /** Engine speed, rpm. */
   rpm: number;
+  /** Cylinders: the firing order is cylinders · 2 / strokes per revolution. */
   cylinders: number;
-  /** Engine orders (multiples of 0.5); default the firing order alone. */
-  orders?: Array<{ order: number; /** rad/s */ amplitude: number; /** rad */ phase?: number }>;
+  /** 2 or 4 (default 4). */
+  strokes?: number;
+  /** Engine orders; default the firing order alone. */
+  orders?: EngineOrderDocument[];
   /** Amplitude of the firing order when `orders` is not given, rad/s. */
   firing_amplitude?: number;
 }
@@ -628,6 +673,8 @@ export interface IdlerNoise {
   impacts_per_period: number;
   /** Period n, `null` when not periodic. */
   period: number | null;
+  /** The idler run's rattle metrics, with `spl_db` = `level_db`. */
+  metrics: Metrics;
 }
 
 /** One working speed. */

@@ -55,10 +55,10 @@ impl Metrics {
             max_i = max_i.max(i.intensity.abs());
             energy += 0.5 * m * (1.0 - r * r) * i.relative_speed * i.relative_speed;
         }
-        let tail: f64 = (sim.sticks.iter())
+        // A fold from +0 (an empty `sum` of f64 is −0).
+        let tail = (sim.sticks.iter())
             .filter(|st| st.start >= sim.record_start && st.start < sim.record_end)
-            .map(|st| tail_energy(st.tail_impulse, m, r))
-            .sum();
+            .fold(0.0, |a, st| a + tail_energy(st.tail_impulse, m, r));
         Self {
             impact_rate_hz: n as f64 / dt,
             rms_intensity_ns: if n == 0 {

@@ -368,9 +368,9 @@ pub fn motion_type(json: &str) -> Result<JsValue, WasmError> {
     to_js(&MotionType::of(&sim))
 }
 
-/// Everything the single-pair panel shows from one run: `{ series, motion, maps, spectra: {
-/// displacement, velocity } }` — `series` as `simulateSeries(json, periods, samplesPerPeriod)`,
-/// `motion` as `motionType`, `maps` as `maps(json, mapSamplesPerPeriod)`, the spectra as
+/// Everything the single-pair panel shows from one run: `{ series, motion, metrics, maps,
+/// spectra: { displacement, velocity } }` — `series` as `simulateSeries(json, periods,
+/// samplesPerPeriod)`, `motion` as `motionType`, `metrics` as `simulate`'s, `maps` as `maps(json, mapSamplesPerPeriod)`, the spectra as
 /// `spectrum(json, signal, null, spectrumSamplesPerPeriod, 8)`: over the largest multiple of the
 /// motion's period n within the recorded periods (all of them when not periodic), so subharmonic
 /// lines do not smear. `onProgress(done, total)` as for `simulateWithProgress`. The samplings
@@ -404,6 +404,8 @@ pub fn analyse_scenario(
     let obj = Object::new();
     set(&obj, "series", &series)?;
     set(&obj, "motion", &to_js(&motion)?)?;
+    let metrics = crate::analysis::metrics::Metrics::of(&sim, &s);
+    set(&obj, "metrics", &to_js(&metrics)?)?;
     set(
         &obj,
         "maps",

@@ -86,6 +86,24 @@ function checkTable1(out, packageDir) {
   assert.equal(summary.impacts_per_period, impacts.length / recorded);
   assert.equal(summary.max_abs_intensity, Math.max(...impacts.map((i) => Math.abs(i.intensity))));
 
+  // The rattle metrics from the same impacts: rate = count / Δt; the dissipated power is
+  // Σ ½ m (1 − r²) u² / Δt over the impacts plus the chatter tails' ½ m v² (v from the tail
+  // impulse J = m (1 + r) v / (1 − r)) of the sticks that start in the window.
+  const { metrics } = r.report;
+  const dt = recorded * T;
+  assert.ok(Math.abs(metrics.impact_rate_hz * dt - impacts.length) < 1e-9 * impacts.length);
+  assert.equal(metrics.max_abs_intensity_ns, summary.max_abs_intensity);
+  const rms = Math.sqrt(impacts.reduce((a, i) => a + i.intensity ** 2, 0) / impacts.length);
+  assert.ok(Math.abs(metrics.rms_intensity_ns - rms) <= 1e-12 * rms);
+  const lost = impacts.reduce((a, i) => a + 0.5 * m * (1 - restitution ** 2) * i.relative_speed ** 2, 0);
+  const tails = sticks
+    .filter((s) => s.start >= transient * T && s.start < (transient + recorded) * T)
+    .reduce((a, s) => a + 0.5 * m * (Math.abs(s.tail_impulse) * (1 - restitution) / (m * (1 + restitution))) ** 2, 0);
+  const power = (lost + tails) / dt;
+  assert.ok(Math.abs(metrics.dissipated_power_w - power) <= 1e-9 * power, `P ${metrics.dissipated_power_w} W, impacts give ${power} W`);
+  assert.ok(Math.abs(metrics.tail_power_w - tails / dt) <= 1e-9 * power);
+  assert.equal(metrics.spl_db, undefined, 'no noise constants in a scenario');
+
   assert.notEqual(summary.period, null, 'Table 1 settles into a periodic motion');
   const n = summary.period;
   // Periodic with period n: the impacts of one n·T window repeat in the next, shifted by n·T.

@@ -1,15 +1,17 @@
 // @ts-check
 // The excitation fieldset shared by the single-pair and gearbox markups (the rows of its harmonics
-// table are built by www/lib/harmonics.js). Pure text and imports nothing: the panel declaration
-// imports the markups, and the unit table imports the declaration.
+// table are built by www/lib/harmonics.js). Pure text, importing only pure text (the engine form's
+// markup): the panel declaration imports the markups, and the unit table imports the declaration.
+import { engineMarkup } from './engine-markup.js';
+
 /**
  * The markup of an excitation fieldset: its legend, the base period field (ms) and the harmonics
  * table with its error line and "Add harmonic" button. Element ids start with `prefix`
  * (`${prefix}period`, `${prefix}harmonics`, `${prefix}add-harmonic`, …), so one page holds
- * several excitation forms.
- * @param {{ prefix: string, legend: string, tableLabel: string }} o
+ * several excitation forms. With `engine`, the engine-order form follows (www/panels/engine.js).
+ * @param {{ prefix: string, legend: string, tableLabel: string, engine?: boolean }} o
  */
-export function excitationMarkup({ prefix, legend, tableLabel }) {
+export function excitationMarkup({ prefix, legend, tableLabel, engine = false }) {
   return `<fieldset>
       <legend>${legend}</legend>
       <div class="field" data-path="excitation.period">
@@ -30,5 +32,6 @@ export function excitationMarkup({ prefix, legend, tableLabel }) {
       </table>
       <p class="field-error" id="${prefix}harmonics-error" aria-live="polite"></p>
       <button type="button" id="${prefix}add-harmonic" class="secondary">Add harmonic</button>
+      ${engine ? engineMarkup(prefix) : ''}
     </fieldset>`;
 }

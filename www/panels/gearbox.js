@@ -522,7 +522,7 @@ export function init(ctx) {
       return cell;
     };
     head.append(th('Working speed'), th('Ratio', 'out/in'), th('Total l_psum', 'dB'), th('Floor', 'dB'));
-    for (let stage = 1; stage <= n; stage++) head.append(th(`Idler ${speedName(stage)}`, 'dB · N·s · /period'));
+    for (let stage = 1; stage <= n; stage++) head.append(th(`Idler ${speedName(stage)}`, 'dB · N·s · /period · Hz · mW'));
     thead.append(head);
     const tbody = el('tbody');
     for (const s of r.speeds) {
@@ -561,7 +561,10 @@ export function init(ctx) {
           const level = el('span', 'lvl', `${dominant ? '▲ ' : ''}${idler.level_db.toFixed(2)} dB`);
           const sub = el('span', 'sub',
             `${idler.max_abs_intensity.toPrecision(3)} N·s · ${fmt(idler.impacts_per_period)}/period`);
-          button.append(level, sub);
+          // The rattle metrics: impact rate and dissipated impact power (older results lack them).
+          const m = idler.metrics;
+          if (m) button.append(level, sub, el('span', 'sub metrics', `${fmt(m.impact_rate_hz)} Hz · ${(m.dissipated_power_w * 1e3).toPrecision(3)} mW`));
+          else button.append(level, sub);
           button.addEventListener('click', () => openIdler(idler.stage, s.speed));
           td.append(button);
         }
@@ -600,10 +603,12 @@ export function init(ctx) {
     for (const s of r.speeds) {
       for (const i of s.idlers) {
         rows.push([s.speed, fmt(s.ratio), fmt(s.total_db), s.speed === r.worst_speed ? 1 : 0, i.stage, i.name, fmt(i.level_db),
-          fmt(i.max_abs_intensity), fmt(i.impacts_per_period), i.stage === s.dominant_stage ? 1 : 0]);
+          fmt(i.max_abs_intensity), fmt(i.impacts_per_period), i.stage === s.dominant_stage ? 1 : 0,
+          ...(i.metrics ? [fmt(i.metrics.impact_rate_hz), fmt(i.metrics.rms_intensity_ns), fmt(i.metrics.dissipated_power_w)] : ['', '', ''])]);
       }
     }
-    return csvText(['working speed', 'ratio (out/in)', 'total l_psum (dB)', 'worst case (0/1)', 'idler stage', 'idler name', 'level l_p (dB)', 'largest |I| (N·s)', 'impacts per period', 'loudest in this speed (0/1)'], rows);
+    return csvText(['working speed', 'ratio (out/in)', 'total l_psum (dB)', 'worst case (0/1)', 'idler stage', 'idler name', 'level l_p (dB)', 'largest |I| (N·s)', 'impacts per period', 'loudest in this speed (0/1)',
+      'impact rate (Hz)', 'RMS |I| (N·s)', 'dissipated power (W)'], rows);
   }
 
   /** A bar's values in words (stage 0: the speed's total). */

@@ -36,7 +36,7 @@ export const markup = `
     </div>
   </fieldset>
 
-  ${excitationMarkup({ prefix: '', legend: 'Excitation', tableLabel: "Harmonics of the driver's angular velocity" })}
+  ${excitationMarkup({ prefix: '', legend: 'Excitation', tableLabel: "Harmonics of the driver's angular velocity", engine: true })}
 
   <fieldset>
     <legend>Run</legend>
@@ -92,6 +92,17 @@ export const markup = `
       <div><dt>Impacts per period, flank 0 / flank 1</dt><dd id="mo-flanks">–</dd></div>
       <div><dt>Largest Lyapunov exponent</dt><dd id="mo-lyap">–</dd></div>
     </dl>
+    <h3 class="sub-h">Rattle metrics <span class="muted">over the recorded window; the power includes the chatter tails</span></h3>
+    <table class="peaks metrics" id="metrics" aria-label="Rattle metrics of the last run">
+      <thead><tr><th scope="col">Metric</th><th scope="col">Value</th><th scope="col">Unit</th></tr></thead>
+      <tbody>
+        <tr><th scope="row">Impact rate</th><td id="me-rate">–</td><td>1/s</td></tr>
+        <tr><th scope="row">RMS impact intensity</th><td id="me-rms">–</td><td>N·s</td></tr>
+        <tr><th scope="row">Largest impact intensity</th><td id="me-max">–</td><td>N·s</td></tr>
+        <tr><th scope="row">Dissipated impact power</th><td id="me-power">–</td><td>mW</td></tr>
+        <tr><th scope="row">of it in chatter tails</th><td id="me-tail">–</td><td>mW</td></tr>
+      </tbody>
+    </table>
     <div class="actions exports" role="group" aria-label="Export the last result">
       <button type="button" id="single-impacts-csv" class="secondary small">Impacts (CSV)</button>
       <button type="button" id="single-series-csv" class="secondary small">Time series (CSV)</button>

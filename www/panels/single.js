@@ -14,6 +14,7 @@ import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool, Cancelled } from '../lib/jobs.js';
 import { harmonicsTable } from '../lib/harmonics.js';
+import { engineForm } from './engine.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { selectOpened, fillOptions, download, refusalWords } from '../lib/dom.js';
@@ -100,6 +101,9 @@ export function init(ctx) {
   const pool = createPool({ warm: 1, onReady });
   const limits = readLimits(wasm);
   const harmonics = harmonicsTable({ body: $('harmonics'), idPrefix: 'h-', onChange: () => validate(), setValue: (input, v) => setExact(input, v, 1) });
+  // The engine-order form fills the period and harmonics; the scenario keeps the engine beside them.
+  const periodFactor = /** @type {{ factor: number }} */ (FIELDS.find((f) => f.id === 'period')).factor;
+  const engine = engineForm({ prefix: '', onBuilt: (x) => { setExact($('period'), x.period, periodFactor); harmonics.fill(x.harmonics); validate(); } });
 
   // ---------------------------------------------------------------- form ↔ scenario
 
@@ -115,6 +119,7 @@ export function init(ctx) {
       }
     }
     harmonics.fill(doc.excitation.harmonics);
+    engine.fill(doc.excitation);
   }
 
   /** Reads the form into an SI scenario document; empty or non-numeric inputs are errors here. */
@@ -141,6 +146,8 @@ export function init(ctx) {
       doc[group][key] = si($(f.id), f.label, f.factor);
     }
     doc.excitation.harmonics = harmonics.values((input, label) => si(input, label, 1));
+    const kept = engine.engineFor(doc.excitation);
+    if (kept) doc.excitation.engine = kept;
     const chartPeriods = $('chart_periods');
     const n = number(chartPeriods, 'Periods drawn');
     if (chartPeriods.value.trim() !== '' && (!Number.isInteger(n) || n < 1 || n > MAX_CHART_PERIODS)) {
@@ -271,7 +278,7 @@ export function init(ctx) {
     state.lastAnalysis = null;
     $('chart-placeholder').hidden = false;
     document.querySelectorAll(`#panel-${ctx.decl.id} [data-placeholder]`).forEach((p) => { /** @type {HTMLElement} */ (p).hidden = false; });
-    for (const id of ['mo-class', 'mo-period', 'mo-flanks', 'mo-lyap']) $(id).textContent = '–';
+    for (const id of ['mo-class', 'mo-period', 'mo-flanks', 'mo-lyap', 'me-rate', 'me-rms', 'me-max', 'me-power', 'me-tail']) $(id).textContent = '–';
     $('motion-note').textContent = '';
     $('peaks').replaceChildren();
     $('spectrum-note').textContent = '';
@@ -325,6 +332,7 @@ export function init(ctx) {
           state.lastAnalysis = msg.result;
           showSummary(msg.result.series);
           showMotion(msg.result.motion, msg.result.series.period);
+          showMetrics(msg.result.metrics);
           showPeaks();
           drawChart();
           ctx.shown({ scenario: JSON.parse(json), view: viewState(checked.chartPeriods) });
@@ -419,6 +427,13 @@ export function init(ctx) {
     $('motion-note').textContent = `exponent of the stroboscopic map (T = ${(period * 1e3).toPrecision(4)} ms); a sticking orbit is superstable`;
   }
 
+  /** The rattle metrics table (SI from the core; power shown in mW). */
+  function showMetrics(/** @type {import('../../packaging/node/rattlelab').Metrics} */ m) {
+    const cells = { rate: m.impact_rate_hz.toPrecision(4), rms: m.rms_intensity_ns.toPrecision(4), max: m.max_abs_intensity_ns.toPrecision(4),
+      power: (m.dissipated_power_w * 1e3).toPrecision(4), tail: (m.tail_power_w * 1e3).toPrecision(3) };
+    for (const [k, v] of Object.entries(cells)) $(`me-${k}`).textContent = v;
+  }
+
   function showPeaks() {
     const a = state.lastAnalysis;
     if (!a) return;
@@ -476,9 +491,11 @@ export function init(ctx) {
     const out = {
       rattlelab: 'single-pair-result',
       scenario: JSON.parse(/** @type {string} */ (state.lastJson)),
-      units: { t: 's', x: 'm', y: 'm', intensity: 'N·s', frequency: 'Hz', lyapunov_per_period: '1/period', lyapunov_per_second: '1/s' },
+      units: { t: 's', x: 'm', y: 'm', intensity: 'N·s', frequency: 'Hz', lyapunov_per_period: '1/period', lyapunov_per_second: '1/s',
+        impact_rate_hz: 'Hz', rms_intensity_ns: 'N·s', max_abs_intensity_ns: 'N·s', dissipated_power_w: 'W', tail_power_w: 'W' },
       summary: s.summary,
       motion: a.motion,
+      metrics: a.metrics,
       stickCount: s.stickCount,
       impactCount: s.impactCount,
       impactsDrawn: { t: arr(s.impactT), flank: arr(s.impactFlank), x: arr(s.impactX), intensity: arr(s.impactIntensity) },
