@@ -105,6 +105,12 @@ fn simulate_table1_reports_signed_impacts_and_a_summary() {
     let period = get(&summary, "period");
     assert!(period.is_null() || period.as_f64().is_some_and(|n| n >= 1.0));
     assert!(get(&report, "sticks").is_instance_of::<Array>());
+    // The rattle metrics cross the boundary: rate × recorded time (100 periods of 80 ms) = count.
+    let metrics = get(&report, "metrics");
+    let rate = num(&metrics, "impact_rate_hz");
+    assert!((rate * 100.0 * 0.08 - f64::from(impacts.length())).abs() < 1e-9 * rate);
+    assert_eq!(num(&metrics, "max_abs_intensity_ns"), max_abs);
+    assert!(num(&metrics, "dissipated_power_w") > 0.0);
 
     // The boundary adds nothing: the same run natively-in-wasm gives the same impact count.
     let sim = rattlelab::simulate(&parse_scenario(&table1()).expect("valid")).expect("runs");
