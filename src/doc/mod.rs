@@ -5,6 +5,7 @@
 //! model's validating constructors, and reused by every document that holds the quantity.
 //!
 //! - [`scenario`]: one idler-gear pair ([`scenario::ScenarioFile`] → [`crate::model::Scenario`]).
+//! - [`engine`]: the engine-order form of an excitation, shared by scenarios and gearboxes.
 //! - [`gearbox`]: a layshaft gearbox ([`gearbox::GearboxFile`] → [`crate::model::gearbox::Gearbox`]).
 //! - [`sweep`]: parameter sweeps and regime maps ([`sweep::SweepFile`], [`sweep::MapFile`]).
 //! - [`basins`]: basins of attraction over a grid of initial states ([`basins::BasinsFile`]).
@@ -20,6 +21,7 @@
 
 pub mod basins;
 pub mod continuation;
+pub mod engine;
 pub mod gearbox;
 pub mod limits;
 pub mod optimize;

@@ -305,11 +305,12 @@ impl ThrownSlot {
     }
 }
 
-/// The scenario in normalised form (`mass` and `drag_force`, every run setting spelled out, SI
-/// units) as a plain object, or an error whose message starts with the bad field's path.
+/// The scenario in normalised form (`mass` and `drag_force`, every run setting spelled out, an
+/// `excitation.engine` kept beside the period and harmonics it gives, SI units) as a plain
+/// object, or an error whose message starts with the bad field's path.
 pub fn validate_scenario(json: &str) -> Result<JsValue, WasmError> {
-    let s = parse_scenario(json)?;
-    to_js(&s.to_file())
+    let file = crate::doc::parse_file::<crate::doc::scenario::ScenarioFile>(json)?;
+    to_js(&file.normalised()?)
 }
 
 /// Runs a scenario: `{ impacts, sticks, summary }` exactly as docs/formats.md (SI units: s, m, N·s,
@@ -317,7 +318,7 @@ pub fn validate_scenario(json: &str) -> Result<JsValue, WasmError> {
 pub fn simulate(json: &str) -> Result<JsValue, WasmError> {
     let s = parse_scenario(json)?;
     let sim = run(&s, false, &mut |_, _| true)?;
-    to_js(&SimulationReport::from(&sim))
+    to_js(&SimulationReport::of(&sim, &s))
 }
 
 /// `simulate` with `onProgress(done, total)` called with periods done and in all, about 100
@@ -329,7 +330,7 @@ pub fn simulate_with_progress(
     let s = parse_scenario(json)?;
     let (mut progress, thrown) = js_progress(on_progress);
     let sim = run(&s, false, &mut progress).map_err(|e| thrown.error(e))?;
-    to_js(&SimulationReport::from(&sim))
+    to_js(&SimulationReport::of(&sim, &s))
 }
 
 /// Runs a scenario and samples the first `periods` recorded periods (clamped to

@@ -1,16 +1,19 @@
 // @ts-check
 // The excitation fieldset shared by the single-pair and gearbox markups (the rows of its harmonics
-// table are built by www/lib/harmonics.js). Pure text and imports nothing: the panel declaration
-// imports the markups, and the unit table imports the declaration.
+// table are built by www/lib/harmonics.js). Pure text, importing only pure text (the engine form's
+// markup): the panel declaration imports the markups, and the unit table imports the declaration.
+import { engineMarkup } from './engine-markup.js';
+
 /**
  * The markup of an excitation fieldset: its legend, the base period field (ms) and the harmonics
  * table with its error line and "Add harmonic" button. Element ids start with `prefix`
  * (`${prefix}period`, `${prefix}harmonics`, `${prefix}add-harmonic`, …), so one page holds
  * several excitation forms. With `traceImport`, a mount point `${prefix}trace-import` after the
- * table, where www/panels/trace.js builds the "From a measured trace" import.
- * @param {{ prefix: string, legend: string, tableLabel: string, traceImport?: boolean }} o
+ * table, where www/panels/trace.js builds the "From a measured trace" import; with `engine`, the
+ * engine-order form follows (www/panels/engine.js).
+ * @param {{ prefix: string, legend: string, tableLabel: string, traceImport?: boolean, engine?: boolean }} o
  */
-export function excitationMarkup({ prefix, legend, tableLabel, traceImport = false }) {
+export function excitationMarkup({ prefix, legend, tableLabel, traceImport = false, engine = false }) {
   return `<fieldset>
       <legend>${legend}</legend>
       <div class="field" data-path="excitation.period">
@@ -32,5 +35,6 @@ export function excitationMarkup({ prefix, legend, tableLabel, traceImport = fal
       <p class="field-error" id="${prefix}harmonics-error" aria-live="polite"></p>
       <button type="button" id="${prefix}add-harmonic" class="secondary">Add harmonic</button>
       ${traceImport ? `<div id="${prefix}trace-import"></div>` : ''}
+      ${engine ? engineMarkup(prefix) : ''}
     </fieldset>`;
 }
