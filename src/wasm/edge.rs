@@ -10,9 +10,7 @@ use super::args::{
     canvas, data, function, list, name, numbers, optional_finite, optional_whole, options, text,
     whole,
 };
-use super::{
-    analysis, gearbox as gb, limits, optim, orbit, sensitivity as sens, trace, WasmError,
-};
+use super::{analysis, gearbox as gb, limits, optim, orbit, sensitivity as sens, trace, WasmError};
 use wasm_bindgen::prelude::*;
 
 /// Largest count argument (periods, samples, indices, sizes): the callee checks its own range.
