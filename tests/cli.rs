@@ -1,30 +1,10 @@
 //! The `rattlelab` command line as a user scripts it (docs/formats.md): JSON out on success,
 //! a message naming the field on stderr and exit status 2 on bad input.
 
-use serde_json::Value;
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+mod common;
+use common::rattlelab;
 
-fn rattlelab(args: &[&str], stdin: Option<&str>) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rattlelab"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the binary runs");
-    if let Some(text) = stdin {
-        child
-            .stdin
-            .take()
-            .unwrap()
-            .write_all(text.as_bytes())
-            .unwrap();
-    } else {
-        drop(child.stdin.take());
-    }
-    child.wait_with_output().unwrap()
-}
+use serde_json::Value;
 
 fn scenario_path() -> String {
     format!("{}/scenarios/table1.json", env!("CARGO_MANIFEST_DIR"))

@@ -6,6 +6,9 @@
 //! Γ₁ = π(1 − r)/(1 + r) to the period doubling Γ_PD; an idler at rest on flank 0 never leaves
 //! it below Γ = 1.
 
+mod common;
+use common::rattlelab;
+
 use rattlelab::analysis::sweep::threshold_ratio;
 use rattlelab::doc::parse_file;
 use rattlelab::error::{Error, SolverError};
@@ -16,8 +19,6 @@ use rattlelab::orbit::basins::{
 use rattlelab::Scenario;
 use serde_json::{json, Value};
 use std::f64::consts::PI;
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
 
 /// The shipped preset as JSON.
 fn preset() -> Value {
@@ -349,27 +350,10 @@ fn whole_with(b: &Basins, calls: &mut Vec<(usize, usize)>) {
     .expect("runs");
 }
 
-fn rattlelab(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rattlelab"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the binary runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    child.wait_with_output().unwrap()
-}
-
 #[test]
 fn the_cli_prints_the_grid_as_json_or_one_csv_row_per_cell_and_exits_2_on_bad_input() {
     let doc = grid(3, preset_h()).to_string();
-    let out = rattlelab(&["basins", "-"], &doc);
+    let out = rattlelab(&["basins", "-"], Some(&doc));
     assert!(
         out.status.success(),
         "{}",
@@ -382,7 +366,7 @@ fn the_cli_prints_the_grid_as_json_or_one_csv_row_per_cell_and_exits_2_on_bad_in
         json!(v["attractors"].as_array().unwrap().len())
     );
     assert!(v["notes"].is_string());
-    let out = rattlelab(&["basins", "-", "--csv"], &doc);
+    let out = rattlelab(&["basins", "-", "--csv"], Some(&doc));
     let text = String::from_utf8(out.stdout).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines[0], "z_m,z_dot_m_per_s,attractor");
@@ -400,7 +384,7 @@ fn the_cli_prints_the_grid_as_json_or_one_csv_row_per_cell_and_exits_2_on_bad_in
         (json!({ "scenario": "nope" }), "scenario"),
         (json!({ "scenario": "table1", "grid": 3 }), "grid"),
     ] {
-        let out = rattlelab(&["basins", "-"], &bad.to_string());
+        let out = rattlelab(&["basins", "-"], Some(&bad.to_string()));
         assert_eq!(out.status.code(), Some(2), "{bad}");
         let err = String::from_utf8(out.stderr).unwrap();
         assert!(err.contains(field), "{bad}: {err}");

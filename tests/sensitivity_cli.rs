@@ -1,27 +1,10 @@
 //! `rattlelab sensitivity` on a tiny document: the output's contract (docs/formats.md,
 //! "Sensitivity"), its agreement with `rattlelab gearbox`, the designs it studies and its errors.
 
-use serde_json::{json, Value};
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+mod common;
+use common::rattlelab;
 
-fn rattlelab(args: &[&str], stdin: Option<&str>) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rattlelab"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the binary runs");
-    let text = stdin.unwrap_or("");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(text.as_bytes())
-        .unwrap();
-    child.wait_with_output().unwrap()
-}
+use serde_json::{json, Value};
 
 /// Three variables of the Table 2 gearbox, short runs, small samples.
 fn doc(sensitivity: Value) -> Value {

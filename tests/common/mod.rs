@@ -61,3 +61,24 @@ pub fn naive_y_dot(s: &Scenario, t: f64) -> f64 {
 pub fn naive_y_ddot(s: &Scenario, t: f64) -> f64 {
     s.pair().driver_radius() * s.excitation().angular_acceleration(t)
 }
+
+/// Runs the `rattlelab` binary with `args`, writing `stdin` (or nothing) to
+/// its standard input, which is then closed; returns its exit status and output. A write error is
+/// ignored: a run refused before it reads its input may close stdin first.
+pub fn rattlelab(args: &[&str], stdin: Option<&str>) -> std::process::Output {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rattlelab"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    let mut input = child.stdin.take().expect("stdin is piped");
+    if let Some(text) = stdin {
+        let _ = input.write_all(text.as_bytes());
+    }
+    drop(input);
+    child.wait_with_output().expect("the binary finishes")
+}
