@@ -61,3 +61,19 @@ export async function openPage(target, url, { scale = 1, ready = null } = {}) {
   };
   return { context, page, check, problems, requests };
 }
+
+/** Non-background (not transparent, not white) pixels, all pixels and distinct colours of the
+ * canvas with element id `id`. */
+export function canvasStats(page, id = 'chart') {
+  return page.evaluate((id) => {
+    const c = document.getElementById(id);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let drawn = 0;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 4) {
+      if (d[i + 3] !== 0 && !(d[i] === 255 && d[i + 1] === 255 && d[i + 2] === 255)) drawn++;
+      colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    }
+    return { drawn, total: d.length / 4, colours: colours.size };
+  }, id);
+}

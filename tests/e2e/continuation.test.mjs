@@ -13,7 +13,7 @@ import assert from 'node:assert/strict';
 import path from 'node:path';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { targets, openPage, shots } from './common.mjs';
+import { targets, openPage, shots, canvasStats as chartStats } from './common.mjs';
 
 const RD = 0.01415;
 const MASS = 0.35;
@@ -58,19 +58,6 @@ const readAll = async (download) => Buffer.concat(await (await download.createRe
 const waitStatus = (page, id, re, timeout = 60_000) =>
   page.waitForFunction(([id, src]) => new RegExp(src).test(document.getElementById(id).textContent), [id, re.source], { timeout });
 
-function chartStats(page, id) {
-  return page.evaluate((id) => {
-    const c = document.getElementById(id);
-    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-    let drawn = 0;
-    const colours = new Set();
-    for (let i = 0; i < d.length; i += 4) {
-      if (d[i + 3] !== 0 && !(d[i] === 255 && d[i + 1] === 255 && d[i + 2] === 255)) drawn++;
-      colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
-    }
-    return { drawn, total: d.length / 4, colours: colours.size };
-  }, id);
-}
 
 for (const target of targets) {
   describe(`periodic orbits on the Bifurcation tab (${target.name})`, () => {

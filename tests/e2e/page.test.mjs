@@ -18,7 +18,7 @@
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { openPage, shots, targets } from './common.mjs';
+import { canvasStats, openPage, shots, targets } from './common.mjs';
 
 /** Opens the page and waits for the single-pair panel to be ready. */
 const open = (target) =>
@@ -26,20 +26,6 @@ const open = (target) =>
     ready: (page) => page.waitForFunction(() => document.getElementById('status').textContent === 'Ready.', null, { timeout: 20_000 }),
   });
 
-/** Non-background pixels and distinct colours of a chart canvas. */
-function canvasStats(page, id = 'chart') {
-  return page.evaluate((id) => {
-    const c = document.getElementById(id);
-    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-    let drawn = 0;
-    const colours = new Set();
-    for (let i = 0; i < d.length; i += 4) {
-      if (d[i + 3] !== 0 && !(d[i] === 255 && d[i + 1] === 255 && d[i + 2] === 255)) drawn++;
-      colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
-    }
-    return { drawn, total: d.length / 4, colours: colours.size };
-  }, id);
-}
 
 /** Opens the gearbox tab and waits for its worker (ready, or done with an earlier run). */
 async function openGearbox(page) {

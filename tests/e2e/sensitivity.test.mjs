@@ -8,7 +8,7 @@
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { targets, openPage, shots } from './common.mjs';
+import { targets, openPage, shots, canvasStats as chartStats } from './common.mjs';
 
 const text = (page, sel) => page.locator(sel).textContent();
 
@@ -32,19 +32,6 @@ async function smallProblem(page) {
   await page.fill('#sens-confirm', '3');
 }
 
-function chartStats(page, id) {
-  return page.evaluate((id) => {
-    const c = document.getElementById(id);
-    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-    let drawn = 0;
-    const colours = new Set();
-    for (let i = 0; i < d.length; i += 4) {
-      if (d[i + 3] !== 0 && !(d[i] === 255 && d[i + 1] === 255 && d[i + 2] === 255)) drawn++;
-      colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
-    }
-    return { drawn, total: d.length / 4, colours: colours.size };
-  }, id);
-}
 
 const readAll = async (download) => Buffer.concat(await (await download.createReadStream()).toArray()).toString('utf8');
 
