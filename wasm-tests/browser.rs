@@ -382,6 +382,7 @@ use rattlelab::wasm::{
     kriging_fit_svg_js, phase_map_svg_js, poincare_map_svg_js, regime_map_svg_js, spectrum_svg_js,
     statistics_svg_js, time_response_svg_js,
 };
+use rattlelab::wasm::{campbell_svg_js, draw_campbell_js, draw_runup_js, runup_svg_js};
 
 /// A canvas of `w` × `h` pixels attached to the page.
 fn sized_canvas(w: u32, h: u32) -> HtmlCanvasElement {
@@ -405,6 +406,8 @@ struct Fixtures {
     design: JsValue,
     continued: JsValue,
     basins: JsValue,
+    runup: JsValue,
+    campbell: JsValue,
 }
 
 fn fixtures() -> Fixtures {
@@ -481,6 +484,11 @@ fn fixtures() -> Fixtures {
             "attractors":[{"index":0,"period":1,"impacts_per_period":14,"sticks":true},
                           {"index":1,"period":1,"impacts_per_period":1,"sticks":false}]}"#,
         ),
+        runup: js(r#"{"points":[
+            {"rpm":1000,"speeds":[{"speed":1,"total_db":70,"idlers":[{"stage":2,"metrics":{"dissipated_power_w":0.002}}]}]},
+            {"rpm":2000,"speeds":[{"speed":1,"total_db":72,"idlers":[{"stage":2,"metrics":{"dissipated_power_w":0.005}}]}]}]}"#),
+        campbell: js(r#"{"rpm":[1000,2000],"frequency_hz":[0,20,40,60,80],
+            "amplitude":[[0,1e-5,1e-4,1e-6,0],[0,1e-6,1e-5,1e-4,1e-6]],"unit":"m","orders":[2,4]}"#),
         statistics: js(r#"{"initial_db":80,"evaluations":[6,12],"algorithms":[
             {"algorithm":"de","runs":3,"final":{"q1":77.2,"median":77.5,"q3":77.9},
              "median":[79.0,77.5],"q1":[78.6,77.2],"q3":[79.4,77.9]}]}"#),
@@ -488,7 +496,7 @@ fn fixtures() -> Fixtures {
 }
 
 /// The charts, by their JS draw names.
-const CHARTS: [&str; 13] = [
+const CHARTS: [&str; 15] = [
     "drawTimeResponse",
     "drawPhaseMap",
     "drawPoincareMap",
@@ -502,6 +510,8 @@ const CHARTS: [&str; 13] = [
     "drawDesignTotals",
     "drawMultipliers",
     "drawBasins",
+    "drawRunup",
+    "drawCampbell",
 ];
 
 /// Calls the draw export `name` as JavaScript would, with `pixel_ratio` as its last argument.
@@ -529,6 +539,8 @@ fn draw(
         "drawDesignTotals" => draw_design_totals_js(c, f.design.clone(), r),
         "drawMultipliers" => draw_multipliers_js(c, f.continued.clone(), r),
         "drawBasins" => draw_basins_js(c, f.basins.clone(), r),
+        "drawRunup" => draw_runup_js(c, f.runup.clone(), "power", r),
+        "drawCampbell" => draw_campbell_js(c, f.campbell.clone(), "db", r),
         other => panic!("no chart {other}"),
     }
 }
@@ -587,6 +599,14 @@ fn svg(f: &Fixtures, name: &str, w: u32, h: u32) -> (Result<String, WasmError>, 
         "drawBasins" => (
             basins_svg_js(f.basins.clone(), w, h),
             ["initial gap z₀ (mm)", "initial gap rate ż₀ (mm/s)"],
+        ),
+        "drawRunup" => (
+            runup_svg_js(f.runup.clone(), "power", w, h),
+            ["engine speed (rpm)", "dissipated impact power (mW)"],
+        ),
+        "drawCampbell" => (
+            campbell_svg_js(f.campbell.clone(), "db", w, h),
+            ["engine speed (rpm)", "frequency (Hz)"],
         ),
         other => panic!("no chart {other}"),
     }

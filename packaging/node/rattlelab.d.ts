@@ -2105,6 +2105,65 @@ export function drawBasins(canvas: CanvasElement, data: BasinsChartData, pixelRa
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function basinsSvg(data: BasinsChartData, width: number, height: number): string;
+// ------------------------------------------------------------------ run-up charts
+
+/** One idler of a run-up point as the run-up chart reads it (other fields are ignored). */
+export interface RunupChartIdler {
+  /** The idler's stage, 1-based. */
+  stage: number;
+  /** Its rattle metrics (SI): impact rate 1/s, RMS intensity N·s, dissipated power W. */
+  metrics: { impact_rate_hz?: number; rms_intensity_ns?: number; dissipated_power_w?: number; [k: string]: unknown };
+  /** Its level, dB (with noise constants). */
+  level_db?: number | null;
+}
+
+/** `drawRunup`'s data: a run-up result's `points` (`{ rpm, speeds: [{ speed, total_db?, idlers }] }`),
+ * and optionally the one working `speed` to show (else every speed). */
+export interface RunupChartData {
+  points: { rpm: number; speeds: { speed: number; total_db?: number | null; idlers: RunupChartIdler[] }[]; [k: string]: unknown }[];
+  speed?: number | null;
+  [k: string]: unknown;
+}
+
+/** The run-up chart's metrics: dissipated power (mW), impact rate (1/s), RMS intensity (N·s), level/total (dB). */
+export type RunupMetric = 'power' | 'impact_rate' | 'rms_intensity' | 'level';
+
+/** `drawCampbell`'s data: a run-up result's `campbell` object. */
+export interface CampbellChartData {
+  /** Engine speeds, rpm. */
+  rpm: number[];
+  /** Frequencies, Hz: one grid for every rpm, or one per rpm. */
+  frequency_hz: number[] | number[][];
+  /** One row per rpm, one amplitude per frequency, in `unit`. */
+  amplitude: number[][];
+  /** The amplitudes' SI unit. */
+  unit?: string;
+  /** `displacement` or `impacts`. */
+  signal?: string;
+  /** Engine orders drawn as lines f = order · rpm / 60. */
+  orders?: number[];
+  [k: string]: unknown;
+}
+
+/** Draws a run-up metric against engine speed: one line per idler, the per-speed totals, the
+ * worst case, a legend. Frame: x engine speed (rpm), y the metric. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function drawRunup(canvas: CanvasElement, data: RunupChartData, metric: RunupMetric, pixelRatio?: number): PlotFrame[];
+/** The run-up chart as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function runupSvg(data: RunupChartData, metric: RunupMetric, width: number, height: number): string;
+/** Draws the Campbell diagram: rpm across, Hz up, amplitude as colour (`db`: dB re the largest,
+ * down to −60; `linear`: in the data's unit) with a colour bar, engine-order lines labelled.
+ * Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function drawCampbell(canvas: CanvasElement, data: CampbellChartData, scale: 'db' | 'linear', pixelRatio?: number): PlotFrame[];
+/** The Campbell chart as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function campbellSvg(data: CampbellChartData, scale: 'db' | 'linear', width: number, height: number): string;
 // ------------------------------------------------------------------ measured traces
 
 /** The options of `harmonicsFromTrace`: the base period given (`period`, s) or from an engine

@@ -18,6 +18,7 @@
 
 pub mod basins;
 pub mod bifurcation;
+pub mod campbell;
 mod frame;
 pub mod gearbox;
 pub mod multipliers;
@@ -25,6 +26,7 @@ pub mod optim;
 pub mod overlay;
 pub mod phase;
 pub mod regime;
+pub mod runup;
 pub mod scaled;
 pub mod sensitivity;
 pub mod spectrum;
@@ -37,6 +39,7 @@ pub mod trace;
 pub use bifurcation::{
     axis_display, draw_bifurcation, AxisDisplay, BifurcationData, Colouring, Quantity,
 };
+pub use campbell::{draw_campbell, CampbellData, CampbellScale};
 pub use frame::PlotFrame;
 #[cfg(not(target_arch = "wasm32"))]
 pub use gearbox::gearbox_totals_svg;
@@ -49,6 +52,7 @@ pub use optim::{
 };
 pub use phase::{draw_phase_map, draw_poincare_map, PhaseCoords};
 pub use regime::{draw_regime_map, Metric, RegimeData};
+pub use runup::{draw_runup, RunupChart, RunupMetric};
 pub use scaled::Scaled;
 pub use spectrum::draw_spectrum;
 #[cfg(target_arch = "wasm32")]

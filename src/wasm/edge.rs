@@ -824,3 +824,66 @@ pub fn trace_svg(trace_: JsValue, width: JsValue, height: JsValue) -> Result<Str
     let (w, h) = size(&width, &height)?;
     trace::trace_svg_js(d, w, h)
 }
+
+// ------------------------------------------------------------------ run-up charts
+
+const RUNUP: &str = "a run-up result ({ points, speed? })";
+const CAMPBELL: &str = "a run-up result's campbell object";
+
+/// JS `drawRunup(canvas, data, metric, pixelRatio?)`: [`super::runup_charts::draw_runup_js`].
+#[wasm_bindgen(js_name = drawRunup)]
+pub fn draw_runup(
+    canvas_: JsValue,
+    data_: JsValue,
+    metric: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawRunup")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", RUNUP)?;
+    let m = name(&metric, "metric")?;
+    super::runup_charts::draw_runup_js(c, d, &m, ratio(&pixel_ratio)?)
+}
+
+/// JS `runupSvg(data, metric, width, height)`: [`super::runup_charts::runup_svg_js`].
+#[wasm_bindgen(js_name = runupSvg)]
+pub fn runup_svg(
+    data_: JsValue,
+    metric: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", RUNUP)?;
+    let m = name(&metric, "metric")?;
+    let (w, h) = size(&width, &height)?;
+    super::runup_charts::runup_svg_js(d, &m, w, h)
+}
+
+/// JS `drawCampbell(canvas, data, scale, pixelRatio?)`: [`super::runup_charts::draw_campbell_js`].
+#[wasm_bindgen(js_name = drawCampbell)]
+pub fn draw_campbell(
+    canvas_: JsValue,
+    data_: JsValue,
+    scale: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawCampbell")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", CAMPBELL)?;
+    let s = name(&scale, "scale")?;
+    super::runup_charts::draw_campbell_js(c, d, &s, ratio(&pixel_ratio)?)
+}
+
+/// JS `campbellSvg(data, scale, width, height)`: [`super::runup_charts::campbell_svg_js`].
+#[wasm_bindgen(js_name = campbellSvg)]
+pub fn campbell_svg(
+    data_: JsValue,
+    scale: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", CAMPBELL)?;
+    let s = name(&scale, "scale")?;
+    let (w, h) = size(&width, &height)?;
+    super::runup_charts::campbell_svg_js(d, &s, w, h)
+}

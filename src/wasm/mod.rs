@@ -50,11 +50,12 @@
 //! for the work limits `workLimits`, `estimateWork`; for periodic orbits
 //! `continuationPresetNames`, `continuationPreset`, `validateContinuation`, `continueOrbits`,
 //! `basinsPresetNames`, `basinsPreset`, `validateBasins`, `basinsRows`, `mergeBasins`,
-//! `drawMultipliers`, `drawBasins`; for measured traces `harmonicsFromTrace`, `drawTrace`;
+//! `drawMultipliers`, `drawBasins`; for measured traces `harmonicsFromTrace`, `drawTrace`; for
+//! run-ups `drawRunup`, `drawCampbell`;
 //! and each chart as an SVG document, `timeResponseSvg`, `phaseMapSvg`, `poincareMapSvg`,
 //! `spectrumSvg`, `bifurcationSvg`, `regimeMapSvg`, `gearboxTotalsSvg`,
 //! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`, `multipliersSvg`,
-//! `basinsSvg`, `traceSvg`.
+//! `basinsSvg`, `traceSvg`, `runupSvg`, `campbellSvg`.
 //!
 //! ## Charts
 //! Every `draw…` export takes an optional last argument `pixelRatio` (canvas px per CSS px,
@@ -74,6 +75,7 @@ mod gearbox;
 mod limits;
 mod optim;
 mod orbit;
+mod runup_charts;
 mod sensitivity;
 mod series;
 mod trace;
@@ -100,6 +102,7 @@ pub use orbit::{
     draw_basins_js, draw_multipliers_js, merge_basins, multipliers_svg_js, validate_basins,
     validate_continuation,
 };
+pub use runup_charts::{campbell_svg_js, draw_campbell_js, draw_runup_js, runup_svg_js};
 pub use trace::{draw_trace_js, harmonics_from_trace, trace_svg_js};
 
 pub use gearbox::{

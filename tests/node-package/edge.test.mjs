@@ -47,6 +47,8 @@ const basinsDoc = JSON.stringify({ scenario: 'table1', z: { steps: 2 }, z_dot: {
 const basinsChunk = r.basinsRows(basinsDoc, 0, 1, go);
 const contDoc = JSON.stringify({ scenario: 'table1', parameter: 'pair.backlash', from: 1e-4, to: 2e-4 });
 const continued = { parameter: 'pair.backlash', branches: [], bifurcations: [] };
+const runupChart = { points: [{ rpm: 1000, speeds: [{ speed: 1, idlers: [{ stage: 2, metrics: { dissipated_power_w: 0.01 } }] }] }] };
+const campbellChart = { rpm: [1000, 2000], frequency_hz: [0, 10, 20], amplitude: [[0, 1, 0], [0, 0, 1]], unit: 'm', orders: [2] };
 const basinsChart = { z: [0, 1e-4], z_dot: [0], cells: [null, null], attractors: [] };
 const traceCsv = 't_s,omega_rad_per_s\n' + Array.from({ length: 100 }, (_, i) => `${i * 1e-3},${100 + Math.sin(i / 5)}`).join('\n');
 const traceResult = r.harmonicsFromTrace(traceCsv, { period: 0.05 });
@@ -146,6 +148,10 @@ const exportsTable = {
   harmonicsFromTrace: { csvText: text(traceCsv), options: data({ period: 0.05 }) },
   drawTrace: { canvas: cv, trace: data(traceResult), pixelRatio: optNumber(1) },
   traceSvg: { trace: data(traceResult), width: whole(300), height: whole(200) },
+  drawRunup: { canvas: cv, data: data(runupChart), metric: name('power'), pixelRatio: optNumber(1) },
+  runupSvg: { data: data(runupChart), metric: name('power'), width: whole(300), height: whole(200) },
+  drawCampbell: { canvas: cv, data: data(campbellChart), scale: name('db'), pixelRatio: optNumber(1) },
+  campbellSvg: { data: data(campbellChart), scale: name('db'), width: whole(300), height: whole(200) },
 };
 
 // ------------------------------------------------------------------ bad values

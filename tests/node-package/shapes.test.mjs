@@ -293,6 +293,8 @@ test('the page-only draw… functions throw without a document', () => {
     drawBasins: [{ z: [0], z_dot: [0], cells: [null], attractors: [] }],
     drawSensitivity: [{ variables: ['stages[0].mass'], first_order: [{ value: 0.5, low: 0.4, high: 0.6 }], total: [{ value: 0.6, low: 0.5, high: 0.7 }] }],
     drawTrace: [{ t: [0, 1], omega: [1, 2], reconstruction: [1, 2] }],
+    drawRunup: [{ points: [{ rpm: 1000, speeds: [] }] }, 'power'],
+    drawCampbell: [{ rpm: [1000], frequency_hz: [0, 10], amplitude: [[0, 1]] }, 'db'],
   };
   const drawn = [...returnTypes.keys()].filter((f) => f.startsWith('draw'));
   assert.deepEqual(drawn.sort(), Object.keys(calls).sort(), 'a draw… function without a case here');
