@@ -18,6 +18,7 @@ import { markup as gearboxMarkup } from './panels/gearbox-markup.js';
 import { markup as bifurcationMarkup } from './panels/bifurcation-markup.js';
 import { markup as mapMarkup } from './panels/map-markup.js';
 import { markup as optimisationMarkup } from './panels/optimisation-markup.js';
+import { markup as runupMarkup } from './panels/runup-markup.js';
 
 /**
  * @typedef {object} ChartDecl
@@ -209,6 +210,32 @@ export const PANELS = [
         doc: 'sensitivity: Sobol indices and tolerance studies of the document (progress in steps)',
         fields: ['json'],
         replies: ['progress', 'sensitivity-result'],
+      },
+    },
+  },
+  {
+    name: 'runup',
+    label: 'Run-up',
+    id: 'runup',
+    layout: 'an',
+    markup: runupMarkup,
+    form: 'runup-form',
+    hash: 'runup',
+    stateKey: 'runup',
+    stateWords: 'run-up',
+    documentWords: 'a run-up document',
+    view: { metric: ['power', 'impact_rate', 'rms_intensity', 'level'], scale: ['db', 'linear'] },
+    autoRun: false, // a run-up simulates every idler at every rpm: a link or a file waits for Run
+    recognise: (doc) => Boolean(doc.rpm && doc.engine && (doc.gearbox !== undefined || doc.scenario !== undefined)),
+    charts: [
+      { canvas: 'runup-chart', embed: 'runup', main: true },
+      { canvas: 'runup-campbell', embed: 'campbell' },
+    ],
+    jobs: {
+      'runup.points': {
+        doc: 'runupPoints: the points of rpm indices from .. to (exclusive) of a run-up document (progress in idler runs)',
+        fields: ['json', 'from', 'to'],
+        replies: ['progress', 'runup-chunk'],
       },
     },
   },

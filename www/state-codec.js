@@ -2,7 +2,7 @@
 // rattlelab page: the encoding of a panel's state in a URL fragment and in a saved file.
 //
 // A state document is `{ rattlelab: "page-state", version: 1, panel, state }`: `panel` one of
-// the declared panels (www/panels.js: single, gearbox, bifurcation, map, optimisation); `state`
+// the declared panels (www/panels.js: single, gearbox, bifurcation, map, optimisation, runup); `state`
 // that panel's documents (SI) and view settings (see docs/web.md, "Page state"). In a URL it is
 // the fragment `#state=<code>`, `<code>` = "z" + base64url(deflate-raw(JSON)) where the browser
 // has CompressionStream, else "j" + base64url(JSON in UTF-8); both are decoded everywhere.

@@ -24,13 +24,14 @@ test('names, ids, state keys, forms and embed names are unique', () => {
 });
 
 test('the page states and embed names the page has always used', () => {
-  assert.deepEqual(PANEL_NAMES, ['single', 'gearbox', 'bifurcation', 'map', 'optimisation']);
-  assert.deepEqual(STATE_KEY, { single: 'scenario', gearbox: 'gearbox', bifurcation: 'sweep', map: 'map', optimisation: 'optimization' });
+  assert.deepEqual(PANEL_NAMES, ['single', 'gearbox', 'bifurcation', 'map', 'optimisation', 'runup']);
+  assert.deepEqual(STATE_KEY, { single: 'scenario', gearbox: 'gearbox', bifurcation: 'sweep', map: 'map', optimisation: 'optimization', runup: 'runup' });
   assert.deepEqual(CHART_PANEL, {
     'time-response': 'single', phase: 'single', poincare: 'single', spectrum: 'single',
     gearbox: 'gearbox', bifurcation: 'bifurcation', map: 'map', convergence: 'optimisation',
+    runup: 'runup', campbell: 'runup',
   });
-  assert.deepEqual(MAIN_CHART, { single: 'time-response', gearbox: 'gearbox', bifurcation: 'bifurcation', map: 'map', optimisation: 'convergence' });
+  assert.deepEqual(MAIN_CHART, { single: 'time-response', gearbox: 'gearbox', bifurcation: 'bifurcation', map: 'map', optimisation: 'convergence', runup: 'runup' });
   assert.equal(EMBED_CANVAS['time-response'], 'chart');
   assert.equal(panelNamed('map').id, 'map');
   assert.equal(panelNamed('nope'), undefined);

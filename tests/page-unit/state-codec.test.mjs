@@ -32,7 +32,7 @@ test('damaged codes and foreign documents are named', async () => {
   await assert.rejects(codec.decode(`j${Buffer.from('{oops').toString('base64url')}`), /not JSON/);
   const wrong = (d) => `j${Buffer.from(JSON.stringify(d)).toString('base64url')}`;
   await assert.rejects(codec.decode(wrong({ rattlelab: 'page-state', version: 2, panel: 'single', state: {} })), /version 2 is not supported/);
-  await assert.rejects(codec.decode(wrong({ rattlelab: 'page-state', version: 1, panel: 'tables', state: {} })), /panel must be one of single, gearbox, bifurcation, map, optimisation/);
+  await assert.rejects(codec.decode(wrong({ rattlelab: 'page-state', version: 1, panel: 'tables', state: {} })), /panel must be one of single, gearbox, bifurcation, map, optimisation, runup/);
   await assert.rejects(codec.decode(wrong({ hello: 1 })), /not a rattlelab page state/);
   assert.throws(() => codec.make('single', null), /"state" must be an object/);
 });
