@@ -18,6 +18,7 @@ import { createPool } from '../lib/jobs.js';
 import { fitCanvas, paint, unpaint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { POOL_SIZE } from '../lib/sweep.js';
+import { chunkPoints, runupRows, splitRpm } from '../lib/runup.js';
 
 /** The run-up exports (declared by the core's run-up module). */
 const core = /** @type {any} */ (wasm);
@@ -43,30 +44,6 @@ function labelOf(/** @type {string} */ path) {
   const m = /^engine\.orders\[(\d+)\]\.?(\w*)/.exec(path);
   if (m) return `Order ${Number(m[1]) + 1} ${m[2] === 'order' ? 'order' : 'amplitude'}`;
   return null;
-}
-
-/** The points of a chunk (a list of `{ index, point }` or `{ points }`), as plain run-up points. */
-export function chunkPoints(/** @type {any} */ chunk) {
-  const list = Array.isArray(chunk) ? chunk : chunk && Array.isArray(chunk.points) ? chunk.points : [];
-  return list.map((/** @type {any} */ p) => (p && p.point ? p.point : p)).filter(Boolean);
-}
-
-/** One CSV row per rpm × speed × idler (units in the header). */
-export function runupRows(/** @type {any[]} */ points) {
-  const head = ['engine speed (rpm)', 'working speed', 'total l_psum (dB)', 'idler stage', 'idler name', 'impact rate (1/s)',
-    'RMS impact intensity (N·s)', 'largest |I| (N·s)', 'dissipated impact power (mW)', 'level l_p (dB)', 'worst case (0/1)'];
-  const rows = [];
-  for (const p of [...points].sort((a, b) => a.rpm - b.rpm)) {
-    for (const s of p.speeds) {
-      for (const i of s.idlers) {
-        const m = i.metrics || {};
-        const worst = p.worst && p.worst.speed === s.speed && p.worst.stage === i.stage ? 1 : 0;
-        rows.push([p.rpm, s.speed, s.total_db ?? '', i.stage, i.name ?? '', m.impact_rate_hz, m.rms_intensity_ns, m.max_abs_intensity_ns,
-          m.dissipated_power_w === undefined ? '' : m.dissipated_power_w * 1e3, i.level_db ?? '', worst]);
-      }
-    }
-  }
-  return { head, rows };
 }
 
 /** @param {import('../shell.js').PanelContext} ctx @returns {import('../shell.js').PanelRuntime} */
@@ -230,9 +207,7 @@ export function init(ctx) {
     const previous = st.result ? { result: st.result, runJson: st.runJson, points: st.points } : null;
     const n = JSON.parse(json).rpm.steps;
     const workers = Math.min(POOL_SIZE, n);
-    const size = Math.max(1, Math.ceil(n / (workers * 3)));
-    const jobs = [];
-    for (let from = 0; from < n; from += size) jobs.push({ type: 'runup.points', json, from, to: Math.min(n, from + size) });
+    const jobs = splitRpm(n, workers).map(([from, to]) => ({ type: 'runup.points', json, from, to }));
     /** @type {any[]} */
     const chunks = [];
     st.running = true;
