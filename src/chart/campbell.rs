@@ -154,6 +154,12 @@ pub fn order_segment(
     (a < b).then(|| [(a, f(a)), (b, f(b))])
 }
 
+/// An order as written on its line: `2`, `1.5`, `0.25` (up to 3 decimals, no trailing zeros).
+pub fn order_text(o: f64) -> String {
+    let t = format!("{o:.3}");
+    t.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
 /// Draws the Campbell chart.
 ///
 /// Returns one [`PlotFrame`] (the map, without the colour-bar column), in pixels of `area`: `x`
@@ -228,7 +234,7 @@ pub fn draw_campbell<DB: DrawingBackend>(
                 .draw_series(LineSeries::new(seg, ORDER_LINE.stroke_width(2)))
                 .map_err(backend)?;
             let (px, py) = style::pixel(area, &chart, seg[1]);
-            let name = format!("order {}", style::short(o));
+            let name = format!("order {}", order_text(o));
             text(
                 area,
                 &name,
@@ -339,14 +345,15 @@ mod tests {
             }
         }
         for t in [
-            "order 2.00",
-            "order 4.00",
-            "order 6.00",
+            "order 2",
+            "order 4",
+            "order 6",
             "dB re max (m)",
             "-60.0",
         ] {
             assert!(svg.contains(t), "missing {t:?}");
         }
+        assert!(!svg.contains("order 2.0"), "orders are written as 2, not 2.00");
         // The brightest cell (0 dB) at the firing frequency: at 1200 rpm, 40 Hz, from 1050 rpm.
         let top = hex(style::sequential(1.0));
         let rects = elements(&svg, "rect");
@@ -380,5 +387,9 @@ mod tests {
             (1500.0, 50.0)
         );
         assert!(order_segment(2.0, (1000.0, 3000.0), (200.0, 300.0)).is_none());
+        assert_eq!(
+            (order_text(2.0), order_text(1.5), order_text(0.25)),
+            ("2".into(), "1.5".into(), "0.25".into())
+        );
     }
 }

@@ -83,7 +83,7 @@ for (const target of targets) {
         // A bad field is named under the form and refused.
         await page.fill('#runup-steps', '0');
         await page.waitForFunction(() => document.getElementById('runup-steps').getAttribute('aria-invalid') === 'true');
-        assert.match(await page.textContent('#runup-error'), /Speeds/);
+        assert.match(await page.textContent('#runup-error'), /Engine speeds/);
 
         // Cancel after some chunks: the finished engine speeds stay, drawn and exportable.
         await page.fill('#runup-steps', '24');

@@ -11,9 +11,9 @@ export const markup = `
       </div>
       <p class="hint" id="runup-notes"></p>
       <div class="row3">
-        <div class="field"><label for="runup-from">Engine speed from <span class="unit">rpm</span></label><input id="runup-from" type="number" step="any"></div>
-        <div class="field"><label for="runup-to">to <span class="unit">rpm</span></label><input id="runup-to" type="number" step="any"></div>
-        <div class="field"><label for="runup-steps">Speeds <span class="unit">–</span></label><input id="runup-steps" type="number" step="1" min="1"></div>
+        <div class="field"><label for="runup-from">From <span class="unit">rpm</span></label><input id="runup-from" type="number" step="any"></div>
+        <div class="field"><label for="runup-to">To <span class="unit">rpm</span></label><input id="runup-to" type="number" step="any"></div>
+        <div class="field"><label for="runup-steps">Engine speeds <span class="unit">–</span></label><input id="runup-steps" type="number" step="1" min="1"></div>
       </div>
       <div class="row2">
         <div class="field"><label for="runup-cylinders">Cylinders <span class="unit">–</span></label><input id="runup-cylinders" type="number" step="1" min="1"></div>

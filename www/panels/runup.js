@@ -27,7 +27,7 @@ const REDRAW_MS = 250;
 
 /** Field labels of the run-up document, for messages. */
 const LABELS = /** @type {Record<string, string>} */ ({
-  'rpm.from': 'Engine speed from', 'rpm.to': 'Engine speed to', 'rpm.steps': 'Speeds',
+  'rpm.from': 'Engine speed from', 'rpm.to': 'Engine speed to', 'rpm.steps': 'Engine speeds',
   'engine.cylinders': 'Cylinders', 'engine.strokes': 'Strokes', 'engine.orders': 'Engine orders',
 });
 /** The input of a document path (null: none). */
@@ -122,7 +122,7 @@ export function init(ctx) {
     return {
       ...base,
       engine: { ...(base.engine || {}), cylinders: num('runup-cylinders', 'Cylinders'), strokes: Number($('runup-strokes').value), orders },
-      rpm: { from: num('runup-from', 'Engine speed from'), to: num('runup-to', 'Engine speed to'), steps: num('runup-steps', 'Speeds') },
+      rpm: { from: num('runup-from', 'Engine speed from'), to: num('runup-to', 'Engine speed to'), steps: num('runup-steps', 'Engine speeds') },
     };
   }
 
