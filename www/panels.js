@@ -233,7 +233,7 @@ export const PANELS = [
     ],
     jobs: {
       'runup.points': {
-        doc: 'runupPoints: the points of rpm indices from .. to (exclusive) of a run-up document (progress in idler runs)',
+        doc: 'runupPoints: the points of rpm indices from .. to (exclusive) of a run-up document (progress in engine speeds)',
         fields: ['json', 'from', 'to'],
         replies: ['progress', 'runup-chunk'],
       },
