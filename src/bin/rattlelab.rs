@@ -87,6 +87,16 @@ enum Command {
         #[arg(long)]
         csv: bool,
     },
+    /// Engine run-up: at every engine speed of the document, every idler of the gearbox (or the
+    /// one pair) driven by the engine orders at that rpm, its rattle metrics and level, the
+    /// per-speed totals, the worst case and a Campbell row (JSON, or the idlers as CSV).
+    Runup {
+        /// Run-up file (JSON, SI units and rpm; `-` reads standard input).
+        runup: PathBuf,
+        /// Print one row per rpm × speed × idler as CSV (units in the header) instead of JSON.
+        #[arg(long)]
+        csv: bool,
+    },
     /// Pseudo-arclength continuation of a periodic orbit through one parameter: the branches
     /// (stable and unstable), their Floquet multipliers and the bifurcations located on them
     /// (JSON, or one row per branch point as CSV).
@@ -286,6 +296,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             svg,
         } => gearbox_command(&gearbox, csv, calibrate_k, fit_noise.as_deref(), svg),
         Command::Sweep { sweep, csv } => sweep_command(&sweep, csv),
+        Command::Runup { runup, csv } => runup_command(&runup, csv),
         Command::Continue { continuation, csv } => continue_command(&continuation, csv),
         Command::Spectrum {
             scenario,
@@ -446,6 +457,70 @@ fn sweep_command(sweep: &PathBuf, csv: bool) -> Result<String, Failure> {
         v["notes"] = serde_json::json!(n);
     }
     Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+}
+
+/// Run a run-up document, with progress (rpm values) on stderr.
+fn runup_command(path: &PathBuf, csv: bool) -> Result<String, Failure> {
+    use rattlelab::noise::runup::{run, RunupFile};
+    let file: RunupFile = rattlelab::doc::parse_file(&read_input(path)?)?;
+    let r = file.validate()?;
+    let total = r.rpm().len();
+    let mut last = std::time::Instant::now();
+    let result = run(&r, &mut |done, all| {
+        progress_line(&mut last, done, all, "rpm values");
+        true
+    })?;
+    finish_progress(total);
+    if csv {
+        return Ok(runup_csv(&result));
+    }
+    let mut v = serde_json::to_value(&result).expect("serialises");
+    if let Some(n) = r.notes() {
+        v["notes"] = serde_json::json!(n);
+    }
+    Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+}
+
+/// One row per rpm × working speed × idler of a run-up (speed and stage 0: the single pair).
+fn runup_csv(r: &rattlelab::noise::runup::RunupResult) -> String {
+    let opt = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+    let mut out = String::from(
+        "rpm,period_s,speed,stage,name,impact_rate_hz,rms_intensity_Ns,max_abs_intensity_Ns,\
+         dissipated_power_W,tail_power_W,level_dB,speed_total_dB,motion_period\n",
+    );
+    for p in &r.points {
+        for s in &p.speeds {
+            for i in &s.idlers {
+                let m = &i.metrics;
+                out.push_str(&format!(
+                    "{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                    p.rpm,
+                    p.period_s,
+                    s.speed,
+                    i.stage,
+                    csv_text(&i.name),
+                    m.impact_rate_hz,
+                    m.rms_intensity_ns,
+                    m.max_abs_intensity_ns,
+                    m.dissipated_power_w,
+                    m.tail_power_w,
+                    opt(i.level_db),
+                    opt(s.total_db),
+                    i.period.map_or(String::new(), |n| n.to_string()),
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// A CSV field: quoted (inner quotes doubled) when it holds a comma, a quote or a line break.
+fn csv_text(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
 }
 
 /// Run a continuation document, with progress on stderr.
@@ -741,7 +816,7 @@ fn sensitivity_command(
 fn preset_command(name: &str) -> Result<String, Failure> {
     use rattlelab::doc::presets::{
         BASINS_PRESETS, CONTINUATION_PRESETS, GEARBOX_PRESETS, OPTIMIZE_PRESETS, PRESETS,
-        SWEEP_PRESETS,
+        RUNUP_PRESETS, SWEEP_PRESETS,
     };
     let all = PRESETS
         .iter()
@@ -749,7 +824,8 @@ fn preset_command(name: &str) -> Result<String, Failure> {
         .chain(SWEEP_PRESETS)
         .chain(OPTIMIZE_PRESETS)
         .chain(CONTINUATION_PRESETS)
-        .chain(BASINS_PRESETS);
+        .chain(BASINS_PRESETS)
+        .chain(RUNUP_PRESETS);
     if name == "list" {
         return Ok(all.map(|(n, _)| format!("{n}\n")).collect());
     }

@@ -522,6 +522,23 @@ pub(crate) fn job_error(
     }
 }
 
+/// The run-up work estimate (docs/formats.md, "Run-up document"): `per_run` a run (the same at
+/// every rpm: the orders, hence the harmonics, and the periods do not change with the speed)
+/// times `runs` (`runs_per_rpm` at each of the rpm values, the Campbell run included) must stay
+/// within [`MAX_JOB_WORK`]; the error names `rpm.steps` (written `steps`).
+pub(crate) fn check_runup(
+    per_run: Work,
+    runs_per_rpm: u64,
+    runs: u64,
+    steps: f64,
+) -> Result<(), ParamError> {
+    if job_work(per_run, runs) <= MAX_JOB_WORK {
+        return Ok(());
+    }
+    let upper = max_runs(per_run) / runs_per_rpm.max(1);
+    Err(job_error("rpm.steps", steps, upper, per_run, runs))
+}
+
 /// The work of one idler run of gearbox `g`, the idler runs of one evaluation in `cases`
 /// envelope cases (at most `cases × n (n − 1)`), and the evaluations made once per comparison
 /// (the initial design and `references` reference designs).

@@ -27,6 +27,7 @@ pub mod limits;
 pub mod optimize;
 pub mod parameter;
 pub mod presets;
+pub mod runup;
 pub mod scenario;
 pub mod sensitivity;
 pub mod sweep;

@@ -57,6 +57,12 @@ pub const BASINS_PRESETS: &[(&str, &str)] = &[(
     include_str!("../../scenarios/basins-bouncing-ball.json"),
 )];
 
+/// The run-up presets (`rattlelab runup`), by name.
+pub const RUNUP_PRESETS: &[(&str, &str)] = &[(
+    "runup-table2",
+    include_str!("../../scenarios/runup-table2.json"),
+)];
+
 /// The scenario document of a scenario preset by name (`table1`, ...), or `None`.
 pub fn preset(name: &str) -> Option<&'static str> {
     lookup(PRESETS, name)
@@ -76,6 +82,7 @@ pub fn find(name: &str) -> Option<&'static str> {
         OPTIMIZE_PRESETS,
         BASINS_PRESETS,
         CONTINUATION_PRESETS,
+        RUNUP_PRESETS,
     ]
     .into_iter()
     .find_map(|list| lookup(list, name))

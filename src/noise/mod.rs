@@ -3,10 +3,11 @@
 //! working speed, paper (13), and the worst case over the working speeds, paper (12).
 //!
 //! [`gearbox`] evaluates all of it for a layshaft gearbox; [`fit`] fits k and L_basic to target
-//! per-speed totals.
+//! per-speed totals; [`runup`] sweeps the engine speed of a run-up over the gearbox.
 
 pub mod fit;
 pub mod gearbox;
+pub mod runup;
 
 /// Sound pressure level of one idler, paper (11): `l_p = 10 lg(k I + 10^(0.1 L_basic))`, dB.
 ///
