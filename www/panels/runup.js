@@ -141,10 +141,11 @@ export function init(ctx) {
     if (problems.length === 0) {
       const text = JSON.stringify(doc);
       try {
-        core.validateRunup(text);
+        const v = core.validateRunup(text);
         json = text;
         const n = doc.rpm.steps;
-        $('runup-plan').textContent = `${n} engine speeds from ${fmt(doc.rpm.from)} to ${fmt(doc.rpm.to)} rpm, every idler of every working speed at each, on ${Math.min(POOL_SIZE, n)} workers.`;
+        const runs = Number.isFinite(v && v.runs_per_rpm) ? `${v.runs_per_rpm} idler runs` : 'every idler of every working speed';
+        $('runup-plan').textContent = `${n} engine speeds from ${fmt(doc.rpm.from)} to ${fmt(doc.rpm.to)} rpm, ${runs} at each, on ${Math.min(POOL_SIZE, n)} workers.`;
       } catch (e) {
         const d = describe(e, { labelOf });
         const id = d.path ? inputOf(d.path) : null;
