@@ -2173,3 +2173,157 @@ export function drawTrace(canvas: CanvasElement, trace: TraceHarmonics, pixelRat
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function traceSvg(trace: TraceHarmonics, width: number, height: number): string;
+
+// ------------------------------------------------------------------ run-up
+
+/** One node of an order's amplitude table: rpm and the amplitude there (one kind for all nodes). */
+export interface RunupTableNode {
+  /** Engine speed, rpm (nodes in increasing rpm). */
+  rpm: number;
+  /** rad/s. */
+  amplitude?: number;
+  /** % of the mean angular speed 2π·rpm/60. */
+  amplitude_percent?: number;
+}
+
+/** One engine order of a run-up: one of `amplitude`, `amplitude_percent` or `table`. */
+export interface RunupOrderDocument {
+  /** Per crankshaft revolution (multiples of 0.5 for four strokes). */
+  order: number;
+  /** Constant amplitude, rad/s. */
+  amplitude?: number;
+  /** Constant amplitude, % of the mean speed at each rpm. */
+  amplitude_percent?: number;
+  /** Amplitude against rpm: linear between the nodes, the end values outside. */
+  table?: RunupTableNode[];
+  /** rad (default 0). */
+  phase?: number;
+}
+
+/** A run-up document (`rattlelab runup`), SI and rpm. */
+export interface RunupDocument {
+  notes?: string;
+  /** The gearbox, inline or a gearbox preset name (or give `scenario`). */
+  gearbox?: GearboxDocument | string;
+  /** One pair instead, inline or a scenario preset name. */
+  scenario?: ScenarioDocument | string;
+  /** The engine form without `rpm` (the run-up sets it). */
+  engine: { cylinders: number; strokes?: 2 | 4; orders: RunupOrderDocument[] };
+  /** Engine speeds, rpm: `steps` values from `from` to `to`. */
+  rpm: { from: number; to: number; steps: number };
+  /** Working speeds to run, 1-based (default all; gearbox only). */
+  speeds?: number[];
+  run?: RunDocument;
+  campbell?: {
+    /** Default `displacement` (m); `impacts` is Σ I_k δ(t − t_k) (N). */
+    signal?: "displacement" | "impacts";
+    /** Default: the loudest idler (dissipated power) at each rpm. */
+    idler?: { speed: number; stage: number };
+    samples_per_period?: number;
+    /** Hz (default 2 × the highest order's frequency at the highest rpm). */
+    max_frequency_hz?: number;
+    /** Grid frequencies from 0 to max_frequency_hz (default 256). */
+    bins?: number;
+  };
+}
+
+/** `validateRunup`'s result. */
+export interface RunupValidation {
+  /** Engine speeds, rpm. */
+  rpm: number[];
+  /** Working speeds run, 1-based (empty for one pair). */
+  speeds: number[];
+  /** Stages of the gearbox (0 for one pair). */
+  stages: number;
+  /** Engine orders per revolution. */
+  orders: number[];
+  campbell: {
+    signal: "displacement" | "impacts";
+    /** `[speed, stage]`, or null: the loudest at each rpm. */
+    idler: [number, number] | null;
+    samples_per_period: number;
+    max_frequency_hz: number;
+    bins: number;
+  };
+  /** Simulations per rpm (the Campbell run included). */
+  runs_per_rpm: number;
+  notes: string | null;
+}
+
+/** One idler at one rpm (stage 0, name `pair`: the single pair of a scenario run-up). */
+export interface RunupIdler {
+  stage: number;
+  name: string;
+  metrics: Metrics;
+  /** Level of paper (11), dB (gearbox only). */
+  level_db?: number;
+  /** Motion period n, null when not periodic. */
+  period: number | null;
+}
+
+/** The results at one rpm. */
+export interface RunupPoint {
+  /** rpm. */
+  rpm: number;
+  /** Base period 60·(strokes/2)/rpm, s. */
+  period_s: number;
+  /** Per working speed run (speed 0: one pair); `total_db` of paper (13), gearbox only. */
+  speeds: Array<{ speed: number; total_db?: number; idlers: RunupIdler[] }>;
+  /** The idler of largest dissipated power (W), and the largest per-speed total (dB) with its speed. */
+  worst: { speed: number; stage: number; dissipated_power_w: number; total_db?: number; total_speed?: number };
+}
+
+/** One element of `runupPoints`' result. */
+export interface RunupPointResult {
+  /** Index of the rpm in `validateRunup(json).rpm`. */
+  index: number;
+  point: RunupPoint;
+  /** The Campbell row of that rpm: idler, analysed periods, amplitudes on the grid. */
+  campbell: { speed: number; stage: number; periods: number; amplitude: number[] };
+}
+
+/** `mergeRunup`'s result (`rattlelab runup`'s JSON). */
+export interface RunupResult {
+  rpm: number[];
+  points: RunupPoint[];
+  campbell: {
+    rpm: number[];
+    /** The common grid, Hz. */
+    frequency_hz: number[];
+    /** One row per rpm, one value per frequency, in `unit`. */
+    amplitude: number[][];
+    /** `[speed, stage]` of each row. */
+    idlers: Array<[number, number]>;
+    signal: "displacement" | "impacts";
+    unit: "m" | "N";
+    /** `hann`. */
+    window: string;
+    /** Engine orders per revolution: lines f = order·rpm/60, Hz. */
+    orders: number[];
+  };
+}
+
+/** The names of the run-up presets (`runup-table2`). */
+export function runupPresetNames(): string[];
+/**
+ * The run-up preset's JSON text (with its `notes`).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function runupPreset(name: string): string;
+/**
+ * The run-up document's rpm values and settings; errors name the field.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function validateRunup(json: string): RunupValidation;
+/**
+ * The rpm indices `from .. to` (exclusive) of a run-up: every idler of every speed run at each;
+ * `onProgress(done, total)` counts rpm values, `false` cancels (throws).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function runupPoints(json: string, from: number, to: number, onProgress: ProgressCallback): RunupPointResult[];
+/**
+ * Assembles `runupPoints` chunks (any split, any order, each rpm index once) into the run-up's
+ * result, identical to one run.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function mergeRunup(json: string, chunks: RunupPointResult[][]): RunupResult;

@@ -10,7 +10,9 @@ use super::args::{
     canvas, data, function, list, name, numbers, optional_finite, optional_whole, options, text,
     whole,
 };
-use super::{analysis, gearbox as gb, limits, optim, orbit, sensitivity as sens, trace, WasmError};
+use super::{
+    analysis, gearbox as gb, limits, optim, orbit, runup, sensitivity as sens, trace, WasmError,
+};
 use wasm_bindgen::prelude::*;
 
 /// Largest count argument (periods, samples, indices, sizes): the callee checks its own range.
@@ -675,6 +677,44 @@ pub fn sensitivity_svg(
     let d = data(&data_, "data", SENSITIVITY)?;
     let (w, h) = size(&width, &height)?;
     sens::sensitivity_svg_js(d, w, h)
+}
+
+// ------------------------------------------------------------------ run-up
+
+const RUNUP_DOC: &str = "run-up JSON text";
+
+/// JS `runupPreset(name)`: [`runup::runup_preset`].
+#[wasm_bindgen(js_name = runupPreset)]
+pub fn runup_preset(name_: JsValue) -> Result<String, WasmError> {
+    runup::runup_preset(&name(&name_, "name")?)
+}
+
+/// JS `validateRunup(json)`: [`runup::validate_runup`].
+#[wasm_bindgen(js_name = validateRunup)]
+pub fn validate_runup(json: JsValue) -> Result<JsValue, WasmError> {
+    runup::validate_runup(&text(&json, "json", RUNUP_DOC)?)
+}
+
+/// JS `runupPoints(json, from, to, onProgress)`: [`runup::runup_points`].
+#[wasm_bindgen(js_name = runupPoints)]
+pub fn runup_points(
+    json: JsValue,
+    from: JsValue,
+    to: JsValue,
+    on_progress: JsValue,
+) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", RUNUP_DOC)?;
+    let from = whole(&from, "from", 0, ANY)?;
+    let to = whole(&to, "to", 0, ANY)?;
+    runup::runup_points(&json, from, to, &progress(&on_progress)?)
+}
+
+/// JS `mergeRunup(json, chunks)`: [`runup::merge_runup`].
+#[wasm_bindgen(js_name = mergeRunup)]
+pub fn merge_runup(json: JsValue, chunks: JsValue) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", RUNUP_DOC)?;
+    let chunks = list(&chunks, "chunks", "chunks as runupPoints returns them")?;
+    runup::merge_runup(&json, &chunks)
 }
 
 // ------------------------------------------------------------------ periodic orbits

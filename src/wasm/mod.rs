@@ -74,6 +74,7 @@ mod gearbox;
 mod limits;
 mod optim;
 mod orbit;
+mod runup;
 mod sensitivity;
 mod series;
 mod trace;

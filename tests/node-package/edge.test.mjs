@@ -50,6 +50,8 @@ const continued = { parameter: 'pair.backlash', branches: [], bifurcations: [] }
 const basinsChart = { z: [0, 1e-4], z_dot: [0], cells: [null, null], attractors: [] };
 const traceCsv = 't_s,omega_rad_per_s\n' + Array.from({ length: 100 }, (_, i) => `${i * 1e-3},${100 + Math.sin(i / 5)}`).join('\n');
 const traceResult = r.harmonicsFromTrace(traceCsv, { period: 0.05 });
+const runupDoc = JSON.stringify({ gearbox: 'table2-gearbox', engine: { cylinders: 4, orders: [{ order: 2, amplitude: 6 }] }, rpm: { from: 1500, to: 2000, steps: 2 }, run: { transient_periods: 5, record_periods: 4 }, campbell: { bins: 8 } });
+const runupChunk = r.runupPoints(runupDoc, 0, 2, go);
 const sensChart = { variables: ['stages[0].mass'], first_order: [{ value: 0.5, low: 0.4, high: 0.6 }], total: [{ value: 0.6, low: 0.5, high: 0.7 }] };
 
 // Argument kinds: what a valid value is decides which bad values apply.
@@ -143,6 +145,11 @@ const exportsTable = {
   multipliersSvg: { data: data(continued), width: whole(300), height: whole(200) },
   drawBasins: { canvas: cv, data: data(basinsChart), pixelRatio: optNumber(1) },
   basinsSvg: { data: data(basinsChart), width: whole(300), height: whole(200) },
+  runupPresetNames: {},
+  runupPreset: { name: name('runup-table2') },
+  validateRunup: { json: text(runupDoc) },
+  runupPoints: { json: text(runupDoc), from: whole(0), to: whole(2), onProgress: fn },
+  mergeRunup: { json: text(runupDoc), chunks: list([runupChunk]) },
   harmonicsFromTrace: { csvText: text(traceCsv), options: data({ period: 0.05 }) },
   drawTrace: { canvas: cv, trace: data(traceResult), pixelRatio: optNumber(1) },
   traceSvg: { trace: data(traceResult), width: whole(300), height: whole(200) },
