@@ -344,16 +344,13 @@ mod tests {
                 );
             }
         }
-        for t in [
-            "order 2",
-            "order 4",
-            "order 6",
-            "dB re max (m)",
-            "-60.0",
-        ] {
+        for t in ["order 2", "order 4", "order 6", "dB re max (m)", "-60.0"] {
             assert!(svg.contains(t), "missing {t:?}");
         }
-        assert!(!svg.contains("order 2.0"), "orders are written as 2, not 2.00");
+        assert!(
+            !svg.contains("order 2.0"),
+            "orders are written as 2, not 2.00"
+        );
         // The brightest cell (0 dB) at the firing frequency: at 1200 rpm, 40 Hz, from 1050 rpm.
         let top = hex(style::sequential(1.0));
         let rects = elements(&svg, "rect");

@@ -75,6 +75,7 @@ mod gearbox;
 mod limits;
 mod optim;
 mod orbit;
+mod runup;
 mod runup_charts;
 mod sensitivity;
 mod series;
