@@ -6,7 +6,7 @@
 export const handlers = {
   'runup.points'(wasm, msg, post) {
     let last = 0;
-    const chunk = /** @type {any} */ (wasm).runupPoints(msg.json, msg.from, msg.to, (/** @type {number} */ done, /** @type {number} */ total) => {
+    const chunk = wasm.runupPoints(msg.json, msg.from, msg.to, (done, total) => {
       const now = performance.now();
       if (done === total || now - last > 100) {
         last = now;

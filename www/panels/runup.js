@@ -20,8 +20,8 @@ import { csvText } from '../lib/csv.js';
 import { POOL_SIZE } from '../lib/sweep.js';
 import { chunkPoints, runupRows, splitRpm } from '../lib/runup.js';
 
-/** The run-up exports (declared by the core's run-up module). */
-const core = /** @type {any} */ (wasm);
+/** The core (its run-up exports may be missing from an older build: checked below). */
+const core = wasm;
 const fmt = (/** @type {number} */ v) => fmt12(v, 10);
 const REDRAW_MS = 250;
 
@@ -56,7 +56,7 @@ export function init(ctx) {
    *   points: any[], result: any, runJson: string | null, tables: (any[] | null)[] }} */
   const st = { token: 0, base: null, json: null, running: false, cancelled: false, drawTimer: 0, points: [], result: null, runJson: null, tables: [] };
   const setStatus = statusLine($('runup-status'));
-  const available = typeof core.runupPoints === 'function' && typeof core.mergeRunup === 'function' && typeof core.runupPresetNames === 'function';
+  const available = typeof /** @type {any} */ (core).runupPoints === 'function' && typeof core.mergeRunup === 'function' && typeof core.runupPresetNames === 'function';
 
   // ------------------------------------------------------------ orders table
   function addOrder(/** @type {any} */ o) {
