@@ -9,7 +9,7 @@ export const markup = `
         <label for="runup-preset">Preset</label>
         <select id="runup-preset" class="wide"></select>
       </div>
-      <p class="hint" id="runup-notes"></p>
+      <p class="hint" id="runup-notes" style="max-height: 7.5em; overflow-y: auto"></p>
       <div class="row3">
         <div class="field"><label for="runup-from">From <span class="unit">rpm</span></label><input id="runup-from" type="number" step="any"></div>
         <div class="field"><label for="runup-to">To <span class="unit">rpm</span></label><input id="runup-to" type="number" step="any"></div>

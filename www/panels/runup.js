@@ -72,7 +72,7 @@ export function init(ctx) {
     body.appendChild(tr);
     /** @type {HTMLInputElement} */ ($(`runup-order-${k}-order`)).value = o.order === undefined ? '' : fmt(o.order);
     /** @type {HTMLInputElement} */ ($(`runup-order-${k}-amp`)).value = amp === undefined ? '' : fmt(amp);
-    if (o.table) /** @type {HTMLInputElement} */ ($(`runup-order-${k}-amp`)).placeholder = `table over ${o.table.length} rpm`;
+    if (o.table) /** @type {HTMLInputElement} */ ($(`runup-order-${k}-amp`)).placeholder = `table (${o.table.length} rpm)`;
     /** @type {HTMLSelectElement} */ ($(`runup-order-${k}-unit`)).value = pct ? '%' : 'rad/s';
     st.tables[k] = o.table || null;
     /** @type {HTMLButtonElement} */ (tr.querySelector('button')).addEventListener('click', () => {
