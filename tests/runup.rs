@@ -361,7 +361,7 @@ fn the_cli_prints_csv_with_units_and_exits_2_on_bad_input() {
     let text = String::from_utf8(out.stdout).unwrap();
     let mut lines = text.lines();
     let header = lines.next().unwrap();
-    assert!(header.starts_with("rpm,period_s,speed,stage,name,impact_rate_hz,"));
+    assert!(header.starts_with("rpm,period_s,speed,stage,name,impact_rate_Hz,"));
     assert!(header.contains("dissipated_power_W") && header.contains("level_dB"));
     // 2 rpm × 2 speeds × 4 idlers.
     assert_eq!(lines.count(), 16);

@@ -2296,7 +2296,7 @@ export interface RunupResult {
     idlers: Array<[number, number]>;
     signal: "displacement" | "impacts";
     unit: "m" | "N";
-    /** `hann`. */
+    /** `none, peak hold onto the grid` (native lines at k/D, the largest within half a step). */
     window: string;
     /** Engine orders per revolution: lines f = order·rpm/60, Hz. */
     orders: number[];

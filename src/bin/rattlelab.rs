@@ -485,7 +485,7 @@ fn runup_command(path: &PathBuf, csv: bool) -> Result<String, Failure> {
 fn runup_csv(r: &rattlelab::noise::runup::RunupResult) -> String {
     let opt = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
     let mut out = String::from(
-        "rpm,period_s,speed,stage,name,impact_rate_hz,rms_intensity_Ns,max_abs_intensity_Ns,\
+        "rpm,period_s,speed,stage,name,impact_rate_Hz,rms_intensity_Ns,max_abs_intensity_Ns,\
          dissipated_power_W,tail_power_W,level_dB,speed_total_dB,motion_period\n",
     );
     for p in &r.points {

@@ -7,18 +7,20 @@
 //!
 //! Campbell rows, as implemented: over the analysed window (the first `P` recorded periods, `P`
 //! the largest multiple of the motion's period within them, as a spectrum's default) of length
-//! `D = P T`, with the periodic Hann window `w(τ) = ½ (1 − cos(2π τ / D))`:
+//! `D = P T`, the native lines at `k / D` Hz (no window: a periodic motion over whole periods has
+//! every line on a native bin):
 //!
-//! - displacement: `N = P · samples_per_period` samples `x_n` at `τ_n = n D / N`, mean removed,
-//!   `A(f) = 2 |Σ w_n x_n e^{−2πi f τ_n}| / Σ w_n` (m);
-//! - impacts: the impact sequence `Σ I_k δ(t − t_k)` of the window,
-//!   `A(f) = 2 |Σ w(τ_k) I_k e^{−2πi f τ_k}| / (D / 2)` (N), `D / 2` being `∫ w`;
+//! - displacement: the amplitude spectrum of `crate::analysis::spectrum` (`N = P ·
+//!   samples_per_period` samples, mean removed, `2 |X_k| / N`), m;
+//! - impacts: the impact sequence `Σ I_k δ(t − t_k)` of the window, `A_k = 2 |Σ I_i e^{−2πi k
+//!   τ_i / D}| / D` (its Fourier-series line amplitudes), N;
 //!
-//! at `f_j = j f_max / (bins − 1)`, j = 0 … bins − 1 (the value at f = 0 is not doubled). So a
-//! sinusoid of amplitude a at a grid frequency that is a multiple of 1/D reads a, and one impact
-//! I per period T shows lines 2 I / T at the multiples of 1/T (the Fourier series of the train);
-//! the window keeps lines between grid points from leaking far. The idler is the document's
-//! `campbell.idler`, or at each rpm the loudest (largest dissipated power), named in each row.
+//! (not doubled at k = 0), put on the common grid `f_j = j f_max / (bins − 1)` by peak hold: each
+//! grid value is the largest native line within half a grid step of it (the nearest native line
+//! when the grid is finer than 1/D). So a sinusoid of amplitude a reads a at the grid point nearest
+//! its frequency, and one impact I per period T shows lines 2 I / T at the multiples of 1/T. The
+//! idler is the document's `campbell.idler`, or at each rpm the loudest (largest dissipated power),
+//! named in each row.
 //!
 //! Natively the rpm values are spread over all cores (rayon); in wasm they run in turn and the
 //! page spreads them over Web Workers with [`points`] and [`merge`]: any split of the rpm indices,
@@ -26,7 +28,7 @@
 
 use super::{energetic_sum, sound_pressure_level};
 use crate::analysis::metrics::Metrics;
-use crate::analysis::spectrum::whole_motion_periods;
+use crate::analysis::spectrum::{amplitude_spectrum, whole_motion_periods};
 pub use crate::doc::runup::{Campbell, CampbellSignal, Runup, RunupFile};
 use crate::error::{Error, ParamError, SolverError};
 use crate::model::Scenario;
@@ -131,7 +133,7 @@ pub struct CampbellResult {
     pub signal: CampbellSignal,
     /// Unit of the amplitudes: `m` or `N`.
     pub unit: String,
-    /// The window, `hann`.
+    /// How the native lines were put on the grid: `none, peak hold onto the grid`.
     pub window: String,
     /// Engine orders per revolution, drawn as lines `f = order · rpm / 60`.
     pub orders: Vec<f64>,
@@ -293,9 +295,12 @@ fn campbell_row(
     let p = whole_motion_periods(s.run().record_periods, sim.summary.period);
     let d = f64::from(p) * t;
     let grid = grid(c);
+    let step = c.max_frequency_hz / f64::from(c.bins - 1);
     let amplitude = match c.signal {
-        CampbellSignal::Displacement => displacement_row(&sim, p, c.samples_per_period, d, &grid)?,
-        CampbellSignal::Impacts => impacts_row(&sim, d, &grid),
+        CampbellSignal::Displacement => {
+            displacement_row(&sim, p, c.samples_per_period, d, &grid, step)?
+        }
+        CampbellSignal::Impacts => impacts_row(&sim, d, &grid, step),
     };
     Ok(CampbellRow {
         speed,
@@ -313,29 +318,27 @@ fn grid(c: Campbell) -> Vec<f64> {
         .collect()
 }
 
-/// The periodic Hann window at `τ / D = u`.
-fn hann(u: f64) -> f64 {
-    0.5 * (1.0 - (TAU * u).cos())
-}
-
-/// `2 |Σ a_n e^{−2πi f τ_n}| / norm` at each grid frequency (not doubled at f = 0).
-fn line_amplitudes(terms: &[(f64, f64)], norm: f64, grid: &[f64]) -> Vec<f64> {
+/// The native line amplitudes `native[k]` at `k / D` Hz onto the grid of spacing `step` Hz:
+/// each grid value is the largest native line within half a step of it (`[f − step/2, f +
+/// step/2)`), or the nearest native line when none is (a grid finer than 1/D).
+fn peak_hold(native: &[f64], d: f64, grid: &[f64], step: f64) -> Vec<f64> {
+    let at = |k: usize| native.get(k).copied().unwrap_or(0.0);
     grid.iter()
         .map(|&f| {
-            let (mut re, mut im) = (0.0, 0.0);
-            for &(tau, a) in terms {
-                let (s, c) = (TAU * f * tau).sin_cos();
-                re += a * c;
-                im -= a * s;
+            let lo = ((f - step / 2.0) * d).ceil().max(0.0) as usize;
+            let hi = ((f + step / 2.0) * d).ceil() as usize; // exclusive
+            if hi <= lo {
+                return at((f * d).round() as usize);
             }
-            let m = (re * re + im * im).sqrt() / norm;
-            if f == 0.0 {
-                m
-            } else {
-                2.0 * m
-            }
+            (lo..hi).map(at).fold(0.0, f64::max)
         })
         .collect()
+}
+
+/// Native bins needed to cover `grid` (spacing `step`) over a window of `d` s.
+fn native_bins(grid: &[f64], step: f64, d: f64) -> usize {
+    let top = grid.last().copied().unwrap_or(0.0);
+    ((top + step / 2.0) * d).ceil() as usize + 1
 }
 
 fn displacement_row(
@@ -344,43 +347,62 @@ fn displacement_row(
     samples_per_period: u32,
     d: f64,
     grid: &[f64],
+    step: f64,
 ) -> Result<Vec<f64>, Error> {
     let n = (p * samples_per_period) as usize;
     let t0 = sim.record_start;
     let x = (0..n)
         .map(|i| {
-            let tau = d * i as f64 / n as f64;
+            let t = t0 + d * i as f64 / n as f64;
             let st = sim
                 .trajectory
-                .state_at(t0 + tau)
+                .state_at(t)
                 .ok_or_else(|| ParamError::Missing {
                     field: "trajectory".into(),
-                    reason: format!(" at t = {} s (no recorded segment holds it)", t0 + tau),
+                    reason: format!(" at t = {t} s (no recorded segment holds it)"),
                 })?;
             Ok(st.x)
         })
         .collect::<Result<Vec<f64>, ParamError>>()?;
-    let mean = x.iter().sum::<f64>() / n as f64;
-    let mut norm = 0.0;
-    let terms: Vec<(f64, f64)> = (x.iter().enumerate())
-        .map(|(i, v)| {
-            let u = i as f64 / n as f64;
-            let w = hann(u);
-            norm += w;
-            (d * u, w * (v - mean))
-        })
-        .collect();
-    Ok(line_amplitudes(&terms, norm, grid))
+    let (_, native, _) = amplitude_spectrum(&x, d, 0);
+    Ok(peak_hold(&native, d, grid, step))
 }
 
-fn impacts_row(sim: &Simulation, d: f64, grid: &[f64]) -> Vec<f64> {
+/// The impact sequence's lines `A_k = 2 |Σ I_i e^{−2πi k τ_i / D}| / D` at `k / D` Hz, `A_0`
+/// not doubled, for `k < bins` (the phasor `e^{−2πi τ/D}` raised by repeated multiplication,
+/// renormalised every step).
+fn impact_lines(impacts: &[(f64, f64)], d: f64, bins: usize) -> Vec<f64> {
+    let mut re = vec![0.0; bins];
+    let mut im = vec![0.0; bins];
+    for &(tau, intensity) in impacts {
+        let (s, c) = (TAU * tau / d).sin_cos();
+        let (mut zr, mut zi) = (intensity, 0.0);
+        for k in 0..bins {
+            re[k] += zr;
+            im[k] += zi;
+            (zr, zi) = (zr * c + zi * s, zi * c - zr * s);
+        }
+    }
+    (0..bins)
+        .map(|k| {
+            let m = (re[k] * re[k] + im[k] * im[k]).sqrt() / d;
+            if k == 0 {
+                m
+            } else {
+                2.0 * m
+            }
+        })
+        .collect()
+}
+
+fn impacts_row(sim: &Simulation, d: f64, grid: &[f64], step: f64) -> Vec<f64> {
     let t0 = sim.record_start;
-    let terms: Vec<(f64, f64)> = (sim.impacts.iter())
+    let impacts: Vec<(f64, f64)> = (sim.impacts.iter())
         .map(|i| (i.t - t0, i.intensity))
         .filter(|&(tau, _)| tau >= 0.0 && tau < d)
-        .map(|(tau, a)| (tau, hann(tau / d) * a))
         .collect();
-    line_amplitudes(&terms, d / 2.0, grid)
+    let native = impact_lines(&impacts, d, native_bins(grid, step, d));
+    peak_hold(&native, d, grid, step)
 }
 
 fn index_error(index: usize, len: usize) -> Error {
@@ -486,7 +508,7 @@ pub fn merge(r: &Runup, chunks: Vec<Vec<PointResult>>) -> Result<RunupResult, Er
             amplitude: rows.into_iter().map(|w| w.amplitude).collect(),
             signal: c.signal,
             unit: c.signal.unit().into(),
-            window: "hann".into(),
+            window: "none, peak hold onto the grid".into(),
             orders: r.orders(),
         },
     })
@@ -506,40 +528,37 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_windowed_sinusoid_on_the_grid_reads_its_amplitude() {
-        // 1.3 mm at 12.5 Hz over D = 0.8 s (ten 80 ms periods), 256 samples a period, the
-        // window and normalisation of `displacement_row`.
-        let (d, n) = (0.8, 2560);
-        let mut norm = 0.0;
-        let terms: Vec<(f64, f64)> = (0..n)
-            .map(|i| {
-                let u = i as f64 / n as f64;
-                let w = hann(u);
-                norm += w;
-                (d * u, w * 1.3e-3 * (TAU * 12.5 * d * u + 0.4).sin())
-            })
-            .collect();
-        let a = line_amplitudes(&terms, norm, &[12.5, 25.0, 50.0]);
-        assert!((a[0] - 1.3e-3).abs() < 1e-15, "{}", a[0]);
-        // The Hann window's sidelobes vanish on the multiples of 1/D beyond the first.
-        assert!(a[1] < 1e-15 && a[2] < 1e-15, "{a:?}");
+    fn one_impact_a_period_shows_lines_two_i_over_t_at_the_multiples_of_one_over_t() {
+        // I = 0.02 N·s once every T = 80 ms over 100 periods: the train's Fourier series has
+        // lines 2 I / T = 0.5 N at every multiple of 1/T = 12.5 Hz, the mean I / T at 0, and
+        // nothing between (bins of 1/D = 0.125 Hz).
+        let (t, p, i) = (0.08, 100, 0.02);
+        let d = t * f64::from(p);
+        let impacts: Vec<(f64, f64)> = (0..p).map(|k| (f64::from(k) * t + 0.013, i)).collect();
+        let a = impact_lines(&impacts, d, 201);
+        assert!((a[0] - i / t).abs() < 1e-12, "{}", a[0]);
+        for k in [100, 200] {
+            assert!((a[k] - 2.0 * i / t).abs() < 1e-12, "{}", a[k]);
+        }
+        assert!(a[150] < 1e-12 && a[37] < 1e-12, "{} {}", a[150], a[37]);
     }
 
     #[test]
-    fn one_impact_a_period_shows_lines_two_i_over_t() {
-        // I = 0.02 N·s once every T = 80 ms over 100 periods: the train's Fourier series has
-        // lines 2 I / T = 0.5 N at every multiple of 1/T, and nothing at half-way points.
-        let (t, p, i) = (0.08, 100, 0.02);
-        let d = t * f64::from(p);
-        let terms: Vec<(f64, f64)> = (0..p)
-            .map(|k| {
-                let tau = f64::from(k) * t + 0.013;
-                (tau, hann(tau / d) * i)
-            })
-            .collect();
-        let a = line_amplitudes(&terms, d / 2.0, &[12.5, 25.0, 18.75]);
-        assert!((a[0] - 2.0 * i / t).abs() < 1e-12, "{a:?}");
-        assert!((a[1] - 2.0 * i / t).abs() < 1e-12, "{a:?}");
-        assert!(a[2] < 1e-12, "{a:?}");
+    fn the_grid_holds_the_largest_line_within_half_a_step() {
+        // Native bins of 1/D = 0.5 Hz; lines at 12.5 Hz (bin 25) and 26 Hz (bin 52) of 1 and 2.
+        let d = 2.0;
+        let mut native = vec![0.0; 101];
+        native[25] = 1.0;
+        native[52] = 2.0;
+        // A 5 Hz grid: 12.5 Hz falls in the cell of 12.5 ± 2.5 → grid point 10 Hz holds
+        // [7.5, 12.5), 15 Hz holds [12.5, 17.5): the line is at 15 Hz; 26 Hz at 25 Hz.
+        let grid: Vec<f64> = (0..11).map(|j| 5.0 * f64::from(j)).collect();
+        let g = peak_hold(&native, d, &grid, 5.0);
+        assert_eq!(g[3], 1.0);
+        assert_eq!(g[5], 2.0);
+        assert_eq!(g.iter().filter(|&&v| v > 0.0).count(), 2);
+        // A grid finer than 1/D reads the nearest native line.
+        let fine = peak_hold(&native, d, &[12.4, 12.6, 13.0], 0.2);
+        assert_eq!(fine, vec![1.0, 1.0, 0.0]);
     }
 }
