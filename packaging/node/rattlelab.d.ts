@@ -2105,6 +2105,65 @@ export function drawBasins(canvas: CanvasElement, data: BasinsChartData, pixelRa
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function basinsSvg(data: BasinsChartData, width: number, height: number): string;
+// ------------------------------------------------------------------ run-up charts
+
+/** One idler of a run-up point as the run-up chart reads it (other fields are ignored). */
+export interface RunupChartIdler {
+  /** The idler's stage, 1-based. */
+  stage: number;
+  /** Its rattle metrics (SI): impact rate 1/s, RMS intensity N·s, dissipated power W. */
+  metrics: { impact_rate_hz?: number; rms_intensity_ns?: number; dissipated_power_w?: number; [k: string]: unknown };
+  /** Its level, dB (with noise constants). */
+  level_db?: number | null;
+}
+
+/** `drawRunup`'s data: a run-up result's `points` (`{ rpm, speeds: [{ speed, total_db?, idlers }] }`),
+ * and optionally the one working `speed` to show (else every speed). */
+export interface RunupChartData {
+  points: { rpm: number; speeds: { speed: number; total_db?: number | null; idlers: RunupChartIdler[] }[]; [k: string]: unknown }[];
+  speed?: number | null;
+  [k: string]: unknown;
+}
+
+/** The run-up chart's metrics: dissipated power (mW), impact rate (1/s), RMS intensity (N·s), level/total (dB). */
+export type RunupMetric = 'power' | 'impact_rate' | 'rms_intensity' | 'level';
+
+/** `drawCampbell`'s data: a run-up result's `campbell` object. */
+export interface CampbellChartData {
+  /** Engine speeds, rpm. */
+  rpm: number[];
+  /** Frequencies, Hz: one grid for every rpm, or one per rpm. */
+  frequency_hz: number[] | number[][];
+  /** One row per rpm, one amplitude per frequency, in `unit`. */
+  amplitude: number[][];
+  /** The amplitudes' SI unit. */
+  unit?: string;
+  /** `displacement` or `impacts`. */
+  signal?: string;
+  /** Engine orders drawn as lines f = order · rpm / 60. */
+  orders?: number[];
+  [k: string]: unknown;
+}
+
+/** Draws a run-up metric against engine speed: one line per idler, the per-speed totals, the
+ * worst case, a legend. Frame: x engine speed (rpm), y the metric. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function drawRunup(canvas: CanvasElement, data: RunupChartData, metric: RunupMetric, pixelRatio?: number): PlotFrame[];
+/** The run-up chart as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function runupSvg(data: RunupChartData, metric: RunupMetric, width: number, height: number): string;
+/** Draws the Campbell diagram: rpm across, Hz up, amplitude as colour (`db`: dB re the largest,
+ * down to −60; `linear`: in the data's unit) with a colour bar, engine-order lines labelled.
+ * Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function drawCampbell(canvas: CanvasElement, data: CampbellChartData, scale: 'db' | 'linear', pixelRatio?: number): PlotFrame[];
+/** The Campbell chart as SVG text. Throws without a document.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function campbellSvg(data: CampbellChartData, scale: 'db' | 'linear', width: number, height: number): string;
 // ------------------------------------------------------------------ measured traces
 
 /** The options of `harmonicsFromTrace`: the base period given (`period`, s) or from an engine
@@ -2173,3 +2232,157 @@ export function drawTrace(canvas: CanvasElement, trace: TraceHarmonics, pixelRat
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function traceSvg(trace: TraceHarmonics, width: number, height: number): string;
+
+// ------------------------------------------------------------------ run-up
+
+/** One node of an order's amplitude table: rpm and the amplitude there (one kind for all nodes). */
+export interface RunupTableNode {
+  /** Engine speed, rpm (nodes in increasing rpm). */
+  rpm: number;
+  /** rad/s. */
+  amplitude?: number;
+  /** % of the mean angular speed 2π·rpm/60. */
+  amplitude_percent?: number;
+}
+
+/** One engine order of a run-up: one of `amplitude`, `amplitude_percent` or `table`. */
+export interface RunupOrderDocument {
+  /** Per crankshaft revolution (multiples of 0.5 for four strokes). */
+  order: number;
+  /** Constant amplitude, rad/s. */
+  amplitude?: number;
+  /** Constant amplitude, % of the mean speed at each rpm. */
+  amplitude_percent?: number;
+  /** Amplitude against rpm: linear between the nodes, the end values outside. */
+  table?: RunupTableNode[];
+  /** rad (default 0). */
+  phase?: number;
+}
+
+/** A run-up document (`rattlelab runup`), SI and rpm. */
+export interface RunupDocument {
+  notes?: string;
+  /** The gearbox, inline or a gearbox preset name (or give `scenario`). */
+  gearbox?: GearboxDocument | string;
+  /** One pair instead, inline or a scenario preset name. */
+  scenario?: ScenarioDocument | string;
+  /** The engine form without `rpm` (the run-up sets it). */
+  engine: { cylinders: number; strokes?: 2 | 4; orders: RunupOrderDocument[] };
+  /** Engine speeds, rpm: `steps` values from `from` to `to`. */
+  rpm: { from: number; to: number; steps: number };
+  /** Working speeds to run, 1-based (default all; gearbox only). */
+  speeds?: number[];
+  run?: RunDocument;
+  campbell?: {
+    /** Default `displacement` (m); `impacts` is Σ I_k δ(t − t_k) (N). */
+    signal?: "displacement" | "impacts";
+    /** Default: the loudest idler (dissipated power) at each rpm. */
+    idler?: { speed: number; stage: number };
+    samples_per_period?: number;
+    /** Hz (default 2 × the highest order's frequency at the highest rpm). */
+    max_frequency_hz?: number;
+    /** Grid frequencies from 0 to max_frequency_hz (default 256). */
+    bins?: number;
+  };
+}
+
+/** `validateRunup`'s result. */
+export interface RunupValidation {
+  /** Engine speeds, rpm. */
+  rpm: number[];
+  /** Working speeds run, 1-based (empty for one pair). */
+  speeds: number[];
+  /** Stages of the gearbox (0 for one pair). */
+  stages: number;
+  /** Engine orders per revolution. */
+  orders: number[];
+  campbell: {
+    signal: "displacement" | "impacts";
+    /** `[speed, stage]`, or null: the loudest at each rpm. */
+    idler: [number, number] | null;
+    samples_per_period: number;
+    max_frequency_hz: number;
+    bins: number;
+  };
+  /** Simulations per rpm (the Campbell run included). */
+  runs_per_rpm: number;
+  notes: string | null;
+}
+
+/** One idler at one rpm (stage 0, name `pair`: the single pair of a scenario run-up). */
+export interface RunupIdler {
+  stage: number;
+  name: string;
+  metrics: Metrics;
+  /** Level of paper (11), dB (gearbox only). */
+  level_db?: number;
+  /** Motion period n, null when not periodic. */
+  period: number | null;
+}
+
+/** The results at one rpm. */
+export interface RunupPoint {
+  /** rpm. */
+  rpm: number;
+  /** Base period 60·(strokes/2)/rpm, s. */
+  period_s: number;
+  /** Per working speed run (speed 0: one pair); `total_db` of paper (13), gearbox only. */
+  speeds: Array<{ speed: number; total_db?: number; idlers: RunupIdler[] }>;
+  /** The idler of largest dissipated power (W), and the largest per-speed total (dB) with its speed. */
+  worst: { speed: number; stage: number; dissipated_power_w: number; total_db?: number; total_speed?: number };
+}
+
+/** One element of `runupPoints`' result. */
+export interface RunupPointResult {
+  /** Index of the rpm in `validateRunup(json).rpm`. */
+  index: number;
+  point: RunupPoint;
+  /** The Campbell row of that rpm: idler, analysed periods, amplitudes on the grid. */
+  campbell: { speed: number; stage: number; periods: number; amplitude: number[] };
+}
+
+/** `mergeRunup`'s result (`rattlelab runup`'s JSON). */
+export interface RunupResult {
+  rpm: number[];
+  points: RunupPoint[];
+  campbell: {
+    rpm: number[];
+    /** The common grid, Hz. */
+    frequency_hz: number[];
+    /** One row per rpm, one value per frequency, in `unit`. */
+    amplitude: number[][];
+    /** `[speed, stage]` of each row. */
+    idlers: Array<[number, number]>;
+    signal: "displacement" | "impacts";
+    unit: "m" | "N";
+    /** `none, peak hold onto the grid` (native lines at k/D, the largest within half a step). */
+    window: string;
+    /** Engine orders per revolution: lines f = order·rpm/60, Hz. */
+    orders: number[];
+  };
+}
+
+/** The names of the run-up presets (`runup-table2`). */
+export function runupPresetNames(): string[];
+/**
+ * The run-up preset's JSON text (with its `notes`).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function runupPreset(name: string): string;
+/**
+ * The run-up document's rpm values and settings; errors name the field.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function validateRunup(json: string): RunupValidation;
+/**
+ * The rpm indices `from .. to` (exclusive) of a run-up: every idler of every speed run at each;
+ * `onProgress(done, total)` counts rpm values, `false` cancels (throws).
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function runupPoints(json: string, from: number, to: number, onProgress: ProgressCallback): RunupPointResult[];
+/**
+ * Assembles `runupPoints` chunks (any split, any order, each rpm index once) into the run-up's
+ * result, identical to one run.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function mergeRunup(json: string, chunks: RunupPointResult[][]): RunupResult;

@@ -10,7 +10,9 @@ use super::args::{
     canvas, data, function, list, name, numbers, optional_finite, optional_whole, options, text,
     whole,
 };
-use super::{analysis, gearbox as gb, limits, optim, orbit, sensitivity as sens, trace, WasmError};
+use super::{
+    analysis, gearbox as gb, limits, optim, orbit, runup, sensitivity as sens, trace, WasmError,
+};
 use wasm_bindgen::prelude::*;
 
 /// Largest count argument (periods, samples, indices, sizes): the callee checks its own range.
@@ -677,6 +679,44 @@ pub fn sensitivity_svg(
     sens::sensitivity_svg_js(d, w, h)
 }
 
+// ------------------------------------------------------------------ run-up
+
+const RUNUP_DOC: &str = "run-up JSON text";
+
+/// JS `runupPreset(name)`: [`runup::runup_preset`].
+#[wasm_bindgen(js_name = runupPreset)]
+pub fn runup_preset(name_: JsValue) -> Result<String, WasmError> {
+    runup::runup_preset(&name(&name_, "name")?)
+}
+
+/// JS `validateRunup(json)`: [`runup::validate_runup`].
+#[wasm_bindgen(js_name = validateRunup)]
+pub fn validate_runup(json: JsValue) -> Result<JsValue, WasmError> {
+    runup::validate_runup(&text(&json, "json", RUNUP_DOC)?)
+}
+
+/// JS `runupPoints(json, from, to, onProgress)`: [`runup::runup_points`].
+#[wasm_bindgen(js_name = runupPoints)]
+pub fn runup_points(
+    json: JsValue,
+    from: JsValue,
+    to: JsValue,
+    on_progress: JsValue,
+) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", RUNUP_DOC)?;
+    let from = whole(&from, "from", 0, ANY)?;
+    let to = whole(&to, "to", 0, ANY)?;
+    runup::runup_points(&json, from, to, &progress(&on_progress)?)
+}
+
+/// JS `mergeRunup(json, chunks)`: [`runup::merge_runup`].
+#[wasm_bindgen(js_name = mergeRunup)]
+pub fn merge_runup(json: JsValue, chunks: JsValue) -> Result<JsValue, WasmError> {
+    let json = text(&json, "json", RUNUP_DOC)?;
+    let chunks = list(&chunks, "chunks", "chunks as runupPoints returns them")?;
+    runup::merge_runup(&json, &chunks)
+}
+
 // ------------------------------------------------------------------ periodic orbits
 
 const CONTINUED: &str = "{ parameter, branches, bifurcations }";
@@ -823,4 +863,67 @@ pub fn trace_svg(trace_: JsValue, width: JsValue, height: JsValue) -> Result<Str
     let d = data(&trace_, "trace", TRACE)?;
     let (w, h) = size(&width, &height)?;
     trace::trace_svg_js(d, w, h)
+}
+
+// ------------------------------------------------------------------ run-up charts
+
+const RUNUP: &str = "a run-up result ({ points, speed? })";
+const CAMPBELL: &str = "a run-up result's campbell object";
+
+/// JS `drawRunup(canvas, data, metric, pixelRatio?)`: [`super::runup_charts::draw_runup_js`].
+#[wasm_bindgen(js_name = drawRunup)]
+pub fn draw_runup(
+    canvas_: JsValue,
+    data_: JsValue,
+    metric: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawRunup")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", RUNUP)?;
+    let m = name(&metric, "metric")?;
+    super::runup_charts::draw_runup_js(c, d, &m, ratio(&pixel_ratio)?)
+}
+
+/// JS `runupSvg(data, metric, width, height)`: [`super::runup_charts::runup_svg_js`].
+#[wasm_bindgen(js_name = runupSvg)]
+pub fn runup_svg(
+    data_: JsValue,
+    metric: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", RUNUP)?;
+    let m = name(&metric, "metric")?;
+    let (w, h) = size(&width, &height)?;
+    super::runup_charts::runup_svg_js(d, &m, w, h)
+}
+
+/// JS `drawCampbell(canvas, data, scale, pixelRatio?)`: [`super::runup_charts::draw_campbell_js`].
+#[wasm_bindgen(js_name = drawCampbell)]
+pub fn draw_campbell(
+    canvas_: JsValue,
+    data_: JsValue,
+    scale: JsValue,
+    pixel_ratio: JsValue,
+) -> Result<JsValue, WasmError> {
+    super::draw::needs_document("drawCampbell")?;
+    let c = canvas(&canvas_, "canvas")?;
+    let d = data(&data_, "data", CAMPBELL)?;
+    let s = name(&scale, "scale")?;
+    super::runup_charts::draw_campbell_js(c, d, &s, ratio(&pixel_ratio)?)
+}
+
+/// JS `campbellSvg(data, scale, width, height)`: [`super::runup_charts::campbell_svg_js`].
+#[wasm_bindgen(js_name = campbellSvg)]
+pub fn campbell_svg(
+    data_: JsValue,
+    scale: JsValue,
+    width: JsValue,
+    height: JsValue,
+) -> Result<String, WasmError> {
+    let d = data(&data_, "data", CAMPBELL)?;
+    let s = name(&scale, "scale")?;
+    let (w, h) = size(&width, &height)?;
+    super::runup_charts::campbell_svg_js(d, &s, w, h)
 }
