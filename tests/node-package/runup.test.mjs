@@ -38,12 +38,12 @@ test('any split of the rpm values over workers merges to one run', () => {
   assert.deepEqual(whole.points.map((p) => p.period_s), [0.12, 0.08, 0.06]);
   assert.deepEqual(whole.campbell.frequency_hz, [0, 50, 100, 150, 200]);
   assert.equal(whole.campbell.unit, 'N');
-  assert.throws(() => r.mergeRunup(doc, [b]), /^chunks/);
+  assert.throws(() => r.mergeRunup(doc, [b]), { message: /^chunks/ });
 });
 
 test('a bad document names the field', () => {
   const bad = JSON.parse(doc);
   bad.rpm.from = -3;
-  assert.throws(() => r.validateRunup(JSON.stringify(bad)), /^rpm\.from/);
-  assert.throws(() => r.runupPoints(doc, 2, 9, () => true), /^to/);
+  assert.throws(() => r.validateRunup(JSON.stringify(bad)), { message: /^rpm\.from/ });
+  assert.throws(() => r.runupPoints(doc, 2, 9, () => true), { message: /^to/ });
 });
