@@ -271,18 +271,13 @@ impl Walk {
     }
 
     fn shear(&mut self) {
-        let s = self.flight;
-        self.m[0] += s * self.m[2];
-        self.m[1] += s * self.m[3];
+        crate::solver::shear(&mut self.m, self.flight);
         self.flight = 0.0;
     }
 
     fn impact(&mut self, u: f64, a: f64) {
-        let r = self.restitution;
         self.shear();
-        let c = (1.0 + r) * a / u;
-        let [m00, m01, m10, m11] = self.m;
-        self.m = [-r * m00, -r * m01, c * m00 - r * m10, c * m01 - r * m11];
+        self.m = crate::solver::saltation(self.m, self.restitution, u, a);
         if !self.m.iter().all(|v| v.is_finite()) {
             self.m = [0.0; 4];
             self.grazed = true;

@@ -85,6 +85,7 @@ pub use events::search_segments_per_period;
 pub use period::{StrobePoint, AT_BOUNDARY};
 use serde::Serialize;
 pub use stepper::{Event, Stepper};
+pub use tangent::{saltation, shear};
 pub use trajectory::{Segment, SegmentKind, State, Trajectory};
 
 /// One impact of the idler on a flank.

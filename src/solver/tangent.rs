@@ -17,6 +17,21 @@ use super::stepper::Event;
 use super::trajectory::{Segment, SegmentKind};
 use super::Lyapunov;
 
+/// Free flight for `s` seconds applied to the row-major tangent `m`: `m ← [[1, s], [0, 1]] · m`.
+pub fn shear(m: &mut [f64; 4], s: f64) {
+    m[0] += s * m[2];
+    m[1] += s * m[3];
+}
+
+/// An impact with approach speed `u` (m/s) and relative acceleration `a` (m/s²) under
+/// restitution `r` applied to the row-major tangent `m`: `[[−r, 0], [(1 + r) a / u, −r]] · m`
+/// (non-finite at an exact graze, u = 0).
+pub fn saltation(m: [f64; 4], r: f64, u: f64, a: f64) -> [f64; 4] {
+    let c = (1.0 + r) * a / u;
+    let [m00, m01, m10, m11] = m;
+    [-r * m00, -r * m01, c * m00 - r * m10, c * m01 - r * m11]
+}
+
 /// The tangent observer.
 pub(crate) struct Tangent {
     m: [f64; 4],
@@ -84,18 +99,13 @@ impl Tangent {
     }
 
     fn shear(&mut self) {
-        let s = self.flight;
-        self.m[0] += s * self.m[2];
-        self.m[1] += s * self.m[3];
+        shear(&mut self.m, self.flight);
         self.flight = 0.0;
     }
 
     fn impact(&mut self, u: f64, a: f64) {
-        let r = self.restitution;
         self.shear();
-        let c = (1.0 + r) * a / u;
-        let [m00, m01, m10, m11] = self.m;
-        self.m = [-r * m00, -r * m01, c * m00 - r * m10, c * m01 - r * m11];
+        self.m = saltation(self.m, self.restitution, u, a);
         if !self.m.iter().all(|v| v.is_finite()) {
             // An exact graze (u = 0) has no linearisation; the period is reported, not averaged.
             self.m = [0.0; 4];
