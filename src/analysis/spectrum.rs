@@ -12,7 +12,7 @@
 //! per period, 6.4 kHz at T = 80 ms).
 
 use crate::error::{Error, ParamError};
-use crate::solver::Simulation;
+use crate::solver::{Simulation, State};
 use rustfft::{num_complex::Complex, FftPlanner};
 use serde::{Deserialize, Serialize};
 
@@ -185,23 +185,10 @@ pub fn spectrum(
     let p = checked_periods(sim, periods, samples_per_period)?;
     let n = (p * samples_per_period) as usize;
     let duration = f64::from(p) * t_period;
-    let t0 = sim.record_start;
-    let x = (0..n)
-        .map(|i| {
-            let t = t0 + duration * i as f64 / n as f64;
-            let st = sim
-                .trajectory
-                .state_at(t)
-                .ok_or_else(|| ParamError::Missing {
-                    field: "trajectory".into(),
-                    reason: format!(" at t = {t} s (no recorded segment holds it)"),
-                })?;
-            Ok(match signal {
-                Signal::Displacement => st.x,
-                Signal::Velocity => st.x_dot,
-            })
-        })
-        .collect::<Result<Vec<f64>, ParamError>>()?;
+    let x = sample_window(sim, duration, n, |st| match signal {
+        Signal::Displacement => st.x,
+        Signal::Velocity => st.x_dot,
+    })?;
     let (frequency_hz, amplitude, peaks) = amplitude_spectrum(&x, duration, peaks);
     Ok(Spectrum {
         frequency_hz,
@@ -212,6 +199,31 @@ pub fn spectrum(
         samples_per_period,
         signal,
     })
+}
+
+/// `n` uniform samples `pick(state)` of the recorded trajectory over `duration` seconds from the
+/// start of the recorded window, at `t₀ + duration · i / n` (exact dense output, no
+/// interpolation); an error when a time lies outside the recorded segments.
+pub(crate) fn sample_window(
+    sim: &Simulation,
+    duration: f64,
+    n: usize,
+    pick: impl Fn(&State) -> f64,
+) -> Result<Vec<f64>, ParamError> {
+    let t0 = sim.record_start;
+    (0..n)
+        .map(|i| {
+            let t = t0 + duration * i as f64 / n as f64;
+            let st = sim
+                .trajectory
+                .state_at(t)
+                .ok_or_else(|| ParamError::Missing {
+                    field: "trajectory".into(),
+                    reason: format!(" at t = {t} s (no recorded segment holds it)"),
+                })?;
+            Ok(pick(&st))
+        })
+        .collect()
 }
 
 #[cfg(test)]

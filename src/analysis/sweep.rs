@@ -279,7 +279,8 @@ fn cell_at(m: &RegimeMap, x: f64, y: f64) -> Result<Cell, Error> {
     })
 }
 
-fn index_error(index: usize, len: usize) -> Error {
+/// The error for value `index` of a list of `len` values: a whole number from 0 to len − 1.
+pub(crate) fn index_error(index: usize, len: usize) -> Error {
     ParamError::OutOfRange {
         field: "index".into(),
         value: index as f64,

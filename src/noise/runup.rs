@@ -28,7 +28,8 @@
 
 use super::{energetic_sum, sound_pressure_level};
 use crate::analysis::metrics::Metrics;
-use crate::analysis::spectrum::{amplitude_spectrum, whole_motion_periods};
+use crate::analysis::spectrum::{amplitude_spectrum, sample_window, whole_motion_periods};
+use crate::analysis::sweep::index_error;
 pub use crate::doc::runup::{Campbell, CampbellSignal, Runup, RunupFile};
 use crate::error::{Error, ParamError, SolverError};
 use crate::model::Scenario;
@@ -350,20 +351,7 @@ fn displacement_row(
     step: f64,
 ) -> Result<Vec<f64>, Error> {
     let n = (p * samples_per_period) as usize;
-    let t0 = sim.record_start;
-    let x = (0..n)
-        .map(|i| {
-            let t = t0 + d * i as f64 / n as f64;
-            let st = sim
-                .trajectory
-                .state_at(t)
-                .ok_or_else(|| ParamError::Missing {
-                    field: "trajectory".into(),
-                    reason: format!(" at t = {t} s (no recorded segment holds it)"),
-                })?;
-            Ok(st.x)
-        })
-        .collect::<Result<Vec<f64>, ParamError>>()?;
+    let x = sample_window(sim, d, n, |st| st.x)?;
     let (_, native, _) = amplitude_spectrum(&x, d, 0);
     Ok(peak_hold(&native, d, grid, step))
 }
@@ -403,18 +391,6 @@ fn impacts_row(sim: &Simulation, d: f64, grid: &[f64], step: f64) -> Vec<f64> {
         .collect();
     let native = impact_lines(&impacts, d, native_bins(grid, step, d));
     peak_hold(&native, d, grid, step)
-}
-
-fn index_error(index: usize, len: usize) -> Error {
-    ParamError::OutOfRange {
-        field: "index".into(),
-        value: index as f64,
-        allowed: crate::error::Allowed::words(format!("from 0 to {}", len.saturating_sub(1)))
-            .with_lower(0.0, true, "")
-            .with_upper(len.saturating_sub(1) as f64, true, "")
-            .whole_number(),
-    }
-    .into()
 }
 
 /// The rpm indices `from..to` (half-open) of `r`, as a page worker computes its share;
