@@ -35,8 +35,11 @@ pub mod model;
 pub mod noise;
 pub mod optim;
 pub mod orbit;
+pub mod par;
 pub mod report;
 pub mod scenario;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod shard;
 pub mod solver;
 pub mod surrogate;
 #[cfg(target_arch = "wasm32")]

@@ -125,13 +125,11 @@ fn branch(
         Start::Cold => {
             #[cfg(not(target_arch = "wasm32"))]
             {
-                use rayon::prelude::*;
                 // Chunks keep progress reports flowing while all cores work.
                 for chunk in values.chunks(64) {
-                    let res: Result<Vec<_>, Error> = chunk
-                        .par_iter()
-                        .map(|&v| point(&scenario_at(sw, v, None)?, v).map(|(p, _)| p))
-                        .collect();
+                    let res = crate::par::map(chunk, |&v| {
+                        point(&scenario_at(sw, v, None)?, v).map(|(p, _)| p)
+                    });
                     points.extend(res?);
                     if !progress(chunk.len()) {
                         return Err(SolverError::Interrupted { work: "sweep" }.into());
@@ -245,13 +243,7 @@ pub fn run_map(
     let cell = |&(x, y): &(f64, f64)| cell_at(m, x, y);
     let mut cells = Vec::with_capacity(total);
     for chunk in coords.chunks(64) {
-        #[cfg(not(target_arch = "wasm32"))]
-        let res: Result<Vec<Cell>, Error> = {
-            use rayon::prelude::*;
-            chunk.par_iter().map(cell).collect()
-        };
-        #[cfg(target_arch = "wasm32")]
-        let res: Result<Vec<Cell>, Error> = chunk.iter().map(cell).collect();
+        let res = crate::par::map(chunk, cell);
         cells.extend(res?);
         if !progress(cells.len(), total) {
             return Err(SolverError::Interrupted { work: "regime map" }.into());

@@ -12,7 +12,8 @@ use clap::{Parser, Subcommand};
 use rattlelab::analysis::motion::MotionType;
 use rattlelab::analysis::spectrum::{spectrum, Signal};
 use rattlelab::analysis::sweep::{
-    run_map, run_sweep, Direction, MapFile, MapResult, SweepFile, SweepResult,
+    run_map, run_sweep, Cell, Direction, MapFile, MapResult, Sweep, SweepFile, SweepPoint,
+    SweepResult,
 };
 use rattlelab::error::{Error, ParamError};
 use rattlelab::figures::{figure, figures};
@@ -31,6 +32,10 @@ use rattlelab::solver::{simulate_with, Options};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+// The `--shard K/N` arms and `merge` (a file of this binary, not a binary of its own).
+#[path = "rattlelab/shard.rs"]
+mod shard_cli;
 
 #[derive(Parser)]
 #[command(
@@ -86,6 +91,10 @@ enum Command {
         /// Print one row per recorded impact as CSV instead of JSON.
         #[arg(long)]
         csv: bool,
+        /// Compute only shard K of N (K from 0 to N − 1) of the independent runs and print a
+        /// shard document for `rattlelab merge` (docs/sharding.md).
+        #[arg(long, value_name = "K/N", conflicts_with = "csv")]
+        shard: Option<String>,
     },
     /// Engine run-up: at every engine speed of the document, every idler of the gearbox (or the
     /// one pair) driven by the engine orders at that rpm, its rattle metrics and level, the
@@ -96,6 +105,10 @@ enum Command {
         /// Print one row per rpm × speed × idler as CSV (units in the header) instead of JSON.
         #[arg(long)]
         csv: bool,
+        /// Compute only shard K of N (K from 0 to N − 1) of the independent runs and print a
+        /// shard document for `rattlelab merge` (docs/sharding.md).
+        #[arg(long, value_name = "K/N", conflicts_with = "csv")]
+        shard: Option<String>,
     },
     /// Pseudo-arclength continuation of a periodic orbit through one parameter: the branches
     /// (stable and unstable), their Floquet multipliers and the bifurcations located on them
@@ -135,6 +148,10 @@ enum Command {
         /// Print one row per cell as CSV instead of JSON.
         #[arg(long)]
         csv: bool,
+        /// Compute only shard K of N (K from 0 to N − 1) of the independent runs and print a
+        /// shard document for `rattlelab merge` (docs/sharding.md).
+        #[arg(long, value_name = "K/N", conflicts_with = "csv")]
+        shard: Option<String>,
     },
     /// Basins of attraction: a grid of initial states (z₀, ż₀), each run for a transient and
     /// classified by the attractor (strobe cycle) it reaches (JSON, or one row per cell as CSV).
@@ -144,6 +161,10 @@ enum Command {
         /// Print one row per cell (z₀, ż₀, attractor index) as CSV instead of JSON.
         #[arg(long)]
         csv: bool,
+        /// Compute only shard K of N (K from 0 to N − 1) of the independent runs and print a
+        /// shard document for `rattlelab merge` (docs/sharding.md).
+        #[arg(long, value_name = "K/N", conflicts_with = "csv")]
+        shard: Option<String>,
     },
     /// Low-noise design: minimise the gearbox's worst-case noise over chosen variables with DE,
     /// SA, GA and the Kriging surrogate loop (JSON, or the convergence histories as CSV).
@@ -211,6 +232,16 @@ enum Command {
         /// Largest order analysed.
         #[arg(long, value_name = "K", default_value_t = rattlelab::doc::trace::DEFAULT_MAX_ORDER as f64)]
         max_order: f64,
+    },
+    /// Merge the shard documents of one sweep, map, basins grid or run-up (`--shard K/N`, in
+    /// any order) into exactly what one run of the document prints (JSON, or its CSV).
+    Merge {
+        /// The shard documents (JSON files), every shard of the job once.
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+        /// Print the CSV that `--csv` of one run prints instead of JSON.
+        #[arg(long)]
+        csv: bool,
     },
     /// Print a preset scenario or gearbox shipped with the tool (`table1`, `table2-gearbox`, ...).
     Preset {
@@ -295,8 +326,8 @@ fn run(cli: Cli) -> Result<String, Failure> {
             fit_noise,
             svg,
         } => gearbox_command(&gearbox, csv, calibrate_k, fit_noise.as_deref(), svg),
-        Command::Sweep { sweep, csv } => sweep_command(&sweep, csv),
-        Command::Runup { runup, csv } => runup_command(&runup, csv),
+        Command::Sweep { sweep, csv, shard } => sweep_command(&sweep, csv, shard.as_deref()),
+        Command::Runup { runup, csv, shard } => runup_command(&runup, csv, shard.as_deref()),
         Command::Continue { continuation, csv } => continue_command(&continuation, csv),
         Command::Spectrum {
             scenario,
@@ -306,8 +337,8 @@ fn run(cli: Cli) -> Result<String, Failure> {
             peaks,
             csv,
         } => spectrum_command(&scenario, &signal, periods, samples_per_period, peaks, csv),
-        Command::Map { map, csv } => map_command(&map, csv),
-        Command::Basins { basins, csv } => basins_command(&basins, csv),
+        Command::Map { map, csv, shard } => map_command(&map, csv, shard.as_deref()),
+        Command::Basins { basins, csv, shard } => basins_command(&basins, csv, shard.as_deref()),
         Command::Optimize {
             optimize,
             csv,
@@ -340,6 +371,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             };
             excitation_command(&trace, &settings)
         }
+        Command::Merge { shards, csv } => shard_cli::merge(&shards, csv),
         Command::Preset { name } => preset_command(&name),
         Command::Figure { id, json } => figure_command(&id, json),
         Command::Plot {
@@ -438,10 +470,14 @@ fn gearbox_command(
     Ok(serde_json::to_string_pretty(&v).expect("serialises") + "\n")
 }
 
-/// Run a sweep document, with progress on stderr.
-fn sweep_command(sweep: &PathBuf, csv: bool) -> Result<String, Failure> {
-    let file: SweepFile = rattlelab::doc::parse_file(&read_input(sweep)?)?;
+/// Run a sweep document, with progress on stderr (or one shard of it).
+fn sweep_command(sweep: &PathBuf, csv: bool, shard: Option<&str>) -> Result<String, Failure> {
+    let text = read_input(sweep)?;
+    let file: SweepFile = rattlelab::doc::parse_file(&text)?;
     let sw = file.validate()?;
+    if let Some(k) = shard {
+        return shard_cli::sweep(&text, &sw, k);
+    }
     let total = sw.values().len();
     let mut last = std::time::Instant::now();
     let result = run_sweep(&sw, &mut |done, all| {
@@ -449,21 +485,30 @@ fn sweep_command(sweep: &PathBuf, csv: bool) -> Result<String, Failure> {
         true
     })?;
     finish_progress(total);
+    Ok(sweep_output(&sw, &result, csv))
+}
+
+/// What `sweep` prints: the JSON with the notes, or the CSV.
+fn sweep_output(sw: &Sweep, result: &SweepResult, csv: bool) -> String {
     if csv {
-        return Ok(sweep_csv(&result));
+        return sweep_csv(result);
     }
-    let mut v = serde_json::to_value(&result).expect("serialises");
+    let mut v = serde_json::to_value(result).expect("serialises");
     if let Some(n) = &sw.notes() {
         v["notes"] = serde_json::json!(n);
     }
-    Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+    serde_json::to_string(&v).expect("serialises") + "\n"
 }
 
-/// Run a run-up document, with progress (rpm values) on stderr.
-fn runup_command(path: &PathBuf, csv: bool) -> Result<String, Failure> {
+/// Run a run-up document, with progress (rpm values) on stderr (or one shard of it).
+fn runup_command(path: &PathBuf, csv: bool, shard: Option<&str>) -> Result<String, Failure> {
     use rattlelab::noise::runup::{run, RunupFile};
-    let file: RunupFile = rattlelab::doc::parse_file(&read_input(path)?)?;
+    let text = read_input(path)?;
+    let file: RunupFile = rattlelab::doc::parse_file(&text)?;
     let r = file.validate()?;
+    if let Some(k) = shard {
+        return shard_cli::runup(&text, &r, k);
+    }
     let total = r.rpm().len();
     let mut last = std::time::Instant::now();
     let result = run(&r, &mut |done, all| {
@@ -471,14 +516,23 @@ fn runup_command(path: &PathBuf, csv: bool) -> Result<String, Failure> {
         true
     })?;
     finish_progress(total);
+    Ok(runup_output(&r, &result, csv))
+}
+
+/// What `runup` prints: the JSON with the notes, or the CSV.
+fn runup_output(
+    r: &rattlelab::noise::runup::Runup,
+    result: &rattlelab::noise::runup::RunupResult,
+    csv: bool,
+) -> String {
     if csv {
-        return Ok(runup_csv(&result));
+        return runup_csv(result);
     }
-    let mut v = serde_json::to_value(&result).expect("serialises");
+    let mut v = serde_json::to_value(result).expect("serialises");
     if let Some(n) = r.notes() {
         v["notes"] = serde_json::json!(n);
     }
-    Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+    serde_json::to_string(&v).expect("serialises") + "\n"
 }
 
 /// One row per rpm × working speed × idler of a run-up (speed and stage 0: the single pair).
@@ -622,10 +676,14 @@ fn spectrum_command(
     Ok(serde_json::to_string(&v).expect("serialises") + "\n")
 }
 
-/// Run a regime-map document, with progress on stderr.
-fn map_command(map: &PathBuf, csv: bool) -> Result<String, Failure> {
-    let file: MapFile = rattlelab::doc::parse_file(&read_input(map)?)?;
+/// Run a regime-map document, with progress on stderr (or one shard of it).
+fn map_command(map: &PathBuf, csv: bool, shard: Option<&str>) -> Result<String, Failure> {
+    let text = read_input(map)?;
+    let file: MapFile = rattlelab::doc::parse_file(&text)?;
     let m = file.validate()?;
+    if let Some(k) = shard {
+        return shard_cli::map(&text, &m, k);
+    }
     let total = m.values().0.len() * m.values().1.len();
     let mut last = std::time::Instant::now();
     let result = run_map(&m, &mut |done, all| {
@@ -639,16 +697,29 @@ fn map_command(map: &PathBuf, csv: bool) -> Result<String, Failure> {
     Ok(serde_json::to_string(&result).expect("serialises") + "\n")
 }
 
-/// Run a basins document, with progress on stderr.
-fn basins_command(path: &PathBuf, csv: bool) -> Result<String, Failure> {
-    let file: BasinsFile = rattlelab::doc::parse_file(&read_input(path)?)?;
+/// Run a basins document, with progress on stderr (or one shard of it).
+fn basins_command(path: &PathBuf, csv: bool, shard: Option<&str>) -> Result<String, Failure> {
+    let text = read_input(path)?;
+    let file: BasinsFile = rattlelab::doc::parse_file(&text)?;
     let b = file.validate()?;
+    if let Some(k) = shard {
+        return shard_cli::basins(&text, &b, k);
+    }
     let mut last = std::time::Instant::now();
     let result = rattlelab::orbit::basins::run(&b, &mut |done, all| {
         progress_line(&mut last, done, all, "cells");
         true
     })?;
     finish_progress(b.cells());
+    Ok(basins_output(&b, &result, csv))
+}
+
+/// What `basins` prints: the JSON with the notes, or one CSV row per cell.
+fn basins_output(
+    b: &rattlelab::orbit::basins::Basins,
+    result: &rattlelab::orbit::basins::BasinsResult,
+    csv: bool,
+) -> String {
     if csv {
         let mut out = String::from("z_m,z_dot_m_per_s,attractor\n");
         let nz = result.z.len();
@@ -656,13 +727,13 @@ fn basins_command(path: &PathBuf, csv: bool) -> Result<String, Failure> {
             let (z, v) = (result.z[i % nz], result.z_dot[i / nz]);
             out.push_str(&format!("{z},{v},{a}\n"));
         }
-        return Ok(out);
+        return out;
     }
-    let mut v = serde_json::to_value(&result).expect("serialises");
+    let mut v = serde_json::to_value(result).expect("serialises");
     if let Some(n) = b.notes() {
         v["notes"] = serde_json::json!(n);
     }
-    Ok(serde_json::to_string(&v).expect("serialises") + "\n")
+    serde_json::to_string(&v).expect("serialises") + "\n"
 }
 
 /// Run an optimisation document's algorithms over its seeds, with progress on stderr (and a
@@ -987,34 +1058,55 @@ fn finish_progress(total: usize) {
 
 /// One row per recorded impact of a sweep.
 fn sweep_csv(r: &SweepResult) -> String {
-    let unit = if r.unit.is_empty() { "1" } else { r.unit };
-    let mut out = format!(
-        "direction,value_{unit},flank,intensity_Ns,x_m,impacts_per_period,period,lyapunov_per_period\n"
-    );
+    let mut out = sweep_csv_header(r.unit);
     for b in &r.branches {
-        let dir = match b.direction {
-            Direction::Forward => "forward",
-            _ => "backward",
-        };
         for p in &b.points {
-            let per = p.motion.period.map_or(String::new(), |n| n.to_string());
-            let ly = p
-                .motion
-                .lyapunov_per_period
-                .map_or("-inf".to_string(), |l| l.to_string());
-            for k in 0..p.intensity.len() {
-                out.push_str(&format!(
-                    "{dir},{},{},{},{},{},{per},{ly}\n",
-                    p.value, p.flank[k], p.intensity[k], p.x[k], p.motion.impacts_per_period
-                ));
-            }
+            out.push_str(&sweep_point_csv(b.direction, p));
         }
+    }
+    out
+}
+
+/// The header line of a sweep's CSV, for the parameter's SI `unit`.
+fn sweep_csv_header(unit: &str) -> String {
+    let unit = if unit.is_empty() { "1" } else { unit };
+    format!(
+        "direction,value_{unit},flank,intensity_Ns,x_m,impacts_per_period,period,lyapunov_per_period\n"
+    )
+}
+
+/// The CSV rows of one sweep point (one per recorded impact).
+fn sweep_point_csv(direction: Direction, p: &SweepPoint) -> String {
+    let dir = match direction {
+        Direction::Forward => "forward",
+        _ => "backward",
+    };
+    let per = p.motion.period.map_or(String::new(), |n| n.to_string());
+    let ly = p
+        .motion
+        .lyapunov_per_period
+        .map_or("-inf".to_string(), |l| l.to_string());
+    let mut out = String::new();
+    for k in 0..p.intensity.len() {
+        out.push_str(&format!(
+            "{dir},{},{},{},{},{},{per},{ly}\n",
+            p.value, p.flank[k], p.intensity[k], p.x[k], p.motion.impacts_per_period
+        ));
     }
     out
 }
 
 /// One row per regime-map cell.
 fn map_csv(r: &MapResult) -> String {
+    let mut out = map_csv_header(r.units);
+    for c in &r.cells {
+        out.push_str(&map_cell_csv(c));
+    }
+    out
+}
+
+/// The header line of a map's CSV, for the axes' SI units.
+fn map_csv_header(units: (&str, &str)) -> String {
     let u = |s: &str| {
         if s.is_empty() {
             "1".to_string()
@@ -1022,30 +1114,31 @@ fn map_csv(r: &MapResult) -> String {
             s.replace('/', "_per_")
         }
     };
-    let mut out = format!(
+    format!(
         "x_{},y_{},class,impacts_per_period,period,lyapunov_per_period,max_abs_intensity_Ns,threshold_ratio\n",
-        u(r.units.0),
-        u(r.units.1)
-    );
-    for c in &r.cells {
-        let m = &c.motion;
-        out.push_str(&format!(
-            "{},{},{},{},{},{},{},{}\n",
-            c.x,
-            c.y,
-            serde_json::to_value(m.class)
-                .expect("class")
-                .as_str()
-                .unwrap_or(""),
-            m.impacts_per_period,
-            m.period.map_or(String::new(), |n| n.to_string()),
-            m.lyapunov_per_period
-                .map_or("-inf".to_string(), |l| l.to_string()),
-            m.max_abs_intensity,
-            c.threshold_ratio
-        ));
-    }
-    out
+        u(units.0),
+        u(units.1)
+    )
+}
+
+/// The CSV row of one map cell.
+fn map_cell_csv(c: &Cell) -> String {
+    let m = &c.motion;
+    format!(
+        "{},{},{},{},{},{},{},{}\n",
+        c.x,
+        c.y,
+        serde_json::to_value(m.class)
+            .expect("class")
+            .as_str()
+            .unwrap_or(""),
+        m.impacts_per_period,
+        m.period.map_or(String::new(), |n| n.to_string()),
+        m.lyapunov_per_period
+            .map_or("-inf".to_string(), |l| l.to_string()),
+        m.max_abs_intensity,
+        c.threshold_ratio
+    )
 }
 
 fn main() -> ExitCode {

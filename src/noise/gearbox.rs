@@ -2,7 +2,9 @@
 //! non-engaged idler is simulated, its level `l_p,i,e` computed from its largest impact-intensity
 //! magnitude over the recorded periods, the levels summed energetically into `l_psum,e`, and
 //! `Y_r = max_e l_psum,e`. Identical idler simulations (an idler on the output shaft sees the same
-//! drive in every speed) are computed once.
+//! drive in every speed) are computed once. Natively the distinct idler runs are spread over all
+//! cores (rayon) and collected in order, so the result is the sequential one bit for bit; in wasm
+//! they run in turn.
 
 use super::{energetic_sum, sound_pressure_level};
 use crate::analysis::metrics::Metrics;
@@ -89,10 +91,13 @@ pub fn evaluate_with(
         }
     }
     let mut results = Vec::with_capacity(distinct.len());
-    for (done, s) in distinct.iter().enumerate() {
-        let sim = simulate(s)?;
-        results.push((sim.summary, Metrics::of(&sim, s)));
-        if !progress(done + 1, distinct.len()) {
+    let run = |s: &Scenario| simulate(s).map(|sim| (sim.summary, Metrics::of(&sim, s)));
+    // Natively the distinct idler runs go over all cores in chunks (progress after each), in
+    // index order: the sequential loop's result bit for bit.
+    for part in distinct.chunks(crate::par::chunk_len()) {
+        let res = crate::par::map(part, run);
+        results.extend(res?);
+        if !progress(results.len(), distinct.len()) {
             return Err(crate::error::SolverError::Interrupted {
                 work: "gearbox evaluation",
             }

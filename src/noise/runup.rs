@@ -417,18 +417,8 @@ pub fn points(
     let indices: Vec<usize> = (from..to).collect();
     let total = indices.len();
     let mut out = Vec::with_capacity(total);
-    #[cfg(not(target_arch = "wasm32"))]
-    let chunk = rayon::current_num_threads().max(1);
-    #[cfg(target_arch = "wasm32")]
-    let chunk = 1;
-    for part in indices.chunks(chunk) {
-        #[cfg(not(target_arch = "wasm32"))]
-        let res: Result<Vec<PointResult>, Error> = {
-            use rayon::prelude::*;
-            part.par_iter().map(|&i| point(r, i)).collect()
-        };
-        #[cfg(target_arch = "wasm32")]
-        let res: Result<Vec<PointResult>, Error> = part.iter().map(|&i| point(r, i)).collect();
+    for part in indices.chunks(crate::par::chunk_len()) {
+        let res = crate::par::map(part, |&i| point(r, i));
         out.extend(res?);
         if !progress(out.len(), total) {
             return Err(SolverError::Interrupted { work: "run-up" }.into());

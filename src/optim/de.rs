@@ -241,32 +241,42 @@ impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for DeSolver<'_, R> {
 
     /// One generation: a trial per member (mutation, crossover, greedy selection); cut short,
     /// it reports `MaxEvaluations`.
+    /// One generation. DE/rand/1 and DE/best/1 draw every trial from the current population
+    /// first and evaluate them as one batch (in parallel natively): the same trials, values
+    /// and selections as one after the other. DE/current-to-pbest/1 draws from the archive,
+    /// which grows during the generation, so it evaluates each trial as it is drawn.
     fn next_iter(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<Option<TerminationReason>> {
         let np = self.de.population;
         let best_idx = best_index(&self.pop);
         let mut order: Vec<usize> = (0..np).collect();
-        if let Strategy::CurrentToPBest1 { .. } = self.de.strategy {
+        let archive = matches!(self.de.strategy, Strategy::CurrentToPBest1 { .. });
+        if archive {
             order.sort_by(|&a, &b| rank(&self.pop[a], &self.pop[b]));
         }
         let mut next = self.pop.clone();
         let (mut s_f, mut s_cr) = (Vec::new(), Vec::new());
         let mut stopped_mid = false;
+        let mut draws: Vec<(f64, f64, Vec<f64>)> = Vec::new();
+        let room = if archive { 0 } else { np.min(ctx.remaining()) };
+        for i in 0..room {
+            draws.push(self.trial(i, best_idx, &order, ctx.bounds()));
+        }
+        let mut batch = ctx
+            .evaluate_many(draws.iter_mut().map(|d| std::mem::take(&mut d.2)).collect())?
+            .into_iter();
         for (i, slot) in next.iter_mut().enumerate() {
-            if ctx.exhausted() {
-                stopped_mid = true;
-                break;
-            }
-            let (fi, cri) = if self.de.adaptive {
-                (
-                    sample_f(self.mu.0, self.rng),
-                    sample_cr(self.mu.1, self.rng),
-                )
+            let ((fi, cri), trial) = if archive {
+                if ctx.exhausted() {
+                    stopped_mid = true;
+                    break;
+                }
+                let (fi, cri, u) = self.trial(i, best_idx, &order, ctx.bounds());
+                ((fi, cri), ctx.evaluate(u)?)
             } else {
-                (self.de.f, self.de.cr)
+                let fc = draws.get(i).map_or((0.0, 0.0), |d| (d.0, d.1));
+                (fc, batch.next())
             };
-            let v = self.mutant(i, fi, best_idx, &order, ctx.bounds());
-            let u = self.crossover(i, &v, cri);
-            let Some(trial) = ctx.evaluate(u)? else {
+            let Some(trial) = trial else {
                 stopped_mid = true;
                 break;
             };
@@ -274,7 +284,7 @@ impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for DeSolver<'_, R> {
                 if trial.better_than(&self.pop[i]) {
                     s_f.push(fi);
                     s_cr.push(cri);
-                    if matches!(self.de.strategy, Strategy::CurrentToPBest1 { .. }) {
+                    if archive {
                         self.archive.push(self.pop[i].x.clone());
                     }
                 }
@@ -288,6 +298,26 @@ impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for DeSolver<'_, R> {
 }
 
 impl<R: Rng + ?Sized> DeSolver<'_, R> {
+    /// Member `i`'s F and CR (sampled when adaptive) and its trial vector.
+    fn trial(
+        &mut self,
+        i: usize,
+        best: usize,
+        order: &[usize],
+        b: &Bounds,
+    ) -> (f64, f64, Vec<f64>) {
+        let (fi, cri) = if self.de.adaptive {
+            (
+                sample_f(self.mu.0, self.rng),
+                sample_cr(self.mu.1, self.rng),
+            )
+        } else {
+            (self.de.f, self.de.cr)
+        };
+        let v = self.mutant(i, fi, best, order, b);
+        let u = self.crossover(i, &v, cri);
+        (fi, cri, u)
+    }
     /// The mutant `V_i` (18) of the strategy, brought inside the bounds.
     fn mutant(&mut self, i: usize, fi: f64, best: usize, order: &[usize], b: &Bounds) -> Vec<f64> {
         let (pop, np, d) = (&self.pop, self.de.population, b.dim());

@@ -151,24 +151,48 @@ impl<P: Problem + ?Sized> Context<'_, P> {
     pub fn exhausted(&self) -> bool {
         self.state.cancelled || self.state.evaluations >= self.state.max_evaluations
     }
-    /// Evaluates up to `n` points drawn uniformly in the bounds, one draw per evaluation, and
-    /// stops (drawing no further point) once the context is exhausted: the initial population
-    /// of DE and the GA, and SA's temperature samples.
+    /// Evaluates up to `n` points drawn uniformly in the bounds, one draw per evaluation, as
+    /// many as the budget leaves room for, as one batch ([`Context::evaluate_many`]): the
+    /// initial population of DE and the GA, and SA's temperature samples.
     pub fn evaluate_random<R: rand::Rng + ?Sized>(
         &mut self,
         n: usize,
         rng: &mut R,
     ) -> crate::Result<Vec<Evaluation>> {
-        let mut out = Vec::with_capacity(n);
-        for _ in 0..n {
+        // Drawn first, as many as the budget leaves room for, then evaluated as one batch: the
+        // same draws and evaluations as one point after the other.
+        let xs: Vec<Vec<f64>> = (0..n.min(self.remaining()))
+            .map(|_| super::problem::random_point(self.bounds(), rng))
+            .collect();
+        self.evaluate_many(xs)
+    }
+    /// How many evaluations may still follow: 0 once [`Context::exhausted`].
+    pub fn remaining(&self) -> usize {
+        if self.state.cancelled {
+            0
+        } else {
+            self.state
+                .max_evaluations
+                .saturating_sub(self.state.evaluations)
+        }
+    }
+    /// Evaluates the points of `xs` the budget leaves room for as one batch (in parallel when
+    /// the problem's [`Problem::objectives`] is), then counts them, updates the best and tells
+    /// the observers in order, exactly as [`Context::evaluate`] of one after the other would: a
+    /// cancel after the k-th leaves the rest uncounted, and the first error in order is
+    /// returned. Returns the evaluations counted, in order (fewer than `xs` when the budget
+    /// ran out or the run was cancelled).
+    pub fn evaluate_many(&mut self, mut xs: Vec<Vec<f64>>) -> crate::Result<Vec<Evaluation>> {
+        xs.truncate(self.remaining());
+        let fs = self.problem.objectives(&xs);
+        let mut out = Vec::with_capacity(xs.len());
+        for (x, f) in xs.into_iter().zip(fs) {
             if self.exhausted() {
                 break;
             }
-            let x = super::problem::random_point(self.bounds(), rng);
-            match self.evaluate(x)? {
-                Some(e) => out.push(e),
-                None => break,
-            }
+            let e = Evaluation::from_objective(self.problem, x, f)?;
+            self.record(&e);
+            out.push(e);
         }
         Ok(out)
     }
@@ -179,17 +203,21 @@ impl<P: Problem + ?Sized> Context<'_, P> {
             return Ok(None);
         }
         let e = Evaluation::of(self.problem, x)?;
+        self.record(&e);
+        Ok(Some(e))
+    }
+    /// Counts evaluation `e`, keeps the best and tells the observers.
+    fn record(&mut self, e: &Evaluation) {
         let s = &mut self.state;
         s.evaluations += 1;
         if s.best.as_ref().is_none_or(|b| e.better_than(b)) {
             s.best = Some(e.clone());
         }
         for o in self.observers.iter_mut() {
-            if o.on_evaluation(&self.state, &e).is_break() {
+            if o.on_evaluation(&self.state, e).is_break() {
                 self.state.cancelled = true;
             }
         }
-        Ok(Some(e))
     }
 }
 

@@ -181,22 +181,20 @@ impl<P: Problem + ?Sized, R: Rng + ?Sized> Solver<P> for GaSolver<'_, R> {
     /// `MaxEvaluations`.
     fn next_iter(&mut self, ctx: &mut Context<'_, P>) -> crate::Result<Option<TerminationReason>> {
         let n = self.ga.population;
-        let mut children: Vec<Evaluation> = Vec::with_capacity(n);
-        let mut out_of_budget = false;
-        while children.len() < n && !out_of_budget {
+        // The children depend on the parents only, so they are drawn first (as many as the
+        // budget leaves room for) and evaluated as one batch, in parallel natively: the same
+        // children and values as evaluating each as it is drawn.
+        let want = n.min(ctx.remaining());
+        let mut xs: Vec<Vec<f64>> = Vec::with_capacity(want);
+        while xs.len() < want {
             let (c1, c2) = self.offspring(ctx.bounds());
-            for c in [c1, c2] {
-                if children.len() < n {
-                    match ctx.evaluate(c)? {
-                        Some(e) => children.push(e),
-                        None => {
-                            out_of_budget = true;
-                            break;
-                        }
-                    }
-                }
+            xs.push(c1);
+            if xs.len() < want {
+                xs.push(c2);
             }
         }
+        let mut children = ctx.evaluate_many(xs)?;
+        let out_of_budget = children.len() < n;
         // Elitism: the best parents replace the worst children.
         let mut parents = self.pop.clone();
         parents.sort_by(rank);

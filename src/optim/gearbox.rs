@@ -29,7 +29,7 @@ use crate::error::{whole, Allowed, Error, ErrorDetail, ParamError, SolverError};
 use crate::model::gearbox::Gearbox;
 use crate::noise::gearbox::{evaluate, GearboxNoise};
 use serde::Serialize;
-use std::cell::RefCell;
+use std::sync::Mutex;
 
 pub use crate::doc::presets::OPTIMIZE_PRESETS;
 
@@ -689,7 +689,7 @@ pub struct DesignFailure {
 /// failed ([`GearboxDesign::failures`]).
 pub struct GearboxDesign<'a> {
     opt: &'a Optimization,
-    failures: RefCell<Vec<DesignFailure>>,
+    failures: Mutex<Vec<DesignFailure>>,
 }
 
 impl<'a> GearboxDesign<'a> {
@@ -697,7 +697,7 @@ impl<'a> GearboxDesign<'a> {
     pub fn new(opt: &'a Optimization) -> Self {
         Self {
             opt,
-            failures: RefCell::new(Vec::new()),
+            failures: Mutex::new(Vec::new()),
         }
     }
 
@@ -712,7 +712,10 @@ impl<'a> GearboxDesign<'a> {
 
     /// The designs whose evaluation failed so far, in order.
     pub fn failures(&self) -> Vec<DesignFailure> {
-        self.failures.borrow().clone()
+        self.failures
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .clone()
     }
 }
 
@@ -722,25 +725,30 @@ impl Problem for GearboxDesign<'_> {
     }
 
     fn objective(&self, x: &[f64]) -> crate::Result<f64> {
-        match evaluate_envelope(self.opt, &self.gearbox_at(x)) {
-            Ok(cases) => Ok(cases
-                .iter()
-                .map(|(_, r)| r.worst_db)
-                .fold(f64::NEG_INFINITY, f64::max)),
-            Err(e) => {
-                if local_to_design(&e) {
-                    self.failures.borrow_mut().push(DesignFailure {
-                        design: x.to_vec(),
-                        error: e.detail(),
-                    });
-                }
-                Err(e)
-            }
-        }
+        let cases = evaluate_envelope(self.opt, &self.gearbox_at(x))?;
+        Ok(cases
+            .iter()
+            .map(|(_, r)| r.worst_db)
+            .fold(f64::NEG_INFINITY, f64::max))
+    }
+
+    /// A population's designs over all cores (each design's idler runs too), in order.
+    fn objectives(&self, xs: &[Vec<f64>]) -> Vec<crate::Result<f64>> {
+        crate::par::map_all(xs, |x| self.objective(x))
     }
 
     fn tolerates(&self, error: &Error) -> bool {
         local_to_design(error)
+    }
+
+    fn failed(&self, x: &[f64], error: &Error) {
+        self.failures
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .push(DesignFailure {
+                design: x.to_vec(),
+                error: error.detail(),
+            });
     }
 
     fn constraints(&self, x: &[f64]) -> crate::Result<Vec<f64>> {

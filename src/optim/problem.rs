@@ -111,6 +111,18 @@ pub trait Problem {
     fn constraints(&self, _x: &[f64]) -> crate::Result<Vec<f64>> {
         Ok(Vec::new())
     }
+    /// The objective at every point of `xs`, in order: a population evaluated at once
+    /// ([`super::executor::Context::evaluate_many`]). The default evaluates them in turn; a
+    /// problem whose objective is expensive and thread-safe evaluates them in parallel
+    /// ([`crate::par::map_all`]), which gives the same values. It must have no side effect
+    /// that depends on the order: failures are reported through [`Problem::failed`].
+    fn objectives(&self, xs: &[Vec<f64>]) -> Vec<crate::Result<f64>> {
+        xs.iter().map(|x| self.objective(x)).collect()
+    }
+    /// Told, in evaluation order, of every design whose objective failed with an error the
+    /// problem tolerates ([`Problem::tolerates`]), when the executor scores it as failed. The
+    /// default does nothing.
+    fn failed(&self, _x: &[f64], _error: &crate::Error) {}
 }
 
 /// A problem made of closures: `f(x)` and optionally `g(x)` (constraints `g_i ≤ 0`).
@@ -164,9 +176,23 @@ pub struct Evaluation {
 impl Evaluation {
     /// Evaluates `problem` at `x`.
     pub fn of(problem: &(impl Problem + ?Sized), x: Vec<f64>) -> crate::Result<Self> {
-        let f = match problem.objective(&x) {
+        let f = problem.objective(&x);
+        Self::from_objective(problem, x, f)
+    }
+    /// The evaluation of `problem` at `x` from its objective's outcome `f` (computed before,
+    /// e.g. in a parallel batch): a tolerated error scores the design as failed and tells
+    /// [`Problem::failed`]; another error is returned.
+    pub fn from_objective(
+        problem: &(impl Problem + ?Sized),
+        x: Vec<f64>,
+        f: crate::Result<f64>,
+    ) -> crate::Result<Self> {
+        let f = match f {
             Ok(f) => f,
-            Err(e) if problem.tolerates(&e) => return Ok(Self::failed(x)),
+            Err(e) if problem.tolerates(&e) => {
+                problem.failed(&x, &e);
+                return Ok(Self::failed(x));
+            }
             Err(e) => return Err(e),
         };
         let f = if f.is_nan() { f64::INFINITY } else { f };

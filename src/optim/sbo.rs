@@ -455,12 +455,8 @@ impl<P: Problem + ?Sized> Solver<P> for SboSolver<'_> {
         let (n0, d) = (self.initial_points, ctx.bounds().dim());
         let unit = doe::maximin_latin_hypercube(n0, d, 1, 50 * n0, self.sbo.seed);
         let design = doe::scale_to_bounds(&unit, ctx.bounds().lower(), ctx.bounds().upper());
-        for x in design {
-            match ctx.evaluate(x)? {
-                Some(e) => self.data.push(e),
-                None => break,
-            }
-        }
+        // One batch: the design's true evaluations are independent (in parallel natively).
+        self.data = ctx.evaluate_many(design)?;
         self.initial = self.data.clone();
         Ok(())
     }

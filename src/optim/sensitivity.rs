@@ -388,14 +388,18 @@ impl Run<'_, '_> {
         let design = doe::scale_to_bounds(&unit, b.lower(), b.upper());
         let total = self.study.true_evaluations();
         let (mut x, mut y) = (Vec::new(), Vec::new());
-        for p in design {
-            if let Ok(v) = self.problem.objective(&p) {
-                if v.is_finite() {
-                    x.push(p);
-                    y.push(v);
+        // In chunks over all cores natively (the points are independent), kept in order.
+        for part in design.chunks(crate::par::chunk_len()) {
+            let values = self.problem.objectives(part);
+            for (p, v) in part.iter().zip(values) {
+                if let Ok(v) = v {
+                    if v.is_finite() {
+                        x.push(p.clone());
+                        y.push(v);
+                    }
                 }
+                self.tick(Phase::Design, total)?;
             }
-            self.tick(Phase::Design, total)?;
         }
         let failed_points = s.points - y.len();
         let model = KrigingParams::new()

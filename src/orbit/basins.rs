@@ -200,13 +200,7 @@ pub fn rows(
     let total = indices.len();
     let mut cells = Vec::with_capacity(total);
     for chunk in indices.chunks(64) {
-        #[cfg(not(target_arch = "wasm32"))]
-        let res: Result<Vec<CellOutcome>, Error> = {
-            use rayon::prelude::*;
-            chunk.par_iter().map(|&i| cell(b, i)).collect()
-        };
-        #[cfg(target_arch = "wasm32")]
-        let res: Result<Vec<CellOutcome>, Error> = chunk.iter().map(|&i| cell(b, i)).collect();
+        let res = crate::par::map(chunk, |&i| cell(b, i));
         cells.extend(res?);
         if !progress(cells.len(), total) {
             return Err(SolverError::Interrupted { work: "basins" }.into());
