@@ -85,24 +85,36 @@ export function mountPanels() {
     tab.textContent = p.label;
     nav.append(tab);
     const main = document.createElement('main');
-    main.className = `${p.layout} tab-panel`;
+    main.className = 'tab-panel';
     main.id = `panel-${p.id}`;
     main.setAttribute('role', 'tabpanel');
     main.setAttribute('aria-labelledby', tab.id);
     main.hidden = k > 0;
-    main.innerHTML = p.markup;
+    // The panel's grid (its layout class) holds the markup, except the action bar (Run, Cancel,
+    // progress, status), which goes first in <main>, outside the grid: there it is first in the
+    // keyboard's order and stays on screen (position: sticky) however far the panel scrolls, which
+    // a grid item cannot (its grid area would bound it).
+    const body = document.createElement('div');
+    body.className = `${p.layout} panel-body`;
+    body.innerHTML = p.markup;
+    const bar = body.querySelector(':scope > .action-bar');
+    if (bar) main.append(bar);
+    main.append(body);
     document.body.insertBefore(main, foot);
   }
   PANELS.forEach((p, k) => {
     const tab = $(`tab-${p.id}`);
     tab.addEventListener('click', () => showTab(p.name));
     tab.addEventListener('keydown', (/** @type {KeyboardEvent} */ event) => {
-      const step = event.key === 'ArrowRight' ? 1 : event.key === 'ArrowLeft' ? -1 : 0;
-      if (!step) return;
+      const n = PANELS.length;
+      const to = { ArrowRight: k + 1, ArrowLeft: k - 1, Home: 0, End: n - 1 }[event.key];
+      if (to === undefined) return;
       event.preventDefault();
-      const next = PANELS[(k + step + PANELS.length) % PANELS.length];
+      const next = PANELS[(to + n) % n];
       showTab(next.name);
-      $(`tab-${next.id}`).focus();
+      const nextTab = $(`tab-${next.id}`);
+      nextTab.focus();
+      nextTab.scrollIntoView({ block: 'nearest', inline: 'nearest' });
     });
   });
 }

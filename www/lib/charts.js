@@ -10,12 +10,13 @@ export function pixelRatio() {
 }
 
 /**
- * Sizes a canvas to its CSS width (px, at least minWidth), height = width × aspect within
- * [min, max] CSS px, with a backing store of that size × the device pixel ratio, so charts are
- * crisp on HiDPI screens. Returns the pixel ratio the chart must be drawn with.
+ * Sizes a canvas to its CSS width (px, at least minWidth: by default 240, the smallest layout every
+ * chart of the core draws at), height = width × aspect within [min, max] CSS px, with a backing
+ * store of that size × the device pixel ratio, so charts are crisp on HiDPI screens. Returns the
+ * pixel ratio the chart must be drawn with.
  * @param {HTMLCanvasElement} c
  */
-export function fitCanvas(c, aspect = 0.5, min = 300, max = 560, minWidth = 480) {
+export function fitCanvas(c, aspect = 0.5, min = 300, max = 560, minWidth = 240) {
   const width = Math.max(minWidth, Math.round(c.clientWidth || (c.parentElement && c.parentElement.clientWidth) || 900));
   const height = Math.round(Math.min(Math.max(width * aspect, min), max));
   const ratio = pixelRatio();

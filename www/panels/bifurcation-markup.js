@@ -1,6 +1,15 @@
 // @ts-check
-// The bifurcation panel's markup: the shell puts it inside <main id="panel-bif" class="an tab-panel">.
+// The bifurcation panel's markup: the shell puts its action bar (Run, Cancel, progress, status; sticky) first in
+// <main id="panel-bif" class="tab-panel">, then the rest inside a <div class="an panel-body"> (the grid).
 export const markup = `
+<div class="action-bar" id="bif-run-bar" role="group" aria-label="Run the sweep">
+  <div class="actions">
+    <button type="submit" form="bif-form" id="bif-run" class="primary" disabled>Run sweep</button>
+    <button type="button" id="bif-cancel" class="secondary" disabled>Cancel</button>
+  </div>
+  <progress id="bif-progress" max="1" value="0" aria-label="Sweep progress"></progress>
+  <p class="status" id="bif-status" aria-live="polite">Loading…</p>
+</div>
 <form id="bif-form" class="panel an-form" novalidate autocomplete="off">
   <div class="an-head">
     <div class="field preset-field">
@@ -45,12 +54,6 @@ export const markup = `
       <p class="hint" id="bif-plan"></p>
       <p class="form-error" id="bif-error" aria-live="polite"></p>
       <p class="hint work-limit" id="bif-limits" aria-live="polite" hidden></p>
-      <div class="actions">
-        <button type="submit" id="bif-run" class="primary" disabled>Run sweep</button>
-        <button type="button" id="bif-cancel" class="secondary" disabled>Cancel</button>
-      </div>
-      <progress id="bif-progress" max="1" value="0" aria-label="Sweep progress"></progress>
-      <p class="status" id="bif-status" aria-live="polite">Loading…</p>
     </fieldset>
   </div>
 </form>
@@ -105,10 +108,12 @@ export const markup = `
     </fieldset>
     <fieldset>
       <legend>Bifurcations found</legend>
-      <table class="gb-results orbit-list" id="bif-cont-list" aria-label="Bifurcations found">
-        <thead><tr><th scope="col">kind</th><th scope="col">value</th><th scope="col">period n</th><th scope="col">multipliers μ₁, μ₂</th></tr></thead>
-        <tbody></tbody>
-      </table>
+      <div class="table-scroll">
+        <table class="gb-results orbit-list" id="bif-cont-list" aria-label="Bifurcations found">
+          <thead><tr><th scope="col">kind</th><th scope="col">value</th><th scope="col">period n</th><th scope="col">multipliers μ₁, μ₂</th></tr></thead>
+          <tbody></tbody>
+        </table>
+      </div>
       <p class="hint" id="bif-cont-summary"></p>
     </fieldset>
   </form>

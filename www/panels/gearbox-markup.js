@@ -1,7 +1,16 @@
 // @ts-check
-// The gearbox panel's markup: the shell puts it inside <main id="panel-gearbox" class="gb tab-panel">.
+// The gearbox panel's markup: the shell puts its action bar (Run, Cancel, progress, status; sticky) first in
+// <main id="panel-gearbox" class="tab-panel">, then the rest inside a <div class="gb panel-body"> (the grid).
 import { excitationMarkup } from './excitation-markup.js';
 export const markup = `
+<div class="action-bar" id="gb-run-bar" role="group" aria-label="Run the gearbox">
+  <div class="actions">
+    <button type="submit" form="gearbox-form" id="gb-run" class="primary" disabled>Run gearbox</button>
+    <button type="button" id="gb-cancel" class="secondary" disabled>Cancel</button>
+  </div>
+  <progress id="gb-progress" max="1" value="0" aria-label="Gearbox evaluation progress"></progress>
+  <p class="status" id="gb-status" aria-live="polite">Loading…</p>
+</div>
 <form id="gearbox-form" class="panel gb-form" novalidate autocomplete="off">
   <div class="gb-head">
     <div class="field preset-field">
@@ -60,12 +69,6 @@ export const markup = `
       <p class="hint" id="gb-run-note"></p>
       <p class="form-error" id="gb-form-error" aria-live="polite"></p>
       <p class="hint work-limit" id="gb-limits" aria-live="polite" hidden></p>
-      <div class="actions">
-        <button type="submit" id="gb-run" class="primary" disabled>Run gearbox</button>
-        <button type="button" id="gb-cancel" class="secondary" disabled>Cancel</button>
-      </div>
-      <progress id="gb-progress" max="1" value="0" aria-label="Gearbox evaluation progress"></progress>
-      <p class="status" id="gb-status" aria-live="polite">Loading…</p>
     </fieldset>
   </div>
 </form>

@@ -493,7 +493,7 @@ export function init(ctx) {
   function drawChart() {
     if (!state.result || !state.visible) return;
     $('gb-chart-placeholder').hidden = true;
-    fitCanvas(canvas, 0.42, 340, 520, 560);
+    fitCanvas(canvas, 0.42, 340, 520);
     try {
       paint(canvas, (c, ratio) => {
         state.regions = wasm.drawGearboxTotals(c, state.result, ratio);

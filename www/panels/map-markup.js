@@ -1,6 +1,15 @@
 // @ts-check
-// The map panel's markup: the shell puts it inside <main id="panel-map" class="an tab-panel">.
+// The map panel's markup: the shell puts its action bar (Run, Cancel, progress, status; sticky) first in
+// <main id="panel-map" class="tab-panel">, then the rest inside a <div class="an panel-body"> (the grid).
 export const markup = `
+<div class="action-bar" id="map-run-bar" role="group" aria-label="Run the regime map">
+  <div class="actions">
+    <button type="submit" form="map-form" id="map-run" class="primary" disabled>Run map</button>
+    <button type="button" id="map-cancel" class="secondary" disabled>Cancel</button>
+  </div>
+  <progress id="map-progress" max="1" value="0" aria-label="Regime map progress"></progress>
+  <p class="status" id="map-status" aria-live="polite">Loading…</p>
+</div>
 <form id="map-form" class="panel an-form" novalidate autocomplete="off">
   <div class="an-row">
     <fieldset>
@@ -38,12 +47,6 @@ export const markup = `
       <p class="hint" id="map-plan"></p>
       <p class="form-error" id="map-error" aria-live="polite"></p>
       <p class="hint work-limit" id="map-limits" aria-live="polite" hidden></p>
-      <div class="actions">
-        <button type="submit" id="map-run" class="primary" disabled>Run map</button>
-        <button type="button" id="map-cancel" class="secondary" disabled>Cancel</button>
-      </div>
-      <progress id="map-progress" max="1" value="0" aria-label="Regime map progress"></progress>
-      <p class="status" id="map-status" aria-live="polite">Loading…</p>
     </fieldset>
   </div>
 </form>

@@ -1,8 +1,16 @@
 // @ts-check
-// The optimisation panel's markup: the shell puts it inside <main id="panel-opt" class="gb tab-panel">.
+// The optimisation panel's markup: the shell puts its action bar (Run, Cancel, progress, status; sticky) first in
+// <main id="panel-opt" class="tab-panel">, then the rest inside a <div class="gb panel-body"> (the grid).
 import { markup as sensitivityMarkup } from './sensitivity-markup.js';
 
 export const markup = `
+<div class="action-bar" id="opt-run-bar" role="group" aria-label="Run the optimisation">
+  <div class="actions">
+    <button type="submit" form="opt-form" id="opt-run" class="primary" disabled>Run optimisation</button>
+    <button type="button" id="opt-cancel" class="secondary" disabled>Cancel</button>
+  </div>
+  <p class="status" id="opt-status" aria-live="polite">Loading…</p>
+</div>
 <form id="opt-form" class="panel gb-form" novalidate autocomplete="off">
   <div class="gb-head">
     <div class="field preset-field">
@@ -82,12 +90,7 @@ export const markup = `
       <p class="hint" id="opt-plan"></p>
       <p class="form-error" id="opt-form-error" aria-live="polite"></p>
       <p class="hint work-limit" id="opt-limits" aria-live="polite" hidden></p>
-      <div class="actions">
-        <button type="submit" id="opt-run" class="primary" disabled>Run optimisation</button>
-        <button type="button" id="opt-cancel" class="secondary" disabled>Cancel</button>
-      </div>
       <table class="opt-progress" aria-label="Progress per algorithm"><tbody id="opt-progress"></tbody></table>
-      <p class="status" id="opt-status" aria-live="polite">Loading…</p>
     </fieldset>
   </div>
 </form>

@@ -1,6 +1,15 @@
 // @ts-check
-// The Run-up panel's markup: the shell puts it inside <main id="panel-runup" class="an tab-panel">.
+// The Run-up panel's markup: the shell puts its action bar (Run, Cancel, progress, status; sticky) first in
+// <main id="panel-runup" class="tab-panel">, then the rest inside a <div class="an panel-body"> (the grid).
 export const markup = `
+<div class="action-bar" id="runup-run-bar" role="group" aria-label="Run the run-up">
+  <div class="actions">
+    <button type="submit" form="runup-form" id="runup-run" class="primary" disabled>Run run-up</button>
+    <button type="button" id="runup-cancel" class="secondary" disabled>Cancel</button>
+  </div>
+  <progress id="runup-progress" max="1" value="0" aria-label="Run-up progress"></progress>
+  <p class="status" id="runup-status" aria-live="polite">Loading…</p>
+</div>
 <form id="runup-form" class="panel an-form" novalidate autocomplete="off">
   <div class="an-row">
     <fieldset>
@@ -33,12 +42,6 @@ export const markup = `
       <legend>Run</legend>
       <p class="hint" id="runup-plan"></p>
       <p class="form-error" id="runup-error" aria-live="polite"></p>
-      <div class="actions">
-        <button type="submit" id="runup-run" class="primary" disabled>Run run-up</button>
-        <button type="button" id="runup-cancel" class="secondary" disabled>Cancel</button>
-      </div>
-      <progress id="runup-progress" max="1" value="0" aria-label="Run-up progress"></progress>
-      <p class="status" id="runup-status" aria-live="polite">Loading…</p>
     </fieldset>
   </div>
 </form>

@@ -1,7 +1,16 @@
 // @ts-check
-// The single panel's markup: the shell puts it inside <main id="panel-single" class="layout tab-panel">.
+// The single panel's markup: the shell puts its action bar (Run, Cancel, progress, status; sticky) first in
+// <main id="panel-single" class="tab-panel">, then the rest inside a <div class="layout panel-body"> (the grid).
 import { excitationMarkup } from './excitation-markup.js';
 export const markup = `
+<div class="action-bar" id="run-bar" role="group" aria-label="Run the single-pair simulation">
+  <div class="actions">
+    <button type="submit" form="scenario-form" id="run" class="primary" disabled>Run</button>
+    <button type="button" id="cancel" class="secondary" disabled>Cancel</button>
+  </div>
+  <progress id="progress" max="1" value="0" aria-label="Simulation progress"></progress>
+  <p class="status" id="status" aria-live="polite">Loading…</p>
+</div>
 <form id="scenario-form" class="panel" novalidate autocomplete="off">
   <div class="field preset-field">
     <label for="preset">Preset</label>
@@ -61,12 +70,6 @@ export const markup = `
 
   <p class="form-error" id="form-error" aria-live="polite"></p>
   <p class="hint work-limit" id="limits" aria-live="polite" hidden></p>
-  <div class="actions">
-    <button type="submit" id="run" class="primary" disabled>Run</button>
-    <button type="button" id="cancel" class="secondary" disabled>Cancel</button>
-  </div>
-  <progress id="progress" max="1" value="0" aria-label="Simulation progress"></progress>
-  <p class="status" id="status" aria-live="polite">Loading…</p>
 </form>
 
 <section class="results">

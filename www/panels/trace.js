@@ -202,7 +202,7 @@ export function initTraceImport({ mount, onUse }) {
 
   function draw(/** @type {TraceHarmonics} */ r) {
     const canvas = q('trace-chart');
-    fitCanvas(canvas, 0.75, 220, 420, 280);
+    fitCanvas(canvas, 0.75, 220, 420);
     try {
       paint(canvas, (c, ratio) => wasm.drawTrace(c, r, ratio));
     } catch (e) {
