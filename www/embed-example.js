@@ -18,7 +18,9 @@ const sweep = {
 const byId = (/** @type {string} */ id) => /** @type {HTMLElement} */ (document.getElementById(id));
 const status = byId('embed-status');
 Promise.all([
-  mount(byId('embed-time'), { figure: 'fig6b', chart: 'time-response', height: 560 }),
+  // A compact strip: the backlash and the first harmonic's amplitude H, and Run.
+  mount(byId('embed-time'), { figure: 'fig6b', chart: 'time-response', controls: ['backlash', 'H'] }),
+  // The chart only (the default), fitted to the slot's width.
   mount(byId('embed-bifurcation'), { panel: 'bifurcation', scenario: sweep, view: { quantity: 'intensity', colouring: 'motion' } }),
   mount(byId('embed-gearbox'), { figure: 'table2' }), // "auto": the figure's panel's main chart
 ]).then((mounted) => {

@@ -7,7 +7,7 @@
 //   mount(element, { chart: 'spectrum', scenario: s });  // a chart other than the panel's first
 //
 // mount() adds an <iframe> of the rattlelab page in embed mode (index.html?embed=<chart>, one
-// chart and its controls, no page chrome) next to this module; the state travels in the URL
+// chart, optionally some of its controls, no page chrome) next to this module; the state travels in the URL
 // fragment, encoded as the page's own "Copy link" does (www/state-codec.js; the panels, charts and state keys come from www/panels.js), so the embedded
 // chart computes exactly what the full page computes for that state. The frame grows to fit its
 // content. Options:
@@ -20,24 +20,29 @@
 //             sweep (bifurcation), map or optimisation document; or a whole page-state object
 //   view      the panel's view settings (e.g. { quantity: 'displacement' } for a bifurcation)
 //   figure    a paper figure preset id (figurePresets() in the JS API), instead of scenario
+//   controls  what shows besides the chart: "none" (default: the chart only, fitted to the frame's
+//             width), a list of at most 4 field names (['backlash', 'H'] or "backlash,H": a compact
+//             strip with those fields and Run; names in www/embed-controls.js) or "form" (the
+//             panel's whole form). Assumptions and preset notes are folded either way.
 //   page      URL of the rattlelab page (default: index.html beside this module)
-//   height    initial frame height, CSS px (default 640)
+//   height    initial frame height, CSS px (default 480; the frame then fits its content)
 //   title     the frame's accessible title (default: "rattlelab <chart>")
 // Returns a promise of { iframe, src, remove() }. Throws an Error in words for a bad option.
 import * as codec from './state-codec.js';
 import { MAIN_CHART, STATE_KEY, CHART_PANEL, PANEL_NAMES } from './panels.js';
+import { parseControls, controlTarget, controlNames } from './embed-controls.js';
 
 export const CHARTS = Object.freeze(Object.keys(CHART_PANEL));
 
 /** Mounts a live rattlelab chart into `element` (see the options above). */
 /**
  * @param {Element} element
- * @param {{ panel?: string, chart?: string, scenario?: any, view?: object, figure?: string, page?: string, height?: number, title?: string }} [options]
+ * @param {{ panel?: string, chart?: string, scenario?: any, view?: object, figure?: string, controls?: string | string[], page?: string, height?: number, title?: string }} [options]
  */
 export async function mount(element, options = {}) {
   if (!(element instanceof Element)) throw new Error('mount: the first argument must be a DOM element');
   const { figure, scenario, view, title } = options;
-  const height = options.height ?? 640;
+  const height = options.height ?? 480;
   if (!(Number.isFinite(height) && height >= 200 && height <= 4000)) throw new Error(`mount: height must be from 200 to 4000 px (got ${height})`);
   let panel = options.panel;
   if (panel !== undefined && !PANEL_NAMES.includes(panel)) throw new Error(`mount: panel must be one of ${PANEL_NAMES.join(', ')} (got ${JSON.stringify(panel)})`);
@@ -56,10 +61,24 @@ export async function mount(element, options = {}) {
   panel = panel || CHART_PANEL[chart];
   if (chart !== 'auto' && CHART_PANEL[chart] !== panel) throw new Error(`mount: the ${chart} chart belongs to the ${CHART_PANEL[chart]} panel, not ${panel}`);
 
+  /** @type {{ mode: string, names: string[] }} */
+  let controls;
+  try {
+    controls = parseControls(options.controls);
+  } catch (e) {
+    throw new Error(`mount: ${/** @type {Error} */ (e).message}`);
+  }
+  // A name that is not one of the panel's may be an element id of its form: the page checks it.
+  const known = controls.mode === 'strip' && panel !== undefined && chart !== 'auto';
+  for (const n of known ? controls.names : []) {
+    if (!controlTarget(/** @type {string} */ (panel), n) && !/[-_]/.test(n)) throw new Error(`mount: controls: no field "${n}" on the ${panel} panel (names: ${controlNames(/** @type {string} */ (panel)).join(', ')}; or a field's element id)`);
+  }
+
   const page = new URL(options.page ?? 'index.html', import.meta.url);
   page.search = '';
   page.hash = '';
   page.searchParams.set('embed', chart);
+  if (controls.mode !== 'none') page.searchParams.set('controls', controls.mode === 'form' ? 'form' : controls.names.join(','));
   if (figure !== undefined) {
     if (scenario !== undefined) throw new Error('mount: give either figure or scenario, not both');
     page.searchParams.set('figure', String(figure));

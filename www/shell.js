@@ -13,6 +13,7 @@ import { setStatus } from './lib/status.js';
 import { frames as framesOf, layoutSize, onDrawn, onCleared } from './lib/charts.js';
 import { fmtValue } from './lib/format.js';
 import { errorText } from './lib/messages.js';
+import { enterEmbed as embedPage } from './embed-page.js';
 
 /** @typedef {import('./panels.js').PanelDecl} PanelDecl */
 /** @typedef {import('./lib/charts.js').PlotFrame} PlotFrame */
@@ -425,27 +426,18 @@ export function startShell(panels) {
 
   // ------------------------------------------------------------ embed mode
 
-  /** Shows only the chart `name` (an embed name) and its panel's controls, no page chrome. */
+  /** Enters embed mode for the chart `name` (an embed name); `fillStrip()` once its panel holds its state. */
+  let fillStrip = () => /** @type {string | null} */ (null);
   function enterEmbed(/** @type {string} */ name) {
-    document.body.classList.add('embed');
-    // The header is hidden: keep its messages and a figure's assumptions visible.
-    document.body.prepend($('share-status'), $('figure-note'));
     const decl = /** @type {PanelDecl} */ (panelNamed(CHART_PANEL[name]));
     showTab(decl.name);
-    const keep = $(EMBED_CANVAS[name]).closest('.panel');
-    $(`panel-${decl.id}`).querySelectorAll('.panel').forEach((/** @type {HTMLElement} */ p) => {
-      if (p !== keep && !p.matches('form') && !p.contains(keep)) p.classList.add('embed-hidden');
-    });
-    keep.classList.add('embed-chart');
-    const full = new URL(location.href);
-    full.searchParams.delete('embed');
-    $('embed-open-full').href = full.href;
-    if (typeof ResizeObserver === 'function' && window.parent !== window) {
-      new ResizeObserver(() => {
-        window.parent.postMessage({ type: 'rattlelab-embed-size', embed: name, height: document.documentElement.scrollHeight }, '*');
-      }).observe(document.body);
-    }
+    fillStrip = embedPage(decl, name, query.get('controls'), setShareStatus);
   }
+  /** After the embedded panel got its state: the control strip's fields, or why one is missing. */
+  const embedReady = () => {
+    const problem = fillStrip();
+    if (problem) setShareStatus(problem, true);
+  };
   /** The embed name to show for a state of `panel`: the one asked for, or that panel's main chart. */
   function embedFor(/** @type {string} */ panel) {
     if (embed === null || embed === 'auto' || !CHART_PANEL[embed]) return MAIN_CHART[panel];
@@ -470,13 +462,16 @@ export function startShell(panels) {
         if (embed) enterEmbed(embedFor(doc.panel));
         applyState(doc, { run: autoRun(doc.panel) || Boolean(embed), label: 'From the link' });
         setShareStatus(`Opened the ${doc.panel} state from the link${autoRun(doc.panel) || embed ? '' : ': press Run to compute it'}.`);
+        if (embed) embedReady();
       } else if (figure) {
         if (embed) enterEmbed(embedFor(wasm.figurePreset(figure).panel));
         openFigure(figure, true);
+        if (embed) embedReady();
       } else if (embed) {
         const name = CHART_PANEL[embed] ? embed : MAIN_CHART.single;
         enterEmbed(name);
         /** @type {PanelRuntime} */ (panels.get(CHART_PANEL[name])).run();
+        embedReady();
       }
     } catch (e) {
       setShareStatus(`Cannot open the link: ${errorText(e)}. The page shows its defaults.`, true);

@@ -441,7 +441,7 @@ for (const target of targets) {
       } finally {
         await first.context.close();
       }
-      const url = `${target.url}?embed=map#state=${code}`;
+      const url = `${target.url}?embed=map&controls=form#state=${code}`;
       const { context, page, check } = await open(target, url);
       try {
         await waitDone(page, 'map-status');
