@@ -118,7 +118,7 @@ function buildStrip(decl, names) {
   const bar = $(`panel-${decl.id}`).querySelector('.action-bar');
   if (!form || !bar) return `the ${decl.label} panel has no form to take controls from`;
   const strip = document.createElement('div');
-  strip.className = 'embed-strip';
+  strip.className = 'embed-controls';
   strip.setAttribute('role', 'group');
   strip.setAttribute('aria-label', 'Parameters');
   /** @type {string[]} */
