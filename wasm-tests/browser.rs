@@ -77,7 +77,7 @@ fn draws_the_table1_time_response_on_a_canvas() {
     let json = preset("table1").unwrap_or_else(|e| panic!("{}", message(e)));
     let series = simulate_series(&json, 3, 400).unwrap_or_else(|e| panic!("{}", message(e)));
     let canvas = canvas();
-    draw_time_response_js(canvas.clone(), series, None)
+    draw_time_response_js(canvas.clone(), series, None, JsValue::UNDEFINED)
         .unwrap_or_else(|e| panic!("{}", message(e)));
 
     let px = pixels(&canvas);
@@ -112,12 +112,19 @@ fn draws_the_table1_time_response_on_a_canvas() {
 fn a_bad_series_object_is_an_error_naming_the_field() {
     let canvas = canvas();
     let e = message(
-        draw_time_response_js(canvas.clone(), js_sys::Object::new().into(), None)
-            .expect_err("empty object"),
+        draw_time_response_js(
+            canvas.clone(),
+            js_sys::Object::new().into(),
+            None,
+            JsValue::UNDEFINED,
+        )
+        .expect_err("empty object"),
     );
     assert!(e.contains("impactT"), "{e}");
-    let e =
-        message(draw_time_response_js(canvas.clone(), JsValue::from(3), None).expect_err("number"));
+    let e = message(
+        draw_time_response_js(canvas.clone(), JsValue::from(3), None, JsValue::UNDEFINED)
+            .expect_err("number"),
+    );
     assert!(e.contains("simulateSeries"), "{e}");
     canvas.remove();
 }
@@ -524,7 +531,7 @@ fn draw(
     let c = c.clone();
     let r = pixel_ratio;
     match name {
-        "drawTimeResponse" => draw_time_response_js(c, f.series.clone(), r),
+        "drawTimeResponse" => draw_time_response_js(c, f.series.clone(), r, JsValue::UNDEFINED),
         "drawPhaseMap" => draw_phase_map_js(c, f.maps.clone(), "gap", r),
         "drawPoincareMap" => draw_poincare_map_js(c, f.maps.clone(), r),
         "drawSpectrum" => draw_spectrum_js(c, f.spectrum.clone(), None, r),
@@ -549,7 +556,7 @@ fn draw(
 fn svg(f: &Fixtures, name: &str, w: u32, h: u32) -> (Result<String, WasmError>, [&'static str; 2]) {
     match name {
         "drawTimeResponse" => (
-            time_response_svg_js(f.series.clone(), w, h),
+            time_response_svg_js(f.series.clone(), w, h, JsValue::UNDEFINED),
             ["t (ms)", "displacement (mm)"],
         ),
         "drawPhaseMap" => (
@@ -646,7 +653,9 @@ fn every_chart_exports_svg_of_the_asked_size_with_its_axis_units() {
         }
     }
     // The SVG exports check their arguments as the draw exports do.
-    let e = message(time_response_svg_js(JsValue::from(3), w, h).expect_err("bad series"));
+    let e = message(
+        time_response_svg_js(JsValue::from(3), w, h, JsValue::UNDEFINED).expect_err("bad series"),
+    );
     assert!(e.contains("simulateSeries"), "{e}");
     let e = message(
         bifurcation_svg_js(f.bifurcation.clone(), "I", "branch", w, h).expect_err("quantity"),
@@ -654,7 +663,9 @@ fn every_chart_exports_svg_of_the_asked_size_with_its_axis_units() {
     assert!(e.contains("quantity"), "{e}");
     let e = message(regime_map_svg_js(f.regime.clone(), "colour", w, h).expect_err("metric"));
     assert!(e.contains("metric"), "{e}");
-    let e = message(time_response_svg_js(f.series.clone(), 0, h).expect_err("no width"));
+    let e = message(
+        time_response_svg_js(f.series.clone(), 0, h, JsValue::UNDEFINED).expect_err("no width"),
+    );
     assert!(e.starts_with("width must be"), "{e}");
     let e = message(regime_map_svg_js(f.regime.clone(), "period", w, 100).expect_err("too low"));
     assert!(e.starts_with("height must be"), "{e}");

@@ -406,13 +406,20 @@ fn presets_and_drawing_without_a_document() {
     let series = ok(simulate_series(&table1(), 1, 50));
     let not_a_canvas: web_sys::HtmlCanvasElement = js_sys::Object::new().unchecked_into();
     let e = message(
-        rattlelab::wasm::draw_time_response_js(not_a_canvas, series.clone(), None)
-            .expect_err("no document"),
+        rattlelab::wasm::draw_time_response_js(
+            not_a_canvas,
+            series.clone(),
+            None,
+            JsValue::UNDEFINED,
+        )
+        .expect_err("no document"),
     );
     assert!(e.contains("document"), "{e}");
     // The SVG export measures text through the DOM too: the same error, naming the export.
-    let e =
-        message(rattlelab::wasm::time_response_svg_js(series, 800, 400).expect_err("no document"));
+    let e = message(
+        rattlelab::wasm::time_response_svg_js(series, 800, 400, JsValue::UNDEFINED)
+            .expect_err("no document"),
+    );
     assert!(e.starts_with("timeResponseSvg needs a document"), "{e}");
 }
 

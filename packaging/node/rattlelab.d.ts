@@ -1399,7 +1399,7 @@ export function optimizationStatistics(data: StatisticsInput): OptimizationStati
  * without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawTimeResponse(canvas: CanvasElement, series: TimeSeries, pixelRatio?: number): PlotFrame[];
+export function drawTimeResponse(canvas: CanvasElement, series: TimeSeries, pixelRatio?: number, opts?: TimeResponseOptions | null): TimeResponseFrames;
 /** Draws the gearbox totals chart; returns the bars' boxes in CSS px of the layout (canvas px ÷ pixelRatio) (`stage` 0 = a speed's
  * total). Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
@@ -1472,6 +1472,42 @@ export type RegimeMetric = "impacts" | "period" | "lyapunov" | "intensity";
 
 // ============================================================================ chart geometry, SVG, figures
 
+/** The zoom window of a chart, in the units its axes show (those of its `PlotFrame`s): each part,
+ * when given, replaces that axis's own range; data outside are clipped. `[min, max]`, finite,
+ * min < max. */
+export interface ChartRange {
+  x?: [number, number] | null;
+  y?: [number, number] | null;
+}
+
+/** The trailing options object of every `draw…` / `…Svg` export (docs/web.md, "Chart options").
+ * An unknown key or a bad value throws an Error naming it (`opts.range.x[1]`). */
+export interface ChartOptions {
+  /** Zoom window in display units. */
+  range?: ChartRange | null;
+  /** Text drawn under the chart (for example the scenario, for a PNG export). At most 2000 characters. */
+  caption?: string | null;
+}
+
+/** Options of the charts that can draw design B over design A. */
+export interface CompareOptions<T> extends ChartOptions {
+  /** Design B's data, of the same shape as the chart's data argument; drawn in its own colour,
+   * dashed lines and square marks, with a legend naming both; the axes span both. */
+  b?: T | null;
+  /** Legend names of A and B (default `["A", "B"]`). */
+  labels?: [string, string] | null;
+}
+
+/** Options of the time response. */
+export interface TimeResponseOptions extends CompareOptions<TimeSeries> {
+  /** `"absolute"` (x, y, y + j in the fixed frame) or `"gap"` (z = x − y between the flank lines
+   * 0 and j). Default: `"gap"` where j is under a tenth of the flank motion's peak-to-peak. */
+  view?: 'absolute' | 'gap' | null;
+}
+
+/** The frames of the time response, with the view drawn set on the array. */
+export type TimeResponseFrames = PlotFrame[] & { view: 'absolute' | 'gap' };
+
 /** Where one plot area of a drawn chart sits on the canvas and what its axes span, so the page
  * can map a pointer position to data values. */
 export interface PlotFrame {
@@ -1503,7 +1539,7 @@ export interface PlotFrame {
  * without a document (text is measured through the DOM).
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function timeResponseSvg(series: TimeSeries, width: number, height: number): string;
+export function timeResponseSvg(series: TimeSeries, width: number, height: number, opts?: TimeResponseOptions | null): string;
 /**
  * The same chart as `drawPhaseMap`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).

@@ -23,6 +23,7 @@ mod frame;
 pub mod gearbox;
 pub mod multipliers;
 pub mod optim;
+pub mod options;
 pub mod overlay;
 pub mod phase;
 pub mod regime;
@@ -50,6 +51,7 @@ pub use optim::{
     draw_convergence, draw_design_totals, draw_kriging_fit, draw_statistics, ConvergenceData,
     DesignTotals, KrigingFit, StatisticsData,
 };
+pub use options::{ChartOptions, Window};
 pub use phase::{draw_phase_map, draw_poincare_map, PhaseCoords};
 pub use regime::{draw_regime_map, Metric, RegimeData};
 pub use runup::{draw_runup, RunupChart, RunupMetric};
@@ -57,7 +59,10 @@ pub use scaled::Scaled;
 pub use spectrum::draw_spectrum;
 #[cfg(target_arch = "wasm32")]
 pub(crate) use style::check_size;
-pub use time_response::{draw_time_response, ImpactMarker, TimeResponse};
+pub use time_response::{
+    draw_time_response, draw_time_response_with, ImpactMarker, TimeResponse, TimeResponseDrawn,
+    View,
+};
 #[cfg(not(target_arch = "wasm32"))]
 pub use time_response::{time_response_svg, SVG_SAMPLES_PER_PERIOD};
 

@@ -2,7 +2,7 @@
 //! amplitude of the idler displacement (mm) or velocity (mm/s) as stems, the largest lines marked
 //! and labelled in Hz, and the normalisation written on the chart.
 
-use super::style::{self, backend, label, Layout, INK};
+use super::style::{self, backend, label, Layout, PxBox, INK};
 use super::{ChartError, PlotFrame};
 use crate::analysis::spectrum::{Signal, Spectrum};
 use plotters::coord::Shift;
@@ -82,25 +82,59 @@ pub fn draw_spectrum<DB: DrawingBackend>(
                 .map(|&(f, a)| PathElement::new(vec![(f, 0.0), (f, a)], STEM.stroke_width(2))),
         )
         .map_err(backend)?;
-    for p in spec.peaks.iter().filter(|p| p.frequency_hz <= f_max) {
-        let a = p.amplitude * SCALE;
-        chart
-            .draw_series([Circle::new((p.frequency_hz, a), 4, PEAK.filled())])
-            .map_err(backend)?;
-        let (x, y) = style::pixel(area, &chart, (p.frequency_hz, a));
-        let hz = format!("{} Hz", style::short(p.frequency_hz));
-        style::text(
-            area,
-            &hz,
-            (x, y - 6),
-            12,
-            PEAK,
-            (HPos::Center, VPos::Bottom),
-        )?;
-    }
     let (lx, ly) = style::pixel(area, &chart, (0.0, y1));
+    let notes_box = PxBox::at(
+        (f64::from(lx + 10), f64::from(ly + 4)),
+        (style::text_width(NORMALISATION, 12), 34.0),
+    );
+    peak_labels(area, &mut chart, &frame, spec, f_max, notes_box)?;
     notes(area, (lx + 10, ly + 12), spec, base_hz)?;
     Ok(vec![frame])
+}
+
+/// Marks the spectrum's peaks up to `f_max` and labels them in Hz, each label placed by
+/// [`style::place_labels`] (largest peak first) so that no two labels overlap and none covers
+/// `notes` (the box of the normalisation text); a label with no free place is left out.
+fn peak_labels<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &mut ChartContext<'_, DB, style::Xy>,
+    frame: &PlotFrame,
+    spec: &Spectrum,
+    f_max: f64,
+    notes: PxBox,
+) -> Result<(), ChartError> {
+    let mut peaks: Vec<(f64, f64)> = (spec.peaks.iter())
+        .filter(|p| p.frequency_hz <= f_max)
+        .map(|p| (p.frequency_hz, p.amplitude * SCALE))
+        .collect();
+    peaks.sort_by(|a, b| b.1.total_cmp(&a.1));
+    let texts: Vec<String> = (peaks.iter())
+        .map(|p| format!("{} Hz", style::short(p.0)))
+        .collect();
+    let mut anchors = Vec::new();
+    for &p in &peaks {
+        chart
+            .draw_series([Circle::new(p, 4, PEAK.filled())])
+            .map_err(backend)?;
+        let (x, y) = style::pixel(area, chart, p);
+        anchors.push((f64::from(x), f64::from(y)));
+    }
+    let sizes: Vec<(f64, f64)> = texts
+        .iter()
+        .map(|t| (style::text_width(t, 12), 14.0))
+        .collect();
+    let bounds = PxBox::at((frame.left, frame.top), (frame.width, frame.height));
+    let placed = style::place_labels(&anchors, &sizes, bounds, &[notes]);
+    for (t, b) in texts.iter().zip(placed) {
+        if let Some(b) = b {
+            let at = (
+                (b.x0 + 0.5 * (b.x1 - b.x0)).round() as i32,
+                b.y1.round() as i32,
+            );
+            style::text(area, t, at, 12, PEAK, (HPos::Center, VPos::Bottom))?;
+        }
+    }
+    Ok(())
 }
 
 /// Display units (mm, mm/s) per SI unit (m, m/s) of the amplitude.

@@ -202,22 +202,317 @@ pub(crate) fn axes<'a, 'b, DB: DrawingBackend>(
     mesh
 }
 
-/// Draws the [`axes`] of `chart` with `ticks` (x, y) labelled tick lines written as [`short`]
-/// numbers.
+/// Draws the [`axes`] of `chart` with at most `ticks` (x, y) labelled tick lines, fewer where
+/// the plot is narrow or low ([`fit_ticks`]), each axis's labels written with one number of
+/// decimals ([`TickFormat`]).
 pub(crate) fn short_axes<DB: DrawingBackend>(
     chart: &mut ChartContext<'_, DB, Xy>,
     x_desc: &str,
     y_desc: &str,
     (x_ticks, y_ticks): (usize, usize),
 ) -> Result<(), ChartError> {
-    let fmt = |v: &f64| short(*v);
+    let (px, py) = chart.plotting_area().get_pixel_range();
+    let x_ticks = fit_ticks(x_ticks, f64::from(px.end - px.start), 64.0);
+    let y_ticks = fit_ticks(y_ticks, f64::from(py.end - py.start), 28.0);
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    let fx = TickFormat::new((xr.start, xr.end), x_ticks);
+    let fy = TickFormat::new((yr.start, yr.end), y_ticks);
+    let (fmt_x, fmt_y) = (|v: &f64| fx.format(*v), |v: &f64| fy.format(*v));
     axes(chart, x_desc, y_desc)
         .x_labels(x_ticks)
         .y_labels(y_ticks)
-        .x_label_formatter(&fmt)
-        .y_label_formatter(&fmt)
+        .x_label_formatter(&fmt_x)
+        .y_label_formatter(&fmt_y)
         .draw()
         .map_err(backend)
+}
+
+/// At most `max` labelled ticks on an axis `length_px` long, at least `min_gap_px` apart, and at
+/// least 2.
+pub(crate) fn fit_ticks(max: usize, length_px: f64, min_gap_px: f64) -> usize {
+    let fit = (length_px / min_gap_px).floor();
+    if fit.is_finite() && fit >= 2.0 {
+        max.min(fit as usize).max(2)
+    } else {
+        2
+    }
+}
+
+/// How the tick labels of one axis are written: the same number of decimals on every tick (not
+/// 0.0260 next to 0.0290), just enough to tell plotters' tick values apart; exponent form, with
+/// one mantissa precision, for axes of very small or large values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct TickFormat {
+    /// Decimals of fixed notation, or of the mantissa in exponent notation.
+    pub decimals: usize,
+    /// Whether the labels are in exponent form.
+    pub exponent: bool,
+}
+
+impl TickFormat {
+    /// The format of the ticks plotters draws on `range` with at most `ticks` labels.
+    pub(crate) fn new(range: (f64, f64), ticks: usize) -> Self {
+        use plotters::coord::ranged1d::Ranged;
+        let coord: RangedCoordf64 = (range.0..range.1).into();
+        let keys = coord.key_points(ticks.max(2));
+        let step = keys
+            .windows(2)
+            .map(|w| (w[1] - w[0]).abs())
+            .fold(f64::INFINITY, f64::min);
+        let step = if step.is_finite() && step > 0.0 {
+            step
+        } else {
+            (range.1 - range.0).abs().max(1e-300)
+        };
+        let big = range.0.abs().max(range.1.abs());
+        let digits = |step: f64| ((-step.log10()) - 1e-9).ceil().max(0.0) as usize;
+        if big > 0.0 && !(1e-3..1e5).contains(&big) {
+            let exp = big.log10().floor();
+            TickFormat {
+                decimals: digits(step / 10f64.powf(exp)).min(6),
+                exponent: true,
+            }
+        } else {
+            TickFormat {
+                decimals: digits(step).min(12),
+                exponent: false,
+            }
+        }
+    }
+
+    /// One tick label.
+    pub(crate) fn format(&self, v: f64) -> String {
+        let d = self.decimals;
+        if !v.is_finite() {
+            return format!("{v}");
+        }
+        if self.exponent {
+            if v == 0.0 {
+                "0".into()
+            } else {
+                format!("{v:.d$e}")
+            }
+        } else {
+            let s = format!("{v:.d$}");
+            // "-0.00" from rounding noise around zero.
+            if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+                s[1..].to_string()
+            } else {
+                s
+            }
+        }
+    }
+}
+
+/// A box of pixels: `x0 ≤ x < x1`, `y0 ≤ y < y1`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct PxBox {
+    /// Left edge, px.
+    pub x0: f64,
+    /// Top edge, px.
+    pub y0: f64,
+    /// Right edge, px.
+    pub x1: f64,
+    /// Bottom edge, px.
+    pub y1: f64,
+}
+
+impl PxBox {
+    /// The box of `w` × `h` px with its top-left corner at `(x, y)`.
+    pub(crate) fn at((x, y): (f64, f64), (w, h): (f64, f64)) -> Self {
+        PxBox {
+            x0: x,
+            y0: y,
+            x1: x + w,
+            y1: y + h,
+        }
+    }
+
+    /// Whether the two boxes share any pixel.
+    pub(crate) fn intersects(&self, o: &PxBox) -> bool {
+        self.x0 < o.x1 && o.x0 < self.x1 && self.y0 < o.y1 && o.y0 < self.y1
+    }
+
+    /// Whether the point lies in the box.
+    pub(crate) fn contains(&self, (x, y): (f64, f64)) -> bool {
+        x >= self.x0 && x < self.x1 && y >= self.y0 && y < self.y1
+    }
+
+    /// Whether the box lies wholly inside `outer`.
+    pub(crate) fn within(&self, outer: &PxBox) -> bool {
+        self.x0 >= outer.x0 && self.x1 <= outer.x1 && self.y0 >= outer.y0 && self.y1 <= outer.y1
+    }
+}
+
+/// The width of `text` in a `size` px sans-serif font, px, as the charts reserve it: 0.6 em per
+/// character (an upper estimate for digits and lower-case text).
+pub(crate) fn text_width(text: &str, size: u32) -> f64 {
+    0.6 * f64::from(size) * text.chars().count() as f64
+}
+
+/// Places labels of sizes `sizes[i]` (px) near the anchor points `anchors[i]` (px), greedily in
+/// the order given (most important first): each takes the first of its candidate positions
+/// (centred above the anchor, then shifted right or left, then higher up in steps of its height)
+/// that lies inside `bounds` and overlaps neither a label placed before nor any of `obstacles`.
+/// A label with no free position is left out (`None`): never drawn over another.
+pub(crate) fn place_labels(
+    anchors: &[(f64, f64)],
+    sizes: &[(f64, f64)],
+    bounds: PxBox,
+    obstacles: &[PxBox],
+) -> Vec<Option<PxBox>> {
+    let mut placed: Vec<PxBox> = Vec::new();
+    anchors
+        .iter()
+        .zip(sizes)
+        .map(|(&(ax, ay), &(w, h))| {
+            let mut found = None;
+            'search: for lift in 0..6 {
+                let y = ay - 6.0 - h - f64::from(lift) * (h + 2.0);
+                for dx in [-0.5, 0.0, -1.0, 0.25, -1.25] {
+                    let b = PxBox::at((ax + dx * w, y), (w, h));
+                    let free = b.within(&bounds)
+                        && !placed.iter().chain(obstacles).any(|o| o.intersects(&b));
+                    if free {
+                        found = Some(b);
+                        break 'search;
+                    }
+                }
+            }
+            if let Some(b) = found {
+                placed.push(b);
+            }
+            found
+        })
+        .collect()
+}
+
+/// What a legend entry shows before its label.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Swatch {
+    /// A line in a colour, dashed or solid.
+    Line(RGBColor, bool),
+    /// A filled circle.
+    Circle(RGBColor),
+    /// A filled triangle.
+    Triangle(RGBColor),
+    /// A filled square.
+    Square(RGBColor),
+}
+
+/// One legend entry.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Entry {
+    /// What is drawn before the label.
+    pub swatch: Swatch,
+    /// The label.
+    pub label: String,
+}
+
+/// Font size of legend labels, px.
+pub(crate) const LEGEND_PX: u32 = 12;
+/// Height of one legend row, px.
+const LEGEND_ROW: f64 = 17.0;
+/// Width of a swatch and its gap to the label, px.
+const SWATCH_W: f64 = 26.0;
+
+/// Lays `entries` out in rows no wider than `width` px: each entry's offset from the legend's
+/// top-left corner, and the legend's size (w, h), px.
+pub(crate) fn legend_layout(entries: &[Entry], width: f64) -> (Vec<(f64, f64)>, (f64, f64)) {
+    let pad = 6.0;
+    let (mut x, mut row, mut widest) = (pad, 0.0_f64, 0.0_f64);
+    let mut at = Vec::with_capacity(entries.len());
+    for e in entries {
+        let w = SWATCH_W + text_width(&e.label, LEGEND_PX) + 12.0;
+        if x > pad && x + w > width - pad {
+            x = pad;
+            row += 1.0;
+        }
+        at.push((x, pad + row * LEGEND_ROW));
+        x += w;
+        widest = widest.max(x);
+    }
+    let rows = if entries.is_empty() { 0.0 } else { row + 1.0 };
+    (at, (widest + pad, rows * LEGEND_ROW + 2.0 * pad - 4.0))
+}
+
+/// Draws `entries` laid out by [`legend_layout`] within `width` px from `origin` (pixels of
+/// `area`), on a white box with a light border; returns the legend's box.
+pub(crate) fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[Entry],
+    origin: (f64, f64),
+    width: f64,
+) -> Result<PxBox, ChartError> {
+    let (at, size) = legend_layout(entries, width);
+    let b = PxBox::at(origin, size);
+    let corner = |x: f64, y: f64| (x.round() as i32, y.round() as i32);
+    area.draw(&Rectangle::new(
+        [corner(b.x0, b.y0), corner(b.x1, b.y1)],
+        WHITE.mix(0.92).filled(),
+    ))
+    .map_err(backend)?;
+    area.draw(&Rectangle::new(
+        [corner(b.x0, b.y0), corner(b.x1, b.y1)],
+        RGBColor(190, 190, 190),
+    ))
+    .map_err(backend)?;
+    for (e, (dx, dy)) in entries.iter().zip(at) {
+        let (x, y) = corner(origin.0 + dx, origin.1 + dy + LEGEND_ROW / 2.0 - 2.0);
+        swatch(area, e.swatch, (x, y))?;
+        label(area, &e.label, (x + SWATCH_W as i32, y), LEGEND_PX, INK)?;
+    }
+    Ok(b)
+}
+
+/// Draws one swatch with its left end at `(x, y)` (vertically centred), 22 px wide.
+fn swatch<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    s: Swatch,
+    (x, y): (i32, i32),
+) -> Result<(), ChartError> {
+    let line = vec![(x, y), (x + 22, y)];
+    match s {
+        Swatch::Line(c, false) => area.draw(&PathElement::new(line, c.stroke_width(2))),
+        Swatch::Line(c, true) => area.draw(&plotters::element::DashedPathElement::new(
+            line,
+            7,
+            4,
+            c.stroke_width(2),
+        )),
+        Swatch::Circle(c) => area.draw(&Circle::new((x + 11, y), 4, c.filled())),
+        Swatch::Triangle(c) => area.draw(&TriangleMarker::new((x + 11, y), 6, c.filled())),
+        Swatch::Square(c) => area.draw(&Rectangle::new(
+            [(x + 7, y - 4), (x + 15, y + 4)],
+            c.filled(),
+        )),
+    }
+    .map_err(backend)
+}
+
+/// The corner box of `size` px inside `plot` (4 px in from its edges) that covers the fewest of
+/// `points` (pixels), with the number covered; ties go to the upper right, upper left, lower
+/// right, lower left, in that order.
+pub(crate) fn emptiest_corner(
+    plot: PxBox,
+    size: (f64, f64),
+    points: &[(f64, f64)],
+) -> (PxBox, usize) {
+    let (w, h) = size;
+    let corners = [
+        (plot.x1 - 4.0 - w, plot.y0 + 4.0),
+        (plot.x0 + 4.0, plot.y0 + 4.0),
+        (plot.x1 - 4.0 - w, plot.y1 - 4.0 - h),
+        (plot.x0 + 4.0, plot.y1 - 4.0 - h),
+    ];
+    corners
+        .iter()
+        .map(|&c| {
+            let b = PxBox::at(c, size);
+            (b, points.iter().filter(|&&p| b.contains(p)).count())
+        })
+        .min_by_key(|&(_, n)| n)
+        .unwrap_or((PxBox::at(corners[0], size), 0))
 }
 
 /// The pixel where `chart` draws the data point `p` (display units), in pixels of `area` (the

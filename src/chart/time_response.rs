@@ -5,7 +5,8 @@
 //! time is inserted into the samples, so the drawn trace touches the flank exactly where the
 //! idler hits it.
 
-use super::style::{self, backend, Layout, Xy};
+use super::options::{self, ChartOptions, Design};
+use super::style::{self, backend, Entry, Layout, PxBox, Swatch, Xy};
 use super::{ChartError, PlotFrame};
 use crate::scenario::Scenario;
 use crate::solver::Simulation;
@@ -183,52 +184,394 @@ const IMPACT0: RGBColor = RGBColor(200, 40, 40);
 /// Colour of impacts on flank 1.
 const IMPACT1: RGBColor = RGBColor(230, 140, 0);
 
-/// Draws the time response on `area`: time in ms on the horizontal axis, displacements in mm on
-/// the vertical one, a legend, impacts on flank 0 as circles and on flank 1 as triangles.
-///
-/// Returns one [`PlotFrame`], in pixels of `area`:
-/// - `x`: time in **ms from the start of the run** (t = 0 where the simulation starts, transient
-///   included), i.e. [`TimeResponse::t`] × 1000, not from the window's start: the axis runs from
-///   the first to the last sample, `x = (t[0] · 1000, t[last] · 1000)`, without padding (on the
-///   page `t[0]` is the series' `recordStart`);
-/// - `y`: displacement in **mm** in the fixed frame of x(t) and y(t) (the same values as
-///   [`TimeResponse::x`], `y`, `y_plus_backlash` × 1000), from 6 % of the traces' span under the
-///   lowest value to 62 % over the highest (headroom for the legend).
+/// What the time response shows on its vertical axis.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum View {
+    /// The displacements x(t), y(t) and y(t) + j in the fixed frame, mm.
+    Absolute,
+    /// The relative view: the gap z(t) = x(t) − y(t), between the flanks drawn as the lines
+    /// z = 0 and z = j, mm.
+    Gap,
+}
+
+impl View {
+    /// The view's name as the page spells it: `absolute` or `gap`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            View::Absolute => "absolute",
+            View::Gap => "gap",
+        }
+    }
+
+    /// The view named `absolute` or `gap`.
+    pub fn from_name(name: &str) -> Option<View> {
+        match name {
+            "absolute" => Some(View::Absolute),
+            "gap" => Some(View::Gap),
+            _ => None,
+        }
+    }
+}
+
+/// The view drawn when none is asked for: [`View::Gap`] where the backlash j is under a tenth
+/// of the flank motion's peak-to-peak (max y − min y), since the idler then cannot be seen
+/// between the flanks in the fixed frame; else [`View::Absolute`].
+pub fn default_view(data: &TimeResponse) -> View {
+    let (lo, hi) = data
+        .y
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let j = backlash(data);
+    if hi > lo && j < 0.1 * (hi - lo) {
+        View::Gap
+    } else {
+        View::Absolute
+    }
+}
+
+/// The backlash of the data, m: the mean of y + j − y over the samples.
+fn backlash(data: &TimeResponse) -> f64 {
+    let n = data.y.len().max(1) as f64;
+    data.y_plus_backlash
+        .iter()
+        .zip(&data.y)
+        .map(|(a, b)| a - b)
+        .sum::<f64>()
+        / n
+}
+
+/// What [`draw_time_response_with`] drew: the plotting frames and the view.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeResponseDrawn {
+    /// The plotting frames (one).
+    pub frames: Vec<PlotFrame>,
+    /// The view drawn.
+    pub view: View,
+}
+
+/// Draws the time response on `area` in the view [`default_view`] picks, without options: see
+/// [`draw_time_response_with`].
 pub fn draw_time_response<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &TimeResponse,
 ) -> Result<Vec<PlotFrame>, ChartError> {
-    data.check()?;
-    let t0 = data.t[0] * MS;
-    let t1 = data.t[data.t.len() - 1] * MS;
-    let (y_lo, y_hi) = displacement_range(data);
+    draw_time_response_with(area, data, None, None, &ChartOptions::default()).map(|d| d.frames)
+}
+
+/// Draws the time response on `area`: time in ms on the horizontal axis, displacements in mm on
+/// the vertical one, impacts on flank 0 as circles and on flank 1 as triangles, and a legend
+/// under the plot (never over the data; in the emptiest corner of the plot when the picture is
+/// too low for it). With `b`, design B is drawn over design A in its own colour, dashed lines
+/// and square impact marks, with a legend naming `opts.labels`, and the axes span both.
+/// `view` (default [`default_view`] of `a`, or of `b` where that asks for the gap) chooses the
+/// fixed-frame displacements or the gap; `opts.range` zooms (data outside clipped) and
+/// `opts.caption` is written under the chart.
+///
+/// Returns one [`PlotFrame`], in pixels of `area`, and the view drawn:
+/// - `x`: time in **ms from the start of the run** (t = 0 where the simulation starts, transient
+///   included), i.e. [`TimeResponse::t`] × 1000, not from the window's start: the axis runs from
+///   the first to the last sample (of either design), `x = (t[0] · 1000, t[last] · 1000)`,
+///   without padding (on the page `t[0]` is the series' `recordStart`);
+/// - `y`: in [`View::Absolute`] displacement in **mm** in the fixed frame of x(t) and y(t) (the
+///   same values as [`TimeResponse::x`], `y`, `y_plus_backlash` × 1000); in [`View::Gap`] the gap
+///   z = x − y in **mm**, flanks at 0 and j; from 6 % of the traces' span under the lowest value
+///   to 6 % over the highest.
+///
+/// Either range is the window's part instead where `opts.range` gives it.
+pub fn draw_time_response_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    a: &TimeResponse,
+    b: Option<&TimeResponse>,
+    view: Option<View>,
+    opts: &ChartOptions,
+) -> Result<TimeResponseDrawn, ChartError> {
+    a.check()?;
+    if let Some(b) = b {
+        b.check().map_err(|e| match e {
+            ChartError::Data(m) => ChartError::Data(format!("b: {m}")),
+            e => e,
+        })?;
+    }
+    opts.range.check()?;
+    let view = view.unwrap_or_else(|| {
+        let any_gap = std::iter::once(a)
+            .chain(b)
+            .any(|d| default_view(d) == View::Gap);
+        if any_gap {
+            View::Gap
+        } else {
+            View::Absolute
+        }
+    });
+    let designs: Vec<Traces> = std::iter::once(a)
+        .chain(b)
+        .map(|d| Traces::of(d, view))
+        .collect();
+    let t0 = designs.iter().map(|d| d.t.0).fold(f64::INFINITY, f64::min);
+    let t1 = designs
+        .iter()
+        .map(|d| d.t.1)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let y = style::padded(
+        designs
+            .iter()
+            .flat_map(|d| d.lines.iter().flatten().map(|p| p.1)),
+        0.06,
+    );
+    let ((x0, x1), (y0, y1)) = opts.range.apply((t0, t1), y);
 
     area.fill(&WHITE).map_err(backend)?;
-    let caption = "Time response: idler between the driver's flanks";
-    let mut chart = LAYOUT.build(area, caption, t0..t1, y_lo..y_hi)?;
-    let x_fmt = |v: &f64| format!("{v:.0}");
-    let y_fmt = |v: &f64| format!("{v:.2}");
-    let (x_desc, y_desc) = ("t (ms)", "displacement (mm)");
-    let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
-    // Plotters' default of 11 labelled ticks on each axis.
-    style::axes(&mut chart, x_desc, y_desc)
-        .x_labels(11)
-        .y_labels(11)
-        .x_label_formatter(&x_fmt)
-        .y_label_formatter(&y_fmt)
-        .draw()
-        .map_err(backend)?;
-    draw_traces(&mut chart, data)?;
-    draw_impacts(&mut chart, data)?;
+    let area = options::captioned(area, opts.caption.as_deref())?;
+    let (w, h) = area.dim_in_pixel();
+    let layout = if w < 480 || h < 320 { COMPACT } else { LAYOUT };
+    let entries = legend_entries(&designs, opts, b.is_some(), w < 480);
+    let legend_w = f64::from(w) - 2.0 * f64::from(layout.margin);
+    let (_, (_, legend_h)) = style::legend_layout(&entries, legend_w);
+    let below = legend_h + 4.0 <= f64::from(h) / 3.0;
+    let (plot_area, legend_area) = if below {
+        let (p, l) = area.split_vertically(h - (legend_h + 4.0) as u32);
+        (p, Some(l))
+    } else {
+        (area.clone(), None)
+    };
+    let caption = if w < 420 {
+        "Time response"
+    } else {
+        "Time response: idler between the driver's flanks"
+    };
+    let mut chart = layout.build(&plot_area, caption, x0..x1, y0..y1)?;
+    let x_desc = "t (ms)";
+    let y_desc = match view {
+        View::Absolute => "displacement (mm)",
+        View::Gap => "gap z = x − y (mm)",
+    };
+    let frame = PlotFrame::of(&area, &chart, x_desc, y_desc);
+    style::short_axes(&mut chart, x_desc, y_desc, (11, 11))?;
+    let window = ((x0, x1), (y0, y1));
+    for (k, d) in designs.iter().enumerate() {
+        draw_design(&mut chart, d, k, b.is_some(), window)?;
+    }
+    match legend_area {
+        Some(l) => {
+            let left = f64::from(layout.margin);
+            style::draw_legend(&l, &entries, (left, 0.0), legend_w)?;
+        }
+        None => {
+            let (_, size) = style::legend_layout(&entries, 0.45 * f64::from(w));
+            let plot = PxBox::at((frame.left, frame.top), (frame.width, frame.height));
+            let pixels: Vec<(f64, f64)> = designs
+                .iter()
+                .flat_map(|d| d.lines.iter().flatten().chain(&d.marks.0).chain(&d.marks.1))
+                .filter(|p| options::inside(**p, (x0, x1), (y0, y1)))
+                .map(|&p| frame.to_pixel(p))
+                .collect();
+            let (corner, _) = style::emptiest_corner(plot, size, &pixels);
+            style::draw_legend(&area, &entries, (corner.x0, corner.y0), 0.45 * f64::from(w))?;
+        }
+    }
+    Ok(TimeResponseDrawn {
+        frames: vec![frame],
+        view,
+    })
+}
+
+/// Points in display units.
+type Points = Vec<(f64, f64)>;
+
+/// One design's lines and impact marks in display units (ms, mm) of a view: `lines` are flank
+/// 0, flank 1 and the idler; `marks` the impacts on flank 0 and on flank 1.
+struct Traces {
+    t: (f64, f64),
+    lines: [Vec<(f64, f64)>; 3],
+    marks: (Points, Points),
+    view: View,
+}
+
+impl Traces {
+    fn of(d: &TimeResponse, view: View) -> Self {
+        let t: Vec<f64> = d.t.iter().map(|t| t * MS).collect();
+        let line = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
+            (0..t.len()).map(|i| (t[i], f(i) * MM)).collect()
+        };
+        let j = backlash(d);
+        let lines = match view {
+            View::Absolute => [
+                line(&|i| d.y[i]),
+                line(&|i| d.y_plus_backlash[i]),
+                line(&|i| d.x[i]),
+            ],
+            View::Gap => [
+                line(&|_| 0.0),
+                line(&|i| d.y_plus_backlash[i] - d.y[i]),
+                line(&|i| d.x[i] - d.y[i]),
+            ],
+        };
+        let mark = |m: &ImpactMarker| match view {
+            View::Absolute => (m.t * MS, m.x * MM),
+            // On the flank it hit: z = 0 or z = j exactly.
+            View::Gap => (m.t * MS, if m.flank == 0 { 0.0 } else { j * MM }),
+        };
+        let marks = (
+            d.impacts
+                .iter()
+                .filter(|m| m.flank == 0)
+                .map(mark)
+                .collect(),
+            d.impacts
+                .iter()
+                .filter(|m| m.flank == 1)
+                .map(mark)
+                .collect(),
+        );
+        Traces {
+            t: (t[0], t[t.len() - 1]),
+            lines,
+            marks,
+            view,
+        }
+    }
+}
+
+/// The legend: with B, idler, flanks and impacts of each design named by its label; without,
+/// each trace and impact kind. A `narrow` legend is abbreviated: each design's idler only, or
+/// the flanks, the idler and the impacts.
+fn legend_entries(
+    designs: &[Traces],
+    opts: &ChartOptions,
+    compare: bool,
+    narrow: bool,
+) -> Vec<Entry> {
+    let e = |swatch, label: &str| Entry {
+        swatch,
+        label: label.to_string(),
+    };
+    let gap = designs.first().map(|d| d.view) == Some(View::Gap);
+    if narrow && compare {
+        return (opts.labels.iter().enumerate().take(designs.len()))
+            .map(|(k, label)| {
+                let d = Design::of(k);
+                e(Swatch::Line(d.colour, d.dashed), label)
+            })
+            .collect();
+    }
+    if narrow {
+        return vec![
+            e(Swatch::Line(FLANK0, false), "flanks"),
+            e(
+                Swatch::Line(IDLER, false),
+                if gap { "gap z" } else { "idler" },
+            ),
+            e(Swatch::Circle(IMPACT0), "impacts"),
+        ];
+    }
+    if !compare {
+        return vec![
+            e(
+                Swatch::Line(FLANK0, false),
+                if gap { "flank 0: z = 0" } else { "flank 0: y" },
+            ),
+            e(
+                Swatch::Line(FLANK1, false),
+                if gap {
+                    "flank 1: z = j"
+                } else {
+                    "flank 1: y + j"
+                },
+            ),
+            e(
+                Swatch::Line(IDLER, false),
+                if gap { "gap z = x − y" } else { "idler: x" },
+            ),
+            e(Swatch::Circle(IMPACT0), "impact on flank 0"),
+            e(Swatch::Triangle(IMPACT1), "impact on flank 1"),
+        ];
+    }
+    let mut out = Vec::new();
+    for (k, label) in opts.labels.iter().enumerate().take(designs.len()) {
+        let d = Design::of(k);
+        let mark = if d.square {
+            Swatch::Square(d.colour)
+        } else {
+            Swatch::Circle(d.colour)
+        };
+        out.push(e(
+            Swatch::Line(d.colour, d.dashed),
+            &format!("{label}: idler"),
+        ));
+        out.push(e(
+            Swatch::Line(FLANK1, d.dashed),
+            &format!("{label}: flanks"),
+        ));
+        out.push(e(mark, &format!("{label}: impacts")));
+    }
+    out
+}
+
+/// Draws one design's lines, clipped to `window`, and its impact marks inside it. Without a
+/// comparison the lines are in the trace colours; with one, design `k`'s idler is in its
+/// [`Design`] colour, its flanks grey, dashed for B, and its marks its design's shape.
+fn draw_design<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Xy>,
+    d: &Traces,
+    k: usize,
+    compare: bool,
+    (wx, wy): ((f64, f64), (f64, f64)),
+) -> Result<(), ChartError> {
+    let design = Design::of(k);
+    let colours = if compare {
+        [FLANK0, FLANK1, design.colour]
+    } else {
+        [FLANK0, FLANK1, IDLER]
+    };
+    for (line, colour) in d.lines.iter().zip(colours) {
+        for part in options::clip_polyline(line, wx, wy) {
+            let s = colour.stroke_width(2);
+            if compare && design.dashed {
+                chart
+                    .draw_series(DashedLineSeries::new(part, 7, 4, s))
+                    .map_err(backend)?;
+            } else {
+                chart
+                    .draw_series(LineSeries::new(part, s))
+                    .map_err(backend)?;
+            }
+        }
+    }
+    let inside = |p: &&(f64, f64)| options::inside(**p, wx, wy);
+    let (m0, m1) = (&d.marks.0, &d.marks.1);
+    if compare {
+        let c = design.colour.filled();
+        let all = m0.iter().chain(m1).filter(inside);
+        if design.square {
+            chart
+                .draw_series(all.map(|&(x, y)| {
+                    EmptyElement::at((x, y)) + Rectangle::new([(-4, -4), (4, 4)], c)
+                }))
+                .map_err(backend)?;
+        } else {
+            chart
+                .draw_series(all.map(|&p| Circle::new(p, 4, c)))
+                .map_err(backend)?;
+        }
+        return Ok(());
+    }
     chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.92))
-        .border_style(RGBColor(190, 190, 190))
-        .label_font(("sans-serif", 13))
-        .draw()
+        .draw_series(
+            m0.iter()
+                .filter(inside)
+                .map(|&p| Circle::new(p, 4, IMPACT0.filled())),
+        )
         .map_err(backend)?;
-    Ok(vec![frame])
+    chart
+        .draw_series(
+            m1.iter()
+                .filter(inside)
+                .map(|&p| TriangleMarker::new(p, 6, IMPACT1.filled())),
+        )
+        .map_err(backend)?;
+    Ok(())
 }
 
 /// Milliseconds per second, for the time axis.
@@ -244,77 +587,13 @@ const LAYOUT: Layout = Layout {
     y_label_px: 64,
 };
 
-/// The displacement axis's range, mm: 6 % of the traces' span under the lowest value to 62 %
-/// over the highest (headroom for the legend).
-fn displacement_range(data: &TimeResponse) -> (f64, f64) {
-    let lo = data
-        .y
-        .iter()
-        .chain(&data.x)
-        .fold(f64::INFINITY, |a, &v| a.min(v))
-        * MM;
-    let hi = data
-        .y_plus_backlash
-        .iter()
-        .chain(&data.x)
-        .fold(f64::NEG_INFINITY, |a, &v| a.max(v))
-        * MM;
-    let span = (hi - lo).max(1e-9);
-    (lo - 0.06 * span, hi + 0.62 * span)
-}
-
-/// Draws the flanks y and y + j and the idler x as lines, each with its legend entry.
-fn draw_traces<DB: DrawingBackend>(
-    chart: &mut ChartContext<'_, DB, Xy>,
-    data: &TimeResponse,
-) -> Result<(), ChartError> {
-    let pts = |v: &[f64]| -> Vec<(f64, f64)> {
-        data.t
-            .iter()
-            .zip(v)
-            .map(|(&t, &y)| (t * MS, y * MM))
-            .collect()
-    };
-    for (values, colour, name) in [
-        (&data.y, FLANK0, "flank 0: y"),
-        (&data.y_plus_backlash, FLANK1, "flank 1: y + j"),
-        (&data.x, IDLER, "idler: x"),
-    ] {
-        chart
-            .draw_series(LineSeries::new(pts(values), colour.stroke_width(2)))
-            .map_err(backend)?
-            .label(name)
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 22, y)], colour.stroke_width(2))
-            });
-    }
-    Ok(())
-}
-
-/// Draws the impacts, on flank 0 as circles and on flank 1 as triangles, each with its legend
-/// entry.
-fn draw_impacts<DB: DrawingBackend>(
-    chart: &mut ChartContext<'_, DB, Xy>,
-    data: &TimeResponse,
-) -> Result<(), ChartError> {
-    let marks = |flank: u8| {
-        data.impacts
-            .iter()
-            .filter(move |m| m.flank == flank)
-            .map(|m| (m.t * MS, m.x * MM))
-    };
-    chart
-        .draw_series(marks(0).map(|p| Circle::new(p, 4, IMPACT0.filled())))
-        .map_err(backend)?
-        .label("impact on flank 0")
-        .legend(|(x, y)| Circle::new((x + 11, y), 4, IMPACT0.filled()));
-    chart
-        .draw_series(marks(1).map(|p| TriangleMarker::new(p, 6, IMPACT1.filled())))
-        .map_err(backend)?
-        .label("impact on flank 1")
-        .legend(|(x, y)| TriangleMarker::new((x + 11, y), 6, IMPACT1.filled()));
-    Ok(())
-}
+/// The layout of a small picture (under 480 px wide or 320 px high), px.
+const COMPACT: Layout = Layout {
+    caption_px: 14,
+    margin: 8,
+    x_label_px: 36,
+    y_label_px: 52,
+};
 
 /// Samples per period of the SVG chart of [`time_response_svg`].
 #[cfg(not(target_arch = "wasm32"))]
@@ -400,6 +679,7 @@ fn core_error(e: ChartError) -> crate::Error {
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
+    use crate::chart::options::{DESIGN_A, DESIGN_B};
     use crate::error::Error;
     use crate::scenario::preset;
     use crate::solver::{simulate_with, Options};
@@ -548,6 +828,186 @@ mod tests {
                 "impact at {} s not drawn where the frame says",
                 m.t
             );
+        }
+    }
+
+    /// Draws `a` (and `b`) with `view` and `opts` on a `w` × `h` SVG: the text and what was drawn.
+    fn drawn(
+        a: &TimeResponse,
+        b: Option<&TimeResponse>,
+        view: Option<View>,
+        opts: &ChartOptions,
+        (w, h): (u32, u32),
+    ) -> (String, TimeResponseDrawn) {
+        let mut svg = String::new();
+        let d = {
+            let root = plotters_svg::SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+            draw_time_response_with(&root, a, b, view, opts).expect("draws")
+        };
+        (svg, d)
+    }
+
+    /// Every polyline point of `svg` in the colour `c`, but the legend's swatches (a level
+    /// line 22 px long).
+    fn line_points(svg: &str, c: RGBColor) -> Vec<(f64, f64)> {
+        use crate::chart::testing::{elements, hex, points};
+        elements(svg, "polyline")
+            .iter()
+            .filter(|e| e.get("stroke") == Some(&hex(c)))
+            .map(points)
+            .filter(|p| !(p.len() == 2 && p[0].1 == p[1].1 && (p[1].0 - p[0].0) == 22.0))
+            .flatten()
+            .collect()
+    }
+
+    #[test]
+    fn a_zoom_window_sets_the_axes_and_clips_every_line_to_it() {
+        let s = table1();
+        let data = TimeResponse::from_simulation(&s, &run(&s), 3, 200).expect("data");
+        let (t0, t1) = (data.t[0] * 1e3, data.t[data.t.len() - 1] * 1e3);
+        let x = (t0 + 0.25 * (t1 - t0), t0 + 0.5 * (t1 - t0));
+        let opts = ChartOptions {
+            range: crate::chart::Window {
+                x: Some(x),
+                y: Some((-0.1, 0.1)),
+            },
+            ..ChartOptions::default()
+        };
+        let (svg, d) = drawn(&data, None, Some(View::Absolute), &opts, (700, 400));
+        let f = &d.frames[0];
+        assert_eq!((f.x, f.y), (x, (-0.1, 0.1)));
+        let pts = line_points(&svg, IDLER);
+        assert!(!pts.is_empty(), "the idler is drawn in the window");
+        for p in pts {
+            let (tx, ty) = f.to_data(p);
+            assert!(
+                (x.0 - 0.02..=x.1 + 0.02).contains(&tx) && (-0.101..=0.101).contains(&ty),
+                "idler point {p:?} = ({tx}, {ty}) outside the window"
+            );
+        }
+    }
+
+    /// Table 1 with another backlash, as design B.
+    fn with_backlash(j: f64) -> (Scenario, TimeResponse) {
+        let mut s = table1();
+        s.pair.backlash = j;
+        let data = TimeResponse::from_simulation(&s, &run(&s), 2, 200).expect("data");
+        (s, data)
+    }
+
+    #[test]
+    fn design_b_is_drawn_dashed_in_its_colour_with_both_labels_and_axes_spanning_both() {
+        let s = table1();
+        let a = TimeResponse::from_simulation(&s, &run(&s), 2, 200).expect("data");
+        let (_, b) = with_backlash(3.0 * s.pair.backlash);
+        let opts = ChartOptions {
+            labels: ["before".into(), "after".into()],
+            ..ChartOptions::default()
+        };
+        let (svg, d) = drawn(&a, Some(&b), Some(View::Absolute), &opts, (800, 450));
+        for text in [
+            "before: idler",
+            "after: idler",
+            "before: impacts",
+            "after: impacts",
+        ] {
+            assert!(svg.contains(text), "legend lacks {text:?}");
+        }
+        // A solid in Okabe–Ito blue, B dashed (many short pieces) in vermillion.
+        let solid = line_points(&svg, DESIGN_A.colour);
+        let dashed = line_points(&svg, DESIGN_B.colour);
+        assert!(solid.len() >= a.t.len(), "A drawn as one solid line");
+        assert!(!dashed.is_empty(), "B drawn");
+        assert!(svg.contains("<rect"), "B's impacts are squares");
+        // The axes span both designs: B's wider flank 1 fits.
+        let f = &d.frames[0];
+        for k in 0..b.t.len() {
+            assert!(f.contains((b.t[k] * 1e3, b.y_plus_backlash[k] * 1e3)));
+            assert!(f.contains((
+                a.t[k.min(a.t.len() - 1)] * 1e3,
+                a.y[k.min(a.t.len() - 1)] * 1e3
+            )));
+        }
+    }
+
+    #[test]
+    fn small_backlash_defaults_to_the_gap_view_with_flanks_at_zero_and_j() {
+        let s = table1();
+        let a = TimeResponse::from_simulation(&s, &run(&s), 2, 200).expect("data");
+        let ptp = a.y.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+            - a.y.iter().cloned().fold(f64::INFINITY, f64::min);
+        // A backlash a twentieth of the flank motion: under the tenth of the rule.
+        let (small_s, small) = with_backlash(0.05 * ptp);
+        assert_eq!(default_view(&small), View::Gap);
+        let big = small_s.pair.backlash * 40.0;
+        let (_, large) = with_backlash(big);
+        assert_eq!(default_view(&large), View::Absolute);
+        let (svg, d) = drawn(&small, None, None, &ChartOptions::default(), (800, 450));
+        assert_eq!(d.view, View::Gap);
+        let f = &d.frames[0];
+        assert_eq!(f.y_label, "gap z = x − y (mm)");
+        let j_mm = small_s.pair.backlash * 1e3;
+        // The gap stays between the flank lines 0 and j, and the frame holds both.
+        assert!(f.y.0 < 0.0 && f.y.1 > j_mm);
+        for p in line_points(&svg, IDLER) {
+            let z = f.to_data(p).1;
+            let px = f.height / (f.y.1 - f.y.0);
+            assert!(
+                z >= -1.5 / px && z <= j_mm + 1.5 / px,
+                "gap {z} mm outside [0, {j_mm}]"
+            );
+        }
+        for p in line_points(&svg, FLANK1) {
+            assert!((f.to_data(p).1 - j_mm).abs() * f.height / (f.y.1 - f.y.0) <= 1.01);
+        }
+    }
+
+    /// The box of the legend: the `<rect>` with the legend's border colour.
+    fn legend_box(svg: &str) -> PxBox {
+        use crate::chart::testing::{elements, num};
+        let r = elements(svg, "rect")
+            .into_iter()
+            .find(|e| e.get("stroke").map(String::as_str) == Some("#BEBEBE"))
+            .expect("legend box");
+        let (x, y) = (num(&r, "x"), num(&r, "y"));
+        PxBox::at((x, y), (num(&r, "width"), num(&r, "height")))
+    }
+
+    #[test]
+    fn the_legend_covers_no_data_point_at_any_size() {
+        let s = table1();
+        let a = TimeResponse::from_simulation(&s, &run(&s), 4, 100).expect("data");
+        let (_, b) = with_backlash(2.0 * s.pair.backlash);
+        for (w, h) in [(900, 450), (480, 300), (320, 200), (240, 160)] {
+            for b in [None, Some(&b)] {
+                let (svg, d) = drawn(&a, b, None, &ChartOptions::default(), (w, h));
+                let f = &d.frames[0];
+                crate::chart::testing::check_frame(f, (w, h));
+                let legend = legend_box(&svg);
+                // Every sample of every trace of both designs, where the frame puts it.
+                let lines: Vec<(f64, f64)> = std::iter::once(&a)
+                    .chain(b)
+                    .flat_map(|d| {
+                        (0..d.t.len()).flat_map(move |k| {
+                            let t = d.t[k] * 1e3;
+                            let (x, y, y1) = (d.x[k], d.y[k], d.y_plus_backlash[k]);
+                            match default_view(d) {
+                                View::Absolute => [(t, x), (t, y), (t, y1)],
+                                View::Gap => [(t, x - y), (t, 0.0), (t, y1 - y)],
+                            }
+                            .map(|(t, v)| (t, v * 1e3))
+                        })
+                    })
+                    .map(|p| f.to_pixel(p))
+                    .collect();
+                assert!(d.view == View::Absolute);
+                for p in lines {
+                    assert!(
+                        !legend.contains(p),
+                        "{w}×{h}: legend {legend:?} covers {p:?}"
+                    );
+                }
+            }
         }
     }
 

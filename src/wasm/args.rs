@@ -318,3 +318,190 @@ pub fn options(v: &JsValue, name: &str, keys: &[&str]) -> Result<Vec<Option<f64>
         })
         .collect()
 }
+
+/// The trailing chart options argument `opts` of every `draw…` / `…Svg` export, parsed: see
+/// [`chart_opts`].
+#[derive(Debug, Default)]
+pub struct ChartOpts {
+    /// `range`: the zoom window, display units.
+    pub range: crate::chart::Window,
+    /// `caption`: text drawn under the chart.
+    pub caption: Option<String>,
+    /// `labels`: the legend names of designs A and B.
+    pub labels: Option<[String; 2]>,
+    /// `b`: design B's data, of the shape of the chart's first data argument (checked for size
+    /// here, read by the chart's own reader).
+    pub b: Option<JsValue>,
+    /// `view` (time response): `absolute` or `gap`.
+    pub view: Option<String>,
+    /// `scale` (spectrum): `linear`, `db` or `log`.
+    pub scale: Option<String>,
+}
+
+impl ChartOpts {
+    /// The core chart options: the window, the caption and the labels (default `A`, `B`).
+    pub fn chart(&self) -> crate::chart::ChartOptions {
+        let mut o = crate::chart::ChartOptions {
+            range: self.range,
+            caption: self.caption.clone(),
+            ..Default::default()
+        };
+        if let Some(l) = &self.labels {
+            o.labels = l.clone();
+        }
+        o
+    }
+}
+
+/// Longest `caption`, UTF-16 units.
+pub const MAX_CAPTION: u32 = 2000;
+
+/// A choice among `allowed`, named `name`.
+fn choice(v: &JsValue, name: &str, allowed: &[&str]) -> Result<String, WasmError> {
+    let s = string(v, name, &format!("one of {}", allowed.join(", ")), MAX_NAME)?;
+    if allowed.contains(&s.as_str()) {
+        Ok(s)
+    } else {
+        Err(ParamError::Parse {
+            path: name.into(),
+            message: format!("must be one of {} (got {s:?})", allowed.join(", ")),
+        }
+        .into())
+    }
+}
+
+/// The own properties of the object `v` (named `name`), each checked to be among `keys`: an
+/// unknown one is an error naming it (`opts.colour`), listing the known ones.
+fn own_keys(v: &JsValue, name: &str, keys: &[&str]) -> Result<Vec<(String, JsValue)>, WasmError> {
+    let expected = format!("an object ({})", keys.join(", "));
+    if !v.is_object() || Array::is_array(v) || v.is_function() || js_sys::ArrayBuffer::is_view(v) {
+        return Err(wrong_type(name, &expected, v));
+    }
+    let unreadable = |path: &str| -> WasmError {
+        ParamError::Parse {
+            path: path.to_string(),
+            message: "cannot be read (a getter or proxy threw)".into(),
+        }
+        .into()
+    };
+    let own = js_sys::Reflect::own_keys(v).map_err(|_| unreadable(name))?;
+    if own.length() > MAX_OPTIONS {
+        return Err(too_long(
+            name,
+            "properties",
+            f64::from(own.length()),
+            f64::from(MAX_OPTIONS),
+        ));
+    }
+    let mut out = Vec::new();
+    for key in own.iter() {
+        let k: String = key.as_string().unwrap_or_default();
+        let shown: String = k.chars().take(40).collect();
+        let path = format!("{name}.{shown}");
+        if !keys.contains(&k.as_str()) {
+            return Err(ParamError::Parse {
+                path,
+                message: format!(
+                    "is not an option here (the options are {})",
+                    keys.join(", ")
+                ),
+            }
+            .into());
+        }
+        let e = js_sys::Reflect::get(v, &key).map_err(|_| unreadable(&path))?;
+        if !e.is_undefined() {
+            out.push((k, e));
+        }
+    }
+    Ok(out)
+}
+
+/// One part of `range`: an array of two finite numbers `[min, max]` with min < max (display
+/// units), named `name` (`opts.range.x`).
+fn interval(v: &JsValue, name: &str) -> Result<(f64, f64), WasmError> {
+    let what = "an array of two finite numbers [min, max], min < max";
+    let bad = || wrong_type(name, what, v);
+    if !Array::is_array(v) {
+        return Err(bad());
+    }
+    let a: &Array = v.unchecked_ref();
+    if a.length() != 2 {
+        return Err(ParamError::Parse {
+            path: name.into(),
+            message: format!("must be {what} (got {} elements)", a.length()),
+        }
+        .into());
+    }
+    let lo = number(&a.get(0), &format!("{name}[0]"), "a finite number")?;
+    let hi = number(&a.get(1), &format!("{name}[1]"), "a finite number")?;
+    let lo = crate::error::finite(&format!("{name}[0]"), lo)?;
+    let hi = crate::error::finite(&format!("{name}[1]"), hi)?;
+    if lo >= hi {
+        return Err(ParamError::Parse {
+            path: name.into(),
+            message: format!("must be {what} (got [{lo}, {hi}])"),
+        }
+        .into());
+    }
+    Ok((lo, hi))
+}
+
+/// The chart options argument (JS name `opts`): `undefined` or `null` for none, else a plain
+/// object whose keys are among `keys` (a subset of `range`, `caption`, `b`, `labels`, `view`,
+/// `scale`, as the export supports them). An unknown key or a bad value is an error naming it
+/// (`opts.range.x[1]`, `opts.labels`, `opts.view`, `opts.b.t`, …):
+/// - `range`: `{ x?: [min, max], y?: [min, max] }`, finite, min < max, display units;
+/// - `caption`: a string of at most [`MAX_CAPTION`] characters;
+/// - `b`: a data argument (size-checked as [`data`]);
+/// - `labels`: an array of two strings (design A's and B's names, each at most [`MAX_NAME`]);
+/// - `view`: `"absolute"` or `"gap"`; `scale`: `"linear"`, `"db"` or `"log"`.
+pub fn chart_opts(v: &JsValue, keys: &[&str]) -> Result<ChartOpts, WasmError> {
+    let mut o = ChartOpts::default();
+    if v.is_undefined() || v.is_null() {
+        return Ok(o);
+    }
+    for (k, e) in own_keys(v, "opts", keys)? {
+        let path = format!("opts.{k}");
+        match k.as_str() {
+            "range" if !e.is_null() => {
+                for (part, value) in own_keys(&e, &path, &["x", "y"])? {
+                    if value.is_null() {
+                        continue;
+                    }
+                    let r = interval(&value, &format!("{path}.{part}"))?;
+                    if part == "x" {
+                        o.range.x = Some(r);
+                    } else {
+                        o.range.y = Some(r);
+                    }
+                }
+            }
+            "caption" if !e.is_null() => {
+                o.caption = Some(string(&e, &path, "a string", MAX_CAPTION)?);
+            }
+            "b" if !e.is_null() => o.b = Some(data(&e, &path, "design B, like the chart's data")?),
+            "labels" if !e.is_null() => {
+                let what = "an array of two strings [labelA, labelB]";
+                if !Array::is_array(&e) || e.unchecked_ref::<Array>().length() != 2 {
+                    return Err(wrong_type(&path, what, &e));
+                }
+                let a: &Array = e.unchecked_ref();
+                o.labels = Some([
+                    name(&a.get(0), &format!("{path}[0]"))?,
+                    name(&a.get(1), &format!("{path}[1]"))?,
+                ]);
+            }
+            "view" if !e.is_null() => o.view = Some(choice(&e, &path, &["absolute", "gap"])?),
+            "scale" if !e.is_null() => {
+                o.scale = Some(choice(&e, &path, &["linear", "db", "log"])?);
+            }
+            _ => {}
+        }
+    }
+    Ok(o)
+}
+
+/// The keys every chart's `opts` takes.
+pub const COMMON_OPTS: [&str; 2] = ["range", "caption"];
+/// The keys of a chart that also draws design B.
+pub const COMPARE_OPTS: [&str; 4] = ["range", "caption", "b", "labels"];

@@ -63,6 +63,34 @@ pub(super) fn named(e: ChartError, arg: &str) -> WasmError {
     ParamError::Parse { path, message }.into()
 }
 
+/// A chart-data error about design B's data `opts.b`, read by the reader of the data argument
+/// `arg` (whose messages name `arg`): as [`named`] at `opts.b`, the message's `arg` renamed.
+pub(super) fn named_b(e: ChartError, arg: &str) -> WasmError {
+    let e = match e {
+        ChartError::Data(m) => ChartError::Data(match m.strip_prefix(arg) {
+            Some(rest) if rest.starts_with(['.', ':', ' ', '[']) => format!("opts.b{rest}"),
+            _ => format!("opts.b: {m}"),
+        }),
+        e => e,
+    };
+    named(e, "opts.b")
+}
+
+/// The frames a chart drew as a JS array, with the extra properties `extra` set on the array
+/// itself (so `frames[0]` stays the first frame and `frames.view` says, for example, which view
+/// was drawn).
+pub(super) fn frames_with(
+    frames: &[crate::chart::PlotFrame],
+    extra: &[(&str, wasm_bindgen::JsValue)],
+) -> Result<wasm_bindgen::JsValue, WasmError> {
+    let v = super::to_js(frames)?;
+    for (k, x) in extra {
+        js_sys::Reflect::set(&v, &wasm_bindgen::JsValue::from_str(k), x)
+            .map_err(|_| WasmError::other(format!("cannot set {k} on the frames")))?;
+    }
+    Ok(v)
+}
+
 /// The error of every chart export called where there is no document (a worker, Node).
 pub(super) fn needs_document(name: &str) -> Result<(), WasmError> {
     if super::has_body() {

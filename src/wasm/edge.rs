@@ -121,29 +121,31 @@ pub fn preset(name_: JsValue) -> Result<String, WasmError> {
     super::preset(&name(&name_, "name")?)
 }
 
-/// JS `drawTimeResponse(canvas, series, pixelRatio?)`: [`super::draw_time_response_js`].
+/// JS `drawTimeResponse(canvas, series, pixelRatio?, opts?)`: [`super::draw_time_response_js`].
 #[wasm_bindgen(js_name = drawTimeResponse)]
 pub fn draw_time_response(
     canvas_: JsValue,
     series: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawTimeResponse")?;
     let c = canvas(&canvas_, "canvas")?;
     let series = data(&series, "series", "as simulateSeries returns it")?;
-    super::draw_time_response_js(c, series, ratio(&pixel_ratio)?)
+    super::draw_time_response_js(c, series, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `timeResponseSvg(series, width, height)`: [`super::time_response_svg_js`].
+/// JS `timeResponseSvg(series, width, height, opts?)`: [`super::time_response_svg_js`].
 #[wasm_bindgen(js_name = timeResponseSvg)]
 pub fn time_response_svg(
     series: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let series = data(&series, "series", "as simulateSeries returns it")?;
     let (w, h) = size(&width, &height)?;
-    super::time_response_svg_js(series, w, h)
+    super::time_response_svg_js(series, w, h, opts)
 }
 
 // ------------------------------------------------------------------ analysis

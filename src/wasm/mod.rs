@@ -111,7 +111,9 @@ pub use gearbox::{
     gearbox_totals_svg_js, gearbox_with_progress, idler_scenario, parse_gearbox, validate_gearbox,
 };
 
-use crate::chart::{draw_time_response, ChartError, PlotFrame, TimeResponse};
+use crate::chart::{
+    draw_time_response_with, ChartError, ChartOptions, TimeResponse, TimeResponseDrawn, View,
+};
 use crate::doc::presets::{self, PRESETS};
 use crate::error::{Error, ErrorDetail, ParamError, SolverError};
 use crate::model::Scenario;
@@ -419,23 +421,46 @@ fn has_body() -> bool {
         .is_some()
 }
 
-/// The time-response chart of a `simulateSeries` object.
-struct TimeResponseChart(TimeResponse);
+/// The time-response chart of a `simulateSeries` object, with design B and the options.
+struct TimeResponseChart {
+    a: TimeResponse,
+    b: Option<TimeResponse>,
+    view: Option<View>,
+    opts: ChartOptions,
+}
 
 impl draw::Chart for TimeResponseChart {
-    type Drawn = Vec<PlotFrame>;
+    type Drawn = TimeResponseDrawn;
     fn draw<DB: plotters::prelude::DrawingBackend>(
         &self,
         area: &plotters::prelude::DrawingArea<DB, plotters::coord::Shift>,
-    ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_time_response(area, &self.0)
+    ) -> Result<TimeResponseDrawn, ChartError> {
+        draw_time_response_with(area, &self.a, self.b.as_ref(), self.view, &self.opts)
     }
 }
 
-fn time_response_chart(series: &JsValue) -> Result<TimeResponseChart, WasmError> {
-    series::from_object(series)
-        .map(TimeResponseChart)
-        .map_err(|e| draw::named(e, "series"))
+/// The keys of the time response's `opts`.
+const TIME_OPTS: [&str; 5] = ["range", "caption", "b", "labels", "view"];
+
+fn time_response_chart(series: &JsValue, opts: &JsValue) -> Result<TimeResponseChart, WasmError> {
+    let o = args::chart_opts(opts, &TIME_OPTS)?;
+    let a = series::from_object(series).map_err(|e| draw::named(e, "series"))?;
+    let b =
+        o.b.as_ref()
+            .map(|b| series::from_object(b).map_err(|e| draw::named_b(e, "series")))
+            .transpose()?;
+    Ok(TimeResponseChart {
+        a,
+        b,
+        view: o.view.as_deref().and_then(View::from_name),
+        opts: o.chart(),
+    })
+}
+
+/// What the time response returns to JS: the frames, with `view` (`"absolute"` or `"gap"`) set
+/// on the array.
+fn time_response_js(d: &TimeResponseDrawn) -> Result<JsValue, WasmError> {
+    draw::frames_with(&d.frames, &[("view", JsValue::from_str(d.view.as_str()))])
 }
 
 /// Draws the time-response chart on `canvas` from an object returned by `simulateSeries` (also
@@ -446,15 +471,19 @@ fn time_response_chart(series: &JsValue) -> Result<TimeResponseChart, WasmError>
 /// Returns the plotting frames `[{ left, top, width, height, x: [lo, hi], y: [lo, hi], xLog,
 /// yLog, xLabel, yLabel, xCategories }]` in CSS px (`chart::PlotFrame`): one frame, x time in ms
 /// from the start of the run (so the window starts at `recordStart` × 1000, not 0), y
-/// displacement in mm. Must run where a document with a `<body>` exists (plotters measures text
-/// through the DOM): the page's main thread.
+/// displacement in mm (or the gap z = x − y in mm in the gap view), with `view` set on the
+/// array: `"absolute"` or `"gap"`, the view drawn. `opts` (optional) is the chart options
+/// object (`range`, `caption`, `b`, `labels`, `view`; docs/web.md), `b` another
+/// `simulateSeries` object drawn as design B. Must run where a document with a `<body>` exists
+/// (plotters measures text through the DOM): the page's main thread.
 pub fn draw_time_response_js(
     canvas: web_sys::HtmlCanvasElement,
     series: JsValue,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
-    let chart = time_response_chart(&series)?;
-    to_js(&draw::on_canvas(
+    let chart = time_response_chart(&series, &opts)?;
+    time_response_js(&draw::on_canvas(
         "drawTimeResponse",
         canvas,
         pixel_ratio,
@@ -465,11 +494,16 @@ pub fn draw_time_response_js(
 /// The time-response chart of a `simulateSeries` object as an SVG document (text) of `width` ×
 /// `height` px, laid out as `drawTimeResponse` lays it out on a canvas of that CSS size. Same
 /// errors as `drawTimeResponse`, plus `width` / `height` out of 1 to 20 000 px; needs a document.
-pub fn time_response_svg_js(series: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
+pub fn time_response_svg_js(
+    series: JsValue,
+    width: u32,
+    height: u32,
+    opts: JsValue,
+) -> Result<String, WasmError> {
     draw::to_svg(
         "timeResponseSvg",
         width,
         height,
-        &time_response_chart(&series)?,
+        &time_response_chart(&series, &opts)?,
     )
 }

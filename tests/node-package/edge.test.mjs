@@ -67,6 +67,8 @@ const cv = { kind: 'canvas', v: canvas };
 const data = (v) => ({ kind: 'data', v });
 const numbers = (v) => ({ kind: 'numbers', v });
 const list = (v) => ({ kind: 'list', v });
+// The trailing chart options `opts` of the draw… / …Svg exports (undefined, null or an object).
+const opts = { kind: 'opts', v: undefined };
 
 /** Every export: argument names (as rattlelab.d.ts spells them) → a valid value of each. */
 const exportsTable = {
@@ -79,8 +81,8 @@ const exportsTable = {
   presetNames: {},
   workLimits: {},
   estimateWork: { json: text(table1) },
-  drawTimeResponse: { canvas: cv, series: data(series), pixelRatio: optNumber(1) },
-  timeResponseSvg: { series: data(series), width: whole(300), height: whole(200) },
+  drawTimeResponse: { canvas: cv, series: data(series), pixelRatio: optNumber(1), opts },
+  timeResponseSvg: { series: data(series), width: whole(300), height: whole(200), opts },
   spectrum: { json: text(table1), signal: name('displacement'), periods: optWhole(null), samplesPerPeriod: whole(64), peaks: whole(4) },
   maps: { json: text(table1), samplesPerPeriod: whole(8) },
   motionType: { json: text(table1) },
@@ -199,6 +201,8 @@ function valid(kind, value) {
       return typeof value === 'string' && value.length <= 256;
     case 'optWhole':
       return value === null || value === undefined;
+    case 'opts': // no options, or an empty object of them
+      return value === null || value === undefined || (typeof value === 'object' && !Array.isArray(value) && Object.keys(value).length === 0);
     case 'optNumber':
       return value === null || value === undefined || (Number.isFinite(value) && value > 0);
     case 'fn':
