@@ -134,7 +134,7 @@ fn draws_the_table2_gearbox_totals_on_a_canvas() {
     let json = gearbox_preset("table2-gearbox").unwrap_or_else(|e| panic!("{}", message(e)));
     let result = gearbox(&json).unwrap_or_else(|e| panic!("{}", message(e)));
     let canvas = canvas();
-    let regions = draw_gearbox_totals_js(canvas.clone(), result, None)
+    let regions = draw_gearbox_totals_js(canvas.clone(), result, None, JsValue::UNDEFINED)
         .unwrap_or_else(|e| panic!("{}", message(e)));
 
     let px = pixels(&canvas);
@@ -177,7 +177,8 @@ fn draws_the_table2_gearbox_totals_on_a_canvas() {
     }
 
     let e = message(
-        draw_gearbox_totals_js(canvas.clone(), JsValue::from(3), None).expect_err("not a result"),
+        draw_gearbox_totals_js(canvas.clone(), JsValue::from(3), None, JsValue::UNDEFINED)
+            .expect_err("not a result"),
     );
     assert!(e.contains("gearbox"), "{e}");
     canvas.remove();
@@ -210,7 +211,7 @@ fn draws_the_phase_poincare_and_spectrum_charts() {
     let m = maps(&json, 100).unwrap_or_else(|e| panic!("{}", message(e)));
     let canvas = canvas();
     for coords in ["gap", "idler"] {
-        draw_phase_map_js(canvas.clone(), m.clone(), coords, None)
+        draw_phase_map_js(canvas.clone(), m.clone(), coords, None, JsValue::UNDEFINED)
             .unwrap_or_else(|e| panic!("{}", message(e)));
         assert_drawn(coords, &canvas, 50);
         assert!(
@@ -218,7 +219,7 @@ fn draws_the_phase_poincare_and_spectrum_charts() {
             "{coords}: no trajectory"
         );
     }
-    draw_poincare_map_js(canvas.clone(), m.clone(), None)
+    draw_poincare_map_js(canvas.clone(), m.clone(), None, JsValue::UNDEFINED)
         .unwrap_or_else(|e| panic!("{}", message(e)));
     assert_drawn("poincare", &canvas, 50);
     assert!(
@@ -227,12 +228,24 @@ fn draws_the_phase_poincare_and_spectrum_charts() {
     );
     let spec =
         spectrum(&json, "displacement", None, 256, 6).unwrap_or_else(|e| panic!("{}", message(e)));
-    draw_spectrum_js(canvas.clone(), spec, None, None).unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_spectrum_js(canvas.clone(), spec, None, None, JsValue::UNDEFINED)
+        .unwrap_or_else(|e| panic!("{}", message(e)));
     assert_drawn("spectrum", &canvas, 50);
-    let e = message(draw_phase_map_js(canvas.clone(), m, "polar", None).expect_err("bad coords"));
+    let e = message(
+        draw_phase_map_js(canvas.clone(), m, "polar", None, JsValue::UNDEFINED)
+            .expect_err("bad coords"),
+    );
     assert!(e.contains("coords"), "{e}");
-    let e =
-        message(draw_spectrum_js(canvas.clone(), JsValue::from(1), None, None).expect_err("bad"));
+    let e = message(
+        draw_spectrum_js(
+            canvas.clone(),
+            JsValue::from(1),
+            None,
+            None,
+            JsValue::UNDEFINED,
+        )
+        .expect_err("bad"),
+    );
     assert!(e.contains("signal"), "{e}");
     canvas.remove();
 }
@@ -252,12 +265,26 @@ fn draws_the_bifurcation_diagram_and_the_regime_map() {
         .unwrap_or_else(|e| panic!("{}", message(e)));
     let canvas = canvas();
     for (q, c) in [("intensity", "branch"), ("displacement", "motion")] {
-        draw_bifurcation_js(canvas.clone(), result.clone(), q, c, None)
-            .unwrap_or_else(|e| panic!("{}", message(e)));
+        draw_bifurcation_js(
+            canvas.clone(),
+            result.clone(),
+            q,
+            c,
+            None,
+            JsValue::UNDEFINED,
+        )
+        .unwrap_or_else(|e| panic!("{}", message(e)));
         assert_drawn(q, &canvas, 100);
     }
-    draw_bifurcation_js(canvas.clone(), result.clone(), "intensity", "branch", None)
-        .unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_bifurcation_js(
+        canvas.clone(),
+        result.clone(),
+        "intensity",
+        "branch",
+        None,
+        JsValue::UNDEFINED,
+    )
+    .unwrap_or_else(|e| panic!("{}", message(e)));
     let px = pixels(&canvas);
     let (f, b) = (
         rattlelab::chart::bifurcation::FORWARD,
@@ -266,7 +293,15 @@ fn draws_the_bifurcation_diagram_and_the_regime_map() {
     assert!(has_colour(&px, (f.0, f.1, f.2), 4), "no forward points");
     assert!(has_colour(&px, (b.0, b.1, b.2), 4), "no backward points");
     let e = message(
-        draw_bifurcation_js(canvas.clone(), result, "I", "branch", None).expect_err("bad quantity"),
+        draw_bifurcation_js(
+            canvas.clone(),
+            result,
+            "I",
+            "branch",
+            None,
+            JsValue::UNDEFINED,
+        )
+        .expect_err("bad quantity"),
     );
     assert!(e.contains("quantity"), "{e}");
 
@@ -301,8 +336,14 @@ fn draws_the_bifurcation_diagram_and_the_regime_map() {
     cells.set(5, JsValue::NULL); // a pending cell
     set("cells", &cells.into());
     for metric in ["impacts", "period", "lyapunov", "intensity"] {
-        draw_regime_map_js(canvas.clone(), data.clone().into(), metric, None)
-            .unwrap_or_else(|e| panic!("{metric}: {}", message(e)));
+        draw_regime_map_js(
+            canvas.clone(),
+            data.clone().into(),
+            metric,
+            None,
+            JsValue::UNDEFINED,
+        )
+        .unwrap_or_else(|e| panic!("{metric}: {}", message(e)));
         assert_drawn(metric, &canvas, 5);
         assert!(
             has_colour(&pixels(&canvas), (0, 0, 0), 2),
@@ -310,7 +351,14 @@ fn draws_the_bifurcation_diagram_and_the_regime_map() {
         );
     }
     let e = message(
-        draw_regime_map_js(canvas.clone(), data.into(), "colour", None).expect_err("bad metric"),
+        draw_regime_map_js(
+            canvas.clone(),
+            data.into(),
+            "colour",
+            None,
+            JsValue::UNDEFINED,
+        )
+        .expect_err("bad metric"),
     );
     assert!(e.contains("metric"), "{e}");
     canvas.remove();
@@ -353,7 +401,8 @@ fn draws_the_optimisation_charts_in_colour() {
         hist("sbo", &[(6, 78.5), (9, 77.2), (12, 76.9)])
     );
     let c = canvas();
-    draw_convergence_js(c.clone(), js(&conv), None).unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_convergence_js(c.clone(), js(&conv), None, JsValue::UNDEFINED)
+        .unwrap_or_else(|e| panic!("{}", message(e)));
     let px = pixels(&c);
     // The Okabe–Ito colours of DE, SA, the GA and the Kriging loop (src/chart/optim.rs).
     for rgb in [(0, 114, 178), (230, 159, 0), (0, 158, 115), (213, 94, 0)] {
@@ -365,19 +414,23 @@ fn draws_the_optimisation_charts_in_colour() {
         {"predicted":77.5,"predicted_std":0.2,"true_value":77.4,"loo_rmse":0.3},
         {"predicted":77.0,"predicted_std":0.1,"true_value":77.1,"loo_rmse":0.2}]}"#;
     let c = canvas();
-    draw_kriging_fit_js(c.clone(), js(fit), None).unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_kriging_fit_js(c.clone(), js(fit), None, JsValue::UNDEFINED)
+        .unwrap_or_else(|e| panic!("{}", message(e)));
     let px = pixels(&c);
     assert!(distinct_colours(&px) >= 5, "kriging fit is nearly blank");
 
     let totals = r#"{"initial":[78,80,79,77,76],"best":[76,77.5,77,76,75],"label":"best: DE"}"#;
     let c = canvas();
-    draw_design_totals_js(c.clone(), js(totals), None).unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_design_totals_js(c.clone(), js(totals), None, JsValue::UNDEFINED)
+        .unwrap_or_else(|e| panic!("{}", message(e)));
     let px = pixels(&c);
     assert!(has_colour(&px, (140, 150, 165), 6), "no initial bars");
     assert!(has_colour(&px, (30, 140, 90), 6), "no best bars");
 
-    let e =
-        message(draw_design_totals_js(canvas(), js(r#"{"initial":[1]}"#), None).expect_err("bad"));
+    let e = message(
+        draw_design_totals_js(canvas(), js(r#"{"initial":[1]}"#), None, JsValue::UNDEFINED)
+            .expect_err("bad"),
+    );
     assert!(e.starts_with("data: "), "{e}");
 }
 
@@ -532,22 +585,33 @@ fn draw(
     let r = pixel_ratio;
     match name {
         "drawTimeResponse" => draw_time_response_js(c, f.series.clone(), r, JsValue::UNDEFINED),
-        "drawPhaseMap" => draw_phase_map_js(c, f.maps.clone(), "gap", r),
-        "drawPoincareMap" => draw_poincare_map_js(c, f.maps.clone(), r),
-        "drawSpectrum" => draw_spectrum_js(c, f.spectrum.clone(), None, r),
-        "drawBifurcation" => {
-            draw_bifurcation_js(c, f.bifurcation.clone(), "intensity", "branch", r)
+        "drawPhaseMap" => draw_phase_map_js(c, f.maps.clone(), "gap", r, JsValue::UNDEFINED),
+        "drawPoincareMap" => draw_poincare_map_js(c, f.maps.clone(), r, JsValue::UNDEFINED),
+        "drawSpectrum" => draw_spectrum_js(c, f.spectrum.clone(), None, r, JsValue::UNDEFINED),
+        "drawBifurcation" => draw_bifurcation_js(
+            c,
+            f.bifurcation.clone(),
+            "intensity",
+            "branch",
+            r,
+            JsValue::UNDEFINED,
+        ),
+        "drawRegimeMap" => {
+            draw_regime_map_js(c, f.regime.clone(), "impacts", r, JsValue::UNDEFINED)
         }
-        "drawRegimeMap" => draw_regime_map_js(c, f.regime.clone(), "impacts", r),
-        "drawGearboxTotals" => draw_gearbox_totals_js(c, f.gearbox.clone(), r),
-        "drawOptimizationConvergence" => draw_convergence_js(c, f.convergence.clone(), r),
-        "drawOptimizationStatistics" => draw_statistics_js(c, f.statistics.clone(), r),
-        "drawKrigingFit" => draw_kriging_fit_js(c, f.kriging.clone(), r),
-        "drawDesignTotals" => draw_design_totals_js(c, f.design.clone(), r),
-        "drawMultipliers" => draw_multipliers_js(c, f.continued.clone(), r),
-        "drawBasins" => draw_basins_js(c, f.basins.clone(), r),
-        "drawRunup" => draw_runup_js(c, f.runup.clone(), "power", r),
-        "drawCampbell" => draw_campbell_js(c, f.campbell.clone(), "db", r),
+        "drawGearboxTotals" => draw_gearbox_totals_js(c, f.gearbox.clone(), r, JsValue::UNDEFINED),
+        "drawOptimizationConvergence" => {
+            draw_convergence_js(c, f.convergence.clone(), r, JsValue::UNDEFINED)
+        }
+        "drawOptimizationStatistics" => {
+            draw_statistics_js(c, f.statistics.clone(), r, JsValue::UNDEFINED)
+        }
+        "drawKrigingFit" => draw_kriging_fit_js(c, f.kriging.clone(), r, JsValue::UNDEFINED),
+        "drawDesignTotals" => draw_design_totals_js(c, f.design.clone(), r, JsValue::UNDEFINED),
+        "drawMultipliers" => draw_multipliers_js(c, f.continued.clone(), r, JsValue::UNDEFINED),
+        "drawBasins" => draw_basins_js(c, f.basins.clone(), r, JsValue::UNDEFINED),
+        "drawRunup" => draw_runup_js(c, f.runup.clone(), "power", r, JsValue::UNDEFINED),
+        "drawCampbell" => draw_campbell_js(c, f.campbell.clone(), "db", r, JsValue::UNDEFINED),
         other => panic!("no chart {other}"),
     }
 }
@@ -560,59 +624,66 @@ fn svg(f: &Fixtures, name: &str, w: u32, h: u32) -> (Result<String, WasmError>, 
             ["t (ms)", "displacement (mm)"],
         ),
         "drawPhaseMap" => (
-            phase_map_svg_js(f.maps.clone(), "gap", w, h),
+            phase_map_svg_js(f.maps.clone(), "gap", w, h, JsValue::UNDEFINED),
             ["gap z = x − y (mm)", "gap rate ż (mm/s)"],
         ),
         "drawPoincareMap" => (
-            poincare_map_svg_js(f.maps.clone(), w, h),
+            poincare_map_svg_js(f.maps.clone(), w, h, JsValue::UNDEFINED),
             ["gap z (mm)", "impact phase t mod T (ms)"],
         ),
         "drawSpectrum" => (
-            spectrum_svg_js(f.spectrum.clone(), None, w, h),
+            spectrum_svg_js(f.spectrum.clone(), None, w, h, JsValue::UNDEFINED),
             ["frequency (Hz)", "amplitude (mm)"],
         ),
         "drawBifurcation" => (
-            bifurcation_svg_js(f.bifurcation.clone(), "intensity", "branch", w, h),
+            bifurcation_svg_js(
+                f.bifurcation.clone(),
+                "intensity",
+                "branch",
+                w,
+                h,
+                JsValue::UNDEFINED,
+            ),
             ["backlash j (mm)", "impact intensity I (N·s)"],
         ),
         "drawRegimeMap" => (
-            regime_map_svg_js(f.regime.clone(), "impacts", w, h),
+            regime_map_svg_js(f.regime.clone(), "impacts", w, h, JsValue::UNDEFINED),
             ["drag force F (N)", "amplitude H of harmonic 1 (rad/s)"],
         ),
         "drawGearboxTotals" => (
-            gearbox_totals_svg_js(f.gearbox.clone(), w, h),
+            gearbox_totals_svg_js(f.gearbox.clone(), w, h, JsValue::UNDEFINED),
             ["working speed", "total sound pressure level (dB)"],
         ),
         "drawOptimizationConvergence" => (
-            convergence_svg_js(f.convergence.clone(), w, h),
+            convergence_svg_js(f.convergence.clone(), w, h, JsValue::UNDEFINED),
             ["true evaluations of Y_r", "best Y_r (dB)"],
         ),
         "drawOptimizationStatistics" => (
-            statistics_svg_js(f.statistics.clone(), w, h),
+            statistics_svg_js(f.statistics.clone(), w, h, JsValue::UNDEFINED),
             ["true evaluations of Y_r", "best Y_r so far (dB)"],
         ),
         "drawKrigingFit" => (
-            kriging_fit_svg_js(f.kriging.clone(), w, h),
+            kriging_fit_svg_js(f.kriging.clone(), w, h, JsValue::UNDEFINED),
             ["true Y_r (dB)", "Kriging prediction (dB)"],
         ),
         "drawDesignTotals" => (
-            design_totals_svg_js(f.design.clone(), w, h),
+            design_totals_svg_js(f.design.clone(), w, h, JsValue::UNDEFINED),
             ["working speed", "total l_psum (dB)"],
         ),
         "drawMultipliers" => (
-            multipliers_svg_js(f.continued.clone(), w, h),
+            multipliers_svg_js(f.continued.clone(), w, h, JsValue::UNDEFINED),
             ["Re μ (–)", "Im μ (–)"],
         ),
         "drawBasins" => (
-            basins_svg_js(f.basins.clone(), w, h),
+            basins_svg_js(f.basins.clone(), w, h, JsValue::UNDEFINED),
             ["initial gap z₀ (mm)", "initial gap rate ż₀ (mm/s)"],
         ),
         "drawRunup" => (
-            runup_svg_js(f.runup.clone(), "power", w, h),
+            runup_svg_js(f.runup.clone(), "power", w, h, JsValue::UNDEFINED),
             ["engine speed (rpm)", "dissipated impact power (mW)"],
         ),
         "drawCampbell" => (
-            campbell_svg_js(f.campbell.clone(), "db", w, h),
+            campbell_svg_js(f.campbell.clone(), "db", w, h, JsValue::UNDEFINED),
             ["engine speed (rpm)", "frequency (Hz)"],
         ),
         other => panic!("no chart {other}"),
@@ -658,16 +729,30 @@ fn every_chart_exports_svg_of_the_asked_size_with_its_axis_units() {
     );
     assert!(e.contains("simulateSeries"), "{e}");
     let e = message(
-        bifurcation_svg_js(f.bifurcation.clone(), "I", "branch", w, h).expect_err("quantity"),
+        bifurcation_svg_js(
+            f.bifurcation.clone(),
+            "I",
+            "branch",
+            w,
+            h,
+            JsValue::UNDEFINED,
+        )
+        .expect_err("quantity"),
     );
     assert!(e.contains("quantity"), "{e}");
-    let e = message(regime_map_svg_js(f.regime.clone(), "colour", w, h).expect_err("metric"));
+    let e = message(
+        regime_map_svg_js(f.regime.clone(), "colour", w, h, JsValue::UNDEFINED)
+            .expect_err("metric"),
+    );
     assert!(e.contains("metric"), "{e}");
     let e = message(
         time_response_svg_js(f.series.clone(), 0, h, JsValue::UNDEFINED).expect_err("no width"),
     );
     assert!(e.starts_with("width must be"), "{e}");
-    let e = message(regime_map_svg_js(f.regime.clone(), "period", w, 100).expect_err("too low"));
+    let e = message(
+        regime_map_svg_js(f.regime.clone(), "period", w, 100, JsValue::UNDEFINED)
+            .expect_err("too low"),
+    );
     assert!(e.starts_with("height must be"), "{e}");
 }
 
@@ -805,50 +890,93 @@ fn the_js_exports_name_every_wrong_argument_in_the_browser() {
         ),
         (
             "canvas",
-            edge::draw_time_response(3.into(), series.clone(), JsValue::NULL),
+            edge::draw_time_response(3.into(), series.clone(), JsValue::NULL, JsValue::UNDEFINED),
         ),
         (
             "canvas",
-            edge::draw_time_response(js_sys::Object::new().into(), series.clone(), JsValue::NULL),
+            edge::draw_time_response(
+                js_sys::Object::new().into(),
+                series.clone(),
+                JsValue::NULL,
+                JsValue::UNDEFINED,
+            ),
         ),
         (
             "series",
-            edge::draw_time_response(c.clone(), huge_floats.clone(), JsValue::NULL),
+            edge::draw_time_response(
+                c.clone(),
+                huge_floats.clone(),
+                JsValue::NULL,
+                JsValue::UNDEFINED,
+            ),
         ),
         (
             "series.t",
-            edge::draw_time_response(c.clone(), with_huge_t.into(), JsValue::NULL),
+            edge::draw_time_response(
+                c.clone(),
+                with_huge_t.into(),
+                JsValue::NULL,
+                JsValue::UNDEFINED,
+            ),
         ),
         (
             "pixelRatio",
-            edge::draw_time_response(c.clone(), series.clone(), "2".into()),
+            edge::draw_time_response(c.clone(), series.clone(), "2".into(), JsValue::UNDEFINED),
         ),
         (
             "pixelRatio",
-            edge::draw_time_response(c.clone(), series.clone(), f64::NAN.into()),
+            edge::draw_time_response(
+                c.clone(),
+                series.clone(),
+                f64::NAN.into(),
+                JsValue::UNDEFINED,
+            ),
         ),
         (
             "coords",
-            edge::draw_phase_map(c.clone(), series.clone(), JsValue::UNDEFINED, JsValue::NULL),
+            edge::draw_phase_map(
+                c.clone(),
+                series.clone(),
+                JsValue::UNDEFINED,
+                JsValue::NULL,
+                JsValue::UNDEFINED,
+            ),
         ),
         (
             "maxHz",
-            edge::draw_spectrum(c.clone(), series.clone(), (-5).into(), JsValue::NULL),
+            edge::draw_spectrum(
+                c.clone(),
+                series.clone(),
+                (-5).into(),
+                JsValue::NULL,
+                JsValue::UNDEFINED,
+            ),
         ),
         (
             "data",
-            edge::draw_regime_map(c.clone(), JsValue::NULL, "impacts".into(), JsValue::NULL),
+            edge::draw_regime_map(
+                c.clone(),
+                JsValue::NULL,
+                "impacts".into(),
+                JsValue::NULL,
+                JsValue::UNDEFINED,
+            ),
         ),
     ];
     for (arg, result) in cases {
         let e = message(result.expect_err(arg));
         assert!(e.starts_with(arg), "expected an error naming {arg}: {e}");
     }
-    let svg = edge::time_response_svg(series.clone(), 300.into(), f64::INFINITY.into());
+    let svg = edge::time_response_svg(
+        series.clone(),
+        300.into(),
+        f64::INFINITY.into(),
+        JsValue::UNDEFINED,
+    );
     let e = message(svg.expect_err("height"));
     assert!(e.starts_with("height"), "{e}");
     // Nothing of it hurt the instance: the valid call still draws.
-    edge::draw_time_response(c, series, JsValue::NULL).expect("draws");
+    edge::draw_time_response(c, series, JsValue::NULL, JsValue::UNDEFINED).expect("draws");
 }
 
 /// (order, amplitude rad/s, phase rad) of the synthetic trace.
@@ -900,7 +1028,8 @@ fn harmonics_from_trace_recovers_a_synthetic_trace_and_draws_it() {
         assert!((phase - p).abs() < 1e-3, "order {k}: {phase} vs {p}");
     }
     let c = canvas();
-    draw_trace_js(c.clone(), r, None).unwrap_or_else(|e| panic!("{}", message(e)));
+    draw_trace_js(c.clone(), r, None, JsValue::UNDEFINED)
+        .unwrap_or_else(|e| panic!("{}", message(e)));
     let px = pixels(&c);
     assert!(
         has_colour(&px, (31, 94, 168), 10),
@@ -911,4 +1040,137 @@ fn harmonics_from_trace_recovers_a_synthetic_trace_and_draws_it() {
     let bad = trace_csv().replacen("\n0.00", "\nx", 1);
     let e = message(harmonics_from_trace(&bad, &settings).unwrap_err());
     assert!(e.starts_with("line 2, column t_s"), "{e}");
+}
+
+/// A JS value from JSON text.
+fn parsed(text: &str) -> JsValue {
+    js_sys::JSON::parse(text).expect("JSON")
+}
+
+#[wasm_bindgen_test]
+fn chart_options_name_every_bad_key_and_value() {
+    use rattlelab::wasm::edge;
+    let table1 = JsValue::from_str(&preset("table1").expect("table1"));
+    let series = edge::simulate_series(table1.clone(), 1.into(), 50.into()).expect("series");
+    let svg = |opts: JsValue| edge::time_response_svg(series.clone(), 400.into(), 300.into(), opts);
+    for (opts, path) in [
+        (parsed(r#"{"colour": 1}"#), "opts.colour"),
+        (parsed(r#"{"scale": "db"}"#), "opts.scale"),
+        (parsed(r#"{"range": {"x": [2, 1]}}"#), "opts.range.x"),
+        (parsed(r#"{"range": {"z": [1, 2]}}"#), "opts.range.z"),
+        (parsed(r#"{"range": {"y": [0, "1"]}}"#), "opts.range.y[1]"),
+        (parsed(r#"{"range": [0, 1]}"#), "opts.range"),
+        (parsed(r#"{"view": "side"}"#), "opts.view"),
+        (parsed(r#"{"labels": ["A"]}"#), "opts.labels"),
+        (parsed(r#"{"caption": 3}"#), "opts.caption"),
+        (parsed(r#"{"b": {}}"#), "opts.b.impactT"),
+        (parsed("[]"), "opts"),
+        (JsValue::from(3), "opts"),
+    ] {
+        let e = message(svg(opts).expect_err(path));
+        assert!(e.starts_with(path), "{path}: {e}");
+    }
+    // A chart without design B refuses `b` by name.
+    let bif = parsed(r#"{"parameter": "pair.backlash", "branches": []}"#);
+    let e = message(
+        edge::bifurcation_svg(
+            bif,
+            "intensity".into(),
+            "branch".into(),
+            400.into(),
+            300.into(),
+            parsed(r#"{"b": {}}"#),
+        )
+        .expect_err("b"),
+    );
+    assert!(e.starts_with("opts.b"), "{e}");
+    // Absent, null and empty options draw.
+    for opts in [JsValue::UNDEFINED, JsValue::NULL, parsed("{}")] {
+        assert!(svg(opts).expect("draws").starts_with("<svg"));
+    }
+}
+
+#[wasm_bindgen_test]
+fn the_time_response_draws_b_in_a_window_and_says_which_view() {
+    use rattlelab::wasm::edge;
+    let table1 = preset("table1").expect("table1");
+    let series =
+        edge::simulate_series(JsValue::from_str(&table1), 2.into(), 100.into()).expect("series");
+    let mut doc: serde_json::Value = serde_json::from_str(&table1).expect("json");
+    let j = doc["pair"]["backlash"].as_f64().expect("backlash");
+    doc["pair"]["backlash"] = (2.0 * j).into();
+    let b = edge::simulate_series(JsValue::from_str(&doc.to_string()), 2.into(), 100.into())
+        .expect("series b");
+    let t0 = js_sys::Reflect::get(&series, &"recordStart".into())
+        .expect("recordStart")
+        .as_f64()
+        .expect("number")
+        * 1e3;
+    let opts = js_sys::Object::new();
+    let range = parsed(&format!(r#"{{"x": [{}, {}]}}"#, t0 + 10.0, t0 + 60.0));
+    js_sys::Reflect::set(&opts, &"range".into(), &range).expect("set");
+    js_sys::Reflect::set(&opts, &"b".into(), &b).expect("set");
+    js_sys::Reflect::set(&opts, &"labels".into(), &parsed(r#"["before", "after"]"#)).expect("set");
+    js_sys::Reflect::set(&opts, &"view".into(), &"gap".into()).expect("set");
+    let c = sized_canvas(800, 450);
+    let frames = edge::draw_time_response(
+        c.clone().into(),
+        series.clone(),
+        JsValue::NULL,
+        opts.clone().into(),
+    )
+    .unwrap_or_else(|e| panic!("{}", message(e)));
+    let view = js_sys::Reflect::get(&frames, &"view".into()).expect("view");
+    assert_eq!(view.as_string().as_deref(), Some("gap"));
+    let f = json(&frames);
+    assert_eq!(f[0]["x"][0].as_f64(), Some(t0 + 10.0));
+    assert_eq!(f[0]["x"][1].as_f64(), Some(t0 + 60.0));
+    assert_eq!(f[0]["yLabel"], "gap z = x − y (mm)");
+    let px = pixels(&c);
+    // Design A in Okabe–Ito blue, design B in vermillion.
+    assert!(has_colour(&px, (0, 114, 178), 6), "no design A");
+    assert!(has_colour(&px, (213, 94, 0), 6), "no design B");
+    let svg = edge::time_response_svg(series, 800.into(), 450.into(), opts.into()).expect("svg");
+    for text in ["before: idler", "after: idler"] {
+        assert!(svg.contains(text), "legend lacks {text}");
+    }
+    c.remove();
+}
+
+#[wasm_bindgen_test]
+fn the_spectrum_draws_in_db_marked_cut_and_on_a_log_axis() {
+    use rattlelab::wasm::edge;
+    let table1 = JsValue::from_str(&preset("table1").expect("table1"));
+    let spec = edge::spectrum(
+        table1,
+        "displacement".into(),
+        10.into(),
+        128.into(),
+        4.into(),
+    )
+    .expect("spectrum");
+    let svg = edge::spectrum_svg(
+        spec.clone(),
+        JsValue::NULL,
+        600.into(),
+        400.into(),
+        parsed(r#"{"scale": "db", "caption": "table1, displacement"}"#),
+    )
+    .expect("svg");
+    for text in ["dB re 1 µm", "cut", "table1, displacement"] {
+        assert!(svg.contains(text), "missing {text}");
+    }
+    let c = sized_canvas(600, 400);
+    let frames = edge::draw_spectrum(
+        c.clone().into(),
+        spec,
+        JsValue::NULL,
+        JsValue::NULL,
+        parsed(r#"{"scale": "log"}"#),
+    )
+    .unwrap_or_else(|e| panic!("{}", message(e)));
+    let f = json(&frames);
+    assert_eq!(f[0]["yLog"], true);
+    assert!(f[0]["y"][0].as_f64().expect("y0") > 0.0);
+    c.remove();
 }

@@ -672,12 +672,19 @@ fn gearbox_presets_and_drawing_without_a_document() {
     let result = ok(gearbox(&table2()));
     let not_a_canvas: web_sys::HtmlCanvasElement = js_sys::Object::new().unchecked_into();
     let e = message(
-        rattlelab::wasm::draw_gearbox_totals_js(not_a_canvas, result.clone(), None)
-            .expect_err("no document"),
+        rattlelab::wasm::draw_gearbox_totals_js(
+            not_a_canvas,
+            result.clone(),
+            None,
+            JsValue::UNDEFINED,
+        )
+        .expect_err("no document"),
     );
     assert!(e.contains("document"), "{e}");
-    let e =
-        message(rattlelab::wasm::gearbox_totals_svg_js(result, 800, 400).expect_err("no document"));
+    let e = message(
+        rattlelab::wasm::gearbox_totals_svg_js(result, 800, 400, JsValue::UNDEFINED)
+            .expect_err("no document"),
+    );
     assert!(e.starts_with("gearboxTotalsSvg needs a document"), "{e}");
 }
 

@@ -1404,17 +1404,17 @@ export function drawTimeResponse(canvas: CanvasElement, series: TimeSeries, pixe
  * total). Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawGearboxTotals(canvas: CanvasElement, result: GearboxTotalsData, pixelRatio?: number): BarBox[];
+export function drawGearboxTotals(canvas: CanvasElement, result: GearboxTotalsData, pixelRatio?: number, opts?: ChartOptions | null): BarBox[];
 /** Draws the phase map in mm and mm/s: `"gap"` (z, ż) or `"idler"` (x, ẋ). Throws without a
  * document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawPhaseMap(canvas: CanvasElement, maps: Maps, coords: "gap" | "idler", pixelRatio?: number): PlotFrame[];
+export function drawPhaseMap(canvas: CanvasElement, maps: Maps, coords: "gap" | "idler", pixelRatio?: number, opts?: CompareOptions<Maps> | null): PlotFrame[];
 /** Draws the Poincaré section (t = kT) and the impact map side by side. Throws without a
  * document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawPoincareMap(canvas: CanvasElement, maps: Maps, pixelRatio?: number): PlotFrame[];
+export function drawPoincareMap(canvas: CanvasElement, maps: Maps, pixelRatio?: number, opts?: CompareOptions<Maps> | null): PlotFrame[];
 /** Draws a spectrum up to `maxHz`, Hz (`null`: 16 base frequencies, at most Nyquist). Throws
  * without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
@@ -1424,6 +1424,7 @@ export function drawSpectrum(
   spectrum: Spectrum,
   maxHz?: number | null,
   pixelRatio?: number,
+  opts?: SpectrumOptions | null,
 ): PlotFrame[];
 /** Draws a bifurcation diagram: I (N·s) or X (mm) against the swept value, coloured by branch
  * or motion class. Throws without a document.
@@ -1435,32 +1436,33 @@ export function drawBifurcation(
   quantity: BifurcationQuantity,
   colouring: BifurcationColouring,
   pixelRatio?: number,
+  opts?: ChartOptions | null,
 ): PlotFrame[];
 /** Draws a regime map coloured by `metric`, with the rattle threshold Γ = 1. Throws without a
  * document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawRegimeMap(canvas: CanvasElement, data: RegimeMapData, metric: RegimeMetric, pixelRatio?: number): PlotFrame[];
+export function drawRegimeMap(canvas: CanvasElement, data: RegimeMapData, metric: RegimeMetric, pixelRatio?: number, opts?: ChartOptions | null): PlotFrame[];
 /** Draws the convergence chart (paper Fig. 17): best Y_r (dB) against true evaluations. Throws
  * without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawOptimizationConvergence(canvas: CanvasElement, data: ConvergenceData, pixelRatio?: number): PlotFrame[];
+export function drawOptimizationConvergence(canvas: CanvasElement, data: ConvergenceData, pixelRatio?: number, opts?: ChartOptions | null): PlotFrame[];
 /** Draws Fig. 17 over seeds: per algorithm the median best Y_r (dB) against true evaluations
  * with its interquartile band. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawOptimizationStatistics(canvas: CanvasElement, data: StatisticsChartData, pixelRatio?: number): PlotFrame[];
+export function drawOptimizationStatistics(canvas: CanvasElement, data: StatisticsChartData, pixelRatio?: number, opts?: ChartOptions | null): PlotFrame[];
 /** Draws the Kriging fit: predicted ± 2σ against true Y_r (dB) at each infill step. Throws
  * without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawKrigingFit(canvas: CanvasElement, data: KrigingFitData, pixelRatio?: number): PlotFrame[];
+export function drawKrigingFit(canvas: CanvasElement, data: KrigingFitData, pixelRatio?: number, opts?: ChartOptions | null): PlotFrame[];
 /**
  * Draws the before/after per-speed totals (dB) of two designs. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawDesignTotals(canvas: CanvasElement, data: DesignTotalsData, pixelRatio?: number): PlotFrame[];
+export function drawDesignTotals(canvas: CanvasElement, data: DesignTotalsData, pixelRatio?: number, opts?: ChartOptions | null): PlotFrame[];
 
 /** What goes up a bifurcation diagram: impact intensity I (N·s) or displacement X (mm). */
 export type BifurcationQuantity = "intensity" | "displacement";
@@ -1505,6 +1507,13 @@ export interface TimeResponseOptions extends CompareOptions<TimeSeries> {
   view?: 'absolute' | 'gap' | null;
 }
 
+/** Options of the spectrum. */
+export interface SpectrumOptions extends CompareOptions<Spectrum> {
+  /** Amplitude axis: `"linear"` (default, from 0), `"db"` (dB re 1 µm or 1 µm/s, 60 dB under the
+   * largest line, the axis marked cut) or `"log"` (logarithmic, `yLog` true in the frame). */
+  scale?: 'linear' | 'db' | 'log' | null;
+}
+
 /** The frames of the time response, with the view drawn set on the array. */
 export type TimeResponseFrames = PlotFrame[] & { view: 'absolute' | 'gap' };
 
@@ -1544,17 +1553,17 @@ export function timeResponseSvg(series: TimeSeries, width: number, height: numbe
  * The same chart as `drawPhaseMap`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function phaseMapSvg(maps: Maps, coords: "gap" | "idler", width: number, height: number): string;
+export function phaseMapSvg(maps: Maps, coords: "gap" | "idler", width: number, height: number, opts?: CompareOptions<Maps> | null): string;
 /**
  * The same chart as `drawPoincareMap`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function poincareMapSvg(maps: Maps, width: number, height: number): string;
+export function poincareMapSvg(maps: Maps, width: number, height: number, opts?: CompareOptions<Maps> | null): string;
 /** The same chart as `drawSpectrum`, as SVG text (`maxHz` in Hz, `null`: 16 base frequencies).
  * Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function spectrumSvg(spectrum: Spectrum, maxHz: number | null | undefined, width: number, height: number): string;
+export function spectrumSvg(spectrum: Spectrum, maxHz: number | null | undefined, width: number, height: number, opts?: SpectrumOptions | null): string;
 /**
  * The same chart as `drawBifurcation`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
@@ -1565,37 +1574,38 @@ export function bifurcationSvg(
   colouring: BifurcationColouring,
   width: number,
   height: number,
+  opts?: ChartOptions | null,
 ): string;
 /**
  * The same chart as `drawRegimeMap`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function regimeMapSvg(data: RegimeMapData, metric: RegimeMetric, width: number, height: number): string;
+export function regimeMapSvg(data: RegimeMapData, metric: RegimeMetric, width: number, height: number, opts?: ChartOptions | null): string;
 /**
  * The same chart as `drawGearboxTotals`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function gearboxTotalsSvg(result: GearboxTotalsData, width: number, height: number): string;
+export function gearboxTotalsSvg(result: GearboxTotalsData, width: number, height: number, opts?: ChartOptions | null): string;
 /**
  * The same chart as `drawOptimizationConvergence`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function optimizationConvergenceSvg(data: ConvergenceData, width: number, height: number): string;
+export function optimizationConvergenceSvg(data: ConvergenceData, width: number, height: number, opts?: ChartOptions | null): string;
 /**
  * The same chart as `drawOptimizationStatistics`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function optimizationStatisticsSvg(data: StatisticsChartData, width: number, height: number): string;
+export function optimizationStatisticsSvg(data: StatisticsChartData, width: number, height: number, opts?: ChartOptions | null): string;
 /**
  * The same chart as `drawKrigingFit`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function krigingFitSvg(data: KrigingFitData, width: number, height: number): string;
+export function krigingFitSvg(data: KrigingFitData, width: number, height: number, opts?: ChartOptions | null): string;
 /**
  * The same chart as `drawDesignTotals`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function designTotalsSvg(data: DesignTotalsData, width: number, height: number): string;
+export function designTotalsSvg(data: DesignTotalsData, width: number, height: number, opts?: ChartOptions | null): string;
 
 /** The page panel a figure preset opens in. */
 export type FigurePanel = "single" | "bifurcation" | "map" | "gearbox" | "optimisation";
@@ -1849,11 +1859,11 @@ export function sensitivity(json: string, onProgress: ProgressCallback): Sensiti
 /** Draws the sensitivity chart (S_i and ST_i with whiskers). Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawSensitivity(canvas: CanvasElement, data: SensitivityChartData, pixelRatio?: number): PlotFrame[];
+export function drawSensitivity(canvas: CanvasElement, data: SensitivityChartData, pixelRatio?: number, opts?: ChartOptions | null): PlotFrame[];
 /** The sensitivity chart as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function sensitivitySvg(data: SensitivityChartData, width: number, height: number): string;
+export function sensitivitySvg(data: SensitivityChartData, width: number, height: number, opts?: ChartOptions | null): string;
 
 // ============================================================================ periodic orbits
 
@@ -2128,19 +2138,19 @@ export function mergeBasins(json: string, chunks: BasinsChunk[]): BasinsResult;
 /** Draws the Floquet multipliers of a continuation result in the complex plane. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawMultipliers(canvas: CanvasElement, data: MultipliersChartData, pixelRatio?: number): PlotFrame[];
+export function drawMultipliers(canvas: CanvasElement, data: MultipliersChartData, pixelRatio?: number, opts?: ChartOptions | null): PlotFrame[];
 /** The multipliers chart as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function multipliersSvg(data: MultipliersChartData, width: number, height: number): string;
+export function multipliersSvg(data: MultipliersChartData, width: number, height: number, opts?: ChartOptions | null): string;
 /** Draws the basins of attraction (z₀ in mm across, ż₀ in mm/s up). Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawBasins(canvas: CanvasElement, data: BasinsChartData, pixelRatio?: number): PlotFrame[];
+export function drawBasins(canvas: CanvasElement, data: BasinsChartData, pixelRatio?: number, opts?: ChartOptions | null): PlotFrame[];
 /** The basins chart as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function basinsSvg(data: BasinsChartData, width: number, height: number): string;
+export function basinsSvg(data: BasinsChartData, width: number, height: number, opts?: ChartOptions | null): string;
 // ------------------------------------------------------------------ run-up charts
 
 /** One idler of a run-up point as the run-up chart reads it (other fields are ignored). */
@@ -2185,21 +2195,21 @@ export interface CampbellChartData {
  * worst case, a legend. Frame: x engine speed (rpm), y the metric. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawRunup(canvas: CanvasElement, data: RunupChartData, metric: RunupMetric, pixelRatio?: number): PlotFrame[];
+export function drawRunup(canvas: CanvasElement, data: RunupChartData, metric: RunupMetric, pixelRatio?: number, opts?: ChartOptions | null): PlotFrame[];
 /** The run-up chart as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function runupSvg(data: RunupChartData, metric: RunupMetric, width: number, height: number): string;
+export function runupSvg(data: RunupChartData, metric: RunupMetric, width: number, height: number, opts?: ChartOptions | null): string;
 /** Draws the Campbell diagram: rpm across, Hz up, amplitude as colour (`db`: dB re the largest,
  * down to −60; `linear`: in the data's unit) with a colour bar, engine-order lines labelled.
  * Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawCampbell(canvas: CanvasElement, data: CampbellChartData, scale: 'db' | 'linear', pixelRatio?: number): PlotFrame[];
+export function drawCampbell(canvas: CanvasElement, data: CampbellChartData, scale: 'db' | 'linear', pixelRatio?: number, opts?: ChartOptions | null): PlotFrame[];
 /** The Campbell chart as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function campbellSvg(data: CampbellChartData, scale: 'db' | 'linear', width: number, height: number): string;
+export function campbellSvg(data: CampbellChartData, scale: 'db' | 'linear', width: number, height: number, opts?: ChartOptions | null): string;
 // ------------------------------------------------------------------ measured traces
 
 /** The options of `harmonicsFromTrace`: the base period given (`period`, s) or from an engine
@@ -2263,11 +2273,11 @@ export function harmonicsFromTrace(csvText: string, options: TraceOptions): Trac
  * rad/s). Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawTrace(canvas: CanvasElement, trace: TraceHarmonics, pixelRatio?: number): PlotFrame[];
+export function drawTrace(canvas: CanvasElement, trace: TraceHarmonics, pixelRatio?: number, opts?: ChartOptions | null): PlotFrame[];
 /** The trace chart as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function traceSvg(trace: TraceHarmonics, width: number, height: number): string;
+export function traceSvg(trace: TraceHarmonics, width: number, height: number, opts?: ChartOptions | null): string;
 
 // ------------------------------------------------------------------ run-up
 

@@ -9,6 +9,7 @@
 //! the list, or an attractor of kind `not_periodic`, is "not periodic within the detector's
 //! largest period".
 
+use super::options::ChartOptions;
 use super::style::{self, backend, label, Layout, INK};
 use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
@@ -157,6 +158,19 @@ pub fn draw_basins<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &BasinsData,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_basins_with(area, data, &ChartOptions::default())
+}
+
+/// [`draw_basins`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_basins_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &BasinsData,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     style::check_size(area.dim_in_pixel(), (520, 300))?;
     data.check()?;
     let zs: Vec<f64> = data.z.iter().map(|v| v * 1e3).collect();
@@ -167,7 +181,8 @@ pub fn draw_basins<DB: DrawingBackend>(
     let (w, _) = area.dim_in_pixel();
     let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH);
     let caption = "Basins of attraction: the attractor each initial state reaches";
-    let mut chart = Layout::analysis(17, 70).build(&plot, caption, x0..x1, y0..y1)?;
+    let mut chart =
+        Layout::analysis(17, 70).build_in(&plot, caption, x0..x1, y0..y1, &opts.range)?;
     let (x_desc, y_desc) = ("initial gap z₀ (mm)", "initial gap rate ż₀ (mm/s)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     let fmt = |v: &f64| style::short(*v);

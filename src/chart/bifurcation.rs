@@ -12,6 +12,7 @@
 //! the same, solid where the orbit is stable and dashed where it is not, each bifurcation marked
 //! (a shape and colour per kind) and labelled with its kind and value.
 
+use super::options::ChartOptions;
 use super::overlay::{self, Continued, ContinuedPoint};
 use super::style::{self, backend, dots, label, padded, Layout, INK};
 use super::{ChartError, PlotFrame};
@@ -227,6 +228,21 @@ pub fn draw_bifurcation<DB: DrawingBackend>(
     quantity: Quantity,
     colouring: Colouring,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_bifurcation_with(area, data, quantity, colouring, &ChartOptions::default())
+}
+
+/// [`draw_bifurcation`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_bifurcation_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &BifurcationData,
+    quantity: Quantity,
+    colouring: Colouring,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     style::check_size(area.dim_in_pixel(), (400, 260))?;
     check_branches(data)?;
     if let Some(c) = &data.continuation {
@@ -240,7 +256,8 @@ pub fn draw_bifurcation<DB: DrawingBackend>(
         Quantity::Displacement => "impact displacement",
     };
     let caption = format!("Bifurcation diagram: {what} against {}", axis.label);
-    let mut chart = Layout::analysis(18, 76).build(area, caption, x.0..x.1, y.0..y.1)?;
+    let mut chart =
+        Layout::analysis(18, 76).build_in(area, caption, x.0..x.1, y.0..y.1, &opts.range)?;
     let (x_desc, y_desc) = (axis.axis_title(), quantity.axis_title());
     let frame = PlotFrame::of(area, &chart, x_desc.as_str(), y_desc);
     style::short_axes(&mut chart, &x_desc, y_desc, (10, 8))?;

@@ -7,6 +7,7 @@
 //! `frequency_hz` (one grid for every rpm, or one grid per rpm), `amplitude` (one row per rpm,
 //! one value per frequency), `unit`, `signal` and the engine `orders`.
 
+use super::options::ChartOptions;
 use super::style::{self, backend, text, Layout, INK};
 use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
@@ -172,6 +173,20 @@ pub fn draw_campbell<DB: DrawingBackend>(
     d: &CampbellData,
     scale: CampbellScale,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_campbell_with(area, d, scale, &ChartOptions::default())
+}
+
+/// [`draw_campbell`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_campbell_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    d: &CampbellData,
+    scale: CampbellScale,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     style::check_size(area.dim_in_pixel(), (520, 300))?;
     d.check()?;
     let mut order: Vec<usize> = (0..d.rpm.len()).collect();
@@ -206,7 +221,8 @@ pub fn draw_campbell<DB: DrawingBackend>(
         _ => "idler",
     };
     let caption = format!("Campbell diagram: spectrum of the {what} against engine speed");
-    let mut chart = Layout::analysis(16, 70).build(&plot, caption, x0..x1, y0..y1)?;
+    let mut chart =
+        Layout::analysis(16, 70).build_in(&plot, caption, x0..x1, y0..y1, &opts.range)?;
     let (x_desc, y_desc) = ("engine speed (rpm)", "frequency (Hz)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     let fmt = |v: &f64| style::short(*v);

@@ -13,6 +13,7 @@
 //! of this in words. [`draw_gearbox_totals`] returns the pixel box of every bar, so the page can
 //! tell which idler was clicked.
 
+use super::options::ChartOptions;
 use super::style::{self, backend, label, Layout, Xy, INK};
 use super::{ChartError, PlotFrame};
 use crate::noise::gearbox::GearboxNoise;
@@ -207,6 +208,19 @@ pub fn draw_gearbox_totals<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &GearboxTotals,
 ) -> Result<GearboxChart, ChartError> {
+    draw_gearbox_totals_with(area, data, &ChartOptions::default())
+}
+
+/// [`draw_gearbox_totals`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_gearbox_totals_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &GearboxTotals,
+    opts: &ChartOptions,
+) -> Result<GearboxChart, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     data.check()?;
     style::check_size(area.dim_in_pixel(), MIN_SIZE)?;
     let n = data.speeds.len();
@@ -215,7 +229,13 @@ pub fn draw_gearbox_totals<DB: DrawingBackend>(
     let (w, _) = area.dim_in_pixel();
     let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH);
     let caption = "Rattle noise per working speed (worst case outlined)";
-    let mut chart = LAYOUT.build(&plot, caption, 0.5..(n as f64 + 0.5), y_lo..y_hi)?;
+    let mut chart = LAYOUT.build_in(
+        &plot,
+        caption,
+        0.5..(n as f64 + 0.5),
+        y_lo..y_hi,
+        &opts.range,
+    )?;
     let y_fmt = |v: &f64| format!("{v:.0}");
     let (x_desc, y_desc) = ("working speed", "total sound pressure level (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc).with_categories(

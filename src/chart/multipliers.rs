@@ -10,6 +10,7 @@
 //! the chart instead of drawn.
 
 use super::bifurcation::axis_display;
+use super::options::ChartOptions;
 use super::overlay::{self, Continued};
 use super::style::{self, backend, label, padded, INK};
 use super::{ChartError, PlotFrame};
@@ -63,6 +64,19 @@ pub fn draw_multipliers<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &MultipliersData,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_multipliers_with(area, data, &ChartOptions::default())
+}
+
+/// [`draw_multipliers`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_multipliers_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &MultipliersData,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     style::check_size(area.dim_in_pixel(), (420, 320))?;
     data.continued.check()?;
     let axis = axis_display(&data.parameter);

@@ -17,6 +17,7 @@
 //! The data deserialise from what the JS API returns (`optimizeAlgorithm`'s runs, `initialDesign`),
 //! so the page hands its results straight to the charts; extra fields are ignored.
 
+use super::options::ChartOptions;
 use super::style::{self, backend, label, Layout, Xy, INK};
 use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
@@ -150,6 +151,19 @@ pub fn draw_convergence<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &ConvergenceData,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_convergence_with(area, data, &ChartOptions::default())
+}
+
+/// [`draw_convergence`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_convergence_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &ConvergenceData,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     style::check_size(area.dim_in_pixel(), (360, 240))?;
     if data.runs.is_empty() {
         return Err(ChartError::Data("at least one run is needed".into()));
@@ -168,7 +182,13 @@ pub fn draw_convergence<DB: DrawingBackend>(
     let legend_w = 170.min(w as i32 / 3);
     let (plot, side) = area.split_horizontally(w as i32 - legend_w);
     let caption = "Convergence: best worst-case noise Y_r against true evaluations";
-    let mut chart = Layout::analysis(17, 64).build(&plot, caption, 0.0..x_max * 1.02, y0..y1)?;
+    let mut chart = Layout::analysis(17, 64).build_in(
+        &plot,
+        caption,
+        0.0..x_max * 1.02,
+        y0..y1,
+        &opts.range,
+    )?;
     let (x_desc, y_desc) = ("true evaluations of Y_r", "best Y_r (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::axes(&mut chart, x_desc, y_desc)
@@ -289,6 +309,19 @@ pub fn draw_kriging_fit<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &KrigingFit,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_kriging_fit_with(area, data, &ChartOptions::default())
+}
+
+/// [`draw_kriging_fit`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_kriging_fit_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &KrigingFit,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     style::check_size(area.dim_in_pixel(), (300, 240))?;
     if data.steps.is_empty() {
         return Err(ChartError::Data(
@@ -311,7 +344,8 @@ pub fn draw_kriging_fit<DB: DrawingBackend>(
     );
     area.fill(&WHITE).map_err(backend)?;
     let caption = "Kriging fit: predicted against true Y_r at each infill step";
-    let mut chart = Layout::analysis(17, 64).build(area, caption, lo..hi, lo..hi)?;
+    let mut chart =
+        Layout::analysis(17, 64).build_in(area, caption, lo..hi, lo..hi, &opts.range)?;
     let (x_desc, y_desc) = ("true Y_r (dB)", "Kriging prediction (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::axes(&mut chart, x_desc, y_desc)
@@ -430,6 +464,19 @@ pub fn draw_design_totals<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &DesignTotals,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_design_totals_with(area, data, &ChartOptions::default())
+}
+
+/// [`draw_design_totals`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_design_totals_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &DesignTotals,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     style::check_size(area.dim_in_pixel(), (300, 220))?;
     let n = data.initial.len();
     if n == 0 || data.best.len() != n {
@@ -450,7 +497,8 @@ pub fn draw_design_totals<DB: DrawingBackend>(
     let top = hi + 0.45 * (hi - floor).max(1.0);
     area.fill(&WHITE).map_err(backend)?;
     let caption = "Total level per working speed: initial against best design";
-    let mut chart = Layout::analysis(17, 64).build(area, caption, 0.0..n as f64, floor..top)?;
+    let mut chart =
+        Layout::analysis(17, 64).build_in(area, caption, 0.0..n as f64, floor..top, &opts.range)?;
     let speed_label = |v: &f64| {
         let k = v - 0.5;
         if (k - k.round()).abs() < 1e-6 && k >= 0.0 {
@@ -657,6 +705,19 @@ pub fn draw_statistics<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &StatisticsData,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_statistics_with(area, data, &ChartOptions::default())
+}
+
+/// [`draw_statistics`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_statistics_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &StatisticsData,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     style::check_size(area.dim_in_pixel(), (360, 240))?;
     if data.algorithms.is_empty() || data.evaluations.is_empty() {
         return Err(ChartError::Data(
@@ -679,7 +740,8 @@ pub fn draw_statistics<DB: DrawingBackend>(
     let legend_w = 230.min(w as i32 * 2 / 5);
     let (plot, side) = area.split_horizontally(w as i32 - legend_w);
     let caption = "Median best Y_r over seeds, interquartile band shaded";
-    let mut chart = Layout::analysis(17, 64).build(&plot, caption, 0.0..x_max, y0..y1)?;
+    let mut chart =
+        Layout::analysis(17, 64).build_in(&plot, caption, 0.0..x_max, y0..y1, &opts.range)?;
     let (x_desc, y_desc) = ("true evaluations of Y_r", "best Y_r so far (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::axes(&mut chart, x_desc, y_desc)

@@ -3,7 +3,8 @@
 //! it, and side by side the Poincaré section and the impact map (impact phase t mod T against the
 //! approach speed, by flank). Axes in mm, mm/s and ms.
 
-use super::style::{self, backend, dots, label, padded, Layout, INK};
+use super::options::{ChartOptions, Design};
+use super::style::{self, backend, label, padded, Entry, Layout, Swatch, INK};
 use super::{ChartError, PlotFrame};
 use crate::analysis::maps::Maps;
 use plotters::coord::Shift;
@@ -94,39 +95,165 @@ pub fn draw_phase_map<DB: DrawingBackend>(
     coords: PhaseCoords,
     backlash: f64,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_phase_map_with(area, maps, coords, backlash, None, &ChartOptions::default())
+}
+
+/// [`draw_phase_map`] with design B (`b`: its maps and backlash, m) drawn over A in its own
+/// colour, dashed, with outlined points, a legend under the plot naming `opts.labels`, and the
+/// axes spanning both; `opts.range` zooms (the trajectory clipped to it) and `opts.caption` is
+/// written under the chart.
+pub fn draw_phase_map_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    maps: &Maps,
+    coords: PhaseCoords,
+    backlash: f64,
+    b: Option<(&Maps, f64)>,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
     check_maps(maps)?;
-    style::check_size(area.dim_in_pixel(), (320, 240))?;
-    let p = Plane::of(maps, coords);
-    let mut xs: Vec<f64> = p.u.iter().map(|a| a * MM).collect();
+    if let Some((m, _)) = b {
+        check_maps(m).map_err(prefix_b)?;
+    }
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
+    let designs: Vec<(&Maps, f64)> = std::iter::once((maps, backlash)).chain(b).collect();
+    let planes: Vec<Plane> = designs.iter().map(|(m, _)| Plane::of(m, coords)).collect();
+    let mut xs: Vec<f64> = planes
+        .iter()
+        .flat_map(|p| p.u.iter().map(|a| a * MM))
+        .collect();
     if coords == PhaseCoords::Gap {
-        xs.extend([0.0, backlash * MM]);
+        xs.extend(designs.iter().flat_map(|(_, j)| [0.0, j * MM]));
     }
     let (x0, x1) = padded(xs, 0.06);
-    let (y0, y1) = padded(p.v.iter().map(|a| a * MM), 0.08);
-    let y1 = y1 + 0.12 * (y1 - y0); // room for the legend
-    area.fill(&WHITE).map_err(backend)?;
-    let mut chart = Layout::analysis(18, 64).build(area, p.title, x0..x1, y0..y1)?;
+    let (y0, y1) = padded(planes.iter().flat_map(|p| p.v.iter().map(|a| a * MM)), 0.08);
+    let compare = b.is_some();
+    // Room for the legend inside the plot; with B the legend goes under it.
+    let y1 = if compare { y1 } else { y1 + 0.12 * (y1 - y0) };
+    let entries = compare_entries(opts, designs.len(), "trajectory", "t = kT");
+    let (plot, legend) = legend_strip(area, &entries, compare)?;
+    let p = &planes[0];
+    let mut chart =
+        Layout::analysis(18, 64).build_in(&plot, p.title, x0..x1, y0..y1, &opts.range)?;
     let frame = PlotFrame::of(area, &chart, p.x_desc, p.y_desc);
     style::short_axes(&mut chart, p.x_desc, p.y_desc, (8, 8))?;
-    if coords == PhaseCoords::Gap {
-        for z in [0.0, backlash * MM] {
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    let window = ((xr.start, xr.end), (yr.start, yr.end));
+    for (k, (plane, (_, j))) in planes.iter().zip(&designs).enumerate() {
+        let d = Design::of(k);
+        let dashed = compare && d.dashed;
+        if coords == PhaseCoords::Gap {
+            for z in [0.0, j * MM] {
+                polyline(&mut chart, &[(z, y0), (z, y1)], FLANK, 1, dashed, window)?;
+            }
+        }
+        let line: Vec<(f64, f64)> = (plane.u.iter().zip(plane.v))
+            .map(|(a, b)| (a * MM, b * MM))
+            .collect();
+        let colour = if compare { d.colour } else { TRACE };
+        polyline(&mut chart, &line, colour, 1, dashed, window)?;
+    }
+    for (k, plane) in planes.iter().enumerate() {
+        let d = Design::of(k);
+        let strobe = plane.pu.iter().zip(plane.pv).map(|(a, b)| (a * MM, b * MM));
+        let colour = if compare { d.colour } else { STROBE };
+        style::marks(area, &chart, strobe, colour, 7, !d.square)?;
+    }
+    if let Some(l) = legend {
+        style::draw_legend(
+            &l,
+            &entries,
+            (8.0, 0.0),
+            f64::from(l.dim_in_pixel().0) - 16.0,
+        )?;
+    } else {
+        let (lx, ly) = style::pixel(area, &chart, (x0, y1));
+        phase_legend(area, (lx + 10, ly + 14), coords, p.pu.len())?;
+    }
+    Ok(vec![frame])
+}
+
+/// A chart-data error about design B, named `b`.
+fn prefix_b(e: ChartError) -> ChartError {
+    match e {
+        ChartError::Data(m) => ChartError::Data(format!("b: {m}")),
+        e => e,
+    }
+}
+
+/// The legend entries of a comparison: for each design, its `line` and its `points`, named by
+/// its label.
+pub(crate) fn compare_entries(
+    opts: &ChartOptions,
+    designs: usize,
+    line: &str,
+    points: &str,
+) -> Vec<Entry> {
+    if designs < 2 {
+        return Vec::new();
+    }
+    let mut out = Vec::new();
+    for (k, label) in opts.labels.iter().enumerate().take(designs) {
+        let d = Design::of(k);
+        out.push(Entry {
+            swatch: Swatch::Line(d.colour, d.dashed),
+            label: format!("{label}: {line}"),
+        });
+        out.push(Entry {
+            swatch: Swatch::Square(d.colour),
+            label: format!("{label}: {points}"),
+        });
+    }
+    out
+}
+
+/// A plot's drawing area and, when split off, its legend's.
+pub(crate) type PlotAndLegend<DB> = (DrawingArea<DB, Shift>, Option<DrawingArea<DB, Shift>>);
+
+/// Splits a strip for the legend `entries` off the bottom of `area` when `wanted` (and it takes
+/// at most a third of the height): the plot's area and the legend's, if any.
+pub(crate) fn legend_strip<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[Entry],
+    wanted: bool,
+) -> Result<PlotAndLegend<DB>, ChartError> {
+    let (w, h) = area.dim_in_pixel();
+    if !wanted || entries.is_empty() {
+        return Ok((area.clone(), None));
+    }
+    let (_, (_, lh)) = style::legend_layout(entries, f64::from(w) - 16.0);
+    let strip = (lh + 4.0).ceil() as u32;
+    if strip > h / 3 {
+        return Ok((area.clone(), None));
+    }
+    let (plot, legend) = area.split_vertically(h - strip);
+    Ok((plot, Some(legend)))
+}
+
+/// Draws the polyline `points` (display units) clipped to `window`, `width` px wide, dashed or
+/// solid.
+pub(crate) fn polyline<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, style::Xy>,
+    points: &[(f64, f64)],
+    colour: RGBColor,
+    width: u32,
+    dashed: bool,
+    (wx, wy): ((f64, f64), (f64, f64)),
+) -> Result<(), ChartError> {
+    for part in super::options::clip_polyline(points, wx, wy) {
+        let s = colour.stroke_width(width);
+        if dashed {
             chart
-                .draw_series([PathElement::new(
-                    vec![(z, y0), (z, y1)],
-                    FLANK.stroke_width(1),
-                )])
+                .draw_series(DashedLineSeries::new(part, 7, 4, s))
+                .map_err(backend)?;
+        } else {
+            chart
+                .draw_series(LineSeries::new(part, s))
                 .map_err(backend)?;
         }
     }
-    let line: Vec<(f64, f64)> = p.u.iter().zip(p.v).map(|(a, b)| (a * MM, b * MM)).collect();
-    chart
-        .draw_series(LineSeries::new(line, TRACE.stroke_width(1)))
-        .map_err(backend)?;
-    let strobe = p.pu.iter().zip(p.pv).map(|(a, b)| (a * MM, b * MM));
-    dots(area, &chart, strobe, STROBE, 7)?;
-    let (lx, ly) = style::pixel(area, &chart, (x0, y1));
-    phase_legend(area, (lx + 10, ly + 14), coords, p.pu.len())?;
-    Ok(vec![frame])
+    Ok(())
 }
 
 /// The series and words of one plane of the phase map.
@@ -224,85 +351,157 @@ pub fn draw_poincare_map<DB: DrawingBackend>(
     maps: &Maps,
     period: f64,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_poincare_map_with(area, maps, period, None, &ChartOptions::default())
+}
+
+/// [`draw_poincare_map`] with design B (`b`: its maps and period, s) drawn over A: A's points
+/// filled in its colour, B's outlined in its own, a legend under the plots naming
+/// `opts.labels`, the axes spanning both. `opts.range` zooms the first plot, the section (display
+/// units of its frame); `opts.caption` is written under the chart.
+pub fn draw_poincare_map_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    maps: &Maps,
+    period: f64,
+    b: Option<(&Maps, f64)>,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
     check_maps(maps)?;
-    style::check_size(area.dim_in_pixel(), (480, 240))?;
-    if !(period.is_finite() && period > 0.0) {
-        return Err(ChartError::Data(format!(
-            "period must be greater than 0 s (got {period})"
-        )));
+    let designs: Vec<(&Maps, f64)> = std::iter::once((maps, period)).chain(b).collect();
+    for (k, (m, period)) in designs.iter().enumerate() {
+        let named = |e| if k == 0 { e } else { prefix_b(e) };
+        check_maps(m).map_err(named)?;
+        if !(period.is_finite() && *period > 0.0) {
+            return Err(named(ChartError::Data(format!(
+                "period must be greater than 0 s (got {period})"
+            ))));
+        }
     }
     area.fill(&WHITE).map_err(backend)?;
-    let (w, _) = area.dim_in_pixel();
-    let (left, right) = area.split_horizontally(w * 9 / 20);
-    let section = draw_section(area, &left, maps)?;
-    let impact_map = draw_impact_map(area, &right, maps, period)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
+    let compare = b.is_some();
+    let entries = compare_entries(opts, designs.len(), "", "");
+    let entries: Vec<Entry> = entries
+        .into_iter()
+        .filter(|e| matches!(e.swatch, Swatch::Square(_)))
+        .map(|e| Entry {
+            label: e.label.trim_end_matches(": ").to_string(),
+            ..e
+        })
+        .collect();
+    let (plots, legend) = legend_strip(area, &entries, compare)?;
+    let (w, _) = plots.dim_in_pixel();
+    let (left, right) = plots.split_horizontally(w * 9 / 20);
+    let section = draw_section(area, &left, &designs, &opts.range)?;
+    let impact_map = draw_impact_map(area, &right, &designs)?;
+    if let Some(l) = legend {
+        style::draw_legend(
+            &l,
+            &entries,
+            (8.0, 0.0),
+            f64::from(l.dim_in_pixel().0) - 16.0,
+        )?;
+    }
     Ok(vec![section, impact_map])
 }
 
-/// The Poincaré section on `left` (part of `area`), with the number of distinct pixels drawn;
-/// returns its frame in pixels of `area`.
+/// The Poincaré section of each design on `left` (part of `area`), zoomed to `window`; returns
+/// its frame in pixels of `area`.
 fn draw_section<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     left: &DrawingArea<DB, Shift>,
-    maps: &Maps,
+    designs: &[(&Maps, f64)],
+    window: &super::options::Window,
 ) -> Result<PlotFrame, ChartError> {
-    let (x0, x1) = padded(maps.poincare_z.iter().map(|a| a * MM), 0.15);
-    let (y0, y1) = padded(maps.poincare_z_dot.iter().map(|a| a * MM), 0.15);
-    let caption = format!("Poincaré section t = kT ({} points)", maps.poincare_z.len());
-    let mut chart = Layout::analysis(16, 64).build(left, caption, x0..x1, y0..y1)?;
+    let (x0, x1) = padded(
+        designs
+            .iter()
+            .flat_map(|(m, _)| m.poincare_z.iter().map(|a| a * MM)),
+        0.15,
+    );
+    let (y0, y1) = padded(
+        designs
+            .iter()
+            .flat_map(|(m, _)| m.poincare_z_dot.iter().map(|a| a * MM)),
+        0.15,
+    );
+    let n = designs[0].0.poincare_z.len();
+    let caption = format!("Poincaré section t = kT ({n} points)");
+    let mut chart = Layout::analysis(16, 64).build_in(left, caption, x0..x1, y0..y1, window)?;
     let (x_desc, y_desc) = ("gap z (mm)", "gap rate ż (mm/s)");
     let section = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::short_axes(&mut chart, x_desc, y_desc, (8, 8))?;
-    let pts = maps
-        .poincare_z
-        .iter()
-        .zip(&maps.poincare_z_dot)
-        .map(|(a, b)| (a * MM, b * MM));
-    let distinct = dots(left, &chart, pts, STROBE, 5)?;
-    let (lx, ly) = style::pixel(left, &chart, (x0, y1));
-    label(
-        left,
-        &format!("{distinct} distinct pixel(s): a period-n orbit shows n"),
-        (lx + 8, ly + 12),
-        12,
-        INK,
-    )?;
+    let mut distinct = 0;
+    for (k, (m, _)) in designs.iter().enumerate() {
+        let d = Design::of(k);
+        let colour = if designs.len() > 1 { d.colour } else { STROBE };
+        let pts = m
+            .poincare_z
+            .iter()
+            .zip(&m.poincare_z_dot)
+            .map(|(a, b)| (a * MM, b * MM));
+        let n = style::marks(left, &chart, pts, colour, 5, !d.square)?;
+        if k == 0 {
+            distinct = n;
+        }
+    }
+    let (w, _) = left.dim_in_pixel();
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    let (lx, ly) = style::pixel(left, &chart, (xr.start, yr.end));
+    let note = if w < 360 {
+        format!("{distinct} distinct pixel(s)")
+    } else {
+        format!("{distinct} distinct pixel(s): a period-n orbit shows n")
+    };
+    label(left, &note, (lx + 8, ly + 12), 12, INK)?;
     Ok(section)
 }
 
-/// The impact map on `right` (part of `area`) over one `period` (s), with its flank legend;
-/// returns its frame in pixels of `area`.
+/// The impact map of each design on `right` (part of `area`) over one period, with its flank
+/// legend (A alone) ; returns its frame in pixels of `area`.
 fn draw_impact_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     right: &DrawingArea<DB, Shift>,
-    maps: &Maps,
-    period: f64,
+    designs: &[(&Maps, f64)],
 ) -> Result<PlotFrame, ChartError> {
-    let t_ms = period * 1e3;
-    let (v0, v1) = padded(maps.impact_relative_speed.iter().map(|a| a * MM), 0.08);
+    let t_ms = designs.iter().map(|(_, p)| p * 1e3).fold(0.0, f64::max);
+    let speeds = designs
+        .iter()
+        .flat_map(|(m, _)| m.impact_relative_speed.iter().map(|a| a * MM));
+    let (v0, v1) = padded(speeds, 0.08);
     let v1 = v1 + 0.1 * (v1 - v0);
-    let caption = format!("Impact map ({} impacts)", maps.impact_phase.len());
+    let caption = format!("Impact map ({} impacts)", designs[0].0.impact_phase.len());
     let mut chart = Layout::analysis(16, 64).build(right, caption, 0.0..t_ms, v0..v1)?;
     let (x_desc, y_desc) = ("impact phase t mod T (ms)", "approach speed ẋ⁻ − ẏ (mm/s)");
     let impact_map = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::short_axes(&mut chart, x_desc, y_desc, (8, 8))?;
-    for (flank, colour) in [(0u8, IMPACT0), (1u8, IMPACT1)] {
-        let pts = maps
-            .impact_phase
-            .iter()
-            .zip(&maps.impact_relative_speed)
-            .zip(&maps.impact_flank)
-            .filter(|(_, &f)| f == flank)
-            .map(|((p, s), _)| (p * 1e3, s * MM));
-        dots(right, &chart, pts, colour, 4)?;
+    let compare = designs.len() > 1;
+    for (k, (maps, _)) in designs.iter().enumerate() {
+        let d = Design::of(k);
+        for (flank, colour) in [(0u8, IMPACT0), (1u8, IMPACT1)] {
+            let pts = maps
+                .impact_phase
+                .iter()
+                .zip(&maps.impact_relative_speed)
+                .zip(&maps.impact_flank)
+                .filter(|(_, &f)| f == flank)
+                .map(|((p, s), _)| (p * 1e3, s * MM));
+            let colour = if compare { d.colour } else { colour };
+            style::marks(right, &chart, pts, colour, 4, !d.square)?;
+        }
+    }
+    if compare {
+        return Ok(impact_map);
     }
     let (lx, ly) = style::pixel(right, &chart, (0.0, v1));
     let (lx, ly) = (lx + 10, ly + 12);
+    let narrow = right.dim_in_pixel().0 < 360;
     for (k, (colour, text)) in [(IMPACT0, "flank 0 (z = 0)"), (IMPACT1, "flank 1 (z = j)")]
         .into_iter()
         .enumerate()
     {
-        let x = lx + 150 * k as i32;
+        let text = if narrow { &text[..7] } else { text };
+        let x = lx + if narrow { 70 } else { 150 } * k as i32;
         style::filled_box(right, (x, ly - 3), (x + 6, ly + 3), colour)?;
         label(right, text, (x + 12, ly), 13, INK)?;
     }

@@ -8,6 +8,7 @@
 //! the page can draw a map while its workers fill it.
 
 use super::bifurcation::axis_display;
+use super::options::ChartOptions;
 use super::style::{self, backend, label, Layout, Xy, INK};
 use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
@@ -178,6 +179,20 @@ pub fn draw_regime_map<DB: DrawingBackend>(
     data: &RegimeData,
     metric: Metric,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_regime_map_with(area, data, metric, &ChartOptions::default())
+}
+
+/// [`draw_regime_map`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_regime_map_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &RegimeData,
+    metric: Metric,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     style::check_size(area.dim_in_pixel(), (520, 300))?;
     let (nx, ny) = (data.x.len(), data.y.len());
     if nx == 0 || ny == 0 || data.cells.len() != nx * ny {
@@ -202,7 +217,8 @@ pub fn draw_regime_map<DB: DrawingBackend>(
     let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH);
     let caption = format!("Regime map: {}", title(metric));
     let (x, y) = (grid.x_range, grid.y_range);
-    let mut chart = Layout::analysis(18, 70).build(&plot, caption, x.0..x.1, y.0..y.1)?;
+    let mut chart =
+        Layout::analysis(18, 70).build_in(&plot, caption, x.0..x.1, y.0..y.1, &opts.range)?;
     let fmt = |v: &f64| style::short(*v);
     let (x_desc, y_desc) = (ax.axis_title(), ay.axis_title());
     let frame = PlotFrame::of(area, &chart, x_desc.as_str(), y_desc.as_str());

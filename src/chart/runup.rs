@@ -11,6 +11,7 @@
 //! each idler (stage) in its colour with that speed's total in black. The worst case is a dashed
 //! vermillion line.
 
+use super::options::ChartOptions;
 use super::style::{self, backend, label, Layout, INK};
 use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
@@ -253,6 +254,20 @@ pub fn draw_runup<DB: DrawingBackend>(
     d: &RunupChart,
     metric: RunupMetric,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_runup_with(area, d, metric, &ChartOptions::default())
+}
+
+/// [`draw_runup`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_runup_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    d: &RunupChart,
+    metric: RunupMetric,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     style::check_size(area.dim_in_pixel(), (520, 300))?;
     let (idlers, totals, worst) = runup_lines(d, metric)?;
     let (x0, x1) = style::padded(worst.iter().map(|p| p.0), 0.0);
@@ -276,8 +291,13 @@ pub fn draw_runup<DB: DrawingBackend>(
         Some(k) => format!("Run-up: {} in speed {k}", metric.axis()),
         None => format!("Run-up: {}", metric.axis()),
     };
-    let mut chart =
-        Layout::analysis(17, 74).build(&plot, caption, x0..x1, y0..y1.max(y0 + 1e-9))?;
+    let mut chart = Layout::analysis(17, 74).build_in(
+        &plot,
+        caption,
+        x0..x1,
+        y0..y1.max(y0 + 1e-9),
+        &opts.range,
+    )?;
     let (x_desc, y_desc) = ("engine speed (rpm)", metric.axis());
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::short_axes(&mut chart, x_desc, y_desc, (10, 8))?;

@@ -5,6 +5,7 @@
 //! The data deserialise from what `rattlelab sensitivity` and the JS export `sensitivity` return
 //! (`variables`, `first_order`, `total`, `level`); extra fields are ignored.
 
+use super::options::ChartOptions;
 use super::style::{self, backend, label, Layout, Xy, INK};
 use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
@@ -95,6 +96,19 @@ pub fn draw_sensitivity<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &SensitivityChart,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_sensitivity_with(area, data, &ChartOptions::default())
+}
+
+/// [`draw_sensitivity`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_sensitivity_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &SensitivityChart,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     style::check_size(area.dim_in_pixel(), (320, 240))?;
     check(data)?;
     let n = data.variables.len();
@@ -108,7 +122,8 @@ pub fn draw_sensitivity<DB: DrawingBackend>(
     let top = hi + 0.3 * (hi - floor);
     area.fill(&WHITE).map_err(backend)?;
     let caption = "Sobol indices of Y_r per design variable";
-    let mut chart = Layout::analysis(17, 56).build(area, caption, 0.0..n as f64, floor..top)?;
+    let mut chart =
+        Layout::analysis(17, 56).build_in(area, caption, 0.0..n as f64, floor..top, &opts.range)?;
     let names: Vec<String> = data.variables.iter().map(|v| short_name(v)).collect();
     let (x_desc, y_desc) = ("design variable", "Sobol index (share of Var Y_r)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc).with_categories(names.clone());

@@ -2,6 +2,7 @@
 //! amplitude of the idler displacement (mm) or velocity (mm/s) as stems, the largest lines marked
 //! and labelled in Hz, and the normalisation written on the chart.
 
+use super::options::{ChartOptions, Design, DESIGN_B};
 use super::style::{self, backend, label, Layout, PxBox, INK};
 use super::{ChartError, PlotFrame};
 use crate::analysis::spectrum::{Signal, Spectrum};
@@ -46,8 +47,79 @@ pub fn draw_spectrum<DB: DrawingBackend>(
     spec: &Spectrum,
     max_hz: Option<f64>,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_spectrum_with(
+        area,
+        spec,
+        max_hz,
+        None,
+        AmplitudeScale::Linear,
+        &ChartOptions::default(),
+    )
+}
+
+/// How the spectrum's amplitude axis is scaled.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AmplitudeScale {
+    /// Amplitude in mm or mm/s from 0.
+    Linear,
+    /// 20 log₁₀(A / 1 µm) or re 1 µm/s, dB, from 60 dB under the largest shown line (an axis
+    /// marked cut: it does not start at the smallest line).
+    Db,
+    /// Amplitude in mm or mm/s on a logarithmic axis, over at most six decades under the largest
+    /// shown line.
+    Log,
+}
+
+impl AmplitudeScale {
+    /// The scale named `linear`, `db` or `log`.
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "linear" => Some(AmplitudeScale::Linear),
+            "db" => Some(AmplitudeScale::Db),
+            "log" => Some(AmplitudeScale::Log),
+            _ => None,
+        }
+    }
+
+    /// The plotted value of an amplitude `a` in mm or mm/s (dB re 1 µm, or its log₁₀), or `None`
+    /// for a line of no amplitude.
+    fn value(self, a: f64) -> Option<f64> {
+        match self {
+            AmplitudeScale::Linear => Some(a),
+            _ if a <= 0.0 => None,
+            AmplitudeScale::Db => Some(20.0 * (a * 1e3).log10()),
+            AmplitudeScale::Log => Some(a.log10()),
+        }
+    }
+}
+
+/// Decibels of dynamic range shown by [`AmplitudeScale::Db`].
+const DB_RANGE: f64 = 60.0;
+
+/// [`draw_spectrum`] with design B (`b`, drawn as dashed stems in its colour with square heads,
+/// a legend under the plot naming `opts.labels`, the axes spanning both), the amplitude `scale`,
+/// `opts.range` (display units: Hz across; mm, dB or mm on the log axis up) and `opts.caption`.
+///
+/// The frame's `y` is in the scale's display unit: mm (mm/s) for linear and log (`y_log` true
+/// for log), dB re 1 µm (1 µm/s) for dB.
+pub fn draw_spectrum_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    spec: &Spectrum,
+    max_hz: Option<f64>,
+    b: Option<&Spectrum>,
+    scale: AmplitudeScale,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
     check_spectrum(spec)?;
-    style::check_size(area.dim_in_pixel(), (360, 240))?;
+    if let Some(b) = b {
+        check_spectrum(b).map_err(|e| match e {
+            ChartError::Data(m) => ChartError::Data(format!("b: {m}")),
+            e => e,
+        })?;
+    }
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     let nyquist = *spec.frequency_hz.last().unwrap_or(&1.0);
     let base_hz = spec.resolution_hz * f64::from(spec.periods);
     let f_max = max_hz
@@ -58,38 +130,139 @@ pub fn draw_spectrum<DB: DrawingBackend>(
         Signal::Displacement => ("mm", "idler displacement x"),
         Signal::Velocity => ("mm/s", "idler velocity ẋ"),
     };
-    let shown: Vec<(f64, f64)> = spec
-        .frequency_hz
-        .iter()
-        .zip(&spec.amplitude)
-        .filter(|(f, _)| **f <= f_max)
-        .map(|(f, a)| (*f, a * SCALE))
+    let designs: Vec<&Spectrum> = std::iter::once(spec).chain(b).collect();
+    let shown: Vec<Vec<(f64, f64)>> = (designs.iter())
+        .map(|d| {
+            (d.frequency_hz.iter().zip(&d.amplitude))
+                .filter(|(f, _)| **f <= f_max)
+                .map(|(f, a)| (*f, a * SCALE))
+                .collect()
+        })
         .collect();
-    let a_max = shown.iter().map(|p| p.1).fold(0.0, f64::max);
-    let y1 = if a_max > 0.0 { a_max * 1.28 } else { 1.0 };
-
-    area.fill(&WHITE).map_err(backend)?;
+    let (y0, y1) = amplitude_range(scale, &shown);
+    // The window is in display units: on the log axis in values, drawn as their logarithms.
+    let mut window = opts.range;
+    if scale == AmplitudeScale::Log {
+        window.y = window
+            .y
+            .filter(|y| y.0 > 0.0)
+            .map(|y| (y.0.log10(), y.1.log10()));
+    }
+    let compare = b.is_some();
+    let entries = super::phase::compare_entries(opts, designs.len(), "lines", "peaks");
+    let (plot, legend) = super::phase::legend_strip(area, &entries, compare)?;
     let caption = format!("Amplitude spectrum of the {what}");
-    let mut chart = Layout::analysis(18, 70).build(area, caption, 0.0..f_max, 0.0..y1)?;
-    let (x_desc, y_desc) = ("frequency (Hz)", format!("amplitude ({unit})"));
-    let frame = PlotFrame::of(area, &chart, x_desc, y_desc.as_str());
-    style::short_axes(&mut chart, x_desc, &y_desc, (10, 7))?;
-    chart
-        .draw_series(
-            shown
-                .iter()
-                .filter(|p| p.1 > 0.0)
-                .map(|&(f, a)| PathElement::new(vec![(f, 0.0), (f, a)], STEM.stroke_width(2))),
-        )
-        .map_err(backend)?;
-    let (lx, ly) = style::pixel(area, &chart, (0.0, y1));
-    let notes_box = PxBox::at(
-        (f64::from(lx + 10), f64::from(ly + 4)),
-        (style::text_width(NORMALISATION, 12), 34.0),
-    );
-    peak_labels(area, &mut chart, &frame, spec, f_max, notes_box)?;
-    notes(area, (lx + 10, ly + 12), spec, base_hz)?;
+    let mut chart =
+        Layout::analysis(18, 70).build_in(&plot, caption, 0.0..f_max, y0..y1, &window)?;
+    let (x_desc, y_desc) = match scale {
+        AmplitudeScale::Db => (
+            "frequency (Hz)",
+            format!("amplitude (dB re 1 µ{unit})").replace("µmm", "µm"),
+        ),
+        _ => ("frequency (Hz)", format!("amplitude ({unit})")),
+    };
+    let mut frame = PlotFrame::of(area, &chart, x_desc, y_desc.as_str());
+    if scale == AmplitudeScale::Log {
+        let ticks = |v: &f64| style::short(10f64.powf(*v));
+        style::axes(&mut chart, x_desc, &y_desc)
+            .x_labels(style::fit_ticks(10, frame.width, 64.0))
+            .y_labels(style::fit_ticks(8, frame.height, 28.0))
+            .y_label_formatter(&ticks)
+            .draw()
+            .map_err(backend)?;
+        frame.y = (10f64.powf(frame.y.0), 10f64.powf(frame.y.1));
+        frame.y_log = true;
+    } else {
+        style::short_axes(&mut chart, x_desc, &y_desc, (10, 7))?;
+    }
+    draw_stems(&mut chart, &shown, scale, compare)?;
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    let top = yr.end;
+    if scale == AmplitudeScale::Db {
+        style::axis_cut(area, &frame)?;
+    }
+    let (lx, ly) = style::pixel(area, &chart, (xr.start, top));
+    let narrow = frame.width < 420.0;
+    let notes_w = if narrow {
+        200.0
+    } else {
+        style::text_width(NORMALISATION, 12)
+    };
+    let notes_box = PxBox::at((f64::from(lx + 10), f64::from(ly + 4)), (notes_w, 34.0));
+    let to_y = |a: f64| scale.value(a);
+    peak_labels(area, &mut chart, &frame, spec, f_max, notes_box, &to_y)?;
+    if let Some(b) = b {
+        let heads = (b.peaks.iter())
+            .filter(|p| p.frequency_hz <= f_max)
+            .filter_map(|p| to_y(p.amplitude * SCALE).map(|v| (p.frequency_hz, v)));
+        style::marks(area, &chart, heads, DESIGN_B.colour, 8, false)?;
+    }
+    notes(area, (lx + 10, ly + 12), spec, base_hz, narrow)?;
+    if let Some(l) = legend {
+        style::draw_legend(
+            &l,
+            &entries,
+            (8.0, 0.0),
+            f64::from(l.dim_in_pixel().0) - 16.0,
+        )?;
+    }
     Ok(vec![frame])
+}
+
+/// The amplitude axis's range in the scale's plotted values over the shown lines of every
+/// design (`shown`: Hz and mm or mm/s).
+fn amplitude_range(scale: AmplitudeScale, shown: &[Vec<(f64, f64)>]) -> (f64, f64) {
+    let a_max = shown.iter().flatten().map(|p| p.1).fold(0.0, f64::max);
+    match scale {
+        AmplitudeScale::Linear => (0.0, if a_max > 0.0 { a_max * 1.28 } else { 1.0 }),
+        AmplitudeScale::Db => {
+            let top = scale.value(a_max).unwrap_or(0.0);
+            (top - DB_RANGE, top + 12.0)
+        }
+        AmplitudeScale::Log => {
+            let top = scale.value(a_max).unwrap_or(0.0);
+            let lo = (shown.iter().flatten())
+                .filter_map(|p| scale.value(p.1))
+                .fold(top, f64::min)
+                .max(top - 6.0);
+            (lo.floor(), top + 0.35)
+        }
+    }
+}
+
+/// Draws each design's lines as stems from the axis's foot, clipped to the chart's ranges: A's
+/// solid, B's dashed in its colour when comparing.
+fn draw_stems<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, style::Xy>,
+    shown: &[Vec<(f64, f64)>],
+    scale: AmplitudeScale,
+    compare: bool,
+) -> Result<(), ChartError> {
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    let (base, top) = (yr.start, yr.end);
+    for (k, lines) in shown.iter().enumerate() {
+        let d = Design::of(k);
+        let colour = if compare { d.colour } else { STEM };
+        let dashed = compare && d.dashed;
+        for &(f, a) in lines {
+            let Some(v) = scale.value(a).filter(|v| *v > base && (a > 0.0)) else {
+                continue;
+            };
+            if f < xr.start || f > xr.end {
+                continue;
+            }
+            let stem = [(f, base), (f, v.min(top))];
+            super::phase::polyline(
+                chart,
+                &stem,
+                colour,
+                2,
+                dashed,
+                ((xr.start, xr.end), (base, top)),
+            )?;
+        }
+    }
+    Ok(())
 }
 
 /// Marks the spectrum's peaks up to `f_max` and labels them in Hz, each label placed by
@@ -102,10 +275,13 @@ fn peak_labels<DB: DrawingBackend>(
     spec: &Spectrum,
     f_max: f64,
     notes: PxBox,
+    to_y: &dyn Fn(f64) -> Option<f64>,
 ) -> Result<(), ChartError> {
+    let (xr, yr) = (chart.x_range(), chart.y_range());
     let mut peaks: Vec<(f64, f64)> = (spec.peaks.iter())
         .filter(|p| p.frequency_hz <= f_max)
-        .map(|p| (p.frequency_hz, p.amplitude * SCALE))
+        .filter_map(|p| to_y(p.amplitude * SCALE).map(|v| (p.frequency_hz, v)))
+        .filter(|p| super::options::inside(*p, (xr.start, xr.end), (yr.start, yr.end)))
         .collect();
     peaks.sort_by(|a, b| b.1.total_cmp(&a.1));
     let texts: Vec<String> = (peaks.iter())
@@ -147,7 +323,22 @@ fn notes<DB: DrawingBackend>(
     (lx, ly): (i32, i32),
     spec: &Spectrum,
     base_hz: f64,
+    narrow: bool,
 ) -> Result<(), ChartError> {
+    if narrow {
+        label(area, "2|X_k|/N, mean removed", (lx, ly), 12, INK)?;
+        return label(
+            area,
+            &format!(
+                "P = {} periods, Δf = {} Hz",
+                spec.periods,
+                style::short(spec.resolution_hz)
+            ),
+            (lx, ly + 16),
+            12,
+            INK,
+        );
+    }
     label(area, NORMALISATION, (lx, ly), 12, INK)?;
     label(
         area,

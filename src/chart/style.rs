@@ -2,6 +2,7 @@
 //! layout and the axes' common look, pixels of data points, text and swatches, point clouds drawn
 //! once per pixel, a colour bar, and drawing a chart into SVG text.
 
+use super::options::Window;
 use super::ChartError;
 use plotters::chart::MeshStyle;
 use plotters::coord::types::RangedCoordf64;
@@ -119,6 +120,23 @@ pub(crate) fn dots<DB: DrawingBackend>(
     colour: RGBColor,
     size: i32,
 ) -> Result<usize, ChartError> {
+    marks(area, chart, points, colour, size, true)
+}
+
+/// [`dots`] as filled squares (`filled`) or as square outlines 2 px wide (design B's marks).
+pub(crate) fn marks<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &ChartContext<'_, DB, Xy>,
+    points: impl IntoIterator<Item = (f64, f64)>,
+    colour: RGBColor,
+    size: i32,
+    filled: bool,
+) -> Result<usize, ChartError> {
+    let style = if filled {
+        colour.filled()
+    } else {
+        colour.stroke_width(2)
+    };
     let (xr, yr) = (chart.x_range(), chart.y_range());
     let base = area.get_base_pixel();
     let mut seen = HashSet::new();
@@ -131,7 +149,7 @@ pub(crate) fn dots<DB: DrawingBackend>(
             let (lx, ly) = (px - base.0 - size / 2, py - base.1 - size / 2);
             area.draw(&Rectangle::new(
                 [(lx, ly), (lx + size - 1, ly + size - 1)],
-                colour.filled(),
+                style,
             ))
             .map_err(backend)?;
         }
@@ -174,12 +192,45 @@ impl Layout {
         x: Range<f64>,
         y: Range<f64>,
     ) -> Result<ChartContext<'a, DB, Xy>, ChartError> {
+        self.build_in(area, caption, x, y, &Window::default())
+    }
+
+    /// [`Layout::build`] with the zoom window's parts in place of `x` and `y`; a small picture
+    /// (under 480 × 320 px) gets a smaller caption, margin and label areas.
+    pub(crate) fn build_in<'a, DB: DrawingBackend>(
+        self,
+        area: &'a DrawingArea<DB, Shift>,
+        caption: impl AsRef<str>,
+        x: Range<f64>,
+        y: Range<f64>,
+        window: &Window,
+    ) -> Result<ChartContext<'a, DB, Xy>, ChartError> {
+        let ((x0, x1), (y0, y1)) = window.apply((x.start, x.end), (y.start, y.end));
+        let (w, h) = area.dim_in_pixel();
+        let small = w < 480 || h < 320;
+        let s = if small {
+            Layout {
+                caption_px: self.caption_px.min(14),
+                margin: self.margin.min(8),
+                x_label_px: self.x_label_px.min(36),
+                y_label_px: self.y_label_px.min(56),
+            }
+        } else {
+            self
+        };
+        let caption = caption.as_ref();
+        // A long title on a narrow picture: its part before the colon.
+        let fits = text_width(caption, s.caption_px) <= f64::from(w) - 2.0 * f64::from(s.margin);
+        let caption = match caption.split_once(':') {
+            Some((head, _)) if !fits => head,
+            _ => caption,
+        };
         ChartBuilder::on(area)
-            .caption(caption, ("sans-serif", self.caption_px))
-            .margin(self.margin)
-            .x_label_area_size(self.x_label_px)
-            .y_label_area_size(self.y_label_px)
-            .build_cartesian_2d(x, y)
+            .caption(caption, ("sans-serif", s.caption_px))
+            .margin(s.margin)
+            .x_label_area_size(s.x_label_px)
+            .y_label_area_size(s.y_label_px)
+            .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(backend)
     }
 }
@@ -595,6 +646,30 @@ pub(crate) fn colour_bar<DB: DrawingBackend>(
         label(area, &format(lo + t * (hi - lo)), (x + w + 7, ty), 12, INK)?;
     }
     Ok(())
+}
+
+/// Marks the vertical axis of `frame` as cut (its range does not start at the data's floor or
+/// at zero): two short slanted strokes across the axis near its bottom end, and `cut` written
+/// beside them.
+pub(crate) fn axis_cut<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    frame: &super::PlotFrame,
+) -> Result<(), ChartError> {
+    let x = frame.left.round() as i32;
+    let y = (frame.top + frame.height).round() as i32 - 10;
+    area.draw(&Rectangle::new(
+        [(x - 5, y - 3), (x + 5, y + 3)],
+        WHITE.filled(),
+    ))
+    .map_err(backend)?;
+    for dy in [-3, 3] {
+        area.draw(&PathElement::new(
+            vec![(x - 6, y + dy + 2), (x + 6, y + dy - 2)],
+            INK.stroke_width(1),
+        ))
+        .map_err(backend)?;
+    }
+    label(area, "cut", (x + 8, y), 11, INK)
 }
 
 /// Short number text: 3 significant digits, exponent form for very small or large values.

@@ -2,6 +2,7 @@
 //! reconstruction from its kept harmonics overlaid (docs/model.md, "Harmonics of a measured
 //! trace").
 
+use super::options::ChartOptions;
 use super::style::{self, backend, Layout};
 use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
@@ -55,6 +56,19 @@ pub fn draw_trace_fit<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     d: &TraceFit,
 ) -> Result<Vec<PlotFrame>, ChartError> {
+    draw_trace_fit_with(area, d, &ChartOptions::default())
+}
+
+/// [`draw_trace_fit`] with the chart options: `opts.range` zooms the first plot (display units of its
+/// frame), `opts.caption` is written under the chart.
+pub fn draw_trace_fit_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    d: &TraceFit,
+    opts: &ChartOptions,
+) -> Result<Vec<PlotFrame>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(backend)?;
+    let area = &super::options::captioned(area, opts.caption.as_deref())?;
     check_trace_fit(d)?;
     // Small enough for the form column it is drawn in on the page.
     style::check_size(area.dim_in_pixel(), (280, 200))?;
@@ -63,7 +77,8 @@ pub fn draw_trace_fit<DB: DrawingBackend>(
     let (y0, y1) = style::padded(d.omega.iter().chain(&d.reconstruction).copied(), 0.08);
     area.fill(&WHITE).map_err(backend)?;
     let caption = "Trace and reconstruction";
-    let mut chart = Layout::analysis(18, 70).build(area, caption, x0..x1, y0..y1)?;
+    let mut chart =
+        Layout::analysis(18, 70).build_in(area, caption, x0..x1, y0..y1, &opts.range)?;
     let (x_desc, y_desc) = ("time (ms)", "angular velocity (rad/s)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::short_axes(&mut chart, x_desc, y_desc, (10, 7))?;

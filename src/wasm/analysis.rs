@@ -7,7 +7,8 @@
 //! (`steps must be a whole number from 1 to 10000 (got 20000)`, `pair.backlash …`), or with the
 //! argument's name (`signal`, `start`, `count`, `samplesPerPeriod`).
 
-use super::draw::{named, on_canvas, to_svg, Chart};
+use super::args::{chart_opts, ChartOpts, COMMON_OPTS, COMPARE_OPTS};
+use super::draw::{named, named_b, on_canvas, to_svg, Chart};
 use super::series::read_floats;
 use super::{parse_scenario, run, to_js, ThrownSlot, WasmError};
 use crate::analysis::maps::{maps as run_maps, Maps};
@@ -17,10 +18,13 @@ use crate::analysis::sweep::{
     continuation_point, map_cell, sweep_point, threshold_ratio, Direction, MapFile, RegimeMap,
     Start, Sweep, SweepFile, SweepPoint, SWEEP_PRESETS,
 };
+use crate::chart::bifurcation::draw_bifurcation_with;
+use crate::chart::phase::{draw_phase_map_with, draw_poincare_map_with};
+use crate::chart::regime::draw_regime_map_with;
+use crate::chart::spectrum::{draw_spectrum_with, AmplitudeScale};
 use crate::chart::{
-    axis_display, draw_bifurcation, draw_phase_map, draw_poincare_map, draw_regime_map,
-    draw_spectrum, BifurcationData, ChartError, Colouring, Metric, PhaseCoords, PlotFrame,
-    Quantity, RegimeData, TimeResponse,
+    axis_display, BifurcationData, ChartError, ChartOptions, Colouring, Metric, PhaseCoords,
+    PlotFrame, Quantity, RegimeData, TimeResponse,
 };
 use crate::doc::parse_file;
 use crate::error::{Allowed, Error, ParamError};
@@ -719,41 +723,57 @@ pub fn threshold_ratio_js(json: &str) -> Result<f64, WasmError> {
 /// The plotters drawing area type of [`Chart::draw`].
 type Area<DB> = plotters::prelude::DrawingArea<DB, plotters::coord::Shift>;
 
-/// The phase map of a `maps` object in a plane.
+/// The phase map of a `maps` object in a plane, with design B and the options.
 struct PhaseChart {
     maps: Maps,
     coords: PhaseCoords,
     backlash: f64,
+    b: Option<(Maps, f64)>,
+    opts: ChartOptions,
 }
 
 impl Chart for PhaseChart {
     type Drawn = Vec<PlotFrame>;
     fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_phase_map(area, &self.maps, self.coords, self.backlash)
+        let b = self.b.as_ref().map(|(m, j)| (m, *j));
+        draw_phase_map_with(area, &self.maps, self.coords, self.backlash, b, &self.opts)
     }
 }
 
-fn phase_chart(maps: &JsValue, coords: &str) -> Result<PhaseChart, WasmError> {
+/// Design B's `maps` object of `opts.b`, read as `maps`: its maps, backlash and period.
+fn b_maps(o: &ChartOpts) -> Result<Option<(Maps, f64, f64)>, WasmError> {
+    o.b.as_ref()
+        .map(|b| maps_from(b).map_err(|e| named_b(e, "maps")))
+        .transpose()
+}
+
+fn phase_chart(maps: &JsValue, coords: &str, opts: &JsValue) -> Result<PhaseChart, WasmError> {
+    let o = chart_opts(opts, &COMPARE_OPTS)?;
     let coords = PhaseCoords::parse(coords)?;
     let (maps, backlash, _) = maps_from(maps).map_err(|e| named(e, "maps"))?;
+    let b = b_maps(&o)?.map(|(m, j, _)| (m, j));
     Ok(PhaseChart {
         maps,
         coords,
         backlash,
+        b,
+        opts: o.chart(),
     })
 }
 
 /// Draws the phase map from a `maps` object: `coords` `"gap"` (z, ż) or `"idler"` (x, ẋ), in mm
-/// and mm/s, the stroboscopic points on it. `pixelRatio` as for `drawTimeResponse`. Returns one
-/// frame (CSS px): x the gap z (mm, 0 at flank 0) or the idler displacement x (mm), y the gap
-/// rate ż or the velocity ẋ (mm/s). Main thread only.
+/// and mm/s, the stroboscopic points on it. `pixelRatio` as for `drawTimeResponse`; `opts` the
+/// chart options (`range`, `caption`, `b` another `maps` object, `labels`). Returns one frame
+/// (CSS px): x the gap z (mm, 0 at flank 0) or the idler displacement x (mm), y the gap rate ż or
+/// the velocity ẋ (mm/s). Main thread only.
 pub fn draw_phase_map_js(
     canvas: web_sys::HtmlCanvasElement,
     maps: JsValue,
     coords: &str,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
-    let chart = phase_chart(&maps, coords)?;
+    let chart = phase_chart(&maps, coords, &opts)?;
     to_js(&on_canvas("drawPhaseMap", canvas, pixel_ratio, &chart)?)
 }
 
@@ -764,76 +784,125 @@ pub fn phase_map_svg_js(
     coords: &str,
     width: u32,
     height: u32,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
-    to_svg("phaseMapSvg", width, height, &phase_chart(&maps, coords)?)
+    let chart = phase_chart(&maps, coords, &opts)?;
+    to_svg("phaseMapSvg", width, height, &chart)
 }
 
-/// The Poincaré section and impact map of a `maps` object.
+/// The Poincaré section and impact map of a `maps` object, with design B and the options.
 struct PoincareChart {
     maps: Maps,
     period: f64,
+    b: Option<(Maps, f64)>,
+    opts: ChartOptions,
 }
 
 impl Chart for PoincareChart {
     type Drawn = Vec<PlotFrame>;
     fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_poincare_map(area, &self.maps, self.period)
+        let b = self.b.as_ref().map(|(m, p)| (m, *p));
+        draw_poincare_map_with(area, &self.maps, self.period, b, &self.opts)
     }
 }
 
-fn poincare_chart(maps: &JsValue) -> Result<PoincareChart, WasmError> {
+fn poincare_chart(maps: &JsValue, opts: &JsValue) -> Result<PoincareChart, WasmError> {
+    let o = chart_opts(opts, &COMPARE_OPTS)?;
     let (maps, _, period) = maps_from(maps).map_err(|e| named(e, "maps"))?;
-    Ok(PoincareChart { maps, period })
+    let b = b_maps(&o)?.map(|(m, _, p)| (m, p));
+    Ok(PoincareChart {
+        maps,
+        period,
+        b,
+        opts: o.chart(),
+    })
 }
 
 /// Draws the Poincaré section (t = kT) and the impact map side by side from a `maps` object.
-/// `pixelRatio` as for `drawTimeResponse`. Returns two frames (CSS px): the section (x gap z in
-/// mm, y gap rate ż in mm/s), then the impact map (x impact phase t mod T in ms from 0 to T, y
-/// approach speed ẋ⁻ − ẏ in mm/s).
+/// `pixelRatio` as for `drawTimeResponse`; `opts` as for `drawPhaseMap` (`range` zooms the
+/// section). Returns two frames (CSS px): the section (x gap z in mm, y gap rate ż in mm/s), then
+/// the impact map (x impact phase t mod T in ms from 0 to T, y approach speed ẋ⁻ − ẏ in mm/s).
 pub fn draw_poincare_map_js(
     canvas: web_sys::HtmlCanvasElement,
     maps: JsValue,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
-    let chart = poincare_chart(&maps)?;
+    let chart = poincare_chart(&maps, &opts)?;
     to_js(&on_canvas("drawPoincareMap", canvas, pixel_ratio, &chart)?)
 }
 
 /// The Poincaré map as an SVG document (text) of `width` × `height` px; arguments and errors as
 /// `drawPoincareMap`.
-pub fn poincare_map_svg_js(maps: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
-    to_svg("poincareMapSvg", width, height, &poincare_chart(&maps)?)
+pub fn poincare_map_svg_js(
+    maps: JsValue,
+    width: u32,
+    height: u32,
+    opts: JsValue,
+) -> Result<String, WasmError> {
+    let chart = poincare_chart(&maps, &opts)?;
+    to_svg("poincareMapSvg", width, height, &chart)
 }
 
-/// The amplitude spectrum of a `spectrum` object up to a frequency.
+/// The amplitude spectrum of a `spectrum` object up to a frequency, with design B and the
+/// options.
 struct SpectrumChart {
     spectrum: Spectrum,
     max_hz: Option<f64>,
+    b: Option<Spectrum>,
+    scale: AmplitudeScale,
+    opts: ChartOptions,
 }
 
 impl Chart for SpectrumChart {
     type Drawn = Vec<PlotFrame>;
     fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_spectrum(area, &self.spectrum, self.max_hz)
+        let (s, b) = (&self.spectrum, self.b.as_ref());
+        draw_spectrum_with(area, s, self.max_hz, b, self.scale, &self.opts)
     }
 }
 
-fn spectrum_chart(spectrum: &JsValue, max_hz: Option<f64>) -> Result<SpectrumChart, WasmError> {
+/// The keys of the spectrum's `opts`.
+const SPECTRUM_OPTS: [&str; 5] = ["range", "caption", "b", "labels", "scale"];
+
+fn spectrum_chart(
+    spectrum: &JsValue,
+    max_hz: Option<f64>,
+    opts: &JsValue,
+) -> Result<SpectrumChart, WasmError> {
+    let o = chart_opts(opts, &SPECTRUM_OPTS)?;
     let spectrum = spectrum_from(spectrum).map_err(|e| named(e, "spectrum"))?;
-    Ok(SpectrumChart { spectrum, max_hz })
+    let b = (o.b.as_ref())
+        .map(|b| spectrum_from(b).map_err(|e| named_b(e, "spectrum")))
+        .transpose()?;
+    let scale = o
+        .scale
+        .as_deref()
+        .and_then(AmplitudeScale::from_name)
+        .unwrap_or(AmplitudeScale::Linear);
+    Ok(SpectrumChart {
+        spectrum,
+        max_hz,
+        b,
+        scale,
+        opts: o.chart(),
+    })
 }
 
 /// Draws a `spectrum` object (Hz across; mm or mm/s up; peaks labelled; the normalisation
 /// written on the chart) up to `maxHz` (`null`: 16 base frequencies, at most Nyquist).
-/// `pixelRatio` as for `drawTimeResponse`. Returns one frame (CSS px): x frequency in Hz from 0
-/// to the shown maximum, y amplitude in mm or mm/s from 0.
+/// `pixelRatio` as for `drawTimeResponse`; `opts` the chart options (`range`, `caption`, `b`
+/// another `spectrum` object, `labels`, `scale` `"linear"`/`"db"`/`"log"`). Returns one frame
+/// (CSS px): x frequency in Hz from 0 to the shown maximum, y amplitude in mm or mm/s from 0
+/// (linear), in dB re 1 µm or 1 µm/s (`db`), or logarithmic (`log`, `yLog` true).
 pub fn draw_spectrum_js(
     canvas: web_sys::HtmlCanvasElement,
     spectrum: JsValue,
     max_hz: Option<f64>,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
-    let chart = spectrum_chart(&spectrum, max_hz)?;
+    let chart = spectrum_chart(&spectrum, max_hz, &opts)?;
     to_js(&on_canvas("drawSpectrum", canvas, pixel_ratio, &chart)?)
 }
 
@@ -844,26 +913,25 @@ pub fn spectrum_svg_js(
     max_hz: Option<f64>,
     width: u32,
     height: u32,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
-    to_svg(
-        "spectrumSvg",
-        width,
-        height,
-        &spectrum_chart(&spectrum, max_hz)?,
-    )
+    let chart = spectrum_chart(&spectrum, max_hz, &opts)?;
+    to_svg("spectrumSvg", width, height, &chart)
 }
 
-/// A bifurcation diagram with its quantity and colouring.
+/// A bifurcation diagram with its quantity, colouring and options.
 struct BifurcationChart {
     data: BifurcationData,
     quantity: Quantity,
     colouring: Colouring,
+    opts: ChartOptions,
 }
 
 impl Chart for BifurcationChart {
     type Drawn = Vec<PlotFrame>;
     fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_bifurcation(area, &self.data, self.quantity, self.colouring)
+        let (d, q, c) = (&self.data, self.quantity, self.colouring);
+        draw_bifurcation_with(area, d, q, c, &self.opts)
     }
 }
 
@@ -871,7 +939,9 @@ fn bifurcation_chart(
     data: JsValue,
     quantity: &str,
     colouring: &str,
+    opts: &JsValue,
 ) -> Result<BifurcationChart, WasmError> {
+    let o = chart_opts(opts, &COMMON_OPTS)?;
     let quantity = Quantity::parse(quantity)?;
     let colouring = Colouring::parse(colouring)?;
     let data: BifurcationData = serde_wasm_bindgen::from_value(data).map_err(|e| {
@@ -886,6 +956,7 @@ fn bifurcation_chart(
         data,
         quantity,
         colouring,
+        opts: o.chart(),
     })
 }
 
@@ -895,16 +966,18 @@ fn bifurcation_chart(
 /// (forward blue, backward orange) or `"motion"` (by motion class, with a legend); an optional
 /// `continuation` (a `continueOrbits` result of the same parameter) is drawn over the points
 /// (stable solid, unstable dashed, bifurcations marked). `pixelRatio`
-/// as for `drawTimeResponse`. Returns one frame (CSS px): x the swept parameter in its display
-/// unit (SI × `display.scale` of `validateSweep`, e.g. backlash in mm), y I in N·s or X in mm.
+/// as for `drawTimeResponse`; `opts` the chart options (`range`, `caption`). Returns one frame
+/// (CSS px): x the swept parameter in its display unit (SI × `display.scale` of
+/// `validateSweep`, e.g. backlash in mm), y I in N·s or X in mm.
 pub fn draw_bifurcation_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
     quantity: &str,
     colouring: &str,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
-    let chart = bifurcation_chart(data, quantity, colouring)?;
+    let chart = bifurcation_chart(data, quantity, colouring, &opts)?;
     to_js(&on_canvas("drawBifurcation", canvas, pixel_ratio, &chart)?)
 }
 
@@ -916,25 +989,28 @@ pub fn bifurcation_svg_js(
     colouring: &str,
     width: u32,
     height: u32,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
-    let chart = bifurcation_chart(data, quantity, colouring)?;
+    let chart = bifurcation_chart(data, quantity, colouring, &opts)?;
     to_svg("bifurcationSvg", width, height, &chart)
 }
 
-/// A regime map with its colouring metric.
+/// A regime map with its colouring metric and options.
 struct RegimeChart {
     data: RegimeData,
     metric: Metric,
+    opts: ChartOptions,
 }
 
 impl Chart for RegimeChart {
     type Drawn = Vec<PlotFrame>;
     fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_regime_map(area, &self.data, self.metric)
+        draw_regime_map_with(area, &self.data, self.metric, &self.opts)
     }
 }
 
-fn regime_chart(data: JsValue, metric: &str) -> Result<RegimeChart, WasmError> {
+fn regime_chart(data: JsValue, metric: &str, opts: &JsValue) -> Result<RegimeChart, WasmError> {
+    let o = chart_opts(opts, &COMMON_OPTS)?;
     let metric = Metric::parse(metric)?;
     let data: RegimeData = serde_wasm_bindgen::from_value(data).map_err(|e| {
         named(
@@ -944,22 +1020,28 @@ fn regime_chart(data: JsValue, metric: &str) -> Result<RegimeChart, WasmError> {
             "data",
         )
     })?;
-    Ok(RegimeChart { data, metric })
+    Ok(RegimeChart {
+        data,
+        metric,
+        opts: o.chart(),
+    })
 }
 
 /// Draws a regime map from `{ parameters: [xPath, yPath], x, y (SI), cells }` (cells row-major, y
 /// outer, as `mapCells` returns them, `null` where not computed yet) coloured by `metric`
 /// (`"impacts"`, `"period"`, `"lyapunov"` or `"intensity"`), with a colour bar and the rattle
-/// threshold Γ = 1. `pixelRatio` as for `drawTimeResponse`. Returns one frame (CSS px, the grid
-/// without the legend column): x and y the parameters in their display units, spanning the
-/// cells' outer edges (half a grid step beyond the first and last values).
+/// threshold Γ = 1. `pixelRatio` as for `drawTimeResponse`; `opts` the chart options (`range`,
+/// `caption`). Returns one frame (CSS px, the grid without the legend column): x and y the
+/// parameters in their display units, spanning the cells' outer edges (half a grid step beyond
+/// the first and last values).
 pub fn draw_regime_map_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
     metric: &str,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
-    let chart = regime_chart(data, metric)?;
+    let chart = regime_chart(data, metric, &opts)?;
     to_js(&on_canvas("drawRegimeMap", canvas, pixel_ratio, &chart)?)
 }
 
@@ -970,6 +1052,8 @@ pub fn regime_map_svg_js(
     metric: &str,
     width: u32,
     height: u32,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
-    to_svg("regimeMapSvg", width, height, &regime_chart(data, metric)?)
+    let chart = regime_chart(data, metric, &opts)?;
+    to_svg("regimeMapSvg", width, height, &chart)
 }

@@ -26,6 +26,46 @@ pub(super) trait Chart {
     ) -> Result<Self::Drawn, ChartError>;
 }
 
+/// A chart drawn with the chart options (`range`, `caption`) of its `opts` argument.
+pub(super) trait ChartWith {
+    /// What drawing returns.
+    type Drawn;
+
+    /// Draws the chart on `area` (logical pixels) with `opts`.
+    fn draw_with<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        opts: &crate::chart::ChartOptions,
+    ) -> Result<Self::Drawn, ChartError>;
+}
+
+/// A [`ChartWith`] and its options, parsed from the export's `opts` argument.
+pub(super) struct Opted<C> {
+    chart: C,
+    opts: crate::chart::ChartOptions,
+}
+
+impl<C: ChartWith> Opted<C> {
+    /// `chart` with the options `opts` (JS `opts`: `range` and `caption`; errors name the key).
+    pub(super) fn new(chart: C, opts: &wasm_bindgen::JsValue) -> Result<Self, WasmError> {
+        let o = super::args::chart_opts(opts, &super::args::COMMON_OPTS)?;
+        Ok(Opted {
+            chart,
+            opts: o.chart(),
+        })
+    }
+}
+
+impl<C: ChartWith> Chart for Opted<C> {
+    type Drawn = C::Drawn;
+    fn draw<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+    ) -> Result<Self::Drawn, ChartError> {
+        self.chart.draw_with(area, &self.opts)
+    }
+}
+
 /// The pixel ratio argument: 1 when absent, else a finite number from 0.5 to 8.
 fn pixel_ratio(ratio: Option<f64>) -> Result<f64, WasmError> {
     let r = ratio.unwrap_or(1.0);

@@ -265,89 +265,95 @@ const SPECTRUM: &str = "as spectrum returns it";
 const BIFURCATION: &str = "{ parameter, branches }";
 const REGIME: &str = "{ parameters, x, y, cells }";
 
-/// JS `drawPhaseMap(canvas, maps, coords, pixelRatio?)`: [`analysis::draw_phase_map_js`].
+/// JS `drawPhaseMap(canvas, maps, coords, pixelRatio?, opts?)`: [`analysis::draw_phase_map_js`].
 #[wasm_bindgen(js_name = drawPhaseMap)]
 pub fn draw_phase_map(
     canvas_: JsValue,
     maps: JsValue,
     coords: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawPhaseMap")?;
     let c = canvas(&canvas_, "canvas")?;
     let maps = data(&maps, "maps", MAPS)?;
     let coords = name(&coords, "coords")?;
-    analysis::draw_phase_map_js(c, maps, &coords, ratio(&pixel_ratio)?)
+    analysis::draw_phase_map_js(c, maps, &coords, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `phaseMapSvg(maps, coords, width, height)`: [`analysis::phase_map_svg_js`].
+/// JS `phaseMapSvg(maps, coords, width, height, opts?)`: [`analysis::phase_map_svg_js`].
 #[wasm_bindgen(js_name = phaseMapSvg)]
 pub fn phase_map_svg(
     maps: JsValue,
     coords: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let maps = data(&maps, "maps", MAPS)?;
     let coords = name(&coords, "coords")?;
     let (w, h) = size(&width, &height)?;
-    analysis::phase_map_svg_js(maps, &coords, w, h)
+    analysis::phase_map_svg_js(maps, &coords, w, h, opts)
 }
 
-/// JS `drawPoincareMap(canvas, maps, pixelRatio?)`: [`analysis::draw_poincare_map_js`].
+/// JS `drawPoincareMap(canvas, maps, pixelRatio?, opts?)`: [`analysis::draw_poincare_map_js`].
 #[wasm_bindgen(js_name = drawPoincareMap)]
 pub fn draw_poincare_map(
     canvas_: JsValue,
     maps: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawPoincareMap")?;
     let c = canvas(&canvas_, "canvas")?;
     let maps = data(&maps, "maps", MAPS)?;
-    analysis::draw_poincare_map_js(c, maps, ratio(&pixel_ratio)?)
+    analysis::draw_poincare_map_js(c, maps, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `poincareMapSvg(maps, width, height)`: [`analysis::poincare_map_svg_js`].
+/// JS `poincareMapSvg(maps, width, height, opts?)`: [`analysis::poincare_map_svg_js`].
 #[wasm_bindgen(js_name = poincareMapSvg)]
 pub fn poincare_map_svg(
     maps: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let maps = data(&maps, "maps", MAPS)?;
     let (w, h) = size(&width, &height)?;
-    analysis::poincare_map_svg_js(maps, w, h)
+    analysis::poincare_map_svg_js(maps, w, h, opts)
 }
 
-/// JS `drawSpectrum(canvas, spectrum, maxHz, pixelRatio?)`: [`analysis::draw_spectrum_js`].
+/// JS `drawSpectrum(canvas, spectrum, maxHz, pixelRatio?, opts?)`: [`analysis::draw_spectrum_js`].
 #[wasm_bindgen(js_name = drawSpectrum)]
 pub fn draw_spectrum(
     canvas_: JsValue,
     spectrum: JsValue,
     max_hz_: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawSpectrum")?;
     let c = canvas(&canvas_, "canvas")?;
     let spectrum = data(&spectrum, "spectrum", SPECTRUM)?;
-    analysis::draw_spectrum_js(c, spectrum, max_hz(&max_hz_)?, ratio(&pixel_ratio)?)
+    analysis::draw_spectrum_js(c, spectrum, max_hz(&max_hz_)?, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `spectrumSvg(spectrum, maxHz, width, height)`: [`analysis::spectrum_svg_js`].
+/// JS `spectrumSvg(spectrum, maxHz, width, height, opts?)`: [`analysis::spectrum_svg_js`].
 #[wasm_bindgen(js_name = spectrumSvg)]
 pub fn spectrum_svg(
     spectrum: JsValue,
     max_hz_: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let spectrum = data(&spectrum, "spectrum", SPECTRUM)?;
     let max = max_hz(&max_hz_)?;
     let (w, h) = size(&width, &height)?;
-    analysis::spectrum_svg_js(spectrum, max, w, h)
+    analysis::spectrum_svg_js(spectrum, max, w, h, opts)
 }
 
-/// JS `drawBifurcation(canvas, data, quantity, colouring, pixelRatio?)`:
+/// JS `drawBifurcation(canvas, data, quantity, colouring, pixelRatio?, opts?)`:
 /// [`analysis::draw_bifurcation_js`].
 #[wasm_bindgen(js_name = drawBifurcation)]
 pub fn draw_bifurcation(
@@ -356,16 +362,17 @@ pub fn draw_bifurcation(
     quantity: JsValue,
     colouring: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawBifurcation")?;
     let c = canvas(&canvas_, "canvas")?;
     let d = data(&data_, "data", BIFURCATION)?;
     let q = name(&quantity, "quantity")?;
     let col = name(&colouring, "colouring")?;
-    analysis::draw_bifurcation_js(c, d, &q, &col, ratio(&pixel_ratio)?)
+    analysis::draw_bifurcation_js(c, d, &q, &col, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `bifurcationSvg(data, quantity, colouring, width, height)`:
+/// JS `bifurcationSvg(data, quantity, colouring, width, height, opts?)`:
 /// [`analysis::bifurcation_svg_js`].
 #[wasm_bindgen(js_name = bifurcationSvg)]
 pub fn bifurcation_svg(
@@ -374,41 +381,44 @@ pub fn bifurcation_svg(
     colouring: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let d = data(&data_, "data", BIFURCATION)?;
     let q = name(&quantity, "quantity")?;
     let col = name(&colouring, "colouring")?;
     let (w, h) = size(&width, &height)?;
-    analysis::bifurcation_svg_js(d, &q, &col, w, h)
+    analysis::bifurcation_svg_js(d, &q, &col, w, h, opts)
 }
 
-/// JS `drawRegimeMap(canvas, data, metric, pixelRatio?)`: [`analysis::draw_regime_map_js`].
+/// JS `drawRegimeMap(canvas, data, metric, pixelRatio?, opts?)`: [`analysis::draw_regime_map_js`].
 #[wasm_bindgen(js_name = drawRegimeMap)]
 pub fn draw_regime_map(
     canvas_: JsValue,
     data_: JsValue,
     metric: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawRegimeMap")?;
     let c = canvas(&canvas_, "canvas")?;
     let d = data(&data_, "data", REGIME)?;
     let m = name(&metric, "metric")?;
-    analysis::draw_regime_map_js(c, d, &m, ratio(&pixel_ratio)?)
+    analysis::draw_regime_map_js(c, d, &m, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `regimeMapSvg(data, metric, width, height)`: [`analysis::regime_map_svg_js`].
+/// JS `regimeMapSvg(data, metric, width, height, opts?)`: [`analysis::regime_map_svg_js`].
 #[wasm_bindgen(js_name = regimeMapSvg)]
 pub fn regime_map_svg(
     data_: JsValue,
     metric: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let d = data(&data_, "data", REGIME)?;
     let m = name(&metric, "metric")?;
     let (w, h) = size(&width, &height)?;
-    analysis::regime_map_svg_js(d, &m, w, h)
+    analysis::regime_map_svg_js(d, &m, w, h, opts)
 }
 
 // ------------------------------------------------------------------ figures
@@ -470,29 +480,31 @@ pub fn fit_gearbox_noise(result: JsValue, targets: JsValue) -> Result<JsValue, W
     gb::fit_gearbox_noise(r, &t)
 }
 
-/// JS `drawGearboxTotals(canvas, result, pixelRatio?)`: [`gb::draw_gearbox_totals_js`].
+/// JS `drawGearboxTotals(canvas, result, pixelRatio?, opts?)`: [`gb::draw_gearbox_totals_js`].
 #[wasm_bindgen(js_name = drawGearboxTotals)]
 pub fn draw_gearbox_totals(
     canvas_: JsValue,
     result: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawGearboxTotals")?;
     let c = canvas(&canvas_, "canvas")?;
     let r = data(&result, "result", TOTALS)?;
-    gb::draw_gearbox_totals_js(c, r, ratio(&pixel_ratio)?)
+    gb::draw_gearbox_totals_js(c, r, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `gearboxTotalsSvg(result, width, height)`: [`gb::gearbox_totals_svg_js`].
+/// JS `gearboxTotalsSvg(result, width, height, opts?)`: [`gb::gearbox_totals_svg_js`].
 #[wasm_bindgen(js_name = gearboxTotalsSvg)]
 pub fn gearbox_totals_svg(
     result: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let r = data(&result, "result", TOTALS)?;
     let (w, h) = size(&width, &height)?;
-    gb::gearbox_totals_svg_js(r, w, h)
+    gb::gearbox_totals_svg_js(r, w, h, opts)
 }
 
 // ------------------------------------------------------------------ optimisation
@@ -533,29 +545,31 @@ pub fn optimization_statistics(data_: JsValue) -> Result<JsValue, WasmError> {
     optim::optimization_statistics(data(&data_, "data", STATISTICS_IN)?)
 }
 
-/// JS `drawOptimizationStatistics(canvas, data, pixelRatio?)`: [`optim::draw_statistics_js`].
+/// JS `drawOptimizationStatistics(canvas, data, pixelRatio?, opts?)`: [`optim::draw_statistics_js`].
 #[wasm_bindgen(js_name = drawOptimizationStatistics)]
 pub fn draw_optimization_statistics(
     canvas_: JsValue,
     data_: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawOptimizationStatistics")?;
     let c = canvas(&canvas_, "canvas")?;
     let d = data(&data_, "data", STATISTICS)?;
-    optim::draw_statistics_js(c, d, ratio(&pixel_ratio)?)
+    optim::draw_statistics_js(c, d, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `optimizationStatisticsSvg(data, width, height)`: [`optim::statistics_svg_js`].
+/// JS `optimizationStatisticsSvg(data, width, height, opts?)`: [`optim::statistics_svg_js`].
 #[wasm_bindgen(js_name = optimizationStatisticsSvg)]
 pub fn optimization_statistics_svg(
     data_: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let d = data(&data_, "data", STATISTICS)?;
     let (w, h) = size(&width, &height)?;
-    optim::statistics_svg_js(d, w, h)
+    optim::statistics_svg_js(d, w, h, opts)
 }
 
 const STATISTICS_IN: &str = "{ budget, algorithms?, runs }";
@@ -564,79 +578,85 @@ const CONVERGENCE: &str = "{ initial_db, runs }";
 const KRIGING: &str = "{ steps }";
 const DESIGN: &str = "{ initial, best, label }";
 
-/// JS `drawOptimizationConvergence(canvas, data, pixelRatio?)`: [`optim::draw_convergence_js`].
+/// JS `drawOptimizationConvergence(canvas, data, pixelRatio?, opts?)`: [`optim::draw_convergence_js`].
 #[wasm_bindgen(js_name = drawOptimizationConvergence)]
 pub fn draw_optimization_convergence(
     canvas_: JsValue,
     data_: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawOptimizationConvergence")?;
     let c = canvas(&canvas_, "canvas")?;
     let d = data(&data_, "data", CONVERGENCE)?;
-    optim::draw_convergence_js(c, d, ratio(&pixel_ratio)?)
+    optim::draw_convergence_js(c, d, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `optimizationConvergenceSvg(data, width, height)`: [`optim::convergence_svg_js`].
+/// JS `optimizationConvergenceSvg(data, width, height, opts?)`: [`optim::convergence_svg_js`].
 #[wasm_bindgen(js_name = optimizationConvergenceSvg)]
 pub fn optimization_convergence_svg(
     data_: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let d = data(&data_, "data", CONVERGENCE)?;
     let (w, h) = size(&width, &height)?;
-    optim::convergence_svg_js(d, w, h)
+    optim::convergence_svg_js(d, w, h, opts)
 }
 
-/// JS `drawKrigingFit(canvas, data, pixelRatio?)`: [`optim::draw_kriging_fit_js`].
+/// JS `drawKrigingFit(canvas, data, pixelRatio?, opts?)`: [`optim::draw_kriging_fit_js`].
 #[wasm_bindgen(js_name = drawKrigingFit)]
 pub fn draw_kriging_fit(
     canvas_: JsValue,
     data_: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawKrigingFit")?;
     let c = canvas(&canvas_, "canvas")?;
     let d = data(&data_, "data", KRIGING)?;
-    optim::draw_kriging_fit_js(c, d, ratio(&pixel_ratio)?)
+    optim::draw_kriging_fit_js(c, d, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `krigingFitSvg(data, width, height)`: [`optim::kriging_fit_svg_js`].
+/// JS `krigingFitSvg(data, width, height, opts?)`: [`optim::kriging_fit_svg_js`].
 #[wasm_bindgen(js_name = krigingFitSvg)]
 pub fn kriging_fit_svg(
     data_: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let d = data(&data_, "data", KRIGING)?;
     let (w, h) = size(&width, &height)?;
-    optim::kriging_fit_svg_js(d, w, h)
+    optim::kriging_fit_svg_js(d, w, h, opts)
 }
 
-/// JS `drawDesignTotals(canvas, data, pixelRatio?)`: [`optim::draw_design_totals_js`].
+/// JS `drawDesignTotals(canvas, data, pixelRatio?, opts?)`: [`optim::draw_design_totals_js`].
 #[wasm_bindgen(js_name = drawDesignTotals)]
 pub fn draw_design_totals(
     canvas_: JsValue,
     data_: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawDesignTotals")?;
     let c = canvas(&canvas_, "canvas")?;
     let d = data(&data_, "data", DESIGN)?;
-    optim::draw_design_totals_js(c, d, ratio(&pixel_ratio)?)
+    optim::draw_design_totals_js(c, d, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `designTotalsSvg(data, width, height)`: [`optim::design_totals_svg_js`].
+/// JS `designTotalsSvg(data, width, height, opts?)`: [`optim::design_totals_svg_js`].
 #[wasm_bindgen(js_name = designTotalsSvg)]
 pub fn design_totals_svg(
     data_: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let d = data(&data_, "data", DESIGN)?;
     let (w, h) = size(&width, &height)?;
-    optim::design_totals_svg_js(d, w, h)
+    optim::design_totals_svg_js(d, w, h, opts)
 }
 
 // ------------------------------------------------------------------ sensitivity
@@ -656,29 +676,31 @@ pub fn sensitivity(json: JsValue, on_progress: JsValue) -> Result<JsValue, WasmE
     sens::sensitivity(&json, &progress(&on_progress)?)
 }
 
-/// JS `drawSensitivity(canvas, data, pixelRatio?)`: [`sens::draw_sensitivity_js`].
+/// JS `drawSensitivity(canvas, data, pixelRatio?, opts?)`: [`sens::draw_sensitivity_js`].
 #[wasm_bindgen(js_name = drawSensitivity)]
 pub fn draw_sensitivity(
     canvas_: JsValue,
     data_: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawSensitivity")?;
     let c = canvas(&canvas_, "canvas")?;
     let d = data(&data_, "data", SENSITIVITY)?;
-    sens::draw_sensitivity_js(c, d, ratio(&pixel_ratio)?)
+    sens::draw_sensitivity_js(c, d, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `sensitivitySvg(data, width, height)`: [`sens::sensitivity_svg_js`].
+/// JS `sensitivitySvg(data, width, height, opts?)`: [`sens::sensitivity_svg_js`].
 #[wasm_bindgen(js_name = sensitivitySvg)]
 pub fn sensitivity_svg(
     data_: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let d = data(&data_, "data", SENSITIVITY)?;
     let (w, h) = size(&width, &height)?;
-    sens::sensitivity_svg_js(d, w, h)
+    sens::sensitivity_svg_js(d, w, h, opts)
 }
 
 // ------------------------------------------------------------------ run-up
@@ -779,50 +801,58 @@ pub fn merge_basins(json: JsValue, chunks: JsValue) -> Result<JsValue, WasmError
 }
 const BASINS: &str = "{ z, z_dot, cells, attractors }";
 
-/// JS `drawMultipliers(canvas, data, pixelRatio?)`: [`orbit::draw_multipliers_js`].
+/// JS `drawMultipliers(canvas, data, pixelRatio?, opts?)`: [`orbit::draw_multipliers_js`].
 #[wasm_bindgen(js_name = drawMultipliers)]
 pub fn draw_multipliers(
     canvas_: JsValue,
     data_: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawMultipliers")?;
     let c = canvas(&canvas_, "canvas")?;
     let d = data(&data_, "data", CONTINUED)?;
-    orbit::draw_multipliers_js(c, d, ratio(&pixel_ratio)?)
+    orbit::draw_multipliers_js(c, d, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `multipliersSvg(data, width, height)`: [`orbit::multipliers_svg_js`].
+/// JS `multipliersSvg(data, width, height, opts?)`: [`orbit::multipliers_svg_js`].
 #[wasm_bindgen(js_name = multipliersSvg)]
 pub fn multipliers_svg(
     data_: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let d = data(&data_, "data", CONTINUED)?;
     let (w, h) = size(&width, &height)?;
-    orbit::multipliers_svg_js(d, w, h)
+    orbit::multipliers_svg_js(d, w, h, opts)
 }
 
-/// JS `drawBasins(canvas, data, pixelRatio?)`: [`orbit::draw_basins_js`].
+/// JS `drawBasins(canvas, data, pixelRatio?, opts?)`: [`orbit::draw_basins_js`].
 #[wasm_bindgen(js_name = drawBasins)]
 pub fn draw_basins(
     canvas_: JsValue,
     data_: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawBasins")?;
     let c = canvas(&canvas_, "canvas")?;
     let d = data(&data_, "data", BASINS)?;
-    orbit::draw_basins_js(c, d, ratio(&pixel_ratio)?)
+    orbit::draw_basins_js(c, d, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `basinsSvg(data, width, height)`: [`orbit::basins_svg_js`].
+/// JS `basinsSvg(data, width, height, opts?)`: [`orbit::basins_svg_js`].
 #[wasm_bindgen(js_name = basinsSvg)]
-pub fn basins_svg(data_: JsValue, width: JsValue, height: JsValue) -> Result<String, WasmError> {
+pub fn basins_svg(
+    data_: JsValue,
+    width: JsValue,
+    height: JsValue,
+    opts: JsValue,
+) -> Result<String, WasmError> {
     let d = data(&data_, "data", BASINS)?;
     let (w, h) = size(&width, &height)?;
-    orbit::basins_svg_js(d, w, h)
+    orbit::basins_svg_js(d, w, h, opts)
 }
 
 // ------------------------------------------------------------------ measured traces
@@ -846,25 +876,31 @@ pub fn harmonics_from_trace(csv_text: JsValue, options_: JsValue) -> Result<JsVa
 
 const TRACE: &str = "the result of harmonicsFromTrace";
 
-/// JS `drawTrace(canvas, trace, pixelRatio?)`: [`trace::draw_trace_js`].
+/// JS `drawTrace(canvas, trace, pixelRatio?, opts?)`: [`trace::draw_trace_js`].
 #[wasm_bindgen(js_name = drawTrace)]
 pub fn draw_trace(
     canvas_: JsValue,
     trace_: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawTrace")?;
     let c = canvas(&canvas_, "canvas")?;
     let d = data(&trace_, "trace", TRACE)?;
-    trace::draw_trace_js(c, d, ratio(&pixel_ratio)?)
+    trace::draw_trace_js(c, d, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `traceSvg(trace, width, height)`: [`trace::trace_svg_js`].
+/// JS `traceSvg(trace, width, height, opts?)`: [`trace::trace_svg_js`].
 #[wasm_bindgen(js_name = traceSvg)]
-pub fn trace_svg(trace_: JsValue, width: JsValue, height: JsValue) -> Result<String, WasmError> {
+pub fn trace_svg(
+    trace_: JsValue,
+    width: JsValue,
+    height: JsValue,
+    opts: JsValue,
+) -> Result<String, WasmError> {
     let d = data(&trace_, "trace", TRACE)?;
     let (w, h) = size(&width, &height)?;
-    trace::trace_svg_js(d, w, h)
+    trace::trace_svg_js(d, w, h, opts)
 }
 
 // ------------------------------------------------------------------ run-up charts
@@ -872,60 +908,64 @@ pub fn trace_svg(trace_: JsValue, width: JsValue, height: JsValue) -> Result<Str
 const RUNUP: &str = "a run-up result ({ points, speed? })";
 const CAMPBELL: &str = "a run-up result's campbell object";
 
-/// JS `drawRunup(canvas, data, metric, pixelRatio?)`: [`super::runup_charts::draw_runup_js`].
+/// JS `drawRunup(canvas, data, metric, pixelRatio?, opts?)`: [`super::runup_charts::draw_runup_js`].
 #[wasm_bindgen(js_name = drawRunup)]
 pub fn draw_runup(
     canvas_: JsValue,
     data_: JsValue,
     metric: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawRunup")?;
     let c = canvas(&canvas_, "canvas")?;
     let d = data(&data_, "data", RUNUP)?;
     let m = name(&metric, "metric")?;
-    super::runup_charts::draw_runup_js(c, d, &m, ratio(&pixel_ratio)?)
+    super::runup_charts::draw_runup_js(c, d, &m, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `runupSvg(data, metric, width, height)`: [`super::runup_charts::runup_svg_js`].
+/// JS `runupSvg(data, metric, width, height, opts?)`: [`super::runup_charts::runup_svg_js`].
 #[wasm_bindgen(js_name = runupSvg)]
 pub fn runup_svg(
     data_: JsValue,
     metric: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let d = data(&data_, "data", RUNUP)?;
     let m = name(&metric, "metric")?;
     let (w, h) = size(&width, &height)?;
-    super::runup_charts::runup_svg_js(d, &m, w, h)
+    super::runup_charts::runup_svg_js(d, &m, w, h, opts)
 }
 
-/// JS `drawCampbell(canvas, data, scale, pixelRatio?)`: [`super::runup_charts::draw_campbell_js`].
+/// JS `drawCampbell(canvas, data, scale, pixelRatio?, opts?)`: [`super::runup_charts::draw_campbell_js`].
 #[wasm_bindgen(js_name = drawCampbell)]
 pub fn draw_campbell(
     canvas_: JsValue,
     data_: JsValue,
     scale: JsValue,
     pixel_ratio: JsValue,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     super::draw::needs_document("drawCampbell")?;
     let c = canvas(&canvas_, "canvas")?;
     let d = data(&data_, "data", CAMPBELL)?;
     let s = name(&scale, "scale")?;
-    super::runup_charts::draw_campbell_js(c, d, &s, ratio(&pixel_ratio)?)
+    super::runup_charts::draw_campbell_js(c, d, &s, ratio(&pixel_ratio)?, opts)
 }
 
-/// JS `campbellSvg(data, scale, width, height)`: [`super::runup_charts::campbell_svg_js`].
+/// JS `campbellSvg(data, scale, width, height, opts?)`: [`super::runup_charts::campbell_svg_js`].
 #[wasm_bindgen(js_name = campbellSvg)]
 pub fn campbell_svg(
     data_: JsValue,
     scale: JsValue,
     width: JsValue,
     height: JsValue,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
     let d = data(&data_, "data", CAMPBELL)?;
     let s = name(&scale, "scale")?;
     let (w, h) = size(&width, &height)?;
-    super::runup_charts::campbell_svg_js(d, &s, w, h)
+    super::runup_charts::campbell_svg_js(d, &s, w, h, opts)
 }

@@ -5,9 +5,10 @@
 //! errors follow the module convention: the message begins with the document path of the field
 //! (`stages[2].backlash must be greater than 0 m (got -0.001)`).
 
-use super::draw::{on_canvas, to_svg, Chart};
+use super::draw::{on_canvas, to_svg, ChartWith, Opted};
 use super::{js_progress, to_js, WasmError};
-use crate::chart::{draw_gearbox_totals, ChartError, GearboxChart, GearboxTotals};
+use crate::chart::gearbox::draw_gearbox_totals_with;
+use crate::chart::{ChartError, GearboxChart, GearboxTotals};
 use crate::doc::presets::{lookup, GEARBOX_PRESETS};
 use crate::error::{Allowed, Error, ParamError};
 use crate::model::gearbox::{Gearbox, Shaft};
@@ -318,13 +319,14 @@ pub fn gearbox_idler_scenario(json: &str, stage: u32, speed: u32) -> Result<Stri
 /// The totals chart of a `gearbox` result.
 struct TotalsChart(GearboxTotals);
 
-impl Chart for TotalsChart {
+impl ChartWith for TotalsChart {
     type Drawn = GearboxChart;
-    fn draw<DB: DrawingBackend>(
+    fn draw_with<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
+        opts: &crate::chart::ChartOptions,
     ) -> Result<GearboxChart, ChartError> {
-        draw_gearbox_totals(area, &self.0)
+        draw_gearbox_totals_with(area, &self.0, opts)
     }
 }
 
@@ -351,9 +353,18 @@ pub fn draw_gearbox_totals_js(
     canvas: web_sys::HtmlCanvasElement,
     result: JsValue,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = totals_chart(result)?;
-    to_js(&on_canvas("drawGearboxTotals", canvas, pixel_ratio, &chart)?.bars)
+    to_js(
+        &on_canvas(
+            "drawGearboxTotals",
+            canvas,
+            pixel_ratio,
+            &Opted::new(chart, &opts)?,
+        )?
+        .bars,
+    )
 }
 
 /// The gearbox totals chart of a `gearbox` result as an SVG document (text) of `width` ×
@@ -362,6 +373,12 @@ pub fn gearbox_totals_svg_js(
     result: JsValue,
     width: u32,
     height: u32,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
-    to_svg("gearboxTotalsSvg", width, height, &totals_chart(result)?)
+    to_svg(
+        "gearboxTotalsSvg",
+        width,
+        height,
+        &Opted::new(totals_chart(result)?, &opts)?,
+    )
 }

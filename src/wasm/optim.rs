@@ -9,11 +9,13 @@
 //! module convention: the message begins with the document path of the field
 //! (`variables[0].upper must be greater than variables[0].lower (0.1) (got 0.05)`).
 
-use super::draw::{on_canvas, to_svg, Chart};
+use super::draw::{on_canvas, to_svg, ChartWith, Opted};
 use super::{js_progress, to_js, WasmError};
+use crate::chart::optim::{
+    draw_convergence_with, draw_design_totals_with, draw_kriging_fit_with, draw_statistics_with,
+};
 use crate::chart::{
-    draw_convergence, draw_design_totals, draw_kriging_fit, draw_statistics, ChartError,
-    ConvergenceData, DesignTotals, KrigingFit, PlotFrame, StatisticsData,
+    ChartError, ConvergenceData, DesignTotals, KrigingFit, PlotFrame, StatisticsData,
 };
 use crate::doc::parameter::{PairQuantity, Parameter};
 use crate::error::{Allowed, Error, ParamError, SolverError};
@@ -337,10 +339,14 @@ struct DesignChart(DesignTotals);
 /// The median and band chart of `{ initial_db, evaluations, algorithms }`.
 struct StatisticsChart(StatisticsData);
 
-impl Chart for StatisticsChart {
+impl ChartWith for StatisticsChart {
     type Drawn = Vec<PlotFrame>;
-    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_statistics(area, &self.0)
+    fn draw_with<DB: DrawingBackend>(
+        &self,
+        area: &Area<DB>,
+        opts: &crate::chart::ChartOptions,
+    ) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_statistics_with(area, &self.0, opts)
     }
 }
 
@@ -361,37 +367,65 @@ pub fn draw_statistics_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = statistics_chart(data)?;
     let name = "drawOptimizationStatistics";
-    to_js(&on_canvas(name, canvas, pixel_ratio, &chart)?)
+    to_js(&on_canvas(
+        name,
+        canvas,
+        pixel_ratio,
+        &Opted::new(chart, &opts)?,
+    )?)
 }
 
 /// The statistics chart as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawOptimizationStatistics`.
-pub fn statistics_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
+pub fn statistics_svg_js(
+    data: JsValue,
+    width: u32,
+    height: u32,
+    opts: JsValue,
+) -> Result<String, WasmError> {
     let chart = statistics_chart(data)?;
-    to_svg("optimizationStatisticsSvg", width, height, &chart)
+    to_svg(
+        "optimizationStatisticsSvg",
+        width,
+        height,
+        &Opted::new(chart, &opts)?,
+    )
 }
 
-impl Chart for ConvergenceChart {
+impl ChartWith for ConvergenceChart {
     type Drawn = Vec<PlotFrame>;
-    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_convergence(area, &self.0)
+    fn draw_with<DB: DrawingBackend>(
+        &self,
+        area: &Area<DB>,
+        opts: &crate::chart::ChartOptions,
+    ) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_convergence_with(area, &self.0, opts)
     }
 }
 
-impl Chart for KrigingChart {
+impl ChartWith for KrigingChart {
     type Drawn = Vec<PlotFrame>;
-    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_kriging_fit(area, &self.0)
+    fn draw_with<DB: DrawingBackend>(
+        &self,
+        area: &Area<DB>,
+        opts: &crate::chart::ChartOptions,
+    ) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_kriging_fit_with(area, &self.0, opts)
     }
 }
 
-impl Chart for DesignChart {
+impl ChartWith for DesignChart {
     type Drawn = Vec<PlotFrame>;
-    fn draw<DB: DrawingBackend>(&self, area: &Area<DB>) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_design_totals(area, &self.0)
+    fn draw_with<DB: DrawingBackend>(
+        &self,
+        area: &Area<DB>,
+        opts: &crate::chart::ChartOptions,
+    ) -> Result<Vec<PlotFrame>, ChartError> {
+        draw_design_totals_with(area, &self.0, opts)
     }
 }
 
@@ -419,17 +453,33 @@ pub fn draw_convergence_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = convergence_chart(data)?;
     let name = "drawOptimizationConvergence";
-    to_js(&on_canvas(name, canvas, pixel_ratio, &chart)?)
+    to_js(&on_canvas(
+        name,
+        canvas,
+        pixel_ratio,
+        &Opted::new(chart, &opts)?,
+    )?)
 }
 
 /// The convergence chart as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawOptimizationConvergence`.
-pub fn convergence_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
+pub fn convergence_svg_js(
+    data: JsValue,
+    width: u32,
+    height: u32,
+    opts: JsValue,
+) -> Result<String, WasmError> {
     let chart = convergence_chart(data)?;
-    to_svg("optimizationConvergenceSvg", width, height, &chart)
+    to_svg(
+        "optimizationConvergenceSvg",
+        width,
+        height,
+        &Opted::new(chart, &opts)?,
+    )
 }
 
 /// Draws the Kriging fit chart from `{ steps }` (the surrogate run's `sbo_steps`): predicted
@@ -440,15 +490,31 @@ pub fn draw_kriging_fit_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = kriging_chart(data)?;
-    to_js(&on_canvas("drawKrigingFit", canvas, pixel_ratio, &chart)?)
+    to_js(&on_canvas(
+        "drawKrigingFit",
+        canvas,
+        pixel_ratio,
+        &Opted::new(chart, &opts)?,
+    )?)
 }
 
 /// The Kriging fit chart as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawKrigingFit`.
-pub fn kriging_fit_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
-    to_svg("krigingFitSvg", width, height, &kriging_chart(data)?)
+pub fn kriging_fit_svg_js(
+    data: JsValue,
+    width: u32,
+    height: u32,
+    opts: JsValue,
+) -> Result<String, WasmError> {
+    to_svg(
+        "krigingFitSvg",
+        width,
+        height,
+        &Opted::new(kriging_chart(data)?, &opts)?,
+    )
 }
 
 /// Draws the before/after chart from `{ initial, best, label }` (per-speed totals in dB of the
@@ -459,13 +525,29 @@ pub fn draw_design_totals_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = design_chart(data)?;
-    to_js(&on_canvas("drawDesignTotals", canvas, pixel_ratio, &chart)?)
+    to_js(&on_canvas(
+        "drawDesignTotals",
+        canvas,
+        pixel_ratio,
+        &Opted::new(chart, &opts)?,
+    )?)
 }
 
 /// The before/after chart as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawDesignTotals`.
-pub fn design_totals_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
-    to_svg("designTotalsSvg", width, height, &design_chart(data)?)
+pub fn design_totals_svg_js(
+    data: JsValue,
+    width: u32,
+    height: u32,
+    opts: JsValue,
+) -> Result<String, WasmError> {
+    to_svg(
+        "designTotalsSvg",
+        width,
+        height,
+        &Opted::new(design_chart(data)?, &opts)?,
+    )
 }

@@ -8,11 +8,11 @@
 //! strobe cycle and impacts packed with offsets (`cycle_offsets[k] .. cycle_offsets[k + 1]` in
 //! `z`, `z_dot`, `contact`; `impact_offsets` into `intensities`).
 
-use super::draw::{named, on_canvas, to_svg, Chart};
+use super::draw::{named, on_canvas, to_svg, ChartWith, Opted};
 use super::{js_progress, to_js, ThrownSlot, WasmError};
 use crate::chart::axis_display;
-use crate::chart::basins::{draw_basins, BasinsData};
-use crate::chart::multipliers::{draw_multipliers, MultipliersData};
+use crate::chart::basins::{draw_basins_with, BasinsData};
+use crate::chart::multipliers::{draw_multipliers_with, MultipliersData};
 use crate::chart::{ChartError, PlotFrame};
 use crate::doc::continuation::Continuation;
 use crate::doc::parse_file;
@@ -142,13 +142,14 @@ pub fn continue_orbits(json: &str, on_progress: &js_sys::Function) -> Result<JsV
 /// The multipliers chart of a continuation result.
 struct MultipliersChart(MultipliersData);
 
-impl Chart for MultipliersChart {
+impl ChartWith for MultipliersChart {
     type Drawn = Vec<PlotFrame>;
-    fn draw<DB: DrawingBackend>(
+    fn draw_with<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
+        opts: &crate::chart::ChartOptions,
     ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_multipliers(area, &self.0)
+        draw_multipliers_with(area, &self.0, opts)
     }
 }
 
@@ -174,27 +175,44 @@ pub fn draw_multipliers_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let c = multipliers_chart(data)?;
-    to_js(&on_canvas("drawMultipliers", canvas, pixel_ratio, &c)?)
+    to_js(&on_canvas(
+        "drawMultipliers",
+        canvas,
+        pixel_ratio,
+        &Opted::new(c, &opts)?,
+    )?)
 }
 
 /// The multipliers chart as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawMultipliers`.
-pub fn multipliers_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
-    to_svg("multipliersSvg", width, height, &multipliers_chart(data)?)
+pub fn multipliers_svg_js(
+    data: JsValue,
+    width: u32,
+    height: u32,
+    opts: JsValue,
+) -> Result<String, WasmError> {
+    to_svg(
+        "multipliersSvg",
+        width,
+        height,
+        &Opted::new(multipliers_chart(data)?, &opts)?,
+    )
 }
 
 /// The basins chart of a basins result.
 struct BasinsChart(BasinsData);
 
-impl Chart for BasinsChart {
+impl ChartWith for BasinsChart {
     type Drawn = Vec<PlotFrame>;
-    fn draw<DB: DrawingBackend>(
+    fn draw_with<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
+        opts: &crate::chart::ChartOptions,
     ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_basins(area, &self.0)
+        draw_basins_with(area, &self.0, opts)
     }
 }
 
@@ -221,15 +239,31 @@ pub fn draw_basins_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let c = basins_chart(data)?;
-    to_js(&on_canvas("drawBasins", canvas, pixel_ratio, &c)?)
+    to_js(&on_canvas(
+        "drawBasins",
+        canvas,
+        pixel_ratio,
+        &Opted::new(c, &opts)?,
+    )?)
 }
 
 /// The basins chart as an SVG document (text) of `width` × `height` px; arguments and errors as
 /// `drawBasins`.
-pub fn basins_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
-    to_svg("basinsSvg", width, height, &basins_chart(data)?)
+pub fn basins_svg_js(
+    data: JsValue,
+    width: u32,
+    height: u32,
+    opts: JsValue,
+) -> Result<String, WasmError> {
+    to_svg(
+        "basinsSvg",
+        width,
+        height,
+        &Opted::new(basins_chart(data)?, &opts)?,
+    )
 }
 
 fn parse_basins(json: &str) -> Result<Basins, Error> {

@@ -6,10 +6,10 @@
 //!
 //! Errors name the argument: `data: not run-up data …`, `metric must be …`, `scale must be …`.
 
-use super::draw::{named, on_canvas, to_svg, Chart};
+use super::draw::{named, on_canvas, to_svg, ChartWith, Opted};
 use super::{to_js, WasmError};
-use crate::chart::campbell::{draw_campbell, CampbellData, CampbellScale};
-use crate::chart::runup::{draw_runup, RunupChart, RunupMetric};
+use crate::chart::campbell::{draw_campbell_with, CampbellData, CampbellScale};
+use crate::chart::runup::{draw_runup_with, RunupChart, RunupMetric};
 use crate::chart::{ChartError, PlotFrame};
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingBackend};
@@ -18,13 +18,14 @@ use wasm_bindgen::JsValue;
 /// The run-up chart of one metric.
 struct Runup(RunupChart, RunupMetric);
 
-impl Chart for Runup {
+impl ChartWith for Runup {
     type Drawn = Vec<PlotFrame>;
-    fn draw<DB: DrawingBackend>(
+    fn draw_with<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
+        opts: &crate::chart::ChartOptions,
     ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_runup(area, &self.0, self.1)
+        draw_runup_with(area, &self.0, self.1, opts)
     }
 }
 
@@ -54,9 +55,15 @@ pub fn draw_runup_js(
     data: JsValue,
     metric: &str,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = runup_chart(data, metric)?;
-    to_js(&on_canvas("drawRunup", canvas, pixel_ratio, &chart)?)
+    to_js(&on_canvas(
+        "drawRunup",
+        canvas,
+        pixel_ratio,
+        &Opted::new(chart, &opts)?,
+    )?)
 }
 
 /// The run-up chart as an SVG document of `width` × `height` px; arguments and errors as
@@ -66,20 +73,27 @@ pub fn runup_svg_js(
     metric: &str,
     width: u32,
     height: u32,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
-    to_svg("runupSvg", width, height, &runup_chart(data, metric)?)
+    to_svg(
+        "runupSvg",
+        width,
+        height,
+        &Opted::new(runup_chart(data, metric)?, &opts)?,
+    )
 }
 
 /// The Campbell chart at a colour scale.
 struct Campbell(CampbellData, CampbellScale);
 
-impl Chart for Campbell {
+impl ChartWith for Campbell {
     type Drawn = Vec<PlotFrame>;
-    fn draw<DB: DrawingBackend>(
+    fn draw_with<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
+        opts: &crate::chart::ChartOptions,
     ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_campbell(area, &self.0, self.1)
+        draw_campbell_with(area, &self.0, self.1, opts)
     }
 }
 
@@ -108,9 +122,15 @@ pub fn draw_campbell_js(
     data: JsValue,
     scale: &str,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = campbell_chart(data, scale)?;
-    to_js(&on_canvas("drawCampbell", canvas, pixel_ratio, &chart)?)
+    to_js(&on_canvas(
+        "drawCampbell",
+        canvas,
+        pixel_ratio,
+        &Opted::new(chart, &opts)?,
+    )?)
 }
 
 /// The Campbell chart as an SVG document of `width` × `height` px; arguments and errors as
@@ -120,6 +140,12 @@ pub fn campbell_svg_js(
     scale: &str,
     width: u32,
     height: u32,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
-    to_svg("campbellSvg", width, height, &campbell_chart(data, scale)?)
+    to_svg(
+        "campbellSvg",
+        width,
+        height,
+        &Opted::new(campbell_chart(data, scale)?, &opts)?,
+    )
 }

@@ -3,9 +3,9 @@
 //! indices on a Kriging model of true evaluations, tolerance studies) with progress, and its
 //! chart on a canvas or as SVG. The exports themselves are in `edge.rs`.
 
-use super::draw::{on_canvas, to_svg, Chart};
+use super::draw::{on_canvas, to_svg, ChartWith, Opted};
 use super::{js_progress, to_js, WasmError};
-use crate::chart::sensitivity::{draw_sensitivity, SensitivityChart};
+use crate::chart::sensitivity::{draw_sensitivity_with, SensitivityChart};
 use crate::chart::{ChartError, PlotFrame};
 use crate::doc::sensitivity::Distribution;
 use crate::error::SolverError;
@@ -111,13 +111,14 @@ pub fn sensitivity(json: &str, on_progress: &js_sys::Function) -> Result<JsValue
 /// The sensitivity chart of `{ variables, first_order, total, level? }`.
 struct IndexChart(SensitivityChart);
 
-impl Chart for IndexChart {
+impl ChartWith for IndexChart {
     type Drawn = Vec<PlotFrame>;
-    fn draw<DB: DrawingBackend>(
+    fn draw_with<DB: DrawingBackend>(
         &self,
         area: &plotters::prelude::DrawingArea<DB, plotters::coord::Shift>,
+        opts: &crate::chart::ChartOptions,
     ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_sensitivity(area, &self.0)
+        draw_sensitivity_with(area, &self.0, opts)
     }
 }
 
@@ -143,13 +144,29 @@ pub fn draw_sensitivity_js(
     canvas: web_sys::HtmlCanvasElement,
     data: JsValue,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let c = chart(data)?;
-    to_js(&on_canvas("drawSensitivity", canvas, pixel_ratio, &c)?)
+    to_js(&on_canvas(
+        "drawSensitivity",
+        canvas,
+        pixel_ratio,
+        &Opted::new(c, &opts)?,
+    )?)
 }
 
 /// The sensitivity chart as an SVG document (text) of `width` × `height` px; arguments and
 /// errors as `drawSensitivity`.
-pub fn sensitivity_svg_js(data: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
-    to_svg("sensitivitySvg", width, height, &chart(data)?)
+pub fn sensitivity_svg_js(
+    data: JsValue,
+    width: u32,
+    height: u32,
+    opts: JsValue,
+) -> Result<String, WasmError> {
+    to_svg(
+        "sensitivitySvg",
+        width,
+        height,
+        &Opted::new(chart(data)?, &opts)?,
+    )
 }

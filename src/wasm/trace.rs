@@ -5,11 +5,12 @@
 //! (`line 12, column omega_rad_per_s must be a finite number (got NaN)`), an option's with
 //! `options.` and its name (`options.period must be greater than 0 s (got -1)`).
 
-use super::draw::{named, on_canvas, to_svg, Chart};
+use super::draw::{named, on_canvas, to_svg, ChartWith, Opted};
 use super::series::read_floats;
 use super::{to_js, WasmError};
 use crate::analysis::trace::{harmonics_from_csv, reconstruct};
-use crate::chart::{draw_trace_fit, ChartError, PlotFrame, TraceFit};
+use crate::chart::trace::draw_trace_fit_with;
+use crate::chart::{ChartError, PlotFrame, TraceFit};
 use crate::doc::trace::TraceSettings;
 use js_sys::{Float64Array, Reflect};
 use plotters::prelude::DrawingBackend;
@@ -51,13 +52,14 @@ pub fn harmonics_from_trace(csv: &str, settings: &TraceSettings) -> Result<JsVal
 /// The chart of a `harmonicsFromTrace` result.
 struct TraceChart(TraceFit);
 
-impl Chart for TraceChart {
+impl ChartWith for TraceChart {
     type Drawn = Vec<PlotFrame>;
-    fn draw<DB: DrawingBackend>(
+    fn draw_with<DB: DrawingBackend>(
         &self,
         area: &plotters::prelude::DrawingArea<DB, plotters::coord::Shift>,
+        opts: &crate::chart::ChartOptions,
     ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_trace_fit(area, &self.0)
+        draw_trace_fit_with(area, &self.0, opts)
     }
 }
 
@@ -84,13 +86,29 @@ pub fn draw_trace_js(
     canvas: web_sys::HtmlCanvasElement,
     trace: JsValue,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = trace_chart(&trace)?;
-    to_js(&on_canvas("drawTrace", canvas, pixel_ratio, &chart)?)
+    to_js(&on_canvas(
+        "drawTrace",
+        canvas,
+        pixel_ratio,
+        &Opted::new(chart, &opts)?,
+    )?)
 }
 
 /// The trace chart as an SVG document of `width` × `height` px; arguments and errors as
 /// `drawTrace`.
-pub fn trace_svg_js(trace: JsValue, width: u32, height: u32) -> Result<String, WasmError> {
-    to_svg("traceSvg", width, height, &trace_chart(&trace)?)
+pub fn trace_svg_js(
+    trace: JsValue,
+    width: u32,
+    height: u32,
+    opts: JsValue,
+) -> Result<String, WasmError> {
+    to_svg(
+        "traceSvg",
+        width,
+        height,
+        &Opted::new(trace_chart(&trace)?, &opts)?,
+    )
 }
