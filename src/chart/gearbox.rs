@@ -13,8 +13,8 @@
 //! of this in words. [`draw_gearbox_totals`] returns the pixel box of every bar, so the page can
 //! tell which idler was clicked.
 
-use super::options::ChartOptions;
-use super::style::{self, backend, label, Layout, Xy, INK};
+use super::options::{ChartOptions, DESIGN_B};
+use super::style::{self, backend, label, Entry, Layout, Swatch, Xy, INK};
 use super::{ChartError, PlotFrame};
 use crate::noise::gearbox::GearboxNoise;
 use plotters::coord::Shift;
@@ -208,23 +208,39 @@ pub fn draw_gearbox_totals<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &GearboxTotals,
 ) -> Result<GearboxChart, ChartError> {
-    draw_gearbox_totals_with(area, data, &ChartOptions::default())
+    draw_gearbox_totals_with(area, data, None, &ChartOptions::default())
 }
 
-/// [`draw_gearbox_totals`] with the chart options: `opts.range` zooms the first plot (display units of its
-/// frame), `opts.caption` is written under the chart.
+/// [`draw_gearbox_totals`] with design B (`b`: its totals, drawn as an outlined vermillion bar
+/// right of each speed's bar with a square on its top, named in the legend with
+/// `opts.labels`; the level axis spans both) and the chart options: `opts.range` zooms (display
+/// units of the frame), `opts.caption` is written under the chart. The level axis, which does
+/// not start at 0 dB, is marked cut.
 pub fn draw_gearbox_totals_with<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &GearboxTotals,
+    b: Option<&GearboxTotals>,
     opts: &ChartOptions,
 ) -> Result<GearboxChart, ChartError> {
     opts.range.check()?;
+    if let Some(b) = b {
+        b.check().map_err(|e| match e {
+            ChartError::Data(m) => ChartError::Data(format!("b: {m}")),
+            e => e,
+        })?;
+    }
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
     data.check()?;
     style::check_size(area.dim_in_pixel(), MIN_SIZE)?;
     let n = data.speeds.len();
-    let (y_lo, y_hi) = level_range(data);
+    let (y_lo, y_hi) = match b {
+        Some(b) => {
+            let (a, c) = (level_range(data), level_range(b));
+            (a.0.min(c.0), a.1.max(c.1))
+        }
+        None => level_range(data),
+    };
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
     let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH);
@@ -256,10 +272,67 @@ pub fn draw_gearbox_totals_with<DB: DrawingBackend>(
     let bars = draw_bars(&mut chart, data, (y_lo, y_hi))?;
     draw_bar_labels(&plot, &chart, data, y_lo)?;
     draw_legend(&legend, data)?;
+    style::axis_cut(area, &frame)?;
+    if let Some(b) = b {
+        draw_b(area, &legend, &mut chart, b, y_lo, opts)?;
+    }
     Ok(GearboxChart {
         bars,
         frames: vec![frame],
     })
+}
+
+/// Design B's totals: an outlined bar right of each speed's own, a square on its top, and the
+/// two designs named at the foot of the legend column.
+fn draw_b<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    legend: &DrawingArea<DB, Shift>,
+    chart: &mut ChartContext<'_, DB, Xy>,
+    b: &GearboxTotals,
+    y_lo: f64,
+    opts: &ChartOptions,
+) -> Result<(), ChartError> {
+    let c = DESIGN_B.colour;
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    for (k, s) in b.speeds.iter().enumerate() {
+        let x = k as f64 + 1.0;
+        let (x0, x1) = ((x + 0.12).max(xr.start), (x + 0.42).min(xr.end));
+        let top = s.total_db.min(yr.end);
+        if x0 >= x1 || top <= y_lo.max(yr.start) {
+            continue;
+        }
+        chart
+            .draw_series([Rectangle::new(
+                [(x0, y_lo.max(yr.start)), (x1, top)],
+                c.stroke_width(2),
+            )])
+            .map_err(backend)?;
+        let (px, py) = style::pixel(area, chart, (0.5 * (x0 + x1), top));
+        area.draw(&Rectangle::new(
+            [(px - 4, py - 4), (px + 4, py + 4)],
+            c.filled(),
+        ))
+        .map_err(backend)?;
+    }
+    let entries = [
+        Entry {
+            swatch: Swatch::Square(INK),
+            label: format!("{}: filled bars", opts.labels[0]),
+        },
+        Entry {
+            swatch: Swatch::Square(c),
+            label: format!("{}: outlined", opts.labels[1]),
+        },
+    ];
+    let (w, h) = legend.dim_in_pixel();
+    let (_, (_, lh)) = style::legend_layout(&entries, f64::from(w) - 8.0);
+    style::draw_legend(
+        legend,
+        &entries,
+        (4.0, f64::from(h) - lh - 8.0),
+        f64::from(w) - 8.0,
+    )?;
+    Ok(())
 }
 
 /// How the plot sits left of the legend column, px.

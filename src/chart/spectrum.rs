@@ -464,6 +464,124 @@ mod tests {
         }
     }
 
+    /// Lines every 12.5 Hz of amplitude 1e-5 / k m (k = 1 … 32), 2.5 Hz bins, with its peaks.
+    fn harmonics() -> Spectrum {
+        use crate::analysis::spectrum::Peak;
+        let frequency_hz: Vec<f64> = (0..=160).map(|k| 2.5 * f64::from(k)).collect();
+        let amplitude: Vec<f64> = (0..=160)
+            .map(|k| {
+                if k % 5 == 0 && k > 0 {
+                    1e-5 * 5.0 / f64::from(k)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let peaks = (1..=8)
+            .map(|k| Peak {
+                frequency_hz: 12.5 * f64::from(k),
+                amplitude: 1e-5 / f64::from(k),
+            })
+            .collect();
+        Spectrum {
+            frequency_hz,
+            amplitude,
+            peaks,
+            resolution_hz: 2.5,
+            periods: 5,
+            samples_per_period: 64,
+            signal: Signal::Displacement,
+        }
+    }
+
+    fn drawn(
+        spec: &Spectrum,
+        b: Option<&Spectrum>,
+        scale: AmplitudeScale,
+        (w, h): (u32, u32),
+    ) -> (String, PlotFrame) {
+        let mut svg = String::new();
+        let frames = {
+            let root = plotters_svg::SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+            draw_spectrum_with(&root, spec, None, b, scale, &ChartOptions::default())
+                .expect("draws")
+        };
+        (svg, frames[0].clone())
+    }
+
+    #[test]
+    fn db_and_log_axes_frame_their_values_and_the_db_axis_is_marked_cut() {
+        let spec = harmonics();
+        // dB re 1 µm: the largest line, 1e-5 m = 10 µm, is at 20 dB; the axis spans 60 dB under.
+        let (svg, f) = drawn(&spec, None, AmplitudeScale::Db, (800, 400));
+        assert_eq!(f.y_label, "amplitude (dB re 1 µm)");
+        assert!(
+            (f.y.0 - (20.0 - DB_RANGE)).abs() < 1e-9 && f.y.1 > 20.0,
+            "{f:?}"
+        );
+        assert!(svg.contains("cut"), "the dB axis is not marked cut");
+        // Log: values in mm, y_log set, the largest line (0.01 mm) inside, positive ends.
+        let (_, f) = drawn(&spec, None, AmplitudeScale::Log, (800, 400));
+        assert!(f.y_log && f.y.0 > 0.0 && f.contains((12.5, 0.01)), "{f:?}");
+        // Linear from 0, not cut.
+        let (svg, f) = drawn(&spec, None, AmplitudeScale::Linear, (800, 400));
+        assert_eq!(f.y.0, 0.0);
+        assert!(!svg.contains("cut"));
+    }
+
+    #[test]
+    fn peak_labels_do_not_overlap_at_any_width_and_b_is_drawn_with_both_labels() {
+        use crate::chart::testing::{elements, hex, num};
+        let spec = harmonics();
+        let mut b = harmonics();
+        for a in &mut b.amplitude {
+            *a *= 2.0;
+        }
+        for (w, h) in [(900, 420), (480, 300), (240, 160)] {
+            let (svg, f) = drawn(&spec, Some(&b), AmplitudeScale::Linear, (w, h));
+            crate::chart::testing::check_frame(&f, (w, h));
+            // B doubles every line: the axis reaches over B's largest, 0.02 mm.
+            assert!(f.contains((12.5, 0.02)));
+            // Each label's text, in document order like its attributes.
+            let texts: Vec<&str> = svg
+                .split("<text")
+                .skip(1)
+                .map(|t| {
+                    t.split_once('>')
+                        .map_or("", |x| x.1)
+                        .split("</text>")
+                        .next()
+                        .unwrap_or("")
+                })
+                .collect();
+            let labels: Vec<PxBox> = elements(&svg, "text")
+                .iter()
+                .zip(&texts)
+                .filter(|(e, _)| e.get("fill") == Some(&hex(PEAK)))
+                .map(|(e, t)| {
+                    let (x, y) = (num(e, "x"), num(e, "y"));
+                    // Centred at x, bottom at y, as wide as the placement reserved.
+                    let w = style::text_width(t.trim(), 12);
+                    PxBox::at((x - 0.5 * w, y - 14.0), (w, 14.0))
+                })
+                .collect();
+            // On the smallest picture a label may find no free place: it is left out, never
+            // drawn over another.
+            assert!(w < 480 || !labels.is_empty(), "{w}×{h}: no peak label");
+            for (i, a) in labels.iter().enumerate() {
+                for c in &labels[i + 1..] {
+                    assert!(!a.intersects(c), "{w}×{h}: {a:?} overlaps {c:?}");
+                }
+            }
+            if w >= 480 {
+                assert!(
+                    svg.contains("A: lines") && svg.contains("B: lines"),
+                    "{w}×{h}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn bad_spectra_are_errors() {
         let spec = Spectrum {

@@ -707,3 +707,85 @@ pub(crate) fn svg_of<T>(
     }
     Ok(svg)
 }
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn placed_labels_never_overlap_each_other_an_obstacle_or_leave_the_bounds() {
+        let bounds = PxBox::at((0.0, 0.0), (400.0, 200.0));
+        let notes = PxBox::at((0.0, 0.0), (150.0, 40.0));
+        // Twelve peaks crowded within 60 px, as the harmonics of a spectrum drawn narrow.
+        let anchors: Vec<(f64, f64)> = (0..12)
+            .map(|k| (100.0 + 5.0 * f64::from(k), 120.0 - 3.0 * f64::from(k)))
+            .collect();
+        let sizes = vec![(48.0, 14.0); anchors.len()];
+        let placed = place_labels(&anchors, &sizes, bounds, &[notes]);
+        assert!(
+            placed[0].is_some(),
+            "the most important label is always placed"
+        );
+        let boxes: Vec<PxBox> = placed.iter().flatten().copied().collect();
+        assert!(boxes.len() >= 3, "only {} placed", boxes.len());
+        for (i, a) in boxes.iter().enumerate() {
+            assert!(a.within(&bounds) && !a.intersects(&notes), "{a:?}");
+            for b in &boxes[i + 1..] {
+                assert!(!a.intersects(b), "{a:?} overlaps {b:?}");
+            }
+        }
+        // Each placed label sits above its anchor (it labels the peak under it).
+        for (p, b) in anchors.iter().zip(&placed) {
+            if let Some(b) = b {
+                assert!(b.y1 <= p.1 && b.x0 <= p.0 + 1.25 * 48.0 && b.x1 >= p.0 - 1.25 * 48.0);
+            }
+        }
+    }
+
+    #[test]
+    fn tick_labels_of_one_axis_share_their_decimals_and_differ() {
+        use plotters::coord::ranged1d::Ranged;
+        for (range, ticks) in [
+            ((0.0255, 0.0295), 5),
+            ((-1.2, 3.4), 11),
+            ((16_000.0, 16_240.0), 6),
+            ((2e-6, 9e-6), 4),
+        ] {
+            let f = TickFormat::new(range, ticks);
+            let coord: RangedCoordf64 = (range.0..range.1).into();
+            let labels: Vec<String> = coord
+                .key_points(ticks)
+                .iter()
+                .map(|v| f.format(*v))
+                .collect();
+            let decimals = |s: &str| {
+                let mantissa = s.split('e').next().unwrap_or(s);
+                mantissa.split('.').nth(1).map_or(0, str::len)
+            };
+            let d0 = decimals(&labels[0]);
+            assert!(
+                labels.iter().all(|l| decimals(l) == d0),
+                "{range:?}: {labels:?}"
+            );
+            let mut unique = labels.clone();
+            unique.dedup();
+            assert_eq!(unique.len(), labels.len(), "{range:?}: {labels:?}");
+        }
+        // 0.0260 and 0.0290 are written alike: with the same three decimals or both with four.
+        let f = TickFormat::new((0.0255, 0.0295), 5);
+        assert_eq!(f.format(0.026).len(), f.format(0.029).len());
+    }
+
+    #[test]
+    fn fewer_ticks_fit_a_short_axis_and_the_emptiest_corner_holds_no_points() {
+        assert_eq!(fit_ticks(11, 800.0, 64.0), 11);
+        assert_eq!(fit_ticks(11, 200.0, 64.0), 3);
+        assert_eq!(fit_ticks(11, 10.0, 64.0), 2);
+        let plot = PxBox::at((0.0, 0.0), (300.0, 200.0));
+        // Points along the top edge: the legend goes to a bottom corner.
+        let pts: Vec<(f64, f64)> = (0..300).map(|x| (f64::from(x), 10.0)).collect();
+        let (b, n) = emptiest_corner(plot, (80.0, 40.0), &pts);
+        assert_eq!(n, 0);
+        assert!(b.y0 > 100.0 && pts.iter().all(|p| !b.contains(*p)));
+    }
+}

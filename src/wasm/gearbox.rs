@@ -5,7 +5,7 @@
 //! errors follow the module convention: the message begins with the document path of the field
 //! (`stages[2].backlash must be greater than 0 m (got -0.001)`).
 
-use super::draw::{on_canvas, to_svg, ChartWith, Opted};
+use super::draw::{on_canvas, to_svg};
 use super::{js_progress, to_js, WasmError};
 use crate::chart::gearbox::draw_gearbox_totals_with;
 use crate::chart::{ChartError, GearboxChart, GearboxTotals};
@@ -316,30 +316,40 @@ pub fn gearbox_idler_scenario(json: &str, stage: u32, speed: u32) -> Result<Stri
     Ok(scenario_text(&s))
 }
 
-/// The totals chart of a `gearbox` result.
-struct TotalsChart(GearboxTotals);
+/// The totals chart of a `gearbox` result, with design B and the options.
+struct TotalsChart(
+    GearboxTotals,
+    Option<GearboxTotals>,
+    crate::chart::ChartOptions,
+);
 
-impl ChartWith for TotalsChart {
+impl super::draw::Chart for TotalsChart {
     type Drawn = GearboxChart;
-    fn draw_with<DB: DrawingBackend>(
+    fn draw<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
-        opts: &crate::chart::ChartOptions,
     ) -> Result<GearboxChart, ChartError> {
-        draw_gearbox_totals_with(area, &self.0, opts)
+        draw_gearbox_totals_with(area, &self.0, self.1.as_ref(), &self.2)
     }
 }
 
-fn totals_chart(result: JsValue) -> Result<TotalsChart, WasmError> {
-    let data: GearboxTotals = serde_wasm_bindgen::from_value(result).map_err(|e| {
+/// Reads a `gearbox` result; errors name `arg` (`result` or `opts.b`).
+fn totals(result: JsValue, arg: &str) -> Result<GearboxTotals, WasmError> {
+    serde_wasm_bindgen::from_value(result).map_err(|e| {
         super::draw::named(
             ChartError::Data(format!(
                 "not a gearbox result (pass what gearbox() returned): {e}"
             )),
-            "result",
+            arg,
         )
-    })?;
-    Ok(TotalsChart(data))
+    })
+}
+
+fn totals_chart(result: JsValue, opts: &JsValue) -> Result<TotalsChart, WasmError> {
+    let o = super::args::chart_opts(opts, &super::args::COMPARE_OPTS)?;
+    let data = totals(result, "result")?;
+    let b = o.b.clone().map(|b| totals(b, "opts.b")).transpose()?;
+    Ok(TotalsChart(data, b, o.chart()))
 }
 
 /// Draws the gearbox totals chart (per-speed total levels as bars, each idler's level inside, the
@@ -355,16 +365,8 @@ pub fn draw_gearbox_totals_js(
     pixel_ratio: Option<f64>,
     opts: JsValue,
 ) -> Result<JsValue, WasmError> {
-    let chart = totals_chart(result)?;
-    to_js(
-        &on_canvas(
-            "drawGearboxTotals",
-            canvas,
-            pixel_ratio,
-            &Opted::new(chart, &opts)?,
-        )?
-        .bars,
-    )
+    let chart = totals_chart(result, &opts)?;
+    to_js(&on_canvas("drawGearboxTotals", canvas, pixel_ratio, &chart)?.bars)
 }
 
 /// The gearbox totals chart of a `gearbox` result as an SVG document (text) of `width` ×
@@ -379,6 +381,6 @@ pub fn gearbox_totals_svg_js(
         "gearboxTotalsSvg",
         width,
         height,
-        &Opted::new(totals_chart(result)?, &opts)?,
+        &totals_chart(result, &opts)?,
     )
 }

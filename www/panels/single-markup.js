@@ -139,6 +139,11 @@ export const markup = `
         <option value="displacement">idler displacement x (mm)</option>
         <option value="velocity">idler velocity ẋ (mm/s)</option>
       </select>
+      <select id="spectrum-scale" aria-label="Spectrum amplitude axis" class="inline-select">
+        <option value="linear">linear</option>
+        <option value="db">dB</option>
+        <option value="log">log</option>
+      </select>
     </h2>
     <div class="chart-box">
       <canvas id="spectrum-chart" class="chart" width="900" height="380" aria-label="Amplitude spectrum of the idler motion"></canvas>

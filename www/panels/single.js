@@ -404,7 +404,7 @@ export function init(ctx) {
     const draws = [
       ['phase-chart', 0.47, 300, 520, (c, r) => wasm.drawPhaseMap(c, a.maps, $('phase-coords').value, r)],
       ['poincare-chart', 0.42, 280, 460, (c, r) => wasm.drawPoincareMap(c, a.maps, r)],
-      ['spectrum-chart', 0.42, 280, 460, (c, r) => wasm.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r)],
+      ['spectrum-chart', 0.42, 280, 460, (c, r) => wasm.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r, { scale: $('spectrum-scale').value })],
     ];
     for (const [id, ratio, min, max, draw] of draws) {
       const c = $(id);
@@ -527,6 +527,7 @@ export function init(ctx) {
     showPeaks();
     drawAnalysis();
   });
+  $('spectrum-scale').addEventListener('change', drawAnalysis);
   $('add-harmonic').addEventListener('click', () => {
     harmonics.add(null);
     validate();
@@ -597,7 +598,7 @@ export function init(ctx) {
       'spectrum-chart': {
         title: 'spectrum',
         file: 'spectrum',
-        svg: (w, h) => wasm.spectrumSvg(analysis().spectra[$('spectrum-signal').value], null, w, h),
+        svg: (w, h) => wasm.spectrumSvg(analysis().spectra[$('spectrum-signal').value], null, w, h, { scale: $('spectrum-scale').value }),
         points: () => spectrumPoints(analysis().spectra[$('spectrum-signal').value]),
       },
     },
