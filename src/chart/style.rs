@@ -2,6 +2,7 @@
 //! layout and the axes' common look, pixels of data points, text and swatches, point clouds drawn
 //! once per pixel, a colour bar, and drawing a chart into SVG text.
 
+use super::options::Window;
 use super::ChartError;
 use plotters::chart::MeshStyle;
 use plotters::coord::types::RangedCoordf64;
@@ -119,6 +120,23 @@ pub(crate) fn dots<DB: DrawingBackend>(
     colour: RGBColor,
     size: i32,
 ) -> Result<usize, ChartError> {
+    marks(area, chart, points, colour, size, true)
+}
+
+/// [`dots`] as filled squares (`filled`) or as square outlines 2 px wide (design B's marks).
+pub(crate) fn marks<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &ChartContext<'_, DB, Xy>,
+    points: impl IntoIterator<Item = (f64, f64)>,
+    colour: RGBColor,
+    size: i32,
+    filled: bool,
+) -> Result<usize, ChartError> {
+    let style = if filled {
+        colour.filled()
+    } else {
+        colour.stroke_width(2)
+    };
     let (xr, yr) = (chart.x_range(), chart.y_range());
     let base = area.get_base_pixel();
     let mut seen = HashSet::new();
@@ -131,7 +149,7 @@ pub(crate) fn dots<DB: DrawingBackend>(
             let (lx, ly) = (px - base.0 - size / 2, py - base.1 - size / 2);
             area.draw(&Rectangle::new(
                 [(lx, ly), (lx + size - 1, ly + size - 1)],
-                colour.filled(),
+                style,
             ))
             .map_err(backend)?;
         }
@@ -174,12 +192,45 @@ impl Layout {
         x: Range<f64>,
         y: Range<f64>,
     ) -> Result<ChartContext<'a, DB, Xy>, ChartError> {
+        self.build_in(area, caption, x, y, &Window::default())
+    }
+
+    /// [`Layout::build`] with the zoom window's parts in place of `x` and `y`; a small picture
+    /// (under 480 × 320 px) gets a smaller caption, margin and label areas.
+    pub(crate) fn build_in<'a, DB: DrawingBackend>(
+        self,
+        area: &'a DrawingArea<DB, Shift>,
+        caption: impl AsRef<str>,
+        x: Range<f64>,
+        y: Range<f64>,
+        window: &Window,
+    ) -> Result<ChartContext<'a, DB, Xy>, ChartError> {
+        let ((x0, x1), (y0, y1)) = window.apply((x.start, x.end), (y.start, y.end));
+        let (w, h) = area.dim_in_pixel();
+        let small = w < 480 || h < 320;
+        let s = if small {
+            Layout {
+                caption_px: self.caption_px.min(14),
+                margin: self.margin.min(8),
+                x_label_px: self.x_label_px.min(36),
+                y_label_px: self.y_label_px.min(56),
+            }
+        } else {
+            self
+        };
+        let caption = caption.as_ref();
+        // A long title on a narrow picture: its part before the colon.
+        let fits = text_width(caption, s.caption_px) <= f64::from(w) - 2.0 * f64::from(s.margin);
+        let caption = match caption.split_once(':') {
+            Some((head, _)) if !fits => head,
+            _ => caption,
+        };
         ChartBuilder::on(area)
-            .caption(caption, ("sans-serif", self.caption_px))
-            .margin(self.margin)
-            .x_label_area_size(self.x_label_px)
-            .y_label_area_size(self.y_label_px)
-            .build_cartesian_2d(x, y)
+            .caption(caption, ("sans-serif", s.caption_px))
+            .margin(s.margin)
+            .x_label_area_size(s.x_label_px)
+            .y_label_area_size(s.y_label_px)
+            .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(backend)
     }
 }
@@ -597,6 +648,30 @@ pub(crate) fn colour_bar<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Marks the vertical axis of `frame` as cut (its range does not start at the data's floor or
+/// at zero): two short slanted strokes across the axis near its bottom end, and `cut` written
+/// beside them.
+pub(crate) fn axis_cut<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    frame: &super::PlotFrame,
+) -> Result<(), ChartError> {
+    let x = frame.left.round() as i32;
+    let y = (frame.top + frame.height).round() as i32 - 10;
+    area.draw(&Rectangle::new(
+        [(x - 5, y - 3), (x + 5, y + 3)],
+        WHITE.filled(),
+    ))
+    .map_err(backend)?;
+    for dy in [-3, 3] {
+        area.draw(&PathElement::new(
+            vec![(x - 6, y + dy + 2), (x + 6, y + dy - 2)],
+            INK.stroke_width(1),
+        ))
+        .map_err(backend)?;
+    }
+    label(area, "cut", (x + 8, y), 11, INK)
+}
+
 /// Short number text: 3 significant digits, exponent form for very small or large values.
 pub(crate) fn short(v: f64) -> String {
     let a = v.abs();
@@ -631,4 +706,86 @@ pub(crate) fn svg_of<T>(
         root.present().map_err(backend)?;
     }
     Ok(svg)
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn placed_labels_never_overlap_each_other_an_obstacle_or_leave_the_bounds() {
+        let bounds = PxBox::at((0.0, 0.0), (400.0, 200.0));
+        let notes = PxBox::at((0.0, 0.0), (150.0, 40.0));
+        // Twelve peaks crowded within 60 px, as the harmonics of a spectrum drawn narrow.
+        let anchors: Vec<(f64, f64)> = (0..12)
+            .map(|k| (100.0 + 5.0 * f64::from(k), 120.0 - 3.0 * f64::from(k)))
+            .collect();
+        let sizes = vec![(48.0, 14.0); anchors.len()];
+        let placed = place_labels(&anchors, &sizes, bounds, &[notes]);
+        assert!(
+            placed[0].is_some(),
+            "the most important label is always placed"
+        );
+        let boxes: Vec<PxBox> = placed.iter().flatten().copied().collect();
+        assert!(boxes.len() >= 3, "only {} placed", boxes.len());
+        for (i, a) in boxes.iter().enumerate() {
+            assert!(a.within(&bounds) && !a.intersects(&notes), "{a:?}");
+            for b in &boxes[i + 1..] {
+                assert!(!a.intersects(b), "{a:?} overlaps {b:?}");
+            }
+        }
+        // Each placed label sits above its anchor (it labels the peak under it).
+        for (p, b) in anchors.iter().zip(&placed) {
+            if let Some(b) = b {
+                assert!(b.y1 <= p.1 && b.x0 <= p.0 + 1.25 * 48.0 && b.x1 >= p.0 - 1.25 * 48.0);
+            }
+        }
+    }
+
+    #[test]
+    fn tick_labels_of_one_axis_share_their_decimals_and_differ() {
+        use plotters::coord::ranged1d::Ranged;
+        for (range, ticks) in [
+            ((0.0255, 0.0295), 5),
+            ((-1.2, 3.4), 11),
+            ((16_000.0, 16_240.0), 6),
+            ((2e-6, 9e-6), 4),
+        ] {
+            let f = TickFormat::new(range, ticks);
+            let coord: RangedCoordf64 = (range.0..range.1).into();
+            let labels: Vec<String> = coord
+                .key_points(ticks)
+                .iter()
+                .map(|v| f.format(*v))
+                .collect();
+            let decimals = |s: &str| {
+                let mantissa = s.split('e').next().unwrap_or(s);
+                mantissa.split('.').nth(1).map_or(0, str::len)
+            };
+            let d0 = decimals(&labels[0]);
+            assert!(
+                labels.iter().all(|l| decimals(l) == d0),
+                "{range:?}: {labels:?}"
+            );
+            let mut unique = labels.clone();
+            unique.dedup();
+            assert_eq!(unique.len(), labels.len(), "{range:?}: {labels:?}");
+        }
+        // 0.0260 and 0.0290 are written alike: with the same three decimals or both with four.
+        let f = TickFormat::new((0.0255, 0.0295), 5);
+        assert_eq!(f.format(0.026).len(), f.format(0.029).len());
+    }
+
+    #[test]
+    fn fewer_ticks_fit_a_short_axis_and_the_emptiest_corner_holds_no_points() {
+        assert_eq!(fit_ticks(11, 800.0, 64.0), 11);
+        assert_eq!(fit_ticks(11, 200.0, 64.0), 3);
+        assert_eq!(fit_ticks(11, 10.0, 64.0), 2);
+        let plot = PxBox::at((0.0, 0.0), (300.0, 200.0));
+        // Points along the top edge: the legend goes to a bottom corner.
+        let pts: Vec<(f64, f64)> = (0..300).map(|x| (f64::from(x), 10.0)).collect();
+        let (b, n) = emptiest_corner(plot, (80.0, 40.0), &pts);
+        assert_eq!(n, 0);
+        assert!(b.y0 > 100.0 && pts.iter().all(|p| !b.contains(*p)));
+    }
 }

@@ -5,9 +5,10 @@
 //! errors follow the module convention: the message begins with the document path of the field
 //! (`stages[2].backlash must be greater than 0 m (got -0.001)`).
 
-use super::draw::{on_canvas, to_svg, Chart};
+use super::draw::{on_canvas, to_svg};
 use super::{js_progress, to_js, WasmError};
-use crate::chart::{draw_gearbox_totals, ChartError, GearboxChart, GearboxTotals};
+use crate::chart::gearbox::draw_gearbox_totals_with;
+use crate::chart::{ChartError, GearboxChart, GearboxTotals};
 use crate::doc::presets::{lookup, GEARBOX_PRESETS};
 use crate::error::{Allowed, Error, ParamError};
 use crate::model::gearbox::{Gearbox, Shaft};
@@ -315,29 +316,40 @@ pub fn gearbox_idler_scenario(json: &str, stage: u32, speed: u32) -> Result<Stri
     Ok(scenario_text(&s))
 }
 
-/// The totals chart of a `gearbox` result.
-struct TotalsChart(GearboxTotals);
+/// The totals chart of a `gearbox` result, with design B and the options.
+struct TotalsChart(
+    GearboxTotals,
+    Option<GearboxTotals>,
+    crate::chart::ChartOptions,
+);
 
-impl Chart for TotalsChart {
+impl super::draw::Chart for TotalsChart {
     type Drawn = GearboxChart;
     fn draw<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
     ) -> Result<GearboxChart, ChartError> {
-        draw_gearbox_totals(area, &self.0)
+        draw_gearbox_totals_with(area, &self.0, self.1.as_ref(), &self.2)
     }
 }
 
-fn totals_chart(result: JsValue) -> Result<TotalsChart, WasmError> {
-    let data: GearboxTotals = serde_wasm_bindgen::from_value(result).map_err(|e| {
+/// Reads a `gearbox` result; errors name `arg` (`result` or `opts.b`).
+fn totals(result: JsValue, arg: &str) -> Result<GearboxTotals, WasmError> {
+    serde_wasm_bindgen::from_value(result).map_err(|e| {
         super::draw::named(
             ChartError::Data(format!(
                 "not a gearbox result (pass what gearbox() returned): {e}"
             )),
-            "result",
+            arg,
         )
-    })?;
-    Ok(TotalsChart(data))
+    })
+}
+
+fn totals_chart(result: JsValue, opts: &JsValue) -> Result<TotalsChart, WasmError> {
+    let o = super::args::chart_opts(opts, &super::args::COMPARE_OPTS)?;
+    let data = totals(result, "result")?;
+    let b = o.b.clone().map(|b| totals(b, "opts.b")).transpose()?;
+    Ok(TotalsChart(data, b, o.chart()))
 }
 
 /// Draws the gearbox totals chart (per-speed total levels as bars, each idler's level inside, the
@@ -351,8 +363,9 @@ pub fn draw_gearbox_totals_js(
     canvas: web_sys::HtmlCanvasElement,
     result: JsValue,
     pixel_ratio: Option<f64>,
+    opts: JsValue,
 ) -> Result<JsValue, WasmError> {
-    let chart = totals_chart(result)?;
+    let chart = totals_chart(result, &opts)?;
     to_js(&on_canvas("drawGearboxTotals", canvas, pixel_ratio, &chart)?.bars)
 }
 
@@ -362,6 +375,12 @@ pub fn gearbox_totals_svg_js(
     result: JsValue,
     width: u32,
     height: u32,
+    opts: JsValue,
 ) -> Result<String, WasmError> {
-    to_svg("gearboxTotalsSvg", width, height, &totals_chart(result)?)
+    to_svg(
+        "gearboxTotalsSvg",
+        width,
+        height,
+        &totals_chart(result, &opts)?,
+    )
 }
