@@ -28,7 +28,7 @@ import {
   type SimulationReport,
   type Spectrum,
   type SweepDocument,
-  type SweepPoint,
+  type SweepPointColumns,
 } from 'rattlelab';
 
 const json: string = preset('table1');
@@ -83,12 +83,15 @@ for (const s of box.speeds) {
 const sweep: SweepDocument = { ...(JSON.parse(sweepPreset('sweep-backlash')) as SweepDocument), steps: 3 };
 const sweepJson = JSON.stringify(sweep);
 const axis = validateSweep(sweepJson);
-const points: SweepPoint[] = sweepPoints(sweepJson, 0, 3);
+// The points come as typed columns: point k's impacts are impact_offsets[k] .. impact_offsets[k + 1].
+const points: SweepPointColumns = sweepPoints(sweepJson, 0, 3);
 console.log(`sweep ${axis.parameter} (${axis.display.label}, ${axis.display.unit}):`);
-for (const p of points) {
-  const largest = p.intensity.reduce((a, b) => Math.max(a, Math.abs(b)), 0);
+for (let k = 0; k < points.count; k++) {
+  const intensity = points.intensity.subarray(points.impact_offsets[k], points.impact_offsets[k + 1]);
+  const largest = intensity.reduce((a, b) => Math.max(a, Math.abs(b)), 0);
   console.log(
-    `  ${(p.value * axis.display.scale).toFixed(4)} ${axis.display.unit}: ${p.motion.class}, ` +
-      `${p.intensity.length} impacts, largest |I| ${largest.toExponential(3)} N·s`,
+    `  ${(points.value[k] * axis.display.scale).toFixed(4)} ${axis.display.unit}: ` +
+      `${points.motion.classes[points.motion.class[k]]}, ` +
+      `${intensity.length} impacts, largest |I| ${largest.toExponential(3)} N·s`,
   );
 }

@@ -437,7 +437,75 @@ export interface SweepValidation extends SweepAxis {
   base_value: number;
 }
 
-/** One value of a sweep (`sweepPoints`, `sweepContinuation`). */
+/**
+ * The motion types of a typed batch result (`sweepPoints`, `mapCells`), one column per field of
+ * `MotionType`: entry k is value or cell k of the chunk. (The page's `www/lib/batch.js`,
+ * `motionAt(columns, k)`, rebuilds entry k's `MotionType`.)
+ */
+export interface MotionColumns {
+  /** Class names by code: entry k's class is `classes[class[k]]`. */
+  classes: MotionClass[];
+  class: Uint8Array;
+  impacts_per_period: Float64Array;
+  /** `impacts_per_period_by_flank[0]`. */
+  impacts_per_period_flank0: Float64Array;
+  /** `impacts_per_period_by_flank[1]`. */
+  impacts_per_period_flank1: Float64Array;
+  /** Period n, 0 when not periodic (`null`). */
+  period: Uint32Array;
+  /** 1 when the idler sticks. */
+  sticks: Uint8Array;
+  /** 1/period; NaN where `MotionType` has `null` (superstable, −∞). */
+  lyapunov_per_period: Float64Array;
+  /** 1/s; NaN where `null`. */
+  lyapunov_per_second: Float64Array;
+  /** Periods left out of the Lyapunov average (0 where `MotionType` omits the field). */
+  lyapunov_graze_periods: Float64Array;
+  /** N·s. */
+  max_abs_intensity: Float64Array;
+}
+
+/**
+ * `sweepPoints`' result: the points of value indices `start .. start + count` as columns. Point
+ * k (0 ≤ k < count) is value `index[k]` = `value[k]`; its recorded impacts are
+ * `impact_offsets[k] .. impact_offsets[k + 1]` of `intensity`, `x` and `flank`.
+ */
+export interface SweepPointColumns {
+  /** The first index asked for. */
+  start: number;
+  /** Points in the chunk (after clipping to the sweep). */
+  count: number;
+  /** Index into the forward values. */
+  index: Uint32Array;
+  /** Parameter values, SI. */
+  value: Float64Array;
+  /** `count + 1` offsets into the impact columns. */
+  impact_offsets: Uint32Array;
+  /** Impact intensities I, N·s. */
+  intensity: Float64Array;
+  /** Idler displacements X at the impacts, m. */
+  x: Float64Array;
+  /** Flank of each impact, 0 or 1. */
+  flank: Uint8Array;
+  motion: MotionColumns;
+}
+
+/** `mapCells`' result: cells `start .. start + count` as columns (cell k is grid cell `index[k]`). */
+export interface MapCellColumns {
+  start: number;
+  count: number;
+  /** Row-major index, y outer. */
+  index: Uint32Array;
+  /** x parameter values, SI. */
+  x: Float64Array;
+  /** y parameter values, SI. */
+  y: Float64Array;
+  /** Γ = max(−ÿ)/(F/m), –. */
+  threshold_ratio: Float64Array;
+  motion: MotionColumns;
+}
+
+/** One value of a sweep (`sweepContinuation`; `sweepPoints` decoded). */
 export interface SweepPoint {
   /** Index into the forward values. */
   index: number;
@@ -509,7 +577,7 @@ export interface MapValidation {
   base: NormalisedScenario;
 }
 
-/** One cell of a regime map (`mapCells`), cold start. */
+/** One cell of a regime map (`mapCells` decoded), cold start. */
 export interface MapCell {
   /** Row-major index, y outer. */
   index: number;
@@ -1291,10 +1359,11 @@ export function sweepPresetNames(): string[];
  */
 export function sweepPreset(name: string): string;
 /**
- * Cold-start points of value indices `start .. start + count` (clipped; `count` 1 – 10 000).
+ * Cold-start points of value indices `start .. start + count` (clipped; `count` 1 – 10 000), as
+ * typed columns (`SweepPointColumns`; docs/web.md, "Typed batch results").
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function sweepPoints(json: string, start: number, count: number): SweepPoint[];
+export function sweepPoints(json: string, start: number, count: number): SweepPointColumns;
 /**
  * The whole continuation sweep in the document's direction(s), with a callback per value.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
@@ -1306,10 +1375,11 @@ export function sweepContinuation(json: string, onProgress: SweepProgressCallbac
  */
 export function validateMap(json: string): MapValidation;
 /**
- * Cells `start .. start + count` of a regime map (clipped; row-major, y outer).
+ * Cells `start .. start + count` of a regime map (clipped; row-major, y outer), as typed columns
+ * (`MapCellColumns`; docs/web.md, "Typed batch results").
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function mapCells(json: string, start: number, count: number): MapCell[];
+export function mapCells(json: string, start: number, count: number): MapCellColumns;
 /**
  * Γ = max(−ÿ)/(F/m) of a scenario, – (rattle threshold at Γ = 1; `Infinity` without drag).
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).

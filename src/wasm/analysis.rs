@@ -7,6 +7,7 @@
 //! (`steps must be a whole number from 1 to 10000 (got 20000)`, `pair.backlash …`), or with the
 //! argument's name (`signal`, `start`, `count`, `samplesPerPeriod`).
 
+use super::batch::{f64s, index32, set as set_js, u32s, u8s, MotionColumns};
 use super::draw::{named, on_canvas, to_svg, Chart};
 use super::series::read_floats;
 use super::{parse_scenario, run, to_js, ThrownSlot, WasmError};
@@ -542,23 +543,39 @@ fn check_chunk(start: u32, count: u32, len: usize) -> Result<std::ops::Range<usi
 
 /// The cold-start points of a sweep for the value indices `start .. start + count` (clipped to
 /// the sweep; forward order, whatever the document's `start` and `direction`): what one page
-/// worker computes. Returns `[{ index, value (SI), intensity (N·s), x (m), flank (0/1), motion }]`;
-/// the points equal those of the whole sweep however the indices are split.
+/// worker computes. Returns the points as columns (docs/web.md, "Typed batch results"):
+/// `{ start, count, index (Uint32Array), value (Float64Array, SI), impact_offsets (Uint32Array,
+/// count + 1: point k's impacts are `impact_offsets[k] .. impact_offsets[k + 1]`), intensity
+/// (Float64Array, N·s), x (Float64Array, m), flank (Uint8Array, 0/1), motion (motion columns) }`;
+/// `www/lib/batch.js` decodes them into the points `sweepContinuation` gives. The points equal
+/// those of the whole sweep however the indices are split.
 pub fn sweep_points(json: &str, start: u32, count: u32) -> Result<JsValue, WasmError> {
     let sw = parse_sweep(json)?;
     let range = check_chunk(start, count, sw.values.len())?;
-    let mut out = Vec::with_capacity(range.len());
-    for i in range {
-        out.push((i, sweep_point(&sw, i)?));
+    let (mut index, mut value, mut offsets) = (Vec::new(), Vec::new(), vec![0u32]);
+    let (mut intensity, mut x, mut flank) = (Vec::new(), Vec::new(), Vec::new());
+    let mut motion = MotionColumns::default();
+    for i in range.clone() {
+        let p = sweep_point(&sw, i)?;
+        index.push(index32(i));
+        value.push(p.value);
+        intensity.extend_from_slice(&p.intensity);
+        x.extend_from_slice(&p.x);
+        flank.extend_from_slice(&p.flank);
+        offsets.push(index32(intensity.len()));
+        motion.push(&p.motion);
     }
-    let view: Vec<IndexedPoint> = out
-        .iter()
-        .map(|(index, point)| IndexedPoint {
-            index: *index,
-            point,
-        })
-        .collect();
-    to_js(&view)
+    let o = Object::new();
+    set_js(&o, "start", &JsValue::from(start));
+    set_js(&o, "count", &JsValue::from(index32(range.len())));
+    set_js(&o, "index", &u32s(&index));
+    set_js(&o, "value", &f64s(&value));
+    set_js(&o, "impact_offsets", &u32s(&offsets));
+    set_js(&o, "intensity", &f64s(&intensity));
+    set_js(&o, "x", &f64s(&x));
+    set_js(&o, "flank", &u8s(&flank));
+    set_js(&o, "motion", &motion.to_object());
+    Ok(o.into())
 }
 
 /// A continuation sweep, each value started from the previous value's final state, run in turn
@@ -679,33 +696,33 @@ pub fn validate_map(json: &str) -> Result<JsValue, WasmError> {
     })
 }
 
-#[derive(Serialize)]
-struct CellView {
-    index: usize,
-    x: f64,
-    y: f64,
-    motion: MotionType,
-    threshold_ratio: f64,
-}
-
-/// The cells `start .. start + count` (clipped) of a regime map, cold starts:
-/// `[{ index, x, y (SI), motion, threshold_ratio }]`; `threshold_ratio` is Γ = max(−ÿ)/(F/m),
-/// the analytic rattle threshold is Γ = 1.
+/// The cells `start .. start + count` (clipped) of a regime map, cold starts, as columns
+/// (docs/web.md, "Typed batch results"): `{ start, count, index (Uint32Array), x, y
+/// (Float64Array, SI), threshold_ratio (Float64Array), motion (motion columns) }`;
+/// `threshold_ratio` is Γ = max(−ÿ)/(F/m), the analytic rattle threshold is Γ = 1.
+/// `www/lib/batch.js` decodes them into `[{ index, x, y, motion, threshold_ratio }]`.
 pub fn map_cells(json: &str, start: u32, count: u32) -> Result<JsValue, WasmError> {
     let m = parse_map(json)?;
     let range = check_chunk(start, count, m.values.0.len() * m.values.1.len())?;
-    let mut out = Vec::with_capacity(range.len());
-    for i in range {
+    let (mut index, mut xs, mut ys, mut ratio) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut motion = MotionColumns::default();
+    for i in range.clone() {
         let c = map_cell(&m, i)?;
-        out.push(CellView {
-            index: i,
-            x: c.x,
-            y: c.y,
-            motion: c.motion,
-            threshold_ratio: c.threshold_ratio,
-        });
+        index.push(index32(i));
+        xs.push(c.x);
+        ys.push(c.y);
+        ratio.push(c.threshold_ratio);
+        motion.push(&c.motion);
     }
-    to_js(&out)
+    let o = Object::new();
+    set_js(&o, "start", &JsValue::from(start));
+    set_js(&o, "count", &JsValue::from(index32(range.len())));
+    set_js(&o, "index", &u32s(&index));
+    set_js(&o, "x", &f64s(&xs));
+    set_js(&o, "y", &f64s(&ys));
+    set_js(&o, "threshold_ratio", &f64s(&ratio));
+    set_js(&o, "motion", &motion.to_object());
+    Ok(o.into())
 }
 
 /// Γ of a scenario (see `mapCells`).

@@ -68,6 +68,7 @@
 
 mod analysis;
 pub mod args;
+mod batch;
 mod draw;
 pub mod edge;
 pub mod figures;

@@ -28,4 +28,4 @@ fi
 
 cd "$here"
 node --test --test-reporter=spec package.test.mjs exports.test.mjs shapes.test.mjs typescript.test.mjs example.test.mjs \
-    long-runs.test.mjs edge.test.mjs noise-fit.test.mjs orbits.test.mjs runup.test.mjs
+    long-runs.test.mjs edge.test.mjs noise-fit.test.mjs orbits.test.mjs runup.test.mjs batch.test.mjs

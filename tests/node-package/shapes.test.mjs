@@ -10,6 +10,7 @@ import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
 import path from 'node:path';
 import { examples, pkgDir } from './common.mjs';
+import { decodeSweepPoints, decodeMapCells } from '../../www/lib/batch.js';
 
 const require = createRequire(import.meta.url);
 const ts = require(path.join(examples, 'node_modules', 'typescript'));
@@ -26,7 +27,10 @@ const program = ts.createProgram([dtsPath], {
 const checker = program.getTypeChecker();
 const source = program.getSourceFile(dtsPath);
 const returnTypes = new Map();
+/** Declared interfaces by name (the element types of decoded results). */
+const interfaces = new Map();
 for (const st of source.statements) {
+  if (ts.isInterfaceDeclaration(st)) interfaces.set(st.name.text, checker.getTypeAtLocation(st.name));
   if (ts.isFunctionDeclaration(st) && st.name) {
     returnTypes.set(st.name.text, checker.getSignatureFromDeclaration(st).getReturnType());
   }
@@ -154,12 +158,15 @@ test('results of the analysis exports match their declared types', () => {
     calls += 1;
     assert.equal(typeof done, 'number');
     assert.equal(total, 6);
-    conform(point, checker.getTypeArguments(returnTypes.get('sweepPoints'))[0], 'onProgress point');
+    conform(point, interfaces.get('SweepPoint'), 'onProgress point');
     assert.ok(direction === 'forward' || direction === 'backward');
   }]);
   assert.equal(calls, 6);
   check('validateMap', [map]);
   check('mapCells', [map, 0, 4]);
+  // Decoded (www/lib/batch.js), the columns are the declared points and cells.
+  decodeSweepPoints(r.sweepPoints(sweep, 0, 3)).forEach((p, k) => conform(p, interfaces.get('SweepPoint'), `decoded point ${k}`));
+  decodeMapCells(r.mapCells(map, 0, 4)).forEach((c, k) => conform(c, interfaces.get('MapCell'), `decoded cell ${k}`));
 });
 
 test('results of the gearbox exports match their declared types', () => {
@@ -273,8 +280,8 @@ test('the page-only draw… functions throw without a document', () => {
   const series = r.simulateSeries(table1, 1, 20);
   const maps = r.maps(table1, 8);
   const spectrum = r.spectrum(table1, 'displacement', null, 64, 4);
-  const points = r.sweepPoints(sweep, 0, 3);
-  const cells = r.mapCells(map, 0, 4);
+  const points = decodeSweepPoints(r.sweepPoints(sweep, 0, 3));
+  const cells = decodeMapCells(r.mapCells(map, 0, 4));
   const box = r.gearbox(table2);
   const canvas = { width: 300, height: 200, getContext: () => null };
   const calls = {

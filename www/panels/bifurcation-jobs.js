@@ -1,10 +1,14 @@
 // @ts-check
-// The Bifurcation panel's worker jobs (declared in www/panels.js, run by www/worker.js).
+// The Bifurcation panel's worker jobs (declared in www/panels.js, run by www/worker.js). Cold
+// points travel as the typed columns of `sweepPoints` (their buffers transferred); the panel
+// decodes them with www/lib/batch.js.
+import { buffersOf } from '../lib/batch.js';
 
 /** @type {Record<string, import('../worker.js').JobHandler>} */
 export const handlers = {
   'bifurcation.points'(wasm, msg, post) {
-    post({ type: 'points', points: wasm.sweepPoints(msg.json, msg.start, msg.count) });
+    const points = wasm.sweepPoints(msg.json, msg.start, msg.count);
+    post({ type: 'points', points }, buffersOf(points));
   },
   'bifurcation.continuation'(wasm, msg, post) {
     wasm.sweepContinuation(msg.json, (done, total, point, direction) => {
@@ -25,7 +29,6 @@ export const handlers = {
       post({ type: 'progress', done, total });
       return true;
     });
-    const buffers = [chunk.period, chunk.impacts_per_period, chunk.sticks, chunk.cycle_offsets, chunk.z, chunk.z_dot, chunk.contact, chunk.impact_offsets, chunk.intensities].map((a) => a.buffer);
-    post({ type: 'basins-rows', chunk }, buffers);
+    post({ type: 'basins-rows', chunk }, buffersOf(chunk));
   },
 };

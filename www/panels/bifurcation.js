@@ -18,6 +18,7 @@ import { fmt as fmt12 } from '../lib/format.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
+import { decodeSweepPoints } from '../lib/batch.js';
 import { fitCanvas, paint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { checkWork, readLimits, fieldHints, showFieldHints, baseScenarioJson, jobLimit } from '../lib/limits.js';
@@ -239,7 +240,7 @@ export function init(ctx) {
       await pool.run(jobs, { size: workers, onReply: (msg) => {
         if (token !== st.token) return;
         if (msg.type === 'points') {
-          for (const p of msg.points) st.points[/** @type {string} */ (st.coldDir)].set(p.index, p);
+          for (const p of decodeSweepPoints(msg.points)) st.points[/** @type {string} */ (st.coldDir)].set(p.index, p);
           progress();
         } else if (msg.type === 'point') {
           st.points[msg.direction].set(msg.point.index, msg.point);

@@ -12,6 +12,7 @@ import { fmt as fmt12 } from '../lib/format.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
+import { decodeMapCells } from '../lib/batch.js';
 import { fitCanvas, paint } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { checkWork, readLimits, fieldHints, showFieldHints, baseScenarioJson, jobLimit } from '../lib/limits.js';
@@ -197,8 +198,9 @@ export function init(ctx) {
     try {
       await pool.run(jobs, { size: workers, onReply: (msg) => {
         if (token !== st.token || msg.type !== 'cells') return;
-        for (const c of msg.cells) st.cells[c.index] = c;
-        done += msg.cells.length;
+        const cells = decodeMapCells(msg.cells);
+        for (const c of cells) st.cells[c.index] = c;
+        done += cells.length;
         $('map-progress').value = done / n;
         setStatus(`Running… ${done} of ${n} cells on ${workers} workers`);
         scheduleDraw();
