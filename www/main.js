@@ -7,6 +7,8 @@
 // holds them bundled into one classic script (scripts/bundle_offline.py, with esbuild).
 import { PANELS } from './panels.js';
 import { loadWasm, wasm } from './lib/wasm.js';
+import { prestart } from './lib/jobs.js';
+import { POOL_SIZE } from './lib/sweep.js';
 import { mountPanels, panelContext, startShell, showTab, hashTab } from './shell.js';
 import { $ } from './lib/dom.js';
 import { setStatus } from './lib/status.js';
@@ -42,6 +44,9 @@ async function main() {
       panelStatus(decl.id, `Cannot start this tab: ${errorText(e)}`);
     }
   }
+  // Workers for the first run of a pooled panel (a sweep, a map, …), started now so that Run does
+  // not wait for them (the single-pair and gearbox tabs started their own above).
+  prestart(POOL_SIZE);
   try {
     startShell(runtimes);
   } catch (e) {

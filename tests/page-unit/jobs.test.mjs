@@ -37,7 +37,7 @@ class FakeWorker {
 globalThis.Worker = FakeWorker;
 // The offline path of www/lib/wasm.js: workers from a blob: URL (Node has Blob and createObjectURL).
 globalThis.RATTLELAB_OFFLINE = { workerSource: '', wasmBase64: '' };
-const { createPool, Cancelled } = await import('../../www/lib/jobs.js');
+const { createPool, Cancelled, prestart } = await import('../../www/lib/jobs.js');
 
 const cells = (start, count, json = 'ok') => ({ type: 'map.cells', json, start, count });
 
@@ -134,4 +134,24 @@ test('cancel rejects the run with Cancelled, terminates the workers and starts t
 test('a job type the declaration does not have is refused', async () => {
   const pool = createPool();
   await assert.rejects(pool.run([{ type: 'run', json: '{}' }], { size: 1 }), /no job run in the panel declaration/);
+});
+
+test('prestarted workers are taken by the first pools, ready, before any new one starts', async () => {
+  made.length = 0;
+  prestart(2);
+  assert.equal(made.length, 2, 'two spare workers at once');
+  // Both are ready before any pool takes them (their `ready` is kept for the pool).
+  await new Promise((r) => setTimeout(r, 10));
+  const pool = createPool();
+  const got = [];
+  await pool.run([cells(0, 2), cells(2, 2), cells(4, 1)], { size: 2, onReply: (msg, job) => got.push([job, msg.cells.length]) });
+  assert.equal(made.length, 2, 'the pool used the spares, no new worker');
+  assert.deepEqual(got.sort((a, b) => a[0] - b[0]), [[0, 2], [1, 2], [2, 1]]);
+  assert.ok(made.every((w) => w.sent.filter((m) => m.type === 'init').length === 1), 'each worker got one init');
+  assert.ok(made.every((w) => w.sent.some((m) => m.type === 'map.cells')), 'both spares worked');
+  // With the spares taken, the next pool starts its own.
+  const other = createPool({ warm: 1 });
+  assert.equal(made.length, 3);
+  other.close();
+  pool.close();
 });

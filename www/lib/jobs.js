@@ -14,6 +14,36 @@ export class Cancelled extends Error {
 }
 
 /**
+ * Workers started ahead of any pool (`prestart`, at page load): a pool takes these, already
+ * instantiated, before starting new ones, so the first run of a panel does not wait for worker
+ * start-up. Each keeps the messages it got before a pool adopted it (its `ready`, or a start error).
+ * @type {{ worker: Worker, early: MessageEvent[], route: ((event: MessageEvent) => void) | null }[]}
+ */
+const spares = [];
+
+/** Starts `n` spare workers (fewer when some are still waiting to be taken). */
+export function prestart(/** @type {number} */ n) {
+  while (spares.length < n) {
+    /** @type {{ worker: Worker, early: MessageEvent[], route: ((event: MessageEvent) => void) | null }} */
+    const spare = { worker: /** @type {any} */ (null), early: [], route: null };
+    spare.worker = newWorker((event) => (spare.route ? spare.route(event) : spare.early.push(event)));
+    spares.push(spare);
+  }
+}
+
+/** A worker whose messages go to `onMessage`: a spare if one is left (its early messages replayed), else a new one. */
+function takeWorker(/** @type {(event: MessageEvent) => void} */ onMessage) {
+  const spare = spares.shift();
+  if (!spare) return newWorker(onMessage);
+  spare.route = onMessage;
+  // After the caller has set the worker up (a microtask runs before any later message).
+  queueMicrotask(() => {
+    for (const event of spare.early.splice(0)) onMessage(event);
+  });
+  return spare.worker;
+}
+
+/**
  * @typedef {object} PoolOptions
  * @property {number} [warm]            workers to start at once and again after a cancel (default 0)
  * @property {() => void} [onReady]     called when the warm workers are all ready
@@ -42,7 +72,7 @@ export function createPool(options = {}) {
   function spawn() {
     /** @type {{ worker: Worker, ready: boolean, busy: boolean }} */
     const slot = { worker: /** @type {any} */ (null), ready: false, busy: false };
-    slot.worker = newWorker((event) => {
+    slot.worker = takeWorker((event) => {
       const msg = event.data;
       if (msg.type === 'ready') {
         slot.ready = true;
