@@ -5,11 +5,15 @@ Chrome refuses to fetch a .wasm or import ES modules from file://, so everything
 one bundling step: esbuild (npm, pinned by scripts/build-web.sh) bundles the page's ES-module
 graph from www/main.js, and the worker's from www/worker.js (the wasm-bindgen `--target web`
 glue included), each into one classic script (`--format=iife`). The page's script goes into the
-HTML in place of `<script type="module" src="main.js">`, after a prelude that defines
-`globalThis.RATTLELAB_OFFLINE = { workerSource, wasmBase64 }`: the worker's bundled source (every
-worker is started from a blob: URL of it) and the .wasm as base64 (compiled with
-WebAssembly.compile; www/lib/wasm.js reads it). The stylesheet and the favicon are inlined too,
-and the Content-Security-Policy is replaced by one that allows exactly what the inlined file needs.
+HTML in place of `<script type="module" src="main.js">` as a prelude that defines
+`globalThis.RATTLELAB_OFFLINE = { workerGzip, wasmGzip }`: the worker's bundled source (every
+worker is started from a blob: URL of it) and the .wasm, each gzip-compressed and base64-encoded
+(www/lib/wasm.js inflates them with the browser's DecompressionStream and compiles the .wasm once),
+then inflates the page's own bundle (gzip, base64, in the prelude too) and runs it from a blob:
+URL. Compressed, the file is about 40 % of its uncompressed size (`--no-compress` writes the
+uncompressed form: `workerSource`, `wasmBase64` and the page script inline). The stylesheet and
+the favicon are inlined too, and the Content-Security-Policy is replaced by one that allows
+exactly what the inlined file needs.
 
 Usage: bundle_offline.py --esbuild PATH --www www --out dist/rattlelab.html
        (after wasm-bindgen into www/pkg)
@@ -17,6 +21,7 @@ Usage: bundle_offline.py --esbuild PATH --www www --out dist/rattlelab.html
 
 import argparse
 import base64
+import gzip
 import json
 import subprocess
 import sys
@@ -64,11 +69,50 @@ def bundle(esbuild: str, entry: Path) -> str:
     return out.stdout
 
 
+def gz64(data: bytes) -> str:
+    """gzip (level 9, no timestamp: the output depends only on the input) as base64 text."""
+    return base64.b64encode(gzip.compress(data, compresslevel=9, mtime=0)).decode("ascii")
+
+
+# Inflates the page's bundle and runs it from a blob: URL once the document is parsed (what the
+# deferred module script did). Without DecompressionStream (not Chromium, Firefox or Safari of
+# 2023 or later) it says so in the loading note.
+PAGE_LOADER = """
+(function () {
+  var b64 = globalThis.RATTLELAB_OFFLINE.pageGzip;
+  delete globalThis.RATTLELAB_OFFLINE.pageGzip;
+  function fail(e) {
+    var note = document.getElementById('boot-note');
+    if (note) note.textContent = 'This browser cannot open the offline file (' + (e && e.message || e) + '): use a current Chromium, Firefox or Safari.';
+  }
+  try {
+    var bin = atob(b64);
+    var bytes = new Uint8Array(bin.length);
+    for (var i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+    var stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
+    var parsed = new Promise(function (resolve) {
+      if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', resolve, { once: true });
+      else resolve();
+    });
+    Promise.all([new Response(stream).text(), parsed]).then(function (r) {
+      var s = document.createElement('script');
+      s.src = URL.createObjectURL(new Blob([r[0]], { type: 'text/javascript' }));
+      document.body.appendChild(s);
+    }).catch(fail);
+  } catch (e) {
+    fail(e);
+  }
+})();
+"""
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--esbuild", required=True, help="the esbuild executable")
     parser.add_argument("--www", type=Path, default=Path("www"), help="the page's folder")
     parser.add_argument("--out", type=Path, default=Path("dist/rattlelab.html"))
+    parser.add_argument("--no-compress", action="store_true",
+                        help="inline the .wasm, the worker and the page uncompressed")
     args = parser.parse_args()
     www: Path = args.www
 
@@ -100,16 +144,27 @@ def main() -> None:
     html = replace_once(
         html, '<link rel="stylesheet" href="style.css">', f"<style>\n{css}</style>", "stylesheet link"
     )
-    offline = (
-        "globalThis.RATTLELAB_OFFLINE = {\n"
-        f"  workerSource: {json.dumps(worker)},\n"
-        f'  wasmBase64: "{base64.b64encode(wasm).decode("ascii")}"\n'
-        "};"
-    )
+    if args.no_compress:
+        offline = (
+            "globalThis.RATTLELAB_OFFLINE = {\n"
+            f"  workerSource: {json.dumps(worker)},\n"
+            f'  wasmBase64: "{base64.b64encode(wasm).decode("ascii")}"\n'
+            "};"
+        )
+        scripts = f"<script>\n{script_text(offline)}\n</script>\n  <script>\n{script_text(page)}\n</script>"
+    else:
+        offline = (
+            "globalThis.RATTLELAB_OFFLINE = {\n"
+            f'  workerGzip: "{gz64(worker.encode("utf-8"))}",\n'
+            f'  wasmGzip: "{gz64(wasm)}",\n'
+            f'  pageGzip: "{gz64(page.encode("utf-8"))}"\n'
+            "};"
+        )
+        scripts = f"<script>\n{script_text(offline)}\n{script_text(PAGE_LOADER)}\n</script>"
     html = replace_once(
         html,
         '<script type="module" src="main.js"></script>',
-        f"<script>\n{script_text(offline)}\n</script>\n  <script>\n{script_text(page)}\n</script>",
+        scripts,
         "page module script",
     )
 
