@@ -89,9 +89,10 @@ console.log(`sweep ${axis.parameter} (${axis.display.label}, ${axis.display.unit
 for (let k = 0; k < points.count; k++) {
   const intensity = points.intensity.subarray(points.impact_offsets[k], points.impact_offsets[k + 1]);
   const largest = intensity.reduce((a, b) => Math.max(a, Math.abs(b)), 0);
+  const value = points.value[k] ?? Number.NaN;
+  const motion = points.motion.classes[points.motion.class[k] ?? 0];
   console.log(
-    `  ${(points.value[k] * axis.display.scale).toFixed(4)} ${axis.display.unit}: ` +
-      `${points.motion.classes[points.motion.class[k]]}, ` +
+    `  ${(value * axis.display.scale).toFixed(4)} ${axis.display.unit}: ${motion}, ` +
       `${intensity.length} impacts, largest |I| ${largest.toExponential(3)} N·s`,
   );
 }

@@ -23,6 +23,14 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
+// The page's own decoder of the typed batch results (www/lib/batch.js, an ES module with no
+// imports), so the chart is fed what the page feeds it.
+#[wasm_bindgen(module = "/www/lib/batch.js")]
+extern "C" {
+    #[wasm_bindgen(js_name = decodeMapCells)]
+    fn decode_map_cells(columns: &JsValue) -> JsValue;
+}
+
 const W: u32 = 900;
 const H: u32 = 450;
 
@@ -270,7 +278,8 @@ fn draws_the_bifurcation_diagram_and_the_regime_map() {
         "run": { "transient_periods": 10, "record_periods": 5 }
     })
     .to_string();
-    let cells = map_cells(&map, 0, 12).unwrap_or_else(|e| panic!("{}", message(e)));
+    let cells =
+        decode_map_cells(&map_cells(&map, 0, 12).unwrap_or_else(|e| panic!("{}", message(e))));
     let data = js_sys::Object::new();
     let set = |k: &str, v: &JsValue| {
         js_sys::Reflect::set(&data, &JsValue::from_str(k), v).expect("set");

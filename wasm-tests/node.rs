@@ -765,21 +765,65 @@ fn maps_motion_type_and_the_combined_analysis_fit_together() {
     assert_eq!(num(&d, "periods"), 100.0, "a multiple of period 1");
 }
 
+/// Column `key` of a typed batch result (`Float64Array`, `Uint32Array` or `Uint8Array`) as f64s.
+fn column(obj: &JsValue, key: &str) -> Vec<f64> {
+    let v = get(obj, key);
+    if let Some(a) = v.dyn_ref::<js_sys::Float64Array>() {
+        return a.to_vec();
+    }
+    if let Some(a) = v.dyn_ref::<js_sys::Uint32Array>() {
+        return a.to_vec().into_iter().map(f64::from).collect();
+    }
+    let a = v
+        .dyn_ref::<js_sys::Uint8Array>()
+        .unwrap_or_else(|| panic!("{key} is not a typed array"));
+    a.to_vec().into_iter().map(f64::from).collect()
+}
+
+/// `a` then `b`.
+fn joined(a: Vec<f64>, b: Vec<f64>) -> Vec<f64> {
+    a.into_iter().chain(b).collect()
+}
+
 #[wasm_bindgen_test]
 fn sweep_points_in_two_chunks_equal_one_chunk() {
     let doc = short_sweep("sweep-amplitude", 6, "cold", "forward");
-    let one = json_text(&ok(sweep_points(&doc, 0, 6)));
-    let a: Array = ok(sweep_points(&doc, 0, 2)).dyn_into().expect("array");
-    let b: Array = ok(sweep_points(&doc, 2, 10))
-        .dyn_into()
-        .expect("array (clipped)");
-    assert_eq!(b.length(), 4, "clipped to the sweep");
-    let two = json_text(&a.concat(&b).into());
-    assert_eq!(one, two);
-    let first = a.get(0);
-    assert_eq!(num(&first, "index"), 0.0);
-    assert_eq!(num(&first, "value"), 1.0);
-    assert!(get(&get(&first, "motion"), "class").is_string());
+    let one = ok(sweep_points(&doc, 0, 6));
+    let a = ok(sweep_points(&doc, 0, 2));
+    let b = ok(sweep_points(&doc, 2, 10));
+    assert_eq!(num(&b, "count"), 4.0, "clipped to the sweep");
+    assert_eq!(num(&b, "start"), 2.0);
+    for key in ["index", "value", "intensity", "x", "flank"] {
+        assert_eq!(
+            column(&one, key),
+            joined(column(&a, key), column(&b, key)),
+            "{key}"
+        );
+    }
+    let (ma, mb, m1) = (get(&a, "motion"), get(&b, "motion"), get(&one, "motion"));
+    for key in [
+        "class",
+        "impacts_per_period",
+        "period",
+        "sticks",
+        "max_abs_intensity",
+    ] {
+        assert_eq!(
+            column(&m1, key),
+            joined(column(&ma, key), column(&mb, key)),
+            "motion.{key}"
+        );
+    }
+    // Offsets: b's continue a's, shifted by a's impact count.
+    let (oa, ob) = (column(&a, "impact_offsets"), column(&b, "impact_offsets"));
+    let shift = oa[oa.len() - 1];
+    let tail: Vec<f64> = ob[1..].iter().map(|o| o + shift).collect();
+    assert_eq!(column(&one, "impact_offsets"), joined(oa, tail));
+    assert_eq!(column(&a, "index"), [0.0, 1.0]);
+    assert_eq!(column(&a, "value")[0], 1.0);
+    let classes: Array = get(&ma, "classes").dyn_into().expect("classes");
+    let first = classes.get(column(&ma, "class")[0] as u32);
+    assert!(first.is_string(), "a class name");
     let e = message(sweep_points(&doc, 6, 1).expect_err("start past the end"));
     assert!(e.starts_with("start "), "{e}");
     let e = message(sweep_points(&doc, 0, 0).expect_err("no count"));
@@ -874,12 +918,18 @@ fn map_cells_split_and_validate() {
         get(&get(&v, "x"), "parameter").as_string().as_deref(),
         Some("pair.drag_force")
     );
-    let one = json_text(&ok(map_cells(&doc, 0, 6)));
-    let a: Array = ok(map_cells(&doc, 0, 4)).dyn_into().expect("array");
-    let b: Array = ok(map_cells(&doc, 4, 2)).dyn_into().expect("array");
-    assert_eq!(one, json_text(&a.concat(&b).into()));
-    let c = a.get(4 % 4);
-    assert!(num(&c, "threshold_ratio") > 0.0);
+    let one = ok(map_cells(&doc, 0, 6));
+    let a = ok(map_cells(&doc, 0, 4));
+    let b = ok(map_cells(&doc, 4, 2));
+    for key in ["index", "x", "y", "threshold_ratio"] {
+        assert_eq!(
+            column(&one, key),
+            joined(column(&a, key), column(&b, key)),
+            "{key}"
+        );
+    }
+    assert_eq!(num(&a, "count"), 4.0);
+    assert!(column(&a, "threshold_ratio")[0] > 0.0);
     let bad = doc.replace("\"steps\":3", "\"steps\":0");
     let e = message(validate_map(&bad).expect_err("no steps"));
     assert!(e.starts_with("x.steps "), "{e}");
