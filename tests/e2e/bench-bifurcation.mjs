@@ -5,7 +5,9 @@
 //   bash scripts/build-web.sh && node tests/e2e/bench-bifurcation.mjs [--file]
 //
 // Serves www/ on a free 127.0.0.1 port (or opens dist/rattlelab.html with --file) and prints the
-// wall time, the workers used (navigator.hardwareConcurrency) and the page's status line.
+// wall time of the first run on that fresh page (Run to the diagram done, the workers' start-up
+// included where it was not over yet), the time from the navigation to the page being ready and
+// to the diagram done, the workers used (navigator.hardwareConcurrency) and the page's status line.
 import { chromium } from 'playwright-core';
 import { spawn } from 'node:child_process';
 import { createServer } from 'node:net';
@@ -53,9 +55,14 @@ try {
   await page.goto(url);
   await page.waitForFunction(() => window.rattlelabBifurcation && document.getElementById('bif-status').textContent === 'Ready.', null, { timeout: 30_000 });
   await page.click('#tab-bif');
-  const r = await page.evaluate((doc) => window.rattlelabBifurcation.runDocument(JSON.stringify(doc)), SWEEP);
+  const r = await page.evaluate(async (doc) => {
+    const ready = performance.now(); // since the navigation started
+    const out = await window.rattlelabBifurcation.runDocument(JSON.stringify(doc));
+    return { ...out, ready, end: performance.now() };
+  }, SWEEP);
   if (!/^Done/.test(r.status)) throw new Error(`the sweep did not finish: ${r.status}`);
-  console.log(`bifurcation 400 values × (200 + 100) periods, Table 1, cold, ${r.workers} workers (${useFile ? 'offline file' : 'served'}): ${(r.ms / 1000).toFixed(2)} s wall`);
+  console.log(`bifurcation 400 values × (200 + 100) periods, Table 1, cold, ${r.workers} workers (${useFile ? 'offline file' : 'served'}): ${(r.ms / 1000).toFixed(2)} s wall, the first run on a fresh page`);
+  console.log(`navigation → page ready ${(r.ready / 1000).toFixed(2)} s, → diagram done ${(r.end / 1000).toFixed(2)} s`);
   console.log(`page status: ${r.status}`);
 } finally {
   await browser.close();
