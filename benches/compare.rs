@@ -6,9 +6,13 @@
 //! `BENCH_RESULTS_DIR`/compare.json), which `scripts/bench.sh` turns into the BENCHMARKS.md table.
 //!
 //! What it measures:
-//! 1. Speed: periods per second of both methods on the Table 1 preset (300 periods), timed with
-//!    the same wall clock in the same process; the best (and the median) of repeated runs. The
-//!    solver is also timed on 10,000 periods, and with JSON parsing and the report's
+//! 1. Speed: periods per second of both methods on the Table 1 preset (300 periods) and on the
+//!    chaotic Fig. 14 scenario (H = 1.5 rad/s, F = 0.05 N, j = 0.25 mm, m = 0.35 kg, 300
+//!    periods), timed with the same wall clock in the same process; the best (and the median)
+//!    of repeated runs. The solver's rows are the event search alone
+//!    (`simulate_without_replay`: every period computed, as the fixed step computes every
+//!    step); the preset with replay is timed besides. The solver is also timed on 10,000
+//!    periods, and with JSON parsing and the report's
 //!    serialisation (what the wasm `simulate(json)` export does), the same way
 //!    `benches/wasm_node.mjs` times the wasm build.
 //! 2. Accuracy of the fixed-step method: its impact times over the first three periods from rest
@@ -27,6 +31,7 @@ mod baseline;
 
 use baseline::{fixed_step, matching, scenarios};
 use rattlelab::report::SimulationReport;
+use rattlelab::solver::{simulate_without_replay, Options};
 use rattlelab::Scenario;
 use serde_json::{json, Value};
 use std::f64::consts::TAU;
@@ -152,8 +157,16 @@ fn main() {
     let preset: Scenario = scenarios::table1();
     let n_preset = scenarios::periods(&preset);
 
-    // 1. Speed on the preset.
+    // 1. Speed on the preset: the event search alone (no replay of exactly repeating periods,
+    // which the fixed step cannot exploit), like for like.
+    let search = |s: &Scenario| {
+        simulate_without_replay(black_box(s), Options::default(), &mut |_, _| true)
+            .expect("the benchmark scenario runs")
+    };
     let (ours, ours_median) = periods_per_second(n_preset, 50, 2.0, || {
+        black_box(search(&preset));
+    });
+    let (ours_replay, _) = periods_per_second(n_preset, 50, 1.0, || {
         black_box(rattlelab::simulate(black_box(&preset)).expect("preset runs"));
     });
     // What the wasm `simulate(json)` export does: parse, run, serialise the report.
@@ -166,11 +179,24 @@ fn main() {
     let long = scenarios::table1_periods(9_999, 1);
     let (ours_long, ours_long_median) =
         periods_per_second(scenarios::periods(&long), 10, 2.0, || {
-            black_box(rattlelab::simulate(black_box(&long)).expect("long run"));
+            black_box(search(&long));
         });
     let (fixed, fixed_median) = periods_per_second(n_preset, 5, 0.0, || {
         black_box(fixed_step::simulate(black_box(&preset), 1e-6));
     });
+    // The chaotic Fig. 14 scenario: never replays.
+    let fig14 = scenarios::fig14();
+    let n_fig14 = scenarios::periods(&fig14);
+    let (ours_fig14, ours_fig14_median) = periods_per_second(n_fig14, 50, 2.0, || {
+        black_box(search(&fig14));
+    });
+    let (fixed_fig14, fixed_fig14_median) = periods_per_second(n_fig14, 5, 0.0, || {
+        black_box(fixed_step::simulate(black_box(&fig14), 1e-6));
+    });
+    let fig14_sim = search(&fig14);
+    let fig14_fixed = fixed_step::simulate(&fig14, 1e-6);
+    // Impacts a recorded period (both lists hold the recorded window only).
+    let rec_fig14 = f64::from(fig14.run().record_periods);
     let sim = rattlelab::simulate(&preset).expect("preset runs");
     let fs = fixed_step::simulate(&preset, 1e-6);
     let recorded = matching::compare(&sim.impacts, &fs.impacts);
@@ -179,7 +205,16 @@ fn main() {
          fixed step 1e-6 s {fixed:.1} periods/s, ratio {:.0}x",
         ours / fixed
     );
+    println!("speed, Table 1 preset with replay: {ours_replay:.0} periods/s");
     println!("speed, 10,000 periods: event-driven {ours_long:.0} periods/s");
+    println!(
+        "speed, chaotic Fig. 14 ({n_fig14} periods): event-driven {ours_fig14:.0} periods/s, \
+         fixed step 1e-6 s {fixed_fig14:.1} periods/s, ratio {:.0}x; impacts a recorded period \
+         {:.2} (solver) vs {:.2} (fixed step)",
+        ours_fig14 / fixed_fig14,
+        fig14_sim.impacts.len() as f64 / rec_fig14,
+        fig14_fixed.impacts.len() as f64 / rec_fig14
+    );
     println!(
         "preset recorded window: {} impacts (solver) vs {} (fixed step), {} matched, \
          max |dt| {:.3e} s",
@@ -231,6 +266,17 @@ fn main() {
         "fixed_step_periods_per_s": fixed,
         "fixed_step_median_periods_per_s": fixed_median,
         "speed_ratio": ours / fixed,
+        "ours_with_replay_periods_per_s": ours_replay,
+        "fig14": {
+            "periods": n_fig14,
+            "ours_periods_per_s": ours_fig14,
+            "ours_median_periods_per_s": ours_fig14_median,
+            "fixed_step_periods_per_s": fixed_fig14,
+            "fixed_step_median_periods_per_s": fixed_fig14_median,
+            "speed_ratio": ours_fig14 / fixed_fig14,
+            "solver_impacts_per_period": fig14_sim.impacts.len() as f64 / rec_fig14,
+            "fixed_step_impacts_per_period": fig14_fixed.impacts.len() as f64 / rec_fig14,
+        },
         "preset_window": errors_json(&recorded),
         "fixed_step_convergence_first_3_periods": convergence,
         "solver_closed_form": closed,

@@ -42,3 +42,21 @@ pub fn with_run(run: Value) -> Scenario {
 pub fn periods(s: &Scenario) -> u64 {
     u64::from(s.run().transient_periods) + u64::from(s.run().record_periods)
 }
+
+/// The chaotic Fig. 14 scenario (the `fig14` figure preset): Table 1's pair with H = 1.5 rad/s,
+/// F = 0.05 N, j = 0.25 mm, m = 0.35 kg, 200 transient + 100 recorded periods. Its orbit never
+/// repeats, so replay never applies: every period is an event search.
+pub fn fig14() -> Scenario {
+    let doc = json!({
+        "pair": {
+            "driver_radius": 0.01415, "mass": 0.35, "backlash": 0.00025,
+            "restitution": 0.65, "drag_force": 0.05
+        },
+        "excitation": {
+            "period": 0.08,
+            "harmonics": [{ "order": 1, "amplitude": 1.5, "phase": 0.0 }]
+        },
+        "run": { "transient_periods": 200, "record_periods": 100 }
+    });
+    Scenario::from_json(&doc.to_string()).expect("the Fig. 14 scenario validates")
+}
