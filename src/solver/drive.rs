@@ -416,12 +416,6 @@ impl Flight<'_> {
         )
     }
 
-    /// Relative acceleration z̈(s) = −F/m − ÿ(τ₀+s), m/s².
-    #[inline]
-    pub fn accel(&self, s: f64) -> f64 {
-        self.state(s).2
-    }
-
     /// Gap rate ż(s) (m/s) and relative acceleration z̈(s) (m/s²), from the same evaluation as
     /// [`Flight::state`].
     #[inline]
