@@ -12,7 +12,6 @@
 
 use crate::error::{Allowed, ParamError};
 use crate::scenario::Scenario;
-use std::cell::Cell;
 
 /// One harmonic of the driving tooth's pitch-line motion.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -179,7 +178,12 @@ impl Drive {
 
     /// A flight segment starting at phase `tau0` with gap `z0` (m) and rate `zd0` (m/s).
     pub(crate) fn flight(&self, tau0: f64, z0: f64, zd0: f64) -> Flight<'_> {
-        let mut f = Flight::with_trig(self, z0, zd0, Vec::with_capacity(self.harmonics.len()));
+        let mut f = Flight {
+            drive: self,
+            z0,
+            zd0,
+            trig: Vec::with_capacity(self.harmonics.len()),
+        };
         f.restart(tau0, z0, zd0);
         f
     }
@@ -286,18 +290,7 @@ pub(crate) fn delta_minus_sin(d: f64) -> f64 {
     }
 }
 
-/// One evaluated state of a flight: the bits of the local time `s` and `(z, ż, z̈)` there.
-type Memo = (u64, f64, f64, f64);
-
-/// An empty memo slot: no local time has these bits (a NaN pattern no evaluation stores).
-const NO_MEMO: Memo = (u64::MAX, f64::NAN, f64::NAN, f64::NAN);
-
 /// A free-flight segment in closed form, local time `s` ≥ 0 from its start.
-///
-/// Every evaluation computes `(z, ż, z̈)` from one half-angle `sin_cos` per harmonic and is
-/// remembered (the last two local times): the event search evaluates the same local time more
-/// than once (the interval's end for both flanks and for the state there, the root for the
-/// impact's speed and acceleration), and a remembered value is bit for bit the computed one.
 #[derive(Debug, Clone)]
 pub(crate) struct Flight<'a> {
     pub drive: &'a Drive,
@@ -307,30 +300,14 @@ pub(crate) struct Flight<'a> {
     pub zd0: f64,
     /// (sin θ₀, cos θ₀) per harmonic.
     pub trig: Vec<(f64, f64)>,
-    /// The last two evaluations, newest in slot `memo_next ^ 1`.
-    memo: Cell<[Memo; 2]>,
-    memo_next: Cell<usize>,
-}
-
-impl<'a> Flight<'a> {
-    /// A segment of `drive` from `(z0, zd0)` whose start phase has the (sin θ₀, cos θ₀) `trig`
-    /// per harmonic.
-    pub fn with_trig(drive: &'a Drive, z0: f64, zd0: f64, trig: Vec<(f64, f64)>) -> Self {
-        Self {
-            drive,
-            z0,
-            zd0,
-            trig,
-            memo: Cell::new([NO_MEMO; 2]),
-            memo_next: Cell::new(0),
-        }
-    }
 }
 
 impl Flight<'_> {
     /// Re-bases the segment at phase `tau0` with a new start state, reusing its storage.
     #[inline]
     pub fn restart(&mut self, tau0: f64, z0: f64, zd0: f64) {
+        self.z0 = z0;
+        self.zd0 = zd0;
         self.trig.clear();
         self.trig.extend(
             self.drive
@@ -338,64 +315,16 @@ impl Flight<'_> {
                 .iter()
                 .map(|h| (h.omega * tau0 + h.phase).sin_cos()),
         );
-        self.rebase(z0, zd0);
-    }
-
-    /// Re-bases the segment at a phase whose (sin θ₀, cos θ₀) per harmonic are `trig` (as
-    /// [`Flight::restart`] computes them), with a new start state.
-    #[inline]
-    pub fn restart_with(&mut self, trig: &[(f64, f64)], z0: f64, zd0: f64) {
-        self.trig.clear();
-        self.trig.extend_from_slice(trig);
-        self.rebase(z0, zd0);
-    }
-
-    fn rebase(&mut self, z0: f64, zd0: f64) {
-        self.z0 = z0;
-        self.zd0 = zd0;
-        self.memo.set([NO_MEMO; 2]);
     }
 
     /// Gap z(s) and its rate ż(s) at local time `s` (s).
     #[inline]
     pub fn eval(&self, s: f64) -> (f64, f64) {
-        let (z, zd, _) = self.state(s);
-        (z, zd)
-    }
-
-    /// `(z, ż, z̈)` at local time `s`: m, m/s, m/s². Remembered for the last two local times.
-    #[inline]
-    pub fn state(&self, s: f64) -> (f64, f64, f64) {
-        let bits = s.to_bits();
-        let memo = self.memo.get();
-        for m in memo {
-            if m.0 == bits {
-                return (m.1, m.2, m.3);
-            }
-        }
-        let (z, zd, zdd) = self.compute(s);
-        let mut memo = memo;
-        let slot = self.memo_next.get();
-        memo[slot] = (bits, z, zd, zdd);
-        self.memo.set(memo);
-        self.memo_next.set(slot ^ 1);
-        (z, zd, zdd)
-    }
-
-    /// `(z, ż, z̈)` at local time `s` from one half-angle `sin_cos` per harmonic (none at s = 0,
-    /// where it is exactly (0, 1)).
-    fn compute(&self, s: f64) -> (f64, f64, f64) {
         let mut d = 0.0; // y(τ₀+s) − y(τ₀) − ẏ(τ₀)s
         let mut dv = 0.0; // ẏ(τ₀+s) − ẏ(τ₀)
-        let mut acc = 0.0; // ÿ(τ₀+s)
-        let at_start = s.to_bits() == 0;
         for (h, &(s0, c0)) in self.drive.harmonics.iter().zip(&self.trig) {
             let delta = h.omega * s;
-            let (sh, ch) = if at_start {
-                (0.0, 1.0)
-            } else {
-                (0.5 * delta).sin_cos()
-            };
+            let (sh, ch) = (0.5 * delta).sin_cos();
             let one_minus_cos = 2.0 * sh * sh;
             let sin_d = 2.0 * sh * ch;
             // δ − sin δ: the series below |δ| = 1, else δ − 2 sin(δ/2) cos(δ/2) (no second sin).
@@ -406,22 +335,37 @@ impl Flight<'_> {
             };
             d += h.disp * (c0 * one_minus_cos - s0 * dms);
             dv += h.vel * (c0 * sin_d - s0 * one_minus_cos);
-            acc += h.acc * (c0 * (1.0 - one_minus_cos) - s0 * sin_d);
         }
         let a = self.drive.drag_acc;
         (
             self.z0 + self.zd0 * s - 0.5 * a * s * s - d,
             self.zd0 - a * s - dv,
-            -a - acc,
         )
     }
 
-    /// Gap rate ż(s) (m/s) and relative acceleration z̈(s) (m/s²), from the same evaluation as
-    /// [`Flight::state`].
+    /// Relative acceleration z̈(s) = −F/m − ÿ(τ₀+s), m/s².
+    #[inline]
+    pub fn accel(&self, s: f64) -> f64 {
+        self.rate_accel(s).1
+    }
+
+    /// Gap rate ż(s) (m/s) and relative acceleration z̈(s) (m/s²) from one half-angle
+    /// evaluation per harmonic.
     #[inline]
     pub fn rate_accel(&self, s: f64) -> (f64, f64) {
-        let (_, zd, zdd) = self.state(s);
-        (zd, zdd)
+        let mut dv = 0.0;
+        let mut acc = 0.0;
+        for (h, &(s0, c0)) in self.drive.harmonics.iter().zip(&self.trig) {
+            let (sh, ch) = (0.5 * h.omega * s).sin_cos();
+            let one_minus_cos = 2.0 * sh * sh;
+            let sin_d = 2.0 * sh * ch;
+            dv += h.vel * (c0 * sin_d - s0 * one_minus_cos);
+            acc += h.acc * (c0 * (1.0 - one_minus_cos) - s0 * sin_d);
+        }
+        (
+            self.zd0 - self.drive.drag_acc * s - dv,
+            -self.drive.drag_acc - acc,
+        )
     }
 
     /// A rigorous upper bound on how far the gap can move over `[0, len]` towards flank 0

@@ -196,10 +196,6 @@ pub struct Stepper {
     /// z̈ at the start of the current flight segment when known (after an impact), else NaN.
     acc0: f64,
     trig: Vec<(f64, f64)>,
-    /// (sin θ, cos θ) of every harmonic at every interval bound `table.bounds[i]`, harmonic
-    /// fastest: the start of every flight segment that begins an interval (most of them), as
-    /// [`Flight::restart`] would compute it.
-    bound_trig: Vec<(f64, f64)>,
     pub(super) stats: Stats,
     /// Events of the last advance; those from `next` on are still to be reported.
     pub(super) queue: Vec<Event>,
@@ -233,18 +229,9 @@ impl Stepper {
         k_end: u64,
         initial: Option<(f64, f64)>,
     ) -> Self {
-        let bound_trig = (table.bounds.iter())
-            .flat_map(|&b| {
-                drive
-                    .harmonics
-                    .iter()
-                    .map(move |h| (h.omega * b + h.phase).sin_cos())
-            })
-            .collect();
         let mut st = Self {
             drive,
             table,
-            bound_trig,
             pair,
             max_events: u64::MAX,
             k_end,
@@ -546,13 +533,13 @@ impl Stepper {
 
     /// Locates the first impact in the current interval, evaluating the flight in closed form.
     fn search(&mut self, z: f64, zd: f64, len: f64) -> Flown {
-        let mut f = Flight::with_trig(&self.drive, z, zd, std::mem::take(&mut self.trig));
-        if self.tau.to_bits() == self.table.bounds[self.iv].to_bits() {
-            let nh = self.drive.harmonics.len();
-            f.restart_with(&self.bound_trig[self.iv * nh..][..nh], z, zd);
-        } else {
-            f.restart(self.tau, z, zd);
-        }
+        let mut f = Flight {
+            drive: &self.drive,
+            z0: z,
+            zd0: zd,
+            trig: std::mem::take(&mut self.trig),
+        };
+        f.restart(self.tau, z, zd);
         let sign = self.table.sign[self.iv];
         let out = match locate(&f, (z, zd, self.acc0), sign, len, self.pair.0) {
             None => {
@@ -562,10 +549,12 @@ impl Stepper {
                     zd1,
                 }
             }
-            Some((s, flank)) => {
-                let (_, u, a) = f.state(s);
-                Flown::Hit { s, flank, u, a }
-            }
+            Some((s, flank)) => Flown::Hit {
+                s,
+                flank,
+                u: f.eval(s).1,
+                a: f.accel(s),
+            },
         };
         self.trig = f.trig;
         out
