@@ -464,9 +464,12 @@ export function startShell(panels) {
         setShareStatus(`Opened the ${doc.panel} state from the link${autoRun(doc.panel) || embed ? '' : ': press Run to compute it'}.`);
         if (embed) embedReady();
       } else if (figure) {
-        if (embed) enterEmbed(embedFor(wasm.figurePreset(figure).panel));
+        const panel = wasm.figurePreset(figure).panel;
+        if (embed) enterEmbed(embedFor(panel));
         openFigure(figure, true);
         if (embed) embedReady();
+        // A figure whose panel waits for Run (Fig. 17: tens of seconds) keeps its Run button, even chart only.
+        if (embed && !autoRun(panel)) document.body.dataset.embedRun = 'manual';
       } else if (embed) {
         const name = CHART_PANEL[embed] ? embed : MAIN_CHART.single;
         enterEmbed(name);
