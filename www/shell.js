@@ -13,6 +13,10 @@ import { setStatus } from './lib/status.js';
 import { frames as framesOf, layoutSize, onDrawn, onCleared } from './lib/charts.js';
 import { fmtValue } from './lib/format.js';
 import { errorText } from './lib/messages.js';
+import { attachZoom } from './lib/zoom.js';
+import { pngForm, captionFor } from './lib/export-png.js';
+import { attachReadoutTip } from './lib/readout-tip.js';
+import { watchStale } from './lib/stale.js';
 
 /** @typedef {import('./panels.js').PanelDecl} PanelDecl */
 /** @typedef {import('./lib/charts.js').PlotFrame} PlotFrame */
@@ -47,7 +51,7 @@ import { errorText } from './lib/messages.js';
  * @property {PanelDecl} decl
  * @property {(name: string) => void} showTab
  * @property {(fn: (name: string) => void) => void} onTab   called with the panel shown, on every tab change
- * @property {(panel: string, text: string, label: string) => void} open  opens a document in another panel and shows it
+ * @property {(panel: string, text: string, label: string, options?: { run?: boolean }) => void} open  opens a document in another panel and shows it (and runs it with `run`)
  * @property {(state: any) => void} shown  the panel shows a new result, computed from `state` (its
  *   document and view): the address takes that state, and Copy link / Save state fall back to it
  *   while the form is invalid. A failed or cancelled run calls nothing, so both keep the last result's.
@@ -61,6 +65,8 @@ const tabCallbacks = [];
 let runtimes = new Map();
 /** The state of the result each panel shows (by panel name), as it told `shown`. */
 const resultStates = new Map();
+/** Checks a panel's results for staleness again (by panel name; set by startShell). */
+const staleRefresh = new Map();
 /** Writes a panel's result state into the address (set by startShell; off in embed mode). */
 let writeAddress = (/** @type {string} */ _panel, /** @type {any} */ _state) => {};
 
@@ -126,19 +132,20 @@ export function panelContext(/** @type {PanelDecl} */ decl) {
     decl,
     showTab,
     onTab: (fn) => { tabCallbacks.push(fn); },
-    open(panel, text, label) {
+    open(panel, text, label, options = {}) {
       const target = runtimes.get(panel);
       if (!target || !target.open) throw new Error(`the ${panel} panel cannot open documents`);
       target.open(text, label);
       showTab(panel);
+      if (options.run) target.run();
     },
     shown(state) {
-      if (state === null) {
-        resultStates.delete(decl.name);
-        return;
+      if (state === null) resultStates.delete(decl.name);
+      else {
+        resultStates.set(decl.name, state);
+        writeAddress(decl.name, state);
       }
-      resultStates.set(decl.name, state);
-      writeAddress(decl.name, state);
+      staleRefresh.get(decl.name)?.();
     },
   };
   return ctx;
@@ -411,6 +418,32 @@ export function startShell(panels) {
 
   for (const [canvasId, spec] of charts) setUpChart(canvasId, spec);
 
+  // Results marked stale once a field is edited (www/lib/stale.js).
+  for (const decl of PANELS) {
+    const runtime = panels.get(decl.name);
+    if (!runtime) continue;
+    const watch = watchStale({ main: $(`panel-${decl.id}`), key: decl.stateKey, current: () => keepStatus(decl.name, () => runtime.getState()), shown: () => resultStates.get(decl.name) });
+    staleRefresh.set(decl.name, watch.refresh);
+  }
+  // Another tab: the header's messages and link were about the last one; the address takes the
+  // new tab's result (or its #hash), so a copied address is of the panel shown.
+  let tabShown = visiblePanel();
+  tabCallbacks.push((name) => {
+    if (name === tabShown) return;
+    tabShown = name;
+    if (document.body.dataset.shellReady !== 'true') return; // opening a link or figure
+    setShareStatus('');
+    $('share-link').hidden = true;
+    $('share-link').value = '';
+    if (embed) return;
+    const shownState = resultStates.get(name);
+    if (shownState) writeAddress(name, shownState);
+    else {
+      const hash = panelNamed(name)?.hash;
+      history.replaceState(null, '', `${location.href.replace(/#.*$/, '')}${hash ? `#${hash}` : ''}`);
+    }
+  });
+
   // ------------------------------------------------------------ embed mode
 
   /** Shows only the chart `name` (an embed name) and its panel's controls, no page chrome. */
@@ -518,15 +551,24 @@ function setUpChart(canvasId, spec) {
     }
     return undefined;
   });
+  const panelDecl = PANELS.find((p) => canvas.closest(`#panel-${p.id}`));
+  const pngDpi = pngForm({
+    canvas, tools, after: heading, title: spec.title, file: spec.file, save: downloadBlob, say: setShareStatus,
+    caption: () => captionFor(spec.title, panelDecl?.name || '', panelDecl ? resultStates.get(panelDecl.name) : null,
+      panel.closest('main')?.querySelector('select option[data-opened]:checked, select[id$="preset"] option:checked')?.textContent || ''),
+  });
   png.disabled = true;
   svg.disabled = true;
+  pngDpi.disabled = true;
   onDrawn(canvas, () => {
     png.disabled = false;
     svg.disabled = false;
+    pngDpi.disabled = false;
   });
   onCleared(canvas, () => {
     png.disabled = true;
     svg.disabled = true;
+    pngDpi.disabled = true;
     marker.hidden = true;
     cursor = null;
     pointsCache = new Map();
@@ -555,7 +597,7 @@ function setUpChart(canvasId, spec) {
   canvas.setAttribute('aria-describedby', readout.id);
   const hint = spec.items
     ? 'Hover a bar, or focus the chart and use ←/→, for its values.'
-    : `Hover or use ←/→ for the nearest point${spec.twoPlots ? ' (↑/↓ switch plots)' : ''}${spec.zoom ? '; drag across the diagram to zoom into that range and recompute it' : ''}.`;
+    : `Hover or use ←/→ for the nearest point${spec.twoPlots ? ' (↑/↓ switch plots)' : ''}${spec.zoom ? '; drag across the diagram to zoom into that range and recompute it' : '; drag a box to zoom'} (Shift-drag pans, double-click resets).`;
   readout.textContent = hint;
 
   const toLayout = (/** @type {MouseEvent} */ event) => {
@@ -602,6 +644,7 @@ function setUpChart(canvasId, spec) {
   const say = (/** @type {string} */ text) => {
     readout.textContent = text;
     canvas.dataset.readout = text;
+    tip.say(text);
   };
   /** The keyboard's next index among n items, `step` ±1 from the cursor (or from an end). */
   const stepIndex = (/** @type {number} */ n, /** @type {number} */ step) => (cursor && cursor.i >= 0 ? (cursor.i + step + n) % n : step > 0 ? 0 : n - 1);
@@ -639,8 +682,9 @@ function setUpChart(canvasId, spec) {
 
   /** @type {{ k: number, i: number } | null} */
   let cursor = null; // for the keyboard
+  const tip = attachReadoutTip(canvas, box);
   canvas.addEventListener('mousemove', (/** @type {MouseEvent} */ event) => {
-    if (drag) return;
+    if (zoomer.dragging()) return;
     const [x, y] = toLayout(event);
     if (spec.hit) {
       const text = spec.hit(x, y);
@@ -659,12 +703,13 @@ function setUpChart(canvasId, spec) {
       show(fr, k, { x: a.x.fromPx(x), y: a.y.fromPx(y), text: 'cursor' }, false);
     }
   });
-  canvas.addEventListener('mouseleave', () => { marker.hidden = true; });
+  canvas.addEventListener('mouseleave', () => { marker.hidden = true; tip.hide(); });
   canvas.addEventListener('keydown', (/** @type {KeyboardEvent} */ event) => {
     if (!['ArrowRight', 'ArrowLeft', 'ArrowUp', 'ArrowDown', 'Escape'].includes(event.key)) return;
     const frames = framesOf(canvas) || [];
     if (event.key === 'Escape') {
       marker.hidden = true;
+      tip.hide();
       cursor = null;
       readout.textContent = hint;
       return;
@@ -698,50 +743,7 @@ function setUpChart(canvasId, spec) {
     show(frames[k], k, points[i], true);
   });
 
-  // Zoom: drag across a frame; the chart's zoom(from, to) gets the range in its x units.
-  /** @type {{ k: number, x0: number, x1?: number } | null} */
-  let drag = null;
-  const zoom = spec.zoom;
-  if (zoom) {
-    const band = document.createElement('div');
-    band.className = 'zoom-band';
-    band.hidden = true;
-    box.append(band);
-    canvas.addEventListener('pointerdown', (/** @type {PointerEvent} */ event) => {
-      if (event.button !== 0) return;
-      const [x, y] = toLayout(event);
-      const k = frameAt(x, y);
-      if (k < 0) return;
-      drag = { k, x0: x };
-      canvas.setPointerCapture(event.pointerId);
-    });
-    canvas.addEventListener('pointermove', (/** @type {PointerEvent} */ event) => {
-      if (!drag) return;
-      const fr = /** @type {PlotFrame[]} */ (framesOf(canvas))[drag.k];
-      const [x] = toLayout(event);
-      const x1 = Math.min(Math.max(x, fr.left), fr.left + fr.width);
-      const [a] = toCss(Math.min(drag.x0, x1), 0);
-      const [b] = toCss(Math.max(drag.x0, x1), 0);
-      const [, top] = toCss(0, fr.top);
-      const [, bottom] = toCss(0, fr.top + fr.height);
-      Object.assign(band.style, { left: `${a}px`, width: `${b - a}px`, top: `${top}px`, height: `${bottom - top}px` });
-      band.hidden = false;
-      drag.x1 = x1;
-    });
-    const end = (/** @type {PointerEvent} */ event) => {
-      if (!drag) return;
-      const d = drag;
-      drag = null;
-      band.hidden = true;
-      if (event.type === 'pointercancel' || d.x1 === undefined || Math.abs(d.x1 - d.x0) < 6) return;
-      const fr = /** @type {PlotFrame[]} */ (framesOf(canvas))[d.k];
-      const a = frameAxes(fr).x;
-      const lo = a.fromPx(Math.min(d.x0, d.x1));
-      const hi = a.fromPx(Math.max(d.x0, d.x1));
-      readout.textContent = zoom(lo, hi);
-    };
-    canvas.addEventListener('pointerup', end);
-    canvas.addEventListener('pointercancel', end);
-  }
+  // Zoom and pan on every chart (www/lib/zoom.js); a chart's own zoom(from, to) recomputes an x range.
+  const zoomer = attachZoom({ canvas, box, tools, title: spec.title, recompute: spec.zoom, say: (text) => { readout.textContent = text; } });
 }
 

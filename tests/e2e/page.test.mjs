@@ -244,7 +244,9 @@ for (const target of targets) {
         // Derived radii: 64.125 mm split 36 : 29.
         assert.equal(await text(page, '#gb-s2-radii'), `${(64.125 * 36 / 65).toFixed(2)} / ${(64.125 * 29 / 65).toFixed(2)}`);
         assert.equal(await page.locator('#gb-period').inputValue(), '80');
-        assert.equal(await page.locator('#gb-l_basic').inputValue(), '63.09539524182583'); // the preset's fitted L_basic
+        // The preset's fitted L_basic: shown to 6 digits, exact underneath (it runs and links exactly).
+        assert.equal(await page.locator('#gb-l_basic').inputValue(), '63.0954');
+        assert.equal(await page.locator('#gb-l_basic').getAttribute('data-exact'), '63.09539524182583');
         assert.equal((await canvasStats(page, 'gb-chart')).drawn, 0, 'chart blank before the run');
 
         const first = await runGearbox(page);
@@ -332,7 +334,7 @@ for (const target of targets) {
       }
     });
 
-    test('gearbox: a clicked idler opens in the single-pair panel and runs to the same intensity', async () => {
+    test('gearbox: a clicked idler opens in the single-pair panel and runs there to the same intensity', async () => {
       const { context, page, check } = await open(target);
       try {
         await openGearbox(page);
@@ -350,11 +352,11 @@ for (const target of targets) {
         assert.equal(await page.locator('#drag_force').inputValue(), '0.4946');
         assert.equal(Number(await page.locator('#driver_radius').inputValue()).toFixed(4), (64.125 * 36 / 65).toFixed(4));
         // An input-shaft idler sees the input's excitation times the 5th-speed ratio 41/31.
-        const amplitude = Number(await page.locator('#h-amplitude-0').inputValue());
+        // Shown to 6 digits; the exact value is kept underneath and runs.
+        const amplitude = Number(await page.locator('#h-amplitude-0').getAttribute('data-exact'));
+        assert.equal(Number(await page.locator('#h-amplitude-0').inputValue()), Number(amplitude.toPrecision(6)));
         assert.ok(Math.abs(amplitude - 2 * Math.PI * 41 / 31) < 1e-9, `amplitude ${amplitude}`);
-        assert.equal(await text(page, '#sum-ipp'), '–', 'the old result is cleared');
-        assert.ok(await page.locator('#run').isEnabled());
-        await page.click('#run');
+        // The click runs it there at once (no Run press).
         await page.waitForFunction(() => /^Done/.test(document.getElementById('status').textContent), null, {
           timeout: 30_000,
         });

@@ -43,19 +43,81 @@ const drawnCallbacks = new WeakMap();
 const clearedCallbacks = new WeakMap();
 
 /**
- * Draws a chart with fn(canvas, pixelRatio) → frames and records them.
+ * The trailing `opts` of a wasm `draw…` export (docs/web.md, "Chart geometry"): `range` the zoom
+ * window in the chart's display units, `caption` a line drawn under the chart.
+ * @typedef {{ range?: { x?: [number, number], y?: [number, number] }, caption?: string }} DrawOpts
+ */
+/** @typedef {(c: HTMLCanvasElement, ratio: number, opts?: DrawOpts) => any} DrawFn */
+
+/** @type {WeakMap<HTMLCanvasElement, DrawFn>} */
+const drawFns = new WeakMap();
+/** @type {WeakMap<HTMLCanvasElement, DrawOpts['range']>} */
+const ranges = new WeakMap();
+
+/** The zoom window of c (display units), or undefined when it shows its whole data. */
+export const rangeOf = (/** @type {HTMLCanvasElement} */ c) => ranges.get(c);
+
+/**
+ * Sets c's zoom window (undefined: the whole data) and draws it again when it is drawn. Returns
+ * whether it was drawn.
+ * @param {HTMLCanvasElement} c
+ * @param {DrawOpts['range']} range
+ */
+export function setRange(c, range) {
+  if (range && (range.x || range.y)) ranges.set(c, range);
+  else ranges.delete(c);
+  return redraw(c);
+}
+
+/** The draw options for c's own canvas: its zoom window, if any (undefined otherwise). */
+const optsOf = (/** @type {HTMLCanvasElement} */ c) => {
+  const range = ranges.get(c);
+  return range ? { range } : undefined;
+};
+
+/**
+ * Draws a chart with fn(canvas, pixelRatio, opts) → frames and records them. `opts` carries the
+ * canvas's zoom window (www/lib/zoom.js) when it has one; fn passes it on as the draw export's
+ * trailing argument. fn is kept, so the chart can be drawn again (zoom) or onto another canvas
+ * (PNG export at a chosen resolution).
  * @template T
  * @param {HTMLCanvasElement} c
- * @param {(c: HTMLCanvasElement, ratio: number) => T} fn
+ * @param {(c: HTMLCanvasElement, ratio: number, opts?: DrawOpts) => T} fn
  * @returns {T}
  */
 export function paint(c, fn) {
-  const out = fn(c, Number(c.dataset.pixelRatio) || 1);
+  const out = fn(c, Number(c.dataset.pixelRatio) || 1, optsOf(c));
+  drawFns.set(c, fn);
   drawnFrames.set(c, Array.isArray(out) ? out : []);
   c.dataset.drawn = 'true';
   c.dataset.frames = JSON.stringify(drawnFrames.get(c)); // for scripts and tests
   for (const cb of drawnCallbacks.get(c) || []) cb();
   return out;
+}
+
+/** Draws c again with its last drawing function (and its zoom window); false when it is not drawn. */
+export function redraw(/** @type {HTMLCanvasElement} */ c) {
+  const fn = drawFns.get(c);
+  if (!fn || !drawnFrames.has(c)) return false;
+  paint(c, fn);
+  return true;
+}
+
+/**
+ * Draws c's chart onto `target` (a detached canvas of the wanted pixel size) laid out at
+ * target's size ÷ ratio, with c's zoom window and `extra` options; returns its frames. Nothing of
+ * c changes. Throws when c is not drawn.
+ * @param {HTMLCanvasElement} c
+ * @param {HTMLCanvasElement} target
+ * @param {number} ratio
+ * @param {DrawOpts} [extra]
+ */
+export function drawOnto(c, target, ratio, extra = {}) {
+  const fn = drawFns.get(c);
+  if (!fn || !drawnFrames.has(c)) throw new Error('the chart is not drawn');
+  const range = ranges.get(c);
+  const opts = { ...(range ? { range } : {}), ...extra };
+  return fn(target, ratio, Object.keys(opts).length ? opts : undefined);
 }
 
 /** Calls cb after every drawing of c (at once if it is drawn). */
@@ -68,6 +130,7 @@ export function onDrawn(/** @type {HTMLCanvasElement} */ c, /** @type {() => voi
 /** Forgets a canvas's chart (its result is gone): exports and read-outs are off until it is drawn again. */
 export function unpaint(/** @type {HTMLCanvasElement} */ c) {
   drawnFrames.delete(c);
+  drawFns.delete(c);
   delete c.dataset.drawn;
   delete c.dataset.frames;
   for (const cb of clearedCallbacks.get(c) || []) cb();

@@ -7,18 +7,21 @@
 // a pool of workers, navigator.hardwareConcurrency of them: a cold sweep hands out small chunks
 // of value indices (job `bifurcation.points`) to whichever worker is free; a continuation sweep
 // runs one worker per direction (job `bifurcation.continuation`, which reports each point as it
-// is computed). Points are kept by index and drawn progressively with drawBifurcation (about 4
-// times a second); Cancel terminates every worker of the pool. Exports: the points as CSV (units
+// is computed). Points are kept by index; while a sweep runs, the core draws the diagram's frame
+// only when its range must grow (from the points holding the extremes) and the new points are
+// plotted over it by the page (www/lib/layer.js), in slices, so the main thread never blocks on
+// a redraw of every point; the whole diagram is drawn by drawBifurcation when the run ends. Cancel terminates every worker of the pool. Exports: the points as CSV (units
 // in the header) and JSON. Below it, the periodic orbits of the same scenario and range
 // (www/panels/orbits.js): continued branches drawn over the diagram, bifurcations, multipliers
 // and basins of attraction.
 import { wasm } from '../lib/wasm.js';
 import { $, download, selectOpened, refusalWords } from '../lib/dom.js';
-import { fmt as fmt12 } from '../lib/format.js';
+import { fmt as fmt12, setExact, exactValue } from '../lib/format.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
-import { fitCanvas, paint } from '../lib/charts.js';
+import { fitCanvas, paint, frames, onDrawn, rangeOf } from '../lib/charts.js';
+import { pointLayer } from '../lib/layer.js';
 import { csvText } from '../lib/csv.js';
 import { checkWork, readLimits, fieldHints, showFieldHints, baseScenarioJson, jobLimit } from '../lib/limits.js';
 import { displayOf } from '../lib/units.js';
@@ -82,8 +85,8 @@ export function init(ctx) {
   function onParameter() {
     const p = param();
     const [a, b] = defaultRange(st.doc.scenario, p);
-    $('bif-from').value = fmt(a * p.scale);
-    $('bif-to').value = fmt(b * p.scale);
+    setExact($('bif-from'), a, p.scale);
+    setExact($('bif-to'), b, p.scale);
     units();
     validate();
   }
@@ -106,8 +109,9 @@ export function init(ctx) {
     const doc = {
       scenario: st.doc.scenario,
       parameter: p.name,
-      from: num('bif-from', 'From') / p.scale,
-      to: num('bif-to', 'To') / p.scale,
+      // The exact SI limits a document or link filled in, while the fields still show them.
+      from: exactValue($('bif-from'), num('bif-from', 'From') / p.scale),
+      to: exactValue($('bif-to'), num('bif-to', 'To') / p.scale),
       steps: num('bif-steps', 'Values'),
       start: $('bif-start').value,
       direction: $('bif-direction').value,
@@ -157,10 +161,99 @@ export function init(ctx) {
     return json;
   }
 
+  // ------------------------------------------------------------ drawing while a sweep runs
+
+  const layer = pointLayer(canvas);
+  /** Points arrived since the layer last took them: [direction, point]. @type {[string, any][]} */
+  let fresh = [];
+  let liveDrawing = false; // the live frame is being painted (not a zoom's redraw)
+  let reframe = true; // the layer's frame must be drawn again (new run, resize, view, zoom)
+  /** @type {Record<string, string>} */
+  const CLASS_COLOURS = { periodic: 'rgb(31,94,168)', periodic_sticking: 'rgb(44,160,44)', chaotic: 'rgb(200,40,40)', aperiodic: 'rgb(148,103,189)', no_impact: 'rgb(150,150,150)' };
+  /** @type {Record<string, string>} */
+  const BRANCH_COLOURS = { forward: 'rgb(31,94,168)', backward: 'rgb(230,120,0)' };
+  /** A point's layer item: its value (display units) and its impacts' quantity, in the chart's colour. */
+  const layerItem = (/** @type {string} */ dir, /** @type {any} */ p) => {
+    const v = /** @type {import('../../packaging/node/rattlelab').SweepValidation} */ (st.view);
+    const disp = $('bif-quantity').value === 'displacement';
+    const colour = $('bif-colouring').value === 'motion' ? CLASS_COLOURS[p.motion.class] || 'rgb(0,0,0)' : BRANCH_COLOURS[dir];
+    return { x: p.value * v.display.scale, ys: disp ? p.x.map((/** @type {number} */ x) => x * 1e3) : p.intensity, colour };
+  };
+  /**
+   * The few points that set the diagram's frame and legend: per branch, those with the smallest
+   * and largest plotted value and the first of each motion class. The core lays the frame out
+   * from them exactly as from every point (the range is the extremes'), at a cost that does not
+   * grow with the sweep.
+   * @returns {import('../../packaging/node/rattlelab').BifurcationData}
+   */
+  function frameData() {
+    const disp = $('bif-quantity').value === 'displacement';
+    const full = chartDataOf([]);
+    full.branches = (/** @type {('forward' | 'backward')[]} */ (['forward', 'backward'])).filter((d) => st.points[d].size > 0).map((d) => {
+      /** @type {Map<number, any>} */
+      const keep = new Map();
+      let lo = null;
+      let hi = null;
+      let loV = Infinity;
+      let hiV = -Infinity;
+      const seen = new Set();
+      for (const p of st.points[d].values()) {
+        const vals = disp ? p.x : p.intensity;
+        for (const y of vals) {
+          if (y < loV) { loV = y; lo = p; }
+          if (y > hiV) { hiV = y; hi = p; }
+        }
+        if (!seen.has(p.motion.class)) {
+          seen.add(p.motion.class);
+          keep.set(p.index, p);
+        }
+      }
+      if (lo) keep.set(lo.index, lo);
+      if (hi) keep.set(hi.index, hi);
+      return { direction: d, points: [...keep.values()].sort((p, q) => p.index - q.index) };
+    });
+    return full;
+  }
+  /** Draws the new points over the diagram; the frame again (and every point) when one falls outside it. */
+  function drawLive() {
+    const fr = layer.frame();
+    const items = fresh.map(([d, p]) => layerItem(d, p));
+    fresh = [];
+    // A point outside the frame's y range (unless the user zoomed it) needs a larger frame.
+    const [ylo, yhi] = fr ? [Math.min(...fr.y), Math.max(...fr.y)] : [0, 0];
+    const zoomedY = Boolean(rangeOf(canvas)?.y);
+    const outside = (/** @type {{ x: number, ys: ArrayLike<number> }} */ it) => !zoomedY && Array.from(it.ys).some((y) => y < ylo || y > yhi);
+    if (reframe || !fr || items.some(outside)) {
+      reframe = false;
+      liveDrawing = true;
+      try {
+        paint(canvas, (c, r, o) => wasm.drawBifurcation(c, frameData(), $('bif-quantity').value, $('bif-colouring').value, r, o));
+      } finally {
+        liveDrawing = false;
+      }
+      layer.begin(/** @type {import('../lib/charts.js').PlotFrame[]} */ (frames(canvas))[0]);
+      /** @type {{ x: number, ys: ArrayLike<number>, colour: string }[]} */
+      const all = [];
+      for (const d of ['forward', 'backward']) for (const p of st.points[d].values()) all.push(layerItem(d, p));
+      layer.add(all);
+    } else layer.add(items);
+  }
+  // A zoom's redraw while a sweep runs: the layer's frame must follow it.
+  onDrawn(canvas, () => {
+    if (st.running && !liveDrawing) {
+      reframe = true;
+      scheduleDraw();
+    }
+  });
+
   /** @returns {import('../../packaging/node/rattlelab').BifurcationData} */
   function chartData() {
+    return chartDataOf(null);
+  }
+  /** The diagram's data with every point (`only` null) or with the branches `only`. */
+  function chartDataOf(/** @type {any[] | null} */ only) {
     const view = st.view;
-    const branches = view ? (/** @type {('forward' | 'backward')[]} */ (['forward', 'backward']))
+    const branches = only ? only : view ? (/** @type {('forward' | 'backward')[]} */ (['forward', 'backward']))
       .filter((d) => st.points[d].size > 0)
       // In index order, so the picture does not depend on which worker finished first.
       .map((d) => ({ direction: d, points: [...st.points[d].values()].sort((p, q) => p.index - q.index) })) : [];
@@ -174,9 +267,20 @@ export function init(ctx) {
     st.drawTimer = 0;
     if ((!st.view && !st.overlay) || $(`panel-${ctx.decl.id}`).hidden) return;
     $('bif-placeholder').hidden = true;
+    const before = `${canvas.width}x${canvas.height}`;
     fitCanvas(canvas, 0.46, 340, 640);
     try {
-      paint(canvas, (c, r) => wasm.drawBifurcation(c, chartData(), $('bif-quantity').value, $('bif-colouring').value, r));
+      if (st.running) {
+        if (`${canvas.width}x${canvas.height}` !== before) reframe = true;
+        drawLive();
+        return;
+      }
+      layer.clear();
+      reframe = true;
+      // The whole diagram, once (marked for scripts: tests/e2e/stalls.test.mjs times it apart).
+      performance.mark('rattlelab-full-draw-start');
+      paint(canvas, (c, r, o) => wasm.drawBifurcation(c, chartData(), $('bif-quantity').value, $('bif-colouring').value, r, o));
+      performance.mark('rattlelab-full-draw-end');
     } catch (e) {
       setStatus(`Cannot draw the diagram: ${errorText(e)}`, true);
     }
@@ -199,6 +303,8 @@ export function init(ctx) {
     const previous = st.view && count() > 0 ? { view: st.view, points: st.points, coldDir: st.coldDir } : null;
     st.view = wasm.validateSweep(json);
     st.points = { forward: new Map(), backward: new Map() };
+    fresh = [];
+    reframe = true;
     st.running = true;
     st.cancelled = false;
     $('bif-run').disabled = true;
@@ -239,10 +345,14 @@ export function init(ctx) {
       await pool.run(jobs, { size: workers, onReply: (msg) => {
         if (token !== st.token) return;
         if (msg.type === 'points') {
-          for (const p of msg.points) st.points[/** @type {string} */ (st.coldDir)].set(p.index, p);
+          for (const p of msg.points) {
+            st.points[/** @type {string} */ (st.coldDir)].set(p.index, p);
+            fresh.push([/** @type {string} */ (st.coldDir), p]);
+          }
           progress();
         } else if (msg.type === 'point') {
           st.points[msg.direction].set(msg.point.index, msg.point);
+          fresh.push([msg.direction, msg.point]);
           progress();
         }
       } });
@@ -352,8 +462,8 @@ export function init(ctx) {
     st.params = parameterList(doc.scenario.excitation.harmonics.length);
     fillParameterSelect($('bif-parameter'), st.params, canonical(doc.parameter));
     const p = param();
-    $('bif-from').value = fmt(doc.from * p.scale);
-    $('bif-to').value = fmt(doc.to * p.scale);
+    setExact($('bif-from'), doc.from, p.scale);
+    setExact($('bif-to'), doc.to, p.scale);
     $('bif-steps').value = String(doc.steps);
     const run = { ...(doc.scenario.run || {}), ...(doc.run || {}) };
     $('bif-transient').value = String(run.transient_periods ?? 200);
@@ -420,8 +530,11 @@ export function init(ctx) {
       const from = Math.max(lo, a);
       const to = Math.min(hi, b);
       if (!(to > from)) return 'That range is outside the swept values.';
-      $('bif-from').value = fmt(from);
-      $('bif-to').value = fmt(to);
+      for (const [id, v] of [['bif-from', from], ['bif-to', to]]) {
+        const input = $(/** @type {string} */ (id));
+        input.value = fmt(/** @type {number} */ (v));
+        delete input.dataset.exact;
+      }
       if (!validate()) return 'That range cannot be swept: see the message under the form.';
       form.requestSubmit();
       return `Zoom: ${v.display.label} from ${fmt(from)} to ${fmt(to)} ${v.display.unit}, recomputing with ${$('bif-steps').value} values.`;
@@ -469,8 +582,8 @@ export function init(ctx) {
     run();
   });
   $('bif-cancel').addEventListener('click', cancel);
-  $('bif-quantity').addEventListener('change', draw);
-  $('bif-colouring').addEventListener('change', draw);
+  $('bif-quantity').addEventListener('change', () => { reframe = true; draw(); });
+  $('bif-colouring').addEventListener('change', () => { reframe = true; draw(); });
   $('bif-csv').addEventListener('click', exportCsv);
   $('bif-json').addEventListener('click', exportJson);
   ctx.onTab((name) => {

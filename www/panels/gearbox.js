@@ -9,11 +9,11 @@
 // from the error's detail) and Run is refused. Run sends the JSON to this panel's own worker
 // (job `gearbox.run`); the result comes back as the GearboxNoise object, drawn with
 // drawGearboxTotals and listed in a table. Clicking an idler (table or chart) opens
-// gearboxIdlerScenario(json, stage, speed) in the single-pair panel.
+// gearboxIdlerScenario(json, stage, speed) in the single-pair panel and runs it.
 import { wasm } from '../lib/wasm.js';
 import { $, el, download, fillOptions, refusalWords } from '../lib/dom.js';
-import { fmt, ordinal } from '../lib/format.js';
-import { field, toSI, fromSI, displayOf } from '../lib/units.js';
+import { fmt, ordinal, setExact, exactValue } from '../lib/format.js';
+import { field, toSI, displayOf } from '../lib/units.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool, Cancelled } from '../lib/jobs.js';
@@ -90,15 +90,12 @@ export function init(ctx) {
     },
   });
 
-  // A value in display units: exact (shortest round trip) when no unit conversion is involved,
-  // else rounded to 12 digits so 0.0002 m shows as 0.2 mm, not 0.19999999999999998.
-  const show = (/** @type {number} */ v, /** @type {number} */ factor) => (factor === 1 ? String(v) : fmt(fromSI(v, factor)));
 
   // ---------------------------------------------------------------- worker
 
   const pool = createPool({ warm: 1, onReady });
   const limits = readLimits(wasm);
-  const harmonics = harmonicsTable({ body: $('gb-harmonics'), idPrefix: 'gb-h-', onChange: () => validate(), setValue: (input, v) => { input.value = show(v, 1); } });
+  const harmonics = harmonicsTable({ body: $('gb-harmonics'), idPrefix: 'gb-h-', onChange: () => validate(), setValue: (input, v) => setExact(input, v, 1) });
 
   function onReady() {
     if (state.runWhenReady) {
@@ -141,7 +138,8 @@ export function init(ctx) {
           input.step = col.step || 'any';
           input.inputMode = 'decimal';
           const v = col.key === 'drag_force' ? stageDrag(stage) : stage[col.key];
-          input.value = v === null || v === undefined ? '' : show(v, col.factor);
+          if (v === null || v === undefined) input.value = '';
+          else setExact(/** @type {HTMLInputElement} */ (input), v, col.factor);
         }
       }
       input.id = `gb-s${k}-${col.key}`;
@@ -208,10 +206,10 @@ export function init(ctx) {
   function fillForm(/** @type {import("../../packaging/node/rattlelab").GearboxValidation} */ normalised) {
     stagesBody.replaceChildren();
     normalised.stages.forEach((/** @type {any} */ stage, /** @type {number} */ k) => addStageRow(stage, k));
-    $('gb-period').value = fmt(fromSI(normalised.excitation.period, 1e3));
+    setExact($('gb-period'), normalised.excitation.period, 1e3);
     harmonics.fill(normalised.excitation.harmonics);
-    $('gb-k').value = show(normalised.noise.k, 1);
-    $('gb-l_basic').value = show(normalised.noise.l_basic, 1);
+    setExact($('gb-k'), normalised.noise.k, 1);
+    setExact($('gb-l_basic'), normalised.noise.l_basic, 1);
     $('gb-notes').textContent = normalised.notes || 'This gearbox states no assumptions.';
     const run = normalised.run;
     $('gb-run-note').textContent =
@@ -234,13 +232,14 @@ export function init(ctx) {
     const doc = JSON.parse(JSON.stringify(state.raw));
     delete doc.engine;
     doc.excitation = {
-      period: toSI(number($('gb-period'), 'Base period: enter a number'), 1e3),
-      harmonics: harmonics.values((input, label) => number(input, `${label}: enter a number`)),
+      // Fields keep the exact values a document filled in until edited (www/lib/format.js).
+      period: exactValue($('gb-period'), toSI(number($('gb-period'), 'Base period: enter a number'), 1e3)),
+      harmonics: harmonics.values((input, label) => exactValue(input, number(input, `${label}: enter a number`))),
     };
     doc.noise = {
       ...(doc.noise || {}),
-      k: number($('gb-k'), 'Correction factor k: enter a number'),
-      l_basic: number($('gb-l_basic'), 'Basic level L_basic: enter a number'),
+      k: exactValue($('gb-k'), number($('gb-k'), 'Correction factor k: enter a number')),
+      l_basic: exactValue($('gb-l_basic'), number($('gb-l_basic'), 'Basic level L_basic: enter a number')),
     };
     doc.stages = doc.stages.map((/** @type {any} */ base, /** @type {number} */ k) => {
       const st = { ...base };
@@ -255,7 +254,7 @@ export function init(ctx) {
         } else if (col.kind === 'shaft') {
           st.idler_shaft = input.value;
         } else {
-          st[col.key] = toSI(number(input, `Stage ${stageName(k)}: ${col.words}: enter a number`), col.factor);
+          st[col.key] = exactValue(input, toSI(number(input, `Stage ${stageName(k)}: ${col.words}: enter a number`), col.factor));
         }
       }
       return st;
@@ -495,8 +494,8 @@ export function init(ctx) {
     $('gb-chart-placeholder').hidden = true;
     fitCanvas(canvas, 0.42, 340, 520, 560);
     try {
-      paint(canvas, (c, ratio) => {
-        state.regions = wasm.drawGearboxTotals(c, state.result, ratio);
+      paint(canvas, (c, ratio, o) => {
+        state.regions = wasm.drawGearboxTotals(c, state.result, ratio, o);
         return [];
       });
       // The bars' boxes (CSS px of the chart's layout), for the chart's click targets and for tests.
@@ -580,7 +579,8 @@ export function init(ctx) {
     if (!state.resultJson) return;
     try {
       const text = wasm.gearboxIdlerScenario(state.resultJson, stage, speed);
-      ctx.open('single', text, `Gearbox: idler ${speedName(stage)} in ${speedName(speed)} speed`);
+      // It opens in the single-pair tab and runs there at once (its result is the idler's).
+      ctx.open('single', text, `Gearbox: idler ${speedName(stage)} in ${speedName(speed)} speed`, { run: true });
     } catch (e) {
       setStatus(`Cannot open that idler: ${errorText(e)}`, true);
     }

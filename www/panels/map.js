@@ -8,7 +8,7 @@
 // CSV (units in the header) and JSON.
 import { wasm } from '../lib/wasm.js';
 import { $, download, selectOpened, refusalWords } from '../lib/dom.js';
-import { fmt as fmt12 } from '../lib/format.js';
+import { fmt as fmt12, setExact, exactValue } from '../lib/format.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
@@ -77,8 +77,8 @@ export function init(ctx) {
   function setAxis(/** @type {string} */ a, /** @type {number[] | null} */ range, /** @type {number} */ steps) {
     const p = axisParam(a);
     const [lo, hi] = range || defaultRange(st.base, p);
-    $(`map-${a}-from`).value = fmt(lo * p.scale);
-    $(`map-${a}-to`).value = fmt(hi * p.scale);
+    setExact($(`map-${a}-from`), lo, p.scale);
+    setExact($(`map-${a}-to`), hi, p.scale);
     if (steps) $(`map-${a}-steps`).value = String(steps);
     form.querySelectorAll(`[data-unit="map-${a}"]`).forEach((/** @type {Element} */ el) => { el.textContent = p.unit; });
   }
@@ -100,7 +100,10 @@ export function init(ctx) {
     const axis = (/** @type {string} */ a) => {
       const p = axisParam(a);
       const A = a.toUpperCase();
-      return { parameter: p.name, from: num(`map-${a}-from`, `${A} from`) / p.scale, to: num(`map-${a}-to`, `${A} to`) / p.scale, steps: num(`map-${a}-steps`, `${A} values`) };
+      // The exact SI limits a document or link filled in, while the fields still show them.
+      const from = exactValue($(`map-${a}-from`), num(`map-${a}-from`, `${A} from`) / p.scale);
+      const to = exactValue($(`map-${a}-to`), num(`map-${a}-to`, `${A} to`) / p.scale);
+      return { parameter: p.name, from, to, steps: num(`map-${a}-steps`, `${A} values`) };
     };
     const doc = {
       scenario: st.base,
@@ -160,7 +163,7 @@ export function init(ctx) {
     $('map-placeholder').hidden = true;
     fitCanvas(canvas, 0.5, 360, 680);
     try {
-      paint(canvas, (c, r) => wasm.drawRegimeMap(c, mapData(), $('map-metric').value, r));
+      paint(canvas, (c, r, o) => wasm.drawRegimeMap(c, mapData(), $('map-metric').value, r, o));
     } catch (e) {
       setStatus(`Cannot draw the map: ${errorText(e)}`, true);
     }

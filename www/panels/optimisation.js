@@ -628,7 +628,7 @@ export function init(ctx) {
     renderTable();
     renderStatistics();
     if (!state.visible) return;
-    const draw = (/** @type {string} */ canvasId, /** @type {string} */ placeholderId, /** @type {number} */ ratio, /** @type {number} */ min, /** @type {number} */ max, /** @type {boolean} */ ok, /** @type {(c: HTMLCanvasElement, ratio: number) => unknown} */ fn) => {
+    const draw = (/** @type {string} */ canvasId, /** @type {string} */ placeholderId, /** @type {number} */ ratio, /** @type {number} */ min, /** @type {number} */ max, /** @type {boolean} */ ok, /** @type {(c: HTMLCanvasElement, ratio: number, o?: any) => unknown} */ fn) => {
       const c = $(canvasId);
       $(placeholderId).hidden = ok;
       if (!ok) {
@@ -643,19 +643,19 @@ export function init(ctx) {
         setStatus(`Cannot draw the chart: ${errorText(e)}`, true);
       }
     };
-    draw('opt-conv', 'opt-conv-placeholder', 0.42, 320, 520, has || failed.length > 0, (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio) => wasm.drawOptimizationConvergence(c, convergenceData(), ratio));
+    draw('opt-conv', 'opt-conv-placeholder', 0.42, 320, 520, has || failed.length > 0, (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio, /** @type {any} */ o) => wasm.drawOptimizationConvergence(c, convergenceData(), ratio, o));
     const best = bestRun();
-    draw('opt-totals', 'opt-totals-placeholder', 0.62, 300, 460, Boolean(best), (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio) => wasm.drawDesignTotals(c, totalsData(), ratio));
+    draw('opt-totals', 'opt-totals-placeholder', 0.62, 300, 460, Boolean(best), (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio, /** @type {any} */ o) => wasm.drawDesignTotals(c, totalsData(), ratio, o));
     $('opt-totals-note').textContent = best ? `best overall: ${ALG_NAME[best.algorithm]}, ${(best.best.worst_db - r.initial.worst_db).toFixed(2)} dB` : '';
     const sbo = r && r.runs.sbo && r.runs.sbo.status !== 'failed' ? r.runs.sbo : null;
     const steps = sbo && sbo.sbo_steps ? sbo.sbo_steps : [];
-    draw('opt-fit', 'opt-fit-placeholder', 0.62, 300, 460, steps.length > 0, (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio) => wasm.drawKrigingFit(c, { steps }, ratio));
+    draw('opt-fit', 'opt-fit-placeholder', 0.62, 300, 460, steps.length > 0, (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio, /** @type {any} */ o) => wasm.drawKrigingFit(c, { steps }, ratio, o));
     const last = steps.length ? steps[steps.length - 1] : null;
     $('opt-fit-note').textContent = sbo
       ? `${sbo.sbo_initial ? sbo.sbo_initial.length : 0} initial points + ${steps.length} infill steps${last && Number.isFinite(last.loo_rmse) ? `; LOO RMSE ${last.loo_rmse.toFixed(3)} dB` : ''}`
       : '';
     const st = r && r.statistics;
-    draw('opt-stats', 'opt-stats-placeholder', 0.42, 320, 520, Boolean(st && st.algorithms.some((/** @type {any} */ a) => a.runs >= 2)), (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio) => wasm.drawOptimizationStatistics(c, statisticsChartData(), ratio));
+    draw('opt-stats', 'opt-stats-placeholder', 0.42, 320, 520, Boolean(st && st.algorithms.some((/** @type {any} */ a) => a.runs >= 2)), (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ ratio, /** @type {any} */ o) => wasm.drawOptimizationStatistics(c, statisticsChartData(), ratio, o));
   }
 
   /** The table of median [Q1, Q3] of the final best per algorithm, and the pairwise wins. */

@@ -120,7 +120,7 @@ export function mountOrbits(host) {
     $('bif-mult-placeholder').hidden = true;
     fitCanvas(multCanvas, 0.5, 340, 560);
     try {
-      paint(multCanvas, (c, r) => wasm.drawMultipliers(c, st.cont, r));
+      paint(multCanvas, (c, r, o) => wasm.drawMultipliers(c, st.cont, r, o));
     } catch (e) {
       contStatus(`Cannot draw the multipliers: ${errorText(e)}`, true);
     }
@@ -299,7 +299,7 @@ export function mountOrbits(host) {
     $('bif-basins-placeholder').hidden = true;
     fitCanvas(basinsCanvas, 0.5, 340, 560);
     try {
-      paint(basinsCanvas, (c, r) => wasm.drawBasins(c, st.basins, r));
+      paint(basinsCanvas, (c, r, o) => wasm.drawBasins(c, st.basins, r, o));
     } catch (e) {
       basinsStatus(`Cannot draw the basins: ${errorText(e)}`, true);
     }

@@ -181,7 +181,7 @@ export function init(ctx) {
     $('runup-placeholder').hidden = true;
     fitCanvas(chart, 0.48, 340, 620);
     try {
-      paint(chart, (c, r) => core.drawRunup(c, metricData(), $('runup-metric').value, r));
+      paint(chart, (c, r, o) => core.drawRunup(c, metricData(), $('runup-metric').value, r, o));
     } catch (e) {
       setStatus(`Cannot draw the run-up chart: ${errorText(e)}`, true);
     }
@@ -192,7 +192,7 @@ export function init(ctx) {
     } else {
       fitCanvas(campbell, 0.48, 340, 620);
       try {
-        paint(campbell, (c, r) => core.drawCampbell(c, st.result.campbell, $('runup-scale').value, r));
+        paint(campbell, (c, r, o) => core.drawCampbell(c, st.result.campbell, $('runup-scale').value, r, o));
       } catch (e) {
         setStatus(`Cannot draw the Campbell diagram: ${errorText(e)}`, true);
       }

@@ -218,7 +218,7 @@ export function mountSensitivity(ctx, hooks) {
     $('opt-sens-placeholder').hidden = true;
     fitCanvas(c, 0.42, 320, 480);
     try {
-      paint(c, (canvas, ratio) => wasm.drawSensitivity(canvas, chartData(), ratio));
+      paint(c, (canvas, ratio, o) => wasm.drawSensitivity(canvas, chartData(), ratio, o));
     } catch (e) {
       unpaint(c);
       setStatus(`Cannot draw the chart: ${errorText(e)}`, true);

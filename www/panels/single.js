@@ -8,8 +8,8 @@
 // drawn here (plotters measures text through the DOM, so charts are drawn on the main thread).
 import { wasm } from '../lib/wasm.js';
 import { $ } from '../lib/dom.js';
-import { fmt } from '../lib/format.js';
-import { field, toSI, fromSI, displayOf } from '../lib/units.js';
+import { fmt, setExact } from '../lib/format.js';
+import { field, toSI, displayOf } from '../lib/units.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool, Cancelled } from '../lib/jobs.js';
@@ -62,21 +62,6 @@ const CLASS_WORDS = {
   chaotic: 'chaotic',
   aperiodic: 'not periodic (λ ≤ 0)',
 };
-
-/**
- * Shows an SI value in a field in display units (rounded to 12 digits, so 0.0003 m reads
- * 0.3 mm) and remembers the exact value: until the field is edited, the form reads back the
- * exact number (2π stays 2π, a mass derived from an inertia keeps every digit), so a preset, a
- * link or a file runs exactly what it says.
- * @param {HTMLInputElement} input
- * @param {number} si
- * @param {number} factor  display = SI × factor
- */
-function setExact(input, si, factor) {
-  input.value = fmt(fromSI(si, factor));
-  input.dataset.exact = String(si);
-  input.dataset.shown = input.value;
-}
 
 /** @param {import('../shell.js').PanelContext} ctx @returns {import('../shell.js').PanelRuntime} */
 export function init(ctx) {
@@ -388,7 +373,7 @@ export function init(ctx) {
     $('chart-placeholder').hidden = true;
     fitCanvas(canvas, 0.5, 320, 560);
     try {
-      paint(canvas, (c, r) => wasm.drawTimeResponse(c, state.lastSeries, r));
+      paint(canvas, (c, r, o) => wasm.drawTimeResponse(c, state.lastSeries, r, o));
     } catch (e) {
       setStatus(`Cannot draw the chart: ${errorText(e)}`, true);
     }
@@ -400,11 +385,11 @@ export function init(ctx) {
     const a = state.lastAnalysis;
     if (!a) return;
     document.querySelectorAll(`#panel-${ctx.decl.id} [data-placeholder]`).forEach((p) => { /** @type {HTMLElement} */ (p).hidden = true; });
-    /** @type {[string, number, number, number, (c: HTMLCanvasElement, r: number) => unknown][]} */
+    /** @type {[string, number, number, number, (c: HTMLCanvasElement, r: number, o?: any) => unknown][]} */
     const draws = [
-      ['phase-chart', 0.47, 300, 520, (c, r) => wasm.drawPhaseMap(c, a.maps, $('phase-coords').value, r)],
-      ['poincare-chart', 0.42, 280, 460, (c, r) => wasm.drawPoincareMap(c, a.maps, r)],
-      ['spectrum-chart', 0.42, 280, 460, (c, r) => wasm.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r)],
+      ['phase-chart', 0.47, 300, 520, (c, r, o) => wasm.drawPhaseMap(c, a.maps, $('phase-coords').value, r, o)],
+      ['poincare-chart', 0.42, 280, 460, (c, r, o) => wasm.drawPoincareMap(c, a.maps, r, o)],
+      ['spectrum-chart', 0.42, 280, 460, (c, r, o) => wasm.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r, o)],
     ];
     for (const [id, ratio, min, max, draw] of draws) {
       const c = $(id);

@@ -204,7 +204,7 @@ export function initTraceImport({ mount, onUse }) {
     const canvas = q('trace-chart');
     fitCanvas(canvas, 0.75, 220, 420, 280);
     try {
-      paint(canvas, (c, ratio) => wasm.drawTrace(c, r, ratio));
+      paint(canvas, (c, ratio, o) => wasm.drawTrace(c, r, ratio, o));
     } catch (e) {
       showError(describe(e).text);
     }
