@@ -69,6 +69,16 @@ export function setRange(c, range) {
   return redraw(c);
 }
 
+/** @type {WeakMap<HTMLCanvasElement, number>} */
+const drawMs = new WeakMap();
+
+/**
+ * The pause (ms) before the next redraw of c while a job streams results into it: `base`, or four
+ * times its last drawing's duration when that is longer, so redrawing a chart whose drawing
+ * grows with the data never takes more than a fifth of the main thread.
+ */
+export const liveDelay = (/** @type {HTMLCanvasElement} */ c, /** @type {number} */ base) => Math.max(base, 4 * (drawMs.get(c) || 0));
+
 /** The draw options for c's own canvas: its zoom window, if any (undefined otherwise). */
 const optsOf = (/** @type {HTMLCanvasElement} */ c) => {
   const range = ranges.get(c);
@@ -86,7 +96,9 @@ const optsOf = (/** @type {HTMLCanvasElement} */ c) => {
  * @returns {T}
  */
 export function paint(c, fn) {
+  const t0 = performance.now();
   const out = fn(c, Number(c.dataset.pixelRatio) || 1, optsOf(c));
+  drawMs.set(c, performance.now() - t0);
   drawFns.set(c, fn);
   drawnFrames.set(c, Array.isArray(out) ? out : []);
   c.dataset.drawn = 'true';

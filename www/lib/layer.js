@@ -34,6 +34,27 @@ export function pointLayer(canvas) {
   let size = 2; // marker size in CSS px
   let raf = 0;
   let plotted = 0;
+  // The layer's pixels, written directly (one putImageData of the changed rows per animation
+  // frame): thousands of fillRect calls would each be rasterised by the browser afterwards, in a
+  // task of its own that grows with the points.
+  /** @type {ImageData | null} */
+  let image = null;
+  /** @type {Uint32Array} */
+  let pixels = new Uint32Array(0);
+  /** @type {Map<string, number>} */
+  const colours = new Map();
+  /** A CSS colour `rgb(r,g,b)` or `#rrggbb` as an opaque pixel of the image (RGBA bytes in memory). */
+  const pixelOf = (/** @type {string} */ css) => {
+    let v = colours.get(css);
+    if (v === undefined) {
+      const m = /^rgb\((\d+),\s*(\d+),\s*(\d+)\)$/.exec(css) || /^#(..)(..)(..)$/.exec(css);
+      const [r, g, b] = m ? m.slice(1, 4).map((x) => (css[0] === '#' ? parseInt(x, 16) : Number(x))) : [0, 0, 0];
+      const bytes = new Uint8Array([r, g, b, 255]);
+      v = new Uint32Array(bytes.buffer)[0];
+      colours.set(css, v);
+    }
+    return v;
+  };
 
   /** Puts the layer exactly over the canvas, at its pixel size, cleared. */
   function sync() {
@@ -43,35 +64,44 @@ export function pointLayer(canvas) {
     over.style.top = `${canvas.offsetTop}px`;
     over.style.width = `${canvas.clientWidth}px`;
     over.style.height = `${canvas.clientHeight}px`;
+    const g = /** @type {CanvasRenderingContext2D} */ (over.getContext('2d'));
+    image = over.width > 0 && over.height > 0 ? g.createImageData(over.width, over.height) : null;
+    pixels = image ? new Uint32Array(image.data.buffer) : new Uint32Array(0);
   }
 
   function pump() {
     raf = 0;
-    if (!frame) return;
-    const g = /** @type {CanvasRenderingContext2D} */ (over.getContext('2d'));
+    if (!frame || !image) return;
     const ratio = Number(canvas.dataset.pixelRatio) || 1;
     const a = frameAxes(frame);
     const fr = frame;
+    const w = image.width;
+    const h = image.height;
+    const s = Math.max(1, Math.round(size * ratio));
     const t0 = performance.now();
-    const s = size * ratio;
-    let colour = '';
+    let top = h;
+    let bottom = -1;
     while (head < queue.length) {
       const item = queue[head++];
       const px = a.x.toPx(item.x);
       if (px >= fr.left && px <= fr.left + fr.width) {
-        if (item.colour !== colour) {
-          colour = item.colour;
-          g.fillStyle = colour;
-        }
-        const cx = Math.round(px * ratio - s / 2);
+        const colour = pixelOf(item.colour);
+        const x0 = Math.max(0, Math.min(w - s, Math.round(px * ratio - s / 2)));
         for (let k = 0; k < item.ys.length; k++) {
           const py = a.y.toPx(item.ys[k]);
           if (!(py >= fr.top && py <= fr.top + fr.height)) continue;
-          g.fillRect(cx, Math.round(py * ratio - s / 2), s, s);
+          const y0 = Math.max(0, Math.min(h - s, Math.round(py * ratio - s / 2)));
+          for (let dy = 0; dy < s; dy++) pixels.fill(colour, (y0 + dy) * w + x0, (y0 + dy) * w + x0 + s);
+          if (y0 < top) top = y0;
+          if (y0 + s > bottom) bottom = y0 + s;
           plotted++;
         }
       }
-      if ((head & 15) === 0 && performance.now() - t0 > SLICE_MS) break;
+      if ((head & 63) === 0 && performance.now() - t0 > SLICE_MS) break;
+    }
+    if (bottom > top) {
+      const g = /** @type {CanvasRenderingContext2D} */ (over.getContext('2d'));
+      g.putImageData(image, 0, 0, 0, top, w, bottom - top);
     }
     if (head >= queue.length) {
       queue = [];
@@ -115,6 +145,8 @@ export function pointLayer(canvas) {
       head = 0;
       frame = null;
       plotted = 0;
+      image = null;
+      pixels = new Uint32Array(0);
       over.hidden = true;
       over.width = 0;
       over.height = 0;

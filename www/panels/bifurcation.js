@@ -180,51 +180,57 @@ export function init(ctx) {
     return { x: p.value * v.display.scale, ys: disp ? p.x.map((/** @type {number} */ x) => x * 1e3) : p.intensity, colour };
   };
   /**
-   * The few points that set the diagram's frame and legend: per branch, those with the smallest
-   * and largest plotted value and the first of each motion class. The core lays the frame out
-   * from them exactly as from every point (the range is the extremes'), at a cost that does not
-   * grow with the sweep.
-   * @returns {import('../../packaging/node/rattlelab').BifurcationData}
+   * The few points that set the diagram's frame and legend, kept up to date as points arrive
+   * (track): per branch and plotted quantity, those with the smallest and largest value, and the
+   * first of each motion class. The core lays the frame out from them exactly as from every
+   * point (the range is the extremes'), at a cost that does not grow with the sweep.
+   * @type {Record<string, Record<string, { lo: any, loV: number, hi: any, hiV: number }> & { classes?: Map<string, any> }>}
    */
+  let extremes = {};
+  /** Takes a new point into the extremes of its branch. */
+  function track(/** @type {string} */ dir, /** @type {any} */ p) {
+    const e = extremes[dir] || (extremes[dir] = {});
+    if (!e.classes) e.classes = new Map();
+    if (!e.classes.has(p.motion.class)) e.classes.set(p.motion.class, p);
+    for (const [q, vals] of [['intensity', p.intensity], ['displacement', p.x]]) {
+      const m = e[q] || (e[q] = { lo: null, loV: Infinity, hi: null, hiV: -Infinity });
+      for (const y of vals) {
+        if (y < m.loV) { m.loV = y; m.lo = p; }
+        if (y > m.hiV) { m.hiV = y; m.hi = p; }
+      }
+    }
+  }
+  /** @returns {import('../../packaging/node/rattlelab').BifurcationData} */
   function frameData() {
-    const disp = $('bif-quantity').value === 'displacement';
+    const q = $('bif-quantity').value === 'displacement' ? 'displacement' : 'intensity';
     const full = chartDataOf([]);
-    full.branches = (/** @type {('forward' | 'backward')[]} */ (['forward', 'backward'])).filter((d) => st.points[d].size > 0).map((d) => {
+    full.branches = (/** @type {('forward' | 'backward')[]} */ (['forward', 'backward'])).filter((d) => extremes[d]).map((d) => {
+      const e = extremes[d];
       /** @type {Map<number, any>} */
       const keep = new Map();
-      let lo = null;
-      let hi = null;
-      let loV = Infinity;
-      let hiV = -Infinity;
-      const seen = new Set();
-      for (const p of st.points[d].values()) {
-        const vals = disp ? p.x : p.intensity;
-        for (const y of vals) {
-          if (y < loV) { loV = y; lo = p; }
-          if (y > hiV) { hiV = y; hi = p; }
-        }
-        if (!seen.has(p.motion.class)) {
-          seen.add(p.motion.class);
-          keep.set(p.index, p);
-        }
-      }
-      if (lo) keep.set(lo.index, lo);
-      if (hi) keep.set(hi.index, hi);
-      return { direction: d, points: [...keep.values()].sort((p, q) => p.index - q.index) };
+      for (const p of /** @type {Map<string, any>} */ (e.classes).values()) keep.set(p.index, p);
+      const m = e[q];
+      if (m && m.lo) keep.set(m.lo.index, m.lo);
+      if (m && m.hi) keep.set(m.hi.index, m.hi);
+      return { direction: d, points: [...keep.values()].sort((a, b) => a.index - b.index) };
     });
     return full;
   }
+  let lastFrame = 0; // when the live frame was last drawn (ms)
   /** Draws the new points over the diagram; the frame again (and every point) when one falls outside it. */
   function drawLive() {
     const fr = layer.frame();
     const items = fresh.map(([d, p]) => layerItem(d, p));
     fresh = [];
-    // A point outside the frame's y range (unless the user zoomed it) needs a larger frame.
+    // A point outside the frame's y range (unless the user zoomed it) needs a larger frame: at
+    // most twice a second (the points outside wait in the layer's data until then).
     const [ylo, yhi] = fr ? [Math.min(...fr.y), Math.max(...fr.y)] : [0, 0];
     const zoomedY = Boolean(rangeOf(canvas)?.y);
     const outside = (/** @type {{ x: number, ys: ArrayLike<number> }} */ it) => !zoomedY && Array.from(it.ys).some((y) => y < ylo || y > yhi);
-    if (reframe || !fr || items.some(outside)) {
+    if (!reframe && fr && items.some(outside)) reframe = true;
+    if (reframe && (!fr || performance.now() - lastFrame >= 500)) {
       reframe = false;
+      lastFrame = performance.now();
       liveDrawing = true;
       try {
         paint(canvas, (c, r, o) => wasm.drawBifurcation(c, frameData(), $('bif-quantity').value, $('bif-colouring').value, r, o));
@@ -236,7 +242,10 @@ export function init(ctx) {
       const all = [];
       for (const d of ['forward', 'backward']) for (const p of st.points[d].values()) all.push(layerItem(d, p));
       layer.add(all);
-    } else layer.add(items);
+    } else {
+      layer.add(items);
+      if (reframe) scheduleDraw();
+    }
   }
   // A zoom's redraw while a sweep runs: the layer's frame must follow it.
   onDrawn(canvas, () => {
@@ -264,6 +273,7 @@ export function init(ctx) {
   }
 
   function draw() {
+    clearTimeout(st.drawTimer); // a redraw still scheduled by the run's progress is this one
     st.drawTimer = 0;
     if ((!st.view && !st.overlay) || $(`panel-${ctx.decl.id}`).hidden) return;
     $('bif-placeholder').hidden = true;
@@ -304,6 +314,7 @@ export function init(ctx) {
     st.view = wasm.validateSweep(json);
     st.points = { forward: new Map(), backward: new Map() };
     fresh = [];
+    extremes = {};
     reframe = true;
     st.running = true;
     st.cancelled = false;
@@ -348,11 +359,13 @@ export function init(ctx) {
           for (const p of msg.points) {
             st.points[/** @type {string} */ (st.coldDir)].set(p.index, p);
             fresh.push([/** @type {string} */ (st.coldDir), p]);
+            track(/** @type {string} */ (st.coldDir), p);
           }
           progress();
         } else if (msg.type === 'point') {
           st.points[msg.direction].set(msg.point.index, msg.point);
           fresh.push([msg.direction, msg.point]);
+          track(msg.direction, msg.point);
           progress();
         }
       } });

@@ -12,7 +12,7 @@ import { fmt as fmt12, setExact, exactValue } from '../lib/format.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
-import { fitCanvas, paint } from '../lib/charts.js';
+import { fitCanvas, paint, liveDelay } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { checkWork, readLimits, fieldHints, showFieldHints, baseScenarioJson, jobLimit } from '../lib/limits.js';
 import { displayOf } from '../lib/units.js';
@@ -169,7 +169,7 @@ export function init(ctx) {
     }
   }
   const scheduleDraw = () => {
-    if (!st.drawTimer) st.drawTimer = setTimeout(draw, REDRAW_MS);
+    if (!st.drawTimer) st.drawTimer = setTimeout(draw, liveDelay(canvas, REDRAW_MS));
   };
 
   async function run() {

@@ -17,7 +17,7 @@ import { fmt as fmt12 } from '../lib/format.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
-import { fitCanvas, paint, unpaint } from '../lib/charts.js';
+import { fitCanvas, paint, unpaint, liveDelay } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { POOL_SIZE } from '../lib/sweep.js';
 import { KIND_WORDS, continuationDocuments, mergeContinuations, withValue, rowChunks, basinsCsv, continuationCsv } from '../lib/orbits.js';
@@ -305,7 +305,7 @@ export function mountOrbits(host) {
     }
   }
   const scheduleBasins = () => {
-    if (!st.basinsTimer) st.basinsTimer = setTimeout(drawBasins, REDRAW_MS);
+    if (!st.basinsTimer) st.basinsTimer = setTimeout(drawBasins, liveDelay(basinsCanvas, REDRAW_MS));
   };
 
   function basinsSummary() {

@@ -15,7 +15,7 @@ import { fmt as fmt12 } from '../lib/format.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
-import { fitCanvas, paint, unpaint } from '../lib/charts.js';
+import { fitCanvas, paint, unpaint, liveDelay } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { POOL_SIZE } from '../lib/sweep.js';
 import { chunkPoints, runupRows, splitRpm } from '../lib/runup.js';
@@ -198,7 +198,7 @@ export function init(ctx) {
       }
     }
   }
-  const scheduleDraw = () => { if (!st.drawTimer) st.drawTimer = setTimeout(draw, REDRAW_MS); };
+  const scheduleDraw = () => { if (!st.drawTimer) st.drawTimer = setTimeout(draw, liveDelay(chart, REDRAW_MS)); };
 
   // ------------------------------------------------------------ run
   async function run() {
