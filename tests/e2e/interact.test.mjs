@@ -265,7 +265,7 @@ for (const target of targets) {
         await page.fill('#chart-png-dpi', '300');
         await page.fill('#chart-png-width', '160');
         const caption = await page.locator('#chart-png-caption').inputValue();
-        assert.match(caption, /time response chart \(Table 1/);
+        assert.match(caption, /^rattlelab, time response chart, Table 1/);
         assert.match(caption, /j = 0\.3 mm/, caption);
         assert.match(caption, /T = 80 ms/, caption);
         await page.locator('#chart-png-form').screenshot({ path: path.join(shots, `${target.name}-png-form.png`) });

@@ -58,7 +58,7 @@ test('captions wrap to the width and name the scenario', () => {
   const lines = wrapLines('aa bb cc dd', 5, (s) => s.length);
   assert.deepEqual(lines, ['aa bb', 'cc dd']);
   const cap = captionFor('time response chart', 'single', { scenario: { pair: { mass: 0.1, backlash: 0.0003, restitution: 0.65, drag_force: 0.5, driver_radius: 0.04 }, excitation: { period: 0.08, harmonics: [{ order: 1, amplitude: 6.283185307179586, phase: 0 }] } } }, 'Table 1');
-  assert.match(cap, /time response chart \(Table 1\)/);
+  assert.match(cap, /^rattlelab, time response chart, Table 1\. /);
   assert.match(cap, /j = 0\.3 mm/);
   assert.match(cap, /T = 80 ms/);
 });

@@ -111,7 +111,7 @@ function scenarioWords(/** @type {any} */ s) {
  * @param {string} [label] the preset or file it came from
  */
 export function captionFor(title, panel, state, label = '') {
-  const head = `rattlelab, ${title}${label ? ` (${label})` : ''}`;
+  const head = `rattlelab, ${title}${label ? `, ${label}` : ''}`;
   if (!state) return head;
   const axis = (/** @type {any} */ a) => (a ? `${a.parameter} from ${fmtValue(a.from)} to ${fmtValue(a.to)} (SI, ${a.steps} values)` : '');
   let body = '';
