@@ -112,7 +112,7 @@ for (const target of targets) {
         await page.click('#bif-run');
         // A third of the way: click another tab and come back, as a user would.
         await page.waitForFunction(() => document.getElementById('bif-progress').value > 0.33, null, { timeout: 300_000 });
-        await page.screenshot({ path: path.join(shots, `${target.name}-stalls-sweep-running.png`) });
+        await page.locator('#bif-chart').screenshot({ path: path.join(shots, `${target.name}-stalls-sweep-running.png`) });
         await page.click('#tab-map');
         await page.click('#tab-bif');
         await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status').textContent), null, { timeout: 600_000 });
@@ -128,7 +128,7 @@ for (const target of targets) {
         assert.equal(tr.final.length, 1, 'one final full drawing');
         const drawn = await page.evaluate(() => JSON.parse(document.getElementById('bif-chart').dataset.frames).length);
         assert.equal(drawn, 1, 'the diagram is drawn');
-        await page.screenshot({ path: path.join(shots, `${target.name}-stalls-sweep-done.png`) });
+        await page.locator('#bif-chart').screenshot({ path: path.join(shots, `${target.name}-stalls-sweep-done.png`) });
         check();
       } finally {
         await context.close();
@@ -160,7 +160,7 @@ for (const target of targets) {
           `${tr.tasks} main-thread tasks, the largest ${tr.worstCpu.cpu} ms CPU (${tr.worstCpu.wall} ms wall), ${tr.overWall} over 50 ms wall; ` +
           `long-task observer: ${r.job.length} entries, longest ${Math.max(0, ...r.job.map((e) => e.duration))} ms; tab clicks: ${JSON.stringify(r.clicks)}`);
         assert.deepEqual(tr.overCpu, [], 'no main-thread task over 50 ms of the page\'s own work during the map');
-        await page.screenshot({ path: path.join(shots, `${target.name}-stalls-map-done.png`) });
+        await page.locator('#map-chart').screenshot({ path: path.join(shots, `${target.name}-stalls-map-done.png`) });
         check();
       } finally {
         await context.close();

@@ -143,6 +143,7 @@ export function onDrawn(/** @type {HTMLCanvasElement} */ c, /** @type {() => voi
 export function unpaint(/** @type {HTMLCanvasElement} */ c) {
   drawnFrames.delete(c);
   drawFns.delete(c);
+  ranges.delete(c); // another result: its zoom starts from all its data
   delete c.dataset.drawn;
   delete c.dataset.frames;
   for (const cb of clearedCallbacks.get(c) || []) cb();
