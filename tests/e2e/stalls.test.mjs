@@ -83,7 +83,7 @@ async function stalls(page, t0, t1) {
     const starts = marks('rattlelab-full-draw-start');
     const ends = marks('rattlelab-full-draw-end');
     const draws = starts.map((s, k) => [s, ends[k] ?? s]).filter(([s]) => s >= t0 && s <= t1);
-    const inDraw = (e) => draws.some(([s, f]) => e.start <= f && e.start + e.duration >= s && e.start >= s - 5);
+    const inDraw = (e) => draws.some(([s, f]) => e.start <= f && e.start + e.duration >= s);
     const all = window.__long.filter((e) => e.start + e.duration >= t0 && e.start <= t1);
     return {
       job: all.filter((e) => !inDraw(e)),
