@@ -57,7 +57,7 @@ const pixel = (ax, size) => Math.abs(ax[1] - ax[0]) / size;
  * the box (within a pixel: the limits are rounded outwards to what a pixel resolves), then that a
  * double-click shows the whole data again.
  */
-async function checkZoom(page, id, { yOnly = false } = {}) {
+async function checkZoom(page, id, { yOnly = false, resetButton = false } = {}) {
   const before = await frames(page, id);
   const fr = await dragBox(page, id, [yOnly ? 0.5 : 0.2, 0.3], [yOnly ? 0.5 : 0.7, 0.8]);
   await page.waitForFunction((id) => document.getElementById(id).dataset.zoom !== undefined, id);
@@ -80,8 +80,11 @@ async function checkZoom(page, id, { yOnly = false } = {}) {
     assert.ok(decimals(zoom.x[0]) <= Math.max(0, 1 - Math.floor(Math.log10(px))), `${id}: ${zoom.x[0]} rounded (1 px ${px})`);
   }
   await page.screenshot({ path: path.join(shots, `${page.__target}-zoom-${id}.png`) });
-  const [cx, cy] = await at(page, id, after.left + after.width / 2, after.top + after.height / 2);
-  await page.mouse.dblclick(cx, cy);
+  if (resetButton) await page.click(`[data-zoom="${id}-reset"]`); // a click on a bar opens its idler
+  else {
+    const [cx, cy] = await at(page, id, after.left + after.width / 2, after.top + after.height / 2);
+    await page.mouse.dblclick(cx, cy);
+  }
   await page.waitForFunction((id) => document.getElementById(id).dataset.zoom === undefined, id);
   assert.deepEqual((await frames(page, id))[0].y, before[0].y, `${id}: double-click shows the whole data again`);
 }
@@ -134,7 +137,8 @@ for (const target of targets) {
         await page.waitForFunction(() => /^(Ready|Done)/.test(document.getElementById('gb-status').textContent), null, { timeout: 20_000 });
         await page.click('#gb-run');
         await waitDone(page, 'gb-status');
-        await checkZoom(page, 'gb-chart');
+        await checkZoom(page, 'gb-chart', { resetButton: true });
+        assert.equal(await page.locator('#tab-gearbox').getAttribute('aria-selected'), 'true', 'the drag that zoomed opened no idler');
         await page.click('#tab-bif');
         await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.');
         await page.fill('#bif-steps', '16');

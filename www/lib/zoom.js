@@ -178,7 +178,16 @@ export function attachZoom({ canvas, box, tools, title, recompute, say }) {
   /** @type {{ k: number, x0: number, y0: number, x1: number, y1: number, pan: boolean, start?: PlotFrame } | null} */
   let drag = null;
   let panFrame = 0;
+  // The click that ends a drag is the drag's, not the chart's (a gearbox bar would open its idler).
+  let swallowClick = false;
+  canvas.addEventListener('click', (/** @type {MouseEvent} */ event) => {
+    if (!swallowClick) return;
+    swallowClick = false;
+    event.stopImmediatePropagation();
+    event.preventDefault();
+  }, true);
   canvas.addEventListener('pointerdown', (/** @type {PointerEvent} */ event) => {
+    swallowClick = false;
     if (event.button !== 0) return;
     const [x, y] = toLayout(event);
     const k = frameAt(x, y);
@@ -226,12 +235,16 @@ export function attachZoom({ canvas, box, tools, title, recompute, say }) {
     if (event.type === 'pointercancel') return;
     const fr = /** @type {PlotFrame} */ (d.start);
     if (d.pan) {
-      if (Math.hypot(d.x1 - d.x0, d.y1 - d.y0) >= 2) apply(fr, panned(fr, d.x1 - d.x0, d.y1 - d.y0));
+      if (Math.hypot(d.x1 - d.x0, d.y1 - d.y0) >= 2) {
+        swallowClick = true;
+        apply(fr, panned(fr, d.x1 - d.x0, d.y1 - d.y0));
+      }
       return;
     }
     const wide = Math.abs(d.x1 - d.x0) >= 6;
     const tall = Math.abs(d.y1 - d.y0) >= 6;
     if (!wide && !tall) return;
+    swallowClick = true;
     const a = frameAxes(fr);
     /** @type {[number, number]} */
     const xs = [a.x.fromPx(Math.min(d.x0, d.x1)), a.x.fromPx(Math.max(d.x0, d.x1))];
