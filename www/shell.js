@@ -593,6 +593,7 @@ function setUpChart(canvasId, spec) {
   marker.className = 'readout-marker';
   marker.hidden = true;
   box.append(marker);
+  const tip = attachReadoutTip(canvas, box); // the read-out beside the cursor
   canvas.tabIndex = 0;
   canvas.setAttribute('aria-describedby', readout.id);
   const hint = spec.items
@@ -639,7 +640,8 @@ function setUpChart(canvasId, spec) {
     }
     return /** @type {Point[]} */ (pointsCache.get(k));
   };
-  onDrawn(canvas, () => { pointsCache = new Map(); });
+  // A new drawing (a zoom, new data): the marker and the label were placed on the old one.
+  onDrawn(canvas, () => { pointsCache = new Map(); marker.hidden = true; tip.hide(); });
   /** The read-out line (and, for scripts, the canvas's data-readout) says `text`. */
   const say = (/** @type {string} */ text) => {
     readout.textContent = text;
@@ -682,7 +684,6 @@ function setUpChart(canvasId, spec) {
 
   /** @type {{ k: number, i: number } | null} */
   let cursor = null; // for the keyboard
-  const tip = attachReadoutTip(canvas, box);
   canvas.addEventListener('mousemove', (/** @type {MouseEvent} */ event) => {
     if (zoomer.dragging()) return;
     const [x, y] = toLayout(event);

@@ -91,7 +91,7 @@ async function checkZoom(page, id, { yOnly = false, resetButton = false } = {}) 
 
 for (const target of targets) {
   describe(`reading charts and trusting the state (${target.name})`, () => {
-    test('zoom and pan on every chart of the single pair, the gearbox, the bifurcation diagram and the map', async () => {
+    test('zoom and pan on the time response: box, keys, Ctrl+wheel, reset', async () => {
       const { context, page, check } = await open(target);
       page.__target = target.name;
       try {
@@ -101,7 +101,7 @@ for (const target of targets) {
         assert.equal(await page.locator('[data-zoom$="-reset"]').count(), charts, 'zoom buttons on every chart');
         await page.click('#run');
         await waitDone(page, 'status');
-        for (const id of ['chart', 'phase-chart', 'poincare-chart', 'spectrum-chart']) await checkZoom(page, id);
+        await checkZoom(page, 'chart');
         // Keys: + zooms in around the centre, Shift+→ pans a tenth, 0 resets.
         const f0 = (await frames(page, 'chart'))[0];
         await page.focus('#chart');
@@ -131,6 +131,19 @@ for (const target of targets) {
         assert.ok(fw.x[0] <= under(f0) && fw.x[1] >= under(f0), 'around the cursor');
         await page.click('[data-zoom="chart-reset"]');
         await page.waitForFunction(() => document.getElementById('chart').dataset.zoom === undefined);
+        check();
+      } finally {
+        await context.close();
+      }
+    });
+
+    test('zoom on every other chart: phase, Poincaré, spectrum, gearbox totals, bifurcation, regime map', async () => {
+      const { context, page, check } = await open(target);
+      page.__target = target.name;
+      try {
+        await page.click('#run');
+        await waitDone(page, 'status');
+        for (const id of ['phase-chart', 'poincare-chart', 'spectrum-chart']) await checkZoom(page, id);
 
         // The gearbox totals (categorical x) and the bifurcation diagram (x recomputes; y zooms the view).
         await page.click('#tab-gearbox');
