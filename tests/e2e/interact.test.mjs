@@ -137,7 +137,7 @@ for (const target of targets) {
       }
     });
 
-    test('zoom on every other chart: phase, Poincaré, spectrum, gearbox totals, bifurcation, regime map', async () => {
+    test('zoom on every other chart with a plot frame: phase, Poincaré, spectrum, bifurcation, regime map', async () => {
       const { context, page, check } = await open(target);
       page.__target = target.name;
       try {
@@ -150,8 +150,8 @@ for (const target of targets) {
         await page.waitForFunction(() => /^(Ready|Done)/.test(document.getElementById('gb-status').textContent), null, { timeout: 20_000 });
         await page.click('#gb-run');
         await waitDone(page, 'gb-status');
-        await checkZoom(page, 'gb-chart', { resetButton: true });
-        assert.equal(await page.locator('#tab-gearbox').getAttribute('aria-selected'), 'true', 'the drag that zoomed opened no idler');
+        // drawGearboxTotals returns its bars' boxes, no plot frame: nothing maps the pointer to data, so no zoom.
+        assert.ok(await page.locator('[data-zoom="gb-chart-in"]').isDisabled(), 'no zoom without a plot frame');
         await page.click('#tab-bif');
         await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.');
         await page.fill('#bif-steps', '16');

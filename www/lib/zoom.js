@@ -105,7 +105,7 @@ export function attachZoom({ canvas, box, tools, title, recompute, say }) {
     const [w] = layoutSize(canvas);
     return rect.width / w;
   };
-  const frameAt = (/** @type {number} */ x, /** @type {number} */ y) => (framesOf(canvas) || []).findIndex((fr) => x >= fr.left && x <= fr.left + fr.width && y >= fr.top && y <= fr.top + fr.height);
+  const frameAt = (/** @type {number} */ x, /** @type {number} */ y) => (framesOf(canvas) || []).findIndex((fr) => Array.isArray(fr.x) && x >= fr.left && x <= fr.left + fr.width && y >= fr.top && y <= fr.top + fr.height);
 
   const strip = document.createElement('span');
   strip.className = 'zoom-tools';
@@ -159,7 +159,9 @@ export function attachZoom({ canvas, box, tools, title, recompute, say }) {
   }
   function show() {
     const r = rangeOf(canvas);
-    const drawn = framesOf(canvas) !== null;
+    // A chart that returns no plot frame (the gearbox totals give their bars' boxes) cannot be
+    // mapped back to data: nothing to zoom.
+    const drawn = (framesOf(canvas) || []).some((f) => f && typeof f.left === 'number' && Array.isArray(f.x));
     zoomIn.disabled = !drawn;
     zoomOut.disabled = !drawn;
     reset.disabled = !r;
