@@ -17,7 +17,7 @@ import { fmt as fmt12 } from '../lib/format.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
-import { fitCanvas, paint, unpaint } from '../lib/charts.js';
+import { fitCanvas, paint, unpaint, liveDelay } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { POOL_SIZE } from '../lib/sweep.js';
 import { KIND_WORDS, continuationDocuments, mergeContinuations, withValue, rowChunks, basinsCsv, continuationCsv } from '../lib/orbits.js';
@@ -120,7 +120,7 @@ export function mountOrbits(host) {
     $('bif-mult-placeholder').hidden = true;
     fitCanvas(multCanvas, 0.5, 340, 560);
     try {
-      paint(multCanvas, (c, r) => wasm.drawMultipliers(c, st.cont, r));
+      paint(multCanvas, (c, r, o) => wasm.drawMultipliers(c, st.cont, r, o));
     } catch (e) {
       contStatus(`Cannot draw the multipliers: ${errorText(e)}`, true);
     }
@@ -299,13 +299,13 @@ export function mountOrbits(host) {
     $('bif-basins-placeholder').hidden = true;
     fitCanvas(basinsCanvas, 0.5, 340, 560);
     try {
-      paint(basinsCanvas, (c, r) => wasm.drawBasins(c, st.basins, r));
+      paint(basinsCanvas, (c, r, o) => wasm.drawBasins(c, st.basins, r, o));
     } catch (e) {
       basinsStatus(`Cannot draw the basins: ${errorText(e)}`, true);
     }
   }
   const scheduleBasins = () => {
-    if (!st.basinsTimer) st.basinsTimer = setTimeout(drawBasins, REDRAW_MS);
+    if (!st.basinsTimer) st.basinsTimer = setTimeout(drawBasins, liveDelay(basinsCanvas, REDRAW_MS));
   };
 
   function basinsSummary() {

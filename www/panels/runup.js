@@ -15,7 +15,7 @@ import { fmt as fmt12 } from '../lib/format.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
-import { fitCanvas, paint, unpaint } from '../lib/charts.js';
+import { fitCanvas, paint, unpaint, liveDelay } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { POOL_SIZE } from '../lib/sweep.js';
 import { chunkPoints, runupRows, splitRpm } from '../lib/runup.js';
@@ -181,7 +181,7 @@ export function init(ctx) {
     $('runup-placeholder').hidden = true;
     fitCanvas(chart, 0.48, 340, 620);
     try {
-      paint(chart, (c, r) => core.drawRunup(c, metricData(), $('runup-metric').value, r));
+      paint(chart, (c, r, o) => core.drawRunup(c, metricData(), $('runup-metric').value, r, o));
     } catch (e) {
       setStatus(`Cannot draw the run-up chart: ${errorText(e)}`, true);
     }
@@ -192,13 +192,13 @@ export function init(ctx) {
     } else {
       fitCanvas(campbell, 0.48, 340, 620);
       try {
-        paint(campbell, (c, r) => core.drawCampbell(c, st.result.campbell, $('runup-scale').value, r));
+        paint(campbell, (c, r, o) => core.drawCampbell(c, st.result.campbell, $('runup-scale').value, r, o));
       } catch (e) {
         setStatus(`Cannot draw the Campbell diagram: ${errorText(e)}`, true);
       }
     }
   }
-  const scheduleDraw = () => { if (!st.drawTimer) st.drawTimer = setTimeout(draw, REDRAW_MS); };
+  const scheduleDraw = () => { if (!st.drawTimer) st.drawTimer = setTimeout(draw, liveDelay(chart, REDRAW_MS)); };
 
   // ------------------------------------------------------------ run
   async function run() {
