@@ -13,6 +13,7 @@ import { setStatus } from './lib/status.js';
 import { frames as framesOf, layoutSize, onDrawn, onCleared } from './lib/charts.js';
 import { fmtValue } from './lib/format.js';
 import { errorText } from './lib/messages.js';
+import { mountReport } from './lib/report.js';
 
 /** @typedef {import('./panels.js').PanelDecl} PanelDecl */
 /** @typedef {import('./lib/charts.js').PlotFrame} PlotFrame */
@@ -397,6 +398,20 @@ export function startShell(panels) {
       linkTo(doc).then((link) => prepared.set(panel, { key: JSON.stringify(doc), link })).catch(() => {});
     });
   }
+
+  // The package version, in the footer (and in every report).
+  const version = document.createElement('span');
+  version.id = 'page-version';
+  version.textContent = ` rattlelab ${wasm.version()}.`;
+  document.querySelector('footer.foot')?.append(version);
+  // The printable report of the panel shown (www/lib/report.js).
+  const normalisers = { single: (/** @type {any} */ d) => wasm.validateScenario(JSON.stringify(d)), gearbox: (/** @type {any} */ d) => wasm.validateGearbox(JSON.stringify(d)) };
+  mountReport($('save-state'), async () => {
+    const panel = visiblePanel();
+    const { doc } = currentState(panel);
+    return { decl: /** @type {PanelDecl} */ (panelNamed(panel)), runtime: /** @type {PanelRuntime} */ (panels.get(panel)), state: doc.state,
+      link: await linkTo(doc), version: wasm.version(), normalise: /** @type {Record<string, (d: any) => any>} */ (normalisers)[panel] };
+  }, setShareStatus);
 
   $('copy-link').addEventListener('click', copyLink);
   $('save-state').addEventListener('click', saveState);

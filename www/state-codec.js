@@ -3,11 +3,13 @@
 //
 // A state document is `{ rattlelab: "page-state", version: 1, panel, state }`: `panel` one of
 // the declared panels (www/panels.js: single, gearbox, bifurcation, map, optimisation, runup); `state`
-// that panel's documents (SI) and view settings (see docs/web.md, "Page state"). In a URL it is
+// that panel's documents (SI) and view settings (see docs/web.md, "Page state"), and for the
+// single pair and the gearbox optionally `pins`, the designs pinned as A and B. In a URL it is
 // the fragment `#state=<code>`, `<code>` = "z" + base64url(deflate-raw(JSON)) where the browser
 // has CompressionStream, else "j" + base64url(JSON in UTF-8); both are decoded everywhere.
 // Imported by the shell, by www/embed.js and by the Node unit tests.
 import { PANEL_NAMES } from './panels.js';
+import { PIN_PANELS, checkState as checkPins } from './lib/compare.js';
 
 /** @typedef {{ rattlelab: string, version: number, panel: string, state: any }} PageState */
 
@@ -43,6 +45,11 @@ export function check(doc) {
   if (doc.version !== VERSION) throw new Error(`page state version ${JSON.stringify(doc.version)} is not supported (this page reads version ${VERSION})`);
   if (!PANEL_NAMES.includes(doc.panel)) throw new Error(`page state: panel must be one of ${PANEL_NAMES.join(', ')} (got ${JSON.stringify(doc.panel)})`);
   if (!doc.state || typeof doc.state !== 'object') throw new Error('page state: "state" must be an object');
+  // The pinned pair A/B (www/lib/compare.js) of a single-pair or gearbox state.
+  if (doc.state.pins !== undefined) {
+    if (!PIN_PANELS.includes(doc.panel)) throw new Error(`page state: only a ${PIN_PANELS.join(' or ')} state holds pins`);
+    checkPins(doc.panel, doc.state.pins);
+  }
   return doc;
 }
 

@@ -1240,6 +1240,8 @@ export function simulateSeriesWithProgress(
 export function preset(name: string): string;
 /** The names of the shipped scenario presets. */
 export function presetNames(): string[];
+/** The package version of this build (Cargo.toml's `version`, e.g. "0.1.0"). */
+export function version(): string;
 
 // ============================================================================ functions: analysis
 

@@ -411,6 +411,13 @@ pub fn preset_names() -> Vec<String> {
     PRESETS.iter().map(|(n, _)| (*n).to_string()).collect()
 }
 
+/// The package version of this build (`Cargo.toml`'s `version`, e.g. `0.1.0`): the page shows it
+/// in its footer and in printed reports.
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}
+
 /// Whether a document with a `<body>` exists (plotters needs one to measure text).
 fn has_body() -> bool {
     web_sys::window()

@@ -77,6 +77,7 @@ const exportsTable = {
   simulateSeriesWithProgress: { json: text(table1), periods: whole(1), samplesPerPeriod: whole(20), onProgress: fn },
   preset: { name: name('table1') },
   presetNames: {},
+  version: {},
   workLimits: {},
   estimateWork: { json: text(table1) },
   drawTimeResponse: { canvas: cv, series: data(series), pixelRatio: optNumber(1) },

@@ -99,32 +99,69 @@ export function onPinChange(fn) {
 }
 
 /**
- * The pins of `panel` as the plain object stored in the page state (`state.pins`), or undefined
- * when nothing is pinned (so an unpinned state stays as it was).
- * @param {string} panel @returns {{ a?: Pin, b?: Pin } | undefined}
+ * The pins of `panel` as stored in a page state (`state.pins`): `{ a?: { label, doc }, b?: … }`
+ * with each document as a JSON object (readable in a saved file), or undefined when nothing is
+ * pinned (so an unpinned state stays as it was).
+ * @param {string} panel @returns {{ a?: { label: string, doc: any }, b?: { label: string, doc: any } } | undefined}
  */
 export function toState(panel) {
-  const { a, b } = pinned(panel);
-  if (!a && !b) return undefined;
-  /** @type {{ a?: Pin, b?: Pin }} */
+  const p = pinned(panel);
+  if (!p.a && !p.b) return undefined;
+  /** @type {{ a?: { label: string, doc: any }, b?: { label: string, doc: any } }} */
   const out = {};
-  if (a) out.a = { label: a.label, panel: a.panel, doc: a.doc };
-  if (b) out.b = { label: b.label, panel: b.panel, doc: b.doc };
+  for (const slot of SLOTS) {
+    const x = p[slot];
+    if (x) out[slot] = { label: x.label, doc: JSON.parse(x.doc) };
+  }
   return out;
 }
 
 /**
- * Restores the pins of `panel` from a page state's `pins` (undefined or null clears them).
- * Throws an Error in words, before changing anything, when a pin is malformed.
+ * Checks a page state's `pins` for `panel` (undefined or null: none) and each pinned document
+ * with `validate` (the core's check of the panel's document, which throws its error); returns
+ * the pins ready for {@link fromState}. Throws an Error in words, changing nothing.
+ * @param {string} panel @param {any} stored @param {(doc: string) => unknown} [validate]
+ * @returns {PinPair}
+ */
+export function checkState(panel, stored, validate) {
+  checkPanel(panel);
+  if (stored === undefined || stored === null) return { a: null, b: null };
+  if (typeof stored !== 'object' || Array.isArray(stored)) throw new Error('page state: "pins" must be an object { a, b }');
+  const extra = Object.keys(stored).filter((k) => !SLOTS.includes(/** @type {any} */ (k)));
+  if (extra.length) throw new Error(`page state: "pins" has only the slots a and b (got ${JSON.stringify(extra[0])})`);
+  /** @type {PinPair} */
+  const out = { a: null, b: null };
+  for (const slot of SLOTS) {
+    const x = stored[slot];
+    if (x === undefined || x === null) continue;
+    if (typeof x !== 'object' || Array.isArray(x)) throw new Error(`page state: pins.${slot} must be an object { label, doc }`);
+    const doc = typeof x.doc === 'string' ? x.doc : x.doc && typeof x.doc === 'object' ? JSON.stringify(x.doc, null, 2) : null;
+    if (doc === null) throw new Error(`page state: pins.${slot}.doc must be the pinned design's document`);
+    let p;
+    try {
+      p = checkPin(panel, { label: x.label, panel, doc });
+    } catch (e) {
+      throw new Error(`page state: pins.${slot}: ${/** @type {Error} */ (e).message.replace(/^pin: /, '')}`);
+    }
+    if (validate) {
+      try {
+        validate(doc);
+      } catch (e) {
+        throw new Error(`page state: pins.${slot} (design ${slot.toUpperCase()}): ${e instanceof Error ? e.message : String(e)}`);
+      }
+    }
+    out[slot] = p;
+  }
+  return out;
+}
+
+/**
+ * Restores the pins of `panel` from a page state's `pins` (undefined or null clears them), as
+ * {@link checkState} checks them. Throws an Error in words, before changing anything.
  * @param {string} panel @param {any} stored
  */
 export function fromState(panel, stored) {
-  checkPanel(panel);
-  if (stored !== undefined && stored !== null && (typeof stored !== 'object' || Array.isArray(stored))) {
-    throw new Error('page state: "pins" must be an object { a, b }');
-  }
-  const a = checkPin(panel, stored ? stored.a : null);
-  const b = checkPin(panel, stored ? stored.b : null);
-  pin(panel, 'a', a);
-  pin(panel, 'b', b);
+  const p = checkState(panel, stored);
+  pin(panel, 'a', p.a);
+  pin(panel, 'b', p.b);
 }

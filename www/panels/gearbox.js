@@ -22,6 +22,9 @@ import { fitCanvas, paint, unpaint, layoutSize } from '../lib/charts.js';
 import { csvText } from '../lib/csv.js';
 import { checkWork, readLimits, fieldHints, showFieldHints, idlerScenarioJson, jobLimit } from '../lib/limits.js';
 import { noiseFit } from './gearbox-fit.js';
+import * as compare from '../lib/compare.js';
+import { mountCompare } from './compare.js';
+import { gearboxRows } from './compare-table.js';
 
 const DEFAULT_PRESET = 'table2-gearbox';
 const PRESET_LABELS = {
@@ -78,6 +81,7 @@ export function init(ctx) {
     /** @type {string | null} */ resultJson: null, // the document that result was computed from
     /** @type {any[]} */ regions: [], // bar boxes from drawGearboxTotals, canvas px
     visible: false,
+    /** @type {string | null} */ label: null, // what the form holds, for a pin's label
   };
 
   const fit = noiseFit({
@@ -98,6 +102,70 @@ export function init(ctx) {
 
   const pool = createPool({ warm: 1, onReady });
   const limits = readLimits(wasm);
+  // Design A vs B (www/panels/compare.js): a pinned gearbox document is the one the form builds.
+  const cmp = mountCompare({
+    panel: 'gearbox',
+    after: canvas.closest('.panel'),
+    current: () => {
+      const json = validate();
+      return json ? { doc: json, label: pinLabel() } : null;
+    },
+    last: () => (state.resultJson && state.result ? { doc: state.resultJson, result: state.result } : null),
+    normalise: (doc) => wasm.validateGearbox(doc),
+    rows: (a, b) => gearboxRows(a, b, speedName),
+    onChange: () => {
+      if (state.resultJson) ctx.shown(withPins({ gearbox: JSON.parse(state.resultJson) }));
+      compareSoon();
+      drawChart();
+    },
+  });
+
+  /** A state with the pinned pair, when something is pinned. */
+  function withPins(/** @type {any} */ st) {
+    const pins = compare.toState('gearbox');
+    return pins ? { ...st, pins } : st;
+  }
+
+  /** A pin's label: the preset's name or where the document came from. */
+  function pinLabel() {
+    const select = $('gb-preset');
+    return state.label || (select.selectedOptions[0] ? select.selectedOptions[0].textContent : 'gearbox');
+  }
+
+  /**
+   * Runs the pinned gearboxes that have no result yet, once the worker is free: with one pin the
+   * other side is the form's last run; two pinned designs run on their own.
+   */
+  function compareSoon() {
+    setTimeout(() => {
+      const p = compare.pinned('gearbox');
+      if (state.running || state.runWhenReady || !pool.ready || !(state.result || (p.a && p.b))) return;
+      const docs = cmp.missing();
+      if (docs.length === 0) return;
+      state.running = true;
+      runButton.disabled = true;
+      cancelButton.disabled = false;
+      setStatus(`Running the pinned gearbox${docs.length > 1 ? 'es' : ''}…`);
+      pool.run(docs.map((json) => ({ type: 'gearbox.run', json })), {
+        onReply(msg, k) {
+          if (msg.type === 'progress') progressBar.value = msg.total > 0 ? (k + msg.done / msg.total) / docs.length : 0;
+          else if (msg.type === 'gearbox-result') cmp.store(docs[k], msg.result);
+        },
+      }).then(() => {
+        finishRun();
+        progressBar.value = 1;
+        cmp.render();
+        drawChart();
+        setStatus('Done: A and B compared.');
+        compareSoon();
+      }).catch((e) => {
+        if (e instanceof Cancelled) return;
+        finishRun();
+        progressBar.value = 0;
+        setStatus(`The pinned gearbox did not run: ${placeError(e).text}`, true);
+      });
+    }, 0);
+  }
   const harmonics = harmonicsTable({ body: $('gb-harmonics'), idPrefix: 'gb-h-', onChange: () => validate(), setValue: (input, v) => { input.value = show(v, 1); } });
 
   function onReady() {
@@ -106,6 +174,7 @@ export function init(ctx) {
       run();
       return;
     }
+    compareSoon();
     if (!state.running) {
       runButton.disabled = false;
       // A fresh worker after a cancel or a trap: a failure's message stays until the form changes.
@@ -400,6 +469,7 @@ export function init(ctx) {
 
   /** Loads a gearbox document (JSON text, SI) into the form, as the Optimisation tab's "open best" does. */
   function loadDocument(/** @type {string} */ text, /** @type {string} */ label) {
+    state.label = label || null;
     state.raw = JSON.parse(text);
     fillForm(wasm.validateGearbox(text));
     clearResults();
@@ -409,6 +479,7 @@ export function init(ctx) {
 
   function loadPreset(/** @type {string} */ name) {
     const text = wasm.gearboxPreset(name);
+    state.label = null;
     state.raw = JSON.parse(text);
     fillForm(wasm.validateGearbox(text));
     clearResults();
@@ -425,22 +496,39 @@ export function init(ctx) {
     cancelButton.disabled = false;
     progressBar.value = 0;
     setStatus('Running…');
-    pool.run([{ type: 'gearbox.run', json }], {
-      onReply(msg) {
+    // The pinned gearboxes without a result run in the same worker, after the form's.
+    const pinned = cmp.missing().filter((d) => d !== json);
+    const jobs = [json, ...pinned].map((doc) => ({ type: 'gearbox.run', json: doc }));
+    let done = '';
+    pool.run(jobs, {
+      onReply(msg, k) {
         if (msg.type === 'progress') {
-          progressBar.value = msg.total > 0 ? msg.done / msg.total : 0;
-          setStatus(`Running… ${msg.done} of ${msg.total} idler simulations`);
+          progressBar.value = msg.total > 0 ? (k + msg.done / msg.total) / jobs.length : 0;
+          setStatus(`Running${k > 0 ? ' the pinned gearbox' : ''}… ${msg.done} of ${msg.total} idler simulations`);
+        } else if (msg.type === 'gearbox-result' && k > 0) {
+          cmp.store(pinned[k - 1], msg.result);
         } else if (msg.type === 'gearbox-result') {
           state.resultJson = json;
-          finishRun();
-          progressBar.value = 1;
+          if (jobs.length === 1) finishRun();
+          progressBar.value = 1 / jobs.length;
           state.result = msg.result;
+          cmp.store(json, msg.result);
           showResults();
           const r = msg.result;
-          ctx.shown({ gearbox: JSON.parse(json) });
-          setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms: worst ${r.worst_db.toFixed(2)} dB in ${speedName(r.worst_speed)} speed (${r.simulations} idler simulations).`);
+          ctx.shown(withPins({ gearbox: JSON.parse(json) }));
+          done = `Done in ${msg.elapsedMs.toFixed(0)} ms: worst ${r.worst_db.toFixed(2)} dB in ${speedName(r.worst_speed)} speed (${r.simulations} idler simulations)`;
+          setStatus(jobs.length === 1 ? `${done}.` : `${done}; running the pinned gearbox…`);
+          cmp.render();
         }
       },
+    }).then(() => {
+      if (jobs.length === 1) return;
+      finishRun();
+      progressBar.value = 1;
+      cmp.render();
+      drawChart();
+      setStatus(`${done}; A and B compared.`);
+      compareSoon();
     }).catch((e) => {
       if (e instanceof Cancelled) return;
       finishRun();
@@ -469,6 +557,7 @@ export function init(ctx) {
 
   function clearResults() {
     ctx.shown(null);
+    cmp.render();
     state.result = null;
     fit.reset();
     state.resultJson = null;
@@ -490,13 +579,17 @@ export function init(ctx) {
     drawChart();
   }
 
+  /** The result the chart draws first: design A's when A and B are compared, else the last run's. */
+  const drawn = () => cmp.primary(state.result);
+
   function drawChart() {
-    if (!state.result || !state.visible) return;
+    const shown = drawn();
+    if (!shown || !state.visible) return;
     $('gb-chart-placeholder').hidden = true;
     fitCanvas(canvas, 0.42, 340, 520, 560);
     try {
       paint(canvas, (c, ratio) => {
-        state.regions = wasm.drawGearboxTotals(c, state.result, ratio);
+        state.regions = wasm.drawGearboxTotals(c, shown, ratio, cmp.chartOpts((x) => x));
         return [];
       });
       // The bars' boxes (CSS px of the chart's layout), for the chart's click targets and for tests.
@@ -613,8 +706,9 @@ export function init(ctx) {
 
   /** A bar's values in words (stage 0: the speed's total). */
   function barText(/** @type {any} */ b) {
-    if (!state.result) return null;
-    const s = state.result.speeds.find((/** @type {any} */ v) => v.speed === b.speed);
+    const r = drawn();
+    if (!r) return null;
+    const s = r.speeds.find((/** @type {any} */ v) => v.speed === b.speed);
     if (!s) return null;
     if (b.stage === 0) return `${speedName(b.speed)} speed: total l_psum = ${s.total_db.toFixed(2)} dB`;
     const i = s.idlers.find((/** @type {any} */ v) => v.stage === b.stage);
@@ -672,13 +766,16 @@ export function init(ctx) {
   return {
     getState() {
       const json = validate();
-      return json ? { gearbox: JSON.parse(json) } : null;
+      return json ? withPins({ gearbox: JSON.parse(json) }) : null;
     },
     setState(st, label) {
       const text = JSON.stringify(st.gearbox);
       wasm.validateGearbox(text); // before anything changes: a bad document changes nothing
+      const pins = compare.checkState('gearbox', st.pins, (doc) => wasm.validateGearbox(doc));
       if (state.running) cancel();
       loadDocument(text, st.gearbox.notes ? `${label}: ${st.gearbox.notes}` : label);
+      state.label = label;
+      compare.fromState('gearbox', pins);
     },
     run() {
       if (pool.ready) run();
@@ -693,7 +790,7 @@ export function init(ctx) {
       'gb-chart': {
         title: 'gearbox noise chart',
         file: 'gearbox-noise',
-        svg: (w, h) => wasm.gearboxTotalsSvg(state.result, w, h),
+        svg: (w, h) => wasm.gearboxTotalsSvg(drawn(), w, h, cmp.chartOpts((x) => x)),
         hit(x, y) {
           const b = state.regions.find((r) => x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1);
           return b ? barText(b) : null;

@@ -31,6 +31,7 @@ import { csvText } from '../lib/csv.js';
 import { finishedStatus, cancelledStatus, failureText } from './optimisation-status.js';
 import { renderDesigns } from './optimisation-design.js';
 import { mountSensitivity } from './sensitivity.js';
+import { pinBeforeAfter } from './compare.js';
 import { checkWork, readLimits, fieldHints, showFieldHints, idlerScenarioJson, jobLimit } from '../lib/limits.js';
 
 const DEFAULT_PRESET = 'optimize-table2';
@@ -624,6 +625,7 @@ export function init(ctx) {
     $('opt-csv').disabled = !has;
     $('opt-json').disabled = !has && failed.length === 0;
     $('opt-open').disabled = !has;
+    if ($('opt-compare')) $('opt-compare').disabled = !has;
     $('opt-conv-failures').textContent = outcomes().filter((o) => o.status === 'failed').map(failureText).join('; ');
     renderTable();
     renderStatistics();
@@ -976,6 +978,14 @@ export function init(ctx) {
     $('opt-csv').addEventListener('click', exportCsv);
     $('opt-json').addEventListener('click', exportJson);
     $('opt-open').addEventListener('click', openBest);
+    // Design A vs B: the initial design pinned as A and the best as B in the Gearbox tab.
+    pinBeforeAfter($('opt-open'), () => {
+      const best = bestRun();
+      if (!best) return null;
+      const before = JSON.parse(baseGearboxText(state.result.doc));
+      before.notes = 'Initial design of the optimisation (Optimisation tab), before any variable is changed.';
+      return { before: JSON.stringify(before), after: bestGearboxDocument(best), afterLabel: `best (${ALG_NAME[best.algorithm]})` };
+    }, (text, label) => ctx.open('gearbox', text, label), (e) => setStatus(`Cannot compare the designs: ${errorText(e)}`, true));
     $('opt-stats-csv').addEventListener('click', exportStatisticsCsv);
     $('opt-stats-json').addEventListener('click', exportStatisticsJson);
     // Served, this script can load after the page has already opened the #optimisation tab.

@@ -20,6 +20,9 @@ import { csvText } from '../lib/csv.js';
 import { selectOpened, fillOptions, download, refusalWords } from '../lib/dom.js';
 import { readLimits, fieldHints, checkWork, showFieldHints, derivedBound } from '../lib/limits.js';
 import { initTraceImport } from './trace.js';
+import * as compare from '../lib/compare.js';
+import { mountCompare } from './compare.js';
+import { singleRows, paramDiff, describeField } from './compare-table.js';
 
 const SAMPLES_PER_PERIOD = 400;
 const MAP_SAMPLES_PER_PERIOD = 200; // phase map
@@ -97,10 +100,31 @@ export function init(ctx) {
     /** @type {any} */ lastSeries: null,
     /** @type {any} */ lastAnalysis: null, // { motion, maps, spectra } of the last run
     /** @type {string | null} */ lastJson: null,
+    /** the periods drawn of the pinned designs' stored results */
+    comparePeriods: 0,
+    /** @type {any} */ lastShown: null, // the state of the result shown, without its pins
   };
 
   const pool = createPool({ warm: 1, onReady });
   const limits = readLimits(wasm);
+  // Design A vs B: the pins, the difference table and the parameter diff (www/panels/compare.js).
+  const cmp = mountCompare({
+    panel: 'single',
+    after: $('chart').closest('.panel'),
+    current: () => {
+      const checked = validate();
+      return checked ? { doc: JSON.stringify(wasm.validateScenario(checked.json), null, 2), label: pinLabel(checked.json) } : null;
+    },
+    last: () => (state.lastJson && state.lastAnalysis ? { doc: state.lastJson, result: state.lastAnalysis } : null),
+    normalise: (doc) => wasm.validateScenario(doc),
+    rows: singleRows,
+    onChange: () => {
+      // The address holds the result shown with the pinned pair as it now is.
+      if (state.lastShown) ctx.shown(withPins(state.lastShown));
+      compareSoon();
+      drawChart();
+    },
+  });
   const harmonics = harmonicsTable({ body: $('harmonics'), idPrefix: 'h-', onChange: () => validate(), setValue: (input, v) => setExact(input, v, 1) });
   // The engine-order form fills the period and harmonics; the scenario keeps the engine beside them.
   const periodFactor = /** @type {{ factor: number }} */ (FIELDS.find((f) => f.id === 'period')).factor;
@@ -275,6 +299,7 @@ export function init(ctx) {
 
   function clearResults() {
     ctx.shown(null);
+    state.lastShown = null;
     state.lastSeries = null;
     state.lastAnalysis = null;
     $('chart-placeholder').hidden = false;
@@ -302,6 +327,80 @@ export function init(ctx) {
     if (!state.running && state.valid && !statusEl.classList.contains('error')) {
       setStatus(statusEl.textContent.startsWith('Cancelled') ? 'Cancelled. Ready.' : 'Ready.');
     }
+    compareSoon();
+  }
+
+  /** The analysis settings of a run with `chartPeriods` periods drawn (the worker job's fields). */
+  const analysisJob = (/** @type {string} */ json, /** @type {number} */ chartPeriods) => ({
+    type: 'single.analyse',
+    json,
+    periods: Math.min(chartPeriods, MAX_CHART_PERIODS),
+    samplesPerPeriod: SAMPLES_PER_PERIOD,
+    mapSamplesPerPeriod: MAP_SAMPLES_PER_PERIOD,
+    spectrumSamplesPerPeriod: SPECTRUM_SAMPLES_PER_PERIOD,
+  });
+
+  /** The pinned designs still to run, at `chartPeriods` periods drawn (other periods: run again). */
+  function pinnedJobs(/** @type {number} */ chartPeriods, /** @type {string | null} */ except) {
+    if (state.comparePeriods !== chartPeriods) {
+      cmp.forget();
+      state.comparePeriods = chartPeriods;
+    }
+    const docs = cmp.missing().filter((d) => d !== except);
+    return { docs, jobs: docs.map((d) => analysisJob(d, chartPeriods)) };
+  }
+
+  /**
+   * Runs the pinned designs that have no result yet, once the worker is free (after a pin
+   * changes, a link opens, a run ends): a pin whose slot partner is the form waits for the form's
+   * run; two pinned designs run on their own.
+   */
+  function compareSoon() {
+    setTimeout(() => {
+      const p = compare.pinned('single');
+      if (state.running || state.runWhenReady || !pool.ready || !(state.lastAnalysis || (p.a && p.b))) return;
+      const periods = Number($('chart_periods').value) || 3;
+      const { docs, jobs } = pinnedJobs(Math.min(periods, MAX_CHART_PERIODS), null);
+      if (jobs.length === 0) return;
+      state.running = true;
+      runButton.disabled = true;
+      cancelButton.disabled = false;
+      setStatus(`Running the pinned design${jobs.length > 1 ? 's' : ''}…`);
+      pool.run(jobs, {
+        onReply(msg, k) {
+          if (msg.type === 'progress') progressBar.value = msg.total > 0 ? (k + msg.done / msg.total) / jobs.length : 0;
+          else if (msg.type === 'analysis') cmp.store(docs[k], msg.result);
+        },
+      }).then(() => {
+        finishRun();
+        progressBar.value = 1;
+        cmp.render();
+        drawChart();
+        setStatus('Done: A and B compared.');
+        compareSoon();
+      }).catch((e) => {
+        if (e instanceof Cancelled) return;
+        finishRun();
+        progressBar.value = 0;
+        setStatus(`The pinned design did not run: ${failureWords(e)}`, true);
+      });
+    }, 0);
+  }
+
+  /** A pin's label: the preset's name, with the fields that differ from the other pin (up to two). */
+  function pinLabel(/** @type {string} */ json) {
+    const select = $('preset');
+    const base = select.selectedOptions[0] ? select.selectedOptions[0].textContent : 'scenario';
+    const p = compare.pinned('single');
+    const other = p.a || p.b;
+    if (!other) return base;
+    try {
+      const diff = paramDiff(wasm.validateScenario(other.doc), wasm.validateScenario(json));
+      if (diff.length === 0 || diff.length > 2) return base;
+      return `${base}, ${diff.map((d) => { const f = describeField(d.path); return `${f.label} ${f.show(d.b)}`; }).join(', ')}`;
+    } catch (e) {
+      return base;
+    }
   }
 
   function run() {
@@ -313,21 +412,22 @@ export function init(ctx) {
     progressBar.value = 0;
     setStatus('Running…');
     const json = checked.json;
-    const job = {
-      type: 'single.analyse',
-      json,
-      periods: Math.min(checked.chartPeriods, MAX_CHART_PERIODS),
-      samplesPerPeriod: SAMPLES_PER_PERIOD,
-      mapSamplesPerPeriod: MAP_SAMPLES_PER_PERIOD,
-      spectrumSamplesPerPeriod: SPECTRUM_SAMPLES_PER_PERIOD,
-    };
-    pool.run([job], {
-      onReply(msg) {
+    const job = analysisJob(json, checked.chartPeriods);
+    // The pinned designs without a result run in the same worker, after the form's.
+    const pinned = pinnedJobs(job.periods, json);
+    const jobs = [job, ...pinned.jobs];
+    let elapsed = 0;
+    pool.run(jobs, {
+      onReply(msg, k) {
         if (msg.type === 'progress') {
-          progressBar.value = msg.total > 0 ? msg.done / msg.total : 0;
+          progressBar.value = msg.total > 0 ? (k + msg.done / msg.total) / jobs.length : 0;
+        } else if (msg.type === 'analysis' && k > 0) {
+          cmp.store(pinned.docs[k - 1], msg.result);
         } else if (msg.type === 'analysis') {
-          finishRun();
-          progressBar.value = 1;
+          elapsed = msg.elapsedMs;
+          if (jobs.length === 1) finishRun();
+          progressBar.value = 1 / jobs.length;
+          cmp.store(json, msg.result);
           state.lastSeries = msg.result.series;
           state.lastJson = json;
           state.lastAnalysis = msg.result;
@@ -336,10 +436,20 @@ export function init(ctx) {
           showMetrics(msg.result.metrics);
           showPeaks();
           drawChart();
-          ctx.shown({ scenario: JSON.parse(json), view: viewState(checked.chartPeriods) });
-          setStatus(`Done in ${msg.elapsedMs.toFixed(0)} ms.`);
+          state.lastShown = { scenario: JSON.parse(json), view: viewState(checked.chartPeriods) };
+          ctx.shown(withPins(state.lastShown));
+          setStatus(jobs.length === 1 ? `Done in ${msg.elapsedMs.toFixed(0)} ms.` : `Done in ${msg.elapsedMs.toFixed(0)} ms; running the pinned design${jobs.length > 2 ? 's' : ''}…`);
+          cmp.render();
         }
       },
+    }).then(() => {
+      if (jobs.length === 1) return;
+      finishRun();
+      progressBar.value = 1;
+      cmp.render();
+      drawChart();
+      setStatus(`Done in ${elapsed.toFixed(0)} ms; A and B compared.`);
+      compareSoon();
     }).catch((e) => {
       if (e instanceof Cancelled) return;
       finishRun();
@@ -359,6 +469,12 @@ export function init(ctx) {
     }
     text = text.replace(/[.\s]+$/, '');
     return state.lastSeries ? `${text}. The last result stays shown.` : `${text}.`;
+  }
+
+  /** A state with the pinned pair (www/lib/compare.js), when something is pinned. */
+  function withPins(/** @type {any} */ st) {
+    const pins = compare.toState('single');
+    return pins ? { ...st, pins } : st;
   }
 
   function viewState(/** @type {number} */ chartPeriods) {
@@ -383,12 +499,13 @@ export function init(ctx) {
   // ---------------------------------------------------------------- results
 
   function drawChart() {
-    if (!state.lastSeries) return;
+    const shown = drawn();
+    if (!shown) return;
     if ($(`panel-${ctx.decl.id}`).hidden) return;
     $('chart-placeholder').hidden = true;
     fitCanvas(canvas, 0.5, 320, 560);
     try {
-      paint(canvas, (c, r) => wasm.drawTimeResponse(c, state.lastSeries, r));
+      paint(canvas, (c, r) => wasm.drawTimeResponse(c, shown.series, r, cmp.chartOpts((x) => x.series)));
     } catch (e) {
       setStatus(`Cannot draw the chart: ${errorText(e)}`, true);
     }
@@ -397,14 +514,14 @@ export function init(ctx) {
 
   /** The phase map, Poincaré map and spectrum of the last run. */
   function drawAnalysis() {
-    const a = state.lastAnalysis;
+    const a = drawn();
     if (!a) return;
     document.querySelectorAll(`#panel-${ctx.decl.id} [data-placeholder]`).forEach((p) => { /** @type {HTMLElement} */ (p).hidden = true; });
     /** @type {[string, number, number, number, (c: HTMLCanvasElement, r: number) => unknown][]} */
     const draws = [
-      ['phase-chart', 0.47, 300, 520, (c, r) => wasm.drawPhaseMap(c, a.maps, $('phase-coords').value, r)],
-      ['poincare-chart', 0.42, 280, 460, (c, r) => wasm.drawPoincareMap(c, a.maps, r)],
-      ['spectrum-chart', 0.42, 280, 460, (c, r) => wasm.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r)],
+      ['phase-chart', 0.47, 300, 520, (c, r) => wasm.drawPhaseMap(c, a.maps, $('phase-coords').value, r, cmp.chartOpts((x) => x.maps))],
+      ['poincare-chart', 0.42, 280, 460, (c, r) => wasm.drawPoincareMap(c, a.maps, r, cmp.chartOpts((x) => x.maps))],
+      ['spectrum-chart', 0.42, 280, 460, (c, r) => wasm.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r, cmp.chartOpts((x) => x.spectra[$('spectrum-signal').value]))],
     ];
     for (const [id, ratio, min, max, draw] of draws) {
       const c = $(id);
@@ -416,6 +533,9 @@ export function init(ctx) {
       }
     }
   }
+
+  /** The result the charts draw first: design A's when A and B are compared, else the last run's. */
+  const drawn = () => cmp.primary(state.lastAnalysis);
 
   function showMotion(/** @type {any} */ m, /** @type {number} */ period) {
     $('mo-class').textContent = /** @type {Record<string, string>} */ (CLASS_WORDS)[m.class] || m.class;
@@ -544,16 +664,16 @@ export function init(ctx) {
   });
   ctx.onTab((name) => { if (name === ctx.decl.name) drawChart(); });
 
-  const series = () => state.lastSeries;
-  const analysis = () => state.lastAnalysis;
+  const series = () => drawn() && drawn().series;
+  const analysis = () => drawn();
   return {
     getState() {
       const checked = validate();
       if (!checked) return null;
-      return {
+      return withPins({
         scenario: JSON.parse(checked.json),
         view: viewState(checked.chartPeriods),
-      };
+      });
     },
     setState(st, label) {
       const view = st.view || {};
@@ -563,7 +683,9 @@ export function init(ctx) {
       }
       const text = JSON.stringify(st.scenario);
       wasm.validateScenario(text); // before anything changes: a bad document changes nothing
+      const pins = compare.checkState('single', st.pins, (doc) => wasm.validateScenario(doc));
       openScenario(text, label || 'Shared scenario');
+      compare.fromState('single', pins);
       if (n !== undefined) $('chart_periods').value = String(n);
       if (view.phaseCoords) $('phase-coords').value = view.phaseCoords;
       if (view.spectrumSignal) $('spectrum-signal').value = view.spectrumSignal;
@@ -578,26 +700,26 @@ export function init(ctx) {
       chart: {
         title: 'time response chart',
         file: 'time-response',
-        svg: (w, h) => wasm.timeResponseSvg(series(), w, h),
+        svg: (w, h) => wasm.timeResponseSvg(series(), w, h, cmp.chartOpts((x) => x.series)),
         points: () => timeResponsePoints(series()),
       },
       'phase-chart': {
         title: 'phase map',
         file: 'phase-map',
-        svg: (w, h) => wasm.phaseMapSvg(analysis().maps, $('phase-coords').value, w, h),
+        svg: (w, h) => wasm.phaseMapSvg(analysis().maps, $('phase-coords').value, w, h, cmp.chartOpts((x) => x.maps)),
         points: () => phasePoints(analysis(), $('phase-coords').value),
       },
       'poincare-chart': {
         title: 'Poincaré map',
         file: 'poincare-map',
-        svg: (w, h) => wasm.poincareMapSvg(analysis().maps, w, h),
+        svg: (w, h) => wasm.poincareMapSvg(analysis().maps, w, h, cmp.chartOpts((x) => x.maps)),
         twoPlots: true,
         points: (k) => poincarePoints(analysis(), k),
       },
       'spectrum-chart': {
         title: 'spectrum',
         file: 'spectrum',
-        svg: (w, h) => wasm.spectrumSvg(analysis().spectra[$('spectrum-signal').value], null, w, h),
+        svg: (w, h) => wasm.spectrumSvg(analysis().spectra[$('spectrum-signal').value], null, w, h, cmp.chartOpts((x) => x.spectra[$('spectrum-signal').value])),
         points: () => spectrumPoints(analysis().spectra[$('spectrum-signal').value]),
       },
     },
