@@ -19,6 +19,8 @@
 //   scenario  the panel's document (object or JSON text, SI units): a scenario (single), gearbox,
 //             sweep (bifurcation), map or optimisation document; or a whole page-state object
 //   view      the panel's view settings (e.g. { quantity: 'displacement' } for a bifurcation)
+//   pins      single or gearbox: the designs pinned as A and B, { a: { label, doc }, b: { label, doc } }
+//             (doc: the design's document, object or JSON text); every chart draws both
 //   figure    a paper figure preset id (figurePresets() in the JS API), instead of scenario
 //   page      URL of the rattlelab page (default: index.html beside this module)
 //   height    initial frame height, CSS px (default 640)
@@ -32,11 +34,11 @@ export const CHARTS = Object.freeze(Object.keys(CHART_PANEL));
 /** Mounts a live rattlelab chart into `element` (see the options above). */
 /**
  * @param {Element} element
- * @param {{ panel?: string, chart?: string, scenario?: any, view?: object, figure?: string, page?: string, height?: number, title?: string }} [options]
+ * @param {{ panel?: string, chart?: string, scenario?: any, view?: object, pins?: object, figure?: string, page?: string, height?: number, title?: string }} [options]
  */
 export async function mount(element, options = {}) {
   if (!(element instanceof Element)) throw new Error('mount: the first argument must be a DOM element');
-  const { figure, scenario, view, title } = options;
+  const { figure, scenario, view, title, pins } = options;
   const height = options.height ?? 640;
   if (!(Number.isFinite(height) && height >= 200 && height <= 4000)) throw new Error(`mount: height must be from 200 to 4000 px (got ${height})`);
   let panel = options.panel;
@@ -50,6 +52,7 @@ export async function mount(element, options = {}) {
       panel = doc.panel;
     }
   }
+  if (pins !== undefined && scenario === undefined) throw new Error('mount: pins need the scenario (or page state) of the single or gearbox panel they are compared in');
   if (options.chart !== undefined && !CHART_PANEL[options.chart]) throw new Error(`mount: chart must be one of ${CHARTS.join(', ')} (got ${JSON.stringify(options.chart)})`);
   // A figure's panel is known to the page, not here: "auto" lets the page show its main chart.
   const chart = options.chart ?? (panel ? MAIN_CHART[panel] : figure !== undefined ? 'auto' : MAIN_CHART.single);
@@ -65,7 +68,8 @@ export async function mount(element, options = {}) {
     page.searchParams.set('figure', String(figure));
   } else if (scenario !== undefined) {
     const p = /** @type {string} */ (panel);
-    if (!(doc && doc.rattlelab)) doc = codec.make(p, { [STATE_KEY[p]]: doc, ...(view ? { view } : {}) });
+    if (!(doc && doc.rattlelab)) doc = codec.make(p, { [STATE_KEY[p]]: doc, ...(view ? { view } : {}), ...(pins ? { pins } : {}) });
+    else if (pins) doc = codec.make(doc.panel, { ...doc.state, pins });
     page.hash = `state=${await codec.encode(doc)}`;
   }
 

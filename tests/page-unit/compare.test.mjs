@@ -90,3 +90,12 @@ test('the gearbox difference table matches speeds and idlers by number', () => {
   assert.equal(rowDiff(by['speed2.total_db']), null);
   assert.equal(by['speed1.total_db'].label, '1st speed: total l_psum');
 });
+
+test('a page state carries the pinned pair through its URL code, and bad pins are refused by the codec', async () => {
+  const codec = await import('../../www/state-codec.js');
+  const pins = { a: { label: 'Table 1', doc: { pair: { backlash: 3e-4 } } }, b: { label: 'j = 0.1 mm', doc: { pair: { backlash: 1e-4 } } } };
+  const doc = codec.make('single', { scenario: { pair: {}, excitation: {} }, pins });
+  assert.deepEqual((await codec.decode(await codec.encode(doc))).state.pins, pins);
+  assert.throws(() => codec.make('map', { map: {}, pins }), /only a single or gearbox state holds pins/);
+  assert.throws(() => codec.make('single', { scenario: {}, pins: { a: { label: 'x', doc: 3 } } }), /pins\.a\.doc must be/);
+});

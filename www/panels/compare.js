@@ -172,8 +172,11 @@ export function mountCompare(o) {
   function render() {
     const p = compare.pinned(o.panel);
     const pr = pair();
-    // For scripts and tests: the pins as a page state stores them.
+    // For scripts and tests: the pins as a page state stores them, and the form's last run's document.
     section.dataset.pins = JSON.stringify(compare.toState(o.panel) ?? null);
+    const last = o.last();
+    if (last) section.dataset.formDoc = last.doc;
+    else delete section.dataset.formDoc;
     clear.disabled = !p.a && !p.b;
     section.classList.toggle('comparing', Boolean(pr && pr.a.result && pr.b.result));
     if (!p.a && !p.b) {
