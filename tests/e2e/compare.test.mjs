@@ -17,8 +17,9 @@ import { targets, openPage, shots } from './common.mjs';
 
 const SINGLE_CHARTS = ['chart', 'phase-chart', 'poincare-chart', 'spectrum-chart'];
 
-const open = (target, url = target.url) => openPage(target, url, {
-  ready: (p) => p.waitForFunction(() => document.body.dataset.shellReady === 'true' && document.getElementById('status').textContent === 'Ready.', null, { timeout: 30_000 }),
+/** The page at `url`, once its shell has applied the address (and, unless a link runs it, its worker is ready). */
+const open = (target, url = target.url, { idle = true } = {}) => openPage(target, url, {
+  ready: (p) => p.waitForFunction((idle) => document.body.dataset.shellReady === 'true' && (!idle || document.getElementById('status').textContent === 'Ready.'), idle, { timeout: 30_000 }),
 });
 
 /** A hash of a canvas's pixels. */
@@ -122,7 +123,7 @@ for (const target of targets) {
       }
 
       // A fresh context from the link: the same pair, the same table.
-      const b = await open(target, link);
+      const b = await open(target, link, { idle: false });
       try {
         await compared(b.page, 'status');
         assert.deepEqual(await pinsOf(b.page, 'single'), JSON.parse(saved.text).state.pins, 'pins after the link');

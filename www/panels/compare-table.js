@@ -10,7 +10,8 @@ import { fmt, ordinal } from '../lib/format.js';
  * One row of the difference table. `a` and `b` are SI values (null where the quantity does not
  * exist for that design: a motion that is not periodic has no period n, a superstable orbit no
  * finite Lyapunov exponent); `scale` turns them into the display unit `unit` (mW for W).
- * @typedef {{ key: string, label: string, unit: string, scale: number, a: number | null, b: number | null, words?: [string | null, string | null] }} DiffRow
+ * `detail` rows are listed in a folded second table (the gearbox's per-idler impacts and metrics).
+ * @typedef {{ key: string, label: string, unit: string, scale: number, a: number | null, b: number | null, words?: [string | null, string | null], detail?: boolean }} DiffRow
  */
 
 /** A − B of a row in SI, or null when either is missing. @param {DiffRow} r */
@@ -60,8 +61,9 @@ function metricRows(/** @type {string} */ prefix, /** @type {any} */ a, /** @typ
 
 /**
  * The difference table of two gearbox results (`GearboxNoise`): the worst case Y_r, every
- * working speed's total l_psum and, per speed and idler, its level l_p, impacts per period,
- * impact rate and dissipated power. Speeds and idlers are matched by number.
+ * working speed's total l_psum and, per speed and idler, its level l_p; then (`detail` rows) per
+ * speed and idler its impacts per period, impact rate and dissipated power. Speeds and idlers
+ * are matched by number.
  * @param {any} ra @param {any} rb
  * @param {(stage: number) => string} [nameOf]  a stage's name ("3rd"), for the labels
  * @returns {DiffRow[]}
@@ -83,13 +85,13 @@ export function gearboxRows(ra, rb, nameOf = ordinal) {
       const who = `${speed}, idler ${nameOf(stage)}`;
       const key = `speed${e}.stage${stage}`;
       rows.push({ key: `${key}.level_db`, label: `${who}: level l_p`, unit: 'dB', scale: 1, a: ia ? ia.level_db : null, b: ib ? ib.level_db : null });
-      rows.push({ key: `${key}.impacts_per_period`, label: `${who}: impacts per period`, unit: '–', scale: 1, a: ia ? ia.impacts_per_period : null, b: ib ? ib.impacts_per_period : null });
+      rows.push({ key: `${key}.impacts_per_period`, label: `${who}: impacts per period`, unit: '–', scale: 1, a: ia ? ia.impacts_per_period : null, b: ib ? ib.impacts_per_period : null, detail: true });
       const m = (/** @type {any} */ i, /** @type {string} */ k) => (i && i.metrics && typeof i.metrics[k] === 'number' ? i.metrics[k] : null);
-      rows.push({ key: `${key}.impact_rate_hz`, label: `${who}: impact rate`, unit: '1/s', scale: 1, a: m(ia, 'impact_rate_hz'), b: m(ib, 'impact_rate_hz') });
-      rows.push({ key: `${key}.dissipated_power_w`, label: `${who}: dissipated impact power`, unit: 'mW', scale: 1e3, a: m(ia, 'dissipated_power_w'), b: m(ib, 'dissipated_power_w') });
+      rows.push({ key: `${key}.impact_rate_hz`, label: `${who}: impact rate`, unit: '1/s', scale: 1, a: m(ia, 'impact_rate_hz'), b: m(ib, 'impact_rate_hz'), detail: true });
+      rows.push({ key: `${key}.dissipated_power_w`, label: `${who}: dissipated impact power`, unit: 'mW', scale: 1e3, a: m(ia, 'dissipated_power_w'), b: m(ib, 'dissipated_power_w'), detail: true });
     }
   }
-  return rows;
+  return [...rows.filter((r) => !r.detail), ...rows.filter((r) => r.detail)];
 }
 
 /** A value of a row in its display unit, 4 significant digits (words where there is no value). */

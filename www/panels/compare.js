@@ -68,6 +68,16 @@ export function mountCompare(o) {
   table.setAttribute('aria-label', 'Difference table of designs A and B');
   table.hidden = true;
   scroll.append(table);
+  const more = el('details', 'compare-more');
+  more.id = `${id}-more`;
+  more.hidden = true;
+  const moreSummary = el('summary', '', 'More quantities');
+  const moreTable = el('table', 'peaks compare-diff');
+  moreTable.id = `${id}-more-table`;
+  moreTable.setAttribute('aria-label', 'Further differences of designs A and B');
+  const moreScroll = el('div', 'table-scroll');
+  moreScroll.append(moreTable);
+  more.append(moreSummary, moreScroll);
   const params = el('details', 'compare-params');
   params.id = `${id}-params`;
   params.hidden = true;
@@ -76,7 +86,7 @@ export function mountCompare(o) {
   paramsTable.id = `${id}-params-table`;
   paramsTable.setAttribute('aria-label', 'Parameters whose values differ between A and B');
   params.append(paramsSummary, paramsTable);
-  section.append(title, bar, note, scroll, params);
+  section.append(title, bar, note, scroll, more, params);
   o.after.after(section);
 
   /** Results by document text. @type {Map<string, any>} */
@@ -162,6 +172,12 @@ export function mountCompare(o) {
     return { b: pick(pr.b.result), labels: [pr.a.label, pr.b.label] };
   }
 
+  /** Whether A and B are both there to compare (pinned or the form's last run, each with its result). */
+  function comparing() {
+    const pr = pair();
+    return Boolean(pr && pr.a.result && pr.b.result);
+  }
+
   /** The result to draw as the charts' first dataset: A's when comparing, else `fallback`. */
   function primary(/** @type {any} */ fallback) {
     const pr = pair();
@@ -182,8 +198,10 @@ export function mountCompare(o) {
     if (!p.a && !p.b) {
       note.textContent = o.hint || 'Nothing pinned. Pin as A keeps the design of the form; change the form and Run, and every chart draws A and the form as B.';
       table.hidden = true;
+      more.hidden = true;
       params.hidden = true;
       table.replaceChildren();
+      moreTable.replaceChildren();
       paramsTable.replaceChildren();
       return;
     }
@@ -198,12 +216,18 @@ export function mountCompare(o) {
     renderParams(pr);
     if (!pr || !pr.a.result || !pr.b.result) {
       table.hidden = true;
+      more.hidden = true;
       return;
     }
-    renderTable(o.rows(pr.a.result, pr.b.result), pr);
+    const rows = o.rows(pr.a.result, pr.b.result);
+    const detail = rows.filter((r) => r.detail);
+    renderTable(table, rows.filter((r) => !r.detail), pr);
+    renderTable(moreTable, detail, pr);
+    more.hidden = detail.length === 0;
+    moreSummary.textContent = `More quantities (${detail.length}): per idler, impacts and metrics`;
   }
 
-  function renderTable(/** @type {DiffRow[]} */ rows, /** @type {{ a: Design, b: Design }} */ pr) {
+  function renderTable(/** @type {HTMLTableElement} */ table, /** @type {DiffRow[]} */ rows, /** @type {{ a: Design, b: Design }} */ pr) {
     const head = el('tr');
     for (const t of ['Quantity', pr.a.label, pr.b.label, 'A − B', 'Unit']) {
       const th = el('th', '', t);
@@ -268,7 +292,7 @@ export function mountCompare(o) {
   }
 
   render();
-  return { pair, missing, store, forget, chartOpts, primary, render, active, section };
+  return { pair, missing, store, forget, chartOpts, primary, comparing, render, active, section };
 }
 
 /**

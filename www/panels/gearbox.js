@@ -517,8 +517,8 @@ export function init(ctx) {
           const r = msg.result;
           ctx.shown(withPins({ gearbox: JSON.parse(json) }));
           done = `Done in ${msg.elapsedMs.toFixed(0)} ms: worst ${r.worst_db.toFixed(2)} dB in ${speedName(r.worst_speed)} speed (${r.simulations} idler simulations)`;
-          setStatus(jobs.length === 1 ? `${done}.` : `${done}; running the pinned gearbox…`);
           cmp.render();
+          setStatus(jobs.length === 1 ? `${done}.${cmp.comparing() ? ' A and B compared.' : ''}` : `${done}; running the pinned gearbox…`);
         }
       },
     }).then(() => {

@@ -438,8 +438,9 @@ export function init(ctx) {
           drawChart();
           state.lastShown = { scenario: JSON.parse(json), view: viewState(checked.chartPeriods) };
           ctx.shown(withPins(state.lastShown));
-          setStatus(jobs.length === 1 ? `Done in ${msg.elapsedMs.toFixed(0)} ms.` : `Done in ${msg.elapsedMs.toFixed(0)} ms; running the pinned design${jobs.length > 2 ? 's' : ''}…`);
           cmp.render();
+          const both = cmp.comparing() ? ' A and B compared.' : '';
+          setStatus(jobs.length === 1 ? `Done in ${msg.elapsedMs.toFixed(0)} ms.${both}` : `Done in ${msg.elapsedMs.toFixed(0)} ms; running the pinned design${jobs.length > 2 ? 's' : ''}…`);
         }
       },
     }).then(() => {
