@@ -40,3 +40,14 @@ test('the report is self-contained and printable: one inline stylesheet with pri
 test('a scenario without notes says so', () => {
   assert.match(reportHtml({ ...parts, notes: [] }), /states no assumptions/);
 });
+
+test("the served page's policy allows exactly the report's stylesheet (its blob: window inherits the policy)", async () => {
+  const { readFileSync } = await import('node:fs');
+  const { createHash } = await import('node:crypto');
+  const html = readFileSync(new URL('../../www/index.html', import.meta.url), 'utf8');
+  const csp = /<meta http-equiv="Content-Security-Policy" content="([^"]+)"/.exec(html)[1];
+  const style = /style-src ([^;]+)/.exec(csp)[1];
+  const hash = createHash('sha256').update(REPORT_CSS, 'utf8').digest('base64');
+  assert.ok(style.includes(`'sha256-${hash}'`), `style-src lists 'sha256-${hash}' (got: ${style})`);
+  assert.ok(!style.includes("'unsafe-inline'"), 'no other inline style is allowed');
+});
