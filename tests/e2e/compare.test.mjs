@@ -190,5 +190,38 @@ for (const target of targets) {
         await context.close();
       }
     });
+
+    test('optimisation: the initial and the best design pinned as A and B in the Gearbox tab', async () => {
+      const { context, page, check } = await open(target);
+      try {
+        await page.click('#tab-opt');
+        await page.waitForFunction(() => document.getElementById('opt-status').textContent === 'Ready.', null, { timeout: 30_000 });
+        for (const box of await page.locator('#opt-vars input[type="checkbox"]').all()) await box.uncheck();
+        await page.locator('tr[data-parameter="stages[0].mass"] input[type="checkbox"]').check();
+        for (const alg of ['sa', 'ga', 'sbo']) await page.locator(`#opt-alg-${alg}`).uncheck();
+        await page.fill('#opt-budget', '10');
+        await page.fill('#opt-transient', '20');
+        await page.fill('#opt-record', '10');
+        await page.click('#opt-run');
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('opt-status').textContent), null, { timeout: 180_000 });
+        await page.click('#opt-compare');
+        await page.waitForFunction(() => !document.getElementById('panel-gearbox').hidden);
+        await compared(page, 'gb-status');
+        const pins = await pinsOf(page, 'gearbox');
+        assert.equal(pins.a.label, 'initial design');
+        assert.match(pins.b.label, /^best \(DE\)$/);
+        const paths = await page.$$eval('#gearbox-compare-params-table tbody tr', (trs) => trs.map((tr) => tr.dataset.path));
+        assert.ok(paths.includes('stages[0].mass'), `the optimised mass differs (${paths})`);
+        assert.ok(paths.every((p) => p === 'stages[0].mass' || p === 'notes' || /^stages\[0\]\.drag/.test(p)), `only the optimised variable (and the notes) differ: ${paths}`);
+        const rows = await diffRows(page, 'gearbox-compare-table');
+        const [ra, rb] = await page.evaluate(({ a, b }) => [a, b].map((d) => globalThis.rattlelabWasm.gearbox(JSON.stringify(d)).worst_db), { a: pins.a.doc, b: pins.b.doc });
+        assert.equal(rows.worst_db.a, ra);
+        assert.equal(rows.worst_db.b, rb);
+        assert.ok(await page.evaluate(() => document.getElementById('gb-chart').dataset.drawn === 'true'), 'the gearbox chart is drawn');
+        check();
+      } finally {
+        await context.close();
+      }
+    });
   });
 }
