@@ -247,7 +247,9 @@ for (const [f, args] of Object.entries(exportsTable)) {
   if (names.length === 0) {
     test(`${f}() ignores any arguments it is given`, () => {
       for (const [label, value] of bad) {
-        assert.ok(Array.isArray(r[f](value, value)), `${f}(${label}) returns its list`);
+        const out = r[f](value, value);
+        // `version()` is the one string; the others are lists.
+        assert.ok(f === 'version' ? out === r.version() && /^\d+\.\d+\.\d+/.test(out) : Array.isArray(out), `${f}(${label}) returns its ${f === 'version' ? 'version' : 'list'}`);
       }
     });
     continue;
