@@ -107,7 +107,10 @@ export function init(ctx) {
     panel: 'gearbox',
     after: canvas.closest('.panel'),
     current: () => {
+      // Validating the form must not replace what the status line says ("Done in 2.1 s: …").
+      const [text, isError] = [statusEl.textContent || '', statusEl.classList.contains('error')];
       const json = validate();
+      if (json) setStatus(text, isError);
       return json ? { doc: json, label: pinLabel() } : null;
     },
     last: () => (state.resultJson && state.result ? { doc: state.resultJson, result: state.result } : null),

@@ -112,7 +112,10 @@ export function init(ctx) {
     panel: 'single',
     after: $('chart').closest('.panel'),
     current: () => {
+      // Validating the form must not replace what the status line says ("Done in 12 ms.").
+      const [text, isError] = [statusEl.textContent || '', statusEl.classList.contains('error')];
       const checked = validate();
+      if (checked) setStatus(text, isError);
       return checked ? { doc: JSON.stringify(wasm.validateScenario(checked.json), null, 2), label: pinLabel(checked.json) } : null;
     },
     last: () => (state.lastJson && state.lastAnalysis ? { doc: state.lastJson, result: state.lastAnalysis } : null),
