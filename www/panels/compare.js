@@ -165,8 +165,13 @@ export function mountCompare(o) {
     results.clear();
   }
 
-  /** The chart option `{ b, labels }` for B's dataset `pick(result)`, or undefined. */
-  function chartOpts(/** @type {(result: any) => any} */ pick) {
+  /**
+   * The chart option `{ b, labels }` (the draw and SVG exports' trailing `opts`) for B's dataset
+   * `pick(result)`, or undefined when A and B are not both there.
+   * @param {(result: any) => any} pick
+   * @returns {{ b: any, labels: [string, string] } | undefined}
+   */
+  function chartOpts(pick) {
     const pr = pair();
     if (!pr || !pr.a.result || !pr.b.result) return undefined;
     return { b: pick(pr.b.result), labels: [pr.a.label, pr.b.label] };
