@@ -26,6 +26,13 @@ import * as compare from '../lib/compare.js';
 import { mountCompare } from './compare.js';
 import { gearboxRows } from './compare-table.js';
 
+/**
+ * The totals chart's exports, which take design B through their trailing `opts` (`{ b, labels }`).
+ * Typed loosely until packaging/node/rattlelab.d.ts declares `opts` on them.
+ * @type {any}
+ */
+const charts = wasm;
+
 const DEFAULT_PRESET = 'table2-gearbox';
 const PRESET_LABELS = {
   'table2-gearbox': 'Table 2 gearbox (paper, five speeds)',
@@ -592,7 +599,7 @@ export function init(ctx) {
     fitCanvas(canvas, 0.42, 340, 520, 560);
     try {
       paint(canvas, (c, ratio) => {
-        state.regions = wasm.drawGearboxTotals(c, shown, ratio, cmp.chartOpts((x) => x));
+        state.regions = charts.drawGearboxTotals(c, shown, ratio, cmp.chartOpts((x) => x));
         return [];
       });
       // The bars' boxes (CSS px of the chart's layout), for the chart's click targets and for tests.
@@ -793,7 +800,7 @@ export function init(ctx) {
       'gb-chart': {
         title: 'gearbox noise chart',
         file: 'gearbox-noise',
-        svg: (w, h) => wasm.gearboxTotalsSvg(drawn(), w, h, cmp.chartOpts((x) => x)),
+        svg: (w, h) => charts.gearboxTotalsSvg(drawn(), w, h, cmp.chartOpts((x) => x)),
         hit(x, y) {
           const b = state.regions.find((r) => x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1);
           return b ? barText(b) : null;
