@@ -47,7 +47,11 @@ for (const target of targets) {
         const charts = await chartCount(page, 'single');
         assert.equal(charts, 4, 'the single-pair panel declares four charts');
         assert.equal(text.match(/<svg\b/g).length, charts, 'one <svg> per chart of the panel');
-        assert.equal((text.match(/A: Table 1/g) || []).length >= charts, true, 'every chart names design A');
+        const svgs = text.split('<svg').slice(1).map((t) => t.slice(0, t.indexOf('</svg>')));
+        svgs.forEach((t, k) => {
+          assert.match(t, /A: Table 1/, `chart ${k + 1}: its legend names design A`);
+          assert.match(t, /B: the form/, `chart ${k + 1}: its legend names design B`);
+        });
         assert.match(text, /&quot;backlash&quot;: 0\.0001/, 'the scenario of the form (normalised JSON)');
         assert.match(text, /&quot;mass&quot;: 0\.35/, 'normalised: the mass, not the inertia of the preset');
         assert.match(text, /Design A \(pinned\): Table 1/, 'the pinned design');
