@@ -134,12 +134,12 @@ for (const target of targets) {
       }
       // Embedded (the embed mode of the same link): the one chart draws A and B.
       const embedded = new URL(link);
-      embedded.searchParams.set('embed', 'spectrum');
+      embedded.searchParams.set('embed', 'time-response');
       const e = await open(target, embedded.href, { idle: false });
       try {
         await compared(e.page, 'status');
         assert.equal(await e.page.isVisible('#single-compare'), false, 'embed mode shows the chart only');
-        const svg = await downloadOf(e.page, '[data-export="spectrum-chart-svg"]');
+        const svg = await downloadOf(e.page, '[data-export="chart-svg"]');
         assert.match(svg.text, /A: Table 1/, 'embedded: legend names A');
         assert.match(svg.text, /B: the form/, 'embedded: legend names B');
         await e.page.screenshot({ path: path.join(shots, `compare-embed-${target.name}.png`) });
