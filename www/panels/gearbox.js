@@ -592,6 +592,22 @@ export function init(ctx) {
   /** The result the chart draws first: design A's when A and B are compared, else the last run's. */
   const drawn = () => cmp.primary(state.result);
 
+  /**
+   * Draws with design B in `opts` when comparing. A core whose totals chart takes no `b` yet
+   * refuses the option by name: then A alone is drawn (the difference table still has both).
+   * @template T @param {(opts: any) => T} draw @returns {T}
+   */
+  function withB(draw) {
+    const opts = cmp.chartOpts((x) => x);
+    if (!opts) return draw(undefined);
+    try {
+      return draw(opts);
+    } catch (e) {
+      if (!/opts\.(b|labels)/.test(errorText(e))) throw e;
+      return draw(undefined);
+    }
+  }
+
   function drawChart() {
     const shown = drawn();
     if (!shown || !state.visible) return;
@@ -599,7 +615,7 @@ export function init(ctx) {
     fitCanvas(canvas, 0.42, 340, 520, 560);
     try {
       paint(canvas, (c, ratio) => {
-        state.regions = charts.drawGearboxTotals(c, shown, ratio, cmp.chartOpts((x) => x));
+        state.regions = withB((opts) => charts.drawGearboxTotals(c, shown, ratio, opts));
         return [];
       });
       // The bars' boxes (CSS px of the chart's layout), for the chart's click targets and for tests.
@@ -800,7 +816,7 @@ export function init(ctx) {
       'gb-chart': {
         title: 'gearbox noise chart',
         file: 'gearbox-noise',
-        svg: (w, h) => charts.gearboxTotalsSvg(drawn(), w, h, cmp.chartOpts((x) => x)),
+        svg: (w, h) => withB((opts) => charts.gearboxTotalsSvg(drawn(), w, h, opts)),
         hit(x, y) {
           const b = state.regions.find((r) => x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1);
           return b ? barText(b) : null;

@@ -24,14 +24,6 @@ import * as compare from '../lib/compare.js';
 import { mountCompare } from './compare.js';
 import { singleRows, paramDiff, describeField } from './compare-table.js';
 
-/**
- * The chart exports that take design B through their trailing `opts` (`{ b, labels }`). Typed
- * loosely until packaging/node/rattlelab.d.ts declares `opts` on the phase map, Poincaré map and
- * spectrum as it does on the time response.
- * @type {any}
- */
-const charts = wasm;
-
 const SAMPLES_PER_PERIOD = 400;
 const MAP_SAMPLES_PER_PERIOD = 200; // phase map
 const SPECTRUM_SAMPLES_PER_PERIOD = 512; // 6.4 kHz at T = 80 ms: the velocity jumps alias less
@@ -531,9 +523,9 @@ export function init(ctx) {
     document.querySelectorAll(`#panel-${ctx.decl.id} [data-placeholder]`).forEach((p) => { /** @type {HTMLElement} */ (p).hidden = true; });
     /** @type {[string, number, number, number, (c: HTMLCanvasElement, r: number) => unknown][]} */
     const draws = [
-      ['phase-chart', 0.47, 300, 520, (c, r) => charts.drawPhaseMap(c, a.maps, $('phase-coords').value, r, cmp.chartOpts((x) => x.maps))],
-      ['poincare-chart', 0.42, 280, 460, (c, r) => charts.drawPoincareMap(c, a.maps, r, cmp.chartOpts((x) => x.maps))],
-      ['spectrum-chart', 0.42, 280, 460, (c, r) => charts.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r, cmp.chartOpts((x) => x.spectra[$('spectrum-signal').value]))],
+      ['phase-chart', 0.47, 300, 520, (c, r) => wasm.drawPhaseMap(c, a.maps, $('phase-coords').value, r, cmp.chartOpts((x) => x.maps))],
+      ['poincare-chart', 0.42, 280, 460, (c, r) => wasm.drawPoincareMap(c, a.maps, r, cmp.chartOpts((x) => x.maps))],
+      ['spectrum-chart', 0.42, 280, 460, (c, r) => wasm.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r, cmp.chartOpts((x) => x.spectra[$('spectrum-signal').value]))],
     ];
     for (const [id, ratio, min, max, draw] of draws) {
       const c = $(id);
@@ -718,20 +710,20 @@ export function init(ctx) {
       'phase-chart': {
         title: 'phase map',
         file: 'phase-map',
-        svg: (w, h) => charts.phaseMapSvg(analysis().maps, $('phase-coords').value, w, h, cmp.chartOpts((x) => x.maps)),
+        svg: (w, h) => wasm.phaseMapSvg(analysis().maps, $('phase-coords').value, w, h, cmp.chartOpts((x) => x.maps)),
         points: () => phasePoints(analysis(), $('phase-coords').value),
       },
       'poincare-chart': {
         title: 'Poincaré map',
         file: 'poincare-map',
-        svg: (w, h) => charts.poincareMapSvg(analysis().maps, w, h, cmp.chartOpts((x) => x.maps)),
+        svg: (w, h) => wasm.poincareMapSvg(analysis().maps, w, h, cmp.chartOpts((x) => x.maps)),
         twoPlots: true,
         points: (k) => poincarePoints(analysis(), k),
       },
       'spectrum-chart': {
         title: 'spectrum',
         file: 'spectrum',
-        svg: (w, h) => charts.spectrumSvg(analysis().spectra[$('spectrum-signal').value], null, w, h, cmp.chartOpts((x) => x.spectra[$('spectrum-signal').value])),
+        svg: (w, h) => wasm.spectrumSvg(analysis().spectra[$('spectrum-signal').value], null, w, h, cmp.chartOpts((x) => x.spectra[$('spectrum-signal').value])),
         points: () => spectrumPoints(analysis().spectra[$('spectrum-signal').value]),
       },
     },
