@@ -525,7 +525,7 @@ export function init(ctx) {
     const draws = [
       ['phase-chart', 0.47, 300, 520, (c, r) => wasm.drawPhaseMap(c, a.maps, $('phase-coords').value, r, cmp.chartOpts((x) => x.maps))],
       ['poincare-chart', 0.42, 280, 460, (c, r) => wasm.drawPoincareMap(c, a.maps, r, cmp.chartOpts((x) => x.maps))],
-      ['spectrum-chart', 0.42, 280, 460, (c, r) => wasm.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r, cmp.chartOpts((x) => x.spectra[$('spectrum-signal').value]))],
+      ['spectrum-chart', 0.42, 280, 460, (c, r) => wasm.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r, spectrumOpts())],
     ];
     for (const [id, ratio, min, max, draw] of draws) {
       const c = $(id);
@@ -537,6 +537,9 @@ export function init(ctx) {
       }
     }
   }
+
+  /** The spectrum's options: its amplitude scale, and design B when comparing. */
+  const spectrumOpts = () => ({ scale: $('spectrum-scale').value, ...(cmp.chartOpts((x) => x.spectra[$('spectrum-signal').value]) || {}) });
 
   /** The result the charts draw first: design A's when A and B are compared, else the last run's. */
   const drawn = () => cmp.primary(state.lastAnalysis);
@@ -651,6 +654,7 @@ export function init(ctx) {
     showPeaks();
     drawAnalysis();
   });
+  $('spectrum-scale').addEventListener('change', drawAnalysis);
   $('add-harmonic').addEventListener('click', () => {
     harmonics.add(null);
     validate();
@@ -723,7 +727,7 @@ export function init(ctx) {
       'spectrum-chart': {
         title: 'spectrum',
         file: 'spectrum',
-        svg: (w, h) => wasm.spectrumSvg(analysis().spectra[$('spectrum-signal').value], null, w, h, cmp.chartOpts((x) => x.spectra[$('spectrum-signal').value])),
+        svg: (w, h) => wasm.spectrumSvg(analysis().spectra[$('spectrum-signal').value], null, w, h, spectrumOpts()),
         points: () => spectrumPoints(analysis().spectra[$('spectrum-signal').value]),
       },
     },
