@@ -79,6 +79,7 @@ const exportsTable = {
   simulateSeriesWithProgress: { json: text(table1), periods: whole(1), samplesPerPeriod: whole(20), onProgress: fn },
   preset: { name: name('table1') },
   presetNames: {},
+  version: {},
   workLimits: {},
   estimateWork: { json: text(table1) },
   drawTimeResponse: { canvas: cv, series: data(series), pixelRatio: optNumber(1), opts },
@@ -251,7 +252,9 @@ for (const [f, args] of Object.entries(exportsTable)) {
   if (names.length === 0) {
     test(`${f}() ignores any arguments it is given`, () => {
       for (const [label, value] of bad) {
-        assert.ok(Array.isArray(r[f](value, value)), `${f}(${label}) returns its list`);
+        const out = r[f](value, value);
+        // `version()` is the one string; the others are lists.
+        assert.ok(f === 'version' ? out === r.version() && /^\d+\.\d+\.\d+/.test(out) : Array.isArray(out), `${f}(${label}) returns its ${f === 'version' ? 'version' : 'list'}`);
       }
     });
     continue;
