@@ -19,6 +19,7 @@
 //! - [`surrogate`]: Latin-hypercube designs and a Kriging (Gaussian-process) surrogate model.
 //! - [`optim`]: differential evolution, simulated annealing, a real-coded GA and the
 //!   surrogate-based loop of the paper's Fig. 16, on one [`optim::Problem`] trait.
+//! - [`audio`]: the sound of a run's impacts (housing modes, a mesh tone) and its WAV file.
 //! - [`figures`]: one page state per figure and table of the paper, with its assumptions.
 //! - [`error`]: typed errors that name the offending field and its allowed range.
 //! - `chart`: every chart once, generic over plotters' `DrawingBackend`.
@@ -27,6 +28,7 @@
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod audio;
 pub mod chart;
 pub mod doc;
 pub mod error;

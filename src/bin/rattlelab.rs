@@ -228,6 +228,18 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The sound of a scenario's impacts through housing modes (optionally with a mesh tone) as a
+    /// 48 kHz WAV file; prints what it wrote as JSON.
+    Audio {
+        /// Audio file (JSON; `-` reads standard input).
+        audio: PathBuf,
+        /// Output WAV file.
+        #[arg(short, long, default_value = "rattle.wav")]
+        output: PathBuf,
+        /// Length of the sound, s (instead of the document's `seconds`).
+        #[arg(long)]
+        seconds: Option<f64>,
+    },
     /// Draw the time response (idler between the two flanks, impacts marked) as an SVG file.
     Plot {
         /// Scenario file (JSON).
@@ -342,6 +354,11 @@ fn run(cli: Cli) -> Result<String, Failure> {
         }
         Command::Preset { name } => preset_command(&name),
         Command::Figure { id, json } => figure_command(&id, json),
+        Command::Audio {
+            audio,
+            output,
+            seconds,
+        } => audio_command(&audio, &output, seconds),
         Command::Plot {
             scenario,
             output,
@@ -840,6 +857,25 @@ fn preset_command(name: &str) -> Result<String, Failure> {
                 names.join(", ")
             ),
         })
+}
+
+/// Render an audio document's sound into a WAV file; its summary as JSON.
+fn audio_command(
+    audio: &PathBuf,
+    output: &PathBuf,
+    seconds: Option<f64>,
+) -> Result<String, Failure> {
+    let mut file: rattlelab::doc::audio::AudioFile =
+        rattlelab::doc::parse_file(&read_input(audio)?)?;
+    file.seconds = seconds.or(file.seconds);
+    let sound = rattlelab::audio::auralise(&file.validate()?)?;
+    std::fs::write(output, sound.wav()).map_err(|e| Failure {
+        code: 1,
+        message: format!("cannot write {}: {e}", output.display()),
+    })?;
+    let mut out = serde_json::to_value(sound.summary).expect("serialises");
+    out["output"] = serde_json::Value::from(output.display().to_string());
+    Ok(serde_json::to_string_pretty(&out).expect("serialises") + "\n")
 }
 
 /// Write the time-response chart of a scenario as SVG.

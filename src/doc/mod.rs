@@ -14,11 +14,13 @@
 //! - [`parameter`]: the one path type of the scalars a sweep, a map or an optimisation varies.
 //! - [`presets`]: the documents shipped under `scenarios/`.
 //! - [`limits`]: every documented limit, and the work estimate checked before a run.
+//! - [`audio`]: an auralisation: scenario, length, housing modes, mesh tone, WAV format, level.
 //! - [`trace`]: a measured speed trace (CSV) and the settings of its harmonic analysis.
 //!
 //! Layers: `error` ← `model` ← `doc` ← (solver, analysis, noise, optim, …). The formats are
 //! described field by field in docs/formats.md.
 
+pub mod audio;
 pub mod basins;
 pub mod continuation;
 pub mod engine;
