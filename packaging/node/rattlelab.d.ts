@@ -2164,6 +2164,82 @@ export function drawCampbell(canvas: CanvasElement, data: CampbellChartData, sca
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function campbellSvg(data: CampbellChartData, scale: 'db' | 'linear', width: number, height: number): string;
+// ------------------------------------------------------------------ auralisation
+
+/** One housing mode of an audio document: each impact of intensity I (N·s) rings as
+ * `gain · I · e^(−ζωτ) sin(ω_d τ)`. */
+export interface AudioMode {
+  /** Undamped natural frequency, Hz (20 to 20 000). */
+  frequency: number;
+  /** Damping ratio ζ (0.0001 to 0.5). */
+  damping: number;
+  /** Full-scale units per N·s of impact intensity (0 to 1e6). */
+  gain: number;
+}
+
+/** The audio document (docs/formats.md, "Audio document"): SI units, Hz, dB. */
+export interface AudioDocument {
+  notes?: string;
+  /** A scenario document, or a scenario preset name (`table1`). */
+  scenario: ScenarioDocument | string;
+  /** Length of the sound, s (0.001 to 60, default 5). */
+  seconds?: number;
+  /** Housing modes (at most 16; default 1.2, 2.7 and 4.5 kHz). */
+  modes?: AudioMode[];
+  /** A steady tooth-mesh tone: frequency in Hz, level in dB re full scale (default −30). */
+  mesh?: { frequency: number; level_db?: number };
+  /** WAV sample format (default `pcm16`). */
+  format?: "pcm16" | "float32";
+  /** One gain to a peak or RMS target in dBFS (default the peak at −1 dBFS), or none. */
+  normalise?: { to?: "peak" | "rms" | "none"; level_db?: number };
+  /** Raised-cosine fade in and out, s (default 0.005). */
+  fade?: number;
+}
+
+/** `renderAudio`'s result: the sound's summary (as `rattlelab audio` prints it) and its samples. */
+export interface RenderedAudio {
+  /** Samples per second, Hz (48000). */
+  sample_rate: number;
+  /** Length, s. */
+  seconds: number;
+  /** The WAV sample format of the document. */
+  format: "pcm16" | "float32";
+  /** Impacts of the recorded window that start within the sound. */
+  impacts: number;
+  /** Excitation periods recorded to cover the sound. */
+  record_periods: number;
+  /** What the normalisation matched. */
+  normalised_to: "peak" | "rms" | "none";
+  /** Gain applied to the raw signal (1 for `none` or silence). */
+  gain: number;
+  /** Peak |sample| of the raw signal, full scale. */
+  raw_peak: number;
+  /** RMS of the raw signal, full scale. */
+  raw_rms: number;
+  /** Peak |sample| of the output, full scale. */
+  peak: number;
+  /** RMS of the output, full scale. */
+  rms: number;
+  /** Output samples beyond ±1 full scale (clipped in PCM16). */
+  clipped: number;
+  /** The normalised samples at 48 kHz, full scale ±1 (mono): round(seconds · 48000) of them
+   * (in place of the CLI summary's count `samples`). */
+  samples: Float32Array;
+}
+
+/**
+ * The sound of an audio document's scenario: its impacts through decaying housing modes, placed
+ * at the solver's exact impact times, at 48 kHz (docs/model.md, "Auralisation").
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function renderAudio(json: string): RenderedAudio;
+/**
+ * The WAV file of an audio document (mono, 48 kHz, 16-bit PCM or 32-bit float): the bytes
+ * `rattlelab audio` writes.
+ * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
+ */
+export function audioWav(json: string): Uint8Array;
+
 // ------------------------------------------------------------------ measured traces
 
 /** The options of `harmonicsFromTrace`: the base period given (`period`, s) or from an engine

@@ -11,7 +11,8 @@ use super::args::{
     whole,
 };
 use super::{
-    analysis, gearbox as gb, limits, optim, orbit, runup, sensitivity as sens, trace, WasmError,
+    analysis, audio, gearbox as gb, limits, optim, orbit, runup, sensitivity as sens, trace,
+    WasmError,
 };
 use wasm_bindgen::prelude::*;
 
@@ -821,6 +822,23 @@ pub fn basins_svg(data_: JsValue, width: JsValue, height: JsValue) -> Result<Str
     let d = data(&data_, "data", BASINS)?;
     let (w, h) = size(&width, &height)?;
     orbit::basins_svg_js(d, w, h)
+}
+
+// ------------------------------------------------------------------ auralisation
+
+const AUDIO: &str = "audio JSON text";
+
+/// JS `renderAudio(json)`: [`audio::render_audio`], the samples as a `Float32Array` with the
+/// sound's summary.
+#[wasm_bindgen(js_name = renderAudio)]
+pub fn render_audio(json: JsValue) -> Result<JsValue, WasmError> {
+    audio::render_audio(&text(&json, "json", AUDIO)?)
+}
+
+/// JS `audioWav(json)`: [`audio::audio_wav`], the WAV file's bytes.
+#[wasm_bindgen(js_name = audioWav)]
+pub fn audio_wav(json: JsValue) -> Result<js_sys::Uint8Array, WasmError> {
+    audio::audio_wav(&text(&json, "json", AUDIO)?)
 }
 
 // ------------------------------------------------------------------ measured traces

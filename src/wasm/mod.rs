@@ -51,7 +51,7 @@
 //! `continuationPresetNames`, `continuationPreset`, `validateContinuation`, `continueOrbits`,
 //! `basinsPresetNames`, `basinsPreset`, `validateBasins`, `basinsRows`, `mergeBasins`,
 //! `drawMultipliers`, `drawBasins`; for measured traces `harmonicsFromTrace`, `drawTrace`; for
-//! run-ups `drawRunup`, `drawCampbell`;
+//! run-ups `drawRunup`, `drawCampbell`; for auralisation `renderAudio`, `audioWav`;
 //! and each chart as an SVG document, `timeResponseSvg`, `phaseMapSvg`, `poincareMapSvg`,
 //! `spectrumSvg`, `bifurcationSvg`, `regimeMapSvg`, `gearboxTotalsSvg`,
 //! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`, `multipliersSvg`,
@@ -68,6 +68,7 @@
 
 mod analysis;
 pub mod args;
+mod audio;
 mod draw;
 pub mod edge;
 pub mod figures;
@@ -104,6 +105,7 @@ pub use orbit::{
     validate_continuation,
 };
 pub use runup_charts::{campbell_svg_js, draw_campbell_js, draw_runup_js, runup_svg_js};
+pub use audio::{audio_wav, render_audio};
 pub use trace::{draw_trace_js, harmonics_from_trace, trace_svg_js};
 
 pub use gearbox::{

@@ -54,6 +54,7 @@ const traceCsv = 't_s,omega_rad_per_s\n' + Array.from({ length: 100 }, (_, i) =>
 const traceResult = r.harmonicsFromTrace(traceCsv, { period: 0.05 });
 const runupDoc = JSON.stringify({ gearbox: 'table2-gearbox', engine: { cylinders: 4, orders: [{ order: 2, amplitude: 6 }] }, rpm: { from: 1500, to: 2000, steps: 2 }, run: { transient_periods: 5, record_periods: 4 }, campbell: { bins: 8 } });
 const runupChunk = r.runupPoints(runupDoc, 0, 2, go);
+const audioDoc = JSON.stringify({ scenario: 'table1', seconds: 0.05 });
 const sensChart = { variables: ['stages[0].mass'], first_order: [{ value: 0.5, low: 0.4, high: 0.6 }], total: [{ value: 0.6, low: 0.5, high: 0.7 }] };
 
 // Argument kinds: what a valid value is decides which bad values apply.
@@ -153,6 +154,8 @@ const exportsTable = {
   runupPoints: { json: text(runupDoc), from: whole(0), to: whole(2), onProgress: fn },
   mergeRunup: { json: text(runupDoc), chunks: list([runupChunk]) },
   harmonicsFromTrace: { csvText: text(traceCsv), options: data({ period: 0.05 }) },
+  renderAudio: { json: text(audioDoc) },
+  audioWav: { json: text(audioDoc) },
   drawTrace: { canvas: cv, trace: data(traceResult), pixelRatio: optNumber(1) },
   traceSvg: { trace: data(traceResult), width: whole(300), height: whole(200) },
   drawRunup: { canvas: cv, data: data(runupChart), metric: name('power'), pixelRatio: optNumber(1) },

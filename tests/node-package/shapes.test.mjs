@@ -63,7 +63,7 @@ function conform(value, t, where) {
   if (t.flags & F.Number) return assert.equal(typeof value, 'number', `${where} declared number`);
   if (t.flags & F.String) return assert.equal(typeof value, 'string', `${where} declared string`);
   if (t.flags & F.Boolean) return assert.equal(typeof value, 'boolean', `${where} declared boolean`);
-  if (['Float64Array', 'Uint32Array', 'Uint8Array'].includes(t.symbol?.name)) {
+  if (['Float64Array', 'Float32Array', 'Uint32Array', 'Uint8Array'].includes(t.symbol?.name)) {
     const kind = t.symbol.name;
     return assert.ok(value instanceof globalThis[kind], `${where} declared ${kind}, is ${value?.constructor?.name}`);
   }
@@ -267,6 +267,15 @@ test('the result of harmonicsFromTrace matches its declared type', () => {
   assert.ok(Math.abs(res.harmonics[0].amplitude - 2.5) < 1e-6 && Math.abs(res.harmonics[0].phase - 0.7) < 1e-6);
   assert.equal(res.t.length, 2000);
   assert.equal(res.reconstruction.length, 2000);
+});
+
+test('the results of renderAudio and audioWav match their declared types', () => {
+  const doc = JSON.stringify({ scenario: 'table1', seconds: 0.1, format: 'float32' });
+  const res = check('renderAudio', [doc]);
+  assert.equal(res.samples.length, 4800, '0.1 s at 48 kHz');
+  assert.equal(res.sample_rate, 48000);
+  const wav = check('audioWav', [doc]);
+  assert.equal(wav.length, 58 + 4 * 4800, 'float32 header and data');
 });
 
 test('the page-only draw… functions throw without a document', () => {
