@@ -1202,6 +1202,41 @@ fn figure_presets_cover_the_paper_and_their_states_validate() {
 /// as a thrown `Error` carrying the panic's message and location, not as the bare trap
 /// `RuntimeError: unreachable`. (Run last in its own right: after a panic the runtime counts one,
 /// so a second panic in this instance would trap.)
+/// `renderAudio` and `audioWav` of one document agree: the float32 WAV's data are the rendered
+/// samples bit for bit, the header says mono 48 kHz, and a bad field throws naming it.
+#[wasm_bindgen_test]
+fn render_audio_and_audio_wav_agree_on_the_samples() {
+    let doc = json!({ "scenario": "table1", "seconds": 0.1, "format": "float32" }).to_string();
+    let r = rattlelab::wasm::render_audio(&doc).unwrap_or_else(|e| panic!("{}", message(e)));
+    let samples: js_sys::Float32Array = Reflect::get(&r, &"samples".into())
+        .unwrap()
+        .unchecked_into();
+    let samples = samples.to_vec();
+    assert_eq!(samples.len(), 4800, "0.1 s at 48 kHz");
+    let wav = rattlelab::wasm::audio_wav(&doc)
+        .unwrap_or_else(|e| panic!("{}", message(e)))
+        .to_vec();
+    assert_eq!(&wav[0..4], b"RIFF");
+    assert_eq!(
+        u32::from_le_bytes([wav[24], wav[25], wav[26], wav[27]]),
+        48_000
+    );
+    assert_eq!(wav.len(), 58 + 4 * 4800);
+    for (k, x) in samples.iter().enumerate() {
+        let at = 58 + 4 * k;
+        let w = f32::from_le_bytes([wav[at], wav[at + 1], wav[at + 2], wav[at + 3]]);
+        assert_eq!(w.to_bits(), x.to_bits(), "sample {k}");
+    }
+    assert!(
+        samples.iter().any(|x| x.abs() > 0.5),
+        "a sound at -1 dBFS peak"
+    );
+    let bad =
+        json!({ "scenario": "table1", "modes": [{ "frequency": 1000, "damping": 2, "gain": 1 }] });
+    let e = message(rattlelab::wasm::render_audio(&bad.to_string()).unwrap_err());
+    assert!(e.starts_with("modes[0].damping must be between"), "{e}");
+}
+
 #[wasm_bindgen_test]
 fn zz_a_panic_reaches_javascript_as_an_error_with_its_message() {
     std::panic::set_hook(Box::new(rattlelab::wasm::panic_hook));

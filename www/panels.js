@@ -80,6 +80,11 @@ export const PANELS = [
         fields: ['json', 'periods', 'samplesPerPeriod', 'mapSamplesPerPeriod', 'spectrumSamplesPerPeriod'],
         replies: ['progress', 'analysis'],
       },
+      'single.audio': {
+        doc: 'renderAudio and audioWav: the sound of an audio document (Float32Array) and its WAV bytes',
+        fields: ['json'],
+        replies: ['audio'],
+      },
     },
   },
   {

@@ -99,13 +99,13 @@ pub use optim::{
 
 pub use limits::{estimate_work, work_limits};
 
+pub use audio::{audio_wav, render_audio};
 pub use orbit::{
     basins_preset, basins_rows, basins_svg_js, continuation_preset, continue_orbits,
     draw_basins_js, draw_multipliers_js, merge_basins, multipliers_svg_js, validate_basins,
     validate_continuation,
 };
 pub use runup_charts::{campbell_svg_js, draw_campbell_js, draw_runup_js, runup_svg_js};
-pub use audio::{audio_wav, render_audio};
 pub use trace::{draw_trace_js, harmonics_from_trace, trace_svg_js};
 
 pub use gearbox::{

@@ -1,12 +1,15 @@
 // @ts-check
 // The single-pair panel's worker job (declared in www/panels.js, run by www/worker.js).
 
+import { handlers as audio } from './audio-jobs.js';
+
 const SERIES_ARRAYS = ['t', 'x', 'y', 'yPlusBacklash', 'impactT', 'impactX', 'impactFlank', 'impactIntensity'];
 const MAPS_ARRAYS = ['phaseZ', 'phaseZDot', 'phaseX', 'phaseXDot', 'poincareZ', 'poincareZDot', 'poincareX',
   'poincareXDot', 'impactPhase', 'impactRelativeSpeed', 'impactIntensity', 'impactFlank'];
 
 /** @type {Record<string, import('../worker.js').JobHandler>} */
 export const handlers = {
+  ...audio,
   'single.analyse'(wasm, msg, post) {
     const started = performance.now();
     const result = wasm.analyseScenario(

@@ -22,6 +22,7 @@ import { readLimits, fieldHints, checkWork, showFieldHints, derivedBound } from 
 import { initTraceImport } from './trace.js';
 import * as compare from '../lib/compare.js';
 import { mountCompare } from './compare.js';
+import { mountListen } from './audio.js';
 import { singleRows, paramDiff, describeField } from './compare-table.js';
 
 const SAMPLES_PER_PERIOD = 400;
@@ -125,6 +126,8 @@ export function init(ctx) {
       drawChart();
     },
   });
+  // Listen: the sound of the form's scenario, and A/B of the pinned designs (www/panels/audio.js).
+  mountListen({ after: $('spectrum-chart').closest('.panel'), current: () => validate()?.json ?? null });
   const harmonics = harmonicsTable({ body: $('harmonics'), idPrefix: 'h-', onChange: () => validate(), setValue: (input, v) => setExact(input, v, 1) });
   // The engine-order form fills the period and harmonics; the scenario keeps the engine beside them.
   const periodFactor = /** @type {{ factor: number }} */ (FIELDS.find((f) => f.id === 'period')).factor;
