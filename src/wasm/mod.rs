@@ -51,7 +51,7 @@
 //! `continuationPresetNames`, `continuationPreset`, `validateContinuation`, `continueOrbits`,
 //! `basinsPresetNames`, `basinsPreset`, `validateBasins`, `basinsRows`, `mergeBasins`,
 //! `drawMultipliers`, `drawBasins`; for measured traces `harmonicsFromTrace`, `drawTrace`; for
-//! run-ups `drawRunup`, `drawCampbell`;
+//! run-ups `drawRunup`, `drawCampbell`; for auralisation `renderAudio`, `audioWav`;
 //! and each chart as an SVG document, `timeResponseSvg`, `phaseMapSvg`, `poincareMapSvg`,
 //! `spectrumSvg`, `bifurcationSvg`, `regimeMapSvg`, `gearboxTotalsSvg`,
 //! `optimizationConvergenceSvg`, `krigingFitSvg`, `designTotalsSvg`, `multipliersSvg`,
@@ -68,6 +68,7 @@
 
 mod analysis;
 pub mod args;
+mod audio;
 mod batch;
 mod draw;
 pub mod edge;
@@ -99,6 +100,7 @@ pub use optim::{
 
 pub use limits::{estimate_work, work_limits};
 
+pub use audio::{audio_wav, render_audio};
 pub use orbit::{
     basins_preset, basins_rows, basins_svg_js, continuation_preset, continue_orbits,
     draw_basins_js, draw_multipliers_js, merge_basins, multipliers_svg_js, validate_basins,
