@@ -171,7 +171,7 @@ pub fn draw_basins_with<DB: DrawingBackend>(
     opts.range.check()?;
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), (520, 300))?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     data.check()?;
     let zs: Vec<f64> = data.z.iter().map(|v| v * 1e3).collect();
     let vs: Vec<f64> = data.z_dot.iter().map(|v| v * 1e3).collect();
@@ -179,7 +179,7 @@ pub fn draw_basins_with<DB: DrawingBackend>(
     let ((y0, y1), hy) = edges(&vs);
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
-    let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH);
+    let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH.min(w * 2 / 5));
     let caption = "Basins of attraction: the attractor each initial state reaches";
     let mut chart =
         Layout::analysis(17, 70).build_in(&plot, caption, x0..x1, y0..y1, &opts.range)?;
@@ -371,6 +371,15 @@ mod tests {
         }
         // Colours are distinct per attractor.
         assert_ne!(attractor_colour(0), attractor_colour(1));
+    }
+
+    #[test]
+    fn draws_at_small_sizes() {
+        let data = grid();
+        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up
+            basins_svg(&data, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        }
     }
 
     #[test]

@@ -243,7 +243,7 @@ pub fn draw_bifurcation_with<DB: DrawingBackend>(
     opts.range.check()?;
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), (400, 260))?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     check_branches(data)?;
     if let Some(c) = &data.continuation {
         c.check()?;
@@ -511,6 +511,11 @@ mod tests {
     #[test]
     fn both_branches_show_in_two_colours_with_units_and_legend() {
         let r = sweep("both");
+        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up
+            bifurcation_svg(&r, Quantity::Intensity, Colouring::Branch, w, h)
+                .unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        }
         let svg =
             bifurcation_svg(&r, Quantity::Intensity, Colouring::Branch, 900, 450).expect("draws");
         for text in [

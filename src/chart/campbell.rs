@@ -187,7 +187,7 @@ pub fn draw_campbell_with<DB: DrawingBackend>(
     opts.range.check()?;
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), (520, 300))?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     d.check()?;
     let mut order: Vec<usize> = (0..d.rpm.len()).collect();
     order.sort_by(|&a, &b| d.rpm[a].total_cmp(&d.rpm[b]));
@@ -214,7 +214,7 @@ pub fn draw_campbell_with<DB: DrawingBackend>(
     };
     area.fill(&WHITE).map_err(backend)?;
     let (w, h) = area.dim_in_pixel();
-    let (plot, bar) = area.split_horizontally(w - BAR_WIDTH);
+    let (plot, bar) = area.split_horizontally(w - BAR_WIDTH.min(w * 2 / 5));
     let what = match d.signal.as_deref() {
         Some("impacts") => "impact sequence",
         Some("displacement") => "idler displacement",
@@ -383,6 +383,11 @@ mod tests {
             .map(|_| (0..=100).map(|j| 2.0 * f64::from(j)).collect())
             .collect();
         d.frequency_hz = FrequencyGrid::PerRpm(g);
+        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up
+            campbell_svg(&d, CampbellScale::Linear, w, h)
+                .unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        }
         let svg = campbell_svg(&d, CampbellScale::Linear, 900, 460).expect("draws");
         assert!(svg.contains("amplitude (m)"));
         let mut bad = data();

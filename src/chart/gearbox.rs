@@ -192,8 +192,9 @@ pub fn stage_colour(stage: usize) -> RGBColor {
 
 /// Width of the legend column, px.
 const LEGEND_WIDTH: u32 = 230;
-/// Smallest picture the chart lays out in, px.
-const MIN_SIZE: (u32, u32) = (480, 260);
+/// Narrowest picture that keeps the legend column right of the plot, px; a narrower one gets a
+/// compact legend in rows under the plot.
+const WIDE_LAYOUT: u32 = 2 * LEGEND_WIDTH + 140;
 
 /// Draws the gearbox totals on `area` (see the module docs) and returns the pixel box of every
 /// bar (one per speed with `stage` 0 for the total, then one per rattling idler) and the plot's
@@ -232,7 +233,7 @@ pub fn draw_gearbox_totals_with<DB: DrawingBackend>(
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
     data.check()?;
-    style::check_size(area.dim_in_pixel(), MIN_SIZE)?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     let n = data.speeds.len();
     let (y_lo, y_hi) = match b {
         Some(b) => {
@@ -242,8 +243,20 @@ pub fn draw_gearbox_totals_with<DB: DrawingBackend>(
         None => level_range(data),
     };
     area.fill(&WHITE).map_err(backend)?;
-    let (w, _) = area.dim_in_pixel();
-    let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH);
+    let (w, h) = area.dim_in_pixel();
+    let narrow = w < WIDE_LAYOUT;
+    let entries = if narrow {
+        compact_legend(data, b.map(|_| opts))
+    } else {
+        Vec::new()
+    };
+    let (plot, legend) = if narrow {
+        let (_, (_, lh)) = style::legend_layout(&entries, f64::from(w) - 8.0);
+        let strip = (lh.ceil() as u32 + 8).min(h / 2);
+        area.split_vertically(h - strip)
+    } else {
+        area.split_horizontally(w - LEGEND_WIDTH)
+    };
     let caption = "Rattle noise per working speed (worst case outlined)";
     let mut chart = LAYOUT.build_in(
         &plot,
@@ -271,10 +284,22 @@ pub fn draw_gearbox_totals_with<DB: DrawingBackend>(
         .map_err(backend)?;
     let bars = draw_bars(&mut chart, data, (y_lo, y_hi))?;
     draw_bar_labels(&plot, &chart, data, y_lo)?;
-    draw_legend(&legend, data)?;
+    if narrow {
+        let (lw, _) = legend.dim_in_pixel();
+        style::draw_legend(&legend, &entries, (4.0, 2.0), f64::from(lw) - 8.0)?;
+    } else {
+        draw_legend(&legend, data)?;
+    }
     style::axis_cut(area, &frame)?;
     if let Some(b) = b {
-        draw_b(area, &legend, &mut chart, b, y_lo, opts)?;
+        draw_b(
+            area,
+            (!narrow).then_some(&legend),
+            &mut chart,
+            b,
+            y_lo,
+            opts,
+        )?;
     }
     Ok(GearboxChart {
         bars,
@@ -286,7 +311,7 @@ pub fn draw_gearbox_totals_with<DB: DrawingBackend>(
 /// two designs named at the foot of the legend column.
 fn draw_b<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    legend: &DrawingArea<DB, Shift>,
+    legend: Option<&DrawingArea<DB, Shift>>,
     chart: &mut ChartContext<'_, DB, Xy>,
     b: &GearboxTotals,
     y_lo: f64,
@@ -314,16 +339,10 @@ fn draw_b<DB: DrawingBackend>(
         ))
         .map_err(backend)?;
     }
-    let entries = [
-        Entry {
-            swatch: Swatch::Square(INK),
-            label: format!("{}: filled bars", opts.labels[0]),
-        },
-        Entry {
-            swatch: Swatch::Square(c),
-            label: format!("{}: outlined", opts.labels[1]),
-        },
-    ];
+    let Some(legend) = legend else {
+        return Ok(()); // a narrow chart names A and B in its compact legend
+    };
+    let entries = design_entries(opts);
     let (w, h) = legend.dim_in_pixel();
     let (_, (_, lh)) = style::legend_layout(&entries, f64::from(w) - 8.0);
     style::draw_legend(
@@ -492,6 +511,47 @@ fn draw_legend<DB: DrawingBackend>(
     label(area, "in that speed (it is silent).", (x, y), 13, INK)
 }
 
+/// Legend entries naming designs A (filled bars) and B (outlined, in B's colour).
+fn design_entries(opts: &ChartOptions) -> [Entry; 2] {
+    [
+        Entry {
+            swatch: Swatch::Square(INK),
+            label: format!("{}: filled bars", opts.labels[0]),
+        },
+        Entry {
+            swatch: Swatch::Square(DESIGN_B.colour),
+            label: format!("{}: outlined", opts.labels[1]),
+        },
+    ]
+}
+
+/// The legend of a narrow chart, in rows under the plot: the total and worst bars, each idler's
+/// colour, the loudest-idler mark and, when design B is drawn (`compare`), both designs.
+fn compact_legend(data: &GearboxTotals, compare: Option<&ChartOptions>) -> Vec<Entry> {
+    let mut entries = vec![
+        Entry {
+            swatch: Swatch::Square(TOTAL_LINE),
+            label: "total".into(),
+        },
+        Entry {
+            swatch: Swatch::Square(WORST_LINE),
+            label: "worst (Y_r)".into(),
+        },
+    ];
+    entries.extend((1..=data.speeds.len()).map(|stage| Entry {
+        swatch: Swatch::Square(stage_colour(stage)),
+        label: format!("idler {}", data.stage_name(stage)),
+    }));
+    entries.push(Entry {
+        swatch: Swatch::Triangle(DOMINANT),
+        label: "loudest".into(),
+    });
+    if let Some(opts) = compare {
+        entries.extend(design_entries(opts));
+    }
+    entries
+}
+
 /// The gearbox totals chart of `result` as SVG text, `width` × `height` px.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn gearbox_totals_svg(
@@ -519,6 +579,10 @@ mod tests {
     #[test]
     fn svg_has_bars_labels_and_the_worst_case() {
         let result = table2();
+        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up
+            gearbox_totals_svg(&result, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        }
         let svg = gearbox_totals_svg(&result, 900, 450).expect("svg renders");
         assert!(svg.starts_with("<svg"), "not an SVG document");
         for text in [

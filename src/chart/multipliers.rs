@@ -77,7 +77,7 @@ pub fn draw_multipliers_with<DB: DrawingBackend>(
     opts.range.check()?;
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), (420, 320))?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     data.continued.check()?;
     let axis = axis_display(&data.parameter);
     area.fill(&WHITE).map_err(backend)?;
@@ -411,6 +411,10 @@ mod tests {
     fn large_multipliers_are_counted_not_drawn_and_bad_data_is_named() {
         let mut data = bouncing(0.6);
         data.continued.branches[0].points[0].multipliers = Some([[40.0, 0.0], [0.009, 0.0]]);
+        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up
+            multipliers_svg(&data, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        }
         let svg = multipliers_svg(&data, 700, 420).expect("draws");
         assert!(
             svg.contains("1 multipliers beyond ±4.00 not drawn"),

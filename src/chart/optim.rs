@@ -164,7 +164,7 @@ pub fn draw_convergence_with<DB: DrawingBackend>(
     opts.range.check()?;
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), (360, 240))?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     if data.runs.is_empty() {
         return Err(ChartError::Data("at least one run is needed".into()));
     }
@@ -322,7 +322,7 @@ pub fn draw_kriging_fit_with<DB: DrawingBackend>(
     opts.range.check()?;
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), (300, 240))?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     if data.steps.is_empty() {
         return Err(ChartError::Data(
             "at least one infill step is needed".into(),
@@ -477,7 +477,7 @@ pub fn draw_design_totals_with<DB: DrawingBackend>(
     opts.range.check()?;
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), (300, 220))?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     let n = data.initial.len();
     if n == 0 || data.best.len() != n {
         return Err(ChartError::Data(
@@ -718,7 +718,7 @@ pub fn draw_statistics_with<DB: DrawingBackend>(
     opts.range.check()?;
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), (360, 240))?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     if data.algorithms.is_empty() || data.evaluations.is_empty() {
         return Err(ChartError::Data(
             "at least one algorithm and one evaluation count are needed".into(),
@@ -900,6 +900,10 @@ mod tests {
                 run("sbo", &[(10.0, 78.2), (11.0, 77.0), (12.0, 76.8)]),
             ],
         };
+        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up
+            convergence_svg(&data, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        }
         let svg = convergence_svg(&data, 900, 420).expect("draws");
         for text in [
             "true evaluations of Y_r",

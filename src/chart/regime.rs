@@ -193,7 +193,7 @@ pub fn draw_regime_map_with<DB: DrawingBackend>(
     opts.range.check()?;
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), (520, 300))?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     let (nx, ny) = (data.x.len(), data.y.len());
     if nx == 0 || ny == 0 || data.cells.len() != nx * ny {
         return Err(ChartError::Data(format!(
@@ -214,7 +214,7 @@ pub fn draw_regime_map_with<DB: DrawingBackend>(
 
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
-    let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH);
+    let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH.min(w * 2 / 5));
     let caption = format!("Regime map: {}", title(metric));
     let (x, y) = (grid.x_range, grid.y_range);
     let mut chart =
@@ -573,6 +573,10 @@ mod tests {
             (Metric::Lyapunov, "superstable (−∞)"),
             (Metric::Intensity, "N·s"),
         ] {
+            for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+                // issue 17: every chart draws from a phone's column up
+                regime_svg(&r, metric, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+            }
             let svg = regime_svg(&r, metric, 900, 480).expect("draws");
             for t in [
                 text,

@@ -268,7 +268,7 @@ pub fn draw_runup_with<DB: DrawingBackend>(
     opts.range.check()?;
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), (520, 300))?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     let (idlers, totals, worst) = runup_lines(d, metric)?;
     let (x0, x1) = style::padded(worst.iter().map(|p| p.0), 0.0);
     let (x0, x1) = if worst.len() == 1 {
@@ -286,7 +286,7 @@ pub fn draw_runup_with<DB: DrawingBackend>(
     }
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
-    let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH);
+    let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH.min(w * 2 / 5));
     let caption = match d.speed {
         Some(k) => format!("Run-up: {} in speed {k}", metric.axis()),
         None => format!("Run-up: {}", metric.axis()),
@@ -512,6 +512,11 @@ mod tests {
     fn one_speed_colours_each_idler_and_the_rms_total_pools_the_impacts() {
         let mut d = data();
         d.speed = Some(2);
+        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up
+            runup_svg(&d, RunupMetric::RmsIntensity, w, h)
+                .unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        }
         let svg = runup_svg(&d, RunupMetric::RmsIntensity, 900, 420).expect("draws");
         assert!(lines_of(&svg, IDLER_GREY).is_empty());
         assert_eq!(lines_of(&svg, line_colour(0)).len(), 1);

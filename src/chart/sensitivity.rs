@@ -109,7 +109,7 @@ pub fn draw_sensitivity_with<DB: DrawingBackend>(
     opts.range.check()?;
     area.fill(&WHITE).map_err(backend)?;
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), (320, 240))?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     check(data)?;
     let n = data.variables.len();
     let all = data.first_order.iter().chain(&data.total);
@@ -252,6 +252,10 @@ mod tests {
             total: vec![bar(0.5), bar(0.2)],
             level: None,
         };
+        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up
+            sensitivity_svg(&data, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        }
         let svg = sensitivity_svg(&data, 700, 400).expect("draws");
         for text in [
             "m1",

@@ -24,6 +24,10 @@ const GRID_BOLD: RGBColor = RGBColor(215, 215, 215);
 /// Largest picture side, px.
 const MAX_SIDE: u32 = 20_000;
 
+/// The smallest picture every chart draws, px (CSS px on the page): a phone's column or a narrow
+/// embed. Below about 480 × 320 the shared layout turns compact (fewer ticks, short titles).
+pub(crate) const MIN_CHART: (u32, u32) = (240, 160);
+
 /// Checks the picture size against a minimum and [`MAX_SIDE`].
 pub(crate) fn check_size(dim: (u32, u32), min: (u32, u32)) -> Result<(), ChartError> {
     for (dimension, value, min) in [("width", dim.0, min.0), ("height", dim.1, min.1)] {

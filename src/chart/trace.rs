@@ -71,7 +71,7 @@ pub fn draw_trace_fit_with<DB: DrawingBackend>(
     let area = &super::options::captioned(area, opts.caption.as_deref())?;
     check_trace_fit(d)?;
     // Small enough for the form column it is drawn in on the page.
-    style::check_size(area.dim_in_pixel(), (280, 200))?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
     let n = d.t.len();
     let (x0, x1) = (d.t[0] * 1e3, d.t[n - 1] * 1e3);
     let (y0, y1) = style::padded(d.omega.iter().chain(&d.reconstruction).copied(), 0.08);
@@ -169,6 +169,10 @@ mod tests {
 
     #[test]
     fn a_long_trace_is_thinned_and_bad_data_refused() {
+        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up
+            trace_fit_svg(&data(50_001), w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        }
         let svg = trace_fit_svg(&data(50_001), 800, 400).unwrap();
         let line = &elements(&svg, "polyline")[0];
         assert!(points(line).len() <= MAX_DRAWN + 1);

@@ -45,4 +45,4 @@ E2E_SERVED_URL="http://127.0.0.1:$port/" \
 E2E_FILE_URL="file://$root/dist/rattlelab.html" \
 E2E_SCREENSHOTS="$here/screenshots" \
 CHROMIUM="${CHROMIUM:-/usr/bin/chromium}" \
-    node --test --test-concurrency=1 --test-reporter=spec ${E2E_TESTS:-page.test.mjs product.test.mjs failure.test.mjs trace.test.mjs runup.test.mjs layout.test.mjs embed.test.mjs}
+    node --test --test-concurrency=1 --test-reporter=spec ${E2E_TESTS:-*.test.mjs}
