@@ -22,7 +22,9 @@ import { mountReport } from './lib/report.js';
 
 /** @typedef {import('./panels.js').PanelDecl} PanelDecl */
 /** @typedef {import('./lib/charts.js').PlotFrame} PlotFrame */
-/** @typedef {{ x: number, y: number, text: string }} Point */
+/** @typedef {{ x: number, y: number, text: string, mark?: boolean }} Point `mark`: a drawn marker (an impact), preferred over a line sample within MARK_PX */
+/** A marker within this many px of the nearest line sample is read out instead of it. */
+const MARK_PX = 3;
 
 /**
  * What a panel's code (www/panels/<name>.js, `init(ctx)`) gives the shell.
@@ -700,11 +702,15 @@ function setUpChart(canvasId, spec) {
     const a = frameAxes(fr);
     /** @type {{ p: Point, d: number } | null} */
     let best = null;
+    /** @type {{ p: Point, d: number } | null} */
+    let mark = null;
     for (const p of points) {
       const d = Math.hypot(a.x.toPx(p.x) - x, a.y.toPx(p.y) - y);
       if (!best || d < best.d) best = { p, d };
+      if (p.mark && (!mark || d < mark.d)) mark = { p, d };
     }
-    return best;
+    // The cursor on an impact marker reads the impact, not a sample of the line through it.
+    return mark && best && mark.d <= best.d + MARK_PX ? mark : best;
   }
 
   /** @type {{ k: number, i: number } | null} */

@@ -15,7 +15,7 @@ import { readFileSync } from 'node:fs';
 import { targets, openPage } from './common.mjs';
 
 const open = (target) => openPage(target, target.url, {
-  ready: (p) => p.waitForFunction(() => document.body.dataset.shellReady === 'true' && document.getElementById('status').textContent === 'Ready.', null, { timeout: 30_000 }),
+  ready: (p) => p.waitForFunction(() => document.body.dataset.shellReady === 'true' && document.getElementById('status')?.textContent === 'Ready.', null, { timeout: 30_000 }),
 });
 
 const state = (page) => page.getAttribute('#single-listen', 'data-state');
@@ -75,7 +75,7 @@ for (const target of targets) {
         assert.ok(worst <= 0.5 / 32767 + 1e-6, `offline render vs WAV: ${worst}`);
         assert.ok(offline.some((x) => Math.abs(x) > 0.5), 'a sound, peak near −1 dBFS');
         const same = await page.evaluate(() => {
-          const json = JSON.stringify({ scenario: JSON.parse(document.getElementById('scenario-json').textContent), seconds: 1, format: 'pcm16', normalise: { to: 'peak', level_db: -1 } });
+          const json = JSON.stringify({ scenario: JSON.parse(document.getElementById('scenario-json')?.textContent), seconds: 1, format: 'pcm16', normalise: { to: 'peak', level_db: -1 } });
           return Array.from(globalThis.rattlelabWasm.audioWav(json));
         });
         assert.deepEqual(Buffer.from(same), b, 'the download is audioWav of the form’s document');

@@ -53,7 +53,7 @@ const browser = await chromium.launch({
 try {
   const page = await (await browser.newContext({ viewport: { width: 1300, height: 900 } })).newPage();
   await page.goto(url);
-  await page.waitForFunction(() => window.rattlelabBifurcation && document.getElementById('bif-status').textContent === 'Ready.', null, { timeout: 30_000 });
+  await page.waitForFunction(() => window.rattlelabBifurcation && document.getElementById('bif-status')?.textContent === 'Ready.', null, { timeout: 30_000 });
   await page.click('#tab-bif');
   const r = await page.evaluate(async (doc) => {
     const ready = performance.now(); // since the navigation started

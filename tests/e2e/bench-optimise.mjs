@@ -43,13 +43,13 @@ const browser = await chromium.launch({
 try {
   const page = await (await browser.newContext({ viewport: { width: 1300, height: 900 } })).newPage();
   await page.goto(url);
-  await page.waitForFunction(() => document.getElementById('opt-status').textContent === 'Ready.', null, { timeout: 30_000 });
+  await page.waitForFunction(() => document.getElementById('opt-status')?.textContent === 'Ready.', null, { timeout: 30_000 });
   if (seeds !== null) await page.fill('#opt-seeds', String(seeds));
   await page.waitForFunction(() => !document.getElementById('opt-run').disabled);
   const asked = await page.locator('#opt-seeds').inputValue();
   const started = Date.now();
   await page.click('#opt-run');
-  await page.waitForFunction(() => /^(Done|Cancelled)/.test(document.getElementById('opt-status').textContent), null, { timeout: 600_000 });
+  await page.waitForFunction(() => /^(Done|Cancelled)/.test(document.getElementById('opt-status')?.textContent), null, { timeout: 600_000 });
   const ms = Date.now() - started;
   const status = await page.locator('#opt-status').textContent();
   const rows = await page.locator('#opt-progress tr').evaluateAll((trs) => trs.map((tr) => `${tr.querySelector('th').textContent}: ${tr.querySelector('.opt-prog-text').textContent}`));

@@ -19,7 +19,7 @@ const SINGLE_CHARTS = ['chart', 'phase-chart', 'poincare-chart', 'spectrum-chart
 
 /** The page at `url`, once its shell has applied the address (and, unless a link runs it, its worker is ready). */
 const open = (target, url = target.url, { idle = true } = {}) => openPage(target, url, {
-  ready: (p) => p.waitForFunction((idle) => document.body.dataset.shellReady === 'true' && (!idle || document.getElementById('status').textContent === 'Ready.'), idle, { timeout: 30_000 }),
+  ready: (p) => p.waitForFunction((idle) => document.body.dataset.shellReady === 'true' && (!idle || document.getElementById('status')?.textContent === 'Ready.'), idle, { timeout: 30_000 }),
 });
 
 /** A hash of a canvas's pixels. */
@@ -47,7 +47,7 @@ async function downloadOf(page, sel) {
   return { name: dl.suggestedFilename(), text: readFileSync(file, 'utf8'), file };
 }
 
-const compared = (page, status) => page.waitForFunction((id) => /A and B compared/.test(document.getElementById(id).textContent), status, { timeout: 120_000 });
+const compared = (page, status) => page.waitForFunction((id) => /A and B compared/.test(document.getElementById(id)?.textContent), status, { timeout: 120_000 });
 
 for (const target of targets) {
   describe(`design A vs B (${target.name})`, () => {
@@ -58,7 +58,7 @@ for (const target of targets) {
       let rows;
       try {
         await page.click('#run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('status').textContent), null, { timeout: 60_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('status')?.textContent), null, { timeout: 60_000 });
         const before = {};
         for (const id of SINGLE_CHARTS) before[id] = await digest(page, id);
         assert.equal(await page.isVisible('#single-compare-table'), false, 'no table while nothing is pinned');
@@ -167,9 +167,9 @@ for (const target of targets) {
     test('gearbox: a pinned gearbox and a changed one, the chart draws both, the table is gearbox() of each', async () => {
       const { context, page, check } = await open(target, `${target.url}#gearbox`);
       try {
-        await page.waitForFunction(() => document.getElementById('gb-status').textContent === 'Ready.', null, { timeout: 30_000 });
+        await page.waitForFunction(() => document.getElementById('gb-status')?.textContent === 'Ready.', null, { timeout: 30_000 });
         await page.click('#gb-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('gb-status').textContent), null, { timeout: 120_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('gb-status')?.textContent), null, { timeout: 120_000 });
         const before = await digest(page, 'gb-chart');
         await page.click('#gearbox-pin-a');
         await page.fill('#gb-s2-backlash', '0.1');
@@ -210,7 +210,7 @@ for (const target of targets) {
       const { context, page, check } = await open(target);
       try {
         await page.click('#tab-opt');
-        await page.waitForFunction(() => document.getElementById('opt-status').textContent === 'Ready.', null, { timeout: 30_000 });
+        await page.waitForFunction(() => document.getElementById('opt-status')?.textContent === 'Ready.', null, { timeout: 30_000 });
         for (const box of await page.locator('#opt-vars input[type="checkbox"]').all()) await box.uncheck();
         await page.locator('tr[data-parameter="stages[0].mass"] input[type="checkbox"]').check();
         for (const alg of ['sa', 'ga', 'sbo']) await page.locator(`#opt-alg-${alg}`).uncheck();
@@ -218,7 +218,7 @@ for (const target of targets) {
         await page.fill('#opt-transient', '20');
         await page.fill('#opt-record', '10');
         await page.click('#opt-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('opt-status').textContent), null, { timeout: 180_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('opt-status')?.textContent), null, { timeout: 180_000 });
         await page.click('#opt-compare');
         await page.waitForFunction(() => !document.getElementById('panel-gearbox').hidden);
         await compared(page, 'gb-status');

@@ -56,7 +56,7 @@ const code = `j${Buffer.from(JSON.stringify(state)).toString('base64url')}`;
 const text = (page, sel) => page.locator(sel).textContent();
 const readAll = async (download) => Buffer.concat(await (await download.createReadStream()).toArray()).toString('utf8');
 const waitStatus = (page, id, re, timeout = 60_000) =>
-  page.waitForFunction(([id, src]) => new RegExp(src).test(document.getElementById(id).textContent), [id, re.source], { timeout });
+  page.waitForFunction(([id, src]) => new RegExp(src).test(document.getElementById(id)?.textContent), [id, re.source], { timeout });
 
 
 for (const target of targets) {

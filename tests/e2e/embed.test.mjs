@@ -58,7 +58,7 @@ for (const target of targets) {
     test('compact strip: the named fields and Run, a changed backlash runs, a bad one is refused', async () => {
       const { context, page, check } = await openEmbed(target, '?embed=time-response&figure=fig6b&controls=backlash,H', 'chart');
       try {
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('status').textContent));
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('status')?.textContent));
         const labels = await page.locator('.embed-controls label').allTextContents();
         assert.equal(labels.length, 2, `two fields (${labels.join(' | ')})`);
         assert.match(labels[0], /^Backlash/);
@@ -75,7 +75,7 @@ for (const target of targets) {
         await page.click('#run');
         await page.waitForFunction((y) => {
           const c = document.getElementById('chart');
-          return /^Done/.test(document.getElementById('status').textContent) && c.dataset.frames && JSON.parse(c.dataset.frames)[0].y[1] !== y;
+          return /^Done/.test(document.getElementById('status')?.textContent) && c.dataset.frames && JSON.parse(c.dataset.frames)[0].y[1] !== y;
         }, before[1], { timeout: 60_000 });
         const after = await frameY(page, 'chart');
         assert.ok(after[1] > before[1], `flank y + j higher with j = 0.3 mm: y up to ${after[1]} mm, was ${before[1]} mm`);

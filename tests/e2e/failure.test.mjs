@@ -26,7 +26,7 @@ const statusOf = (page, id) => page.evaluate((id) => {
   return { text: el.textContent, error: el.classList.contains('error') };
 }, id);
 const waitStatus = (page, id, re, timeout = 60_000) =>
-  page.waitForFunction(([id, src]) => new RegExp(src).test(document.getElementById(id).textContent), [id, re.source], { timeout });
+  page.waitForFunction(([id, src]) => new RegExp(src).test(document.getElementById(id)?.textContent), [id, re.source], { timeout });
 
 /** The bytes of a download triggered by clicking `sel`, as text. On the offline file, after a
  * burst of downloads, Chromium has now and then let one click pass without a download event (seen
@@ -129,7 +129,7 @@ const PANELS = [
     texts: ['#summary', '#motion', '#peaks'],
     exports: ['#single-impacts-csv', '[data-export="chart-svg"]'],
     async setup(page) {
-      await page.waitForFunction(() => document.getElementById('status').textContent === 'Ready.', null, { timeout: 20_000 });
+      await page.waitForFunction(() => document.getElementById('status')?.textContent === 'Ready.', null, { timeout: 20_000 });
     },
     bad: { fields: { backlash: '-0.1' }, focus: 'backlash', message: ['#backlash-error', /^Backlash must be greater than 0 mm$/], status: /Backlash/ },
     over: { fields: { record_periods: '1000000000' }, focus: 'record_periods', message: ['#record_periods-error', /^Recorded periods must be/], status: /Recorded periods/ },
@@ -154,7 +154,7 @@ const PANELS = [
     texts: ['#gb-results', '#gb-results-note'],
     exports: ['#gb-csv'],
     async setup(page) {
-      await page.waitForFunction(() => /^Ready\./.test(document.getElementById('gb-status').textContent), null, { timeout: 20_000 });
+      await page.waitForFunction(() => /^Ready\./.test(document.getElementById('gb-status')?.textContent), null, { timeout: 20_000 });
     },
     bad: { fields: { 'gb-s2-backlash': '-1' }, focus: 'gb-s2-backlash', message: ['#gb-s2-error', /backlash must be greater than 0 mm/], status: /backlash/ },
     over: { fields: { 'gb-h-order-0': '10000000' }, focus: 'gb-h-order-0', message: ['#gb-harmonics-error', /^Harmonic 1 order must be/], status: /Harmonic 1 order|order/ },
@@ -175,7 +175,7 @@ const PANELS = [
     texts: ['#bif-summary'],
     exports: ['#bif-csv'],
     async setup(page) {
-      await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.', null, { timeout: 20_000 });
+      await page.waitForFunction(() => document.getElementById('bif-status')?.textContent === 'Ready.', null, { timeout: 20_000 });
       await fill(page, { 'bif-steps': '8', 'bif-transient': '40', 'bif-record': '20' });
     },
     bad: { fields: { 'bif-steps': '0' }, focus: 'bif-steps', message: ['#bif-range-error', /^Values must be/], status: /Values/ },
@@ -196,7 +196,7 @@ const PANELS = [
     texts: [],
     exports: ['#map-csv'],
     async setup(page) {
-      await page.waitForFunction(() => document.getElementById('map-status').textContent === 'Ready.', null, { timeout: 20_000 });
+      await page.waitForFunction(() => document.getElementById('map-status')?.textContent === 'Ready.', null, { timeout: 20_000 });
       await fill(page, { 'map-x-steps': '4', 'map-y-steps': '3', 'map-transient': '30', 'map-record': '10' });
     },
     bad: { fields: { 'map-x-steps': '0' }, focus: 'map-x-steps', message: ['#map-error', /X values must be/], status: /X values/ },
@@ -216,7 +216,7 @@ const PANELS = [
     texts: ['#opt-results'],
     exports: ['#opt-csv'],
     async setup(page) {
-      await page.waitForFunction(() => document.getElementById('opt-status').textContent === 'Ready.', null, { timeout: 20_000 });
+      await page.waitForFunction(() => document.getElementById('opt-status')?.textContent === 'Ready.', null, { timeout: 20_000 });
       for (const box of await page.locator('#opt-vars input[type="checkbox"]').all()) await box.uncheck();
       for (const p of ['stages[0].mass', 'stages[2].mass']) await page.locator(`tr[data-parameter="${p}"] input[type="checkbox"]`).check();
       for (const a of ['de', 'sa', 'ga', 'sbo']) await page.locator(`#opt-alg-${a}`)[a === 'de' || a === 'sa' ? 'check' : 'uncheck']();

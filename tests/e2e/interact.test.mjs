@@ -17,7 +17,7 @@ import { openPage, shots, targets } from './common.mjs';
 const open = (target, url = target.url) =>
   openPage(target, url, { ready: (page) => page.waitForFunction(() => document.body.dataset.shellReady === 'true', null, { timeout: 20_000 }) });
 const text = (page, sel) => page.locator(sel).textContent();
-const waitDone = (page, id, timeout = 90_000) => page.waitForFunction((id) => /^Done/.test(document.getElementById(id).textContent), id, { timeout });
+const waitDone = (page, id, timeout = 90_000) => page.waitForFunction((id) => /^Done/.test(document.getElementById(id)?.textContent), id, { timeout });
 const frames = async (page, id) => JSON.parse((await page.locator(`#${id}`).getAttribute('data-frames')) || '[]');
 
 /** The page position (CSS px) of layout position (x, y) of canvas `id`. */
@@ -147,13 +147,13 @@ for (const target of targets) {
 
         // The gearbox totals (categorical x) and the bifurcation diagram (x recomputes; y zooms the view).
         await page.click('#tab-gearbox');
-        await page.waitForFunction(() => /^(Ready|Done)/.test(document.getElementById('gb-status').textContent), null, { timeout: 20_000 });
+        await page.waitForFunction(() => /^(Ready|Done)/.test(document.getElementById('gb-status')?.textContent), null, { timeout: 20_000 });
         await page.click('#gb-run');
         await waitDone(page, 'gb-status');
         // drawGearboxTotals returns its bars' boxes, no plot frame: nothing maps the pointer to data, so no zoom.
         assert.ok(await page.locator('[data-zoom="gb-chart-in"]').isDisabled(), 'no zoom without a plot frame');
         await page.click('#tab-bif');
-        await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.');
+        await page.waitForFunction(() => document.getElementById('bif-status')?.textContent === 'Ready.');
         await page.fill('#bif-steps', '16');
         await page.fill('#bif-transient', '40');
         await page.fill('#bif-record', '20');
@@ -161,7 +161,7 @@ for (const target of targets) {
         await waitDone(page, 'bif-status');
         await checkZoom(page, 'bif-chart', { yOnly: true });
         await page.click('#tab-map');
-        await page.waitForFunction(() => /^Ready/.test(document.getElementById('map-status').textContent), null, { timeout: 20_000 });
+        await page.waitForFunction(() => /^Ready/.test(document.getElementById('map-status')?.textContent), null, { timeout: 20_000 });
         await page.fill('#map-x-steps', '6');
         await page.fill('#map-y-steps', '5');
         await page.fill('#map-transient', '30');
@@ -241,7 +241,7 @@ for (const target of targets) {
       const { context, page, check } = await open(target);
       try {
         await page.click('#tab-gearbox');
-        await page.waitForFunction(() => /^Ready/.test(document.getElementById('gb-status').textContent), null, { timeout: 20_000 });
+        await page.waitForFunction(() => /^Ready/.test(document.getElementById('gb-status')?.textContent), null, { timeout: 20_000 });
         await page.click('#gb-run');
         await waitDone(page, 'gb-status');
         const idler = await page.evaluate(() => {

@@ -35,12 +35,12 @@ const open = (target, { width = 1300, height = 900, scale = 1 } = {}) =>
     scale,
     ready: async (page) => {
       await page.setViewportSize({ width, height });
-      await page.waitForFunction(() => document.body.dataset.shellReady === 'true' && document.getElementById('status').textContent !== 'Loading…', null, { timeout: 30_000 });
+      await page.waitForFunction(() => document.body.dataset.shellReady === 'true' && document.getElementById('status')?.textContent !== 'Loading…', null, { timeout: 30_000 });
     },
   });
 
 const waitIdle = (page, id, timeout = 90_000) =>
-  page.waitForFunction((id) => /^(Ready|Done)/.test(document.getElementById(id).textContent), id, { timeout });
+  page.waitForFunction((id) => /^(Ready|Done)/.test(document.getElementById(id)?.textContent), id, { timeout });
 
 /** What the layout checks read from the page: sideways overflow, tab buttons, chart errors. */
 const layoutFacts = (page, id) =>
@@ -68,7 +68,7 @@ for (const target of targets) {
             for (const [field, value] of Object.entries(CHEAP[id] || {})) await page.fill(`#${field}`, value);
             if (id !== 'opt') {
               await page.click(`#${RUN[id]}`);
-              await page.waitForFunction((s) => /^Done/.test(document.getElementById(s).textContent), STATUS[id], { timeout: 120_000 });
+              await page.waitForFunction((s) => /^Done/.test(document.getElementById(s)?.textContent), STATUS[id], { timeout: 120_000 });
               await page.waitForTimeout(200); // a resize-driven redraw, if any, settles
               assert.equal(await page.getAttribute(`#${CHART[id]}`, 'data-drawn'), 'true', `${id}: chart drawn`);
               const box = await page.locator(`#${CHART[id]}`).boundingBox();
@@ -131,7 +131,7 @@ for (const target of targets) {
         assert.equal(await focused(), 'gb-run', 'Tab reaches Run');
         assert.ok(presses <= 8, `Tab presses to the gearbox's Run: ${presses}`);
         await page.keyboard.press('Enter');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('gb-status').textContent), null, { timeout: 60_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('gb-status')?.textContent), null, { timeout: 60_000 });
         check();
       } finally {
         await context.close();
@@ -142,11 +142,11 @@ for (const target of targets) {
       const { context, page, check } = await open(target);
       try {
         await page.click('#run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('status').textContent), null, { timeout: 60_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('status')?.textContent), null, { timeout: 60_000 });
         await page.click('#tab-gearbox');
         await waitIdle(page, 'gb-status');
         await page.click('#gb-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('gb-status').textContent), null, { timeout: 60_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('gb-status')?.textContent), null, { timeout: 60_000 });
         await page.emulateMedia({ media: 'print' });
         // The printable width of A4 (210 − 2 × 12 mm) and Letter (215.9 − 2 × 12 mm), at 96 px per inch.
         for (const [paper, mm] of [['A4', 186], ['Letter', 191.9]]) {

@@ -17,12 +17,12 @@ const scenarioJson = async (page) => JSON.parse(await text(page, '#scenario-json
 
 const open = (target) =>
   openPage(target, target.url, {
-    ready: (page) => page.waitForFunction(() => document.getElementById('status').textContent === 'Ready.', null, { timeout: 20_000 }),
+    ready: (page) => page.waitForFunction(() => document.getElementById('status')?.textContent === 'Ready.', null, { timeout: 20_000 }),
   });
 
 async function run(page) {
   await page.click('#run');
-  await page.waitForFunction(() => /^Done/.test(document.getElementById('status').textContent), null, { timeout: 30_000 });
+  await page.waitForFunction(() => /^Done/.test(document.getElementById('status')?.textContent), null, { timeout: 30_000 });
 }
 
 /** The metrics table's cells as numbers. */

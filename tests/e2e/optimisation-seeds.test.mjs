@@ -12,7 +12,7 @@ import { openPage, shots, targets } from './common.mjs';
 
 const open = (target) =>
   openPage(target, target.url, {
-    ready: (page) => page.waitForFunction(() => document.getElementById('status').textContent === 'Ready.', null, { timeout: 20_000 }),
+    ready: (page) => page.waitForFunction(() => document.getElementById('status')?.textContent === 'Ready.', null, { timeout: 20_000 }),
   });
 
 const text = (page, sel) => page.locator(sel).textContent();
@@ -34,7 +34,7 @@ const downloaded = async (page, button) => {
 /** The tab with a small problem: 2 masses, DE + SA + GA, `budget`, 20 + 10 periods, `seeds`. */
 async function smallProblem(page, budget, seeds) {
   await page.click('#tab-opt');
-  await page.waitForFunction(() => document.getElementById('opt-status').textContent === 'Ready.', null, { timeout: 20_000 });
+  await page.waitForFunction(() => document.getElementById('opt-status')?.textContent === 'Ready.', null, { timeout: 20_000 });
   for (const box of await page.locator('#opt-vars input[type="checkbox"]').all()) await box.uncheck();
   for (const p of ['stages[0].mass', 'stages[2].mass']) await page.locator(`tr[data-parameter="${p}"] input[type="checkbox"]`).check();
   await page.locator('#opt-alg-sbo').uncheck();
@@ -57,7 +57,7 @@ for (const target of targets) {
         assert.match(await text(page, '#opt-seeds-error'), /1/);
         await page.fill('#opt-seeds', '3');
         await page.click('#opt-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('opt-status').textContent), null, { timeout: 120_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('opt-status')?.textContent), null, { timeout: 120_000 });
         const status = await text(page, '#opt-status');
         assert.match(status, /3 of 3 algorithms/);
         assert.match(status, /9 of 9 seed runs finished \(3 algorithms × 3 seeds\)/);
@@ -69,8 +69,11 @@ for (const target of targets) {
         assert.deepEqual(rows.map((r) => r[0]), ['DE', 'SA', 'GA']);
         for (const r of rows) {
           assert.equal(r[1], '3');
-          const [med, q1, q3] = [Number(r[2]), Number(r[3]), Number(r[4])];
-          assert.ok(q1 <= med && med <= q3, r.join(' '));
+          // A quantile that leans on a seed without a feasible design is null, shown "–"
+          // (docs/model.md, statistics over seeds); the ones shown are ordered.
+          const [med, q1, q3] = [r[2], r[3], r[4]].map((c) => (c === '–' ? null : Number(c)));
+          assert.ok(med !== null || q3 === null, `a median without its Q3: ${r.join(' ')}`);
+          for (const [lo, hi] of [[q1, med], [med, q3], [q1, q3]]) if (lo !== null && hi !== null) assert.ok(lo <= hi, r.join(' '));
         }
         assert.match(await text(page, '#opt-stats-pairs'), /DE lower than SA in \d of 3 seeds/);
         assert.ok(await page.locator('#opt-stats-placeholder').isHidden(), 'band chart shown');
@@ -101,7 +104,7 @@ for (const target of targets) {
         // Wait for at least two finished seed runs of some algorithm, then cancel.
         await page.waitForFunction(() => [...document.querySelectorAll('#opt-stats-table tbody tr td:nth-child(2)')].some((td) => parseInt(td.textContent, 10) >= 2), null, { timeout: 120_000 });
         await page.click('#opt-cancel');
-        await page.waitForFunction(() => /^Cancelled/.test(document.getElementById('opt-status').textContent), null, { timeout: 10_000 });
+        await page.waitForFunction(() => /^Cancelled/.test(document.getElementById('opt-status')?.textContent), null, { timeout: 10_000 });
         const status = await text(page, '#opt-status');
         const m = /(\d+) of 600 seed runs finished/.exec(status);
         assert.ok(m && Number(m[1]) >= 2 && Number(m[1]) < 600, status);

@@ -23,7 +23,7 @@ import { canvasStats, openPage, shots, targets } from './common.mjs';
 /** Opens the page and waits for the single-pair panel to be ready. */
 const open = (target) =>
   openPage(target, target.url, {
-    ready: (page) => page.waitForFunction(() => document.getElementById('status').textContent === 'Ready.', null, { timeout: 20_000 }),
+    ready: (page) => page.waitForFunction(() => document.getElementById('status')?.textContent === 'Ready.', null, { timeout: 20_000 }),
   });
 
 
@@ -33,7 +33,7 @@ async function openGearbox(page) {
   assert.equal(await page.locator('#tab-gearbox').getAttribute('aria-selected'), 'true');
   assert.ok(await page.locator('#panel-gearbox').isVisible(), 'gearbox panel shown');
   assert.ok(!(await page.locator('#panel-single').isVisible()), 'single-pair panel hidden');
-  await page.waitForFunction(() => /^(Ready\.|Done)/.test(document.getElementById('gb-status').textContent), null, {
+  await page.waitForFunction(() => /^(Ready\.|Done)/.test(document.getElementById('gb-status')?.textContent), null, {
     timeout: 20_000,
   });
 }
@@ -41,7 +41,7 @@ async function openGearbox(page) {
 /** Runs the gearbox and returns per speed { total, worst, idlers: [{ stage, level, intensity, ipp, dominant }] }. */
 async function runGearbox(page) {
   await page.click('#gb-run');
-  await page.waitForFunction(() => /^Done/.test(document.getElementById('gb-status').textContent), null, {
+  await page.waitForFunction(() => /^Done/.test(document.getElementById('gb-status')?.textContent), null, {
     timeout: 60_000,
   });
   return page.evaluate(() =>
@@ -68,7 +68,7 @@ async function runGearbox(page) {
 async function openOptimisation(page) {
   await page.click('#tab-opt');
   assert.ok(await page.locator('#panel-opt').isVisible(), 'optimisation panel shown');
-  await page.waitForFunction(() => document.getElementById('opt-status').textContent === 'Ready.', null, { timeout: 20_000 });
+  await page.waitForFunction(() => document.getElementById('opt-status')?.textContent === 'Ready.', null, { timeout: 20_000 });
 }
 
 const rowInput = (parameter, which) => `tr[data-parameter="${parameter}"] input[id^="opt-${which}-"]`;
@@ -112,7 +112,7 @@ for (const target of targets) {
         // The form shows rounded values but runs the preset's exact ones: H = 2π, not 6.28318530718,
         // and the mass normalised from the inertia with all its digits.
         const { doc, preset } = await page.evaluate(() => ({
-          doc: JSON.parse(document.getElementById('scenario-json').textContent),
+          doc: JSON.parse(document.getElementById('scenario-json')?.textContent),
           preset: rattlelabWasm.validateScenario(rattlelabWasm.preset('table1')),
         }));
         assert.equal(doc.excitation.harmonics[0].amplitude, 2 * Math.PI);
@@ -126,7 +126,7 @@ for (const target of targets) {
         assert.equal((await canvasStats(page)).drawn, 0, 'chart blank before the run');
 
         await page.click('#run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('status').textContent), null, {
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('status')?.textContent), null, {
           timeout: 30_000,
         });
         const ipp = Number(await text(page, '#sum-ipp'));
@@ -208,7 +208,7 @@ for (const target of targets) {
         await page.fill('#drag_force', '0.05');
         await page.fill('#transient_periods', '1000000');
         await page.click('#run');
-        await page.waitForFunction(() => document.getElementById('status').textContent === 'Running…');
+        await page.waitForFunction(() => document.getElementById('status')?.textContent === 'Running…');
         assert.ok(await page.locator('#cancel').isEnabled());
         await page.waitForTimeout(300);
         await page.click('#cancel');
@@ -218,7 +218,7 @@ for (const target of targets) {
         await page.fill('#transient_periods', '200');
         await page.waitForFunction(() => !document.getElementById('run').disabled, null, { timeout: 20_000 });
         await page.click('#run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('status').textContent), null, {
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('status')?.textContent), null, {
           timeout: 30_000,
         });
         assert.ok(Number(await text(page, '#sum-ipp')) > 1);
@@ -357,7 +357,7 @@ for (const target of targets) {
         assert.equal(Number(await page.locator('#h-amplitude-0').inputValue()), Number(amplitude.toPrecision(6)));
         assert.ok(Math.abs(amplitude - 2 * Math.PI * 41 / 31) < 1e-9, `amplitude ${amplitude}`);
         // The click runs it there at once (no Run press).
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('status').textContent), null, {
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('status')?.textContent), null, {
           timeout: 30_000,
         });
         const max = parseFloat(await text(page, '#sum-max'));
@@ -392,7 +392,7 @@ for (const target of targets) {
       const { context, page, check } = await open(target);
       try {
         await page.click('#tab-bif');
-        await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.', null, { timeout: 20_000 });
+        await page.waitForFunction(() => document.getElementById('bif-status')?.textContent === 'Ready.', null, { timeout: 20_000 });
         assert.equal(await page.locator('#bif-preset').inputValue(), 'sweep-backlash');
         assert.match(await text(page, '#bif-notes'), /Figs\. 4-5/);
         assert.equal(await page.locator('#bif-parameter').inputValue(), 'backlash');
@@ -407,7 +407,7 @@ for (const target of targets) {
         await page.fill('#bif-record', '20');
         assert.equal((await canvasStats(page, 'bif-chart')).drawn, 0, 'blank before the run');
         await page.click('#bif-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status').textContent), null, { timeout: 60_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status')?.textContent), null, { timeout: 60_000 });
         assert.match(await text(page, '#bif-status'), /24 values on \d+ workers?/);
         assert.equal(await page.locator('#bif-progress').evaluate((p) => p.value), 1);
         let s = await canvasStats(page, 'bif-chart');
@@ -430,7 +430,7 @@ for (const target of targets) {
         await page.selectOption('#bif-colouring', 'motion');
         await page.fill('#bif-steps', '12');
         await page.click('#bif-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status').textContent), null, { timeout: 60_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status')?.textContent), null, { timeout: 60_000 });
         assert.match(await text(page, '#bif-status'), /24 values on 2 workers/);
         s = await canvasStats(page, 'bif-chart');
         assert.ok(s.drawn > s.total / 50, 'continuation diagram drawn');
@@ -445,15 +445,15 @@ for (const target of targets) {
       const { context, page, check } = await open(target);
       try {
         await page.click('#tab-bif');
-        await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.', null, { timeout: 20_000 });
+        await page.waitForFunction(() => document.getElementById('bif-status')?.textContent === 'Ready.', null, { timeout: 20_000 });
         await page.fill('#bif-steps', '400');
         await page.fill('#bif-transient', '20000'); // long enough that replayed sticking values cannot finish it
         await page.click('#bif-run');
-        await page.waitForFunction(() => /^Running/.test(document.getElementById('bif-status').textContent));
+        await page.waitForFunction(() => /^Running/.test(document.getElementById('bif-status')?.textContent));
         assert.ok(await page.locator('#bif-cancel').isEnabled());
         await page.waitForTimeout(800);
         await page.click('#bif-cancel');
-        await page.waitForFunction(() => /^Cancelled/.test(document.getElementById('bif-status').textContent), null, { timeout: 5_000 });
+        await page.waitForFunction(() => /^Cancelled/.test(document.getElementById('bif-status')?.textContent), null, { timeout: 5_000 });
         const done = Number(/after (\d+) of 400/.exec(await text(page, '#bif-status'))[1]);
         assert.ok(done < 400, `stopped early: ${done}`);
         await page.waitForTimeout(500);
@@ -462,7 +462,7 @@ for (const target of targets) {
         await page.fill('#bif-steps', '6');
         await page.fill('#bif-transient', '20');
         await page.click('#bif-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status').textContent), null, { timeout: 60_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status')?.textContent), null, { timeout: 60_000 });
         check();
       } finally {
         await context.close();
@@ -496,7 +496,7 @@ for (const target of targets) {
         assert.ok(await page.locator('#opt-run').isEnabled(), 'Run enabled again');
 
         await page.click('#opt-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('opt-status').textContent), null, { timeout: 90_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('opt-status')?.textContent), null, { timeout: 90_000 });
         assert.match(await text(page, '#opt-status'), /4 of 4 algorithms/);
         const s = await canvasStats(page, 'opt-conv');
         assert.ok(s.drawn > s.total / 50 && s.colours > 10, `convergence drawn: ${JSON.stringify(s)}`);
@@ -537,10 +537,10 @@ for (const target of targets) {
       try {
         await openOptimisation(page);
         await page.click('#opt-run'); // the default preset: long
-        await page.waitForFunction(() => /^Running/.test(document.getElementById('opt-status').textContent));
+        await page.waitForFunction(() => /^Running/.test(document.getElementById('opt-status')?.textContent));
         await page.waitForTimeout(700);
         await page.click('#opt-cancel');
-        await page.waitForFunction(() => /^Cancelled/.test(document.getElementById('opt-status').textContent), null, { timeout: 5_000 });
+        await page.waitForFunction(() => /^Cancelled/.test(document.getElementById('opt-status')?.textContent), null, { timeout: 5_000 });
         const texts = await page.locator('#opt-progress .opt-prog-text').allTextContents();
         assert.ok(texts.some((t) => t === 'cancelled'), texts.join('|'));
         await page.waitForTimeout(500);
@@ -550,7 +550,7 @@ for (const target of targets) {
         await page.locator('#opt-alg-sa').uncheck();
         await page.locator('#opt-alg-ga').uncheck();
         await page.click('#opt-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('opt-status').textContent), null, { timeout: 60_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('opt-status')?.textContent), null, { timeout: 60_000 });
         assert.match(await text(page, '#opt-status'), /2 of 2 algorithms/);
         check();
       } finally {
@@ -571,11 +571,11 @@ for (const target of targets) {
       const envelope = { rattlelab: 'page-state', version: 1, panel: 'optimisation', state: { optimization } };
       const code = `j${Buffer.from(JSON.stringify(envelope)).toString('base64url')}`;
       const { context, page, check } = await openPage(target, `${target.url}#state=${code}`, {
-        ready: (p) => p.waitForFunction(() => document.getElementById('opt-status').textContent === 'Ready.', null, { timeout: 20_000 }),
+        ready: (p) => p.waitForFunction(() => document.getElementById('opt-status')?.textContent === 'Ready.', null, { timeout: 20_000 }),
       });
       try {
         await page.click('#opt-run');
-        await page.waitForFunction(() => /failed/.test(document.getElementById('opt-status').textContent), null, { timeout: 60_000 });
+        await page.waitForFunction(() => /failed/.test(document.getElementById('opt-status')?.textContent), null, { timeout: 60_000 });
         const status = await text(page, '#opt-status');
         assert.match(status, /^GA failed: the event budget of 2000 events \(run\.max_events\) was spent/, status);
         assert.doesNotMatch(status, /Done: 0 of 1/);
@@ -596,14 +596,14 @@ for (const target of targets) {
       const { context, page, check } = await open(target);
       try {
         await page.click('#tab-map');
-        await page.waitForFunction(() => document.getElementById('map-status').textContent === 'Ready.', null, { timeout: 20_000 });
+        await page.waitForFunction(() => document.getElementById('map-status')?.textContent === 'Ready.', null, { timeout: 20_000 });
         assert.equal(await page.locator('#map-x-parameter').inputValue(), 'drag_force');
         await page.fill('#map-x-steps', '6');
         await page.fill('#map-y-steps', '5');
         await page.fill('#map-transient', '30');
         await page.fill('#map-record', '10');
         await page.click('#map-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('map-status').textContent), null, { timeout: 60_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('map-status')?.textContent), null, { timeout: 60_000 });
         assert.match(await text(page, '#map-status'), /30 cells/);
         for (const metric of ['impacts', 'period', 'lyapunov', 'intensity']) {
           await page.selectOption('#map-metric', metric);

@@ -27,7 +27,7 @@ const open = (target, url = target.url, { scale = 1, waitReady = true } = {}) =>
 
 const text = (page, sel) => page.locator(sel).textContent();
 const waitDone = (page, id, timeout = 60_000) =>
-  page.waitForFunction((id) => /^Done/.test(document.getElementById(id).textContent), id, { timeout });
+  page.waitForFunction((id) => /^Done/.test(document.getElementById(id)?.textContent), id, { timeout });
 
 /** The bytes of a download triggered by clicking `sel`. */
 async function downloadOf(page, sel) {
@@ -57,7 +57,7 @@ const frames = async (page, id) => JSON.parse((await page.locator(`#${id}`).getA
 /** A short backlash sweep on the Bifurcation tab (20 values, 40 + 20 periods). */
 async function shortSweep(page) {
   await page.click('#tab-bif');
-  await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.');
+  await page.waitForFunction(() => document.getElementById('bif-status')?.textContent === 'Ready.');
   await page.fill('#bif-from', '0.05');
   await page.fill('#bif-to', '0.4');
   await page.fill('#bif-steps', '20');
@@ -190,7 +190,7 @@ for (const target of targets) {
       }
       const b = await open(target);
       try {
-        await b.page.waitForFunction(() => document.getElementById('status').textContent === 'Ready.');
+        await b.page.waitForFunction(() => document.getElementById('status')?.textContent === 'Ready.');
         await b.page.setInputFiles('#load-state-file', saved.file);
         await waitDone(b.page, 'status');
         assert.equal(await b.page.locator('#backlash').inputValue(), '0.2');
@@ -200,7 +200,7 @@ for (const target of targets) {
         const bad = path.join(os.tmpdir(), `rattlelab-e2e-bad-${process.pid}.json`);
         writeFileSync(bad, '{"hello": 1}');
         await b.page.setInputFiles('#load-state-file', bad);
-        await b.page.waitForFunction(() => /^Cannot open/.test(document.getElementById('share-status').textContent));
+        await b.page.waitForFunction(() => /^Cannot open/.test(document.getElementById('share-status')?.textContent));
         assert.match(await text(b.page, '#share-status'), /not a rattlelab file/);
         assert.equal(await b.page.locator('#backlash').inputValue(), '0.2');
         b.check();
@@ -295,7 +295,14 @@ for (const target of targets) {
         // The first impact drawn (from the impacts export, ms and mm): hover at its pixel.
         const rows = (await downloadOf(page, '#single-impacts-csv')).bytes.toString('utf8').trim().split('\n').slice(1).map((l) => l.split(',').map(Number));
         const [ti, flank, xi] = rows[Math.floor(rows.length / 2)];
-        const [ix, iy] = await pixelOf(page, 'chart', 0, ti, xi);
+        // In the gap view (z = x − y, the default at a small backlash) an impact sits on its flank
+        // line: z = 0 or z = j (j from the time series: y + j − y).
+        let yi = xi;
+        if ((await page.locator('#chart').getAttribute('data-view')) === 'gap') {
+          const s0 = (await downloadOf(page, '#single-series-csv')).bytes.toString('utf8').trim().split('\n')[1].split(',').map(Number);
+          yi = flank === 1 ? s0[3] - s0[2] : 0;
+        }
+        const [ix, iy] = await pixelOf(page, 'chart', 0, ti, yi);
         await page.mouse.move(ix, iy);
         const atImpact = await text(page, '#chart-readout');
         assert.match(atImpact, new RegExp(`^impact on flank ${flank}`), atImpact);
@@ -342,7 +349,7 @@ for (const target of targets) {
         await page.mouse.move((x1 + x2) / 2, y1, { steps: 4 });
         await page.mouse.move(x2, y1, { steps: 4 });
         await page.mouse.up();
-        await page.waitForFunction(() => /^(Running|Done)/.test(document.getElementById('bif-status').textContent));
+        await page.waitForFunction(() => /^(Running|Done)/.test(document.getElementById('bif-status')?.textContent));
         await waitDone(page, 'bif-status');
         const from = Number(await page.locator('#bif-from').inputValue());
         const to = Number(await page.locator('#bif-to').inputValue());
@@ -429,7 +436,7 @@ for (const target of targets) {
       let code;
       try {
         await first.page.click('#tab-map');
-        await first.page.waitForFunction(() => document.getElementById('map-status').textContent === 'Ready.');
+        await first.page.waitForFunction(() => document.getElementById('map-status')?.textContent === 'Ready.');
         await first.page.fill('#map-x-steps', '4');
         await first.page.fill('#map-y-steps', '3');
         await first.page.fill('#map-transient', '30');

@@ -14,7 +14,7 @@ import { readFileSync } from 'node:fs';
 import { targets, openPage, shots } from './common.mjs';
 
 const open = (target, url = target.url) => openPage(target, url, {
-  ready: (p) => p.waitForFunction(() => document.body.dataset.shellReady === 'true' && document.getElementById('status').textContent === 'Ready.', null, { timeout: 30_000 }),
+  ready: (p) => p.waitForFunction(() => document.body.dataset.shellReady === 'true' && document.getElementById('status')?.textContent === 'Ready.', null, { timeout: 30_000 }),
 });
 
 /** Clicks Report: the downloaded file's text and the window it opened. */
@@ -34,11 +34,11 @@ for (const target of targets) {
       const { context, page, check, requests } = await open(target);
       try {
         await page.click('#run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('status').textContent), null, { timeout: 60_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('status')?.textContent), null, { timeout: 60_000 });
         await page.click('#single-pin-a');
         await page.fill('#backlash', '0.1');
         await page.click('#run');
-        await page.waitForFunction(() => /A and B compared/.test(document.getElementById('status').textContent), null, { timeout: 120_000 });
+        await page.waitForFunction(() => /A and B compared/.test(document.getElementById('status')?.textContent), null, { timeout: 120_000 });
         const version = (await page.textContent('#page-version')).match(/rattlelab (\S+?)\.?$/)[1];
         assert.match(version, /^\d+\.\d+\.\d+/);
 
@@ -80,9 +80,9 @@ for (const target of targets) {
     test('gearbox: its chart, its preset\'s assumptions and its levels table', async () => {
       const { context, page, check } = await open(target, `${target.url}#gearbox`);
       try {
-        await page.waitForFunction(() => document.getElementById('gb-status').textContent === 'Ready.', null, { timeout: 30_000 });
+        await page.waitForFunction(() => document.getElementById('gb-status')?.textContent === 'Ready.', null, { timeout: 30_000 });
         await page.click('#gb-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('gb-status').textContent), null, { timeout: 120_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('gb-status')?.textContent), null, { timeout: 120_000 });
         const { name, text, win } = await report(context, page);
         assert.equal(name, 'rattlelab-report-gearbox.html');
         const charts = await chartCount(page, 'gearbox');

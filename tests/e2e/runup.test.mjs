@@ -52,16 +52,16 @@ for (const target of targets) {
   describe(`run-up panel (${target.name})`, () => {
     test('runs the preset over the pool, draws both charts, exports one CSV row per rpm × idler, cancel keeps what finished', async () => {
       const { context, page, check } = await openPage(target, `${target.url}#runup`, {
-        ready: (p) => p.waitForFunction(() => document.getElementById('runup-status').textContent === 'Ready.', null, { timeout: 30_000 }),
+        ready: (p) => p.waitForFunction(() => document.getElementById('runup-status')?.textContent === 'Ready.', null, { timeout: 30_000 }),
       });
       try {
         assert.equal(await page.inputValue('#runup-preset'), 'runup-table2');
         assert.equal(Number(await page.inputValue('#runup-from')), 800);
         assert.equal(Number(await page.inputValue('#runup-to')), 3000);
         await page.fill('#runup-steps', '4');
-        await page.waitForFunction(() => document.getElementById('runup-status').textContent === 'Ready.');
+        await page.waitForFunction(() => document.getElementById('runup-status')?.textContent === 'Ready.');
         await page.click('#runup-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('runup-status').textContent), null, { timeout: 240_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('runup-status')?.textContent), null, { timeout: 240_000 });
         assert.ok((await inked(page, 'runup-chart')) > 5000, 'metrics chart drawn');
         assert.ok((await inked(page, 'runup-campbell')) > 5000, 'Campbell diagram drawn');
         const [m] = await frames(page, 'runup-chart');
@@ -87,11 +87,11 @@ for (const target of targets) {
 
         // Cancel after some chunks: the finished engine speeds stay, drawn and exportable.
         await page.fill('#runup-steps', '24');
-        await page.waitForFunction(() => document.getElementById('runup-status').textContent === 'Ready.');
+        await page.waitForFunction(() => document.getElementById('runup-status')?.textContent === 'Ready.');
         await page.click('#runup-run');
-        await page.waitForFunction(() => /^Running… [1-9]\d* of 24/.test(document.getElementById('runup-status').textContent), null, { timeout: 240_000 });
+        await page.waitForFunction(() => /^Running… [1-9]\d* of 24/.test(document.getElementById('runup-status')?.textContent), null, { timeout: 240_000 });
         await page.click('#runup-cancel');
-        await page.waitForFunction(() => /^Cancelled after/.test(document.getElementById('runup-status').textContent));
+        await page.waitForFunction(() => /^Cancelled after/.test(document.getElementById('runup-status')?.textContent));
         const said = await page.textContent('#runup-status');
         const done = Number(/Cancelled after (\d+) of 24/.exec(said)[1]);
         assert.ok(done >= 1 && done < 24, said);

@@ -14,7 +14,7 @@ const text = (page, sel) => page.locator(sel).textContent();
 
 async function openOptimisation(page) {
   await page.click('#tab-opt');
-  await page.waitForFunction(() => document.getElementById('opt-status').textContent === 'Ready.', null, { timeout: 20_000 });
+  await page.waitForFunction(() => document.getElementById('opt-status')?.textContent === 'Ready.', null, { timeout: 20_000 });
 }
 
 /** Masses of stages 1 and 3, 20 + 10 periods: each true evaluation is a few ms. */
@@ -52,7 +52,7 @@ for (const target of targets) {
         assert.equal(await text(page, '#sens-form-error'), '');
 
         await page.click('#sens-run');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('sens-status').textContent), null, { timeout: 60_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('sens-status')?.textContent), null, { timeout: 60_000 });
         const s = await chartStats(page, 'opt-sens');
         assert.ok(s.drawn > 0.03 * s.total && s.colours > 8, `chart drawn (${s.drawn} of ${s.total} px, ${s.colours} colours)`);
         const rows = await page.locator('#sens-indices tbody tr').evaluateAll((trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
@@ -84,7 +84,7 @@ for (const target of targets) {
         for (const id of ['#sens-points', '#sens-samples', '#sens-bootstrap', '#sens-confirm']) await page.fill(id, '');
         await page.fill('#sens-points', '200');
         await page.click('#sens-run');
-        await page.waitForFunction(() => /^Running/.test(document.getElementById('sens-status').textContent));
+        await page.waitForFunction(() => /^Running/.test(document.getElementById('sens-status')?.textContent));
         await page.click('#sens-cancel');
         assert.match(await text(page, '#sens-status'), /^Cancelled; the previous result is still shown/);
         assert.equal(await page.locator('#sens-indices tbody tr').count(), 2);

@@ -99,13 +99,13 @@ for (const target of targets) {
       const { context, page, check } = await open(target);
       try {
         await page.click('#tab-bif');
-        await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.', null, { timeout: 20_000 });
+        await page.waitForFunction(() => document.getElementById('bif-status')?.textContent === 'Ready.', null, { timeout: 20_000 });
         await page.fill('#bif-from', '0.01');
         await page.fill('#bif-to', '0.5');
         await page.fill('#bif-steps', '2000');
         await page.fill('#bif-transient', '30');
         await page.fill('#bif-record', '20');
-        await page.waitForFunction(() => document.getElementById('bif-status').textContent === 'Ready.');
+        await page.waitForFunction(() => document.getElementById('bif-status')?.textContent === 'Ready.');
         await observe(page);
         const stop = await trace(context, page);
         const t0 = await page.evaluate(() => performance.now());
@@ -115,7 +115,7 @@ for (const target of targets) {
         await page.locator('#bif-chart').screenshot({ path: path.join(shots, `${target.name}-stalls-sweep-running.png`) });
         await page.click('#tab-map');
         await page.click('#tab-bif');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status').textContent), null, { timeout: 600_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('bif-status')?.textContent), null, { timeout: 600_000 });
         const t1 = await page.evaluate(() => performance.now());
         const r = await stalls(page, t0, t1);
         const tr = traced(await stop());
@@ -139,12 +139,12 @@ for (const target of targets) {
       const { context, page, check } = await open(target);
       try {
         await page.click('#tab-map');
-        await page.waitForFunction(() => /^Ready/.test(document.getElementById('map-status').textContent), null, { timeout: 20_000 });
+        await page.waitForFunction(() => /^Ready/.test(document.getElementById('map-status')?.textContent), null, { timeout: 20_000 });
         await page.fill('#map-x-steps', '40');
         await page.fill('#map-y-steps', '30');
         await page.fill('#map-transient', '30');
         await page.fill('#map-record', '10');
-        await page.waitForFunction(() => /^Ready/.test(document.getElementById('map-status').textContent));
+        await page.waitForFunction(() => /^Ready/.test(document.getElementById('map-status')?.textContent));
         await observe(page);
         const stop = await trace(context, page);
         const t0 = await page.evaluate(() => performance.now());
@@ -152,7 +152,7 @@ for (const target of targets) {
         await page.waitForFunction(() => document.getElementById('map-progress').value > 0.33, null, { timeout: 300_000 });
         await page.click('#tab-single');
         await page.click('#tab-map');
-        await page.waitForFunction(() => /^Done/.test(document.getElementById('map-status').textContent), null, { timeout: 600_000 });
+        await page.waitForFunction(() => /^Done/.test(document.getElementById('map-status')?.textContent), null, { timeout: 600_000 });
         const t1 = await page.evaluate(() => performance.now());
         const r = await stalls(page, t0, t1);
         const tr = traced(await stop());

@@ -76,7 +76,7 @@ for (const target of targets) {
   describe(`trace import (${target.name})`, () => {
     test('recovers known harmonics from speed and angle, draws them, fills the excitation, names bad rows', async () => {
       const { context, page, check } = await openPage(target, target.url, {
-        ready: (p) => p.waitForFunction(() => document.getElementById('status').textContent === 'Ready.', null, { timeout: 20_000 }),
+        ready: (p) => p.waitForFunction(() => document.getElementById('status')?.textContent === 'Ready.', null, { timeout: 20_000 }),
       });
       try {
         await page.click('#trace-details summary');
@@ -93,7 +93,7 @@ for (const target of targets) {
         // Its angle, pasted.
         await paste(page, csv('angle_rad', angle));
         await page.click('#trace-analyse');
-        await page.waitForFunction(() => /angle \(differentiated\)/.test(document.getElementById('trace-summary').textContent));
+        await page.waitForFunction(() => /angle \(differentiated\)/.test(document.getElementById('trace-summary')?.textContent));
         assertRecovered(await tableRows(page), 'angle');
 
         // Use these harmonics: the excitation's period and harmonics are the trace's.
@@ -104,14 +104,14 @@ for (const target of targets) {
           assert.ok(Math.abs(Number(await page.inputValue(`#h-amplitude-${i}`)) - h) / h < 1e-3);
         }
         assert.equal(await page.locator('#harmonics tr').count(), KNOWN.length);
-        await page.waitForFunction(() => document.getElementById('status').textContent === 'Ready.');
+        await page.waitForFunction(() => document.getElementById('status')?.textContent === 'Ready.');
         assert.match(await page.textContent('#scenario-json'), /"order": 5/);
 
         // The period from an engine speed: 1500 rpm, four strokes → 80 ms.
         await page.selectOption('#trace-basis', 'rpm');
         await page.fill('#trace-rpm', '1500');
         await page.click('#trace-analyse');
-        await page.waitForFunction(() => /angle/.test(document.getElementById('trace-summary').textContent));
+        await page.waitForFunction(() => /angle/.test(document.getElementById('trace-summary')?.textContent));
         assert.match(await page.textContent('#trace-summary'), /^T = 80 ms/);
 
         // A bad row: its line and column, and no result.

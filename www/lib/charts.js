@@ -104,6 +104,11 @@ export function paint(c, fn) {
   drawnFrames.set(c, Array.isArray(out) ? out : []);
   c.dataset.drawn = 'true';
   c.dataset.frames = JSON.stringify(drawnFrames.get(c)); // for scripts and tests
+  // The time response says which view it drew (absolute x or the gap z = x − y): its read-out
+  // points and scripts follow it.
+  const view = out && /** @type {any} */ (out).view;
+  if (typeof view === 'string') c.dataset.view = view;
+  else delete c.dataset.view;
   for (const cb of drawnCallbacks.get(c) || []) cb();
   return out;
 }

@@ -699,7 +699,7 @@ export function init(ctx) {
         title: 'time response chart',
         file: 'time-response',
         svg: (w, h) => wasm.timeResponseSvg(series(), w, h, cmp.chartOpts((x) => x.series)),
-        points: () => timeResponsePoints(series()),
+        points: () => timeResponsePoints(series(), canvas.dataset.view === 'gap'),
       },
       'phase-chart': {
         title: 'phase map',
@@ -749,14 +749,21 @@ export function spectrumCsv(/** @type {any} */ spec, /** @type {number} */ perio
 }
 
 // Points for the read-outs, in the units of each chart's frame (see docs/web.md).
-function timeResponsePoints(/** @type {any} */ s) {
+/**
+ * The time response's read-out points in the chart's display units (ms, mm): in the absolute
+ * view the idler's x(t) and the impacts at x; in the gap view (`gap`) z = x − y and the impacts on
+ * the flank lines z = 0 and z = j.
+ */
+function timeResponsePoints(/** @type {any} */ s, gap = false) {
   if (!s) return [];
   const pts = [];
+  const j = s.t.length ? (s.yPlusBacklash[0] - s.y[0]) * 1e3 : 0;
   for (let i = 0; i < s.impactT.length; i++) {
-    pts.push({ x: s.impactT[i] * 1e3, y: s.impactX[i] * 1e3, text: `impact on flank ${s.impactFlank[i]}, I = ${s.impactIntensity[i].toPrecision(3)} N·s` });
+    const y = gap ? (s.impactFlank[i] === 1 ? j : 0) : s.impactX[i] * 1e3;
+    pts.push({ x: s.impactT[i] * 1e3, y, mark: true, text: `impact on flank ${s.impactFlank[i]}, I = ${s.impactIntensity[i].toPrecision(3)} N·s` });
   }
   const stride = Math.max(1, Math.floor(s.t.length / 600));
-  for (let i = 0; i < s.t.length; i += stride) pts.push({ x: s.t[i] * 1e3, y: s.x[i] * 1e3, text: 'idler' });
+  for (let i = 0; i < s.t.length; i += stride) pts.push({ x: s.t[i] * 1e3, y: (gap ? s.x[i] - s.y[i] : s.x[i]) * 1e3, text: 'idler' });
   return pts;
 }
 
