@@ -168,10 +168,7 @@ pub fn draw_basins_with<DB: DrawingBackend>(
     data: &BasinsData,
     opts: &ChartOptions,
 ) -> Result<Vec<PlotFrame>, ChartError> {
-    opts.range.check()?;
-    area.fill(&WHITE).map_err(backend)?;
-    let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
+    let area = &super::options::prepare(area, opts)?;
     data.check()?;
     let zs: Vec<f64> = data.z.iter().map(|v| v * 1e3).collect();
     let vs: Vec<f64> = data.z_dot.iter().map(|v| v * 1e3).collect();

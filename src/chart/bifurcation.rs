@@ -240,10 +240,7 @@ pub fn draw_bifurcation_with<DB: DrawingBackend>(
     colouring: Colouring,
     opts: &ChartOptions,
 ) -> Result<Vec<PlotFrame>, ChartError> {
-    opts.range.check()?;
-    area.fill(&WHITE).map_err(backend)?;
-    let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
+    let area = &super::options::prepare(area, opts)?;
     check_branches(data)?;
     if let Some(c) = &data.continuation {
         c.check()?;

@@ -184,10 +184,7 @@ pub fn draw_campbell_with<DB: DrawingBackend>(
     scale: CampbellScale,
     opts: &ChartOptions,
 ) -> Result<Vec<PlotFrame>, ChartError> {
-    opts.range.check()?;
-    area.fill(&WHITE).map_err(backend)?;
-    let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
+    let area = &super::options::prepare(area, opts)?;
     d.check()?;
     let mut order: Vec<usize> = (0..d.rpm.len()).collect();
     order.sort_by(|&a, &b| d.rpm[a].total_cmp(&d.rpm[b]));

@@ -74,10 +74,7 @@ pub fn draw_multipliers_with<DB: DrawingBackend>(
     data: &MultipliersData,
     opts: &ChartOptions,
 ) -> Result<Vec<PlotFrame>, ChartError> {
-    opts.range.check()?;
-    area.fill(&WHITE).map_err(backend)?;
-    let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
+    let area = &super::options::prepare(area, opts)?;
     data.continued.check()?;
     let axis = axis_display(&data.parameter);
     area.fill(&WHITE).map_err(backend)?;

@@ -161,10 +161,7 @@ pub fn draw_convergence_with<DB: DrawingBackend>(
     data: &ConvergenceData,
     opts: &ChartOptions,
 ) -> Result<Vec<PlotFrame>, ChartError> {
-    opts.range.check()?;
-    area.fill(&WHITE).map_err(backend)?;
-    let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
+    let area = &super::options::prepare(area, opts)?;
     if data.runs.is_empty() {
         return Err(ChartError::Data("at least one run is needed".into()));
     }
@@ -319,10 +316,7 @@ pub fn draw_kriging_fit_with<DB: DrawingBackend>(
     data: &KrigingFit,
     opts: &ChartOptions,
 ) -> Result<Vec<PlotFrame>, ChartError> {
-    opts.range.check()?;
-    area.fill(&WHITE).map_err(backend)?;
-    let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
+    let area = &super::options::prepare(area, opts)?;
     if data.steps.is_empty() {
         return Err(ChartError::Data(
             "at least one infill step is needed".into(),
@@ -474,10 +468,7 @@ pub fn draw_design_totals_with<DB: DrawingBackend>(
     data: &DesignTotals,
     opts: &ChartOptions,
 ) -> Result<Vec<PlotFrame>, ChartError> {
-    opts.range.check()?;
-    area.fill(&WHITE).map_err(backend)?;
-    let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
+    let area = &super::options::prepare(area, opts)?;
     let n = data.initial.len();
     if n == 0 || data.best.len() != n {
         return Err(ChartError::Data(
@@ -715,10 +706,7 @@ pub fn draw_statistics_with<DB: DrawingBackend>(
     data: &StatisticsData,
     opts: &ChartOptions,
 ) -> Result<Vec<PlotFrame>, ChartError> {
-    opts.range.check()?;
-    area.fill(&WHITE).map_err(backend)?;
-    let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
+    let area = &super::options::prepare(area, opts)?;
     if data.algorithms.is_empty() || data.evaluations.is_empty() {
         return Err(ChartError::Data(
             "at least one algorithm and one evaluation count are needed".into(),

@@ -106,6 +106,20 @@ impl Design {
 /// Font size of the caption under a chart, px.
 const CAPTION_PX: u32 = 12;
 
+/// The start every chart with options shares: `opts.range` checked, `area` filled white, the
+/// caption drawn under it, and the part above it (see [`captioned`]) checked against
+/// [`style::MIN_CHART`]; returns that part for the chart.
+pub(crate) fn prepare<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    opts: &ChartOptions,
+) -> Result<DrawingArea<DB, Shift>, ChartError> {
+    opts.range.check()?;
+    area.fill(&WHITE).map_err(style::backend)?;
+    let area = captioned(area, opts.caption.as_deref())?;
+    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
+    Ok(area)
+}
+
 /// Draws `caption` (if any) centred under `area`, wrapped into lines that fit its width, and
 /// returns the part of `area` above it for the chart (the whole area without a caption). The
 /// returned area has the same origin as `area`, so frames measured on either agree.

@@ -190,10 +190,7 @@ pub fn draw_regime_map_with<DB: DrawingBackend>(
     metric: Metric,
     opts: &ChartOptions,
 ) -> Result<Vec<PlotFrame>, ChartError> {
-    opts.range.check()?;
-    area.fill(&WHITE).map_err(backend)?;
-    let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
+    let area = &super::options::prepare(area, opts)?;
     let (nx, ny) = (data.x.len(), data.y.len());
     if nx == 0 || ny == 0 || data.cells.len() != nx * ny {
         return Err(ChartError::Data(format!(

@@ -265,10 +265,7 @@ pub fn draw_runup_with<DB: DrawingBackend>(
     metric: RunupMetric,
     opts: &ChartOptions,
 ) -> Result<Vec<PlotFrame>, ChartError> {
-    opts.range.check()?;
-    area.fill(&WHITE).map_err(backend)?;
-    let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
+    let area = &super::options::prepare(area, opts)?;
     let (idlers, totals, worst) = runup_lines(d, metric)?;
     let (x0, x1) = style::padded(worst.iter().map(|p| p.0), 0.0);
     let (x0, x1) = if worst.len() == 1 {

@@ -106,10 +106,7 @@ pub fn draw_sensitivity_with<DB: DrawingBackend>(
     data: &SensitivityChart,
     opts: &ChartOptions,
 ) -> Result<Vec<PlotFrame>, ChartError> {
-    opts.range.check()?;
-    area.fill(&WHITE).map_err(backend)?;
-    let area = &super::options::captioned(area, opts.caption.as_deref())?;
-    style::check_size(area.dim_in_pixel(), style::MIN_CHART)?;
+    let area = &super::options::prepare(area, opts)?;
     check(data)?;
     let n = data.variables.len();
     let all = data.first_order.iter().chain(&data.total);
