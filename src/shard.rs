@@ -315,14 +315,9 @@ pub fn compute<U: Send>(
     work: &'static str,
     progress: &mut dyn FnMut(usize, usize) -> bool,
 ) -> Result<Vec<U>, Error> {
-    let mut out = Vec::with_capacity(indices.len());
-    for part in indices.chunks(crate::par::chunk_len()) {
-        out.extend(crate::par::map(part, |&i| f(i))?);
-        if !progress(out.len(), indices.len()) {
-            return Err(crate::error::SolverError::Interrupted { work }.into());
-        }
-    }
-    Ok(out)
+    let total = indices.len();
+    let res = crate::par::map_progress(indices, |&i| f(i), &mut |done| progress(done, total));
+    crate::par::interrupted(res, work)
 }
 
 #[cfg(test)]

@@ -135,3 +135,108 @@ fn maps_sweeps_basins_and_run_ups_are_the_same_on_any_thread_count() {
         on_one_and_three(|| rattlelab::noise::runup::run(&runup, &mut |_, _| true).expect("runs"));
     assert_eq!(a, b);
 }
+
+/// `f` called from outside any pool (the global pool, as the CLI calls it: progress on this
+/// thread while the items run without barriers) and from inside a 1-thread pool (in turn):
+/// the two results, serialised.
+fn outside_and_in_turn<T: serde::Serialize + Send>(
+    f: impl Fn() -> T + Send + Sync,
+) -> (String, String) {
+    let outside = f();
+    let in_turn = pool(1).install(&f);
+    (
+        serde_json::to_string(&outside).expect("serialises"),
+        serde_json::to_string(&in_turn).expect("serialises"),
+    )
+}
+
+#[test]
+fn jobs_called_from_outside_the_pool_report_every_item_and_give_the_same_result() {
+    use rattlelab::analysis::sweep::{run_map, run_sweep, MapFile, SweepFile};
+    let sweep: SweepFile = parse_file(
+        &json!({ "scenario": "table1", "parameter": "backlash", "from": 1e-4, "to": 4e-4,
+                 "steps": 17, "run": { "transient_periods": 30, "record_periods": 10 } })
+        .to_string(),
+    )
+    .expect("parses");
+    let sw = sweep.validate().expect("valid");
+    let (a, b) = outside_and_in_turn(|| run_sweep(&sw, &mut |_, _| true).expect("runs"));
+    assert_eq!(a, b);
+    // Progress counts every value once, up to the total, on the calling thread.
+    let mut seen = Vec::new();
+    run_sweep(&sw, &mut |done, total| {
+        seen.push((done, total));
+        true
+    })
+    .expect("runs");
+    assert_eq!(seen, (1..=17).map(|d| (d, 17)).collect::<Vec<_>>());
+    // A cancel is an interruption, not a partial result.
+    let err = run_sweep(&sw, &mut |done, _| done < 3).expect_err("cancelled");
+    assert!(err.to_string().contains("sweep"), "{err}");
+    let map: MapFile = parse_file(
+        &json!({ "scenario": "table1",
+                 "x": { "parameter": "backlash", "from": 1e-4, "to": 4e-4, "steps": 5 },
+                 "y": { "parameter": "drag_force", "from": 0.0, "to": 0.7, "steps": 3 },
+                 "run": { "transient_periods": 30, "record_periods": 10 } })
+        .to_string(),
+    )
+    .expect("parses");
+    let m = map.validate().expect("valid");
+    let (a, b) = outside_and_in_turn(|| run_map(&m, &mut |_, _| true).expect("runs"));
+    assert_eq!(a, b);
+    let g = short_gearbox();
+    let (a, b) = outside_and_in_turn(|| evaluate(&g).expect("evaluates"));
+    assert_eq!(a, b);
+}
+
+#[test]
+fn seeds_run_side_by_side_give_the_runs_of_one_after_the_other() {
+    use rattlelab::optim::stats::run_seeds;
+    let d = json!({
+        "gearbox": "table2-gearbox",
+        "variables": [
+            {"parameter": "stages[3].mass", "lower": 0.1, "upper": 0.4},
+            {"parameter": "stages[4].backlash", "lower": 5e-5, "upper": 4e-4}
+        ],
+        "algorithms": ["de", "sa"],
+        "budget": 16,
+        "seed": 3,
+        "seeds": 3,
+        "run": {"transient_periods": 20, "record_periods": 6}
+    });
+    let f: OptimizeFile = parse_file(&d.to_string()).expect("parses");
+    let opt = f.validate().expect("valid");
+    // Side by side from outside the pool, with the progress and seed callbacks recorded.
+    let mut last = [0_usize; 6];
+    let mut done_seeds = Vec::new();
+    let side = run_seeds(
+        &opt,
+        &mut |k, a, n| {
+            // Each run's count only grows (its news arrive in order).
+            assert!(n > last[k * 2 + a], "seed {k}, algorithm {a}: {n}");
+            last[k * 2 + a] = n;
+            true
+        },
+        &mut |k, runs| done_seeds.push((k, runs.len())),
+    )
+    .expect("runs");
+    // Seeds are announced in order, each with its two runs.
+    assert_eq!(done_seeds, vec![(0, 2), (1, 2), (2, 2)]);
+    assert_eq!(side.runs.len(), 6);
+    for (i, r) in side.runs.iter().enumerate() {
+        assert_eq!(r.seed, 3 + (i / 2) as u64);
+        assert_eq!(r.evaluations, last[i], "run {i}");
+    }
+    // One after the other (inside a 1-thread pool the seeds run in turn): the same runs.
+    let turn = pool(1)
+        .install(|| run_seeds(&opt, &mut |_, _, _| true, &mut |_, _| {}))
+        .expect("runs");
+    assert_eq!(
+        serde_json::to_string(&side.runs).expect("json"),
+        serde_json::to_string(&turn.runs).expect("json")
+    );
+    assert_eq!(
+        serde_json::to_string(&side.statistics).expect("json"),
+        serde_json::to_string(&turn.statistics).expect("json")
+    );
+}

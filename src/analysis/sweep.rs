@@ -123,26 +123,13 @@ fn branch(
             }
         }
         Start::Cold => {
-            #[cfg(not(target_arch = "wasm32"))]
-            {
-                // Chunks keep progress reports flowing while all cores work.
-                for chunk in values.chunks(64) {
-                    let res = crate::par::map(chunk, |&v| {
-                        point(&scenario_at(sw, v, None)?, v).map(|(p, _)| p)
-                    });
-                    points.extend(res?);
-                    if !progress(chunk.len()) {
-                        return Err(SolverError::Interrupted { work: "sweep" }.into());
-                    }
-                }
-            }
-            #[cfg(target_arch = "wasm32")]
-            for &v in values {
-                points.push(point(&scenario_at(sw, v, None)?, v)?.0);
-                if !progress(1) {
-                    return Err(SolverError::Interrupted { work: "sweep" }.into());
-                }
-            }
+            // Every core on the values, no barrier between them; progress after each.
+            let res = crate::par::map_progress(
+                values,
+                |&v| point(&scenario_at(sw, v, None)?, v).map(|(p, _)| p),
+                &mut |_| progress(1),
+            );
+            points = crate::par::interrupted(res, "sweep")?;
         }
     }
     Ok(Branch { direction, points })
@@ -241,14 +228,8 @@ pub fn run_map(
         .collect();
     let total = coords.len();
     let cell = |&(x, y): &(f64, f64)| cell_at(m, x, y);
-    let mut cells = Vec::with_capacity(total);
-    for chunk in coords.chunks(64) {
-        let res = crate::par::map(chunk, cell);
-        cells.extend(res?);
-        if !progress(cells.len(), total) {
-            return Err(SolverError::Interrupted { work: "regime map" }.into());
-        }
-    }
+    let res = crate::par::map_progress(&coords, cell, &mut |done| progress(done, total));
+    let cells = crate::par::interrupted(res, "regime map")?;
     Ok(MapResult {
         parameters: (px.path(), py.path()),
         units: (px.unit(), py.unit()),

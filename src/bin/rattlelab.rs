@@ -12,7 +12,7 @@ use clap::{Parser, Subcommand};
 use rattlelab::analysis::motion::MotionType;
 use rattlelab::analysis::spectrum::{spectrum, Signal};
 use rattlelab::analysis::sweep::{
-    run_map, run_sweep, Cell, Direction, MapFile, MapResult, Sweep, SweepFile, SweepPoint,
+    run_map, run_sweep, Branch, Cell, Direction, MapFile, MapResult, Sweep, SweepFile, SweepPoint,
     SweepResult,
 };
 use rattlelab::error::{Error, ParamError};
@@ -510,12 +510,47 @@ fn sweep_output(sw: &Sweep, result: &SweepResult, csv: bool) -> String {
     if csv {
         return sweep_csv(result);
     }
-    let mut v = serde_json::to_value(result).expect("serialises");
+    // The points are most of the text (30 MB for the 400-value preset): each is written on its
+    // own core, then spliced into the frame in place of its branch's empty `points` (a key that
+    // cannot occur inside a JSON string, where quotes are escaped), so the bytes are those of
+    // one `to_string` of the whole.
+    let frame = SweepResult {
+        branches: result
+            .branches
+            .iter()
+            .map(|b| Branch {
+                direction: b.direction,
+                points: Vec::new(),
+            })
+            .collect(),
+        parameter: result.parameter.clone(),
+        unit: result.unit,
+        start: result.start,
+    };
+    let mut v = serde_json::to_value(&frame).expect("serialises");
     if let Some(n) = &sw.notes() {
         v["notes"] = serde_json::json!(n);
     }
-    serde_json::to_string(&v).expect("serialises") + "\n"
+    let text = serde_json::to_string(&v).expect("serialises");
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text.as_str();
+    for b in &result.branches {
+        let points = rattlelab::par::map_all(&b.points, |p| {
+            serde_json::to_string(&serde_json::to_value(p).expect("serialises"))
+                .expect("serialises")
+        });
+        let at =
+            rest.find(EMPTY_POINTS).expect("each branch's points key") + EMPTY_POINTS.len() - 1;
+        out.push_str(&rest[..at]);
+        out.push_str(&points.join(","));
+        rest = &rest[at..];
+    }
+    out.push_str(rest);
+    out + "\n"
 }
+
+/// A branch's points as the frame of [`sweep_output`] holds them before the splice.
+const EMPTY_POINTS: &str = "\"points\":[]";
 
 /// Run a run-up document, with progress (rpm values) on stderr (or one shard of it).
 fn runup_command(path: &PathBuf, csv: bool, shard: Option<&str>) -> Result<String, Failure> {
@@ -768,10 +803,16 @@ fn optimize_command(
     let (budget, algs, n_seeds) = (opt.budget(), opt.algorithms().len(), opt.seeds());
     let total = budget * algs * n_seeds;
     let mut last = std::time::Instant::now();
+    // The seeds' runs go side by side: the line counts every run's evaluations so far.
+    let mut made = vec![0; algs * n_seeds];
+    let mut sum = 0;
     let result = run_seeds(
         &opt,
         &mut |k, a, n| {
-            progress_line(&mut last, (k * algs + a) * budget + n, total, "evaluations");
+            let slot = &mut made[k * algs + a];
+            sum = sum + n - (*slot).min(n);
+            *slot = (*slot).max(n);
+            progress_line(&mut last, sum, total, "evaluations");
             true
         },
         &mut |k, runs| {

@@ -90,20 +90,12 @@ pub fn evaluate_with(
             index[e - 1][i - 1] = k;
         }
     }
-    let mut results = Vec::with_capacity(distinct.len());
     let run = |s: &Scenario| simulate(s).map(|sim| (sim.summary, Metrics::of(&sim, s)));
-    // Natively the distinct idler runs go over all cores in chunks (progress after each), in
-    // index order: the sequential loop's result bit for bit.
-    for part in distinct.chunks(crate::par::chunk_len()) {
-        let res = crate::par::map(part, run);
-        results.extend(res?);
-        if !progress(results.len(), distinct.len()) {
-            return Err(crate::error::SolverError::Interrupted {
-                work: "gearbox evaluation",
-            }
-            .into());
-        }
-    }
+    // Natively the distinct idler runs go over all cores (progress after each), in index
+    // order: the sequential loop's result bit for bit.
+    let total = distinct.len();
+    let res = crate::par::map_progress(&distinct, run, &mut |done| progress(done, total));
+    let results = crate::par::interrupted(res, "gearbox evaluation")?;
     let mut speeds = Vec::with_capacity(n);
     for e in 1..=n {
         let idlers: Vec<IdlerNoise> = (1..=n)

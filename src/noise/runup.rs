@@ -31,7 +31,7 @@ use crate::analysis::metrics::Metrics;
 use crate::analysis::spectrum::{amplitude_spectrum, sample_window, whole_motion_periods};
 use crate::analysis::sweep::index_error;
 pub use crate::doc::runup::{Campbell, CampbellSignal, Runup, RunupFile};
-use crate::error::{Error, ParamError, SolverError};
+use crate::error::{Error, ParamError};
 use crate::model::Scenario;
 use crate::solver::{simulate, simulate_with, Options, Simulation};
 use serde::{Deserialize, Serialize};
@@ -416,15 +416,10 @@ pub fn points(
     }
     let indices: Vec<usize> = (from..to).collect();
     let total = indices.len();
-    let mut out = Vec::with_capacity(total);
-    for part in indices.chunks(crate::par::chunk_len()) {
-        let res = crate::par::map(part, |&i| point(r, i));
-        out.extend(res?);
-        if !progress(out.len(), total) {
-            return Err(SolverError::Interrupted { work: "run-up" }.into());
-        }
-    }
-    Ok(out)
+    let res = crate::par::map_progress(&indices, |&i| point(r, i), &mut |done| {
+        progress(done, total)
+    });
+    crate::par::interrupted(res, "run-up")
 }
 
 /// The whole run-up from the points of any split (`chunks`, in any order): every rpm index

@@ -420,6 +420,38 @@ pub fn run_seeds(
     seed_done: &mut dyn FnMut(usize, &[SeedRun]),
 ) -> Result<SeedsResult, Error> {
     let initial = initial_design(opt)?;
+    let (first, runs) = run_jobs(opt, progress, seed_done)?;
+    let order: Vec<String> = opt
+        .algorithms()
+        .iter()
+        .map(|&a| algorithm_name(a))
+        .collect();
+    let statistics = statistics(opt.budget(), &order, &runs);
+    Ok(SeedsResult {
+        first: OptimizationResult::of(opt, initial, first),
+        runs,
+        statistics,
+    })
+}
+
+/// Every (seed, algorithm) run of [`run_seeds`] in turn (the wasm build, where the page spreads
+/// the same jobs over its workers instead; natively from inside a pool job): the first seed's
+/// results and every run's record.
+#[cfg(target_arch = "wasm32")]
+fn run_jobs(
+    opt: &Optimization,
+    progress: &mut dyn FnMut(usize, usize, usize) -> bool,
+    seed_done: &mut dyn FnMut(usize, &[SeedRun]),
+) -> Result<(Vec<AlgorithmResult>, Vec<SeedRun>), Error> {
+    run_jobs_in_turn(opt, progress, seed_done)
+}
+
+/// See the wasm [`run_jobs`].
+fn run_jobs_in_turn(
+    opt: &Optimization,
+    progress: &mut dyn FnMut(usize, usize, usize) -> bool,
+    seed_done: &mut dyn FnMut(usize, &[SeedRun]),
+) -> Result<(Vec<AlgorithmResult>, Vec<SeedRun>), Error> {
     let mut first = Vec::new();
     let mut runs = Vec::new();
     'seeds: for k in 0..opt.seeds() {
@@ -438,17 +470,102 @@ pub fn run_seeds(
         }
         seed_done(k, &runs[runs.len() - o.algorithms().len()..]);
     }
-    let order: Vec<String> = opt
-        .algorithms()
-        .iter()
-        .map(|&a| algorithm_name(a))
-        .collect();
-    let statistics = statistics(opt.budget(), &order, &runs);
-    Ok(SeedsResult {
-        first: OptimizationResult::of(opt, initial, first),
-        runs,
-        statistics,
-    })
+    Ok((first, runs))
+}
+
+/// What a parallel (seed, algorithm) job tells the calling thread.
+#[cfg(not(target_arch = "wasm32"))]
+enum JobNews {
+    /// Job `i` has made `n` true evaluations.
+    Progress(usize, usize),
+    /// Job `i` has ended.
+    Done(usize, Box<Result<AlgorithmResult, ParamError>>),
+}
+
+/// Every (seed, algorithm) run of [`run_seeds`] at once natively, as independent jobs on the
+/// cores (each job's own population evaluations spread further, [`crate::par`]); each run
+/// depends only on its seed, so the results are bit for bit those of running them in turn. The
+/// calling thread alone calls `progress` (as the jobs report) and `seed_done` (in seed order, as
+/// soon as a seed and all before it are in). `progress` returning false cancels every job still
+/// running at its next evaluation; the records kept are those, in seed and algorithm order, up
+/// to and including the first cancelled run, as in turn.
+#[cfg(not(target_arch = "wasm32"))]
+fn run_jobs(
+    opt: &Optimization,
+    progress: &mut dyn FnMut(usize, usize, usize) -> bool,
+    seed_done: &mut dyn FnMut(usize, &[SeedRun]),
+) -> Result<(Vec<AlgorithmResult>, Vec<SeedRun>), Error> {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    if rayon::current_thread_index().is_some() {
+        // Already on the pool: waiting here for the jobs' messages would idle a pool thread.
+        return run_jobs_in_turn(opt, progress, seed_done);
+    }
+    let n_alg = opt.algorithms().len();
+    let jobs: Vec<usize> = (0..opt.seeds() * n_alg).collect();
+    let cancel = AtomicBool::new(false);
+    let (tx, rx) = std::sync::mpsc::channel::<JobNews>();
+    let mut results: Vec<Option<Result<AlgorithmResult, ParamError>>> =
+        jobs.iter().map(|_| None).collect();
+    std::thread::scope(|scope| {
+        let cancel = &cancel;
+        scope.spawn(move || {
+            crate::par::map_all(&jobs, |&i| {
+                let o = opt.with_seed(opt.seed() + (i / n_alg) as u64);
+                let tx = tx.clone();
+                let r = run_algorithm(&o, i % n_alg, &mut |n| {
+                    // A closed channel only means the caller stopped listening.
+                    let _ = tx.send(JobNews::Progress(i, n));
+                    !cancel.load(Ordering::Relaxed)
+                });
+                let _ = tx.send(JobNews::Done(i, Box::new(r)));
+            });
+        });
+        let mut next_seed = 0;
+        for news in rx {
+            match news {
+                JobNews::Progress(i, n) => {
+                    if !progress(i / n_alg, i % n_alg, n) {
+                        cancel.store(true, Ordering::Relaxed);
+                    }
+                }
+                JobNews::Done(i, r) => results[i] = Some(*r),
+            }
+            while next_seed < opt.seeds()
+                && results[next_seed * n_alg..(next_seed + 1) * n_alg]
+                    .iter()
+                    .all(|r| matches!(r, Some(Ok(_))))
+            {
+                let seed = opt.seed() + next_seed as u64;
+                let records: Vec<SeedRun> = results[next_seed * n_alg..(next_seed + 1) * n_alg]
+                    .iter()
+                    .filter_map(|r| r.as_ref().and_then(|r| r.as_ref().ok()))
+                    .map(|r| SeedRun::of(seed, r))
+                    .collect();
+                if records.iter().any(|r| r.status == "cancelled") {
+                    break;
+                }
+                seed_done(next_seed, &records);
+                next_seed += 1;
+            }
+        }
+    });
+    let mut first = Vec::new();
+    let mut runs = Vec::new();
+    for (i, r) in results.into_iter().enumerate() {
+        // Every job sends its end before the pool returns; a missing one cannot happen, but it
+        // would end the records like a cancelled run rather than panic.
+        let Some(r) = r else { break };
+        let r = r?;
+        let cancelled = r.cancelled();
+        runs.push(SeedRun::of(opt.seed() + (i / n_alg) as u64, &r));
+        if i < n_alg {
+            first.push(r);
+        }
+        if cancelled {
+            break;
+        }
+    }
+    Ok((first, runs))
 }
 
 /// The bands as CSV: one row per algorithm and grid count, `algorithm, evaluations, runs,

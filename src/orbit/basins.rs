@@ -23,7 +23,7 @@
 //! Natively the cells of a range are spread over all cores (rayon); in wasm they run in turn and
 //! the page spreads row ranges over Web Workers. Units: z in m, ż in m/s, intensities in N·s.
 
-use crate::error::{Allowed, Error, ParamError, SolverError};
+use crate::error::{Allowed, Error, ParamError};
 use crate::solver::period::PERIOD_TOL;
 use crate::solver::{simulate_with, Options};
 use serde::{Deserialize, Serialize};
@@ -181,7 +181,7 @@ pub fn cell(b: &Basins, index: usize) -> Result<CellOutcome, Error> {
 
 /// The outcomes of rows `from_row .. to_row` (ż₀ indices, `to_row` exclusive) of `b`.
 /// `progress(done, total)` counts the range's cells (false cancels:
-/// [`SolverError::Interrupted`] with work `basins`).
+/// [`crate::error::SolverError::Interrupted`] with work `basins`).
 pub fn rows(
     b: &Basins,
     from_row: u32,
@@ -198,14 +198,9 @@ pub fn rows(
     let nz = b.z().len();
     let indices: Vec<usize> = (from_row as usize * nz..to_row as usize * nz).collect();
     let total = indices.len();
-    let mut cells = Vec::with_capacity(total);
-    for chunk in indices.chunks(64) {
-        let res = crate::par::map(chunk, |&i| cell(b, i));
-        cells.extend(res?);
-        if !progress(cells.len(), total) {
-            return Err(SolverError::Interrupted { work: "basins" }.into());
-        }
-    }
+    let res =
+        crate::par::map_progress(&indices, |&i| cell(b, i), &mut |done| progress(done, total));
+    let cells = crate::par::interrupted(res, "basins")?;
     Ok(BasinsChunk {
         from_row,
         to_row,
