@@ -37,6 +37,10 @@ def documents(tmp):
     optimize = json.load(open(os.path.join(sc, "optimize-table2.json")))
     optimize["seeds"] = 1
     optimize["algorithms"] = ["de", "ga"]
+    seeds = json.load(open(os.path.join(sc, "optimize-table2.json")))
+    seeds["seeds"] = 4
+    seeds["algorithms"] = ["sa"]
+    seeds["budget"] = 60
     return [
         ("sweep", ["sweep", os.path.join(sc, "sweep-backlash.json")],
          "`sweep-backlash` preset: 400 values, cold"),
@@ -53,6 +57,8 @@ def documents(tmp):
          "`runup-table2` preset: 23 rpm × 5 speeds × 4 idlers"),
         ("optimize", ["optimize", write("optimize.json", optimize)],
          "`optimize-table2`, one seed, DE and GA (150 evaluations each, populations of 10)"),
+        ("seeds", ["optimize", write("seeds.json", seeds)],
+         "`optimize-table2`, SA alone (one evaluation at a time), 4 seeds of 60 evaluations side by side"),
     ]
 
 
