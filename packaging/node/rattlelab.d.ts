@@ -1473,10 +1473,11 @@ export function optimizationStatistics(data: StatisticsInput): OptimizationStati
  */
 export function drawTimeResponse(canvas: CanvasElement, series: TimeSeries, pixelRatio?: number, opts?: TimeResponseOptions | null): TimeResponseFrames;
 /** Draws the gearbox totals chart; returns the bars' boxes in CSS px of the layout (canvas px ÷ pixelRatio) (`stage` 0 = a speed's
- * total). Throws without a document.
+ * total). With `opts.b` (another gearbox result) design B's totals stand, outlined, right of A's at
+ * each speed, both named in the legend by `opts.labels`; the level axis spans both. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawGearboxTotals(canvas: CanvasElement, result: GearboxTotalsData, pixelRatio?: number, opts?: ChartOptions | null): BarBox[];
+export function drawGearboxTotals(canvas: CanvasElement, result: GearboxTotalsData, pixelRatio?: number, opts?: CompareOptions<GearboxTotalsData> | null): BarBox[];
 /** Draws the phase map in mm and mm/s: `"gap"` (z, ż) or `"idler"` (x, ẋ). Throws without a
  * document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
@@ -1657,7 +1658,7 @@ export function regimeMapSvg(data: RegimeMapData, metric: RegimeMetric, width: n
  * The same chart as `drawGearboxTotals`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function gearboxTotalsSvg(result: GearboxTotalsData, width: number, height: number, opts?: ChartOptions | null): string;
+export function gearboxTotalsSvg(result: GearboxTotalsData, width: number, height: number, opts?: CompareOptions<GearboxTotalsData> | null): string;
 /**
  * The same chart as `drawOptimizationConvergence`, as SVG text. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).

@@ -66,6 +66,55 @@ impl<C: ChartWith> Chart for Opted<C> {
     }
 }
 
+/// Implements [`ChartWith`] for each newtype `$chart` around a chart's data, drawn by the chart
+/// module's `$draw(area, &data, opts)`, which returns the plotting frames (CSS px).
+macro_rules! chart_with {
+    ($($chart:ty => $draw:path),+ $(,)?) => {$(
+        impl $crate::wasm::draw::ChartWith for $chart {
+            type Drawn = Vec<$crate::chart::PlotFrame>;
+            fn draw_with<DB: plotters::prelude::DrawingBackend>(
+                &self,
+                area: &plotters::prelude::DrawingArea<DB, plotters::coord::Shift>,
+                opts: &$crate::chart::ChartOptions,
+            ) -> Result<Self::Drawn, $crate::chart::ChartError> {
+                $draw(area, &self.0, opts)
+            }
+        }
+    )+};
+}
+pub(super) use chart_with;
+
+/// Draws `chart` with the chart options of the export's `opts` on `canvas` (as [`on_canvas`]);
+/// returns what it drew as a JS value. `name` is the export's JS name, for messages.
+pub(super) fn draw_opted<C: ChartWith>(
+    name: &str,
+    canvas: web_sys::HtmlCanvasElement,
+    pixel_ratio: Option<f64>,
+    chart: C,
+    opts: &wasm_bindgen::JsValue,
+) -> Result<wasm_bindgen::JsValue, WasmError>
+where
+    C::Drawn: serde::Serialize,
+{
+    super::to_js(&on_canvas(
+        name,
+        canvas,
+        pixel_ratio,
+        &Opted::new(chart, opts)?,
+    )?)
+}
+
+/// `chart` with the chart options of the export's `opts` as an SVG document (as [`to_svg`]).
+pub(super) fn svg_opted<C: ChartWith>(
+    name: &str,
+    width: u32,
+    height: u32,
+    chart: C,
+    opts: &wasm_bindgen::JsValue,
+) -> Result<String, WasmError> {
+    to_svg(name, width, height, &Opted::new(chart, opts)?)
+}
+
 /// The pixel ratio argument: 1 when absent, else a finite number from 0.5 to 8.
 fn pixel_ratio(ratio: Option<f64>) -> Result<f64, WasmError> {
     let r = ratio.unwrap_or(1.0);

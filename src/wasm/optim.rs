@@ -9,14 +9,12 @@
 //! module convention: the message begins with the document path of the field
 //! (`variables[0].upper must be greater than variables[0].lower (0.1) (got 0.05)`).
 
-use super::draw::{on_canvas, to_svg, ChartWith, Opted};
+use super::draw::{chart_with, draw_opted, svg_opted};
 use super::{js_progress, to_js, WasmError};
 use crate::chart::optim::{
     draw_convergence_with, draw_design_totals_with, draw_kriging_fit_with, draw_statistics_with,
 };
-use crate::chart::{
-    ChartError, ConvergenceData, DesignTotals, KrigingFit, PlotFrame, StatisticsData,
-};
+use crate::chart::{ChartError, ConvergenceData, DesignTotals, KrigingFit, StatisticsData};
 use crate::doc::parameter::{PairQuantity, Parameter};
 use crate::error::{Allowed, Error, ParamError, SolverError};
 use crate::optim::gearbox::{
@@ -24,7 +22,6 @@ use crate::optim::gearbox::{
 };
 use crate::optim::sbo::Infill;
 use crate::optim::stats::{statistics, SeedRun};
-use plotters::prelude::DrawingBackend;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -339,15 +336,11 @@ struct DesignChart(DesignTotals);
 /// The median and band chart of `{ initial_db, evaluations, algorithms }`.
 struct StatisticsChart(StatisticsData);
 
-impl ChartWith for StatisticsChart {
-    type Drawn = Vec<PlotFrame>;
-    fn draw_with<DB: DrawingBackend>(
-        &self,
-        area: &Area<DB>,
-        opts: &crate::chart::ChartOptions,
-    ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_statistics_with(area, &self.0, opts)
-    }
+chart_with! {
+    ConvergenceChart => draw_convergence_with,
+    KrigingChart => draw_kriging_fit_with,
+    DesignChart => draw_design_totals_with,
+    StatisticsChart => draw_statistics_with,
 }
 
 fn statistics_chart(data: JsValue) -> Result<StatisticsChart, WasmError> {
@@ -370,13 +363,13 @@ pub fn draw_statistics_js(
     opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = statistics_chart(data)?;
-    let name = "drawOptimizationStatistics";
-    to_js(&on_canvas(
-        name,
+    draw_opted(
+        "drawOptimizationStatistics",
         canvas,
         pixel_ratio,
-        &Opted::new(chart, &opts)?,
-    )?)
+        chart,
+        &opts,
+    )
 }
 
 /// The statistics chart as an SVG document (text) of `width` × `height` px; arguments and
@@ -388,49 +381,8 @@ pub fn statistics_svg_js(
     opts: JsValue,
 ) -> Result<String, WasmError> {
     let chart = statistics_chart(data)?;
-    to_svg(
-        "optimizationStatisticsSvg",
-        width,
-        height,
-        &Opted::new(chart, &opts)?,
-    )
+    svg_opted("optimizationStatisticsSvg", width, height, chart, &opts)
 }
-
-impl ChartWith for ConvergenceChart {
-    type Drawn = Vec<PlotFrame>;
-    fn draw_with<DB: DrawingBackend>(
-        &self,
-        area: &Area<DB>,
-        opts: &crate::chart::ChartOptions,
-    ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_convergence_with(area, &self.0, opts)
-    }
-}
-
-impl ChartWith for KrigingChart {
-    type Drawn = Vec<PlotFrame>;
-    fn draw_with<DB: DrawingBackend>(
-        &self,
-        area: &Area<DB>,
-        opts: &crate::chart::ChartOptions,
-    ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_kriging_fit_with(area, &self.0, opts)
-    }
-}
-
-impl ChartWith for DesignChart {
-    type Drawn = Vec<PlotFrame>;
-    fn draw_with<DB: DrawingBackend>(
-        &self,
-        area: &Area<DB>,
-        opts: &crate::chart::ChartOptions,
-    ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_design_totals_with(area, &self.0, opts)
-    }
-}
-
-/// The plotters drawing area type of [`Chart::draw`].
-type Area<DB> = plotters::prelude::DrawingArea<DB, plotters::coord::Shift>;
 
 fn convergence_chart(data: JsValue) -> Result<ConvergenceChart, WasmError> {
     chart_data(data, "{ initial_db, runs }").map(ConvergenceChart)
@@ -456,13 +408,13 @@ pub fn draw_convergence_js(
     opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = convergence_chart(data)?;
-    let name = "drawOptimizationConvergence";
-    to_js(&on_canvas(
-        name,
+    draw_opted(
+        "drawOptimizationConvergence",
         canvas,
         pixel_ratio,
-        &Opted::new(chart, &opts)?,
-    )?)
+        chart,
+        &opts,
+    )
 }
 
 /// The convergence chart as an SVG document (text) of `width` × `height` px; arguments and
@@ -474,12 +426,7 @@ pub fn convergence_svg_js(
     opts: JsValue,
 ) -> Result<String, WasmError> {
     let chart = convergence_chart(data)?;
-    to_svg(
-        "optimizationConvergenceSvg",
-        width,
-        height,
-        &Opted::new(chart, &opts)?,
-    )
+    svg_opted("optimizationConvergenceSvg", width, height, chart, &opts)
 }
 
 /// Draws the Kriging fit chart from `{ steps }` (the surrogate run's `sbo_steps`): predicted
@@ -493,12 +440,7 @@ pub fn draw_kriging_fit_js(
     opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = kriging_chart(data)?;
-    to_js(&on_canvas(
-        "drawKrigingFit",
-        canvas,
-        pixel_ratio,
-        &Opted::new(chart, &opts)?,
-    )?)
+    draw_opted("drawKrigingFit", canvas, pixel_ratio, chart, &opts)
 }
 
 /// The Kriging fit chart as an SVG document (text) of `width` × `height` px; arguments and
@@ -509,12 +451,7 @@ pub fn kriging_fit_svg_js(
     height: u32,
     opts: JsValue,
 ) -> Result<String, WasmError> {
-    to_svg(
-        "krigingFitSvg",
-        width,
-        height,
-        &Opted::new(kriging_chart(data)?, &opts)?,
-    )
+    svg_opted("krigingFitSvg", width, height, kriging_chart(data)?, &opts)
 }
 
 /// Draws the before/after chart from `{ initial, best, label }` (per-speed totals in dB of the
@@ -528,12 +465,7 @@ pub fn draw_design_totals_js(
     opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = design_chart(data)?;
-    to_js(&on_canvas(
-        "drawDesignTotals",
-        canvas,
-        pixel_ratio,
-        &Opted::new(chart, &opts)?,
-    )?)
+    draw_opted("drawDesignTotals", canvas, pixel_ratio, chart, &opts)
 }
 
 /// The before/after chart as an SVG document (text) of `width` × `height` px; arguments and
@@ -544,10 +476,5 @@ pub fn design_totals_svg_js(
     height: u32,
     opts: JsValue,
 ) -> Result<String, WasmError> {
-    to_svg(
-        "designTotalsSvg",
-        width,
-        height,
-        &Opted::new(design_chart(data)?, &opts)?,
-    )
+    svg_opted("designTotalsSvg", width, height, design_chart(data)?, &opts)
 }

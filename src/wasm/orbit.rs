@@ -8,12 +8,12 @@
 //! strobe cycle and impacts packed with offsets (`cycle_offsets[k] .. cycle_offsets[k + 1]` in
 //! `z`, `z_dot`, `contact`; `impact_offsets` into `intensities`).
 
-use super::draw::{named, on_canvas, to_svg, ChartWith, Opted};
+use super::draw::{chart_with, draw_opted, named, svg_opted};
 use super::{js_progress, to_js, ThrownSlot, WasmError};
 use crate::chart::axis_display;
 use crate::chart::basins::{draw_basins_with, BasinsData};
 use crate::chart::multipliers::{draw_multipliers_with, MultipliersData};
-use crate::chart::{ChartError, PlotFrame};
+use crate::chart::ChartError;
 use crate::doc::continuation::Continuation;
 use crate::doc::parse_file;
 use crate::doc::presets::{BASINS_PRESETS, CONTINUATION_PRESETS};
@@ -21,8 +21,6 @@ use crate::error::{Error, ParamError};
 use crate::orbit::basins::{self, Basins, BasinsChunk, BasinsFile, CellOutcome};
 use crate::orbit::continuation::{self, ContinuationFile, Progress};
 use js_sys::{Float64Array, Reflect, Uint32Array, Uint8Array};
-use plotters::coord::Shift;
-use plotters::prelude::{DrawingArea, DrawingBackend};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -141,16 +139,12 @@ pub fn continue_orbits(json: &str, on_progress: &js_sys::Function) -> Result<JsV
 
 /// The multipliers chart of a continuation result.
 struct MultipliersChart(MultipliersData);
+/// The basins chart of a basins result.
+struct BasinsChart(BasinsData);
 
-impl ChartWith for MultipliersChart {
-    type Drawn = Vec<PlotFrame>;
-    fn draw_with<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        opts: &crate::chart::ChartOptions,
-    ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_multipliers_with(area, &self.0, opts)
-    }
+chart_with! {
+    MultipliersChart => draw_multipliers_with,
+    BasinsChart => draw_basins_with,
 }
 
 fn multipliers_chart(data: JsValue) -> Result<MultipliersChart, WasmError> {
@@ -178,12 +172,7 @@ pub fn draw_multipliers_js(
     opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let c = multipliers_chart(data)?;
-    to_js(&on_canvas(
-        "drawMultipliers",
-        canvas,
-        pixel_ratio,
-        &Opted::new(c, &opts)?,
-    )?)
+    draw_opted("drawMultipliers", canvas, pixel_ratio, c, &opts)
 }
 
 /// The multipliers chart as an SVG document (text) of `width` × `height` px; arguments and
@@ -194,26 +183,13 @@ pub fn multipliers_svg_js(
     height: u32,
     opts: JsValue,
 ) -> Result<String, WasmError> {
-    to_svg(
+    svg_opted(
         "multipliersSvg",
         width,
         height,
-        &Opted::new(multipliers_chart(data)?, &opts)?,
+        multipliers_chart(data)?,
+        &opts,
     )
-}
-
-/// The basins chart of a basins result.
-struct BasinsChart(BasinsData);
-
-impl ChartWith for BasinsChart {
-    type Drawn = Vec<PlotFrame>;
-    fn draw_with<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        opts: &crate::chart::ChartOptions,
-    ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_basins_with(area, &self.0, opts)
-    }
 }
 
 fn basins_chart(data: JsValue) -> Result<BasinsChart, WasmError> {
@@ -242,12 +218,7 @@ pub fn draw_basins_js(
     opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let c = basins_chart(data)?;
-    to_js(&on_canvas(
-        "drawBasins",
-        canvas,
-        pixel_ratio,
-        &Opted::new(c, &opts)?,
-    )?)
+    draw_opted("drawBasins", canvas, pixel_ratio, c, &opts)
 }
 
 /// The basins chart as an SVG document (text) of `width` × `height` px; arguments and errors as
@@ -258,12 +229,7 @@ pub fn basins_svg_js(
     height: u32,
     opts: JsValue,
 ) -> Result<String, WasmError> {
-    to_svg(
-        "basinsSvg",
-        width,
-        height,
-        &Opted::new(basins_chart(data)?, &opts)?,
-    )
+    svg_opted("basinsSvg", width, height, basins_chart(data)?, &opts)
 }
 
 fn parse_basins(json: &str) -> Result<Basins, Error> {

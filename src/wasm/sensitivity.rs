@@ -3,14 +3,13 @@
 //! indices on a Kriging model of true evaluations, tolerance studies) with progress, and its
 //! chart on a canvas or as SVG. The exports themselves are in `edge.rs`.
 
-use super::draw::{on_canvas, to_svg, ChartWith, Opted};
+use super::draw::{chart_with, draw_opted, svg_opted};
 use super::{js_progress, to_js, WasmError};
 use crate::chart::sensitivity::{draw_sensitivity_with, SensitivityChart};
-use crate::chart::{ChartError, PlotFrame};
+use crate::chart::ChartError;
 use crate::doc::sensitivity::Distribution;
 use crate::error::SolverError;
 use crate::optim::sensitivity::{Phase, SensitivityStudy};
-use plotters::prelude::DrawingBackend;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -111,16 +110,7 @@ pub fn sensitivity(json: &str, on_progress: &js_sys::Function) -> Result<JsValue
 /// The sensitivity chart of `{ variables, first_order, total, level? }`.
 struct IndexChart(SensitivityChart);
 
-impl ChartWith for IndexChart {
-    type Drawn = Vec<PlotFrame>;
-    fn draw_with<DB: DrawingBackend>(
-        &self,
-        area: &plotters::prelude::DrawingArea<DB, plotters::coord::Shift>,
-        opts: &crate::chart::ChartOptions,
-    ) -> Result<Vec<PlotFrame>, ChartError> {
-        draw_sensitivity_with(area, &self.0, opts)
-    }
-}
+chart_with! { IndexChart => draw_sensitivity_with }
 
 fn chart(data: JsValue) -> Result<IndexChart, WasmError> {
     serde_wasm_bindgen::from_value(data)
@@ -147,12 +137,7 @@ pub fn draw_sensitivity_js(
     opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let c = chart(data)?;
-    to_js(&on_canvas(
-        "drawSensitivity",
-        canvas,
-        pixel_ratio,
-        &Opted::new(c, &opts)?,
-    )?)
+    draw_opted("drawSensitivity", canvas, pixel_ratio, c, &opts)
 }
 
 /// The sensitivity chart as an SVG document (text) of `width` × `height` px; arguments and
@@ -163,10 +148,5 @@ pub fn sensitivity_svg_js(
     height: u32,
     opts: JsValue,
 ) -> Result<String, WasmError> {
-    to_svg(
-        "sensitivitySvg",
-        width,
-        height,
-        &Opted::new(chart(data)?, &opts)?,
-    )
+    svg_opted("sensitivitySvg", width, height, chart(data)?, &opts)
 }

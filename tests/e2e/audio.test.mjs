@@ -5,7 +5,8 @@
 // the downloaded WAV (the core's bytes: audioWav of the same document in the page) to PCM16
 // rounding; the WAV's header states mono, 48 kHz, 16 bits and seconds × 48000 samples; the A/B
 // toggle of two pinned designs plays both at equal loudness (the same RMS after their gains) and
-// switches. No console error and no request outside the page.
+// switches. Play and WAV leave the panel's status line ("Done in … ms.") as it was. No console
+// error and no request outside the page.
 // Run: E2E_TESTS=audio.test.mjs bash tests/e2e/run.sh
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
@@ -35,10 +36,16 @@ for (const target of targets) {
     test('play and stop, the offline render equals the core WAV, A/B at equal loudness', async () => {
       const { context, page, check } = await open(target);
       try {
+        // The panel's status line says what the last run did; Play and WAV are no edit of the form,
+        // so the check of the form they make leaves that line as it is.
+        await page.click('#run');
+        await page.waitForFunction(() => /^Done in/.test(document.getElementById('status')?.textContent), null, { timeout: 60_000 });
+        const done = await page.textContent('#status');
         await page.fill('#listen-seconds', '1');
         await page.click('#listen-play');
         await waitState(page, 'playing');
         assert.equal(await page.evaluate(() => document.getElementById('single-listen').listen.context.state), 'running', 'the audio graph runs');
+        assert.equal(await page.textContent('#status'), done, 'Play leaves the status line alone');
         await page.click('#listen-stop');
         await waitState(page, 'stopped', 10_000);
         assert.equal(await page.getAttribute('#single-listen', 'data-ended'), '1', 'the source ended once');
@@ -46,6 +53,7 @@ for (const target of targets) {
         // The WAV: the core's bytes for the same document, mono 48 kHz PCM16, 48000 samples.
         const wav = await downloadOf(page, '#listen-wav');
         assert.equal(wav.name, 'rattle.wav');
+        assert.equal(await page.textContent('#status'), done, 'WAV leaves the status line alone');
         const b = wav.bytes;
         assert.equal(b.toString('latin1', 0, 4), 'RIFF');
         assert.equal(b.readUInt32LE(4), b.length - 8);

@@ -11,6 +11,7 @@
 // pinned documents it still has to run (in its own worker), and `store()`s each result.
 import * as compare from '../lib/compare.js';
 import { el } from '../lib/dom.js';
+import { Cancelled } from '../lib/jobs.js';
 import { paramDiff, describeField, showValue, showDiff, rowDiff } from './compare-table.js';
 
 /** @typedef {import('../lib/compare.js').Pin} Pin */
@@ -298,6 +299,59 @@ export function mountCompare(o) {
 
   render();
   return { pair, missing, store, forget, chartOpts, primary, comparing, render, active, section };
+}
+
+/**
+ * How a panel runs its pinned designs (see {@link runMissing}).
+ * @typedef {object} MissingRun
+ * @property {{ pair: () => unknown, store: (doc: string, result: any) => void, render: () => void }} cmp  the panel's compare section ({@link mountCompare})
+ * @property {{ ready: boolean, run: (jobs: any[], o: { onReply: (msg: any, k: number) => void }) => Promise<unknown> }} pool  the panel's worker pool
+ * @property {{ running: boolean, runWhenReady: boolean }} state  the panel's run state (`running` is set here while the pins run)
+ * @property {{ run: HTMLButtonElement, cancel: HTMLButtonElement, progress: HTMLProgressElement }} ui  the panel's action bar
+ * @property {() => { docs: string[], jobs: any[] }} pending  the pinned documents without a result and their worker jobs, in the same order
+ * @property {string} reply              the reply type that carries a design's result
+ * @property {[string, string]} noun     what the status line calls one design and several ("gearbox", "gearboxes")
+ * @property {() => void} finish         the panel's own end of a run (state.running false, the buttons back)
+ * @property {(text: string, isError?: boolean) => void} setStatus  the panel's status line
+ * @property {(e: unknown) => string} failure  a failed run in words
+ * @property {() => void} redraw         draws the panel's charts again (both designs are there)
+ */
+
+/**
+ * Runs the pinned designs that have no result yet, once the panel's worker is free and a pair is
+ * there to compare (a pin with the form's last run, or two pins); then again, until none is
+ * missing. Each result is stored by its document; a cancelled run says nothing, a failed one says
+ * so in the status line.
+ * @param {MissingRun} o
+ */
+export function runMissing(o) {
+  setTimeout(() => {
+    if (o.state.running || o.state.runWhenReady || !o.pool.ready || !o.cmp.pair()) return;
+    const { docs, jobs } = o.pending();
+    if (jobs.length === 0) return;
+    o.state.running = true;
+    o.ui.run.disabled = true;
+    o.ui.cancel.disabled = false;
+    o.setStatus(`Running the pinned ${o.noun[jobs.length > 1 ? 1 : 0]}…`);
+    o.pool.run(jobs, {
+      onReply(msg, k) {
+        if (msg.type === 'progress') o.ui.progress.value = msg.total > 0 ? (k + msg.done / msg.total) / jobs.length : 0;
+        else if (msg.type === o.reply) o.cmp.store(docs[k], msg.result);
+      },
+    }).then(() => {
+      o.finish();
+      o.ui.progress.value = 1;
+      o.cmp.render();
+      o.redraw();
+      o.setStatus('Done: A and B compared.');
+      runMissing(o);
+    }).catch((e) => {
+      if (e instanceof Cancelled) return;
+      o.finish();
+      o.ui.progress.value = 0;
+      o.setStatus(`The pinned ${o.noun[0]} did not run: ${o.failure(e)}`, true);
+    });
+  }, 0);
 }
 
 /**

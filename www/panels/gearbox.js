@@ -23,15 +23,8 @@ import { csvText } from '../lib/csv.js';
 import { checkWork, readLimits, fieldHints, showFieldHints, idlerScenarioJson, jobLimit } from '../lib/limits.js';
 import { noiseFit } from './gearbox-fit.js';
 import * as compare from '../lib/compare.js';
-import { mountCompare } from './compare.js';
+import { mountCompare, runMissing } from './compare.js';
 import { gearboxRows } from './compare-table.js';
-
-/**
- * The totals chart's exports, which take design B through their trailing `opts` (`{ b, labels }`).
- * Typed loosely until packaging/node/rattlelab.d.ts declares `opts` on them.
- * @type {any}
- */
-const charts = wasm;
 
 const DEFAULT_PRESET = 'table2-gearbox';
 const PRESET_LABELS = {
@@ -144,34 +137,22 @@ export function init(ctx) {
    * other side is the form's last run; two pinned designs run on their own.
    */
   function compareSoon() {
-    setTimeout(() => {
-      const p = compare.pinned('gearbox');
-      if (state.running || state.runWhenReady || !pool.ready || !(state.result || (p.a && p.b))) return;
-      const docs = cmp.missing();
-      if (docs.length === 0) return;
-      state.running = true;
-      runButton.disabled = true;
-      cancelButton.disabled = false;
-      setStatus(`Running the pinned gearbox${docs.length > 1 ? 'es' : ''}…`);
-      pool.run(docs.map((json) => ({ type: 'gearbox.run', json })), {
-        onReply(msg, k) {
-          if (msg.type === 'progress') progressBar.value = msg.total > 0 ? (k + msg.done / msg.total) / docs.length : 0;
-          else if (msg.type === 'gearbox-result') cmp.store(docs[k], msg.result);
-        },
-      }).then(() => {
-        finishRun();
-        progressBar.value = 1;
-        cmp.render();
-        drawChart();
-        setStatus('Done: A and B compared.');
-        compareSoon();
-      }).catch((e) => {
-        if (e instanceof Cancelled) return;
-        finishRun();
-        progressBar.value = 0;
-        setStatus(`The pinned gearbox did not run: ${placeError(e).text}`, true);
-      });
-    }, 0);
+    runMissing({
+      cmp,
+      pool,
+      state,
+      ui: { run: runButton, cancel: cancelButton, progress: progressBar },
+      pending: () => {
+        const docs = cmp.missing();
+        return { docs, jobs: docs.map((json) => ({ type: 'gearbox.run', json })) };
+      },
+      reply: 'gearbox-result',
+      noun: ['gearbox', 'gearboxes'],
+      finish: finishRun,
+      setStatus,
+      failure: (e) => placeError(e).text,
+      redraw: drawChart,
+    });
   }
   const harmonics = harmonicsTable({ body: $('gb-harmonics'), idPrefix: 'gb-h-', onChange: () => validate(), setValue: (input, v) => setExact(input, v, 1) });
 
@@ -591,22 +572,6 @@ export function init(ctx) {
   /** The result the chart draws first: design A's when A and B are compared, else the last run's. */
   const drawn = () => cmp.primary(state.result);
 
-  /**
-   * Draws with design B in `opts` when comparing. A core whose totals chart takes no `b` yet
-   * refuses the option by name: then A alone is drawn (the difference table still has both).
-   * @template T @param {(opts: any) => T} draw @returns {T}
-   */
-  function withB(draw) {
-    const opts = cmp.chartOpts((x) => x);
-    if (!opts) return draw(undefined);
-    try {
-      return draw(opts);
-    } catch (e) {
-      if (!/opts\.(b|labels)/.test(errorText(e))) throw e;
-      return draw(undefined);
-    }
-  }
-
   function drawChart() {
     const shown = drawn();
     if (!shown || !state.visible) return;
@@ -614,7 +579,7 @@ export function init(ctx) {
     fitCanvas(canvas, 0.42, 340, 520);
     try {
       paint(canvas, (c, ratio, o) => {
-        state.regions = withB((opts) => charts.drawGearboxTotals(c, shown, ratio, o || opts ? { ...(o ?? {}), ...(opts ?? {}) } : undefined));
+        state.regions = wasm.drawGearboxTotals(c, shown, ratio, { ...o, ...cmp.chartOpts((x) => x) });
         return [];
       });
       // The bars' boxes (CSS px of the chart's layout), for the chart's click targets and for tests.
@@ -816,7 +781,7 @@ export function init(ctx) {
       'gb-chart': {
         title: 'gearbox noise chart',
         file: 'gearbox-noise',
-        svg: (w, h) => withB((opts) => charts.gearboxTotalsSvg(drawn(), w, h, opts)),
+        svg: (w, h) => wasm.gearboxTotalsSvg(drawn(), w, h, cmp.chartOpts((x) => x)),
         hit(x, y) {
           const b = state.regions.find((r) => x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1);
           return b ? barText(b) : null;

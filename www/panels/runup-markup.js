@@ -31,10 +31,12 @@ export const markup = `
     </fieldset>
     <fieldset>
       <legend>Engine orders</legend>
-      <table class="harmonics" id="runup-orders">
-        <thead><tr><th scope="col">Order <span class="unit">/rev</span></th><th scope="col">Amplitude</th><th scope="col">Unit</th><th></th></tr></thead>
-        <tbody></tbody>
-      </table>
+      <div class="table-scroll">
+        <table class="harmonics orders" id="runup-orders">
+          <thead><tr><th scope="col">Order <span class="unit">/rev</span></th><th scope="col">Amplitude</th><th scope="col">Unit</th><th></th></tr></thead>
+          <tbody></tbody>
+        </table>
+      </div>
       <div class="actions"><button type="button" id="runup-add-order" class="secondary small">Add order</button></div>
       <p class="hint">An order loaded with an amplitude table over rpm keeps its table while its amplitude field is left empty.</p>
     </fieldset>

@@ -21,7 +21,7 @@ import { selectOpened, fillOptions, download, refusalWords } from '../lib/dom.js
 import { readLimits, fieldHints, checkWork, showFieldHints, derivedBound } from '../lib/limits.js';
 import { initTraceImport } from './trace.js';
 import * as compare from '../lib/compare.js';
-import { mountCompare } from './compare.js';
+import { mountCompare, runMissing } from './compare.js';
 import { mountListen } from './audio.js';
 import { singleRows, paramDiff, describeField } from './compare-table.js';
 
@@ -98,10 +98,7 @@ export function init(ctx) {
     panel: 'single',
     after: $('chart').closest('.panel'),
     current: () => {
-      // Validating the form must not replace what the status line says ("Done in 12 ms.").
-      const [text, isError] = [statusEl.textContent || '', statusEl.classList.contains('error')];
-      const checked = validate();
-      if (checked) setStatus(text, isError);
+      const checked = validate({ keepStatus: true });
       return checked ? { doc: JSON.stringify(wasm.validateScenario(checked.json), null, 2), label: pinLabel(checked.json) } : null;
     },
     last: () => (state.lastJson && state.lastAnalysis ? { doc: state.lastJson, result: state.lastAnalysis } : null),
@@ -115,7 +112,7 @@ export function init(ctx) {
     },
   });
   // Listen: the sound of the form's scenario, and A/B of the pinned designs (www/panels/audio.js).
-  mountListen({ after: $('spectrum-chart').closest('.panel'), current: () => validate()?.json ?? null });
+  mountListen({ after: $('spectrum-chart').closest('.panel'), current: () => validate({ keepStatus: true })?.json ?? null });
   const harmonics = harmonicsTable({ body: $('harmonics'), idPrefix: 'h-', onChange: () => validate(), setValue: (input, v) => setExact(input, v, 1) });
   // The engine-order form fills the period and harmonics; the scenario keeps the engine beside them.
   const periodFactor = /** @type {{ factor: number }} */ (FIELDS.find((f) => f.id === 'period')).factor;
@@ -192,8 +189,13 @@ export function init(ctx) {
     input.setAttribute('aria-describedby', box.id);
   }
 
-  /** Validates the form; shows each problem next to its field. Returns the SI JSON or null. */
-  function validate() {
+  /**
+   * Validates the form; shows each problem next to its field. Returns the SI JSON or null. The
+   * status line says "Ready." (or why the form is refused), unless `keepStatus`: a check made for
+   * Pin or Listen, which are no edit, leaves a valid form's status line ("Done in 12 ms.", a
+   * failure) as it is.
+   */
+  function validate(/** @type {{ keepStatus?: boolean }} */ { keepStatus = false } = {}) {
     clearErrors();
     const { doc, chartPeriods, errors } = readForm();
     for (const e of errors) showError(e.input, e.message);
@@ -231,7 +233,7 @@ export function init(ctx) {
       $('chart_periods-error').textContent = `Only the ${doc.run.record_periods} recorded periods will be drawn`;
     }
     runButton.disabled = state.running || !pool.ready;
-    if (!state.running) {
+    if (!state.running && !(keepStatus && state.valid)) {
       setStatus(state.valid ? (pool.ready ? 'Ready.' : 'Starting the simulation worker…') : refusal(), !state.valid);
     }
     $('scenario-json').textContent = json || JSON.stringify(doc, null, 2);
@@ -347,35 +349,19 @@ export function init(ctx) {
    * run; two pinned designs run on their own.
    */
   function compareSoon() {
-    setTimeout(() => {
-      const p = compare.pinned('single');
-      if (state.running || state.runWhenReady || !pool.ready || !(state.lastAnalysis || (p.a && p.b))) return;
-      const periods = Number($('chart_periods').value) || 3;
-      const { docs, jobs } = pinnedJobs(Math.min(periods, MAX_CHART_PERIODS), null);
-      if (jobs.length === 0) return;
-      state.running = true;
-      runButton.disabled = true;
-      cancelButton.disabled = false;
-      setStatus(`Running the pinned design${jobs.length > 1 ? 's' : ''}…`);
-      pool.run(jobs, {
-        onReply(msg, k) {
-          if (msg.type === 'progress') progressBar.value = msg.total > 0 ? (k + msg.done / msg.total) / jobs.length : 0;
-          else if (msg.type === 'analysis') cmp.store(docs[k], msg.result);
-        },
-      }).then(() => {
-        finishRun();
-        progressBar.value = 1;
-        cmp.render();
-        drawChart();
-        setStatus('Done: A and B compared.');
-        compareSoon();
-      }).catch((e) => {
-        if (e instanceof Cancelled) return;
-        finishRun();
-        progressBar.value = 0;
-        setStatus(`The pinned design did not run: ${failureWords(e)}`, true);
-      });
-    }, 0);
+    runMissing({
+      cmp,
+      pool,
+      state,
+      ui: { run: runButton, cancel: cancelButton, progress: progressBar },
+      pending: () => pinnedJobs(Math.min(Number($('chart_periods').value) || 3, MAX_CHART_PERIODS), null),
+      reply: 'analysis',
+      noun: ['design', 'designs'],
+      finish: finishRun,
+      setStatus,
+      failure: failureWords,
+      redraw: drawChart,
+    });
   }
 
   /** A pin's label: the preset's name, with the fields that differ from the other pin (up to two). */
