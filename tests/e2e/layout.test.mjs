@@ -129,9 +129,10 @@ for (const target of targets) {
             for (const job of JOBS[id]) {
               if (job.setup) await job.setup(page);
               for (const [field, value] of Object.entries(job.fields || {})) await page.fill(`#${field}`, value);
-              await page.waitForFunction((run) => !document.getElementById(run)?.disabled, job.run, { timeout: 60_000 });
+              const said = () => page.evaluate((job) => `${job.run} ${document.getElementById(job.run)?.disabled ? 'disabled' : 'enabled'}, ${job.status}: ${document.getElementById(job.status)?.textContent}`, job);
+              await page.waitForFunction((run) => !document.getElementById(run)?.disabled, job.run, { timeout: 60_000 }).catch(async () => assert.fail(`${id}: Run stays disabled (${await said()})`));
               await page.click(`#${job.run}`);
-              await page.waitForFunction((s) => /^Done/.test(document.getElementById(s)?.textContent), job.status, { timeout: 120_000 });
+              await page.waitForFunction((s) => /^Done/.test(document.getElementById(s)?.textContent), job.status, { timeout: 120_000 }).catch(async () => assert.fail(`${id}: not done (${await said()})`));
             }
             await page.waitForTimeout(200); // a resize-driven redraw, if any, settles
             assert.equal(await page.getAttribute(`#${CHART[id]}`, 'data-drawn'), 'true', `${id}: chart drawn`);

@@ -40,7 +40,7 @@ export function mountListen(o) {
   const mesh = Object.assign(el('input'), { type: 'checkbox', id: 'listen-mesh' });
   const meshHz = Object.assign(el('input'), { type: 'number', id: 'listen-mesh-hz', value: '675', min: '20', max: '20000', step: '1' });
   const button = (/** @type {string} */ id, /** @type {string} */ text, cls = 'secondary small') => Object.assign(el('button', cls, text), { type: 'button', id });
-  const play = button('listen-play', 'Play', 'small');
+  const play = button('listen-play', 'Play', 'primary small');
   const stop = button('listen-stop', 'Stop');
   stop.disabled = true;
   const wav = button('listen-wav', 'WAV');

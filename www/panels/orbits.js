@@ -398,13 +398,15 @@ export function mountOrbits(host) {
 
   // ---------------------------------------------------------------- defaults, state, events
 
-  /** Proposes the basins grid of the diagram's scenario: its parameter mid-range, the whole gap and ± the driver's pitch-line speed. */
+  /** Proposes the basins grid of the diagram's scenario: its parameter mid-range, the whole gap there and ± the driver's pitch-line speed there. */
   function proposeBasins() {
     const sweep = host.sweep();
     if (!sweep) return;
-    const s = sweep.doc.scenario;
     const p = sweep.param;
-    $('bif-basins-value').value = fmt(((sweep.doc.from + sweep.doc.to) / 2) * p.scale);
+    const mid = (sweep.doc.from + sweep.doc.to) / 2;
+    // The scenario at that value: its gap and speeds (the default diagram sweeps the backlash itself).
+    const s = withValue(sweep.doc.scenario, p.path, mid);
+    $('bif-basins-value').value = fmt(mid * p.scale);
     $('bif-cont-start').value = fmt(sweep.doc.from * p.scale);
     const vs = s.pair.driver_radius * s.excitation.harmonics.reduce((/** @type {number} */ a, /** @type {any} */ h) => a + Math.abs(h.amplitude), 0);
     $('bif-basins-z-from').value = '0';

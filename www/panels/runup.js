@@ -72,7 +72,12 @@ export function init(ctx) {
     body.appendChild(tr);
     /** @type {HTMLInputElement} */ ($(`runup-order-${k}-order`)).value = o.order === undefined ? '' : fmt(o.order);
     /** @type {HTMLInputElement} */ ($(`runup-order-${k}-amp`)).value = amp === undefined ? '' : fmt(amp);
-    if (o.table) /** @type {HTMLInputElement} */ ($(`runup-order-${k}-amp`)).placeholder = `table (${o.table.length} rpm)`;
+    if (o.table) {
+      // Short enough for the narrow amplitude column of a phone; the whole words in the tooltip.
+      const amp = /** @type {HTMLInputElement} */ ($(`runup-order-${k}-amp`));
+      amp.placeholder = `table ×${o.table.length}`;
+      amp.title = `An amplitude table over ${o.table.length} engine speeds: kept while this field is empty`;
+    }
     /** @type {HTMLSelectElement} */ ($(`runup-order-${k}-unit`)).value = pct ? '%' : 'rad/s';
     st.tables[k] = o.table || null;
     /** @type {HTMLButtonElement} */ (tr.querySelector('button')).addEventListener('click', () => {
