@@ -8,6 +8,8 @@
 //       - no element of the header or the panel reaches outside the window, except inside a box
 //         that scrolls by itself, and the only boxes that do scroll sideways are tables'
 //         (.table-scroll) and code (<pre>);
+//       - nothing is clipped: no box that hides its overflow holds something wider than itself, no
+//         button or select is narrower than its text;
 //       - every tab button lies inside the window;
 //       - every chart drawn lies inside the window and inside its own box (not clipped), and is
 //         laid out for the width it is shown at (its bitmap is its CSS width × the pixel ratio);
@@ -75,9 +77,9 @@ const waitIdle = (page, id, timeout = 90_000) =>
 
 /**
  * What the layout checks read from the page: sideways overflow, elements outside the window
- * (those inside a box that scrolls by itself excepted), the boxes that scroll sideways, tab
- * buttons, drawn charts outside the window or their box or not laid out at their size, chart
- * errors.
+ * (those inside a box that scrolls by itself excepted), the boxes that scroll sideways, clipped
+ * content, tab buttons, drawn charts outside the window or their box or not laid out at their
+ * size, chart errors.
  */
 const layoutFacts = (page, id) =>
   page.evaluate(({ id, tabs }) => {
@@ -94,6 +96,7 @@ const layoutFacts = (page, id) =>
     const panel = document.getElementById(`panel-${id}`);
     const outside = [];
     const scrollers = [];
+    const clippedText = [];
     for (const e of [document.querySelector('header.top'), ...document.querySelector('header.top').querySelectorAll('*'), ...panel.querySelectorAll('*')]) {
       if (!shown(e)) continue;
       let inside = false;
@@ -102,6 +105,10 @@ const layoutFacts = (page, id) =>
       const r = e.getBoundingClientRect();
       if (r.width > 0 && (r.left < -0.5 || r.right > w + 0.5)) outside.push(`${where(e)}: ${Math.round(r.left)} to ${Math.round(r.right)} px`);
       if (scrolls(e) && e.scrollWidth > e.clientWidth + 1 && !e.matches('.table-scroll, pre')) scrollers.push(`${where(e)}: ${e.scrollWidth} px in ${e.clientWidth}`);
+      // Clipped: a box that hides what overflows it holding something wider, or a button or select
+      // narrower than its own text.
+      const hides = ['hidden', 'clip'].includes(getComputedStyle(e).overflowX) && !e.matches('.sr-only, progress, input, textarea, canvas');
+      if ((hides || e.matches('button, select')) && e.scrollWidth > e.clientWidth + 1) clippedText.push(`${where(e)}: ${e.scrollWidth} px in ${e.clientWidth}`);
     }
     const charts = [];
     for (const c of panel.querySelectorAll('canvas')) {
@@ -113,7 +120,7 @@ const layoutFacts = (page, id) =>
       if (Math.abs(c.width - r.width * ratio) > 2 * ratio) charts.push(`#${c.id} is ${c.width} px wide for ${r.width.toFixed(0)} CSS px × ${ratio}`);
     }
     const cannot = [...panel.querySelectorAll('.status, p, .readout')].map((p) => p.textContent).filter((t) => /Cannot draw/.test(t || ''));
-    return { scrollWidth: document.documentElement.scrollWidth, width: w, offTabs, outside, scrollers, charts, cannot };
+    return { scrollWidth: document.documentElement.scrollWidth, width: w, offTabs, outside, scrollers, clippedText, charts, cannot };
   }, { id, tabs: TABS });
 
 for (const target of targets) {
@@ -143,6 +150,7 @@ for (const target of targets) {
             assert.ok(facts.scrollWidth <= facts.width, `${id} at ${width} px: the page is ${facts.scrollWidth} px wide`);
             assert.deepEqual(facts.outside, [], `${id} at ${width} px: elements outside the window`);
             assert.deepEqual(facts.scrollers, [], `${id} at ${width} px: only tables and code scroll sideways`);
+            assert.deepEqual(facts.clippedText, [], `${id} at ${width} px: nothing clipped`);
             assert.deepEqual(facts.offTabs, [], `${id} at ${width} px: every tab button inside the window`);
             assert.deepEqual(facts.charts, [], `${id} at ${width} px: charts whole and at their size`);
             assert.deepEqual(facts.cannot, [], `${id}: no chart error`);
