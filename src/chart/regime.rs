@@ -473,14 +473,16 @@ fn draw_key<DB: DrawingBackend>(
                 _ => (scale.i_max, "N·s"),
             };
             label(legend, &format!("({unit})"), (LX, ly), 13, INK)?;
-            bar(ly + 12, (0.0, hi), &style::sequential)?;
-            ly += 12 + 190;
+            let top = style::bar_top_below(ly, 13);
+            bar(top, (0.0, hi), &style::sequential)?;
+            ly = top + 190;
         }
         Metric::Lyapunov => {
             label(legend, "(1/period)", (LX, ly), 13, INK)?;
             let l = scale.l_max;
-            bar(ly + 12, (-l, l), &|t| style::diverging(2.0 * t - 1.0))?;
-            ly += 12 + 190;
+            let top = style::bar_top_below(ly, 13);
+            bar(top, (-l, l), &|t| style::diverging(2.0 * t - 1.0))?;
+            ly = top + 190;
             swatch(legend, ly, SUPERSTABLE, "superstable (−∞)")?;
             ly += 22;
         }
@@ -570,9 +572,27 @@ mod tests {
             (Metric::Lyapunov, "superstable (−∞)"),
             (Metric::Intensity, "N·s"),
         ] {
-            for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+            let unit = match metric {
+                Metric::ImpactsPerPeriod | Metric::Lyapunov => Some("(1/period)"),
+                Metric::Intensity => Some("(N·s)"),
+                Metric::Period => None,
+            };
+            for (w, h) in [
+                (240, 160),
+                (320, 200),
+                (330, 220),
+                (360, 240),
+                (480, 320),
+                (900, 480),
+                (1600, 900),
+            ] {
                 // issue 17: every chart draws from a phone's column up
-                regime_svg(&r, metric, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+                let svg = regime_svg(&r, metric, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+                // The colour bar's unit clear of its top tick label (and of every other text).
+                if let Some(unit) = unit {
+                    crate::chart::testing::check_text_clear(&svg, unit, (w, h));
+                }
+                crate::chart::testing::check_titles_fit(&svg, w);
             }
             let svg = regime_svg(&r, metric, 900, 480).expect("draws");
             for t in [

@@ -161,6 +161,81 @@ pub(crate) fn marks<DB: DrawingBackend>(
     Ok(seen.len())
 }
 
+/// The side of a scatter's square markers by point density, px: with `n` distinct marker
+/// pixels on a plotting area of `plot` = (w, h) px, each point has w·h/n px² of the plot to
+/// itself, and its marker is a quarter of that share's side, `round(√(w·h/n) / 4)`, clamped to
+/// `min..=max`. So a handful of points (a periodic orbit, a short sweep) is drawn `max` px wide
+/// and stays visible, while a cloud of thousands (a chaotic attractor, a 2000-value diagram)
+/// shrinks to `min` px and keeps its structure instead of blotting it out.
+pub(crate) fn marker_side(n: usize, plot: (f64, f64), (min, max): (i32, i32)) -> i32 {
+    let share = plot.0.max(0.0) * plot.1.max(0.0) / n.max(1) as f64;
+    let side = (share.sqrt() / 4.0).round();
+    if side.is_finite() {
+        (side as i32).clamp(min, max)
+    } else {
+        min
+    }
+}
+
+/// What [`scatter`] drew.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Scatter {
+    /// Distinct pixels marked.
+    pub distinct: usize,
+    /// The markers' side, px ([`marker_side`]).
+    pub side: i32,
+}
+
+/// Draws each `(point, colour)` inside the chart's ranges as a square marker on `area` (the
+/// area `chart` was built on), sized by density ([`marker_side`] of the distinct pixels, within
+/// `sides`): filled, or outlined 2 px wide (design B's marks, never under 3 px). A pixel is
+/// marked once per colour.
+pub(crate) fn scatter<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &ChartContext<'_, DB, Xy>,
+    points: impl IntoIterator<Item = ((f64, f64), RGBColor)>,
+    sides: (i32, i32),
+    filled: bool,
+) -> Result<Scatter, ChartError> {
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    let mut seen = HashSet::new();
+    let mut pixels = HashSet::new();
+    let mut todo = Vec::new();
+    for ((x, y), c) in points {
+        if !(x >= xr.start && x <= xr.end && y >= yr.start && y <= yr.end) {
+            continue;
+        }
+        let p = chart.backend_coord(&(x, y));
+        if seen.insert((p, (c.0, c.1, c.2))) {
+            pixels.insert(p);
+            todo.push((p, c));
+        }
+    }
+    let (px, py) = chart.plotting_area().get_pixel_range();
+    let plot = (f64::from(px.end - px.start), f64::from(py.end - py.start));
+    let sides = if filled {
+        sides
+    } else {
+        (sides.0.max(3), sides.1.max(3))
+    };
+    let side = marker_side(pixels.len(), plot, sides);
+    let base = area.get_base_pixel();
+    for ((x, y), c) in todo {
+        let style = if filled {
+            c.filled()
+        } else {
+            c.stroke_width(2)
+        };
+        let (lx, ly) = (x - base.0 - side / 2, y - base.1 - side / 2);
+        area.draw(&Rectangle::new([(lx, ly), (lx + side, ly + side)], style))
+            .map_err(backend)?;
+    }
+    Ok(Scatter {
+        distinct: pixels.len(),
+        side,
+    })
+}
+
 /// How a plot sits in its drawing area, px: the caption's font size, the margin on every side
 /// and the sizes of the tick-label areas under and left of the plot.
 #[derive(Debug, Clone, Copy)]
@@ -222,13 +297,8 @@ impl Layout {
         } else {
             self
         };
-        let caption = caption.as_ref();
-        // A long title on a narrow picture: its part before the colon.
-        let fits = text_width(caption, s.caption_px) <= f64::from(w) - 2.0 * f64::from(s.margin);
-        let caption = match caption.split_once(':') {
-            Some((head, _)) if !fits => head,
-            _ => caption,
-        };
+        let room = f64::from(w) - 2.0 * f64::from(s.margin);
+        let caption = fit_title(caption.as_ref(), s.caption_px, room);
         ChartBuilder::on(area)
             .caption(caption, ("sans-serif", s.caption_px))
             .margin(s.margin)
@@ -237,6 +307,39 @@ impl Layout {
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(backend)
     }
+}
+
+/// A chart title that fits `room` px in a `size` px font ([`text_width`]): the whole title when
+/// it fits, else the first of its shorter forms that does (the part before a colon, then that
+/// part without a parenthesis), else its first words followed by "…". So a title is shortened on
+/// a narrow picture (330–360 px: a phone's column), never clipped at the picture's edges.
+pub(crate) fn fit_title(title: &str, size: u32, room: f64) -> String {
+    let fits = |t: &str| text_width(t, size) <= room;
+    let head = title.split_once(':').map_or(title, |(h, _)| h).trim();
+    let bare = head.split_once(" (").map_or(head, |(h, _)| h).trim();
+    for t in [title, head, bare] {
+        if fits(t) {
+            return t.to_string();
+        }
+    }
+    let mut out = String::new();
+    for word in bare.split(' ') {
+        let longer = if out.is_empty() {
+            word.to_string()
+        } else {
+            format!("{out} {word}")
+        };
+        if !fits(&format!("{longer}…")) {
+            break;
+        }
+        out = longer;
+    }
+    if out.is_empty() {
+        // Not even one word: as many characters as fit.
+        let n = (room / (0.6 * f64::from(size))).floor().max(1.0) as usize;
+        out = bare.chars().take(n.saturating_sub(1)).collect();
+    }
+    format!("{out}…")
 }
 
 /// The axes of `chart` in the charts' common look, not drawn yet: descriptions `x_desc` and
@@ -621,6 +724,17 @@ pub(crate) fn filled_box<DB: DrawingBackend>(
         .map_err(backend)
 }
 
+/// Font size of a colour bar's tick labels, px.
+const BAR_TICK_PX: u32 = 12;
+
+/// The top edge (px) of a colour bar drawn under a line of text (its title or unit) of `text_px`
+/// px centred at height `text_y`: the bar's top tick label, centred on the bar's top edge, then
+/// starts 3 px under the text's box, so the two never touch.
+pub(crate) fn bar_top_below(text_y: i32, text_px: u32) -> i32 {
+    let half = |px: u32| (px as i32 + 1) / 2;
+    text_y + half(text_px) + 3 + half(BAR_TICK_PX)
+}
+
 /// A vertical colour bar on `area` from `(x, y)` of `w` × `h` px, `lo` at the bottom and `hi` at
 /// the top, coloured by `colour(t)` with `t` in [0, 1], with five tick labels.
 #[allow(clippy::too_many_arguments)]
@@ -647,7 +761,8 @@ pub(crate) fn colour_bar<DB: DrawingBackend>(
         let ty = y + h - (t * f64::from(h)).round() as i32;
         area.draw(&PathElement::new(vec![(x + w, ty), (x + w + 4, ty)], INK))
             .map_err(backend)?;
-        label(area, &format(lo + t * (hi - lo)), (x + w + 7, ty), 12, INK)?;
+        let text = format(lo + t * (hi - lo));
+        label(area, &text, (x + w + 7, ty), BAR_TICK_PX, INK)?;
     }
     Ok(())
 }
@@ -674,6 +789,20 @@ pub(crate) fn axis_cut<DB: DrawingBackend>(
         .map_err(backend)?;
     }
     label(area, "cut", (x + 8, y), 11, INK)
+}
+
+/// Marks a dB axis as cut ([`axis_cut`]) where its drawn range (the zoom window's, if any) does
+/// not start at 0 dB: a level axis from 62 dB would otherwise read as if the bars started at
+/// silence. Returns whether it was marked.
+pub(crate) fn db_axis_cut<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    frame: &super::PlotFrame,
+) -> Result<bool, ChartError> {
+    let cut = frame.y.0 != 0.0;
+    if cut {
+        axis_cut(area, frame)?;
+    }
+    Ok(cut)
 }
 
 /// Short number text: 3 significant digits, exponent form for very small or large values.

@@ -86,3 +86,79 @@ pub(crate) fn near(f: &PlotFrame, data: (f64, f64), got: (f64, f64)) -> bool {
     let (ex, ey) = f.to_pixel(data);
     (got.0 - ex).abs() <= 1.01 && (got.1 - ey).abs() <= 1.01
 }
+
+/// Every unrotated `<text>` of `svg` with its box as the charts reserve text
+/// ([`super::style::text_width`]: 0.6 em a character, one em high), from its anchor; plotters
+/// writes the font size ÷ 1.24, so the em is the written size × 1.24.
+pub(crate) fn text_boxes(svg: &str) -> Vec<(String, super::style::PxBox)> {
+    svg.split("<text ")
+        .skip(1)
+        .filter_map(|rest| {
+            let (head, tail) = rest.split_once('>')?;
+            let content = tail.split("</text>").next()?.trim();
+            let attrs = elements(&format!("<text {head}>"), "text").pop()?;
+            if attrs.contains_key("transform") {
+                return None;
+            }
+            let size = (num(&attrs, "font-size") * 1.24).round() as u32;
+            let text = content
+                .replace("&amp;", "&")
+                .replace("&lt;", "<")
+                .replace("&gt;", ">");
+            let (w, h) = (super::style::text_width(&text, size), f64::from(size));
+            let (x, y) = (num(&attrs, "x"), num(&attrs, "y"));
+            let x0 = match attrs.get("text-anchor").map(String::as_str) {
+                Some("middle") => x - w / 2.0,
+                Some("end") => x - w,
+                _ => x,
+            };
+            let y0 = match attrs.get("dy").map(String::as_str) {
+                Some("0.76em") => y,
+                Some("-0.5ex") => y - h,
+                _ => y - h / 2.0,
+            };
+            Some((text, super::style::PxBox::at((x0, y0), (w, h))))
+        })
+        .collect()
+}
+
+/// Checks that the text `unit` is drawn in `svg` and that its box touches no other text's box
+/// (a colour bar's unit above its top tick label).
+pub(crate) fn check_text_clear(svg: &str, unit: &str, size: (u32, u32)) {
+    let boxes = text_boxes(svg);
+    let (_, b) = boxes
+        .iter()
+        .find(|(t, _)| t == unit)
+        .unwrap_or_else(|| panic!("{size:?}: no text {unit:?}"));
+    // One pixel of air on each side: the two may not touch either.
+    let grown = super::style::PxBox {
+        x0: b.x0 - 1.0,
+        y0: b.y0 - 1.0,
+        x1: b.x1 + 1.0,
+        y1: b.y1 + 1.0,
+    };
+    for (t, o) in &boxes {
+        if t != unit {
+            assert!(
+                !grown.intersects(o),
+                "{size:?}: {unit:?} at {b:?} touches {t:?} at {o:?}"
+            );
+        }
+    }
+}
+
+/// Checks that every chart title of `svg` (the centred texts along the top) fits the `w` px
+/// picture, so none is clipped at its edges.
+pub(crate) fn check_titles_fit(svg: &str, w: u32) {
+    let titles: Vec<_> = text_boxes(svg)
+        .into_iter()
+        .filter(|(_, b)| b.y0 < 24.0)
+        .collect();
+    assert!(!titles.is_empty(), "no title along the top");
+    for (t, b) in titles {
+        assert!(
+            b.x0 >= 0.0 && b.x1 <= f64::from(w),
+            "title {t:?} at {b:?} clipped by the {w} px picture"
+        );
+    }
+}
