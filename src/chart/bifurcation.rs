@@ -14,7 +14,7 @@
 
 use super::options::ChartOptions;
 use super::overlay::{self, Continued, ContinuedPoint};
-use super::style::{self, backend, dots, label, padded, Layout, INK};
+use super::style::{self, backend, label, padded, Layout, INK};
 use super::{ChartError, PlotFrame};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -207,6 +207,10 @@ fn class_colour(class: &str) -> RGBColor {
         .map_or(RGBColor(0, 0, 0), |c| c.1)
 }
 
+/// The bifurcation points' marker side, px, from a dense sweep's to a sparse one's
+/// ([`style::marker_side`] of the distinct pixels marked).
+pub(crate) const MARKER_SIDES: (i32, i32) = (1, 3);
+
 /// Draws the diagram.
 ///
 /// Returns one [`PlotFrame`], in pixels of `area`:
@@ -266,22 +270,25 @@ pub fn draw_bifurcation_with<DB: DrawingBackend>(
             )])
             .map_err(backend)?;
     }
-    for br in &data.branches {
+    let marks = data.branches.iter().flat_map(|br| {
         let branch_colour = if br.direction == "forward" {
             FORWARD
         } else {
             BACKWARD
         };
-        for p in &br.points {
+        br.points.iter().flat_map(move |p| {
             let colour = match colouring {
                 Colouring::Branch => branch_colour,
                 Colouring::Motion => class_colour(&p.motion.class),
             };
             let v = p.value * axis.scale;
-            let marks = quantity.values(p).into_iter().map(|i| (v, i));
-            dots(area, &chart, marks, colour, 2)?;
-        }
-    }
+            quantity
+                .values(p)
+                .into_iter()
+                .map(move |i| ((v, i), colour))
+        })
+    });
+    style::scatter(area, &chart, marks, MARKER_SIDES, true)?;
     if let Some(c) = &data.continuation {
         draw_continued(area, &chart, c, axis.scale, quantity)?;
     }
@@ -587,11 +594,16 @@ mod tests {
                 };
                 ys.into_iter().map(|y| (p.value * 1e3, y)).collect()
             };
-            // Forward points are drawn as 2-px squares (x, y the pixel's top-left, 1 px wide).
+            // A few dozen points on the plot: each is drawn as a square of the largest side
+            // (the density rule, style::marker_side), centred on its pixel.
+            let side = MARKER_SIDES.1;
+            let half = f64::from(side / 2);
             let squares: Vec<(f64, f64)> = elements(&svg, "rect")
                 .iter()
-                .filter(|e| e.get("fill") == Some(&hex(FORWARD)) && num(e, "width") == 1.0)
-                .map(|e| (num(e, "x") + 1.0, num(e, "y") + 1.0))
+                .filter(|e| {
+                    e.get("fill") == Some(&hex(FORWARD)) && num(e, "width") == f64::from(side)
+                })
+                .map(|e| (num(e, "x") + half, num(e, "y") + half))
                 .collect();
             assert!(!squares.is_empty());
             for p in data.branches.iter().flat_map(|b| &b.points) {
@@ -603,6 +615,65 @@ mod tests {
                 assert!(
                     squares.iter().any(|&p| near(f, d, p)),
                     "{quantity:?}: no square where the frame puts {d:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_dense_diagram_is_drawn_in_1_px_marks_a_sparse_one_in_larger_ones() {
+        use crate::chart::testing::{elements, hex, num, svg_frames};
+        // 2000 values with 8 impacts each, scattered over the plot (a chaotic band), against
+        // 10 values with one impact each.
+        let diagram = |values: u32, impacts: u32| BifurcationData {
+            parameter: "pair.backlash".into(),
+            from: Some(1e-4),
+            to: Some(5e-4),
+            branches: vec![BifurcationBranch {
+                direction: "forward".into(),
+                points: (0..values)
+                    .map(|k| {
+                        let value = 1e-4 + 4e-4 * f64::from(k) / f64::from(values);
+                        let ys: Vec<f64> = (0..impacts)
+                            .map(|i| (f64::from(k * 7919 + i * 104_729) * 0.618_034).fract())
+                            .collect();
+                        BifurcationPoint {
+                            value,
+                            intensity: ys.clone(),
+                            x: ys,
+                            motion: PointMotion {
+                                class: "chaotic".into(),
+                            },
+                        }
+                    })
+                    .collect(),
+            }],
+            continuation: None,
+        };
+        for (values, impacts) in [(2000, 8), (10, 1)] {
+            let d = diagram(values, impacts);
+            let (svg, f) = svg_frames((800, 420), |a| {
+                draw_bifurcation(a, &d, Quantity::Intensity, Colouring::Branch)
+            });
+            let marks: Vec<f64> = elements(&svg, "rect")
+                .iter()
+                .filter(|e| e.get("fill") == Some(&hex(FORWARD)) && num(e, "width") <= 3.0)
+                .map(|e| num(e, "width"))
+                .collect();
+            let plot = (f[0].width, f[0].height);
+            let side = style::marker_side(marks.len(), plot, MARKER_SIDES);
+            assert!(
+                marks.iter().all(|&w| w == f64::from(side)),
+                "{values}: {side}"
+            );
+            if values > 100 {
+                assert!(marks.len() > 5000, "{} marks", marks.len());
+                assert_eq!(side, 1, "a dense cloud is drawn in 1 px marks");
+            } else {
+                assert_eq!(marks.len(), 10);
+                assert_eq!(
+                    side, MARKER_SIDES.1,
+                    "a sparse diagram in the largest marks"
                 );
             }
         }

@@ -206,6 +206,7 @@ pub fn draw_convergence_with<DB: DrawingBackend>(
             .map_err(backend)?;
     }
     draw_runs(&mut chart, data, &series)?;
+    style::db_axis_cut(area, &frame)?;
     convergence_legend(&side, data, &series)?;
     Ok(vec![frame])
 }
@@ -511,6 +512,7 @@ pub fn draw_design_totals_with<DB: DrawingBackend>(
         .map_err(backend)?;
     let worst = (loudest(&data.initial), loudest(&data.best));
     draw_design_bars(area, &mut chart, data, floor, worst)?;
+    style::db_axis_cut(area, &frame)?;
     let (lx, ly) = style::pixel(area, &chart, (0.0, top));
     design_legend(area, (lx + 10, ly + 12), data, worst)?;
     Ok(vec![frame])
@@ -773,6 +775,7 @@ pub fn draw_statistics_with<DB: DrawingBackend>(
         }
         .map_err(backend)?;
     }
+    style::db_axis_cut(area, &frame)?;
     statistics_legend(&side, data)?;
     Ok(vec![frame])
 }
@@ -1020,5 +1023,59 @@ mod tests {
             statistics_svg(&data, 900, 420),
             Err(ChartError::Data(_))
         ));
+    }
+
+    #[test]
+    fn db_axes_not_starting_at_0_db_are_marked_cut() {
+        use crate::chart::options::Window;
+        use crate::chart::testing::{marked_cut, svg_frames};
+        let conv = ConvergenceData {
+            initial_db: Some(80.0),
+            runs: vec![run("de", &[(8.0, 79.0), (16.0, 78.0), (24.0, 77.5)])],
+        };
+        let totals = DesignTotals {
+            initial: vec![78.0, 80.0, 79.0],
+            best: vec![76.0, 77.5, 77.0],
+            label: None,
+        };
+        let band = AlgorithmBand {
+            algorithm: "de".into(),
+            runs: 10,
+            final_best: BandQuartiles {
+                q1: Some(76.0),
+                median: Some(76.5),
+                q3: Some(77.0),
+            },
+            median: vec![Some(78.0), Some(76.5)],
+            q1: vec![Some(77.5), Some(76.0)],
+            q3: vec![Some(78.5), Some(77.0)],
+        };
+        let stats = StatisticsData {
+            initial_db: Some(80.0),
+            evaluations: vec![30.0, 60.0],
+            algorithms: vec![band],
+        };
+        // The levels lie between 76 and 80 dB: every axis starts far above 0 dB. A zoom window
+        // from 0 dB up shows the axis uncut.
+        let from_zero = ChartOptions {
+            range: Window {
+                x: None,
+                y: Some((0.0, 90.0)),
+            },
+            ..ChartOptions::default()
+        };
+        for size in [(330, 220), (480, 320), (900, 420)] {
+            for (opts, cut) in [(&ChartOptions::default(), true), (&from_zero, false)] {
+                let drawn = [
+                    svg_frames(size, |a| draw_convergence_with(a, &conv, opts)),
+                    svg_frames(size, |a| draw_design_totals_with(a, &totals, opts)),
+                    svg_frames(size, |a| draw_statistics_with(a, &stats, opts)),
+                ];
+                for (k, (svg, frames)) in drawn.iter().enumerate() {
+                    assert_eq!(frames[0].y.0 != 0.0, cut);
+                    assert_eq!(marked_cut(svg, &frames[0]), cut, "chart {k} at {size:?}");
+                }
+            }
+        }
     }
 }

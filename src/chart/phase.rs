@@ -4,7 +4,7 @@
 //! approach speed, by flank). Axes in mm, mm/s and ms.
 
 use super::options::{ChartOptions, Design};
-use super::style::{self, backend, label, padded, Entry, Layout, Swatch, INK};
+use super::style::{self, backend, padded, Entry, Layout, Swatch};
 use super::{ChartError, PlotFrame};
 use crate::analysis::maps::Maps;
 use plotters::coord::Shift;
@@ -88,7 +88,10 @@ pub fn check_maps(m: &Maps) -> Result<(), ChartError> {
 ///   (`phase_x` × 1000), `y` its velocity ẋ in **mm/s** (`phase_x_dot` × 1000).
 ///
 /// `x` spans the trajectory (and, for the gap, both flanks) widened by 6 % on each side; `y` the
-/// trajectory's rates widened by 8 % below and 8 % + 12 % above (legend room).
+/// trajectory's rates widened by 8 % on each side. The legend is in a strip under the plot
+/// (shortened on a small picture, left out where even that takes over a third of the height),
+/// never over the data; the stroboscopic points' size follows their density
+/// ([`STROBE_SIDES`]).
 pub fn draw_phase_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     maps: &Maps,
@@ -129,10 +132,22 @@ pub fn draw_phase_map_with<DB: DrawingBackend>(
     let (x0, x1) = padded(xs, 0.06);
     let (y0, y1) = padded(planes.iter().flat_map(|p| p.v.iter().map(|a| a * MM)), 0.08);
     let compare = b.is_some();
-    // Room for the legend inside the plot; with B the legend goes under it.
-    let y1 = if compare { y1 } else { y1 + 0.12 * (y1 - y0) };
-    let entries = compare_entries(opts, designs.len(), "trajectory", "t = kT");
-    let (plot, legend) = legend_strip(area, &entries, compare)?;
+    let periods = maps.poincare_z.len();
+    let (plot, legend, entries) = if compare {
+        let entries = compare_entries(opts, designs.len(), "trajectory", "t = kT");
+        let (plot, legend) = legend_strip(area, &entries, true)?;
+        (plot, legend, entries)
+    } else {
+        let entries = phase_entries(coords, periods, false);
+        match legend_strip(area, &entries, true)? {
+            (plot, Some(l)) => (plot, Some(l), entries),
+            _ => {
+                let entries = phase_entries(coords, periods, true);
+                let (plot, legend) = legend_strip(area, &entries, true)?;
+                (plot, legend, entries)
+            }
+        }
+    };
     let p = &planes[0];
     let mut chart =
         Layout::analysis(18, 64).build_in(&plot, p.title, x0..x1, y0..y1, &opts.range)?;
@@ -158,7 +173,8 @@ pub fn draw_phase_map_with<DB: DrawingBackend>(
         let d = Design::of(k);
         let strobe = plane.pu.iter().zip(plane.pv).map(|(a, b)| (a * MM, b * MM));
         let colour = if compare { d.colour } else { STROBE };
-        style::marks(area, &chart, strobe, colour, 7, !d.square)?;
+        let strobe = strobe.map(|p| (p, colour));
+        style::scatter(area, &chart, strobe, STROBE_SIDES, !d.square)?;
     }
     if let Some(l) = legend {
         style::draw_legend(
@@ -167,9 +183,6 @@ pub fn draw_phase_map_with<DB: DrawingBackend>(
             (8.0, 0.0),
             f64::from(l.dim_in_pixel().0) - 16.0,
         )?;
-    } else {
-        let (lx, ly) = style::pixel(area, &chart, (x0, y1));
-        phase_legend(area, (lx + 10, ly + 14), coords, p.pu.len())?;
     }
     Ok(vec![frame])
 }
@@ -300,39 +313,79 @@ impl<'m> Plane<'m> {
     }
 }
 
-/// The phase map's legend from `(lx, ly)` (pixels of `area`): the trajectory, the `periods`
-/// stroboscopic points and, for the gap plane, the flanks.
-fn phase_legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    (lx, ly): (i32, i32),
-    coords: PhaseCoords,
-    periods: usize,
-) -> Result<(), ChartError> {
-    area.draw(&PathElement::new(
-        vec![(lx, ly), (lx + 22, ly)],
-        TRACE.stroke_width(2),
-    ))
-    .map_err(backend)?;
-    label(area, "trajectory (recorded window)", (lx + 28, ly), 13, INK)?;
-    style::filled_box(area, (lx + 8, ly + 15), (lx + 14, ly + 21), STROBE)?;
-    label(
-        area,
-        &format!("state at t = kT ({periods} periods)"),
-        (lx + 28, ly + 18),
-        13,
-        INK,
-    )?;
+/// The phase map's legend entries (A alone): the trajectory, the `periods` stroboscopic points
+/// and, for the gap plane, the flanks; `short` words for a small picture.
+fn phase_entries(coords: PhaseCoords, periods: usize, short: bool) -> Vec<Entry> {
+    let mut out = vec![
+        Entry {
+            swatch: Swatch::Line(TRACE, false),
+            label: if short {
+                "trajectory"
+            } else {
+                "trajectory (recorded window)"
+            }
+            .into(),
+        },
+        Entry {
+            swatch: Swatch::Square(STROBE),
+            label: if short {
+                "t = kT".into()
+            } else {
+                format!("state at t = kT ({periods} periods)")
+            },
+        },
+    ];
     if coords == PhaseCoords::Gap {
-        label(
-            area,
-            "grey lines: flanks z = 0 and z = j",
-            (lx + 28, ly + 36),
-            13,
-            INK,
-        )?;
+        out.push(Entry {
+            swatch: Swatch::Line(FLANK, false),
+            label: if short {
+                "flanks"
+            } else {
+                "flanks z = 0 and z = j"
+            }
+            .into(),
+        });
     }
-    Ok(())
+    out
 }
+
+/// The Poincaré map's legend entries (A alone): the section's `distinct` pixels and the two
+/// flanks' impacts; `short` words for a small picture.
+fn poincare_entries(distinct: usize, short: bool) -> Vec<Entry> {
+    let section = if short {
+        format!("t = kT: {distinct} pixel(s)")
+    } else {
+        format!("t = kT: {distinct} distinct pixel(s), a period-n orbit shows n")
+    };
+    let flank = |k: usize| match (k, short) {
+        (0, true) => "flank 0",
+        (0, false) => "flank 0 (z = 0)",
+        (_, true) => "flank 1",
+        _ => "flank 1 (z = j)",
+    };
+    vec![
+        Entry {
+            swatch: Swatch::Square(STROBE),
+            label: section,
+        },
+        Entry {
+            swatch: Swatch::Square(IMPACT0),
+            label: flank(0).into(),
+        },
+        Entry {
+            swatch: Swatch::Square(IMPACT1),
+            label: flank(1).into(),
+        },
+    ]
+}
+
+/// Marker sides of the phase map's stroboscopic points, px (dense to sparse,
+/// [`style::marker_side`]).
+pub(crate) const STROBE_SIDES: (i32, i32) = (2, 6);
+/// Marker sides of the Poincaré section's points, px.
+pub(crate) const SECTION_SIDES: (i32, i32) = (1, 4);
+/// Marker sides of the impact map's points, px.
+pub(crate) const IMPACT_SIDES: (i32, i32) = (1, 3);
 
 /// Draws the Poincaré map of `maps`: left the section at t = kT in the gap plane (mm, mm/s),
 /// right the impact map, impact phase t mod T (ms, `period` in s) against the approach speed
@@ -345,7 +398,12 @@ fn phase_legend<DB: DrawingBackend>(
 /// 2. the impact map (right): `x` the impact phase t mod T in **ms** from 0 to the period T
 ///    (`impact_phase` × 1000, the phase measured from the start of the excitation period, t = kT),
 ///    `y` the approach speed ẋ⁻ − ẏ in **mm/s** (`impact_relative_speed` × 1000), widened by 8 %
-///    below and 8 % + 10 % above (legend room).
+///    on each side.
+///
+/// The legend (the section's distinct pixels, the flanks' colours; with B the designs) is in a
+/// strip under both plots, shortened on a small picture and left out where even that takes over
+/// a third of the height: never over the data. Marker sizes follow the points' density
+/// ([`SECTION_SIDES`], [`IMPACT_SIDES`]).
 pub fn draw_poincare_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     maps: &Maps,
@@ -389,11 +447,30 @@ pub fn draw_poincare_map_with<DB: DrawingBackend>(
             ..e
         })
         .collect();
-    let (plots, legend) = legend_strip(area, &entries, compare)?;
+    // A alone: the legend is laid out for as many distinct pixels as there are points (the
+    // longest its count can be written), and drawn with the count found.
+    let n = maps.poincare_z.len();
+    let (plots, legend, short) = if compare {
+        let (plots, legend) = legend_strip(area, &entries, true)?;
+        (plots, legend, false)
+    } else {
+        match legend_strip(area, &poincare_entries(n, false), true)? {
+            (plots, Some(l)) => (plots, Some(l), false),
+            _ => {
+                let (plots, legend) = legend_strip(area, &poincare_entries(n, true), true)?;
+                (plots, legend, true)
+            }
+        }
+    };
     let (w, _) = plots.dim_in_pixel();
     let (left, right) = plots.split_horizontally(w * 9 / 20);
-    let section = draw_section(area, &left, &designs, &opts.range)?;
+    let (section, distinct) = draw_section(area, &left, &designs, &opts.range)?;
     let impact_map = draw_impact_map(area, &right, &designs)?;
+    let entries = if compare {
+        entries
+    } else {
+        poincare_entries(distinct, short)
+    };
     if let Some(l) = legend {
         style::draw_legend(
             &l,
@@ -406,13 +483,13 @@ pub fn draw_poincare_map_with<DB: DrawingBackend>(
 }
 
 /// The Poincaré section of each design on `left` (part of `area`), zoomed to `window`; returns
-/// its frame in pixels of `area`.
+/// its frame in pixels of `area` and the distinct pixels of A's points.
 fn draw_section<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     left: &DrawingArea<DB, Shift>,
     designs: &[(&Maps, f64)],
     window: &super::options::Window,
-) -> Result<PlotFrame, ChartError> {
+) -> Result<(PlotFrame, usize), ChartError> {
     let (x0, x1) = padded(
         designs
             .iter()
@@ -439,26 +516,17 @@ fn draw_section<DB: DrawingBackend>(
             .poincare_z
             .iter()
             .zip(&m.poincare_z_dot)
-            .map(|(a, b)| (a * MM, b * MM));
-        let n = style::marks(left, &chart, pts, colour, 5, !d.square)?;
+            .map(|(a, b)| ((a * MM, b * MM), colour));
+        let drawn = style::scatter(left, &chart, pts, SECTION_SIDES, !d.square)?;
         if k == 0 {
-            distinct = n;
+            distinct = drawn.distinct;
         }
     }
-    let (w, _) = left.dim_in_pixel();
-    let (xr, yr) = (chart.x_range(), chart.y_range());
-    let (lx, ly) = style::pixel(left, &chart, (xr.start, yr.end));
-    let note = if w < 360 {
-        format!("{distinct} distinct pixel(s)")
-    } else {
-        format!("{distinct} distinct pixel(s): a period-n orbit shows n")
-    };
-    label(left, &note, (lx + 8, ly + 12), 12, INK)?;
-    Ok(section)
+    Ok((section, distinct))
 }
 
-/// The impact map of each design on `right` (part of `area`) over one period, with its flank
-/// legend (A alone) ; returns its frame in pixels of `area`.
+/// The impact map of each design on `right` (part of `area`) over one period; returns its frame
+/// in pixels of `area`.
 fn draw_impact_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     right: &DrawingArea<DB, Shift>,
@@ -469,7 +537,6 @@ fn draw_impact_map<DB: DrawingBackend>(
         .iter()
         .flat_map(|(m, _)| m.impact_relative_speed.iter().map(|a| a * MM));
     let (v0, v1) = padded(speeds, 0.08);
-    let v1 = v1 + 0.1 * (v1 - v0);
     let caption = format!("Impact map ({} impacts)", designs[0].0.impact_phase.len());
     let mut chart = Layout::analysis(16, 64).build(right, caption, 0.0..t_ms, v0..v1)?;
     let (x_desc, y_desc) = ("impact phase t mod T (ms)", "approach speed ẋ⁻ − ẏ (mm/s)");
@@ -478,32 +545,16 @@ fn draw_impact_map<DB: DrawingBackend>(
     let compare = designs.len() > 1;
     for (k, (maps, _)) in designs.iter().enumerate() {
         let d = Design::of(k);
-        for (flank, colour) in [(0u8, IMPACT0), (1u8, IMPACT1)] {
-            let pts = maps
-                .impact_phase
-                .iter()
-                .zip(&maps.impact_relative_speed)
-                .zip(&maps.impact_flank)
-                .filter(|(_, &f)| f == flank)
-                .map(|((p, s), _)| (p * 1e3, s * MM));
-            let colour = if compare { d.colour } else { colour };
-            style::marks(right, &chart, pts, colour, 4, !d.square)?;
-        }
-    }
-    if compare {
-        return Ok(impact_map);
-    }
-    let (lx, ly) = style::pixel(right, &chart, (0.0, v1));
-    let (lx, ly) = (lx + 10, ly + 12);
-    let narrow = right.dim_in_pixel().0 < 360;
-    for (k, (colour, text)) in [(IMPACT0, "flank 0 (z = 0)"), (IMPACT1, "flank 1 (z = j)")]
-        .into_iter()
-        .enumerate()
-    {
-        let text = if narrow { &text[..7] } else { text };
-        let x = lx + if narrow { 70 } else { 150 } * k as i32;
-        style::filled_box(right, (x, ly - 3), (x + 6, ly + 3), colour)?;
-        label(right, text, (x + 12, ly), 13, INK)?;
+        let pts = maps
+            .impact_phase
+            .iter()
+            .zip(&maps.impact_relative_speed)
+            .zip(&maps.impact_flank)
+            .map(|((p, s), &f)| {
+                let flank = if f == 0 { IMPACT0 } else { IMPACT1 };
+                ((p * 1e3, s * MM), if compare { d.colour } else { flank })
+            });
+        style::scatter(right, &chart, pts, IMPACT_SIDES, !d.square)?;
     }
     Ok(impact_map)
 }
@@ -571,6 +622,96 @@ mod tests {
             draw_phase_map(&root, &m, PhaseCoords::Idler, s.pair.backlash).expect("draws");
         }
         assert!(svg.contains("idler velocity ẋ (mm/s)"));
+    }
+
+    /// The legend's box in `svg` (its light border, style::draw_legend), if drawn.
+    fn legend_box(svg: &str) -> Option<style::PxBox> {
+        use crate::chart::testing::{elements, num};
+        elements(svg, "rect")
+            .iter()
+            .find(|e| e.get("stroke").map(String::as_str) == Some("#BEBEBE"))
+            .map(|e| {
+                style::PxBox::at(
+                    (num(e, "x"), num(e, "y")),
+                    (num(e, "width"), num(e, "height")),
+                )
+            })
+    }
+
+    #[test]
+    fn legends_lie_under_the_plots_never_over_a_point_and_markers_follow_density() {
+        use crate::chart::testing::{check_titles_fit, elements, hex, num, points, svg_frames};
+        let (m, s) = table1_maps();
+        for (w, h) in [
+            (240, 160),
+            (330, 220),
+            (360, 240),
+            (480, 320),
+            (800, 420),
+            (1600, 900),
+        ] {
+            let (phase, pf) = svg_frames((w, h), |a| {
+                draw_phase_map(a, &m, PhaseCoords::Gap, s.pair.backlash)
+            });
+            let (poincare, qf) =
+                svg_frames((w, h), |a| draw_poincare_map(a, &m, s.excitation.period));
+            for (svg, frames) in [(&phase, &pf), (&poincare, &qf)] {
+                check_titles_fit(svg, w);
+                let Some(b) = legend_box(svg) else {
+                    // Left out only where even the short legend takes over a third of the height.
+                    assert!(h < 200, "{w} x {h}: no legend");
+                    continue;
+                };
+                // Outside every plot: under its frame.
+                for f in frames.iter() {
+                    assert!(b.y0 >= f.top + f.height, "{w} x {h}: legend {b:?} in {f:?}");
+                }
+                // No data point (a marker's box or a trajectory vertex) under the legend.
+                let marks = elements(svg, "rect").into_iter().filter(|e| {
+                    [STROBE, IMPACT0, IMPACT1]
+                        .iter()
+                        .any(|c| e.get("fill") == Some(&hex(*c)))
+                        && num(e, "width") <= 6.0
+                });
+                for e in marks {
+                    let r = style::PxBox::at(
+                        (num(&e, "x"), num(&e, "y")),
+                        (num(&e, "width").max(1.0), num(&e, "height").max(1.0)),
+                    );
+                    let swatch = r.within(&b);
+                    assert!(
+                        swatch || !r.intersects(&b),
+                        "{w} x {h}: point {r:?} under {b:?}"
+                    );
+                }
+                for line in elements(svg, "polyline") {
+                    let pts = points(&line);
+                    // The legend's own line swatches lie wholly inside it.
+                    let swatch = pts.iter().all(|p| b.contains(*p));
+                    assert!(swatch || pts.iter().all(|p| !b.contains(*p)), "{w} x {h}");
+                }
+            }
+        }
+        // A Table 1 run is periodic: its section repeats one pixel per impact of the period, so
+        // its few points are drawn in the largest markers.
+        let (svg, f) = svg_frames((800, 420), |a| {
+            draw_poincare_map(a, &m, s.excitation.period)
+        });
+        let section: Vec<f64> = elements(&svg, "rect")
+            .iter()
+            .filter(|e| {
+                e.get("fill") == Some(&hex(STROBE))
+                    && num(e, "x") < f[0].left + f[0].width
+                    && num(e, "y") < f[0].top + f[0].height
+            })
+            .map(|e| num(e, "width"))
+            .collect();
+        assert!(
+            !section.is_empty() && section.len() < 50,
+            "{}",
+            section.len()
+        );
+        assert!(section.iter().all(|&w| w == f64::from(SECTION_SIDES.1)));
     }
 
     #[test]

@@ -323,6 +323,9 @@ pub fn draw_runup_with<DB: DrawingBackend>(
             WORST.stroke_width(2),
         ))
         .map_err(backend)?;
+    if metric == RunupMetric::Level {
+        style::db_axis_cut(area, &frame)?;
+    }
     draw_legend(&legend, one, &idlers, &totals, metric)?;
     Ok(vec![frame])
 }
@@ -555,5 +558,26 @@ mod tests {
         assert!(e.to_string().contains("noise constants"), "{e}");
         assert_eq!(RunupMetric::from_name("level"), Some(RunupMetric::Level));
         assert_eq!(RunupMetric::from_name("loudness"), None);
+    }
+
+    #[test]
+    fn the_level_axis_is_marked_cut_and_the_others_start_at_0() {
+        use crate::chart::testing::{marked_cut, svg_frames};
+        let d = data();
+        for size in [(330, 220), (900, 420)] {
+            for metric in [
+                RunupMetric::Level,
+                RunupMetric::Power,
+                RunupMetric::ImpactRate,
+                RunupMetric::RmsIntensity,
+            ] {
+                let (svg, f) = svg_frames(size, |a| draw_runup(a, &d, metric));
+                // Levels are dB from a floor above 0 dB; the other metrics' axes start at 0.
+                let level = metric == RunupMetric::Level;
+                assert_eq!(f[0].y.0 > 0.0, level, "{metric:?}: {:?}", f[0].y);
+                assert_eq!(marked_cut(&svg, &f[0]), level, "{metric:?} at {size:?}");
+                crate::chart::testing::check_titles_fit(&svg, size.0);
+            }
+        }
     }
 }

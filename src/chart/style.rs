@@ -114,20 +114,9 @@ pub(crate) fn diverging(t: f64) -> RGBColor {
 }
 
 /// Draws each point as a `size`-px square on `area` (the area `chart` was built on), at most
-/// once per pixel: a periodic orbit repeats its impacts exactly, and thousands of coincident
-/// marks cost time on a canvas. Points outside the chart's ranges are skipped. Returns the
-/// number of distinct pixels drawn.
-pub(crate) fn dots<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    chart: &ChartContext<'_, DB, Xy>,
-    points: impl IntoIterator<Item = (f64, f64)>,
-    colour: RGBColor,
-    size: i32,
-) -> Result<usize, ChartError> {
-    marks(area, chart, points, colour, size, true)
-}
-
-/// [`dots`] as filled squares (`filled`) or as square outlines 2 px wide (design B's marks).
+/// once per pixel, as filled squares (`filled`) or as square outlines 2 px wide (design B's
+/// marks). Points outside the chart's ranges are skipped. Returns the number of distinct pixels
+/// drawn.
 pub(crate) fn marks<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     chart: &ChartContext<'_, DB, Xy>,
@@ -907,6 +896,40 @@ mod tests {
         // 0.0260 and 0.0290 are written alike: with the same three decimals or both with four.
         let f = TickFormat::new((0.0255, 0.0295), 5);
         assert_eq!(f.format(0.026).len(), f.format(0.029).len());
+    }
+
+    #[test]
+    fn markers_shrink_with_density_within_their_limits() {
+        let plot = (600.0, 400.0);
+        // One point, or a few: the largest marker.
+        assert_eq!(marker_side(1, plot, (1, 3)), 3);
+        assert_eq!(marker_side(0, plot, (1, 3)), 3);
+        assert_eq!(marker_side(50, plot, (1, 3)), 3);
+        // A point per 64 px² (a marker a quarter of the 8 px share's side): 2 px.
+        assert_eq!(marker_side(240_000 / 64, plot, (1, 3)), 2);
+        // Thousands of pixels, or more points than pixels: the smallest.
+        assert_eq!(marker_side(20_000, plot, (1, 3)), 1);
+        assert_eq!(marker_side(10_000_000, plot, (1, 3)), 1);
+        assert_eq!(marker_side(10, (0.0, 0.0), (1, 3)), 1);
+        // Never larger for more points.
+        let sides: Vec<i32> = (1..5000).map(|n| marker_side(n, plot, (1, 5))).collect();
+        assert!(sides.windows(2).all(|w| w[1] <= w[0]));
+    }
+
+    #[test]
+    fn long_titles_are_shortened_to_their_room_never_clipped() {
+        let t = "Bifurcation diagram: impact intensity against backlash j";
+        assert_eq!(fit_title(t, 14, 1000.0), t);
+        assert_eq!(fit_title(t, 14, 200.0), "Bifurcation diagram");
+        let t = "Rattle noise per working speed (worst case outlined)";
+        assert_eq!(fit_title(t, 14, 300.0), "Rattle noise per working speed");
+        for room in [40.0, 120.0, 200.0, 314.0] {
+            for t in [t, "Median best Y_r over seeds, interquartile band shaded"] {
+                let f = fit_title(t, 14, room);
+                assert!(text_width(&f, 14) <= room, "{f:?} in {room}");
+            }
+        }
+        assert!(fit_title(t, 14, 120.0).ends_with('…'));
     }
 
     #[test]

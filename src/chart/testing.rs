@@ -162,3 +162,37 @@ pub(crate) fn check_titles_fit(svg: &str, w: u32) {
         );
     }
 }
+
+/// Draws with `draw` on an SVG picture of `w` × `h` px: the SVG text and the frames drawn.
+pub(crate) fn svg_frames(
+    (w, h): (u32, u32),
+    draw: impl FnOnce(
+        &plotters::drawing::DrawingArea<plotters_svg::SVGBackend<'_>, plotters::coord::Shift>,
+    ) -> Result<Vec<PlotFrame>, super::ChartError>,
+) -> (String, Vec<PlotFrame>) {
+    use plotters::prelude::IntoDrawingArea;
+    let mut svg = String::new();
+    let frames = {
+        let root = plotters_svg::SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        draw(&root).unwrap_or_else(|e| panic!("{w} x {h}: {e}"))
+    };
+    (svg, frames)
+}
+
+/// Whether the vertical axis of `frame` is marked cut in `svg` ([`super::style::axis_cut`]): the
+/// word "cut" 8 px right of the axis, 10 px above the plot's bottom edge.
+pub(crate) fn marked_cut(svg: &str, frame: &PlotFrame) -> bool {
+    let (x, y) = (
+        frame.left.round() + 8.0,
+        (frame.top + frame.height).round() - 10.0,
+    );
+    svg.split("<text ").skip(1).any(|rest| {
+        let Some((head, tail)) = rest.split_once('>') else {
+            return false;
+        };
+        let a = elements(&format!("<text {head}>"), "text");
+        tail.split("</text>").next().map(str::trim) == Some("cut")
+            && a.first()
+                .is_some_and(|a| num(a, "x") == x && num(a, "y") == y)
+    })
+}
