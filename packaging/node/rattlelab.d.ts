@@ -1129,6 +1129,11 @@ export interface RegimeMapData {
   cells: Array<Pick<MapCell, "motion" | "threshold_ratio"> | null>;
 }
 
+/** A frame `drawGearboxTotals` returns: the plot's frame (for read-outs and zoom) with the bars' boxes, CSS px. */
+export interface GearboxFrame extends PlotFrame {
+  bars: BarBox[];
+}
+
 /** `drawGearboxTotals`' data: a `gearbox` result (extra fields are ignored). */
 export interface GearboxTotalsData {
   speeds: Array<
@@ -1476,7 +1481,7 @@ export function drawTimeResponse(canvas: CanvasElement, series: TimeSeries, pixe
  * total). Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawGearboxTotals(canvas: CanvasElement, result: GearboxTotalsData, pixelRatio?: number, opts?: ChartOptions | null): BarBox[];
+export function drawGearboxTotals(canvas: CanvasElement, result: GearboxTotalsData, pixelRatio?: number, opts?: ChartOptions | null): GearboxFrame[];
 /** Draws the phase map in mm and mm/s: `"gap"` (z, ż) or `"idler"` (x, ẋ). Throws without a
  * document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).

@@ -373,9 +373,10 @@ mod tests {
     #[test]
     fn draws_at_small_sizes() {
         let data = grid();
-        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
-            // issue 17: every chart draws from a phone's column up
-            basins_svg(&data, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        for (w, h) in [(240, 160), (320, 200), (330, 220), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up, its title never clipped
+            let svg = basins_svg(&data, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+            crate::chart::testing::check_titles_fit(&svg, w);
         }
     }
 

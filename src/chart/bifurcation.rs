@@ -515,10 +515,11 @@ mod tests {
     #[test]
     fn both_branches_show_in_two_colours_with_units_and_legend() {
         let r = sweep("both");
-        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
-            // issue 17: every chart draws from a phone's column up
-            bifurcation_svg(&r, Quantity::Intensity, Colouring::Branch, w, h)
+        for (w, h) in [(240, 160), (320, 200), (330, 220), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up, its title never clipped
+            let svg = bifurcation_svg(&r, Quantity::Intensity, Colouring::Branch, w, h)
                 .unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+            crate::chart::testing::check_titles_fit(&svg, w);
         }
         let svg =
             bifurcation_svg(&r, Quantity::Intensity, Colouring::Branch, 900, 450).expect("draws");

@@ -380,10 +380,17 @@ mod tests {
             .map(|_| (0..=100).map(|j| 2.0 * f64::from(j)).collect())
             .collect();
         d.frequency_hz = FrequencyGrid::PerRpm(g);
-        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320), (1600, 900)] {
             // issue 17: every chart draws from a phone's column up
-            campbell_svg(&d, CampbellScale::Linear, w, h)
-                .unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+            for (scale, unit) in [
+                (CampbellScale::Linear, "amplitude (m)"),
+                (CampbellScale::Db, "dB re max (m)"),
+            ] {
+                let svg =
+                    campbell_svg(&d, scale, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+                // The colour bar's unit clear of its top tick label.
+                crate::chart::testing::check_text_clear(&svg, unit, (w, h));
+            }
         }
         let svg = campbell_svg(&d, CampbellScale::Linear, 900, 460).expect("draws");
         assert!(svg.contains("amplitude (m)"));

@@ -579,9 +579,11 @@ mod tests {
     #[test]
     fn svg_has_bars_labels_and_the_worst_case() {
         let result = table2();
-        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
-            // issue 17: every chart draws from a phone's column up
-            gearbox_totals_svg(&result, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        for (w, h) in [(240, 160), (320, 200), (330, 220), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up, its title never clipped
+            let svg =
+                gearbox_totals_svg(&result, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+            crate::chart::testing::check_titles_fit(&svg, w);
         }
         let svg = gearbox_totals_svg(&result, 900, 450).expect("svg renders");
         assert!(svg.starts_with("<svg"), "not an SVG document");

@@ -408,9 +408,17 @@ mod tests {
     fn large_multipliers_are_counted_not_drawn_and_bad_data_is_named() {
         let mut data = bouncing(0.6);
         data.continued.branches[0].points[0].multipliers = Some([[40.0, 0.0], [0.009, 0.0]]);
-        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
+        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320), (1600, 900)] {
             // issue 17: every chart draws from a phone's column up
-            multipliers_svg(&data, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+            let svg = multipliers_svg(&data, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+            // The colour bar's unit (its title's last line) clear of its top tick label.
+            let boxes = crate::chart::testing::text_boxes(&svg);
+            let unit = boxes
+                .iter()
+                .map(|(t, _)| t)
+                .find(|t| t.starts_with('(') && t.ends_with(')'))
+                .expect("the colour bar's unit");
+            crate::chart::testing::check_text_clear(&svg, unit, (w, h));
         }
         let svg = multipliers_svg(&data, 700, 420).expect("draws");
         assert!(

@@ -891,9 +891,10 @@ mod tests {
                 run("sbo", &[(10.0, 78.2), (11.0, 77.0), (12.0, 76.8)]),
             ],
         };
-        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
-            // issue 17: every chart draws from a phone's column up
-            convergence_svg(&data, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        for (w, h) in [(240, 160), (320, 200), (330, 220), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up, its title never clipped
+            let svg = convergence_svg(&data, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+            crate::chart::testing::check_titles_fit(&svg, w);
         }
         let svg = convergence_svg(&data, 900, 420).expect("draws");
         for text in [

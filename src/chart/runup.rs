@@ -512,10 +512,11 @@ mod tests {
     fn one_speed_colours_each_idler_and_the_rms_total_pools_the_impacts() {
         let mut d = data();
         d.speed = Some(2);
-        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
-            // issue 17: every chart draws from a phone's column up
-            runup_svg(&d, RunupMetric::RmsIntensity, w, h)
+        for (w, h) in [(240, 160), (320, 200), (330, 220), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up, its title never clipped
+            let svg = runup_svg(&d, RunupMetric::RmsIntensity, w, h)
                 .unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+            crate::chart::testing::check_titles_fit(&svg, w);
         }
         let svg = runup_svg(&d, RunupMetric::RmsIntensity, 900, 420).expect("draws");
         assert!(lines_of(&svg, IDLER_GREY).is_empty());

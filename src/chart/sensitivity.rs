@@ -249,9 +249,10 @@ mod tests {
             total: vec![bar(0.5), bar(0.2)],
             level: None,
         };
-        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
-            // issue 17: every chart draws from a phone's column up
-            sensitivity_svg(&data, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        for (w, h) in [(240, 160), (320, 200), (330, 220), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up, its title never clipped
+            let svg = sensitivity_svg(&data, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+            crate::chart::testing::check_titles_fit(&svg, w);
         }
         let svg = sensitivity_svg(&data, 700, 400).expect("draws");
         for text in [

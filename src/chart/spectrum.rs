@@ -537,9 +537,10 @@ mod tests {
         for a in &mut b.amplitude {
             *a *= 2.0;
         }
-        for (w, h) in [(900, 420), (480, 300), (240, 160)] {
+        for (w, h) in [(900, 420), (480, 300), (330, 220), (240, 160)] {
             let (svg, f) = drawn(&spec, Some(&b), AmplitudeScale::Linear, (w, h));
             crate::chart::testing::check_frame(&f, (w, h));
+            crate::chart::testing::check_titles_fit(&svg, w);
             // B doubles every line: the axis reaches over B's largest, 0.02 mm.
             assert!(f.contains((12.5, 0.02)));
             // Each label's text, in document order like its attributes.

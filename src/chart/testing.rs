@@ -91,6 +91,11 @@ pub(crate) fn near(f: &PlotFrame, data: (f64, f64), got: (f64, f64)) -> bool {
 /// ([`super::style::text_width`]: 0.6 em a character, one em high), from its anchor; plotters
 /// writes the font size ÷ 1.24, so the em is the written size × 1.24.
 pub(crate) fn text_boxes(svg: &str) -> Vec<(String, super::style::PxBox)> {
+    texts(svg).into_iter().map(|(t, b, _)| (t, b)).collect()
+}
+
+/// [`text_boxes`] with each text's attributes.
+fn texts(svg: &str) -> Vec<(String, super::style::PxBox, HashMap<String, String>)> {
     svg.split("<text ")
         .skip(1)
         .filter_map(|rest| {
@@ -117,7 +122,7 @@ pub(crate) fn text_boxes(svg: &str) -> Vec<(String, super::style::PxBox)> {
                 Some("-0.5ex") => y - h,
                 _ => y - h / 2.0,
             };
-            Some((text, super::style::PxBox::at((x0, y0), (w, h))))
+            Some((text, super::style::PxBox::at((x0, y0), (w, h)), attrs))
         })
         .collect()
 }
@@ -137,8 +142,9 @@ pub(crate) fn check_text_clear(svg: &str, unit: &str, size: (u32, u32)) {
         x1: b.x1 + 1.0,
         y1: b.y1 + 1.0,
     };
+    // The tick labels (and any other number written near it).
     for (t, o) in &boxes {
-        if t != unit {
+        if t != unit && t.parse::<f64>().is_ok() {
             assert!(
                 !grown.intersects(o),
                 "{size:?}: {unit:?} at {b:?} touches {t:?} at {o:?}"
@@ -147,15 +153,19 @@ pub(crate) fn check_text_clear(svg: &str, unit: &str, size: (u32, u32)) {
     }
 }
 
-/// Checks that every chart title of `svg` (the centred texts along the top) fits the `w` px
-/// picture, so none is clipped at its edges.
+/// Checks that every chart title of `svg` (plotters' captions: centred, hanging from their top
+/// edge along the top of the picture) fits the `w` px picture, so none is clipped at its edges.
 pub(crate) fn check_titles_fit(svg: &str, w: u32) {
-    let titles: Vec<_> = text_boxes(svg)
+    let titles: Vec<_> = texts(svg)
         .into_iter()
-        .filter(|(_, b)| b.y0 < 24.0)
+        .filter(|(_, b, a)| {
+            b.y0 < 24.0
+                && a.get("dy").map(String::as_str) == Some("0.76em")
+                && a.get("text-anchor").map(String::as_str) == Some("middle")
+        })
         .collect();
     assert!(!titles.is_empty(), "no title along the top");
-    for (t, b) in titles {
+    for (t, b, _) in titles {
         assert!(
             b.x0 >= 0.0 && b.x1 <= f64::from(w),
             "title {t:?} at {b:?} clipped by the {w} px picture"

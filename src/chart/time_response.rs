@@ -978,11 +978,12 @@ mod tests {
         let s = table1();
         let a = TimeResponse::from_simulation(&s, &run(&s), 4, 100).expect("data");
         let (_, b) = with_backlash(2.0 * s.pair.backlash);
-        for (w, h) in [(900, 450), (480, 300), (320, 200), (240, 160)] {
+        for (w, h) in [(900, 450), (480, 300), (330, 220), (320, 200), (240, 160)] {
             for b in [None, Some(&b)] {
                 let (svg, d) = drawn(&a, b, None, &ChartOptions::default(), (w, h));
                 let f = &d.frames[0];
                 crate::chart::testing::check_frame(f, (w, h));
+                crate::chart::testing::check_titles_fit(&svg, w);
                 let legend = legend_box(&svg);
                 // Every sample of every trace of both designs, where the frame puts it.
                 let lines: Vec<(f64, f64)> = std::iter::once(&a)

@@ -169,9 +169,11 @@ mod tests {
 
     #[test]
     fn a_long_trace_is_thinned_and_bad_data_refused() {
-        for (w, h) in [(240, 160), (320, 200), (360, 240), (480, 320)] {
-            // issue 17: every chart draws from a phone's column up
-            trace_fit_svg(&data(50_001), w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+        for (w, h) in [(240, 160), (320, 200), (330, 220), (360, 240), (480, 320)] {
+            // issue 17: every chart draws from a phone's column up, its title never clipped
+            let svg =
+                trace_fit_svg(&data(50_001), w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
+            crate::chart::testing::check_titles_fit(&svg, w);
         }
         let svg = trace_fit_svg(&data(50_001), 800, 400).unwrap();
         let line = &elements(&svg, "polyline")[0];

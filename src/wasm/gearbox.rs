@@ -356,9 +356,11 @@ fn totals_chart(result: JsValue, opts: &JsValue) -> Result<TotalsChart, WasmErro
 /// worst case outlined, the loudest idler marked) on `canvas` from the object `gearbox` returned
 /// (also after a `postMessage` round trip). `pixelRatio` (optional, default 1, from 0.5 to 8) as
 /// for `drawTimeResponse`: the chart is laid out at the canvas size divided by it. Returns the
-/// bars' boxes `[{ speed, stage, x0, y0, x1, y1 }]` in CSS px (canvas px at pixel ratio 1),
-/// `stage` 0 for a speed's total, so a click can be mapped to an idler. Needs a document (the
-/// page's main thread).
+/// plot frames like every other draw export (`[PlotFrame]`, one plot: its box and data ranges,
+/// for read-outs and zoom; `x` the working speeds' categories, speed k centred at x = k), and on
+/// that frame `bars`, the bars' boxes `[{ speed, stage, x0, y0, x1, y1 }]` in CSS px (canvas px
+/// at pixel ratio 1), `stage` 0 for a speed's total, so a click can be mapped to an idler. Needs
+/// a document (the page's main thread).
 pub fn draw_gearbox_totals_js(
     canvas: web_sys::HtmlCanvasElement,
     result: JsValue,
@@ -366,7 +368,29 @@ pub fn draw_gearbox_totals_js(
     opts: JsValue,
 ) -> Result<JsValue, WasmError> {
     let chart = totals_chart(result, &opts)?;
-    to_js(&on_canvas("drawGearboxTotals", canvas, pixel_ratio, &chart)?.bars)
+    let drawn = on_canvas("drawGearboxTotals", canvas, pixel_ratio, &chart)?;
+    to_js(&totals_frames(&drawn))
+}
+
+/// One frame of the totals chart as `drawGearboxTotals` returns it: the plot frame's fields and
+/// the bars' boxes.
+#[derive(Serialize)]
+struct TotalsFrame<'a> {
+    #[serde(flatten)]
+    frame: &'a crate::chart::PlotFrame,
+    bars: &'a [crate::chart::gearbox::BarRegion],
+}
+
+/// The frames of a drawn totals chart, the bars on each (the chart has one plot).
+fn totals_frames(drawn: &GearboxChart) -> Vec<TotalsFrame<'_>> {
+    drawn
+        .frames
+        .iter()
+        .map(|frame| TotalsFrame {
+            frame,
+            bars: &drawn.bars,
+        })
+        .collect()
 }
 
 /// The gearbox totals chart of a `gearbox` result as an SVG document (text) of `width` ×

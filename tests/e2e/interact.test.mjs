@@ -150,8 +150,12 @@ for (const target of targets) {
         await page.waitForFunction(() => /^(Ready|Done)/.test(document.getElementById('gb-status')?.textContent), null, { timeout: 20_000 });
         await page.click('#gb-run');
         await waitDone(page, 'gb-status');
-        // drawGearboxTotals returns its bars' boxes, no plot frame: nothing maps the pointer to data, so no zoom.
-        assert.ok(await page.locator('[data-zoom="gb-chart-in"]').isDisabled(), 'no zoom without a plot frame');
+        // drawGearboxTotals returns its plot frame (with the bars' boxes on it): a box drag zooms
+        // both axes and the Reset button (a double-click would open an idler) restores them.
+        assert.ok(!(await page.locator('[data-zoom="gb-chart-in"]').isDisabled()), 'zoom on the gearbox totals');
+        const bars = JSON.parse(await page.locator('#gb-chart').getAttribute('data-regions'));
+        assert.ok(bars.length > 0, 'the bars are still mapped for clicks');
+        await checkZoom(page, 'gb-chart', { resetButton: true });
         await page.click('#tab-bif');
         await page.waitForFunction(() => document.getElementById('bif-status')?.textContent === 'Ready.');
         await page.fill('#bif-steps', '16');

@@ -72,7 +72,7 @@ test('a page’s HTMLCanvasElement fits the draw… declarations, and the README
     'page.ts': `import { drawTimeResponse, drawGearboxTotals, simulateSeries, gearbox, gearboxPreset, preset, type PlotFrame, type BarBox } from 'rattlelab';
 const canvas: HTMLCanvasElement = document.createElement('canvas');
 const frames: PlotFrame[] = drawTimeResponse(canvas, simulateSeries(preset('table1'), 2, 200), window.devicePixelRatio);
-const bars: BarBox[] = drawGearboxTotals(canvas, gearbox(gearboxPreset('table2-gearbox')));
+const bars: BarBox[] = drawGearboxTotals(canvas, gearbox(gearboxPreset('table2-gearbox')))[0].bars;
 export const text: string = \`\${frames[0]?.xLabel} \${bars.length}\`;
 `,
   }, { lib: ['es2022', 'dom'] });

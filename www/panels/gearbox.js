@@ -614,8 +614,10 @@ export function init(ctx) {
     fitCanvas(canvas, 0.42, 340, 520);
     try {
       paint(canvas, (c, ratio, o) => {
-        state.regions = withB((opts) => charts.drawGearboxTotals(c, shown, ratio, o || opts ? { ...(o ?? {}), ...(opts ?? {}) } : undefined));
-        return [];
+        // The plot frame (for zoom and read-outs, www/lib/zoom.js), with the bars' boxes on it.
+        const frames = withB((opts) => charts.drawGearboxTotals(c, shown, ratio, o || opts ? { ...(o ?? {}), ...(opts ?? {}) } : undefined));
+        if (c === canvas) state.regions = frames?.[0]?.bars ?? [];
+        return frames;
       });
       // The bars' boxes (CSS px of the chart's layout), for the chart's click targets and for tests.
       canvas.dataset.regions = JSON.stringify(state.regions);
