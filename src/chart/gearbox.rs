@@ -451,17 +451,33 @@ fn draw_bar_labels<DB: DrawingBackend>(
     data: &GearboxTotals,
     y_lo: f64,
 ) -> Result<(), ChartError> {
+    // A speed's room across, px: on a narrow plot the labels drop their words ("worst", "dB":
+    // the red outline and the axis say them) rather than run into each other.
+    let room = f64::from(
+        style::pixel(plot, chart, (2.0, y_lo)).0 - style::pixel(plot, chart, (1.0, y_lo)).0,
+    );
+    // The worst label's width at about half an em a character (digits and lower case, 14 px;
+    // style::text_width's 0.6 em is an upper bound).
+    let narrow = room < style::text_width("worst 00.00 dB", 12);
+    // The short label's size: 14 px, smaller where even that does not fit (at least 9 px).
+    let size = [14, 12, 11, 10, 9]
+        .into_iter()
+        .find(|&px| !narrow || style::text_width("00.00", px) <= room)
+        .unwrap_or(9);
     for (k, s) in data.speeds.iter().enumerate() {
         let c = (k + 1) as f64;
         let worst = s.speed == data.worst_speed;
         let top = style::pixel(plot, chart, (c, s.total_db));
-        let (text, colour) = if worst {
-            (format!("worst {:.2} dB", s.total_db), WORST_LINE)
-        } else {
-            (format!("{:.2} dB", s.total_db), INK)
+        let (text, colour) = match (worst, narrow) {
+            (_, true) => (
+                format!("{:.2}", s.total_db),
+                if worst { WORST_LINE } else { INK },
+            ),
+            (true, false) => (format!("worst {:.2} dB", s.total_db), WORST_LINE),
+            (false, false) => (format!("{:.2} dB", s.total_db), INK),
         };
         let over = (HPos::Center, VPos::Bottom);
-        style::text(plot, &text, (top.0, top.1 - 4), 14, colour, over)?;
+        style::text(plot, &text, (top.0, top.1 - 4), size, colour, over)?;
         let foot = style::pixel(plot, chart, (c, y_lo));
         let name = data.stage_name(s.speed);
         let under = (HPos::Center, VPos::Top);
@@ -584,6 +600,22 @@ mod tests {
             let svg =
                 gearbox_totals_svg(&result, w, h).unwrap_or_else(|e| panic!("{w} x {h}: {e}"));
             crate::chart::testing::check_titles_fit(&svg, w);
+            // The speeds' totals over their bars (with decimals, unlike the axis's ticks) never
+            // run into each other, and none is cut at the picture's edges.
+            let totals: Vec<_> = crate::chart::testing::text_boxes(&svg)
+                .into_iter()
+                .filter(|(t, _)| {
+                    let t = t.trim_start_matches("worst ").trim_end_matches(" dB");
+                    t.contains('.') && t.parse::<f64>().is_ok()
+                })
+                .collect();
+            assert_eq!(totals.len(), result.speeds.len(), "{w} x {h}: {totals:?}");
+            for (i, (t, a)) in totals.iter().enumerate() {
+                assert!(a.x0 >= 0.0 && a.x1 <= f64::from(w), "{w} x {h}: {t:?} cut");
+                for (u, b) in &totals[i + 1..] {
+                    assert!(!a.intersects(b), "{w} x {h}: {t:?} runs into {u:?}");
+                }
+            }
         }
         let svg = gearbox_totals_svg(&result, 900, 450).expect("svg renders");
         assert!(svg.starts_with("<svg"), "not an SVG document");

@@ -221,8 +221,8 @@ pub fn draw_regime_map_with<DB: DrawingBackend>(
     let frame = PlotFrame::of(area, &chart, x_desc.as_str(), y_desc.as_str());
     style::axes(&mut chart, &x_desc, &y_desc)
         .disable_mesh()
-        .x_labels(8)
-        .y_labels(8)
+        .x_labels(style::fit_ticks(8, frame.width, 64.0))
+        .y_labels(style::fit_ticks(8, frame.height, 28.0))
         .x_label_formatter(&fmt)
         .y_label_formatter(&fmt)
         .draw()
@@ -435,14 +435,15 @@ fn draw_legend<DB: DrawingBackend>(
             THRESHOLD.stroke_width(3),
         ))
         .map_err(backend)?;
-    label(legend, "rattle threshold Γ = 1", (LX + 24, ly), 13, INK)?;
-    label(
-        legend,
-        "(analytic: max(−ÿ) = F/m)",
-        (LX + 24, ly + 16),
-        12,
-        INK,
-    )?;
+    // A narrow column (a phone's) gets the short words.
+    let narrow = legend.dim_in_pixel().0 < LEGEND_WIDTH;
+    let (line, note) = if narrow {
+        ("threshold Γ = 1", "max(−ÿ) = F/m")
+    } else {
+        ("rattle threshold Γ = 1", "(analytic: max(−ÿ) = F/m)")
+    };
+    label(legend, line, (LX + 24, ly), 13, INK)?;
+    label(legend, note, (LX + 24, ly + 16), 12, INK)?;
     if pending > 0 {
         label(
             legend,
