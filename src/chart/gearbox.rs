@@ -409,6 +409,11 @@ fn draw_bars<DB: DrawingBackend>(
 ) -> Result<Vec<BarRegion>, ChartError> {
     let mut regions = Vec::new();
     let slot = SLOTS / data.speeds.len() as f64;
+    // A zoom window shows part of the bars: marks and click boxes only for what it shows.
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    let shown = |(a, b): ((f64, f64), (f64, f64))| {
+        a.0 < xr.end && b.0 > xr.start && a.1.min(b.1) < yr.end && a.1.max(b.1) > yr.start
+    };
     for (k, s) in data.speeds.iter().enumerate() {
         let c = (k + 1) as f64;
         let worst = s.speed == data.worst_speed;
@@ -424,19 +429,25 @@ fn draw_bars<DB: DrawingBackend>(
                 Rectangle::new([a, b], line.stroke_width(if worst { 3 } else { 1 })),
             ])
             .map_err(backend)?;
-        regions.push(region(chart, (s.speed, 0), a, b));
+        if shown((a, b)) {
+            regions.push(region(chart, (s.speed, 0), a, b));
+        }
         for i in &s.idlers {
             let x0 = c - SLOTS / 2.0 + (i.stage - 1) as f64 * slot;
             let (a, b) = ((x0 + 0.12 * slot, y_lo), (x0 + 0.88 * slot, i.level_db));
             chart
                 .draw_series([Rectangle::new([a, b], stage_colour(i.stage).filled())])
                 .map_err(backend)?;
-            regions.push(region(chart, (s.speed, i.stage), a, b));
+            if shown((a, b)) {
+                regions.push(region(chart, (s.speed, i.stage), a, b));
+            }
             if i.stage == s.dominant_stage {
                 let mark = (x0 + 0.5 * slot, i.level_db + 0.025 * (y_hi - y_lo));
-                chart
-                    .draw_series([TriangleMarker::new(mark, 6, DOMINANT.filled())])
-                    .map_err(backend)?;
+                if xr.contains(&mark.0) && yr.contains(&mark.1) {
+                    chart
+                        .draw_series([TriangleMarker::new(mark, 6, DOMINANT.filled())])
+                        .map_err(backend)?;
+                }
             }
         }
     }
@@ -444,7 +455,8 @@ fn draw_bars<DB: DrawingBackend>(
 }
 
 /// Labels in pixels on the plot area: each speed's total above its bar (the worst in red), and
-/// its name under the axis at the floor `y_lo` (dB).
+/// its name under the axis; in a zoom window only the speeds it shows, their totals where the
+/// window holds them. `y_lo` (dB) is the data's floor.
 fn draw_bar_labels<DB: DrawingBackend>(
     plot: &DrawingArea<DB, Shift>,
     chart: &ChartContext<'_, DB, Xy>,
@@ -453,6 +465,7 @@ fn draw_bar_labels<DB: DrawingBackend>(
 ) -> Result<(), ChartError> {
     // A speed's room across, px: on a narrow plot the labels drop their words ("worst", "dB":
     // the red outline and the axis say them) rather than run into each other.
+    let (xr, yr) = (chart.x_range(), chart.y_range());
     let room = f64::from(
         style::pixel(plot, chart, (2.0, y_lo)).0 - style::pixel(plot, chart, (1.0, y_lo)).0,
     );
@@ -466,6 +479,9 @@ fn draw_bar_labels<DB: DrawingBackend>(
         .unwrap_or(9);
     for (k, s) in data.speeds.iter().enumerate() {
         let c = (k + 1) as f64;
+        if !(c > xr.start && c < xr.end) {
+            continue;
+        }
         let worst = s.speed == data.worst_speed;
         let top = style::pixel(plot, chart, (c, s.total_db));
         let (text, colour) = match (worst, narrow) {
@@ -477,8 +493,10 @@ fn draw_bar_labels<DB: DrawingBackend>(
             (false, false) => (format!("{:.2} dB", s.total_db), INK),
         };
         let over = (HPos::Center, VPos::Bottom);
-        style::text(plot, &text, (top.0, top.1 - 4), size, colour, over)?;
-        let foot = style::pixel(plot, chart, (c, y_lo));
+        if s.total_db <= yr.end {
+            style::text(plot, &text, (top.0, top.1 - 4), size, colour, over)?;
+        }
+        let foot = style::pixel(plot, chart, (c, yr.start));
         let name = data.stage_name(s.speed);
         let under = (HPos::Center, VPos::Top);
         style::text(plot, &name, (foot.0, foot.1 + 8), 14, INK, under)?;
@@ -590,6 +608,50 @@ mod tests {
     fn table2() -> GearboxNoise {
         let g = Gearbox::from_json(GEARBOX_PRESETS[0].1).expect("valid preset");
         evaluate(&g).expect("evaluates")
+    }
+
+    #[test]
+    fn a_zoom_window_shows_the_marks_and_labels_of_its_speeds_only() {
+        use crate::chart::testing::{elements, points, text_boxes};
+        let result = table2();
+        let data = GearboxTotals::from(&result);
+        let opts = ChartOptions {
+            range: crate::chart::Window {
+                x: Some((1.6, 3.4)),
+                y: Some((67.5, 73.8)),
+            },
+            ..ChartOptions::default()
+        };
+        let mut svg = String::new();
+        let drawn = {
+            let root =
+                plotters_svg::SVGBackend::with_string(&mut svg, (1000, 560)).into_drawing_area();
+            draw_gearbox_totals_with(&root, &data, None, &opts).expect("draws")
+        };
+        let f = &drawn.frames[0];
+        assert_eq!((f.x, f.y), ((1.6, 3.4), (67.5, 73.8)));
+        let (l, r) = (f.left - 1.0, f.left + f.width + 1.0);
+        let (t, b) = (f.top - 1.0, f.top + f.height + 1.0);
+        // The loudest-idler triangles inside the plot.
+        for tri in elements(&svg, "polygon") {
+            if tri.get("fill") == Some(&crate::chart::testing::hex(DOMINANT)) {
+                for (x, y) in points(&tri)
+                    .into_iter()
+                    .filter(|p| p.0 < f64::from(1000 - LEGEND_WIDTH))
+                {
+                    assert!(x >= l - 6.0 && x <= r + 6.0 && y >= t - 6.0 && y <= b + 6.0);
+                }
+            }
+        }
+        // Speeds 2 and 3 are named under the plot; 1, 4 and 5 are outside the window.
+        let names: Vec<String> = text_boxes(&svg)
+            .into_iter()
+            .filter(|(_, bx)| bx.y0 >= b && bx.y0 < b + 30.0 && bx.x1 <= r)
+            .map(|(t, _)| t)
+            .collect();
+        assert_eq!(names, ["2nd", "3rd"], "{names:?}");
+        // Click boxes only for bars the window shows.
+        assert!(drawn.bars.iter().all(|bar| (2..=3).contains(&bar.speed)));
     }
 
     #[test]
