@@ -142,7 +142,7 @@ fn draws_the_table2_gearbox_totals_on_a_canvas() {
     let json = gearbox_preset("table2-gearbox").unwrap_or_else(|e| panic!("{}", message(e)));
     let result = gearbox(&json).unwrap_or_else(|e| panic!("{}", message(e)));
     let canvas = canvas();
-    let regions = draw_gearbox_totals_js(canvas.clone(), result, None, JsValue::UNDEFINED)
+    let frames = draw_gearbox_totals_js(canvas.clone(), result, None, JsValue::UNDEFINED)
         .unwrap_or_else(|e| panic!("{}", message(e)));
 
     let px = pixels(&canvas);
@@ -170,8 +170,24 @@ fn draws_the_table2_gearbox_totals_on_a_canvas() {
         "no worst-case outline"
     );
 
-    // The bars' pixel boxes: 5 totals and 20 idlers, inside the canvas.
-    let regions: js_sys::Array = regions.dyn_into().expect("an array of regions");
+    // One plot frame, as every draw export returns (zoom and read-outs map the pointer with it):
+    // the 5 speeds' categories centred at x = 1 … 5, on the axis 0.5 … 5.5.
+    let frames: js_sys::Array = frames.dyn_into().expect("an array of frames");
+    assert_eq!(frames.length(), 1);
+    let frame = frames.get(0);
+    let get = |o: &JsValue, k: &str| js_sys::Reflect::get(o, &JsValue::from_str(k)).ok();
+    let x: js_sys::Array = get(&frame, "x").expect("x").dyn_into().expect("[lo, hi]");
+    assert_eq!(
+        (x.get(0).as_f64(), x.get(1).as_f64()),
+        (Some(0.5), Some(5.5))
+    );
+    let width = get(&frame, "width").and_then(|v| v.as_f64()).unwrap_or(0.0);
+    assert!(width > 0.0 && width < f64::from(W));
+    // On it, the bars' pixel boxes: 5 totals and 20 idlers, inside the canvas.
+    let regions: js_sys::Array = get(&frame, "bars")
+        .expect("bars")
+        .dyn_into()
+        .expect("an array of regions");
     assert_eq!(regions.length(), 25);
     for r in regions.iter() {
         let n = |k: &str| {
@@ -786,15 +802,20 @@ fn pixel_ratio_two_lays_out_in_css_pixels_like_ratio_one() {
         );
         for (p, q) in a.iter().zip(b) {
             if name == "drawGearboxTotals" {
-                // Bar boxes in CSS px, inside the CSS size, as at ratio 1 within a pixel.
-                assert_eq!((&p["speed"], &p["stage"]), (&q["speed"], &q["stage"]));
-                for k in ["x0", "y0", "x1", "y1"] {
-                    let (u, v) = (p[k].as_f64().expect("px"), q[k].as_f64().expect("px"));
-                    assert!((u - v).abs() <= 1.0, "{name}: {k} {u} vs {v}");
+                // Its frame carries the bar boxes: in CSS px, inside the CSS size, as at ratio 1
+                // within a pixel.
+                let (pb, qb) = (p["bars"].as_array(), q["bars"].as_array());
+                let (pb, qb) = (pb.expect("bars"), qb.expect("bars"));
+                assert!(!pb.is_empty() && pb.len() == qb.len());
+                for (p, q) in pb.iter().zip(qb) {
+                    assert_eq!((&p["speed"], &p["stage"]), (&q["speed"], &q["stage"]));
+                    for k in ["x0", "y0", "x1", "y1"] {
+                        let (u, v) = (p[k].as_f64().expect("px"), q[k].as_f64().expect("px"));
+                        assert!((u - v).abs() <= 1.0, "{name}: {k} {u} vs {v}");
+                    }
+                    assert!(q["x1"].as_f64() <= Some(f64::from(w)));
+                    assert!(q["y1"].as_f64() <= Some(f64::from(h)));
                 }
-                assert!(q["x1"].as_f64() <= Some(f64::from(w)));
-                assert!(q["y1"].as_f64() <= Some(f64::from(h)));
-                continue;
             }
             let (pb, qb) = (frame_box(p), frame_box(q));
             for (u, v) in pb.iter().zip(&qb) {
