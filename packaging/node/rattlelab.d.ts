@@ -1129,6 +1129,11 @@ export interface RegimeMapData {
   cells: Array<Pick<MapCell, "motion" | "threshold_ratio"> | null>;
 }
 
+/** A frame `drawGearboxTotals` returns: the plot's frame (for read-outs and zoom) with the bars' boxes, CSS px. */
+export interface GearboxFrame extends PlotFrame {
+  bars: BarBox[];
+}
+
 /** `drawGearboxTotals`' data: a `gearbox` result (extra fields are ignored). */
 export interface GearboxTotalsData {
   speeds: Array<
@@ -1472,12 +1477,12 @@ export function optimizationStatistics(data: StatisticsInput): OptimizationStati
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function drawTimeResponse(canvas: CanvasElement, series: TimeSeries, pixelRatio?: number, opts?: TimeResponseOptions | null): TimeResponseFrames;
-/** Draws the gearbox totals chart; returns the bars' boxes in CSS px of the layout (canvas px ÷ pixelRatio) (`stage` 0 = a speed's
- * total). With `opts.b` (another gearbox result) design B's totals stand, outlined, right of A's at
+/** Draws the gearbox totals chart; returns its plot frame (for zoom and read-outs) with the bars'
+ * boxes on it (`bars`, CSS px of the layout: canvas px ÷ pixelRatio; `stage` 0 = a speed's total). With `opts.b` (another gearbox result) design B's totals stand, outlined, right of A's at
  * each speed, both named in the legend by `opts.labels`; the level axis spans both. Throws without a document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
-export function drawGearboxTotals(canvas: CanvasElement, result: GearboxTotalsData, pixelRatio?: number, opts?: CompareOptions<GearboxTotalsData> | null): BarBox[];
+export function drawGearboxTotals(canvas: CanvasElement, result: GearboxTotalsData, pixelRatio?: number, opts?: CompareOptions<GearboxTotalsData> | null): GearboxFrame[];
 /** Draws the phase map in mm and mm/s: `"gap"` (z, ż) or `"idler"` (x, ẋ). Throws without a
  * document.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).

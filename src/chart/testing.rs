@@ -86,3 +86,123 @@ pub(crate) fn near(f: &PlotFrame, data: (f64, f64), got: (f64, f64)) -> bool {
     let (ex, ey) = f.to_pixel(data);
     (got.0 - ex).abs() <= 1.01 && (got.1 - ey).abs() <= 1.01
 }
+
+/// Every unrotated `<text>` of `svg` with its box as the charts reserve text
+/// ([`super::style::text_width`]: 0.6 em a character, one em high), from its anchor; plotters
+/// writes the font size ÷ 1.24, so the em is the written size × 1.24.
+pub(crate) fn text_boxes(svg: &str) -> Vec<(String, super::style::PxBox)> {
+    texts(svg).into_iter().map(|(t, b, _)| (t, b)).collect()
+}
+
+/// [`text_boxes`] with each text's attributes.
+fn texts(svg: &str) -> Vec<(String, super::style::PxBox, HashMap<String, String>)> {
+    svg.split("<text ")
+        .skip(1)
+        .filter_map(|rest| {
+            let (head, tail) = rest.split_once('>')?;
+            let content = tail.split("</text>").next()?.trim();
+            let attrs = elements(&format!("<text {head}>"), "text").pop()?;
+            if attrs.contains_key("transform") {
+                return None;
+            }
+            let size = (num(&attrs, "font-size") * 1.24).round() as u32;
+            let text = content
+                .replace("&amp;", "&")
+                .replace("&lt;", "<")
+                .replace("&gt;", ">");
+            let (w, h) = (super::style::text_width(&text, size), f64::from(size));
+            let (x, y) = (num(&attrs, "x"), num(&attrs, "y"));
+            let x0 = match attrs.get("text-anchor").map(String::as_str) {
+                Some("middle") => x - w / 2.0,
+                Some("end") => x - w,
+                _ => x,
+            };
+            let y0 = match attrs.get("dy").map(String::as_str) {
+                Some("0.76em") => y,
+                Some("-0.5ex") => y - h,
+                _ => y - h / 2.0,
+            };
+            Some((text, super::style::PxBox::at((x0, y0), (w, h)), attrs))
+        })
+        .collect()
+}
+
+/// Checks that the text `unit` is drawn in `svg` and that its box touches no other text's box
+/// (a colour bar's unit above its top tick label).
+pub(crate) fn check_text_clear(svg: &str, unit: &str, size: (u32, u32)) {
+    let boxes = text_boxes(svg);
+    let (_, b) = boxes
+        .iter()
+        .find(|(t, _)| t == unit)
+        .unwrap_or_else(|| panic!("{size:?}: no text {unit:?}"));
+    // One pixel of air on each side: the two may not touch either.
+    let grown = super::style::PxBox {
+        x0: b.x0 - 1.0,
+        y0: b.y0 - 1.0,
+        x1: b.x1 + 1.0,
+        y1: b.y1 + 1.0,
+    };
+    // The tick labels (and any other number written near it).
+    for (t, o) in &boxes {
+        if t != unit && t.parse::<f64>().is_ok() {
+            assert!(
+                !grown.intersects(o),
+                "{size:?}: {unit:?} at {b:?} touches {t:?} at {o:?}"
+            );
+        }
+    }
+}
+
+/// Checks that every chart title of `svg` (plotters' captions: centred, hanging from their top
+/// edge along the top of the picture) fits the `w` px picture, so none is clipped at its edges.
+pub(crate) fn check_titles_fit(svg: &str, w: u32) {
+    let titles: Vec<_> = texts(svg)
+        .into_iter()
+        .filter(|(_, b, a)| {
+            b.y0 < 24.0
+                && a.get("dy").map(String::as_str) == Some("0.76em")
+                && a.get("text-anchor").map(String::as_str) == Some("middle")
+        })
+        .collect();
+    assert!(!titles.is_empty(), "no title along the top");
+    for (t, b, _) in titles {
+        assert!(
+            b.x0 >= 0.0 && b.x1 <= f64::from(w),
+            "title {t:?} at {b:?} clipped by the {w} px picture"
+        );
+    }
+}
+
+/// Draws with `draw` on an SVG picture of `w` × `h` px: the SVG text and the frames drawn.
+pub(crate) fn svg_frames(
+    (w, h): (u32, u32),
+    draw: impl FnOnce(
+        &plotters::drawing::DrawingArea<plotters_svg::SVGBackend<'_>, plotters::coord::Shift>,
+    ) -> Result<Vec<PlotFrame>, super::ChartError>,
+) -> (String, Vec<PlotFrame>) {
+    use plotters::prelude::IntoDrawingArea;
+    let mut svg = String::new();
+    let frames = {
+        let root = plotters_svg::SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        draw(&root).unwrap_or_else(|e| panic!("{w} x {h}: {e}"))
+    };
+    (svg, frames)
+}
+
+/// Whether the vertical axis of `frame` is marked cut in `svg` ([`super::style::axis_cut`]): the
+/// word "cut" 8 px right of the axis, 10 px above the plot's bottom edge.
+pub(crate) fn marked_cut(svg: &str, frame: &PlotFrame) -> bool {
+    let (x, y) = (
+        frame.left.round() + 8.0,
+        (frame.top + frame.height).round() - 10.0,
+    );
+    svg.split("<text ").skip(1).any(|rest| {
+        let Some((head, tail)) = rest.split_once('>') else {
+            return false;
+        };
+        let a = elements(&format!("<text {head}>"), "text");
+        tail.split("</text>").next().map(str::trim) == Some("cut")
+            && a.first()
+                .is_some_and(|a| num(a, "x") == x && num(a, "y") == y)
+    })
+}
