@@ -195,6 +195,59 @@ fn an_unreachable_calibration_target_is_explained() {
 }
 
 #[test]
+fn the_spectrum_window_is_recorded_keeps_an_on_grid_line_and_a_bad_one_exits_2() {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let table1 = format!("{dir}/scenarios/table1.json");
+    let line = |window: &str| {
+        let out = rattlelab(
+            &[
+                "spectrum",
+                &table1,
+                "--samples-per-period",
+                "128",
+                "--window",
+                window,
+            ],
+            None,
+        );
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        let p = v["spectrum"]["peaks"][0].clone();
+        (
+            v,
+            p["frequency_hz"].as_f64().unwrap(),
+            p["amplitude"].as_f64().unwrap(),
+        )
+    };
+    let (rect, f_rect, a_rect) = line("rectangular");
+    assert!(
+        rect["spectrum"].get("window").is_none(),
+        "the default is not written"
+    );
+    // Period-1 Table 1 over whole periods: 12.5 Hz sits on a bin, so the amplitude-corrected
+    // Hann and flat-top windows show it at the rectangular height (the leakage of the other
+    // harmonics onto it aside, far below it).
+    for w in ["hann", "flat_top"] {
+        let (v, f, a) = line(w);
+        assert_eq!(v["spectrum"]["window"], w);
+        assert!(v["normalisation"].as_str().unwrap().contains("2|X_k|/Σw"));
+        assert!((f - f_rect).abs() < 1e-9 && (f - 12.5).abs() < 1e-9);
+        assert!((a - a_rect).abs() < 1e-3 * a_rect, "{w}: {a} vs {a_rect}");
+    }
+    let out = rattlelab(&["spectrum", &table1, "--window", "hamming"], None);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("spectrum.window") && err.contains("rectangular, hann, flat_top"),
+        "{err}"
+    );
+}
+
+#[test]
 fn sweep_spectrum_and_map_follow_the_json_in_json_out_pattern() {
     let dir = env!("CARGO_MANIFEST_DIR");
     // A short version of the backlash preset (cold, forward).

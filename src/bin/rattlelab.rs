@@ -10,7 +10,7 @@
 
 use clap::{Parser, Subcommand};
 use rattlelab::analysis::motion::MotionType;
-use rattlelab::analysis::spectrum::{spectrum, Signal};
+use rattlelab::analysis::spectrum::{spectrum_windowed, Signal, Window};
 use rattlelab::analysis::sweep::{
     run_map, run_sweep, Cell, Direction, MapFile, MapResult, Sweep, SweepFile, SweepPoint,
     SweepResult,
@@ -137,6 +137,10 @@ enum Command {
         /// Number of dominant peaks listed.
         #[arg(long, default_value_t = 8)]
         peaks: usize,
+        /// Window function: rectangular (none, exact over whole periods), hann or flat_top
+        /// (amplitude-corrected: a sinusoid keeps its height).
+        #[arg(long, default_value = "rectangular")]
+        window: String,
         /// Print frequency and amplitude as CSV instead of JSON.
         #[arg(long)]
         csv: bool,
@@ -347,8 +351,16 @@ fn run(cli: Cli) -> Result<String, Failure> {
             periods,
             samples_per_period,
             peaks,
+            window,
             csv,
-        } => spectrum_command(&scenario, &signal, periods, samples_per_period, peaks, csv),
+        } => spectrum_command(
+            &scenario,
+            &signal,
+            periods,
+            (samples_per_period, peaks),
+            &window,
+            csv,
+        ),
         Command::Map { map, csv, shard } => map_command(&map, csv, shard.as_deref()),
         Command::Basins { basins, csv, shard } => basins_command(&basins, csv, shard.as_deref()),
         Command::Optimize {
@@ -648,13 +660,14 @@ fn continuation_csv(r: &rattlelab::orbit::continuation::ContinuationResult) -> S
     out
 }
 
-/// The amplitude spectrum of a scenario's recorded motion.
+/// The amplitude spectrum of a scenario's recorded motion (`samples_per_period`, `peaks`), with
+/// the window function named `window` (`spectrum.window` in its error).
 fn spectrum_command(
     scenario: &PathBuf,
     signal: &str,
     periods: Option<u32>,
-    samples_per_period: u32,
-    peaks: usize,
+    (samples_per_period, peaks): (u32, usize),
+    window: &str,
     csv: bool,
 ) -> Result<String, Failure> {
     let signal = match signal {
@@ -667,13 +680,14 @@ fn spectrum_command(
             })
         }
     };
+    let window = Window::from_name(window, "spectrum.window")?;
     let s = Scenario::from_json(&read_input(scenario)?)?;
     let opts = Options {
         keep_trajectory: true,
         keep_transient: false,
     };
     let sim = simulate_with_progress(&s, opts)?;
-    let spec = spectrum(&sim, signal, periods, samples_per_period, peaks)?;
+    let spec = spectrum_windowed(&sim, signal, periods, samples_per_period, peaks, window)?;
     if csv {
         let unit = match signal {
             Signal::Displacement => "m",
@@ -688,7 +702,7 @@ fn spectrum_command(
     let v = serde_json::json!({
         "spectrum": spec,
         "motion": MotionType::of(&sim),
-        "normalisation": "single-sided amplitude: 2|X_k|/N (|X_N/2|/N at Nyquist), mean removed; a sinusoid of amplitude a shows a line of height a",
+        "normalisation": window.normalisation(),
     });
     Ok(serde_json::to_string(&v).expect("serialises") + "\n")
 }

@@ -424,6 +424,7 @@ mod tests {
             periods: 5,
             samples_per_period: 64,
             signal: Signal::Velocity,
+            window: Default::default(),
         };
         let (w, h) = (800, 400);
         for (max_hz, f_max) in [
@@ -491,6 +492,7 @@ mod tests {
             periods: 5,
             samples_per_period: 64,
             signal: Signal::Displacement,
+            window: Default::default(),
         }
     }
 
@@ -592,6 +594,7 @@ mod tests {
             periods: 1,
             samples_per_period: 8,
             signal: Signal::Displacement,
+            window: Default::default(),
         };
         assert!(matches!(
             spectrum_svg(&spec, 800, 400),
