@@ -891,6 +891,7 @@ fn the_js_exports_name_every_wrong_argument_in_the_browser() {
                 (-1).into(),
                 64.into(),
                 4.into(),
+                JsValue::UNDEFINED,
             ),
         ),
         (
@@ -1151,11 +1152,12 @@ fn the_spectrum_draws_in_db_marked_cut_and_on_a_log_axis() {
     use rattlelab::wasm::edge;
     let table1 = JsValue::from_str(&preset("table1").expect("table1"));
     let spec = edge::spectrum(
-        table1,
+        table1.clone(),
         "displacement".into(),
         10.into(),
         128.into(),
         4.into(),
+        JsValue::UNDEFINED,
     )
     .expect("spectrum");
     let svg = edge::spectrum_svg(
@@ -1182,4 +1184,22 @@ fn the_spectrum_draws_in_db_marked_cut_and_on_a_log_axis() {
     assert_eq!(f[0]["yLog"], true);
     assert!(f[0]["y"][0].as_f64().expect("y0") > 0.0);
     c.remove();
+    // A windowed spectrum's chart names its window in the caption and the normalisation; the
+    // rectangular one names none.
+    let hann = edge::spectrum(
+        table1,
+        "displacement".into(),
+        10.into(),
+        128.into(),
+        4.into(),
+        "hann".into(),
+    )
+    .expect("spectrum");
+    let svg_h = edge::spectrum_svg(hann, JsValue::NULL, 600.into(), 400.into(), JsValue::NULL)
+        .expect("svg");
+    assert!(
+        svg_h.contains("Hann window"),
+        "the caption names the window"
+    );
+    assert!(!svg.contains("window"));
 }

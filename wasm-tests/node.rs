@@ -8,8 +8,9 @@
 use js_sys::{Array, Float64Array, Reflect};
 use rattlelab::wasm::WasmError;
 use rattlelab::wasm::{
-    analyse_scenario, map_cells, maps, motion_type, spectrum, sweep_continuation, sweep_points,
-    sweep_preset, sweep_preset_names, validate_map, validate_sweep,
+    analyse_scenario, map_cells, maps, motion_type, spectrum, spectrum_windowed,
+    sweep_continuation, sweep_points, sweep_preset, sweep_preset_names, validate_map,
+    validate_sweep,
 };
 use rattlelab::wasm::{
     error_message, gearbox, gearbox_idler_scenario, gearbox_preset, gearbox_preset_names,
@@ -729,6 +730,28 @@ fn spectrum_of_table1_peaks_at_12_5_hz() {
     assert!(e.starts_with("signal "), "{e}");
     let e = message(spectrum(&table1(), "velocity", Some(0), 64, 3).expect_err("bad periods"));
     assert!(e.starts_with("spectrum.periods"), "{e}");
+    // Windowed: 12.5 Hz is on a bin over whole periods, so the amplitude-corrected Hann line
+    // keeps the rectangular height (within the leakage of the other harmonics, far below it).
+    assert_eq!(
+        get(&spec, "window").as_string().as_deref(),
+        Some("rectangular")
+    );
+    let hann = ok(spectrum_windowed(
+        &table1(),
+        "displacement",
+        Some(20),
+        256,
+        5,
+        rattlelab::analysis::spectrum::Window::Hann,
+    ));
+    assert_eq!(get(&hann, "window").as_string().as_deref(), Some("hann"));
+    let h: Array = get(&hann, "peaks").dyn_into().expect("peaks array");
+    let (ah, ar) = (num(&h.get(0), "amplitude"), num(&first, "amplitude"));
+    assert!((ah - ar).abs() < 1e-3 * ar, "{ah} vs {ar}");
+    assert!(get(&hann, "normalisation")
+        .as_string()
+        .unwrap()
+        .contains("Σw"));
 }
 
 #[wasm_bindgen_test]
@@ -771,12 +794,14 @@ fn maps_motion_type_and_the_combined_analysis_fit_together() {
         50,
         128,
         noop.as_ref().unchecked_ref(),
+        rattlelab::analysis::spectrum::Window::FlatTop,
     ));
     for key in ["series", "motion", "maps", "spectra"] {
         assert!(get(&all, key).is_object(), "{key}");
     }
     let d = get(&get(&all, "spectra"), "displacement");
     assert_eq!(num(&d, "periods"), 100.0, "a multiple of period 1");
+    assert_eq!(get(&d, "window").as_string().as_deref(), Some("flat_top"));
 }
 
 /// Column `key` of a typed batch result (`Float64Array`, `Uint32Array` or `Uint8Array`) as f64s.

@@ -289,6 +289,11 @@ export interface TimeSeries {
 /** The analysed signal of a spectrum. */
 export type Signal = "displacement" | "velocity";
 
+/** A spectrum's window function (amplitude-corrected: a sine on a bin keeps its height):
+ * `rectangular` (none; the default), `hann` (1.42 dB scalloping loss, noise bandwidth 1.5 bins)
+ * or `flat_top` (5-term, D'Antona–Ferrero: within 0.01 dB anywhere, 3.77 bins). */
+export type SpectrumWindow = "rectangular" | "hann" | "flat_top";
+
 /** One spectral line. */
 export interface SpectrumPeak {
   /** Frequency, Hz. */
@@ -315,6 +320,8 @@ export interface Spectrum {
   signal: Signal;
   /** Unit of `amplitude`. */
   unit: "m" | "m/s";
+  /** The window function applied (`rectangular`: none); absent is read as rectangular. */
+  window: SpectrumWindow;
   /** The normalisation in words (as written on the chart). */
   normalisation: string;
 }
@@ -359,7 +366,7 @@ export interface AnalysisResult {
   metrics: Metrics;
   maps: Maps;
   /** Both spectra over the largest multiple of the period n within the recorded periods, 8
-   * peaks each. */
+   * peaks each, with the window `spectrumWindow`. */
   spectra: { displacement: Spectrum; velocity: Spectrum };
 }
 
@@ -1316,7 +1323,8 @@ export function version(): string;
 /**
  * The amplitude spectrum of the recorded motion: over the first `periods` recorded periods
  * (`null`: the largest multiple of the motion's period within them, all when not periodic),
- * `samplesPerPeriod` samples per period, the `peaks` largest lines listed.
+ * `samplesPerPeriod` samples per period, tapered by `window` (absent: rectangular), the `peaks`
+ * largest lines listed.
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function spectrum(
@@ -1325,6 +1333,7 @@ export function spectrum(
   periods: number | null | undefined,
   samplesPerPeriod: number,
   peaks: number,
+  window?: SpectrumWindow | null,
 ): Spectrum;
 /** Phase map, Poincaré section and impact map; `samplesPerPeriod` 2 – 10 000 (at most 2 000 000
  * samples over the recorded periods).
@@ -1337,7 +1346,8 @@ export function maps(json: string, samplesPerPeriod: number): Maps;
  */
 export function motionType(json: string): MotionType;
 /**
- * One run for the single-pair panel: series, motion, maps and both spectra.
+ * One run for the single-pair panel: series, motion, maps and both spectra (with the window
+ * `spectrumWindow`, absent: rectangular).
  * @throws {Error} with `detail: ErrorDetail` when it fails (see `ErrorDetail`).
  */
 export function analyseScenario(
@@ -1347,6 +1357,7 @@ export function analyseScenario(
   mapSamplesPerPeriod: number,
   spectrumSamplesPerPeriod: number,
   onProgress: ProgressCallback,
+  spectrumWindow?: SpectrumWindow | null,
 ): AnalysisResult;
 /**
  * Validates a sweep document (`SweepDocument` as JSON text).
@@ -1692,6 +1703,10 @@ export interface SinglePanelState {
     phaseCoords: "gap" | "idler";
     /** Spectrum of the displacement (mm) or the velocity (mm/s). */
     spectrumSignal: "displacement" | "velocity";
+    /** The spectrum's window function (absent: rectangular). */
+    spectrumWindow?: SpectrumWindow;
+    /** The spectrum's amplitude axis (absent: linear). */
+    spectrumScale?: "linear" | "db" | "log";
   };
 }
 /** A bifurcation panel's state: the sweep (SI) and how it is drawn. */

@@ -151,7 +151,10 @@ pub fn draw_spectrum_with<DB: DrawingBackend>(
     let compare = b.is_some();
     let entries = super::phase::compare_entries(opts, designs.len(), "lines", "peaks");
     let (plot, legend) = super::phase::legend_strip(area, &entries, compare)?;
-    let caption = format!("Amplitude spectrum of the {what}");
+    let caption = match spec.window {
+        w if w.is_rectangular() => format!("Amplitude spectrum of the {what}"),
+        w => format!("Amplitude spectrum of the {what}, {} window", w.label()),
+    };
     let mut chart =
         Layout::analysis(18, 70).build_in(&plot, caption, 0.0..f_max, y0..y1, &window)?;
     let (x_desc, y_desc) = match scale {
@@ -186,7 +189,7 @@ pub fn draw_spectrum_with<DB: DrawingBackend>(
     let notes_w = if narrow {
         200.0
     } else {
-        style::text_width(NORMALISATION, 12)
+        style::text_width(&windowed(spec, NORMALISATION), 12)
     };
     let notes_box = PxBox::at((f64::from(lx + 10), f64::from(ly + 4)), (notes_w, 34.0));
     let to_y = |a: f64| scale.value(a);
@@ -313,6 +316,15 @@ fn peak_labels<DB: DrawingBackend>(
     Ok(())
 }
 
+/// The normalisation `text` as it reads for `spec`'s window: `2|X_k|/N` becomes
+/// `<window> window, 2|X_k|/Σw` when the samples were tapered.
+fn windowed(spec: &Spectrum, text: &str) -> String {
+    match spec.window {
+        w if w.is_rectangular() => text.to_string(),
+        w => text.replace("2|X_k|/N", &format!("{} window, 2|X_k|/Σw", w.label())),
+    }
+}
+
 /// Display units (mm, mm/s) per SI unit (m, m/s) of the amplitude.
 const SCALE: f64 = 1e3;
 
@@ -326,7 +338,8 @@ fn notes<DB: DrawingBackend>(
     narrow: bool,
 ) -> Result<(), ChartError> {
     if narrow {
-        label(area, "2|X_k|/N, mean removed", (lx, ly), 12, INK)?;
+        let short = windowed(spec, "2|X_k|/N, mean removed");
+        label(area, &short, (lx, ly), 12, INK)?;
         return label(
             area,
             &format!(
@@ -339,7 +352,7 @@ fn notes<DB: DrawingBackend>(
             INK,
         );
     }
-    label(area, NORMALISATION, (lx, ly), 12, INK)?;
+    label(area, &windowed(spec, NORMALISATION), (lx, ly), 12, INK)?;
     label(
         area,
         &format!(

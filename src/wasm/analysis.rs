@@ -14,7 +14,9 @@ use super::series::read_floats;
 use super::{parse_scenario, run, to_js, ThrownSlot, WasmError};
 use crate::analysis::maps::{maps as run_maps, Maps};
 use crate::analysis::motion::MotionType;
-use crate::analysis::spectrum::{spectrum as run_spectrum, Peak, Signal, Spectrum};
+use crate::analysis::spectrum::{
+    spectrum_windowed as run_spectrum, Peak, Signal, Spectrum, Window,
+};
 use crate::analysis::sweep::{
     continuation_point, map_cell, sweep_point, threshold_ratio, Direction, MapFile, RegimeMap,
     Start, Sweep, SweepFile, SweepPoint, SWEEP_PRESETS,
@@ -132,11 +134,12 @@ fn spectrum_object(spec: &Spectrum) -> Result<JsValue, WasmError> {
     };
     set(&obj, "signal", &JsValue::from_str(signal))?;
     set(&obj, "unit", &JsValue::from_str(unit))?;
-    set(
-        &obj,
-        "normalisation",
-        &JsValue::from_str(crate::chart::spectrum::NORMALISATION),
-    )?;
+    set(&obj, "window", &JsValue::from_str(spec.window.name()))?;
+    let normalisation = match spec.window {
+        Window::Rectangular => crate::chart::spectrum::NORMALISATION,
+        w => w.normalisation(),
+    };
+    set(&obj, "normalisation", &JsValue::from_str(normalisation))?;
     Ok(obj.into())
 }
 
@@ -161,6 +164,12 @@ fn spectrum_from(obj: &JsValue) -> Result<Spectrum, ChartError> {
             "spectrum.signal must be `displacement` or `velocity` (pass what spectrum() returned)"
                 .into(),
         )),
+    };
+    // Absent (a spectrum from before windows existed): rectangular.
+    let window = match get("window").and_then(|v| v.as_string()) {
+        None => Window::Rectangular,
+        Some(w) => Window::from_name(&w, "spectrum.window")
+            .map_err(|e| ChartError::Data(format!("{e} (pass what spectrum() returned)")))?,
     };
     let peaks: Vec<Peak> = match get("peaks") {
         Some(p) if js_sys::Array::is_array(&p) => js_sys::Array::from(&p)
@@ -188,6 +197,7 @@ fn spectrum_from(obj: &JsValue) -> Result<Spectrum, ChartError> {
         periods: count("periods", 1.0)?,
         samples_per_period: count("samplesPerPeriod", 0.0)?,
         signal,
+        window,
     })
 }
 
@@ -195,20 +205,29 @@ fn spectrum_of(
     sim: &Simulation,
     signal: Signal,
     periods: Option<u32>,
-    samples_per_period: u32,
-    peaks: u32,
+    (samples_per_period, peaks): (u32, u32),
+    window: Window,
 ) -> Result<JsValue, WasmError> {
-    let spec = run_spectrum(sim, signal, periods, samples_per_period, peaks as usize)?;
+    let spec = run_spectrum(
+        sim,
+        signal,
+        periods,
+        samples_per_period,
+        peaks as usize,
+        window,
+    )?;
     spectrum_object(&spec)
 }
 
 /// The amplitude spectrum of a scenario's recorded motion: `signal` `"displacement"` (m) or
 /// `"velocity"` (m/s), over the first `periods` recorded periods (`null`: the largest multiple
 /// of the motion's period within them, all of them when not periodic), sampled at
-/// `samplesPerPeriod` points per period, listing the `peaks` largest lines. Returns
-/// `{ frequencyHz, amplitude (Float64Array), peaks: [{ frequency_hz, amplitude }], resolutionHz,
-/// periods, samplesPerPeriod, signal, unit, normalisation }`; normalisation: single-sided
-/// amplitude `2|X_k|/N`, mean removed, a sine of amplitude a shows a line of height a.
+/// `samplesPerPeriod` points per period, tapered by `window` (rectangular: none), listing the
+/// `peaks` largest lines. Returns `{ frequencyHz, amplitude (Float64Array), peaks:
+/// [{ frequency_hz, amplitude }], resolutionHz, periods, samplesPerPeriod, signal, unit, window,
+/// normalisation }`; normalisation: single-sided amplitude `2|X_k|/N` (windowed: `2|X_k|/Σw`),
+/// mean removed, a sine of amplitude a (on a bin) shows a line of height a. No window:
+/// [`spectrum_windowed`] takes one.
 pub fn spectrum(
     json: &str,
     signal: &str,
@@ -216,10 +235,29 @@ pub fn spectrum(
     samples_per_period: u32,
     peaks: u32,
 ) -> Result<JsValue, WasmError> {
+    spectrum_windowed(
+        json,
+        signal,
+        periods,
+        samples_per_period,
+        peaks,
+        Window::Rectangular,
+    )
+}
+
+/// [`spectrum`] with the samples tapered by `window` (JS `spectrum(…, window)`).
+pub fn spectrum_windowed(
+    json: &str,
+    signal: &str,
+    periods: Option<u32>,
+    samples_per_period: u32,
+    peaks: u32,
+    window: Window,
+) -> Result<JsValue, WasmError> {
     let signal = parse_signal(signal)?;
     let s = parse_scenario(json)?;
     let sim = simulate_dense(&s, &mut |_, _| true)?;
-    spectrum_of(&sim, signal, periods, samples_per_period, peaks)
+    spectrum_of(&sim, signal, periods, (samples_per_period, peaks), window)
 }
 
 /// Checks a phase-map density `samples_per_period` (argument `arg`) against the run: 2 to
@@ -376,7 +414,7 @@ pub fn motion_type(json: &str) -> Result<JsValue, WasmError> {
 /// Everything the single-pair panel shows from one run: `{ series, motion, metrics, maps,
 /// spectra: { displacement, velocity } }` — `series` as `simulateSeries(json, periods,
 /// samplesPerPeriod)`, `motion` as `motionType`, `metrics` as `simulate`'s, `maps` as `maps(json, mapSamplesPerPeriod)`, the spectra as
-/// `spectrum(json, signal, null, spectrumSamplesPerPeriod, 8)`: over the largest multiple of the
+/// `spectrum(json, signal, null, spectrumSamplesPerPeriod, 8, spectrumWindow)`: over the largest multiple of the
 /// motion's period n within the recorded periods (all of them when not periodic), so subharmonic
 /// lines do not smear. `onProgress(done, total)` as for `simulateWithProgress`. The samplings
 /// are checked before the run; where the recorded periods are too many for the map's or the
@@ -389,6 +427,7 @@ pub fn analyse_scenario(
     map_samples_per_period: u32,
     spectrum_samples_per_period: u32,
     on_progress: &js_sys::Function,
+    spectrum_window: Window,
 ) -> Result<JsValue, WasmError> {
     let s = parse_scenario(json)?;
     if periods == 0 {
@@ -424,7 +463,13 @@ pub fn analyse_scenario(
         set(
             &spectra,
             k,
-            &spectrum_of(&sim, sig, None, spectrum_samples_per_period, 8)?,
+            &spectrum_of(
+                &sim,
+                sig,
+                None,
+                (spectrum_samples_per_period, 8),
+                spectrum_window,
+            )?,
         )?;
     }
     set(&obj, "spectra", &spectra.into())?;

@@ -151,7 +151,20 @@ pub fn time_response_svg(
 
 // ------------------------------------------------------------------ analysis
 
-/// JS `spectrum(json, signal, periods, samplesPerPeriod, peaks)`: [`analysis::spectrum`].
+/// A spectrum's window function (`arg`, optional): `"rectangular"` (also for `null` and
+/// `undefined`), `"hann"` or `"flat_top"`; anything else is an error naming `arg` and the names.
+fn spectrum_window(v: &JsValue, arg: &str) -> Result<crate::analysis::spectrum::Window, WasmError> {
+    if v.is_null() || v.is_undefined() {
+        return Ok(Default::default());
+    }
+    Ok(crate::analysis::spectrum::Window::from_name(
+        &name(v, arg)?,
+        arg,
+    )?)
+}
+
+/// JS `spectrum(json, signal, periods, samplesPerPeriod, peaks, window?)`:
+/// [`analysis::spectrum_windowed`].
 #[wasm_bindgen]
 pub fn spectrum(
     json: JsValue,
@@ -159,6 +172,7 @@ pub fn spectrum(
     periods: JsValue,
     samples_per_period: JsValue,
     peaks: JsValue,
+    window: JsValue,
 ) -> Result<JsValue, WasmError> {
     let json = scenario(&json)?;
     let signal = name(&signal, "signal")?;
@@ -170,7 +184,8 @@ pub fn spectrum(
         crate::analysis::spectrum::MAX_SAMPLES_PER_PERIOD,
     )?;
     let peaks = whole(&peaks, "peaks", 0, ANY)?;
-    analysis::spectrum(&json, &signal, periods, samples, peaks)
+    let window = spectrum_window(&window, "window")?;
+    analysis::spectrum_windowed(&json, &signal, periods, samples, peaks, window)
 }
 
 /// JS `maps(json, samplesPerPeriod)`: [`analysis::maps`].
@@ -188,7 +203,7 @@ pub fn motion_type(json: JsValue) -> Result<JsValue, WasmError> {
 }
 
 /// JS `analyseScenario(json, periods, samplesPerPeriod, mapSamplesPerPeriod,
-/// spectrumSamplesPerPeriod, onProgress)`: [`analysis::analyse_scenario`].
+/// spectrumSamplesPerPeriod, onProgress, spectrumWindow?)`: [`analysis::analyse_scenario`].
 #[wasm_bindgen(js_name = analyseScenario)]
 pub fn analyse_scenario(
     json: JsValue,
@@ -197,6 +212,7 @@ pub fn analyse_scenario(
     map_samples_per_period: JsValue,
     spectrum_samples_per_period: JsValue,
     on_progress: JsValue,
+    spectrum_window_: JsValue,
 ) -> Result<JsValue, WasmError> {
     let json = scenario(&json)?;
     let periods = whole(&periods, "periods", 1, ANY)?;
@@ -209,7 +225,8 @@ pub fn analyse_scenario(
         ANY,
     )?;
     let f = progress(&on_progress)?;
-    analysis::analyse_scenario(&json, periods, samples, map, spec, &f)
+    let window = spectrum_window(&spectrum_window_, "spectrumWindow")?;
+    analysis::analyse_scenario(&json, periods, samples, map, spec, &f, window)
 }
 
 /// JS `validateSweep(json)`: [`analysis::validate_sweep`].

@@ -87,8 +87,8 @@ pub use analysis::{
     analyse_scenario, bifurcation_svg_js, draw_bifurcation_js, draw_phase_map_js,
     draw_poincare_map_js, draw_regime_map_js, draw_spectrum_js, map_cells, maps, motion_type,
     phase_map_svg_js, poincare_map_svg_js, regime_map_svg_js, spectrum, spectrum_svg_js,
-    sweep_continuation, sweep_points, sweep_preset, sweep_preset_names, threshold_ratio_js,
-    validate_map, validate_sweep,
+    spectrum_windowed, sweep_continuation, sweep_points, sweep_preset, sweep_preset_names,
+    threshold_ratio_js, validate_map, validate_sweep,
 };
 
 pub use optim::{

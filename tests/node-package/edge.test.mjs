@@ -62,6 +62,7 @@ const text = (v) => ({ kind: 'text', v });
 const name = (v) => ({ kind: 'name', v });
 const whole = (v) => ({ kind: 'whole', v });
 const optWhole = (v) => ({ kind: 'optWhole', v });
+const optName = (v) => ({ kind: 'optName', v });
 const optNumber = (v) => ({ kind: 'optNumber', v });
 const fn = { kind: 'fn', v: go };
 const cv = { kind: 'canvas', v: canvas };
@@ -85,12 +86,12 @@ const exportsTable = {
   estimateWork: { json: text(table1) },
   drawTimeResponse: { canvas: cv, series: data(series), pixelRatio: optNumber(1), opts },
   timeResponseSvg: { series: data(series), width: whole(300), height: whole(200), opts },
-  spectrum: { json: text(table1), signal: name('displacement'), periods: optWhole(null), samplesPerPeriod: whole(64), peaks: whole(4) },
+  spectrum: { json: text(table1), signal: name('displacement'), periods: optWhole(null), samplesPerPeriod: whole(64), peaks: whole(4), window: optName('hann') },
   maps: { json: text(table1), samplesPerPeriod: whole(8) },
   motionType: { json: text(table1) },
   analyseScenario: {
     json: text(table1), periods: whole(1), samplesPerPeriod: whole(20), mapSamplesPerPeriod: whole(8),
-    spectrumSamplesPerPeriod: whole(64), onProgress: fn,
+    spectrumSamplesPerPeriod: whole(64), onProgress: fn, spectrumWindow: optName(null),
   },
   validateSweep: { json: text(sweep) },
   sweepPresetNames: {},
@@ -206,6 +207,8 @@ function valid(kind, value) {
       return typeof value === 'string' && value.length <= 256;
     case 'optWhole':
       return value === null || value === undefined;
+    case 'optName': // absent (the default), or a short string: what it names is checked below
+      return value === null || value === undefined || (typeof value === 'string' && value.length <= 256);
     case 'opts': // no options, or an empty object of them
       return value === null || value === undefined || (typeof value === 'object' && !Array.isArray(value) && Object.keys(value).length === 0);
     case 'optNumber':
@@ -295,6 +298,21 @@ test('a data argument holding an array longer than any export returns is refused
   cyclic.branches.push(cyclic);
   const c = thrown('bifurcationSvg', [cyclic, 'intensity', 'branch', 300, 200], 'a cyclic object');
   assert.match(c.message, /^data\.branches\[0\]/);
+});
+
+test('a spectrum window that is not one of the three is named with the allowed names', () => {
+  for (const [f, args, argName] of [
+    ['spectrum', [table1, 'displacement', null, 64, 4, 'hamming'], 'window'],
+    ['analyseScenario', [table1, 1, 20, 8, 64, go, 'Hann'], 'spectrumWindow'],
+  ]) {
+    const e = thrown(f, args, `${f} with ${argName} = a bad name`);
+    assert.ok(e.message.startsWith(`${argName} must be one of rectangular, hann, flat_top`), e.message);
+    assert.equal(e.detail?.path, argName);
+  }
+  // Absent and each name are accepted, and the result records the window.
+  for (const w of [undefined, null, 'rectangular', 'hann', 'flat_top']) {
+    assert.equal(r.spectrum(table1, 'displacement', null, 64, 4, w).window, w ?? 'rectangular');
+  }
 });
 
 test('a count of the right type but out of range is named by its argument', () => {

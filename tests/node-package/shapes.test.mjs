@@ -145,6 +145,7 @@ test('results of the single-pair exports match their declared types', () => {
 test('results of the analysis exports match their declared types', () => {
   check('spectrum', [table1, 'displacement', null, 64, 4]);
   check('spectrum', [table1, 'velocity', 10, 64, 4]);
+  check('spectrum', [table1, 'displacement', null, 64, 4, 'flat_top']);
   check('maps', [table1, 8]);
   check('motionType', [table1]);
   check('analyseScenario', [table1, 2, 50, 8, 64, go]);
