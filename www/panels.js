@@ -65,7 +65,7 @@ export const PANELS = [
     stateKey: 'scenario',
     stateWords: 'single-pair',
     documentWords: 'a scenario document',
-    view: { phaseCoords: ['gap', 'idler'], spectrumSignal: ['displacement', 'velocity'] },
+    view: { phaseCoords: ['gap', 'idler'], spectrumSignal: ['displacement', 'velocity'], spectrumWindow: ['rectangular', 'hann', 'flat_top'], spectrumScale: ['linear', 'db', 'log'] },
     autoRun: true,
     recognise: (doc) => Boolean(doc.pair && doc.excitation),
     charts: [
@@ -77,8 +77,13 @@ export const PANELS = [
     jobs: {
       'single.analyse': {
         doc: 'analyseScenario: one run with the series, maps, spectra and motion type',
-        fields: ['json', 'periods', 'samplesPerPeriod', 'mapSamplesPerPeriod', 'spectrumSamplesPerPeriod'],
+        fields: ['json', 'periods', 'samplesPerPeriod', 'mapSamplesPerPeriod', 'spectrumSamplesPerPeriod', 'spectrumWindow'],
         replies: ['progress', 'analysis'],
+      },
+      'single.spectra': {
+        doc: 'spectrum: both spectra of a scenario with another window function (after a run, when the Window select changes)',
+        fields: ['json', 'samplesPerPeriod', 'window'],
+        replies: ['spectra'],
       },
       'single.audio': {
         doc: 'renderAudio and audioWav: the sound of an audio document (Float32Array) and its WAV bytes',

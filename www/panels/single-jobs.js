@@ -18,6 +18,7 @@ export const handlers = {
         post({ type: 'progress', done, total });
         return true;
       },
+      msg.spectrumWindow,
     );
     const r = /** @type {any} */ (result);
     // The Float64Arrays' buffers are transferred, not copied.
@@ -25,5 +26,16 @@ export const handlers = {
       .concat(MAPS_ARRAYS.map((k) => r.maps[k].buffer))
       .concat(['displacement', 'velocity'].flatMap((s) => [r.spectra[s].frequencyHz.buffer, r.spectra[s].amplitude.buffer]));
     post({ type: 'analysis', result, elapsedMs: performance.now() - started }, transfer);
+  },
+  // Both spectra of a scenario with another window (the page asks when the Window select
+  // changes after a run): one run per signal, the motion itself unchanged.
+  'single.spectra'(wasm, msg, post) {
+    const result = {
+      displacement: wasm.spectrum(msg.json, 'displacement', null, msg.samplesPerPeriod, 8, msg.window),
+      velocity: wasm.spectrum(msg.json, 'velocity', null, msg.samplesPerPeriod, 8, msg.window),
+    };
+    const r = /** @type {any} */ (result);
+    const transfer = ['displacement', 'velocity'].flatMap((s) => [r[s].frequencyHz.buffer, r[s].amplitude.buffer]);
+    post({ type: 'spectra', result }, transfer);
   },
 };

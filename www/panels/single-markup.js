@@ -147,6 +147,11 @@ export const markup = `
         <option value="db">dB</option>
         <option value="log">log</option>
       </select>
+      <select id="spectrum-window" aria-label="Spectrum window function" class="inline-select" title="Window function (amplitude-corrected: a line on a bin keeps its height)">
+        <option value="rectangular">Rectangular</option>
+        <option value="hann">Hann</option>
+        <option value="flat_top">Flat-top</option>
+      </select>
     </h2>
     <div class="chart-box">
       <canvas id="spectrum-chart" class="chart" width="900" height="380" aria-label="Amplitude spectrum of the idler motion"></canvas>

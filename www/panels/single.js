@@ -329,6 +329,7 @@ export function init(ctx) {
     samplesPerPeriod: SAMPLES_PER_PERIOD,
     mapSamplesPerPeriod: MAP_SAMPLES_PER_PERIOD,
     spectrumSamplesPerPeriod: SPECTRUM_SAMPLES_PER_PERIOD,
+    spectrumWindow: $('spectrum-window').value,
   });
 
   /** The pinned designs still to run, at `chartPeriods` periods drawn (other periods: run again). */
@@ -470,7 +471,10 @@ export function init(ctx) {
   }
 
   function viewState(/** @type {number} */ chartPeriods) {
-    return { chartPeriods, phaseCoords: $('phase-coords').value, spectrumSignal: $('spectrum-signal').value };
+    return {
+      chartPeriods, phaseCoords: $('phase-coords').value, spectrumSignal: $('spectrum-signal').value,
+      spectrumWindow: $('spectrum-window').value, spectrumScale: $('spectrum-scale').value,
+    };
   }
 
   function finishRun() {
@@ -513,9 +517,15 @@ export function init(ctx) {
     const draws = [
       ['phase-chart', 0.47, 300, 520, (c, r, o) => wasm.drawPhaseMap(c, a.maps, $('phase-coords').value, r, withOpts(o, cmp.chartOpts((x) => x.maps)))],
       ['poincare-chart', 0.42, 280, 460, (c, r, o) => wasm.drawPoincareMap(c, a.maps, r, withOpts(o, cmp.chartOpts((x) => x.maps)))],
-      ['spectrum-chart', 0.42, 280, 460, (c, r, o) => wasm.drawSpectrum(c, a.spectra[$('spectrum-signal').value], null, r, withOpts(o, spectrumOpts()))],
+      ['spectrum-chart', 0.42, 280, 460, (c, r, o) => wasm.drawSpectrum(c, shownSpectrum(a), null, r, withOpts(o, spectrumOpts()))],
     ];
     for (const [id, ratio, min, max, draw] of draws) {
+      // A result without the selected window's spectra (the window changed during a run, or a
+      // pinned design ran before): the chart waits for them; ensureSpectra computes and redraws.
+      if (id === 'spectrum-chart' && !spectraReady()) {
+        if (!state.running) setTimeout(ensureSpectra, 0);
+        continue;
+      }
       const c = $(id);
       fitCanvas(c, ratio, min, max);
       try {
@@ -529,7 +539,71 @@ export function init(ctx) {
   /** The spectrum's options: its amplitude scale, and design B when comparing. */
   /** The zoom window `o` of www/lib/charts.js merged with design B's options, or undefined. */
   const withOpts = (/** @type {any} */ o, /** @type {any} */ extra) => (o || extra ? { ...(o ?? {}), ...(extra ?? {}) } : undefined);
-  const spectrumOpts = () => ({ scale: $('spectrum-scale').value, ...(cmp.chartOpts((x) => x.spectra[$('spectrum-signal').value]) || {}) });
+  const spectrumOpts = () => ({ scale: $('spectrum-scale').value, ...(cmp.chartOpts(shownSpectrum) || {}) });
+
+  // ---------------------------------------------------------------- the spectrum's window
+
+  /**
+   * A result's spectra with the window of the Window select: the run's own (`spectra`, computed
+   * with the window the run was sent with) or those computed since for another window
+   * (`windowed[window]`, from the `single.spectra` job); null while not computed.
+   */
+  function spectraOf(/** @type {any} */ r) {
+    const w = $('spectrum-window').value;
+    if (!r) return null;
+    if ((r.spectra.displacement.window ?? 'rectangular') === w) return r.spectra;
+    return r.windowed?.[w] ?? null;
+  }
+  /** The spectrum the chart, the peaks table and the exports show of result `r`. */
+  const shownSpectrum = (/** @type {any} */ r) => spectraOf(r)?.[$('spectrum-signal').value] ?? null;
+
+  /** The results shown (the form's last run, and A and B when compared), each with its document. */
+  function shownResults() {
+    const out = [];
+    if (state.lastAnalysis && state.lastJson) out.push({ doc: state.lastJson, result: state.lastAnalysis });
+    const pr = cmp.pair();
+    for (const d of pr ? [pr.a, pr.b] : []) if (d.result && !out.some((o) => o.result === d.result)) out.push({ doc: d.doc, result: d.result });
+    return out;
+  }
+  const spectraReady = () => shownResults().every((o) => spectraOf(o.result));
+
+  /**
+   * Computes the spectra with the selected window of every result shown that lacks them (one
+   * `single.spectra` job each: the spectrum only, the series and maps stay), then shows them.
+   * Nothing to compute: shows them at once.
+   */
+  function ensureSpectra() {
+    const w = $('spectrum-window').value;
+    const need = shownResults().filter((o) => !spectraOf(o.result));
+    if (need.length === 0) {
+      showPeaks();
+      drawAnalysis();
+      return;
+    }
+    if (state.running || !pool.ready) return; // the run under way, or the next, is sent with the window
+    state.running = true;
+    runButton.disabled = true;
+    cancelButton.disabled = false;
+    setStatus(`Computing the ${w === 'flat_top' ? 'flat-top' : w} spectra…`);
+    const jobs = need.map((o) => ({ type: 'single.spectra', json: o.doc, samplesPerPeriod: SPECTRUM_SAMPLES_PER_PERIOD, window: w }));
+    pool.run(jobs, {
+      onReply(msg, k) {
+        if (msg.type === 'spectra') need[k].result.windowed = { ...(need[k].result.windowed || {}), [w]: msg.result };
+      },
+    }).then(() => {
+      finishRun();
+      setStatus(`Done: the ${w === 'flat_top' ? 'flat-top' : w} spectra.`);
+      if (state.lastShown) {
+        state.lastShown = { ...state.lastShown, view: { ...state.lastShown.view, spectrumWindow: w } };
+        ctx.shown(withPins(state.lastShown));
+      }
+      ensureSpectra();
+    }).catch((e) => {
+      if (e instanceof Cancelled) return;
+      finishRun();
+      setStatus(`The spectra did not compute: ${failureWords(e)}`, true);
+    });
+  }
 
   /** The result the charts draw first: design A's when A and B are compared, else the last run's. */
   const drawn = () => cmp.primary(state.lastAnalysis);
@@ -555,7 +629,8 @@ export function init(ctx) {
   function showPeaks() {
     const a = state.lastAnalysis;
     if (!a) return;
-    const spec = a.spectra[$('spectrum-signal').value];
+    const spec = shownSpectrum(a);
+    if (!spec) return;
     const unit = spec.signal === 'velocity' ? 'mm/s' : 'mm';
     $('peaks-unit').textContent = unit;
     const base = spec.resolutionHz * spec.periods;
@@ -594,7 +669,7 @@ export function init(ctx) {
   };
   exportResult('single-impacts-csv', 'impacts.csv', 'text/csv', () => impactsCsv(state.lastSeries));
   exportResult('single-series-csv', 'time-series.csv', 'text/csv', () => seriesCsv(state.lastSeries));
-  exportResult('single-spectrum-csv', 'spectrum.csv', 'text/csv', () => spectrumCsv(state.lastAnalysis.spectra[$('spectrum-signal').value], state.lastSeries.period));
+  exportResult('single-spectrum-csv', 'spectrum.csv', 'text/csv', () => spectrumCsv(shownSpectrum(state.lastAnalysis), state.lastSeries.period));
   exportResult('single-json', 'single-pair-result.json', 'application/json', resultJson);
 
   /** The whole last result in SI, with the units named. */
@@ -603,7 +678,7 @@ export function init(ctx) {
     const a = state.lastAnalysis;
     const arr = (/** @type {ArrayLike<number>} */ v) => Array.from(v);
     const spectrum = (/** @type {any} */ sp) => ({
-      signal: sp.signal, unit: sp.signal === 'velocity' ? 'm/s' : 'm', periods: sp.periods, samplesPerPeriod: sp.samplesPerPeriod,
+      signal: sp.signal, unit: sp.signal === 'velocity' ? 'm/s' : 'm', window: sp.window ?? 'rectangular', periods: sp.periods, samplesPerPeriod: sp.samplesPerPeriod,
       resolutionHz: sp.resolutionHz, normalisation: sp.normalisation, peaks: sp.peaks, frequencyHz: arr(sp.frequencyHz), amplitude: arr(sp.amplitude),
     });
     const out = {
@@ -618,7 +693,8 @@ export function init(ctx) {
       impactCount: s.impactCount,
       impactsDrawn: { t: arr(s.impactT), flank: arr(s.impactFlank), x: arr(s.impactX), intensity: arr(s.impactIntensity) },
       series: { t: arr(s.t), x: arr(s.x), y: arr(s.y), yPlusBacklash: arr(s.yPlusBacklash) },
-      spectra: { displacement: spectrum(a.spectra.displacement), velocity: spectrum(a.spectra.velocity) },
+      // The spectra with the window shown (the run's own while the other window's compute).
+      spectra: { displacement: spectrum((spectraOf(a) || a.spectra).displacement), velocity: spectrum((spectraOf(a) || a.spectra).velocity) },
     };
     return `${JSON.stringify(out, null, 1)}\n`;
   }
@@ -645,6 +721,8 @@ export function init(ctx) {
     drawAnalysis();
   });
   $('spectrum-scale').addEventListener('change', drawAnalysis);
+  // Another window: the spectra only, computed once per window and result (ensureSpectra).
+  $('spectrum-window').addEventListener('change', ensureSpectra);
   $('add-harmonic').addEventListener('click', () => {
     harmonics.add(null);
     validate();
@@ -687,6 +765,8 @@ export function init(ctx) {
       if (n !== undefined) $('chart_periods').value = String(n);
       if (view.phaseCoords) $('phase-coords').value = view.phaseCoords;
       if (view.spectrumSignal) $('spectrum-signal').value = view.spectrumSignal;
+      $('spectrum-window').value = view.spectrumWindow || 'rectangular';
+      $('spectrum-scale').value = view.spectrumScale || 'linear';
       validate();
     },
     run() {
@@ -717,8 +797,8 @@ export function init(ctx) {
       'spectrum-chart': {
         title: 'spectrum',
         file: 'spectrum',
-        svg: (w, h) => wasm.spectrumSvg(analysis().spectra[$('spectrum-signal').value], null, w, h, spectrumOpts()),
-        points: () => spectrumPoints(analysis().spectra[$('spectrum-signal').value]),
+        svg: (w, h) => wasm.spectrumSvg(shownSpectrum(analysis()), null, w, h, spectrumOpts()),
+        points: () => spectrumPoints(shownSpectrum(analysis())),
       },
     },
   };
