@@ -669,7 +669,9 @@ export function init(ctx) {
   };
   exportResult('single-impacts-csv', 'impacts.csv', 'text/csv', () => impactsCsv(state.lastSeries));
   exportResult('single-series-csv', 'time-series.csv', 'text/csv', () => seriesCsv(state.lastSeries));
-  exportResult('single-spectrum-csv', 'spectrum.csv', 'text/csv', () => spectrumCsv(shownSpectrum(state.lastAnalysis), state.lastSeries.period));
+  // The spectrum shown (the run's own while another window's spectra compute).
+  const exported = () => shownSpectrum(state.lastAnalysis) || state.lastAnalysis.spectra[$('spectrum-signal').value];
+  exportResult('single-spectrum-csv', 'spectrum.csv', 'text/csv', () => spectrumCsv(exported(), state.lastSeries.period));
   exportResult('single-json', 'single-pair-result.json', 'application/json', resultJson);
 
   /** The whole last result in SI, with the units named. */
