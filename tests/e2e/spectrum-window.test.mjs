@@ -65,7 +65,7 @@ async function shoot(page, target, name) {
   for (const width of [1300, 360]) {
     await page.setViewportSize({ width, height: 900 });
     await page.waitForTimeout(400); // the resize redraw (150 ms debounce)
-    await page.locator('#spectrum-chart').closest('.panel').screenshot({ path: path.join(shots, `spectrum-window-${name}-${width}-${target.name}.png`) });
+    await page.locator('.chart-panel', { has: page.locator('#spectrum-chart') }).screenshot({ path: path.join(shots, `spectrum-window-${name}-${width}-${target.name}.png`) });
   }
   await page.setViewportSize({ width: 1300, height: 900 });
   await page.waitForTimeout(400);

@@ -578,6 +578,7 @@ export function init(ctx) {
     if (need.length === 0) {
       showPeaks();
       drawAnalysis();
+      spectrumViewShown();
       return;
     }
     if (state.running || !pool.ready) return; // the run under way, or the next, is sent with the window
@@ -593,16 +594,20 @@ export function init(ctx) {
     }).then(() => {
       finishRun();
       setStatus(`Done: the ${w === 'flat_top' ? 'flat-top' : w} spectra.`);
-      if (state.lastShown) {
-        state.lastShown = { ...state.lastShown, view: { ...state.lastShown.view, spectrumWindow: w } };
-        ctx.shown(withPins(state.lastShown));
-      }
       ensureSpectra();
     }).catch((e) => {
       if (e instanceof Cancelled) return;
       finishRun();
       setStatus(`The spectra did not compute: ${failureWords(e)}`, true);
     });
+  }
+
+  /** The link and saved state of the result shown take the spectrum's selects as they now are. */
+  function spectrumViewShown() {
+    if (!state.lastShown) return;
+    const view = { spectrumSignal: $('spectrum-signal').value, spectrumWindow: $('spectrum-window').value, spectrumScale: $('spectrum-scale').value };
+    state.lastShown = { ...state.lastShown, view: { ...state.lastShown.view, ...view } };
+    ctx.shown(withPins(state.lastShown));
   }
 
   /** The result the charts draw first: design A's when A and B are compared, else the last run's. */
@@ -721,8 +726,12 @@ export function init(ctx) {
   $('spectrum-signal').addEventListener('change', () => {
     showPeaks();
     drawAnalysis();
+    spectrumViewShown();
   });
-  $('spectrum-scale').addEventListener('change', drawAnalysis);
+  $('spectrum-scale').addEventListener('change', () => {
+    drawAnalysis();
+    spectrumViewShown();
+  });
   // Another window: the spectra only, computed once per window and result (ensureSpectra).
   $('spectrum-window').addEventListener('change', ensureSpectra);
   $('add-harmonic').addEventListener('click', () => {
