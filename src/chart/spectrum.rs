@@ -153,7 +153,17 @@ pub fn draw_spectrum_with<DB: DrawingBackend>(
     let (plot, legend) = super::phase::legend_strip(area, &entries, compare)?;
     let caption = match spec.window {
         w if w.is_rectangular() => format!("Amplitude spectrum of the {what}"),
-        w => format!("Amplitude spectrum of the {what}, {} window", w.label()),
+        // The window named at any width: the signal's symbol alone where the words do not fit.
+        w => {
+            let long = format!("Amplitude spectrum of the {what}, {} window", w.label());
+            let room = f64::from(plot.dim_in_pixel().0) - 24.0;
+            let symbol = what.rsplit(' ').next().unwrap_or(what);
+            if style::text_width(&long, 18) <= room {
+                long
+            } else {
+                format!("Spectrum of {symbol}, {} window", w.label())
+            }
+        }
     };
     let mut chart =
         Layout::analysis(18, 70).build_in(&plot, caption, 0.0..f_max, y0..y1, &window)?;
@@ -316,12 +326,16 @@ fn peak_labels<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The normalisation `text` as it reads for `spec`'s window: `2|X_k|/N` becomes
-/// `<window> window, 2|X_k|/Σw` when the samples were tapered.
+/// The normalisation `text` as it reads for `spec`'s window: led by `<window> window, ` and
+/// `2|X_k|/N` read as `2|X_k|/Σw` when the samples were tapered.
 fn windowed(spec: &Spectrum, text: &str) -> String {
     match spec.window {
         w if w.is_rectangular() => text.to_string(),
-        w => text.replace("2|X_k|/N", &format!("{} window, 2|X_k|/Σw", w.label())),
+        w => format!(
+            "{} window, {}",
+            w.label(),
+            text.replace("2|X_k|/N", "2|X_k|/Σw")
+        ),
     }
 }
 
