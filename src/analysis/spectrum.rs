@@ -145,7 +145,7 @@ impl Window {
                 "Hann window, amplitude-corrected: 2|X_k|/Σw (|X_N/2|/Σw at Nyquist), mean removed; a sinusoid of amplitude a on a bin shows a line of height a, 1.42 dB less half-way between bins"
             }
             Window::FlatTop => {
-                "flat-top window, amplitude-corrected: 2|X_k|/Σw (|X_N/2|/Σw at Nyquist), mean removed; a sinusoid of amplitude a shows a line of height a within 0.01 dB at any frequency"
+                "Flat-top window, amplitude-corrected: 2|X_k|/Σw (|X_N/2|/Σw at Nyquist), mean removed; a sinusoid of amplitude a shows a line of height a within 0.01 dB at any frequency"
             }
         }
     }
