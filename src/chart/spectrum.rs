@@ -151,7 +151,20 @@ pub fn draw_spectrum_with<DB: DrawingBackend>(
     let compare = b.is_some();
     let entries = super::phase::compare_entries(opts, designs.len(), "lines", "peaks");
     let (plot, legend) = super::phase::legend_strip(area, &entries, compare)?;
-    let caption = format!("Amplitude spectrum of the {what}");
+    let caption = match spec.window {
+        w if w.is_rectangular() => format!("Amplitude spectrum of the {what}"),
+        // The window named at any width: the signal's symbol alone where the words do not fit.
+        w => {
+            let long = format!("Amplitude spectrum of the {what}, {} window", w.label());
+            let room = f64::from(plot.dim_in_pixel().0) - 24.0;
+            let symbol = what.rsplit(' ').next().unwrap_or(what);
+            if style::text_width(&long, 18) <= room {
+                long
+            } else {
+                format!("Spectrum of {symbol}, {} window", w.label())
+            }
+        }
+    };
     let mut chart =
         Layout::analysis(18, 70).build_in(&plot, caption, 0.0..f_max, y0..y1, &window)?;
     let (x_desc, y_desc) = match scale {
@@ -186,7 +199,7 @@ pub fn draw_spectrum_with<DB: DrawingBackend>(
     let notes_w = if narrow {
         200.0
     } else {
-        style::text_width(NORMALISATION, 12)
+        style::text_width(&windowed(spec, NORMALISATION), 12)
     };
     let notes_box = PxBox::at((f64::from(lx + 10), f64::from(ly + 4)), (notes_w, 34.0));
     let to_y = |a: f64| scale.value(a);
@@ -313,6 +326,19 @@ fn peak_labels<DB: DrawingBackend>(
     Ok(())
 }
 
+/// The normalisation `text` as it reads for `spec`'s window: led by `<window> window, ` and
+/// `2|X_k|/N` read as `2|X_k|/Σw` when the samples were tapered.
+fn windowed(spec: &Spectrum, text: &str) -> String {
+    match spec.window {
+        w if w.is_rectangular() => text.to_string(),
+        w => format!(
+            "{} window, {}",
+            w.label(),
+            text.replace("2|X_k|/N", "2|X_k|/Σw")
+        ),
+    }
+}
+
 /// Display units (mm, mm/s) per SI unit (m, m/s) of the amplitude.
 const SCALE: f64 = 1e3;
 
@@ -326,7 +352,8 @@ fn notes<DB: DrawingBackend>(
     narrow: bool,
 ) -> Result<(), ChartError> {
     if narrow {
-        label(area, "2|X_k|/N, mean removed", (lx, ly), 12, INK)?;
+        let short = windowed(spec, "2|X_k|/N, mean removed");
+        label(area, &short, (lx, ly), 12, INK)?;
         return label(
             area,
             &format!(
@@ -339,7 +366,7 @@ fn notes<DB: DrawingBackend>(
             INK,
         );
     }
-    label(area, NORMALISATION, (lx, ly), 12, INK)?;
+    label(area, &windowed(spec, NORMALISATION), (lx, ly), 12, INK)?;
     label(
         area,
         &format!(
@@ -424,6 +451,7 @@ mod tests {
             periods: 5,
             samples_per_period: 64,
             signal: Signal::Velocity,
+            window: Default::default(),
         };
         let (w, h) = (800, 400);
         for (max_hz, f_max) in [
@@ -491,6 +519,7 @@ mod tests {
             periods: 5,
             samples_per_period: 64,
             signal: Signal::Displacement,
+            window: Default::default(),
         }
     }
 
@@ -593,6 +622,7 @@ mod tests {
             periods: 1,
             samples_per_period: 8,
             signal: Signal::Displacement,
+            window: Default::default(),
         };
         assert!(matches!(
             spectrum_svg(&spec, 800, 400),
