@@ -1100,7 +1100,10 @@ export type AlgorithmResult = AlgorithmRun | FailedRun;
 
 // ============================================================================ chart inputs
 
-/** `drawBifurcation`'s data: points as `sweepPoints` returns them (any subset, any order). */
+/** `drawBifurcation`'s data: each branch's points as objects (`decodeSweepPoints`' points, any
+ * subset, any order), or as the typed chunks `sweepPoints` returned (`columns`, drawn entry
+ * after entry in the order given: the same chart as their decoded points, with no JS value read
+ * per point or impact). */
 export interface BifurcationData {
   /** Scenario path of the swept parameter. */
   parameter: ParameterPath;
@@ -1108,18 +1111,34 @@ export interface BifurcationData {
   from?: number | null;
   /** Last value of the sweep, SI. */
   to?: number | null;
-  branches: Array<{
-    direction: "forward" | "backward";
-    points: Array<Pick<SweepPoint, "value" | "intensity" | "x"> & { motion: Pick<MotionType, "class"> }>;
-  }>;
+  branches: Array<BifurcationPointsBranch | BifurcationColumnsBranch>;
   /** Continued branches of periodic orbits over the same parameter, drawn over the points
    * (stable solid, unstable dashed, bifurcations marked). */
   continuation?: ContinuedChartData | null;
 }
 
-/** `drawRegimeMap`'s data: cells row-major (y outer) as `mapCells` returns them, `null` where
- * not computed yet. */
-export interface RegimeMapData {
+/** A branch of `BifurcationData` with its points as objects. */
+export interface BifurcationPointsBranch {
+  direction: "forward" | "backward";
+  points: Array<Pick<SweepPoint, "value" | "intensity" | "x"> & { motion: Pick<MotionType, "class"> }>;
+  columns?: undefined;
+}
+
+/** A branch of `BifurcationData` with its points as `sweepPoints` chunks (what the chart reads:
+ * `value`, `impact_offsets`, `intensity`, `x`, `motion.classes`, `motion.class`). */
+export interface BifurcationColumnsBranch {
+  direction: "forward" | "backward";
+  columns: Array<Pick<SweepPointColumns, "value" | "impact_offsets" | "intensity" | "x"> & { motion: Pick<MotionColumns, "classes" | "class"> }>;
+  points?: undefined;
+}
+
+/** `drawRegimeMap`'s data: cells row-major (y outer) as `decodeMapCells` gives them, `null` where
+ * not computed yet; or, instead of `cells`, `columns`: the typed chunks `mapCells` returned,
+ * placed by their `index` (each cell at most once, the others pending), the same chart. */
+export type RegimeMapData = RegimeMapCells | RegimeMapColumns;
+
+/** `RegimeMapData` with its cells as objects. */
+export interface RegimeMapCells {
   /** Scenario paths of the x and y parameters. */
   parameters: [ParameterPath, ParameterPath];
   /** x values, SI. */
@@ -1127,6 +1146,23 @@ export interface RegimeMapData {
   /** y values, SI. */
   y: number[];
   cells: Array<Pick<MapCell, "motion" | "threshold_ratio"> | null>;
+  columns?: undefined;
+}
+
+/** `RegimeMapData` with its cells as `mapCells` chunks (what the chart reads: `index`,
+ * `threshold_ratio`, and of `motion` `classes`, `class`, `impacts_per_period`, `period`,
+ * `lyapunov_per_period`, `max_abs_intensity`). */
+export interface RegimeMapColumns {
+  /** Scenario paths of the x and y parameters. */
+  parameters: [ParameterPath, ParameterPath];
+  /** x values, SI. */
+  x: number[];
+  /** y values, SI. */
+  y: number[];
+  columns: Array<Pick<MapCellColumns, "index" | "threshold_ratio"> & {
+    motion: Pick<MotionColumns, "classes" | "class" | "impacts_per_period" | "period" | "lyapunov_per_period" | "max_abs_intensity">;
+  }>;
+  cells?: undefined;
 }
 
 /** `drawGearboxTotals`' data: a `gearbox` result (extra fields are ignored). */

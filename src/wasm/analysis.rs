@@ -9,19 +9,24 @@
 
 use super::args::{chart_opts, ChartOpts, COMMON_OPTS, COMPARE_OPTS};
 use super::batch::{f64s, index32, set as set_js, u32s, u8s, MotionColumns};
-use super::draw::{named, named_b, on_canvas, to_svg, Chart};
+use super::draw::{self, named, named_b, on_canvas, to_svg, Chart};
 use super::series::read_floats;
 use super::{parse_scenario, run, to_js, ThrownSlot, WasmError};
 use crate::analysis::maps::{maps as run_maps, Maps};
 use crate::analysis::motion::MotionType;
 use crate::analysis::spectrum::{spectrum as run_spectrum, Peak, Signal, Spectrum};
+use crate::analysis::sweep::MAX_CELLS;
 use crate::analysis::sweep::{
     continuation_point, map_cell, sweep_point, threshold_ratio, Direction, MapFile, RegimeMap,
     Start, Sweep, SweepFile, SweepPoint, SWEEP_PRESETS,
 };
-use crate::chart::bifurcation::draw_bifurcation_with;
+use crate::chart::bifurcation::{
+    draw_bifurcation_with, BifurcationBranch, BifurcationPoint, PointMotion,
+};
+use crate::chart::overlay::Continued;
 use crate::chart::phase::{draw_phase_map_with, draw_poincare_map_with};
 use crate::chart::regime::draw_regime_map_with;
+use crate::chart::regime::{CellMotion, RegimeCell};
 use crate::chart::spectrum::{draw_spectrum_with, AmplitudeScale};
 use crate::chart::{
     axis_display, BifurcationData, ChartError, ChartOptions, Colouring, Metric, PhaseCoords,
@@ -33,7 +38,7 @@ use crate::model::Scenario;
 use crate::solver::Simulation;
 use js_sys::{Float64Array, Object, Reflect};
 use plotters::prelude::DrawingBackend;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
 /// Largest number of sweep values or map cells one `sweepPoints` / `mapCells` call computes.
@@ -961,24 +966,125 @@ fn bifurcation_chart(
     let o = chart_opts(opts, &COMMON_OPTS)?;
     let quantity = Quantity::parse(quantity)?;
     let colouring = Colouring::parse(colouring)?;
-    let data: BifurcationData = serde_wasm_bindgen::from_value(data).map_err(|e| {
-        named(
-            ChartError::Data(format!(
-                "not bifurcation data ({{ parameter, branches: [{{ direction, points }}] }}): {e}"
-            )),
-            "data",
-        )
-    })?;
     Ok(BifurcationChart {
-        data,
+        data: bifurcation_data(&data)?,
         quantity,
         colouring,
         opts: o.chart(),
     })
 }
 
+/// A branch of `drawBifurcation`'s data as serde reads it: its points as objects, or none when
+/// it gives them as typed `columns` (read apart, by [`sweep_columns`]).
+#[derive(Deserialize)]
+struct BranchIn {
+    direction: String,
+    #[serde(default)]
+    points: Option<Vec<BifurcationPoint>>,
+}
+
+/// `drawBifurcation`'s data as serde reads it (the branches' `columns` are not touched).
+#[derive(Deserialize)]
+struct BifurcationIn {
+    parameter: String,
+    #[serde(default)]
+    from: Option<f64>,
+    #[serde(default)]
+    to: Option<f64>,
+    branches: Vec<BranchIn>,
+    #[serde(default)]
+    continuation: Option<Continued>,
+}
+
+/// The bifurcation data of the `data` argument, each branch's points given as objects
+/// (`points`, as `decodeSweepPoints` gives them) or as typed columns (`columns`, the chunks
+/// `sweepPoints` returned, drawn in the order given): the same chart either way.
+fn bifurcation_data(data: &JsValue) -> Result<BifurcationData, WasmError> {
+    let head: BifurcationIn = serde_wasm_bindgen::from_value(data.clone()).map_err(|e| {
+        named(
+            ChartError::Data(format!(
+                "not bifurcation data ({{ parameter, branches: [{{ direction, points or columns }}] }}): {e}"
+            )),
+            "data",
+        )
+    })?;
+    let js_branches = draw::field(data, "branches", "data")?;
+    let mut branches = Vec::with_capacity(head.branches.len());
+    for (i, b) in head.branches.into_iter().enumerate() {
+        let path = format!("data.branches[{i}]");
+        let columns = draw::field(
+            &Reflect::get_u32(&js_branches, i as u32).unwrap_or_default(),
+            "columns",
+            &path,
+        )?;
+        let points = match (b.points, columns.is_undefined() || columns.is_null()) {
+            (Some(p), true) => p,
+            (None, false) => sweep_columns(&columns, &format!("{path}.columns"))?,
+            (Some(_), false) => {
+                return Err(draw::bad_column(&path, "give points or columns, not both"))
+            }
+            (None, true) => {
+                return Err(draw::bad_column(
+                    &path,
+                    "needs points (objects) or columns (the chunks sweepPoints returned)",
+                ))
+            }
+        };
+        branches.push(BifurcationBranch {
+            direction: b.direction,
+            points,
+        });
+    }
+    Ok(BifurcationData {
+        parameter: head.parameter,
+        from: head.from,
+        to: head.to,
+        branches,
+        continuation: head.continuation,
+    })
+}
+
+/// The points of `sweepPoints` chunks (`chunks`, at `path`), entry after entry: each column is
+/// copied once, and every offset and class code is checked.
+fn sweep_columns(chunks: &JsValue, path: &str) -> Result<Vec<BifurcationPoint>, WasmError> {
+    let mut points = Vec::new();
+    for (c, chunk) in draw::chunks(chunks, path)?.iter().enumerate() {
+        let p = format!("{path}[{c}]");
+        let value = draw::column_f64(chunk, "value", &p)?;
+        let offsets = draw::column_u32(chunk, "impact_offsets", &p)?;
+        let intensity = draw::column_f64(chunk, "intensity", &p)?;
+        let x = draw::column_f64(chunk, "x", &p)?;
+        let n = value.len();
+        draw::check_count(&p, "impact_offsets", offsets.len(), n + 1)?;
+        draw::check_count(&p, "x", x.len(), intensity.len())?;
+        let motion = draw::field(chunk, "motion", &p)?;
+        let classes = draw::column_classes(&motion, &format!("{p}.motion"), n)?;
+        for (k, class) in classes.into_iter().enumerate() {
+            let (a, b) = (offsets[k] as usize, offsets[k + 1] as usize);
+            if a > b || b > intensity.len() {
+                return Err(draw::bad_column(
+                    &format!("{p}.impact_offsets[{k}]"),
+                    format!(
+                        "must be non-decreasing and at most {} (the impacts held)",
+                        intensity.len()
+                    ),
+                ));
+            }
+            points.push(BifurcationPoint {
+                value: value[k],
+                intensity: intensity[a..b].to_vec(),
+                x: x[a..b].to_vec(),
+                motion: PointMotion { class },
+            });
+        }
+    }
+    Ok(points)
+}
+
 /// Draws a bifurcation diagram from `{ parameter (path), from?, to? (SI), branches: [{
-/// direction, points }] }` (points as `sweepPoints` returns them, any order, any subset):
+/// direction, points }] }` (points as `decodeSweepPoints` gives them, any order, any subset; or
+/// a branch `{ direction, columns }` with the typed chunks `sweepPoints` returned, drawn entry
+/// after entry in the order given, the same chart as their decoded points):
 /// `quantity` `"intensity"` (I, N·s) or `"displacement"` (X, mm); `colouring` `"branch"`
 /// (forward blue, backward orange) or `"motion"` (by motion class, with a legend); an optional
 /// `continuation` (a `continueOrbits` result of the same parameter) is drawn over the points
@@ -1029,23 +1135,131 @@ impl Chart for RegimeChart {
 fn regime_chart(data: JsValue, metric: &str, opts: &JsValue) -> Result<RegimeChart, WasmError> {
     let o = chart_opts(opts, &COMMON_OPTS)?;
     let metric = Metric::parse(metric)?;
-    let data: RegimeData = serde_wasm_bindgen::from_value(data).map_err(|e| {
-        named(
-            ChartError::Data(format!(
-                "not regime-map data ({{ parameters, x, y, cells }}): {e}"
-            )),
-            "data",
-        )
-    })?;
     Ok(RegimeChart {
-        data,
+        data: regime_data(&data)?,
         metric,
         opts: o.chart(),
     })
 }
 
+/// `drawRegimeMap`'s data as serde reads it: the cells as objects, or none when the data gives
+/// them as typed `columns` (read apart, by [`map_columns`]).
+#[derive(Deserialize)]
+struct RegimeIn {
+    parameters: (String, String),
+    x: Vec<f64>,
+    y: Vec<f64>,
+    #[serde(default)]
+    cells: Option<Vec<Option<RegimeCell>>>,
+}
+
+/// The regime-map data of the `data` argument, its cells given as objects (`cells`, row-major,
+/// `null` pending) or as typed columns (`columns`, the chunks `mapCells` returned; cells no
+/// chunk holds are pending): the same chart either way.
+fn regime_data(data: &JsValue) -> Result<RegimeData, WasmError> {
+    let head: RegimeIn = serde_wasm_bindgen::from_value(data.clone()).map_err(|e| {
+        named(
+            ChartError::Data(format!(
+                "not regime-map data ({{ parameters, x, y, cells or columns }}): {e}"
+            )),
+            "data",
+        )
+    })?;
+    let columns = draw::field(data, "columns", "data")?;
+    let cells = match (head.cells, columns.is_undefined() || columns.is_null()) {
+        (Some(c), true) => c,
+        (None, false) => {
+            let n = head.x.len().saturating_mul(head.y.len());
+            if n as u64 > MAX_CELLS {
+                return Err(draw::bad_column(
+                    "data",
+                    format!("holds {n} cells (x × y), more than a map's {MAX_CELLS}"),
+                ));
+            }
+            map_columns(&columns, "data.columns", n)?
+        }
+        (Some(_), false) => {
+            return Err(draw::bad_column("data", "give cells or columns, not both"))
+        }
+        (None, true) => {
+            return Err(draw::bad_column(
+                "data",
+                "needs cells (objects) or columns (the chunks mapCells returned)",
+            ))
+        }
+    };
+    Ok(RegimeData {
+        parameters: head.parameters,
+        x: head.x,
+        y: head.y,
+        cells,
+    })
+}
+
+/// The `n` cells of a map from `mapCells` chunks (`chunks`, at `path`), placed by their `index`
+/// (each cell at most once); the others pending.
+fn map_columns(
+    chunks: &JsValue,
+    path: &str,
+    n: usize,
+) -> Result<Vec<Option<RegimeCell>>, WasmError> {
+    let mut cells: Vec<Option<RegimeCell>> = vec![None; n];
+    for (c, chunk) in draw::chunks(chunks, path)?.iter().enumerate() {
+        let p = format!("{path}[{c}]");
+        let index = draw::column_u32(chunk, "index", &p)?;
+        let count = index.len();
+        let ratio = draw::column_f64(chunk, "threshold_ratio", &p)?;
+        draw::check_count(&p, "threshold_ratio", ratio.len(), count)?;
+        let motion = draw::field(chunk, "motion", &p)?;
+        let mp = format!("{p}.motion");
+        let classes = draw::column_classes(&motion, &mp, count)?;
+        let ipp = draw::column_f64(&motion, "impacts_per_period", &mp)?;
+        let period = draw::column_u32(&motion, "period", &mp)?;
+        let lpp = draw::column_f64(&motion, "lyapunov_per_period", &mp)?;
+        let max_i = draw::column_f64(&motion, "max_abs_intensity", &mp)?;
+        for (name, len) in [
+            ("impacts_per_period", ipp.len()),
+            ("period", period.len()),
+            ("lyapunov_per_period", lpp.len()),
+            ("max_abs_intensity", max_i.len()),
+        ] {
+            draw::check_count(&mp, name, len, count)?;
+        }
+        for (k, class) in classes.into_iter().enumerate() {
+            let slot = cells.get_mut(index[k] as usize).ok_or_else(|| {
+                draw::bad_column(
+                    &format!("{p}.index[{k}]"),
+                    format!(
+                        "must be below {n}, the cells of the grid (got {})",
+                        index[k]
+                    ),
+                )
+            })?;
+            if slot.is_some() {
+                return Err(draw::bad_column(
+                    &format!("{p}.index[{k}]"),
+                    format!("cell {} is given twice", index[k]),
+                ));
+            }
+            *slot = Some(RegimeCell {
+                motion: CellMotion {
+                    class,
+                    impacts_per_period: ipp[k],
+                    period: (period[k] != 0).then_some(period[k]),
+                    lyapunov_per_period: (!lpp[k].is_nan()).then_some(lpp[k]),
+                    max_abs_intensity: max_i[k],
+                },
+                threshold_ratio: ratio[k],
+            });
+        }
+    }
+    Ok(cells)
+}
+
 /// Draws a regime map from `{ parameters: [xPath, yPath], x, y (SI), cells }` (cells row-major, y
-/// outer, as `mapCells` returns them, `null` where not computed yet) coloured by `metric`
+/// outer, as `decodeMapCells` gives them, `null` where not computed yet; or, instead of `cells`,
+/// `columns`: the typed chunks `mapCells` returned, placed by their `index`, the same chart as
+/// their decoded cells) coloured by `metric`
 /// (`"impacts"`, `"period"`, `"lyapunov"` or `"intensity"`), with a colour bar and the rattle
 /// threshold Γ = 1. `pixelRatio` as for `drawTimeResponse`; `opts` the chart options (`range`,
 /// `caption`). Returns one frame (CSS px, the grid without the legend column): x and y the

@@ -4,12 +4,17 @@
 //! their errors.
 //!
 //! Both need a document: on wasm32 plotters measures text through the DOM.
+//!
+//! Chart data may also come as typed columns (the chunks `sweepPoints` and `mapCells` return):
+//! the readers at the end copy each column into wasm memory in one piece, with errors naming the
+//! column's path, so that no JS value per point or impact is read.
 
 use super::WasmError;
 use crate::chart::{check_size, ChartError, Scaled};
 use crate::error::{Allowed, ParamError};
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, DrawingBackend, IntoDrawingArea};
+use wasm_bindgen::JsCast;
 
 /// Smallest and largest pixel ratio accepted (physical px per CSS px).
 const PIXEL_RATIO: (f64, f64) = (0.5, 8.0);
@@ -185,4 +190,140 @@ pub(super) fn to_svg<C: Chart>(
             .map_err(|e| ChartError::Backend(e.to_string()))?;
     }
     Ok(svg)
+}
+
+// ------------------------------------------------------------------ typed columns in
+
+/// A data error at `path` (`data.branches[0].columns[2].value`): its message begins with the path.
+pub(super) fn bad_column(path: &str, message: impl Into<String>) -> WasmError {
+    ParamError::Parse {
+        path: path.to_string(),
+        message: message.into(),
+    }
+    .into()
+}
+
+/// `obj[key]`, any value (`undefined` when absent; a throwing getter is an error at the path).
+pub(super) fn field(
+    obj: &wasm_bindgen::JsValue,
+    key: &str,
+    path: &str,
+) -> Result<wasm_bindgen::JsValue, WasmError> {
+    js_sys::Reflect::get(obj, &wasm_bindgen::JsValue::from_str(key))
+        .map_err(|_| bad_column(&format!("{path}.{key}"), "cannot be read"))
+}
+
+/// `obj[key]` as the typed array `T` (named `what` in the error), at `path.key`.
+fn typed<T: wasm_bindgen::JsCast>(
+    obj: &wasm_bindgen::JsValue,
+    key: &str,
+    path: &str,
+    what: &str,
+) -> Result<T, WasmError> {
+    let v = field(obj, key, path)?;
+    v.dyn_into::<T>()
+        .map_err(|_| bad_column(&format!("{path}.{key}"), format!("must be a {what}")))
+}
+
+/// The `Float64Array` column `obj[key]`, copied into wasm memory (one copy, no JS value per entry).
+pub(super) fn column_f64(
+    obj: &wasm_bindgen::JsValue,
+    key: &str,
+    path: &str,
+) -> Result<Vec<f64>, WasmError> {
+    Ok(typed::<js_sys::Float64Array>(obj, key, path, "Float64Array")?.to_vec())
+}
+
+/// The `Uint32Array` column `obj[key]`.
+pub(super) fn column_u32(
+    obj: &wasm_bindgen::JsValue,
+    key: &str,
+    path: &str,
+) -> Result<Vec<u32>, WasmError> {
+    Ok(typed::<js_sys::Uint32Array>(obj, key, path, "Uint32Array")?.to_vec())
+}
+
+/// The `Uint8Array` column `obj[key]`.
+pub(super) fn column_u8(
+    obj: &wasm_bindgen::JsValue,
+    key: &str,
+    path: &str,
+) -> Result<Vec<u8>, WasmError> {
+    Ok(typed::<js_sys::Uint8Array>(obj, key, path, "Uint8Array")?.to_vec())
+}
+
+/// The elements of the array `v` (at `path`): the chunks of a typed chart data argument.
+pub(super) fn chunks(
+    v: &wasm_bindgen::JsValue,
+    path: &str,
+) -> Result<Vec<wasm_bindgen::JsValue>, WasmError> {
+    if !js_sys::Array::is_array(v) {
+        return Err(bad_column(
+            path,
+            "must be an array of chunks (the typed columns the batch export returned)",
+        ));
+    }
+    Ok(v.unchecked_ref::<js_sys::Array>().iter().collect())
+}
+
+/// The motion class names of a motion-columns object (`motion.classes`, code → name) and its
+/// `class` codes, each code checked against the names (at `path.class`).
+pub(super) fn column_classes(
+    motion: &wasm_bindgen::JsValue,
+    path: &str,
+    count: usize,
+) -> Result<Vec<String>, WasmError> {
+    let names = field(motion, "classes", path)?;
+    let list = chunks(&names, &format!("{path}.classes")).map_err(|_| {
+        bad_column(
+            &format!("{path}.classes"),
+            "must be an array of class names",
+        )
+    })?;
+    let names: Vec<String> = list
+        .iter()
+        .enumerate()
+        .map(|(i, n)| {
+            n.as_string()
+                .ok_or_else(|| bad_column(&format!("{path}.classes[{i}]"), "must be a string"))
+        })
+        .collect::<Result<_, _>>()?;
+    let codes = column_u8(motion, "class", path)?;
+    if codes.len() != count {
+        return Err(bad_column(
+            &format!("{path}.class"),
+            format!(
+                "must hold {count} entries, one per entry of the chunk (got {})",
+                codes.len()
+            ),
+        ));
+    }
+    codes
+        .iter()
+        .enumerate()
+        .map(|(k, &c)| {
+            names.get(usize::from(c)).cloned().ok_or_else(|| {
+                bad_column(
+                    &format!("{path}.class[{k}]"),
+                    format!("must be a code below {} (got {c})", names.len()),
+                )
+            })
+        })
+        .collect()
+}
+
+/// Checks that the column `name` of a chunk at `path` holds `want` entries.
+pub(super) fn check_count(
+    path: &str,
+    name: &str,
+    got: usize,
+    want: usize,
+) -> Result<(), WasmError> {
+    if got == want {
+        return Ok(());
+    }
+    Err(bad_column(
+        &format!("{path}.{name}"),
+        format!("must hold {want} entries (got {got})"),
+    ))
 }

@@ -1,6 +1,6 @@
 // No main-thread stalls during long jobs (issue 17, item 2), for the served page and the offline
 // file (tests/e2e/run.sh; E2E_TESTS=stalls.test.mjs): a 2000-value backlash sweep and a
-// 40 × 30 regime map run, with a tab click in the middle, while
+// 60 × 50 regime map run, with a tab click in the middle, while
 // - a PerformanceObserver records every 'longtask' (a main-thread task over 50 ms of wall time,
 //   the browser's own definition), and
 // - a Chromium trace (CDP Tracing, devtools.timeline) records every main-thread task with its
@@ -12,9 +12,11 @@
 // time. So the test asserts the 50 ms on each task's thread time, the page's own work, which does
 // not depend on the load, and reports the observer's long tasks (and the load average) beside
 // it. The bifurcation diagram's one drawing of every point by the core at the end (between the
-// marks rattlelab-full-draw-start / -end) is the final full redraw: timed and reported apart,
-// not counted. The tab click is timed (input event to its handler, and to the next frame) and
-// reported, not asserted.
+// marks rattlelab-full-draw-start / -end) is the final full redraw: it is held to the same 50 ms
+// of thread time (the panel hands the core the points as typed columns, no object per point), and
+// reported apart. The tab click is timed (input event to its handler, and to the next frame) and
+// reported, not asserted. A last test draws the same sweep points and map cells through both
+// forms of the chart exports (objects and typed columns) and compares the SVG text.
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import os from 'node:os';
@@ -126,6 +128,7 @@ for (const target of targets) {
         assert.ok(r.clicks.length >= 2, 'the tab clicks were handled');
         assert.deepEqual(tr.overCpu, [], 'no main-thread task over 50 ms of the page\'s own work during the sweep');
         assert.equal(tr.final.length, 1, 'one final full drawing');
+        assert.ok(tr.final[0].cpu <= 50, `the final full drawing of the 2000 values takes at most 50 ms of thread time (took ${tr.final[0].cpu} ms)`);
         const drawn = await page.evaluate(() => JSON.parse(document.getElementById('bif-chart').dataset.frames).length);
         assert.equal(drawn, 1, 'the diagram is drawn');
         await page.locator('#bif-chart').screenshot({ path: path.join(shots, `${target.name}-stalls-sweep-done.png`) });
@@ -135,13 +138,13 @@ for (const target of targets) {
       }
     });
 
-    test('a 40 × 30 regime map: no task over 50 ms while it runs', async (t) => {
+    test('a 60 × 50 regime map: no task over 50 ms while it runs', async (t) => {
       const { context, page, check } = await open(target);
       try {
         await page.click('#tab-map');
         await page.waitForFunction(() => /^Ready/.test(document.getElementById('map-status')?.textContent), null, { timeout: 20_000 });
-        await page.fill('#map-x-steps', '40');
-        await page.fill('#map-y-steps', '30');
+        await page.fill('#map-x-steps', '60');
+        await page.fill('#map-y-steps', '50');
         await page.fill('#map-transient', '30');
         await page.fill('#map-record', '10');
         await page.waitForFunction(() => /^Ready/.test(document.getElementById('map-status')?.textContent));
@@ -161,6 +164,55 @@ for (const target of targets) {
           `long-task observer: ${r.job.length} entries, longest ${Math.max(0, ...r.job.map((e) => e.duration))} ms; tab clicks: ${JSON.stringify(r.clicks)}`);
         assert.deepEqual(tr.overCpu, [], 'no main-thread task over 50 ms of the page\'s own work during the map');
         await page.locator('#map-chart').screenshot({ path: path.join(shots, `${target.name}-stalls-map-done.png`) });
+        check();
+      } finally {
+        await context.close();
+      }
+    });
+
+    test('the chart exports draw the same SVG from objects and from typed columns', async () => {
+      const { context, page, check } = await open(target);
+      try {
+        const r = await page.evaluate(() => {
+          const w = /** @type {any} */ (globalThis).rattlelabWasm;
+          const b = /** @type {any} */ (window).rattlelabBifurcation.batch;
+          const run = { transient_periods: 40, record_periods: 20 };
+          const sweep = JSON.stringify({ scenario: 'table1', parameter: 'backlash', from: 1e-5, to: 4e-4, steps: 7, start: 'cold', direction: 'forward', run });
+          const chunks = [w.sweepPoints(sweep, 0, 3), w.sweepPoints(sweep, 3, 4)];
+          const points = chunks.flatMap((c) => b.decodeSweepPoints(c));
+          const axis = { parameter: 'pair.backlash', from: 1e-5, to: 4e-4 };
+          const out = { bif: [], map: [] };
+          for (const q of ['intensity', 'displacement']) {
+            for (const col of ['branch', 'motion']) {
+              const svg = (/** @type {any} */ branch) => w.bifurcationSvg({ ...axis, branches: [{ direction: 'forward', ...branch }] }, q, col, 480, 320);
+              const objects = svg({ points });
+              out.bif.push({ q, col, rects: (objects.match(/<rect/g) || []).length, columns: svg({ columns: chunks }) === objects, encoded: svg({ columns: [b.encodeSweepPoints(points)] }) === objects });
+            }
+          }
+          const map = JSON.stringify({
+            scenario: 'table1', run,
+            x: { parameter: 'pair.drag_force', from: 0.05, to: 1, steps: 3 },
+            y: { parameter: 'excitation.harmonics[0].amplitude', from: 1, to: 10, steps: 2 },
+          });
+          const v = w.validateMap(map);
+          const grid = { parameters: [v.x.parameter, v.y.parameter], x: v.x.values, y: v.y.values };
+          const parts = [w.mapCells(map, 0, 2), w.mapCells(map, 2, 2), w.mapCells(map, 4, 2)];
+          for (const given of [[0, 1, 2], [2, 0], [1]]) {
+            const cells = new Array(6).fill(null);
+            for (const i of given) for (const c of b.decodeMapCells(parts[i])) cells[c.index] = c;
+            for (const metric of ['impacts', 'period', 'lyapunov', 'intensity']) {
+              const objects = w.regimeMapSvg({ ...grid, cells }, metric, 480, 320);
+              out.map.push({ given, metric, same: w.regimeMapSvg({ ...grid, columns: given.map((i) => parts[i]) }, metric, 480, 320) === objects });
+            }
+          }
+          return out;
+        });
+        for (const c of r.bif) {
+          assert.ok(c.rects > 10, `the diagram draws its impacts (${c.q}, ${c.col})`);
+          assert.ok(c.columns, `bifurcationSvg: typed chunks draw the same SVG as their decoded points (${c.q}, ${c.col})`);
+          assert.ok(c.encoded, `bifurcationSvg: encodeSweepPoints of the points draws the same SVG (${c.q}, ${c.col})`);
+        }
+        for (const c of r.map) assert.ok(c.same, `regimeMapSvg: typed chunks ${JSON.stringify(c.given)} draw the same SVG as their decoded cells (${c.metric})`);
         check();
       } finally {
         await context.close();

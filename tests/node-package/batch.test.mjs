@@ -3,13 +3,15 @@
 // bit, what the JSON path gives for the same runs: each sweep value's impacts and motion as
 // `simulate` (plain objects through serde) reports them for the scenario at that value, each map
 // cell's motion and Γ as `motionType` and `thresholdRatio` give them, and the same points
-// whatever the split into chunks.
+// whatever the split into chunks; `encodeSweepPoints` is the decoder's inverse; and the chart
+// exports take the chunks as they are (their typed form), refusing a malformed column by its
+// path. (That both forms draw the same SVG needs a document: tests/e2e/stalls.test.mjs.)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
 import path from 'node:path';
 import { pkgDir } from './common.mjs';
-import { decodeSweepPoints, decodeMapCells, buffersOf } from '../../www/lib/batch.js';
+import { decodeSweepPoints, decodeMapCells, encodeSweepPoints, buffersOf } from '../../www/lib/batch.js';
 
 const require = createRequire(import.meta.url);
 const r = require(path.join(pkgDir, 'rattlelab.js'));
@@ -96,4 +98,62 @@ test('mapCells decoded equal motionType and thresholdRatio of each cell\'s scena
     assert.ok(Object.is(cell.threshold_ratio, r.thresholdRatio(scenario)), `cell ${cell.index}: Γ`);
     assert.deepEqual(Object.keys(cell), ['index', 'x', 'y', 'motion', 'threshold_ratio']);
   }
+});
+
+test('encodeSweepPoints is the inverse of decodeSweepPoints', () => {
+  const points = decodeSweepPoints(r.sweepPoints(sweep, 0, 7));
+  const c = encodeSweepPoints(points);
+  assert.equal(c.count, 7);
+  assert.deepStrictEqual(decodeSweepPoints(c), points);
+});
+
+// Without a document the SVG exports throw "needs a document" after reading their data: a
+// typed form they accept gets that far; a malformed one is refused first, by its path.
+const noDocument = /needs a document/;
+const axis = { parameter: 'pair.backlash', from: 1e-5, to: 4e-4 };
+const bif = (branch) => () => r.bifurcationSvg({ ...axis, branches: [{ direction: 'forward', ...branch }] }, 'intensity', 'branch', 300, 200);
+const pathOf = (f) => {
+  try {
+    f();
+  } catch (e) {
+    return e.detail?.path ?? e.message;
+  }
+  return null;
+};
+
+test('bifurcationSvg takes sweepPoints chunks as a branch\'s columns, and names a bad column', () => {
+  const chunks = [r.sweepPoints(sweep, 0, 3), r.sweepPoints(sweep, 3, 4)];
+  assert.throws(bif({ columns: chunks }), noDocument);
+  assert.throws(bif({ columns: [] }), noDocument, 'no chunk: an empty branch');
+  const bad = (edit) => {
+    const c = r.sweepPoints(sweep, 0, 3);
+    edit(c);
+    return pathOf(bif({ columns: [chunks[0], c] }));
+  };
+  assert.equal(bad((c) => { c.value = Array.from(c.value); }), 'data.branches[0].columns[1].value');
+  assert.equal(bad((c) => { c.impact_offsets = c.impact_offsets.subarray(1); }), 'data.branches[0].columns[1].impact_offsets');
+  assert.equal(bad((c) => { c.impact_offsets[2] = c.intensity.length + 1; }), 'data.branches[0].columns[1].impact_offsets[1]');
+  assert.equal(bad((c) => { c.x = c.x.subarray(1); }), 'data.branches[0].columns[1].x');
+  assert.equal(bad((c) => { c.motion.class[0] = 200; }), 'data.branches[0].columns[1].motion.class[0]');
+  assert.equal(bad((c) => { delete c.motion.classes; }), 'data.branches[0].columns[1].motion.classes');
+  assert.equal(pathOf(bif({ columns: chunks, points: [] })), 'data.branches[0]', 'points and columns both');
+  assert.equal(pathOf(bif({})), 'data.branches[0]', 'neither points nor columns');
+  assert.equal(pathOf(bif({ columns: {} })), 'data.branches[0].columns');
+});
+
+test('regimeMapSvg takes mapCells chunks as columns, and names a bad column or cell', () => {
+  const v = r.validateMap(map);
+  const grid = { parameters: [v.x.parameter, v.y.parameter], x: v.x.values, y: v.y.values };
+  const svg = (columns) => () => r.regimeMapSvg({ ...grid, columns }, 'impacts', 300, 200);
+  const parts = [r.mapCells(map, 0, 2), r.mapCells(map, 2, 4)];
+  assert.throws(svg(parts), noDocument);
+  assert.throws(svg([parts[1]]), noDocument, 'cells pending');
+  assert.equal(pathOf(svg([parts[0], parts[0]])), 'data.columns[1].index[0]', 'a cell given twice');
+  const c = r.mapCells(map, 2, 4);
+  c.index[3] = 6;
+  assert.equal(pathOf(svg([c])), 'data.columns[0].index[3]', 'a cell outside the 3 × 2 grid');
+  const d = r.mapCells(map, 2, 4);
+  d.motion.period = d.motion.period.subarray(1);
+  assert.equal(pathOf(svg([d])), 'data.columns[0].motion.period');
+  assert.equal(pathOf(() => r.regimeMapSvg({ ...grid, columns: parts, cells: [] }, 'impacts', 300, 200)), 'data');
 });

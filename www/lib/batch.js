@@ -1,7 +1,8 @@
 // @ts-check
 // Decoding the typed batch results of the core (`sweepPoints`, `mapCells`; docs/web.md, "Typed
 // batch results") back into the plain objects the JSON path gives (`sweepContinuation`'s points,
-// the cells `mapCells` used to return), and the buffers a worker transfers with them. No imports:
+// the cells `mapCells` used to return), encoding such points into the same columns (so the
+// chart exports' typed form draws them too), and the buffers a worker transfers. No imports:
 // the page, its worker and the Node package tests (tests/node-package/batch.test.mjs) use it as
 // it is.
 
@@ -46,24 +47,98 @@ export function motionAt(m, k) {
 }
 
 /**
+ * Entry `k` of `sweepPoints`' columns as a point `{ index, value, intensity, x, flank, motion }`
+ * (plain arrays).
+ * @param {any} c the object `sweepPoints` returned (or its structured clone)
+ * @param {number} k
+ */
+export function sweepPointAt(c, k) {
+  const a = c.impact_offsets[k];
+  const b = c.impact_offsets[k + 1];
+  return {
+    index: c.index[k],
+    value: c.value[k],
+    intensity: Array.from(c.intensity.subarray(a, b)),
+    x: Array.from(c.x.subarray(a, b)),
+    flank: Array.from(c.flank.subarray(a, b)),
+    motion: motionAt(c.motion, k),
+  };
+}
+
+/**
  * `sweepPoints`' columns as points `{ index, value, intensity, x, flank, motion }` (plain arrays).
  * @param {any} c the object `sweepPoints` returned (or its structured clone)
  */
 export function decodeSweepPoints(c) {
   const out = [];
-  for (let k = 0; k < c.index.length; k++) {
-    const a = c.impact_offsets[k];
-    const b = c.impact_offsets[k + 1];
-    out.push({
-      index: c.index[k],
-      value: c.value[k],
-      intensity: Array.from(c.intensity.subarray(a, b)),
-      x: Array.from(c.x.subarray(a, b)),
-      flank: Array.from(c.flank.subarray(a, b)),
-      motion: motionAt(c.motion, k),
-    });
-  }
+  for (let k = 0; k < c.index.length; k++) out.push(sweepPointAt(c, k));
   return out;
+}
+
+/** The motion class names in the core's code order (`motion.classes` of every chunk). */
+export const CLASSES = ['no_impact', 'periodic_sticking', 'periodic', 'chaotic', 'aperiodic'];
+
+/**
+ * Points `{ index, value, intensity, x, flank, motion }` (as `decodeSweepPoints` gives them, or
+ * `sweepContinuation` reports them) as one chunk of `sweepPoints`' columns: the inverse of
+ * `decodeSweepPoints`, so that points computed one at a time draw through the typed form too.
+ * @param {any[]} points
+ */
+export function encodeSweepPoints(points) {
+  const n = points.length;
+  const offsets = new Uint32Array(n + 1);
+  for (let k = 0; k < n; k++) offsets[k + 1] = offsets[k] + points[k].intensity.length;
+  const m = offsets[n];
+  const intensity = new Float64Array(m);
+  const x = new Float64Array(m);
+  const flank = new Uint8Array(m);
+  points.forEach((p, k) => {
+    intensity.set(p.intensity, offsets[k]);
+    x.set(p.x, offsets[k]);
+    flank.set(p.flank, offsets[k]);
+  });
+  return {
+    start: n ? points[0].index : 0,
+    count: n,
+    index: Uint32Array.from(points, (p) => p.index),
+    value: Float64Array.from(points, (p) => p.value),
+    impact_offsets: offsets,
+    intensity,
+    x,
+    flank,
+    motion: encodeMotions(points.map((p) => p.motion)),
+  };
+}
+
+/**
+ * Motion types as motion columns (the inverse of `motionAt`).
+ * @param {any[]} ms
+ * @returns {MotionColumns}
+ */
+export function encodeMotions(ms) {
+  const f = (/** @type {(m: any) => number} */ get) => Float64Array.from(ms, get);
+  return {
+    classes: CLASSES.slice(),
+    class: Uint8Array.from(ms, (m) => Math.max(0, CLASSES.indexOf(m.class))),
+    impacts_per_period: f((m) => m.impacts_per_period),
+    impacts_per_period_flank0: f((m) => m.impacts_per_period_by_flank[0]),
+    impacts_per_period_flank1: f((m) => m.impacts_per_period_by_flank[1]),
+    period: Uint32Array.from(ms, (m) => m.period ?? 0),
+    sticks: Uint8Array.from(ms, (m) => (m.sticks ? 1 : 0)),
+    lyapunov_per_period: f((m) => m.lyapunov_per_period ?? NaN),
+    lyapunov_per_second: f((m) => m.lyapunov_per_second ?? NaN),
+    lyapunov_graze_periods: f((m) => m.lyapunov_graze_periods ?? 0),
+    max_abs_intensity: f((m) => m.max_abs_intensity),
+  };
+}
+
+/**
+ * Entry `k` of `mapCells`' columns as a cell `{ index, x, y, motion, threshold_ratio }`.
+ * @param {any} c the object `mapCells` returned (or its structured clone)
+ * @param {number} k
+ */
+export function mapCellAt(c, k) {
+  return { index: c.index[k], x: c.x[k], y: c.y[k], motion: motionAt(c.motion, k), threshold_ratio: c.threshold_ratio[k] };
 }
 
 /**
@@ -72,9 +147,7 @@ export function decodeSweepPoints(c) {
  */
 export function decodeMapCells(c) {
   const out = [];
-  for (let k = 0; k < c.index.length; k++) {
-    out.push({ index: c.index[k], x: c.x[k], y: c.y[k], motion: motionAt(c.motion, k), threshold_ratio: c.threshold_ratio[k] });
-  }
+  for (let k = 0; k < c.index.length; k++) out.push(mapCellAt(c, k));
   return out;
 }
 

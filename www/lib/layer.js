@@ -9,7 +9,7 @@
 import { frameAxes } from './zoom.js';
 
 /** @typedef {import('./charts.js').PlotFrame} PlotFrame */
-/** @typedef {{ x: number, ys: ArrayLike<number>, colour: string }} LayerItem  one x with its y values (a sweep value's impacts) */
+/** @typedef {{ x: number, ys: ArrayLike<number>, scale?: number, colour: string }} LayerItem  one x with its y values (a sweep value's impacts, each × `scale`, default 1: a typed column's subarray in SI, drawn in display units) */
 
 /** Milliseconds of plotting per animation frame (the rest of the frame's 16 ms stays free). */
 export const SLICE_MS = 8;
@@ -86,9 +86,10 @@ export function pointLayer(canvas) {
       const px = a.x.toPx(item.x);
       if (px >= fr.left && px <= fr.left + fr.width) {
         const colour = pixelOf(item.colour);
+        const scale = item.scale ?? 1;
         const x0 = Math.max(0, Math.min(w - s, Math.round(px * ratio - s / 2)));
         for (let k = 0; k < item.ys.length; k++) {
-          const py = a.y.toPx(item.ys[k]);
+          const py = a.y.toPx(item.ys[k] * scale);
           if (!(py >= fr.top && py <= fr.top + fr.height)) continue;
           const y0 = Math.max(0, Math.min(h - s, Math.round(py * ratio - s / 2)));
           for (let dy = 0; dy < s; dy++) pixels.fill(colour, (y0 + dy) * w + x0, (y0 + dy) * w + x0 + s);

@@ -7,11 +7,13 @@
 // a pool of workers, navigator.hardwareConcurrency of them: a cold sweep hands out small chunks
 // of value indices (job `bifurcation.points`) to whichever worker is free; a continuation sweep
 // runs one worker per direction (job `bifurcation.continuation`, which reports each point as it
-// is computed). Points are kept by index; while a sweep runs, the core draws the diagram's frame
-// only when its range must grow (from the points holding the extremes) and the new points are
-// plotted over it by the page (www/lib/layer.js), in slices, so the main thread never blocks on
-// a redraw of every point; the whole diagram is drawn by drawBifurcation when the run ends. Cancel terminates every worker of the pool. Exports: the points as CSV (units
-// in the header) and JSON. Below it, the periodic orbits of the same scenario and range
+// is computed). Points are kept as the typed chunks the workers send (sweepPoints' columns; a
+// continuation's points encoded one by one), by first index; while a sweep runs, the core draws
+// the diagram's frame only when its range must grow (from the points holding the extremes) and
+// the new points are plotted over it by the page (www/lib/layer.js), in slices, so the main
+// thread never blocks on a redraw of every point; the whole diagram is drawn by drawBifurcation
+// from the chunks (its typed form: no object per point) when the run ends. Cancel terminates
+// every worker of the pool. Exports: the points as CSV (units in the header) and JSON. Below it, the periodic orbits of the same scenario and range
 // (www/panels/orbits.js): continued branches drawn over the diagram, bifurcations, multipliers
 // and basins of attraction.
 import { wasm } from '../lib/wasm.js';
@@ -20,7 +22,7 @@ import { fmt as fmt12, setExact, exactValue } from '../lib/format.js';
 import { describe, errorText } from '../lib/messages.js';
 import { statusLine } from '../lib/status.js';
 import { createPool } from '../lib/jobs.js';
-import { decodeSweepPoints } from '../lib/batch.js';
+import { decodeSweepPoints, decodeMapCells, encodeSweepPoints, sweepPointAt } from '../lib/batch.js';
 import { fitCanvas, paint, frames, onDrawn, rangeOf } from '../lib/charts.js';
 import { pointLayer } from '../lib/layer.js';
 import { csvText } from '../lib/csv.js';
@@ -52,7 +54,7 @@ export function init(ctx) {
   /**
    * @type {{ token: number, doc: any, params: SweepParameter[], json: string | null,
    *   view: import('../../packaging/node/rattlelab').SweepValidation | null,
-   *   points: Record<string, Map<number, any>>, running: boolean, cancelled: boolean,
+   *   chunks: Record<string, Map<number, any>>, running: boolean, cancelled: boolean,
    *   drawTimer: number, started: number, coldDir?: string, overlay: any }}
    */
   const st = {
@@ -61,7 +63,10 @@ export function init(ctx) {
     params: [],
     json: null,
     view: null, // validateSweep of the last run's document
-    points: { forward: new Map(), backward: new Map() },
+    // Per branch, the typed chunks of points (sweepPoints' columns, docs/web.md "Typed batch
+    // results") by their first value index; a continuation's points, one chunk each
+    // (encodeSweepPoints). The diagram is drawn from them with no object per point.
+    chunks: { forward: new Map(), backward: new Map() },
     running: false,
     cancelled: false,
     drawTimer: 0,
@@ -165,7 +170,7 @@ export function init(ctx) {
   // ------------------------------------------------------------ drawing while a sweep runs
 
   const layer = pointLayer(canvas);
-  /** Points arrived since the layer last took them: [direction, point]. @type {[string, any][]} */
+  /** Chunks arrived since the layer last took them: [direction, chunk]. @type {[string, any][]} */
   let fresh = [];
   let liveDrawing = false; // the live frame is being painted (not a zoom's redraw)
   let reframe = true; // the layer's frame must be drawn again (new run, resize, view, zoom)
@@ -173,31 +178,44 @@ export function init(ctx) {
   const CLASS_COLOURS = { periodic: 'rgb(31,94,168)', periodic_sticking: 'rgb(44,160,44)', chaotic: 'rgb(200,40,40)', aperiodic: 'rgb(148,103,189)', no_impact: 'rgb(150,150,150)' };
   /** @type {Record<string, string>} */
   const BRANCH_COLOURS = { forward: 'rgb(31,94,168)', backward: 'rgb(230,120,0)' };
-  /** A point's layer item: its value (display units) and its impacts' quantity, in the chart's colour. */
-  const layerItem = (/** @type {string} */ dir, /** @type {any} */ p) => {
+  /** A chunk's layer items: per entry its value (display units) and its impacts' quantity (subarrays of the columns), in the chart's colour. */
+  const layerItems = (/** @type {string} */ dir, /** @type {any} */ c, /** @type {import('../lib/layer.js').LayerItem[]} */ out = []) => {
     const v = /** @type {import('../../packaging/node/rattlelab').SweepValidation} */ (st.view);
     const disp = $('bif-quantity').value === 'displacement';
-    const colour = $('bif-colouring').value === 'motion' ? CLASS_COLOURS[p.motion.class] || 'rgb(0,0,0)' : BRANCH_COLOURS[dir];
-    return { x: p.value * v.display.scale, ys: disp ? p.x.map((/** @type {number} */ x) => x * 1e3) : p.intensity, colour };
+    const byClass = $('bif-colouring').value === 'motion';
+    const col = disp ? c.x : c.intensity;
+    for (let k = 0; k < c.count; k++) {
+      const colour = byClass ? CLASS_COLOURS[c.motion.classes[c.motion.class[k]]] || 'rgb(0,0,0)' : BRANCH_COLOURS[dir];
+      out.push({ x: c.value[k] * v.display.scale, ys: col.subarray(c.impact_offsets[k], c.impact_offsets[k + 1]), scale: disp ? 1e3 : 1, colour });
+    }
+    return out;
   };
+  /** @typedef {[any, number]} Entry  entry k of a chunk */
   /**
-   * The few points that set the diagram's frame and legend, kept up to date as points arrive
+   * The few entries that set the diagram's frame and legend, kept up to date as chunks arrive
    * (track): per branch and plotted quantity, those with the smallest and largest value, and the
-   * first of each motion class. The core lays the frame out from them exactly as from every
-   * point (the range is the extremes'), at a cost that does not grow with the sweep.
-   * @type {Record<string, Record<string, { lo: any, loV: number, hi: any, hiV: number }> & { classes?: Map<string, any> }>}
+   * first of each motion class, each as [chunk, entry]. The core lays the frame out from them
+   * exactly as from every point (the range is the extremes'), at a cost that does not grow with
+   * the sweep.
+   * @type {Record<string, Record<string, { lo: Entry | null, loV: number, hi: Entry | null, hiV: number }> & { classes?: Map<string, Entry> }>}
    */
   let extremes = {};
-  /** Takes a new point into the extremes of its branch. */
-  function track(/** @type {string} */ dir, /** @type {any} */ p) {
+  /** Takes a new chunk into the extremes of its branch. */
+  function track(/** @type {string} */ dir, /** @type {any} */ c) {
     const e = extremes[dir] || (extremes[dir] = {});
     if (!e.classes) e.classes = new Map();
-    if (!e.classes.has(p.motion.class)) e.classes.set(p.motion.class, p);
-    for (const [q, vals] of [['intensity', p.intensity], ['displacement', p.x]]) {
+    for (let k = 0; k < c.count; k++) {
+      const name = c.motion.classes[c.motion.class[k]];
+      if (!e.classes.has(name)) e.classes.set(name, [c, k]);
+    }
+    for (const [q, col] of [['intensity', c.intensity], ['displacement', c.x]]) {
       const m = e[q] || (e[q] = { lo: null, loV: Infinity, hi: null, hiV: -Infinity });
-      for (const y of vals) {
-        if (y < m.loV) { m.loV = y; m.lo = p; }
-        if (y > m.hiV) { m.hiV = y; m.hi = p; }
+      for (let k = 0; k < c.count; k++) {
+        for (let i = c.impact_offsets[k]; i < c.impact_offsets[k + 1]; i++) {
+          const y = col[i];
+          if (y < m.loV) { m.loV = y; m.lo = [c, k]; }
+          if (y > m.hiV) { m.hiV = y; m.hi = [c, k]; }
+        }
       }
     }
   }
@@ -209,10 +227,10 @@ export function init(ctx) {
       const e = extremes[d];
       /** @type {Map<number, any>} */
       const keep = new Map();
-      for (const p of /** @type {Map<string, any>} */ (e.classes).values()) keep.set(p.index, p);
+      const add = (/** @type {Entry | null} */ en) => { if (en) keep.set(en[0].index[en[1]], sweepPointAt(en[0], en[1])); };
+      for (const en of /** @type {Map<string, Entry>} */ (e.classes).values()) add(en);
       const m = e[q];
-      if (m && m.lo) keep.set(m.lo.index, m.lo);
-      if (m && m.hi) keep.set(m.hi.index, m.hi);
+      if (m) { add(m.lo); add(m.hi); }
       return { direction: d, points: [...keep.values()].sort((a, b) => a.index - b.index) };
     });
     return full;
@@ -221,13 +239,20 @@ export function init(ctx) {
   /** Draws the new points over the diagram; the frame again (and every point) when one falls outside it. */
   function drawLive() {
     const fr = layer.frame();
-    const items = fresh.map(([d, p]) => layerItem(d, p));
+    /** @type {import('../lib/layer.js').LayerItem[]} */
+    const items = [];
+    for (const [d, c] of fresh) layerItems(d, c, items);
     fresh = [];
     // A point outside the frame's y range (unless the user zoomed it) needs a larger frame: at
     // most twice a second (the points outside wait in the layer's data until then).
     const [ylo, yhi] = fr ? [Math.min(...fr.y), Math.max(...fr.y)] : [0, 0];
     const zoomedY = Boolean(rangeOf(canvas)?.y);
-    const outside = (/** @type {{ x: number, ys: ArrayLike<number> }} */ it) => !zoomedY && Array.from(it.ys).some((y) => y < ylo || y > yhi);
+    const outside = (/** @type {import('../lib/layer.js').LayerItem} */ it) => {
+      if (zoomedY) return false;
+      const f = it.scale ?? 1;
+      for (let k = 0; k < it.ys.length; k++) if (it.ys[k] * f < ylo || it.ys[k] * f > yhi) return true;
+      return false;
+    };
     if (!reframe && fr && items.some(outside)) reframe = true;
     if (reframe && (!fr || performance.now() - lastFrame >= 500)) {
       reframe = false;
@@ -239,9 +264,9 @@ export function init(ctx) {
         liveDrawing = false;
       }
       layer.begin(/** @type {import('../lib/charts.js').PlotFrame[]} */ (frames(canvas))[0]);
-      /** @type {{ x: number, ys: ArrayLike<number>, colour: string }[]} */
+      /** @type {import('../lib/layer.js').LayerItem[]} */
       const all = [];
-      for (const d of ['forward', 'backward']) for (const p of st.points[d].values()) all.push(layerItem(d, p));
+      for (const d of ['forward', 'backward']) for (const c of st.chunks[d].values()) layerItems(d, c, all);
       layer.add(all);
     } else {
       layer.add(items);
@@ -264,9 +289,10 @@ export function init(ctx) {
   function chartDataOf(/** @type {any[] | null} */ only) {
     const view = st.view;
     const branches = only ? only : view ? (/** @type {('forward' | 'backward')[]} */ (['forward', 'backward']))
-      .filter((d) => st.points[d].size > 0)
-      // In index order, so the picture does not depend on which worker finished first.
-      .map((d) => ({ direction: d, points: [...st.points[d].values()].sort((p, q) => p.index - q.index) })) : [];
+      .filter((d) => st.chunks[d].size > 0)
+      // The typed chunks, in index order, so the picture does not depend on which worker
+      // finished first (chunks hold disjoint runs of indices).
+      .map((d) => ({ direction: d, columns: sortedChunks(d) })) : [];
     const o = st.overlay;
     const axis = view ? { parameter: view.parameter, from: view.from, to: view.to } : { parameter: o.parameter, from: o.from, to: o.to };
     // Continued branches of the same parameter are drawn over the points.
@@ -301,7 +327,14 @@ export function init(ctx) {
   };
 
   function count() {
-    return st.points.forward.size + st.points.backward.size;
+    let n = 0;
+    for (const d of ['forward', 'backward']) for (const c of st.chunks[d].values()) n += c.count;
+    return n;
+  }
+
+  /** The chunks of branch `d` in index order. */
+  function sortedChunks(/** @type {string} */ d) {
+    return [...st.chunks[d].entries()].sort((a, b) => a[0] - b[0]).map((e) => e[1]);
   }
 
   async function run() {
@@ -311,9 +344,9 @@ export function init(ctx) {
     const doc = JSON.parse(json);
     // What is shown now stays the result until this run completes: a failed or cancelled run
     // brings it back (its own points are drawn as they come, and kept only when nothing was shown).
-    const previous = st.view && count() > 0 ? { view: st.view, points: st.points, coldDir: st.coldDir } : null;
+    const previous = st.view && count() > 0 ? { view: st.view, chunks: st.chunks, coldDir: st.coldDir } : null;
     st.view = wasm.validateSweep(json);
-    st.points = { forward: new Map(), backward: new Map() };
+    st.chunks = { forward: new Map(), backward: new Map() };
     fresh = [];
     extremes = {};
     reframe = true;
@@ -326,6 +359,7 @@ export function init(ctx) {
     $('bif-progress').value = 0;
     const n = st.view.values.length;
     st.started = performance.now();
+    performance.mark('rattlelab-bif-run');
     let total;
     let workers;
     let jobs;
@@ -356,19 +390,19 @@ export function init(ctx) {
     try {
       await pool.run(jobs, { size: workers, onReply: (msg) => {
         if (token !== st.token) return;
-        if (msg.type === 'points') {
-          for (const p of decodeSweepPoints(msg.points)) {
-            st.points[/** @type {string} */ (st.coldDir)].set(p.index, p);
-            fresh.push([/** @type {string} */ (st.coldDir), p]);
-            track(/** @type {string} */ (st.coldDir), p);
-          }
+        // Kept as the typed chunks they came in (a continuation's points encoded one by one).
+        const took = (/** @type {string} */ dir, /** @type {any} */ c) => {
+          if (c.count === 0) return;
+          // For scripts (tests/e2e/bench-bifurcation.mjs): when the first and last points came.
+          if (count() === 0) performance.mark('rattlelab-bif-first-points');
+          if (count() + c.count === total) performance.mark('rattlelab-bif-last-points');
+          st.chunks[dir].set(c.index[0], c);
+          fresh.push([dir, c]);
+          track(dir, c);
           progress();
-        } else if (msg.type === 'point') {
-          st.points[msg.direction].set(msg.point.index, msg.point);
-          fresh.push([msg.direction, msg.point]);
-          track(msg.direction, msg.point);
-          progress();
-        }
+        };
+        if (msg.type === 'points') took(/** @type {string} */ (st.coldDir), msg.points);
+        else if (msg.type === 'point') took(msg.direction, encodeSweepPoints([msg.point]));
       } });
       if (token !== st.token) return;
       const s = ((performance.now() - st.started) / 1000).toFixed(1);
@@ -400,7 +434,14 @@ export function init(ctx) {
   function summary() {
     /** @type {Record<string, number>} */
     const classes = {};
-    for (const d of ['forward', 'backward']) for (const p of st.points[d].values()) classes[p.motion.class] = (classes[p.motion.class] || 0) + 1;
+    for (const d of ['forward', 'backward']) {
+      for (const c of st.chunks[d].values()) {
+        for (let k = 0; k < c.count; k++) {
+          const name = c.motion.classes[c.motion.class[k]];
+          classes[name] = (classes[name] || 0) + 1;
+        }
+      }
+    }
     /** @type {Record<string, string>} */
     const words = { periodic: 'periodic', periodic_sticking: 'periodic and sticking', chaotic: 'chaotic', aperiodic: 'not periodic (λ ≤ 0)', no_impact: 'no impact' };
     $('bif-summary').textContent = Object.keys(classes).length
@@ -422,8 +463,9 @@ export function init(ctx) {
     pool.cancel();
   }
 
+  /** The points of branch `d` as objects (for the exports), in the sweep's order. */
   function sorted(/** @type {string} */ d) {
-    const pts = [...st.points[d].values()].sort((a, b) => a.index - b.index);
+    const pts = sortedChunks(d).flatMap((c) => decodeSweepPoints(c));
     return d === 'backward' ? pts.reverse() : pts;
   }
 
@@ -462,7 +504,7 @@ export function init(ctx) {
       notes: v.notes,
       base: v.base,
       units: { value: v.unit, intensity: 'N·s', x: 'm', lyapunov_per_period: '1/period', lyapunov_per_second: '1/s' },
-      branches: ['forward', 'backward'].filter((d) => st.points[d].size).map((d) => ({ direction: d, points: sorted(d) })),
+      branches: ['forward', 'backward'].filter((d) => st.chunks[d].size).map((d) => ({ direction: d, points: sorted(d) })),
     };
     download(`bifurcation-${v.parameter.replace(/[^\w]+/g, '_')}.json`, 'application/json', JSON.stringify(out, null, 1));
   }
@@ -527,10 +569,14 @@ export function init(ctx) {
       /** @type {{ x: number, y: number, text: string }[]} */
       const pts = [];
       for (const d of ['forward', 'backward']) {
-        for (const p of st.points[d].values()) {
-          const x = p.value * v.display.scale;
-          const words = `${d}, ${p.motion.class.replace(/_/g, ' ')}${p.motion.period ? `, period ${p.motion.period}` : ''}`;
-          p.intensity.forEach((/** @type {number} */ i, /** @type {number} */ k) => pts.push({ x, y: disp ? p.x[k] * 1e3 : i, text: `${words}, impact ${k + 1} on flank ${p.flank[k]}` }));
+        for (const c of st.chunks[d].values()) {
+          for (let e = 0; e < c.count; e++) {
+            const x = c.value[e] * v.display.scale;
+            const period = c.motion.period[e];
+            const words = `${d}, ${c.motion.classes[c.motion.class[e]].replace(/_/g, ' ')}${period ? `, period ${period}` : ''}`;
+            const a = c.impact_offsets[e];
+            for (let i = a; i < c.impact_offsets[e + 1]; i++) pts.push({ x, y: disp ? c.x[i] * 1e3 : c.intensity[i], text: `${words}, impact ${i - a + 1} on flank ${c.flank[i]}` });
+          }
         }
       }
       return pts;
@@ -623,6 +669,9 @@ export function init(ctx) {
     },
     continueBranches: () => orbits?.runContinuation(),
     runBasins: () => orbits?.runBasins(),
+    // The page's own codec of the typed batch results (tests/e2e/stalls.test.mjs compares the
+    // chart exports' two data forms with it, on the served page and in the offline file).
+    batch: { decodeSweepPoints, decodeMapCells, encodeSweepPoints },
   };
   return runtime;
 }

@@ -39,10 +39,12 @@ export function init(ctx) {
   const pool = createPool();
   /**
    * @type {{ token: number, base: any, baseRun: any, params: SweepParameter[], json: string | null,
-   *   view: import('../../packaging/node/rattlelab').MapValidation | null, cells: any[],
+   *   view: import('../../packaging/node/rattlelab').MapValidation | null, chunks: any[],
    *   running: boolean, cancelled: boolean, drawTimer: number, runJson?: string }}
    */
-  const st = { token: 0, base: null, baseRun: null, params: [], json: null, view: null, cells: [], running: false, cancelled: false, drawTimer: 0 };
+  // `chunks`: the typed chunks of cells as the workers sent them (mapCells' columns, docs/web.md
+  // "Typed batch results"), drawn as they are; decoded into cell objects only for the exports.
+  const st = { token: 0, base: null, baseRun: null, params: [], json: null, view: null, chunks: [], running: false, cancelled: false, drawTimer: 0 };
   /** The parameter selected for axis `a` (the selects list st.params only). */
   const axisParam = (/** @type {string} */ a) => /** @type {SweepParameter} */ (st.params.find((p) => p.name === $(`map-${a}-parameter`).value));
 
@@ -179,11 +181,11 @@ export function init(ctx) {
     const token = ++st.token; // a run superseded by a new state ends silently
     // What is shown now stays the result until this run completes: a failed or cancelled run
     // brings it back (its own cells are drawn as they come, and kept only when nothing was shown).
-    const previous = st.view && st.cells.some(Boolean) ? { view: st.view, cells: st.cells, runJson: st.runJson } : null;
+    const previous = st.view && st.chunks.length > 0 ? { view: st.view, chunks: st.chunks, runJson: st.runJson } : null;
     st.view = wasm.validateMap(json);
     st.runJson = json;
     const n = st.view.cells;
-    st.cells = new Array(n).fill(null);
+    st.chunks = [];
     st.running = true;
     st.cancelled = false;
     $('map-run').disabled = true;
@@ -201,9 +203,8 @@ export function init(ctx) {
     try {
       await pool.run(jobs, { size: workers, onReply: (msg) => {
         if (token !== st.token || msg.type !== 'cells') return;
-        const cells = decodeMapCells(msg.cells);
-        for (const c of cells) st.cells[c.index] = c;
-        done += cells.length;
+        if (msg.cells.count > 0) st.chunks.push(msg.cells);
+        done += msg.cells.count;
         $('map-progress').value = done / n;
         setStatus(`Running… ${done} of ${n} cells on ${workers} workers`);
         scheduleDraw();
@@ -244,8 +245,7 @@ export function init(ctx) {
       'impacts per period', 'impacts per period flank 0', 'impacts per period flank 1', 'largest Lyapunov exponent (1/period)',
       'largest Lyapunov exponent (1/s)', 'largest |I| (N·s)', 'threshold ratio Γ (–)'];
     const rows = [];
-    for (const c of st.cells) {
-      if (!c) continue;
+    for (const c of cells()) {
       const m = c.motion;
       rows.push([fmt(c.x * v.x.display.scale), fmt(c.y * v.y.display.scale), m.class, m.period, m.impacts_per_period,
         m.impacts_per_period_by_flank[0], m.impacts_per_period_by_flank[1],
@@ -258,7 +258,12 @@ export function init(ctx) {
   /** @returns {import('../../packaging/node/rattlelab').RegimeMapData} */
   function mapData() {
     const v = /** @type {import('../../packaging/node/rattlelab').MapValidation} */ (st.view);
-    return { parameters: /** @type {[string, string]} */ ([v.x.parameter, v.y.parameter]), x: v.x.values, y: v.y.values, cells: st.cells };
+    return { parameters: /** @type {[string, string]} */ ([v.x.parameter, v.y.parameter]), x: v.x.values, y: v.y.values, columns: st.chunks };
+  }
+
+  /** The computed cells as objects `{ index, x, y, motion, threshold_ratio }`, in index order. */
+  function cells() {
+    return st.chunks.flatMap((c) => decodeMapCells(c)).sort((a, b) => a.index - b.index);
   }
 
   /** Fills the form from a map document (SI; its scenario inline or a preset name). */
@@ -311,7 +316,7 @@ export function init(ctx) {
       if (!v) return [];
       /** @type {Record<string, string>} */
       const words = { no_impact: 'no impact', periodic_sticking: 'periodic, sticking', periodic: 'periodic', chaotic: 'chaotic', aperiodic: 'not periodic' };
-      return st.cells.filter(Boolean).map((c) => {
+      return cells().map((c) => {
         const m = c.motion;
         const lyap = m.lyapunov_per_period === null ? 'superstable' : `λ = ${m.lyapunov_per_period.toPrecision(3)}/period`;
         return {
@@ -332,7 +337,7 @@ export function init(ctx) {
       x: v.x,
       y: v.y,
       units: { x: v.x.unit, y: v.y.unit, max_abs_intensity: 'N·s', lyapunov_per_period: '1/period', lyapunov_per_second: '1/s', threshold_ratio: '–' },
-      cells: st.cells.filter(Boolean),
+      cells: cells(),
     };
     download('regime-map.json', 'application/json', JSON.stringify(out, null, 1));
   }
