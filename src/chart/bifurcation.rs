@@ -83,6 +83,11 @@ pub struct BifurcationPoint {
     pub x: Vec<f64>,
     /// Motion type.
     pub motion: PointMotion,
+    /// Impacts recorded at this value when `intensity` and `x` hold each distinct (I, X) pair
+    /// only once (a periodic orbit repeats its impacts exactly: the picture is the same), for the
+    /// legend's count; `None`: every impact is listed.
+    #[serde(default)]
+    pub recorded: Option<usize>,
 }
 
 /// One direction.
@@ -419,7 +424,9 @@ fn draw_legend<DB: DrawingBackend>(
         x += 24 + 7 * text.chars().count() as i32;
     }
     let points = || data.branches.iter().flat_map(|b| b.points.iter());
-    let impacts: usize = points().map(|p| p.intensity.len()).sum();
+    let impacts: usize = points()
+        .map(|p| p.recorded.unwrap_or(p.intensity.len()))
+        .sum();
     let values: usize = points().count();
     let mut counts = format!("{values} values, {impacts} recorded impacts");
     if let Some(c) = &data.continuation {
@@ -547,6 +554,7 @@ mod tests {
             motion: PointMotion {
                 class: "periodic".into(),
             },
+            recorded: None,
         };
         let values: Vec<f64> = (0..9).map(|i| 1e-4 + 5e-5 * f64::from(i)).collect();
         let data = BifurcationData {

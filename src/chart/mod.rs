@@ -59,6 +59,8 @@ pub use scaled::Scaled;
 pub use spectrum::draw_spectrum;
 #[cfg(target_arch = "wasm32")]
 pub(crate) use style::check_size;
+#[cfg(target_arch = "wasm32")]
+pub(crate) use style::PixelHash;
 pub use time_response::{
     draw_time_response, draw_time_response_with, ImpactMarker, TimeResponse, TimeResponseDrawn,
     View,

@@ -113,6 +113,40 @@ pub(crate) fn diverging(t: f64) -> RGBColor {
     )
 }
 
+/// The hasher of the pixels [`marks`] has drawn: one multiply per pixel, where the default
+/// SipHash cost more than the drawing itself (a 2000-value bifurcation diagram hashes some
+/// 700 000 impacts). Pixels are not adversarial input, so a keyed hash buys nothing here.
+#[derive(Default, Clone, Copy)]
+pub(crate) struct PixelHash;
+
+impl std::hash::BuildHasher for PixelHash {
+    type Hasher = PixelHasher;
+    fn build_hasher(&self) -> PixelHasher {
+        PixelHasher(0)
+    }
+}
+
+/// See [`PixelHash`]: the pixel's two coordinates folded into one word and multiplied by
+/// 2^64 / φ (Fibonacci hashing), the high half folded down for the table's low bits.
+pub(crate) struct PixelHasher(u64);
+
+impl std::hash::Hasher for PixelHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+    fn write_i32(&mut self, v: i32) {
+        self.write_u64(u64::from(v as u32));
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(32) ^ v).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+    fn finish(&self) -> u64 {
+        self.0 ^ (self.0 >> 32)
+    }
+}
+
 /// Draws each point as a `size`-px square on `area` (the area `chart` was built on), at most
 /// once per pixel: a periodic orbit repeats its impacts exactly, and thousands of coincident
 /// marks cost time on a canvas. Points outside the chart's ranges are skipped. Returns the
@@ -143,7 +177,7 @@ pub(crate) fn marks<DB: DrawingBackend>(
     };
     let (xr, yr) = (chart.x_range(), chart.y_range());
     let base = area.get_base_pixel();
-    let mut seen = HashSet::new();
+    let mut seen: HashSet<(i32, i32), PixelHash> = HashSet::default();
     for (x, y) in points {
         if !(x >= xr.start && x <= xr.end && y >= yr.start && y <= yr.end) {
             continue;

@@ -28,6 +28,7 @@ use crate::chart::phase::{draw_phase_map_with, draw_poincare_map_with};
 use crate::chart::regime::draw_regime_map_with;
 use crate::chart::regime::{CellMotion, RegimeCell};
 use crate::chart::spectrum::{draw_spectrum_with, AmplitudeScale};
+use crate::chart::PixelHash;
 use crate::chart::{
     axis_display, BifurcationData, ChartError, ChartOptions, Colouring, Metric, PhaseCoords,
     PlotFrame, Quantity, RegimeData, TimeResponse,
@@ -39,6 +40,7 @@ use crate::solver::Simulation;
 use js_sys::{Float64Array, Object, Reflect};
 use plotters::prelude::DrawingBackend;
 use serde::{Deserialize, Serialize};
+use std::collections::HashSet;
 use wasm_bindgen::prelude::*;
 
 /// Largest number of sweep values or map cells one `sweepPoints` / `mapCells` call computes.
@@ -1044,10 +1046,33 @@ fn bifurcation_data(data: &JsValue) -> Result<BifurcationData, WasmError> {
     })
 }
 
+/// Each distinct (I, X) pair of a value's impacts once (`seen`: a set to reuse), in the order of first appearance. A
+/// periodic orbit repeats its impacts bit for bit (a Table 1 sweep of 2000 values × 20 periods
+/// records 680 000 impacts, 56 000 distinct), and the chart draws each pixel of a value once,
+/// so the picture is the same with a twelfth of the work; the point keeps the count for the
+/// legend.
+fn distinct_impacts(
+    seen: &mut HashSet<(u64, u64), PixelHash>,
+    intensity: &[f64],
+    x: &[f64],
+) -> (Vec<f64>, Vec<f64>) {
+    seen.clear();
+    let (mut i, mut xs) = (Vec::new(), Vec::new());
+    for (&a, &b) in intensity.iter().zip(x) {
+        if seen.insert((a.to_bits(), b.to_bits())) {
+            i.push(a);
+            xs.push(b);
+        }
+    }
+    (i, xs)
+}
+
 /// The points of `sweepPoints` chunks (`chunks`, at `path`), entry after entry: each column is
 /// copied once, and every offset and class code is checked.
 fn sweep_columns(chunks: &JsValue, path: &str) -> Result<Vec<BifurcationPoint>, WasmError> {
     let mut points = Vec::new();
+    // One set for every value (cleared, its table kept).
+    let mut seen = HashSet::default();
     for (c, chunk) in draw::chunks(chunks, path)?.iter().enumerate() {
         let p = format!("{path}[{c}]");
         let value = draw::column_f64(chunk, "value", &p)?;
@@ -1070,11 +1095,13 @@ fn sweep_columns(chunks: &JsValue, path: &str) -> Result<Vec<BifurcationPoint>, 
                     ),
                 ));
             }
+            let (intensity, x) = distinct_impacts(&mut seen, &intensity[a..b], &x[a..b]);
             points.push(BifurcationPoint {
                 value: value[k],
-                intensity: intensity[a..b].to_vec(),
-                x: x[a..b].to_vec(),
+                intensity,
+                x,
                 motion: PointMotion { class },
+                recorded: Some(b - a),
             });
         }
     }

@@ -150,7 +150,8 @@ pub(super) fn needs_document(name: &str) -> Result<(), WasmError> {
 
 /// Draws `chart` on `canvas`, whose pixel size is its CSS size × `pixel_ratio` (default 1): the
 /// chart is laid out on the canvas size divided by the ratio (CSS px) and drawn through
-/// [`Scaled`], so what it returns is in CSS px. `name` is the export's JS name, for messages.
+/// [`Scaled`], so what it returns is in CSS px; small opaque rectangles (point-cloud marks) go
+/// to the pixels in batches ([`Batched`]). `name` is the export's JS name, for messages.
 pub(super) fn on_canvas<C: Chart>(
     name: &str,
     canvas: web_sys::HtmlCanvasElement,
@@ -159,12 +160,20 @@ pub(super) fn on_canvas<C: Chart>(
 ) -> Result<C::Drawn, WasmError> {
     let ratio = self::pixel_ratio(pixel_ratio)?;
     needs_document(name)?;
-    let backend = plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(|| {
+    let no_context = || {
         WasmError::other(format!(
             "{name}: the canvas has no 2d context (is it used for WebGL?)"
         ))
-    })?;
-    let root = Scaled::new(backend, ratio).into_drawing_area();
+    };
+    let context = canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
+        .ok_or_else(no_context)?;
+    let backend =
+        plotters_canvas::CanvasBackend::with_canvas_object(canvas).ok_or_else(no_context)?;
+    let root = Scaled::new(Batched::new(backend, context), ratio).into_drawing_area();
     let drawn = chart.draw(&root)?;
     root.present()
         .map_err(|e| ChartError::Backend(e.to_string()))?;
@@ -326,4 +335,287 @@ pub(super) fn check_count(
         &format!("{path}.{name}"),
         format!("must hold {want} entries (got {got})"),
     ))
+}
+
+// ------------------------------------------------------------------ batched pixels
+
+/// Largest filled rectangle (physical px²) that [`Batched`] gathers: the marks of point clouds
+/// (2 × 2 CSS px at up to 8 physical px per CSS px is 256); backgrounds and bars go to the
+/// canvas at once.
+const BATCH_MAX_AREA: i64 = 256;
+
+/// Rectangles [`Batched`] gathers before it writes them anyway (bounds its memory).
+const BATCH_MAX_RECTS: usize = 1 << 18;
+
+/// The error of [`Batched`]: the canvas backend's, or a failed pixel read or write, in words.
+#[derive(Debug)]
+pub(super) struct BatchError(String);
+
+impl std::fmt::Display for BatchError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "canvas error: {}", self.0)
+    }
+}
+
+impl std::error::Error for BatchError {}
+
+/// The canvas backend's error as [`Batched`]'s.
+fn lift(
+    e: plotters_backend::DrawingErrorKind<
+        <plotters_canvas::CanvasBackend as DrawingBackend>::ErrorType,
+    >,
+) -> plotters_backend::DrawingErrorKind<BatchError> {
+    use plotters_backend::DrawingErrorKind as K;
+    match e {
+        K::DrawingError(c) => K::DrawingError(BatchError(c.to_string())),
+        K::FontError(f) => K::FontError(f),
+    }
+}
+
+/// A rectangle [`Batched`] gathered, `(x0, y0, x1, y1, rgb)`: pixels `x0 ≤ x < x1`, `y0 ≤ y < y1`.
+type Gathered = (i32, i32, i32, i32, (u8, u8, u8));
+
+/// The canvas backend with its small opaque filled rectangles gathered and written as pixels:
+/// per run of them, one transparent image of their bounding box with the rectangles' pixels set,
+/// laid over the canvas by one `drawImage` (through a scratch canvas), instead of a `fillStyle`
+/// string and a `fillRect` call each (a 2000-value bifurcation
+/// diagram draws some 50 000 marks: through `fillRect` that alone was a 75 ms task). Any other
+/// drawing writes the gathered rectangles first, so the order of everything drawn is kept; and
+/// an opaque `fillRect` at whole pixel coordinates (plotters' coordinates are whole pixels, and
+/// the context has no transform) sets exactly the pixels `[x0, x1) × [y0, y1)` to its colour,
+/// which is what the batch's opaque pixels do when drawn at whole pixels (its transparent ones
+/// leave the canvas as it was): the picture is the same, pixel for pixel.
+pub(super) struct Batched {
+    inner: plotters_canvas::CanvasBackend,
+    context: web_sys::CanvasRenderingContext2d,
+    pending: Vec<Gathered>,
+    /// A canvas and its context to compose the batches on.
+    scratch: Option<(
+        web_sys::HtmlCanvasElement,
+        web_sys::CanvasRenderingContext2d,
+    )>,
+}
+
+impl Batched {
+    /// `inner`, drawing on the canvas whose 2d context is `context`.
+    pub(super) fn new(
+        inner: plotters_canvas::CanvasBackend,
+        context: web_sys::CanvasRenderingContext2d,
+    ) -> Self {
+        Batched {
+            inner,
+            context,
+            pending: Vec::new(),
+            scratch: None,
+        }
+    }
+
+    /// Writes the gathered rectangles into the canvas pixels.
+    fn flush(&mut self) -> Result<(), plotters_backend::DrawingErrorKind<BatchError>> {
+        if self.pending.is_empty() {
+            return Ok(());
+        }
+        let (w, h) = self.inner.get_size();
+        let (w, h) = (w as i32, h as i32);
+        let mut b = (i32::MAX, i32::MAX, i32::MIN, i32::MIN);
+        for &(x0, y0, x1, y1, _) in &self.pending {
+            b = (b.0.min(x0), b.1.min(y0), b.2.max(x1), b.3.max(y1));
+        }
+        let (bx0, by0, bx1, by1) = (b.0.max(0), b.1.max(0), b.2.min(w), b.3.min(h));
+        let rects = std::mem::take(&mut self.pending);
+        if bx1 <= bx0 || by1 <= by0 {
+            return Ok(());
+        }
+        let failed = |what: &str, e: wasm_bindgen::JsValue| {
+            plotters_backend::DrawingErrorKind::DrawingError(BatchError(format!(
+                "{what}: {}",
+                e.as_string().unwrap_or_else(|| format!("{e:?}"))
+            )))
+        };
+        let (bw, bh) = ((bx1 - bx0) as usize, (by1 - by0) as usize);
+        // The rectangles on a transparent image of their bounding box, laid over the canvas
+        // with drawImage at whole pixels: an opaque pixel replaces the canvas's exactly, a
+        // transparent one leaves it (no read back of the canvas).
+        let mut data = vec![0u8; bw * bh * 4];
+        for (x0, y0, x1, y1, (r, g, bl)) in rects {
+            let (x0, x1) = ((x0.max(bx0) - bx0) as usize, (x1.min(bx1) - bx0) as usize);
+            let (y0, y1) = ((y0.max(by0) - by0) as usize, (y1.min(by1) - by0) as usize);
+            for y in y0..y1 {
+                for px in data[(y * bw + x0) * 4..(y * bw + x1.max(x0)) * 4].chunks_exact_mut(4) {
+                    px.copy_from_slice(&[r, g, bl, 255]);
+                }
+            }
+        }
+        let image = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+            wasm_bindgen::Clamped(&data),
+            bw as u32,
+            bh as u32,
+        )
+        .map_err(|e| failed("ImageData", e))?;
+        let (canvas, context) = self
+            .scratch()
+            .map_err(|e| failed("a scratch canvas", e))?
+            .clone();
+        canvas.set_width(bw as u32);
+        canvas.set_height(bh as u32);
+        context
+            .put_image_data(&image, 0.0, 0.0)
+            .map_err(|e| failed("putImageData", e))?;
+        self.context
+            .draw_image_with_html_canvas_element(&canvas, f64::from(bx0), f64::from(by0))
+            .map_err(|e| failed("drawImage", e))
+    }
+
+    /// The scratch canvas the batches are composed on (made on first use).
+    fn scratch(
+        &mut self,
+    ) -> Result<
+        &(
+            web_sys::HtmlCanvasElement,
+            web_sys::CanvasRenderingContext2d,
+        ),
+        wasm_bindgen::JsValue,
+    > {
+        if self.scratch.is_none() {
+            let document = web_sys::window()
+                .and_then(|w| w.document())
+                .ok_or_else(|| wasm_bindgen::JsValue::from_str("no document"))?;
+            let canvas: web_sys::HtmlCanvasElement =
+                document.create_element("canvas")?.dyn_into()?;
+            let context: web_sys::CanvasRenderingContext2d = canvas
+                .get_context("2d")?
+                .ok_or_else(|| wasm_bindgen::JsValue::from_str("no 2d context"))?
+                .dyn_into()?;
+            self.scratch = Some((canvas, context));
+        }
+        self.scratch
+            .as_ref()
+            .ok_or_else(|| wasm_bindgen::JsValue::from_str("no scratch canvas"))
+    }
+}
+
+impl DrawingBackend for Batched {
+    type ErrorType = BatchError;
+
+    fn get_size(&self) -> (u32, u32) {
+        self.inner.get_size()
+    }
+
+    fn ensure_prepared(&mut self) -> Result<(), plotters_backend::DrawingErrorKind<BatchError>> {
+        self.inner.ensure_prepared().map_err(lift)
+    }
+
+    fn present(&mut self) -> Result<(), plotters_backend::DrawingErrorKind<BatchError>> {
+        self.flush()?;
+        self.inner.present().map_err(lift)
+    }
+
+    fn draw_pixel(
+        &mut self,
+        point: plotters_backend::BackendCoord,
+        color: plotters_backend::BackendColor,
+    ) -> Result<(), plotters_backend::DrawingErrorKind<BatchError>> {
+        self.flush()?;
+        self.inner.draw_pixel(point, color).map_err(lift)
+    }
+
+    fn draw_line<S: plotters_backend::BackendStyle>(
+        &mut self,
+        from: plotters_backend::BackendCoord,
+        to: plotters_backend::BackendCoord,
+        style: &S,
+    ) -> Result<(), plotters_backend::DrawingErrorKind<BatchError>> {
+        self.flush()?;
+        self.inner.draw_line(from, to, style).map_err(lift)
+    }
+
+    /// A small opaque filled rectangle is gathered (see [`Batched`]); anything else is drawn
+    /// after the gathered ones.
+    fn draw_rect<S: plotters_backend::BackendStyle>(
+        &mut self,
+        upper_left: plotters_backend::BackendCoord,
+        bottom_right: plotters_backend::BackendCoord,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), plotters_backend::DrawingErrorKind<BatchError>> {
+        let c = style.color();
+        let (x0, y0, x1, y1) = (upper_left.0, upper_left.1, bottom_right.0, bottom_right.1);
+        let area = i64::from(x1 - x0) * i64::from(y1 - y0);
+        if fill && c.alpha >= 1.0 && x1 >= x0 && y1 >= y0 && area <= BATCH_MAX_AREA {
+            self.pending.push((x0, y0, x1, y1, c.rgb));
+            if self.pending.len() >= BATCH_MAX_RECTS {
+                self.flush()?;
+            }
+            return Ok(());
+        }
+        self.flush()?;
+        self.inner
+            .draw_rect(upper_left, bottom_right, style, fill)
+            .map_err(lift)
+    }
+
+    fn draw_path<
+        S: plotters_backend::BackendStyle,
+        I: IntoIterator<Item = plotters_backend::BackendCoord>,
+    >(
+        &mut self,
+        path: I,
+        style: &S,
+    ) -> Result<(), plotters_backend::DrawingErrorKind<BatchError>> {
+        self.flush()?;
+        self.inner.draw_path(path, style).map_err(lift)
+    }
+
+    fn draw_circle<S: plotters_backend::BackendStyle>(
+        &mut self,
+        center: plotters_backend::BackendCoord,
+        radius: u32,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), plotters_backend::DrawingErrorKind<BatchError>> {
+        self.flush()?;
+        self.inner
+            .draw_circle(center, radius, style, fill)
+            .map_err(lift)
+    }
+
+    fn fill_polygon<
+        S: plotters_backend::BackendStyle,
+        I: IntoIterator<Item = plotters_backend::BackendCoord>,
+    >(
+        &mut self,
+        vert: I,
+        style: &S,
+    ) -> Result<(), plotters_backend::DrawingErrorKind<BatchError>> {
+        self.flush()?;
+        self.inner.fill_polygon(vert, style).map_err(lift)
+    }
+
+    fn draw_text<T: plotters_backend::BackendTextStyle>(
+        &mut self,
+        text: &str,
+        style: &T,
+        pos: plotters_backend::BackendCoord,
+    ) -> Result<(), plotters_backend::DrawingErrorKind<BatchError>> {
+        self.flush()?;
+        self.inner.draw_text(text, style, pos).map_err(lift)
+    }
+
+    fn estimate_text_size<T: plotters_backend::BackendTextStyle>(
+        &self,
+        text: &str,
+        style: &T,
+    ) -> Result<(u32, u32), plotters_backend::DrawingErrorKind<BatchError>> {
+        self.inner.estimate_text_size(text, style).map_err(lift)
+    }
+
+    fn blit_bitmap(
+        &mut self,
+        pos: plotters_backend::BackendCoord,
+        size: (u32, u32),
+        src: &[u8],
+    ) -> Result<(), plotters_backend::DrawingErrorKind<BatchError>> {
+        self.flush()?;
+        self.inner.blit_bitmap(pos, size, src).map_err(lift)
+    }
 }

@@ -41,6 +41,11 @@ export function pointLayer(canvas) {
   let image = null;
   /** @type {Uint32Array} */
   let pixels = new Uint32Array(0);
+  // The colour of the last square drawn from each pixel (its top left corner): a square drawn
+  // again where the same colour already starts one is skipped (a periodic orbit repeats its
+  // impacts exactly, hundreds of times a sweep value).
+  /** @type {Uint32Array} */
+  let origins = new Uint32Array(0);
   /** @type {Map<string, number>} */
   const colours = new Map();
   /** A CSS colour `rgb(r,g,b)` or `#rrggbb` as an opaque pixel of the image (RGBA bytes in memory). */
@@ -67,6 +72,7 @@ export function pointLayer(canvas) {
     const g = /** @type {CanvasRenderingContext2D} */ (over.getContext('2d'));
     image = over.width > 0 && over.height > 0 ? g.createImageData(over.width, over.height) : null;
     pixels = image ? new Uint32Array(image.data.buffer) : new Uint32Array(0);
+    origins = new Uint32Array(pixels.length);
   }
 
   function pump() {
@@ -81,6 +87,7 @@ export function pointLayer(canvas) {
     const t0 = performance.now();
     let top = h;
     let bottom = -1;
+    let work = 0; // impacts looked at since the clock was last read
     while (head < queue.length) {
       const item = queue[head++];
       const px = a.x.toPx(item.x);
@@ -92,13 +99,21 @@ export function pointLayer(canvas) {
           const py = a.y.toPx(item.ys[k] * scale);
           if (!(py >= fr.top && py <= fr.top + fr.height)) continue;
           const y0 = Math.max(0, Math.min(h - s, Math.round(py * ratio - s / 2)));
-          for (let dy = 0; dy < s; dy++) pixels.fill(colour, (y0 + dy) * w + x0, (y0 + dy) * w + x0 + s);
+          const at = y0 * w + x0;
+          if (origins[at] === colour) continue;
+          origins[at] = colour;
+          for (let dy = 0; dy < s; dy++) pixels.fill(colour, at + dy * w, at + dy * w + s);
           if (y0 < top) top = y0;
           if (y0 + s > bottom) bottom = y0 + s;
           plotted++;
         }
       }
-      if ((head & 63) === 0 && performance.now() - t0 > SLICE_MS) break;
+      // The clock every few thousand impacts (an item may hold thousands: a sweep value's).
+      work += item.ys.length + 1;
+      if (work >= 4096) {
+        work = 0;
+        if (performance.now() - t0 > SLICE_MS) break;
+      }
     }
     if (bottom > top) {
       const g = /** @type {CanvasRenderingContext2D} */ (over.getContext('2d'));
@@ -148,6 +163,7 @@ export function pointLayer(canvas) {
       plotted = 0;
       image = null;
       pixels = new Uint32Array(0);
+      origins = new Uint32Array(0);
       over.hidden = true;
       over.width = 0;
       over.height = 0;

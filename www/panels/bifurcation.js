@@ -368,10 +368,20 @@ export function init(ctx) {
       const dir = doc.direction === 'backward' ? 'backward' : 'forward';
       workers = Math.min(POOL_SIZE, n);
       const chunk = Math.max(1, Math.min(8, Math.floor(n / (workers * 12))));
-      jobs = [];
-      const order = [...Array(Math.ceil(n / chunk)).keys()].map((k) => k * chunk);
-      if (dir === 'backward') order.reverse();
-      for (const start of order) jobs.push({ type: 'bifurcation.points', json, start, count: Math.min(chunk, n - start) });
+      // The first chunks small (1, 2, 4 … values per worker, up to `chunk`), so that the first
+      // points are drawn a few milliseconds after the workers start, then full chunks.
+      /** @type {[number, number][]} */
+      const ranges = [];
+      for (let start = 0, k = 0; start < n; k++) {
+        const size = Math.min(chunk, 2 ** Math.floor(k / workers), n - start);
+        ranges.push([start, size]);
+        start += size;
+      }
+      if (dir === 'backward') {
+        // The same ramp from the other end.
+        for (const r of ranges) r[0] = n - r[0] - r[1];
+      }
+      jobs = ranges.map(([start, count]) => ({ type: 'bifurcation.points', json, start, count }));
       total = n;
       st.coldDir = dir;
     } else {
