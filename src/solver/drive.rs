@@ -350,7 +350,9 @@ impl Flight<'_> {
     }
 
     /// Gap rate ż(s) (m/s) and relative acceleration z̈(s) (m/s²) from one half-angle
-    /// evaluation per harmonic.
+    /// evaluation per harmonic. The rate is bit for bit [`Flight::eval`]'s: its terms are the
+    /// same, and `(0.5 ω)·s` is the same double as `0.5·(ω s)` (halving is exact), so an
+    /// impact's state costs one `sin_cos` per harmonic, not two.
     #[inline]
     pub fn rate_accel(&self, s: f64) -> (f64, f64) {
         let mut dv = 0.0;

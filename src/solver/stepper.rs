@@ -549,12 +549,11 @@ impl Stepper {
                     zd1,
                 }
             }
-            Some((s, flank)) => Flown::Hit {
-                s,
-                flank,
-                u: f.eval(s).1,
-                a: f.accel(s),
-            },
+            Some((s, flank)) => {
+                // ż and z̈ from one evaluation, bit for bit `eval(s).1` and `accel(s)`.
+                let (u, a) = f.rate_accel(s);
+                Flown::Hit { s, flank, u, a }
+            }
         };
         self.trig = f.trig;
         out
