@@ -343,16 +343,10 @@ impl Flight<'_> {
         )
     }
 
-    /// Relative acceleration z̈(s) = −F/m − ÿ(τ₀+s), m/s².
-    #[inline]
-    pub fn accel(&self, s: f64) -> f64 {
-        self.rate_accel(s).1
-    }
-
-    /// Gap rate ż(s) (m/s) and relative acceleration z̈(s) (m/s²) from one half-angle
-    /// evaluation per harmonic. The rate is bit for bit [`Flight::eval`]'s: its terms are the
-    /// same, and `(0.5 ω)·s` is the same double as `0.5·(ω s)` (halving is exact), so an
-    /// impact's state costs one `sin_cos` per harmonic, not two.
+    /// Gap rate ż(s) (m/s) and relative acceleration z̈(s) = −F/m − ÿ(τ₀+s) (m/s²) from one
+    /// half-angle evaluation per harmonic. The rate is bit for bit [`Flight::eval`]'s: its terms
+    /// are the same, and `(0.5 ω)·s` is the same double as `0.5·(ω s)` (halving is exact), so
+    /// an impact's state costs one `sin_cos` per harmonic, not two.
     #[inline]
     pub fn rate_accel(&self, s: f64) -> (f64, f64) {
         let mut dv = 0.0;
