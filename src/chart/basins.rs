@@ -185,8 +185,8 @@ pub fn draw_basins_with<DB: DrawingBackend>(
     let fmt = |v: &f64| style::short(*v);
     style::axes(&mut chart, x_desc, y_desc)
         .disable_mesh()
-        .x_labels(8)
-        .y_labels(8)
+        .x_labels(style::fit_ticks(8, frame.width, 64.0))
+        .y_labels(style::fit_ticks(8, frame.height, 28.0))
         .x_label_formatter(&fmt)
         .y_label_formatter(&fmt)
         .draw()
@@ -276,14 +276,14 @@ pub fn basins_svg(data: &BasinsData, w: u32, h: u32) -> Result<String, ChartErro
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::chart::testing::{check_frame, elements, hex, near, num};
 
     /// A 6 × 4 grid over z₀ 0 … 5 mm and ż₀ −30 … 30 mm/s: cells with z₀ < 2.5 mm reach a
     /// sticking period-1 orbit, the others a bouncing period-1 orbit, except one not periodic and
     /// one pending.
-    fn grid() -> BasinsData {
+    pub(crate) fn grid() -> BasinsData {
         let z: Vec<f64> = (0..6).map(|i| 1e-3 * f64::from(i)).collect();
         let z_dot: Vec<f64> = (0..4).map(|k| -0.03 + 0.02 * f64::from(k)).collect();
         let mut cells: Vec<Option<u32>> = (0..24)

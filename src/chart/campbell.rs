@@ -225,8 +225,8 @@ pub fn draw_campbell_with<DB: DrawingBackend>(
     let fmt = |v: &f64| style::short(*v);
     style::axes(&mut chart, x_desc, y_desc)
         .disable_mesh()
-        .x_labels(10)
-        .y_labels(8)
+        .x_labels(style::fit_ticks(10, frame.width, 64.0))
+        .y_labels(style::fit_ticks(8, frame.height, 28.0))
         .x_label_formatter(&fmt)
         .y_label_formatter(&fmt)
         .draw()
@@ -293,13 +293,13 @@ pub fn campbell_svg(
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::chart::testing::{check_frame, elements, hex, near, num, points};
 
     /// 1200 … 3000 rpm in 7 steps, 0 … 200 Hz in 2 Hz bins; each row has a peak at the
     /// firing frequency 2 · rpm / 60.
-    fn data() -> CampbellData {
+    pub(crate) fn data() -> CampbellData {
         let rpm: Vec<f64> = (0..7).map(|k| 1200.0 + 300.0 * f64::from(k)).collect();
         let f: Vec<f64> = (0..=100).map(|j| 2.0 * f64::from(j)).collect();
         let amplitude = rpm

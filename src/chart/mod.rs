@@ -19,6 +19,8 @@
 pub mod basins;
 pub mod bifurcation;
 pub mod campbell;
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod fit_tests;
 mod frame;
 pub mod gearbox;
 pub mod multipliers;

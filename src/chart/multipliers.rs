@@ -269,7 +269,7 @@ pub fn multipliers_svg(data: &MultipliersData, w: u32, h: u32) -> Result<String,
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::chart::overlay::{ContinuedBifurcation, ContinuedBranch, ContinuedPoint};
     use crate::chart::testing::{check_frame, elements, hex, near, num};
@@ -277,7 +277,7 @@ mod tests {
     /// The bouncing ball's period-1 multipliers: determinant r², trace 1 + r² + c for a trace
     /// offset c swept from −(1 + r)² · 1.2 to +(1 + r)² · 0.1: a complex pair on the circle of
     /// radius r, then two real ones, one through −1 (period doubling where c = −2(1 + r²)).
-    fn bouncing(r: f64) -> MultipliersData {
+    pub(crate) fn bouncing(r: f64) -> MultipliersData {
         let det = r * r;
         let points: Vec<ContinuedPoint> = (0..=40)
             .map(|k| {

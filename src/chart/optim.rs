@@ -189,8 +189,8 @@ pub fn draw_convergence_with<DB: DrawingBackend>(
     let (x_desc, y_desc) = ("true evaluations of Y_r", "best Y_r (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::axes(&mut chart, x_desc, y_desc)
-        .x_labels(10)
-        .y_labels(8)
+        .x_labels(style::fit_ticks(10, frame.width, 64.0))
+        .y_labels(style::fit_ticks(8, frame.height, 28.0))
         .x_label_formatter(&fmt)
         .y_label_formatter(&db_ticks(y0, y1))
         .draw()
@@ -344,8 +344,8 @@ pub fn draw_kriging_fit_with<DB: DrawingBackend>(
     let (x_desc, y_desc) = ("true Y_r (dB)", "Kriging prediction (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::axes(&mut chart, x_desc, y_desc)
-        .x_labels(8)
-        .y_labels(8)
+        .x_labels(style::fit_ticks(8, frame.width, 64.0))
+        .y_labels(style::fit_ticks(8, frame.height, 28.0))
         .x_label_formatter(&db_ticks(lo, hi))
         .y_label_formatter(&db_ticks(lo, hi))
         .draw()
@@ -735,8 +735,8 @@ pub fn draw_statistics_with<DB: DrawingBackend>(
     let (x_desc, y_desc) = ("true evaluations of Y_r", "best Y_r so far (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::axes(&mut chart, x_desc, y_desc)
-        .x_labels(10)
-        .y_labels(8)
+        .x_labels(style::fit_ticks(10, frame.width, 64.0))
+        .y_labels(style::fit_ticks(8, frame.height, 28.0))
         .x_label_formatter(&|v: &f64| format!("{v:.0}"))
         .y_label_formatter(&db_ticks(y0, y1))
         .draw()
@@ -861,10 +861,10 @@ pub fn design_totals_svg(data: &DesignTotals, w: u32, h: u32) -> Result<String, 
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn run(alg: &str, values: &[(f64, f64)]) -> ConvergenceRun {
+    pub(crate) fn run(alg: &str, values: &[(f64, f64)]) -> ConvergenceRun {
         ConvergenceRun {
             algorithm: alg.into(),
             status: None,

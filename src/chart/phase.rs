@@ -575,13 +575,13 @@ pub fn phase_svgs(
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::analysis::maps::maps;
     use crate::scenario::{preset, Scenario};
     use crate::solver::{simulate_with, Options};
 
-    fn table1_maps() -> (Maps, Scenario) {
+    pub(crate) fn table1_maps() -> (Maps, Scenario) {
         let s = Scenario::from_json(preset("table1").expect("preset")).expect("valid");
         let opts = Options {
             keep_trajectory: true,

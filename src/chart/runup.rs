@@ -403,13 +403,13 @@ pub fn runup_svg(
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::chart::testing::{check_frame, elements, hex, near, points};
 
     /// Two speeds over 1000 … 3000 rpm: speed 1 has idlers of stages 2 and 3, speed 2 of stages
     /// 1 and 3; each idler's power grows linearly with rpm at its own slope.
-    fn data() -> RunupChart {
+    pub(crate) fn data() -> RunupChart {
         let points = (0..5)
             .map(|k| {
                 let rpm = 1000.0 + 500.0 * f64::from(k);

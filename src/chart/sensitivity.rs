@@ -222,10 +222,10 @@ pub fn sensitivity_svg(data: &SensitivityChart, w: u32, h: u32) -> Result<String
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn bar(v: f64) -> IndexBar {
+    pub(crate) fn bar(v: f64) -> IndexBar {
         IndexBar {
             value: v,
             low: v - 0.02,

@@ -362,7 +362,7 @@ pub fn spectrum_svg(spec: &Spectrum, width: u32, height: u32) -> Result<String, 
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::analysis::spectrum::spectrum;
     use crate::scenario::{preset, Scenario};
@@ -465,7 +465,7 @@ mod tests {
     }
 
     /// Lines every 12.5 Hz of amplitude 1e-5 / k m (k = 1 … 32), 2.5 Hz bins, with its peaks.
-    fn harmonics() -> Spectrum {
+    pub(crate) fn harmonics() -> Spectrum {
         use crate::analysis::spectrum::Peak;
         let frequency_hz: Vec<f64> = (0..=160).map(|k| 2.5 * f64::from(k)).collect();
         let amplitude: Vec<f64> = (0..=160)

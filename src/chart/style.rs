@@ -225,6 +225,12 @@ pub(crate) fn scatter<DB: DrawingBackend>(
     })
 }
 
+/// Extra height of the label area under the plot on a small picture, px: the axis description
+/// (15 px, at the area's bottom) clear of the tick labels (13 px, hanging under the plot).
+const SMALL_DESC_GAP: u32 = 3;
+/// Extra margin above the plot on a small picture, px: the top tick label clear of the caption.
+const SMALL_TOP_GAP: u32 = 4;
+
 /// How a plot sits in its drawing area, px: the caption's font size, the margin on every side
 /// and the sizes of the tick-label areas under and left of the plot.
 #[derive(Debug, Clone, Copy)]
@@ -264,7 +270,8 @@ impl Layout {
     }
 
     /// [`Layout::build`] with the zoom window's parts in place of `x` and `y`; a small picture
-    /// (under 480 × 320 px) gets a smaller caption, margin and label areas.
+    /// (480 × 320 px or less) gets a smaller caption, margin and label areas, with room kept
+    /// between the caption, the tick labels and the axis descriptions.
     pub(crate) fn build_in<'a, DB: DrawingBackend>(
         self,
         area: &'a DrawingArea<DB, Shift>,
@@ -275,12 +282,12 @@ impl Layout {
     ) -> Result<ChartContext<'a, DB, Xy>, ChartError> {
         let ((x0, x1), (y0, y1)) = window.apply((x.start, x.end), (y.start, y.end));
         let (w, h) = area.dim_in_pixel();
-        let small = w < 480 || h < 320;
+        let small = w <= 480 || h <= 320;
         let s = if small {
             Layout {
                 caption_px: self.caption_px.min(14),
                 margin: self.margin.min(8),
-                x_label_px: self.x_label_px.min(36),
+                x_label_px: self.x_label_px.min(36) + SMALL_DESC_GAP,
                 y_label_px: self.y_label_px.min(56),
             }
         } else {
@@ -288,13 +295,24 @@ impl Layout {
         };
         let room = f64::from(w) - 2.0 * f64::from(s.margin);
         let caption = fit_title(caption.as_ref(), s.caption_px, room);
-        ChartBuilder::on(area)
-            .caption(caption, ("sans-serif", s.caption_px))
+        let mut builder = ChartBuilder::on(area);
+        builder
             .margin(s.margin)
             .x_label_area_size(s.x_label_px)
-            .y_label_area_size(s.y_label_px)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(backend)
+            .y_label_area_size(s.y_label_px);
+        if small {
+            // The caption drawn here, where plotters would (centred, 5 px under the margin),
+            // with a few more pixels under it: the top tick label, centred on the plot's top
+            // edge, clear of it.
+            let style = TextStyle::from(("sans-serif", s.caption_px).into_font())
+                .pos(Pos::new(HPos::Center, VPos::Top));
+            let at = ((w / 2) as i32, (s.margin + 5) as i32);
+            area.draw_text(&caption, &style, at).map_err(backend)?;
+            builder.margin_top(s.margin + s.caption_px + 8 + SMALL_TOP_GAP);
+        } else {
+            builder.caption(caption, ("sans-serif", s.caption_px));
+        }
+        builder.build_cartesian_2d(x0..x1, y0..y1).map_err(backend)
     }
 }
 

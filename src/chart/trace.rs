@@ -123,11 +123,11 @@ pub fn trace_fit_svg(d: &TraceFit, width: u32, height: u32) -> Result<String, Ch
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::chart::testing::{check_frame, elements, hex, near, points};
 
-    fn data(n: usize) -> TraceFit {
+    pub(crate) fn data(n: usize) -> TraceFit {
         let t: Vec<f64> = (0..n).map(|i| 0.01 + i as f64 * 1e-4).collect();
         let omega = t.iter().map(|x| 150.0 + 5.0 * (100.0 * x).sin()).collect();
         let reconstruction = t.iter().map(|x| 150.0 + 4.0 * (100.0 * x).sin()).collect();

@@ -1,0 +1,175 @@
+//! The one layout test every chart must pass (issue 17: charts lay themselves out at any size
+//! they are given): each chart, drawn with its test data at a phone's column (330 × 220 and
+//! 360 × 240 px) and at 480 × 320 px, writes no two texts over each other and none past the
+//! picture's edges.
+
+use super::options::ChartOptions;
+use super::style::{svg_of, PxBox};
+use super::testing::text_boxes;
+use super::ChartError;
+use plotters::coord::Shift;
+use plotters::prelude::DrawingArea;
+use plotters_svg::SVGBackend;
+
+/// The charts laid out so far.
+const READY: &[&str] = &["campbell"];
+
+/// The sizes every chart is drawn at, px.
+const SIZES: [(u32, u32); 3] = [(330, 220), (360, 240), (480, 320)];
+
+/// Every text box of `svg` (estimated as the charts reserve text: [`text_boxes`]) against each
+/// other and against the `w` × `h` picture: the problems found, one line each.
+fn layout_problems(svg: &str, (w, h): (u32, u32)) -> Vec<String> {
+    let boxes = text_boxes(svg);
+    let picture = PxBox::at((0.0, 0.0), (f64::from(w), f64::from(h)));
+    let mut out = Vec::new();
+    for (i, (t, b)) in boxes.iter().enumerate() {
+        if !b.within(&picture) {
+            out.push(format!("{t:?} at {b:?} leaves the picture"));
+        }
+        for (u, c) in &boxes[i + 1..] {
+            if b.intersects(c) {
+                out.push(format!("{t:?} at {b:?} overlaps {u:?} at {c:?}"));
+            }
+        }
+    }
+    out
+}
+
+/// One chart to check: its name, the sizes it must meet, and how it draws.
+type Chart<'a> = (
+    &'static str,
+    &'a [(u32, u32)],
+    Box<dyn Fn(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), ChartError> + 'a>,
+);
+
+#[test]
+fn every_chart_keeps_its_texts_apart_and_inside_the_picture_from_330_px() {
+    let o = ChartOptions::default();
+    let charts: Vec<_> = charts(&o)
+        .into_iter()
+        .filter(|c| READY.contains(&c.0))
+        .collect();
+    let mut problems = Vec::new();
+    for (name, sizes, draw) in &charts {
+        for &(w, h) in *sizes {
+            let svg = svg_of(w, h, |a| draw(a)).unwrap_or_else(|e| panic!("{name} {w} x {h}: {e}"));
+            for p in layout_problems(&svg, (w, h)) {
+                problems.push(format!("{name} {w} x {h}: {p}"));
+            }
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+/// Every chart with its test data.
+fn charts(o: &ChartOptions) -> Vec<Chart<'_>> {
+    use super::optim::tests::run;
+    use super::optim::*;
+    use super::sensitivity::tests::bar;
+    use super::sensitivity::*;
+    let conv = ConvergenceData {
+        initial_db: Some(80.0),
+        runs: vec![
+            run("de", &[(8.0, 79.0), (16.0, 78.0), (24.0, 77.5)]),
+            run("sa", &[(1.0, 80.0), (10.0, 78.5), (24.0, 78.0)]),
+            run("ga", &[(8.0, 79.5), (24.0, 77.9)]),
+            run("sbo", &[(10.0, 78.2), (11.0, 77.0), (12.0, 76.8)]),
+        ],
+    };
+    let fit = KrigingFit {
+        steps: (0..6)
+            .map(|k| FitStep {
+                predicted: 78.0 - k as f64 * 0.3,
+                predicted_std: Some(0.2),
+                true_value: 78.1 - k as f64 * 0.28,
+                loo_rmse: Some(0.5),
+            })
+            .collect(),
+    };
+    let totals = DesignTotals {
+        initial: vec![78.0, 80.0, 79.0, 77.0, 76.0],
+        best: vec![76.0, 77.5, 77.0, 76.0, 75.0],
+        label: Some("best: DE".into()),
+    };
+    let n = 5;
+    let band = |alg: &str, base: f64| AlgorithmBand {
+        algorithm: alg.into(),
+        runs: 10,
+        final_best: BandQuartiles {
+            q1: Some(base - 0.2),
+            median: Some(base),
+            q3: Some(base + 0.3),
+        },
+        median: (0..n).map(|k| Some(base + 1.0 - 0.25 * k as f64)).collect(),
+        q1: (0..n).map(|k| Some(base + 0.8 - 0.25 * k as f64)).collect(),
+        q3: (0..n).map(|k| Some(base + 1.3 - 0.25 * k as f64)).collect(),
+    };
+    let stats = StatisticsData {
+        initial_db: Some(80.0),
+        evaluations: (1..=n).map(|k| 30.0 * k as f64).collect(),
+        algorithms: vec![
+            band("de", 76.5),
+            band("sa", 76.9),
+            band("ga", 76.6),
+            band("sbo", 76.3),
+        ],
+    };
+    let sens = SensitivityChart {
+        variables: vec!["stages[0].mass".into(), "stages[0].backlash".into()],
+        first_order: vec![bar(0.3), bar(-0.01)],
+        total: vec![bar(0.5), bar(0.2)],
+        level: None,
+    };
+    let campbell = super::campbell::tests::data();
+    let basins = super::basins::tests::grid();
+    let runup = super::runup::tests::data();
+    let all: &[(u32, u32)] = &SIZES;
+    vec![
+        (
+            "convergence",
+            all,
+            Box::new(move |a| draw_convergence_with(a, &conv, o).map(drop)),
+        ),
+        (
+            "kriging fit",
+            all,
+            Box::new(move |a| draw_kriging_fit_with(a, &fit, o).map(drop)),
+        ),
+        (
+            "design totals",
+            all,
+            Box::new(move |a| draw_design_totals_with(a, &totals, o).map(drop)),
+        ),
+        (
+            "statistics",
+            all,
+            Box::new(move |a| draw_statistics_with(a, &stats, o).map(drop)),
+        ),
+        (
+            "sensitivity",
+            all,
+            Box::new(move |a| draw_sensitivity_with(a, &sens, o).map(drop)),
+        ),
+        (
+            "campbell",
+            all,
+            Box::new(move |a| {
+                super::campbell::draw_campbell_with(a, &campbell, super::CampbellScale::Linear, o)
+                    .map(drop)
+            }),
+        ),
+        (
+            "basins",
+            all,
+            Box::new(move |a| super::basins::draw_basins_with(a, &basins, o).map(drop)),
+        ),
+        (
+            "runup",
+            all,
+            Box::new(move |a| {
+                super::runup::draw_runup_with(a, &runup, super::RunupMetric::Power, o).map(drop)
+            }),
+        ),
+    ]
+}
