@@ -283,7 +283,25 @@ pub fn draw_runup_with<DB: DrawingBackend>(
     }
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
-    let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH.min(w * 2 / 5));
+    let one = d.speed.is_some();
+    let entries = legend_entries(one, &idlers, &totals, metric);
+    let column = LEGEND_WIDTH.min(w * 2 / 5);
+    let labels = entries.iter().map(|e| e.2.as_str());
+    // The legend column when its labels fit it, else a strip under the plot (a phone's width).
+    let (plot, legend, strip) = if style::column_holds(labels, f64::from(column), 36.0) {
+        let (plot, legend) = area.split_horizontally(w - column);
+        (plot, Some(legend), None)
+    } else {
+        let strip: Vec<style::Entry> = entries
+            .iter()
+            .map(|&(c, _, ref label, dashed)| style::Entry {
+                swatch: style::Swatch::Line(c, dashed),
+                label: label.clone(),
+            })
+            .collect();
+        let (plot, legend) = super::phase::legend_strip(area, &strip, true)?;
+        (plot, None, legend.map(|l| (l, strip)))
+    };
     let caption = match d.speed {
         Some(k) => format!("Run-up: {} in speed {k}", metric.axis()),
         None => format!("Run-up: {}", metric.axis()),
@@ -298,7 +316,6 @@ pub fn draw_runup_with<DB: DrawingBackend>(
     let (x_desc, y_desc) = ("engine speed (rpm)", metric.axis());
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::short_axes(&mut chart, x_desc, y_desc, (10, 8))?;
-    let one = d.speed.is_some();
     for (k, l) in idlers.iter().enumerate() {
         let (c, width) = if one {
             (line_colour(k), 2)
@@ -326,68 +343,74 @@ pub fn draw_runup_with<DB: DrawingBackend>(
     if metric == RunupMetric::Level {
         style::db_axis_cut(area, &frame)?;
     }
-    draw_legend(&legend, one, &idlers, &totals, metric)?;
+    if let Some(legend) = legend {
+        draw_legend(&legend, &entries)?;
+    }
+    if let Some((l, strip)) = strip {
+        let width = f64::from(l.dim_in_pixel().0) - 16.0;
+        style::draw_legend(&l, &strip, (8.0, 0.0), width)?;
+    }
     Ok(vec![frame])
 }
 
-/// The legend column: the idlers (each stage's colour, or one grey entry), the totals and the
+/// One legend entry: colour, line width (px), label, dashed.
+type LegendLine = (RGBColor, u32, String, bool);
+
+/// The legend's entries: the idlers (each stage's colour, or one grey entry), the totals and the
 /// worst case.
-fn draw_legend<DB: DrawingBackend>(
-    legend: &DrawingArea<DB, Shift>,
+fn legend_entries(
     one: bool,
     idlers: &[Line],
     totals: &[Line],
     metric: RunupMetric,
-) -> Result<(), ChartError> {
-    let mut y = 40;
-    let mut entry = |c: RGBColor, width: u32, text: String| {
-        legend
-            .draw(&PathElement::new(
-                vec![(8, y), (30, y)],
-                c.stroke_width(width),
-            ))
-            .map_err(backend)?;
-        label(legend, &text, (36, y), 12, INK)?;
-        y += 20;
-        Ok::<(), ChartError>(())
-    };
+) -> Vec<LegendLine> {
     let total_words = match metric {
         RunupMetric::Power | RunupMetric::ImpactRate => "sum",
         RunupMetric::RmsIntensity => "all impacts",
         RunupMetric::Level => "total",
     };
+    let mut out = Vec::new();
     if one {
         for (k, l) in idlers.iter().enumerate() {
-            entry(
-                line_colour(k),
-                2,
-                format!("idler stage {}", l.stage.unwrap_or(0)),
-            )?;
+            let text = format!("idler stage {}", l.stage.unwrap_or(0));
+            out.push((line_colour(k), 2, text, false));
         }
         for l in totals {
-            entry(BLACK, 3, format!("speed {} ({total_words})", l.speed))?;
-        }
-    } else {
-        entry(
-            IDLER_GREY,
-            1,
-            format!("each idler ({} lines)", idlers.len()),
-        )?;
-        for (k, l) in totals.iter().enumerate() {
-            entry(
-                line_colour(k),
+            out.push((
+                BLACK,
                 3,
                 format!("speed {} ({total_words})", l.speed),
-            )?;
+                false,
+            ));
+        }
+    } else {
+        let text = format!("each idler ({} lines)", idlers.len());
+        out.push((IDLER_GREY, 1, text, false));
+        for (k, l) in totals.iter().enumerate() {
+            let text = format!("speed {} ({total_words})", l.speed);
+            out.push((line_colour(k), 3, text, false));
         }
     }
-    legend
-        .draw(&PathElement::new(
-            vec![(8, y), (30, y)],
-            WORST.stroke_width(2),
-        ))
-        .map_err(backend)?;
-    label(legend, "worst case (largest)", (36, y), 12, INK)?;
+    out.push((WORST, 2, "worst case (largest)".into(), true));
+    out
+}
+
+/// The legend column: one 22 px line and its label a row, from 40 px down.
+fn draw_legend<DB: DrawingBackend>(
+    legend: &DrawingArea<DB, Shift>,
+    entries: &[LegendLine],
+) -> Result<(), ChartError> {
+    let mut y = 40;
+    for (c, width, text, _) in entries {
+        legend
+            .draw(&PathElement::new(
+                vec![(8, y), (30, y)],
+                c.stroke_width(*width),
+            ))
+            .map_err(backend)?;
+        label(legend, text, (36, y), 12, INK)?;
+        y += 20;
+    }
     Ok(())
 }
 

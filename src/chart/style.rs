@@ -231,6 +231,9 @@ const SMALL_DESC_GAP: u32 = 3;
 /// Extra margin above the plot on a small picture, px: the top tick label clear of the caption.
 const SMALL_TOP_GAP: u32 = 4;
 
+/// Margin right of the plot on a small picture, px: half of a 5-character tick label, 13 px.
+const SMALL_RIGHT: u32 = 20;
+
 /// How a plot sits in its drawing area, px: the caption's font size, the margin on every side
 /// and the sizes of the tick-label areas under and left of the plot.
 #[derive(Debug, Clone, Copy)]
@@ -309,6 +312,9 @@ impl Layout {
             let at = ((w / 2) as i32, (s.margin + 5) as i32);
             area.draw_text(&caption, &style, at).map_err(backend)?;
             builder.margin_top(s.margin + s.caption_px + 8 + SMALL_TOP_GAP);
+            // The last x tick label is centred on the plot's right edge: half of it (up to
+            // 5 characters) inside the picture.
+            builder.margin_right(s.margin.max(SMALL_RIGHT));
         } else {
             builder.caption(caption, ("sans-serif", s.caption_px));
         }
@@ -580,6 +586,19 @@ pub(crate) const LEGEND_PX: u32 = 12;
 const LEGEND_ROW: f64 = 17.0;
 /// Width of a swatch and its gap to the label, px.
 const SWATCH_W: f64 = 26.0;
+
+/// Whether a legend column `column_w` px wide holds every one of `labels` ([`LEGEND_PX`] text)
+/// written from `label_x` px into it, with 2 px to spare; where it does not (a narrow picture),
+/// a chart moves its legend into a strip under the plot instead of clipping it.
+pub(crate) fn column_holds<'a>(
+    labels: impl IntoIterator<Item = &'a str>,
+    column_w: f64,
+    label_x: f64,
+) -> bool {
+    labels
+        .into_iter()
+        .all(|l| label_x + text_width(l, LEGEND_PX) <= column_w - 2.0)
+}
 
 /// Lays `entries` out in rows no wider than `width` px: each entry's offset from the legend's
 /// top-left corner, and the legend's size (w, h), px.
