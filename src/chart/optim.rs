@@ -176,8 +176,12 @@ pub fn draw_convergence_with<DB: DrawingBackend>(
     );
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
-    let legend_w = 170.min(w as i32 / 3);
-    let (plot, side) = area.split_horizontally(w as i32 - legend_w);
+    // The column as wide as its labels need (170 px at least), up to a third of the picture;
+    // a strip under the plot where even that is too narrow.
+    let (need, strip) = convergence_entries(data, &series);
+    let legend_w = need.max(170).min(w / 3);
+    let fits = need <= legend_w;
+    let (plot, side, strip_area) = style::column_or_strip(area, legend_w, fits, &strip)?;
     let caption = "Convergence: best worst-case noise Y_r against true evaluations";
     let mut chart = Layout::analysis(17, 64).build_in(
         &plot,
@@ -207,7 +211,12 @@ pub fn draw_convergence_with<DB: DrawingBackend>(
     }
     draw_runs(&mut chart, data, &series)?;
     style::db_axis_cut(area, &frame)?;
-    convergence_legend(&side, data, &series)?;
+    if let Some(side) = side {
+        convergence_legend(&side, data, &series)?;
+    }
+    if let Some(l) = strip_area {
+        style::draw_strip(&l, &strip)?;
+    }
     Ok(vec![frame])
 }
 
@@ -266,6 +275,48 @@ fn draw_runs<DB: DrawingBackend>(
     Ok(())
 }
 
+/// An algorithm's last best level, dB ("failed", or "–" before the first), for the legend.
+fn last_level(run: &ConvergenceRun, pts: &[(f64, f64)]) -> String {
+    match pts.last() {
+        _ if run.status.as_deref() == Some("failed") => "failed".to_string(),
+        Some(p) => format!("{:.2} dB", p.1),
+        None => "–".to_string(),
+    }
+}
+
+/// A legend strip's name of an algorithm: its legend name, the surrogate loop's shortened.
+fn strip_name(name: &str) -> &str {
+    name.strip_suffix(" loop").unwrap_or(name)
+}
+
+/// The width the convergence legend's column needs, px, and its entries for a strip under the
+/// plot where the column cannot be that wide.
+fn convergence_entries(
+    data: &ConvergenceData,
+    series: &[Vec<(f64, f64)>],
+) -> (u32, Vec<style::Entry>) {
+    let mut labels = Vec::new();
+    let mut strip = Vec::new();
+    for (run, pts) in data.runs.iter().zip(series) {
+        let (colour, name) = algorithm_style(&run.algorithm);
+        let last = last_level(run, pts);
+        labels.push(format!("{name}: {last}"));
+        strip.push(style::Entry {
+            swatch: style::Swatch::Square(colour),
+            label: format!("{}: {last}", strip_name(&name)),
+        });
+    }
+    if let Some(v) = data.initial_db {
+        labels.push(format!("initial: {v:.2} dB"));
+        strip.push(style::Entry {
+            swatch: style::Swatch::Line(REFERENCE, true),
+            label: format!("initial: {v:.2} dB"),
+        });
+    }
+    let need = style::column_need(labels.iter().map(String::as_str), 13, 36.0);
+    (need, strip)
+}
+
 /// The legend column `side`: each algorithm with its last best level, and the initial design's.
 fn convergence_legend<DB: DrawingBackend>(
     side: &DrawingArea<DB, Shift>,
@@ -278,11 +329,7 @@ fn convergence_legend<DB: DrawingBackend>(
     for (run, pts) in data.runs.iter().zip(series) {
         let (colour, name) = algorithm_style(&run.algorithm);
         style::filled_box(side, (6, y - 2), (30, y + 3), colour)?;
-        let last = match pts.last() {
-            _ if run.status.as_deref() == Some("failed") => "failed".to_string(),
-            Some(p) => format!("{:.2} dB", p.1),
-            None => "–".to_string(),
-        };
+        let last = last_level(run, pts);
         label(side, &format!("{name}: {last}"), (36, y), 13, INK)?;
         y += 20;
     }
@@ -727,8 +774,12 @@ pub fn draw_statistics_with<DB: DrawingBackend>(
     let (y0, y1) = style::padded(values.chain(data.initial_db), 0.08);
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
-    let legend_w = 230.min(w as i32 * 2 / 5);
-    let (plot, side) = area.split_horizontally(w as i32 - legend_w);
+    // The column as wide as its labels need (230 px at least), up to 2/5 of the picture; a
+    // strip under the plot where even that is too narrow.
+    let (need, strip) = statistics_entries(data);
+    let legend_w = need.max(230).min(w * 2 / 5);
+    let fits = need <= legend_w;
+    let (plot, side, strip_area) = style::column_or_strip(area, legend_w, fits, &strip)?;
     let caption = "Median best Y_r over seeds, interquartile band shaded";
     let mut chart =
         Layout::analysis(17, 64).build_in(&plot, caption, 0.0..x_max, y0..y1, &opts.range)?;
@@ -776,7 +827,12 @@ pub fn draw_statistics_with<DB: DrawingBackend>(
         .map_err(backend)?;
     }
     style::db_axis_cut(area, &frame)?;
-    statistics_legend(&side, data)?;
+    if let Some(side) = side {
+        statistics_legend(&side, data)?;
+    }
+    if let Some(l) = strip_area {
+        style::draw_strip(&l, &strip)?;
+    }
     Ok(vec![frame])
 }
 
@@ -793,6 +849,38 @@ fn stairs(pts: impl Iterator<Item = (f64, f64)>) -> Vec<(f64, f64)> {
     out
 }
 
+/// A band's final quartile, 2 decimals, or "–".
+fn quartile(v: Option<f64>) -> String {
+    v.map_or_else(|| "–".to_string(), |v| format!("{v:.2}"))
+}
+
+/// The width the statistics legend's column needs, px, and its entries for a strip under the
+/// plot where the column cannot be that wide: each algorithm's final median only.
+fn statistics_entries(data: &StatisticsData) -> (u32, Vec<style::Entry>) {
+    let mut labels = Vec::new();
+    let mut strip = Vec::new();
+    for b in &data.algorithms {
+        let (colour, name) = algorithm_style(&b.algorithm);
+        let f = b.final_best;
+        let (m, q1, q3) = (quartile(f.median), quartile(f.q1), quartile(f.q3));
+        labels.push(format!("{name}: {m} [{q1}, {q3}] dB"));
+        strip.push(style::Entry {
+            swatch: style::Swatch::Line(colour, algorithm_dash(&b.algorithm).is_some()),
+            label: format!("{}: {m} dB", strip_name(&name)),
+        });
+    }
+    if let Some(v) = data.initial_db {
+        labels.push(format!("initial: {v:.2} dB"));
+        strip.push(style::Entry {
+            swatch: style::Swatch::Line(REFERENCE, true),
+            label: format!("initial: {v:.2} dB"),
+        });
+    }
+    let heading = style::column_need(["Final best, median [Q1, Q3]"], 13, 6.0);
+    let need = style::column_need(labels.iter().map(String::as_str), 12, 36.0);
+    (need.max(heading), strip)
+}
+
 /// The legend column of the statistics chart.
 fn statistics_legend<DB: DrawingBackend>(
     side: &DrawingArea<DB, Shift>,
@@ -801,7 +889,7 @@ fn statistics_legend<DB: DrawingBackend>(
     let mut y = 60;
     label(side, "Final best, median [Q1, Q3]", (6, y), 13, INK)?;
     y += 22;
-    let q = |v: Option<f64>| v.map_or_else(|| "–".to_string(), |v| format!("{v:.2}"));
+    let q = quartile;
     for b in &data.algorithms {
         let (colour, name) = algorithm_style(&b.algorithm);
         let line = [(6, y), (30, y)];

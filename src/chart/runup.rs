@@ -288,20 +288,15 @@ pub fn draw_runup_with<DB: DrawingBackend>(
     let column = LEGEND_WIDTH.min(w * 2 / 5);
     let labels = entries.iter().map(|e| e.2.as_str());
     // The legend column when its labels fit it, else a strip under the plot (a phone's width).
-    let (plot, legend, strip) = if style::column_holds(labels, f64::from(column), 36.0) {
-        let (plot, legend) = area.split_horizontally(w - column);
-        (plot, Some(legend), None)
-    } else {
-        let strip: Vec<style::Entry> = entries
-            .iter()
-            .map(|&(c, _, ref label, dashed)| style::Entry {
-                swatch: style::Swatch::Line(c, dashed),
-                label: label.clone(),
-            })
-            .collect();
-        let (plot, legend) = super::phase::legend_strip(area, &strip, true)?;
-        (plot, None, legend.map(|l| (l, strip)))
-    };
+    let fits = style::column_holds(labels, 12, f64::from(column), 36.0);
+    let strip: Vec<style::Entry> = entries
+        .iter()
+        .map(|&(c, _, ref label, dashed)| style::Entry {
+            swatch: style::Swatch::Line(c, dashed),
+            label: label.clone(),
+        })
+        .collect();
+    let (plot, legend, strip_area) = style::column_or_strip(area, column, fits, &strip)?;
     let caption = match d.speed {
         Some(k) => format!("Run-up: {} in speed {k}", metric.axis()),
         None => format!("Run-up: {}", metric.axis()),
@@ -346,9 +341,8 @@ pub fn draw_runup_with<DB: DrawingBackend>(
     if let Some(legend) = legend {
         draw_legend(&legend, &entries)?;
     }
-    if let Some((l, strip)) = strip {
-        let width = f64::from(l.dim_in_pixel().0) - 16.0;
-        style::draw_legend(&l, &strip, (8.0, 0.0), width)?;
+    if let Some(l) = strip_area {
+        style::draw_strip(&l, &strip)?;
     }
     Ok(vec![frame])
 }

@@ -587,17 +587,69 @@ const LEGEND_ROW: f64 = 17.0;
 /// Width of a swatch and its gap to the label, px.
 const SWATCH_W: f64 = 26.0;
 
-/// Whether a legend column `column_w` px wide holds every one of `labels` ([`LEGEND_PX`] text)
+/// Whether a legend column `column_w` px wide holds every one of `labels` (`size` px text)
 /// written from `label_x` px into it, with 2 px to spare; where it does not (a narrow picture),
 /// a chart moves its legend into a strip under the plot instead of clipping it.
 pub(crate) fn column_holds<'a>(
     labels: impl IntoIterator<Item = &'a str>,
+    size: u32,
     column_w: f64,
     label_x: f64,
 ) -> bool {
     labels
         .into_iter()
-        .all(|l| label_x + text_width(l, LEGEND_PX) <= column_w - 2.0)
+        .all(|l| label_x + text_width(l, size) <= column_w - 2.0)
+}
+
+/// The width, px, of a legend column holding every one of `labels` (`size` px text) written
+/// from `label_x` px into it, with 2 px to spare ([`column_holds`]).
+pub(crate) fn column_need<'a>(
+    labels: impl IntoIterator<Item = &'a str>,
+    size: u32,
+    label_x: f64,
+) -> u32 {
+    let widest = labels
+        .into_iter()
+        .map(|l| text_width(l, size))
+        .fold(0.0, f64::max);
+    (label_x + widest + 2.0).ceil() as u32
+}
+
+/// A chart's drawing areas: the plot's, and its legend column's or else its legend strip's.
+pub(crate) type ColumnOrStrip<DB> = (
+    DrawingArea<DB, Shift>,
+    Option<DrawingArea<DB, Shift>>,
+    Option<DrawingArea<DB, Shift>>,
+);
+
+/// Splits `area` into the plot and a legend column `column_w` px wide on its right when `fits`
+/// (the column holds its labels: [`column_holds`]), else into the plot and a strip under it for
+/// the legend `strip` (the phase map's strip), else (a strip taller than a third of the picture)
+/// the column after all.
+pub(crate) fn column_or_strip<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    column_w: u32,
+    fits: bool,
+    strip: &[Entry],
+) -> Result<ColumnOrStrip<DB>, ChartError> {
+    let (w, _) = area.dim_in_pixel();
+    if !fits {
+        if let (plot, Some(legend)) = super::phase::legend_strip(area, strip, true)? {
+            return Ok((plot, None, Some(legend)));
+        }
+    }
+    let (plot, column) = area.split_horizontally(w.saturating_sub(column_w));
+    Ok((plot, Some(column), None))
+}
+
+/// Draws the legend `entries` across the strip `area` ([`column_or_strip`]), 8 px in from its
+/// sides.
+pub(crate) fn draw_strip<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[Entry],
+) -> Result<PxBox, ChartError> {
+    let width = f64::from(area.dim_in_pixel().0) - 16.0;
+    draw_legend(area, entries, (8.0, 0.0), width)
 }
 
 /// Lays `entries` out in rows no wider than `width` px: each entry's offset from the legend's
