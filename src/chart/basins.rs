@@ -176,7 +176,11 @@ pub fn draw_basins_with<DB: DrawingBackend>(
     let ((y0, y1), hy) = edges(&vs);
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
-    let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH.min(w * 2 / 5));
+    let (need, strip) = legend_entries(data);
+    // The column as wide as its words need (LEGEND_WIDTH at least), up to 2/5 of the picture;
+    // a strip under the plot, with short entries, where even that is too narrow.
+    let column = need.max(LEGEND_WIDTH).min(w * 2 / 5);
+    let (plot, legend, strip_area) = style::column_or_strip(area, column, need <= column, &strip)?;
     let caption = "Basins of attraction: the attractor each initial state reaches";
     let mut chart =
         Layout::analysis(17, 70).build_in(&plot, caption, x0..x1, y0..y1, &opts.range)?;
@@ -213,8 +217,68 @@ pub fn draw_basins_with<DB: DrawingBackend>(
         Rectangle::new([(x - hx, y - hy), (x + hx, y + hy)], colour.filled())
     });
     chart.draw_series(cells).map_err(backend)?;
-    draw_legend(&legend, data, &counts, (other, pending))?;
+    if let Some(legend) = legend {
+        draw_legend(&legend, data, &counts, (other, pending))?;
+    }
+    if let Some(l) = strip_area {
+        style::draw_strip(&l, &strip)?;
+    }
     Ok(vec![frame])
+}
+
+/// The legend's words for the cells not periodic within the largest period searched.
+const NOT_PERIODIC_WORDS: &str = "not periodic within the largest period";
+
+/// The cells of each attractor, those not periodic and those pending.
+fn cell_counts(data: &BasinsData) -> (Vec<usize>, usize, usize) {
+    let mut counts = vec![0usize; data.attractors.len()];
+    let (mut other, mut pending) = (0usize, 0usize);
+    for &cell in &data.cells {
+        match data.class(cell) {
+            Class::Attractor(a) => counts[a] += 1,
+            Class::NotPeriodic => other += 1,
+            Class::Pending => pending += 1,
+        }
+    }
+    (counts, other, pending)
+}
+
+/// The width the legend column's words need, px (its heads in 12 px and share lines in 11 px,
+/// from 28 px in), and the legend's short entries for a strip under the plot: each attractor's
+/// name and share, "not periodic" and "pending" with theirs.
+fn legend_entries(data: &BasinsData) -> (u32, Vec<style::Entry>) {
+    let (counts, other, pending) = cell_counts(data);
+    let total = data.cells.len().max(1) as f64;
+    let pc = |n: usize| 100.0 * n as f64 / total;
+    let (mut heads, mut lines, mut strip) = (Vec::new(), Vec::new(), Vec::new());
+    for (k, a) in data.attractors.iter().enumerate() {
+        if a.not_periodic() {
+            continue;
+        }
+        heads.push(format!("A{}: {}", a.index, a.words()));
+        lines.push(format!("{:.1} % of the cells", pc(counts[k])));
+        strip.push(style::Entry {
+            swatch: style::Swatch::Square(attractor_colour(k)),
+            label: format!("A{}: {:.0} %", a.index, pc(counts[k])),
+        });
+    }
+    for (n, colour, head, short) in [
+        (other, NOT_PERIODIC, NOT_PERIODIC_WORDS, "not periodic"),
+        (pending, PENDING, "not computed yet", "pending"),
+    ] {
+        if n > 0 {
+            heads.push(head.to_string());
+            lines.push(format!("{:.1} % of the cells", pc(n)));
+            strip.push(style::Entry {
+                swatch: style::Swatch::Square(colour),
+                label: format!("{short}: {:.0} %", pc(n)),
+            });
+        }
+    }
+    let need = style::column_need(heads.iter().map(String::as_str), 12, 28.0).max(
+        style::column_need(lines.iter().map(String::as_str), 11, 28.0),
+    );
+    (need, strip)
 }
 
 /// The legend column: a swatch per attractor with its words and share of the cells, then "not
@@ -256,12 +320,7 @@ fn draw_legend<DB: DrawingBackend>(
         )?;
     }
     if other > 0 {
-        entry(
-            NOT_PERIODIC,
-            "not periodic".into(),
-            "within the largest period",
-            other,
-        )?;
+        entry(NOT_PERIODIC, NOT_PERIODIC_WORDS.into(), "", other)?;
     }
     if pending > 0 {
         entry(PENDING, "not computed yet".into(), "", pending)?;
