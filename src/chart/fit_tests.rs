@@ -12,7 +12,14 @@ use plotters::prelude::DrawingArea;
 use plotters_svg::SVGBackend;
 
 /// The charts laid out so far.
-const READY: &[&str] = &["campbell", "runup", "convergence", "statistics", "basins"];
+const READY: &[&str] = &[
+    "campbell",
+    "runup",
+    "convergence",
+    "statistics",
+    "basins",
+    "sensitivity",
+];
 
 /// The sizes every chart is drawn at, px.
 const SIZES: [(u32, u32); 3] = [(330, 220), (360, 240), (480, 320)];

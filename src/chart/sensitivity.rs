@@ -118,9 +118,35 @@ pub fn draw_sensitivity_with<DB: DrawingBackend>(
     let floor = if lo < 0.0 { lo - 0.05 * (hi - lo) } else { 0.0 };
     let top = hi + 0.3 * (hi - floor);
     area.fill(&WHITE).map_err(backend)?;
+    let level = data.level.unwrap_or(0.95);
+    let (w, h) = area.dim_in_pixel();
+    // The legend row in the plot's top where it fits (from about 78 px in, to the margin), else
+    // a strip under the plot: the entries in rows, then the letters used, in lines.
+    let interval = format!("{:.0} % bootstrap interval", 100.0 * level);
+    let row = (278.0 + style::text_width(&interval, 13)).max(style::text_width(KEY, 12));
+    let strip = (78.0 + row > f64::from(w) - 12.0).then(|| {
+        let width = f64::from(w) - 16.0;
+        let entries = strip_entries(level);
+        let key = key_lines(&data.variables, width);
+        let (_, (_, lh)) = style::legend_layout(&entries, width);
+        let strip_h = (lh + 4.0 + 15.0 * key.len() as f64).ceil() as u32;
+        (entries, key, strip_h)
+    });
+    let (plot, strip) = match strip {
+        Some((entries, key, strip_h)) if strip_h <= h / 3 => {
+            let (plot, below) = area.split_vertically(h - strip_h);
+            (plot, Some((below, entries, key)))
+        }
+        _ => (area.clone(), None),
+    };
     let caption = "Sobol indices of Y_r per design variable";
-    let mut chart =
-        Layout::analysis(17, 56).build_in(area, caption, 0.0..n as f64, floor..top, &opts.range)?;
+    let mut chart = Layout::analysis(17, 56).build_in(
+        &plot,
+        caption,
+        0.0..n as f64,
+        floor..top,
+        &opts.range,
+    )?;
     let names: Vec<String> = data.variables.iter().map(|v| short_name(v)).collect();
     let (x_desc, y_desc) = ("design variable", "Sobol index (share of Var Y_r)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc).with_categories(names.clone());
@@ -137,14 +163,73 @@ pub fn draw_sensitivity_with<DB: DrawingBackend>(
         .disable_x_mesh()
         .x_labels(2 * n + 1)
         .x_label_formatter(&name_of)
-        .y_labels(8)
+        .y_labels(style::fit_ticks(8, frame.height, 28.0))
         .y_label_formatter(&ticks)
         .draw()
         .map_err(backend)?;
     draw_bars(&mut chart, data, 0.0)?;
-    let (lx, ly) = style::pixel(area, &chart, (0.0, top));
-    legend(area, (lx + 10, ly + 12), data.level.unwrap_or(0.95))?;
+    match strip {
+        None => {
+            let (lx, ly) = style::pixel(area, &chart, (0.0, top));
+            legend(area, (lx + 10, ly + 12), level)?;
+        }
+        Some((below, entries, key)) => {
+            let b = style::draw_strip(&below, &entries)?;
+            for (k, line) in key.iter().enumerate() {
+                let y = (b.y1 + 9.0 + 15.0 * k as f64) as i32;
+                label(&below, line, (8, y), 12, INK)?;
+            }
+        }
+    }
     Ok(vec![frame])
+}
+
+/// What the letters of the variables' short names stand for.
+const KEY: &str =
+    "m: idler mass, j: backlash, F: drag force, e: restitution, H: excitation amplitude";
+
+/// The legend strip's entries: both indices and the interval's whisker.
+fn strip_entries(level: f64) -> Vec<style::Entry> {
+    vec![
+        style::Entry {
+            swatch: style::Swatch::Square(FIRST),
+            label: "first order S_i".into(),
+        },
+        style::Entry {
+            swatch: style::Swatch::Square(TOTAL),
+            label: "total ST_i".into(),
+        },
+        style::Entry {
+            swatch: style::Swatch::Line(INK, false),
+            label: format!("{:.0} % interval", 100.0 * level),
+        },
+    ]
+}
+
+/// The [`KEY`] of the letters `variables` use, in lines no wider than `width` px (12 px text).
+fn key_lines(variables: &[String], width: f64) -> Vec<String> {
+    let used: Vec<String> = variables
+        .iter()
+        .map(|v| {
+            short_name(v)
+                .trim_end_matches(|c: char| c.is_ascii_digit())
+                .to_string()
+        })
+        .collect();
+    let mut lines: Vec<String> = Vec::new();
+    for part in KEY.split(", ") {
+        let letter = part.split(':').next().unwrap_or("");
+        if !used.iter().any(|u| u == letter) {
+            continue;
+        }
+        match lines.last_mut() {
+            Some(l) if style::text_width(&format!("{l}, {part}"), 12) <= width => {
+                *l = format!("{l}, {part}");
+            }
+            _ => lines.push(part.to_string()),
+        }
+    }
+    lines
 }
 
 /// The bars from 0 and their whiskers.
@@ -207,7 +292,7 @@ fn legend<DB: DrawingBackend>(
     )?;
     style::text(
         area,
-        "m: idler mass, j: backlash, F: drag force, e: restitution, H: excitation amplitude",
+        KEY,
         (lx, ly + 18),
         12,
         INK,
