@@ -407,7 +407,8 @@ pub fn draw_kriging_fit_with<DB: DrawingBackend>(
         .map_err(backend)?;
     draw_fit_steps(&mut chart, data)?;
     let (lx, ly) = style::pixel(area, &chart, (lo, hi));
-    fit_notes(area, (lx + 10, ly + 12), data)?;
+    let room = frame.left + frame.width - f64::from(lx + 10) - 4.0;
+    fit_notes(area, (lx + 10, ly + 12), room, data)?;
     Ok(vec![frame])
 }
 
@@ -448,27 +449,15 @@ fn draw_fit_steps<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The fit chart's notes from `(lx, ly)` (pixels of `area`): what the marks mean, the RMS error
-/// of the predictions and the last leave-one-out RMSE.
+/// The fit chart's notes from `(lx, ly)` (pixels of `area`), 16 px a line, each wrapped at
+/// spaces into lines of at most `room` px (12 px text): what the marks mean, the RMS error of
+/// the predictions and the last leave-one-out RMSE.
 fn fit_notes<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     (lx, ly): (i32, i32),
+    room: f64,
     data: &KrigingFit,
 ) -> Result<(), ChartError> {
-    label(
-        area,
-        "dashed: y = x; bars: ±2σ of the prediction",
-        (lx, ly),
-        12,
-        INK,
-    )?;
-    label(
-        area,
-        "colour: step (dark first, yellow last)",
-        (lx, ly + 16),
-        12,
-        INK,
-    )?;
     let n = data.steps.len();
     let rmse = data
         .steps
@@ -482,16 +471,20 @@ fn fit_notes<DB: DrawingBackend>(
         .sum::<f64>()
         / n as f64)
         .sqrt();
-    label(
-        area,
-        &format!(
+    let notes = [
+        "dashed: y = x; bars: ±2σ of the prediction".to_string(),
+        "colour: step (dark first, yellow last)".to_string(),
+        format!(
             "{n} steps; RMS(prediction − truth) {err:.3} dB{}",
             rmse.map_or(String::new(), |r| format!("; last LOO RMSE {r:.3} dB"))
         ),
-        (lx, ly + 32),
-        12,
-        INK,
-    )
+    ];
+    let per_line = (room / (0.6 * 12.0)).floor().max(1.0) as usize;
+    let lines = notes.iter().flat_map(|n| super::options::wrap(n, per_line));
+    for (k, line) in lines.enumerate() {
+        label(area, &line, (lx, ly + 16 * k as i32), 12, INK)?;
+    }
+    Ok(())
 }
 
 /// Draws the before/after chart: per-speed totals of the initial and the best design (dB).
