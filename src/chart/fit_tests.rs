@@ -29,6 +29,8 @@ const SIZES: [(u32, u32); 3] = [(330, 220), (360, 240), (480, 320)];
 fn layout_problems(svg: &str, (w, h): (u32, u32)) -> Vec<String> {
     let boxes = text_boxes(svg);
     let picture = PxBox::at((0.0, 0.0), (f64::from(w), f64::from(h)));
+    // An empty label (plotters writes one for each unlabelled tick) shows nothing.
+    let boxes: Vec<_> = boxes.into_iter().filter(|(t, _)| !t.is_empty()).collect();
     let mut out = Vec::new();
     for (i, (t, b)) in boxes.iter().enumerate() {
         if !b.within(&picture) {

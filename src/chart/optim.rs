@@ -528,13 +528,36 @@ pub fn draw_design_totals_with<DB: DrawingBackend>(
     let floor = (lo - 1.0 - 0.5 * (hi - lo)).floor();
     let top = hi + 0.45 * (hi - floor).max(1.0);
     area.fill(&WHITE).map_err(backend)?;
+    let worst = (loudest(&data.initial), loudest(&data.best));
+    let (w, _) = area.dim_in_pixel();
+    let change = worst_change(data, worst);
+    // The legend in the plot's top where its lines fit (from about 78 px in, to the margin),
+    // else in a strip under the plot.
+    let in_plot =
+        78.0 + style::text_width(&format!("red outline: {change}"), 12) <= f64::from(w) - 12.0;
+    let entries = design_entries(data, &change);
+    let (plot, strip) = super::phase::legend_strip(area, &entries, !in_plot)?;
     let caption = "Total level per working speed: initial against best design";
-    let mut chart =
-        Layout::analysis(17, 64).build_in(area, caption, 0.0..n as f64, floor..top, &opts.range)?;
+    let mut chart = Layout::analysis(17, 64).build_in(
+        &plot,
+        caption,
+        0.0..n as f64,
+        floor..top,
+        &opts.range,
+    )?;
+    // "speed k" under each pair of bars where it fits, else only k (the axis says "working speed").
+    let (px, _) = chart.plotting_area().get_pixel_range();
+    let per_speed = f64::from(px.end - px.start) / n as f64;
+    let long = style::text_width(&format!("speed {n}"), 13) + 6.0 <= per_speed;
     let speed_label = |v: &f64| {
         let k = v - 0.5;
         if (k - k.round()).abs() < 1e-6 && k >= 0.0 {
-            format!("speed {}", k.round() as usize + 1)
+            let k = k.round() as usize + 1;
+            if long {
+                format!("speed {k}")
+            } else {
+                k.to_string()
+            }
         } else {
             String::new()
         }
@@ -550,13 +573,52 @@ pub fn draw_design_totals_with<DB: DrawingBackend>(
         .y_label_formatter(&db_ticks(floor, top))
         .draw()
         .map_err(backend)?;
-    let worst = (loudest(&data.initial), loudest(&data.best));
     draw_design_bars(area, &mut chart, data, floor, worst)?;
     style::db_axis_cut(area, &frame)?;
-    let (lx, ly) = style::pixel(area, &chart, (0.0, top));
-    design_legend(area, (lx + 10, ly + 12), data, worst)?;
+    match strip {
+        None => {
+            let (lx, ly) = style::pixel(area, &chart, (0.0, top));
+            design_legend(area, (lx + 10, ly + 12), data, &change)?;
+        }
+        Some(l) => {
+            style::draw_strip(&l, &entries)?;
+        }
+    }
     Ok(vec![frame])
 }
+
+/// The change of the worst case (`worst`: the initial and the best design's worst speed), for
+/// the legend.
+fn worst_change(data: &DesignTotals, (wi, wb): (usize, usize)) -> String {
+    format!(
+        "worst speed (Y_r {:.2} → {:.2} dB, {:+.2} dB)",
+        data.initial[wi],
+        data.best[wb],
+        data.best[wb] - data.initial[wi]
+    )
+}
+
+/// The before/after legend's entries for a strip under the plot.
+fn design_entries(data: &DesignTotals, change: &str) -> Vec<style::Entry> {
+    let best = data.label.as_deref().unwrap_or("best design");
+    vec![
+        style::Entry {
+            swatch: style::Swatch::Square(BEFORE),
+            label: "initial design".into(),
+        },
+        style::Entry {
+            swatch: style::Swatch::Square(AFTER),
+            label: best.into(),
+        },
+        style::Entry {
+            swatch: style::Swatch::Line(WORST_OUTLINE, false),
+            label: change.into(),
+        },
+    ]
+}
+
+/// Outline of each design's worst speed.
+const WORST_OUTLINE: RGBColor = RGBColor(200, 30, 30);
 
 /// Bar colour of the initial design.
 const BEFORE: RGBColor = RGBColor(140, 150, 165);
@@ -601,7 +663,7 @@ fn draw_design_bars<DB: DrawingBackend>(
                 chart
                     .draw_series([Rectangle::new(
                         [(x0, floor), (x1, v)],
-                        RGBColor(200, 30, 30).stroke_width(3),
+                        WORST_OUTLINE.stroke_width(3),
                     )])
                     .map_err(backend)?;
             }
@@ -621,12 +683,12 @@ fn draw_design_bars<DB: DrawingBackend>(
 }
 
 /// The before/after legend from `(lx, ly)` (pixels of `area`): both designs' swatches and the
-/// change of the worst case (`worst`: the initial and the best design's worst speed).
+/// `change` of the worst case ([`worst_change`]).
 fn design_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     (lx, ly): (i32, i32),
     data: &DesignTotals,
-    (wi, wb): (usize, usize),
+    change: &str,
 ) -> Result<(), ChartError> {
     style::filled_box(area, (lx, ly - 5), (lx + 14, ly + 5), BEFORE)?;
     label(area, "initial design", (lx + 20, ly), 13, INK)?;
@@ -635,12 +697,7 @@ fn design_legend<DB: DrawingBackend>(
     label(area, best, (lx + 160, ly), 13, INK)?;
     label(
         area,
-        &format!(
-            "red outline: worst speed (Y_r {:.2} → {:.2} dB, {:+.2} dB)",
-            data.initial[wi],
-            data.best[wb],
-            data.best[wb] - data.initial[wi]
-        ),
+        &format!("red outline: {change}"),
         (lx, ly + 18),
         12,
         INK,
