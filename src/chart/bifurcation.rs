@@ -494,12 +494,12 @@ pub fn bifurcation_svg(
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::analysis::sweep::{run_sweep, SweepFile, SWEEP_PRESETS};
     use crate::scenario::{parse_file, RunFile};
 
-    fn sweep(direction: &str) -> crate::analysis::sweep::SweepResult {
+    pub(crate) fn sweep(direction: &str) -> crate::analysis::sweep::SweepResult {
         let mut f: SweepFile = parse_file(SWEEP_PRESETS[0].1).expect("preset");
         f.steps = 12.0;
         f.start = crate::analysis::sweep::Start::Continuation;

@@ -19,6 +19,13 @@ const READY: &[&str] = &[
     "statistics",
     "basins",
     "sensitivity",
+    "kriging fit",
+    "design totals",
+    "time response",
+    "spectrum",
+    "phase map",
+    "Poincaré map",
+    "trace fit",
 ];
 
 /// The sizes every chart is drawn at, px.
@@ -57,7 +64,7 @@ fn every_chart_keeps_its_texts_apart_and_inside_the_picture_from_330_px() {
     let o = ChartOptions::default();
     let charts: Vec<_> = charts(&o)
         .into_iter()
-        .filter(|c| READY.contains(&c.0))
+        .filter(|c| !std::env::var("FIT_ALL").is_err() || READY.contains(&c.0))
         .collect();
     let mut problems = Vec::new();
     for (name, sizes, draw) in &charts {
@@ -134,7 +141,7 @@ fn charts(o: &ChartOptions) -> Vec<Chart<'_>> {
     let basins = super::basins::tests::grid();
     let runup = super::runup::tests::data();
     let all: &[(u32, u32)] = &SIZES;
-    vec![
+    let mut out: Vec<Chart<'_>> = vec![
         (
             "convergence",
             all,
@@ -178,6 +185,118 @@ fn charts(o: &ChartOptions) -> Vec<Chart<'_>> {
             all,
             Box::new(move |a| {
                 super::runup::draw_runup_with(a, &runup, super::RunupMetric::Power, o).map(drop)
+            }),
+        ),
+    ];
+    out.extend(simulated(o));
+    out
+}
+
+/// The charts of simulated data: table 1's time response, spectrum, phase and Poincaré maps, a
+/// small regime map and sweep, and table 2's gearbox totals; with the multipliers and the trace
+/// fit of their tests.
+fn simulated(o: &ChartOptions) -> Vec<Chart<'_>> {
+    use crate::scenario::{preset, Scenario};
+    use crate::solver::{simulate_with, Options};
+    let s = Scenario::from_json(preset("table1").expect("preset")).expect("valid");
+    let keep = Options {
+        keep_trajectory: true,
+        keep_transient: false,
+    };
+    let sim = simulate_with(&s, keep, &mut |_, _| true).expect("runs");
+    let response =
+        super::time_response::TimeResponse::from_simulation(&s, &sim, 3, 64).expect("samples");
+    let spectrum = super::spectrum::tests::harmonics();
+    let (maps, _) = super::phase::tests::table1_maps();
+    let (maps2, backlash, period) = (maps.clone(), s.pair.backlash, s.excitation.period);
+    let sweep: super::bifurcation::BifurcationData =
+        serde_json::to_value(super::bifurcation::tests::sweep("both"))
+            .and_then(serde_json::from_value)
+            .expect("sweep data");
+    let multipliers = super::multipliers::tests::bouncing(0.8);
+    let trace = super::trace::tests::data(200);
+    let gearbox = {
+        use crate::model::gearbox::Gearbox;
+        let g = Gearbox::from_json(crate::scenario::GEARBOX_PRESETS[0].1).expect("preset");
+        super::GearboxTotals::from(&crate::noise::gearbox::evaluate(&g).expect("evaluates"))
+    };
+    let all: &[(u32, u32)] = &SIZES;
+    vec![
+        (
+            "time response",
+            all,
+            Box::new(move |a| {
+                super::time_response::draw_time_response_with(a, &response, None, None, o).map(drop)
+            }),
+        ),
+        (
+            "spectrum",
+            all,
+            Box::new(move |a| {
+                super::spectrum::draw_spectrum_with(
+                    a,
+                    &spectrum,
+                    None,
+                    None,
+                    super::spectrum::AmplitudeScale::Linear,
+                    o,
+                )
+                .map(drop)
+            }),
+        ),
+        (
+            "phase map",
+            all,
+            Box::new(move |a| {
+                super::phase::draw_phase_map_with(
+                    a,
+                    &maps,
+                    super::PhaseCoords::Gap,
+                    backlash,
+                    None,
+                    o,
+                )
+                .map(drop)
+            }),
+        ),
+        (
+            "Poincaré map",
+            all,
+            Box::new(move |a| {
+                super::phase::draw_poincare_map_with(a, &maps2, period, None, o).map(drop)
+            }),
+        ),
+        (
+            "bifurcation",
+            all,
+            Box::new(move |a| {
+                super::bifurcation::draw_bifurcation_with(
+                    a,
+                    &sweep,
+                    super::bifurcation::Quantity::Intensity,
+                    super::bifurcation::Colouring::Branch,
+                    o,
+                )
+                .map(drop)
+            }),
+        ),
+        (
+            "multipliers",
+            all,
+            Box::new(move |a| {
+                super::multipliers::draw_multipliers_with(a, &multipliers, o).map(drop)
+            }),
+        ),
+        (
+            "trace fit",
+            all,
+            Box::new(move |a| super::trace::draw_trace_fit_with(a, &trace, o).map(drop)),
+        ),
+        (
+            "gearbox",
+            all,
+            Box::new(move |a| {
+                super::gearbox::draw_gearbox_totals_with(a, &gearbox, None, o).map(drop)
             }),
         ),
     ]

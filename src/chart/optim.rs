@@ -535,7 +535,7 @@ pub fn draw_design_totals_with<DB: DrawingBackend>(
     // else in a strip under the plot.
     let in_plot =
         78.0 + style::text_width(&format!("red outline: {change}"), 12) <= f64::from(w) - 12.0;
-    let entries = design_entries(data, &change);
+    let entries = design_entries(data, &short_change(data, worst));
     let (plot, strip) = super::phase::legend_strip(area, &entries, !in_plot)?;
     let caption = "Total level per working speed: initial against best design";
     let mut chart = Layout::analysis(17, 64).build_in(
@@ -617,6 +617,11 @@ fn design_entries(data: &DesignTotals, change: &str) -> Vec<style::Entry> {
     ]
 }
 
+/// The strip's shorter words for the worst case's change.
+fn short_change(data: &DesignTotals, (wi, wb): (usize, usize)) -> String {
+    format!("worst {:.2} → {:.2} dB", data.initial[wi], data.best[wb])
+}
+
 /// Outline of each design's worst speed.
 const WORST_OUTLINE: RGBColor = RGBColor(200, 30, 30);
 
@@ -645,6 +650,18 @@ fn draw_design_bars<DB: DrawingBackend>(
     floor: f64,
     (wi, wb): (usize, usize),
 ) -> Result<(), ChartError> {
+    // Levels to 0.1 dB where such a label fits the 0.37 of a speed between two bars' centres,
+    // else whole dB (every label with the same decimals).
+    let (px, _) = chart.plotting_area().get_pixel_range();
+    let pitch = 0.37 * f64::from(px.end - px.start) / data.initial.len() as f64;
+    let widest = data
+        .initial
+        .iter()
+        .chain(&data.best)
+        .fold(0.0, |a: f64, v| {
+            a.max(style::text_width(&format!("{v:.1}"), 10))
+        });
+    let decimals = usize::from(widest + 2.0 <= pitch);
     for k in 0..data.initial.len() {
         let x = k as f64;
         for (j, (v, colour, is_worst)) in [
@@ -668,7 +685,7 @@ fn draw_design_bars<DB: DrawingBackend>(
                     .map_err(backend)?;
             }
             let (px, py) = style::pixel(area, chart, ((x0 + x1) / 2.0, v));
-            let level = format!("{v:.1}");
+            let level = format!("{v:.decimals$}");
             style::text(
                 area,
                 &level,

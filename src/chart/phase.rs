@@ -225,7 +225,8 @@ pub(crate) fn compare_entries(
 pub(crate) type PlotAndLegend<DB> = (DrawingArea<DB, Shift>, Option<DrawingArea<DB, Shift>>);
 
 /// Splits a strip for the legend `entries` off the bottom of `area` when `wanted` (and it takes
-/// at most a third of the height): the plot's area and the legend's, if any.
+/// at most a third of the height, and no entry is wider than the strip): the plot's area and
+/// the legend's, if any.
 pub(crate) fn legend_strip<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     entries: &[Entry],
@@ -235,9 +236,15 @@ pub(crate) fn legend_strip<DB: DrawingBackend>(
     if !wanted || entries.is_empty() {
         return Ok((area.clone(), None));
     }
-    let (_, (_, lh)) = style::legend_layout(entries, f64::from(w) - 16.0);
+    let width = f64::from(w) - 16.0;
+    let (_, (_, lh)) = style::legend_layout(entries, width);
+    // An entry wider than the strip would run past the picture's edge.
+    let too_wide = entries.iter().any(|e| {
+        let (_, (ew, _)) = style::legend_layout(std::slice::from_ref(e), width);
+        ew > width
+    });
     let strip = (lh + 4.0).ceil() as u32;
-    if strip > h / 3 {
+    if too_wide || strip > h / 3 {
         return Ok((area.clone(), None));
     }
     let (plot, legend) = area.split_vertically(h - strip);
@@ -539,7 +546,16 @@ fn draw_impact_map<DB: DrawingBackend>(
     let (v0, v1) = padded(speeds, 0.08);
     let caption = format!("Impact map ({} impacts)", designs[0].0.impact_phase.len());
     let mut chart = Layout::analysis(16, 64).build(right, caption, 0.0..t_ms, v0..v1)?;
-    let (x_desc, y_desc) = ("impact phase t mod T (ms)", "approach speed ẋ⁻ − ẏ (mm/s)");
+    // The description centred under the plot, inside the picture: its short form where the
+    // plot (and the 20 px right of it) is narrower than the long one.
+    let (px, _) = chart.plotting_area().get_pixel_range();
+    let long = "impact phase t mod T (ms)";
+    let x_desc = if style::text_width(long, 15) <= f64::from(px.end - px.start) + 20.0 {
+        long
+    } else {
+        "t mod T (ms)"
+    };
+    let y_desc = "approach speed ẋ⁻ − ẏ (mm/s)";
     let impact_map = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::short_axes(&mut chart, x_desc, y_desc, (8, 8))?;
     let compare = designs.len() > 1;
