@@ -26,6 +26,8 @@ const READY: &[&str] = &[
     "phase map",
     "Poincaré map",
     "trace fit",
+    "regime map",
+    "regime map (period)",
 ];
 
 /// The sizes every chart is drawn at, px.
@@ -220,8 +222,25 @@ fn simulated(o: &ChartOptions) -> Vec<Chart<'_>> {
         let g = Gearbox::from_json(crate::scenario::GEARBOX_PRESETS[0].1).expect("preset");
         super::GearboxTotals::from(&crate::noise::gearbox::evaluate(&g).expect("evaluates"))
     };
+    let regime = regime_data();
+    let regime2 = regime.clone();
     let all: &[(u32, u32)] = &SIZES;
     vec![
+        (
+            "regime map",
+            all,
+            Box::new(move |a| {
+                super::regime::draw_regime_map_with(a, &regime, super::Metric::Lyapunov, o)
+                    .map(drop)
+            }),
+        ),
+        (
+            "regime map (period)",
+            all,
+            Box::new(move |a| {
+                super::regime::draw_regime_map_with(a, &regime2, super::Metric::Period, o).map(drop)
+            }),
+        ),
         (
             "time response",
             all,
@@ -300,4 +319,35 @@ fn simulated(o: &ChartOptions) -> Vec<Chart<'_>> {
             }),
         ),
     ]
+}
+
+/// A 5 × 4 regime map of table 1 over drag force and the first harmonic's amplitude (its test's).
+fn regime_data() -> super::RegimeData {
+    use crate::analysis::sweep::{run_map, AxisFile, BaseScenario, MapFile};
+    use crate::scenario::RunFile;
+    let f = MapFile {
+        notes: None,
+        scenario: BaseScenario::Preset("table1".into()),
+        x: AxisFile {
+            parameter: "drag_force".into(),
+            from: 0.2,
+            to: 2.0,
+            steps: 5.0,
+        },
+        y: AxisFile {
+            parameter: "harmonics[0].amplitude".into(),
+            from: 2.0,
+            to: 8.0,
+            steps: 4.0,
+        },
+        run: Some(RunFile {
+            transient_periods: Some(10.0),
+            record_periods: Some(5.0),
+            ..RunFile::default()
+        }),
+    };
+    let r = run_map(&f.validate().expect("valid"), &mut |_, _| true).expect("runs");
+    serde_json::to_value(r)
+        .and_then(serde_json::from_value)
+        .expect("map data")
 }

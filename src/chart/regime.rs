@@ -164,6 +164,11 @@ fn half_steps(v: &[f64]) -> (f64, f64) {
 
 /// Width of the colour-bar column, px.
 const LEGEND_WIDTH: u32 = 210;
+/// Least width of the legend column on a narrow picture, px (at most half the picture).
+const NARROW_COLUMN: u32 = 154;
+/// Height the legend needs under its colour bar, px: a swatch, "no impact", the threshold and
+/// its note, and the cells pending.
+const BELOW_BAR: i32 = 20 + 22 + 30 + 16 + 14;
 
 /// Draws the regime map coloured by `metric`.
 ///
@@ -211,26 +216,44 @@ pub fn draw_regime_map_with<DB: DrawingBackend>(
 
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
-    let (plot, legend) = area.split_horizontally(w - LEGEND_WIDTH.min(w * 2 / 5));
+    // A narrow picture (a phone's) keeps its legend column at least NARROW_COLUMN wide, with
+    // short words.
+    let column = LEGEND_WIDTH.min(w * 2 / 5).max(NARROW_COLUMN.min(w / 2));
+    let (plot, legend) = area.split_horizontally(w - column);
     let caption = format!("Regime map: {}", title(metric));
     let (x, y) = (grid.x_range, grid.y_range);
     let mut chart =
         Layout::analysis(18, 70).build_in(&plot, caption, x.0..x.1, y.0..y.1, &opts.range)?;
-    let fmt = |v: &f64| style::short(*v);
     let (x_desc, y_desc) = (ax.axis_title(), ay.axis_title());
     let frame = PlotFrame::of(area, &chart, x_desc.as_str(), y_desc.as_str());
+    // One number of decimals per axis (style::TickFormat), not each tick's own.
+    let x_ticks = style::fit_ticks(8, frame.width, 64.0);
+    let y_ticks = style::fit_ticks(8, frame.height, 28.0);
+    let fx = style::TickFormat::new(frame.x, x_ticks);
+    let fy = style::TickFormat::new(frame.y, y_ticks);
+    let (fmt_x, fmt_y) = (|v: &f64| fx.format(*v), |v: &f64| fy.format(*v));
     style::axes(&mut chart, &x_desc, &y_desc)
         .disable_mesh()
-        .x_labels(style::fit_ticks(8, frame.width, 64.0))
-        .y_labels(style::fit_ticks(8, frame.height, 28.0))
-        .x_label_formatter(&fmt)
-        .y_label_formatter(&fmt)
+        .x_labels(x_ticks)
+        .y_labels(y_ticks)
+        .x_label_formatter(&fmt_x)
+        .y_label_formatter(&fmt_y)
         .draw()
         .map_err(backend)?;
     let pending = draw_cells(&mut chart, data, &grid, &|c| scale.colour(metric, c))?;
     draw_threshold(&mut chart, data, &grid)?;
     draw_legend(&legend, metric, &scale, pending)?;
     Ok(vec![frame])
+}
+
+/// The legend's heading for `metric` in a narrow column.
+fn short_title(metric: Metric) -> &'static str {
+    match metric {
+        Metric::ImpactsPerPeriod => "impacts/period",
+        Metric::Period => "period n",
+        Metric::Lyapunov => "Lyapunov exp.",
+        Metric::Intensity => "max. intensity",
+    }
 }
 
 /// The chart's title for `metric`.
@@ -424,9 +447,16 @@ fn draw_legend<DB: DrawingBackend>(
     scale: &Scale,
     pending: usize,
 ) -> Result<(), ChartError> {
-    let mut ly = 50;
-    label(legend, title(metric), (LX, ly), 14, INK)?;
-    ly = draw_key(legend, ly + 22, metric, scale)?;
+    // A narrow column (a phone's) gets the short words; a low one a shorter colour bar.
+    let narrow = legend.dim_in_pixel().0 < LEGEND_WIDTH;
+    let mut ly = if narrow { 40 } else { 50 };
+    let heading = if narrow {
+        short_title(metric)
+    } else {
+        title(metric)
+    };
+    label(legend, heading, (LX, ly), 14, INK)?;
+    ly = draw_key(legend, ly + 22, metric, scale, narrow)?;
     swatch(legend, ly, NO_IMPACT, "no impact")?;
     ly += 30;
     legend
@@ -435,8 +465,6 @@ fn draw_legend<DB: DrawingBackend>(
             THRESHOLD.stroke_width(3),
         ))
         .map_err(backend)?;
-    // A narrow column (a phone's) gets the short words.
-    let narrow = legend.dim_in_pixel().0 < LEGEND_WIDTH;
     let (line, note) = if narrow {
         ("threshold Γ = 1", "max(−ÿ) = F/m")
     } else {
@@ -463,9 +491,15 @@ fn draw_key<DB: DrawingBackend>(
     mut ly: i32,
     metric: Metric,
     scale: &Scale,
+    narrow: bool,
 ) -> Result<i32, ChartError> {
+    // The bar 170 px tall, shorter where the column is low: the lines under it (superstable,
+    // no impact, the threshold and its note: BELOW_BAR px) stay inside the picture.
+    let (_, h) = legend.dim_in_pixel();
+    let room = h as i32 - style::bar_top_below(ly, 13) - BELOW_BAR;
+    let bar_h = room.clamp(40, 170);
     let bar = |ly: i32, range, colour: &dyn Fn(f64) -> RGBColor| {
-        style::colour_bar(legend, (LX, ly), (22, 170), range, colour, &style::short)
+        style::colour_bar(legend, (LX, ly), (22, bar_h), range, colour, &style::short)
     };
     match metric {
         Metric::ImpactsPerPeriod | Metric::Intensity => {
@@ -476,15 +510,20 @@ fn draw_key<DB: DrawingBackend>(
             label(legend, &format!("({unit})"), (LX, ly), 13, INK)?;
             let top = style::bar_top_below(ly, 13);
             bar(top, (0.0, hi), &style::sequential)?;
-            ly = top + 190;
+            ly = top + bar_h + 20;
         }
         Metric::Lyapunov => {
             label(legend, "(1/period)", (LX, ly), 13, INK)?;
             let l = scale.l_max;
             let top = style::bar_top_below(ly, 13);
             bar(top, (-l, l), &|t| style::diverging(2.0 * t - 1.0))?;
-            ly = top + 190;
-            swatch(legend, ly, SUPERSTABLE, "superstable (−∞)")?;
+            ly = top + bar_h + 20;
+            let words = if narrow {
+                "superstable"
+            } else {
+                "superstable (−∞)"
+            };
+            swatch(legend, ly, SUPERSTABLE, words)?;
             ly += 22;
         }
         Metric::Period => {

@@ -814,7 +814,8 @@ pub(crate) fn bar_top_below(text_y: i32, text_px: u32) -> i32 {
 }
 
 /// A vertical colour bar on `area` from `(x, y)` of `w` × `h` px, `lo` at the bottom and `hi` at
-/// the top, coloured by `colour(t)` with `t` in [0, 1], with five tick labels.
+/// the top, coloured by `colour(t)` with `t` in [0, 1], with five tick labels (three or two on a
+/// bar too short for five).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn colour_bar<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -834,8 +835,17 @@ pub(crate) fn colour_bar<DB: DrawingBackend>(
     }
     area.draw(&Rectangle::new([(x, y), (x + w, y + h)], INK))
         .map_err(backend)?;
-    for i in 0..5 {
-        let t = f64::from(i) / 4.0;
+    // Five labels, fewer on a short bar: at least a label's height and 4 px between them.
+    let gap = BAR_TICK_PX as i32 + 4;
+    let ticks = if h >= 4 * gap {
+        5
+    } else if h >= 2 * gap {
+        3
+    } else {
+        2
+    };
+    for i in 0..ticks {
+        let t = f64::from(i) / f64::from(ticks - 1);
         let ty = y + h - (t * f64::from(h)).round() as i32;
         area.draw(&PathElement::new(vec![(x + w, ty), (x + w + 4, ty)], INK))
             .map_err(backend)?;
