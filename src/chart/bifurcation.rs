@@ -419,12 +419,20 @@ fn draw_legend<DB: DrawingBackend>(
             .collect(),
         Colouring::Motion => CLASSES.iter().map(|c| (c.1, c.2.to_string())).collect(),
     };
-    let (mut x, y) = (lx + 10, ly + 12);
+    // The entries in a row, wrapped to a new row (18 px lower) where one would run past the
+    // picture's right edge (8 px in); the lines under them move down with it.
+    let right = area.dim_in_pixel().0 as i32 - 8;
+    let (mut x, mut y) = (lx + 10, ly + 12);
     for (colour, text) in &entries {
+        let end = x + 13 + style::text_width(text, 13).ceil() as i32;
+        if x > lx + 10 && end > right {
+            (x, y) = (lx + 10, y + 18);
+        }
         style::filled_box(area, (x, y - 4), (x + 8, y + 4), *colour)?;
         label(area, text, (x + 13, y), 13, INK)?;
         x += 24 + 7 * text.chars().count() as i32;
     }
+    let ly = y - 12;
     let points = || data.branches.iter().flat_map(|b| b.points.iter());
     let impacts: usize = points().map(|p| p.intensity.len()).sum();
     let values: usize = points().count();

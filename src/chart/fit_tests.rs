@@ -11,25 +11,6 @@ use plotters::coord::Shift;
 use plotters::prelude::DrawingArea;
 use plotters_svg::SVGBackend;
 
-/// The charts laid out so far.
-const READY: &[&str] = &[
-    "campbell",
-    "runup",
-    "convergence",
-    "statistics",
-    "basins",
-    "sensitivity",
-    "kriging fit",
-    "design totals",
-    "time response",
-    "spectrum",
-    "phase map",
-    "Poincaré map",
-    "trace fit",
-    "regime map",
-    "regime map (period)",
-];
-
 /// The sizes every chart is drawn at, px.
 const SIZES: [(u32, u32); 3] = [(330, 220), (360, 240), (480, 320)];
 
@@ -64,10 +45,7 @@ type Chart<'a> = (
 #[test]
 fn every_chart_keeps_its_texts_apart_and_inside_the_picture_from_330_px() {
     let o = ChartOptions::default();
-    let charts: Vec<_> = charts(&o)
-        .into_iter()
-        .filter(|c| !std::env::var("FIT_ALL").is_err() || READY.contains(&c.0))
-        .collect();
+    let charts = charts(&o);
     let mut problems = Vec::new();
     for (name, sizes, draw) in &charts {
         for &(w, h) in *sizes {

@@ -257,6 +257,21 @@ pub fn draw_gearbox_totals_with<DB: DrawingBackend>(
     } else {
         area.split_horizontally(w - LEGEND_WIDTH)
     };
+    // A small picture: headroom over the loudest total for its label (14 px, 4 px over the bar,
+    // and 6 px under the plot's top), in a plot about 80 px lower than its area.
+    let y_hi = if w <= 480 || h <= 320 {
+        let loudest = data
+            .speeds
+            .iter()
+            .chain(b.iter().flat_map(|b| b.speeds.iter()))
+            .map(|s| s.total_db)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let plot_px = (f64::from(plot.dim_in_pixel().1) - 80.0).max(40.0);
+        let label_px = 24.0_f64.min(plot_px / 2.0);
+        y_hi.max((loudest * plot_px - label_px * y_lo) / (plot_px - label_px))
+    } else {
+        y_hi
+    };
     let caption = "Rattle noise per working speed (worst case outlined)";
     let mut chart = LAYOUT.build_in(
         &plot,
@@ -276,7 +291,7 @@ pub fn draw_gearbox_totals_with<DB: DrawingBackend>(
     style::axes(&mut chart, x_desc, y_desc)
         .disable_x_mesh()
         .x_labels(0)
-        .y_labels(8)
+        .y_labels(style::fit_ticks(8, frame.height, 28.0))
         .y_label_formatter(&y_fmt)
         .light_line_style(WHITE)
         .bold_line_style(RGBColor(218, 218, 218))

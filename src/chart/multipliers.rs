@@ -79,12 +79,13 @@ pub fn draw_multipliers_with<DB: DrawingBackend>(
     let axis = axis_display(&data.parameter);
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
-    let (left, bar) = area.split_horizontally(w - BAR_COLUMN);
+    // The bar's column narrower on a narrow picture (a phone's), its title wrapped to it.
+    let column = BAR_COLUMN.min(w * 3 / 10);
+    let (left, bar) = area.split_horizontally(w - column);
+    let title = format!("Floquet multipliers along the branches ({})", axis.label);
+    let room = f64::from(left.dim_in_pixel().0) - 16.0;
     let plot = left
-        .titled(
-            &format!("Floquet multipliers along the branches ({})", axis.label),
-            ("sans-serif", 17),
-        )
+        .titled(&style::fit_title(&title, 17, room), ("sans-serif", 17))
         .map_err(backend)?;
     let r = extent(data);
     let (x, y) = equal_ranges(&plot, r)?;
@@ -126,7 +127,8 @@ pub fn draw_multipliers_with<DB: DrawingBackend>(
         }
     }
     let (px, py) = style::pixel(&plot, &chart, (x.0, y.1));
-    legend(&plot, (px + 8, py + 10), data)?;
+    let right = frame.left + frame.width;
+    legend(&plot, (px + 8, py + 10), right, data)?;
     if outside > 0 {
         let (qx, qy) = style::pixel(&plot, &chart, (x.0, y.0));
         let text = format!(
@@ -136,11 +138,13 @@ pub fn draw_multipliers_with<DB: DrawingBackend>(
         label(&plot, &text, (qx + 8, qy - 12), 12, INK)?;
     }
     let (_, bh) = bar.dim_in_pixel();
-    // The colour bar's title in lines of at most 20 characters, its unit last.
+    // The colour bar's title in lines of at most 20 characters (fewer in a narrow column), its
+    // unit last.
+    let per_line = (((f64::from(column) - 8.0) / 7.2).floor() as usize).clamp(4, 20);
     let mut lines: Vec<String> = Vec::new();
     for word in axis.label.split(' ') {
         match lines.last_mut() {
-            Some(l) if l.chars().count() + 1 + word.chars().count() <= 20 => {
+            Some(l) if l.chars().count() + 1 + word.chars().count() <= per_line => {
                 l.push(' ');
                 l.push_str(word);
             }
@@ -244,19 +248,28 @@ fn draw_points<DB: DrawingBackend>(
 fn legend<DB: DrawingBackend>(
     plot: &DrawingArea<DB, Shift>,
     (x, mut y): (i32, i32),
+    right: f64,
     data: &MultipliersData,
 ) -> Result<(), ChartError> {
+    // Each label without its parenthesis where it would run past the plot's right edge.
+    let fit = |text: &'static str| {
+        if f64::from(x + 24) + style::text_width(text, 12) <= right {
+            text
+        } else {
+            text.split_once(" (").map_or(text, |(head, _)| head)
+        }
+    };
     plot.draw(&PathElement::new(
         vec![(x, y), (x + 18, y)],
         INK.stroke_width(2),
     ))
     .map_err(backend)?;
-    label(plot, "|μ| = 1 (stable inside)", (x + 24, y), 12, INK)?;
+    label(plot, fit("|μ| = 1 (stable inside)"), (x + 24, y), 12, INK)?;
     for k in overlay::KINDS.iter() {
         if data.continued.bifurcations.iter().any(|b| b.kind == k.0) {
             y += 17;
             overlay::marker(plot, k.0, (x + 9, y), 5)?;
-            label(plot, k.2, (x + 24, y), 12, INK)?;
+            label(plot, fit(k.2), (x + 24, y), 12, INK)?;
         }
     }
     Ok(())
