@@ -35,20 +35,23 @@ fn layout_problems(svg: &str, (w, h): (u32, u32)) -> Vec<String> {
     out
 }
 
-/// One chart to check: its name, the sizes it must meet, and how it draws.
+/// One chart to check: its name and how it draws. Every chart meets the check at every one of
+/// [`SIZES`], so none is excluded at 330 × 220 px.
 type Chart<'a> = (
     &'static str,
-    &'a [(u32, u32)],
     Box<dyn Fn(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), ChartError> + 'a>,
 );
 
+/// Draws every chart (each `draw_*_with`, default options) at each of [`SIZES`] and checks its
+/// texts, tick labels, legend entries, titles and axis descriptions, as boxes estimated like the
+/// charts reserve text: no two overlap and each lies inside the picture.
 #[test]
 fn every_chart_keeps_its_texts_apart_and_inside_the_picture_from_330_px() {
     let o = ChartOptions::default();
     let charts = charts(&o);
     let mut problems = Vec::new();
-    for (name, sizes, draw) in &charts {
-        for &(w, h) in *sizes {
+    for (name, draw) in &charts {
+        for (w, h) in SIZES {
             let svg = svg_of(w, h, |a| draw(a)).unwrap_or_else(|e| panic!("{name} {w} x {h}: {e}"));
             for p in layout_problems(&svg, (w, h)) {
                 problems.push(format!("{name} {w} x {h}: {p}"));
@@ -120,36 +123,29 @@ fn charts(o: &ChartOptions) -> Vec<Chart<'_>> {
     let campbell = super::campbell::tests::data();
     let basins = super::basins::tests::grid();
     let runup = super::runup::tests::data();
-    let all: &[(u32, u32)] = &SIZES;
     let mut out: Vec<Chart<'_>> = vec![
         (
             "convergence",
-            all,
             Box::new(move |a| draw_convergence_with(a, &conv, o).map(drop)),
         ),
         (
             "kriging fit",
-            all,
             Box::new(move |a| draw_kriging_fit_with(a, &fit, o).map(drop)),
         ),
         (
             "design totals",
-            all,
             Box::new(move |a| draw_design_totals_with(a, &totals, o).map(drop)),
         ),
         (
             "statistics",
-            all,
             Box::new(move |a| draw_statistics_with(a, &stats, o).map(drop)),
         ),
         (
             "sensitivity",
-            all,
             Box::new(move |a| draw_sensitivity_with(a, &sens, o).map(drop)),
         ),
         (
             "campbell",
-            all,
             Box::new(move |a| {
                 super::campbell::draw_campbell_with(a, &campbell, super::CampbellScale::Linear, o)
                     .map(drop)
@@ -157,18 +153,17 @@ fn charts(o: &ChartOptions) -> Vec<Chart<'_>> {
         ),
         (
             "basins",
-            all,
             Box::new(move |a| super::basins::draw_basins_with(a, &basins, o).map(drop)),
         ),
         (
             "runup",
-            all,
             Box::new(move |a| {
                 super::runup::draw_runup_with(a, &runup, super::RunupMetric::Power, o).map(drop)
             }),
         ),
     ];
     out.extend(simulated(o));
+    out.extend(regime_maps(o));
     out
 }
 
@@ -200,35 +195,15 @@ fn simulated(o: &ChartOptions) -> Vec<Chart<'_>> {
         let g = Gearbox::from_json(crate::scenario::GEARBOX_PRESETS[0].1).expect("preset");
         super::GearboxTotals::from(&crate::noise::gearbox::evaluate(&g).expect("evaluates"))
     };
-    let regime = regime_data();
-    let regime2 = regime.clone();
-    let all: &[(u32, u32)] = &SIZES;
     vec![
         (
-            "regime map",
-            all,
-            Box::new(move |a| {
-                super::regime::draw_regime_map_with(a, &regime, super::Metric::Lyapunov, o)
-                    .map(drop)
-            }),
-        ),
-        (
-            "regime map (period)",
-            all,
-            Box::new(move |a| {
-                super::regime::draw_regime_map_with(a, &regime2, super::Metric::Period, o).map(drop)
-            }),
-        ),
-        (
             "time response",
-            all,
             Box::new(move |a| {
                 super::time_response::draw_time_response_with(a, &response, None, None, o).map(drop)
             }),
         ),
         (
             "spectrum",
-            all,
             Box::new(move |a| {
                 super::spectrum::draw_spectrum_with(
                     a,
@@ -243,7 +218,6 @@ fn simulated(o: &ChartOptions) -> Vec<Chart<'_>> {
         ),
         (
             "phase map",
-            all,
             Box::new(move |a| {
                 super::phase::draw_phase_map_with(
                     a,
@@ -258,14 +232,12 @@ fn simulated(o: &ChartOptions) -> Vec<Chart<'_>> {
         ),
         (
             "Poincaré map",
-            all,
             Box::new(move |a| {
                 super::phase::draw_poincare_map_with(a, &maps2, period, None, o).map(drop)
             }),
         ),
         (
             "bifurcation",
-            all,
             Box::new(move |a| {
                 super::bifurcation::draw_bifurcation_with(
                     a,
@@ -279,19 +251,16 @@ fn simulated(o: &ChartOptions) -> Vec<Chart<'_>> {
         ),
         (
             "multipliers",
-            all,
             Box::new(move |a| {
                 super::multipliers::draw_multipliers_with(a, &multipliers, o).map(drop)
             }),
         ),
         (
             "trace fit",
-            all,
             Box::new(move |a| super::trace::draw_trace_fit_with(a, &trace, o).map(drop)),
         ),
         (
             "gearbox",
-            all,
             Box::new(move |a| {
                 super::gearbox::draw_gearbox_totals_with(a, &gearbox, None, o).map(drop)
             }),
@@ -328,4 +297,25 @@ fn regime_data() -> super::RegimeData {
     serde_json::to_value(r)
         .and_then(serde_json::from_value)
         .expect("map data")
+}
+
+/// The regime map of [`regime_data`] in two metrics: a colour bar and period swatches.
+fn regime_maps(o: &ChartOptions) -> Vec<Chart<'_>> {
+    let regime = regime_data();
+    let regime2 = regime.clone();
+    vec![
+        (
+            "regime map",
+            Box::new(move |a| {
+                super::regime::draw_regime_map_with(a, &regime, super::Metric::Lyapunov, o)
+                    .map(drop)
+            }),
+        ),
+        (
+            "regime map (period)",
+            Box::new(move |a| {
+                super::regime::draw_regime_map_with(a, &regime2, super::Metric::Period, o).map(drop)
+            }),
+        ),
+    ]
 }
