@@ -424,12 +424,20 @@ fn draw_legend<DB: DrawingBackend>(
             .collect(),
         Colouring::Motion => CLASSES.iter().map(|c| (c.1, c.2.to_string())).collect(),
     };
-    let (mut x, y) = (lx + 10, ly + 12);
+    // The entries in a row, wrapped to a new row (18 px lower) where one would run past the
+    // picture's right edge (8 px in); the lines under them move down with it.
+    let right = area.dim_in_pixel().0 as i32 - 8;
+    let (mut x, mut y) = (lx + 10, ly + 12);
     for (colour, text) in &entries {
+        let end = x + 13 + style::text_width(text, 13).ceil() as i32;
+        if x > lx + 10 && end > right {
+            (x, y) = (lx + 10, y + 18);
+        }
         style::filled_box(area, (x, y - 4), (x + 8, y + 4), *colour)?;
         label(area, text, (x + 13, y), 13, INK)?;
         x += 24 + 7 * text.chars().count() as i32;
     }
+    let ly = y - 12;
     let points = || data.branches.iter().flat_map(|b| b.points.iter());
     let impacts: usize = points()
         .map(|p| p.recorded.unwrap_or(p.intensity.len()))
@@ -501,12 +509,12 @@ pub fn bifurcation_svg(
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::analysis::sweep::{run_sweep, SweepFile, SWEEP_PRESETS};
     use crate::scenario::{parse_file, RunFile};
 
-    fn sweep(direction: &str) -> crate::analysis::sweep::SweepResult {
+    pub(crate) fn sweep(direction: &str) -> crate::analysis::sweep::SweepResult {
         let mut f: SweepFile = parse_file(SWEEP_PRESETS[0].1).expect("preset");
         f.steps = 12.0;
         f.start = crate::analysis::sweep::Start::Continuation;

@@ -176,8 +176,12 @@ pub fn draw_convergence_with<DB: DrawingBackend>(
     );
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
-    let legend_w = 170.min(w as i32 / 3);
-    let (plot, side) = area.split_horizontally(w as i32 - legend_w);
+    // The column as wide as its labels need (170 px at least), up to a third of the picture;
+    // a strip under the plot where even that is too narrow.
+    let (need, strip) = convergence_entries(data, &series);
+    let legend_w = need.max(170).min(w / 3);
+    let fits = need <= legend_w;
+    let (plot, side, strip_area) = style::column_or_strip(area, legend_w, fits, &strip)?;
     let caption = "Convergence: best worst-case noise Y_r against true evaluations";
     let mut chart = Layout::analysis(17, 64).build_in(
         &plot,
@@ -189,8 +193,8 @@ pub fn draw_convergence_with<DB: DrawingBackend>(
     let (x_desc, y_desc) = ("true evaluations of Y_r", "best Y_r (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::axes(&mut chart, x_desc, y_desc)
-        .x_labels(10)
-        .y_labels(8)
+        .x_labels(style::fit_ticks(10, frame.width, 64.0))
+        .y_labels(style::fit_ticks(8, frame.height, 28.0))
         .x_label_formatter(&fmt)
         .y_label_formatter(&db_ticks(y0, y1))
         .draw()
@@ -207,7 +211,12 @@ pub fn draw_convergence_with<DB: DrawingBackend>(
     }
     draw_runs(&mut chart, data, &series)?;
     style::db_axis_cut(area, &frame)?;
-    convergence_legend(&side, data, &series)?;
+    if let Some(side) = side {
+        convergence_legend(&side, data, &series)?;
+    }
+    if let Some(l) = strip_area {
+        style::draw_strip(&l, &strip)?;
+    }
     Ok(vec![frame])
 }
 
@@ -266,6 +275,48 @@ fn draw_runs<DB: DrawingBackend>(
     Ok(())
 }
 
+/// An algorithm's last best level, dB ("failed", or "–" before the first), for the legend.
+fn last_level(run: &ConvergenceRun, pts: &[(f64, f64)]) -> String {
+    match pts.last() {
+        _ if run.status.as_deref() == Some("failed") => "failed".to_string(),
+        Some(p) => format!("{:.2} dB", p.1),
+        None => "–".to_string(),
+    }
+}
+
+/// A legend strip's name of an algorithm: its legend name, the surrogate loop's shortened.
+fn strip_name(name: &str) -> &str {
+    name.strip_suffix(" loop").unwrap_or(name)
+}
+
+/// The width the convergence legend's column needs, px, and its entries for a strip under the
+/// plot where the column cannot be that wide.
+fn convergence_entries(
+    data: &ConvergenceData,
+    series: &[Vec<(f64, f64)>],
+) -> (u32, Vec<style::Entry>) {
+    let mut labels = Vec::new();
+    let mut strip = Vec::new();
+    for (run, pts) in data.runs.iter().zip(series) {
+        let (colour, name) = algorithm_style(&run.algorithm);
+        let last = last_level(run, pts);
+        labels.push(format!("{name}: {last}"));
+        strip.push(style::Entry {
+            swatch: style::Swatch::Square(colour),
+            label: format!("{}: {last}", strip_name(&name)),
+        });
+    }
+    if let Some(v) = data.initial_db {
+        labels.push(format!("initial: {v:.2} dB"));
+        strip.push(style::Entry {
+            swatch: style::Swatch::Line(REFERENCE, true),
+            label: format!("initial: {v:.2} dB"),
+        });
+    }
+    let need = style::column_need(labels.iter().map(String::as_str), 13, 36.0);
+    (need, strip)
+}
+
 /// The legend column `side`: each algorithm with its last best level, and the initial design's.
 fn convergence_legend<DB: DrawingBackend>(
     side: &DrawingArea<DB, Shift>,
@@ -278,11 +329,7 @@ fn convergence_legend<DB: DrawingBackend>(
     for (run, pts) in data.runs.iter().zip(series) {
         let (colour, name) = algorithm_style(&run.algorithm);
         style::filled_box(side, (6, y - 2), (30, y + 3), colour)?;
-        let last = match pts.last() {
-            _ if run.status.as_deref() == Some("failed") => "failed".to_string(),
-            Some(p) => format!("{:.2} dB", p.1),
-            None => "–".to_string(),
-        };
+        let last = last_level(run, pts);
         label(side, &format!("{name}: {last}"), (36, y), 13, INK)?;
         y += 20;
     }
@@ -344,8 +391,8 @@ pub fn draw_kriging_fit_with<DB: DrawingBackend>(
     let (x_desc, y_desc) = ("true Y_r (dB)", "Kriging prediction (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::axes(&mut chart, x_desc, y_desc)
-        .x_labels(8)
-        .y_labels(8)
+        .x_labels(style::fit_ticks(8, frame.width, 64.0))
+        .y_labels(style::fit_ticks(8, frame.height, 28.0))
         .x_label_formatter(&db_ticks(lo, hi))
         .y_label_formatter(&db_ticks(lo, hi))
         .draw()
@@ -360,7 +407,8 @@ pub fn draw_kriging_fit_with<DB: DrawingBackend>(
         .map_err(backend)?;
     draw_fit_steps(&mut chart, data)?;
     let (lx, ly) = style::pixel(area, &chart, (lo, hi));
-    fit_notes(area, (lx + 10, ly + 12), data)?;
+    let room = frame.left + frame.width - f64::from(lx + 10) - 4.0;
+    fit_notes(area, (lx + 10, ly + 12), room, data)?;
     Ok(vec![frame])
 }
 
@@ -401,27 +449,15 @@ fn draw_fit_steps<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The fit chart's notes from `(lx, ly)` (pixels of `area`): what the marks mean, the RMS error
-/// of the predictions and the last leave-one-out RMSE.
+/// The fit chart's notes from `(lx, ly)` (pixels of `area`), 16 px a line, each wrapped at
+/// spaces into lines of at most `room` px (12 px text): what the marks mean, the RMS error of
+/// the predictions and the last leave-one-out RMSE.
 fn fit_notes<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     (lx, ly): (i32, i32),
+    room: f64,
     data: &KrigingFit,
 ) -> Result<(), ChartError> {
-    label(
-        area,
-        "dashed: y = x; bars: ±2σ of the prediction",
-        (lx, ly),
-        12,
-        INK,
-    )?;
-    label(
-        area,
-        "colour: step (dark first, yellow last)",
-        (lx, ly + 16),
-        12,
-        INK,
-    )?;
     let n = data.steps.len();
     let rmse = data
         .steps
@@ -435,16 +471,20 @@ fn fit_notes<DB: DrawingBackend>(
         .sum::<f64>()
         / n as f64)
         .sqrt();
-    label(
-        area,
-        &format!(
+    let notes = [
+        "dashed: y = x; bars: ±2σ of the prediction".to_string(),
+        "colour: step (dark first, yellow last)".to_string(),
+        format!(
             "{n} steps; RMS(prediction − truth) {err:.3} dB{}",
             rmse.map_or(String::new(), |r| format!("; last LOO RMSE {r:.3} dB"))
         ),
-        (lx, ly + 32),
-        12,
-        INK,
-    )
+    ];
+    let per_line = (room / (0.6 * 12.0)).floor().max(1.0) as usize;
+    let lines = notes.iter().flat_map(|n| super::options::wrap(n, per_line));
+    for (k, line) in lines.enumerate() {
+        label(area, &line, (lx, ly + 16 * k as i32), 12, INK)?;
+    }
+    Ok(())
 }
 
 /// Draws the before/after chart: per-speed totals of the initial and the best design (dB).
@@ -488,13 +528,36 @@ pub fn draw_design_totals_with<DB: DrawingBackend>(
     let floor = (lo - 1.0 - 0.5 * (hi - lo)).floor();
     let top = hi + 0.45 * (hi - floor).max(1.0);
     area.fill(&WHITE).map_err(backend)?;
+    let worst = (loudest(&data.initial), loudest(&data.best));
+    let (w, _) = area.dim_in_pixel();
+    let change = worst_change(data, worst);
+    // The legend in the plot's top where its lines fit (from about 78 px in, to the margin),
+    // else in a strip under the plot.
+    let in_plot =
+        78.0 + style::text_width(&format!("red outline: {change}"), 12) <= f64::from(w) - 12.0;
+    let entries = design_entries(data, &short_change(data, worst));
+    let (plot, strip) = super::phase::legend_strip(area, &entries, !in_plot)?;
     let caption = "Total level per working speed: initial against best design";
-    let mut chart =
-        Layout::analysis(17, 64).build_in(area, caption, 0.0..n as f64, floor..top, &opts.range)?;
+    let mut chart = Layout::analysis(17, 64).build_in(
+        &plot,
+        caption,
+        0.0..n as f64,
+        floor..top,
+        &opts.range,
+    )?;
+    // "speed k" under each pair of bars where it fits, else only k (the axis says "working speed").
+    let (px, _) = chart.plotting_area().get_pixel_range();
+    let per_speed = f64::from(px.end - px.start) / n as f64;
+    let long = style::text_width(&format!("speed {n}"), 13) + 6.0 <= per_speed;
     let speed_label = |v: &f64| {
         let k = v - 0.5;
         if (k - k.round()).abs() < 1e-6 && k >= 0.0 {
-            format!("speed {}", k.round() as usize + 1)
+            let k = k.round() as usize + 1;
+            if long {
+                format!("speed {k}")
+            } else {
+                k.to_string()
+            }
         } else {
             String::new()
         }
@@ -510,13 +573,57 @@ pub fn draw_design_totals_with<DB: DrawingBackend>(
         .y_label_formatter(&db_ticks(floor, top))
         .draw()
         .map_err(backend)?;
-    let worst = (loudest(&data.initial), loudest(&data.best));
     draw_design_bars(area, &mut chart, data, floor, worst)?;
     style::db_axis_cut(area, &frame)?;
-    let (lx, ly) = style::pixel(area, &chart, (0.0, top));
-    design_legend(area, (lx + 10, ly + 12), data, worst)?;
+    match strip {
+        None => {
+            let (lx, ly) = style::pixel(area, &chart, (0.0, top));
+            design_legend(area, (lx + 10, ly + 12), data, &change)?;
+        }
+        Some(l) => {
+            style::draw_strip(&l, &entries)?;
+        }
+    }
     Ok(vec![frame])
 }
+
+/// The change of the worst case (`worst`: the initial and the best design's worst speed), for
+/// the legend.
+fn worst_change(data: &DesignTotals, (wi, wb): (usize, usize)) -> String {
+    format!(
+        "worst speed (Y_r {:.2} → {:.2} dB, {:+.2} dB)",
+        data.initial[wi],
+        data.best[wb],
+        data.best[wb] - data.initial[wi]
+    )
+}
+
+/// The before/after legend's entries for a strip under the plot.
+fn design_entries(data: &DesignTotals, change: &str) -> Vec<style::Entry> {
+    let best = data.label.as_deref().unwrap_or("best design");
+    vec![
+        style::Entry {
+            swatch: style::Swatch::Square(BEFORE),
+            label: "initial design".into(),
+        },
+        style::Entry {
+            swatch: style::Swatch::Square(AFTER),
+            label: best.into(),
+        },
+        style::Entry {
+            swatch: style::Swatch::Line(WORST_OUTLINE, false),
+            label: change.into(),
+        },
+    ]
+}
+
+/// The strip's shorter words for the worst case's change.
+fn short_change(data: &DesignTotals, (wi, wb): (usize, usize)) -> String {
+    format!("worst {:.2} → {:.2} dB", data.initial[wi], data.best[wb])
+}
+
+/// Outline of each design's worst speed.
+const WORST_OUTLINE: RGBColor = RGBColor(200, 30, 30);
 
 /// Bar colour of the initial design.
 const BEFORE: RGBColor = RGBColor(140, 150, 165);
@@ -543,6 +650,18 @@ fn draw_design_bars<DB: DrawingBackend>(
     floor: f64,
     (wi, wb): (usize, usize),
 ) -> Result<(), ChartError> {
+    // Levels to 0.1 dB where such a label fits the 0.37 of a speed between two bars' centres,
+    // else whole dB (every label with the same decimals).
+    let (px, _) = chart.plotting_area().get_pixel_range();
+    let pitch = 0.37 * f64::from(px.end - px.start) / data.initial.len() as f64;
+    let widest = data
+        .initial
+        .iter()
+        .chain(&data.best)
+        .fold(0.0, |a: f64, v| {
+            a.max(style::text_width(&format!("{v:.1}"), 10))
+        });
+    let decimals = usize::from(widest + 2.0 <= pitch);
     for k in 0..data.initial.len() {
         let x = k as f64;
         for (j, (v, colour, is_worst)) in [
@@ -561,12 +680,12 @@ fn draw_design_bars<DB: DrawingBackend>(
                 chart
                     .draw_series([Rectangle::new(
                         [(x0, floor), (x1, v)],
-                        RGBColor(200, 30, 30).stroke_width(3),
+                        WORST_OUTLINE.stroke_width(3),
                     )])
                     .map_err(backend)?;
             }
             let (px, py) = style::pixel(area, chart, ((x0 + x1) / 2.0, v));
-            let level = format!("{v:.1}");
+            let level = format!("{v:.decimals$}");
             style::text(
                 area,
                 &level,
@@ -581,12 +700,12 @@ fn draw_design_bars<DB: DrawingBackend>(
 }
 
 /// The before/after legend from `(lx, ly)` (pixels of `area`): both designs' swatches and the
-/// change of the worst case (`worst`: the initial and the best design's worst speed).
+/// `change` of the worst case ([`worst_change`]).
 fn design_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     (lx, ly): (i32, i32),
     data: &DesignTotals,
-    (wi, wb): (usize, usize),
+    change: &str,
 ) -> Result<(), ChartError> {
     style::filled_box(area, (lx, ly - 5), (lx + 14, ly + 5), BEFORE)?;
     label(area, "initial design", (lx + 20, ly), 13, INK)?;
@@ -595,12 +714,7 @@ fn design_legend<DB: DrawingBackend>(
     label(area, best, (lx + 160, ly), 13, INK)?;
     label(
         area,
-        &format!(
-            "red outline: worst speed (Y_r {:.2} → {:.2} dB, {:+.2} dB)",
-            data.initial[wi],
-            data.best[wb],
-            data.best[wb] - data.initial[wi]
-        ),
+        &format!("red outline: {change}"),
         (lx, ly + 18),
         12,
         INK,
@@ -727,16 +841,20 @@ pub fn draw_statistics_with<DB: DrawingBackend>(
     let (y0, y1) = style::padded(values.chain(data.initial_db), 0.08);
     area.fill(&WHITE).map_err(backend)?;
     let (w, _) = area.dim_in_pixel();
-    let legend_w = 230.min(w as i32 * 2 / 5);
-    let (plot, side) = area.split_horizontally(w as i32 - legend_w);
+    // The column as wide as its labels need (230 px at least), up to 2/5 of the picture; a
+    // strip under the plot where even that is too narrow.
+    let (need, strip) = statistics_entries(data);
+    let legend_w = need.max(230).min(w * 2 / 5);
+    let fits = need <= legend_w;
+    let (plot, side, strip_area) = style::column_or_strip(area, legend_w, fits, &strip)?;
     let caption = "Median best Y_r over seeds, interquartile band shaded";
     let mut chart =
         Layout::analysis(17, 64).build_in(&plot, caption, 0.0..x_max, y0..y1, &opts.range)?;
     let (x_desc, y_desc) = ("true evaluations of Y_r", "best Y_r so far (dB)");
     let frame = PlotFrame::of(area, &chart, x_desc, y_desc);
     style::axes(&mut chart, x_desc, y_desc)
-        .x_labels(10)
-        .y_labels(8)
+        .x_labels(style::fit_ticks(10, frame.width, 64.0))
+        .y_labels(style::fit_ticks(8, frame.height, 28.0))
         .x_label_formatter(&|v: &f64| format!("{v:.0}"))
         .y_label_formatter(&db_ticks(y0, y1))
         .draw()
@@ -776,7 +894,12 @@ pub fn draw_statistics_with<DB: DrawingBackend>(
         .map_err(backend)?;
     }
     style::db_axis_cut(area, &frame)?;
-    statistics_legend(&side, data)?;
+    if let Some(side) = side {
+        statistics_legend(&side, data)?;
+    }
+    if let Some(l) = strip_area {
+        style::draw_strip(&l, &strip)?;
+    }
     Ok(vec![frame])
 }
 
@@ -793,6 +916,38 @@ fn stairs(pts: impl Iterator<Item = (f64, f64)>) -> Vec<(f64, f64)> {
     out
 }
 
+/// A band's final quartile, 2 decimals, or "–".
+fn quartile(v: Option<f64>) -> String {
+    v.map_or_else(|| "–".to_string(), |v| format!("{v:.2}"))
+}
+
+/// The width the statistics legend's column needs, px, and its entries for a strip under the
+/// plot where the column cannot be that wide: each algorithm's final median only.
+fn statistics_entries(data: &StatisticsData) -> (u32, Vec<style::Entry>) {
+    let mut labels = Vec::new();
+    let mut strip = Vec::new();
+    for b in &data.algorithms {
+        let (colour, name) = algorithm_style(&b.algorithm);
+        let f = b.final_best;
+        let (m, q1, q3) = (quartile(f.median), quartile(f.q1), quartile(f.q3));
+        labels.push(format!("{name}: {m} [{q1}, {q3}] dB"));
+        strip.push(style::Entry {
+            swatch: style::Swatch::Line(colour, algorithm_dash(&b.algorithm).is_some()),
+            label: format!("{}: {m} dB", strip_name(&name)),
+        });
+    }
+    if let Some(v) = data.initial_db {
+        labels.push(format!("initial: {v:.2} dB"));
+        strip.push(style::Entry {
+            swatch: style::Swatch::Line(REFERENCE, true),
+            label: format!("initial: {v:.2} dB"),
+        });
+    }
+    let heading = style::column_need(["Final best, median [Q1, Q3]"], 13, 6.0);
+    let need = style::column_need(labels.iter().map(String::as_str), 12, 36.0);
+    (need.max(heading), strip)
+}
+
 /// The legend column of the statistics chart.
 fn statistics_legend<DB: DrawingBackend>(
     side: &DrawingArea<DB, Shift>,
@@ -801,7 +956,7 @@ fn statistics_legend<DB: DrawingBackend>(
     let mut y = 60;
     label(side, "Final best, median [Q1, Q3]", (6, y), 13, INK)?;
     y += 22;
-    let q = |v: Option<f64>| v.map_or_else(|| "–".to_string(), |v| format!("{v:.2}"));
+    let q = quartile;
     for b in &data.algorithms {
         let (colour, name) = algorithm_style(&b.algorithm);
         let line = [(6, y), (30, y)];
@@ -861,10 +1016,10 @@ pub fn design_totals_svg(data: &DesignTotals, w: u32, h: u32) -> Result<String, 
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn run(alg: &str, values: &[(f64, f64)]) -> ConvergenceRun {
+    pub(crate) fn run(alg: &str, values: &[(f64, f64)]) -> ConvergenceRun {
         ConvergenceRun {
             algorithm: alg.into(),
             status: None,

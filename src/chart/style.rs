@@ -259,6 +259,15 @@ pub(crate) fn scatter<DB: DrawingBackend>(
     })
 }
 
+/// Extra height of the label area under the plot on a small picture, px: the axis description
+/// (15 px, at the area's bottom) clear of the tick labels (13 px, hanging under the plot).
+const SMALL_DESC_GAP: u32 = 3;
+/// Extra margin above the plot on a small picture, px: the top tick label clear of the caption.
+const SMALL_TOP_GAP: u32 = 4;
+
+/// Margin right of the plot on a small picture, px: half of a 5-character tick label, 13 px.
+const SMALL_RIGHT: u32 = 20;
+
 /// How a plot sits in its drawing area, px: the caption's font size, the margin on every side
 /// and the sizes of the tick-label areas under and left of the plot.
 #[derive(Debug, Clone, Copy)]
@@ -298,7 +307,8 @@ impl Layout {
     }
 
     /// [`Layout::build`] with the zoom window's parts in place of `x` and `y`; a small picture
-    /// (under 480 × 320 px) gets a smaller caption, margin and label areas.
+    /// (480 × 320 px or less) gets a smaller caption, margin and label areas, with room kept
+    /// between the caption, the tick labels and the axis descriptions.
     pub(crate) fn build_in<'a, DB: DrawingBackend>(
         self,
         area: &'a DrawingArea<DB, Shift>,
@@ -309,12 +319,12 @@ impl Layout {
     ) -> Result<ChartContext<'a, DB, Xy>, ChartError> {
         let ((x0, x1), (y0, y1)) = window.apply((x.start, x.end), (y.start, y.end));
         let (w, h) = area.dim_in_pixel();
-        let small = w < 480 || h < 320;
+        let small = w <= 480 || h <= 320;
         let s = if small {
             Layout {
                 caption_px: self.caption_px.min(14),
                 margin: self.margin.min(8),
-                x_label_px: self.x_label_px.min(36),
+                x_label_px: self.x_label_px.min(36) + SMALL_DESC_GAP,
                 y_label_px: self.y_label_px.min(56),
             }
         } else {
@@ -322,13 +332,27 @@ impl Layout {
         };
         let room = f64::from(w) - 2.0 * f64::from(s.margin);
         let caption = fit_title(caption.as_ref(), s.caption_px, room);
-        ChartBuilder::on(area)
-            .caption(caption, ("sans-serif", s.caption_px))
+        let mut builder = ChartBuilder::on(area);
+        builder
             .margin(s.margin)
             .x_label_area_size(s.x_label_px)
-            .y_label_area_size(s.y_label_px)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(backend)
+            .y_label_area_size(s.y_label_px);
+        if small {
+            // The caption drawn here, where plotters would (centred, 5 px under the margin),
+            // with a few more pixels under it: the top tick label, centred on the plot's top
+            // edge, clear of it.
+            let style = TextStyle::from(("sans-serif", s.caption_px).into_font())
+                .pos(Pos::new(HPos::Center, VPos::Top));
+            let at = ((w / 2) as i32, (s.margin + 5) as i32);
+            area.draw_text(&caption, &style, at).map_err(backend)?;
+            builder.margin_top(s.margin + s.caption_px + 8 + SMALL_TOP_GAP);
+            // The last x tick label is centred on the plot's right edge: half of it (up to
+            // 5 characters) inside the picture.
+            builder.margin_right(s.margin.max(SMALL_RIGHT));
+        } else {
+            builder.caption(caption, ("sans-serif", s.caption_px));
+        }
+        builder.build_cartesian_2d(x0..x1, y0..y1).map_err(backend)
     }
 }
 
@@ -597,6 +621,71 @@ const LEGEND_ROW: f64 = 17.0;
 /// Width of a swatch and its gap to the label, px.
 const SWATCH_W: f64 = 26.0;
 
+/// Whether a legend column `column_w` px wide holds every one of `labels` (`size` px text)
+/// written from `label_x` px into it, with 2 px to spare; where it does not (a narrow picture),
+/// a chart moves its legend into a strip under the plot instead of clipping it.
+pub(crate) fn column_holds<'a>(
+    labels: impl IntoIterator<Item = &'a str>,
+    size: u32,
+    column_w: f64,
+    label_x: f64,
+) -> bool {
+    labels
+        .into_iter()
+        .all(|l| label_x + text_width(l, size) <= column_w - 2.0)
+}
+
+/// The width, px, of a legend column holding every one of `labels` (`size` px text) written
+/// from `label_x` px into it, with 2 px to spare ([`column_holds`]).
+pub(crate) fn column_need<'a>(
+    labels: impl IntoIterator<Item = &'a str>,
+    size: u32,
+    label_x: f64,
+) -> u32 {
+    let widest = labels
+        .into_iter()
+        .map(|l| text_width(l, size))
+        .fold(0.0, f64::max);
+    (label_x + widest + 2.0).ceil() as u32
+}
+
+/// A chart's drawing areas: the plot's, and its legend column's or else its legend strip's.
+pub(crate) type ColumnOrStrip<DB> = (
+    DrawingArea<DB, Shift>,
+    Option<DrawingArea<DB, Shift>>,
+    Option<DrawingArea<DB, Shift>>,
+);
+
+/// Splits `area` into the plot and a legend column `column_w` px wide on its right when `fits`
+/// (the column holds its labels: [`column_holds`]), else into the plot and a strip under it for
+/// the legend `strip` (the phase map's strip), else (a strip taller than a third of the picture)
+/// the column after all.
+pub(crate) fn column_or_strip<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    column_w: u32,
+    fits: bool,
+    strip: &[Entry],
+) -> Result<ColumnOrStrip<DB>, ChartError> {
+    let (w, _) = area.dim_in_pixel();
+    if !fits {
+        if let (plot, Some(legend)) = super::phase::legend_strip(area, strip, true)? {
+            return Ok((plot, None, Some(legend)));
+        }
+    }
+    let (plot, column) = area.split_horizontally(w.saturating_sub(column_w));
+    Ok((plot, Some(column), None))
+}
+
+/// Draws the legend `entries` across the strip `area` ([`column_or_strip`]), 8 px in from its
+/// sides.
+pub(crate) fn draw_strip<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[Entry],
+) -> Result<PxBox, ChartError> {
+    let width = f64::from(area.dim_in_pixel().0) - 16.0;
+    draw_legend(area, entries, (8.0, 0.0), width)
+}
+
 /// Lays `entries` out in rows no wider than `width` px: each entry's offset from the legend's
 /// top-left corner, and the legend's size (w, h), px.
 pub(crate) fn legend_layout(entries: &[Entry], width: f64) -> (Vec<(f64, f64)>, (f64, f64)) {
@@ -759,7 +848,8 @@ pub(crate) fn bar_top_below(text_y: i32, text_px: u32) -> i32 {
 }
 
 /// A vertical colour bar on `area` from `(x, y)` of `w` × `h` px, `lo` at the bottom and `hi` at
-/// the top, coloured by `colour(t)` with `t` in [0, 1], with five tick labels.
+/// the top, coloured by `colour(t)` with `t` in [0, 1], with five tick labels (three or two on a
+/// bar too short for five).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn colour_bar<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -779,8 +869,17 @@ pub(crate) fn colour_bar<DB: DrawingBackend>(
     }
     area.draw(&Rectangle::new([(x, y), (x + w, y + h)], INK))
         .map_err(backend)?;
-    for i in 0..5 {
-        let t = f64::from(i) / 4.0;
+    // Five labels, fewer on a short bar: at least a label's height and 4 px between them.
+    let gap = BAR_TICK_PX as i32 + 4;
+    let ticks = if h >= 4 * gap {
+        5
+    } else if h >= 2 * gap {
+        3
+    } else {
+        2
+    };
+    for i in 0..ticks {
+        let t = f64::from(i) / f64::from(ticks - 1);
         let ty = y + h - (t * f64::from(h)).round() as i32;
         area.draw(&PathElement::new(vec![(x + w, ty), (x + w + 4, ty)], INK))
             .map_err(backend)?;
