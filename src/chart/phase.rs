@@ -91,7 +91,7 @@ pub fn check_maps(m: &Maps) -> Result<(), ChartError> {
 /// trajectory's rates widened by 8 % on each side. The legend is in a strip under the plot
 /// (shortened on a small picture, left out where even that takes over a third of the height),
 /// never over the data; the stroboscopic points' size follows their density
-/// ([`STROBE_SIDES`]).
+/// (`STROBE_SIDES`, 2–6 px).
 pub fn draw_phase_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     maps: &Maps,
@@ -410,7 +410,7 @@ pub(crate) const IMPACT_SIDES: (i32, i32) = (1, 3);
 /// The legend (the section's distinct pixels, the flanks' colours; with B the designs) is in a
 /// strip under both plots, shortened on a small picture and left out where even that takes over
 /// a third of the height: never over the data. Marker sizes follow the points' density
-/// ([`SECTION_SIDES`], [`IMPACT_SIDES`]).
+/// (`SECTION_SIDES` 1–4 px, `IMPACT_SIDES` 1–3 px).
 pub fn draw_poincare_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     maps: &Maps,
