@@ -91,29 +91,7 @@ fn charts(o: &ChartOptions) -> Vec<Chart<'_>> {
         best: vec![76.0, 77.5, 77.0, 76.0, 75.0],
         label: Some("best: DE".into()),
     };
-    let n = 5;
-    let band = |alg: &str, base: f64| AlgorithmBand {
-        algorithm: alg.into(),
-        runs: 10,
-        final_best: BandQuartiles {
-            q1: Some(base - 0.2),
-            median: Some(base),
-            q3: Some(base + 0.3),
-        },
-        median: (0..n).map(|k| Some(base + 1.0 - 0.25 * k as f64)).collect(),
-        q1: (0..n).map(|k| Some(base + 0.8 - 0.25 * k as f64)).collect(),
-        q3: (0..n).map(|k| Some(base + 1.3 - 0.25 * k as f64)).collect(),
-    };
-    let stats = StatisticsData {
-        initial_db: Some(80.0),
-        evaluations: (1..=n).map(|k| 30.0 * k as f64).collect(),
-        algorithms: vec![
-            band("de", 76.5),
-            band("sa", 76.9),
-            band("ga", 76.6),
-            band("sbo", 76.3),
-        ],
-    };
+    let stats = super::optim::tests::statistics_data();
     let sens = SensitivityChart {
         variables: vec!["stages[0].mass".into(), "stages[0].backlash".into()],
         first_order: vec![bar(0.3), bar(-0.01)],
@@ -268,33 +246,9 @@ fn simulated(o: &ChartOptions) -> Vec<Chart<'_>> {
     ]
 }
 
-/// A 5 × 4 regime map of table 1 over drag force and the first harmonic's amplitude (its test's).
+/// The regime map test's 5 × 4 map of table 1, as the draw export reads it.
 fn regime_data() -> super::RegimeData {
-    use crate::analysis::sweep::{run_map, AxisFile, BaseScenario, MapFile};
-    use crate::scenario::RunFile;
-    let f = MapFile {
-        notes: None,
-        scenario: BaseScenario::Preset("table1".into()),
-        x: AxisFile {
-            parameter: "drag_force".into(),
-            from: 0.2,
-            to: 2.0,
-            steps: 5.0,
-        },
-        y: AxisFile {
-            parameter: "harmonics[0].amplitude".into(),
-            from: 2.0,
-            to: 8.0,
-            steps: 4.0,
-        },
-        run: Some(RunFile {
-            transient_periods: Some(10.0),
-            record_periods: Some(5.0),
-            ..RunFile::default()
-        }),
-    };
-    let r = run_map(&f.validate().expect("valid"), &mut |_, _| true).expect("runs");
-    serde_json::to_value(r)
+    serde_json::to_value(super::regime::tests::table1_map())
         .and_then(serde_json::from_value)
         .expect("map data")
 }

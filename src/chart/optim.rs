@@ -1131,8 +1131,9 @@ pub(crate) mod tests {
         assert!(design_totals_svg(&bad, 700, 400).is_err());
     }
 
-    #[test]
-    fn statistics_svg_has_axes_units_each_band_and_the_final_quartiles() {
+    /// Statistics over 10 seeds of four algorithms on a grid of 5 evaluation counts (30 … 150),
+    /// their medians falling 0.25 dB a step: the statistics chart's test data.
+    pub(crate) fn statistics_data() -> StatisticsData {
         let n = 5;
         let band = |alg: &str, base: f64| AlgorithmBand {
             algorithm: alg.into(),
@@ -1146,7 +1147,7 @@ pub(crate) mod tests {
             q1: (0..n).map(|k| Some(base + 0.8 - 0.25 * k as f64)).collect(),
             q3: (0..n).map(|k| Some(base + 1.3 - 0.25 * k as f64)).collect(),
         };
-        let mut data = StatisticsData {
+        StatisticsData {
             initial_db: Some(80.0),
             evaluations: (1..=n).map(|k| 30.0 * k as f64).collect(),
             algorithms: vec![
@@ -1155,7 +1156,12 @@ pub(crate) mod tests {
                 band("ga", 76.6),
                 band("sbo", 76.3),
             ],
-        };
+        }
+    }
+
+    #[test]
+    fn statistics_svg_has_axes_units_each_band_and_the_final_quartiles() {
+        let mut data = statistics_data();
         // One value undefined: the band has a gap, not an error.
         data.algorithms[1].q3[0] = None;
         let svg = statistics_svg(&data, 900, 420).expect("draws");

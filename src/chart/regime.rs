@@ -555,9 +555,9 @@ pub fn regime_svg(
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
+pub(crate) mod tests {
     use super::*;
-    use crate::analysis::sweep::{run_map, AxisFile, BaseScenario, MapFile};
+    use crate::analysis::sweep::{run_map, AxisFile, BaseScenario, MapFile, MapResult};
     use crate::scenario::RunFile;
 
     #[test]
@@ -578,8 +578,9 @@ mod tests {
         );
     }
 
-    #[test]
-    fn map_svg_has_cells_colour_bar_threshold_and_units() {
+    /// A 5 × 4 regime map of table 1 over drag force and the first harmonic's amplitude (10 + 5
+    /// periods a cell), spanning the rattle threshold.
+    pub(crate) fn table1_map() -> MapResult {
         let f = MapFile {
             notes: None,
             scenario: BaseScenario::Preset("table1".into()),
@@ -601,7 +602,12 @@ mod tests {
                 ..RunFile::default()
             }),
         };
-        let r = run_map(&f.validate().expect("valid"), &mut |_, _| true).expect("runs");
+        run_map(&f.validate().expect("valid"), &mut |_, _| true).expect("runs")
+    }
+
+    #[test]
+    fn map_svg_has_cells_colour_bar_threshold_and_units() {
+        let r = table1_map();
         assert!(
             r.cells.iter().any(|c| c.threshold_ratio < 1.0)
                 && r.cells.iter().any(|c| c.threshold_ratio > 1.0)
